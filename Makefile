@@ -1,0 +1,109 @@
+# kinestat - a plain Makefile.  `make check` and `make run` install what is
+# missing (scripts/install-deps), build and test or start the workbench.
+PREFIX  ?= /usr/local
+DESTDIR ?=
+BINDIR   = $(PREFIX)/bin
+MANDIR   = $(PREFIX)/share/man/man1
+
+CC      ?= cc
+CFLAGS  ?= -O2 -g
+WARN     = -std=c11 -Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototypes
+PKGS     = lua5.4 readline ncursesw lapacke nlopt
+# recursive (=) so that pkg-config runs after the dependencies are installed
+PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
+PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
+ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS))
+LIBS       = $(PKG_LIBS) -lm
+
+# the numeric core: knows nothing of Lua, curses or readline, never prints
+CORE = status screw linalg suspension vehicle cornering model record
+# the command layer and the front ends
+FRONT = sbuf render_json render_table commands cmd_model cmd_analysis \
+        lua_vehicle lua_api vocab_lua repl main
+
+CORE_OBJ  = $(CORE:%=src/%.o)
+FRONT_OBJ = $(FRONT:%=src/%.o)
+LIB       = src/libkinestat.a
+
+.PHONY: all check test run bench install uninstall clean deps
+
+all: kinestat man/kinestat.1
+
+deps:
+	@sh scripts/install-deps
+
+$(LIB): $(CORE_OBJ)
+	$(AR) rcs $@ $(CORE_OBJ)
+
+kinestat: $(FRONT_OBJ) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $(FRONT_OBJ) $(LIB) $(LIBS)
+
+src/%.o: src/%.c
+	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+# the vehicle-file vocabulary, embedded in the binary
+src/vocab_lua.c: lua/vehicle.lua
+	@{ echo '/* generated from lua/vehicle.lua by make: do not edit */'; \
+	   echo 'const char ks_vocab_lua[] ='; \
+	   sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/"/' -e 's/$$/\\n"/' $<; \
+	   echo ';'; } > $@
+
+# the man page: its COMMANDS section comes from the command table
+man/kinestat.1: man/kinestat.1.in kinestat
+	./kinestat --help-roff > man/commands.roff.tmp
+	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' man/kinestat.1.in > $@
+	rm -f man/commands.roff.tmp
+
+# explicit header dependencies
+src/status.o: src/status.h
+src/screw.o: src/screw.h
+src/linalg.o: src/linalg.h
+src/suspension.o: src/suspension.h src/screw.h src/status.h src/linalg.h
+src/vehicle.o: src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
+src/cornering.o: src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
+src/model.o: src/model.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/record.o: src/record.h
+src/sbuf.o: src/sbuf.h
+src/render_json.o src/render_table.o: src/record.h src/sbuf.h
+COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/commands.o: $(COMMANDS_H) src/sbuf.h
+src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h
+src/cmd_analysis.o: $(COMMANDS_H)
+src/lua_vehicle.o: src/lua_vehicle.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/lua_api.o src/repl.o src/main.o: src/frontend.h $(COMMANDS_H) src/lua_vehicle.h
+
+# ---- tests and benchmarks ------------------------------------------------
+TEST_BIN = tests/unit tests/bench
+
+tests/unit: tests/unit.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
+	$(CC) $(ALL_CFLAGS) -Itests -o $@ tests/unit.c src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
+
+tests/bench: tests/bench.c $(LIB) src/lua_vehicle.o src/vocab_lua.o
+	$(CC) $(ALL_CFLAGS) -o $@ tests/bench.c src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
+
+check: deps
+	@$(MAKE) --no-print-directory all tests/unit
+	@sh tests/run
+
+test: all tests/unit
+	@sh tests/run
+
+run: deps
+	@$(MAKE) --no-print-directory all
+	./kinestat vehicles/zhou2020.lua
+
+bench: deps
+	@$(MAKE) --no-print-directory all tests/bench
+	@sh tests/bench.sh
+
+install: all
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)
+	install -m 755 kinestat $(DESTDIR)$(BINDIR)/kinestat
+	install -m 644 man/kinestat.1 $(DESTDIR)$(MANDIR)/kinestat.1
+
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
+
+clean:
+	rm -f kinestat src/*.o $(LIB) src/vocab_lua.c man/kinestat.1 $(TEST_BIN)
+	rm -rf tests/out

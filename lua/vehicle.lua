@@ -1,0 +1,139 @@
+-- vehicle.lua - the vocabulary of kinestat vehicle files.
+--
+-- Loaded by kinestat (src/lua_vehicle.c) into a trusted environment; the
+-- vehicle file itself runs in a sandbox that sees only these constructors
+-- and a few safe libraries.  Each constructor checks its table and returns a
+-- plain table for the C side; errors name the file and line of the call.
+--
+-- The hardpoint names and their aliases come from the C layout table
+-- (`layouts`, passed in by the loader), so there is one list of them.
+local layouts, where = ...
+
+-- the file:line of the constructor call being checked (set on entry)
+local loc = "?"
+local function fail(msg) error(loc .. ": " .. msg, 0) end
+
+local function is_finite(x)
+  return type(x) == "number" and x == x and x ~= math.huge and x ~= -math.huge
+end
+
+local function point(ctx, name, p)
+  if type(p) ~= "table" then
+    fail(string.format("%s: %s: expected {x, y, z} in mm, got %s", ctx, name, type(p)))
+  end
+  local out = {}
+  for i, axis in ipairs({ "x", "y", "z" }) do
+    local v = p[i]
+    if v == nil then v = p[axis] end
+    if type(v) ~= "number" then
+      fail(string.format("%s: %s: coordinate %s is %s, not a number", ctx, name, axis,
+        v == nil and "missing" or type(v)))
+    end
+    if not is_finite(v) then
+      fail(string.format("%s: %s: coordinate %s is not a finite number", ctx, name, axis))
+    end
+    out[i] = v
+  end
+  if #p > 3 then fail(string.format("%s: %s: expected three coordinates, got %d", ctx, name, #p)) end
+  return out
+end
+
+local function box(ctx, b)
+  if type(b) ~= "table" then fail(ctx .. ": strut_box: expected { N1 = {...}, N3 = {...} }") end
+  local out = {}
+  for k in pairs(b) do
+    if k ~= "N1" and k ~= "N3" then
+      fail(string.format("%s: strut_box: unknown joint '%s' (the box holds N1 and N3)", ctx, tostring(k)))
+    end
+  end
+  for _, j in ipairs({ "N1", "N3" }) do
+    local r = b[j]
+    if type(r) ~= "table" then fail(string.format("%s: strut_box.%s: missing (expected {{xmin, xmax}, {ymin, ymax}, {zmin, zmax}})", ctx, j)) end
+    out[j] = {}
+    for i, axis in ipairs({ "x", "y", "z" }) do
+      local iv = r[i]
+      if type(iv) ~= "table" then fail(string.format("%s: strut_box.%s: axis %s is missing (expected {min, max})", ctx, j, axis)) end
+      local lo, hi = iv[1], iv[2]
+      if not is_finite(lo) or not is_finite(hi) then
+        fail(string.format("%s: strut_box.%s: axis %s: min and max must be finite numbers", ctx, j, axis))
+      end
+      if lo > hi then
+        fail(string.format("%s: strut_box.%s: axis %s: min %g > max %g", ctx, j, axis, lo, hi))
+      end
+      out[j][i] = { lo, hi }
+    end
+  end
+  return out
+end
+
+local function suspension(kind)
+  local L = layouts[kind]
+  local canon = {}
+  for i, n in ipairs(L.names) do canon[n] = n; canon[L.aliases[i]] = n end
+  canon.P = "contact"
+  return function(t)
+    loc = where(2)
+    local ctx = kind
+    if type(t) ~= "table" then fail(kind .. ": expected a table of hardpoints") end
+    local out = { kind = kind, points = {}, where = loc }
+    for k, v in pairs(t) do
+      if k == "spring" then
+        if not is_finite(v) or v < 0 then fail(ctx .. ": spring: expected a rate >= 0 in N/mm") end
+        out.spring = v
+      elseif k == "spring_off" then
+        if type(v) ~= "boolean" then fail(ctx .. ": spring_off: expected true or false") end
+        out.spring_off = v
+      elseif k == "strut_box" then
+        out.strut_box = box(ctx, v)
+      elseif type(k) == "string" and canon[k] then
+        local n = canon[k]
+        if out.points[n] then fail(string.format("%s: %s is given twice (as %s and an alias)", ctx, n, k)) end
+        out.points[n] = point(ctx, k, v)
+      else
+        fail(string.format("%s: unknown hardpoint '%s' (a %s has %s)", ctx, tostring(k), kind,
+          table.concat(L.names, ", ")))
+      end
+    end
+    for _, n in ipairs(L.names) do
+      if not out.points[n] then fail(string.format("%s: missing hardpoint %s", ctx, n)) end
+    end
+    if out.spring == nil then fail(ctx .. ": missing spring (the strut spring rate in N/mm)") end
+    return out
+  end
+end
+
+local V = {}
+for kind in pairs(layouts) do V[kind] = suspension(kind) end
+
+function V.vehicle(t)
+  loc = where(2)
+  if type(t) ~= "table" then fail("vehicle: expected a table") end
+  local out = { where = loc }
+  for k, v in pairs(t) do
+    if k == "name" then
+      if type(v) ~= "string" then fail("vehicle: name must be a string") end
+      out.name = v
+    elseif k == "mass" then
+      if not is_finite(v) or v <= 0 then fail("vehicle: mass must be a number > 0 (kg)") end
+      out.mass = v
+    elseif k == "cg" then
+      out.cg = point("vehicle", "cg", v)
+    elseif k == "front" or k == "rear" or k == "FL" or k == "FR" or k == "RL" or k == "RR" then
+      if type(v) ~= "table" or not v.kind then
+        fail(string.format("vehicle: %s must be a suspension (double_wishbone{...} or multilink{...})", k))
+      end
+      out[k] = v
+    else
+      fail(string.format("vehicle: unknown field '%s' (name, mass, cg, front, rear, FL, FR, RL, RR)", tostring(k)))
+    end
+  end
+  for _, k in ipairs({ "mass", "cg" }) do
+    if out[k] == nil then fail("vehicle: missing " .. k) end
+  end
+  if not (out.front or (out.FL and out.FR)) then fail("vehicle: missing front (the left front corner)") end
+  if not (out.rear or (out.RL and out.RR)) then fail("vehicle: missing rear (the left rear corner)") end
+  out.name = out.name or "unnamed vehicle"
+  return out
+end
+
+return V

@@ -1,0 +1,197 @@
+/* cmd_analysis.c - `analyze` (the paper's linear kinestatics) and `corner`
+ * (steady-state cornering to equilibrium), and their records. */
+#include "commands.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG (180.0 / M_PI)
+
+struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k)
+{
+	struct rec *cs = rec_label(rec_obj(parent, "corners"), "corners (eqs. 13-25)");
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const struct corner_kin *c = &k->c[i];
+		struct rec *o = rec_obj(cs, ks_corner_names[i]);
+		rec_label(rec_str(o, "type", susp_layout(v->corner[i].kind)->title), "suspension");
+		rec_label(rec_vec(o, "rs", c->r_s, 6, NULL), "r_s strut line");
+		rec_label(rec_vec(o, "SH", c->S_H, 6, NULL), "S_H instantaneous twist");
+		rec_label(rec_vec(o, "rH", c->r_H, 6, NULL), "r_H contact line");
+		rec_label(rec_int(o, "rank", c->rank), "rank of constraint wrenches");
+		rec_label(rec_num(o, "strut_length", c->strut_length, "mm"), "strut length");
+		rec_label(rec_num(o, "ks", corner_rate(&v->corner[i]), "N/mm"), "strut spring ks");
+		rec_label(rec_num(o, "motion_ratio", c->ratio, NULL), "motion ratio");
+		rec_label(rec_num(o, "K", c->K, "N/mm"), "K virtual spring (eq. 25)");
+	}
+	return cs;
+}
+
+static void add_columns(struct rec *parent, const char *key, const char *label, const screw6 *cols, int n)
+{
+	struct rec *m = rec_label(rec_arr(parent, key), label);
+	for (int i = 0; i < n; i++)
+		rec_vec(m, NULL, cols[i], 6, NULL);
+}
+
+enum ks_status cmd_analyze(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+{
+	const struct vehicle *v = &s->model.veh;
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	struct kinestatic ks;
+	enum ks_status st;
+	double ay = 0;
+	screw6 w;
+	struct rec *r, *ax;
+
+	if (argc > 2)
+		return ks_fail(err, KS_EINPUT, "usage: analyze [AY]");
+	if (argc == 2 && (st = arg_number("analyze", "AY (m/s^2)", argv[1], &ay, err)))
+		return st;
+	veh_config_design(&cfg);
+	if ((st = veh_kinematics(v, &cfg, &k, err)))
+		return st;
+	veh_cornering_wrench(v, ay, w);
+	if ((st = veh_kinestatic(&k, w, &ks, err)))
+		return st;
+
+	/* in the order of the paper's numerical example */
+	r = rec_obj(NULL, NULL);
+	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
+	rec_label(rec_num(r, "ay", ay, "m/s^2"), "lateral acceleration AY");
+	rec_label(rec_vec(r, "wrench", w, 6, NULL), "w cornering wrench (eq. 12), N, N mm");
+	add_columns(r, "Jp", "Jp = [r_H1 r_H2 r_H3] (eq. 29), one column per row", k.Jp, 3);
+	add_columns(r, "Jrp", "Jrp = [R_H1 R_H2 R_H3], one column per row", k.Jrp, 3);
+	rec_label(rec_vec(r, "rR", k.rR, 3, "mm"), "r_Hi . R_Hi");
+	rec_label(rec_vec(r, "lambda", ks.lambda, 3, "N"), "lambda virtual-spring forces (eq. 31)");
+	rec_corners(r, v, &k);
+	rec_label(rec_vec(r, "n", k.n, 3, NULL), "n: r_H4 = n1 r_H1 + n2 r_H2 + n3 r_H3 (eq. 27)");
+	{
+		struct rec *m = rec_label(rec_arr(r, "stiffness"), "stiffness matrix (eq. 32)  N/mm");
+		for (int i = 0; i < 3; i++)
+			rec_vec(m, NULL, k.Kmat[i], 3, "N/mm");
+	}
+	rec_label(rec_vec(r, "dl", ks.dl, 3, "mm"), "dl virtual-spring changes (eq. 33)");
+	rec_label(rec_num(r, "dl_RR", ks.dl[3], "mm"), "dl of RR, r_H4 . D_r");
+	rec_label(rec_vec(r, "Dr", ks.Dr, 6, NULL), "D_r roll motion [0 0 q3; q4 q5 0] (eq. 35)");
+	rec_label(rec_num(r, "roll_deg", ks.Dr[3] * DEG, "deg"), "linear roll q4");
+	rec_label(rec_num(r, "pitch_deg", ks.Dr[4] * DEG, "deg"), "linear pitch q5");
+	ax = rec_label(rec_obj(r, "roll_axis"), "roll axis S_r");
+	if (ks.axis_kind >= 0) {
+		rec_label(rec_vec(ax, "direction", ks.axis_dir, 3, NULL), "direction");
+		rec_label(rec_vec(ax, "point", ks.axis_point, 3, "mm"), "point nearest O");
+		if (isfinite(ks.axis_pitch))
+			rec_label(rec_num(ax, "pitch", ks.axis_pitch, "mm/rad"), "pitch");
+		else
+			rec_null(ax, "pitch");
+	} else {
+		rec_null(ax, "direction");
+		rec_null(ax, "point");
+		rec_null(ax, "pitch");
+	}
+	*out = r;
+	return KS_OK;
+}
+
+static void state_fields(struct rec *o, const struct corn_state *st, int with_dl)
+{
+	rec_label(rec_num(o, "roll_deg", st->roll * DEG, "deg"), "roll");
+	rec_label(rec_num(o, "pitch_deg", st->pitch * DEG, "deg"), "pitch");
+	rec_label(rec_num(o, "heave_mm", st->heave, "mm"), "heave");
+	rec_label(rec_vec(o, "cg", st->cg, 3, "mm"), "CG");
+	if (with_dl) {
+		rec_vec(o, "dl", st->dl, 4, "mm");
+		rec_vec(o, "force", st->force, 4, "N");
+	}
+}
+
+struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
+{
+	struct rec *r = rec_obj(NULL, NULL), *sp, *h;
+	rec_label(rec_num(r, "ay", c->ay, "m/s^2"), "lateral acceleration AY");
+	rec_label(rec_str(r, "model", corn_model_names[c->model]), "load model");
+	state_fields(r, &c->final, 0);
+	rec_label(rec_int(r, "iterations", c->iterations), "iterations");
+	rec_label(rec_bool(r, "converged", c->converged), "converged");
+	sp = rec_label(rec_obj(r, "springs"), "struts");
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		struct rec *o = rec_obj(sp, ks_corner_names[i]);
+		rec_label(rec_num(o, "length_change_mm", c->final.strut_dl[i], "mm"), "length change");
+		rec_label(rec_num(o, "force_N", c->final.force[i], "N"), "force (compression > 0)");
+		rec_label(rec_bool(o, "on", !v->corner[i].spring_off), "spring on");
+	}
+	h = rec_label(rec_arr(r, "history"), "iterations");
+	for (int i = 0; i < c->nhist; i++)
+		state_fields(rec_obj(h, NULL), &c->hist[i], 1);
+	return r;
+}
+
+enum ks_status cmd_corner(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+{
+	static const char usage[] = "usage: corner AY [model=paper|linkage] [check]";
+	const struct vehicle *v = &s->model.veh;
+	enum load_model model = LOAD_PAPER;
+	int check = 0;
+	double ay;
+	enum ks_status st;
+	struct cornering *c, *x = NULL;
+
+	if (argc < 2)
+		return ks_fail(err, KS_EINPUT, "%s (AY in m/s^2)", usage);
+	if ((st = arg_number("corner", "AY (m/s^2)", argv[1], &ay, err)))
+		return st;
+	for (int i = 2; i < argc; i++) {
+		if (!strcmp(argv[i], "check"))
+			check = 1;
+		else if (!strncmp(argv[i], "model=", 6) || (!strcmp(argv[i], "model") && i + 1 < argc)) {
+			const char *m = argv[i][5] == '=' ? argv[i] + 6 : argv[++i];
+			int found = -1;
+			for (int k = 0; k < LOAD_NMODELS; k++)
+				if (!strcmp(m, corn_model_names[k]))
+					found = k;
+			if (found < 0)
+				return ks_fail(err, KS_EINPUT, "corner: unknown model '%s' (accepted: paper, linkage)", m);
+			model = (enum load_model)found;
+		} else if (!strcmp(argv[i], "paper") || !strcmp(argv[i], "linkage")) {
+			model = !strcmp(argv[i], "paper") ? LOAD_PAPER : LOAD_LINKAGE;
+		} else {
+			return ks_fail(err, KS_EINPUT, "corner: unknown option '%s'; %s", argv[i], usage);
+		}
+	}
+	c = malloc(sizeof *c);
+	if (!c)
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	if ((st = corn_solve(v, ay, model, c, err))) {
+		free(c);
+		return st;
+	}
+	if (check) {
+		x = malloc(sizeof *x);
+		if (!x || (st = corn_check(v, ay, model, x, err))) {
+			free(c);
+			free(x);
+			return x ? st : ks_fail(err, KS_ENOMEM, "out of memory");
+		}
+	}
+	*out = rec_cornering(v, c);
+	if (check) {
+		struct rec *ck = rec_label(rec_obj(*out, "check"), "exact check (Newton on the virtual work)");
+		struct rec *d;
+		state_fields(ck, &x->final, 0);
+		rec_label(rec_int(ck, "iterations", x->iterations), "Newton steps");
+		d = rec_label(rec_obj(*out, "difference"), "difference (paper - check)");
+		rec_label(rec_num(d, "roll_deg", (c->final.roll - x->final.roll) * DEG, "deg"), "roll");
+		rec_label(rec_num(d, "pitch_deg", (c->final.pitch - x->final.pitch) * DEG, "deg"), "pitch");
+		rec_label(rec_num(d, "heave_mm", c->final.heave - x->final.heave, "mm"), "heave");
+		{
+			vec3 dc;
+			v3_sub(c->final.cg, x->final.cg, dc);
+			rec_label(rec_vec(d, "cg", dc, 3, "mm"), "CG");
+		}
+		free(x);
+	}
+	free(s->corner);
+	s->corner = c;
+	return KS_OK;
+}

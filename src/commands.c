@@ -1,0 +1,280 @@
+/* commands.c - the command table, dispatch, help and the man page list. */
+#include "commands.h"
+#include "sbuf.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static enum ks_status cmd_help(struct session *, int, char **, struct rec **, struct ks_err *);
+static enum ks_status cmd_quit(struct session *, int, char **, struct rec **, struct ks_err *);
+static enum ks_status cmd_run(struct session *, int, char **, struct rec **, struct ks_err *);
+
+const struct command ks_commands[] = {
+	{ "load", "load FILE", "load a vehicle file (Lua) as the live model",
+	  "Loads FILE in the sandbox for vehicle files and makes it the live model. "
+	  "A file that fails to load leaves the model as it was. Undoable.",
+	  cmd_load, { ARG_FILE }, NULL, 0 },
+	{ "save", "save FILE", "save the live model as a vehicle file",
+	  "Writes the live model as a Lua vehicle file that loads back to the identical model. "
+	  "The file is written anew and renamed into place.",
+	  cmd_save, { ARG_FILE }, NULL, 1 },
+	{ "show", "show [hardpoints|corners|vehicle|result]", "show the model or the last result",
+	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
+	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result.",
+	  cmd_show, { ARG_WORD }, "hardpoints corners vehicle result", 1 },
+	{ "set", "set AXLE_OR_CORNER.POINT X Y Z", "move a hardpoint (mm)",
+	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias. "
+	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
+	  "The change is checked first: a singular linkage or a zero-length strut is refused. Undoable.",
+	  cmd_set, { ARG_POINT, ARG_NUMBER, ARG_NUMBER, ARG_NUMBER }, NULL, 1 },
+	{ "select", "select AXLE_OR_CORNER", "choose the axle or corner the dashboard shows",
+	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
+	  cmd_select, { ARG_TARGET }, NULL, 1 },
+	{ "analyze", "analyze [AY]", "the paper's linear kinestatics at lateral acceleration AY",
+	  "Computes, in the design position, every quantity of the paper's numerical example: each "
+	  "corner's constraint-wrench rank, S_H, r_s, r_H, motion ratio and K; Jp, n, Jrp, the stiffness "
+	  "matrix; for the cornering wrench of AY (m/s^2, default 0) lambda, dl, D_r and the roll axis S_r.",
+	  cmd_analyze, { ARG_NUMBER }, NULL, 1 },
+	{ "corner", "corner AY [model=paper|linkage] [check]", "steady-state cornering to equilibrium",
+	  "Solves the cornering equilibrium at AY (m/s^2, > 0 a left turn) by the paper's procedure: "
+	  "apply the load the springs do not yet carry, take the linear kinestatic step, move the body, "
+	  "close every corner exactly, update the Jacobians, until every virtual spring moves less than "
+	  "1e-6 mm. model=paper (default) applies the tyre forces to the body at the contact points; "
+	  "model=linkage applies them to the wheel carriers (jacking forces). check also solves by "
+	  "Newton on the virtual work and prints both answers and their difference.",
+	  cmd_corner, { ARG_NUMBER, ARG_WORD, ARG_WORD }, "model=paper model=linkage check", 1 },
+	{ "spring", "spring CORNER off|on|RATE", "switch a strut spring off or on, or set its rate",
+	  "CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no load; "
+	  "on: back to its rate; RATE: a new rate in N/mm. Undoable.",
+	  cmd_spring, { ARG_TARGET, ARG_WORD }, "off on", 1 },
+	{ "undo", "undo", "take back the last change of the model",
+	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation.",
+	  cmd_undo, { ARG_NONE }, NULL, 1 },
+	{ "redo", "redo", "redo the last change taken back", "Re-applies the last undone change.",
+	  cmd_redo, { ARG_NONE }, NULL, 1 },
+	{ "run", "run SCRIPT.lua [ARGS]", "run a Lua study on the live model",
+	  "Runs SCRIPT.lua with the standard Lua library and the kinestat API; ARGS are in `arg`.",
+	  cmd_run, { ARG_FILE }, NULL, 0 },
+	{ "help", "help [COMMAND]", "list the commands, or explain one",
+	  "Without an argument lists every command; with one shows its synopsis and description.",
+	  cmd_help, { ARG_COMMAND }, NULL, 0 },
+	{ "quit", "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt).",
+	  cmd_quit, { ARG_NONE }, NULL, 0 },
+};
+const int ks_ncommands = (int)(sizeof ks_commands / sizeof ks_commands[0]);
+
+const struct command *cmd_find(const char *name)
+{
+	for (int i = 0; i < ks_ncommands; i++)
+		if (!strcmp(ks_commands[i].name, name))
+			return &ks_commands[i];
+	return NULL;
+}
+
+void session_init(struct session *s)
+{
+	memset(s, 0, sizeof *s);
+	model_init(&s->model);
+}
+
+void session_free(struct session *s)
+{
+	free(s->corner);
+	model_free(&s->model);
+	memset(s, 0, sizeof *s);
+}
+
+int session_interrupted(const struct session *s)
+{
+	return s->interrupted && *s->interrupted;
+}
+
+enum ks_status arg_number(const char *cmd, const char *what, const char *word, double *out, struct ks_err *err)
+{
+	char *end;
+	double x;
+	if (!word || !*word)
+		return ks_fail(err, KS_EINPUT, "%s: %s is missing", cmd, what);
+	x = strtod(word, &end);
+	if (*end || end == word || !isfinite(x))
+		return ks_fail(err, KS_EINPUT, "%s: %s must be a finite number, not '%s'", cmd, what, word);
+	*out = x;
+	return KS_OK;
+}
+
+int cmd_split(const char *line, char ***argvp)
+{
+	int argc = 0, cap = 8;
+	char **argv = malloc((size_t)cap * sizeof *argv);
+	const char *p = line;
+	if (!argv)
+		return -1;
+	for (;;) {
+		struct sbuf w = { 0 };
+		int have = 0;
+		while (isspace((unsigned char)*p))
+			p++;
+		if (!*p)
+			break;
+		while (*p && !isspace((unsigned char)*p)) {
+			if (*p == '"') {
+				p++;
+				while (*p && *p != '"') {
+					if (*p == '\\' && p[1])
+						p++;
+					sb_putc(&w, *p++);
+				}
+				if (*p != '"') {
+					free(sb_take(&w));
+					cmd_free_words(argc, argv);
+					return -1;
+				}
+				p++;
+				have = 1;
+			} else {
+				sb_putc(&w, *p++);
+				have = 1;
+			}
+		}
+		if (!have)
+			continue;
+		if (argc + 1 >= cap) {
+			char **n = realloc(argv, (size_t)(cap *= 2) * sizeof *argv);
+			if (!n)
+				abort();
+			argv = n;
+		}
+		argv[argc++] = sb_take(&w);
+	}
+	argv[argc] = NULL;
+	*argvp = argv;
+	return argc;
+}
+
+void cmd_free_words(int argc, char **argv)
+{
+	for (int i = 0; i < argc; i++)
+		free(argv[i]);
+	free(argv);
+}
+
+int cmd_is_command(const char *line)
+{
+	char name[32];
+	int n = 0;
+	while (isspace((unsigned char)*line))
+		line++;
+	while (line[n] && !isspace((unsigned char)line[n]) && n < 31) {
+		name[n] = line[n];
+		n++;
+	}
+	name[n] = 0;
+	if (!cmd_find(name))
+		return 0;
+	/* "corner = 3" or "help(...)" is Lua, not a command */
+	line += n;
+	while (*line == ' ' || *line == '\t')
+		line++;
+	return !(*line == '=' || *line == '(' || *line == '.' || *line == ':' || *line == '[');
+}
+
+enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+{
+	const struct command *c;
+	*out = NULL;
+	if (argc < 1)
+		return ks_fail(err, KS_EINPUT, "empty command");
+	if (!(c = cmd_find(argv[0])))
+		return ks_fail(err, KS_EINPUT, "unknown command '%s' (help lists them)", argv[0]);
+	if (c->needs_vehicle && !s->model.loaded)
+		return ks_fail(err, KS_EINPUT, "%s: no vehicle loaded (load FILE first)", c->name);
+	return c->run(s, argc, argv, out, err);
+}
+
+enum ks_status cmd_exec(struct session *s, const char *line, struct rec **out, struct ks_err *err)
+{
+	char **argv;
+	int argc = cmd_split(line, &argv);
+	enum ks_status st;
+	*out = NULL;
+	if (argc < 0)
+		return ks_fail(err, KS_EINPUT, "unterminated quote in: %s", line);
+	st = cmd_execv(s, argc, argv, out, err);
+	cmd_free_words(argc, argv);
+	return st;
+}
+
+static enum ks_status cmd_help(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+{
+	struct rec *r;
+	(void)s;
+	if (argc > 2)
+		return ks_fail(err, KS_EINPUT, "usage: help [COMMAND]");
+	r = rec_obj(NULL, NULL);
+	if (argc == 2) {
+		const struct command *c = cmd_find(argv[1]);
+		if (!c) {
+			rec_free(r);
+			return ks_fail(err, KS_EINPUT, "help: unknown command '%s' (help lists them)", argv[1]);
+		}
+		rec_label(rec_str(r, "usage", c->usage), "usage");
+		rec_label(rec_str(r, "summary", c->summary), "summary");
+		rec_label(rec_str(r, "help", c->help), "description");
+	} else {
+		struct rec *cs = rec_label(rec_obj(r, "commands"), "commands");
+		for (int i = 0; i < ks_ncommands; i++)
+			rec_label(rec_str(cs, ks_commands[i].name, ks_commands[i].summary), ks_commands[i].usage);
+	}
+	*out = r;
+	return KS_OK;
+}
+
+static enum ks_status cmd_quit(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+{
+	(void)argv;
+	if (argc != 1)
+		return ks_fail(err, KS_EINPUT, "usage: quit");
+	s->quit = 1;
+	*out = rec_obj(NULL, NULL);
+	rec_bool(*out, "ok", 1);
+	rec_bool(*out, "quit", 1);
+	return KS_OK;
+}
+
+static enum ks_status cmd_run(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+{
+	if (argc < 2)
+		return ks_fail(err, KS_EINPUT, "usage: run SCRIPT.lua [ARGS]");
+	if (!s->run_script)
+		return ks_fail(err, KS_EINPUT, "run: scripts are not available here");
+	return s->run_script(s, argc - 1, argv + 1, out, err);
+}
+
+static void roff_escape(struct sbuf *b, const char *t)
+{
+	for (; *t; t++) {
+		if (*t == '\\')
+			sb_puts(b, "\\e");
+		else if (*t == '-')
+			sb_puts(b, "\\-");
+		else
+			sb_putc(b, *t);
+	}
+}
+
+char *cmd_roff(void)
+{
+	struct sbuf b = { 0 };
+	for (int i = 0; i < ks_ncommands; i++) {
+		sb_puts(&b, ".TP\n.B ");
+		roff_escape(&b, ks_commands[i].usage);
+		sb_putc(&b, '\n');
+		roff_escape(&b, ks_commands[i].summary);
+		sb_puts(&b, ".\n");
+		roff_escape(&b, ks_commands[i].help);
+		sb_putc(&b, '\n');
+	}
+	return sb_take(&b);
+}

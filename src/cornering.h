@@ -1,0 +1,58 @@
+/* cornering.h - steady-state cornering equilibrium (SPEC section 4).
+ *
+ * Unknowns: body heave z, roll and pitch (R = Ry(pitch) Rx(roll), the body
+ * origin O at (0, 0, z)); x, y and yaw held at zero.  Every wheel carrier
+ * keeps its five link lengths and its contact point on z = 0.  Springs:
+ * force ks (l0 - l).  Loads: Fc = m AY along -Y at the CG, tyre side forces
+ * along +Y at the contact points split front/rear for zero yaw moment. */
+#ifndef KS_CORNERING_H
+#define KS_CORNERING_H
+
+#include "vehicle.h"
+
+enum load_model {
+	LOAD_PAPER,   /* tyre forces on the body at the contact points (eq. 12) */
+	LOAD_LINKAGE, /* tyre forces on the carriers, through the links (jacking) */
+	LOAD_NMODELS
+};
+extern const char *const corn_model_names[LOAD_NMODELS]; /* "paper", "linkage" */
+
+#define CORN_MAXITER 200
+#define CORN_TOL_DL 1e-6 /* mm: every virtual spring's change below this */
+
+struct corn_state {          /* one configuration of the iteration */
+	double roll, pitch, heave; /* rad, rad, mm */
+	vec3 cg;                   /* mm */
+	double dl[KS_NCORNERS];    /* virtual-spring length changes so far (sum of r_Hi.D_r), mm */
+	double force[KS_NCORNERS]; /* strut forces ks (l0 - l), N */
+	double strut_dl[KS_NCORNERS]; /* strut length changes l - l0, mm */
+};
+
+struct cornering {
+	double ay;                 /* m/s^2 */
+	enum load_model model;
+	int iterations;            /* linear steps taken */
+	int converged;
+	double residual;           /* last max |dl| (paper) or |Newton step| (check) */
+	struct corn_state final;
+	struct vehicle_config cfg; /* the equilibrium configuration */
+	int nhist;                 /* hist[0] is the design position */
+	struct corn_state hist[CORN_MAXITER + 1];
+};
+
+/* The paper's procedure (its Fig. 11): apply the load the springs do not yet
+ * carry, take the linear kinestatic step, move the body, close every corner
+ * exactly, update the Jacobians; repeat until every |dl| < CORN_TOL_DL. */
+enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model model,
+		struct cornering *out, struct ks_err *err);
+
+/* The exact check: Newton on the virtual-work residual of springs and loads
+ * for virtual heave, roll and pitch, all derivatives by central differences
+ * of positions (no Jacobian of the paper's method is used). */
+enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model model,
+		struct cornering *out, struct ks_err *err);
+
+/* Tyre side forces along +Y on FL FR RL RR, N (SPEC section 4). */
+void corn_tyre_forces(const struct vehicle *v, double ay, double F[KS_NCORNERS]);
+
+#endif

@@ -1,0 +1,31 @@
+/* frontend.h - what the front ends (batch, REPL, dashboard, Lua) share. */
+#ifndef KS_FRONTEND_H
+#define KS_FRONTEND_H
+
+#include "commands.h"
+
+#define KS_VERSION "0.1.0"
+
+struct options {
+	int json;          /* --json: one JSON document per command */
+	int plain;         /* --plain: no dashboard even in a terminal */
+	const char *vehicle;
+};
+
+/* Print a command's record to stdout as a table or as one line of JSON. */
+void fe_print(const struct rec *r, int json);
+/* Print an error on stderr: "kinestat: message". */
+void fe_error(const struct ks_err *err);
+
+/* The interactive workbench (repl.c); returns the exit status. */
+int repl_main(struct session *s, const struct options *o);
+
+/* The Lua scripting state (lua_api.c). */
+int  lapi_init(struct session *s);
+void lapi_close(void);
+/* Run a study: kinestat -s SCRIPT.lua ARGS; returns 0 or 1 (error printed). */
+int  lapi_run_file(const char *path, int argc, char **argv);
+/* The REPL's Lua line: 0 ran, 1 error (printed), 2 incomplete chunk. */
+int  lapi_run_line(const char *chunk);
+
+#endif

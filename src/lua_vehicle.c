@@ -1,0 +1,360 @@
+/* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
+#include "lua_vehicle.h"
+
+#include <lauxlib.h>
+#include <lua.h>
+#include <lualib.h>
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+extern const char ks_vocab_lua[]; /* lua/vehicle.lua, embedded at build time */
+
+#define MEM_LIMIT (64u << 20)   /* bytes a vehicle file may allocate */
+#define INSN_LIMIT 20000000L    /* VM instructions a vehicle file may run */
+#define INSN_STEP 10000
+
+struct budget {
+	size_t used;
+	long insns;
+};
+
+static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
+{
+	struct budget *b = ud;
+	if (!ptr)
+		osize = 0;
+	if (nsize == 0) {
+		free(ptr);
+		b->used -= osize;
+		return NULL;
+	}
+	if (nsize > osize && b->used + (nsize - osize) > MEM_LIMIT)
+		return NULL;
+	void *p = realloc(ptr, nsize);
+	if (p)
+		b->used += nsize - osize;
+	return p;
+}
+
+static void count_hook(lua_State *L, lua_Debug *ar)
+{
+	struct budget *b;
+	(void)ar;
+	lua_getallocf(L, (void **)&b);
+	b->insns += INSN_STEP;
+	if (b->insns > INSN_LIMIT)
+		luaL_error(L, "the vehicle file runs too long (more than %d million instructions): a vehicle file is data, not a program",
+			(int)(INSN_LIMIT / 1000000));
+}
+
+/* where(level): "chunk:line" of the function at that stack level. */
+static int l_where(lua_State *L)
+{
+	lua_Debug ar;
+	int level = (int)luaL_optinteger(L, 1, 1);
+	if (lua_getstack(L, level, &ar) && lua_getinfo(L, "Sl", &ar) && ar.currentline > 0)
+		lua_pushfstring(L, "%s:%d", ar.short_src, ar.currentline);
+	else
+		lua_pushliteral(L, "?");
+	return 1;
+}
+
+static int l_forbidden(lua_State *L)
+{
+	const char *k = lua_tostring(L, 2);
+	return luaL_error(L, "'%s' is not available in a vehicle file (vehicle files are data: no os, io, "
+			     "require, load, loadfile, dofile or debug)", k ? k : "?");
+}
+
+static void push_layouts(lua_State *L)
+{
+	lua_newtable(L);
+	for (int k = 0; k < SUSP_NKINDS; k++) {
+		const struct susp_layout *lay = susp_layout((enum susp_kind)k);
+		lua_newtable(L);
+		lua_newtable(L);
+		for (int i = 0; i < lay->npts; i++) {
+			lua_pushstring(L, lay->pt[i]);
+			lua_rawseti(L, -2, i + 1);
+		}
+		lua_setfield(L, -2, "names");
+		lua_newtable(L);
+		for (int i = 0; i < lay->npts; i++) {
+			lua_pushstring(L, lay->alias[i]);
+			lua_rawseti(L, -2, i + 1);
+		}
+		lua_setfield(L, -2, "aliases");
+		lua_setfield(L, -2, lay->name);
+	}
+}
+
+/* copy the named fields of table at idx (or globals if lib NULL) into the table on top */
+static void copy_fields(lua_State *L, const char *lib, const char *const *names)
+{
+	if (lib) {
+		lua_getglobal(L, lib);
+		lua_newtable(L);
+	} else {
+		lua_pushglobaltable(L);
+		lua_pushvalue(L, -2);
+	}
+	for (; *names; names++) {
+		lua_getfield(L, -2, *names);
+		lua_setfield(L, -2, *names);
+	}
+	if (lib) {
+		lua_setfield(L, -3, lib);
+		lua_pop(L, 1);
+	} else {
+		lua_pop(L, 2);
+	}
+}
+
+static void push_sandbox(lua_State *L, int vocab)
+{
+	static const char *const base[] = { "assert", "error", "ipairs", "next", "pairs", "pcall", "select",
+		"tonumber", "tostring", "type", "rawequal", "rawlen", "rawget", "setmetatable", "getmetatable", NULL };
+	static const char *const mathf[] = { "abs", "acos", "asin", "atan", "ceil", "cos", "deg", "exp", "floor",
+		"fmod", "huge", "log", "max", "min", "modf", "pi", "rad", "sin", "sqrt", "tan", "tointeger",
+		"type", "ult", "maxinteger", "mininteger", NULL };
+	static const char *const stringf[] = { "byte", "char", "find", "format", "gmatch", "gsub", "len",
+		"lower", "match", "reverse", "sub", "upper", NULL };
+	static const char *const tablef[] = { "concat", "insert", "move", "pack", "remove", "sort", "unpack", NULL };
+	lua_newtable(L);
+	copy_fields(L, NULL, base);
+	copy_fields(L, "math", mathf);
+	copy_fields(L, "string", stringf);
+	copy_fields(L, "table", tablef);
+	lua_getglobal(L, "table");
+	lua_getfield(L, -1, "unpack");
+	lua_setfield(L, -3, "unpack");
+	lua_pop(L, 1);
+	lua_pushnil(L);
+	while (lua_next(L, vocab)) { /* the constructors */
+		lua_pushvalue(L, -2);
+		lua_insert(L, -2);
+		lua_settable(L, -4);
+	}
+	lua_newtable(L);
+	lua_pushcfunction(L, l_forbidden);
+	lua_setfield(L, -2, "__index");
+	lua_setmetatable(L, -2);
+}
+
+/* ---- reading the checked table ---------------------------------------- */
+
+static void read_vec(lua_State *L, int idx, const char *field, double out[3])
+{
+	lua_getfield(L, idx, field);
+	for (int i = 0; i < 3; i++) {
+		lua_rawgeti(L, -1, i + 1);
+		out[i] = lua_tonumber(L, -1);
+		lua_pop(L, 1);
+	}
+	lua_pop(L, 1);
+}
+
+static int read_corner(lua_State *L, int idx, struct corner *c, char *where, size_t wn)
+{
+	const char *kind;
+	idx = lua_absindex(L, idx);
+	lua_getfield(L, idx, "kind");
+	kind = lua_tostring(L, -1);
+	c->kind = SUSP_NKINDS;
+	for (int k = 0; k < SUSP_NKINDS; k++)
+		if (kind && !strcmp(kind, susp_layout((enum susp_kind)k)->name))
+			c->kind = (enum susp_kind)k;
+	lua_pop(L, 1);
+	if (c->kind == SUSP_NKINDS)
+		return -1;
+	lua_getfield(L, idx, "where");
+	snprintf(where, wn, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "?");
+	lua_pop(L, 1);
+	lua_getfield(L, idx, "spring");
+	c->ks = lua_tonumber(L, -1);
+	lua_pop(L, 1);
+	lua_getfield(L, idx, "spring_off");
+	c->spring_off = lua_toboolean(L, -1);
+	lua_pop(L, 1);
+	lua_getfield(L, idx, "points");
+	for (int i = 0; i < susp_layout(c->kind)->npts; i++)
+		read_vec(L, -1, susp_layout(c->kind)->pt[i], c->pt[i]);
+	lua_pop(L, 1);
+	return 0;
+}
+
+static void read_box(lua_State *L, int idx, struct strut_box *b)
+{
+	lua_getfield(L, idx, "strut_box");
+	if (lua_istable(L, -1)) {
+		b->set = 1;
+		for (int j = 0; j < 2; j++) {
+			lua_getfield(L, -1, j ? "N3" : "N1");
+			for (int a = 0; a < 3; a++) {
+				lua_rawgeti(L, -1, a + 1);
+				lua_rawgeti(L, -1, 1);
+				b->lo[j][a] = lua_tonumber(L, -1);
+				lua_rawgeti(L, -2, 2);
+				b->hi[j][a] = lua_tonumber(L, -1);
+				lua_pop(L, 3);
+			}
+			lua_pop(L, 1);
+		}
+	}
+	lua_pop(L, 1);
+}
+
+static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicle *v, struct ks_err *err)
+{
+	static const char *const left[KS_NCORNERS] = { "front", "front", "rear", "rear" };
+	char where[KS_NCORNERS][256];
+	int t = lua_gettop(L);
+
+	lua_getfield(L, t, "where");
+	if (!lua_istable(L, t) || lua_type(L, -1) != LUA_TSTRING) {
+		lua_pop(L, 1);
+		return ks_fail(err, KS_EINPUT, "%s: the file must end with 'return vehicle { ... }'", path);
+	}
+	lua_pop(L, 1);
+	memset(v, 0, sizeof *v);
+	lua_getfield(L, t, "name");
+	snprintf(v->name, sizeof v->name, "%s", lua_tostring(L, -1));
+	lua_pop(L, 1);
+	lua_getfield(L, t, "mass");
+	v->mass = lua_tonumber(L, -1);
+	lua_pop(L, 1);
+	read_vec(L, t, "cg", v->cg);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		int explicit_corner, mirror;
+		lua_getfield(L, t, ks_corner_names[i]);
+		explicit_corner = lua_istable(L, -1);
+		if (!explicit_corner) {
+			lua_pop(L, 1);
+			lua_getfield(L, t, left[i]);
+		}
+		mirror = !explicit_corner && (i == KS_FR || i == KS_RR);
+		if (read_corner(L, -1, &v->corner[i], where[i], sizeof where[i]))
+			return ks_fail(err, KS_EINPUT, "%s: %s: not a suspension", path, ks_corner_names[i]);
+		if (mirror)
+			corner_mirror(&v->corner[i], &v->corner[i]);
+		if (i == KS_FL || i == KS_RL)
+			read_box(L, lua_gettop(L), &v->box[i / 2]);
+		lua_pop(L, 1);
+	}
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		enum ks_status st = susp_validate(&v->corner[i], err);
+		if (st) {
+			ks_err_prefix(err, "%s: %s corner %s", where[i], ks_axle_names[i / 2], ks_corner_names[i]);
+			return st;
+		}
+	}
+	{
+		enum ks_status st = veh_validate(v, err);
+		if (st) {
+			ks_err_prefix(err, "%s", path);
+			return st;
+		}
+	}
+	return KS_OK;
+}
+
+enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks_err *err)
+{
+	struct budget b = { 0, 0 };
+	lua_State *L = lua_newstate(limited_alloc, &b);
+	struct vehicle v;
+	enum ks_status st = KS_OK;
+	int vocab;
+
+	if (!L)
+		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
+	luaL_requiref(L, LUA_GNAME, luaopen_base, 1);
+	luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
+	luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
+	luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
+	lua_settop(L, 0);
+	if (luaL_loadbufferx(L, ks_vocab_lua, strlen(ks_vocab_lua), "=lua/vehicle.lua", "t")) {
+		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
+		goto done;
+	}
+	push_layouts(L);
+	lua_pushcfunction(L, l_where);
+	if (lua_pcall(L, 2, 1, 0)) {
+		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
+		goto done;
+	}
+	vocab = lua_gettop(L);
+	{
+		FILE *f = fopen(path, "r");
+		if (!f) {
+			st = ks_fail(err, KS_EIO, "%s: cannot open the vehicle file", path);
+			goto done;
+		}
+		fclose(f);
+	}
+	if (luaL_loadfilex(L, path, "t")) {
+		st = ks_fail(err, KS_EINPUT, "%s", lua_tostring(L, -1));
+		goto done;
+	}
+	push_sandbox(L, vocab);
+	lua_setupvalue(L, -2, 1);
+	lua_sethook(L, count_hook, LUA_MASKCOUNT, INSN_STEP);
+	if (lua_pcall(L, 0, 1, 0)) {
+		const char *m = lua_tostring(L, -1);
+		if (!m)
+			m = b.used + 4096 > MEM_LIMIT ? "the vehicle file uses too much memory" : "error object is not a string";
+		st = ks_fail(err, KS_EINPUT, "%s", m);
+		goto done;
+	}
+	lua_sethook(L, NULL, 0, 0);
+	if ((st = read_vehicle(L, path, &v, err)) == KS_OK)
+		*out = v;
+done:
+	lua_close(L);
+	return st;
+}
+
+/* ---- writing ------------------------------------------------------------ */
+
+static void write_corner(FILE *f, const char *key, const struct corner *c, const struct strut_box *box)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	fprintf(f, "  %s = %s {\n    spring = %.17g,%s\n", key, L->name, c->ks, c->spring_off ? " spring_off = true," : "");
+	for (int i = 0; i < L->npts; i++)
+		fprintf(f, "    %s = {%.17g, %.17g, %.17g},\n", L->pt[i], c->pt[i][0], c->pt[i][1], c->pt[i][2]);
+	if (box && box->set) {
+		fprintf(f, "    strut_box = {\n");
+		for (int j = 0; j < 2; j++)
+			fprintf(f, "      %s = {{%.17g, %.17g}, {%.17g, %.17g}, {%.17g, %.17g}},\n", j ? "N3" : "N1",
+				box->lo[j][0], box->hi[j][0], box->lo[j][1], box->hi[j][1], box->lo[j][2], box->hi[j][2]);
+		fprintf(f, "    },\n");
+	}
+	fprintf(f, "  },\n");
+}
+
+static int same_corner(const struct corner *a, const struct corner *b)
+{
+	return a->kind == b->kind && a->ks == b->ks && a->spring_off == b->spring_off &&
+	       !memcmp(a->pt, b->pt, sizeof a->pt);
+}
+
+int lua_vehicle_write(FILE *f, const struct vehicle *v)
+{
+	fprintf(f, "-- kinestat vehicle file (written by kinestat save)\nreturn vehicle {\n");
+	fprintf(f, "  name = \"");
+	for (const char *s = v->name; *s; s++)
+		fprintf(f, (*s == '"' || *s == '\\') ? "\\%c" : (*s == '\n' ? "\\n" : "%c"), *s);
+	fprintf(f, "\",\n  mass = %.17g,\n  cg = {%.17g, %.17g, %.17g},\n", v->mass, v->cg[0], v->cg[1], v->cg[2]);
+	for (int a = 0; a < KS_NAXLES; a++) {
+		const struct corner *l = &v->corner[2 * a], *r = &v->corner[2 * a + 1];
+		struct corner m;
+		write_corner(f, ks_axle_names[a], l, &v->box[a]);
+		corner_mirror(l, &m);
+		if (!same_corner(&m, r))
+			write_corner(f, ks_corner_names[2 * a + 1], r, NULL);
+	}
+	fprintf(f, "}\n");
+	return ferror(f) ? -1 : 0;
+}

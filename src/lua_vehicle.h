@@ -1,0 +1,19 @@
+/* lua_vehicle.h - the sandboxed vehicle-file loader and the writer. */
+#ifndef KS_LUA_VEHICLE_H
+#define KS_LUA_VEHICLE_H
+
+#include "status.h"
+#include "vehicle.h"
+
+#include <stdio.h>
+
+/* Load a vehicle file (Lua, see lua/vehicle.lua) in a sandbox without os,
+ * io, require, load, loadfile, dofile and debug, under an instruction and a
+ * memory limit.  On failure *out is untouched and err names the file, line,
+ * corner and hardpoint. */
+enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks_err *err);
+
+/* Write v as a vehicle file that loads back to the identical model. */
+int lua_vehicle_write(FILE *f, const struct vehicle *v);
+
+#endif

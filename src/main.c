@@ -1,0 +1,134 @@
+/* main.c - options, batch mode (-e, -s) and the start of the workbench. */
+#include "frontend.h"
+#include "lua_vehicle.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void usage(FILE *f)
+{
+	fprintf(f,
+		"usage: kinestat [-v VEHICLE | VEHICLE] [-e COMMAND]... [--json] [--plain]\n"
+		"       kinestat [-v VEHICLE] -s SCRIPT.lua [ARGS...]\n"
+		"\n"
+		"The kinestatic analysis of a full vehicle suspension by screw theory\n"
+		"(Zhou, Kim & Choi 2020).  Without -e or -s it opens the workbench.\n"
+		"\n"
+		"  -v, --vehicle FILE  load the vehicle file FILE (a bare FILE does the same)\n"
+		"  -e, --execute CMD   run one workbench command (repeatable, in order)\n"
+		"  -s, --script FILE   run a Lua study; the words after it are its ARGS\n"
+		"      --json          print each command's result as one line of JSON\n"
+		"      --plain         line-by-line workbench without the dashboard\n"
+		"      --help          show this help;  --version  show the version\n"
+		"\n"
+		"Commands (help COMMAND in the workbench, or man kinestat):\n");
+	for (int i = 0; i < ks_ncommands; i++)
+		fprintf(f, "  %-42s %s\n", ks_commands[i].usage, ks_commands[i].summary);
+}
+
+void fe_print(const struct rec *r, int json)
+{
+	char *s = json ? rec_to_json(r) : rec_to_table(r);
+	fputs(s, stdout);
+	if (json)
+		fputc('\n', stdout);
+	fflush(stdout);
+	free(s);
+}
+
+void fe_error(const struct ks_err *err)
+{
+	fprintf(stderr, "kinestat: %s\n", err->msg);
+}
+
+static int load_vehicle(struct session *s, const char *path)
+{
+	struct ks_err err;
+	struct rec *r = NULL;
+	char *argv[] = { "load", (char *)path, NULL };
+	if (cmd_execv(s, 2, argv, &r, &err)) {
+		fe_error(&err);
+		return -1;
+	}
+	rec_free(r);
+	return 0;
+}
+
+int main(int argc, char **argv)
+{
+	struct options o = { 0 };
+	static struct session s;
+	const char **cmds = calloc((size_t)argc + 1, sizeof *cmds);
+	const char *script = NULL;
+	int ncmds = 0, status = 0, sargc = 0;
+	char **sargv = NULL;
+
+	if (!cmds)
+		return 1;
+	for (int i = 1; i < argc; i++) {
+		const char *a = argv[i];
+		if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+			usage(stdout);
+			return 0;
+		} else if (!strcmp(a, "--version")) {
+			printf("kinestat %s\n", KS_VERSION);
+			return 0;
+		} else if (!strcmp(a, "--help-roff")) { /* the man page's command list */
+			char *r = cmd_roff();
+			fputs(r, stdout);
+			free(r);
+			return 0;
+		} else if (!strcmp(a, "--json")) {
+			o.json = 1;
+		} else if (!strcmp(a, "--plain")) {
+			o.plain = 1;
+		} else if ((!strcmp(a, "-v") || !strcmp(a, "--vehicle")) && i + 1 < argc) {
+			o.vehicle = argv[++i];
+		} else if ((!strcmp(a, "-e") || !strcmp(a, "--execute")) && i + 1 < argc) {
+			cmds[ncmds++] = argv[++i];
+		} else if ((!strcmp(a, "-s") || !strcmp(a, "--script")) && i + 1 < argc) {
+			script = argv[++i];
+			sargc = argc - i - 1;
+			sargv = argv + i + 1;
+			break;
+		} else if (a[0] == '-' && a[1]) {
+			fprintf(stderr, "kinestat: unknown option '%s' or missing argument\n", a);
+			usage(stderr);
+			return 2;
+		} else if (!o.vehicle) {
+			o.vehicle = a;
+		} else {
+			fprintf(stderr, "kinestat: one vehicle at a time ('%s' and '%s')\n", o.vehicle, a);
+			return 2;
+		}
+	}
+	session_init(&s);
+	if (o.vehicle && load_vehicle(&s, o.vehicle)) {
+		session_free(&s);
+		return 1;
+	}
+	if (lapi_init(&s)) {
+		fprintf(stderr, "kinestat: cannot start Lua\n");
+		return 1;
+	}
+	for (int i = 0; i < ncmds && !status && !s.quit; i++) {
+		struct ks_err err;
+		struct rec *r = NULL;
+		if (cmd_exec(&s, cmds[i], &r, &err)) {
+			fe_error(&err);
+			status = 1;
+		} else {
+			fe_print(r, o.json);
+		}
+		rec_free(r);
+	}
+	if (!status && script)
+		status = lapi_run_file(script, sargc, sargv);
+	if (!status && !ncmds && !script)
+		status = repl_main(&s, &o);
+	lapi_close();
+	session_free(&s);
+	free(cmds);
+	return status;
+}

@@ -1,0 +1,127 @@
+/* model.c - the live model and its undo/redo stacks. */
+#include "model.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void model_init(struct model *m)
+{
+	memset(m, 0, sizeof *m);
+}
+
+void model_free(struct model *m)
+{
+	free(m->undo);
+	free(m->redo);
+	memset(m, 0, sizeof *m);
+}
+
+static int push(struct model_snapshot **st, int *n, int *cap, const struct vehicle *v, const char *what)
+{
+	if (*n == *cap) {
+		int nc = *cap ? *cap * 2 : 16;
+		struct model_snapshot *p = realloc(*st, (size_t)nc * sizeof **st);
+		if (!p)
+			return -1;
+		*st = p;
+		*cap = nc;
+	}
+	(*st)[*n].veh = *v;
+	snprintf((*st)[*n].what, sizeof (*st)[*n].what, "%s", what);
+	(*n)++;
+	return 0;
+}
+
+enum ks_status model_commit(struct model *m, const struct vehicle *next, const char *what, struct ks_err *err)
+{
+	enum ks_status st = veh_validate(next, err);
+	if (st)
+		return st;
+	if (m->loaded && push(&m->undo, &m->nundo, &m->capundo, &m->veh, what))
+		return ks_fail(err, KS_ENOMEM, "out of memory for the undo history");
+	m->nredo = 0;
+	m->veh = *next;
+	m->loaded = 1;
+	return KS_OK;
+}
+
+static int move(struct model *m, struct model_snapshot *from, int *nfrom, struct model_snapshot **to,
+		int *nto, int *capto, char *what, size_t n)
+{
+	struct model_snapshot s;
+	if (*nfrom == 0)
+		return -1;
+	s = from[*nfrom - 1];
+	if (push(to, nto, capto, &m->veh, s.what))
+		return -1;
+	(*nfrom)--;
+	m->veh = s.veh;
+	if (what)
+		snprintf(what, n, "%s", s.what);
+	return 0;
+}
+
+int model_undo(struct model *m, char *what, size_t n)
+{
+	return move(m, m->undo, &m->nundo, &m->redo, &m->nredo, &m->capredo, what, n);
+}
+
+int model_redo(struct model *m, char *what, size_t n)
+{
+	return move(m, m->redo, &m->nredo, &m->undo, &m->nundo, &m->capundo, what, n);
+}
+
+int model_target(const char *name, int corners[2])
+{
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (!strcmp(name, ks_axle_names[a])) {
+			corners[0] = 2 * a;
+			corners[1] = 2 * a + 1;
+			return 2;
+		}
+	for (int i = 0; i < KS_NCORNERS; i++)
+		if (!strcmp(name, ks_corner_names[i])) {
+			corners[0] = i;
+			return 1;
+		}
+	return 0;
+}
+
+enum ks_status model_set_point(const struct vehicle *v, const char *target, const char *point,
+		const double xyz[3], struct vehicle *out, struct ks_err *err)
+{
+	int cs[2], n = model_target(target, cs);
+	struct vehicle next = *v;
+	enum ks_status st;
+	if (!n)
+		return ks_fail(err, KS_EINPUT, "unknown axle or corner '%s' (front, rear, FL, FR, RL, RR)", target);
+	for (int j = 0; j < 3; j++)
+		if (!(xyz[j] == xyz[j]) || xyz[j] - xyz[j] != 0)
+			return ks_fail(err, KS_EINPUT, "%s.%s: coordinate %c is not a finite number", target, point, "xyz"[j]);
+	for (int k = 0; k < n; k++) {
+		struct corner *c = &next.corner[cs[k]];
+		int idx = susp_point_index(c->kind, point);
+		if (idx < 0) {
+			const struct susp_layout *L = susp_layout(c->kind);
+			char names[256] = "";
+			for (int i = 0; i < L->npts; i++) {
+				strncat(names, i ? ", " : "", sizeof names - strlen(names) - 1);
+				strncat(names, L->pt[i], sizeof names - strlen(names) - 1);
+			}
+			return ks_fail(err, KS_EINPUT, "%s: unknown hardpoint '%s' (a %s has %s)", target, point,
+				L->title, names);
+		}
+		memcpy(c->pt[idx], xyz, sizeof(vec3));
+		/* the right side of an axle is the mirror of the left */
+		if (n == 2 && (cs[k] & 1))
+			c->pt[idx][1] = -xyz[1];
+	}
+	st = veh_validate(&next, err);
+	if (st) {
+		ks_err_prefix(err, "set %s.%s", target, point);
+		return st;
+	}
+	*out = next;
+	return KS_OK;
+}

@@ -1,0 +1,38 @@
+/* model.h - the live model: the vehicle being worked on, with undo and
+ * redo of every change.  A change is validated before it is taken, so a
+ * refused change leaves the model exactly as it was. */
+#ifndef KS_MODEL_H
+#define KS_MODEL_H
+
+#include "vehicle.h"
+
+struct model_snapshot {
+	struct vehicle veh;
+	char what[128];        /* what the change did, for messages */
+};
+
+struct model {
+	struct vehicle veh;
+	int loaded;
+	char path[1024];       /* the file it came from or was saved to */
+	struct model_snapshot *undo, *redo;
+	int nundo, nredo, capundo, capredo;
+};
+
+void model_init(struct model *m);
+void model_free(struct model *m);
+/* Replace the vehicle by next after checking it (undoable). */
+enum ks_status model_commit(struct model *m, const struct vehicle *next, const char *what, struct ks_err *err);
+/* 0 and the description of what was undone/redone, or -1 if nothing to do. */
+int model_undo(struct model *m, char *what, size_t n);
+int model_redo(struct model *m, char *what, size_t n);
+
+/* Targets of set/spring: "front", "rear" (both sides, mirrored), "FL" ...
+ * Writes the corner indices (1 or 2) and returns their count, 0 if unknown. */
+int model_target(const char *name, int corners[2]);
+/* Set one hardpoint: on an axle both sides (the right mirrored), on a
+ * corner only that corner.  Validates; names the point on error. */
+enum ks_status model_set_point(const struct vehicle *v, const char *target, const char *point,
+		const double xyz[3], struct vehicle *out, struct ks_err *err);
+
+#endif

@@ -1,0 +1,139 @@
+/* record.c - building and querying result records. */
+#include "record.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void *xcalloc(size_t n, size_t s)
+{
+	void *p = calloc(n, s);
+	if (!p)
+		abort();
+	return p;
+}
+
+static char *xstrdup(const char *s)
+{
+	char *p = strdup(s ? s : "");
+	if (!p)
+		abort();
+	return p;
+}
+
+struct rec *rec_new(enum rec_type type)
+{
+	struct rec *r = xcalloc(1, sizeof *r);
+	r->type = type;
+	return r;
+}
+
+void rec_free(struct rec *r)
+{
+	while (r) {
+		struct rec *next = r->next;
+		rec_free(r->first);
+		free(r->key);
+		free(r->str);
+		free(r);
+		r = next;
+	}
+}
+
+static struct rec *add(struct rec *parent, const char *key, enum rec_type type)
+{
+	struct rec *r = rec_new(type);
+	if (key)
+		r->key = xstrdup(key);
+	if (parent) {
+		if (parent->last)
+			parent->last->next = r;
+		else
+			parent->first = r;
+		parent->last = r;
+		parent->n++;
+	}
+	return r;
+}
+
+struct rec *rec_obj(struct rec *p, const char *key) { return add(p, key, REC_OBJ); }
+struct rec *rec_arr(struct rec *p, const char *key) { return add(p, key, REC_ARR); }
+struct rec *rec_null(struct rec *p, const char *key) { return add(p, key, REC_NULL); }
+
+struct rec *rec_num(struct rec *p, const char *key, double v, const char *unit)
+{
+	struct rec *r = add(p, key, REC_NUM);
+	r->num = v;
+	r->unit = unit;
+	return r;
+}
+
+struct rec *rec_int(struct rec *p, const char *key, long long v)
+{
+	struct rec *r = add(p, key, REC_INT);
+	r->ival = v;
+	r->num = (double)v;
+	return r;
+}
+
+struct rec *rec_bool(struct rec *p, const char *key, int v)
+{
+	struct rec *r = add(p, key, REC_BOOL);
+	r->ival = !!v;
+	return r;
+}
+
+struct rec *rec_str(struct rec *p, const char *key, const char *s)
+{
+	struct rec *r = add(p, key, REC_STR);
+	r->str = xstrdup(s);
+	return r;
+}
+
+struct rec *rec_vec(struct rec *p, const char *key, const double *v, int n, const char *unit)
+{
+	struct rec *a = add(p, key, REC_ARR);
+	a->unit = unit;
+	for (int i = 0; i < n; i++)
+		rec_num(a, NULL, v[i], unit);
+	return a;
+}
+
+struct rec *rec_label(struct rec *node, const char *label)
+{
+	node->label = label;
+	return node;
+}
+
+const struct rec *rec_get(const struct rec *r, const char *path)
+{
+	char buf[256], *save = NULL, *tok;
+	if (!r || !path)
+		return NULL;
+	if (strlen(path) >= sizeof buf)
+		return NULL;
+	strcpy(buf, path);
+	for (tok = strtok_r(buf, ".", &save); tok && r; tok = strtok_r(NULL, ".", &save)) {
+		const struct rec *c = r->first;
+		if (r->type == REC_ARR) {
+			char *end;
+			long idx = strtol(tok, &end, 10);
+			if (*end)
+				return NULL;
+			while (c && idx-- > 0)
+				c = c->next;
+		} else if (r->type == REC_OBJ) {
+			while (c && strcmp(c->key, tok))
+				c = c->next;
+		} else {
+			return NULL;
+		}
+		r = c;
+	}
+	return r;
+}
+
+double rec_get_num(const struct rec *r, const char *path, double dflt)
+{
+	const struct rec *n = rec_get(r, path);
+	return n && (n->type == REC_NUM || n->type == REC_INT) ? n->num : dflt;
+}

@@ -1,0 +1,49 @@
+/* record.h - the result record: what a command hands back, rendered by
+ * whichever front end asked (table, JSON, Lua table, dashboard, chart).
+ *
+ * A record is a small tree of numbers, strings, booleans, arrays and
+ * objects with ordered keys.  Numbers may carry a unit and objects/values a
+ * label, used by the table renderer only. */
+#ifndef KS_RECORD_H
+#define KS_RECORD_H
+
+#include <stddef.h>
+
+enum rec_type { REC_NULL, REC_NUM, REC_INT, REC_BOOL, REC_STR, REC_ARR, REC_OBJ };
+
+struct rec {
+	enum rec_type type;
+	char *key;          /* in an object */
+	const char *label;  /* for tables (static string) */
+	const char *unit;   /* for tables (static string) */
+	double num;
+	long long ival;
+	char *str;
+	struct rec *first, *last, *next;
+	int n;
+};
+
+struct rec *rec_new(enum rec_type type);
+void rec_free(struct rec *r);
+
+/* Add to an object (key) or an array (key NULL); each returns the new node. */
+struct rec *rec_obj(struct rec *parent, const char *key);
+struct rec *rec_arr(struct rec *parent, const char *key);
+struct rec *rec_num(struct rec *parent, const char *key, double v, const char *unit);
+struct rec *rec_int(struct rec *parent, const char *key, long long v);
+struct rec *rec_bool(struct rec *parent, const char *key, int v);
+struct rec *rec_str(struct rec *parent, const char *key, const char *s);
+struct rec *rec_null(struct rec *parent, const char *key);
+struct rec *rec_vec(struct rec *parent, const char *key, const double *v, int n, const char *unit);
+/* Set the label of a node and return it. */
+struct rec *rec_label(struct rec *node, const char *label);
+
+/* Look up by dotted path ("springs.FL.force_N", "history.3.roll_deg"). */
+const struct rec *rec_get(const struct rec *r, const char *path);
+double rec_get_num(const struct rec *r, const char *path, double dflt);
+
+/* Renderers into a heap string (caller frees).  JSON is one line. */
+char *rec_to_json(const struct rec *r);
+char *rec_to_table(const struct rec *r);
+
+#endif

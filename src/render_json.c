@@ -1,0 +1,72 @@
+/* render_json.c - result record -> one line of JSON. */
+#include "record.h"
+#include "sbuf.h"
+
+#include <math.h>
+
+static void json_string(struct sbuf *b, const char *s)
+{
+	sb_putc(b, '"');
+	for (; *s; s++) {
+		unsigned char c = (unsigned char)*s;
+		if (c == '"' || c == '\\')
+			sb_printf(b, "\\%c", c);
+		else if (c == '\n')
+			sb_puts(b, "\\n");
+		else if (c == '\t')
+			sb_puts(b, "\\t");
+		else if (c < 0x20)
+			sb_printf(b, "\\u%04x", c);
+		else
+			sb_putc(b, (char)c);
+	}
+	sb_putc(b, '"');
+}
+
+static void json_value(struct sbuf *b, const struct rec *r)
+{
+	switch (r->type) {
+	case REC_NULL:
+		sb_puts(b, "null");
+		break;
+	case REC_NUM:
+		if (isfinite(r->num))
+			sb_printf(b, "%.12g", r->num == 0 ? 0.0 : r->num);
+		else
+			sb_puts(b, "null");
+		break;
+	case REC_INT:
+		sb_printf(b, "%lld", r->ival);
+		break;
+	case REC_BOOL:
+		sb_puts(b, r->ival ? "true" : "false");
+		break;
+	case REC_STR:
+		json_string(b, r->str);
+		break;
+	case REC_ARR:
+	case REC_OBJ:
+		sb_putc(b, r->type == REC_ARR ? '[' : '{');
+		for (const struct rec *c = r->first; c; c = c->next) {
+			if (c != r->first)
+				sb_putc(b, ',');
+			if (r->type == REC_OBJ) {
+				json_string(b, c->key ? c->key : "");
+				sb_putc(b, ':');
+			}
+			json_value(b, c);
+		}
+		sb_putc(b, r->type == REC_ARR ? ']' : '}');
+		break;
+	}
+}
+
+char *rec_to_json(const struct rec *r)
+{
+	struct sbuf b = { 0 };
+	if (r)
+		json_value(&b, r);
+	else
+		sb_puts(&b, "null");
+	return sb_take(&b);
+}

@@ -1,0 +1,133 @@
+/* vehicle.c - Jacobians, stiffness matrix and the linear kinestatic step. */
+#include "vehicle.h"
+
+#include "linalg.h"
+
+#include <math.h>
+#include <string.h>
+
+const char *const ks_corner_names[KS_NCORNERS] = { "FL", "FR", "RL", "RR" };
+const char *const ks_axle_names[KS_NAXLES] = { "front", "rear" };
+
+void veh_config_design(struct vehicle_config *cfg)
+{
+	pose_identity(&cfg->body);
+	for (int i = 0; i < KS_NCORNERS; i++)
+		pose_identity(&cfg->carrier[i]);
+}
+
+enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err)
+{
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	if (!isfinite(v->mass) || v->mass <= 0)
+		return ks_fail(err, KS_EINPUT, "mass: must be a finite number > 0 kg");
+	for (int j = 0; j < 3; j++)
+		if (!isfinite(v->cg[j]))
+			return ks_fail(err, KS_EINPUT, "cg: coordinate %c is not a finite number", "xyz"[j]);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		enum ks_status st = susp_validate(&v->corner[i], err);
+		if (st) {
+			ks_err_prefix(err, "%s corner %s", ks_axle_names[i / 2], ks_corner_names[i]);
+			return st;
+		}
+	}
+	veh_config_design(&cfg);
+	return veh_kinematics(v, &cfg, &k, err);
+}
+
+void veh_cornering_wrench(const struct vehicle *v, double ay, screw6 w)
+{
+	screw6 c = { 0, 0, 0, v->mass * ay * v->cg[2], 0, 0 };
+	scr_copy(c, w);
+}
+
+void veh_cg(const struct vehicle *v, const struct vehicle_config *cfg, vec3 out)
+{
+	pose_apply(&cfg->body, v->cg, out);
+}
+
+/* coefficients (a, b, c) of r_H . (a S3 + b S4 + c S5) */
+static void heave_roll_pitch_row(const screw6 rH, double row[3])
+{
+	row[0] = rH[2];
+	row[1] = rH[3];
+	row[2] = rH[4];
+}
+
+enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_config *cfg,
+		struct vehicle_kin *out, struct ks_err *err)
+{
+	double A[9], b[3];
+	memset(out, 0, sizeof *out);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		struct corner_state st;
+		enum ks_status s;
+		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
+		s = susp_kinematics(&v->corner[i], &st, &out->c[i], err);
+		if (s) {
+			ks_err_prefix(err, "%s corner %s", ks_axle_names[i / 2], ks_corner_names[i]);
+			return s;
+		}
+	}
+	for (int i = 0; i < 3; i++)
+		scr_copy(out->c[i].r_H, out->Jp[i]);
+	/* eq. 27: the r_H live in the 3-space of (f_z, m_x, m_y) */
+	for (int r = 0; r < 3; r++) {
+		for (int i = 0; i < 3; i++)
+			A[3 * r + i] = out->Jp[i][2 + r];
+		b[r] = out->c[3].r_H[2 + r];
+	}
+	if (la_solve(A, 3, b, 1e-12))
+		return ks_fail(err, KS_ESINGULAR, "the contact points are collinear: r_H1..r_H3 are dependent");
+	memcpy(out->n, b, sizeof b);
+	/* R_Hi: reciprocal to r_Hj, j != i, within span{S3, S4, S5} */
+	for (int i = 0; i < 3; i++) {
+		double M[6], nul[3], nb;
+		int r = 0;
+		for (int j = 0; j < 3; j++)
+			if (j != i)
+				heave_roll_pitch_row(out->Jp[j], M + 3 * r++);
+		if (la_nullspace(M, 2, 3, 1e-12, nul, NULL) != 2)
+			return ks_fail(err, KS_ESINGULAR, "the reciprocal Jacobian is singular");
+		nb = hypot(nul[1], nul[2]);
+		if (nb < 1e-300)
+			return ks_fail(err, KS_ESINGULAR, "the reciprocal Jacobian is singular");
+		if (nul[0] < 0 || (nul[0] == 0 && nul[1] < 0))
+			nb = -nb;
+		{
+			screw6 R = { 0, 0, nul[0] / nb, nul[1] / nb, nul[2] / nb, 0 };
+			scr_copy(R, out->Jrp[i]);
+		}
+		out->rR[i] = scr_reciprocal(out->Jp[i], out->Jrp[i]);
+	}
+	{
+		const double *n = out->n;
+		double K4 = out->c[3].K;
+		for (int r = 0; r < 3; r++)
+			for (int c = 0; c < 3; c++)
+				out->Kmat[r][c] = n[r] * n[c] * K4 + (r == c ? out->c[r].K : 0.0);
+	}
+	return KS_OK;
+}
+
+enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struct kinestatic *out,
+		struct ks_err *err)
+{
+	double dl[3];
+	memset(out, 0, sizeof *out);
+	for (int i = 0; i < 3; i++)
+		out->lambda[i] = scr_dot(k->Jrp[i], w) / k->rR[i];      /* eq. 31 */
+	memcpy(dl, out->lambda, sizeof dl);
+	if (la_solve(&k->Kmat[0][0], 3, dl, 1e-13))
+		return ks_fail(err, KS_ESINGULAR,
+			"the stiffness matrix is singular: the springs left on cannot hold the body");
+	for (int i = 0; i < 3; i++) {
+		out->dl[i] = dl[i];
+		for (int j = 0; j < 6; j++)
+			out->Dr[j] += k->Jrp[i][j] * dl[i] / k->rR[i];    /* eq. 34 */
+	}
+	out->dl[3] = scr_dot(k->c[3].r_H, out->Dr);
+	out->axis_kind = scr_twist_axis(out->Dr, out->axis_dir, out->axis_point, &out->axis_pitch);
+	return KS_OK;
+}

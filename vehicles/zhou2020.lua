@@ -1,0 +1,41 @@
+-- The vehicle of the numerical example of Zhou, Kim & Choi (2020),
+-- Tables 1-3 (hardpoints) and Table 5 (feasible strut-mount boxes).
+-- Coordinates ISO 8855 in mm: X forward, Y left, Z up, origin on the ground
+-- below the CG.  The left side is given; the right side is its mirror.
+return vehicle {
+  name = "Zhou, Kim & Choi 2020, Tables 1-3",
+  mass = 1000,            -- kg (the paper's 3000 N at 3 m/s^2)
+  cg   = {0, 0, 900},     -- mm
+
+  -- front: double wishbone (Table 2); the strut is mounted on the lower arm
+  front = double_wishbone {
+    contact = {1360, 770, 0}, spring = 30,   -- mm, N/mm
+    N1 = {1340, 650, 205},                   -- strut, lower joint (carrier side)
+    N3 = {1401.5, 420, 672},                 -- strut, upper joint (body)
+    N4 = {1330, 664.5, 687},                 -- upper ball joint
+    N51 = {1294, 420, 666}, N52 = {1509, 420, 678},   -- upper arm pivot axis
+    N6 = {1220, 702.5, 336.8},               -- tie rod, outer
+    N7 = {1185, 370, 332},                   -- tie rod, inner
+    N8 = {1359.5, 736.7, 202},               -- lower ball joint
+    N91 = {1007, 367.5, 219}, N92 = {1334, 353.5, 212},  -- lower arm pivot axis
+    strut_box = {                            -- Table 5, left side
+      N1 = {{1190, 1490}, {500, 800}, {205, 355}},
+      N3 = {{1251.5, 1551.5}, {270, 570}, {522, 822}},
+    },
+  },
+
+  -- rear: multi-link (Table 3); links N4-N5 ... N12-N13, carrier side first
+  rear = multilink {
+    contact = {-1340, 760, 0}, spring = 30,
+    N1 = {-1256.2, 796.6, 210.9}, N3 = {-1492, 465, 782.9},
+    N4 = {-1360, 680, 690.9}, N5 = {-1492, 465, 682.9},
+    N6 = {-1360, 680, 690.9}, N7 = {-1255, 496, 682.9},
+    N8 = {-1493, 726, 233.9}, N9 = {-1495, 250, 264.9},
+    N10 = {-1351, 720, 187.9}, N11 = {-1351, 270, 222.9},
+    N12 = {-1256.2, 696.6, 210.9}, N13 = {-1031.5, 552, 287.9},
+    strut_box = {
+      N1 = {{-1406.2, -1106.2}, {646.6, 946.6}, {211, 361}},
+      N3 = {{-1642, -1342}, {315, 615}, {633, 933}},
+    },
+  },
+}
