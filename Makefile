@@ -16,9 +16,9 @@ ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(fil
 LIBS       = $(PKG_LIBS) -lm
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
-CORE = status screw linalg suspension vehicle cornering model record
+CORE = status screw linalg suspension vehicle cornering optimize model record
 # the command layer and the front ends
-FRONT = sbuf render_json render_table commands cmd_model cmd_analysis \
+FRONT = sbuf render_json render_table commands cmd_model cmd_analysis cmd_opt cmd_plot plot \
         lua_vehicle lua_api vocab_lua repl main
 
 CORE_OBJ  = $(CORE:%=src/%.o)
@@ -73,19 +73,22 @@ src/lua_vehicle.o: src/lua_vehicle.h src/vehicle.h src/suspension.h src/screw.h 
 src/lua_api.o src/repl.o src/main.o: src/frontend.h $(COMMANDS_H) src/lua_vehicle.h
 
 # ---- tests and benchmarks ------------------------------------------------
-TEST_BIN = tests/unit tests/bench
+# every tests/unit*.c is a C test program linked with the core and the loader
+UNIT_SRC = $(wildcard tests/unit*.c)
+UNIT_BIN = $(UNIT_SRC:.c=)
+TEST_BIN = $(UNIT_BIN) tests/bench
 
-tests/unit: tests/unit.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ tests/unit.c src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
+tests/unit%: tests/unit%.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
+	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
 
 tests/bench: tests/bench.c $(LIB) src/lua_vehicle.o src/vocab_lua.o
 	$(CC) $(ALL_CFLAGS) -o $@ tests/bench.c src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
 
 check: deps
-	@$(MAKE) --no-print-directory all tests/unit
+	@$(MAKE) --no-print-directory all $(UNIT_BIN)
 	@sh tests/run
 
-test: all tests/unit
+test: all $(UNIT_BIN)
 	@sh tests/run
 
 run: deps

@@ -49,6 +49,28 @@ const struct command ks_commands[] = {
 	  "CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no load; "
 	  "on: back to its rate; RATE: a new rate in N/mm. Undoable.",
 	  cmd_spring, { ARG_TARGET, ARG_WORD }, "off on", 1 },
+	{ "opt", "opt strut front|rear|both [objective=K|roll] [AY] [apply]",
+	  "optimise the strut mounts inside their boxes (paper eq. 36)",
+	  "Searches the strut joints N1 and N3 of an axle inside the strut_box of the vehicle file for "
+	  "the largest virtual-spring stiffness K, and shows the mounts before and after, K and its gain. "
+	  "It proposes and leaves the model alone; with apply the optimum is written into the live model "
+	  "(undo takes it back).",
+	  cmd_opt, { ARG_WORD, ARG_WORD, ARG_WORD, ARG_WORD }, "strut front rear both objective=K objective=roll apply", 1 },
+	{ "sweep", "sweep ay AY0 AY1 STEP | sweep POINT AXIS FROM TO STEP",
+	  "tabulate cornering against AY, or K and roll against one hardpoint coordinate",
+	  "sweep ay tabulates roll, pitch, heave and the strut forces against lateral acceleration; "
+	  "sweep front.N3 z 600 750 10 tabulates K, motion ratio and the roll at the current AY against "
+	  "one coordinate of a hardpoint. The model is left as it was.",
+	  cmd_sweep, { ARG_POINT, ARG_WORD, ARG_NUMBER, ARG_NUMBER, }, "ay x y z", 1 },
+	{ "plot", "plot roll|springs|cg|gradient|geometry|sweep [ARGS] [to FILE]",
+	  "draw a chart with gnuplot (window, terminal or file)",
+	  "roll, springs, cg: the iterations of the last corner; gradient AY0 AY1 [STEP]: roll and pitch "
+	  "against AY; geometry [AXLE|CORNER]: the linkage in 3-D with its screw axes; sweep: the last "
+	  "sweep. to FILE.png|svg|pdf writes a file.",
+	  cmd_plot, { ARG_WORD, ARG_WORD }, "roll springs cg gradient geometry sweep to", 1 },
+	{ "export", "export WHAT FILE.csv", "write the data behind a chart as CSV",
+	  "WHAT is one of the charts of plot (roll, springs, cg, gradient, geometry, sweep).",
+	  cmd_export, { ARG_WORD, ARG_FILE }, "roll springs cg gradient geometry sweep", 1 },
 	{ "undo", "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation.",
 	  cmd_undo, { ARG_NONE }, NULL, 1 },
@@ -82,6 +104,7 @@ void session_init(struct session *s)
 void session_free(struct session *s)
 {
 	free(s->corner);
+	rec_free(s->sweep);
 	model_free(&s->model);
 	memset(s, 0, sizeof *s);
 }

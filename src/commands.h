@@ -21,6 +21,7 @@ struct session {
 	enum ks_status (*run_script)(struct session *s, int argc, char **argv, struct rec **out,
 			struct ks_err *err);
 	void *frontend;
+	struct rec *sweep;             /* the last sweep's record (plot sweep), or NULL */
 	int quit;                      /* set by `quit` */
 };
 
@@ -41,7 +42,7 @@ struct command {
 	const char *summary;    /* one line */
 	const char *help;       /* a paragraph: help COMMAND and the man page */
 	cmd_fn run;
-	enum cmd_arg arg[4];    /* kind of each argument position */
+	enum cmd_arg arg[5];    /* kind of each argument position */
 	const char *words;      /* option words for completion, space-separated */
 	int needs_vehicle;
 };
@@ -77,6 +78,10 @@ enum ks_status cmd_set(struct session *, int, char **, struct rec **, struct ks_
 enum ks_status cmd_select(struct session *, int, char **, struct rec **, struct ks_err *);
 enum ks_status cmd_undo(struct session *, int, char **, struct rec **, struct ks_err *);
 enum ks_status cmd_redo(struct session *, int, char **, struct rec **, struct ks_err *);
+enum ks_status cmd_opt(struct session *, int, char **, struct rec **, struct ks_err *);    /* cmd_opt.c */
+enum ks_status cmd_sweep(struct session *, int, char **, struct rec **, struct ks_err *);  /* cmd_plot.c */
+enum ks_status cmd_plot(struct session *, int, char **, struct rec **, struct ks_err *);   /* cmd_plot.c */
+enum ks_status cmd_export(struct session *, int, char **, struct rec **, struct ks_err *); /* cmd_plot.c */
 
 /* record builders shared by commands and front ends */
 struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c);

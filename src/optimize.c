@@ -1,0 +1,2 @@
+/* optimize.c - placeholder until the feature lands. */
+#include "status.h"

@@ -1,0 +1,2 @@
+/* plot.c - placeholder until the feature lands. */
+#include "status.h"

@@ -1,0 +1,17 @@
+# tests/lib.sh - helpers for the black-box command tests (sourced).
+# KS is the binary under test; each test file is a shell script that exits 0
+# when every check passed and prints "FAIL ..." lines otherwise.
+KS=${KS:-./kinestat}
+V=${V:-vehicles/zhou2020.lua}
+fails=0
+fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
+# expect_exit CODE CMD... : run CMD, compare exit status
+expect_exit() { want=$1; shift; "$@" >/tmp/ks_out.$$ 2>/tmp/ks_err.$$; got=$?
+  [ "$got" = "$want" ] || fail "exit $got, want $want: $* (stderr: $(head -c 300 /tmp/ks_err.$$))"; }
+out() { cat /tmp/ks_out.$$; }
+err() { cat /tmp/ks_err.$$; }
+# expect_err_match REGEX : stderr of the last expect_exit matches
+expect_err_match() { grep -Eq -- "$1" /tmp/ks_err.$$ || fail "stderr does not match /$1/: $(head -c 300 /tmp/ks_err.$$)"; }
+expect_out_match() { grep -Eq -- "$1" /tmp/ks_out.$$ || fail "stdout does not match /$1/: $(head -c 300 /tmp/ks_out.$$)"; }
+# json_get FILTER : evaluate a Lua expression over the JSON lines with lua5.4? We use kinestat's own Lua.
+finish() { rm -f /tmp/ks_out.$$ /tmp/ks_err.$$; [ "$fails" = 0 ]; }
