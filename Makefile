@@ -76,13 +76,16 @@ src/lua_api.o src/repl.o src/main.o: src/frontend.h $(COMMANDS_H) src/lua_vehicl
 # every tests/unit*.c is a C test program linked with the core and the loader
 UNIT_SRC = $(wildcard tests/unit*.c)
 UNIT_BIN = $(UNIT_SRC:.c=)
-TEST_BIN = $(UNIT_BIN) tests/bench
+# every tests/bench_*.c is a benchmark program (make bench runs tests/bench.sh)
+BENCH_SRC = $(wildcard tests/bench_*.c)
+BENCH_BIN = $(BENCH_SRC:.c=)
+TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 
 tests/unit%: tests/unit%.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
 	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
 
-tests/bench: tests/bench.c $(LIB) src/lua_vehicle.o src/vocab_lua.o
-	$(CC) $(ALL_CFLAGS) -o $@ tests/bench.c src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
+tests/bench_%: tests/bench_%.c tests/bench.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
+	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
 
 check: deps
 	@$(MAKE) --no-print-directory all $(UNIT_BIN)
@@ -96,7 +99,7 @@ run: deps
 	./kinestat vehicles/zhou2020.lua
 
 bench: deps
-	@$(MAKE) --no-print-directory all tests/bench
+	@$(MAKE) --no-print-directory all $(BENCH_BIN)
 	@sh tests/bench.sh
 
 install: all
