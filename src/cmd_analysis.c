@@ -139,8 +139,10 @@ enum ks_status cmd_corner(struct session *s, int argc, char **argv, struct rec *
 
 	if (argc < 2)
 		return ks_fail(err, KS_EINPUT, "%s (AY in m/s^2)", usage);
-	if ((st = arg_number("corner", "AY (m/s^2)", argv[1], &ay, err)))
+	if ((st = arg_number("corner", "AY (m/s^2)", argv[1], &ay, err))) {
+		ks_err_prefix(err, "%s", usage);
 		return st;
+	}
 	for (int i = 2; i < argc; i++) {
 		if (!strcmp(argv[i], "check"))
 			check = 1;

@@ -212,8 +212,10 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 	char where[KS_NCORNERS][256];
 	int t = lua_gettop(L);
 
+	if (!lua_istable(L, t))
+		return ks_fail(err, KS_EINPUT, "%s: the file must end with 'return vehicle { ... }'", path);
 	lua_getfield(L, t, "where");
-	if (!lua_istable(L, t) || lua_type(L, -1) != LUA_TSTRING) {
+	if (lua_type(L, -1) != LUA_TSTRING) {
 		lua_pop(L, 1);
 		return ks_fail(err, KS_EINPUT, "%s: the file must end with 'return vehicle { ... }'", path);
 	}

@@ -4,6 +4,7 @@
 KS=${KS:-./kinestat}
 V=${V:-vehicles/zhou2020.lua}
 fails=0
+mkdir -p tests/out
 fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
 # expect_exit CODE CMD... : run CMD, compare exit status
 expect_exit() { want=$1; shift; "$@" >/tmp/ks_out.$$ 2>/tmp/ks_err.$$; got=$?

@@ -1,0 +1,44 @@
+# bad vehicle files: one message naming the file, line, corner and hardpoint,
+# exit status 1, never a crash or a NaN (issue 2)
+. tests/lib.sh
+d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
+# mk NAME SED-SCRIPT: a variant of the paper's vehicle
+mk() { sed -e "$2" "$V" > "$d/$1.lua"; }
+check() { # check NAME REGEX
+  expect_exit 1 $KS -v "$d/$1.lua" -e 'analyze 3'
+  expect_err_match "$2"
+  err | grep -qiw 'nan' && fail "$1: NaN in the message"
+  [ "$(err | wc -l)" = 1 ] || fail "$1: $(err | wc -l) lines of message"
+  out | grep -q . && fail "$1: output on stdout"
+}
+mk syntax 's/N4 = {1330, 664.5, 687},/N4 = {1330, 664.5 687},/'
+check syntax "^kinestat: $d/syntax.lua:15: '}' expected"
+mk missing 's/ N52 = {1509, 420, 678},//'
+check missing "$d/missing.lua:11: double_wishbone: missing hardpoint N52"
+mk unknown 's/N92 = {1334/N99 = {1334/'
+check unknown "$d/unknown.lua:11: double_wishbone: unknown hardpoint 'N99'"
+mk nonnum 's/N3 = {1401.5, 420, 672}/N3 = {1401.5, "420", 672}/'
+check nonnum "$d/nonnum.lua:11: double_wishbone: N3: coordinate y is string, not a number"
+mk notfinite 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 0\/0, 202}/'
+check notfinite "$d/notfinite.lua:11: double_wishbone: N8: coordinate y is not a finite number"
+mk coincident 's/N52 = {1509, 420, 678}/N52 = {1294, 420, 666}/'
+check coincident "$d/coincident.lua:11: front corner FL: joints N51 and N52 coincide"
+# rank 4: the rear links N6-N7 and N4-N5 on one line
+mk rank 's/N7 = {-1255, 496, 682.9}/N7 = {-1492, 465, 682.9}/'
+check rank "$d/rank.lua:28: rear corner RL: singular linkage: the constraint wrenches have rank 4, not 5 \(dependent lines: N4-N5, N6-N7\)"
+mk strut 's/N3 = {-1492, 465, 782.9}/N3 = {-1256.2, 796.6, 210.9}/'
+check strut "$d/strut.lua:28: rear corner RL: joints N1 and N3 coincide: the strut has zero length"
+# an explicit right corner that is broken is named as such
+sed -e 's/^}$/  FR = double_wishbone { contact = {1360, -770, 0}, spring = 30, N1 = {1340, -650, 205}, N3 = {1401.5, -420, 672}, N4 = {1330, -664.5, 687}, N51 = {1294, -420, 666}, N52 = {1294, -420, 666}, N6 = {1220, -702.5, 336.8}, N7 = {1185, -370, 332}, N8 = {1359.5, -736.7, 202}, N91 = {1007, -367.5, 219}, N92 = {1334, -353.5, 212} },\n}/' "$V" > "$d/fr.lua"
+check fr "$d/fr.lua:[0-9]+: front corner FR: joints N51 and N52 coincide"
+expect_exit 1 $KS -v "$d/none.lua" -e 'analyze'
+expect_err_match "$d/none.lua: cannot open the vehicle file"
+printf 'return 42\n' > "$d/num.lua"
+check num "the file must end with 'return vehicle"
+# a failed load in a session leaves the model as it was
+expect_exit 0 $KS -v $V --json -e "show vehicle"
+before=$(out)
+printf 'load %s\nshow vehicle\n' "$d/notfinite.lua" | $KS --plain --json -v $V > "$d/after.out" 2>"$d/after.err"
+[ "$(tail -n 1 "$d/after.out")" = "$before" ] || fail "a failed load changed the model"
+grep -q "notfinite.lua:11" "$d/after.err" || fail "failed load in a session: $(cat "$d/after.err")"
+finish
