@@ -81,18 +81,17 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 	if (la_solve(A, 3, b, 1e-12))
 		return ks_fail(err, KS_ESINGULAR, "the contact points are collinear: r_H1..r_H3 are dependent");
 	memcpy(out->n, b, sizeof b);
-	/* R_Hi: reciprocal to r_Hj, j != i, within span{S3, S4, S5} */
+	/* R_Hi = a S3 + b S4 + c S5 reciprocal to r_Hj, j != i: (a, b, c) is
+	 * normal to the two rows (f_z, m_x, m_y) of r_Hj, their cross product */
 	for (int i = 0; i < 3; i++) {
-		double M[6], nul[3], nb;
-		int r = 0;
-		for (int j = 0; j < 3; j++)
-			if (j != i)
-				heave_roll_pitch_row(out->Jp[j], M + 3 * r++);
-		if (la_nullspace(M, 2, 3, 1e-12, nul, NULL) != 2)
-			return ks_fail(err, KS_ESINGULAR, "the reciprocal Jacobian is singular");
+		double r1[3], r2[3], nul[3], nb;
+		heave_roll_pitch_row(out->Jp[(i + 1) % 3], r1);
+		heave_roll_pitch_row(out->Jp[(i + 2) % 3], r2);
+		v3_cross(r1, r2, nul);
 		nb = hypot(nul[1], nul[2]);
-		if (nb < 1e-300)
+		if (!(nb > 1e-9 * v3_norm(nul)) || !(nb > 0))
 			return ks_fail(err, KS_ESINGULAR, "the reciprocal Jacobian is singular");
+		/* unit twist |w| = 1, its heave component positive */
 		if (nul[0] < 0 || (nul[0] == 0 && nul[1] < 0))
 			nb = -nb;
 		{

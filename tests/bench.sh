@@ -5,7 +5,8 @@ cd "$(dirname "$0")/.." || exit 1
 export OPENBLAS_NUM_THREADS=1
 for b in tests/bench_*; do
   case $b in *.c|*.h) continue;; esac
-  [ -x "$b" ] && taskset -c 0 "$b" 2>/dev/null || "$b"
+  [ -x "$b" ] || continue
+  if command -v taskset >/dev/null 2>&1; then taskset -c 0 "$b"; else "$b"; fi
 done
 # whole processes
 proc_ms() { # proc_ms RUNS CMD...: mean wall time of CMD in ms
