@@ -10,19 +10,18 @@
 
 struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k)
 {
-	struct rec *cs = rec_label(rec_obj(parent, "corners"), "corners (eqs. 13-25)");
+	struct rec *cs = rec_label(rec_obj(parent, "corners"), "corners, eqs. 13-25");
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner_kin *c = &k->c[i];
 		struct rec *o = rec_obj(cs, ks_corner_names[i]);
-		rec_label(rec_str(o, "type", susp_layout(v->corner[i].kind)->title), "suspension");
-		rec_label(rec_vec(o, "rs", c->r_s, 6, NULL), "r_s strut line");
-		rec_label(rec_vec(o, "SH", c->S_H, 6, NULL), "S_H instantaneous twist");
-		rec_label(rec_vec(o, "rH", c->r_H, 6, NULL), "r_H contact line");
-		rec_label(rec_int(o, "rank", c->rank), "rank of constraint wrenches");
+		rec_label(rec_vec(o, "rs", c->r_s, 6, NULL), "r_s  strut line");
+		rec_label(rec_vec(o, "SH", c->S_H, 6, NULL), "S_H  instantaneous twist");
+		rec_label(rec_vec(o, "rH", c->r_H, 6, NULL), "r_H  vertical line at P");
+		rec_label(rec_int(o, "rank", c->rank), "rank of the 5 wrenches");
 		rec_label(rec_num(o, "strut_length", c->strut_length, "mm"), "strut length");
-		rec_label(rec_num(o, "ks", corner_rate(&v->corner[i]), "N/mm"), "strut spring ks");
+		rec_label(rec_num(o, "ks", corner_rate(&v->corner[i]), "N/mm"), "ks  strut spring");
 		rec_label(rec_num(o, "motion_ratio", c->ratio, NULL), "motion ratio");
-		rec_label(rec_num(o, "K", c->K, "N/mm"), "K virtual spring (eq. 25)");
+		rec_label(rec_num(o, "K", c->K, "N/mm"), "K  virtual spring, eq. 25");
 	}
 	return cs;
 }
@@ -60,24 +59,24 @@ enum ks_status cmd_analyze(struct session *s, int argc, char **argv, struct rec 
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
 	rec_label(rec_num(r, "ay", ay, "m/s^2"), "lateral acceleration AY");
-	rec_label(rec_vec(r, "wrench", w, 6, NULL), "w cornering wrench (eq. 12), N, N mm");
-	add_columns(r, "Jp", "Jp = [r_H1 r_H2 r_H3] (eq. 29), one column per row", k.Jp, 3);
-	add_columns(r, "Jrp", "Jrp = [R_H1 R_H2 R_H3], one column per row", k.Jrp, 3);
-	rec_label(rec_vec(r, "rR", k.rR, 3, "mm"), "r_Hi . R_Hi");
-	rec_label(rec_vec(r, "lambda", ks.lambda, 3, "N"), "lambda virtual-spring forces (eq. 31)");
+	rec_label(rec_vec(r, "wrench", w, 6, NULL), "w  cornering wrench, eq. 12");
+	add_columns(r, "Jp", "Jp = [r_H1 r_H2 r_H3], eq. 29 (a column a row)", k.Jp, 3);
+	add_columns(r, "Jrp", "Jrp = [R_H1 R_H2 R_H3] (a column a row)", k.Jrp, 3);
+	rec_label(rec_vec(r, "rR", k.rR, 3, "mm"), "r_Hi.R_Hi");
+	rec_label(rec_vec(r, "lambda", ks.lambda, 3, "N"), "lambda  spring forces, eq. 31");
 	rec_corners(r, v, &k);
-	rec_label(rec_vec(r, "n", k.n, 3, NULL), "n: r_H4 = n1 r_H1 + n2 r_H2 + n3 r_H3 (eq. 27)");
+	rec_label(rec_vec(r, "n", k.n, 3, NULL), "n  r_H4 = sum n_i r_Hi, eq. 27");
 	{
-		struct rec *m = rec_label(rec_arr(r, "stiffness"), "stiffness matrix (eq. 32)  N/mm");
+		struct rec *m = rec_label(rec_arr(r, "stiffness"), "stiffness matrix, eq. 32");
 		for (int i = 0; i < 3; i++)
 			rec_vec(m, NULL, k.Kmat[i], 3, "N/mm");
 	}
-	rec_label(rec_vec(r, "dl", ks.dl, 3, "mm"), "dl virtual-spring changes (eq. 33)");
-	rec_label(rec_num(r, "dl_RR", ks.dl[3], "mm"), "dl of RR, r_H4 . D_r");
-	rec_label(rec_vec(r, "Dr", ks.Dr, 6, NULL), "D_r roll motion [0 0 q3; q4 q5 0] (eq. 35)");
-	rec_label(rec_num(r, "roll_deg", ks.Dr[3] * DEG, "deg"), "linear roll q4");
-	rec_label(rec_num(r, "pitch_deg", ks.Dr[4] * DEG, "deg"), "linear pitch q5");
-	ax = rec_label(rec_obj(r, "roll_axis"), "roll axis S_r");
+	rec_label(rec_vec(r, "dl", ks.dl, 3, "mm"), "dl  spring changes, eq. 33");
+	rec_label(rec_num(r, "dl_RR", ks.dl[3], "mm"), "dl of RR = r_H4.D_r");
+	rec_label(rec_vec(r, "Dr", ks.Dr, 6, NULL), "D_r  roll motion, eq. 35");
+	rec_label(rec_num(r, "roll_deg", ks.Dr[3] * DEG, "deg"), "roll q4");
+	rec_label(rec_num(r, "pitch_deg", ks.Dr[4] * DEG, "deg"), "pitch q5");
+	ax = rec_label(rec_obj(r, "roll_axis"), "S_r  roll axis");
 	if (ks.axis_kind >= 0) {
 		rec_label(rec_vec(ax, "direction", ks.axis_dir, 3, NULL), "direction");
 		rec_label(rec_vec(ax, "point", ks.axis_point, 3, "mm"), "point nearest O");

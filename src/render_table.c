@@ -16,7 +16,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#define LABEL_W 34
+#define LABEL_W 32
 
 static const char *name_of(const struct rec *r)
 {
