@@ -27,9 +27,9 @@ near(r.roll_axis.direction[1], 1, 1e-9, "roll axis"); near(r.roll_axis.pitch, 0,
 LUA
 # the table shows the same with units
 expect_exit 0 $KS -v $V -e 'analyze 3'
-expect_out_match 'K virtual spring \(eq. 25\) +22\.1871 +22\.1871 +21\.2105 +21\.2105 +N/mm'
+expect_out_match 'K  virtual spring, eq. 25 +22\.1871 +22\.1871 +21\.2105 +21\.2105 +N/mm'
 expect_out_match 'lambda.* 1753\.2468 +-1753\.2468'
-expect_out_match 'linear roll q4 +3\.0445 +deg'
+expect_out_match 'roll q4 +3\.0445 +deg'
 # default AY is 0: no displacement
 expect_exit 0 $KS -v $V -e analyze --json
 grep -q '"Dr":\[0,0,0,0,0,0\]' /tmp/ks_out.$$ || fail "analyze without AY is not at rest"
