@@ -61,6 +61,7 @@ src/linalg.o: src/linalg.h
 src/suspension.o: src/suspension.h src/screw.h src/status.h src/linalg.h
 src/vehicle.o: src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
 src/cornering.o: src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
+src/optimize.o: src/optimize.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/model.o: src/model.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/record.o: src/record.h
 src/sbuf.o: src/sbuf.h
@@ -69,7 +70,8 @@ COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle
 src/commands.o: $(COMMANDS_H) src/sbuf.h
 src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h
 src/cmd_analysis.o: $(COMMANDS_H)
-src/lua_vehicle.o: src/lua_vehicle.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/cmd_opt.o: $(COMMANDS_H) src/optimize.h
+src/lua_vehicle.o: src/lua_vehicle.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/optimize.h src/cornering.h
 src/lua_api.o src/repl.o src/main.o: src/frontend.h $(COMMANDS_H) src/lua_vehicle.h
 
 # ---- tests and benchmarks ------------------------------------------------

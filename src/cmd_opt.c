@@ -1,7 +1,287 @@
-/* cmd_opt.c - placeholder until the feature lands. */
+/* cmd_opt.c - `opt strut front|rear|both [objective=K|roll] [AY] [apply]`:
+ * the strut mounts inside their boxes (paper eq. 36, Tables 5 and 6), and
+ * its record.  The search is optimize.c's; this file parses, reports
+ * progress, writes the optimum into the live model on `apply`. */
 #include "commands.h"
+#include "optimize.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define DEG (180.0 / M_PI)
+#define PROGRESS_AFTER 0.5   /* s: a run this long shows its progress */
+#define PROGRESS_EVERY 0.05  /* s: between two updates */
+
+static const char usage[] =
+	"usage: opt strut front|rear|both [objective=K|roll] [AY] [model=paper|linkage] [apply]";
+
+/* ---- progress and Ctrl-C -------------------------------------------------- */
+
+struct watch {
+	struct session *s;
+	double t0, last;
+	int shown;
+};
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int poll_session(void *ctx, double fraction, const char *what)
+{
+	struct watch *w = ctx;
+	double t;
+	if (session_interrupted(w->s))
+		return 1;
+	if (!w->s->progress)
+		return 0;
+	t = now();
+	if (t - w->t0 >= PROGRESS_AFTER && t - w->last >= PROGRESS_EVERY) {
+		w->s->progress(w->s, fraction, what);
+		w->last = t;
+		w->shown = 1;
+	}
+	return 0;
+}
+
+static void watch_done(struct watch *w)
+{
+	if (w->shown && w->s->progress)
+		w->s->progress(w->s, 1.0, "done");
+}
+
+/* ---- records ---------------------------------------------------------------- */
+
+static void bounds_text(const struct opt_axle *a, char *buf, size_t n)
+{
+	static const char *const joint[2] = { "N1", "N3" };
+	size_t len = 0;
+	buf[0] = 0;
+	for (int j = 0; j < 2; j++)
+		for (int k = 0; k < 3; k++)
+			if (a->on_bound[j][k] && len + 16 < n)
+				len += (size_t)snprintf(buf + len, n - len, "%s%s.%c=%s", len ? " " : "", joint[j], "xyz"[k],
+					a->on_bound[j][k] < 0 ? "min" : "max");
+	if (!len)
+		snprintf(buf, n, "none");
+}
+
+static struct rec *axle_fields(struct rec *o, const struct opt_axle *a)
+{
+	char b[160];
+	rec_label(rec_str(o, "axle", ks_axle_names[a->axle]), "axle (left side shown)");
+	rec_label(rec_num(o, "K_before", a->K_before, "N/mm"), "K before (eq. 25)");
+	rec_label(rec_num(o, "K_after", a->K_after, "N/mm"), "K after (eq. 36)");
+	rec_label(rec_num(o, "gain_pct", a->gain_pct, "%"), "gain");
+	rec_label(rec_vec(o, "N1_before", a->N1_before, 3, "mm"), "N1 before (carrier)");
+	rec_label(rec_vec(o, "N3_before", a->N3_before, 3, "mm"), "N3 before (body)");
+	rec_label(rec_vec(o, "N1", a->N1, 3, "mm"), "N1 after");
+	rec_label(rec_vec(o, "N3", a->N3, 3, "mm"), "N3 after");
+	rec_label(rec_num(o, "motion_ratio_before", a->ratio_before, NULL), "motion ratio before");
+	rec_label(rec_num(o, "motion_ratio_after", a->ratio_after, NULL), "motion ratio after");
+	bounds_text(a, b, sizeof b);
+	rec_label(rec_str(o, "on_bounds", b), "coordinates on the box");
+	return o;
+}
+
+static void roll_state(struct rec *o, const struct opt_roll_state *st, const int use[KS_NAXLES])
+{
+	rec_label(rec_num(o, "roll_deg", st->roll * DEG, "deg"), "roll");
+	rec_label(rec_num(o, "pitch_deg", st->pitch * DEG, "deg"), "pitch");
+	rec_label(rec_vec(o, "cg", st->cg, 3, "mm"), "CG");
+	rec_label(rec_num(o, "K_front", st->K[KS_FRONT], "N/mm"), "K front");
+	rec_label(rec_num(o, "K_rear", st->K[KS_REAR], "N/mm"), "K rear");
+	for (int a = 0; a < KS_NAXLES; a++) {
+		struct rec *m;
+		if (!use[a])
+			continue;
+		m = rec_label(rec_obj(o, ks_axle_names[a]), ks_axle_names[a]);
+		rec_label(rec_vec(m, "N1", st->N1[a], 3, "mm"), "N1");
+		rec_label(rec_vec(m, "N3", st->N3[a], 3, "mm"), "N3");
+	}
+}
+
+/* ---- the command ------------------------------------------------------------ */
+
+static enum ks_status apply(struct session *s, const struct vehicle *next, const char *what, struct ks_err *err)
+{
+	enum ks_status st = model_commit(&s->model, next, what, err);
+	if (st == KS_OK) { /* a changed vehicle invalidates the last cornering result */
+		free(s->corner);
+		s->corner = NULL;
+	}
+	return st;
+}
+
+static enum ks_status interrupted(enum ks_status st, struct ks_err *err)
+{
+	if (st == KS_EINTR && strlen(err->msg) + 40 < sizeof err->msg)
+		strcat(err->msg, "; the model is unchanged");
+	return st;
+}
+
+static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int both, int do_apply,
+		const char *what, struct rec **out, struct ks_err *err)
+{
+	struct opt_k_result res[KS_NAXLES];
+	struct watch w = { s, now(), 0, 0 };
+	struct opt_monitor mon = { poll_session, &w };
+	struct vehicle next = s->model.veh;
+	enum ks_status st;
+	struct rec *r;
+	int evals = 0;
+
+	for (int a = 0; a < KS_NAXLES; a++) {
+		if (!use[a])
+			continue;
+		if ((st = opt_strut_K(&s->model.veh, a, &mon, &res[a], err)))
+			return interrupted(st, err);
+		evals += res[a].evaluations;
+		opt_apply(&next, a, res[a].a.N1, res[a].a.N3, &next);
+	}
+	watch_done(&w);
+	if (do_apply && (st = apply(s, &next, what, err)))
+		return st;
+	if (both) {
+		r = rec_obj(NULL, NULL);
+		rec_label(rec_str(r, "axle", "both"), "axles");
+		rec_label(rec_str(r, "objective", "K"), "objective: max K (eq. 36)");
+		for (int a = 0; a < KS_NAXLES; a++) {
+			struct rec *o = axle_fields(rec_label(rec_obj(r, ks_axle_names[a]), ks_axle_names[a]), &res[a].a);
+			rec_label(rec_int(o, "evaluations", res[a].evaluations), "evaluations of K");
+		}
+	} else {
+		int a = use[KS_FRONT] ? KS_FRONT : KS_REAR;
+		r = axle_fields(rec_obj(NULL, NULL), &res[a].a);
+		rec_label(rec_str(r, "objective", "K"), "objective: max K (eq. 36)");
+		rec_label(rec_int(r, "starts", res[a].starts), "local runs (NLopt LD_SLSQP)");
+	}
+	rec_label(rec_int(r, "evaluations", evals), "evaluations of K");
+	rec_label(rec_str(r, "method", "NLopt LD_SLSQP, multi-start (centre, 64 corners, best of 512 Halton points)"),
+		"method");
+	rec_label(rec_bool(r, "applied", do_apply), "applied to the model");
+	*out = r;
+	return KS_OK;
+}
+
+static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int both, double ay,
+		enum load_model model, int do_apply, const char *what, struct rec **out, struct ks_err *err)
+{
+	struct opt_roll_result *res = malloc(sizeof *res);
+	struct watch w = { s, now(), 0, 0 };
+	struct opt_monitor mon = { poll_session, &w };
+	struct vehicle next = s->model.veh;
+	enum ks_status st;
+	struct rec *r, *o;
+
+	if (!res)
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	if ((st = opt_strut_roll(&s->model.veh, use, ay, model, &mon, res, err))) {
+		free(res);
+		return interrupted(st, err);
+	}
+	watch_done(&w);
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (use[a])
+			opt_apply(&next, a, res->a[a].N1, res->a[a].N3, &next);
+	if (do_apply && (st = apply(s, &next, what, err))) {
+		free(res);
+		return st;
+	}
+	r = rec_obj(NULL, NULL);
+	rec_label(rec_str(r, "axle", both ? "both" : ks_axle_names[use[KS_FRONT] ? KS_FRONT : KS_REAR]), "axles");
+	rec_label(rec_str(r, "objective", "roll"), "objective: min cornering roll");
+	rec_label(rec_num(r, "ay", ay, "m/s^2"), "lateral acceleration AY");
+	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
+	rec_label(rec_num(r, "roll_deg", res->best.roll * DEG, "deg"), "roll at the min-roll optimum");
+	rec_label(rec_num(r, "pitch_deg", res->best.pitch * DEG, "deg"), "pitch at the min-roll optimum");
+	rec_label(rec_num(r, "roll_before_deg", res->before.roll * DEG, "deg"), "roll before");
+	rec_label(rec_num(r, "pitch_before_deg", res->before.pitch * DEG, "deg"), "pitch before");
+	rec_label(rec_num(r, "roll_reduction_pct", 100 * (1 - res->best.roll / res->before.roll), "%"),
+		"roll reduction");
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (use[a])
+			axle_fields(rec_label(rec_obj(r, ks_axle_names[a]), ks_axle_names[a]), &res->a[a]);
+	o = rec_label(rec_obj(r, "max_K"), "at the max-K optimum (eq. 36), for comparison");
+	roll_state(o, &res->max_K, use);
+	o = rec_label(rec_obj(r, "min_roll"), "at the min-roll optimum");
+	roll_state(o, &res->best, use);
+	rec_label(rec_int(r, "evaluations", res->evaluations), "cornering solves");
+	rec_label(rec_int(r, "evaluations_K", res->evaluations_K), "evaluations of K (max-K start)");
+	rec_label(rec_str(r, "method", "NLopt LN_BOBYQA from the max-K optimum and from the current mounts"),
+		"method");
+	rec_label(rec_bool(r, "applied", do_apply), "applied to the model");
+	free(res);
+	*out = r;
+	return KS_OK;
+}
+
 enum ks_status cmd_opt(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
 {
-	(void)s; (void)argc; (void)argv; (void)out;
-	return ks_fail(err, KS_EINPUT, "opt: not available yet");
+	int use[KS_NAXLES] = { 0, 0 }, both = 0, roll = 0, do_apply = 0, have_ay = 0;
+	enum load_model model = LOAD_PAPER;
+	double ay = 3.0;
+	char what[256];
+	size_t len;
+
+	if (argc < 3 || strcmp(argv[1], "strut"))
+		return ks_fail(err, KS_EINPUT, "%s", usage);
+	if (!strcmp(argv[2], "front"))
+		use[KS_FRONT] = 1;
+	else if (!strcmp(argv[2], "rear"))
+		use[KS_REAR] = 1;
+	else if (!strcmp(argv[2], "both"))
+		use[KS_FRONT] = use[KS_REAR] = both = 1;
+	else
+		return ks_fail(err, KS_EINPUT, "opt strut: unknown axle '%s' (accepted: front, rear, both); %s",
+			argv[2], usage);
+	for (int i = 3; i < argc; i++) {
+		const char *a = argv[i];
+		char *end;
+		double x;
+		if (!strncmp(a, "objective=", 10)) {
+			if (!strcmp(a + 10, "K") || !strcmp(a + 10, "k"))
+				roll = 0;
+			else if (!strcmp(a + 10, "roll"))
+				roll = 1;
+			else
+				return ks_fail(err, KS_EINPUT, "opt strut: unknown objective '%s' (accepted: K, roll); %s",
+					a + 10, usage);
+		} else if (!strncmp(a, "model=", 6)) {
+			int found = -1;
+			for (int k = 0; k < LOAD_NMODELS; k++)
+				if (!strcmp(a + 6, corn_model_names[k]))
+					found = k;
+			if (found < 0)
+				return ks_fail(err, KS_EINPUT, "opt strut: unknown model '%s' (accepted: paper, linkage)", a + 6);
+			model = (enum load_model)found;
+		} else if (!strcmp(a, "apply")) {
+			do_apply = 1;
+		} else if ((x = strtod(a, &end)), end != a && !*end) {
+			if (!isfinite(x))
+				return ks_fail(err, KS_EINPUT, "opt strut: AY must be a finite number, not '%s'", a);
+			ay = x;
+			have_ay = 1;
+		} else {
+			return ks_fail(err, KS_EINPUT, "opt strut: unknown option '%s'; %s", a, usage);
+		}
+	}
+	if (!roll && (have_ay || model != LOAD_PAPER))
+		return ks_fail(err, KS_EINPUT, "opt strut: AY and model= go with objective=roll; %s", usage);
+	if (roll && ay == 0)
+		return ks_fail(err, KS_EINPUT, "opt strut objective=roll: AY must not be 0 (no roll to minimise)");
+
+	/* what the undo history calls this change */
+	len = (size_t)snprintf(what, sizeof what, "opt strut %s", argv[2]);
+	if (roll)
+		snprintf(what + len, sizeof what - len, " objective=roll %g model=%s", ay, corn_model_names[model]);
+	if (roll)
+		return opt_roll(s, use, both, ay, model, do_apply, what, out, err);
+	return opt_K(s, use, both, do_apply, what, out, err);
 }

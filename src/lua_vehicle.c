@@ -1,5 +1,6 @@
 /* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
 #include "lua_vehicle.h"
+#include "optimize.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -185,7 +186,10 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 	return 0;
 }
 
-static void read_box(lua_State *L, int idx, struct strut_box *b)
+/* The axle's strut_box (lua/vehicle.lua has checked min <= max, finite
+ * numbers and three axes); opt_box_check adds that N1 and N3 cannot
+ * coincide, naming the axle. */
+static enum ks_status read_box(lua_State *L, int idx, const char *axle, struct strut_box *b, struct ks_err *err)
 {
 	lua_getfield(L, idx, "strut_box");
 	if (lua_istable(L, -1)) {
@@ -204,6 +208,7 @@ static void read_box(lua_State *L, int idx, struct strut_box *b)
 		}
 	}
 	lua_pop(L, 1);
+	return b->set ? opt_box_check(b, axle, err) : KS_OK;
 }
 
 static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicle *v, struct ks_err *err)
@@ -241,8 +246,10 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 			return ks_fail(err, KS_EINPUT, "%s: %s: not a suspension", path, ks_corner_names[i]);
 		if (mirror)
 			corner_mirror(&v->corner[i], &v->corner[i]);
-		if (i == KS_FL || i == KS_RL)
-			read_box(L, lua_gettop(L), &v->box[i / 2]);
+		if ((i == KS_FL || i == KS_RL) && read_box(L, lua_gettop(L), ks_axle_names[i / 2], &v->box[i / 2], err)) {
+			ks_err_prefix(err, "%s", where[i]);
+			return KS_EINPUT;
+		}
 		lua_pop(L, 1);
 	}
 	for (int i = 0; i < KS_NCORNERS; i++) {

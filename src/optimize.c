@@ -1,2 +1,490 @@
-/* optimize.c - placeholder until the feature lands. */
-#include "status.h"
+/* optimize.c - strut-mount optimisation through NLopt (see optimize.h for
+ * the objective and its gradient). */
+#include "optimize.h"
+
+#include <math.h>
+#include <nlopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char axes[] = "xyz";
+static const char *const joints[2] = { "N1", "N3" };
+
+/* ---- K and its gradient --------------------------------------------------- */
+
+enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err)
+{
+	struct corner_state st;
+	struct corner_kin kin;
+	struct pose id;
+	enum ks_status s;
+
+	pose_identity(&id);
+	susp_place(c, &id, &id, &st);
+	if ((s = susp_kinematics(c, &st, &kin, err)))
+		return s;
+	scr_copy(kin.S_H, f->S_H);
+	f->rHS = scr_reciprocal(kin.r_H, kin.S_H);
+	f->ks = corner_rate(c);
+	return KS_OK;
+}
+
+double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double grad[6],
+		double *ratio)
+{
+	const double *v = f->S_H, *w = f->S_H + 3;
+	vec3 d, s, u, wx;
+	double L, g, c2 = f->rHS * f->rHS;
+
+	v3_sub(N3, N1, d);
+	L = v3_norm(d);
+	v3_scale(d, 1 / L, s);
+	v3_cross(w, N1, wx);
+	v3_add(v, wx, u);             /* u = v + w x N1: velocity of N1 under S_H */
+	g = v3_dot(s, u);             /* r_s . S_H */
+	if (ratio)
+		*ratio = g / f->rHS;
+	if (grad) {
+		double k = 2 * f->ks * g / c2, su = v3_dot(s, u);
+		vec3 Pu, sxw;
+		for (int j = 0; j < 3; j++)
+			Pu[j] = (u[j] - su * s[j]) / L;  /* (I - s s^T) u / L */
+		v3_cross(s, w, sxw);
+		for (int j = 0; j < 3; j++) {
+			grad[j] = k * (sxw[j] - Pu[j]);
+			grad[3 + j] = k * Pu[j];
+		}
+	}
+	return f->ks * g * g / c2;
+}
+
+/* ---- boxes ---------------------------------------------------------------- */
+
+enum ks_status opt_box_check(const struct strut_box *b, const char *axle, struct ks_err *err)
+{
+	int overlap = 1;
+	if (!b->set)
+		return ks_fail(err, KS_EINPUT,
+			"%s: the vehicle file gives no strut_box for this axle (add strut_box = "
+			"{ N1 = {{xmin, xmax}, {ymin, ymax}, {zmin, zmax}}, N3 = {...} } to its suspension)", axle);
+	for (int j = 0; j < 2; j++)
+		for (int a = 0; a < 3; a++) {
+			if (!isfinite(b->lo[j][a]) || !isfinite(b->hi[j][a]))
+				return ks_fail(err, KS_EINPUT, "%s: strut_box.%s: axis %c: min and max must be finite numbers",
+					axle, joints[j], axes[a]);
+			if (b->lo[j][a] > b->hi[j][a])
+				return ks_fail(err, KS_EINPUT, "%s: strut_box.%s: axis %c: min %g > max %g",
+					axle, joints[j], axes[a], b->lo[j][a], b->hi[j][a]);
+		}
+	for (int a = 0; a < 3; a++)
+		if (b->lo[0][a] > b->hi[1][a] || b->lo[1][a] > b->hi[0][a])
+			overlap = 0;
+	if (overlap)
+		return ks_fail(err, KS_EINPUT,
+			"%s: strut_box: the boxes of N1 and N3 overlap on every axis (x [%g, %g] and [%g, %g], "
+			"y [%g, %g] and [%g, %g], z [%g, %g] and [%g, %g]): N1 and N3 could coincide, a strut "
+			"of zero length; separate them on at least one axis", axle,
+			b->lo[0][0], b->hi[0][0], b->lo[1][0], b->hi[1][0],
+			b->lo[0][1], b->hi[0][1], b->lo[1][1], b->hi[1][1],
+			b->lo[0][2], b->hi[0][2], b->lo[1][2], b->hi[1][2]);
+	return KS_OK;
+}
+
+/* box coordinates <-> the unit cube the optimisers work in */
+static void from_unit(const struct strut_box *b, const double *t, double x[6])
+{
+	for (int j = 0; j < 2; j++)
+		for (int a = 0; a < 3; a++)
+			x[3 * j + a] = b->lo[j][a] + t[3 * j + a] * (b->hi[j][a] - b->lo[j][a]);
+}
+
+static void to_unit(const struct strut_box *b, const vec3 N1, const vec3 N3, double t[6])
+{
+	for (int j = 0; j < 2; j++)
+		for (int a = 0; a < 3; a++) {
+			double span = b->hi[j][a] - b->lo[j][a], x = (j ? N3 : N1)[a];
+			double u = span > 0 ? (x - b->lo[j][a]) / span : 0.5;
+			t[3 * j + a] = u < 0 ? 0 : u > 1 ? 1 : u;
+		}
+}
+
+void opt_apply(const struct vehicle *v, int axle, const vec3 N1, const vec3 N3, struct vehicle *out)
+{
+	struct vehicle next = *v;
+	for (int side = 0; side < 2; side++) {
+		struct corner *c = &next.corner[2 * axle + side];
+		const struct susp_layout *L = susp_layout(c->kind);
+		v3_copy(N1, c->pt[L->strut[0]]);
+		v3_copy(N3, c->pt[L->strut[1]]);
+		if (side) {
+			c->pt[L->strut[0]][1] = -N1[1];
+			c->pt[L->strut[1]][1] = -N3[1];
+		}
+	}
+	*out = next;
+}
+
+static void strut_joints(const struct corner *c, vec3 N1, vec3 N3)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	v3_copy(c->pt[L->strut[0]], N1);
+	v3_copy(c->pt[L->strut[1]], N3);
+}
+
+static void fill_axle(const struct opt_kfun *f, const struct strut_box *b, int axle, const struct corner *c,
+		const vec3 N1, const vec3 N3, struct opt_axle *a)
+{
+	a->axle = axle;
+	strut_joints(c, a->N1_before, a->N3_before);
+	v3_copy(N1, a->N1);
+	v3_copy(N3, a->N3);
+	a->K_before = opt_kfun_eval(f, a->N1_before, a->N3_before, NULL, &a->ratio_before);
+	a->K_after = opt_kfun_eval(f, a->N1, a->N3, NULL, &a->ratio_after);
+	a->gain_pct = a->K_before > 0 ? 100 * (a->K_after - a->K_before) / a->K_before : NAN;
+	for (int j = 0; j < 2; j++)
+		for (int k = 0; k < 3; k++) {
+			double x = (j ? N3 : N1)[k], tol = 1e-6 * (1 + fabs(x));
+			a->on_bound[j][k] = fabs(x - b->lo[j][k]) <= tol ? -1 : fabs(x - b->hi[j][k]) <= tol ? 1 : 0;
+		}
+}
+
+/* The axle's left corner, its K function and box, checked. */
+static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_kfun *f, struct ks_err *err)
+{
+	const struct corner *c;
+	enum ks_status st;
+	if (axle < 0 || axle >= KS_NAXLES)
+		return ks_fail(err, KS_EINPUT, "unknown axle %d", axle);
+	if ((st = opt_box_check(&v->box[axle], ks_axle_names[axle], err)))
+		return st;
+	c = &v->corner[2 * axle];
+	if (corner_rate(c) <= 0)
+		return ks_fail(err, KS_EINPUT, "%s: the %s spring is off (rate 0), so K is 0 wherever the strut sits "
+			"(switch it on first)", ks_axle_names[axle], ks_corner_names[2 * axle]);
+	if ((st = opt_kfun_init(c, f, err))) {
+		ks_err_prefix(err, "%s corner %s", ks_axle_names[axle], ks_corner_names[2 * axle]);
+		return st;
+	}
+	return KS_OK;
+}
+
+/* ---- max K: multi-start SLSQP ------------------------------------------- */
+
+#define NSCREEN 512      /* quasi-random screening points */
+#define NSCREEN_STARTS 8 /* the best of them start a local run */
+
+struct kdata {
+	const struct opt_kfun *f;
+	const struct strut_box *b;
+	int evals;
+};
+
+static double k_objective(unsigned n, const double *t, double *grad, void *data)
+{
+	struct kdata *d = data;
+	double x[6], gx[6], K;
+	(void)n;
+	from_unit(d->b, t, x);
+	K = opt_kfun_eval(d->f, x, x + 3, grad ? gx : NULL, NULL);
+	if (grad)
+		for (int j = 0; j < 2; j++)
+			for (int a = 0; a < 3; a++)
+				grad[3 * j + a] = gx[3 * j + a] * (d->b->hi[j][a] - d->b->lo[j][a]);
+	d->evals++;
+	return K;
+}
+
+/* Halton point i in dimension k (bases 2, 3, 5, 7, 11, 13) */
+static double halton(int i, int k)
+{
+	static const int base[6] = { 2, 3, 5, 7, 11, 13 };
+	double f = 1, r = 0;
+	for (int n = i + 1; n > 0; n /= base[k]) {
+		f /= base[k];
+		r += f * (n % base[k]);
+	}
+	return r;
+}
+
+enum ks_status opt_strut_K(const struct vehicle *v, int axle, const struct opt_monitor *mon,
+		struct opt_k_result *out, struct ks_err *err)
+{
+	struct opt_kfun f;
+	struct kdata d;
+	const struct strut_box *b;
+	double starts[1 + 64 + NSCREEN_STARTS][6], best[NSCREEN_STARTS], best_t[6], best_K = -1;
+	double lb[6] = { 0, 0, 0, 0, 0, 0 }, ub[6] = { 1, 1, 1, 1, 1, 1 }, x[6];
+	int nstart = 0, nbest = 0;
+	enum ks_status st;
+	nlopt_opt opt;
+
+	if ((st = axle_setup(v, axle, &f, err)))
+		return st;
+	b = &v->box[axle];
+	d.f = &f;
+	d.b = b;
+	d.evals = 0;
+
+	/* the centre and the 64 corners of the box */
+	for (int j = 0; j < 6; j++)
+		starts[nstart][j] = 0.5;
+	nstart++;
+	for (int m = 0; m < 64; m++, nstart++)
+		for (int j = 0; j < 6; j++)
+			starts[nstart][j] = (m >> j) & 1;
+	/* the best points of a quasi-random screening */
+	for (int i = 0; i < NSCREEN; i++) {
+		double t[6], K;
+		int k;
+		for (int j = 0; j < 6; j++)
+			t[j] = halton(i, j);
+		K = k_objective(6, t, NULL, &d);
+		if (nbest < NSCREEN_STARTS)
+			k = nbest++;
+		else if (K > best[nbest - 1])
+			k = nbest - 1;
+		else
+			continue;
+		/* insertion into the sorted list, largest first */
+		for (; k > 0 && best[k - 1] < K; k--) {
+			best[k] = best[k - 1];
+			memcpy(starts[nstart + k], starts[nstart + k - 1], sizeof starts[0]);
+		}
+		best[k] = K;
+		memcpy(starts[nstart + k], t, sizeof t);
+	}
+	nstart += nbest;
+
+	opt = nlopt_create(NLOPT_LD_SLSQP, 6);
+	if (!opt)
+		return ks_fail(err, KS_ENOMEM, "out of memory for NLopt");
+	nlopt_set_lower_bounds(opt, lb);
+	nlopt_set_upper_bounds(opt, ub);
+	nlopt_set_max_objective(opt, k_objective, &d);
+	nlopt_set_xtol_abs1(opt, 1e-9);
+	nlopt_set_ftol_rel(opt, 1e-13);
+	nlopt_set_maxeval(opt, 500);
+	for (int i = 0; i < nstart; i++) {
+		double K;
+		nlopt_result r;
+		memcpy(x, starts[i], sizeof x);
+		r = nlopt_optimize(opt, x, &K);
+		if (r > 0 || r == NLOPT_ROUNDOFF_LIMITED) {
+			/* the answer must lie in the box: clip round-off */
+			for (int j = 0; j < 6; j++)
+				x[j] = x[j] < 0 ? 0 : x[j] > 1 ? 1 : x[j];
+			K = k_objective(6, x, NULL, &d);
+			if (K > best_K) {
+				best_K = K;
+				memcpy(best_t, x, sizeof x);
+			}
+		}
+		if (mon && mon->poll) {
+			char what[64];
+			snprintf(what, sizeof what, "opt strut %s: local run %d of %d", ks_axle_names[axle], i + 1, nstart);
+			if (mon->poll(mon->ctx, (i + 1.0) / nstart, what)) {
+				nlopt_destroy(opt);
+				return ks_fail(err, KS_EINTR, "opt strut %s: interrupted after %d evaluations", ks_axle_names[axle],
+					d.evals);
+			}
+		}
+	}
+	nlopt_destroy(opt);
+	if (best_K < 0)
+		return ks_fail(err, KS_ENOCONV, "opt strut %s: NLopt found no optimum", ks_axle_names[axle]);
+	from_unit(b, best_t, x);
+	memset(out, 0, sizeof *out);
+	fill_axle(&f, b, axle, &v->corner[2 * axle], x, x + 3, &out->a);
+	out->evaluations = d.evals;
+	out->starts = nstart;
+	return KS_OK;
+}
+
+/* ---- min roll: BOBYQA over the cornering equilibrium --------------------- */
+
+#define ROLL_MAXEVAL 1500   /* per local run */
+#define ROLL_PENALTY 1.0    /* rad: a configuration the solver cannot take */
+
+struct rolldata {
+	const struct vehicle *v;
+	struct vehicle work;
+	const int *use;
+	int nvar;
+	double ay;
+	enum load_model model;
+	struct cornering *c;
+	const struct opt_monitor *mon;
+	nlopt_opt opt;
+	int evals, run, nruns, run_evals, stopped;
+};
+
+/* the vehicle with the mounts of the unit-cube point t */
+static void roll_vehicle(struct rolldata *d, const double *t, struct vehicle *out)
+{
+	struct vehicle next = *d->v;
+	int k = 0;
+	for (int a = 0; a < KS_NAXLES; a++) {
+		double x[6];
+		if (!d->use[a])
+			continue;
+		from_unit(&d->v->box[a], t + 6 * k++, x);
+		opt_apply(&next, a, x, x + 3, &next);
+	}
+	*out = next;
+}
+
+static enum ks_status roll_state(struct rolldata *d, const struct vehicle *v, struct opt_roll_state *s,
+		struct ks_err *err)
+{
+	enum ks_status st = corn_solve(v, d->ay, d->model, d->c, err);
+	d->evals++;
+	if (st)
+		return st;
+	s->roll = d->c->final.roll;
+	s->pitch = d->c->final.pitch;
+	v3_copy(d->c->final.cg, s->cg);
+	for (int a = 0; a < KS_NAXLES; a++) {
+		struct opt_kfun f;
+		strut_joints(&v->corner[2 * a], s->N1[a], s->N3[a]);
+		if ((st = opt_kfun_init(&v->corner[2 * a], &f, err)))
+			return st;
+		s->K[a] = opt_kfun_eval(&f, s->N1[a], s->N3[a], NULL, NULL);
+	}
+	return KS_OK;
+}
+
+static double roll_objective(unsigned n, const double *t, double *grad, void *data)
+{
+	struct rolldata *d = data;
+	double r;
+	(void)n;
+	(void)grad; /* derivative-free */
+	roll_vehicle(d, t, &d->work);
+	r = corn_solve(&d->work, d->ay, d->model, d->c, NULL) ? ROLL_PENALTY : fabs(d->c->final.roll);
+	d->evals++;
+	d->run_evals++;
+	if (d->mon && d->mon->poll) {
+		char what[96];
+		double frac = (d->run + fmin(1.0, (double)d->run_evals / (ROLL_MAXEVAL / 4))) / d->nruns;
+		snprintf(what, sizeof what, "opt strut objective=roll: run %d of %d, %d cornering solves, roll %.3f deg",
+			d->run + 1, d->nruns, d->evals, r * 180 / M_PI);
+		if (d->mon->poll(d->mon->ctx, fmin(frac, 1.0), what)) {
+			d->stopped = 1;
+			nlopt_force_stop(d->opt);
+		}
+	}
+	return r;
+}
+
+enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES], double ay,
+		enum load_model model, const struct opt_monitor *mon, struct opt_roll_result *out,
+		struct ks_err *err)
+{
+	struct rolldata d;
+	struct opt_k_result kr[KS_NAXLES];
+	struct vehicle vmax;
+	double t0[2][12], lb[12], ub[12], step[12], best_t[12], best_r = INFINITY, x[12];
+	int nvar = 0, k = 0;
+	enum ks_status st;
+
+	memset(out, 0, sizeof *out);
+	memset(&d, 0, sizeof d);
+	if (!isfinite(ay))
+		return ks_fail(err, KS_EINPUT, "opt strut objective=roll: AY must be a finite number");
+	for (int a = 0; a < KS_NAXLES; a++) {
+		out->use[a] = use[a] != 0;
+		nvar += 6 * out->use[a];
+	}
+	if (!nvar)
+		return ks_fail(err, KS_EINPUT, "opt strut objective=roll: no axle chosen");
+	out->ay = ay;
+	out->model = model;
+
+	/* the max-K optimum of each axle: a start, and the comparison */
+	vmax = *v;
+	for (int a = 0; a < KS_NAXLES; a++) {
+		if (!out->use[a])
+			continue;
+		if ((st = opt_strut_K(v, a, NULL, &kr[a], err)))
+			return st;
+		out->evaluations_K += kr[a].evaluations;
+		opt_apply(&vmax, a, kr[a].a.N1, kr[a].a.N3, &vmax);
+		to_unit(&v->box[a], kr[a].a.N1, kr[a].a.N3, t0[0] + 6 * k);
+		to_unit(&v->box[a], kr[a].a.N1_before, kr[a].a.N3_before, t0[1] + 6 * k);
+		k++;
+	}
+
+	d.v = v;
+	d.use = out->use;
+	d.nvar = nvar;
+	d.ay = ay;
+	d.model = model;
+	d.mon = mon;
+	d.nruns = 2;
+	d.c = malloc(sizeof *d.c);
+	if (!d.c)
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	if ((st = roll_state(&d, v, &out->before, err)) || (st = roll_state(&d, &vmax, &out->max_K, err))) {
+		free(d.c);
+		ks_err_prefix(err, "opt strut objective=roll");
+		return st;
+	}
+
+	d.opt = nlopt_create(NLOPT_LN_BOBYQA, (unsigned)nvar);
+	if (!d.opt) {
+		free(d.c);
+		return ks_fail(err, KS_ENOMEM, "out of memory for NLopt");
+	}
+	for (int j = 0; j < nvar; j++) {
+		lb[j] = 0;
+		ub[j] = 1;
+		step[j] = 0.05;
+	}
+	nlopt_set_lower_bounds(d.opt, lb);
+	nlopt_set_upper_bounds(d.opt, ub);
+	nlopt_set_min_objective(d.opt, roll_objective, &d);
+	nlopt_set_initial_step(d.opt, step);
+	nlopt_set_xtol_abs1(d.opt, 1e-6);
+	nlopt_set_ftol_abs(d.opt, 1e-12);
+	nlopt_set_maxeval(d.opt, ROLL_MAXEVAL);
+	/* from the max-K optimum, then from the current mounts */
+	for (d.run = 0; d.run < d.nruns; d.run++) {
+		double r;
+		nlopt_result res;
+		memcpy(x, t0[d.run], sizeof x);
+		d.run_evals = 0;
+		res = nlopt_optimize(d.opt, x, &r);
+		if (d.stopped) {
+			int n = d.evals;
+			nlopt_destroy(d.opt);
+			free(d.c);
+			return ks_fail(err, KS_EINTR, "opt strut objective=roll: interrupted after %d cornering solves", n);
+		}
+		if ((res > 0 || res == NLOPT_ROUNDOFF_LIMITED) && r < best_r) {
+			best_r = r;
+			memcpy(best_t, x, sizeof x);
+		}
+	}
+	nlopt_destroy(d.opt);
+	/* never worse than the max-K optimum */
+	if (!(best_r <= fabs(out->max_K.roll)))
+		memcpy(best_t, t0[0], sizeof best_t);
+	roll_vehicle(&d, best_t, &d.work);
+	if ((st = roll_state(&d, &d.work, &out->best, err))) {
+		free(d.c);
+		ks_err_prefix(err, "opt strut objective=roll");
+		return st;
+	}
+	free(d.c);
+	for (int a = 0; a < KS_NAXLES; a++) {
+		struct opt_kfun f;
+		if (!out->use[a])
+			continue;
+		if ((st = axle_setup(v, a, &f, err)))
+			return st;
+		fill_axle(&f, &v->box[a], a, &v->corner[2 * a], out->best.N1[a], out->best.N3[a], &out->a[a]);
+	}
+	out->evaluations = d.evals;
+	return KS_OK;
+}
