@@ -71,10 +71,22 @@ static void fill_state(const struct vehicle *v, const struct vehicle_config *cfg
 	}
 }
 
-static enum ks_status check_ay(double ay, struct ks_err *err)
+/* What both solvers start from: the design position, its strut lengths and
+ * the tyre forces; hist[0] is the design position. */
+static enum ks_status corn_begin(const struct vehicle *v, double ay, enum load_model model,
+		struct cornering *out, double l0[KS_NCORNERS], double F[KS_NCORNERS],
+		struct vehicle_config *cfg, struct ks_err *err)
 {
 	if (!isfinite(ay))
 		return ks_fail(err, KS_EINPUT, "the lateral acceleration must be a finite number (m/s^2)");
+	memset(out, 0, offsetof(struct cornering, hist));
+	out->ay = ay;
+	out->model = model;
+	design_lengths(v, l0);
+	corn_tyre_forces(v, ay, F);
+	veh_config_design(cfg);
+	fill_state(v, cfg, l0, NULL, &out->hist[0]);
+	out->nhist = 1;
 	return KS_OK;
 }
 
@@ -86,16 +98,8 @@ enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model mo
 	struct vehicle_config cfg;
 	enum ks_status st;
 
-	if ((st = check_ay(ay, err)))
+	if ((st = corn_begin(v, ay, model, out, l0, F, &cfg, err)))
 		return st;
-	memset(out, 0, offsetof(struct cornering, hist));
-	out->ay = ay;
-	out->model = model;
-	design_lengths(v, l0);
-	corn_tyre_forces(v, ay, F);
-	veh_config_design(&cfg);
-	fill_state(v, &cfg, l0, dl_sum, &out->hist[0]);
-	out->nhist = 1;
 	for (int it = 0;; it++) {
 		struct vehicle_kin k;
 		struct kinestatic ks;
@@ -240,16 +244,8 @@ enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model mo
 	double q[3] = { 0, 0, 0 }, r[3];
 	enum ks_status st;
 
-	if ((st = check_ay(ay, err)))
+	if ((st = corn_begin(v, ay, model, out, c.l0, c.F, &c.cfg, err)))
 		return st;
-	memset(out, 0, offsetof(struct cornering, hist));
-	out->ay = ay;
-	out->model = model;
-	design_lengths(v, c.l0);
-	corn_tyre_forces(v, ay, c.F);
-	veh_config_design(&c.cfg);
-	fill_state(v, &c.cfg, c.l0, NULL, &out->hist[0]);
-	out->nhist = 1;
 	if ((st = vw_residual(&c, q, r, err)))
 		return st;
 	for (c.it = 1; c.it <= 60; c.it++) {
