@@ -127,6 +127,9 @@ enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struc
 			out->Dr[j] += k->Jrp[i][j] * dl[i] / k->rR[i];    /* eq. 34 */
 	}
 	out->dl[3] = scr_dot(k->c[3].r_H, out->Dr);
+	for (int j = 0; j < 6; j++)
+		if (!isfinite(out->Dr[j]) || !isfinite(w[j]))
+			return ks_fail(err, KS_EINPUT, "the load is too large to compute (the displacement overflows)");
 	out->axis_kind = scr_twist_axis(out->Dr, out->axis_dir, out->axis_point, &out->axis_pitch);
 	return KS_OK;
 }
