@@ -19,7 +19,7 @@ LIBS       = $(PKG_LIBS) -lm
 CORE = status screw linalg suspension vehicle cornering optimize model record
 # the command layer and the front ends
 FRONT = sbuf render_json render_table commands cmd_model cmd_analysis cmd_opt cmd_plot plot \
-        lua_vehicle lua_api vocab_lua repl main
+        lua_vehicle lua_api vocab_lua repl tui main
 
 CORE_OBJ  = $(CORE:%=src/%.o)
 FRONT_OBJ = $(FRONT:%=src/%.o)
@@ -72,7 +72,9 @@ src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h
 src/cmd_analysis.o: $(COMMANDS_H)
 src/cmd_opt.o: $(COMMANDS_H) src/optimize.h
 src/lua_vehicle.o: src/lua_vehicle.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/optimize.h src/cornering.h
-src/lua_api.o src/repl.o src/main.o: src/frontend.h $(COMMANDS_H) src/lua_vehicle.h
+src/lua_api.o src/repl.o src/main.o src/tui.o: src/frontend.h $(COMMANDS_H) src/lua_vehicle.h
+src/repl.o: src/lineedit.h src/tui.h
+src/tui.o: src/term.h src/tui.h
 
 # ---- tests and benchmarks ------------------------------------------------
 # every tests/unit*.c is a C test program linked with the core and the loader

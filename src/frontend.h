@@ -16,6 +16,12 @@ struct options {
 void fe_print(const struct rec *r, int json);
 /* Print an error on stderr: "kinestat: message". */
 void fe_error(const struct ks_err *err);
+void fe_error_msg(const char *msg);
+/* Set by the dashboard: every error printed also goes to its message line. */
+extern void (*fe_error_hook)(const char *msg);
+
+/* when main() started (CLOCK_MONOTONIC, ms), for the start-up figure */
+extern double fe_start_ms;
 
 /* The interactive workbench (repl.c); returns the exit status. */
 int repl_main(struct session *s, const struct options *o);
@@ -27,5 +33,8 @@ void lapi_close(void);
 int  lapi_run_file(const char *path, int argc, char **argv);
 /* The REPL's Lua line: 0 ran, 1 error (printed), 2 incomplete chunk. */
 int  lapi_run_line(const char *chunk);
+/* From a SIGINT handler: stop the running Lua chunk (lua.c's laction);
+ * does nothing when no Lua code runs. */
+void lapi_interrupt(void);
 
 #endif

@@ -253,6 +253,19 @@ static int open_kinestat(lua_State *L)
 	lua_setfield(L, -2, "vehicle");
 	lua_pushstring(L, KS_VERSION);
 	lua_setfield(L, -2, "version");
+	/* kinestat.commands: name -> {usage, summary, help}, from the table */
+	lua_createtable(L, 0, ks_ncommands);
+	for (int i = 0; i < ks_ncommands; i++) {
+		lua_createtable(L, 0, 3);
+		lua_pushstring(L, ks_commands[i].usage);
+		lua_setfield(L, -2, "usage");
+		lua_pushstring(L, ks_commands[i].summary);
+		lua_setfield(L, -2, "summary");
+		lua_pushstring(L, ks_commands[i].help);
+		lua_setfield(L, -2, "help");
+		lua_setfield(L, -2, ks_commands[i].name);
+	}
+	lua_setfield(L, -2, "commands");
 	return 1;
 }
 
@@ -265,10 +278,11 @@ static void stop_hook(lua_State *L, lua_Debug *ar)
 	luaL_error(L, "interrupted!");
 }
 
-void lapi_interrupt(void);
+static volatile sig_atomic_t running; /* Lua code is running: Ctrl-C stops it */
+
 void lapi_interrupt(void)
 {
-	if (gL)
+	if (gL && running)
 		lua_sethook(gL, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
 }
 
@@ -284,22 +298,28 @@ static int msghandler(lua_State *L)
 static int docall(lua_State *L, int narg, int nres)
 {
 	int base = lua_gettop(L) - narg, st;
+	sig_atomic_t was = running;
 	lua_pushcfunction(L, msghandler);
 	lua_insert(L, base);
+	running = 1;
 	st = lua_pcall(L, narg, nres, base);
+	running = was;
 	lua_remove(L, base);
-	lua_sethook(L, NULL, 0, 0);
+	if (!was)
+		lua_sethook(L, NULL, 0, 0);
 	return st;
 }
 
 /* ---- the study runner and the REPL's Lua lines ------------------------------ */
+
+static char lasterr[512]; /* the last script error, for `run` */
 
 static enum ks_status run_script_hook(struct session *s, int argc, char **argv, struct rec **out,
 		struct ks_err *err)
 {
 	(void)s;
 	if (lapi_run_file(argv[0], argc - 1, argv + 1))
-		return ks_fail(err, KS_EINPUT, "run %s failed", argv[0]);
+		return ks_fail(err, KS_EINPUT, "run %s: %.*s", argv[0], (int)strcspn(lasterr, "\n"), lasterr);
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	rec_str(*out, "script", argv[0]);
@@ -342,7 +362,8 @@ int lapi_run_file(const char *path, int argc, char **argv)
 	}
 	lua_setglobal(L, "arg");
 	if (luaL_loadfile(L, path) || docall(L, 0, 0)) {
-		fprintf(stderr, "kinestat: %s\n", lua_tostring(L, -1));
+		snprintf(lasterr, sizeof lasterr, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
+		fe_error_msg(lua_tostring(L, -1) ? lua_tostring(L, -1) : lasterr);
 		lua_pop(L, 1);
 		return 1;
 	}
@@ -368,14 +389,14 @@ int lapi_run_line(const char *chunk)
 			}
 		}
 		if (st != LUA_OK) {
-			fprintf(stderr, "kinestat: %s\n", lua_tostring(L, -1));
+			fe_error_msg(lua_tostring(L, -1));
 			lua_pop(L, 1);
 			return 1;
 		}
 	}
 	n = lua_gettop(L) - 1;
 	if (docall(L, 0, LUA_MULTRET)) {
-		fprintf(stderr, "kinestat: %s\n", lua_tostring(L, -1));
+		fe_error_msg(lua_tostring(L, -1));
 		lua_pop(L, 1);
 		return 1;
 	}
@@ -384,7 +405,7 @@ int lapi_run_line(const char *chunk)
 		lua_getglobal(L, "print");
 		lua_insert(L, -(n + 1));
 		if (lua_pcall(L, n, 0, 0)) {
-			fprintf(stderr, "kinestat: %s\n", lua_tostring(L, -1));
+			fe_error_msg(lua_tostring(L, -1));
 			lua_pop(L, 1);
 		}
 	}

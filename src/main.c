@@ -5,6 +5,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+
+double fe_start_ms;
 
 static void usage(FILE *f)
 {
@@ -37,9 +40,19 @@ void fe_print(const struct rec *r, int json)
 	free(s);
 }
 
+void (*fe_error_hook)(const char *msg);
+
+void fe_error_msg(const char *msg)
+{
+	fprintf(stderr, "kinestat: %s\n", msg);
+	fflush(stderr);
+	if (fe_error_hook)
+		fe_error_hook(msg);
+}
+
 void fe_error(const struct ks_err *err)
 {
-	fprintf(stderr, "kinestat: %s\n", err->msg);
+	fe_error_msg(err->msg);
 }
 
 static int load_vehicle(struct session *s, const char *path)
@@ -64,6 +77,11 @@ int main(int argc, char **argv)
 	int ncmds = 0, status = 0, sargc = 0;
 	char **sargv = NULL;
 
+	{
+		struct timespec ts;
+		clock_gettime(CLOCK_MONOTONIC, &ts);
+		fe_start_ms = ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+	}
 	if (!cmds)
 		return 1;
 	for (int i = 1; i < argc; i++) {

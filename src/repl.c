@@ -1,33 +1,535 @@
-/* repl.c - the workbench's command line: commands, and Lua for any line
- * that is not a command.  (Plain line mode; the readline and dashboard
- * front end replaces the reading loop in a terminal.) */
+/* repl.c - the workbench's command line, structured like lua.c's REPL:
+ * a line that starts with a command of the table runs as that command; any
+ * other line runs as Lua, and a Lua chunk that is not finished (the
+ * "<eof>" syntax error) continues on the secondary prompt.  SIGINT stops
+ * what runs and returns to the prompt; at the prompt it only drops the line.
+ *
+ * Three ways in:
+ *   - the dashboard (a terminal, not --plain): readline's callback interface
+ *     fed by the dashboard's keys, the dashboard redrawn after every line;
+ *   - plain in a terminal (--plain): blocking readline, plain output;
+ *   - plain without a terminal (a pipe, CI): fgets, no prompt.
+ * History ($KINESTAT_HISTORY, else ~/.kinestat_history) and completion
+ * (commands, corners, hardpoints, file names, from the command table) serve
+ * both readline modes. */
 #include "frontend.h"
+#include "lineedit.h"
+#include "tui.h"
 
+#include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define PROMPT1 "kinestat> "
+#define PROMPT2 ">> "
+#define HISTORY_KEEP 1000
+
+static volatile sig_atomic_t got_sigint;
+static struct session *S;
+static const struct options *O;
+static int dashboard;      /* the dashboard runs */
+static int edit;           /* readline (a terminal) */
+static int status;         /* plain, non-terminal: 1 once something failed */
+static int eof;
+static char *pending;      /* an unfinished Lua chunk */
+static char history_path[1200];
+/* the benchmark's figures (KINESTAT_TIMING=FILE) */
+static double t_start, t_prompt, upd_sum, upd_max;
+static int nupd;
+
+static double now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+static void on_sigint(int sig)
+{
+	(void)sig;
+	got_sigint = 1;
+	lapi_interrupt();
+}
+
+static const char *prompt(void)
+{
+	return pending ? PROMPT2 : PROMPT1;
+}
+
+/* ---- running one line ------------------------------------------------------ */
+
+static void show_error(const char *msg)
+{
+	if (dashboard)
+		tui_message(1, "error: %s", msg);
+}
+
+static void run_command(const char *line)
+{
+	struct rec *r = NULL;
+	struct ks_err err;
+	if (cmd_exec(S, line, &r, &err)) {
+		fe_error(&err);
+		status = 1;
+	} else {
+		if (!S->quit || O->json)
+			fe_print(r, O->json);
+		if (dashboard) {
+			const struct rec *c = rec_get(r, "changed");
+			tui_message(0, "%s: %s", c && c->type == REC_STR ? "changed" : "done",
+				c && c->type == REC_STR ? c->str : line);
+		}
+	}
+	rec_free(r);
+}
+
+static void run_lua(const char *line)
+{
+	char *chunk = NULL;
+	int st;
+	if (pending) {
+		size_t n = strlen(pending) + strlen(line) + 2;
+		chunk = malloc(n);
+		if (!chunk)
+			return;
+		snprintf(chunk, n, "%s\n%s", pending, line);
+		free(pending);
+		pending = NULL;
+	} else {
+		chunk = strdup(line);
+		if (!chunk)
+			return;
+	}
+	st = lapi_run_line(chunk);
+	if (st == 2) {
+		pending = chunk;       /* wait for the rest */
+		if (dashboard)
+			tui_message(0, "unfinished Lua chunk: go on (Ctrl-C drops it)");
+		return;
+	}
+	if (st == 1)
+		status = 1;
+	else if (dashboard)
+		tui_message(0, "Lua: done");
+	free(chunk);
+}
+
+static void handle_line(const char *line)
+{
+	const char *p = line;
+	double t0;
+	got_sigint = 0;
+	while (*p == ' ' || *p == '\t')
+		p++;
+	if (!pending && !*p)
+		return;
+	if (!pending && cmd_is_command(p))
+		run_command(p);
+	else
+		run_lua(line);
+	if (got_sigint) {
+		got_sigint = 0;
+		free(pending);
+		pending = NULL;
+		if (dashboard)
+			tui_message(1, "interrupted (Ctrl-C): back at the prompt, the model is as it was");
+		else
+			fprintf(stderr, "kinestat: interrupted\n");
+	}
+	if (dashboard) {
+		t0 = now_ms();
+		tui_collect_output();
+		tui_update(S);
+		t0 = now_ms() - t0;
+		upd_sum += t0;
+		if (t0 > upd_max)
+			upd_max = t0;
+		nupd++;
+	}
+}
+
+/* ---- completion, from the command table -------------------------------------- */
+
+static char *cand[512];
+static int ncand;
+
+static void cand_clear(void)
+{
+	for (int i = 0; i < ncand; i++)
+		free(cand[i]);
+	ncand = 0;
+}
+
+static void cand_add(const char *a, const char *b)
+{
+	size_t n = strlen(a) + (b ? strlen(b) : 0) + 1;
+	if (ncand == (int)(sizeof cand / sizeof cand[0]) || !(cand[ncand] = malloc(n)))
+		return;
+	snprintf(cand[ncand++], n, "%s%s", a, b ? b : "");
+}
+
+static void cand_words(const char *words)
+{
+	char buf[512], *save = NULL;
+	if (!words)
+		return;
+	snprintf(buf, sizeof buf, "%s", words);
+	for (char *w = strtok_r(buf, " ", &save); w; w = strtok_r(NULL, " ", &save))
+		cand_add(w, NULL);
+}
+
+static char *cand_gen(const char *text, int state)
+{
+	static int i;
+	static size_t len;
+	if (!state) {
+		i = 0;
+		len = strlen(text);
+	}
+	while (i < ncand) {
+		const char *c = cand[i++];
+		if (!strncmp(c, text, len))
+			return strdup(c);
+	}
+	return NULL;
+}
+
+static void cand_points(const char *text)
+{
+	static const char *const targets[] = { "front", "rear", "FL", "FR", "RL", "RR" };
+	const char *dot = strchr(text, '.');
+	if (!dot) { /* first the axle or corner, then (Tab again) the point */
+		for (int t = 0; t < 6; t++)
+			cand_add(targets[t], ".");
+		le_set_append_char(0);
+		return;
+	}
+	for (int t = 0; t < 6; t++) {
+		int c = t < 2 ? 2 * t : t - 2;
+		const struct susp_layout *L = susp_layout(S->model.veh.corner[c].kind);
+		char pre[16];
+		if (!S->model.loaded || strncmp(text, targets[t], (size_t)(dot - text)) ||
+				strlen(targets[t]) != (size_t)(dot - text))
+			continue;
+		snprintf(pre, sizeof pre, "%s.", targets[t]);
+		for (int k = 0; k < L->npts; k++) {
+			cand_add(pre, L->pt[k]);
+			if (L->alias[k])
+				cand_add(pre, L->alias[k]);
+		}
+	}
+}
+
+static char **complete(const char *text, int start, int end)
+{
+	const char *buf = le_buffer();
+	char first[32] = "";
+	int nw = 0, i = 0;
+	const struct command *c;
+	(void)end;
+	cand_clear();
+	/* the words before the one being completed */
+	while (i < start) {
+		int b;
+		while (i < start && (buf[i] == ' ' || buf[i] == '\t'))
+			i++;
+		if (i >= start)
+			break;
+		b = i;
+		while (i < start && buf[i] != ' ' && buf[i] != '\t')
+			i++;
+		if (nw == 0)
+			snprintf(first, sizeof first, "%.*s", i - b, buf + b);
+		nw++;
+	}
+	if (pending || (nw > 0 && !(c = cmd_find(first)))) { /* Lua: the module's functions */
+		if (!strncmp(text, "kinestat.", 9))
+			for (int k = 0; k < ks_ncommands; k++)
+				cand_add("kinestat.", ks_commands[k].name);
+		le_no_default_completion();
+		return ncand ? le_matches(text, cand_gen) : NULL;
+	}
+	if (nw == 0) {
+		for (int k = 0; k < ks_ncommands; k++)
+			cand_add(ks_commands[k].name, NULL);
+		if (!strncmp(text, "kinestat.", 9))
+			for (int k = 0; k < ks_ncommands; k++)
+				cand_add("kinestat.", ks_commands[k].name);
+		le_no_default_completion();
+		return le_matches(text, cand_gen);
+	}
+	switch (nw - 1 < 5 ? c->arg[nw - 1] : (c->arg[0] == ARG_FILE ? ARG_FILE : ARG_NONE)) {
+	case ARG_FILE:
+		return NULL;            /* readline completes file names */
+	case ARG_TARGET:
+		cand_words("front rear FL FR RL RR");
+		if (nw > 1)
+			cand_words(c->words);
+		break;
+	case ARG_POINT:
+		cand_points(text);
+		if (!strchr(text, '.'))
+			cand_words(c->words);
+		break;
+	case ARG_COMMAND:
+		for (int k = 0; k < ks_ncommands; k++)
+			cand_add(ks_commands[k].name, NULL);
+		break;
+	case ARG_WORD:
+		cand_words(c->words);
+		break;
+	default:
+		break;
+	}
+	le_no_default_completion();
+	return ncand ? le_matches(text, cand_gen) : NULL;
+}
+
+/* the dashboard lists the matches in its output panel */
+static void show_matches(char **m, int n, int longest)
+{
+	char line[256] = "";
+	size_t len = 0;
+	(void)longest;
+	tui_print("completions:");
+	for (int i = 1; i <= n; i++) {
+		size_t w = strlen(m[i]);
+		if (len && len + w + 2 > 100) {
+			strcat(line, "\n");
+			tui_print(line);
+			line[0] = 0;
+			len = 0;
+		}
+		if (w + 3 < sizeof line - len) {
+			strcat(line, "  ");
+			strcat(line, m[i]);
+			len += w + 2;
+		}
+	}
+	if (len)
+		tui_print(line);
+	tui_message(0, "%d completions", n);
+}
+
+/* ---- history ----------------------------------------------------------------- */
+
+static void history_open(void)
+{
+	const char *h = getenv("KINESTAT_HISTORY"), *home = getenv("HOME");
+	if (h)
+		snprintf(history_path, sizeof history_path, "%s", h); /* "" : no history */
+	else if (home && *home)
+		snprintf(history_path, sizeof history_path, "%s/.kinestat_history", home);
+	le_history_load(history_path);
+}
+
+static void history_close(void)
+{
+	static int done;
+	if (done || !edit)
+		return;
+	done = 1;
+	le_history_save(history_path, HISTORY_KEEP);
+}
+
+/* ---- the dashboard ------------------------------------------------------------ */
+
+static void redisplay(void)
+{
+	const char *p, *l;
+	int point;
+	le_cb_state(&p, &l, &point);
+	tui_cmdline(p, l, point);
+}
+
+static void on_line(char *line)
+{
+	if (!line) {                 /* Ctrl-D at an empty prompt */
+		eof = 1;
+		return;
+	}
+	le_history_add(line);
+	tui_echo(prompt(), line);
+	handle_line(line);
+	free(line);
+	le_cb_prompt(prompt());
+}
+
+static void on_progress(struct session *s, double fraction, const char *what)
+{
+	(void)s;
+	tui_progress(fraction, what);
+}
+
+static void on_error(const char *msg)
+{
+	show_error(msg);
+}
+
+static int page_up(int count, int key)
+{
+	(void)count;
+	(void)key;
+	tui_scroll(-1);
+	return 0;
+}
+
+static int page_down(int count, int key)
+{
+	(void)count;
+	(void)key;
+	tui_scroll(1);
+	return 0;
+}
+
+static void run_dashboard(void)
+{
+	le_cb_start(PROMPT1, on_line, redisplay, show_matches);
+	le_bind("\033[5~", page_up);
+	le_bind("\033[6~", page_down);
+	S->progress = on_progress;
+	fe_error_hook = on_error;
+	tui_message(0, "%s", S->model.loaded ? "type a command (help lists them) or Lua; Tab completes"
+		: "no vehicle: load FILE (Tab completes file names)");
+	tui_update(S);
+	redisplay();
+	t_prompt = now_ms();
+	while (!S->quit && !eof) {
+		int k = tui_getkey();
+		if (got_sigint) {    /* Ctrl-C at the prompt: drop the line, stay */
+			const char *p, *l;
+			int point, had;
+			got_sigint = 0;
+			le_cb_state(&p, &l, &point);
+			had = *l || pending;
+			le_cb_cancel();
+			free(pending);
+			pending = NULL;
+			le_cb_prompt(PROMPT1);
+			tui_message(0, had ? "Ctrl-C: line dropped" : "Ctrl-C: nothing runs (quit or Ctrl-D leaves)");
+			redisplay();
+		}
+		if (k == TUI_KEY_EOF)
+			break;
+		if (k == TUI_KEY_NONE)
+			continue;
+		if (k == TUI_KEY_RESIZE) {
+			tui_resize();
+			redisplay();
+			continue;
+		}
+		le_cb_feed(k);
+	}
+	le_cb_stop();
+	fe_error_hook = NULL;
+	S->progress = NULL;
+	tui_end();
+}
+
+/* ---- plain line mode ------------------------------------------------------------- */
+
+static int plain_signal(void)
+{
+	if (got_sigint) {   /* Ctrl-C at the plain prompt: a fresh line */
+		got_sigint = 0;
+		free(pending);
+		pending = NULL;
+		fputs("^C (quit or Ctrl-D leaves)\n", stdout);
+		le_abort_line();
+	}
+	return 0;
+}
+
+static void plain_progress(struct session *s, double fraction, const char *what)
+{
+	(void)s;
+	if (fraction >= 0)
+		fprintf(stderr, "\r%s %3.0f%%\033[K", what ? what : "", 100 * fraction);
+	else
+		fprintf(stderr, "\r%s\033[K", what ? what : "");
+	if (fraction >= 1)
+		fputs("\r\033[K", stderr);
+}
+
+static void run_plain(void)
+{
+	if (edit) {
+		le_on_signal(plain_signal);
+		if (isatty(2))
+			S->progress = plain_progress;
+	}
+	t_prompt = now_ms();
+	while (!S->quit) {
+		char *line = le_read(edit ? prompt() : NULL, edit);
+		if (!line) {
+			if (!edit && got_sigint && errno == EINTR) { /* kill -INT while waiting */
+				got_sigint = 0;
+				clearerr(stdin);
+				continue;
+			}
+			break;
+		}
+		if (edit)
+			le_history_add(line);
+		handle_line(line);
+		free(line);
+	}
+	if (edit && !S->quit)
+		fputc('\n', stdout);
+	S->progress = NULL;
+}
+
+/* ---- entry --------------------------------------------------------------------- */
+
+static void write_timing(void)
+{
+	const char *path = getenv("KINESTAT_TIMING");
+	FILE *f;
+	if (!path || !*path || !(f = fopen(path, "w")))
+		return;
+	fprintf(f, "startup_to_prompt_ms %.3f\n", t_prompt - t_start);
+	fprintf(f, "dashboard_updates %d\n", nupd);
+	fprintf(f, "dashboard_update_mean_ms %.3f\n", nupd ? upd_sum / nupd : 0.0);
+	fprintf(f, "dashboard_update_max_ms %.3f\n", upd_max);
+	fprintf(f, "dashboard %s\n", dashboard ? "yes" : "no");
+	fclose(f);
+}
 
 int repl_main(struct session *s, const struct options *o)
 {
-	char line[4096];
-	int status = 0;
-	while (!s->quit && fgets(line, sizeof line, stdin)) {
-		struct ks_err err;
-		struct rec *r = NULL;
-		line[strcspn(line, "\n")] = 0;
-		if (!*line)
-			continue;
-		if (cmd_is_command(line)) {
-			if (cmd_exec(s, line, &r, &err)) {
-				fe_error(&err);
-				status = 1;
-			} else {
-				fe_print(r, o->json);
-			}
-			rec_free(r);
-		} else {
-			lapi_run_line(line);
-		}
+	struct sigaction sa;
+	t_start = fe_start_ms ? fe_start_ms : now_ms();
+	S = s;
+	O = o;
+	s->interrupted = &got_sigint;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_sigint;   /* no SA_RESTART: a read returns EINTR */
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, NULL);
+
+	dashboard = !o->plain && !o->json && tui_start() == 0;
+	edit = dashboard || isatty(0);
+	if (edit) {
+		le_setup("kinestat", complete);
+		history_open();
+		atexit(history_close);   /* also after os.exit() in a script */
 	}
-	return status;
+	if (dashboard)
+		run_dashboard();
+	else
+		run_plain();
+	history_close();
+	write_timing();
+	free(pending);
+	pending = NULL;
+	cand_clear();
+	signal(SIGINT, SIG_DFL);
+	s->interrupted = NULL;
+	/* in a terminal the session ends well when the user leaves it; without
+	 * one, a failed line makes the exit status 1 (like -e) */
+	return edit ? 0 : status;
 }

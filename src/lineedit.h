@@ -1,0 +1,217 @@
+/* lineedit.h - the one line-editing shim (after lua.c's lua_readline
+ * macros): GNU readline in a terminal, a plain fgets reader for anything
+ * else (a pipe, CI, tests).  Only repl.c includes it; nothing else knows
+ * readline.
+ *
+ * Two ways to read:
+ *   le_read(prompt, edit)  one line, blocking: readline when edit, else fgets
+ *                          (the plain workbench and non-terminal input);
+ *   le_cb_*                readline's callback interface for the dashboard:
+ *                          the dashboard reads keys itself and feeds them in
+ *                          (rl_getc_function), and draws the line itself
+ *                          (rl_redisplay_function); readline never touches
+ *                          the terminal (rl_prep_term_function is a no-op).
+ */
+#ifndef KS_LINEEDIT_H
+#define KS_LINEEDIT_H
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <readline/history.h>
+#include <readline/readline.h>
+
+typedef char *le_generator(const char *text, int state);
+typedef char **le_completer(const char *text, int start, int end);
+
+/* ---- set-up, history, completion ------------------------------------------ */
+
+static inline void le_setup(const char *appname, le_completer *complete)
+{
+	rl_readline_name = appname;             /* $if kinestat in ~/.inputrc */
+	rl_attempted_completion_function = complete;
+	rl_catch_signals = 0;                   /* the workbench handles SIGINT */
+	rl_catch_sigwinch = 0;                  /* and SIGWINCH (curses does) */
+	rl_change_environment = 0;              /* no LINES/COLUMNS from readline */
+	using_history();
+}
+
+static inline void le_history_load(const char *path)
+{
+	if (path && *path)
+		read_history(path);
+}
+
+/* add a line unless it repeats the last one */
+static inline void le_history_add(const char *line)
+{
+	HIST_ENTRY *last;
+	if (!line || !*line)
+		return;
+	last = history_length > 0 ? history_get(history_base + history_length - 1) : NULL;
+	if (!last || strcmp(last->line, line))
+		add_history(line);
+}
+
+static inline int le_history_save(const char *path, int keep)
+{
+	if (!path || !*path)
+		return 0;
+	if (write_history(path))
+		return -1;
+	history_truncate_file(path, keep);
+	return 0;
+}
+
+static inline char **le_matches(const char *text, le_generator *gen)
+{
+	return rl_completion_matches(text, gen);
+}
+
+static inline char *le_filename_generator(const char *text, int state)
+{
+	return rl_filename_completion_function(text, state);
+}
+
+/* completion: say that no default (file name) completion should follow */
+static inline void le_no_default_completion(void)
+{
+	rl_attempted_completion_over = 1;
+}
+
+static inline void le_set_append_char(int c)
+{
+	rl_completion_append_character = c;
+}
+
+static inline const char *le_buffer(void)
+{
+	return rl_line_buffer;
+}
+
+/* ---- blocking reads -------------------------------------------------------- */
+
+/* One line without its newline (malloc'd), or NULL at end of input. */
+static inline char *le_read(const char *prompt, int edit)
+{
+	char buf[4096];
+	size_t n;
+	if (edit)
+		return readline(prompt);
+	if (prompt && *prompt) {
+		fputs(prompt, stdout);
+		fflush(stdout);
+	}
+	if (!fgets(buf, sizeof buf, stdin))
+		return NULL;
+	n = strcspn(buf, "\r\n");
+	buf[n] = 0;
+	return strdup(buf);
+}
+
+/* the blocking readline: call fn when a signal arrives while reading */
+static inline void le_on_signal(int (*fn)(void))
+{
+	rl_signal_event_hook = fn;
+}
+
+/* from that hook: end the read with an empty line */
+static inline void le_abort_line(void)
+{
+	rl_replace_line("", 0);
+	rl_point = rl_end = 0;
+	rl_done = 1;
+}
+
+/* ---- the callback interface, for the dashboard ----------------------------- */
+
+static int le_cb_pending = EOF;
+
+static inline int le_cb_getc(FILE *f)
+{
+	int c = le_cb_pending;
+	(void)f;
+	le_cb_pending = EOF;
+	return c == EOF ? '\n' : c;
+}
+
+static inline int le_cb_available(void)
+{
+	return le_cb_pending != EOF;
+}
+
+static inline void le_cb_noterm(int meta)
+{
+	(void)meta;
+}
+
+static inline void le_cb_nodeprep(void)
+{
+}
+
+typedef void le_line_handler(char *line);
+typedef void le_redisplay(void);
+typedef void le_show_matches(char **matches, int n, int longest);
+
+static inline void le_cb_start(const char *prompt, le_line_handler *handler, le_redisplay *redisplay,
+		le_show_matches *show)
+{
+	static FILE *devnull;
+	if (!devnull)
+		devnull = fopen("/dev/null", "w");
+	if (devnull)
+		rl_outstream = devnull;         /* readline writes nothing itself */
+	rl_getc_function = le_cb_getc;
+	rl_input_available_hook = le_cb_available;
+	rl_redisplay_function = redisplay;
+	rl_prep_term_function = le_cb_noterm;
+	rl_deprep_term_function = le_cb_nodeprep;
+	rl_completion_display_matches_hook = show;
+	rl_variable_bind("bell-style", "none");
+	rl_callback_handler_install(prompt, handler);
+}
+
+/* feed one key (a byte) to readline */
+static inline void le_cb_feed(int c)
+{
+	le_cb_pending = c;
+	rl_callback_read_char();
+}
+
+static inline void le_cb_prompt(const char *prompt)
+{
+	rl_set_prompt(prompt);
+}
+
+/* Ctrl-C at the prompt: drop the line being edited (and any search) */
+static inline void le_cb_cancel(void)
+{
+	rl_callback_sigcleanup();
+	rl_free_line_state();
+	rl_replace_line("", 0);
+	rl_point = rl_end = 0;
+	rl_mark = 0;
+	rl_done = 0;
+}
+
+static inline void le_cb_stop(void)
+{
+	rl_callback_handler_remove();
+}
+
+/* what the redisplay function draws: the prompt in use (also readline's
+ * search prompt), the line and the cursor position */
+static inline void le_cb_state(const char **prompt, const char **line, int *point)
+{
+	*prompt = rl_display_prompt ? rl_display_prompt : "";
+	*line = rl_line_buffer ? rl_line_buffer : "";
+	*point = rl_point;
+}
+
+static inline void le_bind(const char *keyseq, int (*fn)(int, int))
+{
+	rl_bind_keyseq(keyseq, fn);
+}
+
+#endif

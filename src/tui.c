@@ -1,0 +1,699 @@
+/* tui.c - the dashboard: title bar, hardpoints of the selected axle or
+ * corner, the four corners' motion ratio and K, the last cornering result,
+ * the output panel, a message line, a status bar and the command line.
+ *
+ *   row 0              title: vehicle, file, mass, CG
+ *   rows 1..ph         hardpoints (left) | corners, cornering (right)
+ *   row ph+1           the output panel's rule
+ *   rows ph+2..H-4     output: what commands and scripts printed
+ *   row H-3            message line
+ *   row H-2            status bar
+ *   row H-1            command line (drawn for repl.c's line editor)
+ *
+ * Every panel is drawn from a command record: nothing here computes. */
+#include "tui.h"
+#include "commands.h"
+#include "frontend.h"
+#include "term.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <locale.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <termios.h>
+#include <time.h>
+#include <unistd.h>
+
+#define PANEL_ROWS 16
+#define LOG_MAX 4000
+
+static struct {
+	int active;
+	SCREEN *scr;
+	FILE *termout;              /* the terminal, for curses */
+	int saved_out, saved_err;   /* the real stdout and stderr */
+	int cap;                    /* the scratch file stdout/stderr go to */
+	struct termios tio;         /* the terminal as we found it */
+	int have_tio;
+	int color;
+	/* records the panels show */
+	struct rec *hp, *corners, *veh, *corn;
+	int selected;
+	char err[600];              /* why the panels are empty */
+	/* the output panel */
+	char *log[LOG_MAX];
+	int nlog, cmd_start, top, follow;
+	char partial[1024];         /* a last line without its newline */
+	/* message line, status */
+	char msg[512];
+	int msg_error;
+	char progress[128];
+	/* command line */
+	char prompt[256], line[4096];
+	int point;
+	double update_ms;
+} T = { .saved_out = -1, .saved_err = -1, .cap = -1 };
+
+enum { C_BAR = 1, C_TITLE, C_ERR, C_OK, C_HEAD };
+
+/* ---- restoring the terminal, whatever happens ------------------------------ */
+
+static void restore_fds(void)
+{
+	fflush(stdout);
+	fflush(stderr);
+	if (T.saved_out >= 0) {
+		dup2(T.saved_out, 1);
+		close(T.saved_out);
+		T.saved_out = -1;
+	}
+	if (T.saved_err >= 0) {
+		dup2(T.saved_err, 2);
+		close(T.saved_err);
+		T.saved_err = -1;
+	}
+}
+
+void tui_end(void)
+{
+	if (!T.active)
+		return;
+	T.active = 0;
+	endwin();
+	if (T.termout)
+		fflush(T.termout);
+	if (T.have_tio)
+		tcsetattr(0, TCSANOW, &T.tio);
+	restore_fds();
+	if (T.cap >= 0)
+		close(T.cap);
+	T.cap = -1;
+	if (T.scr)
+		delscreen(T.scr);
+	T.scr = NULL;
+	if (T.termout)
+		fclose(T.termout);
+	T.termout = NULL;
+	rec_free(T.hp);
+	rec_free(T.corners);
+	rec_free(T.veh);
+	rec_free(T.corn);
+	T.hp = T.corners = T.veh = T.corn = NULL;
+	for (int i = 0; i < T.nlog; i++)
+		free(T.log[i]);
+	T.nlog = 0;
+}
+
+int tui_active(void)
+{
+	return T.active;
+}
+
+/* SIGSEGV, SIGABRT, SIGTERM ...: give the terminal back, then die of the
+ * same signal (htop's fail() calls CRT_done() first). */
+static void fatal_signal(int sig)
+{
+	static const char msg[] = "kinestat: fatal signal; the terminal was restored\n";
+	if (T.active) {
+		T.active = 0;
+		endwin();
+		if (T.have_tio)
+			tcsetattr(0, TCSANOW, &T.tio);
+		if (T.saved_out >= 0)
+			dup2(T.saved_out, 1);
+		if (T.saved_err >= 0)
+			dup2(T.saved_err, 2);
+		if (sig != SIGTERM && sig != SIGHUP)
+			(void)!write(2, msg, sizeof msg - 1);
+	}
+	signal(sig, SIG_DFL);
+	raise(sig);
+}
+
+static void install_fatal_handlers(void)
+{
+	static const int sigs[] = { SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGTERM, SIGHUP, SIGQUIT };
+	static int registered;
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = fatal_signal;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESETHAND;
+	for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+		sigaction(sigs[i], &sa, NULL);
+	if (!registered)
+		atexit(tui_end);
+	registered = 1;
+}
+
+/* ---- start -------------------------------------------------------------- */
+
+int tui_start(void)
+{
+	const char *term = getenv("TERM");
+	char path[] = "/tmp/kinestat-out.XXXXXX";
+	const char *tmpdir = getenv("TMPDIR");
+	char tpath[1100];
+	int fd;
+
+	if (T.active)
+		return 0;
+	if (!term || !*term || !strcmp(term, "dumb") || !isatty(0) || !isatty(1))
+		return -1;
+	setlocale(LC_CTYPE, "");
+	T.have_tio = tcgetattr(0, &T.tio) == 0;
+	fd = dup(1);
+	if (fd < 0 || !(T.termout = fdopen(fd, "w"))) {
+		if (fd >= 0)
+			close(fd);
+		return -1;
+	}
+	if (!(T.scr = newterm(NULL, T.termout, stdin))) {
+		fclose(T.termout);
+		T.termout = NULL;
+		return -1;
+	}
+	/* stdout and stderr into a scratch file for the output panel */
+	snprintf(tpath, sizeof tpath, "%s/kinestat-out.XXXXXX", tmpdir && *tmpdir ? tmpdir : "/tmp");
+	T.cap = mkstemp(tpath);
+	if (T.cap < 0) {
+		T.cap = mkstemp(path);
+		snprintf(tpath, sizeof tpath, "%s", path);
+	}
+	if (T.cap >= 0) {
+		unlink(tpath);
+		fflush(stdout);
+		fflush(stderr);
+		T.saved_out = dup(1);
+		T.saved_err = dup(2);
+		dup2(T.cap, 1);
+		dup2(T.cap, 2);
+	}
+	T.active = 1;
+	T.follow = 1;
+	install_fatal_handlers();
+	cbreak();               /* Ctrl-C stays SIGINT, Ctrl-Z stays SIGTSTP */
+	noecho();
+	nonl();
+	keypad(stdscr, FALSE);  /* readline reads the raw escape sequences */
+	meta(stdscr, TRUE);
+	set_escdelay(25);
+	timeout(250);           /* wake up now and then to look at Ctrl-C */
+	if (has_colors()) {
+		start_color();
+		use_default_colors();
+		init_pair(C_BAR, COLOR_BLACK, COLOR_CYAN);
+		init_pair(C_TITLE, COLOR_WHITE, COLOR_BLUE);
+		init_pair(C_ERR, COLOR_RED, -1);
+		init_pair(C_OK, COLOR_GREEN, -1);
+		init_pair(C_HEAD, COLOR_CYAN, -1);
+		T.color = 1;
+	}
+	return 0;
+}
+
+/* ---- drawing helpers -------------------------------------------------------- */
+
+static int attr_of(int pair, int extra)
+{
+	return (T.color ? COLOR_PAIR(pair) : (pair == C_BAR || pair == C_TITLE ? A_REVERSE : 0)) | extra;
+}
+
+/* text at (y, x), at most w columns (ASCII panels; the log may hold UTF-8) */
+static void put(int y, int x, int w, int attr, const char *fmt, ...)
+{
+	char buf[1024];
+	va_list ap;
+	if (w <= 0 || y < 0 || y >= LINES || x >= COLS)
+		return;
+	if (x + w > COLS)
+		w = COLS - x;
+	va_start(ap, fmt);
+	vsnprintf(buf, sizeof buf, fmt, ap);
+	va_end(ap);
+	if (attr)
+		attron(attr);
+	mvaddnstr(y, x, buf, w);
+	if (attr)
+		attroff(attr);
+}
+
+/* a full-width bar */
+static void bar(int y, int pair, const char *text)
+{
+	int a = attr_of(pair, 0);
+	attron(a);
+	mvhline(y, 0, ' ', COLS);
+	mvaddnstr(y, 0, text, COLS);
+	attroff(a);
+}
+
+static const struct rec *child(const struct rec *r, const char *key)
+{
+	return r ? rec_get(r, key) : NULL;
+}
+
+static double num(const struct rec *r, const char *key)
+{
+	return r ? rec_get_num(r, key, 0.0 / 0.0) : 0.0 / 0.0;
+}
+
+static int boolean(const struct rec *r, const char *key)
+{
+	const struct rec *b = child(r, key);
+	return b && b->type == REC_BOOL && b->ival;
+}
+
+static const char *str(const struct rec *r, const char *key)
+{
+	const struct rec *c = child(r, key);
+	return c && c->type == REC_STR ? c->str : "";
+}
+
+/* ---- the panels ------------------------------------------------------------- */
+
+static void draw_title(void)
+{
+	char t[512];
+	if (T.veh)
+		snprintf(t, sizeof t, " kinestat %s | %s | %s | mass %.0f kg | CG %.1f %.1f %.1f mm", KS_VERSION,
+			str(T.veh, "name"), str(T.veh, "file"), num(T.veh, "mass"), num(T.veh, "cg.0"),
+			num(T.veh, "cg.1"), num(T.veh, "cg.2"));
+	else
+		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (load FILE)", KS_VERSION);
+	bar(0, C_TITLE, t);
+}
+
+static void draw_hardpoints(int y, int x, int w, int h)
+{
+	static const char *const sel[] = { "front", "rear", "FL", "FR", "RL", "RR" };
+	int c = T.selected < 2 ? T.selected * 2 : T.selected - 2;
+	const struct rec *o;
+	int row = y;
+	if (c < 0 || c >= KS_NCORNERS)
+		c = 0;
+	o = child(T.hp, "hardpoints") ? rec_get(rec_get(T.hp, "hardpoints"), ks_corner_names[c]) : NULL;
+	if (T.selected < 2)
+		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: %s axle (%s; %s is its mirror)", sel[T.selected],
+			ks_corner_names[c], ks_corner_names[c + 1]);
+	else
+		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: corner %s only", ks_corner_names[c]);
+	if (!o) {
+		put(row, x, w, 0, "%s", T.err[0] ? T.err : "no vehicle loaded");
+		return;
+	}
+	put(row++, x, w, 0, "%s, strut spring %.3g N/mm %s", str(o, "type"), num(o, "spring"),
+		boolean(o, "spring_on") ? "on" : "OFF");
+	put(row++, x, w, A_UNDERLINE, "%-14s %11s %11s %11s", "point (mm)", "X", "Y", "Z");
+	for (const struct rec *p = o->first; p && row < y + h; p = p->next) {
+		if (p->type != REC_ARR || p->n != 3)
+			continue;
+		put(row++, x, w, 0, "%-14s %11.3f %11.3f %11.3f", p->key, p->first->num, p->first->next->num,
+			p->first->next->next->num);
+	}
+}
+
+static void draw_corners(int y, int x, int w)
+{
+	const struct rec *cs = child(T.corners, "corners");
+	put(y, x, w, attr_of(C_HEAD, A_BOLD), "corners (eq. 25: K = ks ratio^2)");
+	put(y + 1, x, w, A_UNDERLINE, "%-6s %9s %9s %11s %6s %5s", "corner", "ks N/mm", "ratio", "K N/mm", "spring",
+		"rank");
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const struct rec *c = cs ? rec_get(cs, ks_corner_names[i]) : NULL;
+		char key[32];
+		snprintf(key, sizeof key, "springs.%s.on", ks_corner_names[i]);
+		if (!c) {
+			put(y + 2 + i, x, w, 0, "%-6s %9s", ks_corner_names[i], "-");
+			continue;
+		}
+		put(y + 2 + i, x, w, 0, "%-6s %9.3f %9.4f %11.3f %6s %5lld", ks_corner_names[i], num(c, "ks"),
+			num(c, "motion_ratio"), num(c, "K"), boolean(T.veh, key) ? "on" : "OFF",
+			child(c, "rank") ? child(c, "rank")->ival : 0LL);
+	}
+}
+
+static void draw_cornering(int y, int x, int w)
+{
+	const struct rec *r = T.corn;
+	put(y, x, w, attr_of(C_HEAD, A_BOLD), "cornering (last corner AY)");
+	if (!r) {
+		put(y + 1, x, w, 0, "no result yet: corner 3.0 solves at AY = 3 m/s^2");
+		return;
+	}
+	put(y + 1, x, w, 0, "AY %.3f m/s^2   load model %s", num(r, "ay"), str(r, "model"));
+	put(y + 2, x, w, A_BOLD, "roll  %10.4f deg", num(r, "roll_deg"));
+	put(y + 3, x, w, 0, "pitch %10.4f deg", num(r, "pitch_deg"));
+	put(y + 4, x, w, 0, "heave %10.4f mm", num(r, "heave_mm"));
+	put(y + 5, x, w, 0, "CG    %10.2f %9.2f %9.2f mm", num(r, "cg.0"), num(r, "cg.1"), num(r, "cg.2"));
+	put(y + 6, x, w, boolean(r, "converged") ? attr_of(C_OK, 0) : attr_of(C_ERR, A_BOLD),
+		"%s after %lld iterations", boolean(r, "converged") ? "converged" : "NOT converged",
+		child(r, "iterations") ? child(r, "iterations")->ival : 0LL);
+}
+
+static int log_rows(void)
+{
+	int ph = LINES >= 24 ? PANEL_ROWS : LINES - 8;
+	int n = LINES - 4 - (ph > 0 ? ph + 1 : 1);
+	return n > 0 ? n : 0;
+}
+
+static int panel_rows(void)
+{
+	int ph = LINES >= 24 ? PANEL_ROWS : LINES - 8;
+	return ph > 0 ? ph : 0;
+}
+
+static void clamp_top(void)
+{
+	int rows = log_rows(), max = T.nlog - rows;
+	if (max < 0)
+		max = 0;
+	if (T.top > max)
+		T.top = max;
+	if (T.top < 0)
+		T.top = 0;
+}
+
+static void draw_log(int y, int rows)
+{
+	char rule[160];
+	clamp_top();
+	snprintf(rule, sizeof rule, "-- output%s ", T.top + rows < T.nlog ? " (more below: PgDn)" :
+		T.top > 0 ? " (PgUp scrolls back)" : "");
+	attron(attr_of(C_HEAD, 0));
+	mvhline(y - 1, 0, '-', COLS);
+	mvaddnstr(y - 1, 0, rule, COLS);
+	attroff(attr_of(C_HEAD, 0));
+	for (int i = 0; i < rows && T.top + i < T.nlog; i++) {
+		const char *l = T.log[T.top + i];
+		int prompt = !strncmp(l, "kinestat> ", 10) || !strncmp(l, ">> ", 3);
+		put(y + i, 0, COLS, prompt ? A_BOLD : 0, "%s", l);
+	}
+}
+
+static void draw_status(void)
+{
+	static const char *const sel[] = { "front", "rear", "FL", "FR", "RL", "RR" };
+	char t[512];
+	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | Tab completes, Ctrl-R searches, "
+		"PgUp/PgDn scroll, Ctrl-C stops, quit leaves",
+		T.progress[0] ? "[" : "", T.progress, T.progress[0] ? "] " : "",
+		sel[T.selected >= 0 && T.selected < 6 ? T.selected : 0],
+		child(T.veh, "undo") ? child(T.veh, "undo")->ival : 0LL,
+		child(T.veh, "redo") ? child(T.veh, "redo")->ival : 0LL, COLS, LINES);
+	bar(LINES - 2, C_BAR, t);
+}
+
+static void draw_message(void)
+{
+	move(LINES - 3, 0);
+	clrtoeol();
+	put(LINES - 3, 0, COLS, T.msg_error ? attr_of(C_ERR, A_BOLD) : 0, "%s", T.msg);
+}
+
+static void draw_cmdline(void)
+{
+	int y = LINES - 1, plen = (int)strlen(T.prompt), len = (int)strlen(T.line), start = 0, cx;
+	int room = COLS - plen - 1;
+	if (y < 0)
+		return;
+	move(y, 0);
+	clrtoeol();
+	if (room < 1)
+		room = 1;
+	/* scroll the line horizontally so the cursor stays visible */
+	if (T.point > room)
+		start = T.point - room;
+	attron(A_BOLD);
+	mvaddnstr(y, 0, T.prompt, COLS);
+	attroff(A_BOLD);
+	if (plen < COLS)
+		mvaddnstr(y, plen, T.line + (start < len ? start : len), COLS - plen);
+	cx = plen + T.point - start;
+	move(y, cx < COLS ? cx : COLS - 1);
+}
+
+static void draw_all(void)
+{
+	int ph = panel_rows(), lw = COLS / 2 < 58 ? COLS / 2 : 58;
+	erase();
+	if (COLS < 20 || LINES < 5) {
+		put(0, 0, COLS, 0, "terminal too small");
+		draw_cmdline();
+		return;
+	}
+	draw_title();
+	if (ph > 0) {
+		draw_hardpoints(1, 1, lw - 2, ph);
+		draw_corners(1, lw + 1, COLS - lw - 2);
+		if (ph >= 14)
+			draw_cornering(8, lw + 1, COLS - lw - 2);
+	}
+	if (log_rows() > 0)
+		draw_log(ph + 2, log_rows());
+	draw_message();
+	draw_status();
+	draw_cmdline();
+}
+
+/* ---- what repl.c calls -------------------------------------------------------- */
+
+static double now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+static struct rec *fetch(struct session *s, const char *cmd)
+{
+	struct rec *r = NULL;
+	struct ks_err err;
+	if (cmd_exec(s, cmd, &r, &err)) {
+		snprintf(T.err, sizeof T.err, "%s", err.msg);
+		rec_free(r);
+		return NULL;
+	}
+	return r;
+}
+
+void tui_update(struct session *s)
+{
+	double t0 = now_ms();
+	if (!T.active)
+		return;
+	rec_free(T.hp);
+	rec_free(T.corners);
+	rec_free(T.veh);
+	rec_free(T.corn);
+	T.hp = T.corners = T.veh = T.corn = NULL;
+	T.err[0] = 0;
+	T.selected = s->selected;
+	if (s->model.loaded) {
+		T.veh = fetch(s, "show vehicle");
+		T.hp = fetch(s, "show hardpoints");
+		T.corners = fetch(s, "show corners");
+		if (s->corner)
+			T.corn = rec_cornering(&s->model.veh, s->corner);
+	}
+	draw_all();
+	refresh();
+	T.update_ms = now_ms() - t0;
+}
+
+double tui_last_update_ms(void)
+{
+	return T.update_ms;
+}
+
+static void log_line(const char *l, size_t n)
+{
+	char *c;
+	if (T.nlog == LOG_MAX) {
+		int drop = LOG_MAX / 4;
+		for (int i = 0; i < drop; i++)
+			free(T.log[i]);
+		memmove(T.log, T.log + drop, (size_t)(LOG_MAX - drop) * sizeof *T.log);
+		T.nlog -= drop;
+		T.cmd_start = T.cmd_start > drop ? T.cmd_start - drop : 0;
+	}
+	c = malloc(n + 1);
+	if (!c)
+		return;
+	/* tabs to spaces, control characters out */
+	for (size_t i = 0; i < n; i++)
+		c[i] = l[i] == '\t' ? ' ' : ((unsigned char)l[i] < 32 ? '?' : l[i]);
+	c[n] = 0;
+	T.log[T.nlog++] = c;
+}
+
+static void log_text(const char *text, size_t n)
+{
+	const char *p = text, *end = text + n;
+	while (p < end) {
+		const char *nl = memchr(p, '\n', (size_t)(end - p));
+		if (!nl) {
+			size_t have = strlen(T.partial), add = (size_t)(end - p);
+			if (have + add >= sizeof T.partial)
+				add = sizeof T.partial - have - 1;
+			memcpy(T.partial + have, p, add);
+			T.partial[have + add] = 0;
+			return;
+		}
+		if (T.partial[0]) {
+			char buf[2048];
+			int k = snprintf(buf, sizeof buf, "%s%.*s", T.partial, (int)(nl - p), p);
+			log_line(buf, (size_t)(k < (int)sizeof buf ? k : (int)sizeof buf - 1));
+			T.partial[0] = 0;
+		} else {
+			log_line(p, (size_t)(nl - p));
+		}
+		p = nl + 1;
+	}
+}
+
+/* place the view: the newest entry from its start, or the bottom if it fits */
+static void place_view(void)
+{
+	int rows = log_rows();
+	if (T.nlog - T.cmd_start > rows)
+		T.top = T.cmd_start;
+	else
+		T.top = T.nlog - rows;
+	clamp_top();
+}
+
+void tui_collect_output(void)
+{
+	char buf[8192];
+	off_t off = 0, end;
+	if (!T.active || T.cap < 0)
+		return;
+	fflush(stdout);
+	fflush(stderr);
+	end = lseek(T.cap, 0, SEEK_CUR);
+	while (off < end) {
+		ssize_t n = pread(T.cap, buf, sizeof buf, off);
+		if (n <= 0)
+			break;
+		log_text(buf, (size_t)n);
+		off += n;
+	}
+	if (T.partial[0]) {
+		log_line(T.partial, strlen(T.partial));
+		T.partial[0] = 0;
+	}
+	if (ftruncate(T.cap, 0) == 0)
+		lseek(T.cap, 0, SEEK_SET);
+	place_view();
+}
+
+void tui_echo(const char *prompt, const char *line)
+{
+	char buf[4400];
+	if (!T.active)
+		return;
+	tui_collect_output();
+	snprintf(buf, sizeof buf, "%s%s", prompt, line);
+	T.cmd_start = T.nlog;
+	log_line(buf, strlen(buf));
+	place_view();
+	draw_all();
+	refresh();
+}
+
+void tui_print(const char *text)
+{
+	if (!T.active)
+		return;
+	log_text(text, strlen(text));
+	if (T.partial[0]) {
+		log_line(T.partial, strlen(T.partial));
+		T.partial[0] = 0;
+	}
+	place_view();
+	draw_all();
+	refresh();
+}
+
+void tui_message(int error, const char *fmt, ...)
+{
+	va_list ap;
+	char *nl;
+	va_start(ap, fmt);
+	vsnprintf(T.msg, sizeof T.msg, fmt, ap);
+	va_end(ap);
+	if ((nl = strchr(T.msg, '\n')))
+		*nl = 0;
+	T.msg_error = error;
+	if (!T.active)
+		return;
+	draw_message();
+	draw_cmdline();
+	refresh();
+}
+
+void tui_progress(double fraction, const char *what)
+{
+	if (what && fraction >= 0)
+		snprintf(T.progress, sizeof T.progress, "%s %3.0f%%", what, 100 * fraction);
+	else if (what)
+		snprintf(T.progress, sizeof T.progress, "%s", what);
+	else
+		T.progress[0] = 0;
+	if (!T.active)
+		return;
+	draw_status();
+	draw_cmdline();
+	refresh();
+}
+
+void tui_cmdline(const char *prompt, const char *line, int point)
+{
+	snprintf(T.prompt, sizeof T.prompt, "%s", prompt);
+	snprintf(T.line, sizeof T.line, "%s", line);
+	T.point = point < 0 ? 0 : point > (int)strlen(T.line) ? (int)strlen(T.line) : point;
+	if (!T.active)
+		return;
+	draw_cmdline();
+	refresh();
+}
+
+void tui_scroll(int pages)
+{
+	int rows = log_rows();
+	T.top += pages * (rows > 2 ? rows - 1 : 1);
+	clamp_top();
+	draw_all();
+	refresh();
+}
+
+void tui_resize(void)
+{
+	if (!T.active)
+		return;
+	place_view();
+	clear();            /* repaint every cell */
+	draw_all();
+	refresh();
+}
+
+int tui_getkey(void)
+{
+	int c;
+	if (!T.active)
+		return TUI_KEY_EOF;
+	c = getch();
+	if (c == KEY_RESIZE)
+		return TUI_KEY_RESIZE;
+	if (c == ERR)
+		return TUI_KEY_NONE;
+	if (c > 255)        /* keypad is off, but be safe */
+		return TUI_KEY_NONE;
+	return c;
+}

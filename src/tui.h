@@ -1,0 +1,49 @@
+/* tui.h - the full-screen dashboard (ncurses).  It draws what command
+ * records say (show hardpoints, show corners, show vehicle, the last
+ * cornering record) and computes nothing itself.  While it runs, standard
+ * output and standard error go to a scratch file that the output panel
+ * reads, so anything a command or a Lua script prints lands on screen
+ * without tearing it.  The line editor is not here: repl.c feeds the
+ * command line to tui_cmdline(). */
+#ifndef KS_TUI_H
+#define KS_TUI_H
+
+struct session;
+
+enum { TUI_KEY_NONE = -1, TUI_KEY_RESIZE = -2, TUI_KEY_EOF = -3 };
+
+/* Take over the terminal; 0 on success, -1 (nothing changed) if there is
+ * no usable terminal.  Installs the fatal-signal handlers and an atexit
+ * hook that restore the terminal first. */
+int  tui_start(void);
+/* Give the terminal back as it was (idempotent; safe from atexit). */
+void tui_end(void);
+int  tui_active(void);
+
+/* The next key: a byte for the line editor, TUI_KEY_RESIZE, or
+ * TUI_KEY_NONE when a signal or the poll timeout interrupted the wait. */
+int  tui_getkey(void);
+/* The terminal changed size: lay out and redraw everything. */
+void tui_resize(void);
+
+/* Fetch the records of the live model and redraw the panels. */
+void tui_update(struct session *s);
+/* Move what was printed since the last call into the output panel. */
+void tui_collect_output(void);
+/* Start a new entry in the output panel: the prompt and the line typed. */
+void tui_echo(const char *prompt, const char *line);
+/* Lines of text for the output panel (completion lists). */
+void tui_print(const char *text);
+/* The message line (error: shown as an error). */
+void tui_message(int error, const char *fmt, ...);
+/* Progress of a long command in the status bar (what NULL: clear). */
+void tui_progress(double fraction, const char *what);
+/* Draw the command line: prompt, text, cursor at byte offset point. */
+void tui_cmdline(const char *prompt, const char *line, int point);
+/* Scroll the output panel by pages (< 0 up, > 0 down). */
+void tui_scroll(int pages);
+
+/* milliseconds the last tui_update took (the benchmark reads it) */
+double tui_last_update_ms(void);
+
+#endif
