@@ -88,6 +88,9 @@ TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 tests/unit%: tests/unit%.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
 	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
 
+# unit_opt includes the opt command (src/cmd_opt.c) itself
+tests/unit_opt: src/cmd_opt.c src/optimize.h $(COMMANDS_H)
+
 tests/bench_%: tests/bench_%.c tests/bench.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
 	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
 

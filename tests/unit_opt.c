@@ -1,0 +1,517 @@
+/* unit_opt.c - strut-mount optimisation, number for number: the gradient of
+ * K (eq. 36) against finite differences, the optima of Table 6 as verified
+ * in SPEC.md section 5, the cornering with both optima applied, the
+ * min-roll objective, boxes refused, interruption, and the `opt` command
+ * itself (apply, undo, progress, the model left alone). */
+#define PROGRESS_AFTER 0.0   /* the command shows progress at once here */
+#define PROGRESS_EVERY 0.0
+#include "../src/cmd_opt.c"  /* the command, linked with the core only */
+
+#include "check.h"
+#include "lua_vehicle.h"
+
+#include <stdlib.h>
+
+static struct vehicle paper;
+
+/* the command layer's one dependency outside the core */
+int session_interrupted(const struct session *s)
+{
+	return s->interrupted && *s->interrupted;
+}
+
+static void load_paper(void)
+{
+	struct ks_err err;
+	if (lua_vehicle_load("vehicles/zhou2020.lua", &paper, &err)) {
+		printf("cannot load the paper's vehicle: %s\n", err.msg);
+		exit(1);
+	}
+}
+
+static void kfun(int axle, struct opt_kfun *f)
+{
+	struct ks_err err;
+	if (opt_kfun_init(&paper.corner[2 * axle], f, &err)) {
+		printf("opt_kfun_init: %s\n", err.msg);
+		exit(1);
+	}
+}
+
+/* a reproducible point of the unit cube */
+static double rnd(unsigned *seed)
+{
+	*seed = *seed * 1103515245u + 12345u;
+	return ((*seed >> 8) & 0xffffff) / (double)0x1000000;
+}
+
+static void box_point(const struct strut_box *b, unsigned *seed, double x[6])
+{
+	for (int j = 0; j < 2; j++)
+		for (int a = 0; a < 3; a++)
+			x[3 * j + a] = b->lo[j][a] + rnd(seed) * (b->hi[j][a] - b->lo[j][a]);
+}
+
+static void test_gradient(void)
+{
+	TEST("eq. 36: K at the design mounts is the corner's K of SPEC 2 (22.187, 21.210)") {
+		struct opt_kfun f;
+		double ratio;
+		kfun(KS_FRONT, &f);
+		CHECK_NEAR(opt_kfun_eval(&f, paper.corner[KS_FL].pt[1], paper.corner[KS_FL].pt[2], NULL, &ratio), 22.187, 0.0005);
+		CHECK_NEAR(ratio, 0.8600, 0.00005);
+		kfun(KS_REAR, &f);
+		CHECK_NEAR(opt_kfun_eval(&f, paper.corner[KS_RL].pt[1], paper.corner[KS_RL].pt[2], NULL, &ratio), 21.210, 0.0005);
+		CHECK_NEAR(ratio, 0.8408, 0.00005);
+	}
+	TEST("eq. 36: K from s.(v + w x N1) equals ks((r_s.S_H)/(r_H.S_H))^2 of susp_kinematics at moved mounts") {
+		unsigned seed = 7;
+		for (int axle = 0; axle < KS_NAXLES; axle++) {
+			struct opt_kfun f;
+			kfun(axle, &f);
+			for (int i = 0; i < 20; i++) {
+				double x[6];
+				struct vehicle v;
+				struct vehicle_config cfg;
+				struct vehicle_kin k;
+				struct ks_err err;
+				box_point(&paper.box[axle], &seed, x);
+				opt_apply(&paper, axle, x, x + 3, &v);
+				veh_config_design(&cfg);
+				CHECK(veh_kinematics(&v, &cfg, &k, &err) == KS_OK);
+				CHECK_NEAR(opt_kfun_eval(&f, x, x + 3, NULL, NULL), k.c[2 * axle].K, 1e-9);
+				CHECK_NEAR(k.c[2 * axle + 1].K, k.c[2 * axle].K, 1e-9); /* the mirrored side */
+			}
+		}
+	}
+	TEST("eq. 36: the derived gradient of K agrees with central differences (both axles, 40 points)") {
+		unsigned seed = 12345;
+		double worst = 0;
+		for (int axle = 0; axle < KS_NAXLES; axle++) {
+			struct opt_kfun f;
+			kfun(axle, &f);
+			for (int i = 0; i < 20; i++) {
+				double x[6], g[6];
+				box_point(&paper.box[axle], &seed, x);
+				opt_kfun_eval(&f, x, x + 3, g, NULL);
+				for (int j = 0; j < 6; j++) {
+					double xp[6], xm[6], h = 1e-3, fd;
+					memcpy(xp, x, sizeof xp);
+					memcpy(xm, x, sizeof xm);
+					xp[j] += h;
+					xm[j] -= h;
+					fd = (opt_kfun_eval(&f, xp, xp + 3, NULL, NULL) - opt_kfun_eval(&f, xm, xm + 3, NULL, NULL)) / (2 * h);
+					CHECK_NEAR(g[j], fd, 1e-7 + 1e-6 * fabs(fd));
+					if (fabs(g[j] - fd) > worst)
+						worst = fabs(g[j] - fd);
+				}
+			}
+		}
+		printf("     largest |analytic - central difference| = %.3g N/mm per mm\n", worst);
+	}
+}
+
+struct spec5 {
+	const char *name;
+	int axle;
+	double N1[3], N3[3], K_before, K_after, gain_pct;
+	const char *bounds;
+};
+
+static const struct spec5 table6[2] = {
+	{ "front", KS_FRONT, { 1490, 625.37, 205 }, { 1509.42, 570, 822 }, 22.19, 29.19, 31.55,
+	  "N1.x=max N1.z=min N3.y=max N3.z=max" },
+	{ "rear", KS_REAR, { -1406.2, 678.68, 211 }, { -1605.0, 615, 933 }, 21.21, 32.87, 54.97,
+	  "N1.x=min N1.z=min N3.y=max N3.z=max" },
+};
+
+static struct opt_k_result best[KS_NAXLES];
+
+static void test_table6(void)
+{
+	for (int i = 0; i < 2; i++) {
+		const struct spec5 *t = &table6[i];
+		char name[128];
+		snprintf(name, sizeof name, "Table 6 / SPEC 5 %s: N1, N3 within 0.5 mm, K %.2f -> %.2f within 0.01",
+			t->name, t->K_before, t->K_after);
+		TEST(name) {
+			struct ks_err err;
+			struct opt_k_result *r = &best[t->axle];
+			char b[160];
+			CHECK(opt_strut_K(&paper, t->axle, NULL, r, &err) == KS_OK);
+			CHECK_VEC_DIGITS(r->a.N1, t->N1, 3, 0.5);
+			CHECK_VEC_DIGITS(r->a.N3, t->N3, 3, 0.5);
+			CHECK_NEAR(r->a.K_before, t->K_before, 0.005);
+			CHECK_NEAR(r->a.K_after, t->K_after, 0.01);
+			CHECK(r->evaluations > 0 && r->starts == 73);
+			bounds_text(&r->a, b, sizeof b);
+			CHECK(!strcmp(b, t->bounds));
+			printf("     K %.4f -> %.4f (%+.3f %%) at N1 (%.3f, %.3f, %.3f) N3 (%.3f, %.3f, %.3f), %d evaluations\n",
+				r->a.K_before, r->a.K_after, r->a.gain_pct, r->a.N1[0], r->a.N1[1], r->a.N1[2],
+				r->a.N3[0], r->a.N3[1], r->a.N3[2], r->evaluations);
+		}
+		snprintf(name, sizeof name, "Table 6 / SPEC 5 %s: gain +%.2f %% (from K to 2 decimals; exact within 0.05)",
+			t->name, t->gain_pct);
+		TEST(name) {
+			const struct opt_axle *a = &best[t->axle].a;
+			double rounded = 100 * (round(a->K_after * 100) / round(a->K_before * 100) - 1);
+			CHECK_NEAR(rounded, t->gain_pct, 0.005);
+			CHECK_NEAR(a->gain_pct, t->gain_pct, 0.05);
+		}
+		snprintf(name, sizeof name, "Table 6 %s: global - 200000 random mounts in the box find no larger K", t->name);
+		TEST(name) {
+			struct opt_kfun f;
+			unsigned seed = 99 + (unsigned)i;
+			double top = 0;
+			kfun(t->axle, &f);
+			for (int k = 0; k < 200000; k++) {
+				double x[6], K;
+				box_point(&paper.box[t->axle], &seed, x);
+				K = opt_kfun_eval(&f, x, x + 3, NULL, NULL);
+				if (K > top)
+					top = K;
+			}
+			CHECK(top <= best[t->axle].a.K_after + 1e-9);
+			printf("     best random K %.4f <= %.4f\n", top, best[t->axle].a.K_after);
+		}
+		snprintf(name, sizeof name, "Table 6 %s: the optimum satisfies the bound-constrained optimality (KKT) conditions",
+			t->name);
+		TEST(name) {
+			struct opt_kfun f;
+			const struct opt_axle *a = &best[t->axle].a;
+			double g[6];
+			kfun(t->axle, &f);
+			opt_kfun_eval(&f, a->N1, a->N3, g, NULL);
+			for (int j = 0; j < 6; j++) {
+				int on = a->on_bound[j / 3][j % 3];
+				if (on == 0)
+					CHECK_NEAR(g[j], 0, 1e-6);     /* stationary inside */
+				else
+					CHECK(g[j] * on > 0);          /* pushing against the bound it sits on */
+			}
+		}
+	}
+	TEST("opt_apply: both sides take the optimum, the right mirrored (y -> -y); nothing else moves") {
+		struct vehicle v;
+		opt_apply(&paper, KS_FRONT, best[0].a.N1, best[0].a.N3, &v);
+		CHECK_VEC_DIGITS(v.corner[KS_FL].pt[1], best[0].a.N1, 3, 0);
+		CHECK_VEC_DIGITS(v.corner[KS_FL].pt[2], best[0].a.N3, 3, 0);
+		CHECK_NEAR(v.corner[KS_FR].pt[1][1], -best[0].a.N1[1], 0);
+		CHECK_NEAR(v.corner[KS_FR].pt[2][1], -best[0].a.N3[1], 0);
+		CHECK_NEAR(v.corner[KS_FR].pt[2][0], best[0].a.N3[0], 0);
+		CHECK(!memcmp(v.corner + KS_RL, paper.corner + KS_RL, 2 * sizeof v.corner[0]));
+		for (int p = 0; p < SUSP_MAXPTS; p++)
+			if (p != 1 && p != 2)
+				CHECK(!memcmp(v.corner[KS_FL].pt[p], paper.corner[KS_FL].pt[p], sizeof(vec3)));
+	}
+}
+
+static void both_optima(struct vehicle *v)
+{
+	opt_apply(&paper, KS_FRONT, best[0].a.N1, best[0].a.N3, v);
+	opt_apply(v, KS_REAR, best[1].a.N1, best[1].a.N3, v);
+}
+
+static void test_cornering(void)
+{
+	struct cornering *c = malloc(sizeof *c);
+	struct ks_err err;
+	struct vehicle v;
+	both_optima(&v);
+	TEST("SPEC 5: both optima, corner 3.0 model paper, four springs: roll 2.133 deg, pitch -0.017 deg") {
+		CHECK(corn_solve(&v, 3.0, LOAD_PAPER, c, &err) == KS_OK);
+		CHECK_NEAR(c->final.roll * DEG, 2.133, 0.0005);
+		CHECK_NEAR(c->final.pitch * DEG, -0.017, 0.0005);
+	}
+	TEST("SPEC 5: both optima, RR spring off: roll 4.363 deg, pitch -1.212 deg, CG (-18.98, -68.47, 867.60)") {
+		static const double cg[3] = { -18.98, -68.47, 867.60 };
+		v.corner[KS_RR].spring_off = 1;
+		CHECK(corn_solve(&v, 3.0, LOAD_PAPER, c, &err) == KS_OK);
+		CHECK_NEAR(c->final.roll * DEG, 4.363, 0.0005);
+		CHECK_NEAR(c->final.pitch * DEG, -1.212, 0.0005);
+		CHECK_VEC_DIGITS(c->final.cg, cg, 3, 0.005);
+	}
+	free(c);
+}
+
+static int polls_left;
+static int stop_after(void *ctx, double fraction, const char *what)
+{
+	(void)ctx;
+	(void)what;
+	CHECK(fraction >= 0 && fraction <= 1);
+	return --polls_left < 0;
+}
+
+static void test_roll(void)
+{
+	static struct opt_roll_result r;
+	struct ks_err err;
+	int use[2] = { 1, 1 };
+	TEST("objective=roll at AY 3: the min-roll mounts roll no more than the max-K ones (2.133 deg), inside the boxes") {
+		CHECK(opt_strut_roll(&paper, use, 3.0, LOAD_PAPER, NULL, &r, &err) == KS_OK);
+		CHECK_NEAR(r.before.roll * DEG, 3.053, 0.0005);
+		CHECK_NEAR(r.max_K.roll * DEG, 2.133, 0.0005);
+		CHECK_NEAR(r.max_K.pitch * DEG, -0.017, 0.0005);
+		CHECK_NEAR(r.max_K.K[0], best[0].a.K_after, 1e-9);
+		CHECK_NEAR(r.max_K.K[1], best[1].a.K_after, 1e-9);
+		CHECK(r.best.roll <= r.max_K.roll + 1e-12);
+		CHECK(r.best.roll > 0);
+		CHECK(r.evaluations > 2);
+		for (int a = 0; a < 2; a++) {
+			CHECK_NEAR(r.a[a].K_after, r.best.K[a], 1e-9);
+			for (int k = 0; k < 3; k++) {
+				CHECK(r.a[a].N1[k] >= paper.box[a].lo[0][k] && r.a[a].N1[k] <= paper.box[a].hi[0][k]);
+				CHECK(r.a[a].N3[k] >= paper.box[a].lo[1][k] && r.a[a].N3[k] <= paper.box[a].hi[1][k]);
+			}
+		}
+		printf("     roll %.4f -> max-K %.4f -> min-roll %.4f deg (pitch %.4f), K %.3f/%.3f, %d cornering solves\n",
+			r.before.roll * DEG, r.max_K.roll * DEG, r.best.roll * DEG, r.best.pitch * DEG, r.best.K[0], r.best.K[1],
+			r.evaluations);
+	}
+	TEST("objective=roll: a local minimum - moving any coordinate 1 mm inside the box raises the roll") {
+		struct cornering *c = malloc(sizeof *c);
+		struct vehicle v0, v;
+		opt_apply(&paper, KS_FRONT, r.a[0].N1, r.a[0].N3, &v0);
+		opt_apply(&v0, KS_REAR, r.a[1].N1, r.a[1].N3, &v0);
+		for (int a = 0; a < 2; a++)
+			for (int j = 0; j < 6; j++)
+				for (int sgn = -1; sgn <= 1; sgn += 2) {
+					double x[6];
+					memcpy(x, r.a[a].N1, sizeof(vec3));
+					memcpy(x + 3, r.a[a].N3, sizeof(vec3));
+					x[j] += sgn;
+					if (x[j] < paper.box[a].lo[j / 3][j % 3] || x[j] > paper.box[a].hi[j / 3][j % 3])
+						continue;
+					opt_apply(&v0, a, x, x + 3, &v);
+					CHECK(corn_solve(&v, 3.0, LOAD_PAPER, c, &err) == KS_OK);
+					CHECK(c->final.roll >= r.best.roll - 1e-9);
+				}
+		free(c);
+	}
+	TEST("objective=roll over the front mounts only leaves the rear as it is") {
+		static struct opt_roll_result f;
+		int front[2] = { 1, 0 };
+		CHECK(opt_strut_roll(&paper, front, 3.0, LOAD_PAPER, NULL, &f, &err) == KS_OK);
+		CHECK_NEAR(f.best.K[1], 21.2105, 0.0001);
+		CHECK_VEC_DIGITS(f.best.N1[1], paper.corner[KS_RL].pt[1], 3, 0);
+		CHECK(f.best.roll < f.before.roll);
+		CHECK(f.best.roll <= f.max_K.roll + 1e-12);
+	}
+	TEST("interrupted runs fail with KS_EINTR and a message (max K and min roll)") {
+		struct opt_k_result k;
+		struct opt_monitor mon = { stop_after, NULL };
+		polls_left = 3;
+		CHECK(opt_strut_K(&paper, KS_FRONT, &mon, &k, &err) == KS_EINTR);
+		CHECK(strstr(err.msg, "interrupted") != NULL);
+		polls_left = 10;
+		CHECK(opt_strut_roll(&paper, use, 3.0, LOAD_PAPER, &mon, &r, &err) == KS_EINTR);
+		CHECK(strstr(err.msg, "interrupted after") != NULL);
+	}
+}
+
+static void test_boxes(void)
+{
+	struct ks_err err;
+	TEST("boxes refused: none, NaN, min > max, N1 and N3 able to coincide - naming axle, joint and axis") {
+		struct strut_box b = paper.box[KS_FRONT];
+		CHECK(opt_box_check(&b, "front", &err) == KS_OK);
+		b.set = 0;
+		CHECK(opt_box_check(&b, "front", &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "front: the vehicle file gives no strut_box") != NULL);
+		b = paper.box[KS_REAR];
+		b.hi[1][2] = NAN;
+		CHECK(opt_box_check(&b, "rear", &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "rear: strut_box.N3: axis z: min and max must be finite") != NULL);
+		b = paper.box[KS_FRONT];
+		b.lo[0][1] = 900;
+		CHECK(opt_box_check(&b, "front", &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "front: strut_box.N1: axis y: min 900 > max 800") != NULL);
+		b = paper.box[KS_FRONT];
+		b.lo[1][2] = 300;            /* N3 z [300, 822] meets N1 z [205, 355]; x and y already meet */
+		CHECK(opt_box_check(&b, "front", &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "front: strut_box: the boxes of N1 and N3 overlap on every axis") != NULL);
+		CHECK(strstr(err.msg, "z [205, 355] and [300, 822]") != NULL);
+	}
+	TEST("opt strut on a refused box or a spring off leaves the answer unset and says why") {
+		struct vehicle v = paper;
+		struct opt_k_result k;
+		v.box[KS_REAR].set = 0;
+		CHECK(opt_strut_K(&v, KS_REAR, NULL, &k, &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "rear:") != NULL);
+		v = paper;
+		v.corner[KS_FL].spring_off = 1;
+		CHECK(opt_strut_K(&v, KS_FRONT, NULL, &k, &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "FL spring is off") != NULL);
+	}
+	TEST("a box that excludes the current mounts still works: the optimum lies in it") {
+		struct vehicle v = paper;
+		struct opt_k_result k;
+		struct opt_kfun f;
+		unsigned seed = 5;
+		double top = 0;
+		/* front N1 x in [1400, 1490] (the mount is at 1340), N3 z in [700, 822] (it is at 672) */
+		v.box[KS_FRONT].lo[0][0] = 1400;
+		v.box[KS_FRONT].lo[1][2] = 700;
+		CHECK(opt_strut_K(&v, KS_FRONT, NULL, &k, &err) == KS_OK);
+		CHECK_NEAR(k.a.K_before, 22.187, 0.0005);
+		CHECK_VEC_DIGITS(k.a.N1_before, paper.corner[KS_FL].pt[1], 3, 0);
+		for (int j = 0; j < 3; j++) {
+			CHECK(k.a.N1[j] >= v.box[0].lo[0][j] && k.a.N1[j] <= v.box[0].hi[0][j]);
+			CHECK(k.a.N3[j] >= v.box[0].lo[1][j] && k.a.N3[j] <= v.box[0].hi[1][j]);
+		}
+		kfun(KS_FRONT, &f);
+		for (int i = 0; i < 50000; i++) {
+			double x[6], K;
+			box_point(&v.box[KS_FRONT], &seed, x);
+			K = opt_kfun_eval(&f, x, x + 3, NULL, NULL);
+			top = K > top ? K : top;
+		}
+		CHECK(top <= k.a.K_after + 1e-9);
+		/* the paper's optimum lies in this smaller box too */
+		CHECK_NEAR(k.a.K_after, 29.1917, 0.0001);
+	}
+}
+
+/* ---- the command -------------------------------------------------------- */
+
+static int nprogress, progress_done;
+static double last_fraction;
+static void record_progress(struct session *s, double fraction, const char *what)
+{
+	(void)s;
+	CHECK(fraction >= last_fraction - 1e-12 || fraction == 1.0);
+	CHECK(fraction >= 0 && fraction <= 1);
+	CHECK(what && *what);
+	last_fraction = fraction;
+	nprogress++;
+	if (!strcmp(what, "done"))
+		progress_done = 1;
+}
+
+static enum ks_status run(struct session *s, const char *line, struct rec **out, struct ks_err *err)
+{
+	char *argv[16], buf[256], *p;
+	int argc = 0;
+	snprintf(buf, sizeof buf, "%s", line);
+	for (p = strtok(buf, " "); p && argc < 15; p = strtok(NULL, " "))
+		argv[argc++] = p;
+	argv[argc] = NULL;
+	*out = NULL;
+	return cmd_opt(s, argc, argv, out, err);
+}
+
+static void test_command(void)
+{
+	static struct session s;
+	volatile sig_atomic_t stop = 0;
+	struct ks_err err;
+	struct rec *r;
+	struct vehicle orig;
+
+	memset(&s, 0, sizeof s);
+	model_init(&s.model);
+	CHECK(model_commit(&s.model, &paper, "load", &err) == KS_OK);
+	s.interrupted = &stop;
+	orig = s.model.veh;
+
+	TEST("opt strut front proposes: the record's keys and figures, the model left alone") {
+		CHECK(run(&s, "opt strut front", &r, &err) == KS_OK);
+		CHECK(!strcmp(rec_get(r, "axle")->str, "front"));
+		CHECK_NEAR(rec_get_num(r, "K_before", 0), 22.187, 0.0005);
+		CHECK_NEAR(rec_get_num(r, "K_after", 0), 29.19, 0.01);
+		CHECK_NEAR(rec_get_num(r, "gain_pct", 0), 31.55, 0.05);
+		CHECK_NEAR(rec_get_num(r, "N1.1", 0), 625.37, 0.5);
+		CHECK_NEAR(rec_get_num(r, "N3.0", 0), 1509.42, 0.5);
+		CHECK_NEAR(rec_get_num(r, "N1_before.0", 0), 1340, 0);
+		CHECK_NEAR(rec_get_num(r, "N3_before.2", 0), 672, 0);
+		CHECK(rec_get(r, "evaluations") && rec_get(r, "evaluations")->ival > 0);
+		CHECK(rec_get(r, "applied") && rec_get(r, "applied")->ival == 0);
+		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		CHECK(s.model.nundo == 0);
+		rec_free(r);
+	}
+	TEST("opt strut both apply writes both optima (one undo step); undo restores the original mounts exactly") {
+		CHECK(run(&s, "opt strut both apply", &r, &err) == KS_OK);
+		CHECK(rec_get(r, "applied")->ival == 1);
+		CHECK_NEAR(rec_get_num(r, "rear.K_after", 0), 32.87, 0.01);
+		CHECK_NEAR(rec_get_num(r, "rear.gain_pct", 0), 54.97, 0.05);
+		CHECK_NEAR(s.model.veh.corner[KS_FR].pt[1][1], -rec_get_num(r, "front.N1.1", 0), 0);
+		CHECK_NEAR(s.model.veh.corner[KS_RL].pt[2][0], rec_get_num(r, "rear.N3.0", 0), 0);
+		CHECK(s.model.nundo == 1);
+		rec_free(r);
+		CHECK(model_undo(&s.model, NULL, 0) == 0);
+		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+	}
+	TEST("bad words get a usage message naming the accepted values; the model is unchanged") {
+		static const char *const bad[][2] = {
+			{ "opt strut middle", "unknown axle 'middle' (accepted: front, rear, both)" },
+			{ "opt strut front objective=comfort", "unknown objective 'comfort' (accepted: K, roll)" },
+			{ "opt spring front", "usage: opt strut front|rear|both" },
+			{ "opt strut", "usage: opt strut front|rear|both" },
+			{ "opt strut front 3 apply", "AY and model= go with objective=roll" },
+			{ "opt strut both objective=roll 0 apply", "AY must not be 0" },
+			{ "opt strut both objective=roll model=bogus apply", "unknown model 'bogus' (accepted: paper, linkage)" },
+			{ "opt strut front wobble", "unknown option 'wobble'" },
+		};
+		for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+			CHECK(run(&s, bad[i][0], &r, &err) == KS_EINPUT);
+			CHECK(r == NULL);
+			if (!strstr(err.msg, bad[i][1]))
+				printf("     %s -> %s\n", bad[i][0], err.msg);
+			CHECK(strstr(err.msg, bad[i][1]) != NULL);
+		}
+		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+	}
+	TEST("an axle without a strut_box: a clear message, the model unchanged") {
+		s.model.veh.box[KS_REAR].set = 0;
+		orig = s.model.veh;
+		CHECK(run(&s, "opt strut both apply", &r, &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "rear: the vehicle file gives no strut_box") != NULL);
+		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		s.model.veh.box[KS_REAR] = paper.box[KS_REAR];
+		orig = s.model.veh;
+	}
+	TEST("objective=roll apply: record beside the max-K optimum, progress shown, undo restores") {
+		s.progress = record_progress;
+		nprogress = 0;
+		last_fraction = 0;
+		CHECK(run(&s, "opt strut both objective=roll 3 apply", &r, &err) == KS_OK);
+		CHECK(nprogress > 10 && progress_done);
+		CHECK_NEAR(rec_get_num(r, "max_K.roll_deg", 0), 2.133, 0.0005);
+		CHECK_NEAR(rec_get_num(r, "max_K.K_front", 0), 29.19, 0.01);
+		CHECK_NEAR(rec_get_num(r, "max_K.K_rear", 0), 32.87, 0.01);
+		CHECK(rec_get_num(r, "roll_deg", 9) <= rec_get_num(r, "max_K.roll_deg", 0) + 1e-9);
+		CHECK_NEAR(rec_get_num(r, "roll_before_deg", 0), 3.053, 0.0005);
+		CHECK(rec_get(r, "pitch_deg") && rec_get(r, "front.K_after") && rec_get(r, "rear.N3"));
+		CHECK(rec_get(r, "applied")->ival == 1);
+		CHECK_NEAR(s.model.veh.corner[KS_FL].pt[1][1], rec_get_num(r, "front.N1.1", 0), 0);
+		rec_free(r);
+		CHECK(model_undo(&s.model, NULL, 0) == 0);
+		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		s.progress = NULL;
+	}
+	TEST("Ctrl-C during opt strut ... apply: KS_EINTR, a message, the model unchanged") {
+		stop = 1;
+		CHECK(run(&s, "opt strut both objective=roll 3 apply", &r, &err) == KS_EINTR);
+		CHECK(strstr(err.msg, "interrupted") && strstr(err.msg, "the model is unchanged"));
+		CHECK(run(&s, "opt strut front apply", &r, &err) == KS_EINTR);
+		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		CHECK(s.model.nundo == 0);
+		stop = 0;
+	}
+	free(s.corner);
+	model_free(&s.model);
+}
+
+int main(void)
+{
+	load_paper();
+	test_gradient();
+	test_table6();
+	test_cornering();
+	test_roll();
+	test_boxes();
+	test_command();
+	return check_report();
+}
