@@ -8,22 +8,17 @@ T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 # variant NAME SED-EXPRESSION: the paper's vehicle with one edit
 variant() { sed -e "$2" "$V" > "$T/$1.lua"; cmp -s "$V" "$T/$1.lua" && fail "variant $1: the edit did not apply"; }
 
-variant minmax 's/N1 = {{1190, 1490}/N1 = {{1590, 1490}/'
-expect_exit 1 $KS -v "$T/minmax.lua" -e 'opt strut front'
-expect_err_match 'minmax\.lua:11: .*strut_box\.N1: axis x: min 1590 > max 1490'
-
-variant nan 's/N3 = {{-1642, -1342}, {315, 615}/N3 = {{-1642, -1342}, {315, 0\/0}/'
-expect_exit 1 $KS -v "$T/nan.lua" -e 'opt strut rear'
-expect_err_match 'nan\.lua:28: .*strut_box\.N3: axis y: min and max must be finite numbers'
-
-variant noaxis 's/N3 = {{1251.5, 1551.5}, {270, 570}, {522, 822}}/N3 = {{1251.5, 1551.5}, {270, 570}}/'
-expect_exit 1 $KS -v "$T/noaxis.lua" -e 'opt strut front'
-expect_err_match 'noaxis\.lua:11: .*strut_box\.N3: axis z is missing'
-
+# refused NAME SED-EXPRESSION AXLE REGEX: the variant's load fails with REGEX
+refused() { variant "$1" "$2"; expect_exit 1 $KS -v "$T/$1.lua" -e "opt strut $3"; expect_err_match "$4"; }
+refused minmax 's/N1 = {{1190, 1490}/N1 = {{1590, 1490}/' front \
+  'minmax\.lua:11: .*strut_box\.N1: axis x: min 1590 > max 1490'
+refused nan 's/N3 = {{-1642, -1342}, {315, 615}/N3 = {{-1642, -1342}, {315, 0\/0}/' rear \
+  'nan\.lua:28: .*strut_box\.N3: axis y: min and max must be finite numbers'
+refused noaxis 's/N3 = {{1251.5, 1551.5}, {270, 570}, {522, 822}}/N3 = {{1251.5, 1551.5}, {270, 570}}/' front \
+  'noaxis\.lua:11: .*strut_box\.N3: axis z is missing'
 # N1 z [205, 355] and N3 z [300, 822] meet, and x and y meet already: N1 = N3 is possible
-variant coincide 's/N3 = {{1251.5, 1551.5}, {270, 570}, {522, 822}}/N3 = {{1251.5, 1551.5}, {270, 570}, {300, 822}}/'
-expect_exit 1 $KS -v "$T/coincide.lua" -e 'opt strut front'
-expect_err_match 'coincide\.lua:11: front: strut_box: the boxes of N1 and N3 overlap on every axis \(x \[1190, 1490\] and \[1251\.5, 1551\.5\], y \[500, 800\] and \[270, 570\], z \[205, 355\] and \[300, 822\]\): N1 and N3 could coincide'
+refused coincide 's/N3 = {{1251.5, 1551.5}, {270, 570}, {522, 822}}/N3 = {{1251.5, 1551.5}, {270, 570}, {300, 822}}/' front \
+  'coincide\.lua:11: front: strut_box: the boxes of N1 and N3 overlap on every axis \(x \[1190, 1490\] and \[1251\.5, 1551\.5\], y \[500, 800\] and \[270, 570\], z \[205, 355\] and \[300, 822\]\): N1 and N3 could coincide'
 
 # a refused file leaves the live model as it was
 expect_exit 1 $KS -v $V -e "load $T/coincide.lua"
