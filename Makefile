@@ -120,3 +120,18 @@ uninstall:
 clean:
 	rm -f kinestat src/*.o $(LIB) src/vocab_lua.c man/kinestat.1 $(TEST_BIN)
 	rm -rf tests/out
+
+# ---- charts (issue 6) ------------------------------------------------------
+src/plot.o: src/plot.h src/record.h src/status.h src/sbuf.h
+src/cmd_plot.o: $(COMMANDS_H) src/plot.h
+# the README's charts, drawn from the live computation by gnuplot
+.PHONY: charts
+charts: kinestat
+	@mkdir -p man/figures
+	./kinestat -v vehicles/zhou2020.lua \
+	  -e 'plot gradient 0 7 to man/figures/gradient.png size 800x500' \
+	  -e 'plot geometry to man/figures/geometry.png size 1000x750' > /dev/null
+# the plot benchmark drives the commands, so it links the command layer too
+PLOT_BENCH_OBJ = $(filter-out src/main.o src/repl.o src/tui.o src/lua_api.o,$(FRONT_OBJ))
+tests/bench_plot: tests/bench_plot.c tests/bench.h $(PLOT_BENCH_OBJ) $(LIB)
+	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(PLOT_BENCH_OBJ) $(LIB) $(LIBS)

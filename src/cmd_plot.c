@@ -1,17 +1,899 @@
-/* cmd_plot.c - placeholder until the feature lands. */
+/* cmd_plot.c - `sweep`, `plot` and `export`.
+ *
+ * Every chart is first a chart record: its title, the row key of the
+ * abscissa, a few figures (the roll gradient, the roll axis) and `rows`,
+ * an array of objects of scalars.  `plot` hands those rows to gnuplot
+ * (plot.c) and returns the record with where the chart went; `export`
+ * writes the very same rows as CSV; a sweep's record is itself a chart
+ * record, kept in the session for `plot sweep` and `export sweep`.
+ *
+ * The AY of a point sweep (the "current AY"): ay=A if given, else the AY of
+ * the last `corner`, else 3 m/s^2. */
 #include "commands.h"
-enum ks_status cmd_sweep(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+#include "plot.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG (180.0 / M_PI)
+#define G_STD 9.80665     /* m/s^2 per g */
+#define MAXSTEPS 10001
+#define DEFAULT_AY 3.0
+#define GRADIENT_STEP 0.5 /* m/s^2, plot gradient without STEP */
+
+static const char *const force_key[KS_NCORNERS] = { "force_FL_N", "force_FR_N", "force_RL_N", "force_RR_N" };
+static const char *const force_label[KS_NCORNERS] = { "strut force FL", "strut force FR",
+	"strut force RL", "strut force RR" };
+static const char *const dl_key[KS_NCORNERS] = { "dl_FL_mm", "dl_FR_mm", "dl_RL_mm", "dl_RR_mm" };
+static const char *const k_key[KS_NCORNERS] = { "K_FL_N_per_mm", "K_FR_N_per_mm", "K_RL_N_per_mm", "K_RR_N_per_mm" };
+static const char *const k_label[KS_NCORNERS] = { "K FL", "K FR", "K RL", "K RR" };
+static const char *const ratio_key[KS_NCORNERS] = { "ratio_FL", "ratio_FR", "ratio_RL", "ratio_RR" };
+static const char *const ratio_label[KS_NCORNERS] = { "motion ratio FL", "motion ratio FR",
+	"motion ratio RL", "motion ratio RR" };
+static const char *const axis_key[3] = { "x_mm", "y_mm", "z_mm" };
+
+/* ---- records -------------------------------------------------------------- */
+
+static struct rec *rec_clone(const struct rec *r, struct rec *parent)
 {
-	(void)s; (void)argc; (void)argv; (void)out;
-	return ks_fail(err, KS_EINPUT, "sweep: not available yet");
+	struct rec *c;
+	switch (r->type) {
+	case REC_OBJ: c = rec_obj(parent, r->key); break;
+	case REC_ARR: c = rec_arr(parent, r->key); break;
+	case REC_NUM: c = rec_num(parent, r->key, r->num, r->unit); break;
+	case REC_INT: c = rec_int(parent, r->key, r->ival); break;
+	case REC_BOOL: c = rec_bool(parent, r->key, (int)r->ival); break;
+	case REC_STR: c = rec_str(parent, r->key, r->str); break;
+	default: c = rec_null(parent, r->key); break;
+	}
+	c->label = r->label;
+	c->unit = r->unit;
+	for (const struct rec *k = r->first; k; k = k->next)
+		rec_clone(k, c);
+	return c;
 }
+
+/* move every member of src to the end of dst and free src */
+static void rec_move_members(struct rec *dst, struct rec *src)
+{
+	if (src->first) {
+		if (dst->last)
+			dst->last->next = src->first;
+		else
+			dst->first = src->first;
+		dst->last = src->last;
+		dst->n += src->n;
+	}
+	src->first = src->last = NULL;
+	rec_free(src);
+}
+
+static const char *rec_get_str(const struct rec *r, const char *key, const char *dflt)
+{
+	const struct rec *s = rec_get(r, key);
+	return s && s->type == REC_STR ? s->str : dflt;
+}
+
+static struct rec *chart_new(const char *name, const char *title, const char *x, const char *xlabel)
+{
+	struct rec *r = rec_obj(NULL, NULL);
+	rec_label(rec_str(r, "chart", name), "chart");
+	rec_label(rec_str(r, "title", title), "title");
+	rec_label(rec_str(r, "x", x), "abscissa (row key)");
+	rec_label(rec_str(r, "xlabel", xlabel), "abscissa");
+	return r;
+}
+
+static struct rec *num(struct rec *row, const char *key, double v, const char *unit, const char *label)
+{
+	return rec_label(rec_num(row, key, v, unit), label);
+}
+
+/* ---- arguments -------------------------------------------------------------- */
+
+/* The values FROM, FROM + STEP, ... up to TO (included when it is hit). */
+static enum ks_status steps(const char *cmd, double from, double to, double step, int *n, struct ks_err *err)
+{
+	double span = (to - from) / step;
+	if (step == 0 || !isfinite(span))
+		return ks_fail(err, KS_EINPUT, "%s: STEP must not be zero", cmd);
+	if (span < -1e-9)
+		return ks_fail(err, KS_EINPUT, "%s: STEP %g goes away from %g to %g (give it the sign of TO - FROM)",
+			cmd, step, from, to);
+	if (span + 1 > MAXSTEPS)
+		return ks_fail(err, KS_EINPUT, "%s: %.0f steps from %g to %g by %g; at most %d", cmd,
+			floor(span + 1e-9) + 1, from, to, step, MAXSTEPS);
+	*n = (int)floor(span + 1e-9) + 1;
+	return KS_OK;
+}
+
+/* FROM + i STEP, rid of the last bits of rounding (0.1 * 3 = 0.3) */
+static double step_value(double from, double step, int i)
+{
+	char buf[40];
+	snprintf(buf, sizeof buf, "%.12g", from + step * i);
+	return strtod(buf, NULL);
+}
+
+static int parse_model(const char *word, enum load_model *m)
+{
+	for (int k = 0; k < LOAD_NMODELS; k++)
+		if (!strcmp(word, corn_model_names[k])) {
+			*m = (enum load_model)k;
+			return 0;
+		}
+	return -1;
+}
+
+/* options of a sweep: ay=A model=M corner; the rest are positional words */
+struct sweep_opts {
+	double ay;
+	int have_ay;
+	enum load_model model;
+	int equilibrium;
+	int npos;
+	char *pos[8];
+};
+
+static enum ks_status sweep_options(const char *cmd, const char *usage, int argc, char **argv,
+		struct sweep_opts *o, struct ks_err *err)
+{
+	enum ks_status st;
+	memset(o, 0, sizeof *o);
+	o->model = LOAD_PAPER;
+	for (int i = 0; i < argc; i++) {
+		if (!strncmp(argv[i], "ay=", 3)) {
+			if ((st = arg_number(cmd, "ay= (m/s^2)", argv[i] + 3, &o->ay, err)))
+				return st;
+			o->have_ay = 1;
+		} else if (!strncmp(argv[i], "model=", 6)) {
+			if (parse_model(argv[i] + 6, &o->model))
+				return ks_fail(err, KS_EINPUT, "%s: unknown model '%s' (accepted: paper, linkage)",
+					cmd, argv[i] + 6);
+		} else if (!strcmp(argv[i], "corner")) {
+			o->equilibrium = 1;
+		} else if (o->npos < 8) {
+			o->pos[o->npos++] = argv[i];
+		} else {
+			return ks_fail(err, KS_EINPUT, "%s", usage);
+		}
+	}
+	return KS_OK;
+}
+
+/* ---- computations ----------------------------------------------------------- */
+
+static void progress(struct session *s, double f, const char *fmt, double x)
+{
+	char what[96];
+	if (!s->progress)
+		return;
+	snprintf(what, sizeof what, fmt, x);
+	s->progress(s, f, what);
+}
+
+/* Cornering equilibrium at AY0, AY0 + STEP, ... AY1: one row each with the
+ * roll and pitch, and with full the heave and the strut forces. */
+static enum ks_status ay_rows(struct session *s, const char *cmd, double a0, double a1, double step,
+		enum load_model model, int full, struct rec *rows, struct ks_err *err)
+{
+	const struct vehicle *v = &s->model.veh;
+	struct cornering *c;
+	enum ks_status st = KS_OK;
+	int n;
+	if ((st = steps(cmd, a0, a1, step, &n, err)))
+		return st;
+	if (!(c = malloc(sizeof *c)))
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	for (int i = 0; i < n; i++) {
+		double ay = step_value(a0, step, i);
+		struct rec *row;
+		if (session_interrupted(s)) {
+			st = ks_fail(err, KS_EINTR, "%s: interrupted at AY = %g m/s^2 (%d of %d steps done); "
+				"the model is unchanged", cmd, ay, i, n);
+			break;
+		}
+		progress(s, (double)i / n, "cornering at AY = %g m/s^2", ay);
+		if ((st = corn_solve(v, ay, model, c, err))) {
+			ks_err_prefix(err, "%s: at AY = %g m/s^2", cmd, ay);
+			break;
+		}
+		if (!c->converged) {
+			st = ks_fail(err, KS_ENOCONV, "%s: at AY = %g m/s^2 the cornering did not converge", cmd, ay);
+			break;
+		}
+		row = rec_obj(rows, NULL);
+		num(row, "ay", ay, "m/s^2", "lateral acceleration AY");
+		num(row, "roll_deg", c->final.roll * DEG, "deg", "roll");
+		num(row, "pitch_deg", c->final.pitch * DEG, "deg", "pitch");
+		if (full) {
+			num(row, "heave_mm", c->final.heave, "mm", "heave");
+			for (int k = 0; k < KS_NCORNERS; k++)
+				num(row, force_key[k], c->final.force[k], "N", force_label[k]);
+		}
+	}
+	progress(s, 1, "done", 0);
+	free(c);
+	return st;
+}
+
+/* least-squares slope of y against x */
+static double slope(const struct rec *rows, const char *xk, const char *yk, double xscale)
+{
+	double sx = 0, sy = 0, sxx = 0, sxy = 0;
+	int n = 0;
+	for (const struct rec *r = rows->first; r; r = r->next) {
+		double x = rec_get_num(r, xk, NAN) / xscale, y = rec_get_num(r, yk, NAN);
+		sx += x;
+		sy += y;
+		sxx += x * x;
+		sxy += x * y;
+		n++;
+	}
+	if (n < 2 || n * sxx - sx * sx == 0)
+		return n == 1 && sx != 0 ? sy / sx : NAN;
+	return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+/* ---- chart records and their specs ------------------------------------------- */
+
+static const char *unit_axis(const char *unit)
+{
+	static const struct { const char *unit, *axis; } names[] = {
+		{ "deg", "angle (deg)" }, { "mm", "length (mm)" }, { "N", "force (N)" },
+		{ "N/mm", "stiffness (N/mm)" }, { "m/s^2", "acceleration (m/s^2)" },
+	};
+	for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+		if (unit && !strcmp(unit, names[i].unit))
+			return names[i].axis;
+	return unit ? unit : "ratio (-)";
+}
+
+/* The 2-D spec of a chart record: every numeric member of the rows but the
+ * abscissa is a series; series of one unit share a panel. */
+static void spec_2d(const struct rec *chart, struct plot_spec *sp)
+{
+	const struct rec *rows = rec_get(chart, "rows");
+	const char *units[PLOT_MAXPANELS];
+	int count[PLOT_MAXPANELS] = { 0 };
+	memset(sp, 0, sizeof *sp);
+	snprintf(sp->name, sizeof sp->name, "%s", rec_get_str(chart, "chart", "chart"));
+	snprintf(sp->title, sizeof sp->title, "%s", rec_get_str(chart, "title", ""));
+	snprintf(sp->xlabel, sizeof sp->xlabel, "%s", rec_get_str(chart, "xlabel", ""));
+	sp->x = rec_get_str(chart, "x", "");
+	if (!rows || !rows->first)
+		return;
+	for (const struct rec *c = rows->first->first; c && sp->nseries < PLOT_MAXSERIES; c = c->next) {
+		struct plot_series *s;
+		int p;
+		if (!strcmp(c->key, sp->x) || (c->type != REC_NUM && c->type != REC_INT))
+			continue;
+		for (p = 0; p < sp->npanels; p++)
+			if ((!units[p] && !c->unit) || (units[p] && c->unit && !strcmp(units[p], c->unit)))
+				break;
+		if (p == sp->npanels) {
+			if (sp->npanels < PLOT_MAXPANELS)
+				units[sp->npanels++] = c->unit;
+			else
+				p = PLOT_MAXPANELS - 1;
+		}
+		s = &sp->series[sp->nseries++];
+		s->column = c->key;
+		s->title = c->label ? c->label : c->key;
+		s->panel = p;
+		count[p]++;
+	}
+	for (int p = 0; p < sp->npanels; p++) {
+		const struct plot_series *only = NULL;
+		for (int i = 0; i < sp->nseries; i++)
+			if (sp->series[i].panel == p)
+				only = &sp->series[i];
+		if (count[p] == 1 && units[p])
+			snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s (%s)", only->title, units[p]);
+		else
+			snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s", unit_axis(units[p]));
+	}
+}
+
+struct chart {
+	struct rec *rec;        /* the chart record */
+	struct plot_spec spec;
+};
+
+static enum ks_status need_corner(struct session *s, const char *cmd, const char *what, struct ks_err *err)
+{
+	if (!s->corner)
+		return ks_fail(err, KS_EINPUT, "%s %s: no cornering result yet (run corner AY first)", cmd, what);
+	return KS_OK;
+}
+
+static void corner_title(const struct session *s, char *buf, size_t n, const char *what, const char *fig)
+{
+	snprintf(buf, n, "%s during steady-state cornering, AY = %g m/s^2, model %s (cf. paper %s)", what,
+		s->corner->ay, corn_model_names[s->corner->model], fig);
+}
+
+enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_NKINDS };
+static const char *const chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep" };
+
+static enum ks_status chart_history(struct session *s, const char *cmd, enum chart_kind kind, int argc,
+		struct chart *ch, struct ks_err *err)
+{
+	static const char *const fig[] = { "Fig. 17", "Fig. 13", "Figs. 14-15" };
+	static const char *const what[] = { "Roll and pitch", "Virtual-spring length changes",
+		"Position of the mass centre" };
+	char title[200];
+	struct rec *rows;
+	enum ks_status st;
+	if (argc > 1)
+		return ks_fail(err, KS_EINPUT, "%s %s takes no arguments (usage: %s %s [to FILE.png|svg|pdf] "
+			"[size WxH])", cmd, chart_names[kind], cmd, chart_names[kind]);
+	if ((st = need_corner(s, cmd, chart_names[kind], err)))
+		return st;
+	corner_title(s, title, sizeof title, what[kind], fig[kind]);
+	ch->rec = chart_new(chart_names[kind], title, "iteration", "iteration");
+	rec_label(rec_num(ch->rec, "ay", s->corner->ay, "m/s^2"), "lateral acceleration AY");
+	rec_label(rec_str(ch->rec, "model", corn_model_names[s->corner->model]), "load model");
+	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
+	for (int i = 0; i < s->corner->nhist; i++) {
+		const struct corn_state *h = &s->corner->hist[i];
+		struct rec *row = rec_obj(rows, NULL);
+		rec_label(rec_int(row, "iteration", i), "iteration");
+		if (kind == CH_ROLL) {
+			num(row, "roll_deg", h->roll * DEG, "deg", "roll");
+			num(row, "pitch_deg", h->pitch * DEG, "deg", "pitch");
+		} else if (kind == CH_SPRINGS) {
+			for (int k = 0; k < KS_NCORNERS; k++)
+				num(row, dl_key[k], h->dl[k], "mm", ks_corner_names[k]);
+		} else {
+			num(row, "cg_x_mm", h->cg[0], "mm", "CG x");
+			num(row, "cg_y_mm", h->cg[1], "mm", "CG y");
+			num(row, "cg_z_mm", h->cg[2], "mm", "CG height z");
+		}
+	}
+	spec_2d(ch->rec, &ch->spec);
+	if (kind == CH_SPRINGS)
+		snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "virtual-spring length change (mm)");
+	if (kind == CH_CG) { /* the height apart: 900 mm would flatten x and y */
+		ch->spec.npanels = 2;
+		ch->spec.series[2].panel = 1;
+		snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "CG x, y (mm)");
+		snprintf(ch->spec.ylabel[1], sizeof ch->spec.ylabel[1], "CG height z (mm)");
+	}
+	return KS_OK;
+}
+
+static enum ks_status chart_gradient(struct session *s, const char *cmd, int argc, char **argv,
+		struct chart *ch, struct ks_err *err)
+{
+	char usage[160], title[200];
+	struct sweep_opts o;
+	double a0, a1, step = GRADIENT_STEP, rg, pg;
+	struct rec *rows;
+	enum ks_status st;
+	snprintf(usage, sizeof usage, "usage: %s gradient AY0 AY1 [STEP] [model=paper|linkage] (m/s^2; STEP "
+		"default %g)", cmd, GRADIENT_STEP);
+	if ((st = sweep_options(cmd, usage, argc - 1, argv + 1, &o, err)))
+		return st;
+	if (o.npos < 2 || o.npos > 3 || o.have_ay || o.equilibrium)
+		return ks_fail(err, KS_EINPUT, "%s", usage);
+	if ((st = arg_number(cmd, "AY0 (m/s^2)", o.pos[0], &a0, err)) ||
+	    (st = arg_number(cmd, "AY1 (m/s^2)", o.pos[1], &a1, err)) ||
+	    (o.npos == 3 && (st = arg_number(cmd, "STEP (m/s^2)", o.pos[2], &step, err))))
+		return st;
+	if (a1 < a0 && step > 0)
+		step = -step;
+	snprintf(title, sizeof title, "Roll and pitch against lateral acceleration, model %s",
+		corn_model_names[o.model]);
+	ch->rec = chart_new("gradient", title, "ay", "lateral acceleration AY (m/s^2)");
+	rec_label(rec_str(ch->rec, "model", corn_model_names[o.model]), "load model");
+	rows = rec_arr(NULL, "rows");
+	if ((st = ay_rows(s, cmd, a0, a1, step, o.model, 0, rows, err))) {
+		rec_free(rows);
+		rec_free(ch->rec);
+		ch->rec = NULL;
+		return st;
+	}
+	rg = slope(rows, "ay", "roll_deg", G_STD);
+	pg = slope(rows, "ay", "pitch_deg", G_STD);
+	rec_label(rec_num(ch->rec, "roll_gradient", rg, "deg/g"), "roll gradient (least squares, g = 9.80665)");
+	rec_label(rec_num(ch->rec, "pitch_gradient", pg, "deg/g"), "pitch gradient (least squares)");
+	rec_move_members(rec_label(rec_arr(ch->rec, "rows"), "data"), rows);
+	spec_2d(ch->rec, &ch->spec);
+	snprintf(ch->spec.note, sizeof ch->spec.note, "roll gradient %.3f °/g", rg);
+	return KS_OK;
+}
+
+/* ---- geometry ------------------------------------------------------------- */
+
+static int seg_id;
+
+static void geo_row(struct rec *rows, const char *element, int corner, const char *point, int seg, const vec3 p)
+{
+	struct rec *r = rec_obj(rows, NULL);
+	rec_str(r, "element", element);
+	rec_str(r, "corner", corner >= 0 ? ks_corner_names[corner] : "");
+	rec_str(r, "point", point ? point : "");
+	rec_int(r, "segment", seg);
+	num(r, "x_mm", p[0], "mm", "x");
+	num(r, "y_mm", p[1], "mm", "y");
+	num(r, "z_mm", p[2], "mm", "z");
+}
+
+static void geo_segment(struct rec *rows, const char *element, int corner, const char *pa, const vec3 a,
+		const char *pb, const vec3 b)
+{
+	seg_id++;
+	geo_row(rows, element, corner, pa, seg_id, a);
+	geo_row(rows, element, corner, pb, seg_id, b);
+}
+
+/* the part of a line through p along unit d that lies at lo <= x <= hi, or
+ * half a length each side of the foot nearest near */
+static void line_part(const vec3 p, const vec3 d, const vec3 near, double lo, double hi, double half,
+		vec3 a, vec3 b)
+{
+	if (fabs(d[0]) > 0.3 && hi > lo) {
+		double ta = (lo - p[0]) / d[0], tb = (hi - p[0]) / d[0];
+		for (int j = 0; j < 3; j++) {
+			a[j] = p[j] + ta * d[j];
+			b[j] = p[j] + tb * d[j];
+		}
+	} else {
+		vec3 q;
+		double t;
+		v3_sub(near, p, q);
+		t = v3_dot(q, d);
+		for (int j = 0; j < 3; j++) {
+			a[j] = p[j] + (t - half) * d[j];
+			b[j] = p[j] + (t + half) * d[j];
+		}
+	}
+}
+
+static enum ks_status chart_geometry(struct session *s, const char *cmd, int argc, char **argv,
+		struct chart *ch, struct ks_err *err)
+{
+	static const struct { const char *element, *with; } styles[] = {
+		{ "links", "lines lw 2 lc rgb '#1f77b4'" },
+		{ "struts", "lines lw 5 lc rgb '#d62728'" },
+		{ "hardpoints", "points pt 7 ps 0.8 lc rgb '#333333'" },
+		{ "contact points", "points pt 5 ps 1.5 lc rgb '#2ca02c'" },
+		{ "S_H axes", "lines lw 2.5 lc rgb '#9467bd'" },
+		{ "P to S_H", "lines lw 1 dt 3 lc rgb '#999999'" },
+		{ "roll axis S_r", "lines lw 2.5 lc rgb '#ff7f0e'" },
+		{ "CG", "points pt 9 ps 2.5 lc rgb '#000000'" },
+	};
+	const struct vehicle *v = &s->model.veh;
+	const char *sel = argc > 1 ? argv[1] : "all";
+	int cs[KS_NCORNERS], n = KS_NCORNERS, with_axis, labels;
+	double xlo = INFINITY, xhi = -INFINITY;
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	struct kinestatic kst;
+	screw6 w;
+	struct rec *rows;
+	char title[200];
+	enum ks_status st;
+
+	if (argc > 2)
+		return ks_fail(err, KS_EINPUT, "usage: %s geometry [front|rear|FL|FR|RL|RR]", cmd);
+	if (argc > 1 && !(n = model_target(argv[1], cs)))
+		return ks_fail(err, KS_EINPUT, "%s geometry: unknown axle or corner '%s' (accepted: front, rear, "
+			"FL, FR, RL, RR)", cmd, argv[1]);
+	if (argc == 1)
+		for (int i = 0; i < KS_NCORNERS; i++)
+			cs[i] = i;
+	with_axis = n > 1;
+	labels = n == 1;
+	veh_config_design(&cfg);
+	if ((st = veh_kinematics(v, &cfg, &k, err)))
+		return st;
+	snprintf(title, sizeof title, "%s: %s linkage in the design position, S_H of each corner%s", v->name,
+		n == 4 ? "the" : sel, with_axis ? " and the roll axis S_r" : "");
+	ch->rec = chart_new("geometry", title, "", "X (mm)");
+	rec_label(rec_str(ch->rec, "selection", sel), "axle or corner");
+	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
+	seg_id = 0;
+	for (int i = 0; i < n; i++) {
+		const struct corner *c = &v->corner[cs[i]];
+		const struct susp_layout *L = susp_layout(c->kind);
+		const struct corner_kin *ck = &k.c[cs[i]];
+		vec3 dir, pt, a, b;
+		double pitch;
+		int kind;
+		for (int j = 0; j < L->npts; j++) {
+			xlo = fmin(xlo, c->pt[j][0]);
+			xhi = fmax(xhi, c->pt[j][0]);
+		}
+		for (int l = 0; l < 5; l++)
+			geo_segment(rows, "links", cs[i], L->pt[L->link[l][0]], c->pt[L->link[l][0]],
+				L->pt[L->link[l][1]], c->pt[L->link[l][1]]);
+		geo_segment(rows, "struts", cs[i], L->pt[L->strut[0]], c->pt[L->strut[0]],
+			L->pt[L->strut[1]], c->pt[L->strut[1]]);
+		for (int j = 0; j < L->npts; j++)
+			if (j != SUSP_CONTACT)
+				geo_row(rows, "hardpoints", cs[i], L->pt[j], ++seg_id, c->pt[j]);
+		geo_row(rows, "contact points", cs[i], L->pt[SUSP_CONTACT], ++seg_id, c->pt[SUSP_CONTACT]);
+		kind = scr_twist_axis(ck->S_H, dir, pt, &pitch);
+		if (kind == 1)
+			v3_copy(c->pt[SUSP_CONTACT], pt);
+		if (kind >= 0) { /* S_H near the contact point, and the shortest way to it */
+			vec3 foot;
+			line_part(pt, dir, c->pt[SUSP_CONTACT], 0, 0, 450, a, b);
+			geo_segment(rows, "S_H axes", cs[i], ks_corner_names[cs[i]], a, "", b);
+			for (int j = 0; j < 3; j++)
+				foot[j] = 0.5 * (a[j] + b[j]);
+			geo_segment(rows, "P to S_H", cs[i], "", c->pt[SUSP_CONTACT], "", foot);
+		}
+	}
+	veh_cornering_wrench(v, 1.0, w);
+	if (with_axis && !veh_kinestatic(&k, w, &kst, err) && kst.axis_kind == 0) {
+		vec3 a, b, cg;
+		struct rec *ax = rec_label(rec_obj(ch->rec, "roll_axis"), "roll axis S_r");
+		v3_copy(v->cg, cg);
+		rec_label(rec_vec(ax, "direction", kst.axis_dir, 3, NULL), "direction");
+		rec_label(rec_vec(ax, "point", kst.axis_point, 3, "mm"), "point nearest O");
+		line_part(kst.axis_point, kst.axis_dir, cg, xlo - 300, xhi + 300, 1500, a, b);
+		geo_segment(rows, "roll axis S_r", -1, "", a, "", b);
+		if (n == KS_NCORNERS)
+			geo_row(rows, "CG", -1, "CG", ++seg_id, cg);
+	}
+	memset(&ch->spec, 0, sizeof ch->spec);
+	snprintf(ch->spec.name, sizeof ch->spec.name, "geometry");
+	snprintf(ch->spec.title, sizeof ch->spec.title, "%s", title);
+	ch->spec.three_d = 1;
+	for (size_t i = 0; i < sizeof styles / sizeof styles[0]; i++) {
+		int used = 0;
+		for (const struct rec *r = rows->first; r && !used; r = r->next)
+			used = !strcmp(rec_get_str(r, "element", ""), styles[i].element);
+		if (!used)
+			continue;
+		ch->spec.series[ch->spec.nseries].column = styles[i].element;
+		ch->spec.series[ch->spec.nseries].title = styles[i].element;
+		ch->spec.series[ch->spec.nseries++].with = styles[i].with;
+		if ((labels && !strcmp(styles[i].element, "hardpoints")) || !strcmp(styles[i].element, "S_H axes")) {
+			ch->spec.series[ch->spec.nseries].column = styles[i].element;
+			ch->spec.series[ch->spec.nseries++].labels = 1;
+		}
+	}
+	return KS_OK;
+}
+
+static enum ks_status chart_sweep(struct session *s, const char *cmd, int argc, struct chart *ch,
+		struct ks_err *err)
+{
+	if (argc > 1)
+		return ks_fail(err, KS_EINPUT, "%s sweep takes no arguments: it shows the last sweep", cmd);
+	if (!s->sweep)
+		return ks_fail(err, KS_EINPUT, "%s sweep: no sweep yet (run sweep ay AY0 AY1 STEP or sweep "
+			"POINT AXIS FROM TO STEP first)", cmd);
+	ch->rec = rec_clone(s->sweep, NULL);
+	spec_2d(ch->rec, &ch->spec);
+	return KS_OK;
+}
+
+/* argv[0] is the chart's name, argv[1..] its arguments */
+static enum ks_status chart_build(struct session *s, const char *cmd, int argc, char **argv,
+		struct chart *ch, struct ks_err *err)
+{
+	int kind = -1;
+	memset(ch, 0, sizeof *ch);
+	for (int i = 0; argc > 0 && i < CH_NKINDS; i++)
+		if (!strcmp(argv[0], chart_names[i]))
+			kind = i;
+	if (kind < 0)
+		return ks_fail(err, KS_EINPUT, "%s: unknown chart '%s' (accepted: roll, springs, cg, gradient, "
+			"geometry, sweep)", cmd, argc > 0 ? argv[0] : "");
+	switch (kind) {
+	case CH_GRADIENT: return chart_gradient(s, cmd, argc, argv, ch, err);
+	case CH_GEOMETRY: return chart_geometry(s, cmd, argc, argv, ch, err);
+	case CH_SWEEP: return chart_sweep(s, cmd, argc, ch, err);
+	default: return chart_history(s, cmd, (enum chart_kind)kind, argc, ch, err);
+	}
+}
+
+/* ---- plot ------------------------------------------------------------------- */
+
+static const char plot_usage[] =
+	"usage: plot roll|springs|cg|sweep | plot gradient AY0 AY1 [STEP] | plot geometry "
+	"[front|rear|FL|FR|RL|RR], then [to FILE.png|FILE.svg|FILE.pdf|window|terminal] [size WxH]";
+
+static enum ks_status parse_size(const char *word, int *w, int *h, struct ks_err *err)
+{
+	char *end;
+	long a = strtol(word, &end, 10), b;
+	if (*end != 'x' && *end != 'X' && *end != ',')
+		return ks_fail(err, KS_EINPUT, "plot: size must be WIDTHxHEIGHT (e.g. 800x600), not '%s'", word);
+	b = strtol(end + 1, &end, 10);
+	if (*end || a < 10 || b < 5 || a > 10000 || b > 10000)
+		return ks_fail(err, KS_EINPUT, "plot: size must be WIDTHxHEIGHT, 10x5 to 10000x10000, not '%s'", word);
+	*w = (int)a;
+	*h = (int)b;
+	return KS_OK;
+}
+
 enum ks_status cmd_plot(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
 {
-	(void)s; (void)argc; (void)argv; (void)out;
-	return ks_fail(err, KS_EINPUT, "plot: not available yet");
+	struct plot_target t = { PLOT_AUTO, NULL, 0, 0 };
+	struct plot_done done;
+	struct chart ch;
+	struct rec *r;
+	char **words;
+	int nw = 0;
+	enum ks_status st;
+
+	if (argc < 2)
+		return ks_fail(err, KS_EINPUT, "%s", plot_usage);
+	if (!(words = calloc((size_t)argc, sizeof *words)))
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	for (int i = 1; i < argc; i++) {
+		if (!strcmp(argv[i], "to") || !strcmp(argv[i], "size")) {
+			if (i + 1 >= argc) {
+				free(words);
+				return ks_fail(err, KS_EINPUT, "plot: '%s' wants a %s; %s", argv[i],
+					argv[i][0] == 't' ? "destination" : "size WxH", plot_usage);
+			}
+			if (argv[i][0] == 's') {
+				if ((st = parse_size(argv[++i], &t.width, &t.height, err))) {
+					free(words);
+					return st;
+				}
+				continue;
+			}
+			i++;
+			if (!strcmp(argv[i], "window"))
+				t.dest = PLOT_WINDOW;
+			else if (!strcmp(argv[i], "terminal"))
+				t.dest = PLOT_TERMINAL;
+			else if (plot_file_format(argv[i])) {
+				t.dest = PLOT_FILE;
+				t.file = argv[i];
+			} else {
+				free(words);
+				return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: FILE.png, "
+					"FILE.svg, FILE.pdf, window, terminal)", argv[i]);
+			}
+		} else {
+			words[nw++] = argv[i];
+		}
+	}
+	st = chart_build(s, "plot", nw, words, &ch, err);
+	free(words);
+	if (st)
+		return st;
+	if ((st = plot_draw(&ch.spec, rec_get(ch.rec, "rows"), &t, &done, err))) {
+		rec_free(ch.rec);
+		return st;
+	}
+	r = rec_obj(NULL, NULL);
+	rec_label(rec_str(r, "output", t.file ? t.file : done.dest), "written to");
+	rec_label(rec_str(r, "terminal", done.terminal), "gnuplot terminal");
+	{
+		int wh[2] = { done.width, done.height };
+		struct rec *sz = rec_label(rec_arr(r, "size"), strcmp(done.dest, "terminal") ? "size (pixels)" :
+			"size (characters)");
+		for (int i = 0; i < 2; i++)
+			rec_int(sz, NULL, wh[i]);
+	}
+	if (done.text) {
+		struct rec *tx;
+		size_t len = strlen(done.text);
+		char *t2 = malloc(len + 2);
+		if (t2) {
+			t2[0] = '\n';
+			memcpy(t2 + 1, done.text, len + 1);
+			tx = rec_str(r, "text", t2);
+			tx->label = "chart";
+			free(t2);
+		}
+		free(done.text);
+	}
+	rec_move_members(r, ch.rec);
+	*out = r;
+	return KS_OK;
 }
+
+/* ---- export ----------------------------------------------------------------- */
+
 enum ks_status cmd_export(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
 {
-	(void)s; (void)argc; (void)argv; (void)out;
-	return ks_fail(err, KS_EINPUT, "export: not available yet");
+	static const char usage[] = "usage: export roll|springs|cg|sweep FILE.csv | export gradient AY0 AY1 "
+		"[STEP] FILE.csv | export geometry [front|rear|FL|FR|RL|RR] FILE.csv";
+	const char *file;
+	struct chart ch;
+	const struct rec *rows;
+	struct rec *r, *cols;
+	int nargs = argc - 2;
+	enum ks_status st;
+
+	if (argc < 3)
+		return ks_fail(err, KS_EINPUT, "%s", usage);
+	file = argv[argc - 1];
+	if (nargs >= 2 && !strcmp(argv[argc - 2], "to"))
+		nargs--;
+	if ((st = chart_build(s, "export", nargs, argv + 1, &ch, err)))
+		return st;
+	rows = rec_get(ch.rec, "rows");
+	if ((st = plot_csv(rows, file, err))) {
+		rec_free(ch.rec);
+		return st;
+	}
+	r = rec_obj(NULL, NULL);
+	rec_label(rec_str(r, "exported", argv[1]), "chart");
+	rec_label(rec_str(r, "file", file), "written to");
+	rec_label(rec_int(r, "rows", rows ? rows->n : 0), "rows");
+	cols = rec_label(rec_arr(r, "columns"), "columns");
+	for (const struct rec *c = rows && rows->first ? rows->first->first : NULL; c; c = c->next)
+		rec_str(cols, NULL, c->key);
+	rec_free(ch.rec);
+	*out = r;
+	return KS_OK;
+}
+
+/* ---- sweep ------------------------------------------------------------------ */
+
+static enum ks_status sweep_ay(struct session *s, struct sweep_opts *o, struct rec **out, struct ks_err *err)
+{
+	static const char usage[] = "usage: sweep ay AY0 AY1 STEP [model=paper|linkage] (m/s^2)";
+	double a0, a1, step;
+	char title[160];
+	struct rec *r, *rows;
+	enum ks_status st;
+	if (o->npos != 4 || o->have_ay || o->equilibrium)
+		return ks_fail(err, KS_EINPUT, "%s", usage);
+	if ((st = arg_number("sweep", "AY0 (m/s^2)", o->pos[1], &a0, err)) ||
+	    (st = arg_number("sweep", "AY1 (m/s^2)", o->pos[2], &a1, err)) ||
+	    (st = arg_number("sweep", "STEP (m/s^2)", o->pos[3], &step, err)))
+		return st;
+	snprintf(title, sizeof title, "Cornering equilibrium against lateral acceleration, model %s",
+		corn_model_names[o->model]);
+	r = chart_new("sweep", title, "ay", "lateral acceleration AY (m/s^2)");
+	rec_label(rec_str(r, "sweep", "ay"), "swept");
+	rec_label(rec_str(r, "model", corn_model_names[o->model]), "load model");
+	rows = rec_label(rec_arr(r, "rows"), "data");
+	if ((st = ay_rows(s, "sweep", a0, a1, step, o->model, 1, rows, err))) {
+		rec_free(r);
+		return st;
+	}
+	*out = r;
+	return KS_OK;
+}
+
+static enum ks_status sweep_point(struct session *s, struct sweep_opts *o, struct rec **out, struct ks_err *err)
+{
+	static const char usage[] = "usage: sweep POINT AXIS FROM TO STEP [ay=AY] [model=paper|linkage] [corner]"
+		" (POINT as in set: front.N3, FL.N51, ...; AXIS x, y or z; mm)";
+	const struct vehicle *v = &s->model.veh;
+	char target[32], title[200], xlabel[96], *dot;
+	const char *point;
+	int cs[2], nc, axis, n, idx;
+	double from, to, step, ay;
+	enum load_model model = o->model;
+	struct cornering *c = NULL;
+	struct rec *r, *rows;
+	enum ks_status st = KS_OK;
+
+	if (o->npos != 5)
+		return ks_fail(err, KS_EINPUT, "%s", usage);
+	dot = strchr(o->pos[0], '.');
+	if (!dot || dot == o->pos[0] || (size_t)(dot - o->pos[0]) >= sizeof target)
+		return ks_fail(err, KS_EINPUT, "sweep: POINT must be AXLE_OR_CORNER.POINT (e.g. front.N3), not '%s'; "
+			"or sweep ay AY0 AY1 STEP", o->pos[0]);
+	snprintf(target, sizeof target, "%.*s", (int)(dot - o->pos[0]), o->pos[0]);
+	point = dot + 1;
+	if (!(nc = model_target(target, cs)))
+		return ks_fail(err, KS_EINPUT, "sweep: unknown axle or corner '%s' (accepted: front, rear, FL, FR, "
+			"RL, RR)", target);
+	if ((idx = susp_point_index(v->corner[cs[0]].kind, point)) < 0) {
+		struct vehicle tmp;
+		vec3 z = { 0, 0, 0 };
+		st = model_set_point(v, target, point, z, &tmp, err); /* its message names the points */
+		ks_err_prefix(err, "sweep");
+		return st ? st : KS_EINPUT;
+	}
+	if (strlen(o->pos[1]) != 1 || !strchr("xyz", o->pos[1][0]))
+		return ks_fail(err, KS_EINPUT, "sweep: AXIS must be x, y or z, not '%s'", o->pos[1]);
+	axis = o->pos[1][0] - 'x';
+	if ((st = arg_number("sweep", "FROM (mm)", o->pos[2], &from, err)) ||
+	    (st = arg_number("sweep", "TO (mm)", o->pos[3], &to, err)) ||
+	    (st = arg_number("sweep", "STEP (mm)", o->pos[4], &step, err)))
+		return st;
+	if ((st = steps("sweep", from, to, step, &n, err)))
+		return st;
+	ay = o->have_ay ? o->ay : s->corner ? s->corner->ay : DEFAULT_AY;
+	if (o->equilibrium && !(c = malloc(sizeof *c)))
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+
+	snprintf(title, sizeof title, "K, motion ratio and roll at AY = %g m/s^2 against %s.%s %c", ay, target,
+		point, 'x' + axis);
+	snprintf(xlabel, sizeof xlabel, "%s.%s %c (mm)", target, point, 'x' + axis);
+	r = chart_new("sweep", title, axis_key[axis], xlabel);
+	rec_label(rec_str(r, "sweep", "point"), "swept");
+	rec_label(rec_str(r, "point", o->pos[0]), "hardpoint");
+	rec_label(rec_str(r, "axis", o->pos[1]), "coordinate");
+	rec_label(rec_num(r, "ay", ay, "m/s^2"), "AY of the roll");
+	rec_label(rec_str(r, "roll", o->equilibrium ? "linear (as analyze AY) and equilibrium (as corner AY)" :
+		"linear kinestatics (as analyze AY)"), "roll from");
+	if (o->equilibrium)
+		rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
+	rows = rec_label(rec_arr(r, "rows"), "data");
+	for (int i = 0; i < n; i++) {
+		double x = step_value(from, step, i);
+		double xyz[3];
+		struct vehicle next;
+		struct vehicle_config cfg;
+		struct vehicle_kin k;
+		struct kinestatic kst;
+		screw6 w;
+		struct rec *row;
+		if (session_interrupted(s)) {
+			st = ks_fail(err, KS_EINTR, "sweep: interrupted at %s %c = %g mm (%d of %d steps done); the "
+				"model is unchanged", o->pos[0], 'x' + axis, x, i, n);
+			break;
+		}
+		progress(s, (double)i / n, "what-if at %g mm", x);
+		memcpy(xyz, v->corner[cs[0]].pt[idx], sizeof xyz);
+		xyz[axis] = x;
+		if ((st = model_set_point(v, target, point, xyz, &next, err))) {
+			ks_err_prefix(err, "sweep: at %s %c = %g mm", o->pos[0], 'x' + axis, x);
+			break;
+		}
+		veh_config_design(&cfg);
+		if ((st = veh_kinematics(&next, &cfg, &k, err))) {
+			ks_err_prefix(err, "sweep: at %s %c = %g mm", o->pos[0], 'x' + axis, x);
+			break;
+		}
+		veh_cornering_wrench(&next, ay, w);
+		if ((st = veh_kinestatic(&k, w, &kst, err))) {
+			ks_err_prefix(err, "sweep: at %s %c = %g mm", o->pos[0], 'x' + axis, x);
+			break;
+		}
+		row = rec_obj(rows, NULL);
+		num(row, axis_key[axis], x, "mm", "coordinate");
+		for (int j = 0; j < nc; j++) {
+			num(row, k_key[cs[j]], k.c[cs[j]].K, "N/mm", k_label[cs[j]]);
+			num(row, ratio_key[cs[j]], k.c[cs[j]].ratio, NULL, ratio_label[cs[j]]);
+		}
+		num(row, "roll_deg", kst.Dr[3] * DEG, "deg", "roll (linear)");
+		num(row, "pitch_deg", kst.Dr[4] * DEG, "deg", "pitch (linear)");
+		if (c) {
+			if ((st = corn_solve(&next, ay, model, c, err))) {
+				ks_err_prefix(err, "sweep: at %s %c = %g mm", o->pos[0], 'x' + axis, x);
+				break;
+			}
+			num(row, "roll_eq_deg", c->final.roll * DEG, "deg", "roll (equilibrium)");
+			num(row, "pitch_eq_deg", c->final.pitch * DEG, "deg", "pitch (equilibrium)");
+		}
+	}
+	progress(s, 1, "done", 0);
+	free(c);
+	if (st) {
+		rec_free(r);
+		return st;
+	}
+	*out = r;
+	return KS_OK;
+}
+
+enum ks_status cmd_sweep(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+{
+	static const char usage[] = "usage: sweep ay AY0 AY1 STEP [model=paper|linkage] | sweep POINT AXIS FROM "
+		"TO STEP [ay=AY] [corner] (e.g. sweep front.N3 z 600 750 10)";
+	struct sweep_opts o;
+	struct rec *r = NULL;
+	enum ks_status st;
+	if ((st = sweep_options("sweep", usage, argc - 1, argv + 1, &o, err)))
+		return st;
+	if (o.npos < 1)
+		return ks_fail(err, KS_EINPUT, "%s", usage);
+	st = !strcmp(o.pos[0], "ay") ? sweep_ay(s, &o, &r, err) : sweep_point(s, &o, &r, err);
+	if (st)
+		return st;
+	rec_free(s->sweep);
+	s->sweep = rec_clone(r, NULL);
+	*out = r;
+	return KS_OK;
 }

@@ -1,2 +1,593 @@
-/* plot.c - placeholder until the feature lands. */
-#include "status.h"
+/* plot.c - the gnuplot pipe: a chart spec and its rows become one gnuplot
+ * script (the rows inline as datablocks), written to a gnuplot started by
+ * fork/exec with its standard output and error caught in temporary files.
+ * The terminal is chosen here: a file by its extension, a window where one
+ * can open, else the text terminal (sixel where it is known to work, else
+ * dumb sized to the terminal, the text handed back for the front end). */
+#include "plot.h"
+#include "sbuf.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/ioctl.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+const char *const plot_format_names[] = { "", "png", "svg", "pdf" };
+
+enum plot_format plot_file_format(const char *path)
+{
+	const char *dot = path ? strrchr(path, '.') : NULL;
+	if (!dot || strchr(dot, '/'))
+		return PLOT_NOFORMAT;
+	for (int f = PLOT_PNG; f <= PLOT_PDF; f++)
+		if (!strcasecmp(dot + 1, plot_format_names[f]))
+			return (enum plot_format)f;
+	return PLOT_NOFORMAT;
+}
+
+/* a gnuplot single-quoted string: no escapes, '' is a quote */
+static void quoted(struct sbuf *b, const char *s)
+{
+	sb_putc(b, '\'');
+	for (; s && *s; s++) {
+		if (*s == '\'')
+			sb_putc(b, '\'');
+		if (*s != '\n')
+			sb_putc(b, *s);
+	}
+	sb_putc(b, '\'');
+}
+
+/* one value of a row as the datablock and the CSV write it */
+static void value(struct sbuf *b, const struct rec *v, int csv)
+{
+	if (!v) {
+		sb_puts(b, csv ? "" : "NaN");
+		return;
+	}
+	switch (v->type) {
+	case REC_NUM:
+		if (isfinite(v->num))
+			sb_printf(b, "%.10g", v->num);
+		else
+			sb_puts(b, csv ? "" : "NaN");
+		break;
+	case REC_INT: sb_printf(b, "%lld", v->ival); break;
+	case REC_BOOL: sb_printf(b, "%d", (int)v->ival); break;
+	case REC_STR:
+		sb_putc(b, '"');
+		for (const char *p = v->str; *p; p++) {
+			if (*p == '"')
+				sb_putc(b, '"');
+			sb_putc(b, *p);
+		}
+		sb_putc(b, '"');
+		break;
+	default: sb_puts(b, csv ? "" : "NaN"); break;
+	}
+}
+
+static const struct rec *member(const struct rec *row, const char *key)
+{
+	for (const struct rec *c = row ? row->first : NULL; c; c = c->next)
+		if (c->key && !strcmp(c->key, key))
+			return c;
+	return NULL;
+}
+
+/* 1-based column of key in the rows' first object, 0 if absent */
+static int column_of(const struct rec *rows, const char *key)
+{
+	int i = 1;
+	for (const struct rec *c = rows && rows->first ? rows->first->first : NULL; c; c = c->next, i++)
+		if (c->key && !strcmp(c->key, key))
+			return i;
+	return 0;
+}
+
+static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
+{
+	int xc = column_of(rows, sp->x);
+	sb_puts(b, "$data << EOD\n");
+	for (const struct rec *r = rows->first; r; r = r->next) {
+		for (const struct rec *v = r->first; v; v = v->next) {
+			if (v != r->first)
+				sb_putc(b, ' ');
+			value(b, v, 0);
+		}
+		sb_putc(b, '\n');
+	}
+	sb_puts(b, "EOD\nset grid\nset key inside left top box opaque\n");
+	if (sp->npanels > 1) {
+		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
+		quoted(b, sp->title);
+		sb_putc(b, '\n');
+	} else {
+		sb_puts(b, "set title ");
+		quoted(b, sp->title);
+		sb_putc(b, '\n');
+	}
+	for (int p = 0; p < (sp->npanels > 0 ? sp->npanels : 1); p++) {
+		int first = 1;
+		if (p == sp->npanels - 1 || sp->npanels <= 1) {
+			sb_puts(b, "set xlabel ");
+			quoted(b, sp->xlabel);
+			sb_putc(b, '\n');
+		} else {
+			sb_puts(b, "unset xlabel\n");
+		}
+		sb_puts(b, "set ylabel ");
+		quoted(b, sp->ylabel[p]);
+		sb_puts(b, "\nplot ");
+		for (int i = 0; i < sp->nseries; i++) {
+			const struct plot_series *s = &sp->series[i];
+			int yc = column_of(rows, s->column);
+			if (s->panel != p || !yc)
+				continue;
+			if (!first)
+				sb_puts(b, ", \\\n     ");
+			first = 0;
+			sb_printf(b, "$data using %d:%d with %s ", xc, yc,
+				s->with ? s->with : "linespoints lw 1.5 pt 7 ps 0.5");
+			if (s->title) {
+				sb_puts(b, "title ");
+				quoted(b, s->title);
+			} else {
+				sb_puts(b, "notitle");
+			}
+		}
+		if (p == 0 && sp->note[0]) {
+			sb_puts(b, first ? "" : ", \\\n     ");
+			sb_puts(b, "keyentry with points pt -1 title ");
+			quoted(b, sp->note);
+			first = 0;
+		}
+		if (first) /* an empty panel still draws its axes */
+			sb_puts(b, "NaN notitle");
+		sb_putc(b, '\n');
+	}
+	if (sp->npanels > 1)
+		sb_puts(b, "unset multiplot\n");
+}
+
+static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
+{
+	int first = 1;
+	for (int i = 0; i < sp->nseries; i++) {
+		const struct plot_series *s = &sp->series[i];
+		long seg = -1;
+		sb_printf(b, "$e%d << EOD\n", i);
+		for (const struct rec *r = rows->first; r; r = r->next) {
+			const struct rec *el = member(r, "element"), *sg = member(r, "segment");
+			if (!el || el->type != REC_STR || strcmp(el->str, s->column))
+				continue;
+			if (sg && seg >= 0 && sg->ival != seg)
+				sb_puts(b, "\n\n"); /* two: one would join the polylines into a mesh */
+			seg = sg ? (long)sg->ival : 0;
+			value(b, member(r, "x_mm"), 0);
+			sb_putc(b, ' ');
+			value(b, member(r, "y_mm"), 0);
+			sb_putc(b, ' ');
+			value(b, member(r, "z_mm"), 0);
+			if (s->labels) {
+				sb_putc(b, ' ');
+				value(b, member(r, "point"), 0);
+			}
+			sb_putc(b, '\n');
+		}
+		sb_puts(b, "EOD\n");
+	}
+	sb_puts(b, "set title ");
+	quoted(b, sp->title);
+	sb_puts(b, "\nset xlabel 'X (mm)'\nset ylabel 'Y (mm)'\nset zlabel 'Z (mm)' rotate parallel\n"
+		"set view equal xyz\nset view 62, 32, 1.3\nset xyplane at 0\nset grid\nset ztics 200\n"
+		"set key outside right top box\nset xtics offset 0,-0.5\n");
+	sb_puts(b, "splot ");
+	for (int i = 0; i < sp->nseries; i++) {
+		const struct plot_series *s = &sp->series[i];
+		if (!first)
+			sb_puts(b, ", \\\n      ");
+		first = 0;
+		if (s->labels)
+			sb_printf(b, "$e%d using 1:2:3:4 with labels offset 0.8,0.6 font ',8' ", i);
+		else
+			sb_printf(b, "$e%d using 1:2:3 with %s ", i, s->with ? s->with : "lines lw 1.5");
+		if (s->title) {
+			sb_puts(b, "title ");
+			quoted(b, s->title);
+		} else {
+			sb_puts(b, "notitle");
+		}
+	}
+	if (first)
+		sb_puts(b, "NaN notitle");
+	sb_putc(b, '\n');
+}
+
+char *plot_script(const struct plot_spec *sp, const struct rec *rows)
+{
+	struct sbuf b = { 0 };
+	static const struct rec empty = { .type = REC_ARR };
+	if (!rows)
+		rows = &empty;
+	if (sp->three_d)
+		script_3d(&b, sp, rows);
+	else
+		script_2d(&b, sp, rows);
+	return sb_take(&b);
+}
+
+/* ---- the gnuplot process ------------------------------------------------ */
+
+/* the gnuplot on PATH, or -1 */
+static int find_gnuplot(char *path, size_t n)
+{
+	const char *p = getenv("PATH");
+	if (!p)
+		p = "/usr/local/bin:/usr/bin:/bin";
+	while (*p) {
+		size_t len = strcspn(p, ":");
+		struct stat st;
+		if (len == 0)
+			snprintf(path, n, "./gnuplot");
+		else
+			snprintf(path, n, "%.*s/gnuplot", (int)len, p);
+		if (!stat(path, &st) && S_ISREG(st.st_mode) && !access(path, X_OK))
+			return 0;
+		p += len;
+		if (*p == ':')
+			p++;
+	}
+	return -1;
+}
+
+/* a terminal that shows sixel images: told by KINESTAT_SIXEL=1 or known by name */
+static int sixel_terminal(void)
+{
+	static const char *const names[] = { "mlterm", "yaft", "foot", "contour", "sixel", NULL };
+	const char *e = getenv("KINESTAT_SIXEL"), *term = getenv("TERM"), *prog = getenv("TERM_PROGRAM");
+	if (e && *e)
+		return *e != '0';
+	for (int i = 0; term && names[i]; i++)
+		if (strstr(term, names[i]))
+			return 1;
+	return prog && (!strcmp(prog, "WezTerm") || !strcmp(prog, "mintty"));
+}
+
+static void terminal_size(int *cols, int *lines)
+{
+	struct winsize ws;
+	const char *c = getenv("COLUMNS"), *l = getenv("LINES");
+	*cols = 80;
+	*lines = 25;
+	if ((isatty(STDOUT_FILENO) && !ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) && ws.ws_col > 0) ||
+	    (isatty(STDERR_FILENO) && !ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) && ws.ws_col > 0)) {
+		*cols = ws.ws_col;
+		*lines = ws.ws_row > 4 ? ws.ws_row - 2 : ws.ws_row;
+		return;
+	}
+	if (c && atoi(c) > 10)
+		*cols = atoi(c);
+	if (l && atoi(l) > 5)
+		*lines = atoi(l) - 2;
+}
+
+/* the lines that choose gnuplot's terminal and output */
+static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const struct plot_target *t,
+		struct plot_done *done)
+{
+	int w = t->width > 0 ? t->width : PLOT_WIDTH, h = t->height > 0 ? t->height : PLOT_HEIGHT;
+	enum plot_dest d = t->dest;
+	char wtitle[64];
+	snprintf(wtitle, sizeof wtitle, "kinestat: %s", sp->name);
+	sb_puts(b, "set encoding utf8\n");
+	if (d == PLOT_AUTO)
+		d = (getenv("DISPLAY") && *getenv("DISPLAY")) ||
+		    (getenv("WAYLAND_DISPLAY") && *getenv("WAYLAND_DISPLAY")) ? PLOT_WINDOW : PLOT_TERMINAL;
+	done->width = w;
+	done->height = h;
+	if (d == PLOT_FILE) {
+		done->dest = "file";
+		switch (plot_file_format(t->file)) {
+		case PLOT_PNG:
+			sb_printf(b, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+				"  set terminal pngcairo size %d,%d noenhanced font 'Sans,10'\n} else {\n"
+				"  set terminal png size %d,%d noenhanced\n}\n", w, h, w, h);
+			break;
+		case PLOT_SVG:
+			sb_printf(b, "set terminal svg size %d,%d noenhanced font 'Sans,12' background rgb 'white'\n", w, h);
+			break;
+		default: /* PDF: pixels at 100 per inch */
+			sb_printf(b, "set terminal pdfcairo size %.2fin,%.2fin noenhanced font 'Sans,9'\n",
+				w / 100.0, h / 100.0);
+			break;
+		}
+		sb_puts(b, "set output ");
+		quoted(b, t->file);
+		sb_putc(b, '\n');
+		return;
+	}
+	if (d == PLOT_WINDOW) {
+		/* a window terminal if this gnuplot has one, else the text terminal */
+		int cols, lines;
+		terminal_size(&cols, &lines);
+		done->dest = "window";
+		sb_puts(b, "if (strstrt(' ' . GPVAL_TERMINALS . ' ', ' qt ') > 0) {\n  set terminal qt persist ");
+		sb_printf(b, "size %d,%d noenhanced title ", w, h);
+		quoted(b, wtitle);
+		sb_puts(b, "\n} else { if (strstrt(' ' . GPVAL_TERMINALS . ' ', ' wxt ') > 0) {\n  set terminal wxt persist ");
+		sb_printf(b, "size %d,%d noenhanced title ", w, h);
+		quoted(b, wtitle);
+		sb_puts(b, "\n} else { if (strstrt(' ' . GPVAL_TERMINALS . ' ', ' x11 ') > 0) {\n  set terminal x11 persist ");
+		sb_printf(b, "size %d,%d noenhanced title ", w, h);
+		quoted(b, wtitle);
+		sb_printf(b, "\n} else {\n  set terminal dumb size %d,%d noenhanced\n} } }\n", cols, lines);
+		return;
+	}
+	done->dest = "terminal";
+	if (sixel_terminal()) {
+		sb_printf(b, "if (strstrt(GPVAL_TERMINALS, 'sixelgd') > 0) {\n"
+			"  set terminal sixelgd size %d,%d noenhanced truecolor\n} else {\n", w, h);
+	}
+	{
+		int cols, lines;
+		terminal_size(&cols, &lines);
+		if (t->width > 0)
+			cols = t->width;
+		if (t->height > 0)
+			lines = t->height;
+		done->width = cols;
+		done->height = lines;
+		sb_printf(b, "set terminal dumb size %d,%d noenhanced\n", cols, lines);
+	}
+	if (sixel_terminal())
+		sb_puts(b, "}\n");
+}
+
+static char *read_all(int fd)
+{
+	struct sbuf b = { 0 };
+	char buf[8192];
+	ssize_t n;
+	if (lseek(fd, 0, SEEK_SET) < 0)
+		return sb_take(&b);
+	while ((n = read(fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
+		for (ssize_t i = 0; i < n; i++)
+			sb_putc(&b, buf[i]);
+	return sb_take(&b);
+}
+
+static int temp_fd(void)
+{
+	const char *dir = getenv("TMPDIR");
+	char path[1024];
+	int fd;
+	snprintf(path, sizeof path, "%s/kinestat-plot-XXXXXX", dir && *dir ? dir : "/tmp");
+	fd = mkstemp(path);
+	if (fd < 0) {
+		snprintf(path, sizeof path, "/tmp/kinestat-plot-XXXXXX");
+		fd = mkstemp(path);
+	}
+	if (fd >= 0)
+		unlink(path);
+	return fd;
+}
+
+/* the gist of gnuplot's complaint: the last line that says something, and
+ * the "line N:" line before it, joined and squeezed */
+static void gnuplot_message(const char *text, char *out, size_t n)
+{
+	const char *best = NULL, *p = text;
+	size_t bestlen = 0;
+	while (*p) {
+		const char *e = strchr(p, '\n');
+		size_t len = e ? (size_t)(e - p) : strlen(p);
+		const char *q = p;
+		while (q < p + len && isspace((unsigned char)*q))
+			q++;
+		if (q < p + len && strncmp(q, "kinestat-terminal:", 18) && *q != '^') {
+			best = q;
+			bestlen = len - (size_t)(q - p);
+		}
+		p += len + (e ? 1 : 0);
+	}
+	if (!best) {
+		snprintf(out, n, "no message");
+		return;
+	}
+	snprintf(out, n, "%.*s", (int)(bestlen < 300 ? bestlen : 300), best);
+}
+
+static int write_all(int fd, const char *s, size_t n)
+{
+	while (n > 0) {
+		ssize_t w = write(fd, s, n);
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0)
+			return -1;
+		s += w;
+		n -= (size_t)w;
+	}
+	return 0;
+}
+
+enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
+		const struct plot_target *t, struct plot_done *done, struct ks_err *err)
+{
+	char gp[1024], msg[320];
+	struct sbuf b = { 0 };
+	char *script, *body, *outtext, *errtext;
+	int pfd[2], outfd, errfd, status = 0, wfail = 0, werr = 0;
+	struct sigaction ign, old;
+	pid_t pid;
+
+	memset(done, 0, sizeof *done);
+	if (t->dest == PLOT_FILE && !plot_file_format(t->file))
+		return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: .png, .svg, .pdf)",
+			t->file ? t->file : "");
+	if (find_gnuplot(gp, sizeof gp))
+		return ks_fail(err, KS_EIO, "plot: gnuplot is not on PATH: install gnuplot (Debian: apt-get "
+			"install gnuplot-nox); export WHAT FILE.csv still writes the data");
+	terminal_lines(&b, sp, t, done);
+	body = plot_script(sp, rows);
+	sb_puts(&b, body);
+	free(body);
+	sb_puts(&b, "unset output\nprint 'kinestat-terminal: ' . GPVAL_TERM\n");
+	script = sb_take(&b);
+
+	outfd = temp_fd();
+	errfd = temp_fd();
+	if (outfd < 0 || errfd < 0 || pipe(pfd)) {
+		int e = errno;
+		if (outfd >= 0)
+			close(outfd);
+		if (errfd >= 0)
+			close(errfd);
+		free(script);
+		return ks_fail(err, KS_EIO, "plot: cannot make a pipe or temporary file for gnuplot: %s", strerror(e));
+	}
+	fflush(NULL);
+	pid = fork();
+	if (pid < 0) {
+		int e = errno;
+		close(pfd[0]);
+		close(pfd[1]);
+		close(outfd);
+		close(errfd);
+		free(script);
+		return ks_fail(err, KS_EIO, "plot: cannot start gnuplot: %s", strerror(e));
+	}
+	if (pid == 0) {
+		char *args[] = { "gnuplot", NULL };
+		signal(SIGPIPE, SIG_DFL);
+		dup2(pfd[0], STDIN_FILENO);
+		dup2(outfd, STDOUT_FILENO);
+		dup2(errfd, STDERR_FILENO);
+		close(pfd[0]);
+		close(pfd[1]);
+		close(outfd);
+		close(errfd);
+		execv(gp, args);
+		_exit(127);
+	}
+	close(pfd[0]);
+	/* a gnuplot that quits early must not take the workbench with it */
+	memset(&ign, 0, sizeof ign);
+	ign.sa_handler = SIG_IGN;
+	sigemptyset(&ign.sa_mask);
+	sigaction(SIGPIPE, &ign, &old);
+	if (write_all(pfd[1], script, strlen(script))) {
+		wfail = 1;
+		werr = errno;
+	}
+	close(pfd[1]);
+	sigaction(SIGPIPE, &old, NULL);
+	free(script);
+	while (waitpid(pid, &status, 0) < 0)
+		if (errno != EINTR) {
+			status = -1;
+			break;
+		}
+	outtext = read_all(outfd);
+	errtext = read_all(errfd);
+	close(outfd);
+	close(errfd);
+	{
+		const char *tm = strstr(errtext, "kinestat-terminal: ");
+		if (tm)
+			snprintf(done->terminal, sizeof done->terminal, "%.*s", (int)strcspn(tm + 19, "\r\n"), tm + 19);
+	}
+	gnuplot_message(errtext, msg, sizeof msg);
+	free(errtext);
+	if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+		enum ks_status st;
+		free(outtext);
+		if (status != -1 && WIFSIGNALED(status))
+			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) was killed by signal %d", gp, WTERMSIG(status));
+		else if (status != -1 && WEXITSTATUS(status) == 127 && !done->terminal[0])
+			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) could not be started", gp);
+		else
+			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) failed (exit %d): %s", gp,
+				status == -1 ? -1 : WEXITSTATUS(status), msg);
+		return st;
+	}
+	if (wfail) {
+		free(outtext);
+		return ks_fail(err, KS_EIO, "plot: gnuplot (%s) stopped reading the chart: %s", gp,
+			werr == EPIPE ? "broken pipe" : strerror(werr));
+	}
+	if (!done->terminal[0]) {
+		free(outtext);
+		return ks_fail(err, KS_EIO, "plot: gnuplot (%s) did not finish the chart: %s", gp, msg);
+	}
+	if (!strcmp(done->dest, "window") && outtext[0])
+		done->dest = "terminal"; /* no window terminal in this gnuplot */
+	if (t->dest == PLOT_FILE) {
+		struct stat st;
+		free(outtext);
+		if (stat(t->file, &st) || st.st_size == 0)
+			return ks_fail(err, KS_EIO, "plot: gnuplot wrote nothing to '%s': %s", t->file, msg);
+		return KS_OK;
+	}
+	if (outtext[0])
+		done->text = outtext;
+	else
+		free(outtext);
+	return KS_OK;
+}
+
+/* ---- CSV ------------------------------------------------------------------ */
+
+enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err *err)
+{
+	struct sbuf b = { 0 };
+	char tmp[1100];
+	char *text;
+	FILE *f;
+	int bad;
+	if (!rows || rows->type != REC_ARR)
+		return ks_fail(err, KS_EINPUT, "export: no rows to write");
+	if (rows->first)
+		for (const struct rec *k = rows->first->first; k; k = k->next)
+			sb_printf(&b, "%s%s", k == rows->first->first ? "" : ",", k->key ? k->key : "");
+	sb_putc(&b, '\n');
+	for (const struct rec *r = rows->first; r; r = r->next) {
+		for (const struct rec *v = r->first; v; v = v->next) {
+			if (v != r->first)
+				sb_putc(&b, ',');
+			value(&b, v, 1);
+		}
+		sb_putc(&b, '\n');
+	}
+	text = sb_take(&b);
+	if (strlen(path) + 16 > sizeof tmp) {
+		free(text);
+		return ks_fail(err, KS_EINPUT, "export: file name too long");
+	}
+	snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid());
+	if (!(f = fopen(tmp, "w"))) {
+		int e = errno;
+		free(text);
+		return ks_fail(err, KS_EIO, "export: cannot write '%s': %s", path, strerror(e));
+	}
+	bad = fputs(text, f) < 0;
+	bad |= fclose(f) != 0;
+	free(text);
+	if (bad || rename(tmp, path)) {
+		int e = errno;
+		remove(tmp);
+		return ks_fail(err, KS_EIO, "export: cannot write '%s': %s", path, strerror(e));
+	}
+	return KS_OK;
+}

@@ -1,0 +1,86 @@
+/* plot.h - charts through gnuplot, an external program behind a pipe, and
+ * the CSV of the data behind them.
+ *
+ * A chart is a spec (titles, axis labels, which row key is drawn how) and
+ * the rows of a result record: an array of objects with scalar members.
+ * The same rows become the gnuplot datablock and the CSV file, so what
+ * `export` writes is exactly what the chart shows.
+ *
+ * 2-D charts: every series draws row key `column` against row key `x`, in
+ * one of up to PLOT_MAXPANELS panels stacked vertically (multiplot).
+ * 3-D charts (three_d): rows hold element, segment, x_mm, y_mm, z_mm (and
+ * point for labels); a series draws the rows whose element equals
+ * `column`, one polyline per segment. */
+#ifndef KS_PLOT_H
+#define KS_PLOT_H
+
+#include "record.h"
+#include "status.h"
+
+#define PLOT_MAXSERIES 24
+#define PLOT_MAXPANELS 4
+#define PLOT_WIDTH 800   /* default size of a file or window, pixels */
+#define PLOT_HEIGHT 600
+
+struct plot_series {
+	const char *column;  /* 2-D: row key of the ordinate; 3-D: the element */
+	const char *title;   /* key entry; NULL: no entry */
+	int panel;           /* 2-D: 0 .. npanels-1 */
+	const char *with;    /* gnuplot style ("lines lw 2 lc rgb '#d62728'"), NULL: default */
+	int labels;          /* 3-D: draw the row key `point` as text at each row */
+};
+
+struct plot_spec {
+	char name[32];                          /* roll, springs, ... (window title) */
+	char title[200];
+	const char *x;                          /* 2-D: row key of the abscissa */
+	char xlabel[96];
+	int npanels;
+	char ylabel[PLOT_MAXPANELS][96];
+	int nseries;
+	struct plot_series series[PLOT_MAXSERIES];
+	char note[160];                         /* an extra key line in panel 0 */
+	int three_d;
+};
+
+enum plot_dest {
+	PLOT_AUTO,      /* a window if one can open, else the terminal */
+	PLOT_WINDOW,    /* qt, wxt or x11 (persist) */
+	PLOT_TERMINAL,  /* sixel where the terminal supports it, else dumb */
+	PLOT_FILE       /* by extension: .png .svg .pdf */
+};
+
+enum plot_format { PLOT_NOFORMAT, PLOT_PNG, PLOT_SVG, PLOT_PDF };
+
+struct plot_target {
+	enum plot_dest dest;
+	const char *file;      /* PLOT_FILE */
+	int width, height;     /* pixels (characters on the terminal); 0: default */
+};
+
+struct plot_done {
+	char terminal[32];     /* the gnuplot terminal that drew it */
+	const char *dest;      /* "file", "window" or "terminal" */
+	int width, height;
+	char *text;            /* the terminal chart (dumb text or sixel), heap; or NULL */
+};
+
+/* The format of a file name by its extension (case-insensitive). */
+enum plot_format plot_file_format(const char *path);
+extern const char *const plot_format_names[]; /* "", "png", "svg", "pdf" */
+
+/* The gnuplot script of the chart without its terminal lines (heap). */
+char *plot_script(const struct plot_spec *spec, const struct rec *rows);
+
+/* Draw the chart with the gnuplot found on PATH.  Fails with a message when
+ * gnuplot is missing, cannot be started, closes its input or exits with an
+ * error (its message quoted); SIGPIPE is ignored while writing.  done->text
+ * must be freed by the caller. */
+enum ks_status plot_draw(const struct plot_spec *spec, const struct rec *rows,
+		const struct plot_target *t, struct plot_done *done, struct ks_err *err);
+
+/* Write rows as CSV: a header of the row keys, then one line per row,
+ * numbers with 10 significant digits.  Written anew and renamed into place. */
+enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err *err);
+
+#endif
