@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #define DEG (180.0 / M_PI)
 #define G_STD 9.80665     /* m/s^2 per g */
@@ -165,13 +166,44 @@ static enum ks_status sweep_options(const char *cmd, const char *usage, int argc
 
 /* ---- computations ----------------------------------------------------------- */
 
-static void progress(struct session *s, double f, const char *fmt, double x)
+/* Progress of a long run: shown once it has taken PROGRESS_AFTER seconds,
+ * then every PROGRESS_EVERY, and closed with "done". */
+#define PROGRESS_AFTER 0.3
+#define PROGRESS_EVERY 0.05
+
+struct pace {
+	struct session *s;
+	double next;  /* monotonic seconds of the next update */
+	int shown;
+};
+
+static double seconds(void)
+{
+	struct timespec ts;
+	return clock_gettime(CLOCK_MONOTONIC, &ts) ? 0 : (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void pace_start(struct pace *p, struct session *s)
+{
+	*p = (struct pace){ s, seconds() + PROGRESS_AFTER, 0 };
+}
+
+static void pace_step(struct pace *p, double fraction, const char *fmt, double x)
 {
 	char what[96];
-	if (!s->progress)
+	double t;
+	if (!p->s->progress || (t = seconds()) < p->next)
 		return;
 	snprintf(what, sizeof what, fmt, x);
-	s->progress(s, f, what);
+	p->s->progress(p->s, fraction, what);
+	p->next = t + PROGRESS_EVERY;
+	p->shown = 1;
+}
+
+static void pace_done(struct pace *p)
+{
+	if (p->shown && p->s->progress)
+		p->s->progress(p->s, 1.0, "done");
 }
 
 /* Cornering equilibrium at AY0, AY0 + STEP, ... AY1: one row each with the
@@ -182,11 +214,13 @@ static enum ks_status ay_rows(struct session *s, const char *cmd, double a0, dou
 	const struct vehicle *v = &s->model.veh;
 	struct cornering *c;
 	enum ks_status st = KS_OK;
+	struct pace pace;
 	int n;
 	if ((st = steps(cmd, a0, a1, step, &n, err)))
 		return st;
 	if (!(c = malloc(sizeof *c)))
 		return ks_fail(err, KS_ENOMEM, "out of memory");
+	pace_start(&pace, s);
 	for (int i = 0; i < n; i++) {
 		double ay = step_value(a0, step, i);
 		struct rec *row;
@@ -195,7 +229,7 @@ static enum ks_status ay_rows(struct session *s, const char *cmd, double a0, dou
 				"the model is unchanged", cmd, ay, i, n);
 			break;
 		}
-		progress(s, (double)i / n, "cornering at AY = %g m/s^2", ay);
+		pace_step(&pace, (double)i / n, "cornering at AY = %g m/s^2", ay);
 		if ((st = corn_solve(v, ay, model, c, err))) {
 			ks_err_prefix(err, "%s: at AY = %g m/s^2", cmd, ay);
 			break;
@@ -214,7 +248,7 @@ static enum ks_status ay_rows(struct session *s, const char *cmd, double a0, dou
 				num(row, force_key[k], c->final.force[k], "N", force_label[k]);
 		}
 	}
-	progress(s, 1, "done", 0);
+	pace_done(&pace);
 	free(c);
 	return st;
 }
@@ -774,6 +808,7 @@ static enum ks_status sweep_point(struct session *s, struct sweep_opts *o, struc
 	enum load_model model = o->model;
 	struct cornering *c = NULL;
 	struct rec *r, *rows;
+	struct pace pace;
 	enum ks_status st = KS_OK;
 
 	if (o->npos != 5)
@@ -820,6 +855,7 @@ static enum ks_status sweep_point(struct session *s, struct sweep_opts *o, struc
 	if (o->equilibrium)
 		rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
+	pace_start(&pace, s);
 	for (int i = 0; i < n; i++) {
 		double x = step_value(from, step, i);
 		double xyz[3];
@@ -834,7 +870,7 @@ static enum ks_status sweep_point(struct session *s, struct sweep_opts *o, struc
 				"model is unchanged", o->pos[0], 'x' + axis, x, i, n);
 			break;
 		}
-		progress(s, (double)i / n, "what-if at %g mm", x);
+		pace_step(&pace, (double)i / n, "what-if at %g mm", x);
 		memcpy(xyz, v->corner[cs[0]].pt[idx], sizeof xyz);
 		xyz[axis] = x;
 		if ((st = model_set_point(v, target, point, xyz, &next, err))) {
@@ -868,7 +904,7 @@ static enum ks_status sweep_point(struct session *s, struct sweep_opts *o, struc
 			num(row, "pitch_eq_deg", c->final.pitch * DEG, "deg", "pitch (equilibrium)");
 		}
 	}
-	progress(s, 1, "done", 0);
+	pace_done(&pace);
 	free(c);
 	if (st) {
 		rec_free(r);
