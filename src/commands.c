@@ -56,20 +56,38 @@ const struct command ks_commands[] = {
 	  "It proposes and leaves the model alone; with apply the optimum is written into the live model "
 	  "(undo takes it back).",
 	  cmd_opt, { ARG_WORD, ARG_WORD, ARG_WORD, ARG_WORD }, "strut front rear both objective=K objective=roll apply", 1 },
-	{ "sweep", "sweep ay AY0 AY1 STEP | sweep POINT AXIS FROM TO STEP",
+	{ "sweep", "sweep ay AY0 AY1 STEP | sweep POINT AXIS FROM TO STEP [ay=AY]",
 	  "tabulate cornering against AY, or K and roll against one hardpoint coordinate",
-	  "sweep ay tabulates roll, pitch, heave and the strut forces against lateral acceleration; "
-	  "sweep front.N3 z 600 750 10 tabulates K, motion ratio and the roll at the current AY against "
-	  "one coordinate of a hardpoint. The model is left as it was.",
-	  cmd_sweep, { ARG_POINT, ARG_WORD, ARG_NUMBER, ARG_NUMBER, }, "ay x y z", 1 },
-	{ "plot", "plot roll|springs|cg|gradient|geometry|sweep [ARGS] [to FILE]",
+	  "sweep ay AY0 AY1 STEP [model=paper|linkage] | sweep POINT AXIS FROM TO STEP [ay=AY] [corner]. "
+	  "sweep ay tabulates the cornering equilibrium (roll, pitch, heave and the four strut forces) at "
+	  "AY0, AY0+STEP, ... AY1 (m/s^2). sweep front.N3 z 600 750 10 moves one coordinate of a hardpoint "
+	  "(named as in set: on an axle both sides, the right mirrored) over FROM..TO (mm) in a copy of the "
+	  "model and tabulates K and the motion ratio of the corners it moves and the roll and pitch of the "
+	  "linear kinestatics (as analyze) at the current AY: ay=AY, else the AY of the last corner, else "
+	  "3 m/s^2; corner adds the equilibrium roll and pitch (as corner). The live model is left exactly "
+	  "as it was. A long sweep shows its progress; Ctrl-C stops it. plot sweep draws the last sweep, "
+	  "export sweep writes it.",
+	  cmd_sweep, { ARG_POINT, ARG_WORD, ARG_NUMBER, ARG_NUMBER, ARG_NUMBER },
+	  "ay x y z ay= model=paper model=linkage corner", 1 },
+	{ "plot", "plot CHART [ARGS] [to FILE|window|terminal] [size WxH]",
 	  "draw a chart with gnuplot (window, terminal or file)",
-	  "roll, springs, cg: the iterations of the last corner; gradient AY0 AY1 [STEP]: roll and pitch "
-	  "against AY; geometry [AXLE|CORNER]: the linkage in 3-D with its screw axes; sweep: the last "
-	  "sweep. to FILE.png|svg|pdf writes a file.",
-	  cmd_plot, { ARG_WORD, ARG_WORD }, "roll springs cg gradient geometry sweep to", 1 },
-	{ "export", "export WHAT FILE.csv", "write the data behind a chart as CSV",
-	  "WHAT is one of the charts of plot (roll, springs, cg, gradient, geometry, sweep).",
+	  "CHART is roll, springs, cg, gradient AY0 AY1 [STEP], geometry [AXLE|CORNER] or sweep. "
+	  "roll: roll and pitch against the iterations of the last corner (paper Fig. 17); springs: the four "
+	  "virtual-spring length changes (Fig. 13); cg: the CG position (Figs. 14-15); gradient AY0 AY1 "
+	  "[STEP]: roll and pitch of corner at AY0..AY1 (STEP default 0.5 m/s^2, model=paper|linkage) with "
+	  "the roll gradient in deg/g (least squares, g = 9.80665) in the key; geometry [AXLE|CORNER]: "
+	  "hardpoints, links, struts, contact points, the S_H axis of each corner and the roll axis S_r in "
+	  "3-D; sweep: the last sweep. to takes FILE.png, FILE.svg, FILE.pdf, window or terminal; without "
+	  "to a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window terminal), "
+	  "else the chart is drawn in the terminal (sixel where known to work or KINESTAT_SIXEL=1, else text). size WxH: "
+	  "pixels (default 800x600; PDF at 100 per inch), characters in the terminal. gnuplot must be on "
+	  "PATH; the result holds the data drawn.",
+	  cmd_plot, { ARG_WORD, ARG_WORD, ARG_WORD, ARG_WORD },
+	  "roll springs cg gradient geometry sweep to size window terminal front rear FL FR RL RR", 1 },
+	{ "export", "export WHAT [ARGS] FILE.csv", "write the data behind a chart as CSV",
+	  "WHAT and ARGS as for plot (roll, springs, cg, gradient AY0 AY1 [STEP], geometry [AXLE|CORNER], "
+	  "sweep): writes exactly the rows the chart draws, a header of column names with their units "
+	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot.",
 	  cmd_export, { ARG_WORD, ARG_FILE }, "roll springs cg gradient geometry sweep", 1 },
 	{ "undo", "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation.",

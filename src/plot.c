@@ -575,7 +575,13 @@ enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err 
 		free(text);
 		return ks_fail(err, KS_EINPUT, "export: file name too long");
 	}
-	snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid());
+	{ /* a device or a pipe is written as it is, a file anew and renamed */
+		struct stat st;
+		if (!stat(path, &st) && !S_ISREG(st.st_mode))
+			snprintf(tmp, sizeof tmp, "%s", path);
+		else
+			snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid());
+	}
 	if (!(f = fopen(tmp, "w"))) {
 		int e = errno;
 		free(text);
@@ -584,9 +590,10 @@ enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err 
 	bad = fputs(text, f) < 0;
 	bad |= fclose(f) != 0;
 	free(text);
-	if (bad || rename(tmp, path)) {
+	if (bad || (strcmp(tmp, path) && rename(tmp, path))) {
 		int e = errno;
-		remove(tmp);
+		if (strcmp(tmp, path))
+			remove(tmp);
 		return ks_fail(err, KS_EIO, "export: cannot write '%s': %s", path, strerror(e));
 	}
 	return KS_OK;
