@@ -58,7 +58,7 @@ static void value(struct sbuf *b, const struct rec *v, int csv)
 	switch (v->type) {
 	case REC_NUM:
 		if (isfinite(v->num))
-			sb_printf(b, "%.10g", v->num);
+			sb_printf(b, "%.10g", v->num == 0 ? 0.0 : v->num); /* no -0 */
 		else
 			sb_puts(b, csv ? "" : "NaN");
 		break;
