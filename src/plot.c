@@ -531,8 +531,10 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 		free(outtext);
 		return ks_fail(err, KS_EIO, "plot: gnuplot (%s) did not finish the chart: %s", gp, msg);
 	}
-	if (!strcmp(done->dest, "window") && outtext[0])
-		done->dest = "terminal"; /* no window terminal in this gnuplot */
+	if (!strcmp(done->dest, "window") && outtext[0]) { /* no window terminal in this gnuplot */
+		done->dest = "terminal";
+		terminal_size(&done->width, &done->height);
+	}
 	if (t->dest == PLOT_FILE) {
 		struct stat st;
 		free(outtext);

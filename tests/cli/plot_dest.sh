@@ -1,0 +1,54 @@
+# plot destinations: a window where one can open, else the terminal (dumb
+# sized to it, or sixel where asked), else a file by its extension (issue 6).
+# A stand-in gnuplot keeps the script it is sent, to see what was chosen.
+. tests/lib.sh
+D=tests/out/plot_dest.$$
+mkdir -p $D/bin
+KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
+cat > $D/bin/gnuplot <<EOF
+#!/bin/sh
+cat > $PWD/$D/script
+echo "kinestat-terminal: \${FAKE_TERM:-qt}" >&2
+[ -n "\$FAKE_OUT" ] && echo "\$FAKE_OUT"
+exit 0
+EOF
+chmod +x $D/bin/gnuplot
+fake() { PATH=$PWD/$D/bin:$PATH "$@"; }
+
+# a display: the window terminals in gnuplot's order of preference, persist
+fake env DISPLAY=:42 "$KSABS" -v $V -e 'plot geometry FL' > $D/out 2> $D/err || fail "window: $(cat $D/err)"
+grep -q "set terminal qt persist size 800,600 noenhanced title 'kinestat: geometry'" $D/script || fail "no qt window in the script"
+grep -q "set terminal wxt persist" $D/script && grep -q "set terminal x11 persist" $D/script || fail "no wxt/x11 fallbacks"
+grep -Eq '^written to +window' $D/out && grep -Eq '^gnuplot terminal +qt' $D/out || fail "window record: $(head -3 $D/out)"
+fake env WAYLAND_DISPLAY=wayland-0 DISPLAY= "$KSABS" -v $V -e 'plot geometry FL size 640x400' > $D/out 2>&1
+grep -q "set terminal qt persist size 640,400" $D/script || fail "Wayland: no window of 640x400"
+# no display: the text terminal, sized by COLUMNS and LINES when not a terminal
+fake env -u DISPLAY -u WAYLAND_DISPLAY COLUMNS=100 LINES=40 TERM=xterm FAKE_TERM=dumb FAKE_OUT='a text chart' \
+  "$KSABS" -v $V -e 'plot geometry' > $D/out 2> $D/err || fail "terminal: $(cat $D/err)"
+grep -q 'set terminal dumb size 100,38 noenhanced' $D/script || fail "dumb not sized to COLUMNS x LINES-2: $(grep terminal $D/script)"
+grep -q 'sixel' $D/script && fail "sixel asked for in an xterm"
+grep -q '^a text chart' $D/out || fail "the terminal chart is not in the result"
+# sixel where the terminal shows it (KINESTAT_SIXEL=1 or a known TERM), dumb if gnuplot lacks sixelgd
+fake env -u DISPLAY KINESTAT_SIXEL=1 FAKE_TERM=sixelgd "$KSABS" -v $V -e 'plot geometry size 640x480' > $D/out 2>&1
+grep -q "if (strstrt(GPVAL_TERMINALS, 'sixelgd') > 0)" $D/script && grep -q 'set terminal sixelgd size 640,480' $D/script \
+  || fail "no sixel with KINESTAT_SIXEL=1"
+fake env -u DISPLAY TERM=mlterm "$KSABS" -v $V -e 'plot geometry' > $D/out 2>&1
+grep -q 'set terminal sixelgd' $D/script || fail "no sixel in mlterm"
+# files by their extension, the size in pixels (PDF at 100 per inch)
+fake "$KSABS" -v $V -e "plot geometry to $D/g.PDF size 1000x500" > $D/out 2>&1
+grep -q 'set terminal pdfcairo size 10.00in,5.00in' $D/script || fail "PDF size in inches"
+grep -q "set output '$D/g.PDF'" $D/script || fail "PDF output"
+fake "$KSABS" -v $V -e "plot geometry to $D/it's.png" > $D/out 2>&1
+grep -q "set output '$D/it''s.png'" $D/script || fail "a quote in a file name is not escaped for gnuplot"
+grep -q 'set terminal pngcairo size 800,600' $D/script && grep -q 'set terminal png size 800,600' $D/script \
+  || fail "PNG: pngcairo, else png"
+
+# the real gnuplot (no window terminal in gnuplot-nox) falls back to the terminal
+if command -v gnuplot >/dev/null 2>&1 && ! echo 'print GPVAL_TERMINALS' | gnuplot 2>&1 | grep -Eq ' (qt|wxt|x11) '; then
+  expect_exit 0 env DISPLAY=:42 COLUMNS=80 LINES=25 $KS -v $V -e 'corner 3' -e 'plot roll'
+  expect_out_match '^written to +terminal'
+  expect_out_match '^gnuplot terminal +dumb'
+  expect_out_match '^size \(characters\) +80 +23'
+fi
+rm -rf $D
+finish
