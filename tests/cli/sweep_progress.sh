@@ -1,0 +1,37 @@
+# sweep in a real terminal (tmux): a long sweep shows its progress, Ctrl-C
+# stops it with the model unchanged, and the workbench goes on; in the line
+# mode and in the dashboard (issue 6).  Every wait polls in a bounded loop.
+. tests/lib.sh
+command -v tmux >/dev/null 2>&1 || { echo "tmux is not installed: skipped"; exit 0; }
+tmp=$(mktemp -d /tmp/ks_sweep.XXXXXX)
+SOCK="ks_sweep_$$"
+T() { tmux -L "$SOCK" -f /dev/null "$@"; }
+trap 'for m in plain dashboard; do SOCK="ks_sweep_$$_$m"; T kill-server 2>/dev/null; done; rm -rf "$tmp"' EXIT
+wait_for() { # wait_for REGEX WHAT: poll the screen (at most ~20 s)
+  i=0
+  while [ $i -lt 200 ]; do
+    T capture-pane -p -N -t ks > "$tmp/screen" 2>/dev/null
+    grep -Eq -- "$1" "$tmp/screen" && return 0
+    sleep 0.1; i=$((i + 1))
+  done
+  fail "$2 never showed /$1/; the screen was:"; sed 's/^/     | /' "$tmp/screen"; return 1
+}
+: > "$tmp/inputrc"
+for mode in --plain dashboard; do
+  opt=$mode; [ "$mode" = dashboard ] && opt=
+  SOCK="ks_sweep_$$_${mode#--}"
+  T new-session -d -s ks -x 120 -y 40 "env HOME=$tmp KINESTAT_HISTORY=$tmp/history INPUTRC=$tmp/inputrc TERM=screen $KS $opt $V; sleep 300"
+  wait_for 'kinestat> *$' "$mode: the prompt" || continue
+  # about 10000 cornering solves: seconds; the progress shows after 0.3 s
+  T send-keys -t ks 'sweep front.N3 z 600 750 0.015 corner' Enter
+  wait_for 'what-if at 6[0-9.]+ mm' "$mode: the sweep's progress"
+  T send-keys -t ks C-c
+  wait_for 'interrupted at front\.N3 z = [0-9.]+ mm' "$mode: the interruption"
+  T send-keys -t ks 'export sweep /nonexistent/none.csv' Enter
+  wait_for 'export sweep: no sweep yet' "$mode: no sweep kept"
+  T send-keys -t ks 'sweep FL.N3 z 672 672 1' Enter
+  wait_for '672(\.0+)? +22\.18[67]' "$mode: the model unchanged (K FL 22.187 at N3 z 672)"
+  T send-keys -t ks 'quit' Enter
+  T kill-server 2>/dev/null
+done
+finish
