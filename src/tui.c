@@ -19,6 +19,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <locale.h>
+#include <poll.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -691,8 +692,12 @@ int tui_getkey(void)
 	c = getch();
 	if (c == KEY_RESIZE)
 		return TUI_KEY_RESIZE;
-	if (c == ERR)
+	if (c == ERR) {     /* a timeout, a signal, or the terminal went away */
+		struct pollfd p = { .fd = 0, .events = POLLIN };
+		if (poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL)))
+			return TUI_KEY_EOF;
 		return TUI_KEY_NONE;
+	}
 	if (c > 255)        /* keypad is off, but be safe */
 		return TUI_KEY_NONE;
 	return c;

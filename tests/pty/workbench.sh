@@ -1,0 +1,173 @@
+#!/bin/sh
+# tests/pty/workbench.sh - the dashboard through a real pseudo-terminal
+# (tmux send-keys / capture-pane, the way tig tests its screens).
+# Every wait polls the screen in a bounded loop: nothing depends on timing.
+# A private tmux server (-L), a temporary HOME and history file: the user's
+# tmux, ~/.kinestat_history and ~/.inputrc are never touched.
+cd "$(dirname "$0")/../.." || exit 1
+command -v tmux >/dev/null 2>&1 || { echo "FAIL: tmux is not installed (scripts/install-deps installs it)"; exit 1; }
+fails=0
+fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
+tmp=$(mktemp -d /tmp/ks_pty.XXXXXX)
+SOCK="ks_pty_$$"; socks=""
+T() { tmux -L "$SOCK" -f /dev/null "$@"; }
+cleanup() { for s in $socks; do tmux -L "$s" kill-server 2>/dev/null; done; rm -rf "$tmp"; }
+trap cleanup EXIT
+screen() { T capture-pane -p -N -t ks; }
+# wait_for REGEX [WHAT]: poll the screen until REGEX shows (at most ~15 s)
+wait_for() {
+  i=0
+  while [ $i -lt 150 ]; do
+    screen > "$tmp/screen" 2>/dev/null
+    grep -Eq -- "$1" "$tmp/screen" && return 0
+    sleep 0.1; i=$((i + 1))
+  done
+  fail "${2:-screen} never showed /$1/; the screen was:"; sed 's/^/     | /' "$tmp/screen"; return 1
+}
+# the last line of the screen (the command line) matches REGEX
+wait_cmdline() {
+  i=0
+  while [ $i -lt 150 ]; do
+    screen | sed -n '$p' > "$tmp/line" 2>/dev/null
+    grep -Eq -- "$1" "$tmp/line" && return 0
+    sleep 0.1; i=$((i + 1))
+  done
+  fail "the command line never showed /$1/ (it shows: $(cat "$tmp/line"))"; return 1
+}
+wait_file() { i=0; while [ $i -lt 150 ] && [ ! -s "$1" ]; do sleep 0.1; i=$((i + 1)); done; [ -s "$1" ]; }
+keys() { T send-keys -t ks "$@"; }
+# start NAME [ENV...]: the workbench on the paper's vehicle in a 120x40 pane;
+# on exit the pane's shell writes the exit status and the terminal state
+start() {
+  name=$1; shift
+  cat > "$tmp/$name.sh" <<EOF
+cd "$PWD"
+trap : INT   # the pane's shell outlives a Ctrl-C meant for the workbench
+stty -g > "$tmp/$name.before"
+echo \$\$ > "$tmp/$name.pid"
+env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* ./kinestat vehicles/zhou2020.lua
+echo \$? > "$tmp/$name.exit"
+stty -g > "$tmp/$name.after"
+sleep 300
+EOF
+  SOCK="ks_pty_$$_$name"; socks="$socks $SOCK"   # a tmux server of its own
+  T new-session -d -s ks -x 120 -y 40 "sh $tmp/$name.sh"
+}
+# the session ended with STATUS and the terminal exactly as before
+ended() {
+  wait_file "$tmp/$1.exit" || { fail "$1: the workbench did not exit; the screen:"; screen | sed 's/^/     | /'; return; }
+  [ "$(cat "$tmp/$1.exit")" = "$2" ] || fail "$1: exit status $(cat "$tmp/$1.exit"), want $2"
+  wait_file "$tmp/$1.after"
+  cmp -s "$tmp/$1.before" "$tmp/$1.after" || fail "$1: the terminal was not restored (stty -g differs)"
+  [ "$(T display -p -t ks '#{alternate_on}')" = 0 ] || fail "$1: still on the alternate screen"
+}
+: > "$tmp/inputrc"
+
+# ---- session 1: the dashboard -----------------------------------------------
+start one
+wait_for 'kinestat> *$' "the prompt"
+wait_for 'hardpoints: front axle' "the hardpoints panel"
+wait_for 'FL +30\.000 +0\.8600 +22\.187' "FL K = 22.187 (SPEC 2)"
+wait_for 'RL +30\.000 +0\.8408 +21\.210' "RL K = 21.210 (SPEC 2)"
+
+# corner 3.0: the roll of SPEC 4 (3.053 deg) appears on the dashboard
+keys 'corner 3.0' Enter
+wait_for 'roll +3\.05[0-9]* deg' "the cornering panel with roll 3.05"
+wait_for 'converged after' "the converged flag"
+
+# a hardpoint change moves K at once
+keys 'set front.N3 1401.5 420 700' Enter
+wait_for 'FL +30\.000 +0\.8703 +22\.721' "FL K changed to 22.721"
+wait_for 'N3 +1401\.500 +420\.000 +700\.000' "N3 moved in the hardpoints panel"
+grep -Eq 'FL +30\.000 +0\.8600 +22\.187' "$tmp/screen" && fail "the old K 22.187 is still shown"
+wait_for 'no result yet' "the old cornering result cleared"
+
+# tab completion: a command, a corner, a hardpoint, a file name
+keys 'sel' Tab
+wait_cmdline '^kinestat> select +$'
+keys 'R' Tab Tab
+wait_for 'completions:' "the list of completions"
+wait_for '^  RL  RR' "RL and RR offered"
+keys 'L' Enter
+wait_for 'hardpoints: corner RL only' "select RL"
+keys 'set front.upper_b' Tab
+wait_cmdline '^kinestat> set front\.upper_ball_joint +$'
+keys C-u 'show ha' Tab
+wait_cmdline '^kinestat> show hardpoints +$'
+keys C-u 'load vehicles/zhou2' Tab
+wait_cmdline '^kinestat> load vehicles/zhou2020\.lua +$'
+keys C-u
+
+# history: Up recalls the last line, Ctrl-R searches
+keys Up
+wait_cmdline '^kinestat> select RL'
+keys C-u C-r 'set fr'
+wait_cmdline 'reverse-i-search.*set front\.N3 1401\.5 420 700'
+keys C-g C-u
+
+# a Lua line, and an unfinished chunk on the secondary prompt
+keys 'for i = 1, 2 do' Enter
+wait_cmdline '^>> *$'
+keys 'print("lua-line-" .. i * 21) end' Enter
+wait_for 'lua-line-42' "the Lua chunk's output"
+wait_cmdline '^kinestat> *$'
+
+# a resize redraws at the new size
+T resize-window -t ks -x 100 -y 30
+wait_for '\| 100x30 \|' "the status bar at 100x30"
+wait_cmdline '^kinestat> *$'
+[ "$(screen | wc -l)" -le 30 ] || fail "the screen has more than 30 lines after the resize"
+wait_for 'RL +30\.000 +0\.8408 +21\.210' "the corners panel after the resize"
+
+# Ctrl-C stops a long command and keeps the model
+keys 'while true do end' Enter
+wait_for 'kinestat> while true do end' "the running line"
+keys C-c
+wait_for 'interrupted' "the interrupt message"
+wait_cmdline '^kinestat> *$'
+wait_for 'FL +30\.000 +0\.8703 +22\.721' "the model intact after Ctrl-C"
+# a second Ctrl-C at an empty prompt does not end the session
+keys C-c
+wait_for 'nothing runs' "Ctrl-C at an empty prompt"
+keys 'corner 3.0' Enter
+wait_for 'roll +3\.01[0-9]* deg' "a command after the Ctrl-Cs"
+# an error goes to the message line, the session goes on
+keys 'set front.N99 1 2 3' Enter
+wait_for 'error: ' "an error on the message line"
+keys 'quit' Enter
+ended one 0
+
+# ---- session 2: the history was kept; vi keys ----------------------------------
+grep -q '^set front.N3 1401.5 420 700$' "$tmp/history" || fail "the history file lacks the set line"
+echo 'set editing-mode vi' > "$tmp/inputrc"
+start two
+wait_for 'kinestat> *$' "the prompt of the second session"
+keys Escape k
+wait_cmdline '^kinestat> quit'
+keys k
+wait_cmdline '^kinestat> set front\.N99 1 2 3'
+keys Escape 0 D
+wait_cmdline '^kinestat> *$'
+keys i 'quit' Enter
+ended two 0
+: > "$tmp/inputrc"
+
+# ---- session 3: Ctrl-D leaves; a fatal signal restores the terminal -------------
+start three
+wait_for 'kinestat> *$' "the prompt"
+keys C-d
+ended three 0
+for sig in TERM SEGV; do
+  start "sig$sig"
+  wait_for 'kinestat> *$' "the prompt"
+  wait_file "$tmp/sig$sig.pid"
+  # the workbench is the child of the pane's shell
+  pid=$(pgrep -P "$(cat "$tmp/sig$sig.pid")" kinestat | head -1)
+  [ -n "$pid" ] || { fail "no kinestat process"; continue; }
+  kill -"$sig" "$pid"
+  case $sig in TERM) want=143;; SEGV) want=139;; esac
+  ended "sig$sig" "$want"
+done
+
+[ "$fails" = 0 ] && echo "pty workbench: all checks passed"
+[ "$fails" = 0 ]
