@@ -442,8 +442,8 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, int arg
 
 /* ---- geometry ------------------------------------------------------------- */
 
-static int seg_id;
-
+/* a row of the geometry: a point, or one end of a segment (the segment
+ * numbers its polyline: the row count when it began, so each is new) */
 static void geo_row(struct rec *rows, const char *element, int corner, const char *point, int seg, const vec3 p)
 {
 	struct rec *r = rec_obj(rows, NULL);
@@ -459,9 +459,9 @@ static void geo_row(struct rec *rows, const char *element, int corner, const cha
 static void geo_segment(struct rec *rows, const char *element, int corner, const char *pa, const vec3 a,
 		const char *pb, const vec3 b)
 {
-	seg_id++;
-	geo_row(rows, element, corner, pa, seg_id, a);
-	geo_row(rows, element, corner, pb, seg_id, b);
+	int seg = rows->n;
+	geo_row(rows, element, corner, pa, seg, a);
+	geo_row(rows, element, corner, pb, seg, b);
 }
 
 /* the part of a line through p along unit d that lies at lo <= x <= hi, or
@@ -530,7 +530,6 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 	ch->rec = chart_new("geometry", title, "", "X (mm)");
 	rec_label(rec_str(ch->rec, "selection", sel), "axle or corner");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
-	seg_id = 0;
 	for (int i = 0; i < n; i++) {
 		const struct corner *c = &v->corner[cs[i]];
 		const struct susp_layout *L = susp_layout(c->kind);
@@ -549,8 +548,8 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 			L->pt[L->strut[1]], c->pt[L->strut[1]]);
 		for (int j = 0; j < L->npts; j++)
 			if (j != SUSP_CONTACT)
-				geo_row(rows, "hardpoints", cs[i], L->pt[j], ++seg_id, c->pt[j]);
-		geo_row(rows, "contact points", cs[i], L->pt[SUSP_CONTACT], ++seg_id, c->pt[SUSP_CONTACT]);
+				geo_row(rows, "hardpoints", cs[i], L->pt[j], rows->n, c->pt[j]);
+		geo_row(rows, "contact points", cs[i], L->pt[SUSP_CONTACT], rows->n, c->pt[SUSP_CONTACT]);
 		kind = scr_twist_axis(ck->S_H, dir, pt, &pitch);
 		if (kind == 1)
 			v3_copy(c->pt[SUSP_CONTACT], pt);
@@ -573,7 +572,7 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 		line_part(kst.axis_point, kst.axis_dir, cg, xlo - 300, xhi + 300, 1500, a, b);
 		geo_segment(rows, "roll axis S_r", -1, "", a, "", b);
 		if (n == KS_NCORNERS)
-			geo_row(rows, "CG", -1, "CG", ++seg_id, cg);
+			geo_row(rows, "CG", -1, "CG", rows->n, cg);
 	}
 	memset(&ch->spec, 0, sizeof ch->spec);
 	snprintf(ch->spec.name, sizeof ch->spec.name, "geometry");

@@ -107,7 +107,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		}
 		sb_putc(b, '\n');
 	}
-	sb_puts(b, "EOD\nset grid\nset key inside left top box opaque\n");
+	sb_puts(b, "EOD\nset grid\nset autoscale xfix\nset key inside left top box opaque\n");
 	if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
 		quoted(b, sp->title);
