@@ -49,13 +49,17 @@ const struct command ks_commands[] = {
 	  "CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no load; "
 	  "on: back to its rate; RATE: a new rate in N/mm. Undoable.",
 	  cmd_spring, { ARG_TARGET, ARG_WORD }, "off on", 1 },
-	{ "opt", "opt strut front|rear|both [objective=K|roll] [AY] [apply]",
-	  "optimise the strut mounts inside their boxes (paper eq. 36)",
-	  "Searches the strut joints N1 and N3 of an axle inside the strut_box of the vehicle file for "
-	  "the largest virtual-spring stiffness K, and shows the mounts before and after, K and its gain. "
-	  "It proposes and leaves the model alone; with apply the optimum is written into the live model "
-	  "(undo takes it back).",
-	  cmd_opt, { ARG_WORD, ARG_WORD, ARG_WORD, ARG_WORD }, "strut front rear both objective=K objective=roll apply", 1 },
+	{ "opt", "opt strut front|rear|both [objective=K|roll] [AY] [model=paper|linkage] [apply]",
+	  "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
+	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
+	  "strut_box of the vehicle file for the largest virtual-spring stiffness K (NLopt LD_SLSQP with the "
+	  "analytic gradient, multi-start), and shows the mounts before and after, K, its gain and the "
+	  "evaluations; both does each axle. objective=roll minimises instead the cornering roll at AY "
+	  "(default 3 m/s^2; model=paper by default) over the mounts (NLopt LN_BOBYQA), beside the roll, "
+	  "pitch and K of the max-K optimum. It proposes and leaves the model alone; with apply the optimum "
+	  "is written into the live model (one undo step). A long run shows its progress; Ctrl-C stops it "
+	  "and leaves the model unchanged.",
+	  cmd_opt, { ARG_WORD, ARG_WORD, ARG_WORD, ARG_WORD }, "strut front rear both objective=K objective=roll apply model=paper model=linkage", 1 },
 	{ "sweep", "sweep ay AY0 AY1 STEP | sweep POINT AXIS FROM TO STEP [ay=AY]",
 	  "tabulate cornering against AY, or K and roll against one hardpoint coordinate",
 	  "sweep ay AY0 AY1 STEP [model=paper|linkage] | sweep POINT AXIS FROM TO STEP [ay=AY] [corner]. "
