@@ -1,0 +1,69 @@
+-- tests/lua/api.lua - the Lua API (run as kinestat -v vehicles/zhou2020.lua -s FILE):
+-- every command is a function of the module returning its record as a
+-- table with the JSON's keys; vehicles are objects with every command as a method.
+local function near(a, b, tol) return math.abs(a - b) <= (tol or 1e-9) end
+
+-- the module: one function per command of the table (load is the constructor;
+-- run and quit belong to the workbench)
+for name in pairs(kinestat.commands) do
+  if name ~= "run" and name ~= "quit" then
+    assert(type(kinestat[name]) == "function", "kinestat." .. name .. " is missing")
+  end
+end
+assert(kinestat.commands.corner.usage:match("^corner AY"))
+assert(type(kinestat.version) == "string")
+
+-- SPEC 4: corner 3.0 on the live model, model paper, four springs
+local r = kinestat.corner(3.0)
+assert(near(r.roll_deg, 3.053, 5e-4), r.roll_deg)
+assert(near(r.pitch_deg, 0.005, 5e-4), r.pitch_deg)
+assert(r.converged == true)
+assert(near(r.cg[2], -47.93, 0.01), r.cg[2])
+assert(#r.history == r.iterations + 1)
+-- the same record as the JSON: show result returns it again
+local again = kinestat.show("result")
+assert(again.roll_deg == r.roll_deg)
+-- options as a table: model=linkage (SPEC 4: 2.795)
+assert(near(kinestat.corner(3, {model = "linkage"}).roll_deg, 2.795, 5e-4))
+
+-- SPEC 2: the corners' K
+local c = kinestat.show("corners").corners
+assert(near(c.FL.K, 22.187, 5e-4) and near(c.RL.K, 21.210, 5e-4))
+assert(c.FL.rank == 5)
+
+-- vehicle objects: independent of the live model
+local path = "vehicles/zhou2020.lua"
+local v = kinestat.load(path)
+assert(tostring(v):match("^kinestat vehicle: "))
+assert(v.file == path and v.name:match("Zhou"))
+v:set("front.N3", {1401.5, 420, 700})
+local kv = v:show("corners").corners.FL.K
+assert(near(kv, 22.721, 5e-4), kv)
+assert(near(kinestat.show("corners").corners.FL.K, 22.187, 5e-4), "the live model changed")
+assert(near(v:corner(3).roll_deg, 3.0151, 5e-4))
+-- copies are independent too; SPEC 4: the RR spring off gives 5.694 on the paper's vehicle
+local w = kinestat.load(path):copy()
+w:spring("RR", "off")
+assert(near(w:corner(3).roll_deg, 5.694, 5e-4), w:corner(3).roll_deg)
+assert(near(kinestat.corner(3).roll_deg, 3.053, 5e-4))
+-- kinestat.vehicle() is the live model as an object
+local live = kinestat.vehicle()
+assert(live.name == v.name)
+assert(near(live:corner(3).roll_deg, 3.053, 5e-4))
+
+-- errors are Lua errors with the command's message; the model is unchanged
+local ok, msg = pcall(kinestat.set, "front.N99", 1, 2, 3)
+assert(not ok and msg:match("unknown hardpoint 'N99'"), msg)
+ok, msg = pcall(kinestat.load, "no/such/file.lua")
+assert(not ok and msg:match("cannot open"), msg)
+ok, msg = pcall(function() return v.nosuchmethod end)
+assert(not ok and msg:match("no method 'nosuchmethod'"), msg)
+assert(near(kinestat.show("corners").corners.FL.K, 22.187, 5e-4))
+
+-- help and select
+assert(kinestat.help("corner").usage:match("^corner AY"))
+assert(kinestat.select("RL").selected == "RL")
+
+-- the script's arguments
+assert(arg[0]:match("api%.lua$"))
+print("api: all checks passed")
