@@ -29,6 +29,31 @@ static void load_paper(void)
 	}
 }
 
+/* field by field, to the bit (no padding compared) */
+static int same_corner(const struct corner *a, const struct corner *b)
+{
+	if (a->kind != b->kind || a->ks != b->ks || a->spring_off != b->spring_off)
+		return 0;
+	for (int p = 0; p < SUSP_MAXPTS; p++)
+		if (memcmp(a->pt[p], b->pt[p], sizeof(vec3)))
+			return 0;
+	return 1;
+}
+
+static int same_vehicle(const struct vehicle *a, const struct vehicle *b)
+{
+	if (strcmp(a->name, b->name) || a->mass != b->mass || memcmp(a->cg, b->cg, sizeof(vec3)))
+		return 0;
+	for (int i = 0; i < KS_NCORNERS; i++)
+		if (!same_corner(&a->corner[i], &b->corner[i]))
+			return 0;
+	for (int x = 0; x < KS_NAXLES; x++)
+		if (a->box[x].set != b->box[x].set || memcmp(a->box[x].lo, b->box[x].lo, sizeof a->box[x].lo) ||
+		    memcmp(a->box[x].hi, b->box[x].hi, sizeof a->box[x].hi))
+			return 0;
+	return 1;
+}
+
 static void kfun(int axle, struct opt_kfun *f)
 {
 	struct ks_err err;
@@ -199,7 +224,7 @@ static void test_table6(void)
 		CHECK_NEAR(v.corner[KS_FR].pt[1][1], -best[0].a.N1[1], 0);
 		CHECK_NEAR(v.corner[KS_FR].pt[2][1], -best[0].a.N3[1], 0);
 		CHECK_NEAR(v.corner[KS_FR].pt[2][0], best[0].a.N3[0], 0);
-		CHECK(!memcmp(v.corner + KS_RL, paper.corner + KS_RL, 2 * sizeof v.corner[0]));
+		CHECK(same_corner(&v.corner[KS_RL], &paper.corner[KS_RL]) && same_corner(&v.corner[KS_RR], &paper.corner[KS_RR]));
 		for (int p = 0; p < SUSP_MAXPTS; p++)
 			if (p != 1 && p != 2)
 				CHECK(!memcmp(v.corner[KS_FL].pt[p], paper.corner[KS_FL].pt[p], sizeof(vec3)));
@@ -427,7 +452,7 @@ static void test_command(void)
 		CHECK_NEAR(rec_get_num(r, "N3_before.2", 0), 672, 0);
 		CHECK(rec_get(r, "evaluations") && rec_get(r, "evaluations")->ival > 0);
 		CHECK(rec_get(r, "applied") && rec_get(r, "applied")->ival == 0);
-		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		CHECK(same_vehicle(&s.model.veh, &orig));
 		CHECK(s.model.nundo == 0);
 		rec_free(r);
 	}
@@ -441,7 +466,7 @@ static void test_command(void)
 		CHECK(s.model.nundo == 1);
 		rec_free(r);
 		CHECK(model_undo(&s.model, NULL, 0) == 0);
-		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		CHECK(same_vehicle(&s.model.veh, &orig));
 	}
 	TEST("bad words get a usage message naming the accepted values; the model is unchanged") {
 		static const char *const bad[][2] = {
@@ -461,14 +486,14 @@ static void test_command(void)
 				printf("     %s -> %s\n", bad[i][0], err.msg);
 			CHECK(strstr(err.msg, bad[i][1]) != NULL);
 		}
-		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		CHECK(same_vehicle(&s.model.veh, &orig));
 	}
 	TEST("an axle without a strut_box: a clear message, the model unchanged") {
 		s.model.veh.box[KS_REAR].set = 0;
 		orig = s.model.veh;
 		CHECK(run(&s, "opt strut both apply", &r, &err) == KS_EINPUT);
 		CHECK(strstr(err.msg, "rear: the vehicle file gives no strut_box") != NULL);
-		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		CHECK(same_vehicle(&s.model.veh, &orig));
 		s.model.veh.box[KS_REAR] = paper.box[KS_REAR];
 		orig = s.model.veh;
 	}
@@ -488,7 +513,7 @@ static void test_command(void)
 		CHECK_NEAR(s.model.veh.corner[KS_FL].pt[1][1], rec_get_num(r, "front.N1.1", 0), 0);
 		rec_free(r);
 		CHECK(model_undo(&s.model, NULL, 0) == 0);
-		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		CHECK(same_vehicle(&s.model.veh, &orig));
 		s.progress = NULL;
 	}
 	TEST("Ctrl-C during opt strut ... apply: KS_EINTR, a message, the model unchanged") {
@@ -496,7 +521,7 @@ static void test_command(void)
 		CHECK(run(&s, "opt strut both objective=roll 3 apply", &r, &err) == KS_EINTR);
 		CHECK(strstr(err.msg, "interrupted") && strstr(err.msg, "the model is unchanged"));
 		CHECK(run(&s, "opt strut front apply", &r, &err) == KS_EINTR);
-		CHECK(!memcmp(&s.model.veh, &orig, sizeof orig));
+		CHECK(same_vehicle(&s.model.veh, &orig));
 		CHECK(s.model.nundo == 0);
 		stop = 0;
 	}
