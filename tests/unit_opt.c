@@ -10,6 +10,7 @@
 #include "check.h"
 #include "lua_vehicle.h"
 
+#include <nlopt.h>
 #include <stdlib.h>
 
 static struct vehicle paper;
@@ -228,6 +229,73 @@ static void test_table6(void)
 		for (int p = 0; p < SUSP_MAXPTS; p++)
 			if (p != 1 && p != 2)
 				CHECK(!memcmp(v.corner[KS_FL].pt[p], paper.corner[KS_FL].pt[p], sizeof(vec3)));
+	}
+}
+
+/* An independent reference: NLopt's LD_MMA (another algorithm) from n
+ * random starts, in mm. */
+static double ref_objective(unsigned n, const double *x, double *grad, void *data)
+{
+	(void)n;
+	return opt_kfun_eval(data, x, x + 3, grad, NULL);
+}
+
+static double reference_max(const struct opt_kfun *f, const struct strut_box *b, int n, unsigned seed)
+{
+	nlopt_opt opt = nlopt_create(NLOPT_LD_MMA, 6);
+	double lb[6], ub[6], top = 0;
+	for (int j = 0; j < 6; j++) {
+		lb[j] = b->lo[j / 3][j % 3];
+		ub[j] = b->hi[j / 3][j % 3];
+	}
+	nlopt_set_lower_bounds(opt, lb);
+	nlopt_set_upper_bounds(opt, ub);
+	nlopt_set_max_objective(opt, ref_objective, (void *)f);
+	nlopt_set_xtol_abs1(opt, 1e-7);
+	nlopt_set_maxeval(opt, 2000);
+	for (int i = 0; i < n; i++) {
+		double x[6], K;
+		box_point(b, &seed, x);
+		if (nlopt_optimize(opt, x, &K) > 0 && K > top)
+			top = K;
+	}
+	nlopt_destroy(opt);
+	return top;
+}
+
+static void test_global(void)
+{
+	for (int axle = 0; axle < KS_NAXLES; axle++) {
+		char name[160];
+		snprintf(name, sizeof name, "global, %s: 300 runs of LD_MMA from random starts find no stiffer mount "
+			"(Table 5 box and 12 random sub-boxes)", ks_axle_names[axle]);
+		TEST(name) {
+			struct opt_kfun f;
+			unsigned seed = 2024 + (unsigned)axle;
+			double worst = -1;
+			kfun(axle, &f);
+			for (int k = 0; k <= 12; k++) {
+				struct vehicle v = paper;
+				struct strut_box *b = &v.box[axle];
+				struct opt_k_result r;
+				struct ks_err err;
+				double ref;
+				if (k > 0) /* a random sub-box of Table 5's */
+					for (int j = 0; j < 2; j++)
+						for (int a = 0; a < 3; a++) {
+							double lo = paper.box[axle].lo[j][a], w = paper.box[axle].hi[j][a] - lo;
+							double u1 = rnd(&seed), u2 = rnd(&seed);
+							b->lo[j][a] = lo + w * fmin(u1, u2);
+							b->hi[j][a] = lo + w * fmax(u1, u2);
+						}
+				CHECK(opt_strut_K(&v, axle, NULL, &r, &err) == KS_OK);
+				ref = reference_max(&f, b, 300, seed);
+				CHECK(r.a.K_after >= ref - 1e-6);
+				if (ref - r.a.K_after > worst)
+					worst = ref - r.a.K_after;
+			}
+			printf("     largest (reference - opt strut) K = %.3g N/mm\n", worst);
+		}
 	}
 }
 
@@ -534,6 +602,7 @@ int main(void)
 	load_paper();
 	test_gradient();
 	test_table6();
+	test_global();
 	test_cornering();
 	test_roll();
 	test_boxes();
