@@ -63,7 +63,13 @@ assert(not pcall(kinestat.undo), "a refusal left something to undo")
 local v = kinestat.load("vehicles/zhou2020.lua")
 local r = v:opt("strut", "rear", "apply")
 assert(r.applied == true and math.abs(r.K_after - 32.87) < 0.01)
-assert(math.abs(v:corner(3).roll_deg - 2.5) < 1 and kinestat.show("hardpoints").hardpoints.RL.N1[1] == -1256.2)
+-- the rear optimum alone: the roll at 3 m/s^2 drops from 3.053 to 2.409 deg
+local c = v:corner(3)
+assert(math.abs(c.roll_deg - 2.4085) < 0.0005 and math.abs(c.pitch_deg + 0.0450) < 0.0005, c.roll_deg)
+assert(kinestat.show("hardpoints").hardpoints.RL.N1[1] == -1256.2, "the live model moved")
+assert(math.abs(kinestat.corner(3.0).roll_deg - 3.0526) < 0.0005)
+v:undo()
+assert(math.abs(v:corner(3).roll_deg - 3.0526) < 0.0005, "undo on the vehicle object")
 print("ok")
 LUA
 expect_exit 0 $KS -v $V -s "$T/refuse.lua"
