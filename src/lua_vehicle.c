@@ -19,6 +19,7 @@ extern const char ks_vocab_lua[]; /* lua/vehicle.lua, embedded at build time */
 struct budget {
 	size_t used;
 	long insns;
+	int denied;      /* an allocation was refused */
 };
 
 static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
@@ -31,8 +32,10 @@ static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 		b->used -= osize;
 		return NULL;
 	}
-	if (nsize > osize && b->used + (nsize - osize) > MEM_LIMIT)
+	if (nsize > osize && b->used + (nsize - osize) > MEM_LIMIT) {
+		b->denied = 1;
 		return NULL;
+	}
 	void *p = realloc(ptr, nsize);
 	if (p)
 		b->used += nsize - osize;
@@ -59,6 +62,35 @@ static int l_where(lua_State *L)
 		lua_pushfstring(L, "%s:%d", ar.short_src, ar.currentline);
 	else
 		lua_pushliteral(L, "?");
+	return 1;
+}
+
+/* pcall for vehicle files: it cannot catch the instruction or the memory
+ * limit (else `while true do pcall(loop) end` would run for ever) */
+static int l_pcall(lua_State *L)
+{
+	struct budget *b;
+	int st;
+	lua_getallocf(L, (void **)&b);
+	luaL_checkany(L, 1);
+	st = lua_pcall(L, lua_gettop(L) - 1, LUA_MULTRET, 0);
+	if (st != LUA_OK && (b->insns > INSN_LIMIT || b->denied))
+		return lua_error(L);
+	lua_pushboolean(L, st == LUA_OK);
+	lua_insert(L, 1);
+	return lua_gettop(L);
+}
+
+/* setmetatable for vehicle files: no finalizers (Lua runs __gc without
+ * hooks, so a looping finalizer would escape the instruction limit) */
+static int l_setmetatable(lua_State *L)
+{
+	if (lua_type(L, 2) == LUA_TTABLE && lua_getfield(L, 2, "__gc") != LUA_TNIL)
+		return luaL_error(L, "'__gc' is not available in a vehicle file (vehicle files are data)");
+	lua_settop(L, 2);
+	lua_pushvalue(L, lua_upvalueindex(1));
+	lua_insert(L, 1);
+	lua_call(L, 2, 1);
 	return 1;
 }
 
@@ -120,14 +152,38 @@ static void push_sandbox(lua_State *L, int vocab)
 	static const char *const mathf[] = { "abs", "acos", "asin", "atan", "ceil", "cos", "deg", "exp", "floor",
 		"fmod", "huge", "log", "max", "min", "modf", "pi", "rad", "sin", "sqrt", "tan", "tointeger",
 		"type", "ult", "maxinteger", "mininteger", NULL };
-	static const char *const stringf[] = { "byte", "char", "find", "format", "gmatch", "gsub", "len",
-		"lower", "match", "reverse", "sub", "upper", NULL };
+	/* no pattern matching: a pattern can backtrack for ever inside C,
+	 * where the instruction limit does not reach */
+	static const char *const stringf[] = { "byte", "char", "format", "len", "lower", "reverse", "sub",
+		"upper", NULL };
 	static const char *const tablef[] = { "concat", "insert", "move", "pack", "remove", "sort", "unpack", NULL };
 	lua_newtable(L);
 	copy_fields(L, NULL, base);
 	copy_fields(L, "math", mathf);
 	copy_fields(L, "string", stringf);
 	copy_fields(L, "table", tablef);
+	lua_pushcfunction(L, l_pcall);
+	lua_setfield(L, -2, "pcall");
+	lua_getfield(L, -1, "setmetatable");
+	lua_pushcclosure(L, l_setmetatable, 1);
+	lua_setfield(L, -2, "setmetatable");
+	/* s:method() on strings reaches the sandbox's string table only; a
+	 * missing library function is named in the error */
+	lua_getfield(L, -1, "string");
+	lua_pushliteral(L, "");
+	lua_getmetatable(L, -1);
+	lua_pushvalue(L, -3);
+	lua_setfield(L, -2, "__index");
+	lua_pop(L, 2);
+	for (int i = 0; i < 3; i++) {
+		lua_getfield(L, -2, i == 0 ? "string" : i == 1 ? "math" : "table");
+		lua_newtable(L);
+		lua_pushcfunction(L, l_forbidden);
+		lua_setfield(L, -2, "__index");
+		lua_setmetatable(L, -2);
+		lua_pop(L, 1);
+	}
+	lua_pop(L, 1);
 	lua_getglobal(L, "table");
 	lua_getfield(L, -1, "unpack");
 	lua_setfield(L, -3, "unpack");
@@ -269,9 +325,24 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 	return KS_OK;
 }
 
+struct read_args {
+	const char *path;
+	struct vehicle *v;
+	struct ks_err *err;
+	enum ks_status st;
+};
+
+static int l_read_vehicle(lua_State *L)
+{
+	struct read_args *a = lua_touserdata(L, 1);
+	lua_remove(L, 1);
+	a->st = read_vehicle(L, a->path, a->v, a->err);
+	return 0;
+}
+
 enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks_err *err)
 {
-	struct budget b = { 0, 0 };
+	struct budget b = { 0, 0, 0 };
 	lua_State *L = lua_newstate(limited_alloc, &b);
 	struct vehicle v;
 	enum ks_status st = KS_OK;
@@ -317,9 +388,20 @@ enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks
 		st = ks_fail(err, KS_EINPUT, "%s", m);
 		goto done;
 	}
-	lua_sethook(L, NULL, 0, 0);
-	if ((st = read_vehicle(L, path, &v, err)) == KS_OK)
-		*out = v;
+	/* the hook stays on: reading the table may run the file's metamethods,
+	 * and lua_close its finalizers; both under the limits, and protected */
+	{
+		struct read_args a = { path, &v, err, KS_OK };
+		lua_pushcfunction(L, l_read_vehicle);
+		lua_pushlightuserdata(L, &a);
+		lua_pushvalue(L, -3);
+		if (lua_pcall(L, 2, 0, 0)) {
+			const char *m = lua_tostring(L, -1);
+			st = ks_fail(err, KS_EINPUT, "%s: %s", path, m ? m : "the vehicle file uses too much memory");
+		} else if ((st = a.st) == KS_OK) {
+			*out = v;
+		}
+	}
 done:
 	lua_close(L);
 	return st;
