@@ -84,7 +84,7 @@ local function suspension(kind)
         if type(v) ~= "boolean" then fail(ctx .. ": spring_off: expected true or false") end
         out.spring_off = v
       elseif k == "strut_box" then
-        out.strut_box = box(ctx, v)
+        out.strut_box = v -- checked by vehicle{}, which knows the axle
       elseif type(k) == "string" and canon[k] then
         local n = canon[k]
         if out.points[n] then fail(string.format("%s: %s is given twice (as %s and an alias)", ctx, n, k)) end
@@ -123,6 +123,12 @@ function V.vehicle(t)
         fail(string.format("vehicle: %s must be a suspension (double_wishbone{...} or multilink{...})", k))
       end
       out[k] = v
+      if v.strut_box ~= nil then
+        local here = loc
+        loc = v.where -- the corner's own line
+        v.strut_box = box(k, v.strut_box)
+        loc = here
+      end
     else
       fail(string.format("vehicle: unknown field '%s' (name, mass, cg, front, rear, FL, FR, RL, RR)", tostring(k)))
     end
