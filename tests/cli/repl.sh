@@ -1,0 +1,93 @@
+#!/bin/sh
+# tests/cli/repl.sh - the workbench without a terminal: the same commands
+# read line by line from a pipe with plain output, Lua for any other line,
+# unfinished chunks continued, `run SCRIPT.lua ARGS`, scripts with -s,
+# Ctrl-C (SIGINT) stopping a running chunk, the exit status.
+cd "$(dirname "$0")/../.." || exit 1
+. tests/lib.sh
+tmp=$(mktemp -d /tmp/ks_repl.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+export HOME="$tmp" KINESTAT_HISTORY="$tmp/history"
+
+# commands and Lua lines from a pipe; no prompts, no dashboard escapes
+cat > "$tmp/in" <<'EOS'
+corner 3.0
+x = kinestat.show("result").roll_deg
+print(string.format("roll=%.4f", x))
+for i = 1, 3 do
+  print("line", i)
+end
+set front.N3 1401.5 420 700
+return kinestat.show("corners").corners.FL.K
+undo
+quit
+print("never")
+EOS
+expect_exit 0 "$KS" "$V" < "$tmp/in"
+expect_out_match '^roll +3\.0526 +deg'
+expect_out_match '^roll=3\.0526$'
+expect_out_match '^line	3$'
+expect_out_match '^22\.72'
+grep -q 'never' /tmp/ks_out.$$ && fail "a line after quit ran"
+grep -q 'kinestat>' /tmp/ks_out.$$ && fail "a prompt was printed without a terminal"
+grep -q "$(printf '\033')" /tmp/ks_out.$$ && fail "terminal escapes without a terminal"
+[ -e "$tmp/history" ] && fail "a history file was written without a terminal"
+[ -e "$tmp/.kinestat_history" ] && fail "~/.kinestat_history was written without a terminal"
+
+# --plain and --json in line mode
+printf 'corner 3.0\n' | "$KS" --plain --json "$V" > "$tmp/json"
+grep -Eq '^\{.*"roll_deg": ?3\.05' "$tmp/json" || fail "--json: no JSON line with roll_deg: $(head -c 200 "$tmp/json")"
+
+# end of input ends the session with 0; a failed line makes the status 1
+expect_exit 0 "$KS" "$V" < /dev/null
+printf 'set front.N99 1 2 3\nprint("goes on")\n' > "$tmp/in"
+expect_exit 1 "$KS" "$V" < "$tmp/in"
+expect_err_match "unknown hardpoint 'N99'"
+expect_out_match '^goes on$'
+printf 'error("boom")\nprint("after")\n' > "$tmp/in"
+expect_exit 1 "$KS" "$V" < "$tmp/in"
+expect_err_match 'boom'
+expect_out_match '^after$'
+# an unfinished chunk at the end of input is not run
+printf 'for i = 1, 2 do\n' > "$tmp/in"
+expect_exit 0 "$KS" "$V" < "$tmp/in"
+
+# run SCRIPT.lua ARGS from the workbench, on the live model
+cat > "$tmp/study.lua" <<'EOS'
+local ay = tonumber(arg[1])
+kinestat.set("front.N3", {1401.5, 420, 700})
+print(string.format("study %s %.4f", arg[2], kinestat.corner(ay).roll_deg))
+EOS
+printf 'run %s 3.0 tag\nshow result\n' "$tmp/study.lua" > "$tmp/in"
+expect_exit 0 "$KS" "$V" < "$tmp/in"
+expect_out_match '^study tag 3\.0151$'
+expect_out_match '^roll +3\.0151'
+printf 'error("in a study")\n' > "$tmp/bad.lua"
+printf 'run %s\nprint("still here")\n' "$tmp/bad.lua" > "$tmp/in"
+expect_exit 1 "$KS" "$V" < "$tmp/in"
+expect_err_match 'in a study'
+expect_out_match '^still here$'
+
+# kinestat -s SCRIPT.lua ARGS: a study without the dashboard
+expect_exit 0 "$KS" -v "$V" -s "$tmp/study.lua" 3 batch
+expect_out_match '^study batch 3\.0151$'
+expect_exit 1 "$KS" -v "$V" -s "$tmp/bad.lua"
+expect_err_match 'in a study'
+
+# SIGINT stops a running chunk; the session goes on with the model intact
+mkfifo "$tmp/fifo"; : > "$tmp/out"; : > "$tmp/err"
+"$KS" "$V" > "$tmp/out" 2> "$tmp/err" < "$tmp/fifo" &
+pid=$!
+exec 3> "$tmp/fifo"
+printf 'set front.N3 1401.5 420 700\nprint("start")\nwhile true do end\n' >&3
+i=0; while [ $i -lt 300 ] && ! grep -q '^start$' "$tmp/out"; do sleep 0.05; i=$((i + 1)); done
+grep -q '^start$' "$tmp/out" || fail "the workbench did not start the chunk"
+# SIGINT until the chunk reports it stopped (the first may come before the loop)
+i=0; while [ $i -lt 200 ] && ! grep -q 'interrupted' "$tmp/err"; do kill -INT $pid; sleep 0.05; i=$((i + 1)); done
+grep -q 'interrupted' "$tmp/err" || fail "SIGINT did not stop the loop: $(cat "$tmp/err")"
+printf 'print("K=" .. kinestat.show("corners").corners.FL.K)\nquit\n' >&3
+exec 3>&-
+wait $pid; st=$?
+[ $st = 1 ] || fail "exit status $st after an interrupted chunk (want 1: a line failed)"
+grep -q '^K=22\.72' "$tmp/out" || fail "the model did not survive the interrupt: $(cat "$tmp/out")"
+finish
