@@ -4,9 +4,10 @@
  * readline.
  *
  * Two ways to read:
- *   le_read(prompt, edit)  one line, blocking: readline when edit, else fgets
- *                          (the plain workbench and non-terminal input);
- *   le_cb_*                readline's callback interface for the dashboard:
+ *   le_read(prompt, 0)     one line, blocking, by fgets (non-terminal input);
+ *   le_cb_start_plain      readline's callback interface in a plain terminal
+ *                          (--plain): the caller polls, so Ctrl-C is seen;
+ *   le_cb_start            readline's callback interface for the dashboard:
  *                          the dashboard reads keys itself and feeds them in
  *                          (rl_getc_function), and draws the line itself
  *                          (rl_redisplay_function); readline never touches
@@ -110,20 +111,6 @@ static inline char *le_read(const char *prompt, int edit)
 	return strdup(buf);
 }
 
-/* the blocking readline: call fn when a signal arrives while reading */
-static inline void le_on_signal(int (*fn)(void))
-{
-	rl_signal_event_hook = fn;
-}
-
-/* from that hook: end the read with an empty line */
-static inline void le_abort_line(void)
-{
-	rl_replace_line("", 0);
-	rl_point = rl_end = 0;
-	rl_done = 1;
-}
-
 /* ---- the callback interface, for the dashboard ----------------------------- */
 
 static int le_cb_pending = EOF;
@@ -170,6 +157,39 @@ static inline void le_cb_start(const char *prompt, le_line_handler *handler, le_
 	rl_completion_display_matches_hook = show;
 	rl_variable_bind("bell-style", "none");
 	rl_callback_handler_install(prompt, handler);
+}
+
+/* the callback interface in a plain terminal: readline reads and draws
+ * itself; the caller polls standard input and calls le_cb_read() */
+static inline void le_cb_start_plain(const char *prompt, le_line_handler *handler)
+{
+	rl_outstream = stdout;
+	rl_getc_function = rl_getc;
+	rl_input_available_hook = NULL;
+	rl_redisplay_function = rl_redisplay;
+	rl_prep_term_function = rl_prep_terminal;
+	rl_deprep_term_function = rl_deprep_terminal;
+	rl_completion_display_matches_hook = NULL;
+	rl_callback_handler_install(prompt, handler);
+}
+
+static inline void le_cb_read(void)
+{
+	rl_callback_read_char();
+}
+
+/* Ctrl-C at the plain prompt: drop the line, say so, a fresh prompt */
+static inline void le_cb_interrupt_plain(const char *say, const char *prompt)
+{
+	rl_free_line_state();
+	rl_callback_sigcleanup();
+	rl_replace_line("", 0);
+	rl_point = rl_end = 0;
+	fputs(say, stdout);
+	fflush(stdout);
+	rl_set_prompt(prompt);
+	rl_on_new_line();
+	rl_redisplay();
 }
 
 /* feed one key (a byte) to readline */

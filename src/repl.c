@@ -17,6 +17,7 @@
 #include "tui.h"
 
 #include <errno.h>
+#include <poll.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -432,16 +433,21 @@ static void run_dashboard(void)
 
 /* ---- plain line mode ------------------------------------------------------------- */
 
-static int plain_signal(void)
+/* a line in the plain terminal: the terminal is given back to cooked mode
+ * while the line runs, so Ctrl-C and output behave as usual */
+static void on_plain_line(char *line)
 {
-	if (got_sigint) {   /* Ctrl-C at the plain prompt: a fresh line */
-		got_sigint = 0;
-		free(pending);
-		pending = NULL;
-		fputs("^C (quit or Ctrl-D leaves)\n", stdout);
-		le_abort_line();
+	le_cb_stop();
+	if (!line) {
+		eof = 1;
+		fputc('\n', stdout);
+		return;
 	}
-	return 0;
+	le_history_add(line);
+	handle_line(line);
+	free(line);
+	if (!S->quit)
+		le_cb_start_plain(prompt(), on_plain_line);
 }
 
 static void plain_progress(struct session *s, double fraction, const char *what)
@@ -457,30 +463,44 @@ static void plain_progress(struct session *s, double fraction, const char *what)
 
 static void run_plain(void)
 {
+	t_prompt = now_ms();
 	if (edit) {
-		le_on_signal(plain_signal);
 		if (isatty(2))
 			S->progress = plain_progress;
+		le_cb_start_plain(PROMPT1, on_plain_line);
+		while (!S->quit && !eof) {
+			struct pollfd p = { .fd = 0, .events = POLLIN };
+			int r = poll(&p, 1, -1);
+			if (got_sigint) {   /* Ctrl-C at the plain prompt: a fresh line */
+				got_sigint = 0;
+				free(pending);
+				pending = NULL;
+				le_cb_interrupt_plain("^C (quit or Ctrl-D leaves)\n", PROMPT1);
+				continue;
+			}
+			if (r > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL)) && !(p.revents & POLLIN))
+				break;
+			if (r > 0)
+				le_cb_read();
+		}
+		if (!eof && !S->quit)
+			le_cb_stop();
+		S->progress = NULL;
+		return;
 	}
-	t_prompt = now_ms();
 	while (!S->quit) {
-		char *line = le_read(edit ? prompt() : NULL, edit);
+		char *line = le_read(NULL, 0);
 		if (!line) {
-			if (!edit && got_sigint && errno == EINTR) { /* kill -INT while waiting */
+			if (got_sigint && errno == EINTR) { /* kill -INT while waiting */
 				got_sigint = 0;
 				clearerr(stdin);
 				continue;
 			}
 			break;
 		}
-		if (edit)
-			le_history_add(line);
 		handle_line(line);
 		free(line);
 	}
-	if (edit && !S->quit)
-		fputc('\n', stdout);
-	S->progress = NULL;
 }
 
 /* ---- entry --------------------------------------------------------------------- */

@@ -24,11 +24,12 @@ wait_for() {
   done
   fail "${2:-screen} never showed /$1/; the screen was:"; sed 's/^/     | /' "$tmp/screen"; return 1
 }
-# the last line of the screen (the command line) matches REGEX
+# the line of the cursor (the command line) matches REGEX
 wait_cmdline() {
   i=0
   while [ $i -lt 150 ]; do
-    screen | sed -n '$p' > "$tmp/line" 2>/dev/null
+    y=$(T display -p -t ks '#{cursor_y}' 2>/dev/null)
+    screen | sed -n "$((${y:-0} + 1))p" > "$tmp/line" 2>/dev/null
     grep -Eq -- "$1" "$tmp/line" && return 0
     sleep 0.1; i=$((i + 1))
   done
@@ -45,7 +46,7 @@ cd "$PWD"
 trap : INT   # the pane's shell outlives a Ctrl-C meant for the workbench
 stty -g > "$tmp/$name.before"
 echo \$\$ > "$tmp/$name.pid"
-env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* ./kinestat vehicles/zhou2020.lua
+env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* ./kinestat $args vehicles/zhou2020.lua
 echo \$? > "$tmp/$name.exit"
 stty -g > "$tmp/$name.after"
 sleep 300
@@ -62,6 +63,9 @@ ended() {
   [ "$(T display -p -t ks '#{alternate_on}')" = 0 ] || fail "$1: still on the alternate screen"
 }
 : > "$tmp/inputrc"
+args=""
+# a vehicle file that tries to run a program
+{ echo "os.execute('touch $tmp/marker')"; cat vehicles/zhou2020.lua; } > "$tmp/evil.lua"
 
 # ---- session 1: the dashboard -----------------------------------------------
 start one
@@ -133,7 +137,12 @@ keys 'corner 3.0' Enter
 wait_for 'roll +3\.01[0-9]* deg' "a command after the Ctrl-Cs"
 # an error goes to the message line, the session goes on
 keys 'set front.N99 1 2 3' Enter
-wait_for 'error: ' "an error on the message line"
+wait_for 'error: .*unknown hardpoint' "an error on the message line"
+# a vehicle file that is not data: an error line, nothing happens, the model stays
+keys "load $tmp/evil.lua" Enter
+wait_for "error: .*'os' is not available in a vehicle file" "the refused vehicle file"
+[ -e "$tmp/marker" ] && fail "the vehicle file ran a program"
+wait_for 'FL +30\.000 +0\.8703 +22\.721' "the model after the refused load"
 keys 'quit' Enter
 ended one 0
 
@@ -144,6 +153,8 @@ start two
 wait_for 'kinestat> *$' "the prompt of the second session"
 keys Escape k
 wait_cmdline '^kinestat> quit'
+keys k
+wait_cmdline "^kinestat> load $tmp/evil.lua"
 keys k
 wait_cmdline '^kinestat> set front\.N99 1 2 3'
 keys Escape 0 D
@@ -168,6 +179,25 @@ for sig in TERM SEGV; do
   case $sig in TERM) want=143;; SEGV) want=139;; esac
   ended "sig$sig" "$want"
 done
+
+# ---- session 4: --plain in a terminal: readline, plain output, no dashboard ----
+args=--plain
+start plain
+wait_for '^kinestat> *$' "the plain prompt"
+[ "$(T display -p -t ks '#{alternate_on}')" = 0 ] || fail "--plain: the dashboard took the screen"
+keys 'corner 3.0' Enter
+wait_for '^roll +3\.0526 +deg' "the plain table"
+keys 'cor' Tab
+wait_cmdline '^kinestat> corner +$'
+keys C-c
+wait_for '\^C \(quit or Ctrl-D leaves\)' "Ctrl-C at the plain prompt"
+keys 'while true do end' Enter
+wait_for '^kinestat> while true do end' "the running line"
+keys C-c
+wait_for 'interrupted' "Ctrl-C stops the plain chunk"
+keys 'quit' Enter
+ended plain 0
+args=""
 
 [ "$fails" = 0 ] && echo "pty workbench: all checks passed"
 [ "$fails" = 0 ]
