@@ -179,12 +179,10 @@ static inline void le_cb_read(void)
 }
 
 /* Ctrl-C at the plain prompt: drop the line, say so, a fresh prompt */
+static inline void le_cb_cancel(void);
 static inline void le_cb_interrupt_plain(const char *say, const char *prompt)
 {
-	rl_free_line_state();
-	rl_callback_sigcleanup();
-	rl_replace_line("", 0);
-	rl_point = rl_end = 0;
+	le_cb_cancel();
 	fputs(say, stdout);
 	fflush(stdout);
 	rl_set_prompt(prompt);
