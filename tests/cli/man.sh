@@ -1,0 +1,44 @@
+#!/bin/sh
+# tests/cli/man.sh - the man page: every section is there, the command list
+# is the command table, it renders without warnings, and every example of
+# its EXAMPLES section runs (jq's way: the manual's examples are tests).
+cd "$(dirname "$0")/../.." || exit 1
+. tests/lib.sh
+tmp=$(mktemp -d /tmp/ks_man.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+export HOME="$tmp" KINESTAT_HISTORY="$tmp/history"
+make --no-print-directory -s man/kinestat.1 >/dev/null 2>&1 || fail "make man/kinestat.1"
+M=man/kinestat.1
+for sec in NAME SYNOPSIS DESCRIPTION OPTIONS WORKBENCH COMMANDS 'LUA API' 'VEHICLE FILES' FILES ENVIRONMENT EXAMPLES 'EXIT STATUS'; do
+  grep -q "^\.SH $sec\$" $M || fail "no section $sec"
+done
+for c in $(./kinestat --help | sed -n 's/^  \([a-z]*\) .*/\1/p'); do
+  grep -q "^\.B $c" $M || fail "command $c missing from the man page"
+done
+for w in KINESTAT_HISTORY '\.kinestat_history' inputrc 'kinestat\.load' 'kinestat\.vehicle' 'v:copy' '\\-\\-plain' Ctrl\\\\-C; do
+  grep -q -- "$w" $M || fail "the man page does not mention $w"
+done
+if command -v groff >/dev/null 2>&1; then
+  groff -man -ww -z $M 2> "$tmp/warn"; [ -s "$tmp/warn" ] && fail "groff warns: $(head -5 "$tmp/warn")"
+fi
+# the examples: lines of the EXAMPLES section that run kinestat, roff
+# escapes undone; the workbench line runs without a terminal (line mode)
+sed -n '/^\.SH EXAMPLES/,/^\.SH /p' man/kinestat.1.in |
+  sed -n '/^\.nf/,/^\.fi/p' | grep -E '^(kinestat |(echo|printf) .*\| kinestat )' |
+  sed -e 's/\\-/-/g' -e 's/\\e/\\/g' -e 's/\\(dq/"/g' -e "s/\\\\(aq/'/g" > "$tmp/examples"
+n=0
+while IFS= read -r line; do
+  n=$((n + 1))
+  cmd=$(printf '%s\n' "$line" | sed -e 's/^kinestat /.\/kinestat /' -e 's/| kinestat /| .\/kinestat /')
+  sh -c "$cmd" > "$tmp/out.$n" 2> "$tmp/err.$n" < /dev/null ||
+    fail "man example fails: $line ($(head -c 300 "$tmp/err.$n"))"
+done < "$tmp/examples"
+[ "$n" -ge 8 ] || fail "only $n examples found in the man page"
+# what the workbench's examples print (SPEC 4: roll 3.053; N3 z = 700: 3.015)
+grep -q 'kinestat vehicles/zhou2020.lua$' "$tmp/examples" || fail "the workbench example is missing"
+cat "$tmp"/out.* > "$tmp/all"
+grep -Eq '^roll +3\.0526 +deg' "$tmp/all" || fail "the pipe example does not print roll 3.0526"
+grep -Eq '^3\.0151[0-9]*	3\.0525' "$tmp/all" || fail "the Lua example does not print 3.0151 and 3.0526"
+grep -Eq '^ *K .* 22\.72' "$tmp/all" || fail "the saved model does not show K 22.72"
+rm -f /tmp/mine.lua
+finish
