@@ -39,7 +39,7 @@ static int eof;
 static char *pending;      /* an unfinished Lua chunk */
 static char history_path[1200];
 /* the benchmark's figures (KINESTAT_TIMING=FILE) */
-static double t_start, t_prompt, upd_sum, upd_max;
+static double t_start, t_prompt, t_prompt_epoch, upd_sum, upd_max;
 static int nupd;
 
 static double now_ms(void)
@@ -399,6 +399,11 @@ static void run_dashboard(void)
 	tui_update(S);
 	redisplay();
 	t_prompt = now_ms();
+	{
+		struct timespec ts;
+		clock_gettime(CLOCK_REALTIME, &ts);
+		t_prompt_epoch = ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+	}
 	while (!S->quit && !eof) {
 		int k = tui_getkey();
 		if (got_sigint) {    /* Ctrl-C at the prompt: drop the line, stay */
@@ -512,6 +517,7 @@ static void write_timing(void)
 	if (!path || !*path || !(f = fopen(path, "w")))
 		return;
 	fprintf(f, "startup_to_prompt_ms %.3f\n", t_prompt - t_start);
+	fprintf(f, "prompt_epoch_ms %.3f\n", t_prompt_epoch);
 	fprintf(f, "dashboard_updates %d\n", nupd);
 	fprintf(f, "dashboard_update_mean_ms %.3f\n", nupd ? upd_sum / nupd : 0.0);
 	fprintf(f, "dashboard_update_max_ms %.3f\n", upd_max);
