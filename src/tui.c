@@ -281,9 +281,9 @@ static void draw_title(void)
 {
 	char t[512];
 	if (T.veh)
-		snprintf(t, sizeof t, " kinestat %s | %s | %s | mass %.0f kg | CG %.1f %.1f %.1f mm", KS_VERSION,
-			str(T.veh, "name"), str(T.veh, "file"), num(T.veh, "mass"), num(T.veh, "cg.0"),
-			num(T.veh, "cg.1"), num(T.veh, "cg.2"));
+		snprintf(t, sizeof t, " kinestat | %s | mass %.0f kg | CG %.1f %.1f %.1f mm | %s", str(T.veh, "name"),
+			num(T.veh, "mass"), num(T.veh, "cg.0"), num(T.veh, "cg.1"), num(T.veh, "cg.2"),
+			str(T.veh, "file"));
 	else
 		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (load FILE)", KS_VERSION);
 	bar(0, C_TITLE, t);
@@ -299,21 +299,21 @@ static void draw_hardpoints(int y, int x, int w, int h)
 		c = 0;
 	o = child(T.hp, "hardpoints") ? rec_get(rec_get(T.hp, "hardpoints"), ks_corner_names[c]) : NULL;
 	if (T.selected < 2)
-		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: %s axle (%s; %s is its mirror)", sel[T.selected],
+		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: %s (%s; %s mirrored)", sel[T.selected],
 			ks_corner_names[c], ks_corner_names[c + 1]);
 	else
-		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: corner %s only", ks_corner_names[c]);
+		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: corner %s", ks_corner_names[c]);
 	if (!o) {
 		put(row, x, w, 0, "%s", T.err[0] ? T.err : "no vehicle loaded");
 		return;
 	}
 	put(row++, x, w, 0, "%s, strut spring %.3g N/mm %s", str(o, "type"), num(o, "spring"),
 		boolean(o, "spring_on") ? "on" : "OFF");
-	put(row++, x, w, A_UNDERLINE, "%-14s %11s %11s %11s", "point (mm)", "X", "Y", "Z");
+	put(row++, x, w, A_UNDERLINE, "%-10s %10s %10s %10s", "point (mm)", "X", "Y", "Z");
 	for (const struct rec *p = o->first; p && row < y + h; p = p->next) {
 		if (p->type != REC_ARR || p->n != 3)
 			continue;
-		put(row++, x, w, 0, "%-14s %11.3f %11.3f %11.3f", p->key, p->first->num, p->first->next->num,
+		put(row++, x, w, 0, "%-10s %10.3f %10.3f %10.3f", p->key, p->first->num, p->first->next->num,
 			p->first->next->next->num);
 	}
 }
@@ -322,17 +322,17 @@ static void draw_corners(int y, int x, int w)
 {
 	const struct rec *cs = child(T.corners, "corners");
 	put(y, x, w, attr_of(C_HEAD, A_BOLD), "corners (eq. 25: K = ks ratio^2)");
-	put(y + 1, x, w, A_UNDERLINE, "%-6s %9s %9s %11s %6s %5s", "corner", "ks N/mm", "ratio", "K N/mm", "spring",
+	put(y + 1, x, w, A_UNDERLINE, "%-6s %8s %7s %9s %6s %4s", "corner", "ks N/mm", "ratio", "K N/mm", "spring",
 		"rank");
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct rec *c = cs ? rec_get(cs, ks_corner_names[i]) : NULL;
 		char key[32];
 		snprintf(key, sizeof key, "springs.%s.on", ks_corner_names[i]);
 		if (!c) {
-			put(y + 2 + i, x, w, 0, "%-6s %9s", ks_corner_names[i], "-");
+			put(y + 2 + i, x, w, 0, "%-6s %8s", ks_corner_names[i], "-");
 			continue;
 		}
-		put(y + 2 + i, x, w, 0, "%-6s %9.3f %9.4f %11.3f %6s %5lld", ks_corner_names[i], num(c, "ks"),
+		put(y + 2 + i, x, w, 0, "%-6s %8.3f %7.4f %9.3f %6s %4lld", ks_corner_names[i], num(c, "ks"),
 			num(c, "motion_ratio"), num(c, "K"), boolean(T.veh, key) ? "on" : "OFF",
 			child(c, "rank") ? child(c, "rank")->ival : 0LL);
 	}
@@ -441,7 +441,7 @@ static void draw_cmdline(void)
 
 static void draw_all(void)
 {
-	int ph = panel_rows(), lw = COLS / 2 < 58 ? COLS / 2 : 58;
+	int ph = panel_rows(), lw = COLS >= 92 ? 46 : COLS / 2;
 	erase();
 	if (COLS < 20 || LINES < 5) {
 		put(0, 0, COLS, 0, "terminal too small");

@@ -70,7 +70,7 @@ args=""
 # ---- session 1: the dashboard -----------------------------------------------
 start one
 wait_for 'kinestat> *$' "the prompt"
-wait_for 'hardpoints: front axle' "the hardpoints panel"
+wait_for 'hardpoints: front \(FL; FR mirrored\)' "the hardpoints panel"
 wait_for 'FL +30\.000 +0\.8600 +22\.187' "FL K = 22.187 (SPEC 2)"
 wait_for 'RL +30\.000 +0\.8408 +21\.210' "RL K = 21.210 (SPEC 2)"
 
@@ -93,7 +93,7 @@ keys 'R' Tab Tab
 wait_for 'completions:' "the list of completions"
 wait_for '^  RL  RR' "RL and RR offered"
 keys 'L' Enter
-wait_for 'hardpoints: corner RL only' "select RL"
+wait_for 'hardpoints: corner RL' "select RL"
 keys 'set front.upper_b' Tab
 wait_cmdline '^kinestat> set front\.upper_ball_joint +$'
 keys C-u 'show ha' Tab
