@@ -199,5 +199,20 @@ keys 'quit' Enter
 ended plain 0
 args=""
 
+# ---- session 5: the README's screen is the dashboard's (100x34) ------------------
+start readme
+T resize-window -t ks -x 100 -y 34
+wait_for '\| 100x34 \|' "the status bar at 100x34"
+keys 'set front.N3 1401.5 420 700' Enter
+wait_for 'changed: set front\.N3' "the change"
+keys 'corner 3.0' Enter
+wait_for '^done: corner 3\.0' "the corner"
+screen | sed 's/ *$//' > "$tmp/readme.got"
+sed -n '/^<!-- section: workbench -->/,/^<!-- section: charts/p' README.md |
+  awk '/^```text$/ && !n { n = 1; on = 1; next } on && /^```$/ { exit } on' > "$tmp/readme.want"
+cmp -s "$tmp/readme.want" "$tmp/readme.got" || { fail "the README's dashboard differs from the screen:"; diff "$tmp/readme.want" "$tmp/readme.got" | head -20; }
+keys 'quit' Enter
+ended readme 0
+
 [ "$fails" = 0 ] && echo "pty workbench: all checks passed"
 [ "$fails" = 0 ]
