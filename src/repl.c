@@ -143,6 +143,7 @@ static void handle_line(const char *line)
 	}
 	if (dashboard) {
 		t0 = now_ms();
+		tui_progress(-1, NULL);  /* a finished command's progress goes */
 		tui_collect_output();
 		tui_update(S);
 		t0 = now_ms() - t0;

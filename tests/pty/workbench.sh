@@ -168,6 +168,20 @@ start three
 wait_for 'kinestat> *$' "the prompt"
 keys C-d
 ended three 0
+# os.exit() from a Lua line: the terminal is restored by the atexit hook
+start osexit
+wait_for 'kinestat> *$' "the prompt"
+keys 'os.exit(3)' Enter
+ended osexit 3
+# a terminal far too small, then big again: no crash, the dashboard comes back
+start small
+wait_for 'kinestat> *$' "the prompt"
+T resize-window -t ks -x 20 -y 4
+wait_cmdline '^kinestat>'
+T resize-window -t ks -x 120 -y 40
+wait_for '\| 120x40 \|' "the status bar after the tiny terminal"
+keys 'quit' Enter
+ended small 0
 for sig in TERM SEGV; do
   start "sig$sig"
   wait_for 'kinestat> *$' "the prompt"
