@@ -18,20 +18,18 @@ if command -v tmux >/dev/null 2>&1; then
     i=0; while [ ! -s "$wb_tmp/t" ] && [ $i -lt 300 ]; do sleep 0.05; i=$((i + 1)); done
     WB kill-server 2>/dev/null
   }
-  sum=0; sumi=0; n=0; best=""
+  : > "$wb_tmp/startups"
+  n=0
   while [ $n -lt 20 ]; do
     wb_session
     [ -s "$wb_tmp/t" ] || break
-    t0=$(cat "$wb_tmp/t0")
-    v=$(echo "scale=3; $(wb_get prompt_epoch_ms) - $t0 / 1000000" | bc)
-    sum=$(echo "$sum + $v" | bc); sumi=$(echo "$sumi + $(wb_get startup_to_prompt_ms)" | bc); n=$((n + 1))
-    if [ -z "$best" ] || [ "$(echo "$v < $best" | bc)" = 1 ]; then best=$v; fi
+    # from the exec (the pane's date) to the prompt, and from main() on
+    echo "$(cat "$wb_tmp/t0") $(wb_get prompt_epoch_ms) $(wb_get startup_to_prompt_ms)" >> "$wb_tmp/startups"
+    n=$((n + 1))
   done
-  if [ $n -gt 0 ]; then
-    printf '%-48s %12s ms     (target 50 ms; best %s ms; from main() %s ms)\n' \
-      "workbench: start-up to the prompt" "$(echo "scale=3; $sum / $n" | bc)" "$best" \
-      "$(echo "scale=3; $sumi / $n" | bc)"
-  fi
+  [ $n -gt 0 ] && awk '{ v = $2 - $1 / 1e6; s += v; m += $3; if (NR == 1 || v < b) b = v }
+    END { printf "%-48s %12.3f ms     (target 50 ms; best %.3f ms; from main() %.3f ms)\n",
+          "workbench: start-up to the prompt", s / NR, b, m / NR }' "$wb_tmp/startups"
   set --
   i=0
   while [ $i -lt 25 ]; do

@@ -45,8 +45,7 @@ start() {
 cd "$PWD"
 trap : INT   # the pane's shell outlives a Ctrl-C meant for the workbench
 stty -g > "$tmp/$name.before"
-echo \$\$ > "$tmp/$name.pid"
-env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* ./kinestat $args vehicles/zhou2020.lua
+env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* sh -c 'echo \$\$ > "$tmp/$name.pid"; exec ./kinestat $args vehicles/zhou2020.lua'
 echo \$? > "$tmp/$name.exit"
 stty -g > "$tmp/$name.after"
 sleep 300
@@ -186,10 +185,7 @@ for sig in TERM SEGV; do
   start "sig$sig"
   wait_for 'kinestat> *$' "the prompt"
   wait_file "$tmp/sig$sig.pid"
-  # the workbench is the child of the pane's shell
-  pid=$(pgrep -P "$(cat "$tmp/sig$sig.pid")" kinestat | head -1)
-  [ -n "$pid" ] || { fail "no kinestat process"; continue; }
-  kill -"$sig" "$pid"
+  kill -"$sig" "$(cat "$tmp/sig$sig.pid")"   # the workbench itself (sh -c exec)
   case $sig in TERM) want=143;; SEGV) want=139;; esac
   ended "sig$sig" "$want"
 done
