@@ -231,7 +231,7 @@ static char **complete(const char *text, int start, int end)
 	const char *buf = le_buffer();
 	char first[32] = "";
 	int nw = 0, i = 0;
-	const struct command *c;
+	const struct command *c = NULL;
 	(void)end;
 	cand_clear();
 	/* the words before the one being completed */
