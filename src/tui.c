@@ -28,6 +28,7 @@
 #include <termios.h>
 #include <time.h>
 #include <unistd.h>
+#include <wchar.h>
 
 #define PANEL_ROWS 16
 #define LOG_MAX 4000
@@ -417,10 +418,46 @@ static void draw_message(void)
 	put(LINES - 3, 0, COLS, T.msg_error ? attr_of(C_ERR, A_BOLD) : 0, "%s", T.msg);
 }
 
+/* display columns of the first n bytes of s (UTF-8 in a UTF-8 locale) */
+static int columns(const char *s, int n)
+{
+	mbstate_t st;
+	int w = 0;
+	memset(&st, 0, sizeof st);
+	while (n > 0 && *s) {
+		wchar_t wc;
+		size_t k = mbrtowc(&wc, s, (size_t)n, &st);
+		int cw;
+		if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
+			memset(&st, 0, sizeof st);
+			k = 1;
+			cw = 1;
+		} else {
+			cw = wcwidth(wc);
+			if (cw < 0)
+				cw = 1;
+		}
+		w += cw;
+		s += k;
+		n -= (int)k;
+	}
+	return w;
+}
+
+/* bytes of the next character of s */
+static int char_len(const char *s)
+{
+	mbstate_t st;
+	size_t k;
+	memset(&st, 0, sizeof st);
+	k = mbrlen(s, MB_CUR_MAX, &st);
+	return k == (size_t)-1 || k == (size_t)-2 || k == 0 ? 1 : (int)k;
+}
+
 static void draw_cmdline(void)
 {
-	int y = LINES - 1, plen = (int)strlen(T.prompt), len = (int)strlen(T.line), start = 0, cx;
-	int room = COLS - plen - 1;
+	int y = LINES - 1, len = (int)strlen(T.line), start = 0, end, cx;
+	int pw = columns(T.prompt, (int)strlen(T.prompt)), room = COLS - pw - 1;
 	if (y < 0)
 		return;
 	move(y, 0);
@@ -428,14 +465,16 @@ static void draw_cmdline(void)
 	if (room < 1)
 		room = 1;
 	/* scroll the line horizontally so the cursor stays visible */
-	if (T.point > room)
-		start = T.point - room;
+	while (start < T.point && columns(T.line + start, T.point - start) > room)
+		start += char_len(T.line + start);
+	for (end = start; end < len && columns(T.line + start, end - start + char_len(T.line + end)) <= room;)
+		end += char_len(T.line + end);
 	attron(A_BOLD);
 	mvaddnstr(y, 0, T.prompt, COLS);
 	attroff(A_BOLD);
-	if (plen < COLS)
-		mvaddnstr(y, plen, T.line + (start < len ? start : len), COLS - plen);
-	cx = plen + T.point - start;
+	if (pw < COLS)
+		mvaddnstr(y, pw, T.line + start, end - start);
+	cx = pw + columns(T.line + start, T.point - start);
 	move(y, cx < COLS ? cx : COLS - 1);
 }
 
