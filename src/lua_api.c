@@ -302,6 +302,8 @@ static int docall(lua_State *L, int narg, int nres)
 	lua_pushcfunction(L, msghandler);
 	lua_insert(L, base);
 	running = 1;
+	if (live && session_interrupted(live)) /* Ctrl-C came just before */
+		lapi_interrupt();
 	st = lua_pcall(L, narg, nres, base);
 	running = was;
 	lua_remove(L, base);

@@ -123,7 +123,6 @@ static void handle_line(const char *line)
 {
 	const char *p = line;
 	double t0;
-	got_sigint = 0;
 	while (*p == ' ' || *p == '\t')
 		p++;
 	if (!pending && !*p)
@@ -354,6 +353,7 @@ static void on_line(char *line)
 		eof = 1;
 		return;
 	}
+	got_sigint = 0;    /* a Ctrl-C from now on is for this line */
 	le_history_add(line);
 	tui_echo(prompt(), line);
 	handle_line(line);
@@ -443,6 +443,7 @@ static void run_dashboard(void)
  * while the line runs, so Ctrl-C and output behave as usual */
 static void on_plain_line(char *line)
 {
+	got_sigint = 0;
 	le_cb_stop();
 	if (!line) {
 		eof = 1;
@@ -504,6 +505,7 @@ static void run_plain(void)
 			}
 			break;
 		}
+		got_sigint = 0;
 		handle_line(line);
 		free(line);
 	}
