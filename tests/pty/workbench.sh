@@ -115,6 +115,16 @@ keys 'print("lua-line-" .. i * 21) end' Enter
 wait_for 'lua-line-42' "the Lua chunk's output"
 wait_cmdline '^kinestat> *$'
 
+# a long output: shown from its start, PgDn and PgUp scroll the output panel
+keys 'show hardpoints' Enter
+wait_for '^-- output \(more below: PgDn\)' "the output panel's rule"
+wait_for '^kinestat> show hardpoints' "the output from its start"
+keys NPage NPage NPage NPage
+wait_for '^-- output \(PgUp scrolls back\)' "the output panel at its end"
+wait_for '^ +N13 +-1031\.5' "RR's last hardpoint"
+keys PPage PPage PPage PPage PPage PPage
+wait_for '^-- output \(more below: PgDn\)' "the output panel scrolled back"
+
 # a resize redraws at the new size
 T resize-window -t ks -x 100 -y 30
 wait_for '\| 100x30 \|' "the status bar at 100x30"
