@@ -37,46 +37,6 @@ static const char *const axis_key[3] = { "x_mm", "y_mm", "z_mm" };
 
 /* ---- records -------------------------------------------------------------- */
 
-static struct rec *rec_clone(const struct rec *r, struct rec *parent)
-{
-	struct rec *c;
-	switch (r->type) {
-	case REC_OBJ: c = rec_obj(parent, r->key); break;
-	case REC_ARR: c = rec_arr(parent, r->key); break;
-	case REC_NUM: c = rec_num(parent, r->key, r->num, r->unit); break;
-	case REC_INT: c = rec_int(parent, r->key, r->ival); break;
-	case REC_BOOL: c = rec_bool(parent, r->key, (int)r->ival); break;
-	case REC_STR: c = rec_str(parent, r->key, r->str); break;
-	default: c = rec_null(parent, r->key); break;
-	}
-	c->label = r->label;
-	c->unit = r->unit;
-	for (const struct rec *k = r->first; k; k = k->next)
-		rec_clone(k, c);
-	return c;
-}
-
-/* move every member of src to the end of dst and free src */
-static void rec_move_members(struct rec *dst, struct rec *src)
-{
-	if (src->first) {
-		if (dst->last)
-			dst->last->next = src->first;
-		else
-			dst->first = src->first;
-		dst->last = src->last;
-		dst->n += src->n;
-	}
-	src->first = src->last = NULL;
-	rec_free(src);
-}
-
-static const char *rec_get_str(const struct rec *r, const char *key, const char *dflt)
-{
-	const struct rec *s = rec_get(r, key);
-	return s && s->type == REC_STR ? s->str : dflt;
-}
-
 static struct rec *chart_new(const char *name, const char *title, const char *x, const char *xlabel)
 {
 	struct rec *r = rec_obj(NULL, NULL);

@@ -137,3 +137,42 @@ double rec_get_num(const struct rec *r, const char *path, double dflt)
 	const struct rec *n = rec_get(r, path);
 	return n && (n->type == REC_NUM || n->type == REC_INT) ? n->num : dflt;
 }
+
+struct rec *rec_clone(const struct rec *r, struct rec *parent)
+{
+	struct rec *c;
+	switch (r->type) {
+	case REC_OBJ: c = rec_obj(parent, r->key); break;
+	case REC_ARR: c = rec_arr(parent, r->key); break;
+	case REC_NUM: c = rec_num(parent, r->key, r->num, r->unit); break;
+	case REC_INT: c = rec_int(parent, r->key, r->ival); break;
+	case REC_BOOL: c = rec_bool(parent, r->key, (int)r->ival); break;
+	case REC_STR: c = rec_str(parent, r->key, r->str); break;
+	default: c = rec_null(parent, r->key); break;
+	}
+	c->label = r->label;
+	c->unit = r->unit;
+	for (const struct rec *k = r->first; k; k = k->next)
+		rec_clone(k, c);
+	return c;
+}
+
+void rec_move_members(struct rec *dst, struct rec *src)
+{
+	if (src->first) {
+		if (dst->last)
+			dst->last->next = src->first;
+		else
+			dst->first = src->first;
+		dst->last = src->last;
+		dst->n += src->n;
+	}
+	src->first = src->last = NULL;
+	rec_free(src);
+}
+
+const char *rec_get_str(const struct rec *r, const char *key, const char *dflt)
+{
+	const struct rec *s = rec_get(r, key);
+	return s && s->type == REC_STR ? s->str : dflt;
+}

@@ -41,6 +41,12 @@ struct rec *rec_label(struct rec *node, const char *label);
 /* Look up by dotted path ("springs.FL.force_N", "history.3.roll_deg"). */
 const struct rec *rec_get(const struct rec *r, const char *path);
 double rec_get_num(const struct rec *r, const char *path, double dflt);
+const char *rec_get_str(const struct rec *r, const char *path, const char *dflt);
+
+/* A deep copy of r, added to parent (NULL: a new tree). */
+struct rec *rec_clone(const struct rec *r, struct rec *parent);
+/* Move every member of src to the end of dst, and free src. */
+void rec_move_members(struct rec *dst, struct rec *src);
 
 /* Renderers into a heap string (caller frees).  JSON is one line. */
 char *rec_to_json(const struct rec *r);
