@@ -7,7 +7,8 @@
  * Three ways in:
  *   - the dashboard (a terminal, not --plain): readline's callback interface
  *     fed by the dashboard's keys, the dashboard redrawn after every line;
- *   - plain in a terminal (--plain): blocking readline, plain output;
+ *   - plain in a terminal (--plain): readline's callback interface reading
+ *     the terminal itself, polled so that Ctrl-C is seen, plain output;
  *   - plain without a terminal (a pipe, CI): fgets, no prompt.
  * History ($KINESTAT_HISTORY, else ~/.kinestat_history) and completion
  * (commands, corners, hardpoints, file names, from the command table) serve
@@ -136,7 +137,7 @@ static void handle_line(const char *line)
 		free(pending);
 		pending = NULL;
 		if (dashboard)
-			tui_message(1, "interrupted (Ctrl-C): back at the prompt, the model is as it was");
+			tui_message(1, "interrupted (Ctrl-C): back at the prompt, the model intact");
 		else
 			fprintf(stderr, "kinestat: interrupted\n");
 	}
@@ -337,6 +338,29 @@ static void history_close(void)
 	le_history_save(history_path, HISTORY_KEEP);
 }
 
+/* ---- the configuration file ------------------------------------------------------ */
+
+/* $KINESTAT_INIT (a file; empty: none), else ~/.config/kinestat/init.lua
+ * ($XDG_CONFIG_HOME) if it exists: Lua run at the start of a workbench
+ * session, on the live model (key bindings go to ~/.inputrc) */
+static void run_init(void)
+{
+	const char *e = getenv("KINESTAT_INIT"), *xdg = getenv("XDG_CONFIG_HOME"), *home = getenv("HOME");
+	char path[1200];
+	if (e)
+		snprintf(path, sizeof path, "%s", e);
+	else if (xdg && *xdg)
+		snprintf(path, sizeof path, "%s/kinestat/init.lua", xdg);
+	else if (home && *home)
+		snprintf(path, sizeof path, "%s/.config/kinestat/init.lua", home);
+	else
+		return;
+	if (!*path || (!e && access(path, R_OK) != 0))
+		return;
+	if (lapi_run_file(path, 0, NULL))
+		status = 1;
+}
+
 /* ---- the dashboard ------------------------------------------------------------ */
 
 static void redisplay(void)
@@ -397,6 +421,8 @@ static void run_dashboard(void)
 	fe_error_hook = on_error;
 	tui_message(0, "%s", S->model.loaded ? "type a command (help lists them) or Lua; Tab completes"
 		: "no vehicle: load FILE (Tab completes file names)");
+	run_init();
+	tui_collect_output();
 	tui_update(S);
 	redisplay();
 	t_prompt = now_ms();
@@ -470,6 +496,7 @@ static void plain_progress(struct session *s, double fraction, const char *what)
 
 static void run_plain(void)
 {
+	run_init();
 	t_prompt = now_ms();
 	if (edit) {
 		if (isatty(2))

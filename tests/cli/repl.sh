@@ -74,6 +74,23 @@ expect_out_match '^study batch 3\.0151$'
 expect_exit 1 "$KS" -v "$V" -s "$tmp/bad.lua"
 expect_err_match 'in a study'
 
+# the configuration file: ~/.config/kinestat/init.lua runs at the start of a
+# workbench session (not in batch mode); KINESTAT_INIT names another, empty: none
+mkdir -p "$tmp/.config/kinestat"
+printf 'greeting = 42\nkinestat.spring("RR", "off")\n' > "$tmp/.config/kinestat/init.lua"
+printf 'print("greeting", greeting)\nreturn kinestat.corner(3).roll_deg\n' > "$tmp/in"
+expect_exit 0 "$KS" "$V" < "$tmp/in"
+expect_out_match '^greeting	42$'
+expect_out_match '^5\.69'
+expect_exit 0 "$KS" -v "$V" -e 'show vehicle' --json
+grep -q '"RR":{[^}]*"on":false' /tmp/ks_out.$$ && fail "the init file ran in batch mode"
+expect_exit 0 env KINESTAT_INIT= "$KS" "$V" < "$tmp/in"
+expect_out_match '^greeting	nil$'
+printf 'print("other init")\n' > "$tmp/other.lua"
+expect_exit 0 env KINESTAT_INIT="$tmp/other.lua" "$KS" "$V" < /dev/null
+expect_out_match '^other init$'
+rm -rf "$tmp/.config"
+
 # SIGINT stops a running chunk; the session goes on with the model intact
 mkfifo "$tmp/fifo"; : > "$tmp/out"; : > "$tmp/err"
 "$KS" "$V" > "$tmp/out" 2> "$tmp/err" < "$tmp/fifo" &
