@@ -2,6 +2,7 @@
 #include "frontend.h"
 #include "lua_vehicle.h"
 
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,6 +54,33 @@ void fe_error_msg(const char *msg)
 void fe_error(const struct ks_err *err)
 {
 	fe_error_msg(err->msg);
+}
+
+/* kinestat -s: Ctrl-C stops the study with a traceback (lua.c's laction);
+ * a second one ends the process */
+static volatile sig_atomic_t script_sigint;
+
+static void script_on_sigint(int sig)
+{
+	(void)sig;
+	script_sigint = 1;
+	lapi_interrupt();
+}
+
+static int run_study(struct session *s, const char *script, int argc, char **argv)
+{
+	struct sigaction sa;
+	int st;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = script_on_sigint;
+	sa.sa_flags = SA_RESETHAND;
+	sigemptyset(&sa.sa_mask);
+	s->interrupted = &script_sigint;
+	sigaction(SIGINT, &sa, NULL);
+	st = lapi_run_file(script, argc, argv);
+	signal(SIGINT, SIG_DFL);
+	s->interrupted = NULL;
+	return st;
 }
 
 static int load_vehicle(struct session *s, const char *path)
@@ -142,7 +170,7 @@ int main(int argc, char **argv)
 		rec_free(r);
 	}
 	if (!status && script)
-		status = lapi_run_file(script, sargc, sargv);
+		status = run_study(&s, script, sargc, sargv);
 	if (!status && !ncmds && !script)
 		status = repl_main(&s, &o);
 	lapi_close();

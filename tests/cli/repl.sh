@@ -74,6 +74,17 @@ expect_out_match '^study batch 3\.0151$'
 expect_exit 1 "$KS" -v "$V" -s "$tmp/bad.lua"
 expect_err_match 'in a study'
 
+# Ctrl-C (SIGINT) stops a study run by -s: a traceback and exit status 1
+printf 'print("start"); io.stdout:flush()\nwhile true do end\n' > "$tmp/loop.lua"
+: > "$tmp/sout"; : > "$tmp/serr"
+"$KS" -v "$V" -s "$tmp/loop.lua" > "$tmp/sout" 2> "$tmp/serr" &
+pid=$!
+i=0; while [ $i -lt 300 ] && ! grep -q '^start$' "$tmp/sout"; do sleep 0.05; i=$((i + 1)); done
+kill -INT $pid
+wait $pid; st=$?
+[ $st = 1 ] || fail "-s after SIGINT: exit status $st, want 1"
+grep -q 'interrupted!' "$tmp/serr" || fail "-s after SIGINT: no 'interrupted!' ($(cat "$tmp/serr"))"
+
 # the configuration file: ~/.config/kinestat/init.lua runs at the start of a
 # workbench session (not in batch mode); KINESTAT_INIT names another, empty: none
 mkdir -p "$tmp/.config/kinestat"
