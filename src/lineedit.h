@@ -146,7 +146,7 @@ static inline void le_cb_start(const char *prompt, le_line_handler *handler, le_
 {
 	static FILE *devnull;
 	if (!devnull)
-		devnull = fopen("/dev/null", "w");
+		devnull = fopen("/dev/null", "we"); /* e: not for children */
 	if (devnull)
 		rl_outstream = devnull;         /* readline writes nothing itself */
 	rl_getc_function = le_cb_getc;

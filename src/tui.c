@@ -48,7 +48,7 @@ static struct {
 	char err[600];              /* why the panels are empty */
 	/* the output panel */
 	char *log[LOG_MAX];
-	int nlog, cmd_start, top, follow;
+	int nlog, cmd_start, top;
 	char partial[1024];         /* a last line without its newline */
 	/* message line, status */
 	char msg[512];
@@ -169,6 +169,8 @@ int tui_start(void)
 	setlocale(LC_CTYPE, "");
 	T.have_tio = tcgetattr(0, &T.tio) == 0;
 	fd = dup(1);
+	if (fd >= 0)
+		fcntl(fd, F_SETFD, FD_CLOEXEC);  /* children write to stdout, not past it */
 	if (fd < 0 || !(T.termout = fdopen(fd, "w"))) {
 		if (fd >= 0)
 			close(fd);
@@ -190,13 +192,13 @@ int tui_start(void)
 		unlink(tpath);
 		fflush(stdout);
 		fflush(stderr);
-		T.saved_out = dup(1);
-		T.saved_err = dup(2);
+		T.saved_out = fcntl(1, F_DUPFD_CLOEXEC, 3);
+		T.saved_err = fcntl(2, F_DUPFD_CLOEXEC, 3);
+		fcntl(T.cap, F_SETFD, FD_CLOEXEC);
 		dup2(T.cap, 1);
 		dup2(T.cap, 2);
 	}
 	T.active = 1;
-	T.follow = 1;
 	install_fatal_handlers();
 	cbreak();               /* Ctrl-C stays SIGINT, Ctrl-Z stays SIGTSTP */
 	noecho();
@@ -206,13 +208,14 @@ int tui_start(void)
 	set_escdelay(25);
 	timeout(250);           /* wake up now and then to look at Ctrl-C */
 	if (has_colors()) {
+		int bg;
 		start_color();
-		use_default_colors();
+		bg = use_default_colors() == OK ? -1 : COLOR_BLACK;
 		init_pair(C_BAR, COLOR_BLACK, COLOR_CYAN);
 		init_pair(C_TITLE, COLOR_WHITE, COLOR_BLUE);
-		init_pair(C_ERR, COLOR_RED, -1);
-		init_pair(C_OK, COLOR_GREEN, -1);
-		init_pair(C_HEAD, COLOR_CYAN, -1);
+		init_pair(C_ERR, COLOR_RED, bg);
+		init_pair(C_OK, COLOR_GREEN, bg);
+		init_pair(C_HEAD, COLOR_CYAN, bg);
 		T.color = 1;
 	}
 	return 0;
