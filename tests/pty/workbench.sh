@@ -44,6 +44,7 @@ start() {
   cat > "$tmp/$name.sh" <<EOF
 cd "$PWD"
 trap : INT   # the pane's shell outlives a Ctrl-C meant for the workbench
+ulimit -c 0  # the SIGSEGV case leaves no core file
 stty -g > "$tmp/$name.before"
 env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* sh -c 'echo \$\$ > "$tmp/$name.pid"; exec ./kinestat $args vehicles/zhou2020.lua'
 echo \$? > "$tmp/$name.exit"
