@@ -3,7 +3,8 @@
  * the output panel, a message line, a status bar and the command line.
  *
  *   row 0              title: vehicle, file, mass, CG
- *   rows 1..ph         hardpoints (left) | corners, cornering (right)
+ *   rows 1..ph         hardpoints (left) | corners, the selected corner's
+ *                      screws S_H and r_s [v; w], cornering (right)
  *   row ph+1           the output panel's rule
  *   rows ph+2..H-4     output: what commands and scripts printed
  *   row H-3            message line
@@ -342,6 +343,30 @@ static void draw_corners(int y, int x, int w)
 	}
 }
 
+/* the screws of the selected corner (an axle: its left corner) */
+static void draw_screws(int y, int x, int w)
+{
+	static const char *const key[2] = { "SH", "rs" }, *const name[2] = { "S_H", "r_s" };
+	int c = T.selected < 2 ? T.selected * 2 : T.selected - 2;
+	const struct rec *cs = child(T.corners, "corners");
+	const struct rec *o = cs && c >= 0 && c < KS_NCORNERS ? rec_get(cs, ks_corner_names[c]) : NULL;
+	for (int k = 0; k < 2 && o; k++) {
+		const struct rec *v = child(o, key[k]);
+		double q[6] = { 0 };
+		int i = 0;
+		if (!v || v->type != REC_ARR || v->n != 6)
+			continue;
+		for (const struct rec *e = v->first; e && i < 6; e = e->next)
+			q[i++] = e->num;
+		if (k == 0) /* a twist [v; w]: v in mm (per rad), w a unit vector */
+			put(y, x, w, 0, "%s %s %7.1f %7.1f %7.1f %6.3f %6.3f %6.3f", name[k], ks_corner_names[c],
+				q[0], q[1], q[2], q[3], q[4], q[5]);
+		else        /* a line [s; r x s]: s a unit vector, the moment in mm */
+			put(y + 1, x, w, 0, "%s %s %6.3f %6.3f %6.3f %7.1f %7.1f %7.1f", name[k], ks_corner_names[c],
+				q[0], q[1], q[2], q[3], q[4], q[5]);
+	}
+}
+
 static void draw_cornering(int y, int x, int w)
 {
 	const struct rec *r = T.corn;
@@ -494,8 +519,12 @@ static void draw_all(void)
 	if (ph > 0) {
 		draw_hardpoints(1, 1, lw - 2, ph);
 		draw_corners(1, lw + 1, COLS - lw - 2);
-		if (ph >= 14)
+		if (ph >= 16) {
+			draw_screws(7, lw + 1, COLS - lw - 2);
+			draw_cornering(10, lw + 1, COLS - lw - 2);
+		} else if (ph >= 14) {
 			draw_cornering(8, lw + 1, COLS - lw - 2);
+		}
 	}
 	if (log_rows() > 0)
 		draw_log(ph + 2, log_rows());

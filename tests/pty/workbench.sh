@@ -73,6 +73,8 @@ wait_for 'kinestat> *$' "the prompt"
 wait_for 'hardpoints: front \(FL; FR mirrored\)' "the hardpoints panel"
 wait_for 'FL +30\.000 +0\.8600 +22\.187' "FL K = 22.187 (SPEC 2)"
 wait_for 'RL +30\.000 +0\.8408 +21\.210' "RL K = 21.210 (SPEC 2)"
+wait_for 'S_H FL +423\.8 +-167\.3 +2222\.2 +0\.729 +-0\.617 +0\.296' "FL's S_H (SPEC 2)"
+wait_for 'r_s FL +0\.117 +-0\.439 +0\.891 +669\.0 +-1169\.8 +-664\.2' "FL's r_s (SPEC 2)"
 
 # corner 3.0: the roll of SPEC 4 (3.053 deg) appears on the dashboard
 keys 'corner 3.0' Enter
@@ -83,6 +85,8 @@ wait_for 'converged after' "the converged flag"
 keys 'set front.N3 1401.5 420 700' Enter
 wait_for 'FL +30\.000 +0\.8703 +22\.721' "FL K changed to 22.721"
 wait_for 'N3 +1401\.500 +420\.000 +700\.000' "N3 moved in the hardpoints panel"
+wait_for 'r_s FL +0\.112 +-0\.419 +0\.901' "r_s turned"
+wait_for 'S_H FL +423\.8 +-167\.3 +2222\.2' "S_H unchanged by the strut"
 grep -Eq 'FL +30\.000 +0\.8600 +22\.187' "$tmp/screen" && fail "the old K 22.187 is still shown"
 wait_for 'no result yet' "the old cornering result cleared"
 
