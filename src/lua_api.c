@@ -52,6 +52,48 @@ static void push_rec(lua_State *L, const struct rec *r)
 	}
 }
 
+/* A record table prints as the command's table: tostring(kinestat.corner(3))
+ * (and so the REPL's `kinestat.corner(3)`) shows what the command shows.
+ * Its metatable's __tostring holds the record, rendered only when asked. */
+#define RECORD_MT "kinestat.record"
+
+struct lrecord {
+	struct rec *r;
+};
+
+static int l_record_gc(lua_State *L)
+{
+	struct lrecord *p = luaL_checkudata(L, 1, RECORD_MT);
+	rec_free(p->r);
+	p->r = NULL;
+	return 0;
+}
+
+static int l_record_tostring(lua_State *L)
+{
+	struct lrecord *p = lua_touserdata(L, lua_upvalueindex(1));
+	char *t = p && p->r ? rec_to_table(p->r) : NULL;
+	size_t n = t ? strlen(t) : 0;
+	if (!t)
+		return luaL_error(L, "the record is gone");
+	lua_pushlstring(L, t, n && t[n - 1] == '\n' ? n - 1 : n);
+	free(t);
+	return 1;
+}
+
+/* give the table on top a metatable that renders r; takes r */
+static void attach_rendering(lua_State *L, struct rec *r)
+{
+	struct lrecord *p;
+	lua_createtable(L, 0, 1);
+	p = lua_newuserdatauv(L, sizeof *p, 0);
+	p->r = r;
+	luaL_setmetatable(L, RECORD_MT);
+	lua_pushcclosure(L, l_record_tostring, 1);
+	lua_setfield(L, -2, "__tostring");
+	lua_setmetatable(L, -2);
+}
+
 /* ---- running commands from Lua ------------------------------------------ */
 
 /* the words of a call: numbers, strings, {x, y, z} tables (expanded) and
@@ -118,7 +160,10 @@ static int run_command(lua_State *L, struct session *s, const char *name, int fi
 		return luaL_error(L, "%s", err.msg);
 	}
 	push_rec(L, r);
-	rec_free(r);
+	if (lua_istable(L, -1))
+		attach_rendering(L, r);   /* keeps r */
+	else
+		rec_free(r);
 	return 1;
 }
 
@@ -338,6 +383,10 @@ int lapi_init(struct session *s)
 	luaL_openlibs(L);
 	luaL_newmetatable(L, VEHICLE_MT);
 	luaL_setfuncs(L, vehicle_meta, 0);
+	lua_pop(L, 1);
+	luaL_newmetatable(L, RECORD_MT);
+	lua_pushcfunction(L, l_record_gc);
+	lua_setfield(L, -2, "__gc");
 	lua_pop(L, 1);
 	luaL_requiref(L, "kinestat", open_kinestat, 1);
 	lua_pop(L, 1);

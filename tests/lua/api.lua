@@ -26,6 +26,11 @@ assert(again.roll_deg == r.roll_deg)
 -- options as a table: model=linkage (SPEC 4: 2.795)
 assert(near(kinestat.corner(3, {model = "linkage"}).roll_deg, 2.795, 5e-4))
 
+-- a record prints as the command's table (the REPL shows kinestat.corner(3) so)
+local text = tostring(r)
+assert(text:match("roll") and text:match("3%.0526"), text)
+assert(getmetatable(r).__tostring and rawget(r, "roll_deg") == r.roll_deg)
+
 -- SPEC 2: the corners' K
 local c = kinestat.show("corners").corners
 assert(near(c.FL.K, 22.187, 5e-4) and near(c.RL.K, 21.210, 5e-4))
