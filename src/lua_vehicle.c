@@ -156,7 +156,8 @@ static void push_sandbox(lua_State *L, int vocab)
 	 * where the instruction limit does not reach */
 	static const char *const stringf[] = { "byte", "char", "format", "len", "lower", "reverse", "sub",
 		"upper", NULL };
-	static const char *const tablef[] = { "concat", "insert", "move", "pack", "remove", "sort", "unpack", NULL };
+	/* no table.move: it loops in C over any range it is given */
+	static const char *const tablef[] = { "concat", "insert", "pack", "remove", "sort", "unpack", NULL };
 	lua_newtable(L);
 	copy_fields(L, NULL, base);
 	copy_fields(L, "math", mathf);
