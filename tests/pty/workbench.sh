@@ -120,6 +120,14 @@ keys 'print("lua-line-" .. i * 21) end' Enter
 wait_for 'lua-line-42' "the Lua chunk's output"
 wait_cmdline '^kinestat> *$'
 
+# run SCRIPT.lua ARGS from the dashboard: its output in the panel, its changes on screen
+printf 'kinestat.spring("RR", arg[1])\nprint("study-" .. arg[2])\n' > "$tmp/study.lua"
+keys "run $tmp/study.lua off ok" Enter
+wait_for '^study-ok' "the study's output"
+wait_for 'RR +0\.000 +0\.8408 +0\.000 +OFF' "the study's change on the dashboard"
+keys 'undo' Enter
+wait_for 'RR +30\.000 +0\.8408 +21\.210 +on' "undo of the study's change"
+
 # a long output: shown from its start, PgDn and PgUp scroll the output panel
 keys 'show hardpoints' Enter
 wait_for '^-- output \(more below: PgDn\)' "the output panel's rule"
