@@ -41,7 +41,7 @@ if command -v tmux >/dev/null 2>&1; then
   [ -s "$wb_tmp/t" ] && printf '%-48s %12s ms     (target 10 ms; max %s ms over %s commands)\n' \
     "workbench: dashboard update after a command" "$(wb_get dashboard_update_mean_ms)" \
     "$(wb_get dashboard_update_max_ms)" "$(wb_get dashboard_updates)"
-  rm -rf "$wb_tmp"
+  rm -rf "$wb_tmp" "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/ks_bench_$$"
 else
   echo "workbench: tmux is missing; no figures"
 fi

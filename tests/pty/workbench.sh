@@ -11,7 +11,13 @@ fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
 tmp=$(mktemp -d /tmp/ks_pty.XXXXXX)
 SOCK="ks_pty_$$"; socks=""
 T() { tmux -L "$SOCK" -f /dev/null "$@"; }
-cleanup() { for s in $socks; do tmux -L "$s" kill-server 2>/dev/null; done; rm -rf "$tmp"; }
+cleanup() {
+  for s in $socks; do
+    tmux -L "$s" kill-server 2>/dev/null
+    rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$s"   # the socket file stays behind
+  done
+  rm -rf "$tmp"
+}
 trap cleanup EXIT
 screen() { T capture-pane -p -N -t ks; }
 # wait_for REGEX [WHAT]: poll the screen until REGEX shows (at most ~15 s)
