@@ -6,8 +6,9 @@
 -- plain table for the C side; errors name the file and line of the call.
 --
 -- The hardpoint names and their aliases come from the C layout table
--- (`layouts`, passed in by the loader), so there is one list of them.
-local layouts, where = ...
+-- (`layouts`, passed in by the loader), and so do the corner keys and their
+-- names (`corners`: front -> "front corner FL", ...), so there is one list.
+local layouts, corners, where = ...
 
 -- the file:line of the constructor call being checked (set on entry)
 local loc = "?"
@@ -66,44 +67,50 @@ local function box(ctx, b)
   return out
 end
 
-local function suspension(kind)
+-- the checks of one corner, run by vehicle{} once it knows which corner it is
+local function check_corner(ctx, c)
+  local kind, t = c.kind, c.raw
   local L = layouts[kind]
   local canon = {}
   for i, n in ipairs(L.names) do canon[n] = n; canon[L.aliases[i]] = n end
-  canon.P = "contact"
-  return function(t)
-    loc = where(2)
-    local ctx = kind
-    if type(t) ~= "table" then fail(kind .. ": expected a table of hardpoints") end
-    local out = { kind = kind, points = {}, where = loc }
-    for k, v in pairs(t) do
-      if k == "spring" then
-        if not is_finite(v) or v < 0 then fail(ctx .. ": spring: expected a rate >= 0 in N/mm") end
-        out.spring = v
-      elseif k == "spring_off" then
-        if type(v) ~= "boolean" then fail(ctx .. ": spring_off: expected true or false") end
-        out.spring_off = v
-      elseif k == "strut_box" then
-        out.strut_box = v -- checked by vehicle{}, which knows the axle
-      elseif type(k) == "string" and canon[k] then
-        local n = canon[k]
-        if out.points[n] then fail(string.format("%s: %s is given twice (as %s and an alias)", ctx, n, k)) end
-        out.points[n] = point(ctx, k, v)
-      else
-        fail(string.format("%s: unknown hardpoint '%s' (a %s has %s)", ctx, tostring(k), kind,
-          table.concat(L.names, ", ")))
-      end
+  local out = { kind = kind, points = {}, where = c.where }
+  for k, v in pairs(t) do
+    if k == "spring" then
+      if not is_finite(v) or v < 0 then fail(ctx .. ": spring: expected a rate >= 0 in N/mm") end
+      out.spring = v
+    elseif k == "spring_off" then
+      if type(v) ~= "boolean" then fail(ctx .. ": spring_off: expected true or false") end
+      out.spring_off = v
+    elseif k == "strut_box" then
+      out.strut_box = box(ctx, v)
+    elseif type(k) == "string" and canon[k] then
+      local n = canon[k]
+      if out.points[n] then fail(string.format("%s: %s is given twice (as %s and an alias)", ctx, n, k)) end
+      out.points[n] = point(ctx, k, v)
+    else
+      fail(string.format("%s: unknown hardpoint '%s' (a %s has %s)", ctx, tostring(k), kind,
+        table.concat(L.names, ", ")))
     end
-    for _, n in ipairs(L.names) do
-      if not out.points[n] then fail(string.format("%s: missing hardpoint %s", ctx, n)) end
-    end
-    if out.spring == nil then fail(ctx .. ": missing spring (the strut spring rate in N/mm)") end
-    return out
   end
+  for _, n in ipairs(L.names) do
+    if not out.points[n] then fail(string.format("%s: missing hardpoint %s (a %s)", ctx, n, kind)) end
+  end
+  if out.spring == nil then fail(ctx .. ": missing spring (the strut spring rate in N/mm)") end
+  return out
 end
 
 local V = {}
-for kind in pairs(layouts) do V[kind] = suspension(kind) end
+for kind in pairs(layouts) do
+  V[kind] = function(t)
+    loc = where(2)
+    if type(t) ~= "table" then fail(kind .. ": expected a table of hardpoints") end
+    return { kind = kind, raw = t, where = loc }
+  end
+end
+
+local fields = { "name", "mass", "cg" }
+for k in pairs(corners) do fields[#fields + 1] = k end
+table.sort(fields)
 
 function V.vehicle(t)
   loc = where(2)
@@ -118,19 +125,16 @@ function V.vehicle(t)
       out.mass = v
     elseif k == "cg" then
       out.cg = point("vehicle", "cg", v)
-    elseif k == "front" or k == "rear" or k == "FL" or k == "FR" or k == "RL" or k == "RR" then
-      if type(v) ~= "table" or not v.kind then
+    elseif corners[k] then
+      if type(v) ~= "table" or not v.raw then
         fail(string.format("vehicle: %s must be a suspension (double_wishbone{...} or multilink{...})", k))
       end
-      out[k] = v
-      if v.strut_box ~= nil then
-        local here = loc
-        loc = v.where -- the corner's own line
-        v.strut_box = box(k, v.strut_box)
-        loc = here
-      end
+      local here = loc
+      loc = v.where -- the corner's own line
+      out[k] = check_corner(corners[k], v)
+      loc = here
     else
-      fail(string.format("vehicle: unknown field '%s' (name, mass, cg, front, rear, FL, FR, RL, RR)", tostring(k)))
+      fail(string.format("vehicle: unknown field '%s' (%s)", tostring(k), table.concat(fields, ", ")))
     end
   end
   for _, k in ipairs({ "mass", "cg" }) do

@@ -101,6 +101,22 @@ static int l_forbidden(lua_State *L)
 			     "require, load, loadfile, dofile or debug)", k ? k : "?");
 }
 
+/* the vehicle{} keys of corners and their names: front = "front corner FL",
+ * rear = "rear corner RL", FL = "front corner FL", ... */
+static void push_corner_keys(lua_State *L)
+{
+	lua_newtable(L);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const char *axle = ks_axle_names[i / 2];
+		lua_pushfstring(L, "%s corner %s", axle, ks_corner_names[i]);
+		lua_setfield(L, -2, ks_corner_names[i]);
+		if (!(i & 1)) {
+			lua_pushfstring(L, "%s corner %s", axle, ks_corner_names[i]);
+			lua_setfield(L, -2, axle);
+		}
+	}
+}
+
 static void push_layouts(lua_State *L)
 {
 	lua_newtable(L);
@@ -361,8 +377,9 @@ enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks
 		goto done;
 	}
 	push_layouts(L);
+	push_corner_keys(L);
 	lua_pushcfunction(L, l_where);
-	if (lua_pcall(L, 2, 1, 0)) {
+	if (lua_pcall(L, 3, 1, 0)) {
 		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
 		goto done;
 	}

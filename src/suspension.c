@@ -50,8 +50,6 @@ int susp_point_index(enum susp_kind kind, const char *name)
 	for (int i = 0; i < L->npts; i++)
 		if (!strcmp(name, L->pt[i]) || !strcmp(name, L->alias[i]))
 			return i;
-	if (!strcmp(name, "P"))
-		return SUSP_CONTACT;
 	return -1;
 }
 

@@ -14,13 +14,13 @@ check() { # check NAME REGEX
 mk syntax 's/N4 = {1330, 664.5, 687},/N4 = {1330, 664.5 687},/'
 check syntax "^kinestat: $d/syntax.lua:15: '}' expected"
 mk missing 's/ N52 = {1509, 420, 678},//'
-check missing "$d/missing.lua:11: double_wishbone: missing hardpoint N52"
+check missing "$d/missing.lua:11: front corner FL: missing hardpoint N52 \(a double_wishbone\)"
 mk unknown 's/N92 = {1334/N99 = {1334/'
-check unknown "$d/unknown.lua:11: double_wishbone: unknown hardpoint 'N99'"
+check unknown "$d/unknown.lua:11: front corner FL: unknown hardpoint 'N99'"
 mk nonnum 's/N3 = {1401.5, 420, 672}/N3 = {1401.5, "420", 672}/'
-check nonnum "$d/nonnum.lua:11: double_wishbone: N3: coordinate y is string, not a number"
+check nonnum "$d/nonnum.lua:11: front corner FL: N3: coordinate y is string, not a number"
 mk notfinite 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 0\/0, 202}/'
-check notfinite "$d/notfinite.lua:11: double_wishbone: N8: coordinate y is not a finite number"
+check notfinite "$d/notfinite.lua:11: front corner FL: N8: coordinate y is not a finite number"
 mk coincident 's/N52 = {1509, 420, 678}/N52 = {1294, 420, 666}/'
 check coincident "$d/coincident.lua:11: front corner FL: joints N51 and N52 coincide"
 # rank 4: the rear links N6-N7 and N4-N5 on one line
