@@ -17,7 +17,7 @@ void model_free(struct model *m)
 	memset(m, 0, sizeof *m);
 }
 
-static int push(struct model_snapshot **st, int *n, int *cap, const struct vehicle *v, const char *what)
+static int push(struct model_snapshot **st, int *n, int *cap, const struct model *m, const char *what)
 {
 	if (*n == *cap) {
 		int nc = *cap ? *cap * 2 : 16;
@@ -27,7 +27,8 @@ static int push(struct model_snapshot **st, int *n, int *cap, const struct vehic
 		*st = p;
 		*cap = nc;
 	}
-	(*st)[*n].veh = *v;
+	(*st)[*n].veh = m->veh;
+	memcpy((*st)[*n].path, m->path, sizeof m->path);
 	snprintf((*st)[*n].what, sizeof (*st)[*n].what, "%s", what);
 	(*n)++;
 	return 0;
@@ -38,7 +39,7 @@ enum ks_status model_commit(struct model *m, const struct vehicle *next, const c
 	enum ks_status st = veh_validate(next, err);
 	if (st)
 		return st;
-	if (m->loaded && push(&m->undo, &m->nundo, &m->capundo, &m->veh, what))
+	if (m->loaded && push(&m->undo, &m->nundo, &m->capundo, m, what))
 		return ks_fail(err, KS_ENOMEM, "out of memory for the undo history");
 	m->nredo = 0;
 	m->veh = *next;
@@ -53,10 +54,11 @@ static int move(struct model *m, struct model_snapshot *from, int *nfrom, struct
 	if (*nfrom == 0)
 		return -1;
 	s = from[*nfrom - 1];
-	if (push(to, nto, capto, &m->veh, s.what))
+	if (push(to, nto, capto, m, s.what))
 		return -1;
 	(*nfrom)--;
 	m->veh = s.veh;
+	memcpy(m->path, s.path, sizeof m->path);
 	if (what)
 		snprintf(what, n, "%s", s.what);
 	return 0;

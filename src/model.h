@@ -8,6 +8,7 @@
 
 struct model_snapshot {
 	struct vehicle veh;
+	char path[1024];       /* the file the vehicle came from */
 	char what[128];        /* what the change did, for messages */
 };
 

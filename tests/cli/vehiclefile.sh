@@ -31,4 +31,9 @@ assert(a.lambda[1] ~= base.lambda[1] or a.dl[1] ~= base.dl[1], "the asymmetry re
 -- moved back to the mirror position, the explicit corner equals the mirrored one
 assert(math.abs(b.corners.FR.K - base.corners.FR.K) < 1e-12, "FR back at the mirror")
 LUA
+# undo of a load brings back the vehicle and the file it came from
+cp "$V" "$d/other.lua"
+expect_exit 0 $KS -v $V --json -e "load $d/other.lua" -e undo -e 'show vehicle' -e redo -e 'show vehicle'
+out | sed -n 3p | grep -q "\"file\":\"$V\"" || fail "undo of load: $(out | sed -n 3p | head -c 200)"
+out | sed -n 5p | grep -q "\"file\":\"$d/other.lua\"" || fail "redo of load: $(out | sed -n 5p | head -c 200)"
 finish
