@@ -147,15 +147,8 @@ enum ks_status cmd_corner(struct session *s, int argc, char **argv, struct rec *
 			check = 1;
 		else if (!strncmp(argv[i], "model=", 6) || (!strcmp(argv[i], "model") && i + 1 < argc)) {
 			const char *m = argv[i][5] == '=' ? argv[i] + 6 : argv[++i];
-			int found = -1;
-			for (int k = 0; k < LOAD_NMODELS; k++)
-				if (!strcmp(m, corn_model_names[k]))
-					found = k;
-			if (found < 0)
-				return ks_fail(err, KS_EINPUT, "corner: unknown model '%s' (accepted: paper, linkage)", m);
-			model = (enum load_model)found;
-		} else if (!strcmp(argv[i], "paper") || !strcmp(argv[i], "linkage")) {
-			model = !strcmp(argv[i], "paper") ? LOAD_PAPER : LOAD_LINKAGE;
+			if ((st = arg_model("corner", m, &model, err)))
+				return st;
 		} else {
 			return ks_fail(err, KS_EINPUT, "corner: unknown option '%s'; %s", argv[i], usage);
 		}

@@ -168,7 +168,7 @@ enum ks_status cmd_select(struct session *s, int argc, char **argv, struct rec *
 	int cs[2], n;
 	if (argc != 2 || !(n = model_target(argv[1], cs)))
 		return ks_fail(err, KS_EINPUT, "usage: select front|rear|FL|FR|RL|RR");
-	s->selected = n == 2 ? cs[0] / 2 : 2 + cs[0];
+	s->selected = n == 2 ? cs[0] / 2 : KS_NAXLES + cs[0];
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	rec_label(rec_str(*out, "selected", argv[1]), "selected");

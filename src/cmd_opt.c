@@ -256,13 +256,9 @@ enum ks_status cmd_opt(struct session *s, int argc, char **argv, struct rec **ou
 				return ks_fail(err, KS_EINPUT, "opt strut: unknown objective '%s' (accepted: K, roll); %s",
 					a + 10, usage);
 		} else if (!strncmp(a, "model=", 6)) {
-			int found = -1;
-			for (int k = 0; k < LOAD_NMODELS; k++)
-				if (!strcmp(a + 6, corn_model_names[k]))
-					found = k;
-			if (found < 0)
-				return ks_fail(err, KS_EINPUT, "opt strut: unknown model '%s' (accepted: paper, linkage)", a + 6);
-			model = (enum load_model)found;
+			enum ks_status st = arg_model("opt strut", a + 6, &model, err);
+			if (st)
+				return st;
 		} else if (!strcmp(a, "apply")) {
 			do_apply = 1;
 		} else if ((x = strtod(a, &end)), end != a && !*end) {

@@ -78,16 +78,6 @@ static double step_value(double from, double step, int i)
 	return strtod(buf, NULL);
 }
 
-static int parse_model(const char *word, enum load_model *m)
-{
-	for (int k = 0; k < LOAD_NMODELS; k++)
-		if (!strcmp(word, corn_model_names[k])) {
-			*m = (enum load_model)k;
-			return 0;
-		}
-	return -1;
-}
-
 /* options of a sweep: ay=A model=M corner; the rest are positional words */
 struct sweep_opts {
 	double ay;
@@ -110,9 +100,8 @@ static enum ks_status sweep_options(const char *cmd, const char *usage, int argc
 				return st;
 			o->have_ay = 1;
 		} else if (!strncmp(argv[i], "model=", 6)) {
-			if (parse_model(argv[i] + 6, &o->model))
-				return ks_fail(err, KS_EINPUT, "%s: unknown model '%s' (accepted: paper, linkage)",
-					cmd, argv[i] + 6);
+			if ((st = arg_model(cmd, argv[i] + 6, &o->model, err)))
+				return st;
 		} else if (!strcmp(argv[i], "corner")) {
 			o->equilibrium = 1;
 		} else if (o->npos < 8) {

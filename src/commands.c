@@ -149,6 +149,16 @@ enum ks_status arg_number(const char *cmd, const char *what, const char *word, d
 	return KS_OK;
 }
 
+enum ks_status arg_model(const char *cmd, const char *word, enum load_model *out, struct ks_err *err)
+{
+	for (int k = 0; k < LOAD_NMODELS; k++)
+		if (!strcmp(word, corn_model_names[k])) {
+			*out = (enum load_model)k;
+			return KS_OK;
+		}
+	return ks_fail(err, KS_EINPUT, "%s: unknown model '%s' (accepted: paper, linkage)", cmd, word);
+}
+
 int cmd_split(const char *line, char ***argvp)
 {
 	int argc = 0, cap = 8;

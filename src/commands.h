@@ -66,6 +66,8 @@ char *cmd_roff(void);
 /* argument parsing shared by the commands */
 enum ks_status arg_number(const char *cmd, const char *what, const char *word, double *out,
 		struct ks_err *err);
+/* a load model by name (paper, linkage); the message names the accepted ones */
+enum ks_status arg_model(const char *cmd, const char *word, enum load_model *out, struct ks_err *err);
 
 /* the commands (cmd_*.c) */
 enum ks_status cmd_analyze(struct session *, int, char **, struct rec **, struct ks_err *);

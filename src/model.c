@@ -76,17 +76,17 @@ int model_redo(struct model *m, char *what, size_t n)
 
 int model_target(const char *name, int corners[2])
 {
-	for (int a = 0; a < KS_NAXLES; a++)
-		if (!strcmp(name, ks_axle_names[a])) {
-			corners[0] = 2 * a;
-			corners[1] = 2 * a + 1;
+	for (int t = 0; t < KS_NTARGETS; t++) {
+		if (strcmp(name, ks_target_names[t]))
+			continue;
+		if (t < KS_NAXLES) {
+			corners[0] = 2 * t;
+			corners[1] = 2 * t + 1;
 			return 2;
 		}
-	for (int i = 0; i < KS_NCORNERS; i++)
-		if (!strcmp(name, ks_corner_names[i])) {
-			corners[0] = i;
-			return 1;
-		}
+		corners[0] = t - KS_NAXLES;
+		return 1;
+	}
 	return 0;
 }
 

@@ -202,16 +202,16 @@ static char *cand_gen(const char *text, int state)
 
 static void cand_points(const char *text)
 {
-	static const char *const targets[] = { "front", "rear", "FL", "FR", "RL", "RR" };
+	const char *const *targets = ks_target_names;
 	const char *dot = strchr(text, '.');
 	if (!dot) { /* first the axle or corner, then (Tab again) the point */
-		for (int t = 0; t < 6; t++)
+		for (int t = 0; t < KS_NTARGETS; t++)
 			cand_add(targets[t], ".");
 		le_set_append_char(0);
 		return;
 	}
-	for (int t = 0; t < 6; t++) {
-		int c = t < 2 ? 2 * t : t - 2;
+	for (int t = 0; t < KS_NTARGETS; t++) {
+		int c = t < KS_NAXLES ? 2 * t : t - KS_NAXLES;
 		const struct susp_layout *L = susp_layout(S->model.veh.corner[c].kind);
 		char pre[16];
 		if (!S->model.loaded || strncmp(text, targets[t], (size_t)(dot - text)) ||

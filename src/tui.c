@@ -296,15 +296,14 @@ static void draw_title(void)
 
 static void draw_hardpoints(int y, int x, int w, int h)
 {
-	static const char *const sel[] = { "front", "rear", "FL", "FR", "RL", "RR" };
-	int c = T.selected < 2 ? T.selected * 2 : T.selected - 2;
+	int c = T.selected < KS_NAXLES ? T.selected * 2 : T.selected - KS_NAXLES;
 	const struct rec *o;
 	int row = y;
 	if (c < 0 || c >= KS_NCORNERS)
 		c = 0;
 	o = child(T.hp, "hardpoints") ? rec_get(rec_get(T.hp, "hardpoints"), ks_corner_names[c]) : NULL;
-	if (T.selected < 2)
-		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: %s (%s; %s mirrored)", sel[T.selected],
+	if (T.selected < KS_NAXLES)
+		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: %s (%s; %s mirrored)", ks_target_names[T.selected],
 			ks_corner_names[c], ks_corner_names[c + 1]);
 	else
 		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: corner %s", ks_corner_names[c]);
@@ -347,7 +346,7 @@ static void draw_corners(int y, int x, int w)
 static void draw_screws(int y, int x, int w)
 {
 	static const char *const key[2] = { "SH", "rs" }, *const name[2] = { "S_H", "r_s" };
-	int c = T.selected < 2 ? T.selected * 2 : T.selected - 2;
+	int c = T.selected < KS_NAXLES ? T.selected * 2 : T.selected - KS_NAXLES;
 	const struct rec *cs = child(T.corners, "corners");
 	const struct rec *o = cs && c >= 0 && c < KS_NCORNERS ? rec_get(cs, ks_corner_names[c]) : NULL;
 	for (int k = 0; k < 2 && o; k++) {
@@ -428,12 +427,11 @@ static void draw_log(int y, int rows)
 
 static void draw_status(void)
 {
-	static const char *const sel[] = { "front", "rear", "FL", "FR", "RL", "RR" };
 	char t[512];
 	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | Tab completes, Ctrl-R searches, "
 		"PgUp/PgDn scroll, Ctrl-C stops, quit leaves",
 		T.progress[0] ? "[" : "", T.progress, T.progress[0] ? "] " : "",
-		sel[T.selected >= 0 && T.selected < 6 ? T.selected : 0],
+		ks_target_names[T.selected >= 0 && T.selected < KS_NTARGETS ? T.selected : 0],
 		child(T.veh, "undo") ? child(T.veh, "undo")->ival : 0LL,
 		child(T.veh, "redo") ? child(T.veh, "redo")->ival : 0LL, COLS, LINES);
 	bar(LINES - 2, C_BAR, t);

@@ -8,6 +8,7 @@
 
 const char *const ks_corner_names[KS_NCORNERS] = { "FL", "FR", "RL", "RR" };
 const char *const ks_axle_names[KS_NAXLES] = { "front", "rear" };
+const char *const ks_target_names[KS_NTARGETS] = { "front", "rear", "FL", "FR", "RL", "RR" };
 
 void veh_config_design(struct vehicle_config *cfg)
 {
