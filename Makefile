@@ -18,7 +18,7 @@ LIBS       = $(PKG_LIBS) -lm
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status screw linalg suspension vehicle cornering optimize model record
 # the command layer and the front ends
-FRONT = sbuf render_json render_table commands cmd_model cmd_analysis cmd_opt cmd_plot plot \
+FRONT = sbuf render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot plot \
         lua_vehicle lua_api vocab_lua repl tui main
 
 CORE_OBJ  = $(CORE:%=src/%.o)
@@ -68,6 +68,7 @@ src/sbuf.o: src/sbuf.h
 src/render_json.o src/render_table.o: src/record.h src/sbuf.h
 COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/commands.o: $(COMMANDS_H) src/sbuf.h
+src/args.o: $(COMMANDS_H)
 src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h
 src/cmd_analysis.o: $(COMMANDS_H)
 src/cmd_opt.o: $(COMMANDS_H) src/optimize.h
@@ -85,8 +86,8 @@ BENCH_SRC = $(wildcard tests/bench_*.c)
 BENCH_BIN = $(BENCH_SRC:.c=)
 TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 
-tests/unit%: tests/unit%.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
+tests/unit%: tests/unit%.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o src/args.o
+	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o src/args.o $(LIB) $(LIBS)
 
 # unit_opt includes the opt command (src/cmd_opt.c) itself
 tests/unit_opt: src/cmd_opt.c src/optimize.h $(COMMANDS_H)

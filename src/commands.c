@@ -136,29 +136,6 @@ int session_interrupted(const struct session *s)
 	return s->interrupted && *s->interrupted;
 }
 
-enum ks_status arg_number(const char *cmd, const char *what, const char *word, double *out, struct ks_err *err)
-{
-	char *end;
-	double x;
-	if (!word || !*word)
-		return ks_fail(err, KS_EINPUT, "%s: %s is missing", cmd, what);
-	x = strtod(word, &end);
-	if (*end || end == word || !isfinite(x))
-		return ks_fail(err, KS_EINPUT, "%s: %s must be a finite number, not '%s'", cmd, what, word);
-	*out = x;
-	return KS_OK;
-}
-
-enum ks_status arg_model(const char *cmd, const char *word, enum load_model *out, struct ks_err *err)
-{
-	for (int k = 0; k < LOAD_NMODELS; k++)
-		if (!strcmp(word, corn_model_names[k])) {
-			*out = (enum load_model)k;
-			return KS_OK;
-		}
-	return ks_fail(err, KS_EINPUT, "%s: unknown model '%s' (accepted: paper, linkage)", cmd, word);
-}
-
 int cmd_split(const char *line, char ***argvp)
 {
 	int argc = 0, cap = 8;
