@@ -112,6 +112,11 @@ local fields = { "name", "mass", "cg" }
 for k in pairs(corners) do fields[#fields + 1] = k end
 table.sort(fields)
 
+-- vehicle{} hands the file a token; the checked vehicle stays here, out of
+-- the file's reach, so that nothing the file does afterwards can change it
+local checked = setmetatable({}, { __mode = "k" })
+local function fetch(token) return checked[token] end
+
 function V.vehicle(t)
   loc = where(2)
   if type(t) ~= "table" then fail("vehicle: expected a table") end
@@ -143,7 +148,9 @@ function V.vehicle(t)
   if not (out.front or (out.FL and out.FR)) then fail("vehicle: missing front (the left front corner)") end
   if not (out.rear or (out.RL and out.RR)) then fail("vehicle: missing rear (the left rear corner)") end
   out.name = out.name or "unnamed vehicle"
-  return out
+  local token = {}
+  checked[token] = out
+  return token
 end
 
-return V
+return V, fetch

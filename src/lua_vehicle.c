@@ -60,8 +60,8 @@ static int l_where(lua_State *L)
 	int level = (int)luaL_optinteger(L, 1, 1);
 	if (lua_getstack(L, level, &ar) && lua_getinfo(L, "Sl", &ar) && ar.currentline > 0)
 		lua_pushfstring(L, "%s:%d", ar.short_src, ar.currentline);
-	else
-		lua_pushliteral(L, "?");
+	else if (lua_getfield(L, LUA_REGISTRYINDEX, "kinestat.path") != LUA_TSTRING)
+		lua_pushliteral(L, "?"); /* a tail call (return vehicle {...}) has no line: the file */
 	return 1;
 }
 
@@ -353,6 +353,11 @@ static int l_read_vehicle(lua_State *L)
 {
 	struct read_args *a = lua_touserdata(L, 1);
 	lua_remove(L, 1);
+	/* the value the file returned is a token of vehicle{}: read the checked
+	 * copy the vocabulary kept, never the file's own tables */
+	lua_getfield(L, LUA_REGISTRYINDEX, "kinestat.fetch");
+	lua_insert(L, 1);
+	lua_call(L, 1, 1);
 	a->st = read_vehicle(L, a->path, a->v, a->err);
 	return 0;
 }
@@ -379,11 +384,14 @@ enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks
 	push_layouts(L);
 	push_corner_keys(L);
 	lua_pushcfunction(L, l_where);
-	if (lua_pcall(L, 3, 1, 0)) {
+	if (lua_pcall(L, 3, 2, 0)) {
 		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
 		goto done;
 	}
+	lua_setfield(L, LUA_REGISTRYINDEX, "kinestat.fetch"); /* the checked vehicle of a token */
 	vocab = lua_gettop(L);
+	lua_pushstring(L, path);
+	lua_setfield(L, LUA_REGISTRYINDEX, "kinestat.path");
 	{
 		FILE *f = fopen(path, "r");
 		if (!f) {
@@ -401,9 +409,12 @@ enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks
 	lua_sethook(L, count_hook, LUA_MASKCOUNT, INSN_STEP);
 	if (lua_pcall(L, 0, 1, 0)) {
 		const char *m = lua_tostring(L, -1);
-		if (!m)
-			m = b.used + 4096 > MEM_LIMIT ? "the vehicle file uses too much memory" : "error object is not a string";
+		if (!m || b.denied)
+			m = "the vehicle file uses too much memory (more than 64 MiB)";
 		st = ks_fail(err, KS_EINPUT, "%s", m);
+		/* every message names the file */
+		if (strncmp(m, path, strlen(path)) && strncmp(m, "...", 3))
+			ks_err_prefix(err, "%s", path);
 		goto done;
 	}
 	/* the hook stays on: reading the table may run the file's metamethods,
@@ -427,17 +438,47 @@ done:
 
 /* ---- writing ------------------------------------------------------------ */
 
+/* the shortest decimal that reads back to the same double */
+static const char *num(char buf[32], double x)
+{
+	for (int prec = 15; prec <= 17; prec++) {
+		snprintf(buf, 32, "%.*g", prec, x);
+		if (strtod(buf, NULL) == x)
+			break;
+	}
+	return buf;
+}
+
+static void write_vec(FILE *f, const double *x, int n)
+{
+	char b[32];
+	fputc('{', f);
+	for (int i = 0; i < n; i++)
+		fprintf(f, "%s%s", i ? ", " : "", num(b, x[i]));
+	fputc('}', f);
+}
+
 static void write_corner(FILE *f, const char *key, const struct corner *c, const struct strut_box *box)
 {
+	char b[32];
 	const struct susp_layout *L = susp_layout(c->kind);
-	fprintf(f, "  %s = %s {\n    spring = %.17g,%s\n", key, L->name, c->ks, c->spring_off ? " spring_off = true," : "");
-	for (int i = 0; i < L->npts; i++)
-		fprintf(f, "    %s = {%.17g, %.17g, %.17g},\n", L->pt[i], c->pt[i][0], c->pt[i][1], c->pt[i][2]);
+	fprintf(f, "  %s = %s {\n    spring = %s,%s\n", key, L->name, num(b, c->ks), c->spring_off ? " spring_off = true," : "");
+	for (int i = 0; i < L->npts; i++) {
+		fprintf(f, "    %s = ", L->pt[i]);
+		write_vec(f, c->pt[i], 3);
+		fprintf(f, ",\n");
+	}
 	if (box && box->set) {
 		fprintf(f, "    strut_box = {\n");
-		for (int j = 0; j < 2; j++)
-			fprintf(f, "      %s = {{%.17g, %.17g}, {%.17g, %.17g}, {%.17g, %.17g}},\n", j ? "N3" : "N1",
-				box->lo[j][0], box->hi[j][0], box->lo[j][1], box->hi[j][1], box->lo[j][2], box->hi[j][2]);
+		for (int j = 0; j < 2; j++) {
+			fprintf(f, "      %s = {", j ? "N3" : "N1");
+			for (int a = 0; a < 3; a++) {
+				double r[2] = { box->lo[j][a], box->hi[j][a] };
+				fprintf(f, "%s", a ? ", " : "");
+				write_vec(f, r, 2);
+			}
+			fprintf(f, "},\n");
+		}
 		fprintf(f, "    },\n");
 	}
 	fprintf(f, "  },\n");
@@ -452,10 +493,19 @@ static int same_corner(const struct corner *a, const struct corner *b)
 int lua_vehicle_write(FILE *f, const struct vehicle *v)
 {
 	fprintf(f, "-- kinestat vehicle file (written by kinestat save)\nreturn vehicle {\n");
+	char b[32];
 	fprintf(f, "  name = \"");
-	for (const char *s = v->name; *s; s++)
-		fprintf(f, (*s == '"' || *s == '\\') ? "\\%c" : (*s == '\n' ? "\\n" : "%c"), *s);
-	fprintf(f, "\",\n  mass = %.17g,\n  cg = {%.17g, %.17g, %.17g},\n", v->mass, v->cg[0], v->cg[1], v->cg[2]);
+	for (const unsigned char *s = (const unsigned char *)v->name; *s; s++) {
+		if (*s == '"' || *s == '\\')
+			fprintf(f, "\\%c", *s);
+		else if (*s < 0x20 || *s == 0x7f)
+			fprintf(f, "\\%03d", *s); /* Lua's decimal escape */
+		else
+			fputc(*s, f);
+	}
+	fprintf(f, "\",\n  mass = %s,\n  cg = ", num(b, v->mass));
+	write_vec(f, v->cg, 3);
+	fprintf(f, ",\n");
 	for (int a = 0; a < KS_NAXLES; a++) {
 		const struct corner *l = &v->corner[2 * a], *r = &v->corner[2 * a + 1];
 		struct corner m;

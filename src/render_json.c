@@ -15,6 +15,8 @@ static void json_string(struct sbuf *b, const char *s)
 			sb_puts(b, "\\n");
 		else if (c == '\t')
 			sb_puts(b, "\\t");
+		else if (c == '\r')
+			sb_puts(b, "\\r");
 		else if (c < 0x20)
 			sb_printf(b, "\\u%04x", c);
 		else

@@ -35,6 +35,19 @@ expect_exit 1 $KS -v "$d/none.lua" -e 'analyze'
 expect_err_match "$d/none.lua: cannot open the vehicle file"
 printf 'return 42\n' > "$d/num.lua"
 check num "the file must end with 'return vehicle"
+# errors outside any constructor's line still name the file
+sed -e 's/mass = 1000,/mass = 0,/' "$V" > "$d/mass0.lua"
+check mass0 "^kinestat: $d/mass0.lua: vehicle: mass must be a number > 0 \(kg\)"
+printf 'while true do end\n' > "$d/loop.lua"
+check loop "^kinestat: $d/loop.lua: the vehicle file runs too long"
+printf 'local t = {} for i = 1, 1e9 do t[i] = {} end\n' > "$d/mem.lua"
+check mem "^kinestat: $d/mem.lua: the vehicle file uses too much memory"
+# what the file does to vehicle{}'s result afterwards cannot change the
+# checked vehicle (nor crash the reader)
+sed -e 's/^return vehicle {/local v = vehicle {/' "$V" > "$d/mutate.lua"
+printf 'v.front = nil\nv.rear = {points = 5}\nreturn v\n' >> "$d/mutate.lua"
+expect_exit 0 $KS -v "$d/mutate.lua" --json -e 'analyze 3'
+out | grep -q '"FL":{[^}]*"K":22.187' || fail "mutated token changed the vehicle"
 # a failed load in a session leaves the model as it was
 expect_exit 0 $KS -v $V --json -e "show vehicle"
 before=$(out)

@@ -36,4 +36,15 @@ cp "$V" "$d/other.lua"
 expect_exit 0 $KS -v $V --json -e "load $d/other.lua" -e undo -e 'show vehicle' -e redo -e 'show vehicle'
 out | sed -n 3p | grep -q "\"file\":\"$V\"" || fail "undo of load: $(out | sed -n 3p | head -c 200)"
 out | sed -n 5p | grep -q "\"file\":\"$d/other.lua\"" || fail "redo of load: $(out | sed -n 5p | head -c 200)"
+# save writes a file that loads back to the identical model, whatever the
+# name holds and however many digits a coordinate needs
+sed -e 's/name = "Zhou, Kim & Choi 2020, Tables 1-3"/name = "a\\rb\\1\\"q\\\\"/' "$V" > "$d/odd.lua"
+expect_exit 0 $KS -v "$d/odd.lua" --json -e 'set FL.N3 1401.5 420.30000000000007 672.1' -e "save $d/saved.lua" -e 'show hardpoints'
+out | sed -n 3p > "$d/before.json"
+expect_exit 0 $KS -v "$d/saved.lua" --json -e 'show hardpoints' -e 'show vehicle'
+out | sed -n 1p > "$d/after.json"
+cmp -s "$d/before.json" "$d/after.json" || fail "save/load round trip: $(diff "$d/before.json" "$d/after.json" | head -c 300)"
+out | sed -n 2p | grep -qF '"name":"a\rb\u0001\"q\\"' || fail "odd name: $(out | sed -n 2p | grep -o '"name":"[^,]*')"
+grep -q '420.30000000000007' "$d/saved.lua" || fail "17 digits where they are needed"
+grep -q 'N6 = {1220, 702.5, 336.8}' "$d/saved.lua" || fail "the shortest digits otherwise"
 finish
