@@ -158,11 +158,15 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 	if (!L)
 		return ks_fail(err, KS_EINPUT, "unknown suspension type");
 	for (int i = 0; i < L->npts; i++)
-		for (int j = 0; j < 3; j++)
+		for (int j = 0; j < 3; j++) {
 			if (!isfinite(c->pt[i][j]))
 				return ks_fail(err, KS_EINPUT, "%s: coordinate %c is not a finite number", L->pt[i], axes[j]);
-	if (!isfinite(c->ks) || c->ks < 0)
-		return ks_fail(err, KS_EINPUT, "spring: the rate must be a finite number >= 0 N/mm");
+			if (fabs(c->pt[i][j]) > SUSP_MAX_COORD)
+				return ks_fail(err, KS_EINPUT, "%s: coordinate %c = %g mm is out of range (at most %g mm from O)",
+					L->pt[i], axes[j], c->pt[i][j], SUSP_MAX_COORD);
+		}
+	if (!isfinite(c->ks) || c->ks < 0 || c->ks > SUSP_MAX_RATE)
+		return ks_fail(err, KS_EINPUT, "spring: the rate must be a number from 0 to %g N/mm", SUSP_MAX_RATE);
 	for (int a = 0; a < L->naxes; a++)
 		if (v3_dist(c->pt[L->axis[a][0]], c->pt[L->axis[a][1]]) < 1e-6)
 			return ks_fail(err, KS_EINPUT, "joints %s and %s coincide: the revolute axis through them is undefined",

@@ -70,8 +70,14 @@ struct corner_kin {
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err);
 
-/* Design-position checks: finite coordinates, distinct joint points, a
- * strut of non-zero length, rank five.  Messages name the hardpoints. */
+/* Limits of the input: coordinates within +-SUSP_MAX_COORD mm, spring
+ * rates up to SUSP_MAX_RATE N/mm. */
+#define SUSP_MAX_COORD 1e6
+#define SUSP_MAX_RATE 1e6
+
+/* Design-position checks: finite coordinates within the limits, distinct
+ * joint points, a strut of non-zero length, rank five.  Messages name the
+ * hardpoints. */
 enum ks_status susp_validate(const struct corner *c, struct ks_err *err);
 
 /* Exact position kinematics: for the body pose, find the carrier pose that

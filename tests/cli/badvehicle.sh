@@ -35,6 +35,8 @@ expect_exit 1 $KS -v "$d/none.lua" -e 'analyze'
 expect_err_match "$d/none.lua: cannot open the vehicle file"
 printf 'return 42\n' > "$d/num.lua"
 check num "the file must end with 'return vehicle"
+mk huge 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 1e160, 202}/'
+check huge "$d/huge.lua:11: front corner FL: N8: coordinate y = 1e\+160 mm is out of range"
 # errors outside any constructor's line still name the file
 sed -e 's/mass = 1000,/mass = 0,/' "$V" > "$d/mass0.lua"
 check mass0 "^kinestat: $d/mass0.lua: vehicle: mass must be a number > 0 \(kg\)"

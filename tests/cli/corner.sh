@@ -48,4 +48,9 @@ grep -Eq 'corner (FL|FR|RL|RR) at AY = 20 m/s\^2, iteration [0-9]+: cannot close
 # spring front sets both sides; rates
 expect_exit 0 $KS -v $V --json -e 'spring front 45' -e 'analyze'
 out | sed -n 2p | grep -q '"FR":{[^}]*"ks":45' || fail "spring front 45 did not reach FR"
+# rates and coordinates beyond what can be computed are refused, the model kept
+expect_exit 1 $KS -v $V -e 'spring RR 1e300'
+expect_err_match 'rear corner RR: spring: the rate must be a number from 0 to 1e\+06 N/mm'
+expect_exit 1 $KS -v $V -e 'set front.N3 1e160 2 3'
+expect_err_match 'set front.N3: front corner FL: N3: coordinate x = 1e\+160 mm is out of range'
 finish
