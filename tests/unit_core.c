@@ -180,8 +180,10 @@ static void test_vehicle(void)
 	TEST("SPEC 3: Jrp^T rows (0 0 0.580 -0.870 0.493 0), (0 0 764.96 -1 -0.0037 0), (0 0 1360 0 1 0)") {
 		const double want[3][6] = { { 0, 0, 0.580, -0.870, 0.493, 0 },
 			{ 0, 0, 764.96, -1, -0.0037, 0 }, { 0, 0, 1360, 0, 1, 0 } };
+		/* half a unit of the last digit shown; the whole numbers (-1, 1360,
+		 * 0, 1) are exact to 5e-4 */
 		const double tol[3][6] = { { 0, 0, 5e-4, 5e-4, 5e-4, 0 },
-			{ 0, 0, 5e-3, 5e-1, 5e-5, 0 }, { 0, 0, 0.5, 0.5, 0.5, 0 } };
+			{ 0, 0, 5e-3, 5e-4, 5e-5, 0 }, { 0, 0, 5e-4, 5e-4, 5e-4, 0 } };
 		for (int i = 0; i < 3; i++)
 			for (int j = 0; j < 6; j++)
 				CHECK_NEAR(k.Jrp[i][j], want[i][j], tol[i][j] + 1e-12);
@@ -322,10 +324,8 @@ static void test_cornering(void)
 		CHECK_NEAR(carrier.R[0], 1, 0);
 	}
 	TEST("cornering: an AY at which a corner cannot close names the corner, AY and iteration") {
-		int st = corn_solve(&v, 80, LOAD_PAPER, &a, &err);
-		CHECK(st == KS_ECLOSE || st == KS_ENOCONV || st == KS_ESINGULAR);
-		CHECK(strstr(err.msg, "AY = 80") != NULL);
-		CHECK(strstr(err.msg, "iteration") != NULL || strstr(err.msg, "iterations") != NULL);
+		CHECK(corn_solve(&v, 20, LOAD_PAPER, &a, &err) == KS_ECLOSE);
+		CHECK(strstr(err.msg, "front corner FL at AY = 20 m/s^2, iteration 1: cannot close: link N4-N52 cannot reach") != NULL);
 	}
 }
 
