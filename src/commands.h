@@ -20,7 +20,6 @@ struct session {
 	/* front-end hooks: the Lua runner for `run`, set by the front end */
 	enum ks_status (*run_script)(struct session *s, int argc, char **argv, struct rec **out,
 			struct ks_err *err);
-	void *frontend;
 	struct rec *sweep;             /* the last sweep's record (plot sweep), or NULL */
 	int quit;                      /* set by `quit` */
 };

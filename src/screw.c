@@ -178,16 +178,6 @@ int scr_twist(const vec3 r, const vec3 s, double h, screw6 out)
 	return 0;
 }
 
-int scr_translation(const vec3 s, screw6 out)
-{
-	vec3 u;
-	if (v3_normalize(s, u))
-		return -1;
-	v3_copy(u, out);
-	v3_set(out + 3, 0, 0, 0);
-	return 0;
-}
-
 int scr_twist_normalize(const screw6 T, screw6 out)
 {
 	double n = v3_norm(T + 3);

@@ -61,8 +61,6 @@ int    scr_line(const vec3 r, const vec3 s, screw6 out);
 int    scr_line_through(const vec3 a, const vec3 b, screw6 out);
 /* Unit twist about the line through r along s with pitch h. */
 int    scr_twist(const vec3 r, const vec3 s, double h, screw6 out);
-/* Pure translation twist along s: [s; 0]. */
-int    scr_translation(const vec3 s, screw6 out);
 /* Scale a twist to |w| = 1 (|v| = 1 for a pure translation); -1 if zero. */
 int    scr_twist_normalize(const screw6 T, screw6 out);
 /* Axis of a twist: unit direction, the point on it nearest O, pitch.

@@ -1,21 +1,9 @@
-/* status.c - status texts and message formatting for the core. */
+/* status.c - message formatting for the core. */
 #include "status.h"
 
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
-
-const char *ks_status_text(enum ks_status st)
-{
-	static const char *const text[] = {
-#define KS_TEXT(name, t) t,
-		KS_STATUS_LIST(KS_TEXT)
-#undef KS_TEXT
-	};
-	if ((size_t)st >= sizeof text / sizeof text[0])
-		return "unknown status";
-	return text[st];
-}
 
 enum ks_status ks_fail(struct ks_err *err, enum ks_status st, const char *fmt, ...)
 {

@@ -27,8 +27,6 @@ struct ks_err {
 	char msg[512];
 };
 
-const char *ks_status_text(enum ks_status st);
-
 /* Format a message into err (if not NULL) and return st. */
 enum ks_status ks_fail(struct ks_err *err, enum ks_status st, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
