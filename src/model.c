@@ -1,6 +1,7 @@
 /* model.c - the live model and its undo/redo stacks. */
 #include "model.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -97,10 +98,11 @@ enum ks_status model_set_point(const struct vehicle *v, const char *target, cons
 	struct vehicle next = *v;
 	enum ks_status st;
 	if (!n)
-		return ks_fail(err, KS_EINPUT, "unknown axle or corner '%s' (front, rear, FL, FR, RL, RR)", target);
+		return ks_fail(err, KS_EINPUT, "set %s.%s: unknown axle or corner '%s' (front, rear, FL, FR, RL, RR)",
+			target, point, target);
 	for (int j = 0; j < 3; j++)
-		if (!(xyz[j] == xyz[j]) || xyz[j] - xyz[j] != 0)
-			return ks_fail(err, KS_EINPUT, "%s.%s: coordinate %c is not a finite number", target, point, "xyz"[j]);
+		if (!isfinite(xyz[j]))
+			return ks_fail(err, KS_EINPUT, "set %s.%s: coordinate %c is not a finite number", target, point, "xyz"[j]);
 	for (int k = 0; k < n; k++) {
 		struct corner *c = &next.corner[cs[k]];
 		int idx = susp_point_index(c->kind, point);
@@ -111,8 +113,8 @@ enum ks_status model_set_point(const struct vehicle *v, const char *target, cons
 				strncat(names, i ? ", " : "", sizeof names - strlen(names) - 1);
 				strncat(names, L->pt[i], sizeof names - strlen(names) - 1);
 			}
-			return ks_fail(err, KS_EINPUT, "%s: unknown hardpoint '%s' (a %s has %s)", target, point,
-				L->title, names);
+			return ks_fail(err, KS_EINPUT, "set %s.%s: unknown hardpoint '%s' (a %s has %s)", target, point,
+				point, L->title, names);
 		}
 		memcpy(c->pt[idx], xyz, sizeof(vec3));
 		/* the right side of an axle is the mirror of the left */
