@@ -119,12 +119,24 @@ static const struct rec *nth(const struct rec *r, int i)
 	return c;
 }
 
+/* the column width: 12, or the longest string value of the members */
+static int column_width(const struct rec *r)
+{
+	int w = 12;
+	for (const struct rec *c = r->first; c; c = c->next)
+		for (const struct rec *v = c->first; v; v = v->next)
+			if (v->type == REC_STR && (int)strlen(v->str) > w)
+				w = (int)strlen(v->str);
+	return w;
+}
+
 static void columns(struct sbuf *b, const struct rec *r, int indent)
 {
 	const struct rec *f = r->first;
+	int w = column_width(r);
 	label(b, indent, name_of(r));
 	for (const struct rec *c = f; c; c = c->next)
-		sb_printf(b, " %12s", c->key);
+		sb_printf(b, " %*s", w, c->key);
 	sb_putc(b, '\n');
 	for (int k = 0; k < f->n; k++) {
 		const struct rec *key = nth(f, k);
@@ -139,9 +151,9 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 					v = nth(v, row);
 				sb_putc(b, ' ');
 				if (v && is_scalar(v))
-					scalar(b, v, 12);
+					scalar(b, v, w);
 				else
-					sb_printf(b, "%12s", "");
+					sb_printf(b, "%*s", w, "");
 			}
 			unit(b, key);
 		}
