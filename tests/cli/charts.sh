@@ -1,0 +1,17 @@
+# the README's charts are current: `make charts` writes the data behind
+# man/figures/*.png beside them, and the program exports the same today
+. tests/lib.sh
+expect_exit 0 $KS -v $V -e 'export gradient 0 7 tests/out/charts_gradient.csv' -e 'export geometry tests/out/charts_geometry.csv'
+for c in gradient geometry; do
+  [ -f man/figures/$c.png ] || fail "no man/figures/$c.png"
+  cmp -s man/figures/$c.csv tests/out/charts_$c.csv || fail "man/figures/$c.png is stale: run make charts"
+done
+# the figure shows the roll gradient the data gives (10.08 deg/g; SPEC 4: 3.053 deg at 3 m/s^2)
+lua5.4 - <<'LUA' || fail "gradient data"
+local rows = {}
+for l in io.lines("tests/out/charts_gradient.csv") do rows[#rows + 1] = l end
+assert(rows[1] == "ay,roll_deg,pitch_deg", rows[1])
+local ay, roll = rows[8]:match("^([^,]+),([^,]+),")
+assert(tonumber(ay) == 3 and math.abs(tonumber(roll) - 3.053) < 0.01, rows[8])
+LUA
+finish
