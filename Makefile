@@ -18,7 +18,7 @@ LIBS       = $(PKG_LIBS) -lm
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status screw linalg suspension vehicle cornering optimize model record
 # the command layer and the front ends
-FRONT = sbuf render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot plot \
+FRONT = sbuf file_replace render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot plot \
         lua_vehicle lua_api vocab_lua repl tui main
 
 CORE_OBJ  = $(CORE:%=src/%.o)
@@ -69,7 +69,7 @@ src/render_json.o src/render_table.o: src/record.h src/sbuf.h
 COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/commands.o: $(COMMANDS_H) src/sbuf.h
 src/args.o: $(COMMANDS_H)
-src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h
+src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h src/file_replace.h
 src/cmd_analysis.o: $(COMMANDS_H)
 src/cmd_opt.o: $(COMMANDS_H) src/optimize.h
 src/lua_vehicle.o: src/lua_vehicle.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/optimize.h src/cornering.h
@@ -123,7 +123,8 @@ clean:
 	rm -rf tests/out
 
 # ---- charts (issue 6) ------------------------------------------------------
-src/plot.o: src/plot.h src/record.h src/status.h src/sbuf.h
+src/plot.o: src/plot.h src/record.h src/status.h src/sbuf.h src/file_replace.h
+src/file_replace.o: src/file_replace.h src/status.h
 src/cmd_plot.o: $(COMMANDS_H) src/plot.h
 # the README's charts, drawn from the live computation by gnuplot
 .PHONY: charts

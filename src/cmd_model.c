@@ -1,6 +1,7 @@
 /* cmd_model.c - the commands that read or change the live model: load,
  * save, show, set, select, spring, undo, redo. */
 #include "commands.h"
+#include "file_replace.h"
 #include "lua_vehicle.h"
 
 #include <errno.h>
@@ -48,31 +49,20 @@ enum ks_status cmd_load(struct session *s, int argc, char **argv, struct rec **o
 	return KS_OK;
 }
 
+static int write_vehicle(FILE *f, void *v)
+{
+	return lua_vehicle_write(f, v);
+}
+
 enum ks_status cmd_save(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
 {
-	char tmp[1100];
-	FILE *f;
-	int fd, bad;
+	enum ks_status st;
 	if (argc != 2)
 		return ks_fail(err, KS_EINPUT, "usage: save FILE");
-	/* write a new file and rename it into place */
-	snprintf(tmp, sizeof tmp, "%s.XXXXXX", argv[1]);
-	fd = mkstemp(tmp);
-	if (fd < 0)
-		return ks_fail(err, KS_EIO, "save %s: cannot create a file there: %s", argv[1], strerror(errno));
-	f = fdopen(fd, "w");
-	if (!f) {
-		close(fd);
-		unlink(tmp);
-		return ks_fail(err, KS_EIO, "save %s: %s", argv[1], strerror(errno));
-	}
-	bad = lua_vehicle_write(f, &s->model.veh);
-	bad |= fflush(f) != 0 || fsync(fileno(f)) != 0;
-	bad |= fclose(f) != 0;
-	if (bad || rename(tmp, argv[1]) != 0) {
-		int e = errno;
-		unlink(tmp);
-		return ks_fail(err, KS_EIO, "save %s: %s (nothing was changed)", argv[1], strerror(e));
+	/* a new file renamed into place (a link's target; never a device) */
+	if ((st = file_replace(argv[1], 0, write_vehicle, &s->model.veh, err))) {
+		ks_err_prefix(err, "save");
+		return st;
 	}
 	snprintf(s->model.path, sizeof s->model.path, "%s", argv[1]);
 	*out = rec_obj(NULL, NULL);

@@ -58,14 +58,23 @@ static struct rec *num(struct rec *row, const char *key, double v, const char *u
 static enum ks_status steps(const char *cmd, double from, double to, double step, int *n, struct ks_err *err)
 {
 	double span = (to - from) / step;
-	if (step == 0 || !isfinite(span))
+	if (step == 0)
 		return ks_fail(err, KS_EINPUT, "%s: STEP must not be zero", cmd);
+	if (!isfinite(to - from))
+		return ks_fail(err, KS_EINPUT, "%s: the range from %g to %g is too large (TO - FROM overflows)",
+			cmd, from, to);
 	if (span < -1e-9)
 		return ks_fail(err, KS_EINPUT, "%s: STEP %g goes away from %g to %g (give it the sign of TO - FROM)",
 			cmd, step, from, to);
-	if (span + 1 > MAXSTEPS)
-		return ks_fail(err, KS_EINPUT, "%s: %.0f steps from %g to %g by %g; at most %d", cmd,
-			floor(span + 1e-9) + 1, from, to, step, MAXSTEPS);
+	if (!(span + 1 <= MAXSTEPS)) { /* (also a span that overflows) */
+		char count[40];
+		if (span < 1e15)
+			snprintf(count, sizeof count, "%.0f", floor(span + 1e-9) + 1);
+		else
+			snprintf(count, sizeof count, "more than 10^15");
+		return ks_fail(err, KS_EINPUT, "%s: %s steps from %g to %g by %g; at most %d", cmd, count, from, to,
+			step, MAXSTEPS);
+	}
 	*n = (int)floor(span + 1e-9) + 1;
 	return KS_OK;
 }
@@ -180,7 +189,12 @@ static enum ks_status ay_rows(struct session *s, const char *cmd, double a0, dou
 		}
 		pace_step(&pace, (double)i / n, "cornering at AY = %g m/s^2", ay);
 		if ((st = corn_solve(v, ay, model, c, err))) {
-			ks_err_prefix(err, "%s: at AY = %g m/s^2", cmd, ay);
+			char at[48];
+			snprintf(at, sizeof at, "AY = %g m/s^2", ay);
+			if (strstr(err->msg, at)) /* the message names the AY already */
+				ks_err_prefix(err, "%s", cmd);
+			else
+				ks_err_prefix(err, "%s: at %s", cmd, at);
 			break;
 		}
 		if (!c->converged) {
@@ -285,6 +299,12 @@ struct chart {
 	struct plot_spec spec;
 };
 
+/* what follows a chart's words in the usage of cmd (plot or export) */
+static const char *dest_usage(const char *cmd)
+{
+	return !strcmp(cmd, "export") ? " FILE.csv" : " [to FILE.png|svg|pdf] [size WxH]";
+}
+
 static enum ks_status need_corner(struct session *s, const char *cmd, const char *what, struct ks_err *err)
 {
 	if (!s->corner)
@@ -311,8 +331,8 @@ static enum ks_status chart_history(struct session *s, const char *cmd, enum cha
 	struct rec *rows;
 	enum ks_status st;
 	if (argc > 1)
-		return ks_fail(err, KS_EINPUT, "%s %s takes no arguments (usage: %s %s [to FILE.png|svg|pdf] "
-			"[size WxH])", cmd, chart_names[kind], cmd, chart_names[kind]);
+		return ks_fail(err, KS_EINPUT, "%s %s takes no arguments (usage: %s %s%s)", cmd, chart_names[kind],
+			cmd, chart_names[kind], dest_usage(cmd));
 	if ((st = need_corner(s, cmd, chart_names[kind], err)))
 		return st;
 	corner_title(s, title, sizeof title, what[kind], fig[kind]);
@@ -356,8 +376,8 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, int arg
 	double a0, a1, step = GRADIENT_STEP, rg, pg;
 	struct rec *rows;
 	enum ks_status st;
-	snprintf(usage, sizeof usage, "usage: %s gradient AY0 AY1 [STEP] [model=paper|linkage] (m/s^2; STEP "
-		"default %g)", cmd, GRADIENT_STEP);
+	snprintf(usage, sizeof usage, "usage: %s gradient AY0 AY1 [STEP] [model=paper|linkage]%s (m/s^2; STEP "
+		"default %g)", cmd, dest_usage(cmd), GRADIENT_STEP);
 	if ((st = sweep_options(cmd, usage, argc - 1, argv + 1, &o, err)))
 		return st;
 	if (o.npos < 2 || o.npos > 3 || o.have_ay || o.equilibrium)
@@ -451,18 +471,19 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 	};
 	const struct vehicle *v = &s->model.veh;
 	const char *sel = argc > 1 ? argv[1] : "all";
-	int cs[KS_NCORNERS], n = KS_NCORNERS, with_axis, labels;
+	int cs[KS_NCORNERS], n = KS_NCORNERS, with_axis, axis_fail = 0, labels;
 	double xlo = INFINITY, xhi = -INFINITY;
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic kst;
+	struct ks_err why = { "" };
 	screw6 w;
 	struct rec *rows;
 	char title[200];
 	enum ks_status st;
 
 	if (argc > 2)
-		return ks_fail(err, KS_EINPUT, "usage: %s geometry [front|rear|FL|FR|RL|RR]", cmd);
+		return ks_fail(err, KS_EINPUT, "usage: %s geometry [front|rear|FL|FR|RL|RR]%s", cmd, dest_usage(cmd));
 	if (argc > 1 && !(n = model_target(argv[1], cs)))
 		return ks_fail(err, KS_EINPUT, "%s geometry: unknown axle or corner '%s' (accepted: front, rear, "
 			"FL, FR, RL, RR)", cmd, argv[1]);
@@ -474,8 +495,11 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 	veh_config_design(&cfg);
 	if ((st = veh_kinematics(v, &cfg, &k, err)))
 		return st;
+	veh_cornering_wrench(v, 1.0, w);
+	if (with_axis) /* (a failure here leaves the linkage to draw, and a note why) */
+		axis_fail = veh_kinestatic(&k, w, &kst, &why) != KS_OK;
 	snprintf(title, sizeof title, "%s: %s linkage in the design position, S_H of each corner%s", v->name,
-		n == 4 ? "the" : sel, with_axis ? " and the roll axis S_r" : "");
+		n == 4 ? "the" : sel, with_axis && !axis_fail && kst.axis_kind == 0 ? " and the roll axis S_r" : "");
 	ch->rec = chart_new("geometry", title, "", "X (mm)");
 	rec_label(rec_str(ch->rec, "selection", sel), "axle or corner");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
@@ -511,8 +535,15 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 			geo_segment(rows, "P to S_H", cs[i], "", c->pt[SUSP_CONTACT], "", foot);
 		}
 	}
-	veh_cornering_wrench(v, 1.0, w);
-	if (with_axis && !veh_kinestatic(&k, w, &kst, err) && kst.axis_kind == 0) {
+	if (with_axis && axis_fail) {
+		rec_null(ch->rec, "roll_axis");
+		rec_label(rec_str(ch->rec, "note", why.msg), "no roll axis S_r");
+	} else if (with_axis && kst.axis_kind != 0) {
+		rec_null(ch->rec, "roll_axis");
+		rec_label(rec_str(ch->rec, "note", kst.axis_kind > 0 ? "the body translates under a lateral load: "
+			"S_r is a pure translation, no axis to draw" : "the body does not move under a lateral load"),
+			"no roll axis S_r");
+	} else if (with_axis) {
 		vec3 a, b, cg;
 		struct rec *ax = rec_label(rec_obj(ch->rec, "roll_axis"), "roll axis S_r");
 		v3_copy(v->cg, cg);
@@ -548,7 +579,8 @@ static enum ks_status chart_sweep(struct session *s, const char *cmd, int argc, 
 		struct ks_err *err)
 {
 	if (argc > 1)
-		return ks_fail(err, KS_EINPUT, "%s sweep takes no arguments: it shows the last sweep", cmd);
+		return ks_fail(err, KS_EINPUT, "%s sweep takes no arguments: it %s the last sweep (usage: %s sweep%s)",
+			cmd, strcmp(cmd, "export") ? "shows" : "writes", cmd, dest_usage(cmd));
 	if (!s->sweep)
 		return ks_fail(err, KS_EINPUT, "%s sweep: no sweep yet (run sweep ay AY0 AY1 STEP or sweep "
 			"POINT AXIS FROM TO STEP first)", cmd);

@@ -5,6 +5,7 @@
  * can open, else the text terminal (sixel where it is known to work, else
  * dumb sized to the terminal, the text handed back for the front end). */
 #include "plot.h"
+#include "file_replace.h"
 #include "sbuf.h"
 
 #include <ctype.h>
@@ -422,10 +423,39 @@ static int write_all(int fd, const char *s, size_t n)
 	return 0;
 }
 
+/* gnuplot opens the file itself: say early, and by name, when it cannot */
+static enum ks_status file_writable(const char *file, struct ks_err *err)
+{
+	const char *slash = strrchr(file, '/');
+	char dir[1024];
+	struct stat fs;
+	if (!stat(file, &fs)) {
+		if (S_ISDIR(fs.st_mode))
+			return ks_fail(err, KS_EIO, "plot: cannot write '%s': it is a directory", file);
+		if (access(file, W_OK))
+			return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s", file, strerror(errno));
+		return KS_OK;
+	}
+	if (errno != ENOENT)
+		return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s", file, strerror(errno));
+	if (!slash)
+		snprintf(dir, sizeof dir, ".");
+	else /* (the root for "/x.png") */
+		snprintf(dir, sizeof dir, "%.*s", slash == file ? 1 : (int)(slash - file), file);
+	if (stat(dir, &fs))
+		return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s", file, strerror(errno));
+	if (!S_ISDIR(fs.st_mode))
+		return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s is not a directory", file, dir);
+	if (access(dir, W_OK | X_OK))
+		return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s", file, strerror(errno));
+	return KS_OK;
+}
+
 enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 		const struct plot_target *t, struct plot_done *done, struct ks_err *err)
 {
 	char gp[1024], msg[320];
+	enum ks_status ok;
 	struct sbuf b = { 0 };
 	char *script, *body, *outtext, *errtext;
 	int pfd[2], outfd, errfd, status = 0, wfail = 0, werr = 0;
@@ -436,6 +466,8 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 	if (t->dest == PLOT_FILE && !plot_file_format(t->file))
 		return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: .png, .svg, .pdf)",
 			t->file ? t->file : "");
+	if (t->dest == PLOT_FILE && (ok = file_writable(t->file, err)))
+		return ok;
 	if (find_gnuplot(gp, sizeof gp))
 		return ks_fail(err, KS_EIO, "plot: gnuplot is not on PATH: install gnuplot (Debian: apt-get "
 			"install gnuplot-nox); export WHAT FILE.csv still writes the data");
@@ -518,8 +550,9 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 		else if (status != -1 && WEXITSTATUS(status) == 127 && !done->terminal[0])
 			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) could not be started", gp);
 		else
-			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) failed (exit %d): %s", gp,
-				status == -1 ? -1 : WEXITSTATUS(status), msg);
+			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) failed (exit %d): %s%s%s%s", gp,
+				status == -1 ? -1 : WEXITSTATUS(status), msg, t->dest == PLOT_FILE ? " (drawing to '" : "",
+				t->dest == PLOT_FILE ? t->file : "", t->dest == PLOT_FILE ? "')" : "");
 		return st;
 	}
 	if (wfail) {
@@ -551,13 +584,16 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 
 /* ---- CSV ------------------------------------------------------------------ */
 
+static int put_text(FILE *f, void *text)
+{
+	return fputs(text, f) < 0;
+}
+
 enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err *err)
 {
 	struct sbuf b = { 0 };
-	char tmp[1100];
 	char *text;
-	FILE *f;
-	int bad;
+	enum ks_status st;
 	if (!rows || rows->type != REC_ARR)
 		return ks_fail(err, KS_EINPUT, "export: no rows to write");
 	if (rows->first)
@@ -573,30 +609,10 @@ enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err 
 		sb_putc(&b, '\n');
 	}
 	text = sb_take(&b);
-	if (strlen(path) + 16 > sizeof tmp) {
-		free(text);
-		return ks_fail(err, KS_EINPUT, "export: file name too long");
-	}
-	{ /* a device or a pipe is written as it is, a file anew and renamed */
-		struct stat st;
-		if (!stat(path, &st) && !S_ISREG(st.st_mode))
-			snprintf(tmp, sizeof tmp, "%s", path);
-		else
-			snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid());
-	}
-	if (!(f = fopen(tmp, "w"))) {
-		int e = errno;
-		free(text);
-		return ks_fail(err, KS_EIO, "export: cannot write '%s': %s", path, strerror(e));
-	}
-	bad = fputs(text, f) < 0;
-	bad |= fclose(f) != 0;
+	/* a file anew, renamed into place; a device or a FIFO is written as it is */
+	st = file_replace(path, FILE_REPLACE_DEVICES, put_text, text, err);
 	free(text);
-	if (bad || (strcmp(tmp, path) && rename(tmp, path))) {
-		int e = errno;
-		if (strcmp(tmp, path))
-			remove(tmp);
-		return ks_fail(err, KS_EIO, "export: cannot write '%s': %s", path, strerror(e));
-	}
-	return KS_OK;
+	if (st)
+		ks_err_prefix(err, "export");
+	return st;
 }

@@ -80,7 +80,10 @@ enum ks_status plot_draw(const struct plot_spec *spec, const struct rec *rows,
 		const struct plot_target *t, struct plot_done *done, struct ks_err *err);
 
 /* Write rows as CSV: a header of the row keys, then one line per row,
- * numbers with 10 significant digits.  Written anew and renamed into place. */
+ * numbers with 10 significant digits.  Written by file_replace: anew and
+ * renamed into place (a symbolic link's target, keeping its mode); a
+ * character device or a FIFO (/dev/stdout) is written as it is; anything
+ * else that is not a regular file is refused. */
 enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err *err);
 
 #endif

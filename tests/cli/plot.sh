@@ -2,7 +2,7 @@
 # CSV export behind it holds the numbers of the command it shows (issue 6;
 # SPEC 4: roll 3.053 deg at AY 3)
 . tests/lib.sh
-command -v gnuplot >/dev/null 2>&1 || { echo "gnuplot is not installed: plot tests skipped"; exit 0; }
+command -v gnuplot >/dev/null 2>&1 || { echo "gnuplot is not installed: plot tests skipped"; exit 77; }
 D=tests/out/plot.$$
 mkdir -p $D
 # png_size FILE: "WIDTH HEIGHT" from the IHDR chunk, after checking the signature

@@ -64,6 +64,30 @@ bad "plot geometry: unknown axle or corner 'middle' \(accepted: front, rear, FL,
 bad 'usage: export roll\|springs\|cg\|sweep FILE.csv' -e 'export roll'
 bad "export: unknown chart 'hist'" -e 'export hist x.csv'
 bad "export: cannot write '/nonexistent/x.csv'" -e 'corner 3' -e 'export roll /nonexistent/x.csv'
+# export's own usage (not plot's destinations), for every chart
+bad 'export roll takes no arguments \(usage: export roll FILE\.csv\)' -e 'corner 3' -e 'export roll a b'
+bad 'usage: export geometry \[front\|rear\|FL\|FR\|RL\|RR\] FILE\.csv' -e 'export geometry a b c'
+bad 'usage: export gradient AY0 AY1 \[STEP\] \[model=paper\|linkage\] FILE\.csv' -e 'export gradient 0 g.csv'
+bad 'export sweep takes no arguments: it writes the last sweep \(usage: export sweep FILE\.csv\)' \
+  -e 'sweep ay 0 1 1' -e 'export sweep a b'
+expect_exit 1 $KS -v $V -e 'corner 3' -e 'export roll a b'
+grep -q 'FILE.png\|size WxH' /tmp/ks_err.$$ && fail "export's usage offers plot's destinations: $(err)"
+bad 'plot roll takes no arguments \(usage: plot roll \[to FILE\.png\|svg\|pdf\] \[size WxH\]\)' -e 'corner 3' -e 'plot roll 3'
+# too many steps: a count that reads, not 300 digits
+bad 'export: more than 10\^15 steps from 0 to 1 by 1e-300; at most 10001' -e 'export gradient 0 1 1e-300 f.csv'
+[ "$(err | wc -c)" -lt 200 ] || fail "the step-count message is $(err | wc -c) bytes long"
+bad 'plot: 100001 steps from 0 to 1 by 1e-05; at most 10001' -e 'plot gradient 0 1 1e-5'
+# a file that cannot be written is named (with or without gnuplot on PATH)
+bad "plot: cannot write '/nonexistent/x.png': No such file or directory" -e 'corner 3' -e 'plot roll to /nonexistent/x.png'
+PATH=/nonexistent "$KSABS" -v $V -e 'corner 3' -e 'plot roll to /nonexistent/x.svg' > $D/out 2> $D/err
+grep -q "plot: cannot write '/nonexistent/x.svg': No such file or directory" $D/err || fail "no gnuplot: $(cat $D/err)"
+bad "plot: cannot write 'README.md/x.png': Not a directory" -e 'corner 3' -e 'plot roll to README.md/x.png'
+mkdir -p $D/dir.png
+bad "plot: cannot write '$D/dir.png': it is a directory" -e 'corner 3' -e "plot roll to $D/dir.png"
+# a failing gnuplot drawing to a file names the file
+printf '#!/bin/sh\ncat > /dev/null\necho "cannot open file; output not changed" >&2\nexit 1\n' > $D/bin/gnuplot
+PATH=$PWD/$D/bin:$PATH "$KSABS" -v $V -e 'corner 3' -e "plot roll to $D/r.png" > $D/out 2> $D/err
+grep -q "failed (exit 1): cannot open file; output not changed (drawing to '$D/r.png')" $D/err || fail "failing gnuplot, file not named: $(cat $D/err)"
 # a failed plot or export writes no file
 [ ! -e r.jpg ] && [ ! -e x.png ] || fail "a refused plot wrote a file"
 rm -rf $D

@@ -1,7 +1,7 @@
 # The man page's examples of plot, sweep and export run, exit 0 and write
 # the files they name (issue 6)
 . tests/lib.sh
-command -v gnuplot >/dev/null 2>&1 || { echo "gnuplot is not installed: plot examples skipped"; exit 0; }
+command -v gnuplot >/dev/null 2>&1 || { echo "gnuplot is not installed: plot examples skipped"; exit 77; }
 n=0
 sed -n '/^\.SH EXAMPLES/,/^\.SH /p' man/kinestat.1.in | grep -E "^kinestat .*-e '(plot|sweep|export) " |
   sed -e 's/\\-/-/g' > /tmp/ks_man.$$
