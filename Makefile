@@ -132,7 +132,9 @@ charts: kinestat
 	@mkdir -p man/figures
 	./kinestat -v vehicles/zhou2020.lua \
 	  -e 'plot gradient 0 7 to man/figures/gradient.png size 800x500' \
-	  -e 'plot geometry to man/figures/geometry.png size 1000x750' > /dev/null
+	  -e 'plot geometry to man/figures/geometry.png size 1000x750' \
+	  -e 'export gradient 0 7 man/figures/gradient.csv' \
+	  -e 'export geometry man/figures/geometry.csv' > /dev/null
 # the plot benchmark drives the commands, so it links the command layer too
 PLOT_BENCH_OBJ = $(filter-out src/main.o src/repl.o src/tui.o src/lua_api.o,$(FRONT_OBJ))
 tests/bench_plot: tests/bench_plot.c tests/bench.h $(PLOT_BENCH_OBJ) $(LIB)
