@@ -18,7 +18,8 @@ const struct command ks_commands[] = {
 	  cmd_load, { ARG_FILE }, NULL, 0 },
 	{ "save", "save FILE", "save the live model as a vehicle file",
 	  "Writes the live model as a Lua vehicle file that loads back to the identical model. "
-	  "The file is written anew and renamed into place.",
+	  "The file is written anew beside FILE and renamed over it: a symbolic link's target is "
+	  "written, the permissions are kept, and anything but a regular file is refused.",
 	  cmd_save, { ARG_FILE }, NULL, 1 },
 	{ "show", "show [hardpoints|corners|vehicle|result]", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
@@ -91,7 +92,8 @@ const struct command ks_commands[] = {
 	{ "export", "export WHAT [ARGS] FILE.csv", "write the data behind a chart as CSV",
 	  "WHAT and ARGS as for plot (roll, springs, cg, gradient AY0 AY1 [STEP], geometry [AXLE|CORNER], "
 	  "sweep): writes exactly the rows the chart draws, a header of column names with their units "
-	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot.",
+	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot. A file is "
+	  "replaced as by save; a device, a FIFO or /dev/stdout is written in place.",
 	  cmd_export, { ARG_WORD, ARG_FILE }, "roll springs cg gradient geometry sweep", 1 },
 	{ "undo", "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation.",
