@@ -20,7 +20,9 @@ void fe_error_msg(const char *msg);
 /* Set by the dashboard: every error printed also goes to its message line. */
 extern void (*fe_error_hook)(const char *msg);
 
-/* when main() started (CLOCK_MONOTONIC, ms), for the start-up figure */
+/* the one clock of the front ends: CLOCK_MONOTONIC in milliseconds */
+double fe_now_ms(void);
+/* when main() started (fe_now_ms), for the start-up figure */
 extern double fe_start_ms;
 
 /* The interactive workbench (repl.c); returns the exit status. */

@@ -1,10 +1,11 @@
 /* lineedit.h - the one line-editing shim (after lua.c's lua_readline
- * macros): GNU readline in a terminal, a plain fgets reader for anything
+ * macros): GNU readline in a terminal, a plain getline reader for anything
  * else (a pipe, CI, tests).  Only repl.c includes it; nothing else knows
  * readline.
  *
  * Two ways to read:
- *   le_read(prompt, 0)     one line, blocking, by fgets (non-terminal input);
+ *   le_read(prompt, 0)     one line of any length, blocking, by getline
+ *                          (non-terminal input);
  *   le_cb_start_plain      readline's callback interface in a plain terminal
  *                          (--plain): the caller polls, so Ctrl-C is seen;
  *   le_cb_start            readline's callback interface for the dashboard:
@@ -19,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/types.h>
 
 #include <readline/history.h>
 #include <readline/readline.h>
@@ -93,22 +95,29 @@ static inline const char *le_buffer(void)
 
 /* ---- blocking reads -------------------------------------------------------- */
 
-/* One line without its newline (malloc'd), or NULL at end of input. */
+/* One line of any length without its line end (malloc'd), or NULL at end
+ * of input (or an error: errno says which, EINTR for a signal). */
 static inline char *le_read(const char *prompt, int edit)
 {
-	char buf[4096];
-	size_t n;
+	char *line = NULL;
+	size_t cap = 0;
+	ssize_t n;
 	if (edit)
 		return readline(prompt);
 	if (prompt && *prompt) {
 		fputs(prompt, stdout);
 		fflush(stdout);
 	}
-	if (!fgets(buf, sizeof buf, stdin))
+	n = getline(&line, &cap, stdin);
+	if (n < 0) {
+		free(line);
 		return NULL;
-	n = strcspn(buf, "\r\n");
-	buf[n] = 0;
-	return strdup(buf);
+	}
+	if (n > 0 && line[n - 1] == '\n')
+		line[--n] = 0;
+	if (n > 0 && line[n - 1] == '\r')
+		line[--n] = 0;
+	return line;
 }
 
 /* ---- the callback interface, for the dashboard ----------------------------- */

@@ -24,7 +24,16 @@ struct lvehicle {
 	int owned;
 };
 
-#define checkvehicle(L, i) ((struct lvehicle *)luaL_checkudata(L, i, VEHICLE_MT))
+/* a vehicle object that is still there: after its __gc ran (a finaliser
+ * that kept it, or __gc called by hand through the debug library) every
+ * use raises this error instead of touching the freed session */
+static struct lvehicle *checkvehicle(lua_State *L, int i)
+{
+	struct lvehicle *v = luaL_checkudata(L, i, VEHICLE_MT);
+	if (!v->s)
+		luaL_error(L, "the vehicle object is gone");
+	return v;
+}
 
 /* ---- records to tables -------------------------------------------------- */
 
@@ -81,14 +90,13 @@ static int l_record_tostring(lua_State *L)
 	return 1;
 }
 
-/* give the table on top a metatable that renders r; takes r */
-static void attach_rendering(lua_State *L, struct rec *r)
+/* give the table on top a metatable that renders the record of the keeper
+ * (a RECORD_MT userdata) at index keeper */
+static void attach_rendering(lua_State *L, int keeper)
 {
-	struct lrecord *p;
+	keeper = lua_absindex(L, keeper);
 	lua_createtable(L, 0, 1);
-	p = lua_newuserdatauv(L, sizeof *p, 0);
-	p->r = r;
-	luaL_setmetatable(L, RECORD_MT);
+	lua_pushvalue(L, keeper);
 	lua_pushcclosure(L, l_record_tostring, 1);
 	lua_setfield(L, -2, "__tostring");
 	lua_setmetatable(L, -2);
@@ -96,75 +104,131 @@ static void attach_rendering(lua_State *L, struct rec *r)
 
 /* ---- running commands from Lua ------------------------------------------ */
 
-/* the words of a call: numbers, strings, {x, y, z} tables (expanded) and
- * {key = value} option tables (key=value words) */
-static int add_word(lua_State *L, int idx, char **argv, int argc, int max)
+/* at most this many words after the command's name */
+#define MAX_WORDS 60
+
+/* push the word for the value at idx: numbers (integers exactly, floats to
+ * 17 digits), booleans as on/off, anything else by tostring (its
+ * __tostring may raise: nothing is allocated yet) */
+static void push_word(lua_State *L, int idx)
 {
-	if (argc >= max)
-		luaL_error(L, "too many arguments");
+	idx = lua_absindex(L, idx);
 	if (lua_type(L, idx) == LUA_TNUMBER) {
-		char buf[64];
 		if (lua_isinteger(L, idx))
-			snprintf(buf, sizeof buf, "%lld", (long long)lua_tointeger(L, idx));
-		else
+			lua_pushfstring(L, "%I", (LUAI_UACINT)lua_tointeger(L, idx));
+		else {
+			char buf[64];
 			snprintf(buf, sizeof buf, "%.17g", lua_tonumber(L, idx));
-		argv[argc] = strdup(buf);
+			lua_pushstring(L, buf);
+		}
 	} else if (lua_type(L, idx) == LUA_TBOOLEAN) {
-		argv[argc] = strdup(lua_toboolean(L, idx) ? "on" : "off");
+		lua_pushstring(L, lua_toboolean(L, idx) ? "on" : "off");
 	} else {
-		argv[argc] = strdup(luaL_tolstring(L, idx, NULL));
-		lua_pop(L, 1);
+		luaL_tolstring(L, idx, NULL);
 	}
-	return argc + 1;
 }
 
-static int run_command(lua_State *L, struct session *s, const char *name, int first)
+/* append the string on top to the word list at index words (n words so far) */
+static int add_word(lua_State *L, int words, int n)
 {
-	char *argv[64];
-	int argc = 0, top = lua_gettop(L);
-	struct rec *r = NULL;
-	struct ks_err err;
-	enum ks_status st;
+	if (n >= MAX_WORDS)
+		return luaL_error(L, "too many arguments (at most %d words)", MAX_WORDS);
+	lua_rawseti(L, words, n + 1);
+	return n + 1;
+}
 
-	argv[argc++] = strdup(name);
+/* The words of a call: numbers, strings, {x, y, z} tables (expanded) and
+ * {key = value} option tables (key=value words).  First every word is
+ * collected as a Lua string in a table (any Lua error on the way, a
+ * metamethod's or "too many arguments", leaves nothing to free), then argv
+ * is built and the command runs with no Lua call between the allocation
+ * and the free. */
+static int collect_words(lua_State *L, int first)
+{
+	int top = lua_gettop(L), words, n = 0;
+	lua_createtable(L, 8, 0);
+	words = lua_gettop(L);
 	for (int i = first; i <= top; i++) {
 		if (lua_istable(L, i)) {
-			lua_Integer n = luaL_len(L, i);
-			for (lua_Integer k = 1; k <= n; k++) {
-				lua_rawgeti(L, i, k);
-				argc = add_word(L, -1, argv, argc, 60);
-				lua_pop(L, 1);
+			lua_Integer len = luaL_len(L, i);
+			for (lua_Integer k = 1; k <= len; k++) {
+				lua_geti(L, i, k);
+				push_word(L, -1);
+				lua_remove(L, -2);
+				n = add_word(L, words, n);
 			}
 			lua_pushnil(L);
 			while (lua_next(L, i)) {
 				if (lua_type(L, -2) == LUA_TSTRING) {
-					char buf[256];
-					const char *v = luaL_tolstring(L, -1, NULL);
-					snprintf(buf, sizeof buf, "%s=%s", lua_tostring(L, -3), v);
-					lua_pop(L, 1);
-					if (argc < 60)
-						argv[argc++] = strdup(buf);
+					lua_pushvalue(L, -2);       /* key */
+					lua_pushliteral(L, "=");
+					push_word(L, -3);           /* value */
+					lua_concat(L, 3);
+					n = add_word(L, words, n);
 				}
 				lua_pop(L, 1);
 			}
 		} else if (!lua_isnil(L, i)) {
-			argc = add_word(L, i, argv, argc, 60);
+			push_word(L, i);
+			n = add_word(L, words, n);
 		}
 	}
+	return n;
+}
+
+/* the record's keeper (a RECORD_MT userdata without a record yet) on top */
+static struct lrecord *push_keeper(lua_State *L)
+{
+	struct lrecord *keep = lua_newuserdatauv(L, sizeof *keep, 0);
+	keep->r = NULL;
+	luaL_setmetatable(L, RECORD_MT);
+	return keep;
+}
+
+/* the record of the keeper on top as a table that prints as the record */
+static int push_result(lua_State *L, const struct rec *r)
+{
+	push_rec(L, r);
+	if (lua_istable(L, -1))
+		attach_rendering(L, -2);   /* the keeper renders r */
+	return 1;
+}
+
+static int run_command(lua_State *L, struct session *s, const char *name, int first)
+{
+	char *argv[MAX_WORDS + 2];
+	int argc = 0, oom = 0, n = collect_words(L, first), words = lua_gettop(L);
+	struct rec *r = NULL;
+	struct lrecord *keep;
+	struct ks_err err;
+	enum ks_status st;
+
+	/* the record's keeper, made before the command runs: if turning the
+	 * record into tables raises, collecting the keeper frees the record */
+	keep = push_keeper(L);
+
+	/* from here to the free: no Lua call that can raise (lua_rawgeti and
+	 * lua_tostring of a string neither allocate nor run metamethods) */
+	argv[argc++] = strdup(name);
+	for (int k = 1; k <= n; k++) {
+		lua_rawgeti(L, words, k);
+		argv[argc++] = strdup(lua_tostring(L, -1));
+		lua_pop(L, 1);
+	}
 	argv[argc] = NULL;
-	st = cmd_execv(s, argc, argv, &r, &err);
-	for (int i = 0; i < argc; i++)
-		free(argv[i]);
+	for (int k = 0; k < argc; k++)
+		oom |= !argv[k];
+	st = oom ? KS_EINPUT : cmd_execv(s, argc, argv, &r, &err);
+	for (int k = 0; k < argc; k++)
+		free(argv[k]);
+	if (oom)
+		return luaL_error(L, "out of memory");
 	if (st) {
 		rec_free(r);
 		return luaL_error(L, "%s", err.msg);
 	}
-	push_rec(L, r);
-	if (lua_istable(L, -1))
-		attach_rendering(L, r);   /* keeps r */
-	else
-		rec_free(r);
-	return 1;
+	keep->r = r;
+	return push_result(L, r);
 }
 
 static int l_module_command(lua_State *L)
@@ -212,7 +276,7 @@ static int l_load(lua_State *L)
 
 static int l_vehicle_gc(lua_State *L)
 {
-	struct lvehicle *v = checkvehicle(L, 1);
+	struct lvehicle *v = luaL_checkudata(L, 1, VEHICLE_MT);
 	if (v->owned && v->s) {
 		session_free(v->s);
 		free(v->s);
@@ -221,10 +285,12 @@ static int l_vehicle_gc(lua_State *L)
 	return 0;
 }
 
+/* tostring alone works on a vehicle object that is gone, for messages */
 static int l_vehicle_tostring(lua_State *L)
 {
-	struct lvehicle *v = checkvehicle(L, 1);
-	lua_pushfstring(L, "kinestat vehicle: %s", v->s && v->s->model.loaded ? v->s->model.veh.name : "(none)");
+	struct lvehicle *v = luaL_checkudata(L, 1, VEHICLE_MT);
+	lua_pushfstring(L, "kinestat vehicle: %s", !v->s ? "(gone)"
+		: v->s->model.loaded ? v->s->model.veh.name : "(none)");
 	return 1;
 }
 
@@ -260,7 +326,9 @@ static int l_vehicle_index(lua_State *L)
 		lua_pushcfunction(L, l_vehicle_copy);
 		return 1;
 	}
-	if (cmd_find(k) && strcmp(k, "quit") && strcmp(k, "run")) {
+	if (!strcmp(k, "quit") || !strcmp(k, "run"))
+		return luaL_error(L, "'%s' is not a vehicle method: it is kinestat.%s(), of the session", k, k);
+	if (cmd_find(k)) {
 		lua_pushstring(L, k);
 		lua_pushcclosure(L, l_vehicle_command, 1);
 		return 1;
@@ -281,6 +349,9 @@ static const luaL_Reg vehicle_meta[] = {
 	{ NULL, NULL },
 };
 
+static int l_run(lua_State *L);
+static int l_quit(lua_State *L);
+
 static int open_kinestat(lua_State *L)
 {
 	lua_newtable(L);
@@ -294,6 +365,10 @@ static int open_kinestat(lua_State *L)
 	}
 	lua_pushcfunction(L, l_load);
 	lua_setfield(L, -2, "load");
+	lua_pushcfunction(L, l_run);
+	lua_setfield(L, -2, "run");
+	lua_pushcfunction(L, l_quit);
+	lua_setfield(L, -2, "quit");
 	lua_pushcfunction(L, l_live);
 	lua_setfield(L, -2, "vehicle");
 	lua_pushstring(L, KS_VERSION);
@@ -359,18 +434,124 @@ static int docall(lua_State *L, int narg, int nres)
 
 /* ---- the study runner and the REPL's Lua lines ------------------------------ */
 
-static char lasterr[512]; /* the last script error, for `run` */
+/* scripts that run scripts (kinestat.run, run): at most this deep */
+#define MAX_RUN_DEPTH 20
+static int run_depth;
 
+/* Run the file path with the table on top (popped) as its `arg`; the
+ * caller's `arg` is back afterwards.  traceback: the error gets the stack
+ * (a study's own failure); else it stays as raised (kinestat.run, whose
+ * caller gets it).  0, or nonzero with the error on top. */
+static int run_file(lua_State *L, const char *path, int traceback)
+{
+	int st;
+	lua_getglobal(L, "arg");
+	lua_insert(L, -2);
+	lua_setglobal(L, "arg");            /* the old arg stays on the stack */
+	st = luaL_loadfile(L, path);
+	if (st == LUA_OK)
+		st = traceback ? docall(L, 0, 0) : lua_pcall(L, 0, 0, 0);
+	lua_pushvalue(L, st ? -2 : -1);
+	lua_setglobal(L, "arg");
+	lua_remove(L, st ? -2 : -1);
+	return st;
+}
+
+/* arg for a script run from C: arg[0] the script, then its words */
+static void push_arg(lua_State *L, const char *path, int argc, char **argv)
+{
+	lua_createtable(L, argc, 1);
+	lua_pushstring(L, path);
+	lua_rawseti(L, -2, 0);
+	for (int i = 0; i < argc; i++) {
+		lua_pushstring(L, argv[i]);
+		lua_rawseti(L, -2, i + 1);
+	}
+}
+
+/* 1 (and the message) if one more script would go beyond MAX_RUN_DEPTH */
+static int run_too_deep(struct ks_err *err, const char *path)
+{
+	if (run_depth < MAX_RUN_DEPTH)
+		return 0;
+	ks_fail(err, KS_EINPUT, "run %s: scripts run from scripts more than %d deep (does a script run itself?)",
+		path, MAX_RUN_DEPTH);
+	return 1;
+}
+
+/* the record of `run`: {ok = true, script = path} */
+static struct rec *run_record(const char *path)
+{
+	struct rec *r = rec_obj(NULL, NULL);
+	rec_bool(r, "ok", 1);
+	rec_str(r, "script", path);
+	return r;
+}
+
+/* the run command (the workbench's line, -e): a failing study prints its
+ * traceback as -s does, and the command fails with its first line */
 static enum ks_status run_script_hook(struct session *s, int argc, char **argv, struct rec **out,
 		struct ks_err *err)
 {
+	lua_State *L = gL;
+	int st;
 	(void)s;
-	if (lapi_run_file(argv[0], argc - 1, argv + 1))
-		return ks_fail(err, KS_EINPUT, "run %s: %.*s", argv[0], (int)strcspn(lasterr, "\n"), lasterr);
-	*out = rec_obj(NULL, NULL);
-	rec_bool(*out, "ok", 1);
-	rec_str(*out, "script", argv[0]);
+	if (run_too_deep(err, argv[0]))
+		return KS_EINPUT;
+	push_arg(L, argv[0], argc - 1, argv + 1);
+	run_depth++;
+	st = run_file(L, argv[0], 1);
+	run_depth--;
+	if (st) {
+		const char *msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)";
+		fe_error_msg(msg);
+		ks_fail(err, KS_EINPUT, "run %s: %.*s", argv[0], (int)strcspn(msg, "\n"), msg);
+		lua_pop(L, 1);
+		return KS_EINPUT;
+	}
+	*out = run_record(argv[0]);
 	return KS_OK;
+}
+
+/* kinestat.run(SCRIPT, ARGS...): the run command as a function.  The
+ * script's words are as a command's (numbers, strings, tables); its error
+ * comes back to the caller as it was raised. */
+static int l_run(lua_State *L)
+{
+	struct ks_err err;
+	struct lrecord *keep;
+	int n = collect_words(L, 1), words = lua_gettop(L), st;
+	if (n < 1)
+		return luaL_error(L, "usage: kinestat.run(SCRIPT.lua, ARGS...)");
+	lua_rawgeti(L, words, 1);
+	if (run_too_deep(&err, lua_tostring(L, -1)))
+		return luaL_error(L, "%s", err.msg);
+	/* arg: the words from 0 (the script) on; the script's name is kept
+	 * on the stack (at -2) for the record */
+	lua_createtable(L, n - 1, 1);
+	for (int k = 1; k <= n; k++) {
+		lua_rawgeti(L, words, k);
+		lua_rawseti(L, -2, k - 1);
+	}
+	run_depth++;
+	st = run_file(L, lua_tostring(L, -2), 0);
+	run_depth--;
+	if (st)
+		return lua_error(L);
+	keep = push_keeper(L);
+	keep->r = run_record(lua_tostring(L, -2));
+	return push_result(L, keep->r);
+}
+
+/* kinestat.quit(): the quit command as a function: the session ends after
+ * the line (the workbench) or the study (-s) that called it; what follows
+ * in the chunk still runs.  Returns nothing. */
+static int l_quit(lua_State *L)
+{
+	if (lua_gettop(L) > 0)
+		return luaL_error(L, "usage: kinestat.quit()");
+	live->quit = 1;
+	return 0;
 }
 
 int lapi_init(struct session *s)
@@ -383,6 +564,8 @@ int lapi_init(struct session *s)
 	luaL_openlibs(L);
 	luaL_newmetatable(L, VEHICLE_MT);
 	luaL_setfuncs(L, vehicle_meta, 0);
+	lua_pushliteral(L, "kinestat.vehicle");
+	lua_setfield(L, -2, "__metatable");
 	lua_pop(L, 1);
 	luaL_newmetatable(L, RECORD_MT);
 	lua_pushcfunction(L, l_record_gc);
@@ -404,17 +587,9 @@ void lapi_close(void)
 int lapi_run_file(const char *path, int argc, char **argv)
 {
 	lua_State *L = gL;
-	lua_createtable(L, argc, 1);
-	lua_pushstring(L, path);
-	lua_rawseti(L, -2, 0);
-	for (int i = 0; i < argc; i++) {
-		lua_pushstring(L, argv[i]);
-		lua_rawseti(L, -2, i + 1);
-	}
-	lua_setglobal(L, "arg");
-	if (luaL_loadfile(L, path) || docall(L, 0, 0)) {
-		snprintf(lasterr, sizeof lasterr, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
-		fe_error_msg(lua_tostring(L, -1) ? lua_tostring(L, -1) : lasterr);
+	push_arg(L, path, argc, argv);
+	if (run_file(L, path, 1)) {
+		fe_error_msg(lua_tostring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)");
 		lua_pop(L, 1);
 		return 1;
 	}

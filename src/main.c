@@ -10,6 +10,13 @@
 
 double fe_start_ms;
 
+double fe_now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
 static void usage(FILE *f)
 {
 	fprintf(f,
@@ -96,35 +103,37 @@ static int load_vehicle(struct session *s, const char *path)
 	return 0;
 }
 
+/* Every way out goes through the end of main(), which frees what there is. */
 int main(int argc, char **argv)
 {
 	struct options o = { 0 };
 	static struct session s;
-	const char **cmds = calloc((size_t)argc + 1, sizeof *cmds);
+	const char **cmds = NULL;
 	const char *script = NULL;
-	int ncmds = 0, status = 0, sargc = 0;
+	int ncmds = 0, status = 0, sargc = 0, done = 0;
 	char **sargv = NULL;
 
-	{
-		struct timespec ts;
-		clock_gettime(CLOCK_MONOTONIC, &ts);
-		fe_start_ms = ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+	fe_start_ms = fe_now_ms();
+	session_init(&s);
+	cmds = calloc((size_t)argc + 1, sizeof *cmds);
+	if (!cmds) {
+		fprintf(stderr, "kinestat: out of memory\n");
+		status = 1;
+		goto out;
 	}
-	if (!cmds)
-		return 1;
-	for (int i = 1; i < argc; i++) {
+	for (int i = 1; i < argc && !done; i++) {
 		const char *a = argv[i];
 		if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
 			usage(stdout);
-			return 0;
+			done = 1;
 		} else if (!strcmp(a, "--version")) {
 			printf("kinestat %s\n", KS_VERSION);
-			return 0;
+			done = 1;
 		} else if (!strcmp(a, "--help-roff")) { /* the man page's command list */
 			char *r = cmd_roff();
 			fputs(r, stdout);
 			free(r);
-			return 0;
+			done = 1;
 		} else if (!strcmp(a, "--json")) {
 			o.json = 1;
 		} else if (!strcmp(a, "--plain")) {
@@ -141,22 +150,26 @@ int main(int argc, char **argv)
 		} else if (a[0] == '-' && a[1]) {
 			fprintf(stderr, "kinestat: unknown option '%s' or missing argument\n", a);
 			usage(stderr);
-			return 2;
+			status = 2;
+			done = 1;
 		} else if (!o.vehicle) {
 			o.vehicle = a;
 		} else {
 			fprintf(stderr, "kinestat: one vehicle at a time ('%s' and '%s')\n", o.vehicle, a);
-			return 2;
+			status = 2;
+			done = 1;
 		}
 	}
-	session_init(&s);
+	if (done)
+		goto out;
 	if (o.vehicle && load_vehicle(&s, o.vehicle)) {
-		session_free(&s);
-		return 1;
+		status = 1;
+		goto out;
 	}
 	if (lapi_init(&s)) {
 		fprintf(stderr, "kinestat: cannot start Lua\n");
-		return 1;
+		status = 1;
+		goto out;
 	}
 	for (int i = 0; i < ncmds && !status && !s.quit; i++) {
 		struct ks_err err;
@@ -169,10 +182,12 @@ int main(int argc, char **argv)
 		}
 		rec_free(r);
 	}
-	if (!status && script)
+	/* quit (an -e command) ends the session: no study, no workbench after it */
+	if (!status && !s.quit && script)
 		status = run_study(&s, script, sargc, sargv);
-	if (!status && !ncmds && !script)
+	if (!status && !s.quit && !ncmds && !script)
 		status = repl_main(&s, &o);
+out:
 	lapi_close();
 	session_free(&s);
 	free(cmds);

@@ -9,7 +9,7 @@
  *     fed by the dashboard's keys, the dashboard redrawn after every line;
  *   - plain in a terminal (--plain): readline's callback interface reading
  *     the terminal itself, polled so that Ctrl-C is seen, plain output;
- *   - plain without a terminal (a pipe, CI): fgets, no prompt.
+ *   - plain without a terminal (a pipe, CI): getline, no prompt.
  * History ($KINESTAT_HISTORY, else ~/.kinestat_history) and completion
  * (commands, corners, hardpoints, file names, from the command table) serve
  * both readline modes. */
@@ -42,13 +42,6 @@ static char history_path[1200];
 /* the benchmark's figures (KINESTAT_TIMING=FILE) */
 static double t_start, t_prompt, t_prompt_epoch, upd_sum, upd_max;
 static int nupd;
-
-static double now_ms(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
 
 static void on_sigint(int sig)
 {
@@ -142,11 +135,11 @@ static void handle_line(const char *line)
 			fprintf(stderr, "kinestat: interrupted\n");
 	}
 	if (dashboard) {
-		t0 = now_ms();
+		t0 = fe_now_ms();
 		tui_progress(-1, NULL);  /* a finished command's progress goes */
 		tui_collect_output();
 		tui_update(S);
-		t0 = now_ms() - t0;
+		t0 = fe_now_ms() - t0;
 		upd_sum += t0;
 		if (t0 > upd_max)
 			upd_max = t0;
@@ -425,7 +418,7 @@ static void run_dashboard(void)
 	tui_collect_output();
 	tui_update(S);
 	redisplay();
-	t_prompt = now_ms();
+	t_prompt = fe_now_ms();
 	{
 		struct timespec ts;
 		clock_gettime(CLOCK_REALTIME, &ts);
@@ -497,7 +490,7 @@ static void plain_progress(struct session *s, double fraction, const char *what)
 static void run_plain(void)
 {
 	run_init();
-	t_prompt = now_ms();
+	t_prompt = fe_now_ms();
 	if (edit) {
 		if (isatty(2))
 			S->progress = plain_progress;
@@ -558,7 +551,7 @@ static void write_timing(void)
 int repl_main(struct session *s, const struct options *o)
 {
 	struct sigaction sa;
-	t_start = fe_start_ms ? fe_start_ms : now_ms();
+	t_start = fe_start_ms ? fe_start_ms : fe_now_ms();
 	S = s;
 	O = o;
 	s->interrupted = &got_sigint;

@@ -27,7 +27,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <termios.h>
-#include <time.h>
 #include <unistd.h>
 #include <wchar.h>
 
@@ -58,7 +57,6 @@ static struct {
 	/* command line */
 	char prompt[256], line[4096];
 	int point;
-	double update_ms;
 } T = { .saved_out = -1, .saved_err = -1, .cap = -1 };
 
 enum { C_BAR = 1, C_TITLE, C_ERR, C_OK, C_HEAD };
@@ -109,11 +107,6 @@ void tui_end(void)
 	for (int i = 0; i < T.nlog; i++)
 		free(T.log[i]);
 	T.nlog = 0;
-}
-
-int tui_active(void)
-{
-	return T.active;
 }
 
 /* SIGSEGV, SIGABRT, SIGTERM ...: give the terminal back, then die of the
@@ -533,13 +526,6 @@ static void draw_all(void)
 
 /* ---- what repl.c calls -------------------------------------------------------- */
 
-static double now_ms(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
-
 static struct rec *fetch(struct session *s, const char *cmd)
 {
 	struct rec *r = NULL;
@@ -554,7 +540,6 @@ static struct rec *fetch(struct session *s, const char *cmd)
 
 void tui_update(struct session *s)
 {
-	double t0 = now_ms();
 	if (!T.active)
 		return;
 	rec_free(T.hp);
@@ -573,12 +558,6 @@ void tui_update(struct session *s)
 	}
 	draw_all();
 	refresh();
-	T.update_ms = now_ms() - t0;
-}
-
-double tui_last_update_ms(void)
-{
-	return T.update_ms;
 }
 
 static void log_line(const char *l, size_t n)

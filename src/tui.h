@@ -18,7 +18,6 @@ enum { TUI_KEY_NONE = -1, TUI_KEY_RESIZE = -2, TUI_KEY_EOF = -3 };
 int  tui_start(void);
 /* Give the terminal back as it was (idempotent; safe from atexit). */
 void tui_end(void);
-int  tui_active(void);
 
 /* The next key: a byte for the line editor, TUI_KEY_RESIZE, or
  * TUI_KEY_NONE when a signal or the poll timeout interrupted the wait. */
@@ -42,8 +41,5 @@ void tui_progress(double fraction, const char *what);
 void tui_cmdline(const char *prompt, const char *line, int point);
 /* Scroll the output panel by pages (< 0 up, > 0 down). */
 void tui_scroll(int pages);
-
-/* milliseconds the last tui_update took (the benchmark reads it) */
-double tui_last_update_ms(void);
 
 #endif

@@ -1,8 +1,9 @@
 #!/bin/sh
 # tests/cli/repl.sh - the workbench without a terminal: the same commands
 # read line by line from a pipe with plain output, Lua for any other line,
-# unfinished chunks continued, `run SCRIPT.lua ARGS`, scripts with -s,
-# Ctrl-C (SIGINT) stopping a running chunk, the exit status.
+# unfinished chunks continued, lines of any length, `run SCRIPT.lua ARGS`,
+# kinestat.quit() and kinestat.run(), scripts with -s, Ctrl-C (SIGINT)
+# stopping a running chunk, the exit status.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 tmp=$(mktemp -d /tmp/ks_repl.XXXXXX)
@@ -33,6 +34,42 @@ grep -q 'kinestat>' /tmp/ks_out.$$ && fail "a prompt was printed without a termi
 grep -q "$(printf '\033')" /tmp/ks_out.$$ && fail "terminal escapes without a terminal"
 [ -e "$tmp/history" ] && fail "a history file was written without a terminal"
 [ -e "$tmp/.kinestat_history" ] && fail "~/.kinestat_history was written without a terminal"
+
+# a line is a line whatever its length: a comment past 4095 bytes stays a
+# comment (its tail is not run as a line of its own), a long Lua line runs
+# whole, and CRLF line ends are taken off
+x=$(head -c 4092 /dev/zero | tr '\0' x)
+y=$(head -c 100000 /dev/zero | tr '\0' y)
+printf -- '-- %sspring front off\ns = "%s"\nprint("len", #s)\nprint("crlf")\r\ncorner 3.0\n' "$x" "$y" > "$tmp/in"
+expect_exit 0 "$KS" "$V" < "$tmp/in"
+grep -q 'changed' /tmp/ks_out.$$ && fail "the tail of a long line ran as a line: $(grep changed /tmp/ks_out.$$)"
+expect_out_match '^len	100000$'
+expect_out_match '^crlf$'
+expect_out_match '^roll +3\.0526 +deg'
+
+# kinestat.quit(): the session ends after the line that called it (the rest
+# of the line still runs); in a study run by `run` as well; in -s the study
+# goes on to its end and the status is 0; quit by -e ends the session there
+printf 'kinestat.quit(); print("same line")\nprint("never")\n' > "$tmp/in"
+expect_exit 0 "$KS" "$V" < "$tmp/in"
+expect_out_match '^same line$'
+grep -q 'never' /tmp/ks_out.$$ && fail "a line after kinestat.quit() ran"
+[ -s /tmp/ks_err.$$ ] && fail "kinestat.quit() wrote to stderr: $(head -c 300 /tmp/ks_err.$$)"
+printf 'kinestat.quit()\nprint("rest of the study")\n' > "$tmp/quit.lua"
+printf 'run %s\nprint("never")\n' "$tmp/quit.lua" > "$tmp/in"
+expect_exit 0 "$KS" "$V" < "$tmp/in"
+expect_out_match '^rest of the study$'
+grep -q 'never' /tmp/ks_out.$$ && fail "a line after a study's kinestat.quit() ran"
+expect_exit 0 "$KS" -v "$V" -s "$tmp/quit.lua"
+expect_out_match '^rest of the study$'
+expect_exit 0 "$KS" -v "$V" -e quit -s "$tmp/quit.lua"
+grep -q 'rest of the study' /tmp/ks_out.$$ && fail "-s ran after -e quit"
+# kinestat.run from the workbench: a failing study's error comes back once
+printf 'error("in a nested study")\n' > "$tmp/bad2.lua"
+printf 'ok, e = pcall(kinestat.run, "%s"); print("caught", e)\n' "$tmp/bad2.lua" > "$tmp/in"
+expect_exit 0 "$KS" "$V" < "$tmp/in"
+expect_out_match '^caught	.*in a nested study$'
+[ -s /tmp/ks_err.$$ ] && fail "a caught kinestat.run error was printed: $(head -c 300 /tmp/ks_err.$$)"
 
 # --plain and --json in line mode
 printf 'corner 3.0\n' | "$KS" --plain --json "$V" > "$tmp/json"

@@ -3,12 +3,10 @@
 -- table with the JSON's keys; vehicles are objects with every command as a method.
 local function near(a, b, tol) return math.abs(a - b) <= (tol or 1e-9) end
 
--- the module: one function per command of the table (load is the constructor;
--- run and quit belong to the workbench)
+-- the module: one function per command of the table (load is the
+-- constructor of vehicle objects; run and quit act on the session)
 for name in pairs(kinestat.commands) do
-  if name ~= "run" and name ~= "quit" then
-    assert(type(kinestat[name]) == "function", "kinestat." .. name .. " is missing")
-  end
+  assert(type(kinestat[name]) == "function", "kinestat." .. name .. " is missing")
 end
 assert(kinestat.commands.corner.usage:match("^corner AY"))
 assert(type(kinestat.version) == "string")
@@ -64,6 +62,51 @@ assert(not ok and msg:match("cannot open"), msg)
 ok, msg = pcall(function() return v.nosuchmethod end)
 assert(not ok and msg:match("no method 'nosuchmethod'"), msg)
 assert(near(kinestat.show("corners").corners.FL.K, 22.187, 5e-4))
+
+-- run and quit are the session's, not a vehicle's
+ok, msg = pcall(function() return v.run end)
+assert(not ok and msg:match("kinestat%.run"), msg)
+ok, msg = pcall(function() return kinestat.vehicle().quit end)
+assert(not ok and msg:match("kinestat%.quit"), msg)
+ok, msg = pcall(kinestat.quit, "now")
+assert(not ok and msg:match("usage: kinestat%.quit%(%)"), msg)
+
+-- kinestat.run(SCRIPT, ARGS...): the run command; the script's words are
+-- in its arg, the caller's arg is back afterwards, its errors come back
+local script = os.tmpname()
+local function write(text) local f = assert(io.open(script, "w")); f:write(text); f:close() end
+write([[
+ran = { arg[0], arg[1], arg[2], arg[3], n = #arg }
+kinestat.spring("RR", "off")
+if arg[1] == "fail" then error("the study failed") end
+if arg[1] == "deep" then depth = (depth or 0) + 1; kinestat.run(arg[0], "deep") end
+]])
+local rr = kinestat.run(script, 3.5, { "a", "b" })
+assert(rr.ok == true and rr.script == script, tostring(rr))
+assert(tostring(rr):match("script"), tostring(rr))
+assert(ran[1] == script and ran[2] == "3.5" and ran[3] == "a" and ran[4] == "b" and ran.n == 3)
+assert(arg[0]:match("api%.lua$"), "the caller's arg was not restored")
+assert(near(kinestat.corner(3).roll_deg, 5.694, 5e-4), "the script did not run on the live model")
+kinestat.undo()
+ok, msg = pcall(kinestat.run, script, "fail")
+assert(not ok and msg:match("the study failed"), msg)
+assert(arg[0]:match("api%.lua$"), "the caller's arg was not restored after an error")
+kinestat.undo()
+-- a script that runs itself stops at 20 levels with a clear error
+depth = 0
+ok, msg = pcall(kinestat.run, script, "deep")
+assert(not ok and msg:match("more than 20 deep"), msg)
+assert(depth == 20, depth)
+kinestat.spring("RR", "on")
+assert(near(kinestat.corner(3).roll_deg, 3.053, 5e-4))
+ok, msg = pcall(kinestat.run, script .. ".missing")
+assert(not ok and msg:match("cannot open"), msg)
+ok, msg = pcall(kinestat.run)
+assert(not ok and msg:match("usage: kinestat%.run"), msg)
+-- and once the depth is back, it runs again
+assert(kinestat.run(script, "x").ok)
+kinestat.undo()
+os.remove(script)
 
 -- help and select
 assert(kinestat.help("corner").usage:match("^corner AY"))
