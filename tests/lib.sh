@@ -4,6 +4,10 @@
 KS=${KS:-./kinestat}
 V=${V:-vehicles/zhou2020.lua}
 fails=0
+# absolute paths, for tests that change directory
+KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
+VABS=$(cd "$(dirname "$V")" && pwd)/$(basename "$V")
+mode() { stat -c %a "$1"; }
 mkdir -p tests/out
 fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
 # expect_exit CODE CMD... : run CMD, compare exit status

@@ -8,9 +8,6 @@
 . tests/lib.sh
 T=$(mktemp -d /tmp/ks_export.XXXXXX)
 trap 'rm -rf "$T"' EXIT
-KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
-VABS=$(cd "$(dirname "$V")" && pwd)/$(basename "$V")
-mode() { stat -c %a "$1"; }
 ks() { "$KSABS" -v "$VABS" -e 'corner 3' "$@"; }
 csv_ok() { # csv_ok FILE WHAT: the roll CSV, whole
   [ "$(head -n 1 "$1")" = iteration,roll_deg,pitch_deg ] && [ "$(grep -c '^[0-9],' "$1")" = 7 ] ||

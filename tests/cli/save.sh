@@ -6,9 +6,6 @@
 . tests/lib.sh
 T=$(mktemp -d /tmp/ks_save.XXXXXX)
 trap 'rm -rf "$T"' EXIT
-KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
-VABS=$(cd "$(dirname "$V")" && pwd)/$(basename "$V")
-mode() { stat -c %a "$1"; }
 leftovers() { ls -A "$T" | grep -E '\.[A-Za-z0-9]{6}$' | tr '\n' ' '; }
 
 # a symbolic link: its target is written, keeping its mode; the link stays
