@@ -18,7 +18,7 @@ LIBS       = $(PKG_LIBS) -lm
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status screw linalg suspension vehicle cornering optimize model record
 # the command layer and the front ends
-FRONT = sbuf file_replace render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot plot \
+FRONT = sbuf file_replace render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot cmd_sweep rows plot \
         lua_vehicle lua_api vocab_lua repl tui main
 
 CORE_OBJ  = $(CORE:%=src/%.o)
@@ -125,7 +125,8 @@ clean:
 # ---- charts (issue 6) ------------------------------------------------------
 src/plot.o: src/plot.h src/record.h src/status.h src/sbuf.h src/file_replace.h
 src/file_replace.o: src/file_replace.h src/status.h
-src/cmd_plot.o: $(COMMANDS_H) src/plot.h
+src/cmd_plot.o: $(COMMANDS_H) src/plot.h src/rows.h
+src/cmd_sweep.o src/rows.o: $(COMMANDS_H) src/rows.h
 # the README's charts, drawn from the live computation by gnuplot
 .PHONY: charts
 charts: kinestat

@@ -1,16 +1,15 @@
-/* cmd_plot.c - `sweep`, `plot` and `export`.
+/* cmd_plot.c - `plot` and `export`.
  *
- * Every chart is first a chart record: its title, the row key of the
- * abscissa, a few figures (the roll gradient, the roll axis) and `rows`,
- * an array of objects of scalars.  `plot` hands those rows to gnuplot
- * (plot.c) and returns the record with where the chart went; `export`
- * writes the very same rows as CSV; a sweep's record is itself a chart
- * record, kept in the session for `plot sweep` and `export sweep`.
- *
- * The AY of a point sweep (the "current AY"): ay=A if given, else the AY of
- * the last `corner`, else 3 m/s^2. */
+ * Every chart is first a chart record (rows.h): its title, the row key of
+ * the abscissa, a few figures (the roll gradient, the roll axis) and
+ * `rows`, an array of objects of scalars.  `plot` hands those rows to
+ * gnuplot (plot.c) and returns the record with where the chart went;
+ * `export` writes the very same rows as CSV; a sweep's record (cmd_sweep.c)
+ * is itself a chart record, kept in the session for `plot sweep` and
+ * `export sweep`. */
 #include "commands.h"
 #include "plot.h"
+#include "rows.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -18,203 +17,10 @@
 #include <string.h>
 #include <time.h>
 
-#define DEG (180.0 / M_PI)
 #define G_STD 9.80665     /* m/s^2 per g */
-#define MAXSTEPS 10001
-#define DEFAULT_AY 3.0
 #define GRADIENT_STEP 0.5 /* m/s^2, plot gradient without STEP */
 
-static const char *const force_key[KS_NCORNERS] = { "force_FL_N", "force_FR_N", "force_RL_N", "force_RR_N" };
-static const char *const force_label[KS_NCORNERS] = { "strut force FL", "strut force FR",
-	"strut force RL", "strut force RR" };
 static const char *const dl_key[KS_NCORNERS] = { "dl_FL_mm", "dl_FR_mm", "dl_RL_mm", "dl_RR_mm" };
-static const char *const k_key[KS_NCORNERS] = { "K_FL_N_per_mm", "K_FR_N_per_mm", "K_RL_N_per_mm", "K_RR_N_per_mm" };
-static const char *const k_label[KS_NCORNERS] = { "K FL", "K FR", "K RL", "K RR" };
-static const char *const ratio_key[KS_NCORNERS] = { "ratio_FL", "ratio_FR", "ratio_RL", "ratio_RR" };
-static const char *const ratio_label[KS_NCORNERS] = { "motion ratio FL", "motion ratio FR",
-	"motion ratio RL", "motion ratio RR" };
-static const char *const axis_key[3] = { "x_mm", "y_mm", "z_mm" };
-
-/* ---- records -------------------------------------------------------------- */
-
-static struct rec *chart_new(const char *name, const char *title, const char *x, const char *xlabel)
-{
-	struct rec *r = rec_obj(NULL, NULL);
-	rec_label(rec_str(r, "chart", name), "chart");
-	rec_label(rec_str(r, "title", title), "title");
-	rec_label(rec_str(r, "x", x), "abscissa (row key)");
-	rec_label(rec_str(r, "xlabel", xlabel), "abscissa");
-	return r;
-}
-
-static struct rec *num(struct rec *row, const char *key, double v, const char *unit, const char *label)
-{
-	return rec_label(rec_num(row, key, v, unit), label);
-}
-
-/* ---- arguments -------------------------------------------------------------- */
-
-/* The values FROM, FROM + STEP, ... up to TO (included when it is hit). */
-static enum ks_status steps(const char *cmd, double from, double to, double step, int *n, struct ks_err *err)
-{
-	double span = (to - from) / step;
-	if (step == 0)
-		return ks_fail(err, KS_EINPUT, "%s: STEP must not be zero", cmd);
-	if (!isfinite(to - from))
-		return ks_fail(err, KS_EINPUT, "%s: the range from %g to %g is too large (TO - FROM overflows)",
-			cmd, from, to);
-	if (span < -1e-9)
-		return ks_fail(err, KS_EINPUT, "%s: STEP %g goes away from %g to %g (give it the sign of TO - FROM)",
-			cmd, step, from, to);
-	if (!(span + 1 <= MAXSTEPS)) { /* (also a span that overflows) */
-		char count[40];
-		if (span < 1e15)
-			snprintf(count, sizeof count, "%.0f", floor(span + 1e-9) + 1);
-		else
-			snprintf(count, sizeof count, "more than 10^15");
-		return ks_fail(err, KS_EINPUT, "%s: %s steps from %g to %g by %g; at most %d", cmd, count, from, to,
-			step, MAXSTEPS);
-	}
-	*n = (int)floor(span + 1e-9) + 1;
-	return KS_OK;
-}
-
-/* FROM + i STEP, rid of the last bits of rounding (0.1 * 3 = 0.3) */
-static double step_value(double from, double step, int i)
-{
-	char buf[40];
-	snprintf(buf, sizeof buf, "%.12g", from + step * i);
-	return strtod(buf, NULL);
-}
-
-/* options of a sweep: ay=A model=M corner; the rest are positional words */
-struct sweep_opts {
-	double ay;
-	int have_ay;
-	enum load_model model;
-	int equilibrium;
-	int npos;
-	char *pos[8];
-};
-
-static enum ks_status sweep_options(const char *cmd, const char *usage, int argc, char **argv,
-		struct sweep_opts *o, struct ks_err *err)
-{
-	enum ks_status st;
-	memset(o, 0, sizeof *o);
-	o->model = LOAD_PAPER;
-	for (int i = 0; i < argc; i++) {
-		if (!strncmp(argv[i], "ay=", 3)) {
-			if ((st = arg_number(cmd, "ay= (m/s^2)", argv[i] + 3, &o->ay, err)))
-				return st;
-			o->have_ay = 1;
-		} else if (!strncmp(argv[i], "model=", 6)) {
-			if ((st = arg_model(cmd, argv[i] + 6, &o->model, err)))
-				return st;
-		} else if (!strcmp(argv[i], "corner")) {
-			o->equilibrium = 1;
-		} else if (o->npos < 8) {
-			o->pos[o->npos++] = argv[i];
-		} else {
-			return ks_fail(err, KS_EINPUT, "%s", usage);
-		}
-	}
-	return KS_OK;
-}
-
-/* ---- computations ----------------------------------------------------------- */
-
-/* Progress of a long run: shown once it has taken PROGRESS_AFTER seconds,
- * then every PROGRESS_EVERY, and closed with "done". */
-#define PROGRESS_AFTER 0.3
-#define PROGRESS_EVERY 0.05
-
-struct pace {
-	struct session *s;
-	double next;  /* monotonic seconds of the next update */
-	int shown;
-};
-
-static double seconds(void)
-{
-	struct timespec ts;
-	return clock_gettime(CLOCK_MONOTONIC, &ts) ? 0 : (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static void pace_start(struct pace *p, struct session *s)
-{
-	*p = (struct pace){ s, seconds() + PROGRESS_AFTER, 0 };
-}
-
-static void pace_step(struct pace *p, double fraction, const char *fmt, double x)
-{
-	char what[96];
-	double t;
-	if (!p->s->progress || (t = seconds()) < p->next)
-		return;
-	snprintf(what, sizeof what, fmt, x);
-	p->s->progress(p->s, fraction, what);
-	p->next = t + PROGRESS_EVERY;
-	p->shown = 1;
-}
-
-static void pace_done(struct pace *p)
-{
-	if (p->shown && p->s->progress)
-		p->s->progress(p->s, 1.0, "done");
-}
-
-/* Cornering equilibrium at AY0, AY0 + STEP, ... AY1: one row each with the
- * roll and pitch, and with full the heave and the strut forces. */
-static enum ks_status ay_rows(struct session *s, const char *cmd, double a0, double a1, double step,
-		enum load_model model, int full, struct rec *rows, struct ks_err *err)
-{
-	const struct vehicle *v = &s->model.veh;
-	struct cornering *c;
-	enum ks_status st = KS_OK;
-	struct pace pace;
-	int n;
-	if ((st = steps(cmd, a0, a1, step, &n, err)))
-		return st;
-	if (!(c = malloc(sizeof *c)))
-		return ks_fail(err, KS_ENOMEM, "out of memory");
-	pace_start(&pace, s);
-	for (int i = 0; i < n; i++) {
-		double ay = step_value(a0, step, i);
-		struct rec *row;
-		if (session_interrupted(s)) {
-			st = ks_fail(err, KS_EINTR, "%s: interrupted at AY = %g m/s^2 (%d of %d steps done); "
-				"the model is unchanged", cmd, ay, i, n);
-			break;
-		}
-		pace_step(&pace, (double)i / n, "cornering at AY = %g m/s^2", ay);
-		if ((st = corn_solve(v, ay, model, c, err))) {
-			char at[48];
-			snprintf(at, sizeof at, "AY = %g m/s^2", ay);
-			if (strstr(err->msg, at)) /* the message names the AY already */
-				ks_err_prefix(err, "%s", cmd);
-			else
-				ks_err_prefix(err, "%s: at %s", cmd, at);
-			break;
-		}
-		if (!c->converged) {
-			st = ks_fail(err, KS_ENOCONV, "%s: at AY = %g m/s^2 the cornering did not converge", cmd, ay);
-			break;
-		}
-		row = rec_obj(rows, NULL);
-		num(row, "ay", ay, "m/s^2", "lateral acceleration AY");
-		num(row, "roll_deg", c->final.roll * DEG, "deg", "roll");
-		num(row, "pitch_deg", c->final.pitch * DEG, "deg", "pitch");
-		if (full) {
-			num(row, "heave_mm", c->final.heave, "mm", "heave");
-			for (int k = 0; k < KS_NCORNERS; k++)
-				num(row, force_key[k], c->final.force[k], "N", force_label[k]);
-		}
-	}
-	pace_done(&pace);
-	free(c);
-	return st;
-}
 
 /* least-squares slope of y against x */
 static double slope(const struct rec *rows, const char *xk, const char *yk, double xscale)
@@ -336,7 +142,7 @@ static enum ks_status chart_history(struct session *s, const char *cmd, enum cha
 	if ((st = need_corner(s, cmd, chart_names[kind], err)))
 		return st;
 	corner_title(s, title, sizeof title, what[kind], fig[kind]);
-	ch->rec = chart_new(chart_names[kind], title, "iteration", "iteration");
+	ch->rec = rows_chart(chart_names[kind], title, "iteration", "iteration");
 	rec_label(rec_num(ch->rec, "ay", s->corner->ay, "m/s^2"), "lateral acceleration AY");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[s->corner->model]), "load model");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
@@ -345,15 +151,15 @@ static enum ks_status chart_history(struct session *s, const char *cmd, enum cha
 		struct rec *row = rec_obj(rows, NULL);
 		rec_label(rec_int(row, "iteration", i), "iteration");
 		if (kind == CH_ROLL) {
-			num(row, "roll_deg", h->roll * DEG, "deg", "roll");
-			num(row, "pitch_deg", h->pitch * DEG, "deg", "pitch");
+			rows_num(row, "roll_deg", h->roll * DEG, "deg", "roll");
+			rows_num(row, "pitch_deg", h->pitch * DEG, "deg", "pitch");
 		} else if (kind == CH_SPRINGS) {
 			for (int k = 0; k < KS_NCORNERS; k++)
-				num(row, dl_key[k], h->dl[k], "mm", ks_corner_names[k]);
+				rows_num(row, dl_key[k], h->dl[k], "mm", ks_corner_names[k]);
 		} else {
-			num(row, "cg_x_mm", h->cg[0], "mm", "CG x");
-			num(row, "cg_y_mm", h->cg[1], "mm", "CG y");
-			num(row, "cg_z_mm", h->cg[2], "mm", "CG height z");
+			rows_num(row, "cg_x_mm", h->cg[0], "mm", "CG x");
+			rows_num(row, "cg_y_mm", h->cg[1], "mm", "CG y");
+			rows_num(row, "cg_z_mm", h->cg[2], "mm", "CG height z");
 		}
 	}
 	spec_2d(ch->rec, &ch->spec);
@@ -372,13 +178,13 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, int arg
 		struct chart *ch, struct ks_err *err)
 {
 	char usage[160], title[200];
-	struct sweep_opts o;
+	struct rows_opts o;
 	double a0, a1, step = GRADIENT_STEP, rg, pg;
 	struct rec *rows;
 	enum ks_status st;
 	snprintf(usage, sizeof usage, "usage: %s gradient AY0 AY1 [STEP] [model=paper|linkage]%s (m/s^2; STEP "
 		"default %g)", cmd, dest_usage(cmd), GRADIENT_STEP);
-	if ((st = sweep_options(cmd, usage, argc - 1, argv + 1, &o, err)))
+	if ((st = rows_options(cmd, usage, argc - 1, argv + 1, &o, err)))
 		return st;
 	if (o.npos < 2 || o.npos > 3 || o.have_ay || o.equilibrium)
 		return ks_fail(err, KS_EINPUT, "%s", usage);
@@ -390,10 +196,10 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, int arg
 		step = -step;
 	snprintf(title, sizeof title, "Roll and pitch against lateral acceleration, model %s",
 		corn_model_names[o.model]);
-	ch->rec = chart_new("gradient", title, "ay", "lateral acceleration AY (m/s^2)");
+	ch->rec = rows_chart("gradient", title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[o.model]), "load model");
 	rows = rec_arr(NULL, "rows");
-	if ((st = ay_rows(s, cmd, a0, a1, step, o.model, 0, rows, err))) {
+	if ((st = rows_ay(s, cmd, a0, a1, step, o.model, 0, rows, err))) {
 		rec_free(rows);
 		rec_free(ch->rec);
 		ch->rec = NULL;
@@ -420,9 +226,9 @@ static void geo_row(struct rec *rows, const char *element, int corner, const cha
 	rec_str(r, "corner", corner >= 0 ? ks_corner_names[corner] : "");
 	rec_str(r, "point", point ? point : "");
 	rec_int(r, "segment", seg);
-	num(r, "x_mm", p[0], "mm", "x");
-	num(r, "y_mm", p[1], "mm", "y");
-	num(r, "z_mm", p[2], "mm", "z");
+	rows_num(r, "x_mm", p[0], "mm", "x");
+	rows_num(r, "y_mm", p[1], "mm", "y");
+	rows_num(r, "z_mm", p[2], "mm", "z");
 }
 
 static void geo_segment(struct rec *rows, const char *element, int corner, const char *pa, const vec3 a,
@@ -500,7 +306,7 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 		axis_fail = veh_kinestatic(&k, w, &kst, &why) != KS_OK;
 	snprintf(title, sizeof title, "%s: %s linkage in the design position, S_H of each corner%s", v->name,
 		n == 4 ? "the" : sel, with_axis && !axis_fail && kst.axis_kind == 0 ? " and the roll axis S_r" : "");
-	ch->rec = chart_new("geometry", title, "", "X (mm)");
+	ch->rec = rows_chart("geometry", title, "", "X (mm)");
 	rec_label(rec_str(ch->rec, "selection", sel), "axle or corner");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
 	for (int i = 0; i < n; i++) {
@@ -743,173 +549,6 @@ enum ks_status cmd_export(struct session *s, int argc, char **argv, struct rec *
 	for (const struct rec *c = rows && rows->first ? rows->first->first : NULL; c; c = c->next)
 		rec_str(cols, NULL, c->key);
 	rec_free(ch.rec);
-	*out = r;
-	return KS_OK;
-}
-
-/* ---- sweep ------------------------------------------------------------------ */
-
-static enum ks_status sweep_ay(struct session *s, struct sweep_opts *o, struct rec **out, struct ks_err *err)
-{
-	static const char usage[] = "usage: sweep ay AY0 AY1 STEP [model=paper|linkage] (m/s^2)";
-	double a0, a1, step;
-	char title[160];
-	struct rec *r, *rows;
-	enum ks_status st;
-	if (o->npos != 4 || o->have_ay || o->equilibrium)
-		return ks_fail(err, KS_EINPUT, "%s", usage);
-	if ((st = arg_number("sweep", "AY0 (m/s^2)", o->pos[1], &a0, err)) ||
-	    (st = arg_number("sweep", "AY1 (m/s^2)", o->pos[2], &a1, err)) ||
-	    (st = arg_number("sweep", "STEP (m/s^2)", o->pos[3], &step, err)))
-		return st;
-	snprintf(title, sizeof title, "Cornering equilibrium against lateral acceleration, model %s",
-		corn_model_names[o->model]);
-	r = chart_new("sweep", title, "ay", "lateral acceleration AY (m/s^2)");
-	rec_label(rec_str(r, "sweep", "ay"), "swept");
-	rec_label(rec_str(r, "model", corn_model_names[o->model]), "load model");
-	rows = rec_label(rec_arr(r, "rows"), "data");
-	if ((st = ay_rows(s, "sweep", a0, a1, step, o->model, 1, rows, err))) {
-		rec_free(r);
-		return st;
-	}
-	*out = r;
-	return KS_OK;
-}
-
-static enum ks_status sweep_point(struct session *s, struct sweep_opts *o, struct rec **out, struct ks_err *err)
-{
-	static const char usage[] = "usage: sweep POINT AXIS FROM TO STEP [ay=AY] [model=paper|linkage] [corner]"
-		" (POINT as in set: front.N3, FL.N51, ...; AXIS x, y or z; mm)";
-	const struct vehicle *v = &s->model.veh;
-	char target[32], title[200], xlabel[96], *dot;
-	const char *point;
-	int cs[2], nc, axis, n, idx;
-	double from, to, step, ay;
-	enum load_model model = o->model;
-	struct cornering *c = NULL;
-	struct rec *r, *rows;
-	struct pace pace;
-	enum ks_status st = KS_OK;
-
-	if (o->npos != 5)
-		return ks_fail(err, KS_EINPUT, "%s", usage);
-	dot = strchr(o->pos[0], '.');
-	if (!dot || dot == o->pos[0] || (size_t)(dot - o->pos[0]) >= sizeof target)
-		return ks_fail(err, KS_EINPUT, "sweep: POINT must be AXLE_OR_CORNER.POINT (e.g. front.N3), not '%s'; "
-			"or sweep ay AY0 AY1 STEP", o->pos[0]);
-	snprintf(target, sizeof target, "%.*s", (int)(dot - o->pos[0]), o->pos[0]);
-	point = dot + 1;
-	if (!(nc = model_target(target, cs)))
-		return ks_fail(err, KS_EINPUT, "sweep: unknown axle or corner '%s' (accepted: front, rear, FL, FR, "
-			"RL, RR)", target);
-	if ((idx = susp_point_index(v->corner[cs[0]].kind, point)) < 0) {
-		struct vehicle tmp;
-		vec3 z = { 0, 0, 0 };
-		st = model_set_point(v, target, point, z, &tmp, err); /* its message names the points */
-		ks_err_prefix(err, "sweep");
-		return st ? st : KS_EINPUT;
-	}
-	if (strlen(o->pos[1]) != 1 || !strchr("xyz", o->pos[1][0]))
-		return ks_fail(err, KS_EINPUT, "sweep: AXIS must be x, y or z, not '%s'", o->pos[1]);
-	axis = o->pos[1][0] - 'x';
-	if ((st = arg_number("sweep", "FROM (mm)", o->pos[2], &from, err)) ||
-	    (st = arg_number("sweep", "TO (mm)", o->pos[3], &to, err)) ||
-	    (st = arg_number("sweep", "STEP (mm)", o->pos[4], &step, err)))
-		return st;
-	if ((st = steps("sweep", from, to, step, &n, err)))
-		return st;
-	ay = o->have_ay ? o->ay : s->corner ? s->corner->ay : DEFAULT_AY;
-	if (o->equilibrium && !(c = malloc(sizeof *c)))
-		return ks_fail(err, KS_ENOMEM, "out of memory");
-
-	snprintf(title, sizeof title, "K, motion ratio and roll at AY = %g m/s^2 against %s.%s %c", ay, target,
-		point, 'x' + axis);
-	snprintf(xlabel, sizeof xlabel, "%s.%s %c (mm)", target, point, 'x' + axis);
-	r = chart_new("sweep", title, axis_key[axis], xlabel);
-	rec_label(rec_str(r, "sweep", "point"), "swept");
-	rec_label(rec_str(r, "point", o->pos[0]), "hardpoint");
-	rec_label(rec_str(r, "axis", o->pos[1]), "coordinate");
-	rec_label(rec_num(r, "ay", ay, "m/s^2"), "AY of the roll");
-	rec_label(rec_str(r, "roll", o->equilibrium ? "linear (as analyze AY) and equilibrium (as corner AY)" :
-		"linear kinestatics (as analyze AY)"), "roll from");
-	if (o->equilibrium)
-		rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
-	rows = rec_label(rec_arr(r, "rows"), "data");
-	pace_start(&pace, s);
-	for (int i = 0; i < n; i++) {
-		double x = step_value(from, step, i);
-		double xyz[3];
-		struct vehicle next;
-		struct vehicle_config cfg;
-		struct vehicle_kin k;
-		struct kinestatic kst;
-		screw6 w;
-		struct rec *row;
-		if (session_interrupted(s)) {
-			st = ks_fail(err, KS_EINTR, "sweep: interrupted at %s %c = %g mm (%d of %d steps done); the "
-				"model is unchanged", o->pos[0], 'x' + axis, x, i, n);
-			break;
-		}
-		pace_step(&pace, (double)i / n, "what-if at %g mm", x);
-		memcpy(xyz, v->corner[cs[0]].pt[idx], sizeof xyz);
-		xyz[axis] = x;
-		if ((st = model_set_point(v, target, point, xyz, &next, err))) {
-			ks_err_prefix(err, "sweep: at %s %c = %g mm", o->pos[0], 'x' + axis, x);
-			break;
-		}
-		veh_config_design(&cfg);
-		if ((st = veh_kinematics(&next, &cfg, &k, err))) {
-			ks_err_prefix(err, "sweep: at %s %c = %g mm", o->pos[0], 'x' + axis, x);
-			break;
-		}
-		veh_cornering_wrench(&next, ay, w);
-		if ((st = veh_kinestatic(&k, w, &kst, err))) {
-			ks_err_prefix(err, "sweep: at %s %c = %g mm", o->pos[0], 'x' + axis, x);
-			break;
-		}
-		row = rec_obj(rows, NULL);
-		num(row, axis_key[axis], x, "mm", "coordinate");
-		for (int j = 0; j < nc; j++) {
-			num(row, k_key[cs[j]], k.c[cs[j]].K, "N/mm", k_label[cs[j]]);
-			num(row, ratio_key[cs[j]], k.c[cs[j]].ratio, NULL, ratio_label[cs[j]]);
-		}
-		num(row, "roll_deg", kst.Dr[3] * DEG, "deg", "roll (linear)");
-		num(row, "pitch_deg", kst.Dr[4] * DEG, "deg", "pitch (linear)");
-		if (c) {
-			if ((st = corn_solve(&next, ay, model, c, err))) {
-				ks_err_prefix(err, "sweep: at %s %c = %g mm", o->pos[0], 'x' + axis, x);
-				break;
-			}
-			num(row, "roll_eq_deg", c->final.roll * DEG, "deg", "roll (equilibrium)");
-			num(row, "pitch_eq_deg", c->final.pitch * DEG, "deg", "pitch (equilibrium)");
-		}
-	}
-	pace_done(&pace);
-	free(c);
-	if (st) {
-		rec_free(r);
-		return st;
-	}
-	*out = r;
-	return KS_OK;
-}
-
-enum ks_status cmd_sweep(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
-{
-	static const char usage[] = "usage: sweep ay AY0 AY1 STEP [model=paper|linkage] | sweep POINT AXIS FROM "
-		"TO STEP [ay=AY] [corner] (e.g. sweep front.N3 z 600 750 10)";
-	struct sweep_opts o;
-	struct rec *r = NULL;
-	enum ks_status st;
-	if ((st = sweep_options("sweep", usage, argc - 1, argv + 1, &o, err)))
-		return st;
-	if (o.npos < 1)
-		return ks_fail(err, KS_EINPUT, "%s", usage);
-	st = !strcmp(o.pos[0], "ay") ? sweep_ay(s, &o, &r, err) : sweep_point(s, &o, &r, err);
-	if (st)
-		return st;
-	rec_free(s->sweep);
-	s->sweep = rec_clone(r, NULL);
 	*out = r;
 	return KS_OK;
 }

@@ -80,7 +80,7 @@ enum ks_status cmd_select(struct session *, int, char **, struct rec **, struct 
 enum ks_status cmd_undo(struct session *, int, char **, struct rec **, struct ks_err *);
 enum ks_status cmd_redo(struct session *, int, char **, struct rec **, struct ks_err *);
 enum ks_status cmd_opt(struct session *, int, char **, struct rec **, struct ks_err *);    /* cmd_opt.c */
-enum ks_status cmd_sweep(struct session *, int, char **, struct rec **, struct ks_err *);  /* cmd_plot.c */
+enum ks_status cmd_sweep(struct session *, int, char **, struct rec **, struct ks_err *);  /* cmd_sweep.c */
 enum ks_status cmd_plot(struct session *, int, char **, struct rec **, struct ks_err *);   /* cmd_plot.c */
 enum ks_status cmd_export(struct session *, int, char **, struct rec **, struct ks_err *); /* cmd_plot.c */
 
