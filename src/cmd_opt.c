@@ -128,6 +128,17 @@ static enum ks_status interrupted(enum ks_status st, struct ks_err *err)
 	return st;
 }
 
+/* whether the optimum was written, and else how to write it */
+static void applied(struct rec *r, const char *what, int do_apply)
+{
+	rec_label(rec_bool(r, "applied", do_apply), "applied to the model");
+	if (!do_apply) {
+		char cmd[200];
+		snprintf(cmd, sizeof cmd, "%s apply", what);
+		rec_label(rec_str(r, "apply_with", cmd), "to apply it (undo takes it back)");
+	}
+}
+
 static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int both, int do_apply,
 		const char *what, struct rec **out, struct ks_err *err)
 {
@@ -167,7 +178,7 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 	rec_label(rec_int(r, "evaluations", evals), "evaluations of K");
 	rec_label(rec_str(r, "method", "NLopt LD_SLSQP, multi-start (centre, 64 corners, best of 512 Halton points)"),
 		"method");
-	rec_label(rec_bool(r, "applied", do_apply), "applied to the model");
+	applied(r, what, do_apply);
 	*out = r;
 	return KS_OK;
 }
@@ -218,7 +229,7 @@ static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int 
 	rec_label(rec_int(r, "evaluations_K", res->evaluations_K), "evaluations of K (max-K start)");
 	rec_label(rec_str(r, "method", "NLopt LN_BOBYQA from the max-K optimum and from the current mounts"),
 		"method");
-	rec_label(rec_bool(r, "applied", do_apply), "applied to the model");
+	applied(r, what, do_apply);
 	free(res);
 	*out = r;
 	return KS_OK;

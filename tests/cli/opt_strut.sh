@@ -74,4 +74,8 @@ print("ok")
 LUA
 expect_exit 0 $KS -v $V -s "$T/refuse.lua"
 expect_out_match '^ok$'
+# a proposal says how to apply it; an applied optimum does not
+expect_exit 0 $KS -v $V --json -e 'opt strut rear' -e 'opt strut rear apply'
+out | sed -n 1p | grep -q '"applied":false,"apply_with":"opt strut rear apply"' || fail "no apply_with in the proposal"
+out | sed -n 2p | grep -q '"apply_with"' && fail "apply_with after apply"
 finish
