@@ -9,6 +9,7 @@
 #include <lua.h>
 #include <lualib.h>
 
+#include <ctype.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -615,8 +616,18 @@ int lapi_run_line(const char *chunk)
 			}
 		}
 		if (st != LUA_OK) {
+			char word[32];
+			int k = 0, pushed = 1;
+			while (k < 31 && (isalnum((unsigned char)chunk[k]) || chunk[k] == '_'))
+				word[k] = chunk[k], k++;
+			word[k] = 0;
+			/* "corne 3": a word, a space, and no Lua: most likely a mistyped command */
+			if (k > 0 && k < 31 && chunk[k] == ' ') {
+				lua_pushfstring(L, "%s ('%s' is no command either: help lists them)", lua_tostring(L, -1), word);
+				pushed = 2;
+			}
 			fe_error_msg(lua_tostring(L, -1));
-			lua_pop(L, 1);
+			lua_pop(L, pushed);
 			return 1;
 		}
 	}

@@ -174,6 +174,14 @@ int main(int argc, char **argv)
 	for (int i = 0; i < ncmds && !status && !s.quit; i++) {
 		struct ks_err err;
 		struct rec *r = NULL;
+		/* as in the workbench: a line that is not a command is Lua */
+		if (!cmd_is_command(cmds[i])) {
+			int lst = lapi_run_line(cmds[i]);
+			if (lst == 2)
+				fprintf(stderr, "kinestat: -e '%s': the Lua chunk is not complete\n", cmds[i]);
+			status = lst != 0;
+			continue;
+		}
 		if (cmd_exec(&s, cmds[i], &r, &err)) {
 			fe_error(&err);
 			status = 1;

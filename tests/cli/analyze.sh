@@ -46,4 +46,11 @@ expect_exit 0 $KS --version
 expect_out_match '^kinestat [0-9]'
 expect_exit 0 $KS --help
 expect_out_match 'usage: kinestat'
+# -e takes Lua lines as the workbench does, and says when a word is neither
+expect_exit 0 $KS -v $V -e 'x = kinestat.analyze(3).corners.FL.K' -e 'print(string.format("%.3f", x))'
+[ "$(out)" = "22.187" ] || fail "-e Lua: $(out)"
+expect_exit 1 $KS -v $V -e 'analyse 3'
+expect_err_match "'analyse' is no command either: help lists them"
+expect_exit 1 $KS -v $V -e 'for i = 1, 2 do'
+expect_err_match 'the Lua chunk is not complete'
 finish
