@@ -128,10 +128,10 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 
 enum ks_status cmd_corner(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
 {
-	static const char usage[] = "usage: corner AY [model=paper|linkage] [check]";
+	static const char usage[] = "usage: corner AY [model=paper|linkage] [check] [maxiter=N]";
 	const struct vehicle *v = &s->model.veh;
 	enum load_model model = LOAD_PAPER;
-	int check = 0;
+	int check = 0, maxiter = CORN_MAXITER;
 	double ay;
 	enum ks_status st;
 	struct cornering *c, *x = NULL;
@@ -145,6 +145,15 @@ enum ks_status cmd_corner(struct session *s, int argc, char **argv, struct rec *
 	for (int i = 2; i < argc; i++) {
 		if (!strcmp(argv[i], "check"))
 			check = 1;
+		else if (!strncmp(argv[i], "maxiter=", 8)) {
+			double n;
+			if ((st = arg_number("corner", "maxiter=N", argv[i] + 8, &n, err)))
+				return st;
+			if (n < 1 || n > CORN_MAXITER || n != (int)n)
+				return ks_fail(err, KS_EINPUT, "corner: maxiter must be a whole number from 1 to %d",
+					CORN_MAXITER);
+			maxiter = (int)n;
+		}
 		else if (!strncmp(argv[i], "model=", 6) || (!strcmp(argv[i], "model") && i + 1 < argc)) {
 			const char *m = argv[i][5] == '=' ? argv[i] + 6 : argv[++i];
 			if ((st = arg_model("corner", m, &model, err)))
@@ -156,7 +165,7 @@ enum ks_status cmd_corner(struct session *s, int argc, char **argv, struct rec *
 	c = malloc(sizeof *c);
 	if (!c)
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	if ((st = corn_solve(v, ay, model, c, err))) {
+	if ((st = corn_solve_n(v, ay, model, maxiter, c, err))) {
 		free(c);
 		return st;
 	}

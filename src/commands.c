@@ -38,14 +38,15 @@ const struct command ks_commands[] = {
 	  "corner's constraint-wrench rank, S_H, r_s, r_H, motion ratio and K; Jp, n, Jrp, the stiffness "
 	  "matrix; for the cornering wrench of AY (m/s^2, default 0) lambda, dl, D_r and the roll axis S_r.",
 	  cmd_analyze, { ARG_NUMBER }, NULL, 1 },
-	{ "corner", "corner AY [model=paper|linkage] [check]", "steady-state cornering to equilibrium",
+	{ "corner", "corner AY [model=paper|linkage] [check] [maxiter=N]", "steady-state cornering to equilibrium",
 	  "Solves the cornering equilibrium at AY (m/s^2, > 0 a left turn) by the paper's procedure: "
 	  "apply the load the springs do not yet carry, take the linear kinestatic step, move the body, "
 	  "close every corner exactly, update the Jacobians, until every virtual spring moves less than "
 	  "1e-6 mm. model=paper (default) applies the tyre forces to the body at the contact points; "
 	  "model=linkage applies them to the wheel carriers (jacking forces). check also solves by "
-	  "Newton on the virtual work and prints both answers and their difference.",
-	  cmd_corner, { ARG_NUMBER, ARG_WORD, ARG_WORD }, "model=paper model=linkage check", 1 },
+	  "Newton on the virtual work and prints both answers and their difference. maxiter=N stops "
+	  "after N steps (default 200) if the springs still move.",
+	  cmd_corner, { ARG_NUMBER, ARG_WORD, ARG_WORD }, "model=paper model=linkage check maxiter=", 1 },
 	{ "spring", "spring CORNER off|on|RATE", "switch a strut spring off or on, or set its rate",
 	  "CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no load; "
 	  "on: back to its rate; RATE: a new rate in N/mm. Undoable.",

@@ -93,6 +93,12 @@ static enum ks_status corn_begin(const struct vehicle *v, double ay, enum load_m
 enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err)
 {
+	return corn_solve_n(v, ay, model, CORN_MAXITER, out, err);
+}
+
+enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model model, int maxiter,
+		struct cornering *out, struct ks_err *err)
+{
 	double l0[KS_NCORNERS], F[KS_NCORNERS], dl_sum[KS_NCORNERS] = { 0 }, q[3] = { 0, 0, 0 };
 	double Fc = v->mass * ay;
 	struct vehicle_config cfg;
@@ -150,7 +156,7 @@ enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model mo
 			out->iterations = it;
 			break;
 		}
-		if (it >= CORN_MAXITER || !isfinite(worst))
+		if (it >= maxiter || it >= CORN_MAXITER || !isfinite(worst))
 			return ks_fail(err, KS_ENOCONV,
 				"no convergence at AY = %g m/s^2 after %d iterations (largest virtual-spring change %.3g mm)",
 				ay, it, worst);

@@ -45,6 +45,9 @@ struct cornering {
  * exactly, update the Jacobians; repeat until every |dl| < CORN_TOL_DL. */
 enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err);
+/* The same with at most maxiter linear steps (1 .. CORN_MAXITER). */
+enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model model, int maxiter,
+		struct cornering *out, struct ks_err *err);
 
 /* The exact check: Newton on the virtual-work residual of springs and loads
  * for virtual heave, roll and pitch, all derivatives by central differences

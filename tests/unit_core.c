@@ -323,6 +323,11 @@ static void test_cornering(void)
 		CHECK_NEAR(carrier.t[2], 0, 0);
 		CHECK_NEAR(carrier.R[0], 1, 0);
 	}
+	TEST("cornering: an iteration that does not converge names the AY and the iterations") {
+		CHECK(corn_solve_n(&v, 3, LOAD_PAPER, 2, &a, &err) == KS_ENOCONV);
+		CHECK(strstr(err.msg, "no convergence at AY = 3 m/s^2 after 2 iterations") != NULL);
+		CHECK(corn_solve_n(&v, 3, LOAD_PAPER, 6, &a, &err) == KS_OK && a.iterations == 6);
+	}
 	TEST("cornering: an AY at which a corner cannot close names the corner, AY and iteration") {
 		CHECK(corn_solve(&v, 20, LOAD_PAPER, &a, &err) == KS_ECLOSE);
 		CHECK(strstr(err.msg, "front corner FL at AY = 20 m/s^2, iteration 1: cannot close: link N4-N52 cannot reach") != NULL);

@@ -53,4 +53,12 @@ expect_exit 1 $KS -v $V -e 'spring RR 1e300'
 expect_err_match 'rear corner RR: spring: the rate must be a number from 0 to 1e\+06 N/mm'
 expect_exit 1 $KS -v $V -e 'set front.N3 1e160 2 3'
 expect_err_match 'set front.N3: front corner FL: N3: coordinate x = 1e\+160 mm is out of range'
+# an iteration that does not converge (here: stopped after 2 steps) says so,
+# with the AY and the iterations, and leaves the model and the last result
+printf 'corner 2\ncorner 3 maxiter=2\nshow result\n' | $KS --plain --json -v $V > tests/out/corner_noconv.out 2> tests/out/corner_noconv.err
+grep -q '^kinestat: no convergence at AY = 3 m/s^2 after 2 iterations (largest virtual-spring change 0.0978 mm)$' tests/out/corner_noconv.err ||
+  fail "maxiter: $(cat tests/out/corner_noconv.err)"
+[ "$(sed -n 1p tests/out/corner_noconv.out)" = "$(sed -n 2p tests/out/corner_noconv.out)" ] || fail "a failed corner changed the last result"
+expect_exit 1 $KS -v $V -e 'corner 3 maxiter=0'
+expect_err_match 'maxiter must be a whole number from 1 to 200'
 finish
