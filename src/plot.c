@@ -575,6 +575,13 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 			return ks_fail(err, KS_EIO, "plot: gnuplot wrote nothing to '%s': %s", t->file, msg);
 		return KS_OK;
 	}
+	{ /* gnuplot's dumb terminal starts a page with a form feed (sixel has none) */
+		char *w = outtext;
+		for (const char *r = outtext; *r; r++)
+			if (*r != '\f')
+				*w++ = *r;
+		*w = 0;
+	}
 	if (outtext[0])
 		done->text = outtext;
 	else

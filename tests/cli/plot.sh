@@ -144,6 +144,7 @@ expect_exit 0 $KS -v $V -e 'corner 3' -e 'plot roll to terminal size 70x20'
 expect_out_match '^gnuplot terminal +dumb'
 expect_out_match '^size \(characters\) +70 +20'
 [ "$(out | grep -c 'iteration')" -ge 2 ] || fail "terminal chart has no x label"
+out | grep -q "$(printf '\f')" && fail "terminal chart holds gnuplot's form feed"
 expect_exit 0 $KS -v $V --json -e 'plot geometry FL to terminal size 90x30'
 lua5.4 -e 'local j = dofile("tests/json.lua").decode(io.read("a"))
   assert(j.terminal == "dumb" and j.size[1] == 90 and j.size[2] == 30, "dumb 90x30")
