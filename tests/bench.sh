@@ -6,7 +6,8 @@ export OPENBLAS_NUM_THREADS=1
 for b in tests/bench_*; do
   case $b in *.c|*.h) continue;; esac
   [ -x "$b" ] || continue
-  if command -v taskset >/dev/null 2>&1; then taskset -c 0 "$b"; else "$b"; fi
+  # one core: the last one (core 0 takes more of the machine's interrupts here)
+  if command -v taskset >/dev/null 2>&1; then taskset -c "$(($(nproc) - 1))" "$b"; else "$b"; fi
 done
 # whole processes
 proc_ms() { # proc_ms RUNS CMD...: mean wall time of CMD in ms

@@ -23,14 +23,23 @@ int main(void)
 	}
 	veh_config_design(&cfg);
 	veh_cornering_wrench(&v, 3.0, w);
-	n = 20000;
-	t0 = bench_now();
-	for (int i = 0; i < n; i++) {
-		veh_kinematics(&v, &cfg, &k, &err);
-		veh_kinestatic(&k, w, &ks, &err);
+	{
+		double best = 1e9, total = 0;
+		n = 2000;
+		for (int batch = 0; batch < 10; batch++) {
+			t0 = bench_now();
+			for (int i = 0; i < n; i++) {
+				veh_kinematics(&v, &cfg, &k, &err);
+				veh_kinestatic(&k, w, &ks, &err);
+			}
+			t = (bench_now() - t0) / n;
+			total += t;
+			if (t < best)
+				best = t;
+		}
+		bench_report("analyze 3.0 (whole vehicle, per call)", total / 10 * 1e6, "us", "20 us");
+		bench_report("  fastest batch of 2000", best * 1e6, "us", "20 us");
 	}
-	t = (bench_now() - t0) / n;
-	bench_report("analyze 3.0 (whole vehicle, per call)", t * 1e6, "us", "20 us");
 	for (int ay = 1; ay <= 7; ay += 2) {
 		char name[64];
 		n = 300;
