@@ -6,8 +6,11 @@
  *   rows 1..ph         hardpoints (left) | corners, the selected corner's
  *                      screws S_H and r_s [v; w], cornering (right)
  *   row ph+1           the output panel's rule
- *   rows ph+2..H-4     output: what commands and scripts printed
- *   row H-3            message line
+ *   rows ph+2..H-3-m   output: what commands and scripts printed, a line
+ *                      wider than the screen wrapped onto continuation rows
+ *                      indented by two (scrolling counts screen rows)
+ *   rows H-2-m..H-3    message line: m rows, 1 to 3 for a long message
+ *                      (then its last row shows the end after "...")
  *   row H-2            status bar
  *   row H-1            command line (drawn for repl.c's line editor)
  *
@@ -46,12 +49,14 @@ static struct {
 	struct rec *hp, *corners, *veh, *corn;
 	int selected;
 	char err[600];              /* why the panels are empty */
-	/* the output panel */
-	char *log[LOG_MAX];
+	/* the output panel: the lines as printed, each with the screen rows it
+	 * takes wrapped at wrap_w columns; top is a screen row, not a line */
+	struct logline { char *text; int rows; } log[LOG_MAX];
 	int nlog, cmd_start, top;
-	char partial[1024];         /* a last line without its newline */
-	/* message line, status */
-	char msg[512];
+	int wrap_w, nrows;          /* the width rows were counted at, all lines' rows */
+	char partial[4096];         /* a last line without its newline */
+	/* message line (wrapped onto up to MSG_ROWS rows), status */
+	char msg[4096];
 	int msg_error;
 	char progress[128];
 	/* command line */
@@ -105,8 +110,8 @@ void tui_end(void)
 	rec_free(T.corn);
 	T.hp = T.corners = T.veh = T.corn = NULL;
 	for (int i = 0; i < T.nlog; i++)
-		free(T.log[i]);
-	T.nlog = 0;
+		free(T.log[i].text);
+	T.nlog = T.nrows = T.wrap_w = T.top = T.cmd_start = 0;
 }
 
 /* SIGSEGV, SIGABRT, SIGTERM ...: give the terminal back, then die of the
@@ -273,6 +278,139 @@ static const char *str(const struct rec *r, const char *key)
 	return c && c->type == REC_STR ? c->str : "";
 }
 
+/* ---- long lines: display columns, wrapping ------------------------------------ */
+
+#define WRAP_INDENT 2   /* a wrapped line's continuation rows start this far in */
+#define MSG_ROWS 3      /* a long message takes up to this many rows */
+
+/* the next character of s: its display columns (UTF-8 in a UTF-8 locale),
+ * its bytes in *len */
+static int char_cols(const char *s, int *len)
+{
+	mbstate_t st;
+	wchar_t wc;
+	size_t k;
+	int cw;
+	memset(&st, 0, sizeof st);
+	k = mbrtowc(&wc, s, MB_CUR_MAX, &st);
+	if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
+		*len = 1;
+		return 1;
+	}
+	cw = wcwidth(wc);
+	*len = (int)k;
+	return cw < 0 ? 1 : cw;
+}
+
+/* display columns of the first n bytes of s */
+static int columns(const char *s, int n)
+{
+	int w = 0, k;
+	while (n > 0 && *s) {
+		w += char_cols(s, &k);
+		s += k;
+		n -= k;
+	}
+	return w;
+}
+
+/* bytes of the next character of s */
+static int char_len(const char *s)
+{
+	int k;
+	char_cols(s, &k);
+	return k;
+}
+
+/* One screen row of s in at most w columns: the bytes to show (without
+ * trailing spaces), and in *next where the following row starts (spaces
+ * skipped).  A row ends after the last word that fits; a word is cut only
+ * if it alone is wider than the row. */
+static int wrap_span(const char *s, int w, int *next)
+{
+	int n = 0, col = 0, brk = 0, text = 0, k, cw;
+	while (s[n]) {
+		cw = char_cols(s + n, &k);
+		if (col + cw > w)
+			break;
+		if (s[n] != ' ')
+			text = 1;
+		else if (text)          /* a space after some text: a place to break */
+			brk = n;
+		col += cw;
+		n += k;
+	}
+	if (s[n] && s[n] != ' ' && brk > 0)
+		n = brk;
+	if (n == 0 && s[0])         /* not even one character fits */
+		n = char_len(s);
+	*next = n;
+	while (s[*next] == ' ')
+		(*next)++;
+	while (n > 0 && s[n - 1] == ' ')
+		n--;
+	return n;
+}
+
+/* Row by row through the line *s at w columns (*row 0 before the first
+ * call): each call sets *p and *n to the next row's bytes and returns the
+ * column it starts at (continuation rows are indented), or -1 after the
+ * last row.  An empty line has one (empty) row. */
+static int wrap_row(const char **s, int *row, int w, const char **p, int *n)
+{
+	int indent = *row && w > WRAP_INDENT ? WRAP_INDENT : 0, next;
+	if (*row && !**s)
+		return -1;
+	*p = *s;
+	*n = wrap_span(*s, w - indent, &next);
+	*s += next;
+	(*row)++;
+	return indent;
+}
+
+/* the screen rows of s wrapped at w columns */
+static int count_rows(const char *s, int w)
+{
+	const char *p;
+	int row = 0, n;
+	while (wrap_row(&s, &row, w, &p, &n) >= 0)
+		;
+	return row;
+}
+
+/* n bytes of p at (y, x): the caller has made sure they fit */
+static void put_row(int y, int x, int attr, const char *p, int n)
+{
+	if (attr)
+		attron(attr);
+	mvaddnstr(y, x, p, n);
+	if (attr)
+		attroff(attr);
+}
+
+/* count every line's rows again if the width changed (a resize) */
+static void rewrap(void)
+{
+	if (T.wrap_w == COLS)
+		return;
+	T.wrap_w = COLS;
+	T.nrows = 0;
+	for (int i = 0; i < T.nlog; i++) {
+		T.log[i].rows = count_rows(T.log[i].text, COLS);
+		T.nrows += T.log[i].rows;
+	}
+}
+
+/* the first screen row of log line i */
+static int row_of(int i)
+{
+	int r = 0;
+	rewrap();
+	for (int k = 0; k < i && k < T.nlog; k++)
+		r += T.log[k].rows;
+	return r;
+}
+
 /* ---- the panels ------------------------------------------------------------- */
 
 static void draw_title(void)
@@ -377,22 +515,41 @@ static void draw_cornering(int y, int x, int w)
 		child(r, "iterations") ? child(r, "iterations")->ival : 0LL);
 }
 
-static int log_rows(void)
-{
-	int ph = LINES >= 24 ? PANEL_ROWS : LINES - 8;
-	int n = LINES - 4 - (ph > 0 ? ph + 1 : 1);
-	return n > 0 ? n : 0;
-}
-
 static int panel_rows(void)
 {
 	int ph = LINES >= 24 ? PANEL_ROWS : LINES - 8;
 	return ph > 0 ? ph : 0;
 }
 
+/* the output panel's rows with a one-row message line */
+static int base_log_rows(void)
+{
+	int ph = panel_rows();
+	int n = LINES - 4 - (ph > 0 ? ph + 1 : 1);
+	return n > 0 ? n : 0;
+}
+
+/* the message line's rows: a long message takes up to MSG_ROWS, and the
+ * output panel keeps at least one */
+static int msg_rows(void)
+{
+	int most = base_log_rows() < MSG_ROWS ? base_log_rows() : MSG_ROWS;
+	int need = count_rows(T.msg, COLS);
+	if (most < 1)
+		most = 1;
+	return need < most ? need : most;
+}
+
+static int log_rows(void)
+{
+	return base_log_rows() - (msg_rows() - 1);
+}
+
 static void clamp_top(void)
 {
-	int rows = log_rows(), max = T.nlog - rows;
+	int max;
+	rewrap();
+	max = T.nrows - log_rows();
 	if (max < 0)
 		max = 0;
 	if (T.top > max)
@@ -401,20 +558,31 @@ static void clamp_top(void)
 		T.top = 0;
 }
 
+/* the output panel: rows (screen rows) from T.top on */
 static void draw_log(int y, int rows)
 {
 	char rule[160];
+	int i = 0, skip, r = 0;
 	clamp_top();
-	snprintf(rule, sizeof rule, "-- output%s ", T.top + rows < T.nlog ? " (more below: PgDn)" :
+	snprintf(rule, sizeof rule, "-- output%s ", T.top + rows < T.nrows ? " (more below: PgDn)" :
 		T.top > 0 ? " (PgUp scrolls back)" : "");
 	attron(attr_of(C_HEAD, 0));
 	mvhline(y - 1, 0, '-', COLS);
 	mvaddnstr(y - 1, 0, rule, COLS);
 	attroff(attr_of(C_HEAD, 0));
-	for (int i = 0; i < rows && T.top + i < T.nlog; i++) {
-		const char *l = T.log[T.top + i];
-		int prompt = !strncmp(l, "kinestat> ", 10) || !strncmp(l, ">> ", 3);
-		put(y + i, 0, COLS, prompt ? A_BOLD : 0, "%s", l);
+	/* the line that holds screen row T.top, and how far into it that is */
+	for (skip = T.top; i < T.nlog && skip >= T.log[i].rows; i++)
+		skip -= T.log[i].rows;
+	for (; r < rows && i < T.nlog; i++) {
+		const char *s = T.log[i].text, *p;
+		int prompt = !strncmp(s, "kinestat> ", 10) || !strncmp(s, ">> ", 3), row = 0, n, x;
+		while (r < rows && (x = wrap_row(&s, &row, COLS, &p, &n)) >= 0) {
+			if (skip > 0) {
+				skip--;
+				continue;
+			}
+			put_row(y + r++, x, prompt ? A_BOLD : 0, p, n);
+		}
 	}
 }
 
@@ -430,47 +598,33 @@ static void draw_status(void)
 	bar(LINES - 2, C_BAR, t);
 }
 
+/* the message line, wrapped; if it needs more than its rows, the last row
+ * shows the message's end after "..." */
 static void draw_message(void)
 {
-	move(LINES - 3, 0);
-	clrtoeol();
-	put(LINES - 3, 0, COLS, T.msg_error ? attr_of(C_ERR, A_BOLD) : 0, "%s", T.msg);
-}
-
-/* display columns of the first n bytes of s (UTF-8 in a UTF-8 locale) */
-static int columns(const char *s, int n)
-{
-	mbstate_t st;
-	int w = 0;
-	memset(&st, 0, sizeof st);
-	while (n > 0 && *s) {
-		wchar_t wc;
-		size_t k = mbrtowc(&wc, s, (size_t)n, &st);
-		int cw;
-		if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
-			memset(&st, 0, sizeof st);
-			k = 1;
-			cw = 1;
-		} else {
-			cw = wcwidth(wc);
-			if (cw < 0)
-				cw = 1;
-		}
-		w += cw;
-		s += k;
-		n -= (int)k;
+	int m = msg_rows(), y = LINES - 2 - m, attr = T.msg_error ? attr_of(C_ERR, A_BOLD) : 0, row = 0, n, x;
+	const char *s = T.msg, *p;
+	for (int r = 0; r < m; r++) {
+		move(y + r, 0);
+		clrtoeol();
 	}
-	return w;
-}
-
-/* bytes of the next character of s */
-static int char_len(const char *s)
-{
-	mbstate_t st;
-	size_t k;
-	memset(&st, 0, sizeof st);
-	k = mbrlen(s, MB_CUR_MAX, &st);
-	return k == (size_t)-1 || k == (size_t)-2 || k == 0 ? 1 : (int)k;
+	for (int r = 0; r < m && (x = wrap_row(&s, &row, COLS, &p, &n)) >= 0; r++) {
+		if (r == m - 1 && *s && COLS - x > 8) {
+			int room = COLS - x - 3, cols = columns(p, (int)strlen(p)), k;
+			const char *sp;
+			while (cols > room) {
+				cols -= char_cols(p, &k);
+				p += k;
+			}
+			/* start at a word if one starts soon */
+			if (p > T.msg && p[-1] != ' ' && (sp = strchr(p, ' ')) && sp - p < 16)
+				p = sp + 1;
+			put_row(y + r, x, attr, "...", 3);
+			x += 3;
+			n = (int)strlen(p);
+		}
+		put_row(y + r, x, attr, p, n);
+	}
 }
 
 static void draw_cmdline(void)
@@ -560,13 +714,19 @@ void tui_update(struct session *s)
 	refresh();
 }
 
+/* a line for the output panel: tabs to spaces, control characters and
+ * whatever is not a printable character here to '?', no trailing spaces */
 static void log_line(const char *l, size_t n)
 {
-	char *c;
+	char *c, *o;
+	size_t i = 0;
+	rewrap();
 	if (T.nlog == LOG_MAX) {
 		int drop = LOG_MAX / 4;
-		for (int i = 0; i < drop; i++)
-			free(T.log[i]);
+		for (int k = 0; k < drop; k++) {
+			T.nrows -= T.log[k].rows;
+			free(T.log[k].text);
+		}
 		memmove(T.log, T.log + drop, (size_t)(LOG_MAX - drop) * sizeof *T.log);
 		T.nlog -= drop;
 		T.cmd_start = T.cmd_start > drop ? T.cmd_start - drop : 0;
@@ -574,46 +734,72 @@ static void log_line(const char *l, size_t n)
 	c = malloc(n + 1);
 	if (!c)
 		return;
-	/* tabs to spaces, control characters out */
-	for (size_t i = 0; i < n; i++)
-		c[i] = l[i] == '\t' ? ' ' : ((unsigned char)l[i] < 32 ? '?' : l[i]);
-	c[n] = 0;
-	T.log[T.nlog++] = c;
+	for (o = c; i < n;) {
+		unsigned char b = (unsigned char)l[i];
+		mbstate_t st;
+		wchar_t wc;
+		size_t k;
+		if (b < 128) {
+			*o++ = b == '\t' ? ' ' : b < 32 || b == 127 ? '?' : (char)b;
+			i++;
+			continue;
+		}
+		memset(&st, 0, sizeof st);
+		k = mbrtowc(&wc, l + i, n - i, &st);
+		if (k == (size_t)-1 || k == (size_t)-2 || k == 0 || wcwidth(wc) < 0) {
+			*o++ = '?';
+			i++;
+			continue;
+		}
+		memcpy(o, l + i, k);
+		o += k;
+		i += k;
+	}
+	while (o > c && o[-1] == ' ')
+		o--;
+	*o = 0;
+	T.log[T.nlog].text = c;
+	T.log[T.nlog].rows = count_rows(c, T.wrap_w);
+	T.nrows += T.log[T.nlog++].rows;
 }
 
+/* text as printed: whole lines to the log, the rest kept in T.partial (a
+ * line longer than T.partial goes to the log in pieces) */
 static void log_text(const char *text, size_t n)
 {
 	const char *p = text, *end = text + n;
 	while (p < end) {
 		const char *nl = memchr(p, '\n', (size_t)(end - p));
-		if (!nl) {
-			size_t have = strlen(T.partial), add = (size_t)(end - p);
-			if (have + add >= sizeof T.partial)
-				add = sizeof T.partial - have - 1;
-			memcpy(T.partial + have, p, add);
-			T.partial[have + add] = 0;
-			return;
+		size_t add = (size_t)((nl ? nl : end) - p), have, room;
+		if (nl && !T.partial[0]) {
+			log_line(p, add);
+			p = nl + 1;
+			continue;
 		}
-		if (T.partial[0]) {
-			char buf[2048];
-			int k = snprintf(buf, sizeof buf, "%s%.*s", T.partial, (int)(nl - p), p);
-			log_line(buf, (size_t)(k < (int)sizeof buf ? k : (int)sizeof buf - 1));
+		have = strlen(T.partial);
+		room = sizeof T.partial - 1 - have;
+		if (add > room)
+			add = room;
+		memcpy(T.partial + have, p, add);
+		T.partial[have + add] = 0;
+		p += add;
+		if (p == nl || have + add == sizeof T.partial - 1) {
+			log_line(T.partial, have + add);
 			T.partial[0] = 0;
-		} else {
-			log_line(p, (size_t)(nl - p));
+			if (p == nl)
+				p++;
 		}
-		p = nl + 1;
 	}
 }
 
 /* place the view: the newest entry from its start, or the bottom if it fits */
 static void place_view(void)
 {
-	int rows = log_rows();
-	if (T.nlog - T.cmd_start > rows)
-		T.top = T.cmd_start;
+	int rows = log_rows(), start = row_of(T.cmd_start);
+	if (T.nrows - start > rows)
+		T.top = start;
 	else
-		T.top = T.nlog - rows;
+		T.top = T.nrows - rows;
 	clamp_top();
 }
 
@@ -674,16 +860,33 @@ void tui_message(int error, const char *fmt, ...)
 {
 	va_list ap;
 	char *nl;
+	int rows = 0, at_end = 0;
+	size_t n;
+	if (T.active) {
+		rows = msg_rows();
+		clamp_top();
+		at_end = T.top + log_rows() >= T.nrows;
+	}
 	va_start(ap, fmt);
 	vsnprintf(T.msg, sizeof T.msg, fmt, ap);
 	va_end(ap);
 	if ((nl = strchr(T.msg, '\n')))
 		*nl = 0;
+	for (n = strlen(T.msg); n > 0 && T.msg[n - 1] == ' ';)
+		T.msg[--n] = 0;
 	T.msg_error = error;
 	if (!T.active)
 		return;
-	draw_message();
-	draw_cmdline();
+	if (msg_rows() != rows) {
+		/* the output panel shrinks or grows: what showed its end still does */
+		if (at_end)
+			T.top = T.nrows - log_rows();
+		clamp_top();
+		draw_all();
+	} else {
+		draw_message();
+		draw_cmdline();
+	}
 	refresh();
 }
 

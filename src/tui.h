@@ -31,15 +31,18 @@ void tui_update(struct session *s);
 void tui_collect_output(void);
 /* Start a new entry in the output panel: the prompt and the line typed. */
 void tui_echo(const char *prompt, const char *line);
-/* Lines of text for the output panel (completion lists). */
+/* Lines of text for the output panel (completion lists).  The panel wraps
+ * lines wider than the screen. */
 void tui_print(const char *text);
-/* The message line (error: shown as an error). */
+/* The message line (error: shown as an error); its first line only.  A
+ * long message takes up to three rows, and shows its end if even these
+ * are too few. */
 void tui_message(int error, const char *fmt, ...);
 /* Progress of a long command in the status bar (what NULL: clear). */
 void tui_progress(double fraction, const char *what);
 /* Draw the command line: prompt, text, cursor at byte offset point. */
 void tui_cmdline(const char *prompt, const char *line, int point);
-/* Scroll the output panel by pages (< 0 up, > 0 down). */
+/* Scroll the output panel by pages of screen rows (< 0 up, > 0 down). */
 void tui_scroll(int pages);
 
 #endif

@@ -41,6 +41,25 @@ wait_cmdline() {
   done
   fail "the command line never showed /$1/ (it shows: $(cat "$tmp/line"))"; return 1
 }
+# wait_in FILTER REGEX [WHAT]: poll until what FILTER (a command word and its
+# arguments, reading the screen) prints matches REGEX (at most ~15 s)
+wait_in() {
+  i=0
+  while [ $i -lt 150 ]; do
+    screen 2>/dev/null | $1 > "$tmp/view"
+    grep -Eq -- "$2" "$tmp/view" && return 0
+    sleep 0.1; i=$((i + 1))
+  done
+  fail "${3:-the screen} never showed /$2/; it was:"; sed 's/^/     | /' "$tmp/view"; return 1
+}
+# filters: the screen with wrapped rows (indented by two) joined to the row
+# before and runs of spaces squeezed; the output panel's first row; the N
+# rows above the status bar
+joined() { awk 'NR > 1 && /^  [^ ]/ { sub(/^ +/, ""); prev = prev " " $0; next } NR > 1 { print prev } { prev = $0 } END { print prev }' | tr -s ' '; }
+top() { awk '/^-- output/ { getline; print; exit }'; }
+above() { awk -v n="$1" '/\| [0-9]+x[0-9]+ \|/ { for (k = NR - n; k < NR; k++) print row[k]; exit } { row[NR] = $0 }'; }
+# TEXT as an extended regular expression that matches just TEXT
+literal() { printf '%s\n' "$1" | sed 's/[][\.*^$(){}+?|]/\\&/g'; }
 wait_file() { i=0; while [ $i -lt 150 ] && [ ! -s "$1" ]; do sleep 0.1; i=$((i + 1)); done; [ -s "$1" ]; }
 keys() { T send-keys -t ks "$@"; }
 # start NAME [ENV...]: the workbench on the paper's vehicle in a 120x40 pane;
@@ -258,6 +277,55 @@ cmp -s "$tmp/readme.want.mine" "$tmp/readme.got.mine" || { fail "the README's da
 [ "$(wc -l < "$tmp/readme.want")" = 34 ] || fail "the README's screen is not 34 lines"
 keys 'quit' Enter
 ended readme 0
+
+# ---- session 6: long lines wrap (output panel), long messages show their end -----
+# what the commands print, as the plain front end prints it
+printf 'help corner\nanalyze 3.0\n' | ./kinestat vehicles/zhou2020.lua > "$tmp/plain.txt" 2>&1
+desc=$(grep '^description ' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
+last=$(grep '^description ' "$tmp/plain.txt" | awk '{ print $NF }')
+wrench=$(grep '^w  cornering wrench' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
+start wrap
+T resize-window -t ks -x 80 -y 40
+wait_for '\| 80x40 \|' "the status bar at 80x40"
+keys 'help corner' Enter
+wait_for '^done: help corner' "help corner done"
+wait_in joined 'and their difference\.' "the last words of help corner at 80 columns"
+wait_in joined "^$(literal "$desc") *\$" "the whole description of help corner, wrapped"
+wait_for '^  [^ ]' "indented continuation rows"
+keys 'analyze 3.0' Enter
+wait_for '^done: analyze 3\.0' "analyze done"
+wait_in joined "^$(literal "$wrench") *\$" "the six-column cornering wrench, wrapped"
+# at 80x24 (3 rows of output) PgDn and PgUp scroll by screen rows
+T resize-window -t ks -x 80 -y 24
+wait_for '\| 80x24 \|' "the status bar at 80x24"
+keys 'help corner' Enter
+wait_for '^done: help corner' "help corner done at 80x24"
+wait_in top '^kinestat> help corner' "help corner from its start"
+wait_for '^-- output \(more below: PgDn\)' "the output panel's rule at 80x24"
+keys NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage
+wait_for '^-- output \(PgUp scrolls back\)' "the output panel at its end"
+wait_in 'above 2' "$(literal "$last") *\$" "the description's last row at the panel's bottom"
+row=$(screen | top | sed 's/ *$//')
+keys PPage   # back by a page of rows - 1 screen rows: the top row goes to the bottom
+wait_in 'above 2' "^$(literal "$row") *\$" "after one PgUp the top row at the bottom"
+wait_for '^-- output \(more below: PgDn\)' "the output panel scrolled back"
+keys NPage
+wait_in 'above 2' "$(literal "$last") *\$" "after one PgDn the last row again"
+# a long error: the message line takes two rows and ends with the message's end
+keys "load $tmp/evil.lua" Enter
+wait_in 'above 1' 'dofile or debug\) *$' "the end of the long error on the message line"
+wait_in 'above 3' "^error: .*'os' is not" "the start of the long error on the message line"
+wait_for '^-- output' "the output panel's rule under a long message"
+# longer than three rows: the last row shows the end after "..."
+keys 'error(("word "):rep(60) .. "the-very-end")' Enter
+wait_in 'above 1' '^  \.\.\..* word the-very-end *$' "the shortened message's end"
+wait_in 'above 3' '^error: .*word word' "the shortened message's start"
+# a short message again takes one row
+keys 'corner 3.0' Enter
+wait_in 'above 1' '^done: corner 3\.0' "the short message"
+screen | above 2 | head -1 | grep -q 'word' && fail "the long message's rows are still shown"
+keys 'quit' Enter
+ended wrap 0
 
 [ "$fails" = 0 ] && echo "pty workbench: all checks passed"
 [ "$fails" = 0 ]
