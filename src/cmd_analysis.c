@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEG (180.0 / M_PI)
 
 struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k)
 {

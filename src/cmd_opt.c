@@ -11,7 +11,6 @@
 #include <string.h>
 #include <time.h>
 
-#define DEG (180.0 / M_PI)
 #ifndef PROGRESS_AFTER       /* (tests/unit_opt.c sets them lower) */
 #define PROGRESS_AFTER 0.5   /* s: a run this long shows its progress */
 #define PROGRESS_EVERY 0.05  /* s: between two updates */

@@ -10,6 +10,8 @@
 
 #include <signal.h>
 
+#define DEG (180.0 / M_PI) /* the records show angles in degrees */
+
 struct session {
 	struct model model;
 	struct cornering *corner;      /* last cornering result, or NULL */

@@ -7,9 +7,6 @@
 
 #include "commands.h"
 
-#ifndef DEG
-#define DEG (180.0 / M_PI)
-#endif
 #define ROWS_MAXSTEPS 10001 /* rows of one range at most */
 #define ROWS_DEFAULT_AY 3.0 /* m/s^2: the AY of a point sweep without ay= or a corner */
 

@@ -8,6 +8,10 @@ fails=0
 KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
 VABS=$(cd "$(dirname "$V")" && pwd)/$(basename "$V")
 mode() { stat -c %a "$1"; }
+# scratch NAME: a temporary folder $T, removed at exit, as HOME (so that no
+# test touches the user's history or configuration)
+scratch() { T=$(mktemp -d "/tmp/ks_$1.XXXXXX"); trap 'rm -rf "$T"' EXIT
+  export HOME="$T" KINESTAT_HISTORY="$T/history"; }
 mkdir -p tests/out
 fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
 # expect_exit CODE CMD... : run CMD, compare exit status

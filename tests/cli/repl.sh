@@ -6,9 +6,7 @@
 # stopping a running chunk, the exit status.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
-tmp=$(mktemp -d /tmp/ks_repl.XXXXXX)
-trap 'rm -rf "$tmp"' EXIT
-export HOME="$tmp" KINESTAT_HISTORY="$tmp/history"
+scratch repl; tmp=$T
 
 # commands and Lua lines from a pipe; no prompts, no dashboard escapes
 cat > "$tmp/in" <<'EOS'

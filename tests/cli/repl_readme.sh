@@ -6,9 +6,7 @@
 # kinestat's own Lua.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
-tmp=$(mktemp -d /tmp/ks_readme.XXXXXX)
-trap 'rm -rf "$tmp"' EXIT
-export HOME="$tmp" KINESTAT_HISTORY="$tmp/history"
+scratch readme; tmp=$T
 cat > "$tmp/check.lua" <<'LUA'
 local tmp = arg[1]
 local f = assert(io.open("README.md")); local text = f:read("a"); f:close()
