@@ -100,6 +100,11 @@ local function check_corner(ctx, c)
 end
 
 local V = {}
+-- the constructors' names, for messages: "double_wishbone{...} or multilink{...}"
+local kinds = {}
+for kind in pairs(layouts) do kinds[#kinds + 1] = kind .. "{...}" end
+table.sort(kinds)
+kinds = table.concat(kinds, ", "):gsub(", ([^,]*)$", " or %1")
 for kind in pairs(layouts) do
   V[kind] = function(t)
     loc = where(2)
@@ -132,7 +137,7 @@ function V.vehicle(t)
       out.cg = point("vehicle", "cg", v)
     elseif corners[k] then
       if type(v) ~= "table" or not v.raw then
-        fail(string.format("vehicle: %s must be a suspension (double_wishbone{...} or multilink{...})", k))
+        fail(string.format("vehicle: %s must be a suspension (%s)", k, kinds))
       end
       local here = loc
       loc = v.where -- the corner's own line

@@ -18,7 +18,7 @@ struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struc
 		rec_label(rec_vec(o, "rH", c->r_H, 6, NULL), "r_H  vertical line at P");
 		rec_label(rec_int(o, "rank", c->rank), "rank of the 5 wrenches");
 		rec_label(rec_num(o, "strut_length", c->strut_length, "mm"), "strut length");
-		rec_label(rec_num(o, "ks", corner_rate(&v->corner[i]), "N/mm"), "ks  strut spring");
+		rec_label(rec_num(o, "ks", susp_rate(&v->corner[i]), "N/mm"), "ks  strut spring");
 		rec_label(rec_num(o, "motion_ratio", c->ratio, NULL), "motion ratio");
 		rec_label(rec_num(o, "K", c->K, "N/mm"), "K  virtual spring, eq. 25");
 	}

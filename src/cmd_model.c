@@ -38,7 +38,7 @@ enum ks_status cmd_load(struct session *s, int argc, char **argv, struct rec **o
 	enum ks_status st;
 	if (argc != 2)
 		return ks_fail(err, KS_EINPUT, "usage: load FILE");
-	if ((st = lua_vehicle_load(argv[1], &v, err)))
+	if ((st = vfile_load(argv[1], &v, err)))
 		return st;
 	snprintf(what, sizeof what, "load %s", argv[1]);
 	if ((st = commit(s, &v, what, out, err)))
@@ -51,7 +51,7 @@ enum ks_status cmd_load(struct session *s, int argc, char **argv, struct rec **o
 
 static int write_vehicle(FILE *f, void *v)
 {
-	return lua_vehicle_write(f, v);
+	return vfile_write(f, v);
 }
 
 enum ks_status cmd_save(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)

@@ -320,9 +320,11 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 			xlo = fmin(xlo, c->pt[j][0]);
 			xhi = fmax(xhi, c->pt[j][0]);
 		}
-		for (int l = 0; l < 5; l++)
-			geo_segment(rows, "links", cs[i], L->pt[L->link[l][0]], c->pt[L->link[l][0]],
-				L->pt[L->link[l][1]], c->pt[L->link[l][1]]);
+		unsigned char link[SUSP_NWRENCH][2];
+		int nl = susp_links(L, link);
+		for (int l = 0; l < nl; l++)
+			geo_segment(rows, "links", cs[i], L->pt[link[l][0]], c->pt[link[l][0]],
+				L->pt[link[l][1]], c->pt[link[l][1]]);
 		geo_segment(rows, "struts", cs[i], L->pt[L->strut[0]], c->pt[L->strut[0]],
 			L->pt[L->strut[1]], c->pt[L->strut[1]]);
 		for (int j = 0; j < L->npts; j++)

@@ -66,7 +66,7 @@ static void fill_state(const struct vehicle *v, const struct vehicle_config *cfg
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		double l = strut_length(&v->corner[i], &cfg->body, &cfg->carrier[i]);
 		s->strut_dl[i] = l - l0[i];
-		s->force[i] = corner_rate(&v->corner[i]) * (l0[i] - l);
+		s->force[i] = susp_rate(&v->corner[i]) * (l0[i] - l);
 		s->dl[i] = dl_sum ? dl_sum[i] : 0.0;
 	}
 }
@@ -126,7 +126,7 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 			const struct corner_kin *c = &k.c[i];
 			double Px = -c->r_H[4], Py = c->r_H[3];
 			double rHS = scr_reciprocal(c->r_H, c->S_H);
-			double l = c->strut_length, f = corner_rate(&v->corner[i]) * (l0[i] - l);
+			double l = c->strut_length, f = susp_rate(&v->corner[i]) * (l0[i] - l);
 			double FH = f * c->ratio;  /* vertical force on the body, eq. 20 */
 			(void)Py;
 			w[5] += Px * F[i];
@@ -201,7 +201,7 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double q[3], double r[
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner *cn = &c->v->corner[i];
 		vec3 P;
-		f[i] = corner_rate(cn) * (c->l0[i] - strut_length(cn, &base.body, &base.carrier[i]));
+		f[i] = susp_rate(cn) * (c->l0[i] - strut_length(cn, &base.body, &base.carrier[i]));
 		pose_apply(&base.carrier[i], cn->pt[SUSP_CONTACT], P);
 		pose_invert_apply(&base.body, P, Pb[i]);
 	}

@@ -120,7 +120,7 @@ static void push_corner_keys(lua_State *L)
 static void push_layouts(lua_State *L)
 {
 	lua_newtable(L);
-	for (int k = 0; k < SUSP_NKINDS; k++) {
+	for (int k = 0; k < susp_nkinds(); k++) {
 		const struct susp_layout *lay = susp_layout((enum susp_kind)k);
 		lua_newtable(L);
 		lua_newtable(L);
@@ -233,16 +233,15 @@ static void read_vec(lua_State *L, int idx, const char *field, double out[3])
 static int read_corner(lua_State *L, int idx, struct corner *c, char *where, size_t wn)
 {
 	const char *kind;
+	int k;
 	idx = lua_absindex(L, idx);
 	lua_getfield(L, idx, "kind");
 	kind = lua_tostring(L, -1);
-	c->kind = SUSP_NKINDS;
-	for (int k = 0; k < SUSP_NKINDS; k++)
-		if (kind && !strcmp(kind, susp_layout((enum susp_kind)k)->name))
-			c->kind = (enum susp_kind)k;
+	k = susp_kind_named(kind);
 	lua_pop(L, 1);
-	if (c->kind == SUSP_NKINDS)
+	if (k < 0)
 		return -1;
+	c->kind = (enum susp_kind)k;
 	lua_getfield(L, idx, "where");
 	snprintf(where, wn, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "?");
 	lua_pop(L, 1);
@@ -318,7 +317,7 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 		if (read_corner(L, -1, &v->corner[i], where[i], sizeof where[i]))
 			return ks_fail(err, KS_EINPUT, "%s: %s: not a suspension", path, ks_corner_names[i]);
 		if (mirror)
-			corner_mirror(&v->corner[i], &v->corner[i]);
+			susp_mirror(&v->corner[i], &v->corner[i]);
 		if ((i == KS_FL || i == KS_RL) && read_box(L, lua_gettop(L), ks_axle_names[i / 2], &v->box[i / 2], err)) {
 			ks_err_prefix(err, "%s", where[i]);
 			return KS_EINPUT;
@@ -362,7 +361,7 @@ static int l_read_vehicle(lua_State *L)
 	return 0;
 }
 
-enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks_err *err)
+enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err)
 {
 	struct budget b = { 0, 0, 0 };
 	lua_State *L = lua_newstate(limited_alloc, &b);
@@ -490,7 +489,7 @@ static int same_corner(const struct corner *a, const struct corner *b)
 	       !memcmp(a->pt, b->pt, sizeof a->pt);
 }
 
-int lua_vehicle_write(FILE *f, const struct vehicle *v)
+int vfile_write(FILE *f, const struct vehicle *v)
 {
 	fprintf(f, "-- kinestat vehicle file (written by kinestat save)\nreturn vehicle {\n");
 	char b[32];
@@ -510,7 +509,7 @@ int lua_vehicle_write(FILE *f, const struct vehicle *v)
 		const struct corner *l = &v->corner[2 * a], *r = &v->corner[2 * a + 1];
 		struct corner m;
 		write_corner(f, ks_axle_names[a], l, &v->box[a]);
-		corner_mirror(l, &m);
+		susp_mirror(l, &m);
 		if (!same_corner(&m, r))
 			write_corner(f, ks_corner_names[2 * a + 1], r, NULL);
 	}

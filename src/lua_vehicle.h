@@ -11,9 +11,9 @@
  * io, require, load, loadfile, dofile and debug, under an instruction and a
  * memory limit.  On failure *out is untouched and err names the file, line,
  * corner and hardpoint. */
-enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks_err *err);
+enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err);
 
 /* Write v as a vehicle file that loads back to the identical model. */
-int lua_vehicle_write(FILE *f, const struct vehicle *v);
+int vfile_write(FILE *f, const struct vehicle *v);
 
 #endif

@@ -26,7 +26,7 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 		return s;
 	scr_copy(kin.S_H, f->S_H);
 	f->rHS = scr_reciprocal(kin.r_H, kin.S_H);
-	f->ks = corner_rate(c);
+	f->ks = susp_rate(c);
 	return KS_OK;
 }
 
@@ -159,7 +159,14 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 	if ((st = opt_box_check(&v->box[axle], ks_axle_names[axle], err)))
 		return st;
 	c = &v->corner[2 * axle];
-	if (corner_rate(c) <= 0)
+	for (int side = 0; side < 2; side++) {
+		const struct susp_layout *L = susp_layout(v->corner[2 * axle + side].kind);
+		if (L->strut_chain >= 0)
+			return ks_fail(err, KS_EINPUT, "%s: the %s strut of %s constrains the carrier (its joints "
+				"move S_H), which this optimiser does not handle", ks_axle_names[axle], L->title,
+				ks_corner_names[2 * axle + side]);
+	}
+	if (susp_rate(c) <= 0)
 		return ks_fail(err, KS_EINPUT, "%s: the %s spring is off (rate 0), so K is 0 wherever the strut sits "
 			"(switch it on first)", ks_axle_names[axle], ks_corner_names[2 * axle]);
 	if ((st = opt_kfun_init(c, f, err))) {

@@ -11,7 +11,9 @@
  * forces and moments weigh alike. */
 #define SCALE_L 1000.0
 
-static const struct susp_layout layouts[SUSP_NKINDS] = {
+/* The corner types: one row each.  Points: pt[0] is the contact point P;
+ * on_body marks the body's joints; the chains list the constraints. */
+static const struct susp_layout layouts[] = {
 	[SUSP_DOUBLE_WISHBONE] = {
 		.name = "double_wishbone", .title = "double wishbone", .npts = 11,
 		.pt = { "contact", "N1", "N3", "N4", "N51", "N52", "N6", "N7", "N8", "N91", "N92" },
@@ -19,10 +21,11 @@ static const struct susp_layout layouts[SUSP_NKINDS] = {
 			   "upper_arm_rear", "upper_arm_front", "tie_rod_outer", "tie_rod_inner",
 			   "lower_ball_joint", "lower_arm_rear", "lower_arm_front" },
 		.on_body = { 0, 0, 1, 0, 1, 1, 0, 1, 0, 1, 1 },
-		/* RS chains N5-N4 and N9-N8 give two lines each, SS chain N6-N7 one */
-		.link = { { 3, 4 }, { 3, 5 }, { 8, 9 }, { 8, 10 }, { 6, 7 } },
-		.strut = { 1, 2 },
-		.naxes = 2, .axis = { { 4, 5 }, { 9, 10 } },
+		/* upper arm N4 | N51-N52, lower arm N8 | N91-N92, tie rod N6-N7 */
+		.nchains = 3,
+		.chain = { { CHAIN_ARM, 3, 4, 5 }, { CHAIN_ARM, 8, 9, 10 }, { CHAIN_ROD, 6, 7, 0 } },
+		.strut = { 1, 2 }, .strut_chain = -1,
+		.kingpin = { 8, 3 }, .tie_rod = 2,
 	},
 	[SUSP_MULTILINK] = {
 		.name = "multilink", .title = "multi-link", .npts = 13,
@@ -31,15 +34,33 @@ static const struct susp_layout layouts[SUSP_NKINDS] = {
 			   "link2_outer", "link2_inner", "link3_outer", "link3_inner", "link4_outer",
 			   "link4_inner", "link5_outer", "link5_inner" },
 		.on_body = { 0, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1 },
-		.link = { { 3, 4 }, { 5, 6 }, { 7, 8 }, { 9, 10 }, { 11, 12 } },
-		.strut = { 1, 2 },
-		.naxes = 0,
+		.nchains = 5,
+		.chain = { { CHAIN_ROD, 3, 4, 0 }, { CHAIN_ROD, 5, 6, 0 }, { CHAIN_ROD, 7, 8, 0 },
+			   { CHAIN_ROD, 9, 10, 0 }, { CHAIN_ROD, 11, 12, 0 } },
+		.strut = { 1, 2 }, .strut_chain = -1,
+		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 1,
 	},
+#ifdef KS_TEST_LAYOUT
+#include KS_TEST_LAYOUT /* a test build's extra row (tests/unit_layout.c) */
+#endif
 };
+
+int susp_nkinds(void)
+{
+	return (int)(sizeof layouts / sizeof layouts[0]);
+}
 
 const struct susp_layout *susp_layout(enum susp_kind kind)
 {
-	return (unsigned)kind < SUSP_NKINDS ? &layouts[kind] : NULL;
+	return (unsigned)kind < (unsigned)susp_nkinds() ? &layouts[kind] : NULL;
+}
+
+int susp_kind_named(const char *name)
+{
+	for (int k = 0; name && k < susp_nkinds(); k++)
+		if (!strcmp(name, layouts[k].name))
+			return k;
+	return -1;
 }
 
 int susp_point_index(enum susp_kind kind, const char *name)
@@ -53,9 +74,57 @@ int susp_point_index(enum susp_kind kind, const char *name)
 	return -1;
 }
 
-double corner_rate(const struct corner *c) { return c->spring_off ? 0.0 : c->ks; }
+int susp_chain_nwrenches(enum chain_kind kind)
+{
+	return kind == CHAIN_ROD ? 1 : 2;
+}
 
-void corner_mirror(const struct corner *c, struct corner *out)
+const struct susp_chain *susp_wrench_chain(const struct susp_layout *L, int k, int *sub)
+{
+	for (int c = 0; c < L->nchains; c++) {
+		int n = susp_chain_nwrenches(L->chain[c].kind);
+		if (k < n) {
+			if (sub)
+				*sub = k;
+			return &L->chain[c];
+		}
+		k -= n;
+	}
+	return NULL;
+}
+
+int susp_links(const struct susp_layout *L, unsigned char link[SUSP_NWRENCH][2])
+{
+	int n = 0;
+	for (int c = 0; c < L->nchains; c++) {
+		const struct susp_chain *ch = &L->chain[c];
+		if (ch->kind == CHAIN_SLIDER)
+			continue;
+		link[n][0] = ch->a;
+		link[n++][1] = ch->b;
+		if (ch->kind == CHAIN_ARM) {
+			link[n][0] = ch->a;
+			link[n++][1] = ch->c;
+		}
+	}
+	return n;
+}
+
+void susp_wrench_name(const struct susp_layout *L, int k, char *buf, size_t n)
+{
+	int sub;
+	const struct susp_chain *ch = susp_wrench_chain(L, k, &sub);
+	if (!ch)
+		snprintf(buf, n, "?");
+	else if (ch->kind == CHAIN_SLIDER)
+		snprintf(buf, n, "strut %s-%s at %s", L->pt[ch->a], L->pt[ch->b], L->pt[ch->b]);
+	else
+		snprintf(buf, n, "%s-%s", L->pt[ch->a], L->pt[sub ? ch->c : ch->b]);
+}
+
+double susp_rate(const struct corner *c) { return c->spring_off ? 0.0 : c->ks; }
+
+void susp_mirror(const struct corner *c, struct corner *out)
 {
 	struct corner m = *c;
 	for (int i = 0; i < SUSP_MAXPTS; i++)
@@ -69,19 +138,94 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 	const struct susp_layout *L = susp_layout(c->kind);
 	for (int i = 0; i < L->npts; i++)
 		pose_apply(L->on_body[i] ? body : carrier, c->pt[i], out->pt[i]);
+	memcpy(out->R_carrier, carrier->R, sizeof out->R_carrier);
 }
 
-static void link_name(const struct susp_layout *L, int k, char *buf, size_t n)
+/* ---- the chains ----------------------------------------------------------- */
+
+/* two unit vectors normal to the unit vector u, and to each other */
+static void normals(const vec3 u, vec3 p1, vec3 p2)
 {
-	snprintf(buf, n, "%s-%s", L->pt[L->link[k][0]], L->pt[L->link[k][1]]);
+	vec3 ref = { 0, 0, 0 };
+	int k = fabs(u[0]) <= fabs(u[1]) && fabs(u[0]) <= fabs(u[2]) ? 0 : fabs(u[1]) <= fabs(u[2]) ? 1 : 2;
+	ref[k] = 1;
+	v3_cross(u, ref, p1);
+	v3_normalize(p1, p1);
+	v3_cross(u, p1, p2);
+}
+
+/* The wrenches of one chain in the configuration st, and (e not NULL) its
+ * closure residuals against the design c, each with the factor g of its
+ * rate: de = -g w.T.  Returns the count, or -1 for a chain of zero length. */
+static int chain_eval(const struct corner *c, const struct susp_chain *ch, const struct corner_state *st,
+		screw6 *w, double *e, double *g)
+{
+	const double *a = st->pt[ch->a], *b = st->pt[ch->b];
+
+	switch (ch->kind) {
+	case CHAIN_ROD:
+	case CHAIN_ARM:
+		/* a rod a-b; an arm is two, a-b and a-c */
+		for (int j = 0; j < susp_chain_nwrenches(ch->kind); j++) {
+			int o = j ? ch->c : ch->b;
+			if (scr_line_through(a, st->pt[o], w[j]))
+				return -1;
+			if (e) { /* (l^2 - L^2) / 2L, whose rate is -(l / L) w.T */
+				double l = v3_dist(a, st->pt[o]), L = v3_dist(c->pt[ch->a], c->pt[o]);
+				e[j] = (l * l - L * L) / (2 * L);
+				g[j] = l / L;
+			}
+		}
+		return susp_chain_nwrenches(ch->kind);
+	case CHAIN_SLIDER: {
+		/* the axis is fixed in the carrier: its design direction, turned */
+		vec3 u0, u, p[2], d;
+		v3_sub(c->pt[ch->b], c->pt[ch->a], u0);
+		if (v3_normalize(u0, u0))
+			return -1;
+		for (int i = 0; i < 3; i++)
+			u[i] = st->R_carrier[3 * i] * u0[0] + st->R_carrier[3 * i + 1] * u0[1] +
+			       st->R_carrier[3 * i + 2] * u0[2];
+		normals(u, p[0], p[1]);
+		v3_sub(b, a, d);
+		for (int j = 0; j < 2; j++) {
+			scr_line(b, p[j], w[j]);
+			if (e) {
+				e[j] = v3_dot(p[j], d);
+				g[j] = 1;
+			}
+		}
+		return 2;
+	}
+	default:
+		return -1;
+	}
+}
+
+/* The five wrenches of the corner (and residuals); -1 and the chain's
+ * first point if a chain has zero length. */
+static int corner_wrenches(const struct corner *c, const struct corner_state *st, screw6 w[SUSP_NWRENCH],
+		double e[SUSP_NWRENCH], double g[SUSP_NWRENCH], int *bad)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	int m = 0;
+	for (int k = 0; k < L->nchains; k++) {
+		int n = chain_eval(c, &L->chain[k], st, w + m, e ? e + m : NULL, g ? g + m : NULL);
+		if (n < 0) {
+			*bad = m;
+			return -1;
+		}
+		m += n;
+	}
+	return m;
 }
 
 /* Rank of the scaled wrench rows, leaving out row `skip` (-1: none). */
-static int wrench_rank(const screw6 w[5], int skip, double *null, double *sv)
+static int wrench_rank(const screw6 w[SUSP_NWRENCH], int skip, double *null, double *sv)
 {
-	double A[30];
+	double A[6 * SUSP_NWRENCH];
 	int m = 0;
-	for (int k = 0; k < 5; k++) {
+	for (int k = 0; k < SUSP_NWRENCH; k++) {
 		if (k == skip)
 			continue;
 		for (int j = 0; j < 6; j++)
@@ -96,24 +240,23 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	double null[36], rHS;
-	char name[32];
+	char name[48];
 	const double *P = st->pt[SUSP_CONTACT];
+	int bad = 0;
 
 	memset(out, 0, sizeof *out);
-	for (int k = 0; k < 5; k++) {
-		if (scr_line_through(st->pt[L->link[k][0]], st->pt[L->link[k][1]], out->wrench[k])) {
-			link_name(L, k, name, sizeof name);
-			return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
-		}
+	if (corner_wrenches(c, st, out->wrench, NULL, NULL, &bad) != SUSP_NWRENCH) {
+		susp_wrench_name(L, bad, name, sizeof name);
+		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
 	}
 	out->rank = wrench_rank(out->wrench, -1, null, out->sv);
 	if (out->rank < 0)
 		return ks_fail(err, KS_ESINGULAR, "LAPACK failed on the constraint wrenches");
-	if (out->rank < 5) {
+	if (out->rank < SUSP_NWRENCH) {
 		char list[256] = "";
-		for (int k = 0; k < 5; k++) {
+		for (int k = 0; k < SUSP_NWRENCH; k++) {
 			if (wrench_rank(out->wrench, k, NULL, NULL) == out->rank) {
-				link_name(L, k, name, sizeof name);
+				susp_wrench_name(L, k, name, sizeof name);
 				if (*list)
 					strncat(list, ", ", sizeof list - strlen(list) - 1);
 				strncat(list, name, sizeof list - strlen(list) - 1);
@@ -143,7 +286,16 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 		return ks_fail(err, KS_EINPUT, "strut %s-%s has zero length", L->pt[L->strut[0]], L->pt[L->strut[1]]);
 	out->strut_length = v3_dist(st->pt[L->strut[0]], st->pt[L->strut[1]]);
 	out->ratio = scr_reciprocal(out->r_s, out->S_H) / rHS;
-	out->K = corner_rate(c) * out->ratio * out->ratio;
+	out->K = susp_rate(c) * out->ratio * out->ratio;
+	return KS_OK;
+}
+
+/* two joints of a chain that must not coincide */
+static enum ks_status distinct(const struct susp_layout *L, const struct corner *c, int i, int j,
+		const char *what, struct ks_err *err)
+{
+	if (v3_dist(c->pt[i], c->pt[j]) < 1e-6)
+		return ks_fail(err, KS_EINPUT, "joints %s and %s coincide: %s", L->pt[i], L->pt[j], what);
 	return KS_OK;
 }
 
@@ -154,6 +306,8 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 	struct corner_state st;
 	struct corner_kin kin;
 	struct pose id;
+	enum ks_status s;
+	char what[96];
 
 	if (!L)
 		return ks_fail(err, KS_EINPUT, "unknown suspension type");
@@ -167,17 +321,23 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 		}
 	if (!isfinite(c->ks) || c->ks < 0 || c->ks > SUSP_MAX_RATE)
 		return ks_fail(err, KS_EINPUT, "spring: the rate must be a number from 0 to %g N/mm", SUSP_MAX_RATE);
-	for (int a = 0; a < L->naxes; a++)
-		if (v3_dist(c->pt[L->axis[a][0]], c->pt[L->axis[a][1]]) < 1e-6)
-			return ks_fail(err, KS_EINPUT, "joints %s and %s coincide: the revolute axis through them is undefined",
-				L->pt[L->axis[a][0]], L->pt[L->axis[a][1]]);
-	for (int k = 0; k < 5; k++)
-		if (v3_dist(c->pt[L->link[k][0]], c->pt[L->link[k][1]]) < 1e-6)
-			return ks_fail(err, KS_EINPUT, "joints %s and %s coincide: link %s-%s has zero length",
-				L->pt[L->link[k][0]], L->pt[L->link[k][1]], L->pt[L->link[k][0]], L->pt[L->link[k][1]]);
-	if (v3_dist(c->pt[L->strut[0]], c->pt[L->strut[1]]) < 1e-6)
-		return ks_fail(err, KS_EINPUT, "joints %s and %s coincide: the strut has zero length",
-			L->pt[L->strut[0]], L->pt[L->strut[1]]);
+	for (int k = 0; k < L->nchains; k++) {
+		const struct susp_chain *ch = &L->chain[k];
+		if (ch->kind == CHAIN_ARM &&
+		    (s = distinct(L, c, ch->b, ch->c, "the revolute axis through them is undefined", err)))
+			return s;
+		snprintf(what, sizeof what, ch->kind == CHAIN_SLIDER ? "the strut's axis %s-%s is undefined" :
+			"link %s-%s has zero length", L->pt[ch->a], L->pt[ch->b]);
+		if ((s = distinct(L, c, ch->a, ch->b, what, err)))
+			return s;
+		if (ch->kind == CHAIN_ARM) {
+			snprintf(what, sizeof what, "link %s-%s has zero length", L->pt[ch->a], L->pt[ch->c]);
+			if ((s = distinct(L, c, ch->a, ch->c, what, err)))
+				return s;
+		}
+	}
+	if ((s = distinct(L, c, L->strut[0], L->strut[1], "the strut has zero length", err)))
+		return s;
 	pose_identity(&id);
 	susp_place(c, &id, &id, &st);
 	return susp_kinematics(c, &st, &kin, err);
@@ -188,28 +348,23 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	struct pose cp = *carrier;
-	double len[5], worst = 0;
-	int wk = 0;
+	double worst = 0;
+	int wk = 0, bad = 0;
 
-	for (int k = 0; k < 5; k++)
-		len[k] = v3_dist(c->pt[L->link[k][0]], c->pt[L->link[k][1]]);
 	for (int it = 0; it < 60; it++) {
 		struct corner_state st;
-		double J[36], e[6], step = 0;
-		screw6 T;
+		double J[36], e[6], g[SUSP_NWRENCH];
+		screw6 w[SUSP_NWRENCH], T;
+		double step;
 
 		susp_place(c, body, &cp, &st);
+		if (corner_wrenches(c, &st, w, e, g, &bad) != SUSP_NWRENCH)
+			return ks_fail(err, KS_ECLOSE, "cannot close: a link has zero length in this position");
 		worst = 0;
-		for (int k = 0; k < 5; k++) {
-			const double *a = st.pt[L->link[k][0]], *b = st.pt[L->link[k][1]];
-			vec3 d, bxa;
-			v3_sub(a, b, d);
-			v3_cross(b, a, bxa);
-			e[k] = (v3_dot(d, d) - len[k] * len[k]) / (2 * len[k]);
-			for (int j = 0; j < 3; j++) {
-				J[6 * k + j] = d[j] / len[k];
-				J[6 * k + 3 + j] = bxa[j] / len[k] / SCALE_L;
-			}
+		/* de = -g w.T for the chains; the contact point's height: dPz = rH.T */
+		for (int k = 0; k < SUSP_NWRENCH; k++) {
+			for (int j = 0; j < 6; j++)
+				J[6 * k + j] = -g[k] * (j < 3 ? w[k][j] : w[k][j] / SCALE_L);
 			if (fabs(e[k]) > worst) {
 				worst = fabs(e[k]);
 				wk = k;
@@ -248,8 +403,8 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 	if (wk == 5)
 		return ks_fail(err, KS_ECLOSE, "cannot close: the contact point cannot reach the ground (%.3g mm off)", worst);
 	{
-		char name[32];
-		link_name(L, wk, name, sizeof name);
+		char name[48];
+		susp_wrench_name(L, wk, name, sizeof name);
 		return ks_fail(err, KS_ECLOSE, "cannot close: link %s cannot reach (%.3g mm off)", name, worst);
 	}
 }

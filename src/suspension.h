@@ -11,11 +11,44 @@
 #include "screw.h"
 #include "status.h"
 
-enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_NKINDS };
+/* The corner types are the rows of the layout table (suspension.c); these
+ * name the built-in rows.  susp_nkinds() counts them all. */
+enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK };
 
-#define SUSP_MAXPTS 13 /* the contact point and up to 12 joints */
-#define SUSP_CONTACT 0 /* pt[0] is the contact point P (on the carrier) */
+#define SUSP_MAXPTS 13  /* the contact point and up to 12 joints */
+#define SUSP_CONTACT 0  /* pt[0] is the contact point P (on the carrier) */
+#define SUSP_NWRENCH 5  /* constraint wrenches of a 1-DOF corner */
+#define SUSP_MAXCHAINS 5
+#define SUSP_NOPOINT 0xff
 
+/* The chains that hold a wheel carrier to the body, as kinds of
+ * constraint.  Each gives its constraint wrenches (unit lines, ray
+ * coordinates) in a configuration, and as many closure residuals e with
+ * de = -w.T for a small displacement twist T of the carrier (body held):
+ * the closure's Jacobian rows are the wrenches themselves.
+ *   CHAIN_ROD    an SS link: carrier point a, body point b.  One wrench, the
+ *                line a -> b; residual |a - b| - L.
+ *   CHAIN_ARM    an RS arm: ball joint a on the carrier, revolute axis
+ *                through the body points b and c.  Two wrenches, the lines
+ *                a -> b and a -> c (their span is the plane that holds the
+ *                axis); residuals as for two rods a-b, a-c.
+ *   CHAIN_SLIDER a strut whose tube is fixed to the carrier through its
+ *                lower point a, its rod ending in a spherical joint b on the
+ *                body (a top mount).  Two wrenches: forces through b normal
+ *                to the axis a -> b; residuals: the two components of b's
+ *                offset from the carrier's axis line, normal to it. */
+enum chain_kind { CHAIN_ROD, CHAIN_ARM, CHAIN_SLIDER, CHAIN_NKINDS };
+
+struct susp_chain {
+	enum chain_kind kind;
+	unsigned char a, b, c; /* point indices; c for an arm only */
+};
+
+/* how many wrenches a chain gives (1 or 2) */
+int susp_chain_nwrenches(enum chain_kind kind);
+
+/* A corner type: a table row (suspension.c).  Adding a type is adding a
+ * row: its points, which lie on the body, its chains and its strut. */
 struct susp_layout {
 	const char *name;                 /* vehicle-file constructor: "double_wishbone" */
 	const char *title;                /* "double wishbone" */
@@ -23,15 +56,29 @@ struct susp_layout {
 	const char *pt[SUSP_MAXPTS];      /* paper names: "contact", "N1", ... */
 	const char *alias[SUSP_MAXPTS];   /* descriptive aliases */
 	unsigned char on_body[SUSP_MAXPTS];
-	unsigned char link[5][2];         /* the five constraint lines: carrier, body point */
-	unsigned char strut[2];           /* N1 (carrier), N3 (body) */
-	int naxes;                        /* R-joint axes that need two distinct points */
-	unsigned char axis[2][2];
+	int nchains;                      /* their wrenches add up to five */
+	struct susp_chain chain[SUSP_MAXCHAINS];
+	unsigned char strut[2];           /* N1 (carrier), N3 (body): the spring's line */
+	int strut_chain;                  /* the chain the strut is (its joints move S_H), or -1 */
+	unsigned char kingpin[2];         /* the steering axis: lower, upper joint (SUSP_NOPOINT: none) */
+	int tie_rod;                      /* the chain that steers (a rod), or -1 */
 };
 
+int susp_nkinds(void);
+/* the row of a type, or NULL */
 const struct susp_layout *susp_layout(enum susp_kind kind);
+/* the type whose constructor is name ("double_wishbone"), or -1 */
+int susp_kind_named(const char *name);
 /* Index of a hardpoint by paper name or alias (case-sensitive), or -1. */
 int susp_point_index(enum susp_kind kind, const char *name);
+/* The k-th constraint wrench's name ("N4-N51", "strut N1-N3 at N3"). */
+void susp_wrench_name(const struct susp_layout *L, int k, char *buf, size_t n);
+/* The links of the chains as pairs of points (carrier, body): a rod's, an
+ * arm's two (ball joint to each pivot); a slider has none (it is the
+ * strut).  Returns their count, at most SUSP_NWRENCH. */
+int susp_links(const struct susp_layout *L, unsigned char link[SUSP_NWRENCH][2]);
+/* The chain and its wrench index of the k-th constraint wrench. */
+const struct susp_chain *susp_wrench_chain(const struct susp_layout *L, int k, int *sub);
 
 /* A corner in its design position, vehicle coordinates (mm, N/mm). */
 struct corner {
@@ -41,21 +88,22 @@ struct corner {
 	int spring_off;   /* 1: the spring carries no load (rate 0) */
 };
 
-double corner_rate(const struct corner *c); /* ks, or 0 when off */
-void   corner_mirror(const struct corner *c, struct corner *out); /* y -> -y */
+double susp_rate(const struct corner *c); /* ks, or 0 when off */
+void   susp_mirror(const struct corner *c, struct corner *out); /* y -> -y */
 
 /* Hardpoints placed in one configuration: carrier points by the carrier's
  * pose, body points by the body's. */
 struct corner_state {
 	vec3 pt[SUSP_MAXPTS];
+	double R_carrier[9];   /* the carrier's rotation (carrier-fixed directions) */
 };
 void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		struct corner_state *out);
 
 struct corner_kin {
-	screw6 wrench[5];  /* constraint wrenches s1..s5, unit lines */
+	screw6 wrench[SUSP_NWRENCH]; /* constraint wrenches s1..s5, unit lines */
 	int rank;          /* of the five wrenches; 5 for a sound linkage */
-	double sv[5];      /* their singular values (moments scaled by 1/1000 mm) */
+	double sv[SUSP_NWRENCH]; /* their singular values (moments scaled by 1/1000 mm) */
 	screw6 S_H;        /* instantaneous twist, |w| = 1, r_H.S_H > 0 */
 	screw6 r_s;        /* strut line through N1 along N1 -> N3 */
 	screw6 r_H;        /* [0 0 1; Py -Px 0] */

@@ -18,7 +18,7 @@ int main(void)
 	double t0, t;
 	int n;
 
-	if (lua_vehicle_load("vehicles/zhou2020.lua", &v, &err)) {
+	if (vfile_load("vehicles/zhou2020.lua", &v, &err)) {
 		fprintf(stderr, "%s\n", err.msg);
 		return 1;
 	}

@@ -13,7 +13,7 @@ static struct vehicle paper;
 static void load_paper(void)
 {
 	struct ks_err err;
-	if (lua_vehicle_load("vehicles/zhou2020.lua", &paper, &err)) {
+	if (vfile_load("vehicles/zhou2020.lua", &paper, &err)) {
 		printf("cannot load the paper's vehicle: %s\n", err.msg);
 		exit(1);
 	}
@@ -308,9 +308,12 @@ static void test_cornering(void)
 			struct corner_state st;
 			susp_place(c, &a.cfg.body, &a.cfg.carrier[i], &st);
 			CHECK_NEAR(st.pt[SUSP_CONTACT][2], 0, 1e-9);
-			for (int l = 0; l < 5; l++)
-				CHECK_NEAR(v3_dist(st.pt[L->link[l][0]], st.pt[L->link[l][1]]),
-					v3_dist(c->pt[L->link[l][0]], c->pt[L->link[l][1]]), 1e-9);
+			unsigned char link[SUSP_NWRENCH][2];
+			int nl = susp_links(L, link);
+			CHECK(nl == SUSP_NWRENCH);
+			for (int l = 0; l < nl; l++)
+				CHECK_NEAR(v3_dist(st.pt[link[l][0]], st.pt[link[l][1]]),
+					v3_dist(c->pt[link[l][0]], c->pt[link[l][1]]), 1e-9);
 		}
 	}
 	TEST("closure: a body pose the linkage cannot reach is reported, the guess kept") {

@@ -24,7 +24,7 @@ int session_interrupted(const struct session *s)
 static void load_paper(void)
 {
 	struct ks_err err;
-	if (lua_vehicle_load("vehicles/zhou2020.lua", &paper, &err)) {
+	if (vfile_load("vehicles/zhou2020.lua", &paper, &err)) {
 		printf("cannot load the paper's vehicle: %s\n", err.msg);
 		exit(1);
 	}
