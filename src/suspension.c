@@ -25,7 +25,7 @@ static const struct susp_layout layouts[] = {
 		.nchains = 3,
 		.chain = { { CHAIN_ARM, 3, 4, 5 }, { CHAIN_ARM, 8, 9, 10 }, { CHAIN_ROD, 6, 7, 0 } },
 		.strut = { 1, 2 }, .strut_chain = -1,
-		.kingpin = { 8, 3 }, .tie_rod = 2,
+		.kingpin = { 8, 3 }, .tie_rod = 2, .lower_arm = 1,
 	},
 	[SUSP_MULTILINK] = {
 		.name = "multilink", .title = "multi-link", .npts = 13,
@@ -38,7 +38,7 @@ static const struct susp_layout layouts[] = {
 		.chain = { { CHAIN_ROD, 3, 4, 0 }, { CHAIN_ROD, 5, 6, 0 }, { CHAIN_ROD, 7, 8, 0 },
 			   { CHAIN_ROD, 9, 10, 0 }, { CHAIN_ROD, 11, 12, 0 } },
 		.strut = { 1, 2 }, .strut_chain = -1,
-		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 1,
+		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 1, .lower_arm = -1,
 	},
 #ifdef KS_TEST_LAYOUT
 #include KS_TEST_LAYOUT /* a test build's extra row (tests/unit_layout.c) */
@@ -218,6 +218,72 @@ static int corner_wrenches(const struct corner *c, const struct corner_state *st
 		m += n;
 	}
 	return m;
+}
+
+/* ---- points of an arm ------------------------------------------------------ */
+
+/* r minus its component along the unit vector e */
+static void normal_part(const vec3 r, const vec3 e, vec3 out)
+{
+	double k = v3_dot(r, e);
+	for (int i = 0; i < 3; i++)
+		out[i] = r[i] - k * e[i];
+}
+
+void susp_arm_place(const struct corner *c, int chain, const vec3 q, const struct pose *body,
+		const struct corner_state *st, vec3 out)
+{
+	const struct susp_chain *ch = &susp_layout(c->kind)->chain[chain];
+	const double *B = c->pt[ch->b];
+	vec3 e, A, r0, r1, n, qr, rot;
+	double th;
+	/* in body coordinates (the design frame): the pivot axis stays, the
+	 * ball joint moved from its design position to A */
+	v3_sub(c->pt[ch->c], B, e);
+	v3_normalize(e, e);
+	pose_invert_apply(body, st->pt[ch->a], A);
+	v3_sub(c->pt[ch->a], B, r0);
+	v3_sub(A, B, r1);
+	normal_part(r0, e, r0);
+	normal_part(r1, e, r1);
+	v3_cross(r0, r1, n);
+	th = atan2(v3_dot(n, e), v3_dot(r0, r1));
+	/* q turned by th about the axis through B along e */
+	v3_scale(e, th, rot);
+	{
+		double R[9];
+		vec3 d;
+		rot_from_vector(rot, R);
+		v3_sub(q, B, d);
+		for (int i = 0; i < 3; i++)
+			qr[i] = B[i] + R[3 * i] * d[0] + R[3 * i + 1] * d[1] + R[3 * i + 2] * d[2];
+	}
+	pose_apply(body, qr, out);
+}
+
+void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, const struct corner_state *st,
+		const screw6 S, vec3 out)
+{
+	const struct susp_chain *ch = &susp_layout(c->kind)->chain[chain];
+	const double *A = st->pt[ch->a], *B = st->pt[ch->b];
+	vec3 e, rA, t, vA, rq, vq;
+	double rate, tt;
+	v3_sub(st->pt[ch->c], B, e);
+	v3_normalize(e, e);
+	/* the body's velocity field v + w x p; the arm turns relative to the
+	 * body at the rate that stops the ball joint: vA + rate e x rA = 0 */
+	v3_cross(S + 3, A, vA);
+	v3_add(vA, S, vA);
+	v3_sub(A, B, rA);
+	v3_cross(e, rA, t);
+	tt = v3_dot(t, t);
+	rate = tt > 0 ? -v3_dot(vA, t) / tt : 0;
+	v3_cross(S + 3, q_now, vq);
+	v3_add(vq, S, vq);
+	v3_sub(q_now, B, rq);
+	v3_cross(e, rq, t);
+	for (int i = 0; i < 3; i++)
+		out[i] = vq[i] + rate * t[i];
 }
 
 /* Rank of the scaled wrench rows, leaving out row `skip` (-1: none). */

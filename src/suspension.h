@@ -62,6 +62,7 @@ struct susp_layout {
 	int strut_chain;                  /* the chain the strut is (its joints move S_H), or -1 */
 	unsigned char kingpin[2];         /* the steering axis: lower, upper joint (SUSP_NOPOINT: none) */
 	int tie_rod;                      /* the chain that steers (a rod), or -1 */
+	int lower_arm;                    /* the arm that may carry a spring or a drop link, or -1 */
 };
 
 int susp_nkinds(void);
@@ -115,6 +116,18 @@ struct corner_kin {
 /* Screw quantities of a corner in the configuration st.  Fails (naming the
  * links) when the constraint wrenches have rank below five or when the
  * wheel cannot move vertically (r_H.S_H = 0). */
+/* Points of an arm (an arm chain: ball joint a, pivots b, c on the body).
+ * The arm turns about its pivot axis so that its ball joint stays with the
+ * carrier.  susp_arm_place: where the arm's point q (design position) is in
+ * the configuration st (placed with the body pose `body`).  susp_arm_velocity:
+ * the velocity of the arm's point q_now (placed) when the body moves by the
+ * twist S (carrier held, as S_H): v + w x q plus the arm's turn relative to
+ * the body, whose rate keeps the ball joint still. */
+void susp_arm_place(const struct corner *c, int chain, const vec3 q, const struct pose *body,
+		const struct corner_state *st, vec3 out);
+void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, const struct corner_state *st,
+		const screw6 S, vec3 out);
+
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err);
 
