@@ -73,6 +73,8 @@ local function check_corner(ctx, c)
   local L = layouts[kind]
   local canon = {}
   for i, n in ipairs(L.names) do canon[n] = n; canon[L.aliases[i]] = n end
+  local optional = {}
+  for _, n in ipairs(L.optional) do optional[n] = true end
   local out = { kind = kind, points = {}, where = c.where }
   for k, v in pairs(t) do
     if k == "spring" then
@@ -83,6 +85,17 @@ local function check_corner(ctx, c)
       out.spring_off = v
     elseif k == "strut_box" then
       out.strut_box = box(ctx, v)
+    elseif k == "tyre_radius" then
+      if not is_finite(v) or v <= 0 then fail(ctx .. ": tyre_radius: expected a radius > 0 in mm") end
+      out.tyre_radius = v
+    elseif k == "spring_on" then
+      local ok = false
+      for _, m in ipairs(L.mounts) do ok = ok or v == m end
+      if not ok then
+        fail(string.format("%s: spring_on: %s is not where a %s's strut can sit (accepted: %s)", ctx,
+          type(v) == "string" and ("'" .. v .. "'") or type(v), kind, table.concat(L.mounts, ", ")))
+      end
+      out.spring_on = v
     elseif type(k) == "string" and canon[k] then
       local n = canon[k]
       if out.points[n] then fail(string.format("%s: %s is given twice (as %s and an alias)", ctx, n, k)) end
@@ -93,7 +106,9 @@ local function check_corner(ctx, c)
     end
   end
   for _, n in ipairs(L.names) do
-    if not out.points[n] then fail(string.format("%s: missing hardpoint %s (a %s)", ctx, n, kind)) end
+    if not out.points[n] and not optional[n] then
+      fail(string.format("%s: missing hardpoint %s (a %s)", ctx, n, kind))
+    end
   end
   if out.spring == nil then fail(ctx .. ": missing spring (the strut spring rate in N/mm)") end
   return out
@@ -113,7 +128,7 @@ for kind in pairs(layouts) do
   end
 end
 
-local fields = { "name", "mass", "cg" }
+local fields = { "name", "mass", "cg", "tyre_radius" }
 for k in pairs(corners) do fields[#fields + 1] = k end
 table.sort(fields)
 
@@ -135,6 +150,9 @@ function V.vehicle(t)
       out.mass = v
     elseif k == "cg" then
       out.cg = point("vehicle", "cg", v)
+    elseif k == "tyre_radius" then
+      if not is_finite(v) or v <= 0 then fail("vehicle: tyre_radius: expected a radius > 0 in mm") end
+      out.tyre_radius = v
     elseif corners[k] then
       if type(v) ~= "table" or not v.raw then
         fail(string.format("vehicle: %s must be a suspension (%s)", k, kinds))

@@ -78,7 +78,9 @@ static void hardpoints(struct rec *parent, const struct vehicle *v, int i)
 	struct rec *o = rec_obj(parent, ks_corner_names[i]);
 	rec_str(o, "type", L->name);
 	rec_num(o, "spring", c->ks, "N/mm");
-	rec_bool(o, "spring_on", !c->spring_off);
+	rec_bool(o, "spring_active", !c->spring_off);
+	rec_str(o, "spring_on", susp_spring_mounts[c->spring_on]);
+	rec_num(o, "tyre_radius", susp_tyre_radius(c), "mm");
 	for (int k = 0; k < L->npts; k++)
 		rec_vec(o, L->pt[k], c->pt[k], 3, "mm");
 }

@@ -26,11 +26,7 @@ static void body_pose(const double q[3], struct pose *p)
 
 static double strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier)
 {
-	const struct susp_layout *L = susp_layout(c->kind);
-	vec3 a, b;
-	pose_apply(carrier, c->pt[L->strut[0]], a);
-	pose_apply(body, c->pt[L->strut[1]], b);
-	return v3_dist(a, b);
+	return susp_strut_length(c, body, carrier);
 }
 
 static void design_lengths(const struct vehicle *v, double l0[KS_NCORNERS])

@@ -135,6 +135,20 @@ static void push_layouts(lua_State *L)
 			lua_rawseti(L, -2, i + 1);
 		}
 		lua_setfield(L, -2, "aliases");
+		lua_newtable(L);
+		for (int i = 0, n = 0; i < lay->npts; i++)
+			if (lay->optional[i]) {
+				lua_pushstring(L, lay->pt[i]);
+				lua_rawseti(L, -2, ++n);
+			}
+		lua_setfield(L, -2, "optional");
+		lua_newtable(L); /* where its strut may sit */
+		for (int m = 0; m < SPRING_NMOUNTS; m++)
+			if (m != SPRING_ON_LOWER_ARM || lay->lower_arm >= 0) {
+				lua_pushstring(L, susp_spring_mounts[m]);
+				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
+			}
+		lua_setfield(L, -2, "mounts");
 		lua_setfield(L, -2, lay->name);
 	}
 }
@@ -251,9 +265,27 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 	lua_getfield(L, idx, "spring_off");
 	c->spring_off = lua_toboolean(L, -1);
 	lua_pop(L, 1);
+	lua_getfield(L, idx, "tyre_radius");
+	c->tyre_radius = lua_tonumber(L, -1);
+	lua_pop(L, 1);
+	lua_getfield(L, idx, "spring_on");
+	c->spring_on = SPRING_ON_CARRIER;
+	for (int m = 0; m < SPRING_NMOUNTS; m++)
+		if (lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), susp_spring_mounts[m]))
+			c->spring_on = (enum spring_mount)m;
+	lua_pop(L, 1);
 	lua_getfield(L, idx, "points");
-	for (int i = 0; i < susp_layout(c->kind)->npts; i++)
-		read_vec(L, -1, susp_layout(c->kind)->pt[i], c->pt[i]);
+	for (int i = 0; i < susp_layout(c->kind)->npts; i++) {
+		const struct susp_layout *lay = susp_layout(c->kind);
+		if (lay->optional[i]) {
+			int given = lua_getfield(L, -1, lay->pt[i]) == LUA_TTABLE;
+			lua_pop(L, 1);
+			if (!given)
+				continue;
+			c->given |= 1u << i;
+		}
+		read_vec(L, -1, lay->pt[i], c->pt[i]);
+	}
 	lua_pop(L, 1);
 	return 0;
 }
@@ -305,6 +337,9 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 	v->mass = lua_tonumber(L, -1);
 	lua_pop(L, 1);
 	read_vec(L, t, "cg", v->cg);
+	lua_getfield(L, t, "tyre_radius");
+	v->tyre_radius = lua_tonumber(L, -1);
+	lua_pop(L, 1);
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		int explicit_corner, mirror;
 		lua_getfield(L, t, ks_corner_names[i]);
@@ -318,6 +353,7 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 			return ks_fail(err, KS_EINPUT, "%s: %s: not a suspension", path, ks_corner_names[i]);
 		if (mirror)
 			susp_mirror(&v->corner[i], &v->corner[i]);
+		susp_wheel_defaults(&v->corner[i], v->tyre_radius);
 		if ((i == KS_FL || i == KS_RL) && read_box(L, lua_gettop(L), ks_axle_names[i / 2], &v->box[i / 2], err)) {
 			ks_err_prefix(err, "%s", where[i]);
 			return KS_EINPUT;
@@ -462,7 +498,13 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 	char b[32];
 	const struct susp_layout *L = susp_layout(c->kind);
 	fprintf(f, "  %s = %s {\n    spring = %s,%s\n", key, L->name, num(b, c->ks), c->spring_off ? " spring_off = true," : "");
+	if (c->spring_on != SPRING_ON_CARRIER)
+		fprintf(f, "    spring_on = \"%s\",\n", susp_spring_mounts[c->spring_on]);
+	if (c->tyre_radius > 0)
+		fprintf(f, "    tyre_radius = %s,\n", num(b, c->tyre_radius));
 	for (int i = 0; i < L->npts; i++) {
+		if (L->optional[i] && !(c->given & (1u << i)))
+			continue;
 		fprintf(f, "    %s = ", L->pt[i]);
 		write_vec(f, c->pt[i], 3);
 		fprintf(f, ",\n");
@@ -486,6 +528,7 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 static int same_corner(const struct corner *a, const struct corner *b)
 {
 	return a->kind == b->kind && a->ks == b->ks && a->spring_off == b->spring_off &&
+	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->given == b->given &&
 	       !memcmp(a->pt, b->pt, sizeof a->pt);
 }
 
@@ -505,6 +548,8 @@ int vfile_write(FILE *f, const struct vehicle *v)
 	fprintf(f, "\",\n  mass = %s,\n  cg = ", num(b, v->mass));
 	write_vec(f, v->cg, 3);
 	fprintf(f, ",\n");
+	if (v->tyre_radius > 0)
+		fprintf(f, "  tyre_radius = %s,\n", num(b, v->tyre_radius));
 	for (int a = 0; a < KS_NAXLES; a++) {
 		const struct corner *l = &v->corner[2 * a], *r = &v->corner[2 * a + 1];
 		struct corner m;

@@ -161,6 +161,9 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 	c = &v->corner[2 * axle];
 	for (int side = 0; side < 2; side++) {
 		const struct susp_layout *L = susp_layout(v->corner[2 * axle + side].kind);
+		if (v->corner[2 * axle + side].spring_on != SPRING_ON_CARRIER)
+			return ks_fail(err, KS_EINPUT, "%s: the strut of %s sits on the lower arm, which this optimiser "
+				"does not handle yet", ks_axle_names[axle], ks_corner_names[2 * axle + side]);
 		if (L->strut_chain >= 0)
 			return ks_fail(err, KS_EINPUT, "%s: the %s strut of %s constrains the carrier (its joints "
 				"move S_H), which this optimiser does not handle", ks_axle_names[axle], L->title,

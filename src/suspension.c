@@ -13,14 +13,18 @@
 
 /* The corner types: one row each.  Points: pt[0] is the contact point P;
  * on_body marks the body's joints; the chains list the constraints. */
+const char *const susp_spring_mounts[SPRING_NMOUNTS] = { "carrier", "lower_arm" };
+
 static const struct susp_layout layouts[] = {
 	[SUSP_DOUBLE_WISHBONE] = {
-		.name = "double_wishbone", .title = "double wishbone", .npts = 11,
-		.pt = { "contact", "N1", "N3", "N4", "N51", "N52", "N6", "N7", "N8", "N91", "N92" },
+		.name = "double_wishbone", .title = "double wishbone", .npts = 13,
+		.pt = { "contact", "N1", "N3", "N4", "N51", "N52", "N6", "N7", "N8", "N91", "N92",
+			"wheel_center", "spindle" },
 		.alias = { "contact_point", "strut_lower", "strut_upper", "upper_ball_joint",
 			   "upper_arm_rear", "upper_arm_front", "tie_rod_outer", "tie_rod_inner",
-			   "lower_ball_joint", "lower_arm_rear", "lower_arm_front" },
-		.on_body = { 0, 0, 1, 0, 1, 1, 0, 1, 0, 1, 1 },
+			   "lower_ball_joint", "lower_arm_rear", "lower_arm_front", "wheel_centre", "spin_axis" },
+		.on_body = { 0, 0, 1, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0 },
+		.optional = { [11] = 1, [12] = 1 }, .wheel_center = 11, .spindle = 12,
 		/* upper arm N4 | N51-N52, lower arm N8 | N91-N92, tie rod N6-N7 */
 		.nchains = 3,
 		.chain = { { CHAIN_ARM, 3, 4, 5 }, { CHAIN_ARM, 8, 9, 10 }, { CHAIN_ROD, 6, 7, 0 } },
@@ -28,12 +32,14 @@ static const struct susp_layout layouts[] = {
 		.kingpin = { 8, 3 }, .tie_rod = 2, .lower_arm = 1,
 	},
 	[SUSP_MULTILINK] = {
-		.name = "multilink", .title = "multi-link", .npts = 13,
-		.pt = { "contact", "N1", "N3", "N4", "N5", "N6", "N7", "N8", "N9", "N10", "N11", "N12", "N13" },
+		.name = "multilink", .title = "multi-link", .npts = 15,
+		.pt = { "contact", "N1", "N3", "N4", "N5", "N6", "N7", "N8", "N9", "N10", "N11", "N12", "N13",
+			"wheel_center", "spindle" },
 		.alias = { "contact_point", "strut_lower", "strut_upper", "link1_outer", "link1_inner",
 			   "link2_outer", "link2_inner", "link3_outer", "link3_inner", "link4_outer",
-			   "link4_inner", "link5_outer", "link5_inner" },
-		.on_body = { 0, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1 },
+			   "link4_inner", "link5_outer", "link5_inner", "wheel_centre", "spin_axis" },
+		.on_body = { 0, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 0 },
+		.optional = { [13] = 1, [14] = 1 }, .wheel_center = 13, .spindle = 14,
 		.nchains = 5,
 		.chain = { { CHAIN_ROD, 3, 4, 0 }, { CHAIN_ROD, 5, 6, 0 }, { CHAIN_ROD, 7, 8, 0 },
 			   { CHAIN_ROD, 9, 10, 0 }, { CHAIN_ROD, 11, 12, 0 } },
@@ -132,13 +138,46 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	*out = m;
 }
 
+void susp_wheel_defaults(struct corner *c, double vehicle_radius)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const double *P = c->pt[SUSP_CONTACT];
+	double e = P[1] >= 0 ? 1 : -1;
+	if (!(c->given & (1u << L->wheel_center))) {
+		double R = c->tyre_radius > 0 ? c->tyre_radius : vehicle_radius > 0 ? vehicle_radius : SUSP_TYRE_RADIUS;
+		v3_set(c->pt[L->wheel_center], P[0], P[1], P[2] + R);
+	}
+	if (!(c->given & (1u << L->spindle))) {
+		const double *W = c->pt[L->wheel_center];
+		e = W[1] >= 0 ? 1 : -1;
+		v3_set(c->pt[L->spindle], W[0], W[1] - 100 * e, W[2]);
+	}
+}
+
+double susp_tyre_radius(const struct corner *c)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	return c->pt[L->wheel_center][2] - c->pt[SUSP_CONTACT][2];
+}
+
 void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		struct corner_state *out)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	for (int i = 0; i < L->npts; i++)
 		pose_apply(L->on_body[i] ? body : carrier, c->pt[i], out->pt[i]);
-	memcpy(out->R_carrier, carrier->R, sizeof out->R_carrier);
+	out->body = *body;
+	out->carrier = *carrier;
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
+		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], out, out->pt[L->strut[0]]);
+}
+
+double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	struct corner_state st;
+	susp_place(c, body, carrier, &st);
+	return v3_dist(st.pt[L->strut[0]], st.pt[L->strut[1]]);
 }
 
 /* ---- the chains ----------------------------------------------------------- */
@@ -184,8 +223,8 @@ static int chain_eval(const struct corner *c, const struct susp_chain *ch, const
 		if (v3_normalize(u0, u0))
 			return -1;
 		for (int i = 0; i < 3; i++)
-			u[i] = st->R_carrier[3 * i] * u0[0] + st->R_carrier[3 * i + 1] * u0[1] +
-			       st->R_carrier[3 * i + 2] * u0[2];
+			u[i] = st->carrier.R[3 * i] * u0[0] + st->carrier.R[3 * i + 1] * u0[1] +
+			       st->carrier.R[3 * i + 2] * u0[2];
 		normals(u, p[0], p[1]);
 		v3_sub(b, a, d);
 		for (int j = 0; j < 2; j++) {
@@ -230,8 +269,7 @@ static void normal_part(const vec3 r, const vec3 e, vec3 out)
 		out[i] = r[i] - k * e[i];
 }
 
-void susp_arm_place(const struct corner *c, int chain, const vec3 q, const struct pose *body,
-		const struct corner_state *st, vec3 out)
+void susp_arm_place(const struct corner *c, int chain, const vec3 q, const struct corner_state *st, vec3 out)
 {
 	const struct susp_chain *ch = &susp_layout(c->kind)->chain[chain];
 	const double *B = c->pt[ch->b];
@@ -241,7 +279,7 @@ void susp_arm_place(const struct corner *c, int chain, const vec3 q, const struc
 	 * ball joint moved from its design position to A */
 	v3_sub(c->pt[ch->c], B, e);
 	v3_normalize(e, e);
-	pose_invert_apply(body, st->pt[ch->a], A);
+	pose_invert_apply(&st->body, st->pt[ch->a], A);
 	v3_sub(c->pt[ch->a], B, r0);
 	v3_sub(A, B, r1);
 	normal_part(r0, e, r0);
@@ -258,7 +296,7 @@ void susp_arm_place(const struct corner *c, int chain, const vec3 q, const struc
 		for (int i = 0; i < 3; i++)
 			qr[i] = B[i] + R[3 * i] * d[0] + R[3 * i + 1] * d[1] + R[3 * i + 2] * d[2];
 	}
-	pose_apply(body, qr, out);
+	pose_apply(&st->body, qr, out);
 }
 
 void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, const struct corner_state *st,
@@ -351,7 +389,19 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 	if (scr_line_through(st->pt[L->strut[0]], st->pt[L->strut[1]], out->r_s))
 		return ks_fail(err, KS_EINPUT, "strut %s-%s has zero length", L->pt[L->strut[0]], L->pt[L->strut[1]]);
 	out->strut_length = v3_dist(st->pt[L->strut[0]], st->pt[L->strut[1]]);
-	out->ratio = scr_reciprocal(out->r_s, out->S_H) / rHS;
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+		/* the strut's ends: N3 moves with the body, N1 with the arm */
+		vec3 v1, v3, s;
+		susp_arm_velocity(c, L->lower_arm, st->pt[L->strut[0]], st, out->S_H, v1);
+		v3_cross(out->S_H + 3, st->pt[L->strut[1]], v3);
+		v3_add(v3, out->S_H, v3);
+		v3_sub(v3, v1, v3);
+		v3_copy(out->r_s, s);
+		out->strut_rate = v3_dot(s, v3);
+	} else {
+		out->strut_rate = scr_reciprocal(out->r_s, out->S_H);
+	}
+	out->ratio = out->strut_rate / rHS;
 	out->K = susp_rate(c) * out->ratio * out->ratio;
 	return KS_OK;
 }
@@ -404,6 +454,26 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 	}
 	if ((s = distinct(L, c, L->strut[0], L->strut[1], "the strut has zero length", err)))
 		return s;
+	if ((unsigned)c->spring_on >= SPRING_NMOUNTS || (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm < 0))
+		return ks_fail(err, KS_EINPUT, "spring_on: a %s has no lower arm to carry the strut (accepted: %s)",
+			L->title, susp_spring_mounts[SPRING_ON_CARRIER]);
+	{
+		/* the wheel: a spin axis S -> W within 45 degrees of the outboard Y */
+		const double *W = c->pt[L->wheel_center], *S = c->pt[L->spindle];
+		vec3 a;
+		double e = W[1] >= 0 ? 1 : -1, ang;
+		v3_sub(W, S, a);
+		if (v3_normalize(a, a))
+			return ks_fail(err, KS_EINPUT, "spindle: it coincides with wheel_center, so the spin axis is undefined "
+				"(give a point on the spin axis, inboard of the wheel centre)");
+		ang = acos(fmax(-1.0, fmin(1.0, e * a[1]))) * 180 / M_PI;
+		if (ang > 45)
+			return ks_fail(err, KS_EINPUT, "spindle: the spin axis spindle -> wheel_center is %.1f deg from the "
+				"outboard Y axis (at most 45; the spindle lies inboard of the wheel centre)", ang);
+		if (!(W[2] - c->pt[SUSP_CONTACT][2] > 0))
+			return ks_fail(err, KS_EINPUT, "wheel_center: it must lie above the contact point (the tyre radius "
+				"W_z - P_z is %g mm)", W[2] - c->pt[SUSP_CONTACT][2]);
+	}
 	pose_identity(&id);
 	susp_place(c, &id, &id, &st);
 	return susp_kinematics(c, &st, &kin, err);

@@ -15,7 +15,7 @@
  * name the built-in rows.  susp_nkinds() counts them all. */
 enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK };
 
-#define SUSP_MAXPTS 13  /* the contact point and up to 12 joints */
+#define SUSP_MAXPTS 16  /* the contact point, the joints and the wheel's points */
 #define SUSP_CONTACT 0  /* pt[0] is the contact point P (on the carrier) */
 #define SUSP_NWRENCH 5  /* constraint wrenches of a 1-DOF corner */
 #define SUSP_MAXCHAINS 5
@@ -56,6 +56,8 @@ struct susp_layout {
 	const char *pt[SUSP_MAXPTS];      /* paper names: "contact", "N1", ... */
 	const char *alias[SUSP_MAXPTS];   /* descriptive aliases */
 	unsigned char on_body[SUSP_MAXPTS];
+	unsigned char optional[SUSP_MAXPTS]; /* a file may leave it out: a default is placed */
+	unsigned char wheel_center, spindle; /* the wheel's points W and S (optional) */
 	int nchains;                      /* their wrenches add up to five */
 	struct susp_chain chain[SUSP_MAXCHAINS];
 	unsigned char strut[2];           /* N1 (carrier), N3 (body): the spring's line */
@@ -81,22 +83,40 @@ int susp_links(const struct susp_layout *L, unsigned char link[SUSP_NWRENCH][2])
 /* The chain and its wrench index of the k-th constraint wrench. */
 const struct susp_chain *susp_wrench_chain(const struct susp_layout *L, int k, int *sub);
 
+/* Where the strut's lower joint N1 sits: on the wheel carrier (the paper's
+ * model) or on the lower arm, which turns about its pivot axis. */
+enum spring_mount { SPRING_ON_CARRIER, SPRING_ON_LOWER_ARM, SPRING_NMOUNTS };
+extern const char *const susp_spring_mounts[SPRING_NMOUNTS]; /* "carrier", "lower_arm" */
+
+#define SUSP_TYRE_RADIUS 300.0 /* mm: the tyre radius when a file gives none */
+
 /* A corner in its design position, vehicle coordinates (mm, N/mm). */
 struct corner {
 	enum susp_kind kind;
 	vec3 pt[SUSP_MAXPTS];
+	unsigned given;   /* bit i: the file gave optional point i (else a default is placed) */
 	double ks;        /* strut spring rate */
 	int spring_off;   /* 1: the spring carries no load (rate 0) */
+	enum spring_mount spring_on;
+	double tyre_radius; /* mm; 0: not given for this corner */
 };
 
 double susp_rate(const struct corner *c); /* ks, or 0 when off */
 void   susp_mirror(const struct corner *c, struct corner *out); /* y -> -y */
+/* Place the optional points a corner does not give: the wheel centre W the
+ * contact point raised by the tyre radius R (the corner's, else
+ * vehicle_radius, else SUSP_TYRE_RADIUS), the spindle S 100 mm inboard of
+ * W along Y.  (A given W gives the radius: susp_tyre_radius.) */
+void   susp_wheel_defaults(struct corner *c, double vehicle_radius);
+/* The tyre radius of a corner: W_z - P_z in the design position. */
+double susp_tyre_radius(const struct corner *c);
 
 /* Hardpoints placed in one configuration: carrier points by the carrier's
- * pose, body points by the body's. */
+ * pose, body points by the body's, a strut joint on the lower arm by the
+ * arm's turn. */
 struct corner_state {
 	vec3 pt[SUSP_MAXPTS];
-	double R_carrier[9];   /* the carrier's rotation (carrier-fixed directions) */
+	struct pose body, carrier;
 };
 void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		struct corner_state *out);
@@ -111,7 +131,11 @@ struct corner_kin {
 	double ratio;      /* motion ratio (r_s.S_H)/(r_H.S_H) */
 	double K;          /* virtual spring, eq. 25 */
 	double strut_length;
+	double strut_rate; /* the strut's rate of lengthening under S_H (r_s.S_H on the carrier) */
 };
+
+/* The strut's length in a configuration (N1 on the carrier or on the arm). */
+double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier);
 
 /* Screw quantities of a corner in the configuration st.  Fails (naming the
  * links) when the constraint wrenches have rank below five or when the
@@ -122,9 +146,9 @@ struct corner_kin {
  * the configuration st (placed with the body pose `body`).  susp_arm_velocity:
  * the velocity of the arm's point q_now (placed) when the body moves by the
  * twist S (carrier held, as S_H): v + w x q plus the arm's turn relative to
- * the body, whose rate keeps the ball joint still. */
-void susp_arm_place(const struct corner *c, int chain, const vec3 q, const struct pose *body,
-		const struct corner_state *st, vec3 out);
+ * the body, whose rate keeps the ball joint still.  Both need the ball
+ * joint placed in st. */
+void susp_arm_place(const struct corner *c, int chain, const vec3 q, const struct corner_state *st, vec3 out);
 void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, const struct corner_state *st,
 		const screw6 S, vec3 out);
 

@@ -443,12 +443,12 @@ static void draw_hardpoints(int y, int x, int w, int h)
 		return;
 	}
 	put(row++, x, w, 0, "%s, strut spring %.3g N/mm %s", str(o, "type"), num(o, "spring"),
-		boolean(o, "spring_on") ? "on" : "OFF");
-	put(row++, x, w, A_UNDERLINE, "%-10s %10s %10s %10s", "point (mm)", "X", "Y", "Z");
+		boolean(o, "spring_active") ? "on" : "OFF");
+	put(row++, x, w, A_UNDERLINE, "%-12s %9s %9s %9s", "point (mm)", "X", "Y", "Z");
 	for (const struct rec *p = o->first; p && row < y + h; p = p->next) {
 		if (p->type != REC_ARR || p->n != 3)
 			continue;
-		put(row++, x, w, 0, "%-10s %10.3f %10.3f %10.3f", p->key, p->first->num, p->first->next->num,
+		put(row++, x, w, 0, "%-12s %9.3f %9.3f %9.3f", p->key, p->first->num, p->first->next->num,
 			p->first->next->next->num);
 	}
 }

@@ -24,6 +24,7 @@ struct vehicle {
 	char name[128];
 	double mass;                       /* kg */
 	vec3 cg;                           /* mm, design position */
+	double tyre_radius;                /* mm, for corners that give none; 0: not given */
 	struct corner corner[KS_NCORNERS]; /* FL FR RL RR */
 	struct strut_box box[KS_NAXLES];
 };

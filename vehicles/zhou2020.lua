@@ -7,9 +7,17 @@ return vehicle {
   mass = 1000,            -- kg (the paper's 3000 N at 3 m/s^2)
   cg   = {0, 0, 900},     -- mm
 
-  -- front: double wishbone (Table 2); the strut is mounted on the lower arm
+  -- front: double wishbone (Table 2).  The paper's text and Table 2 put the
+  -- strut on the lower arm, but its model (and so its figures) takes N1 as a
+  -- point of the wheel carrier: spring_on = "carrier" keeps the paper's
+  -- figures (K 22.19 N/mm); spring_on = "lower_arm" gives the arm-mounted
+  -- strut (motion ratio 0.6775, K 13.77 N/mm).
   front = double_wishbone {
     contact = {1360, 770, 0}, spring = 30,   -- mm, N/mm
+    spring_on = "carrier",
+    -- the wheel: the paper gives none; a 300 mm wheel centre above the
+    -- contact point, the spin axis along Y
+    wheel_center = {1360, 770, 300}, spindle = {1360, 670, 300},
     N1 = {1340, 650, 205},                   -- strut, lower joint (carrier side)
     N3 = {1401.5, 420, 672},                 -- strut, upper joint (body)
     N4 = {1330, 664.5, 687},                 -- upper ball joint
@@ -27,6 +35,7 @@ return vehicle {
   -- rear: multi-link (Table 3); links N4-N5 ... N12-N13, carrier side first
   rear = multilink {
     contact = {-1340, 760, 0}, spring = 30,
+    wheel_center = {-1340, 760, 300}, spindle = {-1340, 660, 300},  -- not in the paper
     N1 = {-1256.2, 796.6, 210.9}, N3 = {-1492, 465, 782.9},
     N4 = {-1360, 680, 690.9}, N5 = {-1492, 465, 682.9},
     N6 = {-1360, 680, 690.9}, N7 = {-1255, 496, 682.9},

@@ -1,6 +1,9 @@
 # bad vehicle files: one message naming the file, line, corner and hardpoint,
 # exit status 1, never a crash or a NaN (issue 2)
 . tests/lib.sh
+# the lines of the front and rear constructors (and of N4) in the paper's vehicle
+FL=$(grep -n 'front = double_wishbone' "$V" | cut -d: -f1); RL=$(grep -n 'rear = multilink' "$V" | cut -d: -f1)
+N4=$(grep -n 'N4 = {1330' "$V" | cut -d: -f1)
 d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 # mk NAME SED-SCRIPT: a variant of the paper's vehicle
 mk() { sed -e "$2" "$V" > "$d/$1.lua"; }
@@ -12,22 +15,22 @@ check() { # check NAME REGEX
   out | grep -q . && fail "$1: output on stdout"
 }
 mk syntax 's/N4 = {1330, 664.5, 687},/N4 = {1330, 664.5 687},/'
-check syntax "^kinestat: $d/syntax.lua:15: '}' expected"
+check syntax "^kinestat: $d/syntax.lua:$N4: '}' expected"
 mk missing 's/ N52 = {1509, 420, 678},//'
-check missing "$d/missing.lua:11: front corner FL: missing hardpoint N52 \(a double_wishbone\)"
+check missing "$d/missing.lua:$FL: front corner FL: missing hardpoint N52 \(a double_wishbone\)"
 mk unknown 's/N92 = {1334/N99 = {1334/'
-check unknown "$d/unknown.lua:11: front corner FL: unknown hardpoint 'N99'"
+check unknown "$d/unknown.lua:$FL: front corner FL: unknown hardpoint 'N99'"
 mk nonnum 's/N3 = {1401.5, 420, 672}/N3 = {1401.5, "420", 672}/'
-check nonnum "$d/nonnum.lua:11: front corner FL: N3: coordinate y is string, not a number"
+check nonnum "$d/nonnum.lua:$FL: front corner FL: N3: coordinate y is string, not a number"
 mk notfinite 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 0\/0, 202}/'
-check notfinite "$d/notfinite.lua:11: front corner FL: N8: coordinate y is not a finite number"
+check notfinite "$d/notfinite.lua:$FL: front corner FL: N8: coordinate y is not a finite number"
 mk coincident 's/N52 = {1509, 420, 678}/N52 = {1294, 420, 666}/'
-check coincident "$d/coincident.lua:11: front corner FL: joints N51 and N52 coincide"
+check coincident "$d/coincident.lua:$FL: front corner FL: joints N51 and N52 coincide"
 # rank 4: the rear links N6-N7 and N4-N5 on one line
 mk rank 's/N7 = {-1255, 496, 682.9}/N7 = {-1492, 465, 682.9}/'
-check rank "$d/rank.lua:28: rear corner RL: singular linkage: the constraint wrenches have rank 4, not 5 \(dependent lines: N4-N5, N6-N7\)"
+check rank "$d/rank.lua:$RL: rear corner RL: singular linkage: the constraint wrenches have rank 4, not 5 \(dependent lines: N4-N5, N6-N7\)"
 mk strut 's/N3 = {-1492, 465, 782.9}/N3 = {-1256.2, 796.6, 210.9}/'
-check strut "$d/strut.lua:28: rear corner RL: joints N1 and N3 coincide: the strut has zero length"
+check strut "$d/strut.lua:$RL: rear corner RL: joints N1 and N3 coincide: the strut has zero length"
 # an explicit right corner that is broken is named as such
 sed -e 's/^}$/  FR = double_wishbone { contact = {1360, -770, 0}, spring = 30, N1 = {1340, -650, 205}, N3 = {1401.5, -420, 672}, N4 = {1330, -664.5, 687}, N51 = {1294, -420, 666}, N52 = {1294, -420, 666}, N6 = {1220, -702.5, 336.8}, N7 = {1185, -370, 332}, N8 = {1359.5, -736.7, 202}, N91 = {1007, -367.5, 219}, N92 = {1334, -353.5, 212} },\n}/' "$V" > "$d/fr.lua"
 check fr "$d/fr.lua:[0-9]+: front corner FR: joints N51 and N52 coincide"
@@ -36,7 +39,7 @@ expect_err_match "$d/none.lua: cannot open the vehicle file"
 printf 'return 42\n' > "$d/num.lua"
 check num "the file must end with 'return vehicle"
 mk huge 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 1e160, 202}/'
-check huge "$d/huge.lua:11: front corner FL: N8: coordinate y = 1e\+160 mm is out of range"
+check huge "$d/huge.lua:$FL: front corner FL: N8: coordinate y = 1e\+160 mm is out of range"
 # errors outside any constructor's line still name the file
 sed -e 's/mass = 1000,/mass = 0,/' "$V" > "$d/mass0.lua"
 check mass0 "^kinestat: $d/mass0.lua: vehicle: mass must be a number > 0 \(kg\)"
@@ -55,5 +58,5 @@ expect_exit 0 $KS -v $V --json -e "show vehicle"
 before=$(out)
 printf 'load %s\nshow vehicle\n' "$d/notfinite.lua" | $KS --plain --json -v $V > "$d/after.out" 2>"$d/after.err"
 [ "$(tail -n 1 "$d/after.out")" = "$before" ] || fail "a failed load changed the model"
-grep -q "notfinite.lua:11" "$d/after.err" || fail "failed load in a session: $(cat "$d/after.err")"
+grep -q "notfinite.lua:$FL" "$d/after.err" || fail "failed load in a session: $(cat "$d/after.err")"
 finish
