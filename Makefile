@@ -16,14 +16,19 @@ ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(fil
 LIBS       = $(PKG_LIBS) -lm
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
-CORE = status screw linalg suspension vehicle cornering optimize model record
-# the command layer and the front ends
-FRONT = sbuf file_replace render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot cmd_sweep rows plot \
-        lua_vehicle lua_api vocab_lua repl tui main
+CORE = status names screw linalg suspension vehicle cornering optimize model record
+# the command layer: session, grammar, commands, records, renderers, charts
+# and the vehicle-file loader; no curses, no readline, calls only the core
+LAYER = sbuf file_replace render_json render_table session grammar commands cmd_model cmd_analysis cmd_opt \
+        cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua
+# the front ends, on top
+FRONT = output lua_api repl tui main
 
 CORE_OBJ  = $(CORE:%=src/%.o)
+LAYER_OBJ = $(LAYER:%=src/%.o)
 FRONT_OBJ = $(FRONT:%=src/%.o)
 LIB       = src/libkinestat.a
+CMDLIB    = src/libkscmd.a
 
 .PHONY: all check test run bench install uninstall clean deps
 
@@ -35,8 +40,11 @@ deps:
 $(LIB): $(CORE_OBJ)
 	$(AR) rcs $@ $(CORE_OBJ)
 
-kinestat: $(FRONT_OBJ) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $(FRONT_OBJ) $(LIB) $(LIBS)
+$(CMDLIB): $(LAYER_OBJ)
+	$(AR) rcs $@ $(LAYER_OBJ)
+
+kinestat: $(FRONT_OBJ) $(CMDLIB) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $(FRONT_OBJ) $(CMDLIB) $(LIB) $(LIBS)
 
 src/%.o: src/%.c
 	$(CC) $(ALL_CFLAGS) -c -o $@ $<
@@ -68,7 +76,7 @@ src/sbuf.o: src/sbuf.h
 src/render_json.o src/render_table.o: src/record.h src/sbuf.h
 COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/commands.o: $(COMMANDS_H) src/sbuf.h
-src/args.o: $(COMMANDS_H)
+
 src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h src/file_replace.h
 src/cmd_analysis.o: $(COMMANDS_H)
 src/cmd_opt.o: $(COMMANDS_H) src/optimize.h
@@ -86,21 +94,18 @@ BENCH_SRC = $(wildcard tests/bench_*.c)
 BENCH_BIN = $(BENCH_SRC:.c=)
 TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 
-tests/unit%: tests/unit%.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o src/args.o
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o src/args.o $(LIB) $(LIBS)
+tests/unit%: tests/unit%.c tests/check.h $(CMDLIB) $(LIB)
+	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
 tests/out/suspension_row.o: src/suspension.c src/suspension.h tests/layout_row.h
 	@mkdir -p tests/out
 	$(CC) $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"../tests/layout_row.h"' -c -o $@ src/suspension.c
-tests/unit_layout: tests/unit_layout.c tests/check.h tests/out/suspension_row.o $(LIB) src/lua_vehicle.o src/vocab_lua.o
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< tests/out/suspension_row.o src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
+tests/unit_layout: tests/unit_layout.c tests/check.h tests/out/suspension_row.o $(CMDLIB) $(LIB)
+	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< tests/out/suspension_row.o $(CMDLIB) $(LIB) $(LIBS)
 
-# unit_opt includes the opt command (src/cmd_opt.c) itself
-tests/unit_opt: src/cmd_opt.c src/optimize.h $(COMMANDS_H)
-
-tests/bench_%: tests/bench_%.c tests/bench.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
+tests/bench_%: tests/bench_%.c tests/bench.h $(CMDLIB) $(LIB)
+	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
 
 check: deps
 	@$(MAKE) --no-print-directory all $(UNIT_BIN)
@@ -126,14 +131,14 @@ uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
 
 clean:
-	rm -f kinestat src/*.o $(LIB) src/vocab_lua.c man/kinestat.1 $(TEST_BIN)
+	rm -f kinestat src/*.o $(LIB) $(CMDLIB) src/vocab_lua.c man/kinestat.1 $(TEST_BIN)
 	rm -rf tests/out
 
 # ---- charts (issue 6) ------------------------------------------------------
 src/plot.o: src/plot.h src/record.h src/status.h src/sbuf.h src/file_replace.h
 src/file_replace.o: src/file_replace.h src/status.h
-src/cmd_plot.o: $(COMMANDS_H) src/plot.h src/rows.h
-src/cmd_sweep.o src/rows.o: $(COMMANDS_H) src/rows.h
+src/cmd_plot.o: $(COMMANDS_H) src/plot.h
+src/cmd_sweep.o src/chart.o src/range.o: $(COMMANDS_H) src/chart.h src/range.h
 # the README's charts, drawn from the live computation by gnuplot
 .PHONY: charts
 charts: kinestat
@@ -143,7 +148,3 @@ charts: kinestat
 	  -e 'plot geometry to man/figures/geometry.png size 1000x750' \
 	  -e 'export gradient 0 7 man/figures/gradient.csv' \
 	  -e 'export geometry man/figures/geometry.csv' > /dev/null
-# the plot benchmark drives the commands, so it links the command layer too
-PLOT_BENCH_OBJ = $(filter-out src/main.o src/repl.o src/tui.o src/lua_api.o,$(FRONT_OBJ))
-tests/bench_plot: tests/bench_plot.c tests/bench.h $(PLOT_BENCH_OBJ) $(LIB)
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(PLOT_BENCH_OBJ) $(LIB) $(LIBS)

@@ -3,6 +3,7 @@
 #include "commands.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -32,21 +33,17 @@ static void add_columns(struct rec *parent, const char *key, const char *label, 
 		rec_vec(m, NULL, cols[i], 6, NULL);
 }
 
-enum ks_status cmd_analyze(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct vehicle *v = &s->model.veh;
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic ks;
 	enum ks_status st;
-	double ay = 0;
+	double ay = args_num(a, A_AY, 0);
 	screw6 w;
 	struct rec *r, *ax;
 
-	if (argc > 2)
-		return ks_fail(err, KS_EINPUT, "usage: analyze [AY]");
-	if (argc == 2 && (st = arg_number("analyze", "AY (m/s^2)", argv[1], &ay, err)))
-		return st;
 	veh_config_design(&cfg);
 	if ((st = veh_kinematics(v, &cfg, &k, err)))
 		return st;
@@ -112,6 +109,12 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 	state_fields(r, &c->final, 0);
 	rec_label(rec_int(r, "iterations", c->iterations), "iterations");
 	rec_label(rec_bool(r, "converged", c->converged), "converged");
+	if (!c->converged) {
+		char w[200];
+		snprintf(w, sizeof w, "not converged after %d iterations: the largest virtual-spring change is %.3g mm; "
+			"the state shown is where the iteration stopped", c->iterations, c->residual);
+		rec_label(rec_str(r, "warning", w), "warning");
+	}
 	sp = rec_label(rec_obj(r, "springs"), "struts");
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		struct rec *o = rec_obj(sp, ks_corner_names[i]);
@@ -125,55 +128,35 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 	return r;
 }
 
-enum ks_status cmd_corner(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+/* "corner: at AY = 3 m/s^2: ..." */
+static enum ks_status at_ay(const char *cmd, double ay, enum ks_status st, struct ks_err *err)
 {
-	static const char usage[] = "usage: corner AY [model=paper|linkage] [check] [maxiter=N]";
+	ks_err_prefix(err, "%s: at AY = %g m/s^2", cmd, ay);
+	return st;
+}
+
+enum ks_status cmd_corner(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
 	const struct vehicle *v = &s->model.veh;
-	enum load_model model = LOAD_PAPER;
-	int check = 0, maxiter = CORN_MAXITER;
-	double ay;
+	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
+	int check = args_has(a, A_CHECK), maxiter = (int)args_num(a, A_MAXITER, CORN_MAXITER);
+	double ay = args_num(a, A_AY, 0);
 	enum ks_status st;
 	struct cornering *c, *x = NULL;
 
-	if (argc < 2)
-		return ks_fail(err, KS_EINPUT, "%s (AY in m/s^2)", usage);
-	if ((st = arg_number("corner", "AY (m/s^2)", argv[1], &ay, err))) {
-		ks_err_prefix(err, "%s", usage);
-		return st;
-	}
-	for (int i = 2; i < argc; i++) {
-		if (!strcmp(argv[i], "check"))
-			check = 1;
-		else if (!strncmp(argv[i], "maxiter=", 8)) {
-			double n;
-			if ((st = arg_number("corner", "maxiter=N", argv[i] + 8, &n, err)))
-				return st;
-			if (n < 1 || n > CORN_MAXITER || n != (int)n)
-				return ks_fail(err, KS_EINPUT, "corner: maxiter must be a whole number from 1 to %d",
-					CORN_MAXITER);
-			maxiter = (int)n;
-		}
-		else if (!strncmp(argv[i], "model=", 6) || (!strcmp(argv[i], "model") && i + 1 < argc)) {
-			const char *m = argv[i][5] == '=' ? argv[i] + 6 : argv[++i];
-			if ((st = arg_model("corner", m, &model, err)))
-				return st;
-		} else {
-			return ks_fail(err, KS_EINPUT, "corner: unknown option '%s'; %s", argv[i], usage);
-		}
-	}
 	c = malloc(sizeof *c);
 	if (!c)
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	if ((st = corn_solve_n(v, ay, model, maxiter, c, err))) {
 		free(c);
-		return st;
+		return at_ay("corner", ay, st, err);
 	}
 	if (check) {
 		x = malloc(sizeof *x);
 		if (!x || (st = corn_check(v, ay, model, x, err))) {
 			free(c);
 			free(x);
-			return x ? st : ks_fail(err, KS_ENOMEM, "out of memory");
+			return x ? at_ay("corner", ay, st, err) : ks_fail(err, KS_ENOMEM, "out of memory");
 		}
 	}
 	*out = rec_cornering(v, c);
@@ -193,7 +176,7 @@ enum ks_status cmd_corner(struct session *s, int argc, char **argv, struct rec *
 		}
 		free(x);
 	}
-	free(s->corner);
-	s->corner = c;
+	free(s->cornering);
+	s->cornering = c;
 	return KS_OK;
 }

@@ -9,69 +9,21 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-#ifndef PROGRESS_AFTER       /* (tests/unit_opt.c sets them lower) */
-#define PROGRESS_AFTER 0.5   /* s: a run this long shows its progress */
-#define PROGRESS_EVERY 0.05  /* s: between two updates */
-#endif
-
-static const char usage[] =
-	"usage: opt strut front|rear|both [objective=K|roll] [AY] [model=paper|linkage] [apply]";
 
 /* ---- progress and Ctrl-C -------------------------------------------------- */
 
-struct watch {
-	struct session *s;
-	double t0, last;
-	int shown;
-};
-
-static double now(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
+/* the optimiser's monitor: every poll goes to the front end, which shows
+ * what it wants when it wants; a Ctrl-C stops the run */
 static int poll_session(void *ctx, double fraction, const char *what)
 {
-	struct watch *w = ctx;
-	double t;
-	if (session_interrupted(w->s))
+	struct session *s = ctx;
+	if (session_interrupted(s))
 		return 1;
-	if (!w->s->progress)
-		return 0;
-	t = now();
-	if (t - w->t0 >= PROGRESS_AFTER && t - w->last >= PROGRESS_EVERY) {
-		w->s->progress(w->s, fraction, what);
-		w->last = t;
-		w->shown = 1;
-	}
+	session_progress(s, fraction, what);
 	return 0;
 }
 
-static void watch_done(struct watch *w)
-{
-	if (w->shown && w->s->progress)
-		w->s->progress(w->s, 1.0, "done");
-}
-
 /* ---- records ---------------------------------------------------------------- */
-
-static void bounds_text(const struct opt_axle *a, char *buf, size_t n)
-{
-	static const char *const joint[2] = { "N1", "N3" };
-	size_t len = 0;
-	buf[0] = 0;
-	for (int j = 0; j < 2; j++)
-		for (int k = 0; k < 3; k++)
-			if (a->on_bound[j][k] && len + 16 < n)
-				len += (size_t)snprintf(buf + len, n - len, "%s%s.%c=%s", len ? " " : "", joint[j], "xyz"[k],
-					a->on_bound[j][k] < 0 ? "min" : "max");
-	if (!len)
-		snprintf(buf, n, "none");
-}
 
 static struct rec *axle_fields(struct rec *o, const struct opt_axle *a)
 {
@@ -86,7 +38,7 @@ static struct rec *axle_fields(struct rec *o, const struct opt_axle *a)
 	rec_label(rec_vec(o, "N3", a->N3, 3, "mm"), "N3 after");
 	rec_label(rec_num(o, "motion_ratio_before", a->ratio_before, NULL), "motion ratio before");
 	rec_label(rec_num(o, "motion_ratio_after", a->ratio_after, NULL), "motion ratio after");
-	bounds_text(a, b, sizeof b);
+	opt_bounds_text(a, b, sizeof b);
 	rec_label(rec_str(o, "on_bounds", b), "coordinates on the box");
 	return o;
 }
@@ -112,12 +64,7 @@ static void roll_state(struct rec *o, const struct opt_roll_state *st, const int
 
 static enum ks_status apply(struct session *s, const struct vehicle *next, const char *what, struct ks_err *err)
 {
-	enum ks_status st = model_commit(&s->model, next, what, err);
-	if (st == KS_OK) { /* a changed vehicle invalidates the last cornering result */
-		free(s->corner);
-		s->corner = NULL;
-	}
-	return st;
+	return session_commit(s, next, what, err);
 }
 
 static enum ks_status interrupted(enum ks_status st, struct ks_err *err)
@@ -142,8 +89,7 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 		const char *what, struct rec **out, struct ks_err *err)
 {
 	struct opt_k_result res[KS_NAXLES];
-	struct watch w = { s, now(), 0, 0 };
-	struct opt_monitor mon = { poll_session, &w };
+	struct opt_monitor mon = { poll_session, s };
 	struct vehicle next = s->model.veh;
 	enum ks_status st;
 	struct rec *r;
@@ -157,13 +103,13 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 		evals += res[a].evaluations;
 		opt_apply(&next, a, res[a].a.N1, res[a].a.N3, &next);
 	}
-	watch_done(&w);
+	session_progress(s, 1.0, NULL);
 	if (do_apply && (st = apply(s, &next, what, err)))
 		return st;
 	if (both) {
 		r = rec_obj(NULL, NULL);
-		rec_label(rec_str(r, "axle", "both"), "axles");
-		rec_label(rec_str(r, "objective", "K"), "objective: max K (eq. 36)");
+		rec_label(rec_str(r, "axle", ks_opt_axle_names[OPT_BOTH]), "axles");
+		rec_label(rec_str(r, "objective", ks_objective_names[OBJ_K]), "objective: max K (eq. 36)");
 		for (int a = 0; a < KS_NAXLES; a++) {
 			struct rec *o = axle_fields(rec_label(rec_obj(r, ks_axle_names[a]), ks_axle_names[a]), &res[a].a);
 			rec_label(rec_int(o, "evaluations", res[a].evaluations), "evaluations of K");
@@ -171,7 +117,7 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 	} else {
 		int a = use[KS_FRONT] ? KS_FRONT : KS_REAR;
 		r = axle_fields(rec_obj(NULL, NULL), &res[a].a);
-		rec_label(rec_str(r, "objective", "K"), "objective: max K (eq. 36)");
+		rec_label(rec_str(r, "objective", ks_objective_names[OBJ_K]), "objective: max K (eq. 36)");
 		rec_label(rec_int(r, "starts", res[a].starts), "local runs (NLopt LD_SLSQP)");
 	}
 	rec_label(rec_int(r, "evaluations", evals), "evaluations of K");
@@ -186,8 +132,7 @@ static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int 
 		enum load_model model, int do_apply, const char *what, struct rec **out, struct ks_err *err)
 {
 	struct opt_roll_result *res = malloc(sizeof *res);
-	struct watch w = { s, now(), 0, 0 };
-	struct opt_monitor mon = { poll_session, &w };
+	struct opt_monitor mon = { poll_session, s };
 	struct vehicle next = s->model.veh;
 	enum ks_status st;
 	struct rec *r, *o;
@@ -198,7 +143,7 @@ static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int 
 		free(res);
 		return interrupted(st, err);
 	}
-	watch_done(&w);
+	session_progress(s, 1.0, NULL);
 	for (int a = 0; a < KS_NAXLES; a++)
 		if (use[a])
 			opt_apply(&next, a, res->a[a].N1, res->a[a].N3, &next);
@@ -207,8 +152,8 @@ static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int 
 		return st;
 	}
 	r = rec_obj(NULL, NULL);
-	rec_label(rec_str(r, "axle", both ? "both" : ks_axle_names[use[KS_FRONT] ? KS_FRONT : KS_REAR]), "axles");
-	rec_label(rec_str(r, "objective", "roll"), "objective: min cornering roll");
+	rec_label(rec_str(r, "axle", ks_opt_axle_names[both ? OPT_BOTH : use[KS_FRONT] ? KS_FRONT : KS_REAR]), "axles");
+	rec_label(rec_str(r, "objective", ks_objective_names[OBJ_ROLL]), "objective: min cornering roll");
 	rec_label(rec_num(r, "ay", ay, "m/s^2"), "lateral acceleration AY");
 	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
 	rec_label(rec_num(r, "roll_deg", res->best.roll * DEG, "deg"), "roll at the min-roll optimum");
@@ -234,59 +179,26 @@ static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int 
 	return KS_OK;
 }
 
-enum ks_status cmd_opt(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+enum ks_status cmd_opt(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	int use[KS_NAXLES] = { 0, 0 }, both = 0, roll = 0, do_apply = 0, have_ay = 0;
-	enum load_model model = LOAD_PAPER;
-	double ay = 3.0;
-	char what[256];
+	int axle = args_index(a, A_AXLE, KS_FRONT), use[KS_NAXLES] = { 0 }, both = axle == OPT_BOTH;
+	int roll = args_index(a, A_OBJECTIVE, OBJ_K) == OBJ_ROLL, do_apply = args_has(a, A_APPLY);
+	int have_ay = args_has(a, A_AY);
+	double ay = args_num(a, A_AY, 3.0);
+	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
+	char what[160];
 	size_t len;
 
-	if (argc < 3 || strcmp(argv[1], "strut"))
-		return ks_fail(err, KS_EINPUT, "%s", usage);
-	if (!strcmp(argv[2], "front"))
-		use[KS_FRONT] = 1;
-	else if (!strcmp(argv[2], "rear"))
-		use[KS_REAR] = 1;
-	else if (!strcmp(argv[2], "both"))
-		use[KS_FRONT] = use[KS_REAR] = both = 1;
-	else
-		return ks_fail(err, KS_EINPUT, "opt strut: unknown axle '%s' (accepted: front, rear, both); %s",
-			argv[2], usage);
-	for (int i = 3; i < argc; i++) {
-		const char *a = argv[i];
-		char *end;
-		double x;
-		if (!strncmp(a, "objective=", 10)) {
-			if (!strcmp(a + 10, "K") || !strcmp(a + 10, "k"))
-				roll = 0;
-			else if (!strcmp(a + 10, "roll"))
-				roll = 1;
-			else
-				return ks_fail(err, KS_EINPUT, "opt strut: unknown objective '%s' (accepted: K, roll); %s",
-					a + 10, usage);
-		} else if (!strncmp(a, "model=", 6)) {
-			enum ks_status st = arg_model("opt strut", a + 6, &model, err);
-			if (st)
-				return st;
-		} else if (!strcmp(a, "apply")) {
-			do_apply = 1;
-		} else if ((x = strtod(a, &end)), end != a && !*end) {
-			if (!isfinite(x))
-				return ks_fail(err, KS_EINPUT, "opt strut: AY must be a finite number, not '%s'", a);
-			ay = x;
-			have_ay = 1;
-		} else {
-			return ks_fail(err, KS_EINPUT, "opt strut: unknown option '%s'; %s", a, usage);
-		}
-	}
-	if (!roll && (have_ay || model != LOAD_PAPER))
-		return ks_fail(err, KS_EINPUT, "opt strut: AY and model= go with objective=roll; %s", usage);
+	for (int k = 0; k < KS_NAXLES; k++)
+		use[k] = both || axle == k;
+	if (!roll && (have_ay || args_has(a, A_MODEL)))
+		return ks_fail(err, KS_EINPUT, "opt strut: AY and model= go with objective=roll; usage: %s",
+			cmd_usage(a->cmd, 0));
 	if (roll && ay == 0)
 		return ks_fail(err, KS_EINPUT, "opt strut objective=roll: AY must not be 0 (no roll to minimise)");
 
 	/* what the undo history calls this change */
-	len = (size_t)snprintf(what, sizeof what, "opt strut %s", argv[2]);
+	len = (size_t)snprintf(what, sizeof what, "opt strut %s", args_word(a, A_AXLE, ""));
 	if (roll)
 		snprintf(what + len, sizeof what - len, " objective=roll %g model=%s", ay, corn_model_names[model]);
 	if (roll)

@@ -7,9 +7,8 @@
  * `export` writes the very same rows as CSV; a sweep's record (cmd_sweep.c)
  * is itself a chart record, kept in the session for `plot sweep` and
  * `export sweep`. */
-#include "commands.h"
+#include "chart.h"
 #include "plot.h"
-#include "rows.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -105,15 +104,9 @@ struct chart {
 	struct plot_spec spec;
 };
 
-/* what follows a chart's words in the usage of cmd (plot or export) */
-static const char *dest_usage(const char *cmd)
-{
-	return !strcmp(cmd, "export") ? " FILE.csv" : " [to FILE.png|svg|pdf] [size WxH]";
-}
-
 static enum ks_status need_corner(struct session *s, const char *cmd, const char *what, struct ks_err *err)
 {
-	if (!s->corner)
+	if (!s->cornering)
 		return ks_fail(err, KS_EINPUT, "%s %s: no cornering result yet (run corner AY first)", cmd, what);
 	return KS_OK;
 }
@@ -121,13 +114,10 @@ static enum ks_status need_corner(struct session *s, const char *cmd, const char
 static void corner_title(const struct session *s, char *buf, size_t n, const char *what, const char *fig)
 {
 	snprintf(buf, n, "%s during steady-state cornering, AY = %g m/s^2, model %s (cf. paper %s)", what,
-		s->corner->ay, corn_model_names[s->corner->model], fig);
+		s->cornering->ay, corn_model_names[s->cornering->model], fig);
 }
 
-enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_NKINDS };
-static const char *const chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep" };
-
-static enum ks_status chart_history(struct session *s, const char *cmd, enum chart_kind kind, int argc,
+static enum ks_status chart_history(struct session *s, const char *cmd, enum chart_kind kind,
 		struct chart *ch, struct ks_err *err)
 {
 	static const char *const fig[] = { "Fig. 17", "Fig. 13", "Figs. 14-15" };
@@ -136,30 +126,27 @@ static enum ks_status chart_history(struct session *s, const char *cmd, enum cha
 	char title[200];
 	struct rec *rows;
 	enum ks_status st;
-	if (argc > 1)
-		return ks_fail(err, KS_EINPUT, "%s %s takes no arguments (usage: %s %s%s)", cmd, chart_names[kind],
-			cmd, chart_names[kind], dest_usage(cmd));
-	if ((st = need_corner(s, cmd, chart_names[kind], err)))
+	if ((st = need_corner(s, cmd, ks_chart_names[kind], err)))
 		return st;
 	corner_title(s, title, sizeof title, what[kind], fig[kind]);
-	ch->rec = rows_chart(chart_names[kind], title, "iteration", "iteration");
-	rec_label(rec_num(ch->rec, "ay", s->corner->ay, "m/s^2"), "lateral acceleration AY");
-	rec_label(rec_str(ch->rec, "model", corn_model_names[s->corner->model]), "load model");
+	ch->rec = chart_record(ks_chart_names[kind], title, "iteration", "iteration");
+	rec_label(rec_num(ch->rec, "ay", s->cornering->ay, "m/s^2"), "lateral acceleration AY");
+	rec_label(rec_str(ch->rec, "model", corn_model_names[s->cornering->model]), "load model");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
-	for (int i = 0; i < s->corner->nhist; i++) {
-		const struct corn_state *h = &s->corner->hist[i];
+	for (int i = 0; i < s->cornering->nhist; i++) {
+		const struct corn_state *h = &s->cornering->hist[i];
 		struct rec *row = rec_obj(rows, NULL);
 		rec_label(rec_int(row, "iteration", i), "iteration");
 		if (kind == CH_ROLL) {
-			rows_num(row, "roll_deg", h->roll * DEG, "deg", "roll");
-			rows_num(row, "pitch_deg", h->pitch * DEG, "deg", "pitch");
+			chart_num(row, "roll_deg", h->roll * DEG, "deg", "roll");
+			chart_num(row, "pitch_deg", h->pitch * DEG, "deg", "pitch");
 		} else if (kind == CH_SPRINGS) {
 			for (int k = 0; k < KS_NCORNERS; k++)
-				rows_num(row, dl_key[k], h->dl[k], "mm", ks_corner_names[k]);
+				chart_num(row, dl_key[k], h->dl[k], "mm", ks_corner_names[k]);
 		} else {
-			rows_num(row, "cg_x_mm", h->cg[0], "mm", "CG x");
-			rows_num(row, "cg_y_mm", h->cg[1], "mm", "CG y");
-			rows_num(row, "cg_z_mm", h->cg[2], "mm", "CG height z");
+			chart_num(row, "cg_x_mm", h->cg[0], "mm", "CG x");
+			chart_num(row, "cg_y_mm", h->cg[1], "mm", "CG y");
+			chart_num(row, "cg_z_mm", h->cg[2], "mm", "CG height z");
 		}
 	}
 	spec_2d(ch->rec, &ch->spec);
@@ -174,32 +161,23 @@ static enum ks_status chart_history(struct session *s, const char *cmd, enum cha
 	return KS_OK;
 }
 
-static enum ks_status chart_gradient(struct session *s, const char *cmd, int argc, char **argv,
+static enum ks_status chart_gradient(struct session *s, const char *cmd, const struct cmd_args *a,
 		struct chart *ch, struct ks_err *err)
 {
-	char usage[160], title[200];
-	struct rows_opts o;
-	double a0, a1, step = GRADIENT_STEP, rg, pg;
+	char title[200];
+	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
+	double a0 = args_num(a, A_AY0, 0), a1 = args_num(a, A_AY1, 0), step = args_num(a, A_STEP, GRADIENT_STEP);
+	double rg, pg;
 	struct rec *rows;
 	enum ks_status st;
-	snprintf(usage, sizeof usage, "usage: %s gradient AY0 AY1 [STEP] [model=paper|linkage]%s (m/s^2; STEP "
-		"default %g)", cmd, dest_usage(cmd), GRADIENT_STEP);
-	if ((st = rows_options(cmd, usage, argc - 1, argv + 1, &o, err)))
-		return st;
-	if (o.npos < 2 || o.npos > 3 || o.have_ay || o.equilibrium)
-		return ks_fail(err, KS_EINPUT, "%s", usage);
-	if ((st = arg_number(cmd, "AY0 (m/s^2)", o.pos[0], &a0, err)) ||
-	    (st = arg_number(cmd, "AY1 (m/s^2)", o.pos[1], &a1, err)) ||
-	    (o.npos == 3 && (st = arg_number(cmd, "STEP (m/s^2)", o.pos[2], &step, err))))
-		return st;
 	if (a1 < a0 && step > 0)
 		step = -step;
-	snprintf(title, sizeof title, "Roll and pitch against lateral acceleration, model %s",
-		corn_model_names[o.model]);
-	ch->rec = rows_chart("gradient", title, "ay", "lateral acceleration AY (m/s^2)");
-	rec_label(rec_str(ch->rec, "model", corn_model_names[o.model]), "load model");
+	snprintf(title, sizeof title, "Roll and pitch against lateral acceleration, model %s", corn_model_names[model]);
+	ch->rec = chart_record(ks_chart_names[CH_GRADIENT], title, "ay", "lateral acceleration AY (m/s^2)");
+	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_arr(NULL, "rows");
-	if ((st = rows_ay(s, cmd, a0, a1, step, o.model, 0, rows, err))) {
+	if ((st = chart_ay_rows(s, a0, a1, step, model, 0, rows, err))) {
+		ks_err_prefix(err, "%s", cmd);
 		rec_free(rows);
 		rec_free(ch->rec);
 		ch->rec = NULL;
@@ -226,9 +204,9 @@ static void geo_row(struct rec *rows, const char *element, int corner, const cha
 	rec_str(r, "corner", corner >= 0 ? ks_corner_names[corner] : "");
 	rec_str(r, "point", point ? point : "");
 	rec_int(r, "segment", seg);
-	rows_num(r, "x_mm", p[0], "mm", "x");
-	rows_num(r, "y_mm", p[1], "mm", "y");
-	rows_num(r, "z_mm", p[2], "mm", "z");
+	chart_num(r, "x_mm", p[0], "mm", "x");
+	chart_num(r, "y_mm", p[1], "mm", "y");
+	chart_num(r, "z_mm", p[2], "mm", "z");
 }
 
 static void geo_segment(struct rec *rows, const char *element, int corner, const char *pa, const vec3 a,
@@ -262,8 +240,8 @@ static void line_part(const vec3 p, const vec3 d, const vec3 near, double lo, do
 	}
 }
 
-static enum ks_status chart_geometry(struct session *s, const char *cmd, int argc, char **argv,
-		struct chart *ch, struct ks_err *err)
+static enum ks_status chart_geometry(struct session *s, const struct cmd_args *args, struct chart *ch,
+		struct ks_err *err)
 {
 	static const struct { const char *element, *with; } styles[] = {
 		{ "links", "lines lw 2 lc rgb '#1f77b4'" },
@@ -276,7 +254,8 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 		{ "CG", "points pt 9 ps 2.5 lc rgb '#000000'" },
 	};
 	const struct vehicle *v = &s->model.veh;
-	const char *sel = argc > 1 ? argv[1] : "all";
+	const struct garg *t = args_get(args, A_TARGET);
+	const char *sel = t ? t->word : "all";
 	int cs[KS_NCORNERS], n = KS_NCORNERS, with_axis, axis_fail = 0, labels;
 	double xlo = INFINITY, xhi = -INFINITY;
 	struct vehicle_config cfg;
@@ -288,12 +267,9 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 	char title[200];
 	enum ks_status st;
 
-	if (argc > 2)
-		return ks_fail(err, KS_EINPUT, "usage: %s geometry [front|rear|FL|FR|RL|RR]%s", cmd, dest_usage(cmd));
-	if (argc > 1 && !(n = model_target(argv[1], cs)))
-		return ks_fail(err, KS_EINPUT, "%s geometry: unknown axle or corner '%s' (accepted: front, rear, "
-			"FL, FR, RL, RR)", cmd, argv[1]);
-	if (argc == 1)
+	if (t)
+		n = ks_target_corners(t->index, cs);
+	else
 		for (int i = 0; i < KS_NCORNERS; i++)
 			cs[i] = i;
 	with_axis = n > 1;
@@ -306,7 +282,7 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 		axis_fail = veh_kinestatic(&k, w, &kst, &why) != KS_OK;
 	snprintf(title, sizeof title, "%s: %s linkage in the design position, S_H of each corner%s", v->name,
 		n == 4 ? "the" : sel, with_axis && !axis_fail && kst.axis_kind == 0 ? " and the roll axis S_r" : "");
-	ch->rec = rows_chart("geometry", title, "", "X (mm)");
+	ch->rec = chart_record(ks_chart_names[CH_GEOMETRY], title, "", "X (mm)");
 	rec_label(rec_str(ch->rec, "selection", sel), "axle or corner");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
 	for (int i = 0; i < n; i++) {
@@ -363,7 +339,7 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 			geo_row(rows, "CG", -1, "CG", rows->n, cg);
 	}
 	memset(&ch->spec, 0, sizeof ch->spec);
-	snprintf(ch->spec.name, sizeof ch->spec.name, "geometry");
+	snprintf(ch->spec.name, sizeof ch->spec.name, "%s", ks_chart_names[CH_GEOMETRY]);
 	snprintf(ch->spec.title, sizeof ch->spec.title, "%s", title);
 	ch->spec.three_d = 1;
 	for (size_t i = 0; i < sizeof styles / sizeof styles[0]; i++) {
@@ -383,12 +359,8 @@ static enum ks_status chart_geometry(struct session *s, const char *cmd, int arg
 	return KS_OK;
 }
 
-static enum ks_status chart_sweep(struct session *s, const char *cmd, int argc, struct chart *ch,
-		struct ks_err *err)
+static enum ks_status chart_sweep(struct session *s, const char *cmd, struct chart *ch, struct ks_err *err)
 {
-	if (argc > 1)
-		return ks_fail(err, KS_EINPUT, "%s sweep takes no arguments: it %s the last sweep (usage: %s sweep%s)",
-			cmd, strcmp(cmd, "export") ? "shows" : "writes", cmd, dest_usage(cmd));
 	if (!s->sweep)
 		return ks_fail(err, KS_EINPUT, "%s sweep: no sweep yet (run sweep ay AY0 AY1 STEP or sweep "
 			"POINT AXIS FROM TO STEP first)", cmd);
@@ -397,94 +369,46 @@ static enum ks_status chart_sweep(struct session *s, const char *cmd, int argc, 
 	return KS_OK;
 }
 
-/* argv[0] is the chart's name, argv[1..] its arguments */
-static enum ks_status chart_build(struct session *s, const char *cmd, int argc, char **argv,
-		struct chart *ch, struct ks_err *err)
+/* the chart of the form that was parsed */
+static enum ks_status chart_build(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
 {
-	int kind = -1;
+	const char *cmd = a->cmd->name;
 	memset(ch, 0, sizeof *ch);
-	for (int i = 0; argc > 0 && i < CH_NKINDS; i++)
-		if (!strcmp(argv[0], chart_names[i]))
-			kind = i;
-	if (kind < 0)
-		return ks_fail(err, KS_EINPUT, "%s: unknown chart '%s' (accepted: roll, springs, cg, gradient, "
-			"geometry, sweep)", cmd, argc > 0 ? argv[0] : "");
-	switch (kind) {
-	case CH_GRADIENT: return chart_gradient(s, cmd, argc, argv, ch, err);
-	case CH_GEOMETRY: return chart_geometry(s, cmd, argc, argv, ch, err);
-	case CH_SWEEP: return chart_sweep(s, cmd, argc, ch, err);
-	default: return chart_history(s, cmd, (enum chart_kind)kind, argc, ch, err);
+	switch (a->form->id) {
+	case CH_GRADIENT: return chart_gradient(s, cmd, a, ch, err);
+	case CH_GEOMETRY: return chart_geometry(s, a, ch, err);
+	case CH_SWEEP: return chart_sweep(s, cmd, ch, err);
+	default: return chart_history(s, cmd, (enum chart_kind)a->form->id, ch, err);
 	}
 }
 
 /* ---- plot ------------------------------------------------------------------- */
 
-static const char plot_usage[] =
-	"usage: plot roll|springs|cg|sweep | plot gradient AY0 AY1 [STEP] | plot geometry "
-	"[front|rear|FL|FR|RL|RR], then [to FILE.png|FILE.svg|FILE.pdf|window|terminal] [size WxH]";
-
-static enum ks_status parse_size(const char *word, int *w, int *h, struct ks_err *err)
-{
-	char *end;
-	long a = strtol(word, &end, 10), b;
-	if (*end != 'x' && *end != 'X' && *end != ',')
-		return ks_fail(err, KS_EINPUT, "plot: size must be WIDTHxHEIGHT (e.g. 800x600), not '%s'", word);
-	b = strtol(end + 1, &end, 10);
-	if (*end || a < 10 || b < 5 || a > 10000 || b > 10000)
-		return ks_fail(err, KS_EINPUT, "plot: size must be WIDTHxHEIGHT, 10x5 to 10000x10000, not '%s'", word);
-	*w = (int)a;
-	*h = (int)b;
-	return KS_OK;
-}
-
-enum ks_status cmd_plot(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+enum ks_status cmd_plot(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	struct plot_target t = { PLOT_AUTO, NULL, 0, 0 };
+	const struct garg *dest = args_get(a, A_DEST), *size = args_get(a, A_SIZE);
 	struct plot_done done;
 	struct chart ch;
 	struct rec *r;
-	char **words;
-	int nw = 0;
 	enum ks_status st;
 
-	if (argc < 2)
-		return ks_fail(err, KS_EINPUT, "%s", plot_usage);
-	if (!(words = calloc((size_t)argc, sizeof *words)))
-		return ks_fail(err, KS_ENOMEM, "out of memory");
-	for (int i = 1; i < argc; i++) {
-		if (!strcmp(argv[i], "to") || !strcmp(argv[i], "size")) {
-			if (i + 1 >= argc) {
-				free(words);
-				return ks_fail(err, KS_EINPUT, "plot: '%s' wants a %s; %s", argv[i],
-					argv[i][0] == 't' ? "destination" : "size WxH", plot_usage);
-			}
-			if (argv[i][0] == 's') {
-				if ((st = parse_size(argv[++i], &t.width, &t.height, err))) {
-					free(words);
-					return st;
-				}
-				continue;
-			}
-			i++;
-			if (!strcmp(argv[i], "window"))
-				t.dest = PLOT_WINDOW;
-			else if (!strcmp(argv[i], "terminal"))
-				t.dest = PLOT_TERMINAL;
-			else if (plot_file_format(argv[i])) {
-				t.dest = PLOT_FILE;
-				t.file = argv[i];
-			} else {
-				free(words);
-				return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: FILE.png, "
-					"FILE.svg, FILE.pdf, window, terminal)", argv[i]);
-			}
-		} else {
-			words[nw++] = argv[i];
-		}
+	if (size) {
+		t.width = (int)size->num;
+		t.height = (int)size->num2;
 	}
-	st = chart_build(s, "plot", nw, words, &ch, err);
-	free(words);
-	if (st)
+	if (dest && dest->index == DEST_WINDOW)
+		t.dest = PLOT_WINDOW;
+	else if (dest && dest->index == DEST_TERMINAL)
+		t.dest = PLOT_TERMINAL;
+	else if (dest && plot_file_format(dest->word)) {
+		t.dest = PLOT_FILE;
+		t.file = dest->word;
+	} else if (dest) {
+		return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: FILE.png, "
+			"FILE.svg, FILE.pdf, window, terminal)", dest->word);
+	}
+	if ((st = chart_build(s, a, &ch, err)))
 		return st;
 	if ((st = plot_draw(&ch.spec, rec_get(ch.rec, "rows"), &t, &done, err))) {
 		rec_free(ch.rec);
@@ -520,23 +444,15 @@ enum ks_status cmd_plot(struct session *s, int argc, char **argv, struct rec **o
 
 /* ---- export ----------------------------------------------------------------- */
 
-enum ks_status cmd_export(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
+enum ks_status cmd_export(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	static const char usage[] = "usage: export roll|springs|cg|sweep FILE.csv | export gradient AY0 AY1 "
-		"[STEP] FILE.csv | export geometry [front|rear|FL|FR|RL|RR] FILE.csv";
-	const char *file;
+	const char *file = args_word(a, A_FILE, "");
 	struct chart ch;
 	const struct rec *rows;
 	struct rec *r, *cols;
-	int nargs = argc - 2;
 	enum ks_status st;
 
-	if (argc < 3)
-		return ks_fail(err, KS_EINPUT, "%s", usage);
-	file = argv[argc - 1];
-	if (nargs >= 2 && !strcmp(argv[argc - 2], "to"))
-		nargs--;
-	if ((st = chart_build(s, "export", nargs, argv + 1, &ch, err)))
+	if ((st = chart_build(s, a, &ch, err)))
 		return st;
 	rows = rec_get(ch.rec, "rows");
 	if ((st = plot_csv(rows, file, err))) {
@@ -544,7 +460,7 @@ enum ks_status cmd_export(struct session *s, int argc, char **argv, struct rec *
 		return st;
 	}
 	r = rec_obj(NULL, NULL);
-	rec_label(rec_str(r, "exported", argv[1]), "chart");
+	rec_label(rec_str(r, "exported", ks_chart_names[a->form->id]), "chart");
 	rec_label(rec_str(r, "file", file), "written to");
 	rec_label(rec_int(r, "rows", rows ? rows->n : 0), "rows");
 	cols = rec_label(rec_arr(r, "columns"), "columns");

@@ -38,14 +38,13 @@ static void design_lengths(const struct vehicle *v, double l0[KS_NCORNERS])
 }
 
 /* Close every corner for cfg->body, starting from cfg->carrier. */
-static enum ks_status close_all(const struct vehicle *v, struct vehicle_config *cfg, double ay,
-		int it, struct ks_err *err)
+static enum ks_status close_all(const struct vehicle *v, struct vehicle_config *cfg, int it,
+		struct ks_err *err)
 {
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		enum ks_status st = susp_close(&v->corner[i], &cfg->body, &cfg->carrier[i], err);
 		if (st) {
-			ks_err_prefix(err, "%s corner %s at AY = %g m/s^2, iteration %d",
-				ks_axle_names[i / 2], ks_corner_names[i], ay, it);
+			ks_err_prefix(err, "iteration %d: %s", it, ks_corner_label(i));
 			return st;
 		}
 	}
@@ -96,7 +95,7 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 		struct cornering *out, struct ks_err *err)
 {
 	double l0[KS_NCORNERS], F[KS_NCORNERS], dl_sum[KS_NCORNERS] = { 0 }, q[3] = { 0, 0, 0 };
-	double Fc = v->mass * ay;
+	double Fc = v->mass * ay, tol = CORN_TOL_DL;
 	struct vehicle_config cfg;
 	enum ks_status st;
 
@@ -110,7 +109,7 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 		double worst = 0;
 
 		if ((st = veh_kinematics(v, &cfg, &k, err))) {
-			ks_err_prefix(err, "at AY = %g m/s^2, iteration %d", ay, it);
+			ks_err_prefix(err, "iteration %d", it);
 			return st;
 		}
 		/* eq. 12 in the current configuration */
@@ -141,28 +140,36 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 		w[3] -= tan(q[2]) * w[5];
 		w[5] = 0;
 		if ((st = veh_kinestatic(&k, w, &ks, err))) {
-			ks_err_prefix(err, "at AY = %g m/s^2, iteration %d", ay, it);
+			ks_err_prefix(err, "iteration %d", it);
 			return st;
 		}
 		for (int i = 0; i < KS_NCORNERS; i++)
 			worst = fmax(worst, fabs(ks.dl[i]));
 		out->residual = worst;
-		if (worst < CORN_TOL_DL) {
+		/* converged when every spring moves less than CORN_TOL_DL, or
+		 * than that share of the first step for a load that small */
+		if (it == 0)
+			tol = CORN_TOL_DL * fmin(1.0, worst);
+		if (worst <= tol) {
 			out->converged = 1;
 			out->iterations = it;
 			break;
 		}
-		if (it >= maxiter || it >= CORN_MAXITER || !isfinite(worst))
+		if (!isfinite(worst))
 			return ks_fail(err, KS_ENOCONV,
-				"no convergence at AY = %g m/s^2 after %d iterations (largest virtual-spring change %.3g mm)",
-				ay, it, worst);
+				"no convergence after %d iterations (the virtual-spring changes are not finite)", it);
+		if (it >= maxiter || it >= CORN_MAXITER) {
+			/* the unconverged state, marked so */
+			out->iterations = it;
+			break;
+		}
 		q[0] += ks.Dr[2];
 		q[1] += ks.Dr[3];
 		q[2] += ks.Dr[4];
 		for (int i = 0; i < KS_NCORNERS; i++)
 			dl_sum[i] += ks.dl[i];
 		body_pose(q, &cfg.body);
-		if ((st = close_all(v, &cfg, ay, it + 1, err)))
+		if ((st = close_all(v, &cfg, it + 1, err)))
 			return st;
 		fill_state(v, &cfg, l0, dl_sum, &out->hist[out->nhist++]);
 	}
@@ -192,7 +199,7 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double q[3], double r[
 	vec3 Pb[KS_NCORNERS]; /* body points that coincide with the contact points */
 
 	body_pose(q, &base.body);
-	if ((st = close_all(c->v, &base, c->ay, c->it, err)))
+	if ((st = close_all(c->v, &base, c->it, err)))
 		return st;
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner *cn = &c->v->corner[i];
@@ -209,7 +216,7 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double q[3], double r[
 			vec3 cg, p;
 			qq[j] += s ? -eps[j] : eps[j];
 			body_pose(qq, &d.body);
-			if ((st = close_all(c->v, &d, c->ay, c->it, err)))
+			if ((st = close_all(c->v, &d, c->it, err)))
 				return st;
 			veh_cg(c->v, &d, cg);
 			cgy[s] = cg[1];
@@ -268,7 +275,7 @@ enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model mo
 			dq[j] = -r[j];
 		if (la_solve(J, 3, dq, 1e-14))
 			return ks_fail(err, KS_ESINGULAR,
-				"exact check: the stiffness is singular at AY = %g m/s^2, iteration %d", ay, c.it);
+				"exact check: the stiffness is singular at Newton step %d", c.it);
 		for (int tries = 0;; tries++) {
 			double qn[3], rn[3];
 			for (int j = 0; j < 3; j++)
@@ -295,5 +302,5 @@ enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model mo
 			return KS_OK;
 		}
 	}
-	return ks_fail(err, KS_ENOCONV, "exact check: no convergence at AY = %g m/s^2 after 60 Newton steps", ay);
+	return ks_fail(err, KS_ENOCONV, "exact check: no convergence after 60 Newton steps");
 }

@@ -42,7 +42,11 @@ struct cornering {
 
 /* The paper's procedure (its Fig. 11): apply the load the springs do not yet
  * carry, take the linear kinestatic step, move the body, close every corner
- * exactly, update the Jacobians; repeat until every |dl| < CORN_TOL_DL. */
+ * exactly, update the Jacobians; repeat until every |dl| <= CORN_TOL_DL (or
+ * that share of the first step, for a load whose first step is below 1 mm).
+ * After CORN_MAXITER (or maxiter) steps the state reached is returned with
+ * converged = 0.  Messages name the iteration and the corner, not the AY
+ * (the caller knows it). */
 enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err);
 /* The same with at most maxiter linear steps (1 .. CORN_MAXITER). */

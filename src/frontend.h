@@ -12,7 +12,7 @@ struct options {
 	const char *vehicle;
 };
 
-/* Print a command's record to stdout as a table or as one line of JSON. */
+/* output.c: a command's record on stdout as a table or as one line of JSON. */
 void fe_print(const struct rec *r, int json);
 /* Print an error on stderr: "kinestat: message". */
 void fe_error(const struct ks_err *err);
@@ -22,6 +22,10 @@ extern void (*fe_error_hook)(const char *msg);
 
 /* the one clock of the front ends: CLOCK_MONOTONIC in milliseconds */
 double fe_now_ms(void);
+/* A command's progress (session_progress) at the pace a person can read:
+ * shown through show() once a run has taken 0.3 s, then every 0.05 s; the
+ * end (what NULL) shows "done" if anything was shown. */
+void fe_progress_paced(double fraction, const char *what, void (*show)(double fraction, const char *what));
 /* when main() started (fe_now_ms), for the start-up figure */
 extern double fe_start_ms;
 

@@ -4,6 +4,7 @@
  * vehicle objects (local v = kinestat.load(path); v:corner(3)); each returns
  * the command's record as a table with the JSON's keys. */
 #include "frontend.h"
+#include "render.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -327,7 +328,7 @@ static int l_vehicle_index(lua_State *L)
 		lua_pushcfunction(L, l_vehicle_copy);
 		return 1;
 	}
-	if (!strcmp(k, "quit") || !strcmp(k, "run"))
+	if (cmd_find(k) && (cmd_find(k)->flags & CMD_SESSION))
 		return luaL_error(L, "'%s' is not a vehicle method: it is kinestat.%s(), of the session", k, k);
 	if (cmd_find(k)) {
 		lua_pushstring(L, k);
@@ -378,7 +379,7 @@ static int open_kinestat(lua_State *L)
 	lua_createtable(L, 0, ks_ncommands);
 	for (int i = 0; i < ks_ncommands; i++) {
 		lua_createtable(L, 0, 3);
-		lua_pushstring(L, ks_commands[i].usage);
+		lua_pushstring(L, cmd_usage(&ks_commands[i], -1));
 		lua_setfield(L, -2, "usage");
 		lua_pushstring(L, ks_commands[i].summary);
 		lua_setfield(L, -2, "summary");

@@ -6,16 +6,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-double fe_start_ms;
-
-double fe_now_ms(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
 
 static void usage(FILE *f)
 {
@@ -35,32 +25,7 @@ static void usage(FILE *f)
 		"\n"
 		"Commands (help COMMAND in the workbench, or man kinestat):\n");
 	for (int i = 0; i < ks_ncommands; i++)
-		fprintf(f, "  %-42s %s\n", ks_commands[i].usage, ks_commands[i].summary);
-}
-
-void fe_print(const struct rec *r, int json)
-{
-	char *s = json ? rec_to_json(r) : rec_to_table(r);
-	fputs(s, stdout);
-	if (json)
-		fputc('\n', stdout);
-	fflush(stdout);
-	free(s);
-}
-
-void (*fe_error_hook)(const char *msg);
-
-void fe_error_msg(const char *msg)
-{
-	fprintf(stderr, "kinestat: %s\n", msg);
-	fflush(stderr);
-	if (fe_error_hook)
-		fe_error_hook(msg);
-}
-
-void fe_error(const struct ks_err *err)
-{
-	fe_error_msg(err->msg);
+		fprintf(f, "  %-42s %s\n", cmd_usage(&ks_commands[i], -1), ks_commands[i].summary);
 }
 
 /* kinestat -s: Ctrl-C stops the study with a traceback (lua.c's laction);

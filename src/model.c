@@ -75,57 +75,44 @@ int model_redo(struct model *m, char *what, size_t n)
 	return move(m, m->redo, &m->nredo, &m->undo, &m->nundo, &m->capundo, what, n);
 }
 
-int model_target(const char *name, int corners[2])
+enum ks_status model_set_point(const struct vehicle *v, int target, const char *point, const double xyz[3],
+		struct vehicle *out, struct ks_err *err)
 {
-	for (int t = 0; t < KS_NTARGETS; t++) {
-		if (strcmp(name, ks_target_names[t]))
-			continue;
-		if (t < KS_NAXLES) {
-			corners[0] = 2 * t;
-			corners[1] = 2 * t + 1;
-			return 2;
-		}
-		corners[0] = t - KS_NAXLES;
-		return 1;
-	}
-	return 0;
-}
-
-enum ks_status model_set_point(const struct vehicle *v, const char *target, const char *point,
-		const double xyz[3], struct vehicle *out, struct ks_err *err)
-{
-	int cs[2], n = model_target(target, cs);
+	int cs[2], n = ks_target_corners(target, cs);
 	struct vehicle next = *v;
 	enum ks_status st;
 	if (!n)
-		return ks_fail(err, KS_EINPUT, "set %s.%s: unknown axle or corner '%s' (front, rear, FL, FR, RL, RR)",
-			target, point, target);
+		return ks_fail(err, KS_EINPUT, "no such axle or corner");
 	for (int j = 0; j < 3; j++)
 		if (!isfinite(xyz[j]))
-			return ks_fail(err, KS_EINPUT, "set %s.%s: coordinate %c is not a finite number", target, point, "xyz"[j]);
+			return ks_fail(err, KS_EINPUT, "%s: coordinate %c is not a finite number", point, "xyz"[j]);
+	if (n == 2 && next.corner[cs[0]].kind != next.corner[cs[1]].kind)
+		return ks_fail(err, KS_EINPUT, "the %s axle's corners are of two types (%s %s, %s %s): a point "
+			"cannot be mirrored from one to the other; move it on each corner (%s.%s, %s.%s)",
+			ks_axle_names[ks_axle_of(cs[0])], ks_corner_names[cs[0]], susp_layout(next.corner[cs[0]].kind)->title,
+			ks_corner_names[cs[1]], susp_layout(next.corner[cs[1]].kind)->title,
+			ks_corner_names[cs[0]], point, ks_corner_names[cs[1]], point);
 	for (int k = 0; k < n; k++) {
 		struct corner *c = &next.corner[cs[k]];
 		int idx = susp_point_index(c->kind, point);
 		if (idx < 0) {
 			const struct susp_layout *L = susp_layout(c->kind);
-			char names[256] = "";
+			char names[320] = "";
 			for (int i = 0; i < L->npts; i++) {
 				strncat(names, i ? ", " : "", sizeof names - strlen(names) - 1);
 				strncat(names, L->pt[i], sizeof names - strlen(names) - 1);
 			}
-			return ks_fail(err, KS_EINPUT, "set %s.%s: unknown hardpoint '%s' (a %s has %s)", target, point,
-				point, L->title, names);
+			return ks_fail(err, KS_EINPUT, "unknown hardpoint '%s' (a %s has %s)", point, L->title, names);
 		}
 		memcpy(c->pt[idx], xyz, sizeof(vec3));
+		if (susp_layout(c->kind)->optional[idx])
+			c->given |= 1u << idx;
 		/* the right side of an axle is the mirror of the left */
-		if (n == 2 && (cs[k] & 1))
+		if (n == 2 && ks_is_right(cs[k]))
 			c->pt[idx][1] = -xyz[1];
 	}
-	st = veh_validate(&next, err);
-	if (st) {
-		ks_err_prefix(err, "set %s.%s", target, point);
+	if ((st = veh_validate(&next, err)))
 		return st;
-	}
 	*out = next;
 	return KS_OK;
 }

@@ -28,12 +28,10 @@ enum ks_status model_commit(struct model *m, const struct vehicle *next, const c
 int model_undo(struct model *m, char *what, size_t n);
 int model_redo(struct model *m, char *what, size_t n);
 
-/* Targets of set/spring: "front", "rear" (both sides, mirrored), "FL" ...
- * Writes the corner indices (1 or 2) and returns their count, 0 if unknown. */
-int model_target(const char *name, int corners[2]);
-/* Set one hardpoint: on an axle both sides (the right mirrored), on a
- * corner only that corner.  Validates; names the point on error. */
-enum ks_status model_set_point(const struct vehicle *v, const char *target, const char *point,
-		const double xyz[3], struct vehicle *out, struct ks_err *err);
+/* Set one hardpoint (by name or alias) of a target (names.h): on an axle
+ * both sides, the right mirrored (both must be of one type), on a corner
+ * only that corner.  Validates the result; the message names the point. */
+enum ks_status model_set_point(const struct vehicle *v, int target, const char *point, const double xyz[3],
+		struct vehicle *out, struct ks_err *err);
 
 #endif

@@ -179,6 +179,22 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 	return KS_OK;
 }
 
+/* ---- the optimum on its box ----------------------------------------------- */
+
+void opt_bounds_text(const struct opt_axle *a, char *buf, size_t n)
+{
+	static const char *const joint[2] = { "N1", "N3" };
+	size_t len = 0;
+	buf[0] = 0;
+	for (int j = 0; j < 2; j++)
+		for (int k = 0; k < 3; k++)
+			if (a->on_bound[j][k] && len + 16 < n)
+				len += (size_t)snprintf(buf + len, n - len, "%s%s.%c=%s", len ? " " : "", joint[j], "xyz"[k],
+					a->on_bound[j][k] < 0 ? "min" : "max");
+	if (!len)
+		snprintf(buf, n, "none");
+}
+
 /* ---- max K: multi-start SLSQP ------------------------------------------- */
 
 #define NSCREEN 512      /* quasi-random screening points */
@@ -351,6 +367,8 @@ static enum ks_status roll_state(struct rolldata *d, const struct vehicle *v, st
 	d->evals++;
 	if (st)
 		return st;
+	if (!d->c->converged)
+		return ks_fail(err, KS_ENOCONV, "the cornering did not converge in %d iterations", d->c->iterations);
 	s->roll = d->c->final.roll;
 	s->pitch = d->c->final.pitch;
 	v3_copy(d->c->final.cg, s->cg);
@@ -371,7 +389,8 @@ static double roll_objective(unsigned n, const double *t, double *grad, void *da
 	(void)n;
 	(void)grad; /* derivative-free */
 	roll_vehicle(d, t, &d->work);
-	r = corn_solve(&d->work, d->ay, d->model, d->c, NULL) ? ROLL_PENALTY : fabs(d->c->final.roll);
+	r = corn_solve(&d->work, d->ay, d->model, d->c, NULL) || !d->c->converged ? ROLL_PENALTY
+		: fabs(d->c->final.roll);
 	d->evals++;
 	d->run_evals++;
 	if (d->mon && d->mon->poll) {

@@ -67,6 +67,9 @@ struct opt_axle {
 	signed char on_bound[2][3];  /* [N1|N3][x|y|z]: -1 at min, 1 at max, 0 inside */
 };
 
+/* The coordinates of an optimum on its box: "N1.x=max N3.y=min", "none". */
+void opt_bounds_text(const struct opt_axle *a, char *buf, size_t n);
+
 /* Maximise K of an axle inside its box (eq. 36). */
 struct opt_k_result {
 	struct opt_axle a;

@@ -48,8 +48,4 @@ struct rec *rec_clone(const struct rec *r, struct rec *parent);
 /* Move every member of src to the end of dst, and free src. */
 void rec_move_members(struct rec *dst, struct rec *src);
 
-/* Renderers into a heap string (caller frees).  JSON is one line. */
-char *rec_to_json(const struct rec *r);
-char *rec_to_table(const struct rec *r);
-
 #endif

@@ -1,5 +1,5 @@
 /* render_json.c - result record -> one line of JSON. */
-#include "record.h"
+#include "render.h"
 #include "sbuf.h"
 
 #include <math.h>

@@ -9,7 +9,7 @@
  *                       (the paper's 6 x 4 screw matrices)
  *   an array of objects (a history): one row per element
  *   any other object    an indented section */
-#include "record.h"
+#include "render.h"
 #include "sbuf.h"
 
 #include <math.h>

@@ -167,16 +167,6 @@ static void cand_add(const char *a, const char *b)
 	snprintf(cand[ncand++], n, "%s%s", a, b ? b : "");
 }
 
-static void cand_words(const char *words)
-{
-	char buf[512], *save = NULL;
-	if (!words)
-		return;
-	snprintf(buf, sizeof buf, "%s", words);
-	for (char *w = strtok_r(buf, " ", &save); w; w = strtok_r(NULL, " ", &save))
-		cand_add(w, NULL);
-}
-
 static char *cand_gen(const char *text, int state)
 {
 	static int i;
@@ -193,42 +183,46 @@ static char *cand_gen(const char *text, int state)
 	return NULL;
 }
 
-static void cand_points(const char *text)
+/* a candidate once */
+static void cand_once(const char *a)
 {
-	const char *const *targets = ks_target_names;
-	const char *dot = strchr(text, '.');
-	if (!dot) { /* first the axle or corner, then (Tab again) the point */
-		for (int t = 0; t < KS_NTARGETS; t++)
-			cand_add(targets[t], ".");
-		le_set_append_char(0);
-		return;
-	}
-	for (int t = 0; t < KS_NTARGETS; t++) {
-		int c = t < KS_NAXLES ? 2 * t : t - KS_NAXLES;
-		const struct susp_layout *L = susp_layout(S->model.veh.corner[c].kind);
-		char pre[16];
-		if (!S->model.loaded || strncmp(text, targets[t], (size_t)(dot - text)) ||
-				strlen(targets[t]) != (size_t)(dot - text))
-			continue;
-		snprintf(pre, sizeof pre, "%s.", targets[t]);
-		for (int k = 0; k < L->npts; k++) {
-			cand_add(pre, L->pt[k]);
-			if (L->alias[k])
-				cand_add(pre, L->alias[k]);
+	for (int i = 0; i < ncand; i++)
+		if (!strcmp(cand[i], a))
+			return;
+	cand_add(a, NULL);
+}
+
+/* The grammar's candidates for the word being typed: hardpoints come in
+ * two steps, first the axle or corner and its dot (no space after it),
+ * then (Tab again) the point. */
+static void cand_grammar(char **list, const char *text)
+{
+	int dotted = 0;
+	for (int i = 0; list && list[i]; i++) {
+		const char *dot = strchr(list[i], '.');
+		if (dot && !strchr(text, '.') && !strncmp(list[i], text, strlen(text))) {
+			char pre[64];
+			snprintf(pre, sizeof pre, "%.*s", (int)(dot - list[i] + 1), list[i]);
+			cand_once(pre);
+			dotted = 1;
+		} else {
+			cand_once(list[i]);
 		}
 	}
+	if (dotted)
+		le_set_append_char(0);
 }
 
 static char **complete(const char *text, int start, int end)
 {
 	const char *buf = le_buffer();
-	char first[32] = "";
-	int nw = 0, i = 0;
-	const struct command *c = NULL;
+	char *words[64];
+	int nw = 0, i = 0, files = 0;
+	char **list;
 	(void)end;
 	cand_clear();
 	/* the words before the one being completed */
-	while (i < start) {
+	while (i < start && nw < 64) {
 		int b;
 		while (i < start && (buf[i] == ' ' || buf[i] == '\t'))
 			i++;
@@ -237,48 +231,22 @@ static char **complete(const char *text, int start, int end)
 		b = i;
 		while (i < start && buf[i] != ' ' && buf[i] != '\t')
 			i++;
-		if (nw == 0)
-			snprintf(first, sizeof first, "%.*s", i - b, buf + b);
-		nw++;
+		words[nw++] = strndup(buf + b, (size_t)(i - b));
 	}
-	if (pending || (nw > 0 && !(c = cmd_find(first)))) { /* Lua: the module's functions */
-		if (!strncmp(text, "kinestat.", 9))
-			for (int k = 0; k < ks_ncommands; k++)
-				cand_add("kinestat.", ks_commands[k].name);
-		le_no_default_completion();
-		return ncand ? le_matches(text, cand_gen) : NULL;
-	}
-	if (nw == 0) {
+	if (!strncmp(text, "kinestat.", 9) && (nw == 0 || pending || !cmd_find(words[0])))
 		for (int k = 0; k < ks_ncommands; k++)
-			cand_add(ks_commands[k].name, NULL);
-		if (!strncmp(text, "kinestat.", 9))
-			for (int k = 0; k < ks_ncommands; k++)
-				cand_add("kinestat.", ks_commands[k].name);
-		le_no_default_completion();
-		return le_matches(text, cand_gen);
-	}
-	switch (nw - 1 < 5 ? c->arg[nw - 1] : (c->arg[0] == ARG_FILE ? ARG_FILE : ARG_NONE)) {
-	case ARG_FILE:
-		return NULL;            /* readline completes file names */
-	case ARG_TARGET:
-		cand_words("front rear FL FR RL RR");
-		if (nw > 1)
-			cand_words(c->words);
-		break;
-	case ARG_POINT:
-		cand_points(text);
-		if (!strchr(text, '.'))
-			cand_words(c->words);
-		break;
-	case ARG_COMMAND:
-		for (int k = 0; k < ks_ncommands; k++)
-			cand_add(ks_commands[k].name, NULL);
-		break;
-	case ARG_WORD:
-		cand_words(c->words);
-		break;
-	default:
-		break;
+			cand_add("kinestat.", ks_commands[k].name);
+	list = pending || (nw > 0 && !cmd_find(words[0])) ? NULL : cmd_complete(S, nw, words, &files);
+	cand_grammar(list, text);
+	gram_free_list(list);
+	for (int k = 0; k < nw; k++)
+		free(words[k]);
+	if (files) { /* and the file names */
+		char *m;
+		for (int state = 0; (m = le_filename_generator(text, state)); state++) {
+			cand_once(m);
+			free(m);
+		}
 	}
 	le_no_default_completion();
 	return ncand ? le_matches(text, cand_gen) : NULL;
@@ -378,10 +346,15 @@ static void on_line(char *line)
 	le_cb_prompt(prompt());
 }
 
+static void show_progress(double fraction, const char *what)
+{
+	tui_progress(fraction, what);
+}
+
 static void on_progress(struct session *s, double fraction, const char *what)
 {
 	(void)s;
-	tui_progress(fraction, what);
+	fe_progress_paced(fraction, what, show_progress);
 }
 
 static void on_error(const char *msg)
@@ -476,15 +449,20 @@ static void on_plain_line(char *line)
 		le_cb_start_plain(prompt(), on_plain_line);
 }
 
-static void plain_progress(struct session *s, double fraction, const char *what)
+static void plain_show(double fraction, const char *what)
 {
-	(void)s;
 	if (fraction >= 0)
 		fprintf(stderr, "\r%s %3.0f%%\033[K", what ? what : "", 100 * fraction);
 	else
 		fprintf(stderr, "\r%s\033[K", what ? what : "");
 	if (fraction >= 1)
 		fputs("\r\033[K", stderr);
+}
+
+static void plain_progress(struct session *s, double fraction, const char *what)
+{
+	(void)s;
+	fe_progress_paced(fraction, what, plain_show);
 }
 
 static void run_plain(void)

@@ -707,8 +707,8 @@ void tui_update(struct session *s)
 		T.veh = fetch(s, "show vehicle");
 		T.hp = fetch(s, "show hardpoints");
 		T.corners = fetch(s, "show corners");
-		if (s->corner)
-			T.corn = rec_cornering(&s->model.veh, s->corner);
+		if (s->cornering)
+			T.corn = rec_cornering(&s->model.veh, s->cornering);
 	}
 	draw_all();
 	refresh();

@@ -6,9 +6,6 @@
 #include <math.h>
 #include <string.h>
 
-const char *const ks_corner_names[KS_NCORNERS] = { "FL", "FR", "RL", "RR" };
-const char *const ks_axle_names[KS_NAXLES] = { "front", "rear" };
-const char *const ks_target_names[KS_NTARGETS] = { "front", "rear", "FL", "FR", "RL", "RR" };
 
 void veh_config_design(struct vehicle_config *cfg)
 {
@@ -29,7 +26,7 @@ enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err)
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		enum ks_status st = susp_validate(&v->corner[i], err);
 		if (st) {
-			ks_err_prefix(err, "%s corner %s", ks_axle_names[i / 2], ks_corner_names[i]);
+			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return st;
 		}
 	}
@@ -67,7 +64,7 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
 		s = susp_kinematics(&v->corner[i], &st, &out->c[i], err);
 		if (s) {
-			ks_err_prefix(err, "%s corner %s", ks_axle_names[i / 2], ks_corner_names[i]);
+			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return s;
 		}
 	}

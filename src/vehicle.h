@@ -3,16 +3,8 @@
 #ifndef KS_VEHICLE_H
 #define KS_VEHICLE_H
 
+#include "names.h"
 #include "suspension.h"
-
-enum { KS_FL, KS_FR, KS_RL, KS_RR, KS_NCORNERS };
-enum { KS_FRONT, KS_REAR, KS_NAXLES };
-extern const char *const ks_corner_names[KS_NCORNERS];  /* "FL" ... */
-extern const char *const ks_axle_names[KS_NAXLES];      /* "front", "rear" */
-/* what set, spring and select name: the axles, then the corners (index
- * 0 front, 1 rear, 2 + corner) */
-#define KS_NTARGETS (KS_NAXLES + KS_NCORNERS)
-extern const char *const ks_target_names[KS_NTARGETS];
 
 /* Feasible box of the strut joints N1 and N3 of an axle (left side). */
 struct strut_box {

@@ -326,14 +326,22 @@ static void test_cornering(void)
 		CHECK_NEAR(carrier.t[2], 0, 0);
 		CHECK_NEAR(carrier.R[0], 1, 0);
 	}
-	TEST("cornering: an iteration that does not converge names the AY and the iterations") {
-		CHECK(corn_solve_n(&v, 3, LOAD_PAPER, 2, &a, &err) == KS_ENOCONV);
-		CHECK(strstr(err.msg, "no convergence at AY = 3 m/s^2 after 2 iterations") != NULL);
-		CHECK(corn_solve_n(&v, 3, LOAD_PAPER, 6, &a, &err) == KS_OK && a.iterations == 6);
+	TEST("cornering: an iteration stopped early returns the state reached, marked unconverged") {
+		CHECK(corn_solve_n(&v, 3, LOAD_PAPER, 2, &a, &err) == KS_OK);
+		CHECK(!a.converged && a.iterations == 2 && a.nhist == 3);
+		CHECK(a.residual > 1e-6);
+		CHECK(a.final.roll == a.hist[2].roll);
+		CHECK(corn_solve_n(&v, 3, LOAD_PAPER, 6, &a, &err) == KS_OK && a.iterations == 6 && a.converged);
 	}
-	TEST("cornering: an AY at which a corner cannot close names the corner, AY and iteration") {
+	TEST("cornering: a tiny AY is solved, not taken as converged at rest (relative tolerance)") {
+		/* the roll is linear in AY near 0: 2e-8 m/s^2 gives 2e-8 / 3 of the roll at 3 */
+		CHECK(corn_solve(&v, 2e-8, LOAD_PAPER, &a, &err) == KS_OK && a.converged && a.iterations > 0);
+		CHECK_NEAR(a.final.roll * DEG / 2e-8, 3.0445 / 3, 0.002);
+		CHECK(corn_solve(&v, 0, LOAD_PAPER, &a, &err) == KS_OK && a.iterations == 0 && a.final.roll == 0);
+	}
+	TEST("cornering: an AY at which a corner cannot close names the iteration and the corner") {
 		CHECK(corn_solve(&v, 20, LOAD_PAPER, &a, &err) == KS_ECLOSE);
-		CHECK(strstr(err.msg, "front corner FL at AY = 20 m/s^2, iteration 1: cannot close: link N4-N52 cannot reach") != NULL);
+		CHECK(strstr(err.msg, "iteration 1: front corner FL: cannot close: link N4-N52 cannot reach") != NULL);
 	}
 }
 

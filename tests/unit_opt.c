@@ -3,23 +3,16 @@
  * in SPEC.md section 5, the cornering with both optima applied, the
  * min-roll objective, boxes refused, interruption, and the `opt` command
  * itself (apply, undo, progress, the model left alone). */
-#define PROGRESS_AFTER 0.0   /* the command shows progress at once here */
-#define PROGRESS_EVERY 0.0
-#include "../src/cmd_opt.c"  /* the command, linked with the core only */
-
 #include "check.h"
+#include "commands.h"
 #include "lua_vehicle.h"
+#include "optimize.h"
 
 #include <nlopt.h>
 #include <stdlib.h>
+#include <string.h>
 
 static struct vehicle paper;
-
-/* the command layer's one dependency outside the core */
-int session_interrupted(const struct session *s)
-{
-	return s->interrupted && *s->interrupted;
-}
 
 static void load_paper(void)
 {
@@ -170,7 +163,7 @@ static void test_table6(void)
 			CHECK_NEAR(r->a.K_before, t->K_before, 0.005);
 			CHECK_NEAR(r->a.K_after, t->K_after, 0.01);
 			CHECK(r->evaluations > 0 && r->starts == 73);
-			bounds_text(&r->a, b, sizeof b);
+			opt_bounds_text(&r->a, b, sizeof b);
 			CHECK(!strcmp(b, t->bounds));
 			printf("     K %.4f -> %.4f (%+.3f %%) at N1 (%.3f, %.3f, %.3f) N3 (%.3f, %.3f, %.3f), %d evaluations\n",
 				r->a.K_before, r->a.K_after, r->a.gain_pct, r->a.N1[0], r->a.N1[1], r->a.N1[2],
@@ -470,28 +463,25 @@ static void test_boxes(void)
 
 static int nprogress, progress_done;
 static double last_fraction;
+/* the session's progress hook: every step of the run, then the end */
 static void record_progress(struct session *s, double fraction, const char *what)
 {
 	(void)s;
 	CHECK(fraction >= last_fraction - 1e-12 || fraction == 1.0);
 	CHECK(fraction >= 0 && fraction <= 1);
-	CHECK(what && *what);
 	last_fraction = fraction;
-	nprogress++;
-	if (!strcmp(what, "done"))
+	if (!what) {
+		CHECK(fraction == 1.0);
 		progress_done = 1;
+		return;
+	}
+	CHECK(*what);
+	nprogress++;
 }
 
 static enum ks_status run(struct session *s, const char *line, struct rec **out, struct ks_err *err)
 {
-	char *argv[16], buf[256], *p;
-	int argc = 0;
-	snprintf(buf, sizeof buf, "%s", line);
-	for (p = strtok(buf, " "); p && argc < 15; p = strtok(NULL, " "))
-		argv[argc++] = p;
-	argv[argc] = NULL;
-	*out = NULL;
-	return cmd_opt(s, argc, argv, out, err);
+	return cmd_exec(s, line, out, err);
 }
 
 static void test_command(void)
@@ -545,7 +535,8 @@ static void test_command(void)
 			{ "opt strut front 3 apply", "AY and model= go with objective=roll" },
 			{ "opt strut both objective=roll 0 apply", "AY must not be 0" },
 			{ "opt strut both objective=roll model=bogus apply", "unknown model 'bogus' (accepted: paper, linkage)" },
-			{ "opt strut front wobble", "unknown option 'wobble'" },
+			{ "opt strut front wobble", "AY (m/s^2) must be a finite number, not 'wobble'" },
+			{ "opt strut front 3 wobble", "one word too many ('wobble')" },
 		};
 		for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
 			CHECK(run(&s, bad[i][0], &r, &err) == KS_EINPUT);
@@ -593,7 +584,7 @@ static void test_command(void)
 		CHECK(s.model.nundo == 0);
 		stop = 0;
 	}
-	free(s.corner);
+	free(s.cornering);
 	model_free(&s.model);
 }
 

@@ -40,25 +40,26 @@ done
 expect_exit 1 $KS -v $V -e 'corner 3 model=adams'
 expect_err_match "unknown model 'adams' \(accepted: paper, linkage\)"
 expect_exit 1 $KS -v $V -e 'spring XX off'
-expect_err_match 'usage: spring FL\|FR\|RL\|RR\|front\|rear off\|on\|RATE'
+expect_err_match "spring: unknown axle or corner 'XX' \\(accepted: front, rear, FL, FR, RL, RR\\); usage: spring AXLE_OR_CORNER off\\|on\\|RATE"
 # a failing corner names the corner, AY and iteration, and leaves the model and the last result
 printf 'corner 3\ncorner 20\nshow result\n' | $KS --plain --json -v $V > tests/out/corner20.out 2> tests/out/corner20.err
-grep -Eq 'corner (FL|FR|RL|RR) at AY = 20 m/s\^2, iteration [0-9]+: cannot close' tests/out/corner20.err || fail "corner 20: $(cat tests/out/corner20.err)"
+grep -Eq '^kinestat: corner: at AY = 20 m/s\^2: iteration [0-9]+: (front|rear) corner (FL|FR|RL|RR): cannot close' tests/out/corner20.err || fail "corner 20: $(cat tests/out/corner20.err)"
 [ "$(sed -n 1p tests/out/corner20.out)" = "$(sed -n 2p tests/out/corner20.out)" ] || fail "failed corner changed the last result"
 # spring front sets both sides; rates
 expect_exit 0 $KS -v $V --json -e 'spring front 45' -e 'analyze'
 out | sed -n 2p | grep -q '"FR":{[^}]*"ks":45' || fail "spring front 45 did not reach FR"
 # rates and coordinates beyond what can be computed are refused, the model kept
 expect_exit 1 $KS -v $V -e 'spring RR 1e300'
-expect_err_match 'rear corner RR: spring: the rate must be a number from 0 to 1e\+06 N/mm'
+expect_err_match "spring: RATE \\(N/mm\\) must be from 0 to 1e\\+06, not '1e300'"
 expect_exit 1 $KS -v $V -e 'set front.N3 1e160 2 3'
 expect_err_match 'set front.N3: front corner FL: N3: coordinate x = 1e\+160 mm is out of range'
-# an iteration that does not converge (here: stopped after 2 steps) says so,
-# with the AY and the iterations, and leaves the model and the last result
-printf 'corner 2\ncorner 3 maxiter=2\nshow result\n' | $KS --plain --json -v $V > tests/out/corner_noconv.out 2> tests/out/corner_noconv.err
-grep -q '^kinestat: no convergence at AY = 3 m/s^2 after 2 iterations (largest virtual-spring change 0.0978 mm)$' tests/out/corner_noconv.err ||
-  fail "maxiter: $(cat tests/out/corner_noconv.err)"
-[ "$(sed -n 1p tests/out/corner_noconv.out)" = "$(sed -n 2p tests/out/corner_noconv.out)" ] || fail "a failed corner changed the last result"
+# an iteration stopped before it converged (here after 2 steps) returns the
+# state it reached, marked converged: false, with a warning naming the steps
+# and the largest spring change, and it is the last result
+expect_exit 0 $KS -v $V --json -e 'corner 3 maxiter=2' -e 'show result'
+out | sed -n 1p | grep -q '"iterations":2,"converged":false,"warning":"not converged after 2 iterations: the largest virtual-spring change is 0.0978 mm' ||
+  fail "maxiter: $(out | head -c 400)"
+[ "$(out | sed -n 1p)" = "$(out | sed -n 2p)" ] || fail "the unconverged result is not the last result"
 expect_exit 1 $KS -v $V -e 'corner 3 maxiter=0'
 expect_err_match 'maxiter must be a whole number from 1 to 200'
 finish

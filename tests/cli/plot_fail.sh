@@ -46,33 +46,33 @@ bad() { # bad REGEX COMMAND...
   expect_exit 1 $KS -v $V "$@"
   expect_err_match "$pat"
 }
-bad 'usage: plot roll\|springs\|cg\|sweep \| plot gradient AY0 AY1 \[STEP\]' -e 'plot'
+bad 'plot: which chart\? \(accepted: roll, springs, cg, gradient, geometry, sweep\); usage: plot CHART \[ARGS\] \[to window\|terminal\|FILE\] \[size WxH\]' -e 'plot'
 bad "plot: unknown chart 'rol' \(accepted: roll, springs, cg, gradient, geometry, sweep\)" -e 'plot rol'
 bad 'plot roll: no cornering result yet \(run corner AY first\)' -e 'plot roll to x.png'
 bad 'plot springs: no cornering result yet' -e 'plot springs'
 bad 'plot sweep: no sweep yet' -e 'plot sweep'
 bad "cannot tell the format of 'r.jpg' \(accepted: FILE.png, FILE.svg, FILE.pdf, window, terminal\)" -e 'corner 3' -e 'plot roll to r.jpg'
-bad "plot: 'to' wants a destination" -e 'corner 3' -e 'plot roll to'
+bad "plot roll: 'to' wants window\|terminal\|FILE after it" -e 'corner 3' -e 'plot roll to'
 bad 'size must be WIDTHxHEIGHT \(e.g. 800x600\)' -e 'corner 3' -e 'plot roll size big'
 bad 'size must be WIDTHxHEIGHT, 10x5 to 10000x10000' -e 'corner 3' -e 'plot roll size 5x5'
-bad 'plot roll takes no arguments' -e 'corner 3' -e 'plot roll 3'
+bad "plot roll: one word too many \('3'\)" -e 'corner 3' -e 'plot roll 3'
 bad 'usage: plot gradient AY0 AY1 \[STEP\] \[model=paper\|linkage\]' -e 'plot gradient 0'
-bad 'plot: AY1 \(m/s\^2\) must be a finite number' -e 'plot gradient 0 x'
+bad 'plot gradient: AY1 \(m/s\^2\) must be a finite number' -e 'plot gradient 0 x'
 bad 'plot: STEP must not be zero' -e 'plot gradient 0 7 0'
-bad "plot: unknown model 'adams' \(accepted: paper, linkage\)" -e 'plot gradient 0 7 model=adams'
+bad "plot gradient: unknown model 'adams' \(accepted: paper, linkage\)" -e 'plot gradient 0 7 model=adams'
 bad "plot geometry: unknown axle or corner 'middle' \(accepted: front, rear, FL, FR, RL, RR\)" -e 'plot geometry middle'
-bad 'usage: export roll\|springs\|cg\|sweep FILE.csv' -e 'export roll'
+bad 'export roll: FILE.csv is missing; usage: export roll FILE.csv' -e 'export roll'
 bad "export: unknown chart 'hist'" -e 'export hist x.csv'
 bad "export: cannot write '/nonexistent/x.csv'" -e 'corner 3' -e 'export roll /nonexistent/x.csv'
 # export's own usage (not plot's destinations), for every chart
-bad 'export roll takes no arguments \(usage: export roll FILE\.csv\)' -e 'corner 3' -e 'export roll a b'
-bad 'usage: export geometry \[front\|rear\|FL\|FR\|RL\|RR\] FILE\.csv' -e 'export geometry a b c'
-bad 'usage: export gradient AY0 AY1 \[STEP\] \[model=paper\|linkage\] FILE\.csv' -e 'export gradient 0 g.csv'
-bad 'export sweep takes no arguments: it writes the last sweep \(usage: export sweep FILE\.csv\)' \
+bad "export roll: one word too many \('b'\); usage: export roll FILE\.csv" -e 'corner 3' -e 'export roll a b'
+bad "export geometry: one word too many \('c'\); usage: export geometry \[AXLE_OR_CORNER\] FILE\.csv" -e 'export geometry a b c'
+bad 'export gradient: FILE.csv is missing; usage: export gradient AY0 AY1 \[STEP\] FILE\.csv \[model=paper\|linkage\]' -e 'export gradient 0 g.csv'
+bad "export sweep: one word too many \('b'\); usage: export sweep FILE\.csv" \
   -e 'sweep ay 0 1 1' -e 'export sweep a b'
 expect_exit 1 $KS -v $V -e 'corner 3' -e 'export roll a b'
 grep -q 'FILE.png\|size WxH' /tmp/ks_err.$$ && fail "export's usage offers plot's destinations: $(err)"
-bad 'plot roll takes no arguments \(usage: plot roll \[to FILE\.png\|svg\|pdf\] \[size WxH\]\)' -e 'corner 3' -e 'plot roll 3'
+bad "plot roll: one word too many \('3'\); usage: plot roll \[to window\|terminal\|FILE\] \[size WxH\]" -e 'corner 3' -e 'plot roll 3'
 # too many steps: a count that reads, not 300 digits
 bad 'export: more than 10\^15 steps from 0 to 1 by 1e-300; at most 10001' -e 'export gradient 0 1 1e-300 f.csv'
 [ "$(err | wc -c)" -lt 200 ] || fail "the step-count message is $(err | wc -c) bytes long"

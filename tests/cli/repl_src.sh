@@ -13,7 +13,7 @@ for h in src/tui.h src/frontend.h; do
     [ -n "$users" ] || fail "$h declares $f, which nothing outside $def uses"
   done
 done
-n=$(cat src/main.c src/repl.c src/tui.c src/lua_api.c | grep -c 'CLOCK_MONOTONIC')
+n=$(cat src/main.c src/output.c src/repl.c src/tui.c src/lua_api.c | grep -c 'CLOCK_MONOTONIC')
 [ "$n" = 1 ] || fail "the front ends read CLOCK_MONOTONIC in $n places (want 1: fe_now_ms)"
 grep -n 'now_ms(void)' src/repl.c src/tui.c && fail "a clock helper of its own in repl.c or tui.c"
 finish

@@ -15,9 +15,9 @@ bad 'sweep: more than 10\^15 steps from 0 to 1 by 1e-300; at most 10001' -e 'swe
 bad 'sweep: 20001 steps from 600 to 800 by 0.01; at most 10001' -e 'sweep front.N3 z 600 800 0.01'
 bad 'sweep: STEP -1 goes away from 0 to 1' -e 'sweep ay 0 1 -1'
 # a failing step: "at AY = ..." once, with the iteration
-bad '^kinestat: sweep: at AY = 1e\+307 m/s\^2, iteration 0: the load is too large' -e 'sweep ay 0 1e308 1e307'
+bad '^kinestat: sweep: at AY = 1e\+307 m/s\^2: iteration 0: the load is too large' -e 'sweep ay 0 1e308 1e307'
 [ "$(grep -o 'at AY = 1e+307' /tmp/ks_err.$$ | wc -l)" = 1 ] || fail "the AY is named more than once: $(err)"
-bad '^kinestat: plot: at AY = 1e\+307 m/s\^2, iteration 0:' -e 'plot gradient 0 1e308 1e307'
+bad '^kinestat: plot: at AY = 1e\+307 m/s\^2: iteration 0:' -e 'plot gradient 0 1e308 1e307'
 # a point sweep names the coordinate, and the AY where the cornering fails
 bad '^kinestat: sweep: at front.N3 z = 600 mm: the stiffness matrix is singular' \
   -e 'spring FL off' -e 'spring FR off' -e 'sweep front.N3 z 600 610 5'

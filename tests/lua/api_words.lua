@@ -20,11 +20,11 @@ local function options(n)
 end
 
 -- 60 words reach the command (which refuses them itself); 61 do not
-fails("^usage: help", kinestat.help, list(60))
+fails("^help: one word too many", kinestat.help, list(60))
 fails("too many arguments", kinestat.help, list(61))
 fails("too many arguments", kinestat.help, table.unpack(list(61)))
 -- option tables count too: words past the limit are refused, not dropped
-fails("^usage: help", kinestat.help, options(60))
+fails("^help: unknown option", kinestat.help, options(60))
 fails("too many arguments", kinestat.help, options(61))
 fails("too many arguments", kinestat.help, list(30), options(31))
 fails("too many arguments", kinestat.vehicle().help, kinestat.vehicle(), options(61))

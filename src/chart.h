@@ -1,0 +1,23 @@
+/* chart.h - chart records, what plot draws and export writes: a title, the
+ * row key of the abscissa and its label, a few figures, and `rows`, an
+ * array of objects of scalars.  A sweep's record is one too. */
+#ifndef KS_CHART_H
+#define KS_CHART_H
+
+#include "commands.h"
+
+#define CHART_DEFAULT_AY 3.0 /* m/s^2: the AY of a point sweep without ay= or a corner */
+
+/* A chart record: its name, title, the row key of the abscissa and its label. */
+struct rec *chart_record(const char *name, const char *title, const char *x, const char *xlabel);
+/* A labelled number in a row. */
+struct rec *chart_num(struct rec *row, const char *key, double v, const char *unit, const char *label);
+
+/* Cornering equilibrium at AY0, AY0 + STEP, ... AY1: one row each with the
+ * roll and pitch, and with full also the heave and the strut forces.  A
+ * failing step ends the rows with a message naming its AY ("at AY = ...");
+ * the rows before it stay in rows. */
+enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
+		int full, struct rec *rows, struct ks_err *err);
+
+#endif

@@ -1,0 +1,716 @@
+/* grammar.c - parse, usage and completion from the command table's
+ * description of each command (see grammar.h). */
+#include "grammar.h"
+#include "sbuf.h"
+#include "session.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+static const char *const axis_names[3] = { "x", "y", "z" };
+
+/* ---- describing a spec ------------------------------------------------------ */
+
+/* "AY (m/s^2)" */
+static void spec_label(const struct gspec *sp, char *buf, size_t n)
+{
+	if (sp->unit)
+		snprintf(buf, n, "%s (%s)", sp->name, sp->unit);
+	else
+		snprintf(buf, n, "%s", sp->name);
+}
+
+/* "axle or corner": the spec's name as a noun */
+static void spec_noun(const struct gspec *sp, char *buf, size_t n)
+{
+	size_t k = 0;
+	for (const char *p = sp->name; *p && k + 1 < n; p++)
+		buf[k++] = *p == '_' ? ' ' : (char)tolower((unsigned char)*p);
+	buf[k] = 0;
+}
+
+/* the values of a word set, "a, b, c" or "a|b|c" */
+static void join(struct sbuf *b, const char *const *vals, int n, const char *sep)
+{
+	for (int i = 0; i < n; i++) {
+		if (i)
+			sb_puts(b, sep);
+		sb_puts(b, vals[i]);
+	}
+}
+
+static const char *const *spec_vals(const struct gspec *sp, int *n)
+{
+	switch (sp->kind) {
+	case G_WORD: *n = sp->nvals; return sp->vals;
+	case G_TARGET: *n = KS_NTARGETS; return ks_target_names;
+	case G_AXIS: *n = 3; return axis_names;
+	default: *n = 0; return NULL;
+	}
+}
+
+/* what a value looks like in a usage line: "paper|linkage", "N", "AY" */
+static void value_usage(struct sbuf *b, const struct gspec *sp)
+{
+	int n;
+	const char *const *vals = spec_vals(sp, &n);
+	if (sp->kind == G_WORD && vals) {
+		join(b, vals, n, "|");
+		if (sp->flags & (G_OR_NUMBER | G_OR_FILE))
+			sb_printf(b, "|%s", sp->name);
+	} else {
+		sb_puts(b, sp->name);
+	}
+}
+
+static int npos(const struct gform *f)
+{
+	int n = 0;
+	while (n < G_MAXPOS && f->pos[n].name)
+		n++;
+	return n;
+}
+
+static int nopts(const struct gform *f)
+{
+	int n = 0;
+	while (n < G_MAXOPTS && f->opts[n])
+		n++;
+	return n;
+}
+
+int gram_nforms(const struct command *c)
+{
+	int n = 0;
+	while (n < G_MAXFORMS && (c->forms[n].lead || npos(&c->forms[n]) || nopts(&c->forms[n]) ||
+				  c->forms[n].help || n == 0))
+		n++;
+	return n;
+}
+
+static void form_usage(struct sbuf *b, const struct command *c, const struct gform *f)
+{
+	sb_puts(b, c->name);
+	if (f->lead) {
+		sb_putc(b, ' ');
+		sb_puts(b, f->lead);
+	}
+	for (int i = 0; i < npos(f); i++) {
+		const struct gspec *sp = &f->pos[i];
+		sb_puts(b, sp->flags & G_OPTIONAL ? " [" : " ");
+		value_usage(b, sp);
+		if (sp->flags & G_REST)
+			sb_puts(b, "...");
+		if (sp->flags & G_OPTIONAL)
+			sb_putc(b, ']');
+	}
+	for (int i = 0; i < nopts(f); i++) {
+		const struct gopt *o = f->opts[i];
+		if (o->hidden)
+			continue;
+		sb_printf(b, " [%s", o->key);
+		if (o->style == O_VALUE) {
+			sb_putc(b, '=');
+			value_usage(b, &o->val);
+		} else if (o->style == O_KEYWORD) {
+			sb_putc(b, ' ');
+			value_usage(b, &o->val);
+		}
+		sb_putc(b, ']');
+	}
+}
+
+/* "plot CHART [ARGS] [to ...] [size WxH]": the synopsis of a command of
+ * many forms, with what they all share at the end */
+static char *compact_usage(const struct command *c, int n)
+{
+	struct sbuf b = { 0 };
+	const struct gform *f0 = &c->forms[0];
+	int last = npos(f0) - 1, common = last >= 0;
+	sb_printf(&b, "%s ", c->name);
+	for (const char *p = c->lead_noun ? c->lead_noun : "word"; *p; p++)
+		sb_putc(&b, (char)toupper((unsigned char)*p));
+	sb_puts(&b, " [ARGS]");
+	for (int i = 1; i < n && common; i++) {
+		int l = npos(&c->forms[i]) - 1;
+		common = l >= 0 && !strcmp(c->forms[i].pos[l].name, f0->pos[last].name) &&
+			!(f0->pos[last].flags & G_OPTIONAL);
+	}
+	if (common) {
+		sb_putc(&b, ' ');
+		value_usage(&b, &f0->pos[last]);
+	}
+	for (int k = 0; k < nopts(f0); k++) {
+		const struct gopt *o = f0->opts[k];
+		int all = !o->hidden;
+		for (int i = 1; i < n && all; i++) {
+			int has = 0;
+			for (int j = 0; j < nopts(&c->forms[i]); j++)
+				has |= c->forms[i].opts[j] == o;
+			all = has;
+		}
+		if (!all)
+			continue;
+		sb_printf(&b, " [%s", o->key);
+		if (o->style != O_FLAG) {
+			sb_putc(&b, o->style == O_VALUE ? '=' : ' ');
+			value_usage(&b, &o->val);
+		}
+		sb_putc(&b, ']');
+	}
+	return sb_take(&b);
+}
+
+char *gram_usage(const struct command *c, int form)
+{
+	struct sbuf b = { 0 };
+	int n = gram_nforms(c);
+	if (form < 0 && n > 2)
+		return compact_usage(c, n);
+	for (int i = 0; i < n; i++) {
+		if (form >= 0 && i != form)
+			continue;
+		if (b.len)
+			sb_puts(&b, " | ");
+		form_usage(&b, c, &c->forms[i]);
+	}
+	return sb_take(&b);
+}
+
+/* ---- the parse -------------------------------------------------------------- */
+
+/* "opt strut" */
+static void cmd_label(const struct command *c, const struct gform *f, char *buf, size_t n)
+{
+	snprintf(buf, n, "%s%s%s", c->name, f && f->lead ? " " : "", f && f->lead ? f->lead : "");
+}
+
+static enum ks_status usage_fail(const struct command *c, const struct gform *f, struct ks_err *err,
+		const char *fmt, const char *word)
+{
+	char lab[64], what[300];
+	struct sbuf b = { 0 };
+	char *u;
+	cmd_label(c, f, lab, sizeof lab);
+	snprintf(what, sizeof what, fmt, word);
+	if (f)
+		form_usage(&b, c, f);
+	u = f ? sb_take(&b) : gram_usage(c, -1);
+	ks_fail(err, KS_EINPUT, "%s: %s; usage: %s", lab, what, u);
+	free(u);
+	return KS_EINPUT;
+}
+
+static int word_index(const char *const *vals, int n, const char *w)
+{
+	for (int i = 0; i < n; i++)
+		if (!strcmp(vals[i], w))
+			return i;
+	for (int i = 0; i < n; i++) /* objective=k as objective=K */
+		if (!strcasecmp(vals[i], w))
+			return i;
+	return -1;
+}
+
+static enum ks_status value(const struct command *c, const struct gform *f, struct session *s,
+		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err)
+{
+	char lab[64], noun[64];
+	cmd_label(c, f, lab, sizeof lab);
+	g->word = w;
+	switch (sp->kind) {
+	case G_NUMBER:
+	case G_COUNT:
+	number: {
+		char *end;
+		double x = strtod(w, &end);
+		int ranged = sp->min < sp->max;
+		if (!*w || *end || !isfinite(x)) {
+			if (sp->kind == G_WORD) { /* a word or a number */
+				struct sbuf b = { 0 };
+				char *list;
+				join(&b, sp->vals, sp->nvals, ", ");
+				list = sb_take(&b);
+				ks_fail(err, KS_EINPUT, "%s: %s must be %s or a finite number, not '%s'", lab, label, list, w);
+				free(list);
+				return KS_EINPUT;
+			}
+			return ks_fail(err, KS_EINPUT, "%s: %s must be a finite number, not '%s'", lab, label, w);
+		}
+		if (sp->kind == G_COUNT && (x != floor(x) || (ranged && (x < sp->min || x > sp->max))))
+			return ks_fail(err, KS_EINPUT, "%s: %s must be a whole number from %g to %g, not '%s'", lab,
+				label, sp->min, sp->max, w);
+		if (ranged && (x < sp->min || x > sp->max))
+			return ks_fail(err, KS_EINPUT, "%s: %s must be from %g to %g, not '%s'", lab, label, sp->min,
+				sp->max, w);
+		g->num = x;
+		return KS_OK;
+	}
+	case G_WORD:
+	case G_TARGET:
+	case G_AXIS: {
+		int n;
+		const char *const *vals = spec_vals(sp, &n);
+		struct sbuf b = { 0 };
+		char *list;
+		if ((g->index = word_index(vals, n, w)) >= 0)
+			return KS_OK;
+		if (sp->flags & G_OR_FILE)
+			return KS_OK;
+		if (sp->flags & G_OR_NUMBER)
+			goto number;
+		join(&b, vals, n, ", ");
+		list = sb_take(&b);
+		spec_noun(sp, noun, sizeof noun);
+		ks_fail(err, KS_EINPUT, "%s: unknown %s '%s' (accepted: %s)", lab, noun, w, list);
+		free(list);
+		return KS_EINPUT;
+	}
+	case G_POINT: {
+		const char *dot = strchr(w, '.');
+		char target[32];
+		int t;
+		if (!dot || dot == w || (size_t)(dot - w) >= sizeof target)
+			return ks_fail(err, KS_EINPUT, "%s: %s must be AXLE_OR_CORNER.POINT (e.g. front.N3), not '%s'",
+				lab, sp->name, w);
+		snprintf(target, sizeof target, "%.*s", (int)(dot - w), w);
+		if ((t = word_index(ks_target_names, KS_NTARGETS, target)) < 0 || strcmp(ks_target_names[t], target))
+			return ks_fail(err, KS_EINPUT, "%s: unknown axle or corner '%s' in '%s' (accepted: front, rear, "
+				"FL, FR, RL, RR)", lab, target, w);
+		g->index = t;
+		g->point = dot + 1;
+		g->pt = -1;
+		if (s && s->model.loaded) {
+			int cs[2], nc = ks_target_corners(t, cs);
+			for (int k = 0; k < nc; k++) {
+				const struct corner *cn = &s->model.veh.corner[cs[k]];
+				int idx = susp_point_index(cn->kind, dot + 1);
+				if (idx < 0) {
+					const struct susp_layout *L = susp_layout(cn->kind);
+					struct sbuf b = { 0 };
+					char *names;
+					join(&b, L->pt, L->npts, ", ");
+					names = sb_take(&b);
+					ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s' (a %s has %s)", lab, w, dot + 1,
+						L->title, names);
+					free(names);
+					return KS_EINPUT;
+				}
+				if (k == 0)
+					g->pt = idx;
+			}
+		}
+		return KS_OK;
+	}
+	case G_SIZE: {
+		char *end;
+		long a = strtol(w, &end, 10), b2;
+		if (end == w || (*end != 'x' && *end != 'X' && *end != ','))
+			return ks_fail(err, KS_EINPUT, "%s: %s must be WIDTHxHEIGHT (e.g. 800x600), not '%s'", lab,
+				label, w);
+		b2 = strtol(end + 1, &end, 10);
+		if (*end || a < sp->min || b2 < sp->min / 2 || a > sp->max || b2 > sp->max)
+			return ks_fail(err, KS_EINPUT, "%s: %s must be WIDTHxHEIGHT, %gx%g to %gx%g, not '%s'", lab,
+				label, sp->min, sp->min / 2, sp->max, sp->max, w);
+		g->num = (double)a;
+		g->num2 = (double)b2;
+		return KS_OK;
+	}
+	case G_FILE:
+	case G_COMMAND:
+	case G_TEXT:
+		return KS_OK;
+	}
+	return KS_OK;
+}
+
+static const struct gopt *find_opt(const struct gform *f, const char *w, size_t keylen, enum gstyle style)
+{
+	for (int i = 0; i < nopts(f); i++) {
+		const struct gopt *o = f->opts[i];
+		if (o->style == style && strlen(o->key) == keylen && !strncmp(o->key, w, keylen))
+			return o;
+	}
+	return NULL;
+}
+
+/* the form a command's words select (*used: the lead was consumed) */
+static const struct gform *select_form(const struct command *c, int argc, char **argv, int *used)
+{
+	int n = gram_nforms(c);
+	const struct gform *plain = NULL;
+	*used = 0;
+	for (int i = 0; i < n; i++) {
+		if (!c->forms[i].lead) {
+			if (!plain)
+				plain = &c->forms[i];
+		} else if (argc > 1 && !strcmp(argv[1], c->forms[i].lead)) {
+			*used = 1;
+			return &c->forms[i];
+		}
+	}
+	return plain;
+}
+
+static int has_leads(const struct command *c)
+{
+	for (int i = 0; i < gram_nforms(c); i++)
+		if (c->forms[i].lead)
+			return 1;
+	return 0;
+}
+
+static enum ks_status add_arg(struct cmd_args *out, const struct command *c, const struct gform *f,
+		const char *name, int id, struct garg **g, struct ks_err *err)
+{
+	char lab[64];
+	for (int i = 0; i < out->n; i++)
+		if (out->a[i].id == id) {
+			cmd_label(c, f, lab, sizeof lab);
+			return ks_fail(err, KS_EINPUT, "%s: %s is given twice", lab, name);
+		}
+	if (out->n >= G_MAXARGS) {
+		cmd_label(c, f, lab, sizeof lab);
+		return ks_fail(err, KS_EINPUT, "%s: too many words", lab);
+	}
+	*g = &out->a[out->n++];
+	memset(*g, 0, sizeof **g);
+	(*g)->name = name;
+	(*g)->id = id;
+	return KS_OK;
+}
+
+enum ks_status gram_parse(const struct command *c, struct session *s, int argc, char **argv,
+		struct cmd_args *out, struct ks_err *err)
+{
+	const struct gform *f;
+	int used, np, nreq = 0, nopt = 0, rest = 0, k = 0;
+	int posw[64], npw = 0;
+	enum ks_status st;
+
+	memset(out, 0, sizeof *out);
+	out->cmd = c;
+	f = select_form(c, argc, argv, &used);
+	if (!f) {
+		/* every form starts with a lead, and none matched */
+		struct sbuf b = { 0 };
+		char *list, *u;
+		for (int i = 0; i < gram_nforms(c); i++) {
+			if (i)
+				sb_puts(&b, ", ");
+			sb_puts(&b, c->forms[i].lead);
+		}
+		list = sb_take(&b);
+		if (argc > 1)
+			ks_fail(err, KS_EINPUT, "%s: unknown %s '%s' (accepted: %s); usage: %s", c->name,
+				c->lead_noun ? c->lead_noun : "word", argv[1], list, u = gram_usage(c, -1));
+		else
+			ks_fail(err, KS_EINPUT, "%s: which %s? (accepted: %s); usage: %s", c->name,
+				c->lead_noun ? c->lead_noun : "word", list, u = gram_usage(c, -1));
+		free(u);
+		free(list);
+		return KS_EINPUT;
+	}
+	out->form = f;
+	np = npos(f);
+	for (int i = 0; i < np; i++) {
+		if (f->pos[i].flags & G_REST)
+			rest = 1;
+		else if (f->pos[i].flags & G_OPTIONAL)
+			nopt++;
+		else
+			nreq++;
+	}
+	/* options out, positionals in order */
+	for (int i = 1 + used; i < argc; i++) {
+		const char *w = argv[i], *eq = strchr(w, '=');
+		const struct gopt *o;
+		struct garg *g;
+		if (rest && npw >= nreq + nopt) { /* a script's words are its own */
+			posw[npw++] = i;
+			if (npw >= 64)
+				break;
+			continue;
+		}
+		if (eq && eq > w && (o = find_opt(f, w, (size_t)(eq - w), O_VALUE))) {
+			if ((st = add_arg(out, c, f, o->key, o->val.id, &g, err)))
+				return st;
+			if (!eq[1])
+				return usage_fail(c, f, err, "'%s' wants a value", w);
+			if ((st = value(c, f, s, &o->val, o->key, eq + 1, g, err)))
+				return st;
+			continue;
+		}
+		if ((o = find_opt(f, w, eq ? (size_t)(eq - w) : strlen(w), O_FLAG))) {
+			if (eq && strcmp(eq + 1, "on") && strcmp(eq + 1, "true") && strcmp(eq + 1, "off") &&
+			    strcmp(eq + 1, "false"))
+				return usage_fail(c, f, err, "'%s': a flag takes no value but on or off", w);
+			if (eq && (!strcmp(eq + 1, "off") || !strcmp(eq + 1, "false")))
+				continue;
+			if ((st = add_arg(out, c, f, o->key, o->val.id, &g, err)))
+				return st;
+			g->word = o->key;
+			g->index = 1;
+			continue;
+		}
+		if (!eq && (o = find_opt(f, w, strlen(w), O_KEYWORD))) {
+			char what[80];
+			if (i + 1 >= argc) {
+				struct sbuf vb = { 0 };
+				char *vu;
+				value_usage(&vb, &o->val);
+				vu = sb_take(&vb);
+				snprintf(what, sizeof what, "'%%s' wants %s after it", vu);
+				free(vu);
+				return usage_fail(c, f, err, what, w);
+			}
+			if ((st = add_arg(out, c, f, o->key, o->val.id, &g, err)))
+				return st;
+			if ((st = value(c, f, s, &o->val, o->key, argv[++i], g, err)))
+				return st;
+			continue;
+		}
+		if (eq && eq > w) {
+			int ident = 1;
+			for (const char *p = w; p < eq; p++)
+				ident &= isalnum((unsigned char)*p) || *p == '_';
+			if (ident && !(npw < np && (f->pos[npw].kind == G_FILE || f->pos[npw].kind == G_TEXT))) {
+				struct sbuf b = { 0 };
+				char *list, lab[64];
+				for (int j = 0; j < nopts(f); j++) {
+					if (j)
+						sb_puts(&b, ", ");
+					sb_puts(&b, f->opts[j]->key);
+					if (f->opts[j]->style == O_VALUE)
+						sb_putc(&b, '=');
+				}
+				list = sb_take(&b);
+				cmd_label(c, f, lab, sizeof lab);
+				ks_fail(err, KS_EINPUT, "%s: unknown option '%s' (%s%s)", lab, w, *list ? "accepted: " :
+					"it takes none", list);
+				free(list);
+				return KS_EINPUT;
+			}
+		}
+		if (npw >= 64)
+			return usage_fail(c, f, err, "too many words%s", "");
+		posw[npw++] = i;
+	}
+	if (npw < nreq) {
+		char lab[96];
+		int miss = 0;
+		for (int i = 0, r = 0; i < np; i++)
+			if (!(f->pos[i].flags & (G_OPTIONAL | G_REST)) && r++ == npw) {
+				miss = i;
+				break;
+			}
+		spec_label(&f->pos[miss], lab, sizeof lab);
+		return usage_fail(c, argc == 1 && gram_nforms(c) > 1 ? NULL : f, err, "%s is missing", lab);
+	}
+	if (!rest && npw > nreq + nopt)
+		return usage_fail(c, f, err, "one word too many ('%s')", argv[posw[nreq + nopt]]);
+	/* the optional positionals are filled in order, as far as the words go */
+	{
+		int fill = npw - nreq;
+		for (int i = 0; i < np; i++) {
+			const struct gspec *sp = &f->pos[i];
+			struct garg *g;
+			char lab[96];
+			if (sp->flags & G_REST) {
+				out->nrest = npw - k;
+				out->rest = argv + (k < npw ? posw[k] : argc);
+				k = npw;
+				continue;
+			}
+			if ((sp->flags & G_OPTIONAL) && fill-- <= 0)
+				continue;
+			if (k >= npw)
+				break;
+			if ((st = add_arg(out, c, f, sp->name, sp->id, &g, err)))
+				return st;
+			spec_label(sp, lab, sizeof lab);
+			if ((st = value(c, f, s, sp, lab, argv[posw[k++]], g, err))) {
+				if (sp->kind != G_POINT) { /* (a point's message lists the points) */
+					struct sbuf b = { 0 };
+					char *u;
+					form_usage(&b, c, f);
+					u = sb_take(&b);
+					if (strlen(err->msg) + strlen(u) + 10 < sizeof err->msg)
+						strcat(strcat(err->msg, "; usage: "), u);
+					free(u);
+				}
+				return st;
+			}
+		}
+	}
+	return KS_OK;
+}
+
+const struct garg *args_get(const struct cmd_args *a, int id)
+{
+	for (int i = 0; i < a->n; i++)
+		if (a->a[i].id == id)
+			return &a->a[i];
+	return NULL;
+}
+
+int args_has(const struct cmd_args *a, int id)
+{
+	return args_get(a, id) != NULL;
+}
+
+double args_num(const struct cmd_args *a, int id, double dflt)
+{
+	const struct garg *g = args_get(a, id);
+	return g ? g->num : dflt;
+}
+
+int args_index(const struct cmd_args *a, int id, int dflt)
+{
+	const struct garg *g = args_get(a, id);
+	return g ? g->index : dflt;
+}
+
+const char *args_word(const struct cmd_args *a, int id, const char *dflt)
+{
+	const struct garg *g = args_get(a, id);
+	return g ? g->word : dflt;
+}
+
+/* ---- completion ------------------------------------------------------------- */
+
+struct list {
+	char **v;
+	int n, cap;
+};
+
+static void list_add(struct list *l, const char *a, const char *b)
+{
+	size_t n = strlen(a) + (b ? strlen(b) : 0) + 1;
+	char *s;
+	if (l->n + 2 > l->cap) {
+		int cap = l->cap ? 2 * l->cap : 32;
+		char **v = realloc(l->v, (size_t)cap * sizeof *v);
+		if (!v)
+			return;
+		l->v = v;
+		l->cap = cap;
+	}
+	if (!(s = malloc(n)))
+		return;
+	snprintf(s, n, "%s%s", a, b ? b : "");
+	l->v[l->n++] = s;
+	l->v[l->n] = NULL;
+}
+
+static void spec_candidates(struct list *l, const struct gspec *sp, struct session *s, const char *prefix,
+		int *files)
+{
+	int n;
+	const char *const *vals = spec_vals(sp, &n);
+	for (int i = 0; i < n; i++)
+		list_add(l, prefix, vals[i]);
+	if (sp->kind == G_FILE)
+		*files = 1;
+	if (sp->kind == G_POINT) {
+		for (int t = 0; t < KS_NTARGETS; t++) {
+			const struct susp_layout *L;
+			char pre[64];
+			if (!s || !s->model.loaded)
+				break;
+			L = susp_layout(s->model.veh.corner[ks_target_corner(t)].kind);
+			snprintf(pre, sizeof pre, "%s%s.", prefix, ks_target_names[t]);
+			for (int k = 0; k < L->npts; k++) {
+				list_add(l, pre, L->pt[k]);
+				list_add(l, pre, L->alias[k]);
+			}
+		}
+	}
+}
+
+char **gram_complete(const struct command *c, struct session *s, int nwords, char **words, int *files)
+{
+	struct list l = { 0 };
+	int used = 0, np, k = 0, pending_kw = 0;
+	const struct gform *f;
+	char *argv[66];
+	int argc = 0;
+	*files = 0;
+	argv[argc++] = (char *)c->name;
+	for (int i = 0; i < nwords && argc < 65; i++)
+		argv[argc++] = words[i];
+	if (nwords == 0 && has_leads(c)) {
+		for (int i = 0; i < gram_nforms(c); i++)
+			if (c->forms[i].lead)
+				list_add(&l, c->forms[i].lead, NULL);
+	}
+	f = select_form(c, argc, argv, &used);
+	if (!f)
+		return l.v;
+	if (nwords == 0 && has_leads(c) && !used && f->pos[0].name == NULL && nopts(f) == 0)
+		return l.v;
+	np = npos(f);
+	/* which positionals and options the typed words took */
+	{
+		int seen[G_MAXOPTS] = { 0 };
+		for (int i = used; i < nwords; i++) {
+			const char *w = words[i], *eq = strchr(w, '=');
+			int j, hit = 0;
+			for (j = 0; j < nopts(f); j++) {
+				const struct gopt *o = f->opts[j];
+				size_t kl = strlen(o->key);
+				if ((o->style == O_VALUE && eq && (size_t)(eq - w) == kl && !strncmp(w, o->key, kl)) ||
+				    (o->style != O_VALUE && !strcmp(w, o->key))) {
+					seen[j] = 1;
+					hit = 1;
+					if (o->style == O_KEYWORD) {
+						if (i + 1 < nwords)
+							i++;
+						else
+							pending_kw = j + 1;
+					}
+					break;
+				}
+			}
+			if (!hit)
+				k++;
+		}
+		if (pending_kw) {
+			spec_candidates(&l, &f->opts[pending_kw - 1]->val, s, "", files);
+			return l.v;
+		}
+		/* the next positional (optional ones in order) */
+		if (k < np)
+			spec_candidates(&l, &f->pos[k], s, "", files);
+		else if (np && (f->pos[np - 1].flags & G_REST))
+			spec_candidates(&l, &f->pos[np - 1], s, "", files);
+		for (int j = 0; j < nopts(f); j++) {
+			const struct gopt *o = f->opts[j];
+			if (seen[j] || o->hidden)
+				continue;
+			if (o->style == O_VALUE) {
+				char pre[64];
+				int n;
+				snprintf(pre, sizeof pre, "%s=", o->key);
+				if (spec_vals(&o->val, &n) && n)
+					spec_candidates(&l, &o->val, s, pre, files);
+				else
+					list_add(&l, pre, NULL);
+			} else {
+				list_add(&l, o->key, NULL);
+			}
+		}
+	}
+	return l.v;
+}
+
+void gram_free_list(char **list)
+{
+	for (int i = 0; list && list[i]; i++)
+		free(list[i]);
+	free(list);
+}

@@ -1,0 +1,161 @@
+/* grammar.h - the command vocabulary as data.
+ *
+ * Every command is a row of the command table (commands.c): its name, its
+ * words and what they may be.  From that one description come the parse
+ * (words -> struct cmd_args), the usage lines, the "accepted: ..."
+ * messages, completion (only what applies to the form being typed), help,
+ * the man page's command list and the Lua module.  A word a user can type
+ * is spelled once, in the table or in the arrays it points to (names.h,
+ * the load models, the charts).
+ *
+ * A command has one or more forms (`sweep ay ...` | `sweep POINT ...`).  A
+ * form may start with a literal word (its lead: "ay", "strut", a chart's
+ * name) and has positional words and options:
+ *   positional   AY, FILE, POINT ...: a number, a word of a set, a name
+ *   key=VALUE    model=paper, maxiter=200, ay=3
+ *   flag         check, apply, corner
+ *   keyword      to FILE, size WxH: a word and the word after it
+ */
+#ifndef KS_GRAMMAR_H
+#define KS_GRAMMAR_H
+
+#include "status.h"
+
+#include <stddef.h>
+
+struct session;
+
+enum gkind {
+	G_NUMBER,  /* a finite number in [min, max] (min < max), with a unit */
+	G_COUNT,   /* a whole number in [min, max] */
+	G_WORD,    /* one of the words vals[0 .. nvals-1] */
+	G_FILE,    /* a file name (completion: file names) */
+	G_TARGET,  /* an axle or a corner: ks_target_names */
+	G_POINT,   /* TARGET.POINT: a hardpoint of the live model (or its alias) */
+	G_AXIS,    /* x, y or z */
+	G_COMMAND, /* the name of a command */
+	G_SIZE,    /* WIDTHxHEIGHT, whole numbers in [min, max] each */
+	G_TEXT,    /* any word */
+};
+
+enum {
+	G_OPTIONAL = 1u,  /* a positional that may be left out */
+	G_REST = 2u,      /* a positional that takes every word left (G_TEXT) */
+	G_OR_NUMBER = 4u, /* G_WORD: or a number in [min, max] (index -1, num) */
+	G_OR_FILE = 8u,   /* G_WORD: or a file name (index -1) */
+};
+
+/* what a word is: a positional argument, or the value of an option */
+struct gspec {
+	const char *name;          /* in usage and messages: "AY", "FILE"; an option's value: "N" */
+	enum gkind kind;
+	const char *const *vals;   /* G_WORD: the accepted words */
+	int nvals;
+	double min, max;           /* G_NUMBER / G_COUNT / G_SIZE: the range (min < max), else none */
+	const char *unit;          /* "m/s^2": in messages "AY (m/s^2)" */
+	unsigned flags;
+	const char *help;          /* a few words for help and the man page */
+	int id;                    /* how the command asks for it (commands.h: enum arg_id) */
+};
+
+enum gstyle {
+	O_VALUE,   /* key=VALUE */
+	O_FLAG,    /* key */
+	O_KEYWORD, /* key VALUE (two words) */
+};
+
+struct gopt {
+	const char *key;
+	enum gstyle style;
+	struct gspec val;          /* O_VALUE, O_KEYWORD: what the value is; its id is the option's */
+	const char *help;
+	int hidden;                /* accepted, not offered (usage, completion) */
+};
+
+#define G_MAXPOS 7
+#define G_MAXOPTS 8
+#define G_MAXFORMS 8
+
+struct gform {
+	const char *lead;          /* the literal first word that selects this form, or NULL */
+	int id;                    /* handed to the command: which form ran */
+	struct gspec pos[G_MAXPOS];
+	const struct gopt *opts[G_MAXOPTS];
+	const char *help;          /* what this form does (help, the man page) */
+};
+
+/* the command table's flags */
+enum {
+	CMD_NEEDS_VEHICLE = 1u, /* refused before a vehicle is loaded */
+	CMD_CHANGES_MODEL = 2u, /* changes the live model (undoable) */
+	CMD_SESSION = 4u,       /* of the session, not of a vehicle: not a vehicle object's method in Lua */
+};
+
+struct cmd_args;
+struct rec;
+
+typedef enum ks_status (*cmd_fn)(struct session *s, const struct cmd_args *a, struct rec **out,
+		struct ks_err *err);
+
+struct command {
+	const char *name;
+	const char *summary;       /* one line */
+	const char *help;          /* a paragraph: help COMMAND and the man page */
+	unsigned flags;
+	cmd_fn run;
+	const char *lead_noun;     /* what the forms' leads are ("chart"), for messages */
+	struct gform forms[G_MAXFORMS];
+};
+
+/* ---- the parse ------------------------------------------------------------ */
+
+#define G_MAXARGS 24
+
+struct garg {
+	int id;                    /* the spec's id */
+	const char *name;          /* the spec's name (positional) or the option's key */
+	const char *word;          /* as typed (the value's word for options) */
+	double num;                /* G_NUMBER, G_COUNT; G_SIZE: width */
+	double num2;               /* G_SIZE: height */
+	int index;                 /* G_WORD: into vals; G_TARGET: the target; G_POINT: its target; G_AXIS: 0-2 */
+	const char *point;         /* G_POINT: the hardpoint's name as typed (after the dot) */
+	int pt;                    /* G_POINT: the point's index in the target corner's layout */
+};
+
+struct cmd_args {
+	const struct command *cmd;
+	const struct gform *form;
+	int n;
+	struct garg a[G_MAXARGS];
+	int nrest;                 /* G_REST: the words it took */
+	char **rest;
+};
+
+/* Parse argv[1..] for the command c (argv[0] its name) on the session's
+ * model (G_POINT looks its hardpoints up).  Messages name the command, the
+ * word and what is accepted. */
+enum ks_status gram_parse(const struct command *c, struct session *s, int argc, char **argv,
+		struct cmd_args *out, struct ks_err *err);
+
+/* The parsed value of the argument id (a positional or an option), or
+ * NULL if absent. */
+const struct garg *args_get(const struct cmd_args *a, int id);
+int    args_has(const struct cmd_args *a, int id);
+double args_num(const struct cmd_args *a, int id, double dflt);
+int    args_index(const struct cmd_args *a, int id, int dflt);
+const char *args_word(const struct cmd_args *a, int id, const char *dflt);
+
+/* ---- what the table says -------------------------------------------------- */
+
+/* How many forms a command has. */
+int gram_nforms(const struct command *c);
+/* The usage of one form ("corner AY [model=paper|linkage] [check]"), or
+ * of every form joined by " | " (form < 0); heap. */
+char *gram_usage(const struct command *c, int form);
+/* The accepted words for the next word after the words typed so far, as a
+ * NULL-terminated heap array of heap strings (prefix filtering is the
+ * caller's); *files set when file names apply too. */
+char **gram_complete(const struct command *c, struct session *s, int nwords, char **words, int *files);
+void gram_free_list(char **list);
+
+#endif

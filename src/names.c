@@ -1,0 +1,32 @@
+/* names.c - the model's own words (see names.h). */
+#include "names.h"
+
+const char *const ks_corner_names[KS_NCORNERS] = { "FL", "FR", "RL", "RR" };
+const char *const ks_axle_names[KS_NAXLES] = { "front", "rear" };
+const char *const ks_target_names[KS_NTARGETS] = { "front", "rear", "FL", "FR", "RL", "RR" };
+
+int ks_target_corners(int target, int corners[2])
+{
+	if (target < 0 || target >= KS_NTARGETS)
+		return 0;
+	if (ks_target_is_axle(target)) {
+		corners[0] = ks_corner_at(target, 0);
+		corners[1] = ks_corner_at(target, 1);
+		return 2;
+	}
+	corners[0] = target - KS_NAXLES;
+	return 1;
+}
+
+int ks_target_corner(int target)
+{
+	int cs[2];
+	return ks_target_corners(target, cs) ? cs[0] : 0;
+}
+
+const char *ks_corner_label(int corner)
+{
+	static const char *const label[KS_NCORNERS] = { "front corner FL", "front corner FR", "rear corner RL",
+		"rear corner RR" };
+	return corner >= 0 && corner < KS_NCORNERS ? label[corner] : "corner ?";
+}

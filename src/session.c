@@ -1,0 +1,46 @@
+/* session.c - the state the commands share (see session.h). */
+#include "session.h"
+#include "record.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void session_init(struct session *s)
+{
+	memset(s, 0, sizeof *s);
+	model_init(&s->model);
+}
+
+void session_free(struct session *s)
+{
+	free(s->cornering);
+	rec_free(s->sweep);
+	model_free(&s->model);
+	memset(s, 0, sizeof *s);
+}
+
+int session_interrupted(const struct session *s)
+{
+	return s->interrupted && *s->interrupted;
+}
+
+void session_progress(struct session *s, double fraction, const char *what)
+{
+	if (s->progress)
+		s->progress(s, fraction, what);
+}
+
+void session_model_changed(struct session *s)
+{
+	free(s->cornering);
+	s->cornering = NULL;
+}
+
+enum ks_status session_commit(struct session *s, const struct vehicle *next, const char *what,
+		struct ks_err *err)
+{
+	enum ks_status st = model_commit(&s->model, next, what, err);
+	if (st == KS_OK)
+		session_model_changed(s);
+	return st;
+}

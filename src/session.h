@@ -1,0 +1,44 @@
+/* session.h - what the commands work on: the live model, the last results
+ * that depend on it, the dashboard's selection, and the front end's hooks
+ * (interrupt flag, progress, the Lua runner).  The command layer never
+ * prints and keeps no clock: a long command reports its progress through
+ * session_progress at every step, and the front end decides what to show
+ * and when. */
+#ifndef KS_SESSION_H
+#define KS_SESSION_H
+
+#include "cornering.h"
+#include "model.h"
+
+#include <signal.h>
+
+struct rec;
+
+struct session {
+	struct model model;
+	struct cornering *cornering;   /* the last cornering result, or NULL */
+	struct rec *sweep;             /* the last sweep's record (plot sweep), or NULL */
+	int selected;                  /* dashboard selection: a target (0 front, 1 rear, 2 + corner) */
+	int quit;                      /* set by `quit` */
+	volatile sig_atomic_t *interrupted; /* set by SIGINT; commands poll it */
+	/* the front end's hooks, each may be NULL */
+	void (*progress)(struct session *s, double fraction, const char *what);
+	enum ks_status (*run_script)(struct session *s, int argc, char **argv, struct rec **out,
+			struct ks_err *err);
+};
+
+void session_init(struct session *s);
+void session_free(struct session *s);
+/* 1 if a Ctrl-C arrived (and clears nothing). */
+int  session_interrupted(const struct session *s);
+/* A long command's progress: fraction done (0..1, or 1 and "done" at the
+ * end) and what it does; handed to the front end's hook. */
+void session_progress(struct session *s, double fraction, const char *what);
+/* Make next the live model (checked, undoable); results computed on the old
+ * model are dropped.  The one way a command changes the model. */
+enum ks_status session_commit(struct session *s, const struct vehicle *next, const char *what,
+		struct ks_err *err);
+/* After undo/redo or anything else that replaced the model: drop results. */
+void session_model_changed(struct session *s);
+
+#endif
