@@ -19,7 +19,7 @@ LIBS       = $(PKG_LIBS) -lm
 CORE = status names screw linalg suspension vehicle cornering optimize model record
 # the command layer: session, grammar, commands, records, renderers, charts
 # and the vehicle-file loader; no curses, no readline, calls only the core
-LAYER = sbuf file_replace render_json render_table session grammar commands cmd_model cmd_analysis cmd_opt \
+LAYER = sbuf file_replace render_json render_table session grammar vocab commands cmd_model cmd_analysis cmd_opt \
         cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua
 # the front ends, on top
 FRONT = output lua_api repl tui main

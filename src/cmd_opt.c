@@ -189,11 +189,19 @@ enum ks_status cmd_opt(struct session *s, const struct cmd_args *a, struct rec *
 	char what[160];
 	size_t len;
 
-	for (int k = 0; k < KS_NAXLES; k++)
+	for (int k = 0; k < KS_NAXLES; k++) {
 		use[k] = both || axle == k;
-	if (!roll && (have_ay || args_has(a, A_MODEL)))
-		return ks_fail(err, KS_EINPUT, "opt strut: AY and model= go with objective=roll; usage: %s",
-			cmd_usage(a->cmd, 0));
+		if (use[k] && !s->model.veh.box[k].set)
+			return ks_fail(err, KS_EINPUT, "opt strut: %s: the vehicle file gives no strut_box for this axle "
+				"(add strut_box = { N1 = {{xmin, xmax}, {ymin, ymax}, {zmin, zmax}}, N3 = {...} } to its "
+				"suspension)", ks_axle_names[k]);
+	}
+	if (!roll && (have_ay || args_has(a, A_MODEL))) {
+		char *u = gram_usage(a->cmd, 0);
+		ks_fail(err, KS_EINPUT, "opt strut: AY and model= go with objective=roll; usage: %s", u);
+		free(u);
+		return KS_EINPUT;
+	}
 	if (roll && ay == 0)
 		return ks_fail(err, KS_EINPUT, "opt strut objective=roll: AY must not be 0 (no roll to minimise)");
 

@@ -1,6 +1,7 @@
 /* commands.c - the command table (the grammar of every command, see
  * grammar.h), dispatch, help, completion and the man page list.  The words
- * a user can type are spelled here or in the arrays these rows point to. */
+ * a user can type are spelled here or in the arrays these rows point to
+ * (vocab.c, names.c). */
 #include "commands.h"
 #include "sbuf.h"
 
@@ -11,12 +12,6 @@
 
 /* ---- the vocabulary ------------------------------------------------------- */
 
-static const char *const show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result" };
-const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep" };
-const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
-const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
-static const char *const spring_settings[2] = { "off", "on" };
-static const char *const plot_dests[2] = { "window", "terminal" };
 
 static enum ks_status cmd_help(struct session *, const struct cmd_args *, struct rec **, struct ks_err *);
 static enum ks_status cmd_quit(struct session *, const struct cmd_args *, struct rec **, struct ks_err *);
@@ -45,7 +40,7 @@ static const struct gopt opt_objective = { "objective", O_VALUE, WORDS(A_OBJECTI
 static const struct gopt opt_apply = { "apply", O_FLAG, FLAG(A_APPLY), "write the optimum into the live model", 0 };
 static const struct gopt opt_equilibrium = { "corner", O_FLAG, FLAG(A_EQUILIBRIUM),
 	"add the equilibrium roll and pitch (as corner)", 0 };
-static const struct gopt opt_to = { "to", O_KEYWORD, WORDS(A_DEST, "FILE", plot_dests, G_OR_FILE),
+static const struct gopt opt_to = { "to", O_KEYWORD, WORDS(A_DEST, "FILE", ks_plot_dests, G_OR_FILE),
 	"FILE.png, FILE.svg, FILE.pdf, window or terminal", 0 };
 static const struct gopt opt_size = { "size", O_KEYWORD,
 	{ "WxH", G_SIZE, NULL, 0, 10, 10000, NULL, 0, NULL, A_SIZE }, "pixels; characters on the terminal", 0 };
@@ -87,7 +82,7 @@ const struct command ks_commands[] = {
 	{ "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result.",
-	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", show_topics, G_OPTIONAL) } } } },
+	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } } } },
 	{ "set", "move a hardpoint (mm)",
 	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias. "
 	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
@@ -116,7 +111,7 @@ const struct command ks_commands[] = {
 	  "AXLE_OR_CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no "
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_spring, NULL,
-	  { { .pos = { TARGET(0), { "RATE", G_WORD, spring_settings, 2, 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE } } } } },
+	  { { .pos = { TARGET(0), { "RATE", G_WORD, ks_spring_settings, NVALS(ks_spring_settings), 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE } } } } },
 	{ "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
 	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
 	  "strut_box of the vehicle file for the largest virtual-spring stiffness K (NLopt LD_SLSQP with the "

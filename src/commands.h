@@ -49,8 +49,10 @@ enum arg_id {
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
 };
 
+/* the value sets (vocab.c) */
 /* show TOPIC */
 enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_NTOPICS };
+extern const char *const ks_show_topics[SHOW_NTOPICS];
 /* the charts of plot and export */
 enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
@@ -61,9 +63,11 @@ extern const char *const ks_opt_axle_names[KS_NAXLES + 1];
 enum opt_objective { OBJ_K, OBJ_ROLL, OBJ_N };
 extern const char *const ks_objective_names[OBJ_N];
 /* spring TARGET off|on|RATE */
-enum { SPRING_OFF, SPRING_ON };
+enum { SPRING_OFF, SPRING_ON, SPRING_NSETTINGS };
+extern const char *const ks_spring_settings[SPRING_NSETTINGS];
 /* plot ... to window|terminal|FILE */
-enum { DEST_WINDOW, DEST_TERMINAL };
+enum { DEST_WINDOW, DEST_TERMINAL, DEST_N };
+extern const char *const ks_plot_dests[DEST_N];
 /* sweep ay ... | sweep POINT ... */
 enum { SWEEP_AY, SWEEP_POINT };
 

@@ -1,6 +1,5 @@
 /* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
 #include "lua_vehicle.h"
-#include "optimize.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -291,9 +290,8 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 }
 
 /* The axle's strut_box (lua/vehicle.lua has checked min <= max, finite
- * numbers and three axes); opt_box_check adds that N1 and N3 cannot
- * coincide, naming the axle. */
-static enum ks_status read_box(lua_State *L, int idx, const char *axle, struct strut_box *b, struct ks_err *err)
+ * numbers and three axes; veh_check checks it whole). */
+static void read_box(lua_State *L, int idx, struct strut_box *b)
 {
 	lua_getfield(L, idx, "strut_box");
 	if (lua_istable(L, -1)) {
@@ -312,12 +310,10 @@ static enum ks_status read_box(lua_State *L, int idx, const char *axle, struct s
 		}
 	}
 	lua_pop(L, 1);
-	return b->set ? opt_box_check(b, axle, err) : KS_OK;
 }
 
 static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicle *v, struct ks_err *err)
 {
-	static const char *const left[KS_NCORNERS] = { "front", "front", "rear", "rear" };
 	char where[KS_NCORNERS][256];
 	int t = lua_gettop(L);
 
@@ -346,7 +342,7 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 		explicit_corner = lua_istable(L, -1);
 		if (!explicit_corner) {
 			lua_pop(L, 1);
-			lua_getfield(L, t, left[i]);
+			lua_getfield(L, t, ks_axle_names[ks_axle_of(i)]);
 		}
 		mirror = !explicit_corner && (i == KS_FR || i == KS_RR);
 		if (read_corner(L, -1, &v->corner[i], where[i], sizeof where[i]))
@@ -354,23 +350,21 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 		if (mirror)
 			susp_mirror(&v->corner[i], &v->corner[i]);
 		susp_wheel_defaults(&v->corner[i], v->tyre_radius);
-		if ((i == KS_FL || i == KS_RL) && read_box(L, lua_gettop(L), ks_axle_names[i / 2], &v->box[i / 2], err)) {
-			ks_err_prefix(err, "%s", where[i]);
-			return KS_EINPUT;
-		}
+		if (!ks_is_right(i))
+			read_box(L, lua_gettop(L), &v->box[ks_axle_of(i)]);
 		lua_pop(L, 1);
 	}
-	for (int i = 0; i < KS_NCORNERS; i++) {
-		enum ks_status st = susp_validate(&v->corner[i], err);
-		if (st) {
-			ks_err_prefix(err, "%s: %s corner %s", where[i], ks_axle_names[i / 2], ks_corner_names[i]);
-			return st;
-		}
-	}
 	{
-		enum ks_status st = veh_validate(v, err);
+		/* checked once, by the core; the message gets the file and line
+		 * of the corner (or of the axle's left corner, for its box) */
+		struct veh_fault at;
+		enum ks_status st = veh_check(v, &at, err);
 		if (st) {
-			ks_err_prefix(err, "%s", path);
+			int c = at.corner >= 0 ? at.corner : at.axle >= 0 ? ks_corner_at(at.axle, 0) : -1;
+			if (c >= 0)
+				ks_err_prefix(err, "%s", where[c]);
+			else
+				ks_err_prefix(err, "%s", path);
 			return st;
 		}
 	}

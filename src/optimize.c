@@ -8,8 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char axes[] = "xyz";
-static const char *const joints[2] = { "N1", "N3" };
 
 /* ---- K and its gradient --------------------------------------------------- */
 
@@ -60,36 +58,6 @@ double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, dou
 }
 
 /* ---- boxes ---------------------------------------------------------------- */
-
-enum ks_status opt_box_check(const struct strut_box *b, const char *axle, struct ks_err *err)
-{
-	int overlap = 1;
-	if (!b->set)
-		return ks_fail(err, KS_EINPUT,
-			"%s: the vehicle file gives no strut_box for this axle (add strut_box = "
-			"{ N1 = {{xmin, xmax}, {ymin, ymax}, {zmin, zmax}}, N3 = {...} } to its suspension)", axle);
-	for (int j = 0; j < 2; j++)
-		for (int a = 0; a < 3; a++) {
-			if (!isfinite(b->lo[j][a]) || !isfinite(b->hi[j][a]))
-				return ks_fail(err, KS_EINPUT, "%s: strut_box.%s: axis %c: min and max must be finite numbers",
-					axle, joints[j], axes[a]);
-			if (b->lo[j][a] > b->hi[j][a])
-				return ks_fail(err, KS_EINPUT, "%s: strut_box.%s: axis %c: min %g > max %g",
-					axle, joints[j], axes[a], b->lo[j][a], b->hi[j][a]);
-		}
-	for (int a = 0; a < 3; a++)
-		if (b->lo[0][a] > b->hi[1][a] || b->lo[1][a] > b->hi[0][a])
-			overlap = 0;
-	if (overlap)
-		return ks_fail(err, KS_EINPUT,
-			"%s: strut_box: the boxes of N1 and N3 overlap on every axis (x [%g, %g] and [%g, %g], "
-			"y [%g, %g] and [%g, %g], z [%g, %g] and [%g, %g]): N1 and N3 could coincide, a strut "
-			"of zero length; separate them on at least one axis", axle,
-			b->lo[0][0], b->hi[0][0], b->lo[1][0], b->hi[1][0],
-			b->lo[0][1], b->hi[0][1], b->lo[1][1], b->hi[1][1],
-			b->lo[0][2], b->hi[0][2], b->lo[1][2], b->hi[1][2]);
-	return KS_OK;
-}
 
 /* box coordinates <-> the unit cube the optimisers work in */
 static void from_unit(const struct strut_box *b, const double *t, double x[6])
@@ -156,7 +124,9 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 	enum ks_status st;
 	if (axle < 0 || axle >= KS_NAXLES)
 		return ks_fail(err, KS_EINPUT, "unknown axle %d", axle);
-	if ((st = opt_box_check(&v->box[axle], ks_axle_names[axle], err)))
+	if (!v->box[axle].set)
+		return ks_fail(err, KS_EINPUT, "%s: the vehicle gives no strut box for this axle", ks_axle_names[axle]);
+	if ((st = veh_box_check(&v->box[axle], axle, err)))
 		return st;
 	c = &v->corner[2 * axle];
 	for (int side = 0; side < 2; side++) {

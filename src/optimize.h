@@ -51,11 +51,6 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double grad[6],
 		double *ratio);
 
-/* The box of an axle is usable: given, finite, min <= max on every axis,
- * and the boxes of N1 and N3 disjoint (else the strut could have zero
- * length).  Messages name the axle, the joint and the axis. */
-enum ks_status opt_box_check(const struct strut_box *b, const char *axle, struct ks_err *err);
-
 /* The mounts of one axle, before and after. */
 struct opt_axle {
 	int axle;                  /* KS_FRONT or KS_REAR */

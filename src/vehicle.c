@@ -4,6 +4,7 @@
 #include "linalg.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 
@@ -14,24 +15,69 @@ void veh_config_design(struct vehicle_config *cfg)
 		pose_identity(&cfg->carrier[i]);
 }
 
-enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err)
+enum ks_status veh_box_check(const struct strut_box *b, int axle_index, struct ks_err *err)
+{
+	static const char axes[] = "xyz";
+	static const char *const joints[2] = { "N1", "N3" };
+	const char *axle = ks_axle_names[axle_index];
+	int overlap = 1;
+	for (int j = 0; j < 2; j++)
+		for (int a = 0; a < 3; a++) {
+			if (!isfinite(b->lo[j][a]) || !isfinite(b->hi[j][a]))
+				return ks_fail(err, KS_EINPUT, "%s: strut_box.%s: axis %c: min and max must be finite numbers",
+					axle, joints[j], axes[a]);
+			if (fabs(b->lo[j][a]) > SUSP_MAX_COORD || fabs(b->hi[j][a]) > SUSP_MAX_COORD)
+				return ks_fail(err, KS_EINPUT, "%s: strut_box.%s: axis %c: [%g, %g] mm is out of range (at "
+					"most %g mm from O)", axle, joints[j], axes[a], b->lo[j][a], b->hi[j][a], SUSP_MAX_COORD);
+			if (b->lo[j][a] > b->hi[j][a])
+				return ks_fail(err, KS_EINPUT, "%s: strut_box.%s: axis %c: min %g > max %g",
+					axle, joints[j], axes[a], b->lo[j][a], b->hi[j][a]);
+		}
+	for (int a = 0; a < 3; a++)
+		if (b->lo[0][a] > b->hi[1][a] || b->lo[1][a] > b->hi[0][a])
+			overlap = 0;
+	if (overlap)
+		return ks_fail(err, KS_EINPUT,
+			"%s: strut_box: the boxes of N1 and N3 overlap on every axis (x [%g, %g] and [%g, %g], "
+			"y [%g, %g] and [%g, %g], z [%g, %g] and [%g, %g]): N1 and N3 could coincide, a strut "
+			"of zero length; separate them on at least one axis", axle,
+			b->lo[0][0], b->hi[0][0], b->lo[1][0], b->hi[1][0],
+			b->lo[0][1], b->hi[0][1], b->lo[1][1], b->hi[1][1],
+			b->lo[0][2], b->hi[0][2], b->lo[1][2], b->hi[1][2]);
+	return KS_OK;
+}
+
+enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struct ks_err *err)
 {
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
+	enum ks_status st;
+	where->corner = where->axle = -1;
 	if (!isfinite(v->mass) || v->mass <= 0)
 		return ks_fail(err, KS_EINPUT, "mass: must be a finite number > 0 kg");
 	for (int j = 0; j < 3; j++)
 		if (!isfinite(v->cg[j]))
 			return ks_fail(err, KS_EINPUT, "cg: coordinate %c is not a finite number", "xyz"[j]);
 	for (int i = 0; i < KS_NCORNERS; i++) {
-		enum ks_status st = susp_validate(&v->corner[i], err);
-		if (st) {
+		if ((st = susp_validate(&v->corner[i], err))) {
 			ks_err_prefix(err, "%s", ks_corner_label(i));
+			where->corner = i;
 			return st;
 		}
 	}
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (v->box[a].set && (st = veh_box_check(&v->box[a], a, err))) {
+			where->axle = a;
+			return st;
+		}
 	veh_config_design(&cfg);
 	return veh_kinematics(v, &cfg, &k, err);
+}
+
+enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err)
+{
+	struct veh_fault where;
+	return veh_check(v, &where, err);
 }
 
 void veh_cornering_wrench(const struct vehicle *v, double ay, screw6 w)

@@ -48,7 +48,19 @@ struct kinestatic {
 	int axis_kind;         /* 0 rotation, 1 translation, -1 none */
 };
 
+/* The checks of a vehicle: mass, CG, every corner (susp_validate), the
+ * strut boxes given, a sound full vehicle.  veh_check also says where the
+ * fault is (a corner, an axle's box; -1 for neither). */
+struct veh_fault {
+	int corner, axle;
+};
+enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struct ks_err *err);
 enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err);
+/* A strut box is usable: finite, within the coordinate limits, min <= max
+ * on every axis, and the boxes of N1 and N3 disjoint on one axis at least
+ * (else the strut could have zero length).  Messages name the axle, the
+ * joint and the axis. */
+enum ks_status veh_box_check(const struct strut_box *b, int axle, struct ks_err *err);
 enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_config *cfg,
 		struct vehicle_kin *out, struct ks_err *err);
 enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struct kinestatic *out,

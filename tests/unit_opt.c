@@ -401,21 +401,27 @@ static void test_boxes(void)
 	struct ks_err err;
 	TEST("boxes refused: none, NaN, min > max, N1 and N3 able to coincide - naming axle, joint and axis") {
 		struct strut_box b = paper.box[KS_FRONT];
-		CHECK(opt_box_check(&b, "front", &err) == KS_OK);
-		b.set = 0;
-		CHECK(opt_box_check(&b, "front", &err) == KS_EINPUT);
-		CHECK(strstr(err.msg, "front: the vehicle file gives no strut_box") != NULL);
+		struct vehicle v = paper;
+		struct opt_k_result k;
+		CHECK(veh_box_check(&b, KS_FRONT, &err) == KS_OK);
+		v.box[KS_FRONT].set = 0;
+		CHECK(opt_strut_K(&v, KS_FRONT, NULL, &k, &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "front: the vehicle gives no strut box for this axle") != NULL);
+		b = paper.box[KS_FRONT];
+		b.hi[0][0] = 1e300;
+		CHECK(veh_box_check(&b, KS_FRONT, &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "front: strut_box.N1: axis x: [1190, 1e+300] mm is out of range") != NULL);
 		b = paper.box[KS_REAR];
 		b.hi[1][2] = NAN;
-		CHECK(opt_box_check(&b, "rear", &err) == KS_EINPUT);
+		CHECK(veh_box_check(&b, KS_REAR, &err) == KS_EINPUT);
 		CHECK(strstr(err.msg, "rear: strut_box.N3: axis z: min and max must be finite") != NULL);
 		b = paper.box[KS_FRONT];
 		b.lo[0][1] = 900;
-		CHECK(opt_box_check(&b, "front", &err) == KS_EINPUT);
+		CHECK(veh_box_check(&b, KS_FRONT, &err) == KS_EINPUT);
 		CHECK(strstr(err.msg, "front: strut_box.N1: axis y: min 900 > max 800") != NULL);
 		b = paper.box[KS_FRONT];
 		b.lo[1][2] = 300;            /* N3 z [300, 822] meets N1 z [205, 355]; x and y already meet */
-		CHECK(opt_box_check(&b, "front", &err) == KS_EINPUT);
+		CHECK(veh_box_check(&b, KS_FRONT, &err) == KS_EINPUT);
 		CHECK(strstr(err.msg, "front: strut_box: the boxes of N1 and N3 overlap on every axis") != NULL);
 		CHECK(strstr(err.msg, "z [205, 355] and [300, 822]") != NULL);
 	}

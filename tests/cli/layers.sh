@@ -1,0 +1,36 @@
+# The layers call only downward, also at link level (issue 9): the core
+# (src/libkinestat.a) needs nothing of the command layer, the front ends,
+# Lua, curses or readline; the command layer (src/libkscmd.a) nothing of the
+# front ends, curses or readline; and no object of either depends on
+# itself through others (no link-level cycle).
+. tests/lib.sh
+command -v nm >/dev/null && command -v tsort >/dev/null || { echo "skipped: nm or tsort is not installed"; exit 77; }
+core=src/libkinestat.a; layer=src/libkscmd.a
+[ -f $core ] && [ -f $layer ] || { fail "build first (make)"; finish; exit; }
+d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
+# OBJ DEF SYMBOL and OBJ UND SYMBOL lines of an archive
+syms() { nm -A "$1" 2>/dev/null | awk '{ split($1, a, ":"); o = a[2]; sub(/:$/, "", o);
+  if ($2 == "U") print o, "UND", $3; else if ($3 != "" && $2 ~ /[TDRBC]/) print o, "DEF", $3 }'; }
+syms $core > "$d/core"; syms $layer > "$d/layer"
+front='^(fe_|tui_|repl_|lapi_)'
+curses='^(initscr|newterm|endwin|wmove|waddnstr|mvwaddnstr|wrefresh|getch|wgetch|keypad|cbreak|start_color)$'
+readline='^(readline|rl_|add_history|read_history|write_history|history_)'
+lua='^(lua_|luaL_|luaopen_)'
+awk '$2 == "UND" { print $3 }' "$d/core" | sort -u > "$d/core.und"
+awk '$2 == "DEF" { print $3 }' "$d/layer" | sort -u > "$d/layer.def"
+bad=$(comm -12 "$d/core.und" "$d/layer.def"); [ -z "$bad" ] || fail "the core needs the command layer: $bad"
+bad=$(grep -E "$front|$curses|$readline|$lua" "$d/core.und"); [ -z "$bad" ] || fail "the core needs a front end, curses, readline or Lua: $bad"
+bad=$(awk '$2 == "UND" { print $3 }' "$d/layer" | sort -u | grep -E "$front|$curses|$readline")
+[ -z "$bad" ] || fail "the command layer needs a front end, curses or readline: $bad"
+# object -> object edges within both archives; tsort finds any loop
+cat "$d/core" "$d/layer" > "$d/all"
+awk '$2 == "DEF" { def[$3] = $1 } $2 == "UND" { und[NR] = $1 " " $3 }
+  END { for (i in und) { split(und[i], u, " "); if (u[2] in def && def[u[2]] != u[1]) print u[1], def[u[2]] } }' "$d/all" |
+  sort -u > "$d/edges"
+[ -s "$d/edges" ] || fail "no dependencies found between the objects (nm output not understood)"
+tsort "$d/edges" > /dev/null 2> "$d/loops" || true
+[ -s "$d/loops" ] && fail "a link-level cycle: $(cat "$d/loops" | head -5)"
+# and the check finds a planted cycle
+printf 'a.o b.o\nb.o a.o\n' | tsort > /dev/null 2> "$d/planted" || true
+[ -s "$d/planted" ] || fail "tsort does not report a planted cycle"
+finish
