@@ -7,7 +7,7 @@
 -- Adams/View.  A mirror-symmetric vehicle under a pure roll moment cannot
 -- pitch 1.7 deg or sink 40 mm: with four springs the answer is 3.05 deg of
 -- roll and no pitch.  The published figures are those of the same vehicle
--- with its rear-right spring carrying no load (SPEC.md section 4).
+-- with its rear-right spring carrying no load.
 local here = (arg[0]:match("^(.*)/[^/]*$") or ".")
 local path = arg[1] or (here .. "/../vehicles/zhou2020.lua")
 local ay = tonumber(arg[2] or "3")

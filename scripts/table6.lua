@@ -6,7 +6,7 @@
 --
 -- VEHICLE defaults to vehicles/zhou2020.lua beside this script's folder.
 -- The paper's text lost every minus sign: its figures are printed as they
--- stand, kinestat's with their signs (SPEC.md section 5).
+-- stand, kinestat's with their signs.
 
 local here = (arg and arg[0] or ""):match("^(.*)/[^/]*$") or "."
 local path = arg and arg[1] or (here .. "/../vehicles/zhou2020.lua")
@@ -16,7 +16,7 @@ local AY = 3.0
 local paper = {
   front = { N1 = { 1490, 625.36, 205 }, N3 = { 1509.42, 570, 822 }, K0 = 22.19, K = 29.19, gain = 31.55 },
   rear = { N1 = { -1406.2, 678.7, 211 }, N3 = { -1605.1, 615, 933 }, K0 = 21.21, K = 32.87, gain = 54.97 },
-  -- Table 4 and Figure 17: RR spring carrying no load (SPEC.md section 4)
+  -- Table 4 and Figure 17: RR spring carrying no load
   roll0 = 5.67, pitch0 = 1.69, roll = 4.35, pitch = 1.21,
   roll_red = 23.28, pitch_red = 28.40,
   cg0 = { 26.09, 87.88, 859.87 }, cg = { 18.62, 67.59, 867.78 },

@@ -1,4 +1,4 @@
-/* cornering.h - steady-state cornering equilibrium (SPEC section 4).
+/* cornering.h - steady-state cornering equilibrium.
  *
  * Unknowns: body heave z, roll and pitch (R = Ry(pitch) Rx(roll), the body
  * origin O at (0, 0, z)); x, y and yaw held at zero.  Every wheel carrier
@@ -59,7 +59,7 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err);
 
-/* Tyre side forces along +Y on FL FR RL RR, N (SPEC section 4). */
+/* Tyre side forces along +Y on FL FR RL RR, N: zero moment about Z. */
 void corn_tyre_forces(const struct vehicle *v, double ay, double F[KS_NCORNERS]);
 
 #endif

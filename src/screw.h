@@ -1,7 +1,7 @@
 /* screw.h - lines, twists and wrenches in Plücker coordinates.
  *
  * A screw is six doubles (screw6).  The ordering, once for the project
- * (SPEC.md section 1, the paper's own):
+ * (the paper's own):
  *   twists  T = [v; w]  axis coordinates: w the angular velocity, v the
  *                       velocity of the body point at the origin O;
  *                       a unit twist about a line through r along s with
