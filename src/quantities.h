@@ -1,0 +1,46 @@
+/* quantities.h - the scalar results of a vehicle that studies compare,
+ * differentiate and scatter (compare, sens, mc, doe): each has a name, a
+ * unit and what it takes to compute (the design kinematics, or the
+ * cornering equilibrium at an AY).  qty_eval computes any set of them for
+ * one vehicle, sharing the solves they need. */
+#ifndef KS_QUANTITIES_H
+#define KS_QUANTITIES_H
+
+#include "cornering.h"
+
+enum qty_source {
+	QTY_KIN,     /* the design position's screws (susp_kinematics) */
+	QTY_LINEAR,  /* the paper's linear kinestatics at AY (veh_kinestatic) */
+	QTY_CORNER,  /* the cornering equilibrium at AY (corn_solve) */
+};
+
+struct qty_def {
+	const char *name;   /* "roll", "K_FL" */
+	const char *unit;   /* "deg", "N/mm", NULL for a ratio */
+	const char *label;  /* "equilibrium roll at AY" */
+	enum qty_source source;
+	int corner;         /* for a corner's quantity, else -1 */
+};
+
+extern const struct qty_def qty_table[];
+extern const int qty_count;
+/* the names, for the grammar's value sets (qty_table order) */
+extern const char *const qty_names[];
+
+/* Index of a quantity by name, or -1. */
+int qty_find(const char *name);
+
+/* What to evaluate with: the AY and load model of the AY quantities. */
+struct qty_case {
+	double ay;
+	enum load_model model;
+};
+
+/* Evaluate the n quantities idx[0..n-1] of v for the case c into out[].
+ * work: a cornering buffer (may be NULL: allocated and freed here).  A
+ * quantity that cannot be computed fails the call with a message naming
+ * it; an equilibrium that does not converge is a failure too. */
+enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const int *idx, int n, double *out,
+		struct cornering *work, struct ks_err *err);
+
+#endif
