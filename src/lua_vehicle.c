@@ -144,7 +144,7 @@ static void push_layouts(lua_State *L)
 		lua_setfield(L, -2, "optional");
 		lua_newtable(L); /* where its strut may sit */
 		for (int m = 0; m < SPRING_NMOUNTS; m++)
-			if (m != SPRING_ON_LOWER_ARM || lay->lower_arm >= 0) {
+			if (m != SPRING_ON_LOWER_ARM || (lay->lower_arm >= 0 && lay->strut_chain < 0)) {
 				lua_pushstring(L, susp_spring_mounts[m]);
 				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
 			}

@@ -46,6 +46,21 @@ static const struct susp_layout layouts[] = {
 		.strut = { 1, 2 }, .strut_chain = -1,
 		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 1, .lower_arm = -1,
 	},
+	[SUSP_MACPHERSON] = {
+		.name = "macpherson", .title = "MacPherson strut", .npts = 10,
+		.pt = { "contact", "N1", "N3", "N6", "N7", "N8", "N91", "N92", "wheel_center", "spindle" },
+		.alias = { "contact_point", "strut_lower", "top_mount", "tie_rod_outer", "tie_rod_inner",
+			   "lower_ball_joint", "lower_arm_rear", "lower_arm_front", "wheel_centre", "spin_axis" },
+		.on_body = { 0, 0, 1, 0, 1, 0, 1, 1, 0, 0 },
+		.optional = { [8] = 1, [9] = 1 }, .wheel_center = 8, .spindle = 9,
+		/* lower arm N8 | N91-N92, tie rod N6-N7, and the strut: its tube
+		 * fixed to the carrier along N1 -> N3, its rod in the top mount N3
+		 * (SPEC 9) */
+		.nchains = 3,
+		.chain = { { CHAIN_ARM, 5, 6, 7 }, { CHAIN_ROD, 3, 4, 0 }, { CHAIN_SLIDER, 1, 2, 0 } },
+		.strut = { 1, 2 }, .strut_chain = 2,
+		.kingpin = { 5, 2 }, .tie_rod = 1, .lower_arm = 0,
+	},
 #ifdef KS_TEST_LAYOUT
 #include KS_TEST_LAYOUT /* a test build's extra row (tests/unit_layout.c) */
 #endif
@@ -123,7 +138,7 @@ void susp_wrench_name(const struct susp_layout *L, int k, char *buf, size_t n)
 	if (!ch)
 		snprintf(buf, n, "?");
 	else if (ch->kind == CHAIN_SLIDER)
-		snprintf(buf, n, "strut %s-%s at %s", L->pt[ch->a], L->pt[ch->b], L->pt[ch->b]);
+		snprintf(buf, n, "strut %s-%s at %s (%d)", L->pt[ch->a], L->pt[ch->b], L->pt[ch->b], sub + 1);
 	else
 		snprintf(buf, n, "%s-%s", L->pt[ch->a], L->pt[sub ? ch->c : ch->b]);
 }
@@ -442,8 +457,11 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 		if (ch->kind == CHAIN_ARM &&
 		    (s = distinct(L, c, ch->b, ch->c, "the revolute axis through them is undefined", err)))
 			return s;
-		snprintf(what, sizeof what, ch->kind == CHAIN_SLIDER ? "the strut's axis %s-%s is undefined" :
-			"link %s-%s has zero length", L->pt[ch->a], L->pt[ch->b]);
+		if (ch->kind == CHAIN_SLIDER)
+			snprintf(what, sizeof what, "the top mount (%s) sits on the strut's lower point (%s), so the "
+				"strut's axis %s -> %s is undefined", L->pt[ch->b], L->pt[ch->a], L->pt[ch->a], L->pt[ch->b]);
+		else
+			snprintf(what, sizeof what, "link %s-%s has zero length", L->pt[ch->a], L->pt[ch->b]);
 		if ((s = distinct(L, c, ch->a, ch->b, what, err)))
 			return s;
 		if (ch->kind == CHAIN_ARM) {
@@ -457,6 +475,10 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 	if ((unsigned)c->spring_on >= SPRING_NMOUNTS || (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm < 0))
 		return ks_fail(err, KS_EINPUT, "spring_on: a %s has no lower arm to carry the strut (accepted: %s)",
 			L->title, susp_spring_mounts[SPRING_ON_CARRIER]);
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->strut_chain >= 0)
+		return ks_fail(err, KS_EINPUT, "spring_on: the spring of a %s acts along the strut, whose lower point %s "
+			"is fixed to the carrier (accepted: %s)", L->title, L->pt[L->strut[0]],
+			susp_spring_mounts[SPRING_ON_CARRIER]);
 	{
 		/* the wheel: a spin axis S -> W within 45 degrees of the outboard Y */
 		const double *W = c->pt[L->wheel_center], *S = c->pt[L->spindle];
@@ -540,6 +562,11 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 		return ks_fail(err, KS_ECLOSE, "cannot close: the contact point cannot reach the ground (%.3g mm off)", worst);
 	{
 		char name[48];
+		int sub;
+		const struct susp_chain *ch = susp_wrench_chain(L, wk, &sub);
+		if (ch && ch->kind == CHAIN_SLIDER)
+			return ks_fail(err, KS_ECLOSE, "cannot close: the strut's axis %s -> %s cannot reach the top mount %s "
+				"(%.3g mm off)", L->pt[ch->a], L->pt[ch->b], L->pt[ch->b], worst);
 		susp_wrench_name(L, wk, name, sizeof name);
 		return ks_fail(err, KS_ECLOSE, "cannot close: link %s cannot reach (%.3g mm off)", name, worst);
 	}

@@ -12,8 +12,9 @@
 #include "status.h"
 
 /* The corner types are the rows of the layout table (suspension.c); these
- * name the built-in rows.  susp_nkinds() counts them all. */
-enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK };
+ * name the built-in rows: double wishbone and multi-link (paper Tables 2, 3),
+ * MacPherson strut (SPEC 9).  susp_nkinds() counts them all. */
+enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON };
 
 #define SUSP_MAXPTS 16  /* the contact point, the joints and the wheel's points */
 #define SUSP_CONTACT 0  /* pt[0] is the contact point P (on the carrier) */
@@ -64,7 +65,9 @@ struct susp_layout {
 	int strut_chain;                  /* the chain the strut is (its joints move S_H), or -1 */
 	unsigned char kingpin[2];         /* the steering axis: lower, upper joint (SUSP_NOPOINT: none) */
 	int tie_rod;                      /* the chain that steers (a rod), or -1 */
-	int lower_arm;                    /* the arm that may carry a spring or a drop link, or -1 */
+	int lower_arm;                    /* the arm that may carry a drop link, or the spring
+	                                   * unless the strut is a chain (then it acts along
+	                                   * the strut, N1 on the carrier); -1: none */
 };
 
 int susp_nkinds(void);
