@@ -27,13 +27,56 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 	scr_copy(kin.S_H, f->S_H);
 	f->rHS = scr_reciprocal(kin.r_H, kin.S_H);
 	f->ks = susp_rate(c);
+	f->full = susp_layout(c->kind)->strut_chain >= 0;
+	f->c = *c;
 	return KS_OK;
 }
+
+/* K of a corner whose strut constrains the carrier: the full kinematics
+ * with the mounts moved; 0 where the linkage is singular */
+static double kfun_full(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double *ratio)
+{
+	const struct susp_layout *L = susp_layout(f->c.kind);
+	struct corner c = f->c;
+	struct corner_state st;
+	struct corner_kin kin;
+	struct pose id;
+
+	v3_copy(N1, c.pt[L->strut[0]]);
+	v3_copy(N3, c.pt[L->strut[1]]);
+	pose_identity(&id);
+	susp_place(&c, &id, &id, &st);
+	if (susp_kinematics(&c, &st, &kin, NULL) || !isfinite(kin.ratio)) {
+		if (ratio)
+			*ratio = 0;
+		return 0;
+	}
+	if (ratio)
+		*ratio = kin.ratio;
+	return f->ks * kin.ratio * kin.ratio;
+}
+
+#define KFUN_FD_STEP 1e-3 /* mm: central differences of the full K */
 
 double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double grad[6],
 		double *ratio)
 {
 	const double *v = f->S_H, *w = f->S_H + 3;
+	if (f->full) {
+		if (grad)
+			for (int j = 0; j < 6; j++) {
+				vec3 p[2][2];
+				double K[2];
+				for (int s = 0; s < 2; s++) {
+					v3_copy(N1, p[s][0]);
+					v3_copy(N3, p[s][1]);
+					p[s][j / 3][j % 3] += s ? -KFUN_FD_STEP : KFUN_FD_STEP;
+					K[s] = kfun_full(f, p[s][0], p[s][1], NULL);
+				}
+				grad[j] = (K[0] - K[1]) / (2 * KFUN_FD_STEP);
+			}
+		return kfun_full(f, N1, N3, ratio);
+	}
 	vec3 d, s, u, wx;
 	double L, g, c2 = f->rHS * f->rHS;
 
@@ -160,14 +203,9 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 		return st;
 	c = &v->corner[2 * axle];
 	for (int side = 0; side < 2; side++) {
-		const struct susp_layout *L = susp_layout(v->corner[2 * axle + side].kind);
 		if (v->corner[2 * axle + side].spring_on != SPRING_ON_CARRIER)
 			return ks_fail(err, KS_EINPUT, "%s: the strut of %s sits on the lower arm, which this optimiser "
 				"does not handle yet", ks_axle_names[axle], ks_corner_names[2 * axle + side]);
-		if (L->strut_chain >= 0)
-			return ks_fail(err, KS_EINPUT, "%s: the %s strut of %s constrains the carrier (its joints "
-				"move S_H), which this optimiser does not handle", ks_axle_names[axle], L->title,
-				ks_corner_names[2 * axle + side]);
 	}
 	if (susp_rate(c) <= 0)
 		return ks_fail(err, KS_EINPUT, "%s: the %s spring is off (rate 0), so K is 0 wherever the strut sits "

@@ -12,7 +12,21 @@
  *
  *     dg/dN3 = P u / L,       dg/dN1 = -P u / L + s x w,
  *
- * so dK = 2 ks g / (r_H . S_H)^2 dg.  The maximum of K over the feasible
+ * so dK = 2 ks g / (r_H . S_H)^2 dg.
+ *
+ * A strut that constrains the carrier (a MacPherson: the strut chain of
+ * SPEC 9, layout strut_chain >= 0) is different: its two wrenches pass
+ * through N3 normal to the axis N1 -> N3, so S_H itself moves with the
+ * mounts.  There K(N1, N3) is recomputed from the full kinematics of the
+ * corner at every evaluation (susp_kinematics with the mounts moved), and
+ * its gradient is taken by central differences.  Its strut box moves N1 as
+ * a point of the carrier, anywhere in its box (the tube is fixed to the
+ * carrier along the new line N1 -> N3), and N3 on the body.  Only the line
+ * and N3 matter: N1 moved along the strut's line changes neither S_H nor K.
+ * A mount at which the linkage is singular (rank below five, or a wheel
+ * that cannot move vertically) gives K = 0, so the search stays away.
+ *
+ * The maximum of K over the feasible
  * box of an axle (left side; the right side mirrors it) is found by
  * NLopt's LD_SLSQP with bounds, started from the centre, the 64 corners of
  * the box and the best points of a quasi-random screening.
@@ -36,18 +50,22 @@ struct opt_monitor {
 	void *ctx;
 };
 
-/* K of one corner as a function of its strut joints, S_H and r_H fixed. */
+/* K of one corner as a function of its strut joints: S_H and r_H fixed
+ * (a strut that adds no constraint), or from the full kinematics. */
 struct opt_kfun {
-	screw6 S_H;
+	screw6 S_H;   /* in the design position */
 	double rHS;   /* r_H . S_H > 0 */
 	double ks;    /* spring rate used for K */
+	int full;     /* the strut constrains the carrier: S_H moves with N1, N3 */
+	struct corner c; /* the corner, for the full kinematics */
 };
 
 /* S_H and r_H of the corner in its design position, and its rate. */
 enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err);
-/* K at (N1, N3); grad (may be NULL) gets dK/dN1 (0..2) and dK/dN3 (3..5).
- * The motion ratio (r_s.S_H)/(r_H.S_H) goes to *ratio if not NULL.
- * N1 and N3 must differ. */
+/* K at (N1, N3); grad (may be NULL) gets dK/dN1 (0..2) and dK/dN3 (3..5)
+ * (derived, or by central differences when f->full).  The motion ratio
+ * (r_s.S_H)/(r_H.S_H) goes to *ratio if not NULL (0 where the linkage is
+ * singular).  N1 and N3 must differ. */
 double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double grad[6],
 		double *ratio);
 

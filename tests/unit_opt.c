@@ -466,6 +466,105 @@ static void test_boxes(void)
 	}
 }
 
+/* ---- a strut that constrains the carrier (MacPherson, SPEC 9) ------------ */
+
+static void test_macpherson(void)
+{
+	static struct vehicle mac;
+	static struct opt_k_result r;
+	struct ks_err err;
+	struct opt_kfun f;
+	const struct strut_box *b;
+
+	if (vfile_load("vehicles/macpherson.lua", &mac, &err)) {
+		printf("cannot load vehicles/macpherson.lua: %s\n", err.msg);
+		exit(1);
+	}
+	b = &mac.box[KS_FRONT];
+	CHECK(opt_kfun_init(&mac.corner[KS_FL], &f, &err) == KS_OK);
+	TEST("opt, MacPherson: K of moved mounts comes from the full kinematics (S_H moves with N1, N3)") {
+		unsigned seed = 21;
+		CHECK(f.full == 1);
+		CHECK_NEAR(opt_kfun_eval(&f, mac.corner[KS_FL].pt[1], mac.corner[KS_FL].pt[2], NULL, NULL), 27.448, 5e-4);
+		for (int i = 0; i < 20; i++) {
+			double x[6];
+			struct vehicle v;
+			struct vehicle_config cfg;
+			struct vehicle_kin k;
+			box_point(b, &seed, x);
+			opt_apply(&mac, KS_FRONT, x, x + 3, &v);
+			veh_config_design(&cfg);
+			CHECK(veh_kinematics(&v, &cfg, &k, &err) == KS_OK);
+			CHECK_NEAR(opt_kfun_eval(&f, x, x + 3, NULL, NULL), k.c[KS_FL].K, 1e-9);
+			CHECK_NEAR(k.c[KS_FR].K, k.c[KS_FL].K, 1e-9);
+		}
+	}
+	TEST("opt, MacPherson: only the strut's line and N3 matter (N1 along the line leaves K alone)") {
+		const double *N1 = mac.corner[KS_FL].pt[1], *N3 = mac.corner[KS_FL].pt[2];
+		vec3 m;
+		for (int j = 0; j < 3; j++)
+			m[j] = N1[j] + 0.3 * (N3[j] - N1[j]);
+		CHECK_NEAR(opt_kfun_eval(&f, m, N3, NULL, NULL), opt_kfun_eval(&f, N1, N3, NULL, NULL), 1e-9);
+	}
+	TEST("opt, MacPherson: the optimum is at least as good as the best of an 8^6 grid of the box") {
+		double top = 0, x[6];
+		int n = 8;
+		CHECK(opt_strut_K(&mac, KS_FRONT, NULL, &r, &err) == KS_OK);
+		for (long m = 0; m < 262144; m++) {
+			long q = m;
+			for (int j = 0; j < 6; j++, q /= n)
+				x[j] = b->lo[j / 3][j % 3] + (b->hi[j / 3][j % 3] - b->lo[j / 3][j % 3]) * (double)(q % n) / (n - 1);
+			top = fmax(top, opt_kfun_eval(&f, x, x + 3, NULL, NULL));
+		}
+		CHECK(r.a.K_after >= top);
+		CHECK_NEAR(r.a.K_before, 27.448, 5e-4);
+		for (int j = 0; j < 3; j++) {
+			CHECK(r.a.N1[j] >= b->lo[0][j] && r.a.N1[j] <= b->hi[0][j]);
+			CHECK(r.a.N3[j] >= b->lo[1][j] && r.a.N3[j] <= b->hi[1][j]);
+		}
+		printf("     K %.4f -> %.4f at N1 (%.3f, %.3f, %.3f) N3 (%.3f, %.3f, %.3f); best of the grid %.4f\n",
+			r.a.K_before, r.a.K_after, r.a.N1[0], r.a.N1[1], r.a.N1[2], r.a.N3[0], r.a.N3[1], r.a.N3[2], top);
+	}
+	TEST("opt, MacPherson: the optimum is stationary inside and pushes against the bounds it sits on (KKT)") {
+		double g[6];
+		int inside = 0;
+		opt_kfun_eval(&f, r.a.N1, r.a.N3, g, NULL);
+		for (int j = 0; j < 6; j++) {
+			int on = r.a.on_bound[j / 3][j % 3];
+			if (on == 0) {
+				inside++;
+				CHECK_NEAR(g[j], 0, 1e-5);
+			} else {
+				CHECK(g[j] * on > 0);
+			}
+		}
+		CHECK(inside >= 1); /* the box of vehicles/macpherson.lua has an interior optimum in N3.x */
+	}
+	TEST("opt, MacPherson: the applied optimum is a sound vehicle whose front K is K_after") {
+		struct model m;
+		struct vehicle v;
+		struct vehicle_config cfg;
+		struct vehicle_kin k;
+		opt_apply(&mac, KS_FRONT, r.a.N1, r.a.N3, &v);
+		model_init(&m);
+		CHECK(model_commit(&m, &v, "opt", &err) == KS_OK);
+		veh_config_design(&cfg);
+		CHECK(veh_kinematics(&m.veh, &cfg, &k, &err) == KS_OK);
+		CHECK_NEAR(k.c[KS_FL].K, r.a.K_after, 1e-9);
+		for (int w = 0; w < SUSP_NWRENCH; w++)
+			CHECK_NEAR(scr_reciprocal(k.c[KS_FL].wrench[w], k.c[KS_FL].S_H), 0, 1e-9);
+		model_free(&m);
+	}
+	TEST("opt objective=roll, MacPherson front: the cornering roll at AY 3 is no worse than at the max-K optimum") {
+		static struct opt_roll_result rr;
+		int use[KS_NAXLES] = { 1, 0 };
+		CHECK(opt_strut_roll(&mac, use, 3.0, LOAD_PAPER, NULL, &rr, &err) == KS_OK);
+		CHECK(fabs(rr.best.roll) <= fabs(rr.max_K.roll) + 1e-12);
+		CHECK(fabs(rr.max_K.roll) < fabs(rr.before.roll));
+		CHECK_NEAR(rr.max_K.K[KS_FRONT], r.a.K_after, 1e-9);
+	}
+}
+
 /* ---- the command -------------------------------------------------------- */
 
 static int nprogress, progress_done;
@@ -606,6 +705,7 @@ int main(void)
 	test_cornering();
 	test_roll();
 	test_boxes();
+	test_macpherson();
 	test_command();
 	return check_report();
 }

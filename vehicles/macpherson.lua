@@ -29,8 +29,8 @@ return vehicle {
     -- its box as a point of the carrier (the tube follows the new line
     -- N1 -> N3), N3 in its box on the body
     strut_box = {
-      N1 = {{1310, 1390}, {610, 690}, {380, 460}},
-      N3 = {{1270, 1370}, {550, 650}, {720, 800}},
+      N1 = {{1330, 1370}, {600, 700}, {400, 440}},
+      N3 = {{1220, 1420}, {500, 700}, {740, 780}},
     },
   },
 
