@@ -8,7 +8,7 @@ MANDIR   = $(PREFIX)/share/man/man1
 CC      ?= cc
 CFLAGS  ?= -O2 -g
 WARN     = -std=c11 -Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototypes
-PKGS     = lua5.4 readline ncursesw lapacke nlopt
+PKGS     = lua5.4 readline ncursesw lapacke nlopt json-c
 # recursive (=) so that pkg-config runs after the dependencies are installed
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
@@ -16,7 +16,7 @@ ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(fil
 LIBS       = $(PKG_LIBS) -lm
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
-CORE = status screw linalg suspension vehicle cornering optimize model record
+CORE = status screw linalg suspension vehicle cornering optimize model record chrono_json chrono
 # the command layer and the front ends
 FRONT = sbuf file_replace render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot cmd_sweep rows plot \
         lua_vehicle lua_api vocab_lua repl tui main
@@ -63,6 +63,8 @@ src/vehicle.o: src/vehicle.h src/suspension.h src/screw.h src/status.h src/linal
 src/cornering.o: src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
 src/optimize.o: src/optimize.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/model.o: src/model.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/chrono.o: src/chrono.h src/chrono_json.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/chrono_json.o: src/chrono_json.h src/suspension.h src/screw.h src/status.h
 src/record.o: src/record.h
 src/sbuf.o: src/sbuf.h
 src/render_json.o src/render_table.o: src/record.h src/sbuf.h

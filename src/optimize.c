@@ -2,6 +2,8 @@
  * the objective and its gradient). */
 #include "optimize.h"
 
+#include "linalg.h"
+
 #include <math.h>
 #include <nlopt.h>
 #include <stdio.h>
@@ -15,6 +17,7 @@ static const char *const joints[2] = { "N1", "N3" };
 
 enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err)
 {
+	const struct susp_layout *L = susp_layout(c->kind);
 	struct corner_state st;
 	struct corner_kin kin;
 	struct pose id;
@@ -24,36 +27,84 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 	susp_place(c, &id, &id, &st);
 	if ((s = susp_kinematics(c, &st, &kin, err)))
 		return s;
+	memset(f, 0, sizeof *f);
 	scr_copy(kin.S_H, f->S_H);
 	f->rHS = scr_reciprocal(kin.r_H, kin.S_H);
 	f->ks = susp_rate(c);
-	f->full = susp_layout(c->kind)->strut_chain >= 0;
-	f->c = *c;
+	f->full = L->strut_chain >= 0;
+	if (f->full) {
+		/* the twists reciprocal to the wrenches that do not move with the
+		 * strut: a basis B of three (moments scaled as in suspension.c) */
+		double A[6 * SUSP_NWRENCH], null[36];
+		int m = 0;
+		for (int k = 0; k < SUSP_NWRENCH; k++) {
+			if (susp_wrench_chain(L, k, NULL) == &L->chain[L->strut_chain])
+				continue;
+			for (int j = 0; j < 6; j++)
+				A[6 * m + j] = j < 3 ? kin.wrench[k][j] : kin.wrench[k][j] / 1000.0;
+			m++;
+		}
+		if (m != 3 || la_nullspace(A, m, 6, 1e-9, null, NULL) != 3)
+			return ks_fail(err, KS_ESINGULAR, "the %s's links other than the strut are singular", L->title);
+		for (int b = 0; b < 3; b++)
+			for (int j = 0; j < 6; j++)
+				f->B[b][j] = j < 3 ? null[6 * b + j] : null[6 * b + j] / 1000.0;
+		scr_copy(kin.r_H, f->r_H);
+	}
 	return KS_OK;
 }
 
-/* K of a corner whose strut constrains the carrier: the full kinematics
- * with the mounts moved; 0 where the linkage is singular */
+/* K of a corner whose strut constrains the carrier, exactly: S_H = B c is
+ * reciprocal to the three fixed wrenches; the strut's two (forces through
+ * N3 normal to u) ask that N3, as a point of the body, moves along u:
+ * u x (M c) = 0, M the velocities of N3 under the B.  c is the null vector
+ * of that rank-2 system.  0 where the linkage is singular (rank below five,
+ * or a wheel that cannot move vertically). */
 static double kfun_full(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double *ratio)
 {
-	const struct susp_layout *L = susp_layout(f->c.kind);
-	struct corner c = f->c;
-	struct corner_state st;
-	struct corner_kin kin;
-	struct pose id;
+	double Q[3][3], best = 0, scale = 0, g, h;
+	vec3 u, c = { 0, 0, 0 }, vN1;
+	screw6 S = { 0, 0, 0, 0, 0, 0 }, Sn;
 
-	v3_copy(N1, c.pt[L->strut[0]]);
-	v3_copy(N3, c.pt[L->strut[1]]);
-	pose_identity(&id);
-	susp_place(&c, &id, &id, &st);
-	if (susp_kinematics(&c, &st, &kin, NULL) || !isfinite(kin.ratio)) {
-		if (ratio)
-			*ratio = 0;
-		return 0;
-	}
 	if (ratio)
-		*ratio = kin.ratio;
-	return f->ks * kin.ratio * kin.ratio;
+		*ratio = 0;
+	v3_sub(N3, N1, u);
+	if (v3_normalize(u, u))
+		return 0;
+	for (int k = 0; k < 3; k++) {
+		vec3 v, q;
+		v3_cross(f->B[k] + 3, N3, v);
+		v3_add(v, f->B[k], v);   /* N3's velocity under B_k */
+		v3_cross(u, v, q);
+		for (int r = 0; r < 3; r++)
+			Q[r][k] = q[r];
+		scale = fmax(scale, v3_norm(q));
+	}
+	/* the null vector of Q: the largest cross product of two of its rows */
+	for (int r = 0; r < 3; r++) {
+		vec3 x;
+		v3_cross(Q[r], Q[(r + 1) % 3], x);
+		if (v3_norm(x) > best) {
+			best = v3_norm(x);
+			v3_copy(x, c);
+		}
+	}
+	if (!(best > 1e-9 * scale * scale))
+		return 0;
+	for (int k = 0; k < 3; k++)
+		for (int j = 0; j < 6; j++)
+			S[j] += c[k] * f->B[k][j];
+	if (scr_twist_normalize(S, Sn))
+		return 0;
+	h = scr_reciprocal(f->r_H, Sn);
+	if (!(fabs(h) >= 1e-6))
+		return 0;
+	v3_cross(Sn + 3, N1, vN1);
+	v3_add(vN1, Sn, vN1);
+	g = v3_dot(u, vN1);           /* r_s . S_H */
+	if (ratio)
+		*ratio = g / h; /* S_H taken with r_H.S_H > 0 */
+	return f->ks * (g / h) * (g / h);
 }
 
 #define KFUN_FD_STEP 1e-3 /* mm: central differences of the full K */

@@ -18,8 +18,12 @@
  * SPEC 9, layout strut_chain >= 0) is different: its two wrenches pass
  * through N3 normal to the axis N1 -> N3, so S_H itself moves with the
  * mounts.  There K(N1, N3) is recomputed from the full kinematics of the
- * corner at every evaluation (susp_kinematics with the mounts moved), and
- * its gradient is taken by central differences.  Its strut box moves N1 as
+ * corner at every evaluation: S_H = B c, B a basis of the twists reciprocal
+ * to the three wrenches the strut does not move (the lower arm's two and
+ * the tie rod's, found once), c such that the strut's two wrenches at the
+ * moved mounts are reciprocal too (N3 moves along the strut's axis).  This
+ * is the S_H of susp_kinematics with the mounts moved, to round-off, at a
+ * fraction of its cost; its gradient is taken by central differences.  Its strut box moves N1 as
  * a point of the carrier, anywhere in its box (the tube is fixed to the
  * carrier along the new line N1 -> N3), and N3 on the body.  Only the line
  * and N3 matter: N1 moved along the strut's line changes neither S_H nor K.
@@ -57,7 +61,8 @@ struct opt_kfun {
 	double rHS;   /* r_H . S_H > 0 */
 	double ks;    /* spring rate used for K */
 	int full;     /* the strut constrains the carrier: S_H moves with N1, N3 */
-	struct corner c; /* the corner, for the full kinematics */
+	screw6 B[3];  /* full: the twists reciprocal to the other three wrenches */
+	screw6 r_H;   /* full: the vertical line through P */
 };
 
 /* S_H and r_H of the corner in its design position, and its rate. */

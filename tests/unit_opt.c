@@ -506,6 +506,13 @@ static void test_macpherson(void)
 			m[j] = N1[j] + 0.3 * (N3[j] - N1[j]);
 		CHECK_NEAR(opt_kfun_eval(&f, m, N3, NULL, NULL), opt_kfun_eval(&f, N1, N3, NULL, NULL), 1e-9);
 	}
+	TEST("opt, MacPherson: a strut of zero length gives K = 0 and ratio 0, never a NaN") {
+		const double *N3 = mac.corner[KS_FL].pt[2];
+		double ratio = 1, g[6];
+		CHECK(opt_kfun_eval(&f, N3, N3, g, &ratio) == 0 && ratio == 0);
+		for (int j = 0; j < 6; j++)
+			CHECK(isfinite(g[j]));
+	}
 	TEST("opt, MacPherson: the optimum is at least as good as the best of an 8^6 grid of the box") {
 		double top = 0, x[6];
 		int n = 8;

@@ -1,0 +1,75 @@
+/* bench_macpherson.c - the MacPherson corner against the paper's vehicle:
+ * analyze (whole vehicle, per call) of both, cornering and the strut
+ * optimisation of the MacPherson front (issue 12: analyze as fast as the
+ * paper's).  Prints figures; asserts nothing about time. */
+#include "bench.h"
+#include "lua_vehicle.h"
+#include "optimize.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* mean and fastest batch of analyze 3.0, in us per call */
+static void analyze(const struct vehicle *v, double *mean, double *best)
+{
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	struct kinestatic ks;
+	struct ks_err err;
+	screw6 w;
+	const int n = 2000;
+	veh_config_design(&cfg);
+	veh_cornering_wrench(v, 3.0, w);
+	*mean = 0;
+	*best = INFINITY;
+	for (int batch = 0; batch < 10; batch++) {
+		double t = bench_now();
+		for (int i = 0; i < n; i++) {
+			veh_kinematics(v, &cfg, &k, &err);
+			veh_kinestatic(&k, w, &ks, &err);
+		}
+		t = (bench_now() - t) / n * 1e6;
+		*mean += t / 10;
+		*best = fmin(*best, t);
+	}
+}
+
+int main(void)
+{
+	static struct vehicle paper, mac;
+	static struct cornering c;
+	static struct opt_k_result r;
+	struct ks_err err;
+	double mean[2], best[2], t;
+	char name[96];
+	int n;
+
+	if (vfile_load("vehicles/zhou2020.lua", &paper, &err) || vfile_load("vehicles/macpherson.lua", &mac, &err)) {
+		fprintf(stderr, "%s\n", err.msg);
+		return 1;
+	}
+	analyze(&paper, &mean[0], &best[0]);
+	analyze(&mac, &mean[1], &best[1]);
+	bench_report("analyze 3.0, the paper's vehicle (per call)", mean[0], "us", "20 us");
+	bench_report("analyze 3.0, MacPherson front (per call)", mean[1], "us", "as the paper's");
+	bench_report("  fastest batches: paper's", best[0], "us", "-");
+	bench_report("  fastest batches: MacPherson", best[1], "us", "-");
+	n = 300;
+	t = bench_now();
+	for (int i = 0; i < n; i++)
+		corn_solve(&mac, 3.0, LOAD_PAPER, &c, &err);
+	t = (bench_now() - t) / n;
+	snprintf(name, sizeof name, "corner 3.0 MacPherson, %d iterations", c.iterations);
+	bench_report(name, t * 1e3, "ms", "1 ms");
+	n = 20;
+	t = bench_now();
+	for (int i = 0; i < n; i++)
+		if (opt_strut_K(&mac, KS_FRONT, NULL, &r, &err)) {
+			fprintf(stderr, "%s\n", err.msg);
+			return 1;
+		}
+	t = (bench_now() - t) / n;
+	snprintf(name, sizeof name, "opt strut front MacPherson: K %.3f -> %.3f", r.a.K_before, r.a.K_after);
+	bench_report(name, t * 1e3, "ms", "20 ms");
+	return 0;
+}

@@ -1,0 +1,351 @@
+/* unit_chrono.c - Chrono::Vehicle files in (SPEC 10, issue 12): the three
+ * templates of tests/data/chrono (our own numbers in Chrono's format: the
+ * paper's corners and issue 12's MacPherson) give back the hardpoints in
+ * mm, placed, their springs and the paper's figures; a WheeledVehicle file
+ * brings both axles; what is not taken is listed; bad files are refused
+ * with the file and the key named, the vehicle untouched. */
+#include "check.h"
+#include "chrono.h"
+#include "cornering.h"
+#include "lua_vehicle.h"
+
+#include <stdlib.h>
+
+#define DATA "tests/data/chrono/"
+#define DEG (180.0 / M_PI)
+
+static struct vehicle paper, mac;
+
+static void load(const char *path, struct vehicle *v)
+{
+	struct ks_err err;
+	if (vfile_load(path, v, &err)) {
+		printf("cannot load %s: %s\n", path, err.msg);
+		exit(1);
+	}
+}
+
+static int same_points(const struct corner *a, const struct corner *b, double tol)
+{
+	const struct susp_layout *L = susp_layout(a->kind);
+	if (a->kind != b->kind)
+		return 0;
+	for (int i = 0; i < L->npts; i++)
+		for (int j = 0; j < 3; j++)
+			if (!(fabs(a->pt[i][j] - b->pt[i][j]) <= tol)) {
+				printf("     %s.%c: %.12g, want %.12g\n", L->pt[i], "xyz"[j], a->pt[i][j], b->pt[i][j]);
+				return 0;
+			}
+	return 1;
+}
+
+static void design_kin(const struct vehicle *v, struct vehicle_kin *k)
+{
+	struct vehicle_config cfg;
+	struct ks_err err;
+	veh_config_design(&cfg);
+	if (veh_kinematics(v, &cfg, k, &err)) {
+		printf("kinematics failed: %s\n", err.msg);
+		exit(1);
+	}
+}
+
+/* replace every a in text (of size n) by b */
+static void replace_all(char *text, size_t n, const char *a, const char *b)
+{
+	char *out = malloc(n), *at, *from = text;
+	size_t len = 0;
+	if (!out)
+		return;
+	while ((at = strstr(from, a)) && len + (size_t)(at - from) + strlen(b) < n) {
+		len += (size_t)snprintf(out + len, n - len, "%.*s%s", (int)(at - from), from, b);
+		from = at + strlen(a);
+	}
+	snprintf(out + len, n - len, "%s", from);
+	snprintf(text, n, "%s", out);
+	free(out);
+}
+
+/* a copy of DATA/from in tests/out with a replaced by b (and a2 by b2);
+ * the data directory's file names made to resolve from there */
+static const char *variant(const char *from, const char *name, const char *a, const char *b, const char *a2,
+		const char *b2)
+{
+	static char path[256];
+	char src[256], text[16384];
+	FILE *f;
+	size_t n;
+	snprintf(src, sizeof src, DATA "%s", from);
+	snprintf(path, sizeof path, "tests/out/%s", name);
+	if (!(f = fopen(src, "r")))
+		return NULL;
+	n = fread(text, 1, sizeof text - 1, f);
+	fclose(f);
+	text[n] = 0;
+	if (!strstr(text, a))
+		return NULL;
+	replace_all(text, sizeof text, a, b);
+	if (a2)
+		replace_all(text, sizeof text, a2, b2);
+	replace_all(text, sizeof text, "\"chrono/", "\"data/chrono/");
+	if (!(f = fopen(path, "w")))
+		return NULL;
+	fputs(text, f);
+	fclose(f);
+	return path;
+}
+
+static const struct chrono_options front300 = { KS_FRONT, 300 }, rear300 = { KS_REAR, 300 };
+
+static void test_templates(void)
+{
+	static struct vehicle v;
+	static struct chrono_import info;
+	struct vehicle_kin k;
+	struct ks_err err;
+
+	TEST("SPEC 10 MacPhersonStrut: hardpoints in mm, W keeping the axle's x, contact on the ground: issue 12's example") {
+		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &front300, &v, &info, &err) == KS_OK);
+		CHECK(info.naxles == 1 && info.a[0].axle == KS_FRONT && info.a[0].kind == SUSP_MACPHERSON);
+		CHECK(!strcmp(info.a[0].template_name, "MacPhersonStrut"));
+		CHECK(same_points(&v.corner[KS_FL], &mac.corner[KS_FL], 1e-9));
+		CHECK(same_points(&v.corner[KS_FR], &mac.corner[KS_FR], 1e-9));
+		CHECK(same_points(&v.corner[KS_RL], &paper.corner[KS_RL], 0)); /* the other axle stays */
+		CHECK_VEC_DIGITS(info.a[0].offset, ((double[]){ 1400, 0, 326 }), 3, 1e-9);
+		CHECK(!v.box[KS_FRONT].set && v.box[KS_REAR].set);
+		CHECK(strstr(info.a[0].placed, "strut_box is dropped") != NULL);
+	}
+	TEST("SPEC 10 MacPhersonStrut: the rate is the slope of \"Spring Curve Data\" at the design length (30 N/mm)") {
+		CHECK(info.a[0].rate_from == CHRONO_RATE_CURVE);
+		CHECK_NEAR(info.a[0].rate, 30, 1e-9);
+		CHECK_NEAR(info.a[0].design_length, 344.9638, 5e-5);
+		CHECK_NEAR(info.a[0].free_length, 400, 0);
+		CHECK(strstr(info.a[0].rate_note, "slope of \"Spring Curve Data\" at the design length 344.964 mm") != NULL);
+	}
+	TEST("issue 12 via Chrono: the imported MacPherson gives ratio 0.9565, K 27.448 N/mm") {
+		design_kin(&v, &k);
+		CHECK_NEAR(k.c[KS_FL].ratio, 0.9565, 5e-5);
+		CHECK_NEAR(k.c[KS_FL].K, 27.448, 5e-4);
+	}
+	TEST("SPEC 10 MacPhersonStrut: one note lists what was not taken (masses, centres, inertias, damper, stops, sizes)") {
+		const char *nt = info.a[0].not_taken;
+		CHECK(strstr(nt, "masses (Spindle, Upright, Control Arm, Strut)") != NULL);
+		CHECK(strstr(nt, "centres of mass (Upright, Control Arm)") != NULL);
+		CHECK(strstr(nt, "inertias (Spindle, Upright, Control Arm, Strut, Axle)") != NULL);
+		CHECK(strstr(nt, "dampers (Shock)") != NULL);
+		CHECK(strstr(nt, "spring preload, free length or stops (Spring") != NULL);
+		CHECK(strstr(nt, "sizes for drawing (Spindle, Upright, Control Arm, Strut)") != NULL);
+		CHECK(strstr(nt, "other") == NULL && info.a[0].approx[0] == 0);
+	}
+	TEST("SPEC 10 DoubleWishbone: \"Location Arm\" means spring_on = lower_arm: SPEC 7's ratio 0.6775, K 13.771") {
+		CHECK(chrono_import(DATA "DoubleWishbone.json", &mac, &front300, &v, &info, &err) == KS_OK);
+		CHECK(v.corner[KS_FL].spring_on == SPRING_ON_LOWER_ARM && info.a[0].spring_on == SPRING_ON_LOWER_ARM);
+		CHECK(same_points(&v.corner[KS_FL], &paper.corner[KS_FL], 1e-9));
+		CHECK(info.a[0].rate_from == CHRONO_RATE_COEFFICIENT && info.a[0].rate == 30);
+		CHECK(strstr(info.a[0].rate_note, "from \"Spring Coefficient\" (30000 N/m)") != NULL);
+		design_kin(&v, &k);
+		CHECK_NEAR(k.c[KS_FL].ratio, 0.6775, 5e-5);
+		CHECK_NEAR(k.c[KS_FL].K, 13.771, 5e-4);
+		CHECK(strstr(info.a[0].not_taken, "bushings (Lower Control Arm)") != NULL);
+		CHECK(strstr(info.a[0].not_taken, "inertias (Vehicle-Frame Inertia, Spindle") != NULL);
+	}
+	TEST("SPEC 10 DoubleWishbone: the spring at \"Location Upright\" is on the carrier: SPEC 2's K 22.187") {
+		const char *p = variant("DoubleWishbone.json", "dw_upright.json", "\"Location Arm\"", "\"Location Upright\"", NULL, NULL);
+		CHECK(p && chrono_import(p, &mac, &front300, &v, &info, &err) == KS_OK);
+		CHECK(v.corner[KS_FL].spring_on == SPRING_ON_CARRIER);
+		design_kin(&v, &k);
+		CHECK_NEAR(k.c[KS_FL].K, 22.187, 5e-4);
+	}
+	TEST("SPEC 10 MultiLink: the paper's rear as upper arm, toe, lateral and trailing links: K 21.210, ratio 0.8408") {
+		CHECK(chrono_import(DATA "MultiLink.json", &paper, &rear300, &v, &info, &err) == KS_OK);
+		CHECK(v.corner[KS_RL].kind == SUSP_MULTILINK && info.a[0].axle == KS_REAR);
+		CHECK(same_points(&v.corner[KS_FL], &paper.corner[KS_FL], 0));
+		design_kin(&v, &k);
+		CHECK_NEAR(k.c[KS_RL].ratio, 0.8408, 5e-5);
+		CHECK_NEAR(k.c[KS_RL].K, 21.210, 5e-4);
+		CHECK_NEAR(k.c[KS_RR].K, 21.210, 5e-4);
+		/* the toe link is the layout's steering rod N6-N7 */
+		CHECK_VEC_DIGITS(v.corner[KS_RL].pt[susp_point_index(SUSP_MULTILINK, "N6")], paper.corner[KS_RL].pt[7], 3, 1e-9);
+	}
+	TEST("SPEC 10 MultiLink: a spring on the trailing link is said to be approximate; the U-joint axes are listed") {
+		CHECK(strstr(info.a[0].approx, "\"Location Link\" sits on the trailing link") != NULL);
+		CHECK(strstr(info.a[0].not_taken, "universal-joint axes (Lateral, Trailing Link") != NULL);
+	}
+	TEST("SPEC 10: camber and toe turn the spin axis as Chrono turns the spindle; P is the wheel circle's lowest point") {
+		const char *p = variant("MacPhersonStrut.json", "mp_camber.json", "\"Camber Angle (deg)\":         0,\n"
+			"  \"Toe Angle (deg)\":            0,", "\"Camber Angle (deg)\": -1.5, \"Toe Angle (deg)\": 0.2,", NULL, NULL);
+		const struct corner *c = &v.corner[KS_FL];
+		const struct susp_layout *L = susp_layout(SUSP_MACPHERSON);
+		vec3 a;
+		CHECK(p && chrono_import(p, &paper, &front300, &v, &info, &err) == KS_OK);
+		v3_sub(c->pt[L->wheel_center], c->pt[L->spindle], a);
+		CHECK_NEAR(v3_norm(a), 100, 1e-9);
+		v3_normalize(a, a);
+		CHECK_NEAR(asin(-a[2]) * DEG, -1.5, 1e-9);
+		CHECK_NEAR(atan2(a[0], fabs(a[1])) * DEG, 0.2, 1e-9);
+		CHECK_NEAR(c->pt[SUSP_CONTACT][2], 0, 1e-9);
+		CHECK_NEAR(v3_dist(c->pt[SUSP_CONTACT], c->pt[L->wheel_center]), 300, 1e-9);
+		CHECK_NEAR(c->pt[L->wheel_center][2], 300 * cos(1.5 / DEG), 1e-6);
+		CHECK_NEAR(c->pt[L->wheel_center][0], 1360, 1e-9);
+		CHECK_NEAR(info.a[0].camber, -1.5, 0);
+	}
+	TEST("SPEC 10: beyond the curve's ends the rate is the end segment's slope, and the note says so") {
+		const char *p = variant("MacPhersonStrut.json", "mp_short.json", "\"Free Length\":              0.4",
+			"\"Free Length\": 0.2", NULL, NULL);
+		CHECK(p && chrono_import(p, &paper, &front300, &v, &info, &err) == KS_OK);
+		CHECK_NEAR(info.a[0].rate, 35, 1e-9);
+		CHECK(strstr(info.a[0].rate_note, "beyond the curve's ends") != NULL);
+	}
+	TEST("SPEC 10 without a vehicle to replace: the template's own frame, contact 300 mm below W") {
+		struct corner c[2];
+		struct chrono_axle a;
+		const struct susp_layout *L = susp_layout(SUSP_MACPHERSON);
+		CHECK(chrono_read_suspension(DATA "MacPhersonStrut.json", 300, c, &a, &err) == KS_OK);
+		CHECK_VEC_DIGITS(c[0].pt[L->wheel_center], ((double[]){ -40, 770, -26 }), 3, 1e-9);
+		CHECK_VEC_DIGITS(c[0].pt[SUSP_CONTACT], ((double[]){ -40, 770, -326 }), 3, 1e-9);
+		CHECK_NEAR(c[1].pt[L->wheel_center][1], -770, 0);
+		CHECK(c[0].tyre_radius == 300 && strstr(a.placed, "template's own frame") != NULL);
+	}
+}
+
+static void test_vehicle(void)
+{
+	static struct vehicle v, back;
+	static struct chrono_import info;
+	static struct cornering a, b;
+	struct ks_err err;
+	struct chrono_options o = { -1, 300 };
+
+	TEST("SPEC 10 WheeledVehicle: both axles at their locations, O below the chassis CG: vehicles/macpherson.lua again") {
+		CHECK(chrono_import(DATA "vehicle/Vehicle_MacPherson.json", NULL, &o, &v, &info, &err) == KS_OK);
+		CHECK(info.naxles == 2 && info.a[0].axle == KS_FRONT && info.a[1].axle == KS_REAR);
+		CHECK_NEAR(v.mass, 1000, 1e-9);
+		CHECK_VEC_DIGITS(v.cg, ((double[]){ 0, 0, 900 }), 3, 1e-9);
+		CHECK(same_points(&v.corner[KS_FL], &mac.corner[KS_FL], 1e-9));
+		CHECK(same_points(&v.corner[KS_FR], &mac.corner[KS_FR], 1e-9));
+		{
+			/* the rear: the MultiLink template as a template import gives it */
+			static struct vehicle r;
+			static struct chrono_import ri;
+			CHECK(chrono_import(DATA "MultiLink.json", &mac, &rear300, &r, &ri, &err) == KS_OK);
+			CHECK(same_points(&v.corner[KS_RL], &r.corner[KS_RL], 1e-9));
+			CHECK(same_points(&v.corner[KS_RR], &r.corner[KS_RR], 1e-9));
+		}
+		CHECK(!strcmp(v.name, "kinestat test vehicle: MacPherson front, multi-link rear"));
+		CHECK(strstr(info.vehicle_note, "mass 1000 kg and CG (100, 0, 700) mm of the chassis frame") != NULL);
+	}
+	TEST("SPEC 10 WheeledVehicle: its cornering is that of vehicles/macpherson.lua (AY 3, both models)") {
+		for (int m = 0; m < LOAD_NMODELS; m++) {
+			CHECK(corn_solve(&v, 3, (enum load_model)m, &a, &err) == KS_OK);
+			CHECK(corn_solve(&mac, 3, (enum load_model)m, &b, &err) == KS_OK);
+			CHECK_NEAR(a.final.roll, b.final.roll, 1e-9);
+			CHECK_NEAR(a.final.pitch, b.final.pitch, 1e-9);
+		}
+	}
+	TEST("SPEC 10 WheeledVehicle: the vehicle file's and the chassis file's keys not taken are listed") {
+		CHECK(strstr(info.vehicle_note, "wheels and brakes (Axles[0], Axles[1]") != NULL);
+		CHECK(strstr(info.vehicle_note, "steering (Axles[0], Steering Subsystems") != NULL);
+		CHECK(strstr(info.vehicle_note, "driveline and powertrain (Driveline)") != NULL);
+		CHECK(strstr(info.vehicle_note, "other keys (Wheelbase)") != NULL);
+		CHECK(strstr(info.vehicle_note, "chassis not taken: inertias (Components[0], Components[1])") != NULL);
+	}
+	TEST("save: an imported vehicle is written and loads back identically") {
+		FILE *f = fopen("tests/out/chrono_saved.lua", "w");
+		CHECK(f && vfile_write(f, &v) == 0);
+		if (f)
+			fclose(f);
+		CHECK(vfile_load("tests/out/chrono_saved.lua", &back, &err) == KS_OK);
+		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
+		CHECK(back.mass == v.mass && !memcmp(back.cg, v.cg, sizeof v.cg));
+	}
+}
+
+/* a refused import: status, message parts, the vehicle untouched */
+static void refused(const char *path, const struct vehicle *base, const struct chrono_options *o, enum ks_status want,
+		const char *part1, const char *part2)
+{
+	static struct vehicle v;
+	static struct chrono_import info;
+	struct ks_err err;
+	enum ks_status st;
+	memset(&v, 0x5a, sizeof v);
+	memset(&info, 0x5a, sizeof info);
+	st = chrono_import(path, base, o, &v, &info, &err);
+	CHECK(st == want);
+	if (st != want)
+		printf("     got %d: %s\n", st, st ? err.msg : "ok");
+	CHECK(strstr(err.msg, path) != NULL);
+	CHECK(strstr(err.msg, part1) != NULL);
+	CHECK(!part2 || strstr(err.msg, part2) != NULL);
+	if (st && (!strstr(err.msg, path) || !strstr(err.msg, part1) || (part2 && !strstr(err.msg, part2))))
+		printf("     message: %s\n", err.msg);
+	for (size_t i = 0; i < sizeof v; i++)
+		if (((unsigned char *)&v)[i] != 0x5a) {
+			CHECK(!"the vehicle was written");
+			break;
+		}
+}
+
+static void test_bad(void)
+{
+	TEST("bad file: a missing location names the file and the key (\"Control Arm\".\"Location Upright\")") {
+		refused(DATA "bad_missing_location.json", &paper, &front300, KS_EINPUT,
+			"\"Control Arm\".\"Location Upright\": missing", "lower ball joint N8");
+	}
+	TEST("bad file: a template kinestat has no model for names \"Template\" and the accepted ones") {
+		refused(DATA "bad_template.json", &paper, &front300, KS_EINPUT, "\"Template\": 'SolidAxle'",
+			"accepted: DoubleWishbone, MacPhersonStrut, MultiLink");
+	}
+	TEST("bad file: text that is not JSON names the file, line and column") {
+		refused(DATA "bad_not_json.json", &paper, &front300, KS_EINPUT, "bad_not_json.json:4:3: not JSON", NULL);
+	}
+	TEST("bad file: a key of the wrong type names the key and what it got (\"Spring\".\"Spring Coefficient\")") {
+		refused(DATA "bad_type.json", &paper, &front300, KS_EINPUT,
+			"\"Spring\".\"Spring Coefficient\": expected a number (the spring rate in N/m), got a string", NULL);
+	}
+	TEST("bad geometry: a top mount on the strut's lower point names the file, corner and points") {
+		const char *p = variant("MacPhersonStrut.json", "mp_mount.json", "[-0.08, 0.6, 0.434]", "[-0.05, 0.65, 0.094]", NULL,
+			NULL);
+		CHECK(p != NULL);
+		refused(p, &paper, &front300, KS_EINPUT, "front corner FL", "top mount (N3) sits on the strut's lower point (N1)");
+	}
+	TEST("bad use: no tyre radius, no axle, no vehicle to replace, a missing file: each said, nothing written") {
+		struct chrono_options none = { KS_FRONT, 0 }, noaxle = { -1, 300 };
+		refused(DATA "MacPhersonStrut.json", &paper, &noaxle, KS_EINPUT, "axle: say which axle", NULL);
+		refused(DATA "MacPhersonStrut.json", NULL, &front300, KS_EINPUT, "load a vehicle first", NULL);
+		refused(DATA "no_such_file.json", &paper, &front300, KS_EIO, "cannot open", NULL);
+		{
+			static struct vehicle v;
+			static struct chrono_import info;
+			struct ks_err err;
+			CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &none, &v, &info, &err) == KS_EINPUT);
+			CHECK(strstr(err.msg, "tyre_radius") != NULL);
+		}
+	}
+	TEST("bad vehicle file: a suspension file not found names the vehicle file and the key") {
+		const char *p = variant("vehicle/Vehicle_MacPherson.json", "veh_missing.json", "chrono/MultiLink.json",
+			"chrono/NoSuchLink.json", NULL, NULL);
+		struct chrono_options o = { -1, 300 };
+		CHECK(p != NULL);
+		refused(p, NULL, &o, KS_EIO, "\"Axles\"[1].\"Suspension Input File\": 'data/chrono/NoSuchLink.json' not found",
+			NULL);
+	}
+	TEST("bad vehicle file: an error inside a suspension file names both files and the key") {
+		const char *p = variant("vehicle/Vehicle_MacPherson.json", "veh_bad.json", "chrono/MultiLink.json",
+			"chrono/bad_type.json", NULL, NULL);
+		struct chrono_options o = { -1, 300 };
+		CHECK(p != NULL);
+		refused(p, NULL, &o, KS_EINPUT, "\"Axles\"[1]: tests/data/chrono/bad_type.json: \"Spring\".\"Spring Coefficient\"",
+			NULL);
+	}
+}
+
+int main(void)
+{
+	load("vehicles/zhou2020.lua", &paper);
+	load("vehicles/macpherson.lua", &mac);
+	test_templates();
+	test_vehicle();
+	test_bad();
+	return check_report();
+}
