@@ -7,23 +7,12 @@
 #include "check.h"
 #include "chrono.h"
 #include "cornering.h"
-#include "lua_vehicle.h"
-
-#include <stdlib.h>
+#include "fixtures.h"
 
 #define DATA "tests/data/chrono/"
 #define DEG (180.0 / M_PI)
 
 static struct vehicle paper, mac;
-
-static void load(const char *path, struct vehicle *v)
-{
-	struct ks_err err;
-	if (vfile_load(path, v, &err)) {
-		printf("cannot load %s: %s\n", path, err.msg);
-		exit(1);
-	}
-}
 
 static int same_points(const struct corner *a, const struct corner *b, double tol)
 {
@@ -37,17 +26,6 @@ static int same_points(const struct corner *a, const struct corner *b, double to
 				return 0;
 			}
 	return 1;
-}
-
-static void design_kin(const struct vehicle *v, struct vehicle_kin *k)
-{
-	struct vehicle_config cfg;
-	struct ks_err err;
-	veh_config_design(&cfg);
-	if (veh_kinematics(v, &cfg, k, &err)) {
-		printf("kinematics failed: %s\n", err.msg);
-		exit(1);
-	}
 }
 
 /* replace every a in text (of size n) by b */
@@ -123,7 +101,7 @@ static void test_templates(void)
 		CHECK(strstr(info.a[0].rate_note, "slope of \"Spring Curve Data\" at the design length 344.964 mm") != NULL);
 	}
 	TEST("issue 12 via Chrono: the imported MacPherson gives ratio 0.9565, K 27.448 N/mm") {
-		design_kin(&v, &k);
+		fixture_design_kin(&v, &k);
 		CHECK_NEAR(k.c[KS_FL].ratio, 0.9565, 5e-5);
 		CHECK_NEAR(k.c[KS_FL].K, 27.448, 5e-4);
 	}
@@ -143,7 +121,7 @@ static void test_templates(void)
 		CHECK(same_points(&v.corner[KS_FL], &paper.corner[KS_FL], 1e-9));
 		CHECK(info.a[0].rate_from == CHRONO_RATE_COEFFICIENT && info.a[0].rate == 30);
 		CHECK(strstr(info.a[0].rate_note, "from \"Spring Coefficient\" (30000 N/m)") != NULL);
-		design_kin(&v, &k);
+		fixture_design_kin(&v, &k);
 		CHECK_NEAR(k.c[KS_FL].ratio, 0.6775, 5e-5);
 		CHECK_NEAR(k.c[KS_FL].K, 13.771, 5e-4);
 		CHECK(strstr(info.a[0].not_taken, "bushings (Lower Control Arm)") != NULL);
@@ -153,14 +131,14 @@ static void test_templates(void)
 		const char *p = variant("DoubleWishbone.json", "dw_upright.json", "\"Location Arm\"", "\"Location Upright\"", NULL, NULL);
 		CHECK(p && chrono_import(p, &mac, &front300, &v, &info, &err) == KS_OK);
 		CHECK(v.corner[KS_FL].spring_on == SPRING_ON_CARRIER);
-		design_kin(&v, &k);
+		fixture_design_kin(&v, &k);
 		CHECK_NEAR(k.c[KS_FL].K, 22.187, 5e-4);
 	}
 	TEST("SPEC 10 MultiLink: the paper's rear as upper arm, toe, lateral and trailing links: K 21.210, ratio 0.8408") {
 		CHECK(chrono_import(DATA "MultiLink.json", &paper, &rear300, &v, &info, &err) == KS_OK);
 		CHECK(v.corner[KS_RL].kind == SUSP_MULTILINK && info.a[0].axle == KS_REAR);
 		CHECK(same_points(&v.corner[KS_FL], &paper.corner[KS_FL], 0));
-		design_kin(&v, &k);
+		fixture_design_kin(&v, &k);
 		CHECK_NEAR(k.c[KS_RL].ratio, 0.8408, 5e-5);
 		CHECK_NEAR(k.c[KS_RL].K, 21.210, 5e-4);
 		CHECK_NEAR(k.c[KS_RR].K, 21.210, 5e-4);
@@ -250,11 +228,7 @@ static void test_vehicle(void)
 		CHECK(strstr(info.vehicle_note, "chassis not taken: inertias (Components[0], Components[1])") != NULL);
 	}
 	TEST("save: an imported vehicle is written and loads back identically") {
-		FILE *f = fopen("tests/out/chrono_saved.lua", "w");
-		CHECK(f && vfile_write(f, &v) == 0);
-		if (f)
-			fclose(f);
-		CHECK(vfile_load("tests/out/chrono_saved.lua", &back, &err) == KS_OK);
+		CHECK(fixture_round_trip(&v, "tests/out/chrono_saved.lua", &back) == KS_OK);
 		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
 		CHECK(back.mass == v.mass && !memcmp(back.cg, v.cg, sizeof v.cg));
 	}
@@ -322,28 +296,27 @@ static void test_bad(void)
 			CHECK(strstr(err.msg, "tyre_radius") != NULL);
 		}
 	}
-	TEST("bad vehicle file: a suspension file not found names the vehicle file and the key") {
-		const char *p = variant("vehicle/Vehicle_MacPherson.json", "veh_missing.json", "chrono/MultiLink.json",
-			"chrono/NoSuchLink.json", NULL, NULL);
+	TEST("bad vehicle file: a suspension file not found, or an error in one, names the files and the key") {
+		static const struct { const char *to; enum ks_status st; const char *msg; } cases[] = {
+			{ "chrono/NoSuchLink.json", KS_EIO,
+			  "\"Axles\"[1].\"Suspension Input File\": 'data/chrono/NoSuchLink.json' not found" },
+			{ "chrono/bad_type.json", KS_EINPUT,
+			  "\"Axles\"[1]: tests/data/chrono/bad_type.json: \"Spring\".\"Spring Coefficient\"" },
+		};
 		struct chrono_options o = { -1, 300 };
-		CHECK(p != NULL);
-		refused(p, NULL, &o, KS_EIO, "\"Axles\"[1].\"Suspension Input File\": 'data/chrono/NoSuchLink.json' not found",
-			NULL);
-	}
-	TEST("bad vehicle file: an error inside a suspension file names both files and the key") {
-		const char *p = variant("vehicle/Vehicle_MacPherson.json", "veh_bad.json", "chrono/MultiLink.json",
-			"chrono/bad_type.json", NULL, NULL);
-		struct chrono_options o = { -1, 300 };
-		CHECK(p != NULL);
-		refused(p, NULL, &o, KS_EINPUT, "\"Axles\"[1]: tests/data/chrono/bad_type.json: \"Spring\".\"Spring Coefficient\"",
-			NULL);
+		for (int i = 0; i < 2; i++) {
+			const char *p = variant("vehicle/Vehicle_MacPherson.json", "veh_bad.json", "chrono/MultiLink.json",
+				cases[i].to, NULL, NULL);
+			CHECK(p != NULL);
+			refused(p, NULL, &o, cases[i].st, cases[i].msg, NULL);
+		}
 	}
 }
 
 int main(void)
 {
-	load("vehicles/zhou2020.lua", &paper);
-	load("vehicles/macpherson.lua", &mac);
+	fixture_load("vehicles/zhou2020.lua", &paper);
+	fixture_load("vehicles/macpherson.lua", &mac);
 	test_templates();
 	test_vehicle();
 	test_bad();

@@ -2,33 +2,11 @@
  * the cornering equilibrium, number for number (SPEC.md sections 1-4). */
 #include "check.h"
 #include "cornering.h"
-#include "lua_vehicle.h"
-
-#include <stdlib.h>
+#include "fixtures.h"
 
 #define DEG (180.0 / M_PI)
 
 static struct vehicle paper;
-
-static void load_paper(void)
-{
-	struct ks_err err;
-	if (vfile_load("vehicles/zhou2020.lua", &paper, &err)) {
-		printf("cannot load the paper's vehicle: %s\n", err.msg);
-		exit(1);
-	}
-}
-
-static void design_kin(const struct vehicle *v, struct vehicle_kin *k)
-{
-	struct vehicle_config cfg;
-	struct ks_err err;
-	veh_config_design(&cfg);
-	if (veh_kinematics(v, &cfg, k, &err)) {
-		printf("kinematics failed: %s\n", err.msg);
-		exit(1);
-	}
-}
 
 static void test_algebra(void)
 {
@@ -90,7 +68,7 @@ static void test_algebra(void)
 static void test_corners(void)
 {
 	struct vehicle_kin k;
-	design_kin(&paper, &k);
+	fixture_design_kin(&paper, &k);
 	TEST("SPEC 2: S_H reciprocal to each of its five constraint wrenches to 1e-9") {
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			CHECK(k.c[i].rank == 5);
@@ -157,7 +135,7 @@ static void test_vehicle(void)
 	struct kinestatic ks;
 	struct ks_err err;
 	screw6 w;
-	design_kin(&paper, &k);
+	fixture_design_kin(&paper, &k);
 	veh_cornering_wrench(&paper, 3.0, w);
 	CHECK(veh_kinestatic(&k, w, &ks, &err) == KS_OK);
 	TEST("SPEC 3 eq. 12: the cornering wrench at AY = 3 is [0 0 0 2.7e6 0 0]") {
@@ -339,7 +317,7 @@ static void test_cornering(void)
 
 int main(void)
 {
-	load_paper();
+	fixture_load("vehicles/zhou2020.lua", &paper);
 	test_algebra();
 	test_corners();
 	test_vehicle();

@@ -4,9 +4,7 @@
  * other change.  Its row repeats the multi-link, so the paper's rear
  * figures (K 21.210 N/mm, ratio 0.8408) must come back for it. */
 #include "check.h"
-#include "lua_vehicle.h"
-
-#include <stdlib.h>
+#include "fixtures.h"
 
 static const char file_text[] =
 	"return vehicle {\n"
@@ -29,15 +27,6 @@ static const char file_text[] =
 	"  },\n"
 	"}\n";
 
-static int write_file(const char *path, const char *text)
-{
-	FILE *f = fopen(path, "w");
-	if (!f)
-		return -1;
-	fputs(text, f);
-	return fclose(f);
-}
-
 int main(void)
 {
 	struct vehicle v, back;
@@ -51,7 +40,7 @@ int main(void)
 		CHECK(susp_point_index((enum susp_kind)kind, "rod3_inner") == 8);
 	}
 	TEST("layout: a vehicle file uses the new type by its constructor and aliases") {
-		CHECK(write_file("tests/out/five_rods.lua", file_text) == 0);
+		CHECK(fixture_write("tests/out/five_rods.lua", file_text) == 0);
 		CHECK(vfile_load("tests/out/five_rods.lua", &v, &err) == KS_OK);
 		CHECK((int)v.corner[KS_RL].kind == kind && (int)v.corner[KS_RR].kind == kind);
 	}
@@ -65,11 +54,7 @@ int main(void)
 			CHECK_NEAR(scr_reciprocal(k.c[KS_RL].wrench[w], k.c[KS_RL].S_H), 0, 1e-9);
 	}
 	TEST("layout: save writes the new type and it loads back identically") {
-		FILE *f = fopen("tests/out/five_rods_saved.lua", "w");
-		CHECK(f && vfile_write(f, &v) == 0);
-		if (f)
-			fclose(f);
-		CHECK(vfile_load("tests/out/five_rods_saved.lua", &back, &err) == KS_OK);
+		CHECK(fixture_round_trip(&v, "tests/out/five_rods_saved.lua", &back) == KS_OK);
 		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
 	}
 	return check_report();

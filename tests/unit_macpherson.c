@@ -4,23 +4,12 @@
  * save, and the bad input it must refuse. */
 #include "check.h"
 #include "cornering.h"
-#include "lua_vehicle.h"
+#include "fixtures.h"
 #include "model.h"
-
-#include <stdlib.h>
 
 #define DEG (180.0 / M_PI)
 
 static struct vehicle mac;
-
-static void load(const char *path, struct vehicle *v)
-{
-	struct ks_err err;
-	if (vfile_load(path, v, &err)) {
-		printf("cannot load %s: %s\n", path, err.msg);
-		exit(1);
-	}
-}
 
 static int pt(const struct corner *c, const char *name)
 {
@@ -184,7 +173,7 @@ static void test_closure(void)
 					CHECK(a.final.roll > 0);
 			}
 	}
-	TEST("SPEC 9: a body pose the MacPherson cannot reach is refused, naming what cannot reach, the guess kept") {
+	TEST("bad input: a pose the MacPherson cannot reach (the arm, or the strut's axis) is named, the guess kept") {
 		struct pose body, carrier;
 		struct ks_err err;
 		vec3 t = { 0, 0, 700 };
@@ -193,16 +182,13 @@ static void test_closure(void)
 		CHECK(susp_close(c, &body, &carrier, &err) == KS_ECLOSE);
 		CHECK(strstr(err.msg, "cannot reach") != NULL);
 		CHECK_NEAR(carrier.t[2], 0, 0);
+		/* the body pitched by 0.6 rad: the strut's axis is what fails */
+		t[2] = 0;
+		pose_from_euler(0, 0.6, 0, t, &body);
+		CHECK(susp_close(c, &body, &carrier, &err) == KS_ECLOSE);
+		CHECK(strstr(err.msg, "cannot close: the strut's axis N1 -> N3 cannot reach the top mount N3") != NULL);
+		CHECK_NEAR(carrier.t[2], 0, 0);
 	}
-}
-
-static int write_file(const char *path, const char *text)
-{
-	FILE *f = fopen(path, "w");
-	if (!f)
-		return -1;
-	fputs(text, f);
-	return fclose(f);
 }
 
 /* vehicles/macpherson.lua with one line replaced */
@@ -220,7 +206,7 @@ static const char *variant(const char *from, const char *to)
 	if (!at)
 		return NULL;
 	snprintf(out, sizeof out, "%.*s%s%s", (int)(at - text), text, to, at + strlen(from));
-	return write_file(path, out) ? NULL : path;
+	return fixture_write(path, out) ? NULL : path;
 }
 
 static void test_bad_input(void)
@@ -280,12 +266,7 @@ static void test_save(void)
 {
 	TEST("save: a MacPherson vehicle is written with macpherson{} and loads back identically") {
 		struct vehicle back;
-		struct ks_err err;
-		FILE *f = fopen("tests/out/macpherson_saved.lua", "w");
-		CHECK(f && vfile_write(f, &mac) == 0);
-		if (f)
-			fclose(f);
-		CHECK(vfile_load("tests/out/macpherson_saved.lua", &back, &err) == KS_OK);
+		CHECK(fixture_round_trip(&mac, "tests/out/macpherson_saved.lua", &back) == KS_OK);
 		CHECK(!memcmp(back.corner, mac.corner, sizeof mac.corner));
 		CHECK(!memcmp(back.box, mac.box, sizeof mac.box));
 	}
@@ -293,7 +274,7 @@ static void test_save(void)
 
 int main(void)
 {
-	load("vehicles/macpherson.lua", &mac);
+	fixture_load("vehicles/macpherson.lua", &mac);
 	test_row();
 	test_design();
 	test_closure();
