@@ -39,10 +39,12 @@
  * circle of that radius.
  *
  * Placement.  A template replaces one axle of a vehicle: its wheel centre
- * keeps the x of the wheel centre of the axle it replaces, y is Chrono's
- * (the centreline at y = 0), and z puts the contact points on the ground
- * z = 0.  Without a vehicle to replace (chrono_read_suspension), the points
- * stay in the template's own frame.  A vehicle file (Template
+ * keeps the x of the wheel centre of the axle it replaces (that corner's
+ * default wheel centre, above its contact point, when its file gives
+ * none), y is Chrono's (the centreline at y = 0), and z puts the contact
+ * points on the ground z = 0.  Without a vehicle to replace, chrono_import
+ * refuses a template (one axle is not a vehicle) and chrono_read_suspension
+ * gives the points in the template's own frame.  A vehicle file (Template
  * "WheeledVehicle") names its two axles' templates and their "Suspension
  * Location" in the chassis frame; both axles come in, each raised to put
  * its contact points on the ground, and the origin O is put below the CG
