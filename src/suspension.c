@@ -438,7 +438,7 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 	struct corner_kin kin;
 	struct pose id;
 	enum ks_status s;
-	char what[96];
+	char what[160];
 
 	if (!L)
 		return ks_fail(err, KS_EINPUT, "unknown suspension type");

@@ -218,7 +218,7 @@ static void test_bad_input(void)
 		CHECK(p && vfile_load(p, &v, &err) == KS_EINPUT);
 		CHECK(strstr(err.msg, "macpherson_bad.lua:") != NULL);
 		CHECK(strstr(err.msg, "front corner FL") != NULL);
-		CHECK(strstr(err.msg, "top mount (N3) sits on the strut's lower point (N1)") != NULL);
+		CHECK(strstr(err.msg, "top mount (N3) sits on the strut's lower point (N1), so the strut's axis N1 -> N3 is undefined") != NULL);
 		CHECK(!memcmp(&v, &mac, sizeof v));
 	}
 	TEST("bad input: a rank below five names the dependent lines (the tie rod through the top mount)") {
