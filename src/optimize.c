@@ -230,6 +230,7 @@ static void fill_axle(const struct opt_kfun *f, const struct strut_box *b, int a
 		const vec3 N1, const vec3 N3, struct opt_axle *a)
 {
 	a->axle = axle;
+	a->full_kinematics = f->full;
 	strut_joints(c, a->N1_before, a->N3_before);
 	v3_copy(N1, a->N1);
 	v3_copy(N3, a->N3);

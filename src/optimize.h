@@ -88,6 +88,8 @@ struct opt_axle {
 	double ratio_before, ratio_after;
 	double gain_pct;           /* 100 (K_after - K_before) / K_before */
 	signed char on_bound[2][3];  /* [N1|N3][x|y|z]: -1 at min, 1 at max, 0 inside */
+	int full_kinematics;       /* 1: the strut constrains the carrier (MacPherson), so
+	                            * K came from the full kinematics at each evaluation */
 };
 
 /* Maximise K of an axle inside its box (eq. 36). */

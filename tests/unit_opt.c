@@ -525,6 +525,7 @@ static void test_macpherson(void)
 		}
 		CHECK(r.a.K_after >= top);
 		CHECK_NEAR(r.a.K_before, 27.448, 5e-4);
+		CHECK(r.a.full_kinematics == 1 && best[KS_FRONT].a.full_kinematics == 0);
 		for (int j = 0; j < 3; j++) {
 			CHECK(r.a.N1[j] >= b->lo[0][j] && r.a.N1[j] <= b->hi[0][j]);
 			CHECK(r.a.N3[j] >= b->lo[1][j] && r.a.N3[j] <= b->hi[1][j]);
