@@ -2,6 +2,8 @@
  * the objective and its gradient). */
 #include "optimize.h"
 
+#include "linalg.h"
+
 #include <math.h>
 #include <nlopt.h>
 #include <stdio.h>
@@ -13,6 +15,7 @@
 
 enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err)
 {
+	const struct susp_layout *L = susp_layout(c->kind);
 	struct corner_state st;
 	struct corner_kin kin;
 	struct pose id;
@@ -22,16 +25,107 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 	susp_place(c, &id, &id, &st);
 	if ((s = susp_kinematics(c, &st, &kin, err)))
 		return s;
+	memset(f, 0, sizeof *f);
 	scr_copy(kin.S_H, f->S_H);
 	f->rHS = scr_reciprocal(kin.r_H, kin.S_H);
 	f->ks = susp_rate(c);
+	f->full = L->strut_chain >= 0;
+	if (f->full) {
+		/* the twists reciprocal to the wrenches that do not move with the
+		 * strut: a basis B of three (moments scaled as in suspension.c) */
+		double A[6 * SUSP_NWRENCH], null[36];
+		int m = 0;
+		for (int k = 0; k < SUSP_NWRENCH; k++) {
+			if (susp_wrench_chain(L, k, NULL) == &L->chain[L->strut_chain])
+				continue;
+			for (int j = 0; j < 6; j++)
+				A[6 * m + j] = j < 3 ? kin.wrench[k][j] : kin.wrench[k][j] / 1000.0;
+			m++;
+		}
+		if (m != 3 || la_nullspace(A, m, 6, 1e-9, null, NULL) != 3)
+			return ks_fail(err, KS_ESINGULAR, "the %s's links other than the strut are singular", L->title);
+		for (int b = 0; b < 3; b++)
+			for (int j = 0; j < 6; j++)
+				f->B[b][j] = j < 3 ? null[6 * b + j] : null[6 * b + j] / 1000.0;
+		scr_copy(kin.r_H, f->r_H);
+	}
 	return KS_OK;
 }
+
+/* K of a corner whose strut constrains the carrier, exactly: S_H = B c is
+ * reciprocal to the three fixed wrenches; the strut's two (forces through
+ * N3 normal to u) ask that N3, as a point of the body, moves along u:
+ * u x (M c) = 0, M the velocities of N3 under the B.  c is the null vector
+ * of that rank-2 system.  0 where the linkage is singular (rank below five,
+ * or a wheel that cannot move vertically). */
+static double kfun_full(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double *ratio)
+{
+	double Q[3][3], best = 0, scale = 0, g, h;
+	vec3 u, c = { 0, 0, 0 }, vN1;
+	screw6 S = { 0, 0, 0, 0, 0, 0 }, Sn;
+
+	if (ratio)
+		*ratio = 0;
+	v3_sub(N3, N1, u);
+	if (v3_normalize(u, u))
+		return 0;
+	for (int k = 0; k < 3; k++) {
+		vec3 v, q;
+		v3_cross(f->B[k] + 3, N3, v);
+		v3_add(v, f->B[k], v);   /* N3's velocity under B_k */
+		v3_cross(u, v, q);
+		for (int r = 0; r < 3; r++)
+			Q[r][k] = q[r];
+		scale = fmax(scale, v3_norm(q));
+	}
+	/* the null vector of Q: the largest cross product of two of its rows */
+	for (int r = 0; r < 3; r++) {
+		vec3 x;
+		v3_cross(Q[r], Q[(r + 1) % 3], x);
+		if (v3_norm(x) > best) {
+			best = v3_norm(x);
+			v3_copy(x, c);
+		}
+	}
+	if (!(best > 1e-9 * scale * scale))
+		return 0;
+	for (int k = 0; k < 3; k++)
+		for (int j = 0; j < 6; j++)
+			S[j] += c[k] * f->B[k][j];
+	if (scr_twist_normalize(S, Sn))
+		return 0;
+	h = scr_reciprocal(f->r_H, Sn);
+	if (!(fabs(h) >= 1e-6))
+		return 0;
+	v3_cross(Sn + 3, N1, vN1);
+	v3_add(vN1, Sn, vN1);
+	g = v3_dot(u, vN1);           /* r_s . S_H */
+	if (ratio)
+		*ratio = g / h; /* S_H taken with r_H.S_H > 0 */
+	return f->ks * (g / h) * (g / h);
+}
+
+#define KFUN_FD_STEP 1e-3 /* mm: central differences of the full K */
 
 double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double grad[6],
 		double *ratio)
 {
 	const double *v = f->S_H, *w = f->S_H + 3;
+	if (f->full) {
+		if (grad)
+			for (int j = 0; j < 6; j++) {
+				vec3 p[2][2];
+				double K[2];
+				for (int s = 0; s < 2; s++) {
+					v3_copy(N1, p[s][0]);
+					v3_copy(N3, p[s][1]);
+					p[s][j / 3][j % 3] += s ? -KFUN_FD_STEP : KFUN_FD_STEP;
+					K[s] = kfun_full(f, p[s][0], p[s][1], NULL);
+				}
+				grad[j] = (K[0] - K[1]) / (2 * KFUN_FD_STEP);
+			}
+		return kfun_full(f, N1, N3, ratio);
+	}
 	vec3 d, s, u, wx;
 	double L, g, c2 = f->rHS * f->rHS;
 
@@ -104,6 +198,7 @@ static void fill_axle(const struct opt_kfun *f, const struct strut_box *b, int a
 		const vec3 N1, const vec3 N3, struct opt_axle *a)
 {
 	a->axle = axle;
+	a->full_kinematics = f->full;
 	strut_joints(c, a->N1_before, a->N3_before);
 	v3_copy(N1, a->N1);
 	v3_copy(N3, a->N3);
@@ -130,14 +225,9 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 		return st;
 	c = &v->corner[2 * axle];
 	for (int side = 0; side < 2; side++) {
-		const struct susp_layout *L = susp_layout(v->corner[2 * axle + side].kind);
 		if (v->corner[2 * axle + side].spring_on != SPRING_ON_CARRIER)
 			return ks_fail(err, KS_EINPUT, "%s: the strut of %s sits on the lower arm, which this optimiser "
 				"does not handle yet", ks_axle_names[axle], ks_corner_names[2 * axle + side]);
-		if (L->strut_chain >= 0)
-			return ks_fail(err, KS_EINPUT, "%s: the %s strut of %s constrains the carrier (its joints "
-				"move S_H), which this optimiser does not handle", ks_axle_names[axle], L->title,
-				ks_corner_names[2 * axle + side]);
 	}
 	if (susp_rate(c) <= 0)
 		return ks_fail(err, KS_EINPUT, "%s: the %s spring is off (rate 0), so K is 0 wherever the strut sits "
