@@ -37,12 +37,13 @@ static void design_lengths(const struct vehicle *v, double l0[KS_NCORNERS])
 		l0[i] = strut_length(&v->corner[i], &id, &id);
 }
 
-/* Close every corner for cfg->body, starting from cfg->carrier. */
-static enum ks_status close_all(const struct vehicle *v, struct vehicle_config *cfg, double ay,
-		int it, struct ks_err *err)
+/* Close every corner for cfg->body, starting from cfg->carrier, each
+ * contact point at z = -dz[i] (dz NULL: on z = 0). */
+static enum ks_status close_all(const struct vehicle *v, struct vehicle_config *cfg, const double *dz,
+		double ay, int it, struct ks_err *err)
 {
 	for (int i = 0; i < KS_NCORNERS; i++) {
-		enum ks_status st = susp_close(&v->corner[i], &cfg->body, &cfg->carrier[i], err);
+		enum ks_status st = susp_close_ground(&v->corner[i], &cfg->body, dz ? -dz[i] : 0.0, &cfg->carrier[i], err);
 		if (st) {
 			ks_err_prefix(err, "%s corner %s at AY = %g m/s^2, iteration %d",
 				ks_axle_names[i / 2], ks_corner_names[i], ay, it);
@@ -52,8 +53,9 @@ static enum ks_status close_all(const struct vehicle *v, struct vehicle_config *
 	return KS_OK;
 }
 
-static void fill_state(const struct vehicle *v, const struct vehicle_config *cfg, const double l0[KS_NCORNERS],
-		const double dl_sum[KS_NCORNERS], struct corn_state *s)
+static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_config *cfg,
+		const double l0[KS_NCORNERS], const double dl_sum[KS_NCORNERS], const double *dz,
+		struct corn_state *s, struct ks_err *err)
 {
 	double yaw;
 	pose_euler(&cfg->body, &s->roll, &s->pitch, &yaw);
@@ -64,6 +66,47 @@ static void fill_state(const struct vehicle *v, const struct vehicle_config *cfg
 		s->strut_dl[i] = l - l0[i];
 		s->force[i] = susp_rate(&v->corner[i]) * (l0[i] - l);
 		s->dl[i] = dl_sum ? dl_sum[i] : 0.0;
+		s->tyre_dz[i] = dz ? dz[i] : 0.0;
+	}
+	for (int a = 0; a < KS_NAXLES; a++) {
+		double kt = veh_bar_kt(v, a), th[2];
+		enum ks_status st;
+		s->bar_twist[a] = s->bar_torque[a] = 0;
+		if (kt <= 0)
+			continue;
+		if ((st = veh_bar_angles(v, a, cfg, th, err)))
+			return st;
+		s->bar_twist[a] = th[0] - th[1];
+		s->bar_torque[a] = kt * s->bar_twist[a];
+	}
+	return KS_OK;
+}
+
+/* The vertical force on the body along each corner's r_H, N: the change of
+ * the wheel's load.  The strut's force through the motion ratio (eq. 20),
+ * the bar's through its drop link (w_B of the paper's Appendix 1) and, with
+ * model linkage, the part of the tyre's side force that the links turn into
+ * a vertical one (the jacking force).  P at z = -dz[i]. */
+static void wheel_forces(const struct vehicle *v, const struct vehicle_kin *k, enum load_model model,
+		const double l0[KS_NCORNERS], const double F[KS_NCORNERS], const double dz[KS_NCORNERS],
+		double fh[KS_NCORNERS])
+{
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const struct corner_kin *c = &k->c[i];
+		double rHS = scr_reciprocal(c->r_H, c->S_H);
+		double f = susp_rate(&v->corner[i]) * (l0[i] - c->strut_length);
+		fh[i] = f * c->ratio;  /* eq. 20 */
+		if (model == LOAD_LINKAGE) {
+			/* the tyre force on the carrier reaches the body through the
+			 * links: its power over S_H changes the vertical force */
+			screw6 yP = { 0, 1, 0, dz[i], 0, -c->r_H[4] };
+			fh[i] -= F[i] * scr_reciprocal(yP, c->S_H) / rHS;
+		}
+	}
+	for (int a = 0; a < KS_NAXLES; a++) {
+		double tw = k->bar_theta[2 * a] - k->bar_theta[2 * a + 1];
+		fh[2 * a] -= k->bar_kt[a] * tw * k->bar_gain[2 * a];
+		fh[2 * a + 1] += k->bar_kt[a] * tw * k->bar_gain[2 * a + 1];
 	}
 }
 
@@ -76,14 +119,14 @@ static enum ks_status corn_begin(const struct vehicle *v, double ay, enum load_m
 	if (!isfinite(ay))
 		return ks_fail(err, KS_EINPUT, "the lateral acceleration must be a finite number (m/s^2)");
 	memset(out, 0, offsetof(struct cornering, hist));
+	memset(out->fz, 0, sizeof out->fz);
 	out->ay = ay;
 	out->model = model;
 	design_lengths(v, l0);
 	corn_tyre_forces(v, ay, F);
 	veh_config_design(cfg);
-	fill_state(v, cfg, l0, NULL, &out->hist[0]);
 	out->nhist = 1;
-	return KS_OK;
+	return fill_state(v, cfg, l0, NULL, NULL, &out->hist[0], err);
 }
 
 enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model model,
@@ -96,6 +139,7 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 		struct cornering *out, struct ks_err *err)
 {
 	double l0[KS_NCORNERS], F[KS_NCORNERS], dl_sum[KS_NCORNERS] = { 0 }, q[3] = { 0, 0, 0 };
+	double dz[KS_NCORNERS] = { 0 }, fh[KS_NCORNERS];
 	double Fc = v->mass * ay;
 	struct vehicle_config cfg;
 	enum ks_status st;
@@ -107,7 +151,7 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 		struct kinestatic ks;
 		screw6 w;
 		vec3 cg;
-		double worst = 0;
+		double worst = 0, rho[KS_NCORNERS];
 
 		if ((st = veh_kinematics(v, &cfg, &k, err))) {
 			ks_err_prefix(err, "at AY = %g m/s^2, iteration %d", ay, it);
@@ -118,34 +162,28 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 		memset(w, 0, sizeof w);
 		w[3] = Fc * cg[2];
 		w[5] = -Fc * cg[0];
+		wheel_forces(v, &k, model, l0, F, dz, fh);
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			const struct corner_kin *c = &k.c[i];
-			double Px = -c->r_H[4], Py = c->r_H[3];
-			double rHS = scr_reciprocal(c->r_H, c->S_H);
-			double l = c->strut_length, f = susp_rate(&v->corner[i]) * (l0[i] - l);
-			double FH = f * c->ratio;  /* vertical force on the body, eq. 20 */
-			(void)Py;
-			w[5] += Px * F[i];
-			if (model == LOAD_LINKAGE) {
-				/* the tyre force on the carrier reaches the body through the
-				 * links: its power over S_H changes the vertical force */
-				screw6 yP = { 0, 1, 0, 0, 0, Px };
-				FH -= F[i] * scr_reciprocal(yP, c->S_H) / rHS;
-			}
+			/* the side force F along +Y at P = (Px, Py, -dz) */
+			w[3] += dz[i] * F[i];
+			w[5] += -c->r_H[4] * F[i];
 			for (int j = 0; j < 6; j++)
-				w[j] += FH * c->r_H[j];
+				w[j] += fh[i] * c->r_H[j];
+			/* what the tyre does not yet carry */
+			rho[i] = k.Kt[i] > 0 ? fh[i] - k.Kt[i] * dz[i] : 0.0;
 		}
 		/* x, y and yaw are held: the constraint that keeps yaw (of
 		 * R = Rz Ry Rx) at zero reacts the moment about Z with a moment
 		 * along (tan(pitch), 0, 1), since d(yaw) = w_z + tan(pitch) w_x. */
 		w[3] -= tan(q[2]) * w[5];
 		w[5] = 0;
-		if ((st = veh_kinestatic(&k, w, &ks, err))) {
+		if ((st = veh_kinestatic_tyres(&k, w, rho, &ks, err))) {
 			ks_err_prefix(err, "at AY = %g m/s^2, iteration %d", ay, it);
 			return st;
 		}
 		for (int i = 0; i < KS_NCORNERS; i++)
-			worst = fmax(worst, fabs(ks.dl[i]));
+			worst = fmax(worst, fmax(fabs(ks.dl[i]), fabs(ks.tyre_dz[i])));
 		out->residual = worst;
 		if (worst < CORN_TOL_DL) {
 			out->converged = 1;
@@ -159,40 +197,74 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 		q[0] += ks.Dr[2];
 		q[1] += ks.Dr[3];
 		q[2] += ks.Dr[4];
-		for (int i = 0; i < KS_NCORNERS; i++)
+		for (int i = 0; i < KS_NCORNERS; i++) {
 			dl_sum[i] += ks.dl[i];
+			dz[i] += ks.tyre_dz[i];
+		}
 		body_pose(q, &cfg.body);
-		if ((st = close_all(v, &cfg, ay, it + 1, err)))
+		if ((st = close_all(v, &cfg, dz, ay, it + 1, err)))
 			return st;
-		fill_state(v, &cfg, l0, dl_sum, &out->hist[out->nhist++]);
+		if ((st = fill_state(v, &cfg, l0, dl_sum, dz, &out->hist[out->nhist++], err))) {
+			ks_err_prefix(err, "at AY = %g m/s^2, iteration %d", ay, it + 1);
+			return st;
+		}
 	}
 	out->final = out->hist[out->nhist - 1];
 	out->cfg = cfg;
+	memcpy(out->fz, fh, sizeof fh);
 	return KS_OK;
 }
 
 /* ---- the exact check ---------------------------------------------------- */
 
+#define VW_MAX (3 + KS_NCORNERS) /* heave, roll, pitch and the elastic tyres' deflections */
+
 struct vw_ctx {
 	const struct vehicle *v;
 	enum load_model model;
 	double ay, Fc, l0[KS_NCORNERS], F[KS_NCORNERS];
+	int n, tyre[KS_NCORNERS];  /* unknowns; x[3 + t] is the deflection of corner tyre[t] */
+	double kt[KS_NAXLES];      /* bar rates, N mm/rad */
 	struct vehicle_config cfg; /* last closed configuration (warm start) */
 	int it;
 };
 
-/* Virtual work of springs and loads for unit virtual heave, roll and pitch
- * (the generalised coordinates q, yaw held at zero) at body position q. */
-static enum ks_status vw_residual(struct vw_ctx *c, const double q[3], double r[3], struct ks_err *err)
+static void unknowns(const struct vw_ctx *c, const double *x, double q[3], double dz[KS_NCORNERS])
 {
-	static const double eps[3] = { 1e-3, 1e-6, 1e-6 };
+	memcpy(q, x, 3 * sizeof(double));
+	memset(dz, 0, KS_NCORNERS * sizeof(double));
+	for (int t = 0; t < c->n - 3; t++)
+		dz[c->tyre[t]] = x[3 + t];
+}
+
+/* the bars' twists in cfg */
+static enum ks_status twists(const struct vw_ctx *c, const struct vehicle_config *cfg, double tw[KS_NAXLES],
+		struct ks_err *err)
+{
+	for (int a = 0; a < KS_NAXLES; a++) {
+		double th[2] = { 0, 0 };
+		enum ks_status st;
+		if (c->kt[a] > 0 && (st = veh_bar_angles(c->v, a, cfg, th, err)))
+			return st;
+		tw[a] = th[0] - th[1];
+	}
+	return KS_OK;
+}
+
+/* Virtual work of springs, bars, tyres and loads for unit virtual heave,
+ * roll and pitch (the generalised coordinates q, yaw held at zero) and
+ * deflection of each elastic tyre, at x = (q, dz). */
+static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, struct ks_err *err)
+{
+	static const double eps[3] = { 1e-3, 1e-6, 1e-6 }, eps_dz = 1e-3;
 	struct vehicle_config base = c->cfg;
 	enum ks_status st;
-	double f[KS_NCORNERS];
+	double f[KS_NCORNERS], q[3], dz[KS_NCORNERS], tw[KS_NAXLES];
 	vec3 Pb[KS_NCORNERS]; /* body points that coincide with the contact points */
 
+	unknowns(c, x, q, dz);
 	body_pose(q, &base.body);
-	if ((st = close_all(c->v, &base, c->ay, c->it, err)))
+	if ((st = close_all(c->v, &base, dz, c->ay, c->it, err)) || (st = twists(c, &base, tw, err)))
 		return st;
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner *cn = &c->v->corner[i];
@@ -201,15 +273,26 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double q[3], double r[
 		pose_apply(&base.carrier[i], cn->pt[SUSP_CONTACT], P);
 		pose_invert_apply(&base.body, P, Pb[i]);
 	}
-	for (int j = 0; j < 3; j++) {
-		double l[2][KS_NCORNERS], cgy[2], py[2][KS_NCORNERS];
+	for (int j = 0; j < c->n; j++) {
+		double l[2][KS_NCORNERS], cgy[2], py[2][KS_NCORNERS], tws[2][KS_NAXLES];
+		int tc = j < 3 ? -1 : c->tyre[j - 3]; /* the corner whose deflection varies */
+		double e = j < 3 ? eps[j] : eps_dz;
 		for (int s = 0; s < 2; s++) {
 			struct vehicle_config d = base;
-			double qq[3] = { q[0], q[1], q[2] };
 			vec3 cg, p;
-			qq[j] += s ? -eps[j] : eps[j];
-			body_pose(qq, &d.body);
-			if ((st = close_all(c->v, &d, c->ay, c->it, err)))
+			if (tc < 0) {
+				double qq[3] = { q[0], q[1], q[2] };
+				qq[j] += s ? -e : e;
+				body_pose(qq, &d.body);
+				if ((st = close_all(c->v, &d, dz, c->ay, c->it, err)))
+					return st;
+			} else if ((st = susp_close_ground(&c->v->corner[tc], &d.body, -(dz[tc] + (s ? -e : e)),
+					&d.carrier[tc], err))) {
+				ks_err_prefix(err, "%s corner %s at AY = %g m/s^2, iteration %d", ks_axle_names[tc / 2],
+					ks_corner_names[tc], c->ay, c->it);
+				return st;
+			}
+			if ((st = twists(c, &d, tws[s], err)))
 				return st;
 			veh_cg(c->v, &d, cg);
 			cgy[s] = cg[1];
@@ -223,60 +306,85 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double q[3], double r[
 				py[s][i] = p[1];
 			}
 		}
-		r[j] = -c->Fc * (cgy[0] - cgy[1]) / (2 * eps[j]);
+		r[j] = -c->Fc * (cgy[0] - cgy[1]) / (2 * e);
 		for (int i = 0; i < KS_NCORNERS; i++)
-			r[j] += f[i] * (l[0][i] - l[1][i]) / (2 * eps[j]) +
-				c->F[i] * (py[0][i] - py[1][i]) / (2 * eps[j]);
+			r[j] += f[i] * (l[0][i] - l[1][i]) / (2 * e) + c->F[i] * (py[0][i] - py[1][i]) / (2 * e);
+		for (int a = 0; a < KS_NAXLES; a++)
+			r[j] -= c->kt[a] * tw[a] * (tws[0][a] - tws[1][a]) / (2 * e);
+		if (tc >= 0)
+			r[j] -= c->v->corner[tc].tyre_rate * dz[tc];
 	}
 	c->cfg = base;
 	return KS_OK;
 }
 
-static double rnorm(const double r[3])
+static double rnorm(const double *r, int n)
 {
-	/* N for heave, N mm for the rotations: weigh moments by 1/1000 mm */
-	return hypot(r[0], hypot(r[1] / 1000.0, r[2] / 1000.0));
+	/* N for heave and the tyres, N mm for the rotations: weigh moments by 1/1000 mm */
+	double s = hypot(r[0], hypot(r[1] / 1000.0, r[2] / 1000.0));
+	for (int j = 3; j < n; j++)
+		s = hypot(s, r[j]);
+	return s;
+}
+
+/* The wheels' vertical loads in the closed configuration cfg (as corn_solve
+ * has them at its last step). */
+static enum ks_status final_forces(const struct vehicle *v, const struct vehicle_config *cfg, enum load_model model,
+		const double l0[KS_NCORNERS], const double F[KS_NCORNERS], const double dz[KS_NCORNERS],
+		double fh[KS_NCORNERS], struct ks_err *err)
+{
+	struct vehicle_kin k;
+	enum ks_status st = veh_kinematics(v, cfg, &k, err);
+	if (st)
+		return st;
+	wheel_forces(v, &k, model, l0, F, dz, fh);
+	return KS_OK;
 }
 
 enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err)
 {
-	static const double h[3] = { 1e-2, 1e-5, 1e-5 };
-	struct vw_ctx c = { .v = v, .model = model, .ay = ay, .Fc = v->mass * ay };
-	double q[3] = { 0, 0, 0 }, r[3];
+	static const double h[3] = { 1e-2, 1e-5, 1e-5 }, h_dz = 1e-2;
+	struct vw_ctx c = { .v = v, .model = model, .ay = ay, .Fc = v->mass * ay, .n = 3 };
+	double x[VW_MAX] = { 0 }, r[VW_MAX];
 	enum ks_status st;
 
+	for (int i = 0; i < KS_NCORNERS; i++)
+		if (v->corner[i].tyre_rate > 0)
+			c.tyre[c.n++ - 3] = i;
+	for (int a = 0; a < KS_NAXLES; a++)
+		c.kt[a] = veh_bar_kt(v, a);
 	if ((st = corn_begin(v, ay, model, out, c.l0, c.F, &c.cfg, err)))
 		return st;
-	if ((st = vw_residual(&c, q, r, err)))
+	if ((st = vw_residual(&c, x, r, err)))
 		return st;
 	for (c.it = 1; c.it <= 60; c.it++) {
-		double J[9], dq[3], r0 = rnorm(r), lam = 1.0, stepn;
+		double J[VW_MAX * VW_MAX], dx[VW_MAX], r0 = rnorm(r, c.n), lam = 1.0, stepn, q[3], dz[KS_NCORNERS];
 		struct vehicle_config keep = c.cfg;
-		for (int k = 0; k < 3; k++) {
-			double qp[3], qm[3], rp[3], rm[3];
-			memcpy(qp, q, sizeof qp);
-			memcpy(qm, q, sizeof qm);
-			qp[k] += h[k];
-			qm[k] -= h[k];
-			if ((st = vw_residual(&c, qp, rp, err)) || (st = vw_residual(&c, qm, rm, err)))
+		for (int k = 0; k < c.n; k++) {
+			double xp[VW_MAX], xm[VW_MAX], rp[VW_MAX], rm[VW_MAX], hk = k < 3 ? h[k] : h_dz;
+			memcpy(xp, x, sizeof xp);
+			memcpy(xm, x, sizeof xm);
+			xp[k] += hk;
+			xm[k] -= hk;
+			if ((st = vw_residual(&c, xp, rp, err)) || (st = vw_residual(&c, xm, rm, err)))
 				return st;
-			for (int j = 0; j < 3; j++)
-				J[3 * j + k] = (rp[j] - rm[j]) / (2 * h[k]);
+			for (int j = 0; j < c.n; j++)
+				J[c.n * j + k] = (rp[j] - rm[j]) / (2 * hk);
 		}
-		for (int j = 0; j < 3; j++)
-			dq[j] = -r[j];
-		if (la_solve(J, 3, dq, 1e-14))
+		for (int j = 0; j < c.n; j++)
+			dx[j] = -r[j];
+		if (la_solve(J, c.n, dx, 1e-14))
 			return ks_fail(err, KS_ESINGULAR,
 				"exact check: the stiffness is singular at AY = %g m/s^2, iteration %d", ay, c.it);
 		for (int tries = 0;; tries++) {
-			double qn[3], rn[3];
-			for (int j = 0; j < 3; j++)
-				qn[j] = q[j] + lam * dq[j];
+			double xn[VW_MAX], rn[VW_MAX];
+			for (int j = 0; j < c.n; j++)
+				xn[j] = x[j] + lam * dx[j];
 			c.cfg = keep;
-			st = vw_residual(&c, qn, rn, err);
-			if (!st && (rnorm(rn) <= r0 || tries >= 12)) {
-				memcpy(q, qn, sizeof q);
+			st = vw_residual(&c, xn, rn, err);
+			if (!st && (rnorm(rn, c.n) <= r0 || tries >= 12)) {
+				memcpy(x, xn, sizeof x);
 				memcpy(r, rn, sizeof r);
 				break;
 			}
@@ -284,15 +392,19 @@ enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model mo
 				return st;
 			lam *= 0.5;
 		}
-		fill_state(v, &c.cfg, c.l0, NULL, &out->hist[out->nhist++]);
-		stepn = fabs(lam * dq[0]) + 1000.0 * (fabs(lam * dq[1]) + fabs(lam * dq[2]));
+		unknowns(&c, x, q, dz);
+		if ((st = fill_state(v, &c.cfg, c.l0, NULL, dz, &out->hist[out->nhist++], err)))
+			return st;
+		stepn = fabs(lam * dx[0]) + 1000.0 * (fabs(lam * dx[1]) + fabs(lam * dx[2]));
+		for (int j = 3; j < c.n; j++)
+			stepn += fabs(lam * dx[j]);
 		out->residual = stepn;
 		if (stepn < 1e-9) {
 			out->converged = 1;
 			out->iterations = c.it;
 			out->final = out->hist[out->nhist - 1];
 			out->cfg = c.cfg;
-			return KS_OK;
+			return final_forces(v, &c.cfg, model, c.l0, c.F, dz, out->fz, err);
 		}
 	}
 	return ks_fail(err, KS_ENOCONV, "exact check: no convergence at AY = %g m/s^2 after 60 Newton steps", ay);

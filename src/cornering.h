@@ -26,6 +26,10 @@ struct corn_state {          /* one configuration of the iteration */
 	double dl[KS_NCORNERS];    /* virtual-spring length changes so far (sum of r_Hi.D_r), mm */
 	double force[KS_NCORNERS]; /* strut forces ks (l0 - l), N */
 	double strut_dl[KS_NCORNERS]; /* strut length changes l - l0, mm */
+	/* beyond the paper (SPEC 8) */
+	double tyre_dz[KS_NCORNERS];  /* tyre deflections, mm (+ compressed: P below z = 0); 0 for a rigid tyre */
+	double bar_twist[KS_NAXLES];  /* each bar's twist theta_L - theta_R, rad (0 without a bar) */
+	double bar_torque[KS_NAXLES]; /* kt times the twist, N mm */
 };
 
 struct cornering {
@@ -38,6 +42,7 @@ struct cornering {
 	struct vehicle_config cfg; /* the equilibrium configuration */
 	int nhist;                 /* hist[0] is the design position */
 	struct corn_state hist[CORN_MAXITER + 1];
+	double fz[KS_NCORNERS];    /* change of each wheel's vertical load at the equilibrium, N (wheel_loads.h) */
 };
 
 /* The paper's procedure (its Fig. 11): apply the load the springs do not yet
@@ -51,7 +56,17 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 
 /* The exact check: Newton on the virtual-work residual of springs and loads
  * for virtual heave, roll and pitch, all derivatives by central differences
- * of positions (no Jacobian of the paper's method is used). */
+ * of positions (no Jacobian of the paper's method is used).
+ *
+ * The bars and tyres (SPEC 8) in both solvers: a bar stores
+ * 1/2 kt (theta_L - theta_R)^2 with its arms' exact angles (antiroll.h); a
+ * tyre of rate Kt lets its contact point sink to z = -dz and carries Kt dz.
+ * corn_solve adds each bar's force f_b (r_b.S_H)/(r_H.S_H) to the wheel's
+ * vertical force on the body and the tyres' out-of-balance forces to the
+ * linear step (veh_kinestatic_tyres), which then moves the deflections dz
+ * with the body.  corn_check takes each elastic tyre's dz as one more
+ * unknown (so up to seven), whose virtual work is the strut's, the bar's and
+ * (model linkage) the side force's work on the carrier minus Kt dz. */
 enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err);
 

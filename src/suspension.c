@@ -1,6 +1,8 @@
 /* suspension.c - corner layouts, constraint wrenches, S_H, K and closure. */
 #include "suspension.h"
 
+#include "antiroll.h"
+#include "compliance.h"
 #include "linalg.h"
 
 #include <math.h>
@@ -135,6 +137,9 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	struct corner m = *c;
 	for (int i = 0; i < SUSP_MAXPTS; i++)
 		m.pt[i][1] = -m.pt[i][1];
+	m.bar.pivot[1] = -m.bar.pivot[1];
+	m.bar.arm[1] = -m.bar.arm[1];
+	m.bar.link[1] = -m.bar.link[1];
 	*out = m;
 }
 
@@ -474,9 +479,17 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 			return ks_fail(err, KS_EINPUT, "wheel_center: it must lie above the contact point (the tyre radius "
 				"W_z - P_z is %g mm)", W[2] - c->pt[SUSP_CONTACT][2]);
 	}
+	if (!isfinite(c->tyre_rate) || c->tyre_rate < 0 || c->tyre_rate > SUSP_MAX_RATE)
+		return ks_fail(err, KS_EINPUT, "tyre_rate: %g N/mm is not a vertical rate > 0 up to %g N/mm "
+			"(leave it out for a rigid tyre)", c->tyre_rate, SUSP_MAX_RATE);
 	pose_identity(&id);
 	susp_place(c, &id, &id, &st);
-	return susp_kinematics(c, &st, &kin, err);
+	if ((s = susp_kinematics(c, &st, &kin, err)))
+		return s;
+	/* the bar's end and the bushings (antiroll.c, compliance.c) */
+	if ((s = arb_validate(c, err)))
+		return s;
+	return cmpl_validate(c, err);
 }
 
 enum ks_status susp_close(const struct corner *c, const struct pose *body, struct pose *carrier,
@@ -543,4 +556,20 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 		susp_wrench_name(L, wk, name, sizeof name);
 		return ks_fail(err, KS_ECLOSE, "cannot close: link %s cannot reach (%.3g mm off)", name, worst);
 	}
+}
+
+enum ks_status susp_close_ground(const struct corner *c, const struct pose *body, double ground_z,
+		struct pose *carrier, struct ks_err *err)
+{
+	struct pose b = *body, cp = *carrier;
+	enum ks_status st;
+	if (ground_z == 0)
+		return susp_close(c, body, carrier, err);
+	b.t[2] -= ground_z;
+	cp.t[2] -= ground_z;
+	if ((st = susp_close(c, &b, &cp, err)))
+		return st;
+	cp.t[2] += ground_z;
+	*carrier = cp;
+	return KS_OK;
 }

@@ -90,6 +90,20 @@ extern const char *const susp_spring_mounts[SPRING_NMOUNTS]; /* "carrier", "lowe
 
 #define SUSP_TYRE_RADIUS 300.0 /* mm: the tyre radius when a file gives none */
 
+/* One end of an axle's anti-roll bar (SPEC 8), as its corner gives it: a
+ * torsion bar along Y, its arm turning about the line through `pivot`
+ * parallel to Y (a body point), the arm's end `arm` tied by an SS drop link
+ * to `link`, a point of the wheel carrier or of the lower arm.  Both ends of
+ * an axle give the bar's rate, either as `rate` or as a steel bar's
+ * diameter and active length (antiroll.h). */
+struct susp_bar {
+	int on;                   /* 1: this corner has a bar end */
+	vec3 pivot, arm, link;    /* mm, design position */
+	enum spring_mount link_on; /* the drop link's lower end: on the carrier or the lower arm */
+	double rate;              /* N m per degree of twist; 0 when given by diameter + active_length */
+	double diameter, active_length; /* mm: a solid steel bar; 0 when given by rate */
+};
+
 /* A corner in its design position, vehicle coordinates (mm, N/mm). */
 struct corner {
 	enum susp_kind kind;
@@ -99,6 +113,11 @@ struct corner {
 	int spring_off;   /* 1: the spring carries no load (rate 0) */
 	enum spring_mount spring_on;
 	double tyre_radius; /* mm; 0: not given for this corner */
+	/* beyond the paper (SPEC 8): the elastic parts of a real corner */
+	double tyre_rate;   /* N/mm, vertical, in series with the suspension; 0: a rigid tyre (the paper) */
+	double bushing[SUSP_NWRENCH]; /* N/mm along each constraint line (compliance.h); 0: not given */
+	int bushing_each;   /* 1: given link by link (bushings = {...}), 0: one rate for all (bushing = ...) */
+	struct susp_bar bar; /* this corner's end of its axle's anti-roll bar (antiroll.h) */
 };
 
 double susp_rate(const struct corner *c); /* ks, or 0 when off */
@@ -171,5 +190,11 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err);
  * it is left unchanged on failure. */
 enum ks_status susp_close(const struct corner *c, const struct pose *body, struct pose *carrier,
 		struct ks_err *err);
+
+/* susp_close with the ground at height ground_z (a tyre deflected by
+ * -ground_z): closure is the same for the body raised by -ground_z, so this
+ * closes that and lowers the carrier back.  *carrier as for susp_close. */
+enum ks_status susp_close_ground(const struct corner *c, const struct pose *body, double ground_z,
+		struct pose *carrier, struct ks_err *err);
 
 #endif

@@ -33,6 +33,11 @@ enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err)
 			return st;
 		}
 	}
+	for (int a = 0; a < KS_NAXLES; a++) {
+		enum ks_status st = veh_bar_check(v, a, err);
+		if (st)
+			return st;
+	}
 	veh_config_design(&cfg);
 	return veh_kinematics(v, &cfg, &k, err);
 }
@@ -108,17 +113,25 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 			for (int c = 0; c < 3; c++)
 				out->Kmat[r][c] = n[r] * n[c] * K4 + (r == c ? out->c[r].K : 0.0);
 	}
-	return KS_OK;
+	return veh_springs(v, cfg, out, err); /* the bars and tyres, if any */
 }
 
 enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struct kinestatic *out,
 		struct ks_err *err)
+{
+	return veh_kinestatic_tyres(k, w, NULL, out, err);
+}
+
+enum ks_status veh_kinestatic_tyres(const struct vehicle_kin *k, const screw6 w, const double rho[4],
+		struct kinestatic *out, struct ks_err *err)
 {
 	double dl[3];
 	memset(out, 0, sizeof *out);
 	for (int i = 0; i < 3; i++)
 		out->lambda[i] = scr_dot(k->Jrp[i], w) / k->rR[i];      /* eq. 31 */
 	memcpy(dl, out->lambda, sizeof dl);
+	if (rho)
+		veh_tyre_load(k, rho, dl);
 	if (la_solve(&k->Kmat[0][0], 3, dl, 1e-13))
 		return ks_fail(err, KS_ESINGULAR,
 			"the stiffness matrix is singular: the springs left on cannot hold the body");
@@ -131,6 +144,8 @@ enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struc
 	for (int j = 0; j < 6; j++)
 		if (!isfinite(out->Dr[j]) || !isfinite(w[j]))
 			return ks_fail(err, KS_EINPUT, "the load is too large to compute (the displacement overflows)");
+	if (veh_spring_step(k, rho, out))
+		return ks_fail(err, KS_ESINGULAR, "the tyres' series stiffness is singular");
 	out->axis_kind = scr_twist_axis(out->Dr, out->axis_dir, out->axis_point, &out->axis_pitch);
 	return KS_OK;
 }

@@ -43,7 +43,17 @@ struct vehicle_kin {
 	screw6 Jp[3];          /* columns r_H1, r_H2, r_H3 (eq. 29) */
 	screw6 Jrp[3];         /* columns R_H1..R_H3 in span{S3,S4,S5}, |w| = 1 */
 	double rR[3];          /* r_Hi . R_Hi */
-	double Kmat[3][3];     /* stiffness matrix (eq. 32) */
+	double Kmat[3][3];     /* stiffness matrix (eq. 32); with bars and tyres T^T Ktot T, T = [I; n^T] */
+	/* beyond the paper (SPEC 8, vehicle_springs.c): the four virtual springs
+	 * FL FR RL RR with the anti-roll bars between the two of an axle, in
+	 * series with the tyres */
+	int elastic;           /* 1: a bar or a tyre rate is given (else Ks = diag K, Ktot = Ks) */
+	double Ks[4][4];       /* the suspension's: diag(K_i) + each bar's kt [g_L^2 -g_L g_R; -g_L g_R g_R^2], N/mm */
+	double Kt[4];          /* tyre rates, N/mm; 0: rigid */
+	double Ktot[4][4];     /* Ks in series with the tyres: Ks (I + Ct Ks)^-1, Ct = diag(1/Kt), N/mm */
+	double bar_kt[KS_NAXLES];     /* each axle's bar rate, N mm/rad; 0: no bar */
+	double bar_theta[KS_NCORNERS]; /* each bar arm's exact angle in this configuration, rad */
+	double bar_gain[KS_NCORNERS];  /* its rate d theta / d l_i, rad/mm */
 };
 
 /* The linear kinestatic step for a wrench w on the body (eqs. 31-35). */
@@ -54,6 +64,11 @@ struct kinestatic {
 	vec3 axis_dir, axis_point; /* instantaneous screw axis S_r */
 	double axis_pitch;
 	int axis_kind;         /* 0 rotation, 1 translation, -1 none */
+	/* beyond the paper (SPEC 8) */
+	double force[4];       /* change of each wheel's vertical load, N: -(Ktot dl)_i (+ more load) */
+	double tyre_dz[4];     /* change of each tyre's deflection, mm (+ compressed; 0 for a rigid tyre) */
+	double bar_twist[KS_NAXLES];  /* each bar's twist theta_L - theta_R, rad */
+	double bar_torque[KS_NAXLES]; /* kt times the twist, N mm */
 };
 
 enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err);
@@ -61,6 +76,30 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 		struct vehicle_kin *out, struct ks_err *err);
 enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struct kinestatic *out,
 		struct ks_err *err);
+/* The same step with the tyres' out-of-balance forces rho_i = F_i - Kt_i dz_i
+ * (N; the wheel's vertical load F_i on the suspension side, the tyre's
+ * Kt_i dz_i; NULL: none), for the iteration of cornering.c: solves
+ *   T^T Ktot T dl = lambda - T^T Ktot Ct rho,   ddz = (I + Ct Ks)^-1 Ct (rho - Ks T dl)
+ * and gives ddz in out->tyre_dz. */
+enum ks_status veh_kinestatic_tyres(const struct vehicle_kin *k, const screw6 w, const double rho[4],
+		struct kinestatic *out, struct ks_err *err);
+
+/* vehicle_springs.c: the bars and tyres in the stiffness (called by
+ * veh_kinematics, which fills the corners first). */
+enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config *cfg, struct vehicle_kin *k,
+		struct ks_err *err);
+/* -T^T Ktot Ct rho added to the generalised load dl (3), and the step's
+ * wheel loads, tyre deflections and bar twists (veh_kinestatic_tyres);
+ * veh_spring_step returns -1 if (I + Ct Ks) is singular. */
+void veh_tyre_load(const struct vehicle_kin *k, const double rho[4], double dl[3]);
+int veh_spring_step(const struct vehicle_kin *k, const double rho[4], struct kinestatic *out);
+/* An axle's bar rate, N mm/rad; 0 without a bar. */
+double veh_bar_kt(const struct vehicle *v, int axle);
+/* The exact arm angles of an axle's bar ends in cfg (0, 0 without a bar). */
+enum ks_status veh_bar_angles(const struct vehicle *v, int axle, const struct vehicle_config *cfg,
+		double theta[2], struct ks_err *err);
+/* The two ends of an axle's bar agree: both or neither, one rate. */
+enum ks_status veh_bar_check(const struct vehicle *v, int axle, struct ks_err *err);
 /* Eq. 12 at the design position: Fc [0 0 0 Zcg 0 0], Fc = m AY. */
 void veh_cornering_wrench(const struct vehicle *v, double ay, screw6 w);
 /* Body point of the CG in the configuration. */

@@ -1,0 +1,185 @@
+/* compliance.c - the carrier's 6x6 stiffness from its bushings, strut and
+ * bar, and the lateral force compliance. */
+#include "compliance.h"
+
+#include "antiroll.h"
+#include "linalg.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define SCALE_L 1000.0 /* mm: moments and rotations scaled alike for the solve */
+#define DEG (180.0 / M_PI)
+
+const char *cmpl_bushing_key(const struct susp_layout *L, int k)
+{
+	int sub = 0;
+	const struct susp_chain *ch = susp_wrench_chain(L, k, &sub);
+	if (!ch)
+		return "?";
+	return L->pt[ch->kind == CHAIN_ARM && sub ? ch->c : ch->b];
+}
+
+int cmpl_has_bushings(const struct corner *c)
+{
+	for (int k = 0; k < SUSP_NWRENCH; k++)
+		if (c->bushing[k] != 0)
+			return 1;
+	return 0;
+}
+
+static void add_row(double K[6][6], double k, const screw6 s)
+{
+	for (int a = 0; a < 6; a++)
+		for (int b = 0; b < 6; b++)
+			K[a][b] += k * s[a] * s[b];
+}
+
+/* q with q.T = the strut's lengthening for the carrier's twist T, body held:
+ * the body's twist -T against the carrier */
+static void strut_row(const struct corner *c, const struct corner_state *st, const struct corner_kin *kin,
+		screw6 q)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	if (c->spring_on != SPRING_ON_LOWER_ARM || L->lower_arm < 0) {
+		for (int j = 0; j < 6; j++)
+			q[j] = -kin->r_s[j];
+		return;
+	}
+	for (int j = 0; j < 6; j++) {
+		screw6 e = { 0, 0, 0, 0, 0, 0 };
+		vec3 v1, v3;
+		e[j] = 1;
+		susp_arm_velocity(c, L->lower_arm, st->pt[L->strut[0]], st, e, v1);
+		v3_cross(e + 3, st->pt[L->strut[1]], v3);
+		v3_add(v3, e, v3);
+		v3_sub(v3, v1, v3);
+		q[j] = -v3_dot(kin->r_s, v3);
+	}
+}
+
+enum ks_status cmpl_stiffness(const struct corner *c, double K[6][6], struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	struct corner_state st;
+	struct corner_kin kin;
+	struct pose id;
+	screw6 q;
+	enum ks_status s;
+	char name[48];
+
+	memset(K, 0, 36 * sizeof(double));
+	for (int k = 0; k < SUSP_NWRENCH; k++)
+		if (!(c->bushing[k] > 0)) {
+			susp_wrench_name(L, k, name, sizeof name);
+			return ks_fail(err, KS_EINPUT, "bushing %s: no rate > 0 given (bushing = N/mm for every link, "
+				"or bushings = { %s = ... })", name, cmpl_bushing_key(L, k));
+		}
+	pose_identity(&id);
+	susp_place(c, &id, &id, &st);
+	if ((s = susp_kinematics(c, &st, &kin, err)))
+		return s;
+	for (int k = 0; k < SUSP_NWRENCH; k++)
+		add_row(K, c->bushing[k], kin.wrench[k]);
+	strut_row(c, &st, &kin, q);
+	add_row(K, susp_rate(c), q);
+	if (c->bar.on) {
+		screw6 b;
+		arb_carrier_row(c, &st, 0.0, b);
+		add_row(K, arb_kt(&c->bar), b);
+	}
+	return KS_OK;
+}
+
+/* the bushing of the smallest rate, for the message of a singular K */
+static int softest(const struct corner *c)
+{
+	int m = 0;
+	for (int k = 1; k < SUSP_NWRENCH; k++)
+		if (c->bushing[k] < c->bushing[m])
+			m = k;
+	return m;
+}
+
+enum ks_status cmpl_corner(const struct corner *c, struct cmpl_corner *out, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const double *P = c->pt[SUSP_CONTACT], *W = c->pt[L->wheel_center], *S = c->pt[L->spindle];
+	double Ks[36], x[6], e = W[1] >= 0 ? 1 : -1;
+	vec3 f = { 0, -e * CMPL_FORCE, 0 }, m, a, da, w, vP;
+	struct cmpl_corner r;
+	enum ks_status s;
+
+	memset(&r, 0, sizeof r);
+	if ((s = cmpl_stiffness(c, r.K, err)))
+		return s;
+	if (!(susp_rate(c) > 0))
+		return ks_fail(err, KS_ESINGULAR, "compliance: the strut spring carries no load (rate 0), so nothing "
+			"holds the wheel's travel against a side force");
+	/* K' = D K D, D = diag(1, 1, 1, 1/L, 1/L, 1/L); W' = D W; T = D T' */
+	v3_cross(P, f, m);
+	for (int i = 0; i < 6; i++) {
+		x[i] = i < 3 ? f[i] : m[i - 3] / SCALE_L;
+		for (int j = 0; j < 6; j++)
+			Ks[6 * i + j] = r.K[i][j] / ((i < 3 ? 1 : SCALE_L) * (j < 3 ? 1 : SCALE_L));
+	}
+	if (la_solve(Ks, 6, x, 1e-12)) {
+		char name[48];
+		int k = softest(c);
+		double kmax = 0;
+		for (int j = 0; j < SUSP_NWRENCH; j++)
+			kmax = fmax(kmax, c->bushing[j]);
+		susp_wrench_name(L, k, name, sizeof name);
+		return ks_fail(err, KS_ESINGULAR, "bushing %s: its rate %g N/mm makes the carrier's compliance "
+			"singular (the stiffest link %g N/mm, the strut %g N/mm)", name, c->bushing[k], kmax, susp_rate(c));
+	}
+	for (int i = 0; i < 6; i++)
+		r.twist[i] = i < 3 ? x[i] : x[i] / SCALE_L;
+	for (int i = 0; i < 6; i++)
+		if (!isfinite(r.twist[i]))
+			return ks_fail(err, KS_ESINGULAR, "compliance: the carrier's twist overflows (the bushings are too soft)");
+	/* the spin axis turns by w x a; toe = atan2(a_x, |a_y|), camber = asin(-a_z) */
+	v3_sub(W, S, a);
+	v3_normalize(a, a);
+	v3_copy(r.twist + 3, w);
+	v3_cross(w, a, da);
+	r.toe_deg_per_kN = (fabs(a[1]) * da[0] - a[0] * (a[1] >= 0 ? da[1] : -da[1])) /
+			   (a[0] * a[0] + a[1] * a[1]) * DEG;
+	r.camber_deg_per_kN = -da[2] / sqrt(fmax(1e-300, 1 - a[2] * a[2])) * DEG;
+	v3_cross(w, P, vP);
+	v3_add(vP, r.twist, vP);
+	r.lateral_mm_per_kN = -e * vP[1];
+	*out = r;
+	return KS_OK;
+}
+
+enum ks_status cmpl_vehicle(const struct vehicle *v, struct cmpl_corner out[KS_NCORNERS], struct ks_err *err)
+{
+	struct cmpl_corner r[KS_NCORNERS];
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		enum ks_status s = cmpl_corner(&v->corner[i], &r[i], err);
+		if (s) {
+			ks_err_prefix(err, "%s corner %s", ks_axle_names[i / 2], ks_corner_names[i]);
+			return s;
+		}
+	}
+	memcpy(out, r, sizeof r);
+	return KS_OK;
+}
+
+enum ks_status cmpl_validate(const struct corner *c, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	struct cmpl_corner r;
+	char name[48];
+	if (!cmpl_has_bushings(c))
+		return KS_OK;
+	for (int k = 0; k < SUSP_NWRENCH; k++)
+		if (!isfinite(c->bushing[k]) || !(c->bushing[k] > 0) || c->bushing[k] > SUSP_MAX_RATE) {
+			susp_wrench_name(L, k, name, sizeof name);
+			return ks_fail(err, KS_EINPUT, "bushing %s: %g N/mm is not a rate > 0 up to %g N/mm",
+				name, c->bushing[k], SUSP_MAX_RATE);
+		}
+	return susp_rate(c) > 0 ? cmpl_corner(c, &r, err) : KS_OK;
+}

@@ -1,0 +1,33 @@
+/* roll_report.h - what a ride-and-handling engineer reads off one analysis
+ * (SPEC 8), in one struct for the command layer: the roll stiffness split
+ * (roll_stiffness.h), the wheel loads and load transfer (wheel_loads.h),
+ * each bar's twist and torque and each tyre's deflection, from either the
+ * paper's linear step (analyze) or the cornering equilibrium (corner). */
+#ifndef KS_ROLL_REPORT_H
+#define KS_ROLL_REPORT_H
+
+#include "cornering.h"
+#include "roll_stiffness.h"
+#include "wheel_loads.h"
+
+struct roll_report {
+	double ay;                             /* m/s^2 */
+	struct roll_stiffness stiffness;       /* design position */
+	struct wheel_loads loads;              /* static, change at AY, transfer, lift-off */
+	double roll_deg;                       /* of this result */
+	double roll_gradient_deg_per_g;        /* of this result, roll / (AY / g); at AY = 0 the linear one */
+	int bar[KS_NAXLES];                    /* 1: the axle has a bar */
+	double bar_twist_deg[KS_NAXLES];       /* theta_L - theta_R */
+	double bar_torque_Nm[KS_NAXLES];
+	int tyre_rigid[KS_NCORNERS];
+	double tyre_dz_mm[KS_NCORNERS];        /* + compressed */
+};
+
+/* From the linear kinestatic step ks at AY (k: the design kinematics). */
+enum ks_status rrep_linear(const struct vehicle *v, const struct vehicle_kin *k, const struct kinestatic *ks,
+		double ay, struct roll_report *out, struct ks_err *err);
+/* From a cornering equilibrium (corn_solve or corn_check). */
+enum ks_status rrep_cornering(const struct vehicle *v, const struct cornering *c, struct roll_report *out,
+		struct ks_err *err);
+
+#endif

@@ -1,0 +1,173 @@
+/* vehicle_springs.c - the four virtual springs with the anti-roll bars and
+ * the tyres (SPEC 8): their 4x4 stiffness, its series form and the reduced
+ * 3x3 matrix of the paper's linear kinestatics (vehicle.h).
+ *
+ * The virtual spring i has the length change dl_i = r_Hi.D_r (the body
+ * moving up at the contact point P_i), and dl_4 = n.dl (eq. 27), so
+ * dl_4x = T dl with T = [I; n^T].  The suspension (strut and bar) stretches
+ * by e = dl_4x + dz, dz the tyres' deflections (P sinks by dz), and pushes
+ * the body up by F = -Ks e; the tyres carry F = Kt dz.  Eliminating dz:
+ * F = -Ktot dl_4x with Ktot = Ks (I + Ct Ks)^-1, Ct = diag(1/Kt) (0 for a
+ * rigid tyre), and the body's stiffness is Kmat = T^T Ktot T.  Without bars
+ * and tyres this is the paper's diag(K1, K2, K3) + n n^T K4. */
+#include "vehicle.h"
+
+#include "antiroll.h"
+#include "linalg.h"
+
+#include <math.h>
+#include <string.h>
+
+double veh_bar_kt(const struct vehicle *v, int axle)
+{
+	const struct corner *l = &v->corner[2 * axle], *r = &v->corner[2 * axle + 1];
+	return l->bar.on && r->bar.on ? arb_kt(&l->bar) : 0.0;
+}
+
+enum ks_status veh_bar_check(const struct vehicle *v, int axle, struct ks_err *err)
+{
+	const struct corner *l = &v->corner[2 * axle], *r = &v->corner[2 * axle + 1];
+	const char *ln = ks_corner_names[2 * axle], *rn = ks_corner_names[2 * axle + 1];
+	if (l->bar.on != r->bar.on)
+		return ks_fail(err, KS_EINPUT, "%s axle: antiroll_bar: %s has a bar end and %s none (give the bar on "
+			"the axle, or on both corners)", ks_axle_names[axle], l->bar.on ? ln : rn, l->bar.on ? rn : ln);
+	if (l->bar.on && fabs(arb_rate(&l->bar) - arb_rate(&r->bar)) > 1e-9 * arb_rate(&l->bar))
+		return ks_fail(err, KS_EINPUT, "%s axle: antiroll_bar: %s and %s give one bar two rates (%g and %g N m/deg)",
+			ks_axle_names[axle], ln, rn, arb_rate(&l->bar), arb_rate(&r->bar));
+	return KS_OK;
+}
+
+enum ks_status veh_bar_angles(const struct vehicle *v, int axle, const struct vehicle_config *cfg,
+		double theta[2], struct ks_err *err)
+{
+	for (int s = 0; s < 2; s++) {
+		int i = 2 * axle + s;
+		struct corner_state st;
+		enum ks_status e;
+		theta[s] = 0;
+		if (!v->corner[i].bar.on)
+			continue;
+		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
+		if ((e = arb_angle(&v->corner[i], &st, &theta[s], err))) {
+			ks_err_prefix(err, "%s corner %s", ks_axle_names[axle], ks_corner_names[i]);
+			return e;
+		}
+	}
+	return KS_OK;
+}
+
+/* y = (I + Ct Ks)^-1 x; -1 if singular */
+static int tyre_solve(const struct vehicle_kin *k, const double x[4], double y[4])
+{
+	double B[16];
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			B[4 * i + j] = (i == j) + (k->Kt[i] > 0 ? k->Ks[i][j] / k->Kt[i] : 0.0);
+	memcpy(y, x, 4 * sizeof(double));
+	return la_solve(B, 4, y, 1e-14);
+}
+
+enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config *cfg, struct vehicle_kin *k,
+		struct ks_err *err)
+{
+	memset(k->Ks, 0, sizeof k->Ks);
+	k->elastic = 0;
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		k->Ks[i][i] = k->c[i].K;
+		k->Kt[i] = v->corner[i].tyre_rate;
+		k->bar_theta[i] = k->bar_gain[i] = 0;
+		if (k->Kt[i] > 0)
+			k->elastic = 1;
+	}
+	for (int a = 0; a < KS_NAXLES; a++) {
+		double kt = k->bar_kt[a] = veh_bar_kt(v, a);
+		int l = 2 * a, r = l + 1;
+		enum ks_status e;
+		if (kt <= 0)
+			continue;
+		k->elastic = 1;
+		if ((e = veh_bar_angles(v, a, cfg, &k->bar_theta[l], err)))
+			return e;
+		for (int i = l; i <= r; i++) {
+			struct corner_state st;
+			susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
+			k->bar_gain[i] = arb_gain(&v->corner[i], &st, &k->c[i], k->bar_theta[i]);
+		}
+		k->Ks[l][l] += kt * k->bar_gain[l] * k->bar_gain[l];
+		k->Ks[r][r] += kt * k->bar_gain[r] * k->bar_gain[r];
+		k->Ks[l][r] = k->Ks[r][l] = -kt * k->bar_gain[l] * k->bar_gain[r];
+	}
+	memcpy(k->Ktot, k->Ks, sizeof k->Ks);
+	if (!k->elastic)
+		return KS_OK;
+	/* Ktot = Ks (I + Ct Ks)^-1 is symmetric: Ktot = (I + Ks Ct)^-1 Ks, a
+	 * column of Ks at a time through the transpose B^T = I + Ks Ct */
+	for (int j = 0; j < 4; j++) {
+		double B[16], col[4];
+		for (int r = 0; r < 4; r++) {
+			col[r] = k->Ks[r][j];
+			for (int c = 0; c < 4; c++)
+				B[4 * r + c] = (r == c) + (k->Kt[c] > 0 ? k->Ks[r][c] / k->Kt[c] : 0.0);
+		}
+		if (la_solve(B, 4, col, 1e-14))
+			return ks_fail(err, KS_ESINGULAR, "the suspension in series with the tyres is singular");
+		for (int r = 0; r < 4; r++)
+			k->Ktot[r][j] = col[r];
+	}
+	for (int r = 0; r < 3; r++)
+		for (int c = 0; c < 3; c++) {
+			double s = 0;
+			for (int i = 0; i < 4; i++)
+				for (int j = 0; j < 4; j++)
+					s += (i < 3 ? (i == r) : k->n[r]) * k->Ktot[i][j] * (j < 3 ? (j == c) : k->n[c]);
+			if (!isfinite(s))
+				return ks_fail(err, KS_ESINGULAR, "the stiffness with the bars and tyres is not finite");
+			k->Kmat[r][c] = s;
+		}
+	return KS_OK;
+}
+
+void veh_tyre_load(const struct vehicle_kin *k, const double rho[4], double dl[3])
+{
+	double y[4], z[4];
+	if (!k->elastic)
+		return;
+	for (int i = 0; i < 4; i++)
+		y[i] = k->Kt[i] > 0 ? rho[i] / k->Kt[i] : 0.0;
+	for (int i = 0; i < 4; i++) {
+		z[i] = 0;
+		for (int j = 0; j < 4; j++)
+			z[i] += k->Ktot[i][j] * y[j];
+	}
+	for (int r = 0; r < 3; r++)
+		dl[r] -= z[r] + k->n[r] * z[3];
+}
+
+int veh_spring_step(const struct vehicle_kin *k, const double rho[4], struct kinestatic *out)
+{
+	double x[4], e[4];
+	for (int i = 0; i < 4; i++) {
+		/* Ct (rho - Ks dl) */
+		double s = rho ? rho[i] : 0.0;
+		for (int j = 0; j < 4; j++)
+			s -= k->Ks[i][j] * out->dl[j];
+		x[i] = k->Kt[i] > 0 ? s / k->Kt[i] : 0.0;
+	}
+	if (k->elastic && tyre_solve(k, x, out->tyre_dz))
+		return -1;
+	for (int i = 0; i < 4; i++)
+		e[i] = out->dl[i] + out->tyre_dz[i];
+	for (int i = 0; i < 4; i++) {
+		out->force[i] = 0;
+		for (int j = 0; j < 4; j++)
+			out->force[i] -= k->Ks[i][j] * e[j];
+	}
+	for (int a = 0; a < KS_NAXLES; a++) {
+		out->bar_twist[a] = k->bar_gain[2 * a] * e[2 * a] - k->bar_gain[2 * a + 1] * e[2 * a + 1];
+		out->bar_torque[a] = k->bar_kt[a] * out->bar_twist[a];
+	}
+	for (int i = 0; i < 4; i++)
+		if (!isfinite(out->force[i]) || !isfinite(out->tyre_dz[i]))
+			return -1;
+	return 0;
+}
