@@ -67,6 +67,77 @@ local function box(ctx, b)
   return out
 end
 
+local function positive(ctx, name, v, unit)
+  if not is_finite(v) or v <= 0 then
+    fail(string.format("%s: %s: expected a number > 0 (%s), got %s", ctx, name, unit,
+      type(v) == "number" and string.format("%g", v) or type(v)))
+  end
+  return v
+end
+
+-- antiroll_bar = { pivot, arm, link, rate | diameter + active_length, link_on }
+local bar_fields = { "pivot", "arm", "link", "rate", "diameter", "active_length", "link_on" }
+local function antiroll_bar(ctx, L, b)
+  if type(b) ~= "table" then
+    fail(ctx .. ": antiroll_bar: expected { pivot = {...}, arm = {...}, link = {...}, rate = N m/deg }")
+  end
+  local out = {}
+  for k, v in pairs(b) do
+    if k == "pivot" or k == "arm" or k == "link" then
+      out[k] = point(ctx, "antiroll_bar." .. k, v)
+    elseif k == "rate" then
+      out.rate = positive(ctx, "antiroll_bar.rate", v, "N m per degree of twist")
+    elseif k == "diameter" or k == "active_length" then
+      out[k] = positive(ctx, "antiroll_bar." .. k, v, "mm, a solid steel bar")
+    elseif k == "link_on" then
+      local ok = false
+      for _, m in ipairs(L.mounts) do ok = ok or v == m end
+      if not ok then
+        fail(string.format("%s: antiroll_bar.link_on: %s is not where a %s's drop link can sit (accepted: %s)", ctx,
+          type(v) == "string" and ("'" .. v .. "'") or type(v), L.kind, table.concat(L.mounts, ", ")))
+      end
+      out.link_on = v
+    else
+      fail(string.format("%s: antiroll_bar: unknown field '%s' (%s)", ctx, tostring(k), table.concat(bar_fields, ", ")))
+    end
+  end
+  for _, k in ipairs({ "pivot", "arm", "link" }) do
+    if not out[k] then fail(string.format("%s: antiroll_bar: missing %s", ctx, k)) end
+  end
+  local steel = out.diameter or out.active_length
+  if out.rate and steel then
+    fail(ctx .. ": antiroll_bar: give either rate or diameter + active_length, not both")
+  end
+  if steel and not (out.diameter and out.active_length) then
+    fail(ctx .. ": antiroll_bar: a steel bar needs both diameter and active_length (mm)")
+  end
+  if not out.rate and not steel then
+    fail(ctx .. ": antiroll_bar: missing rate (N m per degree of twist, or diameter + active_length)")
+  end
+  return out
+end
+
+-- bushings = { N51 = ..., ... }: keyed by each link's body joint
+local function bushings(ctx, L, b)
+  if type(b) ~= "table" then fail(ctx .. ": bushings: expected { " .. L.links[1] .. " = N/mm, ... }") end
+  local canon, keys = {}, {}
+  for i, n in ipairs(L.names) do canon[n] = n; canon[L.aliases[i]] = n end
+  for _, k in ipairs(L.links) do keys[k] = true end
+  local out = {}
+  for k, v in pairs(b) do
+    local n = type(k) == "string" and canon[k]
+    if not (n and keys[n]) then
+      local list = {}
+      for i, key in ipairs(L.links) do list[#list + 1] = key .. " (" .. L.link_names[i] .. ")" end
+      fail(string.format("%s: bushings: '%s' is not a link's body joint (a %s has %s)", ctx, tostring(k), L.kind,
+        table.concat(list, ", ")))
+    end
+    if out[n] then fail(string.format("%s: bushings: %s is given twice (as %s and an alias)", ctx, n, k)) end
+    out[n] = positive(ctx, "bushings." .. k, v, "N/mm along the link")
+  end
+  return out
+end
+
 -- the checks of one corner, run by vehicle{} once it knows which corner it is
 local function check_corner(ctx, c)
   local kind, t = c.kind, c.raw
@@ -88,6 +159,14 @@ local function check_corner(ctx, c)
     elseif k == "tyre_radius" then
       if not is_finite(v) or v <= 0 then fail(ctx .. ": tyre_radius: expected a radius > 0 in mm") end
       out.tyre_radius = v
+    elseif k == "tyre_rate" then
+      out.tyre_rate = positive(ctx, "tyre_rate", v, "N/mm, vertical; leave it out for a rigid tyre")
+    elseif k == "bushing" then
+      out.bushing = positive(ctx, "bushing", v, "N/mm along each of the five links")
+    elseif k == "bushings" then
+      out.bushings = bushings(ctx, L, v)
+    elseif k == "antiroll_bar" then
+      out.antiroll_bar = antiroll_bar(ctx, L, v)
     elseif k == "spring_on" then
       local ok = false
       for _, m in ipairs(L.mounts) do ok = ok or v == m end
@@ -111,6 +190,14 @@ local function check_corner(ctx, c)
     end
   end
   if out.spring == nil then fail(ctx .. ": missing spring (the strut spring rate in N/mm)") end
+  if out.bushings and not out.bushing then
+    for i, key in ipairs(L.links) do
+      if not out.bushings[key] then
+        fail(string.format("%s: bushings: no rate for link %s (give bushings.%s, or bushing = N/mm for every link)",
+          ctx, L.link_names[i], key))
+      end
+    end
+  end
   return out
 end
 

@@ -1,5 +1,7 @@
 /* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
 #include "lua_vehicle.h"
+#include "antiroll.h"
+#include "compliance.h"
 #include "optimize.h"
 
 #include <lauxlib.h>
@@ -149,6 +151,20 @@ static void push_layouts(lua_State *L)
 				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
 			}
 		lua_setfield(L, -2, "mounts");
+		lua_pushstring(L, lay->name);
+		lua_setfield(L, -2, "kind");
+		lua_newtable(L); /* the bushings' keys and the links' names, one a constraint line */
+		lua_newtable(L);
+		for (int w = 0; w < SUSP_NWRENCH; w++) {
+			char name[48];
+			susp_wrench_name(lay, w, name, sizeof name);
+			lua_pushstring(L, name);
+			lua_rawseti(L, -2, w + 1);
+			lua_pushstring(L, cmpl_bushing_key(lay, w));
+			lua_rawseti(L, -3, w + 1);
+		}
+		lua_setfield(L, -3, "link_names");
+		lua_setfield(L, -2, "links");
 		lua_setfield(L, -2, lay->name);
 	}
 }
@@ -244,6 +260,57 @@ static void read_vec(lua_State *L, int idx, const char *field, double out[3])
 	lua_pop(L, 1);
 }
 
+static double read_number(lua_State *L, int idx, const char *field)
+{
+	double x;
+	lua_getfield(L, idx, field);
+	x = lua_tonumber(L, -1);
+	lua_pop(L, 1);
+	return x;
+}
+
+static enum spring_mount read_mount(lua_State *L, int idx, const char *field)
+{
+	enum spring_mount on = SPRING_ON_CARRIER;
+	lua_getfield(L, idx, field);
+	for (int m = 0; m < SPRING_NMOUNTS; m++)
+		if (lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), susp_spring_mounts[m]))
+			on = (enum spring_mount)m;
+	lua_pop(L, 1);
+	return on;
+}
+
+/* the tyre rate, the bushings and the bar's end (lua/vehicle.lua has
+ * checked them) */
+static void read_elastic(lua_State *L, int idx, struct corner *c)
+{
+	const struct susp_layout *lay = susp_layout(c->kind);
+	int top = lua_gettop(L);
+	double all = read_number(L, idx, "bushing");
+	c->tyre_rate = read_number(L, idx, "tyre_rate");
+	c->bushing_each = lua_getfield(L, idx, "bushings") == LUA_TTABLE;
+	for (int k = 0; k < SUSP_NWRENCH; k++)
+		c->bushing[k] = all;
+	if (c->bushing_each)
+		for (int k = 0; k < SUSP_NWRENCH; k++)
+			if (lua_getfield(L, -1, cmpl_bushing_key(lay, k)) == LUA_TNUMBER)
+				c->bushing[k] = lua_tonumber(L, -1);
+	lua_settop(L, top);
+	memset(&c->bar, 0, sizeof c->bar);
+	if (lua_getfield(L, idx, "antiroll_bar") == LUA_TTABLE) {
+		int b = lua_gettop(L);
+		c->bar.on = 1;
+		read_vec(L, b, "pivot", c->bar.pivot);
+		read_vec(L, b, "arm", c->bar.arm);
+		read_vec(L, b, "link", c->bar.link);
+		c->bar.rate = read_number(L, b, "rate");
+		c->bar.diameter = read_number(L, b, "diameter");
+		c->bar.active_length = read_number(L, b, "active_length");
+		c->bar.link_on = read_mount(L, b, "link_on");
+	}
+	lua_settop(L, top);
+}
+
 static int read_corner(lua_State *L, int idx, struct corner *c, char *where, size_t wn)
 {
 	const char *kind;
@@ -268,12 +335,8 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 	lua_getfield(L, idx, "tyre_radius");
 	c->tyre_radius = lua_tonumber(L, -1);
 	lua_pop(L, 1);
-	lua_getfield(L, idx, "spring_on");
-	c->spring_on = SPRING_ON_CARRIER;
-	for (int m = 0; m < SPRING_NMOUNTS; m++)
-		if (lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), susp_spring_mounts[m]))
-			c->spring_on = (enum spring_mount)m;
-	lua_pop(L, 1);
+	c->spring_on = read_mount(L, idx, "spring_on");
+	read_elastic(L, idx, c);
 	lua_getfield(L, idx, "points");
 	for (int i = 0; i < susp_layout(c->kind)->npts; i++) {
 		const struct susp_layout *lay = susp_layout(c->kind);
@@ -493,6 +556,46 @@ static void write_vec(FILE *f, const double *x, int n)
 	fputc('}', f);
 }
 
+/* the tyre rate, the bushings and the bar's end, as lua/vehicle.lua reads them */
+static void write_elastic(FILE *f, const struct corner *c)
+{
+	char b[32];
+	const struct susp_layout *L = susp_layout(c->kind);
+	if (c->tyre_rate > 0)
+		fprintf(f, "    tyre_rate = %s,\n", num(b, c->tyre_rate));
+	if (cmpl_has_bushings(c) && !c->bushing_each) {
+		fprintf(f, "    bushing = %s,\n", num(b, c->bushing[0]));
+	} else if (cmpl_has_bushings(c)) {
+		fprintf(f, "    bushings = {");
+		for (int k = 0; k < SUSP_NWRENCH; k++) {
+			const char *key = cmpl_bushing_key(L, k);
+			int seen = 0;
+			for (int j = 0; j < k; j++)
+				seen |= !strcmp(key, cmpl_bushing_key(L, j));
+			if (!seen)
+				fprintf(f, "%s %s = %s", k ? "," : "", key, num(b, c->bushing[k]));
+		}
+		fprintf(f, " },\n");
+	}
+	if (c->bar.on) {
+		fprintf(f, "    antiroll_bar = {\n      pivot = ");
+		write_vec(f, c->bar.pivot, 3);
+		fprintf(f, ", arm = ");
+		write_vec(f, c->bar.arm, 3);
+		fprintf(f, ", link = ");
+		write_vec(f, c->bar.link, 3);
+		fprintf(f, ",\n      ");
+		if (c->bar.diameter > 0) {
+			fprintf(f, "diameter = %s, ", num(b, c->bar.diameter));
+			fprintf(f, "active_length = %s,", num(b, c->bar.active_length));
+		} else
+			fprintf(f, "rate = %s,", num(b, c->bar.rate));
+		if (c->bar.link_on != SPRING_ON_CARRIER)
+			fprintf(f, " link_on = \"%s\",", susp_spring_mounts[c->bar.link_on]);
+		fprintf(f, "\n    },\n");
+	}
+}
+
 static void write_corner(FILE *f, const char *key, const struct corner *c, const struct strut_box *box)
 {
 	char b[32];
@@ -509,6 +612,7 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 		write_vec(f, c->pt[i], 3);
 		fprintf(f, ",\n");
 	}
+	write_elastic(f, c);
 	if (box && box->set) {
 		fprintf(f, "    strut_box = {\n");
 		for (int j = 0; j < 2; j++) {
@@ -529,7 +633,12 @@ static int same_corner(const struct corner *a, const struct corner *b)
 {
 	return a->kind == b->kind && a->ks == b->ks && a->spring_off == b->spring_off &&
 	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->given == b->given &&
-	       !memcmp(a->pt, b->pt, sizeof a->pt);
+	       !memcmp(a->pt, b->pt, sizeof a->pt) && a->tyre_rate == b->tyre_rate &&
+	       !memcmp(a->bushing, b->bushing, sizeof a->bushing) && a->bushing_each == b->bushing_each &&
+	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
+	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
+	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
+	       a->bar.active_length == b->bar.active_length;
 }
 
 int vfile_write(FILE *f, const struct vehicle *v)
