@@ -292,9 +292,11 @@ static void read_elastic(lua_State *L, int idx, struct corner *c)
 	for (int k = 0; k < SUSP_NWRENCH; k++)
 		c->bushing[k] = all;
 	if (c->bushing_each)
-		for (int k = 0; k < SUSP_NWRENCH; k++)
+		for (int k = 0; k < SUSP_NWRENCH; k++) {
 			if (lua_getfield(L, -1, cmpl_bushing_key(lay, k)) == LUA_TNUMBER)
 				c->bushing[k] = lua_tonumber(L, -1);
+			lua_pop(L, 1);
+		}
 	lua_settop(L, top);
 	memset(&c->bar, 0, sizeof c->bar);
 	if (lua_getfield(L, idx, "antiroll_bar") == LUA_TTABLE) {
