@@ -202,7 +202,7 @@ enum ks_status arb_validate(const struct corner *c, struct ks_err *err)
 	if ((s = arb_angle(c, &st, &theta, err)))
 		return s;
 	den = link_geometry(c, &st, theta, T, u, t);
-	if (!(fabs(den) >= 0.02 * v3_norm(t)))
+	if (!(fabs(den) >= 0.1 * v3_norm(t))) /* within 5.7 deg of the arm's line */
 		return ks_fail(err, KS_EINPUT, "antiroll_bar: the drop link arm-link is in line with the arm "
 			"(%.1f deg off the arm's line), so it cannot turn the bar", asin(fmin(1.0, fabs(den) / v3_norm(t))) * 180 / M_PI);
 	return KS_OK;

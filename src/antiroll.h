@@ -61,8 +61,9 @@ void arb_carrier_row(const struct corner *c, const struct corner_state *st, doub
 
 /* Design checks of a bar end: finite points, a rate > 0 (or a diameter and
  * an active length > 0), an arm with length normal to Y, a drop link of
- * non-zero length that is not in line with the arm, a lower arm when the
- * link sits on it.  Messages begin "antiroll_bar". */
+ * non-zero length at least 5.7 deg off the arm's line (else it can hardly
+ * turn the arm), a lower arm when the link sits on it.  Messages begin
+ * "antiroll_bar". */
 enum ks_status arb_validate(const struct corner *c, struct ks_err *err);
 
 #endif

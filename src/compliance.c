@@ -38,13 +38,14 @@ static void add_row(double K[6][6], double k, const screw6 s)
 
 /* q with q.T = the strut's lengthening for the carrier's twist T, body held:
  * the body's twist -T against the carrier */
-static void strut_row(const struct corner *c, const struct corner_state *st, const struct corner_kin *kin,
-		screw6 q)
+static void strut_row(const struct corner *c, const struct corner_state *st, screw6 q)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
+	screw6 r_s;
+	scr_line_through(st->pt[L->strut[0]], st->pt[L->strut[1]], r_s);
 	if (c->spring_on != SPRING_ON_LOWER_ARM || L->lower_arm < 0) {
 		for (int j = 0; j < 6; j++)
-			q[j] = -kin->r_s[j];
+			q[j] = -r_s[j];
 		return;
 	}
 	for (int j = 0; j < 6; j++) {
@@ -55,7 +56,7 @@ static void strut_row(const struct corner *c, const struct corner_state *st, con
 		v3_cross(e + 3, st->pt[L->strut[1]], v3);
 		v3_add(v3, e, v3);
 		v3_sub(v3, v1, v3);
-		q[j] = -v3_dot(kin->r_s, v3);
+		q[j] = -v3_dot(r_s, v3);
 	}
 }
 
@@ -63,9 +64,8 @@ enum ks_status cmpl_stiffness(const struct corner *c, double K[6][6], struct ks_
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	struct corner_state st;
-	struct corner_kin kin;
 	struct pose id;
-	screw6 q;
+	screw6 q, w[SUSP_NWRENCH];
 	enum ks_status s;
 	char name[48];
 
@@ -78,11 +78,11 @@ enum ks_status cmpl_stiffness(const struct corner *c, double K[6][6], struct ks_
 		}
 	pose_identity(&id);
 	susp_place(c, &id, &id, &st);
-	if ((s = susp_kinematics(c, &st, &kin, err)))
+	if ((s = susp_wrenches(c, &st, w, err)))
 		return s;
 	for (int k = 0; k < SUSP_NWRENCH; k++)
-		add_row(K, c->bushing[k], kin.wrench[k]);
-	strut_row(c, &st, &kin, q);
+		add_row(K, c->bushing[k], w[k]);
+	strut_row(c, &st, q);
 	add_row(K, susp_rate(c), q);
 	if (c->bar.on) {
 		screw6 b;
@@ -124,7 +124,7 @@ enum ks_status cmpl_corner(const struct corner *c, struct cmpl_corner *out, stru
 		for (int j = 0; j < 6; j++)
 			Ks[6 * i + j] = r.K[i][j] / ((i < 3 ? 1 : SCALE_L) * (j < 3 ? 1 : SCALE_L));
 	}
-	if (la_solve(Ks, 6, x, 1e-12)) {
+	if (la_solve_spd(Ks, 6, x, 1e-12)) {
 		char name[48];
 		int k = softest(c);
 		double kmax = 0;

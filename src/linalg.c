@@ -58,3 +58,22 @@ int la_solve(const double *A, int n, double *b, double rcond_min)
 		return -1;
 	return 0;
 }
+
+int la_solve_spd(const double *A, int n, double *b, double rcond_min)
+{
+	double a[64], lo = HUGE_VAL, hi = 0;
+	if (n > 8 || n < 1)
+		return -1;
+	memcpy(a, A, (size_t)(n * n) * sizeof(double)); /* symmetric: either order */
+	if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', n, a, n) != 0)
+		return -1;
+	for (int i = 0; i < n; i++) {
+		lo = fmin(lo, a[i + i * n]);
+		hi = fmax(hi, a[i + i * n]);
+	}
+	if (!(lo > 0) || !(lo * lo >= rcond_min * hi * hi))
+		return -1;
+	if (LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'L', n, 1, a, n, b, n) != 0)
+		return -1;
+	return 0;
+}

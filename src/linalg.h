@@ -14,4 +14,10 @@ int la_nullspace(const double *A, int m, int n, double rtol, double *null, doubl
  * if A is singular to working precision or rcond < rcond_min. */
 int la_solve(const double *A, int n, double *b, double rcond_min);
 
+/* The same for a symmetric positive (semi-)definite A by Cholesky (no
+ * condition estimate: cheaper).  -1 if A is not positive definite or the
+ * factor's diagonal spans more than 1/sqrt(rcond_min) (its square is a
+ * lower bound of the condition number). */
+int la_solve_spd(const double *A, int n, double *b, double rcond_min);
+
 #endif

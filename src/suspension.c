@@ -411,6 +411,18 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 	return KS_OK;
 }
 
+enum ks_status susp_wrenches(const struct corner *c, const struct corner_state *st, screw6 out[SUSP_NWRENCH],
+		struct ks_err *err)
+{
+	int bad = 0;
+	if (corner_wrenches(c, st, out, NULL, NULL, &bad) != SUSP_NWRENCH) {
+		char name[48];
+		susp_wrench_name(susp_layout(c->kind), bad, name, sizeof name);
+		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
+	}
+	return KS_OK;
+}
+
 /* two joints of a chain that must not coincide */
 static enum ks_status distinct(const struct susp_layout *L, const struct corner *c, int i, int j,
 		const char *what, struct ks_err *err)

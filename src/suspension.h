@@ -173,6 +173,10 @@ void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, cons
 
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err);
+/* The five constraint wrenches alone (unit lines, as in susp_kinematics,
+ * without the SVD).  Fails, naming the link, for a chain of zero length. */
+enum ks_status susp_wrenches(const struct corner *c, const struct corner_state *st, screw6 out[SUSP_NWRENCH],
+		struct ks_err *err);
 
 /* Limits of the input: coordinates within +-SUSP_MAX_COORD mm, spring
  * rates up to SUSP_MAX_RATE N/mm. */
