@@ -1,6 +1,9 @@
 /* model.c - the live model and its undo/redo stacks. */
 #include "model.h"
 
+#include "antiroll.h"
+#include "compliance.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -128,4 +131,99 @@ enum ks_status model_set_point(const struct vehicle *v, const char *target, cons
 	}
 	*out = next;
 	return KS_OK;
+}
+
+/* ---- the elastic parts (issue 11) ---------------------------------------- */
+
+static enum ks_status commit_checked(struct vehicle *next, const char *target, const char *name,
+		struct vehicle *out, struct ks_err *err)
+{
+	enum ks_status st = veh_validate(next, err);
+	if (st) {
+		ks_err_prefix(err, "set %s.%s", target, name);
+		return st;
+	}
+	*out = *next;
+	return KS_OK;
+}
+
+enum ks_status model_set_rate(const struct vehicle *v, const char *target, const char *name, double value,
+		struct vehicle *out, struct ks_err *err)
+{
+	int cs[2], n = model_target(target, cs);
+	struct vehicle next = *v;
+	if (!n)
+		return ks_fail(err, KS_EINPUT, "set %s.%s: unknown axle or corner '%s' (front, rear, FL, FR, RL, RR)",
+			target, name, target);
+	if (!isfinite(value) || !(value > 0))
+		return ks_fail(err, KS_EINPUT, "set %s.%s: %g is not a rate > 0", target, name, value);
+	if (!strcmp(name, "antiroll_bar.rate") && n == 1) { /* the bar is one piece */
+		cs[0] &= ~1;
+		cs[1] = cs[0] + 1;
+		n = 2;
+	}
+	for (int k = 0; k < n; k++) {
+		struct corner *c = &next.corner[cs[k]];
+		const struct susp_layout *L = susp_layout(c->kind);
+		if (!strcmp(name, "tyre_rate")) {
+			c->tyre_rate = value;
+		} else if (!strcmp(name, "bushing")) {
+			for (int w = 0; w < SUSP_NWRENCH; w++)
+				c->bushing[w] = value;
+			c->bushing_each = 0;
+		} else if (!strncmp(name, "bushings.", 9)) {
+			int hit = 0, idx = susp_point_index(c->kind, name + 9);
+			for (int w = 0; w < SUSP_NWRENCH; w++)
+				if (idx >= 0 && !strcmp(cmpl_bushing_key(L, w), L->pt[idx])) {
+					c->bushing[w] = value;
+					hit = 1;
+				}
+			if (!hit)
+				return ks_fail(err, KS_EINPUT, "set %s.%s: '%s' is not a link's body joint of a %s (%s, %s, %s, %s, %s)",
+					target, name, name + 9, L->title, cmpl_bushing_key(L, 0), cmpl_bushing_key(L, 1),
+					cmpl_bushing_key(L, 2), cmpl_bushing_key(L, 3), cmpl_bushing_key(L, 4));
+			c->bushing_each = 1;
+		} else if (!strcmp(name, "antiroll_bar.rate")) {
+			if (!c->bar.on)
+				return ks_fail(err, KS_EINPUT, "set %s.%s: the %s axle has no anti-roll bar (its points come from "
+					"the vehicle file)", target, name, ks_axle_names[cs[k] / 2]);
+			c->bar.rate = value;
+			c->bar.diameter = c->bar.active_length = 0;
+		} else {
+			return ks_fail(err, KS_EINPUT, "set %s.%s: unknown rate '%s' (tyre_rate, bushing, bushings.JOINT, "
+				"antiroll_bar.rate)", target, name, name);
+		}
+	}
+	return commit_checked(&next, target, name, out, err);
+}
+
+enum ks_status model_set_bar_point(const struct vehicle *v, const char *target, const char *name,
+		const double xyz[3], struct vehicle *out, struct ks_err *err)
+{
+	static const char *const names[] = { "antiroll_bar.pivot", "antiroll_bar.arm", "antiroll_bar.link" };
+	int cs[2], n = model_target(target, cs), which = -1;
+	struct vehicle next = *v;
+	if (!n)
+		return ks_fail(err, KS_EINPUT, "set %s.%s: unknown axle or corner '%s' (front, rear, FL, FR, RL, RR)",
+			target, name, target);
+	for (int i = 0; i < 3; i++)
+		if (!strcmp(name, names[i]))
+			which = i;
+	if (which < 0)
+		return ks_fail(err, KS_EINPUT, "set %s.%s: unknown point of a bar (antiroll_bar.pivot, .arm, .link)",
+			target, name);
+	for (int j = 0; j < 3; j++)
+		if (!isfinite(xyz[j]))
+			return ks_fail(err, KS_EINPUT, "set %s.%s: coordinate %c is not a finite number", target, name, "xyz"[j]);
+	for (int k = 0; k < n; k++) {
+		struct corner *c = &next.corner[cs[k]];
+		double *p = which == 0 ? c->bar.pivot : which == 1 ? c->bar.arm : c->bar.link;
+		if (!c->bar.on)
+			return ks_fail(err, KS_EINPUT, "set %s.%s: corner %s has no anti-roll bar end", target, name,
+				ks_corner_names[cs[k]]);
+		memcpy(p, xyz, sizeof(vec3));
+		if (n == 2 && (cs[k] & 1))
+			p[1] = -xyz[1];
+	}
+	return commit_checked(&next, target, name, out, err);
 }

@@ -36,4 +36,19 @@ int model_target(const char *name, int corners[2]);
 enum ks_status model_set_point(const struct vehicle *v, const char *target, const char *point,
 		const double xyz[3], struct vehicle *out, struct ks_err *err);
 
+/* Set a rate of the elastic parts (issue 11; SPEC 8), value > 0:
+ *   "tyre_rate"          N/mm, vertical
+ *   "bushing"            N/mm on every link of the corner
+ *   "bushings.KEY"       N/mm on one link, KEY its body joint (compliance.h: "N51")
+ *   "antiroll_bar.rate"  N m/deg; a bar is one piece, so on a corner target
+ *                        both ends of its axle
+ * and, with model_set_bar_point, the points of a bar end
+ * ("antiroll_bar.pivot", ".arm", ".link"; an axle's right end mirrored).
+ * On an axle both corners, on a corner only that one.  Validates; a refused
+ * change leaves *out untouched. */
+enum ks_status model_set_rate(const struct vehicle *v, const char *target, const char *name, double value,
+		struct vehicle *out, struct ks_err *err);
+enum ks_status model_set_bar_point(const struct vehicle *v, const char *target, const char *name,
+		const double xyz[3], struct vehicle *out, struct ks_err *err);
+
 #endif

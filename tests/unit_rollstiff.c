@@ -646,6 +646,56 @@ static void test_bad_input(void)
 	}
 }
 
+static void test_set(void)
+{
+	static struct model m;
+	static struct vehicle next, before;
+	struct ks_err err;
+	char what[128];
+	TEST("model: set a tyre rate, a bushing, a bar's rate and point, each undoable; a refused one changes nothing") {
+		model_init(&m);
+		CHECK(model_commit(&m, &bar, "load", &err) == KS_OK);
+		before = m.veh;
+		CHECK(model_set_rate(&m.veh, "front", "tyre_rate", 150, &next, &err) == KS_OK);
+		CHECK(next.corner[KS_FL].tyre_rate == 150 && next.corner[KS_FR].tyre_rate == 150 && next.corner[KS_RL].tyre_rate == 0);
+		CHECK(model_commit(&m, &next, "set front.tyre_rate 150", &err) == KS_OK);
+		CHECK(model_set_rate(&m.veh, "FL", "antiroll_bar.rate", 25, &next, &err) == KS_OK);
+		CHECK(next.corner[KS_FR].bar.rate == 25); /* one bar: both ends */
+		CHECK(model_commit(&m, &next, "set FL.antiroll_bar.rate 25", &err) == KS_OK);
+		CHECK(model_set_rate(&m.veh, "rear", "bushing", 4000, &next, &err) == KS_OK);
+		CHECK(model_commit(&m, &next, "set rear.bushing 4000", &err) == KS_OK);
+		CHECK(model_set_rate(&m.veh, "RL", "bushings.N7", 9000, &next, &err) == KS_OK);
+		CHECK(next.corner[KS_RL].bushing[1] == 9000 && next.corner[KS_RL].bushing_each && next.corner[KS_RR].bushing[1] == 4000);
+		CHECK(model_commit(&m, &next, "set RL.bushings.N7 9000", &err) == KS_OK);
+		{
+			const double p[3] = { 1200, 570, 230 };
+			CHECK(model_set_bar_point(&m.veh, "front", "antiroll_bar.pivot", p, &next, &err) == KS_OK);
+			CHECK(next.corner[KS_FR].bar.pivot[1] == -570);
+			CHECK(model_commit(&m, &next, "set front.antiroll_bar.pivot", &err) == KS_OK);
+		}
+		/* refused: zero rates, no bar, unknown link; *out untouched */
+		next = m.veh;
+		CHECK(model_set_rate(&m.veh, "front", "tyre_rate", 0, &next, &err) == KS_EINPUT);
+		CHECK(says(err.msg, "set front.tyre_rate: 0 is not a rate > 0", NULL, NULL));
+		CHECK(model_set_rate(&m.veh, "rear", "antiroll_bar.rate", 20, &next, &err) == KS_EINPUT);
+		CHECK(says(err.msg, "the rear axle has no anti-roll bar", NULL, NULL));
+		CHECK(model_set_rate(&m.veh, "RL", "bushings.N4", 20, &next, &err) == KS_EINPUT);
+		CHECK(says(err.msg, "'N4' is not a link's body joint of a multi-link (N5, N7, N9, N11, N13)", NULL, NULL));
+		{
+			const double p[3] = { 1200, 600, 230 }; /* the arm's end onto the pivot's line along Y */
+			CHECK(model_set_bar_point(&m.veh, "front", "antiroll_bar.arm", p, &next, &err) == KS_EINPUT);
+			CHECK(says(err.msg, "set front.antiroll_bar.arm: front corner FL: antiroll_bar: the pivot lies on the arm's end",
+				NULL, NULL));
+		}
+		CHECK(!memcmp(&next, &m.veh, sizeof next));
+		for (int u = 0; u < 5; u++)
+			CHECK(model_undo(&m, what, sizeof what) == 0);
+		CHECK(!strcmp(what, "set front.tyre_rate 150"));
+		CHECK(!memcmp(&m.veh, &before, sizeof before));
+		model_free(&m);
+	}
+}
+
 int main(void)
 {
 	setup();
@@ -656,5 +706,6 @@ int main(void)
 	test_compliance();
 	test_files();
 	test_bad_input();
+	test_set();
 	return check_report();
 }
