@@ -33,7 +33,7 @@ int main(void)
 	int n, ip, ir;
 	char name[96];
 
-	if (vfile_load("vehicles/zhou2020.lua", &plain, &err) || vfile_load("vehicles/zhou2020_roll.lua", &roll, &err)) {
+	if (vfile_load("vehicles/zhou2020.lua", &plain, &err) || vfile_load("vehicles/elastic_zhou2020.lua", &roll, &err)) {
 		fprintf(stderr, "%s\n", err.msg);
 		return 1;
 	}

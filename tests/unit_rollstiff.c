@@ -473,13 +473,13 @@ static void test_files(void)
 			CHECK(!cmpl_has_bushings(&paper.corner[i]));
 		}
 	}
-	TEST("vehicle files: zhou2020_roll.lua gives the bar, tyres and bushings, and saves to the same model") {
+	TEST("vehicle files: elastic_zhou2020.lua gives the bar, tyres and bushings, and saves to the same model") {
 		struct vehicle v, back;
 		struct ks_err err;
 		char p1[] = "/tmp/ks_rs1_XXXXXX", p2[] = "/tmp/ks_rs2_XXXXXX";
 		int f1 = mkstemp(p1), f2 = mkstemp(p2);
 		FILE *a1 = fdopen(f1, "w+"), *a2 = fdopen(f2, "w+");
-		load("vehicles/zhou2020_roll.lua", &v);
+		load("vehicles/elastic_zhou2020.lua", &v);
 		CHECK(v.corner[KS_FL].bar.on && v.corner[KS_FR].bar.on && !v.corner[KS_RL].bar.on);
 		CHECK_NEAR(arb_rate(&v.corner[KS_FR].bar), 20, 0);
 		CHECK_NEAR(v.corner[KS_FR].bar.pivot[1], -560, 0);
