@@ -52,11 +52,7 @@ enum ks_status roll_stiffness_kin(const struct vehicle *v, const struct vehicle_
 
 enum ks_status roll_stiffness(const struct vehicle *v, struct roll_stiffness *out, struct ks_err *err)
 {
-	struct vehicle_config cfg;
 	struct vehicle_kin k;
-	enum ks_status st;
-	veh_config_design(&cfg);
-	if ((st = veh_kinematics(v, &cfg, &k, err)))
-		return st;
-	return roll_stiffness_kin(v, &k, out, err);
+	enum ks_status st = veh_kinematics_design(v, &k, err);
+	return st ? st : roll_stiffness_kin(v, &k, out, err);
 }

@@ -74,6 +74,8 @@ struct kinestatic {
 enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err);
 enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_config *cfg,
 		struct vehicle_kin *out, struct ks_err *err);
+/* veh_kinematics in the design position (veh_config_design). */
+enum ks_status veh_kinematics_design(const struct vehicle *v, struct vehicle_kin *out, struct ks_err *err);
 enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struct kinestatic *out,
 		struct ks_err *err);
 /* The same step with the tyres' out-of-balance forces rho_i = F_i - Kt_i dz_i

@@ -18,6 +18,13 @@
 #include <math.h>
 #include <string.h>
 
+enum ks_status veh_kinematics_design(const struct vehicle *v, struct vehicle_kin *out, struct ks_err *err)
+{
+	struct vehicle_config cfg;
+	veh_config_design(&cfg);
+	return veh_kinematics(v, &cfg, out, err);
+}
+
 double veh_bar_kt(const struct vehicle *v, int axle)
 {
 	const struct corner *l = &v->corner[2 * axle], *r = &v->corner[2 * axle + 1];

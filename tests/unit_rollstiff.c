@@ -54,13 +54,8 @@ static void setup(void)
 
 static void design_kin(const struct vehicle *v, struct vehicle_kin *k)
 {
-	struct vehicle_config cfg;
 	struct ks_err err;
-	veh_config_design(&cfg);
-	if (veh_kinematics(v, &cfg, k, &err)) {
-		printf("kinematics failed: %s\n", err.msg);
-		exit(1);
-	}
+	CHECK(veh_kinematics_design(v, k, &err) == KS_OK || !printf("     %s\n", err.msg));
 }
 
 /* both solvers at AY against the figures */
