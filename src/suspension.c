@@ -150,6 +150,9 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	struct corner m = *c;
 	for (int i = 0; i < SUSP_MAXPTS; i++)
 		m.pt[i][1] = -m.pt[i][1];
+	m.bar.pivot[1] = -m.bar.pivot[1];
+	m.bar.arm[1] = -m.bar.arm[1];
+	m.bar.link[1] = -m.bar.link[1];
 	*out = m;
 }
 
@@ -421,6 +424,18 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 	return KS_OK;
 }
 
+enum ks_status susp_wrenches(const struct corner *c, const struct corner_state *st, screw6 out[SUSP_NWRENCH],
+		struct ks_err *err)
+{
+	int bad = 0;
+	if (corner_wrenches(c, st, out, NULL, NULL, &bad) != SUSP_NWRENCH) {
+		char name[48];
+		susp_wrench_name(susp_layout(c->kind), bad, name, sizeof name);
+		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
+	}
+	return KS_OK;
+}
+
 /* two joints of a chain that must not coincide */
 static enum ks_status distinct(const struct susp_layout *L, const struct corner *c, int i, int j,
 		const char *what, struct ks_err *err)
@@ -496,6 +511,9 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 			return ks_fail(err, KS_EINPUT, "wheel_center: it must lie above the contact point (the tyre radius "
 				"W_z - P_z is %g mm)", W[2] - c->pt[SUSP_CONTACT][2]);
 	}
+	if (!isfinite(c->tyre_rate) || c->tyre_rate < 0 || c->tyre_rate > SUSP_MAX_RATE)
+		return ks_fail(err, KS_EINPUT, "tyre_rate: %g N/mm is not a vertical rate > 0 up to %g N/mm "
+			"(leave it out for a rigid tyre)", c->tyre_rate, SUSP_MAX_RATE);
 	pose_identity(&id);
 	susp_place(c, &id, &id, &st);
 	return susp_kinematics(c, &st, &kin, err);
@@ -570,4 +588,20 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 		susp_wrench_name(L, wk, name, sizeof name);
 		return ks_fail(err, KS_ECLOSE, "cannot close: link %s cannot reach (%.3g mm off)", name, worst);
 	}
+}
+
+enum ks_status susp_close_ground(const struct corner *c, const struct pose *body, double ground_z,
+		struct pose *carrier, struct ks_err *err)
+{
+	struct pose b = *body, cp = *carrier;
+	enum ks_status st;
+	if (ground_z == 0)
+		return susp_close(c, body, carrier, err);
+	b.t[2] -= ground_z;
+	cp.t[2] -= ground_z;
+	if ((st = susp_close(c, &b, &cp, err)))
+		return st;
+	cp.t[2] += ground_z;
+	*carrier = cp;
+	return KS_OK;
 }

@@ -1,12 +1,22 @@
 /* vehicle.c - Jacobians, stiffness matrix and the linear kinestatic step. */
 #include "vehicle.h"
 
+#include "antiroll.h"
+#include "compliance.h"
+
 #include "linalg.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+
+enum ks_status veh_kinematics_design(const struct vehicle *v, struct vehicle_kin *out, struct ks_err *err)
+{
+	struct vehicle_config cfg;
+	veh_config_design(&cfg);
+	return veh_kinematics(v, &cfg, out, err);
+}
 
 void veh_config_design(struct vehicle_config *cfg)
 {
@@ -59,7 +69,9 @@ enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struc
 		if (!isfinite(v->cg[j]))
 			return ks_fail(err, KS_EINPUT, "cg: coordinate %c is not a finite number", "xyz"[j]);
 	for (int i = 0; i < KS_NCORNERS; i++) {
-		if ((st = susp_validate(&v->corner[i], err))) {
+		/* the linkage, then the bar's end and the bushings on it */
+		if ((st = susp_validate(&v->corner[i], err)) || (st = arb_validate(&v->corner[i], err)) ||
+		    (st = cmpl_validate(&v->corner[i], err))) {
 			ks_err_prefix(err, "%s", ks_corner_label(i));
 			where->corner = i;
 			return st;
@@ -67,6 +79,11 @@ enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struc
 	}
 	for (int a = 0; a < KS_NAXLES; a++)
 		if (v->box[a].set && (st = veh_box_check(&v->box[a], a, err))) {
+			where->axle = a;
+			return st;
+		}
+	for (int a = 0; a < KS_NAXLES; a++)
+		if ((st = veh_bar_check(v, a, err))) {
 			where->axle = a;
 			return st;
 		}
@@ -151,17 +168,25 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 			for (int c = 0; c < 3; c++)
 				out->Kmat[r][c] = n[r] * n[c] * K4 + (r == c ? out->c[r].K : 0.0);
 	}
-	return KS_OK;
+	return veh_springs(v, cfg, out, err); /* the bars and tyres, if any */
 }
 
 enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struct kinestatic *out,
 		struct ks_err *err)
+{
+	return veh_kinestatic_tyres(k, w, NULL, out, err);
+}
+
+enum ks_status veh_kinestatic_tyres(const struct vehicle_kin *k, const screw6 w, const double rho[4],
+		struct kinestatic *out, struct ks_err *err)
 {
 	double dl[3];
 	memset(out, 0, sizeof *out);
 	for (int i = 0; i < 3; i++)
 		out->lambda[i] = scr_dot(k->Jrp[i], w) / k->rR[i];      /* eq. 31 */
 	memcpy(dl, out->lambda, sizeof dl);
+	if (rho)
+		veh_tyre_load(k, rho, dl);
 	if (la_solve(&k->Kmat[0][0], 3, dl, 1e-13))
 		return ks_fail(err, KS_ESINGULAR,
 			"the stiffness matrix is singular: the springs left on cannot hold the body");
@@ -174,6 +199,8 @@ enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struc
 	for (int j = 0; j < 6; j++)
 		if (!isfinite(out->Dr[j]) || !isfinite(w[j]))
 			return ks_fail(err, KS_EINPUT, "the load is too large to compute (the displacement overflows)");
+	if (veh_spring_step(k, rho, out))
+		return ks_fail(err, KS_ESINGULAR, "the tyres' series stiffness is singular");
 	out->axis_kind = scr_twist_axis(out->Dr, out->axis_dir, out->axis_point, &out->axis_pitch);
 	return KS_OK;
 }
