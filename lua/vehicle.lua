@@ -88,6 +88,11 @@ local function check_corner(ctx, c)
     elseif k == "tyre_radius" then
       if not is_finite(v) or v <= 0 then fail(ctx .. ": tyre_radius: expected a radius > 0 in mm") end
       out.tyre_radius = v
+    elseif k == "rack" then
+      -- a position, not a hardpoint: the steering rack's travel (mm, + left)
+      -- in the position the file describes; save writes it for steered wheels
+      if not is_finite(v) then fail(ctx .. ": rack: expected the rack travel in mm (+ to the left)") end
+      out.rack = v
     elseif k == "spring_on" then
       local ok = false
       for _, m in ipairs(L.mounts) do ok = ok or v == m end

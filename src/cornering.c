@@ -67,20 +67,60 @@ static void fill_state(const struct vehicle *v, const struct vehicle_config *cfg
 	}
 }
 
-/* What both solvers start from: the design position, its strut lengths and
- * the tyre forces; hist[0] is the design position. */
-static enum ks_status corn_begin(const struct vehicle *v, double ay, enum load_model model,
-		struct cornering *out, double l0[KS_NCORNERS], double F[KS_NCORNERS],
+/* The vehicle the solvers work on.  Unsteered: v itself.  Steered (a corner
+ * with a rack travel): the solvers start from the rest configuration
+ * (veh_config_rest: the body in its design pose, each steered wheel held by
+ * the road), every closure keeps the rack offset (susp_place), and the
+ * paper's contact point, a point of the carrier (SPEC 4), becomes the
+ * carrier's point at the lowest point of the steered wheel's circle at rest;
+ * the strut lengths of the design stay the springs' free lengths, so the
+ * steering's jacking loads the springs. */
+static enum ks_status steered_vehicle(const struct vehicle *v, struct vehicle *work, const struct vehicle **use,
 		struct vehicle_config *cfg, struct ks_err *err)
 {
+	enum ks_status st;
+	int steered = 0;
+	*use = v;
+	veh_config_design(cfg);
+	for (int i = 0; i < KS_NCORNERS; i++)
+		steered |= v->corner[i].rack != 0;
+	if (!steered)
+		return KS_OK;
+	if ((st = veh_config_rest(v, cfg, err)))
+		return st;
+	*work = *v;
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		struct corner *c = &work->corner[i];
+		struct corner_state cs;
+		vec3 W, a, P;
+		if (c->rack == 0)
+			continue;
+		susp_place(c, &cfg->body, &cfg->carrier[i], &cs);
+		susp_wheel(c, &cs, W, a, P);
+		pose_invert_apply(&cfg->carrier[i], P, c->pt[SUSP_CONTACT]);
+	}
+	*use = work;
+	return KS_OK;
+}
+
+/* What both solvers start from: the design position (or the steered rest),
+ * its strut lengths and the tyre forces; hist[0] is that position. */
+static enum ks_status corn_begin(const struct vehicle *v0, double ay, enum load_model model,
+		struct cornering *out, double l0[KS_NCORNERS], double F[KS_NCORNERS],
+		struct vehicle_config *cfg, struct vehicle *work, const struct vehicle **use, struct ks_err *err)
+{
+	const struct vehicle *v;
+	enum ks_status st;
 	if (!isfinite(ay))
 		return ks_fail(err, KS_EINPUT, "the lateral acceleration must be a finite number (m/s^2)");
+	if ((st = steered_vehicle(v0, work, use, cfg, err)))
+		return st;
+	v = *use;
 	memset(out, 0, offsetof(struct cornering, hist));
 	out->ay = ay;
 	out->model = model;
 	design_lengths(v, l0);
-	corn_tyre_forces(v, ay, F);
-	veh_config_design(cfg);
+	corn_tyre_forces(v0, ay, F);
 	fill_state(v, cfg, l0, NULL, &out->hist[0]);
 	out->nhist = 1;
 	return KS_OK;
@@ -92,15 +132,17 @@ enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model mo
 	return corn_solve_n(v, ay, model, CORN_MAXITER, out, err);
 }
 
-enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model model, int maxiter,
+enum ks_status corn_solve_n(const struct vehicle *v0, double ay, enum load_model model, int maxiter,
 		struct cornering *out, struct ks_err *err)
 {
 	double l0[KS_NCORNERS], F[KS_NCORNERS], dl_sum[KS_NCORNERS] = { 0 }, q[3] = { 0, 0, 0 };
-	double Fc = v->mass * ay;
+	double Fc = v0->mass * ay;
 	struct vehicle_config cfg;
+	struct vehicle work;
+	const struct vehicle *v;
 	enum ks_status st;
 
-	if ((st = corn_begin(v, ay, model, out, l0, F, &cfg, err)))
+	if ((st = corn_begin(v0, ay, model, out, l0, F, &cfg, &work, &v, err)))
 		return st;
 	for (int it = 0;; it++) {
 		struct vehicle_kin k;
@@ -244,10 +286,12 @@ enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model mo
 	static const double h[3] = { 1e-2, 1e-5, 1e-5 };
 	struct vw_ctx c = { .v = v, .model = model, .ay = ay, .Fc = v->mass * ay };
 	double q[3] = { 0, 0, 0 }, r[3];
+	struct vehicle work;
 	enum ks_status st;
 
-	if ((st = corn_begin(v, ay, model, out, c.l0, c.F, &c.cfg, err)))
+	if ((st = corn_begin(v, ay, model, out, c.l0, c.F, &c.cfg, &work, &c.v, err)))
 		return st;
+	v = c.v;
 	if ((st = vw_residual(&c, q, r, err)))
 		return st;
 	for (c.it = 1; c.it <= 60; c.it++) {

@@ -268,6 +268,9 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 	lua_getfield(L, idx, "tyre_radius");
 	c->tyre_radius = lua_tonumber(L, -1);
 	lua_pop(L, 1);
+	lua_getfield(L, idx, "rack");
+	c->rack = lua_tonumber(L, -1);
+	lua_pop(L, 1);
 	lua_getfield(L, idx, "spring_on");
 	c->spring_on = SPRING_ON_CARRIER;
 	for (int m = 0; m < SPRING_NMOUNTS; m++)
@@ -502,6 +505,8 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 		fprintf(f, "    spring_on = \"%s\",\n", susp_spring_mounts[c->spring_on]);
 	if (c->tyre_radius > 0)
 		fprintf(f, "    tyre_radius = %s,\n", num(b, c->tyre_radius));
+	if (c->rack != 0)
+		fprintf(f, "    rack = %s, -- mm: the steered position (steer)\n", num(b, c->rack));
 	for (int i = 0; i < L->npts; i++) {
 		if (L->optional[i] && !(c->given & (1u << i)))
 			continue;
@@ -528,7 +533,7 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 static int same_corner(const struct corner *a, const struct corner *b)
 {
 	return a->kind == b->kind && a->ks == b->ks && a->spring_off == b->spring_off &&
-	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->given == b->given &&
+	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->rack == b->rack && a->given == b->given &&
 	       !memcmp(a->pt, b->pt, sizeof a->pt);
 }
 

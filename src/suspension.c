@@ -166,10 +166,36 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 	const struct susp_layout *L = susp_layout(c->kind);
 	for (int i = 0; i < L->npts; i++)
 		pose_apply(L->on_body[i] ? body : carrier, c->pt[i], out->pt[i]);
+	if (c->rack != 0 && L->tie_rod >= 0) {
+		/* the rack moves the tie rod's body joint along the body's Y */
+		int b = L->chain[L->tie_rod].b;
+		vec3 q = { c->pt[b][0], c->pt[b][1] + c->rack, c->pt[b][2] };
+		pose_apply(body, q, out->pt[b]);
+	}
 	out->body = *body;
 	out->carrier = *carrier;
 	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
 		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], out, out->pt[L->strut[0]]);
+}
+
+int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	double R = susp_tyre_radius(c), h;
+	vec3 d;
+	v3_copy(st->pt[L->wheel_center], W);
+	v3_sub(W, st->pt[L->spindle], a);
+	v3_normalize(a, a);
+	/* d = -(z - a_z a) / |z - a_z a|, |z - a_z a| = sqrt(1 - a_z^2) */
+	h = sqrt(fmax(0.0, 1 - a[2] * a[2]));
+	if (!(h > 1e-12)) {
+		v3_set(P, W[0], W[1], W[2] - R);
+		return -1;
+	}
+	v3_set(d, a[2] * a[0] / h, a[2] * a[1] / h, -(1 - a[2] * a[2]) / h);
+	for (int i = 0; i < 3; i++)
+		P[i] = W[i] + R * d[i];
+	return 0;
 }
 
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier)
@@ -257,6 +283,12 @@ static int corner_wrenches(const struct corner *c, const struct corner_state *st
 		m += n;
 	}
 	return m;
+}
+
+int susp_constraint_wrenches(const struct corner *c, const struct corner_state *st, screw6 w[SUSP_NWRENCH])
+{
+	int bad;
+	return corner_wrenches(c, st, w, NULL, NULL, &bad) == SUSP_NWRENCH ? 0 : -1;
 }
 
 /* ---- points of an arm ------------------------------------------------------ */
@@ -474,30 +506,98 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 			return ks_fail(err, KS_EINPUT, "wheel_center: it must lie above the contact point (the tyre radius "
 				"W_z - P_z is %g mm)", W[2] - c->pt[SUSP_CONTACT][2]);
 	}
-	pose_identity(&id);
-	susp_place(c, &id, &id, &st);
+	if (!isfinite(c->rack) || fabs(c->rack) > SUSP_MAX_COORD)
+		return ks_fail(err, KS_EINPUT, "rack: the rack travel must be a finite number of mm (at most %g)", SUSP_MAX_COORD);
+	if (c->rack != 0 && L->tie_rod < 0)
+		return ks_fail(err, KS_EINPUT, "rack: a %s has no tie rod to steer", L->title);
+	{
+		struct pose carrier;
+		pose_identity(&id);
+		if ((s = susp_rest(c, &carrier, err)))
+			return s;
+		susp_place(c, &id, &carrier, &st);
+	}
 	return susp_kinematics(c, &st, &kin, err);
+}
+
+double susp_hold_height(const struct corner *c, const struct corner_state *st, enum susp_hold hold)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	vec3 W, a, P;
+	switch (hold) {
+	case HOLD_WHEEL_CENTRE:
+		pose_invert_apply(&st->body, st->pt[L->wheel_center], W);
+		return W[2];
+	case HOLD_WHEEL_CIRCLE:
+		susp_wheel(c, st, W, a, P);
+		return P[2];
+	default:
+		return st->pt[SUSP_CONTACT][2];
+	}
+}
+
+void susp_hold_row(const struct corner *c, const struct corner_state *st, enum susp_hold hold, screw6 row)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	vec3 W, a, P, ez, m;
+	switch (hold) {
+	case HOLD_WHEEL_CENTRE: {
+		/* e.(v + w x W) along the body's z axis e */
+		const double *R = st->body.R;
+		v3_set(ez, R[2], R[5], R[8]);
+		v3_cross(st->pt[L->wheel_center], ez, m);
+		row[0] = ez[0], row[1] = ez[1], row[2] = ez[2];
+		row[3] = m[0], row[4] = m[1], row[5] = m[2];
+		return;
+	}
+	case HOLD_WHEEL_CIRCLE: {
+		/* P_z = W_z - R cos(camber), cos(camber) = sqrt(1 - a_z^2), a' = w x a */
+		double h, k;
+		susp_wheel(c, st, W, a, P);
+		h = sqrt(fmax(0.0, 1 - a[2] * a[2]));
+		k = h > 1e-12 ? susp_tyre_radius(c) * a[2] / h : 0;
+		row[0] = 0, row[1] = 0, row[2] = 1;
+		row[3] = W[1] + k * a[1], row[4] = -(W[0] + k * a[0]), row[5] = 0;
+		return;
+	}
+	default: {
+		const double *p = st->pt[SUSP_CONTACT];
+		row[0] = 0, row[1] = 0, row[2] = 1;
+		row[3] = p[1], row[4] = -p[0], row[5] = 0;
+		return;
+	}
+	}
 }
 
 enum ks_status susp_close(const struct corner *c, const struct pose *body, struct pose *carrier,
 		struct ks_err *err)
 {
+	return susp_close_held(c, body, HOLD_CONTACT, 0.0, carrier, err);
+}
+
+enum ks_status susp_close_held(const struct corner *c, const struct pose *body, enum susp_hold hold,
+		double height, struct pose *carrier, struct ks_err *err)
+{
+	static const char *const held[HOLD_NKINDS] = { "the contact point cannot reach the ground",
+		"the wheel centre cannot reach its height", "the wheel cannot reach the ground" };
 	const struct susp_layout *L = susp_layout(c->kind);
 	struct pose cp = *carrier;
 	double worst = 0;
 	int wk = 0, bad = 0;
 
+	if ((unsigned)hold >= HOLD_NKINDS || !isfinite(height))
+		return ks_fail(err, KS_EINPUT, "cannot close: the held height must be a finite number");
 	for (int it = 0; it < 60; it++) {
 		struct corner_state st;
 		double J[36], e[6], g[SUSP_NWRENCH];
-		screw6 w[SUSP_NWRENCH], T;
+		screw6 w[SUSP_NWRENCH], T, row;
 		double step;
 
 		susp_place(c, body, &cp, &st);
 		if (corner_wrenches(c, &st, w, e, g, &bad) != SUSP_NWRENCH)
 			return ks_fail(err, KS_ECLOSE, "cannot close: a link has zero length in this position");
 		worst = 0;
-		/* de = -g w.T for the chains; the contact point's height: dPz = rH.T */
+		/* de = -g w.T for the chains; the held height: dh = row.T */
 		for (int k = 0; k < SUSP_NWRENCH; k++) {
 			for (int j = 0; j < 6; j++)
 				J[6 * k + j] = -g[k] * (j < 3 ? w[k][j] : w[k][j] / SCALE_L);
@@ -506,15 +606,13 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 				wk = k;
 			}
 		}
-		{
-			const double *P = st.pt[SUSP_CONTACT];
-			double row[6] = { 0, 0, 1, P[1] / SCALE_L, -P[0] / SCALE_L, 0 };
-			memcpy(J + 30, row, sizeof row);
-			e[5] = P[2];
-			if (fabs(e[5]) > worst) {
-				worst = fabs(e[5]);
-				wk = 5;
-			}
+		susp_hold_row(c, &st, hold, row);
+		for (int j = 0; j < 6; j++)
+			J[30 + j] = j < 3 ? row[j] : row[j] / SCALE_L;
+		e[5] = susp_hold_height(c, &st, hold) - height;
+		if (fabs(e[5]) > worst) {
+			worst = fabs(e[5]);
+			wk = 5;
 		}
 		if (worst < 1e-10) {
 			*carrier = cp;
@@ -523,8 +621,8 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 		for (int j = 0; j < 6; j++)
 			e[j] = -e[j];
 		if (la_solve(J, 6, e, 1e-12))
-			return ks_fail(err, KS_ECLOSE,
-				"cannot close: the linkage is singular in this position (the wheel cannot reach the ground)");
+			return ks_fail(err, KS_ECLOSE, "cannot close: the linkage is singular in this position (%s)",
+				hold == HOLD_CONTACT ? "the wheel cannot reach the ground" : held[hold]);
 		for (int j = 0; j < 3; j++) {
 			T[j] = e[j];
 			T[3 + j] = e[3 + j] / SCALE_L;
@@ -537,10 +635,42 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 		pose_displace(&cp, T);
 	}
 	if (wk == 5)
-		return ks_fail(err, KS_ECLOSE, "cannot close: the contact point cannot reach the ground (%.3g mm off)", worst);
+		return ks_fail(err, KS_ECLOSE, "cannot close: %s (%.3g mm off)", held[hold], worst);
 	{
 		char name[48];
 		susp_wrench_name(L, wk, name, sizeof name);
 		return ks_fail(err, KS_ECLOSE, "cannot close: link %s cannot reach (%.3g mm off)", name, worst);
 	}
+}
+
+enum ks_status susp_rest(const struct corner *c, struct pose *carrier, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	struct corner k = *c;
+	struct corner_state st;
+	struct pose id, cp;
+	double target;
+	int n;
+
+	pose_identity(carrier);
+	if (c->rack == 0)
+		return KS_OK;
+	if (L->tie_rod < 0)
+		return ks_fail(err, KS_EINPUT, "rack: a %s has no tie rod to steer", L->title);
+	pose_identity(&id);
+	cp = id;
+	k.rack = 0;
+	susp_place(&k, &id, &id, &st);
+	target = susp_hold_height(&k, &st, HOLD_WHEEL_CIRCLE);
+	n = (int)ceil(fabs(c->rack) / SUSP_RACK_STEP);
+	for (int j = 1; j <= n; j++) {
+		enum ks_status s;
+		k.rack = j == n ? c->rack : c->rack * j / n;
+		if ((s = susp_close_held(&k, &id, HOLD_WHEEL_CIRCLE, target, &cp, err))) {
+			ks_err_prefix(err, "rack travel %g mm: beyond the linkage's reach at %.4g mm", c->rack, k.rack);
+			return s;
+		}
+	}
+	*carrier = cp;
+	return KS_OK;
 }

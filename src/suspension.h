@@ -99,10 +99,17 @@ struct corner {
 	int spring_off;   /* 1: the spring carries no load (rate 0) */
 	enum spring_mount spring_on;
 	double tyre_radius; /* mm; 0: not given for this corner */
+	double rack;      /* mm, + left: the steering rack's travel.  The tie rod's
+	                   * body joint (N7) sits rack mm along the body's +Y from
+	                   * its design point; the tie rod keeps its design length.
+	                   * A position, not a hardpoint: 0 in the design position,
+	                   * the same on both corners of an axle (susp_mirror keeps
+	                   * it), set by steer_set (steering.h). */
 };
 
 double susp_rate(const struct corner *c); /* ks, or 0 when off */
-void   susp_mirror(const struct corner *c, struct corner *out); /* y -> -y */
+/* y -> -y: the right corner from the left (the rack stays: it is the axle's) */
+void   susp_mirror(const struct corner *c, struct corner *out);
 /* Place the optional points a corner does not give: the wheel centre W the
  * contact point raised by the tyre radius R (the corner's, else
  * vehicle_radius, else SUSP_TYRE_RADIUS), the spindle S 100 mm inboard of
@@ -112,8 +119,8 @@ void   susp_wheel_defaults(struct corner *c, double vehicle_radius);
 double susp_tyre_radius(const struct corner *c);
 
 /* Hardpoints placed in one configuration: carrier points by the carrier's
- * pose, body points by the body's, a strut joint on the lower arm by the
- * arm's turn. */
+ * pose, body points by the body's (the tie rod's body joint offset by the
+ * rack), a strut joint on the lower arm by the arm's turn. */
 struct corner_state {
 	vec3 pt[SUSP_MAXPTS];
 	struct pose body, carrier;
@@ -133,6 +140,13 @@ struct corner_kin {
 	double strut_length;
 	double strut_rate; /* the strut's rate of lengthening under S_H (r_s.S_H on the carrier) */
 };
+
+/* The wheel in a configuration (SPEC 6): the centre W, the spin axis a (unit,
+ * spindle -> W, outboard) and the contact point P = W + R d, the lowest
+ * point of the wheel circle (d the unit vector normal to a with the most
+ * negative z, R = susp_tyre_radius).  Returns 0, or -1 when the spin axis is
+ * vertical (the circle has no lowest point; P = W - R z then). */
+int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P);
 
 /* The strut's length in a configuration (N1 on the carrier or on the arm). */
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier);
@@ -161,8 +175,8 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 #define SUSP_MAX_RATE 1e6
 
 /* Design-position checks: finite coordinates within the limits, distinct
- * joint points, a strut of non-zero length, rank five.  Messages name the
- * hardpoints. */
+ * joint points, a strut of non-zero length, rank five (at rest: a steered
+ * corner must close).  Messages name the hardpoints. */
 enum ks_status susp_validate(const struct corner *c, struct ks_err *err);
 
 /* Exact position kinematics: for the body pose, find the carrier pose that
@@ -171,5 +185,35 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err);
  * it is left unchanged on failure. */
 enum ks_status susp_close(const struct corner *c, const struct pose *body, struct pose *carrier,
 		struct ks_err *err);
+
+/* What fixes the corner's one degree of freedom in an exact closure: one
+ * height held at a given value. */
+enum susp_hold {
+	HOLD_CONTACT,      /* z of the paper's contact point pt[0], a point of the carrier (SPEC 4) */
+	HOLD_WHEEL_CENTRE, /* the wheel centre's height relative to the body: (body^-1 W)_z (travel) */
+	HOLD_WHEEL_CIRCLE, /* z of the lowest point of the wheel circle, SPEC 6's P (steering) */
+	HOLD_NKINDS
+};
+/* The held height in the configuration st, and its rate under a small twist
+ * T = [v; w] of the carrier (body held): d(height) = row . T. */
+double susp_hold_height(const struct corner *c, const struct corner_state *st, enum susp_hold hold);
+void   susp_hold_row(const struct corner *c, const struct corner_state *st, enum susp_hold hold, screw6 row);
+/* susp_close with the height `hold` at `height` instead of P on z = 0
+ * (susp_close is HOLD_CONTACT at 0).  A failure names the link that cannot
+ * reach or the height; *carrier is left unchanged. */
+enum ks_status susp_close_held(const struct corner *c, const struct pose *body, enum susp_hold hold,
+		double height, struct pose *carrier, struct ks_err *err);
+/* The five constraint wrenches in the configuration st (unit lines, ray
+ * coordinates); 0, or -1 when a link has zero length. */
+int susp_constraint_wrenches(const struct corner *c, const struct corner_state *st, screw6 w[SUSP_NWRENCH]);
+
+/* The carrier's pose at rest, the body in its design pose: the identity for
+ * a corner that is not steered; with a rack travel, the closure that holds
+ * the lowest point of the wheel circle at its design height (the body and
+ * the road hold the wheel, as on a K&C rig), reached in rack steps of at
+ * most SUSP_RACK_STEP mm from the design position.  A rack beyond the
+ * linkage's reach fails naming the rack travel where it fails and the link. */
+#define SUSP_RACK_STEP 2.0
+enum ks_status susp_rest(const struct corner *c, struct pose *carrier, struct ks_err *err);
 
 #endif

@@ -17,6 +17,21 @@ void veh_config_design(struct vehicle_config *cfg)
 		pose_identity(&cfg->carrier[i]);
 }
 
+enum ks_status veh_config_rest(const struct vehicle *v, struct vehicle_config *cfg, struct ks_err *err)
+{
+	struct vehicle_config out;
+	veh_config_design(&out);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		enum ks_status st = susp_rest(&v->corner[i], &out.carrier[i], err);
+		if (st) {
+			ks_err_prefix(err, "%s corner %s", ks_axle_names[i / 2], ks_corner_names[i]);
+			return st;
+		}
+	}
+	*cfg = out;
+	return KS_OK;
+}
+
 enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err)
 {
 	struct vehicle_config cfg;
@@ -33,7 +48,11 @@ enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err)
 			return st;
 		}
 	}
-	veh_config_design(&cfg);
+	{
+		enum ks_status st = veh_config_rest(v, &cfg, err);
+		if (st)
+			return st;
+	}
 	return veh_kinematics(v, &cfg, &k, err);
 }
 

@@ -35,6 +35,10 @@ struct vehicle_config {
 	struct pose carrier[KS_NCORNERS];
 };
 void veh_config_design(struct vehicle_config *cfg);
+/* The configuration at rest: the body in its design pose, every carrier at
+ * its susp_rest pose (the design pose unless the corner is steered).  On
+ * failure (a rack beyond the linkage's reach) err names the corner. */
+enum ks_status veh_config_rest(const struct vehicle *v, struct vehicle_config *cfg, struct ks_err *err);
 
 /* Jacobians of the full vehicle in one configuration. */
 struct vehicle_kin {
