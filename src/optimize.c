@@ -15,16 +15,41 @@ static const char *const joints[2] = { "N1", "N3" };
 
 enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err)
 {
+	const struct susp_layout *L = susp_layout(c->kind);
 	struct corner_state st;
 	struct corner_kin kin;
-	struct pose id;
+	struct pose id, carrier;
 	enum ks_status s;
 
 	pose_identity(&id);
-	susp_place(c, &id, &id, &st);
+	if ((s = susp_rest(c, &carrier, err)))
+		return s;
+	susp_place(c, &id, &carrier, &st);
 	if ((s = susp_kinematics(c, &st, &kin, err)))
 		return s;
 	scr_copy(kin.S_H, f->S_H);
+	scr_copy(kin.S_H, f->T);
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+		/* the arm's turn rate r from its ball joint's velocity (see
+		 * susp_arm_velocity), and [r e x B; -r e] */
+		const struct susp_chain *ch = &L->chain[L->lower_arm];
+		const double *A = st.pt[ch->a], *B = st.pt[ch->b];
+		vec3 e, vA, rA, t, exB;
+		double r, tt;
+		v3_sub(st.pt[ch->c], B, e);
+		v3_normalize(e, e);
+		v3_cross(kin.S_H + 3, A, vA);
+		v3_add(vA, kin.S_H, vA);
+		v3_sub(A, B, rA);
+		v3_cross(e, rA, t);
+		tt = v3_dot(t, t);
+		r = tt > 0 ? -v3_dot(vA, t) / tt : 0;
+		v3_cross(e, B, exB);
+		for (int j = 0; j < 3; j++) {
+			f->T[j] = r * exB[j];
+			f->T[3 + j] = -r * e[j];
+		}
+	}
 	f->rHS = scr_reciprocal(kin.r_H, kin.S_H);
 	f->ks = susp_rate(c);
 	return KS_OK;
@@ -33,7 +58,7 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double grad[6],
 		double *ratio)
 {
-	const double *v = f->S_H, *w = f->S_H + 3;
+	const double *v = f->T, *w = f->T + 3;
 	vec3 d, s, u, wx;
 	double L, g, c2 = f->rHS * f->rHS;
 
@@ -41,7 +66,7 @@ double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, dou
 	L = v3_norm(d);
 	v3_scale(d, 1 / L, s);
 	v3_cross(w, N1, wx);
-	v3_add(v, wx, u);             /* u = v + w x N1: velocity of N1 under S_H */
+	v3_add(v, wx, u);             /* u = v + w x N1: velocity of N1 under T */
 	g = v3_dot(s, u);             /* r_s . S_H */
 	if (ratio)
 		*ratio = g / f->rHS;
@@ -161,9 +186,6 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 	c = &v->corner[2 * axle];
 	for (int side = 0; side < 2; side++) {
 		const struct susp_layout *L = susp_layout(v->corner[2 * axle + side].kind);
-		if (v->corner[2 * axle + side].spring_on != SPRING_ON_CARRIER)
-			return ks_fail(err, KS_EINPUT, "%s: the strut of %s sits on the lower arm, which this optimiser "
-				"does not handle yet", ks_axle_names[axle], ks_corner_names[2 * axle + side]);
 		if (L->strut_chain >= 0)
 			return ks_fail(err, KS_EINPUT, "%s: the %s strut of %s constrains the carrier (its joints "
 				"move S_H), which this optimiser does not handle", ks_axle_names[axle], L->title,

@@ -12,7 +12,13 @@
  *
  *     dg/dN3 = P u / L,       dg/dN1 = -P u / L + s x w,
  *
- * so dK = 2 ks g / (r_H . S_H)^2 dg.  The maximum of K over the feasible
+ * so dK = 2 ks g / (r_H . S_H)^2 dg.  With the strut on the lower arm
+ * (spring_on = "lower_arm", SPEC 7) N1 moves with the arm, which turns
+ * about its pivot axis (through B along e) at the rate r that keeps its ball
+ * joint with the carrier; the strut's rate of lengthening is then
+ * s . (v_N3 - v_N1) = s . (dv + dw x N1) with the twist of the body
+ * relative to the arm, [dv; dw] = [r e x B; -r e], which takes the place of
+ * S_H in u and in the gradient above (r does not depend on N1).  The maximum of K over the feasible
  * box of an axle (left side; the right side mirrors it) is found by
  * NLopt's LD_SLSQP with bounds, started from the centre, the 64 corners of
  * the box and the best points of a quasi-random screening.
@@ -39,11 +45,14 @@ struct opt_monitor {
 /* K of one corner as a function of its strut joints, S_H and r_H fixed. */
 struct opt_kfun {
 	screw6 S_H;
+	screw6 T;     /* the twist whose field at N1 gives u: S_H (N1 on the carrier),
+	               * the body's relative to the lower arm (N1 on the arm) */
 	double rHS;   /* r_H . S_H > 0 */
 	double ks;    /* spring rate used for K */
 };
 
-/* S_H and r_H of the corner in its design position, and its rate. */
+/* S_H and r_H of the corner at rest (the design position unless steered),
+ * T for its spring mount, and its rate. */
 enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err);
 /* K at (N1, N3); grad (may be NULL) gets dK/dN1 (0..2) and dK/dN3 (3..5).
  * The motion ratio (r_s.S_H)/(r_H.S_H) goes to *ratio if not NULL.
