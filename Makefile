@@ -16,7 +16,7 @@ ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(fil
 LIBS       = $(PKG_LIBS) -lm
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
-CORE = status screw linalg suspension vehicle cornering optimize model record
+CORE = status screw linalg suspension suspension_path vehicle cornering optimize model record
 # the command layer and the front ends
 FRONT = sbuf file_replace render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot cmd_sweep rows plot \
         lua_vehicle lua_api vocab_lua repl tui main
@@ -58,7 +58,7 @@ man/kinestat.1: man/kinestat.1.in kinestat
 src/status.o: src/status.h
 src/screw.o: src/screw.h
 src/linalg.o: src/linalg.h
-src/suspension.o: src/suspension.h src/screw.h src/status.h src/linalg.h
+src/suspension.o src/suspension_path.o: src/suspension.h src/screw.h src/status.h src/linalg.h
 src/vehicle.o: src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
 src/cornering.o: src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
 src/optimize.o: src/optimize.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h

@@ -58,3 +58,47 @@ int la_solve(const double *A, int n, double *b, double rcond_min)
 		return -1;
 	return 0;
 }
+
+int la_solve_small(const double *A, int n, double *b, double pivot_min)
+{
+	double a[64], big = 0;
+	if (n > 8 || n < 1)
+		return -1;
+	memcpy(a, A, (size_t)(n * n) * sizeof(double));
+	for (int i = 0; i < n * n; i++)
+		big = fmax(big, fabs(a[i]));
+	if (!(big > 0))
+		return -1;
+	for (int k = 0; k < n; k++) {
+		int p = k;
+		for (int i = k + 1; i < n; i++)
+			if (fabs(a[i * n + k]) > fabs(a[p * n + k]))
+				p = i;
+		if (!(fabs(a[p * n + k]) > pivot_min * big))
+			return -1;
+		if (p != k) {
+			double t;
+			for (int j = k; j < n; j++) {
+				t = a[k * n + j];
+				a[k * n + j] = a[p * n + j];
+				a[p * n + j] = t;
+			}
+			t = b[k];
+			b[k] = b[p];
+			b[p] = t;
+		}
+		for (int i = k + 1; i < n; i++) {
+			double f = a[i * n + k] / a[k * n + k];
+			for (int j = k + 1; j < n; j++)
+				a[i * n + j] -= f * a[k * n + j];
+			b[i] -= f * b[k];
+		}
+	}
+	for (int k = n - 1; k >= 0; k--) {
+		double x = b[k];
+		for (int j = k + 1; j < n; j++)
+			x -= a[k * n + j] * b[j];
+		b[k] = x / a[k * n + k];
+	}
+	return 0;
+}

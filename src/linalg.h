@@ -14,4 +14,10 @@ int la_nullspace(const double *A, int m, int n, double rtol, double *null, doubl
  * if A is singular to working precision or rcond < rcond_min. */
 int la_solve(const double *A, int n, double *b, double rcond_min);
 
+/* The same by Gaussian elimination with partial pivoting in plain C, for
+ * the 6 x 6 systems of closures and twists, where LAPACK's call overhead
+ * and its condition estimate cost more than the solve.  Returns 0, or -1
+ * when a pivot falls below pivot_min times the largest |entry| of A. */
+int la_solve_small(const double *A, int n, double *b, double pivot_min);
+
 #endif

@@ -7,9 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-/* Moments are scaled by 1/SCALE_L (mm) before an SVD or a solve so that
- * forces and moments weigh alike. */
-#define SCALE_L 1000.0
+#define SCALE_L SUSP_SCALE_L
 
 /* The corner types: one row each.  Points: pt[0] is the contact point P;
  * on_body marks the body's joints; the chains list the constraints. */
@@ -44,7 +42,12 @@ static const struct susp_layout layouts[] = {
 		.chain = { { CHAIN_ROD, 3, 4, 0 }, { CHAIN_ROD, 5, 6, 0 }, { CHAIN_ROD, 7, 8, 0 },
 			   { CHAIN_ROD, 9, 10, 0 }, { CHAIN_ROD, 11, 12, 0 } },
 		.strut = { 1, 2 }, .strut_chain = -1,
-		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 1, .lower_arm = -1,
+		/* no ball joints: the kingpin is virtual (geometry.h).  The toe
+		 * link, which a rack steers and which defines that axis, is link 3
+		 * (N8-N9): in the paper's rear (Table 3) the lateral link behind the
+		 * wheel centre; links 1 and 2 share the carrier joint N4 = N6 and
+		 * make the upper arm */
+		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 2, .lower_arm = -1,
 	},
 #ifdef KS_TEST_LAYOUT
 #include KS_TEST_LAYOUT /* a test build's extra row (tests/unit_layout.c) */
@@ -371,13 +374,15 @@ static int wrench_rank(const screw6 w[SUSP_NWRENCH], int skip, double *null, dou
 	return la_nullspace(A, m, 6, 1e-9, null, sv);
 }
 
+static enum ks_status kin_from_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
+		struct corner_kin *out, struct ks_err *err);
+
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	double null[36], rHS;
+	double null[36];
 	char name[48];
-	const double *P = st->pt[SUSP_CONTACT];
 	int bad = 0;
 
 	memset(out, 0, sizeof *out);
@@ -404,8 +409,34 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 	}
 	{
 		screw6 T = { null[0], null[1], null[2], null[3] / SCALE_L, null[4] / SCALE_L, null[5] / SCALE_L };
-		scr_twist_normalize(T, out->S_H);
+		return kin_from_twist(c, st, T, out, err);
 	}
+}
+
+enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
+		struct corner_kin *out, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	char name[48];
+	int bad = 0;
+	memset(out, 0, sizeof *out);
+	if (corner_wrenches(c, st, out->wrench, NULL, NULL, &bad) != SUSP_NWRENCH) {
+		susp_wrench_name(L, bad, name, sizeof name);
+		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
+	}
+	out->rank = SUSP_NWRENCH;
+	return kin_from_twist(c, st, T, out, err);
+}
+
+/* S_H from the twist T (normalised, r_H.S_H > 0), r_H, r_s, ratio and K. */
+static enum ks_status kin_from_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
+		struct corner_kin *out, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const double *P = st->pt[SUSP_CONTACT];
+	double rHS;
+	if (scr_twist_normalize(T, out->S_H))
+		return ks_fail(err, KS_ESINGULAR, "the instantaneous twist S_H is zero");
 	{
 		screw6 rH = { 0, 0, 1, P[1], -P[0], 0 };
 		scr_copy(rH, out->r_H);
@@ -620,7 +651,7 @@ enum ks_status susp_close_held(const struct corner *c, const struct pose *body, 
 		}
 		for (int j = 0; j < 6; j++)
 			e[j] = -e[j];
-		if (la_solve(J, 6, e, 1e-12))
+		if (la_solve_small(J, 6, e, 1e-12))
 			return ks_fail(err, KS_ECLOSE, "cannot close: the linkage is singular in this position (%s)",
 				hold == HOLD_CONTACT ? "the wheel cannot reach the ground" : held[hold]);
 		for (int j = 0; j < 3; j++) {
@@ -641,36 +672,4 @@ enum ks_status susp_close_held(const struct corner *c, const struct pose *body, 
 		susp_wrench_name(L, wk, name, sizeof name);
 		return ks_fail(err, KS_ECLOSE, "cannot close: link %s cannot reach (%.3g mm off)", name, worst);
 	}
-}
-
-enum ks_status susp_rest(const struct corner *c, struct pose *carrier, struct ks_err *err)
-{
-	const struct susp_layout *L = susp_layout(c->kind);
-	struct corner k = *c;
-	struct corner_state st;
-	struct pose id, cp;
-	double target;
-	int n;
-
-	pose_identity(carrier);
-	if (c->rack == 0)
-		return KS_OK;
-	if (L->tie_rod < 0)
-		return ks_fail(err, KS_EINPUT, "rack: a %s has no tie rod to steer", L->title);
-	pose_identity(&id);
-	cp = id;
-	k.rack = 0;
-	susp_place(&k, &id, &id, &st);
-	target = susp_hold_height(&k, &st, HOLD_WHEEL_CIRCLE);
-	n = (int)ceil(fabs(c->rack) / SUSP_RACK_STEP);
-	for (int j = 1; j <= n; j++) {
-		enum ks_status s;
-		k.rack = j == n ? c->rack : c->rack * j / n;
-		if ((s = susp_close_held(&k, &id, HOLD_WHEEL_CIRCLE, target, &cp, err))) {
-			ks_err_prefix(err, "rack travel %g mm: beyond the linkage's reach at %.4g mm", c->rack, k.rack);
-			return s;
-		}
-	}
-	*carrier = cp;
-	return KS_OK;
 }

@@ -20,6 +20,9 @@ enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK };
 #define SUSP_NWRENCH 5  /* constraint wrenches of a 1-DOF corner */
 #define SUSP_MAXCHAINS 5
 #define SUSP_NOPOINT 0xff
+/* Moments are scaled by 1/SUSP_SCALE_L (mm) before an SVD or a solve so
+ * that forces and moments weigh alike. */
+#define SUSP_SCALE_L 1000.0
 
 /* The chains that hold a wheel carrier to the body, as kinds of
  * constraint.  Each gives its constraint wrenches (unit lines, ray
@@ -168,6 +171,11 @@ void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, cons
 
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err);
+/* The same from a known non-zero twist T reciprocal to the five wrenches
+ * (a closure's or a small solve's: susp_path_twist): no SVD, the rank taken
+ * as 5 and sv left 0; S_H is T normalised and signed. */
+enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
+		struct corner_kin *out, struct ks_err *err);
 
 /* Limits of the input: coordinates within +-SUSP_MAX_COORD mm, spring
  * rates up to SUSP_MAX_RATE N/mm. */
@@ -207,13 +215,37 @@ enum ks_status susp_close_held(const struct corner *c, const struct pose *body, 
  * coordinates); 0, or -1 when a link has zero length. */
 int susp_constraint_wrenches(const struct corner *c, const struct corner_state *st, screw6 w[SUSP_NWRENCH]);
 
+/* ---- closures along a path (suspension_path.c) ----------------------------
+ * A path moves a corner's rack travel and its held height together; the
+ * carrier follows it by closures SUSP_PATH_STEP mm (of either) apart, each
+ * predicted along the path's twist.  Where the path leaves the linkage's
+ * reach, a bisection finds the end of the reach and the link that locks
+ * the linkage there (the constraint that weighs most in the dependency of
+ * the closure's rows, the smallest singular vector of its Jacobian). */
+#define SUSP_PATH_STEP 2.0 /* mm */
+
+/* The carrier's twist relative to the body (body held) in st that changes
+ * the rack travel at d_rack and the held height `hold` at d_height (mm per
+ * unit) and keeps the links: the first-order motion along a path.  0, or
+ * -1 when the linkage is singular there. */
+int susp_path_twist(const struct corner *c, const struct corner_state *st, enum susp_hold hold, double d_rack,
+		double d_height, screw6 T);
+
+/* Follow the path from c (its rack travel, *carrier closed at some height
+ * of `hold`) to the rack travel `rack` and the held height `height`, the
+ * body held at `body`.  On success *carrier is the end's pose and *reached
+ * 1.  A path beyond the reach fails (KS_ECLOSE), *carrier unchanged,
+ * *reached the fraction of the path that closes and err "the reach ends
+ * there: link N8-N91 locks the linkage". */
+enum ks_status susp_follow(const struct corner *c, const struct pose *body, enum susp_hold hold, double rack,
+		double height, struct pose *carrier, double *reached, struct ks_err *err);
+
 /* The carrier's pose at rest, the body in its design pose: the identity for
  * a corner that is not steered; with a rack travel, the closure that holds
  * the lowest point of the wheel circle at its design height (the body and
- * the road hold the wheel, as on a K&C rig), reached in rack steps of at
- * most SUSP_RACK_STEP mm from the design position.  A rack beyond the
- * linkage's reach fails naming the rack travel where it fails and the link. */
-#define SUSP_RACK_STEP 2.0
+ * the road hold the wheel, as on a K&C rig), followed from the design
+ * position.  A rack beyond the linkage's reach fails naming the rack
+ * travel where the reach ends and the link. */
 enum ks_status susp_rest(const struct corner *c, struct pose *carrier, struct ks_err *err);
 
 #endif

@@ -14,5 +14,5 @@
 	.chain = { { CHAIN_ROD, 3, 4, 0 }, { CHAIN_ROD, 5, 6, 0 }, { CHAIN_ROD, 7, 8, 0 },
 		   { CHAIN_ROD, 9, 10, 0 }, { CHAIN_ROD, 11, 12, 0 } },
 	.strut = { 1, 2 }, .strut_chain = -1,
-	.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 1, .lower_arm = -1,
+	.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 2, .lower_arm = -1,
 }
