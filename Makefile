@@ -16,7 +16,7 @@ ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(fil
 LIBS       = $(PKG_LIBS) -lm
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
-CORE = status screw linalg suspension suspension_path vehicle cornering optimize model record
+CORE = status screw linalg suspension suspension_path vehicle cornering optimize model record geometry travel steering
 # the command layer and the front ends
 FRONT = sbuf file_replace render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot cmd_sweep rows plot \
         lua_vehicle lua_api vocab_lua repl tui main
@@ -64,6 +64,9 @@ src/cornering.o: src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/
 src/optimize.o: src/optimize.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/model.o: src/model.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/record.o: src/record.h
+src/geometry.o: src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
+src/travel.o: src/travel.h src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/steering.o: src/steering.h src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/sbuf.o: src/sbuf.h
 src/render_json.o src/render_table.o: src/record.h src/sbuf.h
 COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle.h src/suspension.h src/screw.h src/status.h

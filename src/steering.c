@@ -1,0 +1,197 @@
+/* steering.c - steering by the rack (see steering.h). */
+#include "steering.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* An axle being steered: the vehicle with its rack travel, the carriers
+ * (the body in its design pose) and the wheels' design heights. */
+struct rack_pos {
+	struct vehicle v;
+	int axle;
+	struct pose carrier[2];
+	double ground[2];  /* the lowest point of each wheel circle in the design */
+	double toe0[2];    /* design toe */
+};
+
+static enum ks_status rack_start(const struct vehicle *v, int axle, struct rack_pos *r, struct ks_err *err)
+{
+	struct pose id;
+	if (axle < 0 || axle >= KS_NAXLES)
+		return ks_fail(err, KS_EINPUT, "steer: unknown axle %d (front, rear)", axle);
+	r->v = *v;
+	r->axle = axle;
+	pose_identity(&id);
+	for (int side = 0; side < 2; side++) {
+		int i = 2 * axle + side;
+		struct corner k = v->corner[i];
+		const struct susp_layout *L = susp_layout(k.kind);
+		struct corner_state st;
+		enum ks_status s;
+		vec3 W, a, P;
+		if (L->tie_rod < 0)
+			return ks_fail(err, KS_EINPUT, "steer %s: corner %s is a %s, which has no tie rod to steer",
+				ks_axle_names[axle], ks_corner_names[i], L->title);
+		if ((s = susp_rest(&k, &r->carrier[side], err))) {
+			ks_err_prefix(err, "steer %s: %s corner %s", ks_axle_names[axle], ks_axle_names[axle], ks_corner_names[i]);
+			return s;
+		}
+		k.rack = 0;
+		susp_place(&k, &id, &id, &st);
+		susp_wheel(&k, &st, W, a, P);
+		r->ground[side] = P[2];
+		r->toe0[side] = atan2(a[0], fabs(a[1]));
+	}
+	return KS_OK;
+}
+
+/* Move both racks to `rack`, each carrier following its path
+ * (susp_follow); on failure the axle stays where it was and err names the
+ * rack travel where the reach ends and the link. */
+static enum ks_status move_rack(struct rack_pos *r, double rack, struct ks_err *err)
+{
+	struct pose id, next[2];
+	pose_identity(&id);
+	for (int side = 0; side < 2; side++) {
+		int i = 2 * r->axle + side;
+		const struct corner *c = &r->v.corner[i];
+		double reached;
+		enum ks_status st;
+		next[side] = r->carrier[side];
+		st = susp_follow(c, &id, HOLD_WHEEL_CIRCLE, rack, r->ground[side], &next[side], &reached, err);
+		if (st) {
+			ks_err_prefix(err, "steer %s: rack travel %g mm: beyond the linkage's reach, which ends at %.4g mm: "
+				"%s corner %s", ks_axle_names[r->axle], rack, c->rack + reached * (rack - c->rack),
+				ks_axle_names[r->axle], ks_corner_names[i]);
+			return st;
+		}
+	}
+	for (int side = 0; side < 2; side++) {
+		r->carrier[side] = next[side];
+		r->v.corner[2 * r->axle + side].rack = rack;
+	}
+	return KS_OK;
+}
+
+static double wheelbase(const struct vehicle *v)
+{
+	return 0.5 * (v->corner[KS_FL].pt[SUSP_CONTACT][0] + v->corner[KS_FR].pt[SUSP_CONTACT][0]) -
+	       0.5 * (v->corner[KS_RL].pt[SUSP_CONTACT][0] + v->corner[KS_RR].pt[SUSP_CONTACT][0]);
+}
+
+static enum ks_status make_row(const struct rack_pos *r, struct steer_row *row, struct ks_err *err)
+{
+	struct pose id;
+	enum ks_status st;
+	int left_turn;
+	pose_identity(&id);
+	memset(row, 0, sizeof *row);
+	row->rack = r->v.corner[2 * r->axle].rack;
+	if ((st = geo_axle_at(&r->v, r->axle, &id, r->carrier, row->c, &row->axle, err)))
+		return st;
+	for (int side = 0; side < 2; side++) {
+		const struct corner *c = &r->v.corner[2 * r->axle + side];
+		double e = side ? -1 : 1, cr, tr;
+		struct corner_state cs;
+		screw6 T;
+		row->carrier[side] = r->carrier[side];
+		row->angle[side] = -e * (row->c[side].toe - r->toe0[side]);
+		susp_place(c, &id, &r->carrier[side], &cs);
+		if (susp_path_twist(c, &cs, HOLD_WHEEL_CIRCLE, 1, 0, T))
+			return ks_fail(err, KS_ESINGULAR, "steer %s: %s corner %s: the linkage is singular at rack travel %g mm",
+				ks_axle_names[r->axle], ks_axle_names[r->axle], ks_corner_names[2 * r->axle + side], row->rack);
+		geo_angle_rates(row->c[side].a, T, &cr, &tr);
+		row->ratio[side] = -e * tr;
+	}
+	row->ratio_mean = 0.5 * (row->ratio[0] + row->ratio[1]);
+	left_turn = row->angle[0] + row->angle[1] >= 0;
+	row->inner = fabs(row->angle[left_turn ? 0 : 1]);
+	row->outer = fabs(row->angle[left_turn ? 1 : 0]);
+	if (row->inner >= STEER_ACKERMANN_MIN) {
+		double L = wheelbase(&r->v), t = row->axle.track - row->axle.track_change;
+		double oA = atan(1 / (1 / tan(row->inner) + t / fabs(L)));
+		if (row->inner - oA > 0 && isfinite(oA)) {
+			row->ackermann = 100 * (row->inner - row->outer) / (row->inner - oA);
+			row->ackermann_defined = 1;
+		}
+	}
+	if (!isfinite(row->ackermann) || !isfinite(row->ratio_mean) || !isfinite(row->angle[0]) ||
+	    !isfinite(row->angle[1]))
+		return ks_fail(err, KS_ESINGULAR, "steer %s: the steering figures are not finite at rack travel %g mm",
+			ks_axle_names[r->axle], row->rack);
+	return KS_OK;
+}
+
+enum ks_status steer_set(const struct vehicle *v, int axle, double delta, struct vehicle *out, struct ks_err *err)
+{
+	struct vehicle next;
+	enum ks_status st;
+	if (axle < 0 || axle >= KS_NAXLES)
+		return ks_fail(err, KS_EINPUT, "steer: unknown axle %d (front, rear)", axle);
+	if (!isfinite(delta))
+		return ks_fail(err, KS_EINPUT, "steer %s: the rack travel must be a finite number of mm", ks_axle_names[axle]);
+	next = *v;
+	for (int side = 0; side < 2; side++) {
+		int i = 2 * axle + side;
+		const struct susp_layout *L = susp_layout(next.corner[i].kind);
+		if (L->tie_rod < 0)
+			return ks_fail(err, KS_EINPUT, "steer %s: corner %s is a %s, which has no tie rod to steer",
+				ks_axle_names[axle], ks_corner_names[i], L->title);
+		next.corner[i].rack += delta;
+	}
+	if ((st = veh_validate(&next, err))) {
+		ks_err_prefix(err, "steer %s %+g mm", ks_axle_names[axle], delta);
+		return st;
+	}
+	*out = next;
+	return KS_OK;
+}
+
+enum ks_status steer_at(const struct vehicle *v, int axle, double rack, struct steer_row *out, struct ks_err *err)
+{
+	struct rack_pos r;
+	enum ks_status st;
+	if (!isfinite(rack))
+		return ks_fail(err, KS_EINPUT, "steer: the rack travel must be a finite number of mm");
+	if ((st = rack_start(v, axle, &r, err)) || (st = move_rack(&r, rack, err)))
+		return st;
+	return make_row(&r, out, err);
+}
+
+enum ks_status steer_sweep(const struct vehicle *v, int axle, int n, const double *rack, steer_row_fn fn,
+		void *ctx, struct steer_result *out, struct ks_err *err)
+{
+	struct rack_pos r;
+	struct steer_row row;
+	struct ks_err local;
+	enum ks_status st;
+
+	memset(out, 0, sizeof *out);
+	if (!err)
+		err = &local; /* the note needs the message */
+	if (n < 1 || !rack)
+		return ks_fail(err, KS_EINPUT, "steer: no rack travel to go to");
+	for (int k = 0; k < n; k++)
+		if (!isfinite(rack[k]))
+			return ks_fail(err, KS_EINPUT, "steer: the rack travel must be a finite number of mm");
+	if ((st = rack_start(v, axle, &r, err)))
+		return st;
+	for (int k = 0; k < n; k++) {
+		st = move_rack(&r, rack[k], err);
+		if (!st)
+			st = make_row(&r, &row, err);
+		if (st) {
+			if (!out->nrows)
+				return st;
+			out->stopped = 1;
+			out->stop_rack = rack[k];
+			snprintf(out->note, sizeof out->note, "%s", err->msg);
+			return KS_OK;
+		}
+		if (fn && fn(ctx, &row))
+			return ks_fail(err, KS_EINTR, "steer: interrupted after %d rows", out->nrows);
+		out->nrows++;
+	}
+	return KS_OK;
+}

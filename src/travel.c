@@ -1,0 +1,165 @@
+/* travel.c - wheel travel of an axle with exact closure (see travel.h). */
+#include "travel.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+const char *const travel_mode_names[TRAVEL_NMODES] = { "bump", "roll" };
+
+/* An axle in the body frame (the body in its design pose). */
+struct axle_pos {
+	const struct vehicle *v;
+	int axle, lead;          /* lead: 0 the left, 1 the right corner */
+	enum travel_mode mode;
+	struct pose carrier[2];
+	double travel[2];        /* each side's wheel travel now, mm */
+};
+
+static double target(const struct axle_pos *a, int side, double s)
+{
+	return side == a->lead || a->mode == TRAVEL_BUMP ? s : -s;
+}
+
+/* The axle at rest; the lead corner's index checked. */
+static enum ks_status axle_start(const struct vehicle *v, int lead, enum travel_mode mode, struct axle_pos *a,
+		struct ks_err *err)
+{
+	struct pose id;
+	if (lead < 0 || lead >= KS_NCORNERS)
+		return ks_fail(err, KS_EINPUT, "travel: unknown corner %d (FL, FR, RL, RR)", lead);
+	if ((unsigned)mode >= TRAVEL_NMODES)
+		return ks_fail(err, KS_EINPUT, "travel: unknown mode (bump, roll)");
+	memset(a, 0, sizeof *a);
+	a->v = v;
+	a->axle = lead / 2;
+	a->lead = lead % 2;
+	a->mode = mode;
+	pose_identity(&id);
+	for (int side = 0; side < 2; side++) {
+		int i = 2 * a->axle + side;
+		const struct corner *c = &v->corner[i];
+		struct corner_state st;
+		enum ks_status s = susp_rest(c, &a->carrier[side], err);
+		if (s) {
+			ks_err_prefix(err, "%s corner %s", ks_axle_names[a->axle], ks_corner_names[i]);
+			return s;
+		}
+		susp_place(c, &id, &a->carrier[side], &st);
+		a->travel[side] = susp_hold_height(c, &st, HOLD_WHEEL_CENTRE) - c->pt[susp_layout(c->kind)->wheel_center][2];
+	}
+	return KS_OK;
+}
+
+/* Move the axle to the lead travel s, each carrier following its path
+ * (susp_follow); on failure the axle stays where it was and err names the
+ * lead travel where the reach ends and the link. */
+static enum ks_status move_to(struct axle_pos *a, double s, struct ks_err *err)
+{
+	struct pose id, next[2];
+	double lead0 = a->travel[a->lead];
+	pose_identity(&id);
+	for (int side = 0; side < 2; side++) {
+		int i = 2 * a->axle + side;
+		const struct corner *c = &a->v->corner[i];
+		double W0 = c->pt[susp_layout(c->kind)->wheel_center][2], reached;
+		enum ks_status st;
+		next[side] = a->carrier[side];
+		st = susp_follow(c, &id, HOLD_WHEEL_CENTRE, c->rack, W0 + target(a, side, s), &next[side], &reached, err);
+		if (st) {
+			/* both wheels' travels move linearly with the lead's */
+			ks_err_prefix(err, "%s wheel travel %g mm (%s): beyond the linkage's reach, which ends at %.4g mm: "
+				"%s corner %s", ks_corner_names[2 * a->axle + a->lead], s, travel_mode_names[a->mode],
+				lead0 + reached * (s - lead0), ks_axle_names[a->axle], ks_corner_names[i]);
+			return st;
+		}
+	}
+	for (int side = 0; side < 2; side++) {
+		a->carrier[side] = next[side];
+		a->travel[side] = target(a, side, s);
+	}
+	return KS_OK;
+}
+
+/* The row of the axle's position: the body placed on the ground. */
+static enum ks_status make_row(const struct axle_pos *a, double s, struct travel_row *row, struct ks_err *err)
+{
+	struct pose id, G;
+	vec3 P[2], q, zero = { 0, 0, 0 };
+	double phi;
+	enum ks_status st;
+	pose_identity(&id);
+	memset(row, 0, sizeof *row);
+	for (int side = 0; side < 2; side++) {
+		const struct corner *c = &a->v->corner[2 * a->axle + side];
+		struct corner_state cs;
+		vec3 W, ax;
+		susp_place(c, &id, &a->carrier[side], &cs);
+		susp_wheel(c, &cs, W, ax, P[side]);
+	}
+	/* roll about X that levels the contact points, then heave onto z = 0 */
+	phi = atan2(-(P[0][2] - P[1][2]), P[0][1] - P[1][1]);
+	pose_from_euler(phi, 0, 0, zero, &G);
+	pose_apply(&G, P[0], q);
+	G.t[2] = -q[2];
+	row->body = G;
+	for (int side = 0; side < 2; side++)
+		pose_compose(&G, &a->carrier[side], &row->carrier[side]);
+	if ((st = geo_axle_at(a->v, a->axle, &row->body, row->carrier, row->c, &row->axle, err)))
+		return st;
+	row->travel = s;
+	row->side_travel[0] = a->travel[0];
+	row->side_travel[1] = a->travel[1];
+	row->roll = phi;
+	row->heave = G.t[2];
+	return KS_OK;
+}
+
+enum ks_status travel_at(const struct vehicle *v, int lead, enum travel_mode mode, double travel,
+		struct travel_row *out, struct ks_err *err)
+{
+	struct axle_pos a;
+	enum ks_status st;
+	if (!isfinite(travel))
+		return ks_fail(err, KS_EINPUT, "travel: the wheel travel must be a finite number of mm");
+	if ((st = axle_start(v, lead, mode, &a, err)) || (st = move_to(&a, travel, err)))
+		return st;
+	return make_row(&a, travel, out, err);
+}
+
+enum ks_status travel_sweep(const struct vehicle *v, int lead, enum travel_mode mode, int n, const double *travel,
+		travel_row_fn fn, void *ctx, struct travel_result *out, struct ks_err *err)
+{
+	struct axle_pos a;
+	struct travel_row row;
+	struct ks_err local;
+	enum ks_status st;
+
+	memset(out, 0, sizeof *out);
+	if (!err)
+		err = &local; /* the note needs the message */
+	if (n < 1 || !travel)
+		return ks_fail(err, KS_EINPUT, "travel: no travel to go to");
+	for (int k = 0; k < n; k++)
+		if (!isfinite(travel[k]))
+			return ks_fail(err, KS_EINPUT, "travel: the wheel travel must be a finite number of mm");
+	if ((st = axle_start(v, lead, mode, &a, err)))
+		return st;
+	for (int k = 0; k < n; k++) {
+		st = move_to(&a, travel[k], err);
+		if (!st)
+			st = make_row(&a, travel[k], &row, err);
+		if (st) {
+			if (!out->nrows)
+				return st;
+			out->stopped = 1;
+			out->stop_travel = travel[k];
+			snprintf(out->note, sizeof out->note, "%s", err->msg);
+			return KS_OK;
+		}
+		if (fn && fn(ctx, &row))
+			return ks_fail(err, KS_EINTR, "travel: interrupted after %d rows", out->nrows);
+		out->nrows++;
+	}
+	return KS_OK;
+}

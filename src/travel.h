@@ -1,0 +1,62 @@
+/* travel.h - wheel travel of an axle with exact closure (SPEC 6).
+ *
+ * Wheel travel is the wheel centre's displacement along the body's z
+ * relative to the body, + bump, from the design position.  An axle travels
+ * in one of two modes: bump (parallel: both wheels by the same travel) or
+ * roll (opposite: the other wheel by minus the lead wheel's travel).  Each
+ * carrier is closed exactly with its wheel centre's height prescribed
+ * (susp_close_held, HOLD_WHEEL_CENTRE), the body held, reached from the
+ * rest position in steps of at most TRAVEL_MAX_STEP mm; a steered axle
+ * (rack travel) travels steered.
+ *
+ * A row is measured against the ground: the body is placed (heave and roll
+ * about X, no pitch) so that both wheels' contact points, the lowest points
+ * of the wheel circles, lie on z = 0; camber, toe and the rest of
+ * geometry.h are then relative to the ground, as on a K&C rig whose wheel
+ * pads carry the tyres.
+ *
+ * A travel the linkage cannot reach ends the sweep: the rows before it stand
+ * and the result's note names the travel and the link that fails. */
+#ifndef KS_TRAVEL_H
+#define KS_TRAVEL_H
+
+#include "geometry.h"
+
+enum travel_mode { TRAVEL_BUMP, TRAVEL_ROLL, TRAVEL_NMODES };
+extern const char *const travel_mode_names[TRAVEL_NMODES]; /* "bump", "roll" */
+
+#define TRAVEL_MAX_STEP 2.0     /* mm of travel between two closures */
+
+struct travel_row {
+	double travel;          /* mm: the lead corner's wheel travel, the row's coordinate */
+	double side_travel[2];  /* mm: the left and the right wheel's travel */
+	double roll;            /* rad: the body's roll relative to the ground (right-hand about X) */
+	double heave;           /* mm: the body origin's height above the ground */
+	struct geo_corner c[2]; /* the left and the right corner of the axle */
+	struct geo_axle axle;   /* roll centre (height above the ground), track change */
+	struct pose body, carrier[2]; /* the configuration, ground frame */
+};
+
+/* Called once per row; a non-zero return stops the sweep (KS_EINTR). */
+typedef int (*travel_row_fn)(void *ctx, const struct travel_row *row);
+
+struct travel_result {
+	int nrows;              /* rows delivered */
+	int stopped;            /* 1: a travel beyond the linkage's reach ended the rows */
+	double stop_travel;     /* mm: the lead corner's travel that failed */
+	char note[512];         /* why, naming the travel and the link */
+};
+
+/* One row per value of the lead corner's travel (mm; KS_FL ... KS_RR, its
+ * axle travels), in the order given, each closed from the row before (the
+ * command layer makes the values of FROM TO STEP, rows.h).  Returns KS_OK
+ * with out->stopped set when the rows end at the linkage's reach, KS_ECLOSE
+ * (the note in err) when not even the first row can be reached. */
+enum ks_status travel_sweep(const struct vehicle *v, int lead, enum travel_mode mode, int n, const double *travel,
+		travel_row_fn fn, void *ctx, struct travel_result *out, struct ks_err *err);
+
+/* One row at the lead corner's travel (mm). */
+enum ks_status travel_at(const struct vehicle *v, int lead, enum travel_mode mode, double travel,
+		struct travel_row *out, struct ks_err *err);
+
+#endif
