@@ -1,0 +1,448 @@
+/* unit_travel_steer.c - wheel travel and steering with exact closure (issue
+ * 10): every row closed, bump and roll, the reach of the linkage ending the
+ * rows with a note; steer 0, steer there and back, the steer ratio against
+ * the steer curve, symmetric steering, geometry and cornering in the
+ * steered position; bad input (rack beyond closure, wheel points and
+ * spring_on in vehicle files) with one message and the model unchanged. */
+#include "check.h"
+#include "cornering.h"
+#include "lua_vehicle.h"
+#include "steering.h"
+#include "travel.h"
+
+#include <stdlib.h>
+
+#define DEG (180.0 / M_PI)
+
+static struct vehicle paper;
+
+static void load(void)
+{
+	struct ks_err err;
+	if (vfile_load("vehicles/zhou2020.lua", &paper, &err)) {
+		printf("cannot load the paper's vehicle: %s\n", err.msg);
+		exit(1);
+	}
+}
+
+/* the largest |link length - design length| of a corner in a configuration */
+static double link_error(const struct corner *c, const struct pose *body, const struct pose *carrier)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	struct corner_state st;
+	unsigned char link[SUSP_NWRENCH][2];
+	double worst = 0;
+	int n = susp_links(L, link);
+	susp_place(c, body, carrier, &st);
+	for (int l = 0; l < n; l++)
+		worst = fmax(worst, fabs(v3_dist(st.pt[link[l][0]], st.pt[link[l][1]]) -
+					  v3_dist(c->pt[link[l][0]], c->pt[link[l][1]])));
+	return worst;
+}
+
+static int finite_corner(const struct geo_corner *c)
+{
+	const double v[] = { c->camber, c->toe, c->caster, c->kpi, c->scrub, c->trail, c->kingpin_offset,
+		c->camber_gain, c->bump_steer, c->fvsa, c->svsa, c->motion_ratio, c->K, c->wheel_travel,
+		c->P[0], c->P[1], c->P[2], c->W[0], c->W[1], c->W[2] };
+	for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+		if (!isfinite(v[i]))
+			return 0;
+	return 1;
+}
+
+/* ---- travel ---------------------------------------------------------------- */
+
+struct rows {
+	const struct vehicle *v;
+	int axle, n, bad;
+	double worst_link, worst_height, worst_ground;
+	struct travel_row last;
+};
+
+static int check_row(void *ctx, const struct travel_row *r)
+{
+	struct rows *k = ctx;
+	for (int side = 0; side < 2; side++) {
+		const struct corner *c = &k->v->corner[2 * k->axle + side];
+		const struct susp_layout *L = susp_layout(c->kind);
+		struct corner_state st;
+		k->worst_link = fmax(k->worst_link, link_error(c, &r->body, &r->carrier[side]));
+		susp_place(c, &r->body, &r->carrier[side], &st);
+		k->worst_height = fmax(k->worst_height, fabs(susp_hold_height(c, &st, HOLD_WHEEL_CENTRE) -
+							     (c->pt[L->wheel_center][2] + r->side_travel[side])));
+		k->worst_ground = fmax(k->worst_ground, fabs(r->c[side].P[2]));
+		k->bad |= !finite_corner(&r->c[side]);
+	}
+	k->bad |= !isfinite(r->axle.rc_height) || !isfinite(r->roll) || !isfinite(r->heave);
+	k->last = *r;
+	k->n++;
+	return 0;
+}
+
+static int range(double from, double to, double step, double *out)
+{
+	int n = (int)floor((to - from) / step + 1e-9) + 1;
+	for (int i = 0; i < n; i++)
+		out[i] = from + i * step;
+	return n;
+}
+
+static void test_travel(void)
+{
+	static double t[400];
+	struct travel_result res;
+	struct ks_err err;
+	struct geo_vehicle g;
+
+	TEST("issue 10: travel FL -80 80 1: 161 rows, each closed exactly (links to 1e-9 mm, the wheel centre at "
+	     "design + travel, both contact points on the ground)") {
+		struct rows k = { .v = &paper, .axle = KS_FRONT };
+		int n = range(-80, 80, 1, t);
+		CHECK(travel_sweep(&paper, KS_FL, TRAVEL_BUMP, n, t, check_row, &k, &res, &err) == KS_OK);
+		CHECK(res.nrows == 161 && k.n == 161 && !res.stopped);
+		CHECK(k.worst_link < 1e-9 && k.worst_height < 1e-9 && k.worst_ground < 1e-9 && !k.bad);
+		CHECK_NEAR(k.last.travel, 80, 0);
+	}
+	TEST("issue 10: the travel row at 0 is the geometry at rest") {
+		struct travel_row r;
+		CHECK(geo_vehicle_rest(&paper, &g, &err) == KS_OK);
+		CHECK(travel_at(&paper, KS_FL, TRAVEL_BUMP, 0, &r, &err) == KS_OK);
+		CHECK_NEAR(r.c[0].camber, g.c[KS_FL].camber, 1e-12);
+		CHECK_NEAR(r.c[0].caster, g.c[KS_FL].caster, 1e-12);
+		CHECK_NEAR(r.c[0].scrub, g.c[KS_FL].scrub, 1e-9);
+		CHECK_NEAR(r.axle.rc_height, g.axle[KS_FRONT].rc_height, 1e-9);
+		CHECK_NEAR(r.axle.track_change, 0, 1e-9);
+		CHECK_NEAR(r.c[0].K, 22.187, 5e-4);
+	}
+	TEST("issue 10: travel in bump moves the body down onto the wheels, camber grows negative, K rises") {
+		struct travel_row r;
+		CHECK(travel_at(&paper, KS_FL, TRAVEL_BUMP, 40, &r, &err) == KS_OK);
+		CHECK_NEAR(r.side_travel[0], 40, 0);
+		CHECK_NEAR(r.side_travel[1], 40, 0);
+		CHECK_NEAR(r.roll, 0, 1e-12);
+		CHECK(r.heave < -39 && r.heave > -41);
+		CHECK(r.c[0].camber < 0 && r.c[1].camber < 0);
+		CHECK(r.c[0].K > 22.187);
+	}
+	TEST("issue 10: travel in roll: the right wheel opposite, the body rolls towards the bumped side; "
+	     "FL at +s mirrors FR at -s; the roll centre leaves the centreline") {
+		struct travel_row up, down;
+		CHECK(travel_at(&paper, KS_FL, TRAVEL_ROLL, 30, &up, &err) == KS_OK);
+		CHECK(travel_at(&paper, KS_FL, TRAVEL_ROLL, -30, &down, &err) == KS_OK);
+		CHECK_NEAR(up.side_travel[1], -30, 0);
+		CHECK(up.roll < 0); /* left side down: a negative roll about +X */
+		CHECK_NEAR(up.roll, -down.roll, 1e-12);
+		CHECK_NEAR(up.c[0].camber, down.c[1].camber, 1e-9);
+		CHECK_NEAR(up.c[0].toe, down.c[1].toe, 1e-9);
+		CHECK_NEAR(up.axle.rc[1], -down.axle.rc[1], 1e-6);
+		CHECK(fabs(up.axle.rc[1]) > 10);
+		CHECK_NEAR(up.axle.rc_height, down.axle.rc_height, 1e-6);
+	}
+	TEST("issue 10 bad input: a range that crosses the reach (FL 280 to 320 by 5) keeps the rows before it and "
+	     "ends with a note naming the travel and the link; the model is unchanged, no NaN") {
+		struct vehicle keep = paper;
+		struct rows k = { .v = &paper, .axle = KS_FRONT };
+		int n = range(280, 320, 5, t);
+		CHECK(travel_sweep(&paper, KS_FL, TRAVEL_BUMP, n, t, check_row, &k, &res, &err) == KS_OK);
+		printf("     %s\n", res.note);
+		CHECK(res.stopped && res.nrows == 5 && k.n == 5 && !k.bad);
+		CHECK_NEAR(res.stop_travel, 305, 0);
+		CHECK(strstr(res.note, "FL wheel travel 305 mm (bump): beyond the linkage's reach, which ends at 300.") &&
+		      strstr(res.note, "front corner FL: link N8-N92 locks the linkage there"));
+		CHECK(!memcmp(&keep, &paper, sizeof keep));
+	}
+	TEST("issue 10 bad input: a range that starts beyond the reach gives no row and one message") {
+		const double far[2] = { -300, -290 };
+		struct rows k = { .v = &paper, .axle = KS_FRONT };
+		CHECK(travel_sweep(&paper, KS_FR, TRAVEL_BUMP, 2, far, check_row, &k, &res, &err) == KS_ECLOSE);
+		printf("     %s\n", err.msg);
+		CHECK(k.n == 0 && res.nrows == 0);
+		CHECK(strstr(err.msg, "FR wheel travel -300 mm (bump): beyond the linkage's reach, which ends at -229.") != NULL);
+		CHECK(strstr(err.msg, "link N4-N51 locks") != NULL);
+	}
+	TEST("travel: the rear multi-link travels too (RL -60 60 by 10, exact closure)") {
+		struct rows k = { .v = &paper, .axle = KS_REAR };
+		int n = range(-60, 60, 10, t);
+		CHECK(travel_sweep(&paper, KS_RL, TRAVEL_BUMP, n, t, check_row, &k, &res, &err) == KS_OK);
+		CHECK(k.n == 13 && k.worst_link < 1e-9 && k.worst_height < 1e-9 && !k.bad);
+	}
+	TEST("travel: bad arguments are refused (a corner that is none, a travel that is not finite)") {
+		const double nan1[1] = { NAN };
+		CHECK(travel_sweep(&paper, 7, TRAVEL_BUMP, 1, t, NULL, NULL, &res, &err) == KS_EINPUT);
+		CHECK(travel_sweep(&paper, KS_FL, TRAVEL_BUMP, 1, nan1, NULL, NULL, &res, &err) == KS_EINPUT);
+		CHECK(strstr(err.msg, "finite") != NULL);
+	}
+}
+
+/* ---- steering ------------------------------------------------------------------ */
+
+static double max_point_offset(const struct vehicle *v, const struct vehicle_config *cfg)
+{
+	double worst = 0;
+	struct pose id;
+	pose_identity(&id);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		struct corner_state a, b;
+		struct corner d = v->corner[i];
+		d.rack = 0;
+		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &a);
+		susp_place(&d, &id, &id, &b);
+		for (int p = 0; p < susp_layout(d.kind)->npts; p++)
+			worst = fmax(worst, v3_dist(a.pt[p], b.pt[p]));
+	}
+	return worst;
+}
+
+struct steer_rows {
+	const struct vehicle *v;
+	int n, bad;
+	double worst_link, worst_ground;
+	struct steer_row first, last;
+};
+
+static int check_steer(void *ctx, const struct steer_row *r)
+{
+	struct steer_rows *k = ctx;
+	struct pose id;
+	pose_identity(&id);
+	for (int side = 0; side < 2; side++) {
+		struct corner c = k->v->corner[side];
+		c.rack = r->rack;
+		k->worst_link = fmax(k->worst_link, link_error(&c, &id, &r->carrier[side]));
+		k->worst_ground = fmax(k->worst_ground, fabs(r->c[side].P[2]));
+		k->bad |= !finite_corner(&r->c[side]);
+	}
+	k->bad |= !isfinite(r->ackermann) || !isfinite(r->ratio_mean);
+	if (!k->n)
+		k->first = *r;
+	k->last = *r;
+	k->n++;
+	return 0;
+}
+
+static void test_steer(void)
+{
+	struct vehicle v, w;
+	struct vehicle_config cfg;
+	struct ks_err err;
+	struct steer_result res;
+
+	TEST("issue 10: steer 0 changes nothing") {
+		struct geo_vehicle a, b;
+		CHECK(steer_set(&paper, KS_FRONT, 0, &v, &err) == KS_OK);
+		CHECK(!memcmp(&v, &paper, sizeof v));
+		CHECK(geo_vehicle_rest(&paper, &a, &err) == KS_OK && geo_vehicle_rest(&v, &b, &err) == KS_OK);
+		CHECK(!memcmp(&a, &b, sizeof a));
+	}
+	TEST("issue 10: steer +25 then -10 and -15 returns the design position to 1e-9 mm") {
+		CHECK(steer_set(&paper, KS_FRONT, 25, &v, &err) == KS_OK);
+		CHECK(veh_config_rest(&v, &cfg, &err) == KS_OK);
+		CHECK(max_point_offset(&v, &cfg) > 10); /* steered: the carrier points moved */
+		CHECK(steer_set(&v, KS_FRONT, -10, &w, &err) == KS_OK);
+		CHECK(steer_set(&w, KS_FRONT, -15, &v, &err) == KS_OK);
+		CHECK(veh_config_rest(&v, &cfg, &err) == KS_OK);
+		CHECK(max_point_offset(&v, &cfg) < 1e-9);
+	}
+	TEST("issue 10: a steer sweep there and back (0, 5, ..., 40, ..., 5, 0 mm) returns the design position to "
+	     "1e-9 mm, every row closed (links with the rack, the wheel circle on the ground)") {
+		double r[17];
+		struct steer_rows k = { .v = &paper };
+		for (int i = 0; i < 17; i++)
+			r[i] = 5.0 * (i <= 8 ? i : 16 - i);
+		CHECK(steer_sweep(&paper, KS_FRONT, 17, r, check_steer, &k, &res, &err) == KS_OK);
+		CHECK(k.n == 17 && !k.bad && k.worst_link < 1e-9 && k.worst_ground < 1e-9);
+		for (int side = 0; side < 2; side++)
+			for (int j = 0; j < 9; j++) {
+				CHECK_NEAR(k.last.carrier[side].R[j], j % 4 == 0, 1e-12);
+				if (j < 3)
+					CHECK_NEAR(k.last.carrier[side].t[j], 0, 1e-9);
+			}
+	}
+	TEST("issue 10: the steer ratio from the rack's twist equals the slope of the road-wheel angle over "
+	     "+-0.5 mm of rack to 1e-4 deg/mm (at 0 and 30 mm)") {
+		for (int i = 0; i < 2; i++) {
+			double r0 = 30.0 * i;
+			struct steer_row a, up, down;
+			CHECK(steer_at(&paper, KS_FRONT, r0, &a, &err) == KS_OK);
+			CHECK(steer_at(&paper, KS_FRONT, r0 + 0.5, &up, &err) == KS_OK);
+			CHECK(steer_at(&paper, KS_FRONT, r0 - 0.5, &down, &err) == KS_OK);
+			for (int side = 0; side < 2; side++)
+				CHECK_NEAR(a.ratio[side] * DEG, (up.angle[side] - down.angle[side]) * DEG, 1e-4);
+		}
+	}
+	TEST("issue 10: a symmetric axle steers symmetrically: angle_L(r) = -angle_R(-r), one Ackermann figure at "
+	     "+-r, none straight ahead") {
+		struct steer_row p, m, z;
+		CHECK(steer_at(&paper, KS_FRONT, 20, &p, &err) == KS_OK);
+		CHECK(steer_at(&paper, KS_FRONT, -20, &m, &err) == KS_OK);
+		CHECK(steer_at(&paper, KS_FRONT, 0, &z, &err) == KS_OK);
+		CHECK_NEAR(p.angle[0], -m.angle[1], 1e-9);
+		CHECK_NEAR(p.angle[1], -m.angle[0], 1e-9);
+		CHECK(p.ackermann_defined && m.ackermann_defined && !z.ackermann_defined);
+		CHECK_NEAR(p.ackermann, m.ackermann, 1e-6);
+		CHECK_NEAR(z.ackermann, 0, 0);
+		/* the rack to the left steers this axle to the right (tie rods behind the wheel centres):
+		 * the right wheel is the inner one and turns more */
+		CHECK(p.angle[0] < 0 && p.angle[1] < p.angle[0]);
+		CHECK_NEAR(p.inner, -p.angle[1], 1e-15);
+		{
+			/* Ackermann's outer angle for the inner one: cot(o) - cot(i) = t / L */
+			double t = 1540, L = 1360 + 1340, oA = atan(1 / (1 / tan(p.inner) + t / L));
+			CHECK_NEAR(p.ackermann, 100 * (p.inner - p.outer) / (p.inner - oA), 1e-9);
+		}
+		printf("     rack +20 mm: left %.3f deg, right %.3f deg, Ackermann %.1f %%, steer ratio %.4f deg/mm\n",
+			p.angle[0] * DEG, p.angle[1] * DEG, p.ackermann, p.ratio_mean * DEG);
+	}
+	TEST("issue 10: geometry in the steered position is the steer row's: toe_L = -angle_L, toe_R = angle_R") {
+		struct geo_vehicle gs;
+		struct steer_row s;
+		CHECK(steer_set(&paper, KS_FRONT, 20, &v, &err) == KS_OK);
+		CHECK(geo_vehicle_rest(&v, &gs, &err) == KS_OK);
+		CHECK(steer_at(&paper, KS_FRONT, 20, &s, &err) == KS_OK);
+		CHECK_NEAR(gs.c[KS_FL].toe, -s.angle[0], 1e-9);
+		CHECK_NEAR(gs.c[KS_FR].toe, s.angle[1], 1e-9);
+		CHECK_NEAR(gs.c[KS_FL].caster, s.c[0].caster, 1e-9);
+		CHECK_NEAR(gs.axle[KS_FRONT].rc_height, s.axle.rc_height, 1e-6);
+		CHECK_NEAR(gs.c[KS_RL].toe, 0, 1e-12); /* the rear is not steered */
+	}
+	TEST("issue 10: corner in the steered position (rack 20 mm): both solvers start from the steered rest and "
+	     "agree to 0.01 deg and 0.1 mm, AY 0 and 3, both models") {
+		static struct cornering a, b;
+		CHECK(steer_set(&paper, KS_FRONT, 20, &v, &err) == KS_OK);
+		CHECK(veh_config_rest(&v, &cfg, &err) == KS_OK);
+		for (int m = 0; m < LOAD_NMODELS; m++)
+			for (int ay = 0; ay <= 3; ay += 3) {
+				CHECK(corn_solve(&v, ay, (enum load_model)m, &a, &err) == KS_OK);
+				CHECK(corn_check(&v, ay, (enum load_model)m, &b, &err) == KS_OK);
+				CHECK_NEAR(a.final.roll * DEG, b.final.roll * DEG, 0.01);
+				CHECK_NEAR(a.final.pitch * DEG, b.final.pitch * DEG, 0.01);
+				for (int j = 0; j < 3; j++)
+					CHECK_NEAR(a.final.cg[j], b.final.cg[j], 0.1);
+			}
+		/* hist[0] is the steered rest, and the rack stays in every closure */
+		CHECK(corn_solve(&v, 3, LOAD_PAPER, &a, &err) == KS_OK);
+		CHECK(link_error(&v.corner[KS_FL], &a.cfg.body, &a.cfg.carrier[KS_FL]) < 1e-9);
+		{
+			static struct cornering straight;
+			CHECK(corn_solve(&paper, 3, LOAD_PAPER, &straight, &err) == KS_OK);
+			CHECK(fabs(a.final.roll - straight.final.roll) > 1e-6);
+			printf("     AY 3, model paper: roll %.4f deg steered by 20 mm of rack, %.4f deg straight\n",
+				a.final.roll * DEG, straight.final.roll * DEG);
+		}
+	}
+	TEST("issue 10 bad input: rack travel beyond closure (steer front +200) is refused naming the axle, the "
+	     "corner, the rack travel, where the reach ends and the link; the vehicle is untouched") {
+		memset(&w, 0x5a, sizeof w);
+		v = w;
+		CHECK(steer_set(&paper, KS_FRONT, 200, &v, &err) == KS_ECLOSE);
+		printf("     %s\n", err.msg);
+		CHECK(strstr(err.msg, "steer front +200 mm: front corner F") && strstr(err.msg, "rack travel 200 mm") &&
+		      strstr(err.msg, "which ends at 88.") && strstr(err.msg, "link N6-N7 locks"));
+		CHECK(!memcmp(&v, &w, sizeof v));
+		CHECK(steer_sweep(&paper, KS_FRONT, 1, (const double[]){ 150 }, NULL, NULL, &res, &err) == KS_ECLOSE);
+		CHECK(strstr(err.msg, "rack travel 150 mm") != NULL);
+	}
+	TEST("issue 10: a steer sweep past the reach keeps its rows and ends with a note (0 to 120 by 20)") {
+		double r[7];
+		struct steer_rows k = { .v = &paper };
+		for (int i = 0; i < 7; i++)
+			r[i] = 20.0 * i;
+		CHECK(steer_sweep(&paper, KS_FRONT, 7, r, check_steer, &k, &res, &err) == KS_OK);
+		CHECK(res.stopped && res.nrows == 5 && k.n == 5 && !k.bad);
+		CHECK_NEAR(res.stop_rack, 100, 0);
+		CHECK(strstr(res.note, "rack travel 100 mm") != NULL);
+	}
+}
+
+/* ---- vehicle files ------------------------------------------------------------- */
+
+static char text[8192];
+
+static void variant(const char *path, const char *from, const char *to)
+{
+	FILE *f = fopen("vehicles/zhou2020.lua", "r");
+	size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+	char *at, out[8400];
+	if (f)
+		fclose(f);
+	text[n] = 0;
+	at = strstr(text, from);
+	if (!at) {
+		printf("variant: '%s' is not in the paper's vehicle\n", from);
+		exit(1);
+	}
+	snprintf(out, sizeof out, "%.*s%s%s", (int)(at - text), text, to, at + strlen(from));
+	f = fopen(path, "w");
+	if (!f || fputs(out, f) < 0 || fclose(f)) {
+		printf("variant: cannot write %s\n", path);
+		exit(1);
+	}
+}
+
+static int line_of(const char *needle)
+{
+	const char *at = strstr(text, needle);
+	int line = 1;
+	for (const char *p = text; at && p < at; p++)
+		line += *p == '\n';
+	return line;
+}
+
+static void bad_file(const char *name, const char *from, const char *to, const char *corner, const char *want)
+{
+	char path[128], where[160];
+	struct vehicle v;
+	struct ks_err err;
+	snprintf(path, sizeof path, "tests/out/geometry_%s.lua", name);
+	variant(path, from, to);
+	snprintf(where, sizeof where, "%s:%d: front corner %s: ", path, line_of("front = double_wishbone"), corner);
+	memset(&v, 0x5a, sizeof v);
+	CHECK(vfile_load(path, &v, &err) != KS_OK);
+	printf("     %s\n", err.msg);
+	CHECK(!strncmp(err.msg, where, strlen(where)));
+	CHECK(strstr(err.msg, want) != NULL);
+	CHECK(!strstr(err.msg, "nan"));
+	CHECK(((unsigned char *)&v)[0] == 0x5a);
+}
+
+static void test_files(void)
+{
+	TEST("issue 10 bad input: spindle equal to wheel_center: one message naming the file, line, corner and point")
+		bad_file("spindle", "spindle = {1360, 670, 300}", "spindle = {1360, 770, 300}", "FL",
+			"spindle: it coincides with wheel_center");
+	TEST("issue 10 bad input: a spin axis more than 45 deg from Y: one message naming the file, line, corner and point")
+		bad_file("spin45", "spindle = {1360, 670, 300}", "spindle = {1360, 720, 400}", "FL",
+			"spindle: the spin axis spindle -> wheel_center is 63.4 deg from the outboard Y axis");
+	TEST("issue 10 bad input: a spring_on that is not known: one message naming the file, line, corner and the word")
+		bad_file("spring_on", "spring_on = \"carrier\",", "spring_on = \"tower\",", "FL",
+			"spring_on: 'tower' is not where a double_wishbone's strut can sit (accepted: carrier, lower_arm)");
+	/* the rack moves both inner joints left: FR's inboard, where its tie rod
+	 * reaches less far than FL's */
+	TEST("issue 10 bad input: a rack in a vehicle file beyond closure: one message naming the file, line, corner, "
+	     "rack travel and link")
+		bad_file("rack", "spring_on = \"carrier\",", "spring_on = \"carrier\", rack = 95,", "FR",
+			"rack travel 95 mm: beyond the linkage's reach, which ends at 88.64 mm: link N6-N7 locks the linkage there");
+	TEST("vehicle files: save writes a steered vehicle's rack and it loads back identically") {
+		struct vehicle v, back;
+		struct ks_err err;
+		FILE *f;
+		CHECK(steer_set(&paper, KS_FRONT, 12.5, &v, &err) == KS_OK);
+		f = fopen("tests/out/geometry_steered.lua", "w");
+		CHECK(f && vfile_write(f, &v) == 0);
+		if (f)
+			fclose(f);
+		CHECK(vfile_load("tests/out/geometry_steered.lua", &back, &err) == KS_OK);
+		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
+		CHECK_NEAR(back.corner[KS_FR].rack, 12.5, 0);
+	}
+}
+
+int main(void)
+{
+	load();
+	test_travel();
+	test_steer();
+	test_files();
+	return check_report();
+}
