@@ -367,3 +367,35 @@ enum ks_status geo_vehicle_rest(const struct vehicle *v, struct geo_vehicle *out
 	enum ks_status s = veh_config_rest(v, &cfg, err);
 	return s ? s : geo_vehicle(v, &cfg, out, err);
 }
+
+/* ---- rows along a path ------------------------------------------------------------ */
+
+enum ks_status geo_sweep_run(const char *what, int n, const double *x, void *pos, void *row,
+		enum ks_status (*go)(void *pos, double x, void *row, struct ks_err *err),
+		int (*emit)(void *ctx, const void *row), void *ctx, struct geo_sweep *out, struct ks_err *err)
+{
+	struct ks_err local;
+	memset(out, 0, sizeof *out);
+	if (!err)
+		err = &local; /* the note needs the message */
+	if (n < 1 || !x)
+		return ks_fail(err, KS_EINPUT, "%s: no value to go to", what);
+	for (int k = 0; k < n; k++)
+		if (!isfinite(x[k]))
+			return ks_fail(err, KS_EINPUT, "%s: every value must be a finite number of mm", what);
+	for (int k = 0; k < n; k++) {
+		enum ks_status st = go(pos, x[k], row, err);
+		if (st) {
+			if (!out->nrows)
+				return st;
+			out->stopped = 1;
+			out->stop_at = x[k];
+			snprintf(out->note, sizeof out->note, "%s", err->msg);
+			return KS_OK;
+		}
+		if (emit && emit(ctx, row))
+			return ks_fail(err, KS_EINTR, "%s: interrupted after %d rows", what, out->nrows);
+		out->nrows++;
+	}
+	return KS_OK;
+}

@@ -118,6 +118,22 @@ enum ks_status geo_vehicle(const struct vehicle *v, const struct vehicle_config 
 /* geo_vehicle at rest (veh_config_rest: the design position, or steered). */
 enum ks_status geo_vehicle_rest(const struct vehicle *v, struct geo_vehicle *out, struct ks_err *err);
 
+/* Rows along a closure path (travel.h, steering.h): one per value, in the
+ * order given, each position reached from the one before.  go moves the
+ * position `pos` to the value x and fills `row`; emit delivers it (a
+ * non-zero return stops the rows: KS_EINTR).  A value the linkage cannot
+ * reach ends the rows: KS_OK with out->stopped and the note when rows came
+ * before it, go's status and message when none did. */
+struct geo_sweep {
+	int nrows;          /* rows delivered */
+	int stopped;        /* 1: a value beyond the linkage's reach ended the rows */
+	double stop_at;     /* that value */
+	char note[512];     /* why, naming the value and the link */
+};
+enum ks_status geo_sweep_run(const char *what, int n, const double *x, void *pos, void *row,
+		enum ks_status (*go)(void *pos, double x, void *row, struct ks_err *err),
+		int (*emit)(void *ctx, const void *row), void *ctx, struct geo_sweep *out, struct ks_err *err);
+
 /* The rates of camber and toe (rad per unit of T) of the spin axis a as
  * the carrier moves by the twist T. */
 void geo_angle_rates(const vec3 a, const screw6 T, double *camber_rate, double *toe_rate);

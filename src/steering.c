@@ -159,39 +159,32 @@ enum ks_status steer_at(const struct vehicle *v, int axle, double rack, struct s
 	return make_row(&r, out, err);
 }
 
+struct steer_emit {
+	steer_row_fn fn;
+	void *ctx;
+};
+
+static enum ks_status steer_go(void *pos, double rack, void *row, struct ks_err *err)
+{
+	enum ks_status st = move_rack(pos, rack, err);
+	return st ? st : make_row(pos, row, err);
+}
+
+static int steer_emit(void *ctx, const void *row)
+{
+	const struct steer_emit *e = ctx;
+	return e->fn ? e->fn(e->ctx, row) : 0;
+}
+
 enum ks_status steer_sweep(const struct vehicle *v, int axle, int n, const double *rack, steer_row_fn fn,
-		void *ctx, struct steer_result *out, struct ks_err *err)
+		void *ctx, struct geo_sweep *out, struct ks_err *err)
 {
 	struct rack_pos r;
 	struct steer_row row;
-	struct ks_err local;
+	struct steer_emit e = { fn, ctx };
 	enum ks_status st;
-
 	memset(out, 0, sizeof *out);
-	if (!err)
-		err = &local; /* the note needs the message */
-	if (n < 1 || !rack)
-		return ks_fail(err, KS_EINPUT, "steer: no rack travel to go to");
-	for (int k = 0; k < n; k++)
-		if (!isfinite(rack[k]))
-			return ks_fail(err, KS_EINPUT, "steer: the rack travel must be a finite number of mm");
 	if ((st = rack_start(v, axle, &r, err)))
 		return st;
-	for (int k = 0; k < n; k++) {
-		st = move_rack(&r, rack[k], err);
-		if (!st)
-			st = make_row(&r, &row, err);
-		if (st) {
-			if (!out->nrows)
-				return st;
-			out->stopped = 1;
-			out->stop_rack = rack[k];
-			snprintf(out->note, sizeof out->note, "%s", err->msg);
-			return KS_OK;
-		}
-		if (fn && fn(ctx, &row))
-			return ks_fail(err, KS_EINTR, "steer: interrupted after %d rows", out->nrows);
-		out->nrows++;
-	}
-	return KS_OK;
+	return geo_sweep_run("steer", n, rack, &r, &row, steer_go, steer_emit, &e, out, err);
 }

@@ -44,13 +44,6 @@ struct steer_row {
 
 typedef int (*steer_row_fn)(void *ctx, const struct steer_row *row);
 
-struct steer_result {
-	int nrows;
-	int stopped;             /* 1: a rack travel beyond the linkage's reach ended the rows */
-	double stop_rack;        /* mm */
-	char note[512];          /* why, naming the rack travel and the link */
-};
-
 /* Move the rack of an axle by delta mm (steer +R then -R comes back): out is
  * the vehicle with both corners' rack travel changed, checked to close; on
  * failure (no tie rod, a rack beyond the linkage's reach) out is untouched
@@ -61,9 +54,10 @@ enum ks_status steer_set(const struct vehicle *v, int axle, double delta, struct
 enum ks_status steer_at(const struct vehicle *v, int axle, double rack, struct steer_row *out, struct ks_err *err);
 
 /* One row per rack travel (mm, absolute) in the order given, each closed
- * from the row before; KS_OK with out->stopped set when the rows end at the
- * linkage's reach, KS_ECLOSE when not even the first can be reached. */
+ * from the row before; KS_OK with out->stopped and its note when the rows
+ * end at the linkage's reach (geo_sweep_run), KS_ECLOSE when not even the
+ * first can be reached. */
 enum ks_status steer_sweep(const struct vehicle *v, int axle, int n, const double *rack, steer_row_fn fn,
-		void *ctx, struct steer_result *out, struct ks_err *err);
+		void *ctx, struct geo_sweep *out, struct ks_err *err);
 
 #endif

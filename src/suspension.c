@@ -377,19 +377,30 @@ static int wrench_rank(const screw6 w[SUSP_NWRENCH], int skip, double *null, dou
 static enum ks_status kin_from_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
 		struct corner_kin *out, struct ks_err *err);
 
+/* out cleared and its five wrenches; fails naming a link of zero length */
+static enum ks_status kin_wrenches(const struct corner *c, const struct corner_state *st, struct corner_kin *out,
+		struct ks_err *err)
+{
+	char name[48];
+	int bad = 0;
+	memset(out, 0, sizeof *out);
+	if (corner_wrenches(c, st, out->wrench, NULL, NULL, &bad) != SUSP_NWRENCH) {
+		susp_wrench_name(susp_layout(c->kind), bad, name, sizeof name);
+		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
+	}
+	return KS_OK;
+}
+
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	double null[36];
 	char name[48];
-	int bad = 0;
+	enum ks_status s;
 
-	memset(out, 0, sizeof *out);
-	if (corner_wrenches(c, st, out->wrench, NULL, NULL, &bad) != SUSP_NWRENCH) {
-		susp_wrench_name(L, bad, name, sizeof name);
-		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
-	}
+	if ((s = kin_wrenches(c, st, out, err)))
+		return s;
 	out->rank = wrench_rank(out->wrench, -1, null, out->sv);
 	if (out->rank < 0)
 		return ks_fail(err, KS_ESINGULAR, "LAPACK failed on the constraint wrenches");
@@ -416,14 +427,9 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
 		struct corner_kin *out, struct ks_err *err)
 {
-	const struct susp_layout *L = susp_layout(c->kind);
-	char name[48];
-	int bad = 0;
-	memset(out, 0, sizeof *out);
-	if (corner_wrenches(c, st, out->wrench, NULL, NULL, &bad) != SUSP_NWRENCH) {
-		susp_wrench_name(L, bad, name, sizeof name);
-		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
-	}
+	enum ks_status s = kin_wrenches(c, st, out, err);
+	if (s)
+		return s;
 	out->rank = SUSP_NWRENCH;
 	return kin_from_twist(c, st, T, out, err);
 }

@@ -127,39 +127,32 @@ enum ks_status travel_at(const struct vehicle *v, int lead, enum travel_mode mod
 	return make_row(&a, travel, out, err);
 }
 
+struct travel_emit {
+	travel_row_fn fn;
+	void *ctx;
+};
+
+static enum ks_status travel_go(void *pos, double s, void *row, struct ks_err *err)
+{
+	enum ks_status st = move_to(pos, s, err);
+	return st ? st : make_row(pos, s, row, err);
+}
+
+static int travel_emit(void *ctx, const void *row)
+{
+	const struct travel_emit *e = ctx;
+	return e->fn ? e->fn(e->ctx, row) : 0;
+}
+
 enum ks_status travel_sweep(const struct vehicle *v, int lead, enum travel_mode mode, int n, const double *travel,
-		travel_row_fn fn, void *ctx, struct travel_result *out, struct ks_err *err)
+		travel_row_fn fn, void *ctx, struct geo_sweep *out, struct ks_err *err)
 {
 	struct axle_pos a;
 	struct travel_row row;
-	struct ks_err local;
+	struct travel_emit e = { fn, ctx };
 	enum ks_status st;
-
 	memset(out, 0, sizeof *out);
-	if (!err)
-		err = &local; /* the note needs the message */
-	if (n < 1 || !travel)
-		return ks_fail(err, KS_EINPUT, "travel: no travel to go to");
-	for (int k = 0; k < n; k++)
-		if (!isfinite(travel[k]))
-			return ks_fail(err, KS_EINPUT, "travel: the wheel travel must be a finite number of mm");
 	if ((st = axle_start(v, lead, mode, &a, err)))
 		return st;
-	for (int k = 0; k < n; k++) {
-		st = move_to(&a, travel[k], err);
-		if (!st)
-			st = make_row(&a, travel[k], &row, err);
-		if (st) {
-			if (!out->nrows)
-				return st;
-			out->stopped = 1;
-			out->stop_travel = travel[k];
-			snprintf(out->note, sizeof out->note, "%s", err->msg);
-			return KS_OK;
-		}
-		if (fn && fn(ctx, &row))
-			return ks_fail(err, KS_EINTR, "travel: interrupted after %d rows", out->nrows);
-		out->nrows++;
-	}
-	return KS_OK;
+	return geo_sweep_run("travel", n, travel, &a, &row, travel_go, travel_emit, &e, out, err);
 }

@@ -40,20 +40,13 @@ struct travel_row {
 /* Called once per row; a non-zero return stops the sweep (KS_EINTR). */
 typedef int (*travel_row_fn)(void *ctx, const struct travel_row *row);
 
-struct travel_result {
-	int nrows;              /* rows delivered */
-	int stopped;            /* 1: a travel beyond the linkage's reach ended the rows */
-	double stop_travel;     /* mm: the lead corner's travel that failed */
-	char note[512];         /* why, naming the travel and the link */
-};
-
 /* One row per value of the lead corner's travel (mm; KS_FL ... KS_RR, its
  * axle travels), in the order given, each closed from the row before (the
  * command layer makes the values of FROM TO STEP, rows.h).  Returns KS_OK
- * with out->stopped set when the rows end at the linkage's reach, KS_ECLOSE
- * (the note in err) when not even the first row can be reached. */
+ * with out->stopped and its note when the rows end at the linkage's reach
+ * (geo_sweep_run), KS_ECLOSE when not even the first row can be reached. */
 enum ks_status travel_sweep(const struct vehicle *v, int lead, enum travel_mode mode, int n, const double *travel,
-		travel_row_fn fn, void *ctx, struct travel_result *out, struct ks_err *err);
+		travel_row_fn fn, void *ctx, struct geo_sweep *out, struct ks_err *err);
 
 /* One row at the lead corner's travel (mm). */
 enum ks_status travel_at(const struct vehicle *v, int lead, enum travel_mode mode, double travel,

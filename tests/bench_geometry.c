@@ -10,8 +10,8 @@ int main(void)
 {
 	static struct vehicle v;
 	struct geo_vehicle g;
-	struct travel_result tr;
-	struct steer_result sr;
+	struct geo_sweep tr;
+	struct geo_sweep sr;
 	struct ks_err err;
 	double travel[161], rack[121], t0, t, best = 1e9, total = 0;
 	int n;

@@ -7,6 +7,7 @@
 #define PROGRESS_EVERY 0.0
 #include "../src/cmd_opt.c"  /* the command, linked with the core only */
 
+#include "box_sample.h"
 #include "check.h"
 #include "lua_vehicle.h"
 
@@ -64,20 +65,6 @@ static void kfun(int axle, struct opt_kfun *f)
 	}
 }
 
-/* a reproducible point of the unit cube */
-static double rnd(unsigned *seed)
-{
-	*seed = *seed * 1103515245u + 12345u;
-	return ((*seed >> 8) & 0xffffff) / (double)0x1000000;
-}
-
-static void box_point(const struct strut_box *b, unsigned *seed, double x[6])
-{
-	for (int j = 0; j < 2; j++)
-		for (int a = 0; a < 3; a++)
-			x[3 * j + a] = b->lo[j][a] + rnd(seed) * (b->hi[j][a] - b->lo[j][a]);
-}
-
 static void test_gradient(void)
 {
 	TEST("eq. 36: K at the design mounts is the corner's K of SPEC 2 (22.187, 21.210)") {
@@ -111,27 +98,12 @@ static void test_gradient(void)
 		}
 	}
 	TEST("eq. 36: the derived gradient of K agrees with central differences (both axles, 40 points)") {
-		unsigned seed = 12345;
-		double worst = 0;
+		double worst = 0, w;
 		for (int axle = 0; axle < KS_NAXLES; axle++) {
 			struct opt_kfun f;
 			kfun(axle, &f);
-			for (int i = 0; i < 20; i++) {
-				double x[6], g[6];
-				box_point(&paper.box[axle], &seed, x);
-				opt_kfun_eval(&f, x, x + 3, g, NULL);
-				for (int j = 0; j < 6; j++) {
-					double xp[6], xm[6], h = 1e-3, fd;
-					memcpy(xp, x, sizeof xp);
-					memcpy(xm, x, sizeof xm);
-					xp[j] += h;
-					xm[j] -= h;
-					fd = (opt_kfun_eval(&f, xp, xp + 3, NULL, NULL) - opt_kfun_eval(&f, xm, xm + 3, NULL, NULL)) / (2 * h);
-					CHECK_NEAR(g[j], fd, 1e-7 + 1e-6 * fabs(fd));
-					if (fabs(g[j] - fd) > worst)
-						worst = fabs(g[j] - fd);
-				}
-			}
+			CHECK(kgrad_check(&f, &paper.box[axle], 12345u + (unsigned)axle, 20, &w) == 0);
+			worst = fmax(worst, w);
 		}
 		printf("     largest |analytic - central difference| = %.3g N/mm per mm\n", worst);
 	}

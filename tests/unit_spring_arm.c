@@ -3,6 +3,7 @@
  * the arm, and the strut-mount optimiser with N1 a point of the arm (eq. 36
  * with the arm's twist, its gradient, its optimum against another
  * algorithm). */
+#include "box_sample.h"
 #include "check.h"
 #include "lua_vehicle.h"
 #include "optimize.h"
@@ -38,19 +39,6 @@ static void kin(const struct vehicle *v, struct vehicle_kin *k)
 		printf("kinematics: %s\n", err.msg);
 		exit(1);
 	}
-}
-
-static double rnd(unsigned *seed)
-{
-	*seed = *seed * 1103515245u + 12345u;
-	return ((*seed >> 8) & 0xffffff) / (double)0x1000000;
-}
-
-static void box_point(const struct strut_box *b, unsigned *seed, double x[6])
-{
-	for (int j = 0; j < 2; j++)
-		for (int a = 0; a < 3; a++)
-			x[3 * j + a] = b->lo[j][a] + rnd(seed) * (b->hi[j][a] - b->lo[j][a]);
 }
 
 static void test_spec7(void)
@@ -146,21 +134,9 @@ static void test_opt(void)
 		}
 	}
 	TEST("opt, spring on the arm: the analytic gradient of K agrees with central differences (30 points)") {
-		unsigned seed = 4242;
-		for (int i = 0; i < 30; i++) {
-			double x[6], g[6];
-			box_point(&arm.box[KS_FRONT], &seed, x);
-			opt_kfun_eval(&f, x, x + 3, g, NULL);
-			for (int j = 0; j < 6; j++) {
-				double xp[6], xm[6], h = 1e-3, fd;
-				memcpy(xp, x, sizeof xp);
-				memcpy(xm, x, sizeof xm);
-				xp[j] += h;
-				xm[j] -= h;
-				fd = (opt_kfun_eval(&f, xp, xp + 3, NULL, NULL) - opt_kfun_eval(&f, xm, xm + 3, NULL, NULL)) / (2 * h);
-				CHECK_NEAR(g[j], fd, 1e-7 + 1e-6 * fabs(fd));
-			}
-		}
+		double worst;
+		CHECK(kgrad_check(&f, &arm.box[KS_FRONT], 4242, 30, &worst) == 0);
+		printf("     largest |analytic - central difference| = %.3g N/mm per mm\n", worst);
 	}
 	TEST("opt strut front, spring on the arm: no stiffer mount from 200 LD_MMA runs; K before 13.771") {
 		static struct opt_k_result r;

@@ -91,7 +91,7 @@ static int range(double from, double to, double step, double *out)
 static void test_travel(void)
 {
 	static double t[400];
-	struct travel_result res;
+	struct geo_sweep res;
 	struct ks_err err;
 	struct geo_vehicle g;
 
@@ -147,7 +147,7 @@ static void test_travel(void)
 		CHECK(travel_sweep(&paper, KS_FL, TRAVEL_BUMP, n, t, check_row, &k, &res, &err) == KS_OK);
 		printf("     %s\n", res.note);
 		CHECK(res.stopped && res.nrows == 5 && k.n == 5 && !k.bad);
-		CHECK_NEAR(res.stop_travel, 305, 0);
+		CHECK_NEAR(res.stop_at, 305, 0);
 		CHECK(strstr(res.note, "FL wheel travel 305 mm (bump): beyond the linkage's reach, which ends at 300.") &&
 		      strstr(res.note, "front corner FL: link N8-N92 locks the linkage there"));
 		CHECK(!memcmp(&keep, &paper, sizeof keep));
@@ -226,7 +226,7 @@ static void test_steer(void)
 	struct vehicle v, w;
 	struct vehicle_config cfg;
 	struct ks_err err;
-	struct steer_result res;
+	struct geo_sweep res;
 
 	TEST("issue 10: steer 0 changes nothing") {
 		struct geo_vehicle a, b;
@@ -350,7 +350,7 @@ static void test_steer(void)
 			r[i] = 20.0 * i;
 		CHECK(steer_sweep(&paper, KS_FRONT, 7, r, check_steer, &k, &res, &err) == KS_OK);
 		CHECK(res.stopped && res.nrows == 5 && k.n == 5 && !k.bad);
-		CHECK_NEAR(res.stop_rack, 100, 0);
+		CHECK_NEAR(res.stop_at, 100, 0);
 		CHECK(strstr(res.note, "rack travel 100 mm") != NULL);
 	}
 }
