@@ -4,7 +4,15 @@
  * origin O at (0, 0, z)); x, y and yaw held at zero.  Every wheel carrier
  * keeps its five link lengths and its contact point on z = 0.  Springs:
  * force ks (l0 - l).  Loads: Fc = m AY along -Y at the CG, tyre side forces
- * along +Y at the contact points split front/rear for zero yaw moment. */
+ * along +Y at the contact points split front/rear for zero yaw moment.
+ *
+ * A steered vehicle (a rack travel, steering.h) corners in its steered
+ * position: both solvers start from veh_config_rest, every closure keeps the
+ * tie rods' body joints where the rack put them (susp_place), and the
+ * contact point of the paper's model is the carrier's point that touches
+ * the road at rest (the lowest point of the steered wheel's circle).  The
+ * springs' free lengths stay those of the design, so the steering's jacking
+ * loads them: the body moves at AY = 0. */
 #ifndef KS_CORNERING_H
 #define KS_CORNERING_H
 

@@ -34,6 +34,8 @@ struct vehicle_config {
 	struct pose body;
 	struct pose carrier[KS_NCORNERS];
 };
+/* Every pose the identity: the design position.  It closes every corner
+ * that is not steered; a steered one (rack != 0) closes at veh_config_rest. */
 void veh_config_design(struct vehicle_config *cfg);
 /* The configuration at rest: the body in its design pose, every carrier at
  * its susp_rest pose (the design pose unless the corner is steered).  On
