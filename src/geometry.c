@@ -7,9 +7,6 @@
 
 const char *const geo_kingpin_names[3] = { "joints", "instant axis", "none" };
 
-/* a kingpin more than this far from the vertical is refused: it meets the
- * ground far from the wheel, and scrub and trail lose their meaning */
-#define KINGPIN_MAX_TILT 80.0 /* deg */
 /* an instant centre farther than this from P is at infinity */
 #define IC_FAR SUSP_MAX_COORD
 
@@ -75,7 +72,7 @@ static enum ks_status kingpin_axis(const struct corner *c, const struct corner_s
 		for (int j = 0; j < 3; j++)
 			g->k[j] = -g->k[j];
 	tilt = acos(fmin(1.0, g->k[2])) * 180 / M_PI;
-	if (tilt > KINGPIN_MAX_TILT) {
+	if (tilt > SUSP_KINGPIN_MAX_TILT) {
 		char what[96];
 		if (g->kingpin == GEO_KINGPIN_JOINTS)
 			snprintf(what, sizeof what, "kingpin axis %s-%s", L->pt[L->kingpin[0]], L->pt[L->kingpin[1]]);
@@ -83,7 +80,7 @@ static enum ks_status kingpin_axis(const struct corner *c, const struct corner_s
 			snprintf(what, sizeof what, "virtual kingpin axis (the carrier's turn as tie rod %s-%s steers)",
 				L->pt[L->chain[L->tie_rod].a], L->pt[L->chain[L->tie_rod].b]);
 		return ks_fail(err, KS_EINPUT, "%s: it is %.1f deg from the vertical, nearly parallel to the ground (at most "
-			"%g deg), so it meets the ground far from the wheel", what, tilt, KINGPIN_MAX_TILT);
+			"%g deg), so it meets the ground far from the wheel", what, tilt, SUSP_KINGPIN_MAX_TILT);
 	}
 	return KS_OK;
 }

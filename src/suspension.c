@@ -543,6 +543,20 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 			return ks_fail(err, KS_EINPUT, "wheel_center: it must lie above the contact point (the tyre radius "
 				"W_z - P_z is %g mm)", W[2] - c->pt[SUSP_CONTACT][2]);
 	}
+	if (L->kingpin[0] != SUSP_NOPOINT) {
+		const char *lo = L->pt[L->kingpin[0]], *up = L->pt[L->kingpin[1]];
+		vec3 k;
+		double tilt;
+		v3_sub(c->pt[L->kingpin[1]], c->pt[L->kingpin[0]], k);
+		if (v3_normalize(k, k))
+			return ks_fail(err, KS_EINPUT, "joints %s and %s coincide: the kingpin axis through them is undefined",
+				lo, up);
+		tilt = acos(fmin(1.0, fabs(k[2]))) * 180 / M_PI;
+		if (tilt > SUSP_KINGPIN_MAX_TILT)
+			return ks_fail(err, KS_EINPUT, "%s: the kingpin axis %s-%s is %.1f deg from the vertical, nearly parallel "
+				"to the ground (at most %g deg): %s belongs well above %s", up, lo, up, tilt, SUSP_KINGPIN_MAX_TILT,
+				up, lo);
+	}
 	if (!isfinite(c->rack) || fabs(c->rack) > SUSP_MAX_COORD)
 		return ks_fail(err, KS_EINPUT, "rack: the rack travel must be a finite number of mm (at most %g)", SUSP_MAX_COORD);
 	if (c->rack != 0 && L->tie_rod < 0)

@@ -177,14 +177,22 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
 		struct corner_kin *out, struct ks_err *err);
 
+/* A kingpin axis more than this far from the vertical is refused: nearly
+ * parallel to the ground, it meets the ground far from the wheel and scrub
+ * and trail lose their meaning (susp_validate for the joints of the design,
+ * geometry.h in any position). */
+#define SUSP_KINGPIN_MAX_TILT 80.0 /* deg */
+
 /* Limits of the input: coordinates within +-SUSP_MAX_COORD mm, spring
  * rates up to SUSP_MAX_RATE N/mm. */
 #define SUSP_MAX_COORD 1e6
 #define SUSP_MAX_RATE 1e6
 
 /* Design-position checks: finite coordinates within the limits, distinct
- * joint points, a strut of non-zero length, rank five (at rest: a steered
- * corner must close).  Messages name the hardpoints. */
+ * joint points, a strut of non-zero length, the wheel's spin axis, a
+ * kingpin through joints within SUSP_KINGPIN_MAX_TILT of the vertical, rank
+ * five (at rest: a steered corner must close).  Messages name the
+ * hardpoints. */
 enum ks_status susp_validate(const struct corner *c, struct ks_err *err);
 
 /* Exact position kinematics: for the body pose, find the carrier pose that

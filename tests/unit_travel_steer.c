@@ -417,6 +417,10 @@ static void test_files(void)
 	TEST("issue 10 bad input: a spring_on that is not known: one message naming the file, line, corner and the word")
 		bad_file("spring_on", "spring_on = \"carrier\",", "spring_on = \"tower\",", "FL",
 			"spring_on: 'tower' is not where a double_wishbone's strut can sit (accepted: carrier, lower_arm)");
+	TEST("issue 10 bad input: a kingpin axis parallel to the ground: one message naming the file, line, corner and "
+	     "the joints")
+		bad_file("kingpin", "N4 = {1330, 664.5, 687}", "N4 = {1359.5, 256.7, 207}", "FL",
+			"N4: the kingpin axis N8-N4 is 89.4 deg from the vertical, nearly parallel to the ground (at most 80 deg)");
 	/* the rack moves both inner joints left: FR's inboard, where its tie rod
 	 * reaches less far than FL's */
 	TEST("issue 10 bad input: a rack in a vehicle file beyond closure: one message naming the file, line, corner, "
