@@ -33,9 +33,11 @@
 enum geo_kingpin {
 	GEO_KINGPIN_JOINTS,  /* through the layout's two joints: N8 -> N4 (double wishbone), N8 -> N3 (MacPherson) */
 	GEO_KINGPIN_INSTANT, /* a layout without ball joints (multi-link): the virtual steering axis, the carrier's
-	                      * instantaneous screw axis relative to the body when the tie rod's body joint moves
-	                      * along the body's Y with the wheel centre's height held (Adams/Car's "instant axis"
-	                      * steer axis; OptimumKinematics' virtual kingpin); pitch in k_pitch */
+	                      * instantaneous screw axis relative to the body when the tie rod's (toe link's) body
+	                      * joint moves along the body's Y with the wheel centre's height held.  This is the
+	                      * "instant axis" steer axis of Adams/Car (spring travel locked at the wheel centre,
+	                      * the steering moved), what a K&C engineer reads as a multi-link's kingpin; its pitch
+	                      * (the carrier also slides along it) is in k_pitch */
 	GEO_KINGPIN_NONE,    /* neither ball joints nor a tie rod: no kingpin quantities (all 0) */
 };
 extern const char *const geo_kingpin_names[3]; /* "joints", "instant axis", "none" */
