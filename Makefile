@@ -16,8 +16,8 @@ ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(fil
 LIBS       = $(PKG_LIBS) -lm
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
-CORE = status names screw linalg suspension antiroll compliance vehicle vehicle_springs cornering \
-       roll_stiffness wheel_loads roll_report optimize model record quantities
+CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
+       roll_stiffness wheel_loads roll_report optimize model record quantities geometry travel steering
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader and the Chrono importer; no curses, no readline,
 # calls only the core
@@ -73,12 +73,17 @@ src/antiroll.o: src/antiroll.h src/suspension.h src/screw.h src/status.h
 src/compliance.o: src/compliance.h src/antiroll.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
 src/vehicle.o src/vehicle_springs.o: src/vehicle.h src/antiroll.h src/suspension.h src/screw.h src/status.h src/linalg.h
 src/roll_stiffness.o src/wheel_loads.o src/roll_report.o: src/roll_report.h src/roll_stiffness.h src/wheel_loads.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/suspension.o src/suspension_path.o: src/suspension.h src/screw.h src/status.h src/linalg.h
+src/vehicle.o: src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
 src/cornering.o: src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
 src/optimize.o: src/optimize.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/model.o: src/model.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/chrono.o: src/chrono.h src/chrono_json.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/chrono_json.o: src/chrono_json.h src/suspension.h src/screw.h src/status.h
 src/record.o: src/record.h
+src/geometry.o: src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
+src/travel.o: src/travel.h src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h
+src/steering.o: src/steering.h src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h
 src/sbuf.o: src/sbuf.h
 src/render_json.o src/render_table.o: src/record.h src/sbuf.h
 COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle.h src/suspension.h src/screw.h src/status.h

@@ -167,6 +167,11 @@ local function check_corner(ctx, c)
       out.bushings = bushings(ctx, L, v)
     elseif k == "antiroll_bar" then
       out.antiroll_bar = antiroll_bar(ctx, L, v)
+    elseif k == "rack" then
+      -- a position, not a hardpoint: the steering rack's travel (mm, + left)
+      -- in the position the file describes; save writes it for steered wheels
+      if not is_finite(v) then fail(ctx .. ": rack: expected the rack travel in mm (+ to the left)") end
+      out.rack = v
     elseif k == "spring_on" then
       local ok = false
       for _, m in ipairs(L.mounts) do ok = ok or v == m end

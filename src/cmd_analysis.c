@@ -44,8 +44,7 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 	screw6 w;
 	struct rec *r, *ax;
 
-	veh_config_design(&cfg);
-	if ((st = veh_kinematics(v, &cfg, &k, err)))
+	if ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err)))
 		return st;
 	veh_cornering_wrench(v, ay, w);
 	if ((st = veh_kinestatic(&k, w, &ks, err)))

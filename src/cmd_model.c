@@ -95,8 +95,7 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 		struct vehicle_config cfg;
 		struct vehicle_kin k;
 		enum ks_status st;
-		veh_config_design(&cfg);
-		if ((st = veh_kinematics(v, &cfg, &k, err)))
+		if ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err)))
 			return st;
 		r = rec_obj(NULL, NULL);
 		rec_corners(r, v, &k);

@@ -274,8 +274,7 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 			cs[i] = i;
 	with_axis = n > 1;
 	labels = n == 1;
-	veh_config_design(&cfg);
-	if ((st = veh_kinematics(v, &cfg, &k, err)))
+	if ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err)))
 		return st;
 	veh_cornering_wrench(v, 1.0, w);
 	if (with_axis) /* (a failure here leaves the linkage to draw, and a note why) */

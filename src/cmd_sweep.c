@@ -96,7 +96,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 		memcpy(xyz, v->corner[cs[0]].pt[idx], sizeof xyz);
 		xyz[axis] = x;
 		if ((st = model_set_point(v, p->index, p->point, xyz, &next, err)) ||
-		    (veh_config_design(&cfg), (st = veh_kinematics(&next, &cfg, &k, err))) ||
+		    (st = veh_config_rest(&next, &cfg, err)) || (st = veh_kinematics(&next, &cfg, &k, err)) ||
 		    (veh_cornering_wrench(&next, ay, w), (st = veh_kinestatic(&k, w, &kst, err))) ||
 		    (c && (st = corn_solve(&next, ay, model, c, err)))) {
 			ks_err_prefix(err, "sweep: at %s %c = %g mm", p->word, 'x' + axis, x);

@@ -19,5 +19,10 @@ int la_solve(const double *A, int n, double *b, double rcond_min);
  * factor's diagonal spans more than 1/sqrt(rcond_min) (its square is a
  * lower bound of the condition number). */
 int la_solve_spd(const double *A, int n, double *b, double rcond_min);
+/* The same by Gaussian elimination with partial pivoting in plain C, for
+ * the 6 x 6 systems of closures and twists, where LAPACK's call overhead
+ * and its condition estimate cost more than the solve.  Returns 0, or -1
+ * when a pivot falls below pivot_min times the largest |entry| of A. */
+int la_solve_small(const double *A, int n, double *b, double pivot_min);
 
 #endif

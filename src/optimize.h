@@ -12,7 +12,13 @@
  *
  *     dg/dN3 = P u / L,       dg/dN1 = -P u / L + s x w,
  *
- * so dK = 2 ks g / (r_H . S_H)^2 dg.
+ * so dK = 2 ks g / (r_H . S_H)^2 dg.  With the strut on the lower arm
+ * (spring_on = "lower_arm", SPEC 7) N1 moves with the arm, which turns
+ * about its pivot axis (through B along e) at the rate r that keeps its ball
+ * joint with the carrier; the strut's rate of lengthening is then
+ * s . (v_N3 - v_N1) = s . (dv + dw x N1) with the twist of the body
+ * relative to the arm, [dv; dw] = [r e x B; -r e], which takes the place of
+ * S_H in u and in the gradient above (r does not depend on N1).
  *
  * A strut that constrains the carrier (a MacPherson: the strut chain of
  * SPEC 9, layout strut_chain >= 0) is different: its two wrenches pass
@@ -57,7 +63,9 @@ struct opt_monitor {
 /* K of one corner as a function of its strut joints: S_H and r_H fixed
  * (a strut that adds no constraint), or from the full kinematics. */
 struct opt_kfun {
-	screw6 S_H;   /* in the design position */
+	screw6 S_H;
+	screw6 T;     /* the twist whose field at N1 gives u: S_H (N1 on the carrier),
+	               * the body's relative to the lower arm (N1 on the arm) */
 	double rHS;   /* r_H . S_H > 0 */
 	double ks;    /* spring rate used for K */
 	int full;     /* the strut constrains the carrier: S_H moves with N1, N3 */
@@ -65,7 +73,8 @@ struct opt_kfun {
 	screw6 r_H;   /* full: the vertical line through P */
 };
 
-/* S_H and r_H of the corner in its design position, and its rate. */
+/* S_H and r_H of the corner at rest (the design position unless steered),
+ * T for its spring mount, and its rate. */
 enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err);
 /* K at (N1, N3); grad (may be NULL) gets dK/dN1 (0..2) and dK/dN3 (3..5)
  * (derived, or by central differences when f->full).  The motion ratio

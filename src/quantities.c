@@ -48,8 +48,8 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 			return ks_fail(err, KS_EINPUT, "no such quantity (%d)", idx[i]);
 		need[qty_table[idx[i]].source] = 1;
 	}
-	veh_config_design(&cfg);
-	if ((need[QTY_KIN] || need[QTY_LINEAR]) && (st = veh_kinematics(v, &cfg, &k, err)))
+	if ((need[QTY_KIN] || need[QTY_LINEAR]) &&
+	    ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err))))
 		return st;
 	if (need[QTY_LINEAR]) {
 		screw6 w;

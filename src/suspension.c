@@ -7,9 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-/* Moments are scaled by 1/SCALE_L (mm) before an SVD or a solve so that
- * forces and moments weigh alike. */
-#define SCALE_L 1000.0
+#define SCALE_L SUSP_SCALE_L
 
 /* The corner types: one row each.  Points: pt[0] is the contact point P;
  * on_body marks the body's joints; the chains list the constraints. */
@@ -44,7 +42,12 @@ static const struct susp_layout layouts[] = {
 		.chain = { { CHAIN_ROD, 3, 4, 0 }, { CHAIN_ROD, 5, 6, 0 }, { CHAIN_ROD, 7, 8, 0 },
 			   { CHAIN_ROD, 9, 10, 0 }, { CHAIN_ROD, 11, 12, 0 } },
 		.strut = { 1, 2 }, .strut_chain = -1,
-		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 1, .lower_arm = -1,
+		/* no ball joints: the kingpin is virtual (geometry.h).  The toe
+		 * link, which a rack steers and which defines that axis, is link 3
+		 * (N8-N9): in the paper's rear (Table 3) the lateral link behind the
+		 * wheel centre; links 1 and 2 share the carrier joint N4 = N6 and
+		 * make the upper arm */
+		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = 2, .lower_arm = -1,
 	},
 	[SUSP_MACPHERSON] = {
 		.name = "macpherson", .title = "MacPherson strut", .npts = 10,
@@ -184,10 +187,36 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 	const struct susp_layout *L = susp_layout(c->kind);
 	for (int i = 0; i < L->npts; i++)
 		pose_apply(L->on_body[i] ? body : carrier, c->pt[i], out->pt[i]);
+	if (c->rack != 0 && L->tie_rod >= 0) {
+		/* the rack moves the tie rod's body joint along the body's Y */
+		int b = L->chain[L->tie_rod].b;
+		vec3 q = { c->pt[b][0], c->pt[b][1] + c->rack, c->pt[b][2] };
+		pose_apply(body, q, out->pt[b]);
+	}
 	out->body = *body;
 	out->carrier = *carrier;
 	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
 		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], out, out->pt[L->strut[0]]);
+}
+
+int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	double R = susp_tyre_radius(c), h;
+	vec3 d;
+	v3_copy(st->pt[L->wheel_center], W);
+	v3_sub(W, st->pt[L->spindle], a);
+	v3_normalize(a, a);
+	/* d = -(z - a_z a) / |z - a_z a|, |z - a_z a| = sqrt(1 - a_z^2) */
+	h = sqrt(fmax(0.0, 1 - a[2] * a[2]));
+	if (!(h > 1e-12)) {
+		v3_set(P, W[0], W[1], W[2] - R);
+		return -1;
+	}
+	v3_set(d, a[2] * a[0] / h, a[2] * a[1] / h, -(1 - a[2] * a[2]) / h);
+	for (int i = 0; i < 3; i++)
+		P[i] = W[i] + R * d[i];
+	return 0;
 }
 
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier)
@@ -277,6 +306,12 @@ static int corner_wrenches(const struct corner *c, const struct corner_state *st
 	return m;
 }
 
+int susp_constraint_wrenches(const struct corner *c, const struct corner_state *st, screw6 w[SUSP_NWRENCH])
+{
+	int bad;
+	return corner_wrenches(c, st, w, NULL, NULL, &bad) == SUSP_NWRENCH ? 0 : -1;
+}
+
 /* ---- points of an arm ------------------------------------------------------ */
 
 /* r minus its component along the unit vector e */
@@ -357,20 +392,33 @@ static int wrench_rank(const screw6 w[SUSP_NWRENCH], int skip, double *null, dou
 	return la_nullspace(A, m, 6, 1e-9, null, sv);
 }
 
+static enum ks_status kin_from_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
+		struct corner_kin *out, struct ks_err *err);
+
+/* out cleared and its five wrenches; fails naming a link of zero length */
+static enum ks_status kin_wrenches(const struct corner *c, const struct corner_state *st, struct corner_kin *out,
+		struct ks_err *err)
+{
+	char name[48];
+	int bad = 0;
+	memset(out, 0, sizeof *out);
+	if (corner_wrenches(c, st, out->wrench, NULL, NULL, &bad) != SUSP_NWRENCH) {
+		susp_wrench_name(susp_layout(c->kind), bad, name, sizeof name);
+		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
+	}
+	return KS_OK;
+}
+
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	double null[36], rHS;
+	double null[36];
 	char name[48];
-	const double *P = st->pt[SUSP_CONTACT];
-	int bad = 0;
+	enum ks_status s;
 
-	memset(out, 0, sizeof *out);
-	if (corner_wrenches(c, st, out->wrench, NULL, NULL, &bad) != SUSP_NWRENCH) {
-		susp_wrench_name(L, bad, name, sizeof name);
-		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
-	}
+	if ((s = kin_wrenches(c, st, out, err)))
+		return s;
 	out->rank = wrench_rank(out->wrench, -1, null, out->sv);
 	if (out->rank < 0)
 		return ks_fail(err, KS_ESINGULAR, "LAPACK failed on the constraint wrenches");
@@ -390,8 +438,29 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 	}
 	{
 		screw6 T = { null[0], null[1], null[2], null[3] / SCALE_L, null[4] / SCALE_L, null[5] / SCALE_L };
-		scr_twist_normalize(T, out->S_H);
+		return kin_from_twist(c, st, T, out, err);
 	}
+}
+
+enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
+		struct corner_kin *out, struct ks_err *err)
+{
+	enum ks_status s = kin_wrenches(c, st, out, err);
+	if (s)
+		return s;
+	out->rank = SUSP_NWRENCH;
+	return kin_from_twist(c, st, T, out, err);
+}
+
+/* S_H from the twist T (normalised, r_H.S_H > 0), r_H, r_s, ratio and K. */
+static enum ks_status kin_from_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
+		struct corner_kin *out, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const double *P = st->pt[SUSP_CONTACT];
+	double rHS;
+	if (scr_twist_normalize(T, out->S_H))
+		return ks_fail(err, KS_ESINGULAR, "the instantaneous twist S_H is zero");
 	{
 		screw6 rH = { 0, 0, 1, P[1], -P[0], 0 };
 		scr_copy(rH, out->r_H);
@@ -514,30 +583,109 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 	if (!isfinite(c->tyre_rate) || c->tyre_rate < 0 || c->tyre_rate > SUSP_MAX_RATE)
 		return ks_fail(err, KS_EINPUT, "tyre_rate: %g N/mm is not a vertical rate > 0 up to %g N/mm "
 			"(leave it out for a rigid tyre)", c->tyre_rate, SUSP_MAX_RATE);
+	if (L->kingpin[0] != SUSP_NOPOINT) {
+		const char *lo = L->pt[L->kingpin[0]], *up = L->pt[L->kingpin[1]];
+		vec3 k;
+		double tilt;
+		v3_sub(c->pt[L->kingpin[1]], c->pt[L->kingpin[0]], k);
+		if (v3_normalize(k, k))
+			return ks_fail(err, KS_EINPUT, "joints %s and %s coincide: the kingpin axis through them is undefined",
+				lo, up);
+		tilt = acos(fmin(1.0, fabs(k[2]))) * 180 / M_PI;
+		if (tilt > SUSP_KINGPIN_MAX_TILT)
+			return ks_fail(err, KS_EINPUT, "%s: the kingpin axis %s-%s is %.1f deg from the vertical, nearly parallel "
+				"to the ground (at most %g deg): %s belongs well above %s", up, lo, up, tilt, SUSP_KINGPIN_MAX_TILT,
+				up, lo);
+	}
+	if (!isfinite(c->rack) || fabs(c->rack) > SUSP_MAX_COORD)
+		return ks_fail(err, KS_EINPUT, "rack: the rack travel must be a finite number of mm (at most %g)", SUSP_MAX_COORD);
+	if (c->rack != 0 && L->tie_rod < 0)
+		return ks_fail(err, KS_EINPUT, "rack: a %s has no tie rod to steer", L->title);
+	/* the linkage in its design position (a steered corner's rest is
+	 * checked by veh_check, which closes it: veh_config_rest) */
 	pose_identity(&id);
 	susp_place(c, &id, &id, &st);
 	return susp_kinematics(c, &st, &kin, err);
 }
 
+double susp_hold_height(const struct corner *c, const struct corner_state *st, enum susp_hold hold)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	vec3 W, a, P;
+	switch (hold) {
+	case HOLD_WHEEL_CENTRE:
+		pose_invert_apply(&st->body, st->pt[L->wheel_center], W);
+		return W[2];
+	case HOLD_WHEEL_CIRCLE:
+		susp_wheel(c, st, W, a, P);
+		return P[2];
+	default:
+		return st->pt[SUSP_CONTACT][2];
+	}
+}
+
+void susp_hold_row(const struct corner *c, const struct corner_state *st, enum susp_hold hold, screw6 row)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	vec3 W, a, P, ez, m;
+	switch (hold) {
+	case HOLD_WHEEL_CENTRE: {
+		/* e.(v + w x W) along the body's z axis e */
+		const double *R = st->body.R;
+		v3_set(ez, R[2], R[5], R[8]);
+		v3_cross(st->pt[L->wheel_center], ez, m);
+		row[0] = ez[0], row[1] = ez[1], row[2] = ez[2];
+		row[3] = m[0], row[4] = m[1], row[5] = m[2];
+		return;
+	}
+	case HOLD_WHEEL_CIRCLE: {
+		/* P_z = W_z - R cos(camber), cos(camber) = sqrt(1 - a_z^2), a' = w x a */
+		double h, k;
+		susp_wheel(c, st, W, a, P);
+		h = sqrt(fmax(0.0, 1 - a[2] * a[2]));
+		k = h > 1e-12 ? susp_tyre_radius(c) * a[2] / h : 0;
+		row[0] = 0, row[1] = 0, row[2] = 1;
+		row[3] = W[1] + k * a[1], row[4] = -(W[0] + k * a[0]), row[5] = 0;
+		return;
+	}
+	default: {
+		const double *p = st->pt[SUSP_CONTACT];
+		row[0] = 0, row[1] = 0, row[2] = 1;
+		row[3] = p[1], row[4] = -p[0], row[5] = 0;
+		return;
+	}
+	}
+}
+
 enum ks_status susp_close(const struct corner *c, const struct pose *body, struct pose *carrier,
 		struct ks_err *err)
 {
+	return susp_close_held(c, body, HOLD_CONTACT, 0.0, carrier, err);
+}
+
+enum ks_status susp_close_held(const struct corner *c, const struct pose *body, enum susp_hold hold,
+		double height, struct pose *carrier, struct ks_err *err)
+{
+	static const char *const held[HOLD_NKINDS] = { "the contact point cannot reach the ground",
+		"the wheel centre cannot reach its height", "the wheel cannot reach the ground" };
 	const struct susp_layout *L = susp_layout(c->kind);
 	struct pose cp = *carrier;
 	double worst = 0;
 	int wk = 0, bad = 0;
 
+	if ((unsigned)hold >= HOLD_NKINDS || !isfinite(height))
+		return ks_fail(err, KS_EINPUT, "cannot close: the held height must be a finite number");
 	for (int it = 0; it < 60; it++) {
 		struct corner_state st;
 		double J[36], e[6], g[SUSP_NWRENCH];
-		screw6 w[SUSP_NWRENCH], T;
+		screw6 w[SUSP_NWRENCH], T, row;
 		double step;
 
 		susp_place(c, body, &cp, &st);
 		if (corner_wrenches(c, &st, w, e, g, &bad) != SUSP_NWRENCH)
 			return ks_fail(err, KS_ECLOSE, "cannot close: a link has zero length in this position");
 		worst = 0;
-		/* de = -g w.T for the chains; the contact point's height: dPz = rH.T */
+		/* de = -g w.T for the chains; the held height: dh = row.T */
 		for (int k = 0; k < SUSP_NWRENCH; k++) {
 			for (int j = 0; j < 6; j++)
 				J[6 * k + j] = -g[k] * (j < 3 ? w[k][j] : w[k][j] / SCALE_L);
@@ -546,15 +694,13 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 				wk = k;
 			}
 		}
-		{
-			const double *P = st.pt[SUSP_CONTACT];
-			double row[6] = { 0, 0, 1, P[1] / SCALE_L, -P[0] / SCALE_L, 0 };
-			memcpy(J + 30, row, sizeof row);
-			e[5] = P[2];
-			if (fabs(e[5]) > worst) {
-				worst = fabs(e[5]);
-				wk = 5;
-			}
+		susp_hold_row(c, &st, hold, row);
+		for (int j = 0; j < 6; j++)
+			J[30 + j] = j < 3 ? row[j] : row[j] / SCALE_L;
+		e[5] = susp_hold_height(c, &st, hold) - height;
+		if (fabs(e[5]) > worst) {
+			worst = fabs(e[5]);
+			wk = 5;
 		}
 		if (worst < 1e-10) {
 			*carrier = cp;
@@ -562,9 +708,9 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 		}
 		for (int j = 0; j < 6; j++)
 			e[j] = -e[j];
-		if (la_solve(J, 6, e, 1e-12))
-			return ks_fail(err, KS_ECLOSE,
-				"cannot close: the linkage is singular in this position (the wheel cannot reach the ground)");
+		if (la_solve_small(J, 6, e, 1e-12))
+			return ks_fail(err, KS_ECLOSE, "cannot close: the linkage is singular in this position (%s)",
+				hold == HOLD_CONTACT ? "the wheel cannot reach the ground" : held[hold]);
 		for (int j = 0; j < 3; j++) {
 			T[j] = e[j];
 			T[3 + j] = e[3 + j] / SCALE_L;
@@ -577,7 +723,7 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 		pose_displace(&cp, T);
 	}
 	if (wk == 5)
-		return ks_fail(err, KS_ECLOSE, "cannot close: the contact point cannot reach the ground (%.3g mm off)", worst);
+		return ks_fail(err, KS_ECLOSE, "cannot close: %s (%.3g mm off)", held[hold], worst);
 	{
 		char name[48];
 		int sub;

@@ -21,6 +21,9 @@ enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON };
 #define SUSP_NWRENCH 5  /* constraint wrenches of a 1-DOF corner */
 #define SUSP_MAXCHAINS 5
 #define SUSP_NOPOINT 0xff
+/* Moments are scaled by 1/SUSP_SCALE_L (mm) before an SVD or a solve so
+ * that forces and moments weigh alike. */
+#define SUSP_SCALE_L 1000.0
 
 /* The chains that hold a wheel carrier to the body, as kinds of
  * constraint.  Each gives its constraint wrenches (unit lines, ray
@@ -121,10 +124,17 @@ struct corner {
 	double bushing[SUSP_NWRENCH]; /* N/mm along each constraint line (compliance.h); 0: not given */
 	int bushing_each;   /* 1: given link by link (bushings = {...}), 0: one rate for all (bushing = ...) */
 	struct susp_bar bar; /* this corner's end of its axle's anti-roll bar (antiroll.h) */
+	double rack;      /* mm, + left: the steering rack's travel.  The tie rod's
+	                   * body joint (N7) sits rack mm along the body's +Y from
+	                   * its design point; the tie rod keeps its design length.
+	                   * A position, not a hardpoint: 0 in the design position,
+	                   * the same on both corners of an axle (susp_mirror keeps
+	                   * it), set by steer_set (steering.h). */
 };
 
 double susp_rate(const struct corner *c); /* ks, or 0 when off */
-void   susp_mirror(const struct corner *c, struct corner *out); /* y -> -y */
+/* y -> -y: the right corner from the left (the rack stays: it is the axle's) */
+void   susp_mirror(const struct corner *c, struct corner *out);
 /* Place the optional points a corner does not give: the wheel centre W the
  * contact point raised by the tyre radius R (the corner's, else
  * vehicle_radius, else SUSP_TYRE_RADIUS), the spindle S 100 mm inboard of
@@ -134,8 +144,8 @@ void   susp_wheel_defaults(struct corner *c, double vehicle_radius);
 double susp_tyre_radius(const struct corner *c);
 
 /* Hardpoints placed in one configuration: carrier points by the carrier's
- * pose, body points by the body's, a strut joint on the lower arm by the
- * arm's turn. */
+ * pose, body points by the body's (the tie rod's body joint offset by the
+ * rack), a strut joint on the lower arm by the arm's turn. */
 struct corner_state {
 	vec3 pt[SUSP_MAXPTS];
 	struct pose body, carrier;
@@ -155,6 +165,13 @@ struct corner_kin {
 	double strut_length;
 	double strut_rate; /* the strut's rate of lengthening under S_H (r_s.S_H on the carrier) */
 };
+
+/* The wheel in a configuration (SPEC 6): the centre W, the spin axis a (unit,
+ * spindle -> W, outboard) and the contact point P = W + R d, the lowest
+ * point of the wheel circle (d the unit vector normal to a with the most
+ * negative z, R = susp_tyre_radius).  Returns 0, or -1 when the spin axis is
+ * vertical (the circle has no lowest point; P = W - R z then). */
+int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P);
 
 /* The strut's length in a configuration (N1 on the carrier or on the arm). */
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier);
@@ -180,6 +197,17 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
  * without the SVD).  Fails, naming the link, for a chain of zero length. */
 enum ks_status susp_wrenches(const struct corner *c, const struct corner_state *st, screw6 out[SUSP_NWRENCH],
 		struct ks_err *err);
+/* The same from a known non-zero twist T reciprocal to the five wrenches
+ * (a closure's or a small solve's: susp_path_twist): no SVD, the rank taken
+ * as 5 and sv left 0; S_H is T normalised and signed. */
+enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
+		struct corner_kin *out, struct ks_err *err);
+
+/* A kingpin axis more than this far from the vertical is refused: nearly
+ * parallel to the ground, it meets the ground far from the wheel and scrub
+ * and trail lose their meaning (susp_validate for the joints of the design,
+ * geometry.h in any position). */
+#define SUSP_KINGPIN_MAX_TILT 80.0 /* deg */
 
 /* Limits of the input: coordinates within +-SUSP_MAX_COORD mm, spring
  * rates up to SUSP_MAX_RATE N/mm. */
@@ -187,7 +215,9 @@ enum ks_status susp_wrenches(const struct corner *c, const struct corner_state *
 #define SUSP_MAX_RATE 1e6
 
 /* Design-position checks: finite coordinates within the limits, distinct
- * joint points, a strut of non-zero length, rank five.  Messages name the
+ * joint points, a strut of non-zero length, the wheel's spin axis, a
+ * kingpin through joints within SUSP_KINGPIN_MAX_TILT of the vertical, rank
+ * five (at rest: a steered corner must close).  Messages name the
  * hardpoints. */
 enum ks_status susp_validate(const struct corner *c, struct ks_err *err);
 
@@ -203,5 +233,58 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
  * closes that and lowers the carrier back.  *carrier as for susp_close. */
 enum ks_status susp_close_ground(const struct corner *c, const struct pose *body, double ground_z,
 		struct pose *carrier, struct ks_err *err);
+/* What fixes the corner's one degree of freedom in an exact closure: one
+ * height held at a given value. */
+enum susp_hold {
+	HOLD_CONTACT,      /* z of the paper's contact point pt[0], a point of the carrier (SPEC 4) */
+	HOLD_WHEEL_CENTRE, /* the wheel centre's height relative to the body: (body^-1 W)_z (travel) */
+	HOLD_WHEEL_CIRCLE, /* z of the lowest point of the wheel circle, SPEC 6's P (steering) */
+	HOLD_NKINDS
+};
+/* The held height in the configuration st, and its rate under a small twist
+ * T = [v; w] of the carrier (body held): d(height) = row . T. */
+double susp_hold_height(const struct corner *c, const struct corner_state *st, enum susp_hold hold);
+void   susp_hold_row(const struct corner *c, const struct corner_state *st, enum susp_hold hold, screw6 row);
+/* susp_close with the height `hold` at `height` instead of P on z = 0
+ * (susp_close is HOLD_CONTACT at 0).  A failure names the link that cannot
+ * reach or the height; *carrier is left unchanged. */
+enum ks_status susp_close_held(const struct corner *c, const struct pose *body, enum susp_hold hold,
+		double height, struct pose *carrier, struct ks_err *err);
+/* The five constraint wrenches in the configuration st (unit lines, ray
+ * coordinates); 0, or -1 when a link has zero length. */
+int susp_constraint_wrenches(const struct corner *c, const struct corner_state *st, screw6 w[SUSP_NWRENCH]);
+
+/* ---- closures along a path (suspension_path.c) ----------------------------
+ * A path moves a corner's rack travel and its held height together; the
+ * carrier follows it by closures SUSP_PATH_STEP mm (of either) apart, each
+ * predicted along the path's twist.  Where the path leaves the linkage's
+ * reach, a bisection finds the end of the reach and the link that locks
+ * the linkage there (the constraint that weighs most in the dependency of
+ * the closure's rows, the smallest singular vector of its Jacobian). */
+#define SUSP_PATH_STEP 2.0 /* mm */
+
+/* The carrier's twist relative to the body (body held) in st that changes
+ * the rack travel at d_rack and the held height `hold` at d_height (mm per
+ * unit) and keeps the links: the first-order motion along a path.  0, or
+ * -1 when the linkage is singular there. */
+int susp_path_twist(const struct corner *c, const struct corner_state *st, enum susp_hold hold, double d_rack,
+		double d_height, screw6 T);
+
+/* Follow the path from c (its rack travel, *carrier closed at some height
+ * of `hold`) to the rack travel `rack` and the held height `height`, the
+ * body held at `body`.  On success *carrier is the end's pose and *reached
+ * 1.  A path beyond the reach fails (KS_ECLOSE), *carrier unchanged,
+ * *reached the fraction of the path that closes and err "the reach ends
+ * there: link N8-N91 locks the linkage". */
+enum ks_status susp_follow(const struct corner *c, const struct pose *body, enum susp_hold hold, double rack,
+		double height, struct pose *carrier, double *reached, struct ks_err *err);
+
+/* The carrier's pose at rest, the body in its design pose: the identity for
+ * a corner that is not steered; with a rack travel, the closure that holds
+ * the lowest point of the wheel circle at its design height (the body and
+ * the road hold the wheel, as on a K&C rig), followed from the design
+ * position.  A rack beyond the linkage's reach fails naming the rack
+ * travel where the reach ends and the link. */
+enum ks_status susp_rest(const struct corner *c, struct pose *carrier, struct ks_err *err);
 
 #endif

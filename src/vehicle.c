@@ -14,8 +14,8 @@
 enum ks_status veh_kinematics_design(const struct vehicle *v, struct vehicle_kin *out, struct ks_err *err)
 {
 	struct vehicle_config cfg;
-	veh_config_design(&cfg);
-	return veh_kinematics(v, &cfg, out, err);
+	enum ks_status st = veh_config_rest(v, &cfg, err);
+	return st ? st : veh_kinematics(v, &cfg, out, err);
 }
 
 void veh_config_design(struct vehicle_config *cfg)
@@ -57,6 +57,21 @@ enum ks_status veh_box_check(const struct strut_box *b, int axle_index, struct k
 	return KS_OK;
 }
 
+enum ks_status veh_config_rest(const struct vehicle *v, struct vehicle_config *cfg, struct ks_err *err)
+{
+	struct vehicle_config out;
+	veh_config_design(&out);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		enum ks_status st = susp_rest(&v->corner[i], &out.carrier[i], err);
+		if (st) {
+			ks_err_prefix(err, "%s", ks_corner_label(i));
+			return st;
+		}
+	}
+	*cfg = out;
+	return KS_OK;
+}
+
 enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struct ks_err *err)
 {
 	struct vehicle_config cfg;
@@ -87,7 +102,14 @@ enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struc
 			where->axle = a;
 			return st;
 		}
+	/* the position at rest closes (a steered corner's) */
 	veh_config_design(&cfg);
+	for (int i = 0; i < KS_NCORNERS; i++)
+		if ((st = susp_rest(&v->corner[i], &cfg.carrier[i], err))) {
+			ks_err_prefix(err, "%s", ks_corner_label(i));
+			where->corner = i;
+			return st;
+		}
 	return veh_kinematics(v, &cfg, &k, err);
 }
 
