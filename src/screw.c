@@ -60,8 +60,9 @@ void pose_invert_apply(const struct pose *p, const vec3 x, vec3 out)
 void pose_apply(const struct pose *p, const vec3 x, vec3 out)
 {
 	vec3 y;
-	pose_rotate(p, x, y);
-	v3_add(y, p->t, out);
+	for (int i = 0; i < 3; i++)
+		y[i] = p->R[3 * i] * x[0] + p->R[3 * i + 1] * x[1] + p->R[3 * i + 2] * x[2] + p->t[i];
+	v3_copy(y, out);
 }
 
 static void mat3_mul(const double a[9], const double b[9], double out[9])

@@ -160,24 +160,43 @@ double susp_tyre_radius(const struct corner *c)
 	return c->pt[L->wheel_center][2] - c->pt[SUSP_CONTACT][2];
 }
 
+/* Place the points of st that move with the carrier (the body's are in
+ * place): the carrier's by its pose, a strut joint on the lower arm by the
+ * arm's turn. */
+static void place_carrier(const struct corner *c, const struct pose *carrier, struct corner_state *st)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	for (int i = 0; i < L->npts; i++)
+		if (!L->on_body[i])
+			pose_apply(carrier, c->pt[i], st->pt[i]);
+	st->carrier = *carrier;
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
+		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], st, st->pt[L->strut[0]]);
+}
+
 void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		struct corner_state *out)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	for (int i = 0; i < L->npts; i++)
-		pose_apply(L->on_body[i] ? body : carrier, c->pt[i], out->pt[i]);
+		if (L->on_body[i])
+			pose_apply(body, c->pt[i], out->pt[i]);
 	out->body = *body;
-	out->carrier = *carrier;
-	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
-		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], out, out->pt[L->strut[0]]);
+	place_carrier(c, carrier, out);
 }
 
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	struct corner_state st;
-	susp_place(c, body, carrier, &st);
-	return v3_dist(st.pt[L->strut[0]], st.pt[L->strut[1]]);
+	vec3 a, b;
+	pose_apply(body, c->pt[L->strut[1]], b);
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+		struct corner_state st;
+		susp_place(c, body, carrier, &st);
+		return v3_dist(st.pt[L->strut[0]], b);
+	}
+	pose_apply(L->on_body[L->strut[0]] ? body : carrier, c->pt[L->strut[0]], a);
+	return v3_dist(a, b);
 }
 
 /* ---- the chains ----------------------------------------------------------- */
@@ -339,6 +358,11 @@ static int wrench_rank(const screw6 w[SUSP_NWRENCH], int skip, double *null, dou
 	return la_nullspace(A, m, 6, 1e-9, null, sv);
 }
 
+int susp_wrench_sv(const struct corner_kin *k, double sv[SUSP_NWRENCH])
+{
+	return wrench_rank(k->wrench, -1, NULL, sv);
+}
+
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err)
 {
@@ -353,7 +377,7 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 		susp_wrench_name(L, bad, name, sizeof name);
 		return ks_fail(err, KS_EINPUT, "link %s has zero length", name);
 	}
-	out->rank = wrench_rank(out->wrench, -1, null, out->sv);
+	out->rank = wrench_rank(out->wrench, -1, null, NULL);
 	if (out->rank < 0)
 		return ks_fail(err, KS_ESINGULAR, "LAPACK failed on the constraint wrenches");
 	if (out->rank < SUSP_NWRENCH) {
@@ -487,13 +511,17 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 	double worst = 0;
 	int wk = 0, bad = 0;
 
+	struct corner_state st;
+
+	/* the body is held: its points are placed once, the carrier's each step */
+	susp_place(c, body, &cp, &st);
 	for (int it = 0; it < 60; it++) {
-		struct corner_state st;
 		double J[36], e[6], g[SUSP_NWRENCH];
 		screw6 w[SUSP_NWRENCH], T;
 		double step;
 
-		susp_place(c, body, &cp, &st);
+		if (it)
+			place_carrier(c, &cp, &st);
 		if (corner_wrenches(c, &st, w, e, g, &bad) != SUSP_NWRENCH)
 			return ks_fail(err, KS_ECLOSE, "cannot close: a link has zero length in this position");
 		worst = 0;

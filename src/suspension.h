@@ -123,8 +123,7 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 
 struct corner_kin {
 	screw6 wrench[SUSP_NWRENCH]; /* constraint wrenches s1..s5, unit lines */
-	int rank;          /* of the five wrenches; 5 for a sound linkage */
-	double sv[SUSP_NWRENCH]; /* their singular values (moments scaled by 1/1000 mm) */
+	int rank;          /* of the five wrenches (the SVD's rank): 5 for a sound linkage */
 	screw6 S_H;        /* instantaneous twist, |w| = 1, r_H.S_H > 0 */
 	screw6 r_s;        /* strut line through N1 along N1 -> N3 */
 	screw6 r_H;        /* [0 0 1; Py -Px 0] */
@@ -154,6 +153,11 @@ void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, cons
 
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err);
+/* The singular values of the five constraint wrenches of k (moments scaled
+ * by 1/1000 mm), largest first, on request: susp_kinematics decides the
+ * rank without them when they are far from the threshold.  Returns their
+ * rank, or -1 if LAPACK failed. */
+int susp_wrench_sv(const struct corner_kin *k, double sv[SUSP_NWRENCH]);
 
 /* Limits of the input: coordinates within +-SUSP_MAX_COORD mm, spring
  * rates up to SUSP_MAX_RATE N/mm. */
