@@ -11,9 +11,19 @@ WARN     = -std=c11 -Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototy
 PKGS     = lua5.4 readline ncursesw lapacke nlopt
 # recursive (=) so that pkg-config runs after the dependencies are installed
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
-PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS))
-LIBS       = $(PKG_LIBS) -lm
+# Linked statically, so that a process starts as fast as a C program that
+# does nothing (README, Speed): Lua, readline and ncurses from their .a
+# files, and the reference LAPACK/BLAS (liblapack-dev, libblas-dev: their
+# own directories, since the liblapack.a alternative may be OpenBLAS's)
+# with the Fortran runtime they call.  Only NLopt (no .a in Debian) and
+# the C library are shared.
+MULTIARCH   = $(shell $(CC) -print-multiarch)
+LAPACK_LIBS = /usr/lib/$(MULTIARCH)/liblapacke.a /usr/lib/$(MULTIARCH)/lapack/liblapack.a \
+              /usr/lib/$(MULTIARCH)/blas/libblas.a \
+              $(shell $(CC) -print-file-name=libgfortran.a) $(shell $(CC) -print-file-name=libquadmath.a)
+LIBS       = -Wl,-Bstatic $(shell pkg-config --libs lua5.4 readline ncursesw) -Wl,-Bdynamic \
+             $(LAPACK_LIBS) $(shell pkg-config --libs nlopt) -static-libgcc -lm -ldl
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status screw linalg suspension vehicle cornering optimize model record

@@ -2,7 +2,6 @@
 # tests/bench.sh - every benchmark: the tests/bench_* programs, then whole
 # processes timed here.  Prints figures; asserts nothing about time.
 cd "$(dirname "$0")/.." || exit 1
-export OPENBLAS_NUM_THREADS=1
 for b in tests/bench_*; do
   case $b in *.c|*.h) continue;; esac
   [ -x "$b" ] || continue
