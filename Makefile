@@ -100,7 +100,7 @@ tests/unit%: tests/unit%.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.
 	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o src/args.o $(LIB) $(LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
-tests/out/suspension_row.o: src/suspension.c src/suspension.h tests/layout_row.h
+tests/out/suspension_row.o: src/suspension.c src/suspension.h src/screw.h src/linalg.h tests/layout_row.h
 	@mkdir -p tests/out
 	$(CC) $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"../tests/layout_row.h"' -c -o $@ src/suspension.c
 tests/unit_layout: tests/unit_layout.c tests/check.h tests/out/suspension_row.o $(LIB) src/lua_vehicle.o src/vocab_lua.o

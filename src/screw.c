@@ -4,48 +4,10 @@
 #include <math.h>
 #include <string.h>
 
-void v3_set(vec3 out, double x, double y, double z) { out[0] = x; out[1] = y; out[2] = z; }
-void v3_copy(const vec3 a, vec3 out) { memmove(out, a, sizeof(vec3)); }
-void v3_add(const vec3 a, const vec3 b, vec3 out) { for (int i = 0; i < 3; i++) out[i] = a[i] + b[i]; }
-void v3_sub(const vec3 a, const vec3 b, vec3 out) { for (int i = 0; i < 3; i++) out[i] = a[i] - b[i]; }
-void v3_scale(const vec3 a, double k, vec3 out) { for (int i = 0; i < 3; i++) out[i] = a[i] * k; }
-double v3_dot(const vec3 a, const vec3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double v3_norm(const vec3 a) { return sqrt(v3_dot(a, a)); }
-
-void v3_cross(const vec3 a, const vec3 b, vec3 out)
-{
-	vec3 c = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-	v3_copy(c, out);
-}
-
-double v3_dist(const vec3 a, const vec3 b)
-{
-	vec3 d;
-	v3_sub(a, b, d);
-	return v3_norm(d);
-}
-
-int v3_normalize(const vec3 a, vec3 out)
-{
-	double n = v3_norm(a);
-	if (!(n > 1e-12))
-		return -1;
-	v3_scale(a, 1.0 / n, out);
-	return 0;
-}
-
 void pose_identity(struct pose *p)
 {
 	memset(p, 0, sizeof *p);
 	p->R[0] = p->R[4] = p->R[8] = 1.0;
-}
-
-void pose_rotate(const struct pose *p, const vec3 x, vec3 out)
-{
-	vec3 y;
-	for (int i = 0; i < 3; i++)
-		y[i] = p->R[3 * i] * x[0] + p->R[3 * i + 1] * x[1] + p->R[3 * i + 2] * x[2];
-	v3_copy(y, out);
 }
 
 void pose_invert_apply(const struct pose *p, const vec3 x, vec3 out)
@@ -54,14 +16,6 @@ void pose_invert_apply(const struct pose *p, const vec3 x, vec3 out)
 	v3_sub(x, p->t, d);
 	for (int i = 0; i < 3; i++)
 		y[i] = p->R[i] * d[0] + p->R[3 + i] * d[1] + p->R[6 + i] * d[2];
-	v3_copy(y, out);
-}
-
-void pose_apply(const struct pose *p, const vec3 x, vec3 out)
-{
-	vec3 y;
-	for (int i = 0; i < 3; i++)
-		y[i] = p->R[3 * i] * x[0] + p->R[3 * i + 1] * x[1] + p->R[3 * i + 2] * x[2] + p->t[i];
 	v3_copy(y, out);
 }
 
@@ -138,16 +92,6 @@ void pose_displace(struct pose *p, const screw6 T)
 }
 
 void scr_copy(const screw6 a, screw6 out) { memmove(out, a, sizeof(screw6)); }
-
-double scr_dot(const screw6 a, const screw6 b)
-{
-	double s = 0;
-	for (int i = 0; i < 6; i++)
-		s += a[i] * b[i];
-	return s;
-}
-
-double scr_reciprocal(const screw6 wrench, const screw6 twist) { return scr_dot(wrench, twist); }
 
 int scr_line(const vec3 r, const vec3 s, screw6 out)
 {

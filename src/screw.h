@@ -15,6 +15,9 @@
 #ifndef KS_SCREW_H
 #define KS_SCREW_H
 
+#include <math.h>
+#include <string.h>
+
 typedef double vec3[3];
 typedef double screw6[6];
 
@@ -24,22 +27,51 @@ struct pose {
 	double t[3];
 };
 
-/* vectors */
-void   v3_set(vec3 out, double x, double y, double z);
-void   v3_copy(const vec3 a, vec3 out);
-void   v3_add(const vec3 a, const vec3 b, vec3 out);
-void   v3_sub(const vec3 a, const vec3 b, vec3 out);
-void   v3_scale(const vec3 a, double k, vec3 out);
-double v3_dot(const vec3 a, const vec3 b);
-void   v3_cross(const vec3 a, const vec3 b, vec3 out);
-double v3_norm(const vec3 a);
-double v3_dist(const vec3 a, const vec3 b);
-int    v3_normalize(const vec3 a, vec3 out); /* 0, or -1 for a zero vector */
+/* vectors (inline: the core's innermost loops call them) */
+static inline void v3_set(vec3 out, double x, double y, double z) { out[0] = x; out[1] = y; out[2] = z; }
+static inline void v3_copy(const vec3 a, vec3 out) { memmove(out, a, sizeof(vec3)); }
+static inline void v3_add(const vec3 a, const vec3 b, vec3 out) { for (int i = 0; i < 3; i++) out[i] = a[i] + b[i]; }
+static inline void v3_sub(const vec3 a, const vec3 b, vec3 out) { for (int i = 0; i < 3; i++) out[i] = a[i] - b[i]; }
+static inline void v3_scale(const vec3 a, double k, vec3 out) { for (int i = 0; i < 3; i++) out[i] = a[i] * k; }
+static inline double v3_dot(const vec3 a, const vec3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static inline double v3_norm(const vec3 a) { return sqrt(v3_dot(a, a)); }
+static inline void v3_cross(const vec3 a, const vec3 b, vec3 out)
+{
+	vec3 c = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+	v3_copy(c, out);
+}
+static inline double v3_dist(const vec3 a, const vec3 b)
+{
+	vec3 d;
+	v3_sub(a, b, d);
+	return v3_norm(d);
+}
+/* 0, or -1 for a zero vector */
+static inline int v3_normalize(const vec3 a, vec3 out)
+{
+	double n = v3_norm(a);
+	if (!(n > 1e-12))
+		return -1;
+	v3_scale(a, 1.0 / n, out);
+	return 0;
+}
 
 /* poses */
 void pose_identity(struct pose *p);
-void pose_apply(const struct pose *p, const vec3 x, vec3 out);      /* R x + t */
-void pose_rotate(const struct pose *p, const vec3 x, vec3 out);     /* R x */
+static inline void pose_rotate(const struct pose *p, const vec3 x, vec3 out) /* R x */
+{
+	vec3 y;
+	for (int i = 0; i < 3; i++)
+		y[i] = p->R[3 * i] * x[0] + p->R[3 * i + 1] * x[1] + p->R[3 * i + 2] * x[2];
+	v3_copy(y, out);
+}
+static inline void pose_apply(const struct pose *p, const vec3 x, vec3 out) /* R x + t */
+{
+	vec3 y;
+	for (int i = 0; i < 3; i++)
+		y[i] = p->R[3 * i] * x[0] + p->R[3 * i + 1] * x[1] + p->R[3 * i + 2] * x[2] + p->t[i];
+	v3_copy(y, out);
+}
 void pose_invert_apply(const struct pose *p, const vec3 x, vec3 out); /* R^T (x - t) */
 void pose_compose(const struct pose *a, const struct pose *b, struct pose *out); /* a after b */
 /* R = Rz(yaw) Ry(pitch) Rx(roll), t as given. */
@@ -53,8 +85,14 @@ void pose_displace(struct pose *p, const screw6 T);
 
 /* screws */
 void   scr_copy(const screw6 a, screw6 out);
-double scr_dot(const screw6 a, const screw6 b);
-double scr_reciprocal(const screw6 wrench, const screw6 twist);
+static inline double scr_dot(const screw6 a, const screw6 b)
+{
+	double s = 0;
+	for (int i = 0; i < 6; i++)
+		s += a[i] * b[i];
+	return s;
+}
+static inline double scr_reciprocal(const screw6 wrench, const screw6 twist) { return scr_dot(wrench, twist); }
 /* Unit line (wrench, ray coordinates) through point r along direction s. */
 int    scr_line(const vec3 r, const vec3 s, screw6 out);
 /* Unit line through a along a->b; -1 if a and b coincide. */
