@@ -159,8 +159,19 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
 		q[0] += ks.Dr[2];
 		q[1] += ks.Dr[3];
 		q[2] += ks.Dr[4];
-		for (int i = 0; i < KS_NCORNERS; i++)
+		for (int i = 0; i < KS_NCORNERS; i++) {
+			/* warm start: each carrier to first order, D_r less its
+			 * corner's travel along S_H that keeps P on the ground */
+			const struct corner_kin *c = &k.c[i];
+			double t = ks.dl[i] / scr_reciprocal(c->r_H, c->S_H);
+			screw6 T;
+			for (int j = 0; j < 6; j++)
+				T[j] = ks.Dr[j] - t * c->S_H[j];
+			/* (a step as modest as susp_close's own, else none) */
+			if (v3_norm(T) < 200.0 && v3_norm(T + 3) < 0.2)
+				pose_displace(&cfg.carrier[i], T);
 			dl_sum[i] += ks.dl[i];
+		}
 		body_pose(q, &cfg.body);
 		if ((st = close_all(v, &cfg, ay, it + 1, err)))
 			return st;
