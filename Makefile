@@ -124,8 +124,13 @@ run: deps
 	./kinestat vehicles/zhou2020.lua
 
 bench: deps
-	@$(MAKE) --no-print-directory all $(BENCH_BIN)
+	@$(MAKE) --no-print-directory all $(BENCH_BIN) tests/out/nop
 	@sh tests/bench.sh
+
+# a C program that does nothing, started as kinestat is (tests/bench.sh)
+tests/out/nop: tests/nop.c
+	@mkdir -p tests/out
+	$(CC) $(CFLAGS) -o $@ tests/nop.c
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)

@@ -8,8 +8,8 @@
 #include <string.h>
 
 #define LA_MAX 8
-/* the fast route answers when the smallest singular value exceeds the
- * rank threshold by this factor; closer to it, the SVD decides */
+/* the fast route answers when its lower bound on sigma_min / sigma_max
+ * exceeds the rank threshold by this factor; closer to it, the SVD decides */
 #define LA_MARGIN 1e3
 /* fixed sizes as constants: the compiler unrolls the loops */
 #if defined(__GNUC__)
@@ -54,7 +54,7 @@ int la_nullspace_svd(const double *A, int m, int n, double rtol, double *null, d
  * values to (m - 1) tol relative: a pair with cosine c and squared norms
  * d_p, d_q moves them by c^2 d_q / |d_p - d_q| (second order), or by at
  * most c (first order). */
-LA_INLINE void jacobi_sv(double x[LA_MAX][LA_MAX], int m, double *sv)
+static void jacobi_sv(double x[LA_MAX][LA_MAX], int m, double *sv)
 {
 	const double tol = m * DBL_EPSILON;
 	double nrm[LA_MAX];
@@ -256,8 +256,7 @@ int la_nullspace(const double *A, int m, int n, double rtol, double *null, doubl
 {
 	if (m > n || m < 1 || n > LA_MAX)
 		return la_nullspace_svd(A, m, n, rtol, null, sv);
-	/* the sizes of a corner's five wrenches (and of four, for the links
-	 * they depend on) as constants: unrolled loops */
+	/* the size of a corner's five wrenches as constants: unrolled loops */
 	if (n == 6 && m == 5)
 		return nullspace_qr(A, 5, 6, rtol, null, sv);
 	return nullspace_qr(A, m, n, rtol, null, sv);

@@ -1,18 +1,55 @@
-/* bench_core.c - analyze and corner: time per call on one core. */
+/* bench_core.c - analyze and corner: time per call on one core, the mean
+ * of ten batches and the fastest batch (the machine is shared: the fastest
+ * is the one least disturbed). */
 #include "bench.h"
 #include "cornering.h"
 #include "lua_vehicle.h"
 
 #include <stdlib.h>
 
-int main(void)
+static struct vehicle v;
+static struct cornering corn;
+
+struct run {
+	double mean, best;
+};
+
+static void analyze_once(const screw6 w)
 {
-	static struct vehicle v;
-	static struct cornering c;
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic ks;
 	struct ks_err err;
+	veh_config_design(&cfg);
+	veh_kinematics(&v, &cfg, &k, &err);
+	veh_kinestatic(&k, w, &ks, &err);
+}
+
+/* ten batches of n calls of analyze (ay < 0) or corner ay */
+static struct run timed(double ay, int n, const screw6 w)
+{
+	struct run r = { 0, 1e9 };
+	struct ks_err err;
+	for (int batch = 0; batch < 10; batch++) {
+		double t0 = bench_now(), t;
+		for (int i = 0; i < n; i++) {
+			if (ay < 0)
+				analyze_once(w);
+			else
+				corn_solve(&v, ay, LOAD_PAPER, &corn, &err);
+		}
+		t = (bench_now() - t0) / n;
+		r.mean += t / 10;
+		if (t < r.best)
+			r.best = t;
+	}
+	return r;
+}
+
+int main(void)
+{
+	struct ks_err err;
+	struct run r;
 	screw6 w;
 	double t0, t;
 	int n;
@@ -21,39 +58,22 @@ int main(void)
 		fprintf(stderr, "%s\n", err.msg);
 		return 1;
 	}
-	veh_config_design(&cfg);
 	veh_cornering_wrench(&v, 3.0, w);
-	{
-		double best = 1e9, total = 0;
-		n = 2000;
-		for (int batch = 0; batch < 10; batch++) {
-			t0 = bench_now();
-			for (int i = 0; i < n; i++) {
-				veh_kinematics(&v, &cfg, &k, &err);
-				veh_kinestatic(&k, w, &ks, &err);
-			}
-			t = (bench_now() - t0) / n;
-			total += t;
-			if (t < best)
-				best = t;
-		}
-		bench_report("analyze 3.0 (whole vehicle, per call)", total / 10 * 1e6, "us", "20 us");
-		bench_report("  fastest batch of 2000", best * 1e6, "us", "20 us");
-	}
+	r = timed(-1, 5000, w);
+	bench_report("analyze 3.0 (whole vehicle, per call)", r.mean * 1e6, "us", "5 us");
+	bench_report("  fastest batch of 5000", r.best * 1e6, "us", "5 us");
 	for (int ay = 1; ay <= 7; ay += 2) {
 		char name[64];
-		n = 300;
-		t0 = bench_now();
-		for (int i = 0; i < n; i++)
-			corn_solve(&v, ay, LOAD_PAPER, &c, &err);
-		t = (bench_now() - t0) / n;
-		snprintf(name, sizeof name, "corner %d.0 converged, %d iterations", ay, c.iterations);
-		bench_report(name, t * 1e3, "ms", "1 ms");
+		r = timed(ay, 200, w);
+		snprintf(name, sizeof name, "corner %d.0 converged, %d iterations", ay, corn.iterations);
+		bench_report(name, r.mean * 1e6, "us", ay == 3 ? "50 us" : "1000 us");
+		if (ay == 3)
+			bench_report("  fastest batch of 200", r.best * 1e6, "us", "50 us");
 	}
 	n = 20;
 	t0 = bench_now();
 	for (int i = 0; i < n; i++)
-		corn_check(&v, 3, LOAD_PAPER, &c, &err);
+		corn_check(&v, 3, LOAD_PAPER, &corn, &err);
 	t = (bench_now() - t0) / n;
 	bench_report("corner 3.0 check (exact Newton, for comparison)", t * 1e3, "ms", "-");
 	return 0;
