@@ -114,19 +114,19 @@ static void jacobi_sv(double x[LA_MAX][LA_MAX], int m, double *sv)
 	}
 }
 
-/* Householder QR with column pivoting of the n x m matrix whose columns
- * are q[0..m-1] (m <= n; overwritten): H_{m-1} .. H_0 (q P) = [R; 0], the
+/* Householder QR (with column pivoting if asked) of the n x m matrix whose
+ * columns are q[0..m-1] (m <= n; overwritten): H_{m-1} .. H_0 (q P) = [R; 0], the
  * upper triangle R to r (rows), H_k = I - tau[k] v[k] v[k]^T with
  * v[k][k] = 1 and zeros above.  The column exchanges permute R's columns
  * only: singular values and the complement of the span do not change. */
-LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, double v[LA_MAX][LA_MAX],
+LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot, double v[LA_MAX][LA_MAX],
 		double tau[LA_MAX], double r[LA_MAX][LA_MAX])
 {
 	for (int k = 0; k < m; k++) {
 		double best = -1, alpha, x0, nx;
 		int piv = k;
 		/* column pivoting: the largest remaining column next */
-		for (int j = k; j < m; j++) {
+		for (int j = k; j < (pivot ? m : k + 1); j++) {
 			double t = 0;
 			LA_UNROLL
 			for (int i = k; i < n; i++)
@@ -214,10 +214,12 @@ LA_INLINE double tri_rcond_bound(double r[LA_MAX][LA_MAX], int m)
 LA_INLINE int nullspace_qr(const double *A, int m, int n, double rtol, double *null, double *sv)
 {
 	double q[LA_MAX][LA_MAX], v[LA_MAX][LA_MAX], tau[LA_MAX], r[LA_MAX][LA_MAX];
-	/* A^T P = Q R: the columns of A^T are the rows of A */
+	/* A^T P = Q R: the columns of A^T are the rows of A (pivoted only
+	 * when Jacobi will want R's rows nearly orthogonal: the null space
+	 * and the bound do not need it) */
 	for (int j = 0; j < m; j++)
 		memcpy(q[j], A + j * n, (size_t)n * sizeof(double));
-	householder_qr(q, m, n, v, tau, r);
+	householder_qr(q, m, n, sv != NULL, v, tau, r);
 	/* full rank for certain (the SVD's verdict too), or the SVD decides */
 	if (!(tri_rcond_bound(r, m) > LA_MARGIN * rtol))
 		return la_nullspace_svd(A, m, n, rtol, null, sv);
@@ -229,7 +231,7 @@ LA_INLINE int nullspace_qr(const double *A, int m, int n, double rtol, double *n
 		for (int j = 0; j < m; j++)
 			for (int i = 0; i < m; i++)
 				q[j][i] = r[j][i];
-		householder_qr(q, m, m, v2, tau2, r);
+		householder_qr(q, m, m, 1, v2, tau2, r);
 		jacobi_sv(r, m, sv);
 	}
 	/* full rank: Q e_j, j = m..n-1, spans the complement of the row space */

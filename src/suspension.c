@@ -162,15 +162,16 @@ double susp_tyre_radius(const struct corner *c)
 
 /* Place the points of st that move with the carrier (the body's are in
  * place): the carrier's by its pose, a strut joint on the lower arm by the
- * arm's turn. */
-static void place_carrier(const struct corner *c, const struct pose *carrier, struct corner_state *st)
+ * arm's turn; only those of the mask `only` (bit i: point i) if not 0. */
+static void place_carrier(const struct corner *c, const struct pose *carrier, unsigned only,
+		struct corner_state *st)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	for (int i = 0; i < L->npts; i++)
-		if (!L->on_body[i])
+		if (!L->on_body[i] && (!only || only & (1u << i)))
 			pose_apply(carrier, c->pt[i], st->pt[i]);
 	st->carrier = *carrier;
-	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
+	if ((!only || only & (1u << L->strut[0])) && c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
 		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], st, st->pt[L->strut[0]]);
 }
 
@@ -182,7 +183,7 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 		if (L->on_body[i])
 			pose_apply(body, c->pt[i], out->pt[i]);
 	out->body = *body;
-	place_carrier(c, carrier, out);
+	place_carrier(c, carrier, 0, out);
 }
 
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier)
@@ -512,7 +513,11 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 	int wk = 0, bad = 0;
 
 	struct corner_state st;
+	unsigned used = 1u << SUSP_CONTACT; /* the points the closure reads */
 
+	for (int k = 0; k < L->nchains; k++)
+		used |= 1u << L->chain[k].a | 1u << L->chain[k].b |
+			(L->chain[k].kind == CHAIN_ARM ? 1u << L->chain[k].c : 0);
 	/* the body is held: its points are placed once, the carrier's each step */
 	susp_place(c, body, &cp, &st);
 	for (int it = 0; it < 60; it++) {
@@ -521,7 +526,7 @@ enum ks_status susp_close(const struct corner *c, const struct pose *body, struc
 		double step;
 
 		if (it)
-			place_carrier(c, &cp, &st);
+			place_carrier(c, &cp, used, &st);
 		if (corner_wrenches(c, &st, w, e, g, &bad) != SUSP_NWRENCH)
 			return ks_fail(err, KS_ECLOSE, "cannot close: a link has zero length in this position");
 		worst = 0;
