@@ -152,7 +152,7 @@ LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot,
 		nx = sqrt(best);
 		alpha = x0 > 0 ? -nx : nx;
 		for (int i = 0; i < k; i++)
-			r[k][i] = 0;
+			r[k][i] = v[k][i] = 0;
 		v[k][k] = 1;
 		tau[k] = 0;
 		if (nx > 0) {
@@ -169,14 +169,16 @@ LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot,
 			alpha = x0;
 		}
 		r[k][k] = alpha;
+		/* (over whole columns: v[k] is zero above k, and constant
+		 * bounds unroll) */
 		for (int j = k + 1; j < m; j++) {
 			double d = 0;
 			LA_UNROLL
-			for (int i = k; i < n; i++)
+			for (int i = 0; i < n; i++)
 				d += v[k][i] * q[j][i];
 			d *= tau[k];
 			LA_UNROLL
-			for (int i = k; i < n; i++)
+			for (int i = 0; i < n; i++)
 				q[j][i] -= d * v[k][i];
 			r[k][j] = q[j][k];
 		}
@@ -243,11 +245,11 @@ LA_INLINE int nullspace_qr(const double *A, int m, int n, double rtol, double *n
 			for (int k = m - 1; k >= 0; k--) {
 				double d = 0;
 				LA_UNROLL
-				for (int i = k; i < n; i++)
+				for (int i = 0; i < n; i++)
 					d += v[k][i] * e[i];
 				d *= tau[k];
 				LA_UNROLL
-				for (int i = k; i < n; i++)
+				for (int i = 0; i < n; i++)
 					e[i] -= d * v[k][i];
 			}
 		}
