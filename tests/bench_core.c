@@ -1,6 +1,6 @@
 /* bench_core.c - analyze and corner: time per call on one core, the mean
- * of ten batches and the fastest batch (the machine is shared: the fastest
- * is the one least disturbed). */
+ * of 40 short batches and the fastest batch (the machine is shared: the
+ * fastest is the one least disturbed). */
 #include "bench.h"
 #include "cornering.h"
 #include "lua_vehicle.h"
@@ -25,12 +25,12 @@ static void analyze_once(const screw6 w)
 	veh_kinestatic(&k, w, &ks, &err);
 }
 
-/* ten batches of n calls of analyze (ay < 0) or corner ay */
+/* 40 batches of n calls of analyze (ay < 0) or corner ay */
 static struct run timed(double ay, int n, const screw6 w)
 {
 	struct run r = { 0, 1e9 };
 	struct ks_err err;
-	for (int batch = 0; batch < 10; batch++) {
+	for (int batch = 0; batch < 40; batch++) {
 		double t0 = bench_now(), t;
 		for (int i = 0; i < n; i++) {
 			if (ay < 0)
@@ -39,7 +39,7 @@ static struct run timed(double ay, int n, const screw6 w)
 				corn_solve(&v, ay, LOAD_PAPER, &corn, &err);
 		}
 		t = (bench_now() - t0) / n;
-		r.mean += t / 10;
+		r.mean += t / 40;
 		if (t < r.best)
 			r.best = t;
 	}
@@ -59,16 +59,16 @@ int main(void)
 		return 1;
 	}
 	veh_cornering_wrench(&v, 3.0, w);
-	r = timed(-1, 5000, w);
+	r = timed(-1, 1000, w);
 	bench_report("analyze 3.0 (whole vehicle, per call)", r.mean * 1e6, "us", "5 us");
-	bench_report("  fastest batch of 5000", r.best * 1e6, "us", "5 us");
+	bench_report("  fastest batch of 1000", r.best * 1e6, "us", "5 us");
 	for (int ay = 1; ay <= 7; ay += 2) {
 		char name[64];
-		r = timed(ay, 200, w);
+		r = timed(ay, 20, w);
 		snprintf(name, sizeof name, "corner %d.0 converged, %d iterations", ay, corn.iterations);
 		bench_report(name, r.mean * 1e6, "us", ay == 3 ? "50 us" : "1000 us");
 		if (ay == 3)
-			bench_report("  fastest batch of 200", r.best * 1e6, "us", "50 us");
+			bench_report("  fastest batch of 20", r.best * 1e6, "us", "50 us");
 	}
 	n = 20;
 	t0 = bench_now();
