@@ -10,7 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-extern const char ks_vocab_lua[]; /* lua/vehicle.lua, embedded at build time */
+/* lua/vehicle.lua, embedded at build time as bytecode (luac) */
+extern const unsigned char ks_vocab_luac[];
+extern const unsigned long ks_vocab_luac_size;
 
 #define MEM_LIMIT (64u << 20)   /* bytes a vehicle file may allocate */
 #define INSN_LIMIT 20000000L    /* VM instructions a vehicle file may run */
@@ -412,7 +414,7 @@ enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *
 	luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
 	luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
 	lua_settop(L, 0);
-	if (luaL_loadbufferx(L, ks_vocab_lua, strlen(ks_vocab_lua), "=lua/vehicle.lua", "t")) {
+	if (luaL_loadbufferx(L, (const char *)ks_vocab_luac, ks_vocab_luac_size, "=lua/vehicle.lua", "b")) {
 		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
 		goto done;
 	}
