@@ -227,10 +227,17 @@ static int chain_eval(const struct corner *c, const struct susp_chain *ch, const
 		/* a rod a-b; an arm is two, a-b and a-c */
 		for (int j = 0; j < susp_chain_nwrenches(ch->kind); j++) {
 			int o = j ? ch->c : ch->b;
-			if (scr_line_through(a, st->pt[o], w[j]))
+			vec3 d;
+			double l;
+			/* the unit line a -> o (scr_line_through, its length kept) */
+			v3_sub(st->pt[o], a, d);
+			l = v3_norm(d);
+			if (!(l > 1e-12))
 				return -1;
+			v3_scale(d, 1.0 / l, w[j]);
+			v3_cross(a, w[j], w[j] + 3);
 			if (e) { /* (l^2 - L^2) / 2L, whose rate is -(l / L) w.T */
-				double l = v3_dist(a, st->pt[o]), L = v3_dist(c->pt[ch->a], c->pt[o]);
+				double L = v3_dist(c->pt[ch->a], c->pt[o]);
 				e[j] = (l * l - L * L) / (2 * L);
 				g[j] = l / L;
 			}
