@@ -272,9 +272,11 @@ int la_nullspace(const double *A, int m, int n, double rtol, double *null, doubl
  * in piv, the reciprocals of U's diagonal in d; -1 for a zero pivot. */
 LA_INLINE int lu_factor(double a[LA_MAX][LA_MAX], int n, int piv[LA_MAX], double d[LA_MAX])
 {
+	LA_UNROLL
 	for (int j = 0; j < n; j++) {
 		int p = j;
 		double big = fabs(a[j][j]), inv;
+		LA_UNROLL
 		for (int i = j + 1; i < n; i++)
 			if (fabs(a[i][j]) > big) {
 				big = fabs(a[i][j]);
@@ -284,12 +286,14 @@ LA_INLINE int lu_factor(double a[LA_MAX][LA_MAX], int n, int piv[LA_MAX], double
 		if (!(big > 0))
 			return -1;
 		if (p != j)
+			LA_UNROLL
 			for (int k = 0; k < n; k++) {
 				double t = a[j][k];
 				a[j][k] = a[p][k];
 				a[p][k] = t;
 			}
 		inv = d[j] = 1 / a[j][j];
+		LA_UNROLL
 		for (int i = j + 1; i < n; i++) {
 			double l = a[i][j] *= inv;
 			LA_UNROLL
@@ -303,16 +307,19 @@ LA_INLINE int lu_factor(double a[LA_MAX][LA_MAX], int n, int piv[LA_MAX], double
 LA_INLINE void lu_solve(double a[LA_MAX][LA_MAX], int n, const int piv[LA_MAX], const double d[LA_MAX],
 		double *x)
 {
+	LA_UNROLL
 	for (int j = 0; j < n; j++)
 		if (piv[j] != j) {
 			double t = x[j];
 			x[j] = x[piv[j]];
 			x[piv[j]] = t;
 		}
+	LA_UNROLL
 	for (int i = 1; i < n; i++)
 		LA_UNROLL
 		for (int k = 0; k < i; k++)
 			x[i] -= a[i][k] * x[k];
+	LA_UNROLL
 	for (int i = n - 1; i >= 0; i--) {
 		LA_UNROLL
 		for (int k = i + 1; k < n; k++)
@@ -327,10 +334,12 @@ LA_INLINE void lu_solve(double a[LA_MAX][LA_MAX], int n, const int piv[LA_MAX], 
 LA_INLINE double lu_rcond(double a[LA_MAX][LA_MAX], int n, const double d[LA_MAX], double anorm)
 {
 	double inorm = 0;
+	LA_UNROLL
 	for (int j = 0; j < n; j++) {
 		/* L^-1 e_j is zero above j */
 		double x[LA_MAX] = { 0 }, c = 0;
 		x[j] = 1;
+		LA_UNROLL
 		for (int i = j + 1; i < n; i++) {
 			double t = 0;
 			LA_UNROLL
@@ -338,6 +347,7 @@ LA_INLINE double lu_rcond(double a[LA_MAX][LA_MAX], int n, const double d[LA_MAX
 				t += a[i][k] * x[k];
 			x[i] = -t;
 		}
+		LA_UNROLL
 		for (int i = n - 1; i >= 0; i--) {
 			LA_UNROLL
 			for (int k = i + 1; k < n; k++)
@@ -359,6 +369,7 @@ LA_INLINE double lu_rcond(double a[LA_MAX][LA_MAX], int n, const double d[LA_MAX
 LA_INLINE double lu_inorm_bound(double a[LA_MAX][LA_MAX], int n, const double d[LA_MAX])
 {
 	double y[LA_MAX], z[LA_MAX], by = 0, bz = 0;
+	LA_UNROLL
 	for (int i = 0; i < n; i++) {
 		double t = 1;
 		LA_UNROLL
@@ -367,6 +378,7 @@ LA_INLINE double lu_inorm_bound(double a[LA_MAX][LA_MAX], int n, const double d[
 		y[i] = t * fabs(d[i]);
 		by = y[i] > by ? y[i] : by;
 	}
+	LA_UNROLL
 	for (int i = n - 1; i >= 0; i--) {
 		double t = 1;
 		LA_UNROLL
@@ -381,8 +393,10 @@ LA_INLINE double lu_inorm_bound(double a[LA_MAX][LA_MAX], int n, const double d[
 LA_INLINE int lu_load(const double *A, int n, double a[LA_MAX][LA_MAX], double *anorm)
 {
 	*anorm = 0;
+	LA_UNROLL
 	for (int i = 0; i < n; i++)
 		memcpy(a[i], A + i * n, (size_t)n * sizeof(double));
+	LA_UNROLL
 	for (int j = 0; j < n; j++) { /* 1-norm: the largest column sum */
 		double c = 0;
 		LA_UNROLL
@@ -398,7 +412,7 @@ LA_INLINE int lu_load(const double *A, int n, double a[LA_MAX][LA_MAX], double *
 LA_INLINE int solve_n(const double *A, int n, double *b, double rcond_min, double *rcond)
 {
 	double a[LA_MAX][LA_MAX], d[LA_MAX], anorm;
-	int piv[LA_MAX];
+	int piv[LA_MAX] = { 0 };
 	lu_load(A, n, a, &anorm);
 	if (lu_factor(a, n, piv, d)) {
 		if (rcond)
