@@ -122,6 +122,7 @@ static void jacobi_sv(double x[LA_MAX][LA_MAX], int m, double *sv)
 LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot, double v[LA_MAX][LA_MAX],
 		double tau[LA_MAX], double r[LA_MAX][LA_MAX])
 {
+	LA_UNROLL
 	for (int k = 0; k < m; k++) {
 		double best = -1, alpha, x0, nx;
 		int piv = k;
@@ -141,6 +142,7 @@ LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot,
 			memcpy(t, q[k], sizeof t);
 			memcpy(q[k], q[piv], sizeof t);
 			memcpy(q[piv], t, sizeof t);
+			LA_UNROLL
 			for (int i = 0; i < k; i++) {
 				double u = r[i][k];
 				r[i][k] = r[i][piv];
@@ -151,6 +153,7 @@ LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot,
 		x0 = q[k][k];
 		nx = sqrt(best);
 		alpha = x0 > 0 ? -nx : nx;
+		LA_UNROLL
 		for (int i = 0; i < k; i++)
 			r[k][i] = v[k][i] = 0;
 		v[k][k] = 1;
@@ -164,6 +167,7 @@ LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot,
 			}
 			tau[k] = 2 / vv;
 		} else {
+			LA_UNROLL
 			for (int i = k + 1; i < n; i++)
 				v[k][i] = 0;
 			alpha = x0;
@@ -171,6 +175,7 @@ LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot,
 		r[k][k] = alpha;
 		/* (over whole columns: v[k] is zero above k, and constant
 		 * bounds unroll) */
+		LA_UNROLL
 		for (int j = k + 1; j < m; j++) {
 			double d = 0;
 			LA_UNROLL
@@ -191,6 +196,7 @@ LA_INLINE void householder_qr(double q[LA_MAX][LA_MAX], int m, int n, int pivot,
 LA_INLINE double tri_rcond_bound(double r[LA_MAX][LA_MAX], int m)
 {
 	double d[LA_MAX], x[LA_MAX], fr = 0, fi = 0;
+	LA_UNROLL
 	for (int i = 0; i < m; i++) {
 		d[i] = 1 / r[i][i];
 		LA_UNROLL
@@ -198,11 +204,14 @@ LA_INLINE double tri_rcond_bound(double r[LA_MAX][LA_MAX], int m)
 			fr += r[i][j] * r[i][j];
 	}
 	/* R^-1 column by column: R x = e_j by back substitution */
+	LA_UNROLL
 	for (int j = 0; j < m; j++) {
 		x[j] = d[j];
 		fi += x[j] * x[j];
+		LA_UNROLL
 		for (int i = j - 1; i >= 0; i--) {
 			double t = 0;
+			LA_UNROLL
 			for (int k = i + 1; k <= j; k++)
 				t += r[i][k] * x[k];
 			x[i] = -t * d[i];
@@ -219,6 +228,7 @@ LA_INLINE int nullspace_qr(const double *A, int m, int n, double rtol, double *n
 	/* A^T P = Q R: the columns of A^T are the rows of A (pivoted only
 	 * when Jacobi will want R's rows nearly orthogonal: the null space
 	 * and the bound do not need it) */
+	LA_UNROLL
 	for (int j = 0; j < m; j++)
 		memcpy(q[j], A + j * n, (size_t)n * sizeof(double));
 	householder_qr(q, m, n, sv != NULL, v, tau, r);
@@ -230,7 +240,9 @@ LA_INLINE int nullspace_qr(const double *A, int m, int n, double rtol, double *n
 		 * of R2 are nearly orthogonal, so that Jacobi on them (on the
 		 * columns of R2^T) takes few sweeps; R2 has A's singular values */
 		double v2[LA_MAX][LA_MAX], tau2[LA_MAX];
+		LA_UNROLL
 		for (int j = 0; j < m; j++)
+			LA_UNROLL
 			for (int i = 0; i < m; i++)
 				q[j][i] = r[j][i];
 		householder_qr(q, m, m, 1, v2, tau2, r);
@@ -238,10 +250,12 @@ LA_INLINE int nullspace_qr(const double *A, int m, int n, double rtol, double *n
 	}
 	/* full rank: Q e_j, j = m..n-1, spans the complement of the row space */
 	if (null)
+		LA_UNROLL
 		for (int j = m; j < n; j++) {
 			double *e = null + (j - m) * n;
 			memset(e, 0, (size_t)n * sizeof(double));
 			e[j] = 1;
+			LA_UNROLL
 			for (int k = m - 1; k >= 0; k--) {
 				double d = 0;
 				LA_UNROLL
@@ -258,12 +272,11 @@ LA_INLINE int nullspace_qr(const double *A, int m, int n, double rtol, double *n
 
 int la_nullspace(const double *A, int m, int n, double rtol, double *null, double *sv)
 {
-	if (m > n || m < 1 || n > LA_MAX)
-		return la_nullspace_svd(A, m, n, rtol, null, sv);
-	/* the size of a corner's five wrenches as constants: unrolled loops */
+	/* a corner's five wrenches, the sizes as constants (unrolled loops);
+	 * other sizes (the rank diagnosis of a failed corner) by the SVD */
 	if (n == 6 && m == 5)
 		return nullspace_qr(A, 5, 6, rtol, null, sv);
-	return nullspace_qr(A, m, n, rtol, null, sv);
+	return la_nullspace_svd(A, m, n, rtol, null, sv);
 }
 
 /* ---- square solves ------------------------------------------------------ */

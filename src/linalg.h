@@ -13,14 +13,15 @@
  * and the singular values (min(m,n) of them, largest first) to sv if not
  * NULL.  Returns the rank, or -1 if LAPACK failed.
  *
- * Route: a Householder QR with column pivoting of A^T, A^T P = Q R, gives
- * the complement of A's row space exactly (backward stable).  When
+ * Route for 5 x 6 (a corner's five wrenches): a Householder QR of A^T,
+ * A^T = Q R, gives the complement of A's row space exactly (backward
+ * stable).  When
  * 1 / (|R|_F |R^-1|_F), a lower bound on sigma_min / sigma_max, exceeds
  * 1e3 rtol, the rank is m for certain, the SVD's verdict too; the singular
  * values, if asked for, then come from one-sided Jacobi on R (to a few
  * ulps).  Otherwise the whole answer (rank, singular values, null vectors)
  * is LAPACK's SVD (dgesvd), so the rank decision near the threshold is the
- * SVD's. */
+ * SVD's.  Other sizes: the SVD. */
 int la_nullspace(const double *A, int m, int n, double rtol, double *null, double *sv);
 
 /* The same through LAPACK's SVD always (dgesvd): the reference route. */
