@@ -317,6 +317,18 @@ LA_INLINE int lu_factor(double a[LA_MAX][LA_MAX], int n, int piv[LA_MAX], double
 	return 0;
 }
 
+/* U x = x in place (d: the reciprocals of U's diagonal) */
+LA_INLINE void upper_solve(double a[LA_MAX][LA_MAX], int n, const double d[LA_MAX], double *x)
+{
+	LA_UNROLL
+	for (int i = n - 1; i >= 0; i--) {
+		LA_UNROLL
+		for (int k = i + 1; k < n; k++)
+			x[i] -= a[i][k] * x[k];
+		x[i] *= d[i];
+	}
+}
+
 LA_INLINE void lu_solve(double a[LA_MAX][LA_MAX], int n, const int piv[LA_MAX], const double d[LA_MAX],
 		double *x)
 {
@@ -332,13 +344,7 @@ LA_INLINE void lu_solve(double a[LA_MAX][LA_MAX], int n, const int piv[LA_MAX], 
 		LA_UNROLL
 		for (int k = 0; k < i; k++)
 			x[i] -= a[i][k] * x[k];
-	LA_UNROLL
-	for (int i = n - 1; i >= 0; i--) {
-		LA_UNROLL
-		for (int k = i + 1; k < n; k++)
-			x[i] -= a[i][k] * x[k];
-		x[i] *= d[i];
-	}
+	upper_solve(a, n, d, x);
 }
 
 /* 1 / (|A|_1 |A^-1|_1) from the factors; 0 if it is not finite.  A^-1 =
@@ -360,14 +366,10 @@ LA_INLINE double lu_rcond(double a[LA_MAX][LA_MAX], int n, const double d[LA_MAX
 				t += a[i][k] * x[k];
 			x[i] = -t;
 		}
+		upper_solve(a, n, d, x);
 		LA_UNROLL
-		for (int i = n - 1; i >= 0; i--) {
-			LA_UNROLL
-			for (int k = i + 1; k < n; k++)
-				x[i] -= a[i][k] * x[k];
-			x[i] *= d[i];
+		for (int i = 0; i < n; i++)
 			c += fabs(x[i]);
-		}
 		if (!(c <= inorm))
 			inorm = c;
 	}
