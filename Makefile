@@ -11,9 +11,19 @@ WARN     = -std=c11 -Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototy
 PKGS     = lua5.4 readline ncursesw lapacke nlopt json-c
 # recursive (=) so that pkg-config runs after the dependencies are installed
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
-PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS))
-LIBS       = $(PKG_LIBS) -lm
+# Linked statically, so that a process starts as fast as a C program that
+# does nothing (README, Speed): Lua, readline and ncurses from their .a
+# files, and the reference LAPACK/BLAS (liblapack-dev, libblas-dev: their
+# own directories, since the liblapack.a alternative may be OpenBLAS's)
+# with the Fortran runtime they call.  Only NLopt (no .a in Debian) and
+# the C library are shared; json-c comes from its .a file too.
+MULTIARCH   = $(shell $(CC) -print-multiarch)
+LAPACK_LIBS = /usr/lib/$(MULTIARCH)/liblapacke.a /usr/lib/$(MULTIARCH)/lapack/liblapack.a \
+              /usr/lib/$(MULTIARCH)/blas/libblas.a \
+              $(shell $(CC) -print-file-name=libgfortran.a) $(shell $(CC) -print-file-name=libquadmath.a)
+LIBS       = -Wl,-Bstatic $(shell pkg-config --libs lua5.4 readline ncursesw json-c) -Wl,-Bdynamic \
+             $(LAPACK_LIBS) $(shell pkg-config --libs nlopt) -static-libgcc -lm -ldl
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
@@ -51,12 +61,18 @@ kinestat: $(FRONT_OBJ) $(CMDLIB) $(LIB)
 src/%.o: src/%.c
 	$(CC) $(ALL_CFLAGS) -c -o $@ $<
 
-# the vehicle-file vocabulary, embedded in the binary
+# the vehicle-file vocabulary, embedded in the binary as Lua bytecode with
+# its debug information (luac5.4, of the package that gives liblua5.4.a):
+# loading it costs a tenth of parsing it, at every start
+LUAC ?= luac5.4
 src/vocab_lua.c: lua/vehicle.lua
-	@{ echo '/* generated from lua/vehicle.lua by make: do not edit */'; \
-	   echo 'const char ks_vocab_lua[] ='; \
-	   sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/"/' -e 's/$$/\\n"/' $<; \
-	   echo ';'; } > $@
+	$(LUAC) -o src/vocab_lua.luac $<
+	@{ echo '/* generated from lua/vehicle.lua by make (luac): do not edit */'; \
+	   echo 'const unsigned char ks_vocab_luac[] = {'; \
+	   od -An -v -tx1 src/vocab_lua.luac | sed -e 's/ *\([0-9a-f][0-9a-f]\)/0x\1,/g'; \
+	   echo '};'; \
+	   echo 'const unsigned long ks_vocab_luac_size = sizeof ks_vocab_luac;'; } > $@
+	@rm -f src/vocab_lua.luac
 
 # the man page: its COMMANDS section comes from the command table
 man/kinestat.1: man/kinestat.1.in kinestat
@@ -110,7 +126,7 @@ tests/unit%: tests/unit%.c tests/check.h $(CMDLIB) $(LIB)
 	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
-tests/out/suspension_row.o: src/suspension.c src/suspension.h tests/layout_row.h
+tests/out/suspension_row.o: src/suspension.c src/suspension.h src/screw.h src/linalg.h tests/layout_row.h
 	@mkdir -p tests/out
 	$(CC) $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"../tests/layout_row.h"' -c -o $@ src/suspension.c
 tests/unit_layout: tests/unit_layout.c tests/check.h tests/out/suspension_row.o $(CMDLIB) $(LIB)
@@ -131,8 +147,13 @@ run: deps
 	./kinestat vehicles/zhou2020.lua
 
 bench: deps
-	@$(MAKE) --no-print-directory all $(BENCH_BIN)
+	@$(MAKE) --no-print-directory all $(BENCH_BIN) tests/out/nop
 	@sh tests/bench.sh
+
+# a C program that does nothing, started as kinestat is (tests/bench.sh)
+tests/out/nop: tests/nop.c
+	@mkdir -p tests/out
+	$(CC) $(CFLAGS) -o $@ tests/nop.c
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)
@@ -143,7 +164,7 @@ uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
 
 clean:
-	rm -f kinestat src/*.o $(LIB) $(CMDLIB) src/vocab_lua.c man/kinestat.1 $(TEST_BIN)
+	rm -f kinestat src/*.o $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 $(TEST_BIN) tests/out/nop
 	rm -rf tests/out
 
 # ---- charts (issue 6) ------------------------------------------------------

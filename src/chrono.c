@@ -496,7 +496,7 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 	int order[KS_NAXLES] = { 0, 1 };
 	enum ks_status st;
 	int cg_lent = 0;      /* mass and CG of the vehicle loaded (CG height above the ground) */
-	vec3 cg, loc[KS_NAXLES];
+	vec3 cg = { 0, 0, 0 }, loc[KS_NAXLES];
 
 	if ((st = cj_string(d, d->root, "", "Template", "the vehicle's template", &s, err)))
 		return st;

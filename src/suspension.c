@@ -181,12 +181,28 @@ double susp_tyre_radius(const struct corner *c)
 	return c->pt[L->wheel_center][2] - c->pt[SUSP_CONTACT][2];
 }
 
+/* Place the points of st that move with the carrier (the body's are in
+ * place): the carrier's by its pose, a strut joint on the lower arm by the
+ * arm's turn; only those of the mask `only` (bit i: point i) if not 0. */
+static void place_carrier(const struct corner *c, const struct pose *carrier, unsigned only,
+		struct corner_state *st)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	for (int i = 0; i < L->npts; i++)
+		if (!L->on_body[i] && (!only || only & (1u << i)))
+			pose_apply(carrier, c->pt[i], st->pt[i]);
+	st->carrier = *carrier;
+	if ((!only || only & (1u << L->strut[0])) && c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
+		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], st, st->pt[L->strut[0]]);
+}
+
 void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		struct corner_state *out)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	for (int i = 0; i < L->npts; i++)
-		pose_apply(L->on_body[i] ? body : carrier, c->pt[i], out->pt[i]);
+		if (L->on_body[i])
+			pose_apply(body, c->pt[i], out->pt[i]);
 	if (c->rack != 0 && L->tie_rod >= 0) {
 		/* the rack moves the tie rod's body joint along the body's Y */
 		int b = L->chain[L->tie_rod].b;
@@ -194,9 +210,7 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 		pose_apply(body, q, out->pt[b]);
 	}
 	out->body = *body;
-	out->carrier = *carrier;
-	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
-		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], out, out->pt[L->strut[0]]);
+	place_carrier(c, carrier, 0, out);
 }
 
 int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P)
@@ -222,9 +236,15 @@ int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, ve
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	struct corner_state st;
-	susp_place(c, body, carrier, &st);
-	return v3_dist(st.pt[L->strut[0]], st.pt[L->strut[1]]);
+	vec3 a, b;
+	pose_apply(body, c->pt[L->strut[1]], b);
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+		struct corner_state st;
+		susp_place(c, body, carrier, &st);
+		return v3_dist(st.pt[L->strut[0]], b);
+	}
+	pose_apply(L->on_body[L->strut[0]] ? body : carrier, c->pt[L->strut[0]], a);
+	return v3_dist(a, b);
 }
 
 /* ---- the chains ----------------------------------------------------------- */
@@ -254,10 +274,17 @@ static int chain_eval(const struct corner *c, const struct susp_chain *ch, const
 		/* a rod a-b; an arm is two, a-b and a-c */
 		for (int j = 0; j < susp_chain_nwrenches(ch->kind); j++) {
 			int o = j ? ch->c : ch->b;
-			if (scr_line_through(a, st->pt[o], w[j]))
+			vec3 d;
+			double l;
+			/* the unit line a -> o (scr_line_through, its length kept) */
+			v3_sub(st->pt[o], a, d);
+			l = v3_norm(d);
+			if (!(l > 1e-12))
 				return -1;
+			v3_scale(d, 1.0 / l, w[j]);
+			v3_cross(a, w[j], w[j] + 3);
 			if (e) { /* (l^2 - L^2) / 2L, whose rate is -(l / L) w.T */
-				double l = v3_dist(a, st->pt[o]), L = v3_dist(c->pt[ch->a], c->pt[o]);
+				double L = v3_dist(c->pt[ch->a], c->pt[o]);
 				e[j] = (l * l - L * L) / (2 * L);
 				g[j] = l / L;
 			}
@@ -409,6 +436,11 @@ static enum ks_status kin_wrenches(const struct corner *c, const struct corner_s
 	return KS_OK;
 }
 
+int susp_wrench_sv(const struct corner_kin *k, double sv[SUSP_NWRENCH])
+{
+	return wrench_rank(k->wrench, -1, NULL, sv);
+}
+
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err)
 {
@@ -419,7 +451,7 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 
 	if ((s = kin_wrenches(c, st, out, err)))
 		return s;
-	out->rank = wrench_rank(out->wrench, -1, null, out->sv);
+	out->rank = wrench_rank(out->wrench, -1, null, NULL);
 	if (out->rank < 0)
 		return ks_fail(err, KS_ESINGULAR, "LAPACK failed on the constraint wrenches");
 	if (out->rank < SUSP_NWRENCH) {
@@ -675,13 +707,23 @@ enum ks_status susp_close_held(const struct corner *c, const struct pose *body, 
 
 	if ((unsigned)hold >= HOLD_NKINDS || !isfinite(height))
 		return ks_fail(err, KS_EINPUT, "cannot close: the held height must be a finite number");
+	struct corner_state st;
+	unsigned used = 1u << SUSP_CONTACT; /* the points the closure reads */
+
+	for (int k = 0; k < L->nchains; k++)
+		used |= 1u << L->chain[k].a | 1u << L->chain[k].b |
+			(L->chain[k].kind == CHAIN_ARM ? 1u << L->chain[k].c : 0);
+	if (hold != HOLD_CONTACT) /* the wheel's points */
+		used |= 1u << L->wheel_center | 1u << L->spindle;
+	/* the body is held: its points are placed once, the carrier's each step */
+	susp_place(c, body, &cp, &st);
 	for (int it = 0; it < 60; it++) {
-		struct corner_state st;
 		double J[36], e[6], g[SUSP_NWRENCH];
 		screw6 w[SUSP_NWRENCH], T, row;
 		double step;
 
-		susp_place(c, body, &cp, &st);
+		if (it)
+			place_carrier(c, &cp, used, &st);
 		if (corner_wrenches(c, &st, w, e, g, &bad) != SUSP_NWRENCH)
 			return ks_fail(err, KS_ECLOSE, "cannot close: a link has zero length in this position");
 		worst = 0;

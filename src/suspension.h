@@ -155,8 +155,7 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 
 struct corner_kin {
 	screw6 wrench[SUSP_NWRENCH]; /* constraint wrenches s1..s5, unit lines */
-	int rank;          /* of the five wrenches; 5 for a sound linkage */
-	double sv[SUSP_NWRENCH]; /* their singular values (moments scaled by 1/1000 mm) */
+	int rank;          /* of the five wrenches (the SVD's rank): 5 for a sound linkage */
 	screw6 S_H;        /* instantaneous twist, |w| = 1, r_H.S_H > 0 */
 	screw6 r_s;        /* strut line through N1 along N1 -> N3 */
 	screw6 r_H;        /* [0 0 1; Py -Px 0] */
@@ -199,7 +198,7 @@ enum ks_status susp_wrenches(const struct corner *c, const struct corner_state *
 		struct ks_err *err);
 /* The same from a known non-zero twist T reciprocal to the five wrenches
  * (a closure's or a small solve's: susp_path_twist): no SVD, the rank taken
- * as 5 and sv left 0; S_H is T normalised and signed. */
+ * as 5; S_H is T normalised and signed. */
 enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
 		struct corner_kin *out, struct ks_err *err);
 
@@ -208,6 +207,11 @@ enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner
  * and trail lose their meaning (susp_validate for the joints of the design,
  * geometry.h in any position). */
 #define SUSP_KINGPIN_MAX_TILT 80.0 /* deg */
+/* The singular values of the five constraint wrenches of k (moments scaled
+ * by 1/1000 mm), largest first, on request: susp_kinematics decides the
+ * rank without them when they are far from the threshold.  Returns their
+ * rank, or -1 if LAPACK failed. */
+int susp_wrench_sv(const struct corner_kin *k, double sv[SUSP_NWRENCH]);
 
 /* Limits of the input: coordinates within +-SUSP_MAX_COORD mm, spring
  * rates up to SUSP_MAX_RATE N/mm. */
