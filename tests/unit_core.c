@@ -159,7 +159,9 @@ static void test_vehicle(void)
 	screw6 w;
 	design_kin(&paper, &k);
 	veh_cornering_wrench(&paper, 3.0, w);
-	CHECK(veh_kinestatic(&k, w, &ks, &err) == KS_OK);
+	TEST("SPEC 3: the kinestatic analysis of the paper's vehicle at AY = 3 succeeds") {
+		CHECK(veh_kinestatic(&k, w, &ks, &err) == KS_OK);
+	}
 	TEST("SPEC 3 eq. 12: the cornering wrench at AY = 3 is [0 0 0 2.7e6 0 0]") {
 		const double want[6] = { 0, 0, 0, 2.7e6, 0, 0 };
 		for (int j = 0; j < 6; j++)

@@ -504,7 +504,9 @@ static void test_command(void)
 
 	memset(&s, 0, sizeof s);
 	model_init(&s.model);
-	CHECK(model_commit(&s.model, &paper, "load", &err) == KS_OK);
+	TEST("opt: the paper's vehicle loads into a session") {
+		CHECK(model_commit(&s.model, &paper, "load", &err) == KS_OK);
+	}
 	s.interrupted = &stop;
 	orig = s.model.veh;
 
