@@ -1,12 +1,21 @@
 # tests/lib.sh - helpers for the black-box command tests (sourced).
 # KS is the binary under test; each test file is a shell script that exits 0
 # when every check passed and prints "FAIL ..." lines otherwise.
+# (tests/run sets KS to the sanitizer build in the sanitizer pass.)
 KS=${KS:-./kinestat}
 V=${V:-vehicles/zhou2020.lua}
 fails=0
-# absolute paths, for tests that change directory
+# absolute paths, for tests that change directory (exported: the tests' Lua reads them)
 KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
 VABS=$(cd "$(dirname "$V")" && pwd)/$(basename "$V")
+export KS KSABS
+# need TOOL...: the one skip policy: without TOOL on PATH the test is skipped
+# (exit 77, which tests/run counts as skipped, never as passed)
+need() { for t; do command -v "$t" >/dev/null 2>&1 || { echo "skipped: $t is not installed"; exit 77; }; done; }
+# ks_lua [ARGS...] <<'LUA' ... LUA: a check written in Lua, run by the binary
+# under test as a study (kinestat -s: Lua 5.4, its standard library and the
+# kinestat module); its status is the chunk's (an error or os.exit(false): 1)
+ks_lua() { "$KS" -s /dev/stdin "$@"; }
 mode() { stat -c %a "$1"; }
 # scratch NAME: a temporary folder $T, removed at exit, as HOME (so that no
 # test touches the user's history or configuration)
@@ -22,5 +31,4 @@ err() { cat /tmp/ks_err.$$; }
 # expect_err_match REGEX : stderr of the last expect_exit matches
 expect_err_match() { grep -Eq -- "$1" /tmp/ks_err.$$ || fail "stderr does not match /$1/: $(head -c 300 /tmp/ks_err.$$)"; }
 expect_out_match() { grep -Eq -- "$1" /tmp/ks_out.$$ || fail "stdout does not match /$1/: $(head -c 300 /tmp/ks_out.$$)"; }
-# json_get FILTER : evaluate a Lua expression over the JSON lines with lua5.4? We use kinestat's own Lua.
 finish() { rm -f /tmp/ks_out.$$ /tmp/ks_err.$$; [ "$fails" = 0 ]; }

@@ -2,7 +2,7 @@
 . tests/lib.sh
 expect_exit 0 $KS -v $V -e 'analyze 3.0' --json
 out > tests/out/analyze.json
-lua5.4 - <<'LUA' || fail "analyze JSON does not hold the SPEC figures"
+ks_lua <<'LUA' || fail "analyze JSON does not hold the SPEC figures"
 local json = dofile("tests/json.lua")
 local f = assert(io.open("tests/out/analyze.json")); local lines = {}
 for l in f:lines() do lines[#lines + 1] = l end

@@ -7,7 +7,7 @@ for c in gradient geometry; do
   cmp -s man/figures/$c.csv tests/out/charts_$c.csv || fail "man/figures/$c.png is stale: run make charts"
 done
 # the figure shows the roll gradient the data gives (10.08 deg/g; SPEC 4: 3.053 deg at 3 m/s^2)
-lua5.4 - <<'LUA' || fail "gradient data"
+ks_lua <<'LUA' || fail "gradient data"
 local rows = {}
 for l in io.lines("tests/out/charts_gradient.csv") do rows[#rows + 1] = l end
 assert(rows[1] == "ay,roll_deg,pitch_deg", rows[1])

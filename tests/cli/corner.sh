@@ -2,7 +2,7 @@
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'corner 3.0' -e 'spring RR off' -e 'corner 3.0' -e 'spring RR on' -e 'corner 3.0' -e 'corner 3 model=linkage check'
 out > tests/out/corner.jsonl
-lua5.4 - <<'LUA' || fail "corner JSON does not hold the SPEC 4 figures"
+ks_lua <<'LUA' || fail "corner JSON does not hold the SPEC 4 figures"
 local json = dofile("tests/json.lua")
 local r = {}
 for l in io.lines("tests/out/corner.jsonl") do r[#r + 1] = json.decode(l) end

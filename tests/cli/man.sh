@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/cli/man.sh - the man page: every section is there, the command list
-# is the command table, it renders without warnings, and every example of
-# its EXAMPLES section runs (jq's way: the manual's examples are tests).
+# is the command table, and every example of its EXAMPLES section runs (jq's
+# way: the manual's examples are tests).  That groff renders it without a
+# warning: tests/cli/man_render.sh.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 tmp=$(mktemp -d /tmp/ks_man.XXXXXX)
@@ -12,15 +13,12 @@ M=man/kinestat.1
 for sec in NAME SYNOPSIS DESCRIPTION OPTIONS WORKBENCH COMMANDS 'LUA API' 'VEHICLE FILES' FILES ENVIRONMENT EXAMPLES 'EXIT STATUS'; do
   grep -q "^\.SH $sec\$" $M || fail "no section $sec"
 done
-for c in $(./kinestat --help | sed -n 's/^  \([a-z]*\) .*/\1/p'); do
+for c in $("$KS" --help | sed -n 's/^  \([a-z]*\) .*/\1/p'); do
   grep -q "^\.B $c" $M || fail "command $c missing from the man page"
 done
 for w in KINESTAT_HISTORY '\.kinestat_history' inputrc 'kinestat\.load' 'kinestat\.vehicle' 'v:copy' '\\-\\-plain' Ctrl\\\\-C; do
   grep -q -- "$w" $M || fail "the man page does not mention $w"
 done
-if command -v groff >/dev/null 2>&1; then
-  groff -man -ww -z $M 2> "$tmp/warn"; [ -s "$tmp/warn" ] && fail "groff warns: $(head -5 "$tmp/warn")"
-fi
 # the examples: lines of the EXAMPLES section that run kinestat, roff
 # escapes undone; the workbench line runs without a terminal (line mode)
 sed -n '/^\.SH EXAMPLES/,/^\.SH /p' man/kinestat.1.in |
@@ -29,7 +27,7 @@ sed -n '/^\.SH EXAMPLES/,/^\.SH /p' man/kinestat.1.in |
 n=0
 while IFS= read -r line; do
   n=$((n + 1))
-  cmd=$(printf '%s\n' "$line" | sed -e 's/^kinestat /.\/kinestat /' -e 's/| kinestat /| .\/kinestat /')
+  cmd=$(printf '%s\n' "$line" | sed -e 's/^kinestat /"$KS" /' -e 's/| kinestat /| "$KS" /')
   sh -c "$cmd" > "$tmp/out.$n" 2> "$tmp/err.$n" < /dev/null ||
     fail "man example fails: $line ($(head -c 300 "$tmp/err.$n"))"
 done < "$tmp/examples"

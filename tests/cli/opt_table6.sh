@@ -19,7 +19,7 @@ expect_out_match '^  CG with the optimum \(mm\) +\(18\.62, 67\.59, 867\.78\) +\(
 expect_out_match '^  roll before -> after \(deg\) +3\.053 -> 2\.133 \(-30\.13 %\)$'
 # from another folder, and with the vehicle named
 d=$(pwd)
-(cd /tmp && "$d/kinestat" -s "$d/scripts/table6.lua") | grep -q '4\.363$' || fail "table6.lua from another folder"
+(cd /tmp && "$KSABS" -s "$d/scripts/table6.lua") | grep -q '4\.363$' || fail "table6.lua from another folder"
 expect_exit 0 $KS -s scripts/table6.lua vehicles/zhou2020.lua
 expect_out_match '^  roll with the optimum \(deg\) +4\.35 +4\.363$'
 finish

@@ -1,8 +1,9 @@
-# plot: every chart written to PNG is a PNG of the requested size, and the
-# CSV export behind it holds the numbers of the command it shows (issue 6;
-# SPEC 4: roll 3.053 deg at AY 3)
+# plot: every chart written to PNG is a PNG of the requested size, the CSV
+# export behind it holds the numbers of the command it shows, and for every
+# chart the export is exactly the rows of the plot record (issue 6; SPEC 4:
+# roll 3.053 deg at AY 3)
 . tests/lib.sh
-command -v gnuplot >/dev/null 2>&1 || { echo "gnuplot is not installed: plot tests skipped"; exit 77; }
+need gnuplot
 D=tests/out/plot.$$
 mkdir -p $D
 # png_size FILE: "WIDTH HEIGHT" from the IHDR chunk, after checking the signature
@@ -32,8 +33,19 @@ expect_png $D/cg.png 700 900
 expect_png $D/gradient.png 900 500
 expect_png $D/geometry.png 1000 750
 expect_png $D/sweep.png 320 240
+# each chart drawn and exported in one session: plot record, export record
+charts='roll springs cg gradient|0|2|0.5 geometry geometry|rear geometry|RR sweep'
+set -- -v $V --json -e 'corner 3 model=linkage' -e 'sweep front.N1 y 600 700 25'
+n=0
+for c in $charts; do
+  w=$(echo "$c" | tr '|' ' ')
+  n=$((n + 1))
+  set -- "$@" -e "plot $w to terminal" -e "export $w to $D/same$n.csv"
+done
+expect_exit 0 $KS "$@"
+out > $D/same.jsonl
 
-D=$D lua5.4 - <<'LUA' || fail "the CSV behind the charts does not hold the command's numbers"
+D=$D ks_lua <<'LUA' || fail "the CSV behind the charts does not hold the command's numbers"
 local json = dofile("tests/json.lua")
 local D = os.getenv("D")
 local r = {}
@@ -122,6 +134,26 @@ assert(ra and math.abs(ra.direction[1]) > 0.99, "roll axis along X")
 local sw = csv("sweep.csv")
 assert(#sw == 5 and sw[5].ay == 2, "sweep rows")
 near(sw[5].roll_deg, r[17].rows[5].roll_deg, 1e-8, "sweep csv = sweep record")
+-- every chart: its CSV holds the rows of its plot record, column by column
+local same = {}
+for l in io.lines(D .. "/same.jsonl") do same[#same + 1] = json.decode(l) end
+assert(#same == 18, "18 JSON lines, got " .. #same)
+for i = 1, 8 do
+  local p, e = same[1 + 2 * i], same[2 + 2 * i]
+  assert(p.chart == e.exported, "plot and export of the same chart")
+  local rows, cols = csv("same" .. i .. ".csv")
+  assert(#rows == #p.rows and #rows > 0, e.exported .. ": plot rows " .. #p.rows .. ", csv rows " .. #rows)
+  for k, row in ipairs(p.rows) do
+    for _, key in ipairs(cols) do
+      local want, got = row[key], rows[k][key]
+      if type(want) == "number" then
+        near(got, want, 1e-9 * math.max(1, math.abs(want)), e.exported .. " row " .. k .. " " .. key)
+      else
+        assert(got == want, string.format("%s row %d %s: csv %s, chart %s", e.exported, k, key, tostring(got), tostring(want)))
+      end
+    end
+  end
+end
 LUA
 
 # an SVG chart carries its axis labels with their units, and the key its figure
@@ -146,11 +178,12 @@ expect_out_match '^size \(characters\) +70 +20'
 [ "$(out | grep -c 'iteration')" -ge 2 ] || fail "terminal chart has no x label"
 out | grep -q "$(printf '\f')" && fail "terminal chart holds gnuplot's form feed"
 expect_exit 0 $KS -v $V --json -e 'plot geometry FL to terminal size 90x30'
-lua5.4 -e 'local j = dofile("tests/json.lua").decode(io.read("a"))
-  assert(j.terminal == "dumb" and j.size[1] == 90 and j.size[2] == 30, "dumb 90x30")
-  local n = 0; for l in j.text:gmatch("[^\n]+") do n = n + 1; assert(#l <= 90 * 3, "line width") end
-  assert(n >= 25 and n <= 31, "about 30 lines, got " .. n)
-  assert(j.text:find("N51") and j.text:find("S_H axes"), "FL view labels its hardpoints, S_H in the key")' < /tmp/ks_out.$$ \
-  || fail "terminal geometry chart"
+ks_lua /tmp/ks_out.$$ <<'LUA' || fail "terminal geometry chart"
+local j = dofile("tests/json.lua").decode(assert(io.open(arg[1])):read("a"))
+assert(j.terminal == "dumb" and j.size[1] == 90 and j.size[2] == 30, "dumb 90x30")
+local n = 0; for l in j.text:gmatch("[^\n]+") do n = n + 1; assert(#l <= 90 * 3, "line width") end
+assert(n >= 25 and n <= 31, "about 30 lines, got " .. n)
+assert(j.text:find("N51") and j.text:find("S_H axes"), "FL view labels its hardpoints, S_H in the key")
+LUA
 rm -rf $D
 finish

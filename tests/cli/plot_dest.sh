@@ -1,10 +1,10 @@
 # plot destinations: a window where one can open, else the terminal (dumb
 # sized to it, or sixel where asked), else a file by its extension (issue 6).
-# A stand-in gnuplot keeps the script it is sent, to see what was chosen.
+# A stand-in gnuplot keeps the script it is sent, to see what was chosen
+# (the real gnuplot-nox's fallback: tests/cli/plot_nox.sh).
 . tests/lib.sh
 D=tests/out/plot_dest.$$
 mkdir -p $D/bin
-KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
 cat > $D/bin/gnuplot <<EOF
 #!/bin/sh
 cat > $PWD/$D/script
@@ -42,13 +42,5 @@ fake "$KSABS" -v $V -e "plot geometry to $D/it's.png" > $D/out 2>&1
 grep -q "set output '$D/it''s.png'" $D/script || fail "a quote in a file name is not escaped for gnuplot"
 grep -q 'set terminal pngcairo size 800,600' $D/script && grep -q 'set terminal png size 800,600' $D/script \
   || fail "PNG: pngcairo, else png"
-
-# the real gnuplot (no window terminal in gnuplot-nox) falls back to the terminal
-if command -v gnuplot >/dev/null 2>&1 && ! echo 'print GPVAL_TERMINALS' | gnuplot 2>&1 | grep -Eq ' (qt|wxt|x11) '; then
-  expect_exit 0 env DISPLAY=:42 COLUMNS=80 LINES=25 $KS -v $V -e 'corner 3' -e 'plot roll'
-  expect_out_match '^written to +terminal'
-  expect_out_match '^gnuplot terminal +dumb'
-  expect_out_match '^size \(characters\) +80 +23'
-fi
 rm -rf $D
 finish

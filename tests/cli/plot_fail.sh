@@ -3,7 +3,6 @@
 . tests/lib.sh
 D=tests/out/plot_fail.$$
 mkdir -p $D
-KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
 
 # no gnuplot on PATH: plot roll says so, the next command still works, and
 # the chart's data can still be exported

@@ -6,8 +6,6 @@
 . tests/lib.sh
 T=$(mktemp -d /tmp/ks_plotgeo.XXXXXX)
 trap 'rm -rf "$T"' EXIT
-KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
-VABS=$(cd "$(dirname "$V")" && pwd)/$(basename "$V")
 mkdir "$T/bin"
 cat > "$T/bin/gnuplot" <<EOF
 #!/bin/sh
@@ -25,7 +23,7 @@ fake "$KSABS" -v "$VABS" --json -e 'plot geometry to terminal' -e 'spring FL off
 rc=$?
 [ $rc = 0 ] || fail "exit status $rc: $(cat "$T/err")"
 [ -s "$T/err" ] && fail "messages on stderr: $(cat "$T/err")"
-T=$T lua5.4 - <<'LUA' || fail "plot geometry records"
+T=$T ks_lua <<'LUA' || fail "plot geometry records"
 local json = dofile("tests/json.lua")
 local r = {}
 for l in io.lines(os.getenv("T") .. "/out") do r[#r + 1] = json.decode(l) end

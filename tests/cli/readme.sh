@@ -2,7 +2,7 @@
 # "$ kinestat ..." (a batch run: -e or -s) is run and must print what the
 # README shows; a line "  ..." ends a shortened listing (prefix compared)
 . tests/lib.sh
-lua5.4 - <<'LUA' || fail "README examples differ from the program"
+ks_lua <<'LUA' || fail "README examples differ from the program"
 local f = assert(io.open("README.md"))
 local text = f:read("a"); f:close()
 local n, bad = 0, 0
@@ -12,7 +12,7 @@ for block in text:gmatch("```[^\n]*\n(.-)```") do
     n = n + 1
     local want = {}
     for l in rest:gmatch("([^\n]*)\n") do want[#want + 1] = l end
-    local p = assert(io.popen("./" .. cmd .. " 2>&1"))
+    local p = assert(io.popen(os.getenv("KS") .. cmd:sub(#"kinestat" + 1) .. " 2>&1"))
     local got = {}
     for l in p:lines() do got[#got + 1] = l end
     p:close()

@@ -9,6 +9,7 @@ cd "$(dirname "$0")/../.." || exit 1
 scratch readme; tmp=$T
 cat > "$tmp/check.lua" <<'LUA'
 local tmp = arg[1]
+local ks = os.getenv("KSABS")   -- the binary under test
 local f = assert(io.open("README.md")); local text = f:read("a"); f:close()
 local sec = assert(text:match("<!%-%- section: workbench %-%->(.-)<!%-%- section:"), "no workbench section")
 local function run(cmd)
@@ -34,14 +35,14 @@ end
 for block in sec:gmatch("```text\n(.-)```") do
   local t = lines(block:gsub("\n$", ""))
   if t[1]:match("^%$ printf .*| kinestat ") then
-    local cmd = t[1]:sub(3):gsub("| kinestat ", "| ./kinestat ")
+    local cmd = t[1]:sub(3):gsub("| kinestat ", "| " .. ks .. " ")
     compare(t[1], { table.unpack(t, 2) }, run(cmd))
   elseif t[1]:match("^%$ cat [%w_]+%.lua$") then
     local name = t[1]:match("^%$ cat (%S+)")
     local i, body = 2, {}
     while t[i] and not t[i]:match("^%$ ") do body[#body + 1] = t[i]; i = i + 1 end
     local f = assert(io.open(tmp .. "/" .. name, "w")); f:write(table.concat(body, "\n"), "\n"); f:close()
-    local cmd = t[i]:sub(3):gsub("^kinestat ", "./kinestat "):gsub(" " .. name:gsub("%.", "%%.") .. "$", " " .. tmp .. "/" .. name)
+    local cmd = t[i]:sub(3):gsub("^kinestat ", ks .. " "):gsub(" " .. name:gsub("%.", "%%.") .. "$", " " .. tmp .. "/" .. name)
     compare(t[i], { table.unpack(t, i + 1) }, run(cmd))
   elseif t[1]:match("^%$ head %-1 evil%.lua$") then
     -- the evil line as the README shows it, its marker moved into tmp
@@ -50,7 +51,7 @@ for block in sec:gmatch("```text\n(.-)```") do
     local f = assert(io.open(tmp .. "/evil.lua", "w"))
     local v = assert(io.open("vehicles/zhou2020.lua")):read("a")
     f:write(line, "\n", v); f:close()
-    local got, code = run("cd " .. tmp .. " && " .. os.getenv("PWD") .. "/" .. t[3]:sub(3))
+    local got, code = run("cd " .. tmp .. " && " .. t[3]:sub(3):gsub("^kinestat ", ks .. " "))
     compare(t[3], { table.unpack(t, 4) }, got)
     assert(code == 1, "the evil vehicle file: exit status " .. tostring(code))
     assert(not io.open(tmp .. "/marker"), "the evil vehicle file created its marker")

@@ -18,7 +18,7 @@ out > $D/set.jsonl
 expect_exit 0 $KS -v $V --json -e 'analyze 3' -e 'set FL.N51 1294 400 666' -e 'analyze 4' -e 'set FL.N51 1294 440 666' \
   -e 'analyze 4' -e 'analyze 2'
 out > $D/other.jsonl
-D=$D lua5.4 - <<'LUA' || fail "sweep rows differ from set + analyze"
+D=$D ks_lua <<'LUA' || fail "sweep rows differ from set + analyze"
 local json = dofile("tests/json.lua")
 local D = os.getenv("D")
 local function lines(f) local r = {} for l in io.lines(D .. "/" .. f) do r[#r + 1] = json.decode(l) end return r end
@@ -67,7 +67,7 @@ LUA
 expect_exit 0 $KS -v $V --json -e 'sweep ay 0 3 1' -e 'corner 0' -e 'corner 1' -e 'corner 2' -e 'corner 3' \
   -e 'sweep ay 2 1 -0.5 model=linkage' -e 'corner 1.5 model=linkage'
 out > $D/ay.jsonl
-D=$D lua5.4 - <<'LUA' || fail "sweep ay rows differ from corner"
+D=$D ks_lua <<'LUA' || fail "sweep ay rows differ from corner"
 local json = dofile("tests/json.lua")
 local r = {}
 for l in io.lines(os.getenv("D") .. "/ay.jsonl") do r[#r + 1] = json.decode(l) end

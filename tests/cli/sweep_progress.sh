@@ -2,7 +2,7 @@
 # stops it with the model unchanged, and the workbench goes on; in the line
 # mode and in the dashboard (issue 6).  Every wait polls in a bounded loop.
 . tests/lib.sh
-command -v tmux >/dev/null 2>&1 || { echo "tmux is not installed: skipped"; exit 77; }
+need tmux
 tmp=$(mktemp -d /tmp/ks_sweep.XXXXXX)
 SOCK="ks_sweep_$$"
 T() { tmux -L "$SOCK" -f /dev/null "$@"; }

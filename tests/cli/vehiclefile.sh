@@ -19,7 +19,7 @@ expect_err_match 'twice.lua:11: front corner FL: N1 is given twice'
 sed -e 's/^}$/  FR = double_wishbone { contact = {1360, -770, 0}, spring = 30, N1 = {1340, -650, 205}, N3 = {1401.5, -420, 700}, N4 = {1330, -664.5, 687}, N51 = {1294, -420, 666}, N52 = {1509, -420, 678}, N6 = {1220, -702.5, 336.8}, N7 = {1185, -370, 332}, N8 = {1359.5, -736.7, 202}, N91 = {1007, -367.5, 219}, N92 = {1334, -353.5, 212} },\n}/' "$V" > "$d/asym.lua"
 expect_exit 0 $KS -v "$d/asym.lua" --json -e 'analyze 3' -e 'set FR.N3 1401.5 -420 672' -e 'analyze 3'
 out > "$d/asym.json"
-lua5.4 - "$d/asym.json" "$d/base.json" <<'LUA' || fail "explicit corner"
+ks_lua "$d/asym.json" "$d/base.json" <<'LUA' || fail "explicit corner"
 local json = dofile("tests/json.lua")
 local lines = {}
 for l in io.lines(arg[1]) do lines[#lines + 1] = json.decode(l) end

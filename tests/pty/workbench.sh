@@ -5,9 +5,8 @@
 # A private tmux server (-L), a temporary HOME and history file: the user's
 # tmux, ~/.kinestat_history and ~/.inputrc are never touched.
 cd "$(dirname "$0")/../.." || exit 1
-command -v tmux >/dev/null 2>&1 || { echo "FAIL: tmux is not installed (scripts/install-deps installs it)"; exit 1; }
-fails=0
-fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
+. tests/lib.sh
+need tmux
 tmp=$(mktemp -d /tmp/ks_pty.XXXXXX)
 SOCK="ks_pty_$$"; socks=""
 T() { tmux -L "$SOCK" -f /dev/null "$@"; }
@@ -71,7 +70,7 @@ cd "$PWD"
 trap : INT   # the pane's shell outlives a Ctrl-C meant for the workbench
 ulimit -c 0  # the SIGSEGV case leaves no core file
 stty -g > "$tmp/$name.before"
-env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* sh -c 'echo \$\$ > "$tmp/$name.pid"; exec ./kinestat $args vehicles/zhou2020.lua'
+env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* sh -c 'echo \$\$ > "$tmp/$name.pid"; exec "$KSABS" $args vehicles/zhou2020.lua'
 echo \$? > "$tmp/$name.exit"
 stty -g > "$tmp/$name.after"
 sleep 300
@@ -280,7 +279,7 @@ ended readme 0
 
 # ---- session 6: long lines wrap (output panel), long messages show their end -----
 # what the commands print, as the plain front end prints it
-printf 'help corner\nanalyze 3.0\n' | ./kinestat vehicles/zhou2020.lua > "$tmp/plain.txt" 2>&1
+printf 'help corner\nanalyze 3.0\n' | "$KS" vehicles/zhou2020.lua > "$tmp/plain.txt" 2>&1
 desc=$(grep '^description ' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
 last=$(grep '^description ' "$tmp/plain.txt" | awk '{ print $NF }')
 wrench=$(grep '^w  cornering wrench' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
