@@ -7,13 +7,23 @@ MANDIR   = $(PREFIX)/share/man/man1
 
 CC      ?= cc
 CFLAGS  ?= -O2 -g
+# CPPFLAGS, LDFLAGS and LDLIBS are the user's too: honoured on every compile and link
 WARN     = -std=c11 -Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototypes
 PKGS     = lua5.4 readline ncursesw lapacke nlopt
 # recursive (=) so that pkg-config runs after the dependencies are installed
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
-ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS))
-LIBS       = $(PKG_LIBS) -lm
+ALL_CPPFLAGS = -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS)) $(CPPFLAGS)
+# header dependencies: the compiler writes them (-MMD -MP) beside each object
+ALL_CFLAGS = $(WARN) $(CFLAGS) $(SANFLAGS) -MMD -MP
+LINK       = $(CC) $(CFLAGS) $(SANFLAGS) $(LDFLAGS)
+LIBS       = $(PKG_LIBS) -lm $(LDLIBS)
+
+# O: where the objects and programs go (empty: here); an out-of-tree build
+# (O=build/NAME/) of the same sources, with SANFLAGS say, leaves the objects
+# here alone
+O        =
+SANFLAGS =
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status screw linalg suspension vehicle cornering optimize model record
@@ -21,9 +31,9 @@ CORE = status screw linalg suspension vehicle cornering optimize model record
 FRONT = sbuf file_replace render_json render_table commands args cmd_model cmd_analysis cmd_opt cmd_plot cmd_sweep rows plot \
         lua_vehicle lua_api vocab_lua repl tui main
 
-CORE_OBJ  = $(CORE:%=src/%.o)
-FRONT_OBJ = $(FRONT:%=src/%.o)
-LIB       = src/libkinestat.a
+CORE_OBJ  = $(CORE:%=$(O)src/%.o)
+FRONT_OBJ = $(FRONT:%=$(O)src/%.o)
+LIB       = $(O)src/libkinestat.a
 
 .PHONY: all check test run bench install uninstall clean deps
 
@@ -35,11 +45,12 @@ deps:
 $(LIB): $(CORE_OBJ)
 	$(AR) rcs $@ $(CORE_OBJ)
 
-kinestat: $(FRONT_OBJ) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $(FRONT_OBJ) $(LIB) $(LIBS)
+$(O)kinestat: $(FRONT_OBJ) $(LIB)
+	$(LINK) -o $@ $(FRONT_OBJ) $(LIB) $(LIBS)
 
-src/%.o: src/%.c
-	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+$(O)src/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
 
 # the vehicle-file vocabulary, embedded in the binary
 src/vocab_lua.c: lua/vehicle.lua
@@ -54,49 +65,41 @@ man/kinestat.1: man/kinestat.1.in kinestat
 	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' man/kinestat.1.in > $@
 	rm -f man/commands.roff.tmp
 
-# explicit header dependencies
-src/status.o: src/status.h
-src/screw.o: src/screw.h
-src/linalg.o: src/linalg.h
-src/suspension.o: src/suspension.h src/screw.h src/status.h src/linalg.h
-src/vehicle.o: src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
-src/cornering.o: src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
-src/optimize.o: src/optimize.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/model.o: src/model.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/record.o: src/record.h
-src/sbuf.o: src/sbuf.h
-src/render_json.o src/render_table.o: src/record.h src/sbuf.h
-COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/commands.o: $(COMMANDS_H) src/sbuf.h
-src/args.o: $(COMMANDS_H)
-src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h src/file_replace.h
-src/cmd_analysis.o: $(COMMANDS_H)
-src/cmd_opt.o: $(COMMANDS_H) src/optimize.h
-src/lua_vehicle.o: src/lua_vehicle.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/optimize.h src/cornering.h
-src/lua_api.o src/repl.o src/main.o src/tui.o: src/frontend.h $(COMMANDS_H) src/lua_vehicle.h
-src/repl.o: src/lineedit.h src/tui.h
-src/tui.o: src/term.h src/tui.h
-
 # ---- tests and benchmarks ------------------------------------------------
 # every tests/unit*.c is a C test program linked with the core and the loader
 UNIT_SRC = $(wildcard tests/unit*.c)
-UNIT_BIN = $(UNIT_SRC:.c=)
+UNIT_BIN = $(UNIT_SRC:tests/%.c=$(O)tests/%)
 # every tests/bench_*.c is a benchmark program (make bench runs tests/bench.sh)
 BENCH_SRC = $(wildcard tests/bench_*.c)
 BENCH_BIN = $(BENCH_SRC:.c=)
 TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 
-tests/unit%: tests/unit%.c tests/check.h $(LIB) src/lua_vehicle.o src/vocab_lua.o src/args.o
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o src/args.o $(LIB) $(LIBS)
+# (unit_opt includes the opt command, src/cmd_opt.c, itself: its .d says so)
+UNIT_OBJ = $(O)src/lua_vehicle.o $(O)src/vocab_lua.o $(O)src/args.o
+$(O)tests/unit%: tests/unit%.c $(LIB) $(UNIT_OBJ)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(UNIT_OBJ) $(LIB) $(LIBS)
 
-# unit_opt includes the opt command (src/cmd_opt.c) itself
-tests/unit_opt: src/cmd_opt.c src/optimize.h $(COMMANDS_H)
+tests/bench_%: tests/bench_%.c $(LIB) src/lua_vehicle.o src/vocab_lua.o
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
 
-tests/bench_%: tests/bench_%.c tests/bench.h $(LIB) src/lua_vehicle.o src/vocab_lua.o
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< src/lua_vehicle.o src/vocab_lua.o $(LIB) $(LIBS)
+ifneq ($(O),)
+# an out-of-tree build is redone when its flags change
+$(CORE_OBJ) $(FRONT_OBJ) $(UNIT_BIN) $(O)kinestat: $(O)flags
+$(O)flags: FORCE
+	@mkdir -p $(@D)
+	@echo '$(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' | cmp -s - $@ || \
+	  echo '$(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' > $@
+endif
+.PHONY: FORCE
 
+-include $(CORE_OBJ:.o=.d) $(FRONT_OBJ:.o=.d) $(UNIT_BIN:=.d) $(BENCH_BIN:=.d)
+
+# make check: the build and every test; the build on every core unless
+# make was given -j
+JOBS = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 1))
 check: deps
-	@$(MAKE) --no-print-directory all $(UNIT_BIN)
+	@$(MAKE) --no-print-directory $(JOBS) all $(UNIT_BIN)
 	@sh tests/run
 
 test: all $(UNIT_BIN)
@@ -119,14 +122,10 @@ uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
 
 clean:
-	rm -f kinestat src/*.o $(LIB) src/vocab_lua.c man/kinestat.1 $(TEST_BIN)
-	rm -rf tests/out
+	rm -f kinestat src/*.o src/*.d $(LIB) src/vocab_lua.c man/kinestat.1 $(TEST_BIN) $(TEST_BIN:=.d)
+	rm -rf tests/out build
 
 # ---- charts (issue 6) ------------------------------------------------------
-src/plot.o: src/plot.h src/record.h src/status.h src/sbuf.h src/file_replace.h
-src/file_replace.o: src/file_replace.h src/status.h
-src/cmd_plot.o: $(COMMANDS_H) src/plot.h src/rows.h
-src/cmd_sweep.o src/rows.o: $(COMMANDS_H) src/rows.h
 # the README's charts, drawn from the live computation by gnuplot
 .PHONY: charts
 charts: kinestat
@@ -138,5 +137,5 @@ charts: kinestat
 	  -e 'export geometry man/figures/geometry.csv' > /dev/null
 # the plot benchmark drives the commands, so it links the command layer too
 PLOT_BENCH_OBJ = $(filter-out src/main.o src/repl.o src/tui.o src/lua_api.o,$(FRONT_OBJ))
-tests/bench_plot: tests/bench_plot.c tests/bench.h $(PLOT_BENCH_OBJ) $(LIB)
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(PLOT_BENCH_OBJ) $(LIB) $(LIBS)
+tests/bench_plot: tests/bench_plot.c $(PLOT_BENCH_OBJ) $(LIB)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(PLOT_BENCH_OBJ) $(LIB) $(LIBS)
