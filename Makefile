@@ -19,9 +19,9 @@ ALL_CFLAGS = $(WARN) $(CFLAGS) $(SANFLAGS) -MMD -MP
 LINK       = $(CC) $(CFLAGS) $(SANFLAGS) $(LDFLAGS)
 LIBS       = $(PKG_LIBS) -lm $(LDLIBS)
 
-# O: where the objects and programs go (empty: here); an out-of-tree build
-# (O=build/NAME/) of the same sources, with SANFLAGS say, leaves the objects
-# here alone
+# O: where the objects and programs go; empty, here; make asan and make
+# ubsan build the same sources under build/asan/ and build/ubsan/ with
+# SANFLAGS, leaving the objects here alone
 O        =
 SANFLAGS =
 
@@ -35,7 +35,7 @@ CORE_OBJ  = $(CORE:%=$(O)src/%.o)
 FRONT_OBJ = $(FRONT:%=$(O)src/%.o)
 LIB       = $(O)src/libkinestat.a
 
-.PHONY: all check test run bench install uninstall clean deps
+.PHONY: all check test run bench install uninstall clean deps asan ubsan
 
 all: kinestat man/kinestat.1
 
@@ -95,12 +95,25 @@ endif
 
 -include $(CORE_OBJ:.o=.d) $(FRONT_OBJ:.o=.d) $(UNIT_BIN:=.d) $(BENCH_BIN:=.d)
 
-# make check: the build and every test; the build on every core unless
-# make was given -j
+# make check: the normal build and every test, then the sanitizer pass; the
+# builds on every core unless make was given -j
 JOBS = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 1))
 check: deps
 	@$(MAKE) --no-print-directory $(JOBS) all $(UNIT_BIN)
 	@sh tests/run
+	@$(MAKE) --no-print-directory asan
+
+# make asan / make ubsan: the unit, Lua and CLI tests against a build with
+# AddressSanitizer (and LeakSanitizer) plus UBSan, or UBSan alone, in
+# build/asan/ or build/ubsan/ (tests/sanitize says which tests and how)
+# (the runtimes linked statically: GCC's shared libubsan beside libasan
+# ignores log_path and writes its reports to stderr, GCC bug 94328)
+SAN_asan  = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined \
+            -static-libasan -static-libubsan
+SAN_ubsan = -fsanitize=undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+asan ubsan: deps
+	@$(MAKE) --no-print-directory $(JOBS) O=build/$@/ SANFLAGS="$(SAN_$@)" build/$@/kinestat $(UNIT_SRC:tests/%.c=build/$@/tests/%)
+	@CC="$(CC)" SANFLAGS="$(SAN_$@)" sh tests/sanitize $@
 
 test: all $(UNIT_BIN)
 	@sh tests/run
