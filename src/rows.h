@@ -43,7 +43,8 @@ struct rows_pace {
 };
 
 void rows_pace_start(struct rows_pace *p, struct session *s);
-void rows_pace_step(struct rows_pace *p, double fraction, const char *fmt, double x);
+void rows_pace_step(struct rows_pace *p, double fraction, const char *fmt, double x)
+	__attribute__((format(printf, 3, 0)));   /* FMT formats the one double X */
 void rows_pace_done(struct rows_pace *p);
 
 /* Cornering equilibrium at AY0, AY0 + STEP, ... AY1: one row each with the

@@ -228,6 +228,7 @@ static int attr_of(int pair, int extra)
 }
 
 /* text at (y, x), at most w columns (ASCII panels; the log may hold UTF-8) */
+static void put(int y, int x, int w, int attr, const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 static void put(int y, int x, int w, int attr, const char *fmt, ...)
 {
 	char buf[1024];

@@ -37,7 +37,7 @@ void tui_print(const char *text);
 /* The message line (error: shown as an error); its first line only.  A
  * long message takes up to three rows, and shows its end if even these
  * are too few. */
-void tui_message(int error, const char *fmt, ...);
+void tui_message(int error, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Progress of a long command in the status bar (what NULL: clear). */
 void tui_progress(double fraction, const char *what);
 /* Draw the command line: prompt, text, cursor at byte offset point. */
