@@ -1,10 +1,11 @@
 # The one skip policy (need in tests/lib.sh): a test whose tool is missing is
 # skipped, never passed.  Every test that needs a tool says so with `need`
-# (none looks for a tool on its own, none needs a Lua of its own), and on a PATH without those tools each
-# exits 77 saying what is missing; tests/run counts 77 as skipped ("N passed,
-# M failed, K skipped"), for scripts and unit programs alike, and fails only
-# when something failed.  (scripts/install-deps installs every tool, so in
-# CI they all run.)
+# (none looks for a tool on its own, none runs a Lua of its own), and on a
+# PATH without those tools each exits 77 saying what is missing; tests/run
+# counts 77 as skipped ("N passed, M failed, K skipped"), for scripts and
+# unit programs alike, and fails only when something failed (a test named
+# that is not there has failed).  (scripts/install-deps installs every tool,
+# so in CI they all run.)
 . tests/lib.sh
 T=$(mktemp -d /tmp/ks_skip.XXXXXX)
 trap 'rm -rf "$T"' EXIT
@@ -50,4 +51,8 @@ sh "$T/tree/tests/run" > "$T/out" 2>&1
 rc=$?
 [ $rc = 0 ] || fail "runner with a pass and skips: exit $rc, want 0"
 [ "$(tail -n 1 "$T/out")" = "1 passed, 0 failed, 2 skipped" ] || fail "runner's last line: $(tail -n 1 "$T/out")"
+# a test named that is not there fails
+sh "$T/tree/tests/run" tests/cli/a_pass.sh tests/cli/gone.sh > "$T/out" 2>&1
+rc=$?
+[ $rc = 1 ] && grep -q '^FAIL tests/cli/gone.sh: no such test$' "$T/out" || fail "runner with a missing test: exit $rc: $(cat "$T/out")"
 finish
