@@ -7,23 +7,33 @@ MANDIR   = $(PREFIX)/share/man/man1
 
 CC      ?= cc
 CFLAGS  ?= -O2 -g
+# CPPFLAGS, LDFLAGS and LDLIBS are the user's too: honoured on every compile and link
 WARN     = -std=c11 -Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototypes
 PKGS     = lua5.4 readline ncursesw lapacke nlopt json-c
 # recursive (=) so that pkg-config runs after the dependencies are installed
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
-ALL_CFLAGS = $(WARN) $(CFLAGS) -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS))
+ALL_CPPFLAGS = -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS)) $(CPPFLAGS)
+# header dependencies: the compiler writes them (-MMD -MP) beside each object
+ALL_CFLAGS = $(WARN) $(CFLAGS) $(SANFLAGS) -MMD -MP
+LINK       = $(CC) $(CFLAGS) $(SANFLAGS) $(LDFLAGS)
 # Linked statically, so that a process starts as fast as a C program that
-# does nothing (README, Speed): Lua, readline and ncurses from their .a
-# files, and the reference LAPACK/BLAS (liblapack-dev, libblas-dev: their
+# does nothing (README, Speed): Lua, readline, ncurses and json-c from their
+# .a files, and the reference LAPACK/BLAS (liblapack-dev, libblas-dev: their
 # own directories, since the liblapack.a alternative may be OpenBLAS's)
 # with the Fortran runtime they call.  Only NLopt (no .a in Debian) and
-# the C library are shared; json-c comes from its .a file too.
+# the C library are shared.
 MULTIARCH   = $(shell $(CC) -print-multiarch)
 LAPACK_LIBS = /usr/lib/$(MULTIARCH)/liblapacke.a /usr/lib/$(MULTIARCH)/lapack/liblapack.a \
               /usr/lib/$(MULTIARCH)/blas/libblas.a \
               $(shell $(CC) -print-file-name=libgfortran.a) $(shell $(CC) -print-file-name=libquadmath.a)
 LIBS       = -Wl,-Bstatic $(shell pkg-config --libs lua5.4 readline ncursesw json-c) -Wl,-Bdynamic \
-             $(LAPACK_LIBS) $(shell pkg-config --libs nlopt) -static-libgcc -lm -ldl
+             $(LAPACK_LIBS) $(shell pkg-config --libs nlopt) -static-libgcc -lm -ldl $(LDLIBS)
+
+# O: where the objects and programs go; empty, here; make asan and make
+# ubsan build the same sources under build/asan/ and build/ubsan/ with
+# SANFLAGS, leaving the objects here alone
+O        =
+SANFLAGS =
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
@@ -36,13 +46,13 @@ LAYER = sbuf file_replace render_json render_table session grammar vocab command
 # the front ends, on top
 FRONT = output lua_api repl tui main
 
-CORE_OBJ  = $(CORE:%=src/%.o)
-LAYER_OBJ = $(LAYER:%=src/%.o)
-FRONT_OBJ = $(FRONT:%=src/%.o)
-LIB       = src/libkinestat.a
-CMDLIB    = src/libkscmd.a
+CORE_OBJ  = $(CORE:%=$(O)src/%.o)
+LAYER_OBJ = $(LAYER:%=$(O)src/%.o)
+FRONT_OBJ = $(FRONT:%=$(O)src/%.o)
+LIB       = $(O)src/libkinestat.a
+CMDLIB    = $(O)src/libkscmd.a
 
-.PHONY: all check test run bench install uninstall clean deps
+.PHONY: all check test run bench install uninstall clean deps asan ubsan
 
 all: kinestat man/kinestat.1
 
@@ -55,11 +65,12 @@ $(LIB): $(CORE_OBJ)
 $(CMDLIB): $(LAYER_OBJ)
 	$(AR) rcs $@ $(LAYER_OBJ)
 
-kinestat: $(FRONT_OBJ) $(CMDLIB) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $(FRONT_OBJ) $(CMDLIB) $(LIB) $(LIBS)
+$(O)kinestat: $(FRONT_OBJ) $(CMDLIB) $(LIB)
+	$(LINK) -o $@ $(FRONT_OBJ) $(CMDLIB) $(LIB) $(LIBS)
 
-src/%.o: src/%.c
-	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+$(O)src/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
 
 # the vehicle-file vocabulary, embedded in the binary as Lua bytecode with
 # its debug information (luac5.4, of the package that gives liblua5.4.a):
@@ -80,64 +91,64 @@ man/kinestat.1: man/kinestat.1.in kinestat
 	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' man/kinestat.1.in > $@
 	rm -f man/commands.roff.tmp
 
-# explicit header dependencies
-src/status.o: src/status.h
-src/screw.o: src/screw.h
-src/linalg.o: src/linalg.h
-src/suspension.o: src/suspension.h src/screw.h src/status.h src/linalg.h src/antiroll.h src/compliance.h src/vehicle.h
-src/antiroll.o: src/antiroll.h src/suspension.h src/screw.h src/status.h
-src/compliance.o: src/compliance.h src/antiroll.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
-src/vehicle.o src/vehicle_springs.o: src/vehicle.h src/antiroll.h src/suspension.h src/screw.h src/status.h src/linalg.h
-src/roll_stiffness.o src/wheel_loads.o src/roll_report.o: src/roll_report.h src/roll_stiffness.h src/wheel_loads.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/suspension.o src/suspension_path.o: src/suspension.h src/screw.h src/status.h src/linalg.h
-src/vehicle.o: src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
-src/cornering.o: src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
-src/optimize.o: src/optimize.h src/cornering.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/model.o: src/model.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/chrono.o: src/chrono.h src/chrono_json.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/chrono_json.o: src/chrono_json.h src/suspension.h src/screw.h src/status.h
-src/record.o: src/record.h
-src/geometry.o: src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/linalg.h
-src/travel.o: src/travel.h src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/steering.o: src/steering.h src/geometry.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/sbuf.o: src/sbuf.h
-src/render_json.o src/render_table.o: src/record.h src/sbuf.h
-COMMANDS_H = src/commands.h src/cornering.h src/model.h src/record.h src/vehicle.h src/suspension.h src/screw.h src/status.h
-src/commands.o: $(COMMANDS_H) src/sbuf.h
-
-src/cmd_model.o: $(COMMANDS_H) src/lua_vehicle.h src/file_replace.h
-src/cmd_analysis.o: $(COMMANDS_H)
-src/cmd_opt.o: $(COMMANDS_H) src/optimize.h
-src/lua_vehicle.o: src/lua_vehicle.h src/vehicle.h src/suspension.h src/screw.h src/status.h src/optimize.h src/cornering.h
-src/lua_api.o src/repl.o src/main.o src/tui.o: src/frontend.h $(COMMANDS_H) src/lua_vehicle.h
-src/repl.o: src/lineedit.h src/tui.h
-src/tui.o: src/term.h src/tui.h
-
 # ---- tests and benchmarks ------------------------------------------------
-# every tests/unit*.c is a C test program linked with the core and the loader
+# every tests/unit*.c is a C test program linked with the command layer and
+# the core (not with the front ends)
 UNIT_SRC = $(wildcard tests/unit*.c)
-UNIT_BIN = $(UNIT_SRC:.c=)
+UNIT_BIN = $(UNIT_SRC:tests/%.c=$(O)tests/%)
 # every tests/bench_*.c is a benchmark program (make bench runs tests/bench.sh)
 BENCH_SRC = $(wildcard tests/bench_*.c)
 BENCH_BIN = $(BENCH_SRC:.c=)
 TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 
-tests/unit%: tests/unit%.c tests/check.h $(CMDLIB) $(LIB)
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
+$(O)tests/unit%: tests/unit%.c $(CMDLIB) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
-tests/out/suspension_row.o: src/suspension.c src/suspension.h src/screw.h src/linalg.h tests/layout_row.h
-	@mkdir -p tests/out
-	$(CC) $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"../tests/layout_row.h"' -c -o $@ src/suspension.c
-tests/unit_layout: tests/unit_layout.c tests/check.h tests/out/suspension_row.o $(CMDLIB) $(LIB)
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< tests/out/suspension_row.o $(CMDLIB) $(LIB) $(LIBS)
+$(O)tests/out/suspension_row.o: src/suspension.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"../tests/layout_row.h"' -c -o $@ src/suspension.c
+$(O)tests/unit_layout: tests/unit_layout.c $(O)tests/out/suspension_row.o $(CMDLIB) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/suspension_row.o $(CMDLIB) \
+	  $(LIB) $(LIBS)
 
-tests/bench_%: tests/bench_%.c tests/bench.h $(CMDLIB) $(LIB)
-	$(CC) $(ALL_CFLAGS) -Itests -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
+tests/bench_%: tests/bench_%.c $(CMDLIB) $(LIB)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
 
+ifneq ($(O),)
+# an out-of-tree build is redone when its flags change
+$(CORE_OBJ) $(LAYER_OBJ) $(FRONT_OBJ) $(UNIT_BIN) $(O)kinestat: $(O)flags
+$(O)flags: FORCE
+	@mkdir -p $(@D)
+	@echo '$(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' | cmp -s - $@ || \
+	  echo '$(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' > $@
+endif
+.PHONY: FORCE
+
+-include $(CORE_OBJ:.o=.d) $(LAYER_OBJ:.o=.d) $(FRONT_OBJ:.o=.d) $(UNIT_BIN:=.d) $(BENCH_BIN:=.d) \
+	$(O)tests/out/suspension_row.d
+
+# make check: the normal build and every test, then the sanitizer pass; the
+# builds on every core unless make was given -j
+JOBS = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 1))
 check: deps
-	@$(MAKE) --no-print-directory all $(UNIT_BIN)
+	@$(MAKE) --no-print-directory $(JOBS) all $(UNIT_BIN)
 	@sh tests/run
+	@$(MAKE) --no-print-directory asan
+
+# make asan / make ubsan: the unit, Lua and CLI tests against a build with
+# AddressSanitizer (and LeakSanitizer) plus UBSan, or UBSan alone, in
+# build/asan/ or build/ubsan/ (tests/sanitize says which tests and how)
+# (the runtimes linked statically: GCC's shared libubsan beside libasan
+# ignores log_path and writes its reports to stderr, GCC bug 94328)
+SAN_asan  = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined \
+            -static-libasan -static-libubsan
+SAN_ubsan = -fsanitize=undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+asan ubsan: deps
+	@$(MAKE) --no-print-directory $(JOBS) O=build/$@/ SANFLAGS="$(SAN_$@)" build/$@/kinestat $(UNIT_SRC:tests/%.c=build/$@/tests/%)
+	@CC="$(CC)" SANFLAGS="$(SAN_$@)" sh tests/sanitize $@
 
 test: all $(UNIT_BIN)
 	@sh tests/run
@@ -164,14 +175,11 @@ uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
 
 clean:
-	rm -f kinestat src/*.o $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 $(TEST_BIN) tests/out/nop
-	rm -rf tests/out
+	rm -f kinestat src/*.o src/*.d $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
+	  $(TEST_BIN) $(TEST_BIN:=.d) tests/out/nop
+	rm -rf tests/out build
 
-# ---- charts (issue 6) ------------------------------------------------------
-src/plot.o: src/plot.h src/record.h src/status.h src/sbuf.h src/file_replace.h
-src/file_replace.o: src/file_replace.h src/status.h
-src/cmd_plot.o: $(COMMANDS_H) src/plot.h
-src/cmd_sweep.o src/chart.o src/range.o: $(COMMANDS_H) src/chart.h src/range.h
+# ---- charts ----------------------------------------------------------------
 # the README's charts, drawn from the live computation by gnuplot
 .PHONY: charts
 charts: kinestat

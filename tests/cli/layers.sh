@@ -4,7 +4,7 @@
 # front ends, curses or readline; and no object of either depends on
 # itself through others (no link-level cycle).
 . tests/lib.sh
-command -v nm >/dev/null && command -v tsort >/dev/null || { echo "skipped: nm or tsort is not installed"; exit 77; }
+need nm tsort
 core=src/libkinestat.a; layer=src/libkscmd.a
 [ -f $core ] && [ -f $layer ] || { fail "build first (make)"; finish; exit; }
 d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
