@@ -99,12 +99,18 @@ local function check_corner(ctx, c)
   return out
 end
 
+-- a constructor hands the file a token too: the kind, the table and the
+-- line stay here, so that vehicle{} takes only what a constructor made (a
+-- hand-made {kind = ..., raw = ..., where = ...} is no suspension)
+local made = setmetatable({}, { __mode = "k" })
 local V = {}
 for kind in pairs(layouts) do
   V[kind] = function(t)
     loc = where(2)
     if type(t) ~= "table" then fail(kind .. ": expected a table of hardpoints") end
-    return { kind = kind, raw = t, where = loc }
+    local token = {}
+    made[token] = { kind = kind, raw = t, where = loc }
+    return token
   end
 end
 
@@ -124,6 +130,10 @@ function V.vehicle(t)
   for k, v in pairs(t) do
     if k == "name" then
       if type(v) ~= "string" then fail("vehicle: name must be a string") end
+      local nul = string.find(v, "\0", 1, true)
+      if nul then fail(string.format("vehicle: name: byte %d is a NUL (a name is text)", nul)) end
+      local ok, bad = utf8.len(v)
+      if not ok then fail(string.format("vehicle: name: byte %d is not UTF-8 text (a name is text)", bad)) end
       out.name = v
     elseif k == "mass" then
       if not is_finite(v) or v <= 0 then fail("vehicle: mass must be a number > 0 (kg)") end
@@ -131,12 +141,13 @@ function V.vehicle(t)
     elseif k == "cg" then
       out.cg = point("vehicle", "cg", v)
     elseif corners[k] then
-      if type(v) ~= "table" or not v.raw then
+      local c = made[v]
+      if not c then
         fail(string.format("vehicle: %s must be a suspension (double_wishbone{...} or multilink{...})", k))
       end
       local here = loc
-      loc = v.where -- the corner's own line
-      out[k] = check_corner(corners[k], v)
+      loc = c.where -- the corner's own line
+      out[k] = check_corner(corners[k], c)
       loc = here
     else
       fail(string.format("vehicle: unknown field '%s' (%s)", tostring(k), table.concat(fields, ", ")))

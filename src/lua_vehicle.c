@@ -6,25 +6,50 @@
 #include <lua.h>
 #include <lualib.h>
 
+#include <limits.h>
 #include <math.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 extern const char ks_vocab_lua[]; /* lua/vehicle.lua, embedded at build time */
 
 #define MEM_LIMIT (64u << 20)   /* bytes a vehicle file may allocate */
 #define INSN_LIMIT 20000000L    /* VM instructions a vehicle file may run */
-#define INSN_STEP 10000
+#define TIME_LIMIT_MS 3000      /* and milliseconds (wall clock) it may take */
+#define INSN_STEP 100           /* the hook runs every INSN_STEP instructions */
 
 struct budget {
 	size_t used;
-	long insns;
+	long insns;      /* instructions, and the steps of library loops */
+	long clock_at;   /* insns when the clock was last read */
+	double deadline; /* CLOCK_MONOTONIC, ms */
 	int denied;      /* an allocation was refused */
+	int tripped;     /* a limit was hit: no pcall of the file may catch it */
 };
+
+/* Ctrl-C while a vehicle file loads (lua_vehicle_interrupt, from a signal
+ * handler): the hook of the loader's state stops the file */
+static volatile sig_atomic_t loading, load_stop;
+
+void lua_vehicle_interrupt(void)
+{
+	if (loading)
+		load_stop = 1;
+}
+
+static double now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
 
 static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 {
 	struct budget *b = ud;
+	void *p;
 	if (!ptr)
 		osize = 0;
 	if (nsize == 0) {
@@ -36,21 +61,44 @@ static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
 		b->denied = 1;
 		return NULL;
 	}
-	void *p = realloc(ptr, nsize);
+	p = realloc(ptr, nsize);
 	if (p)
 		b->used += nsize - osize;
 	return p;
 }
 
-static void count_hook(lua_State *L, lua_Debug *ar)
+/* Count n more steps against the limits, and raise if one is exceeded: the
+ * hook does it for the VM's instructions, the library functions of the
+ * sandbox for their own loops and for the bytes they handle, so that nothing
+ * a file does escapes the limits in C. */
+static void charge(lua_State *L, long n)
 {
 	struct budget *b;
-	(void)ar;
 	lua_getallocf(L, (void **)&b);
-	b->insns += INSN_STEP;
-	if (b->insns > INSN_LIMIT)
+	b->insns += n;
+	if (b->insns > INSN_LIMIT) {
+		b->tripped = 1;
 		luaL_error(L, "the vehicle file runs too long (more than %d million instructions): a vehicle file is data, not a program",
 			(int)(INSN_LIMIT / 1000000));
+	}
+	if (load_stop) {
+		b->tripped = 1;
+		luaL_error(L, "interrupted (Ctrl-C) while the vehicle file ran");
+	}
+	if (b->insns - b->clock_at >= INSN_STEP) {
+		b->clock_at = b->insns;
+		if (now_ms() > b->deadline) {
+			b->tripped = 1;
+			luaL_error(L, "the vehicle file runs too long (more than %d s): a vehicle file is data, not a program",
+				TIME_LIMIT_MS / 1000);
+		}
+	}
+}
+
+static void count_hook(lua_State *L, lua_Debug *ar)
+{
+	(void)ar;
+	charge(L, INSN_STEP);
 }
 
 /* where(level): "chunk:line" of the function at that stack level. */
@@ -65,8 +113,8 @@ static int l_where(lua_State *L)
 	return 1;
 }
 
-/* pcall for vehicle files: it cannot catch the instruction or the memory
- * limit (else `while true do pcall(loop) end` would run for ever) */
+/* pcall for vehicle files: it cannot catch a limit (else `while true do
+ * pcall(loop) end` would run for ever) */
 static int l_pcall(lua_State *L)
 {
 	struct budget *b;
@@ -74,7 +122,7 @@ static int l_pcall(lua_State *L)
 	lua_getallocf(L, (void **)&b);
 	luaL_checkany(L, 1);
 	st = lua_pcall(L, lua_gettop(L) - 1, LUA_MULTRET, 0);
-	if (st != LUA_OK && (b->insns > INSN_LIMIT || b->denied))
+	if (st != LUA_OK && (b->tripped || b->denied || st == LUA_ERRMEM))
 		return lua_error(L);
 	lua_pushboolean(L, st == LUA_OK);
 	lua_insert(L, 1);
@@ -82,16 +130,229 @@ static int l_pcall(lua_State *L)
 }
 
 /* setmetatable for vehicle files: no finalizers (Lua runs __gc without
- * hooks, so a looping finalizer would escape the instruction limit) */
+ * hooks, so a looping finalizer would escape the limits).  The metatable
+ * set is a raw copy of the one given, checked by raw access: no metamethod
+ * of the file's runs between the check and the setting. */
 static int l_setmetatable(lua_State *L)
 {
-	if (lua_type(L, 2) == LUA_TTABLE && lua_getfield(L, 2, "__gc") != LUA_TNIL)
-		return luaL_error(L, "'__gc' is not available in a vehicle file (vehicle files are data)");
+	if (lua_type(L, 2) == LUA_TTABLE) {
+		long n = 0;
+		lua_newtable(L);
+		lua_pushnil(L);
+		while (lua_next(L, 2)) {
+			lua_pushvalue(L, -2);
+			lua_insert(L, -2);
+			lua_rawset(L, -4);
+			n++;
+		}
+		charge(L, n);
+		lua_pushliteral(L, "__gc");
+		if (lua_rawget(L, -2) != LUA_TNIL)
+			return luaL_error(L, "'__gc' is not available in a vehicle file (vehicle files are data)");
+		lua_pop(L, 1);
+		lua_replace(L, 2);
+	}
 	lua_settop(L, 2);
 	lua_pushvalue(L, lua_upvalueindex(1));
 	lua_insert(L, 1);
 	lua_call(L, 2, 1);
 	return 1;
+}
+
+/* ---- the table and string functions of the sandbox --------------------------
+ * As Lua's own (ltablib.c), but every step of their loops is charged, so a
+ * table whose __len says math.maxinteger cannot keep them in C for ever. */
+
+static lua_Integer tab_len(lua_State *L)
+{
+	luaL_checktype(L, 1, LUA_TTABLE);
+	return luaL_len(L, 1);
+}
+
+static int t_insert(lua_State *L)
+{
+	lua_Integer e = tab_len(L), pos;
+	e = (lua_Integer)((lua_Unsigned)e + 1u); /* the first empty slot */
+	switch (lua_gettop(L)) {
+	case 2:
+		pos = e;
+		break;
+	case 3:
+		pos = luaL_checkinteger(L, 2);
+		luaL_argcheck(L, (lua_Unsigned)pos - 1u < (lua_Unsigned)e, 2, "position out of bounds");
+		for (lua_Integer i = e; i > pos; i--) {
+			charge(L, 1);
+			lua_geti(L, 1, i - 1);
+			lua_seti(L, 1, i);
+		}
+		break;
+	default:
+		return luaL_error(L, "wrong number of arguments to 'insert'");
+	}
+	lua_seti(L, 1, pos);
+	return 0;
+}
+
+static int t_remove(lua_State *L)
+{
+	lua_Integer size = tab_len(L), pos = luaL_optinteger(L, 2, size);
+	if (pos != size)
+		luaL_argcheck(L, (lua_Unsigned)pos - 1u <= (lua_Unsigned)size, 2, "position out of bounds");
+	lua_geti(L, 1, pos);
+	for (; pos < size; pos++) {
+		charge(L, 1);
+		lua_geti(L, 1, pos + 1);
+		lua_seti(L, 1, pos);
+	}
+	lua_pushnil(L);
+	lua_seti(L, 1, pos);
+	return 1;
+}
+
+static void concat_field(lua_State *L, luaL_Buffer *b, lua_Integer i)
+{
+	charge(L, 1);
+	lua_geti(L, 1, i);
+	if (!lua_isstring(L, -1))
+		luaL_error(L, "invalid value (at index %I) in table for 'concat'", (LUAI_UACINT)i);
+	charge(L, (long)(lua_rawlen(L, -1) / 64));
+	luaL_addvalue(b);
+}
+
+static int t_concat(lua_State *L)
+{
+	luaL_Buffer b;
+	size_t lsep;
+	lua_Integer last = tab_len(L), i;
+	const char *sep = luaL_optlstring(L, 2, "", &lsep);
+	i = luaL_optinteger(L, 3, 1);
+	last = luaL_optinteger(L, 4, last);
+	luaL_buffinit(L, &b);
+	for (; i < last; i++) {
+		concat_field(L, &b, i);
+		charge(L, (long)(lsep / 64));
+		luaL_addlstring(&b, sep, lsep);
+	}
+	if (i == last)
+		concat_field(L, &b, i);
+	luaL_pushresult(&b);
+	return 1;
+}
+
+static int t_unpack(lua_State *L)
+{
+	lua_Unsigned n;
+	lua_Integer i = luaL_optinteger(L, 2, 1);
+	lua_Integer e = luaL_opt(L, luaL_checkinteger, 3, luaL_len(L, 1));
+	if (i > e)
+		return 0;
+	n = (lua_Unsigned)e - (lua_Unsigned)i;
+	if (n >= (unsigned int)INT_MAX || !lua_checkstack(L, (int)(++n)))
+		return luaL_error(L, "too many results to unpack");
+	for (; i < e; i++) {
+		charge(L, 1);
+		lua_geti(L, 1, i);
+	}
+	lua_geti(L, 1, e);
+	return (int)n;
+}
+
+static int t_pack(lua_State *L)
+{
+	int n = lua_gettop(L);
+	charge(L, n);
+	lua_createtable(L, n, 1);
+	lua_insert(L, 1);
+	for (int i = n; i >= 1; i--)
+		lua_seti(L, 1, i);
+	lua_pushinteger(L, n);
+	lua_setfield(L, 1, "n");
+	return 1;
+}
+
+/* a < b for table.sort: the order function (argument 2) or Lua's < */
+static int sort_less(lua_State *L, int a, int b)
+{
+	int r;
+	a = lua_absindex(L, a);
+	b = lua_absindex(L, b);
+	charge(L, 1);
+	if (lua_isnoneornil(L, 2))
+		return lua_compare(L, a, b, LUA_OPLT);
+	lua_pushvalue(L, 2);
+	lua_pushvalue(L, a);
+	lua_pushvalue(L, b);
+	lua_call(L, 2, 1);
+	r = lua_toboolean(L, -1);
+	lua_pop(L, 1);
+	return r;
+}
+
+/* heapsort: t[root] sinks below its larger children, within t[1..n] */
+static void sift(lua_State *L, lua_Integer root, lua_Integer n)
+{
+	while (2 * root <= n) {
+		lua_Integer child = 2 * root;
+		charge(L, 1);
+		lua_geti(L, 1, child);
+		if (child + 1 <= n) {
+			lua_geti(L, 1, child + 1);
+			if (sort_less(L, -2, -1)) {
+				child++;
+				lua_remove(L, -2);
+			} else {
+				lua_pop(L, 1);
+			}
+		}
+		lua_geti(L, 1, root);
+		if (!sort_less(L, -1, -2)) {
+			lua_pop(L, 2);
+			return;
+		}
+		lua_seti(L, 1, child); /* t[child] = t[root] */
+		lua_seti(L, 1, root);  /* t[root] = the larger child */
+		root = child;
+	}
+}
+
+static int t_sort(lua_State *L)
+{
+	lua_Integer n = tab_len(L);
+	luaL_argcheck(L, n < INT_MAX, 1, "array too big");
+	if (!lua_isnoneornil(L, 2))
+		luaL_checktype(L, 2, LUA_TFUNCTION);
+	lua_settop(L, 2);
+	for (lua_Integer i = n / 2; i >= 1; i--)
+		sift(L, i, n);
+	for (lua_Integer end = n; end > 1; end--) {
+		lua_geti(L, 1, 1);
+		lua_geti(L, 1, end);
+		lua_seti(L, 1, 1);
+		lua_seti(L, 1, end);
+		sift(L, 1, end - 1);
+	}
+	return 0;
+}
+
+/* a string function of Lua's, charged for the bytes it reads and makes */
+static int l_costly(lua_State *L)
+{
+	int n = lua_gettop(L), nres;
+	size_t bytes = 0;
+	for (int i = 1; i <= n; i++)
+		if (lua_type(L, i) == LUA_TSTRING)
+			bytes += lua_rawlen(L, i);
+	charge(L, 1 + (long)(bytes / 64));
+	lua_pushvalue(L, lua_upvalueindex(1));
+	lua_insert(L, 1);
+	lua_call(L, n, LUA_MULTRET);
+	nres = lua_gettop(L);
+	bytes = 0;
+	for (int i = 1; i <= nres; i++)
+		if (lua_type(L, i) == LUA_TSTRING)
+			bytes += lua_rawlen(L, i);
+	charge(L, (long)(bytes / 64));
+	return nres;
 }
 
 static int l_forbidden(lua_State *L)
@@ -172,13 +433,25 @@ static void push_sandbox(lua_State *L, int vocab)
 	 * where the instruction limit does not reach */
 	static const char *const stringf[] = { "byte", "char", "format", "len", "lower", "reverse", "sub",
 		"upper", NULL };
-	/* no table.move: it loops in C over any range it is given */
-	static const char *const tablef[] = { "concat", "insert", "pack", "remove", "sort", "unpack", NULL };
+	/* no table.move: it loops in C over any range it is given; the table
+	 * functions are the sandbox's own, charged for every step */
+	static const luaL_Reg tablef[] = { { "concat", t_concat }, { "insert", t_insert }, { "pack", t_pack },
+		{ "remove", t_remove }, { "sort", t_sort }, { "unpack", t_unpack }, { NULL, NULL } };
 	lua_newtable(L);
 	copy_fields(L, NULL, base);
 	copy_fields(L, "math", mathf);
 	copy_fields(L, "string", stringf);
-	copy_fields(L, "table", tablef);
+	lua_newtable(L);
+	luaL_setfuncs(L, tablef, 0);
+	lua_setfield(L, -2, "table");
+	/* every string function is charged for the bytes it handles */
+	lua_getfield(L, -1, "string");
+	for (int i = 0; stringf[i]; i++) {
+		lua_getfield(L, -1, stringf[i]);
+		lua_pushcclosure(L, l_costly, 1);
+		lua_setfield(L, -2, stringf[i]);
+	}
+	lua_pop(L, 1);
 	lua_pushcfunction(L, l_pcall);
 	lua_setfield(L, -2, "pcall");
 	lua_getfield(L, -1, "setmetatable");
@@ -201,7 +474,7 @@ static void push_sandbox(lua_State *L, int vocab)
 		lua_pop(L, 1);
 	}
 	lua_pop(L, 1);
-	lua_getglobal(L, "table");
+	lua_getfield(L, -1, "table");
 	lua_getfield(L, -1, "unpack");
 	lua_setfield(L, -3, "unpack");
 	lua_pop(L, 1);
@@ -299,8 +572,10 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 	}
 	lua_pop(L, 1);
 	memset(v, 0, sizeof *v);
+	/* the Lua string for now (UTF-8 text without NUL: lua/vehicle.lua has
+	 * checked it); kept by veh_name once the vehicle is whole */
 	lua_getfield(L, t, "name");
-	snprintf(v->name, sizeof v->name, "%s", lua_tostring(L, -1));
+	v->name = lua_tostring(L, -1) ? lua_tostring(L, -1) : "";
 	lua_pop(L, 1);
 	lua_getfield(L, t, "mass");
 	v->mass = lua_tonumber(L, -1);
@@ -359,16 +634,36 @@ static int l_read_vehicle(lua_State *L)
 	lua_insert(L, 1);
 	lua_call(L, 1, 1);
 	a->st = read_vehicle(L, a->path, a->v, a->err);
+	if (a->st == KS_OK)
+		a->v->name = veh_name(a->v->name, strlen(a->v->name));
 	return 0;
+}
+
+/* the message of an error of the file: a string as it was raised;
+ * anything else (error(), error(nil), error({})) says what it was, with the
+ * line that raised it */
+static int file_msgh(lua_State *L)
+{
+	lua_Debug ar;
+	if (lua_type(L, 1) == LUA_TSTRING)
+		return 1;
+	for (int level = 1; lua_getstack(L, level, &ar); level++)
+		if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
+			lua_pushfstring(L, "%s:%d: an error without a message (the error object is a %s value)",
+				ar.short_src, ar.currentline, luaL_typename(L, 1));
+			return 1;
+		}
+	lua_pushfstring(L, "an error without a message (the error object is a %s value)", luaL_typename(L, 1));
+	return 1;
 }
 
 enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks_err *err)
 {
-	struct budget b = { 0, 0, 0 };
+	struct budget b = { 0 };
 	lua_State *L = lua_newstate(limited_alloc, &b);
 	struct vehicle v;
 	enum ks_status st = KS_OK;
-	int vocab;
+	int vocab, rc;
 
 	if (!L)
 		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
@@ -376,6 +671,7 @@ enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks
 	luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
 	luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
 	luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
+	luaL_requiref(L, LUA_UTF8LIBNAME, luaopen_utf8, 1); /* the vocabulary's, not the file's */
 	lua_settop(L, 0);
 	if (luaL_loadbufferx(L, ks_vocab_lua, strlen(ks_vocab_lua), "=lua/vehicle.lua", "t")) {
 		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
@@ -406,10 +702,16 @@ enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks
 	}
 	push_sandbox(L, vocab);
 	lua_setupvalue(L, -2, 1);
+	lua_pushcfunction(L, file_msgh);
+	lua_insert(L, -2);
+	b.deadline = now_ms() + TIME_LIMIT_MS;
+	load_stop = 0;
+	loading = 1;
 	lua_sethook(L, count_hook, LUA_MASKCOUNT, INSN_STEP);
-	if (lua_pcall(L, 0, 1, 0)) {
+	rc = lua_pcall(L, 0, 1, -2);
+	if (rc) {
 		const char *m = lua_tostring(L, -1);
-		if (!m || b.denied)
+		if (rc == LUA_ERRMEM || b.denied || !m)
 			m = "the vehicle file uses too much memory (more than 64 MiB)";
 		st = ks_fail(err, KS_EINPUT, "%s", m);
 		/* every message names the file */
@@ -417,8 +719,8 @@ enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks
 			ks_err_prefix(err, "%s", path);
 		goto done;
 	}
-	/* the hook stays on: reading the table may run the file's metamethods,
-	 * and lua_close its finalizers; both under the limits, and protected */
+	/* the hook stays on: reading the table is protected and under the
+	 * limits (it reads only the vocabulary's own checked tables) */
 	{
 		struct read_args a = { path, &v, err, KS_OK };
 		lua_pushcfunction(L, l_read_vehicle);
@@ -432,6 +734,7 @@ enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks
 		}
 	}
 done:
+	loading = 0;
 	lua_close(L);
 	return st;
 }
@@ -495,7 +798,7 @@ int lua_vehicle_write(FILE *f, const struct vehicle *v)
 	fprintf(f, "-- kinestat vehicle file (written by kinestat save)\nreturn vehicle {\n");
 	char b[32];
 	fprintf(f, "  name = \"");
-	for (const unsigned char *s = (const unsigned char *)v->name; *s; s++) {
+	for (const unsigned char *s = (const unsigned char *)(v->name ? v->name : ""); *s; s++) {
 		if (*s == '"' || *s == '\\')
 			fprintf(f, "\\%c", *s);
 		else if (*s < 0x20 || *s == 0x7f)

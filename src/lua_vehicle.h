@@ -8,10 +8,14 @@
 #include <stdio.h>
 
 /* Load a vehicle file (Lua, see lua/vehicle.lua) in a sandbox without os,
- * io, require, load, loadfile, dofile and debug, under an instruction and a
- * memory limit.  On failure *out is untouched and err names the file, line,
+ * io, require, load, loadfile, dofile and debug, under an instruction, a
+ * time and a memory limit.  On failure *out is untouched and err names the file, line,
  * corner and hardpoint. */
 enum ks_status lua_vehicle_load(const char *path, struct vehicle *out, struct ks_err *err);
+
+/* From a SIGINT handler: stop the vehicle file that is loading (the load
+ * fails with "interrupted"); nothing when none is. */
+void lua_vehicle_interrupt(void);
 
 /* Write v as a vehicle file that loads back to the identical model. */
 int lua_vehicle_write(FILE *f, const struct vehicle *v);

@@ -4,11 +4,44 @@
 #include "linalg.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 const char *const ks_corner_names[KS_NCORNERS] = { "FL", "FR", "RL", "RR" };
 const char *const ks_axle_names[KS_NAXLES] = { "front", "rear" };
 const char *const ks_target_names[KS_NTARGETS] = { "front", "rear", "FL", "FR", "RL", "RR" };
+
+struct kept_name {
+	struct kept_name *next;
+	size_t len;
+	char text[];
+};
+static struct kept_name *names;
+
+const char *veh_name(const char *text, size_t len)
+{
+	struct kept_name *k;
+	for (k = names; k; k = k->next)
+		if (k->len == len && !memcmp(k->text, text, len))
+			return k->text;
+	if (!(k = malloc(sizeof *k + len + 1)))
+		abort();
+	memcpy(k->text, text, len);
+	k->text[len] = 0;
+	k->len = len;
+	k->next = names;
+	names = k;
+	return k->text;
+}
+
+void veh_names_free(void)
+{
+	while (names) {
+		struct kept_name *next = names->next;
+		free(names);
+		names = next;
+	}
+}
 
 void veh_config_design(struct vehicle_config *cfg)
 {

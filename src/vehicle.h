@@ -21,7 +21,7 @@ struct strut_box {
 };
 
 struct vehicle {
-	char name[128];
+	const char *name;                  /* from veh_name: shared by every copy */
 	double mass;                       /* kg */
 	vec3 cg;                           /* mm, design position */
 	struct corner corner[KS_NCORNERS]; /* FL FR RL RR */
@@ -54,6 +54,14 @@ struct kinestatic {
 	double axis_pitch;
 	int axis_kind;         /* 0 rotation, 1 translation, -1 none */
 };
+
+/* The vehicle's name as kept for the process: each distinct text once, never
+ * changed or freed before veh_names_free, so that struct vehicle copies by
+ * value (the undo history, vehicle objects) and every copy shares it.  Any
+ * length; aborts only if memory runs out. */
+const char *veh_name(const char *text, size_t len);
+/* Free every kept name (at the very end of the process). */
+void veh_names_free(void);
 
 enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err);
 enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_config *cfg,
