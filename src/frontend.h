@@ -12,8 +12,11 @@ struct options {
 	const char *vehicle;
 };
 
-/* Print a command's record to stdout as a table or as one line of JSON. */
-void fe_print(const struct rec *r, int json);
+/* Print a command's record to stdout as a table or as one line of JSON;
+ * -1 if standard output cannot be written (said on stderr, once). */
+int fe_print(const struct rec *r, int json);
+/* standard output failed (the exit status is 1) */
+extern int fe_output_failed;
 /* Print an error on stderr: "kinestat: message". */
 void fe_error(const struct ks_err *err);
 void fe_error_msg(const char *msg);
@@ -35,6 +38,9 @@ void lapi_close(void);
 int  lapi_run_file(const char *path, int argc, char **argv);
 /* The REPL's Lua line: 0 ran, 1 error (printed), 2 incomplete chunk. */
 int  lapi_run_line(const char *chunk);
+/* The input ended inside the unfinished chunk (lapi_run_line gave 2): say
+ * so, with Lua's message (which line is missing what). */
+void lapi_incomplete(const char *chunk);
 /* From a SIGINT handler: stop the running Lua chunk (lua.c's laction);
  * does nothing when no Lua code runs. */
 void lapi_interrupt(void);

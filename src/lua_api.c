@@ -4,6 +4,7 @@
  * vehicle objects (local v = kinestat.load(path); v:corner(3)); each returns
  * the command's record as a table with the JSON's keys. */
 #include "frontend.h"
+#include "lua_vehicle.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -403,17 +404,32 @@ static volatile sig_atomic_t running; /* Lua code is running: Ctrl-C stops it */
 
 void lapi_interrupt(void)
 {
+	lua_vehicle_interrupt(); /* a vehicle file loading (load, kinestat.load) */
 	if (gL && running)
 		lua_sethook(gL, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
 }
 
+/* as lua.c's: an error object that is not a string is shown by its
+ * __tostring if it has one that gives a string (running under the interrupt
+ * hook like the code that raised it) */
 static int msghandler(lua_State *L)
 {
 	const char *msg = lua_tostring(L, 1);
-	if (!msg)
+	if (!msg) {
+		if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
+			return 1;
 		msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+	}
 	luaL_traceback(L, L, msg, 1);
 	return 1;
+}
+
+/* the message of a failed docall on top (always a string after msghandler,
+ * but for a memory error or an error in the handler itself) */
+static const char *error_text(lua_State *L)
+{
+	const char *m = lua_tostring(L, -1);
+	return m ? m : "(error object is not a string)";
 }
 
 static int docall(lua_State *L, int narg, int nres)
@@ -504,7 +520,7 @@ static enum ks_status run_script_hook(struct session *s, int argc, char **argv, 
 	st = run_file(L, argv[0], 1);
 	run_depth--;
 	if (st) {
-		const char *msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)";
+		const char *msg = error_text(L);
 		fe_error_msg(msg);
 		ks_fail(err, KS_EINPUT, "run %s: %.*s", argv[0], (int)strcspn(msg, "\n"), msg);
 		lua_pop(L, 1);
@@ -590,11 +606,24 @@ int lapi_run_file(const char *path, int argc, char **argv)
 	lua_State *L = gL;
 	push_arg(L, path, argc, argv);
 	if (run_file(L, path, 1)) {
-		fe_error_msg(lua_tostring(L, -1) ? lua_tostring(L, -1) : "(error object is not a string)");
+		fe_error_msg(error_text(L));
 		lua_pop(L, 1);
 		return 1;
 	}
 	return 0;
+}
+
+void lapi_incomplete(const char *chunk)
+{
+	lua_State *L = gL;
+	const char *m;
+	if (luaL_loadbuffer(L, chunk, strlen(chunk), "=stdin") == LUA_OK) {
+		lua_pop(L, 1);
+		return;
+	}
+	m = lua_pushfstring(L, "%s (the input ended inside this Lua chunk: it did not run)", error_text(L));
+	fe_error_msg(m);
+	lua_pop(L, 2);
 }
 
 int lapi_run_line(const char *chunk)
@@ -626,24 +655,27 @@ int lapi_run_line(const char *chunk)
 				lua_pushfstring(L, "%s ('%s' is no command either: help lists them)", lua_tostring(L, -1), word);
 				pushed = 2;
 			}
-			fe_error_msg(lua_tostring(L, -1));
+			fe_error_msg(error_text(L));
 			lua_pop(L, pushed);
 			return 1;
 		}
 	}
 	n = lua_gettop(L) - 1;
 	if (docall(L, 0, LUA_MULTRET)) {
-		fe_error_msg(lua_tostring(L, -1));
+		fe_error_msg(error_text(L));
 		lua_pop(L, 1);
 		return 1;
 	}
 	n = lua_gettop(L) - n;
+	/* the results are printed as the chunk ran: interruptible, and a
+	 * failing __tostring fails the line */
 	if (n > 0) {
 		lua_getglobal(L, "print");
 		lua_insert(L, -(n + 1));
-		if (lua_pcall(L, n, 0, 0)) {
-			fe_error_msg(lua_tostring(L, -1));
+		if (docall(L, n, 0)) {
+			fe_error_msg(error_text(L));
 			lua_pop(L, 1);
+			return 1;
 		}
 	}
 	return 0;

@@ -71,8 +71,8 @@ static void run_command(const char *line)
 		fe_error(&err);
 		status = 1;
 	} else {
-		if (!S->quit || O->json)
-			fe_print(r, O->json);
+		if ((!S->quit || O->json) && fe_print(r, O->json))
+			status = 1;
 		if (dashboard) {
 			const struct rec *c = rec_get(r, "changed");
 			tui_message(0, "%s: %s", c && c->type == REC_STR ? "changed" : "done",
@@ -571,6 +571,10 @@ int repl_main(struct session *s, const struct options *o)
 		run_dashboard();
 	else
 		run_plain();
+	if (pending && !S->quit) { /* the input ended inside a Lua chunk */
+		lapi_incomplete(pending);
+		status = 1;
+	}
 	history_close();
 	write_timing();
 	free(pending);

@@ -83,9 +83,10 @@ printf 'error("boom")\nprint("after")\n' > "$tmp/in"
 expect_exit 1 "$KS" "$V" < "$tmp/in"
 expect_err_match 'boom'
 expect_out_match '^after$'
-# an unfinished chunk at the end of input is not run
+# an unfinished chunk at the end of input is not run, and says so (exit 1)
 printf 'for i = 1, 2 do\n' > "$tmp/in"
-expect_exit 0 "$KS" "$V" < "$tmp/in"
+expect_exit 1 "$KS" "$V" < "$tmp/in"
+expect_err_match "stdin:1: 'end' expected near <eof> \(the input ended inside this Lua chunk: it did not run\)"
 
 # run SCRIPT.lua ARGS from the workbench, on the live model
 cat > "$tmp/study.lua" <<'EOS'
