@@ -1,12 +1,16 @@
 /* main.c - options, batch mode (-e, -s) and the start of the workbench. */
 #include "frontend.h"
 #include "lua_vehicle.h"
+#include "sbuf.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 double fe_start_ms;
 
@@ -38,24 +42,65 @@ static void usage(FILE *f)
 		fprintf(f, "  %-42s %s\n", ks_commands[i].usage, ks_commands[i].summary);
 }
 
-void fe_print(const struct rec *r, int json)
+int fe_output_failed;
+
+/* standard output could not be written (a full disk, a closed descriptor):
+ * said once, and the exit status is 1 */
+static int output_check(void)
+{
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		return 0;
+	if (!fe_output_failed) {
+		char m[160];
+		snprintf(m, sizeof m, "cannot write to standard output%s%s", errno ? ": " : " (a write failed)",
+			errno ? strerror(errno) : "");
+		fe_output_failed = 1;
+		fe_error_msg(m);
+	}
+	return -1;
+}
+
+int fe_print(const struct rec *r, int json)
 {
 	char *s = json ? rec_to_json(r) : rec_to_table(r);
+	errno = 0;
 	fputs(s, stdout);
 	if (json)
 		fputc('\n', stdout);
-	fflush(stdout);
 	free(s);
+	return output_check();
+}
+
+/* a descriptor 0, 1 or 2 that is closed is opened on /dev/null, read-only:
+ * no file the program opens can take its place (and have the output
+ * written into it), and writing to it fails as writing to a closed one */
+static void keep_std_fds(void)
+{
+	for (int fd = 0; fd < 3; fd++)
+		if (fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+			int n = open("/dev/null", O_RDONLY);
+			if (n >= 0 && n != fd) {
+				dup2(n, fd);
+				close(n);
+			}
+		}
 }
 
 void (*fe_error_hook)(const char *msg);
 
+/* messages may carry what a file or a script said: control characters are
+ * escaped (sb_put_visible), so that none reaches the terminal */
 void fe_error_msg(const char *msg)
 {
-	fprintf(stderr, "kinestat: %s\n", msg);
+	struct sbuf b = { 0 };
+	char *m;
+	sb_put_visible(&b, msg ? msg : "(no message)", SB_KEEP_LINES);
+	m = sb_take(&b);
+	fprintf(stderr, "kinestat: %s\n", m);
 	fflush(stderr);
 	if (fe_error_hook)
-		fe_error_hook(msg);
+		fe_error_hook(m);
+	free(m);
 }
 
 void fe_error(const struct ks_err *err)
@@ -114,6 +159,7 @@ int main(int argc, char **argv)
 	char **sargv = NULL;
 
 	fe_start_ms = fe_now_ms();
+	keep_std_fds();
 	session_init(&s);
 	cmds = calloc((size_t)argc + 1, sizeof *cmds);
 	if (!cmds) {
@@ -185,8 +231,8 @@ int main(int argc, char **argv)
 		if (cmd_exec(&s, cmds[i], &r, &err)) {
 			fe_error(&err);
 			status = 1;
-		} else {
-			fe_print(r, o.json);
+		} else if (fe_print(r, o.json)) {
+			status = 1;
 		}
 		rec_free(r);
 	}
@@ -199,5 +245,10 @@ out:
 	lapi_close();
 	session_free(&s);
 	free(cmds);
+	veh_names_free();
+	/* what Lua printed, and the help, count too */
+	errno = 0;
+	if (output_check())
+		status = 1;
 	return status;
 }
