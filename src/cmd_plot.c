@@ -507,6 +507,7 @@ enum ks_status cmd_plot(struct session *s, int argc, char **argv, struct rec **o
 			memcpy(t2 + 1, done.text, len + 1);
 			tx = rec_str(r, "text", t2);
 			tx->label = "chart";
+			tx->verbatim = 1; /* plot.c leaves no control character in dumb text */
 			free(t2);
 		}
 		free(done.text);

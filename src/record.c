@@ -152,6 +152,7 @@ struct rec *rec_clone(const struct rec *r, struct rec *parent)
 	}
 	c->label = r->label;
 	c->unit = r->unit;
+	c->verbatim = r->verbatim;
 	for (const struct rec *k = r->first; k; k = k->next)
 		rec_clone(k, c);
 	return c;

@@ -21,6 +21,8 @@ struct rec {
 	char *str;
 	struct rec *first, *last, *next;
 	int n;
+	int verbatim;       /* a string the table shows as it is (a terminal chart);
+	                     * any other shows control characters escaped */
 };
 
 struct rec *rec_new(enum rec_type type);

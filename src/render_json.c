@@ -4,11 +4,28 @@
 
 #include <math.h>
 
+/* a JSON string, always valid UTF-8: a byte that is not UTF-8 becomes
+ * U+FFFD; control characters (C0, DEL, C1) are \u escapes */
 static void json_string(struct sbuf *b, const char *s)
 {
 	sb_putc(b, '"');
 	for (; *s; s++) {
 		unsigned char c = (unsigned char)*s;
+		int n = utf8_char_len(s);
+		if (n == 0) {
+			sb_puts(b, "\\ufffd");
+			continue;
+		}
+		if (n > 1) {
+			unsigned long code = utf8_code(s, n);
+			if (code < 0xa0)
+				sb_printf(b, "\\u%04lx", code);
+			else
+				for (int i = 0; i < n; i++)
+					sb_putc(b, s[i]);
+			s += n - 1;
+			continue;
+		}
 		if (c == '"' || c == '\\')
 			sb_printf(b, "\\%c", c);
 		else if (c == '\n')
@@ -17,7 +34,7 @@ static void json_string(struct sbuf *b, const char *s)
 			sb_puts(b, "\\t");
 		else if (c == '\r')
 			sb_puts(b, "\\r");
-		else if (c < 0x20)
+		else if (c < 0x20 || c == 0x7f)
 			sb_printf(b, "\\u%04x", c);
 		else
 			sb_putc(b, (char)c);

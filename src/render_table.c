@@ -14,6 +14,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define LABEL_W 32
@@ -60,13 +61,28 @@ static void num(struct sbuf *b, double x, int width)
 		sb_printf(b, "%*.4f", width, x);
 }
 
+/* a string as the table shows it: escaped (sb_put_visible), unless verbatim */
+static void text(struct sbuf *b, const struct rec *r, int width)
+{
+	struct sbuf t = { 0 };
+	char *v;
+	if (r->verbatim) {
+		sb_printf(b, "%*s", width, r->str);
+		return;
+	}
+	sb_put_visible(&t, r->str, 0);
+	v = sb_take(&t);
+	sb_printf(b, "%*s", width, v);
+	free(v);
+}
+
 static void scalar(struct sbuf *b, const struct rec *r, int width)
 {
 	switch (r->type) {
 	case REC_NUM: num(b, r->num, width); break;
 	case REC_INT: sb_printf(b, "%*lld", width, r->ival); break;
 	case REC_BOOL: sb_printf(b, "%*s", width, r->ival ? "yes" : "no"); break;
-	case REC_STR: sb_printf(b, "%*s", width, r->str); break;
+	case REC_STR: text(b, r, width); break;
 	default: sb_printf(b, "%*s", width, "-"); break;
 	}
 }
@@ -198,7 +214,7 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		label(b, indent, name_of(r));
 		sb_putc(b, ' ');
 		if (r->type == REC_STR)
-			sb_puts(b, r->str);
+			text(b, r, 0);
 		else
 			scalar(b, r, 12);
 		unit(b, r);

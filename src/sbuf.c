@@ -64,3 +64,50 @@ char *sb_take(struct sbuf *b)
 	b->len = b->cap = 0;
 	return s;
 }
+
+int utf8_char_len(const char *str)
+{
+	const unsigned char *s = (const unsigned char *)str;
+	int n;
+	unsigned long c;
+	if (s[0] < 0x80)
+		return 1;
+	if (s[0] < 0xc2 || s[0] > 0xf4)
+		return 0;
+	n = s[0] < 0xe0 ? 2 : s[0] < 0xf0 ? 3 : 4;
+	for (int i = 1; i < n; i++)
+		if ((s[i] & 0xc0) != 0x80)
+			return 0;
+	c = utf8_code(str, n);
+	if ((n == 3 && c < 0x800) || (n == 4 && (c < 0x10000 || c > 0x10ffff)) || (c >= 0xd800 && c <= 0xdfff))
+		return 0;
+	return n;
+}
+
+unsigned long utf8_code(const char *str, int len)
+{
+	const unsigned char *s = (const unsigned char *)str;
+	unsigned long c = len == 1 ? s[0] : len == 2 ? s[0] & 0x1fu : len == 3 ? s[0] & 0x0fu : s[0] & 0x07u;
+	for (int i = 1; i < len; i++)
+		c = c << 6 | (s[i] & 0x3fu);
+	return c;
+}
+
+void sb_put_visible(struct sbuf *b, const char *s, int flags)
+{
+	while (*s) {
+		unsigned char c = (unsigned char)*s;
+		int n = utf8_char_len(s);
+		unsigned long code = n ? utf8_code(s, n) : 0;
+		if ((flags & SB_KEEP_LINES) && (c == '\n' || c == '\t')) {
+			sb_putc(b, *s++);
+		} else if (!n || code < 0x20 || (code >= 0x7f && code < 0xa0)) {
+			for (int i = 0; i < (n ? n : 1); i++)
+				sb_printf(b, "\\%03d", (unsigned char)s[i]);
+			s += n ? n : 1;
+		} else {
+			for (int i = 0; i < n; i++)
+				sb_putc(b, *s++);
+		}
+	}
+}

@@ -14,4 +14,16 @@ void sb_puts(struct sbuf *b, const char *s);
 void sb_putc(struct sbuf *b, char c);
 char *sb_take(struct sbuf *b); /* the string (never NULL); the buffer is reset */
 
+/* The bytes of the UTF-8 character at s (1 to 4), or 0 if s does not start
+ * with one (a stray byte, an overlong form, a surrogate, beyond U+10FFFF). */
+int utf8_char_len(const char *s);
+/* The code point of the UTF-8 character of len bytes at s. */
+unsigned long utf8_code(const char *s, int len);
+/* s as it may go to a terminal: a control character (C0, DEL, C1) and a
+ * byte that is not UTF-8 become a decimal escape \ddd of the byte (as
+ * in Lua), so nothing a name or a message holds can drive the terminal;
+ * SB_KEEP_LINES keeps newlines and tabs (a traceback). */
+#define SB_KEEP_LINES 1
+void sb_put_visible(struct sbuf *b, const char *s, int flags);
+
 #endif

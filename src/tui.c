@@ -60,7 +60,8 @@ static struct {
 	int msg_error;
 	char progress[128];
 	/* command line */
-	char prompt[256], line[4096];
+	char prompt[256], *line;    /* the line: any length */
+	size_t line_cap;
 	int point;
 } T = { .saved_out = -1, .saved_err = -1, .cap = -1 };
 
@@ -112,10 +113,14 @@ void tui_end(void)
 	for (int i = 0; i < T.nlog; i++)
 		free(T.log[i].text);
 	T.nlog = T.nrows = T.wrap_w = T.top = T.cmd_start = 0;
+	free(T.line);
+	T.line = NULL;
+	T.line_cap = 0;
 }
 
-/* SIGSEGV, SIGABRT, SIGTERM ...: give the terminal back, then die of the
- * same signal (htop's fail() calls CRT_done() first). */
+/* SIGSEGV, SIGABRT, SIGTERM, SIGPIPE, SIGUSR1 ... (every signal that
+ * would end the process): give the terminal back, then die of the same
+ * signal (htop's fail() calls CRT_done() first). */
 static void fatal_signal(int sig)
 {
 	static const char msg[] = "kinestat: fatal signal; the terminal was restored\n";
@@ -137,7 +142,16 @@ static void fatal_signal(int sig)
 
 static void install_fatal_handlers(void)
 {
-	static const int sigs[] = { SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGTERM, SIGHUP, SIGQUIT };
+	/* every signal whose default ends the process */
+	static const int sigs[] = { SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE,
+		SIGXCPU, SIGXFSZ, SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGSYS, SIGTRAP, SIGPOLL,
+#ifdef SIGSTKFLT
+		SIGSTKFLT,
+#endif
+#ifdef SIGPWR
+		SIGPWR,
+#endif
+	};
 	static int registered;
 	struct sigaction sa;
 	memset(&sa, 0, sizeof sa);
@@ -227,21 +241,29 @@ static int attr_of(int pair, int extra)
 	return (T.color ? COLOR_PAIR(pair) : (pair == C_BAR || pair == C_TITLE ? A_REVERSE : 0)) | extra;
 }
 
-/* text at (y, x), at most w columns (ASCII panels; the log may hold UTF-8) */
+static size_t visible(char *out, const char *l, size_t n);
+
+/* the bottom of the area being drawn (a panel's last row + 1): put() draws
+ * nothing below it */
+static int clip_y = 1 << 30;
+
+/* text at (y, x), at most w columns and above clip_y (names and messages
+ * may hold anything: visible() shows it) */
 static void put(int y, int x, int w, int attr, const char *fmt, ...)
 {
-	char buf[1024];
+	char buf[1024], vis[1024];
 	va_list ap;
-	if (w <= 0 || y < 0 || y >= LINES || x >= COLS)
+	if (w <= 0 || y < 0 || y >= LINES || y >= clip_y || x >= COLS)
 		return;
 	if (x + w > COLS)
 		w = COLS - x;
 	va_start(ap, fmt);
 	vsnprintf(buf, sizeof buf, fmt, ap);
 	va_end(ap);
+	visible(vis, buf, strlen(buf));
 	if (attr)
 		attron(attr);
-	mvaddnstr(y, x, buf, w);
+	mvaddnstr(y, x, vis, w);
 	if (attr)
 		attroff(attr);
 }
@@ -250,9 +272,12 @@ static void put(int y, int x, int w, int attr, const char *fmt, ...)
 static void bar(int y, int pair, const char *text)
 {
 	int a = attr_of(pair, 0);
+	char vis[1024];
+	snprintf(vis, sizeof vis, "%s", text);
+	visible(vis, vis, strlen(vis)); /* in place: it never grows */
 	attron(a);
 	mvhline(y, 0, ' ', COLS);
-	mvaddnstr(y, 0, text, COLS);
+	mvaddnstr(y, 0, vis, COLS);
 	attroff(a);
 }
 
@@ -629,7 +654,8 @@ static void draw_message(void)
 
 static void draw_cmdline(void)
 {
-	int y = LINES - 1, len = (int)strlen(T.line), start = 0, end, cx;
+	const char *line = T.line ? T.line : "";
+	int y = LINES - 1, len = (int)strlen(line), start = 0, end, cols, w = 0, k;
 	int pw = columns(T.prompt, (int)strlen(T.prompt)), room = COLS - pw - 1;
 	if (y < 0)
 		return;
@@ -637,18 +663,26 @@ static void draw_cmdline(void)
 	clrtoeol();
 	if (room < 1)
 		room = 1;
-	/* scroll the line horizontally so the cursor stays visible */
-	while (start < T.point && columns(T.line + start, T.point - start) > room)
-		start += char_len(T.line + start);
-	for (end = start; end < len && columns(T.line + start, end - start + char_len(T.line + end)) <= room;)
-		end += char_len(T.line + end);
+	/* scroll the line horizontally so the cursor stays visible: the
+	 * columns up to the cursor are counted once, then less each character
+	 * scrolled out (a pasted line of any length costs its length) */
+	cols = columns(line, T.point);
+	while (start < T.point && cols > room) {
+		cols -= char_cols(line + start, &k);
+		start += k;
+	}
+	for (end = start; end < len; end += k) {
+		int cw = char_cols(line + end, &k);
+		if (w + cw > room)
+			break;
+		w += cw;
+	}
 	attron(A_BOLD);
 	mvaddnstr(y, 0, T.prompt, COLS);
 	attroff(A_BOLD);
 	if (pw < COLS)
-		mvaddnstr(y, pw, T.line + start, end - start);
-	cx = pw + columns(T.line + start, T.point - start);
-	move(y, cx < COLS ? cx : COLS - 1);
+		mvaddnstr(y, pw, line + start, end - start);
+	move(y, pw + cols < COLS ? pw + cols : COLS - 1);
 }
 
 static void draw_all(void)
@@ -662,6 +696,7 @@ static void draw_all(void)
 	}
 	draw_title();
 	if (ph > 0) {
+		clip_y = 1 + ph; /* a short terminal cuts the panels, not the output below them */
 		draw_hardpoints(1, 1, lw - 2, ph);
 		draw_corners(1, lw + 1, COLS - lw - 2);
 		if (ph >= 16) {
@@ -670,6 +705,7 @@ static void draw_all(void)
 		} else if (ph >= 14) {
 			draw_cornering(8, lw + 1, COLS - lw - 2);
 		}
+		clip_y = 1 << 30;
 	}
 	if (log_rows() > 0)
 		draw_log(ph + 2, log_rows());
@@ -714,27 +750,14 @@ void tui_update(struct session *s)
 	refresh();
 }
 
-/* a line for the output panel: tabs to spaces, control characters and
- * whatever is not a printable character here to '?', no trailing spaces */
-static void log_line(const char *l, size_t n)
+/* n bytes of l as the screen may show them, into out (n + 1 bytes): tabs
+ * to spaces, control characters and whatever is not a printable character
+ * here to '?'; returns the bytes written */
+static size_t visible(char *out, const char *l, size_t n)
 {
-	char *c, *o;
+	char *o = out;
 	size_t i = 0;
-	rewrap();
-	if (T.nlog == LOG_MAX) {
-		int drop = LOG_MAX / 4;
-		for (int k = 0; k < drop; k++) {
-			T.nrows -= T.log[k].rows;
-			free(T.log[k].text);
-		}
-		memmove(T.log, T.log + drop, (size_t)(LOG_MAX - drop) * sizeof *T.log);
-		T.nlog -= drop;
-		T.cmd_start = T.cmd_start > drop ? T.cmd_start - drop : 0;
-	}
-	c = malloc(n + 1);
-	if (!c)
-		return;
-	for (o = c; i < n;) {
+	while (i < n) {
 		unsigned char b = (unsigned char)l[i];
 		mbstate_t st;
 		wchar_t wc;
@@ -751,10 +774,33 @@ static void log_line(const char *l, size_t n)
 			i++;
 			continue;
 		}
-		memcpy(o, l + i, k);
+		memmove(o, l + i, k);
 		o += k;
 		i += k;
 	}
+	*o = 0;
+	return (size_t)(o - out);
+}
+
+/* a line for the output panel: as visible() shows it, no trailing spaces */
+static void log_line(const char *l, size_t n)
+{
+	char *c, *o;
+	rewrap();
+	if (T.nlog == LOG_MAX) {
+		int drop = LOG_MAX / 4;
+		for (int k = 0; k < drop; k++) {
+			T.nrows -= T.log[k].rows;
+			free(T.log[k].text);
+		}
+		memmove(T.log, T.log + drop, (size_t)(LOG_MAX - drop) * sizeof *T.log);
+		T.nlog -= drop;
+		T.cmd_start = T.cmd_start > drop ? T.cmd_start - drop : 0;
+	}
+	c = malloc(n + 1);
+	if (!c)
+		return;
+	o = c + visible(c, l, n);
 	while (o > c && o[-1] == ' ')
 		o--;
 	*o = 0;
@@ -907,9 +953,17 @@ void tui_progress(double fraction, const char *what)
 
 void tui_cmdline(const char *prompt, const char *line, int point)
 {
+	size_t n = strlen(line);
 	snprintf(T.prompt, sizeof T.prompt, "%s", prompt);
-	snprintf(T.line, sizeof T.line, "%s", line);
-	T.point = point < 0 ? 0 : point > (int)strlen(T.line) ? (int)strlen(T.line) : point;
+	if (n + 1 > T.line_cap) {
+		char *p = realloc(T.line, n + 1);
+		if (!p)
+			return;
+		T.line = p;
+		T.line_cap = n + 1;
+	}
+	memcpy(T.line, line, n + 1);
+	T.point = point < 0 ? 0 : point > (int)n ? (int)n : point;
 	if (!T.active)
 		return;
 	draw_cmdline();
