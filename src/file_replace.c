@@ -112,16 +112,47 @@ static enum ks_status to_descriptor(const char *path, int fd, int (*fill)(FILE *
 	return fill_fd(path, d, fill, ud, err);
 }
 
-enum ks_status file_replace(const char *path, unsigned flags, int (*fill)(FILE *f, void *ud), void *ud,
-		struct ks_err *err)
+/* the directory part of path ("." for none, "/" for "/x") */
+static char *dir_of(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	char *d;
+	if (!slash)
+		return strdup(".");
+	if (slash == path)
+		return strdup("/");
+	if ((d = malloc((size_t)(slash - path) + 1))) {
+		memcpy(d, path, (size_t)(slash - path));
+		d[slash - path] = 0;
+	}
+	return d;
+}
+
+/* the checks of a regular file that is to be replaced: lst and st its
+ * lstat and stat, exists whether there is one */
+static enum ks_status check_target(const char *path, int exists, const struct stat *st, struct ks_err *err)
+{
+	if (!exists)
+		return KS_OK;
+	if (!(st->st_mode & 0222))
+		return ks_fail(err, KS_EIO, "cannot write '%s': it is read-only (mode %04o; nothing was written)", path,
+			(unsigned)(st->st_mode & 07777));
+	if (access(path, W_OK) != 0)
+		return ks_fail(err, KS_EIO, "cannot write '%s': %s (nothing was written)", path, strerror(errno));
+	return KS_OK;
+}
+
+enum ks_status file_replace_begin(const char *path, struct file_new *fn, struct ks_err *err)
 {
 	struct stat lst, st;
-	char *real = NULL, *tmp = NULL;
 	int exists = 1, fd;
 	mode_t mode;
-	FILE *f;
-	enum ks_status rc = KS_EIO;
+	char *dir;
+	enum ks_status rc;
 
+	memset(fn, 0, sizeof *fn);
+	fn->fd = -1;
+	fn->path = path;
 	if (!path || !*path)
 		return ks_fail(err, KS_EINPUT, "no file name");
 	if (lstat(path, &lst) != 0) {
@@ -134,75 +165,139 @@ enum ks_status file_replace(const char *path, unsigned flags, int (*fill)(FILE *
 				"exist", path);
 		return ks_fail(err, KS_EIO, "cannot write '%s': %s", path, strerror(errno));
 	}
-	if (exists && (flags & FILE_REPLACE_DEVICES) && (fd = fd_name(path)) >= 0)
-		return to_descriptor(path, fd, fill, ud, err);
-	if (exists && !S_ISREG(st.st_mode)) {
-		if ((flags & FILE_REPLACE_DEVICES) && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)))
-			return in_place(path, st.st_mode, fill, ud, err);
+	if (exists && !S_ISREG(st.st_mode))
 		return ks_fail(err, KS_EIO, "cannot write '%s': it is %s, not a regular file (nothing was written)",
 			path, kind_name(st.st_mode));
-	}
 	if (exists && fd_name(path) >= 0)
 		return ks_fail(err, KS_EIO, "cannot write '%s': it is a file descriptor of this process, not a file "
 			"to replace (nothing was written)", path);
+	if ((rc = check_target(path, exists, &st, err)))
+		return rc;
 	/* the file to replace: a symbolic link's target, else the name itself */
 	if (exists && S_ISLNK(lst.st_mode)) {
-		if (!(real = realpath(path, NULL)))
+		if (!(fn->real = realpath(path, NULL)))
 			return ks_fail(err, KS_EIO, "cannot write '%s': cannot resolve the symbolic link: %s", path,
 				strerror(errno));
-	} else if (!(real = strdup(path))) {
+	} else if (!(fn->real = strdup(path))) {
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	}
-	if (!(tmp = malloc(strlen(real) + 8))) {
-		free(real);
+	/* the new file: a short name in the same directory, whatever the
+	 * length of the file's own name */
+	if (!(dir = dir_of(fn->real)) || !(fn->tmp = malloc(strlen(dir) + sizeof "/.kinestat.XXXXXX"))) {
+		free(dir);
+		file_replace_abort(fn);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	}
-	sprintf(tmp, "%s.XXXXXX", real);
-	if ((fd = mkstemp(tmp)) < 0) {
-		if (strcmp(real, path))
-			ks_fail(err, KS_EIO, "cannot write '%s': cannot create a file beside '%s': %s", path, real,
+	sprintf(fn->tmp, "%s/.kinestat.XXXXXX", dir);
+	free(dir);
+	if ((fd = mkstemp(fn->tmp)) < 0) {
+		if (strcmp(fn->real, path))
+			ks_fail(err, KS_EIO, "cannot write '%s': cannot create a file beside '%s': %s", path, fn->real,
 				strerror(errno));
 		else
 			ks_fail(err, KS_EIO, "cannot write '%s': cannot create a file beside it: %s", path, strerror(errno));
-		goto out;
+		free(fn->tmp);
+		fn->tmp = NULL;
+		file_replace_abort(fn);
+		return KS_EIO;
 	}
+	fn->fd = fd;
 	if (exists) {
-		/* keep the owner where that is allowed (root, or a group of ours) */
-		if (fchown(fd, st.st_uid, st.st_gid) != 0 && fchown(fd, (uid_t)-1, st.st_gid) != 0)
-			errno = 0; /* not ours to give: the new file is ours */
+		/* the new file keeps the owner and group, or it is not written:
+		 * renaming it into place would give another user's file to us */
+		if (fchown(fd, st.st_uid, st.st_gid) != 0) {
+			ks_fail(err, KS_EIO, "cannot write '%s': it belongs to user %ld, group %ld, which the new file cannot "
+				"keep (nothing was written)", path, (long)st.st_uid, (long)st.st_gid);
+			file_replace_abort(fn);
+			return KS_EIO;
+		}
 		mode = st.st_mode & 07777;
 	} else {
 		mode_t mask = umask(0);
 		umask(mask);
 		mode = 0666 & ~mask;
 	}
-	if (fchmod(fd, mode) != 0 || !(f = fdopen(fd, "w"))) {
+	if (fchmod(fd, mode) != 0) {
 		ks_fail(err, KS_EIO, "cannot write '%s': %s", path, strerror(errno));
-		close(fd);
-		unlink(tmp);
-		goto out;
+		file_replace_abort(fn);
+		return KS_EIO;
 	}
+	return KS_OK;
+}
+
+void file_replace_abort(struct file_new *fn)
+{
+	if (fn->fd >= 0)
+		close(fn->fd);
+	if (fn->tmp)
+		unlink(fn->tmp);
+	free(fn->tmp);
+	free(fn->real);
+	fn->fd = -1;
+	fn->tmp = fn->real = NULL;
+}
+
+enum ks_status file_replace_commit(struct file_new *fn, struct ks_err *err)
+{
+	struct stat lst;
+	const char *path = fn->path;
+	if (fn->fd >= 0) {
+		int e = fsync(fn->fd) != 0 ? errno : 0;
+		if (close(fn->fd) != 0 && !e)
+			e = errno;
+		fn->fd = -1;
+		if (e) {
+			ks_fail(err, KS_EIO, "cannot write '%s': %s (the file is unchanged)", path, strerror(e));
+			file_replace_abort(fn);
+			return KS_EIO;
+		}
+	}
+	/* something else may have appeared there meanwhile */
+	if (!lstat(fn->real, &lst) && !S_ISREG(lst.st_mode)) {
+		ks_fail(err, KS_EIO, "cannot write '%s': it is %s, not a regular file (nothing was written)", path,
+			kind_name(lst.st_mode));
+		file_replace_abort(fn);
+		return KS_EIO;
+	}
+	if (rename(fn->tmp, fn->real) != 0) {
+		ks_fail(err, KS_EIO, "cannot write '%s': %s (the file is unchanged)", path, strerror(errno));
+		file_replace_abort(fn);
+		return KS_EIO;
+	}
+	free(fn->tmp);
+	fn->tmp = NULL;
+	file_replace_abort(fn);
+	return KS_OK;
+}
+
+enum ks_status file_replace(const char *path, unsigned flags, int (*fill)(FILE *f, void *ud), void *ud,
+		struct ks_err *err)
+{
+	struct stat st;
+	struct file_new fn;
+	enum ks_status rc;
+	FILE *f;
+	int fd;
+
+	if (path && *path && (flags & FILE_REPLACE_DEVICES) && stat(path, &st) == 0) {
+		if ((fd = fd_name(path)) >= 0)
+			return to_descriptor(path, fd, fill, ud, err);
+		if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))
+			return in_place(path, st.st_mode, fill, ud, err);
+	}
+	if ((rc = file_replace_begin(path, &fn, err)))
+		return rc;
+	if (!(f = fdopen(fn.fd, "w"))) {
+		ks_fail(err, KS_EIO, "cannot write '%s': %s", path, strerror(errno));
+		file_replace_abort(&fn);
+		return KS_EIO;
+	}
+	fn.fd = -1; /* f has it now */
 	errno = 0;
 	if (finish(f, fill(f, ud) != 0, 1)) {
 		ks_fail(err, KS_EIO, "cannot write '%s': %s (the file is unchanged)", path, strerror(errno));
-		unlink(tmp);
-		goto out;
+		file_replace_abort(&fn);
+		return KS_EIO;
 	}
-	/* something else may have appeared there meanwhile */
-	if (!lstat(real, &lst) && !S_ISREG(lst.st_mode)) {
-		ks_fail(err, KS_EIO, "cannot write '%s': it is %s, not a regular file (nothing was written)", path,
-			kind_name(lst.st_mode));
-		unlink(tmp);
-		goto out;
-	}
-	if (rename(tmp, real) != 0) {
-		ks_fail(err, KS_EIO, "cannot write '%s': %s (the file is unchanged)", path, strerror(errno));
-		unlink(tmp);
-		goto out;
-	}
-	rc = KS_OK;
-out:
-	free(tmp);
-	free(real);
-	return rc;
+	return file_replace_commit(&fn, err);
 }

@@ -36,14 +36,18 @@ enum plot_format plot_file_format(const char *path)
 	return PLOT_NOFORMAT;
 }
 
-/* a gnuplot single-quoted string: no escapes, '' is a quote */
+/* a gnuplot single-quoted string: no escapes, '' is a quote; control
+ * characters (a name's) are left out: a title never needs one, and none
+ * reaches gnuplot's output */
 static void quoted(struct sbuf *b, const char *s)
 {
 	sb_putc(b, '\'');
 	for (; s && *s; s++) {
 		if (*s == '\'')
 			sb_putc(b, '\'');
-		if (*s != '\n')
+		if ((unsigned char)s[0] == 0xc2 && (unsigned char)s[1] >= 0x80 && (unsigned char)s[1] < 0xa0)
+			s++; /* a C1 control character in UTF-8 */
+		else if ((unsigned char)*s >= 0x20 && *s != 0x7f)
 			sb_putc(b, *s);
 	}
 	sb_putc(b, '\'');
@@ -265,6 +269,11 @@ static int sixel_terminal(void)
 	return prog && (!strcmp(prog, "WezTerm") || !strcmp(prog, "mintty"));
 }
 
+/* the largest chart gnuplot's dumb terminal draws (beyond it, it draws
+ * 80x24 without a word) */
+#define DUMB_MAX 1024
+
+/* the terminal's size for a text chart (at most DUMB_MAX) */
 static void terminal_size(int *cols, int *lines)
 {
 	struct winsize ws;
@@ -275,26 +284,37 @@ static void terminal_size(int *cols, int *lines)
 	    (isatty(STDERR_FILENO) && !ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) && ws.ws_col > 0)) {
 		*cols = ws.ws_col;
 		*lines = ws.ws_row > 4 ? ws.ws_row - 2 : ws.ws_row;
-		return;
+	} else {
+		if (c && atoi(c) > 10)
+			*cols = atoi(c);
+		if (l && atoi(l) > 5)
+			*lines = atoi(l) - 2;
 	}
-	if (c && atoi(c) > 10)
-		*cols = atoi(c);
-	if (l && atoi(l) > 5)
-		*lines = atoi(l) - 2;
+	if (*cols > DUMB_MAX)
+		*cols = DUMB_MAX;
+	if (*lines > DUMB_MAX)
+		*lines = DUMB_MAX;
 }
 
-/* the lines that choose gnuplot's terminal and output */
+/* where the chart goes: without `to`, a window where one can open */
+static enum plot_dest destination(const struct plot_target *t)
+{
+	if (t->dest != PLOT_AUTO)
+		return t->dest;
+	return (getenv("DISPLAY") && *getenv("DISPLAY")) ||
+	       (getenv("WAYLAND_DISPLAY") && *getenv("WAYLAND_DISPLAY")) ? PLOT_WINDOW : PLOT_TERMINAL;
+}
+
+/* the lines that choose gnuplot's terminal and output (a file: the new
+ * file that file_replace_begin opened, descriptor 3 of gnuplot) */
 static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const struct plot_target *t,
 		struct plot_done *done)
 {
 	int w = t->width > 0 ? t->width : PLOT_WIDTH, h = t->height > 0 ? t->height : PLOT_HEIGHT;
-	enum plot_dest d = t->dest;
+	enum plot_dest d = destination(t);
 	char wtitle[64];
 	snprintf(wtitle, sizeof wtitle, "kinestat: %s", sp->name);
 	sb_puts(b, "set encoding utf8\n");
-	if (d == PLOT_AUTO)
-		d = (getenv("DISPLAY") && *getenv("DISPLAY")) ||
-		    (getenv("WAYLAND_DISPLAY") && *getenv("WAYLAND_DISPLAY")) ? PLOT_WINDOW : PLOT_TERMINAL;
 	done->width = w;
 	done->height = h;
 	if (d == PLOT_FILE) {
@@ -313,9 +333,7 @@ static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const str
 				w / 100.0, h / 100.0);
 			break;
 		}
-		sb_puts(b, "set output ");
-		quoted(b, t->file);
-		sb_putc(b, '\n');
+		sb_puts(b, "set output '/dev/fd/3'\n");
 		return;
 	}
 	if (d == PLOT_WINDOW) {
@@ -347,6 +365,7 @@ static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const str
 			cols = t->width;
 		if (t->height > 0)
 			lines = t->height;
+
 		done->width = cols;
 		done->height = lines;
 		sb_printf(b, "set terminal dumb size %d,%d noenhanced\n", cols, lines);
@@ -451,26 +470,18 @@ static enum ks_status file_writable(const char *file, struct ks_err *err)
 	return KS_OK;
 }
 
-enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
-		const struct plot_target *t, struct plot_done *done, struct ks_err *err)
+/* gnuplot gp draws the chart; chart (or -1) is the new file of a chart to
+ * a file, which gnuplot has as its descriptor 3 */
+static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, const struct rec *rows,
+		const struct plot_target *t, struct plot_done *done, int chart, struct ks_err *err)
 {
-	char gp[1024], msg[320];
-	enum ks_status ok;
+	char msg[320];
 	struct sbuf b = { 0 };
 	char *script, *body, *outtext, *errtext;
 	int pfd[2], outfd, errfd, status = 0, wfail = 0, werr = 0;
 	struct sigaction ign, old;
 	pid_t pid;
 
-	memset(done, 0, sizeof *done);
-	if (t->dest == PLOT_FILE && !plot_file_format(t->file))
-		return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: .png, .svg, .pdf)",
-			t->file ? t->file : "");
-	if (t->dest == PLOT_FILE && (ok = file_writable(t->file, err)))
-		return ok;
-	if (find_gnuplot(gp, sizeof gp))
-		return ks_fail(err, KS_EIO, "plot: gnuplot is not on PATH: install gnuplot (Debian: apt-get "
-			"install gnuplot-nox); export WHAT FILE.csv still writes the data");
 	terminal_lines(&b, sp, t, done);
 	body = plot_script(sp, rows);
 	sb_puts(&b, body);
@@ -502,6 +513,7 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 	}
 	if (pid == 0) {
 		char *args[] = { "gnuplot", NULL };
+		int c = chart >= 0 ? fcntl(chart, F_DUPFD, 10) : -1;
 		signal(SIGPIPE, SIG_DFL);
 		dup2(pfd[0], STDIN_FILENO);
 		dup2(outfd, STDOUT_FILENO);
@@ -510,6 +522,10 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 		close(pfd[1]);
 		close(outfd);
 		close(errfd);
+		if (c >= 0) { /* the chart's file: set output '/dev/fd/3' */
+			dup2(c, 3);
+			close(c);
+		}
 		execv(gp, args);
 		_exit(127);
 	}
@@ -569,16 +585,16 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 		terminal_size(&done->width, &done->height);
 	}
 	if (t->dest == PLOT_FILE) {
-		struct stat st;
 		free(outtext);
-		if (stat(t->file, &st) || st.st_size == 0)
-			return ks_fail(err, KS_EIO, "plot: gnuplot wrote nothing to '%s': %s", t->file, msg);
-		return KS_OK;
+		return KS_OK; /* plot_draw checks the file */
 	}
-	{ /* gnuplot's dumb terminal starts a page with a form feed (sixel has none) */
+	{ /* gnuplot's dumb terminal starts a page with a form feed, which goes,
+	   * as does any other control character but the newline (sixel is
+	   * escape sequences through and through: kept) */
+		int dumb = strncmp(done->terminal, "sixel", 5) != 0;
 		char *w = outtext;
 		for (const char *r = outtext; *r; r++)
-			if (*r != '\f')
+			if (*r != '\f' && (!dumb || *r == '\n' || ((unsigned char)*r >= 0x20 && *r != 0x7f)))
 				*w++ = *r;
 		*w = 0;
 	}
@@ -587,6 +603,76 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 	else
 		free(outtext);
 	return KS_OK;
+}
+
+/* the chart gnuplot wrote to the file is whole: a PNG ends with its IEND
+ * chunk, an SVG with </svg>, a PDF with %%EOF (a full disk cuts it short,
+ * and gnuplot does not always say so) */
+static int chart_complete(int fd, enum plot_format f)
+{
+	static const unsigned char iend[12] = { 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82 };
+	char tail[1025];
+	struct stat st;
+	off_t from;
+	ssize_t n;
+	if (fstat(fd, &st) || st.st_size == 0)
+		return 0;
+	from = st.st_size > 1024 ? st.st_size - 1024 : 0;
+	if ((n = pread(fd, tail, (size_t)(st.st_size - from), from)) != st.st_size - from)
+		return 0;
+	tail[n] = 0;
+	if (f == PLOT_PNG)
+		return n >= 12 && !memcmp(tail + n - 12, iend, 12);
+	for (ssize_t i = 0; i < n; i++) /* a NUL of a binary tail ends no search */
+		if (!tail[i])
+			tail[i] = ' ';
+	switch (f) {
+	case PLOT_SVG:
+		return strstr(tail, "</svg>") != NULL;
+	default:
+		return strstr(tail, "%%EOF") != NULL;
+	}
+}
+
+enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
+		const struct plot_target *t, struct plot_done *done, struct ks_err *err)
+{
+	char gp[1024];
+	struct file_new fn;
+	enum ks_status st;
+
+	memset(done, 0, sizeof *done);
+	if (t->dest == PLOT_FILE && !plot_file_format(t->file))
+		return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: .png, .svg, .pdf)",
+			t->file ? t->file : "");
+	if (destination(t) == PLOT_TERMINAL && (t->width > DUMB_MAX || t->height > DUMB_MAX))
+		return ks_fail(err, KS_EINPUT, "plot: size %dx%d: a chart in the terminal is at most %dx%d characters",
+			t->width, t->height, DUMB_MAX, DUMB_MAX);
+	if (t->dest == PLOT_FILE && (st = file_writable(t->file, err)))
+		return st;
+	if (find_gnuplot(gp, sizeof gp))
+		return ks_fail(err, KS_EIO, "plot: gnuplot is not on PATH: install gnuplot (Debian: apt-get "
+			"install gnuplot-nox); export WHAT FILE.csv still writes the data");
+	if (t->dest != PLOT_FILE)
+		return gnuplot_run(gp, sp, rows, t, done, -1, err);
+	/* a file: gnuplot draws into a new file beside it, which replaces it
+	 * only once it is whole (as save and export do) */
+	if ((st = file_replace_begin(t->file, &fn, err))) {
+		ks_err_prefix(err, "plot");
+		return st;
+	}
+	if ((st = gnuplot_run(gp, sp, rows, t, done, fn.fd, err))) {
+		file_replace_abort(&fn);
+		return st;
+	}
+	if (!chart_complete(fn.fd, plot_file_format(t->file))) {
+		file_replace_abort(&fn);
+		return ks_fail(err, KS_EIO, "plot: gnuplot's chart for '%s' is incomplete (is the disk full?): the file is "
+			"unchanged", t->file);
+	}
+	if ((st = file_replace_commit(&fn, err)))
+		ks_err_prefix(err, "plot");
+	return st;
 }
 
 /* ---- CSV ------------------------------------------------------------------ */

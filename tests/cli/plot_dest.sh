@@ -37,9 +37,12 @@ grep -q 'set terminal sixelgd' $D/script || fail "no sixel in mlterm"
 # files by their extension, the size in pixels (PDF at 100 per inch)
 fake "$KSABS" -v $V -e "plot geometry to $D/g.PDF size 1000x500" > $D/out 2>&1
 grep -q 'set terminal pdfcairo size 10.00in,5.00in' $D/script || fail "PDF size in inches"
-grep -q "set output '$D/g.PDF'" $D/script || fail "PDF output"
+# gnuplot draws into the new file beside the chart's, its descriptor 3: no
+# file name (a quote, a newline in it) ever reaches the script
+grep -q "set output '/dev/fd/3'" $D/script || fail "PDF output"
 fake "$KSABS" -v $V -e "plot geometry to $D/it's.png" > $D/out 2>&1
-grep -q "set output '$D/it''s.png'" $D/script || fail "a quote in a file name is not escaped for gnuplot"
+grep -q "set output '/dev/fd/3'" $D/script && ! grep -q "s\.png" $D/script \
+  || fail "the file name reached gnuplot's script"
 grep -q 'set terminal pngcairo size 800,600' $D/script && grep -q 'set terminal png size 800,600' $D/script \
   || fail "PNG: pngcairo, else png"
 
