@@ -1,0 +1,28 @@
+#!/bin/sh
+# tests/cli/defect06_tostring_loop.sh - issue 15, defect 6: a __tostring
+# that loops, while a Lua line's result is printed, is stopped by Ctrl-C
+# (printing runs under the interrupt hook, as the line itself), and the
+# workbench goes on.  SIGINT is sent until it answers; bounded by a watchdog.
+cd "$(dirname "$0")/../.." || exit 1
+. tests/lib.sh
+trap '' PIPE
+scratch defect06
+mkfifo "$T/in"
+"$KS" "$V" < "$T/in" > "$T/out" 2> "$T/err" &
+pid=$!
+( sleep 60; kill -KILL $pid 2>/dev/null ) & watchdog=$!
+exec 3> "$T/in"
+printf 'print("ready")\n' >&3
+i=0; while [ $i -lt 150 ] && ! grep -q '^ready' "$T/out"; do sleep 0.1; i=$((i + 1)); done
+printf '%s\n' 'setmetatable({}, {__tostring = function() while true do end end})' >&3
+i=0
+while [ $i -lt 100 ] && ! grep -q 'interrupted' "$T/err"; do kill -INT $pid 2>/dev/null; sleep 0.1; i=$((i + 1)); done
+printf 'print("alive")\n' >&3 2>/dev/null
+exec 3>&-
+wait $pid; rc=$?
+kill $watchdog 2>/dev/null
+[ "$rc" = 137 ] && fail "defect 6: the looping __tostring hung the workbench"
+grep -q 'interrupted!' "$T/err" || fail "defect 6: no interrupt message: $(cat "$T/err")"
+grep -q '^alive$' "$T/out" || fail "defect 6: the workbench did not go on: $(cat "$T/out")"
+[ "$rc" = 1 ] || fail "defect 6: exit status $rc, want 1 (a line failed)"
+finish
