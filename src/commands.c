@@ -218,6 +218,8 @@ int cmd_is_command(const char *line)
 enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
 {
 	const struct command *c;
+	char note[160];
+	enum ks_status st;
 	*out = NULL;
 	if (argc < 1)
 		return ks_fail(err, KS_EINPUT, "empty command");
@@ -225,7 +227,11 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 		return ks_fail(err, KS_EINPUT, "unknown command '%s' (help lists them)", argv[0]);
 	if (c->needs_vehicle && !s->model.loaded)
 		return ks_fail(err, KS_EINPUT, "%s: no vehicle loaded (load FILE first)", c->name);
-	return c->run(s, argc, argv, out, err);
+	s->model.dropped = 0;
+	if ((st = c->run(s, argc, argv, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
+	    model_dropped_note(&s->model, note, sizeof note))
+		rec_label(rec_str(*out, "undo_history", note), "undo history");
+	return st;
 }
 
 enum ks_status cmd_exec(struct session *s, const char *line, struct rec **out, struct ks_err *err)

@@ -22,6 +22,10 @@ static int push(struct model_snapshot **st, int *n, int *cap, const struct model
 {
 	if (*n == *cap) {
 		int nc = *cap ? *cap * 2 : 16;
+		if (nc > MODEL_HISTORY_STEPS)
+			nc = MODEL_HISTORY_STEPS;
+		if (nc <= *n)
+			return -1;
 		struct model_snapshot *p = realloc(*st, (size_t)nc * sizeof **st);
 		if (!p)
 			return -1;
@@ -38,11 +42,22 @@ static int push(struct model_snapshot **st, int *n, int *cap, const struct model
 enum ks_status model_commit(struct model *m, const struct vehicle *next, const char *what, struct ks_err *err)
 {
 	enum ks_status st = veh_validate(next, err);
+	int drop = 0;
 	if (st)
 		return st;
+	/* the redo steps go with the change: the history full, its oldest
+	 * quarter goes too (one move for many changes) */
+	if (m->loaded && m->nundo + 1 > MODEL_HISTORY_STEPS) {
+		drop = MODEL_HISTORY_STEPS / 4;
+		memmove(m->undo, m->undo + drop, (size_t)(m->nundo - drop) * sizeof *m->undo);
+		m->nundo -= drop;
+	}
 	if (m->loaded && push(&m->undo, &m->nundo, &m->capundo, m, what))
 		return ks_fail(err, KS_ENOMEM, "out of memory for the undo history");
-	m->nredo = 0;
+	m->dropped = drop;
+	free(m->redo);
+	m->redo = NULL;
+	m->nredo = m->capredo = 0;
 	m->veh = *next;
 	m->loaded = 1;
 	return KS_OK;
@@ -73,6 +88,15 @@ int model_undo(struct model *m, char *what, size_t n)
 int model_redo(struct model *m, char *what, size_t n)
 {
 	return move(m, m->redo, &m->nredo, &m->undo, &m->nundo, &m->capundo, what, n);
+}
+
+const char *model_dropped_note(const struct model *m, char *buf, size_t n)
+{
+	if (!m->dropped)
+		return NULL;
+	snprintf(buf, n, "full: the oldest %d changes were dropped (it holds %d, %u MiB)", m->dropped,
+		MODEL_HISTORY_STEPS, MODEL_HISTORY_BYTES >> 20);
+	return buf;
 }
 
 int model_target(const char *name, int corners[2])

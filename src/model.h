@@ -12,21 +12,32 @@ struct model_snapshot {
 	char what[128];        /* what the change did, for messages */
 };
 
+/* The history (undo and redo together) holds at most this many bytes of
+ * steps, MODEL_HISTORY_STEPS of them; a change beyond drops the oldest
+ * quarter, and says so (model.dropped). */
+#define MODEL_HISTORY_BYTES (16u << 20)
+#define MODEL_HISTORY_STEPS ((int)(MODEL_HISTORY_BYTES / sizeof(struct model_snapshot)))
+
 struct model {
 	struct vehicle veh;
 	int loaded;
 	char path[1024];       /* the file it came from or was saved to */
 	struct model_snapshot *undo, *redo;
 	int nundo, nredo, capundo, capredo;
+	int dropped;           /* the oldest steps the last change dropped, or 0 */
 };
 
 void model_init(struct model *m);
 void model_free(struct model *m);
-/* Replace the vehicle by next after checking it (undoable). */
+/* Replace the vehicle by next after checking it (undoable: the history
+ * full, its oldest steps go, and m->dropped says how many). */
 enum ks_status model_commit(struct model *m, const struct vehicle *next, const char *what, struct ks_err *err);
 /* 0 and the description of what was undone/redone, or -1 if nothing to do. */
 int model_undo(struct model *m, char *what, size_t n);
 int model_redo(struct model *m, char *what, size_t n);
+/* What the last change dropped from the history, as a sentence in buf;
+ * NULL if it dropped nothing. */
+const char *model_dropped_note(const struct model *m, char *buf, size_t n);
 
 /* Targets of set/spring: "front", "rear" (both sides, mirrored), "FL" ...
  * Writes the corner indices (1 or 2) and returns their count, 0 if unknown. */
