@@ -19,7 +19,8 @@ const struct command ks_commands[] = {
 	{ "save", "save FILE", "save the live model as a vehicle file",
 	  "Writes the live model as a Lua vehicle file that loads back to the identical model. "
 	  "The file is written anew beside FILE and renamed over it: a symbolic link's target is "
-	  "written, the permissions are kept, and anything but a regular file is refused.",
+	  "written, the permissions, owner and group are kept, and anything but a regular file is refused, "
+	  "as is a read-only file or one whose owner or group the new file cannot keep.",
 	  cmd_save, { ARG_FILE }, NULL, 1 },
 	{ "show", "show [hardpoints|corners|vehicle|result]", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
@@ -86,7 +87,8 @@ const struct command ks_commands[] = {
 	  "3-D; sweep: the last sweep. to takes FILE.png, FILE.svg, FILE.pdf, window or terminal; without "
 	  "to a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window terminal), "
 	  "else the chart is drawn in the terminal (sixel where known to work or KINESTAT_SIXEL=1, else text). size WxH: "
-	  "pixels (default 800x600; PDF at 100 per inch), characters in the terminal. gnuplot must be on "
+	  "pixels (default 800x600; PDF at 100 per inch), characters in the terminal (at most 1024x1024). "
+	  "A file is replaced as by save, once gnuplot has drawn it whole. gnuplot must be on "
 	  "PATH; the result holds the data drawn.",
 	  cmd_plot, { ARG_WORD, ARG_WORD, ARG_WORD, ARG_WORD },
 	  "roll springs cg gradient geometry sweep to size window terminal front rear FL FR RL RR", 1 },
@@ -97,7 +99,9 @@ const struct command ks_commands[] = {
 	  "replaced as by save; a device, a FIFO or /dev/stdout is written in place.",
 	  cmd_export, { ARG_WORD, ARG_FILE }, "roll springs cg gradient geometry sweep", 1 },
 	{ "undo", "undo", "take back the last change of the model",
-	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation.",
+	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation. "
+	  "The history keeps 16 MiB of changes (6114); the change that finds it full drops the oldest "
+	  "quarter and says so (undo history, in the JSON undo_history).",
 	  cmd_undo, { ARG_NONE }, NULL, 1 },
 	{ "redo", "redo", "redo the last change taken back", "Re-applies the last undone change.",
 	  cmd_redo, { ARG_NONE }, NULL, 1 },
