@@ -587,7 +587,10 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 		cj_take(d, d->root, "Name");
 		snprintf(ci->vehicle_name, sizeof ci->vehicle_name, "%s", json_object_get_string(name));
 	}
-	snprintf(next->name, sizeof next->name, "%s", *ci->vehicle_name ? ci->vehicle_name : d->path);
+	{
+		const char *nm = *ci->vehicle_name ? ci->vehicle_name : d->path;
+		next->name = veh_name(nm, strlen(nm));
+	}
 	next->mass = mass;
 	v3_set(next->cg, 0, cg[1], cg_lent ? cg[2] : cg[2] + 0.5 * (dz[0] + dz[1]));
 	next->tyre_radius = opt->tyre_radius;

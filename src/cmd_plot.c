@@ -432,6 +432,7 @@ enum ks_status cmd_plot(struct session *s, const struct cmd_args *a, struct rec 
 			memcpy(t2 + 1, done.text, len + 1);
 			tx = rec_str(r, "text", t2);
 			tx->label = "chart";
+			tx->verbatim = 1; /* plot.c leaves no control character in dumb text */
 			free(t2);
 		}
 		free(done.text);

@@ -77,7 +77,8 @@ const struct command ks_commands[] = {
 	{ "save", "save the live model as a vehicle file",
 	  "Writes the live model as a Lua vehicle file that loads back to the identical model. "
 	  "The file is written anew beside FILE and renamed over it: a symbolic link's target is "
-	  "written, the permissions are kept, and anything but a regular file is refused.",
+	  "written, the permissions, owner and group are kept, and anything but a regular file is refused, "
+	  "as is a read-only file or one whose owner or group the new file cannot keep.",
 	  CMD_NEEDS_VEHICLE, cmd_save, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) } } } },
 	{ "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
@@ -145,7 +146,8 @@ const struct command ks_commands[] = {
 	  "Without to, a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window "
 	  "terminal), else the chart is drawn in the terminal (sixel where known to work or "
 	  "KINESTAT_SIXEL=1, else text). size WxH: pixels (default 800x600; PDF at 100 per inch), "
-	  "characters in the terminal. gnuplot must be on PATH; the result holds the data drawn.",
+	  "characters in the terminal (at most 1024x1024). A file is replaced as by save, once gnuplot has "
+	  "drawn it whole. gnuplot must be on PATH; the result holds the data drawn.",
 	  CMD_NEEDS_VEHICLE, cmd_plot, "chart", { CHART_FORMS(, &opt_to, &opt_size) } },
 	{ "export", "write the data behind a chart as CSV",
 	  "Writes exactly the rows the chart of plot draws: a header of column names with their units "
@@ -153,7 +155,9 @@ const struct command ks_commands[] = {
 	  "replaced as by save; a device, a FIFO or /dev/stdout is written in place.",
 	  CMD_NEEDS_VEHICLE, cmd_export, "chart", { CHART_FORMS(CSV_FILE, &opt_csv_to) } },
 	{ "undo", "take back the last change of the model",
-	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation.",
+	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation. "
+	  "The history keeps 16 MiB of changes (4405); the change that finds it full drops the oldest "
+	  "quarter and says so (undo history, in the JSON undo_history).",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_undo, NULL, { { 0 } } },
 	{ "redo", "redo the last change taken back", "Re-applies the last undone change.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_redo, NULL, { { 0 } } },
@@ -328,6 +332,7 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 {
 	const struct command *c;
 	struct cmd_args a;
+	char note[160];
 	enum ks_status st;
 	*out = NULL;
 	if (argc < 1)
@@ -338,7 +343,11 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 		return ks_fail(err, KS_EINPUT, "%s: no vehicle loaded (load FILE first)", c->name);
 	if ((st = gram_parse(c, s, argc, argv, &a, err)))
 		return st;
-	return c->run(s, &a, out, err);
+	s->model.dropped = 0;
+	if ((st = c->run(s, &a, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
+	    model_dropped_note(&s->model, note, sizeof note))
+		rec_label(rec_str(*out, "undo_history", note), "undo history");
+	return st;
 }
 
 enum ks_status cmd_exec(struct session *s, const char *line, struct rec **out, struct ks_err *err)

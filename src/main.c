@@ -1,11 +1,15 @@
 /* main.c - options, batch mode (-e, -s) and the start of the workbench. */
 #include "frontend.h"
 #include "lua_vehicle.h"
+#include "sbuf.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static void usage(FILE *f)
 {
@@ -26,6 +30,21 @@ static void usage(FILE *f)
 		"Commands (help COMMAND in the workbench, or man kinestat):\n");
 	for (int i = 0; i < ks_ncommands; i++)
 		fprintf(f, "  %-42s %s\n", cmd_usage(&ks_commands[i], -1), ks_commands[i].summary);
+}
+
+/* a descriptor 0, 1 or 2 that is closed is opened on /dev/null, read-only:
+ * no file the program opens can take its place (and have the output
+ * written into it), and writing to it fails as writing to a closed one */
+static void keep_std_fds(void)
+{
+	for (int fd = 0; fd < 3; fd++)
+		if (fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+			int n = open("/dev/null", O_RDONLY);
+			if (n >= 0 && n != fd) {
+				dup2(n, fd);
+				close(n);
+			}
+		}
 }
 
 /* kinestat -s: Ctrl-C stops the study with a traceback (lua.c's laction);
@@ -79,6 +98,7 @@ int main(int argc, char **argv)
 	char **sargv = NULL;
 
 	fe_start_ms = fe_now_ms();
+	keep_std_fds();
 	session_init(&s);
 	cmds = calloc((size_t)argc + 1, sizeof *cmds);
 	if (!cmds) {
@@ -150,8 +170,8 @@ int main(int argc, char **argv)
 		if (cmd_exec(&s, cmds[i], &r, &err)) {
 			fe_error(&err);
 			status = 1;
-		} else {
-			fe_print(r, o.json);
+		} else if (fe_print(r, o.json)) {
+			status = 1;
 		}
 		rec_free(r);
 	}
@@ -164,5 +184,10 @@ out:
 	lapi_close();
 	session_free(&s);
 	free(cmds);
+	veh_names_free();
+	/* what Lua printed, and the help, count too */
+	errno = 0;
+	if (fe_output_check())
+		status = 1;
 	return status;
 }

@@ -3,13 +3,17 @@
  * progress reports. */
 #include "frontend.h"
 #include "render.h"
+#include "sbuf.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 double fe_start_ms;
 void (*fe_error_hook)(const char *msg);
+int fe_output_failed;
 
 double fe_now_ms(void)
 {
@@ -18,22 +22,46 @@ double fe_now_ms(void)
 	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
 }
 
-void fe_print(const struct rec *r, int json)
+/* standard output could not be written (a full disk, a closed descriptor):
+ * said once, and the exit status is 1 */
+int fe_output_check(void)
+{
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		return 0;
+	if (!fe_output_failed) {
+		char m[160];
+		snprintf(m, sizeof m, "cannot write to standard output%s%s", errno ? ": " : " (a write failed)",
+			errno ? strerror(errno) : "");
+		fe_output_failed = 1;
+		fe_error_msg(m);
+	}
+	return -1;
+}
+
+int fe_print(const struct rec *r, int json)
 {
 	char *s = json ? rec_to_json(r) : rec_to_table(r);
+	errno = 0;
 	fputs(s, stdout);
 	if (json)
 		fputc('\n', stdout);
-	fflush(stdout);
 	free(s);
+	return fe_output_check();
 }
 
+/* messages may carry what a file or a script said: control characters are
+ * escaped (sb_put_visible), so that none reaches the terminal */
 void fe_error_msg(const char *msg)
 {
-	fprintf(stderr, "kinestat: %s\n", msg);
+	struct sbuf b = { 0 };
+	char *m;
+	sb_put_visible(&b, msg ? msg : "(no message)", SB_KEEP_LINES);
+	m = sb_take(&b);
+	fprintf(stderr, "kinestat: %s\n", m);
 	fflush(stderr);
 	if (fe_error_hook)
-		fe_error_hook(msg);
+		fe_error_hook(m);
+	free(m);
 }
 
 void fe_error(const struct ks_err *err)

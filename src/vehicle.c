@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 
@@ -16,6 +17,38 @@ enum ks_status veh_kinematics_design(const struct vehicle *v, struct vehicle_kin
 	struct vehicle_config cfg;
 	enum ks_status st = veh_config_rest(v, &cfg, err);
 	return st ? st : veh_kinematics(v, &cfg, out, err);
+}
+
+struct kept_name {
+	struct kept_name *next;
+	size_t len;
+	char text[];
+};
+static struct kept_name *names;
+
+const char *veh_name(const char *text, size_t len)
+{
+	struct kept_name *k;
+	for (k = names; k; k = k->next)
+		if (k->len == len && !memcmp(k->text, text, len))
+			return k->text;
+	if (!(k = malloc(sizeof *k + len + 1)))
+		abort();
+	memcpy(k->text, text, len);
+	k->text[len] = 0;
+	k->len = len;
+	k->next = names;
+	names = k;
+	return k->text;
+}
+
+void veh_names_free(void)
+{
+	while (names) {
+		struct kept_name *next = names->next;
+		free(names);
+		names = next;
+	}
 }
 
 void veh_config_design(struct vehicle_config *cfg)

@@ -13,7 +13,7 @@ struct strut_box {
 };
 
 struct vehicle {
-	char name[128];
+	const char *name;                  /* from veh_name: shared by every copy */
 	double mass;                       /* kg */
 	vec3 cg;                           /* mm, design position */
 	double tyre_radius;                /* mm, for corners that give none; 0: not given */
@@ -76,6 +76,14 @@ struct veh_fault {
 	int corner, axle;
 };
 enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struct ks_err *err);
+/* The vehicle's name as kept for the process: each distinct text once, never
+ * changed or freed before veh_names_free, so that struct vehicle copies by
+ * value (the undo history, vehicle objects) and every copy shares it.  Any
+ * length; aborts only if memory runs out. */
+const char *veh_name(const char *text, size_t len);
+/* Free every kept name (at the very end of the process). */
+void veh_names_free(void);
+
 enum ks_status veh_validate(const struct vehicle *v, struct ks_err *err);
 /* A strut box is usable: finite, within the coordinate limits, min <= max
  * on every axis, and the boxes of N1 and N3 disjoint on one axis at least
