@@ -333,8 +333,8 @@ static void shift_corner(struct corner *c, const vec3 d)
 
 static void axle_corners(struct vehicle *v, int axle, const struct corner c[2])
 {
-	v->corner[2 * axle] = c[0];
-	v->corner[2 * axle + 1] = c[1];
+	v->corner[ks_corner_at(axle, 0)] = c[0];
+	v->corner[ks_corner_at(axle, 1)] = c[1];
 }
 
 static enum ks_status finish(const char *path, struct vehicle *next, struct ks_err *err)

@@ -160,7 +160,7 @@ enum ks_status cmpl_vehicle(const struct vehicle *v, struct cmpl_corner out[KS_N
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		enum ks_status s = cmpl_corner(&v->corner[i], &r[i], err);
 		if (s) {
-			ks_err_prefix(err, "%s corner %s", ks_axle_names[i / 2], ks_corner_names[i]);
+			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return s;
 		}
 	}

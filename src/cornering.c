@@ -102,9 +102,9 @@ static void wheel_forces(const struct vehicle *v, const struct vehicle_kin *k, e
 		}
 	}
 	for (int a = 0; a < KS_NAXLES; a++) {
-		double tw = k->bar_theta[2 * a] - k->bar_theta[2 * a + 1];
-		fh[2 * a] -= k->bar_kt[a] * tw * k->bar_gain[2 * a];
-		fh[2 * a + 1] += k->bar_kt[a] * tw * k->bar_gain[2 * a + 1];
+		double tw = k->bar_theta[ks_corner_at(a, 0)] - k->bar_theta[ks_corner_at(a, 1)];
+		fh[ks_corner_at(a, 0)] -= k->bar_kt[a] * tw * k->bar_gain[ks_corner_at(a, 0)];
+		fh[ks_corner_at(a, 1)] += k->bar_kt[a] * tw * k->bar_gain[ks_corner_at(a, 1)];
 	}
 }
 

@@ -196,7 +196,7 @@ static double design_track(const struct vehicle *v, int axle)
 	struct pose id;
 	pose_identity(&id);
 	for (int s = 0; s < 2; s++) {
-		struct corner k = v->corner[2 * axle + s];
+		struct corner k = v->corner[ks_corner_at(axle, s)];
 		struct corner_state st;
 		vec3 W, a, P;
 		k.rack = 0;
@@ -262,7 +262,7 @@ enum ks_status geo_rc_migration(const struct vehicle *v, int axle, const struct 
 		double d = s ? -GEO_MIGRATION_STEP : GEO_MIGRATION_STEP;
 		vec3 P[2], vP[2];
 		for (int side = 0; side < 2; side++) {
-			int i = 2 * axle + side;
+			int i = ks_corner_at(axle, side);
 			const struct corner *c = &v->corner[i];
 			struct corner_state st;
 			struct pose carrier = cfg->carrier[i];
@@ -315,7 +315,7 @@ static enum ks_status corner_at(const struct vehicle *v, int i, const struct pos
 	else if (!(s = susp_kinematics_twist(c, &st, T, &kin, err)))
 		s = geo_corner(c, &st, &kin, out, err);
 	if (s)
-		ks_err_prefix(err, "%s corner %s", ks_axle_names[i / 2], ks_corner_names[i]);
+		ks_err_prefix(err, "%s", ks_corner_label(i));
 	return s;
 }
 
@@ -324,7 +324,7 @@ enum ks_status geo_axle_at(const struct vehicle *v, int axle, const struct pose 
 {
 	enum ks_status s;
 	for (int side = 0; side < 2; side++)
-		if ((s = corner_at(v, 2 * axle + side, body, &carrier[side], &c[side], err)))
+		if ((s = corner_at(v, ks_corner_at(axle, side), body, &carrier[side], &c[side], err)))
 			return s;
 	return geo_axle(v, axle, &c[0], &c[1], out, err);
 }
@@ -336,7 +336,7 @@ enum ks_status geo_vehicle(const struct vehicle *v, const struct vehicle_config 
 	enum ks_status s;
 	memset(&g, 0, sizeof g);
 	for (int a = 0; a < KS_NAXLES; a++)
-		if ((s = geo_axle_at(v, a, &cfg->body, &cfg->carrier[2 * a], &g.c[2 * a], &g.axle[a], err)) ||
+		if ((s = geo_axle_at(v, a, &cfg->body, &cfg->carrier[ks_corner_at(a, 0)], &g.c[ks_corner_at(a, 0)], &g.axle[a], err)) ||
 		    (s = geo_rc_migration(v, a, cfg, &g.axle[a].rc_migration, err)))
 			return s;
 	{

@@ -371,10 +371,10 @@ static void push_corner_keys(lua_State *L)
 {
 	lua_newtable(L);
 	for (int i = 0; i < KS_NCORNERS; i++) {
-		const char *axle = ks_axle_names[i / 2];
+		const char *axle = ks_axle_names[ks_axle_of(i)];
 		lua_pushfstring(L, "%s corner %s", axle, ks_corner_names[i]);
 		lua_setfield(L, -2, ks_corner_names[i]);
-		if (!(i & 1)) {
+		if (!ks_is_right(i)) {
 			lua_pushfstring(L, "%s corner %s", axle, ks_corner_names[i]);
 			lua_setfield(L, -2, axle);
 		}
@@ -966,12 +966,12 @@ int vfile_write(FILE *f, const struct vehicle *v)
 	if (v->tyre_radius > 0)
 		fprintf(f, "  tyre_radius = %s,\n", num(b, v->tyre_radius));
 	for (int a = 0; a < KS_NAXLES; a++) {
-		const struct corner *l = &v->corner[2 * a], *r = &v->corner[2 * a + 1];
+		const struct corner *l = &v->corner[ks_corner_at(a, 0)], *r = &v->corner[ks_corner_at(a, 1)];
 		struct corner m;
 		write_corner(f, ks_axle_names[a], l, &v->box[a]);
 		susp_mirror(l, &m);
 		if (!same_corner(&m, r))
-			write_corner(f, ks_corner_names[2 * a + 1], r, NULL);
+			write_corner(f, ks_corner_names[ks_corner_at(a, 1)], r, NULL);
 	}
 	fprintf(f, "}\n");
 	return ferror(f) ? -1 : 0;

@@ -199,7 +199,7 @@ void opt_apply(const struct vehicle *v, int axle, const vec3 N1, const vec3 N3, 
 {
 	struct vehicle next = *v;
 	for (int side = 0; side < 2; side++) {
-		struct corner *c = &next.corner[2 * axle + side];
+		struct corner *c = &next.corner[ks_corner_at(axle, side)];
 		const struct susp_layout *L = susp_layout(c->kind);
 		v3_copy(N1, c->pt[L->strut[0]]);
 		v3_copy(N3, c->pt[L->strut[1]]);
@@ -247,14 +247,14 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 		return ks_fail(err, KS_EINPUT, "%s: the vehicle gives no strut box for this axle", ks_axle_names[axle]);
 	if ((st = veh_box_check(&v->box[axle], axle, err)))
 		return st;
-	c = &v->corner[2 * axle];
+	c = &v->corner[ks_corner_at(axle, 0)];
 	for (int side = 0; side < 2; side++) {
 	}
 	if (susp_rate(c) <= 0)
 		return ks_fail(err, KS_EINPUT, "%s: the %s spring is off (rate 0), so K is 0 wherever the strut sits "
-			"(switch it on first)", ks_axle_names[axle], ks_corner_names[2 * axle]);
+			"(switch it on first)", ks_axle_names[axle], ks_corner_names[ks_corner_at(axle, 0)]);
 	if ((st = opt_kfun_init(c, f, err))) {
-		ks_err_prefix(err, "%s corner %s", ks_axle_names[axle], ks_corner_names[2 * axle]);
+		ks_err_prefix(err, "%s", ks_corner_label(ks_corner_at(axle, 0)));
 		return st;
 	}
 	return KS_OK;
@@ -402,7 +402,7 @@ enum ks_status opt_strut_K(const struct vehicle *v, int axle, const struct opt_m
 		return ks_fail(err, KS_ENOCONV, "opt strut %s: NLopt found no optimum", ks_axle_names[axle]);
 	from_unit(b, best_t, x);
 	memset(out, 0, sizeof *out);
-	fill_axle(&f, b, axle, &v->corner[2 * axle], x, x + 3, &out->a);
+	fill_axle(&f, b, axle, &v->corner[ks_corner_at(axle, 0)], x, x + 3, &out->a);
 	out->evaluations = d.evals;
 	out->starts = nstart;
 	return KS_OK;
@@ -455,8 +455,8 @@ static enum ks_status roll_state(struct rolldata *d, const struct vehicle *v, st
 	v3_copy(d->c->final.cg, s->cg);
 	for (int a = 0; a < KS_NAXLES; a++) {
 		struct opt_kfun f;
-		strut_joints(&v->corner[2 * a], s->N1[a], s->N3[a]);
-		if ((st = opt_kfun_init(&v->corner[2 * a], &f, err)))
+		strut_joints(&v->corner[ks_corner_at(a, 0)], s->N1[a], s->N3[a]);
+		if ((st = opt_kfun_init(&v->corner[ks_corner_at(a, 0)], &f, err)))
 			return st;
 		s->K[a] = opt_kfun_eval(&f, s->N1[a], s->N3[a], NULL, NULL);
 	}
@@ -593,7 +593,7 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 			continue;
 		if ((st = axle_setup(v, a, &f, err)))
 			return st;
-		fill_axle(&f, &v->box[a], a, &v->corner[2 * a], out->best.N1[a], out->best.N3[a], &out->a[a]);
+		fill_axle(&f, &v->box[a], a, &v->corner[ks_corner_at(a, 0)], out->best.N1[a], out->best.N3[a], &out->a[a]);
 	}
 	out->evaluations = d.evals;
 	return KS_OK;

@@ -18,7 +18,7 @@ enum ks_status roll_stiffness_kin(const struct vehicle *v, const struct vehicle_
 	memset(&r, 0, sizeof r);
 	for (int a = 0; a < KS_NAXLES; a++) {
 		struct axle_roll *x = &r.axle[a];
-		int l = 2 * a, rt = l + 1;
+		int l = ks_corner_at(a, 0), rt = l + 1;
 		double y[2] = { k->c[l].r_H[3], k->c[rt].r_H[3] }, g[2] = { k->bar_gain[l], k->bar_gain[rt] };
 		double s = 0, t = 0, tot = 0, b = g[0] * y[0] - g[1] * y[1];
 		x->tyres_rigid = 1;

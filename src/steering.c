@@ -24,7 +24,7 @@ static enum ks_status rack_start(const struct vehicle *v, int axle, struct rack_
 	r->axle = axle;
 	pose_identity(&id);
 	for (int side = 0; side < 2; side++) {
-		int i = 2 * axle + side;
+		int i = ks_corner_at(axle, side);
 		struct corner k = v->corner[i];
 		const struct susp_layout *L = susp_layout(k.kind);
 		struct corner_state st;
@@ -133,7 +133,7 @@ enum ks_status steer_set(const struct vehicle *v, int axle, double delta, struct
 		return ks_fail(err, KS_EINPUT, "steer %s: the rack travel must be a finite number of mm", ks_axle_names[axle]);
 	next = *v;
 	for (int side = 0; side < 2; side++) {
-		int i = 2 * axle + side;
+		int i = ks_corner_at(axle, side);
 		const struct susp_layout *L = susp_layout(next.corner[i].kind);
 		if (L->tie_rod < 0)
 			return ks_fail(err, KS_EINPUT, "steer %s: corner %s is a %s, which has no tie rod to steer",

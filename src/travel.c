@@ -37,12 +37,12 @@ static enum ks_status axle_start(const struct vehicle *v, int lead, enum travel_
 	a->mode = mode;
 	pose_identity(&id);
 	for (int side = 0; side < 2; side++) {
-		int i = 2 * a->axle + side;
+		int i = ks_corner_at(a->axle, side);
 		const struct corner *c = &v->corner[i];
 		struct corner_state st;
 		enum ks_status s = susp_rest(c, &a->carrier[side], err);
 		if (s) {
-			ks_err_prefix(err, "%s corner %s", ks_axle_names[a->axle], ks_corner_names[i]);
+			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return s;
 		}
 		susp_place(c, &id, &a->carrier[side], &st);
@@ -60,7 +60,7 @@ static enum ks_status move_to(struct axle_pos *a, double s, struct ks_err *err)
 	double lead0 = a->travel[a->lead];
 	pose_identity(&id);
 	for (int side = 0; side < 2; side++) {
-		int i = 2 * a->axle + side;
+		int i = ks_corner_at(a->axle, side);
 		const struct corner *c = &a->v->corner[i];
 		double W0 = c->pt[susp_layout(c->kind)->wheel_center][2], reached;
 		enum ks_status st;
@@ -69,7 +69,7 @@ static enum ks_status move_to(struct axle_pos *a, double s, struct ks_err *err)
 		if (st) {
 			/* both wheels' travels move linearly with the lead's */
 			ks_err_prefix(err, "%s wheel travel %g mm (%s): beyond the linkage's reach, which ends at %.4g mm: "
-				"%s corner %s", ks_corner_names[2 * a->axle + a->lead], s, travel_mode_names[a->mode],
+				"%s corner %s", ks_corner_names[ks_corner_at(a->axle, a->lead)], s, travel_mode_names[a->mode],
 				lead0 + reached * (s - lead0), ks_axle_names[a->axle], ks_corner_names[i]);
 			return st;
 		}
@@ -91,7 +91,7 @@ static enum ks_status make_row(const struct axle_pos *a, double s, struct travel
 	pose_identity(&id);
 	memset(row, 0, sizeof *row);
 	for (int side = 0; side < 2; side++) {
-		const struct corner *c = &a->v->corner[2 * a->axle + side];
+		const struct corner *c = &a->v->corner[ks_corner_at(a->axle, side)];
 		struct corner_state cs;
 		vec3 W, ax;
 		susp_place(c, &id, &a->carrier[side], &cs);

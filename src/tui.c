@@ -453,7 +453,7 @@ static void draw_title(void)
 
 static void draw_hardpoints(int y, int x, int w, int h)
 {
-	int c = T.selected < KS_NAXLES ? T.selected * 2 : T.selected - KS_NAXLES;
+	int c = ks_target_corner(T.selected);
 	const struct rec *o;
 	int row = y;
 	if (c < 0 || c >= KS_NCORNERS)
@@ -503,7 +503,7 @@ static void draw_corners(int y, int x, int w)
 static void draw_screws(int y, int x, int w)
 {
 	static const char *const key[2] = { "SH", "rs" }, *const name[2] = { "S_H", "r_s" };
-	int c = T.selected < KS_NAXLES ? T.selected * 2 : T.selected - KS_NAXLES;
+	int c = ks_target_corner(T.selected);
 	const struct rec *cs = child(T.corners, "corners");
 	const struct rec *o = cs && c >= 0 && c < KS_NCORNERS ? rec_get(cs, ks_corner_names[c]) : NULL;
 	for (int k = 0; k < 2 && o; k++) {

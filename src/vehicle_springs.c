@@ -20,14 +20,14 @@
 
 double veh_bar_kt(const struct vehicle *v, int axle)
 {
-	const struct corner *l = &v->corner[2 * axle], *r = &v->corner[2 * axle + 1];
+	const struct corner *l = &v->corner[ks_corner_at(axle, 0)], *r = &v->corner[ks_corner_at(axle, 1)];
 	return l->bar.on && r->bar.on ? arb_kt(&l->bar) : 0.0;
 }
 
 enum ks_status veh_bar_check(const struct vehicle *v, int axle, struct ks_err *err)
 {
-	const struct corner *l = &v->corner[2 * axle], *r = &v->corner[2 * axle + 1];
-	const char *ln = ks_corner_names[2 * axle], *rn = ks_corner_names[2 * axle + 1];
+	const struct corner *l = &v->corner[ks_corner_at(axle, 0)], *r = &v->corner[ks_corner_at(axle, 1)];
+	const char *ln = ks_corner_names[ks_corner_at(axle, 0)], *rn = ks_corner_names[ks_corner_at(axle, 1)];
 	if (l->bar.on != r->bar.on)
 		return ks_fail(err, KS_EINPUT, "%s axle: antiroll_bar: %s has a bar end and %s none (give the bar on "
 			"the axle, or on both corners)", ks_axle_names[axle], l->bar.on ? ln : rn, l->bar.on ? rn : ln);
@@ -41,7 +41,7 @@ enum ks_status veh_bar_angles(const struct vehicle *v, int axle, const struct ve
 		double theta[2], struct ks_err *err)
 {
 	for (int s = 0; s < 2; s++) {
-		int i = 2 * axle + s;
+		int i = ks_corner_at(axle, s);
 		struct corner_state st;
 		enum ks_status e;
 		theta[s] = 0;
@@ -49,7 +49,7 @@ enum ks_status veh_bar_angles(const struct vehicle *v, int axle, const struct ve
 			continue;
 		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
 		if ((e = arb_angle(&v->corner[i], &st, &theta[s], err))) {
-			ks_err_prefix(err, "%s corner %s", ks_axle_names[axle], ks_corner_names[i]);
+			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return e;
 		}
 	}
@@ -81,7 +81,7 @@ enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config 
 	}
 	for (int a = 0; a < KS_NAXLES; a++) {
 		double kt = k->bar_kt[a] = veh_bar_kt(v, a);
-		int l = 2 * a, r = l + 1;
+		int l = ks_corner_at(a, 0), r = l + 1;
 		enum ks_status e;
 		if (kt <= 0)
 			continue;
@@ -163,7 +163,7 @@ int veh_spring_step(const struct vehicle_kin *k, const double rho[4], struct kin
 			out->force[i] -= k->Ks[i][j] * e[j];
 	}
 	for (int a = 0; a < KS_NAXLES; a++) {
-		out->bar_twist[a] = k->bar_gain[2 * a] * e[2 * a] - k->bar_gain[2 * a + 1] * e[2 * a + 1];
+		out->bar_twist[a] = k->bar_gain[ks_corner_at(a, 0)] * e[ks_corner_at(a, 0)] - k->bar_gain[ks_corner_at(a, 1)] * e[ks_corner_at(a, 1)];
 		out->bar_torque[a] = k->bar_kt[a] * out->bar_twist[a];
 	}
 	for (int i = 0; i < 4; i++)

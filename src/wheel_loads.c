@@ -9,17 +9,17 @@ enum ks_status wload_static(const struct vehicle *v, double out[KS_NCORNERS], st
 {
 	double x[KS_NAXLES], W[KS_NAXLES], mg = v->mass * WLOAD_G;
 	for (int a = 0; a < KS_NAXLES; a++)
-		x[a] = 0.5 * (v->corner[2 * a].pt[SUSP_CONTACT][0] + v->corner[2 * a + 1].pt[SUSP_CONTACT][0]);
+		x[a] = 0.5 * (v->corner[ks_corner_at(a, 0)].pt[SUSP_CONTACT][0] + v->corner[ks_corner_at(a, 1)].pt[SUSP_CONTACT][0]);
 	if (!(fabs(x[KS_FRONT] - x[KS_REAR]) > 1e-6))
 		return ks_fail(err, KS_EINPUT, "wheel loads: the front and rear contact points have the same x");
 	W[KS_FRONT] = mg * (v->cg[0] - x[KS_REAR]) / (x[KS_FRONT] - x[KS_REAR]);
 	W[KS_REAR] = mg - W[KS_FRONT];
 	for (int a = 0; a < KS_NAXLES; a++) {
-		double yl = v->corner[2 * a].pt[SUSP_CONTACT][1], yr = v->corner[2 * a + 1].pt[SUSP_CONTACT][1];
+		double yl = v->corner[ks_corner_at(a, 0)].pt[SUSP_CONTACT][1], yr = v->corner[ks_corner_at(a, 1)].pt[SUSP_CONTACT][1];
 		if (!(fabs(yl - yr) > 1e-6))
 			return ks_fail(err, KS_EINPUT, "wheel loads: the %s contact points have the same y", ks_axle_names[a]);
-		out[2 * a] = W[a] * (v->cg[1] - yr) / (yl - yr);
-		out[2 * a + 1] = W[a] - out[2 * a];
+		out[ks_corner_at(a, 0)] = W[a] * (v->cg[1] - yr) / (yl - yr);
+		out[ks_corner_at(a, 1)] = W[a] - out[ks_corner_at(a, 0)];
 	}
 	return KS_OK;
 }
@@ -42,7 +42,7 @@ enum ks_status wload_fill(const struct vehicle *v, const double change[KS_NCORNE
 		w.lifted += w.lift_off[i];
 	}
 	for (int a = 0; a < KS_NAXLES; a++)
-		w.transfer_N[a] = 0.5 * (w.change_N[2 * a + 1] - w.change_N[2 * a]);
+		w.transfer_N[a] = 0.5 * (w.change_N[ks_corner_at(a, 1)] - w.change_N[ks_corner_at(a, 0)]);
 	*out = w;
 	return KS_OK;
 }
