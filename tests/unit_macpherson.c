@@ -1,11 +1,13 @@
 /* unit_macpherson.c - the MacPherson strut corner (SPEC 9, issue 12): its
  * layout row, the strut chain's wrenches and closure residuals, S_H and K
- * of the issue's example (vehicles/macpherson.lua), both cornering solvers,
- * save, and the bad input it must refuse. */
+ * of the issue's example (vehicles/macpherson.lua), its wheel geometry
+ * (SPEC 6) at rest and at +40 mm of bump through the geometry core, both
+ * cornering solvers, save, and the bad input it must refuse. */
 #include "check.h"
 #include "cornering.h"
 #include "fixtures.h"
 #include "model.h"
+#include "travel.h"
 
 #define DEG (180.0 / M_PI)
 
@@ -191,6 +193,69 @@ static void test_closure(void)
 	}
 }
 
+/* ---- wheel geometry (SPEC 6) through the geometry core ------------------------ */
+
+static void test_geometry(void)
+{
+	static struct geo_vehicle g;
+	static struct travel_row r;
+	const struct geo_corner *fl = &g.c[KS_FL];
+	struct ks_err err;
+	int ok = geo_vehicle_rest(&mac, &g, &err) == KS_OK;
+
+	if (!ok)
+		printf("geometry at rest: %s\n", err.msg);
+	TEST("issue 12 must-show: MacPherson front-left caster 4.0491 deg")
+		CHECK(ok && fabs(fl->caster * DEG - 4.0491) <= 5e-5);
+	TEST("issue 12 must-show: MacPherson front-left kingpin inclination 13.7653 deg")
+		CHECK(ok && fabs(fl->kpi * DEG - 13.7653) <= 5e-5);
+	TEST("issue 12 must-show: MacPherson front-left scrub radius -16.186 mm")
+		CHECK(ok && fabs(fl->scrub - -16.186) <= 5e-4);
+	TEST("issue 12 must-show: MacPherson front-left mechanical trail 13.799 mm")
+		CHECK(ok && fabs(fl->trail - 13.799) <= 5e-4);
+	TEST("issue 12 must-show: MacPherson front-left kingpin offset at the wheel centre 57.308 mm")
+		CHECK(ok && fabs(fl->kingpin_offset - 57.308) <= 5e-4);
+	TEST("issue 12 must-show: MacPherson front kinematic roll-centre height 64.32 mm")
+		CHECK(ok && fabs(g.axle[KS_FRONT].rc_height - 64.32) <= 5e-3);
+	TEST("SPEC 9: the MacPherson kingpin runs through the ball joint N8 and the top mount N3") {
+		const struct corner *c = &mac.corner[KS_FL];
+		vec3 d, x;
+		v3_sub(c->pt[pt(c, "N3")], c->pt[pt(c, "N8")], d);
+		v3_normalize(d, d);
+		v3_cross(d, fl->k, x);
+		CHECK(ok && fl->kingpin == GEO_KINGPIN_JOINTS && v3_norm(x) < 1e-12 && v3_dot(d, fl->k) > 0);
+	}
+	TEST("SPEC 6 sign on a MacPherson: the right corner's caster, KPI, scrub and trail equal the left's") {
+		const struct geo_corner *fr = &g.c[KS_FR];
+		CHECK(ok);
+		CHECK_NEAR(fr->caster, fl->caster, 1e-12);
+		CHECK_NEAR(fr->kpi, fl->kpi, 1e-12);
+		CHECK_NEAR(fr->scrub, fl->scrub, 1e-9);
+		CHECK_NEAR(fr->trail, fl->trail, 1e-9);
+		CHECK_NEAR(g.axle[KS_FRONT].rc[1], 0, 1e-9);
+	}
+
+	ok = travel_at(&mac, KS_FL, TRAVEL_BUMP, 40, &r, &err) == KS_OK;
+	if (!ok)
+		printf("travel FL +40: %s\n", err.msg);
+	TEST("issue 12 must-show: MacPherson front-left camber at +40 mm bump -0.4856 deg")
+		CHECK(ok && fabs(r.c[0].camber * DEG - -0.4856) <= 5e-5);
+	TEST("issue 12 must-show: MacPherson front-left toe at +40 mm bump -0.2099 deg")
+		CHECK(ok && fabs(r.c[0].toe * DEG - -0.2099) <= 5e-5);
+	TEST("issue 12 must-show: MacPherson front roll-centre height at +40 mm bump -1.34 mm "
+	     "(the body held: from the design ground)") {
+		vec3 rc;
+		CHECK(ok);
+		/* the row stands on the ground (the body lowered by its heave):
+		 * the roll centre in the body's frame is its height above the
+		 * design ground with the body held */
+		pose_invert_apply(&r.body, r.axle.rc, rc);
+		CHECK_NEAR(rc[2], -1.34, 5e-3);
+		CHECK_NEAR(r.side_travel[0], 40, 0);
+		CHECK_NEAR(r.side_travel[1], 40, 0);
+	}
+}
+
 /* vehicles/macpherson.lua with one line replaced */
 static const char *variant(const char *from, const char *to)
 {
@@ -278,6 +343,7 @@ int main(void)
 	test_row();
 	test_design();
 	test_closure();
+	test_geometry();
 	test_bad_input();
 	test_save();
 	return check_report();
