@@ -40,7 +40,18 @@ static struct rec *axle_fields(struct rec *o, const struct opt_axle *a)
 	rec_label(rec_num(o, "motion_ratio_after", a->ratio_after, NULL), "motion ratio after");
 	opt_bounds_text(a, b, sizeof b);
 	rec_label(rec_str(o, "on_bounds", b), "coordinates on the box");
+	rec_label(rec_bool(o, "full_kinematics", a->full_kinematics), "K from the full kinematics");
+	rec_label(rec_str(o, "K_from", a->full_kinematics ?
+		"the full kinematics at each evaluation: the strut holds the carrier, so S_H moves with N1 and N3" :
+		"eq. 36 with S_H and r_H fixed: the strut adds no constraint"), "K from");
 	return o;
+}
+
+/* how the max-K search had its gradient */
+static void gradient(struct rec *o, const struct opt_axle *a)
+{
+	rec_label(rec_str(o, "gradient", a->full_kinematics ? "central differences of K" : "analytic (eq. 36)"),
+		"gradient of K");
 }
 
 static void roll_state(struct rec *o, const struct opt_roll_state *st, const int use[KS_NAXLES])
@@ -112,11 +123,13 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 		rec_label(rec_str(r, "objective", ks_objective_names[OBJ_K]), "objective: max K (eq. 36)");
 		for (int a = 0; a < KS_NAXLES; a++) {
 			struct rec *o = axle_fields(rec_label(rec_obj(r, ks_axle_names[a]), ks_axle_names[a]), &res[a].a);
+			gradient(o, &res[a].a);
 			rec_label(rec_int(o, "evaluations", res[a].evaluations), "evaluations of K");
 		}
 	} else {
 		int a = use[KS_FRONT] ? KS_FRONT : KS_REAR;
 		r = axle_fields(rec_obj(NULL, NULL), &res[a].a);
+		gradient(r, &res[a].a);
 		rec_label(rec_str(r, "objective", ks_objective_names[OBJ_K]), "objective: max K (eq. 36)");
 		rec_label(rec_int(r, "starts", res[a].starts), "local runs (NLopt LD_SLSQP)");
 	}
