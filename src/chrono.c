@@ -264,12 +264,35 @@ static enum ks_status read_template(struct cj_doc *d, double R, struct corner ou
 	return KS_OK;
 }
 
-static enum ks_status check_radius(double R, struct ks_err *err)
+static enum ks_status check_radius(const char *path, double R, struct ks_err *err)
 {
 	if (!isfinite(R) || R <= 0 || R > CHRONO_MAX_TYRE_RADIUS)
-		return ks_fail(err, KS_EINPUT, "tyre_radius: give the tyre radius in mm, more than 0 and at most %g (a "
-			"Chrono suspension file has none)", CHRONO_MAX_TYRE_RADIUS);
+		return ks_fail(err, KS_EINPUT, "%s: tyre_radius: give the tyre radius in mm, more than 0 and at most %g (a "
+			"Chrono suspension file has none)", path, CHRONO_MAX_TYRE_RADIUS);
 	return KS_OK;
+}
+
+/* the tyre radius a vehicle states for the left corner of an axle (its
+ * tyre_radius, or its wheel_center above the contact point, or the
+ * vehicle's tyre_radius), or 0 where it states none; what stated it in why */
+static double stated_radius(const struct vehicle *v, int axle, char *why, size_t n)
+{
+	const struct corner *c = &v->corner[ks_corner_at(axle, 0)];
+	const char *corner = ks_corner_names[ks_corner_at(axle, 0)];
+	if (c->tyre_radius > 0) {
+		snprintf(why, n, "of the %s axle replaced (%s's tyre_radius)", ks_axle_names[axle], corner);
+		return c->tyre_radius;
+	}
+	if (c->given & (1u << susp_layout(c->kind)->wheel_center)) {
+		snprintf(why, n, "of the %s axle replaced (%s's wheel_center above its contact point)", ks_axle_names[axle],
+			corner);
+		return susp_tyre_radius(c);
+	}
+	if (v->tyre_radius > 0) {
+		snprintf(why, n, "of the vehicle replaced (its tyre_radius)");
+		return v->tyre_radius;
+	}
+	return 0;
 }
 
 /* the "Type" of a file: Suspension or Vehicle */
@@ -312,7 +335,7 @@ enum ks_status chrono_read_suspension(const char *path, double tyre_radius, stru
 	struct corner c[2];
 	struct chrono_axle a;
 	enum ks_status st;
-	if ((st = check_radius(tyre_radius, err)) || (st = load_template(path, tyre_radius, c, &a, err)))
+	if ((st = check_radius(path, tyre_radius, err)) || (st = load_template(path, tyre_radius, c, &a, err)))
 		return st;
 	snprintf(a.placed, sizeof a.placed, "in the template's own frame (mm)");
 	out[0] = c[0];
@@ -354,6 +377,8 @@ static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *
 	struct chrono_axle a;
 	const struct corner *old;
 	enum ks_status st;
+	char why[160];
+	double R;
 	vec3 d;
 
 	if (!base)
@@ -362,9 +387,17 @@ static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *
 	if (opt->axle != KS_FRONT && opt->axle != KS_REAR)
 		return ks_fail(err, KS_EINPUT, "%s: axle: say which axle the suspension template replaces (front or rear)",
 			path);
-	if ((st = doc_template(doc, opt->tyre_radius, c, &a, err)))
+	R = opt->tyre_radius;
+	snprintf(why, sizeof why, "given");
+	if (R == 0 && !(R = stated_radius(base, opt->axle, why, sizeof why)))
+		return ks_fail(err, KS_EINPUT, "%s: tyre_radius: a Chrono suspension file gives no tyre radius and the %s "
+			"axle it replaces states none (no tyre_radius or wheel_center in its vehicle file): give it as "
+			"tyre_radius=MM", path, ks_axle_names[opt->axle]);
+	if ((st = check_radius(path, R, err)) || (st = doc_template(doc, R, c, &a, err)))
 		return st;
 	a.axle = opt->axle;
+	a.tyre_radius = R;
+	snprintf(a.radius_from, sizeof a.radius_from, "%s", why);
 	old = &base->corner[2 * opt->axle];
 	/* the wheel centre keeps the axle's x; the contact points on the ground */
 	d[0] = old->pt[susp_layout(old->kind)->wheel_center][0] - c[0].pt[susp_layout(c[0].kind)->wheel_center][0];
@@ -374,8 +407,8 @@ static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *
 	shift_corner(&c[1], d);
 	v3_copy(d, a.offset);
 	snprintf(a.placed, sizeof a.placed, "the wheel centre keeps the %s axle's x (%.6g mm), the contact points on "
-		"the ground (tyre radius %.6g mm): template + (%.6g, %.6g, %.6g) mm%s", ks_axle_names[opt->axle],
-		old->pt[susp_layout(old->kind)->wheel_center][0], opt->tyre_radius, d[0], d[1], d[2],
+		"the ground (tyre radius %.6g mm, %s): template + (%.6g, %.6g, %.6g) mm%s", ks_axle_names[opt->axle],
+		old->pt[susp_layout(old->kind)->wheel_center][0], R, why, d[0], d[1], d[2],
 		base->box[opt->axle].set ? "; the axle's strut_box is dropped (it belonged to the suspension replaced)" : "");
 	if (!(next = malloc(sizeof *next)))
 		return ks_fail(err, KS_ENOMEM, "out of memory");
@@ -498,6 +531,9 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 	int cg_lent = 0;      /* mass and CG of the vehicle loaded (CG height above the ground) */
 	vec3 cg = { 0, 0, 0 }, loc[KS_NAXLES];
 
+	if (opt->tyre_radius == 0)
+		return ks_fail(err, KS_EINPUT, "%s: tyre_radius: a Chrono vehicle file gives no tyre radius (its tyres are "
+			"files of their own): give it as tyre_radius=MM", d->path);
 	if ((st = cj_string(d, d->root, "", "Template", "the vehicle's template", &s, err)))
 		return st;
 	if (strcmp(s, "WheeledVehicle") && strcmp(s, "Vehicle"))
@@ -597,6 +633,8 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 	for (int k = 0; k < KS_NAXLES; k++) {
 		struct chrono_axle *a = &ci->a[k];
 		a->axle = order[k];
+		a->tyre_radius = opt->tyre_radius;
+		snprintf(a->radius_from, sizeof a->radius_from, "given");
 		axle_corners(next, order[k], c[k]);
 		snprintf(a->placed, sizeof a->placed, "%s axle: \"Axles\"[%d] at its \"Suspension Location\", O below the CG, "
 			"the contact points on the ground (tyre radius %.6g mm): template + (%.6g, %.6g, %.6g) mm",
@@ -645,7 +683,7 @@ enum ks_status chrono_import(const char *path, const struct vehicle *base, const
 	const char *type;
 	enum ks_status st;
 
-	if ((st = check_radius(opt->tyre_radius, err)) || (st = cj_load(path, &d, err)))
+	if ((opt->tyre_radius != 0 && (st = check_radius(path, opt->tyre_radius, err))) || (st = cj_load(path, &d, err)))
 		return st;
 	if (!(st = file_type(&d, NULL, &type, err))) {
 		if (!strcmp(type, "Suspension"))

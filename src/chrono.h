@@ -36,7 +36,11 @@
  * holds it (at a knot, the mean of its two segments; beyond the ends, the
  * end segment, said in the note).  The tyre radius is not in the file: the
  * user gives it, and the contact point is the lowest point of the wheel
- * circle of that radius.
+ * circle of that radius.  A template given none takes the radius of the
+ * axle it replaces when that vehicle states one (the corner's tyre_radius
+ * or wheel_center, or the vehicle's tyre_radius: a radius that is only
+ * SPEC 6's default is not one); a vehicle file, a vehicle of its own,
+ * always needs it given.
  *
  * Placement.  A template replaces one axle of a vehicle: its wheel centre
  * keeps the x of the wheel centre of the axle it replaces (that corner's
@@ -84,8 +88,10 @@ struct chrono_axle {
 	double free_length;         /* mm ("Free Length"; 0 if not given) */
 	double camber, toe;         /* deg, as the template gives them */
 	vec3 offset;                /* mm: template frame + offset = vehicle frame */
+	double tyre_radius;         /* mm, the contact points' */
+	char radius_from[160];      /* "given", or which axle lent it */
 	char rate_note[256];        /* where the rate came from */
-	char placed[256];           /* how the axle was placed */
+	char placed[512];           /* how the axle was placed */
 	char approx[256];           /* a mapping that is not exact, or "" */
 	char not_taken[CHRONO_NOTE]; /* "not taken: masses (Spindle, ...); ..." */
 };
@@ -100,7 +106,7 @@ struct chrono_import {
 
 struct chrono_options {
 	int axle;                   /* a template's: KS_FRONT or KS_REAR (-1: not given) */
-	double tyre_radius;         /* mm, > 0 */
+	double tyre_radius;         /* mm, > 0; 0: not given (a template then takes the replaced axle's) */
 };
 
 /* Import the Chrono JSON file at path: a suspension template replaces the

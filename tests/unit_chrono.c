@@ -289,11 +289,43 @@ static void test_bad(void)
 		refused(DATA "MacPhersonStrut.json", NULL, &front300, KS_EINPUT, "load a vehicle first", NULL);
 		refused(DATA "no_such_file.json", &paper, &front300, KS_EIO, "cannot open", NULL);
 		{
-			static struct vehicle v;
-			static struct chrono_import info;
-			struct ks_err err;
-			CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &none, &v, &info, &err) == KS_EINPUT);
-			CHECK(strstr(err.msg, "tyre_radius") != NULL);
+			/* a front axle that states no tyre radius (no wheel_center, no tyre_radius) */
+			static struct vehicle bare;
+			struct chrono_options neg = { KS_FRONT, -300 }, noaxle0 = { -1, 0 };
+			bare = paper;
+			bare.corner[KS_FL].given &= ~(1u << susp_layout(bare.corner[KS_FL].kind)->wheel_center);
+			refused(DATA "MacPhersonStrut.json", &bare, &none, KS_EINPUT, "tyre_radius: a Chrono suspension file "
+				"gives no tyre radius and the front axle it replaces states none", "give it as tyre_radius=MM");
+			refused(DATA "vehicle/Vehicle_MacPherson.json", &paper, &noaxle0, KS_EINPUT, "tyre_radius: a Chrono "
+				"vehicle file gives no tyre radius", "give it as tyre_radius=MM");
+			refused(DATA "MacPhersonStrut.json", &paper, &neg, KS_EINPUT, "tyre_radius: give the tyre radius in mm",
+				NULL);
+		}
+	}
+	TEST("SPEC 10 default: a template given no tyre radius takes the replaced axle's (FL's wheel_center: 300 mm)") {
+		static struct vehicle v, w;
+		static struct chrono_import info, given;
+		struct chrono_options none = { KS_FRONT, 0 };
+		struct ks_err err;
+		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &none, &v, &info, &err) == KS_OK);
+		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &front300, &w, &given, &err) == KS_OK);
+		CHECK(info.a[0].tyre_radius == 300 && !memcmp(v.corner, w.corner, sizeof v.corner));
+		CHECK(strstr(info.a[0].radius_from, "of the front axle replaced (FL's wheel_center above its contact point)"));
+		CHECK(strstr(info.a[0].placed, "tyre radius 300 mm, of the front axle replaced") != NULL);
+		CHECK(!strcmp(given.a[0].radius_from, "given"));
+		{
+			/* a corner's own tyre_radius, else the vehicle's */
+			static struct vehicle base;
+			base = paper;
+			base.corner[KS_FL].given &= ~(1u << susp_layout(SUSP_DOUBLE_WISHBONE)->wheel_center);
+			base.tyre_radius = 470;
+			CHECK(chrono_import(DATA "MacPhersonStrut.json", &base, &none, &v, &info, &err) == KS_OK);
+			CHECK(info.a[0].tyre_radius == 470 && strstr(info.a[0].radius_from, "of the vehicle replaced"));
+			CHECK_NEAR(v.corner[KS_FL].pt[SUSP_CONTACT][2], 0, 1e-9);
+			CHECK_NEAR(v.corner[KS_FL].pt[susp_layout(SUSP_MACPHERSON)->wheel_center][2], 470, 1e-9);
+			base.corner[KS_FL].tyre_radius = 320;
+			CHECK(chrono_import(DATA "MacPhersonStrut.json", &base, &none, &v, &info, &err) == KS_OK);
+			CHECK(info.a[0].tyre_radius == 320 && strstr(info.a[0].radius_from, "FL's tyre_radius"));
 		}
 	}
 	TEST("bad vehicle file: a suspension file not found, or an error in one, names the files and the key") {
