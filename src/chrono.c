@@ -182,6 +182,7 @@ static enum ks_status read_template(struct cj_doc *d, double R, struct corner ou
 	struct corner c;
 	char kp[160], accepted[128] = "";
 	enum ks_status st;
+	size_t len;
 	int have;
 	vec3 a, dn;
 
@@ -212,6 +213,9 @@ static enum ks_status read_template(struct cj_doc *d, double R, struct corner ou
 		    (st = cj_vec3(d, obj, ctx, T->pt[i].key, T->pt[i].what, c.pt[susp_point_index(T->kind, T->pt[i].pt)],
 				err)))
 			return st;
+		len = strlen(info->read);
+		snprintf(info->read + len, sizeof info->read - len, "%s%s %s.\"%s\"", i ? ", " : "", T->pt[i].pt, ctx,
+			T->pt[i].key);
 	}
 	/* the spring's lower seat */
 	if ((st = cj_object(d, d->root, "", "Spring", &spring, err)))
@@ -225,6 +229,8 @@ static enum ks_status read_template(struct cj_doc *d, double R, struct corner ou
 		if ((st = cj_vec3_of(d, v, kp, "the spring's lower seat N1", c.pt[L->strut[0]], err)))
 			return st;
 		c.spring_on = T->lower[i].on;
+		len = strlen(info->read);
+		snprintf(info->read + len, sizeof info->read - len, ", %s %s", L->pt[L->strut[0]], kp);
 		snprintf(info->approx, sizeof info->approx, "%s", T->lower[i].approx ? T->lower[i].approx : "");
 		have = 1;
 	}
@@ -280,16 +286,16 @@ static double stated_radius(const struct vehicle *v, int axle, char *why, size_t
 	const struct corner *c = &v->corner[ks_corner_at(axle, 0)];
 	const char *corner = ks_corner_names[ks_corner_at(axle, 0)];
 	if (c->tyre_radius > 0) {
-		snprintf(why, n, "of the %s axle replaced (%s's tyre_radius)", ks_axle_names[axle], corner);
+		snprintf(why, n, "of the %s axle replaced: %s's tyre_radius", ks_axle_names[axle], corner);
 		return c->tyre_radius;
 	}
 	if (c->given & (1u << susp_layout(c->kind)->wheel_center)) {
-		snprintf(why, n, "of the %s axle replaced (%s's wheel_center above its contact point)", ks_axle_names[axle],
+		snprintf(why, n, "of the %s axle replaced: %s's wheel_center above its contact point", ks_axle_names[axle],
 			corner);
 		return susp_tyre_radius(c);
 	}
 	if (v->tyre_radius > 0) {
-		snprintf(why, n, "of the vehicle replaced (its tyre_radius)");
+		snprintf(why, n, "of the vehicle replaced: its tyre_radius");
 		return v->tyre_radius;
 	}
 	return 0;
@@ -385,8 +391,8 @@ static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *
 		return ks_fail(err, KS_EINPUT, "%s: a suspension template replaces one axle of the vehicle: load a vehicle "
 			"first (or import a Chrono vehicle file, which brings both axles)", path);
 	if (opt->axle != KS_FRONT && opt->axle != KS_REAR)
-		return ks_fail(err, KS_EINPUT, "%s: axle: say which axle the suspension template replaces (front or rear)",
-			path);
+		return ks_fail(err, KS_EINPUT, "%s: axle: say which axle the suspension template replaces (axle=%s or "
+			"axle=%s)", path, ks_axle_names[KS_FRONT], ks_axle_names[KS_REAR]);
 	R = opt->tyre_radius;
 	snprintf(why, sizeof why, "given");
 	if (R == 0 && !(R = stated_radius(base, opt->axle, why, sizeof why)))
@@ -531,6 +537,9 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 	int cg_lent = 0;      /* mass and CG of the vehicle loaded (CG height above the ground) */
 	vec3 cg = { 0, 0, 0 }, loc[KS_NAXLES];
 
+	if (opt->axle >= 0)
+		return ks_fail(err, KS_EINPUT, "%s: axle: a vehicle file brings both axles (axle= names the axle a "
+			"suspension template replaces)", d->path);
 	if (opt->tyre_radius == 0)
 		return ks_fail(err, KS_EINPUT, "%s: tyre_radius: a Chrono vehicle file gives no tyre radius (its tyres are "
 			"files of their own): give it as tyre_radius=MM", d->path);

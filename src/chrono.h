@@ -90,6 +90,7 @@ struct chrono_axle {
 	vec3 offset;                /* mm: template frame + offset = vehicle frame */
 	double tyre_radius;         /* mm, the contact points' */
 	char radius_from[160];      /* "given", or which axle lent it */
+	char read[1024];            /* the points read: "N8 \"Control Arm\".\"Location Upright\", ..." */
 	char rate_note[256];        /* where the rate came from */
 	char placed[512];           /* how the axle was placed */
 	char approx[256];           /* a mapping that is not exact, or "" */
@@ -105,7 +106,7 @@ struct chrono_import {
 };
 
 struct chrono_options {
-	int axle;                   /* a template's: KS_FRONT or KS_REAR (-1: not given) */
+	int axle;                   /* a template's: KS_FRONT or KS_REAR (-1: not given; a vehicle file wants -1) */
 	double tyre_radius;         /* mm, > 0; 0: not given (a template then takes the replaced axle's) */
 };
 

@@ -10,6 +10,7 @@
 #include "chrono_json.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -81,7 +82,7 @@ enum ks_status cj_load(const char *path, struct cj_doc *d, struct ks_err *err)
 	memset(d, 0, sizeof *d);
 	d->path = path;
 	if (!(f = fopen(path, "rb")))
-		return ks_fail(err, KS_EIO, "%s: cannot open the Chrono file", path);
+		return ks_fail(err, KS_EIO, "%s: cannot open the Chrono file: %s", path, strerror(errno));
 	if (fseek(f, 0, SEEK_END) || (n = ftell(f)) < 0 || n > MAX_FILE || fseek(f, 0, SEEK_SET)) {
 		fclose(f);
 		return ks_fail(err, KS_EIO, "%s: cannot read the Chrono file (or it is larger than %ld MiB)", path,

@@ -50,7 +50,7 @@ static struct rec *axle_fields(struct rec *o, const struct opt_axle *a)
 /* how the max-K search had its gradient */
 static void gradient(struct rec *o, const struct opt_axle *a)
 {
-	rec_label(rec_str(o, "gradient", a->full_kinematics ? "central differences of K" : "analytic (eq. 36)"),
+	rec_label(rec_str(o, "K_gradient", a->full_kinematics ? "central differences of K" : "analytic (eq. 36)"),
 		"gradient of K");
 }
 

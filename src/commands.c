@@ -2,6 +2,7 @@
  * grammar.h), dispatch, help, completion and the man page list.  The words
  * a user can type are spelled here or in the arrays these rows point to
  * (vocab.c, names.c). */
+#include "chrono.h"
 #include "commands.h"
 #include "sbuf.h"
 
@@ -46,6 +47,13 @@ static const struct gopt opt_size = { "size", O_KEYWORD,
 	{ "WxH", G_SIZE, NULL, 0, 10, 10000, NULL, 0, NULL, A_SIZE }, "pixels; characters on the terminal", 0 };
 static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to read well: export roll to FILE.csv", 1 };
 
+/* import chrono (issue 12) */
+static const struct gopt opt_import_axle = { "axle", O_VALUE, WORDS(A_AXLE, "AXLE", ks_axle_names, 0),
+	"the axle a suspension template replaces (a vehicle file brings both)", 0 };
+static const struct gopt opt_tyre_radius = { "tyre_radius", O_VALUE,
+	{ "MM", G_NUMBER, NULL, 0, 1, CHRONO_MAX_TYRE_RADIUS, "mm", 0, NULL, A_TYRE_RADIUS },
+	"the tyre radius (a Chrono file has none); a template given none takes the replaced axle's", 0 };
+
 /* the charts' own words, for plot and export */
 #define CHART_FORMS(extra_pos, ...) \
 	{ .lead = "roll", .id = CH_ROLL, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
@@ -80,6 +88,21 @@ const struct command ks_commands[] = {
 	  "written, the permissions, owner and group are kept, and anything but a regular file is refused, "
 	  "as is a read-only file or one whose owner or group the new file cannot keep.",
 	  CMD_NEEDS_VEHICLE, cmd_save, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) } } } },
+	{ "import", "bring in a Project Chrono (Chrono::Vehicle) suspension or vehicle file",
+	  "import chrono reads a Chrono::Vehicle JSON file (metres, the suspension's ISO frame, comments "
+	  "allowed). A suspension template (DoubleWishbone, MacPhersonStrut, MultiLink) replaces the axle "
+	  "axle= names (front or rear) of the live model, both sides: its hardpoints in mm, its wheel centre "
+	  "keeping the axle's x, its contact points on the ground; the spring rate from Spring Coefficient "
+	  "or the slope of Spring Curve Data at the design length; the tyre radius from tyre_radius=MM, else "
+	  "the replaced axle's (its tyre_radius or wheel_center), else it is refused. A WheeledVehicle file "
+	  "replaces the whole model with both its axles (tyre_radius= is then needed), O below its chassis's "
+	  "CG. The record lists per axle what was read, where the rate came from, how it was placed, what is "
+	  "approximate and what was not taken (masses, inertias, dampers, bushings, ...). A file that fails "
+	  "leaves the model as it was; undo takes an import back.",
+	  CMD_CHANGES_MODEL, cmd_import, "format",
+	  { { .lead = "chrono", .id = IMPORT_CHRONO, .pos = { FILE_(A_FILE, "FILE.json", 0) },
+	      .opts = { &opt_import_axle, &opt_tyre_radius },
+	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } } },
 	{ "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result.",

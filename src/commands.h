@@ -47,6 +47,8 @@ enum arg_id {
 	A_NONE, A_FILE, A_TOPIC, A_POINT, A_X, A_Y, A_Z, A_TARGET, A_AY, A_AY0, A_AY1, A_STEP, A_MODEL,
 	A_CHECK, A_MAXITER, A_RATE, A_AXLE, A_OBJECTIVE, A_APPLY, A_AXIS, A_FROM, A_TO, A_EQUILIBRIUM,
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
+	/* issue 12: import chrono FILE.json [axle=front|rear] [tyre_radius=MM] */
+	A_TYRE_RADIUS,
 };
 
 /* the value sets (vocab.c) */
@@ -70,6 +72,8 @@ enum { DEST_WINDOW, DEST_TERMINAL, DEST_N };
 extern const char *const ks_plot_dests[DEST_N];
 /* sweep ay ... | sweep POINT ... */
 enum { SWEEP_AY, SWEEP_POINT };
+/* import chrono ... (issue 12) */
+enum { IMPORT_CHRONO };
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 
@@ -80,6 +84,7 @@ CMD(analyze); CMD(corner);                                                      
 CMD(opt);                                                                                  /* cmd_opt.c */
 CMD(sweep);                                                                                /* cmd_sweep.c */
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
+CMD(import);                                                                               /* cmd_import.c */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */

@@ -93,6 +93,12 @@ static void test_templates(void)
 		CHECK(!v.box[KS_FRONT].set && v.box[KS_REAR].set);
 		CHECK(strstr(info.a[0].placed, "strut_box is dropped") != NULL);
 	}
+	TEST("SPEC 10 MacPhersonStrut: what was read is said point by point (N3 the top mount from \"Spring\".\"Location Chassis\")") {
+		const char *rd = info.a[0].read;
+		CHECK(strstr(rd, "N8 \"Control Arm\".\"Location Upright\", N91 \"Control Arm\".\"Location Chassis Back\"") == rd);
+		CHECK(strstr(rd, "N3 \"Spring\".\"Location Chassis\"") != NULL);
+		CHECK(strstr(rd, "wheel_center \"Spindle\".\"COM\", N1 \"Spring\".\"Location Upright\"") != NULL);
+	}
 	TEST("SPEC 10 MacPhersonStrut: the rate is the slope of \"Spring Curve Data\" at the design length (30 N/mm)") {
 		CHECK(info.a[0].rate_from == CHRONO_RATE_CURVE);
 		CHECK_NEAR(info.a[0].rate, 30, 1e-9);
@@ -310,7 +316,7 @@ static void test_bad(void)
 		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &none, &v, &info, &err) == KS_OK);
 		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &front300, &w, &given, &err) == KS_OK);
 		CHECK(info.a[0].tyre_radius == 300 && !memcmp(v.corner, w.corner, sizeof v.corner));
-		CHECK(strstr(info.a[0].radius_from, "of the front axle replaced (FL's wheel_center above its contact point)"));
+		CHECK(strstr(info.a[0].radius_from, "of the front axle replaced: FL's wheel_center above its contact point"));
 		CHECK(strstr(info.a[0].placed, "tyre radius 300 mm, of the front axle replaced") != NULL);
 		CHECK(!strcmp(given.a[0].radius_from, "given"));
 		{

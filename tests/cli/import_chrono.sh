@@ -1,0 +1,188 @@
+# import chrono FILE.json [axle=front|rear] [tyre_radius=MM] (issue 12,
+# SPEC 10) on the Chrono-format files of tests/data/chrono (our own
+# numbers): each template replaces one axle (its figures: the MacPherson's
+# ratio 0.9565 and K 27.448, the double wishbone's spring on the lower arm
+# K 13.771, the multi-link's 21.210), the record says per axle what was
+# read, where the rate came from, how it was placed and what was not taken;
+# undo restores the model exactly; a vehicle file brings both axles; batch
+# conversion saves a vehicle file that loads back and analyses the same;
+# bad files and bad words: one message naming the file and the key, exit 1,
+# the model unchanged.
+. tests/lib.sh
+scratch import
+D=tests/data/chrono
+P=vehicles/zhou2020.lua
+
+# ---- templates into the paper's vehicle, and undo --------------------------
+expect_exit 0 "$KSABS" -v $P --json -e 'show hardpoints' -e "import chrono $D/MacPhersonStrut.json axle=front" \
+  -e 'analyze' -e 'undo' -e 'show hardpoints' -e "import chrono $D/DoubleWishbone.json axle=front tyre_radius=300" \
+  -e 'analyze' -e "import chrono $D/MultiLink.json axle=rear" -e 'analyze' -e 'undo' -e 'undo' -e 'show hardpoints'
+out > "$T/templates"
+[ -s /tmp/ks_err.$$ ] && fail "messages on stderr: $(err)"
+expect_exit 0 "$KSABS" -v vehicles/macpherson.lua --json -e 'analyze'
+out > "$T/mac"
+T=$T ks_lua <<'LUA' || fail "templates"
+local json = dofile("tests/json.lua")
+local function lines(name)
+  local r = {}
+  for l in io.lines(os.getenv("T") .. "/" .. name) do r[#r + 1] = json.decode(l) end
+  return r
+end
+local r, mac = lines("templates"), lines("mac")[1]
+assert(#r == 12, "12 records, got " .. #r)
+local function near(a, b, t, what) assert(type(a) == "number" and math.abs(a - b) <= t, string.format("%s = %s, want %.6g", what, tostring(a), b)) end
+local orig, imp, an, undone, back, dw, andw, ml, anml, u1, u2, last = table.unpack(r)
+-- the MacPherson template: vehicles/macpherson.lua's front in the paper's vehicle
+assert(imp.ok and imp.changed == "import chrono tests/data/chrono/MacPhersonStrut.json axle=front", "changed: " .. tostring(imp.changed))
+local f = imp.axles.front
+assert(imp.axles.rear == nil, "a template brings one axle")
+assert(f.template == "MacPhersonStrut" and f.type == "macpherson" and f.spring_on == "carrier", "front: template and type")
+assert(f.file == "tests/data/chrono/MacPhersonStrut.json" and f.name == "kinestat test MacPherson strut", "front: file and name")
+assert(f.read:find('N3 "Spring"."Location Chassis"', 1, true) and f.read:find('N1 "Spring"."Location Upright"', 1, true), "read: " .. f.read)
+near(f.rate, 30, 1e-9, "rate"); assert(f.rate_from == "Spring Curve Data", "rate from the curve: " .. f.rate_from)
+assert(f.rate_note:find('the slope of "Spring Curve Data" at the design length 344.964 mm', 1, true), "rate note: " .. f.rate_note)
+near(f.design_length, 344.9638, 5e-5, "design length"); near(f.free_length, 400, 0, "free length")
+near(f.tyre_radius, 300, 0, "tyre radius")
+assert(f.tyre_radius_from == "of the front axle replaced: FL's wheel_center above its contact point", "radius from: " .. f.tyre_radius_from)
+near(f.offset[1], 1400, 1e-9, "offset x"); near(f.offset[3], 326, 1e-9, "offset z")
+assert(f.placed:find("the wheel centre keeps the front axle's x (1360 mm), the contact points on the ground", 1, true), "placed: " .. f.placed)
+assert(f.placed:find("strut_box is dropped", 1, true), "placed: the box dropped")
+assert(f.approximations == "none", "approximations: " .. f.approximations)
+for _, w in ipairs({ "masses (Spindle, Upright, Control Arm, Strut)", "inertias (", "dampers (Shock)", "sizes for drawing" }) do
+  assert(f.not_taken:find(w, 1, true), "not taken: " .. w .. " in " .. f.not_taken)
+end
+for _, c in ipairs({ "FL", "FR" }) do
+  near(an.corners[c].motion_ratio, 0.9565, 5e-5, c .. " ratio"); near(an.corners[c].K, 27.448, 5e-4, c .. " K")
+  near(an.corners[c].K, mac.corners[c].K, 1e-9, c .. " K as vehicles/macpherson.lua's")
+  for i = 1, 6 do near(an.corners[c].SH[i], mac.corners[c].SH[i], 1e-7, c .. " S_H as vehicles/macpherson.lua's") end
+end
+near(an.corners.RL.K, 21.210, 5e-4, "the rear stays the paper's")
+-- undo restores the hardpoints exactly
+assert(undone.undone == imp.changed, "undo names the import")
+local function same(a, b, path)
+  if type(a) ~= "table" then assert(a == b, path .. ": " .. tostring(a) .. " ~= " .. tostring(b)); return end
+  for k, v in pairs(a) do same(v, b[k], path .. "." .. k) end
+  for k in pairs(b) do assert(a[k] ~= nil, path .. "." .. k .. " appeared") end
+end
+same(back, orig, "after undo")
+-- the double wishbone: "Location Arm" is the lower arm (SPEC 7's 0.6775, 13.771), the rate from the coefficient
+local d = dw.axles.front
+assert(d.template == "DoubleWishbone" and d.spring_on == "lower_arm" and d.rate_from == "Spring Coefficient", "dw")
+assert(d.rate_note == 'spring rate 30 N/mm from "Spring Coefficient" (30000 N/m)', "dw rate note: " .. d.rate_note)
+assert(d.tyre_radius_from == "given" and dw.changed:find("tyre_radius=300", 1, true), "dw: the radius given")
+assert(d.not_taken:find("bushings (Lower Control Arm)", 1, true), "dw: bushings not taken: " .. d.not_taken)
+near(andw.corners.FL.motion_ratio, 0.6775, 5e-5, "dw ratio"); near(andw.corners.FL.K, 13.771, 5e-4, "dw K")
+-- the multi-link at the rear: the paper's Table 3 (K 21.210), its spring seat said to be approximate
+local m = ml.axles.rear
+assert(m.template == "MultiLink" and m.type == "multilink" and ml.axles.front == nil, "ml")
+assert(m.approximations:find('"Location Link" sits on the trailing link', 1, true), "ml approx: " .. m.approximations)
+near(anml.corners.RL.K, 21.210, 5e-4, "ml K"); near(anml.corners.RL.motion_ratio, 0.8408, 5e-5, "ml ratio")
+near(anml.corners.FL.K, 13.771, 5e-4, "the front stays the imported double wishbone")
+same(last, orig, "after two undos")
+LUA
+
+# ---- a vehicle file: both axles, vehicles/macpherson.lua again -------------
+expect_exit 0 "$KSABS" --json -e "import chrono $D/vehicle/Vehicle_MacPherson.json tyre_radius=300" -e 'analyze 3' \
+  -e 'corner 3' -e 'show vehicle'
+out > "$T/veh"
+expect_exit 0 "$KSABS" -v vehicles/macpherson.lua --json -e 'analyze 3' -e 'corner 3'
+out > "$T/mac3"
+T=$T ks_lua <<'LUA' || fail "vehicle file"
+local json = dofile("tests/json.lua")
+local function lines(name)
+  local r = {}
+  for l in io.lines(os.getenv("T") .. "/" .. name) do r[#r + 1] = json.decode(l) end
+  return r
+end
+local imp, an, co, sv = table.unpack(lines("veh"))
+local man, mco = table.unpack(lines("mac3"))
+local function near(a, b, t, what) assert(type(a) == "number" and math.abs(a - b) <= t, string.format("%s = %s, want %.6g", what, tostring(a), b)) end
+assert(imp.axles.front.template == "MacPhersonStrut" and imp.axles.rear.template == "MultiLink", "both axles")
+assert(imp.vehicle == "kinestat test vehicle: MacPherson front, multi-link rear", "name: " .. imp.vehicle)
+assert(imp.vehicle_note:find("mass 1000 kg and CG (100, 0, 700) mm of the chassis frame", 1, true), "note: " .. imp.vehicle_note)
+assert(imp.vehicle_note:find("driveline and powertrain (Driveline)", 1, true), "the driveline not taken")
+assert(imp.axles.front.placed:find('"Axles"[0] at its "Suspension Location"', 1, true), "front placed")
+assert(sv.file == "tests/data/chrono/vehicle/Vehicle_MacPherson.json" and sv.mass == 1000, "show vehicle")
+near(sv.cg[3], 900, 1e-9, "CG height")
+for _, c in ipairs({ "FL", "FR", "RL", "RR" }) do near(an.corners[c].K, man.corners[c].K, 1e-9, c .. " K") end
+near(co.roll_deg, mco.roll_deg, 1e-9, "roll as vehicles/macpherson.lua's")
+near(co.pitch_deg, mco.pitch_deg, 1e-9, "pitch as vehicles/macpherson.lua's")
+LUA
+
+# ---- batch conversion: import, save, load back, the same analysis ----------
+expect_exit 0 "$KSABS" -v $P -e "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=470" \
+  -e "save $T/out.lua" -e 'analyze 3' -e 'corner 3 check'
+out | sed '1,/^saved to /d' > "$T/converted"
+expect_exit 0 "$KSABS" -v "$T/out.lua" -e 'analyze 3' -e 'corner 3 check'
+out > "$T/reloaded"
+cmp -s "$T/converted" "$T/reloaded" || fail "the saved conversion analyses differently: $(diff "$T/converted" "$T/reloaded" | head -5)"
+grep -q 'front = macpherson {' "$T/out.lua" || fail "the saved file has no macpherson front"
+expect_exit 0 "$KSABS" -v "$T/out.lua" --json -e 'show hardpoints'
+out | grep -q '"FL":{"type":"macpherson",[^}]*"tyre_radius":470,"contact":\[1360,770,0\]' || fail "tyre radius 470: $(out | head -c 300)"
+# the issue's line, with a vehicle file (a template needs a vehicle to replace an axle of)
+expect_exit 0 "$KSABS" -e "import chrono $D/vehicle/Vehicle_MacPherson.json tyre_radius=470" -e "save $T/veh.lua"
+expect_exit 0 "$KSABS" -v "$T/veh.lua" -e 'analyze'
+expect_out_match '^vehicle +kinestat test vehicle: MacPherson front, multi-link rear$'
+expect_exit 1 "$KSABS" -e "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=470" -e "save $T/none.lua"
+expect_err_match "MacPhersonStrut.json: a suspension template replaces one axle of the vehicle: load a vehicle first"
+[ -e "$T/none.lua" ] && fail "a refused import went on to save"
+
+# ---- bad files: the file and the key named, exit 1, the model unchanged ----
+bad() { # bad FILE REGEX
+  expect_exit 1 "$KSABS" -v $P -e "import chrono $1 axle=front"
+  expect_err_match "$2"
+}
+bad $D/bad_missing_location.json '^kinestat: tests/data/chrono/bad_missing_location\.json: "Control Arm"\."Location Upright": missing \(the lower ball joint N8'
+bad $D/bad_template.json "^kinestat: tests/data/chrono/bad_template\.json: \"Template\": 'SolidAxle' is not a suspension kinestat has a model for \(accepted: DoubleWishbone, MacPhersonStrut, MultiLink\)"
+bad $D/bad_not_json.json '^kinestat: tests/data/chrono/bad_not_json\.json:4:3: not JSON'
+bad $D/bad_type.json '^kinestat: tests/data/chrono/bad_type\.json: "Spring"\."Spring Coefficient": expected a number \(the spring rate in N/m\), got a string'
+bad $D/no_such.json '^kinestat: tests/data/chrono/no_such\.json: cannot open the Chrono file: No such file or directory'
+[ "$(err | wc -l)" = 1 ] || fail "more than one line of message: $(err)"
+# bad words
+expect_exit 1 "$KSABS" -v $P -e "import chrono $D/MacPhersonStrut.json"
+expect_err_match 'MacPhersonStrut\.json: axle: say which axle the suspension template replaces \(axle=front or axle=rear\)'
+expect_exit 1 "$KSABS" -v $P -e "import chrono $D/MacPhersonStrut.json axle=middle"
+expect_err_match "import chrono: unknown axle 'middle' \(accepted: front, rear\)"
+expect_exit 1 "$KSABS" -v $P -e "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=0"
+expect_err_match "import chrono: tyre_radius must be from 1 to 5000, not '0'"
+expect_exit 1 "$KSABS" -v $P -e "import chrono $D/vehicle/Vehicle_MacPherson.json"
+expect_err_match 'Vehicle_MacPherson\.json: tyre_radius: a Chrono vehicle file gives no tyre radius .*: give it as tyre_radius=MM'
+expect_exit 1 "$KSABS" -v $P -e "import chrono $D/vehicle/Vehicle_MacPherson.json axle=front tyre_radius=300"
+expect_err_match 'Vehicle_MacPherson\.json: axle: a vehicle file brings both axles'
+expect_exit 1 "$KSABS" -v $P -e "import adams $D/MacPhersonStrut.json"
+expect_err_match "import: unknown format 'adams' \(accepted: chrono\); usage: import chrono FILE\.json \[axle=front\|rear\] \[tyre_radius=MM\]"
+# a front axle that states no tyre radius: the import says how to give one
+sed -e '/wheel_center = /d' -e '/spindle = /d' $P > "$T/nowheel.lua"
+expect_exit 1 "$KSABS" -v "$T/nowheel.lua" -e "import chrono $D/MacPhersonStrut.json axle=front"
+expect_err_match 'MacPhersonStrut\.json: tyre_radius: a Chrono suspension file gives no tyre radius and the front axle it replaces states none .*give it as tyre_radius=MM'
+expect_exit 0 "$KSABS" -v "$T/nowheel.lua" -e "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=300"
+# the geometry of a top mount on the strut's lower point: the file, the corner and the points
+sed 's/"Location Chassis":         \[-0.08, 0.6, 0.434\]/"Location Chassis": [-0.05, 0.65, 0.094]/' $D/MacPhersonStrut.json > "$T/mount.json"
+expect_exit 1 "$KSABS" -v $P -e "import chrono $T/mount.json axle=front"
+expect_err_match "mount\.json: .*front corner FL.*top mount \(N3\) sits on the strut's lower point \(N1\)"
+# the model is unchanged after each refusal (line mode goes on after a failed line)
+printf '%s\n' 'show hardpoints' "import chrono $D/bad_type.json axle=front" "import chrono $D/bad_not_json.json axle=front" \
+  "import chrono $D/bad_missing_location.json axle=front" "import chrono $D/bad_template.json axle=front" \
+  "import chrono $T/mount.json axle=front" "import chrono $D/vehicle/Vehicle_MacPherson.json" 'show hardpoints' 'show vehicle' |
+  "$KSABS" --json $P > "$T/lines" 2> "$T/lines.err"
+[ "$(wc -l < "$T/lines")" = 3 ] || fail "line mode: $(wc -l < "$T/lines") records, want 3"
+[ "$(sed -n 1p "$T/lines")" = "$(sed -n 2p "$T/lines")" ] || fail "a refused import changed the hardpoints"
+sed -n 3p "$T/lines" | grep -q '"undo":0,' || fail "a refused import left an undo step: $(sed -n 3p "$T/lines")"
+[ "$(wc -l < "$T/lines.err")" = 6 ] || fail "six refusals, one line each: $(cat "$T/lines.err")"
+
+# ---- the Lua API and help ----------------------------------------------------
+"$KSABS" -v $P -s /dev/stdin <<'LUA' || fail "kinestat.import"
+local r = kinestat.import("chrono", "tests/data/chrono/MacPhersonStrut.json", { axle = "front", tyre_radius = 300 })
+assert(r.axles.front.rate == 30 and r.axles.front.rate_from == "Spring Curve Data")
+assert(math.abs(kinestat.show("corners").corners.FL.K - 27.448) < 5e-4)
+local v = kinestat.load("vehicles/zhou2020.lua")
+v:import("chrono", "tests/data/chrono/MultiLink.json", { axle = "rear" })
+assert(v:show("hardpoints").hardpoints.RL.type == "multilink")
+assert(kinestat.show("hardpoints").hardpoints.RL.type == "multilink" and kinestat.show("hardpoints").hardpoints.FL.type == "macpherson")
+local ok, msg = pcall(kinestat.import, "chrono", "tests/data/chrono/bad_type.json", { axle = "rear" })
+assert(not ok and msg:find('bad_type.json: "Spring"."Spring Coefficient"', 1, true), tostring(msg))
+assert(kinestat.show("hardpoints").hardpoints.RL.spring == 30)
+LUA
+expect_exit 0 "$KSABS" -e 'help import'
+expect_out_match '^usage +import chrono FILE\.json \[axle=front\|rear\] \[tyre_radius=MM\]$'
+finish
