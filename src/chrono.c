@@ -374,6 +374,21 @@ static enum ks_status finish(const char *path, struct vehicle *next, struct ks_e
 	return st;
 }
 
+/* "PATH: \"key\"...": "PATH: front corners FL and FR: \"key\"...", for a
+ * template read for an axle (the key names the point; not for the file's
+ * "Type" and "Template", which are no corner's) */
+static void name_corners(const char *path, int axle, struct ks_err *err)
+{
+	size_t n = strlen(path);
+	const char *rest = err->msg + n + 2;
+	if (strncmp(err->msg, path, n) || strncmp(err->msg + n, ": \"", 3) || !strncmp(rest, "\"Type\"", 6) ||
+	    !strncmp(rest, "\"Template\"", 10))
+		return;
+	memmove(err->msg, rest, strlen(rest) + 1);
+	ks_err_prefix(err, "%s: %s corners %s and %s", path, ks_axle_names[axle], ks_corner_names[ks_corner_at(axle, 0)],
+		ks_corner_names[ks_corner_at(axle, 1)]);
+}
+
 static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *base, const struct chrono_options *opt,
 		struct vehicle *out, struct chrono_import *info, struct ks_err *err)
 {
@@ -399,8 +414,12 @@ static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *
 		return ks_fail(err, KS_EINPUT, "%s: tyre_radius: a Chrono suspension file gives no tyre radius and the %s "
 			"axle it replaces states none (no tyre_radius or wheel_center in its vehicle file): give it as "
 			"tyre_radius=MM", path, ks_axle_names[opt->axle]);
-	if ((st = check_radius(path, R, err)) || (st = doc_template(doc, R, c, &a, err)))
+	if ((st = check_radius(path, R, err)))
 		return st;
+	if ((st = doc_template(doc, R, c, &a, err))) {
+		name_corners(path, opt->axle, err);
+		return st;
+	}
 	a.axle = opt->axle;
 	a.tyre_radius = R;
 	snprintf(a.radius_from, sizeof a.radius_from, "%s", why);

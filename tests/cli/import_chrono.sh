@@ -132,10 +132,10 @@ bad() { # bad FILE REGEX
   expect_exit 1 "$KSABS" -v $P -e "import chrono $1 axle=front"
   expect_err_match "$2"
 }
-bad $D/bad_missing_location.json '^kinestat: tests/data/chrono/bad_missing_location\.json: "Control Arm"\."Location Upright": missing \(the lower ball joint N8'
+bad $D/bad_missing_location.json '^kinestat: tests/data/chrono/bad_missing_location\.json: front corners FL and FR: "Control Arm"\."Location Upright": missing \(the lower ball joint N8'
 bad $D/bad_template.json "^kinestat: tests/data/chrono/bad_template\.json: \"Template\": 'SolidAxle' is not a suspension kinestat has a model for \(accepted: DoubleWishbone, MacPhersonStrut, MultiLink\)"
 bad $D/bad_not_json.json '^kinestat: tests/data/chrono/bad_not_json\.json:4:3: not JSON'
-bad $D/bad_type.json '^kinestat: tests/data/chrono/bad_type\.json: "Spring"\."Spring Coefficient": expected a number \(the spring rate in N/m\), got a string'
+bad $D/bad_type.json '^kinestat: tests/data/chrono/bad_type\.json: front corners FL and FR: "Spring"\."Spring Coefficient": expected a number \(the spring rate in N/m\), got a string'
 bad $D/no_such.json '^kinestat: tests/data/chrono/no_such\.json: cannot open the Chrono file: No such file or directory'
 [ "$(err | wc -l)" = 1 ] || fail "more than one line of message: $(err)"
 # bad words
@@ -180,7 +180,7 @@ v:import("chrono", "tests/data/chrono/MultiLink.json", { axle = "rear" })
 assert(v:show("hardpoints").hardpoints.RL.type == "multilink")
 assert(kinestat.show("hardpoints").hardpoints.RL.type == "multilink" and kinestat.show("hardpoints").hardpoints.FL.type == "macpherson")
 local ok, msg = pcall(kinestat.import, "chrono", "tests/data/chrono/bad_type.json", { axle = "rear" })
-assert(not ok and msg:find('bad_type.json: "Spring"."Spring Coefficient"', 1, true), tostring(msg))
+assert(not ok and msg:find('bad_type.json: rear corners RL and RR: "Spring"."Spring Coefficient"', 1, true), tostring(msg))
 assert(kinestat.show("hardpoints").hardpoints.RL.spring == 30)
 LUA
 expect_exit 0 "$KSABS" -e 'help import'
