@@ -30,10 +30,7 @@ local function point(ctx, name, p)
       fail(string.format("%s: %s: coordinate %s is %s, not a number", ctx, name, axis,
         v == nil and "missing" or type(v)))
     end
-    if not is_finite(v) then
-      fail(string.format("%s: %s: coordinate %s is not a finite number", ctx, name, axis))
-    end
-    out[i] = v
+    out[i] = v -- (its value, finite and in range, is the core's to check)
   end
   if #p > 3 then fail(string.format("%s: %s: expected three coordinates, got %d", ctx, name, #p)) end
   return out
@@ -55,13 +52,10 @@ local function box(ctx, b)
       local iv = r[i]
       if type(iv) ~= "table" then fail(string.format("%s: strut_box.%s: axis %s is missing (expected {min, max})", ctx, j, axis)) end
       local lo, hi = iv[1], iv[2]
-      if not is_finite(lo) or not is_finite(hi) then
-        fail(string.format("%s: strut_box.%s: axis %s: min and max must be finite numbers", ctx, j, axis))
+      if type(lo) ~= "number" or type(hi) ~= "number" then
+        fail(string.format("%s: strut_box.%s: axis %s: expected {min, max} in mm", ctx, j, axis))
       end
-      if lo > hi then
-        fail(string.format("%s: strut_box.%s: axis %s: min %g > max %g", ctx, j, axis, lo, hi))
-      end
-      out[j][i] = { lo, hi }
+      out[j][i] = { lo, hi } -- (the core checks the values: veh_box_check)
     end
   end
   return out

@@ -14,9 +14,9 @@ variant() { sed -e "$2" "$V" > "$T/$1.lua"; cmp -s "$V" "$T/$1.lua" && fail "var
 # refused NAME SED-EXPRESSION AXLE REGEX: the variant's load fails with REGEX
 refused() { variant "$1" "$2"; expect_exit 1 $KS -v "$T/$1.lua" -e "opt strut $3"; expect_err_match "$4"; }
 refused minmax 's/N1 = {{1190, 1490}/N1 = {{1590, 1490}/' front \
-  "minmax\.lua:$FL: front corner FL: strut_box\.N1: axis x: min 1590 > max 1490"
+  "minmax\.lua:$FL: front: strut_box\.N1: axis x: min 1590 > max 1490"
 refused nan 's/N3 = {{-1642, -1342}, {315, 615}/N3 = {{-1642, -1342}, {315, 0\/0}/' rear \
-  "nan\.lua:$RL: rear corner RL: strut_box\.N3: axis y: min and max must be finite numbers"
+  "nan\.lua:$RL: rear: strut_box\.N3: axis y: min and max must be finite numbers"
 refused noaxis 's/N3 = {{1251.5, 1551.5}, {270, 570}, {522, 822}}/N3 = {{1251.5, 1551.5}, {270, 570}}/' front \
   "noaxis\.lua:$FL: front corner FL: strut_box\.N3: axis z is missing"
 # N1 z [205, 355] and N3 z [300, 822] meet, and x and y meet already: N1 = N3 is possible
