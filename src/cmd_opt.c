@@ -40,7 +40,7 @@ static struct rec *axle_fields(struct rec *o, const struct opt_axle *a)
 	rec_label(rec_num(o, "motion_ratio_after", a->ratio_after, NULL), "motion ratio after");
 	opt_bounds_text(a, b, sizeof b);
 	rec_label(rec_str(o, "on_bounds", b), "coordinates on the box");
-	rec_label(rec_bool(o, "full_kinematics", a->full_kinematics), "K from the full kinematics");
+	rec_label(rec_bool(o, "full_kinematics", a->full_kinematics), "full kinematics");
 	rec_label(rec_str(o, "K_from", a->full_kinematics ?
 		"the full kinematics at each evaluation: the strut holds the carrier, so S_H moves with N1 and N3" :
 		"eq. 36 with S_H and r_H fixed: the strut adds no constraint"), "K from");

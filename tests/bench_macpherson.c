@@ -50,7 +50,7 @@ int main(void)
 	}
 	analyze(&paper, &mean[0], &best[0]);
 	analyze(&mac, &mean[1], &best[1]);
-	bench_report("analyze 3.0, the paper's vehicle (per call)", mean[0], "us", "20 us");
+	bench_report("analyze 3.0, the paper's vehicle (per call)", mean[0], "us", "5 us");
 	bench_report("analyze 3.0, MacPherson front (per call)", mean[1], "us", "as the paper's");
 	bench_report("  fastest batches: paper's", best[0], "us", "-");
 	bench_report("  fastest batches: MacPherson", best[1], "us", "-");
