@@ -12,6 +12,19 @@
 scratch import
 D=tests/data/chrono
 P=vehicles/zhou2020.lua
+# the checks' helpers: the JSON records of a file in $T, a number near another
+cat > "$T/check.lua" <<'LUA'
+local json = dofile("tests/json.lua")
+local function lines(name)
+  local r = {}
+  for l in io.lines(os.getenv("T") .. "/" .. name) do r[#r + 1] = json.decode(l) end
+  return r
+end
+local function near(a, b, t, what)
+  assert(type(a) == "number" and math.abs(a - b) <= t, string.format("%s = %s, want %.6g", what, tostring(a), b))
+end
+return lines, near
+LUA
 
 # ---- templates into the paper's vehicle, and undo --------------------------
 expect_exit 0 "$KSABS" -v $P --json -e 'show hardpoints' -e "import chrono $D/MacPhersonStrut.json axle=front" \
@@ -22,15 +35,9 @@ out > "$T/templates"
 expect_exit 0 "$KSABS" -v vehicles/macpherson.lua --json -e 'analyze'
 out > "$T/mac"
 T=$T ks_lua <<'LUA' || fail "templates"
-local json = dofile("tests/json.lua")
-local function lines(name)
-  local r = {}
-  for l in io.lines(os.getenv("T") .. "/" .. name) do r[#r + 1] = json.decode(l) end
-  return r
-end
+local lines, near = dofile(os.getenv("T") .. "/check.lua")
 local r, mac = lines("templates"), lines("mac")[1]
 assert(#r == 12, "12 records, got " .. #r)
-local function near(a, b, t, what) assert(type(a) == "number" and math.abs(a - b) <= t, string.format("%s = %s, want %.6g", what, tostring(a), b)) end
 local orig, imp, an, undone, back, dw, andw, ml, anml, u1, u2, last = table.unpack(r)
 -- the MacPherson template: vehicles/macpherson.lua's front in the paper's vehicle
 assert(imp.ok and imp.changed == "import chrono tests/data/chrono/MacPhersonStrut.json axle=front", "changed: " .. tostring(imp.changed))
@@ -88,15 +95,9 @@ out > "$T/veh"
 expect_exit 0 "$KSABS" -v vehicles/macpherson.lua --json -e 'analyze 3' -e 'corner 3'
 out > "$T/mac3"
 T=$T ks_lua <<'LUA' || fail "vehicle file"
-local json = dofile("tests/json.lua")
-local function lines(name)
-  local r = {}
-  for l in io.lines(os.getenv("T") .. "/" .. name) do r[#r + 1] = json.decode(l) end
-  return r
-end
+local lines, near = dofile(os.getenv("T") .. "/check.lua")
 local imp, an, co, sv = table.unpack(lines("veh"))
 local man, mco = table.unpack(lines("mac3"))
-local function near(a, b, t, what) assert(type(a) == "number" and math.abs(a - b) <= t, string.format("%s = %s, want %.6g", what, tostring(a), b)) end
 assert(imp.axles.front.template == "MacPhersonStrut" and imp.axles.rear.template == "MultiLink", "both axles")
 assert(imp.vehicle == "kinestat test vehicle: MacPherson front, multi-link rear", "name: " .. imp.vehicle)
 assert(imp.vehicle_note:find("mass 1000 kg and CG (100, 0, 700) mm of the chassis frame", 1, true), "note: " .. imp.vehicle_note)
@@ -128,10 +129,11 @@ expect_err_match "MacPhersonStrut.json: a suspension template replaces one axle 
 [ -e "$T/none.lua" ] && fail "a refused import went on to save"
 
 # ---- bad files: the file and the key named, exit 1, the model unchanged ----
-bad() { # bad FILE REGEX
-  expect_exit 1 "$KSABS" -v $P -e "import chrono $1 axle=front"
+refused() { # refused LINE REGEX: the line fails on the paper's vehicle with a message matching REGEX
+  expect_exit 1 "$KSABS" -v $P -e "$1"
   expect_err_match "$2"
 }
+bad() { refused "import chrono $1 axle=front" "$2"; }
 bad $D/bad_missing_location.json '^kinestat: tests/data/chrono/bad_missing_location\.json: front corners FL and FR: "Control Arm"\."Location Upright": missing \(the lower ball joint N8'
 bad $D/bad_template.json "^kinestat: tests/data/chrono/bad_template\.json: \"Template\": 'SolidAxle' is not a suspension kinestat has a model for \(accepted: DoubleWishbone, MacPhersonStrut, MultiLink\)"
 bad $D/bad_not_json.json '^kinestat: tests/data/chrono/bad_not_json\.json:4:3: not JSON'
@@ -139,18 +141,12 @@ bad $D/bad_type.json '^kinestat: tests/data/chrono/bad_type\.json: front corners
 bad $D/no_such.json '^kinestat: tests/data/chrono/no_such\.json: cannot open the Chrono file: No such file or directory'
 [ "$(err | wc -l)" = 1 ] || fail "more than one line of message: $(err)"
 # bad words
-expect_exit 1 "$KSABS" -v $P -e "import chrono $D/MacPhersonStrut.json"
-expect_err_match 'MacPhersonStrut\.json: axle: say which axle the suspension template replaces \(axle=front or axle=rear\)'
-expect_exit 1 "$KSABS" -v $P -e "import chrono $D/MacPhersonStrut.json axle=middle"
-expect_err_match "import chrono: unknown axle 'middle' \(accepted: front, rear\)"
-expect_exit 1 "$KSABS" -v $P -e "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=0"
-expect_err_match "import chrono: tyre_radius must be from 1 to 5000, not '0'"
-expect_exit 1 "$KSABS" -v $P -e "import chrono $D/vehicle/Vehicle_MacPherson.json"
-expect_err_match 'Vehicle_MacPherson\.json: tyre_radius: a Chrono vehicle file gives no tyre radius .*: give it as tyre_radius=MM'
-expect_exit 1 "$KSABS" -v $P -e "import chrono $D/vehicle/Vehicle_MacPherson.json axle=front tyre_radius=300"
-expect_err_match 'Vehicle_MacPherson\.json: axle: a vehicle file brings both axles'
-expect_exit 1 "$KSABS" -v $P -e "import adams $D/MacPhersonStrut.json"
-expect_err_match "import: unknown format 'adams' \(accepted: chrono\); usage: import chrono FILE\.json \[axle=front\|rear\] \[tyre_radius=MM\]"
+refused "import chrono $D/MacPhersonStrut.json" 'MacPhersonStrut\.json: axle: say which axle the suspension template replaces \(axle=front or axle=rear\)'
+refused "import chrono $D/MacPhersonStrut.json axle=middle" "import chrono: unknown axle 'middle' \(accepted: front, rear\)"
+refused "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=0" "import chrono: tyre_radius must be from 1 to 5000, not '0'"
+refused "import chrono $D/vehicle/Vehicle_MacPherson.json" 'Vehicle_MacPherson\.json: tyre_radius: a Chrono vehicle file gives no tyre radius .*: give it as tyre_radius=MM'
+refused "import chrono $D/vehicle/Vehicle_MacPherson.json axle=front tyre_radius=300" 'Vehicle_MacPherson\.json: axle: a vehicle file brings both axles'
+refused "import adams $D/MacPhersonStrut.json" "import: unknown format 'adams' \(accepted: chrono\); usage: import chrono FILE\.json \[axle=front\|rear\] \[tyre_radius=MM\]"
 # a front axle that states no tyre radius: the import says how to give one
 sed -e '/wheel_center = /d' -e '/spindle = /d' $P > "$T/nowheel.lua"
 expect_exit 1 "$KSABS" -v "$T/nowheel.lua" -e "import chrono $D/MacPhersonStrut.json axle=front"
@@ -158,8 +154,7 @@ expect_err_match 'MacPhersonStrut\.json: tyre_radius: a Chrono suspension file g
 expect_exit 0 "$KSABS" -v "$T/nowheel.lua" -e "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=300"
 # the geometry of a top mount on the strut's lower point: the file, the corner and the points
 sed 's/"Location Chassis":         \[-0.08, 0.6, 0.434\]/"Location Chassis": [-0.05, 0.65, 0.094]/' $D/MacPhersonStrut.json > "$T/mount.json"
-expect_exit 1 "$KSABS" -v $P -e "import chrono $T/mount.json axle=front"
-expect_err_match "mount\.json: .*front corner FL.*top mount \(N3\) sits on the strut's lower point \(N1\)"
+refused "import chrono $T/mount.json axle=front" "mount\.json: .*front corner FL.*top mount \(N3\) sits on the strut's lower point \(N1\)"
 # the model is unchanged after each refusal (line mode goes on after a failed line)
 printf '%s\n' 'show hardpoints' "import chrono $D/bad_type.json axle=front" "import chrono $D/bad_not_json.json axle=front" \
   "import chrono $D/bad_missing_location.json axle=front" "import chrono $D/bad_template.json axle=front" \
