@@ -289,7 +289,8 @@ static void test_bad(void)
 		CHECK(p != NULL);
 		refused(p, &paper, &front300, KS_EINPUT, "front corner FL", "top mount (N3) sits on the strut's lower point (N1)");
 	}
-	TEST("bad use: no tyre radius, no axle, no vehicle to replace, a missing file: each said, nothing written") {
+	TEST("bad use: no tyre radius, no axle (or one for a vehicle file), no vehicle to replace, a missing file: each "
+	     "said, nothing written") {
 		struct chrono_options none = { KS_FRONT, 0 }, noaxle = { -1, 300 };
 		refused(DATA "MacPhersonStrut.json", &paper, &noaxle, KS_EINPUT, "axle: say which axle", NULL);
 		refused(DATA "MacPhersonStrut.json", NULL, &front300, KS_EINPUT, "load a vehicle first", NULL);
@@ -306,6 +307,8 @@ static void test_bad(void)
 				"vehicle file gives no tyre radius", "give it as tyre_radius=MM");
 			refused(DATA "MacPhersonStrut.json", &paper, &neg, KS_EINPUT, "tyre_radius: give the tyre radius in mm",
 				NULL);
+			refused(DATA "vehicle/Vehicle_MacPherson.json", &paper, &front300, KS_EINPUT, "axle: a vehicle file "
+				"brings both axles", NULL);
 		}
 	}
 	TEST("SPEC 10 default: a template given no tyre radius takes the replaced axle's (FL's wheel_center: 300 mm)") {
