@@ -125,6 +125,29 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 	return KS_OK;
 }
 
+/* set TARGET.PART RATE | X Y Z: a tyre, a bushing, an anti-roll bar (issue
+ * 11; the grammar hands a rate in A_X) */
+static enum ks_status set_part(struct session *s, const struct cmd_args *a, const struct garg *p,
+		struct rec **out, struct ks_err *err)
+{
+	double xyz[3] = { args_num(a, A_X, 0), args_num(a, A_Y, 0), args_num(a, A_Z, 0) };
+	int rate = ks_part_values(p->part) == 1;
+	char what[256];
+	struct vehicle next;
+	enum ks_status st;
+	st = rate ? model_set_rate(&s->model.veh, p->index, p->point, xyz[0], &next, err) :
+		model_set_bar_point(&s->model.veh, p->index, p->point, xyz, &next, err);
+	if (st) { /* (the model's message names the part, and the corner where it matters) */
+		ks_err_prefix(err, "set %s", ks_target_names[p->index]);
+		return st;
+	}
+	if (rate)
+		snprintf(what, sizeof what, "set %s %.10g", p->word, xyz[0]);
+	else
+		snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
+	return commit(s, &next, what, out, err);
+}
+
 enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct garg *p = args_get(a, A_POINT);
@@ -132,6 +155,8 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 	char what[256];
 	struct vehicle next;
 	enum ks_status st;
+	if (p->part >= 0)
+		return set_part(s, a, p, out, err);
 	if ((st = model_set_point(&s->model.veh, p->index, p->point, xyz, &next, err))) {
 		ks_err_prefix(err, "set %s", p->word);
 		return st;

@@ -24,6 +24,8 @@ static enum ks_status cmd_run(struct session *, const struct cmd_args *, struct 
 #define ACC(id, name, flags) NUMBER(id, name, "m/s^2", flags)
 #define TARGET(flags) { "AXLE_OR_CORNER", G_TARGET, NULL, 0, 0, 0, NULL, flags, NULL, A_TARGET }
 #define POINT { "POINT", G_POINT, NULL, 0, 0, 0, NULL, 0, NULL, A_POINT }
+/* a hardpoint, or an elastic part of the target (issue 11: set front.tyre_rate RATE) */
+#define POINT_OR_PART { "POINT", G_POINT, NULL, 0, 0, 0, NULL, G_PARTS, NULL, A_POINT }
 #define FILE_(id, name, flags) { name, G_FILE, NULL, 0, 0, 0, NULL, flags, NULL, id }
 #define FLAG(id) { NULL, G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, id }
 
@@ -84,12 +86,18 @@ const struct command ks_commands[] = {
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } } } },
-	{ "set", "move a hardpoint (mm)",
+	{ "set", "move a hardpoint (mm), or set a tyre, bushing or anti-roll bar",
 	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias. "
 	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
-	  "The change is checked first: a singular linkage or a zero-length strut is refused. Undoable.",
+	  "The change is checked first: a singular linkage or a zero-length strut is refused. Undoable. "
+	  "POINT may also be an elastic part, followed by one RATE: front.tyre_rate (N/mm, vertical), "
+	  "front.bushing (N/mm on each of the five links), RL.bushings.N7 (one link, by its body joint), "
+	  "front.antiroll_bar.rate (N m/deg; the bar is one piece, so FL names both its ends); or by X Y Z: "
+	  "front.antiroll_bar.pivot, .arm, .link (the bar's points, the right end mirrored). A bar's parts "
+	  "need a bar from the vehicle file; a rate must be > 0, and one that leaves a drop link unable to "
+	  "close or the carrier's compliance singular is refused.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
-	  { { .pos = { POINT, MM(A_X, "X"), MM(A_Y, "Y"), MM(A_Z, "Z") } } } },
+	  { { .pos = { POINT_OR_PART, MM(A_X, "X"), MM(A_Y, "Y"), MM(A_Z, "Z") } } } },
 	{ "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, { { .pos = { TARGET(0) } } } },

@@ -1,6 +1,7 @@
 /* grammar.c - parse, usage and completion from the command table's
  * description of each command (see grammar.h). */
 #include "grammar.h"
+#include "compliance.h"
 #include "sbuf.h"
 #include "session.h"
 
@@ -216,6 +217,13 @@ static int word_index(const char *const *vals, int n, const char *w)
 	return -1;
 }
 
+/* the elastic part TARGET.NAME names (names.h), or -1 */
+static int point_part(const char *w)
+{
+	const char *dot = strchr(w, '.'), *key;
+	return dot ? ks_part_find(dot + 1, &key) : -1;
+}
+
 static enum ks_status value(const struct command *c, const struct gform *f, struct session *s,
 		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err)
 {
@@ -284,6 +292,9 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 		g->index = t;
 		g->point = dot + 1;
 		g->pt = -1;
+		g->part = -1;
+		if ((sp->flags & G_PARTS) && (g->part = point_part(w)) >= 0)
+			return KS_OK;
 		if (s && s->model.loaded) {
 			int cs[2], nc = ks_target_corners(t, cs);
 			for (int k = 0; k < nc; k++) {
@@ -295,8 +306,16 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 					char *names;
 					join(&b, L->pt, L->npts, ", ");
 					names = sb_take(&b);
-					ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s' (a %s has %s)", lab, w, dot + 1,
-						L->title, names);
+					if (sp->flags & G_PARTS)
+						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s' (a %s has %s; the elastic "
+							"parts are %s, %s, %s.JOINT, %s, %s, %s, %s)", lab, w, dot + 1, L->title, names,
+							ks_part_names[KS_PART_TYRE_RATE], ks_part_names[KS_PART_BUSHING],
+							ks_part_names[KS_PART_BUSHINGS], ks_part_names[KS_PART_BAR_RATE],
+							ks_part_names[KS_PART_BAR_PIVOT], ks_part_names[KS_PART_BAR_ARM],
+							ks_part_names[KS_PART_BAR_LINK]);
+					else
+						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s' (a %s has %s)", lab, w,
+							dot + 1, L->title, names);
 					free(names);
 					return KS_EINPUT;
 				}
@@ -384,10 +403,33 @@ static enum ks_status add_arg(struct cmd_args *out, const struct command *c, con
 	return KS_OK;
 }
 
+/* The form f with the three coordinates after its G_PARTS point at pos[i]
+ * replaced by the one RATE of a rate part; 0 (and out untouched) when the
+ * part is none or a point. */
+static int rate_form(const struct gform *f, int i, int part, struct gform *out)
+{
+	/* (unranged: the model says what a rate may be, naming the part) */
+	struct gspec rate = { "RATE", G_NUMBER, NULL, 0, 0, 0, NULL, 0, "a rate > 0", 0 };
+	int n = npos(f);
+	if (part < 0 || ks_part_values(part) != 1 || i + 3 >= n)
+		return 0;
+	*out = *f;
+	rate.unit = ks_part_unit(part);
+	rate.id = f->pos[i + 1].id;
+	out->pos[i + 1] = rate;
+	for (int j = i + 2; j < G_MAXPOS; j++)
+		if (j + 2 < G_MAXPOS)
+			out->pos[j] = f->pos[j + 2];
+		else
+			memset(&out->pos[j], 0, sizeof out->pos[j]);
+	return 1;
+}
+
 enum ks_status gram_parse(const struct command *c, struct session *s, int argc, char **argv,
 		struct cmd_args *out, struct ks_err *err)
 {
 	const struct gform *f;
+	struct gform fx;
 	int used, np, nreq = 0, nopt = 0, rest = 0, k = 0;
 	int posw[64], npw = 0;
 	enum ks_status st;
@@ -500,6 +542,20 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			return usage_fail(c, f, err, "too many words%s", "");
 		posw[npw++] = i;
 	}
+	/* a rate in place of a point (G_PARTS): one RATE for its coordinates */
+	for (int i = 0; i < np && i < npw; i++)
+		if (f->pos[i].kind == G_POINT && (f->pos[i].flags & G_PARTS) &&
+		    rate_form(f, i, point_part(argv[posw[i]]), &fx)) {
+			f = &fx;
+			np = npos(f);
+			nreq = nopt = 0;
+			for (int j = 0; j < np; j++)
+				if (!(f->pos[j].flags & (G_OPTIONAL | G_REST)))
+					nreq++;
+				else if (f->pos[j].flags & G_OPTIONAL)
+					nopt++;
+			break;
+		}
 	if (npw < nreq) {
 		char lab[96];
 		int miss = 0;
@@ -607,6 +663,33 @@ static void list_add(struct list *l, const char *a, const char *b)
 	l->v[l->n] = NULL;
 }
 
+/* the elastic parts of a corner, after "front." (G_PARTS): the rates, a
+ * bushing for each link by its body joint, the bar's rate and points where
+ * the corner has a bar end */
+static void part_candidates(struct list *l, const struct corner *c, const char *pre)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	for (int p = 0; p < KS_NPARTS; p++) {
+		if (p >= KS_PART_BAR_RATE && !c->bar.on)
+			break;
+		if (p != KS_PART_BUSHINGS) {
+			list_add(l, pre, ks_part_names[p]);
+			continue;
+		}
+		for (int k = 0; k < SUSP_NWRENCH; k++) {
+			char name[160];
+			const char *key = cmpl_bushing_key(L, k);
+			int seen = 0;
+			for (int j = 0; j < k; j++)
+				seen |= !strcmp(cmpl_bushing_key(L, j), key);
+			if (seen)
+				continue;
+			snprintf(name, sizeof name, "%s%s.%s", pre, ks_part_names[p], key);
+			list_add(l, name, NULL);
+		}
+	}
+}
+
 static void spec_candidates(struct list *l, const struct gspec *sp, struct session *s, const char *prefix,
 		int *files)
 {
@@ -628,6 +711,8 @@ static void spec_candidates(struct list *l, const struct gspec *sp, struct sessi
 				list_add(l, pre, L->pt[k]);
 				list_add(l, pre, L->alias[k]);
 			}
+			if (sp->flags & G_PARTS)
+				part_candidates(l, &s->model.veh.corner[ks_target_corner(t)], pre);
 		}
 	}
 }

@@ -43,6 +43,10 @@ enum {
 	G_REST = 2u,      /* a positional that takes every word left (G_TEXT) */
 	G_OR_NUMBER = 4u, /* G_WORD: or a number in [min, max] (index -1, num) */
 	G_OR_FILE = 8u,   /* G_WORD: or a file name (index -1) */
+	G_PARTS = 16u,    /* G_POINT: or an elastic part of the target (names.h: ks_part_names, issue 11);
+	                   * the three positionals after it are the point's coordinates, and a part of one
+	                   * value (a rate) takes one number, RATE in its unit, in their place (the id of
+	                   * the first) */
 };
 
 /* what a word is: a positional argument, or the value of an option */
@@ -120,6 +124,7 @@ struct garg {
 	int index;                 /* G_WORD: into vals; G_TARGET: the target; G_POINT: its target; G_AXIS: 0-2 */
 	const char *point;         /* G_POINT: the hardpoint's name as typed (after the dot) */
 	int pt;                    /* G_POINT: the point's index in the target corner's layout */
+	int part;                  /* G_POINT: the elastic part it names (G_PARTS), or -1: a hardpoint */
 };
 
 struct cmd_args {

@@ -159,27 +159,33 @@ enum ks_status model_set_rate(const struct vehicle *v, int target, const char *n
 		struct vehicle *out, struct ks_err *err)
 {
 	int cs[2], n = ks_target_corners(target, cs);
+	const char *key;
+	int part = ks_part_find(name, &key);
 	struct vehicle next = *v;
 	if (!n)
 		return ks_fail(err, KS_EINPUT, "no such axle or corner");
+	if (part < 0 || ks_part_values(part) != 1)
+		return ks_fail(err, KS_EINPUT, "unknown rate '%s' (%s, %s, %s.JOINT, %s)", name,
+			ks_part_names[KS_PART_TYRE_RATE], ks_part_names[KS_PART_BUSHING], ks_part_names[KS_PART_BUSHINGS],
+			ks_part_names[KS_PART_BAR_RATE]);
 	if (!isfinite(value) || !(value > 0))
-		return ks_fail(err, KS_EINPUT, "%s: %g is not a rate > 0", name, value);
-	if (!strcmp(name, "antiroll_bar.rate") && n == 1) { /* the bar is one piece */
-		cs[0] &= ~1;
+		return ks_fail(err, KS_EINPUT, "%s: %g is not a rate > 0 (%s)", name, value, ks_part_unit(part));
+	if (part == KS_PART_BAR_RATE && n == 1) { /* the bar is one piece */
+		cs[0] = ks_corner_at(ks_axle_of(cs[0]), 0);
 		cs[1] = cs[0] + 1;
 		n = 2;
 	}
 	for (int k = 0; k < n; k++) {
 		struct corner *c = &next.corner[cs[k]];
 		const struct susp_layout *L = susp_layout(c->kind);
-		if (!strcmp(name, "tyre_rate")) {
+		if (part == KS_PART_TYRE_RATE) {
 			c->tyre_rate = value;
-		} else if (!strcmp(name, "bushing")) {
+		} else if (part == KS_PART_BUSHING) {
 			for (int w = 0; w < SUSP_NWRENCH; w++)
 				c->bushing[w] = value;
 			c->bushing_each = 0;
-		} else if (!strncmp(name, "bushings.", 9)) {
-			int hit = 0, idx = susp_point_index(c->kind, name + 9);
+		} else if (part == KS_PART_BUSHINGS) {
+			int hit = 0, idx = susp_point_index(c->kind, key); /* (an alias names the joint too) */
 			for (int w = 0; w < SUSP_NWRENCH; w++)
 				if (idx >= 0 && !strcmp(cmpl_bushing_key(L, w), L->pt[idx])) {
 					c->bushing[w] = value;
@@ -187,18 +193,15 @@ enum ks_status model_set_rate(const struct vehicle *v, int target, const char *n
 				}
 			if (!hit)
 				return ks_fail(err, KS_EINPUT, "%s: '%s' is not a link's body joint of a %s (%s, %s, %s, %s, %s)",
-					name, name + 9, L->title, cmpl_bushing_key(L, 0), cmpl_bushing_key(L, 1),
+					name, key, L->title, cmpl_bushing_key(L, 0), cmpl_bushing_key(L, 1),
 					cmpl_bushing_key(L, 2), cmpl_bushing_key(L, 3), cmpl_bushing_key(L, 4));
 			c->bushing_each = 1;
-		} else if (!strcmp(name, "antiroll_bar.rate")) {
+		} else {
 			if (!c->bar.on)
 				return ks_fail(err, KS_EINPUT, "%s: the %s axle has no anti-roll bar (its points come from "
 					"the vehicle file)", name, ks_axle_names[ks_axle_of(cs[k])]);
 			c->bar.rate = value;
 			c->bar.diameter = c->bar.active_length = 0;
-		} else {
-			return ks_fail(err, KS_EINPUT, "unknown rate '%s' (tyre_rate, bushing, bushings.JOINT, "
-				"antiroll_bar.rate)", name);
 		}
 	}
 	return commit_checked(&next, out, err);
@@ -207,24 +210,23 @@ enum ks_status model_set_rate(const struct vehicle *v, int target, const char *n
 enum ks_status model_set_bar_point(const struct vehicle *v, int target, const char *name,
 		const double xyz[3], struct vehicle *out, struct ks_err *err)
 {
-	static const char *const names[] = { "antiroll_bar.pivot", "antiroll_bar.arm", "antiroll_bar.link" };
-	int cs[2], n = ks_target_corners(target, cs), which = -1;
+	int cs[2], n = ks_target_corners(target, cs);
+	const char *key;
+	int part = ks_part_find(name, &key);
 	struct vehicle next = *v;
 	if (!n)
 		return ks_fail(err, KS_EINPUT, "no such axle or corner");
-	for (int i = 0; i < 3; i++)
-		if (!strcmp(name, names[i]))
-			which = i;
-	if (which < 0)
-		return ks_fail(err, KS_EINPUT, "%s: unknown point of a bar (antiroll_bar.pivot, .arm, .link)", name);
+	if (part < 0 || ks_part_values(part) != 3)
+		return ks_fail(err, KS_EINPUT, "%s: unknown point of a bar (%s, .arm, .link)", name,
+			ks_part_names[KS_PART_BAR_PIVOT]);
 	for (int j = 0; j < 3; j++)
 		if (!isfinite(xyz[j]))
 			return ks_fail(err, KS_EINPUT, "%s: coordinate %c is not a finite number", name, "xyz"[j]);
 	for (int k = 0; k < n; k++) {
 		struct corner *c = &next.corner[cs[k]];
-		double *p = which == 0 ? c->bar.pivot : which == 1 ? c->bar.arm : c->bar.link;
+		double *p = part == KS_PART_BAR_PIVOT ? c->bar.pivot : part == KS_PART_BAR_ARM ? c->bar.arm : c->bar.link;
 		if (!c->bar.on)
-			return ks_fail(err, KS_EINPUT, "%s: corner %s has no anti-roll bar end", name, ks_corner_names[cs[k]]);
+			return ks_fail(err, KS_EINPUT, "%s: %s has no anti-roll bar end", name, ks_corner_label(cs[k]));
 		memcpy(p, xyz, sizeof(vec3));
 		if (n == 2 && ks_is_right(cs[k]))
 			p[1] = -xyz[1];

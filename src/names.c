@@ -2,6 +2,8 @@
 #include "names.h"
 #include "cornering.h"
 
+#include <string.h>
+
 const char *const ks_corner_names[KS_NCORNERS] = { "FL", "FR", "RL", "RR" };
 const char *const ks_axle_names[KS_NAXLES] = { "front", "rear" };
 const char *const ks_target_names[KS_NTARGETS] = { "front", "rear", "FL", "FR", "RL", "RR" };
@@ -31,4 +33,26 @@ const char *ks_corner_label(int corner)
 	static const char *const label[KS_NCORNERS] = { "front corner FL", "front corner FR", "rear corner RL",
 		"rear corner RR" };
 	return corner >= 0 && corner < KS_NCORNERS ? label[corner] : "corner ?";
+}
+
+const char *const ks_part_names[KS_NPARTS] = { "tyre_rate", "bushing", "bushings", "antiroll_bar.rate",
+	"antiroll_bar.pivot", "antiroll_bar.arm", "antiroll_bar.link" };
+
+int ks_part_find(const char *name, const char **key)
+{
+	size_t n = strlen(ks_part_names[KS_PART_BUSHINGS]);
+	*key = NULL;
+	for (int p = 0; p < KS_NPARTS; p++)
+		if (p != KS_PART_BUSHINGS && !strcmp(name, ks_part_names[p]))
+			return p;
+	if (!strncmp(name, ks_part_names[KS_PART_BUSHINGS], n) && name[n] == '.' && name[n + 1]) {
+		*key = name + n + 1;
+		return KS_PART_BUSHINGS;
+	}
+	return -1;
+}
+
+const char *ks_part_unit(int part)
+{
+	return part == KS_PART_BAR_RATE ? "N m/deg" : ks_part_values(part) == 3 ? "mm" : "N/mm";
 }

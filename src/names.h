@@ -32,4 +32,19 @@ int ks_target_corner(int target);
 /* "front corner FL": how messages name a corner */
 const char *ks_corner_label(int corner);
 
+/* The elastic parts of a corner (SPEC 8) that set names after an axle or a
+ * corner, as "front.tyre_rate" names a hardpoint: a rate (one number) or a
+ * point of the anti-roll bar's end (three).  "bushings" takes the link's
+ * body joint after a dot ("RL.bushings.N7"): ks_part_find gives it in *key. */
+enum ks_part {
+	KS_PART_TYRE_RATE, KS_PART_BUSHING, KS_PART_BUSHINGS, KS_PART_BAR_RATE,
+	KS_PART_BAR_PIVOT, KS_PART_BAR_ARM, KS_PART_BAR_LINK, KS_NPARTS
+};
+extern const char *const ks_part_names[KS_NPARTS]; /* "tyre_rate", ..., "antiroll_bar.link" */
+/* The part a name is (key: after "bushings.", else NULL), or -1. */
+int ks_part_find(const char *name, const char **key);
+/* How many numbers a part takes: 1 (a rate) or 3 (a point), and their unit. */
+static inline int ks_part_values(int part) { return part >= KS_PART_BAR_PIVOT ? 3 : 1; }
+const char *ks_part_unit(int part);
+
 #endif
