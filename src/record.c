@@ -59,6 +59,14 @@ struct rec *rec_obj(struct rec *p, const char *key) { return add(p, key, REC_OBJ
 struct rec *rec_arr(struct rec *p, const char *key) { return add(p, key, REC_ARR); }
 struct rec *rec_null(struct rec *p, const char *key) { return add(p, key, REC_NULL); }
 
+struct rec *rec_null_words(struct rec *p, const char *key, const char *words, const char *unit)
+{
+	struct rec *r = add(p, key, REC_NULL);
+	r->str = xstrdup(words);
+	r->unit = unit;
+	return r;
+}
+
 struct rec *rec_num(struct rec *p, const char *key, double v, const char *unit)
 {
 	struct rec *r = add(p, key, REC_NUM);
@@ -148,11 +156,12 @@ struct rec *rec_clone(const struct rec *r, struct rec *parent)
 	case REC_INT: c = rec_int(parent, r->key, r->ival); break;
 	case REC_BOOL: c = rec_bool(parent, r->key, (int)r->ival); break;
 	case REC_STR: c = rec_str(parent, r->key, r->str); break;
-	default: c = rec_null(parent, r->key); break;
+	default: c = r->str ? rec_null_words(parent, r->key, r->str, r->unit) : rec_null(parent, r->key); break;
 	}
 	c->label = r->label;
 	c->unit = r->unit;
 	c->verbatim = r->verbatim;
+	c->narrow = r->narrow;
 	for (const struct rec *k = r->first; k; k = k->next)
 		rec_clone(k, c);
 	return c;

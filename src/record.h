@@ -23,6 +23,8 @@ struct rec {
 	int n;
 	int verbatim;       /* a string the table shows as it is (a terminal chart);
 	                     * any other shows control characters escaped */
+	int narrow;         /* an object of alike objects whose label column the table
+	                     * makes only as wide as its labels (tables of 80 columns) */
 };
 
 struct rec *rec_new(enum rec_type type);
@@ -36,6 +38,9 @@ struct rec *rec_int(struct rec *parent, const char *key, long long v);
 struct rec *rec_bool(struct rec *parent, const char *key, int v);
 struct rec *rec_str(struct rec *parent, const char *key, const char *s);
 struct rec *rec_null(struct rec *parent, const char *key);
+/* A null (JSON null, Lua nil) that a table shows as words ("rigid", "no
+ * bar") in its unit's place: a quantity that does not apply. */
+struct rec *rec_null_words(struct rec *parent, const char *key, const char *words, const char *unit);
 struct rec *rec_vec(struct rec *parent, const char *key, const double *v, int n, const char *unit);
 /* Set the label of a node and return it. */
 struct rec *rec_label(struct rec *node, const char *label);

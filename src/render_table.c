@@ -83,13 +83,19 @@ static void scalar(struct sbuf *b, const struct rec *r, int width)
 	case REC_INT: sb_printf(b, "%*lld", width, r->ival); break;
 	case REC_BOOL: sb_printf(b, "%*s", width, r->ival ? "yes" : "no"); break;
 	case REC_STR: text(b, r, width); break;
+	case REC_NULL: sb_printf(b, "%*s", width, r->str ? r->str : "-"); break; /* (words of the command's own) */
 	default: sb_printf(b, "%*s", width, "-"); break;
 	}
 }
 
+static void label_w(struct sbuf *b, int indent, const char *text, int width)
+{
+	sb_printf(b, "%*s%-*s", indent, "", width - indent, text);
+}
+
 static void label(struct sbuf *b, int indent, const char *text)
 {
-	sb_printf(b, "%*s%-*s", indent, "", LABEL_W - indent, text);
+	label_w(b, indent, text, LABEL_W);
 }
 
 static const char *unit_of(const struct rec *r)
@@ -120,7 +126,7 @@ static int alike_objects(const struct rec *r)
 		if (c->type != REC_OBJ || c->n != f->n)
 			return 0;
 		for (a = c->first, k = f->first; a && k; a = a->next, k = k->next)
-			if (strcmp(a->key, k->key) || a->type != k->type ||
+			if (strcmp(a->key, k->key) || (a->type != k->type && !(is_scalar(a) && is_scalar(k))) ||
 			    (a->type == REC_ARR && a->n != k->n))
 				return 0;
 	}
@@ -141,16 +147,28 @@ static int column_width(const struct rec *r)
 	int w = 12;
 	for (const struct rec *c = r->first; c; c = c->next)
 		for (const struct rec *v = c->first; v; v = v->next)
-			if (v->type == REC_STR && (int)strlen(v->str) > w)
+			if ((v->type == REC_STR || (v->type == REC_NULL && v->str)) && (int)strlen(v->str) > w)
 				w = (int)strlen(v->str);
 	return w;
+}
+
+/* the label column of a table: LABEL_W, or (narrow) as wide as its labels */
+static int label_width(const struct rec *r, int indent)
+{
+	int w = indent + (int)strlen(name_of(r)) + 1;
+	if (!r->narrow)
+		return LABEL_W;
+	for (const struct rec *k = r->first->first; k; k = k->next)
+		if (indent + 2 + (int)strlen(name_of(k)) + 1 > w)
+			w = indent + 2 + (int)strlen(name_of(k)) + 1;
+	return w < LABEL_W ? w : LABEL_W;
 }
 
 static void columns(struct sbuf *b, const struct rec *r, int indent)
 {
 	const struct rec *f = r->first;
-	int w = column_width(r);
-	label(b, indent, name_of(r));
+	int w = column_width(r), lw = label_width(r, indent);
+	label_w(b, indent, name_of(r), lw);
 	for (const struct rec *c = f; c; c = c->next)
 		sb_printf(b, " %*s", w, c->key);
 	sb_putc(b, '\n');
@@ -160,7 +178,7 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 		if (key->type == REC_OBJ)
 			continue;
 		for (int row = 0; row < rows; row++) {
-			label(b, indent + 2, row == 0 ? name_of(key) : "");
+			label_w(b, indent + 2, row == 0 ? name_of(key) : "", lw);
 			for (const struct rec *c = f; c; c = c->next) {
 				const struct rec *v = nth(c, k);
 				if (v->type == REC_ARR)
