@@ -13,7 +13,9 @@ struct options {
 };
 
 /* output.c: print a command's record to stdout as a table or as one line of JSON;
- * -1 if standard output cannot be written (said on stderr, once). */
+ * -1 if standard output cannot be written (said on stderr, once).  A warning
+ * of the record (a string member whose key ends in "warning": not converged,
+ * a wheel lifts off) is also said on stderr. */
 int fe_print(const struct rec *r, int json);
 /* standard output failed (the exit status is 1) */
 extern int fe_output_failed;

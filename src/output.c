@@ -38,15 +38,36 @@ int fe_output_check(void)
 	return -1;
 }
 
+/* the record's warnings, on stderr (after its output) */
+static void print_warnings(const struct rec *r)
+{
+	static const char suffix[] = "warning";
+	for (const struct rec *c = r && r->type == REC_OBJ ? r->first : NULL; c; c = c->next) {
+		size_t n = c->key ? strlen(c->key) : 0;
+		struct sbuf b = { 0 };
+		char *m;
+		if (c->type != REC_STR || n < sizeof suffix - 1 || strcmp(c->key + n - (sizeof suffix - 1), suffix))
+			continue;
+		sb_put_visible(&b, c->str, 0);
+		m = sb_take(&b);
+		fprintf(stderr, "kinestat: warning: %s\n", m);
+		free(m);
+	}
+	fflush(stderr);
+}
+
 int fe_print(const struct rec *r, int json)
 {
 	char *s = json ? rec_to_json(r) : rec_to_table(r);
+	int st;
 	errno = 0;
 	fputs(s, stdout);
 	if (json)
 		fputc('\n', stdout);
 	free(s);
-	return fe_output_check();
+	st = fe_output_check();
+	print_warnings(r);
+	return st;
 }
 
 /* messages may carry what a file or a script said: control characters are
