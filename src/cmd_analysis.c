@@ -1,6 +1,7 @@
 /* cmd_analysis.c - `analyze` (the paper's linear kinestatics) and `corner`
  * (steady-state cornering to equilibrium), and their records. */
 #include "commands.h"
+#include "roll_report.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -84,6 +85,11 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 		rec_null(ax, "point");
 		rec_null(ax, "pitch");
 	}
+	{ /* beyond the paper: bars, tyres, wheel loads (issue 11) */
+		struct roll_report rr;
+		struct ks_err why;
+		rec_roll_sections(r, v, &rr, rrep_linear(v, &k, &ks, ay, &rr, &why), &why, 1);
+	}
 	*out = r;
 	return KS_OK;
 }
@@ -120,6 +126,11 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 		rec_label(rec_num(o, "length_change_mm", c->final.strut_dl[i], "mm"), "length change");
 		rec_label(rec_num(o, "force_N", c->final.force[i], "N"), "force (compression > 0)");
 		rec_label(rec_bool(o, "on", !v->corner[i].spring_off), "spring on");
+	}
+	{ /* beyond the paper: bars, tyres, wheel loads (issue 11) */
+		struct roll_report rr;
+		struct ks_err why;
+		rec_roll_sections(r, v, &rr, rrep_cornering(v, c, &rr, &why), &why, 1);
 	}
 	h = rec_label(rec_arr(r, "history"), "iterations");
 	for (int i = 0; i < c->nhist; i++)
@@ -164,6 +175,11 @@ enum ks_status cmd_corner(struct session *s, const struct cmd_args *a, struct re
 		struct rec *d;
 		state_fields(ck, &x->final, 0);
 		rec_label(rec_int(ck, "iterations", x->iterations), "Newton steps");
+		{
+			struct roll_report rr;
+			struct ks_err why;
+			rec_roll_sections(ck, v, &rr, rrep_cornering(v, x, &rr, &why), &why, 0);
+		}
 		d = rec_label(rec_obj(*out, "difference"), "difference (paper - check)");
 		rec_label(rec_num(d, "roll_deg", (c->final.roll - x->final.roll) * DEG, "deg"), "roll");
 		rec_label(rec_num(d, "pitch_deg", (c->final.pitch - x->final.pitch) * DEG, "deg"), "pitch");

@@ -121,6 +121,15 @@ const struct command ks_commands[] = {
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_spring, NULL,
 	  { { .pos = { TARGET(0), { "RATE", G_WORD, ks_spring_settings, NVALS(ks_spring_settings), 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE } } } } },
+	/* issue 11: the bushings */
+	{ "compliance", "lateral force compliance: toe, camber and side motion per kN",
+	  "The wheel carrier's small motion under a side force of 1 kN at the contact point, towards the "
+	  "vehicle's centreline, the body held: the carrier held by its bushings (bushing or bushings in the "
+	  "vehicle file, or set), its strut spring and its anti-roll bar's end. Gives the toe change (deg/kN, "
+	  "+ toe-in), the camber change (deg/kN, + top of the wheel outboard) and the contact point's lateral "
+	  "motion (mm/kN, + towards the centreline) of every corner, or of AXLE_OR_CORNER's. A corner without "
+	  "bushings, or whose strut spring is off, has none: the message names it.",
+	  CMD_NEEDS_VEHICLE, cmd_compliance, NULL, { { .pos = { TARGET(G_OPTIONAL) } } } },
 	{ "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
 	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
 	  "strut_box of the vehicle file for the largest virtual-spring stiffness K (NLopt LD_SLSQP with the "

@@ -54,7 +54,9 @@ enum arg_id {
 enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_NTOPICS };
 extern const char *const ks_show_topics[SHOW_NTOPICS];
 /* the charts of plot and export */
-enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_NKINDS };
+enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP,
+	CH_LOADS, /* issue 11 */
+	CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
 enum { OPT_BOTH = KS_NAXLES };
@@ -80,10 +82,18 @@ CMD(analyze); CMD(corner);                                                      
 CMD(opt);                                                                                  /* cmd_opt.c */
 CMD(sweep);                                                                                /* cmd_sweep.c */
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
+CMD(compliance);                                                                           /* cmd_rollstiff.c */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */
 struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c);
+/* The roll-stiffness sections of a result (issue 11, cmd_rollstiff.c), from rrep_linear or
+ * rrep_cornering and their status: the split per axle (split: with the design position's
+ * stiffness, else the result's own figures only), roll gradient, bar twist and torque, wheel
+ * loads, tyre deflections, load transfer, a lift-off warning; or a note why there are none. */
+struct roll_report;
+void rec_roll_sections(struct rec *r, const struct vehicle *v, const struct roll_report *rr, enum ks_status st,
+		const struct ks_err *why, int split);
 struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k);
 
 #endif

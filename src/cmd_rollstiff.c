@@ -1,0 +1,169 @@
+/* cmd_rollstiff.c - what a ride-and-handling engineer reads off a result
+ * (issue 11, the models of roll_report.h): the roll-stiffness sections of
+ * `analyze` and `corner`, and `compliance [AXLE_OR_CORNER]`, the lateral
+ * force compliance of the bushings (compliance.h). */
+#include "commands.h"
+#include "antiroll.h"
+#include "compliance.h"
+#include "roll_report.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* "front 20 N m/deg, rear none" */
+static void bars_words(const struct vehicle *v, char *buf, size_t n)
+{
+	size_t used = 0;
+	for (int a = 0; a < KS_NAXLES && used < n; a++) {
+		double kt = veh_bar_kt(v, a);
+		const struct corner *c = &v->corner[ks_corner_at(a, 0)];
+		if (kt > 0)
+			used += (size_t)snprintf(buf + used, n - used, "%s%s %.4g N m/deg", a ? ", " : "", ks_axle_names[a],
+				arb_rate(&c->bar));
+		else
+			used += (size_t)snprintf(buf + used, n - used, "%s%s none", a ? ", " : "", ks_axle_names[a]);
+	}
+}
+
+/* "rigid (no tyre_rate)", "150 N/mm", "front 150 N/mm, rear rigid", or each corner's */
+static void tyres_words(const struct vehicle *v, char *buf, size_t n)
+{
+	const double *r[KS_NCORNERS];
+	int same = 1, axles_same = 1;
+	size_t used = 0;
+	for (int i = 0; i < KS_NCORNERS; i++)
+		r[i] = &v->corner[i].tyre_rate;
+	for (int i = 1; i < KS_NCORNERS; i++)
+		same &= *r[i] == *r[0];
+	for (int a = 0; a < KS_NAXLES; a++)
+		axles_same &= *r[ks_corner_at(a, 0)] == *r[ks_corner_at(a, 1)];
+	if (same && !(*r[0] > 0)) {
+		snprintf(buf, n, "rigid (no %s given)", ks_part_names[KS_PART_TYRE_RATE]);
+	} else if (same) {
+		snprintf(buf, n, "%.4g N/mm on all four", *r[0]);
+	} else if (axles_same) {
+		for (int a = 0; a < KS_NAXLES && used < n; a++) {
+			double t = *r[ks_corner_at(a, 0)];
+			used += (size_t)(t > 0 ? snprintf(buf + used, n - used, "%s%s %.4g N/mm", a ? ", " : "",
+				ks_axle_names[a], t) : snprintf(buf + used, n - used, "%s%s rigid", a ? ", " : "", ks_axle_names[a]));
+		}
+	} else {
+		for (int i = 0; i < KS_NCORNERS && used < n; i++)
+			used += (size_t)(*r[i] > 0 ? snprintf(buf + used, n - used, "%s%s %.4g", i ? ", " : "",
+				ks_corner_names[i], *r[i]) : snprintf(buf + used, n - used, "%s%s rigid", i ? ", " : "",
+				ks_corner_names[i]));
+		if (used < n)
+			snprintf(buf + used, n - used, " N/mm");
+	}
+}
+
+static void rec_roll_report(struct rec *r, const struct vehicle *v, const struct roll_report *rr, int split)
+{
+	char words[160];
+	struct rec *ax, *wh, *wl;
+	if (split) {
+		bars_words(v, words, sizeof words);
+		rec_label(rec_str(r, "antiroll_bars", words), "anti-roll bars");
+		tyres_words(v, words, sizeof words);
+		rec_label(rec_str(r, "tyres", words), "tyres");
+	}
+	ax = rec_label(rec_obj(r, "axles"), split ? "roll stiffness per axle" : "per axle");
+	for (int a = 0; a < KS_NAXLES; a++) {
+		const struct axle_roll *x = &rr->stiffness.axle[a];
+		struct rec *o = rec_obj(ax, ks_axle_names[a]);
+		if (split) {
+			rec_label(rec_num(o, "springs_Nm_per_deg", x->springs_Nm_per_deg, "N m/deg"), "springs (struts)");
+			rec_label(rec_num(o, "bar_Nm_per_deg", x->bar_Nm_per_deg, "N m/deg"), "anti-roll bar");
+			if (x->tyres_rigid)
+				rec_label(rec_null_words(o, "tyres_Nm_per_deg", "rigid", "N m/deg"), "tyres (in series)");
+			else
+				rec_label(rec_num(o, "tyres_Nm_per_deg", x->tyres_Nm_per_deg, "N m/deg"), "tyres (in series)");
+			rec_label(rec_num(o, "roll_stiffness_Nm_per_deg", x->total_Nm_per_deg, "N m/deg"), "roll stiffness");
+			rec_label(rec_num(o, "share_pct", 100 * x->total_Nm_per_deg / rr->stiffness.total_Nm_per_deg, "%"),
+				"share of the total");
+		}
+		if (rr->bar[a]) {
+			rec_label(rec_num(o, "bar_twist_deg", rr->bar_twist_deg[a], "deg"), "bar twist");
+			rec_label(rec_num(o, "bar_torque_Nm", rr->bar_torque_Nm[a], "N m"), "bar torque");
+		} else {
+			rec_label(rec_null_words(o, "bar_twist_deg", "no bar", "deg"), "bar twist");
+			rec_label(rec_null_words(o, "bar_torque_Nm", "no bar", "N m"), "bar torque");
+		}
+		rec_label(rec_num(o, "load_transfer_N", rr->loads.transfer_N[a], "N"), "lateral load transfer");
+	}
+	if (split) {
+		rec_label(rec_num(r, "roll_stiffness_Nm_per_deg", rr->stiffness.total_Nm_per_deg, "N m/deg"),
+			"roll stiffness, both axles");
+		rec_label(rec_num(r, "front_share_pct", rr->stiffness.front_share_pct, "%"), "front share");
+	}
+	rec_label(rec_num(r, "roll_gradient_deg_per_g", rr->roll_gradient_deg_per_g, "deg/g"), "roll gradient");
+	wh = rec_label(rec_obj(r, "wheels"), "wheels");
+	wh->narrow = 1;
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		struct rec *o = rec_obj(wh, ks_corner_names[i]);
+		rec_label(rec_num(o, "static_N", rr->loads.static_N[i], "N"), "static load");
+		rec_label(rec_num(o, "change_N", rr->loads.change_N[i], "N"), "change in cornering");
+		if (rr->tyre_rigid[i])
+			rec_label(rec_null_words(o, "tyre_dz_mm", "rigid", "mm"), "tyre compression");
+		else
+			rec_label(rec_num(o, "tyre_dz_mm", rr->tyre_dz_mm[i], "mm"), "tyre compression");
+		rec_label(rec_bool(o, "lift_off", rr->loads.lift_off[i]), "lifts off");
+	}
+	wl = rec_label(rec_obj(r, "wheel_loads"), "wheel loads (static + change)");
+	for (int i = 0; i < KS_NCORNERS; i++)
+		rec_num(wl, ks_corner_names[i], rr->loads.load_N[i], "N");
+	if (wload_warning(&rr->loads, words, sizeof words))
+		rec_label(rec_str(r, "lift_off_warning", words), "warning");
+}
+
+/* the sections, or why there are none (a note: the result stands without them) */
+void rec_roll_sections(struct rec *r, const struct vehicle *v, const struct roll_report *rr, enum ks_status st,
+		const struct ks_err *why, int split)
+{
+	char note[600];
+	if (st == KS_OK) {
+		rec_roll_report(r, v, rr, split);
+		return;
+	}
+	snprintf(note, sizeof note, "not available: %s", why->msg);
+	rec_label(rec_str(r, "roll_stiffness_note", note), "roll stiffness, wheel loads");
+}
+
+/* ---- compliance ---------------------------------------------------------------- */
+
+enum ks_status cmd_compliance(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	const struct vehicle *v = &s->model.veh;
+	const struct garg *t = args_get(a, A_TARGET);
+	int cs[KS_NCORNERS], n = KS_NCORNERS;
+	struct cmpl_corner c;
+	struct rec *r, *co;
+	char force[96];
+
+	if (t)
+		n = ks_target_corners(t->index, cs);
+	else
+		for (int i = 0; i < KS_NCORNERS; i++)
+			cs[i] = i;
+	r = rec_obj(NULL, NULL);
+	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
+	snprintf(force, sizeof force, "%g N at the contact point, inwards; body held", CMPL_FORCE);
+	rec_label(rec_str(r, "side_force", force), "side force");
+	co = rec_label(rec_obj(r, "corners"), "per kN of side force");
+	co->narrow = 1;
+	for (int k = 0; k < n; k++) {
+		enum ks_status st = cmpl_corner(&v->corner[cs[k]], &c, err);
+		struct rec *o;
+		if (st) {
+			ks_err_prefix(err, "%s: %s", a->cmd->name, ks_corner_label(cs[k]));
+			rec_free(r);
+			return st;
+		}
+		o = rec_obj(co, ks_corner_names[cs[k]]);
+		rec_label(rec_num(o, "toe_deg_per_kN", c.toe_deg_per_kN, "deg/kN"), "toe (+ toe-in)");
+		rec_label(rec_num(o, "camber_deg_per_kN", c.camber_deg_per_kN, "deg/kN"), "camber (+ top out)");
+		rec_label(rec_num(o, "lateral_mm_per_kN", c.lateral_mm_per_kN, "mm/kN"), "lateral (+ inwards)");
+	}
+	*out = r;
+	return KS_OK;
+}
