@@ -2,6 +2,7 @@
  * chart.h). */
 #include "chart.h"
 #include "range.h"
+#include "roll_report.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -25,6 +26,35 @@ struct rec *chart_record(const char *name, const char *title, const char *x, con
 struct rec *chart_num(struct rec *row, const char *key, double v, const char *unit, const char *label)
 {
 	return rec_label(rec_num(row, key, v, unit), label);
+}
+
+static const char *const stiffness_key[KS_NAXLES] = { "k_front_Nm_per_deg", "k_rear_Nm_per_deg" };
+static const char *const stiffness_label[KS_NAXLES] = { "roll stiffness front", "roll stiffness rear" };
+static const char *const transfer_key[KS_NAXLES] = { "transfer_front_N", "transfer_rear_N" };
+static const char *const transfer_label[KS_NAXLES] = { "load transfer front", "load transfer rear" };
+
+/* each axle's roll stiffness and load transfer in the equilibrium c */
+static enum ks_status load_columns(const struct vehicle *v, const struct cornering *c, struct rec *row,
+		struct ks_err *err)
+{
+	struct roll_report rr;
+	enum ks_status st = rrep_cornering(v, c, &rr, err);
+	double roll_deg = c->final.roll * DEG;
+	if (st)
+		return st;
+	for (int a = 0; a < KS_NAXLES; a++) {
+		double m = 0; /* N m: the roll moment of the axle's wheels */
+		for (int j = 0; j < 2; j++) {
+			int i = ks_corner_at(a, j);
+			m -= rr.loads.change_N[i] * v->corner[i].pt[SUSP_CONTACT][1] * 1e-3;
+		}
+		chart_num(row, stiffness_key[a], fabs(roll_deg) > 1e-9 ? m / roll_deg :
+			rr.stiffness.axle[a].total_Nm_per_deg, "N m/deg", stiffness_label[a]);
+	}
+	for (int a = 0; a < KS_NAXLES; a++)
+		chart_num(row, transfer_key[a], rr.loads.transfer_N[a], "N", transfer_label[a]);
+	rec_label(rec_bool(row, "lift_off", rr.loads.lifted > 0), "a wheel lifts off");
+	return KS_OK;
 }
 
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
@@ -60,6 +90,13 @@ enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double ste
 		}
 		row = rec_obj(rows, NULL);
 		chart_num(row, "ay", ay, "m/s^2", "lateral acceleration AY");
+		if (full == CHART_AY_LOADS) {
+			if ((st = load_columns(v, c, row, err))) {
+				ks_err_prefix(err, "at AY = %g m/s^2", ay);
+				break;
+			}
+			continue;
+		}
 		chart_num(row, "roll_deg", c->final.roll * DEG, "deg", "roll");
 		chart_num(row, "pitch_deg", c->final.pitch * DEG, "deg", "pitch");
 		if (full) {

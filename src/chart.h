@@ -14,9 +14,13 @@ struct rec *chart_record(const char *name, const char *title, const char *x, con
 struct rec *chart_num(struct rec *row, const char *key, double v, const char *unit, const char *label);
 
 /* Cornering equilibrium at AY0, AY0 + STEP, ... AY1: one row each with the
- * roll and pitch, and with full also the heave and the strut forces.  A
- * failing step ends the rows with a message naming its AY ("at AY = ...");
- * the rows before it stay in rows. */
+ * roll and pitch, and with full also the heave and the strut forces; with
+ * full CHART_AY_LOADS (issue 11) instead of them each axle's roll stiffness (the
+ * roll moment its wheels' load changes carry per degree of roll; at AY = 0,
+ * the design position's), its lateral load transfer and whether a wheel
+ * lifts off (roll_report.h).  A failing step ends the rows with a message
+ * naming its AY ("at AY = ..."); the rows before it stay in rows. */
+enum { CHART_AY_ROLL, CHART_AY_FULL, CHART_AY_LOADS };
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, struct rec *rows, struct ks_err *err);
 

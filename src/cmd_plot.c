@@ -193,6 +193,47 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 	return KS_OK;
 }
 
+/* roll stiffness and load transfer against AY (issue 11) */
+static enum ks_status chart_loads(struct session *s, const char *cmd, const struct cmd_args *a,
+		struct chart *ch, struct ks_err *err)
+{
+	char title[200], note[160] = "";
+	double lift = NAN;
+	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
+	double a0 = args_num(a, A_AY0, 0), a1 = args_num(a, A_AY1, 0), step = args_num(a, A_STEP, GRADIENT_STEP);
+	struct rec *rows;
+	enum ks_status st;
+	if (a1 < a0 && step > 0)
+		step = -step;
+	snprintf(title, sizeof title, "Roll stiffness and lateral load transfer of each axle against lateral "
+		"acceleration, model %s", corn_model_names[model]);
+	ch->rec = chart_record(ks_chart_names[CH_LOADS], title, "ay", "lateral acceleration AY (m/s^2)");
+	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
+	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
+	if ((st = chart_ay_rows(s, a0, a1, step, model, CHART_AY_LOADS, rows, err))) {
+		ks_err_prefix(err, "%s", cmd);
+		rec_free(ch->rec);
+		ch->rec = NULL;
+		return st;
+	}
+	for (const struct rec *r = rows->first; r && isnan(lift); r = r->next)
+		if (rec_get(r, "lift_off")->ival)
+			lift = rec_get_num(r, "ay", 0);
+	if (!isnan(lift)) {
+		snprintf(note, sizeof note, "a wheel lifts off from AY = %g m/s^2: beyond it the result is not physical",
+			lift);
+		rec_label(rec_str(ch->rec, "lift_off_warning", note), "warning");
+	}
+	spec_2d(ch->rec, &ch->spec);
+	snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "roll stiffness (N m/deg)");
+	snprintf(ch->spec.ylabel[1], sizeof ch->spec.ylabel[1], "lateral load transfer (N)");
+	if (isnan(lift))
+		snprintf(ch->spec.note, sizeof ch->spec.note, "no wheel lifts off");
+	else
+		snprintf(ch->spec.note, sizeof ch->spec.note, "a wheel lifts off from AY = %g m/s^2", lift);
+	return KS_OK;
+}
+
 /* ---- geometry ------------------------------------------------------------- */
 
 /* a row of the geometry: a point, or one end of a segment (the segment
@@ -377,6 +418,7 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 	case CH_GRADIENT: return chart_gradient(s, cmd, a, ch, err);
 	case CH_GEOMETRY: return chart_geometry(s, a, ch, err);
 	case CH_SWEEP: return chart_sweep(s, cmd, ch, err);
+	case CH_LOADS: return chart_loads(s, cmd, a, ch, err);
 	default: return chart_history(s, cmd, (enum chart_kind)a->form->id, ch, err);
 	}
 }

@@ -67,7 +67,13 @@ static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to
 	  .help = "hardpoints, links, struts, contact points, the S_H axis of each corner and the roll " \
 		  "axis S_r in 3-D" }, \
 	{ .lead = "sweep", .id = CH_SWEEP, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
-	  .help = "the last sweep" }
+	  .help = "the last sweep" }, \
+	{ .lead = "loads", .id = CH_LOADS, \
+	  .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos }, \
+	  .opts = { &opt_model, __VA_ARGS__ }, \
+	  .help = "each axle's roll stiffness (the roll moment its wheels carry per degree of roll) and " \
+		  "lateral load transfer in the cornering equilibrium at AY0 .. AY1 (STEP 0.5 m/s^2 by " \
+		  "default), with the bars and tyres; the AY where a wheel lifts off in the key" }
 
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
 
