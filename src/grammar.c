@@ -542,10 +542,15 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			return usage_fail(c, f, err, "too many words%s", "");
 		posw[npw++] = i;
 	}
-	/* a rate in place of a point (G_PARTS): one RATE for its coordinates */
-	for (int i = 0; i < np && i < npw; i++)
-		if (f->pos[i].kind == G_POINT && (f->pos[i].flags & G_PARTS) &&
-		    rate_form(f, i, point_part(argv[posw[i]]), &fx)) {
+	/* a rate in place of a point (G_PARTS): one RATE for its coordinates;
+	 * a word that is neither is said before the count of numbers */
+	for (int i = 0; i < np && i < npw; i++) {
+		struct garg g;
+		if (f->pos[i].kind != G_POINT || !(f->pos[i].flags & G_PARTS))
+			continue;
+		if ((st = value(c, f, s, &f->pos[i], f->pos[i].name, argv[posw[i]], &g, err)))
+			return st;
+		if (rate_form(f, i, g.part, &fx)) {
 			f = &fx;
 			np = npos(f);
 			nreq = nopt = 0;
@@ -554,8 +559,9 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 					nreq++;
 				else if (f->pos[j].flags & G_OPTIONAL)
 					nopt++;
-			break;
 		}
+		break;
+	}
 	if (npw < nreq) {
 		char lab[96];
 		int miss = 0;
