@@ -146,10 +146,9 @@ enum ks_status cmd_compliance(struct session *s, const struct cmd_args *a, struc
 		for (int i = 0; i < KS_NCORNERS; i++)
 			cs[i] = i;
 	r = rec_obj(NULL, NULL);
-	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
 	snprintf(force, sizeof force, "%g N at the contact point, inwards; body held", CMPL_FORCE);
 	rec_label(rec_str(r, "side_force", force), "side force");
-	co = rec_label(rec_obj(r, "corners"), "per kN of side force");
+	co = rec_label(rec_obj(r, "corners"), "per kN");
 	co->narrow = 1;
 	for (int k = 0; k < n; k++) {
 		enum ks_status st = cmpl_corner(&v->corner[cs[k]], &c, err);
@@ -160,9 +159,9 @@ enum ks_status cmd_compliance(struct session *s, const struct cmd_args *a, struc
 			return st;
 		}
 		o = rec_obj(co, ks_corner_names[cs[k]]);
-		rec_label(rec_num(o, "toe_deg_per_kN", c.toe_deg_per_kN, "deg/kN"), "toe (+ toe-in)");
-		rec_label(rec_num(o, "camber_deg_per_kN", c.camber_deg_per_kN, "deg/kN"), "camber (+ top out)");
-		rec_label(rec_num(o, "lateral_mm_per_kN", c.lateral_mm_per_kN, "mm/kN"), "lateral (+ inwards)");
+		rec_label(rec_num(o, "toe_deg_per_kN", c.toe_deg_per_kN, "deg/kN"), "toe (+ in)");
+		rec_label(rec_num(o, "camber_deg_per_kN", c.camber_deg_per_kN, "deg/kN"), "camber (+ out)");
+		rec_label(rec_num(o, "lateral_mm_per_kN", c.lateral_mm_per_kN, "mm/kN"), "lateral (+ in)");
 	}
 	*out = r;
 	return KS_OK;
