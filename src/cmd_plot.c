@@ -508,6 +508,11 @@ enum ks_status cmd_export(struct session *s, const struct cmd_args *a, struct re
 	cols = rec_label(rec_arr(r, "columns"), "columns");
 	for (const struct rec *c = rows && rows->first ? rows->first->first : NULL; c; c = c->next)
 		rec_str(cols, NULL, c->key);
+	for (const struct rec *c = ch.rec->first; c; c = c->next) { /* the chart's warnings (a lift-off) */
+		size_t n = c->key ? strlen(c->key) : 0;
+		if (c->type == REC_STR && n >= 7 && !strcmp(c->key + n - 7, "warning"))
+			rec_clone(c, r);
+	}
 	rec_free(ch.rec);
 	*out = r;
 	return KS_OK;
