@@ -67,7 +67,7 @@ static void rec_roll_report(struct rec *r, const struct vehicle *v, const struct
 		tyres_words(v, words, sizeof words);
 		rec_label(rec_str(r, "tyres", words), "tyres");
 	}
-	ax = rec_label(rec_obj(r, "axles"), split ? "roll stiffness per axle" : "per axle");
+	ax = rec_label(rec_obj(r, "axles"), split ? "axles' roll stiffness" : "per axle");
 	for (int a = 0; a < KS_NAXLES; a++) {
 		const struct axle_roll *x = &rr->stiffness.axle[a];
 		struct rec *o = rec_obj(ax, ks_axle_names[a]);
@@ -93,10 +93,10 @@ static void rec_roll_report(struct rec *r, const struct vehicle *v, const struct
 	}
 	if (split) {
 		rec_label(rec_num(r, "roll_stiffness_Nm_per_deg", rr->stiffness.total_Nm_per_deg, "N m/deg"),
-			"roll stiffness, both axles");
+			"both axles' together");
 		rec_label(rec_num(r, "front_share_pct", rr->stiffness.front_share_pct, "%"), "front share");
 	}
-	rec_label(rec_num(r, "roll_gradient_deg_per_g", rr->roll_gradient_deg_per_g, "deg/g"), "roll gradient");
+	rec_label(rec_num(r, "roll_gradient_deg_per_g", rr->roll_gradient_deg_per_g, "deg/g"), "gradient, roll per g");
 	wh = rec_label(rec_obj(r, "wheels"), "wheels");
 	wh->narrow = 1;
 	for (int i = 0; i < KS_NCORNERS; i++) {
@@ -126,7 +126,7 @@ void rec_roll_sections(struct rec *r, const struct vehicle *v, const struct roll
 		return;
 	}
 	snprintf(note, sizeof note, "not available: %s", why->msg);
-	rec_label(rec_str(r, "roll_stiffness_note", note), "roll stiffness, wheel loads");
+	rec_label(rec_str(r, "roll_stiffness_note", note), "axles' roll stiffness");
 }
 
 /* ---- compliance ---------------------------------------------------------------- */

@@ -165,7 +165,7 @@ start plain
 wait_for '^kinestat> *$' "the plain prompt"
 [ "$(T display -p -t ks '#{alternate_on}')" = 0 ] || fail "--plain: the dashboard took the screen"
 keys 'corner 3.0' Enter
-wait_for '^roll +3\.0526 +deg' "the plain table"
+wait_for '^ +3\.0526 +0\.0054 +1\.3608 +0\.0847 ' "the plain table (its last rows)"
 keys 'cor' Tab
 wait_cmdline '^kinestat> corner +$'
 keys C-c
