@@ -45,6 +45,8 @@ LAYER = sbuf file_replace render_json render_table session grammar vocab command
         cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua chrono_json chrono
 # issue 12: import chrono
 LAYER += cmd_import
+# issue 11: compliance
+LAYER += cmd_rollstiff
 # the front ends, on top
 FRONT = output lua_api repl tui main
 

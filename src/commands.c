@@ -25,6 +25,8 @@ static enum ks_status cmd_run(struct session *, const struct cmd_args *, struct 
 #define ACC(id, name, flags) NUMBER(id, name, "m/s^2", flags)
 #define TARGET(flags) { "AXLE_OR_CORNER", G_TARGET, NULL, 0, 0, 0, NULL, flags, NULL, A_TARGET }
 #define POINT { "POINT", G_POINT, NULL, 0, 0, 0, NULL, 0, NULL, A_POINT }
+/* a hardpoint, or an elastic part of the target (issue 11: set front.tyre_rate RATE) */
+#define POINT_OR_PART { "POINT", G_POINT, NULL, 0, 0, 0, NULL, G_PARTS, NULL, A_POINT }
 #define FILE_(id, name, flags) { name, G_FILE, NULL, 0, 0, 0, NULL, flags, NULL, id }
 #define FLAG(id) { NULL, G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, id }
 
@@ -73,7 +75,13 @@ static const struct gopt opt_tyre_radius = { "tyre_radius", O_VALUE,
 	  .help = "hardpoints, links, struts, contact points, the S_H axis of each corner and the roll " \
 		  "axis S_r in 3-D" }, \
 	{ .lead = "sweep", .id = CH_SWEEP, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
-	  .help = "the last sweep" }
+	  .help = "the last sweep" }, \
+	{ .lead = "loads", .id = CH_LOADS, \
+	  .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos }, \
+	  .opts = { &opt_model, __VA_ARGS__ }, \
+	  .help = "each axle's roll stiffness (the roll moment its wheels carry per degree of roll) and " \
+		  "lateral load transfer in the cornering equilibrium at AY0 .. AY1 (STEP 0.5 m/s^2 by " \
+		  "default), with the bars and tyres; the AY where a wheel lifts off in the key" }
 
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
 
@@ -107,12 +115,18 @@ const struct command ks_commands[] = {
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } } } },
-	{ "set", "move a hardpoint (mm)",
+	{ "set", "move a hardpoint (mm), or set a tyre, bushing or anti-roll bar",
 	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias. "
 	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
-	  "The change is checked first: a singular linkage or a zero-length strut is refused. Undoable.",
+	  "The change is checked first: a singular linkage or a zero-length strut is refused. Undoable. "
+	  "POINT may also be an elastic part, followed by one RATE: front.tyre_rate (N/mm, vertical), "
+	  "front.bushing (N/mm on each of the five links), RL.bushings.N7 (one link, by its body joint), "
+	  "front.antiroll_bar.rate (N m/deg; the bar is one piece, so FL names both its ends); or by X Y Z: "
+	  "front.antiroll_bar.pivot, .arm, .link (the bar's points, the right end mirrored). A bar's parts "
+	  "need a bar from the vehicle file; a rate must be > 0, and one that leaves a drop link unable to "
+	  "close or the carrier's compliance singular is refused.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
-	  { { .pos = { POINT, MM(A_X, "X"), MM(A_Y, "Y"), MM(A_Z, "Z") } } } },
+	  { { .pos = { POINT_OR_PART, MM(A_X, "X"), MM(A_Y, "Y"), MM(A_Z, "Z") } } } },
 	{ "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, { { .pos = { TARGET(0) } } } },
@@ -136,6 +150,15 @@ const struct command ks_commands[] = {
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_spring, NULL,
 	  { { .pos = { TARGET(0), { "RATE", G_WORD, ks_spring_settings, NVALS(ks_spring_settings), 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE } } } } },
+	/* issue 11: the bushings */
+	{ "compliance", "lateral force compliance: toe, camber and side motion per kN",
+	  "The wheel carrier's small motion under a side force of 1 kN at the contact point, towards the "
+	  "vehicle's centreline, the body held: the carrier held by its bushings (bushing or bushings in the "
+	  "vehicle file, or set), its strut spring and its anti-roll bar's end. Gives the toe change (deg/kN, "
+	  "+ toe-in), the camber change (deg/kN, + top of the wheel outboard) and the contact point's lateral "
+	  "motion (mm/kN, + towards the centreline) of every corner, or of AXLE_OR_CORNER's. A corner without "
+	  "bushings, or whose strut spring is off, has none: the message names it.",
+	  CMD_NEEDS_VEHICLE, cmd_compliance, NULL, { { .pos = { TARGET(G_OPTIONAL) } } } },
 	{ "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
 	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
 	  "strut_box of the vehicle file for the largest virtual-spring stiffness K (NLopt LD_SLSQP with the "
