@@ -104,6 +104,14 @@ struct rec *rec_label(struct rec *node, const char *label)
 	return node;
 }
 
+struct rec *rec_fit(struct rec *node)
+{
+	node->fit = 1;
+	for (struct rec *c = node->first; c; c = c->next)
+		rec_fit(c);
+	return node;
+}
+
 const struct rec *rec_get(const struct rec *r, const char *path)
 {
 	char buf[256], *save = NULL, *tok;
@@ -153,6 +161,7 @@ struct rec *rec_clone(const struct rec *r, struct rec *parent)
 	c->label = r->label;
 	c->unit = r->unit;
 	c->verbatim = r->verbatim;
+	c->fit = r->fit;
 	for (const struct rec *k = r->first; k; k = k->next)
 		rec_clone(k, c);
 	return c;

@@ -23,6 +23,7 @@ struct rec {
 	int n;
 	int verbatim;       /* a string the table shows as it is (a terminal chart);
 	                     * any other shows control characters escaped */
+	int fit;            /* the table keeps this node within 80 columns (rec_fit) */
 };
 
 struct rec *rec_new(enum rec_type type);
@@ -39,6 +40,10 @@ struct rec *rec_null(struct rec *parent, const char *key);
 struct rec *rec_vec(struct rec *parent, const char *key, const double *v, int n, const char *unit);
 /* Set the label of a node and return it. */
 struct rec *rec_label(struct rec *node, const char *label);
+/* Mark a node and everything under it to be shown within 80 columns by
+ * the table (columns in groups, rows in blocks, long text wrapped); the
+ * JSON and the Lua tables are the same.  Returns the node. */
+struct rec *rec_fit(struct rec *node);
 
 /* Look up by dotted path ("springs.FL.force_N", "history.3.roll_deg"). */
 const struct rec *rec_get(const struct rec *r, const char *path);

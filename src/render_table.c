@@ -18,6 +18,7 @@
 #include <string.h>
 
 #define LABEL_W 32
+#define FIT_W 80 /* the widest line of a fitted record (rec_fit) */
 
 static const char *name_of(const struct rec *r)
 {
@@ -73,6 +74,33 @@ static void text(struct sbuf *b, const struct rec *r, int width)
 	sb_put_visible(&t, r->str, 0);
 	v = sb_take(&t);
 	sb_printf(b, "%*s", width, v);
+	free(v);
+}
+
+/* a string after its label, wrapped at spaces to lines of at most FIT_W
+ * columns, the lines after the first under the first */
+static void fitted_text(struct sbuf *b, const struct rec *r, int indent)
+{
+	struct sbuf t = { 0 };
+	int name = indent + (int)strlen(name_of(r)), at = (name > LABEL_W ? name : LABEL_W) + 1, col = at;
+	char *v, *p;
+	sb_put_visible(&t, r->str, 0);
+	v = sb_take(&t);
+	for (p = v; *p;) {
+		size_t len = strcspn(p, " ");
+		if (col > at && col + 1 + (int)len > FIT_W) {
+			sb_printf(b, "\n%*s", LABEL_W + 1, "");
+			col = at = LABEL_W + 1;
+		} else if (col > at) {
+			sb_putc(b, ' ');
+			col++;
+		}
+		sb_printf(b, "%.*s", (int)len, p);
+		col += (int)len;
+		p += len;
+		while (*p == ' ')
+			p++;
+	}
 	free(v);
 }
 
@@ -146,12 +174,24 @@ static int column_width(const struct rec *r)
 	return w;
 }
 
-static void columns(struct sbuf *b, const struct rec *r, int indent)
+/* the widest unit of the members' keys, with its two spaces */
+static int unit_width(const struct rec *f)
 {
-	const struct rec *f = r->first;
-	int w = column_width(r);
+	int w = 0;
+	for (const struct rec *k = f->first; k; k = k->next) {
+		const char *u = unit_of(k);
+		if (u && *u && (int)strlen(u) + 2 > w)
+			w = (int)strlen(u) + 2;
+	}
+	return w;
+}
+
+/* the members from .. from + count - 1 of an object of alike objects */
+static void column_group(struct sbuf *b, const struct rec *r, int indent, int w, int from, int count)
+{
+	const struct rec *f = r->first, *first = nth(r, from);
 	label(b, indent, name_of(r));
-	for (const struct rec *c = f; c; c = c->next)
+	for (const struct rec *c = first; c && c != nth(r, from + count); c = c->next)
 		sb_printf(b, " %*s", w, c->key);
 	sb_putc(b, '\n');
 	for (int k = 0; k < f->n; k++) {
@@ -161,7 +201,7 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 			continue;
 		for (int row = 0; row < rows; row++) {
 			label(b, indent + 2, row == 0 ? name_of(key) : "");
-			for (const struct rec *c = f; c; c = c->next) {
+			for (const struct rec *c = first; c && c != nth(r, from + count); c = c->next) {
 				const struct rec *v = nth(c, k);
 				if (v->type == REC_ARR)
 					v = nth(v, row);
@@ -176,36 +216,106 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 	}
 }
 
-static void history(struct sbuf *b, const struct rec *r, int indent)
+/* one column per member; a fitted table (rec_fit) in groups of as many
+ * members as fit in FIT_W columns */
+static void columns(struct sbuf *b, const struct rec *r, int indent)
 {
-	const struct rec *f = r->first;
-	sb_printf(b, "%*s%s\n%*s", indent, "", name_of(r), indent + 2, "");
-	for (const struct rec *k = f->first; k; k = k->next) {
-		if (k->type == REC_ARR)
-			for (int i = 0; i < k->n; i++) {
-				char h[40];
-				snprintf(h, sizeof h, "%s[%d]", k->key, i);
-				sb_printf(b, " %11s", h);
-			}
-		else
-			sb_printf(b, " %11s", k->key);
+	int w = column_width(r), per = r->n;
+	if (r->fit) {
+		int room = FIT_W - (indent > LABEL_W ? indent : LABEL_W) - unit_width(r->first);
+		int groups;
+		per = room / (w + 1);
+		if (per < 1)
+			per = 1;
+		groups = (r->n + per - 1) / per;
+		per = (r->n + groups - 1) / groups; /* groups alike: 2 + 2, not 3 + 1 */
 	}
+	for (int from = 0; from < r->n; from += per)
+		column_group(b, r, indent, w, from, per);
+}
+
+/* A column of a history: a scalar member, or one element of a vector
+ * member (key[i]). */
+struct hcol {
+	int member, elem;          /* elem -1: the member itself */
+	char head[40];
+	int width;
+};
+
+static void history_block(struct sbuf *b, const struct rec *r, int indent, const struct hcol *col,
+		const int *pick, int n)
+{
+	sb_printf(b, "%*s", indent + 2, "");
+	for (int j = 0; j < n; j++)
+		sb_printf(b, " %*s", col[pick[j]].width, col[pick[j]].head);
 	sb_putc(b, '\n');
-	for (const struct rec *e = f; e; e = e->next) {
+	for (const struct rec *e = r->first; e; e = e->next) {
 		sb_printf(b, "%*s", indent + 2, "");
-		for (const struct rec *v = e->first; v; v = v->next) {
-			if (v->type == REC_ARR)
-				for (const struct rec *x = v->first; x; x = x->next) {
-					sb_putc(b, ' ');
-					scalar(b, x, 11);
-				}
-			else {
-				sb_putc(b, ' ');
-				scalar(b, v, 11);
-			}
+		for (int j = 0; j < n; j++) {
+			const struct hcol *c = &col[pick[j]];
+			const struct rec *v = nth(e, c->member);
+			if (v && c->elem >= 0)
+				v = v->type == REC_ARR ? nth(v, c->elem) : NULL;
+			sb_putc(b, ' ');
+			if (v && is_scalar(v))
+				scalar(b, v, c->width);
+			else
+				sb_printf(b, "%*s", c->width, "");
 		}
 		sb_putc(b, '\n');
 	}
+}
+
+/* one row per element, one column per member (the first element's); a
+ * fitted history (rec_fit) in blocks of columns that fit in FIT_W, each
+ * with the first column again, its headers as wide as they are */
+static void history(struct sbuf *b, const struct rec *r, int indent)
+{
+	struct hcol *col;
+	int ncol = 0, cap = 0, *pick;
+	sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+	for (const struct rec *k = r->first->first; k; k = k->next)
+		cap += k->type == REC_ARR ? k->n : 1;
+	if (!cap)
+		return;
+	col = calloc((size_t)cap, sizeof *col);
+	pick = calloc((size_t)cap, sizeof *pick);
+	if (!col || !pick)
+		abort();
+	{
+		int m = 0;
+		for (const struct rec *k = r->first->first; k; k = k->next, m++)
+			for (int i = 0; i < (k->type == REC_ARR ? k->n : 1); i++) {
+				struct hcol *c = &col[ncol++];
+				c->member = m;
+				c->elem = k->type == REC_ARR ? i : -1;
+				if (k->type == REC_ARR)
+					snprintf(c->head, sizeof c->head, "%s[%d]", k->key, i);
+				else
+					snprintf(c->head, sizeof c->head, "%s", k->key ? k->key : "");
+				c->width = 11;
+				if (r->fit && (int)strlen(c->head) > c->width)
+					c->width = (int)strlen(c->head);
+			}
+	}
+	if (!r->fit) {
+		for (int j = 0; j < ncol; j++)
+			pick[j] = j;
+		history_block(b, r, indent, col, pick, ncol);
+	} else {
+		int next = 1;
+		do { /* the first column, then as many as fit */
+			int n = 0, used = indent + 2 + col[0].width + 1;
+			pick[n++] = 0;
+			while (next < ncol && (n == 1 || used + col[next].width + 1 <= FIT_W)) {
+				used += col[next].width + 1;
+				pick[n++] = next++;
+			}
+			history_block(b, r, indent, col, pick, n);
+		} while (next < ncol);
+	}
+	free(col);
+	free(pick);
 }
 
 static void node(struct sbuf *b, const struct rec *r, int indent)
@@ -213,7 +323,9 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 	if (is_scalar(r)) {
 		label(b, indent, name_of(r));
 		sb_putc(b, ' ');
-		if (r->type == REC_STR)
+		if (r->type == REC_STR && r->fit && !r->verbatim)
+			fitted_text(b, r, indent);
+		else if (r->type == REC_STR)
 			text(b, r, 0);
 		else
 			scalar(b, r, 12);
