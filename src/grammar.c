@@ -101,6 +101,10 @@ static void form_usage(struct sbuf *b, const struct command *c, const struct gfo
 	}
 	for (int i = 0; i < npos(f); i++) {
 		const struct gspec *sp = &f->pos[i];
+		if (sp->flags & G_MANY) { /* its words: in completion and in the message of a wrong one */
+			sb_printf(b, " [%s...]", sp->name);
+			continue;
+		}
 		sb_puts(b, sp->flags & G_OPTIONAL ? " [" : " ");
 		value_usage(b, sp);
 		if (sp->flags & G_REST)
@@ -384,11 +388,35 @@ static enum ks_status add_arg(struct cmd_args *out, const struct command *c, con
 	return KS_OK;
 }
 
+/* one word of a G_MANY positional: its own argument, each word once */
+static enum ks_status add_many(struct cmd_args *out, const struct command *c, const struct gform *f,
+		struct session *s, const struct gspec *sp, const char *w, struct ks_err *err)
+{
+	struct garg g;
+	char lab[64], noun[64];
+	enum ks_status st;
+	memset(&g, 0, sizeof g);
+	g.name = sp->name;
+	g.id = sp->id;
+	if ((st = value(c, f, s, sp, sp->name, w, &g, err)))
+		return st;
+	cmd_label(c, f, lab, sizeof lab);
+	for (int i = 0; i < out->n; i++)
+		if (out->a[i].id == sp->id && out->a[i].index == g.index) {
+			spec_noun(sp, noun, sizeof noun);
+			return ks_fail(err, KS_EINPUT, "%s: %s '%s' is given twice", lab, noun, w);
+		}
+	if (out->n >= G_MAXARGS)
+		return ks_fail(err, KS_EINPUT, "%s: too many words", lab);
+	out->a[out->n++] = g;
+	return KS_OK;
+}
+
 enum ks_status gram_parse(const struct command *c, struct session *s, int argc, char **argv,
 		struct cmd_args *out, struct ks_err *err)
 {
 	const struct gform *f;
-	int used, np, nreq = 0, nopt = 0, rest = 0, k = 0;
+	int used, np, nreq = 0, nopt = 0, rest = 0, many = 0, k = 0;
 	int posw[64], npw = 0;
 	enum ks_status st;
 
@@ -420,6 +448,8 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 	for (int i = 0; i < np; i++) {
 		if (f->pos[i].flags & G_REST)
 			rest = 1;
+		else if (f->pos[i].flags & G_MANY)
+			many = 1;
 		else if (f->pos[i].flags & G_OPTIONAL)
 			nopt++;
 		else
@@ -504,14 +534,14 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 		char lab[96];
 		int miss = 0;
 		for (int i = 0, r = 0; i < np; i++)
-			if (!(f->pos[i].flags & (G_OPTIONAL | G_REST)) && r++ == npw) {
+			if (!(f->pos[i].flags & (G_OPTIONAL | G_REST | G_MANY)) && r++ == npw) {
 				miss = i;
 				break;
 			}
 		spec_label(&f->pos[miss], lab, sizeof lab);
 		return usage_fail(c, argc == 1 && gram_nforms(c) > 1 ? NULL : f, err, "%s is missing", lab);
 	}
-	if (!rest && npw > nreq + nopt)
+	if (!rest && !many && npw > nreq + nopt)
 		return usage_fail(c, f, err, "one word too many ('%s')", argv[posw[nreq + nopt]]);
 	/* the optional positionals are filled in order, as far as the words go */
 	{
@@ -524,6 +554,12 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 				out->nrest = npw - k;
 				out->rest = argv + (k < npw ? posw[k] : argc);
 				k = npw;
+				continue;
+			}
+			if (sp->flags & G_MANY) { /* the words the positionals after it leave */
+				for (int take = npw - nreq; take > 0; take--)
+					if ((st = add_many(out, c, f, s, sp, argv[posw[k++]], err)))
+						return st;
 				continue;
 			}
 			if ((sp->flags & G_OPTIONAL) && fill-- <= 0)
@@ -556,6 +592,15 @@ const struct garg *args_get(const struct cmd_args *a, int id)
 		if (a->a[i].id == id)
 			return &a->a[i];
 	return NULL;
+}
+
+int args_indices(const struct cmd_args *a, int id, int *idx, int max)
+{
+	int n = 0;
+	for (int i = 0; i < a->n && n < max; i++)
+		if (a->a[i].id == id)
+			idx[n++] = a->a[i].index;
+	return n;
 }
 
 int args_has(const struct cmd_args *a, int id)
@@ -683,7 +728,14 @@ char **gram_complete(const struct command *c, struct session *s, int nwords, cha
 			spec_candidates(&l, &f->opts[pending_kw - 1]->val, s, "", files);
 			return l.v;
 		}
-		/* the next positional (optional ones in order) */
+		/* the next positional (optional ones in order); from a G_MANY on,
+		 * its words and the positional after it */
+		for (int p = 0; p < np && p <= k; p++)
+			if (f->pos[p].flags & G_MANY) {
+				spec_candidates(&l, &f->pos[p], s, "", files);
+				k = p + 1 < np ? p + 1 : np;
+				break;
+			}
 		if (k < np)
 			spec_candidates(&l, &f->pos[k], s, "", files);
 		else if (np && (f->pos[np - 1].flags & G_REST))

@@ -43,6 +43,9 @@ enum {
 	G_REST = 2u,      /* a positional that takes every word left (G_TEXT) */
 	G_OR_NUMBER = 4u, /* G_WORD: or a number in [min, max] (index -1, num) */
 	G_OR_FILE = 8u,   /* G_WORD: or a file name (index -1) */
+	G_MANY = 16u,     /* G_WORD: none or more words of the set ([NAME...]), each once, in a form
+	                   * without G_OPTIONAL or G_REST positionals; those after it take the last
+	                   * words (args_indices) */
 };
 
 /* what a word is: a positional argument, or the value of an option */
@@ -144,6 +147,9 @@ int    args_has(const struct cmd_args *a, int id);
 double args_num(const struct cmd_args *a, int id, double dflt);
 int    args_index(const struct cmd_args *a, int id, int dflt);
 const char *args_word(const struct cmd_args *a, int id, const char *dflt);
+/* The indices into its set of every word a G_MANY positional took, in the
+ * order typed, at most max; their count. */
+int    args_indices(const struct cmd_args *a, int id, int *idx, int max);
 
 /* ---- what the table says -------------------------------------------------- */
 
