@@ -20,4 +20,13 @@ struct rec *chart_num(struct rec *row, const char *key, double v, const char *un
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, struct rec *rows, struct ks_err *err);
 
+/* issue 10 (cmd_geometry.c): the chart records of plot travel and plot
+ * steer, the rows of travel and steer curve with the columns the QUANTITY
+ * words name (default: camber, toe, roll centre; the steer angles and the
+ * Ackermann); note (of n bytes) says where rows that stopped short end. */
+enum ks_status chart_travel(struct session *s, const struct cmd_args *a, struct rec **out, char *note, size_t n,
+		struct ks_err *err);
+enum ks_status chart_steer(struct session *s, const struct cmd_args *a, struct rec **out, char *note, size_t n,
+		struct ks_err *err);
+
 #endif

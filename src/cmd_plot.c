@@ -377,6 +377,17 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 	case CH_GRADIENT: return chart_gradient(s, cmd, a, ch, err);
 	case CH_GEOMETRY: return chart_geometry(s, a, ch, err);
 	case CH_SWEEP: return chart_sweep(s, cmd, ch, err);
+	case CH_TRAVEL:
+	case CH_STEER: {
+		char note[160] = "";
+		enum ks_status st = (a->form->id == CH_TRAVEL ? chart_travel : chart_steer)(s, a, &ch->rec, note,
+			sizeof note, err);
+		if (!st) {
+			spec_2d(ch->rec, &ch->spec);
+			snprintf(ch->spec.note, sizeof ch->spec.note, "%s", note);
+		}
+		return st;
+	}
 	default: return chart_history(s, cmd, (enum chart_kind)a->form->id, ch, err);
 	}
 }

@@ -4,6 +4,7 @@
  * (vocab.c, names.c). */
 #include "commands.h"
 #include "sbuf.h"
+#include "travel.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -45,6 +46,13 @@ static const struct gopt opt_to = { "to", O_KEYWORD, WORDS(A_DEST, "FILE", ks_pl
 static const struct gopt opt_size = { "size", O_KEYWORD,
 	{ "WxH", G_SIZE, NULL, 0, 10, 10000, NULL, 0, NULL, A_SIZE }, "pixels; characters on the terminal", 0 };
 static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to read well: export roll to FILE.csv", 1 };
+/* issue 10: wheel travel and steering */
+static const struct gopt opt_mode = { "mode", O_VALUE, WORDS(A_MODE, "MODE", travel_mode_names, 0),
+	"bump: both wheels of the axle travel together (the default); roll: the other wheel by minus the travel", 0 };
+static const struct gopt opt_steer_axle = { "axle", O_VALUE, WORDS(A_AXLE, "AXLE", ks_axle_names, 0),
+	"the axle whose rack moves (default front)", 0 };
+#define TRAVEL_RANGE MM(A_FROM, "FROM"), MM(A_TO, "TO"), MM(A_STEP, "STEP")
+#define QUANTITIES(set) WORDS(A_QUANTITY, "QUANTITY", set, G_MANY)
 
 /* the charts' own words, for plot and export */
 #define CHART_FORMS(extra_pos, ...) \
@@ -65,7 +73,17 @@ static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to
 	  .help = "hardpoints, links, struts, contact points, the S_H axis of each corner and the roll " \
 		  "axis S_r in 3-D" }, \
 	{ .lead = "sweep", .id = CH_SWEEP, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
-	  .help = "the last sweep" }
+	  .help = "the last sweep" }, \
+	{ .lead = "travel", .id = CH_TRAVEL, \
+	  .pos = { TARGET(0), TRAVEL_RANGE, QUANTITIES(ks_travel_quantities), extra_pos }, \
+	  .opts = { &opt_mode, __VA_ARGS__ }, \
+	  .help = "the K&C sheet of wheel travel: columns of travel's rows against the travel (mm, + bump), " \
+		  "QUANTITY by its name without the unit (default camber toe roll_centre)" }, \
+	{ .lead = "steer", .id = CH_STEER, \
+	  .pos = { TRAVEL_RANGE, QUANTITIES(ks_steer_quantities), extra_pos }, \
+	  .opts = { &opt_steer_axle, __VA_ARGS__ }, \
+	  .help = "steering: columns of steer curve's rows against the rack travel (mm, + left; default " \
+		  "angle_left angle_right ackermann)" }
 
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
 
@@ -142,6 +160,41 @@ const struct command ks_commands[] = {
 		       MM(A_STEP, "STEP") },
 	      .opts = { &opt_ay, &opt_model, &opt_equilibrium },
 	      .help = "K, motion ratio and roll with one hardpoint coordinate at each value" } } },
+	/* issue 10: wheel geometry, travel and steering */
+	{ "geometry", "wheel geometry: alignment, kingpin, roll centres, their rates",
+	  "For every corner (or those of AXLE_OR_CORNER) in the position at rest (steered if a rack has moved): "
+	  "camber, toe, caster, kingpin inclination, scrub radius, mechanical trail, kingpin offset at the wheel "
+	  "centre, the spin axis, camber gain and bump steer per mm of wheel travel, the front- and side-view "
+	  "instant centres and swing-arm lengths, motion ratio and K; for each axle the kinematic roll centre, "
+	  "its migration per mm of parallel travel and the track; for the whole vehicle the roll axis through "
+	  "the two roll centres. ISO 8855 axes; camber + top out, toe + in, caster + top rearward, KPI + top "
+	  "inboard, scrub + the axis meets the ground inboard of the contact point, trail + ahead of it. It "
+	  "says which corners take the default wheel (no wheel_center, spindle or tyre_radius in the file) "
+	  "and where a kingpin without ball joints (multi-link) comes from.",
+	  CMD_NEEDS_VEHICLE, cmd_geometry, NULL, { { .pos = { TARGET(G_OPTIONAL) } } } },
+	{ "travel", "wheel geometry against wheel travel, each step closed exactly",
+	  "Moves the wheel centres of the axle of AXLE_OR_CORNER (an axle: its left corner leads) by FROM, "
+	  "FROM+STEP, ... TO mm of wheel travel relative to the body (+ bump), both wheels together "
+	  "(mode=bump) or the other by minus the travel (mode=roll), closes each carrier exactly at each "
+	  "step and tabulates the lead wheel's alignment, kingpin, motion ratio and K with the axle's roll "
+	  "centre and track change, measured against the ground. A travel beyond the linkage's reach ends "
+	  "the rows with a note naming the travel and the link (the rows before it are kept). The model is "
+	  "left as it was; Ctrl-C stops it.",
+	  CMD_NEEDS_VEHICLE, cmd_travel, NULL,
+	  { { .pos = { TARGET(0), TRAVEL_RANGE }, .opts = { &opt_mode } } } },
+	{ "steer", "move the steering rack, or tabulate steering against rack travel",
+	  "steer RACK_MM moves the rack of an axle (default front) by RACK_MM mm (+ to the left: the tie rods' "
+	  "body joints move along Y), each carrier closed exactly with the wheel held on the road, and shows "
+	  "the road-wheel steer angles left and right (+ to the left), the Ackermann percentage (100 "
+	  "Ackermann, 0 parallel steer) and the steer ratio in degrees of road wheel per mm of rack. geometry, "
+	  "corner and analyze then work in the steered position. Undoable; steer -RACK_MM comes back. steer "
+	  "curve tabulates the same at rack travels FROM..TO (mm from straight ahead) and leaves the model "
+	  "alone.",
+	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_steer, NULL,
+	  { { .lead = "curve", .id = STEER_CURVE, .pos = { TRAVEL_RANGE }, .opts = { &opt_steer_axle },
+	      .help = "steer angles, Ackermann and steer ratio at each rack travel; the model is left alone" },
+	    { .id = STEER_MOVE, .pos = { MM(A_RACK, "RACK_MM") }, .opts = { &opt_steer_axle },
+	      .help = "move the rack by RACK_MM mm (relative, undoable)" } } },
 	{ "plot", "draw a chart with gnuplot (window, terminal or file)",
 	  "Without to, a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window "
 	  "terminal), else the chart is drawn in the terminal (sixel where known to work or "

@@ -47,6 +47,8 @@ enum arg_id {
 	A_NONE, A_FILE, A_TOPIC, A_POINT, A_X, A_Y, A_Z, A_TARGET, A_AY, A_AY0, A_AY1, A_STEP, A_MODEL,
 	A_CHECK, A_MAXITER, A_RATE, A_AXLE, A_OBJECTIVE, A_APPLY, A_AXIS, A_FROM, A_TO, A_EQUILIBRIUM,
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
+	/* issue 10: wheel geometry, travel and steering */
+	A_RACK, A_MODE, A_QUANTITY,
 };
 
 /* the value sets (vocab.c) */
@@ -54,7 +56,7 @@ enum arg_id {
 enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_NTOPICS };
 extern const char *const ks_show_topics[SHOW_NTOPICS];
 /* the charts of plot and export */
-enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_NKINDS };
+enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_TRAVEL, CH_STEER, CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
 enum { OPT_BOTH = KS_NAXLES };
@@ -70,6 +72,22 @@ enum { DEST_WINDOW, DEST_TERMINAL, DEST_N };
 extern const char *const ks_plot_dests[DEST_N];
 /* sweep ay ... | sweep POINT ... */
 enum { SWEEP_AY, SWEEP_POINT };
+/* issue 10: the columns of travel rows and of steer curves, by the words
+ * plot and export take for them (QUANTITY...) */
+enum travel_quantity {
+	TQ_CAMBER, TQ_TOE, TQ_CASTER, TQ_KPI, TQ_SCRUB, TQ_TRAIL, TQ_KINGPIN_OFFSET, TQ_CAMBER_GAIN, TQ_BUMP_STEER,
+	TQ_MOTION_RATIO, TQ_K, TQ_ROLL_CENTRE, TQ_RC_LATERAL, TQ_TRACK_CHANGE, TQ_OTHER_TRAVEL, TQ_OTHER_CAMBER,
+	TQ_OTHER_TOE, TQ_BODY_ROLL, TQ_N
+};
+extern const char *const ks_travel_quantities[TQ_N];
+enum steer_quantity {
+	SQ_ANGLE_LEFT, SQ_ANGLE_RIGHT, SQ_INNER, SQ_OUTER, SQ_ACKERMANN, SQ_RATIO, SQ_RATIO_LEFT, SQ_RATIO_RIGHT,
+	SQ_CAMBER_LEFT, SQ_CAMBER_RIGHT, SQ_CASTER_LEFT, SQ_CASTER_RIGHT, SQ_JACKING_LEFT, SQ_JACKING_RIGHT,
+	SQ_ROLL_CENTRE, SQ_N
+};
+extern const char *const ks_steer_quantities[SQ_N];
+/* steer RACK_MM | steer curve ... */
+enum { STEER_MOVE, STEER_CURVE };
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 
@@ -80,6 +98,7 @@ CMD(analyze); CMD(corner);                                                      
 CMD(opt);                                                                                  /* cmd_opt.c */
 CMD(sweep);                                                                                /* cmd_sweep.c */
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
+CMD(geometry); CMD(travel); CMD(steer);                                                    /* cmd_geometry.c */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */
