@@ -162,7 +162,7 @@ static void geometry_notes(struct rec *r, const struct vehicle *v, const struct 
 			if (!gc->W_given)
 				snprintf(w, sizeof w, "no wheel_center: the wheel centre W is the contact point raised by the "
 					"tyre radius (%g mm, %s)", gc->tyre_radius, c->tyre_radius > 0 ? "the corner's tyre_radius" :
-					v->tyre_radius > 0 ? "the vehicle's tyre_radius" : "no tyre_radius given");
+					v->tyre_radius > 0 ? "the vehicle's tyre_radius" : "the default: no tyre_radius given");
 			snprintf(dflt[i], sizeof dflt[i], "%s%s%s", w, *w && !gc->S_given ? "; " : "",
 				!gc->S_given ? "no spindle: the spin axis is along Y" : "");
 		}

@@ -77,21 +77,17 @@ static void text(struct sbuf *b, const struct rec *r, int width)
 	free(v);
 }
 
-/* a string after its label, wrapped at spaces to lines of at most FIT_W
- * columns, the lines after the first under the first */
-static void fitted_text(struct sbuf *b, const struct rec *r, int indent)
+/* text put on from column col (after a space when sep), wrapped at spaces
+ * before FIT_W, the lines after the first from column cont; returns the
+ * column it ends at */
+static int wrap(struct sbuf *b, const char *p, int col, int cont, int sep)
 {
-	struct sbuf t = { 0 };
-	int name = indent + (int)strlen(name_of(r)), at = (name > LABEL_W ? name : LABEL_W) + 1, col = at;
-	char *v, *p;
-	sb_put_visible(&t, r->str, 0);
-	v = sb_take(&t);
-	for (p = v; *p;) {
+	for (int gap = sep; *p; gap = 1) {
 		size_t len = strcspn(p, " ");
-		if (col > at && col + 1 + (int)len > FIT_W) {
-			sb_printf(b, "\n%*s", LABEL_W + 1, "");
-			col = at = LABEL_W + 1;
-		} else if (col > at) {
+		if (col > cont && col + gap + (int)len > FIT_W) {
+			sb_printf(b, "\n%*s", cont, "");
+			col = cont;
+		} else if (gap) {
 			sb_putc(b, ' ');
 			col++;
 		}
@@ -101,6 +97,25 @@ static void fitted_text(struct sbuf *b, const struct rec *r, int indent)
 		while (*p == ' ')
 			p++;
 	}
+	return col;
+}
+
+/* a fitted string: its label and its text, both wrapped within FIT_W, the
+ * text from column LABEL_W + 1 */
+static void fitted_text(struct sbuf *b, const struct rec *r, int indent)
+{
+	struct sbuf t = { 0 };
+	char *v;
+	int col;
+	sb_put_visible(&t, r->str, 0);
+	v = sb_take(&t);
+	sb_printf(b, "%*s", indent, "");
+	col = wrap(b, name_of(r), indent, indent + 2, 0);
+	if (col < LABEL_W) {
+		sb_printf(b, "%*s", LABEL_W - col, "");
+		col = LABEL_W;
+	}
+	wrap(b, v, col, LABEL_W + 1, 1);
 	free(v);
 }
 
@@ -320,12 +335,13 @@ static void history(struct sbuf *b, const struct rec *r, int indent)
 
 static void node(struct sbuf *b, const struct rec *r, int indent)
 {
-	if (is_scalar(r)) {
+	if (r->type == REC_STR && r->fit && !r->verbatim) {
+		fitted_text(b, r, indent);
+		unit(b, r);
+	} else if (is_scalar(r)) {
 		label(b, indent, name_of(r));
 		sb_putc(b, ' ');
-		if (r->type == REC_STR && r->fit && !r->verbatim)
-			fitted_text(b, r, indent);
-		else if (r->type == REC_STR)
+		if (r->type == REC_STR)
 			text(b, r, 0);
 		else
 			scalar(b, r, 12);
