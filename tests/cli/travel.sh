@@ -1,0 +1,83 @@
+# travel: wheel geometry against wheel travel, exact closure at every step
+# (SPEC 6, issue 10): the rows' keys and figures, bump and roll, the reach
+# of the linkage (rows kept, a note naming the travel and the link), the
+# model left alone
+. tests/lib.sh
+expect_exit 0 $KS -v $V --json -e 'travel FL -80 80 10' -e 'travel front -20 20 20 mode=roll' -e 'geometry' \
+  -e 'travel FL 250 400 50' -e 'show vehicle'
+out > tests/out/travel.jsonl
+ks_lua <<'LUA' || fail "travel JSON"
+local json = dofile("tests/json.lua")
+local r = {}
+for l in io.lines("tests/out/travel.jsonl") do r[#r + 1] = json.decode(l) end
+local bump, roll, g, reach, veh = r[1], r[2], r[3], r[4], r[5]
+local function near(got, want, tol, what)
+  assert(type(got) == "number" and math.abs(got - want) <= tol, string.format("%s = %s, want %.6g", what, tostring(got), want))
+end
+assert(bump.chart == "travel" and bump.corner == "FL" and bump.axle == "front" and bump.mode == "bump")
+assert(#bump.rows == 17 and bump.nrows == 17 and bump.stopped == false, "17 rows from -80 to 80")
+-- issue 10 item 4: the keys of every row
+for _, row in ipairs(bump.rows) do
+  for _, k in ipairs({ "travel_mm", "camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_mm", "trail_mm",
+      "kingpin_offset_mm", "motion_ratio", "K", "roll_centre_height_mm", "track_change_mm" }) do
+    assert(type(row[k]) == "number", "row key " .. k)
+  end
+end
+-- the row at 0 is the design position: geometry's figures
+local z, FL = bump.rows[9], g.corners.FL
+assert(z.travel_mm == 0)
+for _, k in ipairs({ "camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_mm", "trail_mm", "kingpin_offset_mm",
+    "motion_ratio", "K" }) do near(z[k], FL[k], 1e-9, "travel 0: " .. k) end
+near(z.roll_centre_height_mm, 50.16, 5e-3, "travel 0: front roll centre 50.16 mm")
+near(z.track_change_mm, 0, 1e-9, "travel 0: no track change")
+-- bump: the wheel at 80 mm of bump, the exact closure's figures (both wheels alike, the body level)
+local b80 = bump.rows[17]
+assert(b80.travel_mm == 80 and b80.other_travel_mm == 80 and math.abs(b80.body_roll_deg) < 1e-9)
+near(b80.camber_deg, -1.4706, 5e-5, "camber at 80 mm bump"); near(b80.toe_deg, -0.1572, 5e-5, "toe at 80 mm bump")
+near(b80.roll_centre_height_mm, -69.2116, 5e-4, "roll centre at 80 mm bump")
+near(b80.other_camber_deg, b80.camber_deg, 1e-9, "a symmetric axle in bump: the right wheel as the left")
+near(bump.rows[1].camber_deg, 0.4030, 5e-5, "camber at 80 mm rebound")
+-- roll: the other wheel by minus the travel; the roll centre moves sideways, the same height both ways
+assert(roll.mode == "roll" and #roll.rows == 3)
+local lo, hi = roll.rows[1], roll.rows[3]
+assert(lo.other_travel_mm == 20 and hi.other_travel_mm == -20)
+near(lo.roll_centre_height_mm, hi.roll_centre_height_mm, 1e-9, "roll: the same roll-centre height either way")
+near(lo.roll_centre_lateral_mm, -hi.roll_centre_lateral_mm, 1e-9, "roll: the roll centre mirrored")
+assert(math.abs(hi.roll_centre_lateral_mm) > 10, "roll: the roll centre moves off the centreline")
+near(lo.body_roll_deg, -hi.body_roll_deg, 1e-9, "roll: the body rolls either way alike")
+near(hi.other_camber_deg, lo.camber_deg, 1e-9, "roll: the right wheel at -20 is the left at -20")
+-- the reach: rows up to 300 mm kept, then a note naming the travel and the link
+assert(reach.stopped == true and reach.nrows == 2 and #reach.rows == 2 and reach.stopped_at_mm == 350, reach.nrows)
+assert(reach.rows[2].travel_mm == 300)
+assert(reach.note == "FL wheel travel 350 mm (bump): beyond the linkage's reach, which ends at 300.6 mm: front corner FL: " ..
+  "link N8-N92 locks the linkage there", reach.note)
+-- the model is left alone
+assert(veh.undo == 0, "travel changes nothing")
+LUA
+# the table: rows in blocks within 80 columns, the abscissa in each
+expect_exit 0 $KS -v $V -e 'travel FL -80 80 40'
+expect_out_match '^ +travel_mm +camber_deg +toe_deg +caster_deg +kpi_deg +scrub_mm$'
+expect_out_match '^ +travel_mm roll_centre_height_mm roll_centre_lateral_mm track_change_mm$'
+expect_out_match '^ +80\.0000 +-1\.4706 +-0\.1572 '
+[ "$(grep -c 'travel_mm' /tmp/ks_out.$$)" -ge 4 ] || fail "travel: the rows are not in blocks"
+awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "travel: a line wider than 80 columns"
+# a travel the linkage cannot reach at all fails, naming the travel and the link; exit 1
+expect_exit 1 $KS -v $V -e 'travel FL 400 500 50'
+expect_err_match "^kinestat: travel: FL wheel travel 400 mm \(bump\): beyond the linkage's reach, which ends at 300\.6 mm: front corner FL: link N8-N92"
+# the reach in the table: the note, wrapped
+expect_exit 0 $KS -v $V -e 'travel FL 250 400 50'
+expect_out_match '^stopped before TO +yes$'
+expect_out_match '^note +FL wheel travel 350 mm \(bump\): beyond the$'
+# bad words: the grammar's messages
+expect_exit 1 $KS -v $V -e 'travel FL -10 10 1 mode=twist'
+expect_err_match "travel: unknown mode 'twist' \(accepted: bump, roll\)"
+expect_exit 1 $KS -v $V -e 'travel FX -10 10 1'
+expect_err_match "unknown axle or corner 'FX'"
+expect_exit 1 $KS -v $V -e 'travel FL -10 10 -1'
+expect_err_match 'STEP -1 goes away from -10 to 10'
+expect_exit 1 $KS -v $V -e 'travel FL -10 10 0'
+expect_err_match 'travel: STEP must not be zero'
+# never a NaN: every figure of every row is a number (the JSON writes a NaN as null)
+expect_exit 0 $KS -v $V --json -e 'travel RL -60 60 5' -e 'travel RR -30 30 10 mode=roll'
+grep -Eqi 'null|nan|inf' /tmp/ks_out.$$ && fail "travel: a NaN or an infinity in the JSON"
+finish
