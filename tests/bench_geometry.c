@@ -1,7 +1,9 @@
 /* bench_geometry.c - wheel geometry (issue 10): the whole vehicle's
  * geometry, a travel sweep and a steer sweep with exact closure, time per
- * call on one core. */
+ * call on one core; then the commands geometry and travel, their records
+ * included. */
 #include "bench.h"
+#include "commands.h"
 #include "lua_vehicle.h"
 #include "steering.h"
 #include "travel.h"
@@ -52,5 +54,37 @@ int main(void)
 		steer_sweep(&v, KS_FRONT, 121, rack, NULL, NULL, &sr, &err);
 	t = (bench_now() - t0) / n;
 	bench_report("steer front -60 60 1 (121 rows, exact closure)", t * 1e3, "ms", "-");
+	if (tr.nrows != 161 || sr.nrows != 121) {
+		fprintf(stderr, "the sweeps stopped short: %d and %d rows\n", tr.nrows, sr.nrows);
+		return 1;
+	}
+	{
+		/* the commands: the same work and the record (the table is not drawn) */
+		static struct session s;
+		static const struct { const char *line, *what, *unit, *target; int n; double scale; } cmds[] = {
+			{ "geometry", "command: geometry (record included)", "us", "50 us", 2000, 1e6 },
+			{ "travel FL -80 80 1", "command: travel FL -80 80 1", "ms", "5 ms", 50, 1e3 },
+		};
+		struct rec *r = NULL;
+		session_init(&s);
+		if (cmd_exec(&s, "load vehicles/zhou2020.lua", &r, &err)) {
+			fprintf(stderr, "%s\n", err.msg);
+			return 1;
+		}
+		rec_free(r);
+		for (size_t k = 0; k < sizeof cmds / sizeof cmds[0]; k++) {
+			t0 = bench_now();
+			for (int i = 0; i < cmds[k].n; i++) {
+				if (cmd_exec(&s, cmds[k].line, &r, &err)) {
+					fprintf(stderr, "%s: %s\n", cmds[k].line, err.msg);
+					return 1;
+				}
+				rec_free(r);
+			}
+			t = (bench_now() - t0) / cmds[k].n;
+			bench_report(cmds[k].what, t * cmds[k].scale, cmds[k].unit, cmds[k].target);
+		}
+		session_free(&s);
+	}
 	return 0;
 }
