@@ -188,4 +188,8 @@ charts: kinestat
 	  -e 'plot gradient 0 7 to man/figures/gradient.png size 800x500' \
 	  -e 'plot geometry to man/figures/geometry.png size 1000x750' \
 	  -e 'export gradient 0 7 man/figures/gradient.csv' \
-	  -e 'export geometry man/figures/geometry.csv' > /dev/null
+	  -e 'export geometry man/figures/geometry.csv' \
+	  -e 'plot travel front -80 80 2 to man/figures/travel.png size 800x700' \
+	  -e 'export travel front -80 80 2 man/figures/travel.csv' \
+	  -e 'plot steer -60 60 2 to man/figures/steer.png size 800x600' \
+	  -e 'export steer -60 60 2 man/figures/steer.csv' > /dev/null

@@ -2,7 +2,9 @@
 # man/figures/*.png beside them, and the program exports the same today
 . tests/lib.sh
 expect_exit 0 $KS -v $V -e 'export gradient 0 7 tests/out/charts_gradient.csv' -e 'export geometry tests/out/charts_geometry.csv'
-for c in gradient geometry; do
+# issue 10: the K&C sheets of wheel travel and steering
+expect_exit 0 $KS -v $V -e 'export travel front -80 80 2 tests/out/charts_travel.csv' -e 'export steer -60 60 2 tests/out/charts_steer.csv'
+for c in gradient geometry travel steer; do
   [ -f man/figures/$c.png ] || fail "no man/figures/$c.png"
   cmp -s man/figures/$c.csv tests/out/charts_$c.csv || fail "man/figures/$c.png is stale: run make charts"
 done
@@ -14,4 +16,6 @@ assert(rows[1] == "ay,roll_deg,pitch_deg", rows[1])
 local ay, roll = rows[8]:match("^([^,]+),([^,]+),")
 assert(tonumber(ay) == 3 and math.abs(tonumber(roll) - 3.053) < 0.01, rows[8])
 LUA
+# the K&C sheet shows the front roll centre of SPEC 6 (50.16 mm) at no travel
+grep -q '^0,[^,]*,[^,]*,50\.16' tests/out/charts_travel.csv || fail "the travel sheet's row at 0: $(grep '^0,' tests/out/charts_travel.csv)"
 finish
