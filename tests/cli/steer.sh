@@ -74,6 +74,12 @@ awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "steer: a line wider tha
 # undo in a session: the rack back at 0, geometry as designed
 expect_exit 0 $KS -v $V -e 'steer 10' -e 'undo' -e 'geometry FL'
 expect_out_match '^position +design position$'
+# a steered model saves its rack and loads back to the same steered geometry
+expect_exit 0 $KS -v $V --json -e 'steer 10' -e 'geometry' -e 'save tests/out/steer_saved.lua'
+head -2 /tmp/ks_out.$$ | tail -1 > tests/out/steer_saved.json
+grep -q 'rack = 10,' tests/out/steer_saved.lua || fail "save does not write the rack"
+expect_exit 0 $KS -v tests/out/steer_saved.lua --json -e 'geometry'
+cmp -s /tmp/ks_out.$$ tests/out/steer_saved.json || fail "the saved steered model's geometry differs"
 # bad words
 expect_exit 1 $KS -v $V -e 'steer x'
 expect_err_match "steer: RACK_MM \(mm\) must be a finite number, not 'x'"
