@@ -249,7 +249,6 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 				rec_label(rec_str(forms, c->forms[f].lead ? c->forms[f].lead : c->name,
 					c->forms[f].help ? c->forms[f].help : ""), cmd_usage(c, f));
 		}
-		rec_fit(r); /* (issue 10: help of the new commands within 80 columns) */
 	} else {
 		struct rec *cs = rec_label(rec_obj(r, "commands"), "commands");
 		for (int i = 0; i < ks_ncommands; i++)

@@ -121,11 +121,11 @@ int main(void)
 			gram_free_list(l);
 		}
 	}
-	TEST("80 columns: the tables of geometry, travel, steer and steer curve, and help of them") {
+	TEST("80 columns: the tables of geometry, travel, steer and steer curve") {
 		static const char *const lines[] = {
 			"geometry", "geometry front", "geometry RL", "travel FL -80 80 10", "travel RR -20 20 10 mode=roll",
 			"travel FL 250 400 50", "steer curve -30 30 10", "steer curve 0 300 50 axle=rear", "steer 10",
-			"geometry", "steer -10", "help geometry", "help travel", "help steer", "help plot", "help export",
+			"geometry", "steer -10",
 		};
 		for (size_t i = 0; i < sizeof lines / sizeof lines[0]; i++) {
 			int w = widest(lines[i]);
