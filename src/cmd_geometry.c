@@ -379,15 +379,35 @@ static enum ks_status range_of(const struct cmd_args *a, double **x, int *n, str
 	return KS_OK;
 }
 
-/* what ended the rows, in the record */
-static void sweep_end(struct rec *r, const struct geo_sweep *sw)
+/* a failure's message, named by the command ("export travel") unless it
+ * is already (the core's "steer front: ...") */
+static enum ks_status named(const struct cmd_args *a, enum ks_status st, struct ks_err *err)
 {
+	size_t n = strlen(a->cmd->name);
+	if (strncmp(err->msg, a->cmd->name, n) || (err->msg[n] != ' ' && err->msg[n] != ':'))
+		ks_err_prefix(err, "%s%s%s", a->cmd->name, a->form->lead ? " " : "", a->form->lead ? a->form->lead : "");
+	return st;
+}
+
+/* The end of a sweep of rows: the record with what ended them, fitted; or
+ * the failure (the record dropped). */
+static enum ks_status rows_done(struct session *s, const struct cmd_args *a, enum ks_status st, double *x,
+		struct rec *r, const struct geo_sweep *sw, struct rec **out, struct ks_err *err)
+{
+	session_progress(s, 1.0, NULL);
+	free(x);
+	if (st) {
+		rec_free(r);
+		return named(a, st, err);
+	}
 	rec_label(rec_int(r, "nrows", sw->nrows), "rows");
 	rec_label(rec_bool(r, "stopped", sw->stopped), "stopped before TO");
 	if (sw->stopped) {
 		rec_label(rec_num(r, "stopped_at_mm", sw->stop_at, "mm"), "stopped at");
 		rec_label(rec_str(r, "note", sw->note), "note");
 	}
+	*out = rec_fit(r);
+	return KS_OK;
 }
 
 /* The chart record of travel TARGET FROM TO STEP [mode=...] with the
@@ -405,10 +425,8 @@ static enum ks_status travel_rows(struct session *s, const struct cmd_args *a, c
 	struct rec *r;
 	enum ks_status st;
 
-	if ((st = range_of(a, &x, &n, err))) {
-		ks_err_prefix(err, "%s", a->cmd->name);
-		return st;
-	}
+	if ((st = range_of(a, &x, &n, err)))
+		return named(a, st, err);
 	ctx.n = n;
 	snprintf(title, sizeof title, "%s: wheel travel of the %s axle, %s (%s leads)", s->model.veh.name,
 		ks_axle_names[axle], travel_mode_names[mode], ks_corner_names[lead]);
@@ -419,16 +437,7 @@ static enum ks_status travel_rows(struct session *s, const struct cmd_args *a, c
 	rec_label(rec_str(r, "mode", travel_mode_names[mode]), "mode");
 	ctx.rows = rec_label(rec_arr(r, "rows"), "data");
 	st = travel_sweep(&s->model.veh, lead, mode, n, x, travel_emit, &ctx, &sw, err);
-	session_progress(s, 1.0, NULL);
-	free(x);
-	if (st) {
-		rec_free(r);
-		ks_err_prefix(err, "%s", a->cmd->name);
-		return st;
-	}
-	sweep_end(r, &sw);
-	*out = rec_fit(r);
-	return KS_OK;
+	return rows_done(s, a, st, x, r, &sw, out, err);
 }
 
 /* The chart record of steer curve FROM TO STEP [axle=...] with the
@@ -444,10 +453,8 @@ static enum ks_status steer_rows(struct session *s, const struct cmd_args *a, co
 	struct rec *r;
 	enum ks_status st;
 
-	if ((st = range_of(a, &x, &n, err))) {
-		ks_err_prefix(err, "%s", a->cmd->name);
-		return st;
-	}
+	if ((st = range_of(a, &x, &n, err)))
+		return named(a, st, err);
 	ctx.n = n;
 	snprintf(title, sizeof title, "%s: steering of the %s axle against rack travel", s->model.veh.name,
 		ks_axle_names[axle]);
@@ -455,15 +462,7 @@ static enum ks_status steer_rows(struct session *s, const struct cmd_args *a, co
 	rec_label(rec_str(r, "axle", ks_axle_names[axle]), "axle");
 	ctx.rows = rec_label(rec_arr(r, "rows"), "data");
 	st = steer_sweep(&s->model.veh, axle, n, x, steer_emit, &ctx, &sw, err);
-	session_progress(s, 1.0, NULL);
-	free(x);
-	if (st) {
-		rec_free(r);
-		return st;
-	}
-	sweep_end(r, &sw);
-	*out = rec_fit(r);
-	return KS_OK;
+	return rows_done(s, a, st, x, r, &sw, out, err);
 }
 
 enum ks_status cmd_travel(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)

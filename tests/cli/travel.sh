@@ -69,14 +69,12 @@ expect_exit 0 $KS -v $V -e 'travel FL 250 400 50'
 expect_out_match '^stopped before TO +yes$'
 expect_out_match '^note +FL wheel travel 350 mm \(bump\): beyond the$'
 # bad words: the grammar's messages
-expect_exit 1 $KS -v $V -e 'travel FL -10 10 1 mode=twist'
-expect_err_match "travel: unknown mode 'twist' \(accepted: bump, roll\)"
-expect_exit 1 $KS -v $V -e 'travel FX -10 10 1'
-expect_err_match "unknown axle or corner 'FX'"
-expect_exit 1 $KS -v $V -e 'travel FL -10 10 -1'
-expect_err_match 'STEP -1 goes away from -10 to 10'
-expect_exit 1 $KS -v $V -e 'travel FL -10 10 0'
-expect_err_match 'travel: STEP must not be zero'
+bad() { expect_exit 1 $KS -v $V -e "$1"; expect_err_match "$2"; }
+bad 'travel FL -10 10 1 mode=twist' "travel: unknown mode 'twist' \(accepted: bump, roll\)"
+bad 'travel FX -10 10 1' "unknown axle or corner 'FX'"
+bad 'travel FL -10 10 -1' 'STEP -1 goes away from -10 to 10'
+bad 'travel FL -10 10 0' 'travel: STEP must not be zero'
+bad 'plot travel FL 400 500 10' "^kinestat: plot travel: FL wheel travel 400 mm \(bump\): beyond the linkage's reach"
 # never a NaN: every figure of every row is a number (the JSON writes a NaN as null)
 expect_exit 0 $KS -v $V --json -e 'travel RL -60 60 5' -e 'travel RR -30 30 10 mode=roll'
 grep -Eqi 'null|nan|inf' /tmp/ks_out.$$ && fail "travel: a NaN or an infinity in the JSON"
