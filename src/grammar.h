@@ -112,7 +112,7 @@ struct command {
 
 /* ---- the parse ------------------------------------------------------------ */
 
-#define G_MAXARGS 24
+#define G_MAXARGS 32 /* (a chart may take every QUANTITY word and its options) */
 
 struct garg {
 	int id;                    /* the spec's id */
