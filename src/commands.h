@@ -49,6 +49,8 @@ enum arg_id {
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
 	/* issue 12: import chrono FILE.json [axle=front|rear] [tyre_radius=MM] */
 	A_TYRE_RADIUS,
+	/* issue 10: wheel geometry, travel and steering */
+	A_RACK, A_MODE, A_QUANTITY,
 };
 
 /* the value sets (vocab.c) */
@@ -58,6 +60,7 @@ extern const char *const ks_show_topics[SHOW_NTOPICS];
 /* the charts of plot and export */
 enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP,
 	CH_LOADS, /* issue 11 */
+	CH_TRAVEL, CH_STEER, /* issue 10 */
 	CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
@@ -76,6 +79,22 @@ extern const char *const ks_plot_dests[DEST_N];
 enum { SWEEP_AY, SWEEP_POINT };
 /* import chrono ... (issue 12) */
 enum { IMPORT_CHRONO };
+/* issue 10: the columns of travel rows and of steer curves, by the words
+ * plot and export take for them (QUANTITY...) */
+enum travel_quantity {
+	TQ_CAMBER, TQ_TOE, TQ_CASTER, TQ_KPI, TQ_SCRUB, TQ_TRAIL, TQ_KINGPIN_OFFSET, TQ_CAMBER_GAIN, TQ_BUMP_STEER,
+	TQ_MOTION_RATIO, TQ_K, TQ_ROLL_CENTRE, TQ_RC_LATERAL, TQ_TRACK_CHANGE, TQ_OTHER_TRAVEL, TQ_OTHER_CAMBER,
+	TQ_OTHER_TOE, TQ_BODY_ROLL, TQ_N
+};
+extern const char *const ks_travel_quantities[TQ_N];
+enum steer_quantity {
+	SQ_ANGLE_LEFT, SQ_ANGLE_RIGHT, SQ_INNER, SQ_OUTER, SQ_ACKERMANN, SQ_RATIO, SQ_RATIO_LEFT, SQ_RATIO_RIGHT,
+	SQ_CAMBER_LEFT, SQ_CAMBER_RIGHT, SQ_CASTER_LEFT, SQ_CASTER_RIGHT, SQ_JACKING_LEFT, SQ_JACKING_RIGHT,
+	SQ_ROLL_CENTRE, SQ_N
+};
+extern const char *const ks_steer_quantities[SQ_N];
+/* steer RACK_MM | steer curve ... */
+enum { STEER_MOVE, STEER_CURVE };
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 
@@ -88,6 +107,7 @@ CMD(sweep);                                                                     
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
 CMD(import);                                                                               /* cmd_import.c */
 CMD(compliance);                                                                           /* cmd_rollstiff.c */
+CMD(geometry); CMD(travel); CMD(steer);                                                    /* cmd_geometry.c */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */

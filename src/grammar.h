@@ -47,6 +47,9 @@ enum {
 	                   * the three positionals after it are the point's coordinates, and a part of one
 	                   * value (a rate) takes one number, RATE in its unit, in their place (the id of
 	                   * the first) */
+	G_MANY = 32u,     /* G_WORD: none or more words of the set ([NAME...]), each once, in a form
+	                   * without G_OPTIONAL or G_REST positionals; those after it take the last
+	                   * words (args_indices) */
 };
 
 /* what a word is: a positional argument, or the value of an option */
@@ -78,7 +81,7 @@ struct gopt {
 
 #define G_MAXPOS 7
 #define G_MAXOPTS 8
-#define G_MAXFORMS 8
+#define G_MAXFORMS 12
 
 struct gform {
 	const char *lead;          /* the literal first word that selects this form, or NULL */
@@ -113,7 +116,7 @@ struct command {
 
 /* ---- the parse ------------------------------------------------------------ */
 
-#define G_MAXARGS 24
+#define G_MAXARGS 32 /* (a chart may take every QUANTITY word and its options) */
 
 struct garg {
 	int id;                    /* the spec's id */
@@ -149,6 +152,9 @@ int    args_has(const struct cmd_args *a, int id);
 double args_num(const struct cmd_args *a, int id, double dflt);
 int    args_index(const struct cmd_args *a, int id, int dflt);
 const char *args_word(const struct cmd_args *a, int id, const char *dflt);
+/* The indices into its set of every word a G_MANY positional took, in the
+ * order typed, at most max; their count. */
+int    args_indices(const struct cmd_args *a, int id, int *idx, int max);
 
 /* ---- what the table says -------------------------------------------------- */
 

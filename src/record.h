@@ -25,6 +25,7 @@ struct rec {
 	                     * any other shows control characters escaped */
 	int narrow;         /* an object of alike objects whose label column the table
 	                     * makes only as wide as its labels (tables of 80 columns) */
+	int fit;            /* the table keeps this node within 80 columns (rec_fit) */
 };
 
 struct rec *rec_new(enum rec_type type);
@@ -44,6 +45,10 @@ struct rec *rec_null_words(struct rec *parent, const char *key, const char *word
 struct rec *rec_vec(struct rec *parent, const char *key, const double *v, int n, const char *unit);
 /* Set the label of a node and return it. */
 struct rec *rec_label(struct rec *node, const char *label);
+/* Mark a node and everything under it to be shown within 80 columns by
+ * the table (columns in groups, rows in blocks, long text wrapped); the
+ * JSON and the Lua tables are the same.  Returns the node. */
+struct rec *rec_fit(struct rec *node);
 
 /* Look up by dotted path ("springs.FL.force_N", "history.3.roll_deg"). */
 const struct rec *rec_get(const struct rec *r, const char *path);
