@@ -27,7 +27,7 @@ LAPACK_LIBS = /usr/lib/$(MULTIARCH)/liblapacke.a /usr/lib/$(MULTIARCH)/lapack/li
               /usr/lib/$(MULTIARCH)/blas/libblas.a \
               $(shell $(CC) -print-file-name=libgfortran.a) $(shell $(CC) -print-file-name=libquadmath.a)
 LIBS       = -Wl,-Bstatic $(shell pkg-config --libs lua5.4 readline ncursesw json-c) -Wl,-Bdynamic \
-             $(LAPACK_LIBS) $(shell pkg-config --libs nlopt) -static-libgcc -lm -ldl $(LDLIBS)
+             $(LAPACK_LIBS) $(shell pkg-config --libs nlopt) -static-libgcc -pthread -lm -ldl $(LDLIBS)
 
 # O: where the objects and programs go; empty, here; make asan and make
 # ubsan build the same sources under build/asan/ and build/ubsan/ with
@@ -37,12 +37,13 @@ SANFLAGS =
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
-       roll_stiffness wheel_loads roll_report optimize model record quantities geometry travel steering
+       roll_stiffness wheel_loads roll_report optimize model record quantities geometry travel steering \
+       study parallel
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader and the Chrono importer; no curses, no readline,
 # calls only the core
 LAYER = sbuf file_replace render_json render_table session grammar vocab commands cmd_model cmd_analysis cmd_opt \
-        cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua chrono_json chrono
+        cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua chrono_json chrono cmd_study
 # the front ends, on top
 FRONT = output lua_api repl tui main
 

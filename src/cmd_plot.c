@@ -368,6 +368,44 @@ static enum ks_status chart_sweep(struct session *s, const char *cmd, struct cha
 	return KS_OK;
 }
 
+/* issue 13: the histogram of one quantity of the last mc */
+static enum ks_status chart_mc(struct session *s, const char *cmd, const struct cmd_args *a, struct chart *ch,
+		struct ks_err *err)
+{
+	const struct rec *hist = s->mc ? rec_get(s->mc, "histograms") : NULL, *h = NULL, *st;
+	const char *name = args_word(a, A_QUANTITY, NULL), *unit = NULL;
+	char title[200], xlabel[96];
+	struct rec *rows;
+	if (!hist || !hist->first)
+		return ks_fail(err, KS_EINPUT, "%s mc: no mc yet (run mc N first)", cmd);
+	for (const struct rec *c = hist->first; c; c = c->next)
+		if (!name || !strcmp(c->key, name))
+			if (!h)
+				h = c;
+	if (!h)
+		return ks_fail(err, KS_EINPUT, "%s mc: the last mc has no quantity '%s'", cmd, name);
+	st = rec_get(rec_get(s->mc, "statistics"), h->key);
+	if (h->first && h->first->first)
+		unit = h->first->first->unit;
+	snprintf(title, sizeof title, "%s of %lld samples: mean %.6g, sd %.4g %s", h->key,
+		(long long)(rec_get(s->mc, "solved") ? rec_get(s->mc, "solved")->ival : 0),
+		st ? rec_get_num(st, "mean", NAN) : NAN, st ? rec_get_num(st, "sd", NAN) : NAN, unit ? unit : "");
+	snprintf(xlabel, sizeof xlabel, "%s (%s)", h->key, unit ? unit : "-");
+	ch->rec = chart_record(ks_chart_names[CH_MC], title, "value", xlabel);
+	rec_label(rec_str(ch->rec, "quantity", h->key), "quantity");
+	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
+	for (const struct rec *b = h->first; b; b = b->next) {
+		struct rec *row = rec_obj(rows, NULL);
+		chart_num(row, "value", rec_get_num(b, "x", NAN), unit, "bin centre");
+		rec_label(rec_int(row, "count", rec_get(b, "count") ? rec_get(b, "count")->ival : 0), "samples");
+	}
+	spec_2d(ch->rec, &ch->spec);
+	snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "samples");
+	for (int i = 0; i < ch->spec.nseries; i++)
+		ch->spec.series[i].with = "boxes fs solid 0.5";
+	return KS_OK;
+}
+
 /* the chart of the form that was parsed */
 static enum ks_status chart_build(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
 {
@@ -377,6 +415,7 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 	case CH_GRADIENT: return chart_gradient(s, cmd, a, ch, err);
 	case CH_GEOMETRY: return chart_geometry(s, a, ch, err);
 	case CH_SWEEP: return chart_sweep(s, cmd, ch, err);
+	case CH_MC: return chart_mc(s, cmd, a, ch, err);
 	default: return chart_history(s, cmd, (enum chart_kind)a->form->id, ch, err);
 	}
 }

@@ -3,6 +3,8 @@
  * a user can type are spelled here or in the arrays these rows point to
  * (vocab.c, names.c). */
 #include "commands.h"
+#include "parallel.h"
+#include "quantities.h"
 #include "sbuf.h"
 
 #include <ctype.h>
@@ -46,6 +48,40 @@ static const struct gopt opt_size = { "size", O_KEYWORD,
 	{ "WxH", G_SIZE, NULL, 0, 10, 10000, NULL, 0, NULL, A_SIZE }, "pixels; characters on the terminal", 0 };
 static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to read well: export roll to FILE.csv", 1 };
 
+/* issue 13: sens, mc, doe and the threads of sweep */
+#define QUANTITY WORDS(A_QUANTITY, "QUANTITY", qty_names, 0)
+static const struct gopt opt_side = { "side", O_VALUE, WORDS(A_SIDE, "SIDE", ks_side_names, 0),
+	"both: an axle's left and right corners moved as mirrors (the default); left: the left corner alone", 0 };
+static const struct gopt opt_sens_step = { "step", O_VALUE, { "MM", G_NUMBER, NULL, 0, 1e-4, 100, "mm", 0, NULL, A_STEP },
+	"the step of the central differences (default 0.5 mm)", 0 };
+static const struct gopt opt_top = { "top", O_VALUE, { "N", G_COUNT, NULL, 0, 1, 100000, NULL, 0, NULL, A_TOP },
+	"show the N largest (default 20)", 0 };
+static const struct gopt opt_tol = { "tol", O_VALUE, { "MM", G_NUMBER, NULL, 0, 0, 1000, "mm", 0, NULL, A_TOL },
+	"every chosen coordinate's tolerance: 3 sigma (normal) or the half-width (uniform); default 0.5 mm", 0 };
+static const struct gopt opt_dist = { "dist", O_VALUE, WORDS(A_DIST, "DIST", ks_dist_names, 0),
+	"normal (the default) or uniform deviations", 0 };
+static const struct gopt opt_seed = { "seed", O_VALUE, { "S", G_COUNT, NULL, 0, 0, 9007199254740992.0, NULL, 0, NULL, A_SEED },
+	"the random seed (default 1): a sample's deviations are a function of the seed and its index", 0 };
+static const struct gopt opt_points = { "points", O_VALUE,
+	{ "POINT[:MM],...", G_POINT, NULL, 0, 0, 0, NULL, G_LIST, NULL, A_POINTS },
+	"the hardpoints to scatter (default every joint of every corner), each with its own tolerance after ':'", 0 };
+static const struct gopt opt_quantities = { "quantities", O_VALUE,
+	WORDS(A_QUANTITIES, "QUANTITY,...", qty_names, G_LIST),
+	"the quantities (default roll, pitch, heave and each corner's K)", 0 };
+static const struct gopt opt_rows = { "rows", O_VALUE, FILE_(A_ROWS, "FILE.csv|FILE.jsonl", 0),
+	"write every sample (variant) as a row: CSV, or one JSON object a line", 0 };
+static const struct gopt opt_threads = { "threads", O_VALUE,
+	{ "N", G_COUNT, NULL, 0, 1, PAR_MAXTHREADS, NULL, 0, NULL, A_THREADS },
+	"the threads to solve on (default: the processors online)", 0 };
+static const struct gopt opt_lhs = { "lhs", O_VALUE, { "N", G_COUNT, NULL, 0, 1, 1000000, NULL, 0, NULL, A_LHS },
+	"a Latin hypercube of N variants over the factors' ranges instead of the full factorial", 0 };
+static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
+	"the AY of the AY quantities (default: the last corner's, else 3 m/s^2)", 0 };
+const struct gspec ks_doe_factor[4] = {
+	{ "POINT.AXIS", G_POINT, NULL, 0, 0, 0, NULL, G_WITH_AXIS, NULL, A_FACTOR },
+	MM(A_FROM, "FROM"), MM(A_TO, "TO"), MM(A_STEP, "STEP"),
+};
+
 /* the charts' own words, for plot and export */
 #define CHART_FORMS(extra_pos, ...) \
 	{ .lead = "roll", .id = CH_ROLL, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
@@ -65,7 +101,10 @@ static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to
 	  .help = "hardpoints, links, struts, contact points, the S_H axis of each corner and the roll " \
 		  "axis S_r in 3-D" }, \
 	{ .lead = "sweep", .id = CH_SWEEP, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
-	  .help = "the last sweep" }
+	  .help = "the last sweep" }, \
+	{ .lead = "mc", .id = CH_MC, .pos = { WORDS(A_QUANTITY, "QUANTITY", qty_names, G_OPTIONAL), extra_pos }, \
+	  .opts = { __VA_ARGS__ }, \
+	  .help = "the histogram of one quantity of the last mc (its first unless named)" }
 
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
 
@@ -136,12 +175,50 @@ const struct command ks_commands[] = {
 	  "export sweep writes it.",
 	  CMD_NEEDS_VEHICLE, cmd_sweep, NULL,
 	  { { .lead = "ay", .id = SWEEP_AY, .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", 0) },
-	      .opts = { &opt_model }, .help = "the cornering equilibrium at each AY" },
+	      .opts = { &opt_model, &opt_threads }, .help = "the cornering equilibrium at each AY" },
 	    { .id = SWEEP_POINT,
 	      .pos = { POINT, { "AXIS", G_AXIS, NULL, 0, 0, 0, NULL, 0, NULL, A_AXIS }, MM(A_FROM, "FROM"), MM(A_TO, "TO"),
 		       MM(A_STEP, "STEP") },
-	      .opts = { &opt_ay, &opt_model, &opt_equilibrium },
+	      .opts = { &opt_ay, &opt_model, &opt_equilibrium, &opt_threads },
 	      .help = "K, motion ratio and roll with one hardpoint coordinate at each value" } } },
+	/* issue 13: which hardpoint matters, and how much it can vary */
+	{ "sens", "the derivative of a quantity with respect to every hardpoint coordinate, ranked",
+	  "Moves every hardpoint coordinate of every corner by +-step (default 0.5 mm) in a copy of the model, "
+	  "solves each exactly, and ranks the central differences of QUANTITY by their magnitude, with their "
+	  "units (deg/mm, N/mm per mm, ...). side=both (default) moves an axle's left and right point as "
+	  "mirrors, side=left the left corner's alone. AY (default the last corner's, else 3 m/s^2) is that of "
+	  "the AY quantities (roll, pitch, heave, roll_linear). The JSON has rows {point, axis, derivative, unit}.",
+	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
+	  { { .pos = { QUANTITY, ACC(A_AY, "AY", G_OPTIONAL) },
+	      .opts = { &opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads } } } },
+	{ "mc", "Monte Carlo tolerance analysis: the scatter of the results under hardpoint tolerances",
+	  "Solves N samples of the model, each with every chosen hardpoint coordinate (points=, default "
+	  "every joint of every corner, each corner apart) moved by a random deviation: normal with tol = "
+	  "3 sigma (default 0.5 mm), or uniform on +-tol. A sample's deviations depend on the seed and its "
+	  "index only, so a seed gives the same samples whatever the threads or the shards. Shows each "
+	  "quantity's mean, standard deviation, 1/5/50/95/99 percentiles, min and max, and the coordinates "
+	  "that move it most (Spearman's rank correlation). A sample that cannot be solved is counted and "
+	  "left out; if all fail, mc fails. rows= keeps every sample. With kinestat --shard K/N it solves "
+	  "the K-th of N contiguous shares of the samples. mc summary FILE gives the statistics of a rows "
+	  "file (of merged shards). Ctrl-C keeps the finished samples and says so. plot mc draws a histogram.",
+	  CMD_NEEDS_VEHICLE, cmd_mc, "form",
+	  { { .lead = "summary", .id = MC_SUMMARY, .pos = { FILE_(A_FILE, "FILE", 0) },
+	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines)" },
+	    { .id = MC_RUN, .pos = { { "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT } },
+	      .opts = { &opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
+			&opt_study_ay, &opt_model },
+	      .help = "N samples" } } },
+	{ "doe", "a design of experiments over hardpoint coordinates: one row per variant",
+	  "doe front.N3.z 650 700 10 rear.N3.x -1500 -1400 50 solves every combination (full factorial) "
+	  "of the factors' values FROM, FROM+STEP, ... TO; with lhs=N a Latin hypercube of N variants over "
+	  "the factors' ranges (STEP may be left out), drawn with seed=S. A factor on an axle moves both "
+	  "sides, mirrored. doe FILE.lua reads the design from a Lua file of data (run in the vehicle-file "
+	  "sandbox): return { factors = { {\"front.N3.z\", 650, 700, 10}, ... }, lhs = N, seed = S, "
+	  "quantities = {...} }. Each row has the variant, its factor values and the quantities; a variant "
+	  "that cannot be solved has none. rows= writes them; kinestat --shard K/N solves one share.",
+	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
+	  { { .pos = { { "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_MANY, NULL, A_DESIGN } },
+	      .opts = { &opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model } } } },
 	{ "plot", "draw a chart with gnuplot (window, terminal or file)",
 	  "Without to, a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window "
 	  "terminal), else the chart is drawn in the terminal (sixel where known to work or "

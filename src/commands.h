@@ -47,6 +47,9 @@ enum arg_id {
 	A_NONE, A_FILE, A_TOPIC, A_POINT, A_X, A_Y, A_Z, A_TARGET, A_AY, A_AY0, A_AY1, A_STEP, A_MODEL,
 	A_CHECK, A_MAXITER, A_RATE, A_AXLE, A_OBJECTIVE, A_APPLY, A_AXIS, A_FROM, A_TO, A_EQUILIBRIUM,
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
+	/* issue 13: sens, mc, doe, threads */
+	A_QUANTITY, A_SIDE, A_TOP, A_COUNT, A_TOL, A_DIST, A_SEED, A_POINTS, A_QUANTITIES, A_ROWS, A_THREADS,
+	A_DESIGN, A_LHS, A_FACTOR,
 };
 
 /* the value sets (vocab.c) */
@@ -54,7 +57,7 @@ enum arg_id {
 enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_NTOPICS };
 extern const char *const ks_show_topics[SHOW_NTOPICS];
 /* the charts of plot and export */
-enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_NKINDS };
+enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_MC /* issue 13 */, CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
 enum { OPT_BOTH = KS_NAXLES };
@@ -70,6 +73,14 @@ enum { DEST_WINDOW, DEST_TERMINAL, DEST_N };
 extern const char *const ks_plot_dests[DEST_N];
 /* sweep ay ... | sweep POINT ... */
 enum { SWEEP_AY, SWEEP_POINT };
+/* issue 13: sens side=both|left, mc dist=normal|uniform, mc N | mc summary FILE */
+enum { SIDE_BOTH, SIDE_LEFT, SIDE_N };
+extern const char *const ks_side_names[SIDE_N];
+enum { DIST_NORMAL, DIST_UNIFORM, DIST_N };
+extern const char *const ks_dist_names[DIST_N];
+enum { MC_RUN, MC_SUMMARY };
+/* doe's factor words: POINT.AXIS FROM TO [STEP], as the grammar parses them */
+extern const struct gspec ks_doe_factor[4];
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 
@@ -80,6 +91,7 @@ CMD(analyze); CMD(corner);                                                      
 CMD(opt);                                                                                  /* cmd_opt.c */
 CMD(sweep);                                                                                /* cmd_sweep.c */
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
+CMD(sens); CMD(mc); CMD(doe);                                                              /* cmd_study.c */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */

@@ -58,7 +58,7 @@ static void value_usage(struct sbuf *b, const struct gspec *sp)
 {
 	int n;
 	const char *const *vals = spec_vals(sp, &n);
-	if (sp->kind == G_WORD && vals) {
+	if (sp->kind == G_WORD && vals && !(sp->flags & G_LIST) && n <= 12) {
 		join(b, vals, n, "|");
 		if (sp->flags & (G_OR_NUMBER | G_OR_FILE))
 			sb_printf(b, "|%s", sp->name);
@@ -217,11 +217,131 @@ static int word_index(const char *const *vals, int n, const char *w)
 }
 
 static enum ks_status value(const struct command *c, const struct gform *f, struct session *s,
+		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err);
+
+/* G_LIST: every item of the comma-separated word as the kind says (issue 13) */
+static enum ks_status list_value(const struct command *c, const struct gform *f, struct session *s,
+		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err)
+{
+	struct gspec one = *sp;
+	const char *p = w;
+	char lab[64];
+	cmd_label(c, f, lab, sizeof lab);
+	one.flags &= ~(unsigned)G_LIST;
+	if (!*w)
+		return ks_fail(err, KS_EINPUT, "%s: %s wants a comma-separated list", lab, label);
+	for (;;) {
+		const char *e = strchr(p, ','), *colon;
+		size_t len = e ? (size_t)(e - p) : strlen(p);
+		char item[128];
+		struct garg tmp;
+		enum ks_status st;
+		if (len == 0 || len >= sizeof item)
+			return ks_fail(err, KS_EINPUT, "%s: %s: an empty or overlong item in '%s'", lab, label, w);
+		memcpy(item, p, len);
+		item[len] = 0;
+		if (sp->kind == G_POINT && (colon = strchr(item, ':'))) {
+			char *end;
+			double x = strtod(colon + 1, &end);
+			if (!colon[1] || *end || !isfinite(x) || x < 0)
+				return ks_fail(err, KS_EINPUT, "%s: %s: the tolerance after ':' in '%s' must be a finite "
+					"number >= 0 (mm)", lab, label, item);
+			item[colon - item] = 0;
+		}
+		memset(&tmp, 0, sizeof tmp);
+		if ((st = value(c, f, s, &one, label, item, &tmp, err)))
+			return st;
+		if (!e)
+			break;
+		p = e + 1;
+	}
+	g->word = w;
+	return KS_OK;
+}
+
+/* G_POINT with G_WITH_AXIS: POINT.AXIS (front.N3.z) */
+static enum ks_status point_axis(const struct command *c, const struct gform *f, struct session *s,
+		const struct gspec *sp, const char *w, struct garg *g, struct ks_err *err)
+{
+	struct gspec one = *sp;
+	const char *dot = strrchr(w, '.');
+	char lab[64], point[128];
+	enum ks_status st;
+	cmd_label(c, f, lab, sizeof lab);
+	one.flags &= ~(unsigned)G_WITH_AXIS;
+	if (!dot || dot[1] < 'x' || dot[1] > 'z' || dot[2] || strchr(w, '.') == dot || (size_t)(dot - w) >= sizeof point)
+		return ks_fail(err, KS_EINPUT, "%s: %s must be AXLE_OR_CORNER.POINT.AXIS (e.g. front.N3.z), not '%s'",
+			lab, sp->name, w);
+	memcpy(point, w, (size_t)(dot - w));
+	point[dot - w] = 0;
+	if ((st = value(c, f, s, &one, sp->name, point, g, err)))
+		return st;
+	/* g->point points into point[]: to the same place in w */
+	g->point = w + (g->point - point);
+	g->word = w;
+	g->axis = dot[1] - 'x';
+	return KS_OK;
+}
+
+enum ks_status gram_word(const struct command *c, struct session *s, const struct gspec *sp, const char *w,
+		struct garg *g, struct ks_err *err)
+{
+	char lab[96];
+	memset(g, 0, sizeof *g);
+	g->id = sp->id;
+	g->name = sp->name;
+	spec_label(sp, lab, sizeof lab);
+	return value(c, NULL, s, sp, lab, w, g, err);
+}
+
+int args_list_count(const struct cmd_args *a, int id)
+{
+	const struct garg *g = args_get(a, id);
+	int n = 1;
+	if (!g)
+		return 0;
+	for (const char *p = g->word; *p; p++)
+		n += *p == ',';
+	return n;
+}
+
+enum ks_status args_list_item(const struct cmd_args *a, struct session *s, int id, int k, struct garg *g,
+		double *num, char *buf, size_t n, struct ks_err *err)
+{
+	const struct garg *l = args_get(a, id);
+	const char *p = l ? l->word : "", *e;
+	struct gspec one;
+	size_t len;
+	char *colon;
+	for (int i = 0; i < k && p; i++)
+		p = (p = strchr(p, ',')) ? p + 1 : NULL;
+	if (!l || !p || !l->spec)
+		return ks_fail(err, KS_EINPUT, "no item %d", k);
+	e = strchr(p, ',');
+	len = e ? (size_t)(e - p) : strlen(p);
+	if (len >= n)
+		len = n - 1;
+	memcpy(buf, p, len);
+	buf[len] = 0;
+	*num = NAN;
+	if (l->spec->kind == G_POINT && (colon = strchr(buf, ':'))) {
+		*num = strtod(colon + 1, NULL);
+		*colon = 0;
+	}
+	one = *l->spec;
+	one.flags &= ~(unsigned)G_LIST;
+	return value(a->cmd, a->form, s, &one, l->name, buf, g, err);
+}
+
+static enum ks_status value(const struct command *c, const struct gform *f, struct session *s,
 		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err)
 {
 	char lab[64], noun[64];
 	cmd_label(c, f, lab, sizeof lab);
 	g->word = w;
+	g->spec = sp;
+	if (sp->flags & G_LIST)
+		return list_value(c, f, s, sp, label, w, g, err);
 	switch (sp->kind) {
 	case G_NUMBER:
 	case G_COUNT:
@@ -274,6 +394,8 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 		const char *dot = strchr(w, '.');
 		char target[32];
 		int t;
+		if (sp->flags & G_WITH_AXIS)
+			return point_axis(c, f, s, sp, w, g, err);
 		if (!dot || dot == w || (size_t)(dot - w) >= sizeof target)
 			return ks_fail(err, KS_EINPUT, "%s: %s must be AXLE_OR_CORNER.POINT (e.g. front.N3), not '%s'",
 				lab, sp->name, w);
@@ -388,7 +510,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 		struct cmd_args *out, struct ks_err *err)
 {
 	const struct gform *f;
-	int used, np, nreq = 0, nopt = 0, rest = 0, k = 0;
+	int used, np, nreq = 0, nopt = 0, rest = 0, many = 0, k = 0;
 	int posw[64], npw = 0;
 	enum ks_status st;
 
@@ -419,7 +541,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 	np = npos(f);
 	for (int i = 0; i < np; i++) {
 		if (f->pos[i].flags & G_REST)
-			rest = 1;
+			rest = 1, many = (f->pos[i].flags & G_MANY) != 0;
 		else if (f->pos[i].flags & G_OPTIONAL)
 			nopt++;
 		else
@@ -430,7 +552,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 		const char *w = argv[i], *eq = strchr(w, '=');
 		const struct gopt *o;
 		struct garg *g;
-		if (rest && npw >= nreq + nopt) { /* a script's words are its own */
+		if (rest && !many && npw >= nreq + nopt) { /* a script's words are its own */
 			posw[npw++] = i;
 			if (npw >= 64)
 				break;
@@ -523,6 +645,12 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			if (sp->flags & G_REST) {
 				out->nrest = npw - k;
 				out->rest = argv + (k < npw ? posw[k] : argc);
+				if (sp->flags & G_MANY) { /* the words between the options */
+					out->nrest = 0;
+					for (; k < npw && out->nrest < 64; k++)
+						out->many[out->nrest++] = argv[posw[k]];
+					out->rest = out->many;
+				}
 				k = npw;
 				continue;
 			}

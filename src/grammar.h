@@ -43,6 +43,11 @@ enum {
 	G_REST = 2u,      /* a positional that takes every word left (G_TEXT) */
 	G_OR_NUMBER = 4u, /* G_WORD: or a number in [min, max] (index -1, num) */
 	G_OR_FILE = 8u,   /* G_WORD: or a file name (index -1) */
+	/* issue 13 */
+	G_LIST = 16u,     /* a comma-separated list of the kind's words (G_WORD, G_POINT); a G_POINT item
+	                   * may end in :NUMBER (mm); walk it with args_list_count / args_list_item */
+	G_MANY = 32u,     /* with G_REST: the words left that are not options (options still parse) */
+	G_WITH_AXIS = 64u,/* G_POINT: POINT.AXIS (front.N3.z), the axis in garg.axis */
 };
 
 /* what a word is: a positional argument, or the value of an option */
@@ -73,7 +78,7 @@ struct gopt {
 };
 
 #define G_MAXPOS 7
-#define G_MAXOPTS 8
+#define G_MAXOPTS 12
 #define G_MAXFORMS 8
 
 struct gform {
@@ -120,6 +125,8 @@ struct garg {
 	int index;                 /* G_WORD: into vals; G_TARGET: the target; G_POINT: its target; G_AXIS: 0-2 */
 	const char *point;         /* G_POINT: the hardpoint's name as typed (after the dot) */
 	int pt;                    /* G_POINT: the point's index in the target corner's layout */
+	int axis;                  /* G_POINT with G_WITH_AXIS: 0-2 */
+	const struct gspec *spec;  /* what the word was parsed as */
 };
 
 struct cmd_args {
@@ -129,6 +136,7 @@ struct cmd_args {
 	struct garg a[G_MAXARGS];
 	int nrest;                 /* G_REST: the words it took */
 	char **rest;
+	char *many[64];            /* G_REST | G_MANY: the words (rest points here) */
 };
 
 /* Parse argv[1..] for the command c (argv[0] its name) on the session's
@@ -144,6 +152,17 @@ int    args_has(const struct cmd_args *a, int id);
 double args_num(const struct cmd_args *a, int id, double dflt);
 int    args_index(const struct cmd_args *a, int id, int dflt);
 const char *args_word(const struct cmd_args *a, int id, const char *dflt);
+
+/* issue 13: one word parsed as the spec sp says (messages name the
+ * command c), as gram_parse would; g's word and point point into w. */
+enum ks_status gram_word(const struct command *c, struct session *s, const struct gspec *sp, const char *w,
+		struct garg *g, struct ks_err *err);
+/* A G_LIST argument: its count of items (0 when absent), and item k
+ * parsed into *g (its word and point in buf), with the number after a ':'
+ * in *num (NAN when none). */
+int args_list_count(const struct cmd_args *a, int id);
+enum ks_status args_list_item(const struct cmd_args *a, struct session *s, int id, int k, struct garg *g,
+		double *num, char *buf, size_t n, struct ks_err *err);
 
 /* ---- what the table says -------------------------------------------------- */
 

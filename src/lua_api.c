@@ -6,6 +6,7 @@
 #include "frontend.h"
 #include "render.h"
 #include "lua_vehicle.h"
+#include "parallel.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -355,6 +356,28 @@ static const luaL_Reg vehicle_meta[] = {
 static int l_run(lua_State *L);
 static int l_quit(lua_State *L);
 
+/* kinestat.shard(): K and N of kinestat --shard K/N (1, 1 without it);
+ * kinestat.shard(COUNT): the first and last (1-based, inclusive) of this
+ * shard's contiguous share of COUNT items, as mc and doe share theirs
+ * (first > last when the share is empty) - issue 13 */
+static int l_shard(lua_State *L)
+{
+	int k = live->shard_n > 0 ? live->shard_k : 1, n = live->shard_n > 0 ? live->shard_n : 1;
+	long first, last;
+	lua_Integer count;
+	if (lua_isnoneornil(L, 1)) {
+		lua_pushinteger(L, k);
+		lua_pushinteger(L, n);
+		return 2;
+	}
+	count = luaL_checkinteger(L, 1);
+	luaL_argcheck(L, count >= 0 && count <= 2000000000, 1, "a count from 0 to 2000000000");
+	par_shard((long)count, k, n, &first, &last);
+	lua_pushinteger(L, first + 1);
+	lua_pushinteger(L, last);
+	return 2;
+}
+
 static int open_kinestat(lua_State *L)
 {
 	lua_newtable(L);
@@ -374,6 +397,8 @@ static int open_kinestat(lua_State *L)
 	lua_setfield(L, -2, "quit");
 	lua_pushcfunction(L, l_live);
 	lua_setfield(L, -2, "vehicle");
+	lua_pushcfunction(L, l_shard);
+	lua_setfield(L, -2, "shard");
 	lua_pushstring(L, KS_VERSION);
 	lua_setfield(L, -2, "version");
 	/* kinestat.commands: name -> {usage, summary, help}, from the table */
@@ -452,6 +477,8 @@ static int docall(lua_State *L, int narg, int nres)
 
 /* ---- the study runner and the REPL's Lua lines ------------------------------ */
 
+static lua_State *state(void);
+
 /* scripts that run scripts (kinestat.run, run): at most this deep */
 #define MAX_RUN_DEPTH 20
 static int run_depth;
@@ -511,7 +538,7 @@ static struct rec *run_record(const char *path)
 static enum ks_status run_script_hook(struct session *s, int argc, char **argv, struct rec **out,
 		struct ks_err *err)
 {
-	lua_State *L = gL;
+	lua_State *L = state();
 	int st;
 	(void)s;
 	if (run_too_deep(err, argv[0]))
@@ -572,13 +599,18 @@ static int l_quit(lua_State *L)
 	return 0;
 }
 
-int lapi_init(struct session *s)
+/* The Lua state is made when a Lua line, a study or a script first needs
+ * it: a run of commands alone (kinestat -e 'corner 3.0') never pays for
+ * it (issue 13: a tenth of such a run's instructions). */
+static lua_State *state(void)
 {
-	lua_State *L = luaL_newstate();
-	if (!L)
-		return -1;
-	live = s;
-	s->run_script = run_script_hook;
+	lua_State *L;
+	if (gL)
+		return gL;
+	if (!(L = luaL_newstate())) {
+		fprintf(stderr, "kinestat: cannot start Lua (out of memory)\n");
+		abort();
+	}
 	luaL_openlibs(L);
 	luaL_newmetatable(L, VEHICLE_MT);
 	luaL_setfuncs(L, vehicle_meta, 0);
@@ -592,6 +624,13 @@ int lapi_init(struct session *s)
 	luaL_requiref(L, "kinestat", open_kinestat, 1);
 	lua_pop(L, 1);
 	gL = L;
+	return L;
+}
+
+int lapi_init(struct session *s)
+{
+	live = s;
+	s->run_script = run_script_hook;
 	return 0;
 }
 
@@ -604,7 +643,7 @@ void lapi_close(void)
 
 int lapi_run_file(const char *path, int argc, char **argv)
 {
-	lua_State *L = gL;
+	lua_State *L = state();
 	push_arg(L, path, argc, argv);
 	if (run_file(L, path, 1)) {
 		fe_error_msg(error_text(L));
@@ -616,7 +655,7 @@ int lapi_run_file(const char *path, int argc, char **argv)
 
 void lapi_incomplete(const char *chunk)
 {
-	lua_State *L = gL;
+	lua_State *L = state();
 	const char *m;
 	if (luaL_loadbuffer(L, chunk, strlen(chunk), "=stdin") == LUA_OK) {
 		lua_pop(L, 1);
@@ -629,7 +668,7 @@ void lapi_incomplete(const char *chunk)
 
 int lapi_run_line(const char *chunk)
 {
-	lua_State *L = gL;
+	lua_State *L = state();
 	int st, n;
 	const char *ret = lua_pushfstring(L, "return %s;", chunk);
 	st = luaL_loadbuffer(L, ret, strlen(ret), "=stdin");

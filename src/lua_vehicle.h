@@ -17,6 +17,25 @@ enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *
  * fails with "interrupted"); nothing when none is. */
 void lua_vehicle_interrupt(void);
 
+/* issue 13: a design of experiments as a Lua file of data (doe FILE.lua),
+ * run in the same sandbox and under the same limits as a vehicle file,
+ * without the constructors:
+ *   return { factors = { {"front.N3.z", 650, 700, 10}, {"rear.N3.x", -1500, -1400} },
+ *            lhs = 20, seed = 1, quantities = {"roll", "K_FL"} }
+ * (lhs, seed and quantities optional; a factor's STEP may be left out with
+ * lhs).  The words are checked by the command (doe), not here. */
+#define DESIGN_MAXFACTORS 16
+#define DESIGN_MAXQ 48
+struct design_file {
+	int nfactors;
+	struct { char coord[96]; double from, to, step; int has_step; } factor[DESIGN_MAXFACTORS];
+	long lhs;                 /* 0: full factorial */
+	double seed;              /* -1: not given */
+	int nq;
+	char quantity[DESIGN_MAXQ][32];
+};
+enum ks_status vfile_load_design(const char *path, struct design_file *out, struct ks_err *err);
+
 /* Write v as a vehicle file that loads back to the identical model. */
 int vfile_write(FILE *f, const struct vehicle *v);
 

@@ -25,6 +25,7 @@ static void usage(FILE *f)
 		"  -s, --script FILE   run a Lua study; the words after it are its ARGS\n"
 		"      --json          print each command's result as one line of JSON\n"
 		"      --plain         line-by-line workbench without the dashboard\n"
+		"      --shard K/N     mc and doe solve the K-th of N contiguous shares (and kinestat.shard())\n"
 		"      --help          show this help;  --version  show the version\n"
 		"\n"
 		"Commands (help COMMAND in the workbench, or man kinestat):\n");
@@ -87,6 +88,28 @@ static int load_vehicle(struct session *s, const char *path)
 	return 0;
 }
 
+/* --shard K/N (issue 13): 1 <= K <= N */
+static int parse_shard(const char *w, struct session *s)
+{
+	char *end;
+	long k = strtol(w, &end, 10), n = 0;
+	if (end != w && *end == '/') {
+		const char *p = end + 1;
+		n = strtol(p, &end, 10);
+		if (end == p || *end)
+			n = 0;
+	} else {
+		k = 0;
+	}
+	if (n < 1 || n > 1000000 || k < 1 || k > n) {
+		fprintf(stderr, "kinestat: --shard %s: must be K/N with 1 <= K <= N (shard K of N), e.g. --shard 2/4\n", w);
+		return -1;
+	}
+	s->shard_k = (int)k;
+	s->shard_n = (int)n;
+	return 0;
+}
+
 /* Every way out goes through the end of main(), which frees what there is. */
 int main(int argc, char **argv)
 {
@@ -123,6 +146,11 @@ int main(int argc, char **argv)
 			o.json = 1;
 		} else if (!strcmp(a, "--plain")) {
 			o.plain = 1;
+		} else if (!strcmp(a, "--shard") && i + 1 < argc) {
+			if (parse_shard(argv[++i], &s)) {
+				status = 1;
+				done = 1;
+			}
 		} else if ((!strcmp(a, "-v") || !strcmp(a, "--vehicle")) && i + 1 < argc) {
 			o.vehicle = argv[++i];
 		} else if ((!strcmp(a, "-e") || !strcmp(a, "--execute")) && i + 1 < argc) {

@@ -1,6 +1,9 @@
 /* quantities.c - the scalar results of a vehicle (see quantities.h). */
 #include "quantities.h"
 
+#include "geometry.h"
+#include "roll_stiffness.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,21 +11,40 @@
 #define DEG_OF_RAD (180.0 / M_PI)
 
 #define CORNER_Q(c) \
-	{ "K_" #c, "N/mm", "K, wheel rate " #c, QTY_KIN, KS_##c }, \
-	{ "ratio_" #c, NULL, "motion ratio " #c, QTY_KIN, KS_##c }
+	{ "K_" #c, "N/mm", "K, wheel rate " #c, QTY_KIN, KS_##c, QK_K, "K_" #c "_N_per_mm" }, \
+	{ "ratio_" #c, NULL, "motion ratio " #c, QTY_KIN, KS_##c, QK_RATIO, "ratio_" #c }
+#define GEO_Q(c) \
+	{ "camber_gain_" #c, "deg/mm", "camber gain " #c, QTY_GEO, KS_##c, QK_CAMBER_GAIN, "camber_gain_" #c "_deg_per_mm" }, \
+	{ "bump_steer_" #c, "deg/mm", "bump steer " #c " (+ toe-in in bump)", QTY_GEO, KS_##c, QK_BUMP_STEER, \
+	  "bump_steer_" #c "_deg_per_mm" }, \
+	{ "caster_" #c, "deg", "caster " #c, QTY_GEO, KS_##c, QK_CASTER, "caster_" #c "_deg" }, \
+	{ "kpi_" #c, "deg", "kingpin inclination " #c, QTY_GEO, KS_##c, QK_KPI, "kpi_" #c "_deg" }, \
+	{ "scrub_" #c, "mm", "scrub radius " #c, QTY_GEO, KS_##c, QK_SCRUB, "scrub_" #c "_mm" }
 
-const struct qty_def qty_table[] = {
-	{ "roll", "deg", "roll at AY (equilibrium)", QTY_CORNER, -1 },
-	{ "pitch", "deg", "pitch at AY (equilibrium)", QTY_CORNER, -1 },
-	{ "heave", "mm", "heave at AY (equilibrium)", QTY_CORNER, -1 },
-	{ "roll_linear", "deg", "roll at AY (linear kinestatics)", QTY_LINEAR, -1 },
+const struct qty_def qty_table[QTY_COUNT] = {
+	{ "roll", "deg", "roll at AY (equilibrium)", QTY_CORNER, -1, QK_ROLL, "roll_deg" },
+	{ "pitch", "deg", "pitch at AY (equilibrium)", QTY_CORNER, -1, QK_PITCH, "pitch_deg" },
+	{ "heave", "mm", "heave at AY (equilibrium)", QTY_CORNER, -1, QK_HEAVE, "heave_mm" },
+	{ "roll_linear", "deg", "roll at AY (linear kinestatics)", QTY_LINEAR, -1, QK_ROLL_LINEAR, "roll_linear_deg" },
 	CORNER_Q(FL), CORNER_Q(FR), CORNER_Q(RL), CORNER_Q(RR),
+	/* issue 13 */
+	{ "roll_gradient", "deg/g", "roll gradient (linear, design position)", QTY_ROLL, -1, QK_ROLL_GRADIENT,
+	  "roll_gradient_deg_per_g" },
+	{ "front_roll_share", "%", "front share of the roll stiffness", QTY_ROLL, -1, QK_FRONT_SHARE,
+	  "front_roll_share_pct" },
+	{ "rc_height_front", "mm", "roll-centre height, front", QTY_GEO, KS_FRONT, QK_RC_HEIGHT, "rc_height_front_mm" },
+	{ "rc_height_rear", "mm", "roll-centre height, rear", QTY_GEO, KS_REAR, QK_RC_HEIGHT, "rc_height_rear_mm" },
+	GEO_Q(FL), GEO_Q(FR), GEO_Q(RL), GEO_Q(RR),
 };
-const int qty_count = (int)(sizeof qty_table / sizeof qty_table[0]);
+const int qty_count = QTY_COUNT;
 
-const char *const qty_names[] = {
+const char *const qty_names[QTY_COUNT] = {
 	"roll", "pitch", "heave", "roll_linear",
 	"K_FL", "ratio_FL", "K_FR", "ratio_FR", "K_RL", "ratio_RL", "K_RR", "ratio_RR",
+	"roll_gradient", "front_roll_share", "rc_height_front", "rc_height_rear",
+#define GEO_N(c) "camber_gain_" #c, "bump_steer_" #c, "caster_" #c, "kpi_" #c, "scrub_" #c
+	GEO_N(FL), GEO_N(FR), GEO_N(RL), GEO_N(RR),
+#undef GEO_N
 };
 
 int qty_find(const char *name)
@@ -36,10 +58,12 @@ int qty_find(const char *name)
 enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const int *idx, int n, double *out,
 		struct cornering *work, struct ks_err *err)
 {
-	int need[3] = { 0, 0, 0 };
+	int need[QTY_NSOURCES] = { 0 };
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic ks;
+	struct geo_vehicle geo;
+	struct roll_stiffness rs;
 	struct cornering *corn = work;
 	enum ks_status st = KS_OK;
 
@@ -57,6 +81,10 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		if ((st = veh_kinestatic(&k, w, &ks, err)))
 			return st;
 	}
+	if (need[QTY_GEO] && (st = geo_vehicle_rest(v, &geo, err)))
+		return st;
+	if (need[QTY_ROLL] && (st = roll_stiffness(v, &rs, err)))
+		return st;
 	if (need[QTY_CORNER]) {
 		if (!corn && !(corn = malloc(sizeof *corn)))
 			return ks_fail(err, KS_ENOMEM, "out of memory");
@@ -71,19 +99,29 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 	}
 	for (int i = 0; i < n; i++) {
 		const struct qty_def *q = &qty_table[idx[i]];
+		const struct geo_corner *g = q->source == QTY_GEO && q->kind != QK_RC_HEIGHT ? &geo.c[q->corner] : NULL;
 		double x = NAN;
-		if (!strcmp(q->name, "roll"))
-			x = corn->final.roll * DEG_OF_RAD;
-		else if (!strcmp(q->name, "pitch"))
-			x = corn->final.pitch * DEG_OF_RAD;
-		else if (!strcmp(q->name, "heave"))
-			x = corn->final.heave;
-		else if (!strcmp(q->name, "roll_linear"))
-			x = ks.Dr[3] * DEG_OF_RAD;
-		else if (q->name[0] == 'K')
-			x = k.c[q->corner].K;
-		else
-			x = k.c[q->corner].ratio;
+		switch (q->kind) {
+		case QK_ROLL: x = corn->final.roll * DEG_OF_RAD; break;
+		case QK_PITCH: x = corn->final.pitch * DEG_OF_RAD; break;
+		case QK_HEAVE: x = corn->final.heave; break;
+		case QK_ROLL_LINEAR: x = ks.Dr[3] * DEG_OF_RAD; break;
+		case QK_K: x = k.c[q->corner].K; break;
+		case QK_RATIO: x = k.c[q->corner].ratio; break;
+		case QK_CAMBER_GAIN: x = g->camber_gain * DEG_OF_RAD; break;
+		case QK_BUMP_STEER: x = g->bump_steer * DEG_OF_RAD; break;
+		case QK_CASTER: x = g->caster * DEG_OF_RAD; break;
+		case QK_KPI: x = g->kpi * DEG_OF_RAD; break;
+		case QK_SCRUB: x = g->scrub; break;
+		case QK_RC_HEIGHT: x = geo.axle[q->corner].rc_height; break;
+		case QK_ROLL_GRADIENT: x = rs.gradient_deg_per_g; break;
+		case QK_FRONT_SHARE: x = rs.front_share_pct; break;
+		}
+		if (!isfinite(x)) {
+			if (corn != work)
+				free(corn);
+			return ks_fail(err, KS_ESINGULAR, "%s: not a finite number", q->name);
+		}
 		out[i] = x;
 	}
 	if (corn != work)

@@ -1,8 +1,9 @@
 /* quantities.h - the scalar results of a vehicle that studies compare,
  * differentiate and scatter (compare, sens, mc, doe): each has a name, a
- * unit and what it takes to compute (the design kinematics, or the
- * cornering equilibrium at an AY).  qty_eval computes any set of them for
- * one vehicle, sharing the solves they need. */
+ * unit and what it takes to compute (the design kinematics, the cornering
+ * equilibrium at an AY, the wheel geometry at rest, the roll stiffness).
+ * qty_eval computes any set of them for one vehicle, sharing the solves
+ * they need; it keeps no state, so threads may call it at once. */
 #ifndef KS_QUANTITIES_H
 #define KS_QUANTITIES_H
 
@@ -12,6 +13,17 @@ enum qty_source {
 	QTY_KIN,     /* the design position's screws (susp_kinematics) */
 	QTY_LINEAR,  /* the paper's linear kinestatics at AY (veh_kinestatic) */
 	QTY_CORNER,  /* the cornering equilibrium at AY (corn_solve) */
+	QTY_GEO,     /* the wheel geometry at rest (geometry.h: geo_vehicle_rest) */
+	QTY_ROLL,    /* the roll stiffness and its split (roll_stiffness.h) */
+	QTY_NSOURCES
+};
+
+/* what a quantity is, for qty_eval */
+enum qty_kind {
+	QK_ROLL, QK_PITCH, QK_HEAVE, QK_ROLL_LINEAR, QK_K, QK_RATIO,
+	/* issue 13: the wheel geometry and the roll stiffness */
+	QK_CAMBER_GAIN, QK_BUMP_STEER, QK_CASTER, QK_KPI, QK_SCRUB, QK_RC_HEIGHT, QK_ROLL_GRADIENT,
+	QK_FRONT_SHARE,
 };
 
 struct qty_def {
@@ -19,13 +31,17 @@ struct qty_def {
 	const char *unit;   /* "deg", "N/mm", NULL for a ratio */
 	const char *label;  /* "equilibrium roll at AY" */
 	enum qty_source source;
-	int corner;         /* for a corner's quantity, else -1 */
+	int corner;         /* for a corner's quantity (an axle's: its axle), else -1 */
+	enum qty_kind kind;
+	const char *key;    /* the name with its unit, for rows and CSV columns: "roll_deg" */
 };
 
-extern const struct qty_def qty_table[];
+/* every quantity, in qty_table order (qty_names is the grammar's value set) */
+#define QTY_COUNT 36
+extern const struct qty_def qty_table[QTY_COUNT];
 extern const int qty_count;
 /* the names, for the grammar's value sets (qty_table order) */
-extern const char *const qty_names[];
+extern const char *const qty_names[QTY_COUNT];
 
 /* Index of a quantity by name, or -1. */
 int qty_find(const char *name);

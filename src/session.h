@@ -19,6 +19,9 @@ struct session {
 	struct cornering *cornering;   /* the last cornering result, or NULL */
 	struct rec *sweep;             /* the last sweep's record (plot sweep), or NULL */
 	int selected;                  /* dashboard selection: a target (0 front, 1 rear, 2 + corner) */
+	/* issue 13 */
+	struct rec *mc;                /* the last mc's record (plot mc), or NULL */
+	int shard_k, shard_n;          /* kinestat --shard K/N: mc and doe solve the K-th of N shares (0 0: all) */
 	int quit;                      /* set by `quit` */
 	volatile sig_atomic_t *interrupted; /* set by SIGINT; commands poll it */
 	/* the front end's hooks, each may be NULL */

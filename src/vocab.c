@@ -3,8 +3,11 @@
 #include "commands.h"
 
 const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result" };
-const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep" };
+const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep", "mc" };
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
 const char *const ks_spring_settings[SPRING_NSETTINGS] = { "off", "on" };
 const char *const ks_plot_dests[DEST_N] = { "window", "terminal" };
+/* issue 13 */
+const char *const ks_side_names[SIDE_N] = { "both", "left" };
+const char *const ks_dist_names[DIST_N] = { "normal", "uniform" };
