@@ -1,6 +1,7 @@
 /* chart.c - chart records and the rows of cornering against AY (see
  * chart.h). */
 #include "chart.h"
+#include "parallel.h"
 #include "range.h"
 
 #include <math.h>
@@ -27,48 +28,117 @@ struct rec *chart_num(struct rec *row, const char *key, double v, const char *un
 	return rec_label(rec_num(row, key, v, unit), label);
 }
 
+/* one AY of the rows, solved on any thread (issue 13) */
+struct ay_step {
+	enum ks_status st;
+	struct ks_err err;
+	struct corn_state final;
+	int converged, iterations;
+};
+
+struct ay_rows {
+	const struct vehicle *v;
+	double a0, step;
+	int n;
+	enum load_model model;
+	struct ay_step *out;
+	struct cornering *work;  /* per worker */
+	struct session *s;
+	int stopped;
+};
+
+static void ay_step(void *ctx, int i, int w)
+{
+	struct ay_rows *A = ctx;
+	struct ay_step *o = &A->out[i];
+	struct cornering *c = &A->work[w];
+	if ((o->st = corn_solve(A->v, range_value(A->a0, A->step, i), A->model, c, &o->err)))
+		return;
+	o->final = c->final;
+	o->converged = c->converged;
+	o->iterations = c->iterations;
+}
+
+static int ay_poll(void *ctx, int prefix, int done)
+{
+	struct ay_rows *A = ctx;
+	char what[96];
+	if (session_interrupted(A->s)) {
+		A->stopped = 1;
+		return 1;
+	}
+	snprintf(what, sizeof what, "cornering at AY = %g m/s^2", range_value(A->a0, A->step, prefix));
+	session_progress(A->s, (double)done / A->n, what);
+	return 0;
+}
+
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, struct rec *rows, struct ks_err *err)
 {
-	const struct vehicle *v = &s->model.veh;
-	struct cornering *c;
+	return chart_ay_rows_n(s, a0, a1, step, model, full, par_online(), rows, err);
+}
+
+enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double step, enum load_model model,
+		int full, int nthreads, struct rec *rows, struct ks_err *err)
+{
+	struct ay_rows A;
+	struct par_run pr;
 	enum ks_status st = KS_OK;
-	int n;
+	int n, done, upto;
 	if ((st = range_steps(a0, a1, step, &n, err)))
 		return st;
-	if (!(c = malloc(sizeof *c)))
+	memset(&A, 0, sizeof A);
+	A.v = &s->model.veh;
+	A.a0 = a0;
+	A.step = step;
+	A.n = n;
+	A.model = model;
+	A.s = s;
+	nthreads = nthreads < 1 ? 1 : nthreads > n ? n : nthreads;
+	A.out = calloc((size_t)n, sizeof *A.out);
+	A.work = calloc((size_t)nthreads, sizeof *A.work);
+	if (!A.out || !A.work) {
+		free(A.out);
+		free(A.work);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	for (int i = 0; i < n; i++) {
+	}
+	pr = (struct par_run){ .n = n, .nthreads = nthreads, .job = ay_step, .ctx = &A, .poll = ay_poll, .poll_ctx = &A };
+	done = par_run(&pr);
+	session_progress(s, 1.0, NULL);
+	if (done < 0)
+		st = ks_fail(err, KS_ENOMEM, "cannot start a thread");
+	upto = done < 0 ? 0 : done;
+	for (int i = 0; i < done && !st; i++) {
 		double ay = range_value(a0, step, i);
-		char what[96];
-		struct rec *row;
-		if (session_interrupted(s)) {
-			st = ks_fail(err, KS_EINTR, "interrupted at AY = %g m/s^2 (%d of %d steps done); the model is "
-				"unchanged", ay, i, n);
-			break;
-		}
-		snprintf(what, sizeof what, "cornering at AY = %g m/s^2", ay);
-		session_progress(s, (double)i / n, what);
-		if ((st = corn_solve(v, ay, model, c, err))) {
+		upto = i;
+		const struct ay_step *o = &A.out[i];
+		if ((st = o->st)) {
+			*err = o->err;
 			ks_err_prefix(err, "at AY = %g m/s^2", ay);
-			break;
-		}
-		if (!c->converged) {
+		} else if (!o->converged) {
 			st = ks_fail(err, KS_ENOCONV, "at AY = %g m/s^2 the cornering did not converge in %d iterations",
-				ay, c->iterations);
-			break;
-		}
-		row = rec_obj(rows, NULL);
-		chart_num(row, "ay", ay, "m/s^2", "lateral acceleration AY");
-		chart_num(row, "roll_deg", c->final.roll * DEG, "deg", "roll");
-		chart_num(row, "pitch_deg", c->final.pitch * DEG, "deg", "pitch");
-		if (full) {
-			chart_num(row, "heave_mm", c->final.heave, "mm", "heave");
-			for (int k = 0; k < KS_NCORNERS; k++)
-				chart_num(row, force_key[k], c->final.force[k], "N", force_label[k]);
+				ay, o->iterations);
 		}
 	}
-	session_progress(s, 1.0, NULL);
-	free(c);
+	if (!st)
+		upto = done;
+	if (!st && A.stopped && done < n)
+		st = ks_fail(err, KS_EINTR, "interrupted at AY = %g m/s^2 (%d of %d steps done); the model is "
+			"unchanged", range_value(a0, step, done), done, n);
+	/* the rows before a failure (or the interruption) stay */
+	for (int i = 0; i < upto; i++) {
+		const struct corn_state *f = &A.out[i].final;
+		struct rec *row = rec_obj(rows, NULL);
+		chart_num(row, "ay", range_value(a0, step, i), "m/s^2", "lateral acceleration AY");
+		chart_num(row, "roll_deg", f->roll * DEG, "deg", "roll");
+		chart_num(row, "pitch_deg", f->pitch * DEG, "deg", "pitch");
+		if (full) {
+			chart_num(row, "heave_mm", f->heave, "mm", "heave");
+			for (int k = 0; k < KS_NCORNERS; k++)
+				chart_num(row, force_key[k], f->force[k], "N", force_label[k]);
+		}
+	}
+	free(A.out);
+	free(A.work);
 	return st;
 }

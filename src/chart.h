@@ -19,5 +19,10 @@ struct rec *chart_num(struct rec *row, const char *key, double v, const char *un
  * the rows before it stay in rows. */
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, struct rec *rows, struct ks_err *err);
+/* The same on nthreads threads (issue 13; chart_ay_rows: the processors
+ * online), the rows in AY order; a Ctrl-C keeps no row and says how many
+ * steps were done in order. */
+enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double step, enum load_model model,
+		int full, int nthreads, struct rec *rows, struct ks_err *err);
 
 #endif

@@ -7,6 +7,7 @@
  * The AY of a point sweep (the "current AY"): ay=A if given, else the AY of
  * the last `corner`, else 3 m/s^2. */
 #include "chart.h"
+#include "parallel.h"
 #include "range.h"
 
 #include <math.h>
@@ -33,8 +34,8 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	rec_label(rec_str(r, "sweep", "ay"), "swept");
 	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
-	if ((st = chart_ay_rows(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
-			rows, err))) {
+	if ((st = chart_ay_rows_n(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
+			args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online(), rows, err))) {
 		ks_err_prefix(err, "sweep");
 		rec_free(r);
 		return st;
@@ -43,84 +44,158 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	return KS_OK;
 }
 
+/* one step of a point sweep, solved on any thread (issue 13) */
+struct point_step {
+	enum ks_status st;
+	struct ks_err err;
+	double K[2], ratio[2], roll, pitch, roll_eq, pitch_eq;
+};
+
+struct point_sweep {
+	const struct vehicle *v;
+	const struct garg *p;
+	int cs[2], nc, axis, idx, equilibrium, n;
+	double from, step, ay;
+	enum load_model model;
+	struct point_step *out;
+	struct cornering *work;  /* per worker */
+	struct session *s;
+	int stopped;
+};
+
+static void point_step(void *ctx, int i, int w)
+{
+	struct point_sweep *P = ctx;
+	struct point_step *o = &P->out[i];
+	double x = range_value(P->from, P->step, i), xyz[3];
+	struct vehicle next;
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	struct kinestatic kst;
+	struct cornering *c = P->equilibrium ? &P->work[w] : NULL;
+	screw6 w6;
+	memcpy(xyz, P->v->corner[P->cs[0]].pt[P->idx], sizeof xyz);
+	xyz[P->axis] = x;
+	if ((o->st = model_set_point(P->v, P->p->index, P->p->point, xyz, &next, &o->err)) ||
+	    (o->st = veh_config_rest(&next, &cfg, &o->err)) || (o->st = veh_kinematics(&next, &cfg, &k, &o->err)) ||
+	    (veh_cornering_wrench(&next, P->ay, w6), (o->st = veh_kinestatic(&k, w6, &kst, &o->err))) ||
+	    (c && (o->st = corn_solve(&next, P->ay, P->model, c, &o->err))))
+		return;
+	for (int j = 0; j < P->nc; j++) {
+		o->K[j] = k.c[P->cs[j]].K;
+		o->ratio[j] = k.c[P->cs[j]].ratio;
+	}
+	o->roll = kst.Dr[3] * DEG;
+	o->pitch = kst.Dr[4] * DEG;
+	if (c) {
+		o->roll_eq = c->final.roll * DEG;
+		o->pitch_eq = c->final.pitch * DEG;
+	}
+}
+
+static int point_poll(void *ctx, int prefix, int done)
+{
+	struct point_sweep *P = ctx;
+	char what[96];
+	(void)done;
+	if (session_interrupted(P->s)) {
+		P->stopped = 1;
+		return 1;
+	}
+	snprintf(what, sizeof what, "what-if at %g mm", range_value(P->from, P->step, prefix));
+	session_progress(P->s, (double)done / P->n, what);
+	return 0;
+}
+
 static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct vehicle *v = &s->model.veh;
 	const struct garg *p = args_get(a, A_POINT);
-	char title[200], xlabel[96], what[96];
-	int cs[2], nc = ks_target_corners(p->index, cs), axis = args_index(a, A_AXIS, 0), n, idx = p->pt;
-	double from = args_num(a, A_FROM, 0), to = args_num(a, A_TO, 0), step = args_num(a, A_STEP, 0), ay;
-	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
-	int equilibrium = args_has(a, A_EQUILIBRIUM);
-	struct cornering *c = NULL;
+	char title[200], xlabel[96];
+	int n, done;
+	double to = args_num(a, A_TO, 0);
+	int nt = args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online();
+	struct point_sweep P;
+	struct par_run pr;
 	struct rec *r, *rows;
 	enum ks_status st = KS_OK;
 
-	if ((st = range_steps(from, to, step, &n, err))) {
+	memset(&P, 0, sizeof P);
+	P.v = v;
+	P.p = p;
+	P.s = s;
+	P.nc = ks_target_corners(p->index, P.cs);
+	P.axis = args_index(a, A_AXIS, 0);
+	P.idx = p->pt;
+	P.from = args_num(a, A_FROM, 0);
+	P.step = args_num(a, A_STEP, 0);
+	P.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
+	P.equilibrium = args_has(a, A_EQUILIBRIUM);
+	if ((st = range_steps(P.from, to, P.step, &n, err))) {
 		ks_err_prefix(err, "sweep");
 		return st;
 	}
-	ay = args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
-	if (equilibrium && !(c = malloc(sizeof *c)))
+	P.n = n;
+	P.ay = args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
+	P.out = calloc((size_t)n, sizeof *P.out);
+	P.work = P.equilibrium ? calloc((size_t)nt, sizeof *P.work) : NULL;
+	if (!P.out || (P.equilibrium && !P.work)) {
+		free(P.out);
+		free(P.work);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-
-	snprintf(title, sizeof title, "K, motion ratio and roll at AY = %g m/s^2 against %s %c", ay, p->word,
-		'x' + axis);
-	snprintf(xlabel, sizeof xlabel, "%s %c (mm)", p->word, 'x' + axis);
-	r = chart_record(a->cmd->name, title, axis_key[axis], xlabel);
+	}
+	pr = (struct par_run){ .n = n, .nthreads = nt, .job = point_step, .ctx = &P, .poll = point_poll, .poll_ctx = &P };
+	done = par_run(&pr);
+	session_progress(s, 1.0, NULL);
+	if (done < 0) {
+		free(P.out);
+		free(P.work);
+		return ks_fail(err, KS_ENOMEM, "sweep: cannot start a thread");
+	}
+	/* the first step that failed, in order, among those finished */
+	for (int i = 0; i < done && !st; i++)
+		if ((st = P.out[i].st)) {
+			*err = P.out[i].err;
+			ks_err_prefix(err, "sweep: at %s %c = %g mm", p->word, 'x' + P.axis, range_value(P.from, P.step, i));
+		}
+	if (!st && P.stopped && done < n)
+		st = ks_fail(err, KS_EINTR, "sweep: interrupted at %s %c = %g mm (%d of %d steps done); the "
+			"model is unchanged", p->word, 'x' + P.axis, range_value(P.from, P.step, done), done, n);
+	if (st) {
+		free(P.out);
+		free(P.work);
+		return st;
+	}
+	snprintf(title, sizeof title, "K, motion ratio and roll at AY = %g m/s^2 against %s %c", P.ay, p->word,
+		'x' + P.axis);
+	snprintf(xlabel, sizeof xlabel, "%s %c (mm)", p->word, 'x' + P.axis);
+	r = chart_record(a->cmd->name, title, axis_key[P.axis], xlabel);
 	rec_label(rec_str(r, "sweep", "point"), "swept");
 	rec_label(rec_str(r, "point", p->word), "hardpoint");
 	rec_label(rec_str(r, "axis", args_word(a, A_AXIS, "")), "coordinate");
-	rec_label(rec_num(r, "ay", ay, "m/s^2"), "AY of the roll");
-	rec_label(rec_str(r, "roll", equilibrium ? "linear (as analyze AY) and equilibrium (as corner AY)" :
+	rec_label(rec_num(r, "ay", P.ay, "m/s^2"), "AY of the roll");
+	rec_label(rec_str(r, "roll", P.equilibrium ? "linear (as analyze AY) and equilibrium (as corner AY)" :
 		"linear kinestatics (as analyze AY)"), "roll from");
-	if (equilibrium)
-		rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
+	if (P.equilibrium)
+		rec_label(rec_str(r, "model", corn_model_names[P.model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
 	for (int i = 0; i < n; i++) {
-		double x = range_value(from, step, i);
-		double xyz[3];
-		struct vehicle next;
-		struct vehicle_config cfg;
-		struct vehicle_kin k;
-		struct kinestatic kst;
-		screw6 w;
-		struct rec *row;
-		if (session_interrupted(s)) {
-			st = ks_fail(err, KS_EINTR, "sweep: interrupted at %s %c = %g mm (%d of %d steps done); the "
-				"model is unchanged", p->word, 'x' + axis, x, i, n);
-			break;
+		const struct point_step *o = &P.out[i];
+		struct rec *row = rec_obj(rows, NULL);
+		chart_num(row, axis_key[P.axis], range_value(P.from, P.step, i), "mm", "coordinate");
+		for (int j = 0; j < P.nc; j++) {
+			chart_num(row, k_key[P.cs[j]], o->K[j], "N/mm", k_label[P.cs[j]]);
+			chart_num(row, ratio_key[P.cs[j]], o->ratio[j], NULL, ratio_label[P.cs[j]]);
 		}
-		snprintf(what, sizeof what, "what-if at %g mm", x);
-		session_progress(s, (double)i / n, what);
-		memcpy(xyz, v->corner[cs[0]].pt[idx], sizeof xyz);
-		xyz[axis] = x;
-		if ((st = model_set_point(v, p->index, p->point, xyz, &next, err)) ||
-		    (st = veh_config_rest(&next, &cfg, err)) || (st = veh_kinematics(&next, &cfg, &k, err)) ||
-		    (veh_cornering_wrench(&next, ay, w), (st = veh_kinestatic(&k, w, &kst, err))) ||
-		    (c && (st = corn_solve(&next, ay, model, c, err)))) {
-			ks_err_prefix(err, "sweep: at %s %c = %g mm", p->word, 'x' + axis, x);
-			break;
-		}
-		row = rec_obj(rows, NULL);
-		chart_num(row, axis_key[axis], x, "mm", "coordinate");
-		for (int j = 0; j < nc; j++) {
-			chart_num(row, k_key[cs[j]], k.c[cs[j]].K, "N/mm", k_label[cs[j]]);
-			chart_num(row, ratio_key[cs[j]], k.c[cs[j]].ratio, NULL, ratio_label[cs[j]]);
-		}
-		chart_num(row, "roll_deg", kst.Dr[3] * DEG, "deg", "roll (linear)");
-		chart_num(row, "pitch_deg", kst.Dr[4] * DEG, "deg", "pitch (linear)");
-		if (c) {
-			chart_num(row, "roll_eq_deg", c->final.roll * DEG, "deg", "roll (equilibrium)");
-			chart_num(row, "pitch_eq_deg", c->final.pitch * DEG, "deg", "pitch (equilibrium)");
+		chart_num(row, "roll_deg", o->roll, "deg", "roll (linear)");
+		chart_num(row, "pitch_deg", o->pitch, "deg", "pitch (linear)");
+		if (P.equilibrium) {
+			chart_num(row, "roll_eq_deg", o->roll_eq, "deg", "roll (equilibrium)");
+			chart_num(row, "pitch_eq_deg", o->pitch_eq, "deg", "pitch (equilibrium)");
 		}
 	}
-	session_progress(s, 1.0, NULL);
-	free(c);
-	if (st) {
-		rec_free(r);
-		return st;
-	}
+	free(P.out);
+	free(P.work);
 	*out = r;
 	return KS_OK;
 }

@@ -65,8 +65,8 @@ double study_uniform(uint64_t seed, uint64_t sample, uint64_t coord)
 	return ((double)(h >> 11) + 0.5) / 9007199254740992.0; /* (k + 1/2) / 2^53: never 0 or 1 */
 }
 
-/* Acklam's rational approximation (relative error 1.15e-9), refined by one
- * step of Halley's method on erfc: to a few ulps */
+/* Acklam's rational approximation: relative error below 1.15e-9, far
+ * below the 1e-6 mm to which a deviation is rounded */
 double study_norminv(double p)
 {
 	static const double a[] = { -3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
@@ -77,24 +77,21 @@ double study_norminv(double p)
 		-2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00 };
 	static const double d[] = { 7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
 		3.754408661907416e+00 };
-	double q, r, x, e, u;
+	double q, r;
 	if (p < 0.02425) {
 		q = sqrt(-2 * log(p));
-		x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+		return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
 			((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
 	} else if (p > 1 - 0.02425) {
 		q = sqrt(-2 * log(1 - p));
-		x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+		return -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
 			((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
 	} else {
 		q = p - 0.5;
 		r = q * q;
-		x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+		return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
 			(((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
 	}
-	e = 0.5 * erfc(-x / M_SQRT2) - p;
-	u = e * sqrt(2 * M_PI) * exp(x * x / 2);
-	return x - u / (1 + x * u / 2);
 }
 
 double study_deviation(enum study_dist dist, double tol, uint64_t seed, uint64_t sample, uint64_t coord)

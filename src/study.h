@@ -51,7 +51,8 @@ double study_uniform(uint64_t seed, uint64_t sample, uint64_t coord);
  * with tol = 3 sigma, or uniform on [-tol, tol]; rounded to 1e-6 mm (so
  * that six decimals write it exactly). */
 double study_deviation(enum study_dist d, double tol, uint64_t seed, uint64_t sample, uint64_t coord);
-/* The inverse of the standard normal distribution function, p in (0, 1). */
+/* The inverse of the standard normal distribution function, p in (0, 1)
+ * (relative error below 1.15e-9). */
 double study_norminv(double p);
 
 /* ---- statistics ----------------------------------------------------------------- */

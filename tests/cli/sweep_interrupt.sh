@@ -4,7 +4,7 @@
 D=tests/out/sweep_interrupt.$$
 mkdir -p $D
 # about 10000 cornering solves: seconds, far longer than the wait below
-printf 'show vehicle\nsweep front.N3 z 600 750 0.015 corner\nshow hardpoints\nexport sweep %s/s.csv\nshow vehicle\n' "$D" > $D/in
+printf 'show vehicle\nsweep front.N3 z 600 750 0.015 corner threads=1\nshow hardpoints\nexport sweep %s/s.csv\nshow vehicle\n' "$D" > $D/in
 $KS --plain $V < $D/in > $D/out 2> $D/err &
 pid=$!
 # wait until the first command has printed: the sweep is next

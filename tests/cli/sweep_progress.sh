@@ -23,7 +23,7 @@ for mode in --plain dashboard; do
   T new-session -d -s ks -x 120 -y 40 "env HOME=$tmp KINESTAT_HISTORY=$tmp/history INPUTRC=$tmp/inputrc TERM=screen $KS $opt $V; sleep 300"
   wait_for 'kinestat> *$' "$mode: the prompt" || continue
   # about 10000 cornering solves: seconds; the progress shows after 0.3 s
-  T send-keys -t ks 'sweep front.N3 z 600 750 0.015 corner' Enter
+  T send-keys -t ks 'sweep front.N3 z 600 750 0.015 corner threads=1' Enter
   wait_for 'what-if at 6[0-9.]+ mm' "$mode: the sweep's progress"
   T send-keys -t ks C-c
   wait_for 'interrupted at front\.N3 z = [0-9.]+ mm' "$mode: the interruption"
