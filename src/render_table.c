@@ -49,16 +49,26 @@ static int is_matrix(const struct rec *r)
 	return 1;
 }
 
+/* s right-aligned in width (no printf: the '*' widths took a fifth of a
+ * whole run, issue 13) */
+static void right(struct sbuf *b, const char *s, int width)
+{
+	int n = (int)strlen(s);
+	sb_pad(b, width - n);
+	sb_putn(b, s, (size_t)n);
+}
+
 static void num(struct sbuf *b, double x, int width)
 {
+	char t[64];
 	if (!isfinite(x))
-		sb_printf(b, "%*s", width, "-");
+		right(b, "-", width);
 	else if (fabs(x) < 1e-9)
-		sb_printf(b, "%*.4f", width, 0.0);
-	else if (fabs(x) >= 1e6 || fabs(x) < 1e-3)
-		sb_printf(b, "%*.4e", width, x);
-	else
-		sb_printf(b, "%*.4f", width, x);
+		right(b, "0.0000", width);
+	else {
+		snprintf(t, sizeof t, fabs(x) >= 1e6 || fabs(x) < 1e-3 ? "%.4e" : "%.4f", x);
+		right(b, t, width);
+	}
 }
 
 /* a string as the table shows it: escaped (sb_put_visible), unless verbatim */
@@ -67,29 +77,33 @@ static void text(struct sbuf *b, const struct rec *r, int width)
 	struct sbuf t = { 0 };
 	char *v;
 	if (r->verbatim) {
-		sb_printf(b, "%*s", width, r->str);
+		right(b, r->str, width);
 		return;
 	}
 	sb_put_visible(&t, r->str, 0);
 	v = sb_take(&t);
-	sb_printf(b, "%*s", width, v);
+	right(b, v, width);
 	free(v);
 }
 
 static void scalar(struct sbuf *b, const struct rec *r, int width)
 {
+	char t[32];
 	switch (r->type) {
 	case REC_NUM: num(b, r->num, width); break;
-	case REC_INT: sb_printf(b, "%*lld", width, r->ival); break;
-	case REC_BOOL: sb_printf(b, "%*s", width, r->ival ? "yes" : "no"); break;
+	case REC_INT: snprintf(t, sizeof t, "%lld", r->ival); right(b, t, width); break;
+	case REC_BOOL: right(b, r->ival ? "yes" : "no", width); break;
 	case REC_STR: text(b, r, width); break;
-	default: sb_printf(b, "%*s", width, "-"); break;
+	default: right(b, "-", width); break;
 	}
 }
 
 static void label(struct sbuf *b, int indent, const char *text)
 {
-	sb_printf(b, "%*s%-*s", indent, "", LABEL_W - indent, text);
+	size_t n = strlen(text);
+	sb_pad(b, indent);
+	sb_putn(b, text, n);
+	sb_pad(b, LABEL_W - indent - (int)n);
 }
 
 static const char *unit_of(const struct rec *r)
@@ -104,8 +118,10 @@ static const char *unit_of(const struct rec *r)
 static void unit(struct sbuf *b, const struct rec *r)
 {
 	const char *u = unit_of(r);
-	if (u && *u)
-		sb_printf(b, "  %s", u);
+	if (u && *u) {
+		sb_putn(b, "  ", 2);
+		sb_puts(b, u);
+	}
 	sb_putc(b, '\n');
 }
 
@@ -151,8 +167,10 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 	const struct rec *f = r->first;
 	int w = column_width(r);
 	label(b, indent, name_of(r));
-	for (const struct rec *c = f; c; c = c->next)
-		sb_printf(b, " %*s", w, c->key);
+	for (const struct rec *c = f; c; c = c->next) {
+		sb_putc(b, ' ');
+		right(b, c->key, w);
+	}
 	sb_putc(b, '\n');
 	for (int k = 0; k < f->n; k++) {
 		const struct rec *key = nth(f, k);
@@ -169,7 +187,7 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 				if (v && is_scalar(v))
 					scalar(b, v, w);
 				else
-					sb_printf(b, "%*s", w, "");
+					sb_pad(b, w);
 			}
 			unit(b, key);
 		}
@@ -179,20 +197,26 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 static void history(struct sbuf *b, const struct rec *r, int indent)
 {
 	const struct rec *f = r->first;
-	sb_printf(b, "%*s%s\n%*s", indent, "", name_of(r), indent + 2, "");
+	sb_pad(b, indent);
+	sb_puts(b, name_of(r));
+	sb_putc(b, '\n');
+	sb_pad(b, indent + 2);
 	for (const struct rec *k = f->first; k; k = k->next) {
 		if (k->type == REC_ARR)
 			for (int i = 0; i < k->n; i++) {
 				char h[40];
 				snprintf(h, sizeof h, "%s[%d]", k->key, i);
-				sb_printf(b, " %11s", h);
+				sb_putc(b, ' ');
+				right(b, h, 11);
 			}
-		else
-			sb_printf(b, " %11s", k->key);
+		else {
+			sb_putc(b, ' ');
+			right(b, k->key, 11);
+		}
 	}
 	sb_putc(b, '\n');
 	for (const struct rec *e = f; e; e = e->next) {
-		sb_printf(b, "%*s", indent + 2, "");
+		sb_pad(b, indent + 2);
 		for (const struct rec *v = e->first; v; v = v->next) {
 			if (v->type == REC_ARR)
 				for (const struct rec *x = v->first; x; x = x->next) {
@@ -226,9 +250,13 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		}
 		unit(b, r);
 	} else if (is_matrix(r)) {
-		sb_printf(b, "%*s%s", indent, "", name_of(r));
-		if (unit_of(r->first))
-			sb_printf(b, "  (%s)", unit_of(r->first));
+		sb_pad(b, indent);
+		sb_puts(b, name_of(r));
+		if (unit_of(r->first)) {
+			sb_puts(b, "  (");
+			sb_puts(b, unit_of(r->first));
+			sb_putc(b, ')');
+		}
 		sb_putc(b, '\n');
 		for (const struct rec *row = r->first; row; row = row->next) {
 			label(b, indent + 2, "");
@@ -251,8 +279,11 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		}
 		sb_putc(b, '\n');
 	} else {
-		if (r->key || r->label)
-			sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+		if (r->key || r->label) {
+			sb_pad(b, indent);
+			sb_puts(b, name_of(r));
+			sb_putc(b, '\n');
+		}
 		for (const struct rec *c = r->first; c; c = c->next)
 			node(b, c, indent + (r->key || r->label ? 2 : 0));
 	}
