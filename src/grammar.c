@@ -28,7 +28,7 @@ static void spec_label(const struct gspec *sp, char *buf, size_t n)
 static void spec_noun(const struct gspec *sp, char *buf, size_t n)
 {
 	size_t k = 0;
-	for (const char *p = sp->name; *p && k + 1 < n; p++)
+	for (const char *p = sp->name; *p && *p != ',' && *p != '[' && k + 1 < n; p++)
 		buf[k++] = *p == '_' ? ' ' : (char)tolower((unsigned char)*p);
 	buf[k] = 0;
 }

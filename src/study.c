@@ -129,9 +129,10 @@ void study_stats(const double *x, int n, struct study_stats *out)
 		return;
 	}
 	qsort(v, (size_t)m, sizeof *v, cmp_double);
+	/* about the median: equal values give their value and sd 0 exactly */
 	for (int i = 0; i < m; i++)
-		s += v[i];
-	out->mean = s / m;
+		s += v[i] - v[m / 2];
+	out->mean = v[m / 2] + s / m;
 	for (int i = 0; i < m; i++)
 		ss += (v[i] - out->mean) * (v[i] - out->mean);
 	out->sd = m > 1 ? sqrt(ss / (m - 1)) : 0;

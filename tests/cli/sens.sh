@@ -1,0 +1,78 @@
+# sens (issue 13): each derivative agrees with the central difference of two
+# set + solve runs (to 1e-6 relative), for a handful of coordinates, mirrored
+# and one-sided; the ranking is the same for steps of 0.25 and 0.5 mm; the
+# geometry quantities at the design are SPEC 6's (caster 3.4807 deg, KPI
+# 8.4672 deg, scrub 3.229 mm, front roll-centre height 50.16 mm); bad words
+# are refused naming them.
+. tests/lib.sh
+ks_lua "$V" <<'LUA' || fail "sens against set + solve"
+local V = arg[1]
+local v = kinestat.load(V)
+local hp = v:show("hardpoints").hardpoints
+local function rel(a, b) return math.abs(a - b) / math.max(math.abs(b), 1e-300) end
+local function check(q, side, h, solve)
+  local s = v:sens(q, { side = side, step = h, top = 100 })
+  assert(s.quantity == q and s.step == h and s.side == side and #s.rows == 84, "the sens record of " .. q)
+  local picks = { s.rows[1], s.rows[2], s.rows[5] }
+  for _, r in ipairs(s.rows) do
+    local who, point = r.point:match("^(%a+)%.(.+)$")
+    if point == "N3" and r.axis == "z" and (who == "front" or who == "FL") then picks[#picks + 1] = r end
+    if point == "N4" and r.axis == "x" and (who == "rear" or who == "RL") then picks[#picks + 1] = r end
+  end
+  assert(#picks == 5, "five coordinates")
+  for _, r in ipairs(picks) do
+    local who, point = r.point:match("^(%a+)%.(.+)$")
+    assert((side == "both") == (who == "front" or who == "rear"), "both: an axle; left: a left corner")
+    local corner = ({ front = "FL", rear = "RL" })[who] or who
+    local xyz = hp[corner][point]
+    local k = ({ x = 1, y = 2, z = 3 })[r.axis]
+    local function at(d)
+      local c, p = v:copy(), { xyz[1], xyz[2], xyz[3] }
+      p[k] = p[k] + d
+      c:set(who .. "." .. point, p)
+      return solve(c)
+    end
+    local want = (at(h) - at(-h)) / (2 * h)
+    assert(r.unit == s.unit, "unit")
+    assert(rel(r.derivative, want) <= 1e-6, string.format("%s %s %s: sens %.12g, set + solve %.12g", q, r.point,
+      r.axis, r.derivative, want))
+  end
+  return s
+end
+local roll = function(c) return c:corner(3).roll_deg end
+local s = check("roll", "both", 0.5, roll)
+assert(s.unit == "deg/mm" and math.abs(s.value - 3.0526) < 1e-4, "roll 3.0526 deg at AY 3 (SPEC 4)")
+check("roll", "left", 0.5, roll)
+check("K_FL", "left", 0.5, function(c) return c:show("corners").corners.FL.K end)
+assert(v:sens("K_FL").unit == "N/mm per mm", "the unit of K's derivative")
+-- the ranking under step 0.25 and 0.5 mm: the same twenty, in the same order
+local a, b = v:sens("roll", { step = 0.25 }), v:sens("roll", { step = 0.5 })
+assert(#a.rows == 20 and #b.rows == 20, "top 20 by default")
+for i = 1, 20 do
+  assert(a.rows[i].point == b.rows[i].point and a.rows[i].axis == b.rows[i].axis,
+    string.format("rank %d: %s %s at 0.25 mm, %s %s at 0.5 mm", i, a.rows[i].point, a.rows[i].axis, b.rows[i].point, b.rows[i].axis))
+  assert(rel(a.rows[i].derivative, b.rows[i].derivative) < 1e-2, "derivatives of both steps agree")
+end
+assert(a.rows[1].point == "front.N92" and a.rows[1].axis == "z", "front.N92 z moves the roll most")
+-- the geometry quantities at the design (SPEC 6), and the roll gradient and share
+local function value(q) return v:sens(q, { top = 1 }).value end
+assert(math.abs(value("caster_FL") - 3.4807) < 5e-5, "caster FL")
+assert(math.abs(value("kpi_FL") - 8.4672) < 5e-5, "KPI FL")
+assert(math.abs(value("scrub_FL") - 3.229) < 5e-4, "scrub FL")
+assert(math.abs(value("rc_height_front") - 50.16) < 5e-3, "front roll-centre height")
+local lin = v:sens("roll_linear", 3, { top = 1 }).value
+assert(math.abs(value("roll_gradient") - lin / 3 * 9.81) < 1e-9, "roll gradient = linear roll per g")
+local share = value("front_roll_share")
+assert(share > 0 and share < 100, "front roll share in %")
+assert(v:sens("camber_gain_FL").unit == "deg/mm per mm", "camber gain's derivative unit")
+LUA
+# bad words
+expect_exit 1 $KS -v $V -e 'sens rol'
+expect_err_match "sens: unknown quantity 'rol' \(accepted: roll, pitch, heave, roll_linear, K_FL"
+expect_exit 1 $KS -v $V -e 'sens roll side=right'
+expect_err_match "sens: unknown side 'right' \(accepted: both, left\)"
+expect_exit 1 $KS -v $V -e 'sens roll step=0'
+expect_err_match "sens: step must be from 0.0001 to 100, not '0'"
+expect_exit 1 $KS -e 'sens roll'
+expect_err_match "sens: no vehicle loaded"
+finish
