@@ -1080,9 +1080,17 @@ static void doe_row_x(void *ctx, long i, double *x)
 	doe_x(ctx, i, x);
 }
 
+/* "doe: WHERE: what": the message's own "doe: " after the prefix */
+static void doe_prefix(struct ks_err *err, const char *where)
+{
+	char m[sizeof err->msg];
+	snprintf(m, sizeof m, "%s", strncmp(err->msg, "doe: ", 5) ? err->msg : err->msg + 5);
+	snprintf(err->msg, sizeof err->msg, "doe: %.160s: %.340s", where, m);
+}
+
 /* a factor from its words: POINT.AXIS FROM TO [STEP] */
 static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, const char *const w[4], int has_step,
-		int lhs, struct factor *f, struct ks_err *err)
+		long lhs, struct factor *f, struct ks_err *err)
 {
 	const struct vehicle *v = &s->model.veh;
 	struct garg g;
@@ -1098,7 +1106,7 @@ static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, co
 	for (int k = 1; k < 3 + has_step; k++) {
 		struct garg n;
 		if ((st = gram_word(a->cmd, s, &ks_doe_factor[k], w[k], &n, err))) {
-			ks_err_prefix(err, "doe: %s", w[0]);
+			doe_prefix(err, w[0]);
 			return st;
 		}
 		*(k == 1 ? &f->from : k == 2 ? &f->to : &f->step) = n.num;
@@ -1146,8 +1154,10 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 			snprintf(from, sizeof from, "%.17g", df->factor[j].from);
 			snprintf(to, sizeof to, "%.17g", df->factor[j].to);
 			snprintf(step, sizeof step, "%.17g", df->factor[j].step);
-			if ((st = doe_factor(s, a, w, df->factor[j].has_step, *lhs != 0, &f[(*nf)++], err))) {
-				ks_err_prefix(err, "%s: factors[%d]", *file, j + 1);
+			if ((st = doe_factor(s, a, w, df->factor[j].has_step, *lhs, &f[(*nf)++], err))) {
+				char where[160];
+				snprintf(where, sizeof where, "%s: factors[%d]", *file, j + 1);
+				doe_prefix(err, where);
 				return st;
 			}
 		}
@@ -1168,7 +1178,7 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 			return ks_fail(err, KS_EINPUT, "doe: %s wants FROM TO STEP after it; usage: doe POINT.AXIS FROM TO STEP "
 				"[POINT.AXIS FROM TO STEP ...]", a->rest[i]);
 		has_step = k == 4;
-		if ((st = doe_factor(s, a, w, has_step, *lhs != 0, &f[(*nf)++], err)))
+		if ((st = doe_factor(s, a, w, has_step, *lhs, &f[(*nf)++], err)))
 			return st;
 		i += k;
 	}
