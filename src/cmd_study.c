@@ -755,7 +755,6 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");
 	}
-	rec_label(rec_int(r, "threads", nt), "threads");
 	if (rows_file)
 		rec_label(rec_str(r, "rows", rows_file), "rows written to");
 	{
@@ -766,6 +765,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 			rec_free(hist);
 			goto out;
 		}
+		rec_label(rec_int(r, "threads", nt), "threads");
 		keep_mc(s, r, hist);
 	}
 	*out = r;
@@ -1322,7 +1322,6 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");
 	}
-	rec_label(rec_int(r, "threads", nt), "threads");
 	if (rows_file)
 		rec_label(rec_str(r, "rows_file", rows_file), "rows written to");
 	fs = rec_label(rec_obj(r, "factors"), "factors");
@@ -1355,6 +1354,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 			}
 		}
 	}
+	rec_label(rec_int(r, "threads", nt), "threads");
 	*out = r;
 out:
 	free(J.val), free(J.work), free(J.fail), free(J.perm), free(xkey);
