@@ -142,6 +142,29 @@ static int study_poll(void *ctx, int prefix, int done)
 	return 0;
 }
 
+/* items 0 .. m-1 of a study on nt threads (chunk 0: par_run's choice),
+ * progress and Ctrl-C through the session; the finished prefix, with the
+ * first failure in *ff, or -1 and err when no thread could start */
+static long run_items(struct session *s, const char *cmd, const char *what, long m, int nt, int chunk,
+		void (*job)(void *, int, int), void *ctx, struct poll_ctx *poll, struct first_fail *fail,
+		struct first_fail *ff, struct ks_err *err)
+{
+	struct par_run pr = { .n = (int)m, .nthreads = nt, .chunk = chunk, .job = job, .ctx = ctx, .poll = study_poll,
+		.poll_ctx = poll };
+	long done;
+	for (int i = 0; i < nt; i++)
+		fail[i].item = -1;
+	*poll = (struct poll_ctx){ s, what, m, 0 };
+	done = m > 0 ? par_run(&pr) : 0;
+	session_progress(s, 1.0, NULL);
+	if (done < 0) {
+		ks_fail(err, KS_ENOMEM, "%s: cannot start a thread", cmd);
+		return -1;
+	}
+	fail_merge(ff, fail, nt);
+	return done;
+}
+
 /* ---- sens ------------------------------------------------------------------------ */
 
 struct sens_job {
@@ -208,7 +231,6 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	struct sens_job J;
 	struct first_fail ff;
 	struct rank_item *rank;
-	struct par_run pr;
 	struct rec *r, *rows;
 	enum ks_status st;
 	int done;
@@ -250,17 +272,10 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 		free(J.d), free(J.work), free(J.fail), free(rank);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	}
-	for (int i = 0; i < nt; i++)
-		J.fail[i].item = -1;
-	J.poll = (struct poll_ctx){ s, "coordinates", nc, 0 };
-	pr = (struct par_run){ .n = nc, .nthreads = nt, .chunk = 1, .job = sens_one, .ctx = &J, .poll = study_poll,
-		.poll_ctx = &J.poll };
-	done = par_run(&pr);
-	session_progress(s, 1.0, NULL);
-	fail_merge(&ff, J.fail, nt);
+	done = (int)run_items(s, "sens", "coordinates", nc, nt, 1, sens_one, &J, &J.poll, J.fail, &ff, err);
 	st = KS_OK;
 	if (done < 0)
-		st = ks_fail(err, KS_ENOMEM, "sens: cannot start a thread");
+		st = KS_ENOMEM;
 	else if (J.poll.stopped)
 		st = ks_fail(err, KS_EINTR, "sens: interrupted after %d of %d coordinates; the model is unchanged", done, nc);
 	else if (ff.item >= 0)
@@ -654,7 +669,6 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	const char *rows_file = args_word(a, A_ROWS, NULL);
 	struct mc_job J;
 	struct first_fail ff;
-	struct par_run pr;
 	struct rec *r;
 	enum ks_status st;
 	char (*xpoint)[64] = NULL, (*xkey)[64] = NULL;
@@ -690,18 +704,10 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		st = ks_fail(err, KS_ENOMEM, "mc: out of memory for %ld samples", n);
 		goto out;
 	}
-	for (int i = 0; i < nt; i++)
-		J.fail[i].item = -1;
-	J.poll = (struct poll_ctx){ s, "samples", m, 0 };
-	pr = (struct par_run){ .n = (int)m, .nthreads = nt, .job = mc_one, .ctx = &J, .poll = study_poll,
-		.poll_ctx = &J.poll };
-	done = m > 0 ? par_run(&pr) : 0;
-	session_progress(s, 1.0, NULL);
-	if (done < 0) {
-		st = ks_fail(err, KS_ENOMEM, "mc: cannot start a thread");
+	if ((done = run_items(s, "mc", "samples", m, nt, 0, mc_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
+		st = KS_ENOMEM;
 		goto out;
 	}
-	fail_merge(&ff, J.fail, nt);
 	/* the finished prefix counts (Ctrl-C); its failures */
 	J.poll.n = done;
 	for (long i = 0; i < done; i++)
@@ -1196,7 +1202,6 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	double seed = args_has(a, A_SEED) ? args_num(a, A_SEED, 1) : -1;
 	struct doe_job J;
 	struct first_fail ff;
-	struct par_run pr;
 	struct rec *r, *rows, *fs;
 	enum ks_status st;
 	const char *qkey[QTY_COUNT];
@@ -1267,18 +1272,10 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 			p[k > i ? i : k] = t;
 		}
 	}
-	for (int i = 0; i < nt; i++)
-		J.fail[i].item = -1;
-	J.poll = (struct poll_ctx){ s, "variants", m, 0 };
-	pr = (struct par_run){ .n = (int)m, .nthreads = nt, .job = doe_one, .ctx = &J, .poll = study_poll,
-		.poll_ctx = &J.poll };
-	done = m > 0 ? par_run(&pr) : 0;
-	session_progress(s, 1.0, NULL);
-	if (done < 0) {
-		st = ks_fail(err, KS_ENOMEM, "doe: cannot start a thread");
+	if ((done = run_items(s, "doe", "variants", m, nt, 0, doe_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
+		st = KS_ENOMEM;
 		goto out;
 	}
-	fail_merge(&ff, J.fail, nt);
 	for (long i = 0; i < done; i++)
 		nfailed += !isfinite(J.val[(size_t)i * nq]);
 	if (done > 0 && nfailed == done) {

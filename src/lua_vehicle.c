@@ -756,6 +756,24 @@ static int file_msgh(lua_State *L)
 	return 1;
 }
 
+/* A state under the budget b with the libraries the sandbox copies from
+ * (utf8: the vocabulary's, not the file's), its stack empty; NULL if out of
+ * memory. */
+static lua_State *new_state(struct budget *b, int utf8)
+{
+	lua_State *L = lua_newstate(limited_alloc, b);
+	if (!L)
+		return NULL;
+	luaL_requiref(L, LUA_GNAME, luaopen_base, 1);
+	luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
+	luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
+	luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
+	if (utf8)
+		luaL_requiref(L, LUA_UTF8LIBNAME, luaopen_utf8, 1);
+	lua_settop(L, 0);
+	return L;
+}
+
 /* The file at path run in the sandbox with the table at index vocab as its
  * constructors; its value on top.  0, or the status with err set (the
  * message names the file). */
@@ -797,19 +815,13 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err)
 {
 	struct budget b = { 0 };
-	lua_State *L = lua_newstate(limited_alloc, &b);
+	lua_State *L = new_state(&b, 1);
 	struct vehicle v;
 	enum ks_status st = KS_OK;
 	int vocab;
 
 	if (!L)
 		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
-	luaL_requiref(L, LUA_GNAME, luaopen_base, 1);
-	luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
-	luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
-	luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
-	luaL_requiref(L, LUA_UTF8LIBNAME, luaopen_utf8, 1); /* the vocabulary's, not the file's */
-	lua_settop(L, 0);
 	if (luaL_loadbufferx(L, (const char *)ks_vocab_luac, ks_vocab_luac_size, "=lua/vehicle.lua", "b")) {
 		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
 		goto done;
@@ -965,15 +977,10 @@ static int l_read_design(lua_State *L)
 enum ks_status vfile_load_design(const char *path, struct design_file *out, struct ks_err *err)
 {
 	struct budget b = { 0 };
-	lua_State *L = lua_newstate(limited_alloc, &b);
+	lua_State *L = new_state(&b, 0);
 	enum ks_status st;
 	if (!L)
 		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
-	luaL_requiref(L, LUA_GNAME, luaopen_base, 1);
-	luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
-	luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
-	luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
-	lua_settop(L, 0);
 	lua_newtable(L); /* no constructors: a design is a plain table */
 	if ((st = run_sandboxed(L, &b, path, 1, "design file", err)) == KS_OK) {
 		struct design_args a = { path, out };
