@@ -77,10 +77,6 @@ static const struct gopt opt_lhs = { "lhs", O_VALUE, { "N", G_COUNT, NULL, 0, 1,
 	"a Latin hypercube of N variants over the factors' ranges instead of the full factorial", 0 };
 static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	"the AY of the AY quantities (default: the last corner's, else 3 m/s^2)", 0 };
-const struct gspec ks_doe_factor[4] = {
-	{ "POINT.AXIS", G_POINT, NULL, 0, 0, 0, NULL, G_WITH_AXIS, NULL, A_FACTOR },
-	MM(A_FROM, "FROM"), MM(A_TO, "TO"), MM(A_STEP, "STEP"),
-};
 
 /* the charts' own words, for plot and export */
 #define CHART_FORMS(extra_pos, ...) \

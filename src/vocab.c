@@ -11,3 +11,11 @@ const char *const ks_plot_dests[DEST_N] = { "window", "terminal" };
 /* issue 13 */
 const char *const ks_side_names[SIDE_N] = { "both", "left" };
 const char *const ks_dist_names[DIST_N] = { "normal", "uniform" };
+/* doe's factor words (commands.h), parsed by gram_word: here, not in the
+ * command table, so that cmd_study.o needs nothing of commands.o */
+const struct gspec ks_doe_factor[4] = {
+	{ "POINT.AXIS", G_POINT, NULL, 0, 0, 0, NULL, G_WITH_AXIS, NULL, A_FACTOR },
+	{ "FROM", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_FROM },
+	{ "TO", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_TO },
+	{ "STEP", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_STEP },
+};

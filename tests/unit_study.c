@@ -72,7 +72,9 @@ int main(void)
 			for (int i = 0; i < N; i++)
 				out[i] = -1;
 			p = par_run(&r);
-			CHECK(p >= at && p < N);
+			/* one thread stops at the chunk that reaches the prefix; threads
+			 * stop as soon as the calling thread sees it (all may be done) */
+			CHECK(t == 1 ? p == at : p >= at);
 			for (int i = 0; i < p; i++)
 				CHECK(out[i] >= 0);
 		}
