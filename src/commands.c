@@ -183,7 +183,11 @@ const struct command ks_commands[] = {
 	  "solves each exactly, and ranks the central differences of QUANTITY by their magnitude, with their "
 	  "units (deg/mm, N/mm per mm, ...). side=both (default) moves an axle's left and right point as "
 	  "mirrors, side=left the left corner's alone. AY (default the last corner's, else 3 m/s^2) is that of "
-	  "the AY quantities (roll, pitch, heave, roll_linear). The JSON has rows {point, axis, derivative, unit}.",
+	  "the AY quantities (roll, pitch, heave, roll_linear). The JSON has rows {point, axis, derivative, unit}. "
+	  "The quantities (of mc and doe too): roll, pitch, heave (the equilibrium at AY), roll_linear (the linear "
+	  "kinestatics at AY), each corner's K_FL and ratio_FL, roll_gradient (deg/g), front_roll_share (%), "
+	  "rc_height_front and rc_height_rear, and each corner's camber_gain_FL and bump_steer_FL (deg/mm), caster_FL, "
+	  "kpi_FL (deg) and scrub_FL (mm).",
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
 	  { { .pos = { QUANTITY, ACC(A_AY, "AY", G_OPTIONAL) },
 	      .opts = { &opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads } } } },
