@@ -50,7 +50,10 @@ enum arg_id {
 	/* issue 12: import chrono FILE.json [axle=front|rear] [tyre_radius=MM] */
 	A_TYRE_RADIUS,
 	/* issue 10: wheel geometry, travel and steering */
-	A_RACK, A_MODE, A_QUANTITY,
+	A_RACK, A_MODE, A_QUANTITY,  /* (A_QUANTITY: sens's too) */
+	/* issue 13: sens, mc, doe, threads */
+	A_SIDE, A_TOP, A_COUNT, A_TOL, A_DIST, A_SEED, A_POINTS, A_QUANTITIES, A_ROWS, A_THREADS,
+	A_DESIGN, A_LHS, A_FACTOR,
 };
 
 /* the value sets (vocab.c) */
@@ -61,6 +64,7 @@ extern const char *const ks_show_topics[SHOW_NTOPICS];
 enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP,
 	CH_LOADS, /* issue 11 */
 	CH_TRAVEL, CH_STEER, /* issue 10 */
+	CH_MC, /* issue 13 */
 	CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
@@ -95,6 +99,14 @@ enum steer_quantity {
 extern const char *const ks_steer_quantities[SQ_N];
 /* steer RACK_MM | steer curve ... */
 enum { STEER_MOVE, STEER_CURVE };
+/* issue 13: sens side=both|left, mc dist=normal|uniform, mc N | mc summary FILE */
+enum { SIDE_BOTH, SIDE_LEFT, SIDE_N };
+extern const char *const ks_side_names[SIDE_N];
+enum { DIST_NORMAL, DIST_UNIFORM, DIST_N };
+extern const char *const ks_dist_names[DIST_N];
+enum { MC_RUN, MC_SUMMARY };
+/* doe's factor words: POINT.AXIS FROM TO [STEP], as the grammar parses them */
+extern const struct gspec ks_doe_factor[4];
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 
@@ -108,6 +120,7 @@ CMD(plot); CMD(export);                                                         
 CMD(import);                                                                               /* cmd_import.c */
 CMD(compliance);                                                                           /* cmd_rollstiff.c */
 CMD(geometry); CMD(travel); CMD(steer);                                                    /* cmd_geometry.c */
+CMD(sens); CMD(mc); CMD(doe);                                                              /* cmd_study.c */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */

@@ -50,6 +50,11 @@ enum {
 	G_MANY = 32u,     /* G_WORD: none or more words of the set ([NAME...]), each once, in a form
 	                   * without G_OPTIONAL or G_REST positionals; those after it take the last
 	                   * words (args_indices) */
+	/* issue 13 */
+	G_LIST = 64u,     /* a comma-separated list of the kind's words (G_WORD, G_POINT); a G_POINT item
+	                   * may end in :NUMBER (mm); walk it with args_list_count / args_list_item */
+	G_REST_WORDS = 128u, /* with G_REST: the words left that are not options (options still parse) */
+	G_WITH_AXIS = 256u,  /* G_POINT: POINT.AXIS (front.N3.z), the axis in garg.axis */
 };
 
 /* what a word is: a positional argument, or the value of an option */
@@ -80,7 +85,7 @@ struct gopt {
 };
 
 #define G_MAXPOS 7
-#define G_MAXOPTS 8
+#define G_MAXOPTS 12
 #define G_MAXFORMS 12
 
 struct gform {
@@ -128,6 +133,8 @@ struct garg {
 	const char *point;         /* G_POINT: the hardpoint's name as typed (after the dot) */
 	int pt;                    /* G_POINT: the point's index in the target corner's layout */
 	int part;                  /* G_POINT: the elastic part it names (G_PARTS), or -1: a hardpoint */
+	int axis;                  /* G_POINT with G_WITH_AXIS: 0-2 */
+	const struct gspec *spec;  /* what the word was parsed as */
 };
 
 struct cmd_args {
@@ -137,6 +144,7 @@ struct cmd_args {
 	struct garg a[G_MAXARGS];
 	int nrest;                 /* G_REST: the words it took */
 	char **rest;
+	char *many[64];            /* G_REST | G_MANY: the words (rest points here) */
 };
 
 /* Parse argv[1..] for the command c (argv[0] its name) on the session's
@@ -155,6 +163,17 @@ const char *args_word(const struct cmd_args *a, int id, const char *dflt);
 /* The indices into its set of every word a G_MANY positional took, in the
  * order typed, at most max; their count. */
 int    args_indices(const struct cmd_args *a, int id, int *idx, int max);
+
+/* issue 13: one word parsed as the spec sp says (messages name the
+ * command c), as gram_parse would; g's word and point point into w. */
+enum ks_status gram_word(const struct command *c, struct session *s, const struct gspec *sp, const char *w,
+		struct garg *g, struct ks_err *err);
+/* A G_LIST argument: its count of items (0 when absent), and item k
+ * parsed into *g (its word and point in buf), with the number after a ':'
+ * in *num (NAN when none). */
+int args_list_count(const struct cmd_args *a, int id);
+enum ks_status args_list_item(const struct cmd_args *a, struct session *s, int id, int k, struct garg *g,
+		double *num, char *buf, size_t n, struct ks_err *err);
 
 /* ---- what the table says -------------------------------------------------- */
 

@@ -4,7 +4,7 @@
 
 const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result" };
 const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep",
-	"loads" /* issue 11 */, "travel", "steer" /* issue 10 */ };
+	"loads" /* issue 11 */, "travel", "steer" /* issue 10 */, "mc" /* issue 13 */ };
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
 const char *const ks_spring_settings[SPRING_NSETTINGS] = { "off", "on" };
@@ -16,3 +16,14 @@ const char *const ks_travel_quantities[TQ_N] = { "camber", "toe", "caster", "kpi
 const char *const ks_steer_quantities[SQ_N] = { "angle_left", "angle_right", "inner", "outer", "ackermann",
 	"ratio", "ratio_left", "ratio_right", "camber_left", "camber_right", "caster_left", "caster_right",
 	"jacking_left", "jacking_right", "roll_centre" };
+/* issue 13 */
+const char *const ks_side_names[SIDE_N] = { "both", "left" };
+const char *const ks_dist_names[DIST_N] = { "normal", "uniform" };
+/* doe's factor words (commands.h), parsed by gram_word: here, not in the
+ * command table, so that cmd_study.o needs nothing of commands.o */
+const struct gspec ks_doe_factor[4] = {
+	{ "POINT.AXIS", G_POINT, NULL, 0, 0, 0, NULL, G_WITH_AXIS, NULL, A_FACTOR },
+	{ "FROM", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_FROM },
+	{ "TO", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_TO },
+	{ "STEP", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_STEP },
+};
