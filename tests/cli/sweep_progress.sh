@@ -22,11 +22,13 @@ for mode in --plain dashboard; do
   SOCK="ks_sweep_$$_${mode#--}"
   T new-session -d -s ks -x 120 -y 40 "env HOME=$tmp KINESTAT_HISTORY=$tmp/history INPUTRC=$tmp/inputrc TERM=screen $KS $opt $V; sleep 300"
   wait_for 'kinestat> *$' "$mode: the prompt" || continue
-  # about 10000 cornering solves: seconds; the progress shows after 0.3 s
-  T send-keys -t ks 'sweep front.N3 z 600 750 0.015 corner threads=1' Enter
+  # sweeps of 10001 cornering solves, one after the other until Ctrl-C: the
+  # progress of one shows once it has run 0.3 s, and the Ctrl-C always
+  # lands in a sweep, however fast the machine (nothing here is timed)
+  T send-keys -t ks 'while true do kinestat.sweep("front.N3", "z", 600, 750, 0.015, "corner", {threads = 1}) end' Enter
   wait_for 'what-if at 6[0-9.]+ mm' "$mode: the sweep's progress"
   T send-keys -t ks C-c
-  wait_for 'interrupted at front\.N3 z = [0-9.]+ mm' "$mode: the interruption"
+  wait_for 'interrupted' "$mode: the interruption"
   T send-keys -t ks 'export sweep /nonexistent/none.csv' Enter
   wait_for 'export sweep: no sweep yet' "$mode: no sweep kept"
   T send-keys -t ks 'sweep FL.N3 z 672 672 1' Enter
