@@ -1,5 +1,5 @@
 /* chrono.h - Project Chrono (Chrono::Vehicle) suspension files in, kinestat
- * corners out (SPEC 10).
+ * corners out (README: Importing from Project Chrono).
  *
  * Chrono keeps a suspension as a JSON template in metres, in the ISO frame
  * of the suspension subsystem, the left side given (the right mirrored).
@@ -16,7 +16,7 @@
  *                   Location Upright = the strut's lower point N1 (Chrono's
  *                   strut: a cylindrical joint on the upright along the
  *                   spring's points, a universal joint on the chassis: the
- *                   strut chain of SPEC 9)
+ *                   strut chain of README: MacPherson struts)
  *   MultiLink       "Upper Arm" Upright-Chassis Front N4-N5 and Upright-
  *                   Chassis Back N8-N9; "Tierod" N6-N7 (the layout's
  *                   steering rod); "Lateral" N10-N11; "Trailing Link"
@@ -39,7 +39,7 @@
  * circle of that radius.  A template given none takes the radius of the
  * axle it replaces when that vehicle states one (the corner's tyre_radius
  * or wheel_center, or the vehicle's tyre_radius: a radius that is only
- * SPEC 6's default is not one); a vehicle file, a vehicle of its own,
+ * README: Wheel geometry's default is not one); a vehicle file, a vehicle of its own,
  * always needs it given.
  *
  * Placement.  A template replaces one axle of a vehicle: its wheel centre

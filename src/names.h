@@ -32,7 +32,7 @@ int ks_target_corner(int target);
 /* "front corner FL": how messages name a corner */
 const char *ks_corner_label(int corner);
 
-/* The elastic parts of a corner (SPEC 8) that set names after an axle or a
+/* The elastic parts of a corner (README: Anti-roll bars, tyres and bushings) that set names after an axle or a
  * corner, as "front.tyre_rate" names a hardpoint: a rate (one number) or a
  * point of the anti-roll bar's end (three).  "bushings" takes the link's
  * body joint after a dot ("RL.bushings.N7"): ks_part_find gives it in *key. */
