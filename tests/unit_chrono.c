@@ -1,4 +1,4 @@
-/* unit_chrono.c - Chrono::Vehicle files in (SPEC 10, issue 12): the three
+/* unit_chrono.c - Chrono::Vehicle files in (Chrono import, issue 12): the three
  * templates of tests/data/chrono (our own numbers in Chrono's format: the
  * paper's corners and issue 12's MacPherson) give back the hardpoints in
  * mm, placed, their springs and the paper's figures; a WheeledVehicle file
@@ -82,7 +82,7 @@ static void test_templates(void)
 	struct vehicle_kin k;
 	struct ks_err err;
 
-	TEST("SPEC 10 MacPhersonStrut: hardpoints in mm, W keeping the axle's x, contact on the ground: issue 12's example") {
+	TEST("Chrono import MacPhersonStrut: hardpoints in mm, W keeping the axle's x, contact on the ground: issue 12's example") {
 		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &front300, &v, &info, &err) == KS_OK);
 		CHECK(info.naxles == 1 && info.a[0].axle == KS_FRONT && info.a[0].kind == SUSP_MACPHERSON);
 		CHECK(!strcmp(info.a[0].template_name, "MacPhersonStrut"));
@@ -93,13 +93,13 @@ static void test_templates(void)
 		CHECK(!v.box[KS_FRONT].set && v.box[KS_REAR].set);
 		CHECK(strstr(info.a[0].placed, "strut_box is dropped") != NULL);
 	}
-	TEST("SPEC 10 MacPhersonStrut: what was read is said point by point (N3 the top mount from \"Spring\".\"Location Chassis\")") {
+	TEST("Chrono import MacPhersonStrut: what was read is said point by point (N3 the top mount from \"Spring\".\"Location Chassis\")") {
 		const char *rd = info.a[0].read;
 		CHECK(strstr(rd, "N8 \"Control Arm\".\"Location Upright\", N91 \"Control Arm\".\"Location Chassis Back\"") == rd);
 		CHECK(strstr(rd, "N3 \"Spring\".\"Location Chassis\"") != NULL);
 		CHECK(strstr(rd, "wheel_center \"Spindle\".\"COM\", N1 \"Spring\".\"Location Upright\"") != NULL);
 	}
-	TEST("SPEC 10 MacPhersonStrut: the rate is the slope of \"Spring Curve Data\" at the design length (30 N/mm)") {
+	TEST("Chrono import MacPhersonStrut: the rate is the slope of \"Spring Curve Data\" at the design length (30 N/mm)") {
 		CHECK(info.a[0].rate_from == CHRONO_RATE_CURVE);
 		CHECK_NEAR(info.a[0].rate, 30, 1e-9);
 		CHECK_NEAR(info.a[0].design_length, 344.9638, 5e-5);
@@ -111,7 +111,7 @@ static void test_templates(void)
 		CHECK_NEAR(k.c[KS_FL].ratio, 0.9565, 5e-5);
 		CHECK_NEAR(k.c[KS_FL].K, 27.448, 5e-4);
 	}
-	TEST("SPEC 10 MacPhersonStrut: one note lists what was not taken (masses, centres, inertias, damper, stops, sizes)") {
+	TEST("Chrono import MacPhersonStrut: one note lists what was not taken (masses, centres, inertias, damper, stops, sizes)") {
 		const char *nt = info.a[0].not_taken;
 		CHECK(strstr(nt, "masses (Spindle, Upright, Control Arm, Strut)") != NULL);
 		CHECK(strstr(nt, "centres of mass (Upright, Control Arm)") != NULL);
@@ -121,7 +121,7 @@ static void test_templates(void)
 		CHECK(strstr(nt, "sizes for drawing (Spindle, Upright, Control Arm, Strut)") != NULL);
 		CHECK(strstr(nt, "other") == NULL && info.a[0].approx[0] == 0);
 	}
-	TEST("SPEC 10 DoubleWishbone: \"Location Arm\" means spring_on = lower_arm: SPEC 7's ratio 0.6775, K 13.771") {
+	TEST("Chrono import DoubleWishbone: \"Location Arm\" means spring_on = lower_arm: spring on the arm's ratio 0.6775, K 13.771") {
 		CHECK(chrono_import(DATA "DoubleWishbone.json", &mac, &front300, &v, &info, &err) == KS_OK);
 		CHECK(v.corner[KS_FL].spring_on == SPRING_ON_LOWER_ARM && info.a[0].spring_on == SPRING_ON_LOWER_ARM);
 		CHECK(same_points(&v.corner[KS_FL], &paper.corner[KS_FL], 1e-9));
@@ -133,14 +133,14 @@ static void test_templates(void)
 		CHECK(strstr(info.a[0].not_taken, "bushings (Lower Control Arm)") != NULL);
 		CHECK(strstr(info.a[0].not_taken, "inertias (Vehicle-Frame Inertia, Spindle") != NULL);
 	}
-	TEST("SPEC 10 DoubleWishbone: the spring at \"Location Upright\" is on the carrier: SPEC 2's K 22.187") {
+	TEST("Chrono import DoubleWishbone: the spring at \"Location Upright\" is on the carrier: paper example's K 22.187") {
 		const char *p = variant("DoubleWishbone.json", "dw_upright.json", "\"Location Arm\"", "\"Location Upright\"", NULL, NULL);
 		CHECK(p && chrono_import(p, &mac, &front300, &v, &info, &err) == KS_OK);
 		CHECK(v.corner[KS_FL].spring_on == SPRING_ON_CARRIER);
 		fixture_design_kin(&v, &k);
 		CHECK_NEAR(k.c[KS_FL].K, 22.187, 5e-4);
 	}
-	TEST("SPEC 10 MultiLink: the paper's rear as upper arm, toe, lateral and trailing links: K 21.210, ratio 0.8408") {
+	TEST("Chrono import MultiLink: the paper's rear as upper arm, toe, lateral and trailing links: K 21.210, ratio 0.8408") {
 		CHECK(chrono_import(DATA "MultiLink.json", &paper, &rear300, &v, &info, &err) == KS_OK);
 		CHECK(v.corner[KS_RL].kind == SUSP_MULTILINK && info.a[0].axle == KS_REAR);
 		CHECK(same_points(&v.corner[KS_FL], &paper.corner[KS_FL], 0));
@@ -151,11 +151,11 @@ static void test_templates(void)
 		/* the toe link is the layout's steering rod N6-N7 */
 		CHECK_VEC_DIGITS(v.corner[KS_RL].pt[susp_point_index(SUSP_MULTILINK, "N6")], paper.corner[KS_RL].pt[7], 3, 1e-9);
 	}
-	TEST("SPEC 10 MultiLink: a spring on the trailing link is said to be approximate; the U-joint axes are listed") {
+	TEST("Chrono import MultiLink: a spring on the trailing link is said to be approximate; the U-joint axes are listed") {
 		CHECK(strstr(info.a[0].approx, "\"Location Link\" sits on the trailing link") != NULL);
 		CHECK(strstr(info.a[0].not_taken, "universal-joint axes (Lateral, Trailing Link") != NULL);
 	}
-	TEST("SPEC 10: camber and toe turn the spin axis as Chrono turns the spindle; P is the wheel circle's lowest point") {
+	TEST("Chrono import: camber and toe turn the spin axis as Chrono turns the spindle; P is the wheel circle's lowest point") {
 		const char *p = variant("MacPhersonStrut.json", "mp_camber.json", "\"Camber Angle (deg)\":         0,\n"
 			"  \"Toe Angle (deg)\":            0,", "\"Camber Angle (deg)\": -1.5, \"Toe Angle (deg)\": 0.2,", NULL, NULL);
 		const struct corner *c = &v.corner[KS_FL];
@@ -173,14 +173,14 @@ static void test_templates(void)
 		CHECK_NEAR(c->pt[L->wheel_center][0], 1360, 1e-9);
 		CHECK_NEAR(info.a[0].camber, -1.5, 0);
 	}
-	TEST("SPEC 10: beyond the curve's ends the rate is the end segment's slope, and the note says so") {
+	TEST("Chrono import: beyond the curve's ends the rate is the end segment's slope, and the note says so") {
 		const char *p = variant("MacPhersonStrut.json", "mp_short.json", "\"Free Length\":              0.4",
 			"\"Free Length\": 0.2", NULL, NULL);
 		CHECK(p && chrono_import(p, &paper, &front300, &v, &info, &err) == KS_OK);
 		CHECK_NEAR(info.a[0].rate, 35, 1e-9);
 		CHECK(strstr(info.a[0].rate_note, "beyond the curve's ends") != NULL);
 	}
-	TEST("SPEC 10 without a vehicle to replace: the template's own frame, contact 300 mm below W") {
+	TEST("Chrono import without a vehicle to replace: the template's own frame, contact 300 mm below W") {
 		struct corner c[2];
 		struct chrono_axle a;
 		const struct susp_layout *L = susp_layout(SUSP_MACPHERSON);
@@ -200,7 +200,7 @@ static void test_vehicle(void)
 	struct ks_err err;
 	struct chrono_options o = { -1, 300 };
 
-	TEST("SPEC 10 WheeledVehicle: both axles at their locations, O below the chassis CG: vehicles/macpherson.lua again") {
+	TEST("Chrono import WheeledVehicle: both axles at their locations, O below the chassis CG: vehicles/macpherson.lua again") {
 		CHECK(chrono_import(DATA "vehicle/Vehicle_MacPherson.json", NULL, &o, &v, &info, &err) == KS_OK);
 		CHECK(info.naxles == 2 && info.a[0].axle == KS_FRONT && info.a[1].axle == KS_REAR);
 		CHECK_NEAR(v.mass, 1000, 1e-9);
@@ -218,7 +218,7 @@ static void test_vehicle(void)
 		CHECK(!strcmp(v.name, "kinestat test vehicle: MacPherson front, multi-link rear"));
 		CHECK(strstr(info.vehicle_note, "mass 1000 kg and CG (100, 0, 700) mm of the chassis frame") != NULL);
 	}
-	TEST("SPEC 10 WheeledVehicle: its cornering is that of vehicles/macpherson.lua (AY 3, both models)") {
+	TEST("Chrono import WheeledVehicle: its cornering is that of vehicles/macpherson.lua (AY 3, both models)") {
 		for (int m = 0; m < LOAD_NMODELS; m++) {
 			CHECK(corn_solve(&v, 3, (enum load_model)m, &a, &err) == KS_OK);
 			CHECK(corn_solve(&mac, 3, (enum load_model)m, &b, &err) == KS_OK);
@@ -226,7 +226,7 @@ static void test_vehicle(void)
 			CHECK_NEAR(a.final.pitch, b.final.pitch, 1e-9);
 		}
 	}
-	TEST("SPEC 10 WheeledVehicle: the vehicle file's and the chassis file's keys not taken are listed") {
+	TEST("Chrono import WheeledVehicle: the vehicle file's and the chassis file's keys not taken are listed") {
 		CHECK(strstr(info.vehicle_note, "wheels and brakes (Axles[0], Axles[1]") != NULL);
 		CHECK(strstr(info.vehicle_note, "steering (Axles[0], Steering Subsystems") != NULL);
 		CHECK(strstr(info.vehicle_note, "driveline and powertrain (Driveline)") != NULL);
@@ -311,7 +311,7 @@ static void test_bad(void)
 				"brings both axles", NULL);
 		}
 	}
-	TEST("SPEC 10 default: a template given no tyre radius takes the replaced axle's (FL's wheel_center: 300 mm)") {
+	TEST("Chrono import default: a template given no tyre radius takes the replaced axle's (FL's wheel_center: 300 mm)") {
 		static struct vehicle v, w;
 		static struct chrono_import info, given;
 		struct chrono_options none = { KS_FRONT, 0 };

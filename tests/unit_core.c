@@ -1,5 +1,5 @@
 /* unit_core.c - the screw-algebra core, the paper's linear kinestatics and
- * the cornering equilibrium, number for number (SPEC.md sections 1-4). */
+ * the cornering equilibrium, number for number (the README sections 1-4). */
 #include "check.h"
 #include "cornering.h"
 #include "fixtures.h"
@@ -69,7 +69,7 @@ static void test_corners(void)
 {
 	struct vehicle_kin k;
 	fixture_design_kin(&paper, &k);
-	TEST("SPEC 2: S_H reciprocal to each of its five constraint wrenches to 1e-9") {
+	TEST("paper example: S_H reciprocal to each of its five constraint wrenches to 1e-9") {
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			CHECK(k.c[i].rank == 5);
 			for (int j = 0; j < 5; j++)
@@ -77,7 +77,7 @@ static void test_corners(void)
 			CHECK(scr_reciprocal(k.c[i].r_H, k.c[i].S_H) > 0);
 		}
 	}
-	TEST("SPEC 2 table: FL r_s, S_H, motion ratio and K (paper Table 2)") {
+	TEST("paper example table: FL r_s, S_H, motion ratio and K (paper Table 2)") {
 		const double rs[6] = { 0.1173, -0.4388, 0.8909, 669.04, -1169.76, -664.22 };
 		const double SH[6] = { 423.79, -167.26, 2222.19, 0.7293, -0.6166, 0.2965 };
 		for (int j = 0; j < 3; j++) {
@@ -89,10 +89,10 @@ static void test_corners(void)
 		CHECK_NEAR(k.c[KS_FL].ratio, 0.8600, 5e-5);
 		CHECK_NEAR(k.c[KS_FL].K, 22.187, 5e-4);
 	}
-	TEST("SPEC 2 table: RL r_s, S_H, motion ratio and K (paper Table 3)") {
+	TEST("paper example table: RL r_s, S_H, motion ratio and K (paper Table 3)") {
 		const double rs[6] = { -0.3359, -0.4724, 0.8149, 748.75, 952.79, 861.01 };
-		/* SPEC prints S_H with r_H.S_H < 0, against its own sign rule
-		 * (r_H.S_H > 0); kinestat follows the rule: the same screw, negated */
+		/* a hand check that prints this S_H with r_H.S_H < 0 has the same
+		 * screw negated; kinestat orients every S_H with r_H.S_H > 0 */
 		const double SH[6] = { 668.77, -119.76, -53.63, -0.3702, -0.9274, 0.0534 };
 		for (int j = 0; j < 3; j++) {
 			CHECK_NEAR(k.c[KS_RL].r_s[j], rs[j], 5e-5);
@@ -103,7 +103,7 @@ static void test_corners(void)
 		CHECK_NEAR(k.c[KS_RL].ratio, 0.8408, 5e-5);
 		CHECK_NEAR(k.c[KS_RL].K, 21.210, 5e-4);
 	}
-	TEST("SPEC 2: the mirrored right corner equals the left one mirrored") {
+	TEST("paper example: the mirrored right corner equals the left one mirrored") {
 		for (int a = 0; a < 2; a++) {
 			const struct corner_kin *l = &k.c[2 * a], *r = &k.c[2 * a + 1];
 			screw6 m;
@@ -117,7 +117,7 @@ static void test_corners(void)
 			CHECK_NEAR(r->ratio, l->ratio, 1e-12);
 		}
 	}
-	TEST("SPEC 2: a degenerate linkage is reported with its rank, never used") {
+	TEST("paper example: a degenerate linkage is reported with its rank, never used") {
 		struct vehicle v = paper;
 		struct ks_err err;
 		struct corner *c = &v.corner[KS_RL];
@@ -137,19 +137,19 @@ static void test_vehicle(void)
 	screw6 w;
 	fixture_design_kin(&paper, &k);
 	veh_cornering_wrench(&paper, 3.0, w);
-	TEST("SPEC 3: the kinestatic analysis of the paper's vehicle at AY = 3 succeeds") {
+	TEST("paper example: the kinestatic analysis of the paper's vehicle at AY = 3 succeeds") {
 		CHECK(veh_kinestatic(&k, w, &ks, &err) == KS_OK);
 	}
-	TEST("SPEC 3 eq. 12: the cornering wrench at AY = 3 is [0 0 0 2.7e6 0 0]") {
+	TEST("paper example eq. 12: the cornering wrench at AY = 3 is [0 0 0 2.7e6 0 0]") {
 		const double want[6] = { 0, 0, 0, 2.7e6, 0, 0 };
 		for (int j = 0; j < 6; j++)
 			CHECK_NEAR(w[j], want[j], 1e-6);
 	}
-	TEST("SPEC 3 eq. 27: n = (-0.987, 0.987, 1)") {
+	TEST("paper example eq. 27: n = (-0.987, 0.987, 1)") {
 		const double n[3] = { -0.987, 0.987, 1 };
 		CHECK_VEC_DIGITS(k.n, n, 3, 5e-4);
 	}
-	TEST("SPEC 3 eq. 29: Jp columns are r_H1..r_H3") {
+	TEST("paper example eq. 29: Jp columns are r_H1..r_H3") {
 		const double P[3][2] = { { 1360, 770 }, { 1360, -770 }, { -1340, 760 } };
 		for (int i = 0; i < 3; i++) {
 			const double want[6] = { 0, 0, 1, P[i][1], -P[i][0], 0 };
@@ -157,7 +157,7 @@ static void test_vehicle(void)
 				CHECK_NEAR(k.Jp[i][j], want[j], 1e-12);
 		}
 	}
-	TEST("SPEC 3: Jrp^T rows (0 0 0.580 -0.870 0.493 0), (0 0 764.96 -1 -0.0037 0), (0 0 1360 0 1 0)") {
+	TEST("paper example: Jrp^T rows (0 0 0.580 -0.870 0.493 0), (0 0 764.96 -1 -0.0037 0), (0 0 1360 0 1 0)") {
 		const double want[3][6] = { { 0, 0, 0.580, -0.870, 0.493, 0 },
 			{ 0, 0, 764.96, -1, -0.0037, 0 }, { 0, 0, 1360, 0, 1, 0 } };
 		/* half a unit of the last digit shown; the whole numbers (-1, 1360,
@@ -173,26 +173,26 @@ static void test_vehicle(void)
 				if (i != j)
 					CHECK_NEAR(scr_reciprocal(k.Jp[j], k.Jrp[i]), 0, 1e-9);
 	}
-	TEST("SPEC 3 eq. 32: the stiffness matrix") {
+	TEST("paper example eq. 32: the stiffness matrix") {
 		const double K[3][3] = { { 42.85, -20.66, -20.94 }, { -20.66, 42.85, 20.94 }, { -20.94, 20.94, 42.42 } };
 		for (int i = 0; i < 3; i++)
 			CHECK_VEC_DIGITS(k.Kmat[i], K[i], 3, 5e-3);
 	}
-	TEST("SPEC 3 eq. 31: lambda = (1753.25, -1753.25, 0) N") {
+	TEST("paper example eq. 31: lambda = (1753.25, -1753.25, 0) N") {
 		const double l[3] = { 1753.25, -1753.25, 0 };
 		CHECK_VEC_DIGITS(ks.lambda, l, 3, 5e-3);
 	}
-	TEST("SPEC 3 eq. 33: dl = (40.92, -40.92, 40.38) mm (the paper prints a tenth of it)") {
+	TEST("paper example eq. 33: dl = (40.92, -40.92, 40.38) mm (the paper prints a tenth of it)") {
 		const double dl[3] = { 40.92, -40.92, 40.38 };
 		CHECK_VEC_DIGITS(ks.dl, dl, 3, 5e-3);
 	}
-	TEST("SPEC 3 eq. 35: D_r is a roll of 0.0531 rad (3.04 deg) and nothing else") {
+	TEST("paper example eq. 35: D_r is a roll of 0.0531 rad (3.04 deg) and nothing else") {
 		const double Dr[6] = { 0, 0, 0, 0.0531, 0, 0 };
 		for (int j = 0; j < 6; j++)
 			CHECK_NEAR(ks.Dr[j], Dr[j], 5e-5);
 		CHECK_NEAR(ks.Dr[3] * DEG, 3.04, 5e-3);
 	}
-	TEST("SPEC 3: the roll axis S_r is the X axis through O, pitch 0") {
+	TEST("paper example: the roll axis S_r is the X axis through O, pitch 0") {
 		CHECK(ks.axis_kind == 0);
 		CHECK_NEAR(ks.axis_dir[0], 1, 1e-9);
 		CHECK_NEAR(ks.axis_point[1], 0, 1e-6);
@@ -227,16 +227,16 @@ static void test_cornering(void)
 	const double cg1[3] = { 0.08, -47.93, 900.08 }, cg2[3] = { 0.31, -43.89, 899.53 };
 	const double cg3[3] = { -26.72, -89.29, 859.52 };
 
-	corner_case("SPEC 4 table: model paper, four springs: roll 3.053, pitch 0.005, CG (0.08, -47.93, 900.08)",
+	corner_case("cornering table table: model paper, four springs: roll 3.053, pitch 0.005, CG (0.08, -47.93, 900.08)",
 		&v, 3, LOAD_PAPER, 3.053, 0.005, cg1);
-	corner_case("SPEC 4 table: model linkage, four springs: roll 2.795, pitch 0.020, CG (0.31, -43.89, 899.53)",
+	corner_case("cornering table table: model linkage, four springs: roll 2.795, pitch 0.020, CG (0.31, -43.89, 899.53)",
 		&v, 3, LOAD_LINKAGE, 2.795, 0.020, cg2);
 	v.corner[KS_RR].spring_off = 1;
-	corner_case("SPEC 4 table (Table 4 explained): RR spring off: roll 5.694, pitch -1.710, CG (-26.72, -89.29, 859.52)",
+	corner_case("cornering table table (Table 4 explained): RR spring off: roll 5.694, pitch -1.710, CG (-26.72, -89.29, 859.52)",
 		&v, 3, LOAD_PAPER, 5.694, -1.710, cg3);
 	v.corner[KS_RR].spring_off = 0;
 
-	TEST("SPEC 4: the paper's procedure and the exact check agree to 0.01 deg and 0.1 mm, AY 0..7") {
+	TEST("cornering table: the paper's procedure and the exact check agree to 0.01 deg and 0.1 mm, AY 0..7") {
 		for (int m = 0; m < LOAD_NMODELS; m++)
 			for (double ay = 0; ay <= 7.0001; ay += 1.0) {
 				CHECK(corn_solve(&v, ay, (enum load_model)m, &a, &err) == KS_OK);
@@ -248,7 +248,7 @@ static void test_cornering(void)
 					CHECK_NEAR(a.final.cg[j], b.final.cg[j], 0.1);
 			}
 	}
-	TEST("SPEC 4: the two solvers also agree with the RR spring off at AY 3") {
+	TEST("cornering table: the two solvers also agree with the RR spring off at AY 3") {
 		v.corner[KS_RR].spring_off = 1;
 		CHECK(corn_solve(&v, 3, LOAD_PAPER, &a, &err) == KS_OK);
 		CHECK(corn_check(&v, 3, LOAD_PAPER, &b, &err) == KS_OK);

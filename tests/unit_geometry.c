@@ -1,7 +1,7 @@
-/* unit_geometry.c - wheel geometry (SPEC 6, issue 10): the verified figures
+/* unit_geometry.c - wheel geometry (wheel geometry, issue 10): the verified figures
  * of the paper's front-left, one test per quantity; the rates from S_H
  * against finite travel with exact closure; the roll centre from S_H
- * against the exact velocity of P; a symmetric vehicle; SPEC 6's defaults;
+ * against the exact velocity of P; a symmetric vehicle; wheel geometry's defaults;
  * the multi-link's virtual kingpin against the exact closure; a kingpin
  * parallel to the ground refused. */
 #include "check.h"
@@ -36,25 +36,25 @@ static void row_at(int lead, enum travel_mode mode, double s, struct travel_row 
 static void test_spec6(void)
 {
 	const struct geo_corner *fl = &g.c[KS_FL];
-	TEST("SPEC 6: camber 0 deg (paper front-left, wheel_center {1360, 770, 300}, spindle {1360, 670, 300})")
+	TEST("wheel geometry: camber 0 deg (paper front-left, wheel_center {1360, 770, 300}, spindle {1360, 670, 300})")
 		CHECK_NEAR(fl->camber * DEG, 0, 1e-12);
-	TEST("SPEC 6: toe 0 deg (paper front-left)")
+	TEST("wheel geometry: toe 0 deg (paper front-left)")
 		CHECK_NEAR(fl->toe * DEG, 0, 1e-12);
-	TEST("SPEC 6: caster 3.4807 deg (paper front-left)")
+	TEST("wheel geometry: caster 3.4807 deg (paper front-left)")
 		CHECK_NEAR(fl->caster * DEG, 3.4807, 5e-5);
-	TEST("SPEC 6: kingpin inclination 8.4672 deg (paper front-left)")
+	TEST("wheel geometry: kingpin inclination 8.4672 deg (paper front-left)")
 		CHECK_NEAR(fl->kpi * DEG, 8.4672, 5e-5);
-	TEST("SPEC 6: scrub radius 3.229 mm (paper front-left)")
+	TEST("wheel geometry: scrub radius 3.229 mm (paper front-left)")
 		CHECK_NEAR(fl->scrub, 3.229, 5e-4);
-	TEST("SPEC 6: mechanical trail 11.787 mm (paper front-left)")
+	TEST("wheel geometry: mechanical trail 11.787 mm (paper front-left)")
 		CHECK_NEAR(fl->trail, 11.787, 5e-4);
-	TEST("SPEC 6: kingpin offset at the wheel centre 47.889 mm (paper front-left)")
+	TEST("wheel geometry: kingpin offset at the wheel centre 47.889 mm (paper front-left)")
 		CHECK_NEAR(fl->kingpin_offset, 47.889, 5e-4);
-	TEST("SPEC 6: front kinematic roll-centre height 50.16 mm (paper front axle)") {
+	TEST("wheel geometry: front kinematic roll-centre height 50.16 mm (paper front axle)") {
 		CHECK_NEAR(g.axle[KS_FRONT].rc_height, 50.16, 5e-3);
 		CHECK_NEAR(g.axle[KS_FRONT].rc[2], 50.16, 5e-3); /* the ground is z = 0 at rest */
 	}
-	TEST("SPEC 6: spin axis +Y (outboard), contact point (1360, 770, 0) the lowest point of the wheel circle") {
+	TEST("wheel geometry: spin axis +Y (outboard), contact point (1360, 770, 0) the lowest point of the wheel circle") {
 		const double a[3] = { 0, 1, 0 }, P[3] = { 1360, 770, 0 };
 		CHECK_VEC_DIGITS(fl->a, a, 3, 1e-12);
 		CHECK_VEC_DIGITS(fl->P, P, 3, 1e-9);
@@ -62,18 +62,18 @@ static void test_spec6(void)
 		CHECK(fl->W_given && fl->S_given);
 		CHECK(fl->kingpin == GEO_KINGPIN_JOINTS);
 	}
-	TEST("SPEC 6 sign: the right corner's spin axis points outboard (-Y), its KPI and scrub equal the left's") {
+	TEST("wheel geometry sign: the right corner's spin axis points outboard (-Y), its KPI and scrub equal the left's") {
 		CHECK_NEAR(g.c[KS_FR].a[1], -1, 1e-12);
 		CHECK_NEAR(g.c[KS_FR].kpi, fl->kpi, 1e-12);
 		CHECK_NEAR(g.c[KS_FR].scrub, fl->scrub, 1e-9);
 	}
-	TEST("SPEC 2 in geometry: motion ratio and K, FL 0.8600 / 22.187, RL 0.8408 / 21.210") {
+	TEST("paper example in geometry: motion ratio and K, FL 0.8600 / 22.187, RL 0.8408 / 21.210") {
 		CHECK_NEAR(fl->motion_ratio, 0.8600, 5e-5);
 		CHECK_NEAR(fl->K, 22.187, 5e-4);
 		CHECK_NEAR(g.c[KS_RL].motion_ratio, 0.8408, 5e-5);
 		CHECK_NEAR(g.c[KS_RL].K, 21.210, 5e-4);
 	}
-	TEST("SPEC 7 in geometry: with the strut on the lower arm, motion ratio 0.6775 and K 13.771 N/mm") {
+	TEST("spring on the arm in geometry: with the strut on the lower arm, motion ratio 0.6775 and K 13.771 N/mm") {
 		struct vehicle v = paper;
 		struct geo_vehicle ga;
 		struct ks_err err;
@@ -194,7 +194,7 @@ static void test_symmetry(void)
 
 static void test_defaults_and_kingpin(void)
 {
-	TEST("SPEC 6 defaults: without wheel_center and spindle W is the contact point raised by the tyre radius, "
+	TEST("wheel geometry defaults: without wheel_center and spindle W is the contact point raised by the tyre radius, "
 	     "the spin axis Y, and geometry says so") {
 		struct vehicle v = paper;
 		struct geo_vehicle ga;

@@ -44,7 +44,7 @@ int main(void)
 		CHECK(vfile_load("tests/out/five_rods.lua", &v, &err) == KS_OK);
 		CHECK((int)v.corner[KS_RL].kind == kind && (int)v.corner[KS_RR].kind == kind);
 	}
-	TEST("layout: the new type's S_H, ratio and K are the multi-link's (SPEC 2, rear)") {
+	TEST("layout: the new type's S_H, ratio and K are the multi-link's (paper example, rear)") {
 		veh_config_design(&cfg);
 		CHECK(veh_kinematics(&v, &cfg, &k, &err) == KS_OK);
 		CHECK_NEAR(k.c[KS_RL].ratio, 0.8408, 5e-5);

@@ -1,7 +1,7 @@
-/* unit_macpherson.c - the MacPherson strut corner (SPEC 9, issue 12): its
+/* unit_macpherson.c - the MacPherson strut corner (MacPherson, issue 12): its
  * layout row, the strut chain's wrenches and closure residuals, S_H and K
  * of the issue's example (vehicles/macpherson.lua), its wheel geometry
- * (SPEC 6) at rest and at +40 mm of bump through the geometry core, both
+ * (wheel geometry) at rest and at +40 mm of bump through the geometry core, both
  * cornering solvers, save, and the bad input it must refuse. */
 #include "check.h"
 #include "cornering.h"
@@ -42,7 +42,7 @@ static int close_at(const struct corner *c, double heave, double roll, double pi
 
 static void test_row(void)
 {
-	TEST("SPEC 9: the macpherson row: N1 strut_lower, N3 top_mount, arm N8|N91-N92, rod N6-N7, strut N1->N3") {
+	TEST("MacPherson: the macpherson row: N1 strut_lower, N3 top_mount, arm N8|N91-N92, rod N6-N7, strut N1->N3") {
 		int k = susp_kind_named("macpherson");
 		const struct susp_layout *L = susp_layout((enum susp_kind)k);
 		CHECK(k == SUSP_MACPHERSON && L != NULL);
@@ -54,7 +54,7 @@ static void test_row(void)
 		CHECK(L->on_body[pt(&mac.corner[KS_FL], "N3")] && !L->on_body[pt(&mac.corner[KS_FL], "N1")]);
 		CHECK(L->lower_arm == 0 && L->tie_rod == 1);
 	}
-	TEST("SPEC 9: the vehicle file's macpherson{} gives both front corners, the right one mirrored") {
+	TEST("MacPherson: the vehicle file's macpherson{} gives both front corners, the right one mirrored") {
 		CHECK(mac.corner[KS_FL].kind == SUSP_MACPHERSON && mac.corner[KS_FR].kind == SUSP_MACPHERSON);
 		CHECK_NEAR(mac.corner[KS_FR].pt[pt(&mac.corner[KS_FR], "N3")][1], -600, 0);
 	}
@@ -79,10 +79,10 @@ static void test_design(void)
 			for (int w = 0; w < SUSP_NWRENCH; w++)
 				CHECK_NEAR(scr_reciprocal(k.c[i].wrench[w], k.c[i].S_H), 0, 1e-9);
 	}
-	TEST("issue 12: the rear stays the paper's multi-link (SPEC 2: K 21.210)") {
+	TEST("issue 12: the rear stays the paper's multi-link (paper example: K 21.210)") {
 		CHECK_NEAR(k.c[KS_RL].K, 21.210, 5e-4);
 	}
-	TEST("SPEC 9: the strut's two wrenches are forces through N3 normal to the strut axis N1->N3") {
+	TEST("MacPherson: the strut's two wrenches are forces through N3 normal to the strut axis N1->N3") {
 		const struct corner *c = &mac.corner[KS_FL];
 		const double *N1 = c->pt[pt(c, "N1")], *N3 = c->pt[pt(c, "N3")];
 		vec3 u, m;
@@ -106,7 +106,7 @@ static void test_closure(void)
 	const struct susp_layout *L = susp_layout(c->kind);
 	static const double poses[][3] = { { -40, 0, 0 }, { 40, 0, 0 }, { -20, 0.03, 0.01 }, { 15, -0.04, -0.02 } };
 
-	TEST("SPEC 9 exact closure: arm and rod lengths kept, N3 on the carrier's strut line, P on the ground") {
+	TEST("MacPherson exact closure: arm and rod lengths kept, N3 on the carrier's strut line, P on the ground") {
 		for (size_t p = 0; p < sizeof poses / sizeof poses[0]; p++) {
 			struct pose body, carrier;
 			struct corner_state st;
@@ -127,7 +127,7 @@ static void test_closure(void)
 			CHECK(fabs(v3_dot(d, u) - v3_dist(c->pt[1], c->pt[2])) > 1e-3); /* it slid */
 		}
 	}
-	TEST("SPEC 9: S_H is the tangent of the exact closure (the strut's residuals agree with its wrenches)") {
+	TEST("MacPherson: S_H is the tangent of the exact closure (the strut's residuals agree with its wrenches)") {
 		/* body points seen from the carrier at heave -h and +h: their
 		 * velocities are those of the twist S_H, up to one factor */
 		const double h = 1e-3;
@@ -159,7 +159,7 @@ static void test_closure(void)
 		}
 		CHECK(scale != 0);
 	}
-	TEST("SPEC 4 on a MacPherson: the paper's procedure and the exact check agree to 0.01 deg and 0.1 mm, AY 0..6") {
+	TEST("cornering table on a MacPherson: the paper's procedure and the exact check agree to 0.01 deg and 0.1 mm, AY 0..6") {
 		static struct cornering a, b;
 		struct ks_err err;
 		for (int m = 0; m < LOAD_NMODELS; m++)
@@ -193,7 +193,7 @@ static void test_closure(void)
 	}
 }
 
-/* ---- wheel geometry (SPEC 6) through the geometry core ------------------------ */
+/* ---- wheel geometry (wheel geometry) through the geometry core ------------------------ */
 
 static void test_geometry(void)
 {
@@ -217,7 +217,7 @@ static void test_geometry(void)
 		CHECK(ok && fabs(fl->kingpin_offset - 57.308) <= 5e-4);
 	TEST("issue 12 must-show: MacPherson front kinematic roll-centre height 64.32 mm")
 		CHECK(ok && fabs(g.axle[KS_FRONT].rc_height - 64.32) <= 5e-3);
-	TEST("SPEC 9: the MacPherson kingpin runs through the ball joint N8 and the top mount N3") {
+	TEST("MacPherson: the MacPherson kingpin runs through the ball joint N8 and the top mount N3") {
 		const struct corner *c = &mac.corner[KS_FL];
 		vec3 d, x;
 		v3_sub(c->pt[pt(c, "N3")], c->pt[pt(c, "N8")], d);
@@ -225,7 +225,7 @@ static void test_geometry(void)
 		v3_cross(d, fl->k, x);
 		CHECK(ok && fl->kingpin == GEO_KINGPIN_JOINTS && v3_norm(x) < 1e-12 && v3_dot(d, fl->k) > 0);
 	}
-	TEST("SPEC 6 sign on a MacPherson: the right corner's caster, KPI, scrub and trail equal the left's") {
+	TEST("wheel geometry sign on a MacPherson: the right corner's caster, KPI, scrub and trail equal the left's") {
 		const struct geo_corner *fr = &g.c[KS_FR];
 		CHECK(ok);
 		CHECK_NEAR(fr->caster, fl->caster, 1e-12);

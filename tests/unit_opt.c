@@ -1,6 +1,6 @@
 /* unit_opt.c - strut-mount optimisation, number for number: the gradient of
  * K (eq. 36) against finite differences, the optima of Table 6 as verified
- * in SPEC.md section 5, the cornering with both optima applied, the
+ * in the README (optimisation table), the cornering with both optima applied, the
  * min-roll objective, boxes refused, interruption, and the `opt` command
  * itself (apply, undo, progress, the model left alone). */
 #include "box_sample.h"
@@ -60,7 +60,7 @@ static void kfun(int axle, struct opt_kfun *f)
 
 static void test_gradient(void)
 {
-	TEST("eq. 36: K at the design mounts is the corner's K of SPEC 2 (22.187, 21.210)") {
+	TEST("eq. 36: K at the design mounts is the corner's K of paper example (22.187, 21.210)") {
 		struct opt_kfun f;
 		double ratio;
 		kfun(KS_FRONT, &f);
@@ -123,7 +123,7 @@ static void test_table6(void)
 	for (int i = 0; i < 2; i++) {
 		const struct spec5 *t = &table6[i];
 		char name[128];
-		snprintf(name, sizeof name, "Table 6 / SPEC 5 %s: N1, N3 within 0.5 mm, K %.2f -> %.2f within 0.01",
+		snprintf(name, sizeof name, "Table 6 / optimisation table %s: N1, N3 within 0.5 mm, K %.2f -> %.2f within 0.01",
 			t->name, t->K_before, t->K_after);
 		TEST(name) {
 			struct ks_err err;
@@ -141,7 +141,7 @@ static void test_table6(void)
 				r->a.K_before, r->a.K_after, r->a.gain_pct, r->a.N1[0], r->a.N1[1], r->a.N1[2],
 				r->a.N3[0], r->a.N3[1], r->a.N3[2], r->evaluations);
 		}
-		snprintf(name, sizeof name, "Table 6 / SPEC 5 %s: gain +%.2f %% (from K to 2 decimals; exact within 0.05)",
+		snprintf(name, sizeof name, "Table 6 / optimisation table %s: gain +%.2f %% (from K to 2 decimals; exact within 0.05)",
 			t->name, t->gain_pct);
 		TEST(name) {
 			const struct opt_axle *a = &best[t->axle].a;
@@ -276,12 +276,12 @@ static void test_cornering(void)
 	struct ks_err err;
 	struct vehicle v;
 	both_optima(&v);
-	TEST("SPEC 5: both optima, corner 3.0 model paper, four springs: roll 2.133 deg, pitch -0.017 deg") {
+	TEST("optimisation table: both optima, corner 3.0 model paper, four springs: roll 2.133 deg, pitch -0.017 deg") {
 		CHECK(corn_solve(&v, 3.0, LOAD_PAPER, c, &err) == KS_OK);
 		CHECK_NEAR(c->final.roll * DEG, 2.133, 0.0005);
 		CHECK_NEAR(c->final.pitch * DEG, -0.017, 0.0005);
 	}
-	TEST("SPEC 5: both optima, RR spring off: roll 4.363 deg, pitch -1.212 deg, CG (-18.98, -68.47, 867.60)") {
+	TEST("optimisation table: both optima, RR spring off: roll 4.363 deg, pitch -1.212 deg, CG (-18.98, -68.47, 867.60)") {
 		static const double cg[3] = { -18.98, -68.47, 867.60 };
 		v.corner[KS_RR].spring_off = 1;
 		CHECK(corn_solve(&v, 3.0, LOAD_PAPER, c, &err) == KS_OK);
@@ -437,7 +437,7 @@ static void test_boxes(void)
 	}
 }
 
-/* ---- a strut that constrains the carrier (MacPherson, SPEC 9) ------------ */
+/* ---- a strut that constrains the carrier (MacPherson, MacPherson) ------------ */
 
 static void test_macpherson(void)
 {

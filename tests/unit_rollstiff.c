@@ -1,4 +1,4 @@
-/* unit_rollstiff.c - roll stiffness as real cars have it (issue 11, SPEC 8):
+/* unit_rollstiff.c - roll stiffness as real cars have it (issue 11, bars, tyres and bushings):
  * anti-roll bars, tyre rates, bushing compliance, wheel loads; number for
  * number against the issue's figures, and its bad inputs. */
 #include "check.h"
@@ -107,7 +107,7 @@ static void test_issue_figures(void)
 				CHECK_NEAR(a.final.bar_twist[KS_FRONT], b.final.bar_twist[KS_FRONT], 1e-6);
 			}
 	}
-	TEST("issue 11: a very stiff tyre (1e6 N/mm) gives the rigid-tyre figures back to 0.001 deg (SPEC 4: 3.053)") {
+	TEST("issue 11: a very stiff tyre (1e6 N/mm) gives the rigid-tyre figures back to 0.001 deg (cornering table: 3.053)") {
 		struct vehicle v = paper;
 		struct ks_err err;
 		for (int i = 0; i < KS_NCORNERS; i++)
@@ -173,7 +173,7 @@ static void test_linear(void)
 		front_bar(&v, 20);
 		slope_case(&v, "bar and tyres");
 	}
-	TEST("SPEC 3 unchanged: without bars and tyres the stiffness matrix is the paper's diag(K) + n n^T K4") {
+	TEST("paper example unchanged: without bars and tyres the stiffness matrix is the paper's diag(K) + n n^T K4") {
 		struct vehicle_kin k;
 		design_kin(&paper, &k);
 		CHECK(!k.elastic);
@@ -181,7 +181,7 @@ static void test_linear(void)
 			for (int c = 0; c < 3; c++)
 				CHECK_NEAR(k.Kmat[r][c], k.n[r] * k.n[c] * k.c[3].K + (r == c ? k.c[r].K : 0), 1e-12);
 	}
-	TEST("SPEC 8: with bars and tyres Kmat = T^T Ktot T, Ktot = Ks (I + Ct Ks)^-1, so that Ktot^-1 = Ks^-1 + Ct") {
+	TEST("bars, tyres and bushings: with bars and tyres Kmat = T^T Ktot T, Ktot = Ks (I + Ct Ks)^-1, so that Ktot^-1 = Ks^-1 + Ct") {
 		struct vehicle v = tyres;
 		struct vehicle_kin k;
 		front_bar(&v, 20);
@@ -267,7 +267,7 @@ static void test_bar(void)
 
 static void test_outputs(void)
 {
-	TEST("SPEC 2 + 8: paper roll stiffness, springs 2 K y^2: front 22.187 N/mm at 770 mm, rear 21.210 at 760 mm (N m/deg)") {
+	TEST("paper example + 8: paper roll stiffness, springs 2 K y^2: front 22.187 N/mm at 770 mm, rear 21.210 at 760 mm (N m/deg)") {
 		struct roll_stiffness rs;
 		struct ks_err err;
 		const double f = 2 * 22.187 * 770 * 770 * 1e-3 / DEG, r = 2 * 21.210 * 760 * 760 * 1e-3 / DEG;
@@ -277,10 +277,10 @@ static void test_outputs(void)
 		CHECK_NEAR(rs.axle[KS_FRONT].total_Nm_per_deg, rs.axle[KS_FRONT].springs_Nm_per_deg, 1e-9);
 		CHECK(rs.axle[KS_FRONT].tyres_rigid && rs.axle[KS_FRONT].bar_Nm_per_deg == 0);
 		CHECK_NEAR(rs.front_share_pct, 100 * f / (f + r), 0.01);
-		/* the roll gradient is SPEC 3's linear roll, 3.04 deg at AY = 3 */
+		/* the roll gradient is paper example's linear roll, 3.04 deg at AY = 3 */
 		CHECK_NEAR(rs.gradient_deg_per_g * 3 / ROLL_G, 3.04, 5e-3);
 	}
-	TEST("SPEC 8: tyres 150 N/mm in series: tyres 2 kt y^2, total 1 / (1/springs + 1/tyres) per axle") {
+	TEST("bars, tyres and bushings: tyres 150 N/mm in series: tyres 2 kt y^2, total 1 / (1/springs + 1/tyres) per axle") {
 		struct roll_stiffness rs, r0;
 		struct ks_err err;
 		CHECK(roll_stiffness(&tyres, &rs, &err) == KS_OK);
@@ -292,7 +292,7 @@ static void test_outputs(void)
 			CHECK_NEAR(rs.axle[x].total_Nm_per_deg, 1 / (1 / s + 1 / t), 1e-9 * t);
 		}
 	}
-	TEST("SPEC 8: with the bar the front roll stiffness is springs + bar and the front share grows") {
+	TEST("bars, tyres and bushings: with the bar the front roll stiffness is springs + bar and the front share grows") {
 		struct roll_stiffness rs, r0;
 		struct ks_err err;
 		CHECK(roll_stiffness(&bar, &rs, &err) == KS_OK);
@@ -380,7 +380,7 @@ static void test_outputs(void)
 
 static void test_compliance(void)
 {
-	TEST("SPEC 8 / issue 11: compliance, paper FL, bushing 5000 N/mm, ks 30: toe +0.0886, camber +0.0788 deg/kN, lateral 0.6848 mm/kN") {
+	TEST("bars, tyres and bushings / issue 11: compliance, paper FL, bushing 5000 N/mm, ks 30: toe +0.0886, camber +0.0788 deg/kN, lateral 0.6848 mm/kN") {
 		struct vehicle v = paper;
 		struct cmpl_corner c[KS_NCORNERS];
 		struct ks_err err;
@@ -406,7 +406,7 @@ static void test_compliance(void)
 			CHECK_NEAR(f, -1000, 1e-6);
 		}
 	}
-	TEST("SPEC 8: stiffer bushings comply less; a bar adds its end to the carrier's stiffness") {
+	TEST("bars, tyres and bushings: stiffer bushings comply less; a bar adds its end to the carrier's stiffness") {
 		struct vehicle v = paper;
 		struct cmpl_corner c1, c2, c3;
 		struct ks_err err;
@@ -461,7 +461,7 @@ static enum ks_status load_front(const char *extra, struct vehicle *v, struct ks
 
 static void test_files(void)
 {
-	TEST("vehicle files: zhou2020.lua keeps no bar, rigid tyres and no bushings (SPEC 2-5 stand)") {
+	TEST("vehicle files: zhou2020.lua keeps no bar, rigid tyres and no bushings (paper example/optimisation table stand)") {
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			CHECK(!paper.corner[i].bar.on);
 			CHECK(paper.corner[i].tyre_rate == 0);

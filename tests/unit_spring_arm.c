@@ -1,4 +1,4 @@
-/* unit_spring_arm.c - a strut on the lower arm (SPEC 7): the motion ratio
+/* unit_spring_arm.c - a strut on the lower arm (spring on the arm): the motion ratio
  * and K both ways, the two cornering solvers agreeing with the spring on
  * the arm, and the strut-mount optimiser with N1 a point of the arm (eq. 36
  * with the arm's twist, its gradient, its optimum against another
@@ -44,7 +44,7 @@ static void kin(const struct vehicle *v, struct vehicle_kin *k)
 static void test_spec7(void)
 {
 	struct vehicle_kin k;
-	TEST("SPEC 7: paper front with N1 on the lower arm: motion ratio 0.6775, K 13.771 N/mm") {
+	TEST("spring on the arm: paper front with N1 on the lower arm: motion ratio 0.6775, K 13.771 N/mm") {
 		kin(&arm, &k);
 		CHECK_NEAR(k.c[KS_FL].ratio, 0.6775, 5e-5);
 		CHECK_NEAR(k.c[KS_FL].K, 13.771, 5e-4);
@@ -52,12 +52,12 @@ static void test_spec7(void)
 		/* the rear (a multi-link, no arm) is untouched */
 		CHECK_NEAR(k.c[KS_RL].K, 21.210, 5e-4);
 	}
-	TEST("SPEC 7: paper front with N1 on the carrier (the paper's model): motion ratio 0.8600, K 22.187 N/mm") {
+	TEST("spring on the arm: paper front with N1 on the carrier (the paper's model): motion ratio 0.8600, K 22.187 N/mm") {
 		kin(&paper, &k);
 		CHECK_NEAR(k.c[KS_FL].ratio, 0.8600, 5e-5);
 		CHECK_NEAR(k.c[KS_FL].K, 22.187, 5e-4);
 	}
-	TEST("SPEC 7: the strut's rate on the arm is the slope of its length over the exact closure (+-0.01 mm of heave)") {
+	TEST("spring on the arm: the strut's rate on the arm is the slope of its length over the exact closure (+-0.01 mm of heave)") {
 		/* body heave h with the carrier closed: dl/dh = -ratio (the body
 		 * moving up by r_H.S_H per unit S_H, the strut lengthening by
 		 * strut_rate), so the ratio from S_H equals the finite slope */
@@ -80,7 +80,7 @@ static void test_cornering(void)
 {
 	static struct cornering a, b, c;
 	struct ks_err err;
-	TEST("SPEC 7 with SPEC 4: spring on the arm: the paper's procedure and the exact check agree to 0.01 deg and 0.1 mm, AY 0..7") {
+	TEST("spring on the arm with cornering table: spring on the arm: the paper's procedure and the exact check agree to 0.01 deg and 0.1 mm, AY 0..7") {
 		for (int m = 0; m < LOAD_NMODELS; m++)
 			for (double ay = 0; ay <= 7.0001; ay += 1.0) {
 				CHECK(corn_solve(&arm, ay, (enum load_model)m, &a, &err) == KS_OK);
@@ -91,7 +91,7 @@ static void test_cornering(void)
 					CHECK_NEAR(a.final.cg[j], b.final.cg[j], 0.1);
 			}
 	}
-	TEST("SPEC 7 with SPEC 4: the softer arm-mounted front rolls more than the paper's 3.053 deg at AY 3") {
+	TEST("spring on the arm with cornering table: the softer arm-mounted front rolls more than the paper's 3.053 deg at AY 3") {
 		CHECK(corn_solve(&arm, 3, LOAD_PAPER, &a, &err) == KS_OK);
 		CHECK(corn_solve(&paper, 3, LOAD_PAPER, &c, &err) == KS_OK);
 		CHECK_NEAR(c.final.roll * DEG, 3.053, 5e-4);
@@ -115,7 +115,7 @@ static void test_opt(void)
 		printf("opt_kfun_init: %s\n", err.msg);
 		exit(1);
 	}
-	TEST("opt, spring on the arm: K of eq. 36 at the design mounts is SPEC 7's 13.771 N/mm (ratio 0.6775)") {
+	TEST("opt, spring on the arm: K of eq. 36 at the design mounts is spring on the arm's 13.771 N/mm (ratio 0.6775)") {
 		double ratio;
 		CHECK_NEAR(opt_kfun_eval(&f, arm.corner[KS_FL].pt[1], arm.corner[KS_FL].pt[2], NULL, &ratio), 13.771, 5e-4);
 		CHECK_NEAR(ratio, 0.6775, 5e-5);

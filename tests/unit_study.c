@@ -4,7 +4,7 @@
  * (seed, sample, coordinate) however they are asked; the inverse normal to
  * 1.15e-9; statistics, percentiles, ranks with ties and Spearman's rank
  * correlation against hand figures; a moved coordinate of an axle moves its
- * mirror; the quantities of the paper's vehicle (SPEC 2, 4, 6). */
+ * mirror; the quantities of the paper's vehicle (paper example, 4, 6). */
 #include "check.h"
 #include "lua_vehicle.h"
 #include "parallel.h"
@@ -190,7 +190,7 @@ int main(void)
 		CHECK(!strcmp(study_coord_key(&paper, &c, "d_", key, sizeof key), "d_front_N3_y_mm"));
 	}
 
-	TEST("qty_eval: roll 3.0526 deg (SPEC 4), K FL 22.187 N/mm (SPEC 2), caster 3.4807 deg (SPEC 6) at once") {
+	TEST("qty_eval: roll 3.0526 deg (cornering table), K FL 22.187 N/mm (paper example), caster 3.4807 deg (wheel geometry) at once") {
 		int q[] = { qty_find("roll"), qty_find("K_FL"), qty_find("caster_FL"), qty_find("rc_height_front"),
 			qty_find("kpi_FL") };
 		double out[5];

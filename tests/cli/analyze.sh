@@ -1,8 +1,8 @@
-# analyze: the paper's numerical example as a table and as JSON (SPEC 2-3)
+# analyze: the paper's numerical example as a table and as JSON (paper example)
 . tests/lib.sh
 expect_exit 0 $KS -v $V -e 'analyze 3.0' --json
 out > tests/out/analyze.json
-ks_lua <<'LUA' || fail "analyze JSON does not hold the SPEC figures"
+ks_lua <<'LUA' || fail "analyze JSON does not hold the paper example's figures"
 local json = dofile("tests/json.lua")
 local f = assert(io.open("tests/out/analyze.json")); local lines = {}
 for l in f:lines() do lines[#lines + 1] = l end

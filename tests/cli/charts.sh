@@ -8,7 +8,7 @@ for c in gradient geometry travel steer; do
   [ -f man/figures/$c.png ] || fail "no man/figures/$c.png"
   cmp -s man/figures/$c.csv tests/out/charts_$c.csv || fail "man/figures/$c.png is stale: run make charts"
 done
-# the figure shows the roll gradient the data gives (10.08 deg/g; SPEC 4: 3.053 deg at 3 m/s^2)
+# the figure shows the roll gradient the data gives (10.08 deg/g; cornering table: 3.053 deg at 3 m/s^2)
 ks_lua <<'LUA' || fail "gradient data"
 local rows = {}
 for l in io.lines("tests/out/charts_gradient.csv") do rows[#rows + 1] = l end
@@ -16,6 +16,6 @@ assert(rows[1] == "ay,roll_deg,pitch_deg", rows[1])
 local ay, roll = rows[8]:match("^([^,]+),([^,]+),")
 assert(tonumber(ay) == 3 and math.abs(tonumber(roll) - 3.053) < 0.01, rows[8])
 LUA
-# the K&C sheet shows the front roll centre of SPEC 6 (50.16 mm) at no travel
+# the K&C sheet shows the front roll centre of wheel geometry (50.16 mm) at no travel
 grep -q '^0,[^,]*,[^,]*,50\.16' tests/out/charts_travel.csv || fail "the travel sheet's row at 0: $(grep '^0,' tests/out/charts_travel.csv)"
 finish

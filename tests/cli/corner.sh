@@ -1,8 +1,8 @@
-# corner: steady-state cornering to equilibrium (SPEC 4, issue 3)
+# corner: steady-state cornering to equilibrium (cornering table, issue 3)
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'corner 3.0' -e 'spring RR off' -e 'corner 3.0' -e 'spring RR on' -e 'corner 3.0' -e 'corner 3 model=linkage check'
 out > tests/out/corner.jsonl
-ks_lua <<'LUA' || fail "corner JSON does not hold the SPEC 4 figures"
+ks_lua <<'LUA' || fail "corner JSON does not hold the cornering table figures"
 local json = dofile("tests/json.lua")
 local r = {}
 for l in io.lines("tests/out/corner.jsonl") do r[#r + 1] = json.decode(l) end

@@ -1,6 +1,6 @@
-# geometry: the wheel geometry of the position at rest (SPEC 6, issue 10),
+# geometry: the wheel geometry of the position at rest (wheel geometry, issue 10),
 # through the command: the verified figures of the paper's front-left one
-# by one, the strut on the lower arm (SPEC 7), the rates against the slope
+# by one, the strut on the lower arm (spring on the arm), the rates against the slope
 # of travel, a symmetric vehicle, the defaults and the virtual kingpin said
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'geometry' -e 'geometry FL' -e 'geometry rear'
@@ -14,7 +14,7 @@ local function near(got, want, tol, what)
   assert(type(got) == "number" and math.abs(got - want) <= tol, string.format("%s = %s, want %.6g", what, tostring(got), want))
 end
 local FL = g.corners.FL
--- SPEC 6, paper front-left (wheel_center {1360, 770, 300}, spindle {1360, 670, 300}): one check per quantity
+-- wheel geometry, paper front-left (wheel_center {1360, 770, 300}, spindle {1360, 670, 300}): one check per quantity
 near(FL.camber_deg, 0, 1e-12, "camber 0 deg")
 near(FL.toe_deg, 0, 1e-12, "toe 0 deg")
 near(FL.caster_deg, 3.4807, 5e-5, "caster 3.4807 deg")
@@ -23,7 +23,7 @@ near(FL.scrub_mm, 3.229, 5e-4, "scrub radius 3.229 mm")
 near(FL.trail_mm, 11.787, 5e-4, "mechanical trail 11.787 mm")
 near(FL.kingpin_offset_mm, 47.889, 5e-4, "kingpin offset at the wheel centre 47.889 mm")
 near(g.axles.front.roll_centre_height_mm, 50.16, 5e-3, "front roll-centre height 50.16 mm")
--- SPEC 2 / 7 with the strut on the carrier (the file's spring_on)
+-- paper example / 7 with the strut on the carrier (the file's spring_on)
 near(FL.motion_ratio, 0.8600, 5e-5, "motion ratio 0.8600"); near(FL.K, 22.187, 5e-4, "K 22.187 N/mm")
 assert(FL.spring_on == "carrier")
 -- the rest of item 3: the spin axis, instant centres and swing arms, rates, track, the roll axis
@@ -71,13 +71,13 @@ expect_out_match '^  roll centre height +50\.1608 +92\.1647 +mm$'
 expect_out_match '^signs +ISO 8855 axes'
 awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "geometry: a line wider than 80 columns"
 
-# SPEC 7: the strut on the lower arm (0.6775 / 13.771) against the carrier (0.8600 / 22.187), and the roll each gives
+# spring on the arm: the strut on the lower arm (0.6775 / 13.771) against the carrier (0.8600 / 22.187), and the roll each gives
 sed 's/spring_on = "carrier"/spring_on = "lower_arm"/' $V > tests/out/geometry_arm.lua
 expect_exit 0 $KS -v tests/out/geometry_arm.lua --json -e 'geometry FL' -e 'corner 3.0' -e 'corner 3.0 model=linkage check'
 out > tests/out/geometry_arm.jsonl
 expect_exit 0 $KS -v $V --json -e 'corner 3.0' -e 'corner 3.0 model=linkage'
 out >> tests/out/geometry_arm.jsonl
-ks_lua <<'LUA' || fail "SPEC 7 through geometry and corner"
+ks_lua <<'LUA' || fail "spring on the arm through geometry and corner"
 local json = dofile("tests/json.lua")
 local r = {}
 for l in io.lines("tests/out/geometry_arm.jsonl") do r[#r + 1] = json.decode(l) end
@@ -109,7 +109,7 @@ assert(g.corners.RL.tyre_radius_mm == 320 and g.corners.RL.wheel_center[3] == 32
 assert(g.notes.defaults:find("FL, FR: no wheel_center: the wheel centre W is the contact point raised by the tyre radius " ..
   "%(300 mm, the default: no tyre_radius given%); no spindle: the spin axis is along Y", 1), g.notes.defaults)
 assert(g.notes.defaults:find("RL, RR: no wheel_center: .*%(320 mm, the corner's tyre_radius%)"), g.notes.defaults)
--- SPEC 6: the defaults leave the kingpin, scrub and the roll centre as they were
+-- wheel geometry: the defaults leave the kingpin, scrub and the roll centre as they were
 assert(math.abs(g.corners.FL.scrub_mm - 3.229) < 5e-4 and math.abs(g.axles.front.roll_centre_height_mm - 50.16) < 5e-3)
 LUA
 

@@ -1,5 +1,5 @@
 # import chrono FILE.json [axle=front|rear] [tyre_radius=MM] (issue 12,
-# SPEC 10) on the Chrono-format files of tests/data/chrono (our own
+# Chrono import) on the Chrono-format files of tests/data/chrono (our own
 # numbers): each template replaces one axle (its figures: the MacPherson's
 # ratio 0.9565 and K 27.448, the double wishbone's spring on the lower arm
 # K 13.771, the multi-link's 21.210), the record says per axle what was
@@ -72,7 +72,7 @@ local function same(a, b, path)
   for k in pairs(b) do assert(a[k] ~= nil, path .. "." .. k .. " appeared") end
 end
 same(back, orig, "after undo")
--- the double wishbone: "Location Arm" is the lower arm (SPEC 7's 0.6775, 13.771), the rate from the coefficient
+-- the double wishbone: "Location Arm" is the lower arm (spring on the arm's 0.6775, 13.771), the rate from the coefficient
 local d = dw.axles.front
 assert(d.template == "DoubleWishbone" and d.spring_on == "lower_arm" and d.rate_from == "Spring Coefficient", "dw")
 assert(d.rate_note == 'spring rate 30 N/mm from "Spring Coefficient" (30000 N/m)', "dw rate note: " .. d.rate_note)

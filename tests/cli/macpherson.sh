@@ -38,7 +38,7 @@ for _, c in ipairs({ "FL", "FR" }) do
   near(an.corners[c].strut_length, 344.9638, 5e-5, c .. " strut length")
 end
 near(an.corners.RL.K, 21.210, 5e-4, "RL K")
--- corner: both load models converge, the exact check agrees (SPEC 4: 0.01 deg, 0.1 mm)
+-- corner: both load models converge, the exact check agrees (cornering table: 0.01 deg, 0.1 mm)
 for name, c in pairs({ paper = cp, linkage = cl }) do
   assert(c.model == name and c.converged == true, name .. ": converged")
   assert(c.roll_deg > 0, name .. ": a left turn rolls the body right side down")
@@ -58,7 +58,7 @@ near(of.K_after, 36.6005, 5e-4, "opt K after")
 assert(of.applied == false and of.apply_with == "opt strut front apply", "a proposal")
 assert(ob.front.full_kinematics == true and ob.rear.full_kinematics == false, "both: front full, rear fixed S_H")
 assert(ob.rear.K_gradient == "analytic (eq. 36)", "rear: the analytic gradient")
-near(ob.rear.K_after, 32.866, 5e-4, "rear K after (SPEC 5)")
+near(ob.rear.K_after, 32.866, 5e-4, "rear K after (optimisation table)")
 near(ob.front.K_after, of.K_after, 1e-9, "front alone and in both")
 -- sweeps: the AY sweep's row at 3 is corner 3; the top mount's at its design z is analyze's K
 local last = sa.rows[#sa.rows]

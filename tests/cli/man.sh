@@ -32,7 +32,7 @@ while IFS= read -r line; do
     fail "man example fails: $line ($(head -c 300 "$tmp/err.$n"))"
 done < "$tmp/examples"
 [ "$n" -ge 8 ] || fail "only $n examples found in the man page"
-# what the workbench's examples print (SPEC 4: roll 3.053; N3 z = 700: 3.015)
+# what the workbench's examples print (cornering table: roll 3.053; N3 z = 700: 3.015)
 grep -q 'kinestat vehicles/zhou2020.lua$' "$tmp/examples" || fail "the workbench example is missing"
 cat "$tmp"/out.* > "$tmp/all"
 grep -Eq '^roll +3\.0526 +deg' "$tmp/all" || fail "the pipe example does not print roll 3.0526"

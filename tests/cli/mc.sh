@@ -1,5 +1,5 @@
 # mc (issue 13): tol=0 gives no spread (every sample is the model: roll
-# 3.0526 deg at AY 3, SPEC 4); a seed gives the same rows byte for byte
+# 3.0526 deg at AY 3, cornering table); a seed gives the same rows byte for byte
 # whatever the threads (1, 2, 3) and however the samples are sharded (1, 2
 # and 3 shards, merged); mc summary of the rows gives mc's statistics; the
 # mean of a small tolerance approaches the model's value and the standard
@@ -69,8 +69,8 @@ for _, q in ipairs({ "roll", "K_FL" }) do
   local s = zero.statistics[q]
   assert(s.sd == 0 and s.min == s.max and s.p1 == s.p99, "tol=0: no spread of " .. q)
 end
-assert(zero.statistics.roll.mean == roll0 and math.abs(roll0 - 3.0526) < 1e-4, "tol=0: the roll of corner 3 (SPEC 4)")
-assert(math.abs(zero.statistics.K_FL.mean - 22.187) < 1e-3, "tol=0: K FL 22.187 N/mm (SPEC 2)")
+assert(zero.statistics.roll.mean == roll0 and math.abs(roll0 - 3.0526) < 1e-4, "tol=0: the roll of corner 3 (cornering table)")
+assert(math.abs(zero.statistics.K_FL.mean - 22.187) < 1e-3, "tol=0: K FL 22.187 N/mm (paper example)")
 -- small tolerances: the mean near the model's value, the sd linear in tol
 for _, q in ipairs({ "roll", "K_FL" }) do
   local sa, sb = a.statistics[q], b.statistics[q]

@@ -1,5 +1,5 @@
 #!/bin/sh
-# opt strut (paper eq. 36, Table 6; SPEC.md section 5), black-box: the JSON
+# opt strut (paper eq. 36, Table 6; the README (optimisation table)), black-box: the JSON
 # record, apply and undo, cornering with both optima, bad words.
 . tests/lib.sh
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
@@ -26,7 +26,7 @@ sed -n 2p /tmp/ks_out.$$ | grep -q '"N1":\[1490,625\.3[0-9]*,205\]' || fail "app
 sed -n 2p /tmp/ks_out.$$ | grep -q '"N1":\[1490,-625\.3[0-9]*,205\]' || fail "apply: FR N1 is not the mirrored optimum"
 sed -n 4p /tmp/ks_out.$$ | cmp -s - "$T/orig" || fail "undo did not restore the original mounts exactly"
 
-# SPEC 5: both optima, corner 3.0: roll 2.133 deg; with RR off 4.363 deg, pitch -1.212 deg
+# optimisation table: both optima, corner 3.0: roll 2.133 deg; with RR off 4.363 deg, pitch -1.212 deg
 expect_exit 0 $KS -v $V -e 'opt strut both apply' -e 'corner 3.0' -e 'spring RR off' -e 'corner 3.0'
 out | grep -E '^roll ' | sed -n 1p | grep -q ' 2\.1328 ' || fail "roll with both optima: $(out | grep -E '^roll ' | head -1)"
 out | grep -E '^roll ' | sed -n 2p | grep -q ' 4\.363[0-9] ' || fail "roll with both optima, RR off: $(out | grep -E '^roll ' | sed -n 2p)"

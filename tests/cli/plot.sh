@@ -1,7 +1,7 @@
 # plot: every chart written to PNG is a PNG of the requested size, the CSV
 # export behind it holds the numbers of the command it shows, and for each
 # kind of chart the export is exactly the rows of the plot record (issue 6;
-# SPEC 4: roll 3.053 deg at AY 3)
+# cornering table: roll 3.053 deg at AY 3)
 . tests/lib.sh
 need gnuplot
 D=tests/out/plot.$$
@@ -61,7 +61,7 @@ local roll, head = csv("roll.csv")
 assert(table.concat(head, ",") == "iteration,roll_deg,pitch_deg", "roll.csv header " .. table.concat(head, ","))
 assert(#roll == c.iterations + 1, "roll.csv rows " .. #roll)
 near(roll[#roll].roll_deg, c.roll_deg, 1e-8, "last roll row")
-near(roll[#roll].roll_deg, 3.053, 0.001, "SPEC 4 roll")
+near(roll[#roll].roll_deg, 3.053, 0.001, "cornering table roll")
 near(roll[#roll].pitch_deg, c.pitch_deg, 1e-8, "last pitch row")
 assert(roll[1].roll_deg == 0 and roll[1].iteration == 0, "first row is the design position")
 for i, h in ipairs(c.history) do near(roll[i].roll_deg, h.roll_deg, 1e-8, "roll row " .. i) end
@@ -80,7 +80,7 @@ end
 -- cg (Figs. 14-15)
 local cg = csv("cg.csv")
 near(cg[#cg].cg_x_mm, c.cg[1], 1e-7, "cg x"); near(cg[#cg].cg_y_mm, c.cg[2], 1e-7, "cg y")
-near(cg[#cg].cg_z_mm, c.cg[3], 1e-7, "cg z"); near(cg[#cg].cg_y_mm, -47.93, 0.01, "SPEC 4 cg y")
+near(cg[#cg].cg_z_mm, c.cg[3], 1e-7, "cg z"); near(cg[#cg].cg_y_mm, -47.93, 0.01, "cornering table cg y")
 -- gradient: the rows are `corner` at those AY; the roll gradient is their least-squares slope per g
 local g = csv("gradient.csv")
 assert(#g == 5, "gradient rows " .. #g)
@@ -108,7 +108,7 @@ assert(n.links == 20 and n.struts == 4 and n["contact points"] == 2 and n["S_H a
   string.format("geometry rows: links %d struts %d contact %d S_H %d S_r %d", n.links, n.struts,
     n["contact points"], n["S_H axes"], n["roll axis S_r"]))
 assert(N3 and N3.x_mm == 1401.5 and N3.y_mm == 420 and N3.z_mm == 672, "FL N3 at (1401.5, 420, 672)")
--- the S_H axis of FL: its direction is S_H's (SPEC 2: 0.7293 -0.6166 0.2965)
+-- the S_H axis of FL: its direction is S_H's (paper example: 0.7293 -0.6166 0.2965)
 local a, b
 for _, row in ipairs(geo) do if row.element == "S_H axes" and row.corner == "FL" then
   if a then b = row else a = row end end end
@@ -116,7 +116,7 @@ local d = { b.x_mm - a.x_mm, b.y_mm - a.y_mm, b.z_mm - a.z_mm }
 local len = math.sqrt(d[1] ^ 2 + d[2] ^ 2 + d[3] ^ 2)
 near(math.abs(d[1] / len), 0.7293, 1e-3, "S_H FL dir x"); near(math.abs(d[2] / len), 0.6166, 1e-3, "dir y")
 near(math.abs(d[3] / len), 0.2965, 1e-3, "dir z")
--- the roll axis runs along X at AY 3 (SPEC 3: D_r is a roll only)
+-- the roll axis runs along X at AY 3 (paper example: D_r is a roll only)
 local ra = r[15].roll_axis
 assert(ra and math.abs(ra.direction[1]) > 0.99, "roll axis along X")
 -- plot sweep: the last sweep's rows

@@ -1,4 +1,4 @@
-# The commands of issue 11 beyond analyze and corner: compliance (SPEC 8's
+# The commands of issue 11 beyond analyze and corner: compliance (bars, tyres and bushings's
 # figures), set of the elastic parts with undo, opt and the sweeps with the
 # bars and tyres, the loads chart and its CSV.
 . tests/lib.sh

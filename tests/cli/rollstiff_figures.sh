@@ -1,4 +1,4 @@
-# Roll stiffness as real cars have it (issue 11, SPEC 8) through the
+# Roll stiffness as real cars have it (issue 11, bars, tyres and bushings) through the
 # commands: the issue's figures from corner and its check, the split of
 # analyze and corner, wheel loads and load transfer, lift-off; the paper's
 # vehicle keeps its figures and shows the new sections in words.

@@ -1,7 +1,7 @@
 # sens (issue 13): each derivative agrees with the central difference of two
 # set + solve runs (to 1e-6 relative), for a handful of coordinates, mirrored
 # and one-sided; the ranking is the same for steps of 0.25 and 0.5 mm; the
-# geometry quantities at the design are SPEC 6's (caster 3.4807 deg, KPI
+# geometry quantities at the design are wheel geometry's (caster 3.4807 deg, KPI
 # 8.4672 deg, scrub 3.229 mm, front roll-centre height 50.16 mm); bad words
 # are refused naming them.
 . tests/lib.sh
@@ -41,7 +41,7 @@ local function check(q, side, h, solve)
 end
 local roll = function(c) return c:corner(3).roll_deg end
 local s = check("roll", "both", 0.5, roll)
-assert(s.unit == "deg/mm" and math.abs(s.value - 3.0526) < 1e-4, "roll 3.0526 deg at AY 3 (SPEC 4)")
+assert(s.unit == "deg/mm" and math.abs(s.value - 3.0526) < 1e-4, "roll 3.0526 deg at AY 3 (cornering table)")
 check("roll", "left", 0.5, roll)
 check("K_FL", "left", 0.5, function(c) return c:show("corners").corners.FL.K end)
 assert(v:sens("K_FL").unit == "N/mm per mm", "the unit of K's derivative")
@@ -54,7 +54,7 @@ for i = 1, 20 do
   assert(rel(a.rows[i].derivative, b.rows[i].derivative) < 1e-2, "derivatives of both steps agree")
 end
 assert(a.rows[1].point == "front.N92" and a.rows[1].axis == "z", "front.N92 z moves the roll most")
--- the geometry quantities at the design (SPEC 6), and the roll gradient and share
+-- the geometry quantities at the design (wheel geometry), and the roll gradient and share
 local function value(q) return v:sens(q, { top = 1 }).value end
 assert(math.abs(value("caster_FL") - 3.4807) < 5e-5, "caster FL")
 assert(math.abs(value("kpi_FL") - 8.4672) < 5e-5, "KPI FL")

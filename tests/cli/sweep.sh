@@ -1,6 +1,6 @@
 # sweep: `sweep front.N3 z 600 750 10` matches set + analyze at each step,
 # `sweep ay` matches corner at each AY, and the model is left as it was
-# (issue 6; SPEC 2: K FL 22.187 N/mm in the design position)
+# (issue 6; paper example: K FL 22.187 N/mm in the design position)
 . tests/lib.sh
 D=tests/out/sweep.$$
 mkdir -p $D
@@ -55,12 +55,12 @@ assert(n51.rows[1].K_FR_N_per_mm == nil, "a corner sweep moves that corner only"
 -- after corner 2 the current AY is 2; the design x of rear.N3 lies in the sweep
 local rr = r[6]
 assert(rr.ay == 2 and #rr.rows == 3 and rr.rows[1].x_mm == -1500, "rear.N3 x sweep at the last corner's AY")
--- corner: the equilibrium roll beside the linear one; at the design z it is corner's (SPEC 4)
+-- corner: the equilibrium roll beside the linear one; at the design z it is corner's (cornering table)
 local eq = r[7]
 near(eq.rows[1].roll_eq_deg, r[8].roll_deg, 1e-9, "equilibrium roll = corner 3")
-near(eq.rows[1].roll_eq_deg, 3.053, 0.001, "SPEC 4 roll")
+near(eq.rows[1].roll_eq_deg, 3.053, 0.001, "cornering table roll")
 near(eq.rows[1].roll_deg, other[1].roll_deg, 1e-9, "linear roll = analyze 3")
-near(eq.rows[1].K_FL_N_per_mm, 22.187, 0.001, "SPEC 2 K FL")
+near(eq.rows[1].K_FL_N_per_mm, 22.187, 0.001, "paper example K FL")
 LUA
 
 # sweep ay: roll, pitch, heave and the strut forces equal corner at each AY
@@ -83,7 +83,7 @@ for i, row in ipairs(sw.rows) do
   near(row.heave_mm, c.heave_mm, 1e-12, "heave at AY " .. c.ay)
   for _, k in ipairs({ "FL", "FR", "RL", "RR" }) do near(row["force_" .. k .. "_N"], c.springs[k].force_N, 1e-9, "force " .. k) end
 end
-near(sw.rows[4].roll_deg, 3.053, 0.001, "SPEC 4 roll at AY 3")
+near(sw.rows[4].roll_deg, 3.053, 0.001, "cornering table roll at AY 3")
 local down = r[6]
 assert(down.model == "linkage" and #down.rows == 3 and down.rows[2].ay == 1.5 and down.rows[3].ay == 1, "downward sweep")
 near(down.rows[2].roll_deg, r[7].roll_deg, 1e-12, "linkage roll at 1.5")

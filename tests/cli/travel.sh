@@ -1,5 +1,5 @@
 # travel: wheel geometry against wheel travel, exact closure at every step
-# (SPEC 6, issue 10): the rows' keys and figures, bump and roll, the reach
+# (wheel geometry, issue 10): the rows' keys and figures, bump and roll, the reach
 # of the linkage (rows kept, a note naming the travel and the link), the
 # model left alone
 . tests/lib.sh

@@ -11,7 +11,7 @@ end
 assert(kinestat.commands.corner.usage:match("^corner AY"))
 assert(type(kinestat.version) == "string")
 
--- SPEC 4: corner 3.0 on the live model, model paper, four springs
+-- cornering table: corner 3.0 on the live model, model paper, four springs
 local r = kinestat.corner(3.0)
 assert(near(r.roll_deg, 3.053, 5e-4), r.roll_deg)
 assert(near(r.pitch_deg, 0.005, 5e-4), r.pitch_deg)
@@ -21,7 +21,7 @@ assert(#r.history == r.iterations + 1)
 -- the same record as the JSON: show result returns it again
 local again = kinestat.show("result")
 assert(again.roll_deg == r.roll_deg)
--- options as a table: model=linkage (SPEC 4: 2.795)
+-- options as a table: model=linkage (cornering table: 2.795)
 assert(near(kinestat.corner(3, {model = "linkage"}).roll_deg, 2.795, 5e-4))
 
 -- a record prints as the command's table (the REPL shows kinestat.corner(3) so)
@@ -29,7 +29,7 @@ local text = tostring(r)
 assert(text:match("roll") and text:match("3%.0526"), text)
 assert(getmetatable(r).__tostring and rawget(r, "roll_deg") == r.roll_deg)
 
--- SPEC 2: the corners' K
+-- paper example: the corners' K
 local c = kinestat.show("corners").corners
 assert(near(c.FL.K, 22.187, 5e-4) and near(c.RL.K, 21.210, 5e-4))
 assert(c.FL.rank == 5)
@@ -44,7 +44,7 @@ local kv = v:show("corners").corners.FL.K
 assert(near(kv, 22.721, 5e-4), kv)
 assert(near(kinestat.show("corners").corners.FL.K, 22.187, 5e-4), "the live model changed")
 assert(near(v:corner(3).roll_deg, 3.0151, 5e-4))
--- copies are independent too; SPEC 4: the RR spring off gives 5.694 on the paper's vehicle
+-- copies are independent too; cornering table: the RR spring off gives 5.694 on the paper's vehicle
 local w = kinestat.load(path):copy()
 w:spring("RR", "off")
 assert(near(w:corner(3).roll_deg, 5.694, 5e-4), w:corner(3).roll_deg)

@@ -20,7 +20,7 @@ for z = 667, 707, 10 do
   near(g.axles.front.roll_centre_height_mm, (t[1].roll_centre_height_mm + t[2].roll_centre_height_mm) / 2, 1e-3,
     "roll centre at N4 z " .. z)
 end
--- the design height gives SPEC 6's roll centre and the live model's figures
+-- the design height gives wheel geometry's roll centre and the live model's figures
 near(rc[687], 50.16, 5e-3, "roll centre at the design N4 (50.16 mm)")
 near(gain[687], live.corners.FL.camber_gain_deg_per_mm, 1e-12, "camber gain at the design N4")
 -- a higher upper ball joint: more negative camber gain, a higher roll centre (the figures of this sweep)
