@@ -174,6 +174,13 @@ const struct command ks_commands[] = {
 };
 const int ks_ncommands = (int)(sizeof ks_commands / sizeof ks_commands[0]);
 
+/* issue 14: other words for a command (British and American spellings),
+ * accepted as its name and never offered (completion lists the names) */
+static const struct { const char *alias, *name; } cmd_aliases[] = {
+	{ "analyse", "analyze" }, { "optimise", "opt" }, { "optimize", "opt" },
+};
+#define NALIASES (int)(sizeof cmd_aliases / sizeof cmd_aliases[0])
+
 /* ---- the session's own commands ---------------------------------------------- */
 
 static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
@@ -185,11 +192,19 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 		const struct command *c = cmd_find(name);
 		if (!c) {
 			rec_free(r);
-			return ks_fail(err, KS_EINPUT, "help: unknown command '%s' (help lists them)", name);
+			cmd_unknown(name, err);
+			ks_err_prefix(err, "help");
+			return KS_EINPUT;
 		}
 		rec_label(rec_str(r, "usage", cmd_usage(c, -1)), "usage");
 		rec_label(rec_str(r, "summary", c->summary), "summary");
 		rec_label(rec_str(r, "help", c->help), "description");
+		for (int k = 0; k < NALIASES; k++)
+			if (!strcmp(cmd_aliases[k].name, c->name)) {
+				const struct rec *have = rec_get(r, "aliases");
+				struct rec *al = have ? (struct rec *)have : rec_label(rec_arr(r, "aliases"), "also spelled");
+				rec_str(al, NULL, cmd_aliases[k].alias);
+			}
 		if (gram_nforms(c) > 1 || c->forms[0].help) {
 			struct rec *forms = rec_label(rec_obj(r, "forms"), "forms");
 			for (int f = 0; f < gram_nforms(c); f++)
@@ -249,7 +264,71 @@ const struct command *cmd_find(const char *name)
 	for (int i = 0; i < ks_ncommands; i++)
 		if (!strcmp(ks_commands[i].name, name))
 			return &ks_commands[i];
+	for (int i = 0; i < NALIASES; i++) /* issue 14: analyse, optimise */
+		if (!strcmp(cmd_aliases[i].alias, name))
+			return cmd_find(cmd_aliases[i].name);
 	return NULL;
+}
+
+/* issue 14: the edits (insert, delete, replace, swap two neighbours) from
+ * a to b, at most max + 1 */
+static int edits(const char *a, const char *b, int max)
+{
+	int la = (int)strlen(a), lb = (int)strlen(b), d[34][34];
+	if (la > 32 || lb > 32 || abs(la - lb) > max)
+		return max + 1;
+	for (int i = 0; i <= la; i++)
+		d[i][0] = i;
+	for (int j = 0; j <= lb; j++)
+		d[0][j] = j;
+	for (int i = 1; i <= la; i++)
+		for (int j = 1; j <= lb; j++) {
+			int c = tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]), v = d[i - 1][j - 1] + c;
+			if (d[i - 1][j] + 1 < v)
+				v = d[i - 1][j] + 1;
+			if (d[i][j - 1] + 1 < v)
+				v = d[i][j - 1] + 1;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
+				v = d[i - 2][j - 2] + 1;
+			d[i][j] = v;
+		}
+	return d[la][lb];
+}
+
+const char *cmd_suggest(const char *word)
+{
+	const char *best = NULL;
+	size_t n = strlen(word);
+	/* a short word allows one edit, a longer one two */
+	int most = n <= 3 ? 1 : 2, bestd = most + 1;
+	if (n == 0)
+		return NULL;
+	for (int i = 0; i < ks_ncommands; i++) {
+		const struct command *c = &ks_commands[i];
+		int d = edits(word, c->name, most);
+		/* the start of a single command ("cor" for corner) is one too */
+		if (d > most && n >= 3 && !strncmp(c->name, word, n))
+			d = most;
+		for (int k = 0; k < NALIASES; k++) {
+			int da = strcmp(cmd_aliases[k].name, c->name) ? most + 1 : edits(word, cmd_aliases[k].alias, most);
+			if (da < d)
+				d = da;
+		}
+		if (d < bestd) {
+			bestd = d;
+			best = c->name;
+		}
+	}
+	return best;
+}
+
+void cmd_unknown(const char *word, struct ks_err *err)
+{
+	const char *s = cmd_suggest(word);
+	if (s)
+		ks_fail(err, KS_EINPUT, "unknown command '%s' \u2014 did you mean '%s'? (help lists them)", word, s);
+	else
+		ks_fail(err, KS_EINPUT, "unknown command '%s' (help lists them)", word);
 }
 
 int cmd_split(const char *line, char ***argvp)
@@ -337,8 +416,10 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 	*out = NULL;
 	if (argc < 1)
 		return ks_fail(err, KS_EINPUT, "empty command");
-	if (!(c = cmd_find(argv[0])))
-		return ks_fail(err, KS_EINPUT, "unknown command '%s' (help lists them)", argv[0]);
+	if (!(c = cmd_find(argv[0]))) {
+		cmd_unknown(argv[0], err);
+		return KS_EINPUT;
+	}
 	if ((c->flags & CMD_NEEDS_VEHICLE) && !s->model.loaded)
 		return ks_fail(err, KS_EINPUT, "%s: no vehicle loaded (load FILE first)", c->name);
 	if ((st = gram_parse(c, s, argc, argv, &a, err)))

@@ -19,6 +19,11 @@
 extern const struct command ks_commands[];
 extern const int ks_ncommands;
 const struct command *cmd_find(const char *name);
+/* issue 14: the command a mistyped word most likely meant (within two
+ * edits, or the start of its name), or NULL; and the message for a word
+ * that is no command ("unknown command 'cornr' - did you mean 'corner'?") */
+const char *cmd_suggest(const char *word);
+void cmd_unknown(const char *word, struct ks_err *err);
 /* The usage of a command's form (form < 0: all forms), from its grammar;
  * a string kept for the process. */
 const char *cmd_usage(const struct command *c, int form);

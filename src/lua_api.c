@@ -627,11 +627,49 @@ void lapi_incomplete(const char *chunk)
 	lua_pop(L, 2);
 }
 
+/* issue 14: a line that is one name, no command and no Lua value ("cornr",
+ * "analyze" mistyped): the name into word (32 bytes), else 0 */
+static int bare_name(const char *chunk, char *word)
+{
+	static const char *const keywords[] = { "and", "break", "do", "else", "elseif", "end", "false", "for",
+		"function", "goto", "if", "in", "local", "nil", "not", "or", "repeat", "return", "then", "true",
+		"until", "while" };
+	int k = 0;
+	while (*chunk == ' ' || *chunk == '\t')
+		chunk++;
+	if (!isalpha((unsigned char)*chunk) && *chunk != '_')
+		return 0;
+	while (k < 31 && (isalnum((unsigned char)chunk[k]) || chunk[k] == '_'))
+		word[k] = chunk[k], k++;
+	word[k] = 0;
+	for (const char *p = chunk + k; *p; p++)
+		if (*p != ' ' && *p != '\t' && *p != ';')
+			return 0;
+	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; i++)
+		if (!strcmp(word, keywords[i]))
+			return 0;
+	return k < 31;
+}
+
 int lapi_run_line(const char *chunk)
 {
 	lua_State *L = gL;
 	int st, n;
-	const char *ret = lua_pushfstring(L, "return %s;", chunk);
+	char name[32];
+	const char *ret;
+	if (bare_name(chunk, name)) {
+		int nil = lua_getglobal(L, name) == LUA_TNIL;
+		lua_pop(L, 1);
+		if (nil) {
+			struct ks_err e;
+			cmd_unknown(name, &e);
+			if (!cmd_suggest(name))
+				snprintf(e.msg, sizeof e.msg, "'%s' is no command (help lists them) and no Lua value", name);
+			fe_error_msg(e.msg);
+			return 1;
+		}
+	}
+	ret = lua_pushfstring(L, "return %s;", chunk);
 	st = luaL_loadbuffer(L, ret, strlen(ret), "=stdin");
 	lua_remove(L, -2);
 	if (st != LUA_OK) {
@@ -651,9 +689,18 @@ int lapi_run_line(const char *chunk)
 			while (k < 31 && (isalnum((unsigned char)chunk[k]) || chunk[k] == '_'))
 				word[k] = chunk[k], k++;
 			word[k] = 0;
-			/* "corne 3": a word, a space, and no Lua: most likely a mistyped command */
+			/* "cornr 3": a word, a space, and no Lua: a mistyped command
+			 * (issue 14: said as such, once; Lua's complaint only when no
+			 * command comes close) */
 			if (k > 0 && k < 31 && chunk[k] == ' ') {
-				lua_pushfstring(L, "%s ('%s' is no command either: help lists them)", lua_tostring(L, -1), word);
+				struct ks_err e;
+				if (cmd_suggest(word)) {
+					cmd_unknown(word, &e);
+					lua_pushstring(L, e.msg);
+				} else {
+					lua_pushfstring(L, "%s ('%s' is no command either: help lists them)",
+						lua_tostring(L, -1), word);
+				}
 				pushed = 2;
 			}
 			fe_error_msg(error_text(L));

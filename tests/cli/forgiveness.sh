@@ -1,0 +1,47 @@
+# Issue 14, forgiveness: a mistyped command is said to be one, with the
+# command it most likely meant, once, in -e, a pipe and Lua alike; British
+# and American spellings are the same command; a bare word that is neither
+# a command nor a Lua value is an error (exit status 1), not a silent nil.
+. tests/lib.sh
+scratch forgive
+export KINESTAT_INIT=
+# once ERR: the message shows exactly once on stderr, and nothing else does
+once() { n=$(grep -Ec -- "$1" /tmp/ks_err.$$); [ "$n" = 1 ] || fail "/$1/ printed $n times: $(err)"
+  [ "$(wc -l < /tmp/ks_err.$$)" = 1 ] || fail "more than the one message: $(err)"; }
+mean="unknown command 'cornr' — did you mean 'corner'\?"
+expect_exit 1 "$KS" "$V" -e 'cornr 3'
+once "^kinestat: $mean"
+expect_exit 1 "$KS" "$V" -e 'cornr'
+once "^kinestat: $mean"
+# a pipe (the workbench's line mode) says the same, once, and goes on
+printf 'cornr 3\ncorner 3\n' > "$T/in"
+expect_exit 1 "$KS" "$V" < "$T/in"
+once "^kinestat: $mean"
+expect_out_match '^roll +3\.0526 +deg'
+# the start of a command, a swap of two letters, a word far from any
+expect_exit 1 "$KS" "$V" -e 'analzye 3'
+once "did you mean 'analyze'"
+expect_exit 1 "$KS" "$V" -e 'swep ay 0 1 1'
+once "did you mean 'sweep'"
+expect_exit 1 "$KS" "$V" -e 'frobnicate'
+once "'frobnicate' is no command \(help lists them\) and no Lua value"
+expect_exit 1 "$KS" "$V" -e 'frobnicate 3'
+once "'frobnicate' is no command either"
+expect_exit 1 "$KS" "$V" -e 'help cornr'
+once "help: unknown command 'cornr' — did you mean 'corner'"
+# British spellings run the command itself; help names them
+expect_exit 0 "$KS" "$V" -e 'analyse 3'
+expect_out_match '^roll q4 +3\.0445 +deg'
+expect_exit 0 "$KS" "$V" --json -e 'optimise strut front'
+expect_out_match '"K_after":29\.19'
+expect_exit 0 "$KS" "$V" -e 'help analyze'
+expect_out_match '^also spelled +analyse$'
+# a Lua value still prints, a Lua statement still runs
+expect_exit 0 "$KS" "$V" -e 'x = 21' -e 'x * 2'
+expect_out_match '^42$'
+expect_exit 0 "$KS" "$V" -e 'math.pi'
+expect_out_match '^3\.14159'
+# a wrong option of a form: one message naming the word and what applies
+expect_exit 1 "$KS" "$V" -e 'plot geometry maxiter=3'
+once "^kinestat: plot geometry: unknown option 'maxiter=3' \(accepted: "
+finish
