@@ -42,7 +42,8 @@ CORE = status names screw linalg suspension suspension_path antiroll compliance 
 # the vehicle-file loader and the Chrono importer; no curses, no readline,
 # calls only the core
 LAYER = sbuf file_replace render_json render_table session grammar vocab commands cmd_model cmd_analysis cmd_opt \
-        cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua chrono_json chrono
+        cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua chrono_json chrono \
+        cmd_whatif
 # the front ends, on top
 FRONT = output lua_api repl tui main
 

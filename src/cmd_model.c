@@ -41,6 +41,7 @@ enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec 
 	if ((st = commit(s, &v, what, out, err)))
 		return st;
 	snprintf(s->model.path, sizeof s->model.path, "%s", file);
+	model_mark_saved(&s->model);
 	rec_label(rec_str(*out, "vehicle", v.name), "vehicle");
 	rec_label(rec_str(*out, "file", file), "file");
 	return KS_OK;
@@ -61,6 +62,7 @@ enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec 
 		return st;
 	}
 	snprintf(s->model.path, sizeof s->model.path, "%s", file);
+	model_mark_saved(&s->model);
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	rec_label(rec_str(*out, "saved", file), "saved to");
@@ -116,6 +118,7 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 		}
 		rec_label(rec_int(r, "undo", s->model.nundo), "changes to undo");
 		rec_label(rec_int(r, "redo", s->model.nredo), "changes to redo");
+		rec_label(rec_bool(r, "modified", model_modified(&s->model)), "differs from its file");
 	} else {
 		if (!s->cornering)
 			return ks_fail(err, KS_EINPUT, "show result: no cornering result yet (run corner AY first)");
@@ -125,18 +128,49 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 	return KS_OK;
 }
 
+/* issue 14: set POINT dx= dy= dz=: the point of the target's (first)
+ * corner moved by the offsets; 0 if no offset is given */
+static int relative_move(const struct session *s, const struct cmd_args *a, const struct garg *p, double xyz[3],
+		char *desc, size_t n)
+{
+	static const int ids[3] = { A_DX, A_DY, A_DZ };
+	const double *now = s->model.veh.corner[ks_target_corner(p->index)].pt[p->pt];
+	int any = 0;
+	size_t len = 0;
+	desc[0] = 0;
+	for (int j = 0; j < 3; j++) {
+		const struct garg *d = args_get(a, ids[j]);
+		xyz[j] = now[j] + (d ? d->num : 0);
+		if (d) {
+			len += (size_t)snprintf(desc + len, len < n ? n - len : 0, " d%c=%s", 'x' + j, d->word);
+			any = 1;
+		}
+	}
+	return any;
+}
+
 enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct garg *p = args_get(a, A_POINT);
 	double xyz[3] = { args_num(a, A_X, 0), args_num(a, A_Y, 0), args_num(a, A_Z, 0) };
-	char what[256];
+	char what[256], rel[96];
 	struct vehicle next;
 	enum ks_status st;
+	int relative = p->pt >= 0 && relative_move(s, a, p, xyz, rel, sizeof rel);
+	if (relative && args_has(a, A_X))
+		return ks_fail(err, KS_EINPUT, "set %s: give X Y Z or dx=, dy=, dz=, not both; usage: %s", p->word,
+			cmd_usage(a->cmd, 0));
+	if (!relative && !args_has(a, A_X))
+		return ks_fail(err, KS_EINPUT, "set %s: X Y Z (where to) or dx=, dy=, dz= (how far) is missing; "
+			"usage: %s", p->word, cmd_usage(a->cmd, 0));
 	if ((st = model_set_point(&s->model.veh, p->index, p->point, xyz, &next, err))) {
 		ks_err_prefix(err, "set %s", p->word);
 		return st;
 	}
-	snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
+	if (relative)
+		snprintf(what, sizeof what, "set %s%s (to %.10g %.10g %.10g)", p->word, rel, xyz[0], xyz[1], xyz[2]);
+	else
+		snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
 	return commit(s, &next, what, out, err);
 }
 

@@ -7,6 +7,7 @@
 
 #include <ctype.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -69,6 +70,14 @@ static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to
 
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
 
+/* issue 14: set POINT X Y Z, or set POINT dx=MM dy=MM dz=MM (relative) */
+#define SET_XYZ NUMBER(A_X, "X", "mm", G_OPTIONAL | G_TOGETHER), NUMBER(A_Y, "Y", "mm", G_OPTIONAL | G_TOGETHER), \
+	NUMBER(A_Z, "Z", "mm", G_OPTIONAL | G_TOGETHER)
+static const struct gopt opt_dx = { "dx", O_VALUE, MM(A_DX, "MM"), "move by this much along X (mm; axle: both sides)", 0 };
+static const struct gopt opt_dy = { "dy", O_VALUE, MM(A_DY, "MM"), "along Y (the right side mirrored: +dy moves both outward)", 0 };
+static const struct gopt opt_clear = { "clear", O_FLAG, FLAG(A_BASELINE_CLEAR), "forget the baseline", 0 };
+static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 };
+
 const struct command ks_commands[] = {
 	{ "load", "load a vehicle file (Lua) as the live model",
 	  "Loads FILE in the sandbox for vehicle files and makes it the live model. "
@@ -85,11 +94,12 @@ const struct command ks_commands[] = {
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } } } },
 	{ "set", "move a hardpoint (mm)",
-	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias. "
+	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias, to X Y Z, or by "
+	  "dx=, dy=, dz= from where it is (set FL.N1 dy=+10). "
 	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
 	  "The change is checked first: a singular linkage or a zero-length strut is refused. Undoable.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
-	  { { .pos = { POINT, MM(A_X, "X"), MM(A_Y, "Y"), MM(A_Z, "Z") } } } },
+	  { { .pos = { POINT, SET_XYZ }, .opts = { &opt_dx, &opt_dy, &opt_dz } } } },
 	{ "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, { { .pos = { TARGET(0) } } } },
@@ -161,6 +171,19 @@ const struct command ks_commands[] = {
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_undo, NULL, { { 0 } } },
 	{ "redo", "redo the last change taken back", "Re-applies the last undone change.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_redo, NULL, { { 0 } } },
+	/* ---- issue 14: what-if, teaching ---- */
+	{ "baseline", "pin the design as it is, to compare against",
+	  "Keeps a copy of the live model as the baseline: compare then shows every result of the baseline "
+	  "beside the live model's, and the dashboard each figure's change since it. clear forgets it. "
+	  "The model is left alone.",
+	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_baseline, NULL, { { .opts = { &opt_clear } } } },
+	{ "compare", "the baseline's results beside the live model's, with their change",
+	  "Computes every named result (roll, pitch and heave at the cornering equilibrium of AY, the linear "
+	  "roll, each corner's K and motion ratio) for the baseline and for the live model, and lists them "
+	  "with their change, then what was moved or changed between the two. AY: the last corner's, else "
+	  "3 m/s^2; model= as for corner. Needs a baseline.",
+	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_compare, NULL,
+	  { { .pos = { ACC(A_AY, "AY", G_OPTIONAL) }, .opts = { &opt_model } } } },
 	{ "run", "run a Lua study on the live model",
 	  "Runs SCRIPT.lua with the standard Lua library and the kinestat API; ARGS are in `arg`.",
 	  CMD_SESSION, cmd_run, NULL,
@@ -169,7 +192,10 @@ const struct command ks_commands[] = {
 	  "Without an argument lists every command; with one shows its synopsis and description.",
 	  0, cmd_help, NULL,
 	  { { .pos = { { "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND } } } } },
-	{ "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt).",
+	{ "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt). While the model "
+	  "differs from its file (a * in the dashboard's title), the workbench asks first; quit! does not.",
+	  CMD_SESSION, cmd_quit, NULL, { { 0 } } },
+	{ "quit!", "leave the workbench without asking", "Ends the session at once, unsaved changes or not.",
 	  CMD_SESSION, cmd_quit, NULL, { { 0 } } },
 };
 const int ks_ncommands = (int)(sizeof ks_commands / sizeof ks_commands[0]);
@@ -222,8 +248,21 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 
 static enum ks_status cmd_quit(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	(void)a;
 	(void)err;
+	/* issue 14: unsaved changes and someone to ask (quit!: no question) */
+	if (strcmp(a->cmd->name, "quit!") && model_modified(&s->model) && s->confirm) {
+		char q[1200];
+		snprintf(q, sizeof q, "the model differs from %s (%d change%s to undo): leave without saving? (y/n)",
+			s->model.path[0] ? s->model.path : "its file", s->model.nundo, s->model.nundo == 1 ? "" : "s");
+		if (!s->confirm(s, q)) {
+			*out = rec_obj(NULL, NULL);
+			rec_bool(*out, "ok", 1);
+			rec_label(rec_bool(*out, "quit", 0), "quit");
+			rec_label(rec_str(*out, "staying", "save FILE keeps the changes; quit! leaves without asking"),
+				"staying");
+			return KS_OK;
+		}
+	}
 	s->quit = 1;
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);

@@ -52,6 +52,8 @@ enum arg_id {
 	A_NONE, A_FILE, A_TOPIC, A_POINT, A_X, A_Y, A_Z, A_TARGET, A_AY, A_AY0, A_AY1, A_STEP, A_MODEL,
 	A_CHECK, A_MAXITER, A_RATE, A_AXLE, A_OBJECTIVE, A_APPLY, A_AXIS, A_FROM, A_TO, A_EQUILIBRIUM,
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
+	/* issue 14 */
+	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR,
 };
 
 /* the value sets (vocab.c) */
@@ -85,6 +87,7 @@ CMD(analyze); CMD(corner);                                                      
 CMD(opt);                                                                                  /* cmd_opt.c */
 CMD(sweep);                                                                                /* cmd_sweep.c */
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
+CMD(baseline); CMD(compare);                                                               /* cmd_whatif.c (issue 14) */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */

@@ -101,11 +101,13 @@ static void form_usage(struct sbuf *b, const struct command *c, const struct gfo
 	}
 	for (int i = 0; i < npos(f); i++) {
 		const struct gspec *sp = &f->pos[i];
-		sb_puts(b, sp->flags & G_OPTIONAL ? " [" : " ");
+		int in_group = (sp->flags & G_TOGETHER) && i > 0 && (f->pos[i - 1].flags & G_TOGETHER);
+		int group_ends = !(sp->flags & G_TOGETHER) || i + 1 >= npos(f) || !(f->pos[i + 1].flags & G_TOGETHER);
+		sb_puts(b, (sp->flags & G_OPTIONAL) && !in_group ? " [" : " ");
 		value_usage(b, sp);
 		if (sp->flags & G_REST)
 			sb_puts(b, "...");
-		if (sp->flags & G_OPTIONAL)
+		if ((sp->flags & G_OPTIONAL) && group_ends)
 			sb_putc(b, ']');
 	}
 	for (int i = 0; i < nopts(f); i++) {
@@ -513,6 +515,30 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 	}
 	if (!rest && npw > nreq + nopt)
 		return usage_fail(c, f, err, "one word too many ('%s')", argv[posw[nreq + nopt]]);
+	/* optional positionals that go together: all of a group, or none */
+	for (int i = 0, fill = npw - nreq; i < np; i++) {
+		int g = 0, first = i;
+		if (!(f->pos[i].flags & G_OPTIONAL))
+			continue;
+		while (i < np && (f->pos[i].flags & G_TOGETHER) && (f->pos[i].flags & G_OPTIONAL))
+			g++, i++;
+		if (!g) {
+			fill--;
+			continue;
+		}
+		if (fill > 0 && fill < g) {
+			struct sbuf nb = { 0 };
+			char *names;
+			for (int j = first; j < first + g; j++)
+				sb_printf(&nb, "%s%s", j == first ? "" : j + 1 == first + g ? " and " : ", ", f->pos[j].name);
+			names = sb_take(&nb);
+			usage_fail(c, f, err, "%s go together (all or none)", names);
+			free(names);
+			return KS_EINPUT;
+		}
+		fill -= g;
+		i--;
+	}
 	/* the optional positionals are filled in order, as far as the words go */
 	{
 		int fill = npw - nreq;

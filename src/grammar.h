@@ -43,6 +43,7 @@ enum {
 	G_REST = 2u,      /* a positional that takes every word left (G_TEXT) */
 	G_OR_NUMBER = 4u, /* G_WORD: or a number in [min, max] (index -1, num) */
 	G_OR_FILE = 8u,   /* G_WORD: or a file name (index -1) */
+	G_TOGETHER = 16u, /* issue 14: neighbouring optional positionals given all or none ([X Y Z]) */
 };
 
 /* what a word is: a positional argument, or the value of an option */

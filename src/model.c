@@ -36,6 +36,7 @@ static int push(struct model_snapshot **st, int *n, int *cap, const struct model
 		*cap = nc;
 	}
 	(*st)[*n].veh = m->veh;
+	(*st)[*n].gen = m->gen;
 	memcpy((*st)[*n].path, m->path, sizeof m->path);
 	snprintf((*st)[*n].what, sizeof (*st)[*n].what, "%s", what);
 	(*n)++;
@@ -63,7 +64,18 @@ enum ks_status model_commit(struct model *m, const struct vehicle *next, const c
 	m->nredo = m->capredo = 0;
 	m->veh = *next;
 	m->loaded = 1;
+	m->gen = ++m->ngens;
 	return KS_OK;
+}
+
+void model_mark_saved(struct model *m)
+{
+	m->saved = m->gen;
+}
+
+int model_modified(const struct model *m)
+{
+	return m->loaded && m->gen != m->saved;
 }
 
 static int move(struct model *m, struct model_snapshot *from, int *nfrom, struct model_snapshot **to,
@@ -77,6 +89,7 @@ static int move(struct model *m, struct model_snapshot *from, int *nfrom, struct
 		return -1;
 	(*nfrom)--;
 	m->veh = s.veh;
+	m->gen = s.gen;
 	memcpy(m->path, s.path, sizeof m->path);
 	if (what)
 		snprintf(what, n, "%s", s.what);

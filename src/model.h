@@ -10,6 +10,7 @@ struct model_snapshot {
 	struct vehicle veh;
 	char path[1024];       /* the file the vehicle came from */
 	char what[128];        /* what the change did, for messages */
+	unsigned long gen;     /* issue 14: the generation of veh (model.gen) */
 };
 
 /* The history (undo and redo together) holds at most this many bytes of
@@ -25,6 +26,11 @@ struct model {
 	struct model_snapshot *undo, *redo;
 	int nundo, nredo, capundo, capredo;
 	int dropped;           /* the oldest steps the last change dropped, or 0 */
+	/* issue 14: every state of veh a change makes has a generation of its
+	 * own (undo and redo bring theirs back); saved is the one the file
+	 * holds (load, save), so the model differs from its file while gen !=
+	 * saved */
+	unsigned long gen, saved, ngens;
 };
 
 void model_init(struct model *m);
@@ -35,6 +41,11 @@ enum ks_status model_commit(struct model *m, const struct vehicle *next, const c
 /* 0 and the description of what was undone/redone, or -1 if nothing to do. */
 int model_undo(struct model *m, char *what, size_t n);
 int model_redo(struct model *m, char *what, size_t n);
+/* issue 14: the file (path) now holds the model as it is (after load or
+ * save); 1 while the model differs from its file. */
+void model_mark_saved(struct model *m);
+int  model_modified(const struct model *m);
+
 /* What the last change dropped from the history, as a sentence in buf;
  * NULL if it dropped nothing. */
 const char *model_dropped_note(const struct model *m, char *buf, size_t n);

@@ -104,6 +104,12 @@ struct rec *rec_label(struct rec *node, const char *label)
 	return node;
 }
 
+struct rec *rec_table(struct rec *node, int how)
+{
+	node->table = how;
+	return node;
+}
+
 const struct rec *rec_get(const struct rec *r, const char *path)
 {
 	char buf[256], *save = NULL, *tok;
@@ -153,6 +159,7 @@ struct rec *rec_clone(const struct rec *r, struct rec *parent)
 	c->label = r->label;
 	c->unit = r->unit;
 	c->verbatim = r->verbatim;
+	c->table = r->table;
 	for (const struct rec *k = r->first; k; k = k->next)
 		rec_clone(k, c);
 	return c;

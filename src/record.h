@@ -23,7 +23,16 @@ struct rec {
 	int n;
 	int verbatim;       /* a string the table shows as it is (a terminal chart);
 	                     * any other shows control characters escaped */
+	int table;          /* issue 14: how the table shows it (REC_T_*), 0 as its shape says */
 };
+
+/* issue 14: hints for the table renderer only (the JSON and Lua show all) */
+enum {
+	REC_T_ROWS = 1,     /* an object of alike objects: one member a row, its members the columns */
+	REC_T_HIDE = 2,     /* left out of the table (corner's iteration history) */
+};
+/* Set the table hint of a node and return it. */
+struct rec *rec_table(struct rec *node, int how);
 
 struct rec *rec_new(enum rec_type type);
 void rec_free(struct rec *r);

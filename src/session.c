@@ -15,6 +15,7 @@ void session_free(struct session *s)
 {
 	free(s->cornering);
 	rec_free(s->sweep);
+	free(s->baseline);
 	model_free(&s->model);
 	memset(s, 0, sizeof *s);
 }

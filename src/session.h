@@ -25,6 +25,13 @@ struct session {
 	void (*progress)(struct session *s, double fraction, const char *what);
 	enum ks_status (*run_script)(struct session *s, int argc, char **argv, struct rec **out,
 			struct ks_err *err);
+	/* issue 14: ask the person at the terminal a yes/no question (quit
+	 * with unsaved changes); NULL where no one can answer (batch, a pipe) */
+	int (*confirm)(struct session *s, const char *question);
+	/* issue 14: the design `baseline` pinned (compare, the dashboard's
+	 * changes), or NULL, and what it was */
+	struct vehicle *baseline;
+	char baseline_what[160];
 };
 
 void session_init(struct session *s);
@@ -38,6 +45,8 @@ void session_progress(struct session *s, double fraction, const char *what);
  * model are dropped.  The one way a command changes the model. */
 enum ks_status session_commit(struct session *s, const struct vehicle *next, const char *what,
 		struct ks_err *err);
+/* issue 14: pin v as the baseline (a copy; NULL: none) */
+void session_set_baseline(struct session *s, const struct vehicle *v, const char *what);
 /* After undo/redo or anything else that replaced the model: drop results. */
 void session_model_changed(struct session *s);
 

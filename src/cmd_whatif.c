@@ -1,0 +1,170 @@
+/* cmd_whatif.c - issue 14's what-if commands: `baseline` pins the design
+ * as it is, `compare` shows every named result (quantities.h) of the
+ * baseline beside the live model's, with their change, and what was moved
+ * or changed between them.  Both leave the model alone. */
+#include "chart.h"
+#include "quantities.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void session_set_baseline(struct session *s, const struct vehicle *v, const char *what)
+{
+	if (!v) {
+		free(s->baseline);
+		s->baseline = NULL;
+		return;
+	}
+	if (!s->baseline && !(s->baseline = malloc(sizeof *s->baseline)))
+		return;
+	*s->baseline = *v;
+	snprintf(s->baseline_what, sizeof s->baseline_what, "%s", what);
+}
+
+/* what the model is: after its last change, else as loaded */
+static void describe(const struct session *s, char *buf, size_t n)
+{
+	if (s->model.nundo > 0)
+		snprintf(buf, n, "after %.127s", s->model.undo[s->model.nundo - 1].what);
+	else
+		snprintf(buf, n, "as loaded from %.120s", s->model.path[0] ? s->model.path : "its file");
+}
+
+enum ks_status cmd_baseline(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	char what[160];
+	(void)err;
+	*out = rec_obj(NULL, NULL);
+	rec_bool(*out, "ok", 1);
+	if (args_has(a, A_BASELINE_CLEAR)) {
+		session_set_baseline(s, NULL, NULL);
+		rec_label(rec_bool(*out, "pinned", 0), "baseline pinned");
+		return KS_OK;
+	}
+	describe(s, what, sizeof what);
+	session_set_baseline(s, &s->model.veh, what);
+	if (!s->baseline)
+		return ks_fail(err, KS_ENOMEM, "baseline: out of memory");
+	rec_label(rec_bool(*out, "pinned", 1), "baseline pinned");
+	rec_label(rec_str(*out, "design", s->baseline_what), "the design");
+	rec_label(rec_str(*out, "then", "compare shows every result beside it; the dashboard its changes"), "then");
+	return KS_OK;
+}
+
+/* every named quantity of v, NAN where one cannot be computed (all at once,
+ * else one by one so that one failure does not hide the others) */
+static void evaluate(const struct vehicle *v, const struct qty_case *qc, double *val, struct cornering *work)
+{
+	int *idx = calloc((size_t)qty_count, sizeof *idx);
+	struct ks_err e;
+	if (!idx) {
+		for (int i = 0; i < qty_count; i++)
+			val[i] = NAN;
+		return;
+	}
+	for (int i = 0; i < qty_count; i++)
+		idx[i] = i;
+	if (qty_eval(v, qc, idx, qty_count, val, work, &e))
+		for (int i = 0; i < qty_count; i++)
+			if (qty_eval(v, qc, &idx[i], 1, &val[i], work, &e))
+				val[i] = NAN;
+	free(idx);
+}
+
+static void num_or_null(struct rec *o, const char *key, double x, const char *unit)
+{
+	if (isfinite(x))
+		rec_num(o, key, x, unit);
+	else
+		rec_null(o, key);
+}
+
+/* the hardpoints, rates and springs that differ between b (baseline) and v */
+static void changes(struct rec *r, const struct vehicle *b, const struct vehicle *v)
+{
+	struct rec *moved = NULL;
+	char key[64];
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const struct corner *cb = &b->corner[i], *cv = &v->corner[i];
+		const struct susp_layout *L = susp_layout(cv->kind);
+		if (cb->kind != cv->kind) {
+			if (!moved)
+				moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
+			snprintf(key, sizeof key, "%s.type", ks_corner_names[i]);
+			rec_str(moved, key, L->name);
+			continue;
+		}
+		for (int k = 0; k < L->npts; k++) {
+			vec3 d;
+			v3_sub(cv->pt[k], cb->pt[k], d);
+			if (d[0] == 0 && d[1] == 0 && d[2] == 0)
+				continue;
+			if (!moved)
+				moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
+			snprintf(key, sizeof key, "%s.%s", ks_corner_names[i], L->pt[k]);
+			rec_vec(moved, key, d, 3, "mm");
+		}
+		if (susp_rate(cb) != susp_rate(cv)) {
+			if (!moved)
+				moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
+			snprintf(key, sizeof key, "%s.spring", ks_corner_names[i]);
+			rec_num(moved, key, susp_rate(cv) - susp_rate(cb), "N/mm");
+		}
+	}
+	if (b->mass != v->mass || memcmp(b->cg, v->cg, sizeof b->cg)) {
+		vec3 d;
+		if (!moved)
+			moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
+		v3_sub(v->cg, b->cg, d);
+		if (b->mass != v->mass)
+			rec_num(moved, "mass", v->mass - b->mass, "kg");
+		if (memcmp(b->cg, v->cg, sizeof b->cg))
+			rec_vec(moved, "cg", d, 3, "mm");
+	}
+	if (!moved)
+		rec_label(rec_str(r, "changed", "nothing: the design is the baseline's"), "changed since the baseline");
+}
+
+enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	struct qty_case qc;
+	double *base, *now;
+	struct cornering *work;
+	struct rec *r, *res;
+	if (!s->baseline)
+		return ks_fail(err, KS_EINPUT, "compare: no baseline yet (baseline pins the design as it is; change "
+			"it, then compare)");
+	qc.ay = args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
+	qc.model = (enum load_model)args_index(a, A_MODEL, s->cornering && !args_has(a, A_AY) ?
+		(int)s->cornering->model : LOAD_PAPER);
+	base = malloc(2 * (size_t)qty_count * sizeof *base);
+	work = malloc(sizeof *work);
+	if (!base || !work) {
+		free(base);
+		free(work);
+		return ks_fail(err, KS_ENOMEM, "compare: out of memory");
+	}
+	now = base + qty_count;
+	evaluate(s->baseline, &qc, base, work);
+	evaluate(&s->model.veh, &qc, now, work);
+	free(work);
+
+	r = rec_obj(NULL, NULL);
+	rec_label(rec_str(r, "baseline", s->baseline_what), "baseline");
+	rec_label(rec_num(r, "ay", qc.ay, "m/s^2"), "lateral acceleration AY");
+	rec_label(rec_str(r, "model", corn_model_names[qc.model]), "load model");
+	res = rec_table(rec_label(rec_obj(r, "results"), "result"), REC_T_ROWS);
+	for (int i = 0; i < qty_count; i++) {
+		const struct qty_def *q = &qty_table[i];
+		struct rec *o = rec_label(rec_obj(res, q->name), q->label);
+		num_or_null(o, "baseline", base[i], q->unit);
+		num_or_null(o, "now", now[i], q->unit);
+		num_or_null(o, "change", now[i] - base[i], q->unit);
+	}
+	changes(r, s->baseline, &s->model.veh);
+	free(base);
+	*out = r;
+	return KS_OK;
+}
