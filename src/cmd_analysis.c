@@ -15,13 +15,13 @@ struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struc
 		const struct corner_kin *c = &k->c[i];
 		struct rec *o = rec_obj(cs, ks_corner_names[i]);
 		rec_label(rec_vec(o, "rs", c->r_s, 6, NULL), "r_s  strut line");
-		rec_label(rec_vec(o, "SH", c->S_H, 6, NULL), "S_H  instantaneous twist");
+		rec_label(rec_vec(o, "SH", c->S_H, 6, NULL), "S_H  instantaneous screw");
 		rec_label(rec_vec(o, "rH", c->r_H, 6, NULL), "r_H  vertical line at P");
 		rec_label(rec_int(o, "rank", c->rank), "rank of the 5 wrenches");
 		rec_label(rec_num(o, "strut_length", c->strut_length, "mm"), "strut length");
 		rec_label(rec_num(o, "ks", susp_rate(&v->corner[i]), "N/mm"), "ks  strut spring");
 		rec_label(rec_num(o, "motion_ratio", c->ratio, NULL), "motion ratio");
-		rec_label(rec_num(o, "K", c->K, "N/mm"), "K  virtual spring, eq. 25");
+		rec_label(rec_num(o, "K", c->K, "N/mm"), "K  wheel rate, eq. 25");
 	}
 	return cs;
 }
@@ -54,7 +54,7 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
 	rec_label(rec_num(r, "ay", ay, "m/s^2"), "lateral acceleration AY");
-	rec_label(rec_vec(r, "wrench", w, 6, NULL), "w  cornering wrench, eq. 12");
+	rec_label(rec_vec(r, "wrench", w, 6, NULL), "w  cornering wrench on the body, eq. 12");
 	add_columns(r, "Jp", "Jp = [r_H1 r_H2 r_H3], eq. 29 (a column a row)", k.Jp, 3);
 	add_columns(r, "Jrp", "Jrp = [R_H1 R_H2 R_H3] (a column a row)", k.Jrp, 3);
 	rec_label(rec_vec(r, "rR", k.rR, 3, "mm"), "r_Hi.R_Hi");
@@ -66,9 +66,9 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 		for (int i = 0; i < 3; i++)
 			rec_vec(m, NULL, k.Kmat[i], 3, "N/mm");
 	}
-	rec_label(rec_vec(r, "dl", ks.dl, 3, "mm"), "dl  spring changes, eq. 33");
+	rec_label(rec_vec(r, "dl", ks.dl, 3, "mm"), "dl  wheel travel at P, eq. 33");
 	rec_label(rec_num(r, "dl_RR", ks.dl[3], "mm"), "dl of RR = r_H4.D_r");
-	rec_label(rec_vec(r, "Dr", ks.Dr, 6, NULL), "D_r  roll motion, eq. 35");
+	rec_label(rec_vec(r, "Dr", ks.Dr, 6, NULL), "D_r  body's motion [v; w], eq. 35");
 	rec_label(rec_num(r, "roll_deg", ks.Dr[3] * DEG, "deg"), "roll q4");
 	rec_label(rec_num(r, "pitch_deg", ks.Dr[4] * DEG, "deg"), "pitch q5");
 	ax = rec_label(rec_obj(r, "roll_axis"), "S_r  roll axis");
@@ -121,7 +121,9 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 		rec_label(rec_num(o, "force_N", c->final.force[i], "N"), "force (compression > 0)");
 		rec_label(rec_bool(o, "on", !v->corner[i].spring_off), "spring on");
 	}
-	h = rec_label(rec_arr(r, "history"), "iterations");
+	/* the iterations in the JSON and Lua; in a table only when asked for
+	 * (corner AY history, show iterations: issue 14) */
+	h = rec_table(rec_label(rec_arr(r, "history"), "iterations"), REC_T_HIDE);
 	for (int i = 0; i < c->nhist; i++)
 		state_fields(rec_obj(h, NULL), &c->hist[i], 1);
 	return r;
@@ -159,6 +161,8 @@ enum ks_status cmd_corner(struct session *s, const struct cmd_args *a, struct re
 		}
 	}
 	*out = rec_cornering(v, c);
+	if (args_has(a, A_HISTORY))
+		rec_table((struct rec *)rec_get(*out, "history"), 0);
 	if (check) {
 		struct rec *ck = rec_label(rec_obj(*out, "check"), "exact check (Newton on the virtual work)");
 		struct rec *d;

@@ -121,8 +121,17 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 		rec_label(rec_bool(r, "modified", model_modified(&s->model)), "differs from its file");
 	} else {
 		if (!s->cornering)
-			return ks_fail(err, KS_EINPUT, "show result: no cornering result yet (run corner AY first)");
+			return ks_fail(err, KS_EINPUT, "show %s: no cornering result yet (run corner AY first)",
+				ks_show_topics[what]);
 		r = rec_cornering(v, s->cornering);
+		if (what == SHOW_ITERATIONS) { /* issue 14: the iterations alone, as a table */
+			struct rec *h = rec_obj(NULL, NULL);
+			rec_label(rec_num(h, "ay", s->cornering->ay, "m/s^2"), "lateral acceleration AY");
+			rec_label(rec_str(h, "model", corn_model_names[s->cornering->model]), "load model");
+			rec_table(rec_clone(rec_get(r, "history"), h), 0);
+			rec_free(r);
+			r = h;
+		}
 	}
 	*out = r;
 	return KS_OK;
@@ -156,13 +165,15 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 	char what[256], rel[96];
 	struct vehicle next;
 	enum ks_status st;
-	int relative = p->pt >= 0 && relative_move(s, a, p, xyz, rel, sizeof rel);
+	double moved[3];
+	int relative = p->pt >= 0 && relative_move(s, a, p, moved, rel, sizeof rel);
 	if (relative && args_has(a, A_X))
-		return ks_fail(err, KS_EINPUT, "set %s: give X Y Z or dx=, dy=, dz=, not both; usage: %s", p->word,
-			cmd_usage(a->cmd, 0));
+		return ks_fail(err, KS_EINPUT, "set %s: give X Y Z or dx=, dy=, dz=, not both", p->word);
 	if (!relative && !args_has(a, A_X))
-		return ks_fail(err, KS_EINPUT, "set %s: X Y Z (where to) or dx=, dy=, dz= (how far) is missing; "
-			"usage: %s", p->word, cmd_usage(a->cmd, 0));
+		return ks_fail(err, KS_EINPUT, "set %s: X Y Z (where to) or dx=, dy=, dz= (how far) is missing",
+			p->word);
+	if (relative)
+		memcpy(xyz, moved, sizeof xyz);
 	if ((st = model_set_point(&s->model.veh, p->index, p->point, xyz, &next, err))) {
 		ks_err_prefix(err, "set %s", p->word);
 		return st;

@@ -75,6 +75,8 @@ static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to
 	NUMBER(A_Z, "Z", "mm", G_OPTIONAL | G_TOGETHER)
 static const struct gopt opt_dx = { "dx", O_VALUE, MM(A_DX, "MM"), "move by this much along X (mm; axle: both sides)", 0 };
 static const struct gopt opt_dy = { "dy", O_VALUE, MM(A_DY, "MM"), "along Y (the right side mirrored: +dy moves both outward)", 0 };
+static const struct gopt opt_history = { "history", O_FLAG, FLAG(A_HISTORY),
+	"also the table of every iteration (roll, pitch, heave, CG, spring changes and forces)", 0 };
 static const struct gopt opt_clear = { "clear", O_FLAG, FLAG(A_BASELINE_CLEAR), "forget the baseline", 0 };
 static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 };
 
@@ -91,7 +93,8 @@ const struct command ks_commands[] = {
 	  CMD_NEEDS_VEHICLE, cmd_save, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) } } } },
 	{ "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
-	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result.",
+	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
+	  "its iterations.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } } } },
 	{ "set", "move a hardpoint (mm)",
 	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias, to X Y Z, or by "
@@ -115,9 +118,10 @@ const struct command ks_commands[] = {
 	  "1e-6 mm. model=paper (default) applies the tyre forces to the body at the contact points; "
 	  "model=linkage applies them to the wheel carriers (jacking forces). check also solves by "
 	  "Newton on the virtual work and prints both answers and their difference. maxiter=N stops "
-	  "after N steps (default 200) if the springs still move.",
+	  "after N steps (default 200) if the springs still move. history adds the table of the "
+	  "iterations (always in the JSON; show iterations shows the last one's).",
 	  CMD_NEEDS_VEHICLE, cmd_corner, NULL,
-	  { { .pos = { ACC(A_AY, "AY", 0) }, .opts = { &opt_model, &opt_check, &opt_maxiter } } } },
+	  { { .pos = { ACC(A_AY, "AY", 0) }, .opts = { &opt_model, &opt_check, &opt_maxiter, &opt_history } } } },
 	{ "spring", "switch a strut spring off or on, or set its rate",
 	  "AXLE_OR_CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no "
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",

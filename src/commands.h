@@ -53,12 +53,13 @@ enum arg_id {
 	A_CHECK, A_MAXITER, A_RATE, A_AXLE, A_OBJECTIVE, A_APPLY, A_AXIS, A_FROM, A_TO, A_EQUILIBRIUM,
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
 	/* issue 14 */
-	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR,
+	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY,
 };
 
 /* the value sets (vocab.c) */
 /* show TOPIC */
-enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_NTOPICS };
+enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_ITERATIONS /* issue 14 */,
+	SHOW_NTOPICS };
 extern const char *const ks_show_topics[SHOW_NTOPICS];
 /* the charts of plot and export */
 enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP, CH_NKINDS };

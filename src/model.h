@@ -9,7 +9,7 @@
 struct model_snapshot {
 	struct vehicle veh;
 	char path[1024];       /* the file the vehicle came from */
-	char what[128];        /* what the change did, for messages */
+	char what[120];        /* what the change did, for messages */
 	unsigned long gen;     /* issue 14: the generation of veh (model.gen) */
 };
 

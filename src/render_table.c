@@ -1,14 +1,27 @@
-/* render_table.c - result record -> readable text tables.
+/* render_table.c - result record -> readable text tables, at most
+ * TABLE_WIDTH (80) columns wide.
  *
  * Generic layout rules, so that every command's record reads alike:
  *   a scalar            label ......... value unit
- *   a vector            label   v1 v2 ... unit
+ *   a vector            label   v1 v2 ... unit; one too long for the line
+ *                       has its values on the rows below, indented
  *   a matrix            label, then one indented row per inner array
  *   an object of alike objects (the corners, the springs): one column per
  *                       member, one row per key, a vector over several rows
- *                       (the paper's 6 x 4 screw matrices)
- *   an array of objects (a history): one row per element
- *   any other object    an indented section */
+ *                       (the paper's 6 x 4 screw matrices); REC_T_ROWS: one
+ *                       row per member instead (compare)
+ *   an array of objects (a history, a chart's rows): one row per element,
+ *                       one column per key; a table wider than the line is
+ *                       cut into blocks of columns, each led by the first
+ *   any other object    an indented section
+ *   a long text         wrapped at words under its first row
+ * REC_T_HIDE leaves a node out (the JSON and Lua have it).
+ *
+ * Numbers: one format for a group of numbers that are read together (a
+ * vector, a matrix column, a table column, a row of the corners' table):
+ * four decimals, fewer for numbers too large for the column, exponents for
+ * a group of only small numbers; a value below 1e-9 (and 1e-12 of the
+ * group's largest) prints as 0, never as 9.94e-17 or -0.0000. */
 #include "render.h"
 #include "sbuf.h"
 
@@ -17,7 +30,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define TABLE_WIDTH 80
 #define LABEL_W 32
+#define NUM_W 12
 
 static const char *name_of(const struct rec *r)
 {
@@ -49,40 +64,166 @@ static int is_matrix(const struct rec *r)
 	return 1;
 }
 
-static void num(struct sbuf *b, double x, int width)
+static int shown(const struct rec *r)
+{
+	return r->table != REC_T_HIDE;
+}
+
+/* ---- numbers ------------------------------------------------------------------ */
+
+/* the format of a group of numbers */
+struct fmt {
+	double max;   /* the largest magnitude */
+	int dec;      /* decimals of a fixed-point group */
+	int expo;     /* 1: every number with an exponent */
+};
+
+static void fmt_add(struct fmt *f, const struct rec *r)
+{
+	if (r && r->type == REC_NUM && isfinite(r->num) && fabs(r->num) > f->max)
+		f->max = fabs(r->num);
+}
+
+static int tiny(const struct fmt *f, double x)
+{
+	return fabs(x) < 1e-9 || fabs(x) < 1e-12 * f->max;
+}
+
+/* the format for numbers of at most width columns (a sign, the digits
+ * before the point, the point and four decimals, or fewer decimals) */
+static void fmt_done(struct fmt *f, int width)
+{
+	int digits = f->max >= 1 ? (int)floor(log10(f->max)) + 1 : 1;
+	f->expo = 0;
+	f->dec = 4;
+	if (f->max >= 1e-9 && f->max < 1e-3) { /* only small numbers: their digits, not 0.0000 */
+		f->expo = 1;
+		return;
+	}
+	if (digits + 6 > width) {
+		f->dec = width - digits - 2;
+		if (f->dec < 0) {
+			f->dec = 0;
+			if (digits + 1 > width)
+				f->expo = 1;
+		}
+	}
+}
+
+static void fmt_of_vec(struct fmt *f, const struct rec *v, int width)
+{
+	memset(f, 0, sizeof *f);
+	for (const struct rec *c = v->first; c; c = c->next)
+		fmt_add(f, c);
+	fmt_done(f, width);
+}
+
+static void put_num(struct sbuf *b, const struct fmt *f, double x, int width)
 {
 	if (!isfinite(x))
 		sb_printf(b, "%*s", width, "-");
-	else if (fabs(x) < 1e-9)
-		sb_printf(b, "%*.4f", width, 0.0);
-	else if (fabs(x) >= 1e6 || fabs(x) < 1e-3)
+	else if (tiny(f, x))
+		sb_printf(b, "%*.*f", width, f->expo ? 4 : f->dec, 0.0);
+	else if (f->expo)
 		sb_printf(b, "%*.4e", width, x);
-	else
-		sb_printf(b, "%*.4f", width, x);
+	else {
+		char t[64];
+		snprintf(t, sizeof t, "%.*f", f->dec, x);
+		if (strspn(t, "-0.") == strlen(t)) /* -0.0000 */
+			snprintf(t, sizeof t, "%.*f", f->dec, 0.0);
+		sb_printf(b, "%*s", width, t);
+	}
+}
+
+/* the columns a number takes in a format */
+static int num_len(const struct fmt *f, double x)
+{
+	struct sbuf t = { 0 };
+	char *s;
+	int n;
+	put_num(&t, f, x, 0);
+	s = sb_take(&t);
+	n = (int)strlen(s);
+	free(s);
+	return n;
+}
+
+/* ---- text ----------------------------------------------------------------------- */
+
+/* display columns of UTF-8 text (a continuation byte takes none) */
+static int text_cols(const char *s)
+{
+	int n = 0;
+	for (; *s; s++)
+		n += ((unsigned char)*s & 0xc0) != 0x80;
+	return n;
 }
 
 /* a string as the table shows it: escaped (sb_put_visible), unless verbatim */
-static void text(struct sbuf *b, const struct rec *r, int width)
+static char *visible_text(const struct rec *r)
 {
 	struct sbuf t = { 0 };
-	char *v;
-	if (r->verbatim) {
-		sb_printf(b, "%*s", width, r->str);
-		return;
-	}
-	sb_put_visible(&t, r->str, 0);
-	v = sb_take(&t);
-	sb_printf(b, "%*s", width, v);
-	free(v);
+	if (r->verbatim)
+		sb_puts(&t, r->str);
+	else
+		sb_put_visible(&t, r->str, 0);
+	return sb_take(&t);
 }
 
-static void scalar(struct sbuf *b, const struct rec *r, int width)
+/* text from column col on, wrapped at words within the line; continuation
+ * rows start at column col */
+static void wrapped(struct sbuf *b, const char *t, int col)
 {
+	int room = TABLE_WIDTH - col;
+	if (room < 20 || text_cols(t) <= room) {
+		sb_puts(b, t);
+		return;
+	}
+	while (*t) {
+		const char *p = t, *brk = NULL;
+		int cols = 0;
+		while (*p && cols < room) {
+			if (*p == ' ')
+				brk = p;
+			cols += ((unsigned char)*p & 0xc0) != 0x80;
+			p++;
+		}
+		if (!*p) {
+			sb_puts(b, t);
+			return;
+		}
+		if (*p == ' ')
+			brk = p;
+		if (!brk || brk == t)
+			brk = p;            /* one word wider than the line */
+		sb_printf(b, "%.*s\n%*s", (int)(brk - t), t, col, "");
+		t = brk;
+		while (*t == ' ')
+			t++;
+	}
+}
+
+static void scalar(struct sbuf *b, const struct rec *r, const struct fmt *f, int width)
+{
+	struct fmt own;
 	switch (r->type) {
-	case REC_NUM: num(b, r->num, width); break;
+	case REC_NUM:
+		if (!f) {
+			memset(&own, 0, sizeof own);
+			fmt_add(&own, r);
+			fmt_done(&own, width > 0 ? width : NUM_W);
+			f = &own;
+		}
+		put_num(b, f, r->num, width);
+		break;
 	case REC_INT: sb_printf(b, "%*lld", width, r->ival); break;
 	case REC_BOOL: sb_printf(b, "%*s", width, r->ival ? "yes" : "no"); break;
-	case REC_STR: text(b, r, width); break;
+	case REC_STR: {
+		char *v = visible_text(r);
+		sb_printf(b, "%*s", width, v);
+		free(v);
+		break;
+	}
 	default: sb_printf(b, "%*s", width, "-"); break;
 	}
 }
@@ -101,6 +242,12 @@ static const char *unit_of(const struct rec *r)
 	return NULL;
 }
 
+static int unit_len(const struct rec *r)
+{
+	const char *u = unit_of(r);
+	return u && *u ? 2 + (int)strlen(u) : 0;
+}
+
 static void unit(struct sbuf *b, const struct rec *r)
 {
 	const char *u = unit_of(r);
@@ -108,6 +255,95 @@ static void unit(struct sbuf *b, const struct rec *r)
 		sb_printf(b, "  %s", u);
 	sb_putc(b, '\n');
 }
+
+/* the width of the label column at indent: LABEL_W, or the longest label
+ * of the rows (and at least the one given) */
+static int label_cols(int indent, const char *text)
+{
+	int n = indent + text_cols(text);
+	return n < LABEL_W ? LABEL_W : n;
+}
+
+/* ---- vectors and matrices ------------------------------------------------------- */
+
+static void vector(struct sbuf *b, const struct rec *r, int indent)
+{
+	struct fmt f;
+	int n = r->n, lc = label_cols(indent, name_of(r)), per;
+	fmt_of_vec(&f, r, NUM_W);
+	if (lc + n * (NUM_W + 1) + unit_len(r) <= TABLE_WIDTH) {
+		label(b, indent, name_of(r));
+		for (const struct rec *c = r->first; c; c = c->next) {
+			sb_putc(b, ' ');
+			scalar(b, c, &f, NUM_W);
+		}
+		unit(b, r);
+		return;
+	}
+	/* the label alone, the values below it */
+	sb_printf(b, "%*s%s", indent, "", name_of(r));
+	per = (TABLE_WIDTH - indent - 1 - unit_len(r)) / (NUM_W + 1);
+	if (per < 1)
+		per = 1;
+	if (per < n && unit_len(r)) { /* the unit beside the label, the values on full rows */
+		unit(b, r);
+		per = (TABLE_WIDTH - indent - 1) / (NUM_W + 1);
+	} else {
+		sb_putc(b, '\n');
+	}
+	{
+		int k = 0;
+		for (const struct rec *c = r->first; c; c = c->next, k++) {
+			if (k % per == 0)
+				sb_printf(b, "%*s", indent + 1, "");
+			sb_putc(b, ' ');
+			scalar(b, c, &f, NUM_W);
+			if (k % per == per - 1 || !c->next) {
+				if (!c->next && per >= n)
+					unit(b, r);
+				else
+					sb_putc(b, '\n');
+			}
+		}
+	}
+}
+
+static void matrix(struct sbuf *b, const struct rec *r, int indent)
+{
+	struct fmt f[16];
+	int ncol = 0, at;
+	for (const struct rec *row = r->first; row; row = row->next)
+		if (row->n > ncol)
+			ncol = row->n;
+	if (ncol > 16)
+		ncol = 16;
+	memset(f, 0, sizeof f);
+	for (const struct rec *row = r->first; row; row = row->next) {
+		int j = 0;
+		for (const struct rec *c = row->first; c && j < ncol; c = c->next)
+			fmt_add(&f[j++], c);
+	}
+	for (int j = 0; j < ncol; j++)
+		fmt_done(&f[j], NUM_W);
+	at = LABEL_W + ncol * (NUM_W + 1) <= TABLE_WIDTH ? LABEL_W : indent + 2;
+	if (at + ncol * (NUM_W + 1) > TABLE_WIDTH)
+		at = TABLE_WIDTH - ncol * (NUM_W + 1) > 0 ? TABLE_WIDTH - ncol * (NUM_W + 1) : 0;
+	sb_printf(b, "%*s%s", indent, "", name_of(r));
+	if (unit_of(r->first))
+		sb_printf(b, "  (%s)", unit_of(r->first));
+	sb_putc(b, '\n');
+	for (const struct rec *row = r->first; row; row = row->next) {
+		int j = 0;
+		sb_printf(b, "%*s", at, "");
+		for (const struct rec *c = row->first; c; c = c->next, j++) {
+			sb_putc(b, ' ');
+			scalar(b, c, j < ncol ? &f[j] : NULL, NUM_W);
+		}
+		sb_putc(b, '\n');
+	}
+}
+
+/* ---- the corners' table: one column per member ------------------------------------- */
 
 /* members all objects with the same keys in the same order */
 static int alike_objects(const struct rec *r)
@@ -135,121 +371,281 @@ static const struct rec *nth(const struct rec *r, int i)
 	return c;
 }
 
-/* the column width: 12, or the longest string value of the members */
+/* the column width: NUM_W, or the longest string value or key of the members */
 static int column_width(const struct rec *r)
 {
-	int w = 12;
-	for (const struct rec *c = r->first; c; c = c->next)
+	int w = NUM_W;
+	for (const struct rec *c = r->first; c; c = c->next) {
+		if ((int)strlen(c->key) > w)
+			w = (int)strlen(c->key);
 		for (const struct rec *v = c->first; v; v = v->next)
-			if (v->type == REC_STR && (int)strlen(v->str) > w)
-				w = (int)strlen(v->str);
+			if (v->type == REC_STR && text_cols(v->str) > w)
+				w = text_cols(v->str);
+	}
 	return w;
+}
+
+/* a row label of the corners' table, with its unit when the units go there */
+static void row_label(char *buf, size_t n, const struct rec *key, int with_unit)
+{
+	const char *u = unit_of(key);
+	if (with_unit && u && *u)
+		snprintf(buf, n, "%s (%s)", name_of(key), u);
+	else
+		snprintf(buf, n, "%s", name_of(key));
 }
 
 static void columns(struct sbuf *b, const struct rec *r, int indent)
 {
 	const struct rec *f = r->first;
-	int w = column_width(r);
-	label(b, indent, name_of(r));
-	for (const struct rec *c = f; c; c = c->next)
-		sb_printf(b, " %*s", w, c->key);
-	sb_putc(b, '\n');
-	for (int k = 0; k < f->n; k++) {
-		const struct rec *key = nth(f, k);
-		int rows = key->type == REC_ARR ? key->n : 1;
-		if (key->type == REC_OBJ)
-			continue;
-		for (int row = 0; row < rows; row++) {
-			label(b, indent + 2, row == 0 ? name_of(key) : "");
-			for (const struct rec *c = f; c; c = c->next) {
-				const struct rec *v = nth(c, k);
-				if (v->type == REC_ARR)
-					v = nth(v, row);
-				sb_putc(b, ' ');
-				if (v && is_scalar(v))
-					scalar(b, v, w);
+	int w = column_width(r), lw = LABEL_W, ulen = 0, per, nm = r->n, inlabel = 0;
+	char lab[160];
+	for (int k = 0; k < f->n; k++)
+		if (unit_len(nth(f, k)) > ulen)
+			ulen = unit_len(nth(f, k));
+	/* too wide with the units at the end: the label column as narrow as its
+	 * labels, then the units in the labels, then narrower columns, then
+	 * the members in blocks */
+	for (int pass = 0; pass < 3 && lw + nm * (w + 1) + (inlabel ? 0 : ulen) > TABLE_WIDTH; pass++) {
+		int need = indent + text_cols(name_of(r));
+		inlabel = pass >= 2;
+		if (pass >= 1 && w > 11)
+			w = 11;
+		for (int k = 0; k < f->n; k++) {
+			int l;
+			row_label(lab, sizeof lab, nth(f, k), inlabel);
+			l = indent + 2 + text_cols(lab);
+			if (l > need)
+				need = l;
+		}
+		lw = need + 1 < LABEL_W ? need + 1 : LABEL_W;
+	}
+	if (inlabel)
+		ulen = 0;
+	per = (TABLE_WIDTH - lw - ulen) / (w + 1);
+	if (per < 1)
+		per = 1;
+	for (int from = 0; from < nm; from += per) {
+		int to = from + per < nm ? from + per : nm;
+		sb_printf(b, "%*s%-*s", indent, "", lw - indent, name_of(r));
+		for (int m = from; m < to; m++)
+			sb_printf(b, " %*s", w, nth(r, m)->key);
+		sb_putc(b, '\n');
+		for (int k = 0; k < f->n; k++) {
+			const struct rec *key = nth(f, k);
+			int rows = key->type == REC_ARR ? key->n : 1;
+			if (key->type == REC_OBJ || !shown(key))
+				continue;
+			row_label(lab, sizeof lab, key, inlabel);
+			for (int row = 0; row < rows; row++) {
+				struct fmt fm;
+				memset(&fm, 0, sizeof fm);
+				for (const struct rec *c = f; c; c = c->next) { /* one format along the row */
+					const struct rec *v = nth(c, k);
+					fmt_add(&fm, v && v->type == REC_ARR ? nth(v, row) : v);
+				}
+				fmt_done(&fm, w);
+				sb_printf(b, "%*s%-*s", indent + 2, "", lw - indent - 2, row == 0 ? lab : "");
+				for (int m = from; m < to; m++) {
+					const struct rec *v = nth(nth(r, m), k);
+					if (v && v->type == REC_ARR)
+						v = nth(v, row);
+					sb_putc(b, ' ');
+					if (v && is_scalar(v))
+						scalar(b, v, &fm, w);
+					else
+						sb_printf(b, "%*s", w, "");
+				}
+				if (inlabel)
+					sb_putc(b, '\n');
 				else
-					sb_printf(b, "%*s", w, "");
+					unit(b, key);
 			}
-			unit(b, key);
 		}
 	}
 }
 
-static void history(struct sbuf *b, const struct rec *r, int indent)
+/* ---- tables of rows: an array of objects, or an object shown a member a row ------- */
+
+#define MAXCOLS 64
+
+struct col {
+	const struct rec *key;  /* the first row's member */
+	int sub;                /* its element (a vector member), or -1 */
+	char head[48];
+	int width;
+	struct fmt f;
+};
+
+/* the cell of column c in row e */
+static const struct rec *cell(const struct rec *e, const struct col *c, int index)
+{
+	const struct rec *v = nth(e, index);
+	if (v && c->key->key && v->key && strcmp(v->key, c->key->key)) /* not in the same order */
+		for (v = e->first; v && strcmp(v->key ? v->key : "", c->key->key); v = v->next)
+			;
+	if (v && c->sub >= 0)
+		v = v->type == REC_ARR ? nth(v, c->sub) : NULL;
+	return v;
+}
+
+static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_member)
 {
 	const struct rec *f = r->first;
-	sb_printf(b, "%*s%s\n%*s", indent, "", name_of(r), indent + 2, "");
-	for (const struct rec *k = f->first; k; k = k->next) {
-		if (k->type == REC_ARR)
-			for (int i = 0; i < k->n; i++) {
-				char h[40];
-				snprintf(h, sizeof h, "%s[%d]", k->key, i);
-				sb_printf(b, " %11s", h);
-			}
-		else
-			sb_printf(b, " %11s", k->key);
-	}
-	sb_putc(b, '\n');
-	for (const struct rec *e = f; e; e = e->next) {
-		sb_printf(b, "%*s", indent + 2, "");
-		for (const struct rec *v = e->first; v; v = v->next) {
-			if (v->type == REC_ARR)
-				for (const struct rec *x = v->first; x; x = x->next) {
-					sb_putc(b, ' ');
-					scalar(b, x, 11);
-				}
-			else {
-				sb_putc(b, ' ');
-				scalar(b, v, 11);
+	struct col cols[MAXCOLS];
+	int idx[MAXCOLS], nc = 0, lw = 0, at, nw;
+	/* the columns: the first row's members, a vector's elements one each */
+	{
+		int i = 0;
+		for (const struct rec *k = f->first; k && nc < MAXCOLS; k = k->next, i++) {
+			int n = k->type == REC_ARR ? k->n : 1;
+			if (k->type == REC_OBJ || !shown(k))
+				continue;
+			for (int s = 0; s < n && nc < MAXCOLS; s++) {
+				struct col *c = &cols[nc];
+				memset(c, 0, sizeof *c);
+				c->key = k;
+				c->sub = k->type == REC_ARR ? s : -1;
+				if (k->type == REC_ARR)
+					snprintf(c->head, sizeof c->head, "%s[%d]", k->key ? k->key : "", s);
+				else
+					snprintf(c->head, sizeof c->head, "%s", k->key ? k->key : "");
+				idx[nc++] = i;
 			}
 		}
-		sb_putc(b, '\n');
+	}
+	for (int j = 0; j < nc; j++) {
+		struct col *c = &cols[j];
+		memset(&c->f, 0, sizeof c->f);
+		for (const struct rec *e = f; e; e = e->next)
+			fmt_add(&c->f, cell(e, c, idx[j]));
+		fmt_done(&c->f, NUM_W);
+		c->width = (int)strlen(c->head);
+		for (const struct rec *e = f; e; e = e->next) {
+			const struct rec *v = cell(e, c, idx[j]);
+			int l = 1;
+			if (!v)
+				continue;
+			if (v->type == REC_NUM)
+				l = num_len(&c->f, v->num);
+			else if (v->type == REC_INT)
+				l = snprintf(NULL, 0, "%lld", v->ival);
+			else if (v->type == REC_STR)
+				l = text_cols(v->str);
+			else if (v->type == REC_BOOL)
+				l = 3;
+			if (l > c->width)
+				c->width = l;
+		}
+	}
+	if (by_member) /* the row labels: the members' labels */
+		for (const struct rec *e = f; e; e = e->next) {
+			int l = text_cols(name_of(e));
+			if (l > lw)
+				lw = l;
+		}
+	/* a table of members is headed by its column line; rows by their name */
+	if (!by_member)
+		sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+	else if (lw < text_cols(name_of(r)))
+		lw = text_cols(name_of(r));
+	at = indent + (by_member ? 0 : 2);
+	{
+		int total = at + (by_member ? lw : 0), fits = 1;
+		for (int j = 0; j < nc; j++)
+			total += cols[j].width + 1;
+		if (total > TABLE_WIDTH && !by_member && at > indent) { /* the indent, before cutting */
+			total -= at - indent;
+			at = indent;
+		}
+		fits = total <= TABLE_WIDTH;
+		/* cut into blocks of columns: each led by the row's number */
+		nw = fits || by_member ? 0 : snprintf(NULL, 0, "%d", r->n - 1) + 1;
+		for (int from = 0; from < nc;) {
+			int to = from, w = at + (by_member ? lw : 0) + nw, row = 0;
+			while (to < nc && (to == from || w + cols[to].width + 1 <= TABLE_WIDTH))
+				w += cols[to++].width + 1;
+			if (!fits && from > 0)
+				sb_putc(b, '\n');
+			sb_printf(b, "%*s", at, "");
+			if (by_member)
+				sb_printf(b, "%-*s", lw, name_of(r));
+			if (nw)
+				sb_printf(b, "%*s", nw, "#");
+			for (int j = from; j < to; j++)
+				sb_printf(b, " %*s", cols[j].width, cols[j].head);
+			sb_putc(b, '\n');
+			for (const struct rec *e = f; e; e = e->next, row++) {
+				const char *u = NULL;
+				sb_printf(b, "%*s", at, "");
+				if (by_member)
+					sb_printf(b, "%-*s", lw, name_of(e));
+				if (nw)
+					sb_printf(b, "%*d", nw, row);
+				for (int j = from; j < to; j++) {
+					const struct rec *v = cell(e, &cols[j], idx[j]);
+					sb_putc(b, ' ');
+					if (v && is_scalar(v))
+						scalar(b, v, &cols[j].f, cols[j].width);
+					else
+						sb_printf(b, "%*s", cols[j].width, "");
+					if (v && v->unit && !u)
+						u = v->unit;
+				}
+				if (by_member && u && w + 2 + (int)strlen(u) <= TABLE_WIDTH)
+					sb_printf(b, "  %s", u);
+				sb_putc(b, '\n');
+			}
+			from = to;
+		}
 	}
 }
+
+/* ---- the walk -------------------------------------------------------------------- */
 
 static void node(struct sbuf *b, const struct rec *r, int indent)
 {
+	if (!shown(r))
+		return;
 	if (is_scalar(r)) {
 		label(b, indent, name_of(r));
 		sb_putc(b, ' ');
-		if (r->type == REC_STR)
-			text(b, r, 0);
-		else
-			scalar(b, r, 12);
+		if (r->type == REC_STR) {
+			char *v = visible_text(r);
+			if (r->verbatim)
+				sb_puts(b, v);
+			else
+				wrapped(b, v, label_cols(indent, name_of(r)) + 1);
+			free(v);
+		} else {
+			scalar(b, r, NULL, NUM_W);
+		}
 		unit(b, r);
 	} else if (is_numvec(r)) {
-		label(b, indent, name_of(r));
-		for (const struct rec *c = r->first; c; c = c->next) {
-			sb_putc(b, ' ');
-			scalar(b, c, 12);
-		}
-		unit(b, r);
+		vector(b, r, indent);
 	} else if (is_matrix(r)) {
-		sb_printf(b, "%*s%s", indent, "", name_of(r));
-		if (unit_of(r->first))
-			sb_printf(b, "  (%s)", unit_of(r->first));
-		sb_putc(b, '\n');
-		for (const struct rec *row = r->first; row; row = row->next) {
-			label(b, indent + 2, "");
-			for (const struct rec *c = row->first; c; c = c->next) {
-				sb_putc(b, ' ');
-				scalar(b, c, 12);
-			}
-			sb_putc(b, '\n');
-		}
+		matrix(b, r, indent);
+	} else if (r->table == REC_T_ROWS && alike_objects(r)) {
+		rows_table(b, r, indent, 1);
 	} else if (alike_objects(r)) {
 		columns(b, r, indent);
 	} else if (r->type == REC_ARR && r->first && r->first->type == REC_OBJ) {
-		history(b, r, indent);
+		rows_table(b, r, indent, 0);
 	} else if (r->type == REC_ARR) {
-		label(b, indent, name_of(r));
+		struct sbuf t = { 0 };
+		char *v;
 		for (const struct rec *c = r->first; c; c = c->next) {
-			sb_putc(b, ' ');
+			if (c != r->first)
+				sb_putc(&t, ' ');
 			if (is_scalar(c))
-				scalar(b, c, 0);
+				scalar(&t, c, NULL, 0);
 		}
+		v = sb_take(&t);
+		label(b, indent, name_of(r));
+		sb_putc(b, ' ');
+		wrapped(b, v, label_cols(indent, name_of(r)) + 1);
 		sb_putc(b, '\n');
+		free(v);
 	} else {
 		if (r->key || r->label)
 			sb_printf(b, "%*s%s\n", indent, "", name_of(r));

@@ -2,7 +2,8 @@
  * the commands that switch on them; the model's own names are in names.c. */
 #include "commands.h"
 
-const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result" };
+const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result",
+	"iterations" };
 const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep" };
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };

@@ -27,7 +27,7 @@ near(r.roll_axis.direction[1], 1, 1e-9, "roll axis"); near(r.roll_axis.pitch, 0,
 LUA
 # the table shows the same with units
 expect_exit 0 $KS -v $V -e 'analyze 3'
-expect_out_match 'K  virtual spring, eq. 25 +22\.1871 +22\.1871 +21\.2105 +21\.2105 +N/mm'
+expect_out_match 'K  wheel rate, eq. 25 \(N/mm\) +22\.1871 +22\.1871 +21\.2105 +21\.2105$'
 expect_out_match 'lambda.* 1753\.2468 +-1753\.2468'
 expect_out_match 'roll q4 +3\.0445 +deg'
 # default AY is 0: no displacement
@@ -49,8 +49,8 @@ expect_out_match 'usage: kinestat'
 # -e takes Lua lines as the workbench does, and says when a word is neither
 expect_exit 0 $KS -v $V -e 'x = kinestat.analyze(3).corners.FL.K' -e 'print(string.format("%.3f", x))'
 [ "$(out)" = "22.187" ] || fail "-e Lua: $(out)"
-expect_exit 1 $KS -v $V -e 'analyse 3'
-expect_err_match "'analyse' is no command either: help lists them"
+expect_exit 1 $KS -v $V -e 'analzse 3'
+expect_err_match "unknown command 'analzse' — did you mean 'analyze'\?"
 expect_exit 1 $KS -v $V -e 'for i = 1, 2 do'
 expect_err_match 'the Lua chunk is not complete'
 finish

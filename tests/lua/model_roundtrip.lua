@@ -20,7 +20,7 @@ end
 -- the whole model as records: every hardpoint, spring and the corners' screws
 local function model(v)
   local veh = v:show("vehicle")
-  veh.file, veh.undo, veh.redo = nil, nil, nil
+  veh.file, veh.undo, veh.redo, veh.modified = nil, nil, nil, nil
   return { hp = v:show("hardpoints"), corners = v:show("corners"), vehicle = veh }
 end
 local function assert_same(a, b, what)
