@@ -37,7 +37,8 @@ SANFLAGS =
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
-       roll_stiffness wheel_loads roll_report optimize model record quantities geometry travel steering
+       roll_stiffness wheel_loads roll_report optimize model record quantities geometry travel steering \
+       plausible
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader and the Chrono importer; no curses, no readline,
 # calls only the core

@@ -1,6 +1,7 @@
 /* cmd_analysis.c - `analyze` (the paper's linear kinestatics) and `corner`
  * (steady-state cornering to equilibrium), and their records. */
 #include "commands.h"
+#include "plausible.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -84,6 +85,7 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 		rec_null(ax, "point");
 		rec_null(ax, "pitch");
 	}
+	rec_plausibility(r, v, &k);
 	*out = r;
 	return KS_OK;
 }

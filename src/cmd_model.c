@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "file_replace.h"
 #include "lua_vehicle.h"
+#include "plausible.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -44,6 +45,7 @@ enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec 
 	model_mark_saved(&s->model);
 	rec_label(rec_str(*out, "vehicle", v.name), "vehicle");
 	rec_label(rec_str(*out, "file", file), "file");
+	rec_plausibility(*out, &s->model.veh, NULL);
 	return KS_OK;
 }
 
@@ -101,6 +103,7 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 			return st;
 		r = rec_obj(NULL, NULL);
 		rec_corners(r, v, &k);
+		rec_plausibility(r, v, &k);
 	} else if (what == SHOW_VEHICLE) {
 		r = rec_obj(NULL, NULL);
 		rec_label(rec_str(r, "name", v->name), "vehicle");
@@ -119,6 +122,7 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 		rec_label(rec_int(r, "undo", s->model.nundo), "changes to undo");
 		rec_label(rec_int(r, "redo", s->model.nredo), "changes to redo");
 		rec_label(rec_bool(r, "modified", model_modified(&s->model)), "differs from its file");
+		rec_plausibility(r, v, NULL);
 	} else {
 		if (!s->cornering)
 			return ks_fail(err, KS_EINPUT, "show %s: no cornering result yet (run corner AY first)",
@@ -182,7 +186,10 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 		snprintf(what, sizeof what, "set %s%s (to %.10g %.10g %.10g)", p->word, rel, xyz[0], xyz[1], xyz[2]);
 	else
 		snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
-	return commit(s, &next, what, out, err);
+	if ((st = commit(s, &next, what, out, err)))
+		return st;
+	rec_plausibility(*out, &s->model.veh, NULL);
+	return KS_OK;
 }
 
 enum ks_status cmd_select(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)

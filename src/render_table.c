@@ -631,6 +631,16 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		columns(b, r, indent);
 	} else if (r->type == REC_ARR && r->first && r->first->type == REC_OBJ) {
 		rows_table(b, r, indent, 0);
+	} else if (r->type == REC_ARR && r->first && r->first->type == REC_STR && strchr(r->first->str, ' ')) {
+		/* sentences (warnings): one a row, under the label */
+		sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+		for (const struct rec *c = r->first; c; c = c->next) {
+			char *v = c->type == REC_STR ? visible_text(c) : NULL;
+			sb_printf(b, "%*s- ", indent + 2, "");
+			wrapped(b, v ? v : "", indent + 4);
+			sb_putc(b, '\n');
+			free(v);
+		}
 	} else if (r->type == REC_ARR) {
 		struct sbuf t = { 0 };
 		char *v;
