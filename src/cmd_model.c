@@ -4,6 +4,7 @@
 #include "file_replace.h"
 #include "lua_vehicle.h"
 #include "plausible.h"
+#include "save_patch.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -54,12 +55,27 @@ static int write_vehicle(FILE *f, void *v)
 	return vfile_write(f, v);
 }
 
+static int write_text(FILE *f, void *text)
+{
+	fputs(text, f);
+	return ferror(f) ? -1 : 0;
+}
+
 enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const char *file = args_word(a, A_FILE, "");
+	char *text = NULL;
+	int rewritten = 0;
 	enum ks_status st;
+	/* issue 14: a file written by hand keeps what it says, or is refused */
+	if ((st = save_plan(file, &s->model.veh, args_has(a, A_FORCE), &text, &rewritten, err))) {
+		ks_err_prefix(err, "save");
+		return st;
+	}
 	/* a new file renamed into place (a link's target; never a device) */
-	if ((st = file_replace(file, 0, write_vehicle, &s->model.veh, err))) {
+	st = text ? file_replace(file, 0, write_text, text, err) : file_replace(file, 0, write_vehicle, &s->model.veh, err);
+	free(text);
+	if (st) {
 		ks_err_prefix(err, "save");
 		return st;
 	}
@@ -68,6 +84,8 @@ enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec 
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	rec_label(rec_str(*out, "saved", file), "saved to");
+	if (text)
+		rec_label(rec_int(*out, "rewritten", rewritten), "numbers rewritten in place (comments kept)");
 	return KS_OK;
 }
 

@@ -75,6 +75,8 @@ static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to
 	NUMBER(A_Z, "Z", "mm", G_OPTIONAL | G_TOGETHER)
 static const struct gopt opt_dx = { "dx", O_VALUE, MM(A_DX, "MM"), "move by this much along X (mm; axle: both sides)", 0 };
 static const struct gopt opt_dy = { "dy", O_VALUE, MM(A_DY, "MM"), "along Y (the right side mirrored: +dy moves both outward)", 0 };
+static const struct gopt opt_force = { "force", O_FLAG, FLAG(A_FORCE),
+	"write the file anew, even over one written by hand (its comments go)", 0 };
 static const struct gopt opt_history = { "history", O_FLAG, FLAG(A_HISTORY),
 	"also the table of every iteration (roll, pitch, heave, CG, spring changes and forces)", 0 };
 static const struct gopt opt_clear = { "clear", O_FLAG, FLAG(A_BASELINE_CLEAR), "forget the baseline", 0 };
@@ -89,8 +91,11 @@ const struct command ks_commands[] = {
 	  "Writes the live model as a Lua vehicle file that loads back to the identical model. "
 	  "The file is written anew beside FILE and renamed over it: a symbolic link's target is "
 	  "written, the permissions, owner and group are kept, and anything but a regular file is refused, "
-	  "as is a read-only file or one whose owner or group the new file cannot keep.",
-	  CMD_NEEDS_VEHICLE, cmd_save, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) } } } },
+	  "as is a read-only file or one whose owner or group the new file cannot keep. "
+	  "A vehicle file written by hand keeps its comments and layout: only the numbers that changed are "
+	  "rewritten; when a change has no place in it (or the file is no vehicle file), the save is "
+	  "refused and says why, unless force (then the file is written anew).",
+	  CMD_NEEDS_VEHICLE, cmd_save, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) }, .opts = { &opt_force } } } },
 	{ "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "

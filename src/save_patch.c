@@ -1,0 +1,551 @@
+/* save_patch.c - issue 14: `save` over a vehicle file a person wrote keeps
+ * it as it was written (its comments, its layout, its order) and rewrites
+ * only the numbers that changed; when that cannot be done, the save is
+ * refused unless forced (see save_patch.h). */
+#include "save_patch.h"
+#include "lua_vehicle.h"
+#include "sbuf.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* the first line of a file `save` wrote (lua_vehicle.c's vfile_write) */
+static const char marker[] = "-- kinestat vehicle file (written by kinestat save)";
+
+/* ---- the file's fields: where each number is ---------------------------------- */
+
+#define MAXFIELDS 512
+#define MAXDEPTH 16
+
+struct span {
+	size_t at, len;
+};
+
+/* key = number, key = true|false, or key = { number, number, number } */
+struct field {
+	char path[96];      /* the tables around it: "vehicle.front" */
+	char key[40];
+	int n;              /* numbers: 1 or 3; 0 for a boolean */
+	struct span v[3];
+};
+
+struct scan {
+	const char *t;
+	size_t len;
+	struct field f[MAXFIELDS];
+	int nf;
+	int ok;             /* 0: something the scan does not follow */
+};
+
+struct frame {
+	char key[40];
+	int nums;           /* its numbers, as long as it holds nothing else */
+	int other;
+	struct span v[3];
+};
+
+static int ident_start(int c) { return isalpha(c) || c == '_'; }
+static int ident_char(int c) { return isalnum(c) || c == '_'; }
+
+/* a long bracket at p ("[[", "[==["): its level, else -1 */
+static int long_bracket(const char *p)
+{
+	int lvl = 0;
+	if (*p != '[')
+		return -1;
+	p++;
+	while (*p == '=')
+		lvl++, p++;
+	return *p == '[' ? lvl : -1;
+}
+
+/* past the long bracket of level lvl that opens at p */
+static size_t skip_long(const struct scan *s, size_t i, int lvl)
+{
+	i += (size_t)lvl + 2;
+	while (i < s->len) {
+		if (s->t[i] == ']') {
+			size_t j = i + 1;
+			int l = 0;
+			while (j < s->len && s->t[j] == '=')
+				l++, j++;
+			if (l == lvl && j < s->len && s->t[j] == ']')
+				return j + 1;
+		}
+		i++;
+	}
+	return s->len;
+}
+
+/* the next significant token from i: comments and blanks skipped; its
+ * start in *at, its kind: 'n' number, 'i' name, 's' string, or the byte */
+static int token(const struct scan *s, size_t *i, size_t *at, size_t *end)
+{
+	const char *t = s->t;
+	for (;;) {
+		while (*i < s->len && isspace((unsigned char)t[*i]))
+			(*i)++;
+		if (*i + 1 < s->len && t[*i] == '-' && t[*i + 1] == '-') {
+			int lvl = long_bracket(t + *i + 2);
+			if (lvl >= 0)
+				*i = skip_long(s, *i + 2, lvl);
+			else
+				while (*i < s->len && t[*i] != '\n')
+					(*i)++;
+			continue;
+		}
+		break;
+	}
+	*at = *i;
+	if (*i >= s->len)
+		return 0;
+	if (isdigit((unsigned char)t[*i]) || (t[*i] == '.' && isdigit((unsigned char)t[*i + 1]))) {
+		char *e;
+		strtod(t + *i, &e);
+		if (e == t + *i)
+			e++;
+		while (ident_char((unsigned char)*e)) /* 0x1p4 and the like: the scan does not rewrite them */
+			e++;
+		*i = (size_t)(e - t);
+		*end = *i;
+		return 'n';
+	}
+	if (ident_start((unsigned char)t[*i])) {
+		while (*i < s->len && ident_char((unsigned char)t[*i]))
+			(*i)++;
+		*end = *i;
+		return 'i';
+	}
+	if (t[*i] == '"' || t[*i] == '\'') {
+		char q = t[(*i)++];
+		while (*i < s->len && t[*i] != q) {
+			if (t[*i] == '\\')
+				(*i)++;
+			(*i)++;
+		}
+		(*i)++;
+		*end = *i;
+		return 's';
+	}
+	if (long_bracket(t + *i) >= 0) {
+		*i = skip_long(s, *i, long_bracket(t + *i));
+		*end = *i;
+		return 's';
+	}
+	*end = ++(*i);
+	return (unsigned char)t[*at];
+}
+
+static void path_of(const struct frame *st, int depth, char *buf, size_t n)
+{
+	size_t k = 0;
+	buf[0] = 0;
+	for (int d = 0; d < depth && k < n; d++)
+		k += (size_t)snprintf(buf + k, n - k, "%s%s", d ? "." : "", st[d].key);
+}
+
+static void add_field(struct scan *s, const struct frame *st, int depth, const char *key, int n,
+		const struct span *v)
+{
+	struct field *f;
+	if (s->nf >= MAXFIELDS) {
+		s->ok = 0;
+		return;
+	}
+	f = &s->f[s->nf++];
+	path_of(st, depth, f->path, sizeof f->path);
+	snprintf(f->key, sizeof f->key, "%s", key);
+	f->n = n;
+	memcpy(f->v, v, sizeof f->v);
+}
+
+/* Walk the text: every table opened by `key = {` or `key = name {` or
+ * `name {` is a frame named key (or name); a `key = number`, `key =
+ * true|false` or a table of exactly three numbers is a field. */
+static void scan_text(struct scan *s)
+{
+	struct frame st[MAXDEPTH];
+	int depth = 0, kind;
+	size_t i = 0, at, end;
+	char key[40] = "", name[40] = "";
+	int prev = 0;        /* the token before */
+	int after_eq = 0;    /* right after `key =` (key set) */
+	s->ok = 1;
+	s->nf = 0;
+	while ((kind = token(s, &i, &at, &end))) {
+		size_t len = end - at;
+		if (kind == 'i' && len < sizeof name) {
+			char w[40];
+			snprintf(w, sizeof w, "%.*s", (int)len, s->t + at);
+			if (after_eq && (!strcmp(w, "true") || !strcmp(w, "false"))) {
+				struct span v[3] = { { at, len } };
+				if (depth > 0)
+					add_field(s, st, depth, key, 0, v);
+				after_eq = 0;
+			} else if (!after_eq) {
+				snprintf(name, sizeof name, "%s", w); /* a key, or a constructor's name */
+			} else {
+				snprintf(name, sizeof name, "%s", w); /* key = constructor {: the frame is key's */
+			}
+			prev = 'i';
+			continue;
+		}
+		if (kind == '=' && prev == 'i' && !after_eq) {
+			snprintf(key, sizeof key, "%s", name);
+			after_eq = 1;
+			prev = '=';
+			continue;
+		}
+		if (kind == '-' && (prev == '=' || prev == '{' || prev == ',')) { /* a negative number */
+			size_t j = i, a2, e2;
+			if (token(s, &j, &a2, &e2) == 'n') {
+				kind = 'n';
+				i = j;
+				end = e2;
+				len = end - at;
+			}
+		}
+		if (kind == 'n') {
+			struct span v[3] = { { at, len } };
+			if (after_eq && depth > 0 && prev == '=')
+				add_field(s, st, depth, key, 1, v);
+			else if (depth > 0 && !after_eq) {
+				struct frame *f = &st[depth - 1];
+				if (f->nums < 3)
+					f->v[f->nums] = v[0];
+				f->nums++;
+			}
+			after_eq = 0;
+			prev = 'n';
+			continue;
+		}
+		if (kind == '{') {
+			struct frame *f;
+			if (depth >= MAXDEPTH) {
+				s->ok = 0;
+				return;
+			}
+			if (depth > 0)
+				st[depth - 1].other = 1;
+			f = &st[depth++];
+			memset(f, 0, sizeof *f);
+			snprintf(f->key, sizeof f->key, "%s", after_eq ? key : prev == 'i' ? name : "");
+			after_eq = 0;
+			prev = '{';
+			continue;
+		}
+		if (kind == '}') {
+			struct frame *f;
+			if (depth == 0) {
+				s->ok = 0;
+				return;
+			}
+			f = &st[--depth];
+			if (f->nums == 3 && !f->other && depth > 0 && f->key[0])
+				add_field(s, st, depth, f->key, 3, f->v);
+			if (depth > 0 && (f->nums || f->other))
+				st[depth - 1].other = 1;
+			after_eq = 0;
+			prev = '}';
+			continue;
+		}
+		if (depth > 0 && kind != ',' && kind != ';')
+			st[depth - 1].other = 1;
+		after_eq = 0;
+		prev = kind;
+	}
+	if (depth)
+		s->ok = 0;
+}
+
+static const struct field *find(const struct scan *s, const char *path, const char *key, int n)
+{
+	const struct field *hit = NULL;
+	for (int i = 0; i < s->nf; i++)
+		if (s->f[i].n == n && !strcmp(s->f[i].path, path) && !strcmp(s->f[i].key, key))
+			hit = &s->f[i]; /* (the last, as Lua keeps it) */
+	return hit;
+}
+
+/* ---- the rewrite -------------------------------------------------------------- */
+
+struct edit {
+	struct span at;
+	char text[32];
+};
+
+struct patch {
+	struct edit e[MAXFIELDS * 3];
+	int n;
+	char why[200];     /* the change that cannot be written in place */
+};
+
+static void shortest(char buf[32], double x)
+{
+	for (int prec = 15; prec <= 17; prec++) {
+		snprintf(buf, 32, "%.*g", prec, x);
+		if (strtod(buf, NULL) == x)
+			break;
+	}
+}
+
+/* the value the file gives at a span */
+static double number_at(const struct scan *s, struct span sp)
+{
+	char b[64];
+	snprintf(b, sizeof b, "%.*s", (int)(sp.len < 63 ? sp.len : 63), s->t + sp.at);
+	return strtod(b, NULL);
+}
+
+/* a field to hold x (n numbers): each number that differs from the file's
+ * rewritten, the others left as they are written (205 stays 205) */
+static int want(struct patch *p, const struct scan *s, const char *path, const char *key, const double *x, int n)
+{
+	const struct field *f = find(s, path, key, n);
+	if (!f)
+		return -1;
+	for (int k = 0; k < n; k++) {
+		if (number_at(s, f->v[k]) == x[k])
+			continue;
+		if (p->n >= (int)(sizeof p->e / sizeof p->e[0]))
+			return -1;
+		p->e[p->n].at = f->v[k];
+		shortest(p->e[p->n++].text, x[k]);
+	}
+	return 0;
+}
+
+static int corner_same_points(const struct corner *a, const struct corner *b)
+{
+	const struct susp_layout *L = susp_layout(a->kind);
+	if (a->kind != b->kind)
+		return 0;
+	for (int j = 0; j < L->npts; j++)
+		if (memcmp(a->pt[j], b->pt[j], sizeof(vec3)))
+			return 0;
+	return 1;
+}
+
+/* the numbers of one corner block (path "vehicle.front", "vehicle.FR") from
+ * the file's corner was to the model's now */
+static int patch_corner(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
+		const struct corner *now, const char *label)
+{
+	const struct susp_layout *L = susp_layout(now->kind);
+	if (was->kind != now->kind) {
+		snprintf(p->why, sizeof p->why, "%s changed its type", label);
+		return -1;
+	}
+	for (int j = 0; j < L->npts; j++) {
+		if (!memcmp(was->pt[j], now->pt[j], sizeof(vec3)))
+			continue;
+		if (want(p, s, path, L->pt[j], now->pt[j], 3) && want(p, s, path, L->alias[j], now->pt[j], 3)) {
+			snprintf(p->why, sizeof p->why, "%s.%s is not written as %s = {x, y, z} in the file", label,
+				L->pt[j], L->pt[j]);
+			return -1;
+		}
+	}
+	if (was->ks != now->ks && want(p, s, path, "spring", &now->ks, 1)) {
+		snprintf(p->why, sizeof p->why, "%s's spring rate is not written as spring = N", label);
+		return -1;
+	}
+	if (was->spring_off != now->spring_off) {
+		const struct field *f = find(s, path, "spring_off", 0);
+		if (!f) {
+			snprintf(p->why, sizeof p->why, "%s's spring %s, and the file says nothing of spring_off", label,
+				now->spring_off ? "is off" : "is on");
+			return -1;
+		}
+		p->e[p->n].at = f->v[0];
+		snprintf(p->e[p->n++].text, sizeof p->e[0].text, "%s", now->spring_off ? "true" : "false");
+	}
+	if (was->tyre_rate != now->tyre_rate && want(p, s, path, "tyre_rate", &now->tyre_rate, 1)) {
+		snprintf(p->why, sizeof p->why, "%s's tyre rate is not written as tyre_rate = N", label);
+		return -1;
+	}
+	return 0;
+}
+
+static int patch_vehicle(struct patch *p, const struct scan *s, const struct vehicle *was, const struct vehicle *now)
+{
+	if (was->mass != now->mass && want(p, s, "vehicle", "mass", &now->mass, 1)) {
+		snprintf(p->why, sizeof p->why, "the mass is not written as mass = N");
+		return -1;
+	}
+	if (memcmp(was->cg, now->cg, sizeof now->cg) && want(p, s, "vehicle", "cg", now->cg, 3)) {
+		snprintf(p->why, sizeof p->why, "the CG is not written as cg = {x, y, z}");
+		return -1;
+	}
+	for (int a = 0; a < KS_NAXLES; a++) {
+		int l = ks_corner_at(a, 0), r = ks_corner_at(a, 1);
+		char path[64], rpath[64];
+		struct corner mirror;
+		snprintf(path, sizeof path, "vehicle.%s", ks_axle_names[a]);
+		snprintf(rpath, sizeof rpath, "vehicle.%s", ks_corner_names[r]);
+		if (patch_corner(p, s, path, &was->corner[l], &now->corner[l], ks_corner_names[l]))
+			return -1;
+		susp_mirror(&now->corner[l], &mirror);
+		/* the right corner: its own block, or the mirror of the left */
+		if (find(s, rpath, susp_layout(now->corner[r].kind)->pt[0], 3) ||
+		    find(s, rpath, susp_layout(now->corner[r].kind)->alias[0], 3)) {
+			if (patch_corner(p, s, rpath, &was->corner[r], &now->corner[r], ks_corner_names[r]))
+				return -1;
+		} else if (!corner_same_points(&mirror, &now->corner[r]) || mirror.ks != now->corner[r].ks ||
+			   mirror.spring_off != now->corner[r].spring_off) {
+			snprintf(p->why, sizeof p->why, "%s is no longer the mirror of %s, and the file gives no %s of its own",
+				ks_corner_names[r], ks_corner_names[l], ks_corner_names[r]);
+			return -1;
+		}
+	}
+	return 0;
+}
+
+static int by_place(const void *a, const void *b)
+{
+	const struct edit *x = a, *y = b;
+	return x->at.at < y->at.at ? -1 : x->at.at > y->at.at;
+}
+
+/* ---- two vehicles alike -------------------------------------------------------- */
+
+static int same_corner(const struct corner *a, const struct corner *b)
+{
+	return corner_same_points(a, b) && a->given == b->given && a->ks == b->ks && a->spring_off == b->spring_off &&
+	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->tyre_rate == b->tyre_rate &&
+	       !memcmp(a->bushing, b->bushing, sizeof a->bushing) && a->bushing_each == b->bushing_each &&
+	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
+	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
+	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
+	       a->bar.active_length == b->bar.active_length && a->rack == b->rack;
+}
+
+static int same_vehicle(const struct vehicle *a, const struct vehicle *b)
+{
+	if (strcmp(a->name ? a->name : "", b->name ? b->name : "") || a->mass != b->mass ||
+	    memcmp(a->cg, b->cg, sizeof a->cg) || a->tyre_radius != b->tyre_radius)
+		return 0;
+	for (int i = 0; i < KS_NCORNERS; i++)
+		if (!same_corner(&a->corner[i], &b->corner[i]))
+			return 0;
+	for (int x = 0; x < KS_NAXLES; x++)
+		if (a->box[x].set != b->box[x].set || (a->box[x].set && (memcmp(a->box[x].lo, b->box[x].lo,
+			sizeof a->box[x].lo) || memcmp(a->box[x].hi, b->box[x].hi, sizeof a->box[x].hi))))
+			return 0;
+	return 1;
+}
+
+/* ---- the entry ------------------------------------------------------------------- */
+
+static char *read_all(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	struct sbuf b = { 0 };
+	char buf[4096];
+	size_t n;
+	if (!f)
+		return NULL;
+	while ((n = fread(buf, 1, sizeof buf, f)) > 0)
+		for (size_t i = 0; i < n; i++)
+			sb_putc(&b, buf[i]);
+	fclose(f);
+	if (!b.s)
+		sb_puts(&b, "");
+	*len = b.len;
+	return sb_take(&b);
+}
+
+/* load text as a vehicle file (through a scratch file) */
+static enum ks_status load_text(const char *text, size_t len, struct vehicle *v, struct ks_err *err)
+{
+	const char *dir = getenv("TMPDIR");
+	char path[1100];
+	int fd;
+	FILE *f;
+	enum ks_status st;
+	snprintf(path, sizeof path, "%s/kinestat-save.XXXXXX", dir && *dir ? dir : "/tmp");
+	if ((fd = mkstemp(path)) < 0 || !(f = fdopen(fd, "w"))) {
+		if (fd >= 0)
+			close(fd);
+		return ks_fail(err, KS_EIO, "cannot write a scratch file: %s", strerror(errno));
+	}
+	fwrite(text, 1, len, f);
+	st = fclose(f) ? ks_fail(err, KS_EIO, "cannot write a scratch file") : vfile_load(path, v, err);
+	unlink(path);
+	return st;
+}
+
+enum ks_status save_plan(const char *file, const struct vehicle *now, int force, char **text, int *rewritten,
+		struct ks_err *err)
+{
+	size_t len;
+	char *old;
+	struct scan *s;
+	struct patch *p;
+	struct vehicle was, back;
+	struct ks_err e;
+	*text = NULL;
+	*rewritten = 0;
+	if (force || !(old = read_all(file, &len)))
+		return KS_OK;                        /* a new file, or forced: written anew */
+	if (len == 0 || !strncmp(old, marker, sizeof marker - 1)) {
+		free(old);
+		return KS_OK;                        /* empty, or one save wrote */
+	}
+	if (vfile_load(file, &was, &e)) {
+		free(old);
+		return ks_fail(err, KS_EINPUT, "%s was not written by kinestat and is no vehicle file (%s): save %s "
+			"force replaces it, or save to another file", file, e.msg, file);
+	}
+	s = calloc(1, sizeof *s);
+	p = calloc(1, sizeof *p);
+	if (!s || !p) {
+		free(s);
+		free(p);
+		free(old);
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	}
+	s->t = old;
+	s->len = len;
+	scan_text(s);
+	if (!s->ok)
+		snprintf(p->why, sizeof p->why, "its tables could not be followed");
+	if (s->ok && !patch_vehicle(p, s, &was, now)) {
+		struct sbuf b = { 0 };
+		size_t at = 0;
+		qsort(p->e, (size_t)p->n, sizeof p->e[0], by_place);
+		for (int i = 0; i < p->n; i++) {
+			for (; at < p->e[i].at.at; at++)
+				sb_putc(&b, old[at]);
+			sb_puts(&b, p->e[i].text);
+			at = p->e[i].at.at + p->e[i].at.len;
+		}
+		for (; at < len; at++)
+			sb_putc(&b, old[at]);
+		if (!b.s)
+			sb_puts(&b, "");
+		*text = sb_take(&b);
+		*rewritten = p->n;
+		/* what is written must load to the model exactly */
+		if (load_text(*text, strlen(*text), &back, &e) || !same_vehicle(&back, now)) {
+			snprintf(p->why, sizeof p->why, "the file with its numbers rewritten would not load to the model "
+				"exactly");
+			free(*text);
+			*text = NULL;
+		}
+	}
+	free(old);
+	free(s);
+	if (!*text) {
+		ks_fail(err, KS_EINPUT, "%s is a vehicle file written by hand (its comments and layout would be lost) "
+			"and the changes cannot be written into it in place: %s; save %s force rewrites it without its "
+			"comments, or save to another file", file, p->why, file);
+		free(p);
+		return KS_EINPUT;
+	}
+	free(p);
+	return KS_OK;
+}
