@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 /* the first line of a file `save` wrote (lua_vehicle.c's vfile_write) */
@@ -487,9 +488,14 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	struct patch *p;
 	struct vehicle was, back;
 	struct ks_err e;
+	struct stat sb;
 	*text = NULL;
 	*rewritten = 0;
-	if (force || !(old = read_all(file, &len)))
+	/* (only a regular file we may replace is read: a FIFO would block, and
+	 * file_replace refuses, with its own reason, what is not one, a
+	 * read-only file and another user's) */
+	if (force || stat(file, &sb) || !S_ISREG(sb.st_mode) || !(sb.st_mode & 0222) || access(file, W_OK) ||
+	    (geteuid() != 0 && sb.st_uid != geteuid()) || !(old = read_all(file, &len)))
 		return KS_OK;                        /* a new file, or forced: written anew */
 	if (len == 0 || !strncmp(old, marker, sizeof marker - 1)) {
 		free(old);

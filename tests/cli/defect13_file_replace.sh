@@ -50,7 +50,7 @@ if [ "$(id -u)" = 0 ]; then  # (setpriv: need above)
   [ "$(ls -A "$T/shared" | grep -c '^\.kinestat\.')" = 0 ] || fail "defect 13: a temporary file was left: $(ls -A "$T/shared")"
   # as root the owner is kept
   chown 65534:65534 "$T/shared/car.lua"
-  expect_exit 0 "$KS" -v "$V" -e "save $T/shared/car.lua"
+  expect_exit 0 "$KS" -v "$V" -e "save $T/shared/car.lua force"   # (force: no vehicle file, issue 14)
   [ "$(stat -c %u:%g "$T/shared/car.lua")" = 65534:65534 ] || fail "defect 13: root's save changed the owner"
 else
   echo "(defect 13: the case of another user's file needs root and setpriv: not run)"

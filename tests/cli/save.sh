@@ -9,7 +9,8 @@ trap 'rm -rf "$T"' EXIT
 leftovers() { ls -A "$T" | grep -E '\.[A-Za-z0-9]{6}$' | tr '\n' ' '; }
 
 # a symbolic link: its target is written, keeping its mode; the link stays
-echo 'old contents' > "$T/real.lua"
+# (a file save wrote: one written by hand keeps its comments, tests/cli/whatif.sh)
+echo '-- kinestat vehicle file (written by kinestat save)' > "$T/real.lua"
 chmod 640 "$T/real.lua"
 ln -s real.lua "$T/link.lua"
 expect_exit 0 "$KSABS" -v "$VABS" -e "save $T/link.lua"
@@ -28,7 +29,7 @@ expect_exit 0 "$KSABS" -v "$VABS" -e "save $T/deep.lua"
 cmp -s "$T/real.lua" "$T/sub/deep.lua" || fail "link into sub/: the target differs from a direct save"
 
 # an existing file keeps its mode whatever the umask; a new one gets 0666 & ~umask
-echo x > "$T/open.lua"
+echo '-- kinestat vehicle file (written by kinestat save)' > "$T/open.lua"
 chmod 644 "$T/open.lua"
 (umask 077; "$KSABS" -v "$VABS" -e "save $T/open.lua" > /dev/null 2>&1) || fail "save over a file failed"
 [ "$(mode "$T/open.lua")" = 644 ] || fail "a saved 644 file became $(mode "$T/open.lua")"
