@@ -44,7 +44,7 @@ CORE = status names screw linalg suspension suspension_path antiroll compliance 
 # calls only the core
 LAYER = sbuf file_replace render_json render_table session grammar vocab commands cmd_model cmd_analysis cmd_opt \
         cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua chrono_json chrono \
-        cmd_whatif save_patch
+        cmd_whatif save_patch cmd_teach
 # the front ends, on top
 FRONT = output lua_api repl tui main
 

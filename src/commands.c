@@ -99,8 +99,12 @@ const struct command ks_commands[] = {
 	{ "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
-	  "its iterations.",
-	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } } } },
+	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
+	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } },
+	    { .lead = "screw", .id = SHOW_SCREW_FORM, .pos = { TARGET(0) },
+	      .help = "one corner's S_H taken apart: v and w, its pitch and axis, the axis's point nearest the "
+		      "contact point, the five constraint wrenches with their reciprocal products, and the motion "
+		      "ratio and K from them (an axle: its left corner)" } } },
 	{ "set", "move a hardpoint (mm)",
 	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias, to X Y Z, or by "
 	  "dx=, dy=, dz= from where it is (set FL.N1 dy=+10). "
@@ -193,14 +197,28 @@ const struct command ks_commands[] = {
 	  "3 m/s^2; model= as for corner. Needs a baseline.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_compare, NULL,
 	  { { .pos = { ACC(A_AY, "AY", G_OPTIONAL) }, .opts = { &opt_model } } } },
+	{ "explain", "walk through the paper's equations with the live vehicle's numbers",
+	  "Each step of the computation in the paper's order: what it means in words, its formula and the "
+	  "live vehicle's numbers. analyze: eqs. 12-35 at AY (default 3 m/s^2), the front-left corner for "
+	  "the corner steps; corner: the iterations of the cornering at AY; opt: eq. 36 and its gradient for "
+	  "the first axle with a strut_box.",
+	  CMD_NEEDS_VEHICLE, cmd_explain, "topic",
+	  { { .lead = "analyze", .id = EXPLAIN_ANALYZE, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
+	      .help = "the linear kinestatics, eqs. 12-35" },
+	    { .lead = "corner", .id = EXPLAIN_CORNER, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
+	      .help = "the cornering iteration (Fig. 11)" },
+	    { .lead = "opt", .id = EXPLAIN_OPT, .help = "the strut-mount optimisation, eq. 36" } } },
 	{ "run", "run a Lua study on the live model",
 	  "Runs SCRIPT.lua with the standard Lua library and the kinestat API; ARGS are in `arg`.",
 	  CMD_SESSION, cmd_run, NULL,
 	  { { .pos = { FILE_(A_SCRIPT, "SCRIPT.lua", 0), { "ARGS", G_TEXT, NULL, 0, 0, 0, NULL, G_REST, NULL, A_ARGS } } } } },
 	{ "help", "list the commands, or explain one",
-	  "Without an argument lists every command; with one shows its synopsis and description.",
+	  "Without an argument lists every command; with one shows its synopsis and description; help terms "
+	  "is the glossary of the paper's symbols and the engineering words.",
 	  0, cmd_help, NULL,
-	  { { .pos = { { "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND } } } } },
+	  { { .pos = { { "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND } } },
+	    { .lead = "terms", .id = HELP_TERMS_FORM, .help = "the glossary: twist, wrench, reciprocal product, "
+	      "pitch, screw axis, S_H, motion ratio, wheel rate, roll axis, roll centre, jacking force, the signs" } } },
 	{ "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt). While the model "
 	  "differs from its file (a * in the dashboard's title), the workbench asks first; quit! does not.",
 	  CMD_SESSION, cmd_quit, NULL, { { 0 } } },
@@ -221,8 +239,10 @@ static const struct { const char *alias, *name; } cmd_aliases[] = {
 static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const char *name = args_word(a, A_COMMAND, NULL);
-	struct rec *r = rec_obj(NULL, NULL);
-	(void)s;
+	struct rec *r;
+	if (a->form->id == HELP_TERMS_FORM) /* issue 14: the glossary */
+		return cmd_help_terms(s, a, out, err);
+	r = rec_obj(NULL, NULL);
 	if (name) {
 		const struct command *c = cmd_find(name);
 		if (!c) {
@@ -504,9 +524,26 @@ char **cmd_complete(struct session *s, int nwords, char **words, int *files)
 	}
 	if (!(c = cmd_find(words[0])))
 		return NULL;
-	/* help COMMAND: the commands */
-	if (c->forms[0].pos[0].kind == G_COMMAND && c->forms[0].pos[0].name)
-		return nwords == 1 ? cmd_complete(s, 0, NULL, files) : NULL;
+	/* help COMMAND: the commands (and the leads of its other forms: terms) */
+	if (c->forms[0].pos[0].kind == G_COMMAND && c->forms[0].pos[0].name) {
+		char **v = nwords == 1 ? cmd_complete(s, 0, NULL, files) : NULL;
+		int n = 0, extra = 0;
+		for (int f = 1; v && f < gram_nforms(c); f++)
+			extra += c->forms[f].lead != NULL;
+		while (v && v[n])
+			n++;
+		if (v && extra) {
+			char **w = realloc(v, (size_t)(n + extra + 1) * sizeof *v);
+			if (w) {
+				v = w;
+				for (int f = 1; f < gram_nforms(c); f++)
+					if (c->forms[f].lead)
+						v[n++] = strdup(c->forms[f].lead);
+				v[n] = NULL;
+			}
+		}
+		return v;
+	}
 	return gram_complete(c, s, nwords - 1, words + 1, files);
 }
 

@@ -78,6 +78,11 @@ enum { DEST_WINDOW, DEST_TERMINAL, DEST_N };
 extern const char *const ks_plot_dests[DEST_N];
 /* sweep ay ... | sweep POINT ... */
 enum { SWEEP_AY, SWEEP_POINT };
+/* issue 14: the forms of show and help; explain analyze|corner|opt */
+enum { SHOW_TOPIC_FORM, SHOW_SCREW_FORM };
+enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
+enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_NTOPICS };
+extern const char *const ks_explain_topics[EXPLAIN_NTOPICS];
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 
@@ -89,6 +94,7 @@ CMD(opt);                                                                       
 CMD(sweep);                                                                                /* cmd_sweep.c */
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
 CMD(baseline); CMD(compare);                                                               /* cmd_whatif.c (issue 14) */
+CMD(show_screw); CMD(help_terms); CMD(explain);                                            /* cmd_teach.c (issue 14) */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */

@@ -30,6 +30,8 @@ struct rec {
 enum {
 	REC_T_ROWS = 1,     /* an object of alike objects: one member a row, its members the columns */
 	REC_T_HIDE = 2,     /* left out of the table (corner's iteration history) */
+	REC_T_SECTION = 3,  /* a section whatever its members: its texts under labels as wide as they
+	                     * need (explain, the glossary); an array: each element such a section */
 };
 /* Set the table hint of a node and return it. */
 struct rec *rec_table(struct rec *node, int how);

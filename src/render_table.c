@@ -603,10 +603,59 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 
 /* ---- the walk -------------------------------------------------------------------- */
 
+static void node(struct sbuf *b, const struct rec *r, int indent);
+
+/* a section: its name, then its texts under labels as wide as they need,
+ * anything else as usual; an array: each element a section */
+static void section(struct sbuf *b, const struct rec *r, int indent, int number)
+{
+	int lw = 0;
+	if (r->type == REC_ARR) { /* its elements numbered */
+		int i = 0;
+		if (r->key || r->label)
+			sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+		for (const struct rec *c = r->first; c; c = c->next) {
+			sb_putc(b, '\n');
+			if (c->table == REC_T_SECTION)
+				section(b, c, indent, ++i);
+			else
+				node(b, c, indent);
+		}
+		return;
+	}
+	if (number)
+		sb_printf(b, "%*s%d. %s\n", indent, "", number, name_of(r));
+	else if (r->key || r->label)
+		sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+	indent += 2;
+	for (const struct rec *c = r->first; c; c = c->next)
+		if (shown(c) && c->type == REC_STR && text_cols(name_of(c)) > lw)
+			lw = text_cols(name_of(c));
+	for (const struct rec *c = r->first; c; c = c->next) {
+		if (!shown(c))
+			continue;
+		if (c->type == REC_STR) {
+			char *v = visible_text(c);
+			sb_printf(b, "%*s%-*s  ", indent, "", lw, name_of(c));
+			wrapped(b, v, indent + lw + 2);
+			sb_putc(b, '\n');
+			free(v);
+		} else if (c->table == REC_T_SECTION) {
+			section(b, c, indent, 0);
+		} else {
+			node(b, c, indent);
+		}
+	}
+}
+
 static void node(struct sbuf *b, const struct rec *r, int indent)
 {
 	if (!shown(r))
 		return;
+	if (r->table == REC_T_SECTION && (r->type == REC_OBJ || r->type == REC_ARR)) {
+		section(b, r, indent, 0);
+		return;
+	}
 	if (is_scalar(r)) {
 		label(b, indent, name_of(r));
 		sb_putc(b, ' ');

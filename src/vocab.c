@@ -9,3 +9,5 @@ const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
 const char *const ks_spring_settings[SPRING_NSETTINGS] = { "off", "on" };
 const char *const ks_plot_dests[DEST_N] = { "window", "terminal" };
+/* issue 14 */
+const char *const ks_explain_topics[EXPLAIN_NTOPICS] = { "analyze", "corner", "opt" };
