@@ -72,3 +72,15 @@ enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double ste
 	free(c);
 	return st;
 }
+
+int chart_stopped(struct rec *chart, const struct rec *rows, enum ks_status st, const struct ks_err *err)
+{
+	char why[600];
+	if (st == KS_OK || st == KS_EINTR || st == KS_ENOMEM || !rows || rows->n == 0)
+		return 0;
+	snprintf(why, sizeof why, "%s; the %d row%s before it %s kept", err->msg, rows->n, rows->n == 1 ? "" : "s",
+		rows->n == 1 ? "is" : "are");
+	rec_label(rec_bool(chart, "complete", 0), "complete");
+	rec_label(rec_str(chart, "stopped", why), "stopped");
+	return 1;
+}

@@ -20,4 +20,10 @@ struct rec *chart_num(struct rec *row, const char *key, double v, const char *un
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, struct rec *rows, struct ks_err *err);
 
+/* issue 14: a range whose step st failed (not interrupted) after rows
+ * were made keeps them: the chart record gets "stopped" (where and why,
+ * err's message) and complete = false, and 1 is returned (the command goes
+ * on with the rows); 0 when st is no such failure. */
+int chart_stopped(struct rec *chart, const struct rec *rows, enum ks_status st, const struct ks_err *err);
+
 #endif

@@ -176,7 +176,7 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 	ch->rec = chart_record(ks_chart_names[CH_GRADIENT], title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_arr(NULL, "rows");
-	if ((st = chart_ay_rows(s, a0, a1, step, model, 0, rows, err))) {
+	if ((st = chart_ay_rows(s, a0, a1, step, model, 0, rows, err)) && !chart_stopped(ch->rec, rows, st, err)) {
 		ks_err_prefix(err, "%s", cmd);
 		rec_free(rows);
 		rec_free(ch->rec);

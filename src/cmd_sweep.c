@@ -34,7 +34,7 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
 	if ((st = chart_ay_rows(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
-			rows, err))) {
+			rows, err)) && !chart_stopped(r, rows, st, err)) {
 		ks_err_prefix(err, "sweep");
 		rec_free(r);
 		return st;
@@ -87,7 +87,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 		screw6 w;
 		struct rec *row;
 		if (session_interrupted(s)) {
-			st = ks_fail(err, KS_EINTR, "sweep: interrupted at %s %c = %g mm (%d of %d steps done); the "
+			st = ks_fail(err, KS_EINTR, "interrupted at %s %c = %g mm (%d of %d steps done); the "
 				"model is unchanged", p->word, 'x' + axis, x, i, n);
 			break;
 		}
@@ -99,7 +99,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 		    (st = veh_config_rest(&next, &cfg, err)) || (st = veh_kinematics(&next, &cfg, &k, err)) ||
 		    (veh_cornering_wrench(&next, ay, w), (st = veh_kinestatic(&k, w, &kst, err))) ||
 		    (c && (st = corn_solve(&next, ay, model, c, err)))) {
-			ks_err_prefix(err, "sweep: at %s %c = %g mm", p->word, 'x' + axis, x);
+			ks_err_prefix(err, "at %s %c = %g mm", p->word, 'x' + axis, x);
 			break;
 		}
 		row = rec_obj(rows, NULL);
@@ -117,7 +117,8 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	}
 	session_progress(s, 1.0, NULL);
 	free(c);
-	if (st) {
+	if (st && !chart_stopped(r, rows, st, err)) {
+		ks_err_prefix(err, "sweep");
 		rec_free(r);
 		return st;
 	}
