@@ -657,6 +657,18 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		return;
 	}
 	if (is_scalar(r)) {
+		int lc = label_cols(indent, name_of(r));
+		if (r->type == REC_STR && !r->verbatim && lc > LABEL_W && lc + 1 + text_cols(r->str) > TABLE_WIDTH) {
+			/* a label too long for its column (a usage line): the text under it */
+			char *v = visible_text(r);
+			sb_printf(b, "%*s", indent, "");
+			wrapped(b, name_of(r), indent + 2);
+			sb_printf(b, "\n%*s", indent + 4, "");
+			wrapped(b, v, indent + 4);
+			sb_putc(b, '\n');
+			free(v);
+			return;
+		}
 		label(b, indent, name_of(r));
 		sb_putc(b, ' ');
 		if (r->type == REC_STR) {
@@ -664,7 +676,7 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 			if (r->verbatim)
 				sb_puts(b, v);
 			else
-				wrapped(b, v, label_cols(indent, name_of(r)) + 1);
+				wrapped(b, v, lc + 1);
 			free(v);
 		} else {
 			scalar(b, r, NULL, NUM_W);
