@@ -4,6 +4,8 @@ PREFIX  ?= /usr/local
 DESTDIR ?=
 BINDIR   = $(PREFIX)/bin
 MANDIR   = $(PREFIX)/share/man/man1
+# the vehicles, scripts and lessons, found by name from any directory (src/datadir.h)
+DATADIR  = $(PREFIX)/share/kinestat
 
 CC      ?= cc
 CFLAGS  ?= -O2 -g
@@ -44,7 +46,7 @@ CORE = status names screw linalg suspension suspension_path antiroll compliance 
 # calls only the core
 LAYER = sbuf file_replace render_json render_table session grammar vocab commands cmd_model cmd_analysis cmd_opt \
         cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua chrono_json chrono \
-        cmd_whatif save_patch cmd_teach
+        cmd_whatif save_patch cmd_teach datadir
 # the front ends, on top
 FRONT = output lua_api repl tui main
 
@@ -88,9 +90,9 @@ src/vocab_lua.c: lua/vehicle.lua
 	@rm -f src/vocab_lua.luac
 
 # the man page: its COMMANDS section comes from the command table
-man/kinestat.1: man/kinestat.1.in kinestat
+man/kinestat.1: man/kinestat.1.in kinestat src/datadir.flags
 	./kinestat --help-roff > man/commands.roff.tmp
-	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' man/kinestat.1.in > $@
+	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' -e 's|@DATADIR@|$(DATADIR)|g' man/kinestat.1.in > $@
 	rm -f man/commands.roff.tmp
 
 # ---- tests and benchmarks ------------------------------------------------
@@ -172,12 +174,24 @@ install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)
 	install -m 755 kinestat $(DESTDIR)$(BINDIR)/kinestat
 	install -m 644 man/kinestat.1 $(DESTDIR)$(MANDIR)/kinestat.1
+	install -d $(DESTDIR)$(DATADIR)/vehicles $(DESTDIR)$(DATADIR)/scripts/lessons
+	install -m 644 vehicles/*.lua $(DESTDIR)$(DATADIR)/vehicles
+	install -m 644 scripts/*.lua $(DESTDIR)$(DATADIR)/scripts
+	install -m 644 scripts/lessons/*.lua $(DESTDIR)$(DATADIR)/scripts/lessons
 
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
+	rm -rf $(DESTDIR)$(DATADIR)
+
+# the installed data's place is compiled into datadir.o: rebuilt when PREFIX changes
+$(O)src/datadir.o: ALL_CPPFLAGS += -DKS_DATADIR='"$(DATADIR)"'
+$(O)src/datadir.o: $(O)src/datadir.flags
+$(O)src/datadir.flags: FORCE
+	@mkdir -p $(@D)
+	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' > $@
 
 clean:
-	rm -f kinestat src/*.o src/*.d $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
+	rm -f kinestat src/*.o src/*.d src/datadir.flags $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
 	  $(TEST_BIN) $(TEST_BIN:=.d) tests/out/nop
 	rm -rf tests/out build
 

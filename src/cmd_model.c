@@ -1,6 +1,7 @@
 /* cmd_model.c - the commands that read or change the live model: load,
  * save, show, set, select, spring, undo, redo. */
 #include "commands.h"
+#include "datadir.h"
 #include "file_replace.h"
 #include "lua_vehicle.h"
 #include "plausible.h"
@@ -33,7 +34,9 @@ static enum ks_status commit(struct session *s, const struct vehicle *next, cons
 
 enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	const char *file = args_word(a, A_FILE, "");
+	char found[1024];
+	/* issue 14: a shipped vehicle by name (datadir.h) */
+	const char *file = ks_find_file(args_word(a, A_FILE, ""), KS_FIND_VEHICLE, found, sizeof found);
 	struct vehicle v;
 	char what[1100];
 	enum ks_status st;

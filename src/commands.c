@@ -3,6 +3,7 @@
  * a user can type are spelled here or in the arrays these rows point to
  * (vocab.c, names.c). */
 #include "commands.h"
+#include "datadir.h"
 #include "sbuf.h"
 
 #include <ctype.h>
@@ -301,11 +302,12 @@ static enum ks_status cmd_quit(struct session *s, const struct cmd_args *a, stru
 
 static enum ks_status cmd_run(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	char *argv[64];
+	char *argv[64], found[1024];
 	int argc = 0;
 	if (!s->run_script)
 		return ks_fail(err, KS_EINPUT, "run: scripts are not available here");
-	argv[argc++] = (char *)args_word(a, A_SCRIPT, "");
+	/* issue 14: a shipped script or lesson by name (datadir.h) */
+	argv[argc++] = (char *)ks_find_file(args_word(a, A_SCRIPT, ""), KS_FIND_SCRIPT, found, sizeof found);
 	for (int i = 0; i < a->nrest && argc < 63; i++)
 		argv[argc++] = a->rest[i];
 	argv[argc] = NULL;

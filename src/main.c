@@ -1,4 +1,5 @@
 /* main.c - options, batch mode (-e, -s) and the start of the workbench. */
+#include "datadir.h"
 #include "frontend.h"
 #include "lua_vehicle.h"
 #include "sbuf.h"
@@ -176,8 +177,10 @@ int main(int argc, char **argv)
 		rec_free(r);
 	}
 	/* quit (an -e command) ends the session: no study, no workbench after it */
-	if (!status && !s.quit && script)
-		status = run_study(&s, script, sargc, sargv);
+	if (!status && !s.quit && script) {
+		char found[1024]; /* a shipped script or lesson by name (issue 14, datadir.h) */
+		status = run_study(&s, ks_find_file(script, KS_FIND_SCRIPT, found, sizeof found), sargc, sargv);
+	}
 	if (!status && !s.quit && !ncmds && !script)
 		status = repl_main(&s, &o);
 out:

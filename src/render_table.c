@@ -14,7 +14,8 @@
  *                       one column per key; a table wider than the line is
  *                       cut into blocks of columns, each led by the first
  *   any other object    an indented section
- *   a long text         wrapped at words under its first row
+ *   a long text         wrapped at words under its first row (a word wider
+ *                       than the line, a path, is never cut)
  * REC_T_HIDE leaves a node out (the JSON and Lua have it).
  *
  * Numbers: one format for a group of numbers that are read together (a
@@ -194,8 +195,11 @@ static void wrapped(struct sbuf *b, const char *t, int col)
 		}
 		if (*p == ' ')
 			brk = p;
-		if (!brk || brk == t)
-			brk = p;            /* one word wider than the line */
+		if (!brk || brk == t) { /* one word wider than the line (a path): whole, on a row of its own */
+			while (*p && *p != ' ')
+				p++;
+			brk = p;
+		}
 		sb_printf(b, "%.*s\n%*s", (int)(brk - t), t, col, "");
 		t = brk;
 		while (*t == ' ')
