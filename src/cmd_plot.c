@@ -87,6 +87,42 @@ static void spec_2d(const struct rec *chart, struct plot_spec *sp)
 		s->panel = p;
 		count[p]++;
 	}
+	/* issue 14: a series whose values span less than a fifth of its
+	 * panel's (the pitch beside the roll) goes on the panel's second axis,
+	 * autoscaled to itself, so that a small change stays visible */
+	for (int p = 0; p < sp->npanels; p++) {
+		double lo[PLOT_MAXSERIES], hi[PLOT_MAXSERIES], plo = INFINITY, phi = -INFINITY;
+		int in = 0, small = 0;
+		for (int i = 0; i < sp->nseries; i++) {
+			lo[i] = INFINITY;
+			hi[i] = -INFINITY;
+			if (sp->series[i].panel != p)
+				continue;
+			in++;
+			for (const struct rec *r = rows->first; r; r = r->next) {
+				double y = rec_get_num(r, sp->series[i].column, NAN);
+				if (isfinite(y)) {
+					lo[i] = fmin(lo[i], y);
+					hi[i] = fmax(hi[i], y);
+				}
+			}
+			plo = fmin(plo, lo[i]);
+			phi = fmax(phi, hi[i]);
+		}
+		{ /* the series of the largest values keeps the first axis */
+			int big = -1;
+			for (int i = 0; i < sp->nseries; i++)
+				if (sp->series[i].panel == p && isfinite(lo[i]) &&
+				    (big < 0 || fmax(fabs(lo[i]), fabs(hi[i])) > fmax(fabs(lo[big]), fabs(hi[big]))))
+					big = i;
+			for (int i = 0; i < sp->nseries && in > 1; i++)
+				if (sp->series[i].panel == p && i != big && hi[i] - lo[i] < 0.2 * (phi - plo) &&
+				    small + 1 < in) {
+					sp->series[i].y2 = 1;
+					small++;
+				}
+		}
+	}
 	for (int p = 0; p < sp->npanels; p++) {
 		const struct plot_series *only = NULL;
 		for (int i = 0; i < sp->nseries; i++)
@@ -240,16 +276,98 @@ static void line_part(const vec3 p, const vec3 d, const vec3 near, double lo, do
 	}
 }
 
+/* issue 14: the wheel of a corner as a closed polyline: the circle of its
+ * tyre radius about the wheel centre W, normal to the spin axis */
+static void geo_wheel(struct rec *rows, const struct corner *c, int corner)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const double *W = c->pt[L->wheel_center], *S = c->pt[L->spindle];
+	vec3 a, u, w, z = { 0, 0, 1 }, p;
+	double R = susp_tyre_radius(c);
+	int seg = rows->n;
+	v3_sub(W, S, a);
+	if (v3_normalize(a, a) || !(R > 0))
+		return;
+	v3_scale(a, v3_dot(z, a), u);
+	v3_sub(z, u, u);
+	if (v3_normalize(u, u))
+		return;
+	v3_cross(a, u, w);
+	for (int k = 0; k <= 36; k++) {
+		double t = 2 * M_PI * k / 36;
+		for (int j = 0; j < 3; j++)
+			p[j] = W[j] + R * (cos(t) * u[j] + sin(t) * w[j]);
+		geo_row(rows, "wheels", corner, "", seg, p);
+	}
+}
+
+/* the part of the line through p along d inside the box lo..hi: 1 and its
+ * ends, or 0 when it misses the box */
+static int clip_line(const vec3 p, const vec3 d, const double lo[3], const double hi[3], vec3 a, vec3 b)
+{
+	double t0 = -INFINITY, t1 = INFINITY;
+	for (int j = 0; j < 3; j++) {
+		if (fabs(d[j]) < 1e-12) {
+			if (p[j] < lo[j] || p[j] > hi[j])
+				return 0;
+			continue;
+		}
+		double ta = (lo[j] - p[j]) / d[j], tb = (hi[j] - p[j]) / d[j];
+		t0 = fmax(t0, fmin(ta, tb));
+		t1 = fmin(t1, fmax(ta, tb));
+	}
+	if (!(t0 < t1))
+		return 0;
+	for (int j = 0; j < 3; j++) {
+		a[j] = p[j] + t0 * d[j];
+		b[j] = p[j] + t1 * d[j];
+	}
+	return 1;
+}
+
+/* the body as a wire box about its hardpoints (both sides) */
+static void geo_body(struct rec *rows, const struct vehicle *v, const int *cs, int n)
+{
+	double lo[3] = { INFINITY, INFINITY, INFINITY }, hi[3] = { -INFINITY, -INFINITY, -INFINITY }, ymax = 0;
+	for (int i = 0; i < n; i++) {
+		const struct corner *c = &v->corner[cs[i]];
+		const struct susp_layout *L = susp_layout(c->kind);
+		for (int j = 0; j < L->npts; j++)
+			if (L->on_body[j])
+				for (int k = 0; k < 3; k++) {
+					lo[k] = fmin(lo[k], c->pt[j][k]);
+					hi[k] = fmax(hi[k], c->pt[j][k]);
+				}
+	}
+	if (!(lo[0] <= hi[0]))
+		return;
+	ymax = fmax(fabs(lo[1]), fabs(hi[1]));
+	lo[1] = -ymax;
+	hi[1] = ymax;
+	for (int e = 0; e < 12; e++) { /* the 12 edges: along x, y or z, at the 4 corners of the other two */
+		int ax = e / 4, m = e % 4, o1 = (ax + 1) % 3, o2 = (ax + 2) % 3;
+		vec3 a, b;
+		a[ax] = lo[ax];
+		b[ax] = hi[ax];
+		a[o1] = b[o1] = m & 1 ? hi[o1] : lo[o1];
+		a[o2] = b[o2] = m & 2 ? hi[o2] : lo[o2];
+		geo_segment(rows, "body", -1, "", a, "", b);
+	}
+}
+
 static enum ks_status chart_geometry(struct session *s, const struct cmd_args *args, struct chart *ch,
 		struct ks_err *err)
 {
 	static const struct { const char *element, *with; } styles[] = {
+		{ "body", "lines lw 1 dt 2 lc rgb '#8c564b'" },
+		{ "wheels", "lines lw 1.5 lc rgb '#555555'" },
 		{ "links", "lines lw 2 lc rgb '#1f77b4'" },
 		{ "struts", "lines lw 5 lc rgb '#d62728'" },
 		{ "hardpoints", "points pt 7 ps 0.8 lc rgb '#333333'" },
 		{ "contact points", "points pt 5 ps 1.5 lc rgb '#2ca02c'" },
 		{ "S_H axes", "lines lw 2.5 lc rgb '#9467bd'" },
 		{ "P to S_H", "lines lw 1 dt 3 lc rgb '#999999'" },
+		{ "S_H directions", "lw 2 lc rgb '#9467bd'" },
 		{ "roll axis S_r", "lines lw 2.5 lc rgb '#ff7f0e'" },
 		{ "CG", "points pt 9 ps 2.5 lc rgb '#000000'" },
 	};
@@ -257,13 +375,13 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 	const struct garg *t = args_get(args, A_TARGET);
 	const char *sel = t ? t->word : "all";
 	int cs[KS_NCORNERS], n = KS_NCORNERS, with_axis, axis_fail = 0, labels;
-	double xlo = INFINITY, xhi = -INFINITY;
+	double xlo = INFINITY, xhi = -INFINITY, car_lo[3], car_hi[3];
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic kst;
 	struct ks_err why = { "" };
 	screw6 w;
-	struct rec *rows;
+	struct rec *rows, *axes;
 	char title[200];
 	enum ks_status st;
 
@@ -274,6 +392,23 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 			cs[i] = i;
 	with_axis = n > 1;
 	labels = n == 1;
+	/* the car's box: its corners' points and wheels, 150 mm around (the
+	 * screw axes are drawn inside it, or as arrows towards them) */
+	for (int j = 0; j < 3; j++) {
+		car_lo[j] = INFINITY;
+		car_hi[j] = -INFINITY;
+	}
+	for (int i = 0; i < n; i++) {
+		const struct corner *c = &v->corner[cs[i]];
+		const struct susp_layout *L = susp_layout(c->kind);
+		double R = susp_tyre_radius(c);
+		for (int j = 0; j < L->npts; j++)
+			for (int d = 0; d < 3; d++) {
+				car_lo[d] = fmin(car_lo[d], c->pt[j][d] - (j == L->wheel_center ? R : 0) - 150);
+				car_hi[d] = fmax(car_hi[d], c->pt[j][d] + (j == L->wheel_center ? R : 0) + 150);
+			}
+	}
+	car_lo[2] = fmax(car_lo[2], -150);
 	if ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err)))
 		return st;
 	veh_cornering_wrench(v, 1.0, w);
@@ -283,7 +418,11 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 		n == 4 ? "the" : sel, with_axis && !axis_fail && kst.axis_kind == 0 ? " and the roll axis S_r" : "");
 	ch->rec = chart_record(ks_chart_names[CH_GEOMETRY], title, "", "X (mm)");
 	rec_label(rec_str(ch->rec, "selection", sel), "axle or corner");
+	rec_label(rec_str(ch->rec, "view", ks_plot_views[args_index(args, A_VIEW, PLOT_VIEW_3D)]), "view");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
+	axes = rec_label(rec_obj(ch->rec, "screw_axes"), "S_H axes");
+	if (n > 1)
+		geo_body(rows, v, cs, n);
 	for (int i = 0; i < n; i++) {
 		const struct corner *c = &v->corner[cs[i]];
 		const struct susp_layout *L = susp_layout(c->kind);
@@ -306,16 +445,41 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 			if (j != SUSP_CONTACT)
 				geo_row(rows, "hardpoints", cs[i], L->pt[j], rows->n, c->pt[j]);
 		geo_row(rows, "contact points", cs[i], L->pt[SUSP_CONTACT], rows->n, c->pt[SUSP_CONTACT]);
+		geo_wheel(rows, c, cs[i]);
 		kind = scr_twist_axis(ck->S_H, dir, pt, &pitch);
 		if (kind == 1)
 			v3_copy(c->pt[SUSP_CONTACT], pt);
-		if (kind >= 0) { /* S_H near the contact point, and the shortest way to it */
-			vec3 foot;
-			line_part(pt, dir, c->pt[SUSP_CONTACT], 0, 0, 450, a, b);
-			geo_segment(rows, "S_H axes", cs[i], ks_corner_names[cs[i]], a, "", b);
+		if (kind >= 0) { /* S_H near the car, and the shortest way to it from P */
+			vec3 foot, q;
+			double along, dist;
+			const double *P = c->pt[SUSP_CONTACT];
+			v3_sub(P, pt, q);
+			along = v3_dot(q, dir);
 			for (int j = 0; j < 3; j++)
-				foot[j] = 0.5 * (a[j] + b[j]);
-			geo_segment(rows, "P to S_H", cs[i], "", c->pt[SUSP_CONTACT], "", foot);
+				foot[j] = pt[j] + along * dir[j];
+			dist = v3_dist(foot, P);
+			{ /* the axis itself in the record, wherever it runs */
+				struct rec *ax = rec_obj(axes, ks_corner_names[cs[i]]);
+				rec_label(rec_vec(ax, "direction", dir, 3, NULL), "direction");
+				rec_label(rec_vec(ax, "nearest_P", foot, 3, "mm"), "point nearest P");
+				rec_label(rec_num(ax, "distance_P", dist, "mm"), "distance from P");
+				if (kind == 0)
+					rec_label(rec_num(ax, "pitch", pitch, "mm/rad"), "pitch");
+				rec_label(rec_bool(ax, "drawn", clip_line(pt, dir, car_lo, car_hi, a, b)),
+					"drawn (else an arrow towards it)");
+			}
+			if (clip_line(pt, dir, car_lo, car_hi, a, b)) { /* it runs through the car: its part there */
+				geo_segment(rows, "S_H axes", cs[i], ks_corner_names[cs[i]], a, "", b);
+				geo_segment(rows, "P to S_H", cs[i], "", P, "", foot);
+			} else { /* far away: an arrow from P towards it, as long as the car is wide */
+				char lab[48];
+				double len = fmin(dist, 0.5 * (car_hi[1] - car_lo[1]));
+				vec3 tip;
+				for (int j = 0; j < 3; j++)
+					tip[j] = P[j] + (foot[j] - P[j]) * len / dist;
+				snprintf(lab, sizeof lab, "%s S_H %.2f m", ks_corner_names[cs[i]], dist / 1000);
+				geo_segment(rows, "S_H directions", cs[i], "", P, lab, tip);
+			}
 		}
 	}
 	if (with_axis && axis_fail) {
@@ -341,6 +505,7 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 	snprintf(ch->spec.name, sizeof ch->spec.name, "%s", ks_chart_names[CH_GEOMETRY]);
 	snprintf(ch->spec.title, sizeof ch->spec.title, "%s", title);
 	ch->spec.three_d = 1;
+	ch->spec.view = (enum plot_view)args_index(args, A_VIEW, PLOT_VIEW_3D);
 	for (size_t i = 0; i < sizeof styles / sizeof styles[0]; i++) {
 		int used = 0;
 		for (const struct rec *r = rows->first; r && !used; r = r->next)
@@ -349,8 +514,10 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 			continue;
 		ch->spec.series[ch->spec.nseries].column = styles[i].element;
 		ch->spec.series[ch->spec.nseries].title = styles[i].element;
+		ch->spec.series[ch->spec.nseries].arrows = !strcmp(styles[i].element, "S_H directions");
 		ch->spec.series[ch->spec.nseries++].with = styles[i].with;
-		if ((labels && !strcmp(styles[i].element, "hardpoints")) || !strcmp(styles[i].element, "S_H axes")) {
+		if ((labels && !strcmp(styles[i].element, "hardpoints")) || !strcmp(styles[i].element, "S_H axes") ||
+		    !strcmp(styles[i].element, "S_H directions")) {
 			ch->spec.series[ch->spec.nseries].column = styles[i].element;
 			ch->spec.series[ch->spec.nseries++].labels = 1;
 		}
@@ -385,7 +552,7 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 
 enum ks_status cmd_plot(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	struct plot_target t = { PLOT_AUTO, NULL, 0, 0 };
+	struct plot_target t = { .dest = PLOT_AUTO, .term_cols = s->chart_cols, .term_rows = s->chart_rows };
 	const struct garg *dest = args_get(a, A_DEST), *size = args_get(a, A_SIZE);
 	struct plot_done done;
 	struct chart ch;
@@ -416,6 +583,8 @@ enum ks_status cmd_plot(struct session *s, const struct cmd_args *a, struct rec 
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "output", t.file ? t.file : done.dest), "written to");
 	rec_label(rec_str(r, "terminal", done.terminal), "gnuplot terminal");
+	if (done.instead[0])
+		rec_label(rec_str(r, "instead", done.instead), "instead");
 	{
 		int wh[2] = { done.width, done.height };
 		struct rec *sz = rec_label(rec_arr(r, "size"), strcmp(done.dest, "terminal") ? "size (pixels)" :

@@ -63,9 +63,10 @@ static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to
 		  "in deg/g (least squares, g = 9.80665) in the key" }, \
 	{ .lead = "geometry", .id = CH_GEOMETRY, \
 	  .pos = { TARGET(G_OPTIONAL), extra_pos }, \
-	  .opts = { __VA_ARGS__ }, \
-	  .help = "hardpoints, links, struts, contact points, the S_H axis of each corner and the roll " \
-		  "axis S_r in 3-D" }, \
+	  .opts = { GEOMETRY_OPTS __VA_ARGS__ }, \
+	  .help = "hardpoints, links, struts, contact points, the wheels, the body's outline, the S_H axis " \
+		  "of each corner (an arrow towards it when it runs outside the car) and the roll axis S_r, in " \
+		  "3-D or seen from the front, the side or the top" }, \
 	{ .lead = "sweep", .id = CH_SWEEP, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
 	  .help = "the last sweep" }
 
@@ -81,6 +82,8 @@ static const struct gopt opt_force = { "force", O_FLAG, FLAG(A_FORCE),
 static const struct gopt opt_history = { "history", O_FLAG, FLAG(A_HISTORY),
 	"also the table of every iteration (roll, pitch, heave, CG, spring changes and forces)", 0 };
 static const struct gopt opt_clear = { "clear", O_FLAG, FLAG(A_BASELINE_CLEAR), "forget the baseline", 0 };
+static const struct gopt opt_view = { "view", O_VALUE, WORDS(A_VIEW, "VIEW", ks_plot_views, 0),
+	"3d (the default), or seen from the front, the side or the top", 0 };
 static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 };
 
 const struct command ks_commands[] = {
@@ -172,7 +175,10 @@ const struct command ks_commands[] = {
 	  "KINESTAT_SIXEL=1, else text). size WxH: pixels (default 800x600; PDF at 100 per inch), "
 	  "characters in the terminal (at most 1024x1024). A file is replaced as by save, once gnuplot has "
 	  "drawn it whole. gnuplot must be on PATH; the result holds the data drawn.",
+#define GEOMETRY_OPTS &opt_view, /* issue 14: plot geometry view= (export's rows are the same) */
 	  CMD_NEEDS_VEHICLE, cmd_plot, "chart", { CHART_FORMS(, &opt_to, &opt_size) } },
+#undef GEOMETRY_OPTS
+#define GEOMETRY_OPTS
 	{ "export", "write the data behind a chart as CSV",
 	  "Writes exactly the rows the chart of plot draws: a header of column names with their units "
 	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot. A file is "

@@ -53,7 +53,7 @@ enum arg_id {
 	A_CHECK, A_MAXITER, A_RATE, A_AXLE, A_OBJECTIVE, A_APPLY, A_AXIS, A_FROM, A_TO, A_EQUILIBRIUM,
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
 	/* issue 14 */
-	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY, A_FORCE,
+	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY, A_FORCE, A_VIEW,
 };
 
 /* the value sets (vocab.c) */
@@ -83,6 +83,8 @@ enum { SHOW_TOPIC_FORM, SHOW_SCREW_FORM };
 enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
 enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_NTOPICS };
 extern const char *const ks_explain_topics[EXPLAIN_NTOPICS];
+/* plot geometry view=3d|front|side|top (plot.h's enum plot_view order) */
+extern const char *const ks_plot_views[4];
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 

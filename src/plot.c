@@ -53,6 +53,28 @@ static void quoted(struct sbuf *b, const char *s)
 	sb_putc(b, '\'');
 }
 
+/* issue 14: a title in rows of at most cols characters (0: one row),
+ * broken at words, as a gnuplot string expression ('a' . "\n" . 'b'): a
+ * title is never clipped by a narrow chart */
+static void title_text(struct sbuf *b, const char *t, int cols)
+{
+	while (cols >= 16 && t && (int)strlen(t) > cols) {
+		int cut = cols;
+		char row[256];
+		while (cut > cols / 2 && t[cut] != ' ')
+			cut--;
+		if (t[cut] != ' ')
+			cut = cols;
+		snprintf(row, sizeof row, "%.*s", cut < 255 ? cut : 255, t);
+		quoted(b, row);
+		sb_puts(b, " . \"\\n\" . ");
+		t += cut;
+		while (*t == ' ')
+			t++;
+	}
+	quoted(b, t);
+}
+
 /* one value of a row as the datablock and the CSV write it */
 static void value(struct sbuf *b, const struct rec *v, int csv)
 {
@@ -62,8 +84,8 @@ static void value(struct sbuf *b, const struct rec *v, int csv)
 	}
 	switch (v->type) {
 	case REC_NUM:
-		if (isfinite(v->num))
-			sb_printf(b, "%.10g", v->num == 0 ? 0.0 : v->num); /* no -0 */
+		if (isfinite(v->num)) /* no -0; in a chart a value below 1e-9 is 0 (issue 14: no axis of 1e-16) */
+			sb_printf(b, "%.10g", v->num == 0 || (!csv && fabs(v->num) < 1e-9) ? 0.0 : v->num);
 		else
 			sb_puts(b, csv ? "" : "NaN");
 		break;
@@ -112,14 +134,16 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		}
 		sb_putc(b, '\n');
 	}
-	sb_puts(b, "EOD\nset grid\nset autoscale xfix\nset key inside left top box opaque\n");
+	/* issue 14: the key outside the curves, under the title; each axis
+	 * autoscaled to its own series (a second one where they differ) */
+	sb_puts(b, "EOD\nset grid\nset autoscale xfix\nset key outside right top vertical box\n");
 	if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
-		quoted(b, sp->title);
+		title_text(b, sp->title, sp->title_cols);
 		sb_putc(b, '\n');
 	} else {
 		sb_puts(b, "set title ");
-		quoted(b, sp->title);
+		title_text(b, sp->title, sp->title_cols);
 		sb_putc(b, '\n');
 	}
 	for (int p = 0; p < (sp->npanels > 0 ? sp->npanels : 1); p++) {
@@ -133,6 +157,16 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		}
 		sb_puts(b, "set ylabel ");
 		quoted(b, sp->ylabel[p]);
+		{
+			int second = 0;
+			for (int i = 0; i < sp->nseries; i++)
+				second |= sp->series[i].panel == p && sp->series[i].y2;
+			/* (the key says which series the right axis is: no label to crowd it) */
+			if (second)
+				sb_puts(b, "\nset y2tics\nset ytics nomirror");
+			else
+				sb_puts(b, "\nunset y2tics\nset ytics mirror");
+		}
 		sb_puts(b, "\nplot ");
 		for (int i = 0; i < sp->nseries; i++) {
 			const struct plot_series *s = &sp->series[i];
@@ -142,7 +176,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			if (!first)
 				sb_puts(b, ", \\\n     ");
 			first = 0;
-			sb_printf(b, "$data using %d:%d with %s ", xc, yc,
+			sb_printf(b, "$data using %d:%d%s with %s ", xc, yc, s->y2 ? " axes x1y2" : "",
 				s->with ? s->with : "linespoints lw 1.5 pt 7 ps 0.5");
 			if (s->title) {
 				sb_puts(b, "title ");
@@ -179,6 +213,24 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			if (sg && seg >= 0 && sg->ival != seg)
 				sb_puts(b, "\n\n"); /* two: one would join the polylines into a mesh */
 			seg = sg ? (long)sg->ival : 0;
+			if (s->arrows) { /* x y z dx dy dz: from this row to the next of its segment */
+				const struct rec *nx = r->next;
+				if (!nx || member(nx, "segment") == NULL || member(nx, "segment")->ival != seg)
+					continue;
+				static const char *const key[3] = { "x_mm", "y_mm", "z_mm" };
+				for (int k = 0; k < 3; k++) {
+					if (k)
+						sb_putc(b, ' ');
+					value(b, member(r, key[k]), 0);
+				}
+				for (int k = 0; k < 3; k++) {
+					const struct rec *a = member(r, key[k]), *z = member(nx, key[k]);
+					sb_printf(b, " %.10g", (z ? z->num : 0) - (a ? a->num : 0));
+				}
+				sb_putc(b, '\n');
+				r = nx;
+				continue;
+			}
 			value(b, member(r, "x_mm"), 0);
 			sb_putc(b, ' ');
 			value(b, member(r, "y_mm"), 0);
@@ -193,10 +245,17 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		sb_puts(b, "EOD\n");
 	}
 	sb_puts(b, "set title ");
-	quoted(b, sp->title);
+	title_text(b, sp->title, sp->title_cols);
 	sb_puts(b, "\nset xlabel 'X (mm)'\nset ylabel 'Y (mm)'\nset zlabel 'Z (mm)' rotate parallel\n"
-		"set view equal xyz\nset view 62, 32, 1.3\nset xyplane at 0\nset grid\nset ztics 200\n"
-		"set key outside right top box\nset xtics offset 0,-0.5\n");
+		"set view equal xyz\nset xyplane at 0\nset grid\nset ztics 200\n"
+		"set key below center horizontal box\nset xtics offset 0,-0.5\n");
+	/* issue 14: from where it is seen (gnuplot's rot_x, rot_z) */
+	switch (sp->view) {
+	case PLOT_VIEW_FRONT: sb_puts(b, "set view 90, 90, 1.3\nunset xtics\nunset xlabel\n"); break;
+	case PLOT_VIEW_SIDE: sb_puts(b, "set view 90, 0, 1.3\nunset ytics\nunset ylabel\n"); break;
+	case PLOT_VIEW_TOP: sb_puts(b, "set view 0, 0, 1.3\nunset ztics\nunset zlabel\n"); break;
+	default: sb_puts(b, "set view 62, 32, 1.3\n"); break;
+	}
 	sb_puts(b, "splot ");
 	for (int i = 0; i < sp->nseries; i++) {
 		const struct plot_series *s = &sp->series[i];
@@ -205,6 +264,8 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		first = 0;
 		if (s->labels)
 			sb_printf(b, "$e%d using 1:2:3:4 with labels offset 0.8,0.6 font ',8' ", i);
+		else if (s->arrows)
+			sb_printf(b, "$e%d using 1:2:3:4:5:6 with vectors head filled %s ", i, s->with ? s->with : "");
 		else
 			sb_printf(b, "$e%d using 1:2:3 with %s ", i, s->with ? s->with : "lines lw 1.5");
 		if (s->title) {
@@ -273,10 +334,19 @@ static int sixel_terminal(void)
  * 80x24 without a word) */
 #define DUMB_MAX 1024
 
+/* the size the front end gives a terminal chart (plot_target's term_cols,
+ * term_rows), while one is drawn */
+static int term_given[2];
+
 /* the terminal's size for a text chart (at most DUMB_MAX) */
 static void terminal_size(int *cols, int *lines)
 {
 	struct winsize ws;
+	if (term_given[0] > 0) { /* issue 14: the front end's panel */
+		*cols = term_given[0] < DUMB_MAX ? term_given[0] : DUMB_MAX;
+		*lines = term_given[1] > 4 ? (term_given[1] < DUMB_MAX ? term_given[1] : DUMB_MAX) : 24;
+		return;
+	}
 	const char *c = getenv("COLUMNS"), *l = getenv("LINES");
 	*cols = 80;
 	*lines = 25;
@@ -297,12 +367,16 @@ static void terminal_size(int *cols, int *lines)
 }
 
 /* where the chart goes: without `to`, a window where one can open */
+static int display(void)
+{
+	return (getenv("DISPLAY") && *getenv("DISPLAY")) || (getenv("WAYLAND_DISPLAY") && *getenv("WAYLAND_DISPLAY"));
+}
+
 static enum plot_dest destination(const struct plot_target *t)
 {
 	if (t->dest != PLOT_AUTO)
 		return t->dest;
-	return (getenv("DISPLAY") && *getenv("DISPLAY")) ||
-	       (getenv("WAYLAND_DISPLAY") && *getenv("WAYLAND_DISPLAY")) ? PLOT_WINDOW : PLOT_TERMINAL;
+	return display() ? PLOT_WINDOW : PLOT_TERMINAL;
 }
 
 /* the lines that choose gnuplot's terminal and output (a file: the new
@@ -335,6 +409,11 @@ static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const str
 		}
 		sb_puts(b, "set output '/dev/fd/3'\n");
 		return;
+	}
+	if (d == PLOT_WINDOW && !display()) { /* issue 14: no display to open a window on */
+		snprintf(done->instead, sizeof done->instead, "no window: neither DISPLAY nor WAYLAND_DISPLAY is set "
+			"(no graphical display); drawn as text in the terminal (gnuplot's dumb) instead");
+		d = PLOT_TERMINAL;
 	}
 	if (d == PLOT_WINDOW) {
 		/* a window terminal if this gnuplot has one, else the text terminal */
@@ -483,7 +562,13 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 	pid_t pid;
 
 	terminal_lines(&b, sp, t, done);
-	body = plot_script(sp, rows);
+	{ /* issue 14: the title broken to the chart's width (about 8 pixels a character) */
+		struct plot_spec wrapped = *sp;
+		int cols = strcmp(done->dest, "file") && strcmp(done->dest, "window") ? done->width - 6 : done->width / 8;
+		cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
+		wrapped.title_cols = cols > 16 ? cols : 16;
+		body = plot_script(&wrapped, rows);
+	}
 	sb_puts(&b, body);
 	free(body);
 	sb_puts(&b, "unset output\nprint 'kinestat-terminal: ' . GPVAL_TERM\n");
@@ -583,6 +668,9 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 	if (!strcmp(done->dest, "window") && outtext[0]) { /* no window terminal in this gnuplot */
 		done->dest = "terminal";
 		terminal_size(&done->width, &done->height);
+		snprintf(done->instead, sizeof done->instead, "no window: this gnuplot has no window terminal (qt, wxt "
+			"or x11: Debian's gnuplot-qt or gnuplot-x11 has them); drawn as text in the terminal (gnuplot's "
+			"dumb) instead");
 	}
 	if (t->dest == PLOT_FILE) {
 		free(outtext);
@@ -653,8 +741,14 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 	if (find_gnuplot(gp, sizeof gp))
 		return ks_fail(err, KS_EIO, "plot: gnuplot is not on PATH: install gnuplot (Debian: apt-get "
 			"install gnuplot-nox); export WHAT FILE.csv still writes the data");
-	if (t->dest != PLOT_FILE)
-		return gnuplot_run(gp, sp, rows, t, done, -1, err);
+	term_given[0] = t->term_cols;
+	term_given[1] = t->term_rows;
+	if (t->dest != PLOT_FILE) {
+		st = gnuplot_run(gp, sp, rows, t, done, -1, err);
+		term_given[0] = term_given[1] = 0;
+		return st;
+	}
+	term_given[0] = term_given[1] = 0;
 	/* a file: gnuplot draws into a new file beside it, which replaces it
 	 * only once it is whole (as save and export do) */
 	if ((st = file_replace_begin(t->file, &fn, err))) {

@@ -32,6 +32,9 @@ struct session {
 	 * changes), or NULL, and what it was */
 	struct vehicle *baseline;
 	char baseline_what[160];
+	/* issue 14: the room the front end has for a chart in the terminal (the
+	 * dashboard's output panel), characters; 0: the terminal's */
+	int chart_cols, chart_rows;
 };
 
 void session_init(struct session *s);

@@ -97,25 +97,36 @@ near(r[8].roll_gradient, (5 * sxy - sx * sy) / (5 * sxx - sx * sx), 1e-6, "roll 
 near(r[8].roll_gradient, 3.053 / 3 * 9.80665, 0.3, "roll gradient near roll/AY")
 -- geometry: the hardpoints of the front axle as the model has them (Table 2)
 local geo = csv("geometry.csv")
-local n = { links = 0, struts = 0, hardpoints = 0, ["contact points"] = 0, ["S_H axes"] = 0, ["roll axis S_r"] = 0 }
+local n = { links = 0, struts = 0, hardpoints = 0, ["contact points"] = 0, ["S_H axes"] = 0, ["roll axis S_r"] = 0,
+  ["S_H directions"] = 0 }
 local N3
 for _, row in ipairs(geo) do
   n[row.element] = (n[row.element] or 0) + 1
   if row.element == "hardpoints" and row.corner == "FL" and row.point == "N3" then N3 = row end
   assert(row.corner ~= "RL" and row.corner ~= "RR", "front only")
 end
-assert(n.links == 20 and n.struts == 4 and n["contact points"] == 2 and n["S_H axes"] == 4 and n["roll axis S_r"] == 2,
-  string.format("geometry rows: links %d struts %d contact %d S_H %d S_r %d", n.links, n.struts,
-    n["contact points"], n["S_H axes"], n["roll axis S_r"]))
+-- (issue 14: an S_H axis that runs far from the car is an arrow from P towards it)
+assert(n.links == 20 and n.struts == 4 and n["contact points"] == 2 and n["S_H axes"] + n["S_H directions"] == 4 and
+  n["roll axis S_r"] == 2 and n.wheels == 2 * 37 and n.body == 24,
+  string.format("geometry rows: links %d struts %d contact %d S_H %d S_r %d wheels %d body %d", n.links, n.struts,
+    n["contact points"], n["S_H axes"] + n["S_H directions"], n["roll axis S_r"], n.wheels or 0, n.body or 0))
 assert(N3 and N3.x_mm == 1401.5 and N3.y_mm == 420 and N3.z_mm == 672, "FL N3 at (1401.5, 420, 672)")
--- the S_H axis of FL: its direction is S_H's (SPEC 2: 0.7293 -0.6166 0.2965)
+-- the S_H axis of FL: its direction is S_H's (0.7293 -0.6166 0.2965), 3473.92 mm from P: an arrow
+-- from P (1360, 770, 0) towards its nearest point
+local d = r[15].screw_axes.FL.direction
+near(math.abs(d[1]), 0.7293, 1e-3, "S_H FL dir x"); near(math.abs(d[2]), 0.6166, 1e-3, "dir y")
+near(math.abs(d[3]), 0.2965, 1e-3, "dir z")
+near(r[15].screw_axes.FL.distance_P, 3473.92, 0.01, "S_H FL from P")
+assert(r[15].screw_axes.FL.drawn == false, "the FL axis runs outside the car")
 local a, b
-for _, row in ipairs(geo) do if row.element == "S_H axes" and row.corner == "FL" then
+for _, row in ipairs(geo) do if row.element == "S_H directions" and row.corner == "FL" then
   if a then b = row else a = row end end end
-local d = { b.x_mm - a.x_mm, b.y_mm - a.y_mm, b.z_mm - a.z_mm }
-local len = math.sqrt(d[1] ^ 2 + d[2] ^ 2 + d[3] ^ 2)
-near(math.abs(d[1] / len), 0.7293, 1e-3, "S_H FL dir x"); near(math.abs(d[2] / len), 0.6166, 1e-3, "dir y")
-near(math.abs(d[3] / len), 0.2965, 1e-3, "dir z")
+assert(a and a.x_mm == 1360 and a.y_mm == 770 and a.z_mm == 0, "the arrow starts at P")
+local q = r[15].screw_axes.FL.nearest_P
+local u = { b.x_mm - a.x_mm, b.y_mm - a.y_mm, b.z_mm - a.z_mm }
+local w = { q[1] - a.x_mm, q[2] - a.y_mm, q[3] - a.z_mm }
+local cosang = (u[1] * w[1] + u[2] * w[2] + u[3] * w[3]) / math.sqrt((u[1]^2 + u[2]^2 + u[3]^2) * (w[1]^2 + w[2]^2 + w[3]^2))
+near(cosang, 1, 1e-9, "the arrow points at the axis")
 -- the roll axis runs along X at AY 3 (SPEC 3: D_r is a roll only)
 local ra = r[15].roll_axis
 assert(ra and math.abs(ra.direction[1]) > 0.99, "roll axis along X")
@@ -152,7 +163,7 @@ grep -q 'lateral acceleration AY (m/s^2)' $D/gradient.svg || fail "gradient.svg:
 grep -Eq 'roll gradient [0-9]+\.[0-9]{3} °/g' $D/gradient.svg || fail "gradient.svg: no roll gradient in deg/g in the key"
 grep -q 'width="600"' $D/gradient.svg || fail "gradient.svg: not 600 wide"
 grep -q 'virtual-spring length change (mm)' $D/springs.svg || fail "springs.svg: no y label with unit"
-for l in 'X (mm)' 'Y (mm)' 'Z (mm)' 'S_H axes' 'roll axis S_r' 'struts'; do
+for l in 'X (mm)' 'Y (mm)' 'Z (mm)' 'S_H' 'roll axis S_r' 'struts' 'wheels' 'body'; do
   grep -q "$l" $D/geometry.svg || fail "geometry.svg: no '$l'"
 done
 [ "$(head -c 5 $D/roll.pdf)" = "%PDF-" ] || fail "roll.pdf is not a PDF"
@@ -169,7 +180,7 @@ local j = dofile("tests/json.lua").decode(assert(io.open(arg[1])):read("a"))
 assert(j.terminal == "dumb" and j.size[1] == 90 and j.size[2] == 30, "dumb 90x30")
 local n = 0; for l in j.text:gmatch("[^\n]+") do n = n + 1; assert(#l <= 90 * 3, "line width") end
 assert(n >= 25 and n <= 31, "about 30 lines, got " .. n)
-assert(j.text:find("N51") and j.text:find("S_H axes"), "FL view labels its hardpoints, S_H in the key")
+assert(j.text:find("N51") and j.text:find("S_H"), "FL view labels its hardpoints, S_H in the key")
 LUA
 rm -rf $D
 finish
