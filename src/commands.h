@@ -83,6 +83,8 @@ enum { SHOW_TOPIC_FORM, SHOW_SCREW_FORM };
 enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
 enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_NTOPICS };
 extern const char *const ks_explain_topics[EXPLAIN_NTOPICS];
+/* the command the dashboard asks for the wheel geometry (issue 10's) */
+extern const char *const ks_geometry_command;
 /* plot geometry view=3d|front|side|top (plot.h's enum plot_view order) */
 extern const char *const ks_plot_views[4];
 

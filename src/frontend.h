@@ -22,7 +22,8 @@ int fe_output_check(void);
 /* Print an error on stderr: "kinestat: message". */
 void fe_error(const struct ks_err *err);
 void fe_error_msg(const char *msg);
-/* Set by the dashboard: every error printed also goes to its message line. */
+/* Set by the dashboard: errors go to its message line (and only a
+ * traceback after the first line to standard error, the output panel). */
 extern void (*fe_error_hook)(const char *msg);
 
 /* the one clock of the front ends: CLOCK_MONOTONIC in milliseconds */

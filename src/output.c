@@ -57,10 +57,17 @@ void fe_error_msg(const char *msg)
 	char *m;
 	sb_put_visible(&b, msg ? msg : "(no message)", SB_KEEP_LINES);
 	m = sb_take(&b);
-	fprintf(stderr, "kinestat: %s\n", m);
-	fflush(stderr);
-	if (fe_error_hook)
+	if (fe_error_hook) {
+		/* the dashboard: the message line says it; each error once, so the
+		 * output panel gets only what follows its first line (a traceback) */
+		const char *nl = strchr(m, '\n');
 		fe_error_hook(m);
+		if (nl && nl[1])
+			fprintf(stderr, "%s\n", nl + 1);
+	} else {
+		fprintf(stderr, "kinestat: %s\n", m);
+	}
+	fflush(stderr);
 	free(m);
 }
 

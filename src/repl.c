@@ -74,9 +74,12 @@ static void run_command(const char *line)
 		if ((!S->quit || O->json) && fe_print(r, O->json))
 			status = 1;
 		if (dashboard) {
-			const struct rec *c = rec_get(r, "changed");
-			tui_message(0, "%s: %s", c && c->type == REC_STR ? "changed" : "done",
-				c && c->type == REC_STR ? c->str : line);
+			const struct rec *c = rec_get(r, "changed"), *stop = rec_get(r, "stopped");
+			if (stop && stop->type == REC_STR) /* a sweep that kept the rows before a failing step */
+				tui_message(1, "stopped %s", stop->str);
+			else
+				tui_message(0, "%s: %s", c && c->type == REC_STR ? "changed" : "done",
+					c && c->type == REC_STR ? c->str : line);
 		}
 	}
 	rec_free(r);
@@ -354,7 +357,51 @@ static void show_progress(double fraction, const char *what)
 static void on_progress(struct session *s, double fraction, const char *what)
 {
 	(void)s;
+	tui_check_resize();  /* a resize during a long command redraws at once */
 	fe_progress_paced(fraction, what, show_progress);
+}
+
+/* quit with unsaved changes: the question on the message line, y or n */
+static int dashboard_confirm(struct session *s, const char *question)
+{
+	(void)s;
+	tui_message(1, "%s", question);
+	for (;;) {
+		int k = tui_getkey();
+		if (k == 'y' || k == 'Y')
+			return 1;
+		if (k == 'n' || k == 'N' || k == 27 || k == '\r' || k == '\n' || k == 3 || k == TUI_KEY_EOF || got_sigint) {
+			got_sigint = 0;
+			return 0;
+		}
+		if (k == TUI_KEY_RESIZE) {
+			tui_resize();
+			tui_message(1, "%s", question);
+		}
+	}
+}
+
+/* the same in a plain terminal: a line read from it (readline is off while
+ * a line runs, the terminal cooked) */
+static int plain_confirm(struct session *s, const char *question)
+{
+	char ans[64];
+	(void)s;
+	fprintf(stdout, "kinestat: %s ", question);
+	fflush(stdout);
+	if (!fgets(ans, sizeof ans, stdin)) {
+		clearerr(stdin);
+		return 0;
+	}
+	return ans[0] == 'y' || ans[0] == 'Y';
+}
+
+static int next_panels(int count, int key)
+{
+	(void)count;
+	(void)key;
+	tui_next_page();
+	return 0;
 }
 
 static void on_error(const char *msg)
@@ -383,7 +430,10 @@ static void run_dashboard(void)
 	le_cb_start(PROMPT1, on_line, redisplay, show_matches);
 	le_bind("\033[5~", page_up);
 	le_bind("\033[6~", page_down);
+	le_bind("\033OQ", next_panels);   /* F2 (xterm, screen) */
+	le_bind("\033[12~", next_panels); /* F2 (rxvt) */
 	S->progress = on_progress;
+	S->confirm = dashboard_confirm;
 	fe_error_hook = on_error;
 	tui_message(0, "%s", S->model.loaded ? "type a command (help lists them) or Lua; Tab completes"
 		: "no vehicle: load FILE (Tab completes file names)");
@@ -426,6 +476,7 @@ static void run_dashboard(void)
 	le_cb_stop();
 	fe_error_hook = NULL;
 	S->progress = NULL;
+	S->confirm = NULL;
 	tui_end();
 }
 
@@ -472,6 +523,7 @@ static void run_plain(void)
 	if (edit) {
 		if (isatty(2))
 			S->progress = plain_progress;
+		S->confirm = plain_confirm;
 		le_cb_start_plain(PROMPT1, on_plain_line);
 		while (!S->quit && !eof) {
 			struct pollfd p = { .fd = 0, .events = POLLIN };
@@ -491,6 +543,7 @@ static void run_plain(void)
 		if (!eof && !S->quit)
 			le_cb_stop();
 		S->progress = NULL;
+		S->confirm = NULL;
 		return;
 	}
 	while (!S->quit) {

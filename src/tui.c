@@ -23,17 +23,18 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <locale.h>
+#include <math.h>
 #include <poll.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 #include <wchar.h>
 
-#define PANEL_ROWS 16
 #define LOG_MAX 4000
 
 static struct {
@@ -47,7 +48,8 @@ static struct {
 	int color;
 	/* records the panels show */
 	struct rec *hp, *corners, *veh, *corn;
-	int selected;
+	struct rec *cmp, *geo, *ana;   /* issue 14: compare (a baseline), geometry (issue 10), analyze's axles (11) */
+	int selected, page;           /* the selection, the page of panels shown (F2) */
 	char err[600];              /* why the panels are empty */
 	/* the output panel: the lines as printed, each with the screen rows it
 	 * takes wrapped at wrap_w columns; top is a screen row, not a line */
@@ -66,6 +68,9 @@ static struct {
 } T = { .saved_out = -1, .saved_err = -1, .cap = -1 };
 
 enum { C_BAR = 1, C_TITLE, C_ERR, C_OK, C_HEAD };
+
+static void free_records(void);
+static int msg_rows(void);
 
 /* ---- restoring the terminal, whatever happens ------------------------------ */
 
@@ -105,11 +110,7 @@ void tui_end(void)
 	if (T.termout)
 		fclose(T.termout);
 	T.termout = NULL;
-	rec_free(T.hp);
-	rec_free(T.corners);
-	rec_free(T.veh);
-	rec_free(T.corn);
-	T.hp = T.corners = T.veh = T.corn = NULL;
+	free_records();
 	for (int i = 0; i < T.nlog; i++)
 		free(T.log[i].text);
 	T.nlog = T.nrows = T.wrap_w = T.top = T.cmd_start = 0;
@@ -439,119 +440,506 @@ static int row_of(int i)
 
 /* ---- the panels ------------------------------------------------------------- */
 
+/* x with dec decimals, never -0.000 (a tiny value prints as 0) */
+static const char *fmt(char buf[32], double x, int dec)
+{
+	if (!isfinite(x))
+		return "-";
+	snprintf(buf, 32, "%.*f", dec, x);
+	if (strspn(buf, "-0.") == strlen(buf))
+		snprintf(buf, 32, "%.*f", dec, 0.0);
+	return buf;
+}
+
+/* a change since the baseline: "+0.534", or blank when there is none */
+static const char *delta(char buf[32], double d, int dec)
+{
+	char t[32];
+	if (!isfinite(d))
+		return "";
+	fmt(t, d, dec);
+	if (strspn(t, "0.") == strlen(t))
+		return "0";
+	buf[0] = d > 0 ? '+' : 0;
+	buf[1] = 0;
+	strncat(buf, t, 30);
+	return buf;
+}
+
 static void draw_title(void)
 {
 	char t[512];
 	if (T.veh)
-		snprintf(t, sizeof t, " kinestat | %s | mass %.0f kg | CG %.1f %.1f %.1f mm | %s", str(T.veh, "name"),
-			num(T.veh, "mass"), num(T.veh, "cg.0"), num(T.veh, "cg.1"), num(T.veh, "cg.2"),
-			str(T.veh, "file"));
+		snprintf(t, sizeof t, " kinestat | %s%s | mass %.0f kg | CG %.1f %.1f %.1f mm | %s%s", str(T.veh, "name"),
+			boolean(T.veh, "modified") ? " *" : "", num(T.veh, "mass"), num(T.veh, "cg.0"), num(T.veh, "cg.1"),
+			num(T.veh, "cg.2"), str(T.veh, "file"), boolean(T.veh, "modified") ? " (modified: * until saved)" : "");
 	else
 		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (load FILE)", KS_VERSION);
 	bar(0, C_TITLE, t);
 }
 
-static void draw_hardpoints(int y, int x, int w, int h)
+enum { P_HARD, P_CORNERS, P_SCREWS, P_RESULT, P_GEOM, P_LOADS, P_NOTES, P_NKINDS };
+static const char *const panel_names[P_NKINDS] = { "hardpoints", "corners", "screws", "cornering", "wheel",
+	"loads", "notes" };
+
+struct panel {
+	int kind;
+	int from, count;      /* P_HARD: the points it shows (a long list is cut in parts) */
+	int y, x, h, w, page;
+};
+
+#define MAXPANELS 16
+static struct {
+	struct panel p[MAXPANELS];
+	int n, pages, ph;     /* the panels, the pages they take, the rows of the shown page */
+} P;
+
+/* the selected corner (an axle: its left one) and its hardpoints' record */
+static int sel_corner(void)
 {
 	int c = ks_target_corner(T.selected);
-	const struct rec *o;
-	int row = y;
-	if (c < 0 || c >= KS_NCORNERS)
-		c = 0;
-	o = child(T.hp, "hardpoints") ? rec_get(rec_get(T.hp, "hardpoints"), ks_corner_names[c]) : NULL;
-	if (T.selected < KS_NAXLES)
-		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: %s (%s; %s mirrored)", ks_target_names[T.selected],
-			ks_corner_names[c], ks_corner_names[c + 1]);
+	return c >= 0 && c < KS_NCORNERS ? c : 0;
+}
+
+static const struct rec *sel_points(void)
+{
+	const struct rec *h = child(T.hp, "hardpoints");
+	return h ? rec_get(h, ks_corner_names[sel_corner()]) : NULL;
+}
+
+static int npoints(void)
+{
+	int n = 0;
+	for (const struct rec *p = sel_points() ? sel_points()->first : NULL; p; p = p->next)
+		n += p->type == REC_ARR && p->n == 3;
+	return n;
+}
+
+/* the alias of a hardpoint (the layout's), or NULL */
+static const char *alias_of(const char *name)
+{
+	const struct rec *o = sel_points();
+	const struct susp_layout *L;
+	int k = -1;
+	for (int i = 0; o && i < susp_nkinds(); i++)
+		if ((L = susp_layout((enum susp_kind)i)) && !strcmp(L->name, str(o, "type")))
+			k = i;
+	if (k < 0)
+		return NULL;
+	L = susp_layout((enum susp_kind)k);
+	for (int j = 0; j < L->npts; j++)
+		if (!strcmp(L->pt[j], name))
+			return L->alias[j];
+	return NULL;
+}
+
+static int paper_name(const char *name)
+{
+	return name[0] == 'N' && name[1] >= '0' && name[1] <= '9';
+}
+
+/* the change of a hardpoint since the baseline (compare's "changed"), or NULL */
+static const struct rec *moved(const char *name)
+{
+	char key[64];
+	const struct rec *ch = child(T.cmp, "changed");
+	snprintf(key, sizeof key, "%s.%s", ks_corner_names[sel_corner()], name);
+	return ch && ch->type == REC_OBJ ? rec_get(ch, key) : NULL;
+}
+
+static void draw_hardpoints(const struct panel *p)
+{
+	const struct rec *o = sel_points();
+	int c = sel_corner(), row = p->y, k = 0, wide = p->w >= 82, base = T.cmp != NULL;
+	char b[3][32], d[3][32];
+	if (ks_target_is_axle(T.selected))
+		put(row++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "hardpoints %s%s: %s (%s mirrored)%s", ks_target_names[T.selected],
+			p->from ? " (cont.)" : "", ks_corner_names[c], ks_corner_names[c + 1], o ? "" : "");
 	else
-		put(row++, x, w, attr_of(C_HEAD, A_BOLD), "hardpoints: corner %s", ks_corner_names[c]);
+		put(row++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "hardpoints corner %s%s", ks_corner_names[c],
+			p->from ? " (cont.)" : "");
 	if (!o) {
-		put(row, x, w, 0, "%s", T.err[0] ? T.err : "no vehicle loaded");
+		put(row, p->x, p->w, 0, "%s", T.err[0] ? T.err : "no vehicle loaded");
 		return;
 	}
-	put(row++, x, w, 0, "%s, strut spring %.3g N/mm %s", str(o, "type"), num(o, "spring"),
-		boolean(o, "spring_active") ? "on" : "OFF");
-	put(row++, x, w, A_UNDERLINE, "%-12s %9s %9s %9s", "point (mm)", "X", "Y", "Z");
-	for (const struct rec *p = o->first; p && row < y + h; p = p->next) {
-		if (p->type != REC_ARR || p->n != 3)
+	put(row++, p->x, p->w, A_UNDERLINE, "%-4s %-16s %9s %9s %9s %s", "", str(o, "type"), "X mm", "Y mm", "Z mm",
+		!base ? "" : wide ? "   moved dX    dY    dZ" : "  moved");
+	for (const struct rec *q = o->first; q; q = q->next) {
+		const struct rec *mv;
+		char line[200], tail[64] = "";
+		if (q->type != REC_ARR || q->n != 3)
 			continue;
-		put(row++, x, w, 0, "%-12s %9.3f %9.3f %9.3f", p->key, p->first->num, p->first->next->num,
-			p->first->next->next->num);
-	}
-}
-
-static void draw_corners(int y, int x, int w)
-{
-	const struct rec *cs = child(T.corners, "corners");
-	put(y, x, w, attr_of(C_HEAD, A_BOLD), "corners (eq. 25: K = ks ratio^2)");
-	put(y + 1, x, w, A_UNDERLINE, "%-6s %8s %7s %9s %6s %4s", "corner", "ks N/mm", "ratio", "K N/mm", "spring",
-		"rank");
-	for (int i = 0; i < KS_NCORNERS; i++) {
-		const struct rec *c = cs ? rec_get(cs, ks_corner_names[i]) : NULL;
-		char key[32];
-		snprintf(key, sizeof key, "springs.%s.on", ks_corner_names[i]);
-		if (!c) {
-			put(y + 2 + i, x, w, 0, "%-6s %8s", ks_corner_names[i], "-");
+		if (k < p->from || k >= p->from + p->count) {
+			k++;
 			continue;
 		}
-		put(y + 2 + i, x, w, 0, "%-6s %8.3f %7.4f %9.3f %6s %4lld", ks_corner_names[i], num(c, "ks"),
-			num(c, "motion_ratio"), num(c, "K"), boolean(T.veh, key) ? "on" : "OFF",
-			child(c, "rank") ? child(c, "rank")->ival : 0LL);
+		k++;
+		if (base && (mv = moved(q->key)) && mv->type == REC_ARR && mv->n == 3) {
+			double v[3] = { mv->first->num, mv->first->next->num, mv->first->next->next->num };
+			if (wide)
+				snprintf(tail, sizeof tail, "  %6s %5s %5s", delta(d[0], v[0], 1), delta(d[1], v[1], 1),
+					delta(d[2], v[2], 1));
+			else
+				snprintf(tail, sizeof tail, " %7s", fmt(d[0], sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), 2));
+		}
+		snprintf(line, sizeof line, "%-4s %-16s %9s %9s %9s%s", paper_name(q->key) ? q->key : "",
+			paper_name(q->key) && alias_of(q->key) ? alias_of(q->key) : q->key, fmt(b[0], q->first->num, 3),
+			fmt(b[1], q->first->next->num, 3), fmt(b[2], q->first->next->next->num, 3), tail);
+		put(row++, p->x, p->w, tail[0] ? A_BOLD : 0, "%s", line);
 	}
 }
 
-/* the screws of the selected corner (an axle: its left corner) */
-static void draw_screws(int y, int x, int w)
+/* a result's change since the baseline (compare's results.NAME.change) */
+static double result_change(const char *name)
 {
-	static const char *const key[2] = { "SH", "rs" }, *const name[2] = { "S_H", "r_s" };
-	int c = ks_target_corner(T.selected);
+	char key[64];
+	snprintf(key, sizeof key, "results.%s.change", name);
+	return T.cmp ? num(T.cmp, key) : NAN;
+}
+
+static void draw_corners(const struct panel *p)
+{
 	const struct rec *cs = child(T.corners, "corners");
-	const struct rec *o = cs && c >= 0 && c < KS_NCORNERS ? rec_get(cs, ks_corner_names[c]) : NULL;
+	int base = T.cmp != NULL;
+	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "corners  K wheel rate = ks ratio^2");
+	put(p->y + 1, p->x, p->w, A_UNDERLINE, "%-3s %5s %6s %7s%s %3s %2s", "", "ks", "ratio", "K N/mm", base ? "      dK" : "",
+		"spr", "rk");
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const struct rec *c = cs ? rec_get(cs, ks_corner_names[i]) : NULL;
+		char key[32], b[4][32], q[32];
+		snprintf(key, sizeof key, "springs.%s.on", ks_corner_names[i]);
+		if (!c) {
+			put(p->y + 2 + i, p->x, p->w, 0, "%-3s %5s", ks_corner_names[i], "-");
+			continue;
+		}
+		snprintf(q, sizeof q, "K_%s", ks_corner_names[i]);
+		char dk[40] = "";
+		if (base)
+			snprintf(dk, sizeof dk, " %7s", delta(b[3], result_change(q), 3));
+		put(p->y + 2 + i, p->x, p->w, i == sel_corner() ? A_BOLD : 0, "%-3s %5s %6s %7s%s %3s %2lld",
+			ks_corner_names[i], fmt(b[0], num(c, "ks"), 1), fmt(b[1], num(c, "motion_ratio"), 4),
+			fmt(b[2], num(c, "K"), 3), dk,
+			boolean(T.veh, key) ? "on" : "OFF", child(c, "rank") ? child(c, "rank")->ival : 0LL);
+	}
+}
+
+/* the screws of the selected corner: S_H [v; w] and r_s [s; r x s] */
+static void draw_screws(const struct panel *p)
+{
+	static const char *const key[2] = { "SH", "rs" };
+	int c = sel_corner();
+	const struct rec *cs = child(T.corners, "corners");
+	const struct rec *o = cs ? rec_get(cs, ks_corner_names[c]) : NULL;
+	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "screws of %s", ks_corner_names[c]);
 	for (int k = 0; k < 2 && o; k++) {
 		const struct rec *v = child(o, key[k]);
 		double q[6] = { 0 };
+		char b[6][32];
 		int i = 0;
 		if (!v || v->type != REC_ARR || v->n != 6)
 			continue;
 		for (const struct rec *e = v->first; e && i < 6; e = e->next)
 			q[i++] = e->num;
-		if (k == 0) /* a twist [v; w]: v in mm (per rad), w a unit vector */
-			put(y, x, w, 0, "%s %s %7.1f %7.1f %7.1f %6.3f %6.3f %6.3f", name[k], ks_corner_names[c],
-				q[0], q[1], q[2], q[3], q[4], q[5]);
-		else        /* a line [s; r x s]: s a unit vector, the moment in mm */
-			put(y + 1, x, w, 0, "%s %s %6.3f %6.3f %6.3f %7.1f %7.1f %7.1f", name[k], ks_corner_names[c],
-				q[0], q[1], q[2], q[3], q[4], q[5]);
+		if (k == 0) { /* a twist [v; w]: v in mm (per rad), w a unit vector */
+			put(p->y + 1, p->x, p->w, 0, "S_H v %7s %7s %7s mm/rad", fmt(b[0], q[0], 1), fmt(b[1], q[1], 1),
+				fmt(b[2], q[2], 1));
+			put(p->y + 2, p->x, p->w, 0, "    w %7s %7s %7s", fmt(b[3], q[3], 3), fmt(b[4], q[4], 3), fmt(b[5], q[5], 3));
+		} else { /* a line [s; r x s]: s a unit vector, the moment in mm */
+			put(p->y + 3, p->x, p->w, 0, "r_s s %7s %7s %7s", fmt(b[0], q[0], 3), fmt(b[1], q[1], 3), fmt(b[2], q[2], 3));
+			put(p->y + 4, p->x, p->w, 0, "  r x s %7s %7s %7s mm", fmt(b[3], q[3], 1), fmt(b[4], q[4], 1),
+				fmt(b[5], q[5], 1));
+		}
 	}
 }
 
-static void draw_cornering(int y, int x, int w)
+static void draw_cornering(const struct panel *p)
 {
 	const struct rec *r = T.corn;
-	put(y, x, w, attr_of(C_HEAD, A_BOLD), "cornering (last corner AY)");
+	char b[4][32], d[32];
+	int y = p->y;
+	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last corner AY)");
 	if (!r) {
-		put(y + 1, x, w, 0, "no result yet: corner 3.0 solves at AY = 3 m/s^2");
-		return;
+		put(y++, p->x, p->w, 0, "no result yet: corner 3 solves at");
+		put(y++, p->x, p->w, 0, "AY = 3 m/s^2");
+		y += 4;
+	} else {
+		put(y++, p->x, p->w, 0, "AY %s m/s^2, load model %s", fmt(b[0], num(r, "ay"), 3), str(r, "model"));
+		put(y++, p->x, p->w, A_BOLD, "roll  %10s deg %s", fmt(b[1], num(r, "roll_deg"), 4),
+			T.cmp ? delta(d, result_change("roll"), 4) : "");
+		put(y++, p->x, p->w, 0, "pitch %10s deg %s", fmt(b[2], num(r, "pitch_deg"), 4),
+			T.cmp ? delta(d, result_change("pitch"), 4) : "");
+		put(y++, p->x, p->w, 0, "heave %10s mm  %s", fmt(b[3], num(r, "heave_mm"), 4),
+			T.cmp ? delta(d, result_change("heave"), 4) : "");
+		put(y++, p->x, p->w, 0, "CG %s %s %s mm", fmt(b[0], num(r, "cg.0"), 2), fmt(b[1], num(r, "cg.1"), 2),
+			fmt(b[2], num(r, "cg.2"), 2));
+		put(y++, p->x, p->w, boolean(r, "converged") ? attr_of(C_OK, 0) : attr_of(C_ERR, A_BOLD),
+			"%s after %lld iterations", boolean(r, "converged") ? "converged" : "NOT converged",
+			child(r, "iterations") ? child(r, "iterations")->ival : 0LL);
 	}
-	put(y + 1, x, w, 0, "AY %.3f m/s^2   load model %s", num(r, "ay"), str(r, "model"));
-	put(y + 2, x, w, A_BOLD, "roll  %10.4f deg", num(r, "roll_deg"));
-	put(y + 3, x, w, 0, "pitch %10.4f deg", num(r, "pitch_deg"));
-	put(y + 4, x, w, 0, "heave %10.4f mm", num(r, "heave_mm"));
-	put(y + 5, x, w, 0, "CG    %10.2f %9.2f %9.2f mm", num(r, "cg.0"), num(r, "cg.1"), num(r, "cg.2"));
-	put(y + 6, x, w, boolean(r, "converged") ? attr_of(C_OK, 0) : attr_of(C_ERR, A_BOLD),
-		"%s after %lld iterations", boolean(r, "converged") ? "converged" : "NOT converged",
-		child(r, "iterations") ? child(r, "iterations")->ival : 0LL);
+	/* the sign conventions, under the figures they are about */
+	put(y++, p->x, p->w, A_DIM, "AY>0 left turn; roll>0 left side up;");
+	put(y++, p->x, p->w, A_DIM, "pitch>0 nose down; forces: change from");
+	put(y++, p->x, p->w, A_DIM, "the static load, compression>0");
 }
 
-static int panel_rows(void)
+/* a number of a record at a path built from parts, or NAN */
+static double num_at(const struct rec *r, const char *a, const char *b, const char *c)
 {
-	int ph = LINES >= 24 ? PANEL_ROWS : LINES - 8;
-	return ph > 0 ? ph : 0;
+	char key[128];
+	snprintf(key, sizeof key, "%s%s%s%s%s", a, b ? "." : "", b ? b : "", c ? "." : "", c ? c : "");
+	return r ? rec_get_num(r, key, NAN) : NAN;
 }
 
-/* the output panel's rows with a one-row message line */
+/* issue 10's geometry record: the selected corner's wheel angles */
+static int have_geometry(void)
+{
+	return T.geo && isfinite(num_at(T.geo, "corners", ks_corner_names[sel_corner()], "camber_deg"));
+}
+
+static void draw_geometry(const struct panel *p)
+{
+	static const struct { const char *key, *label, *unit; int dec; } f[] = {
+		{ "camber_deg", "camber", "deg", 3 }, { "toe_deg", "toe", "deg", 3 }, { "caster_deg", "caster", "deg", 3 },
+		{ "kpi_deg", "KPI", "deg", 3 }, { "scrub_mm", "scrub radius", "mm", 2 },
+	};
+	int c = sel_corner(), y = p->y;
+	char b[32];
+	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "wheel %s (geometry)", ks_corner_names[c]);
+	for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+		double x = num_at(T.geo, "corners", ks_corner_names[c], f[i].key);
+		if (isfinite(x))
+			put(y++, p->x, p->w, 0, "%-13s %9s %s", f[i].label, fmt(b, x, f[i].dec), f[i].unit);
+	}
+	put(y++, p->x, p->w, 0, "roll centre   %9s mm (%s)",
+		fmt(b, num_at(T.geo, "axles", ks_axle_names[ks_axle_of(c)], "roll_centre_height_mm"), 2),
+		ks_axle_names[ks_axle_of(c)]);
+}
+
+/* issue 11's records: the roll stiffness of each axle and the wheel loads */
+static int have_loads(void)
+{
+	return (T.ana && isfinite(num_at(T.ana, "axles", ks_axle_names[0], "roll_stiffness_Nm_per_deg"))) ||
+	       (T.corn && isfinite(num_at(T.corn, "wheel_loads", ks_corner_names[0], NULL)));
+}
+
+static void draw_loads(const struct panel *p)
+{
+	int y = p->y;
+	double k[KS_NAXLES], tot = 0;
+	char b[3][32];
+	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "roll stiffness and wheel loads");
+	for (int a = 0; a < KS_NAXLES; a++) {
+		k[a] = num_at(T.ana, "axles", ks_axle_names[a], "roll_stiffness_Nm_per_deg");
+		tot += isfinite(k[a]) ? k[a] : 0;
+	}
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (isfinite(k[a]))
+			put(y++, p->x, p->w, 0, "%-5s %9s N m/deg %5s %% bar %s", ks_axle_names[a], fmt(b[0], k[a], 1),
+				fmt(b[1], tot > 0 ? 100 * k[a] / tot : NAN, 1),
+				fmt(b[2], num_at(T.ana, "axles", ks_axle_names[a], "bar_Nm_per_deg"), 1));
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		double w = num_at(T.corn, "wheel_loads", ks_corner_names[i], NULL);
+		if (isfinite(w))
+			put(y++, p->x, p->w, 0, "load %-2s %9s N", ks_corner_names[i], fmt(b[0], w, 1));
+	}
+}
+
+/* the vehicle's plausibility warnings */
+static int nwarnings(void)
+{
+	const struct rec *w = child(T.veh, "warnings");
+	return w && w->type == REC_ARR ? w->n : 0;
+}
+
+static void draw_notes(const struct panel *p)
+{
+	const struct rec *w = child(T.veh, "warnings");
+	int y = p->y;
+	put(y++, p->x, p->w, attr_of(C_ERR, A_BOLD), "warnings (show vehicle)");
+	for (const struct rec *m = w ? w->first : NULL; m && y < p->y + p->h; m = m->next) {
+		const char *s = m->type == REC_STR ? m->str : "", *q;
+		int row = 0, n, x;
+		while (y < p->y + p->h && (x = wrap_row(&s, &row, p->w - 2, &q, &n)) >= 0) {
+			char seg[512];
+			snprintf(seg, sizeof seg, "%s%.*s", row == 1 ? "- " : "  ", n, q);
+			put(y++, p->x, p->w, attr_of(C_ERR, 0), "%s", seg);
+		}
+	}
+}
+
+/* ---- the layout: panels packed in columns, columns in pages ---------------- */
+
+#define HARD_W 52       /* the hardpoints' columns; + 8 with the baseline's "moved" */
+#define NARROW_W 38     /* the other panels' */
+#define OUT_MIN 3       /* the output panel's rows at least (at 24 rows; more on taller screens) */
+#define MIN_COLS 40     /* below 40 x 8 the dashboard says so, and shows only the command line */
+#define MIN_LINES 8
+
+/* the rows the panels may take: what is left of the screen for them */
+static int panel_room(void)
+{
+	int out = OUT_MIN + (LINES > 24 ? (LINES - 24) / 4 : 0), ph = LINES - 5 - out;
+	return ph >= 4 ? ph : 0;
+}
+
+static void add_panel(int kind, int h, int w, int from, int count)
+{
+	struct panel *p;
+	if (P.n >= MAXPANELS || h <= 0)
+		return;
+	p = &P.p[P.n++];
+	memset(p, 0, sizeof *p);
+	p->kind = kind;
+	p->h = h;
+	p->w = w;
+	p->from = from;
+	p->count = count;
+}
+
+/* Put the panels down columns at most lim rows tall, the columns side by
+ * side while the width lasts, then on the next page; the pages it takes. */
+static int pack(int lim)
+{
+	int page = 0, x = 0, y = 0, cw = 0;
+	for (int i = 0; i < P.n; i++) {
+		struct panel *p = &P.p[i];
+		if (y > 0 && y + p->h > lim) { /* the next column */
+			x += cw + 1;
+			y = 0;
+			cw = 0;
+		}
+		if (x > 0 && x + p->w > COLS - 1) { /* the next page */
+			page++;
+			x = y = cw = 0;
+		}
+		p->page = page;
+		p->x = x;
+		p->y = y;
+		y += p->h;
+		if (p->w > cw)
+			cw = p->w;
+	}
+	return page + 1;
+}
+
+/* Which panels there are, how tall and wide each wants to be, and where
+ * each goes: down columns as short as they can be for every panel to fit
+ * on one page, side by side; where the width is too little for that, in
+ * pages of columns as tall as the room (F2 turns them).  A hardpoint list
+ * taller than the room is cut into parts.  The columns of a page share
+ * the width it has. */
+static void layout(void)
+{
+	int room = panel_room(), page = 0;
+	P.n = 0;
+	P.pages = 1;
+	P.ph = 0;
+	if (!room || !T.veh)
+		return;
+	{
+		int n = npoints(), per = room - 2, w = HARD_W + (T.cmp ? 8 : 0);
+		for (int from = 0; per > 0 && from < n; from += per)
+			add_panel(P_HARD, 2 + (n - from < per ? n - from : per), w, from, per);
+	}
+	add_panel(P_CORNERS, 6, NARROW_W, 0, 0);
+	if (T.corners)
+		add_panel(P_SCREWS, 5, NARROW_W, 0, 0);
+	add_panel(P_RESULT, 10, NARROW_W, 0, 0);
+	if (have_geometry())
+		add_panel(P_GEOM, 7, NARROW_W, 0, 0);
+	if (have_loads())
+		add_panel(P_LOADS, 1 + KS_NAXLES + KS_NCORNERS, NARROW_W, 0, 0);
+	if (nwarnings())
+		add_panel(P_NOTES, 1 + 2 * nwarnings() + 1, NARROW_W, 0, 0);
+	/* the lowest column height that puts every panel on one page, else
+	 * pages of columns as tall as the room */
+	{
+		int tallest = 0, lim;
+		for (int i = 0; i < P.n; i++) {
+			if (P.p[i].h > room)
+				P.p[i].h = room;
+			if (P.p[i].h > tallest)
+				tallest = P.p[i].h;
+		}
+		for (lim = tallest; lim < room && pack(lim) > 1; lim++)
+			;
+		page = pack(lim) - 1;
+	}
+	P.pages = page + 1;
+	if (T.page >= P.pages)
+		T.page = 0;
+	/* the shown page: its columns widened to fill the width, its height the
+	 * tallest column's */
+	{
+		int xs[MAXPANELS], ws[MAXPANELS], nc = 0, used, extra;
+		for (int i = 0; i < P.n; i++) {
+			struct panel *p = &P.p[i];
+			if (p->page != T.page)
+				continue;
+			if (!nc || xs[nc - 1] != p->x) {
+				xs[nc] = p->x;
+				ws[nc++] = 0;
+			}
+			if (p->w > ws[nc - 1])
+				ws[nc - 1] = p->w;
+			if (p->y + p->h > P.ph)
+				P.ph = p->y + p->h;
+		}
+		used = nc ? xs[nc - 1] + ws[nc - 1] : 0;
+		extra = COLS - 1 - used;
+		for (int c = 0; c < nc; c++) {
+			int add = extra > 0 ? extra / nc + (c == nc - 1 ? extra % nc : 0) : 0, shift = extra > 0 ? c * (extra / nc) : 0;
+			for (int i = 0; i < P.n; i++)
+				if (P.p[i].page == T.page && P.p[i].x == xs[c]) {
+					P.p[i].w = ws[c] + add;
+					P.p[i].x = xs[c] + shift + 1;
+					P.p[i].y += 1;
+				}
+		}
+	}
+}
+
+static void draw_panel(const struct panel *p)
+{
+	clip_y = p->y + p->h;
+	switch (p->kind) {
+	case P_HARD: draw_hardpoints(p); break;
+	case P_CORNERS: draw_corners(p); break;
+	case P_SCREWS: draw_screws(p); break;
+	case P_RESULT: draw_cornering(p); break;
+	case P_GEOM: draw_geometry(p); break;
+	case P_LOADS: draw_loads(p); break;
+	default: draw_notes(p); break;
+	}
+	clip_y = 1 << 30;
+}
+
+/* KINESTAT_LAYOUT=FILE: the rectangles drawn, for the tests ("NAME ROW COL
+ * HEIGHT WIDTH" a line, rows and columns from 0) */
+static void write_layout(int log_y, int log_h)
+{
+	const char *path = getenv("KINESTAT_LAYOUT");
+	FILE *f;
+	if (!path || !*path || !(f = fopen(path, "w")))
+		return;
+	fprintf(f, "screen 0 0 %d %d\npage %d %d\n", LINES, COLS, T.page + 1, P.pages);
+	fprintf(f, "title 0 0 1 %d\n", COLS);
+	for (int i = 0; i < P.n; i++)
+		if (P.p[i].page == T.page)
+			fprintf(f, "panel:%s%s %d %d %d %d\n", panel_names[P.p[i].kind], P.p[i].from ? "+" : "", P.p[i].y,
+				P.p[i].x, P.p[i].h, P.p[i].w);
+	if (log_h > 0)
+		fprintf(f, "output %d 0 %d %d\n", log_y - 1, log_h + 1, COLS);
+	fprintf(f, "message %d 0 %d %d\nstatus %d 0 1 %d\ncommand %d 0 1 %d\n", LINES - 2 - msg_rows(), msg_rows(), COLS,
+		LINES - 2, COLS, LINES - 1, COLS);
+	fclose(f);
+}
+
+/* the output panel's rows with a one-row message line (the panels take
+ * P.ph rows under the title; layout() says how many) */
 static int base_log_rows(void)
 {
-	int ph = panel_rows();
-	int n = LINES - 4 - (ph > 0 ? ph + 1 : 1);
+	int n = LINES - 4 - (P.ph > 0 ? P.ph + 1 : 1);
 	return n > 0 ? n : 0;
 }
 
@@ -614,13 +1002,16 @@ static void draw_log(int y, int rows)
 
 static void draw_status(void)
 {
-	char t[512];
-	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | Tab completes, Ctrl-R searches, "
+	char t[512], pages[48] = "";
+	if (P.pages > 1)
+		snprintf(pages, sizeof pages, "F2 panels %d/%d | ", T.page + 1, P.pages);
+	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | %s%sTab completes, Ctrl-R searches, "
 		"PgUp/PgDn scroll, Ctrl-C stops, quit leaves",
 		T.progress[0] ? "[" : "", T.progress, T.progress[0] ? "] " : "",
 		ks_target_names[T.selected >= 0 && T.selected < KS_NTARGETS ? T.selected : 0],
 		child(T.veh, "undo") ? child(T.veh, "undo")->ival : 0LL,
-		child(T.veh, "redo") ? child(T.veh, "redo")->ival : 0LL, COLS, LINES);
+		child(T.veh, "redo") ? child(T.veh, "redo")->ival : 0LL, COLS, LINES, pages,
+		T.cmp ? "baseline pinned | " : "");
 	bar(LINES - 2, C_BAR, t);
 }
 
@@ -688,30 +1079,24 @@ static void draw_cmdline(void)
 
 static void draw_all(void)
 {
-	int ph = panel_rows(), lw = COLS >= 92 ? 46 : COLS / 2;
 	erase();
-	if (COLS < 20 || LINES < 5) {
-		put(0, 0, COLS, 0, "terminal too small");
+	layout();
+	if (COLS < MIN_COLS || LINES < MIN_LINES) { /* one line: what the dashboard needs */
+		P.ph = 0;
+		put(0, 0, COLS, 0, "terminal too small: kinestat needs %dx%d, this is %dx%d", MIN_COLS, MIN_LINES, COLS,
+			LINES);
 		draw_cmdline();
 		return;
 	}
 	draw_title();
-	if (ph > 0) {
-		clip_y = 1 + ph; /* a short terminal cuts the panels, not the output below them */
-		draw_hardpoints(1, 1, lw - 2, ph);
-		draw_corners(1, lw + 1, COLS - lw - 2);
-		if (ph >= 16) {
-			draw_screws(7, lw + 1, COLS - lw - 2);
-			draw_cornering(10, lw + 1, COLS - lw - 2);
-		} else if (ph >= 14) {
-			draw_cornering(8, lw + 1, COLS - lw - 2);
-		}
-		clip_y = 1 << 30;
-	}
+	for (int i = 0; i < P.n; i++)
+		if (P.p[i].page == T.page)
+			draw_panel(&P.p[i]);
 	if (log_rows() > 0)
-		draw_log(ph + 2, log_rows());
+		draw_log(P.ph + 2, log_rows());
 	draw_message();
 	draw_status();
+	write_layout(P.ph + 2, log_rows());
 	draw_cmdline();
 }
 
@@ -729,24 +1114,70 @@ static struct rec *fetch(struct session *s, const char *cmd)
 	return r;
 }
 
-void tui_update(struct session *s)
+static void free_records(void)
 {
-	if (!T.active)
-		return;
 	rec_free(T.hp);
 	rec_free(T.corners);
 	rec_free(T.veh);
 	rec_free(T.corn);
-	T.hp = T.corners = T.veh = T.corn = NULL;
+	rec_free(T.cmp);
+	rec_free(T.geo);
+	rec_free(T.ana);
+	T.hp = T.corners = T.veh = T.corn = T.cmp = T.geo = T.ana = NULL;
+}
+
+/* a record the panels may show when the command that makes it exists (the
+ * commands of other issues: geometry, the elastic parts' keys) */
+static struct rec *fetch_if(struct session *s, const char *cmd)
+{
+	char name[32];
+	struct rec *r = NULL;
+	struct ks_err err;
+	snprintf(name, sizeof name, "%.*s", (int)strcspn(cmd, " "), cmd);
+	if (!cmd_find(name) || cmd_exec(s, cmd, &r, &err)) {
+		rec_free(r);
+		return NULL;
+	}
+	return r;
+}
+
+void tui_update(struct session *s)
+{
+	if (!T.active)
+		return;
+	free_records();
 	T.err[0] = 0;
 	T.selected = s->selected;
 	if (s->model.loaded) {
+		char cmd[64];
 		T.veh = fetch(s, "show vehicle");
 		T.hp = fetch(s, "show hardpoints");
 		T.corners = fetch(s, "show corners");
 		if (s->cornering)
 			T.corn = rec_cornering(&s->model.veh, s->cornering);
+		if (s->baseline)  /* the changes since the baseline */
+			T.cmp = fetch_if(s, "compare");
+		T.geo = fetch_if(s, ks_geometry_command);
+		snprintf(cmd, sizeof cmd, "analyze %g", s->cornering ? s->cornering->ay : 0.0);
+		T.ana = fetch_if(s, cmd);
+		if (T.ana && !child(T.ana, "axles")) { /* (only its elastic parts' keys are shown) */
+			rec_free(T.ana);
+			T.ana = NULL;
+		}
 	}
+	draw_all();
+	/* the room a chart in the terminal has: the output panel */
+	s->chart_cols = COLS;
+	s->chart_rows = log_rows() > 6 ? log_rows() - 1 : 6;
+	refresh();
+}
+
+/* F2: the next page of panels */
+void tui_next_page(void)
+{
+	if (!T.active)
+		return;
+	T.page = P.pages > 1 ? (T.page + 1) % P.pages : 0;
 	draw_all();
 	refresh();
 }
@@ -937,6 +1368,18 @@ void tui_message(int error, const char *fmt, ...)
 	refresh();
 }
 
+int tui_check_resize(void)
+{
+	struct winsize ws;
+	if (!T.active || !T.termout || ioctl(fileno(T.termout), TIOCGWINSZ, &ws) || ws.ws_row == 0 || ws.ws_col == 0)
+		return 0;
+	if (ws.ws_row == LINES && ws.ws_col == COLS)
+		return 0;
+	resizeterm(ws.ws_row, ws.ws_col);
+	tui_resize();
+	return 1;
+}
+
 void tui_progress(double fraction, const char *what)
 {
 	if (what && fraction >= 0)
@@ -984,6 +1427,7 @@ void tui_resize(void)
 {
 	if (!T.active)
 		return;
+	layout();
 	place_view();
 	clear();            /* repaint every cell */
 	draw_all();

@@ -44,5 +44,10 @@ void tui_progress(double fraction, const char *what);
 void tui_cmdline(const char *prompt, const char *line, int point);
 /* Scroll the output panel by pages of screen rows (< 0 up, > 0 down). */
 void tui_scroll(int pages);
+/* issue 14: the next page of panels (F2), when they take more than one */
+void tui_next_page(void);
+/* issue 14: during a long command, redraw at the new size if the terminal
+ * was resized (the progress hook calls it); 1 if it was */
+int  tui_check_resize(void);
 
 #endif

@@ -12,3 +12,4 @@ const char *const ks_plot_dests[DEST_N] = { "window", "terminal" };
 /* issue 14 */
 const char *const ks_explain_topics[EXPLAIN_NTOPICS] = { "analyze", "corner", "opt" };
 const char *const ks_plot_views[4] = { "3d", "front", "side", "top" };
+const char *const ks_geometry_command = "geometry";

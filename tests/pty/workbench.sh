@@ -16,11 +16,15 @@ args=""
 # ---- session 1: the dashboard -----------------------------------------------
 start one
 wait_for 'kinestat> *$' "the prompt"
-wait_for 'hardpoints: front \(FL; FR mirrored\)' "the hardpoints panel"
-wait_for 'FL +30\.000 +0\.8600 +22\.187' "FL K = 22.187 (SPEC 2)"
-wait_for 'RL +30\.000 +0\.8408 +21\.210' "RL K = 21.210 (SPEC 2)"
-wait_for 'S_H FL +423\.8 +-167\.3 +2222\.2 +0\.729 +-0\.617 +0\.296' "FL's S_H (SPEC 2)"
-wait_for 'r_s FL +0\.117 +-0\.439 +0\.891 +669\.0 +-1169\.8 +-664\.2' "FL's r_s (SPEC 2)"
+wait_for 'hardpoints front: FL \(FR mirrored\)' "the hardpoints panel"
+wait_for ' N51 +upper_arm_rear +1294\.000 +420\.000 +666\.000' "a hardpoint with its alias"
+wait_for 'FL +30\.0 +0\.8600 +22\.187' "FL K = 22.187 (SPEC 2)"
+wait_for 'RL +30\.0 +0\.8408 +21\.210' "RL K = 21.210 (SPEC 2)"
+wait_for 'S_H v +423\.8 +-167\.3 +2222\.2 mm/rad' "FL's S_H, v (SPEC 2)"
+wait_for '^.* w +0\.729 +-0\.617 +0\.296' "FL's S_H, w"
+wait_for 'r_s s +0\.117 +-0\.439 +0\.891' "FL's r_s, s (SPEC 2)"
+wait_for 'r x s +669\.0 +-1169\.8 +-664\.2 mm' "FL's r_s, r x s"
+wait_for 'AY>0 left turn; roll>0 left side up;' "the sign conventions"
 
 # corner 3.0: the roll of SPEC 4 (3.053 deg) appears on the dashboard
 keys 'corner 3.0' Enter
@@ -29,11 +33,12 @@ wait_for 'converged after' "the converged flag"
 
 # a hardpoint change moves K at once
 keys 'set front.N3 1401.5 420 700' Enter
-wait_for 'FL +30\.000 +0\.8703 +22\.721' "FL K changed to 22.721"
-wait_for 'N3 +1401\.500 +420\.000 +700\.000' "N3 moved in the hardpoints panel"
-wait_for 'r_s FL +0\.112 +-0\.419 +0\.901' "r_s turned"
-wait_for 'S_H FL +423\.8 +-167\.3 +2222\.2' "S_H unchanged by the strut"
-grep -Eq 'FL +30\.000 +0\.8600 +22\.187' "$tmp/screen" && fail "the old K 22.187 is still shown"
+wait_for 'FL +30\.0 +0\.8703 +22\.721' "FL K changed to 22.721"
+wait_for 'N3 +strut_upper +1401\.500 +420\.000 +700\.000' "N3 moved in the hardpoints panel"
+wait_for '^ kinestat \| Zhou, Kim & Choi 2020, Tables 1-3 \* \|' "the * of a model that differs from its file"
+wait_for 'r_s s +0\.112 +-0\.419 +0\.901' "r_s turned"
+wait_for 'S_H v +423\.8 +-167\.3 +2222\.2' "S_H unchanged by the strut"
+grep -Eq 'FL +30\.0 +0\.8600 +22\.187' "$tmp/screen" && fail "the old K 22.187 is still shown"
 wait_for 'no result yet' "the old cornering result cleared"
 
 # tab completion: a command, a corner, a hardpoint, a file name
@@ -43,7 +48,7 @@ keys 'R' Tab Tab
 wait_for 'completions:' "the list of completions"
 wait_for '^  RL  RR' "RL and RR offered"
 keys 'L' Enter
-wait_for 'hardpoints: corner RL' "select RL"
+wait_for 'hardpoints corner RL' "select RL"
 keys 'set front.upper_b' Tab
 wait_cmdline '^kinestat> set front\.upper_ball_joint +$'
 keys C-u 'show ha' Tab
@@ -70,18 +75,18 @@ wait_cmdline '^kinestat> *$'
 printf 'kinestat.spring("RR", arg[1])\nprint("study-" .. arg[2])\n' > "$tmp/study.lua"
 keys "run $tmp/study.lua off ok" Enter
 wait_for '^study-ok' "the study's output"
-wait_for 'RR +0\.000 +0\.8408 +0\.000 +OFF' "the study's change on the dashboard"
+wait_for 'RR +0\.0 +0\.8408 +0\.000 +OFF' "the study's change on the dashboard"
 keys 'undo' Enter
-wait_for 'RR +30\.000 +0\.8408 +21\.210 +on' "undo of the study's change"
+wait_for 'RR +30\.0 +0\.8408 +21\.210 +on' "undo of the study's change"
 
 # a long output: shown from its start, PgDn and PgUp scroll the output panel
 keys 'show hardpoints' Enter
 wait_for '^-- output \(more below: PgDn\)' "the output panel's rule"
 wait_for '^kinestat> show hardpoints' "the output from its start"
-keys NPage NPage NPage NPage
+keys NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage
 wait_for '^-- output \(PgUp scrolls back\)' "the output panel at its end"
 wait_for '^ +N13 +-1031\.5' "RR's last hardpoint"
-keys PPage PPage PPage PPage PPage PPage
+keys PPage PPage PPage PPage PPage PPage PPage PPage PPage PPage
 wait_for '^-- output \(more below: PgDn\)' "the output panel scrolled back"
 
 # a resize redraws at the new size
@@ -89,7 +94,7 @@ T resize-window -t ks -x 100 -y 30
 wait_for '\| 100x30 \|' "the status bar at 100x30"
 wait_cmdline '^kinestat> *$'
 [ "$(screen | wc -l)" -le 30 ] || fail "the screen has more than 30 lines after the resize"
-wait_for 'RL +30\.000 +0\.8408 +21\.210' "the corners panel after the resize"
+wait_for 'RL +30\.0 +0\.8408 +21\.210' "the corners panel after the resize"
 
 # Ctrl-C stops a long command and keeps the model
 keys 'while true do end' Enter
@@ -97,7 +102,7 @@ wait_for 'kinestat> while true do end' "the running line"
 keys C-c
 wait_for 'interrupted' "the interrupt message"
 wait_cmdline '^kinestat> *$'
-wait_for 'FL +30\.000 +0\.8703 +22\.721' "the model intact after Ctrl-C"
+wait_for 'FL +30\.0 +0\.8703 +22\.721' "the model intact after Ctrl-C"
 # a second Ctrl-C at an empty prompt does not end the session
 keys C-c
 wait_for 'nothing runs' "Ctrl-C at an empty prompt"
@@ -110,8 +115,15 @@ wait_for 'error: .*unknown hardpoint' "an error on the message line"
 keys "load $tmp/evil.lua" Enter
 wait_for "error: .*'os' is not available in a vehicle file" "the refused vehicle file"
 [ -e "$tmp/marker" ] && fail "the vehicle file ran a program"
-wait_for 'FL +30\.000 +0\.8703 +22\.721' "the model after the refused load"
+wait_for 'FL +30\.0 +0\.8703 +22\.721' "the model after the refused load"
+# quit with unsaved changes asks: n stays, y leaves
 keys 'quit' Enter
+wait_for 'the model differs from vehicles/zhou2020\.lua .*leave without saving\? \(y/n\)' "quit asks"
+keys n
+wait_for 'staying' "n: the session goes on"
+keys 'quit' Enter
+wait_for 'leave without saving\? \(y/n\)' "quit asks again"
+keys y
 ended one 0
 
 # ---- session 2: the history was kept; vi keys ----------------------------------
@@ -191,31 +203,26 @@ sed -n '/^<!-- section: workbench -->/,/^<!-- section: charts/p' README.md |
   awk '/^```text$/ && !n { n = 1; on = 1; next } on && /^```$/ { exit } on' > "$tmp/readme.want"
 # the dashboard's own rows to the letter (panels, rule, message, status, command
 # line); of the output panel (the table renderer's text) its first lines
-mine() { awk -v n="$(wc -l < "$1")" 'NR <= 19 || NR > n - 3'; }
+mine() { awk -v n="$(wc -l < "$1")" 'NR <= 24 || NR > n - 3'; }
 mine "$tmp/readme.want" < "$tmp/readme.want" > "$tmp/readme.want.mine"
 mine "$tmp/readme.got" < "$tmp/readme.got" > "$tmp/readme.got.mine"
 cmp -s "$tmp/readme.want.mine" "$tmp/readme.got.mine" || { fail "the README's dashboard differs from the screen:"; diff "$tmp/readme.want.mine" "$tmp/readme.got.mine" | head -20; }
 [ "$(wc -l < "$tmp/readme.want")" = 34 ] || fail "the README's screen is not 34 lines"
-keys 'quit' Enter
+keys 'quit!' Enter   # (the changes unsaved: quit! asks nothing)
 ended readme 0
 
 # ---- session 6: long lines wrap (output panel), long messages show their end -----
-# what the commands print, as the plain front end prints it
-printf 'help corner\nanalyze 3.0\n' | "$KS" vehicles/zhou2020.lua > "$tmp/plain.txt" 2>&1
-desc=$(grep '^description ' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
-last=$(grep '^description ' "$tmp/plain.txt" | awk '{ print $NF }')
-wrench=$(grep '^w  cornering wrench' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
+# (the tables are at most 80 columns: a long line of Lua's wraps, indented by two)
+printf 'help corner\n' | "$KS" vehicles/zhou2020.lua > "$tmp/plain.txt" 2>&1
+last=$(tail -n 1 "$tmp/plain.txt" | awk '{ print $NF }')
+long="$(awk 'BEGIN { for (i = 0; i < 40; i++) printf "word%d ", i }')the-end"
 start wrap
 T resize-window -t ks -x 80 -y 40
 wait_for '\| 80x40 \|' "the status bar at 80x40"
-keys 'help corner' Enter
-wait_for '^done: help corner' "help corner done"
-wait_in joined 'and their difference\.' "the last words of help corner at 80 columns"
-wait_in joined "^$(literal "$desc") *\$" "the whole description of help corner, wrapped"
-wait_for '^  [^ ]' "indented continuation rows"
-keys 'analyze 3.0' Enter
-wait_for '^done: analyze 3\.0' "analyze done"
-wait_in joined "^$(literal "$wrench") *\$" "the six-column cornering wrench, wrapped"
+keys "print(\"$long\")" Enter
+wait_for '^Lua: done' "the long line printed"
+wait_for '^  word[0-9]' "indented continuation rows"
+wait_in joined "^$(literal "$long") *\$" "the long line, wrapped and whole"
 # at 80x24 (3 rows of output) PgDn and PgUp scroll by screen rows
 T resize-window -t ks -x 80 -y 24
 wait_for '\| 80x24 \|' "the status bar at 80x24"
