@@ -1083,8 +1083,7 @@ static void draw_all(void)
 	layout();
 	if (COLS < MIN_COLS || LINES < MIN_LINES) { /* one line: what the dashboard needs */
 		P.ph = 0;
-		put(0, 0, COLS, 0, "terminal too small: kinestat needs %dx%d, this is %dx%d", MIN_COLS, MIN_LINES, COLS,
-			LINES);
+		put(0, 0, COLS, 0, "too small: kinestat needs %dx%d", MIN_COLS, MIN_LINES);
 		draw_cmdline();
 		return;
 	}

@@ -111,6 +111,10 @@ wait_for 'roll +3\.01[0-9]* deg' "a command after the Ctrl-Cs"
 # an error goes to the message line, the session goes on
 keys 'set front.N99 1 2 3' Enter
 wait_for 'error: .*unknown hardpoint' "an error on the message line"
+# a mistyped command: said so, once (the message line, not the output panel too)
+keys 'cornr 3' Enter
+wait_for "^error: unknown command 'cornr' — did you mean 'corner'\\? \\(help lists them\\)" "the mistyped command"
+[ "$(grep -c "unknown command 'cornr'" "$tmp/screen")" = 1 ] || fail "the mistyped command's error shows more than once"
 # a vehicle file that is not data: an error line, nothing happens, the model stays
 keys "load $tmp/evil.lua" Enter
 wait_for "error: .*'os' is not available in a vehicle file" "the refused vehicle file"
@@ -135,6 +139,8 @@ keys Escape k
 wait_cmdline '^kinestat> quit'
 keys k
 wait_cmdline "^kinestat> load $tmp/evil.lua"
+keys k
+wait_cmdline '^kinestat> cornr 3'
 keys k
 wait_cmdline '^kinestat> set front\.N99 1 2 3'
 keys Escape 0 D
