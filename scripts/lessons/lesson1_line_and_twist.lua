@@ -4,6 +4,22 @@
 -- twist [v; w]; their reciprocal product f.v + m.w is the power of the force
 -- in the motion.  A link can only push along its line: the motion it allows
 -- is one in which that power is zero.
+-- (every line at most 78 columns: a class reads them from a projector)
+local function wrap(s)
+  local lead = s:match("^%s*")
+  local out, line = {}, lead
+  for word in s:gmatch("%S+") do
+    if #line > #lead and #line + 1 + #word > 78 then
+      out[#out + 1] = line
+      line = lead .. "  " .. word
+    else
+      line = line .. (#line > #lead and " " or "") .. word
+    end
+  end
+  out[#out + 1] = line
+  return table.concat(out, "\n")
+end
+local function print(s) io.write(s and wrap(s) or "", "\n") end
 local v = kinestat.load(arg[1] or "zhou2020")
 local function cross(a, b) return { a[2] * b[3] - a[3] * b[2], a[3] * b[1] - a[1] * b[3], a[1] * b[2] - a[2] * b[1] } end
 local function dot6(a, b) local s = 0 for i = 1, 6 do s = s + a[i] * b[i] end return s end

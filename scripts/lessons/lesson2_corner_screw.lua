@@ -3,6 +3,22 @@
 -- S_H is a screw: a turn about an axis and a slide along it.  Its pitch says
 -- how far per radian; its axis may lie far from the wheel.  The strut adds
 -- no constraint, so its mounts change K but never S_H.
+-- (every line at most 78 columns: a class reads them from a projector)
+local function wrap(s)
+  local lead = s:match("^%s*")
+  local out, line = {}, lead
+  for word in s:gmatch("%S+") do
+    if #line > #lead and #line + 1 + #word > 78 then
+      out[#out + 1] = line
+      line = lead .. "  " .. word
+    else
+      line = line .. (#line > #lead and " " or "") .. word
+    end
+  end
+  out[#out + 1] = line
+  return table.concat(out, "\n")
+end
+local function print(s) io.write(s and wrap(s) or "", "\n") end
 local v = kinestat.load(arg[1] or "zhou2020")
 local function pause(question)
   print("\nPredict: " .. question)

@@ -4,6 +4,22 @@
 -- the contact points.  Only heave, roll and pitch move it; three springs
 -- are independent, the fourth follows (n).  The cornering load is a pure
 -- roll moment; the springs' forces and travels give the roll.
+-- (every line at most 78 columns: a class reads them from a projector)
+local function wrap(s)
+  local lead = s:match("^%s*")
+  local out, line = {}, lead
+  for word in s:gmatch("%S+") do
+    if #line > #lead and #line + 1 + #word > 78 then
+      out[#out + 1] = line
+      line = lead .. "  " .. word
+    else
+      line = line .. (#line > #lead and " " or "") .. word
+    end
+  end
+  out[#out + 1] = line
+  return table.concat(out, "\n")
+end
+local function print(s) io.write(s and wrap(s) or "", "\n") end
 local v = kinestat.load(arg[1] or "zhou2020")
 local function pause(question)
   print("\nPredict: " .. question)

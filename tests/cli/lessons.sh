@@ -13,7 +13,11 @@ lesson() {
   name=$1; shift
   (cd "$T" && "$KSABS" -s "$name" < /dev/null > "$T/$name.out" 2>&1) || fail "$name: exit status $? ($(tail -3 "$T/$name.out"))"
   grep -q '^Predict: ' "$T/$name.out" || fail "$name asks nothing"
-  for re; do grep -Eq -- "$re" "$T/$name.out" || fail "$name: no /$re/ in: $(tail -5 "$T/$name.out")"; done
+  awk 'length($0) > 78 { bad = 1 } END { exit bad }' "$T/$name.out" || fail "$name: a line wider than 78 columns"
+  # (a long line is broken at a word, its rest indented by two: joined back here)
+  awk 'NR > 1 && /^  [^ ]/ && prev !~ /^$/ { sub(/^ +/, ""); prev = prev " " $0; next } NR > 1 { print prev } { prev = $0 } END { print prev }' \
+    "$T/$name.out" > "$T/$name.joined"
+  for re; do grep -Eq -- "$re" "$T/$name.joined" || fail "$name: no /$re/ in: $(tail -5 "$T/$name.joined")"; done
 }
 lesson lesson1_line_and_twist 'It is 0 \(below 1e-9\)\. The tie rod does no work' \
   "No: the moved line's product with the old S_H is 104\.28 mm/rad" 'is reciprocal again: 0 \(below 1e-9\)'
