@@ -184,11 +184,12 @@ uninstall:
 	rm -rf $(DESTDIR)$(DATADIR)
 
 # the installed data's place is compiled into datadir.o: rebuilt when PREFIX changes
+# (the stamp is brought up to date as the Makefile is read, so that make -n
+# rebuilds nothing for it)
+DATADIR_STAMP := $(shell mkdir -p $(O)src && { echo '$(DATADIR)' | cmp -s - $(O)src/datadir.flags || \
+	echo '$(DATADIR)' > $(O)src/datadir.flags; })
 $(O)src/datadir.o: ALL_CPPFLAGS += -DKS_DATADIR='"$(DATADIR)"'
 $(O)src/datadir.o: $(O)src/datadir.flags
-$(O)src/datadir.flags: FORCE
-	@mkdir -p $(@D)
-	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' > $@
 
 clean:
 	rm -f kinestat src/*.o src/*.d src/datadir.flags $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \

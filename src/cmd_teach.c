@@ -225,7 +225,7 @@ static void step(struct steps *st, const char *eqs, const char *title, const cha
 	struct rec *o = rec_label(rec_table(rec_obj(st->arr, NULL), REC_T_SECTION), title);
 	rec_table(rec_str(o, "title", title), REC_T_HIDE);
 	if (eqs)
-		rec_label(rec_str(o, "equations", eqs), "paper");
+		rec_label(rec_str(o, "equations", eqs), "equations");
 	rec_label(rec_str(o, "means", means), "means");
 	rec_label(rec_str(o, "formula", formula), "formula");
 	text(o, "numbers", "numbers", &st->b);

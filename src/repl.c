@@ -37,6 +37,7 @@ static int dashboard;      /* the dashboard runs */
 static int edit;           /* readline (a terminal) */
 static int status;         /* plain, non-terminal: 1 once something failed */
 static int eof;
+static int line_error;     /* the line being run has said an error (the message line holds it) */
 static char *pending;      /* an unfinished Lua chunk */
 static char history_path[1200];
 /* the benchmark's figures (KINESTAT_TIMING=FILE) */
@@ -124,6 +125,7 @@ static void handle_line(const char *line)
 		p++;
 	if (!pending && !*p)
 		return;
+	line_error = 0;
 	if (!pending && cmd_is_command(p))
 		run_command(p);
 	else
@@ -132,7 +134,7 @@ static void handle_line(const char *line)
 		got_sigint = 0;
 		free(pending);
 		pending = NULL;
-		if (dashboard)
+		if (dashboard && !line_error) /* (an error that says where it stopped stays on the message line) */
 			tui_message(1, "interrupted (Ctrl-C): back at the prompt, the model intact");
 		else
 			fprintf(stderr, "kinestat: interrupted\n");
@@ -406,6 +408,7 @@ static int next_panels(int count, int key)
 
 static void on_error(const char *msg)
 {
+	line_error = 1;
 	show_error(msg);
 }
 

@@ -56,6 +56,15 @@ wait_cmdline '^kinestat> show hardpoints +$'
 keys C-u 'load vehicles/zhou2' Tab
 wait_cmdline '^kinestat> load vehicles/zhou2020\.lua +$'
 keys C-u
+# completion offers only what applies to the form typed: plot geometry has view=, plot roll not
+keys 'plot geometry ' Tab Tab
+wait_for '^  .*view=3d  view=front  view=side  view=top' "plot geometry's view= offered"
+keys C-u 'plot roll ' Tab Tab
+wait_for '^  size  to *$' "plot roll: only to and size"
+screen | grep -A2 'plot roll' | grep -q 'view=' && fail "plot roll offers view="
+keys C-u 'set FL.N1 d' Tab Tab
+wait_for '^  dx=  dy=  dz= *$' "set POINT offers dx= dy= dz="
+keys C-u
 
 # history: Up recalls the last line, Ctrl-R searches
 keys Up
