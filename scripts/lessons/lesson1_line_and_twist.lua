@@ -4,22 +4,8 @@
 -- twist [v; w]; their reciprocal product f.v + m.w is the power of the force
 -- in the motion.  A link can only push along its line: the motion it allows
 -- is one in which that power is zero.
--- (every line at most 78 columns: a class reads them from a projector)
-local function wrap(s)
-  local lead = s:match("^%s*")
-  local out, line = {}, lead
-  for word in s:gmatch("%S+") do
-    if #line > #lead and #line + 1 + #word > 78 then
-      out[#out + 1] = line
-      line = lead .. "  " .. word
-    else
-      line = line .. (#line > #lead and " " or "") .. word
-    end
-  end
-  out[#out + 1] = line
-  return table.concat(out, "\n")
-end
-local function print(s) io.write(s and wrap(s) or "", "\n") end
+local lesson = dofile((arg[0]:match("^(.*)/[^/]*$") or ".") .. "/_lesson.lua")
+local print, pause = lesson.print, lesson.pause
 local v = kinestat.load(arg[1] or "zhou2020")
 local function cross(a, b) return { a[2] * b[3] - a[3] * b[2], a[3] * b[1] - a[1] * b[3], a[1] * b[2] - a[2] * b[1] } end
 local function dot6(a, b) local s = 0 for i = 1, 6 do s = s + a[i] * b[i] end return s end
@@ -31,12 +17,6 @@ local function line(a, b) -- the unit line from a to b, [s; a x s]
   return { s[1], s[2], s[3], m[1], m[2], m[3] }
 end
 local function zero(x) return math.abs(x) < 1e-9 and "0 (below 1e-9)" or string.format("%.4g", x) end
-local function pause(question)
-  print("\nPredict: " .. question)
-  io.write("(think, then press Enter) ")
-  io.read("l")
-  print()
-end
 
 print("Lesson 1 - a line and a twist, on " .. v.name)
 local hp = v:show("hardpoints").hardpoints.FL

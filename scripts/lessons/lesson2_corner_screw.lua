@@ -3,29 +3,9 @@
 -- S_H is a screw: a turn about an axis and a slide along it.  Its pitch says
 -- how far per radian; its axis may lie far from the wheel.  The strut adds
 -- no constraint, so its mounts change K but never S_H.
--- (every line at most 78 columns: a class reads them from a projector)
-local function wrap(s)
-  local lead = s:match("^%s*")
-  local out, line = {}, lead
-  for word in s:gmatch("%S+") do
-    if #line > #lead and #line + 1 + #word > 78 then
-      out[#out + 1] = line
-      line = lead .. "  " .. word
-    else
-      line = line .. (#line > #lead and " " or "") .. word
-    end
-  end
-  out[#out + 1] = line
-  return table.concat(out, "\n")
-end
-local function print(s) io.write(s and wrap(s) or "", "\n") end
+local lesson = dofile((arg[0]:match("^(.*)/[^/]*$") or ".") .. "/_lesson.lua")
+local print, pause = lesson.print, lesson.pause
 local v = kinestat.load(arg[1] or "zhou2020")
-local function pause(question)
-  print("\nPredict: " .. question)
-  io.write("(think, then press Enter) ")
-  io.read("l")
-  print()
-end
 print("Lesson 2 - one corner's screw, on " .. v.name)
 local s = v:show("screw", "FL")
 print(string.format("Front-left: S_H turns about an axis along (%.4f, %.4f, %.4f) and slides %.2f mm per radian along it.",

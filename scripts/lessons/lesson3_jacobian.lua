@@ -4,29 +4,9 @@
 -- the contact points.  Only heave, roll and pitch move it; three springs
 -- are independent, the fourth follows (n).  The cornering load is a pure
 -- roll moment; the springs' forces and travels give the roll.
--- (every line at most 78 columns: a class reads them from a projector)
-local function wrap(s)
-  local lead = s:match("^%s*")
-  local out, line = {}, lead
-  for word in s:gmatch("%S+") do
-    if #line > #lead and #line + 1 + #word > 78 then
-      out[#out + 1] = line
-      line = lead .. "  " .. word
-    else
-      line = line .. (#line > #lead and " " or "") .. word
-    end
-  end
-  out[#out + 1] = line
-  return table.concat(out, "\n")
-end
-local function print(s) io.write(s and wrap(s) or "", "\n") end
+local lesson = dofile((arg[0]:match("^(.*)/[^/]*$") or ".") .. "/_lesson.lua")
+local print, pause = lesson.print, lesson.pause
 local v = kinestat.load(arg[1] or "zhou2020")
-local function pause(question)
-  print("\nPredict: " .. question)
-  io.write("(think, then press Enter) ")
-  io.read("l")
-  print()
-end
 print("Lesson 3 - the full-vehicle Jacobian, on " .. v.name)
 local a = v:analyze(3)
 print(string.format("At AY = 3 m/s^2 the load is a roll moment of %.0f N mm (eq. 12).", a.wrench[4]))

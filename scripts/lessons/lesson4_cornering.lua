@@ -3,29 +3,9 @@
 -- analyze is one linear step from the design position.  corner repeats it:
 -- the body moves, the corners close exactly, the Jacobians are updated, the
 -- load the springs do not yet carry is applied again, until nothing moves.
--- (every line at most 78 columns: a class reads them from a projector)
-local function wrap(s)
-  local lead = s:match("^%s*")
-  local out, line = {}, lead
-  for word in s:gmatch("%S+") do
-    if #line > #lead and #line + 1 + #word > 78 then
-      out[#out + 1] = line
-      line = lead .. "  " .. word
-    else
-      line = line .. (#line > #lead and " " or "") .. word
-    end
-  end
-  out[#out + 1] = line
-  return table.concat(out, "\n")
-end
-local function print(s) io.write(s and wrap(s) or "", "\n") end
+local lesson = dofile((arg[0]:match("^(.*)/[^/]*$") or ".") .. "/_lesson.lua")
+local print, pause = lesson.print, lesson.pause
 local v = kinestat.load(arg[1] or "zhou2020")
-local function pause(question)
-  print("\nPredict: " .. question)
-  io.write("(think, then press Enter) ")
-  io.read("l")
-  print()
-end
 print("Lesson 4 - the cornering iteration, on " .. v.name)
 local lin = v:analyze(3).roll_deg
 pause(string.format("the linear step says %.4f deg of roll at 3 m/s^2. Will the equilibrium roll more or less?", lin))

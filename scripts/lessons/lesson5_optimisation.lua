@@ -3,29 +3,9 @@
 -- K = ks ((r_s.S_H)/(r_H.S_H))^2 (eq. 36): moving the strut's mounts turns
 -- r_s and nothing else, so the stiffest spring is where the strut lines up
 -- best with the motion S_H, inside the box the body and wheel leave free.
--- (every line at most 78 columns: a class reads them from a projector)
-local function wrap(s)
-  local lead = s:match("^%s*")
-  local out, line = {}, lead
-  for word in s:gmatch("%S+") do
-    if #line > #lead and #line + 1 + #word > 78 then
-      out[#out + 1] = line
-      line = lead .. "  " .. word
-    else
-      line = line .. (#line > #lead and " " or "") .. word
-    end
-  end
-  out[#out + 1] = line
-  return table.concat(out, "\n")
-end
-local function print(s) io.write(s and wrap(s) or "", "\n") end
+local lesson = dofile((arg[0]:match("^(.*)/[^/]*$") or ".") .. "/_lesson.lua")
+local print, pause = lesson.print, lesson.pause
 local v = kinestat.load(arg[1] or "zhou2020")
-local function pause(question)
-  print("\nPredict: " .. question)
-  io.write("(think, then press Enter) ")
-  io.read("l")
-  print()
-end
 print("Lesson 5 - the optimisation, on " .. v.name)
 local o = v:opt("strut", "front")
 print(string.format("Front: K %.4f -> %.4f N/mm (+%.2f %%), N3 moved to (%.2f, %.2f, %.2f) mm.",

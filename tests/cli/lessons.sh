@@ -6,7 +6,7 @@
 scratch lessons
 export KINESTAT_INIT=
 n=0
-for f in scripts/lessons/*.lua; do n=$((n + 1)); done
+for f in scripts/lessons/lesson*.lua; do n=$((n + 1)); done
 [ "$n" -ge 4 ] && [ "$n" -le 6 ] || fail "$n lessons, want four to six"
 # lesson NAME REGEX...: run from another directory by its name; each REGEX in its output
 lesson() {
