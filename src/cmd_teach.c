@@ -224,8 +224,8 @@ static void step(struct steps *st, const char *eqs, const char *title, const cha
 {
 	struct rec *o = rec_label(rec_table(rec_obj(st->arr, NULL), REC_T_SECTION), title);
 	rec_table(rec_str(o, "title", title), REC_T_HIDE);
-	if (eqs)
-		rec_label(rec_str(o, "equations", eqs), "equations");
+	if (eqs) /* (in the table the title says them) */
+		rec_table(rec_str(o, "equations", eqs), REC_T_HIDE);
 	rec_label(rec_str(o, "means", means), "means");
 	rec_label(rec_str(o, "formula", formula), "formula");
 	text(o, "numbers", "numbers", &st->b);
@@ -243,7 +243,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 	sb_printf(b, "m = %g kg, AY = %g m/s^2: Fc = %g N at Zcg = %g mm, w = ", v->mass, ay, v->mass * ay, v->cg[2]);
 	putv(b, w, 6, 0);
 	sb_puts(b, " (N; N mm)");
-	step(st, "eq. 12", "The load: the cornering wrench w",
+	step(st, "eq. 12", "The load: the cornering wrench w (eq. 12)",
 		"In a steady turn the tyres push the car towards the centre of the turn with Fc = m AY, and its mass "
 		"pulls back at the CG. Moved to the body at the ground, the side force and its opposite at the CG "
 		"leave a pure roll moment Fc Zcg about the X axis: the wrench w = [f; m].",
@@ -257,7 +257,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 		putv(b, fl->wrench[i], 3, 4);
 	}
 	sb_printf(b, ". Rank %d: the five are independent.", fl->rank);
-	step(st, "eqs. 13-15", "Each corner's five constraint wrenches",
+	step(st, "eqs. 13-15", "Each corner's five constraint wrenches (eqs. 13-15)",
 		"A wheel carrier held to the body by five links can move in one way only. Each link pushes or pulls "
 		"along its own line, and that line, a unit force [s; r x s], is a constraint wrench: a rod gives "
 		"one, an arm two (its ball joint to each pivot).",
@@ -270,7 +270,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 	putv(b, fl->S_H, 6, 4);
 	sb_printf(b, "; its pitch h = %.2f mm/rad; every s_k . S_H is %s.", pitch,
 		most < 1e-9 ? "below 1e-9 (zero)" : "NOT zero");
-	step(st, "eqs. 16-20", "S_H, the wheel's instantaneous screw",
+	step(st, "eqs. 16-20", "S_H, the wheel's instantaneous screw (eqs. 16-20)",
 		"The one motion left is the twist that no link resists: it does no work against any of the five "
 		"wrenches, so it is reciprocal to all of them. Scaled to |w| = 1 and signed so that the wheel "
 		"rises, it is S_H, a screw: a turn about an axis with a slide along it (its pitch).",
@@ -280,14 +280,14 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 	putv(b, fl->r_s, 6, 4);
 	sb_printf(b, " (N1 -> N3, %.2f mm long); r_H = ", fl->strut_length);
 	putv(b, fl->r_H, 6, 4);
-	step(st, "eqs. 21-23", "The strut line r_s and the vertical line r_H",
+	step(st, "eqs. 21-23", "The strut line r_s and the vertical line r_H (eqs. 21-23)",
 		"The strut spring acts along the line from its lower joint N1 to its top mount N3; the road holds "
 		"the wheel up along the vertical line through the contact point P. Both are unit lines.",
 		"r_s = [s; N1 x s], s = (N3 - N1) / |N3 - N1|; r_H = [0 0 1; Py -Px 0]");
 
 	sb_printf(b, "FL: r_s . S_H = %.4f mm/rad, r_H . S_H = %.4f mm/rad, ratio = %.4f",
 		scr_dot(fl->r_s, fl->S_H), scr_dot(fl->r_H, fl->S_H), fl->ratio);
-	step(st, "eq. 24", "The motion ratio",
+	step(st, "eq. 24", "The motion ratio (eq. 24)",
 		"In the motion S_H the strut changes length at r_s . S_H and the wheel rises at P at r_H . S_H (each "
 		"the reciprocal product of a line with the twist: the speed along the line). Their ratio is the "
 		"motion ratio: how much strut travel one millimetre of wheel travel gives.",
@@ -297,7 +297,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 		sb_printf(b, "%s%s: %.4g x %.4f^2 = %.4f N/mm", i ? "; " : "", ks_corner_names[i],
 			susp_rate(&v->corner[i]), k->c[i].ratio, k->c[i].K);
 	}
-	step(st, "eq. 25", "K, the wheel rate (the virtual spring)",
+	step(st, "eq. 25", "K, the wheel rate or virtual spring (eq. 25)",
 		"The strut spring ks works on the wheel through the motion ratio twice (force and travel), so the "
 		"wheel feels a spring K along r_H: the virtual spring that holds the body at that corner.",
 		"K = ks ((r_s . S_H) / (r_H . S_H))^2 = ks ratio^2");
@@ -310,7 +310,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 	putv(b, k->Jp[2], 6, 1);
 	sb_puts(b, "; n = ");
 	putv(b, k->n, 3, 4);
-	step(st, "eqs. 26-29", "The body on four virtual springs",
+	step(st, "eqs. 26-29", "The body on four virtual springs (eqs. 26-29)",
 		"The body is a parallel mechanism on four vertical springs K_i along r_Hi; x, y and yaw are held, so "
 		"only heave, roll and pitch move it. Three of the four lines are independent in that space: the "
 		"fourth is a combination of them.",
@@ -321,7 +321,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 		putv(b, k->Jrp[i], 6, 4);
 		sb_printf(b, ", r_H%d . R_H%d = %.4f mm", i + 1, i + 1, k->rR[i]);
 	}
-	step(st, "eq. 30", "The reciprocal Jacobian Jrp",
+	step(st, "eq. 30", "The reciprocal Jacobian Jrp (eq. 30)",
 		"For each spring i, R_Hi is the body's twist (heave, roll, pitch) that stretches spring i alone: it "
 		"is reciprocal to the other two lines r_Hj. Together they undo Jp.",
 		"r_Hj . R_Hi = 0 for j != i; Jrp = [R_H1 R_H2 R_H3]");
@@ -329,7 +329,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 	sb_puts(b, "lambda = ");
 	putv(b, ks->lambda, 3, 4);
 	sb_puts(b, " N");
-	step(st, "eq. 31", "The virtual-spring forces lambda",
+	step(st, "eq. 31", "The virtual-spring forces lambda (eq. 31)",
 		"The springs' forces balance the load: the power of w in the motion R_Hi is carried by spring i "
 		"alone.",
 		"lambda_i = (R_Hi . w) / (r_Hi . R_Hi)");
@@ -341,7 +341,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 		putv(b, k->Kmat[i], 3, 4);
 	}
 	sb_puts(b, " N/mm");
-	step(st, "eq. 32", "The stiffness matrix",
+	step(st, "eq. 32", "The stiffness matrix (eq. 32)",
 		"The fourth spring moves with the other three (r_H4 = sum n_i r_Hi), so it adds n n^T K4 to their "
 		"own springs on the diagonal.",
 		"K = diag(K1, K2, K3) + n n^T K4");
@@ -349,7 +349,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 	sb_puts(b, "dl = ");
 	putv(b, ks->dl, 3, 4);
 	sb_printf(b, " mm; dl4 = %.4f mm", ks->dl[3]);
-	step(st, "eq. 33", "dl, the wheel travel at the contact points",
+	step(st, "eq. 33", "dl, the wheel travel at the contact points (eq. 33)",
 		"Each spring's length change under its force: the stiffness matrix solved for the forces. The "
 		"fourth follows from the body's motion.",
 		"K dl = lambda; dl4 = r_H4 . D_r");
@@ -363,7 +363,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 	sb_puts(b, " deg, pitch q5 = ");
 	put(b, ks->Dr[4] * DEG, 4);
 	sb_puts(b, " deg");
-	step(st, "eqs. 34-35", "D_r, the body's motion: roll and pitch",
+	step(st, "eqs. 34-35", "D_r, the body's motion: roll and pitch (eqs. 34-35)",
 		"The body moves by each spring's travel along the twist that stretches it alone.",
 		"D_r = sum R_Hi dl_i / (r_Hi . R_Hi) = [0 0 q3; q4 q5 0]");
 
@@ -387,7 +387,7 @@ static void explain_corner(struct steps *st, const struct vehicle *v, const stru
 {
 	struct sbuf *b = &st->b;
 	sb_printf(b, "AY = %g m/s^2, load model %s", c->ay, corn_model_names[c->model]);
-	step(st, "Fig. 11", "The procedure",
+	step(st, "Fig. 11", "The procedure (Fig. 11)",
 		"Cornering is solved by repeating the linear step of analyze in the moving configuration: apply "
 		"the load the springs do not yet carry, take the step, move the body, close each corner exactly, "
 		"update the Jacobians, until no virtual spring moves.",
@@ -443,7 +443,7 @@ static void explain_opt(struct steps *st, const struct vehicle *v, const struct 
 	v3_scale(sdir, 1 / L, sdir);
 	sb_printf(b, "%s: K = %.4g x (%.4f / %.4f)^2 = %.4f N/mm", ks_corner_label(c), susp_rate(&v->corner[c]),
 		scr_dot(ck->r_s, ck->S_H), scr_dot(ck->r_H, ck->S_H), ck->K);
-	step(st, "eq. 36", "What is maximised: the wheel rate K",
+	step(st, "eq. 36", "What is maximised: the wheel rate K (eq. 36)",
 		"The stiffer the virtual springs, the less the body rolls. The strut adds no constraint, so moving "
 		"its joints N1 and N3 leaves S_H and r_H alone and changes only r_s.",
 		"K = ks ((r_s . S_H) / (r_H . S_H))^2, N1 and N3 inside their boxes");
