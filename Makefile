@@ -183,13 +183,10 @@ uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
 	rm -rf $(DESTDIR)$(DATADIR)
 
-# the installed data's place is compiled into datadir.o: rebuilt when PREFIX changes
-# (the stamp is brought up to date as the Makefile is read, so that make -n
-# rebuilds nothing for it)
-DATADIR_STAMP := $(shell mkdir -p $(O)src && { echo '$(DATADIR)' | cmp -s - $(O)src/datadir.flags || \
-	echo '$(DATADIR)' > $(O)src/datadir.flags; })
-$(O)src/datadir.o: ALL_CPPFLAGS += -DKS_DATADIR='"$(DATADIR)"'
-$(O)src/datadir.o: $(O)src/datadir.flags
+# the installed data's place is said in the man page (the program finds it
+# beside itself, src/datadir.h): the page is made again when PREFIX changes
+# (the stamp is brought up to date as the Makefile is read)
+DATADIR_STAMP := $(shell { echo '$(DATADIR)' | cmp -s - src/datadir.flags || echo '$(DATADIR)' > src/datadir.flags; })
 
 clean:
 	rm -f kinestat src/*.o src/*.d src/datadir.flags $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \

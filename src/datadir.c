@@ -7,15 +7,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#ifndef KS_DATADIR
-#define KS_DATADIR "/usr/local/share/kinestat"
-#endif
-
-const char *ks_datadir(void)
-{
-	return KS_DATADIR;
-}
-
 static int readable(const char *p)
 {
 	return access(p, R_OK) == 0;
@@ -36,8 +27,8 @@ static int try_in(const char *dir, const char *sub, const char *name, char *buf,
 const char *ks_find_file(const char *name, int kind, char *buf, size_t n)
 {
 	static const char *const subs[2][3] = { { "vehicles", NULL, NULL }, { "scripts", "scripts/lessons", NULL } };
-	char self[PATH_MAX], lua[PATH_MAX];
-	const char *dirs[3];
+	char exe[PATH_MAX], lua[PATH_MAX], share[PATH_MAX + 32], real[PATH_MAX];
+	const char *dirs[3] = { getenv("KINESTAT_DATA"), NULL, NULL };
 	ssize_t k;
 	if (!name || !*name || strchr(name, '/') || readable(name))
 		return name;
@@ -46,16 +37,18 @@ const char *ks_find_file(const char *name, int kind, char *buf, size_t n)
 		snprintf(buf, n, "%s", lua);
 		return buf;
 	}
-	dirs[0] = getenv("KINESTAT_DATA");
-	dirs[1] = KS_DATADIR;
-	dirs[2] = NULL;
-	/* beside the program: the build tree's vehicles/ and scripts/ */
-	if ((k = readlink("/proc/self/exe", self, sizeof self - 1)) > 0) {
+	/* where the program is: PREFIX/bin, so PREFIX/share/kinestat; or the
+	 * build tree, its vehicles/ and scripts/ beside it */
+	if ((k = readlink("/proc/self/exe", exe, sizeof exe - 1)) > 0) {
 		char *slash;
-		self[k] = 0;
-		if ((slash = strrchr(self, '/'))) {
+		exe[k] = 0;
+		if ((slash = strrchr(exe, '/'))) {
 			*slash = 0;
-			dirs[2] = self;
+			snprintf(share, sizeof share, "%s/../share/kinestat", exe);
+			if (realpath(share, real)) /* (PREFIX/share/kinestat, said plainly) */
+				snprintf(share, sizeof share, "%s", real);
+			dirs[1] = share;
+			dirs[2] = exe;
 		}
 	}
 	for (int d = 0; d < 3; d++)

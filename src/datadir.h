@@ -6,7 +6,8 @@
  * taken as it is.  Otherwise NAME and NAME.lua are looked for in
  *   $KINESTAT_DATA/vehicles (scripts: $KINESTAT_DATA/scripts and
  *     $KINESTAT_DATA/scripts/lessons),
- *   the installed PREFIX/share/kinestat/... (KS_DATADIR, set by make),
+ *   PREFIX/share/kinestat/... where the program is PREFIX/bin/kinestat (as
+ *     make install puts them; DESTDIR or a moved tree alike),
  *   beside the program itself (its vehicles/ and scripts/, in the build tree),
  * in that order.  What is not found anywhere is handed back as it was, so
  * that opening it gives the usual message. */
@@ -19,7 +20,5 @@ enum { KS_FIND_VEHICLE, KS_FIND_SCRIPT };
 
 /* The file name to open for name (kind KS_FIND_*): name itself or buf. */
 const char *ks_find_file(const char *name, int kind, char *buf, size_t n);
-/* Where the installed data lives (KS_DATADIR). */
-const char *ks_datadir(void);
 
 #endif

@@ -200,10 +200,12 @@ static void wrapped(struct sbuf *b, const char *t, int col)
 				p++;
 			brk = p;
 		}
-		sb_printf(b, "%.*s\n%*s", (int)(brk - t), t, col, "");
+		sb_printf(b, "%.*s", (int)(brk - t), t);
 		t = brk;
 		while (*t == ' ')
 			t++;
+		if (*t)
+			sb_printf(b, "\n%*s", col, "");
 	}
 }
 

@@ -10,19 +10,19 @@ grep -q '^\.SH COMMANDS' "$d/opt/ks/share/man/man1/kinestat.1" || fail "installe
 # the installed binary carries its vehicle-file vocabulary
 (cd "$d" && "$d/opt/ks/bin/kinestat" -v "$OLDPWD/$V" -e 'analyze' >/dev/null) || fail "installed binary cannot load a vehicle"
 # issue 14: the vehicles, scripts and lessons under PREFIX/share/kinestat, found by name from any
-# directory (KINESTAT_DATA stands for the PREFIX the binary was built for, as DESTDIR is in between)
+# directory (by the program beside them: PREFIX/bin/kinestat, DESTDIR or not)
 for f in vehicles/zhou2020.lua vehicles/elastic_zhou2020.lua scripts/table4.lua scripts/table6.lua \
     scripts/lessons/lesson1_line_and_twist.lua; do
   [ -f "$d/opt/ks/share/kinestat/$f" ] || fail "no $f under DESTDIR/PREFIX/share/kinestat"
 done
 data="$d/opt/ks/share/kinestat"
-(cd "$d" && KINESTAT_DATA="$data" "$d/opt/ks/bin/kinestat" zhou2020 -e 'show vehicle' > "$d/veh" 2>&1) ||
+(cd "$d" && "$d/opt/ks/bin/kinestat" zhou2020 -e 'show vehicle' > "$d/veh" 2>&1) ||
   fail "kinestat zhou2020 from another directory: $(cat "$d/veh")"
 grep -q "^file  *$data/vehicles/zhou2020.lua$" "$d/veh" || fail "zhou2020 not found in the data: $(cat "$d/veh")"
-(cd "$d" && KINESTAT_DATA="$data" "$d/opt/ks/bin/kinestat" -s table4.lua > "$d/t4" 2>&1) ||
+(cd "$d" && "$d/opt/ks/bin/kinestat" -s table4.lua > "$d/t4" 2>&1) ||
   fail "kinestat -s table4.lua from another directory: $(cat "$d/t4")"
 grep -q '^kinestat, four springs  *0\.08  *-47\.93  *900\.08  *3\.053' "$d/t4" || fail "table4.lua: $(head -3 "$d/t4")"
-(cd "$d" && KINESTAT_DATA="$data" "$d/opt/ks/bin/kinestat" -s lesson4_cornering < /dev/null > "$d/l4" 2>&1) ||
+(cd "$d" && "$d/opt/ks/bin/kinestat" -s lesson4_cornering < /dev/null > "$d/l4" 2>&1) ||
   fail "a lesson by its name: $(cat "$d/l4")"
 # the man page says where they are
 grep -q '/opt/ks/share/kinestat/vehicles' "$d/opt/ks/share/man/man1/kinestat.1" || fail "the man page's FILES lacks the data"
