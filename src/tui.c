@@ -630,7 +630,7 @@ static void draw_screws(const struct panel *p)
 	int c = sel_corner();
 	const struct rec *cs = child(T.corners, "corners");
 	const struct rec *o = cs ? rec_get(cs, ks_corner_names[c]) : NULL;
-	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "screws of %s", ks_corner_names[c]);
+	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "%s: S_H wheel's screw, r_s strut line", ks_corner_names[c]);
 	for (int k = 0; k < 2 && o; k++) {
 		const struct rec *v = child(o, key[k]);
 		double q[6] = { 0 };
