@@ -4,6 +4,8 @@ PREFIX  ?= /usr/local
 DESTDIR ?=
 BINDIR   = $(PREFIX)/bin
 MANDIR   = $(PREFIX)/share/man/man1
+# the vehicles, scripts and lessons, found by name from any directory (src/datadir.h)
+DATADIR  = $(PREFIX)/share/kinestat
 
 CC      ?= cc
 CFLAGS  ?= -O2 -g
@@ -38,7 +40,7 @@ SANFLAGS =
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
        roll_stiffness wheel_loads roll_report optimize model record quantities geometry travel steering \
-       study parallel
+       study parallel plausible
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader and the Chrono importer; no curses, no readline,
 # calls only the core
@@ -52,6 +54,8 @@ LAYER += cmd_rollstiff
 LAYER += cmd_geometry
 # issue 13: sens, mc, doe
 LAYER += cmd_study
+# issue 14: baseline and compare, save keeping comments, teaching, installed data
+LAYER += cmd_whatif save_patch cmd_teach datadir
 # the front ends, on top
 FRONT = output lua_api repl tui main
 
@@ -95,9 +99,9 @@ src/vocab_lua.c: lua/vehicle.lua
 	@rm -f src/vocab_lua.luac
 
 # the man page: its COMMANDS section comes from the command table
-man/kinestat.1: man/kinestat.1.in kinestat
+man/kinestat.1: man/kinestat.1.in kinestat src/datadir.flags
 	./kinestat --help-roff > man/commands.roff.tmp
-	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' man/kinestat.1.in > $@
+	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' -e 's|@DATADIR@|$(DATADIR)|g' man/kinestat.1.in > $@
 	rm -f man/commands.roff.tmp
 
 # ---- tests and benchmarks ------------------------------------------------
@@ -179,12 +183,22 @@ install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)
 	install -m 755 kinestat $(DESTDIR)$(BINDIR)/kinestat
 	install -m 644 man/kinestat.1 $(DESTDIR)$(MANDIR)/kinestat.1
+	install -d $(DESTDIR)$(DATADIR)/vehicles $(DESTDIR)$(DATADIR)/scripts/lessons
+	install -m 644 vehicles/*.lua $(DESTDIR)$(DATADIR)/vehicles
+	install -m 644 scripts/*.lua $(DESTDIR)$(DATADIR)/scripts
+	install -m 644 scripts/lessons/*.lua $(DESTDIR)$(DATADIR)/scripts/lessons
 
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
+	rm -rf $(DESTDIR)$(DATADIR)
+
+# the installed data's place is said in the man page (the program finds it
+# beside itself, src/datadir.h): the page is made again when PREFIX changes
+# (the stamp is brought up to date as the Makefile is read)
+DATADIR_STAMP := $(shell { echo '$(DATADIR)' | cmp -s - src/datadir.flags || echo '$(DATADIR)' > src/datadir.flags; })
 
 clean:
-	rm -f kinestat src/*.o src/*.d $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
+	rm -f kinestat src/*.o src/*.d src/datadir.flags $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
 	  $(TEST_BIN) $(TEST_BIN:=.d) tests/out/nop
 	rm -rf tests/out build
 

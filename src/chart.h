@@ -38,4 +38,10 @@ enum ks_status chart_travel(struct session *s, const struct cmd_args *a, struct 
 enum ks_status chart_steer(struct session *s, const struct cmd_args *a, struct rec **out, char *note, size_t n,
 		struct ks_err *err);
 
+/* issue 14: a range whose step st failed (not interrupted) after rows
+ * were made keeps them: the chart record gets "stopped" (where and why,
+ * err's message) and complete = false, and 1 is returned (the command goes
+ * on with the rows); 0 when st is no such failure. */
+int chart_stopped(struct rec *chart, const struct rec *rows, enum ks_status st, const struct ks_err *err);
+
 #endif

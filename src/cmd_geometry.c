@@ -319,7 +319,7 @@ enum ks_status cmd_geometry(struct session *s, const struct cmd_args *a, struct 
 		rec_label(rec_num(ax, "height_at_cg_mm", g.roll_axis_height_cg, "mm"), "height at the CG's x");
 	}
 	geometry_notes(r, v, &g, cs, n);
-	*out = rec_fit(r);
+	*out = r;
 	return KS_OK;
 }
 
@@ -406,7 +406,7 @@ static enum ks_status rows_done(struct session *s, const struct cmd_args *a, enu
 		rec_label(rec_num(r, "stopped_at_mm", sw->stop_at, "mm"), "stopped at");
 		rec_label(rec_str(r, "note", sw->note), "note");
 	}
-	*out = rec_fit(r);
+	*out = r;
 	return KS_OK;
 }
 
@@ -558,7 +558,7 @@ static enum ks_status steer_move(struct session *s, const struct cmd_args *a, st
 			column_num(o, &travel_cols[fig[k].q], fig[k].v);
 		rec_label(rec_num(o, "wheel_travel_mm", g->wheel_travel, "mm"), "wheel travel (jacking)");
 	}
-	*out = rec_fit(r);
+	*out = r;
 	return KS_OK;
 }
 

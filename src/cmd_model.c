@@ -1,8 +1,11 @@
 /* cmd_model.c - the commands that read or change the live model: load,
  * save, show, set, select, spring, undo, redo. */
 #include "commands.h"
+#include "datadir.h"
 #include "file_replace.h"
 #include "lua_vehicle.h"
+#include "plausible.h"
+#include "save_patch.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -31,7 +34,9 @@ static enum ks_status commit(struct session *s, const struct vehicle *next, cons
 
 enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	const char *file = args_word(a, A_FILE, "");
+	char found[1024];
+	/* issue 14: a shipped vehicle by name (datadir.h) */
+	const char *file = ks_find_file(args_word(a, A_FILE, ""), KS_FIND_VEHICLE, found, sizeof found);
 	struct vehicle v;
 	char what[1100];
 	enum ks_status st;
@@ -41,8 +46,10 @@ enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec 
 	if ((st = commit(s, &v, what, out, err)))
 		return st;
 	snprintf(s->model.path, sizeof s->model.path, "%s", file);
+	model_mark_saved(&s->model);
 	rec_label(rec_str(*out, "vehicle", v.name), "vehicle");
 	rec_label(rec_str(*out, "file", file), "file");
+	rec_plausibility(*out, &s->model.veh, NULL);
 	return KS_OK;
 }
 
@@ -51,19 +58,37 @@ static int write_vehicle(FILE *f, void *v)
 	return vfile_write(f, v);
 }
 
+static int write_text(FILE *f, void *text)
+{
+	fputs(text, f);
+	return ferror(f) ? -1 : 0;
+}
+
 enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const char *file = args_word(a, A_FILE, "");
+	char *text = NULL;
+	int rewritten = 0;
 	enum ks_status st;
+	/* issue 14: a file written by hand keeps what it says, or is refused */
+	if ((st = save_plan(file, &s->model.veh, args_has(a, A_FORCE), &text, &rewritten, err))) {
+		ks_err_prefix(err, "save");
+		return st;
+	}
 	/* a new file renamed into place (a link's target; never a device) */
-	if ((st = file_replace(file, 0, write_vehicle, &s->model.veh, err))) {
+	st = text ? file_replace(file, 0, write_text, text, err) : file_replace(file, 0, write_vehicle, &s->model.veh, err);
+	free(text);
+	if (st) {
 		ks_err_prefix(err, "save");
 		return st;
 	}
 	snprintf(s->model.path, sizeof s->model.path, "%s", file);
+	model_mark_saved(&s->model);
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	rec_label(rec_str(*out, "saved", file), "saved to");
+	if (text)
+		rec_label(rec_int(*out, "rewritten", rewritten), "numbers rewritten in place (comments kept)");
 	return KS_OK;
 }
 
@@ -86,6 +111,8 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 	const struct vehicle *v = &s->model.veh;
 	int what = args_index(a, A_TOPIC, SHOW_VEHICLE);
 	struct rec *r;
+	if (a->form->id == SHOW_SCREW_FORM) /* issue 14 (cmd_teach.c) */
+		return cmd_show_screw(s, a, out, err);
 	if (what == SHOW_HARDPOINTS) {
 		r = rec_obj(NULL, NULL);
 		struct rec *h = rec_obj(r, "hardpoints");
@@ -99,6 +126,7 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 			return st;
 		r = rec_obj(NULL, NULL);
 		rec_corners(r, v, &k);
+		rec_plausibility(r, v, &k);
 	} else if (what == SHOW_VEHICLE) {
 		r = rec_obj(NULL, NULL);
 		rec_label(rec_str(r, "name", v->name), "vehicle");
@@ -116,10 +144,21 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 		}
 		rec_label(rec_int(r, "undo", s->model.nundo), "changes to undo");
 		rec_label(rec_int(r, "redo", s->model.nredo), "changes to redo");
+		rec_label(rec_bool(r, "modified", model_modified(&s->model)), "differs from its file");
+		rec_plausibility(r, v, NULL);
 	} else {
 		if (!s->cornering)
-			return ks_fail(err, KS_EINPUT, "show result: no cornering result yet (run corner AY first)");
+			return ks_fail(err, KS_EINPUT, "show %s: no cornering result yet (run corner AY first)",
+				ks_show_topics[what]);
 		r = rec_cornering(v, s->cornering);
+		if (what == SHOW_ITERATIONS) { /* issue 14: the iterations alone, as a table */
+			struct rec *h = rec_obj(NULL, NULL);
+			rec_label(rec_num(h, "ay", s->cornering->ay, "m/s^2"), "lateral acceleration AY");
+			rec_label(rec_str(h, "model", corn_model_names[s->cornering->model]), "load model");
+			rec_table(rec_clone(rec_get(r, "history"), h), 0);
+			rec_free(r);
+			r = h;
+		}
 	}
 	*out = r;
 	return KS_OK;
@@ -135,6 +174,11 @@ static enum ks_status set_part(struct session *s, const struct cmd_args *a, cons
 	char what[256];
 	struct vehicle next;
 	enum ks_status st;
+	if (args_has(a, A_DX) || args_has(a, A_DY) || args_has(a, A_DZ))
+		return ks_fail(err, KS_EINPUT, "set %s: dx=, dy=, dz= move a hardpoint; give %s", p->word,
+			rate ? "the RATE" : "X Y Z");
+	if (!args_has(a, A_X))
+		return ks_fail(err, KS_EINPUT, "set %s: X Y Z (where to) is missing", p->word);
 	st = rate ? model_set_rate(&s->model.veh, p->index, p->point, xyz[0], &next, err) :
 		model_set_bar_point(&s->model.veh, p->index, p->point, xyz, &next, err);
 	if (st) { /* (the model's message names the part, and the corner where it matters) */
@@ -148,21 +192,57 @@ static enum ks_status set_part(struct session *s, const struct cmd_args *a, cons
 	return commit(s, &next, what, out, err);
 }
 
+/* issue 14: set POINT dx= dy= dz=: the point of the target's (first)
+ * corner moved by the offsets; 0 if no offset is given */
+static int relative_move(const struct session *s, const struct cmd_args *a, const struct garg *p, double xyz[3],
+		char *desc, size_t n)
+{
+	static const int ids[3] = { A_DX, A_DY, A_DZ };
+	const double *now = s->model.veh.corner[ks_target_corner(p->index)].pt[p->pt];
+	int any = 0;
+	size_t len = 0;
+	desc[0] = 0;
+	for (int j = 0; j < 3; j++) {
+		const struct garg *d = args_get(a, ids[j]);
+		xyz[j] = now[j] + (d ? d->num : 0);
+		if (d) {
+			len += (size_t)snprintf(desc + len, len < n ? n - len : 0, " d%c=%s", 'x' + j, d->word);
+			any = 1;
+		}
+	}
+	return any;
+}
+
 enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct garg *p = args_get(a, A_POINT);
 	double xyz[3] = { args_num(a, A_X, 0), args_num(a, A_Y, 0), args_num(a, A_Z, 0) };
-	char what[256];
+	char what[256], rel[96];
 	struct vehicle next;
 	enum ks_status st;
 	if (p->part >= 0)
 		return set_part(s, a, p, out, err);
+	double moved[3];
+	int relative = p->pt >= 0 && relative_move(s, a, p, moved, rel, sizeof rel);
+	if (relative && args_has(a, A_X))
+		return ks_fail(err, KS_EINPUT, "set %s: give X Y Z or dx=, dy=, dz=, not both", p->word);
+	if (!relative && !args_has(a, A_X))
+		return ks_fail(err, KS_EINPUT, "set %s: X Y Z (where to) or dx=, dy=, dz= (how far) is missing",
+			p->word);
+	if (relative)
+		memcpy(xyz, moved, sizeof xyz);
 	if ((st = model_set_point(&s->model.veh, p->index, p->point, xyz, &next, err))) {
 		ks_err_prefix(err, "set %s", p->word);
 		return st;
 	}
-	snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
-	return commit(s, &next, what, out, err);
+	if (relative)
+		snprintf(what, sizeof what, "set %s%s (to %.10g %.10g %.10g)", p->word, rel, xyz[0], xyz[1], xyz[2]);
+	else
+		snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
+	if ((st = commit(s, &next, what, out, err)))
+		return st;
+	rec_plausibility(*out, &s->model.veh, NULL);
+	return KS_OK;
 }
 
 enum ks_status cmd_select(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)

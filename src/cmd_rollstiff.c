@@ -98,7 +98,6 @@ static void rec_roll_report(struct rec *r, const struct vehicle *v, const struct
 	}
 	rec_label(rec_num(r, "roll_gradient_deg_per_g", rr->roll_gradient_deg_per_g, "deg/g"), "gradient, roll per g");
 	wh = rec_label(rec_obj(r, "wheels"), "wheels");
-	wh->narrow = 1;
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		struct rec *o = rec_obj(wh, ks_corner_names[i]);
 		rec_label(rec_num(o, "static_N", rr->loads.static_N[i], "N"), "static load");
@@ -149,7 +148,6 @@ enum ks_status cmd_compliance(struct session *s, const struct cmd_args *a, struc
 	snprintf(force, sizeof force, "%g N at the contact point, inwards; body held", CMPL_FORCE);
 	rec_label(rec_str(r, "side_force", force), "side force");
 	co = rec_label(rec_obj(r, "corners"), "per kN");
-	co->narrow = 1;
 	for (int k = 0; k < n; k++) {
 		enum ks_status st = cmpl_corner(&v->corner[cs[k]], &c, err);
 		struct rec *o;

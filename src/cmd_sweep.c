@@ -35,7 +35,8 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
 	if ((st = chart_ay_rows_n(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
-			args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online(), rows, err))) {
+			args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online(), rows, err)) &&
+	    !chart_stopped(r, rows, st, err)) {
 		ks_err_prefix(err, "sweep");
 		rec_free(r);
 		return st;
@@ -112,7 +113,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	const struct vehicle *v = &s->model.veh;
 	const struct garg *p = args_get(a, A_POINT);
 	char title[200], xlabel[96];
-	int n, done;
+	int n, done, upto;
 	double to = args_num(a, A_TO, 0);
 	int nt = args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online();
 	struct point_sweep P;
@@ -153,15 +154,17 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 		return ks_fail(err, KS_ENOMEM, "sweep: cannot start a thread");
 	}
 	/* the first step that failed, in order, among those finished */
+	upto = done;
 	for (int i = 0; i < done && !st; i++)
 		if ((st = P.out[i].st)) {
 			*err = P.out[i].err;
 			ks_err_prefix(err, "sweep: at %s %c = %g mm", p->word, 'x' + P.axis, range_value(P.from, P.step, i));
+			upto = i;
 		}
 	if (!st && P.stopped && done < n)
 		st = ks_fail(err, KS_EINTR, "sweep: interrupted at %s %c = %g mm (%d of %d steps done); the "
 			"model is unchanged", p->word, 'x' + P.axis, range_value(P.from, P.step, done), done, n);
-	if (st) {
+	if (st && (st == KS_EINTR || upto == 0)) {
 		free(P.out);
 		free(P.work);
 		return st;
@@ -179,7 +182,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	if (P.equilibrium)
 		rec_label(rec_str(r, "model", corn_model_names[P.model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
-	for (int i = 0; i < n; i++) {
+	for (int i = 0; i < upto; i++) {
 		const struct point_step *o = &P.out[i];
 		struct rec *row = rec_obj(rows, NULL);
 		chart_num(row, axis_key[P.axis], range_value(P.from, P.step, i), "mm", "coordinate");
@@ -196,6 +199,11 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	}
 	free(P.out);
 	free(P.work);
+	/* the rows before a failing step stay (complete: false, stopped: why) */
+	if (st && !chart_stopped(r, rows, st, err)) {
+		rec_free(r);
+		return st;
+	}
 	*out = r;
 	return KS_OK;
 }

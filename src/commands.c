@@ -4,6 +4,7 @@
  * (vocab.c, names.c). */
 #include "chrono.h"
 #include "commands.h"
+#include "datadir.h"
 #include "parallel.h"
 #include "quantities.h"
 #include "sbuf.h"
@@ -11,6 +12,7 @@
 
 #include <ctype.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -111,9 +113,10 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 		  "in deg/g (least squares, g = 9.80665) in the key" }, \
 	{ .lead = "geometry", .id = CH_GEOMETRY, \
 	  .pos = { TARGET(G_OPTIONAL), extra_pos }, \
-	  .opts = { __VA_ARGS__ }, \
-	  .help = "hardpoints, links, struts, contact points, the S_H axis of each corner and the roll " \
-		  "axis S_r in 3-D" }, \
+	  .opts = { GEOMETRY_OPTS __VA_ARGS__ }, \
+	  .help = "hardpoints, links, struts, contact points, the wheels, the body's outline, the S_H axis " \
+		  "of each corner (an arrow towards it when it runs outside the car) and the roll axis S_r, in " \
+		  "3-D or seen from the front, the side or the top" }, \
 	{ .lead = "sweep", .id = CH_SWEEP, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
 	  .help = "the last sweep" }, \
 	{ .lead = "loads", .id = CH_LOADS, \
@@ -138,6 +141,20 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
 
+/* issue 14: set POINT X Y Z, or set POINT dx=MM dy=MM dz=MM (relative) */
+#define SET_XYZ NUMBER(A_X, "X", "mm", G_OPTIONAL | G_TOGETHER), NUMBER(A_Y, "Y", "mm", G_OPTIONAL | G_TOGETHER), \
+	NUMBER(A_Z, "Z", "mm", G_OPTIONAL | G_TOGETHER)
+static const struct gopt opt_dx = { "dx", O_VALUE, MM(A_DX, "MM"), "move by this much along X (mm; axle: both sides)", 0 };
+static const struct gopt opt_dy = { "dy", O_VALUE, MM(A_DY, "MM"), "along Y (the right side mirrored: +dy moves both outward)", 0 };
+static const struct gopt opt_force = { "force", O_FLAG, FLAG(A_FORCE),
+	"write the file anew, even over one written by hand (its comments go)", 0 };
+static const struct gopt opt_history = { "history", O_FLAG, FLAG(A_HISTORY),
+	"also the table of every iteration (roll, pitch, heave, CG, spring changes and forces)", 0 };
+static const struct gopt opt_clear = { "clear", O_FLAG, FLAG(A_BASELINE_CLEAR), "forget the baseline", 0 };
+static const struct gopt opt_view = { "view", O_VALUE, WORDS(A_VIEW, "VIEW", ks_plot_views, 0),
+	"3d (the default), or seen from the front, the side or the top", 0 };
+static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 };
+
 const struct command ks_commands[] = {
 	{ "load", "load a vehicle file (Lua) as the live model",
 	  "Loads FILE in the sandbox for vehicle files and makes it the live model. "
@@ -147,8 +164,11 @@ const struct command ks_commands[] = {
 	  "Writes the live model as a Lua vehicle file that loads back to the identical model. "
 	  "The file is written anew beside FILE and renamed over it: a symbolic link's target is "
 	  "written, the permissions, owner and group are kept, and anything but a regular file is refused, "
-	  "as is a read-only file or one whose owner or group the new file cannot keep.",
-	  CMD_NEEDS_VEHICLE, cmd_save, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) } } } },
+	  "as is a read-only file or one whose owner or group the new file cannot keep. "
+	  "A vehicle file written by hand keeps its comments and layout: only the numbers that changed are "
+	  "rewritten; when a change has no place in it (or the file is no vehicle file), the save is "
+	  "refused and says why, unless force (then the file is written anew).",
+	  CMD_NEEDS_VEHICLE, cmd_save, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) }, .opts = { &opt_force } } } },
 	{ "import", "bring in a Project Chrono (Chrono::Vehicle) suspension or vehicle file",
 	  "import chrono reads a Chrono::Vehicle JSON file (metres, the suspension's ISO frame, comments "
 	  "allowed). A suspension template (DoubleWishbone, MacPhersonStrut, MultiLink) replaces the axle "
@@ -166,10 +186,16 @@ const struct command ks_commands[] = {
 	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } } },
 	{ "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
-	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result.",
-	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } } } },
+	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
+	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
+	  CMD_NEEDS_VEHICLE, cmd_show, NULL, { { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } },
+	    { .lead = "screw", .id = SHOW_SCREW_FORM, .pos = { TARGET(0) },
+	      .help = "one corner's S_H taken apart: v and w, its pitch and axis, the axis's point nearest the "
+		      "contact point, the five constraint wrenches with their reciprocal products, and the motion "
+		      "ratio and K from them (an axle: its left corner)" } } },
 	{ "set", "move a hardpoint (mm), or set a tyre, bushing or anti-roll bar",
-	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias. "
+	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias, to X Y Z, or by "
+	  "dx=, dy=, dz= from where it is (set FL.N1 dy=+10). "
 	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
 	  "The change is checked first: a singular linkage or a zero-length strut is refused. Undoable. "
 	  "POINT may also be an elastic part, followed by one RATE: front.tyre_rate (N/mm, vertical), "
@@ -179,7 +205,7 @@ const struct command ks_commands[] = {
 	  "need a bar from the vehicle file; a rate must be > 0, and one that leaves a drop link unable to "
 	  "close or the carrier's compliance singular is refused.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
-	  { { .pos = { POINT_OR_PART, MM(A_X, "X"), MM(A_Y, "Y"), MM(A_Z, "Z") } } } },
+	  { { .pos = { POINT_OR_PART, SET_XYZ }, .opts = { &opt_dx, &opt_dy, &opt_dz } } } },
 	{ "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, { { .pos = { TARGET(0) } } } },
@@ -195,9 +221,10 @@ const struct command ks_commands[] = {
 	  "1e-6 mm. model=paper (default) applies the tyre forces to the body at the contact points; "
 	  "model=linkage applies them to the wheel carriers (jacking forces). check also solves by "
 	  "Newton on the virtual work and prints both answers and their difference. maxiter=N stops "
-	  "after N steps (default 200) if the springs still move.",
+	  "after N steps (default 200) if the springs still move. history adds the table of the "
+	  "iterations (always in the JSON; show iterations shows the last one's).",
 	  CMD_NEEDS_VEHICLE, cmd_corner, NULL,
-	  { { .pos = { ACC(A_AY, "AY", 0) }, .opts = { &opt_model, &opt_check, &opt_maxiter } } } },
+	  { { .pos = { ACC(A_AY, "AY", 0) }, .opts = { &opt_model, &opt_check, &opt_maxiter, &opt_history } } } },
 	{ "spring", "switch a strut spring off or on, or set its rate",
 	  "AXLE_OR_CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no "
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",
@@ -324,7 +351,10 @@ const struct command ks_commands[] = {
 	  "KINESTAT_SIXEL=1, else text). size WxH: pixels (default 800x600; PDF at 100 per inch), "
 	  "characters in the terminal (at most 1024x1024). A file is replaced as by save, once gnuplot has "
 	  "drawn it whole. gnuplot must be on PATH; the result holds the data drawn.",
+#define GEOMETRY_OPTS &opt_view, /* issue 14: plot geometry view= (export's rows are the same) */
 	  CMD_NEEDS_VEHICLE, cmd_plot, "chart", { CHART_FORMS(, &opt_to, &opt_size) } },
+#undef GEOMETRY_OPTS
+#define GEOMETRY_OPTS
 	{ "export", "write the data behind a chart as CSV",
 	  "Writes exactly the rows the chart of plot draws: a header of column names with their units "
 	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot. A file is "
@@ -337,35 +367,82 @@ const struct command ks_commands[] = {
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_undo, NULL, { { 0 } } },
 	{ "redo", "redo the last change taken back", "Re-applies the last undone change.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_redo, NULL, { { 0 } } },
+	/* ---- issue 14: what-if, teaching ---- */
+	{ "baseline", "pin the design as it is, to compare against",
+	  "Keeps a copy of the live model as the baseline: compare then shows every result of the baseline "
+	  "beside the live model's, and the dashboard each figure's change since it. clear forgets it. "
+	  "The model is left alone.",
+	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_baseline, NULL, { { .opts = { &opt_clear } } } },
+	{ "compare", "the baseline's results beside the live model's, with their change",
+	  "Computes every named result (roll, pitch and heave at the cornering equilibrium of AY, the linear "
+	  "roll, each corner's K and motion ratio) for the baseline and for the live model, and lists them "
+	  "with their change, then what was moved or changed between the two. AY: the last corner's, else "
+	  "3 m/s^2; model= as for corner. Needs a baseline.",
+	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_compare, NULL,
+	  { { .pos = { ACC(A_AY, "AY", G_OPTIONAL) }, .opts = { &opt_model } } } },
+	{ "explain", "walk through the paper's equations with the live vehicle's numbers",
+	  "Each step of the computation in the paper's order: what it means in words, its formula and the "
+	  "live vehicle's numbers. analyze: eqs. 12-35 at AY (default 3 m/s^2), the front-left corner for "
+	  "the corner steps; corner: the iterations of the cornering at AY; opt: eq. 36 and its gradient for "
+	  "the first axle with a strut_box.",
+	  CMD_NEEDS_VEHICLE, cmd_explain, "topic",
+	  { { .lead = "analyze", .id = EXPLAIN_ANALYZE, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
+	      .help = "the linear kinestatics, eqs. 12-35" },
+	    { .lead = "corner", .id = EXPLAIN_CORNER, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
+	      .help = "the cornering iteration (Fig. 11)" },
+	    { .lead = "opt", .id = EXPLAIN_OPT, .help = "the strut-mount optimisation, eq. 36" } } },
 	{ "run", "run a Lua study on the live model",
 	  "Runs SCRIPT.lua with the standard Lua library and the kinestat API; ARGS are in `arg`.",
 	  CMD_SESSION, cmd_run, NULL,
 	  { { .pos = { FILE_(A_SCRIPT, "SCRIPT.lua", 0), { "ARGS", G_TEXT, NULL, 0, 0, 0, NULL, G_REST, NULL, A_ARGS } } } } },
 	{ "help", "list the commands, or explain one",
-	  "Without an argument lists every command; with one shows its synopsis and description.",
+	  "Without an argument lists every command; with one shows its synopsis and description; help terms "
+	  "is the glossary of the paper's symbols and the engineering words.",
 	  0, cmd_help, NULL,
-	  { { .pos = { { "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND } } } } },
-	{ "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt).",
+	  { { .pos = { { "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND } } },
+	    { .lead = "terms", .id = HELP_TERMS_FORM, .help = "the glossary: twist, wrench, reciprocal product, "
+	      "pitch, screw axis, S_H, motion ratio, wheel rate, roll axis, roll centre, jacking force, the signs" } } },
+	{ "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt). While the model "
+	  "differs from its file (a * in the dashboard's title), the workbench asks first; quit! does not.",
+	  CMD_SESSION, cmd_quit, NULL, { { 0 } } },
+	{ "quit!", "leave the workbench without asking", "Ends the session at once, unsaved changes or not.",
 	  CMD_SESSION, cmd_quit, NULL, { { 0 } } },
 };
 const int ks_ncommands = (int)(sizeof ks_commands / sizeof ks_commands[0]);
+
+/* issue 14: other words for a command (British and American spellings),
+ * accepted as its name and never offered (completion lists the names) */
+static const struct { const char *alias, *name; } cmd_aliases[] = {
+	{ "analyse", "analyze" }, { "optimise", "opt" }, { "optimize", "opt" },
+};
+#define NALIASES (int)(sizeof cmd_aliases / sizeof cmd_aliases[0])
 
 /* ---- the session's own commands ---------------------------------------------- */
 
 static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const char *name = args_word(a, A_COMMAND, NULL);
-	struct rec *r = rec_obj(NULL, NULL);
-	(void)s;
+	struct rec *r;
+	if (a->form->id == HELP_TERMS_FORM) /* issue 14: the glossary */
+		return cmd_help_terms(s, a, out, err);
+	r = rec_obj(NULL, NULL);
 	if (name) {
 		const struct command *c = cmd_find(name);
 		if (!c) {
 			rec_free(r);
-			return ks_fail(err, KS_EINPUT, "help: unknown command '%s' (help lists them)", name);
+			cmd_unknown(name, err);
+			ks_err_prefix(err, "help");
+			return KS_EINPUT;
 		}
 		rec_label(rec_str(r, "usage", cmd_usage(c, -1)), "usage");
 		rec_label(rec_str(r, "summary", c->summary), "summary");
 		rec_label(rec_str(r, "help", c->help), "description");
+		for (int k = 0; k < NALIASES; k++)
+			if (!strcmp(cmd_aliases[k].name, c->name)) {
+				const struct rec *have = rec_get(r, "aliases");
+				struct rec *al = have ? (struct rec *)have : rec_label(rec_arr(r, "aliases"), "also spelled");
+				rec_str(al, NULL, cmd_aliases[k].alias);
+			}
 		if (gram_nforms(c) > 1 || c->forms[0].help) {
 			struct rec *forms = rec_label(rec_obj(r, "forms"), "forms");
 			for (int f = 0; f < gram_nforms(c); f++)
@@ -383,8 +460,21 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 
 static enum ks_status cmd_quit(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	(void)a;
 	(void)err;
+	/* issue 14: unsaved changes and someone to ask (quit!: no question) */
+	if (strcmp(a->cmd->name, "quit!") && model_modified(&s->model) && s->confirm) {
+		char q[1200];
+		snprintf(q, sizeof q, "the model differs from %s (%d change%s to undo): leave without saving? (y/n)",
+			s->model.path[0] ? s->model.path : "its file", s->model.nundo, s->model.nundo == 1 ? "" : "s");
+		if (!s->confirm(s, q)) {
+			*out = rec_obj(NULL, NULL);
+			rec_bool(*out, "ok", 1);
+			rec_label(rec_bool(*out, "quit", 0), "quit");
+			rec_label(rec_str(*out, "staying", "save FILE keeps the changes; quit! leaves without asking"),
+				"staying");
+			return KS_OK;
+		}
+	}
 	s->quit = 1;
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
@@ -394,11 +484,12 @@ static enum ks_status cmd_quit(struct session *s, const struct cmd_args *a, stru
 
 static enum ks_status cmd_run(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	char *argv[64];
+	char *argv[64], found[1024];
 	int argc = 0;
 	if (!s->run_script)
 		return ks_fail(err, KS_EINPUT, "run: scripts are not available here");
-	argv[argc++] = (char *)args_word(a, A_SCRIPT, "");
+	/* issue 14: a shipped script or lesson by name (datadir.h) */
+	argv[argc++] = (char *)ks_find_file(args_word(a, A_SCRIPT, ""), KS_FIND_SCRIPT, found, sizeof found);
 	for (int i = 0; i < a->nrest && argc < 63; i++)
 		argv[argc++] = a->rest[i];
 	argv[argc] = NULL;
@@ -425,7 +516,71 @@ const struct command *cmd_find(const char *name)
 	for (int i = 0; i < ks_ncommands; i++)
 		if (!strcmp(ks_commands[i].name, name))
 			return &ks_commands[i];
+	for (int i = 0; i < NALIASES; i++) /* issue 14: analyse, optimise */
+		if (!strcmp(cmd_aliases[i].alias, name))
+			return cmd_find(cmd_aliases[i].name);
 	return NULL;
+}
+
+/* issue 14: the edits (insert, delete, replace, swap two neighbours) from
+ * a to b, at most max + 1 */
+static int edits(const char *a, const char *b, int max)
+{
+	int la = (int)strlen(a), lb = (int)strlen(b), d[34][34];
+	if (la > 32 || lb > 32 || abs(la - lb) > max)
+		return max + 1;
+	for (int i = 0; i <= la; i++)
+		d[i][0] = i;
+	for (int j = 0; j <= lb; j++)
+		d[0][j] = j;
+	for (int i = 1; i <= la; i++)
+		for (int j = 1; j <= lb; j++) {
+			int c = tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]), v = d[i - 1][j - 1] + c;
+			if (d[i - 1][j] + 1 < v)
+				v = d[i - 1][j] + 1;
+			if (d[i][j - 1] + 1 < v)
+				v = d[i][j - 1] + 1;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
+				v = d[i - 2][j - 2] + 1;
+			d[i][j] = v;
+		}
+	return d[la][lb];
+}
+
+const char *cmd_suggest(const char *word)
+{
+	const char *best = NULL;
+	size_t n = strlen(word);
+	/* a short word allows one edit, a longer one two */
+	int most = n <= 3 ? 1 : 2, bestd = most + 1;
+	if (n == 0)
+		return NULL;
+	for (int i = 0; i < ks_ncommands; i++) {
+		const struct command *c = &ks_commands[i];
+		int d = edits(word, c->name, most);
+		/* the start of a single command ("cor" for corner) is one too */
+		if (d > most && n >= 3 && !strncmp(c->name, word, n))
+			d = most;
+		for (int k = 0; k < NALIASES; k++) {
+			int da = strcmp(cmd_aliases[k].name, c->name) ? most + 1 : edits(word, cmd_aliases[k].alias, most);
+			if (da < d)
+				d = da;
+		}
+		if (d < bestd) {
+			bestd = d;
+			best = c->name;
+		}
+	}
+	return best;
+}
+
+void cmd_unknown(const char *word, struct ks_err *err)
+{
+	const char *s = cmd_suggest(word);
+	if (s)
+		ks_fail(err, KS_EINPUT, "unknown command '%s' \u2014 did you mean '%s'? (help lists them)", word, s);
+	else
+		ks_fail(err, KS_EINPUT, "unknown command '%s' (help lists them)", word);
 }
 
 int cmd_split(const char *line, char ***argvp)
@@ -513,8 +668,10 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 	*out = NULL;
 	if (argc < 1)
 		return ks_fail(err, KS_EINPUT, "empty command");
-	if (!(c = cmd_find(argv[0])))
-		return ks_fail(err, KS_EINPUT, "unknown command '%s' (help lists them)", argv[0]);
+	if (!(c = cmd_find(argv[0]))) {
+		cmd_unknown(argv[0], err);
+		return KS_EINPUT;
+	}
 	if ((c->flags & CMD_NEEDS_VEHICLE) && !s->model.loaded)
 		return ks_fail(err, KS_EINPUT, "%s: no vehicle loaded (load FILE first)", c->name);
 	if ((st = gram_parse(c, s, argc, argv, &a, err)))
@@ -551,9 +708,26 @@ char **cmd_complete(struct session *s, int nwords, char **words, int *files)
 	}
 	if (!(c = cmd_find(words[0])))
 		return NULL;
-	/* help COMMAND: the commands */
-	if (c->forms[0].pos[0].kind == G_COMMAND && c->forms[0].pos[0].name)
-		return nwords == 1 ? cmd_complete(s, 0, NULL, files) : NULL;
+	/* help COMMAND: the commands (and the leads of its other forms: terms) */
+	if (c->forms[0].pos[0].kind == G_COMMAND && c->forms[0].pos[0].name) {
+		char **v = nwords == 1 ? cmd_complete(s, 0, NULL, files) : NULL;
+		int n = 0, extra = 0;
+		for (int f = 1; v && f < gram_nforms(c); f++)
+			extra += c->forms[f].lead != NULL;
+		while (v && v[n])
+			n++;
+		if (v && extra) {
+			char **w = realloc(v, (size_t)(n + extra + 1) * sizeof *v);
+			if (w) {
+				v = w;
+				for (int f = 1; f < gram_nforms(c); f++)
+					if (c->forms[f].lead)
+						v[n++] = strdup(c->forms[f].lead);
+				v[n] = NULL;
+			}
+		}
+		return v;
+	}
 	return gram_complete(c, s, nwords - 1, words + 1, files);
 }
 

@@ -19,6 +19,11 @@
 extern const struct command ks_commands[];
 extern const int ks_ncommands;
 const struct command *cmd_find(const char *name);
+/* issue 14: the command a mistyped word most likely meant (within two
+ * edits, or the start of its name), or NULL; and the message for a word
+ * that is no command ("unknown command 'cornr' - did you mean 'corner'?") */
+const char *cmd_suggest(const char *word);
+void cmd_unknown(const char *word, struct ks_err *err);
 /* The usage of a command's form (form < 0: all forms), from its grammar;
  * a string kept for the process. */
 const char *cmd_usage(const struct command *c, int form);
@@ -54,11 +59,14 @@ enum arg_id {
 	/* issue 13: sens, mc, doe, threads */
 	A_SIDE, A_TOP, A_COUNT, A_TOL, A_DIST, A_SEED, A_POINTS, A_QUANTITIES, A_ROWS, A_THREADS,
 	A_DESIGN, A_LHS, A_FACTOR,
+	/* issue 14 */
+	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY, A_FORCE, A_VIEW,
 };
 
 /* the value sets (vocab.c) */
 /* show TOPIC */
-enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_NTOPICS };
+enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_ITERATIONS /* issue 14 */,
+	SHOW_NTOPICS };
 extern const char *const ks_show_topics[SHOW_NTOPICS];
 /* the charts of plot and export */
 enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP,
@@ -107,6 +115,15 @@ extern const char *const ks_dist_names[DIST_N];
 enum { MC_RUN, MC_SUMMARY };
 /* doe's factor words: POINT.AXIS FROM TO [STEP], as the grammar parses them */
 extern const struct gspec ks_doe_factor[4];
+/* issue 14: the forms of show and help; explain analyze|corner|opt */
+enum { SHOW_TOPIC_FORM, SHOW_SCREW_FORM };
+enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
+enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_NTOPICS };
+extern const char *const ks_explain_topics[EXPLAIN_NTOPICS];
+/* the command the dashboard asks for the wheel geometry (issue 10's) */
+extern const char *const ks_geometry_command;
+/* plot geometry view=3d|front|side|top (plot.h's enum plot_view order) */
+extern const char *const ks_plot_views[4];
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 
@@ -121,6 +138,8 @@ CMD(import);                                                                    
 CMD(compliance);                                                                           /* cmd_rollstiff.c */
 CMD(geometry); CMD(travel); CMD(steer);                                                    /* cmd_geometry.c */
 CMD(sens); CMD(mc); CMD(doe);                                                              /* cmd_study.c */
+CMD(baseline); CMD(compare);                                                               /* cmd_whatif.c (issue 14) */
+CMD(show_screw); CMD(help_terms); CMD(explain);                                            /* cmd_teach.c (issue 14) */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */

@@ -55,6 +55,7 @@ enum {
 	                   * may end in :NUMBER (mm); walk it with args_list_count / args_list_item */
 	G_REST_WORDS = 128u, /* with G_REST: the words left that are not options (options still parse) */
 	G_WITH_AXIS = 256u,  /* G_POINT: POINT.AXIS (front.N3.z), the axis in garg.axis */
+	G_TOGETHER = 512u, /* issue 14: neighbouring optional positionals given all or none ([X Y Z]) */
 };
 
 /* what a word is: a positional argument, or the value of an option */

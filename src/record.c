@@ -112,11 +112,9 @@ struct rec *rec_label(struct rec *node, const char *label)
 	return node;
 }
 
-struct rec *rec_fit(struct rec *node)
+struct rec *rec_table(struct rec *node, int how)
 {
-	node->fit = 1;
-	for (struct rec *c = node->first; c; c = c->next)
-		rec_fit(c);
+	node->table = how;
 	return node;
 }
 
@@ -169,8 +167,7 @@ struct rec *rec_clone(const struct rec *r, struct rec *parent)
 	c->label = r->label;
 	c->unit = r->unit;
 	c->verbatim = r->verbatim;
-	c->narrow = r->narrow;
-	c->fit = r->fit;
+	c->table = r->table;
 	for (const struct rec *k = r->first; k; k = k->next)
 		rec_clone(k, c);
 	return c;

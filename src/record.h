@@ -23,10 +23,18 @@ struct rec {
 	int n;
 	int verbatim;       /* a string the table shows as it is (a terminal chart);
 	                     * any other shows control characters escaped */
-	int narrow;         /* an object of alike objects whose label column the table
-	                     * makes only as wide as its labels (tables of 80 columns) */
-	int fit;            /* the table keeps this node within 80 columns (rec_fit) */
+	int table;          /* issue 14: how the table shows it (REC_T_*), 0 as its shape says */
 };
+
+/* issue 14: hints for the table renderer only (the JSON and Lua show all) */
+enum {
+	REC_T_ROWS = 1,     /* an object of alike objects: one member a row, its members the columns */
+	REC_T_HIDE = 2,     /* left out of the table (corner's iteration history) */
+	REC_T_SECTION = 3,  /* a section whatever its members: its texts under labels as wide as they
+	                     * need (explain, the glossary); an array: each element such a section */
+};
+/* Set the table hint of a node and return it. */
+struct rec *rec_table(struct rec *node, int how);
 
 struct rec *rec_new(enum rec_type type);
 void rec_free(struct rec *r);
@@ -45,10 +53,6 @@ struct rec *rec_null_words(struct rec *parent, const char *key, const char *word
 struct rec *rec_vec(struct rec *parent, const char *key, const double *v, int n, const char *unit);
 /* Set the label of a node and return it. */
 struct rec *rec_label(struct rec *node, const char *label);
-/* Mark a node and everything under it to be shown within 80 columns by
- * the table (columns in groups, rows in blocks, long text wrapped); the
- * JSON and the Lua tables are the same.  Returns the node. */
-struct rec *rec_fit(struct rec *node);
 
 /* Look up by dotted path ("springs.FL.force_N", "history.3.roll_deg"). */
 const struct rec *rec_get(const struct rec *r, const char *path);

@@ -1,14 +1,28 @@
-/* render_table.c - result record -> readable text tables.
+/* render_table.c - result record -> readable text tables, at most
+ * TABLE_WIDTH (80) columns wide.
  *
  * Generic layout rules, so that every command's record reads alike:
  *   a scalar            label ......... value unit
- *   a vector            label   v1 v2 ... unit
+ *   a vector            label   v1 v2 ... unit; one too long for the line
+ *                       has its values on the rows below, indented
  *   a matrix            label, then one indented row per inner array
  *   an object of alike objects (the corners, the springs): one column per
  *                       member, one row per key, a vector over several rows
- *                       (the paper's 6 x 4 screw matrices)
- *   an array of objects (a history): one row per element
- *   any other object    an indented section */
+ *                       (the paper's 6 x 4 screw matrices); REC_T_ROWS: one
+ *                       row per member instead (compare)
+ *   an array of objects (a history, a chart's rows): one row per element,
+ *                       one column per key; a table wider than the line is
+ *                       cut into blocks of columns, each led by the first
+ *   any other object    an indented section
+ *   a long text         wrapped at words under its first row (a word wider
+ *                       than the line, a path, is never cut)
+ * REC_T_HIDE leaves a node out (the JSON and Lua have it).
+ *
+ * Numbers: one format for a group of numbers that are read together (a
+ * vector, a matrix column, a table column, a row of the corners' table):
+ * four decimals, fewer for numbers too large for the column, exponents for
+ * a group of only small numbers; a value below 1e-9 (and 1e-12 of the
+ * group's largest) prints as 0, never as 9.94e-17 or -0.0000. */
 #include "render.h"
 #include "sbuf.h"
 
@@ -17,8 +31,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define TABLE_WIDTH 80
 #define LABEL_W 32
-#define FIT_W 80 /* the widest line of a fitted record (rec_fit) */
+#define NUM_W 12
 
 static const char *name_of(const struct rec *r)
 {
@@ -50,109 +65,179 @@ static int is_matrix(const struct rec *r)
 	return 1;
 }
 
-/* s right-aligned in width (no printf: the '*' widths took a fifth of a
- * whole run, issue 13) */
-static void right(struct sbuf *b, const char *s, int width)
+static int shown(const struct rec *r)
 {
-	int n = (int)strlen(s);
-	sb_pad(b, width - n);
-	sb_putn(b, s, (size_t)n);
+	return r->table != REC_T_HIDE;
 }
 
-static void num(struct sbuf *b, double x, int width)
+/* ---- numbers ------------------------------------------------------------------ */
+
+/* the format of a group of numbers */
+struct fmt {
+	double max;   /* the largest magnitude */
+	int dec;      /* decimals of a fixed-point group */
+	int expo;     /* 1: every number with an exponent */
+};
+
+static void fmt_add(struct fmt *f, const struct rec *r)
 {
-	char t[64];
-	if (!isfinite(x))
-		right(b, "-", width);
-	else if (fabs(x) < 1e-9)
-		right(b, "0.0000", width);
-	else {
-		snprintf(t, sizeof t, fabs(x) >= 1e6 || fabs(x) < 1e-3 ? "%.4e" : "%.4f", x);
-		right(b, t, width);
+	if (r && r->type == REC_NUM && isfinite(r->num) && fabs(r->num) > f->max)
+		f->max = fabs(r->num);
+}
+
+static int tiny(const struct fmt *f, double x)
+{
+	return fabs(x) < 1e-9 || fabs(x) < 1e-12 * f->max;
+}
+
+/* the format for numbers of at most width columns (a sign, the digits
+ * before the point, the point and four decimals, or fewer decimals) */
+static void fmt_done(struct fmt *f, int width)
+{
+	int digits = f->max >= 1 ? (int)floor(log10(f->max)) + 1 : 1;
+	f->expo = 0;
+	f->dec = 4;
+	if (f->max >= 1e-9 && f->max < 1e-3) { /* only small numbers: their digits, not 0.0000 */
+		f->expo = 1;
+		return;
 	}
+	if (digits + 6 > width) {
+		f->dec = width - digits - 2;
+		if (f->dec < 0) {
+			f->dec = 0;
+			if (digits + 1 > width)
+				f->expo = 1;
+		}
+	}
+}
+
+static void fmt_of_vec(struct fmt *f, const struct rec *v, int width)
+{
+	memset(f, 0, sizeof *f);
+	for (const struct rec *c = v->first; c; c = c->next)
+		fmt_add(f, c);
+	fmt_done(f, width);
+}
+
+static void put_num(struct sbuf *b, const struct fmt *f, double x, int width)
+{
+	if (!isfinite(x))
+		sb_printf(b, "%*s", width, "-");
+	else if (tiny(f, x))
+		sb_printf(b, "%*.*f", width, f->expo ? 4 : f->dec, 0.0);
+	else if (f->expo)
+		sb_printf(b, "%*.4e", width, x);
+	else {
+		char t[64];
+		snprintf(t, sizeof t, "%.*f", f->dec, x);
+		if (strspn(t, "-0.") == strlen(t)) /* -0.0000 */
+			snprintf(t, sizeof t, "%.*f", f->dec, 0.0);
+		sb_printf(b, "%*s", width, t);
+	}
+}
+
+/* the columns a number takes in a format */
+static int num_len(const struct fmt *f, double x)
+{
+	struct sbuf t = { 0 };
+	char *s;
+	int n;
+	put_num(&t, f, x, 0);
+	s = sb_take(&t);
+	n = (int)strlen(s);
+	free(s);
+	return n;
+}
+
+/* ---- text ----------------------------------------------------------------------- */
+
+/* display columns of UTF-8 text (a continuation byte takes none) */
+static int text_cols(const char *s)
+{
+	int n = 0;
+	for (; *s; s++)
+		n += ((unsigned char)*s & 0xc0) != 0x80;
+	return n;
 }
 
 /* a string as the table shows it: escaped (sb_put_visible), unless verbatim */
-static void text(struct sbuf *b, const struct rec *r, int width)
+static char *visible_text(const struct rec *r)
 {
 	struct sbuf t = { 0 };
-	char *v;
-	if (r->verbatim) {
-		right(b, r->str, width);
+	if (r->verbatim)
+		sb_puts(&t, r->str);
+	else
+		sb_put_visible(&t, r->str, 0);
+	return sb_take(&t);
+}
+
+/* text from column col on, wrapped at words within the line; continuation
+ * rows start at column col */
+static void wrapped(struct sbuf *b, const char *t, int col)
+{
+	int room = TABLE_WIDTH - col;
+	if (room < 20 || text_cols(t) <= room) {
+		sb_puts(b, t);
 		return;
 	}
-	sb_put_visible(&t, r->str, 0);
-	v = sb_take(&t);
-	right(b, v, width);
-	free(v);
-}
-
-/* text put on from column col (after a space when sep), wrapped at spaces
- * before FIT_W, the lines after the first from column cont; returns the
- * column it ends at */
-static int wrap(struct sbuf *b, const char *p, int col, int cont, int sep)
-{
-	for (int gap = sep; *p; gap = 1) {
-		size_t len = strcspn(p, " ");
-		if (col > cont && col + gap + (int)len > FIT_W) {
-			sb_printf(b, "\n%*s", cont, "");
-			col = cont;
-		} else if (gap) {
-			sb_putc(b, ' ');
-			col++;
-		}
-		sb_printf(b, "%.*s", (int)len, p);
-		col += (int)len;
-		p += len;
-		while (*p == ' ')
+	while (*t) {
+		const char *p = t, *brk = NULL;
+		int cols = 0;
+		while (*p && cols < room) {
+			if (*p == ' ')
+				brk = p;
+			cols += ((unsigned char)*p & 0xc0) != 0x80;
 			p++;
+		}
+		if (!*p) {
+			sb_puts(b, t);
+			return;
+		}
+		if (*p == ' ')
+			brk = p;
+		if (!brk || brk == t) { /* one word wider than the line (a path): whole, on a row of its own */
+			while (*p && *p != ' ')
+				p++;
+			brk = p;
+		}
+		sb_printf(b, "%.*s", (int)(brk - t), t);
+		t = brk;
+		while (*t == ' ')
+			t++;
+		if (*t)
+			sb_printf(b, "\n%*s", col, "");
 	}
-	return col;
 }
 
-/* a fitted string: its label and its text, both wrapped within FIT_W, the
- * text from column LABEL_W + 1 */
-static void fitted_text(struct sbuf *b, const struct rec *r, int indent)
+static void scalar(struct sbuf *b, const struct rec *r, const struct fmt *f, int width)
 {
-	struct sbuf t = { 0 };
-	char *v;
-	int col;
-	sb_put_visible(&t, r->str, 0);
-	v = sb_take(&t);
-	sb_printf(b, "%*s", indent, "");
-	col = wrap(b, name_of(r), indent, indent + 2, 0);
-	if (col < LABEL_W) {
-		sb_printf(b, "%*s", LABEL_W - col, "");
-		col = LABEL_W;
-	}
-	wrap(b, v, col, LABEL_W + 1, 1);
-	free(v);
-}
-
-static void scalar(struct sbuf *b, const struct rec *r, int width)
-{
-	char t[32];
+	struct fmt own;
 	switch (r->type) {
-	case REC_NUM: num(b, r->num, width); break;
-	case REC_INT: snprintf(t, sizeof t, "%lld", r->ival); right(b, t, width); break;
-	case REC_BOOL: right(b, r->ival ? "yes" : "no", width); break;
-	case REC_STR: text(b, r, width); break;
-	case REC_NULL: right(b, r->str ? r->str : "-", width); break; /* (words of the command's own) */
-	default: right(b, "-", width); break;
+	case REC_NUM:
+		if (!f) {
+			memset(&own, 0, sizeof own);
+			fmt_add(&own, r);
+			fmt_done(&own, width > 0 ? width : NUM_W);
+			f = &own;
+		}
+		put_num(b, f, r->num, width);
+		break;
+	case REC_INT: sb_printf(b, "%*lld", width, r->ival); break;
+	case REC_BOOL: sb_printf(b, "%*s", width, r->ival ? "yes" : "no"); break;
+	case REC_STR: {
+		char *v = visible_text(r);
+		sb_printf(b, "%*s", width, v);
+		free(v);
+		break;
 	}
-}
-
-static void label_w(struct sbuf *b, int indent, const char *text, int width)
-{
-	size_t n = strlen(text);
-	sb_pad(b, indent);
-	sb_putn(b, text, n);
-	sb_pad(b, width - indent - (int)n);
+	case REC_NULL: sb_printf(b, "%*s", width, r->str ? r->str : "-"); break; /* (words of the command's own) */
+	default: sb_printf(b, "%*s", width, "-"); break;
+	}
 }
 
 static void label(struct sbuf *b, int indent, const char *text)
 {
-	label_w(b, indent, text, LABEL_W);
+	sb_printf(b, "%*s%-*s", indent, "", LABEL_W - indent, text);
 }
 
 static const char *unit_of(const struct rec *r)
@@ -164,15 +249,108 @@ static const char *unit_of(const struct rec *r)
 	return NULL;
 }
 
+static int unit_len(const struct rec *r)
+{
+	const char *u = unit_of(r);
+	return u && *u ? 2 + (int)strlen(u) : 0;
+}
+
 static void unit(struct sbuf *b, const struct rec *r)
 {
 	const char *u = unit_of(r);
-	if (u && *u) {
-		sb_putn(b, "  ", 2);
-		sb_puts(b, u);
-	}
+	if (u && *u)
+		sb_printf(b, "  %s", u);
 	sb_putc(b, '\n');
 }
+
+/* the width of the label column at indent: LABEL_W, or the longest label
+ * of the rows (and at least the one given) */
+static int label_cols(int indent, const char *text)
+{
+	int n = indent + text_cols(text);
+	return n < LABEL_W ? LABEL_W : n;
+}
+
+/* ---- vectors and matrices ------------------------------------------------------- */
+
+static void vector(struct sbuf *b, const struct rec *r, int indent)
+{
+	struct fmt f;
+	int n = r->n, lc = label_cols(indent, name_of(r)), per;
+	fmt_of_vec(&f, r, NUM_W);
+	if (lc + n * (NUM_W + 1) + unit_len(r) <= TABLE_WIDTH) {
+		label(b, indent, name_of(r));
+		for (const struct rec *c = r->first; c; c = c->next) {
+			sb_putc(b, ' ');
+			scalar(b, c, &f, NUM_W);
+		}
+		unit(b, r);
+		return;
+	}
+	/* the label alone, the values below it */
+	sb_printf(b, "%*s%s", indent, "", name_of(r));
+	per = (TABLE_WIDTH - indent - 1 - unit_len(r)) / (NUM_W + 1);
+	if (per < 1)
+		per = 1;
+	if (per < n && unit_len(r)) { /* the unit beside the label, the values on full rows */
+		unit(b, r);
+		per = (TABLE_WIDTH - indent - 1) / (NUM_W + 1);
+	} else {
+		sb_putc(b, '\n');
+	}
+	{
+		int k = 0;
+		for (const struct rec *c = r->first; c; c = c->next, k++) {
+			if (k % per == 0)
+				sb_printf(b, "%*s", indent + 1, "");
+			sb_putc(b, ' ');
+			scalar(b, c, &f, NUM_W);
+			if (k % per == per - 1 || !c->next) {
+				if (!c->next && per >= n)
+					unit(b, r);
+				else
+					sb_putc(b, '\n');
+			}
+		}
+	}
+}
+
+static void matrix(struct sbuf *b, const struct rec *r, int indent)
+{
+	struct fmt f[16];
+	int ncol = 0, at;
+	for (const struct rec *row = r->first; row; row = row->next)
+		if (row->n > ncol)
+			ncol = row->n;
+	if (ncol > 16)
+		ncol = 16;
+	memset(f, 0, sizeof f);
+	for (const struct rec *row = r->first; row; row = row->next) {
+		int j = 0;
+		for (const struct rec *c = row->first; c && j < ncol; c = c->next)
+			fmt_add(&f[j++], c);
+	}
+	for (int j = 0; j < ncol; j++)
+		fmt_done(&f[j], NUM_W);
+	at = LABEL_W + ncol * (NUM_W + 1) <= TABLE_WIDTH ? LABEL_W : indent + 2;
+	if (at + ncol * (NUM_W + 1) > TABLE_WIDTH)
+		at = TABLE_WIDTH - ncol * (NUM_W + 1) > 0 ? TABLE_WIDTH - ncol * (NUM_W + 1) : 0;
+	sb_printf(b, "%*s%s", indent, "", name_of(r));
+	if (unit_of(r->first))
+		sb_printf(b, "  (%s)", unit_of(r->first));
+	sb_putc(b, '\n');
+	for (const struct rec *row = r->first; row; row = row->next) {
+		int j = 0;
+		sb_printf(b, "%*s", at, "");
+		for (const struct rec *c = row->first; c; c = c->next, j++) {
+			sb_putc(b, ' ');
+			scalar(b, c, j < ncol ? &f[j] : NULL, NUM_W);
+		}
+		sb_putc(b, '\n');
+	}
+}
+
+/* ---- the corners' table: one column per member ------------------------------------- */
 
 /* members all objects with the same keys in the same order */
 static int alike_objects(const struct rec *r)
@@ -185,7 +363,7 @@ static int alike_objects(const struct rec *r)
 		if (c->type != REC_OBJ || c->n != f->n)
 			return 0;
 		for (a = c->first, k = f->first; a && k; a = a->next, k = k->next)
-			if (strcmp(a->key, k->key) || (a->type != k->type && !(is_scalar(a) && is_scalar(k))) ||
+			if (strcmp(a->key, k->key) || a->type != k->type ||
 			    (a->type == REC_ARR && a->n != k->n))
 				return 0;
 	}
@@ -200,228 +378,355 @@ static const struct rec *nth(const struct rec *r, int i)
 	return c;
 }
 
-/* the column width: 12, or the longest string value of the members */
+/* the column width: NUM_W, or the longest string value or key of the members */
 static int column_width(const struct rec *r)
 {
-	int w = 12;
-	for (const struct rec *c = r->first; c; c = c->next)
+	int w = NUM_W;
+	for (const struct rec *c = r->first; c; c = c->next) {
+		if ((int)strlen(c->key) > w)
+			w = (int)strlen(c->key);
 		for (const struct rec *v = c->first; v; v = v->next)
-			if ((v->type == REC_STR || (v->type == REC_NULL && v->str)) && (int)strlen(v->str) > w)
-				w = (int)strlen(v->str);
-	return w;
-}
-
-/* the label column of a table: LABEL_W, or (narrow) as wide as its labels */
-static int label_width(const struct rec *r, int indent)
-{
-	int w = indent + (int)strlen(name_of(r)) + 1;
-	if (!r->narrow)
-		return LABEL_W;
-	for (const struct rec *k = r->first->first; k; k = k->next)
-		if (indent + 2 + (int)strlen(name_of(k)) + 1 > w)
-			w = indent + 2 + (int)strlen(name_of(k)) + 1;
-	return w < LABEL_W ? w : LABEL_W;
-}
-
-/* the widest unit of the members' keys, with its two spaces */
-static int unit_width(const struct rec *f)
-{
-	int w = 0;
-	for (const struct rec *k = f->first; k; k = k->next) {
-		const char *u = unit_of(k);
-		if (u && *u && (int)strlen(u) + 2 > w)
-			w = (int)strlen(u) + 2;
+			if ((v->type == REC_STR || (v->type == REC_NULL && v->str)) && text_cols(v->str) > w)
+				w = text_cols(v->str);
 	}
 	return w;
 }
 
-/* the members from .. from + count - 1 of an object of alike objects */
-static void column_group(struct sbuf *b, const struct rec *r, int indent, int w, int lw, int from, int count)
+/* a row label of the corners' table, with its unit when the units go there */
+static void row_label(char *buf, size_t n, const struct rec *key, int with_unit)
 {
-	const struct rec *f = r->first, *first = nth(r, from);
-	label_w(b, indent, name_of(r), lw);
-	for (const struct rec *c = first; c && c != nth(r, from + count); c = c->next)
-		sb_printf(b, " %*s", w, c->key);
-	sb_putc(b, '\n');
-	for (int k = 0; k < f->n; k++) {
-		const struct rec *key = nth(f, k);
-		int rows = key->type == REC_ARR ? key->n : 1;
-		if (key->type == REC_OBJ)
-			continue;
-		for (int row = 0; row < rows; row++) {
-			label_w(b, indent + 2, row == 0 ? name_of(key) : "", lw);
-			for (const struct rec *c = first; c && c != nth(r, from + count); c = c->next) {
-				const struct rec *v = nth(c, k);
-				if (v->type == REC_ARR)
-					v = nth(v, row);
-				sb_putc(b, ' ');
-				if (v && is_scalar(v))
-					scalar(b, v, w);
-				else
-					sb_pad(b, w);
-			}
-			unit(b, key);
-		}
-	}
+	const char *u = unit_of(key);
+	if (with_unit && u && *u)
+		snprintf(buf, n, "%s (%s)", name_of(key), u);
+	else
+		snprintf(buf, n, "%s", name_of(key));
 }
 
-/* one column per member; a fitted table (rec_fit) in groups of as many
- * members as fit in FIT_W columns */
 static void columns(struct sbuf *b, const struct rec *r, int indent)
 {
-	int w = column_width(r), per = r->n, lw = label_width(r, indent);
-	if (r->fit) {
-		int room = FIT_W - (indent > lw ? indent : lw) - unit_width(r->first);
-		int groups;
-		per = room / (w + 1);
-		if (per < 1)
-			per = 1;
-		groups = (r->n + per - 1) / per;
-		per = (r->n + groups - 1) / groups; /* groups alike: 2 + 2, not 3 + 1 */
+	const struct rec *f = r->first;
+	int w = column_width(r), lw = LABEL_W, ulen = 0, per, nm = r->n, inlabel = 0;
+	char lab[160];
+	for (int k = 0; k < f->n; k++)
+		if (unit_len(nth(f, k)) > ulen)
+			ulen = unit_len(nth(f, k));
+	/* too wide with the units at the end: the label column as narrow as its
+	 * labels, then the units in the labels, then narrower columns, then
+	 * the members in blocks */
+	for (int pass = 0; pass < 3 && lw + nm * (w + 1) + (inlabel ? 0 : ulen) > TABLE_WIDTH; pass++) {
+		int need = indent + text_cols(name_of(r));
+		inlabel = pass >= 2;
+		if (pass >= 1 && w > 11)
+			w = 11;
+		for (int k = 0; k < f->n; k++) {
+			int l;
+			row_label(lab, sizeof lab, nth(f, k), inlabel);
+			l = indent + 2 + text_cols(lab);
+			if (l > need)
+				need = l;
+		}
+		lw = need + 1 < LABEL_W ? need + 1 : LABEL_W;
 	}
-	for (int from = 0; from < r->n; from += per)
-		column_group(b, r, indent, w, lw, from, per);
+	if (inlabel)
+		ulen = 0;
+	per = (TABLE_WIDTH - lw - ulen) / (w + 1);
+	if (per < 1)
+		per = 1;
+	for (int from = 0; from < nm; from += per) {
+		int to = from + per < nm ? from + per : nm;
+		sb_printf(b, "%*s%-*s", indent, "", lw - indent, name_of(r));
+		for (int m = from; m < to; m++)
+			sb_printf(b, " %*s", w, nth(r, m)->key);
+		sb_putc(b, '\n');
+		for (int k = 0; k < f->n; k++) {
+			const struct rec *key = nth(f, k);
+			int rows = key->type == REC_ARR ? key->n : 1;
+			if (key->type == REC_OBJ || !shown(key))
+				continue;
+			row_label(lab, sizeof lab, key, inlabel);
+			for (int row = 0; row < rows; row++) {
+				struct fmt fm;
+				memset(&fm, 0, sizeof fm);
+				for (const struct rec *c = f; c; c = c->next) { /* one format along the row */
+					const struct rec *v = nth(c, k);
+					fmt_add(&fm, v && v->type == REC_ARR ? nth(v, row) : v);
+				}
+				fmt_done(&fm, w);
+				sb_printf(b, "%*s%-*s", indent + 2, "", lw - indent - 2, row == 0 ? lab : "");
+				for (int m = from; m < to; m++) {
+					const struct rec *v = nth(nth(r, m), k);
+					if (v && v->type == REC_ARR)
+						v = nth(v, row);
+					sb_putc(b, ' ');
+					if (v && is_scalar(v))
+						scalar(b, v, &fm, w);
+					else
+						sb_printf(b, "%*s", w, "");
+				}
+				if (inlabel)
+					sb_putc(b, '\n');
+				else
+					unit(b, key);
+			}
+		}
+	}
 }
 
-/* A column of a history: a scalar member, or one element of a vector
- * member (key[i]). */
-struct hcol {
-	int member, elem;          /* elem -1: the member itself */
-	char head[40];
+/* ---- tables of rows: an array of objects, or an object shown a member a row ------- */
+
+#define MAXCOLS 64
+
+struct col {
+	const struct rec *key;  /* the first row's member */
+	int sub;                /* its element (a vector member), or -1 */
+	char head[48];
 	int width;
+	struct fmt f;
 };
 
-static void history_block(struct sbuf *b, const struct rec *r, int indent, const struct hcol *col,
-		const int *pick, int n)
+/* the cell of column c in row e */
+static const struct rec *cell(const struct rec *e, const struct col *c, int index)
 {
-	sb_printf(b, "%*s", indent + 2, "");
-	for (int j = 0; j < n; j++)
-		sb_printf(b, " %*s", col[pick[j]].width, col[pick[j]].head);
-	sb_putc(b, '\n');
-	for (const struct rec *e = r->first; e; e = e->next) {
-		sb_printf(b, "%*s", indent + 2, "");
-		for (int j = 0; j < n; j++) {
-			const struct hcol *c = &col[pick[j]];
-			const struct rec *v = nth(e, c->member);
-			if (v && c->elem >= 0)
-				v = v->type == REC_ARR ? nth(v, c->elem) : NULL;
-			sb_putc(b, ' ');
-			if (v && is_scalar(v))
-				scalar(b, v, c->width);
-			else
-				sb_printf(b, "%*s", c->width, "");
+	const struct rec *v = nth(e, index);
+	if (v && c->key->key && v->key && strcmp(v->key, c->key->key)) /* not in the same order */
+		for (v = e->first; v && strcmp(v->key ? v->key : "", c->key->key); v = v->next)
+			;
+	if (v && c->sub >= 0)
+		v = v->type == REC_ARR ? nth(v, c->sub) : NULL;
+	return v;
+}
+
+static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_member)
+{
+	const struct rec *f = r->first;
+	struct col cols[MAXCOLS];
+	int idx[MAXCOLS], nc = 0, lw = 0, at, nw;
+	/* the columns: the first row's members, a vector's elements one each */
+	{
+		int i = 0;
+		for (const struct rec *k = f->first; k && nc < MAXCOLS; k = k->next, i++) {
+			int n = k->type == REC_ARR ? k->n : 1;
+			if (k->type == REC_OBJ || !shown(k))
+				continue;
+			for (int s = 0; s < n && nc < MAXCOLS; s++) {
+				struct col *c = &cols[nc];
+				memset(c, 0, sizeof *c);
+				c->key = k;
+				c->sub = k->type == REC_ARR ? s : -1;
+				if (k->type == REC_ARR)
+					snprintf(c->head, sizeof c->head, "%s[%d]", k->key ? k->key : "", s);
+				else
+					snprintf(c->head, sizeof c->head, "%s", k->key ? k->key : "");
+				idx[nc++] = i;
+			}
 		}
-		sb_putc(b, '\n');
+	}
+	for (int j = 0; j < nc; j++) {
+		struct col *c = &cols[j];
+		memset(&c->f, 0, sizeof c->f);
+		for (const struct rec *e = f; e; e = e->next)
+			fmt_add(&c->f, cell(e, c, idx[j]));
+		fmt_done(&c->f, NUM_W);
+		c->width = (int)strlen(c->head);
+		for (const struct rec *e = f; e; e = e->next) {
+			const struct rec *v = cell(e, c, idx[j]);
+			int l = 1;
+			if (!v)
+				continue;
+			if (v->type == REC_NUM)
+				l = num_len(&c->f, v->num);
+			else if (v->type == REC_INT)
+				l = snprintf(NULL, 0, "%lld", v->ival);
+			else if (v->type == REC_STR)
+				l = text_cols(v->str);
+			else if (v->type == REC_BOOL)
+				l = 3;
+			if (l > c->width)
+				c->width = l;
+		}
+	}
+	if (by_member) /* the row labels: the members' labels */
+		for (const struct rec *e = f; e; e = e->next) {
+			int l = text_cols(name_of(e));
+			if (l > lw)
+				lw = l;
+		}
+	/* a table of members is headed by its column line; rows by their name */
+	if (!by_member)
+		sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+	else if (lw < text_cols(name_of(r)))
+		lw = text_cols(name_of(r));
+	at = indent + (by_member ? 0 : 2);
+	{
+		int total = at + (by_member ? lw : 0), fits = 1;
+		for (int j = 0; j < nc; j++)
+			total += cols[j].width + 1;
+		if (total > TABLE_WIDTH && !by_member && at > indent) { /* the indent, before cutting */
+			total -= at - indent;
+			at = indent;
+		}
+		fits = total <= TABLE_WIDTH;
+		/* cut into blocks of columns: each led by the row's number */
+		nw = fits || by_member ? 0 : snprintf(NULL, 0, "%d", r->n - 1) + 1;
+		for (int from = 0; from < nc;) {
+			int to = from, w = at + (by_member ? lw : 0) + nw, row = 0;
+			while (to < nc && (to == from || w + cols[to].width + 1 <= TABLE_WIDTH))
+				w += cols[to++].width + 1;
+			if (!fits && from > 0)
+				sb_putc(b, '\n');
+			sb_printf(b, "%*s", at, "");
+			if (by_member)
+				sb_printf(b, "%-*s", lw, name_of(r));
+			if (nw)
+				sb_printf(b, "%*s", nw, "#");
+			for (int j = from; j < to; j++)
+				sb_printf(b, " %*s", cols[j].width, cols[j].head);
+			sb_putc(b, '\n');
+			for (const struct rec *e = f; e; e = e->next, row++) {
+				const char *u = NULL;
+				sb_printf(b, "%*s", at, "");
+				if (by_member)
+					sb_printf(b, "%-*s", lw, name_of(e));
+				if (nw)
+					sb_printf(b, "%*d", nw, row);
+				for (int j = from; j < to; j++) {
+					const struct rec *v = cell(e, &cols[j], idx[j]);
+					sb_putc(b, ' ');
+					if (v && is_scalar(v))
+						scalar(b, v, &cols[j].f, cols[j].width);
+					else
+						sb_printf(b, "%*s", cols[j].width, "");
+					if (v && v->unit && !u)
+						u = v->unit;
+				}
+				if (by_member && u && w + 2 + (int)strlen(u) <= TABLE_WIDTH)
+					sb_printf(b, "  %s", u);
+				sb_putc(b, '\n');
+			}
+			from = to;
+		}
 	}
 }
 
-/* one row per element, one column per member (the first element's); a
- * fitted history (rec_fit) in blocks of columns that fit in FIT_W, each
- * with the first column again, its headers as wide as they are */
-static void history(struct sbuf *b, const struct rec *r, int indent)
+/* ---- the walk -------------------------------------------------------------------- */
+
+static void node(struct sbuf *b, const struct rec *r, int indent);
+
+/* a section: its name, then its texts under labels as wide as they need,
+ * anything else as usual; an array: each element a section */
+static void section(struct sbuf *b, const struct rec *r, int indent, int number)
 {
-	struct hcol *col;
-	int ncol = 0, cap = 0, *pick;
-	sb_printf(b, "%*s%s\n", indent, "", name_of(r));
-	for (const struct rec *k = r->first->first; k; k = k->next)
-		cap += k->type == REC_ARR ? k->n : 1;
-	if (!cap)
+	int lw = 0;
+	if (r->type == REC_ARR) { /* its elements numbered */
+		int i = 0;
+		if (r->key || r->label)
+			sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+		for (const struct rec *c = r->first; c; c = c->next) {
+			sb_putc(b, '\n');
+			if (c->table == REC_T_SECTION)
+				section(b, c, indent, ++i);
+			else
+				node(b, c, indent);
+		}
 		return;
-	col = calloc((size_t)cap, sizeof *col);
-	pick = calloc((size_t)cap, sizeof *pick);
-	if (!col || !pick)
-		abort();
-	{
-		int m = 0;
-		for (const struct rec *k = r->first->first; k; k = k->next, m++)
-			for (int i = 0; i < (k->type == REC_ARR ? k->n : 1); i++) {
-				struct hcol *c = &col[ncol++];
-				c->member = m;
-				c->elem = k->type == REC_ARR ? i : -1;
-				if (k->type == REC_ARR)
-					snprintf(c->head, sizeof c->head, "%s[%d]", k->key, i);
-				else
-					snprintf(c->head, sizeof c->head, "%s", k->key ? k->key : "");
-				c->width = 11;
-				if (r->fit && (int)strlen(c->head) > c->width)
-					c->width = (int)strlen(c->head);
-			}
 	}
-	if (!r->fit) {
-		for (int j = 0; j < ncol; j++)
-			pick[j] = j;
-		history_block(b, r, indent, col, pick, ncol);
-	} else {
-		int next = 1;
-		do { /* the first column, then as many as fit */
-			int n = 0, used = indent + 2 + col[0].width + 1;
-			pick[n++] = 0;
-			while (next < ncol && (n == 1 || used + col[next].width + 1 <= FIT_W)) {
-				used += col[next].width + 1;
-				pick[n++] = next++;
-			}
-			history_block(b, r, indent, col, pick, n);
-		} while (next < ncol);
+	if (number)
+		sb_printf(b, "%*s%d. %s\n", indent, "", number, name_of(r));
+	else if (r->key || r->label)
+		sb_printf(b, "%*s%s\n", indent, "", name_of(r));
+	indent += 2;
+	for (const struct rec *c = r->first; c; c = c->next)
+		if (shown(c) && c->type == REC_STR && text_cols(name_of(c)) > lw)
+			lw = text_cols(name_of(c));
+	for (const struct rec *c = r->first; c; c = c->next) {
+		if (!shown(c))
+			continue;
+		if (c->type == REC_STR) {
+			char *v = visible_text(c);
+			sb_printf(b, "%*s%-*s  ", indent, "", lw, name_of(c));
+			wrapped(b, v, indent + lw + 2);
+			sb_putc(b, '\n');
+			free(v);
+		} else if (c->table == REC_T_SECTION) {
+			section(b, c, indent, 0);
+		} else {
+			node(b, c, indent);
+		}
 	}
-	free(col);
-	free(pick);
 }
 
 static void node(struct sbuf *b, const struct rec *r, int indent)
 {
-	if (r->type == REC_STR && r->fit && !r->verbatim) {
-		fitted_text(b, r, indent);
-		unit(b, r);
-	} else if (is_scalar(r)) {
+	if (!shown(r))
+		return;
+	if (r->table == REC_T_SECTION && (r->type == REC_OBJ || r->type == REC_ARR)) {
+		section(b, r, indent, 0);
+		return;
+	}
+	if (is_scalar(r)) {
+		int lc = label_cols(indent, name_of(r));
+		if (r->type == REC_STR && !r->verbatim && lc > LABEL_W && lc + 1 + text_cols(r->str) > TABLE_WIDTH) {
+			/* a label too long for its column (a usage line): the text under it */
+			char *v = visible_text(r);
+			sb_printf(b, "%*s", indent, "");
+			wrapped(b, name_of(r), indent + 2);
+			sb_printf(b, "\n%*s", indent + 4, "");
+			wrapped(b, v, indent + 4);
+			sb_putc(b, '\n');
+			free(v);
+			return;
+		}
 		label(b, indent, name_of(r));
 		sb_putc(b, ' ');
-		if (r->type == REC_STR)
-			text(b, r, 0);
-		else
-			scalar(b, r, 12);
+		if (r->type == REC_STR) {
+			char *v = visible_text(r);
+			if (r->verbatim)
+				sb_puts(b, v);
+			else
+				wrapped(b, v, lc + 1);
+			free(v);
+		} else {
+			scalar(b, r, NULL, NUM_W);
+		}
 		unit(b, r);
 	} else if (is_numvec(r)) {
-		label(b, indent, name_of(r));
-		for (const struct rec *c = r->first; c; c = c->next) {
-			sb_putc(b, ' ');
-			scalar(b, c, 12);
-		}
-		unit(b, r);
+		vector(b, r, indent);
 	} else if (is_matrix(r)) {
-		sb_pad(b, indent);
-		sb_puts(b, name_of(r));
-		if (unit_of(r->first)) {
-			sb_puts(b, "  (");
-			sb_puts(b, unit_of(r->first));
-			sb_putc(b, ')');
-		}
-		sb_putc(b, '\n');
-		for (const struct rec *row = r->first; row; row = row->next) {
-			label(b, indent + 2, "");
-			for (const struct rec *c = row->first; c; c = c->next) {
-				sb_putc(b, ' ');
-				scalar(b, c, 12);
-			}
-			sb_putc(b, '\n');
-		}
+		matrix(b, r, indent);
+	} else if (r->table == REC_T_ROWS && alike_objects(r)) {
+		rows_table(b, r, indent, 1);
 	} else if (alike_objects(r)) {
 		columns(b, r, indent);
 	} else if (r->type == REC_ARR && r->first && r->first->type == REC_OBJ) {
-		history(b, r, indent);
-	} else if (r->type == REC_ARR) {
-		label(b, indent, name_of(r));
+		rows_table(b, r, indent, 0);
+	} else if (r->type == REC_ARR && r->first && r->first->type == REC_STR && strchr(r->first->str, ' ')) {
+		/* sentences (warnings): one a row, under the label */
+		sb_printf(b, "%*s%s\n", indent, "", name_of(r));
 		for (const struct rec *c = r->first; c; c = c->next) {
-			sb_putc(b, ' ');
-			if (is_scalar(c))
-				scalar(b, c, 0);
-		}
-		sb_putc(b, '\n');
-	} else {
-		if (r->key || r->label) {
-			sb_pad(b, indent);
-			sb_puts(b, name_of(r));
+			char *v = c->type == REC_STR ? visible_text(c) : NULL;
+			sb_printf(b, "%*s- ", indent + 2, "");
+			wrapped(b, v ? v : "", indent + 4);
 			sb_putc(b, '\n');
+			free(v);
 		}
+	} else if (r->type == REC_ARR) {
+		struct sbuf t = { 0 };
+		char *v;
+		for (const struct rec *c = r->first; c; c = c->next) {
+			if (c != r->first)
+				sb_putc(&t, ' ');
+			if (is_scalar(c))
+				scalar(&t, c, NULL, 0);
+		}
+		v = sb_take(&t);
+		label(b, indent, name_of(r));
+		sb_putc(b, ' ');
+		wrapped(b, v, label_cols(indent, name_of(r)) + 1);
+		sb_putc(b, '\n');
+		free(v);
+	} else {
+		if (r->key || r->label)
+			sb_printf(b, "%*s%s\n", indent, "", name_of(r));
 		for (const struct rec *c = r->first; c; c = c->next)
 			node(b, c, indent + (r->key || r->label ? 2 : 0));
 	}

@@ -2,7 +2,8 @@
  * the commands that switch on them; the model's own names are in names.c. */
 #include "commands.h"
 
-const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result" };
+const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result",
+	"iterations" /* issue 14 */ };
 const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep",
 	"loads" /* issue 11 */, "travel", "steer" /* issue 10 */, "mc" /* issue 13 */ };
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
@@ -27,3 +28,7 @@ const struct gspec ks_doe_factor[4] = {
 	{ "TO", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_TO },
 	{ "STEP", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_STEP },
 };
+/* issue 14 */
+const char *const ks_explain_topics[EXPLAIN_NTOPICS] = { "analyze", "corner", "opt" };
+const char *const ks_plot_views[4] = { "3d", "front", "side", "top" };
+const char *const ks_geometry_command = "geometry";
