@@ -158,15 +158,16 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	for (int i = 0; i < done && !st; i++)
 		if ((st = P.out[i].st)) {
 			*err = P.out[i].err;
-			ks_err_prefix(err, "sweep: at %s %c = %g mm", p->word, 'x' + P.axis, range_value(P.from, P.step, i));
+			ks_err_prefix(err, "at %s %c = %g mm", p->word, 'x' + P.axis, range_value(P.from, P.step, i));
 			upto = i;
 		}
 	if (!st && P.stopped && done < n)
-		st = ks_fail(err, KS_EINTR, "sweep: interrupted at %s %c = %g mm (%d of %d steps done); the "
+		st = ks_fail(err, KS_EINTR, "interrupted at %s %c = %g mm (%d of %d steps done); the "
 			"model is unchanged", p->word, 'x' + P.axis, range_value(P.from, P.step, done), done, n);
 	if (st && (st == KS_EINTR || upto == 0)) {
 		free(P.out);
 		free(P.work);
+		ks_err_prefix(err, "sweep");
 		return st;
 	}
 	snprintf(title, sizeof title, "K, motion ratio and roll at AY = %g m/s^2 against %s %c", P.ay, p->word,
@@ -201,6 +202,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	free(P.work);
 	/* the rows before a failing step stay (complete: false, stopped: why) */
 	if (st && !chart_stopped(r, rows, st, err)) {
+		ks_err_prefix(err, "sweep");
 		rec_free(r);
 		return st;
 	}

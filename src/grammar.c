@@ -542,6 +542,7 @@ static int rate_form(const struct gform *f, int i, int part, struct gform *out)
 	if (part < 0 || ks_part_values(part) != 1 || i + 3 >= n)
 		return 0;
 	*out = *f;
+	memset(out->opts, 0, sizeof out->opts); /* (set's dx=, dy=, dz= move points) */
 	rate.unit = ks_part_unit(part);
 	rate.id = f->pos[i + 1].id;
 	out->pos[i + 1] = rate;

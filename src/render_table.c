@@ -363,7 +363,7 @@ static int alike_objects(const struct rec *r)
 		if (c->type != REC_OBJ || c->n != f->n)
 			return 0;
 		for (a = c->first, k = f->first; a && k; a = a->next, k = k->next)
-			if (strcmp(a->key, k->key) || a->type != k->type ||
+			if (strcmp(a->key, k->key) || (a->type != k->type && !(is_scalar(a) && is_scalar(k))) ||
 			    (a->type == REC_ARR && a->n != k->n))
 				return 0;
 	}
@@ -378,10 +378,11 @@ static const struct rec *nth(const struct rec *r, int i)
 	return c;
 }
 
-/* the column width: NUM_W, or the longest string value or key of the members */
-static int column_width(const struct rec *r)
+/* the column width: at least least (NUM_W, or one less for a tighter
+ * table), else the longest string value or key of the members */
+static int column_width(const struct rec *r, int least)
 {
-	int w = NUM_W;
+	int w = least;
 	for (const struct rec *c = r->first; c; c = c->next) {
 		if ((int)strlen(c->key) > w)
 			w = (int)strlen(c->key);
@@ -405,7 +406,7 @@ static void row_label(char *buf, size_t n, const struct rec *key, int with_unit)
 static void columns(struct sbuf *b, const struct rec *r, int indent)
 {
 	const struct rec *f = r->first;
-	int w = column_width(r), lw = LABEL_W, ulen = 0, per, nm = r->n, inlabel = 0;
+	int w = column_width(r, NUM_W), lw = LABEL_W, ulen = 0, per, nm = r->n, inlabel = 0;
 	char lab[160];
 	for (int k = 0; k < f->n; k++)
 		if (unit_len(nth(f, k)) > ulen)
@@ -416,8 +417,8 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 	for (int pass = 0; pass < 3 && lw + nm * (w + 1) + (inlabel ? 0 : ulen) > TABLE_WIDTH; pass++) {
 		int need = indent + text_cols(name_of(r));
 		inlabel = pass >= 2;
-		if (pass >= 1 && w > 11)
-			w = 11;
+		if (pass >= 1)
+			w = column_width(r, NUM_W - 1);
 		for (int k = 0; k < f->n; k++) {
 			int l;
 			row_label(lab, sizeof lab, nth(f, k), inlabel);
@@ -429,6 +430,10 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 	}
 	if (inlabel)
 		ulen = 0;
+	/* the members side by side over a label column a little narrower: a
+	 * longer label has a row of its own */
+	if (inlabel && lw + nm * (w + 1) > TABLE_WIDTH && TABLE_WIDTH - nm * (w + 1) >= indent + 24)
+		lw = TABLE_WIDTH - nm * (w + 1);
 	per = (TABLE_WIDTH - lw - ulen) / (w + 1);
 	if (per < 1)
 		per = 1;
@@ -452,7 +457,10 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 					fmt_add(&fm, v && v->type == REC_ARR ? nth(v, row) : v);
 				}
 				fmt_done(&fm, w);
-				sb_printf(b, "%*s%-*s", indent + 2, "", lw - indent - 2, row == 0 ? lab : "");
+				if (row == 0 && indent + 2 + text_cols(lab) > lw) /* a label too long: on a row of its own */
+					sb_printf(b, "%*s%s\n%*s", indent + 2, "", lab, lw, "");
+				else
+					sb_printf(b, "%*s%-*s", indent + 2, "", lw - indent - 2, row == 0 ? lab : "");
 				for (int m = from; m < to; m++) {
 					const struct rec *v = nth(nth(r, m), k);
 					if (v && v->type == REC_ARR)
@@ -475,6 +483,10 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 /* ---- tables of rows: an array of objects, or an object shown a member a row ------- */
 
 #define MAXCOLS 64
+
+/* the key of the rows of the chart being rendered (its abscissa), or NULL:
+ * the blocks of its rows are led by that column, others by the row's number */
+static const char *row_key;
 
 struct col {
 	const struct rec *key;  /* the first row's member */
@@ -500,7 +512,7 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 {
 	const struct rec *f = r->first;
 	struct col cols[MAXCOLS];
-	int idx[MAXCOLS], nc = 0, lw = 0, at, nw;
+	int idx[MAXCOLS], nc = 0, lw = 0, at, nw = 0;
 	/* the columns: the first row's members, a vector's elements one each */
 	{
 		int i = 0;
@@ -566,10 +578,13 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 			at = indent;
 		}
 		fits = total <= TABLE_WIDTH;
-		/* cut into blocks of columns: each led by the row's number */
-		nw = fits || by_member ? 0 : snprintf(NULL, 0, "%d", r->n - 1) + 1;
+		/* cut into blocks of columns, each led by a chart's abscissa (its
+		 * first column) or else by the row's number */
+		int keyed = !fits && !by_member && row_key && !strcmp(cols[0].head, row_key);
+		nw = fits || by_member || keyed ? 0 : snprintf(NULL, 0, "%d", r->n - 1) + 1;
 		for (int from = 0; from < nc;) {
-			int to = from, w = at + (by_member ? lw : 0) + nw, row = 0;
+			int lead = keyed && from > 0, to = from, row = 0;
+			int w = at + (by_member ? lw : 0) + nw + (lead ? cols[0].width + 1 : 0);
 			while (to < nc && (to == from || w + cols[to].width + 1 <= TABLE_WIDTH))
 				w += cols[to++].width + 1;
 			if (!fits && from > 0)
@@ -579,6 +594,8 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 				sb_printf(b, "%-*s", lw, name_of(r));
 			if (nw)
 				sb_printf(b, "%*s", nw, "#");
+			if (lead)
+				sb_printf(b, " %*s", cols[0].width, cols[0].head);
 			for (int j = from; j < to; j++)
 				sb_printf(b, " %*s", cols[j].width, cols[j].head);
 			sb_putc(b, '\n');
@@ -589,13 +606,14 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 					sb_printf(b, "%-*s", lw, name_of(e));
 				if (nw)
 					sb_printf(b, "%*d", nw, row);
-				for (int j = from; j < to; j++) {
-					const struct rec *v = cell(e, &cols[j], idx[j]);
+				for (int j = lead ? -1 : from; j < to; j = j < 0 ? from : j + 1) {
+					int jj = j < 0 ? 0 : j;
+					const struct rec *v = cell(e, &cols[jj], idx[jj]);
 					sb_putc(b, ' ');
 					if (v && is_scalar(v))
-						scalar(b, v, &cols[j].f, cols[j].width);
+						scalar(b, v, &cols[jj].f, cols[jj].width);
 					else
-						sb_printf(b, "%*s", cols[j].width, "");
+						sb_printf(b, "%*s", cols[jj].width, "");
 					if (v && v->unit && !u)
 						u = v->unit;
 				}
@@ -725,10 +743,14 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		sb_putc(b, '\n');
 		free(v);
 	} else {
+		const char *outer = row_key;
+		if (r->type == REC_OBJ) /* a chart's record names its rows' key (x) */
+			row_key = rec_get_str(r, "x", NULL);
 		if (r->key || r->label)
 			sb_printf(b, "%*s%s\n", indent, "", name_of(r));
 		for (const struct rec *c = r->first; c; c = c->next)
 			node(b, c, indent + (r->key || r->label ? 2 : 0));
+		row_key = outer;
 	}
 }
 

@@ -263,6 +263,7 @@ static void show_matches(char **m, int n, int longest)
 	char line[256] = "";
 	size_t len = 0;
 	(void)longest;
+	tui_entry(); /* the view shows the list from its first row */
 	tui_print("completions:");
 	for (int i = 1; i <= n; i++) {
 		size_t w = strlen(m[i]);

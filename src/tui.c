@@ -1319,6 +1319,14 @@ void tui_echo(const char *prompt, const char *line)
 	refresh();
 }
 
+void tui_entry(void)
+{
+	if (!T.active)
+		return;
+	tui_collect_output();
+	T.cmd_start = T.nlog;
+}
+
 void tui_print(const char *text)
 {
 	if (!T.active)

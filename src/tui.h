@@ -31,6 +31,9 @@ void tui_update(struct session *s);
 void tui_collect_output(void);
 /* Start a new entry in the output panel: the prompt and the line typed. */
 void tui_echo(const char *prompt, const char *line);
+/* What follows starts a new entry of the output panel (the view shows it
+ * from its first row, as a command's output). */
+void tui_entry(void);
 /* Lines of text for the output panel (completion lists).  The panel wraps
  * lines wider than the screen. */
 void tui_print(const char *text);

@@ -95,7 +95,8 @@ int main(void)
 		CHECK(fails_with("set front.tyre_rate 150 2 3", "set: one word too many ('2'); usage: set POINT RATE"));
 		CHECK(fails_with("set front.antiroll_bar.rate stiff",
 			"set: RATE (N m/deg) must be a finite number, not 'stiff'; usage: set POINT RATE"));
-		CHECK(fails_with("set front.antiroll_bar.pivot 1200 560", "set: Z (mm) is missing; usage: set POINT X Y Z"));
+		CHECK(fails_with("set front.antiroll_bar.pivot 1200 560", "set: X, Y and Z go together (all or none); usage: "
+			"set POINT [X Y Z] [dx=MM] [dy=MM] [dz=MM]"));
 		CHECK(fails_with("set front.tyre_ratio 150 1 1", "set front.tyre_ratio: unknown hardpoint 'tyre_ratio' "
 			"(a double wishbone has contact, N1, N3"));
 		CHECK(fails_with("set front.tyre_ratio 150 1 1", "; the elastic parts are tyre_rate, bushing, bushings.JOINT, "

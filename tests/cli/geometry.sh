@@ -65,8 +65,8 @@ assert(g.position == "design position")
 LUA
 # the table: the figures, the signs, within 80 columns
 expect_exit 0 $KS -v $V -e 'geometry'
-expect_out_match '^  caster +3\.4807 +3\.4807 +deg$'
-expect_out_match '^  kingpin inclination +8\.4672 +8\.4672 +deg$'
+expect_out_match '^  caster \(deg\) +3\.4807 +3\.4807 +1\.0408 +1\.0408$'
+expect_out_match '^  kingpin inclination \(deg\) +8\.4672 +8\.4672 +8\.6556 +8\.6556$'
 expect_out_match '^  roll centre height +50\.1608 +92\.1647 +mm$'
 expect_out_match '^signs +ISO 8855 axes'
 awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "geometry: a line wider than 80 columns"

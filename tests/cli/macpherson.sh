@@ -99,7 +99,7 @@ expect_exit 0 "$KSABS" -v $M -e 'show hardpoints'
 expect_out_match '^    type +macpherson$'
 expect_exit 0 "$KSABS" -v $M -e 'analyze'
 expect_out_match '^  motion ratio +0\.9565 +0\.9565 +0\.8408 +0\.8408$'
-expect_out_match '^  K  virtual spring, eq\. 25 +27\.4479 +27\.4479 +21\.2105 +21\.2105  N/mm$'
+expect_out_match '^  K  wheel rate, eq\. 25 \(N/mm\) +27\.4479 +27\.4479 +21\.2105 +21\.2105$'
 # set a MacPherson point by its alias, on the axle: both sides move, undo restores
 expect_exit 0 "$KSABS" -v $M --json -e 'set front.top_mount 1320 600 780' -e 'show corners' -e 'undo' -e 'show corners'
 sed -n 2p /tmp/ks_out.$$ | grep -q '"FL":{[^}]*"K":27\.6196' || fail "set front.top_mount: K at z 780 is not 27.6196"

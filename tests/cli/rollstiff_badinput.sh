@@ -78,7 +78,10 @@ expect_exit 0 $KS -v "$T/reach.lua" -e 'corner 1' -e 'analyze 3'
 expect_exit 1 $KS -v "$T/reach.lua" -e 'corner 3'
 expect_err_match "^kinestat: corner: at AY = 3 m/s\^2: iteration 1: front corner FR: antiroll_bar: the drop link arm-link \(100\.0 mm\) cannot close at wheel travel \+13\.[0-9] mm \(\+ bump\): the arm's end stays between"
 nonan
-expect_exit 1 $KS -v "$T/reach.lua" -e 'sweep ay 0 4 1'
+# (a sweep keeps the rows before the failing step, and says why it stopped)
+expect_exit 0 $KS --json -v "$T/reach.lua" -e 'sweep ay 0 4 1'
+expect_out_match '"complete":false,"stopped":"at AY = 2 m/s\^2: iteration 1: front corner FR: antiroll_bar: the drop link arm-link \(100\.0 mm\) cannot close at wheel travel \+8\.8 mm'
+expect_exit 1 $KS -v "$T/reach.lua" -e 'sweep ay 2 4 1'
 expect_err_match "^kinestat: sweep: at AY = 2 m/s\^2: iteration 1: front corner FR: antiroll_bar: the drop link arm-link \(100\.0 mm\) cannot close at wheel travel \+8\.8 mm"
 expect_exit 1 $KS -v "$T/reach.lua" -e 'export loads 0 4 1 /dev/null'
 expect_err_match "^kinestat: export: at AY = 2 m/s\^2: iteration 1: front corner FR: antiroll_bar: the drop link"

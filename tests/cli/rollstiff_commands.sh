@@ -79,9 +79,10 @@ LUA
 
 # plot loads / export loads: each axle's roll stiffness and load transfer against AY
 expect_exit 0 $KS -v $E -e "export loads 0 7 1 $T/loads.csv" -e 'corner 3' -e 'analyze 1e-6'
-expect_out_match '^columns +ay k_front_Nm_per_deg k_rear_Nm_per_deg transfer_front_N transfer_rear_N lift_off$'
+expect_out_match '^columns +ay k_front_Nm_per_deg k_rear_Nm_per_deg$'
+expect_out_match '^ +transfer_front_N transfer_rear_N lift_off$'
 expect_out_match '^rows +8$'
-expect_out_match '^warning +a wheel lifts off from AY = 6 m/s\^2: beyond it the result is not physical$'
+expect_out_match '^warning +a wheel lifts off from AY = 6 m/s\^2: beyond it$'
 expect_err_match '^kinestat: warning: a wheel lifts off from AY = 6 m/s\^2'
 head -1 "$T/loads.csv" | grep -qx 'ay,k_front_Nm_per_deg,k_rear_Nm_per_deg,transfer_front_N,transfer_rear_N,lift_off' ||
   fail "loads.csv header: $(head -1 "$T/loads.csv")"

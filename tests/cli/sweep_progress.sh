@@ -29,10 +29,15 @@ for mode in --plain dashboard; do
   wait_for 'what-if at 6[0-9.]+ mm' "$mode: the sweep's progress"
   T send-keys -t ks C-c
   wait_for 'interrupted' "$mode: the interruption"
-  T send-keys -t ks 'export sweep /nonexistent/none.csv' Enter
-  wait_for 'export sweep: no sweep yet' "$mode: no sweep kept"
-  T send-keys -t ks 'sweep FL.N3 z 672 672 1' Enter
-  wait_for '672(\.0+)? +22\.18[67]' "$mode: the model unchanged (K FL 22.187 at N3 z 672)"
+  # the interrupted sweep is not kept: the last sweep is none, or one of the
+  # loop's that ran to its end (all its 10001 rows)
+  T send-keys -t ks "export sweep $tmp/s$mode.csv" Enter
+  wait_for 'export sweep: no sweep yet|written to' "$mode: export sweep after the interruption"
+  if [ -f "$tmp/s$mode.csv" ]; then
+    [ "$(wc -l < "$tmp/s$mode.csv")" = 10002 ] || fail "$mode: a sweep kept with $(wc -l < "$tmp/s$mode.csv") lines, not a whole one"
+  fi
+  T send-keys -t ks 'r = kinestat.sweep("FL.N3", "z", 672, 672, 1); print(string.format("K_FL at %g: %.3f", r.rows[1].z_mm, r.rows[1].K_FL_N_per_mm))' Enter
+  wait_for 'K_FL at 672: 22\.18[67]' "$mode: the model unchanged (K FL 22.187 at N3 z 672)"
   T send-keys -t ks 'quit' Enter
   T kill-server 2>/dev/null
 done

@@ -56,8 +56,8 @@ assert(veh.undo == 0, "travel changes nothing")
 LUA
 # the table: rows in blocks within 80 columns, the abscissa in each
 expect_exit 0 $KS -v $V -e 'travel FL -80 80 40'
-expect_out_match '^ +travel_mm +camber_deg +toe_deg +caster_deg +kpi_deg +scrub_mm$'
-expect_out_match '^ +travel_mm roll_centre_height_mm roll_centre_lateral_mm track_change_mm$'
+expect_out_match '^ +travel_mm +camber_deg +toe_deg +caster_deg +kpi_deg +scrub_mm +trail_mm$'
+expect_out_match '^ +travel_mm motion_ratio +K roll_centre_height_mm roll_centre_lateral_mm$'
 expect_out_match '^ +80\.0000 +-1\.4706 +-0\.1572 '
 [ "$(grep -c 'travel_mm' /tmp/ks_out.$$)" -ge 4 ] || fail "travel: the rows are not in blocks"
 awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "travel: a line wider than 80 columns"

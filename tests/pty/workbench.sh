@@ -92,9 +92,9 @@ wait_for 'RR +30\.0 +0\.8408 +21\.210 +on' "undo of the study's change"
 keys 'show hardpoints' Enter
 wait_for '^-- output \(more below: PgDn\)' "the output panel's rule"
 wait_for '^kinestat> show hardpoints' "the output from its start"
-keys NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage
+keys NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage
 wait_for '^-- output \(PgUp scrolls back\)' "the output panel at its end"
-wait_for '^ +N13 +-1031\.5' "RR's last hardpoint"
+wait_for '^ +spindle +-1340\.0000 +-660\.0000' "RR's last hardpoint"
 keys PPage PPage PPage PPage PPage PPage PPage PPage PPage PPage
 wait_for '^-- output \(more below: PgDn\)' "the output panel scrolled back"
 
@@ -192,7 +192,7 @@ start plain
 wait_for '^kinestat> *$' "the plain prompt"
 [ "$(T display -p -t ks '#{alternate_on}')" = 0 ] || fail "--plain: the dashboard took the screen"
 keys 'corner 3.0' Enter
-wait_for '^ +3\.0526 +0\.0054 +1\.3608 +0\.0847 ' "the plain table (its last rows)"
+wait_for '^  RR +3323\.1288  N$' "the plain table (its last rows)"
 keys 'cor' Tab
 wait_cmdline '^kinestat> corner +$'
 keys C-c
@@ -245,7 +245,7 @@ keys 'help corner' Enter
 wait_for '^done: help corner' "help corner done at 80x24"
 wait_in top '^kinestat> help corner' "help corner from its start"
 wait_for '^-- output \(more below: PgDn\)' "the output panel's rule at 80x24"
-keys NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage
+keys NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage
 wait_for '^-- output \(PgUp scrolls back\)' "the output panel at its end"
 wait_in 'above 2' "$(literal "$last") *\$" "the description's last row at the panel's bottom"
 row=$(screen | top | sed 's/ *$//')
