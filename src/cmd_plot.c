@@ -185,6 +185,23 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 	}
 	rg = slope(rows, "ay", "roll_deg", G_STD);
 	pg = slope(rows, "ay", "pitch_deg", G_STD);
+	if (!isfinite(rg) || !isfinite(pg)) {
+		/* one value, AY = 0 (a range shorter than its step), or values
+		 * too close for a slope: no gradient, never NaN */
+		int one = rows->first && !rows->first->next;
+		rec_free(rows);
+		rec_free(ch->rec);
+		ch->rec = NULL;
+		if (!one)
+			return ks_fail(err, KS_EINPUT, "%s gradient: the AY from %g to %g by %g are too close together "
+				"for a gradient", cmd, a0, a1, step);
+		if (a1 != a0)
+			return ks_fail(err, KS_EINPUT, "%s gradient: the range from %g to %g by %g holds AY = %g alone, "
+				"where the vehicle does not roll: no gradient (a STEP of at most %g gives two values)",
+				cmd, a0, a1, step, a0, fabs(a1 - a0));
+		return ks_fail(err, KS_EINPUT, "%s gradient: the range from %g to %g holds AY = %g alone, where the "
+			"vehicle does not roll: no gradient (give AY1 other than AY0)", cmd, a0, a1, a0);
+	}
 	rec_label(rec_num(ch->rec, "roll_gradient", rg, "deg/g"), "roll gradient (least squares, g = 9.80665)");
 	rec_label(rec_num(ch->rec, "pitch_gradient", pg, "deg/g"), "pitch gradient (least squares)");
 	rec_move_members(rec_label(rec_arr(ch->rec, "rows"), "data"), rows);

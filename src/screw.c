@@ -137,7 +137,23 @@ int scr_twist_normalize(const screw6 T, screw6 out)
 
 int scr_twist_axis(const screw6 T, vec3 dir, vec3 point, double *pitch)
 {
-	double ww = v3_dot(T + 3, T + 3);
+	/* the axis is the twist's at any scale: first scaled by a power of two
+	 * (exactly) to a largest component in [0.5, 1), so that w.w neither
+	 * overflows nor underflows, whatever the twist's size (a load of
+	 * 1e200 m/s^2); w counts as zero below 1e-12 of that component */
+	screw6 S;
+	double big = 0, ww;
+	int e;
+	for (int i = 0; i < 6; i++)
+		if (fabs(T[i]) > big)
+			big = fabs(T[i]);
+	if (!(big > 0) || !isfinite(big))
+		return -1;
+	frexp(big, &e);
+	for (int i = 0; i < 6; i++)
+		S[i] = ldexp(T[i], -e);
+	T = S;
+	ww = v3_dot(T + 3, T + 3);
 	if (ww < 1e-24) {
 		if (v3_normalize(T, dir))
 			return -1;

@@ -226,6 +226,19 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 	return veh_springs(v, cfg, out, err); /* the bars and tyres, if any */
 }
 
+static int all_finite(const double *x, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (!isfinite(x[i]))
+			return 0;
+	return 1;
+}
+
+static enum ks_status too_large(struct ks_err *err)
+{
+	return ks_fail(err, KS_EINPUT, "the load is too large to compute (its wrench, forces or displacement overflow)");
+}
+
 enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struct kinestatic *out,
 		struct ks_err *err)
 {
@@ -237,6 +250,8 @@ enum ks_status veh_kinestatic_tyres(const struct vehicle_kin *k, const screw6 w,
 {
 	double dl[3];
 	memset(out, 0, sizeof *out);
+	if (!all_finite(w, 6) || (rho && !all_finite(rho, 4)))
+		return too_large(err);
 	for (int i = 0; i < 3; i++)
 		out->lambda[i] = scr_dot(k->Jrp[i], w) / k->rR[i];      /* eq. 31 */
 	memcpy(dl, out->lambda, sizeof dl);
@@ -251,11 +266,19 @@ enum ks_status veh_kinestatic_tyres(const struct vehicle_kin *k, const screw6 w,
 			out->Dr[j] += k->Jrp[i][j] * dl[i] / k->rR[i];    /* eq. 34 */
 	}
 	out->dl[3] = scr_dot(k->c[3].r_H, out->Dr);
-	for (int j = 0; j < 6; j++)
-		if (!isfinite(out->Dr[j]) || !isfinite(w[j]))
-			return ks_fail(err, KS_EINPUT, "the load is too large to compute (the displacement overflows)");
-	if (veh_spring_step(k, rho, out))
+	/* every figure of the result, not the displacement alone: a load can
+	 * overflow the forces or the spring changes first */
+	if (!all_finite(out->lambda, 3) || !all_finite(out->dl, 4) || !all_finite(out->Dr, 6))
+		return too_large(err);
+	if (veh_spring_step(k, rho, out)) {
+		/* (veh_springs solved the same system: what fails here overflowed) */
+		if (!all_finite(out->tyre_dz, 4) || !all_finite(out->force, 4))
+			return too_large(err);
 		return ks_fail(err, KS_ESINGULAR, "the tyres' series stiffness is singular");
+	}
 	out->axis_kind = scr_twist_axis(out->Dr, out->axis_dir, out->axis_point, &out->axis_pitch);
+	if (!all_finite(out->bar_twist, KS_NAXLES) || !all_finite(out->bar_torque, KS_NAXLES) ||
+	    !all_finite(out->axis_dir, 3) || !all_finite(out->axis_point, 3) || isnan(out->axis_pitch))
+		return too_large(err);
 	return KS_OK;
 }
