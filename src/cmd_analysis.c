@@ -47,8 +47,10 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 	if ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err)))
 		return st;
 	veh_cornering_wrench(v, ay, w);
-	if ((st = veh_kinestatic(&k, w, &ks, err)))
+	if ((st = veh_kinestatic(&k, w, &ks, err))) {
+		ks_err_prefix(err, "at AY = %g m/s^2", ay);
 		return st;
+	}
 
 	/* in the order of the paper's numerical example */
 	r = rec_obj(NULL, NULL);
@@ -110,8 +112,9 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 	rec_label(rec_bool(r, "converged", c->converged), "converged");
 	if (!c->converged) {
 		char w[200];
-		snprintf(w, sizeof w, "not converged after %d iterations: the largest virtual-spring change is %.3g mm; "
-			"the state shown is where the iteration stopped", c->iterations, c->residual);
+		snprintf(w, sizeof w, "not converged after %d iteration%s: the largest virtual-spring change is %.3g mm; "
+			"the state shown is where the iteration stopped", c->iterations, c->iterations == 1 ? "" : "s",
+			c->residual);
 		rec_label(rec_str(r, "warning", w), "warning");
 	}
 	sp = rec_label(rec_obj(r, "springs"), "struts");

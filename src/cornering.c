@@ -167,6 +167,18 @@ static enum ks_status corn_begin(const struct vehicle *v0, double ay, enum load_
 	return fill_state(v, cfg, l0, NULL, NULL, &out->hist[0], err);
 }
 
+/* the largest coordinate of the vehicle's points, mm: the scale of the
+ * rounding of its closures */
+static double vehicle_size(const struct vehicle *v)
+{
+	double size = 0;
+	for (int i = 0; i < KS_NCORNERS; i++)
+		for (int p = 0; p < SUSP_MAXPTS; p++)
+			for (int j = 0; j < 3; j++)
+				size = fmax(size, fabs(v->corner[i].pt[p][j]));
+	return size;
+}
+
 enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err)
 {
@@ -178,7 +190,7 @@ enum ks_status corn_solve_n(const struct vehicle *v0, double ay, enum load_model
 {
 	double l0[KS_NCORNERS], F[KS_NCORNERS], dl_sum[KS_NCORNERS] = { 0 }, q[3] = { 0, 0, 0 };
 	double dz[KS_NCORNERS] = { 0 }, fh[KS_NCORNERS];
-	double Fc = v0->mass * ay, tol = CORN_TOL_DL;
+	double Fc = v0->mass * ay, tol = CORN_TOL_DL, round_floor;
 	struct vehicle_config cfg;
 	struct vehicle work;
 	const struct vehicle *v;
@@ -186,6 +198,7 @@ enum ks_status corn_solve_n(const struct vehicle *v0, double ay, enum load_model
 
 	if ((st = corn_begin(v0, ay, model, out, l0, F, &cfg, &work, &v, err)))
 		return st;
+	round_floor = CORN_TOL_ROUND * vehicle_size(v);
 	for (int it = 0;; it++) {
 		struct vehicle_kin k;
 		struct kinestatic ks;
@@ -226,10 +239,13 @@ enum ks_status corn_solve_n(const struct vehicle *v0, double ay, enum load_model
 			worst = fmax(worst, fmax(fabs(ks.dl[i]), fabs(ks.tyre_dz[i])));
 		out->residual = worst;
 		/* converged when every spring moves less than CORN_TOL_DL, or
-		 * than that share of the first step for a load that small */
+		 * than that share of the first step for a load that small, but
+		 * never finer than the rounding of closing the linkage (a load
+		 * of 1e-12 m/s^2 would otherwise chase it to maxiter); the
+		 * first step is always taken unless there is no load at all */
 		if (it == 0)
-			tol = CORN_TOL_DL * fmin(1.0, worst);
-		if (worst <= tol) {
+			tol = fmax(CORN_TOL_DL * fmin(1.0, worst), round_floor);
+		if (it == 0 ? worst == 0 : worst <= tol) {
 			out->converged = 1;
 			out->iterations = it;
 			break;

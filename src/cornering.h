@@ -27,6 +27,9 @@ extern const char *const corn_model_names[LOAD_NMODELS]; /* "paper", "linkage" *
 
 #define CORN_MAXITER 200
 #define CORN_TOL_DL 1e-6 /* mm: every virtual spring's change below this */
+/* never finer than this times the vehicle's largest coordinate (mm): 64
+ * units of rounding of a closed linkage, 2e-11 mm for the paper's vehicle */
+#define CORN_TOL_ROUND (64 * 2.220446049250313e-16)
 
 struct corn_state {          /* one configuration of the iteration */
 	double roll, pitch, heave; /* rad, rad, mm */
@@ -56,7 +59,9 @@ struct cornering {
 /* The paper's procedure (its Fig. 11): apply the load the springs do not yet
  * carry, take the linear kinestatic step, move the body, close every corner
  * exactly, update the Jacobians; repeat until every |dl| <= CORN_TOL_DL (or
- * that share of the first step, for a load whose first step is below 1 mm).
+ * that share of the first step, for a load whose first step is below 1 mm,
+ * but not below CORN_TOL_ROUND times the vehicle's size).  The first step
+ * is always taken (unless AY is 0).
  * After CORN_MAXITER (or maxiter) steps the state reached is returned with
  * converged = 0.  Messages name the iteration and the corner, not the AY
  * (the caller knows it). */
