@@ -49,16 +49,56 @@ static int is_matrix(const struct rec *r)
 	return 1;
 }
 
-static void num(struct sbuf *b, double x, int width)
+/* a number as the table shows it: 4 decimals (or 4 of an exponent form);
+ * digits > 0: that many significant digits instead */
+static void num_text(char *buf, size_t n, double x, int digits)
 {
 	if (!isfinite(x))
-		sb_printf(b, "%*s", width, "-");
+		snprintf(buf, n, "-");
+	else if (digits > 0)
+		snprintf(buf, n, "%.*g", digits, x);
 	else if (fabs(x) < 1e-9)
-		sb_printf(b, "%*.4f", width, 0.0);
+		snprintf(buf, n, "%.4f", 0.0);
 	else if (fabs(x) >= 1e6 || fabs(x) < 1e-3)
-		sb_printf(b, "%*.4e", width, x);
+		snprintf(buf, n, "%.4e", x);
 	else
-		sb_printf(b, "%*.4f", width, x);
+		snprintf(buf, n, "%.4f", x);
+}
+
+static void num(struct sbuf *b, double x, int width)
+{
+	char t[40];
+	num_text(t, sizeof t, x, 0);
+	sb_printf(b, "%*s", width, t);
+}
+
+/* The digits of a chart's abscissa, the first column of its rows (xkey,
+ * the chart's row key): 0, the usual 4 decimals, when they tell every two
+ * neighbouring rows of different values apart, else the fewest significant
+ * digits that do (sweep ay 3 3.000000000001 1e-13: 3, 3.0000000000001...). */
+static int key_digits(const struct rec *r, const char *xkey)
+{
+	if (!xkey || !r->first->first || !r->first->first->key || strcmp(r->first->first->key, xkey))
+		return 0;
+	for (int digits = 0; digits <= 17; digits = digits ? digits + 1 : 5) {
+		const struct rec *prev = NULL;
+		int apart = 1;
+		for (const struct rec *e = r->first; e && apart; e = e->next) {
+			const struct rec *v = e->first;
+			if (!v || v->type != REC_NUM)
+				return 0;
+			if (prev && prev->num != v->num) {
+				char a[40], b[40];
+				num_text(a, sizeof a, prev->num, digits);
+				num_text(b, sizeof b, v->num, digits);
+				apart = strcmp(a, b) != 0;
+			}
+			prev = v;
+		}
+		if (apart)
+			return digits;
+	}
+	return 17;
 }
 
 /* a string as the table shows it: escaped (sb_put_visible), unless verbatim */
@@ -176,9 +216,17 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 	}
 }
 
-static void history(struct sbuf *b, const struct rec *r, int indent)
+static void history(struct sbuf *b, const struct rec *r, int indent, const char *xkey)
 {
 	const struct rec *f = r->first;
+	int kd = key_digits(r, xkey), kw = 11;
+	if (kd) /* the key column as wide as its widest number */
+		for (const struct rec *e = r->first; e; e = e->next) {
+			char t[40];
+			num_text(t, sizeof t, e->first->num, kd);
+			if ((int)strlen(t) > kw)
+				kw = (int)strlen(t);
+		}
 	sb_printf(b, "%*s%s\n%*s", indent, "", name_of(r), indent + 2, "");
 	for (const struct rec *k = f->first; k; k = k->next) {
 		if (k->type == REC_ARR)
@@ -188,13 +236,17 @@ static void history(struct sbuf *b, const struct rec *r, int indent)
 				sb_printf(b, " %11s", h);
 			}
 		else
-			sb_printf(b, " %11s", k->key);
+			sb_printf(b, " %*s", k == f->first ? kw : 11, k->key);
 	}
 	sb_putc(b, '\n');
 	for (const struct rec *e = f; e; e = e->next) {
 		sb_printf(b, "%*s", indent + 2, "");
 		for (const struct rec *v = e->first; v; v = v->next) {
-			if (v->type == REC_ARR)
+			if (v == e->first && kd) {
+				char t[40];
+				num_text(t, sizeof t, v->num, kd);
+				sb_printf(b, " %*s", kw, t);
+			} else if (v->type == REC_ARR)
 				for (const struct rec *x = v->first; x; x = x->next) {
 					sb_putc(b, ' ');
 					scalar(b, x, 11);
@@ -208,7 +260,8 @@ static void history(struct sbuf *b, const struct rec *r, int indent)
 	}
 }
 
-static void node(struct sbuf *b, const struct rec *r, int indent)
+/* xkey: the row key of the chart whose member r is (its rows), or NULL */
+static void node(struct sbuf *b, const struct rec *r, int indent, const char *xkey)
 {
 	if (is_scalar(r)) {
 		label(b, indent, name_of(r));
@@ -241,7 +294,7 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 	} else if (alike_objects(r)) {
 		columns(b, r, indent);
 	} else if (r->type == REC_ARR && r->first && r->first->type == REC_OBJ) {
-		history(b, r, indent);
+		history(b, r, indent, xkey);
 	} else if (r->type == REC_ARR) {
 		label(b, indent, name_of(r));
 		for (const struct rec *c = r->first; c; c = c->next) {
@@ -251,10 +304,11 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		}
 		sb_putc(b, '\n');
 	} else {
+		const char *x = r->type == REC_OBJ ? rec_get_str(r, "x", NULL) : NULL;
 		if (r->key || r->label)
 			sb_printf(b, "%*s%s\n", indent, "", name_of(r));
 		for (const struct rec *c = r->first; c; c = c->next)
-			node(b, c, indent + (r->key || r->label ? 2 : 0));
+			node(b, c, indent + (r->key || r->label ? 2 : 0), x);
 	}
 }
 
@@ -262,6 +316,6 @@ char *rec_to_table(const struct rec *r)
 {
 	struct sbuf b = { 0 };
 	if (r)
-		node(&b, r, 0);
+		node(&b, r, 0, NULL);
 	return sb_take(&b);
 }
