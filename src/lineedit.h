@@ -17,10 +17,13 @@
 #ifndef KS_LINEEDIT_H
 #define KS_LINEEDIT_H
 
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/types.h>
+#include <termios.h>
+#include <unistd.h>
 
 #include <readline/history.h>
 #include <readline/readline.h>
@@ -168,10 +171,56 @@ static inline void le_cb_start(const char *prompt, le_line_handler *handler, le_
 	rl_callback_handler_install(prompt, handler);
 }
 
+/* ---- fatal signals at the plain prompt -------------------------------------- */
+
+/* readline's own signal handling is off (rl_catch_signals = 0), so a signal
+ * that ends the process (SIGTERM, SIGHUP, SIGUSR1, a real-time one, ...)
+ * would leave the terminal as readline set it (no echo, no line editing):
+ * the terminal as it was before readline first took it, then the signal's
+ * own end.  (The dashboard gives the terminal back itself, tui.c.) */
+static struct termios le_tio;
+static int le_have_tio;
+
+static void le_fatal_signal(int sig)
+{
+	if (le_have_tio)
+		tcsetattr(0, TCSANOW, &le_tio);
+	signal(sig, SIG_DFL);
+	raise(sig);
+}
+
+/* every signal whose default ends the process and that nobody handles or
+ * ignores already (SIGINT is the workbench's; nohup's SIGHUP stays ignored) */
+static inline void le_catch_fatal(void)
+{
+	static const int harmless[] = { SIGCHLD, SIGCONT, SIGSTOP, SIGTSTP, SIGTTIN, SIGTTOU, SIGURG, SIGWINCH,
+		SIGKILL };
+	struct sigaction sa;
+	if (le_have_tio || tcgetattr(0, &le_tio))
+		return;
+	le_have_tio = 1;
+	for (int sig = 1; sig <= SIGRTMAX; sig++) {
+		struct sigaction old;
+		int skip = 0;
+		for (size_t i = 0; i < sizeof harmless / sizeof harmless[0]; i++)
+			skip |= sig == harmless[i];
+		/* (sigaction refuses the numbers the C library keeps to itself) */
+		if (skip || sigaction(sig, NULL, &old) ||
+		    (old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL)
+			continue;
+		memset(&sa, 0, sizeof sa);
+		sa.sa_handler = le_fatal_signal;
+		sigemptyset(&sa.sa_mask);
+		sa.sa_flags = SA_RESETHAND;
+		sigaction(sig, &sa, NULL);
+	}
+}
+
 /* the callback interface in a plain terminal: readline reads and draws
  * itself; the caller polls standard input and calls le_cb_read() */
 static inline void le_cb_start_plain(const char *prompt, le_line_handler *handler)
 {
+	le_catch_fatal();
 	rl_outstream = stdout;
 	rl_getc_function = rl_getc;
 	rl_input_available_hook = NULL;

@@ -160,6 +160,8 @@ static void install_fatal_handlers(void)
 	sa.sa_flags = SA_RESETHAND;
 	for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
 		sigaction(sigs[i], &sa, NULL);
+	for (int sig = SIGRTMIN; sig <= SIGRTMAX; sig++) /* the real-time signals end it too */
+		sigaction(sig, &sa, NULL);
 	if (!registered)
 		atexit(tui_end);
 	registered = 1;

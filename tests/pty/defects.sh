@@ -3,7 +3,10 @@
 #   defect 20: a long line pasted into the command line is taken in linear
 #              time (3,000 characters used to take a minute);
 #   defect 21: a fatal signal that nothing handled (SIGPIPE from a Lua
-#              io.popen, SIGXCPU, SIGUSR1) gives the terminal back first;
+#              io.popen, SIGXCPU, SIGUSR1, and every other signal whose
+#              default ends the process, the real-time ones too) gives the
+#              terminal back first, on the dashboard and at the plain
+#              prompt (--plain);
 #   defect 22: below 24 rows the panels stop at their last row, above the
 #              output panel.
 cd "$(dirname "$0")/../.." || exit 1
@@ -39,6 +42,31 @@ for sig in PIPE XCPU USR1; do
   case $sig in PIPE) want=141;; XCPU) want=152;; USR1) want=138;; esac
   ended "sig$sig" "$want"
 done
+# every other signal whose default ends the process (Linux numbers: HUP QUIT
+# ILL TRAP ABRT BUS FPE USR2 ALRM STKFLT XFSZ VTALRM PROF IO PWR SYS, and the
+# real-time signals, SIGRTMIN 34 to SIGRTMAX 64 with glibc), sent to the
+# workbench: each gives the terminal back and ends the process by itself
+for n in 1 3 4 5 6 7 8 12 14 16 25 26 27 29 30 31 34 35 50 64; do
+  start "sig$n"
+  wait_for 'kinestat> *$' "defect 21: the prompt (signal $n)"
+  wait_file "$tmp/sig$n.pid"
+  kill -"$n" "$(cat "$tmp/sig$n.pid")"
+  ended "sig$n" $((128 + n))
+done
+# and the plain prompt (--plain: readline, whose own signal handling is off)
+args="--plain"
+for n in 1 10 15 34; do
+  start "plain$n"
+  wait_for 'kinestat> *$' "defect 21: the plain prompt (signal $n)"
+  wait_file "$tmp/plain$n.pid"
+  kill -"$n" "$(cat "$tmp/plain$n.pid")"
+  ended "plain$n" $((128 + n))
+done
+start plainPIPE
+wait_for 'kinestat> *$' "defect 21: the plain prompt (SIGPIPE)"
+keys 'local p = io.popen("true", "w"); os.execute("sleep 0.5"); for i = 1, 64 do p:write(("x"):rep(65536)) end; p:flush()' Enter
+ended plainPIPE 141
+args=""
 
 # ---- defect 22: short terminals ---------------------------------------------
 start short
