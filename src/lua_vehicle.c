@@ -1,5 +1,6 @@
 /* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
 #include "lua_vehicle.h"
+#include "sbuf.h"
 #include "antiroll.h"
 #include "compliance.h"
 
@@ -840,23 +841,12 @@ done:
 
 /* ---- writing ------------------------------------------------------------ */
 
-/* the shortest decimal that reads back to the same double */
-static const char *num(char buf[32], double x)
-{
-	for (int prec = 15; prec <= 17; prec++) {
-		snprintf(buf, 32, "%.*g", prec, x);
-		if (strtod(buf, NULL) == x)
-			break;
-	}
-	return buf;
-}
-
 static void write_vec(FILE *f, const double *x, int n)
 {
 	char b[32];
 	fputc('{', f);
 	for (int i = 0; i < n; i++)
-		fprintf(f, "%s%s", i ? ", " : "", num(b, x[i]));
+		fprintf(f, "%s%s", i ? ", " : "", num_shortest(b, x[i]));
 	fputc('}', f);
 }
 
@@ -866,9 +856,9 @@ static void write_elastic(FILE *f, const struct corner *c)
 	char b[32];
 	const struct susp_layout *L = susp_layout(c->kind);
 	if (c->tyre_rate > 0)
-		fprintf(f, "    tyre_rate = %s,\n", num(b, c->tyre_rate));
+		fprintf(f, "    tyre_rate = %s,\n", num_shortest(b, c->tyre_rate));
 	if (cmpl_has_bushings(c) && !c->bushing_each) {
-		fprintf(f, "    bushing = %s,\n", num(b, c->bushing[0]));
+		fprintf(f, "    bushing = %s,\n", num_shortest(b, c->bushing[0]));
 	} else if (cmpl_has_bushings(c)) {
 		fprintf(f, "    bushings = {");
 		for (int k = 0; k < SUSP_NWRENCH; k++) {
@@ -877,7 +867,7 @@ static void write_elastic(FILE *f, const struct corner *c)
 			for (int j = 0; j < k; j++)
 				seen |= !strcmp(key, cmpl_bushing_key(L, j));
 			if (!seen)
-				fprintf(f, "%s %s = %s", k ? "," : "", key, num(b, c->bushing[k]));
+				fprintf(f, "%s %s = %s", k ? "," : "", key, num_shortest(b, c->bushing[k]));
 		}
 		fprintf(f, " },\n");
 	}
@@ -890,10 +880,10 @@ static void write_elastic(FILE *f, const struct corner *c)
 		write_vec(f, c->bar.link, 3);
 		fprintf(f, ",\n      ");
 		if (c->bar.diameter > 0) {
-			fprintf(f, "diameter = %s, ", num(b, c->bar.diameter));
-			fprintf(f, "active_length = %s,", num(b, c->bar.active_length));
+			fprintf(f, "diameter = %s, ", num_shortest(b, c->bar.diameter));
+			fprintf(f, "active_length = %s,", num_shortest(b, c->bar.active_length));
 		} else
-			fprintf(f, "rate = %s,", num(b, c->bar.rate));
+			fprintf(f, "rate = %s,", num_shortest(b, c->bar.rate));
 		if (c->bar.link_on != SPRING_ON_CARRIER)
 			fprintf(f, " link_on = \"%s\",", susp_spring_mounts[c->bar.link_on]);
 		fprintf(f, "\n    },\n");
@@ -904,13 +894,14 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 {
 	char b[32];
 	const struct susp_layout *L = susp_layout(c->kind);
-	fprintf(f, "  %s = %s {\n    spring = %s,%s\n", key, L->name, num(b, c->ks), c->spring_off ? " spring_off = true," : "");
+	fprintf(f, "  %s = %s {\n    spring = %s,%s\n", key, L->name, num_shortest(b, c->ks),
+		c->spring_off ? " spring_off = true," : "");
 	if (c->spring_on != SPRING_ON_CARRIER)
 		fprintf(f, "    spring_on = \"%s\",\n", susp_spring_mounts[c->spring_on]);
 	if (c->tyre_radius > 0)
-		fprintf(f, "    tyre_radius = %s,\n", num(b, c->tyre_radius));
+		fprintf(f, "    tyre_radius = %s,\n", num_shortest(b, c->tyre_radius));
 	if (c->rack != 0)
-		fprintf(f, "    rack = %s, -- mm: the steered position (steer)\n", num(b, c->rack));
+		fprintf(f, "    rack = %s, -- mm: the steered position (steer)\n", num_shortest(b, c->rack));
 	for (int i = 0; i < L->npts; i++) {
 		if (L->optional[i] && !(c->given & (1u << i)))
 			continue;
@@ -960,11 +951,11 @@ int vfile_write(FILE *f, const struct vehicle *v)
 		else
 			fputc(*s, f);
 	}
-	fprintf(f, "\",\n  mass = %s,\n  cg = ", num(b, v->mass));
+	fprintf(f, "\",\n  mass = %s,\n  cg = ", num_shortest(b, v->mass));
 	write_vec(f, v->cg, 3);
 	fprintf(f, ",\n");
 	if (v->tyre_radius > 0)
-		fprintf(f, "  tyre_radius = %s,\n", num(b, v->tyre_radius));
+		fprintf(f, "  tyre_radius = %s,\n", num_shortest(b, v->tyre_radius));
 	for (int a = 0; a < KS_NAXLES; a++) {
 		const struct corner *l = &v->corner[ks_corner_at(a, 0)], *r = &v->corner[ks_corner_at(a, 1)];
 		struct corner m;

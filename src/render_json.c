@@ -3,28 +3,7 @@
 #include "sbuf.h"
 
 #include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
 
-/* a finite number in the fewest significant digits that read back as the
- * very same double (15, 16 or 17: a decimal of at most 15 digits is the
- * 15-digit rounding of the double it reads as, and the nearest decimal of
- * 16 digits reads back whenever any does), so that the JSON holds the
- * model as exactly as save does; -0 is 0 */
-static void json_number(struct sbuf *b, double x)
-{
-	char buf[32];
-	if (x == 0)
-		x = 0.0;
-	for (int digits = 15; digits < 17; digits++) {
-		snprintf(buf, sizeof buf, "%.*g", digits, x);
-		if (strtod(buf, NULL) == x) {
-			sb_puts(b, buf);
-			return;
-		}
-	}
-	sb_printf(b, "%.17g", x);
-}
 
 /* a JSON string, always valid UTF-8: a byte that is not UTF-8 becomes
  * U+FFFD; control characters (C0, DEL, C1) are \u escapes */
@@ -70,12 +49,12 @@ static void json_value(struct sbuf *b, const struct rec *r)
 	case REC_NULL:
 		sb_puts(b, "null");
 		break;
-	case REC_NUM:
-		if (isfinite(r->num))
-			json_number(b, r->num);
-		else
-			sb_puts(b, "null");
+	case REC_NUM: {
+		char t[32];
+		/* as exactly as save writes it; -0 is 0, a non-finite number null */
+		sb_puts(b, isfinite(r->num) ? num_shortest(t, r->num == 0 ? 0.0 : r->num) : "null");
 		break;
+	}
 	case REC_INT:
 		sb_printf(b, "%lld", r->ival);
 		break;

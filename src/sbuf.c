@@ -111,3 +111,16 @@ void sb_put_visible(struct sbuf *b, const char *s, int flags)
 		}
 	}
 }
+
+/* a decimal of at most 15 digits is the 15-digit rounding of the double it
+ * reads as, and the nearest decimal of 16 digits reads back whenever any
+ * does: the first of 15, 16, 17 digits that reads back is the shortest */
+const char *num_shortest(char buf[32], double x)
+{
+	for (int digits = 15; digits <= 17; digits++) {
+		snprintf(buf, 32, "%.*g", digits, x);
+		if (strtod(buf, NULL) == x)
+			break;
+	}
+	return buf;
+}

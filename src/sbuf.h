@@ -25,5 +25,9 @@ unsigned long utf8_code(const char *s, int len);
  * SB_KEEP_LINES keeps newlines and tabs (a traceback). */
 #define SB_KEEP_LINES 1
 void sb_put_visible(struct sbuf *b, const char *s, int flags);
+/* A finite x as the fewest significant digits (15, 16 or 17) that read back
+ * as the very same double, in buf (returned): save and the JSON hold the
+ * model exactly. */
+const char *num_shortest(char buf[32], double x);
 
 #endif
