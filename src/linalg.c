@@ -11,13 +11,18 @@
 /* the fast route answers when its lower bound on sigma_min / sigma_max
  * exceeds the rank threshold by this factor; closer to it, the SVD decides */
 #define LA_MARGIN 1e3
-/* fixed sizes as constants: the compiler unrolls the loops */
+/* fixed sizes as constants: the compiler unrolls the loops (GCC told so;
+ * clang as it sees fit: told so, it takes minutes over this file, and
+ * with the sanitizers of make fuzz more) */
 #if defined(__GNUC__)
 #define LA_INLINE static inline __attribute__((always_inline))
 #define LA_PRAGMA(x) _Pragma(#x)
-#define LA_UNROLL LA_PRAGMA(GCC unroll 8)
 #else
 #define LA_INLINE static inline
+#endif
+#if defined(__GNUC__) && !defined(__clang__)
+#define LA_UNROLL LA_PRAGMA(GCC unroll 8)
+#else
 #define LA_UNROLL
 #endif
 
