@@ -757,7 +757,31 @@ static int file_msgh(lua_State *L)
 	return 1;
 }
 
-enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err)
+/* luaL_loadfilex on text: a UTF-8 byte order mark skipped, a first line
+ * that starts with '#' a comment (its line end kept, so that the lines
+ * count as in the file), text only, the chunk named @name */
+static int load_text(lua_State *L, const char *name, const char *text, size_t len)
+{
+	if (len >= 3 && !memcmp(text, "\xEF\xBB\xBF", 3)) {
+		text += 3;
+		len -= 3;
+	}
+	if (len && *text == '#')
+		while (len && *text != '\n') {
+			text++;
+			len--;
+		}
+	lua_pushfstring(L, "@%s", name);
+	{
+		int rc = luaL_loadbufferx(L, text, len, lua_tostring(L, -1), "t");
+		lua_remove(L, -2);
+		return rc;
+	}
+}
+
+/* the file at path, or text of len bytes named path (as vfile_load_text) */
+static enum ks_status load(const char *path, const char *text, size_t len, struct vehicle *out,
+		struct ks_err *err)
 {
 	struct budget b = { 0 };
 	lua_State *L = lua_newstate(limited_alloc, &b);
@@ -788,7 +812,7 @@ enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *
 	vocab = lua_gettop(L);
 	lua_pushstring(L, path);
 	lua_setfield(L, LUA_REGISTRYINDEX, "kinestat.path");
-	{
+	if (!text) {
 		FILE *f = fopen(path, "r");
 		if (!f) {
 			st = ks_fail(err, KS_EIO, "%s: cannot open the vehicle file", path);
@@ -796,8 +820,17 @@ enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *
 		}
 		fclose(f);
 	}
-	if (luaL_loadfilex(L, path, "t")) {
-		st = ks_fail(err, KS_EINPUT, "%s", lua_tostring(L, -1));
+	if ((rc = text ? load_text(L, path, text, len) : luaL_loadfilex(L, path, "t"))) {
+		const char *m = lua_tostring(L, -1);
+		/* every message names the file: Lua's own for a compiled chunk
+		 * and for memory do not */
+		if (rc == LUA_ERRMEM || b.denied || !m)
+			m = "the vehicle file uses too much memory (more than 64 MiB)";
+		else if (strstr(m, "binary chunk"))
+			m = "a compiled Lua chunk (the output of luac), not the text of a vehicle file";
+		st = ks_fail(err, KS_EINPUT, "%s", m);
+		if (!strstr(m, path)) /* ("cannot read PATH: Is a directory" does) */
+			ks_err_prefix(err, "%s", path);
 		goto done;
 	}
 	push_sandbox(L, vocab);
@@ -837,6 +870,17 @@ done:
 	loading = 0;
 	lua_close(L);
 	return st;
+}
+
+enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err)
+{
+	return load(path, NULL, 0, out, err);
+}
+
+enum ks_status vfile_load_text(const char *name, const char *text, size_t len, struct vehicle *out,
+		struct ks_err *err)
+{
+	return load(name, text, len, out, err);
 }
 
 /* ---- writing ------------------------------------------------------------ */

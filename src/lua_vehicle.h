@@ -12,6 +12,10 @@
  * time and a memory limit.  On failure *out is untouched and err names the file, line,
  * corner and hardpoint. */
 enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err);
+/* The same for the text of a vehicle file, len bytes (any bytes), named
+ * name in the messages as a file would be: what the fuzz target feeds. */
+enum ks_status vfile_load_text(const char *name, const char *text, size_t len, struct vehicle *out,
+		struct ks_err *err);
 
 /* From a SIGINT handler: stop the vehicle file that is loading (the load
  * fails with "interrupted"); nothing when none is. */
