@@ -131,12 +131,17 @@ endif
 	$(O)tests/out/suspension_row.d
 
 # make check: the normal build and every test, then the sanitizer pass; the
-# builds on every core unless make was given -j
+# builds on every core unless make was given -j; the fuzz targets (issue
+# 15) build on the core the tests leave idle, and run a few seconds last
 JOBS = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 1))
 check: deps
 	@$(MAKE) --no-print-directory $(JOBS) all $(UNIT_BIN)
-	@sh tests/run
+	@mkdir -p build/fuzz; \
+	  { $(MAKE) --no-print-directory JOBS=-j1 fuzz-build > build/fuzz/build.log 2>&1; echo $$? > build/fuzz/build.rc; } & \
+	  sh tests/run; rc=$$?; wait; [ $$rc = 0 ]
 	@$(MAKE) --no-print-directory asan
+	@[ "$$(cat build/fuzz/build.rc)" = 0 ] || { cat build/fuzz/build.log; exit 1; }
+	@$(MAKE) --no-print-directory fuzz-check
 
 # make asan / make ubsan: the unit, Lua and CLI tests against a build with
 # AddressSanitizer (and LeakSanitizer) plus UBSan, or UBSan alone, in
@@ -178,6 +183,34 @@ clean:
 	rm -f kinestat src/*.o src/*.d $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
 	  $(TEST_BIN) $(TEST_BIN:=.d) tests/out/nop
 	rm -rf tests/out build
+
+# ---- fuzzing (issue 15) ------------------------------------------------------
+# The fuzz targets of tests/fuzz (libFuzzer, so clang): the vehicle loader
+# and the command line, built with the core and the command layer in
+# build/fuzz/ under AddressSanitizer and UBSan.  make fuzz runs each for
+# FUZZ_SECONDS (60) on its corpus, merges what adds coverage into
+# tests/fuzz/corpus/TARGET and keeps a crash, leak or hang in
+# tests/fuzz/crashes/TARGET; make fuzz-check (part of make check) runs each
+# kept crash input once and each target FUZZ_CHECK_SECONDS (3) on its corpus
+# (tests/fuzz/run says how)
+FUZZ_CC            ?= clang
+FUZZ_SECONDS       ?= 60
+FUZZ_CHECK_SECONDS ?= 3
+FUZZ_TARGETS        = vehicle cmdline
+SAN_fuzz = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+.PHONY: fuzz fuzz-check fuzz-build
+fuzz-build: deps
+	@$(MAKE) --no-print-directory $(JOBS) O=build/fuzz/ CC="$(FUZZ_CC)" SANFLAGS="$(SAN_fuzz)" \
+	  $(FUZZ_TARGETS:%=build/fuzz/fuzz_%)
+fuzz: fuzz-build
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) sh tests/fuzz/run fuzz $(FUZZ_TARGETS)
+fuzz-check: fuzz-build
+	@FUZZ_SECONDS=$(FUZZ_CHECK_SECONDS) sh tests/fuzz/run check $(FUZZ_TARGETS)
+# a target links libFuzzer's main (-fsanitize=fuzzer) with the layer and the core
+build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CMDLIB) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -fsanitize=fuzzer $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
+-include $(FUZZ_TARGETS:%=build/fuzz/fuzz_%.d)
 
 # ---- charts ----------------------------------------------------------------
 # the README's charts, drawn from the live computation by gnuplot
