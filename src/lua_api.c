@@ -6,6 +6,7 @@
 #include "frontend.h"
 #include "render.h"
 #include "lua_vehicle.h"
+#include "sbuf.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -110,8 +111,8 @@ static void attach_rendering(lua_State *L, int keeper)
 /* at most this many words after the command's name */
 #define MAX_WORDS 60
 
-/* push the word for the value at idx: numbers (integers exactly, floats to
- * 17 digits), booleans as on/off, anything else by tostring (its
+/* push the word for the value at idx: numbers (integers exactly, floats in
+ * the fewest digits that read back as the same double), booleans as on/off, anything else by tostring (its
  * __tostring may raise: nothing is allocated yet) */
 static void push_word(lua_State *L, int idx)
 {
@@ -120,9 +121,8 @@ static void push_word(lua_State *L, int idx)
 		if (lua_isinteger(L, idx))
 			lua_pushfstring(L, "%I", (LUAI_UACINT)lua_tointeger(L, idx));
 		else {
-			char buf[64];
-			snprintf(buf, sizeof buf, "%.17g", lua_tonumber(L, idx));
-			lua_pushstring(L, buf);
+			char buf[32];
+			lua_pushstring(L, num_shortest(buf, lua_tonumber(L, idx)));
 		}
 	} else if (lua_type(L, idx) == LUA_TBOOLEAN) {
 		lua_pushstring(L, lua_toboolean(L, idx) ? "on" : "off");

@@ -226,14 +226,18 @@ static void fill_axle(const struct opt_kfun *f, const struct strut_box *b, int a
 	strut_joints(c, a->N1_before, a->N3_before);
 	v3_copy(N1, a->N1);
 	v3_copy(N3, a->N3);
+	/* a coordinate on the box is the bound itself (not 205.0000000000001
+	 * for a min of 205: the JSON shows every digit) */
+	for (int j = 0; j < 2; j++)
+		for (int k = 0; k < 3; k++) {
+			double *x = &(j ? a->N3 : a->N1)[k], tol = 1e-6 * (1 + fabs(*x));
+			a->on_bound[j][k] = fabs(*x - b->lo[j][k]) <= tol ? -1 : fabs(*x - b->hi[j][k]) <= tol ? 1 : 0;
+			if (a->on_bound[j][k])
+				*x = a->on_bound[j][k] < 0 ? b->lo[j][k] : b->hi[j][k];
+		}
 	a->K_before = opt_kfun_eval(f, a->N1_before, a->N3_before, NULL, &a->ratio_before);
 	a->K_after = opt_kfun_eval(f, a->N1, a->N3, NULL, &a->ratio_after);
 	a->gain_pct = a->K_before > 0 ? 100 * (a->K_after - a->K_before) / a->K_before : NAN;
-	for (int j = 0; j < 2; j++)
-		for (int k = 0; k < 3; k++) {
-			double x = (j ? N3 : N1)[k], tol = 1e-6 * (1 + fabs(x));
-			a->on_bound[j][k] = fabs(x - b->lo[j][k]) <= tol ? -1 : fabs(x - b->hi[j][k]) <= tol ? 1 : 0;
-		}
 }
 
 /* The axle's left corner, its K function and box, checked. */

@@ -7,7 +7,8 @@
 # 1401.5 + 2^-42 is 1401.5000000000002, 2000/3 is 666.6666666666666), the
 # JSON of show hardpoints is the model exactly, and the 11 abscissae of
 # sweep ay 3 3.000000000001 1e-13 are 11 different numbers, 3 + i 1e-13,
-# in the JSON and in the table.
+# in the JSON and in the table.  An optimum on its box is the bound
+# exactly, and a Lua number reaches a command as its shortest decimal.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect18
@@ -58,6 +59,15 @@ expect_exit 0 "$KS" -v "$V" -e 'sweep ay 3 3.000000000001 1e-13'
 [ "$(out | grep -E '^ +3(\.[0-9]+)? +3\.0526 ' | awk '{ print $1 }' | sort -u | wc -l)" = 11 ] ||
   fail "defect 18: the table's abscissae are not 11 different labels: $(out | grep -E '^ +3(\.[0-9]+)? ' | awk '{ print $1 }' | tr '\n' ' ')"
 expect_out_match '^ +3\.0000000000001 +3\.0526 '
+# an optimum on its box is the bound itself, not 205.0000000000001
+expect_exit 0 "$KS" -v "$V" --json -e 'opt strut front'
+expect_out_match '"N1":\[1490,625\.[0-9]+,205\],"N3":\[1509\.[0-9]+,570,822\]'
+# a number from Lua reaches the command as its shortest decimal (a message
+# says 0.1, not 0.10000000000000001)
+"$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "defect 18: a Lua number as a word"
+local ok, e = pcall(kinestat.spring, "RR", -0.1)
+assert(not ok and e:find("not '-0.1';", 1, true), e)
+LUA
 # a usual sweep keeps its usual 4 decimals
 expect_exit 0 "$KS" -v "$V" -e 'sweep ay 0 1 0.25'
 expect_out_match '^ +0\.2500 +0\.2537 '

@@ -11,6 +11,7 @@
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch fuzz_kept
+need luac5.4
 n=0
 for f in tests/fuzz/crashes/vehicle/*; do
   [ -f "$f" ] || continue
@@ -38,9 +39,7 @@ done
 printf '\033#' > "$T/esc.lua"
 expect_exit 1 "$KS" -v "$T/esc.lua" -e 'show vehicle'
 expect_err_match "^kinestat: $T/esc\.lua: a compiled Lua chunk \(the output of luac\), not the text of a vehicle file$"
-if command -v luac5.4 > /dev/null 2>&1; then
-  luac5.4 -o "$T/paper.luac" "$V"
-  expect_exit 1 "$KS" -v "$T/paper.luac" -e 'show vehicle'
-  expect_err_match "^kinestat: $T/paper\.luac: a compiled Lua chunk \(the output of luac\), not the text of a vehicle file$"
-fi
+luac5.4 -o "$T/paper.luac" "$V"
+expect_exit 1 "$KS" -v "$T/paper.luac" -e 'show vehicle'
+expect_err_match "^kinestat: $T/paper\.luac: a compiled Lua chunk \(the output of luac\), not the text of a vehicle file$"
 finish
