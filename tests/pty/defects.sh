@@ -46,22 +46,18 @@ done
 # ILL TRAP ABRT BUS FPE USR2 ALRM STKFLT XFSZ VTALRM PROF IO PWR SYS, and the
 # real-time signals, SIGRTMIN 34 to SIGRTMAX 64 with glibc), sent to the
 # workbench: each gives the terminal back and ends the process by itself
-for n in 1 3 4 5 6 7 8 12 14 16 25 26 27 29 30 31 34 35 50 64; do
-  start "sig$n"
-  wait_for 'kinestat> *$' "defect 21: the prompt (signal $n)"
-  wait_file "$tmp/sig$n.pid"
-  kill -"$n" "$(cat "$tmp/sig$n.pid")"
-  ended "sig$n" $((128 + n))
-done
+# killed NAME N: the workbench (started with $args) sent signal N at its prompt
+killed() {
+  start "$1"
+  wait_for 'kinestat> *$' "defect 21: the prompt ($1)"
+  wait_file "$tmp/$1.pid"
+  kill -"$2" "$(cat "$tmp/$1.pid")"
+  ended "$1" $(($2 + 128))
+}
+for n in 1 3 4 5 6 7 8 12 14 16 25 26 27 29 30 31 34 35 50 64; do killed "sig$n" "$n"; done
 # and the plain prompt (--plain: readline, whose own signal handling is off)
 args="--plain"
-for n in 1 10 15 34; do
-  start "plain$n"
-  wait_for 'kinestat> *$' "defect 21: the plain prompt (signal $n)"
-  wait_file "$tmp/plain$n.pid"
-  kill -"$n" "$(cat "$tmp/plain$n.pid")"
-  ended "plain$n" $((128 + n))
-done
+for n in 1 10 15 34; do killed "plain$n" "$n"; done
 start plainPIPE
 wait_for 'kinestat> *$' "defect 21: the plain prompt (SIGPIPE)"
 keys 'local p = io.popen("true", "w"); os.execute("sleep 0.5"); for i = 1, 64 do p:write(("x"):rep(65536)) end; p:flush()' Enter
