@@ -103,8 +103,8 @@ const struct command ks_commands[] = {
 	  "apply the load the springs do not yet carry, take the linear kinestatic step, move the body, "
 	  "close every corner exactly, update the Jacobians, until every virtual spring moves less than "
 	  "1e-6 mm (for a load whose first step is below 1 mm, a millionth of that step, but not below the "
-	  "rounding of the closed linkage). model=paper (default) applies the tyre forces to the body at the contact points; "
-	  "model=linkage applies them to the wheel carriers (jacking forces). check also solves by "
+	  "rounding of the closed linkage). model=paper (default) applies the tyre forces to the body at the "
+	  "contact points; model=linkage applies them to the wheel carriers (jacking forces). check also solves by "
 	  "Newton on the virtual work and prints both answers and their difference. maxiter=N stops "
 	  "after N steps (default 200) if the springs still move, and returns the state reached, marked "
 	  "converged: no, with a warning (exit status 0).",

@@ -112,8 +112,9 @@ static void attach_rendering(lua_State *L, int keeper)
 #define MAX_WORDS 60
 
 /* push the word for the value at idx: numbers (integers exactly, floats in
- * the fewest digits that read back as the same double), booleans as on/off, anything else by tostring (its
- * __tostring may raise: nothing is allocated yet) */
+ * the fewest digits that read back as the same double), booleans as
+ * on/off, anything else by tostring (its __tostring may raise: nothing is
+ * allocated yet) */
 static void push_word(lua_State *L, int idx)
 {
 	idx = lua_absindex(L, idx);
