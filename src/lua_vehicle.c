@@ -1,5 +1,6 @@
 /* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
 #include "lua_vehicle.h"
+#include "sbuf.h"
 #include "antiroll.h"
 #include "compliance.h"
 
@@ -756,6 +757,28 @@ static int file_msgh(lua_State *L)
 	return 1;
 }
 
+/* luaL_loadfilex on text: a UTF-8 byte order mark skipped, a first line
+ * that starts with '#' a comment (its line end kept, so that the lines
+ * count as in the file), text only, the chunk named @name */
+static int load_text(lua_State *L, const char *name, const char *text, size_t len)
+{
+	if (len >= 3 && !memcmp(text, "\xEF\xBB\xBF", 3)) {
+		text += 3;
+		len -= 3;
+	}
+	if (len && *text == '#')
+		while (len && *text != '\n') {
+			text++;
+			len--;
+		}
+	lua_pushfstring(L, "@%s", name);
+	{
+		int rc = luaL_loadbufferx(L, text, len, lua_tostring(L, -1), "t");
+		lua_remove(L, -2);
+		return rc;
+	}
+}
+
 /* A state under the budget b with the libraries the sandbox copies from
  * (utf8: the vocabulary's, not the file's), its stack empty; NULL if out of
  * memory. */
@@ -774,21 +797,33 @@ static lua_State *new_state(struct budget *b, int utf8)
 	return L;
 }
 
-/* The file at path run in the sandbox with the table at index vocab as its
- * constructors; its value on top.  0, or the status with err set (the
- * message names the file). */
-static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *path, int vocab, const char *what,
-		struct ks_err *err)
+/* The file at path (or text of len bytes named path) run in the sandbox
+ * with the table at index vocab as its constructors; its value on top.  0,
+ * or the status with err set (the message names the file). */
+static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *path, const char *text, size_t len,
+		int vocab, const char *what, struct ks_err *err)
 {
 	int rc;
-	{
+	if (!text) {
 		FILE *f = fopen(path, "r");
 		if (!f)
 			return ks_fail(err, KS_EIO, "%s: cannot open the %s", path, what);
 		fclose(f);
 	}
-	if (luaL_loadfilex(L, path, "t"))
-		return ks_fail(err, KS_EINPUT, "%s", lua_tostring(L, -1));
+	if ((rc = text ? load_text(L, path, text, len) : luaL_loadfilex(L, path, "t"))) {
+		const char *m = lua_tostring(L, -1);
+		enum ks_status st;
+		/* every message names the file: Lua's own for a compiled chunk
+		 * and for memory do not */
+		if (rc == LUA_ERRMEM || b->denied || !m)
+			m = "the vehicle file uses too much memory (more than 64 MiB)";
+		else if (strstr(m, "binary chunk"))
+			m = "a compiled Lua chunk (the output of luac), not the text of a vehicle file";
+		st = ks_fail(err, KS_EINPUT, "%s", m);
+		if (!strstr(m, path)) /* ("cannot read PATH: Is a directory" does) */
+			ks_err_prefix(err, "%s", path);
+		return st;
+	}
 	push_sandbox(L, vocab);
 	lua_setupvalue(L, -2, 1);
 	lua_pushcfunction(L, file_msgh);
@@ -812,7 +847,9 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 	return KS_OK;
 }
 
-enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err)
+/* the file at path, or text of len bytes named path (as vfile_load_text) */
+static enum ks_status load(const char *path, const char *text, size_t len, struct vehicle *out,
+		struct ks_err *err)
 {
 	struct budget b = { 0 };
 	lua_State *L = new_state(&b, 1);
@@ -837,7 +874,7 @@ enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *
 	vocab = lua_gettop(L);
 	lua_pushstring(L, path);
 	lua_setfield(L, LUA_REGISTRYINDEX, "kinestat.path");
-	if ((st = run_sandboxed(L, &b, path, vocab, "vehicle file", err)))
+	if ((st = run_sandboxed(L, &b, path, text, len, vocab, "vehicle file", err)))
 		goto done;
 	/* the hook stays on: reading the table is protected and under the
 	 * limits (it reads only the vocabulary's own checked tables) */
@@ -857,6 +894,17 @@ done:
 	loading = 0;
 	lua_close(L);
 	return st;
+}
+
+enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err)
+{
+	return load(path, NULL, 0, out, err);
+}
+
+enum ks_status vfile_load_text(const char *name, const char *text, size_t len, struct vehicle *out,
+		struct ks_err *err)
+{
+	return load(name, text, len, out, err);
 }
 
 /* ---- designs of experiments (issue 13) -------------------------------- */
@@ -982,7 +1030,7 @@ enum ks_status vfile_load_design(const char *path, struct design_file *out, stru
 	if (!L)
 		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
 	lua_newtable(L); /* no constructors: a design is a plain table */
-	if ((st = run_sandboxed(L, &b, path, 1, "design file", err)) == KS_OK) {
+	if ((st = run_sandboxed(L, &b, path, NULL, 0, 1, "design file", err)) == KS_OK) {
 		struct design_args a = { path, out };
 		lua_pushcfunction(L, l_read_design);
 		lua_pushlightuserdata(L, &a);
@@ -999,23 +1047,12 @@ enum ks_status vfile_load_design(const char *path, struct design_file *out, stru
 
 /* ---- writing ------------------------------------------------------------ */
 
-/* the shortest decimal that reads back to the same double */
-static const char *num(char buf[32], double x)
-{
-	for (int prec = 15; prec <= 17; prec++) {
-		snprintf(buf, 32, "%.*g", prec, x);
-		if (strtod(buf, NULL) == x)
-			break;
-	}
-	return buf;
-}
-
 static void write_vec(FILE *f, const double *x, int n)
 {
 	char b[32];
 	fputc('{', f);
 	for (int i = 0; i < n; i++)
-		fprintf(f, "%s%s", i ? ", " : "", num(b, x[i]));
+		fprintf(f, "%s%s", i ? ", " : "", num_shortest(b, x[i]));
 	fputc('}', f);
 }
 
@@ -1025,9 +1062,9 @@ static void write_elastic(FILE *f, const struct corner *c)
 	char b[32];
 	const struct susp_layout *L = susp_layout(c->kind);
 	if (c->tyre_rate > 0)
-		fprintf(f, "    tyre_rate = %s,\n", num(b, c->tyre_rate));
+		fprintf(f, "    tyre_rate = %s,\n", num_shortest(b, c->tyre_rate));
 	if (cmpl_has_bushings(c) && !c->bushing_each) {
-		fprintf(f, "    bushing = %s,\n", num(b, c->bushing[0]));
+		fprintf(f, "    bushing = %s,\n", num_shortest(b, c->bushing[0]));
 	} else if (cmpl_has_bushings(c)) {
 		fprintf(f, "    bushings = {");
 		for (int k = 0; k < SUSP_NWRENCH; k++) {
@@ -1036,7 +1073,7 @@ static void write_elastic(FILE *f, const struct corner *c)
 			for (int j = 0; j < k; j++)
 				seen |= !strcmp(key, cmpl_bushing_key(L, j));
 			if (!seen)
-				fprintf(f, "%s %s = %s", k ? "," : "", key, num(b, c->bushing[k]));
+				fprintf(f, "%s %s = %s", k ? "," : "", key, num_shortest(b, c->bushing[k]));
 		}
 		fprintf(f, " },\n");
 	}
@@ -1049,10 +1086,10 @@ static void write_elastic(FILE *f, const struct corner *c)
 		write_vec(f, c->bar.link, 3);
 		fprintf(f, ",\n      ");
 		if (c->bar.diameter > 0) {
-			fprintf(f, "diameter = %s, ", num(b, c->bar.diameter));
-			fprintf(f, "active_length = %s,", num(b, c->bar.active_length));
+			fprintf(f, "diameter = %s, ", num_shortest(b, c->bar.diameter));
+			fprintf(f, "active_length = %s,", num_shortest(b, c->bar.active_length));
 		} else
-			fprintf(f, "rate = %s,", num(b, c->bar.rate));
+			fprintf(f, "rate = %s,", num_shortest(b, c->bar.rate));
 		if (c->bar.link_on != SPRING_ON_CARRIER)
 			fprintf(f, " link_on = \"%s\",", susp_spring_mounts[c->bar.link_on]);
 		fprintf(f, "\n    },\n");
@@ -1063,13 +1100,13 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 {
 	char b[32];
 	const struct susp_layout *L = susp_layout(c->kind);
-	fprintf(f, "  %s = %s {\n    spring = %s,%s\n", key, L->name, num(b, c->ks), c->spring_off ? " spring_off = true," : "");
+	fprintf(f, "  %s = %s {\n    spring = %s,%s\n", key, L->name, num_shortest(b, c->ks), c->spring_off ? " spring_off = true," : "");
 	if (c->spring_on != SPRING_ON_CARRIER)
 		fprintf(f, "    spring_on = \"%s\",\n", susp_spring_mounts[c->spring_on]);
 	if (c->tyre_radius > 0)
-		fprintf(f, "    tyre_radius = %s,\n", num(b, c->tyre_radius));
+		fprintf(f, "    tyre_radius = %s,\n", num_shortest(b, c->tyre_radius));
 	if (c->rack != 0)
-		fprintf(f, "    rack = %s, -- mm: the steered position (steer)\n", num(b, c->rack));
+		fprintf(f, "    rack = %s, -- mm: the steered position (steer)\n", num_shortest(b, c->rack));
 	for (int i = 0; i < L->npts; i++) {
 		if (L->optional[i] && !(c->given & (1u << i)))
 			continue;
@@ -1119,11 +1156,11 @@ int vfile_write(FILE *f, const struct vehicle *v)
 		else
 			fputc(*s, f);
 	}
-	fprintf(f, "\",\n  mass = %s,\n  cg = ", num(b, v->mass));
+	fprintf(f, "\",\n  mass = %s,\n  cg = ", num_shortest(b, v->mass));
 	write_vec(f, v->cg, 3);
 	fprintf(f, ",\n");
 	if (v->tyre_radius > 0)
-		fprintf(f, "  tyre_radius = %s,\n", num(b, v->tyre_radius));
+		fprintf(f, "  tyre_radius = %s,\n", num_shortest(b, v->tyre_radius));
 	for (int a = 0; a < KS_NAXLES; a++) {
 		const struct corner *l = &v->corner[ks_corner_at(a, 0)], *r = &v->corner[ks_corner_at(a, 1)];
 		struct corner m;

@@ -4,6 +4,7 @@
 
 #include <math.h>
 
+
 /* a JSON string, always valid UTF-8: a byte that is not UTF-8 becomes
  * U+FFFD; control characters (C0, DEL, C1) are \u escapes */
 static void json_string(struct sbuf *b, const char *s)
@@ -48,12 +49,12 @@ static void json_value(struct sbuf *b, const struct rec *r)
 	case REC_NULL:
 		sb_puts(b, "null");
 		break;
-	case REC_NUM:
-		if (isfinite(r->num))
-			sb_printf(b, "%.12g", r->num == 0 ? 0.0 : r->num);
-		else
-			sb_puts(b, "null");
+	case REC_NUM: {
+		char t[32];
+		/* as exactly as save writes it; -0 is 0, a non-finite number null */
+		sb_puts(b, isfinite(r->num) ? num_shortest(t, r->num == 0 ? 0.0 : r->num) : "null");
 		break;
+	}
 	case REC_INT:
 		sb_printf(b, "%lld", r->ival);
 		break;

@@ -494,7 +494,50 @@ struct col {
 	char head[48];
 	int width;
 	struct fmt f;
+	int sig;                /* a chart's abscissa: significant digits that tell
+	                         * its rows apart (0: the column's format does) */
 };
+
+static const struct rec *cell(const struct rec *e, const struct col *c, int index);
+
+/* The significant digits of a chart's abscissa c when the format of its
+ * column shows two neighbouring rows of different values alike (sweep ay 3
+ * 3.000000000001 1e-13: 3, 3.0000000000001, ...); 0 when it tells them
+ * apart. */
+static int key_digits(const struct rec *r, const struct col *c, int index)
+{
+	for (int digits = 0; digits <= 17; digits = digits ? digits + 1 : 5) {
+		const struct rec *prev = NULL;
+		int apart = 1;
+		for (const struct rec *e = r->first; e && apart; e = e->next) {
+			const struct rec *v = cell(e, c, index);
+			if (!v || v->type != REC_NUM)
+				return 0;
+			if (prev && prev->num != v->num) {
+				char a[40], b[40];
+				struct sbuf ta = { 0 }, tb = { 0 };
+				char *sa, *sb2;
+				if (digits) {
+					snprintf(a, sizeof a, "%.*g", digits, prev->num);
+					snprintf(b, sizeof b, "%.*g", digits, v->num);
+					apart = strcmp(a, b) != 0;
+				} else {
+					put_num(&ta, &c->f, prev->num, 0);
+					put_num(&tb, &c->f, v->num, 0);
+					sa = sb_take(&ta);
+					sb2 = sb_take(&tb);
+					apart = strcmp(sa, sb2) != 0;
+					free(sa);
+					free(sb2);
+				}
+			}
+			prev = v;
+		}
+		if (apart)
+			return digits;
+	}
+	return 17;
+}
 
 /* the cell of column c in row e */
 static const struct rec *cell(const struct rec *e, const struct col *c, int index)
@@ -539,13 +582,17 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 		for (const struct rec *e = f; e; e = e->next)
 			fmt_add(&c->f, cell(e, c, idx[j]));
 		fmt_done(&c->f, NUM_W);
+		if (j == 0 && !by_member && row_key && !strcmp(c->head, row_key))
+			c->sig = key_digits(r, c, idx[j]);
 		c->width = (int)strlen(c->head);
 		for (const struct rec *e = f; e; e = e->next) {
 			const struct rec *v = cell(e, c, idx[j]);
 			int l = 1;
 			if (!v)
 				continue;
-			if (v->type == REC_NUM)
+			if (v->type == REC_NUM && c->sig)
+				l = snprintf(NULL, 0, "%.*g", c->sig, v->num);
+			else if (v->type == REC_NUM)
 				l = num_len(&c->f, v->num);
 			else if (v->type == REC_INT)
 				l = snprintf(NULL, 0, "%lld", v->ival);
@@ -610,7 +657,9 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 					int jj = j < 0 ? 0 : j;
 					const struct rec *v = cell(e, &cols[jj], idx[jj]);
 					sb_putc(b, ' ');
-					if (v && is_scalar(v))
+					if (v && v->type == REC_NUM && cols[jj].sig)
+						sb_printf(b, "%*.*g", cols[jj].width, cols[jj].sig, v->num);
+					else if (v && is_scalar(v))
 						scalar(b, v, &cols[jj].f, cols[jj].width);
 					else
 						sb_printf(b, "%*s", cols[jj].width, "");
