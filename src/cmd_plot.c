@@ -221,6 +221,13 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 	}
 	rg = slope(rows, "ay", "roll_deg", G_STD);
 	pg = slope(rows, "ay", "pitch_deg", G_STD);
+	if (st && (!isfinite(rg) || !isfinite(pg))) { /* stopped after one row: no gradient of it */
+		rec_free(rows);
+		rec_free(ch->rec);
+		ch->rec = NULL;
+		ks_err_prefix(err, "%s gradient: no gradient of the one AY before the failing step", cmd);
+		return st;
+	}
 	if (!isfinite(rg) || !isfinite(pg)) {
 		/* one value, AY = 0 (a range shorter than its step), or values
 		 * too close for a slope: no gradient, never NaN */

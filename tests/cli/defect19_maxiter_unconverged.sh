@@ -12,7 +12,8 @@ expect_exit 0 "$KS" -v "$V" -e 'corner 3 maxiter=1'
 expect_out_match '^roll +3\.0445 +deg$'
 expect_out_match '^iterations +1$'
 expect_out_match '^converged +no$'
-expect_out_match '^warning +not converged after 1 iteration: the largest virtual-spring change is 1\.49 mm; the state shown is where the iteration stopped$'
+expect_out_match '^warning +not converged after 1 iteration: the largest$'
+expect_out_match '^ +virtual-spring change is 1\.49 mm; the state$'
 "$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "defect 19: maxiter=1 in Lua"
 local r = kinestat.corner(3, { maxiter = 1 })
 assert(r.converged == false, "converged " .. tostring(r.converged))

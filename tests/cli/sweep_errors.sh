@@ -20,7 +20,10 @@ expect_exit 0 $KS -v $V --json -e 'sweep ay 0 1e308 1e307' -e 'export sweep /dev
 expect_out_match '"complete":false,"stopped":"at AY = 1e\+307 m/s\^2: iteration 0: the load is too large[^"]*; the 1 row before it is kept"'
 [ "$(grep -o 'at AY = 1e+307' /tmp/ks_out.$$ | wc -l)" = 1 ] || fail "the AY is named more than once: $(out)"
 expect_out_match '^0,0,0,0,0,0,0,0$'
-expect_exit 0 $KS -v $V --json -e 'export gradient 0 1e308 1e307 /dev/stdout'
+# (a gradient needs two rows: one kept before the failure gives none, never NaN)
+bad '^kinestat: export gradient: no gradient of the one AY before the failing step: at AY = 1e\+307 m/s\^2: iteration 0:' \
+  -e 'export gradient 0 1e308 1e307 /dev/stdout'
+expect_exit 0 $KS -v $V -e "export gradient 0 30 2 /dev/stdout"
 expect_out_match '^ay,roll_deg,pitch_deg$'
 # the first step failing: no rows, an error
 bad '^kinestat: plot: at AY = 1e\+307 m/s\^2: iteration 0:' -e 'plot gradient 1e307 1e308 1e307'
