@@ -52,12 +52,15 @@ static const struct tpl templates[] = {
 		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
 	  }, { { "Location Upright", SPRING_ON_CARRIER, NULL } } },
 	{ "MultiLink", SUSP_MULTILINK, {
-		{ "Upper Arm", "Location Upright", "N4", "the upper arm's ball joint N4 (and N8)" },
-		{ "Upper Arm", "Location Chassis Front", "N5", "the upper arm's front pivot N5" },
-		{ "Tierod", "Location Upright", "N6", "the tie rod's outer joint N6" },
-		{ "Tierod", "Location Chassis", "N7", "the tie rod's inner joint N7" },
-		{ "Upper Arm", "Location Upright", "N8", "the upper arm's ball joint N8 (and N4)" },
-		{ "Upper Arm", "Location Chassis Back", "N9", "the upper arm's rear pivot N9" },
+		/* the layout's links 1 and 2 (N4-N5, N6-N7) share the carrier joint
+		 * N4 = N6: Chrono's "Upper Arm"; link 3 (N8-N9) is the layout's
+		 * steering link: Chrono's "Tierod" */
+		{ "Upper Arm", "Location Upright", "N4", "the upper arm's ball joint N4 (and N6)" },
+		{ "Upper Arm", "Location Chassis Back", "N5", "the upper arm's rear pivot N5" },
+		{ "Upper Arm", "Location Upright", "N6", "the upper arm's ball joint N6 (and N4)" },
+		{ "Upper Arm", "Location Chassis Front", "N7", "the upper arm's front pivot N7" },
+		{ "Tierod", "Location Upright", "N8", "the tie rod's outer joint N8" },
+		{ "Tierod", "Location Chassis", "N9", "the tie rod's inner joint N9" },
 		{ "Lateral", "Location Upright", "N10", "the lateral link's outer joint N10" },
 		{ "Lateral", "Location Chassis", "N11", "the lateral link's inner joint N11" },
 		{ "Trailing Link", "Location Upright", "N12", "the trailing link's outer joint N12" },

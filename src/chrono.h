@@ -17,9 +17,10 @@
  *                   strut: a cylindrical joint on the upright along the
  *                   spring's points, a universal joint on the chassis: the
  *                   strut chain of README: MacPherson struts)
- *   MultiLink       "Upper Arm" Upright-Chassis Front N4-N5 and Upright-
- *                   Chassis Back N8-N9; "Tierod" N6-N7 (the layout's
- *                   steering rod); "Lateral" N10-N11; "Trailing Link"
+ *   MultiLink       "Upper Arm" Upright-Chassis Back N4-N5 and Upright-
+ *                   Chassis Front N6-N7 (one ball joint N4 = N6); "Tierod"
+ *                   N8-N9 (the layout's steering link); "Lateral" N10-N11;
+ *                   "Trailing Link"
  *                   N12-N13 (their universal joints at the chassis make the
  *                   same constraint line as an SS link); "Spring" Location
  *                   Chassis N3, Location Link N1 (on the trailing link: taken

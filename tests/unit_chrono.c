@@ -140,7 +140,7 @@ static void test_templates(void)
 		fixture_design_kin(&v, &k);
 		CHECK_NEAR(k.c[KS_FL].K, 22.187, 5e-4);
 	}
-	TEST("Chrono import MultiLink: the paper's rear as upper arm, toe, lateral and trailing links: K 21.210, ratio 0.8408") {
+	TEST("Chrono import MultiLink: the paper's rear as upper arm, tie rod, lateral and trailing links: K 21.210, ratio 0.8408") {
 		CHECK(chrono_import(DATA "MultiLink.json", &paper, &rear300, &v, &info, &err) == KS_OK);
 		CHECK(v.corner[KS_RL].kind == SUSP_MULTILINK && info.a[0].axle == KS_REAR);
 		CHECK(same_points(&v.corner[KS_FL], &paper.corner[KS_FL], 0));
@@ -148,8 +148,11 @@ static void test_templates(void)
 		CHECK_NEAR(k.c[KS_RL].ratio, 0.8408, 5e-5);
 		CHECK_NEAR(k.c[KS_RL].K, 21.210, 5e-4);
 		CHECK_NEAR(k.c[KS_RR].K, 21.210, 5e-4);
-		/* the toe link is the layout's steering rod N6-N7 */
-		CHECK_VEC_DIGITS(v.corner[KS_RL].pt[susp_point_index(SUSP_MULTILINK, "N6")], paper.corner[KS_RL].pt[7], 3, 1e-9);
+		/* "Upper Arm" is the layout's links N4-N5, N6-N7 sharing N4 = N6,
+		 * "Tierod" its steering link N8-N9: placed, the file is
+		 * vehicles/macpherson.lua's rear, point for point */
+		CHECK(same_points(&v.corner[KS_RL], &mac.corner[KS_RL], 1e-9));
+		CHECK(same_points(&v.corner[KS_RR], &mac.corner[KS_RR], 1e-9));
 	}
 	TEST("Chrono import MultiLink: a spring on the trailing link is said to be approximate; the U-joint axes are listed") {
 		CHECK(strstr(info.a[0].approx, "\"Location Link\" sits on the trailing link") != NULL);

@@ -110,6 +110,43 @@ near(co.roll_deg, mco.roll_deg, 1e-9, "roll as vehicles/macpherson.lua's")
 near(co.pitch_deg, mco.pitch_deg, 1e-9, "pitch as vehicles/macpherson.lua's")
 LUA
 
+# ---- the MultiLink template placed is vehicles/macpherson.lua's rear again ---
+# its "Upper Arm" is the layout's links N4-N5 and N6-N7 sharing the ball joint
+# N4 = N6, its "Tierod" the steering link N8-N9 (which a rack moves and which
+# defines the virtual kingpin): the same hardpoints, so the same geometry,
+# travel and steering as the vehicle file's
+M=vehicles/macpherson.lua
+expect_exit 0 "$KSABS" -v $M --json -e 'show hardpoints'
+out > "$T/ml_orig"
+expect_exit 0 "$KSABS" -v $M --json -e "import chrono $D/MultiLink.json axle=rear" -e 'show hardpoints'
+out | sed -n 2p > "$T/ml_imp"
+T=$T ks_lua <<'LUA' || fail "the imported MultiLink's hardpoints are not vehicles/macpherson.lua's rear"
+local lines, near = dofile(os.getenv("T") .. "/check.lua")
+local a, b = lines("ml_orig")[1].hardpoints, lines("ml_imp")[1].hardpoints
+for _, c in ipairs({ "RL", "RR" }) do
+  assert(b[c].type == "multilink", c .. " type")
+  for k, p in pairs(a[c]) do
+    if type(p) == "table" then
+      for j = 1, 3 do near(b[c][k][j], p[j], 1e-9, c .. "." .. k .. "[" .. j .. "]") end
+    end
+  end
+end
+LUA
+for line in 'geometry rear' 'travel rear -30 30 15' 'steer curve -10 10 5 axle=rear' 'steer 4 axle=rear'; do
+  expect_exit 0 "$KSABS" -v $M -e "$line"
+  out > "$T/ml_want"
+  expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e "$line"
+  out | sed '1,/^    what was not taken/d' > "$T/ml_got"
+  cmp -s "$T/ml_want" "$T/ml_got" || fail "$line after importing the MultiLink differs from vehicles/macpherson.lua's: $(diff "$T/ml_want" "$T/ml_got" | head -6)"
+done
+# the figures of that rear: camber gain and roll centre at rest, the steer angle at +4 mm of rack
+expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'geometry RL'
+expect_out_match '^ +camber gain +-0\.0134 +deg/mm$'
+expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'travel rear 0 0 1'
+expect_out_match '^ +0\.0000 +92\.1647 +0\.0000 +0\.0000$'
+expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'steer 4 axle=rear'
+expect_out_match '^steer angle left +-1\.6423 +deg$'
+
 # ---- batch conversion: import, save, load back, the same analysis ----------
 expect_exit 0 "$KSABS" -v $P -e "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=470" \
   -e "save $T/out.lua" -e 'analyze 3' -e 'corner 3 check'
