@@ -103,11 +103,18 @@ static int ay_poll(void *ctx, int prefix, int done)
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, struct rec *rows, struct ks_err *err)
 {
-	return chart_ay_rows_n(s, a0, a1, step, model, full, par_online(), rows, err);
+	return chart_ay_rows_n(s, a0, a1, step, model, full, par_online(), NULL, rows, err);
+}
+
+void chart_stopped_note(struct rec *r, const char *where, long done, long n)
+{
+	char t[200];
+	snprintf(t, sizeof t, "at %s, after %ld of %ld steps (Ctrl-C): the rows are the finished ones", where, done, n);
+	rec_label(rec_str(r, "interrupted", t), "interrupted");
 }
 
 enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double step, enum load_model model,
-		int full, int nthreads, struct rec *rows, struct ks_err *err)
+		int full, int nthreads, int *stopped, struct rec *rows, struct ks_err *err)
 {
 	struct ay_rows A;
 	struct par_run pr;
@@ -151,7 +158,9 @@ enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double s
 	}
 	if (!st)
 		upto = done;
-	if (!st && A.stopped && done < n)
+	if (stopped)
+		*stopped = !st && A.stopped && done < n ? done : -1;
+	if (!st && A.stopped && done < n && !stopped)
 		st = ks_fail(err, KS_EINTR, "interrupted at AY = %g m/s^2 (%d of %d steps done); the model is "
 			"unchanged", range_value(a0, step, done), done, n);
 	/* the rows before a failure (or the interruption) stay */

@@ -23,11 +23,14 @@ struct rec *chart_num(struct rec *row, const char *key, double v, const char *un
 enum { CHART_AY_ROLL, CHART_AY_FULL, CHART_AY_LOADS };
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, struct rec *rows, struct ks_err *err);
-/* The same on nthreads threads (issue 13; chart_ay_rows: the processors
- * online), the rows in AY order; a Ctrl-C keeps no row and says how many
- * steps were done in order. */
+/* The same on nthreads threads (chart_ay_rows: the processors online), the
+ * rows in AY order.  A Ctrl-C keeps the rows finished in order: with
+ * stopped NULL it fails (KS_EINTR) saying how many steps were done; else
+ * it succeeds with *stopped the count of rows kept (-1: not stopped). */
 enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double step, enum load_model model,
-		int full, int nthreads, struct rec *rows, struct ks_err *err);
+		int full, int nthreads, int *stopped, struct rec *rows, struct ks_err *err);
+/* The note of a run that Ctrl-C stopped at "where" after done of n steps. */
+void chart_stopped_note(struct rec *r, const char *where, long done, long n);
 
 /* issue 10 (cmd_geometry.c): the chart records of plot travel and plot
  * steer, the rows of travel and steer curve with the columns the QUANTITY

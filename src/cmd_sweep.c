@@ -28,6 +28,7 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	char title[160];
 	struct rec *r, *rows;
 	enum ks_status st;
+	int stopped, n;
 	snprintf(title, sizeof title, "Cornering equilibrium against lateral acceleration, model %s",
 		corn_model_names[model]);
 	r = chart_record(a->cmd->name, title, "ay", "lateral acceleration AY (m/s^2)");
@@ -35,10 +36,17 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
 	if ((st = chart_ay_rows_n(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
-			args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online(), rows, err))) {
+			args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online(), &stopped, rows, err))) {
 		ks_err_prefix(err, "sweep");
 		rec_free(r);
 		return st;
+	}
+	if (stopped >= 0 && range_steps(args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), &n,
+			err) == KS_OK) {
+		char where[64];
+		snprintf(where, sizeof where, "AY = %g m/s^2", range_value(args_num(a, A_AY0, 0), args_num(a, A_STEP, 0),
+			stopped));
+		chart_stopped_note(r, where, stopped, n);
 	}
 	*out = r;
 	return KS_OK;
@@ -158,9 +166,6 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 			*err = P.out[i].err;
 			ks_err_prefix(err, "sweep: at %s %c = %g mm", p->word, 'x' + P.axis, range_value(P.from, P.step, i));
 		}
-	if (!st && P.stopped && done < n)
-		st = ks_fail(err, KS_EINTR, "sweep: interrupted at %s %c = %g mm (%d of %d steps done); the "
-			"model is unchanged", p->word, 'x' + P.axis, range_value(P.from, P.step, done), done, n);
 	if (st) {
 		free(P.out);
 		free(P.work);
@@ -179,7 +184,8 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	if (P.equilibrium)
 		rec_label(rec_str(r, "model", corn_model_names[P.model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
-	for (int i = 0; i < n; i++) {
+	/* the steps finished in order (all, unless Ctrl-C stopped it) */
+	for (int i = 0; i < done; i++) {
 		const struct point_step *o = &P.out[i];
 		struct rec *row = rec_obj(rows, NULL);
 		chart_num(row, axis_key[P.axis], range_value(P.from, P.step, i), "mm", "coordinate");
@@ -193,6 +199,11 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 			chart_num(row, "roll_eq_deg", o->roll_eq, "deg", "roll (equilibrium)");
 			chart_num(row, "pitch_eq_deg", o->pitch_eq, "deg", "pitch (equilibrium)");
 		}
+	}
+	if (P.stopped && done < n) {
+		char where[96];
+		snprintf(where, sizeof where, "%s %c = %g mm", p->word, 'x' + P.axis, range_value(P.from, P.step, done));
+		chart_stopped_note(r, where, done, n);
 	}
 	free(P.out);
 	free(P.work);

@@ -231,7 +231,8 @@ const struct command ks_commands[] = {
 	  "model and tabulates K and the motion ratio of the corners it moves and the roll and pitch of the "
 	  "linear kinestatics (as analyze) at the current AY: ay=AY, else the AY of the last corner, else "
 	  "3 m/s^2; corner adds the equilibrium roll and pitch (as corner). The live model is left exactly "
-	  "as it was. A long sweep shows its progress; Ctrl-C stops it. plot sweep draws the last sweep, "
+	  "as it was. A long sweep shows its progress; Ctrl-C stops it, keeping the steps finished in order "
+	  "and saying where it stopped. plot sweep draws the last sweep, "
 	  "export sweep writes it.",
 	  CMD_NEEDS_VEHICLE, cmd_sweep, NULL,
 	  { { .lead = "ay", .id = SWEEP_AY, .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", 0) },
@@ -314,7 +315,8 @@ const struct command ks_commands[] = {
 	  "sides, mirrored. doe FILE.lua reads the design from a Lua file of data (run in the vehicle-file "
 	  "sandbox): return { factors = { {\"front.N3.z\", 650, 700, 10}, ... }, lhs = N, seed = S, "
 	  "quantities = {...} }. Each row has the variant, its factor values and the quantities; a variant "
-	  "that cannot be solved has none. rows= writes them; kinestat --shard K/N solves one share.",
+	  "that cannot be solved has none. rows= writes them; kinestat --shard K/N solves one share. Ctrl-C "
+	  "keeps the variants finished in order and says so.",
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
 	  { { .pos = { { "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_REST_WORDS, NULL, A_DESIGN } },
 	      .opts = { &opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model } } } },

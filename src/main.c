@@ -48,31 +48,79 @@ static void keep_std_fds(void)
 		}
 }
 
-/* kinestat -s: Ctrl-C stops the study with a traceback (lua.c's laction);
- * a second one ends the process */
-static volatile sig_atomic_t script_sigint;
+/* Ctrl-C in batch (-e and -s): the session's interrupted flag, which the
+ * running command polls (mc, doe and sweep stop and keep their finished
+ * rows; the others stop with KS_EINTR), and a running Lua chunk stops with
+ * a traceback (lua.c's laction); a second Ctrl-C ends the process */
+static volatile sig_atomic_t batch_sigint;
 
-static void script_on_sigint(int sig)
+static void batch_on_sigint(int sig)
 {
 	(void)sig;
-	script_sigint = 1;
+	batch_sigint = 1;
 	lapi_interrupt();
+}
+
+static void batch_progress(struct session *s, double fraction, const char *what)
+{
+	(void)s;
+	fe_progress_paced(fraction, what, fe_progress_stderr);
+}
+
+/* on: the handler, the flag and (stderr a terminal) the progress line; off: none */
+static void batch_signals(struct session *s, int on)
+{
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on ? batch_on_sigint : SIG_DFL;
+	sa.sa_flags = on ? SA_RESETHAND : 0;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, NULL);
+	s->interrupted = on ? &batch_sigint : NULL;
+	s->progress = on && isatty(2) ? batch_progress : NULL;
 }
 
 static int run_study(struct session *s, const char *script, int argc, char **argv)
 {
-	struct sigaction sa;
 	int st;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = script_on_sigint;
-	sa.sa_flags = SA_RESETHAND;
-	sigemptyset(&sa.sa_mask);
-	s->interrupted = &script_sigint;
-	sigaction(SIGINT, &sa, NULL);
+	batch_signals(s, 1);
 	st = lapi_run_file(script, argc, argv);
-	signal(SIGINT, SIG_DFL);
-	s->interrupted = NULL;
+	batch_signals(s, 0);
 	return st;
+}
+
+/* the -e lines in order, until one fails, quit, or Ctrl-C (then 130: the
+ * output is what the interrupted line had finished) */
+static int run_lines(struct session *s, const char **cmds, int ncmds, int json)
+{
+	int status = 0, i;
+	batch_signals(s, 1);
+	for (i = 0; i < ncmds && !status && !s->quit && !batch_sigint; i++) {
+		struct ks_err err;
+		struct rec *r = NULL;
+		/* as in the workbench: a line that is not a command is Lua */
+		if (!cmd_is_command(cmds[i])) {
+			int lst = lapi_run_line(cmds[i]);
+			if (lst == 2)
+				fprintf(stderr, "kinestat: -e '%s': the Lua chunk is not complete\n", cmds[i]);
+			status = lst != 0;
+			continue;
+		}
+		if (cmd_exec(s, cmds[i], &r, &err)) {
+			fe_error(&err);
+			status = 1;
+		} else if (fe_print(r, json)) {
+			status = 1;
+		}
+		rec_free(r);
+	}
+	batch_signals(s, 0);
+	if (batch_sigint) {
+		fprintf(stderr, "kinestat: interrupted (Ctrl-C) in -e '%s'%s\n", cmds[i - 1],
+			i < ncmds ? "; the lines after it were not run" : "");
+		status = 130;
+	}
+	return status;
 }
 
 static int load_vehicle(struct session *s, const char *path)
@@ -184,25 +232,8 @@ int main(int argc, char **argv)
 		status = 1;
 		goto out;
 	}
-	for (int i = 0; i < ncmds && !status && !s.quit; i++) {
-		struct ks_err err;
-		struct rec *r = NULL;
-		/* as in the workbench: a line that is not a command is Lua */
-		if (!cmd_is_command(cmds[i])) {
-			int lst = lapi_run_line(cmds[i]);
-			if (lst == 2)
-				fprintf(stderr, "kinestat: -e '%s': the Lua chunk is not complete\n", cmds[i]);
-			status = lst != 0;
-			continue;
-		}
-		if (cmd_exec(&s, cmds[i], &r, &err)) {
-			fe_error(&err);
-			status = 1;
-		} else if (fe_print(r, o.json)) {
-			status = 1;
-		}
-		rec_free(r);
-	}
+	if (ncmds)
+		status = run_lines(&s, cmds, ncmds, o.json);
 	/* quit (an -e command) ends the session: no study, no workbench after it */
 	if (!status && !s.quit && script)
 		status = run_study(&s, script, sargc, sargv);

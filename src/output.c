@@ -115,3 +115,10 @@ void fe_progress_paced(double fraction, const char *what, void (*show)(double fr
 		shown = 1;
 	}
 }
+
+void fe_progress_stderr(double fraction, const char *what)
+{
+	fprintf(stderr, fraction >= 0 ? "\r%s %3.0f%%\033[K" : "\r%s\033[K", what ? what : "", 100 * fraction);
+	fputs(fraction >= 1 ? "\r\033[K" : "", stderr);
+	fflush(stderr);
+}

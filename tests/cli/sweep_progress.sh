@@ -1,6 +1,7 @@
 # sweep in a real terminal (tmux): a long sweep shows its progress, Ctrl-C
-# stops it with the model unchanged, and the workbench goes on; in the line
-# mode and in the dashboard (issue 6).  Every wait polls in a bounded loop.
+# stops it with the model unchanged, the finished rows kept (export sweep
+# writes them), and the workbench goes on; in the line mode and in the
+# dashboard.  Every wait polls in a bounded loop.
 . tests/lib.sh
 need tmux
 tmp=$(mktemp -d /tmp/ks_sweep.XXXXXX)
@@ -29,8 +30,9 @@ for mode in --plain dashboard; do
   wait_for 'what-if at 6[0-9.]+ mm' "$mode: the sweep's progress"
   T send-keys -t ks C-c
   wait_for 'interrupted' "$mode: the interruption"
-  T send-keys -t ks 'export sweep /nonexistent/none.csv' Enter
-  wait_for 'export sweep: no sweep yet' "$mode: no sweep kept"
+  T send-keys -t ks "export sweep $tmp/kept.csv" Enter
+  wait_for 'rows +[0-9]+' "$mode: the finished rows kept"
+  [ "$(sed -n 2p "$tmp/kept.csv" | cut -d, -f1)" = 600 ] || fail "$mode: the kept rows do not start at z = 600"
   T send-keys -t ks 'sweep FL.N3 z 672 672 1' Enter
   wait_for '672(\.0+)? +22\.18[67]' "$mode: the model unchanged (K FL 22.187 at N3 z 672)"
   T send-keys -t ks 'quit' Enter
