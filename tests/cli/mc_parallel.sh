@@ -28,6 +28,39 @@ W='doe front.N3.z 650 700 10 quantities=K_FL'
 expect_exit 0 $KS -v $V -e "$W rows=$D/doe.csv"
 expect_exit 0 timeout 120 $PK -n 4 -v $V -o $D/pdoe.csv "$W"
 cmp -s $D/pdoe.csv $D/doe.csv || fail "4 shards of a doe under parallel differ"
+# doe FILE.lua: the design file named relative to where the script is
+# called, from another directory than the shards run in; each shard's
+# threads= is the cores over the shards at once (-j), logged by a kinestat
+# that records its words
+mkdir -p $D/work
+cat > $D/work/design.lua <<'LUA'
+return {
+  factors = { { "front.N3.z", 650, 700, 10 }, { "rear.N3.x", -1500, -1400, 50 } },
+  quantities = { "roll", "K_FL" },
+}
+LUA
+printf '#!/bin/sh\nprintf "%%s\\n" "$*" >> "%s/words"\nexec "%s" "$@"\n' "$D" "$KSABS" > $D/logks
+chmod +x $D/logks
+expect_exit 0 $KS -v $V -e "doe $D/work/design.lua rows=$D/design.csv"
+[ "$(wc -l < $D/design.csv)" = 19 ] || fail "the design file's doe: $(wc -l < $D/design.csv) lines, want 18 variants and the header"
+cores=$(parallel --will-cite --number-of-cores)
+top=$(pwd)
+for j in 1 2; do
+  : > $D/words
+  cd $D/work
+  expect_exit 0 timeout 120 sh "$top/$P" --kinestat $D/logks -n 3 -j $j -v "$VABS" -o pdesign$j.csv 'doe design.lua'
+  cd "$top"
+  cmp -s $D/work/pdesign$j.csv $D/design.csv || fail "3 shards of doe design.lua (-j $j) differ from the whole run"
+  per=$((cores / j)); [ $per -ge 1 ] || per=1
+  [ "$(grep -c -- "--shard [123]/3 -e doe $D/work/design.lua threads=$per rows=shard\.[123]\.csv\$" $D/words)" = 3 ] ||
+    fail "-j $j on $cores cores: the shards were not run with threads=$per and the design file's absolute path: $(cat $D/words)"
+done
+# a threads= given is kept
+: > $D/words
+expect_exit 0 timeout 120 sh $P --kinestat $D/logks -n 2 -v $V -o $D/t.csv "$MC threads=1"
+[ "$(grep -c ' threads=1 rows=' $D/words)" = 2 ] && ! grep -q 'threads=.*threads=' $D/words || fail "threads= given: $(cat $D/words)"
+expect_exit 1 $PK -n 2 -v $V -o $D/x.csv 'doe nowhere.lua'
+expect_err_match "cannot read the design file 'nowhere.lua'"
 # --merge: shards run by hand (as a job array would)
 for k in 1 2; do expect_exit 0 $KS -v $V --shard $k/2 -e "$MC rows=$D/h$k.csv"; done
 expect_exit 0 sh $P --merge $D/merged.csv $D/h1.csv $D/h2.csv
