@@ -17,6 +17,8 @@
 #include "range.h"
 #include "study.h"
 
+#include <json.h>
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -815,100 +817,146 @@ static double *table_row(struct table *t)
 	return t->v + t->nrow++ * t->ncol;
 }
 
+/* the row of a CSV line of mc: numbers or empty cells, as many as the header's */
+static int csv_row(char *p, double *row, int ncol)
+{
+	for (int j = 0; j < ncol; j++) {
+		char *end = p;
+		if (*p != ',' && *p) {
+			row[j] = strtod(p, &end);
+			if (end == p)
+				return -1;
+		}
+		p = end;
+		if (*p != (j + 1 < ncol ? ',' : 0))
+			return -1;
+		if (*p)
+			p++;
+	}
+	return 0;
+}
+
+/* the row of a JSON line (json-c): one object of numbers and nulls, the keys
+ * of the first line (the columns) in any order; a line that is not JSON
+ * says where json-c stopped; why says what is wrong */
+static int jsonl_row(struct json_tokener *tok, const char *line, size_t len, struct table *t, double *row, int first,
+		char *why, size_t n)
+{
+	json_object *o, *v;
+	enum json_tokener_error je;
+	int st = -1;
+	json_tokener_reset(tok);
+	o = json_tokener_parse_ex(tok, line, (int)len);
+	je = json_tokener_get_error(tok);
+	if (!o || je != json_tokener_success || json_tokener_get_parse_end(tok) < len) {
+		snprintf(why, n, "not JSON at column %zu: %s", json_tokener_get_parse_end(tok) + 1,
+			je == json_tokener_success ? "more text after the object" : json_tokener_error_desc(je));
+		goto out;
+	}
+	if (!json_object_is_type(o, json_type_object)) {
+		snprintf(why, n, "not a JSON object");
+		goto out;
+	}
+	if (first) {
+		json_object_object_foreach(o, key, val) {
+			(void)val;
+			if (table_add_col(t, key, strlen(key)) < 0) {
+				snprintf(why, n, "a key of more than 63 bytes");
+				goto out;
+			}
+		}
+		st = 0;
+		goto out;
+	}
+	if ((int)json_object_object_length(o) != t->ncol) {
+		json_object_object_foreach(o, key, val) {
+			(void)val;
+			int known = 0;
+			for (int j = 0; j < t->ncol && !known; j++)
+				known = !strcmp(t->key[j], key);
+			if (!known) {
+				snprintf(why, n, "the key \"%.60s\" is not one of the first line's", key);
+				goto out;
+			}
+		}
+	}
+	for (int j = 0; j < t->ncol; j++) {
+		if (!json_object_object_get_ex(o, t->key[j], &v)) {
+			snprintf(why, n, "no \"%s\" (every line has the first line's keys)", t->key[j]);
+			goto out;
+		}
+		if (json_object_is_type(v, json_type_double) || json_object_is_type(v, json_type_int))
+			row[j] = json_object_get_double(v);
+		else if (!json_object_is_type(v, json_type_null)) {
+			snprintf(why, n, "\"%s\" is %s, not a number or null", t->key[j],
+				json_object_is_type(v, json_type_string) ? "a string" : "neither a number nor null");
+			goto out;
+		}
+	}
+	st = 0;
+out:
+	json_object_put(o);
+	return st;
+}
+
 /* a CSV of mc (a header of keys, numbers or empty cells), or JSON lines of
  * flat objects of numbers and nulls (the keys of the first line) */
 static enum ks_status read_rows(FILE *f, const char *path, struct table *t, struct ks_err *err)
 {
-	char *line = NULL;
+	char *line = NULL, why[160] = "";
 	size_t cap = 0;
 	ssize_t len;
 	long lineno = 0;
 	int jsonl = rows_format(path) == ROWS_JSONL;
-	while ((len = getline(&line, &cap, f)) >= 0) {
-		char *p = line;
+	struct json_tokener *tok = jsonl ? json_tokener_new() : NULL;
+	enum ks_status st = KS_OK;
+	if (jsonl && !tok)
+		return ks_fail(err, KS_ENOMEM, "mc summary: out of memory");
+	while ((len = getline(&line, &cap, f)) >= 0 && !st) {
 		double *row;
-		int j = 0;
 		lineno++;
 		while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
 			line[--len] = 0;
 		if (!len)
 			continue;
 		if (!jsonl && lineno == 1) {
-			for (char *e; ; p = e + 1) {
+			for (char *p = line, *e; ; p = e + 1) {
 				e = strchr(p, ',');
-				if (table_add_col(t, p, e ? (size_t)(e - p) : strlen(p)) < 0)
-					goto bad;
+				if (table_add_col(t, p, e ? (size_t)(e - p) : strlen(p)) < 0) {
+					snprintf(why, sizeof why, "a header key of more than 63 bytes");
+					st = KS_EINPUT;
+					break;
+				}
 				if (!e)
 					break;
 			}
 			continue;
 		}
-		if (jsonl && t->ncol == 0) { /* the keys of the first object */
-			for (char *k = strchr(p, '"'); k; k = strchr(k, '"')) {
-				char *e = strchr(k + 1, '"');
-				if (!e || table_add_col(t, k + 1, (size_t)(e - k - 1)) < 0)
-					goto bad;
-				k = strchr(e, ',');
-				if (!k)
-					break;
-			}
+		if (jsonl && t->ncol == 0 && jsonl_row(tok, line, (size_t)len, t, NULL, 1, why, sizeof why) < 0) {
+			st = KS_EINPUT;
+			break;
 		}
-		if (!(row = table_row(t)))
-			goto nomem;
-		if (jsonl) {
-			if (*p != '{')
-				goto bad;
-			p++;
+		if (!(row = table_row(t))) {
+			st = KS_ENOMEM;
+			break;
 		}
-		for (j = 0; j < t->ncol; j++) {
-			char *end;
-			if (jsonl) {
-				char *e;
-				if (*p != '"' || !(e = strchr(p + 1, '"')) || (size_t)(e - p - 1) != strlen(t->key[j]) ||
-				    strncmp(p + 1, t->key[j], (size_t)(e - p - 1)) || e[1] != ':')
-					goto bad;
-				p = e + 2;
-				if (!strncmp(p, "null", 4)) {
-					end = p + 4;
-				} else {
-					row[j] = strtod(p, &end);
-					if (end == p)
-						goto bad;
-				}
-				p = end;
-				if (*p != (j + 1 < t->ncol ? ',' : '}'))
-					goto bad;
-				p++;
-			} else {
-				if (*p == ',' || !*p) {
-					end = p;
-				} else {
-					row[j] = strtod(p, &end);
-					if (end == p)
-						goto bad;
-				}
-				p = end;
-				if (*p != (j + 1 < t->ncol ? ',' : 0))
-					goto bad;
-				if (*p)
-					p++;
-			}
-		}
+		if (jsonl ? jsonl_row(tok, line, (size_t)len, t, row, 0, why, sizeof why) < 0 : csv_row(line, row, t->ncol) < 0)
+			st = KS_EINPUT;
 	}
 	free(line);
+	if (tok)
+		json_tokener_free(tok);
+	if (st == KS_ENOMEM)
+		return ks_fail(err, KS_ENOMEM, "mc summary: out of memory");
+	if (st)
+		return ks_fail(err, KS_EINPUT, "mc summary: %s:%ld: not a row of mc's rows file (%s)", path, lineno,
+			why[0] ? why : "numbers or empty cells, as many as the header's");
 	if (ferror(f))
 		return ks_fail(err, KS_EIO, "mc summary: %s: cannot read: %s", path, strerror(errno));
 	if (t->ncol < 2 || strcmp(t->key[0], "sample"))
 		return ks_fail(err, KS_EINPUT, "mc summary: %s: not a rows file of mc (its first column is not 'sample')",
 			path);
 	return KS_OK;
-bad:
-	free(line);
-	return ks_fail(err, KS_EINPUT, "mc summary: %s:%ld: not a row of mc's rows file (%s)", path, lineno,
-		jsonl ? "one flat JSON object of numbers a line" : "numbers or empty cells, as many as the header's");
-nomem:
-	free(line);
-	return ks_fail(err, KS_ENOMEM, "mc summary: out of memory");
 }
 
 struct sum_ctx {

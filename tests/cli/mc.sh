@@ -111,6 +111,29 @@ printf 'a,b\n1,2\n' > $D/other.csv
 bad "mc summary: $D/other.csv: not a rows file of mc" -e "mc summary $D/other.csv"
 printf 'sample,roll_deg\n1,3.05\n2,x\n' > $D/broken.csv
 bad "mc summary: $D/broken.csv:3: not a row of mc's rows file" -e "mc summary $D/broken.csv"
+# mc summary reads JSON lines as a JSON library does (json-c): the spaces of
+# Python's json.dumps, keys in another order, a failed sample's null; the
+# statistics are those of the rows as mc wrote them
+sed -e 's/,"/, "/g' -e 's/":/": /g' $D/a.jsonl > $D/spaced.jsonl
+sed -n 2p $D/spaced.jsonl | grep -q '^{"sample": 2, "roll_deg": ' || fail "the spaced JSON lines: $(sed -n 2p $D/spaced.jsonl | head -c 80)"
+expect_exit 0 $KS -v $V -e "mc summary $D/a.jsonl"
+out | tail -n +2 > $D/sum_plain
+expect_exit 0 $KS -v $V -e "mc summary $D/spaced.jsonl"
+out | tail -n +2 > $D/sum_spaced
+cmp -s $D/sum_plain $D/sum_spaced || fail "mc summary of spaced JSON lines differs: $(diff $D/sum_plain $D/sum_spaced | head -5)"
+grep -Eq '^samples +60$' $D/sum_spaced || fail "mc summary of spaced JSON lines: not 60 samples"
+printf '{"sample": 1, "K_FL_N_per_mm": 22.0, "roll_deg": 3.0}\n{"roll_deg": null, "sample": 2, "K_FL_N_per_mm": null}\n{ "K_FL_N_per_mm" : 24.5 , "sample" : 3 , "roll_deg" : 3.5 }\n' > $D/order.jsonl
+expect_exit 0 $KS -v $V -e "mc summary $D/order.jsonl"
+expect_out_match '^failed \(left out\) +1$'
+expect_out_match '^  mean +23\.2500 +3\.2500$'
+printf '{"sample": 1, "roll_deg": 3.0}\n{"sample": 2, "roll_deg": "3.1"}\n' > $D/str.jsonl
+bad "mc summary: $D/str.jsonl:2: not a row of mc's rows file \(\"roll_deg\" is a string, not a number or null\)" -e "mc summary $D/str.jsonl"
+printf '{"sample": 1, "roll_deg": 3.0}\n{"sample": 2}\n' > $D/miss.jsonl
+bad "mc summary: $D/miss.jsonl:2: .*no \"roll_deg\"" -e "mc summary $D/miss.jsonl"
+printf '{"sample": 1, "roll_deg": 3.0}\n{"sample": 2, "roll_deg": 3.1, "pitch_deg": 0}\n' > $D/extra.jsonl
+bad "mc summary: $D/extra.jsonl:2: .*the key \"pitch_deg\" is not one of the first line's" -e "mc summary $D/extra.jsonl"
+printf '{"sample": 1, "roll_deg": 3.0}\n{"sample": 2, "roll_deg": 3.1\n' > $D/cut.jsonl
+bad "mc summary: $D/cut.jsonl:2: not a row of mc's rows file \(not JSON at column" -e "mc summary $D/cut.jsonl"
 # per-point tolerances: a point with tolerance 0 does not move
 expect_exit 0 $KS -v $V -e "mc 20 points=FL.N3:0,FL.N4 tol=0.2 quantities=K_FL rows=$D/pp.csv"
 awk -F, 'NR > 1 && ($3 != "0.000000" || $4 != "0.000000" || $5 != "0.000000" || $6 == "0.000000") { bad = 1 } END { exit bad }' $D/pp.csv \
