@@ -307,7 +307,7 @@ const struct command ks_commands[] = {
 	    { .id = MC_RUN, .pos = { { "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT } },
 	      .opts = { &opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
 			&opt_study_ay, &opt_model },
-	      .help = "N samples" } } },
+	      .help = "solve N samples and give their statistics" } } },
 	{ "doe", "a design of experiments over hardpoint coordinates: one row per variant",
 	  "doe front.N3.z 650 700 10 rear.N3.x -1500 -1400 50 solves every combination (full factorial) "
 	  "of the factors' values FROM, FROM+STEP, ... TO; with lhs=N a Latin hypercube of N variants over "
@@ -590,12 +590,12 @@ char *cmd_roff(void)
 		sb_putc(&b, '\n');
 		for (int f = 0; f < nf; f++)
 			if (c->forms[f].help) {
-				sb_puts(&b, ".br\n");
-				if (c->forms[f].lead) {
-					sb_puts(&b, "\\fB");
-					roff_escape(&b, c->forms[f].lead);
-					sb_puts(&b, "\\fR: ");
-				}
+				/* each form's line named by the form ("mc N: ...") */
+				char *name = gram_form_name(c, f);
+				sb_puts(&b, ".br\n\\fB");
+				roff_escape(&b, name);
+				sb_puts(&b, "\\fR: ");
+				free(name);
 				roff_escape(&b, c->forms[f].help);
 				sb_puts(&b, ".\n");
 			}

@@ -93,7 +93,8 @@ int gram_nforms(const struct command *c)
 	return n;
 }
 
-static void form_usage(struct sbuf *b, const struct command *c, const struct gform *f)
+/* a form's usage; with its options or without (its name and words only) */
+static void form_words(struct sbuf *b, const struct command *c, const struct gform *f, int with_opts)
 {
 	sb_puts(b, c->name);
 	if (f->lead) {
@@ -113,7 +114,7 @@ static void form_usage(struct sbuf *b, const struct command *c, const struct gfo
 		if (sp->flags & G_OPTIONAL)
 			sb_putc(b, ']');
 	}
-	for (int i = 0; i < nopts(f); i++) {
+	for (int i = 0; i < nopts(f) && with_opts; i++) {
 		const struct gopt *o = f->opts[i];
 		if (o->hidden)
 			continue;
@@ -127,6 +128,11 @@ static void form_usage(struct sbuf *b, const struct command *c, const struct gfo
 		}
 		sb_putc(b, ']');
 	}
+}
+
+static void form_usage(struct sbuf *b, const struct command *c, const struct gform *f)
+{
+	form_words(b, c, f, 1);
 }
 
 /* "plot CHART [ARGS] [to ...] [size WxH]": the synopsis of a command of
@@ -183,6 +189,13 @@ char *gram_usage(const struct command *c, int form)
 			sb_puts(&b, " | ");
 		form_usage(&b, c, &c->forms[i]);
 	}
+	return sb_take(&b);
+}
+
+char *gram_form_name(const struct command *c, int form)
+{
+	struct sbuf b = { 0 };
+	form_words(&b, c, &c->forms[form], 0);
 	return sb_take(&b);
 }
 

@@ -182,6 +182,9 @@ int gram_nforms(const struct command *c);
 /* The usage of one form ("corner AY [model=paper|linkage] [check]"), or
  * of every form joined by " | " (form < 0); heap. */
 char *gram_usage(const struct command *c, int form);
+/* A form's name and words without its options ("steer RACK_MM",
+ * "mc summary FILE"); heap. */
+char *gram_form_name(const struct command *c, int form);
 /* The accepted words for the next word after the words typed so far, as a
  * NULL-terminated heap array of heap strings (prefix filtering is the
  * caller's); *files set when file names apply too. */
