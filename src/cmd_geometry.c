@@ -41,6 +41,7 @@ static const struct column travel_cols[TQ_N] = {
 	[TQ_OTHER_CAMBER] = { "other_camber_deg", "deg", "other wheel's camber" },
 	[TQ_OTHER_TOE] = { "other_toe_deg", "deg", "other wheel's toe" },
 	[TQ_BODY_ROLL] = { "body_roll_deg", "deg", "body roll to the ground" },
+	[TQ_RC_BODY] = { "roll_centre_body_mm", "mm", "roll centre above the design ground (body frame)" },
 };
 
 static const struct column steer_cols[SQ_N] = {
@@ -68,6 +69,7 @@ static const int steer_default[] = { SQ_ANGLE_LEFT, SQ_ANGLE_RIGHT, SQ_ACKERMANN
 static double travel_value(int q, const struct travel_row *r, int side)
 {
 	const struct geo_corner *c = &r->c[side], *o = &r->c[!side];
+	vec3 rc;
 	switch ((enum travel_quantity)q) {
 	case TQ_CAMBER: return c->camber * DEG;
 	case TQ_TOE: return c->toe * DEG;
@@ -87,6 +89,9 @@ static double travel_value(int q, const struct travel_row *r, int side)
 	case TQ_OTHER_CAMBER: return o->camber * DEG;
 	case TQ_OTHER_TOE: return o->toe * DEG;
 	case TQ_BODY_ROLL: return r->roll * DEG;
+	case TQ_RC_BODY: /* the row's roll centre (ground frame) in the body's frame */
+		pose_invert_apply(&r->body, r->axle.rc, rc);
+		return rc[2];
 	case TQ_N: break;
 	}
 	return 0;

@@ -88,7 +88,9 @@ enum { IMPORT_CHRONO };
 enum travel_quantity {
 	TQ_CAMBER, TQ_TOE, TQ_CASTER, TQ_KPI, TQ_SCRUB, TQ_TRAIL, TQ_KINGPIN_OFFSET, TQ_CAMBER_GAIN, TQ_BUMP_STEER,
 	TQ_MOTION_RATIO, TQ_K, TQ_ROLL_CENTRE, TQ_RC_LATERAL, TQ_TRACK_CHANGE, TQ_OTHER_TRAVEL, TQ_OTHER_CAMBER,
-	TQ_OTHER_TOE, TQ_BODY_ROLL, TQ_N
+	TQ_OTHER_TOE, TQ_BODY_ROLL,
+	TQ_RC_BODY, /* issues 12 and 13 review: the roll centre's height in the body frame */
+	TQ_N
 };
 extern const char *const ks_travel_quantities[TQ_N];
 enum steer_quantity {

@@ -68,6 +68,24 @@ expect_err_match "^kinestat: travel: FL wheel travel 400 mm \(bump\): beyond the
 expect_exit 0 $KS -v $V -e 'travel FL 250 400 50'
 expect_out_match '^stopped before TO +yes$'
 expect_out_match '^note +FL wheel travel 350 mm \(bump\): beyond the$'
+# the roll centre two ways (README: MacPherson struts): at +40 mm of bump of
+# vehicles/macpherson.lua's front, 41.354 mm below the ground the wheels
+# stand on (a rig's pads, raised with the wheels) and 1.34 mm below the
+# design ground, the body's own frame; at rest the two are the same
+expect_exit 0 $KS -v vehicles/macpherson.lua --json -e 'travel front 0 40 40' -e 'travel front -40 40 40 mode=roll'
+T=/tmp/ks_out.$$ ks_lua <<'LUA' || fail "travel: the roll centre in the body frame"
+local json = dofile("tests/json.lua")
+local r = {}
+for l in io.lines(os.getenv("T")) do r[#r + 1] = json.decode(l) end
+local rest, b40 = r[1].rows[1], r[1].rows[2]
+assert(math.abs(b40.roll_centre_height_mm - -41.354) < 5e-4, "roll_centre_height_mm " .. b40.roll_centre_height_mm)
+assert(math.abs(b40.roll_centre_body_mm - -1.343) < 5e-4, "roll_centre_body_mm " .. b40.roll_centre_body_mm)
+assert(math.abs(rest.roll_centre_body_mm - 64.32) < 5e-3 and math.abs(rest.roll_centre_body_mm - rest.roll_centre_height_mm) < 1e-9,
+  "at rest: 64.32 mm both ways")
+for _, row in ipairs(r[2].rows) do assert(type(row.roll_centre_body_mm) == "number", "roll mode: a number") end
+LUA
+expect_exit 0 $KS -v vehicles/macpherson.lua -e 'travel front 40 40 1'
+expect_out_match '^ +40\.0000 +-1\.3434$'
 # bad words: the grammar's messages
 bad() { expect_exit 1 $KS -v $V -e "$1"; expect_err_match "$2"; }
 bad 'travel FL -10 10 1 mode=twist' "travel: unknown mode 'twist' \(accepted: bump, roll\)"
