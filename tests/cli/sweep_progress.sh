@@ -1,6 +1,7 @@
 # sweep in a real terminal (tmux): a long sweep shows its progress, Ctrl-C
-# stops it with the model unchanged, and the workbench goes on; in the line
-# mode and in the dashboard (issue 6).  Every wait polls in a bounded loop.
+# stops it with the model unchanged, the finished rows kept (export sweep
+# writes them), and the workbench goes on; in the line mode and in the
+# dashboard.  Every wait polls in a bounded loop.
 . tests/lib.sh
 need tmux
 tmp=$(mktemp -d /tmp/ks_sweep.XXXXXX)
@@ -29,13 +30,9 @@ for mode in --plain dashboard; do
   wait_for 'what-if at 6[0-9.]+ mm' "$mode: the sweep's progress"
   T send-keys -t ks C-c
   wait_for 'interrupted' "$mode: the interruption"
-  # the interrupted sweep is not kept: the last sweep is none, or one of the
-  # loop's that ran to its end (all its 10001 rows)
-  T send-keys -t ks "export sweep $tmp/s$mode.csv" Enter
-  wait_for 'export sweep: no sweep yet|written to' "$mode: export sweep after the interruption"
-  if [ -f "$tmp/s$mode.csv" ]; then
-    [ "$(wc -l < "$tmp/s$mode.csv")" = 10002 ] || fail "$mode: a sweep kept with $(wc -l < "$tmp/s$mode.csv") lines, not a whole one"
-  fi
+  T send-keys -t ks "export sweep $tmp/kept.csv" Enter
+  wait_for 'rows +[0-9]+' "$mode: the finished rows kept"
+  [ "$(sed -n 2p "$tmp/kept.csv" | cut -d, -f1)" = 600 ] || fail "$mode: the kept rows do not start at z = 600"
   T send-keys -t ks 'r = kinestat.sweep("FL.N3", "z", 672, 672, 1); print(string.format("K_FL at %g: %.3f", r.rows[1].z_mm, r.rows[1].K_FL_N_per_mm))' Enter
   wait_for 'K_FL at 672: 22\.18[67]' "$mode: the model unchanged (K FL 22.187 at N3 z 672)"
   T send-keys -t ks 'quit' Enter
