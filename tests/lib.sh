@@ -27,6 +27,13 @@ fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
 expect_exit() { want=$1; shift; "$@" >/tmp/ks_out.$$ 2>/tmp/ks_err.$$; got=$?
   [ "$got" = "$want" ] || fail "exit $got, want $want: $* (stderr: $(head -c 300 /tmp/ks_err.$$))"; }
 out() { cat /tmp/ks_out.$$; }
+# unwrap [FILE]: a table with each wrapped text on one line again (its
+# continuation rows, from column 34 under the text, joined to the row above)
+unwrap() {
+  awk 'NR > 1 && substr($0, 1, 33) ~ /^ +$/ && length(substr($0, 1, 33)) == 33 && substr($0, 34, 1) ~ /[^ ]/ {
+    prev = prev " " substr($0, 34); next }
+    NR > 1 { print prev } { prev = $0 } END { if (NR) print prev }' "$@"
+}
 err() { cat /tmp/ks_err.$$; }
 # expect_err_match REGEX : stderr of the last expect_exit matches
 expect_err_match() { grep -Eq -- "$1" /tmp/ks_err.$$ || fail "stderr does not match /$1/: $(head -c 300 /tmp/ks_err.$$)"; }

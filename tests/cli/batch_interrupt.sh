@@ -29,11 +29,26 @@ batch() {
 sh -c 'echo \$\$ > "$T/$1.pid"; exec "$KSABS" -v "$VABS" -e "\$0" -e "show vehicle"' '$2' > "$T/$1.out"
 echo \$? > "$T/$1.rc"
 EOF
-  TM new-session -d -s ks -x 200 -y 50 "env HOME=$T TERM=screen sh $T/$1.sh; sleep 300"
-  wait_for pane "$3" "$1: the progress on the terminal" && kill -INT "$(cat "$T/$1.pid")"
+  # (a run that ends before its progress was seen - a fast machine - is
+  # run again, up to five times: the signal must land while it runs)
+  for attempt in 1 2 3 4 5; do
+    rm -f "$T/$1.rc" "$T/$1.pid"
+    TM new-session -d -s ks -x 200 -y 50 "env HOME=$T TERM=screen sh $T/$1.sh; sleep 300"
+    i=0 seen=""
+    while [ $i -lt 300 ] && [ ! -s "$T/$1.rc" ]; do
+      TM capture-pane -p -J -t ks > "$T/screen" 2>/dev/null
+      if grep -Eq -- "$3" "$T/screen"; then seen=1; break; fi
+      sleep 0.05; i=$((i + 1))
+    done
+    [ -n "$seen" ] && break
+    TM kill-server 2>/dev/null
+  done
+  [ -n "$seen" ] || fail "$1: the progress on the terminal never showed /$3/ in five runs"
+  [ -n "$seen" ] && kill -INT "$(cat "$T/$1.pid")"
   wait_for "$T/$1.rc" '^[0-9]+$' "$1: the end of the run"
   TM capture-pane -p -J -t ks > "$T/$1.pane"
   TM kill-server 2>/dev/null
+  unwrap "$T/$1.out" > "$T/$1.u" && mv "$T/$1.u" "$T/$1.out" # (the record's texts on one line)
   [ "$(cat "$T/$1.rc")" = 130 ] || fail "$1: exit status $(cat "$T/$1.rc"), want 130"
   grep -q '^mass' "$T/$1.out" && fail "$1: the -e line after the interrupted one ran"
   grep -Fq "kinestat: interrupted (Ctrl-C) in -e '$2'; the lines after it were not run" "$T/$1.pane" ||
@@ -78,14 +93,14 @@ k=$(sed -n 's/^interrupted .*, after \([0-9]*\) of 10001 steps.*/\1/p' "$T/sweep
 at=$(sed -n 's/^interrupted *at front\.N3 z = \([0-9.]*\) mm,.*/\1/p' "$T/sweep.out")
 if [ -n "$k" ] && [ "$k" -gt 1 ]; then
   # the data's last row is step K (z = 600 + 0.015 (K - 1)); the sweep to it gives the same rows
-  last=$(awk '$1 ~ /^6[0-9][0-9]\.[0-9]+$/ && NF == 9 { z = $1 } END { print z }' "$T/sweep.out")
-  [ "$(awk '$1 ~ /^6[0-9][0-9]\.[0-9]+$/ && NF == 9' "$T/sweep.out" | wc -l)" = "$k" ] ||
+  last=$(awk '$1 ~ /^6[0-9][0-9]\.[0-9]+$/ && NF == 7 { z = $1 } END { print z }' "$T/sweep.out")
+  [ "$(awk '$1 ~ /^6[0-9][0-9]\.[0-9]+$/ && NF == 7' "$T/sweep.out" | wc -l)" = "$k" ] ||
     fail "sweep: the record does not hold $k rows"
   awk -v z="$last" -v a="$at" -v k="$k" 'BEGIN { if ((z - 600) / 0.015 + 1 - k > 1e-6 || (z - 600) / 0.015 + 1 - k < -1e-6 ||
     (a - z - 0.015) > 1e-4 || (a - z - 0.015) < -1e-4) exit 1 }' || fail "sweep: last row $last, stopped at $at, $k steps"
   expect_exit 0 "$KS" -v "$V" -e "sweep front.N3 z 600 $last 0.015 corner threads=2"
-  awk 'NF == 9 && $1 ~ /^6/' "$T/sweep.out" > "$T/sweep.rows"
-  out | awk 'NF == 9 && $1 ~ /^6/' > "$T/sweep_k.rows"
+  awk 'NF == 7 && $1 ~ /^6/' "$T/sweep.out" > "$T/sweep.rows"
+  out | awk 'NF == 7 && $1 ~ /^6/' > "$T/sweep_k.rows"
   cmp -s "$T/sweep.rows" "$T/sweep_k.rows" || fail "sweep: the kept rows are not the first $k steps"
 else
   fail "sweep: steps kept: '$k'"

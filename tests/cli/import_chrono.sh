@@ -133,17 +133,17 @@ for _, c in ipairs({ "RL", "RR" }) do
 end
 LUA
 for line in 'geometry rear' 'travel rear -30 30 15' 'steer curve -10 10 5 axle=rear' 'steer 4 axle=rear'; do
-  expect_exit 0 "$KSABS" -v $M -e "$line"
+  expect_exit 0 "$KSABS" -v $M --json -e "$line"
   out > "$T/ml_want"
-  expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e "$line"
-  out | sed '1,/^    what was not taken/d' > "$T/ml_got"
+  expect_exit 0 "$KSABS" -v $M --json -e "import chrono $D/MultiLink.json axle=rear" -e "$line"
+  out | tail -n 1 > "$T/ml_got"
   cmp -s "$T/ml_want" "$T/ml_got" || fail "$line after importing the MultiLink differs from vehicles/macpherson.lua's: $(diff "$T/ml_want" "$T/ml_got" | head -6)"
 done
 # the figures of that rear: camber gain and roll centre at rest, the steer angle at +4 mm of rack
 expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'geometry RL'
 expect_out_match '^ +camber gain +-0\.0134 +deg/mm$'
 expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'travel rear 0 0 1'
-expect_out_match '^ +0\.0000 +92\.1647 +0\.0000 +0\.0000$'
+expect_out_match '^ +0\.0000 +0\.8408 +21\.2105 +92\.1647 +0\.0000$'
 expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'steer 4 axle=rear'
 expect_out_match '^steer angle left +-1\.6423 +deg$'
 

@@ -40,7 +40,7 @@ markup "$T/nore" | grep -q '.RS without .RE' || fail "markup() does not find a m
 # FILES: each path there (the tree's, or ~/...) is the tag of its own paragraph
 MANWIDTH=80 man -l $M 2>/dev/null | sed -n '/^FILES$/,/^[A-Z]/p' > "$T/files"
 n=0
-for p in $(sed -n '/^\.SH FILES$/,/^\.SH /p' $M | sed -n 's/^\.I \([^ ]*\)$/\1/p' | sed 's/\\-/-/g'); do
+for p in $(sed -n '/^\.SH FILES$/,/^\.SH /p' $M | awk 'tp && /^\.I [^ ]*$/ { print $2 } { tp = /^\.TP$/ }' | sed 's/\\-/-/g'); do
   case $p in '~/'*) ;; *) [ -e "$p" ] || continue ;; esac
   n=$((n + 1))
   grep -Fxq "       $p" "$T/files" || fail "FILES: $p is not the tag of its own paragraph in man's rendering"

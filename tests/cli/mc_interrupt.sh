@@ -16,7 +16,8 @@ while kill -0 $pid 2>/dev/null && ! grep -q '^interrupted' $D/out && [ $i -lt 60
   kill -INT $pid 2>/dev/null; sleep 0.1; i=$((i + 1))
 done
 wait $pid
-grep -Eq '^interrupted +after [0-9]+ of 100000 samples \(Ctrl-C\): the$' $D/out \
+unwrap $D/out > $D/u && mv $D/u $D/out # (the record's texts on one line)
+grep -Eq '^interrupted +after [0-9]+ of 100000 samples \(Ctrl-C\): the statistics are of the finished ones$' $D/out \
   || fail "no interruption in the record: $(head -c 400 $D/out) $(head -c 300 $D/err)"
 k=$(sed -n 's/^interrupted *after \([0-9]*\) of.*/\1/p' $D/out)
 [ -n "$k" ] && [ "$k" -gt 0 ] && [ "$k" -lt 100000 ] || fail "samples kept: '$k'"

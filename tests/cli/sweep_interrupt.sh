@@ -18,6 +18,7 @@ while kill -0 $pid 2>/dev/null && ! grep -q '^interrupted' $D/out && [ $i -lt 60
 done
 wait $pid
 rc=$?
+unwrap $D/out > $D/u && mv $D/u $D/out # (the record's texts on one line)
 [ $rc = 0 ] || fail "exit status $rc, want 0 (no line failed)"
 grep -Eq '^interrupted +at front\.N3 z = [0-9.]+ mm, after [0-9]+ of 10001 steps \(Ctrl-C\): the rows are the finished ones$' $D/out \
   || fail "no interruption in the record: $(head -c 400 $D/out) $(head -c 300 $D/err)"
