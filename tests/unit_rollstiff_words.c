@@ -73,6 +73,12 @@ int main(void)
 	TEST("set: the elastic vehicle loads") {
 		CHECK(runs("load vehicles/elastic_zhou2020.lua"));
 	}
+	TEST("elastic vehicle: the stiffer rear bushing (8000 N/mm) is the toe link's, N8-N9, as its comment says") {
+		const struct susp_layout *L = susp_layout(s.model.veh.corner[KS_RL].kind);
+		CHECK(L->tie_rod == 2 && !strcmp(L->pt[L->chain[L->tie_rod].b], "N9"));
+		for (int k = 0; k < SUSP_NWRENCH; k++)
+			CHECK(s.model.veh.corner[KS_RL].bushing[k] == (k == L->tie_rod ? 8000 : 5000));
+	}
 	TEST("set completes the elastic parts: the rates, each link's bushing by its body joint, the bar where there is one") {
 		CHECK(offers(1, set, "front.tyre_rate"));
 		CHECK(offers(1, set, "FL.bushing"));
@@ -108,7 +114,7 @@ int main(void)
 		CHECK(runs("set front.tyre_rate 180"));
 		CHECK(v->corner[KS_FL].tyre_rate == 180 && v->corner[KS_FR].tyre_rate == 180 && v->corner[KS_RL].tyre_rate == 150);
 		CHECK(runs("set RL.bushings.N7 9000"));
-		CHECK(v->corner[KS_RL].bushing[1] == 9000 && v->corner[KS_RR].bushing[1] == 8000);
+		CHECK(v->corner[KS_RL].bushing[1] == 9000 && v->corner[KS_RR].bushing[1] == 5000);
 		CHECK(runs("set FR.antiroll_bar.rate 25")); /* one bar: both ends */
 		CHECK(v->corner[KS_FL].bar.rate == 25 && v->corner[KS_FR].bar.rate == 25);
 		CHECK(runs("set front.antiroll_bar.pivot 1200 570 230"));
@@ -117,7 +123,7 @@ int main(void)
 		CHECK(!strcmp(s.model.undo[s.model.nundo - 2].what, "set FR.antiroll_bar.rate 25"));
 		for (int i = 0; i < 4; i++)
 			CHECK(runs("undo"));
-		CHECK(v->corner[KS_FL].tyre_rate == 150 && v->corner[KS_RL].bushing[1] == 8000 && v->corner[KS_FL].bar.rate == 20);
+		CHECK(v->corner[KS_FL].tyre_rate == 150 && v->corner[KS_RL].bushing[1] == 5000 && v->corner[KS_FL].bar.rate == 20);
 		CHECK(v->corner[KS_FR].bar.pivot[1] == -560);
 	}
 	TEST("tables of 80 columns at most: analyze's and corner's new sections, compliance") {

@@ -24,8 +24,9 @@ return vehicle {
     N6 = {1220, 702.5, 336.8}, N7 = {1185, 370, 332},
     N8 = {1359.5, 736.7, 202}, N91 = {1007, 367.5, 219}, N92 = {1334, 353.5, 212},
     -- the bar: pivot on its axis, a 180 mm arm forward, a 165 mm drop link
-    -- up to the carrier; 20 N m per degree of twist (a 22 mm steel bar of
-    -- 1 m active length would be diameter = 22, active_length = 1000)
+    -- up to the carrier; 20 N m per degree of twist, the rate of a solid
+    -- steel bar of 22 mm with 1.59 m between its arms (diameter = 22,
+    -- active_length = 1591 gives 20.01; over 1 m the same bar gives 31.83)
     antiroll_bar = {
       pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400},
       rate = 20, link_on = "carrier",
@@ -48,8 +49,9 @@ return vehicle {
     N10 = {-1351, 720, 187.9}, N11 = {-1351, 270, 222.9},
     N12 = {-1256.2, 696.6, 210.9}, N13 = {-1031.5, 552, 287.9},
     tyre_rate = 150,
-    -- the five links by their body joints: the toe link N6-N7 stiffer
-    bushings = { N5 = 5000, N7 = 8000, N9 = 5000, N11 = 5000, N13 = 5000 },
+    -- the five links by their body joints: the toe link N8-N9 (link 3, the
+    -- one that sets the wheel's toe) stiffer
+    bushings = { N5 = 5000, N7 = 5000, N9 = 8000, N11 = 5000, N13 = 5000 },
     strut_box = {
       N1 = {{-1406.2, -1106.2}, {646.6, 946.6}, {211, 361}},
       N3 = {{-1642, -1342}, {315, 615}, {633, 933}},
