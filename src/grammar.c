@@ -210,6 +210,24 @@ static enum ks_status usage_fail(const struct command *c, const struct gform *f,
 	return KS_EINPUT;
 }
 
+/* a word's value refused: the form's usage after the message, as a
+ * positional's and an option's value have it (a point's message lists
+ * the points instead); returns st */
+static enum ks_status with_usage(const struct command *c, const struct gform *f, const struct gspec *sp,
+		enum ks_status st, struct ks_err *err)
+{
+	struct sbuf b = { 0 };
+	char *u;
+	if (sp->kind == G_POINT)
+		return st;
+	form_usage(&b, c, f);
+	u = sb_take(&b);
+	if (strlen(err->msg) + strlen(u) + 10 < sizeof err->msg)
+		strcat(strcat(err->msg, "; usage: "), u);
+	free(u);
+	return st;
+}
+
 static int word_index(const char *const *vals, int n, const char *w)
 {
 	for (int i = 0; i < n; i++)
@@ -636,7 +654,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			if (!eq[1])
 				return usage_fail(c, f, err, "'%s' wants a value", w);
 			if ((st = value(c, f, s, &o->val, o->key, eq + 1, g, err)))
-				return st;
+				return with_usage(c, f, &o->val, st, err);
 			continue;
 		}
 		if ((o = find_opt(f, w, eq ? (size_t)(eq - w) : strlen(w), O_FLAG))) {
@@ -665,7 +683,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			if ((st = add_arg(out, c, f, o->key, o->val.id, &g, err)))
 				return st;
 			if ((st = value(c, f, s, &o->val, o->key, argv[++i], g, err)))
-				return st;
+				return with_usage(c, f, &o->val, st, err);
 			continue;
 		}
 		if (eq && eq > w) {
@@ -759,18 +777,8 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			if ((st = add_arg(out, c, f, sp->name, sp->id, &g, err)))
 				return st;
 			spec_label(sp, lab, sizeof lab);
-			if ((st = value(c, f, s, sp, lab, argv[posw[k++]], g, err))) {
-				if (sp->kind != G_POINT) { /* (a point's message lists the points) */
-					struct sbuf b = { 0 };
-					char *u;
-					form_usage(&b, c, f);
-					u = sb_take(&b);
-					if (strlen(err->msg) + strlen(u) + 10 < sizeof err->msg)
-						strcat(strcat(err->msg, "; usage: "), u);
-					free(u);
-				}
-				return st;
-			}
+			if ((st = value(c, f, s, sp, lab, argv[posw[k++]], g, err)))
+				return with_usage(c, f, sp, st, err);
 		}
 	}
 	return KS_OK;

@@ -111,8 +111,9 @@ static int wrap(struct sbuf *b, const char *p, int col, int cont, int sep)
 }
 
 /* a fitted string: its label and its text, both wrapped within FIT_W, the
- * text from column LABEL_W + 1 */
-static void fitted_text(struct sbuf *b, const struct rec *r, int indent)
+ * text from column LABEL_W + 1 (with own_line, below a label that passes
+ * that column) */
+static void fitted_text(struct sbuf *b, const struct rec *r, int indent, int own_line)
 {
 	struct sbuf t = { 0 };
 	char *v;
@@ -121,7 +122,10 @@ static void fitted_text(struct sbuf *b, const struct rec *r, int indent)
 	v = sb_take(&t);
 	sb_printf(b, "%*s", indent, "");
 	col = wrap(b, name_of(r), indent, indent + 2, 0);
-	if (col < LABEL_W) {
+	if (own_line && col >= LABEL_W) {
+		sb_printf(b, "\n%*s", LABEL_W, "");
+		col = LABEL_W;
+	} else if (col < LABEL_W) {
 		sb_printf(b, "%*s", LABEL_W - col, "");
 		col = LABEL_W;
 	}
@@ -367,10 +371,26 @@ static void history(struct sbuf *b, const struct rec *r, int indent)
 	free(pick);
 }
 
+/* the width of the line a string would take unwrapped: label, text, unit
+ * (characters, UTF-8's continuation bytes not counted) */
+static int line_width(const struct rec *r, int indent)
+{
+	int n = indent + (int)strlen(name_of(r)), w;
+	const char *u = unit_of(r);
+	if (n < LABEL_W)
+		n = LABEL_W;
+	w = n + 1 + (u && *u ? 2 + (int)strlen(u) : 0);
+	for (const unsigned char *p = (const unsigned char *)r->str; p && *p; p++)
+		w += (*p & 0xC0) != 0x80;
+	return w;
+}
+
 static void node(struct sbuf *b, const struct rec *r, int indent)
 {
-	if (r->type == REC_STR && r->fit && !r->verbatim) {
-		fitted_text(b, r, indent);
+	/* a fitted string, and any text longer than the line (help's
+	 * descriptions, a note), wrapped within FIT_W */
+	if (r->type == REC_STR && !r->verbatim && (r->fit || line_width(r, indent) > FIT_W)) {
+		fitted_text(b, r, indent, !r->fit);
 		unit(b, r);
 	} else if (is_scalar(r)) {
 		label(b, indent, name_of(r));

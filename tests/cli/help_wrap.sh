@@ -1,0 +1,20 @@
+# help COMMAND in batch: a description longer than the line is wrapped
+# within 80 columns (the table renderer wraps any text longer than its
+# line), every word kept in order; the list of commands too.
+. tests/lib.sh
+for c in travel corner opt sweep mc doe set import; do
+  expect_exit 0 $KS -e "help $c"
+  out | awk -v c="$c" 'length > 80 { bad = 1; print "help " c ", wide: " $0 } END { exit bad }' || fail "help $c is wider than 80 columns"
+done
+expect_exit 0 $KS -e 'help'
+out | awk 'length > 80 { bad = 1; print "wide: " $0 } END { exit bad }' || fail "help is wider than 80 columns"
+# the wrapped description reads as the table's, word for word
+ks_lua <<'LUA' || fail "help travel's wrapped description is not the command's"
+local p = assert(io.popen(os.getenv("KS") .. " -e 'help travel'"))
+local text = p:read("a"); p:close()
+local desc = assert(text:match("\ndescription%s+(.-)\n%S") or text:match("\ndescription%s+(.*)$"), "no description")
+desc = desc:gsub("%s+", " "):gsub(" $", "")
+local want = assert(kinestat.commands.travel, "no command travel in kinestat.commands").help
+assert(desc == want, "the description reads:\n" .. desc .. "\nnot:\n" .. want)
+LUA
+finish
