@@ -371,25 +371,21 @@ static void history(struct sbuf *b, const struct rec *r, int indent)
 	free(pick);
 }
 
-/* the width of the line a string would take unwrapped: label, text, unit
- * (characters, UTF-8's continuation bytes not counted) */
-static int line_width(const struct rec *r, int indent)
+/* a text longer than a whole line (FIT_W characters, UTF-8's continuation
+ * bytes not counted): help's descriptions */
+static int longer_than_line(const struct rec *r)
 {
-	int n = indent + (int)strlen(name_of(r)), w;
-	const char *u = unit_of(r);
-	if (n < LABEL_W)
-		n = LABEL_W;
-	w = n + 1 + (u && *u ? 2 + (int)strlen(u) : 0);
+	int w = 0;
 	for (const unsigned char *p = (const unsigned char *)r->str; p && *p; p++)
 		w += (*p & 0xC0) != 0x80;
-	return w;
+	return w > FIT_W;
 }
 
 static void node(struct sbuf *b, const struct rec *r, int indent)
 {
-	/* a fitted string, and any text longer than the line (help's
-	 * descriptions, a note), wrapped within FIT_W */
-	if (r->type == REC_STR && !r->verbatim && (r->fit || line_width(r, indent) > FIT_W)) {
+	/* a fitted string, and any text longer than a line (help's
+	 * descriptions), wrapped within FIT_W */
+	if (r->type == REC_STR && !r->verbatim && (r->fit || longer_than_line(r))) {
 		fitted_text(b, r, indent, !r->fit);
 		unit(b, r);
 	} else if (is_scalar(r)) {

@@ -200,16 +200,17 @@ keys 'quit' Enter
 ended readme 0
 
 # ---- session 6: long lines wrap (output panel), long messages show their end -----
-# what the commands print, as the plain front end prints it
-printf 'help corner\nanalyze 3.0\n' | "$KS" vehicles/zhou2020.lua > "$tmp/plain.txt" 2>&1
-desc=$(grep '^description ' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
-last=$(grep '^description ' "$tmp/plain.txt" | awk '{ print $NF }')
+# what the commands print, as the plain front end prints it (the long line:
+# corner's description printed by Lua, since help's tables wrap it at 80)
+printf 'print(kinestat.commands.corner.help)\nanalyze 3.0\n' | "$KS" vehicles/zhou2020.lua > "$tmp/plain.txt" 2>&1
+desc=$(grep '^Solves the cornering' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
+last=$(grep '^Solves the cornering' "$tmp/plain.txt" | awk '{ print $NF }')
 wrench=$(grep '^w  cornering wrench' "$tmp/plain.txt" | tr -s ' ' | sed 's/ $//')
 start wrap
 T resize-window -t ks -x 80 -y 40
 wait_for '\| 80x40 \|' "the status bar at 80x40"
-keys 'help corner' Enter
-wait_for '^done: help corner' "help corner done"
+keys 'print(kinestat.commands.corner.help)' Enter
+wait_for '^Lua: done' "corner's description printed"
 wait_in joined 'and their difference\.' "the last words of help corner at 80 columns"
 wait_in joined "^$(literal "$desc") *\$" "the whole description of help corner, wrapped"
 wait_for '^  [^ ]' "indented continuation rows"
@@ -219,9 +220,9 @@ wait_in joined "^$(literal "$wrench") *\$" "the six-column cornering wrench, wra
 # at 80x24 (3 rows of output) PgDn and PgUp scroll by screen rows
 T resize-window -t ks -x 80 -y 24
 wait_for '\| 80x24 \|' "the status bar at 80x24"
-keys 'help corner' Enter
-wait_for '^done: help corner' "help corner done at 80x24"
-wait_in top '^kinestat> help corner' "help corner from its start"
+keys 'print(kinestat.commands.corner.help)' Enter
+wait_for '^Lua: done' "corner's description printed at 80x24"
+wait_in top '^kinestat> print\(kinestat' "the description from its start"
 wait_for '^-- output \(more below: PgDn\)' "the output panel's rule at 80x24"
 keys NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage
 wait_for '^-- output \(PgUp scrolls back\)' "the output panel at its end"
