@@ -379,13 +379,11 @@ static enum ks_status range_of(const struct cmd_args *a, double **x, int *n, str
 	return KS_OK;
 }
 
-/* a failure's message, named by the command ("export travel") unless it
- * is already (the core's "steer front: ...") */
+/* a failure's message, named by the command and form ("export travel",
+ * "steer curve"): the core's speaks of the model only */
 static enum ks_status named(const struct cmd_args *a, enum ks_status st, struct ks_err *err)
 {
-	size_t n = strlen(a->cmd->name);
-	if (strncmp(err->msg, a->cmd->name, n) || (err->msg[n] != ' ' && err->msg[n] != ':'))
-		ks_err_prefix(err, "%s%s%s", a->cmd->name, a->form->lead ? " " : "", a->form->lead ? a->form->lead : "");
+	ks_err_prefix(err, "%s%s%s", a->cmd->name, a->form->lead ? " " : "", a->form->lead ? a->form->lead : "");
 	return st;
 }
 
@@ -530,6 +528,7 @@ static enum ks_status steer_move(struct session *s, const struct cmd_args *a, st
 	    (st = steer_at(next, axle, next->corner[ks_corner_at(axle, 0)].rack, &row, err)) ||
 	    (delta != 0 && (st = session_commit(s, next, what, err)))) {
 		free(next);
+		ks_err_prefix(err, "%s", what);
 		return st;
 	}
 	free(next);

@@ -13,13 +13,21 @@
 /* ---- progress and Ctrl-C -------------------------------------------------- */
 
 /* the optimiser's monitor: every poll goes to the front end, which shows
- * what it wants when it wants; a Ctrl-C stops the run */
+ * what it wants when it wants, after the command's words; a Ctrl-C stops
+ * the run */
+struct poll_ctx {
+	struct session *s;
+	const char *cmd;   /* "opt strut front objective=roll" */
+};
+
 static int poll_session(void *ctx, double fraction, const char *what)
 {
-	struct session *s = ctx;
-	if (session_interrupted(s))
+	const struct poll_ctx *p = ctx;
+	char line[256];
+	if (session_interrupted(p->s))
 		return 1;
-	session_progress(s, fraction, what);
+	snprintf(line, sizeof line, "%s: %s", p->cmd, what);
+	session_progress(p->s, fraction, line);
 	return 0;
 }
 
@@ -78,8 +86,10 @@ static enum ks_status apply(struct session *s, const struct vehicle *next, const
 	return session_commit(s, next, what, err);
 }
 
-static enum ks_status interrupted(enum ks_status st, struct ks_err *err)
+/* the core's failure, said with the command's words (cmd) */
+static enum ks_status failed(enum ks_status st, const char *cmd, struct ks_err *err)
 {
+	ks_err_prefix(err, "%s", cmd);
 	if (st == KS_EINTR && strlen(err->msg) + 40 < sizeof err->msg)
 		strcat(err->msg, "; the model is unchanged");
 	return st;
@@ -97,10 +107,11 @@ static void applied(struct rec *r, const char *what, int do_apply)
 }
 
 static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int both, int do_apply,
-		const char *what, struct rec **out, struct ks_err *err)
+		const char *cmd, const char *what, struct rec **out, struct ks_err *err)
 {
 	struct opt_k_result res[KS_NAXLES];
-	struct opt_monitor mon = { poll_session, s };
+	struct poll_ctx pc = { s, cmd };
+	struct opt_monitor mon = { poll_session, &pc };
 	struct vehicle next = s->model.veh;
 	enum ks_status st;
 	struct rec *r;
@@ -110,7 +121,7 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 		if (!use[a])
 			continue;
 		if ((st = opt_strut_K(&s->model.veh, a, &mon, &res[a], err)))
-			return interrupted(st, err);
+			return failed(st, cmd, err);
 		evals += res[a].evaluations;
 		opt_apply(&next, a, res[a].a.N1, res[a].a.N3, &next);
 	}
@@ -142,10 +153,12 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 }
 
 static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int both, double ay,
-		enum load_model model, int do_apply, const char *what, struct rec **out, struct ks_err *err)
+		enum load_model model, int do_apply, const char *cmd, const char *what, struct rec **out,
+		struct ks_err *err)
 {
 	struct opt_roll_result *res = malloc(sizeof *res);
-	struct opt_monitor mon = { poll_session, s };
+	struct poll_ctx pc = { s, cmd };
+	struct opt_monitor mon = { poll_session, &pc };
 	struct vehicle next = s->model.veh;
 	enum ks_status st;
 	struct rec *r, *o;
@@ -154,7 +167,7 @@ static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int 
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	if ((st = opt_strut_roll(&s->model.veh, use, ay, model, &mon, res, err))) {
 		free(res);
-		return interrupted(st, err);
+		return failed(st, cmd, err);
 	}
 	session_progress(s, 1.0, NULL);
 	for (int a = 0; a < KS_NAXLES; a++)
@@ -199,30 +212,37 @@ enum ks_status cmd_opt(struct session *s, const struct cmd_args *a, struct rec *
 	int have_ay = args_has(a, A_AY);
 	double ay = args_num(a, A_AY, 3.0);
 	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
-	char what[160];
-	size_t len;
+	const char *objective = gram_opt_key(a->form, A_OBJECTIVE), *model_key = gram_opt_key(a->form, A_MODEL);
+	char cmd[96], what[160];
+	int len;
 
+	/* the command's words, for its messages ("opt strut front objective=roll") */
+	len = snprintf(cmd, sizeof cmd, "%s %s %s", a->cmd->name, a->form->lead, args_word(a, A_AXLE, ""));
+	if (roll)
+		snprintf(cmd + len, sizeof cmd - (size_t)len, " %s=%s", objective, ks_objective_names[OBJ_ROLL]);
 	for (int k = 0; k < KS_NAXLES; k++) {
 		use[k] = both || axle == k;
 		if (use[k] && !s->model.veh.box[k].set)
-			return ks_fail(err, KS_EINPUT, "opt strut: %s: the vehicle file gives no strut_box for this axle "
+			return ks_fail(err, KS_EINPUT, "%s: %s: the vehicle file gives no strut_box for this axle "
 				"(add strut_box = { N1 = {{xmin, xmax}, {ymin, ymax}, {zmin, zmax}}, N3 = {...} } to its "
-				"suspension)", ks_axle_names[k]);
+				"suspension)", cmd, ks_axle_names[k]);
 	}
 	if (!roll && (have_ay || args_has(a, A_MODEL))) {
 		char *u = gram_usage(a->cmd, 0);
-		ks_fail(err, KS_EINPUT, "opt strut: AY and model= go with objective=roll; usage: %s", u);
+		ks_fail(err, KS_EINPUT, "%s: AY and %s= go with %s=%s; usage: %s", cmd, model_key, objective,
+			ks_objective_names[OBJ_ROLL], u);
 		free(u);
 		return KS_EINPUT;
 	}
 	if (roll && ay == 0)
-		return ks_fail(err, KS_EINPUT, "opt strut objective=roll: AY must not be 0 (no roll to minimise)");
+		return ks_fail(err, KS_EINPUT, "%s: AY must not be 0 (no roll to minimise)", cmd);
 
 	/* what the undo history calls this change */
-	len = (size_t)snprintf(what, sizeof what, "opt strut %s", args_word(a, A_AXLE, ""));
 	if (roll)
-		snprintf(what + len, sizeof what - len, " objective=roll %g model=%s", ay, corn_model_names[model]);
+		snprintf(what, sizeof what, "%s %g %s=%s", cmd, ay, model_key, corn_model_names[model]);
+	else
+		snprintf(what, sizeof what, "%s", cmd);
 	if (roll)
-		return opt_roll(s, use, both, ay, model, do_apply, what, out, err);
-	return opt_K(s, use, both, do_apply, what, out, err);
+		return opt_roll(s, use, both, ay, model, do_apply, cmd, what, out, err);
+	return opt_K(s, use, both, do_apply, cmd, what, out, err);
 }

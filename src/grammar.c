@@ -84,6 +84,14 @@ static int nopts(const struct gform *f)
 	return n;
 }
 
+const char *gram_opt_key(const struct gform *f, int id)
+{
+	for (int i = 0; f && i < nopts(f); i++)
+		if (f->opts[i]->val.id == id)
+			return f->opts[i]->key;
+	return NULL;
+}
+
 int gram_nforms(const struct command *c)
 {
 	int n = 0;

@@ -179,6 +179,10 @@ enum ks_status args_list_item(const struct cmd_args *a, struct session *s, int i
 
 /* How many forms a command has. */
 int gram_nforms(const struct command *c);
+/* The key of form f's option whose value or flag has the id ("model" for
+ * A_MODEL), or NULL: a command spells an option in its own messages
+ * through the table. */
+const char *gram_opt_key(const struct gform *f, int id);
 /* The usage of one form ("corner AY [model=paper|linkage] [check]"), or
  * of every form joined by " | " (form < 0); heap. */
 char *gram_usage(const struct command *c, int form);

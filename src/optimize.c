@@ -389,17 +389,17 @@ enum ks_status opt_strut_K(const struct vehicle *v, int axle, const struct opt_m
 		}
 		if (mon && mon->poll) {
 			char what[64];
-			snprintf(what, sizeof what, "opt strut %s: local run %d of %d", ks_axle_names[axle], i + 1, nstart);
+			snprintf(what, sizeof what, "%s axle, max K: local run %d of %d", ks_axle_names[axle], i + 1, nstart);
 			if (mon->poll(mon->ctx, (i + 1.0) / nstart, what)) {
 				nlopt_destroy(opt);
-				return ks_fail(err, KS_EINTR, "opt strut %s: interrupted after %d evaluations", ks_axle_names[axle],
+				return ks_fail(err, KS_EINTR, "%s axle: interrupted after %d evaluations", ks_axle_names[axle],
 					d.evals);
 			}
 		}
 	}
 	nlopt_destroy(opt);
 	if (best_K < 0)
-		return ks_fail(err, KS_ENOCONV, "opt strut %s: NLopt found no optimum", ks_axle_names[axle]);
+		return ks_fail(err, KS_ENOCONV, "%s axle: NLopt found no optimum of K", ks_axle_names[axle]);
 	from_unit(b, best_t, x);
 	memset(out, 0, sizeof *out);
 	fill_axle(&f, b, axle, &v->corner[ks_corner_at(axle, 0)], x, x + 3, &out->a);
@@ -477,7 +477,7 @@ static double roll_objective(unsigned n, const double *t, double *grad, void *da
 	if (d->mon && d->mon->poll) {
 		char what[96];
 		double frac = (d->run + fmin(1.0, (double)d->run_evals / (ROLL_MAXEVAL / 4))) / d->nruns;
-		snprintf(what, sizeof what, "opt strut objective=roll: run %d of %d, %d cornering solves, roll %.3f deg",
+		snprintf(what, sizeof what, "min roll: run %d of %d, %d cornering solves, roll %.3f deg",
 			d->run + 1, d->nruns, d->evals, r * 180 / M_PI);
 		if (d->mon->poll(d->mon->ctx, fmin(frac, 1.0), what)) {
 			d->stopped = 1;
@@ -501,13 +501,13 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 	memset(out, 0, sizeof *out);
 	memset(&d, 0, sizeof d);
 	if (!isfinite(ay))
-		return ks_fail(err, KS_EINPUT, "opt strut objective=roll: AY must be a finite number");
+		return ks_fail(err, KS_EINPUT, "min roll: AY must be a finite number");
 	for (int a = 0; a < KS_NAXLES; a++) {
 		out->use[a] = use[a] != 0;
 		nvar += 6 * out->use[a];
 	}
 	if (!nvar)
-		return ks_fail(err, KS_EINPUT, "opt strut objective=roll: no axle chosen");
+		return ks_fail(err, KS_EINPUT, "min roll: no axle chosen");
 	out->ay = ay;
 	out->model = model;
 
@@ -535,9 +535,14 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 	d.c = malloc(sizeof *d.c);
 	if (!d.c)
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	if ((st = roll_state(&d, v, &out->before, err)) || (st = roll_state(&d, &vmax, &out->max_K, err))) {
+	if ((st = roll_state(&d, v, &out->before, err))) {
 		free(d.c);
-		ks_err_prefix(err, "opt strut objective=roll");
+		ks_err_prefix(err, "min roll: the cornering at AY = %g m/s^2 with the current mounts", ay);
+		return st;
+	}
+	if ((st = roll_state(&d, &vmax, &out->max_K, err))) {
+		free(d.c);
+		ks_err_prefix(err, "min roll: the cornering at AY = %g m/s^2 with the max-K mounts", ay);
 		return st;
 	}
 
@@ -569,7 +574,7 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 			int n = d.evals;
 			nlopt_destroy(d.opt);
 			free(d.c);
-			return ks_fail(err, KS_EINTR, "opt strut objective=roll: interrupted after %d cornering solves", n);
+			return ks_fail(err, KS_EINTR, "min roll: interrupted after %d cornering solves", n);
 		}
 		if ((res > 0 || res == NLOPT_ROUNDOFF_LIMITED) && r < best_r) {
 			best_r = r;
@@ -583,7 +588,7 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 	roll_vehicle(&d, best_t, &d.work);
 	if ((st = roll_state(&d, &d.work, &out->best, err))) {
 		free(d.c);
-		ks_err_prefix(err, "opt strut objective=roll");
+		ks_err_prefix(err, "min roll: the cornering at AY = %g m/s^2 with the min-roll mounts", ay);
 		return st;
 	}
 	free(d.c);

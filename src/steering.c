@@ -19,7 +19,7 @@ static enum ks_status rack_start(const struct vehicle *v, int axle, struct rack_
 {
 	struct pose id;
 	if (axle < 0 || axle >= KS_NAXLES)
-		return ks_fail(err, KS_EINPUT, "steer: unknown axle %d (front, rear)", axle);
+		return ks_fail(err, KS_EINPUT, "unknown axle %d (front, rear)", axle);
 	r->v = *v;
 	r->axle = axle;
 	pose_identity(&id);
@@ -31,10 +31,9 @@ static enum ks_status rack_start(const struct vehicle *v, int axle, struct rack_
 		enum ks_status s;
 		vec3 W, a, P;
 		if (L->tie_rod < 0)
-			return ks_fail(err, KS_EINPUT, "steer %s: corner %s is a %s, which has no tie rod to steer",
-				ks_axle_names[axle], ks_corner_names[i], L->title);
+			return ks_fail(err, KS_EINPUT, "%s: a %s has no tie rod to steer", ks_corner_label(i), L->title);
 		if ((s = susp_rest(&k, &r->carrier[side], err))) {
-			ks_err_prefix(err, "steer %s: %s corner %s", ks_axle_names[axle], ks_axle_names[axle], ks_corner_names[i]);
+			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return s;
 		}
 		k.rack = 0;
@@ -61,9 +60,8 @@ static enum ks_status move_rack(struct rack_pos *r, double rack, struct ks_err *
 		next[side] = r->carrier[side];
 		st = susp_follow(c, &id, HOLD_WHEEL_CIRCLE, rack, r->ground[side], &next[side], &reached, err);
 		if (st) {
-			ks_err_prefix(err, "steer %s: rack travel %g mm: beyond the linkage's reach, which ends at %.4g mm: "
-				"%s corner %s", ks_axle_names[r->axle], rack, c->rack + reached * (rack - c->rack),
-				ks_axle_names[r->axle], ks_corner_names[i]);
+			ks_err_prefix(err, "%s rack travel %g mm: beyond the linkage's reach, which ends at %.4g mm: %s",
+				ks_axle_names[r->axle], rack, c->rack + reached * (rack - c->rack), ks_corner_label(i));
 			return st;
 		}
 	}
@@ -99,8 +97,8 @@ static enum ks_status make_row(const struct rack_pos *r, struct steer_row *row, 
 		row->angle[side] = -e * (row->c[side].toe - r->toe0[side]);
 		susp_place(c, &id, &r->carrier[side], &cs);
 		if (susp_path_twist(c, &cs, HOLD_WHEEL_CIRCLE, 1, 0, T))
-			return ks_fail(err, KS_ESINGULAR, "steer %s: %s corner %s: the linkage is singular at rack travel %g mm",
-				ks_axle_names[r->axle], ks_axle_names[r->axle], ks_corner_names[2 * r->axle + side], row->rack);
+			return ks_fail(err, KS_ESINGULAR, "%s: the linkage is singular at rack travel %g mm",
+				ks_corner_label(2 * r->axle + side), row->rack);
 		geo_angle_rates(row->c[side].a, T, &cr, &tr);
 		row->ratio[side] = -e * tr;
 	}
@@ -118,7 +116,7 @@ static enum ks_status make_row(const struct rack_pos *r, struct steer_row *row, 
 	}
 	if (!isfinite(row->ackermann) || !isfinite(row->ratio_mean) || !isfinite(row->angle[0]) ||
 	    !isfinite(row->angle[1]))
-		return ks_fail(err, KS_ESINGULAR, "steer %s: the steering figures are not finite at rack travel %g mm",
+		return ks_fail(err, KS_ESINGULAR, "%s axle: the steering figures are not finite at rack travel %g mm",
 			ks_axle_names[r->axle], row->rack);
 	return KS_OK;
 }
@@ -128,22 +126,19 @@ enum ks_status steer_set(const struct vehicle *v, int axle, double delta, struct
 	struct vehicle next;
 	enum ks_status st;
 	if (axle < 0 || axle >= KS_NAXLES)
-		return ks_fail(err, KS_EINPUT, "steer: unknown axle %d (front, rear)", axle);
+		return ks_fail(err, KS_EINPUT, "unknown axle %d (front, rear)", axle);
 	if (!isfinite(delta))
-		return ks_fail(err, KS_EINPUT, "steer %s: the rack travel must be a finite number of mm", ks_axle_names[axle]);
+		return ks_fail(err, KS_EINPUT, "%s axle: the rack's move must be a finite number of mm", ks_axle_names[axle]);
 	next = *v;
 	for (int side = 0; side < 2; side++) {
 		int i = ks_corner_at(axle, side);
 		const struct susp_layout *L = susp_layout(next.corner[i].kind);
 		if (L->tie_rod < 0)
-			return ks_fail(err, KS_EINPUT, "steer %s: corner %s is a %s, which has no tie rod to steer",
-				ks_axle_names[axle], ks_corner_names[i], L->title);
+			return ks_fail(err, KS_EINPUT, "%s: a %s has no tie rod to steer", ks_corner_label(i), L->title);
 		next.corner[i].rack += delta;
 	}
-	if ((st = veh_validate(&next, err))) {
-		ks_err_prefix(err, "steer %s %+g mm", ks_axle_names[axle], delta);
+	if ((st = veh_validate(&next, err)))
 		return st;
-	}
 	*out = next;
 	return KS_OK;
 }
@@ -153,7 +148,7 @@ enum ks_status steer_at(const struct vehicle *v, int axle, double rack, struct s
 	struct rack_pos r;
 	enum ks_status st;
 	if (!isfinite(rack))
-		return ks_fail(err, KS_EINPUT, "steer: the rack travel must be a finite number of mm");
+		return ks_fail(err, KS_EINPUT, "the rack travel must be a finite number of mm");
 	if ((st = rack_start(v, axle, &r, err)) || (st = move_rack(&r, rack, err)))
 		return st;
 	return make_row(&r, out, err);
@@ -186,5 +181,5 @@ enum ks_status steer_sweep(const struct vehicle *v, int axle, int n, const doubl
 	memset(out, 0, sizeof *out);
 	if ((st = rack_start(v, axle, &r, err)))
 		return st;
-	return geo_sweep_run("steer", n, rack, &r, &row, steer_go, steer_emit, &e, out, err);
+	return geo_sweep_run("rack travel", n, rack, &r, &row, steer_go, steer_emit, &e, out, err);
 }

@@ -27,9 +27,10 @@ static enum ks_status axle_start(const struct vehicle *v, int lead, enum travel_
 {
 	struct pose id;
 	if (lead < 0 || lead >= KS_NCORNERS)
-		return ks_fail(err, KS_EINPUT, "travel: unknown corner %d (FL, FR, RL, RR)", lead);
+		return ks_fail(err, KS_EINPUT, "unknown corner %d (FL, FR, RL, RR)", lead);
 	if ((unsigned)mode >= TRAVEL_NMODES)
-		return ks_fail(err, KS_EINPUT, "travel: unknown mode (bump, roll)");
+		return ks_fail(err, KS_EINPUT, "unknown mode of travel %d (%s, %s)", (int)mode, travel_mode_names[TRAVEL_BUMP],
+			travel_mode_names[TRAVEL_ROLL]);
 	memset(a, 0, sizeof *a);
 	a->v = v;
 	a->axle = lead / 2;
@@ -121,7 +122,7 @@ enum ks_status travel_at(const struct vehicle *v, int lead, enum travel_mode mod
 	struct axle_pos a;
 	enum ks_status st;
 	if (!isfinite(travel))
-		return ks_fail(err, KS_EINPUT, "travel: the wheel travel must be a finite number of mm");
+		return ks_fail(err, KS_EINPUT, "the wheel travel must be a finite number of mm");
 	if ((st = axle_start(v, lead, mode, &a, err)) || (st = move_to(&a, travel, err)))
 		return st;
 	return make_row(&a, travel, out, err);
@@ -154,5 +155,5 @@ enum ks_status travel_sweep(const struct vehicle *v, int lead, enum travel_mode 
 	memset(out, 0, sizeof *out);
 	if ((st = axle_start(v, lead, mode, &a, err)))
 		return st;
-	return geo_sweep_run("travel", n, travel, &a, &row, travel_go, travel_emit, &e, out, err);
+	return geo_sweep_run("wheel travel", n, travel, &a, &row, travel_go, travel_emit, &e, out, err);
 }

@@ -296,8 +296,8 @@ static int polls_left;
 static int stop_after(void *ctx, double fraction, const char *what)
 {
 	(void)ctx;
-	(void)what;
 	CHECK(fraction >= 0 && fraction <= 1);
+	CHECK(what && !strstr(what, "opt strut") && !strstr(what, "objective=")); /* the model's words */
 	return --polls_left < 0;
 }
 
@@ -361,10 +361,12 @@ static void test_roll(void)
 		struct opt_monitor mon = { stop_after, NULL };
 		polls_left = 3;
 		CHECK(opt_strut_K(&paper, KS_FRONT, &mon, &k, &err) == KS_EINTR);
-		CHECK(strstr(err.msg, "interrupted") != NULL);
+		/* the core's words are the model's (the command adds "opt strut front") */
+		CHECK(!strncmp(err.msg, "front axle: interrupted after ", 30) && !strstr(err.msg, "opt"));
 		polls_left = 10;
 		CHECK(opt_strut_roll(&paper, use, 3.0, LOAD_PAPER, &mon, &r, &err) == KS_EINTR);
-		CHECK(strstr(err.msg, "interrupted after") != NULL);
+		CHECK(!strncmp(err.msg, "min roll: interrupted after ", 28) && strstr(err.msg, "cornering solves") &&
+		      !strstr(err.msg, "opt") && !strstr(err.msg, "objective"));
 	}
 }
 

@@ -170,8 +170,9 @@ static void test_travel(void)
 	TEST("travel: bad arguments are refused (a corner that is none, a travel that is not finite)") {
 		const double nan1[1] = { NAN };
 		CHECK(travel_sweep(&paper, 7, TRAVEL_BUMP, 1, t, NULL, NULL, &res, &err) == KS_EINPUT);
+		CHECK(!strstr(err.msg, "travel:"));
 		CHECK(travel_sweep(&paper, KS_FL, TRAVEL_BUMP, 1, nan1, NULL, NULL, &res, &err) == KS_EINPUT);
-		CHECK(strstr(err.msg, "finite") != NULL);
+		CHECK(!strcmp(err.msg, "wheel travel: every value must be a finite number of mm"));
 	}
 }
 
@@ -337,11 +338,12 @@ static void test_steer(void)
 		v = w;
 		CHECK(steer_set(&paper, KS_FRONT, 200, &v, &err) == KS_ECLOSE);
 		printf("     %s\n", err.msg);
-		CHECK(strstr(err.msg, "steer front +200 mm: front corner F") && strstr(err.msg, "rack travel 200 mm") &&
-		      strstr(err.msg, "which ends at 88.") && strstr(err.msg, "link N6-N7 locks"));
+		/* the core's words are the model's: no command in them (the command adds "steer front +200 mm") */
+		CHECK(!strncmp(err.msg, "front corner F", 14) && strstr(err.msg, "rack travel 200 mm") &&
+		      strstr(err.msg, "which ends at 88.") && strstr(err.msg, "link N6-N7 locks") && !strstr(err.msg, "steer"));
 		CHECK(!memcmp(&v, &w, sizeof v));
 		CHECK(steer_sweep(&paper, KS_FRONT, 1, (const double[]){ 150 }, NULL, NULL, &res, &err) == KS_ECLOSE);
-		CHECK(strstr(err.msg, "rack travel 150 mm") != NULL);
+		CHECK(!strncmp(err.msg, "front rack travel 150 mm: beyond the linkage's reach", 52) && !strstr(err.msg, "steer"));
 	}
 	TEST("issue 10: a steer sweep past the reach keeps its rows and ends with a note (0 to 120 by 20)") {
 		double r[7];
