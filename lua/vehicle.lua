@@ -61,10 +61,11 @@ local function box(ctx, b)
   return out
 end
 
-local function positive(ctx, name, v, unit)
-  if not is_finite(v) or v <= 0 then
-    fail(string.format("%s: %s: expected a number > 0 (%s), got %s", ctx, name, unit,
-      type(v) == "number" and string.format("%g", v) or type(v)))
+-- a rate or size: the vocabulary checks that it is a number; its value is
+-- the core's to check (susp_rate_check, one wording for every rate)
+local function number(ctx, name, v, unit)
+  if type(v) ~= "number" then
+    fail(string.format("%s: %s: expected a number (%s), got %s", ctx, name, unit, type(v)))
   end
   return v
 end
@@ -80,9 +81,9 @@ local function antiroll_bar(ctx, L, b)
     if k == "pivot" or k == "arm" or k == "link" then
       out[k] = point(ctx, "antiroll_bar." .. k, v)
     elseif k == "rate" then
-      out.rate = positive(ctx, "antiroll_bar.rate", v, "N m per degree of twist")
+      out.rate = number(ctx, "antiroll_bar.rate", v, "N m per degree of twist")
     elseif k == "diameter" or k == "active_length" then
-      out[k] = positive(ctx, "antiroll_bar." .. k, v, "mm, a solid steel bar")
+      out[k] = number(ctx, "antiroll_bar." .. k, v, "mm, a solid steel bar")
     elseif k == "link_on" then
       local ok = false
       for _, m in ipairs(L.mounts) do ok = ok or v == m end
@@ -127,7 +128,7 @@ local function bushings(ctx, L, b)
         table.concat(list, ", ")))
     end
     if out[n] then fail(string.format("%s: bushings: %s is given twice (as %s and an alias)", ctx, n, k)) end
-    out[n] = positive(ctx, "bushings." .. k, v, "N/mm along the link")
+    out[n] = number(ctx, "bushings." .. k, v, "N/mm along the link")
   end
   return out
 end
@@ -154,9 +155,9 @@ local function check_corner(ctx, c)
       if not is_finite(v) or v <= 0 then fail(ctx .. ": tyre_radius: expected a radius > 0 in mm") end
       out.tyre_radius = v
     elseif k == "tyre_rate" then
-      out.tyre_rate = positive(ctx, "tyre_rate", v, "N/mm, vertical; leave it out for a rigid tyre")
+      out.tyre_rate = number(ctx, "tyre_rate", v, "N/mm, vertical; leave it out for a rigid tyre")
     elseif k == "bushing" then
-      out.bushing = positive(ctx, "bushing", v, "N/mm along each of the five links")
+      out.bushing = number(ctx, "bushing", v, "N/mm along each of the five links")
     elseif k == "bushings" then
       out.bushings = bushings(ctx, L, v)
     elseif k == "antiroll_bar" then

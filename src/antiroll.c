@@ -182,8 +182,8 @@ enum ks_status arb_validate(const struct corner *c, struct ks_err *err)
 		if (!isfinite(b->diameter) || !(b->diameter > 0) || !isfinite(b->active_length) || !(b->active_length > 0))
 			return ks_fail(err, KS_EINPUT, "antiroll_bar: a steel bar needs a diameter and an active_length "
 				"> 0 mm (got %g and %g)", b->diameter, b->active_length);
-	} else if (!isfinite(b->rate) || !(b->rate > 0)) {
-		return ks_fail(err, KS_EINPUT, "antiroll_bar.rate: %g is not a rate > 0 (N m per degree of twist)", b->rate);
+	} else if ((s = susp_rate_check("antiroll_bar.rate", b->rate, "N m/deg", ARB_MAX_RATE, err))) {
+		return s;
 	}
 	if (!(arb_rate(b) <= ARB_MAX_RATE))
 		return ks_fail(err, KS_EINPUT, "antiroll_bar: a rate of %g N m/deg is beyond %g N m/deg",

@@ -175,11 +175,13 @@ enum ks_status cmpl_validate(const struct corner *c, struct ks_err *err)
 	char name[48];
 	if (!cmpl_has_bushings(c))
 		return KS_OK;
-	for (int k = 0; k < SUSP_NWRENCH; k++)
-		if (!isfinite(c->bushing[k]) || !(c->bushing[k] > 0) || c->bushing[k] > SUSP_MAX_RATE) {
-			susp_wrench_name(L, k, name, sizeof name);
-			return ks_fail(err, KS_EINPUT, "bushing %s: %g N/mm is not a rate > 0 up to %g N/mm",
-				name, c->bushing[k], SUSP_MAX_RATE);
-		}
+	for (int k = 0; k < SUSP_NWRENCH; k++) {
+		char what[64];
+		enum ks_status st;
+		susp_wrench_name(L, k, name, sizeof name);
+		snprintf(what, sizeof what, "bushing %s", name);
+		if ((st = susp_rate_check(what, c->bushing[k], "N/mm", SUSP_MAX_RATE, err)))
+			return st;
+	}
 	return susp_rate(c) > 0 ? cmpl_corner(c, &r, err) : KS_OK;
 }

@@ -554,22 +554,43 @@ static enum spring_mount read_mount(lua_State *L, int idx, const char *field)
 	return on;
 }
 
-/* the tyre rate, the bushings and the bar's end (lua/vehicle.lua has
- * checked them) */
-static void read_elastic(lua_State *L, int idx, struct corner *c)
+/* a rate the file gives (lua/vehicle.lua has checked it is a number):
+ * the core's check, since 0 in the model means "none" (a rigid tyre, no
+ * bushing); name is the file's key */
+static enum ks_status given_rate(lua_State *L, int idx, const char *field, const char *name, double *out,
+		struct ks_err *err)
+{
+	int given = lua_getfield(L, idx, field) == LUA_TNUMBER;
+	double x = lua_tonumber(L, -1);
+	lua_pop(L, 1);
+	if (!given)
+		return KS_OK;
+	*out = x;
+	return susp_rate_check(name, x, "N/mm", SUSP_MAX_RATE, err);
+}
+
+/* the tyre rate, the bushings and the bar's end (the bar's values: veh_check's) */
+static enum ks_status read_elastic(lua_State *L, int idx, struct corner *c, struct ks_err *err)
 {
 	const struct susp_layout *lay = susp_layout(c->kind);
 	int top = lua_gettop(L);
-	double all = read_number(L, idx, "bushing");
-	c->tyre_rate = read_number(L, idx, "tyre_rate");
+	double all = 0;
+	enum ks_status st;
+	c->tyre_rate = 0;
+	if ((st = given_rate(L, idx, "tyre_rate", "tyre_rate", &c->tyre_rate, err)) ||
+	    (st = given_rate(L, idx, "bushing", "bushing", &all, err)))
+		return st;
 	c->bushing_each = lua_getfield(L, idx, "bushings") == LUA_TTABLE;
 	for (int k = 0; k < SUSP_NWRENCH; k++)
 		c->bushing[k] = all;
 	if (c->bushing_each)
 		for (int k = 0; k < SUSP_NWRENCH; k++) {
-			if (lua_getfield(L, -1, cmpl_bushing_key(lay, k)) == LUA_TNUMBER)
-				c->bushing[k] = lua_tonumber(L, -1);
-			lua_pop(L, 1);
+			char name[48];
+			snprintf(name, sizeof name, "bushings.%s", cmpl_bushing_key(lay, k));
+			if ((st = given_rate(L, lua_gettop(L), cmpl_bushing_key(lay, k), name, &c->bushing[k], err))) {
+				lua_settop(L, top);
+				return st;
+			}
 		}
 	lua_settop(L, top);
 	memset(&c->bar, 0, sizeof c->bar);
@@ -585,9 +606,11 @@ static void read_elastic(lua_State *L, int idx, struct corner *c)
 		c->bar.link_on = read_mount(L, b, "link_on");
 	}
 	lua_settop(L, top);
+	return KS_OK;
 }
 
-static int read_corner(lua_State *L, int idx, struct corner *c, char *where, size_t wn)
+/* -1: not a suspension; 1: a rate refused (err) */
+static int read_corner(lua_State *L, int idx, struct corner *c, char *where, size_t wn, struct ks_err *err)
 {
 	const char *kind;
 	int k;
@@ -615,7 +638,8 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 	c->rack = lua_tonumber(L, -1);
 	lua_pop(L, 1);
 	c->spring_on = read_mount(L, idx, "spring_on");
-	read_elastic(L, idx, c);
+	if (read_elastic(L, idx, c, err))
+		return 1;
 	lua_getfield(L, idx, "points");
 	for (int i = 0; i < susp_layout(c->kind)->npts; i++) {
 		const struct susp_layout *lay = susp_layout(c->kind);
@@ -690,8 +714,11 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 			lua_getfield(L, t, ks_axle_names[ks_axle_of(i)]);
 		}
 		mirror = !explicit_corner && (i == KS_FR || i == KS_RR);
-		if (read_corner(L, -1, &v->corner[i], where[i], sizeof where[i]))
-			return ks_fail(err, KS_EINPUT, "%s: %s: not a suspension", path, ks_corner_names[i]);
+		switch (read_corner(L, -1, &v->corner[i], where[i], sizeof where[i], err)) {
+		case 0: break;
+		case 1: ks_err_prefix(err, "%s: %s", where[i], ks_corner_label(i)); return KS_EINPUT;
+		default: return ks_fail(err, KS_EINPUT, "%s: %s: not a suspension", path, ks_corner_names[i]);
+		}
 		if (mirror)
 			susp_mirror(&v->corner[i], &v->corner[i]);
 		susp_wheel_defaults(&v->corner[i], v->tyre_radius);

@@ -162,14 +162,17 @@ enum ks_status model_set_rate(const struct vehicle *v, int target, const char *n
 	const char *key;
 	int part = ks_part_find(name, &key);
 	struct vehicle next = *v;
+	enum ks_status st;
 	if (!n)
 		return ks_fail(err, KS_EINPUT, "no such axle or corner");
 	if (part < 0 || ks_part_values(part) != 1)
 		return ks_fail(err, KS_EINPUT, "unknown rate '%s' (%s, %s, %s.JOINT, %s)", name,
 			ks_part_names[KS_PART_TYRE_RATE], ks_part_names[KS_PART_BUSHING], ks_part_names[KS_PART_BUSHINGS],
 			ks_part_names[KS_PART_BAR_RATE]);
-	if (!isfinite(value) || !(value > 0))
-		return ks_fail(err, KS_EINPUT, "%s: %g is not a rate > 0 (%s)", name, value, ks_part_unit(part));
+	/* (checked here too, as the file's are when read: 0 would mean "none") */
+	if ((st = susp_rate_check(name, value, ks_part_unit(part), part == KS_PART_BAR_RATE ? ARB_MAX_RATE : SUSP_MAX_RATE,
+			err)))
+		return st;
 	if (part == KS_PART_BAR_RATE && n == 1) { /* the bar is one piece */
 		cs[0] = ks_corner_at(ks_axle_of(cs[0]), 0);
 		cs[1] = cs[0] + 1;

@@ -546,6 +546,13 @@ static enum ks_status distinct(const struct susp_layout *L, const struct corner 
 	return KS_OK;
 }
 
+enum ks_status susp_rate_check(const char *name, double value, const char *unit, double max, struct ks_err *err)
+{
+	if (isfinite(value) && value > 0 && value <= max)
+		return KS_OK;
+	return ks_fail(err, KS_EINPUT, "%s: %g %s is not a rate > 0 up to %g %s", name, value, unit, max, unit);
+}
+
 enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
@@ -612,9 +619,8 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 			return ks_fail(err, KS_EINPUT, "wheel_center: it must lie above the contact point (the tyre radius "
 				"W_z - P_z is %g mm)", W[2] - c->pt[SUSP_CONTACT][2]);
 	}
-	if (!isfinite(c->tyre_rate) || c->tyre_rate < 0 || c->tyre_rate > SUSP_MAX_RATE)
-		return ks_fail(err, KS_EINPUT, "tyre_rate: %g N/mm is not a vertical rate > 0 up to %g N/mm "
-			"(leave it out for a rigid tyre)", c->tyre_rate, SUSP_MAX_RATE);
+	if (c->tyre_rate != 0 && (s = susp_rate_check("tyre_rate", c->tyre_rate, "N/mm", SUSP_MAX_RATE, err)))
+		return s; /* (0: a rigid tyre) */
 	if (L->kingpin[0] != SUSP_NOPOINT) {
 		const char *lo = L->pt[L->kingpin[0]], *up = L->pt[L->kingpin[1]];
 		vec3 k;

@@ -218,6 +218,11 @@ int susp_wrench_sv(const struct corner_kin *k, double sv[SUSP_NWRENCH]);
 #define SUSP_MAX_COORD 1e6
 #define SUSP_MAX_RATE 1e6
 
+/* The one check of a rate a vehicle gives (a tyre's, a bushing's, a bar's;
+ * the vehicle file's and set's): finite, > 0 and at most max, else
+ * KS_EINPUT with "NAME: VALUE UNIT is not a rate > 0 up to MAX UNIT". */
+enum ks_status susp_rate_check(const char *name, double value, const char *unit, double max, struct ks_err *err);
+
 /* Design-position checks: finite coordinates within the limits, distinct
  * joint points, a strut of non-zero length, the wheel's spin axis, a
  * kingpin through joints within SUSP_KINGPIN_MAX_TILT of the vertical, rank

@@ -481,7 +481,7 @@ static void test_files(void)
 		CHECK_NEAR(v.corner[KS_RR].tyre_rate, 150, 0);
 		CHECK_NEAR(v.corner[KS_FL].bushing[4], 5000, 0);
 		CHECK(!v.corner[KS_FL].bushing_each && v.corner[KS_RL].bushing_each);
-		CHECK_NEAR(v.corner[KS_RR].bushing[1], 8000, 0); /* N6-N7 by its key N7 */
+		CHECK_NEAR(v.corner[KS_RR].bushing[2], 8000, 0); /* the toe link N8-N9 by its key N9 */
 		CHECK(vfile_write(a1, &v) == 0);
 		fflush(a1);
 		CHECK(vfile_load(p1, &back, &err) == KS_OK);
@@ -494,7 +494,7 @@ static void test_files(void)
 			size_t n1 = fread(t1, 1, sizeof t1 - 1, a1), n2 = fread(t2, 1, sizeof t2 - 1, a2);
 			t1[n1] = t2[n2] = 0;
 			CHECK(n1 == n2 && !strcmp(t1, t2));
-			CHECK(strstr(t1, "antiroll_bar") && strstr(t1, "tyre_rate = 150") && strstr(t1, "N7 = 8000"));
+			CHECK(strstr(t1, "antiroll_bar") && strstr(t1, "tyre_rate = 150") && strstr(t1, "N9 = 8000"));
 		}
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			CHECK(!memcmp(&back.corner[i].bar, &v.corner[i].bar, sizeof v.corner[i].bar));
@@ -577,21 +577,29 @@ static void test_bad_input(void)
 	TEST("bad input: a zero or negative bar rate or tyre rate is refused with the file, line, corner and item") {
 		CHECK(load_front("antiroll_bar = { pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400}, rate = 0 }",
 			&v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: antiroll_bar.rate: expected a number > 0", NULL, NULL));
+		CHECK(says(err.msg, ":2: front corner FL: antiroll_bar.rate: 0 N m/deg is not a rate > 0 up to 100000 N m/deg", NULL, NULL));
 		CHECK(load_front("tyre_rate = -150", &v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: tyre_rate: expected a number > 0", NULL, NULL));
+		CHECK(says(err.msg, ":2: front corner FL: tyre_rate: -150 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
 		CHECK(load_front("tyre_rate = 0", &v, &err) == KS_EINPUT);
+		CHECK(says(err.msg, ":2: front corner FL: tyre_rate: 0 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
 		CHECK(load_front("bushing = 0", &v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: bushing: expected a number > 0", NULL, NULL));
+		CHECK(says(err.msg, ":2: front corner FL: bushing: 0 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
+		CHECK(load_front("tyre_rate = true", &v, &err) == KS_EINPUT); /* the vocabulary's check: a number */
+		CHECK(says(err.msg, ":2: front corner FL: tyre_rate: expected a number (N/mm, vertical; leave it out for a rigid "
+			"tyre), got boolean", NULL, NULL));
 		/* the C checks, for a model changed by other means */
 		v = bar;
 		v.corner[KS_FR].bar.rate = -1;
 		CHECK(veh_validate(&v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, "front corner FR: antiroll_bar.rate: -1 is not a rate > 0", NULL, NULL));
+		CHECK(says(err.msg, "front corner FR: antiroll_bar.rate: -1 N m/deg is not a rate > 0 up to 100000 N m/deg", NULL, NULL));
 		v = paper;
 		v.corner[KS_RL].tyre_rate = NAN;
 		CHECK(veh_validate(&v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, "rear corner RL: tyre_rate", NULL, NULL));
+		CHECK(says(err.msg, "rear corner RL: tyre_rate: nan N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
+		v = paper;
+		v.corner[KS_RL].tyre_rate = -3;
+		CHECK(veh_validate(&v, &err) == KS_EINPUT);
+		CHECK(says(err.msg, "rear corner RL: tyre_rate: -3 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
 	}
 	TEST("bad input: the two ends of a bar disagree (one end only, two rates)") {
 		v = bar;
@@ -671,7 +679,7 @@ static void test_set(void)
 		/* refused: zero rates, no bar, unknown link; *out untouched */
 		next = m.veh;
 		CHECK(model_set_rate(&m.veh, ks_target_of_axle(KS_FRONT), "tyre_rate", 0, &next, &err) == KS_EINPUT);
-		CHECK(says(err.msg, "tyre_rate: 0 is not a rate > 0", NULL, NULL));
+		CHECK(says(err.msg, "tyre_rate: 0 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
 		CHECK(model_set_rate(&m.veh, ks_target_of_axle(KS_REAR), "antiroll_bar.rate", 20, &next, &err) == KS_EINPUT);
 		CHECK(says(err.msg, "the rear axle has no anti-roll bar", NULL, NULL));
 		CHECK(model_set_rate(&m.veh, ks_target_of_corner(KS_RL), "bushings.N4", 20, &next, &err) == KS_EINPUT);

@@ -20,15 +20,25 @@ variant pivot 'antiroll_bar = { pivot = {1200, 560, 230}, arm = {1200, 600, 230}
 refused "pivot on the arm's end" "^kinestat: $T/pivot\.lua:15: front corner FL: antiroll_bar: the pivot lies on the arm's end" "$T/pivot.lua"
 # zero or negative rates and tyre rates
 variant rate0 "${BAR%rate = 20 \}}rate = 0 }" ""
-refused "bar rate 0" "^kinestat: $T/rate0\.lua:15: front corner FL: antiroll_bar\.rate: expected a number > 0 \(N m per degree of twist\), got 0$" "$T/rate0.lua"
+refused "bar rate 0" "^kinestat: $T/rate0\.lua:15: front corner FL: antiroll_bar\.rate: 0 N m/deg is not a rate > 0 up to 100000 N m/deg$" "$T/rate0.lua"
 variant rateneg "${BAR%rate = 20 \}}rate = -20 }" ""
-refused "bar rate < 0" "rateneg\.lua:15: front corner FL: antiroll_bar\.rate: expected a number > 0 \(N m per degree of twist\), got -20$" "$T/rateneg.lua"
+refused "bar rate < 0" "rateneg\.lua:15: front corner FL: antiroll_bar\.rate: -20 N m/deg is not a rate > 0 up to 100000 N m/deg$" "$T/rateneg.lua"
 variant tyre0 "tyre_rate = 0" ""
-refused "tyre rate 0" "tyre0\.lua:15: front corner FL: tyre_rate: expected a number > 0 \(N/mm, vertical; leave it out for a rigid tyre\), got 0$" "$T/tyre0.lua"
+refused "tyre rate 0" "tyre0\.lua:15: front corner FL: tyre_rate: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/tyre0.lua"
 variant tyreneg "" "tyre_rate = -150"
-refused "tyre rate < 0" "tyreneg\.lua:36: rear corner RL: tyre_rate: expected a number > 0 \(N/mm, vertical; leave it out for a rigid tyre\), got -150$" "$T/tyreneg.lua"
+refused "tyre rate < 0" "tyreneg\.lua:36: rear corner RL: tyre_rate: -150 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/tyreneg.lua"
+variant tyrestr "tyre_rate = '150'" ""
+refused "tyre rate a string" "tyrestr\.lua:15: front corner FL: tyre_rate: expected a number \(N/mm, vertical; leave it out for a rigid tyre\), got string$" "$T/tyrestr.lua"
+# one wording for a rate, whoever checks it (the file's and set's, the core's)
+variant bushneg "bushing = 5000, bushings = { N91 = -1 }" ""
+refused "one link's bushing < 0" "bushneg\.lua:15: front corner FL: bushings\.N91: -1 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/bushneg.lua"
 variant bush0 "" "bushing = 0"
-refused "bushing 0" "bush0\.lua:36: rear corner RL: bushing: expected a number > 0" "$T/bush0.lua"
+refused "bushing 0" "bush0\.lua:36: rear corner RL: bushing: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/bush0.lua"
+# the rate > 0 check is written once, in the core (susp_rate_check); the
+# vocabulary checks only that a rate is a number
+where=$(grep -n '"[^"]*\(is not a rate\|expected a number > 0\|vertical rate\)' src/*.c lua/*.lua)
+[ "$(printf '%s\n' "$where" | grep -c .)" = 1 ] && printf '%s\n' "$where" | grep -q '^src/suspension\.c:.*is not a rate > 0 up to' ||
+  fail "the rate > 0 check is not written once, in src/suspension.c: $where"
 # a bushing rate that makes the carrier's compliance singular
 variant soft "bushing = 5000, bushings = { N91 = 1e-9 }" ""
 refused "singular compliance" "soft\.lua:15: front corner FL: bushing N8-N91: its rate 1e-09 N/mm makes the carrier's compliance singular \(the stiffest link 5000 N/mm, the strut 30 N/mm\)$" "$T/soft.lua"
@@ -52,15 +62,15 @@ bad_set() {
   nonan
 }
 bad_set "^kinestat: set front: front corner FL: antiroll_bar: the pivot lies on the arm's end" 'set front.antiroll_bar.arm 1200 600 230'
-bad_set "^kinestat: set FL: antiroll_bar\.rate: 0 is not a rate > 0 \(N m/deg\)$" 'set FL.antiroll_bar.rate 0'
-bad_set "^kinestat: set front: antiroll_bar\.rate: -5 is not a rate > 0 \(N m/deg\)$" 'set front.antiroll_bar.rate -5'
-bad_set "^kinestat: set RR: tyre_rate: 0 is not a rate > 0 \(N/mm\)$" 'set RR.tyre_rate 0'
-bad_set "^kinestat: set rear: tyre_rate: -150 is not a rate > 0 \(N/mm\)$" 'set rear.tyre_rate -150'
-bad_set "^kinestat: set front: bushing: 0 is not a rate > 0 \(N/mm\)$" 'set front.bushing 0'
+bad_set "^kinestat: set FL: antiroll_bar\.rate: 0 N m/deg is not a rate > 0 up to 100000 N m/deg$" 'set FL.antiroll_bar.rate 0'
+bad_set "^kinestat: set front: antiroll_bar\.rate: -5 N m/deg is not a rate > 0 up to 100000 N m/deg$" 'set front.antiroll_bar.rate -5'
+bad_set "^kinestat: set RR: tyre_rate: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" 'set RR.tyre_rate 0'
+bad_set "^kinestat: set rear: tyre_rate: -150 N/mm is not a rate > 0 up to 1e\+06 N/mm$" 'set rear.tyre_rate -150'
+bad_set "^kinestat: set front: bushing: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" 'set front.bushing 0'
 bad_set "^kinestat: set RL: bushings\.N12: 'N12' is not a link's body joint of a multi-link \(N5, N7, N9, N11, N13\)$" 'set RL.bushings.N12 5000'
 bad_set "^kinestat: set rear: antiroll_bar\.rate: the rear axle has no anti-roll bar" 'set rear.antiroll_bar.rate 20'
 bad_set "^kinestat: set RL: antiroll_bar\.link: rear corner RL has no anti-roll bar end$" 'set RL.antiroll_bar.link 1 2 3'
-bad_set "^kinestat: set FL: front corner FL: tyre_rate: 1e\+09 N/mm is not a vertical rate > 0 up to 1e\+06 N/mm" 'set FL.tyre_rate 1e9'
+bad_set "^kinestat: set FL: tyre_rate: 1e\+09 N/mm is not a rate > 0 up to 1e\+06 N/mm$" 'set FL.tyre_rate 1e9'
 printf '%s\n' "save $T/a.lua" 'set FL.tyre_rate nan' "save $T/b.lua" > "$T/in"
 expect_exit 1 sh -c "$KS $E < $T/in"
 expect_err_match "^kinestat: set: RATE \(N/mm\) must be a finite number, not 'nan'; usage: set POINT RATE$"
