@@ -159,14 +159,14 @@ enum ks_status cmd_corner(struct session *s, const struct cmd_args *a, struct re
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	if ((st = corn_solve_n(v, ay, model, maxiter, c, err))) {
 		free(c);
-		return at_ay("corner", ay, st, err);
+		return at_ay(a->cmd->name, ay, st, err);
 	}
 	if (check) {
 		x = malloc(sizeof *x);
 		if (!x || (st = corn_check(v, ay, model, x, err))) {
 			free(c);
 			free(x);
-			return x ? at_ay("corner", ay, st, err) : ks_fail(err, KS_ENOMEM, "out of memory");
+			return x ? at_ay(a->cmd->name, ay, st, err) : ks_fail(err, KS_ENOMEM, "out of memory");
 		}
 	}
 	*out = rec_cornering(v, c);

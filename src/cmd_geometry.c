@@ -416,7 +416,7 @@ static enum ks_status travel_rows(struct session *s, const struct cmd_args *a, c
 	const struct garg *t = args_get(a, A_TARGET);
 	int lead = ks_target_corner(t->index), axle = ks_axle_of(lead), n;
 	enum travel_mode mode = (enum travel_mode)args_index(a, A_MODE, TRAVEL_BUMP);
-	struct rows_ctx ctx = { s, NULL, q, nq, ks_is_right(lead), 0, "travel" };
+	struct rows_ctx ctx = { s, NULL, q, nq, ks_is_right(lead), 0, a->cmd->name };
 	struct geo_sweep sw;
 	char title[160], xlabel[96];
 	double *x;
@@ -444,7 +444,7 @@ static enum ks_status steer_rows(struct session *s, const struct cmd_args *a, co
 		struct rec **out, struct ks_err *err)
 {
 	int axle = args_index(a, A_AXLE, KS_FRONT), n;
-	struct rows_ctx ctx = { s, NULL, q, nq, 0, 0, "steer" };
+	struct rows_ctx ctx = { s, NULL, q, nq, 0, 0, a->cmd->name };
 	struct geo_sweep sw;
 	char title[160];
 	double *x;

@@ -138,13 +138,13 @@ static enum ks_status set_part(struct session *s, const struct cmd_args *a, cons
 	st = rate ? model_set_rate(&s->model.veh, p->index, p->point, xyz[0], &next, err) :
 		model_set_bar_point(&s->model.veh, p->index, p->point, xyz, &next, err);
 	if (st) { /* (the model's message names the part, and the corner where it matters) */
-		ks_err_prefix(err, "set %s", ks_target_names[p->index]);
+		ks_err_prefix(err, "%s %s", a->cmd->name, ks_target_names[p->index]);
 		return st;
 	}
 	if (rate)
-		snprintf(what, sizeof what, "set %s %.10g", p->word, xyz[0]);
+		snprintf(what, sizeof what, "%s %s %.10g", a->cmd->name, p->word, xyz[0]);
 	else
-		snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
+		snprintf(what, sizeof what, "%s %s %.10g %.10g %.10g", a->cmd->name, p->word, xyz[0], xyz[1], xyz[2]);
 	return commit(s, &next, what, out, err);
 }
 
@@ -158,10 +158,10 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 	if (p->part >= 0)
 		return set_part(s, a, p, out, err);
 	if ((st = model_set_point(&s->model.veh, p->index, p->point, xyz, &next, err))) {
-		ks_err_prefix(err, "set %s", p->word);
+		ks_err_prefix(err, "%s %s", a->cmd->name, p->word);
 		return st;
 	}
-	snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
+	snprintf(what, sizeof what, "%s %s %.10g %.10g %.10g", a->cmd->name, p->word, xyz[0], xyz[1], xyz[2]);
 	return commit(s, &next, what, out, err);
 }
 

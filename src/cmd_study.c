@@ -272,7 +272,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 		free(J.d), free(J.work), free(J.fail), free(rank);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	}
-	done = (int)run_items(s, "sens", "coordinates", nc, nt, 1, sens_one, &J, &J.poll, J.fail, &ff, err);
+	done = (int)run_items(s, a->cmd->name, "coordinates", nc, nt, 1, sens_one, &J, &J.poll, J.fail, &ff, err);
 	st = KS_OK;
 	if (done < 0)
 		st = KS_ENOMEM;
@@ -678,7 +678,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 
 	if (a->form->id == MC_SUMMARY)
 		return mc_summary(s, a, out, err);
-	if ((st = study_quantities(s, a, "mc", q, &nq, err)) || (st = mc_coords(s, a, tol, c, &nc, err)))
+	if ((st = study_quantities(s, a, a->cmd->name, q, &nq, err)) || (st = mc_coords(s, a, tol, c, &nc, err)))
 		return st;
 	shard_of(s, n, &first, &last);
 	m = last - first;
@@ -704,7 +704,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		st = ks_fail(err, KS_ENOMEM, "mc: out of memory for %ld samples", n);
 		goto out;
 	}
-	if ((done = run_items(s, "mc", "samples", m, nt, 0, mc_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
+	if ((done = run_items(s, a->cmd->name, "samples", m, nt, 0, mc_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
 		st = KS_ENOMEM;
 		goto out;
 	}
@@ -1126,8 +1126,8 @@ static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, co
 		return KS_OK;
 	}
 	if (!has_step)
-		return ks_fail(err, KS_EINPUT, "doe: %s: STEP is missing (it may be left out with lhs=N only); usage: "
-			"doe POINT.AXIS FROM TO STEP ...", w[0]);
+		return ks_fail(err, KS_EINPUT, "doe: %s: %s is missing (it may be left out with %s=N only); usage: %s", w[0],
+			ks_doe_factor[3].name, gram_opt_key(a->form, A_LHS), cmd_usage(a->cmd, -1));
 	if ((st = range_steps(f->from, f->to, f->step, &f->nvals, err)))
 		ks_err_prefix(err, "doe: %s", w[0]);
 	return st;
@@ -1142,8 +1142,7 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 	*file = NULL;
 	df->nq = 0;
 	if (a->nrest == 0)
-		return ks_fail(err, KS_EINPUT, "doe: which design? usage: doe FILE.lua | doe POINT.AXIS FROM TO STEP "
-			"[POINT.AXIS FROM TO STEP ...] [lhs=N] ...");
+		return ks_fail(err, KS_EINPUT, "doe: which design? usage: %s", cmd_usage(a->cmd, -1));
 	if (a->nrest == 1 && strlen(a->rest[0]) > 4 && !strcmp(a->rest[0] + strlen(a->rest[0]) - 4, ".lua")) {
 		*file = a->rest[0];
 		if ((st = vfile_load_design(*file, df, err))) {
@@ -1181,8 +1180,8 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 			k++;
 		}
 		if (k < 3)
-			return ks_fail(err, KS_EINPUT, "doe: %s wants FROM TO STEP after it; usage: doe POINT.AXIS FROM TO STEP "
-				"[POINT.AXIS FROM TO STEP ...]", a->rest[i]);
+			return ks_fail(err, KS_EINPUT, "doe: %s wants %s %s %s after it; usage: %s", a->rest[i],
+				ks_doe_factor[1].name, ks_doe_factor[2].name, ks_doe_factor[3].name, cmd_usage(a->cmd, -1));
 		has_step = k == 4;
 		if ((st = doe_factor(s, a, w, has_step, *lhs, &f[(*nf)++], err)))
 			return st;
@@ -1213,7 +1212,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	if (seed < 0)
 		seed = 1;
 	if (args_has(a, A_QUANTITIES) || !df.nq || !file) {
-		if ((st = study_quantities(s, a, "doe", q, &nq, err)))
+		if ((st = study_quantities(s, a, a->cmd->name, q, &nq, err)))
 			return st;
 	} else {
 		nq = 0;
@@ -1272,7 +1271,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 			p[k > i ? i : k] = t;
 		}
 	}
-	if ((done = run_items(s, "doe", "variants", m, nt, 0, doe_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
+	if ((done = run_items(s, a->cmd->name, "variants", m, nt, 0, doe_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
 		st = KS_ENOMEM;
 		goto out;
 	}

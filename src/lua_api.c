@@ -430,7 +430,7 @@ static volatile sig_atomic_t running; /* Lua code is running: Ctrl-C stops it */
 
 void lapi_interrupt(void)
 {
-	lua_vehicle_interrupt(); /* a vehicle file loading (load, kinestat.load) */
+	vfile_interrupt(); /* a vehicle file loading (load, kinestat.load) */
 	if (gL && running)
 		lua_sethook(gL, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
 }

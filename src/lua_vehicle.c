@@ -32,11 +32,11 @@ struct budget {
 	int tripped;     /* a limit was hit: no pcall of the file may catch it */
 };
 
-/* Ctrl-C while a vehicle file loads (lua_vehicle_interrupt, from a signal
+/* Ctrl-C while a vehicle file loads (vfile_interrupt, from a signal
  * handler): the hook of the loader's state stops the file */
 static volatile sig_atomic_t loading, load_stop;
 
-void lua_vehicle_interrupt(void)
+void vfile_interrupt(void)
 {
 	if (loading)
 		load_stop = 1;

@@ -15,7 +15,7 @@ enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *
 
 /* From a SIGINT handler: stop the vehicle file that is loading (the load
  * fails with "interrupted"); nothing when none is. */
-void lua_vehicle_interrupt(void);
+void vfile_interrupt(void);
 
 /* issue 13: a design of experiments as a Lua file of data (doe FILE.lua),
  * run in the same sandbox and under the same limits as a vehicle file,

@@ -2,7 +2,9 @@
 # names appear as C string literals only in the grammar's tables
 # (src/commands.c, src/vocab.c) and the model's own names (src/names.c) - issue 9.
 . tests/lib.sh
-words='paper linkage front rear FL FR RL RR both gradient geometry model= maxiter= objective= ay= apply= check='
+words='paper linkage front rear FL FR RL RR both gradient geometry model= maxiter= objective= ay= apply= check=
+  travel steer loads mc mode= axle= side= dist= tol= seed= rows= threads= quantities= points= lhs= step= top=
+  tyre_radius='
 # literals DIR: every such literal in DIR's C files outside the tables (comments aside)
 literals() {
   for w in $words; do
