@@ -384,13 +384,11 @@ static enum ks_status range_of(const struct cmd_args *a, double **x, int *n, str
 	return KS_OK;
 }
 
-/* a failure's message, named by the command ("export travel") unless it
- * is already (the core's "steer front: ...") */
+/* a failure's message, named by the command and form ("export travel",
+ * "steer curve"): the core's speaks of the model only */
 static enum ks_status named(const struct cmd_args *a, enum ks_status st, struct ks_err *err)
 {
-	size_t n = strlen(a->cmd->name);
-	if (strncmp(err->msg, a->cmd->name, n) || (err->msg[n] != ' ' && err->msg[n] != ':'))
-		ks_err_prefix(err, "%s%s%s", a->cmd->name, a->form->lead ? " " : "", a->form->lead ? a->form->lead : "");
+	ks_err_prefix(err, "%s%s%s", a->cmd->name, a->form->lead ? " " : "", a->form->lead ? a->form->lead : "");
 	return st;
 }
 
@@ -423,7 +421,7 @@ static enum ks_status travel_rows(struct session *s, const struct cmd_args *a, c
 	const struct garg *t = args_get(a, A_TARGET);
 	int lead = ks_target_corner(t->index), axle = ks_axle_of(lead), n;
 	enum travel_mode mode = (enum travel_mode)args_index(a, A_MODE, TRAVEL_BUMP);
-	struct rows_ctx ctx = { s, NULL, q, nq, ks_is_right(lead), 0, "travel" };
+	struct rows_ctx ctx = { s, NULL, q, nq, ks_is_right(lead), 0, a->cmd->name };
 	struct geo_sweep sw;
 	char title[160], xlabel[96];
 	double *x;
@@ -451,7 +449,7 @@ static enum ks_status steer_rows(struct session *s, const struct cmd_args *a, co
 		struct rec **out, struct ks_err *err)
 {
 	int axle = args_index(a, A_AXLE, KS_FRONT), n;
-	struct rows_ctx ctx = { s, NULL, q, nq, 0, 0, "steer" };
+	struct rows_ctx ctx = { s, NULL, q, nq, 0, 0, a->cmd->name };
 	struct geo_sweep sw;
 	char title[160];
 	double *x;
@@ -535,6 +533,7 @@ static enum ks_status steer_move(struct session *s, const struct cmd_args *a, st
 	    (st = steer_at(next, axle, next->corner[ks_corner_at(axle, 0)].rack, &row, err)) ||
 	    (delta != 0 && (st = session_commit(s, next, what, err)))) {
 		free(next);
+		ks_err_prefix(err, "%s", what);
 		return st;
 	}
 	free(next);

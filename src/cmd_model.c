@@ -182,13 +182,13 @@ static enum ks_status set_part(struct session *s, const struct cmd_args *a, cons
 	st = rate ? model_set_rate(&s->model.veh, p->index, p->point, xyz[0], &next, err) :
 		model_set_bar_point(&s->model.veh, p->index, p->point, xyz, &next, err);
 	if (st) { /* (the model's message names the part, and the corner where it matters) */
-		ks_err_prefix(err, "set %s", ks_target_names[p->index]);
+		ks_err_prefix(err, "%s %s", a->cmd->name, ks_target_names[p->index]);
 		return st;
 	}
 	if (rate)
-		snprintf(what, sizeof what, "set %s %.10g", p->word, xyz[0]);
+		snprintf(what, sizeof what, "%s %s %.10g", a->cmd->name, p->word, xyz[0]);
 	else
-		snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
+		snprintf(what, sizeof what, "%s %s %.10g %.10g %.10g", a->cmd->name, p->word, xyz[0], xyz[1], xyz[2]);
 	return commit(s, &next, what, out, err);
 }
 
@@ -232,13 +232,14 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 	if (relative)
 		memcpy(xyz, moved, sizeof xyz);
 	if ((st = model_set_point(&s->model.veh, p->index, p->point, xyz, &next, err))) {
-		ks_err_prefix(err, "set %s", p->word);
+		ks_err_prefix(err, "%s %s", a->cmd->name, p->word);
 		return st;
 	}
 	if (relative)
-		snprintf(what, sizeof what, "set %s%s (to %.10g %.10g %.10g)", p->word, rel, xyz[0], xyz[1], xyz[2]);
+		snprintf(what, sizeof what, "%s %s%s (to %.10g %.10g %.10g)", a->cmd->name, p->word, rel, xyz[0], xyz[1],
+			xyz[2]);
 	else
-		snprintf(what, sizeof what, "set %s %.10g %.10g %.10g", p->word, xyz[0], xyz[1], xyz[2]);
+		snprintf(what, sizeof what, "%s %s %.10g %.10g %.10g", a->cmd->name, p->word, xyz[0], xyz[1], xyz[2]);
 	if ((st = commit(s, &next, what, out, err)))
 		return st;
 	rec_plausibility(*out, &s->model.veh, NULL);

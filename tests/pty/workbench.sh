@@ -241,9 +241,9 @@ wait_in joined "^$(literal "$long") *\$" "the long line, wrapped and whole"
 # at 80x24 (3 rows of output) PgDn and PgUp scroll by screen rows
 T resize-window -t ks -x 80 -y 24
 wait_for '\| 80x24 \|' "the status bar at 80x24"
-keys 'help corner' Enter
-wait_for '^done: help corner' "help corner done at 80x24"
-wait_in top '^kinestat> help corner' "help corner from its start"
+keys 'print(kinestat.commands.corner.help)' Enter
+wait_for '^Lua: done' "corner's description printed at 80x24"
+wait_in top '^kinestat> print\(kinestat' "the description from its start"
 wait_for '^-- output \(more below: PgDn\)' "the output panel's rule at 80x24"
 keys NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage NPage
 wait_for '^-- output \(PgUp scrolls back\)' "the output panel at its end"
