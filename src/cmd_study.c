@@ -1142,6 +1142,19 @@ static void doe_prefix(struct ks_err *err, const char *where)
 	snprintf(err->msg, sizeof err->msg, "doe: %.160s: %.340s", where, m);
 }
 
+/* st, with the command's usage after err's message ("...; usage: doe ...",
+ * as the grammar writes it: gram_usage, not the table's cache, so that this
+ * layer needs nothing of commands.o) */
+static enum ks_status with_usage(const struct cmd_args *a, enum ks_status st, struct ks_err *err)
+{
+	char *u = gram_usage(a->cmd, -1);
+	size_t n = strlen(err->msg);
+	if (n < sizeof err->msg)
+		snprintf(err->msg + n, sizeof err->msg - n, "; usage: %s", u ? u : a->cmd->name);
+	free(u);
+	return st;
+}
+
 /* a factor from its words: POINT.AXIS FROM TO [STEP] */
 static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, const char *const w[4], int has_step,
 		long lhs, struct factor *f, struct ks_err *err)
@@ -1174,8 +1187,8 @@ static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, co
 		return KS_OK;
 	}
 	if (!has_step)
-		return ks_fail(err, KS_EINPUT, "doe: %s: %s is missing (it may be left out with %s=N only); usage: %s", w[0],
-			ks_doe_factor[3].name, gram_opt_key(a->form, A_LHS), cmd_usage(a->cmd, -1));
+		return with_usage(a, ks_fail(err, KS_EINPUT, "doe: %s: %s is missing (it may be left out with %s=N only)",
+			w[0], ks_doe_factor[3].name, gram_opt_key(a->form, A_LHS)), err);
 	if ((st = range_steps(f->from, f->to, f->step, &f->nvals, err)))
 		ks_err_prefix(err, "doe: %s", w[0]);
 	return st;
@@ -1190,7 +1203,7 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 	*file = NULL;
 	df->nq = 0;
 	if (a->nrest == 0)
-		return ks_fail(err, KS_EINPUT, "doe: which design? usage: %s", cmd_usage(a->cmd, -1));
+		return with_usage(a, ks_fail(err, KS_EINPUT, "doe: the design is missing"), err);
 	if (a->nrest == 1 && strlen(a->rest[0]) > 4 && !strcmp(a->rest[0] + strlen(a->rest[0]) - 4, ".lua")) {
 		*file = a->rest[0];
 		if ((st = vfile_load_design(*file, df, err))) {
@@ -1228,8 +1241,8 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 			k++;
 		}
 		if (k < 3)
-			return ks_fail(err, KS_EINPUT, "doe: %s wants %s %s %s after it; usage: %s", a->rest[i],
-				ks_doe_factor[1].name, ks_doe_factor[2].name, ks_doe_factor[3].name, cmd_usage(a->cmd, -1));
+			return with_usage(a, ks_fail(err, KS_EINPUT, "doe: %s wants %s %s %s after it", a->rest[i],
+				ks_doe_factor[1].name, ks_doe_factor[2].name, ks_doe_factor[3].name), err);
 		has_step = k == 4;
 		if ((st = doe_factor(s, a, w, has_step, *lhs, &f[(*nf)++], err)))
 			return st;

@@ -482,7 +482,7 @@ static void draw_title(void)
 
 enum { P_HARD, P_CORNERS, P_SCREWS, P_RESULT, P_GEOM, P_LOADS, P_NOTES, P_NKINDS };
 static const char *const panel_names[P_NKINDS] = { "hardpoints", "corners", "screws", "cornering", "wheel",
-	"loads", "notes" };
+	"roll-loads", "notes" };
 
 struct panel {
 	int kind;

@@ -93,14 +93,14 @@ k=$(sed -n 's/^interrupted .*, after \([0-9]*\) of 10001 steps.*/\1/p' "$T/sweep
 at=$(sed -n 's/^interrupted *at front\.N3 z = \([0-9.]*\) mm,.*/\1/p' "$T/sweep.out")
 if [ -n "$k" ] && [ "$k" -gt 1 ]; then
   # the data's last row is step K (z = 600 + 0.015 (K - 1)); the sweep to it gives the same rows
-  last=$(awk '$1 ~ /^6[0-9][0-9]\.[0-9]+$/ && NF == 7 { z = $1 } END { print z }' "$T/sweep.out")
-  [ "$(awk '$1 ~ /^6[0-9][0-9]\.[0-9]+$/ && NF == 7' "$T/sweep.out" | wc -l)" = "$k" ] ||
+  last=$(awk '$1 ~ /^[67][0-9][0-9]\.[0-9]+$/ && NF == 7 { z = $1 } END { print z }' "$T/sweep.out")
+  [ "$(awk '$1 ~ /^[67][0-9][0-9]\.[0-9]+$/ && NF == 7' "$T/sweep.out" | wc -l)" = "$k" ] ||
     fail "sweep: the record does not hold $k rows"
   awk -v z="$last" -v a="$at" -v k="$k" 'BEGIN { if ((z - 600) / 0.015 + 1 - k > 1e-6 || (z - 600) / 0.015 + 1 - k < -1e-6 ||
     (a - z - 0.015) > 1e-4 || (a - z - 0.015) < -1e-4) exit 1 }' || fail "sweep: last row $last, stopped at $at, $k steps"
   expect_exit 0 "$KS" -v "$V" -e "sweep front.N3 z 600 $last 0.015 corner threads=2"
-  awk 'NF == 7 && $1 ~ /^6/' "$T/sweep.out" > "$T/sweep.rows"
-  out | awk 'NF == 7 && $1 ~ /^6/' > "$T/sweep_k.rows"
+  awk 'NF == 7 && $1 ~ /^[67]/' "$T/sweep.out" > "$T/sweep.rows"
+  out | awk 'NF == 7 && $1 ~ /^[67]/' > "$T/sweep_k.rows"
   cmp -s "$T/sweep.rows" "$T/sweep_k.rows" || fail "sweep: the kept rows are not the first $k steps"
 else
   fail "sweep: steps kept: '$k'"

@@ -81,7 +81,7 @@ done
 head -n 1 $D/all.csv | grep -qx 'variant,K_FL_N_per_mm,front_N3_z_mm,rear_N3_x_mm' || fail "doe's header: $(head -n 1 $D/all.csv)"
 # bad designs
 bad() { pat=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$pat"; }
-bad 'doe: which design\?' -e 'doe'
+bad 'doe: the design is missing; usage: doe ' -e 'doe'
 bad "doe: front.N3.z: TO \(mm\) must be a finite number, not 'x'" -e 'doe front.N3.z 650 x 10'
 bad "doe: front.N3.z: STEP is missing" -e 'doe front.N3.z 650 700'
 bad "doe: POINT.AXIS must be AXLE_OR_CORNER.POINT.AXIS \(e.g. front.N3.z\), not 'front.N3.w'" -e 'doe front.N3.w 1 2 1'

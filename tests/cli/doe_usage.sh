@@ -6,7 +6,7 @@ u=$($KS -e 'local _ = io.write(kinestat.commands.doe.usage)')
 case $u in "doe FILE.lua|POINT.AXIS FROM TO STEP... [lhs=N]"*) ;; *) fail "doe's usage reads: $u";; esac
 lit=$(printf '%s\n' "$u" | sed 's/[][\.*^$(){}+?|]/\\&/g')
 expect_exit 1 $KS -v $V -e 'doe'
-expect_err_match "^kinestat: doe: which design\? usage: $lit$"
+expect_err_match "^kinestat: doe: the design is missing; usage: $lit$"
 expect_exit 1 $KS -v $V -e 'doe front.N3.z 650 700'
 expect_err_match "^kinestat: doe: front\.N3\.z: STEP is missing \(it may be left out with lhs=N only\); usage: $lit$"
 expect_exit 1 $KS -v $V -e 'doe front.N3.z 650'
