@@ -58,9 +58,9 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
 	rec_label(rec_num(r, "ay", ay, "m/s^2"), "lateral acceleration AY");
-	rec_label(rec_vec(r, "wrench", w, 6, NULL), "w  cornering wrench on the body, eq. 12");
-	add_columns(r, "Jp", "Jp = [r_H1 r_H2 r_H3], eq. 29 (a column a row)", k.Jp, 3);
-	add_columns(r, "Jrp", "Jrp = [R_H1 R_H2 R_H3] (a column a row)", k.Jrp, 3);
+	rec_label(rec_vec(r, "wrench", w, 6, NULL), "w  cornering wrench on the body [f N; m N mm], eq. 12");
+	add_columns(r, "Jp", "Jp = [r_H1 r_H2 r_H3], eq. 29 (a column a row: lines [s; r x s], r x s in mm)", k.Jp, 3);
+	add_columns(r, "Jrp", "Jrp = [R_H1 R_H2 R_H3] (a column a row: twists [v; w], v in mm)", k.Jrp, 3);
 	rec_label(rec_vec(r, "rR", k.rR, 3, "mm"), "r_Hi.R_Hi");
 	rec_label(rec_vec(r, "lambda", ks.lambda, 3, "N"), "lambda  spring forces, eq. 31");
 	rec_corners(r, v, &k);
@@ -72,7 +72,7 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 	}
 	rec_label(rec_vec(r, "dl", ks.dl, 3, "mm"), "dl  wheel travel at P, eq. 33");
 	rec_label(rec_num(r, "dl_RR", ks.dl[3], "mm"), "dl of RR = r_H4.D_r");
-	rec_label(rec_vec(r, "Dr", ks.Dr, 6, NULL), "D_r  body's motion [v; w], eq. 35");
+	rec_label(rec_vec(r, "Dr", ks.Dr, 6, NULL), "D_r  body's motion [v mm; w rad], eq. 35");
 	rec_label(rec_num(r, "roll_deg", ks.Dr[3] * DEG, "deg"), "roll q4");
 	rec_label(rec_num(r, "pitch_deg", ks.Dr[4] * DEG, "deg"), "pitch q5");
 	ax = rec_label(rec_obj(r, "roll_axis"), "S_r  roll axis");

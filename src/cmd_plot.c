@@ -9,6 +9,7 @@
  * `export sweep`. */
 #include "chart.h"
 #include "plot.h"
+#include "roll_stiffness.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -16,7 +17,7 @@
 #include <string.h>
 #include <time.h>
 
-#define G_STD 9.80665     /* m/s^2 per g */
+#define G_STD ROLL_G      /* m/s^2 per g: the g of the roll gradient of analyze and corner */
 #define GRADIENT_STEP 0.5 /* m/s^2, plot gradient without STEP */
 
 static const char *const dl_key[KS_NCORNERS] = { "dl_FL_mm", "dl_FR_mm", "dl_RL_mm", "dl_RR_mm" };
@@ -245,7 +246,7 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 		return ks_fail(err, KS_EINPUT, "%s gradient: the range from %g to %g holds AY = %g alone, where the "
 			"vehicle does not roll: no gradient (give AY1 other than AY0)", cmd, a0, a1, a0);
 	}
-	rec_label(rec_num(ch->rec, "roll_gradient", rg, "deg/g"), "roll gradient (least squares, g = 9.80665)");
+	rec_label(rec_num(ch->rec, "roll_gradient", rg, "deg/g"), "roll gradient (least squares, g = 9.81)");
 	rec_label(rec_num(ch->rec, "pitch_gradient", pg, "deg/g"), "pitch gradient (least squares)");
 	rec_move_members(rec_label(rec_arr(ch->rec, "rows"), "data"), rows);
 	spec_2d(ch->rec, &ch->spec);

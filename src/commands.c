@@ -110,7 +110,7 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	  .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos }, \
 	  .opts = { &opt_model, __VA_ARGS__ }, \
 	  .help = "roll and pitch of corner at AY0 .. AY1 (STEP 0.5 m/s^2 by default), the roll gradient " \
-		  "in deg/g (least squares, g = 9.80665) in the key" }, \
+		  "in deg/g (least squares, g = 9.81) in the key" }, \
 	{ .lead = "geometry", .id = CH_GEOMETRY, \
 	  .pos = { TARGET(G_OPTIONAL), extra_pos }, \
 	  .opts = { GEOMETRY_OPTS __VA_ARGS__ }, \
@@ -197,6 +197,8 @@ const struct command ks_commands[] = {
 	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias, to X Y Z, or by "
 	  "dx=, dy=, dz= from where it is (set FL.N1 dy=+10). "
 	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
+	  "An axle whose two corners are of different types (a corner table of its own in the vehicle file) "
+	  "is refused, naming both: set each corner. "
 	  "The change is checked first: a singular linkage or a zero-length strut is refused. Undoable. "
 	  "POINT may also be an elastic part, followed by one RATE: front.tyre_rate (N/mm, vertical), "
 	  "front.bushing (N/mm on each of the five links), RL.bushings.N7 (one link, by its body joint), "
@@ -773,6 +775,24 @@ char *cmd_roff(void)
 				sb_puts(&b, "\\fR: ");
 				free(name);
 				roff_escape(&b, c->forms[f].help);
+				sb_puts(&b, ".\n");
+			}
+		/* each option once (the forms share them), with what it does */
+		for (int f = 0; f < nf; f++)
+			for (int k = 0; k < G_MAXOPTS && c->forms[f].opts[k]; k++) {
+				const struct gopt *o = c->forms[f].opts[k];
+				int seen = o->hidden || !o->help;
+				for (int g = 0; g <= f && !seen; g++)
+					for (int j = 0; j < (g < f ? G_MAXOPTS : k) && c->forms[g].opts[j] && !seen; j++)
+						seen = c->forms[g].opts[j] == o;
+				if (seen)
+					continue;
+				sb_puts(&b, ".br\n\\fB"); /* (named by the command, as the forms' lines) */
+				roff_escape(&b, c->name);
+				sb_putc(&b, ' ');
+				roff_escape(&b, o->key);
+				sb_puts(&b, o->style == O_VALUE ? "=\\fR: " : "\\fR: ");
+				roff_escape(&b, o->help);
 				sb_puts(&b, ".\n");
 			}
 	}

@@ -12,6 +12,31 @@
 #include <string.h>
 #include <unistd.h>
 
+/* text put on f at words within 78 columns, from column indent, the rows
+ * after the first from column cont; ends the line */
+static void put_wrapped(FILE *f, const char *t, int indent, int cont)
+{
+	int col = 0;
+	while (*t) {
+		size_t w = strcspn(t, " ");
+		if (col && col + 1 + (int)w > 78) {
+			fprintf(f, "\n%*s", cont, "");
+			col = cont;
+		} else if (col) {
+			fputc(' ', f);
+			col++;
+		} else {
+			fprintf(f, "%*s", indent, "");
+			col = indent;
+		}
+		fprintf(f, "%.*s", (int)w, t);
+		col += (int)w;
+		t += w;
+		t += strspn(t, " ");
+	}
+	fputc('\n', f);
+}
+
 static void usage(FILE *f)
 {
 	fprintf(f,
@@ -26,12 +51,21 @@ static void usage(FILE *f)
 		"  -s, --script FILE   run a Lua study; the words after it are its ARGS\n"
 		"      --json          print each command's result as one line of JSON\n"
 		"      --plain         line-by-line workbench without the dashboard\n"
-		"      --shard K/N     mc and doe solve the K-th of N contiguous shares (and kinestat.shard())\n"
+		"      --shard K/N     mc and doe solve the K-th of N contiguous shares\n"
+		"                      (and kinestat.shard())\n"
 		"      --help          show this help;  --version  show the version\n"
 		"\n"
 		"Commands (help COMMAND in the workbench, or man kinestat):\n");
-	for (int i = 0; i < ks_ncommands; i++)
-		fprintf(f, "  %-42s %s\n", cmd_usage(&ks_commands[i], -1), ks_commands[i].summary);
+	for (int i = 0; i < ks_ncommands; i++) {
+		const char *u = cmd_usage(&ks_commands[i], -1), *sum = ks_commands[i].summary;
+		if (strlen(u) <= 30 && 2 + 30 + 1 + strlen(sum) <= 80) {
+			fprintf(f, "  %-30s %s\n", u, sum);
+			continue;
+		}
+		/* within 80 columns: the usage wrapped at its words, the summary below */
+		put_wrapped(f, u, 2, 5);
+		put_wrapped(f, sum, 6, 6);
+	}
 }
 
 /* a descriptor 0, 1 or 2 that is closed is opened on /dev/null, read-only:

@@ -136,7 +136,8 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	}
 	/* issue 14: the key outside the curves, under the title; each axis
 	 * autoscaled to its own series (a second one where they differ) */
-	sb_puts(b, "EOD\nset grid\nset autoscale xfix\nset key outside right top vertical box\n");
+	sb_puts(b, sp->key_below ? "EOD\nset grid\nset autoscale xfix\nset key below center horizontal box\n" :
+		"EOD\nset grid\nset autoscale xfix\nset key outside right top vertical box\n");
 	if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
 		title_text(b, sp->title, sp->title_cols);
@@ -178,7 +179,12 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			first = 0;
 			sb_printf(b, "$data using %d:%d%s with %s ", xc, yc, s->y2 ? " axes x1y2" : "",
 				s->with ? s->with : "linespoints lw 1.5 pt 7 ps 0.5");
-			if (s->title) {
+			if (s->title && s->y2) { /* which curves the right axis is */
+				char t[200];
+				snprintf(t, sizeof t, "%s (right axis)", s->title);
+				sb_puts(b, "title ");
+				quoted(b, t);
+			} else if (s->title) {
 				sb_puts(b, "title ");
 				quoted(b, s->title);
 			} else {
@@ -565,7 +571,12 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 	{ /* issue 14: the title broken to the chart's width (about 8 pixels a character) */
 		struct plot_spec wrapped = *sp;
 		int cols = strcmp(done->dest, "file") && strcmp(done->dest, "window") ? done->width - 6 : done->width / 8;
-		cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
+		/* a text chart narrower than 160 columns has its key below the plot
+		 * (beside it, the key takes the plot's room) */
+		wrapped.key_below = !sp->three_d && strcmp(done->dest, "file") && strcmp(done->dest, "window") &&
+			done->width < 160;
+		if (!wrapped.key_below)
+			cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
 		wrapped.title_cols = cols > 16 ? cols : 16;
 		body = plot_script(&wrapped, rows);
 	}

@@ -48,6 +48,7 @@ struct plot_spec {
 	int three_d;
 	enum plot_view view;                    /* issue 14: 3-D: from where it is seen */
 	int title_cols;                         /* issue 14: the title broken into rows this wide (0: one) */
+	int key_below;                          /* the key under the plot, not beside it (a narrow text chart) */
 };
 
 enum plot_dest {

@@ -55,7 +55,8 @@ int wload_warning(const struct wheel_loads *w, char *buf, size_t n)
 	for (int i = 0; i < KS_NCORNERS && n; i++) {
 		if (!w->lift_off[i])
 			continue;
-		used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%swheel %s lifts off (load %.0f N)",
+		used += (size_t)snprintf(buf + used, used < n ? n - used : 0, fabs(w->load_N[i]) < 1e9 ?
+			"%swheel %s lifts off (load %.0f N)" : "%swheel %s lifts off (load %.4g N)", /* (never 200 digits) */
 			used ? ", " : "", ks_corner_names[i], w->load_N[i]);
 		if (used >= n)
 			used = n - 1;

@@ -63,9 +63,13 @@ expect_exit 0 fake "$KS" "$V" -e 'sweep front.N3 z 600 750 10' -e 'plot sweep to
 grep -q 'using 1:7 axes x1y2 with' "$T/script" || fail "the pitch is not on the second axis: $(grep using "$T/script")"
 grep -Eq 'using 1:6 with' "$T/script" || fail "the roll is not on the first axis"
 grep -Eq '^set [xy]range|^set y2range' "$T/script" && fail "a fixed range: $(grep range "$T/script")"
-# titles broken to the width: a 60-column chart has its title in rows of at most 27
+# titles broken to the width: a 60-column chart has its key below the plot
+# (beside it, it would take the plot's room) and its title in rows of at most 54
 expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot roll to terminal size 60x20'
-grep -q "^set title 'Roll and pitch during' . \"\\\\n\" . " "$T/script" || fail "the title is not broken: $(grep title "$T/script" | head -2)"
+grep -q "^set title 'Roll and pitch during steady-state cornering, AY = 3' . \"\\\\n\" . " "$T/script" || fail "the title is not broken: $(grep title "$T/script" | head -2)"
+grep -q '^set key below' "$T/script" || fail "a 60-column chart's key is not below it: $(grep 'set key' "$T/script")"
+expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot roll to terminal size 200x50'
+grep -q '^set key outside right' "$T/script" || fail "a 200-column chart's key is not beside it: $(grep 'set key' "$T/script")"
 # to window without a display: in the terminal instead, saying why
 expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot roll to window'
 expect_out_match '^written to +terminal$'

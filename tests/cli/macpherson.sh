@@ -105,4 +105,24 @@ expect_exit 0 "$KSABS" -v $M --json -e 'set front.top_mount 1320 600 780' -e 'sh
 sed -n 2p /tmp/ks_out.$$ | grep -q '"FL":{[^}]*"K":27\.6196' || fail "set front.top_mount: K at z 780 is not 27.6196"
 sed -n 2p /tmp/ks_out.$$ | grep -q '"FR":{[^}]*"K":27\.6196' || fail "set front.top_mount: FR did not follow"
 sed -n 4p /tmp/ks_out.$$ | grep -q '"FL":{[^}]*"K":27\.4478' || fail "undo: K is not back to 27.448"
+# steering a MacPherson: the rack turns both wheels about their kingpins
+# (N8 to the top mount); the curve is mirror-symmetric (the left wheel at
+# -R is the right wheel at +R, negated), steer R moves the live model as the
+# curve's row says, undo takes it back
+expect_exit 0 "$KSABS" -v $M --json -e 'steer curve -10 10 10' -e 'steer 10' -e 'geometry FL' -e undo -e 'geometry FL'
+ks_lua /tmp/ks_out.$$ <<'LUA' || fail "steering the MacPherson"
+local json = dofile("tests/json.lua")
+local r = {}
+for line in io.lines(arg[1]) do r[#r + 1] = json.decode(line) end
+local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.10g, want %.10g", what, a, b)) end
+local c = r[1].rows
+near(c[2].angle_left_deg, 0, 1e-9, "rack 0: no steer angle")
+near(c[1].angle_left_deg, -c[3].angle_right_deg, 1e-9, "left at -10 = - right at +10")
+near(c[1].angle_right_deg, -c[3].angle_left_deg, 1e-9, "right at -10 = - left at +10")
+near(c[3].angle_left_deg, -4.3835, 5e-5, "left at +10 mm")
+near(c[3].ackermann_pct, 19.6156, 5e-5, "Ackermann at +10 mm")
+near(r[2].angle_left_deg, c[3].angle_left_deg, 1e-9, "steer 10 = the curve's row")
+assert(math.abs(r[3].corners.FL.toe_deg - 4.3835) < 5e-5, "geometry FL steered: toe " .. tostring(r[3].corners.FL.toe_deg))
+near(r[5].corners.FL.toe_deg, 0, 1e-9, "undo: the wheel straight again")
+LUA
 finish

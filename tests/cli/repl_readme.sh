@@ -2,7 +2,7 @@
 # tests/cli/repl_readme.sh - the README's workbench section is real: its
 # line-mode session from a pipe, its study (the `$ cat FILE` block, then the
 # run) and its refused vehicle file print what the README shows.  (The
-# dashboard's screen is checked by tests/pty/readme.sh.)  The check runs in
+# dashboard's screen is checked by tests/pty/workbench.sh, its session 5.)  The check runs in
 # kinestat's own Lua.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh

@@ -6,7 +6,7 @@
 scratch width
 export KINESTAT_INIT=
 set -- -e help -e 'help terms'
-for c in $("$KS" --help | sed -n '/^Commands/,$p' | awk 'NR > 1 { print $1 }'); do set -- "$@" -e "help $c"; done
+for c in $("$KS" --help | sed -n '/^Commands/,$p' | awk 'NR > 1 && /^  [a-z]/ { print $1 }'); do set -- "$@" -e "help $c"; done
 set -- "$@" -e 'show hardpoints' -e 'show corners' -e 'show vehicle' -e 'corner 3 check history' -e 'show result' \
   -e 'show iterations' -e 'analyze 3' -e 'opt strut both' -e 'opt strut both objective=roll' -e 'sweep ay 0 7 1' \
   -e 'sweep front.N3 z 600 700 50 corner' -e 'sweep RL.N13 x -1100 -1000 50' -e baseline -e 'set front.N3 dz=5' \
