@@ -49,6 +49,7 @@ static struct {
 	/* records the panels show */
 	struct rec *hp, *corners, *veh, *corn;
 	struct rec *cmp, *geo, *ana;   /* issue 14: compare (a baseline), geometry (issue 10), analyze's axles (11) */
+	struct rec *bgeo, *bana, *bcorn; /* issue 14: the same records of the baseline (its Δ columns) */
 	int selected, page;           /* the selection, the page of panels shown (F2) */
 	char err[600];              /* why the panels are empty */
 	/* the output panel: the lines as printed, each with the screen rows it
@@ -496,6 +497,22 @@ static struct {
 	int n, pages, ph;     /* the panels, the pages they take, the rows of the shown page */
 } P;
 
+/* the panel p's row y: full (the row with its changes since the baseline)
+ * when the panel is wide enough for it, else plain (the row without them):
+ * at a narrow width the changes go before anything is clipped */
+static void put_fit(int y, const struct panel *p, int attr, const char *full, const char *plain)
+{
+	put(y, p->x, p->w, attr, "%s", columns(full, (int)strlen(full)) <= p->w ? full : plain);
+}
+
+/* the row, and tail (its changes) after it if they fit */
+static void put_delta(int y, const struct panel *p, int attr, const char *row, const char *tail)
+{
+	char full[512];
+	snprintf(full, sizeof full, "%s%s", row, tail ? tail : "");
+	put_fit(y, p, attr, full, row);
+}
+
 /* the selected corner (an axle: its left one) and its hardpoints' record */
 static int sel_corner(void)
 {
@@ -540,20 +557,32 @@ static int paper_name(const char *name)
 	return name[0] == 'N' && name[1] >= '0' && name[1] <= '9';
 }
 
-/* the change of a hardpoint since the baseline (compare's "changed"), or NULL */
+/* the change of a hardpoint since the baseline (compare's "changed"), or
+ * NULL; its keys hold a dot ("FL.N1"), so they are matched whole, not as
+ * a path (rec_get would look for N1 inside FL) */
 static const struct rec *moved(const char *name)
 {
 	char key[64];
 	const struct rec *ch = child(T.cmp, "changed");
 	snprintf(key, sizeof key, "%s.%s", ks_corner_names[sel_corner()], name);
-	return ch && ch->type == REC_OBJ ? rec_get(ch, key) : NULL;
+	for (const struct rec *m = ch && ch->type == REC_OBJ ? ch->first : NULL; m; m = m->next)
+		if (m->key && !strcmp(m->key, key))
+			return m;
+	return NULL;
 }
+
+/* the hardpoints' columns (name, alias, X Y Z), and what the baseline's
+ * "moved" adds: |d| in mm, or (wide enough) dX dY dZ */
+#define HP_COLS 51
+#define MOVED_NARROW 8
+#define MOVED_WIDE 22
 
 static void draw_hardpoints(const struct panel *p)
 {
 	const struct rec *o = sel_points();
-	int c = sel_corner(), row = p->y, k = 0, wide = p->w >= 82, base = T.cmp != NULL;
-	char b[3][32], d[3][32];
+	int c = sel_corner(), row = p->y, k = 0, base = T.cmp != NULL;
+	int wide = p->w >= HP_COLS + MOVED_WIDE, room = p->w >= HP_COLS + MOVED_NARROW;
+	char b[3][32], d[3][32], head[64] = "";
 	if (ks_target_is_axle(T.selected))
 		put(row++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "hardpoints %s%s: %s (%s mirrored)%s", ks_target_names[T.selected],
 			p->from ? " (cont.)" : "", ks_corner_names[c], ks_corner_names[c + 1], o ? "" : "");
@@ -564,8 +593,11 @@ static void draw_hardpoints(const struct panel *p)
 		put(row, p->x, p->w, 0, "%s", T.err[0] ? T.err : "no vehicle loaded");
 		return;
 	}
-	put(row++, p->x, p->w, A_UNDERLINE, "%-4s %-16s %9s %9s %9s %s", "", str(o, "type"), "X mm", "Y mm", "Z mm",
-		!base ? "" : wide ? "   moved dX    dY    dZ" : "  moved");
+	if (base && wide)
+		snprintf(head, sizeof head, " %8s %6s %6s", "moved dX", "dY", "dZ");
+	else if (base && room)
+		snprintf(head, sizeof head, " %7s", "moved");
+	put(row++, p->x, p->w, A_UNDERLINE, "%-4s %-16s %9s %9s %9s%s", "", str(o, "type"), "X mm", "Y mm", "Z mm", head);
 	for (const struct rec *q = o->first; q; q = q->next) {
 		const struct rec *mv;
 		char line[200], tail[64] = "";
@@ -576,18 +608,18 @@ static void draw_hardpoints(const struct panel *p)
 			continue;
 		}
 		k++;
-		if (base && (mv = moved(q->key)) && mv->type == REC_ARR && mv->n == 3) {
+		if (head[0] && (mv = moved(q->key)) && mv->type == REC_ARR && mv->n == 3) {
 			double v[3] = { mv->first->num, mv->first->next->num, mv->first->next->next->num };
 			if (wide)
-				snprintf(tail, sizeof tail, "  %6s %5s %5s", delta(d[0], v[0], 1), delta(d[1], v[1], 1),
+				snprintf(tail, sizeof tail, " %8s %6s %6s", delta(d[0], v[0], 1), delta(d[1], v[1], 1),
 					delta(d[2], v[2], 1));
 			else
 				snprintf(tail, sizeof tail, " %7s", fmt(d[0], sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), 2));
 		}
-		snprintf(line, sizeof line, "%-4s %-16s %9s %9s %9s%s", paper_name(q->key) ? q->key : "",
+		snprintf(line, sizeof line, "%-4s %-16s %9s %9s %9s", paper_name(q->key) ? q->key : "",
 			paper_name(q->key) && alias_of(q->key) ? alias_of(q->key) : q->key, fmt(b[0], q->first->num, 3),
-			fmt(b[1], q->first->next->num, 3), fmt(b[2], q->first->next->next->num, 3), tail);
-		put(row++, p->x, p->w, tail[0] ? A_BOLD : 0, "%s", line);
+			fmt(b[1], q->first->next->num, 3), fmt(b[2], q->first->next->next->num, 3));
+		put_delta(row++, p, tail[0] ? A_BOLD : 0, line, tail);
 	}
 }
 
@@ -603,25 +635,30 @@ static void draw_corners(const struct panel *p)
 {
 	const struct rec *cs = child(T.corners, "corners");
 	int base = T.cmp != NULL;
+	char full[128], plain[128];
 	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "corners  K wheel rate = ks ratio^2");
-	put(p->y + 1, p->x, p->w, A_UNDERLINE, "%-3s %5s %6s %7s%s %3s %2s", "", "ks", "ratio", "K N/mm", base ? "      dK" : "",
-		"spr", "rk");
+	snprintf(full, sizeof full, "%-3s %5s %6s %7s %6s %3s %2s", "", "ks", "ratio", "K N/mm", "dK", "spr", "rk");
+	snprintf(plain, sizeof plain, "%-3s %5s %6s %7s %3s %2s", "", "ks", "ratio", "K N/mm", "spr", "rk");
+	put_fit(p->y + 1, p, A_UNDERLINE, base ? full : plain, plain);
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct rec *c = cs ? rec_get(cs, ks_corner_names[i]) : NULL;
 		char key[32], b[4][32], q[32];
+		const char *ks, *ratio, *K;
+		long long rank = child(c, "rank") ? child(c, "rank")->ival : 0LL;
 		snprintf(key, sizeof key, "springs.%s.on", ks_corner_names[i]);
 		if (!c) {
 			put(p->y + 2 + i, p->x, p->w, 0, "%-3s %5s", ks_corner_names[i], "-");
 			continue;
 		}
 		snprintf(q, sizeof q, "K_%s", ks_corner_names[i]);
-		char dk[40] = "";
-		if (base)
-			snprintf(dk, sizeof dk, " %7s", delta(b[3], result_change(q), 3));
-		put(p->y + 2 + i, p->x, p->w, i == sel_corner() ? A_BOLD : 0, "%-3s %5s %6s %7s%s %3s %2lld",
-			ks_corner_names[i], fmt(b[0], num(c, "ks"), 1), fmt(b[1], num(c, "motion_ratio"), 4),
-			fmt(b[2], num(c, "K"), 3), dk,
-			boolean(T.veh, key) ? "on" : "OFF", child(c, "rank") ? child(c, "rank")->ival : 0LL);
+		ks = fmt(b[0], num(c, "ks"), 1);
+		ratio = fmt(b[1], num(c, "motion_ratio"), 4);
+		K = fmt(b[2], num(c, "K"), 3);
+		snprintf(full, sizeof full, "%-3s %5s %6s %7s %6s %3s %2lld", ks_corner_names[i], ks, ratio, K,
+			delta(b[3], result_change(q), 3), boolean(T.veh, key) ? "on" : "OFF", rank);
+		snprintf(plain, sizeof plain, "%-3s %5s %6s %7s %3s %2lld", ks_corner_names[i], ks, ratio, K,
+			boolean(T.veh, key) ? "on" : "OFF", rank);
+		put_fit(p->y + 2 + i, p, i == sel_corner() ? A_BOLD : 0, base ? full : plain, plain);
 	}
 }
 
@@ -666,12 +703,17 @@ static void draw_cornering(const struct panel *p)
 		y += 4;
 	} else {
 		put(y++, p->x, p->w, 0, "AY %s m/s^2, load model %s", fmt(b[0], num(r, "ay"), 3), str(r, "model"));
-		put(y++, p->x, p->w, A_BOLD, "roll  %10s deg %s", fmt(b[1], num(r, "roll_deg"), 4),
-			T.cmp ? delta(d, result_change("roll"), 4) : "");
-		put(y++, p->x, p->w, 0, "pitch %10s deg %s", fmt(b[2], num(r, "pitch_deg"), 4),
-			T.cmp ? delta(d, result_change("pitch"), 4) : "");
-		put(y++, p->x, p->w, 0, "heave %10s mm  %s", fmt(b[3], num(r, "heave_mm"), 4),
-			T.cmp ? delta(d, result_change("heave"), 4) : "");
+		static const struct { const char *key, *change, *row; int attr; } f[] = {
+			{ "roll_deg", "roll", "roll  %10s deg", A_BOLD }, { "pitch_deg", "pitch", "pitch %10s deg", 0 },
+			{ "heave_mm", "heave", "heave %10s mm ", 0 },
+		};
+		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+			char row[64], tail[40] = "";
+			snprintf(row, sizeof row, f[i].row, fmt(b[1], num(r, f[i].key), 4));
+			if (T.cmp)
+				snprintf(tail, sizeof tail, " %s", delta(d, result_change(f[i].change), 4));
+			put_delta(y++, p, f[i].attr, row, tail);
+		}
 		put(y++, p->x, p->w, 0, "CG %s %s %s mm", fmt(b[0], num(r, "cg.0"), 2), fmt(b[1], num(r, "cg.1"), 2),
 			fmt(b[2], num(r, "cg.2"), 2));
 		put(y++, p->x, p->w, boolean(r, "converged") ? attr_of(C_OK, 0) : attr_of(C_ERR, A_BOLD),
@@ -680,8 +722,8 @@ static void draw_cornering(const struct panel *p)
 	}
 	/* the sign conventions, under the figures they are about */
 	put(y++, p->x, p->w, A_DIM, "AY>0 left turn; roll>0 left side up;");
-	put(y++, p->x, p->w, A_DIM, "pitch>0 nose down; forces: change from");
-	put(y++, p->x, p->w, A_DIM, "the static load, compression>0");
+	put(y++, p->x, p->w, A_DIM, "pitch>0 nose down; strut forces are");
+	put(y++, p->x, p->w, A_DIM, "changes from static, compression>0");
 }
 
 /* a number of a record at a path built from parts, or NAN */
@@ -698,6 +740,17 @@ static int have_geometry(void)
 	return T.geo && isfinite(num_at(T.geo, "corners", ks_corner_names[sel_corner()], "camber_deg"));
 }
 
+/* a figure's row: label, value, unit, and (a baseline pinned, its record
+ * there) the change since the baseline, when the panel has room for it */
+static void put_figure(int y, const struct panel *p, const char *label, double x, double x0, const char *unit, int dec)
+{
+	char row[128], tail[48] = "", b[32], d[32];
+	snprintf(row, sizeof row, "%-17s %8s %s", label, fmt(b, x, dec), unit);
+	if (T.cmp)
+		snprintf(tail, sizeof tail, "%*s %7s", 3 - (int)strlen(unit), "", delta(d, x - x0, dec));
+	put_delta(y, p, 0, row, tail);
+}
+
 static void draw_geometry(const struct panel *p)
 {
 	static const struct { const char *key, *label, *unit; int dec; } f[] = {
@@ -705,44 +758,86 @@ static void draw_geometry(const struct panel *p)
 		{ "kpi_deg", "KPI", "deg", 3 }, { "scrub_mm", "scrub radius", "mm", 2 },
 	};
 	int c = sel_corner(), y = p->y;
-	char b[32];
+	const char *axle = ks_axle_names[ks_axle_of(c)];
+	char label[32];
 	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "wheel %s (geometry)", ks_corner_names[c]);
 	for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
 		double x = num_at(T.geo, "corners", ks_corner_names[c], f[i].key);
 		if (isfinite(x))
-			put(y++, p->x, p->w, 0, "%-13s %9s %s", f[i].label, fmt(b, x, f[i].dec), f[i].unit);
+			put_figure(y++, p, f[i].label, x, num_at(T.bgeo, "corners", ks_corner_names[c], f[i].key), f[i].unit,
+				f[i].dec);
 	}
-	put(y++, p->x, p->w, 0, "roll centre   %9s mm (%s)",
-		fmt(b, num_at(T.geo, "axles", ks_axle_names[ks_axle_of(c)], "roll_centre_height_mm"), 2),
-		ks_axle_names[ks_axle_of(c)]);
+	snprintf(label, sizeof label, "roll centre %s", axle);
+	put_figure(y++, p, label, num_at(T.geo, "axles", axle, "roll_centre_height_mm"),
+		num_at(T.bgeo, "axles", axle, "roll_centre_height_mm"), "mm", 2);
 }
 
-/* issue 11's records: the roll stiffness of each axle and the wheel loads */
-static int have_loads(void)
+/* issue 11's records: the roll stiffness of each axle (analyze AY) and the
+ * wheel loads (the last corner's) */
+static int have_axles(void)
 {
-	return (T.ana && isfinite(num_at(T.ana, "axles", ks_axle_names[0], "roll_stiffness_Nm_per_deg"))) ||
-	       (T.corn && isfinite(num_at(T.corn, "wheel_loads", ks_corner_names[0], NULL)));
+	return T.ana && isfinite(num_at(T.ana, "axles", ks_axle_names[0], "roll_stiffness_Nm_per_deg"));
+}
+
+static int have_wheel_loads(void)
+{
+	return T.corn && isfinite(num_at(T.corn, "wheel_loads", ks_corner_names[0], NULL));
+}
+
+static int loads_rows(void)
+{
+	return 1 + (have_axles() ? 1 + KS_NAXLES : 0) + (have_wheel_loads() ? 1 + (KS_NCORNERS + 1) / 2 : 0);
+}
+
+/* an axle's roll stiffness (springs, bar and tyres) and its share of the total */
+static void axle_roll(const struct rec *ana, int a, double *k, double *share)
+{
+	double tot = 0;
+	for (int i = 0; i < KS_NAXLES; i++) {
+		double x = num_at(ana, "axles", ks_axle_names[i], "roll_stiffness_Nm_per_deg");
+		tot += isfinite(x) ? x : 0;
+	}
+	*k = num_at(ana, "axles", ks_axle_names[a], "roll_stiffness_Nm_per_deg");
+	*share = tot > 0 ? 100 * *k / tot : NAN;
 }
 
 static void draw_loads(const struct panel *p)
 {
-	int y = p->y;
-	double k[KS_NAXLES], tot = 0;
-	char b[3][32];
-	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "roll stiffness and wheel loads");
-	for (int a = 0; a < KS_NAXLES; a++) {
-		k[a] = num_at(T.ana, "axles", ks_axle_names[a], "roll_stiffness_Nm_per_deg");
-		tot += isfinite(k[a]) ? k[a] : 0;
-	}
-	for (int a = 0; a < KS_NAXLES; a++)
-		if (isfinite(k[a]))
-			put(y++, p->x, p->w, 0, "%-5s %9s N m/deg %5s %% bar %s", ks_axle_names[a], fmt(b[0], k[a], 1),
-				fmt(b[1], tot > 0 ? 100 * k[a] / tot : NAN, 1),
+	int y = p->y, base = T.cmp != NULL;
+	char full[128], plain[128], b[4][32], d[2][32];
+	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "roll stiffness (N m/deg), wheel loads");
+	if (have_axles()) {
+		snprintf(full, sizeof full, "%-5s %7s %4s %6s %6s %5s", "axle", "total", "%", "bar", "dtotal", "d%");
+		snprintf(plain, sizeof plain, "%-5s %7s %4s %6s", "axle", "total", "%", "bar");
+		put_fit(y++, p, A_UNDERLINE, base ? full : plain, plain);
+		for (int a = 0; a < KS_NAXLES; a++) {
+			double k, sh, k0, sh0;
+			char row[64], tail[40] = "";
+			axle_roll(T.ana, a, &k, &sh);
+			axle_roll(T.bana, a, &k0, &sh0);
+			snprintf(row, sizeof row, "%-5s %7s %4s %6s", ks_axle_names[a], fmt(b[0], k, 1), fmt(b[1], sh, 1),
 				fmt(b[2], num_at(T.ana, "axles", ks_axle_names[a], "bar_Nm_per_deg"), 1));
-	for (int i = 0; i < KS_NCORNERS; i++) {
-		double w = num_at(T.corn, "wheel_loads", ks_corner_names[i], NULL);
-		if (isfinite(w))
-			put(y++, p->x, p->w, 0, "load %-2s %9s N", ks_corner_names[i], fmt(b[0], w, 1));
+			if (base)
+				snprintf(tail, sizeof tail, " %6s %5s", delta(d[0], k - k0, 1), delta(d[1], sh - sh0, 1));
+			put_delta(y++, p, 0, row, tail);
+		}
+	}
+	if (have_wheel_loads()) {
+		put(y++, p->x, p->w, A_UNDERLINE, "wheel load N (static + change)");
+		for (int i = 0; i < KS_NCORNERS; i += 2) {
+			size_t nf = 0, np = 0;
+			full[0] = plain[0] = 0;
+			for (int j = i; j < i + 2 && j < KS_NCORNERS; j++) {
+				double w = num_at(T.corn, "wheel_loads", ks_corner_names[j], NULL);
+				double w0 = num_at(T.bcorn, "wheel_loads", ks_corner_names[j], NULL);
+				const char *gap = j > i ? "  " : "";
+				nf += (size_t)snprintf(full + nf, sizeof full - nf, "%s%-2s %7s %6s", gap, ks_corner_names[j],
+					fmt(b[3], w, 1), delta(d[0], w - w0, 1));
+				np += (size_t)snprintf(plain + np, sizeof plain - np, "%s%-2s %7s", gap, ks_corner_names[j],
+					fmt(b[3], w, 1));
+			}
+			put_fit(y++, p, 0, base ? full : plain, plain);
+		}
 	}
 }
 
@@ -849,8 +944,8 @@ static void layout(void)
 	add_panel(P_RESULT, 10, NARROW_W, 0, 0);
 	if (have_geometry())
 		add_panel(P_GEOM, 7, NARROW_W, 0, 0);
-	if (have_loads())
-		add_panel(P_LOADS, 1 + KS_NAXLES + KS_NCORNERS, NARROW_W, 0, 0);
+	if (have_axles() || have_wheel_loads())
+		add_panel(P_LOADS, loads_rows(), NARROW_W, 0, 0);
 	if (nwarnings())
 		add_panel(P_NOTES, 1 + 2 * nwarnings() + 1, NARROW_W, 0, 0);
 	/* the lowest column height that puts every panel on one page, else
@@ -1124,7 +1219,11 @@ static void free_records(void)
 	rec_free(T.cmp);
 	rec_free(T.geo);
 	rec_free(T.ana);
+	rec_free(T.bgeo);
+	rec_free(T.bana);
+	rec_free(T.bcorn);
 	T.hp = T.corners = T.veh = T.corn = T.cmp = T.geo = T.ana = NULL;
+	T.bgeo = T.bana = T.bcorn = NULL;
 }
 
 /* a record the panels may show when the command that makes it exists (the
@@ -1142,6 +1241,30 @@ static struct rec *fetch_if(struct session *s, const char *cmd)
 	return r;
 }
 
+/* the record of cmd run on the baseline's design (the Δ columns of the
+ * panels whose figures compare has not): the live model and the last
+ * cornering result are put back after it */
+static struct rec *fetch_baseline(struct session *s, const char *cmd)
+{
+	struct vehicle *live = malloc(sizeof *live);
+	struct cornering *corn = s->cornering;
+	struct rec *r;
+	if (!live || !s->baseline) {
+		free(live);
+		return NULL;
+	}
+	*live = s->model.veh;
+	s->model.veh = *s->baseline;
+	r = fetch_if(s, cmd);
+	s->model.veh = *live;
+	if (s->cornering != corn) { /* (corner keeps its result: not the baseline's) */
+		free(s->cornering);
+		s->cornering = corn;
+	}
+	free(live);
+	return r;
+}
+
 void tui_update(struct session *s)
 {
 	if (!T.active)
@@ -1156,14 +1279,22 @@ void tui_update(struct session *s)
 		T.corners = fetch(s, "show corners");
 		if (s->cornering)
 			T.corn = rec_cornering(&s->model.veh, s->cornering);
-		if (s->baseline)  /* the changes since the baseline */
-			T.cmp = fetch_if(s, "compare");
 		T.geo = fetch_if(s, ks_geometry_command);
 		snprintf(cmd, sizeof cmd, "analyze %g", s->cornering ? s->cornering->ay : 0.0);
 		T.ana = fetch_if(s, cmd);
 		if (T.ana && !child(T.ana, "axles")) { /* (only its elastic parts' keys are shown) */
 			rec_free(T.ana);
 			T.ana = NULL;
+		}
+		if (s->baseline) { /* the changes since the baseline: compare's, and the baseline's own records */
+			T.cmp = fetch_if(s, "compare");
+			T.bgeo = fetch_baseline(s, ks_geometry_command);
+			T.bana = fetch_baseline(s, cmd);
+			if (s->cornering) {
+				snprintf(cmd, sizeof cmd, "corner %.17g model=%s", s->cornering->ay,
+					corn_model_names[s->cornering->model]);
+				T.bcorn = fetch_baseline(s, cmd);
+			}
 		}
 	}
 	draw_all();
