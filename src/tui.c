@@ -1255,12 +1255,11 @@ static struct rec *fetch_baseline(struct session *s, const char *cmd)
 	}
 	*live = s->model.veh;
 	s->model.veh = *s->baseline;
+	s->cornering = NULL;     /* (corner frees the result it replaces, and keeps its own) */
 	r = fetch_if(s, cmd);
+	free(s->cornering);
+	s->cornering = corn;
 	s->model.veh = *live;
-	if (s->cornering != corn) { /* (corner keeps its result: not the baseline's) */
-		free(s->cornering);
-		s->cornering = corn;
-	}
 	free(live);
 	return r;
 }

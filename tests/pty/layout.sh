@@ -6,8 +6,8 @@
 # the screen, every character of the panel rows lies in a panel, and each
 # hardpoints panel holds exactly the selected corner's points with the
 # model's coordinates; every hardpoint is on the first page of panels or
-# one F2 away; a resize while a long run of sweeps goes on redraws at the
-# new size at once.
+# one F2 away; so again with a baseline pinned (the panels' Δ columns); a
+# resize while a long run of sweeps goes on redraws at the new size at once.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 need tmux
@@ -126,22 +126,39 @@ LUA
     while ! grep -q '^page 1 ' "$tmp/layout"; do keys F2; sleep 0.2; i=$((i + 1)); [ $i -gt 20 ] && break; done
   fi
 }
+# sizes WHAT: at each size, FL and RL selected, checked
+sizes() {
+  for size in 80x24 100x30 200x60; do
+    w=${size%x*}; h=${size#*x}
+    T resize-window -t ks -x "$w" -y "$h"
+    wait_for "\\| ${w}x${h} \\|" "the status bar at $size"
+    wait_in "cat $tmp/layout" "^screen 0 0 $h $w\$" "the layout at $size"
+    keys 'select FL' Enter
+    wait_for 'hardpoints corner FL' "FL selected at $size"
+    check "$size$1" FL
+    keys 'select RL' Enter
+    wait_for 'hardpoints corner RL' "RL selected at $size"
+    check "$size$1" RL
+  done
+}
 start layout KINESTAT_LAYOUT="$tmp/layout"
 wait_for 'kinestat> *$' "the prompt"
 keys 'corner 3' Enter
 wait_for '^done: corner 3' "the corner"
-for size in 80x24 100x30 200x60; do
-  w=${size%x*}; h=${size#*x}
-  T resize-window -t ks -x "$w" -y "$h"
-  wait_for "\\| ${w}x${h} \\|" "the status bar at $size"
-  wait_in "cat $tmp/layout" "^screen 0 0 $h $w\$" "the layout at $size"
-  keys 'select FL' Enter
-  wait_for 'hardpoints corner FL' "FL selected at $size"
-  check "$size" FL
-  keys 'select RL' Enter
-  wait_for 'hardpoints corner RL' "RL selected at $size"
-  check "$size" RL
-done
+sizes ""
+# with a baseline, the Δ columns (moved, dK, the geometry's, the roll
+# stiffness's, the wheel loads'): the baseline the moved design, the model
+# the paper's again (its K as check.lua wants them)
+keys 'set front.N3 dz=+28' Enter
+wait_for 'changed: set front\.N3' "the move"
+keys 'baseline' Enter
+wait_for 'baseline pinned \|' "the baseline"
+keys 'undo' Enter
+wait_for '^done: undo' "the undo"
+keys 'corner 3' Enter
+wait_for '^done: corner 3' "the corner after the undo"
+wait_for 'FL +30\.0 +0\.8600 +22\.187 +-0\.534' "FL's dK -0.534"
+sizes " (baseline)"
 # at 200 columns every panel is on one page, the width used
 grep -q '^page 1 1$' "$tmp/layout" || fail "200x60: more than one page: $(cat "$tmp/layout")"
 awk '/^panel:/ { if ($3 + $5 > m) m = $3 + $5 } END { exit !(m >= 190) }' "$tmp/layout" || fail "200x60: the panels leave the right of the screen empty: $(cat "$tmp/layout")"
