@@ -17,6 +17,8 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
+: > "$tmp/inputrc"   # readline with no configuration of the user's
+args=""              # the options start passes to kinestat
 screen() { T capture-pane -p -N -t ks; }
 # wait_for REGEX [WHAT]: poll the screen until REGEX shows (at most ~15 s)
 wait_for() {

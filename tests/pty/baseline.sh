@@ -14,8 +14,6 @@ cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 need tmux
 . tests/tmux.sh
-: > "$tmp/inputrc"
-args=""
 
 # ---- the paper's vehicle: a baseline, then moves -------------------------------
 start base KINESTAT_LAYOUT="$tmp/layout"

@@ -13,8 +13,6 @@ cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 need tmux
 . tests/tmux.sh
-: > "$tmp/inputrc"
-args=""
 
 # ---- defect 20: a pasted line of 3,000 characters --------------------------
 start paste

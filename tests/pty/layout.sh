@@ -12,8 +12,6 @@ cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 need tmux
 . tests/tmux.sh
-: > "$tmp/inputrc"
-args=""
 # the hardpoints as the model has them, to compare the panels with
 "$KS" vehicles/zhou2020.lua --json -e 'show hardpoints' > "$tmp/hp.json"
 cat > "$tmp/check.lua" <<'LUA'

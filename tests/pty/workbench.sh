@@ -8,8 +8,6 @@ cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 need tmux
 . tests/tmux.sh
-: > "$tmp/inputrc"
-args=""
 # a vehicle file that tries to run a program
 { echo "os.execute('touch $tmp/marker')"; cat vehicles/zhou2020.lua; } > "$tmp/evil.lua"
 
