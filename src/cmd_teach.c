@@ -426,9 +426,11 @@ static void explain_corner(struct steps *st, const struct vehicle *v, const stru
 	(void)v;
 }
 
+/* (apply: the words that write the optimum into the model, "opt strut AXLE apply") */
 static void explain_opt(struct steps *st, const struct vehicle *v, const struct vehicle_kin *k,
-		const struct opt_k_result *res, int axle)
+		const struct opt_k_result *res, int axle, const char *apply)
 {
+	char means[160];
 	struct sbuf *b = &st->b;
 	const struct opt_axle *o = &res->a;
 	int c = ks_corner_at(axle, 0);
@@ -482,10 +484,9 @@ static void explain_opt(struct steps *st, const struct vehicle *v, const struct 
 	sb_puts(b, ", N3 ");
 	putv(b, o->N3, 3, 2);
 	sb_puts(b, " mm");
-	step(st, NULL, "The optimum",
-		"The best mounts found; the right side mirrors the left. opt strut AXLE apply writes them into the "
-		"model.",
-		"max K over the box");
+	snprintf(means, sizeof means, "The best mounts found; the right side mirrors the left. %s writes them into "
+		"the model.", apply);
+	step(st, NULL, "The optimum", means, "max K over the box");
 }
 
 enum ks_status cmd_explain(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
@@ -504,7 +505,7 @@ enum ks_status cmd_explain(struct session *s, const struct cmd_args *a, struct r
 	if ((stt = veh_config_rest(v, &cfg, err)) || (stt = veh_kinematics(v, &cfg, &k, err)))
 		return stt;
 	r = rec_obj(NULL, NULL);
-	rec_label(rec_str(r, "explain", ks_explain_topics[topic]), "explained");
+	rec_label(rec_str(r, a->cmd->name, gram_lead(a->form)), "explained");
 	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
 	if (topic == EXPLAIN_ANALYZE) {
 		veh_cornering_wrench(v, ay, w);
@@ -527,13 +528,19 @@ enum ks_status cmd_explain(struct session *s, const struct cmd_args *a, struct r
 		explain_corner(&st, v, c);
 		free(c);
 	} else {
+		const struct command *opt = gram_command(a, KC_OPT);
+		const struct gform *f = opt ? &opt->forms[0] : NULL;
 		int axle = KS_FRONT;
 		struct opt_k_result o;
+		char apply[96] = "";
+		if (f) /* "opt strut AXLE apply" */
+			snprintf(apply, sizeof apply, "%s %s %s %s", opt->name, gram_lead(f), f->pos[0].name,
+				gram_opt_key(f, A_APPLY));
 		if (!v->box[axle].set)
 			axle = KS_REAR;
 		if (!v->box[axle].set) {
 			rec_free(r);
-			return ks_fail(err, KS_EINPUT, "explain opt: the vehicle file gives no strut_box for either axle");
+			return gram_named(a, ks_fail(err, KS_EINPUT, "the vehicle file gives no strut_box for either axle"), err);
 		}
 		if ((stt = opt_strut_K(v, axle, NULL, &o, err))) {
 			rec_free(r);
@@ -541,7 +548,7 @@ enum ks_status cmd_explain(struct session *s, const struct cmd_args *a, struct r
 		}
 		rec_label(rec_str(r, "axle", ks_axle_names[axle]), "axle");
 		st.arr = rec_table(rec_label(rec_arr(r, "steps"), "steps"), REC_T_SECTION);
-		explain_opt(&st, v, &k, &o, axle);
+		explain_opt(&st, v, &k, &o, axle, apply);
 	}
 	*out = r;
 	return KS_OK;

@@ -98,44 +98,46 @@ static const struct gopt opt_lhs = { "lhs", O_VALUE, { "N", G_COUNT, NULL, 0, 1,
 static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	"the AY of the AY quantities (default: the last corner's, else 3 m/s^2)", 0 };
 
-/* the charts' own words, for plot and export */
+/* the charts' own words, for plot and export: each form's lead is the
+ * chart's name (ks_chart_names), its id the chart */
+#define CHART(kind) .lead_of = &ks_chart_names[kind], .id = kind
 #define CHART_FORMS(extra_pos, ...) \
-	{ .lead = "roll", .id = CH_ROLL, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_ROLL), .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
 	  .help = "roll and pitch against the iterations of the last corner (paper Fig. 17)" }, \
-	{ .lead = "springs", .id = CH_SPRINGS, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_SPRINGS), .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
 	  .help = "the four virtual-spring length changes against the iterations (Fig. 13)" }, \
-	{ .lead = "cg", .id = CH_CG, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_CG), .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
 	  .help = "the CG position against the iterations (Figs. 14-15)" }, \
-	{ .lead = "gradient", .id = CH_GRADIENT, \
+	{ CHART(CH_GRADIENT), \
 	  .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos }, \
 	  .opts = { &opt_model, __VA_ARGS__ }, \
 	  .help = "roll and pitch of corner at AY0 .. AY1 (STEP 0.5 m/s^2 by default), the roll gradient " \
 		  "in deg/g (least squares, g = 9.81) in the key" }, \
-	{ .lead = "geometry", .id = CH_GEOMETRY, \
+	{ CHART(CH_GEOMETRY), \
 	  .pos = { TARGET(G_OPTIONAL), extra_pos }, \
 	  .opts = { GEOMETRY_OPTS __VA_ARGS__ }, \
 	  .help = "hardpoints, links, struts, contact points, the wheels, the body's outline, the S_H axis " \
 		  "of each corner (an arrow towards it when it runs outside the car) and the roll axis S_r, in " \
 		  "3-D or seen from the front, the side or the top" }, \
-	{ .lead = "sweep", .id = CH_SWEEP, .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_SWEEP), .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
 	  .help = "the last sweep" }, \
-	{ .lead = "loads", .id = CH_LOADS, \
+	{ CHART(CH_LOADS), \
 	  .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos }, \
 	  .opts = { &opt_model, __VA_ARGS__ }, \
 	  .help = "each axle's roll stiffness (the roll moment its wheels carry per degree of roll) and " \
 		  "lateral load transfer in the cornering equilibrium at AY0 .. AY1 (STEP 0.5 m/s^2 by " \
 		  "default), with the bars and tyres; the AY where a wheel lifts off in the key" }, \
-	{ .lead = "travel", .id = CH_TRAVEL, \
+	{ CHART(CH_TRAVEL), \
 	  .pos = { TARGET(0), TRAVEL_RANGE, QUANTITIES(ks_travel_quantities), extra_pos }, \
 	  .opts = { &opt_mode, __VA_ARGS__ }, \
 	  .help = "the K&C sheet of wheel travel: columns of travel's rows against the travel (mm, + bump), " \
 		  "QUANTITY by its name without the unit (default camber toe roll_centre)" }, \
-	{ .lead = "steer", .id = CH_STEER, \
+	{ CHART(CH_STEER), \
 	  .pos = { TRAVEL_RANGE, QUANTITIES(ks_steer_quantities), extra_pos }, \
 	  .opts = { &opt_steer_axle, __VA_ARGS__ }, \
 	  .help = "steering: columns of steer curve's rows against the rack travel (mm, + left; default " \
 		  "angle_left angle_right ackermann)" }, \
-	{ .lead = "mc", .id = CH_MC, .pos = { WORDS(A_QUANTITY, "QUANTITY", qty_names, G_OPTIONAL), extra_pos }, \
+	{ CHART(CH_MC), .pos = { WORDS(A_QUANTITY, "QUANTITY", qty_names, G_OPTIONAL), extra_pos }, \
 	  .opts = { __VA_ARGS__ }, \
 	  .help = "the histogram of one quantity of the last mc (its first unless named)" }
 
@@ -155,12 +157,12 @@ static const struct gopt opt_view = { "view", O_VALUE, WORDS(A_VIEW, "VIEW", ks_
 	"3d (the default), or seen from the front, the side or the top", 0 };
 static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 };
 
-const struct command ks_commands[] = {
-	{ "load", "load a vehicle file (Lua) as the live model",
+const struct command ks_commands[KC_NCOMMANDS] = {
+	[KC_LOAD] = { "load", "load a vehicle file (Lua) as the live model",
 	  "Loads FILE in the sandbox for vehicle files and makes it the live model. "
 	  "A file that fails to load leaves the model as it was. Undoable.",
 	  CMD_CHANGES_MODEL, cmd_load, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) } } } },
-	{ "save", "save the live model as a vehicle file",
+	[KC_SAVE] = { "save", "save the live model as a vehicle file",
 	  "Writes the live model as a Lua vehicle file that loads back to the identical model. "
 	  "The file is written anew beside FILE and renamed over it: a symbolic link's target is "
 	  "written, the permissions, owner and group are kept, and anything but a regular file is refused, "
@@ -169,7 +171,7 @@ const struct command ks_commands[] = {
 	  "rewritten; when a change has no place in it (or the file is no vehicle file), the save is "
 	  "refused and says why, unless force (then the file is written anew).",
 	  CMD_NEEDS_VEHICLE, cmd_save, NULL, { { .pos = { FILE_(A_FILE, "FILE", 0) }, .opts = { &opt_force } } } },
-	{ "import", "bring in a Project Chrono (Chrono::Vehicle) suspension or vehicle file",
+	[KC_IMPORT] = { "import", "bring in a Project Chrono (Chrono::Vehicle) suspension or vehicle file",
 	  "import chrono reads a Chrono::Vehicle JSON file (metres, the suspension's ISO frame, comments "
 	  "allowed). A suspension template (DoubleWishbone, MacPhersonStrut, MultiLink) replaces the axle "
 	  "axle= names (front or rear) of the live model, both sides: its hardpoints in mm, its wheel centre "
@@ -184,7 +186,7 @@ const struct command ks_commands[] = {
 	  { { .lead = "chrono", .id = IMPORT_CHRONO, .pos = { FILE_(A_FILE, "FILE.json", 0) },
 	      .opts = { &opt_import_axle, &opt_tyre_radius },
 	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } } },
-	{ "show", "show the model or the last result",
+	[KC_SHOW] = { "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
 	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
@@ -193,7 +195,7 @@ const struct command ks_commands[] = {
 	      .help = "one corner's S_H taken apart: v and w, its pitch and axis, the axis's point nearest the "
 		      "contact point, the five constraint wrenches with their reciprocal products, and the motion "
 		      "ratio and K from them (an axle: its left corner)" } } },
-	{ "set", "move a hardpoint (mm), or set a tyre, bushing or anti-roll bar",
+	[KC_SET] = { "set", "move a hardpoint (mm), or set a tyre, bushing or anti-roll bar",
 	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias, to X Y Z, or by "
 	  "dx=, dy=, dz= from where it is (set FL.N1 dy=+10). "
 	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
@@ -208,15 +210,15 @@ const struct command ks_commands[] = {
 	  "close or the carrier's compliance singular is refused.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
 	  { { .pos = { POINT_OR_PART, SET_XYZ }, .opts = { &opt_dx, &opt_dy, &opt_dz } } } },
-	{ "select", "choose the axle or corner the dashboard shows",
+	[KC_SELECT] = { "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, { { .pos = { TARGET(0) } } } },
-	{ "analyze", "the paper's linear kinestatics at lateral acceleration AY",
+	[KC_ANALYZE] = { "analyze", "the paper's linear kinestatics at lateral acceleration AY",
 	  "Computes, in the design position, every quantity of the paper's numerical example: each "
 	  "corner's constraint-wrench rank, S_H, r_s, r_H, motion ratio and K; Jp, n, Jrp, the stiffness "
 	  "matrix; for the cornering wrench of AY (m/s^2, default 0) lambda, dl, D_r and the roll axis S_r.",
 	  CMD_NEEDS_VEHICLE, cmd_analyze, NULL, { { .pos = { ACC(A_AY, "AY", G_OPTIONAL) } } } },
-	{ "corner", "steady-state cornering to equilibrium",
+	[KC_CORNER] = { "corner", "steady-state cornering to equilibrium",
 	  "Solves the cornering equilibrium at AY (m/s^2, > 0 a left turn) by the paper's procedure: "
 	  "apply the load the springs do not yet carry, take the linear kinestatic step, move the body, "
 	  "close every corner exactly, update the Jacobians, until every virtual spring moves less than "
@@ -229,13 +231,13 @@ const struct command ks_commands[] = {
 	  "(always in the JSON; show iterations shows the last one's).",
 	  CMD_NEEDS_VEHICLE, cmd_corner, NULL,
 	  { { .pos = { ACC(A_AY, "AY", 0) }, .opts = { &opt_model, &opt_check, &opt_maxiter, &opt_history } } } },
-	{ "spring", "switch a strut spring off or on, or set its rate",
+	[KC_SPRING] = { "spring", "switch a strut spring off or on, or set its rate",
 	  "AXLE_OR_CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no "
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_spring, NULL,
 	  { { .pos = { TARGET(0), { "RATE", G_WORD, ks_spring_settings, NVALS(ks_spring_settings), 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE } } } } },
 	/* issue 11: the bushings */
-	{ "compliance", "lateral force compliance: toe, camber and side motion per kN",
+	[KC_COMPLIANCE] = { "compliance", "lateral force compliance: toe, camber and side motion per kN",
 	  "The wheel carrier's small motion under a side force of 1 kN at the contact point, towards the "
 	  "vehicle's centreline, the body held: the carrier held by its bushings (bushing or bushings in the "
 	  "vehicle file, or set), its strut spring and its anti-roll bar's end. Gives the toe change (deg/kN, "
@@ -243,7 +245,7 @@ const struct command ks_commands[] = {
 	  "motion (mm/kN, + towards the centreline) of every corner, or of AXLE_OR_CORNER's. A corner without "
 	  "bushings, or whose strut spring is off, has none: the message names it.",
 	  CMD_NEEDS_VEHICLE, cmd_compliance, NULL, { { .pos = { TARGET(G_OPTIONAL) } } } },
-	{ "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
+	[KC_OPT] = { "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
 	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
 	  "strut_box of the vehicle file for the largest virtual-spring stiffness K (NLopt LD_SLSQP with the "
 	  "analytic gradient, multi-start), and shows the mounts before and after, K, its gain and the "
@@ -255,7 +257,7 @@ const struct command ks_commands[] = {
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_opt, "kind of optimisation",
 	  { { .lead = "strut", .pos = { WORDS(A_AXLE, "AXLE", ks_opt_axle_names, 0), ACC(A_AY, "AY", G_OPTIONAL) },
 	      .opts = { &opt_objective, &opt_model, &opt_apply } } } },
-	{ "sweep", "tabulate cornering against AY, or K and roll against one hardpoint coordinate",
+	[KC_SWEEP] = { "sweep", "tabulate cornering against AY, or K and roll against one hardpoint coordinate",
 	  "sweep ay tabulates the cornering equilibrium (roll, pitch, heave and the four strut forces) at "
 	  "AY0, AY0+STEP, ... AY1 (m/s^2). sweep front.N3 z 600 750 10 moves one coordinate of a hardpoint "
 	  "(named as in set: on an axle both sides, the right mirrored) over FROM..TO (mm) in a copy of the "
@@ -274,7 +276,7 @@ const struct command ks_commands[] = {
 	      .opts = { &opt_ay, &opt_model, &opt_equilibrium, &opt_threads },
 	      .help = "K, motion ratio and roll with one hardpoint coordinate at each value" } } },
 	/* issue 10: wheel geometry, travel and steering */
-	{ "geometry", "wheel geometry: alignment, kingpin, roll centres, their rates",
+	[KC_GEOMETRY] = { "geometry", "wheel geometry: alignment, kingpin, roll centres, their rates",
 	  "For every corner (or those of AXLE_OR_CORNER) in the position at rest (steered if a rack has moved): "
 	  "camber, toe, caster, kingpin inclination, scrub radius, mechanical trail, kingpin offset at the wheel "
 	  "centre, the spin axis, camber gain and bump steer per mm of wheel travel, the front- and side-view "
@@ -285,7 +287,7 @@ const struct command ks_commands[] = {
 	  "says which corners take the default wheel (no wheel_center, spindle or tyre_radius in the file) "
 	  "and where a kingpin without ball joints (multi-link) comes from.",
 	  CMD_NEEDS_VEHICLE, cmd_geometry, NULL, { { .pos = { TARGET(G_OPTIONAL) } } } },
-	{ "travel", "wheel geometry against wheel travel, each step closed exactly",
+	[KC_TRAVEL] = { "travel", "wheel geometry against wheel travel, each step closed exactly",
 	  "Moves the wheel centres of the axle of AXLE_OR_CORNER (an axle: its left corner leads) by FROM, "
 	  "FROM+STEP, ... TO mm of wheel travel relative to the body (+ bump), both wheels together "
 	  "(mode=bump) or the other by minus the travel (mode=roll), closes each carrier exactly at each "
@@ -295,7 +297,7 @@ const struct command ks_commands[] = {
 	  "left as it was; Ctrl-C stops it.",
 	  CMD_NEEDS_VEHICLE, cmd_travel, NULL,
 	  { { .pos = { TARGET(0), TRAVEL_RANGE }, .opts = { &opt_mode } } } },
-	{ "steer", "move the steering rack, or tabulate steering against rack travel",
+	[KC_STEER] = { "steer", "move the steering rack, or tabulate steering against rack travel",
 	  "steer RACK_MM moves the rack of an axle (default front) by RACK_MM mm (+ to the left: the tie rods' "
 	  "body joints move along Y), each carrier closed exactly with the wheel held on the road, and shows "
 	  "the road-wheel steer angles left and right (+ to the left), the Ackermann percentage (100 "
@@ -309,7 +311,7 @@ const struct command ks_commands[] = {
 	    { .id = STEER_MOVE, .pos = { MM(A_RACK, "RACK_MM") }, .opts = { &opt_steer_axle },
 	      .help = "move the rack by RACK_MM mm (relative, undoable)" } } },
 	/* issue 13: which hardpoint matters, and how much it can vary */
-	{ "sens", "the derivative of a quantity with respect to every hardpoint coordinate, ranked",
+	[KC_SENS] = { "sens", "the derivative of a quantity with respect to every hardpoint coordinate, ranked",
 	  "Moves every hardpoint coordinate of every corner by +-step (default 0.5 mm) in a copy of the model, "
 	  "solves each exactly, and ranks the central differences of QUANTITY by their magnitude, with their "
 	  "units (deg/mm, N/mm per mm, ...). side=both (default) moves an axle's left and right point as "
@@ -322,7 +324,7 @@ const struct command ks_commands[] = {
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
 	  { { .pos = { QUANTITY, ACC(A_AY, "AY", G_OPTIONAL) },
 	      .opts = { &opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads } } } },
-	{ "mc", "Monte Carlo tolerance analysis: the scatter of the results under hardpoint tolerances",
+	[KC_MC] = { "mc", "Monte Carlo tolerance analysis: the scatter of the results under hardpoint tolerances",
 	  "Solves N samples of the model, each with every chosen hardpoint coordinate (points=, default "
 	  "every joint of every corner, each corner apart) moved by a random deviation: normal with tol = "
 	  "3 sigma (default 0.5 mm), or uniform on +-tol. A sample's deviations depend on the seed and its "
@@ -339,7 +341,7 @@ const struct command ks_commands[] = {
 	      .opts = { &opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
 			&opt_study_ay, &opt_model },
 	      .help = "solve N samples and give their statistics" } } },
-	{ "doe", "a design of experiments over hardpoint coordinates: one row per variant",
+	[KC_DOE] = { "doe", "a design of experiments over hardpoint coordinates: one row per variant",
 	  "doe front.N3.z 650 700 10 rear.N3.x -1500 -1400 50 solves every combination (full factorial) "
 	  "of the factors' values FROM, FROM+STEP, ... TO; with lhs=N a Latin hypercube of N variants over "
 	  "the factors' ranges (STEP may be left out), drawn with seed=S. A factor on an axle moves both "
@@ -351,7 +353,7 @@ const struct command ks_commands[] = {
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
 	  { { .pos = { { "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_REST_WORDS, NULL, A_DESIGN } },
 	      .opts = { &opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model } } } },
-	{ "plot", "draw a chart with gnuplot (window, terminal or file)",
+	[KC_PLOT] = { "plot", "draw a chart with gnuplot (window, terminal or file)",
 	  "Without to, a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window "
 	  "terminal), else the chart is drawn in the terminal (sixel where known to work or "
 	  "KINESTAT_SIXEL=1, else text). size WxH: pixels (default 800x600; PDF at 100 per inch), "
@@ -361,60 +363,60 @@ const struct command ks_commands[] = {
 	  CMD_NEEDS_VEHICLE, cmd_plot, "chart", { CHART_FORMS(, &opt_to, &opt_size) } },
 #undef GEOMETRY_OPTS
 #define GEOMETRY_OPTS
-	{ "export", "write the data behind a chart as CSV",
+	[KC_EXPORT] = { "export", "write the data behind a chart as CSV",
 	  "Writes exactly the rows the chart of plot draws: a header of column names with their units "
 	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot. A file is "
 	  "replaced as by save; a device, a FIFO or /dev/stdout is written in place.",
 	  CMD_NEEDS_VEHICLE, cmd_export, "chart", { CHART_FORMS(CSV_FILE, &opt_csv_to) } },
-	{ "undo", "take back the last change of the model",
+	[KC_UNDO] = { "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation. "
 	  "The history keeps 16 MiB of changes (4405); the change that finds it full drops the oldest "
 	  "quarter and says so (undo history, in the JSON undo_history).",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_undo, NULL, { { 0 } } },
-	{ "redo", "redo the last change taken back", "Re-applies the last undone change.",
+	[KC_REDO] = { "redo", "redo the last change taken back", "Re-applies the last undone change.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_redo, NULL, { { 0 } } },
 	/* ---- issue 14: what-if, teaching ---- */
-	{ "baseline", "pin the design as it is, to compare against",
+	[KC_BASELINE] = { "baseline", "pin the design as it is, to compare against",
 	  "Keeps a copy of the live model as the baseline: compare then shows every result of the baseline "
 	  "beside the live model's, and the dashboard each figure's change since it. clear forgets it. "
 	  "The model is left alone.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_baseline, NULL, { { .opts = { &opt_clear } } } },
-	{ "compare", "the baseline's results beside the live model's, with their change",
+	[KC_COMPARE] = { "compare", "the baseline's results beside the live model's, with their change",
 	  "Computes every named result (roll, pitch and heave at the cornering equilibrium of AY, the linear "
 	  "roll, each corner's K and motion ratio) for the baseline and for the live model, and lists them "
 	  "with their change, then what was moved or changed between the two. AY: the last corner's, else "
 	  "3 m/s^2; model= as for corner. Needs a baseline.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_compare, NULL,
 	  { { .pos = { ACC(A_AY, "AY", G_OPTIONAL) }, .opts = { &opt_model } } } },
-	{ "explain", "walk through the paper's equations with the live vehicle's numbers",
+	[KC_EXPLAIN] = { "explain", "walk through the paper's equations with the live vehicle's numbers",
 	  "Each step of the computation in the paper's order: what it means in words, its formula and the "
 	  "live vehicle's numbers. analyze: eqs. 12-35 at AY (default 3 m/s^2), the front-left corner for "
 	  "the corner steps; corner: the iterations of the cornering at AY; opt: eq. 36 and its gradient for "
 	  "the first axle with a strut_box.",
 	  CMD_NEEDS_VEHICLE, cmd_explain, "topic",
-	  { { .lead = "analyze", .id = EXPLAIN_ANALYZE, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
+	  { { .lead_of = &ks_commands[KC_ANALYZE].name, .id = EXPLAIN_ANALYZE, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
 	      .help = "the linear kinestatics, eqs. 12-35" },
-	    { .lead = "corner", .id = EXPLAIN_CORNER, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
+	    { .lead_of = &ks_commands[KC_CORNER].name, .id = EXPLAIN_CORNER, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
 	      .help = "the cornering iteration (Fig. 11)" },
-	    { .lead = "opt", .id = EXPLAIN_OPT, .help = "the strut-mount optimisation, eq. 36" } } },
-	{ "run", "run a Lua study on the live model",
+	    { .lead_of = &ks_commands[KC_OPT].name, .id = EXPLAIN_OPT, .help = "the strut-mount optimisation, eq. 36" } } },
+	[KC_RUN] = { "run", "run a Lua study on the live model",
 	  "Runs SCRIPT.lua with the standard Lua library and the kinestat API; ARGS are in `arg`.",
 	  CMD_SESSION, cmd_run, NULL,
 	  { { .pos = { FILE_(A_SCRIPT, "SCRIPT.lua", 0), { "ARGS", G_TEXT, NULL, 0, 0, 0, NULL, G_REST, NULL, A_ARGS } } } } },
-	{ "help", "list the commands, or explain one",
+	[KC_HELP] = { "help", "list the commands, or explain one",
 	  "Without an argument lists every command; with one shows its synopsis and description; help terms "
 	  "is the glossary of the paper's symbols and the engineering words.",
 	  0, cmd_help, NULL,
 	  { { .pos = { { "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND } } },
 	    { .lead = "terms", .id = HELP_TERMS_FORM, .help = "the glossary: twist, wrench, reciprocal product, "
 	      "pitch, screw axis, S_H, motion ratio, wheel rate, roll axis, roll centre, jacking force, the signs" } } },
-	{ "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt). While the model "
+	[KC_QUIT] = { "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt). While the model "
 	  "differs from its file (a * in the dashboard's title), the workbench asks first; quit! does not.",
 	  CMD_SESSION, cmd_quit, NULL, { { 0 } } },
-	{ "quit!", "leave the workbench without asking", "Ends the session at once, unsaved changes or not.",
+	[KC_QUIT_NOW] = { "quit!", "leave the workbench without asking", "Ends the session at once, unsaved changes or not.",
 	  CMD_SESSION, cmd_quit, NULL, { { 0 } } },
 };
-const int ks_ncommands = (int)(sizeof ks_commands / sizeof ks_commands[0]);
+const int ks_ncommands = KC_NCOMMANDS;
 
 /* issue 14: other words for a command (British and American spellings),
  * accepted as its name and never offered (completion lists the names) */
@@ -437,7 +439,7 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 		if (!c) {
 			rec_free(r);
 			cmd_unknown(name, err);
-			ks_err_prefix(err, "help");
+			ks_err_prefix(err, "%s", a->cmd->name);
 			return KS_EINPUT;
 		}
 		rec_label(rec_str(r, "usage", cmd_usage(c, -1)), "usage");
@@ -452,7 +454,7 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 		if (gram_nforms(c) > 1 || c->forms[0].help) {
 			struct rec *forms = rec_label(rec_obj(r, "forms"), "forms");
 			for (int f = 0; f < gram_nforms(c); f++)
-				rec_label(rec_str(forms, c->forms[f].lead ? c->forms[f].lead : c->name,
+				rec_label(rec_str(forms, gram_lead(&c->forms[f]) ? gram_lead(&c->forms[f]) : c->name,
 					c->forms[f].help ? c->forms[f].help : ""), cmd_usage(c, f));
 		}
 	} else {
@@ -468,7 +470,7 @@ static enum ks_status cmd_quit(struct session *s, const struct cmd_args *a, stru
 {
 	(void)err;
 	/* issue 14: unsaved changes and someone to ask (quit!: no question) */
-	if (strcmp(a->cmd->name, "quit!") && model_modified(&s->model) && s->confirm) {
+	if (a->cmd != &ks_commands[KC_QUIT_NOW] && model_modified(&s->model) && s->confirm) {
 		char q[1200];
 		snprintf(q, sizeof q, "the model differs from %s (%d change%s to undo): leave without saving? (y/n)",
 			s->model.path[0] ? s->model.path : "its file", s->model.nundo, s->model.nundo == 1 ? "" : "s");
@@ -476,8 +478,10 @@ static enum ks_status cmd_quit(struct session *s, const struct cmd_args *a, stru
 			*out = rec_obj(NULL, NULL);
 			rec_bool(*out, "ok", 1);
 			rec_label(rec_bool(*out, "quit", 0), "quit");
-			rec_label(rec_str(*out, "staying", "save FILE keeps the changes; quit! leaves without asking"),
-				"staying");
+			char stay[160], save[64];
+			snprintf(stay, sizeof stay, "%s keeps the changes; %s leaves without asking",
+				gram_say(a, KC_SAVE, 0, save, sizeof save), ks_commands[KC_QUIT_NOW].name);
+			rec_label(rec_str(*out, "staying", stay), "staying");
 			return KS_OK;
 		}
 	}
@@ -493,7 +497,7 @@ static enum ks_status cmd_run(struct session *s, const struct cmd_args *a, struc
 	char *argv[64], found[1024];
 	int argc = 0;
 	if (!s->run_script)
-		return ks_fail(err, KS_EINPUT, "run: scripts are not available here");
+		return ks_fail(err, KS_EINPUT, "%s: scripts are not available here", a->cmd->name);
 	/* issue 14: a shipped script or lesson by name (datadir.h) */
 	argv[argc++] = (char *)ks_find_file(args_word(a, A_SCRIPT, ""), KS_FIND_SCRIPT, found, sizeof found);
 	for (int i = 0; i < a->nrest && argc < 63; i++)
@@ -584,9 +588,10 @@ void cmd_unknown(const char *word, struct ks_err *err)
 {
 	const char *s = cmd_suggest(word);
 	if (s)
-		ks_fail(err, KS_EINPUT, "unknown command '%s' \u2014 did you mean '%s'? (help lists them)", word, s);
+		ks_fail(err, KS_EINPUT, "unknown command '%s' \u2014 did you mean '%s'? (%s lists them)", word, s,
+			ks_commands[KC_HELP].name);
 	else
-		ks_fail(err, KS_EINPUT, "unknown command '%s' (help lists them)", word);
+		ks_fail(err, KS_EINPUT, "unknown command '%s' (%s lists them)", word, ks_commands[KC_HELP].name);
 }
 
 int cmd_split(const char *line, char ***argvp)
@@ -678,10 +683,16 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 		cmd_unknown(argv[0], err);
 		return KS_EINPUT;
 	}
-	if ((c->flags & CMD_NEEDS_VEHICLE) && !s->model.loaded)
-		return ks_fail(err, KS_EINPUT, "%s: no vehicle loaded (load FILE first)", c->name);
+	if ((c->flags & CMD_NEEDS_VEHICLE) && !s->model.loaded) {
+		char *load = gram_form_name(&ks_commands[KC_LOAD], 0);
+		ks_fail(err, KS_EINPUT, "%s: no vehicle loaded (%s first)", c->name, load);
+		free(load);
+		return KS_EINPUT;
+	}
 	if ((st = gram_parse(c, s, argc, argv, &a, err)))
 		return st;
+	a.table = ks_commands;
+	a.ntable = ks_ncommands;
 	s->model.dropped = 0;
 	if ((st = c->run(s, &a, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
 	    model_dropped_note(&s->model, note, sizeof note))
@@ -719,7 +730,7 @@ char **cmd_complete(struct session *s, int nwords, char **words, int *files)
 		char **v = nwords == 1 ? cmd_complete(s, 0, NULL, files) : NULL;
 		int n = 0, extra = 0;
 		for (int f = 1; v && f < gram_nforms(c); f++)
-			extra += c->forms[f].lead != NULL;
+			extra += gram_lead(&c->forms[f]) != NULL;
 		while (v && v[n])
 			n++;
 		if (v && extra) {
@@ -727,8 +738,8 @@ char **cmd_complete(struct session *s, int nwords, char **words, int *files)
 			if (w) {
 				v = w;
 				for (int f = 1; f < gram_nforms(c); f++)
-					if (c->forms[f].lead)
-						v[n++] = strdup(c->forms[f].lead);
+					if (gram_lead(&c->forms[f]))
+						v[n++] = strdup(gram_lead(&c->forms[f]));
 				v[n] = NULL;
 			}
 		}

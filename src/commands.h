@@ -18,6 +18,15 @@
 
 extern const struct command ks_commands[];
 extern const int ks_ncommands;
+/* the rows of the table, by what they are: code that names a command in its
+ * messages or runs one takes its name from its row (ks_commands[KC_LOAD].name;
+ * a command's code through gram_command, grammar.h) */
+enum ks_command {
+	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ANALYZE, KC_CORNER, KC_SPRING, KC_COMPLIANCE,
+	KC_OPT, KC_SWEEP, KC_GEOMETRY, KC_TRAVEL, KC_STEER, KC_SENS, KC_MC, KC_DOE, KC_PLOT, KC_EXPORT, KC_UNDO,
+	KC_REDO, KC_BASELINE, KC_COMPARE, KC_EXPLAIN, KC_RUN, KC_HELP, KC_QUIT, KC_QUIT_NOW /* quit! */,
+	KC_NCOMMANDS
+};
 const struct command *cmd_find(const char *name);
 /* issue 14: the command a mistyped word most likely meant (within two
  * edits, or the start of its name), or NULL; and the message for a word
@@ -117,13 +126,11 @@ extern const char *const ks_dist_names[DIST_N];
 enum { MC_RUN, MC_SUMMARY };
 /* doe's factor words: POINT.AXIS FROM TO [STEP], as the grammar parses them */
 extern const struct gspec ks_doe_factor[4];
-/* issue 14: the forms of show and help; explain analyze|corner|opt */
+/* issue 14: the forms of show and help; explain analyze|corner|opt (its
+ * leads the names of those commands) */
 enum { SHOW_TOPIC_FORM, SHOW_SCREW_FORM };
 enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
 enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_NTOPICS };
-extern const char *const ks_explain_topics[EXPLAIN_NTOPICS];
-/* the command the dashboard asks for the wheel geometry (issue 10's) */
-extern const char *const ks_geometry_command;
 /* plot geometry view=3d|front|side|top (plot.h's enum plot_view order) */
 extern const char *const ks_plot_views[4];
 

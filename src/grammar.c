@@ -92,10 +92,43 @@ const char *gram_opt_key(const struct gform *f, int id)
 	return NULL;
 }
 
+const char *gram_lead(const struct gform *f)
+{
+	return f->lead_of ? *f->lead_of : f->lead;
+}
+
+int gram_form_of(const struct command *c, int id)
+{
+	for (int i = 0; i < gram_nforms(c); i++)
+		if (c->forms[i].id == id)
+			return i;
+	return 0;
+}
+
+const struct command *gram_command(const struct cmd_args *a, int id)
+{
+	return a->table && id >= 0 && id < a->ntable ? &a->table[id] : NULL;
+}
+
+const char *gram_command_name(const struct cmd_args *a, int id)
+{
+	const struct command *c = gram_command(a, id);
+	return c ? c->name : "";
+}
+
+const char *gram_say(const struct cmd_args *a, int id, int form, char *buf, size_t n)
+{
+	const struct command *c = gram_command(a, id);
+	char *w = c ? gram_form_name(c, gram_form_of(c, form)) : NULL;
+	snprintf(buf, n, "%s", w ? w : "");
+	free(w);
+	return buf;
+}
+
 int gram_nforms(const struct command *c)
 {
 	int n = 0;
-	while (n < G_MAXFORMS && (c->forms[n].lead || npos(&c->forms[n]) || nopts(&c->forms[n]) ||
+	while (n < G_MAXFORMS && (gram_lead(&c->forms[n]) || npos(&c->forms[n]) || nopts(&c->forms[n]) ||
 				  c->forms[n].help || n == 0))
 		n++;
 	return n;
@@ -105,9 +138,9 @@ int gram_nforms(const struct command *c)
 static void form_words(struct sbuf *b, const struct command *c, const struct gform *f, int with_opts)
 {
 	sb_puts(b, c->name);
-	if (f->lead) {
+	if (gram_lead(f)) {
 		sb_putc(b, ' ');
-		sb_puts(b, f->lead);
+		sb_puts(b, gram_lead(f));
 	}
 	for (int i = 0; i < npos(f); i++) {
 		const struct gspec *sp = &f->pos[i];
@@ -212,9 +245,18 @@ char *gram_form_name(const struct command *c, int form)
 /* ---- the parse -------------------------------------------------------------- */
 
 /* "opt strut" */
-static void cmd_label(const struct command *c, const struct gform *f, char *buf, size_t n)
+void gram_label(const struct command *c, const struct gform *f, char *buf, size_t n)
 {
-	snprintf(buf, n, "%s%s%s", c->name, f && f->lead ? " " : "", f && f->lead ? f->lead : "");
+	const char *lead = f ? gram_lead(f) : NULL;
+	snprintf(buf, n, "%s%s%s", c->name, lead ? " " : "", lead ? lead : "");
+}
+
+enum ks_status gram_named(const struct cmd_args *a, enum ks_status st, struct ks_err *err)
+{
+	char lab[64];
+	gram_label(a->cmd, a->form, lab, sizeof lab);
+	ks_err_prefix(err, "%s", lab);
+	return st;
 }
 
 static enum ks_status usage_fail(const struct command *c, const struct gform *f, struct ks_err *err,
@@ -223,7 +265,7 @@ static enum ks_status usage_fail(const struct command *c, const struct gform *f,
 	char lab[64], what[300];
 	struct sbuf b = { 0 };
 	char *u;
-	cmd_label(c, f, lab, sizeof lab);
+	gram_label(c, f, lab, sizeof lab);
 	snprintf(what, sizeof what, fmt, word);
 	if (f)
 		form_usage(&b, c, f);
@@ -279,7 +321,7 @@ static enum ks_status list_value(const struct command *c, const struct gform *f,
 	struct gspec one = *sp;
 	const char *p = w;
 	char lab[64];
-	cmd_label(c, f, lab, sizeof lab);
+	gram_label(c, f, lab, sizeof lab);
 	one.flags &= ~(unsigned)G_LIST;
 	if (!*w)
 		return ks_fail(err, KS_EINPUT, "%s: %s wants a comma-separated list", lab, label);
@@ -320,7 +362,7 @@ static enum ks_status point_axis(const struct command *c, const struct gform *f,
 	const char *dot = strrchr(w, '.');
 	char lab[64], point[128];
 	enum ks_status st;
-	cmd_label(c, f, lab, sizeof lab);
+	gram_label(c, f, lab, sizeof lab);
 	one.flags &= ~(unsigned)G_WITH_AXIS;
 	if (!dot || dot[1] < 'x' || dot[1] > 'z' || dot[2] || strchr(w, '.') == dot || (size_t)(dot - w) >= sizeof point)
 		return ks_fail(err, KS_EINPUT, "%s: %s must be AXLE_OR_CORNER.POINT.AXIS (e.g. front.N3.z), not '%s'",
@@ -390,7 +432,7 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err)
 {
 	char lab[64], noun[64];
-	cmd_label(c, f, lab, sizeof lab);
+	gram_label(c, f, lab, sizeof lab);
 	g->word = w;
 	g->spec = sp;
 	if (sp->flags & G_LIST)
@@ -531,10 +573,10 @@ static const struct gform *select_form(const struct command *c, int argc, char *
 	const struct gform *plain = NULL;
 	*used = 0;
 	for (int i = 0; i < n; i++) {
-		if (!c->forms[i].lead) {
+		if (!gram_lead(&c->forms[i])) {
 			if (!plain)
 				plain = &c->forms[i];
-		} else if (argc > 1 && !strcmp(argv[1], c->forms[i].lead)) {
+		} else if (argc > 1 && !strcmp(argv[1], gram_lead(&c->forms[i]))) {
 			*used = 1;
 			return &c->forms[i];
 		}
@@ -545,7 +587,7 @@ static const struct gform *select_form(const struct command *c, int argc, char *
 static int has_leads(const struct command *c)
 {
 	for (int i = 0; i < gram_nforms(c); i++)
-		if (c->forms[i].lead)
+		if (gram_lead(&c->forms[i]))
 			return 1;
 	return 0;
 }
@@ -556,11 +598,11 @@ static enum ks_status add_arg(struct cmd_args *out, const struct command *c, con
 	char lab[64];
 	for (int i = 0; i < out->n; i++)
 		if (out->a[i].id == id) {
-			cmd_label(c, f, lab, sizeof lab);
+			gram_label(c, f, lab, sizeof lab);
 			return ks_fail(err, KS_EINPUT, "%s: %s is given twice", lab, name);
 		}
 	if (out->n >= G_MAXARGS) {
-		cmd_label(c, f, lab, sizeof lab);
+		gram_label(c, f, lab, sizeof lab);
 		return ks_fail(err, KS_EINPUT, "%s: too many words", lab);
 	}
 	*g = &out->a[out->n++];
@@ -605,7 +647,7 @@ static enum ks_status add_many(struct cmd_args *out, const struct command *c, co
 	g.id = sp->id;
 	if ((st = value(c, f, s, sp, sp->name, w, &g, err)))
 		return st;
-	cmd_label(c, f, lab, sizeof lab);
+	gram_label(c, f, lab, sizeof lab);
 	for (int i = 0; i < out->n; i++)
 		if (out->a[i].id == sp->id && out->a[i].index == g.index) {
 			spec_noun(sp, noun, sizeof noun);
@@ -636,7 +678,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 		for (int i = 0; i < gram_nforms(c); i++) {
 			if (i)
 				sb_puts(&b, ", ");
-			sb_puts(&b, c->forms[i].lead);
+			sb_puts(&b, gram_lead(&c->forms[i]));
 		}
 		list = sb_take(&b);
 		if (argc > 1)
@@ -725,7 +767,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 						sb_putc(&b, '=');
 				}
 				list = sb_take(&b);
-				cmd_label(c, f, lab, sizeof lab);
+				gram_label(c, f, lab, sizeof lab);
 				ks_fail(err, KS_EINPUT, "%s: unknown option '%s' (%s%s)", lab, w, *list ? "accepted: " :
 					"it takes none", list);
 				free(list);
@@ -965,8 +1007,8 @@ char **gram_complete(const struct command *c, struct session *s, int nwords, cha
 		argv[argc++] = words[i];
 	if (nwords == 0 && has_leads(c)) {
 		for (int i = 0; i < gram_nforms(c); i++)
-			if (c->forms[i].lead)
-				list_add(&l, c->forms[i].lead, NULL);
+			if (gram_lead(&c->forms[i]))
+				list_add(&l, gram_lead(&c->forms[i]), NULL);
 	}
 	f = select_form(c, argc, argv, &used);
 	if (!f)

@@ -91,6 +91,8 @@ struct gopt {
 
 struct gform {
 	const char *lead;          /* the literal first word that selects this form, or NULL */
+	const char *const *lead_of; /* or the lead is the word this points to, where a value set spells it
+	                            * (a chart's name in ks_chart_names, a command's name): read by gram_lead */
 	int id;                    /* handed to the command: which form ran */
 	struct gspec pos[G_MAXPOS];
 	const struct gopt *opts[G_MAXOPTS];
@@ -141,6 +143,8 @@ struct garg {
 struct cmd_args {
 	const struct command *cmd;
 	const struct gform *form;
+	const struct command *table; /* the table cmd is a row of (set by the dispatch), for gram_command */
+	int ntable;
 	int n;
 	struct garg a[G_MAXARGS];
 	int nrest;                 /* G_REST: the words it took */
@@ -180,6 +184,25 @@ enum ks_status args_list_item(const struct cmd_args *a, struct session *s, int i
 
 /* How many forms a command has. */
 int gram_nforms(const struct command *c);
+/* A form's lead ("ay", "roll"), or NULL. */
+const char *gram_lead(const struct gform *f);
+/* The first form of c whose id is id (its index), or 0. */
+int gram_form_of(const struct command *c, int id);
+/* How a message names a command's form: its name and its lead ("opt strut",
+ * "mc summary"; f NULL: the name alone). */
+void gram_label(const struct command *c, const struct gform *f, char *buf, size_t n);
+/* st, with err's message named by a's command and form ("steer curve:
+ * ..."): the command layer gives the core's message its context. */
+enum ks_status gram_named(const struct cmd_args *a, enum ks_status st, struct ks_err *err);
+/* Another row of the table a's command is a row of (commands.h: enum
+ * ks_command), or NULL when the table is not at hand: a command names
+ * another in its messages without a link to the table's object. */
+const struct command *gram_command(const struct cmd_args *a, int id);
+/* That command's name ("" when the table is not at hand). */
+const char *gram_command_name(const struct cmd_args *a, int id);
+/* What to type to run the form of that command whose id is form ("corner
+ * AY", "mc N": gram_form_name) into buf; buf. */
+const char *gram_say(const struct cmd_args *a, int id, int form, char *buf, size_t n);
 /* The key of form f's option whose value or flag has the id ("model" for
  * A_MODEL), or NULL: a command spells an option in its own messages
  * through the table. */

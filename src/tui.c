@@ -1142,6 +1142,14 @@ static struct rec *fetch_if(struct session *s, const char *cmd)
 	return r;
 }
 
+/* show TOPIC's record */
+static struct rec *fetch_show(struct session *s, int topic)
+{
+	char cmd[64];
+	snprintf(cmd, sizeof cmd, "%s %s", ks_commands[KC_SHOW].name, ks_show_topics[topic]);
+	return fetch(s, cmd);
+}
+
 void tui_update(struct session *s)
 {
 	if (!T.active)
@@ -1151,15 +1159,15 @@ void tui_update(struct session *s)
 	T.selected = s->selected;
 	if (s->model.loaded) {
 		char cmd[64];
-		T.veh = fetch(s, "show vehicle");
-		T.hp = fetch(s, "show hardpoints");
-		T.corners = fetch(s, "show corners");
+		T.veh = fetch_show(s, SHOW_VEHICLE);
+		T.hp = fetch_show(s, SHOW_HARDPOINTS);
+		T.corners = fetch_show(s, SHOW_CORNERS);
 		if (s->cornering)
 			T.corn = rec_cornering(&s->model.veh, s->cornering);
 		if (s->baseline)  /* the changes since the baseline */
-			T.cmp = fetch_if(s, "compare");
-		T.geo = fetch_if(s, ks_geometry_command);
-		snprintf(cmd, sizeof cmd, "analyze %g", s->cornering ? s->cornering->ay : 0.0);
+			T.cmp = fetch_if(s, ks_commands[KC_COMPARE].name);
+		T.geo = fetch_if(s, ks_commands[KC_GEOMETRY].name);
+		snprintf(cmd, sizeof cmd, "%s %g", ks_commands[KC_ANALYZE].name, s->cornering ? s->cornering->ay : 0.0);
 		T.ana = fetch_if(s, cmd);
 		if (T.ana && !child(T.ana, "axles")) { /* (only its elastic parts' keys are shown) */
 			rec_free(T.ana);

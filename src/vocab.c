@@ -29,6 +29,4 @@ const struct gspec ks_doe_factor[4] = {
 	{ "STEP", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_STEP },
 };
 /* issue 14 */
-const char *const ks_explain_topics[EXPLAIN_NTOPICS] = { "analyze", "corner", "opt" };
 const char *const ks_plot_views[4] = { "3d", "front", "side", "top" };
-const char *const ks_geometry_command = "geometry";

@@ -62,6 +62,22 @@ int main(void)
 	}
 	rec_free(r);
 
+	TEST("the table: every row where enum ks_command puts it, each name once; the charts' leads their names") {
+		static const struct { int id; const char *name; } rows[] = {
+			{ KC_LOAD, "load" }, { KC_SHOW, "show" }, { KC_CORNER, "corner" }, { KC_SWEEP, "sweep" },
+			{ KC_MC, "mc" }, { KC_PLOT, "plot" }, { KC_EXPORT, "export" }, { KC_HELP, "help" },
+			{ KC_QUIT_NOW, "quit!" },
+		};
+		CHECK(ks_ncommands == KC_NCOMMANDS);
+		for (int i = 0; i < ks_ncommands; i++)
+			CHECK(ks_commands[i].name && ks_commands[i].run && cmd_find(ks_commands[i].name) == &ks_commands[i]);
+		for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
+			CHECK(!strcmp(ks_commands[rows[i].id].name, rows[i].name));
+		for (int k = 0; k < CH_NKINDS; k++)
+			CHECK(!strcmp(gram_lead(&ks_commands[KC_PLOT].forms[k]), ks_chart_names[k]) &&
+			      ks_commands[KC_EXPORT].forms[k].id == k);
+		CHECK(!strcmp(gram_lead(&ks_commands[KC_EXPLAIN].forms[EXPLAIN_OPT]), "opt"));
+	}
 	TEST("grammar: plot travel takes QUANTITY words in order; without them none") {
 		CHECK(parse("plot travel FL -10 10 5 toe camber to x.png", &a, &err, &argv, &argc) == KS_OK);
 		CHECK(args_indices(&a, A_QUANTITY, q, 8) == 2 && q[0] == TQ_TOE && q[1] == TQ_CAMBER);
