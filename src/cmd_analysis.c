@@ -152,6 +152,16 @@ static enum ks_status at_ay(const char *cmd, double ay, enum ks_status st, struc
 	return st;
 }
 
+enum ks_status need_cornering(const struct session *s, const struct cmd_args *a, const char *what,
+		struct ks_err *err)
+{
+	char corner[64];
+	if (s->cornering)
+		return KS_OK;
+	return ks_fail(err, KS_EINPUT, "%s %s: no cornering result yet (run %s first)", a->cmd->name, what,
+		gram_say(a, KC_CORNER, 0, corner, sizeof corner));
+}
+
 enum ks_status cmd_corner(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct vehicle *v = &s->model.veh;

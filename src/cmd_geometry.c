@@ -384,16 +384,9 @@ static enum ks_status range_of(const struct cmd_args *a, double **x, int *n, str
 	return KS_OK;
 }
 
-/* a failure's message, named by the command and form ("export travel",
- * "steer curve"): the core's speaks of the model only */
-static enum ks_status named(const struct cmd_args *a, enum ks_status st, struct ks_err *err)
-{
-	ks_err_prefix(err, "%s%s%s", a->cmd->name, a->form->lead ? " " : "", a->form->lead ? a->form->lead : "");
-	return st;
-}
-
 /* The end of a sweep of rows: the record with what ended them, fitted; or
- * the failure (the record dropped). */
+ * the failure (the record dropped), named by the command and form ("export
+ * travel: ..."; the core's message speaks of the model only). */
 static enum ks_status rows_done(struct session *s, const struct cmd_args *a, enum ks_status st, double *x,
 		struct rec *r, const struct geo_sweep *sw, struct rec **out, struct ks_err *err)
 {
@@ -401,7 +394,7 @@ static enum ks_status rows_done(struct session *s, const struct cmd_args *a, enu
 	free(x);
 	if (st) {
 		rec_free(r);
-		return named(a, st, err);
+		return gram_named(a, st, err);
 	}
 	rec_label(rec_int(r, "nrows", sw->nrows), "rows");
 	rec_label(rec_bool(r, "stopped", sw->stopped), "stopped before TO");
@@ -429,7 +422,7 @@ static enum ks_status travel_rows(struct session *s, const struct cmd_args *a, c
 	enum ks_status st;
 
 	if ((st = range_of(a, &x, &n, err)))
-		return named(a, st, err);
+		return gram_named(a, st, err);
 	ctx.n = n;
 	snprintf(title, sizeof title, "%s: wheel travel of the %s axle, %s (%s leads)", s->model.veh.name,
 		ks_axle_names[axle], travel_mode_names[mode], ks_corner_names[lead]);
@@ -457,7 +450,7 @@ static enum ks_status steer_rows(struct session *s, const struct cmd_args *a, co
 	enum ks_status st;
 
 	if ((st = range_of(a, &x, &n, err)))
-		return named(a, st, err);
+		return gram_named(a, st, err);
 	ctx.n = n;
 	snprintf(title, sizeof title, "%s: steering of the %s axle against rack travel", s->model.veh.name,
 		ks_axle_names[axle]);

@@ -56,7 +56,7 @@ enum ks_status cmd_import(struct session *s, const struct cmd_args *a, struct re
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	}
 	/* what the undo history calls this change: the words as given */
-	len = (size_t)snprintf(what, sizeof what, "%s %s %s", a->cmd->name, a->form->lead, file);
+	len = (size_t)snprintf(what, sizeof what, "%s %s %s", a->cmd->name, gram_lead(a->form), file);
 	if (ax && len < sizeof what)
 		len += (size_t)snprintf(what + len, sizeof what - len, " %s=%s", ax->name, ax->word);
 	if (tr && len < sizeof what)

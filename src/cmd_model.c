@@ -42,7 +42,7 @@ enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec 
 	enum ks_status st;
 	if ((st = vfile_load(file, &v, err)))
 		return st;
-	snprintf(what, sizeof what, "load %s", file);
+	snprintf(what, sizeof what, "%s %s", a->cmd->name, file);
 	if ((st = commit(s, &v, what, out, err)))
 		return st;
 	snprintf(s->model.path, sizeof s->model.path, "%s", file);
@@ -67,19 +67,20 @@ static int write_text(FILE *f, void *text)
 enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const char *file = args_word(a, A_FILE, "");
-	char *text = NULL;
+	char *text = NULL, forcing[1100];
 	int rewritten = 0;
 	enum ks_status st;
 	/* issue 14: a file written by hand keeps what it says, or is refused */
-	if ((st = save_plan(file, &s->model.veh, args_has(a, A_FORCE), &text, &rewritten, err))) {
-		ks_err_prefix(err, "save");
+	snprintf(forcing, sizeof forcing, "%s %s %s", a->cmd->name, file, gram_opt_key(a->form, A_FORCE));
+	if ((st = save_plan(file, &s->model.veh, args_has(a, A_FORCE), forcing, &text, &rewritten, err))) {
+		ks_err_prefix(err, "%s", a->cmd->name);
 		return st;
 	}
 	/* a new file renamed into place (a link's target; never a device) */
 	st = text ? file_replace(file, 0, write_text, text, err) : file_replace(file, 0, write_vehicle, &s->model.veh, err);
 	free(text);
 	if (st) {
-		ks_err_prefix(err, "save");
+		ks_err_prefix(err, "%s", a->cmd->name);
 		return st;
 	}
 	snprintf(s->model.path, sizeof s->model.path, "%s", file);
@@ -147,9 +148,9 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 		rec_label(rec_bool(r, "modified", model_modified(&s->model)), "differs from its file");
 		rec_plausibility(r, v, NULL);
 	} else {
-		if (!s->cornering)
-			return ks_fail(err, KS_EINPUT, "show %s: no cornering result yet (run corner AY first)",
-				ks_show_topics[what]);
+		enum ks_status st;
+		if ((st = need_cornering(s, a, ks_show_topics[what], err)))
+			return st;
 		r = rec_cornering(v, s->cornering);
 		if (what == SHOW_ITERATIONS) { /* issue 14: the iterations alone, as a table */
 			struct rec *h = rec_obj(NULL, NULL);
@@ -164,6 +165,14 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 	return KS_OK;
 }
 
+/* "dx=, dy=, dz=": the keys of set's offsets, for its messages */
+static const char *offset_keys(const struct cmd_args *a, char *buf, size_t n)
+{
+	snprintf(buf, n, "%s=, %s=, %s=", gram_opt_key(a->form, A_DX), gram_opt_key(a->form, A_DY),
+		gram_opt_key(a->form, A_DZ));
+	return buf;
+}
+
 /* set TARGET.PART RATE | X Y Z: a tyre, a bushing, an anti-roll bar (issue
  * 11; the grammar hands a rate in A_X) */
 static enum ks_status set_part(struct session *s, const struct cmd_args *a, const struct garg *p,
@@ -171,14 +180,14 @@ static enum ks_status set_part(struct session *s, const struct cmd_args *a, cons
 {
 	double xyz[3] = { args_num(a, A_X, 0), args_num(a, A_Y, 0), args_num(a, A_Z, 0) };
 	int rate = ks_part_values(p->part) == 1;
-	char what[256];
+	char what[256], keys[64];
 	struct vehicle next;
 	enum ks_status st;
 	if (args_has(a, A_DX) || args_has(a, A_DY) || args_has(a, A_DZ))
-		return ks_fail(err, KS_EINPUT, "set %s: dx=, dy=, dz= move a hardpoint; give %s", p->word,
-			rate ? "the RATE" : "X Y Z");
+		return ks_fail(err, KS_EINPUT, "%s %s: %s move a hardpoint; give %s", a->cmd->name, p->word,
+			offset_keys(a, keys, sizeof keys), rate ? "the RATE" : "X Y Z");
 	if (!args_has(a, A_X))
-		return ks_fail(err, KS_EINPUT, "set %s: X Y Z (where to) is missing", p->word);
+		return ks_fail(err, KS_EINPUT, "%s %s: X Y Z (where to) is missing", a->cmd->name, p->word);
 	st = rate ? model_set_rate(&s->model.veh, p->index, p->point, xyz[0], &next, err) :
 		model_set_bar_point(&s->model.veh, p->index, p->point, xyz, &next, err);
 	if (st) { /* (the model's message names the part, and the corner where it matters) */
@@ -206,7 +215,8 @@ static int relative_move(const struct session *s, const struct cmd_args *a, cons
 		const struct garg *d = args_get(a, ids[j]);
 		xyz[j] = now[j] + (d ? d->num : 0);
 		if (d) {
-			len += (size_t)snprintf(desc + len, len < n ? n - len : 0, " d%c=%s", 'x' + j, d->word);
+			len += (size_t)snprintf(desc + len, len < n ? n - len : 0, " %s=%s", gram_opt_key(a->form, ids[j]),
+				d->word);
 			any = 1;
 		}
 	}
@@ -217,7 +227,7 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 {
 	const struct garg *p = args_get(a, A_POINT);
 	double xyz[3] = { args_num(a, A_X, 0), args_num(a, A_Y, 0), args_num(a, A_Z, 0) };
-	char what[256], rel[96];
+	char what[256], rel[96], keys[64];
 	struct vehicle next;
 	enum ks_status st;
 	if (p->part >= 0)
@@ -225,10 +235,11 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 	double moved[3];
 	int relative = p->pt >= 0 && relative_move(s, a, p, moved, rel, sizeof rel);
 	if (relative && args_has(a, A_X))
-		return ks_fail(err, KS_EINPUT, "set %s: give X Y Z or dx=, dy=, dz=, not both", p->word);
+		return ks_fail(err, KS_EINPUT, "%s %s: give X Y Z or %s, not both", a->cmd->name, p->word,
+			offset_keys(a, keys, sizeof keys));
 	if (!relative && !args_has(a, A_X))
-		return ks_fail(err, KS_EINPUT, "set %s: X Y Z (where to) or dx=, dy=, dz= (how far) is missing",
-			p->word);
+		return ks_fail(err, KS_EINPUT, "%s %s: X Y Z (where to) or %s (how far) is missing", a->cmd->name,
+			p->word, offset_keys(a, keys, sizeof keys));
 	if (relative)
 		memcpy(xyz, moved, sizeof xyz);
 	if ((st = model_set_point(&s->model.veh, p->index, p->point, xyz, &next, err))) {
@@ -273,7 +284,7 @@ enum ks_status cmd_spring(struct session *s, const struct cmd_args *a, struct re
 			c->spring_off = 0;
 		}
 	}
-	snprintf(what, sizeof what, "spring %s %s", t->word, set->word);
+	snprintf(what, sizeof what, "%s %s %s", a->cmd->name, t->word, set->word);
 	return commit(s, &next, what, out, err);
 }
 

@@ -217,7 +217,7 @@ enum ks_status cmd_opt(struct session *s, const struct cmd_args *a, struct rec *
 	int len;
 
 	/* the command's words, for its messages ("opt strut front objective=roll") */
-	len = snprintf(cmd, sizeof cmd, "%s %s %s", a->cmd->name, a->form->lead, args_word(a, A_AXLE, ""));
+	len = snprintf(cmd, sizeof cmd, "%s %s %s", a->cmd->name, gram_lead(a->form), args_word(a, A_AXLE, ""));
 	if (roll)
 		snprintf(cmd + len, sizeof cmd - (size_t)len, " %s=%s", objective, ks_objective_names[OBJ_ROLL]);
 	for (int k = 0; k < KS_NAXLES; k++) {

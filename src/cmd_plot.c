@@ -141,20 +141,13 @@ struct chart {
 	struct plot_spec spec;
 };
 
-static enum ks_status need_corner(struct session *s, const char *cmd, const char *what, struct ks_err *err)
-{
-	if (!s->cornering)
-		return ks_fail(err, KS_EINPUT, "%s %s: no cornering result yet (run corner AY first)", cmd, what);
-	return KS_OK;
-}
-
 static void corner_title(const struct session *s, char *buf, size_t n, const char *what, const char *fig)
 {
 	snprintf(buf, n, "%s during steady-state cornering, AY = %g m/s^2, model %s (cf. paper %s)", what,
 		s->cornering->ay, corn_model_names[s->cornering->model], fig);
 }
 
-static enum ks_status chart_history(struct session *s, const char *cmd, enum chart_kind kind,
+static enum ks_status chart_history(struct session *s, const struct cmd_args *a, enum chart_kind kind,
 		struct chart *ch, struct ks_err *err)
 {
 	static const char *const fig[] = { "Fig. 17", "Fig. 13", "Figs. 14-15" };
@@ -163,7 +156,7 @@ static enum ks_status chart_history(struct session *s, const char *cmd, enum cha
 	char title[200];
 	struct rec *rows;
 	enum ks_status st;
-	if ((st = need_corner(s, cmd, ks_chart_names[kind], err)))
+	if ((st = need_cornering(s, a, ks_chart_names[kind], err)))
 		return st;
 	corner_title(s, title, sizeof title, what[kind], fig[kind]);
 	ch->rec = chart_record(ks_chart_names[kind], title, "iteration", "iteration");
@@ -198,10 +191,10 @@ static enum ks_status chart_history(struct session *s, const char *cmd, enum cha
 	return KS_OK;
 }
 
-static enum ks_status chart_gradient(struct session *s, const char *cmd, const struct cmd_args *a,
-		struct chart *ch, struct ks_err *err)
+static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a, struct chart *ch,
+		struct ks_err *err)
 {
-	char title[200];
+	char title[200], lab[64];
 	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	double a0 = args_num(a, A_AY0, 0), a1 = args_num(a, A_AY1, 0), step = args_num(a, A_STEP, GRADIENT_STEP);
 	double rg, pg;
@@ -209,12 +202,13 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 	enum ks_status st;
 	if (a1 < a0 && step > 0)
 		step = -step;
+	gram_label(a->cmd, a->form, lab, sizeof lab);
 	snprintf(title, sizeof title, "Roll and pitch against lateral acceleration, model %s", corn_model_names[model]);
 	ch->rec = chart_record(ks_chart_names[CH_GRADIENT], title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_arr(NULL, "rows");
 	if ((st = chart_ay_rows(s, a0, a1, step, model, 0, rows, err)) && !chart_stopped(ch->rec, rows, st, err)) {
-		ks_err_prefix(err, "%s", cmd);
+		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(rows);
 		rec_free(ch->rec);
 		ch->rec = NULL;
@@ -226,7 +220,7 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 		rec_free(rows);
 		rec_free(ch->rec);
 		ch->rec = NULL;
-		ks_err_prefix(err, "%s gradient: no gradient of the one AY before the failing step", cmd);
+		ks_err_prefix(err, "%s: no gradient of the one AY before the failing step", lab);
 		return st;
 	}
 	if (!isfinite(rg) || !isfinite(pg)) {
@@ -237,14 +231,14 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 		rec_free(ch->rec);
 		ch->rec = NULL;
 		if (!one)
-			return ks_fail(err, KS_EINPUT, "%s gradient: the AY from %g to %g by %g are too close together "
-				"for a gradient", cmd, a0, a1, step);
+			return ks_fail(err, KS_EINPUT, "%s: the AY from %g to %g by %g are too close together "
+				"for a gradient", lab, a0, a1, step);
 		if (a1 != a0)
-			return ks_fail(err, KS_EINPUT, "%s gradient: the range from %g to %g by %g holds AY = %g alone, "
+			return ks_fail(err, KS_EINPUT, "%s: the range from %g to %g by %g holds AY = %g alone, "
 				"where the vehicle does not roll: no gradient (a STEP of at most %g gives two values)",
-				cmd, a0, a1, step, a0, fabs(a1 - a0));
-		return ks_fail(err, KS_EINPUT, "%s gradient: the range from %g to %g holds AY = %g alone, where the "
-			"vehicle does not roll: no gradient (give AY1 other than AY0)", cmd, a0, a1, a0);
+				lab, a0, a1, step, a0, fabs(a1 - a0));
+		return ks_fail(err, KS_EINPUT, "%s: the range from %g to %g holds AY = %g alone, where the "
+			"vehicle does not roll: no gradient (give AY1 other than AY0)", lab, a0, a1, a0);
 	}
 	rec_label(rec_num(ch->rec, "roll_gradient", rg, "deg/g"), "roll gradient (least squares, g = 9.81)");
 	rec_label(rec_num(ch->rec, "pitch_gradient", pg, "deg/g"), "pitch gradient (least squares)");
@@ -255,8 +249,8 @@ static enum ks_status chart_gradient(struct session *s, const char *cmd, const s
 }
 
 /* roll stiffness and load transfer against AY (issue 11) */
-static enum ks_status chart_loads(struct session *s, const char *cmd, const struct cmd_args *a,
-		struct chart *ch, struct ks_err *err)
+static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, struct chart *ch,
+		struct ks_err *err)
 {
 	char title[200], note[160] = "";
 	double lift = NAN;
@@ -272,7 +266,7 @@ static enum ks_status chart_loads(struct session *s, const char *cmd, const stru
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
 	if ((st = chart_ay_rows(s, a0, a1, step, model, CHART_AY_LOADS, rows, err))) {
-		ks_err_prefix(err, "%s", cmd);
+		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(ch->rec);
 		ch->rec = NULL;
 		return st;
@@ -591,32 +585,49 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 	return KS_OK;
 }
 
-static enum ks_status chart_sweep(struct session *s, const char *cmd, struct chart *ch, struct ks_err *err)
+/* "plot sweep: no sweep yet (run sweep ay AY0 AY1 STEP or ... first)": what
+ * makes the session's result of the command id (forms: its forms' ids) */
+static enum ks_status none_yet(const struct cmd_args *a, int id, const int *forms, int nforms, struct ks_err *err)
 {
+	char lab[64], run[200] = "", say[96];
+	size_t len = 0;
+	gram_label(a->cmd, a->form, lab, sizeof lab);
+	for (int i = 0; i < nforms && len < sizeof run; i++)
+		len += (size_t)snprintf(run + len, sizeof run - len, "%s%s", i ? " or " : "",
+			gram_say(a, id, forms[i], say, sizeof say));
+	return ks_fail(err, KS_EINPUT, "%s: no %s yet (run %s first)", lab, gram_command_name(a, id), run);
+}
+
+static enum ks_status chart_sweep(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
+{
+	static const int forms[] = { SWEEP_AY, SWEEP_POINT };
 	if (!s->sweep)
-		return ks_fail(err, KS_EINPUT, "%s sweep: no sweep yet (run sweep ay AY0 AY1 STEP or sweep "
-			"POINT AXIS FROM TO STEP first)", cmd);
+		return none_yet(a, KC_SWEEP, forms, 2, err);
 	ch->rec = rec_clone(s->sweep, NULL);
 	spec_2d(ch->rec, &ch->spec);
 	return KS_OK;
 }
 
 /* issue 13: the histogram of one quantity of the last mc */
-static enum ks_status chart_mc(struct session *s, const char *cmd, const struct cmd_args *a, struct chart *ch,
-		struct ks_err *err)
+static enum ks_status chart_mc(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
 {
+	static const int forms[] = { MC_RUN };
 	const struct rec *hist = s->mc ? rec_get(s->mc, "histograms") : NULL, *h = NULL, *st;
 	const char *name = args_word(a, A_QUANTITY, NULL), *unit = NULL;
 	char title[200], xlabel[96];
 	struct rec *rows;
 	if (!hist || !hist->first)
-		return ks_fail(err, KS_EINPUT, "%s mc: no mc yet (run mc N first)", cmd);
+		return none_yet(a, KC_MC, forms, 1, err);
 	for (const struct rec *c = hist->first; c; c = c->next)
 		if (!name || !strcmp(c->key, name))
 			if (!h)
 				h = c;
-	if (!h)
-		return ks_fail(err, KS_EINPUT, "%s mc: the last mc has no quantity '%s'", cmd, name);
+	if (!h) {
+		char lab[64];
+		gram_label(a->cmd, a->form, lab, sizeof lab);
+		return ks_fail(err, KS_EINPUT, "%s: the last %s has no quantity '%s'", lab, gram_command_name(a, KC_MC),
+			name);
+	}
 	st = rec_get(rec_get(s->mc, "statistics"), h->key);
 	if (h->first && h->first->first)
 		unit = h->first->first->unit;
@@ -642,13 +653,12 @@ static enum ks_status chart_mc(struct session *s, const char *cmd, const struct 
 /* the chart of the form that was parsed */
 static enum ks_status chart_build(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
 {
-	const char *cmd = a->cmd->name;
 	memset(ch, 0, sizeof *ch);
 	switch (a->form->id) {
-	case CH_GRADIENT: return chart_gradient(s, cmd, a, ch, err);
+	case CH_GRADIENT: return chart_gradient(s, a, ch, err);
 	case CH_GEOMETRY: return chart_geometry(s, a, ch, err);
-	case CH_SWEEP: return chart_sweep(s, cmd, ch, err);
-	case CH_LOADS: return chart_loads(s, cmd, a, ch, err);
+	case CH_SWEEP: return chart_sweep(s, a, ch, err);
+	case CH_LOADS: return chart_loads(s, a, ch, err);
 	case CH_TRAVEL:
 	case CH_STEER: {
 		char note[160] = "";
@@ -660,8 +670,8 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 		}
 		return st;
 	}
-	case CH_MC: return chart_mc(s, cmd, a, ch, err);
-	default: return chart_history(s, cmd, (enum chart_kind)a->form->id, ch, err);
+	case CH_MC: return chart_mc(s, a, ch, err);
+	default: return chart_history(s, a, (enum chart_kind)a->form->id, ch, err);
 	}
 }
 
@@ -688,12 +698,22 @@ enum ks_status cmd_plot(struct session *s, const struct cmd_args *a, struct rec 
 		t.dest = PLOT_FILE;
 		t.file = dest->word;
 	} else if (dest) {
-		return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: FILE.png, "
-			"FILE.svg, FILE.pdf, window, terminal)", dest->word);
+		return ks_fail(err, KS_EINPUT, "%s: cannot tell the format of '%s' (accepted: FILE.png, "
+			"FILE.svg, FILE.pdf, %s, %s)", a->cmd->name, dest->word, ks_plot_dests[DEST_WINDOW],
+			ks_plot_dests[DEST_TERMINAL]);
 	}
 	if ((st = chart_build(s, a, &ch, err)))
 		return st;
 	if ((st = plot_draw(&ch.spec, rec_get(ch.rec, "rows"), &t, &done, err))) {
+		size_t n = strlen(err->msg);
+		if (done.no_gnuplot && n < sizeof err->msg) { /* the chart's export needs none */
+			const struct command *ex = gram_command(a, KC_EXPORT);
+			char *w = ex ? gram_form_name(ex, gram_form_of(ex, a->form->id)) : NULL;
+			if (w)
+				snprintf(err->msg + n, sizeof err->msg - n, "; %s still writes the data", w);
+			free(w);
+		}
+		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(ch.rec);
 		return st;
 	}
@@ -742,6 +762,7 @@ enum ks_status cmd_export(struct session *s, const struct cmd_args *a, struct re
 		return st;
 	rows = rec_get(ch.rec, "rows");
 	if ((st = plot_csv(rows, file, err))) {
+		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(ch.rec);
 		return st;
 	}

@@ -46,7 +46,7 @@ static int study_threads(const struct cmd_args *a)
 }
 
 /* the quantities= list, or the default: roll, pitch, heave and each K */
-static enum ks_status study_quantities(struct session *s, const struct cmd_args *a, const char *cmd, int *q, int *nq,
+static enum ks_status study_quantities(struct session *s, const struct cmd_args *a, int *q, int *nq,
 		struct ks_err *err)
 {
 	static const int dflt[] = { 0, 1, 2, 4, 6, 8, 10 }; /* qty_table: roll pitch heave K_FL K_FR K_RL K_RR */
@@ -66,7 +66,8 @@ static enum ks_status study_quantities(struct session *s, const struct cmd_args 
 			return st;
 		for (int j = 0; j < *nq; j++)
 			if (q[j] == g.index)
-				return ks_fail(err, KS_EINPUT, "%s: quantities: '%s' is given twice", cmd, buf);
+				return ks_fail(err, KS_EINPUT, "%s: %s: '%s' is given twice", a->cmd->name,
+					gram_opt_key(a->form, A_QUANTITIES), buf);
 		q[(*nq)++] = g.index;
 	}
 	return KS_OK;
@@ -245,8 +246,9 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 		int l = ks_corner_at(ax, 0), rt = ks_corner_at(ax, 1);
 		const struct susp_layout *L = susp_layout(v->corner[l].kind);
 		if (side == SIDE_BOTH && v->corner[l].kind != v->corner[rt].kind)
-			return ks_fail(err, KS_EINPUT, "sens: the %s axle's corners are of two types: they cannot be moved as "
-				"mirrors (side=left moves the left corner alone)", ks_axle_names[ax]);
+			return ks_fail(err, KS_EINPUT, "%s: the %s axle's corners are of two types: they cannot be moved as "
+				"mirrors (%s=%s moves the left corner alone)", a->cmd->name, ks_axle_names[ax],
+				gram_opt_key(a->form, A_SIDE), ks_side_names[SIDE_LEFT]);
 		for (int p = 0; p < L->npts; p++)
 			for (int k = 0; k < 3; k++) {
 				struct study_coord *cc = &c[nc++];
@@ -259,7 +261,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 			}
 	}
 	if ((st = qty_eval(v, &J.qc, &q, 1, &nominal, NULL, err))) {
-		ks_err_prefix(err, "sens: %s of the model as it is", qd->name);
+		ks_err_prefix(err, "%s: %s of the model as it is", a->cmd->name, qd->name);
 		return st;
 	}
 	J.v = v;
@@ -279,9 +281,10 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	if (done < 0)
 		st = KS_ENOMEM;
 	else if (J.poll.stopped)
-		st = ks_fail(err, KS_EINTR, "sens: interrupted after %d of %d coordinates; the model is unchanged", done, nc);
+		st = ks_fail(err, KS_EINTR, "%s: interrupted after %d of %d coordinates; the model is unchanged",
+			a->cmd->name, done, nc);
 	else if (ff.item >= 0)
-		st = ks_fail(err, KS_ECLOSE, "sens: %s", ff.msg);
+		st = ks_fail(err, KS_ECLOSE, "%s: %s", a->cmd->name, ff.msg);
 	if (st) {
 		free(J.d), free(J.work), free(J.fail), free(rank);
 		return st;
@@ -622,7 +625,8 @@ static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, dou
 			int p = susp_point_index(v->corner[cs[m]].kind, g.point);
 			for (int j = 0; j < *nc; j++)
 				if (c[j].corner[0] == cs[m] && c[j].pt == p)
-					return ks_fail(err, KS_EINPUT, "mc: points: %s.%s is given twice", ks_corner_names[cs[m]],
+					return ks_fail(err, KS_EINPUT, "%s: %s: %s.%s is given twice", a->cmd->name,
+						gram_opt_key(a->form, A_POINTS), ks_corner_names[cs[m]],
 						susp_layout(v->corner[cs[m]].kind)->pt[p]);
 			for (int ax = 0; ax < 3 && *nc < STUDY_MAXCOORDS; ax++)
 				c[(*nc)++] = (struct study_coord){ { cs[m], cs[m] }, 1, p, ax, isfinite(t) ? t : tol };
@@ -678,9 +682,9 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	const char *qname[QTY_COUNT], *qunit[QTY_COUNT], *qkey[QTY_COUNT];
 	long done;
 
-	if (a->form->id == MC_SUMMARY)
-		return mc_summary(s, a, out, err);
-	if ((st = study_quantities(s, a, a->cmd->name, q, &nq, err)) || (st = mc_coords(s, a, tol, c, &nc, err)))
+	if (a->form->id == MC_SUMMARY) /* (its messages named "mc summary") */
+		return gram_named(a, mc_summary(s, a, out, err), err);
+	if ((st = study_quantities(s, a, q, &nq, err)) || (st = mc_coords(s, a, tol, c, &nc, err)))
 		return st;
 	shard_of(s, n, &first, &last);
 	m = last - first;
@@ -703,7 +707,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	xkey = calloc((size_t)nc + 1, sizeof *xkey);
 	xaxis = calloc((size_t)nc + 1, sizeof *xaxis);
 	if (!J.val || !J.work || !J.fail || !J.failed || !xpoint || !xkey || !xaxis) {
-		st = ks_fail(err, KS_ENOMEM, "mc: out of memory for %ld samples", n);
+		st = ks_fail(err, KS_ENOMEM, "%s: out of memory for %ld samples", a->cmd->name, n);
 		goto out;
 	}
 	if ((done = run_items(s, a->cmd->name, "samples", m, nt, 0, mc_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
@@ -716,12 +720,13 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		nfailed += !isfinite(J.val[(size_t)i * nq]);
 	solved = done - nfailed;
 	if (done > 0 && solved == 0) {
-		st = ks_fail(err, KS_ECLOSE, "mc: every one of the %ld samples failed (the first: %s); a smaller tol= may "
-			"keep the linkage sound", done, ff.msg);
+		st = ks_fail(err, KS_ECLOSE, "%s: every one of the %ld samples failed (the first: %s); a smaller %s= may "
+			"keep the linkage sound", a->cmd->name, done, ff.msg, gram_opt_key(a->form, A_TOL));
 		goto out;
 	}
 	if (done == 0 && J.poll.stopped) {
-		st = ks_fail(err, KS_EINTR, "mc: interrupted before a sample was finished; the model is unchanged");
+		st = ks_fail(err, KS_EINTR, "%s: interrupted before a sample was finished; the model is unchanged",
+			a->cmd->name);
 		goto out;
 	}
 	for (int k = 0; k < nq; k++) {
@@ -738,7 +743,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		struct rows_src R = { rows_format(rows_file), "sample", first, first + done, nq, nc, qkey, xkey, J.val,
 			mc_row_x, &J, "%.6f" };
 		if ((st = file_replace(rows_file, FILE_REPLACE_DEVICES, put_rows, &R, err))) {
-			ks_err_prefix(err, "mc: rows");
+			ks_err_prefix(err, "%s: %s", a->cmd->name, gram_opt_key(a->form, A_ROWS));
 			goto out;
 		}
 	}
@@ -900,8 +905,9 @@ out:
 }
 
 /* a CSV of mc (a header of keys, numbers or empty cells), or JSON lines of
- * flat objects of numbers and nulls (the keys of the first line) */
-static enum ks_status read_rows(FILE *f, const char *path, struct table *t, struct ks_err *err)
+ * flat objects of numbers and nulls (the keys of the first line); mc: the
+ * command's name, for the messages */
+static enum ks_status read_rows(FILE *f, const char *path, const char *mc, struct table *t, struct ks_err *err)
 {
 	char *line = NULL, why[160] = "";
 	size_t cap = 0;
@@ -911,7 +917,7 @@ static enum ks_status read_rows(FILE *f, const char *path, struct table *t, stru
 	struct json_tokener *tok = jsonl ? json_tokener_new() : NULL;
 	enum ks_status st = KS_OK;
 	if (jsonl && !tok)
-		return ks_fail(err, KS_ENOMEM, "mc summary: out of memory");
+		return ks_fail(err, KS_ENOMEM, "out of memory");
 	while ((len = getline(&line, &cap, f)) >= 0 && !st) {
 		double *row;
 		lineno++;
@@ -947,15 +953,14 @@ static enum ks_status read_rows(FILE *f, const char *path, struct table *t, stru
 	if (tok)
 		json_tokener_free(tok);
 	if (st == KS_ENOMEM)
-		return ks_fail(err, KS_ENOMEM, "mc summary: out of memory");
+		return ks_fail(err, KS_ENOMEM, "out of memory");
 	if (st)
-		return ks_fail(err, KS_EINPUT, "mc summary: %s:%ld: not a row of mc's rows file (%s)", path, lineno,
+		return ks_fail(err, KS_EINPUT, "%s:%ld: not a row of %s's rows file (%s)", path, lineno, mc,
 			why[0] ? why : "numbers or empty cells, as many as the header's");
 	if (ferror(f))
-		return ks_fail(err, KS_EIO, "mc summary: %s: cannot read: %s", path, strerror(errno));
+		return ks_fail(err, KS_EIO, "%s: cannot read: %s", path, strerror(errno));
 	if (t->ncol < 2 || strcmp(t->key[0], "sample"))
-		return ks_fail(err, KS_EINPUT, "mc summary: %s: not a rows file of mc (its first column is not 'sample')",
-			path);
+		return ks_fail(err, KS_EINPUT, "%s: not a rows file of %s (its first column is not 'sample')", path, mc);
 	return KS_OK;
 }
 
@@ -985,8 +990,8 @@ static enum ks_status mc_summary(struct session *s, const struct cmd_args *a, st
 	struct rec *r;
 	(void)s;
 	if (!f)
-		return ks_fail(err, KS_EIO, "mc summary: %s: cannot open: %s", path, strerror(errno));
-	st = read_rows(f, path, &t, err);
+		return ks_fail(err, KS_EIO, "%s: cannot open: %s", path, strerror(errno));
+	st = read_rows(f, path, a->cmd->name, &t, err);
 	fclose(f);
 	if (st)
 		goto out;
@@ -998,7 +1003,7 @@ static enum ks_status mc_summary(struct session *s, const struct cmd_args *a, st
 	xpoint = calloc((size_t)t.ncol, sizeof *xpoint);
 	val = malloc((size_t)(t.nrow + 1) * (size_t)t.ncol * sizeof *val);
 	if (!qcol || !xcol || !xaxis || !qname || !qunit || !xpoint || !val) {
-		st = ks_fail(err, KS_ENOMEM, "mc summary: out of memory");
+		st = ks_fail(err, KS_ENOMEM, "out of memory");
 		goto out;
 	}
 	/* the columns: sample, the quantities (their keys), the deviations d_WHO_POINT_AXIS_mm */
@@ -1009,7 +1014,7 @@ static enum ks_status mc_summary(struct session *s, const struct cmd_args *a, st
 		    k[len - 4] >= 'x' && k[len - 4] <= 'z') {
 			const char *u = strchr(k + 2, '_');
 			if (!u || u > k + len - 5) {
-				st = ks_fail(err, KS_EINPUT, "mc summary: %s: column '%s' is no deviation d_CORNER_POINT_AXIS_mm",
+				st = ks_fail(err, KS_EINPUT, "%s: column '%s' is no deviation d_CORNER_POINT_AXIS_mm",
 					path, k);
 				goto out;
 			}
@@ -1028,7 +1033,7 @@ static enum ks_status mc_summary(struct session *s, const struct cmd_args *a, st
 		}
 	}
 	if (!nq) {
-		st = ks_fail(err, KS_EINPUT, "mc summary: %s: no quantity column", path);
+		st = ks_fail(err, KS_EINPUT, "%s: no quantity column", path);
 		goto out;
 	}
 	for (long i = 0; i < t.nrow; i++) {
@@ -1134,12 +1139,14 @@ static void doe_row_x(void *ctx, long i, double *x)
 	doe_x(ctx, i, x);
 }
 
-/* "doe: WHERE: what": the message's own "doe: " after the prefix */
-static void doe_prefix(struct ks_err *err, const char *where)
+/* "doe: WHERE: what": the message's own "doe: " (the grammar's) after WHERE */
+static void doe_prefix(const struct cmd_args *a, struct ks_err *err, const char *where)
 {
 	char m[sizeof err->msg];
-	snprintf(m, sizeof m, "%s", strncmp(err->msg, "doe: ", 5) ? err->msg : err->msg + 5);
-	snprintf(err->msg, sizeof err->msg, "doe: %.160s: %.340s", where, m);
+	size_t n = strlen(a->cmd->name);
+	int named = !strncmp(err->msg, a->cmd->name, n) && err->msg[n] == ':' && err->msg[n + 1] == ' ';
+	snprintf(m, sizeof m, "%s", named ? err->msg + n + 2 : err->msg);
+	snprintf(err->msg, sizeof err->msg, "%.32s: %.160s: %.300s", a->cmd->name, where, m);
 }
 
 /* st, with the command's usage after err's message ("...; usage: doe ...",
@@ -1168,12 +1175,13 @@ static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, co
 		return st;
 	nc = ks_target_corners(g.index, cs);
 	if (nc == 2 && v->corner[cs[0]].kind != v->corner[cs[1]].kind)
-		return ks_fail(err, KS_EINPUT, "doe: %s: the axle's corners are of two types; name a corner (FL.N3.z)", w[0]);
+		return ks_fail(err, KS_EINPUT, "%s: %s: the axle's corners are of two types; name a corner (FL.N3.z)",
+			a->cmd->name, w[0]);
 	f->c = (struct study_coord){ { cs[0], nc == 2 ? cs[1] : cs[0] }, nc, g.pt, g.axis, 0 };
 	for (int k = 1; k < 3 + has_step; k++) {
 		struct garg n;
 		if ((st = gram_word(a->cmd, s, &ks_doe_factor[k], w[k], &n, err))) {
-			doe_prefix(err, w[0]);
+			doe_prefix(a, err, w[0]);
 			return st;
 		}
 		*(k == 1 ? &f->from : k == 2 ? &f->to : &f->step) = n.num;
@@ -1183,14 +1191,15 @@ static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, co
 	if (lhs) {
 		f->nvals = (int)lhs;
 		if (!(f->to != f->from))
-			return ks_fail(err, KS_EINPUT, "doe: %s: FROM and TO must differ (%g)", w[0], f->from);
+			return ks_fail(err, KS_EINPUT, "%s: %s: %s and %s must differ (%g)", a->cmd->name, w[0],
+				ks_doe_factor[1].name, ks_doe_factor[2].name, f->from);
 		return KS_OK;
 	}
 	if (!has_step)
-		return with_usage(a, ks_fail(err, KS_EINPUT, "doe: %s: %s is missing (it may be left out with %s=N only)",
-			w[0], ks_doe_factor[3].name, gram_opt_key(a->form, A_LHS)), err);
+		return with_usage(a, ks_fail(err, KS_EINPUT, "%s: %s: %s is missing (it may be left out with %s=N only)",
+			a->cmd->name, w[0], ks_doe_factor[3].name, gram_opt_key(a->form, A_LHS)), err);
 	if ((st = range_steps(f->from, f->to, f->step, &f->nvals, err)))
-		ks_err_prefix(err, "doe: %s", w[0]);
+		ks_err_prefix(err, "%s: %s", a->cmd->name, w[0]);
 	return st;
 }
 
@@ -1203,11 +1212,11 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 	*file = NULL;
 	df->nq = 0;
 	if (a->nrest == 0)
-		return with_usage(a, ks_fail(err, KS_EINPUT, "doe: the design is missing"), err);
+		return with_usage(a, ks_fail(err, KS_EINPUT, "%s: the design is missing", a->cmd->name), err);
 	if (a->nrest == 1 && strlen(a->rest[0]) > 4 && !strcmp(a->rest[0] + strlen(a->rest[0]) - 4, ".lua")) {
 		*file = a->rest[0];
 		if ((st = vfile_load_design(*file, df, err))) {
-			ks_err_prefix(err, "doe");
+			ks_err_prefix(err, "%s", a->cmd->name);
 			return st;
 		}
 		if (!*lhs)
@@ -1223,7 +1232,7 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 			if ((st = doe_factor(s, a, w, df->factor[j].has_step, *lhs, &f[(*nf)++], err))) {
 				char where[160];
 				snprintf(where, sizeof where, "%s: factors[%d]", *file, j + 1);
-				doe_prefix(err, where);
+				doe_prefix(a, err, where);
 				return st;
 			}
 		}
@@ -1233,7 +1242,7 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 		const char *w[4] = { a->rest[i], NULL, NULL, NULL };
 		int k = 1, has_step;
 		if (*nf >= DESIGN_MAXFACTORS)
-			return ks_fail(err, KS_EINPUT, "doe: at most %d factors", DESIGN_MAXFACTORS);
+			return ks_fail(err, KS_EINPUT, "%s: at most %d factors", a->cmd->name, DESIGN_MAXFACTORS);
 		/* FROM TO and STEP unless the next word is the next factor */
 		while (k < 4 && i + k < a->nrest && (k < 3 || !strchr(a->rest[i + k], '.') ||
 			strspn(a->rest[i + k], "+-0123456789.eE") == strlen(a->rest[i + k]))) {
@@ -1241,7 +1250,8 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 			k++;
 		}
 		if (k < 3)
-			return with_usage(a, ks_fail(err, KS_EINPUT, "doe: %s wants %s %s %s after it", a->rest[i],
+			return with_usage(a, ks_fail(err, KS_EINPUT, "%s: %s wants %s %s %s after it", a->cmd->name,
+				a->rest[i],
 				ks_doe_factor[1].name, ks_doe_factor[2].name, ks_doe_factor[3].name), err);
 		has_step = k == 4;
 		if ((st = doe_factor(s, a, w, has_step, *lhs, &f[(*nf)++], err)))
@@ -1273,14 +1283,15 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	if (seed < 0)
 		seed = 1;
 	if (args_has(a, A_QUANTITIES) || !df.nq || !file) {
-		if ((st = study_quantities(s, a, a->cmd->name, q, &nq, err)))
+		if ((st = study_quantities(s, a, q, &nq, err)))
 			return st;
 	} else {
 		nq = 0;
 		for (int k = 0; k < df.nq; k++) {
 			if ((q[nq] = qty_find(df.quantity[k])) < 0)
-				return ks_fail(err, KS_EINPUT, "doe: %s: quantities: unknown quantity '%s' (help mc lists them)",
-					file, df.quantity[k]);
+				return ks_fail(err, KS_EINPUT, "%s: %s: %s: unknown quantity '%s' (%s %s lists them)",
+					a->cmd->name, file, gram_opt_key(a->form, A_QUANTITIES), df.quantity[k],
+					gram_command_name(a, KC_HELP), gram_command_name(a, KC_MC));
 			nq++;
 		}
 	}
@@ -1289,16 +1300,16 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	} else {
 		for (int j = 0; j < nf; j++) {
 			if (total > 10000000 / f[j].nvals)
-				return ks_fail(err, KS_EINPUT, "doe: the full factorial has more than 10000000 variants; fewer "
-					"values, or lhs=N");
+				return ks_fail(err, KS_EINPUT, "%s: the full factorial has more than 10000000 "
+					"variants; fewer values, or %s=N", a->cmd->name, gram_opt_key(a->form, A_LHS));
 			total *= f[j].nvals;
 		}
 	}
 	shard_of(s, total, &first, &last);
 	m = last - first;
 	if (m > DOE_MAXREC && !rows_file)
-		return ks_fail(err, KS_EINPUT, "doe: %ld variants: give rows=FILE.csv (the record holds at most %d)", m,
-			DOE_MAXREC);
+		return ks_fail(err, KS_EINPUT, "%s: %ld variants: give %s=FILE.csv (the record holds at most %d)",
+			a->cmd->name, m, gram_opt_key(a->form, A_ROWS), DOE_MAXREC);
 	J.v = v;
 	J.f = f;
 	J.nf = nf;
@@ -1316,7 +1327,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	if (lhs)
 		J.perm = malloc((size_t)nf * (size_t)lhs * sizeof *J.perm);
 	if (!J.val || !J.work || !J.fail || !xkey || (lhs && !J.perm)) {
-		st = ks_fail(err, KS_ENOMEM, "doe: out of memory");
+		st = ks_fail(err, KS_ENOMEM, "%s: out of memory", a->cmd->name);
 		goto out;
 	}
 	/* a Latin hypercube: each factor's N strata in a random order (Fisher-Yates
@@ -1339,11 +1350,13 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	for (long i = 0; i < done; i++)
 		nfailed += !isfinite(J.val[(size_t)i * nq]);
 	if (done > 0 && nfailed == done) {
-		st = ks_fail(err, KS_ECLOSE, "doe: every one of the %ld variants failed (the first: %s)", done, ff.msg);
+		st = ks_fail(err, KS_ECLOSE, "%s: every one of the %ld variants failed (the first: %s)", a->cmd->name, done,
+			ff.msg);
 		goto out;
 	}
 	if (done == 0 && J.poll.stopped) {
-		st = ks_fail(err, KS_EINTR, "doe: interrupted before a variant was finished; the model is unchanged");
+		st = ks_fail(err, KS_EINTR, "%s: interrupted before a variant was finished; the model is unchanged",
+			a->cmd->name);
 		goto out;
 	}
 	for (int k = 0; k < nq; k++)
@@ -1354,7 +1367,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 		struct rows_src R = { rows_format(rows_file), "variant", first, first + done, nq, nf, qkey, xkey, J.val,
 			doe_row_x, &J, "%.17g" };
 		if ((st = file_replace(rows_file, FILE_REPLACE_DEVICES, put_rows, &R, err))) {
-			ks_err_prefix(err, "doe: rows");
+			ks_err_prefix(err, "%s: %s", a->cmd->name, gram_opt_key(a->form, A_ROWS));
 			goto out;
 		}
 	}

@@ -32,13 +32,13 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	snprintf(title, sizeof title, "Cornering equilibrium against lateral acceleration, model %s",
 		corn_model_names[model]);
 	r = chart_record(a->cmd->name, title, "ay", "lateral acceleration AY (m/s^2)");
-	rec_label(rec_str(r, "sweep", "ay"), "swept");
+	rec_label(rec_str(r, a->cmd->name, gram_lead(a->form)), "swept");
 	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
 	if ((st = chart_ay_rows_n(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
 			args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online(), &stopped, rows, err)) &&
 	    !chart_stopped(r, rows, st, err)) {
-		ks_err_prefix(err, "sweep");
+		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(r);
 		return st;
 	}
@@ -120,7 +120,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 {
 	const struct vehicle *v = &s->model.veh;
 	const struct garg *p = args_get(a, A_POINT);
-	char title[200], xlabel[96];
+	char title[200], xlabel[96], from[96];
 	int n, done, upto;
 	double to = args_num(a, A_TO, 0);
 	int nt = args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online();
@@ -141,7 +141,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	P.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	P.equilibrium = args_has(a, A_EQUILIBRIUM);
 	if ((st = range_steps(P.from, to, P.step, &n, err))) {
-		ks_err_prefix(err, "sweep");
+		ks_err_prefix(err, "%s", a->cmd->name);
 		return st;
 	}
 	P.n = n;
@@ -159,7 +159,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	if (done < 0) {
 		free(P.out);
 		free(P.work);
-		return ks_fail(err, KS_ENOMEM, "sweep: cannot start a thread");
+		return ks_fail(err, KS_ENOMEM, "%s: cannot start a thread", a->cmd->name);
 	}
 	/* the first step that failed, in order, among those finished */
 	upto = done;
@@ -172,19 +172,23 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	if (st && upto == 0) {
 		free(P.out);
 		free(P.work);
-		ks_err_prefix(err, "sweep");
+		ks_err_prefix(err, "%s", a->cmd->name);
 		return st;
 	}
 	snprintf(title, sizeof title, "K, motion ratio and roll at AY = %g m/s^2 against %s %c", P.ay, p->word,
 		'x' + P.axis);
 	snprintf(xlabel, sizeof xlabel, "%s %c (mm)", p->word, 'x' + P.axis);
 	r = chart_record(a->cmd->name, title, axis_key[P.axis], xlabel);
-	rec_label(rec_str(r, "sweep", "point"), "swept");
+	rec_label(rec_str(r, a->cmd->name, "point"), "swept");
 	rec_label(rec_str(r, "point", p->word), "hardpoint");
 	rec_label(rec_str(r, "axis", args_word(a, A_AXIS, "")), "coordinate");
 	rec_label(rec_num(r, "ay", P.ay, "m/s^2"), "AY of the roll");
-	rec_label(rec_str(r, "roll", P.equilibrium ? "linear (as analyze AY) and equilibrium (as corner AY)" :
-		"linear kinestatics (as analyze AY)"), "roll from");
+	if (P.equilibrium)
+		snprintf(from, sizeof from, "linear (as %s AY) and equilibrium (as %s AY)",
+			gram_command_name(a, KC_ANALYZE), gram_command_name(a, KC_CORNER));
+	else
+		snprintf(from, sizeof from, "linear kinestatics (as %s AY)", gram_command_name(a, KC_ANALYZE));
+	rec_label(rec_str(r, "roll", from), "roll from");
 	if (P.equilibrium)
 		rec_label(rec_str(r, "model", corn_model_names[P.model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
@@ -214,7 +218,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	free(P.work);
 	/* the rows before a failing step stay (complete: false, stopped: why) */
 	if (st && !chart_stopped(r, rows, st, err)) {
-		ks_err_prefix(err, "sweep");
+		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(r);
 		return st;
 	}

@@ -383,8 +383,11 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 		"S_r = the axis of D_r");
 }
 
-static void explain_corner(struct steps *st, const struct vehicle *v, const struct cornering *c)
+/* (analyze: the name of the command whose step the first iteration is) */
+static void explain_corner(struct steps *st, const struct vehicle *v, const struct cornering *c,
+		const char *analyze)
 {
+	char title[96], means[160];
 	struct sbuf *b = &st->b;
 	sb_printf(b, "AY = %g m/s^2, load model %s", c->ay, corn_model_names[c->model]);
 	step(st, "Fig. 11", "The procedure (Fig. 11)",
@@ -406,8 +409,11 @@ static void explain_corner(struct steps *st, const struct vehicle *v, const stru
 		sb_printf(b, " mm; the springs moved by up to %.6f mm; dl = ", most);
 		putv(b, h->dl, 4, 4);
 		sb_puts(b, " mm");
-		step(st, NULL, i == 1 ? "The first iteration: the linear step (as analyze)" : "The next iteration",
-			i == 1 ? "From the design position the whole load is unbalanced: the step is analyze's." :
+		snprintf(title, sizeof title, "The first iteration: the linear step (as %s)", analyze);
+		snprintf(means, sizeof means, "From the design position the whole load is unbalanced: the step is %s's.",
+			analyze);
+		step(st, NULL, i == 1 ? title : "The next iteration",
+			i == 1 ? means :
 			"The load the springs' forces do not yet balance in the moved body, and the step it gives.",
 			i == 1 ? "dl = K^-1 lambda (eqs. 31-33), D_r (eq. 35)" :
 			"w_k = w(q_k) - sum F_i r_Hi(q_k); K(q_k) ddl = lambda(w_k)");
@@ -525,7 +531,7 @@ enum ks_status cmd_explain(struct session *s, const struct cmd_args *a, struct r
 		}
 		rec_label(rec_num(r, "ay", ay, "m/s^2"), "lateral acceleration AY");
 		st.arr = rec_table(rec_label(rec_arr(r, "steps"), "steps"), REC_T_SECTION);
-		explain_corner(&st, v, c);
+		explain_corner(&st, v, c, gram_command_name(a, KC_ANALYZE));
 		free(c);
 	} else {
 		const struct command *opt = gram_command(a, KC_OPT);

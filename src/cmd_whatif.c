@@ -34,8 +34,7 @@ static void describe(const struct session *s, char *buf, size_t n)
 
 enum ks_status cmd_baseline(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	char what[160];
-	(void)err;
+	char what[160], then[96];
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	if (args_has(a, A_BASELINE_CLEAR)) {
@@ -46,10 +45,12 @@ enum ks_status cmd_baseline(struct session *s, const struct cmd_args *a, struct 
 	describe(s, what, sizeof what);
 	session_set_baseline(s, &s->model.veh, what);
 	if (!s->baseline)
-		return ks_fail(err, KS_ENOMEM, "baseline: out of memory");
+		return ks_fail(err, KS_ENOMEM, "%s: out of memory", a->cmd->name);
 	rec_label(rec_bool(*out, "pinned", 1), "baseline pinned");
 	rec_label(rec_str(*out, "design", s->baseline_what), "the design");
-	rec_label(rec_str(*out, "then", "compare shows every result beside it; the dashboard its changes"), "then");
+	snprintf(then, sizeof then, "%s shows every result beside it; the dashboard its changes",
+		gram_command_name(a, KC_COMPARE));
+	rec_label(rec_str(*out, "then", then), "then");
 	return KS_OK;
 }
 
@@ -134,8 +135,8 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	struct cornering *work;
 	struct rec *r, *res;
 	if (!s->baseline)
-		return ks_fail(err, KS_EINPUT, "compare: no baseline yet (baseline pins the design as it is; change "
-			"it, then compare)");
+		return ks_fail(err, KS_EINPUT, "%s: no baseline yet (%s pins the design as it is; change it, then %s)",
+			a->cmd->name, gram_command_name(a, KC_BASELINE), a->cmd->name);
 	qc.ay = args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
 	qc.model = (enum load_model)args_index(a, A_MODEL, s->cornering && !args_has(a, A_AY) ?
 		(int)s->cornering->model : LOAD_PAPER);
@@ -144,7 +145,7 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	if (!base || !work) {
 		free(base);
 		free(work);
-		return ks_fail(err, KS_ENOMEM, "compare: out of memory");
+		return ks_fail(err, KS_ENOMEM, "%s: out of memory", a->cmd->name);
 	}
 	now = base + qty_count;
 	evaluate(s->baseline, &qc, base, work);

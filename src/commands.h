@@ -161,5 +161,10 @@ struct roll_report;
 void rec_roll_sections(struct rec *r, const struct vehicle *v, const struct roll_report *rr, enum ks_status st,
 		const struct ks_err *why, int split);
 struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k);
+/* KS_OK when the session has a cornering result, else the message "show
+ * result: no cornering result yet (run corner AY first)" (a's command, then
+ * what of it needs one) (cmd_analysis.c) */
+enum ks_status need_cornering(const struct session *s, const struct cmd_args *a, const char *what,
+		struct ks_err *err);
 
 #endif

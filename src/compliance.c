@@ -115,7 +115,7 @@ enum ks_status cmpl_corner(const struct corner *c, struct cmpl_corner *out, stru
 	if ((s = cmpl_stiffness(c, r.K, err)))
 		return s;
 	if (!(susp_rate(c) > 0))
-		return ks_fail(err, KS_ESINGULAR, "compliance: the strut spring carries no load (rate 0), so nothing "
+		return ks_fail(err, KS_ESINGULAR, "the strut spring carries no load (rate 0), so nothing "
 			"holds the wheel's travel against a side force");
 	/* K' = D K D, D = diag(1, 1, 1, 1/L, 1/L, 1/L); W' = D W; T = D T' */
 	v3_cross(P, f, m);
@@ -138,7 +138,7 @@ enum ks_status cmpl_corner(const struct corner *c, struct cmpl_corner *out, stru
 		r.twist[i] = i < 3 ? x[i] : x[i] / SCALE_L;
 	for (int i = 0; i < 6; i++)
 		if (!isfinite(r.twist[i]))
-			return ks_fail(err, KS_ESINGULAR, "compliance: the carrier's twist overflows (the bushings are too soft)");
+			return ks_fail(err, KS_ESINGULAR, "the carrier's twist overflows (the bushings are too soft)");
 	/* the spin axis turns by w x a; toe = atan2(a_x, |a_y|), camber = asin(-a_z) */
 	v3_sub(W, S, a);
 	v3_normalize(a, a);

@@ -254,6 +254,8 @@ void gram_label(const struct command *c, const struct gform *f, char *buf, size_
 enum ks_status gram_named(const struct cmd_args *a, enum ks_status st, struct ks_err *err)
 {
 	char lab[64];
+	if (st == KS_OK)
+		return st;
 	gram_label(a->cmd, a->form, lab, sizeof lab);
 	ks_err_prefix(err, "%s", lab);
 	return st;

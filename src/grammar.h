@@ -191,7 +191,7 @@ int gram_form_of(const struct command *c, int id);
 /* How a message names a command's form: its name and its lead ("opt strut",
  * "mc summary"; f NULL: the name alone). */
 void gram_label(const struct command *c, const struct gform *f, char *buf, size_t n);
-/* st, with err's message named by a's command and form ("steer curve:
+/* st; a failure's message named by a's command and form ("steer curve:
  * ..."): the command layer gives the core's message its context. */
 enum ks_status gram_named(const struct cmd_args *a, enum ks_status st, struct ks_err *err);
 /* Another row of the table a's command is a row of (commands.h: enum

@@ -262,7 +262,7 @@ static int l_load(lua_State *L)
 {
 	const char *path = luaL_checkstring(L, 1);
 	struct session *s = malloc(sizeof *s);
-	char *argv[] = { "load", (char *)path, NULL };
+	char *argv[] = { (char *)ks_commands[KC_LOAD].name, (char *)path, NULL };
 	struct rec *r = NULL;
 	struct ks_err err;
 	if (!s)
@@ -384,18 +384,18 @@ static int open_kinestat(lua_State *L)
 	lua_newtable(L);
 	for (int i = 0; i < ks_ncommands; i++) {
 		const char *n = ks_commands[i].name;
-		if (!strcmp(n, "quit") || !strcmp(n, "run") || !strcmp(n, "load"))
+		if (i == KC_QUIT || i == KC_RUN || i == KC_LOAD) /* functions of their own, below */
 			continue;
 		lua_pushstring(L, n);
 		lua_pushcclosure(L, l_module_command, 1);
 		lua_setfield(L, -2, n);
 	}
 	lua_pushcfunction(L, l_load);
-	lua_setfield(L, -2, "load");
+	lua_setfield(L, -2, ks_commands[KC_LOAD].name);
 	lua_pushcfunction(L, l_run);
-	lua_setfield(L, -2, "run");
+	lua_setfield(L, -2, ks_commands[KC_RUN].name);
 	lua_pushcfunction(L, l_quit);
-	lua_setfield(L, -2, "quit");
+	lua_setfield(L, -2, ks_commands[KC_QUIT].name);
 	lua_pushcfunction(L, l_live);
 	lua_setfield(L, -2, "vehicle");
 	lua_pushcfunction(L, l_shard);
@@ -520,8 +520,8 @@ static int run_too_deep(struct ks_err *err, const char *path)
 {
 	if (run_depth < MAX_RUN_DEPTH)
 		return 0;
-	ks_fail(err, KS_EINPUT, "run %s: scripts run from scripts more than %d deep (does a script run itself?)",
-		path, MAX_RUN_DEPTH);
+	ks_fail(err, KS_EINPUT, "%s %s: scripts run from scripts more than %d deep (does a script run itself?)",
+		ks_commands[KC_RUN].name, path, MAX_RUN_DEPTH);
 	return 1;
 }
 
@@ -551,7 +551,7 @@ static enum ks_status run_script_hook(struct session *s, int argc, char **argv, 
 	if (st) {
 		const char *msg = error_text(L);
 		fe_error_msg(msg);
-		ks_fail(err, KS_EINPUT, "run %s: %.*s", argv[0], (int)strcspn(msg, "\n"), msg);
+		ks_fail(err, KS_EINPUT, "%s %s: %.*s", ks_commands[KC_RUN].name, argv[0], (int)strcspn(msg, "\n"), msg);
 		lua_pop(L, 1);
 		return KS_EINPUT;
 	}

@@ -50,12 +50,11 @@ static void usage(FILE *f)
 		"  -e, --execute CMD   run one workbench command (repeatable, in order)\n"
 		"  -s, --script FILE   run a Lua study; the words after it are its ARGS\n"
 		"      --json          print each command's result as one line of JSON\n"
-		"      --plain         line-by-line workbench without the dashboard\n"
-		"      --shard K/N     mc and doe solve the K-th of N contiguous shares\n"
-		"                      (and kinestat.shard())\n"
-		"      --help          show this help;  --version  show the version\n"
-		"\n"
-		"Commands (help COMMAND in the workbench, or man kinestat):\n");
+		"      --plain         line-by-line workbench without the dashboard\n");
+	fprintf(f, "      --shard K/N     %s and %s solve the K-th of N contiguous shares\n"
+		"                      (and kinestat.shard())\n", ks_commands[KC_MC].name, ks_commands[KC_DOE].name);
+	fprintf(f, "      --help          show this help;  --version  show the version\n\n"
+		"Commands (%s COMMAND in the workbench, or man kinestat):\n", ks_commands[KC_HELP].name);
 	for (int i = 0; i < ks_ncommands; i++) {
 		const char *u = cmd_usage(&ks_commands[i], -1), *sum = ks_commands[i].summary;
 		if (strlen(u) <= 30 && 2 + 30 + 1 + strlen(sum) <= 80) {
@@ -162,7 +161,7 @@ static int load_vehicle(struct session *s, const char *path)
 {
 	struct ks_err err;
 	struct rec *r = NULL;
-	char *argv[] = { "load", (char *)path, NULL };
+	char *argv[] = { (char *)ks_commands[KC_LOAD].name, (char *)path, NULL };
 	if (cmd_execv(s, 2, argv, &r, &err)) {
 		fe_error(&err);
 		return -1;

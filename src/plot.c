@@ -535,23 +535,23 @@ static enum ks_status file_writable(const char *file, struct ks_err *err)
 	struct stat fs;
 	if (!stat(file, &fs)) {
 		if (S_ISDIR(fs.st_mode))
-			return ks_fail(err, KS_EIO, "plot: cannot write '%s': it is a directory", file);
+			return ks_fail(err, KS_EIO, "cannot write '%s': it is a directory", file);
 		if (access(file, W_OK))
-			return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s", file, strerror(errno));
+			return ks_fail(err, KS_EIO, "cannot write '%s': %s", file, strerror(errno));
 		return KS_OK;
 	}
 	if (errno != ENOENT)
-		return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s", file, strerror(errno));
+		return ks_fail(err, KS_EIO, "cannot write '%s': %s", file, strerror(errno));
 	if (!slash)
 		snprintf(dir, sizeof dir, ".");
 	else /* (the root for "/x.png") */
 		snprintf(dir, sizeof dir, "%.*s", slash == file ? 1 : (int)(slash - file), file);
 	if (stat(dir, &fs))
-		return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s", file, strerror(errno));
+		return ks_fail(err, KS_EIO, "cannot write '%s': %s", file, strerror(errno));
 	if (!S_ISDIR(fs.st_mode))
-		return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s is not a directory", file, dir);
+		return ks_fail(err, KS_EIO, "cannot write '%s': %s is not a directory", file, dir);
 	if (access(dir, W_OK | X_OK))
-		return ks_fail(err, KS_EIO, "plot: cannot write '%s': %s", file, strerror(errno));
+		return ks_fail(err, KS_EIO, "cannot write '%s': %s", file, strerror(errno));
 	return KS_OK;
 }
 
@@ -594,7 +594,7 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		if (errfd >= 0)
 			close(errfd);
 		free(script);
-		return ks_fail(err, KS_EIO, "plot: cannot make a pipe or temporary file for gnuplot: %s", strerror(e));
+		return ks_fail(err, KS_EIO, "cannot make a pipe or temporary file for gnuplot: %s", strerror(e));
 	}
 	fflush(NULL);
 	pid = fork();
@@ -605,7 +605,7 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		close(outfd);
 		close(errfd);
 		free(script);
-		return ks_fail(err, KS_EIO, "plot: cannot start gnuplot: %s", strerror(e));
+		return ks_fail(err, KS_EIO, "cannot start gnuplot: %s", strerror(e));
 	}
 	if (pid == 0) {
 		char *args[] = { "gnuplot", NULL };
@@ -658,23 +658,23 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		enum ks_status st;
 		free(outtext);
 		if (status != -1 && WIFSIGNALED(status))
-			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) was killed by signal %d", gp, WTERMSIG(status));
+			st = ks_fail(err, KS_EIO, "gnuplot (%s) was killed by signal %d", gp, WTERMSIG(status));
 		else if (status != -1 && WEXITSTATUS(status) == 127 && !done->terminal[0])
-			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) could not be started", gp);
+			st = ks_fail(err, KS_EIO, "gnuplot (%s) could not be started", gp);
 		else
-			st = ks_fail(err, KS_EIO, "plot: gnuplot (%s) failed (exit %d): %s%s%s%s", gp,
+			st = ks_fail(err, KS_EIO, "gnuplot (%s) failed (exit %d): %s%s%s%s", gp,
 				status == -1 ? -1 : WEXITSTATUS(status), msg, t->dest == PLOT_FILE ? " (drawing to '" : "",
 				t->dest == PLOT_FILE ? t->file : "", t->dest == PLOT_FILE ? "')" : "");
 		return st;
 	}
 	if (wfail) {
 		free(outtext);
-		return ks_fail(err, KS_EIO, "plot: gnuplot (%s) stopped reading the chart: %s", gp,
+		return ks_fail(err, KS_EIO, "gnuplot (%s) stopped reading the chart: %s", gp,
 			werr == EPIPE ? "broken pipe" : strerror(werr));
 	}
 	if (!done->terminal[0]) {
 		free(outtext);
-		return ks_fail(err, KS_EIO, "plot: gnuplot (%s) did not finish the chart: %s", gp, msg);
+		return ks_fail(err, KS_EIO, "gnuplot (%s) did not finish the chart: %s", gp, msg);
 	}
 	if (!strcmp(done->dest, "window") && outtext[0]) { /* no window terminal in this gnuplot */
 		done->dest = "terminal";
@@ -742,16 +742,18 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 
 	memset(done, 0, sizeof *done);
 	if (t->dest == PLOT_FILE && !plot_file_format(t->file))
-		return ks_fail(err, KS_EINPUT, "plot: cannot tell the format of '%s' (accepted: .png, .svg, .pdf)",
+		return ks_fail(err, KS_EINPUT, "cannot tell the format of '%s' (accepted: .png, .svg, .pdf)",
 			t->file ? t->file : "");
 	if (destination(t) == PLOT_TERMINAL && (t->width > DUMB_MAX || t->height > DUMB_MAX))
-		return ks_fail(err, KS_EINPUT, "plot: size %dx%d: a chart in the terminal is at most %dx%d characters",
+		return ks_fail(err, KS_EINPUT, "size %dx%d: a chart in the terminal is at most %dx%d characters",
 			t->width, t->height, DUMB_MAX, DUMB_MAX);
 	if (t->dest == PLOT_FILE && (st = file_writable(t->file, err)))
 		return st;
-	if (find_gnuplot(gp, sizeof gp))
-		return ks_fail(err, KS_EIO, "plot: gnuplot is not on PATH: install gnuplot (Debian: apt-get "
-			"install gnuplot-nox); export WHAT FILE.csv still writes the data");
+	if (find_gnuplot(gp, sizeof gp)) {
+		done->no_gnuplot = 1;
+		return ks_fail(err, KS_EIO, "gnuplot is not on PATH: install gnuplot (Debian: apt-get "
+			"install gnuplot-nox)");
+	}
 	term_given[0] = t->term_cols;
 	term_given[1] = t->term_rows;
 	if (t->dest != PLOT_FILE) {
@@ -762,22 +764,18 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 	term_given[0] = term_given[1] = 0;
 	/* a file: gnuplot draws into a new file beside it, which replaces it
 	 * only once it is whole (as save and export do) */
-	if ((st = file_replace_begin(t->file, &fn, err))) {
-		ks_err_prefix(err, "plot");
+	if ((st = file_replace_begin(t->file, &fn, err)))
 		return st;
-	}
 	if ((st = gnuplot_run(gp, sp, rows, t, done, fn.fd, err))) {
 		file_replace_abort(&fn);
 		return st;
 	}
 	if (!chart_complete(fn.fd, plot_file_format(t->file))) {
 		file_replace_abort(&fn);
-		return ks_fail(err, KS_EIO, "plot: gnuplot's chart for '%s' is incomplete (is the disk full?): the file is "
+		return ks_fail(err, KS_EIO, "gnuplot's chart for '%s' is incomplete (is the disk full?): the file is "
 			"unchanged", t->file);
 	}
-	if ((st = file_replace_commit(&fn, err)))
-		ks_err_prefix(err, "plot");
-	return st;
+	return file_replace_commit(&fn, err);
 }
 
 /* ---- CSV ------------------------------------------------------------------ */
@@ -793,7 +791,7 @@ enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err 
 	char *text;
 	enum ks_status st;
 	if (!rows || rows->type != REC_ARR)
-		return ks_fail(err, KS_EINPUT, "export: no rows to write");
+		return ks_fail(err, KS_EINPUT, "no rows to write");
 	if (rows->first)
 		for (const struct rec *k = rows->first->first; k; k = k->next)
 			sb_printf(&b, "%s%s", k == rows->first->first ? "" : ",", k->key ? k->key : "");
@@ -810,7 +808,5 @@ enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err 
 	/* a file anew, renamed into place; a device or a FIFO is written as it is */
 	st = file_replace(path, FILE_REPLACE_DEVICES, put_text, text, err);
 	free(text);
-	if (st)
-		ks_err_prefix(err, "export");
 	return st;
 }

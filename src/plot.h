@@ -74,6 +74,7 @@ struct plot_done {
 	int width, height;
 	char *text;            /* the terminal chart (dumb text or sixel), heap; or NULL */
 	char instead[200];     /* issue 14: why a window became a chart in the terminal, or "" */
+	int no_gnuplot;        /* plot_draw failed because gnuplot is not on PATH */
 };
 
 /* The format of a file name by its extension (case-insensitive). */
@@ -85,8 +86,9 @@ char *plot_script(const struct plot_spec *spec, const struct rec *rows);
 
 /* Draw the chart with the gnuplot found on PATH.  Fails with a message when
  * gnuplot is missing, cannot be started, closes its input or exits with an
- * error (its message quoted); SIGPIPE is ignored while writing.  done->text
- * must be freed by the caller. */
+ * error (its message quoted, without the command's name: the caller's);
+ * SIGPIPE is ignored while writing.  done->text must be freed by the
+ * caller. */
 enum ks_status plot_draw(const struct plot_spec *spec, const struct rec *rows,
 		const struct plot_target *t, struct plot_done *done, struct ks_err *err);
 
@@ -94,7 +96,8 @@ enum ks_status plot_draw(const struct plot_spec *spec, const struct rec *rows,
  * numbers with 10 significant digits.  Written by file_replace: anew and
  * renamed into place (a symbolic link's target, keeping its mode); a
  * character device or a FIFO (/dev/stdout) is written as it is; anything
- * else that is not a regular file is refused. */
+ * else that is not a regular file is refused (the message names the file,
+ * not the command). */
 enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err *err);
 
 #endif

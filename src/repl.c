@@ -439,8 +439,10 @@ static void run_dashboard(void)
 	S->progress = on_progress;
 	S->confirm = dashboard_confirm;
 	fe_error_hook = on_error;
-	tui_message(0, "%s", S->model.loaded ? "type a command (help lists them) or Lua; Tab completes"
-		: "no vehicle: load FILE (Tab completes file names)");
+	if (S->model.loaded)
+		tui_message(0, "type a command (%s lists them) or Lua; Tab completes", ks_commands[KC_HELP].name);
+	else
+		tui_message(0, "no vehicle: %s (Tab completes file names)", cmd_usage(&ks_commands[KC_LOAD], -1));
 	run_init();
 	tui_collect_output();
 	tui_update(S);

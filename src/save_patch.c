@@ -479,8 +479,8 @@ static enum ks_status load_text(const char *text, size_t len, struct vehicle *v,
 	return st;
 }
 
-enum ks_status save_plan(const char *file, const struct vehicle *now, int force, char **text, int *rewritten,
-		struct ks_err *err)
+enum ks_status save_plan(const char *file, const struct vehicle *now, int force, const char *forcing, char **text,
+		int *rewritten, struct ks_err *err)
 {
 	size_t len;
 	char *old;
@@ -503,8 +503,8 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	}
 	if (vfile_load(file, &was, &e)) {
 		free(old);
-		return ks_fail(err, KS_EINPUT, "%s was not written by kinestat and is no vehicle file (%s): save %s "
-			"force replaces it, or save to another file", file, e.msg, file);
+		return ks_fail(err, KS_EINPUT, "%s was not written by kinestat and is no vehicle file (%s): %s "
+			"replaces it, or save to another file", file, e.msg, forcing);
 	}
 	s = calloc(1, sizeof *s);
 	p = calloc(1, sizeof *p);
@@ -547,8 +547,8 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	free(s);
 	if (!*text) {
 		ks_fail(err, KS_EINPUT, "%s is a vehicle file written by hand (its comments and layout would be lost) "
-			"and the changes cannot be written into it in place: %s; save %s force rewrites it without its "
-			"comments, or save to another file", file, p->why, file);
+			"and the changes cannot be written into it in place: %s; %s rewrites it without its "
+			"comments, or save to another file", file, p->why, forcing);
 		free(p);
 		return KS_EINPUT;
 	}

@@ -16,8 +16,9 @@
 /* The text to write over file, or *text NULL when the model is to be
  * written anew (vfile_write); *rewritten: the numbers changed in place.
  * Fails (KS_EINPUT, the message naming the file and what) when the file
- * would lose what a person wrote; force: never. */
-enum ks_status save_plan(const char *file, const struct vehicle *now, int force, char **text, int *rewritten,
-		struct ks_err *err);
+ * would lose what a person wrote; force: never.  forcing: the words that
+ * force it ("save FILE force"), for that message. */
+enum ks_status save_plan(const char *file, const struct vehicle *now, int force, const char *forcing, char **text,
+		int *rewritten, struct ks_err *err);
 
 #endif

@@ -574,7 +574,7 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 					L->pt[i], axes[j], c->pt[i][j], SUSP_MAX_COORD);
 		}
 	if (!isfinite(c->ks) || c->ks < 0 || c->ks > SUSP_MAX_RATE)
-		return ks_fail(err, KS_EINPUT, "spring: the rate must be a number from 0 to %g N/mm", SUSP_MAX_RATE);
+		return ks_fail(err, KS_EINPUT, "the spring rate must be a number from 0 to %g N/mm", SUSP_MAX_RATE);
 	for (int k = 0; k < L->nchains; k++) {
 		const struct susp_chain *ch = &L->chain[k];
 		if (ch->kind == CHAIN_ARM &&

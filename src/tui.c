@@ -476,7 +476,8 @@ static void draw_title(void)
 			boolean(T.veh, "modified") ? " *" : "", num(T.veh, "mass"), num(T.veh, "cg.0"), num(T.veh, "cg.1"),
 			num(T.veh, "cg.2"), str(T.veh, "file"), boolean(T.veh, "modified") ? " (modified: * until saved)" : "");
 	else
-		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (load FILE)", KS_VERSION);
+		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (%s)", KS_VERSION,
+			cmd_usage(&ks_commands[KC_LOAD], -1));
 	bar(0, C_TITLE, t);
 }
 
@@ -659,9 +660,9 @@ static void draw_cornering(const struct panel *p)
 	const struct rec *r = T.corn;
 	char b[4][32], d[32];
 	int y = p->y;
-	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last corner AY)");
+	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last %s AY)", ks_commands[KC_CORNER].name);
 	if (!r) {
-		put(y++, p->x, p->w, 0, "no result yet: corner 3 solves at");
+		put(y++, p->x, p->w, 0, "no result yet: %s 3 solves at", ks_commands[KC_CORNER].name);
 		put(y++, p->x, p->w, 0, "AY = 3 m/s^2");
 		y += 4;
 	} else {
@@ -1008,12 +1009,12 @@ static void draw_status(void)
 	if (P.pages > 1)
 		snprintf(pages, sizeof pages, "F2 panels %d/%d | ", T.page + 1, P.pages);
 	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | %s%sTab completes, Ctrl-R searches, "
-		"PgUp/PgDn scroll, Ctrl-C stops, quit leaves",
+		"PgUp/PgDn scroll, Ctrl-C stops, %s leaves",
 		T.progress[0] ? "[" : "", T.progress, T.progress[0] ? "] " : "",
 		ks_target_names[T.selected >= 0 && T.selected < KS_NTARGETS ? T.selected : 0],
 		child(T.veh, "undo") ? child(T.veh, "undo")->ival : 0LL,
 		child(T.veh, "redo") ? child(T.veh, "redo")->ival : 0LL, COLS, LINES, pages,
-		T.cmp ? "baseline pinned | " : "");
+		T.cmp ? "baseline pinned | " : "", ks_commands[KC_QUIT].name);
 	bar(LINES - 2, C_BAR, t);
 }
 

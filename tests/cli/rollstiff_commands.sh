@@ -29,7 +29,7 @@ expect_err_match "^kinestat: compliance: front corner FL: bushing N4-N51: no rat
 expect_exit 1 $KS -v $V -e 'set RL.bushing 5000' -e 'compliance rear'
 expect_err_match "^kinestat: compliance: rear corner RR: bushing"
 expect_exit 1 $KS -v $E -e 'spring RL off' -e 'compliance RL'
-expect_err_match "compliance: rear corner RL: compliance: the strut spring carries no load"
+expect_err_match "compliance: rear corner RL: the strut spring carries no load"
 
 # set: a tyre rate, a bushing (all links or one), a bar's rate and points; each undoable
 expect_exit 0 $KS -v $E --json -e "save $T/before.lua" -e 'corner 3' -e 'set front.tyre_rate 100' -e 'corner 3' \
