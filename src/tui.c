@@ -477,7 +477,8 @@ static void draw_title(void)
 			boolean(T.veh, "modified") ? " *" : "", num(T.veh, "mass"), num(T.veh, "cg.0"), num(T.veh, "cg.1"),
 			num(T.veh, "cg.2"), str(T.veh, "file"), boolean(T.veh, "modified") ? " (modified: * until saved)" : "");
 	else
-		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (load FILE)", KS_VERSION);
+		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (%s)", KS_VERSION,
+			cmd_usage(&ks_commands[KC_LOAD], -1));
 	bar(0, C_TITLE, t);
 }
 
@@ -696,9 +697,9 @@ static void draw_cornering(const struct panel *p)
 	const struct rec *r = T.corn;
 	char b[4][32], d[32];
 	int y = p->y;
-	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last corner AY)");
+	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last %s AY)", ks_commands[KC_CORNER].name);
 	if (!r) {
-		put(y++, p->x, p->w, 0, "no result yet: corner 3 solves at");
+		put(y++, p->x, p->w, 0, "no result yet: %s 3 solves at", ks_commands[KC_CORNER].name);
 		put(y++, p->x, p->w, 0, "AY = 3 m/s^2");
 		y += 4;
 	} else {
@@ -1103,12 +1104,12 @@ static void draw_status(void)
 	if (P.pages > 1)
 		snprintf(pages, sizeof pages, "F2 panels %d/%d | ", T.page + 1, P.pages);
 	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | %s%sTab completes, Ctrl-R searches, "
-		"PgUp/PgDn scroll, Ctrl-C stops, quit leaves",
+		"PgUp/PgDn scroll, Ctrl-C stops, %s leaves",
 		T.progress[0] ? "[" : "", T.progress, T.progress[0] ? "] " : "",
 		ks_target_names[T.selected >= 0 && T.selected < KS_NTARGETS ? T.selected : 0],
 		child(T.veh, "undo") ? child(T.veh, "undo")->ival : 0LL,
 		child(T.veh, "redo") ? child(T.veh, "redo")->ival : 0LL, COLS, LINES, pages,
-		T.cmp ? "baseline pinned | " : "");
+		T.cmp ? "baseline pinned | " : "", ks_commands[KC_QUIT].name);
 	bar(LINES - 2, C_BAR, t);
 }
 
@@ -1264,6 +1265,14 @@ static struct rec *fetch_baseline(struct session *s, const char *cmd)
 	return r;
 }
 
+/* show TOPIC's record */
+static struct rec *fetch_show(struct session *s, int topic)
+{
+	char cmd[64];
+	snprintf(cmd, sizeof cmd, "%s %s", ks_commands[KC_SHOW].name, ks_show_topics[topic]);
+	return fetch(s, cmd);
+}
+
 void tui_update(struct session *s)
 {
 	if (!T.active)
@@ -1273,25 +1282,25 @@ void tui_update(struct session *s)
 	T.selected = s->selected;
 	if (s->model.loaded) {
 		char cmd[64];
-		T.veh = fetch(s, "show vehicle");
-		T.hp = fetch(s, "show hardpoints");
-		T.corners = fetch(s, "show corners");
+		T.veh = fetch_show(s, SHOW_VEHICLE);
+		T.hp = fetch_show(s, SHOW_HARDPOINTS);
+		T.corners = fetch_show(s, SHOW_CORNERS);
 		if (s->cornering)
 			T.corn = rec_cornering(&s->model.veh, s->cornering);
-		T.geo = fetch_if(s, ks_geometry_command);
-		snprintf(cmd, sizeof cmd, "analyze %g", s->cornering ? s->cornering->ay : 0.0);
+		T.geo = fetch_if(s, ks_commands[KC_GEOMETRY].name);
+		snprintf(cmd, sizeof cmd, "%s %g", ks_commands[KC_ANALYZE].name, s->cornering ? s->cornering->ay : 0.0);
 		T.ana = fetch_if(s, cmd);
 		if (T.ana && !child(T.ana, "axles")) { /* (only its elastic parts' keys are shown) */
 			rec_free(T.ana);
 			T.ana = NULL;
 		}
 		if (s->baseline) { /* the changes since the baseline: compare's, and the baseline's own records */
-			T.cmp = fetch_if(s, "compare");
-			T.bgeo = fetch_baseline(s, ks_geometry_command);
+			T.cmp = fetch_if(s, ks_commands[KC_COMPARE].name);
+			T.bgeo = fetch_baseline(s, ks_commands[KC_GEOMETRY].name);
 			T.bana = fetch_baseline(s, cmd);
 			if (s->cornering) {
-				snprintf(cmd, sizeof cmd, "corner %.17g model=%s", s->cornering->ay,
-					corn_model_names[s->cornering->model]);
+				snprintf(cmd, sizeof cmd, "%s %.17g %s=%s", ks_commands[KC_CORNER].name, s->cornering->ay,
+					gram_opt_key(&ks_commands[KC_CORNER].forms[0], A_MODEL), corn_model_names[s->cornering->model]);
 				T.bcorn = fetch_baseline(s, cmd);
 			}
 		}
