@@ -222,8 +222,10 @@ struct steps {
  * what it means, its formula and the numbers (st->b, taken) */
 static void step(struct steps *st, const char *eqs, const char *title, const char *means, const char *formula)
 {
-	struct rec *o = rec_label(rec_table(rec_obj(st->arr, NULL), REC_T_SECTION), title);
-	rec_table(rec_str(o, "title", title), REC_T_HIDE);
+	struct rec *o = rec_table(rec_obj(st->arr, NULL), REC_T_SECTION);
+	/* (the label is the record's own copy of the title: a title may be
+	 * built in the caller's buffer) */
+	rec_label(o, rec_table(rec_str(o, "title", title), REC_T_HIDE)->str);
 	if (eqs) /* (in the table the title says them) */
 		rec_table(rec_str(o, "equations", eqs), REC_T_HIDE);
 	rec_label(rec_str(o, "means", means), "means");
