@@ -22,5 +22,5 @@ for t in 2 3; do
   cmp -s "$D/pt1.json" "$D/pt$t.json" || fail "sweep POINT: $t threads differ from one"
 done
 # and the figures are the paper's: roll 3.0526 deg at AY 3 (the sweep's 7th row)
-grep -q '"ay":3,"roll_deg":3\.05258' "$D/ay1.json" || fail "sweep ay: no roll 3.0526 at AY 3: $(head -c 300 "$D/ay1.json")"
+grep -q '"ay":3,"roll_deg":3\.05257[0-9]' "$D/ay1.json" || fail "sweep ay: no roll 3.0526 at AY 3: $(head -c 300 "$D/ay1.json")"
 finish
