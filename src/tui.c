@@ -280,6 +280,15 @@ static void bar(int y, int pair, const char *text)
 	char vis[1024];
 	snprintf(vis, sizeof vis, "%s", text);
 	visible(vis, vis, strlen(vis)); /* in place: it never grows */
+	/* too long for the line: its last " | " fields left out whole, not cut */
+	while ((int)strlen(vis) > COLS) {
+		char *sep = NULL;
+		for (char *p = strstr(vis, " | "); p; p = strstr(p + 1, " | "))
+			sep = p;
+		if (!sep || sep == vis)
+			break;
+		*sep = 0;
+	}
 	attron(a);
 	mvhline(y, 0, ' ', COLS);
 	mvaddnstr(y, 0, vis, COLS);
@@ -1103,8 +1112,8 @@ static void draw_status(void)
 	char t[512], pages[48] = "";
 	if (P.pages > 1)
 		snprintf(pages, sizeof pages, "F2 panels %d/%d | ", T.page + 1, P.pages);
-	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | %s%sTab completes, Ctrl-R searches, "
-		"PgUp/PgDn scroll, Ctrl-C stops, %s leaves",
+	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | %s%sTab completes | Ctrl-R searches | "
+		"PgUp/PgDn scroll | Ctrl-C stops | %s leaves", /* (as many as fit: bar) */
 		T.progress[0] ? "[" : "", T.progress, T.progress[0] ? "] " : "",
 		ks_target_names[T.selected >= 0 && T.selected < KS_NTARGETS ? T.selected : 0],
 		child(T.veh, "undo") ? child(T.veh, "undo")->ival : 0LL,
