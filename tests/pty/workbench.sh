@@ -211,15 +211,21 @@ keys 'set front.N3 1401.5 420 700' Enter
 wait_for 'changed: set front\.N3' "the change"
 keys 'corner 3.0' Enter
 wait_for '^done: corner 3\.0' "the corner"
-screen | sed 's/ *$//' > "$tmp/readme.got"
 sed -n '/^<!-- section: workbench -->/,/^<!-- section: charts/p' README.md |
   awk '/^```text$/ && !n { n = 1; on = 1; next } on && /^```$/ { exit } on' > "$tmp/readme.want"
 # the dashboard's own rows to the letter (panels, rule, message, status, command
 # line); of the output panel (the table renderer's text) its first lines
 mine() { awk -v n="$(wc -l < "$1")" 'NR <= 24 || NR > n - 3'; }
 mine "$tmp/readme.want" < "$tmp/readme.want" > "$tmp/readme.want.mine"
-mine "$tmp/readme.got" < "$tmp/readme.got" > "$tmp/readme.got.mine"
-cmp -s "$tmp/readme.want.mine" "$tmp/readme.got.mine" || { fail "the README's dashboard differs from the screen:"; diff "$tmp/readme.want.mine" "$tmp/readme.got.mine" | head -20; }
+# (polled, as every wait here: a busy machine may show the screen mid-redraw)
+i=0
+while [ $i -lt 100 ]; do
+  screen | sed 's/ *$//' > "$tmp/readme.got"
+  mine "$tmp/readme.got" < "$tmp/readme.got" > "$tmp/readme.got.mine"
+  cmp -s "$tmp/readme.want.mine" "$tmp/readme.got.mine" && break
+  sleep 0.1; i=$((i + 1))
+done
+cmp -s "$tmp/readme.want.mine" "$tmp/readme.got.mine" || { fail "the README's dashboard differs from the screen:"; diff "$tmp/readme.want.mine" "$tmp/readme.got.mine" | head -60; }
 [ "$(wc -l < "$tmp/readme.want")" = 34 ] || fail "the README's screen is not 34 lines"
 keys 'quit!' Enter   # (the changes unsaved: quit! asks nothing)
 ended readme 0
