@@ -13,14 +13,16 @@
 #define LA_MARGIN 1e3
 /* fixed sizes as constants: the compiler unrolls the loops (GCC told so;
  * clang as it sees fit: told so, it takes minutes over this file, and
- * with the sanitizers of make fuzz more) */
-#if defined(__GNUC__)
+ * with the sanitizers of make fuzz more).  Under AddressSanitizer (make
+ * asan) neither: the same code, instrumented, took GCC half a minute to
+ * unroll and inline for a build that is not for speed. */
+#if defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
 #define LA_INLINE static inline __attribute__((always_inline))
 #define LA_PRAGMA(x) _Pragma(#x)
 #else
 #define LA_INLINE static inline
 #endif
-#if defined(__GNUC__) && !defined(__clang__)
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 #define LA_UNROLL LA_PRAGMA(GCC unroll 8)
 #else
 #define LA_UNROLL
