@@ -16,15 +16,15 @@ start one
 wait_for 'kinestat> *$' "the prompt"
 wait_for 'hardpoints front: FL \(FR mirrored\)' "the hardpoints panel"
 wait_for ' N51 +upper_arm_rear +1294\.000 +420\.000 +666\.000' "a hardpoint with its alias"
-wait_for 'FL +30\.0 +0\.8600 +22\.187' "FL K = 22.187 (SPEC 2)"
-wait_for 'RL +30\.0 +0\.8408 +21\.210' "RL K = 21.210 (SPEC 2)"
-wait_for 'S_H v +423\.8 +-167\.3 +2222\.2 mm/rad' "FL's S_H, v (SPEC 2)"
+wait_for 'FL +30\.0 +0\.8600 +22\.187' "FL K = 22.187 (the paper's Table 4)"
+wait_for 'RL +30\.0 +0\.8408 +21\.210' "RL K = 21.210 (the paper's Table 4)"
+wait_for 'S_H v +423\.8 +-167\.3 +2222\.2 mm/rad' "FL's S_H, v (the paper's Table 4)"
 wait_for '^.* w +0\.729 +-0\.617 +0\.296' "FL's S_H, w"
-wait_for 'r_s s +0\.117 +-0\.439 +0\.891' "FL's r_s, s (SPEC 2)"
+wait_for 'r_s s +0\.117 +-0\.439 +0\.891' "FL's r_s, s (the paper's Table 4)"
 wait_for 'r x s +669\.0 +-1169\.8 +-664\.2 mm' "FL's r_s, r x s"
 wait_for 'AY>0 left turn; roll>0 left side up;' "the sign conventions"
 
-# corner 3.0: the roll of SPEC 4 (3.053 deg) appears on the dashboard
+# corner 3.0: the paper's roll at AY 3 (3.053 deg) appears on the dashboard
 keys 'corner 3.0' Enter
 wait_for 'roll +3\.05[0-9]* deg' "the cornering panel with roll 3.05"
 wait_for 'converged after' "the converged flag"
