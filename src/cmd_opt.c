@@ -40,7 +40,7 @@ static struct rec *axle_fields(struct rec *o, const struct opt_axle *a)
 	rec_label(rec_num(o, "K_before", a->K_before, "N/mm"), "K before (eq. 25)");
 	rec_label(rec_num(o, "K_after", a->K_after, "N/mm"), "K after (eq. 36)");
 	rec_label(rec_num(o, "gain_pct", a->gain_pct, "%"), "gain");
-	rec_label(rec_vec(o, "N1_before", a->N1_before, 3, "mm"), "N1 before (carrier)");
+	rec_label(rec_vec(o, "N1_before", a->N1_before, 3, "mm"), "N1 before (strut lower joint)");
 	rec_label(rec_vec(o, "N3_before", a->N3_before, 3, "mm"), "N3 before (body)");
 	rec_label(rec_vec(o, "N1", a->N1, 3, "mm"), "N1 after");
 	rec_label(rec_vec(o, "N3", a->N3, 3, "mm"), "N3 after");
