@@ -12,16 +12,27 @@
 #include "study.h"
 
 #include <stdlib.h>
+#include <time.h>
 
 struct squares {
 	double *out;
 	int *worker_seen;
+	int wait_other;  /* item 0 waits until a worker other than the first has run one */
+	int other_ran;
 };
 
 static void square(void *ctx, int i, int w)
 {
 	struct squares *s = ctx;
 	double x = i;
+	/* the first item waits (a bounded poll, 10 s at most) until another
+	 * worker has run one, when there is another: that a second worker
+	 * takes items never depends on how fast the first one is */
+	if (w > 0)
+		__atomic_store_n(&s->other_ran, 1, __ATOMIC_RELEASE);
+	if (i == 0 && s->wait_other)
+		for (int k = 0; k < 10000 && !__atomic_load_n(&s->other_ran, __ATOMIC_ACQUIRE); k++)
+			nanosleep(&(struct timespec){ 0, 1000000 }, NULL);
 	for (int k = 0; k < 200; k++) /* a little work, so that threads overlap */
 		x = x * 0.5 + i * 0.5;
 	s->out[i] = x * x + 1e-3 * i;
@@ -47,13 +58,15 @@ int main(void)
 		enum { N = 5000 };
 		static double ref[N], got[N];
 		int seen[8] = { 0 };
-		struct squares s = { ref, seen };
+		struct squares s = { ref, seen, 0, 0 };
 		struct par_run r = { .n = N, .nthreads = 1, .job = square, .ctx = &s };
 		CHECK(par_run(&r) == N);
 		for (int t = 2; t <= 8; t++) {
 			s.out = got;
 			memset(got, 0, sizeof got);
 			r.nthreads = t;
+			s.wait_other = 1;
+			s.other_ran = 0;
 			CHECK(par_run(&r) == N);
 			CHECK(!memcmp(got, ref, sizeof got));
 		}
@@ -64,7 +77,7 @@ int main(void)
 		enum { N = 20000 };
 		static double out[N];
 		int seen[4] = { 0 }, at = 3000;
-		struct squares s = { out, seen };
+		struct squares s = { out, seen, 0, 0 };
 		for (int t = 1; t <= 3; t++) {
 			struct par_run r = { .n = N, .nthreads = t, .chunk = 50, .job = square, .ctx = &s, .poll = stop_at,
 				.poll_ctx = &at };
