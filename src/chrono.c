@@ -409,14 +409,16 @@ static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *
 		return ks_fail(err, KS_EINPUT, "%s: a suspension template replaces one axle of the vehicle: load a vehicle "
 			"first (or import a Chrono vehicle file, which brings both axles)", path);
 	if (opt->axle != KS_FRONT && opt->axle != KS_REAR)
-		return ks_fail(err, KS_EINPUT, "%s: axle: say which axle the suspension template replaces (axle=%s or "
-			"axle=%s)", path, ks_axle_names[KS_FRONT], ks_axle_names[KS_REAR]);
+		return ks_fail(err, KS_EINPUT, "%s: axle: say which axle the suspension template replaces (%s%s%s or "
+			"%s%s%s)", path, opt->axle_key ? opt->axle_key : "", opt->axle_key ? "=" : "", ks_axle_names[KS_FRONT],
+			opt->axle_key ? opt->axle_key : "", opt->axle_key ? "=" : "", ks_axle_names[KS_REAR]);
 	R = opt->tyre_radius;
 	snprintf(why, sizeof why, "given");
 	if (R == 0 && !(R = stated_radius(base, opt->axle, why, sizeof why)))
 		return ks_fail(err, KS_EINPUT, "%s: tyre_radius: a Chrono suspension file gives no tyre radius and the %s "
-			"axle it replaces states none (no tyre_radius or wheel_center in its vehicle file): give it as "
-			"tyre_radius=MM", path, ks_axle_names[opt->axle]);
+			"axle it replaces states none (no tyre_radius or wheel_center in its vehicle file): give it%s%s%s",
+			path, ks_axle_names[opt->axle], opt->tyre_radius_key ? " as " : "",
+			opt->tyre_radius_key ? opt->tyre_radius_key : "", opt->tyre_radius_key ? "=MM" : " (mm)");
 	if ((st = check_radius(path, R, err)))
 		return st;
 	if ((st = doc_template(doc, R, c, &a, err))) {
@@ -560,11 +562,12 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 	vec3 cg = { 0, 0, 0 }, loc[KS_NAXLES];
 
 	if (opt->axle >= 0)
-		return ks_fail(err, KS_EINPUT, "%s: axle: a vehicle file brings both axles (axle= names the axle a "
-			"suspension template replaces)", d->path);
+		return ks_fail(err, KS_EINPUT, "%s: axle: a vehicle file brings both axles (an axle is named for a "
+			"suspension template only)", d->path);
 	if (opt->tyre_radius == 0)
 		return ks_fail(err, KS_EINPUT, "%s: tyre_radius: a Chrono vehicle file gives no tyre radius (its tyres are "
-			"files of their own): give it as tyre_radius=MM", d->path);
+			"files of their own): give it%s%s%s", d->path, opt->tyre_radius_key ? " as " : "",
+			opt->tyre_radius_key ? opt->tyre_radius_key : "", opt->tyre_radius_key ? "=MM" : " (mm)");
 	if ((st = cj_string(d, d->root, "", "Template", "the vehicle's template", &s, err)))
 		return st;
 	if (strcmp(s, "WheeledVehicle") && strcmp(s, "Vehicle"))

@@ -109,6 +109,9 @@ struct chrono_import {
 struct chrono_options {
 	int axle;                   /* a template's: KS_FRONT or KS_REAR (-1: not given; a vehicle file wants -1) */
 	double tyre_radius;         /* mm, > 0; 0: not given (a template then takes the replaced axle's) */
+	/* the words that give them (import's axle= and tyre_radius=, from the
+	 * command table), for the messages that ask for one; NULL: none */
+	const char *axle_key, *tyre_radius_key;
 };
 
 /* Import the Chrono JSON file at path: a suspension template replaces the

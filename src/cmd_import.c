@@ -42,7 +42,8 @@ enum ks_status cmd_import(struct session *s, const struct cmd_args *a, struct re
 {
 	const char *file = args_word(a, A_FILE, "");
 	const struct garg *ax = args_get(a, A_AXLE), *tr = args_get(a, A_TYRE_RADIUS);
-	struct chrono_options o = { ax ? ax->index : -1, tr ? tr->num : 0 };
+	struct chrono_options o = { ax ? ax->index : -1, tr ? tr->num : 0, gram_opt_key(a->form, A_AXLE),
+		gram_opt_key(a->form, A_TYRE_RADIUS) };
 	struct vehicle *next = malloc(sizeof *next);
 	struct chrono_import *info = malloc(sizeof *info);
 	char what[1200];

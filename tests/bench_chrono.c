@@ -25,7 +25,7 @@ int main(void)
 		return 1;
 	}
 	for (size_t r = 0; r < sizeof runs / sizeof runs[0]; r++) {
-		struct chrono_options o = { runs[r].axle, 300 };
+		struct chrono_options o = { runs[r].axle, 300, NULL, NULL };
 		const int n = 200;
 		char name[96];
 		double t = bench_now();

@@ -73,7 +73,7 @@ static const char *variant(const char *from, const char *name, const char *a, co
 	return path;
 }
 
-static const struct chrono_options front300 = { KS_FRONT, 300 }, rear300 = { KS_REAR, 300 };
+static const struct chrono_options front300 = { KS_FRONT, 300, NULL, NULL }, rear300 = { KS_REAR, 300, NULL, NULL };
 
 static void test_templates(void)
 {
@@ -201,7 +201,7 @@ static void test_vehicle(void)
 	static struct chrono_import info;
 	static struct cornering a, b;
 	struct ks_err err;
-	struct chrono_options o = { -1, 300 };
+	struct chrono_options o = { -1, 300, NULL, NULL };
 
 	TEST("Chrono import WheeledVehicle: both axles at their locations, O below the chassis CG: vehicles/macpherson.lua again") {
 		CHECK(chrono_import(DATA "vehicle/Vehicle_MacPherson.json", NULL, &o, &v, &info, &err) == KS_OK);
@@ -294,20 +294,21 @@ static void test_bad(void)
 	}
 	TEST("bad use: no tyre radius, no axle (or one for a vehicle file), no vehicle to replace, a missing file: each "
 	     "said, nothing written") {
-		struct chrono_options none = { KS_FRONT, 0 }, noaxle = { -1, 300 };
+		/* (the words that ask for them are the command's: none here but in "none") */
+		struct chrono_options none = { KS_FRONT, 0, "axle", "tyre_radius" }, noaxle = { -1, 300, NULL, NULL };
 		refused(DATA "MacPhersonStrut.json", &paper, &noaxle, KS_EINPUT, "axle: say which axle", NULL);
 		refused(DATA "MacPhersonStrut.json", NULL, &front300, KS_EINPUT, "load a vehicle first", NULL);
 		refused(DATA "no_such_file.json", &paper, &front300, KS_EIO, "cannot open", NULL);
 		{
 			/* a front axle that states no tyre radius (no wheel_center, no tyre_radius) */
 			static struct vehicle bare;
-			struct chrono_options neg = { KS_FRONT, -300 }, noaxle0 = { -1, 0 };
+			struct chrono_options neg = { KS_FRONT, -300, NULL, NULL }, noaxle0 = { -1, 0, NULL, NULL };
 			bare = paper;
 			bare.corner[KS_FL].given &= ~(1u << susp_layout(bare.corner[KS_FL].kind)->wheel_center);
 			refused(DATA "MacPhersonStrut.json", &bare, &none, KS_EINPUT, "tyre_radius: a Chrono suspension file "
 				"gives no tyre radius and the front axle it replaces states none", "give it as tyre_radius=MM");
 			refused(DATA "vehicle/Vehicle_MacPherson.json", &paper, &noaxle0, KS_EINPUT, "tyre_radius: a Chrono "
-				"vehicle file gives no tyre radius", "give it as tyre_radius=MM");
+				"vehicle file gives no tyre radius", "give it (mm)");
 			refused(DATA "MacPhersonStrut.json", &paper, &neg, KS_EINPUT, "tyre_radius: give the tyre radius in mm",
 				NULL);
 			refused(DATA "vehicle/Vehicle_MacPherson.json", &paper, &front300, KS_EINPUT, "axle: a vehicle file "
@@ -317,7 +318,7 @@ static void test_bad(void)
 	TEST("Chrono import default: a template given no tyre radius takes the replaced axle's (FL's wheel_center: 300 mm)") {
 		static struct vehicle v, w;
 		static struct chrono_import info, given;
-		struct chrono_options none = { KS_FRONT, 0 };
+		struct chrono_options none = { KS_FRONT, 0, NULL, NULL };
 		struct ks_err err;
 		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &none, &v, &info, &err) == KS_OK);
 		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &front300, &w, &given, &err) == KS_OK);
@@ -347,7 +348,7 @@ static void test_bad(void)
 			{ "chrono/bad_type.json", KS_EINPUT,
 			  "\"Axles\"[1]: tests/data/chrono/bad_type.json: \"Spring\".\"Spring Coefficient\"" },
 		};
-		struct chrono_options o = { -1, 300 };
+		struct chrono_options o = { -1, 300, NULL, NULL };
 		for (int i = 0; i < 2; i++) {
 			const char *p = variant("vehicle/Vehicle_MacPherson.json", "veh_bad.json", "chrono/MultiLink.json",
 				cases[i].to, NULL, NULL);
