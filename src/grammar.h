@@ -119,7 +119,7 @@ struct command {
 	unsigned flags;
 	cmd_fn run;
 	const char *lead_noun;     /* what the forms' leads are ("chart"), for messages */
-	struct gform forms[G_MAXFORMS];
+	const struct gform *forms; /* ended by an empty form (commands.c: FORMS), at most G_MAXFORMS */
 };
 
 /* ---- the parse ------------------------------------------------------------ */
