@@ -91,13 +91,8 @@ static int ay_poll(void *ctx, int prefix, int done)
 {
 	struct ay_rows *A = ctx;
 	char what[96];
-	if (session_interrupted(A->s)) {
-		A->stopped = 1;
-		return 1;
-	}
 	snprintf(what, sizeof what, "cornering at AY = %g m/s^2", range_value(A->a0, A->step, prefix));
-	session_progress(A->s, (double)done / A->n, what);
-	return 0;
+	return session_poll(A->s, &A->stopped, (double)done / A->n, what);
 }
 
 enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,

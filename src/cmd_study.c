@@ -136,13 +136,8 @@ static int study_poll(void *ctx, int prefix, int done)
 	struct poll_ctx *p = ctx;
 	char what[96];
 	(void)prefix;
-	if (session_interrupted(p->s)) {
-		p->stopped = 1;
-		return 1;
-	}
 	snprintf(what, sizeof what, "%d of %ld %s", done, p->n, p->what);
-	session_progress(p->s, p->n ? (double)done / p->n : 1, what);
-	return 0;
+	return session_poll(p->s, &p->stopped, p->n ? (double)done / p->n : 1, what);
 }
 
 /* items 0 .. m-1 of a study on nt threads (chunk 0: par_run's choice),

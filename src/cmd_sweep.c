@@ -106,14 +106,8 @@ static int point_poll(void *ctx, int prefix, int done)
 {
 	struct point_sweep *P = ctx;
 	char what[96];
-	(void)done;
-	if (session_interrupted(P->s)) {
-		P->stopped = 1;
-		return 1;
-	}
 	snprintf(what, sizeof what, "what-if at %g mm", range_value(P->from, P->step, prefix));
-	session_progress(P->s, (double)done / P->n, what);
-	return 0;
+	return session_poll(P->s, &P->stopped, (double)done / P->n, what);
 }
 
 static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
