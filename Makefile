@@ -21,13 +21,13 @@ LINK       = $(CC) $(CFLAGS) $(SANFLAGS) $(LDFLAGS)
 # Linked statically, so that a process starts as fast as a C program that
 # does nothing (README, Speed): Lua, readline, ncurses and json-c from their
 # .a files, and the reference LAPACK/BLAS (liblapack-dev, libblas-dev: their
-# own directories, since the liblapack.a alternative may be OpenBLAS's)
-# with the Fortran runtime they call.  Only NLopt (no .a in Debian) and
-# the C library are shared.
+# own directories, since the liblapack.a alternative may be OpenBLAS's),
+# without the Fortran run-time library: the one routine of it that they
+# call is in src/linalg.c.  Only NLopt (no .a in Debian) and the C library
+# are shared.
 MULTIARCH   = $(shell $(CC) -print-multiarch)
 LAPACK_LIBS = /usr/lib/$(MULTIARCH)/liblapacke.a /usr/lib/$(MULTIARCH)/lapack/liblapack.a \
-              /usr/lib/$(MULTIARCH)/blas/libblas.a \
-              $(shell $(CC) -print-file-name=libgfortran.a) $(shell $(CC) -print-file-name=libquadmath.a)
+              /usr/lib/$(MULTIARCH)/blas/libblas.a
 LIBS       = -Wl,-Bstatic $(shell pkg-config --libs lua5.4 readline ncursesw json-c) -Wl,-Bdynamic \
              $(LAPACK_LIBS) $(shell pkg-config --libs nlopt) -static-libgcc -pthread -lm -ldl $(LDLIBS)
 

@@ -540,3 +540,52 @@ int la_solve_small(const double *A, int n, double *b, double pivot_min)
 	}
 	return 0;
 }
+
+/* ---- what LAPACK calls back -------------------------------------------- */
+
+/* An illegal argument: the reference LAPACK reports it through XERBLA,
+ * which prints and then stops the program; LAPACKE through LAPACKE_xerbla,
+ * which prints.  Here neither does anything: the routine returns INFO < 0,
+ * the LAPACKE call above returns it, and the caller fails with its own
+ * message (the core never prints, and a bad call must not end the
+ * workbench). */
+void xerbla_(const char *srname, const int *info, size_t srname_len);
+void LAPACKE_xerbla(const char *name, lapack_int info);
+
+void xerbla_(const char *srname, const int *info, size_t srname_len)
+{
+	(void)srname, (void)info, (void)srname_len;
+}
+
+void LAPACKE_xerbla(const char *name, lapack_int info)
+{
+	(void)name, (void)info;
+}
+
+/* Fortran's concatenation, DEST = S1 // S2 padded with blanks to destlen
+ * characters (GNU Fortran's calling convention: the lengths as size_t).
+ * It is the only routine of the Fortran run-time library that the LAPACK
+ * routines kinestat calls need (dgesvd joins its two one-letter job options
+ * for ILAENV).  Defined here, it keeps that library out of the program: the
+ * library's initialisation of its I/O units, at every start, cost a process
+ * 16 page faults and a tenth of its time (README, Speed). */
+void _gfortran_concat_string(size_t destlen, char *dest, size_t len1, const char *s1, size_t len2,
+		const char *s2);
+
+void _gfortran_concat_string(size_t destlen, char *dest, size_t len1, const char *s1, size_t len2,
+		const char *s2)
+{
+	if (len1 >= destlen) {
+		memcpy(dest, s1, destlen);
+		return;
+	}
+	memcpy(dest, s1, len1);
+	dest += len1;
+	destlen -= len1;
+	if (len2 >= destlen) {
+		memcpy(dest, s2, destlen);
+		return;
+	}
+	memcpy(dest, s2, len2);
+	memset(dest + len2, ' ', destlen - len2);
+}

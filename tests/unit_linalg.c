@@ -8,6 +8,7 @@
 
 #include <lapacke.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 /* a reproducible generator: no hidden state */
 static double uniform(unsigned long long *s)
@@ -257,8 +258,61 @@ static void test_solve(void)
 	}
 }
 
+/* the reference LAPACK's error handler stops the program (with status 0):
+ * if a call under test ends the program, this fails it */
+static volatile int in_lapack_call;
+static int saved_stdout = -1;
+
+static void stopped_inside_lapack(void)
+{
+	if (in_lapack_call) {
+		fflush(stdout);
+		dup2(saved_stdout, 1);
+		printf("FAIL LAPACK ended the program on an illegal argument\n");
+		fflush(stdout);
+		_exit(1);
+	}
+}
+
+/* An illegal argument comes back as INFO < 0, printing nothing and ending
+ * nothing (src/linalg.c: what LAPACK calls back); dgesvd's own Fortran
+ * string concatenation is ours too, and its SVD exact. */
+static void test_callbacks(void)
+{
+	TEST("LAPACK: an illegal argument returns INFO < 0; nothing printed, the program goes on") {
+		double a[4] = { 1, 2, 3, 4 }, s[2], u[1], vt[4], work[64];
+		FILE *cap = tmpfile();
+		lapack_int bad_job, bad_layout, bad_n;
+		saved_stdout = dup(1);
+		CHECK(cap && saved_stdout >= 0);
+		fflush(stdout);
+		dup2(fileno(cap), 1);
+		in_lapack_call = 1;
+		bad_job = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'X', 'A', 2, 2, a, 2, s, u, 1, vt, 2, work, 64);
+		bad_n = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', 2, -1, a, 2, s, u, 1, vt, 2, work, 64);
+		bad_layout = LAPACKE_dgesvd_work(0, 'N', 'A', 2, 2, a, 2, s, u, 1, vt, 2, work, 64);
+		in_lapack_call = 0;
+		fflush(stdout);
+		dup2(saved_stdout, 1);
+		CHECK(bad_job == -2); /* (LAPACKE counts its layout argument: JOBU is the second) */
+		CHECK(bad_n == -5);
+		CHECK(bad_layout == -1);
+		CHECK(cap && ftell(cap) == 0);
+		if (cap)
+			fclose(cap);
+	}
+	TEST("LAPACK: dgesvd after those, with our concatenation of its options: sv of [[3 0] [4 5]] = 3 sqrt 5, sqrt 5") {
+		double a[4] = { 3, 4, 0, 5 }, s[2], u[1], vt[4], work[64];
+		CHECK(LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', 2, 2, a, 2, s, u, 1, vt, 2, work, 64) == 0);
+		CHECK_NEAR(s[0], 3 * sqrt(5), 1e-14);
+		CHECK_NEAR(s[1], sqrt(5), 1e-14);
+	}
+}
+
 int main(void)
 {
+	atexit(stopped_inside_lapack);
+	test_callbacks();
 	test_wrenches();
 	test_known();
 	test_solve();
