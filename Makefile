@@ -23,13 +23,19 @@ LINK       = $(CC) $(CFLAGS) $(SANFLAGS) $(LDFLAGS)
 # .a files, and the reference LAPACK/BLAS (liblapack-dev, libblas-dev: their
 # own directories, since the liblapack.a alternative may be OpenBLAS's),
 # without the Fortran run-time library: the one routine of it that they
-# call is in src/linalg.c.  Only NLopt (no .a in Debian) and the C library
-# are shared.
+# call is in src/linalg.c.  Only the C library and libm are loaded at
+# start; NLopt (no .a in Debian) is opened by name when an optimisation
+# first runs (src/nlopt_loader.c), its name the SONAME of the libnlopt.so
+# the compiler finds.
 MULTIARCH   = $(shell $(CC) -print-multiarch)
 LAPACK_LIBS = /usr/lib/$(MULTIARCH)/liblapacke.a /usr/lib/$(MULTIARCH)/lapack/liblapack.a \
               /usr/lib/$(MULTIARCH)/blas/libblas.a
 LIBS       = -Wl,-Bstatic $(shell pkg-config --libs lua5.4 readline ncursesw json-c) -Wl,-Bdynamic \
-             $(LAPACK_LIBS) $(shell pkg-config --libs nlopt) -static-libgcc -pthread -lm -ldl $(LDLIBS)
+             $(LAPACK_LIBS) -static-libgcc -pthread -lm -ldl $(LDLIBS)
+NLOPT_SONAME = $(shell objdump -p "$$($(CC) -print-file-name=libnlopt.so)" 2>/dev/null | sed -n 's/^ *SONAME *//p')
+$(O)src/nlopt_loader.o: ALL_CPPFLAGS += $(if $(NLOPT_SONAME),-DKS_NLOPT_SONAME='"$(NLOPT_SONAME)"')
+# the unit tests that compare with NLopt run directly link it
+TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt)
 
 # O: where the objects and programs go; empty, here; make asan and make
 # ubsan build the same sources under build/asan/ and build/ubsan/ with
@@ -39,7 +45,7 @@ SANFLAGS =
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
-       roll_stiffness wheel_loads roll_report optimize model record quantities geometry travel steering \
+       roll_stiffness wheel_loads roll_report nlopt_loader optimize model record quantities geometry travel steering \
        study parallel plausible
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader and the Chrono importer; no curses, no readline,
@@ -116,7 +122,7 @@ TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 
 $(O)tests/unit%: tests/unit%.c $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(TEST_LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
 $(O)tests/out/suspension_row.o: src/suspension.c
@@ -125,6 +131,16 @@ $(O)tests/out/suspension_row.o: src/suspension.c
 $(O)tests/unit_layout: tests/unit_layout.c $(O)tests/out/suspension_row.o $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/suspension_row.o $(CMDLIB) \
+	  $(LIB) $(LIBS)
+
+# unit_nlopt_missing: the core and the layer with a loader that looks for
+# NLopt under another name, as on a machine without it
+$(O)tests/out/nlopt_missing.o: src/nlopt_loader.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_NLOPT_SONAME='"libnlopt-missing.so.0"' -c -o $@ src/nlopt_loader.c
+$(O)tests/unit_nlopt_missing: tests/unit_nlopt_missing.c $(O)tests/out/nlopt_missing.o $(CMDLIB) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/nlopt_missing.o $(CMDLIB) \
 	  $(LIB) $(LIBS)
 
 tests/bench_%: tests/bench_%.c $(CMDLIB) $(LIB)
@@ -141,7 +157,7 @@ endif
 .PHONY: FORCE
 
 -include $(CORE_OBJ:.o=.d) $(LAYER_OBJ:.o=.d) $(FRONT_OBJ:.o=.d) $(UNIT_BIN:=.d) $(BENCH_BIN:=.d) \
-	$(O)tests/out/suspension_row.d
+	$(O)tests/out/suspension_row.d $(O)tests/out/nlopt_missing.d
 
 # make check: the normal build and every test, then the sanitizer pass; the
 # builds on every core unless make was given -j; the fuzz targets (issue

@@ -3,9 +3,9 @@
 #include "optimize.h"
 
 #include "linalg.h"
+#include "nlopt_loader.h"
 
 #include <math.h>
-#include <nlopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -329,7 +329,10 @@ enum ks_status opt_strut_K(const struct vehicle *v, int axle, const struct opt_m
 	int nstart = 0, nbest = 0;
 	enum ks_status st;
 	nlopt_opt opt;
+	const struct nlopt_fns *nl = nlopt_fns(err);
 
+	if (!nl)
+		return KS_EIO;
 	if ((st = axle_setup(v, axle, &f, err)))
 		return st;
 	b = &v->box[axle];
@@ -367,20 +370,20 @@ enum ks_status opt_strut_K(const struct vehicle *v, int axle, const struct opt_m
 	}
 	nstart += nbest;
 
-	opt = nlopt_create(NLOPT_LD_SLSQP, 6);
+	opt = nl->create(NLOPT_LD_SLSQP, 6);
 	if (!opt)
 		return ks_fail(err, KS_ENOMEM, "out of memory for NLopt");
-	nlopt_set_lower_bounds(opt, lb);
-	nlopt_set_upper_bounds(opt, ub);
-	nlopt_set_max_objective(opt, k_objective, &d);
-	nlopt_set_xtol_abs1(opt, 1e-9);
-	nlopt_set_ftol_rel(opt, 1e-13);
-	nlopt_set_maxeval(opt, 500);
+	nl->set_lower_bounds(opt, lb);
+	nl->set_upper_bounds(opt, ub);
+	nl->set_max_objective(opt, k_objective, &d);
+	nl->set_xtol_abs1(opt, 1e-9);
+	nl->set_ftol_rel(opt, 1e-13);
+	nl->set_maxeval(opt, 500);
 	for (int i = 0; i < nstart; i++) {
 		double K;
 		nlopt_result r;
 		memcpy(x, starts[i], sizeof x);
-		r = nlopt_optimize(opt, x, &K);
+		r = nl->optimize(opt, x, &K);
 		if (r > 0 || r == NLOPT_ROUNDOFF_LIMITED) {
 			/* the answer must lie in the box: clip round-off */
 			for (int j = 0; j < 6; j++)
@@ -395,13 +398,13 @@ enum ks_status opt_strut_K(const struct vehicle *v, int axle, const struct opt_m
 			char what[64];
 			snprintf(what, sizeof what, "%s axle, max K: local run %d of %d", ks_axle_names[axle], i + 1, nstart);
 			if (mon->poll(mon->ctx, (i + 1.0) / nstart, what)) {
-				nlopt_destroy(opt);
+				nl->destroy(opt);
 				return ks_fail(err, KS_EINTR, "%s axle: interrupted after %d evaluations", ks_axle_names[axle],
 					d.evals);
 			}
 		}
 	}
-	nlopt_destroy(opt);
+	nl->destroy(opt);
 	if (best_K < 0)
 		return ks_fail(err, KS_ENOCONV, "%s axle: NLopt found no optimum of K", ks_axle_names[axle]);
 	from_unit(b, best_t, x);
@@ -426,6 +429,7 @@ struct rolldata {
 	enum load_model model;
 	struct cornering *c;
 	const struct opt_monitor *mon;
+	const struct nlopt_fns *nl;
 	nlopt_opt opt;
 	int evals, run, nruns, run_evals, stopped;
 };
@@ -485,7 +489,7 @@ static double roll_objective(unsigned n, const double *t, double *grad, void *da
 			d->run + 1, d->nruns, d->evals, r * 180 / M_PI);
 		if (d->mon->poll(d->mon->ctx, fmin(frac, 1.0), what)) {
 			d->stopped = 1;
-			nlopt_force_stop(d->opt);
+			d->nl->force_stop(d->opt);
 		}
 	}
 	return r;
@@ -512,6 +516,8 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 	}
 	if (!nvar)
 		return ks_fail(err, KS_EINPUT, "min roll: no axle chosen");
+	if (!(d.nl = nlopt_fns(err)))
+		return KS_EIO;
 	out->ay = ay;
 	out->model = model;
 
@@ -550,7 +556,7 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 		return st;
 	}
 
-	d.opt = nlopt_create(NLOPT_LN_BOBYQA, (unsigned)nvar);
+	d.opt = d.nl->create(NLOPT_LN_BOBYQA, (unsigned)nvar);
 	if (!d.opt) {
 		free(d.c);
 		return ks_fail(err, KS_ENOMEM, "out of memory for NLopt");
@@ -560,23 +566,23 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 		ub[j] = 1;
 		step[j] = 0.05;
 	}
-	nlopt_set_lower_bounds(d.opt, lb);
-	nlopt_set_upper_bounds(d.opt, ub);
-	nlopt_set_min_objective(d.opt, roll_objective, &d);
-	nlopt_set_initial_step(d.opt, step);
-	nlopt_set_xtol_abs1(d.opt, 1e-6);
-	nlopt_set_ftol_abs(d.opt, 1e-12);
-	nlopt_set_maxeval(d.opt, ROLL_MAXEVAL);
+	d.nl->set_lower_bounds(d.opt, lb);
+	d.nl->set_upper_bounds(d.opt, ub);
+	d.nl->set_min_objective(d.opt, roll_objective, &d);
+	d.nl->set_initial_step(d.opt, step);
+	d.nl->set_xtol_abs1(d.opt, 1e-6);
+	d.nl->set_ftol_abs(d.opt, 1e-12);
+	d.nl->set_maxeval(d.opt, ROLL_MAXEVAL);
 	/* from the max-K optimum, then from the current mounts */
 	for (d.run = 0; d.run < d.nruns; d.run++) {
 		double r;
 		nlopt_result res;
 		memcpy(x, t0[d.run], sizeof x);
 		d.run_evals = 0;
-		res = nlopt_optimize(d.opt, x, &r);
+		res = d.nl->optimize(d.opt, x, &r);
 		if (d.stopped) {
 			int n = d.evals;
-			nlopt_destroy(d.opt);
+			d.nl->destroy(d.opt);
 			free(d.c);
 			return ks_fail(err, KS_EINTR, "min roll: interrupted after %d cornering solves", n);
 		}
@@ -585,7 +591,7 @@ enum ks_status opt_strut_roll(const struct vehicle *v, const int use[KS_NAXLES],
 			memcpy(best_t, x, sizeof x);
 		}
 	}
-	nlopt_destroy(d.opt);
+	d.nl->destroy(d.opt);
 	/* never worse than the max-K optimum */
 	if (!(best_r <= fabs(out->max_K.roll)))
 		memcpy(best_t, t0[0], sizeof best_t);
