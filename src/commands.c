@@ -157,10 +157,11 @@ static const struct gopt opt_view = { "view", O_VALUE, WORDS(A_VIEW, "VIEW", ks_
 	"3d (the default), or seen from the front, the side or the top", 0 };
 static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 };
 
-/* a command's forms, ended by an empty one (gram_nforms): each command's
- * array as long as its forms, not G_MAXFORMS (the table's pointers are
- * relocated at every start: a smaller table starts a process faster) */
-#define FORMS(...) (const struct gform[]){ __VA_ARGS__, { 0 } }
+/* a command's forms and their count: an array as long as its forms, with
+ * no end marker (the table's pointers are relocated at every start, each
+ * page of them a page fault: a smaller table starts a process faster) */
+#define FORMS(...) (const struct gform[]){ __VA_ARGS__ }, \
+	(int)(sizeof (const struct gform[]){ __VA_ARGS__ } / sizeof (struct gform))
 
 const struct command ks_commands[KC_NCOMMANDS] = {
 	[KC_LOAD] = { "load", "load a vehicle file (Lua) as the live model",

@@ -127,11 +127,7 @@ const char *gram_say(const struct cmd_args *a, int id, int form, char *buf, size
 
 int gram_nforms(const struct command *c)
 {
-	int n = 0;
-	while (n < G_MAXFORMS && (gram_lead(&c->forms[n]) || npos(&c->forms[n]) || nopts(&c->forms[n]) ||
-				  c->forms[n].help || n == 0))
-		n++;
-	return n;
+	return c->nforms;
 }
 
 /* a form's usage; with its options or without (its name and words only) */

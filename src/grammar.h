@@ -119,7 +119,8 @@ struct command {
 	unsigned flags;
 	cmd_fn run;
 	const char *lead_noun;     /* what the forms' leads are ("chart"), for messages */
-	const struct gform *forms; /* ended by an empty form (commands.c: FORMS), at most G_MAXFORMS */
+	const struct gform *forms; /* nforms of them, at most G_MAXFORMS */
+	int nforms;                /* (commands.c: FORMS gives both) */
 };
 
 /* ---- the parse ------------------------------------------------------------ */

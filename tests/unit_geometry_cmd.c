@@ -69,8 +69,11 @@ int main(void)
 			{ KC_QUIT_NOW, "quit!" },
 		};
 		CHECK(ks_ncommands == KC_NCOMMANDS);
-		for (int i = 0; i < ks_ncommands; i++)
+		for (int i = 0; i < ks_ncommands; i++) {
 			CHECK(ks_commands[i].name && ks_commands[i].run && cmd_find(ks_commands[i].name) == &ks_commands[i]);
+			CHECK(gram_nforms(&ks_commands[i]) >= 1 && gram_nforms(&ks_commands[i]) <= G_MAXFORMS);
+		}
+		CHECK(gram_nforms(&ks_commands[KC_PLOT]) == CH_NKINDS && gram_nforms(&ks_commands[KC_LOAD]) == 1);
 		for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
 			CHECK(!strcmp(ks_commands[rows[i].id].name, rows[i].name));
 		for (int k = 0; k < CH_NKINDS; k++)
