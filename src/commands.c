@@ -99,49 +99,53 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	"the AY of the AY quantities (default: the last corner's, else 3 m/s^2)", 0 };
 
 /* the charts' own words, for plot and export: each form's lead is the
- * chart's name (ks_chart_names), its id the chart */
+ * chart's name (ks_chart_names), its id the chart; extra_pos, positionals
+ * after each chart's own, each followed by a comma (CSV_FILE_AND), or
+ * nothing */
+#define CHART_POS(...) (const struct gspec[]){ __VA_ARGS__ { 0 } }
 #define CHART(kind) .lead_of = &ks_chart_names[kind], .id = kind
 #define CHART_FORMS(extra_pos, ...) \
-	{ CHART(CH_ROLL), .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_ROLL), .pos = CHART_POS(extra_pos), .opts = OPTS(__VA_ARGS__), \
 	  .help = "roll and pitch against the iterations of the last corner (paper Fig. 17)" }, \
-	{ CHART(CH_SPRINGS), .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_SPRINGS), .pos = CHART_POS(extra_pos), .opts = OPTS(__VA_ARGS__), \
 	  .help = "the four virtual-spring length changes against the iterations (Fig. 13)" }, \
-	{ CHART(CH_CG), .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_CG), .pos = CHART_POS(extra_pos), .opts = OPTS(__VA_ARGS__), \
 	  .help = "the CG position against the iterations (Figs. 14-15)" }, \
 	{ CHART(CH_GRADIENT), \
-	  .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos }, \
-	  .opts = { &opt_model, __VA_ARGS__ }, \
+	  .pos = CHART_POS(ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos), \
+	  .opts = OPTS(&opt_model, __VA_ARGS__), \
 	  .help = "roll and pitch of corner at AY0 .. AY1 (STEP 0.5 m/s^2 by default), the roll gradient " \
 		  "in deg/g (least squares, g = 9.81) in the key" }, \
 	{ CHART(CH_GEOMETRY), \
-	  .pos = { TARGET(G_OPTIONAL), extra_pos }, \
-	  .opts = { GEOMETRY_OPTS __VA_ARGS__ }, \
+	  .pos = CHART_POS(TARGET(G_OPTIONAL), extra_pos), \
+	  .opts = OPTS(GEOMETRY_OPTS __VA_ARGS__), \
 	  .help = "hardpoints, links, struts, contact points, the wheels, the body's outline, the S_H axis " \
 		  "of each corner (an arrow towards it when it runs outside the car) and the roll axis S_r, in " \
 		  "3-D or seen from the front, the side or the top" }, \
-	{ CHART(CH_SWEEP), .pos = { extra_pos }, .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_SWEEP), .pos = CHART_POS(extra_pos), .opts = OPTS(__VA_ARGS__), \
 	  .help = "the last sweep" }, \
 	{ CHART(CH_LOADS), \
-	  .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos }, \
-	  .opts = { &opt_model, __VA_ARGS__ }, \
+	  .pos = CHART_POS(ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos), \
+	  .opts = OPTS(&opt_model, __VA_ARGS__), \
 	  .help = "each axle's roll stiffness (the roll moment its wheels carry per degree of roll) and " \
 		  "lateral load transfer in the cornering equilibrium at AY0 .. AY1 (STEP 0.5 m/s^2 by " \
 		  "default), with the bars and tyres; the AY where a wheel lifts off in the key" }, \
 	{ CHART(CH_TRAVEL), \
-	  .pos = { TARGET(0), TRAVEL_RANGE, QUANTITIES(ks_travel_quantities), extra_pos }, \
-	  .opts = { &opt_mode, __VA_ARGS__ }, \
+	  .pos = CHART_POS(TARGET(0), TRAVEL_RANGE, QUANTITIES(ks_travel_quantities), extra_pos), \
+	  .opts = OPTS(&opt_mode, __VA_ARGS__), \
 	  .help = "the K&C sheet of wheel travel: columns of travel's rows against the travel (mm, + bump), " \
 		  "QUANTITY by its name without the unit (default camber toe roll_centre)" }, \
 	{ CHART(CH_STEER), \
-	  .pos = { TRAVEL_RANGE, QUANTITIES(ks_steer_quantities), extra_pos }, \
-	  .opts = { &opt_steer_axle, __VA_ARGS__ }, \
+	  .pos = CHART_POS(TRAVEL_RANGE, QUANTITIES(ks_steer_quantities), extra_pos), \
+	  .opts = OPTS(&opt_steer_axle, __VA_ARGS__), \
 	  .help = "steering: columns of steer curve's rows against the rack travel (mm, + left; default " \
 		  "angle_left angle_right ackermann)" }, \
-	{ CHART(CH_MC), .pos = { WORDS(A_QUANTITY, "QUANTITY", qty_names, G_OPTIONAL), extra_pos }, \
-	  .opts = { __VA_ARGS__ }, \
+	{ CHART(CH_MC), .pos = CHART_POS(WORDS(A_QUANTITY, "QUANTITY", qty_names, G_OPTIONAL), extra_pos), \
+	  .opts = OPTS(__VA_ARGS__), \
 	  .help = "the histogram of one quantity of the last mc (its first unless named)" }
 
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
+#define CSV_FILE_AND CSV_FILE,
 
 /* issue 14: set POINT X Y Z, or set POINT dx=MM dy=MM dz=MM (relative) */
 #define SET_XYZ NUMBER(A_X, "X", "mm", G_OPTIONAL | G_TOGETHER), NUMBER(A_Y, "Y", "mm", G_OPTIONAL | G_TOGETHER), \
@@ -160,6 +164,10 @@ static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 
 /* a command's forms and their count: an array as long as its forms, with
  * no end marker (the table's pointers are relocated at every start, each
  * page of them a page fault: a smaller table starts a process faster) */
+/* a form's positionals and options: arrays as long as they are, ended by
+ * a spec of no name and by NULL (a form without leaves them NULL) */
+#define POS(...) (const struct gspec[]){ __VA_ARGS__, { 0 } }
+#define OPTS(...) (const struct gopt *const[]){ __VA_ARGS__, NULL }
 #define FORMS(...) (const struct gform[]){ __VA_ARGS__ }, \
 	(int)(sizeof (const struct gform[]){ __VA_ARGS__ } / sizeof (struct gform))
 
@@ -167,7 +175,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	[KC_LOAD] = { "load", "load a vehicle file (Lua) as the live model",
 	  "Loads FILE in the sandbox for vehicle files and makes it the live model. "
 	  "A file that fails to load leaves the model as it was. Undoable.",
-	  CMD_CHANGES_MODEL, cmd_load, NULL, FORMS( { .pos = { FILE_(A_FILE, "FILE", 0) } } ) },
+	  CMD_CHANGES_MODEL, cmd_load, NULL, FORMS( { .pos = POS(FILE_(A_FILE, "FILE", 0)) } ) },
 	[KC_SAVE] = { "save", "save the live model as a vehicle file",
 	  "Writes the live model as a Lua vehicle file that loads back to the identical model. "
 	  "The file is written anew beside FILE and renamed over it: a symbolic link's target is "
@@ -176,7 +184,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "A vehicle file written by hand keeps its comments and layout: only the numbers that changed are "
 	  "rewritten; when a change has no place in it (or the file is no vehicle file), the save is "
 	  "refused and says why, unless force (then the file is written anew).",
-	  CMD_NEEDS_VEHICLE, cmd_save, NULL, FORMS( { .pos = { FILE_(A_FILE, "FILE", 0) }, .opts = { &opt_force } } ) },
+	  CMD_NEEDS_VEHICLE, cmd_save, NULL, FORMS( { .pos = POS(FILE_(A_FILE, "FILE", 0)), .opts = OPTS(&opt_force) } ) },
 	[KC_IMPORT] = { "import", "bring in a Project Chrono (Chrono::Vehicle) suspension or vehicle file",
 	  "import chrono reads a Chrono::Vehicle JSON file (metres, the suspension's ISO frame, comments "
 	  "allowed). A suspension template (DoubleWishbone, MacPhersonStrut, MultiLink) replaces the axle "
@@ -189,15 +197,15 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "approximate and what was not taken (masses, inertias, dampers, bushings, ...). A file that fails "
 	  "leaves the model as it was; undo takes an import back.",
 	  CMD_CHANGES_MODEL, cmd_import, "format",
-	  FORMS( { .lead = "chrono", .id = IMPORT_CHRONO, .pos = { FILE_(A_FILE, "FILE.json", 0) },
-	      .opts = { &opt_import_axle, &opt_tyre_radius },
+	  FORMS( { .lead = "chrono", .id = IMPORT_CHRONO, .pos = POS(FILE_(A_FILE, "FILE.json", 0)),
+	      .opts = OPTS(&opt_import_axle, &opt_tyre_radius),
 	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } ) },
 	[KC_SHOW] = { "show", "show the model or the last result",
 	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
 	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
-	  CMD_NEEDS_VEHICLE, cmd_show, NULL, FORMS( { .pos = { WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL) } },
-	    { .lead = "screw", .id = SHOW_SCREW_FORM, .pos = { TARGET(0) },
+	  CMD_NEEDS_VEHICLE, cmd_show, NULL, FORMS( { .pos = POS(WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL)) },
+	    { .lead = "screw", .id = SHOW_SCREW_FORM, .pos = POS(TARGET(0)),
 	      .help = "one corner's S_H taken apart: v and w, its pitch and axis, the axis's point nearest the "
 		      "contact point, the five constraint wrenches with their reciprocal products, and the motion "
 		      "ratio and K from them (an axle: its left corner)" } ) },
@@ -215,15 +223,15 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "need a bar from the vehicle file; a rate must be > 0, and one that leaves a drop link unable to "
 	  "close or the carrier's compliance singular is refused.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
-	  FORMS( { .pos = { POINT_OR_PART, SET_XYZ }, .opts = { &opt_dx, &opt_dy, &opt_dz } } ) },
+	  FORMS( { .pos = POS(POINT_OR_PART, SET_XYZ), .opts = OPTS(&opt_dx, &opt_dy, &opt_dz) } ) },
 	[KC_SELECT] = { "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
-	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, FORMS( { .pos = { TARGET(0) } } ) },
+	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, FORMS( { .pos = POS(TARGET(0)) } ) },
 	[KC_ANALYZE] = { "analyze", "the paper's linear kinestatics at lateral acceleration AY",
 	  "Computes, in the design position, every quantity of the paper's numerical example: each "
 	  "corner's constraint-wrench rank, S_H, r_s, r_H, motion ratio and K; Jp, n, Jrp, the stiffness "
 	  "matrix; for the cornering wrench of AY (m/s^2, default 0) lambda, dl, D_r and the roll axis S_r.",
-	  CMD_NEEDS_VEHICLE, cmd_analyze, NULL, FORMS( { .pos = { ACC(A_AY, "AY", G_OPTIONAL) } } ) },
+	  CMD_NEEDS_VEHICLE, cmd_analyze, NULL, FORMS( { .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)) } ) },
 	[KC_CORNER] = { "corner", "steady-state cornering to equilibrium",
 	  "Solves the cornering equilibrium at AY (m/s^2, > 0 a left turn) by the paper's procedure: "
 	  "apply the load the springs do not yet carry, take the linear kinestatic step, move the body, "
@@ -236,12 +244,12 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "converged: no, with a warning (exit status 0). history adds the table of the iterations "
 	  "(always in the JSON; show iterations shows the last one's).",
 	  CMD_NEEDS_VEHICLE, cmd_corner, NULL,
-	  FORMS( { .pos = { ACC(A_AY, "AY", 0) }, .opts = { &opt_model, &opt_check, &opt_maxiter, &opt_history } } ) },
+	  FORMS( { .pos = POS(ACC(A_AY, "AY", 0)), .opts = OPTS(&opt_model, &opt_check, &opt_maxiter, &opt_history) } ) },
 	[KC_SPRING] = { "spring", "switch a strut spring off or on, or set its rate",
 	  "AXLE_OR_CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no "
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_spring, NULL,
-	  FORMS( { .pos = { TARGET(0), { "RATE", G_WORD, ks_spring_settings, NVALS(ks_spring_settings), 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE } } } ) },
+	  FORMS( { .pos = POS(TARGET(0), { "RATE", G_WORD, ks_spring_settings, NVALS(ks_spring_settings), 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE }) } ) },
 	/* issue 11: the bushings */
 	[KC_COMPLIANCE] = { "compliance", "lateral force compliance: toe, camber and side motion per kN",
 	  "The wheel carrier's small motion under a side force of 1 kN at the contact point, towards the "
@@ -250,7 +258,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "+ toe-in), the camber change (deg/kN, + top of the wheel outboard) and the contact point's lateral "
 	  "motion (mm/kN, + towards the centreline) of every corner, or of AXLE_OR_CORNER's. A corner without "
 	  "bushings, or whose strut spring is off, has none: the message names it.",
-	  CMD_NEEDS_VEHICLE, cmd_compliance, NULL, FORMS( { .pos = { TARGET(G_OPTIONAL) } } ) },
+	  CMD_NEEDS_VEHICLE, cmd_compliance, NULL, FORMS( { .pos = POS(TARGET(G_OPTIONAL)) } ) },
 	[KC_OPT] = { "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
 	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
 	  "strut_box of the vehicle file for the largest virtual-spring stiffness K (NLopt LD_SLSQP with the "
@@ -261,8 +269,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "is written into the live model (one undo step). A long run shows its progress; Ctrl-C stops it "
 	  "and leaves the model unchanged.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_opt, "kind of optimisation",
-	  FORMS( { .lead = "strut", .pos = { WORDS(A_AXLE, "AXLE", ks_opt_axle_names, 0), ACC(A_AY, "AY", G_OPTIONAL) },
-	      .opts = { &opt_objective, &opt_model, &opt_apply } } ) },
+	  FORMS( { .lead = "strut", .pos = POS(WORDS(A_AXLE, "AXLE", ks_opt_axle_names, 0), ACC(A_AY, "AY", G_OPTIONAL)),
+	      .opts = OPTS(&opt_objective, &opt_model, &opt_apply) } ) },
 	[KC_SWEEP] = { "sweep", "tabulate cornering against AY, or K and roll against one hardpoint coordinate",
 	  "sweep ay tabulates the cornering equilibrium (roll, pitch, heave and the four strut forces) at "
 	  "AY0, AY0+STEP, ... AY1 (m/s^2). sweep front.N3 z 600 750 10 moves one coordinate of a hardpoint "
@@ -274,12 +282,12 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "and saying where it stopped. plot sweep draws the last sweep, "
 	  "export sweep writes it.",
 	  CMD_NEEDS_VEHICLE, cmd_sweep, NULL,
-	  FORMS( { .lead = "ay", .id = SWEEP_AY, .pos = { ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", 0) },
-	      .opts = { &opt_model, &opt_threads }, .help = "the cornering equilibrium at each AY" },
+	  FORMS( { .lead = "ay", .id = SWEEP_AY, .pos = POS(ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", 0)),
+	      .opts = OPTS(&opt_model, &opt_threads), .help = "the cornering equilibrium at each AY" },
 	    { .id = SWEEP_POINT,
-	      .pos = { POINT, { "AXIS", G_AXIS, NULL, 0, 0, 0, NULL, 0, NULL, A_AXIS }, MM(A_FROM, "FROM"), MM(A_TO, "TO"),
-		       MM(A_STEP, "STEP") },
-	      .opts = { &opt_ay, &opt_model, &opt_equilibrium, &opt_threads },
+	      .pos = POS(POINT, { "AXIS", G_AXIS, NULL, 0, 0, 0, NULL, 0, NULL, A_AXIS }, MM(A_FROM, "FROM"), MM(A_TO, "TO"),
+		       MM(A_STEP, "STEP")),
+	      .opts = OPTS(&opt_ay, &opt_model, &opt_equilibrium, &opt_threads),
 	      .help = "K, motion ratio and roll with one hardpoint coordinate at each value" } ) },
 	/* issue 10: wheel geometry, travel and steering */
 	[KC_GEOMETRY] = { "geometry", "wheel geometry: alignment, kingpin, roll centres, their rates",
@@ -292,7 +300,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "inboard, scrub + the axis meets the ground inboard of the contact point, trail + ahead of it. It "
 	  "says which corners take the default wheel (no wheel_center, spindle or tyre_radius in the file) "
 	  "and where a kingpin without ball joints (multi-link) comes from.",
-	  CMD_NEEDS_VEHICLE, cmd_geometry, NULL, FORMS( { .pos = { TARGET(G_OPTIONAL) } } ) },
+	  CMD_NEEDS_VEHICLE, cmd_geometry, NULL, FORMS( { .pos = POS(TARGET(G_OPTIONAL)) } ) },
 	[KC_TRAVEL] = { "travel", "wheel geometry against wheel travel, each step closed exactly",
 	  "Moves the wheel centres of the axle of AXLE_OR_CORNER (an axle: its left corner leads) by FROM, "
 	  "FROM+STEP, ... TO mm of wheel travel relative to the body (+ bump), both wheels together "
@@ -302,7 +310,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "the rows with a note naming the travel and the link (the rows before it are kept). The model is "
 	  "left as it was; Ctrl-C stops it.",
 	  CMD_NEEDS_VEHICLE, cmd_travel, NULL,
-	  FORMS( { .pos = { TARGET(0), TRAVEL_RANGE }, .opts = { &opt_mode } } ) },
+	  FORMS( { .pos = POS(TARGET(0), TRAVEL_RANGE), .opts = OPTS(&opt_mode) } ) },
 	[KC_STEER] = { "steer", "move the steering rack, or tabulate steering against rack travel",
 	  "steer RACK_MM moves the rack of an axle (default front) by RACK_MM mm (+ to the left: the tie rods' "
 	  "body joints move along Y), each carrier closed exactly with the wheel held on the road, and shows "
@@ -312,9 +320,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "curve tabulates the same at rack travels FROM..TO (mm from straight ahead) and leaves the model "
 	  "alone.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_steer, NULL,
-	  FORMS( { .lead = "curve", .id = STEER_CURVE, .pos = { TRAVEL_RANGE }, .opts = { &opt_steer_axle },
+	  FORMS( { .lead = "curve", .id = STEER_CURVE, .pos = POS(TRAVEL_RANGE), .opts = OPTS(&opt_steer_axle),
 	      .help = "steer angles, Ackermann and steer ratio at each rack travel; the model is left alone" },
-	    { .id = STEER_MOVE, .pos = { MM(A_RACK, "RACK_MM") }, .opts = { &opt_steer_axle },
+	    { .id = STEER_MOVE, .pos = POS(MM(A_RACK, "RACK_MM")), .opts = OPTS(&opt_steer_axle),
 	      .help = "move the rack by RACK_MM mm (relative, undoable)" } ) },
 	/* issue 13: which hardpoint matters, and how much it can vary */
 	[KC_SENS] = { "sens", "the derivative of a quantity with respect to every hardpoint coordinate, ranked",
@@ -328,8 +336,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "rc_height_front and rc_height_rear, and each corner's camber_gain_FL and bump_steer_FL (deg/mm), caster_FL, "
 	  "kpi_FL (deg) and scrub_FL (mm).",
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
-	  FORMS( { .pos = { QUANTITY, ACC(A_AY, "AY", G_OPTIONAL) },
-	      .opts = { &opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads } } ) },
+	  FORMS( { .pos = POS(QUANTITY, ACC(A_AY, "AY", G_OPTIONAL)),
+	      .opts = OPTS(&opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads) } ) },
 	[KC_MC] = { "mc", "Monte Carlo tolerance analysis: the scatter of the results under hardpoint tolerances",
 	  "Solves N samples of the model, each with every chosen hardpoint coordinate (points=, default "
 	  "every joint of every corner, each corner apart) moved by a random deviation: normal with tol = "
@@ -341,11 +349,11 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "the K-th of N contiguous shares of the samples. mc summary FILE gives the statistics of a rows "
 	  "file (of merged shards). Ctrl-C keeps the finished samples and says so. plot mc draws a histogram.",
 	  CMD_NEEDS_VEHICLE, cmd_mc, "form",
-	  FORMS( { .lead = "summary", .id = MC_SUMMARY, .pos = { FILE_(A_FILE, "FILE", 0) },
+	  FORMS( { .lead = "summary", .id = MC_SUMMARY, .pos = POS(FILE_(A_FILE, "FILE", 0)),
 	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines)" },
-	    { .id = MC_RUN, .pos = { { "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT } },
-	      .opts = { &opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
-			&opt_study_ay, &opt_model },
+	    { .id = MC_RUN, .pos = POS({ "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT }),
+	      .opts = OPTS(&opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
+			&opt_study_ay, &opt_model),
 	      .help = "solve N samples and give their statistics" } ) },
 	[KC_DOE] = { "doe", "a design of experiments over hardpoint coordinates: one row per variant",
 	  "doe front.N3.z 650 700 10 rear.N3.x -1500 -1400 50 solves every combination (full factorial) "
@@ -357,8 +365,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "that cannot be solved has none. rows= writes them; kinestat --shard K/N solves one share. Ctrl-C "
 	  "keeps the variants finished in order and says so.",
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
-	  FORMS( { .pos = { { "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_REST_WORDS, NULL, A_DESIGN } },
-	      .opts = { &opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model } } ) },
+	  FORMS( { .pos = POS({ "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_REST_WORDS, NULL, A_DESIGN }),
+	      .opts = OPTS(&opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model) } ) },
 	[KC_PLOT] = { "plot", "draw a chart with gnuplot (window, terminal or file)",
 	  "Without to, a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window "
 	  "terminal), else the chart is drawn in the terminal (sixel where known to work or "
@@ -373,7 +381,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "Writes exactly the rows the chart of plot draws: a header of column names with their units "
 	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot. A file is "
 	  "replaced as by save; a device, a FIFO or /dev/stdout is written in place.",
-	  CMD_NEEDS_VEHICLE, cmd_export, "chart", FORMS( CHART_FORMS(CSV_FILE, &opt_csv_to) ) },
+	  CMD_NEEDS_VEHICLE, cmd_export, "chart", FORMS( CHART_FORMS(CSV_FILE_AND, &opt_csv_to) ) },
 	[KC_UNDO] = { "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation. "
 	  "The history keeps 16 MiB of changes (4405); the change that finds it full drops the oldest "
@@ -386,34 +394,34 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "Keeps a copy of the live model as the baseline: compare then shows every result of the baseline "
 	  "beside the live model's, and the dashboard each figure's change since it. clear forgets it. "
 	  "The model is left alone.",
-	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_baseline, NULL, FORMS( { .opts = { &opt_clear } } ) },
+	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_baseline, NULL, FORMS( { .opts = OPTS(&opt_clear) } ) },
 	[KC_COMPARE] = { "compare", "the baseline's results beside the live model's, with their change",
 	  "Computes every named result (roll, pitch and heave at the cornering equilibrium of AY, the linear "
 	  "roll, each corner's K and motion ratio) for the baseline and for the live model, and lists them "
 	  "with their change, then what was moved or changed between the two. AY: the last corner's, else "
 	  "3 m/s^2; model= as for corner. Needs a baseline.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_compare, NULL,
-	  FORMS( { .pos = { ACC(A_AY, "AY", G_OPTIONAL) }, .opts = { &opt_model } } ) },
+	  FORMS( { .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)), .opts = OPTS(&opt_model) } ) },
 	[KC_EXPLAIN] = { "explain", "walk through the paper's equations with the live vehicle's numbers",
 	  "Each step of the computation in the paper's order: what it means in words, its formula and the "
 	  "live vehicle's numbers. analyze: eqs. 12-35 at AY (default 3 m/s^2), the front-left corner for "
 	  "the corner steps; corner: the iterations of the cornering at AY; opt: eq. 36 and its gradient for "
 	  "the first axle with a strut_box.",
 	  CMD_NEEDS_VEHICLE, cmd_explain, "topic",
-	  FORMS( { .lead_of = &ks_commands[KC_ANALYZE].name, .id = EXPLAIN_ANALYZE, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
+	  FORMS( { .lead_of = &ks_commands[KC_ANALYZE].name, .id = EXPLAIN_ANALYZE, .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)),
 	      .help = "the linear kinestatics, eqs. 12-35" },
-	    { .lead_of = &ks_commands[KC_CORNER].name, .id = EXPLAIN_CORNER, .pos = { ACC(A_AY, "AY", G_OPTIONAL) },
+	    { .lead_of = &ks_commands[KC_CORNER].name, .id = EXPLAIN_CORNER, .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)),
 	      .help = "the cornering iteration (Fig. 11)" },
 	    { .lead_of = &ks_commands[KC_OPT].name, .id = EXPLAIN_OPT, .help = "the strut-mount optimisation, eq. 36" } ) },
 	[KC_RUN] = { "run", "run a Lua study on the live model",
 	  "Runs SCRIPT.lua with the standard Lua library and the kinestat API; ARGS are in `arg`.",
 	  CMD_SESSION, cmd_run, NULL,
-	  FORMS( { .pos = { FILE_(A_SCRIPT, "SCRIPT.lua", 0), { "ARGS", G_TEXT, NULL, 0, 0, 0, NULL, G_REST, NULL, A_ARGS } } } ) },
+	  FORMS( { .pos = POS(FILE_(A_SCRIPT, "SCRIPT.lua", 0), { "ARGS", G_TEXT, NULL, 0, 0, 0, NULL, G_REST, NULL, A_ARGS }) } ) },
 	[KC_HELP] = { "help", "list the commands, or explain one",
 	  "Without an argument lists every command; with one shows its synopsis and description; help terms "
 	  "is the glossary of the paper's symbols and the engineering words.",
 	  0, cmd_help, NULL,
-	  FORMS( { .pos = { { "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND } } },
+	  FORMS( { .pos = POS({ "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND }) },
 	    { .lead = "terms", .id = HELP_TERMS_FORM, .help = "the glossary: twist, wrench, reciprocal product, "
 	      "pitch, screw axis, S_H, motion ratio, wheel rate, roll axis, roll centre, jacking force, the signs" } ) },
 	[KC_QUIT] = { "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt). While the model "
@@ -732,7 +740,7 @@ char **cmd_complete(struct session *s, int nwords, char **words, int *files)
 	if (!(c = cmd_find(words[0])))
 		return NULL;
 	/* help COMMAND: the commands (and the leads of its other forms: terms) */
-	if (c->forms[0].pos[0].kind == G_COMMAND && c->forms[0].pos[0].name) {
+	if (c->forms[0].pos && c->forms[0].pos[0].kind == G_COMMAND && c->forms[0].pos[0].name) {
 		char **v = nwords == 1 ? cmd_complete(s, 0, NULL, files) : NULL;
 		int n = 0, extra = 0;
 		for (int f = 1; v && f < gram_nforms(c); f++)
@@ -796,11 +804,12 @@ char *cmd_roff(void)
 			}
 		/* each option once (the forms share them), with what it does */
 		for (int f = 0; f < nf; f++)
-			for (int k = 0; k < G_MAXOPTS && c->forms[f].opts[k]; k++) {
+			for (int k = 0; c->forms[f].opts && k < G_MAXOPTS && c->forms[f].opts[k]; k++) {
 				const struct gopt *o = c->forms[f].opts[k];
 				int seen = o->hidden || !o->help;
 				for (int g = 0; g <= f && !seen; g++)
-					for (int j = 0; j < (g < f ? G_MAXOPTS : k) && c->forms[g].opts[j] && !seen; j++)
+					for (int j = 0; c->forms[g].opts && j < (g < f ? G_MAXOPTS : k) && c->forms[g].opts[j] &&
+							!seen; j++)
 						seen = c->forms[g].opts[j] == o;
 				if (seen)
 					continue;

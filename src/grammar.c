@@ -71,7 +71,7 @@ static void value_usage(struct sbuf *b, const struct gspec *sp)
 static int npos(const struct gform *f)
 {
 	int n = 0;
-	while (n < G_MAXPOS && f->pos[n].name)
+	while (f->pos && n < G_MAXPOS && f->pos[n].name)
 		n++;
 	return n;
 }
@@ -79,7 +79,7 @@ static int npos(const struct gform *f)
 static int nopts(const struct gform *f)
 {
 	int n = 0;
-	while (n < G_MAXOPTS && f->opts[n])
+	while (f->opts && n < G_MAXOPTS && f->opts[n])
 		n++;
 	return n;
 }
@@ -611,9 +611,9 @@ static enum ks_status add_arg(struct cmd_args *out, const struct command *c, con
 }
 
 /* The form f with the three coordinates after its G_PARTS point at pos[i]
- * replaced by the one RATE of a rate part; 0 (and out untouched) when the
- * part is none or a point. */
-static int rate_form(const struct gform *f, int i, int part, struct gform *out)
+ * replaced by the one RATE of a rate part, its positionals in pos (of
+ * G_MAXPOS + 1); 0 (and out untouched) when the part is none or a point. */
+static int rate_form(const struct gform *f, int i, int part, struct gform *out, struct gspec *pos)
 {
 	/* (unranged: the model says what a rate may be, naming the part) */
 	struct gspec rate = { "RATE", G_NUMBER, NULL, 0, 0, 0, NULL, 0, "a rate > 0", 0 };
@@ -621,15 +621,16 @@ static int rate_form(const struct gform *f, int i, int part, struct gform *out)
 	if (part < 0 || ks_part_values(part) != 1 || i + 3 >= n)
 		return 0;
 	*out = *f;
-	memset(out->opts, 0, sizeof out->opts); /* (set's dx=, dy=, dz= move points) */
+	out->opts = NULL; /* (set's dx=, dy=, dz= move points) */
 	rate.unit = ks_part_unit(part);
 	rate.id = f->pos[i + 1].id;
-	out->pos[i + 1] = rate;
-	for (int j = i + 2; j < G_MAXPOS; j++)
-		if (j + 2 < G_MAXPOS)
-			out->pos[j] = f->pos[j + 2];
-		else
-			memset(&out->pos[j], 0, sizeof out->pos[j]);
+	memset(pos, 0, (G_MAXPOS + 1) * sizeof *pos);
+	for (int j = 0; j <= i; j++)
+		pos[j] = f->pos[j];
+	pos[i + 1] = rate;
+	for (int j = i + 2; j + 2 < n; j++)
+		pos[j] = f->pos[j + 2];
+	out->pos = pos;
 	return 1;
 }
 
@@ -662,6 +663,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 {
 	const struct gform *f;
 	struct gform fx;
+	struct gspec fxpos[G_MAXPOS + 1];
 	int used, np, nreq = 0, nopt = 0, rest = 0, many = 0, restwords = 0, k = 0;
 	int posw[64], npw = 0;
 	enum ks_status st;
@@ -784,7 +786,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			continue;
 		if ((st = value(c, f, s, &f->pos[i], f->pos[i].name, argv[posw[i]], &g, err)))
 			return st;
-		if (rate_form(f, i, g.part, &fx)) {
+		if (rate_form(f, i, g.part, &fx, fxpos)) {
 			f = &fx;
 			np = npos(f);
 			nreq = nopt = 0;
@@ -1011,7 +1013,7 @@ char **gram_complete(const struct command *c, struct session *s, int nwords, cha
 	f = select_form(c, argc, argv, &used);
 	if (!f)
 		return l.v;
-	if (nwords == 0 && has_leads(c) && !used && f->pos[0].name == NULL && nopts(f) == 0)
+	if (nwords == 0 && has_leads(c) && !used && npos(f) == 0 && nopts(f) == 0)
 		return l.v;
 	np = npos(f);
 	/* which positionals and options the typed words took */

@@ -94,8 +94,8 @@ struct gform {
 	const char *const *lead_of; /* or the lead is the word this points to, where a value set spells it
 	                            * (a chart's name in ks_chart_names, a command's name): read by gram_lead */
 	int id;                    /* handed to the command: which form ran */
-	struct gspec pos[G_MAXPOS];
-	const struct gopt *opts[G_MAXOPTS];
+	const struct gspec *pos;   /* its positionals, ended by one of no name; NULL: none (at most G_MAXPOS) */
+	const struct gopt *const *opts; /* its options, ended by NULL; NULL: none (at most G_MAXOPTS) */
 	const char *help;          /* what this form does (help, the man page) */
 };
 

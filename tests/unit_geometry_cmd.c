@@ -72,6 +72,15 @@ int main(void)
 		for (int i = 0; i < ks_ncommands; i++) {
 			CHECK(ks_commands[i].name && ks_commands[i].run && cmd_find(ks_commands[i].name) == &ks_commands[i]);
 			CHECK(gram_nforms(&ks_commands[i]) >= 1 && gram_nforms(&ks_commands[i]) <= G_MAXFORMS);
+			for (int f = 0; f < gram_nforms(&ks_commands[i]); f++) { /* (counted past the parser's limits) */
+				const struct gform *g = &ks_commands[i].forms[f];
+				int np = 0, no = 0;
+				while (g->pos && np <= G_MAXPOS && g->pos[np].name)
+					np++;
+				while (g->opts && no <= G_MAXOPTS && g->opts[no])
+					no++;
+				CHECK(np <= G_MAXPOS && no <= G_MAXOPTS);
+			}
 		}
 		CHECK(gram_nforms(&ks_commands[KC_PLOT]) == CH_NKINDS && gram_nforms(&ks_commands[KC_LOAD]) == 1);
 		for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
