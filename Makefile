@@ -91,12 +91,14 @@ $(O)src/%.o: src/%.c
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
 
-# the vehicle-file vocabulary, embedded in the binary as Lua bytecode with
-# its debug information (luac5.4, of the package that gives liblua5.4.a):
-# loading it costs a tenth of parsing it, at every start
+# the vehicle-file vocabulary, embedded in the binary as Lua bytecode
+# (luac5.4, of the package that gives liblua5.4.a): loading it costs a
+# tenth of parsing it, at every start.  Without its debug information (-s:
+# 8 KB of bytecode, not 12: 4 page faults fewer): a vehicle file's messages name
+# the file's own lines, which the file's chunk keeps
 LUAC ?= luac5.4
 src/vocab_lua.c: lua/vehicle.lua
-	$(LUAC) -o src/vocab_lua.luac $<
+	$(LUAC) -s -o src/vocab_lua.luac $<
 	@{ echo '/* generated from lua/vehicle.lua by make (luac): do not edit */'; \
 	   echo 'const unsigned char ks_vocab_luac[] = {'; \
 	   od -An -v -tx1 src/vocab_lua.luac | sed -e 's/ *\([0-9a-f][0-9a-f]\)/0x\1,/g'; \
