@@ -15,9 +15,19 @@ PKGS     = lua5.4 readline ncursesw lapacke nlopt json-c
 # recursive (=) so that pkg-config runs after the dependencies are installed
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 ALL_CPPFLAGS = -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS)) $(CPPFLAGS)
+# Linked at a fixed address (not position-independent), unless PIE=1: a
+# position-independent program has its pointers in static data relocated
+# at every start, each page of them a page fault, a tenth of a corner 3.0
+# run (README, Speed).  Either way with full RELRO (-z now): every symbol
+# bound at start and the table of them read-only after, so that it cannot
+# be overwritten at its known address.  The user's CFLAGS and LDFLAGS come
+# after, and win.
+PIE        ?= 0
+PIE_CFLAGS  = $(if $(filter 1,$(PIE)),-fPIE,-fno-pie)
+PIE_LDFLAGS = $(if $(filter 1,$(PIE)),-pie,-no-pie) -Wl,-z,relro,-z,now
 # header dependencies: the compiler writes them (-MMD -MP) beside each object
-ALL_CFLAGS = $(WARN) $(CFLAGS) $(SANFLAGS) -MMD -MP
-LINK       = $(CC) $(CFLAGS) $(SANFLAGS) $(LDFLAGS)
+ALL_CFLAGS = $(WARN) $(PIE_CFLAGS) $(CFLAGS) $(SANFLAGS) -MMD -MP
+LINK       = $(CC) $(PIE_CFLAGS) $(CFLAGS) $(SANFLAGS) $(PIE_LDFLAGS) $(LDFLAGS)
 # Linked statically, so that a process starts as fast as a C program that
 # does nothing (README, Speed): Lua, readline, ncurses and json-c from their
 # .a files, and the reference LAPACK/BLAS (liblapack-dev, libblas-dev: their
@@ -124,7 +134,7 @@ TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 
 $(O)tests/unit%: tests/unit%.c $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(TEST_LIBS)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(TEST_LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
 $(O)tests/out/suspension_row.o: src/suspension.c
@@ -132,7 +142,7 @@ $(O)tests/out/suspension_row.o: src/suspension.c
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"../tests/layout_row.h"' -c -o $@ src/suspension.c
 $(O)tests/unit_layout: tests/unit_layout.c $(O)tests/out/suspension_row.o $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/suspension_row.o $(CMDLIB) \
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/suspension_row.o $(CMDLIB) \
 	  $(LIB) $(LIBS)
 
 # unit_nlopt_missing: the core and the layer with a loader that looks for
@@ -142,19 +152,24 @@ $(O)tests/out/nlopt_missing.o: src/nlopt_loader.c
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_NLOPT_SONAME='"libnlopt-missing.so.0"' -c -o $@ src/nlopt_loader.c
 $(O)tests/unit_nlopt_missing: tests/unit_nlopt_missing.c $(O)tests/out/nlopt_missing.o $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/nlopt_missing.o $(CMDLIB) \
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/nlopt_missing.o $(CMDLIB) \
 	  $(LIB) $(LIBS)
 
 tests/bench_%: tests/bench_%.c $(CMDLIB) $(LIB)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
 
 ifneq ($(O),)
 # an out-of-tree build is redone when its flags change
 $(CORE_OBJ) $(LAYER_OBJ) $(FRONT_OBJ) $(UNIT_BIN) $(O)kinestat: $(O)flags
 $(O)flags: FORCE
 	@mkdir -p $(@D)
-	@echo '$(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' | cmp -s - $@ || \
-	  echo '$(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' > $@
+	@echo 'PIE=$(PIE) $(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' | cmp -s - $@ || \
+	  echo 'PIE=$(PIE) $(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' > $@
+else
+# the build in the tree is redone when PIE changes (the stamp is brought up
+# to date as the Makefile is read)
+PIE_STAMP := $(shell { echo '$(PIE)' | cmp -s - src/pie.flags || echo '$(PIE)' > src/pie.flags; } 2>/dev/null)
+$(CORE_OBJ) $(LAYER_OBJ) $(FRONT_OBJ) tests/out/suspension_row.o tests/out/nlopt_missing.o: src/pie.flags
 endif
 .PHONY: FORCE
 
@@ -221,7 +236,7 @@ uninstall:
 DATADIR_STAMP := $(shell { echo '$(DATADIR)' | cmp -s - src/datadir.flags || echo '$(DATADIR)' > src/datadir.flags; })
 
 clean:
-	rm -f kinestat src/*.o src/*.d src/datadir.flags $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
+	rm -f kinestat src/*.o src/*.d src/datadir.flags src/pie.flags $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
 	  $(TEST_BIN) $(TEST_BIN:=.d) tests/out/nop
 	rm -rf tests/out build
 
@@ -250,7 +265,7 @@ fuzz-check: fuzz-build
 # a target links libFuzzer's main (-fsanitize=fuzzer) with the layer and the core
 build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -fsanitize=fuzzer $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -fsanitize=fuzzer $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
 -include $(FUZZ_TARGETS:%=build/fuzz/fuzz_%.d)
 
 # ---- charts ----------------------------------------------------------------

@@ -26,6 +26,15 @@ grep -q 'src/status\.c' "$T/rows" && fail "src/chart.h changed: src/status.c is 
 mk -W tests/check.h tests/unit_core tests/unit_opt > "$T/check"
 [ "$(grep -c '^cc .* -o tests/unit_' "$T/check")" = 2 ] || fail "tests/check.h changed: the unit tests are not rebuilt: $(cat "$T/check")"
 grep -q -- ' -c ' "$T/check" && fail "tests/check.h changed: an object is rebuilt"
+# linked at a fixed address unless PIE=1 (README, Speed), the user's
+# CFLAGS and LDFLAGS after ours (out of tree: the tree's own build stays)
+grep -E '^cc ' "$T/all" | grep -v -- '-fno-pie' | head -1 | grep . && fail "a compile or link without -fno-pie"
+grep -- '-no-pie' "$T/links" | grep -v -- '-no-pie .*-Wl,-O1' | head -1 | grep . && fail "a link whose LDFLAGS come before -no-pie"
+[ "$(grep -c -- '-no-pie -Wl,-z,relro,-z,now' "$T/links")" = 3 ] || fail "a link without -no-pie and full RELRO: $(cat "$T/links")"
+mk -B O=build/pie/ PIE=1 build/pie/kinestat > "$T/pie"
+grep -E '^cc .* -c ' "$T/pie" | grep -v -- '-fPIE' | head -1 | grep . && fail "PIE=1: a compile without -fPIE"
+grep -Eq '^cc .* -pie .* -o build/pie/kinestat ' "$T/pie" || fail "PIE=1: the link is not -pie: $(grep -- '-o build/pie/kinestat' "$T/pie")"
+grep -q -- '-fno-pie\|-no-pie' "$T/pie" && fail "PIE=1: -fno-pie or -no-pie in the build"
 # the sanitizer build: its own objects under build/asan/, with SANFLAGS
 mk -B O=build/asan/ SANFLAGS=-fsanitize=address build/asan/kinestat > "$T/asan"
 grep -E '^cc .* -c ' "$T/asan" | grep -v -- '-fsanitize=address .*-o build/asan/src/' | head -1 | grep . &&
