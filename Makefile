@@ -42,8 +42,9 @@ LAPACK_LIBS = /usr/lib/$(MULTIARCH)/liblapacke.a /usr/lib/$(MULTIARCH)/lapack/li
               /usr/lib/$(MULTIARCH)/blas/libblas.a
 LIBS       = -Wl,-Bstatic $(shell pkg-config --libs lua5.4 readline ncursesw json-c) -Wl,-Bdynamic \
              $(LAPACK_LIBS) -static-libgcc -pthread -lm -ldl $(LDLIBS)
-NLOPT_SONAME = $(shell objdump -p "$$($(CC) -print-file-name=libnlopt.so)" 2>/dev/null | sed -n 's/^ *SONAME *//p')
-$(O)src/nlopt_loader.o: ALL_CPPFLAGS += $(if $(NLOPT_SONAME),-DKS_NLOPT_SONAME='"$(NLOPT_SONAME)"')
+NLOPT_SONAME = $(or $(shell objdump -p "$$($(CC) -print-file-name=libnlopt.so)" 2>/dev/null | \
+                 sed -n 's/^ *SONAME *//p'),libnlopt.so.0)
+$(O)src/nlopt_loader.o: ALL_CPPFLAGS += -DKS_NLOPT_SONAME='"$(NLOPT_SONAME)"'
 # the unit tests that compare with NLopt run directly link it
 TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt)
 
@@ -119,7 +120,8 @@ src/vocab_lua.c: lua/vehicle.lua
 # the man page: its COMMANDS section comes from the command table
 man/kinestat.1: man/kinestat.1.in kinestat src/datadir.flags
 	./kinestat --help-roff > man/commands.roff.tmp
-	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' -e 's|@DATADIR@|$(DATADIR)|g' man/kinestat.1.in > $@
+	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' -e 's|@DATADIR@|$(DATADIR)|g' \
+	  -e 's|@NLOPT_SONAME@|$(NLOPT_SONAME)|g' man/kinestat.1.in > $@
 	rm -f man/commands.roff.tmp
 
 # ---- tests and benchmarks ------------------------------------------------

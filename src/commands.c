@@ -267,7 +267,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "(default 3 m/s^2; model=paper by default) over the mounts (NLopt LN_BOBYQA), beside the roll, "
 	  "pitch and K of the max-K optimum. It proposes and leaves the model alone; with apply the optimum "
 	  "is written into the live model (one undo step). A long run shows its progress; Ctrl-C stops it "
-	  "and leaves the model unchanged.",
+	  "and leaves the model unchanged. NLopt is opened the first time an optimisation runs; where it is "
+	  "not installed, opt says so, naming the library, and the rest of kinestat works.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_opt, "kind of optimisation",
 	  FORMS( { .lead = "strut", .pos = POS(WORDS(A_AXLE, "AXLE", ks_opt_axle_names, 0), ACC(A_AY, "AY", G_OPTIONAL)),
 	      .opts = OPTS(&opt_objective, &opt_model, &opt_apply) } ) },
