@@ -134,28 +134,25 @@ BENCH_SRC = $(wildcard tests/bench_*.c)
 BENCH_BIN = $(BENCH_SRC:.c=)
 TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 
+# (an object among a test's prerequisites, its variant of a core file, is
+# linked before the libraries, and so in place of theirs)
 $(O)tests/unit%: tests/unit%.c $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(TEST_LIBS)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(filter %.o,$^) $(CMDLIB) $(LIB) \
+	  $(TEST_LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
 $(O)tests/out/suspension_row.o: src/suspension.c
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"../tests/layout_row.h"' -c -o $@ src/suspension.c
-$(O)tests/unit_layout: tests/unit_layout.c $(O)tests/out/suspension_row.o $(CMDLIB) $(LIB)
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/suspension_row.o $(CMDLIB) \
-	  $(LIB) $(LIBS)
+$(O)tests/unit_layout: $(O)tests/out/suspension_row.o
 
 # unit_nlopt_missing: the core and the layer with a loader that looks for
 # NLopt under another name, as on a machine without it
 $(O)tests/out/nlopt_missing.o: src/nlopt_loader.c
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_NLOPT_SONAME='"libnlopt-missing.so.0"' -c -o $@ src/nlopt_loader.c
-$(O)tests/unit_nlopt_missing: tests/unit_nlopt_missing.c $(O)tests/out/nlopt_missing.o $(CMDLIB) $(LIB)
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(O)tests/out/nlopt_missing.o $(CMDLIB) \
-	  $(LIB) $(LIBS)
+$(O)tests/unit_nlopt_missing: $(O)tests/out/nlopt_missing.o
 
 tests/bench_%: tests/bench_%.c $(CMDLIB) $(LIB)
 	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
