@@ -138,8 +138,7 @@ TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
 # linked before the libraries, and so in place of theirs)
 $(O)tests/unit%: tests/unit%.c $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(filter %.o,$^) $(CMDLIB) $(LIB) \
-	  $(TEST_LIBS)
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(filter %.o,$^) $(CMDLIB) $(LIB) $(TEST_LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
 $(O)tests/out/suspension_row.o: src/suspension.c
