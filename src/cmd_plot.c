@@ -737,7 +737,7 @@ enum ks_status cmd_plot(struct session *s, const struct cmd_args *a, struct rec 
 			t2[0] = '\n';
 			memcpy(t2 + 1, done.text, len + 1);
 			tx = rec_str(r, "text", t2);
-			tx->label = "chart";
+			rec_label(tx, "chart");
 			tx->verbatim = 1; /* plot.c leaves no control character in dumb text */
 			free(t2);
 		}

@@ -33,6 +33,7 @@ void rec_free(struct rec *r)
 		struct rec *next = r->next;
 		rec_free(r->first);
 		free(r->key);
+		free(r->label);
 		free(r->str);
 		free(r);
 		r = next;
@@ -108,7 +109,8 @@ struct rec *rec_vec(struct rec *p, const char *key, const double *v, int n, cons
 
 struct rec *rec_label(struct rec *node, const char *label)
 {
-	node->label = label;
+	free(node->label);
+	node->label = label ? xstrdup(label) : NULL;
 	return node;
 }
 
@@ -164,7 +166,7 @@ struct rec *rec_clone(const struct rec *r, struct rec *parent)
 	case REC_STR: c = rec_str(parent, r->key, r->str); break;
 	default: c = r->str ? rec_null_words(parent, r->key, r->str, r->unit) : rec_null(parent, r->key); break;
 	}
-	c->label = r->label;
+	rec_label(c, r->label);
 	c->unit = r->unit;
 	c->verbatim = r->verbatim;
 	c->table = r->table;

@@ -14,7 +14,7 @@ enum rec_type { REC_NULL, REC_NUM, REC_INT, REC_BOOL, REC_STR, REC_ARR, REC_OBJ 
 struct rec {
 	enum rec_type type;
 	char *key;          /* in an object */
-	const char *label;  /* for tables (static string) */
+	char *label;        /* for tables (its own copy: rec_label) */
 	const char *unit;   /* for tables (static string) */
 	double num;
 	long long ival;
@@ -51,7 +51,8 @@ struct rec *rec_null(struct rec *parent, const char *key);
  * bar") in its unit's place: a quantity that does not apply. */
 struct rec *rec_null_words(struct rec *parent, const char *key, const char *words, const char *unit);
 struct rec *rec_vec(struct rec *parent, const char *key, const double *v, int n, const char *unit);
-/* Set the label of a node and return it. */
+/* Set the label of a node (a copy of label: it may be a caller's buffer)
+ * and return it. */
 struct rec *rec_label(struct rec *node, const char *label);
 
 /* Look up by dotted path ("springs.FL.force_N", "history.3.roll_deg"). */
