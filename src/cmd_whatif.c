@@ -12,6 +12,7 @@
 
 void session_set_baseline(struct session *s, const struct vehicle *v, const char *what)
 {
+	session_forget_baseline_runs(s);
 	if (!v) {
 		free(s->baseline);
 		s->baseline = NULL;

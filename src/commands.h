@@ -45,6 +45,12 @@ void cmd_free_words(int argc, char **argv);
 int  cmd_is_command(const char *line);
 enum ks_status cmd_exec(struct session *s, const char *line, struct rec **out, struct ks_err *err);
 enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err);
+/* The record of a command line run on the baseline's design instead of the
+ * live model (the dashboard's changes since the baseline): a command that
+ * leaves the model alone; the live model and the last cornering stay as
+ * they were.  The record is a copy of one kept until the baseline changes,
+ * so that the same line is solved once. */
+enum ks_status cmd_exec_baseline(struct session *s, const char *line, struct rec **out, struct ks_err *err);
 /* Completion of the word after the words typed so far of a command line
  * (words[0] the command, or nwords 0 for the command itself): candidates
  * from the table (NULL-terminated, free with gram_free_list); *files when

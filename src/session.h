@@ -14,6 +14,8 @@
 
 struct rec;
 
+#define SESSION_BASELINE_RUNS 4
+
 struct session {
 	struct model model;
 	struct cornering *cornering;   /* the last cornering result, or NULL */
@@ -35,6 +37,13 @@ struct session {
 	 * changes), or NULL, and what it was */
 	struct vehicle *baseline;
 	char baseline_what[160];
+	/* the records of the last commands run on the baseline's design
+	 * (cmd_exec_baseline), kept until the baseline changes */
+	struct baseline_run {
+		char line[128];
+		struct rec *rec;
+	} baseline_runs[SESSION_BASELINE_RUNS];
+	int nbaseline_runs, baseline_next;
 	/* issue 14: the room the front end has for a chart in the terminal (the
 	 * dashboard's output panel), characters; 0: the terminal's */
 	int chart_cols, chart_rows;
@@ -54,8 +63,11 @@ int  session_poll(struct session *s, int *stopped, double fraction, const char *
  * model are dropped.  The one way a command changes the model. */
 enum ks_status session_commit(struct session *s, const struct vehicle *next, const char *what,
 		struct ks_err *err);
-/* issue 14: pin v as the baseline (a copy; NULL: none) */
+/* issue 14: pin v as the baseline (a copy; NULL: none); the records kept
+ * of the old one are dropped */
 void session_set_baseline(struct session *s, const struct vehicle *v, const char *what);
+/* Drop the records of the commands run on the baseline. */
+void session_forget_baseline_runs(struct session *s);
 /* After undo/redo or anything else that replaced the model: drop results. */
 void session_model_changed(struct session *s);
 

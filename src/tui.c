@@ -1252,25 +1252,15 @@ static struct rec *fetch_if(struct session *s, const char *cmd)
 }
 
 /* the record of cmd run on the baseline's design (the Δ columns of the
- * panels whose figures compare has not): the live model and the last
- * cornering result are put back after it */
+ * panels whose figures compare has not), or NULL */
 static struct rec *fetch_baseline(struct session *s, const char *cmd)
 {
-	struct vehicle *live = malloc(sizeof *live);
-	struct cornering *corn = s->cornering;
-	struct rec *r;
-	if (!live || !s->baseline) {
-		free(live);
+	struct rec *r = NULL;
+	struct ks_err err;
+	if (cmd_exec_baseline(s, cmd, &r, &err)) {
+		rec_free(r);
 		return NULL;
 	}
-	*live = s->model.veh;
-	s->model.veh = *s->baseline;
-	s->cornering = NULL;     /* (corner frees the result it replaces, and keeps its own) */
-	r = fetch_if(s, cmd);
-	free(s->cornering);
-	s->cornering = corn;
-	s->model.veh = *live;
-	free(live);
 	return r;
 }
 
