@@ -1,0 +1,56 @@
+# scripts/kinestat-parallel -S (issue 13): the shards on "other machines"
+# through GNU parallel's own remote machinery (its perl worker, rsync for
+# --transferfile and --return, --cleanup), the remote shell a stand-in for
+# ssh that runs each command here, in a directory of its own as the remote
+# home.  The vehicle and a doe's design file go there, the rows come back,
+# nothing is left there, and the merged rows are the whole run's byte for
+# byte (this machine has no other hosts and no network: only the transport
+# is not ssh).
+. tests/lib.sh
+need parallel rsync perl
+scratch mc_parallel_remote
+D=$T
+P=scripts/kinestat-parallel
+mkdir -p $D/home
+cat > $D/ssh <<'SH'
+#!/bin/sh
+# ssh [OPTION...] HOST [--] COMMAND: COMMAND run here, in $KS_REMOTE_HOME
+while [ $# -gt 0 ]; do
+  case $1 in
+    -[bcDEeFIiJLlmOopQRSWw]) shift 2 ;;
+    -*) shift ;;
+    *) break ;;
+  esac
+done
+host=$1; shift
+[ "${1:-}" = -- ] && shift
+printf '%s: %s\n' "$host" "$*" >> "$KS_REMOTE_HOME/../ssh.log"
+cd "$KS_REMOTE_HOME" && exec sh -c "$*"
+SH
+chmod +x $D/ssh
+export PARALLEL_SSH=$D/ssh KS_REMOTE_HOME=$D/home
+MC='mc 120 seed=5 quantities=roll,K_FL'
+expect_exit 0 $KS -v $V -e "$MC rows=$D/whole.csv"
+expect_exit 0 timeout 120 sh $P -n 3 -S hostA -S hostB --kinestat $KSABS -v $V -o $D/remote.csv "$MC"
+cmp -s $D/remote.csv $D/whole.csv || fail "3 shards on two remote hosts differ from the whole run: $(err | tail -3)"
+grep -Eq '^  mean +3\.05' /tmp/ks_out.$$ || fail "the summary after the remote mc: no mean roll near 3.05 deg: $(out | head -20)"
+[ -z "$(ls -A $D/home)" ] || fail "files left on the remote host: $(ls -A $D/home)"
+grep -q 'rsync --server' $D/ssh.log || fail "no file went through rsync: $(head -c 300 $D/ssh.log)"
+grep -q "^host[AB]: .*shard\.[123]\.csv" $D/ssh.log || fail "no shard's rows came back from a host"
+grep -q '^hostA: ' $D/ssh.log && grep -q '^hostB: ' $D/ssh.log || fail "the shards did not go to both hosts"
+# a doe with its design file, which goes to the host under the name the shards use there
+cat > $D/design.lua <<'LUA'
+return { factors = { { "front.N3.z", 650, 700, 10 } }, quantities = { "K_FL" } }
+LUA
+expect_exit 0 $KS -v $V -e "doe $D/design.lua rows=$D/doe.jsonl"
+: > $D/ssh.log
+expect_exit 0 timeout 120 sh $P -n 2 -S hostA --kinestat $KSABS -v $V -o $D/rdoe.jsonl "doe $D/design.lua"
+cmp -s $D/rdoe.jsonl $D/doe.jsonl || fail "a doe's 2 shards on a remote host differ from the whole run: $(err | tail -3)"
+[ "$(wc -l < $D/rdoe.jsonl)" = 6 ] || fail "the remote doe: $(wc -l < $D/rdoe.jsonl) rows, want 6"
+grep -q 'design\.lua' $D/ssh.log || fail "the design file did not go to the host"
+[ -z "$(ls -A $D/home)" ] || fail "files left on the remote host after the doe: $(ls -A $D/home)"
+# a host that cannot run kinestat: the shard's failure is said, no rows file
+expect_exit 1 timeout 120 sh $P -n 2 -S hostA --kinestat /nonexistent/kinestat -v $V -o $D/bad.csv "$MC"
+expect_err_match 'a shard failed'
+[ -e $D/bad.csv ] && fail "a failed remote run left $D/bad.csv"
+finish
