@@ -19,7 +19,11 @@ struct rec *chart_record(const char *name, const char *title, const char *x, con
 	struct rec *r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "chart", name), "chart");
 	rec_label(rec_str(r, "title", title), "title");
-	rec_label(rec_str(r, "x", x), "abscissa (row key)");
+	/* (the row key's name said in the table only where the axis's label
+	 * does not already say it) */
+	struct rec *key = rec_label(rec_str(r, "x", x), "abscissa (row key)");
+	if (x && xlabel && !strcmp(x, xlabel))
+		rec_table(key, REC_T_HIDE);
 	rec_label(rec_str(r, "xlabel", xlabel), "abscissa");
 	return r;
 }

@@ -68,6 +68,8 @@ grep -Eq '^set [xy]range|^set y2range' "$T/script" && fail "a fixed range: $(gre
 expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot roll to terminal size 60x20'
 grep -q "^set title 'Roll and pitch during steady-state cornering, AY = 3' . \"\\\\n\" . " "$T/script" || fail "the title is not broken: $(grep title "$T/script" | head -2)"
 grep -q '^set key below' "$T/script" || fail "a 60-column chart's key is not below it: $(grep 'set key' "$T/script")"
+[ "$(out | grep -c '^abscissa')" = 1 ] || fail "plot roll's table says its abscissa more than once: $(out | grep '^abscissa')"
+expect_out_match '^abscissa +iteration$'
 expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot roll to terminal size 200x50'
 grep -q '^set key outside right' "$T/script" || fail "a 200-column chart's key is not beside it: $(grep 'set key' "$T/script")"
 # to window without a display: in the terminal instead, saying why
