@@ -54,6 +54,50 @@ static const char *unit_axis(const char *unit)
 	return unit ? unit : "ratio (-)";
 }
 
+/* issue 14: a series whose values span less than a fifth of its panel's
+ * (the pitch beside the roll) goes on the panel's second axis, autoscaled
+ * to itself, so that a small change stays visible; the series of the
+ * largest values keeps the first.  Decided anew for the panels as they are
+ * (a chart that moves a series to a panel of its own asks again). */
+static void second_axes(const struct rec *rows, struct plot_spec *sp)
+{
+	for (int i = 0; i < sp->nseries; i++)
+		sp->series[i].y2 = 0;
+	for (int p = 0; rows && p < sp->npanels; p++) {
+		double lo[PLOT_MAXSERIES], hi[PLOT_MAXSERIES], plo = INFINITY, phi = -INFINITY;
+		int in = 0, small = 0;
+		for (int i = 0; i < sp->nseries; i++) {
+			lo[i] = INFINITY;
+			hi[i] = -INFINITY;
+			if (sp->series[i].panel != p)
+				continue;
+			in++;
+			for (const struct rec *r = rows->first; r; r = r->next) {
+				double y = rec_get_num(r, sp->series[i].column, NAN);
+				if (isfinite(y)) {
+					lo[i] = fmin(lo[i], y);
+					hi[i] = fmax(hi[i], y);
+				}
+			}
+			plo = fmin(plo, lo[i]);
+			phi = fmax(phi, hi[i]);
+		}
+		{ /* the series of the largest values keeps the first axis */
+			int big = -1;
+			for (int i = 0; i < sp->nseries; i++)
+				if (sp->series[i].panel == p && isfinite(lo[i]) &&
+				    (big < 0 || fmax(fabs(lo[i]), fabs(hi[i])) > fmax(fabs(lo[big]), fabs(hi[big]))))
+					big = i;
+			for (int i = 0; i < sp->nseries && in > 1; i++)
+				if (sp->series[i].panel == p && i != big && hi[i] - lo[i] < 0.2 * (phi - plo) &&
+				    small + 1 < in) {
+					sp->series[i].y2 = 1;
+					small++;
+				}
+		}
+	}
+}
+
 /* The 2-D spec of a chart record: every numeric member of the rows but the
  * abscissa is a series; series of one unit share a panel. */
 static void spec_2d(const struct rec *chart, struct plot_spec *sp)
@@ -88,42 +132,7 @@ static void spec_2d(const struct rec *chart, struct plot_spec *sp)
 		s->panel = p;
 		count[p]++;
 	}
-	/* issue 14: a series whose values span less than a fifth of its
-	 * panel's (the pitch beside the roll) goes on the panel's second axis,
-	 * autoscaled to itself, so that a small change stays visible */
-	for (int p = 0; p < sp->npanels; p++) {
-		double lo[PLOT_MAXSERIES], hi[PLOT_MAXSERIES], plo = INFINITY, phi = -INFINITY;
-		int in = 0, small = 0;
-		for (int i = 0; i < sp->nseries; i++) {
-			lo[i] = INFINITY;
-			hi[i] = -INFINITY;
-			if (sp->series[i].panel != p)
-				continue;
-			in++;
-			for (const struct rec *r = rows->first; r; r = r->next) {
-				double y = rec_get_num(r, sp->series[i].column, NAN);
-				if (isfinite(y)) {
-					lo[i] = fmin(lo[i], y);
-					hi[i] = fmax(hi[i], y);
-				}
-			}
-			plo = fmin(plo, lo[i]);
-			phi = fmax(phi, hi[i]);
-		}
-		{ /* the series of the largest values keeps the first axis */
-			int big = -1;
-			for (int i = 0; i < sp->nseries; i++)
-				if (sp->series[i].panel == p && isfinite(lo[i]) &&
-				    (big < 0 || fmax(fabs(lo[i]), fabs(hi[i])) > fmax(fabs(lo[big]), fabs(hi[big]))))
-					big = i;
-			for (int i = 0; i < sp->nseries && in > 1; i++)
-				if (sp->series[i].panel == p && i != big && hi[i] - lo[i] < 0.2 * (phi - plo) &&
-				    small + 1 < in) {
-					sp->series[i].y2 = 1;
-					small++;
-				}
-		}
-	}
+	second_axes(rows, sp);
 	for (int p = 0; p < sp->npanels; p++) {
 		const struct plot_series *only = NULL;
 		for (int i = 0; i < sp->nseries; i++)
@@ -185,6 +194,7 @@ static enum ks_status chart_history(struct session *s, const struct cmd_args *a,
 	if (kind == CH_CG) { /* the height apart: 900 mm would flatten x and y */
 		ch->spec.npanels = 2;
 		ch->spec.series[2].panel = 1;
+		second_axes(rec_get(ch->rec, "rows"), &ch->spec);
 		snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "CG x, y (mm)");
 		snprintf(ch->spec.ylabel[1], sizeof ch->spec.ylabel[1], "CG height z (mm)");
 	}

@@ -136,7 +136,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	}
 	/* issue 14: the key outside the curves, under the title; each axis
 	 * autoscaled to its own series (a second one where they differ) */
-	sb_puts(b, sp->key_below ? "EOD\nset grid\nset autoscale xfix\nset key below center horizontal box\n" :
+	sb_puts(b, sp->key_below ? "EOD\nset grid\nset autoscale xfix\nset key below center horizontal nobox\n" :
 		"EOD\nset grid\nset autoscale xfix\nset key outside right top vertical box\n");
 	if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
