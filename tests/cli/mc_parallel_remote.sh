@@ -14,7 +14,7 @@ P=scripts/kinestat-parallel
 mkdir -p $D/home
 cat > $D/ssh <<'SH'
 #!/bin/sh
-# ssh [OPTION...] HOST [--] COMMAND: COMMAND run here, in $KS_REMOTE_HOME
+# ssh [OPTION...] HOST [--] COMMAND: COMMAND run here, in $KS_REMOTE_HOME/HOST, the host's home
 while [ $# -gt 0 ]; do
   case $1 in
     -[bcDEeFIiJLlmOopQRSWw]) shift 2 ;;
@@ -25,18 +25,20 @@ done
 host=$1; shift
 [ "${1:-}" = -- ] && shift
 printf '%s: %s\n' "$host" "$*" >> "$KS_REMOTE_HOME/../ssh.log"
-cd "$KS_REMOTE_HOME" && exec sh -c "$*"
+mkdir -p "$KS_REMOTE_HOME/$host" && cd "$KS_REMOTE_HOME/$host" && HOME=$PWD exec sh -c "$*"
 SH
 chmod +x $D/ssh
 export PARALLEL_SSH=$D/ssh KS_REMOTE_HOME=$D/home
 MC='mc 120 seed=5 quantities=roll,K_FL'
 expect_exit 0 $KS -v $V -e "$MC rows=$D/whole.csv"
-expect_exit 0 timeout 120 sh $P -n 3 -S hostA -S hostB --kinestat $KSABS -v $V -o $D/remote.csv "$MC"
-cmp -s $D/remote.csv $D/whole.csv || fail "3 shards on two remote hosts differ from the whole run: $(err | tail -3)"
+# 6 shards, 3 at once on each host: the jobs on one host each in a directory
+# of their own (one's cleanup must not take another's vehicle file)
+expect_exit 0 timeout 120 sh $P -n 6 -S 3/hostA -S 3/hostB --kinestat $KSABS -v $V -o $D/remote.csv "$MC"
+cmp -s $D/remote.csv $D/whole.csv || fail "6 shards on two remote hosts differ from the whole run: $(err | tail -3)"
 grep -Eq '^  mean +3\.05' /tmp/ks_out.$$ || fail "the summary after the remote mc: no mean roll near 3.05 deg: $(out | head -20)"
-[ -z "$(ls -A $D/home)" ] || fail "files left on the remote host: $(ls -A $D/home)"
+[ -z "$(find $D/home -type f)" ] || fail "files left on the remote hosts: $(find $D/home -type f)"
 grep -q 'rsync --server' $D/ssh.log || fail "no file went through rsync: $(head -c 300 $D/ssh.log)"
-grep -q "^host[AB]: .*shard\.[123]\.csv" $D/ssh.log || fail "no shard's rows came back from a host"
+grep -q "^host[AB]: .*shard\.[1-6]\.csv" $D/ssh.log || fail "no shard's rows came back from a host"
 grep -q '^hostA: ' $D/ssh.log && grep -q '^hostB: ' $D/ssh.log || fail "the shards did not go to both hosts"
 # a doe with its design file, which goes to the host under the name the shards use there
 cat > $D/design.lua <<'LUA'
@@ -48,7 +50,7 @@ expect_exit 0 timeout 120 sh $P -n 2 -S hostA --kinestat $KSABS -v $V -o $D/rdoe
 cmp -s $D/rdoe.jsonl $D/doe.jsonl || fail "a doe's 2 shards on a remote host differ from the whole run: $(err | tail -3)"
 [ "$(wc -l < $D/rdoe.jsonl)" = 6 ] || fail "the remote doe: $(wc -l < $D/rdoe.jsonl) rows, want 6"
 grep -q 'design\.lua' $D/ssh.log || fail "the design file did not go to the host"
-[ -z "$(ls -A $D/home)" ] || fail "files left on the remote host after the doe: $(ls -A $D/home)"
+[ -z "$(find $D/home -type f)" ] || fail "files left on the remote host after the doe: $(find $D/home -type f)"
 # a host that cannot run kinestat: the shard's failure is said, no rows file
 expect_exit 1 timeout 120 sh $P -n 2 -S hostA --kinestat /nonexistent/kinestat -v $V -o $D/bad.csv "$MC"
 expect_err_match 'a shard failed'
