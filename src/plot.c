@@ -122,6 +122,36 @@ static int column_of(const struct rec *rows, const char *key)
 	return 0;
 }
 
+/* The tic step of panel p's first (y2 0) or second axis for a chart in the
+ * terminal: the least of 1, 2, 5 times a power of ten that puts a tic at
+ * most every other row of the panel (gnuplot's own step can put two labels
+ * on one row of text, which then read as one garbled number); 0 where the
+ * series have no range. */
+static double text_tic_step(const struct plot_spec *sp, const struct rec *rows, int p, int y2)
+{
+	double lo = INFINITY, hi = -INFINITY, step, mag;
+	int panels = sp->npanels > 1 ? sp->npanels : 1;
+	/* rows inside a panel: the chart's less its title, key and x axis
+	 * (about 6), less each panel's frame */
+	int inner = (sp->text_rows - 6) / panels - 2, most = inner / 2 > 2 ? inner / 2 : 2;
+	for (int i = 0; i < sp->nseries; i++) {
+		if (sp->series[i].panel != p || !sp->series[i].y2 != !y2)
+			continue;
+		for (const struct rec *r = rows->first; r; r = r->next) {
+			const struct rec *v = member(r, sp->series[i].column);
+			if (v && (v->type == REC_NUM || v->type == REC_INT) && isfinite(v->num)) {
+				lo = fmin(lo, v->num);
+				hi = fmax(hi, v->num);
+			}
+		}
+	}
+	if (!(hi > lo))
+		return 0;
+	step = (hi - lo) / most;
+	mag = pow(10, floor(log10(step)));
+	return step <= mag ? mag : step <= 2 * mag ? 2 * mag : step <= 5 * mag ? 5 * mag : 10 * mag;
+}
+
 static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
 {
 	int xc = column_of(rows, sp->x);
@@ -167,6 +197,11 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 				sb_puts(b, "\nset y2tics\nset ytics nomirror");
 			else
 				sb_puts(b, "\nunset y2tics\nset ytics mirror");
+			for (int y2 = 0; sp->text_rows > 0 && y2 <= second; y2++) {
+				double step = text_tic_step(sp, rows, p, y2);
+				if (step > 0)
+					sb_printf(b, "\nset %s %.6g", y2 ? "y2tics" : "ytics", step);
+			}
 		}
 		sb_puts(b, "\nplot ");
 		for (int i = 0; i < sp->nseries; i++) {
@@ -578,6 +613,8 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		if (!wrapped.key_below)
 			cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
 		wrapped.title_cols = cols > 16 ? cols : 16;
+		if (strcmp(done->dest, "file") && strcmp(done->dest, "window"))
+			wrapped.text_rows = done->height;
 		body = plot_script(&wrapped, rows);
 	}
 	sb_puts(&b, body);

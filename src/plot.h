@@ -49,6 +49,7 @@ struct plot_spec {
 	enum plot_view view;                    /* issue 14: 3-D: from where it is seen */
 	int title_cols;                         /* issue 14: the title broken into rows this wide (0: one) */
 	int key_below;                          /* the key under the plot, not beside it (a narrow text chart) */
+	int text_rows;                          /* a chart in the terminal: its rows, for tics that fit (0: none) */
 };
 
 enum plot_dest {
