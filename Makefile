@@ -18,10 +18,10 @@ ALL_CPPFLAGS = -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN
 # Linked at a fixed address (not position-independent), unless PIE=1: a
 # position-independent program has its pointers in static data relocated
 # at every start, each page of them a page fault, a tenth of a corner 3.0
-# run (README, Speed).  Either way with full RELRO (-z now): every symbol
-# bound at start and the table of them read-only after, so that it cannot
-# be overwritten at its known address.  The user's CFLAGS and LDFLAGS come
-# after, and win.
+# run (README, Speed).  Either way with full RELRO (-z now): every library
+# function bound at start and the table of their addresses (the GOT)
+# read-only after, so that it cannot be overwritten at its known address.
+# The user's CFLAGS and LDFLAGS come after, and win.
 PIE        ?= 0
 PIE_CFLAGS  = $(if $(filter 1,$(PIE)),-fPIE,-fno-pie)
 PIE_LDFLAGS = $(if $(filter 1,$(PIE)),-pie,-no-pie) -Wl,-z,relro,-z,now
