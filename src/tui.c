@@ -321,6 +321,7 @@ static const char *str(const struct rec *r, const char *key)
 
 #define WRAP_INDENT 2   /* a wrapped line's continuation rows start this far in */
 #define MSG_ROWS 3      /* a long message takes up to this many rows */
+#define MIN_CHART_ROWS 20 /* a chart in the terminal: the rows that show its curves */
 
 /* the next character of s: its display columns (UTF-8 in a UTF-8 locale),
  * its bytes in *len */
@@ -1305,9 +1306,15 @@ void tui_update(struct session *s)
 		}
 	}
 	draw_all();
-	/* the room a chart in the terminal has: the output panel */
+	/* the room a chart in the terminal has: the output panel, and at least
+	 * MIN_CHART_ROWS (or the screen's rows under the title) where it is
+	 * shorter, scrolled with PgUp and PgDn: a chart of fewer rows shows no
+	 * curve (at 80x24 the panel has 6) */
 	s->chart_cols = COLS;
-	s->chart_rows = log_rows() > 6 ? log_rows() - 1 : 6;
+	{
+		int screen = LINES - 4 > 6 ? LINES - 4 : 6, least = screen < MIN_CHART_ROWS ? screen : MIN_CHART_ROWS;
+		s->chart_rows = log_rows() - 1 > least ? log_rows() - 1 : least;
+	}
 	refresh();
 }
 

@@ -165,12 +165,13 @@ T resize-window -t ks -x 30 -y 6
 wait_for '^too small: kinestat needs 40x8 *$' "the one line of a tiny terminal"
 T resize-window -t ks -x 100 -y 30
 wait_for '\| 100x30 \|' "the status bar again"
-# a chart in the terminal is sized to the output panel: as wide as the screen, as tall as the panel
+# a chart in the terminal is sized to the output panel: as wide as the screen,
+# as tall as the panel, and at least 20 rows (PgUp and PgDn scroll it)
 keys 'corner 3' Enter
 wait_for '^done: corner 3' "the corner at 100x30"
 keys 'plot roll to terminal' Enter
 wait_for '^done: plot roll to terminal' "the terminal chart"
-rows=$(awk '/^output / { r = $4 - 2; print (r > 6 ? r : 6) }' "$tmp/layout")   # (at least 6)
+rows=$(awk '/^output / { r = $4 - 2; print (r > 20 ? r : 20) }' "$tmp/layout")   # (at least 20 at 30 rows)
 wait_for "^size \\(characters\\) +100 +$rows\$" "a chart of 100 x $rows characters (the output panel's)"
 # a resize while a long run of sweeps goes on: redrawn at once, at the new size
 keys 'for i = 1, 100000 do kinestat.sweep("ay", 0, 7, 0.001) end' Enter
