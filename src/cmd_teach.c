@@ -8,7 +8,6 @@
 #include "sbuf.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -130,7 +129,7 @@ enum ks_status cmd_show_screw(struct session *s, const struct cmd_args *a, struc
 
 	o = rec_table(rec_label(rec_obj(r, "ratio"), "the motion ratio, eq. 24, and the wheel rate, eq. 25"),
 		REC_T_SECTION);
-	rs = scr_dot(ck->r_s, ck->S_H);
+	rs = ck->strut_rate; /* (r_s.S_H on the carrier; the arm's where the spring sits on it) */
 	rh = scr_dot(ck->r_H, ck->S_H);
 	rec_label(rec_num(o, "rs_SH", rs, "mm/rad"), "r_s.S_H  strut travel rate");
 	rec_label(rec_num(o, "rH_SH", rh, "mm/rad"), "r_H.S_H  wheel travel rate at P");
@@ -288,7 +287,7 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 		"r_s = [s; N1 x s], s = (N3 - N1) / |N3 - N1|; r_H = [0 0 1; Py -Px 0]");
 
 	sb_printf(b, "FL: r_s . S_H = %.4f mm/rad, r_H . S_H = %.4f mm/rad, ratio = %.4f",
-		scr_dot(fl->r_s, fl->S_H), scr_dot(fl->r_H, fl->S_H), fl->ratio);
+		fl->strut_rate, scr_dot(fl->r_H, fl->S_H), fl->ratio);
 	step(st, "eq. 24", "The motion ratio (eq. 24)",
 		"In the motion S_H the strut changes length at r_s . S_H and the wheel rises at P at r_H . S_H (each "
 		"the reciprocal product of a line with the twist: the speed along the line). Their ratio is the "
@@ -443,16 +442,23 @@ static void explain_opt(struct steps *st, const struct vehicle *v, const struct 
 	const struct opt_axle *o = &res->a;
 	int c = ks_corner_at(axle, 0);
 	const struct corner_kin *ck = &k->c[c];
-	vec3 u, sdir;
-	double L = ck->strut_length;
 	const double *N1 = v->corner[c].pt[susp_layout(v->corner[c].kind)->strut[0]];
 	const double *N3 = v->corner[c].pt[susp_layout(v->corner[c].kind)->strut[1]];
-	v3_cross(ck->S_H + 3, N1, u);
-	v3_add(u, ck->S_H, u);
+	struct opt_kfun f;
+	double grad[6] = { 0 }, L = ck->strut_length;
+	vec3 u, sdir;
+	/* the optimiser's own K and gradient (optimize.h): T is S_H, or the
+	 * body's twist relative to the lower arm where the spring sits on it */
+	if (opt_kfun_init(&v->corner[c], &f, NULL) == KS_OK)
+		opt_kfun_eval(&f, N1, N3, grad, NULL);
+	else
+		memcpy(f.T, ck->S_H, sizeof f.T);
+	v3_cross(f.T + 3, N1, u);
+	v3_add(u, f.T, u);
 	v3_sub(N3, N1, sdir);
 	v3_scale(sdir, 1 / L, sdir);
 	sb_printf(b, "%s: K = %.4g x (%.4f / %.4f)^2 = %.4f N/mm", ks_corner_label(c), susp_rate(&v->corner[c]),
-		scr_dot(ck->r_s, ck->S_H), scr_dot(ck->r_H, ck->S_H), ck->K);
+		ck->strut_rate, scr_dot(ck->r_H, ck->S_H), ck->K);
 	step(st, "eq. 36", "What is maximised: the wheel rate K (eq. 36)",
 		"The stiffer the virtual springs, the less the body rolls. The strut adds no constraint, so moving "
 		"its joints N1 and N3 leaves S_H and r_H alone and changes only r_s.",
@@ -466,25 +472,14 @@ static void explain_opt(struct steps *st, const struct vehicle *v, const struct 
 		"With S_H = [v; w] the velocity of N1 in the motion is u = v + w x N1; the strut's rate of change is "
 		"its component along the strut.",
 		"r_s . S_H = s . u, u = v + w x N1, s = (N3 - N1) / |N3 - N1|");
-	{
-		double su = v3_dot(sdir, u), rh = scr_dot(ck->r_H, ck->S_H), kk = 2 * susp_rate(&v->corner[c]) * su / (rh * rh);
-		vec3 pu, g1, g3, sw;
-		for (int j = 0; j < 3; j++)
-			pu[j] = u[j] - sdir[j] * su;
-		v3_cross(sdir, ck->S_H + 3, sw);
-		for (int j = 0; j < 3; j++) {
-			g3[j] = kk * pu[j] / L;
-			g1[j] = kk * (-pu[j] / L + sw[j]);
-		}
-		sb_puts(b, "at the current mounts dK/dN1 = ");
-		putv(b, g1, 3, 4);
-		sb_puts(b, ", dK/dN3 = ");
-		putv(b, g3, 3, 4);
-		sb_puts(b, " N/mm per mm");
-	}
+	sb_puts(b, "at the current mounts dK/dN1 = ");
+	putv(b, grad, 3, 4);
+	sb_puts(b, ", dK/dN3 = ");
+	putv(b, grad + 3, 3, 4);
+	sb_puts(b, " N/mm per mm");
 	step(st, NULL, "The gradient",
 		"Moving N3 turns s only; moving N1 turns s and changes u. The exact gradient lets the optimiser "
-		"(NLopt LD_SLSQP, from 73 starts) walk uphill inside the boxes.",
+		"(NLopt LD_SLSQP, multi-start) walk uphill inside the boxes.",
 		"d(s.u)/dN3 = (I - s s^T) u / L; d(s.u)/dN1 = -(I - s s^T) u / L + s x w; dK = 2 ks (s.u) / (r_H.S_H)^2 d(s.u)");
 	sb_printf(b, "K %.4f -> %.4f N/mm (%+.2f %%) after %d evaluations from %d starts; N1 ", o->K_before,
 		o->K_after, o->gain_pct, res->evaluations, res->starts);

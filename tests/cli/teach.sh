@@ -46,6 +46,38 @@ expect_out_match 'converged after 6 iterations: roll 3\.0526 deg'
 [ "$(grep -c '^[0-9]*\. The next iteration$' /tmp/ks_out.$$)" = 5 ] || fail "explain corner: not 5 further iterations"
 expect_exit 0 "$KS" "$V" -e 'explain opt'
 expect_out_match 'K 22\.1871 -> 29\.1917 N/mm \(\+31\.57 %\)'
+# with the front strut on the lower arm, explain opt shows the optimiser's
+# own K and gradient: the motion ratio's strut rate is the arm's (K = ks
+# ratio^2 holds in the line), and dK/dN1, dK/dN3 are sens's derivatives of
+# K_FL to the digits shown (they were those of the carrier's twist)
+sed 's/spring_on = "carrier"/spring_on = "lower_arm"/' "$V" > "$T/arm.lua"
+grep -q 'spring_on = "lower_arm",' "$T/arm.lua" || fail "no arm-mounted vehicle made"
+expect_exit 0 "$KS" -v "$T/arm.lua" --json -e 'explain opt'
+out > "$T/explain_arm.json"
+expect_exit 0 "$KS" -v "$T/arm.lua" --json -e 'sens K_FL side=left top=100'
+out > "$T/sens_arm.json"
+"$KS" -s /dev/stdin "$T/explain_arm.json" "$T/sens_arm.json" <<'LUA' || fail "explain opt on the arm-mounted strut"
+local json = dofile("tests/json.lua")
+local function read(f) local h = assert(io.open(f)); local t = h:read("a"); h:close(); return json.decode(t) end
+local ex, sens = read(arg[1]), read(arg[2])
+local function nums(s) local t = {} for x in s:gmatch("-?%d+%.%d+") do t[#t + 1] = tonumber(x) end return t end
+local kline, grad
+for _, st in ipairs(ex.steps) do
+  local n = st.numbers or ""
+  if n:match("K = 30 x") then kline = nums(n) end
+  if n:match("dK/dN1") then grad = nums(n) end
+end
+assert(kline and grad, "explain opt: no K line or no gradient")
+-- K = ks (strut rate / wheel rate)^2
+assert(math.abs(30 * (kline[1] / kline[2]) ^ 2 - kline[3]) < 1e-3, "K line " .. table.concat(kline, " "))
+assert(math.abs(kline[3] - 13.7712) < 5e-5, "K " .. kline[3])
+local d = {}
+for _, r in ipairs(sens.rows) do d[r.point .. "." .. r.axis] = r.derivative end
+local want = { d["FL.N1.x"], d["FL.N1.y"], d["FL.N1.z"], d["FL.N3.x"], d["FL.N3.y"], d["FL.N3.z"] }
+for i = 1, 6 do
+  assert(want[i] and math.abs(grad[i] - want[i]) < 5e-5, ("gradient %d: %s, sens %s"):format(i, grad[i], want[i]))
+end
+LUA
 # the glossary
 expect_exit 0 "$KS" "$V" -e 'help terms'
 for t in twist wrench 'reciprocal product' pitch 'screw axis' 'motion ratio' 'wheel rate K' 'roll axis S_r' 'roll centre' 'jacking force' signs; do
