@@ -7,7 +7,6 @@
 #include "sbuf.h"
 
 #include <ctype.h>
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -285,15 +284,6 @@ struct patch {
 	char why[200];     /* the change that cannot be written in place */
 };
 
-static void shortest(char buf[32], double x)
-{
-	for (int prec = 15; prec <= 17; prec++) {
-		snprintf(buf, 32, "%.*g", prec, x);
-		if (strtod(buf, NULL) == x)
-			break;
-	}
-}
-
 /* the value the file gives at a span */
 static double number_at(const struct scan *s, struct span sp)
 {
@@ -315,7 +305,7 @@ static int want(struct patch *p, const struct scan *s, const char *path, const c
 		if (p->n >= (int)(sizeof p->e / sizeof p->e[0]))
 			return -1;
 		p->e[p->n].at = f->v[k];
-		shortest(p->e[p->n++].text, x[k]);
+		num_shortest(p->e[p->n++].text, x[k]);
 	}
 	return 0;
 }
@@ -459,26 +449,6 @@ static char *read_all(const char *path, size_t *len)
 	return sb_take(&b);
 }
 
-/* load text as a vehicle file (through a scratch file) */
-static enum ks_status load_text(const char *text, size_t len, struct vehicle *v, struct ks_err *err)
-{
-	const char *dir = getenv("TMPDIR");
-	char path[1100];
-	int fd;
-	FILE *f;
-	enum ks_status st;
-	snprintf(path, sizeof path, "%s/kinestat-save.XXXXXX", dir && *dir ? dir : "/tmp");
-	if ((fd = mkstemp(path)) < 0 || !(f = fdopen(fd, "w"))) {
-		if (fd >= 0)
-			close(fd);
-		return ks_fail(err, KS_EIO, "cannot write a scratch file: %s", strerror(errno));
-	}
-	fwrite(text, 1, len, f);
-	st = fclose(f) ? ks_fail(err, KS_EIO, "cannot write a scratch file") : vfile_load(path, v, err);
-	unlink(path);
-	return st;
-}
-
 enum ks_status save_plan(const char *file, const struct vehicle *now, int force, const char *forcing, char **text,
 		int *rewritten, struct ks_err *err)
 {
@@ -501,7 +471,7 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 		free(old);
 		return KS_OK;                        /* empty, or one save wrote */
 	}
-	if (vfile_load(file, &was, &e)) {
+	if (vfile_load_text(file, old, len, &was, &e)) {
 		free(old);
 		return ks_fail(err, KS_EINPUT, "%s was not written by kinestat and is no vehicle file (%s): %s "
 			"replaces it, or save to another file", file, e.msg, forcing);
@@ -536,7 +506,7 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 		*text = sb_take(&b);
 		*rewritten = p->n;
 		/* what is written must load to the model exactly */
-		if (load_text(*text, strlen(*text), &back, &e) || !same_vehicle(&back, now)) {
+		if (vfile_load_text(file, *text, strlen(*text), &back, &e) || !same_vehicle(&back, now)) {
 			snprintf(p->why, sizeof p->why, "the file with its numbers rewritten would not load to the model "
 				"exactly");
 			free(*text);
