@@ -801,15 +801,11 @@ static int loads_rows(void)
 }
 
 /* an axle's roll stiffness (springs, bar and tyres) and its share of the total */
+/* an axle's roll stiffness and its share, as analyze gives them */
 static void axle_roll(const struct rec *ana, int a, double *k, double *share)
 {
-	double tot = 0;
-	for (int i = 0; i < KS_NAXLES; i++) {
-		double x = num_at(ana, "axles", ks_axle_names[i], "roll_stiffness_Nm_per_deg");
-		tot += isfinite(x) ? x : 0;
-	}
 	*k = num_at(ana, "axles", ks_axle_names[a], "roll_stiffness_Nm_per_deg");
-	*share = tot > 0 ? 100 * *k / tot : NAN;
+	*share = num_at(ana, "axles", ks_axle_names[a], "share_pct");
 }
 
 static void draw_loads(const struct panel *p)
@@ -1288,7 +1284,7 @@ void tui_update(struct session *s)
 		if (s->cornering)
 			T.corn = rec_cornering(&s->model.veh, s->cornering);
 		T.geo = fetch_if(s, ks_commands[KC_GEOMETRY].name);
-		snprintf(cmd, sizeof cmd, "%s %g", ks_commands[KC_ANALYZE].name, s->cornering ? s->cornering->ay : 0.0);
+		snprintf(cmd, sizeof cmd, "%s %.17g", ks_commands[KC_ANALYZE].name, s->cornering ? s->cornering->ay : 0.0);
 		T.ana = fetch_if(s, cmd);
 		if (T.ana && !child(T.ana, "axles")) { /* (only its elastic parts' keys are shown) */
 			rec_free(T.ana);
