@@ -440,8 +440,7 @@ static char *read_all(const char *path, size_t *len)
 	if (!f)
 		return NULL;
 	while ((n = fread(buf, 1, sizeof buf, f)) > 0)
-		for (size_t i = 0; i < n; i++)
-			sb_putc(&b, buf[i]);
+		sb_putn(&b, buf, n);
 	fclose(f);
 	if (!b.s)
 		sb_puts(&b, "");
@@ -494,13 +493,12 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 		size_t at = 0;
 		qsort(p->e, (size_t)p->n, sizeof p->e[0], by_place);
 		for (int i = 0; i < p->n; i++) {
-			for (; at < p->e[i].at.at; at++)
-				sb_putc(&b, old[at]);
+			if (p->e[i].at.at > at) /* (the edits are sorted and apart) */
+				sb_putn(&b, old + at, p->e[i].at.at - at);
 			sb_puts(&b, p->e[i].text);
 			at = p->e[i].at.at + p->e[i].at.len;
 		}
-		for (; at < len; at++)
-			sb_putc(&b, old[at]);
+		sb_putn(&b, old + at, len - at);
 		if (!b.s)
 			sb_puts(&b, "");
 		*text = sb_take(&b);

@@ -50,16 +50,6 @@ void sb_putn(struct sbuf *b, const char *s, size_t n)
 	b->s[b->len] = 0;
 }
 
-void sb_pad(struct sbuf *b, int n)
-{
-	if (n <= 0)
-		return;
-	reserve(b, (size_t)n);
-	memset(b->s + b->len, ' ', (size_t)n);
-	b->len += (size_t)n;
-	b->s[b->len] = 0;
-}
-
 void sb_puts(struct sbuf *b, const char *s)
 {
 	size_t n = strlen(s);

@@ -13,7 +13,6 @@ void sb_printf(struct sbuf *b, const char *fmt, ...) __attribute__((format(print
 void sb_puts(struct sbuf *b, const char *s);
 void sb_putc(struct sbuf *b, char c);
 void sb_putn(struct sbuf *b, const char *s, size_t n);
-void sb_pad(struct sbuf *b, int n); /* n spaces (none if n <= 0) */
 char *sb_take(struct sbuf *b); /* the string (never NULL); the buffer is reset */
 
 /* The bytes of the UTF-8 character at s (1 to 4), or 0 if s does not start
