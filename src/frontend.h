@@ -34,9 +34,10 @@ double fe_now_ms(void);
  * shown through show() once a run has taken 0.3 s, then every 0.05 s; the
  * end (what NULL) shows "done" if anything was shown. */
 void fe_progress_paced(double fraction, const char *what, void (*show)(double fraction, const char *what));
-/* A show() for fe_progress_paced: "what NN%" on one line of stderr, redrawn
- * in place, cleared at the end (a terminal's stderr: batch mode). */
-void fe_progress_stderr(double fraction, const char *what);
+/* A session's progress hook: fe_progress_paced on one line of stderr,
+ * "what NN%" redrawn in place, cleared at the end (a terminal's stderr:
+ * batch mode and the plain line mode). */
+void fe_progress_stderr(struct session *s, double fraction, const char *what);
 /* when main() started (fe_now_ms), for the start-up figure */
 extern double fe_start_ms;
 

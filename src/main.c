@@ -95,12 +95,6 @@ static void batch_on_sigint(int sig)
 	lapi_interrupt();
 }
 
-static void batch_progress(struct session *s, double fraction, const char *what)
-{
-	(void)s;
-	fe_progress_paced(fraction, what, fe_progress_stderr);
-}
-
 /* on: the handler, the flag and (stderr a terminal) the progress line; off: none */
 static void batch_signals(struct session *s, int on)
 {
@@ -111,7 +105,7 @@ static void batch_signals(struct session *s, int on)
 	sigemptyset(&sa.sa_mask);
 	sigaction(SIGINT, &sa, NULL);
 	s->interrupted = on ? &batch_sigint : NULL;
-	s->progress = on && isatty(2) ? batch_progress : NULL;
+	s->progress = on && isatty(2) ? fe_progress_stderr : NULL;
 }
 
 static int run_study(struct session *s, const char *script, int argc, char **argv)

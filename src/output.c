@@ -123,9 +123,18 @@ void fe_progress_paced(double fraction, const char *what, void (*show)(double fr
 	}
 }
 
-void fe_progress_stderr(double fraction, const char *what)
+static void show_stderr(double fraction, const char *what)
 {
-	fprintf(stderr, fraction >= 0 ? "\r%s %3.0f%%\033[K" : "\r%s\033[K", what ? what : "", 100 * fraction);
+	if (fraction >= 0)
+		fprintf(stderr, "\r%s %3.0f%%\033[K", what ? what : "", 100 * fraction);
+	else
+		fprintf(stderr, "\r%s\033[K", what ? what : "");
 	fputs(fraction >= 1 ? "\r\033[K" : "", stderr);
 	fflush(stderr);
+}
+
+void fe_progress_stderr(struct session *s, double fraction, const char *what)
+{
+	(void)s;
+	fe_progress_paced(fraction, what, show_stderr);
 }

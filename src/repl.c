@@ -506,29 +506,13 @@ static void on_plain_line(char *line)
 		le_cb_start_plain(prompt(), on_plain_line);
 }
 
-static void plain_show(double fraction, const char *what)
-{
-	if (fraction >= 0)
-		fprintf(stderr, "\r%s %3.0f%%\033[K", what ? what : "", 100 * fraction);
-	else
-		fprintf(stderr, "\r%s\033[K", what ? what : "");
-	if (fraction >= 1)
-		fputs("\r\033[K", stderr);
-}
-
-static void plain_progress(struct session *s, double fraction, const char *what)
-{
-	(void)s;
-	fe_progress_paced(fraction, what, plain_show);
-}
-
 static void run_plain(void)
 {
 	run_init();
 	t_prompt = fe_now_ms();
 	if (edit) {
 		if (isatty(2))
-			S->progress = plain_progress;
+			S->progress = fe_progress_stderr;
 		S->confirm = plain_confirm;
 		le_cb_start_plain(PROMPT1, on_plain_line);
 		while (!S->quit && !eof) {

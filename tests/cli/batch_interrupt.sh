@@ -106,7 +106,9 @@ else
   fail "sweep: steps kept: '$k'"
 fi
 
-# stderr not a terminal: no progress written
-expect_exit 0 "$KS" -v "$V" -e 'mc 3000 threads=1 seed=3 quantities=roll'
-[ -s /tmp/ks_err.$$ ] && fail "progress on a stderr that is no terminal: $(head -c 200 /tmp/ks_err.$$)"
+# stderr not a terminal: no progress written, over a run far longer than
+# the 0.3 s after which a terminal's would show (a million samples,
+# interrupted after 2 s: timeout's 124 says it was still running)
+expect_exit 124 timeout -s INT 2 "$KS" -v "$V" -e 'mc 1000000 threads=1 seed=3 quantities=roll'
+grep -q "%" /tmp/ks_err.$$ && fail "progress on a stderr that is no terminal: $(head -c 200 /tmp/ks_err.$$)"
 finish
