@@ -4,7 +4,7 @@
 # where nothing rolls: it is refused with a message that says so and how to
 # get two values, never "roll gradient nan" or a JSON null; export refuses
 # it too and writes nothing.  With two values the gradient is the secant's
-# (roll at 0.4 m/s^2 times g / 0.4: 9.9527 deg/g).
+# (roll at 0.4 m/s^2 times g / 0.4: 9.9561 deg/g, g = 9.81).
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect14

@@ -4,7 +4,7 @@
 # iterations and plot gradient 0 2e-8 1e-8 gave 0 deg/g.  Relative for tiny
 # loads, corner 2e-8 takes the linear step: its roll is 2e-8/3 that of the
 # linear step at 3 m/s^2 (analyze 3: 3.0445 deg), and the gradient at tiny
-# AY is the linear step's, 3.0445 deg / 3 m/s^2 x g = 9.9523 deg/g (the
+# AY is the linear step's, 3.0445 deg / 3 m/s^2 x g = 9.9557 deg/g (g = 9.81; the
 # 10.08 deg/g of plot gradient 0 7 holds the nonlinear rise up to 7 m/s^2).
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh

@@ -160,7 +160,8 @@ out | grep -q '"FL":{"type":"macpherson",[^}]*"tyre_radius":470,"contact":\[1360
 # the issue's line, with a vehicle file (a template needs a vehicle to replace an axle of)
 expect_exit 0 "$KSABS" -e "import chrono $D/vehicle/Vehicle_MacPherson.json tyre_radius=470" -e "save $T/veh.lua"
 expect_exit 0 "$KSABS" -v "$T/veh.lua" -e 'analyze'
-expect_out_match '^vehicle +kinestat test vehicle: MacPherson front,$'
+unwrap /tmp/ks_out.$$ | grep -Eq '^vehicle +kinestat test vehicle: MacPherson front, multi-link rear$' ||
+  fail "the imported vehicle's name: $(grep -A1 '^vehicle' /tmp/ks_out.$$)"
 expect_exit 1 "$KSABS" -e "import chrono $D/MacPhersonStrut.json axle=front tyre_radius=470" -e "save $T/none.lua"
 expect_err_match "MacPhersonStrut.json: a suspension template replaces one axle of the vehicle: load a vehicle first"
 [ -e "$T/none.lua" ] && fail "a refused import went on to save"

@@ -35,8 +35,8 @@ end
 assert(math.abs(mc.statistics.roll.mean - 3.0526) < 0.002, "mean roll near 3.0526: " .. mc.statistics.roll.mean)
 LUA
 expect_exit 1 $KS -v $V -e "export mc $T/none.csv"
-expect_err_match 'mc'
+expect_err_match 'export mc: no mc yet \(run mc N first\)'
 [ -e "$T/none.csv" ] && fail "export mc without an mc wrote a file"
 expect_exit 1 $KS -v $V -e "$MC" -e "export mc pitch $T/bad.csv"
-expect_err_match "pitch"
+expect_err_match "export mc: the last mc has no quantity 'pitch'"
 finish

@@ -114,8 +114,8 @@ assert(N3 and N3.x_mm == 1401.5 and N3.y_mm == 420 and N3.z_mm == 672, "FL N3 at
 -- the S_H axis of FL: its direction is S_H's (0.7293 -0.6166 0.2965), 3473.92 mm from P: an arrow
 -- from P (1360, 770, 0) towards its nearest point
 local d = r[15].screw_axes.FL.direction
-near(math.abs(d[1]), 0.7293, 1e-3, "S_H FL dir x"); near(math.abs(d[2]), 0.6166, 1e-3, "dir y")
-near(math.abs(d[3]), 0.2965, 1e-3, "dir z")
+near(d[1], 0.7293, 5e-5, "S_H FL dir x"); near(d[2], -0.6166, 5e-5, "dir y")
+near(d[3], 0.2965, 5e-5, "dir z")
 near(r[15].screw_axes.FL.distance_P, 3473.92, 0.01, "S_H FL from P")
 assert(r[15].screw_axes.FL.drawn == false, "the FL axis runs outside the car")
 local a, b

@@ -82,7 +82,8 @@ expect_exit 0 $KS -v $E -e "export loads 0 7 1 $T/loads.csv" -e 'corner 3' -e 'a
 expect_out_match '^columns +ay k_front_Nm_per_deg k_rear_Nm_per_deg$'
 expect_out_match '^ +transfer_front_N transfer_rear_N lift_off$'
 expect_out_match '^rows +8$'
-expect_out_match '^warning +a wheel lifts off from AY = 6 m/s\^2: beyond it$'
+unwrap /tmp/ks_out.$$ | grep -Eq '^warning +a wheel lifts off from AY = 6 m/s\^2: beyond it the result is not physical$' ||
+  fail "export loads: the lift-off warning: $(grep -A1 '^warning' /tmp/ks_out.$$)"
 expect_err_match '^kinestat: warning: a wheel lifts off from AY = 6 m/s\^2'
 head -1 "$T/loads.csv" | grep -qx 'ay,k_front_Nm_per_deg,k_rear_Nm_per_deg,transfer_front_N,transfer_rear_N,lift_off' ||
   fail "loads.csv header: $(head -1 "$T/loads.csv")"

@@ -121,7 +121,11 @@ check() {
 LUA
   # back to the first page
   if [ "$pages" -gt 1 ]; then
-    while ! grep -q '^page 1 ' "$tmp/layout"; do keys F2; sleep 0.2; i=$((i + 1)); [ $i -gt 20 ] && break; done
+    # (as many F2 as turn the shown page to the first, then a bounded wait)
+    cur=$(awk '/^page / { print $2; exit }' "$tmp/layout")
+    n=$(( (pages - ${cur:-1} + 1) % pages ))
+    while [ "$n" -gt 0 ]; do keys F2; n=$((n - 1)); done
+    wait_in "cat $tmp/layout" '^page 1 ' "the first page of panels again"
   fi
 }
 # sizes WHAT: at each size, FL and RL selected, checked
