@@ -40,6 +40,8 @@ grep -q 'roll q4 =$' /tmp/ks_out.$$ && grep -q '0\.0531 rad = 3\.0445 deg' /tmp/
 # the golden file holds the paper's figures itself
 grep -q 'K = (42\.8502, -20\.6631, -20\.9350)' tests/data/explain_analyze.txt || fail "the golden file lacks the stiffness matrix"
 grep -q 'lambda = (1753\.2468, -1753\.2468, 0\.0000) N' tests/data/explain_analyze.txt || fail "the golden file lacks lambda"
+grep -q 'n = (-0\.9870, 0\.9870, 1\.0000)' tests/data/explain_analyze.txt || fail "the golden file lacks n (-0.987, 0.987, 1)"
+grep -q 'dl = (40\.9157, -40\.9157, 40\.3843) mm' tests/data/explain_analyze.txt || fail "the golden file lacks dl (40.92, -40.92, 40.38) mm"
 # explain corner walks the 6 iterations to 3.0526 deg; explain opt to K 29.1917
 expect_exit 0 "$KS" "$V" -e 'explain corner 3'
 expect_out_match 'converged after 6 iterations: roll 3\.0526 deg'
