@@ -14,6 +14,11 @@ static const char *const force_key[KS_NCORNERS] = { "force_FL_N", "force_FR_N", 
 static const char *const force_label[KS_NCORNERS] = { "strut force FL", "strut force FR",
 	"strut force RL", "strut force RR" };
 
+double chart_ay(const struct session *s, const struct cmd_args *a)
+{
+	return args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
+}
+
 struct rec *chart_record(const char *name, const char *title, const char *x, const char *xlabel)
 {
 	struct rec *r = rec_obj(NULL, NULL);

@@ -8,6 +8,10 @@
 
 #define CHART_DEFAULT_AY 3.0 /* m/s^2: the AY of a point sweep without ay= or a corner */
 
+/* The AY of a command's AY quantities: its ay= (A_AY), else the last
+ * corner's, else CHART_DEFAULT_AY (sweep POINT, sens, mc, doe, compare). */
+double chart_ay(const struct session *s, const struct cmd_args *a);
+
 /* A chart record: its name, title, the row key of the abscissa and its label. */
 struct rec *chart_record(const char *name, const char *title, const char *x, const char *xlabel);
 /* A labelled number in a row. */

@@ -35,11 +35,6 @@
 
 /* ---- what the three share -------------------------------------------------- */
 
-static double study_ay(const struct session *s, const struct cmd_args *a)
-{
-	return args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
-}
-
 static int study_threads(const struct cmd_args *a)
 {
 	return args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online();
@@ -234,7 +229,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	int done;
 
 	memset(&J, 0, sizeof J);
-	J.qc.ay = study_ay(s, a);
+	J.qc.ay = chart_ay(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	/* the coordinates: every point of every axle (mirrored) or left corner */
 	for (int ax = 0; ax < KS_NAXLES; ax++) {
@@ -689,7 +684,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	J.nc = nc;
 	J.q = q;
 	J.nq = nq;
-	J.qc.ay = study_ay(s, a);
+	J.qc.ay = chart_ay(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.dist = args_index(a, A_DIST, DIST_NORMAL) == DIST_UNIFORM ? STUDY_UNIFORM : STUDY_NORMAL;
 	J.seed = (uint64_t)args_num(a, A_SEED, 1);
@@ -1312,7 +1307,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	J.seed = (uint64_t)seed;
 	J.q = q;
 	J.nq = nq;
-	J.qc.ay = study_ay(s, a);
+	J.qc.ay = chart_ay(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.first = first;
 	J.val = malloc((size_t)(m > 0 ? m : 1) * (size_t)nq * sizeof *J.val);

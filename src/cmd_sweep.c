@@ -139,7 +139,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 		return st;
 	}
 	P.n = n;
-	P.ay = args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
+	P.ay = chart_ay(s, a);
 	P.out = calloc((size_t)n, sizeof *P.out);
 	P.work = P.equilibrium ? calloc((size_t)nt, sizeof *P.work) : NULL;
 	if (!P.out || (P.equilibrium && !P.work)) {

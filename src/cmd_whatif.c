@@ -138,7 +138,7 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	if (!s->baseline)
 		return ks_fail(err, KS_EINPUT, "%s: no baseline yet (%s pins the design as it is; change it, then %s)",
 			a->cmd->name, gram_command_name(a, KC_BASELINE), a->cmd->name);
-	qc.ay = args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
+	qc.ay = chart_ay(s, a);
 	qc.model = (enum load_model)args_index(a, A_MODEL, s->cornering && !args_has(a, A_AY) ?
 		(int)s->cornering->model : LOAD_PAPER);
 	base = malloc(2 * (size_t)qty_count * sizeof *base);
