@@ -72,13 +72,7 @@ static void second_axes(const struct rec *rows, struct plot_spec *sp)
 			if (sp->series[i].panel != p)
 				continue;
 			in++;
-			for (const struct rec *r = rows->first; r; r = r->next) {
-				double y = rec_get_num(r, sp->series[i].column, NAN);
-				if (isfinite(y)) {
-					lo[i] = fmin(lo[i], y);
-					hi[i] = fmax(hi[i], y);
-				}
-			}
+			plot_series_range(&sp->series[i], rows, &lo[i], &hi[i]);
 			plo = fmin(plo, lo[i]);
 			phi = fmax(phi, hi[i]);
 		}

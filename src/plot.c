@@ -122,6 +122,17 @@ static int column_of(const struct rec *rows, const char *key)
 	return 0;
 }
 
+void plot_series_range(const struct plot_series *s, const struct rec *rows, double *lo, double *hi)
+{
+	for (const struct rec *r = rows ? rows->first : NULL; r; r = r->next) {
+		const struct rec *v = member(r, s->column);
+		if (v && (v->type == REC_NUM || v->type == REC_INT) && isfinite(v->num)) {
+			*lo = fmin(*lo, v->num);
+			*hi = fmax(*hi, v->num);
+		}
+	}
+}
+
 /* The tic step of panel p's first (y2 0) or second axis for a chart in the
  * terminal: the least of 1, 2, 5 times a power of ten that puts a tic at
  * most every other row of the panel (gnuplot's own step can put two labels
@@ -134,17 +145,9 @@ static double text_tic_step(const struct plot_spec *sp, const struct rec *rows, 
 	/* rows inside a panel: the chart's less its title, key and x axis
 	 * (about 6), less each panel's frame */
 	int inner = (sp->text_rows - 6) / panels - 2, most = inner / 2 > 2 ? inner / 2 : 2;
-	for (int i = 0; i < sp->nseries; i++) {
-		if (sp->series[i].panel != p || !sp->series[i].y2 != !y2)
-			continue;
-		for (const struct rec *r = rows->first; r; r = r->next) {
-			const struct rec *v = member(r, sp->series[i].column);
-			if (v && (v->type == REC_NUM || v->type == REC_INT) && isfinite(v->num)) {
-				lo = fmin(lo, v->num);
-				hi = fmax(hi, v->num);
-			}
-		}
-	}
+	for (int i = 0; i < sp->nseries; i++)
+		if (sp->series[i].panel == p && !sp->series[i].y2 == !y2)
+			plot_series_range(&sp->series[i], rows, &lo, &hi);
 	if (!(hi > lo))
 		return 0;
 	step = (hi - lo) / most;

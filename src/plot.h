@@ -32,6 +32,10 @@ struct plot_series {
 	int arrows;          /* issue 14, 3-D: each segment an arrow from its first row to its second */
 };
 
+/* The least and largest finite value of series s in rows (*lo > *hi:
+ * none); each widens what *lo and *hi already hold. */
+void plot_series_range(const struct plot_series *s, const struct rec *rows, double *lo, double *hi);
+
 /* issue 14: the views of a 3-D chart */
 enum plot_view { PLOT_VIEW_3D, PLOT_VIEW_FRONT, PLOT_VIEW_SIDE, PLOT_VIEW_TOP, PLOT_NVIEWS };
 
