@@ -514,14 +514,10 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 		if (kind == 1)
 			v3_copy(c->pt[SUSP_CONTACT], pt);
 		if (kind >= 0) { /* S_H near the car, and the shortest way to it from P */
-			vec3 foot, q;
-			double along, dist;
+			vec3 foot;
 			const double *P = c->pt[SUSP_CONTACT];
-			v3_sub(P, pt, q);
-			along = v3_dot(q, dir);
-			for (int j = 0; j < 3; j++)
-				foot[j] = pt[j] + along * dir[j];
-			dist = v3_dist(foot, P);
+			double dist = scr_line_nearest(pt, dir, P, foot);
+			int drawn = clip_line(pt, dir, car_lo, car_hi, a, b);
 			{ /* the axis itself in the record, wherever it runs */
 				struct rec *ax = rec_obj(axes, ks_corner_names[cs[i]]);
 				rec_label(rec_vec(ax, "direction", dir, 3, NULL), "direction");
@@ -529,10 +525,10 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 				rec_label(rec_num(ax, "distance_P", dist, "mm"), "distance from P");
 				if (kind == 0)
 					rec_label(rec_num(ax, "pitch", pitch, "mm/rad"), "pitch");
-				rec_label(rec_bool(ax, "drawn", clip_line(pt, dir, car_lo, car_hi, a, b)),
+				rec_label(rec_bool(ax, "drawn", drawn),
 					"drawn (else an arrow towards it)");
 			}
-			if (clip_line(pt, dir, car_lo, car_hi, a, b)) { /* it runs through the car: its part there */
+			if (drawn) { /* it runs through the car: its part there */
 				geo_segment(rows, "S_H axes", cs[i], ks_corner_names[cs[i]], a, "", b);
 				geo_segment(rows, "P to S_H", cs[i], "", P, "", foot);
 			} else { /* far away: an arrow from P towards it, as long as the car is wide */

@@ -62,8 +62,8 @@ enum ks_status cmd_show_screw(struct session *s, const struct cmd_args *a, struc
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	const struct corner_kin *ck;
-	vec3 dir, pt, foot, d;
-	double pitch, rs, rh, t;
+	vec3 dir, pt, foot;
+	double pitch, rs, rh;
 	struct rec *r, *o, *ws;
 	struct sbuf b = { 0 };
 	char lab[80];
@@ -86,13 +86,10 @@ enum ks_status cmd_show_screw(struct session *s, const struct cmd_args *a, struc
 		rec_label(rec_num(o, "pitch", pitch, "mm/rad"), "pitch h = w.v (advance per radian)");
 		rec_label(rec_vec(o, "direction", dir, 3, NULL), "axis direction");
 		/* the point of the axis nearest the contact point P */
-		v3_sub(cn->pt[SUSP_CONTACT], pt, d);
-		t = v3_dot(d, dir);
-		for (int j = 0; j < 3; j++)
-			foot[j] = pt[j] + t * dir[j];
+		double dist = scr_line_nearest(pt, dir, cn->pt[SUSP_CONTACT], foot);
 		rec_label(rec_vec(o, "nearest_P", foot, 3, "mm"), "the axis's point nearest P");
 		rec_label(rec_vec(o, "P", cn->pt[SUSP_CONTACT], 3, "mm"), "P  contact point");
-		rec_label(rec_num(o, "distance_P", v3_dist(foot, cn->pt[SUSP_CONTACT]), "mm"), "distance from P to the axis");
+		rec_label(rec_num(o, "distance_P", dist, "mm"), "distance from P to the axis");
 	} else {
 		rec_label(rec_str(o, "axis", kind == 1 ? "none: a pure translation (infinite pitch)" : "none: no motion"),
 			"screw axis");

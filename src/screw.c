@@ -206,3 +206,14 @@ void scr_twist_mirror_y(const screw6 T, screw6 out)
 }
 
 void scr_wrench_mirror_y(const screw6 W, screw6 out) { scr_twist_mirror_y(W, out); }
+
+double scr_line_nearest(const vec3 point, const vec3 dir, const vec3 q, vec3 foot)
+{
+	vec3 d;
+	double t;
+	v3_sub(q, point, d);
+	t = v3_dot(d, dir);
+	for (int j = 0; j < 3; j++)
+		foot[j] = point[j] + t * dir[j];
+	return v3_dist(foot, q);
+}

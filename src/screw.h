@@ -105,6 +105,9 @@ int    scr_twist_normalize(const screw6 T, screw6 out);
  * Returns 1 for a pure translation (pitch infinite; point = O), 0 otherwise,
  * -1 for a zero twist. */
 int    scr_twist_axis(const screw6 T, vec3 dir, vec3 point, double *pitch);
+/* The point of the line through point along the unit dir nearest q (into
+ * foot); returns its distance from q. */
+double scr_line_nearest(const vec3 point, const vec3 dir, const vec3 q, vec3 foot);
 /* Pitch of a wrench f.m / f.f (a line has pitch 0). */
 double scr_wrench_pitch(const screw6 W);
 /* Transform by a rigid displacement. */
