@@ -378,17 +378,15 @@ static int sixel_terminal(void)
  * 80x24 without a word) */
 #define DUMB_MAX 1024
 
-/* the size the front end gives a terminal chart (plot_target's term_cols,
- * term_rows), while one is drawn */
-static int term_given[2];
-
-/* the terminal's size for a text chart (at most DUMB_MAX) */
-static void terminal_size(int *cols, int *lines)
+/* the terminal's size for a text chart (at most DUMB_MAX): the one the
+ * front end gives (t's term_cols, term_rows: the dashboard's panel), else
+ * the terminal's */
+static void terminal_size(const struct plot_target *t, int *cols, int *lines)
 {
 	struct winsize ws;
-	if (term_given[0] > 0) { /* issue 14: the front end's panel */
-		*cols = term_given[0] < DUMB_MAX ? term_given[0] : DUMB_MAX;
-		*lines = term_given[1] > 4 ? (term_given[1] < DUMB_MAX ? term_given[1] : DUMB_MAX) : 24;
+	if (t->term_cols > 0) { /* issue 14: the front end's panel */
+		*cols = t->term_cols < DUMB_MAX ? t->term_cols : DUMB_MAX;
+		*lines = t->term_rows > 4 ? (t->term_rows < DUMB_MAX ? t->term_rows : DUMB_MAX) : 24;
 		return;
 	}
 	const char *c = getenv("COLUMNS"), *l = getenv("LINES");
@@ -462,7 +460,7 @@ static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const str
 	if (d == PLOT_WINDOW) {
 		/* a window terminal if this gnuplot has one, else the text terminal */
 		int cols, lines;
-		terminal_size(&cols, &lines);
+		terminal_size(t, &cols, &lines);
 		done->dest = "window";
 		sb_puts(b, "if (strstrt(' ' . GPVAL_TERMINALS . ' ', ' qt ') > 0) {\n  set terminal qt persist ");
 		sb_printf(b, "size %d,%d noenhanced title ", w, h);
@@ -483,7 +481,7 @@ static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const str
 	}
 	{
 		int cols, lines;
-		terminal_size(&cols, &lines);
+		terminal_size(t, &cols, &lines);
 		if (t->width > 0)
 			cols = t->width;
 		if (t->height > 0)
@@ -608,15 +606,15 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 	terminal_lines(&b, sp, t, done);
 	{ /* issue 14: the title broken to the chart's width (about 8 pixels a character) */
 		struct plot_spec wrapped = *sp;
-		int cols = strcmp(done->dest, "file") && strcmp(done->dest, "window") ? done->width - 6 : done->width / 8;
+		int in_terminal = strcmp(done->dest, "file") && strcmp(done->dest, "window"); /* characters, not pixels */
+		int cols = in_terminal ? done->width - 6 : done->width / 8;
 		/* a text chart narrower than 160 columns has its key below the plot
 		 * (beside it, the key takes the plot's room) */
-		wrapped.key_below = !sp->three_d && strcmp(done->dest, "file") && strcmp(done->dest, "window") &&
-			done->width < 160;
+		wrapped.key_below = !sp->three_d && in_terminal && done->width < 160;
 		if (!wrapped.key_below)
 			cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
 		wrapped.title_cols = cols > 16 ? cols : 16;
-		if (strcmp(done->dest, "file") && strcmp(done->dest, "window"))
+		if (in_terminal)
 			wrapped.text_rows = done->height;
 		body = plot_script(&wrapped, rows);
 	}
@@ -718,7 +716,7 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 	}
 	if (!strcmp(done->dest, "window") && outtext[0]) { /* no window terminal in this gnuplot */
 		done->dest = "terminal";
-		terminal_size(&done->width, &done->height);
+		terminal_size(t, &done->width, &done->height);
 		snprintf(done->instead, sizeof done->instead, "no window: this gnuplot has no window terminal (qt, wxt "
 			"or x11: Debian's gnuplot-qt or gnuplot-x11 has them); drawn as text in the terminal (gnuplot's "
 			"dumb) instead");
@@ -794,14 +792,8 @@ enum ks_status plot_draw(const struct plot_spec *sp, const struct rec *rows,
 		return ks_fail(err, KS_EIO, "gnuplot is not on PATH: install gnuplot (Debian: apt-get "
 			"install gnuplot-nox)");
 	}
-	term_given[0] = t->term_cols;
-	term_given[1] = t->term_rows;
-	if (t->dest != PLOT_FILE) {
-		st = gnuplot_run(gp, sp, rows, t, done, -1, err);
-		term_given[0] = term_given[1] = 0;
-		return st;
-	}
-	term_given[0] = term_given[1] = 0;
+	if (t->dest != PLOT_FILE)
+		return gnuplot_run(gp, sp, rows, t, done, -1, err);
 	/* a file: gnuplot draws into a new file beside it, which replaces it
 	 * only once it is whole (as save and export do) */
 	if ((st = file_replace_begin(t->file, &fn, err)))
