@@ -667,6 +667,16 @@ void lapi_incomplete(const char *chunk)
 	lua_pop(L, 2);
 }
 
+/* the identifier that p starts with into word (at most 31 bytes); its length */
+static int leading_word(const char *p, char word[32])
+{
+	int k = 0;
+	while (k < 31 && (isalnum((unsigned char)p[k]) || p[k] == '_'))
+		word[k] = p[k], k++;
+	word[k] = 0;
+	return k;
+}
+
 /* issue 14: a line that is one name, no command and no Lua value ("cornr",
  * "analyze" mistyped): the name into word (32 bytes), else 0 */
 static int bare_name(const char *chunk, char *word)
@@ -674,14 +684,12 @@ static int bare_name(const char *chunk, char *word)
 	static const char *const keywords[] = { "and", "break", "do", "else", "elseif", "end", "false", "for",
 		"function", "goto", "if", "in", "local", "nil", "not", "or", "repeat", "return", "then", "true",
 		"until", "while" };
-	int k = 0;
+	int k;
 	while (*chunk == ' ' || *chunk == '\t')
 		chunk++;
 	if (!isalpha((unsigned char)*chunk) && *chunk != '_')
 		return 0;
-	while (k < 31 && (isalnum((unsigned char)chunk[k]) || chunk[k] == '_'))
-		word[k] = chunk[k], k++;
-	word[k] = 0;
+	k = leading_word(chunk, word);
 	for (const char *p = chunk + k; *p; p++)
 		if (*p != ' ' && *p != '\t' && *p != ';')
 			return 0;
@@ -702,9 +710,11 @@ int lapi_run_line(const char *chunk)
 		lua_pop(L, 1);
 		if (nil) {
 			struct ks_err e;
-			cmd_unknown(name, &e);
-			if (!cmd_suggest(name))
-				snprintf(e.msg, sizeof e.msg, "'%s' is no command (help lists them) and no Lua value", name);
+			if (cmd_suggest(name))
+				cmd_unknown(name, &e);
+			else
+				snprintf(e.msg, sizeof e.msg, "'%s' is no command (%s lists them) and no Lua value", name,
+					ks_commands[KC_HELP].name);
 			fe_error_msg(e.msg);
 			return 1;
 		}
@@ -725,10 +735,7 @@ int lapi_run_line(const char *chunk)
 		}
 		if (st != LUA_OK) {
 			char word[32];
-			int k = 0, pushed = 1;
-			while (k < 31 && (isalnum((unsigned char)chunk[k]) || chunk[k] == '_'))
-				word[k] = chunk[k], k++;
-			word[k] = 0;
+			int k = leading_word(chunk, word), pushed = 1;
 			/* "cornr 3": a word, a space, and no Lua: a mistyped command
 			 * (issue 14: said as such, once; Lua's complaint only when no
 			 * command comes close) */
@@ -738,8 +745,8 @@ int lapi_run_line(const char *chunk)
 					cmd_unknown(word, &e);
 					lua_pushstring(L, e.msg);
 				} else {
-					lua_pushfstring(L, "%s ('%s' is no command either: help lists them)",
-						lua_tostring(L, -1), word);
+					lua_pushfstring(L, "%s ('%s' is no command either: %s lists them)",
+						lua_tostring(L, -1), word, ks_commands[KC_HELP].name);
 				}
 				pushed = 2;
 			}
