@@ -14,19 +14,10 @@
 
 /* ---- numbers in sentences --------------------------------------------------- */
 
-/* x to 4 decimals (dec), never -0.0000 */
-static const char *f4(char *buf, double x, int dec)
-{
-	snprintf(buf, 40, "%.*f", dec, x);
-	if (strspn(buf, "-0.") == strlen(buf))
-		snprintf(buf, 40, "%.*f", dec, 0.0);
-	return buf;
-}
-
 static void put(struct sbuf *b, double x, int dec)
 {
-	char t[40];
-	sb_puts(b, f4(t, x, dec));
+	char t[64];
+	sb_puts(b, num_fixed(t, sizeof t, x, dec));
 }
 
 static void putv(struct sbuf *b, const double *x, int n, int dec)

@@ -129,10 +129,7 @@ static void put_num(struct sbuf *b, const struct fmt *f, double x, int width)
 		sb_printf(b, "%*.4e", width, x);
 	else {
 		char t[64];
-		snprintf(t, sizeof t, "%.*f", f->dec, x);
-		if (strspn(t, "-0.") == strlen(t)) /* -0.0000 */
-			snprintf(t, sizeof t, "%.*f", f->dec, 0.0);
-		sb_printf(b, "%*s", width, t);
+		sb_printf(b, "%*s", width, num_fixed(t, sizeof t, x, f->dec));
 	}
 }
 

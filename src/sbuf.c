@@ -138,3 +138,11 @@ const char *num_shortest(char buf[32], double x)
 	}
 	return buf;
 }
+
+const char *num_fixed(char *buf, size_t n, double x, int dec)
+{
+	snprintf(buf, n, "%.*f", dec, x);
+	if (strspn(buf, "-0.") == strlen(buf)) /* -0.0000 */
+		snprintf(buf, n, "%.*f", dec, 0.0);
+	return buf;
+}

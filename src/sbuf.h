@@ -30,5 +30,8 @@ void sb_put_visible(struct sbuf *b, const char *s, int flags);
  * as the very same double, in buf (returned): save and the JSON hold the
  * model exactly. */
 const char *num_shortest(char buf[32], double x);
+/* x with dec decimals into buf (of n bytes), never "-0.000" (a negative
+ * that rounds to zero shows as 0); returns buf */
+const char *num_fixed(char *buf, size_t n, double x, int dec);
 
 #endif

@@ -19,6 +19,7 @@
 #include "commands.h"
 #include "frontend.h"
 #include "term.h"
+#include "sbuf.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -458,10 +459,7 @@ static const char *fmt(char buf[32], double x, int dec)
 {
 	if (!isfinite(x))
 		return "-";
-	snprintf(buf, 32, "%.*f", dec, x);
-	if (strspn(buf, "-0.") == strlen(buf))
-		snprintf(buf, 32, "%.*f", dec, 0.0);
-	return buf;
+	return num_fixed(buf, 32, x, dec);
 }
 
 /* a change since the baseline: "+0.534", or blank when there is none */
