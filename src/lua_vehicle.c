@@ -1172,7 +1172,7 @@ static int same_corner(const struct corner *a, const struct corner *b)
 
 int vfile_write(FILE *f, const struct vehicle *v)
 {
-	fprintf(f, "-- kinestat vehicle file (written by kinestat save)\nreturn vehicle {\n");
+	fprintf(f, VFILE_MARKER "\nreturn vehicle {\n");
 	char b[32];
 	fprintf(f, "  name = \"");
 	for (const unsigned char *s = (const unsigned char *)(v->name ? v->name : ""); *s; s++) {

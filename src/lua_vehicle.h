@@ -42,5 +42,8 @@ enum ks_status vfile_load_design(const char *path, struct design_file *out, stru
 
 /* Write v as a vehicle file that loads back to the identical model. */
 int vfile_write(FILE *f, const struct vehicle *v);
+/* the first line vfile_write writes: a file that starts with it is one
+ * save wrote (save_patch.c writes such a file anew) */
+#define VFILE_MARKER "-- kinestat vehicle file (written by kinestat save)"
 
 #endif

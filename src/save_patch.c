@@ -13,9 +13,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-/* the first line of a file `save` wrote (lua_vehicle.c's vfile_write) */
-static const char marker[] = "-- kinestat vehicle file (written by kinestat save)";
-
 /* ---- the file's fields: where each number is ---------------------------------- */
 
 #define MAXFIELDS 512
@@ -466,7 +463,7 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	if (force || stat(file, &sb) || !S_ISREG(sb.st_mode) || !(sb.st_mode & 0222) || access(file, W_OK) ||
 	    (geteuid() != 0 && sb.st_uid != geteuid()) || !(old = read_all(file, &len)))
 		return KS_OK;                        /* a new file, or forced: written anew */
-	if (len == 0 || !strncmp(old, marker, sizeof marker - 1)) {
+	if (len == 0 || !strncmp(old, VFILE_MARKER, sizeof VFILE_MARKER - 1)) {
 		free(old);
 		return KS_OK;                        /* empty, or one save wrote */
 	}
