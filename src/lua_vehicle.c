@@ -1158,18 +1158,6 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 	fprintf(f, "  },\n");
 }
 
-static int same_corner(const struct corner *a, const struct corner *b)
-{
-	return a->kind == b->kind && a->ks == b->ks && a->spring_off == b->spring_off &&
-	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->rack == b->rack && a->given == b->given &&
-	       !memcmp(a->pt, b->pt, sizeof a->pt) && a->tyre_rate == b->tyre_rate &&
-	       !memcmp(a->bushing, b->bushing, sizeof a->bushing) && a->bushing_each == b->bushing_each &&
-	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
-	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
-	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
-	       a->bar.active_length == b->bar.active_length;
-}
-
 int vfile_write(FILE *f, const struct vehicle *v)
 {
 	fprintf(f, VFILE_MARKER "\nreturn vehicle {\n");
@@ -1193,7 +1181,7 @@ int vfile_write(FILE *f, const struct vehicle *v)
 		struct corner m;
 		write_corner(f, ks_axle_names[a], l, &v->box[a]);
 		susp_mirror(l, &m);
-		if (!same_corner(&m, r))
+		if (!susp_corner_equal(&m, r))
 			write_corner(f, ks_corner_names[ks_corner_at(a, 1)], r, NULL);
 	}
 	fprintf(f, "}\n");

@@ -400,24 +400,13 @@ static int by_place(const void *a, const void *b)
 
 /* ---- two vehicles alike -------------------------------------------------------- */
 
-static int same_corner(const struct corner *a, const struct corner *b)
-{
-	return corner_same_points(a, b) && a->given == b->given && a->ks == b->ks && a->spring_off == b->spring_off &&
-	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->tyre_rate == b->tyre_rate &&
-	       !memcmp(a->bushing, b->bushing, sizeof a->bushing) && a->bushing_each == b->bushing_each &&
-	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
-	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
-	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
-	       a->bar.active_length == b->bar.active_length && a->rack == b->rack;
-}
-
 static int same_vehicle(const struct vehicle *a, const struct vehicle *b)
 {
 	if (strcmp(a->name ? a->name : "", b->name ? b->name : "") || a->mass != b->mass ||
 	    memcmp(a->cg, b->cg, sizeof a->cg) || a->tyre_radius != b->tyre_radius)
 		return 0;
 	for (int i = 0; i < KS_NCORNERS; i++)
-		if (!same_corner(&a->corner[i], &b->corner[i]))
+		if (!susp_corner_equal(&a->corner[i], &b->corner[i]))
 			return 0;
 	for (int x = 0; x < KS_NAXLES; x++)
 		if (a->box[x].set != b->box[x].set || (a->box[x].set && (memcmp(a->box[x].lo, b->box[x].lo,

@@ -159,6 +159,23 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	*out = m;
 }
 
+int susp_corner_equal(const struct corner *a, const struct corner *b)
+{
+	const struct susp_layout *L = susp_layout(a->kind);
+	if (a->kind != b->kind)
+		return 0;
+	for (int j = 0; j < L->npts; j++)
+		if (memcmp(a->pt[j], b->pt[j], sizeof(vec3)))
+			return 0;
+	return a->given == b->given && a->ks == b->ks && a->spring_off == b->spring_off &&
+	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->tyre_rate == b->tyre_rate &&
+	       !memcmp(a->bushing, b->bushing, sizeof a->bushing) && a->bushing_each == b->bushing_each &&
+	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
+	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
+	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
+	       a->bar.active_length == b->bar.active_length && a->rack == b->rack;
+}
+
 void susp_wheel_defaults(struct corner *c, double vehicle_radius)
 {
 	const struct susp_layout *L = susp_layout(c->kind);

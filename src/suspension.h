@@ -135,6 +135,9 @@ struct corner {
 double susp_rate(const struct corner *c); /* ks, or 0 when off */
 /* y -> -y: the right corner from the left (the rack stays: it is the axle's) */
 void   susp_mirror(const struct corner *c, struct corner *out);
+/* 1 if a and b are the same corner to the bit: every field a vehicle file
+ * holds (type, the layout's points, spring, tyre, bushings, bar, rack) */
+int    susp_corner_equal(const struct corner *a, const struct corner *b);
 /* Place the optional points a corner does not give: the wheel centre W the
  * contact point raised by the tyre radius R (the corner's, else
  * vehicle_radius, else SUSP_TYRE_RADIUS), the spindle S 100 mm inboard of
