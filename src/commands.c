@@ -19,6 +19,14 @@
 /* ---- the vocabulary ------------------------------------------------------- */
 
 
+struct rec *cmd_list(struct rec *parent)
+{
+	struct rec *cs = rec_label(rec_obj(parent, "commands"), "commands");
+	for (int i = 0; i < ks_ncommands; i++)
+		rec_label(rec_str(cs, ks_commands[i].name, ks_commands[i].summary), cmd_usage(&ks_commands[i], -1));
+	return cs;
+}
+
 static enum ks_status cmd_help(struct session *, const struct cmd_args *, struct rec **, struct ks_err *);
 static enum ks_status cmd_quit(struct session *, const struct cmd_args *, struct rec **, struct ks_err *);
 static enum ks_status cmd_run(struct session *, const struct cmd_args *, struct rec **, struct ks_err *);
@@ -473,9 +481,7 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 					c->forms[f].help ? c->forms[f].help : ""), cmd_usage(c, f));
 		}
 	} else {
-		struct rec *cs = rec_label(rec_obj(r, "commands"), "commands");
-		for (int i = 0; i < ks_ncommands; i++)
-			rec_label(rec_str(cs, ks_commands[i].name, ks_commands[i].summary), cmd_usage(&ks_commands[i], -1));
+		cmd_list(r);
 	}
 	*out = r;
 	return KS_OK;

@@ -43,6 +43,9 @@ int  cmd_split(const char *line, char ***argv);
 void cmd_free_words(int argc, char **argv);
 /* 1 if the line starts with a command name (else the REPL runs it as Lua) */
 int  cmd_is_command(const char *line);
+/* help's list: each command's usage and summary, an object "commands" added
+ * to parent (NULL: a new record); returns it */
+struct rec *cmd_list(struct rec *parent);
 enum ks_status cmd_exec(struct session *s, const char *line, struct rec **out, struct ks_err *err);
 enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err);
 /* The record of a command line run on the baseline's design instead of the

@@ -2,6 +2,7 @@
 #include "datadir.h"
 #include "frontend.h"
 #include "lua_vehicle.h"
+#include "render.h"
 #include "sbuf.h"
 
 #include <errno.h>
@@ -11,31 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-
-/* text put on f at words within 78 columns, from column indent, the rows
- * after the first from column cont; ends the line */
-static void put_wrapped(FILE *f, const char *t, int indent, int cont)
-{
-	int col = 0;
-	while (*t) {
-		size_t w = strcspn(t, " ");
-		if (col && col + 1 + (int)w > 78) {
-			fprintf(f, "\n%*s", cont, "");
-			col = cont;
-		} else if (col) {
-			fputc(' ', f);
-			col++;
-		} else {
-			fprintf(f, "%*s", indent, "");
-			col = indent;
-		}
-		fprintf(f, "%.*s", (int)w, t);
-		col += (int)w;
-		t += w;
-		t += strspn(t, " ");
-	}
-	fputc('\n', f);
-}
 
 static void usage(FILE *f)
 {
@@ -55,15 +31,13 @@ static void usage(FILE *f)
 		"                      (and kinestat.shard())\n", ks_commands[KC_MC].name, ks_commands[KC_DOE].name);
 	fprintf(f, "      --help          show this help;  --version  show the version\n\n"
 		"Commands (%s COMMAND in the workbench, or man kinestat):\n", ks_commands[KC_HELP].name);
-	for (int i = 0; i < ks_ncommands; i++) {
-		const char *u = cmd_usage(&ks_commands[i], -1), *sum = ks_commands[i].summary;
-		if (strlen(u) <= 30 && 2 + 30 + 1 + strlen(sum) <= 80) {
-			fprintf(f, "  %-30s %s\n", u, sum);
-			continue;
-		}
-		/* within 80 columns: the usage wrapped at its words, the summary below */
-		put_wrapped(f, u, 2, 5);
-		put_wrapped(f, sum, 6, 6);
+	{ /* help's own list, as the table shows it (its first row, "commands", said above) */
+		struct rec *r = cmd_list(NULL);
+		char *t = rec_to_table(r);
+		const char *rows = t ? strchr(t, '\n') : NULL;
+		fputs(rows ? rows + 1 : "", f);
+		free(t);
+		rec_free(r);
 	}
 }
 

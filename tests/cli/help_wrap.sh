@@ -17,4 +17,11 @@ desc = desc:gsub("%s+", " "):gsub(" $", "")
 local want = assert(kinestat.commands.travel, "no command travel in kinestat.commands").help
 assert(desc == want, "the description reads:\n" .. desc .. "\nnot:\n" .. want)
 LUA
+# kinestat --help lists the commands as help does, row for row
+expect_exit 0 "$KS" --help
+out | sed -n '/^Commands/,$p' | tail -n +2 > /tmp/ks_help_list.$$
+expect_exit 0 "$KS" -e help
+out | tail -n +2 | cmp -s - /tmp/ks_help_list.$$ || fail "--help's list is not help's: $(out | tail -n +2 | diff - /tmp/ks_help_list.$$ | head -5)"
+[ "$(wc -l < /tmp/ks_help_list.$$)" -ge 30 ] || fail "--help lists $(wc -l < /tmp/ks_help_list.$$) rows"
+rm -f /tmp/ks_help_list.$$
 finish
