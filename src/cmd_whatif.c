@@ -83,6 +83,14 @@ static void num_or_null(struct rec *o, const char *key, double x, const char *un
 		rec_null(o, key);
 }
 
+/* the record's "changed" object, made at the first change */
+static struct rec *changed(struct rec *r, struct rec **moved)
+{
+	if (!*moved)
+		*moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
+	return *moved;
+}
+
 /* the hardpoints, rates and springs that differ between b (baseline) and v */
 static void changes(struct rec *r, const struct vehicle *b, const struct vehicle *v)
 {
@@ -92,10 +100,8 @@ static void changes(struct rec *r, const struct vehicle *b, const struct vehicle
 		const struct corner *cb = &b->corner[i], *cv = &v->corner[i];
 		const struct susp_layout *L = susp_layout(cv->kind);
 		if (cb->kind != cv->kind) {
-			if (!moved)
-				moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
 			snprintf(key, sizeof key, "%s.type", ks_corner_names[i]);
-			rec_str(moved, key, L->name);
+			rec_str(changed(r, &moved), key, L->name);
 			continue;
 		}
 		for (int k = 0; k < L->npts; k++) {
@@ -103,27 +109,21 @@ static void changes(struct rec *r, const struct vehicle *b, const struct vehicle
 			v3_sub(cv->pt[k], cb->pt[k], d);
 			if (d[0] == 0 && d[1] == 0 && d[2] == 0)
 				continue;
-			if (!moved)
-				moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
 			snprintf(key, sizeof key, "%s.%s", ks_corner_names[i], L->pt[k]);
-			rec_vec(moved, key, d, 3, "mm");
+			rec_vec(changed(r, &moved), key, d, 3, "mm");
 		}
 		if (susp_rate(cb) != susp_rate(cv)) {
-			if (!moved)
-				moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
 			snprintf(key, sizeof key, "%s.spring", ks_corner_names[i]);
-			rec_num(moved, key, susp_rate(cv) - susp_rate(cb), "N/mm");
+			rec_num(changed(r, &moved), key, susp_rate(cv) - susp_rate(cb), "N/mm");
 		}
 	}
 	if (b->mass != v->mass || memcmp(b->cg, v->cg, sizeof b->cg)) {
 		vec3 d;
-		if (!moved)
-			moved = rec_label(rec_obj(r, "changed"), "changed since the baseline");
 		v3_sub(v->cg, b->cg, d);
 		if (b->mass != v->mass)
-			rec_num(moved, "mass", v->mass - b->mass, "kg");
+			rec_num(changed(r, &moved), "mass", v->mass - b->mass, "kg");
 		if (memcmp(b->cg, v->cg, sizeof b->cg))
-			rec_vec(moved, "cg", d, 3, "mm");
+			rec_vec(changed(r, &moved), "cg", d, 3, "mm");
 	}
 	if (!moved)
 		rec_label(rec_str(r, "changed", "nothing: the design is the baseline's"), "changed since the baseline");
