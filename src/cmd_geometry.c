@@ -4,8 +4,7 @@
  * steering curves on a copy), and the charts `plot travel` and `plot
  * steer`, whose rows are those of travel and steer curve (the columns a
  * chart takes by the words of ks_travel_quantities / ks_steer_quantities).
- *
- * Every record is fitted (rec_fit): its table keeps within 80 columns. */
+ * Every table keeps within 80 columns (the table renderer sees to it). */
 #include "chart.h"
 #include "sbuf.h"
 #include "range.h"
@@ -343,11 +342,8 @@ struct rows_ctx {
 static int progress(struct rows_ctx *c, double x)
 {
 	char what[64];
-	if (session_interrupted(c->s))
-		return 1;
 	snprintf(what, sizeof what, "%s at %g mm", c->what, x);
-	session_progress(c->s, (double)c->rows->n / c->n, what);
-	return 0;
+	return session_poll(c->s, NULL, (double)c->rows->n / c->n, what);
 }
 
 static int travel_emit(void *ctx, const struct travel_row *row)

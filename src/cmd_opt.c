@@ -24,11 +24,8 @@ static int poll_session(void *ctx, double fraction, const char *what)
 {
 	const struct poll_ctx *p = ctx;
 	char line[256];
-	if (session_interrupted(p->s))
-		return 1;
 	snprintf(line, sizeof line, "%s: %s", p->cmd, what);
-	session_progress(p->s, fraction, line);
-	return 0;
+	return session_poll(p->s, NULL, fraction, line);
 }
 
 /* ---- records ---------------------------------------------------------------- */

@@ -58,7 +58,8 @@ enum ks_status session_commit(struct session *s, const struct vehicle *next, con
 int session_poll(struct session *s, int *stopped, double fraction, const char *what)
 {
 	if (session_interrupted(s)) {
-		*stopped = 1;
+		if (stopped)
+			*stopped = 1;
 		return 1;
 	}
 	session_progress(s, fraction, what);

@@ -56,8 +56,9 @@ int  session_interrupted(const struct session *s);
 /* A long command's progress: fraction done (0..1, or 1 and "done" at the
  * end) and what it does; handed to the front end's hook. */
 void session_progress(struct session *s, double fraction, const char *what);
-/* The poll of a run on worker threads (par_run): 1, and *stopped set, when
- * Ctrl-C asks it to stop; else 0, the progress reported as session_progress. */
+/* The poll of a long run (par_run's, an optimiser's, a travel's): 1, and
+ * *stopped set (if not NULL), when Ctrl-C asks it to stop; else 0, the
+ * progress reported as session_progress. */
 int  session_poll(struct session *s, int *stopped, double fraction, const char *what);
 /* Make next the live model (checked, undoable); results computed on the old
  * model are dropped.  The one way a command changes the model. */
