@@ -118,12 +118,13 @@ static void changes(struct rec *r, const struct vehicle *b, const struct vehicle
 		}
 	}
 	if (b->mass != v->mass || memcmp(b->cg, v->cg, sizeof b->cg)) {
+		struct rec *c = changed(r, &moved);
 		vec3 d;
 		v3_sub(v->cg, b->cg, d);
 		if (b->mass != v->mass)
-			rec_num(changed(r, &moved), "mass", v->mass - b->mass, "kg");
+			rec_num(c, "mass", v->mass - b->mass, "kg");
 		if (memcmp(b->cg, v->cg, sizeof b->cg))
-			rec_vec(changed(r, &moved), "cg", d, 3, "mm");
+			rec_vec(c, "cg", d, 3, "mm");
 	}
 	if (!moved)
 		rec_label(rec_str(r, "changed", "nothing: the design is the baseline's"), "changed since the baseline");

@@ -307,17 +307,6 @@ static int want(struct patch *p, const struct scan *s, const char *path, const c
 	return 0;
 }
 
-static int corner_same_points(const struct corner *a, const struct corner *b)
-{
-	const struct susp_layout *L = susp_layout(a->kind);
-	if (a->kind != b->kind)
-		return 0;
-	for (int j = 0; j < L->npts; j++)
-		if (memcmp(a->pt[j], b->pt[j], sizeof(vec3)))
-			return 0;
-	return 1;
-}
-
 /* the numbers of one corner block (path "vehicle.front", "vehicle.FR") from
  * the file's corner was to the model's now */
 static int patch_corner(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
@@ -382,7 +371,7 @@ static int patch_vehicle(struct patch *p, const struct scan *s, const struct veh
 		    find(s, rpath, susp_layout(now->corner[r].kind)->alias[0], 3)) {
 			if (patch_corner(p, s, rpath, &was->corner[r], &now->corner[r], ks_corner_names[r]))
 				return -1;
-		} else if (!corner_same_points(&mirror, &now->corner[r]) || mirror.ks != now->corner[r].ks ||
+		} else if (!susp_corner_same_points(&mirror, &now->corner[r]) || mirror.ks != now->corner[r].ks ||
 			   mirror.spring_off != now->corner[r].spring_off) {
 			snprintf(p->why, sizeof p->why, "%s is no longer the mirror of %s, and the file gives no %s of its own",
 				ks_corner_names[r], ks_corner_names[l], ks_corner_names[r]);

@@ -159,7 +159,7 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	*out = m;
 }
 
-int susp_corner_equal(const struct corner *a, const struct corner *b)
+int susp_corner_same_points(const struct corner *a, const struct corner *b)
 {
 	const struct susp_layout *L = susp_layout(a->kind);
 	if (a->kind != b->kind)
@@ -167,7 +167,12 @@ int susp_corner_equal(const struct corner *a, const struct corner *b)
 	for (int j = 0; j < L->npts; j++)
 		if (memcmp(a->pt[j], b->pt[j], sizeof(vec3)))
 			return 0;
-	return a->given == b->given && a->ks == b->ks && a->spring_off == b->spring_off &&
+	return 1;
+}
+
+int susp_corner_equal(const struct corner *a, const struct corner *b)
+{
+	return susp_corner_same_points(a, b) && a->given == b->given && a->ks == b->ks && a->spring_off == b->spring_off &&
 	       a->spring_on == b->spring_on && a->tyre_radius == b->tyre_radius && a->tyre_rate == b->tyre_rate &&
 	       !memcmp(a->bushing, b->bushing, sizeof a->bushing) && a->bushing_each == b->bushing_each &&
 	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&

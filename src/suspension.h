@@ -135,6 +135,8 @@ struct corner {
 double susp_rate(const struct corner *c); /* ks, or 0 when off */
 /* y -> -y: the right corner from the left (the rack stays: it is the axle's) */
 void   susp_mirror(const struct corner *c, struct corner *out);
+/* 1 if a and b are of one type and have its points to the bit */
+int    susp_corner_same_points(const struct corner *a, const struct corner *b);
 /* 1 if a and b are the same corner to the bit: every field a vehicle file
  * holds (type, the layout's points, spring, tyre, bushings, bar, rack) */
 int    susp_corner_equal(const struct corner *a, const struct corner *b);
