@@ -14,7 +14,9 @@ P=scripts/kinestat-parallel
 mkdir -p $D/home
 cat > $D/ssh <<'SH'
 #!/bin/sh
-# ssh [OPTION...] HOST [--] COMMAND: COMMAND run here, in $KS_REMOTE_HOME/HOST, the host's home
+# ssh [OPTION...] HOST [--] COMMAND: COMMAND run here, in $KS_REMOTE_HOME/HOST, the host's home,
+# with the HOME and SHELL that sshd gives a login (parallel's remote worker
+# runs each job with $SHELL; CI runs the tests with no SHELL set)
 while [ $# -gt 0 ]; do
   case $1 in
     -[bcDEeFIiJLlmOopQRSWw]) shift 2 ;;
@@ -25,7 +27,7 @@ done
 host=$1; shift
 [ "${1:-}" = -- ] && shift
 printf '%s: %s\n' "$host" "$*" >> "$KS_REMOTE_HOME/../ssh.log"
-mkdir -p "$KS_REMOTE_HOME/$host" && cd "$KS_REMOTE_HOME/$host" && HOME=$PWD exec sh -c "$*"
+mkdir -p "$KS_REMOTE_HOME/$host" && cd "$KS_REMOTE_HOME/$host" && HOME=$PWD SHELL=/bin/sh exec sh -c "$*"
 SH
 chmod +x $D/ssh
 export PARALLEL_SSH=$D/ssh KS_REMOTE_HOME=$D/home
