@@ -248,7 +248,7 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 	rec_label(rec_num(ch->rec, "pitch_gradient", pg, "deg/g"), "pitch gradient (least squares)");
 	rec_move_members(rec_label(rec_arr(ch->rec, "rows"), "data"), rows);
 	spec_2d(ch->rec, &ch->spec);
-	snprintf(ch->spec.note, sizeof ch->spec.note, "roll gradient %.3f °/g", rg);
+	snprintf(ch->spec.note, sizeof ch->spec.note, "roll gradient %.3f deg/g", rg);
 	return KS_OK;
 }
 

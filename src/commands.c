@@ -609,7 +609,7 @@ void cmd_unknown(const char *word, struct ks_err *err)
 {
 	const char *s = cmd_suggest(word);
 	if (s)
-		ks_fail(err, KS_EINPUT, "unknown command '%s' \u2014 did you mean '%s'? (%s lists them)", word, s,
+		ks_fail(err, KS_EINPUT, "unknown command '%s'; did you mean '%s'? (%s lists them)", word, s,
 			ks_commands[KC_HELP].name);
 	else
 		ks_fail(err, KS_EINPUT, "unknown command '%s' (%s lists them)", word, ks_commands[KC_HELP].name);

@@ -169,7 +169,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	}
 	/* issue 14: the key outside the curves, under the title; each axis
 	 * autoscaled to its own series (a second one where they differ) */
-	sb_puts(b, sp->key_below ? "EOD\nset grid\nset autoscale xfix\nset key below center horizontal nobox\n" :
+	sb_puts(b, sp->key_below ? "EOD\nset grid\nset autoscale xfix\nset key below center horizontal nobox width 2\n" :
 		"EOD\nset grid\nset autoscale xfix\nset key outside right top vertical box\n");
 	if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
@@ -231,7 +231,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		}
 		if (p == 0 && sp->note[0]) {
 			sb_puts(b, first ? "" : ", \\\n     ");
-			sb_puts(b, "keyentry with points pt -1 title ");
+			sb_puts(b, "keyentry with lines lt nodraw title ");
 			quoted(b, sp->note);
 			first = 0;
 		}

@@ -50,7 +50,7 @@ expect_out_match 'usage: kinestat'
 expect_exit 0 $KS -v $V -e 'x = kinestat.analyze(3).corners.FL.K' -e 'print(string.format("%.3f", x))'
 [ "$(out)" = "22.187" ] || fail "-e Lua: $(out)"
 expect_exit 1 $KS -v $V -e 'analzse 3'
-expect_err_match "unknown command 'analzse' — did you mean 'analyze'\?"
+expect_err_match "unknown command 'analzse'; did you mean 'analyze'\?"
 expect_exit 1 $KS -v $V -e 'for i = 1, 2 do'
 expect_err_match 'the Lua chunk is not complete'
 finish

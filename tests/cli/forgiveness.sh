@@ -8,7 +8,7 @@ export KINESTAT_INIT=
 # once ERR: the message shows exactly once on stderr, and nothing else does
 once() { n=$(grep -Ec -- "$1" /tmp/ks_err.$$); [ "$n" = 1 ] || fail "/$1/ printed $n times: $(err)"
   [ "$(wc -l < /tmp/ks_err.$$)" = 1 ] || fail "more than the one message: $(err)"; }
-mean="unknown command 'cornr' — did you mean 'corner'\?"
+mean="unknown command 'cornr'; did you mean 'corner'\?"
 expect_exit 1 "$KS" "$V" -e 'cornr 3'
 once "^kinestat: $mean"
 expect_exit 1 "$KS" "$V" -e 'cornr'
@@ -28,7 +28,7 @@ once "'frobnicate' is no command \(help lists them\) and no Lua value"
 expect_exit 1 "$KS" "$V" -e 'frobnicate 3'
 once "'frobnicate' is no command either"
 expect_exit 1 "$KS" "$V" -e 'help cornr'
-once "help: unknown command 'cornr' — did you mean 'corner'"
+once "help: unknown command 'cornr'; did you mean 'corner'"
 # British spellings run the command itself; help names them
 expect_exit 0 "$KS" "$V" -e 'analyse 3'
 expect_out_match '^roll q4 +3\.0445 +deg'

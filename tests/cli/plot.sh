@@ -160,7 +160,7 @@ grep -q '<svg' $D/roll.svg || fail "roll.svg is not SVG"
 grep -q '>iteration<' $D/roll.svg || fail "roll.svg: no x label 'iteration'"
 grep -q 'angle (deg)' $D/roll.svg || fail "roll.svg: no y label 'angle (deg)'"
 grep -q 'lateral acceleration AY (m/s^2)' $D/gradient.svg || fail "gradient.svg: no x label with unit"
-grep -Eq 'roll gradient [0-9]+\.[0-9]{3} °/g' $D/gradient.svg || fail "gradient.svg: no roll gradient in deg/g in the key"
+grep -Eq 'roll gradient [0-9]+\.[0-9]{3} deg/g' $D/gradient.svg || fail "gradient.svg: no roll gradient in deg/g in the key"
 grep -q 'width="600"' $D/gradient.svg || fail "gradient.svg: not 600 wide"
 grep -q 'virtual-spring length change (mm)' $D/springs.svg || fail "springs.svg: no y label with unit"
 for l in 'X (mm)' 'Y (mm)' 'Z (mm)' 'S_H' 'roll axis S_r' 'struts' 'wheels' 'body'; do

@@ -37,4 +37,12 @@ grep -Eq '^ +0 +1 +2 +3 +4 +5 +6 *$' "$T/cg.text" || fail "plot cg: the iteratio
 grep -Eq '^ +iteration *$' "$T/cg.text" || fail "plot cg: no x axis title: $(cat "$T/cg.text")"
 grep -q 'CG x (right axis)' "$T/cg.text" && grep -q 'CG y ' "$T/cg.text" && ! grep -q 'CG y (right axis)' "$T/cg.text" ||
   fail "plot cg: CG x on the right axis and CG y on the left: $(grep 'CG' "$T/cg.text")"
+# a note in the key (plot gradient's gradient, plot loads' lift-off) is its
+# words alone: no point marker after it (gnuplot's dumb drew pt -1 as "?"), apart
+# from the sample before it
+for c in "plot gradient 0 4 2|roll gradient [0-9.]+ deg/g" "plot loads 0 4 2|no wheel lifts off"; do
+  expect_exit 0 env COLUMNS=80 LINES=25 $KS -v $V -e "${c%%|*} to terminal"
+  out | grep -Eq "${c#*|} *$" || fail "${c%%|*}: the note is not the key's last words: $(out | grep -E "${c#*|}")"
+  out | grep -Eq "[*#]  +${c#*|}" || out | grep -Eq "^ +${c#*|}" || fail "${c%%|*}: the note runs into a sample: $(out | grep -E "${c#*|}")"
+done
 finish

@@ -120,7 +120,7 @@ keys 'set front.N99 1 2 3' Enter
 wait_for 'error: .*unknown hardpoint' "an error on the message line"
 # a mistyped command: said so, once (the message line, not the output panel too)
 keys 'cornr 3' Enter
-wait_for "^error: unknown command 'cornr' — did you mean 'corner'\\? \\(help lists them\\)" "the mistyped command"
+wait_for "^error: unknown command 'cornr'; did you mean 'corner'\\? \\(help lists them\\)" "the mistyped command"
 [ "$(grep -c "unknown command 'cornr'" "$tmp/screen")" = 1 ] || fail "the mistyped command's error shows more than once"
 # a vehicle file that is not data: an error line, nothing happens, the model stays
 keys "load $tmp/evil.lua" Enter
