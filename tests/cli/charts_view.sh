@@ -71,8 +71,9 @@ expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot cg to terminal size 80x40'
 grep -Eq "using 1:2 axes x1y2 with .*CG x \(right axis\)" "$T/script" || fail "plot cg: CG x is not on the second axis: $(grep using "$T/script")"
 grep -Eq "using 1:3 with .*title 'CG y'" "$T/script" || fail "plot cg: CG y is not on the first axis: $(grep using "$T/script")"
 grep -Eq "using 1:4 with .*title 'CG height z'" "$T/script" || fail "plot cg: the height: $(grep using "$T/script")"
-# a text chart's key below it, without a box (its frame ran over the x axis's labels)
-grep -q '^set key below center horizontal nobox$' "$T/script" || fail "plot cg: the key: $(grep 'set key' "$T/script")"
+# a text chart's key below it, without a box (its frame ran over the x axis's labels), its
+# entries two columns apart (a note ran into the sample before it)
+grep -q '^set key below center horizontal nobox width 2$' "$T/script" || fail "plot cg: the key: $(grep 'set key' "$T/script")"
 # titles broken to the width: a 60-column chart has its key below the plot
 # (beside it, it would take the plot's room) and its title in rows of at most 54
 expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot roll to terminal size 60x20'

@@ -16,7 +16,8 @@ cat > $D/ssh <<'SH'
 #!/bin/sh
 # ssh [OPTION...] HOST [--] COMMAND: COMMAND run here, in $KS_REMOTE_HOME/HOST, the host's home,
 # with the HOME and SHELL that sshd gives a login (parallel's remote worker
-# runs each job with $SHELL; CI runs the tests with no SHELL set)
+# runs each job with $SHELL; CI runs the tests with no SHELL set;
+# KS_REMOTE_SHELL= gives a host whose login has none)
 while [ $# -gt 0 ]; do
   case $1 in
     -[bcDEeFIiJLlmOopQRSWw]) shift 2 ;;
@@ -27,7 +28,7 @@ done
 host=$1; shift
 [ "${1:-}" = -- ] && shift
 printf '%s: %s\n' "$host" "$*" >> "$KS_REMOTE_HOME/../ssh.log"
-mkdir -p "$KS_REMOTE_HOME/$host" && cd "$KS_REMOTE_HOME/$host" && HOME=$PWD SHELL=/bin/sh exec sh -c "$*"
+mkdir -p "$KS_REMOTE_HOME/$host" && cd "$KS_REMOTE_HOME/$host" && HOME=$PWD SHELL=${KS_REMOTE_SHELL-/bin/sh} exec sh -c "$*"
 SH
 chmod +x $D/ssh
 export PARALLEL_SSH=$D/ssh KS_REMOTE_HOME=$D/home
@@ -57,4 +58,9 @@ grep -q 'design\.lua' $D/ssh.log || fail "the design file did not go to the host
 expect_exit 1 timeout 120 sh $P -n 2 -S hostA --kinestat /nonexistent/kinestat -v $V -o $D/bad.csv "$MC"
 expect_err_match 'a shard failed'
 [ -e $D/bad.csv ] && fail "a failed remote run left $D/bad.csv"
+# a host whose worker cannot start the job (no login shell): parallel ends
+# well and no rows come back, which is said, and no rows file is written
+expect_exit 1 env KS_REMOTE_SHELL= timeout 120 sh $P -n 2 -S hostA --kinestat $KSABS -v $V -o $D/noshell.csv "$MC"
+expect_err_match 'shard 1/2 ended without its rows \(did kinestat run on its host\?'
+[ -e $D/noshell.csv ] && fail "a run whose rows did not come back left $D/noshell.csv"
 finish
