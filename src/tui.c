@@ -1516,7 +1516,10 @@ void tui_message(int error, const char *fmt, ...)
 	refresh();
 }
 
-int tui_check_resize(void)
+/* the terminal's size differs from curses' (a resize curses has not seen:
+ * during a long command, or a SIGWINCH that came while newterm was reading
+ * the size, before its handler was there): curses takes the new size */
+static int took_new_size(void)
 {
 	struct winsize ws;
 	if (!T.active || !T.termout || ioctl(fileno(T.termout), TIOCGWINSZ, &ws) || ws.ws_row == 0 || ws.ws_col == 0)
@@ -1524,6 +1527,13 @@ int tui_check_resize(void)
 	if (ws.ws_row == LINES && ws.ws_col == COLS)
 		return 0;
 	resizeterm(ws.ws_row, ws.ws_col);
+	return 1;
+}
+
+int tui_check_resize(void)
+{
+	if (!took_new_size())
+		return 0;
 	tui_resize();
 	return 1;
 }
@@ -1594,7 +1604,9 @@ int tui_getkey(void)
 		struct pollfd p = { .fd = 0, .events = POLLIN };
 		if (poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL)))
 			return TUI_KEY_EOF;
-		return TUI_KEY_NONE;
+		/* every timeout looks at the size too: a lost SIGWINCH costs a
+		 * quarter of a second, not a dashboard drawn for the old size */
+		return took_new_size() ? TUI_KEY_RESIZE : TUI_KEY_NONE;
 	}
 	if (c > 255)        /* keypad is off, but be safe */
 		return TUI_KEY_NONE;

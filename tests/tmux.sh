@@ -19,6 +19,7 @@ cleanup() {
 trap cleanup EXIT
 : > "$tmp/inputrc"   # readline with no configuration of the user's
 args=""              # the options start passes to kinestat
+wrap=""              # a program start runs kinestat under (tests/pty/quiet_resize)
 screen() { T capture-pane -p -N -t ks; }
 # wait_for REGEX [WHAT]: poll the screen until REGEX shows (at most ~15 s)
 wait_for() {
@@ -71,7 +72,7 @@ cd "$PWD"
 trap : INT   # the pane's shell outlives a Ctrl-C meant for the workbench
 ulimit -c 0  # the SIGSEGV case leaves no core file
 stty -g > "$tmp/$name.before"
-env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* sh -c 'echo \$\$ > "$tmp/$name.pid"; exec ./kinestat $args vehicles/zhou2020.lua'
+env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* sh -c 'echo \$\$ > "$tmp/$name.pid"; exec $wrap ./kinestat $args vehicles/zhou2020.lua'
 echo \$? > "$tmp/$name.exit"
 stty -g > "$tmp/$name.after"
 sleep 300
