@@ -308,7 +308,9 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 	for (int i = 0; i < 3; i++) {
 		sb_printf(b, "%sR_H%d = ", i ? "; " : "", i + 1);
 		putv(b, k->Jrp[i], 6, 4);
-		sb_printf(b, ", r_H%d . R_H%d = %.4f mm", i + 1, i + 1, k->rR[i]);
+		sb_printf(b, ", r_H%d . R_H%d = ", i + 1, i + 1);
+		put(b, k->rR[i], 4);
+		sb_puts(b, " mm");
 	}
 	step(st, "eq. 30", "The reciprocal Jacobian Jrp (eq. 30)",
 		"For each spring i, R_Hi is the body's twist (heave, roll, pitch) that stretches spring i alone: it "
@@ -337,7 +339,9 @@ static void explain_analyze(struct steps *st, const struct vehicle *v, const str
 
 	sb_puts(b, "dl = ");
 	putv(b, ks->dl, 3, 4);
-	sb_printf(b, " mm; dl4 = %.4f mm", ks->dl[3]);
+	sb_puts(b, " mm; dl4 = ");
+	put(b, ks->dl[3], 4);
+	sb_puts(b, " mm");
 	step(st, "eq. 33", "dl, the wheel travel at the contact points (eq. 33)",
 		"Each spring's length change under its force: the stiffness matrix solved for the forces. The "
 		"fourth follows from the body's motion.",
@@ -407,9 +411,13 @@ static void explain_corner(struct steps *st, const struct vehicle *v, const stru
 			i == 1 ? "dl = K^-1 lambda (eqs. 31-33), D_r (eq. 35)" :
 			"w_k = w(q_k) - sum F_i r_Hi(q_k); K(q_k) ddl = lambda(w_k)");
 	}
-	sb_printf(b, "%s after %d iterations: roll %.4f deg, pitch %.4f deg, heave %.4f mm, CG ",
-		c->converged ? "converged" : "NOT converged", c->iterations, c->final.roll * DEG, c->final.pitch * DEG,
-		c->final.heave);
+	sb_printf(b, "%s after %d iterations: roll ", c->converged ? "converged" : "NOT converged", c->iterations);
+	put(b, c->final.roll * DEG, 4);
+	sb_puts(b, " deg, pitch ");
+	put(b, c->final.pitch * DEG, 4);
+	sb_puts(b, " deg, heave ");
+	put(b, c->final.heave, 4);
+	sb_puts(b, " mm, CG ");
 	putv(b, c->final.cg, 3, 2);
 	sb_puts(b, " mm; strut forces ");
 	putv(b, c->final.force, 4, 2);

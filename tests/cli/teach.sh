@@ -48,6 +48,10 @@ expect_out_match 'converged after 6 iterations: roll 3\.0526 deg'
 [ "$(grep -c '^[0-9]*\. The next iteration$' /tmp/ks_out.$$)" = 5 ] || fail "explain corner: not 5 further iterations"
 expect_exit 0 "$KS" "$V" -e 'explain opt'
 expect_out_match 'K 22\.1871 -> 29\.1917 N/mm \(\+31\.57 %\)'
+# at AY = 0 nothing moves: every figure of it reads 0, never -0.0000
+expect_exit 0 "$KS" "$V" -e 'explain corner 0' -e 'explain analyze 0'
+expect_out_match 'converged after 0 iterations: roll 0\.0000 deg, pitch 0\.0000 deg,'
+out | grep -Eo -- '-0\.0+([^0-9]|$)' | head -3 | grep -q . && fail "explain at AY 0: a -0: $(out | grep -Eo -- '.{40}-0\.0+([^0-9]|$)' | head -3)"
 # with the front strut on the lower arm, explain opt shows the optimiser's
 # own K and gradient: the motion ratio's strut rate is the arm's (K = ks
 # ratio^2 holds in the line), and dK/dN1, dK/dN3 are sens's derivatives of
