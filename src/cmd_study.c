@@ -81,12 +81,12 @@ static const char *per_mm(const char *u)
 {
 	static const struct { const char *u, *d; } t[] = {
 		{ "deg", "deg/mm" }, { "mm", "mm/mm" }, { "N/mm", "N/mm per mm" }, { "deg/mm", "deg/mm per mm" },
-		{ "deg/g", "deg/g per mm" }, { "%", "% per mm" },
+		{ "deg/g", "deg/g per mm" }, { "%", "% per mm" }, { "N", "N/mm" }, { "N m/deg", "N m/deg per mm" },
 	};
 	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
 		if (u && !strcmp(u, t[i].u))
 			return t[i].d;
-	return "1/mm";
+	return "1/mm"; /* a ratio's (sens.sh checks that every other unit is in t) */
 }
 
 /* each worker's cornering buffer */
@@ -507,7 +507,10 @@ static enum ks_status mc_sections(struct rec *r, struct rec *hist, const struct 
 		for (int j = 0; j < D->nx; j++)
 			ri[j] = (struct rank_item){ j, C.corr[(size_t)j * D->nq + k] };
 		qsort(ri, (size_t)D->nx, sizeof *ri, cmp_rank);
-		for (int i = 0; i < D->nx && i < MC_TOPC; i++) {
+		/* a coordinate whose correlation is 0 (a quantity that did not
+		 * vary: static camber while only the joints scatter) contributes
+		 * nothing and is not listed */
+		for (int i = 0; i < D->nx && i < MC_TOPC && ri[i].d != 0; i++) {
 			struct rec *row = rec_obj(list, NULL);
 			char axis[2] = { (char)('x' + D->xaxis[ri[i].j]), 0 };
 			rec_str(row, "point", D->xpoint[ri[i].j]);

@@ -342,8 +342,10 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "the AY quantities (roll, pitch, heave, roll_linear). The JSON has rows {point, axis, derivative, unit}. "
 	  "The quantities (of mc and doe too): roll, pitch, heave (the equilibrium at AY), roll_linear (the linear "
 	  "kinestatics at AY), each corner's K_FL and ratio_FL, roll_gradient (deg/g), front_roll_share (%), "
-	  "rc_height_front and rc_height_rear, and each corner's camber_gain_FL and bump_steer_FL (deg/mm), caster_FL, "
-	  "kpi_FL (deg) and scrub_FL (mm).",
+	  "rc_height_front and rc_height_rear, each corner's camber_gain_FL and bump_steer_FL (deg/mm), caster_FL, "
+	  "kpi_FL, camber_FL and toe_FL (deg) and scrub_FL (mm), roll_stiffness_front and roll_stiffness_rear "
+	  "(N m/deg), and at the equilibrium at AY each wheel's wheel_load_FL (N, static + change) and each axle's "
+	  "load_transfer_front and load_transfer_rear (N, + towards the right wheel).",
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
 	  FORMS( { .pos = POS(QUANTITY, ACC(A_AY, "AY", G_OPTIONAL)),
 	      .opts = OPTS(&opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads) } ) },

@@ -130,7 +130,7 @@ struct geo_sweep {
 	int nrows;          /* rows delivered */
 	int stopped;        /* 1: a value beyond the linkage's reach ended the rows */
 	double stop_at;     /* that value */
-	char note[512];     /* why, naming the value and the link */
+	char note[sizeof ((struct ks_err *)0)->msg];     /* why, naming the value and the link */
 };
 enum ks_status geo_sweep_run(const char *what, int n, const double *x, void *pos, void *row,
 		enum ks_status (*go)(void *pos, double x, void *row, struct ks_err *err),

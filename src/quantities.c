@@ -3,6 +3,7 @@
 
 #include "geometry.h"
 #include "roll_stiffness.h"
+#include "wheel_loads.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -21,6 +22,13 @@
 	{ "kpi_" #c, "deg", "kingpin inclination " #c, QTY_GEO, KS_##c, QK_KPI, "kpi_" #c "_deg" }, \
 	{ "scrub_" #c, "mm", "scrub radius " #c, QTY_GEO, KS_##c, QK_SCRUB, "scrub_" #c "_mm" }
 
+#define ALIGN_Q(c) \
+	{ "camber_" #c, "deg", "camber " #c " (+ top outboard)", QTY_GEO, KS_##c, QK_CAMBER, "camber_" #c "_deg" }, \
+	{ "toe_" #c, "deg", "toe " #c " (+ toe-in)", QTY_GEO, KS_##c, QK_TOE, "toe_" #c "_deg" }
+#define LOAD_Q(c) \
+	{ "wheel_load_" #c, "N", "wheel load " #c " at AY (static + change)", QTY_CORNER, KS_##c, QK_WHEEL_LOAD, \
+	  "wheel_load_" #c "_N" }
+
 const struct qty_def qty_table[QTY_COUNT] = {
 	{ "roll", "deg", "roll at AY (equilibrium)", QTY_CORNER, -1, QK_ROLL, "roll_deg" },
 	{ "pitch", "deg", "pitch at AY (equilibrium)", QTY_CORNER, -1, QK_PITCH, "pitch_deg" },
@@ -35,6 +43,16 @@ const struct qty_def qty_table[QTY_COUNT] = {
 	{ "rc_height_front", "mm", "roll-centre height, front", QTY_GEO, KS_FRONT, QK_RC_HEIGHT, "rc_height_front_mm" },
 	{ "rc_height_rear", "mm", "roll-centre height, rear", QTY_GEO, KS_REAR, QK_RC_HEIGHT, "rc_height_rear_mm" },
 	GEO_Q(FL), GEO_Q(FR), GEO_Q(RL), GEO_Q(RR),
+	ALIGN_Q(FL), ALIGN_Q(FR), ALIGN_Q(RL), ALIGN_Q(RR),
+	{ "roll_stiffness_front", "N m/deg", "roll stiffness, front", QTY_ROLL, KS_FRONT, QK_AXLE_ROLL,
+	  "roll_stiffness_front_Nm_per_deg" },
+	{ "roll_stiffness_rear", "N m/deg", "roll stiffness, rear", QTY_ROLL, KS_REAR, QK_AXLE_ROLL,
+	  "roll_stiffness_rear_Nm_per_deg" },
+	LOAD_Q(FL), LOAD_Q(FR), LOAD_Q(RL), LOAD_Q(RR),
+	{ "load_transfer_front", "N", "lateral load transfer, front (+ right)", QTY_CORNER,
+	  KS_FRONT, QK_LOAD_TRANSFER, "load_transfer_front_N" },
+	{ "load_transfer_rear", "N", "lateral load transfer, rear (+ right)", QTY_CORNER,
+	  KS_REAR, QK_LOAD_TRANSFER, "load_transfer_rear_N" },
 };
 const int qty_count = QTY_COUNT;
 
@@ -45,6 +63,12 @@ const char *const qty_names[QTY_COUNT] = {
 #define GEO_N(c) "camber_gain_" #c, "bump_steer_" #c, "caster_" #c, "kpi_" #c, "scrub_" #c
 	GEO_N(FL), GEO_N(FR), GEO_N(RL), GEO_N(RR),
 #undef GEO_N
+#define ALIGN_N(c) "camber_" #c, "toe_" #c
+	ALIGN_N(FL), ALIGN_N(FR), ALIGN_N(RL), ALIGN_N(RR),
+#undef ALIGN_N
+	"roll_stiffness_front", "roll_stiffness_rear",
+	"wheel_load_FL", "wheel_load_FR", "wheel_load_RL", "wheel_load_RR",
+	"load_transfer_front", "load_transfer_rear",
 };
 
 int qty_find(const char *name)
@@ -64,6 +88,7 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 	struct kinestatic ks;
 	struct geo_vehicle geo;
 	struct roll_stiffness rs;
+	struct wheel_loads wl;
 	struct cornering *corn = work;
 	enum ks_status st = KS_OK;
 
@@ -91,6 +116,8 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		st = corn_solve(v, c->ay, c->model, corn, err);
 		if (!st && !corn->converged)
 			st = ks_fail(err, KS_ENOCONV, "the cornering did not converge in %d iterations", corn->iterations);
+		if (!st)
+			st = wload_fill(v, corn->fz, &wl, err);
 		if (st) {
 			if (corn != work)
 				free(corn);
@@ -116,6 +143,11 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		case QK_RC_HEIGHT: x = geo.axle[q->corner].rc_height; break;
 		case QK_ROLL_GRADIENT: x = rs.gradient_deg_per_g; break;
 		case QK_FRONT_SHARE: x = rs.front_share_pct; break;
+		case QK_CAMBER: x = g->camber * DEG_OF_RAD; break;
+		case QK_TOE: x = g->toe * DEG_OF_RAD; break;
+		case QK_AXLE_ROLL: x = rs.axle[q->corner].total_Nm_per_deg; break;
+		case QK_WHEEL_LOAD: x = wl.load_N[q->corner]; break;
+		case QK_LOAD_TRANSFER: x = wl.transfer_N[q->corner]; break;
 		}
 		if (!isfinite(x)) {
 			if (corn != work)

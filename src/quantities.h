@@ -24,6 +24,9 @@ enum qty_kind {
 	/* issue 13: the wheel geometry and the roll stiffness */
 	QK_CAMBER_GAIN, QK_BUMP_STEER, QK_CASTER, QK_KPI, QK_SCRUB, QK_RC_HEIGHT, QK_ROLL_GRADIENT,
 	QK_FRONT_SHARE,
+	/* the wheel's alignment at rest, an axle's roll stiffness, the wheel
+	 * loads and each axle's lateral load transfer at the equilibrium */
+	QK_CAMBER, QK_TOE, QK_AXLE_ROLL, QK_WHEEL_LOAD, QK_LOAD_TRANSFER,
 };
 
 struct qty_def {
@@ -37,7 +40,7 @@ struct qty_def {
 };
 
 /* every quantity, in qty_table order (qty_names is the grammar's value set) */
-#define QTY_COUNT 36
+#define QTY_COUNT 52
 extern const struct qty_def qty_table[QTY_COUNT];
 extern const int qty_count;
 /* the names, for the grammar's value sets (qty_table order) */

@@ -785,7 +785,7 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		v = sb_take(&t);
 		label(b, indent, name_of(r));
 		sb_putc(b, ' ');
-		wrapped(b, v, label_cols(indent, name_of(r)) + 1);
+		wrapped(b, r->first ? v : "none", label_cols(indent, name_of(r)) + 1); /* an empty list says so */
 		sb_putc(b, '\n');
 		free(v);
 	} else {

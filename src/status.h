@@ -24,7 +24,7 @@ enum ks_status {
 };
 
 struct ks_err {
-	char msg[512];
+	char msg[1024]; /* a sentence; an accepted-words list of every quantity is about 800 */
 };
 
 /* Format a message into err (if not NULL) and return st. */

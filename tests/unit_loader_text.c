@@ -43,7 +43,8 @@ static char *saved(const struct vehicle *v)
 
 /* the message of loading text both ways: by vfile_load_text named path,
  * and by vfile_load of the file path holding it */
-static void both(const char *path, const char *text, size_t len, char by_text[512], char by_file[512])
+#define MSG sizeof ((struct ks_err *)0)->msg
+static void both(const char *path, const char *text, size_t len, char by_text[MSG], char by_file[MSG])
 {
 	struct vehicle v;
 	struct ks_err err;
@@ -52,9 +53,9 @@ static void both(const char *path, const char *text, size_t len, char by_text[51
 		exit(1);
 	by_text[0] = by_file[0] = 0;
 	if (vfile_load_text(path, text, len, &v, &err))
-		snprintf(by_text, 512, "%s", err.msg);
+		snprintf(by_text, MSG, "%s", err.msg);
 	if (vfile_load(path, &v, &err))
-		snprintf(by_file, 512, "%s", err.msg);
+		snprintf(by_file, MSG, "%s", err.msg);
 	remove(path);
 }
 
@@ -62,7 +63,7 @@ int main(void)
 {
 	size_t len;
 	char *paper = slurp(PAPER, &len);
-	char a[512], b[512];
+	char a[MSG], b[MSG];
 	CHECK(paper != NULL);
 	TEST("the paper's vehicle from its text is the vehicle of the file") {
 		struct vehicle byfile, bytext;

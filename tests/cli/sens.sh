@@ -2,7 +2,8 @@
 # set + solve runs (to 1e-6 relative), for a handful of coordinates, mirrored
 # and one-sided; the ranking is the same for steps of 0.25 and 0.5 mm; the
 # geometry quantities at the design are wheel geometry's (caster 3.4807 deg, KPI
-# 8.4672 deg, scrub 3.229 mm, front roll-centre height 50.16 mm); bad words
+# 8.4672 deg, scrub 3.229 mm, front roll-centre height 50.16 mm), the wheel
+# loads, load transfer and roll stiffness the cornering table's; bad words
 # are refused naming them.
 . tests/lib.sh
 ks_lua "$V" <<'LUA' || fail "sens against set + solve"
@@ -65,7 +66,45 @@ assert(math.abs(value("roll_gradient") - lin / 3 * 9.81) < 1e-9, "roll gradient 
 local share = value("front_roll_share")
 assert(share > 0 and share < 100, "front roll share in %")
 assert(v:sens("camber_gain_FL").unit == "deg/mm per mm", "camber gain's derivative unit")
+-- the wheel loads, load transfer and roll stiffness at AY 3 are the cornering
+-- table's (FL 1530.0526 N, front transfer 908.7469 N, front 459.1859 N m/deg),
+-- and their derivatives the differences of set + solve runs
+local corner3 = function(c) return c:corner(3) end
+assert(math.abs(value("wheel_load_FL") - 1530.0526) < 5e-5, "wheel load FL at AY 3")
+assert(math.abs(value("wheel_load_RR") - 3323.1288) < 5e-5, "wheel load RR at AY 3")
+assert(math.abs(value("load_transfer_front") - 908.7469) < 5e-5, "front lateral load transfer at AY 3")
+assert(math.abs(value("load_transfer_rear") - 856.9282) < 5e-5, "rear lateral load transfer at AY 3")
+assert(math.abs(value("roll_stiffness_front") - 459.1859) < 5e-5, "front roll stiffness")
+assert(math.abs(value("roll_stiffness_rear") - 427.6468) < 5e-5, "rear roll stiffness")
+check("wheel_load_FL", "left", 0.5, function(c) return corner3(c).wheel_loads.FL end)
+check("load_transfer_front", "both", 0.5, function(c) return corner3(c).axles.front.load_transfer_N end)
+check("roll_stiffness_front", "both", 0.5, function(c) return corner3(c).axles.front.roll_stiffness_Nm_per_deg end)
+assert(v:sens("roll_stiffness_front").unit == "N m/deg per mm", "roll stiffness's derivative unit")
+-- static camber and toe are the wheel centre's and spindle's alone: toe turns
+-- by 1 rad per 100 mm (the spindle 100 mm inboard of W) of the spindle's x,
+-- 0.572958 deg/mm, camber by as much of its z (W's the opposite)
+assert(value("camber_FL") == 0 and value("toe_FL") == 0, "the paper's wheels stand straight")
+for q, ax in pairs({ toe_FL = "x", camber_FL = "z" }) do
+  local t = v:sens(q, { side = "left", top = 3 })
+  local a, b = t.rows[1], t.rows[2]
+  -- (the central difference of atan(h / 100) over +-0.5 mm: 8e-6 relative below the tangent's)
+  assert(math.abs(math.abs(a.derivative) - 1.8 / math.pi) < 1e-5 and math.abs(a.derivative + b.derivative) < 1e-9 and
+    a.axis == ax and b.axis == ax and math.abs(t.rows[3].derivative) < 1e-12,
+    string.format("%s: W and the spindle, +-0.5730 deg/mm: %s %s %.9g, %s %s %.9g, then %.3g", q, a.point, a.axis,
+      a.derivative, b.point, b.axis, b.derivative, t.rows[3].derivative))
+end
 LUA
+# every quantity's derivative has its unit per mm (1/mm only for a ratio)
+expect_exit 1 $KS -v $V -e 'sens none'
+qs=$(sed -n 's/.*(accepted: \([^)]*\)).*/\1/p' /tmp/ks_err.$$ | tr -d ',')
+[ "$(echo $qs | wc -w)" -ge 52 ] || fail "sens: only $(echo $qs | wc -w) quantities accepted: $qs"
+for q in $qs; do
+  u=$($KS -v $V -e "sens $q top=1" | sed -n 's/^derivative unit  *//p')
+  case $q:$u in
+    ratio_*:1/mm) ;;
+    *:1/mm|*:) fail "sens $q: the derivative's unit is '$u'" ;;
+  esac
+done
 # bad words
 expect_exit 1 $KS -v $V -e 'sens rol'
 expect_err_match "sens: unknown quantity 'rol' \(accepted: roll, pitch, heave, roll_linear, K_FL"
