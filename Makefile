@@ -72,7 +72,7 @@ LAYER += cmd_geometry
 # issue 13: sens, mc, doe
 LAYER += cmd_study
 # issue 14: baseline and compare, save keeping comments, teaching, installed data
-LAYER += cmd_whatif save_patch cmd_teach datadir
+LAYER += cmd_whatif lua_scan save_patch cmd_teach datadir
 # the front ends, on top
 FRONT = output lua_api repl tui main
 

@@ -1,5 +1,6 @@
 /* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
 #include "lua_vehicle.h"
+#include "lua_scan.h"
 #include "sbuf.h"
 #include "antiroll.h"
 #include "compliance.h"
@@ -8,6 +9,7 @@
 #include <lua.h>
 #include <lualib.h>
 
+#include <ctype.h>
 #include <limits.h>
 #include <math.h>
 #include <signal.h>
@@ -874,6 +876,93 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 	return KS_OK;
 }
 
+/* The field a message "SRC:LINE: CONTEXT: FIELD: ..." is about, into
+ * buf ("N6", "strut_box.N1", "antiroll_bar.rate"; "" for none): the
+ * vocabulary's and the core's messages name the corner (or "vehicle"),
+ * then the field, or say "unknown hardpoint 'NAME'" of one. */
+static void field_of(const char *rest, char *buf, size_t n)
+{
+	static const char *const unknown[] = { "unknown hardpoint '", "unknown field '", "unknown joint '" };
+	size_t k = 0;
+	const char *q = NULL;
+	buf[0] = 0;
+	for (size_t u = 0; u < sizeof unknown / sizeof unknown[0]; u++)
+		if (!strncmp(rest, unknown[u], strlen(unknown[u])))
+			q = rest + strlen(unknown[u]);
+	if (!q) {
+		while (k + 1 < n && (isalnum((unsigned char)rest[k]) || rest[k] == '_' || rest[k] == '.'))
+			buf[k] = rest[k], k++;
+		buf[k] = 0;
+		if (!k || (rest[k] != ':' && rest[k] != ' ') || !(isalpha((unsigned char)buf[0]) || buf[0] == '_')) {
+			buf[0] = 0;
+			return;
+		}
+		if (strncmp(rest + k, ": ", 2))
+			return;
+		rest += k + 2; /* a table's field may name one of its own: "strut_box: unknown joint 'N2'" */
+		for (size_t u = 0; u < sizeof unknown / sizeof unknown[0]; u++)
+			if (!strncmp(rest, unknown[u], strlen(unknown[u])))
+				q = rest + strlen(unknown[u]);
+		if (!q && *rest == '\'')
+			q = rest + 1;
+		if (!q)
+			return;
+		if (k + 1 < n)
+			buf[k++] = '.';
+	}
+	while (k + 1 < n && *q && *q != '\'' && (isalnum((unsigned char)*q) || *q == '_'))
+		buf[k++] = *q++;
+	buf[k] = 0;
+	if (*q != '\'') /* not a name */
+		buf[0] = 0;
+}
+
+/* A message on a field of a table names the table's constructor line (the
+ * line Lua knows, of the call); the field's own line, found in the text,
+ * is the one to fix: the message is given that line. */
+static void point_at_field(const char *path, const char *text, size_t len, struct ks_err *err)
+{
+	char *m = err->msg, *p, *end, field[96], *own = NULL;
+	long line;
+	const char *rest;
+	int at;
+	/* SRC:LINE: CONTEXT: REST, SRC the path or Lua's shortened "...path" */
+	size_t plen = strlen(path);
+	if (!strncmp(m, path, plen) && m[plen] == ':')
+		p = m + plen + 1;
+	else if (!strncmp(m, "...", 3) && (p = strchr(m, ':')))
+		p++;
+	else
+		return;
+	line = strtol(p, &end, 10);
+	if (end == p || line < 1 || line > INT_MAX || strncmp(end, ": ", 2))
+		return;
+	rest = end + 2;
+	if (!(rest = strstr(rest, ": ")))  /* past the context: "front corner FL", "vehicle" */
+		return;
+	field_of(rest + 2, field, sizeof field);
+	if (!field[0])
+		return;
+	if (!text) {
+		if (!(own = sb_read_file(path, &len)))
+			return;
+		text = own;
+	} else {
+		if (!(own = malloc(len + 1)))
+			return;
+		memcpy(own, text, len);
+		own[len] = 0;
+		text = own;
+	}
+	at = lua_field_line(&(struct lua_text){ text, len }, (int)line, field);
+	free(own);
+	if (at != line) {
+		char tail[sizeof err->msg];
+		snprintf(tail, sizeof tail, "%s", end);
+		snprintf(p, sizeof err->msg - (size_t)(p - m), "%d%s", at, tail);
+	}
+}
+
 /* the file at path, or text of len bytes named path (as vfile_load_text) */
 static enum ks_status load(const char *path, const char *text, size_t len, struct vehicle *out,
 		struct ks_err *err)
@@ -920,6 +1009,8 @@ static enum ks_status load(const char *path, const char *text, size_t len, struc
 done:
 	loading = 0;
 	lua_close(L);
+	if (st)
+		point_at_field(path, text, len, err);
 	return st;
 }
 

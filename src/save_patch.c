@@ -3,10 +3,10 @@
  * only the numbers that changed; when that cannot be done, the save is
  * refused unless forced (see save_patch.h). */
 #include "save_patch.h"
+#include "lua_scan.h"
 #include "lua_vehicle.h"
 #include "sbuf.h"
 
-#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,8 +31,7 @@ struct field {
 };
 
 struct scan {
-	const char *t;
-	size_t len;
+	struct lua_text text;
 	struct field f[MAXFIELDS];
 	int nf;
 	int ok;             /* 0: something the scan does not follow */
@@ -44,98 +43,6 @@ struct frame {
 	int other;
 	struct span v[3];
 };
-
-static int ident_start(int c) { return isalpha(c) || c == '_'; }
-static int ident_char(int c) { return isalnum(c) || c == '_'; }
-
-/* a long bracket at p ("[[", "[==["): its level, else -1 */
-static int long_bracket(const char *p)
-{
-	int lvl = 0;
-	if (*p != '[')
-		return -1;
-	p++;
-	while (*p == '=')
-		lvl++, p++;
-	return *p == '[' ? lvl : -1;
-}
-
-/* past the long bracket of level lvl that opens at p */
-static size_t skip_long(const struct scan *s, size_t i, int lvl)
-{
-	i += (size_t)lvl + 2;
-	while (i < s->len) {
-		if (s->t[i] == ']') {
-			size_t j = i + 1;
-			int l = 0;
-			while (j < s->len && s->t[j] == '=')
-				l++, j++;
-			if (l == lvl && j < s->len && s->t[j] == ']')
-				return j + 1;
-		}
-		i++;
-	}
-	return s->len;
-}
-
-/* the next significant token from i: comments and blanks skipped; its
- * start in *at, its kind: 'n' number, 'i' name, 's' string, or the byte */
-static int token(const struct scan *s, size_t *i, size_t *at, size_t *end)
-{
-	const char *t = s->t;
-	for (;;) {
-		while (*i < s->len && isspace((unsigned char)t[*i]))
-			(*i)++;
-		if (*i + 1 < s->len && t[*i] == '-' && t[*i + 1] == '-') {
-			int lvl = long_bracket(t + *i + 2);
-			if (lvl >= 0)
-				*i = skip_long(s, *i + 2, lvl);
-			else
-				while (*i < s->len && t[*i] != '\n')
-					(*i)++;
-			continue;
-		}
-		break;
-	}
-	*at = *i;
-	if (*i >= s->len)
-		return 0;
-	if (isdigit((unsigned char)t[*i]) || (t[*i] == '.' && isdigit((unsigned char)t[*i + 1]))) {
-		char *e;
-		strtod(t + *i, &e);
-		if (e == t + *i)
-			e++;
-		while (ident_char((unsigned char)*e)) /* 0x1p4 and the like: the scan does not rewrite them */
-			e++;
-		*i = (size_t)(e - t);
-		*end = *i;
-		return 'n';
-	}
-	if (ident_start((unsigned char)t[*i])) {
-		while (*i < s->len && ident_char((unsigned char)t[*i]))
-			(*i)++;
-		*end = *i;
-		return 'i';
-	}
-	if (t[*i] == '"' || t[*i] == '\'') {
-		char q = t[(*i)++];
-		while (*i < s->len && t[*i] != q) {
-			if (t[*i] == '\\')
-				(*i)++;
-			(*i)++;
-		}
-		(*i)++;
-		*end = *i;
-		return 's';
-	}
-	if (long_bracket(t + *i) >= 0) {
-		*i = skip_long(s, *i, long_bracket(t + *i));
-		*end = *i;
-		return 's';
-	}
-	*end = ++(*i);
-	return (unsigned char)t[*at];
-}
 
 static void path_of(const struct frame *st, int depth, char *buf, size_t n)
 {
@@ -173,11 +80,11 @@ static void scan_text(struct scan *s)
 	int after_eq = 0;    /* right after `key =` (key set) */
 	s->ok = 1;
 	s->nf = 0;
-	while ((kind = token(s, &i, &at, &end))) {
+	while ((kind = lua_token(&s->text, &i, &at, &end))) {
 		size_t len = end - at;
 		if (kind == 'i' && len < sizeof name) {
 			char w[40];
-			snprintf(w, sizeof w, "%.*s", (int)len, s->t + at);
+			snprintf(w, sizeof w, "%.*s", (int)len, s->text.t + at);
 			if (after_eq && (!strcmp(w, "true") || !strcmp(w, "false"))) {
 				struct span v[3] = { { at, len } };
 				if (depth > 0)
@@ -199,7 +106,7 @@ static void scan_text(struct scan *s)
 		}
 		if (kind == '-' && (prev == '=' || prev == '{' || prev == ',')) { /* a negative number */
 			size_t j = i, a2, e2;
-			if (token(s, &j, &a2, &e2) == 'n') {
+			if (lua_token(&s->text, &j, &a2, &e2) == 'n') {
 				kind = 'n';
 				i = j;
 				end = e2;
@@ -285,7 +192,7 @@ struct patch {
 static double number_at(const struct scan *s, struct span sp)
 {
 	char b[64];
-	snprintf(b, sizeof b, "%.*s", (int)(sp.len < 63 ? sp.len : 63), s->t + sp.at);
+	snprintf(b, sizeof b, "%.*s", (int)(sp.len < 63 ? sp.len : 63), s->text.t + sp.at);
 	return strtod(b, NULL);
 }
 
@@ -406,23 +313,6 @@ static int same_vehicle(const struct vehicle *a, const struct vehicle *b)
 
 /* ---- the entry ------------------------------------------------------------------- */
 
-static char *read_all(const char *path, size_t *len)
-{
-	FILE *f = fopen(path, "rb");
-	struct sbuf b = { 0 };
-	char buf[4096];
-	size_t n;
-	if (!f)
-		return NULL;
-	while ((n = fread(buf, 1, sizeof buf, f)) > 0)
-		sb_putn(&b, buf, n);
-	fclose(f);
-	if (!b.s)
-		sb_puts(&b, "");
-	*len = b.len;
-	return sb_take(&b);
-}
-
 enum ks_status save_plan(const char *file, const struct vehicle *now, int force, const char *forcing, char **text,
 		int *rewritten, struct ks_err *err)
 {
@@ -439,7 +329,7 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	 * file_replace refuses, with its own reason, what is not one, a
 	 * read-only file and another user's) */
 	if (force || stat(file, &sb) || !S_ISREG(sb.st_mode) || !(sb.st_mode & 0222) || access(file, W_OK) ||
-	    (geteuid() != 0 && sb.st_uid != geteuid()) || !(old = read_all(file, &len)))
+	    (geteuid() != 0 && sb.st_uid != geteuid()) || !(old = sb_read_file(file, &len)))
 		return KS_OK;                        /* a new file, or forced: written anew */
 	if (len == 0 || !strncmp(old, VFILE_MARKER, sizeof VFILE_MARKER - 1)) {
 		free(old);
@@ -458,8 +348,8 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 		free(old);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	}
-	s->t = old;
-	s->len = len;
+	s->text.t = old;
+	s->text.len = len;
 	scan_text(s);
 	if (!s->ok)
 		snprintf(p->why, sizeof p->why, "its tables could not be followed");

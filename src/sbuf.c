@@ -146,3 +146,18 @@ const char *num_fixed(char *buf, size_t n, double x, int dec)
 		snprintf(buf, n, "%.*f", dec, 0.0);
 	return buf;
 }
+
+char *sb_read_file(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	struct sbuf b = { 0 };
+	char buf[4096];
+	size_t n;
+	if (!f)
+		return NULL;
+	while ((n = fread(buf, 1, sizeof buf, f)) > 0)
+		sb_putn(&b, buf, n);
+	fclose(f);
+	*len = b.len;
+	return sb_take(&b);
+}

@@ -14,6 +14,9 @@ void sb_puts(struct sbuf *b, const char *s);
 void sb_putc(struct sbuf *b, char c);
 void sb_putn(struct sbuf *b, const char *s, size_t n);
 char *sb_take(struct sbuf *b); /* the string (never NULL); the buffer is reset */
+/* The whole file at path, NUL-terminated (its length in *len), or NULL
+ * when it cannot be opened. */
+char *sb_read_file(const char *path, size_t *len);
 
 /* The bytes of the UTF-8 character at s (1 to 4), or 0 if s does not start
  * with one (a stray byte, an overlong form, a surrogate, beyond U+10FFFF). */

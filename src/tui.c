@@ -52,7 +52,7 @@ static struct {
 	struct rec *cmp, *geo, *ana;   /* issue 14: compare (a baseline), geometry (issue 10), analyze's axles (11) */
 	struct rec *bgeo, *bana, *bcorn; /* issue 14: the same records of the baseline (its Δ columns) */
 	int selected, page;           /* the selection, the page of panels shown (F2) */
-	char err[600];              /* why the panels are empty */
+	char err[sizeof ((struct ks_err *)0)->msg];           /* why the panels are empty */
 	/* the output panel: the lines as printed, each with the screen rows it
 	 * takes wrapped at wrap_w columns; top is a screen row, not a line */
 	struct logline { char *text; int rows; } log[LOG_MAX];

@@ -17,6 +17,10 @@ need() { for t; do command -v "$t" >/dev/null 2>&1 || { echo "skipped: $t is not
 # kinestat module); its status is the chunk's (an error or os.exit(false): 1)
 ks_lua() { "$KS" -s /dev/stdin "$@"; }
 mode() { stat -c %a "$1"; }
+# line_of FILE ERE: the number of the first line of the Lua file FILE whose
+# code (the line without its -- comment) matches ERE (a vehicle file's
+# message names the line of the field at fault)
+line_of() { awk -v re="$2" '{ c = $0; sub(/--.*/, "", c) } c ~ re { print NR; exit }' "$1"; }
 # scratch NAME: a temporary folder $T, removed at exit, as HOME (so that no
 # test touches the user's history or configuration)
 scratch() { T=$(mktemp -d "/tmp/ks_$1.XXXXXX"); trap 'rm -rf "$T"' EXIT

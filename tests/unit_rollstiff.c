@@ -457,6 +457,8 @@ static enum ks_status load_front(const char *extra, struct vehicle *v, struct ks
 	return (enum ks_status)load_text(text, v, err);
 }
 
+/* a message on one of load_front's extra fields names their line, the 6th */
+#define AT_EXTRA ":6:"
 #define BAR_OK "antiroll_bar = { pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400}, rate = 20 }"
 
 static void test_files(void)
@@ -563,11 +565,11 @@ static void test_bad_input(void)
 	TEST("bad input: a bar whose pivot lies on the arm's end: file, line, corner and item; C check too") {
 		CHECK(load_front("antiroll_bar = { pivot = {1200, 560, 230}, arm = {1200, 600, 230}, link = {1380, 600, 400}, rate = 20 }",
 			&v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: antiroll_bar: the pivot lies on the arm's end", "/tmp/ks_rollstiff_", NULL));
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: antiroll_bar: the pivot lies on the arm's end", "/tmp/ks_rollstiff_", NULL));
 		/* a drop link (almost) in line with the arm cannot turn it */
 		CHECK(load_front("antiroll_bar = { pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1250, 600, 230}, "
 			"rate = 20, link_on = \"lower_arm\" }", &v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: antiroll_bar: the drop link arm-link is in line with the arm", NULL, NULL));
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: antiroll_bar: the drop link arm-link is in line with the arm", NULL, NULL));
 		v = bar;
 		v3_copy(v.corner[KS_FL].bar.pivot, v.corner[KS_FL].bar.arm);
 		v.corner[KS_FL].bar.arm[1] += 10;
@@ -577,15 +579,15 @@ static void test_bad_input(void)
 	TEST("bad input: a zero or negative bar rate or tyre rate is refused with the file, line, corner and item") {
 		CHECK(load_front("antiroll_bar = { pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400}, rate = 0 }",
 			&v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: antiroll_bar.rate: 0 N m/deg is not a rate > 0 up to 100000 N m/deg", NULL, NULL));
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: antiroll_bar.rate: 0 N m/deg is not a rate > 0 up to 100000 N m/deg", NULL, NULL));
 		CHECK(load_front("tyre_rate = -150", &v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: tyre_rate: -150 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: tyre_rate: -150 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
 		CHECK(load_front("tyre_rate = 0", &v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: tyre_rate: 0 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: tyre_rate: 0 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
 		CHECK(load_front("bushing = 0", &v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: bushing: 0 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: bushing: 0 N/mm is not a rate > 0 up to 1e+06 N/mm", NULL, NULL));
 		CHECK(load_front("tyre_rate = true", &v, &err) == KS_EINPUT); /* the vocabulary's check: a number */
-		CHECK(says(err.msg, ":2: front corner FL: tyre_rate: expected a number (N/mm, vertical; leave it out for a rigid "
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: tyre_rate: expected a number (N/mm, vertical; leave it out for a rigid "
 			"tyre), got boolean", NULL, NULL));
 		/* the C checks, for a model changed by other means */
 		v = bar;
@@ -614,10 +616,10 @@ static void test_bad_input(void)
 	}
 	TEST("bad input: a bushing rate that makes the compliance singular names the file, line, corner and link") {
 		CHECK(load_front("bushing = 5000, bushings = { N91 = 1e-9 }", &v, &err) == KS_ESINGULAR);
-		CHECK(says(err.msg, ":2: front corner FL: bushing N8-N91: its rate 1e-09 N/mm makes the carrier's compliance singular",
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: bushing N8-N91: its rate 1e-09 N/mm makes the carrier's compliance singular",
 			NULL, NULL));
 		CHECK(load_front("bushings = { N51 = 5000, N52 = 5000, N91 = 5000, N92 = 5000 }", &v, &err) == KS_EINPUT);
-		CHECK(says(err.msg, ":2: front corner FL: bushings: no rate for link N6-N7 (give bushings.N7", NULL, NULL));
+		CHECK(says(err.msg, AT_EXTRA " front corner FL: bushings: no rate for link N6-N7 (give bushings.N7", NULL, NULL));
 		CHECK(load_front("bushings = { N4 = 5000 }", &v, &err) == KS_EINPUT);
 		CHECK(says(err.msg, "bushings: 'N4' is not a link's body joint", NULL, NULL));
 		/* a corner without bushings, a spring off: no compliance, said so */

@@ -398,7 +398,8 @@ static void bad_file(const char *name, const char *from, const char *to, const c
 	struct ks_err err;
 	snprintf(path, sizeof path, "tests/out/geometry_%s.lua", name);
 	variant(path, from, to);
-	snprintf(where, sizeof where, "%s:%d: front corner %s: ", path, line_of("front = double_wishbone"), corner);
+	/* the line of the field at fault: the one the variant changed */
+	snprintf(where, sizeof where, "%s:%d: front corner %s: ", path, line_of(from), corner);
 	memset(&v, 0x5a, sizeof v);
 	CHECK(vfile_load(path, &v, &err) != KS_OK);
 	printf("     %s\n", err.msg);

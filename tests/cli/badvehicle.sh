@@ -1,4 +1,5 @@
-# bad vehicle files: one message naming the file, line, corner and hardpoint,
+# bad vehicle files: one message naming the file, line, corner and hardpoint
+# (the line of the hardpoint when the file has it, else of the corner's constructor),
 # exit status 1, never a crash or a NaN (issue 2)
 . tests/lib.sh
 # the lines of the front and rear constructors (and of N4) in the paper's vehicle
@@ -19,11 +20,11 @@ check syntax "^kinestat: $d/syntax.lua:$N4: '}' expected"
 mk missing 's/ N52 = {1509, 420, 678},//'
 check missing "$d/missing.lua:$FL: front corner FL: missing hardpoint N52 \(a double_wishbone\)"
 mk unknown 's/N92 = {1334/N99 = {1334/'
-check unknown "$d/unknown.lua:$FL: front corner FL: unknown hardpoint 'N99'"
+check unknown "$d/unknown.lua:$(line_of $d/unknown.lua 'N99 ='): front corner FL: unknown hardpoint 'N99'"
 mk nonnum 's/N3 = {1401.5, 420, 672}/N3 = {1401.5, "420", 672}/'
-check nonnum "$d/nonnum.lua:$FL: front corner FL: N3: coordinate y is string, not a number"
+check nonnum "$d/nonnum.lua:$(line_of $d/nonnum.lua ' N3 ='): front corner FL: N3: coordinate y is string, not a number"
 mk notfinite 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 0\/0, 202}/'
-check notfinite "$d/notfinite.lua:$FL: front corner FL: N8: coordinate y is not a finite number"
+check notfinite "$d/notfinite.lua:$(line_of $d/notfinite.lua ' N8 ='): front corner FL: N8: coordinate y is not a finite number"
 mk coincident 's/N52 = {1509, 420, 678}/N52 = {1294, 420, 666}/'
 check coincident "$d/coincident.lua:$FL: front corner FL: joints N51 and N52 coincide"
 # rank 4: the rear links N6-N7 and N4-N5 on one line
@@ -39,7 +40,7 @@ expect_err_match "$d/none.lua: cannot open the vehicle file"
 printf 'return 42\n' > "$d/num.lua"
 check num "the file must end with 'return vehicle"
 mk huge 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 1e160, 202}/'
-check huge "$d/huge.lua:$FL: front corner FL: N8: coordinate y = 1e\+160 mm is out of range"
+check huge "$d/huge.lua:$(line_of $d/huge.lua ' N8 ='): front corner FL: N8: coordinate y = 1e\+160 mm is out of range"
 # errors outside any constructor's line still name the file
 sed -e 's/mass = 1000,/mass = 0,/' "$V" > "$d/mass0.lua"
 check mass0 "^kinestat: $d/mass0.lua: vehicle: mass must be a number > 0 \(kg\)"
@@ -58,5 +59,5 @@ expect_exit 0 $KS -v $V --json -e "show vehicle"
 before=$(out)
 printf 'load %s\nshow vehicle\n' "$d/notfinite.lua" | $KS --plain --json -v $V > "$d/after.out" 2>"$d/after.err"
 [ "$(tail -n 1 "$d/after.out")" = "$before" ] || fail "a failed load changed the model"
-grep -q "notfinite.lua:$FL" "$d/after.err" || fail "failed load in a session: $(cat "$d/after.err")"
+grep -q "notfinite.lua:$(line_of $d/notfinite.lua ' N8 =')" "$d/after.err" || fail "failed load in a session: $(cat "$d/after.err")"
 finish

@@ -15,18 +15,18 @@ bad spin_axis 's|spindle = {1360, 670, 300},|spindle = {1260, 700, 300},|'
 bad kingpin 's|    N4 = {1330, 664.5, 687},|    N4 = {1000, 736.7, 210},|'
 bad spring_on 's|spring_on = "carrier",|spring_on = "strut",|'
 bad rack 's|spring_on = "carrier",|spring_on = "carrier", rack = 500,|'
-# each: the message (file, line, corner, point), exit 1, and geometry never runs on it
-check() { # check NAME REGEX
+# each: the message (file, the field's line, corner, point), exit 1, and geometry never runs on it
+check() { # check NAME FIELD REGEX: the message names the line of FIELD (`FIELD =`)
   expect_exit 1 $KS -v $d/$1.lua -e 'geometry'
-  expect_err_match "^kinestat: $d/$1\.lua:15: front corner FL: $2"
+  expect_err_match "^kinestat: $d/$1\.lua:$(line_of $d/$1.lua "[ ,{]$2 ="): front corner FL: $3"
   [ "$(wc -l < /tmp/ks_err.$$)" = 1 ] || fail "$1: more than one message: $(cat /tmp/ks_err.$$)"
   [ -s /tmp/ks_out.$$ ] && fail "$1: geometry printed something for a file that failed"
 }
-check spindle "spindle: it coincides with wheel_center, so the spin axis is undefined"
-check spin_axis "spindle: the spin axis spindle -> wheel_center is 55\.0 deg from the outboard Y axis \(at most 45"
-check kingpin "N4: the kingpin axis N8-N4 is 88\.7 deg from the vertical, nearly parallel to the ground \(at most 80 deg\)"
-check spring_on "spring_on: 'strut' is not where a double_wishbone's strut can sit \(accepted: carrier, lower_arm\)"
-check rack "rack travel 500 mm: beyond the linkage's reach, which ends at 229\.7 mm: link N6-N7 locks the linkage there"
+check spindle spindle "spindle: it coincides with wheel_center, so the spin axis is undefined"
+check spin_axis spindle "spindle: the spin axis spindle -> wheel_center is 55\.0 deg from the outboard Y axis \(at most 45"
+check kingpin N4 "N4: the kingpin axis N8-N4 is 88\.7 deg from the vertical, nearly parallel to the ground \(at most 80 deg\)"
+check spring_on spring_on "spring_on: 'strut' is not where a double_wishbone's strut can sit \(accepted: carrier, lower_arm\)"
+check rack rack "rack travel 500 mm: beyond the linkage's reach, which ends at 229\.7 mm: link N6-N7 locks the linkage there"
 
 # in a session: every bad file and a rack beyond closure fail, the model stays the paper's
 {

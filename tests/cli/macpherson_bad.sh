@@ -10,8 +10,8 @@ scratch macpherson_bad
 M=vehicles/macpherson.lua
 # variant NAME FROM TO: vehicles/macpherson.lua with one text replaced
 variant() { sed "s/$2/$3/" $M > "$T/$1.lua"; cmp -s $M "$T/$1.lua" && fail "variant $1: '$2' not found"; }
-line_of() { grep -n "$1" $M | head -1 | cut -d: -f1; }
-front=$(line_of 'front = macpherson {')
+front=$(line_of $M 'front = macpherson \{')
+N3=$(line_of $M '^ +N3 = ')   # the message names the line of the hardpoint at fault
 
 variant mount 'N3 = {1320, 600, 760},' 'N3 = {1350, 650, 420},'
 variant rank 'N6 = {1220, 702.5, 336.8},' 'N6 = {1270, 630, 760},'
@@ -29,10 +29,10 @@ refused() { # refused NAME REGEX
 }
 refused mount "^kinestat: $T/mount\.lua:$front: front corner FL: joints N1 and N3 coincide: the top mount \(N3\) sits on the strut's lower point \(N1\), so the strut's axis N1 -> N3 is undefined$"
 refused rank "^kinestat: $T/rank\.lua:$front: front corner FL: singular linkage: the constraint wrenches have rank 4, not 5 \(dependent lines: N6-N7, strut N1-N3 at N3 \(1\), strut N1-N3 at N3 \(2\)\)$"
-refused kingpin "^kinestat: $T/kingpin\.lua:$front: front corner FL: N3: the kingpin axis N8-N3 is 85\.8 deg from the vertical, nearly parallel to the ground \(at most 80 deg\)"
-refused rack "^kinestat: $T/rack\.lua:$front: front corner F[LR]: rack travel 120 mm: beyond the linkage's reach, which ends at 97\.97 mm: link N6-N7 locks the linkage there$"
-refused type_word "^kinestat: $T/type_word\.lua:$front: front corner FL: N3: expected \{x, y, z\} in mm, got string$"
-refused type_coord "^kinestat: $T/type_coord\.lua:$front: front corner FL: N3: coordinate y is string, not a number$"
+refused kingpin "^kinestat: $T/kingpin\.lua:$N3: front corner FL: N3: the kingpin axis N8-N3 is 85\.8 deg from the vertical, nearly parallel to the ground \(at most 80 deg\)"
+refused rack "^kinestat: $T/rack\.lua:$(line_of $T/rack.lua "rack ="): front corner F[LR]: rack travel 120 mm: beyond the linkage's reach, which ends at 97\.97 mm: link N6-N7 locks the linkage there$"
+refused type_word "^kinestat: $T/type_word\.lua:$N3: front corner FL: N3: expected \{x, y, z\} in mm, got string$"
+refused type_coord "^kinestat: $T/type_coord\.lua:$N3: front corner FL: N3: coordinate y is string, not a number$"
 
 # a Chrono MacPherson file with a point of the wrong type: the file, the corners, the key and the point
 sed 's/"Location Upright":         \[-0.0405, 0.7367, -0.124\]/"Location Upright": [-0.0405, "0.7367", -0.124]/' \

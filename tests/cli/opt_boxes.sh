@@ -1,6 +1,6 @@
 #!/bin/sh
-# Strut boxes in vehicle files (paper Table 5): refused boxes name the joint,
-# the axle and the axis; an
+# Strut boxes in vehicle files (paper Table 5): refused boxes name the joint
+# (and its line in the file), the axle and the axis; an
 # axle without a box gets a clear message; a box that excludes the current
 # mounts still works.
 . tests/lib.sh
@@ -11,17 +11,19 @@ T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 # variant NAME SED-EXPRESSION: the paper's vehicle with one edit
 variant() { sed -e "$2" "$V" > "$T/$1.lua"; cmp -s "$V" "$T/$1.lua" && fail "variant $1: the edit did not apply"; }
 
-# refused NAME SED-EXPRESSION AXLE REGEX: the variant's load fails with REGEX
-refused() { variant "$1" "$2"; expect_exit 1 $KS -v "$T/$1.lua" -e "opt strut $3"; expect_err_match "$4"; }
+# refused NAME SED-EXPRESSION AXLE FIELD REGEX: the variant's load fails with
+# "NAME.lua:LINE: REGEX", LINE the variant's first line that matches FIELD
+refused() { variant "$1" "$2"; expect_exit 1 $KS -v "$T/$1.lua" -e "opt strut $3"
+  expect_err_match "$1\.lua:$(line_of "$T/$1.lua" "$4"): $5"; }
 refused minmax 's/N1 = {{1190, 1490}/N1 = {{1590, 1490}/' front \
-  "minmax\.lua:$FL: front: strut_box\.N1: axis x: min 1590 > max 1490"
+  "N1 = [{][{]" "front: strut_box\.N1: axis x: min 1590 > max 1490"
 refused nan 's/N3 = {{-1642, -1342}, {315, 615}/N3 = {{-1642, -1342}, {315, 0\/0}/' rear \
-  "nan\.lua:$RL: rear: strut_box\.N3: axis y: min and max must be finite numbers"
+  "N3 = [{][{]-1642" "rear: strut_box\.N3: axis y: min and max must be finite numbers"
 refused noaxis 's/N3 = {{1251.5, 1551.5}, {270, 570}, {522, 822}}/N3 = {{1251.5, 1551.5}, {270, 570}}/' front \
-  "noaxis\.lua:$FL: front corner FL: strut_box\.N3: axis z is missing"
+  "N3 = [{][{]1251" "front corner FL: strut_box\.N3: axis z is missing"
 # N1 z [205, 355] and N3 z [300, 822] meet, and x and y meet already: N1 = N3 is possible
 refused coincide 's/N3 = {{1251.5, 1551.5}, {270, 570}, {522, 822}}/N3 = {{1251.5, 1551.5}, {270, 570}, {300, 822}}/' front \
-  "coincide\.lua:$FL: front: strut_box: the boxes of N1 and N3 overlap on every axis \(x \[1190, 1490\] and \[1251\.5, 1551\.5\], y \[500, 800\] and \[270, 570\], z \[205, 355\] and \[300, 822\]\): N1 and N3 could coincide"
+  "strut_box =" "front: strut_box: the boxes of N1 and N3 overlap on every axis \(x \[1190, 1490\] and \[1251\.5, 1551\.5\], y \[500, 800\] and \[270, 570\], z \[205, 355\] and \[300, 822\]\): N1 and N3 could coincide"
 
 # a refused file leaves the live model as it was
 expect_exit 1 $KS -v $V -e "load $T/coincide.lua"

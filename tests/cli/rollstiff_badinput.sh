@@ -1,7 +1,7 @@
 # Bad input of issue 11, through vehicle files and set: a drop link that
 # cannot close at some travel, a bar's pivot on its arm's end, a zero or
 # negative rate or tyre rate, a bushing that makes the compliance singular.
-# One message naming the file (and line), axle or corner and item; exit
+# One message naming the file (and the item's line), axle or corner and item; exit
 # status 1; the live model unchanged; never a NaN.
 . tests/lib.sh
 . tests/rollstiff_lib.sh
@@ -17,23 +17,23 @@ refused() {
 
 # a bar whose pivot lies on the arm's end (along the bar's axis Y)
 variant pivot 'antiroll_bar = { pivot = {1200, 560, 230}, arm = {1200, 600, 230}, link = {1380, 600, 400}, rate = 20 }' ""
-refused "pivot on the arm's end" "^kinestat: $T/pivot\.lua:15: front corner FL: antiroll_bar: the pivot lies on the arm's end" "$T/pivot.lua"
+refused "pivot on the arm's end" "^kinestat: $T/pivot\.lua:$(line_of "$T/pivot.lua" "antiroll_bar ="): front corner FL: antiroll_bar: the pivot lies on the arm's end" "$T/pivot.lua"
 # zero or negative rates and tyre rates
 variant rate0 "${BAR%rate = 20 \}}rate = 0 }" ""
-refused "bar rate 0" "^kinestat: $T/rate0\.lua:15: front corner FL: antiroll_bar\.rate: 0 N m/deg is not a rate > 0 up to 100000 N m/deg$" "$T/rate0.lua"
+refused "bar rate 0" "^kinestat: $T/rate0\.lua:$(line_of "$T/rate0.lua" "antiroll_bar ="): front corner FL: antiroll_bar\.rate: 0 N m/deg is not a rate > 0 up to 100000 N m/deg$" "$T/rate0.lua"
 variant rateneg "${BAR%rate = 20 \}}rate = -20 }" ""
-refused "bar rate < 0" "rateneg\.lua:15: front corner FL: antiroll_bar\.rate: -20 N m/deg is not a rate > 0 up to 100000 N m/deg$" "$T/rateneg.lua"
+refused "bar rate < 0" "rateneg\.lua:$(line_of "$T/rateneg.lua" "antiroll_bar ="): front corner FL: antiroll_bar\.rate: -20 N m/deg is not a rate > 0 up to 100000 N m/deg$" "$T/rateneg.lua"
 variant tyre0 "tyre_rate = 0" ""
-refused "tyre rate 0" "tyre0\.lua:15: front corner FL: tyre_rate: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/tyre0.lua"
+refused "tyre rate 0" "tyre0\.lua:$(line_of "$T/tyre0.lua" "tyre_rate ="): front corner FL: tyre_rate: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/tyre0.lua"
 variant tyreneg "" "tyre_rate = -150"
-refused "tyre rate < 0" "tyreneg\.lua:36: rear corner RL: tyre_rate: -150 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/tyreneg.lua"
+refused "tyre rate < 0" "tyreneg\.lua:$(line_of "$T/tyreneg.lua" "tyre_rate ="): rear corner RL: tyre_rate: -150 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/tyreneg.lua"
 variant tyrestr "tyre_rate = '150'" ""
-refused "tyre rate a string" "tyrestr\.lua:15: front corner FL: tyre_rate: expected a number \(N/mm, vertical; leave it out for a rigid tyre\), got string$" "$T/tyrestr.lua"
+refused "tyre rate a string" "tyrestr\.lua:$(line_of "$T/tyrestr.lua" "tyre_rate ="): front corner FL: tyre_rate: expected a number \(N/mm, vertical; leave it out for a rigid tyre\), got string$" "$T/tyrestr.lua"
 # one wording for a rate, whoever checks it (the file's and set's, the core's)
 variant bushneg "bushing = 5000, bushings = { N91 = -1 }" ""
-refused "one link's bushing < 0" "bushneg\.lua:15: front corner FL: bushings\.N91: -1 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/bushneg.lua"
+refused "one link's bushing < 0" "bushneg\.lua:$(line_of "$T/bushneg.lua" "bushings ="): front corner FL: bushings\.N91: -1 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/bushneg.lua"
 variant bush0 "" "bushing = 0"
-refused "bushing 0" "bush0\.lua:36: rear corner RL: bushing: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/bush0.lua"
+refused "bushing 0" "bush0\.lua:$(line_of "$T/bush0.lua" "bushing ="): rear corner RL: bushing: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/bush0.lua"
 # the rate > 0 check is written once, in the core (susp_rate_check); the
 # vocabulary checks only that a rate is a number
 where=$(grep -n '"[^"]*\(is not a rate\|expected a number > 0\|vertical rate\)' src/*.c lua/*.lua)
@@ -41,13 +41,13 @@ where=$(grep -n '"[^"]*\(is not a rate\|expected a number > 0\|vertical rate\)' 
   fail "the rate > 0 check is not written once, in src/suspension.c: $where"
 # a bushing rate that makes the carrier's compliance singular
 variant soft "bushing = 5000, bushings = { N91 = 1e-9 }" ""
-refused "singular compliance" "soft\.lua:15: front corner FL: bushing N8-N91: its rate 1e-09 N/mm makes the carrier's compliance singular \(the stiffest link 5000 N/mm, the strut 30 N/mm\)$" "$T/soft.lua"
+refused "singular compliance" "soft\.lua:$(line_of "$T/soft.lua" "bushing ="): front corner FL: bushing N8-N91: its rate 1e-09 N/mm makes the carrier's compliance singular \(the stiffest link 5000 N/mm, the strut 30 N/mm\)$" "$T/soft.lua"
 
 # a refused file leaves the live model as it was (line mode goes on; exit status 1)
 printf 'save %s\nload %s\nload %s\nsave %s\n' "$T/a.lua" "$T/pivot.lua" "$T/soft.lua" "$T/b.lua" > "$T/in"
 expect_exit 1 sh -c "$KS $E < $T/in"
-expect_err_match "pivot\.lua:15: front corner FL: antiroll_bar: the pivot lies on the arm's end"
-expect_err_match "soft\.lua:15: front corner FL: bushing N8-N91"
+expect_err_match "pivot\.lua:$(line_of "$T/pivot.lua" "antiroll_bar ="): front corner FL: antiroll_bar: the pivot lies on the arm's end"
+expect_err_match "soft\.lua:$(line_of "$T/soft.lua" "bushing ="): front corner FL: bushing N8-N91"
 cmp -s "$T/a.lua" "$T/b.lua" || fail "a refused file changed the live model"
 
 # the same through set: refused with the axle or corner and the item, the model unchanged

@@ -17,7 +17,7 @@ cmp -s "$d/base.json" /tmp/ks_out.$$ || fail "aliases give another model"
 # an alias and its N-name together are refused
 sed -e 's/N1 = {1340, 650, 205},/N1 = {1340, 650, 205}, strut_lower = {1340, 650, 205},/' "$V" > "$d/twice.lua"
 expect_exit 1 $KS -v "$d/twice.lua" -e analyze
-expect_err_match "twice.lua:$FL: front corner FL: N1 is given twice"
+expect_err_match "twice.lua:$(line_of "$d/twice.lua" ' N1 ='): front corner FL: N1 is given twice"
 # an explicit right-front corner with another upper strut mount
 sed -e 's/^}$/  FR = double_wishbone { contact = {1360, -770, 0}, spring = 30, N1 = {1340, -650, 205}, N3 = {1401.5, -420, 700}, N4 = {1330, -664.5, 687}, N51 = {1294, -420, 666}, N52 = {1509, -420, 678}, N6 = {1220, -702.5, 336.8}, N7 = {1185, -370, 332}, N8 = {1359.5, -736.7, 202}, N91 = {1007, -367.5, 219}, N92 = {1334, -353.5, 212} },\n}/' "$V" > "$d/asym.lua"
 expect_exit 0 $KS -v "$d/asym.lua" --json -e 'analyze 3' -e 'set FR.N3 1401.5 -420 672' -e 'analyze 3'
