@@ -123,6 +123,7 @@ static void spec_2d(const struct rec *chart, struct plot_spec *sp)
 		s = &sp->series[sp->nseries++];
 		s->column = c->key;
 		s->title = c->label ? c->label : c->key;
+		s->unit = c->unit;
 		s->panel = p;
 		count[p]++;
 	}

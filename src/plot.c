@@ -217,14 +217,17 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			first = 0;
 			sb_printf(b, "$data using %d:%d%s with %s ", xc, yc, s->y2 ? " axes x1y2" : "",
 				s->with ? s->with : "linespoints lw 1.5 pt 7 ps 0.5");
-			if (s->title && s->y2) { /* which curves the right axis is */
+			if (s->title) {
+				/* which curves the right axis is; in the terminal the
+				 * unit too (a text chart draws no vertical axis title) */
 				char t[200];
-				snprintf(t, sizeof t, "%s (right axis)", s->title);
+				const char *u = sp->text_rows > 0 && s->unit && !strstr(s->title, s->unit) ? s->unit : NULL;
+				if (u)
+					snprintf(t, sizeof t, "%s (%s%s)", s->title, u, s->y2 ? ", right axis" : "");
+				else
+					snprintf(t, sizeof t, "%s%s", s->title, s->y2 ? " (right axis)" : "");
 				sb_puts(b, "title ");
 				quoted(b, t);
-			} else if (s->title) {
-				sb_puts(b, "title ");
-				quoted(b, s->title);
 			} else {
 				sb_puts(b, "notitle");
 			}

@@ -64,13 +64,14 @@ grep -q 'using 1:7 axes x1y2 with' "$T/script" || fail "the pitch is not on the 
 grep -Eq 'using 1:6 with' "$T/script" || fail "the roll is not on the first axis"
 grep -Eq '^set [xy]range|^set y2range' "$T/script" && fail "a fixed range: $(grep range "$T/script")"
 # plot cg: the height on a panel of its own, and then the second axis
+# (in the terminal each key entry gives its unit: a text chart has no vertical axis title)
 # decided anew on the first: CG y (tens of mm) keeps its axis, CG x
 # (hundredths) goes on the second; none of the first panel's on the right
 # because the height, gone, was the largest
 expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot cg to terminal size 80x40'
-grep -Eq "using 1:2 axes x1y2 with .*CG x \(right axis\)" "$T/script" || fail "plot cg: CG x is not on the second axis: $(grep using "$T/script")"
-grep -Eq "using 1:3 with .*title 'CG y'" "$T/script" || fail "plot cg: CG y is not on the first axis: $(grep using "$T/script")"
-grep -Eq "using 1:4 with .*title 'CG height z'" "$T/script" || fail "plot cg: the height: $(grep using "$T/script")"
+grep -Eq "using 1:2 axes x1y2 with .*CG x \(mm, right axis\)" "$T/script" || fail "plot cg: CG x is not on the second axis: $(grep using "$T/script")"
+grep -Eq "using 1:3 with .*title 'CG y \(mm\)'" "$T/script" || fail "plot cg: CG y is not on the first axis: $(grep using "$T/script")"
+grep -Eq "using 1:4 with .*title 'CG height z \(mm\)'" "$T/script" || fail "plot cg: the height: $(grep using "$T/script")"
 # a text chart's key below it, without a box (its frame ran over the x axis's labels), its
 # entries two columns apart (a note ran into the sample before it)
 grep -q '^set key below center horizontal nobox width 2$' "$T/script" || fail "plot cg: the key: $(grep 'set key' "$T/script")"

@@ -35,8 +35,15 @@ out > "$T/cg"
 labels "$T/cg" > /dev/null
 grep -Eq '^ +0 +1 +2 +3 +4 +5 +6 *$' "$T/cg.text" || fail "plot cg: the iterations 0 .. 6 under the axis: $(cat "$T/cg.text")"
 grep -Eq '^ +iteration *$' "$T/cg.text" || fail "plot cg: no x axis title: $(cat "$T/cg.text")"
-grep -q 'CG x (right axis)' "$T/cg.text" && grep -q 'CG y ' "$T/cg.text" && ! grep -q 'CG y (right axis)' "$T/cg.text" ||
+grep -q 'CG x (mm, right axis)' "$T/cg.text" && grep -q 'CG y (mm) ' "$T/cg.text" && ! grep -q 'CG y (mm, right axis)' "$T/cg.text" ||
   fail "plot cg: CG x on the right axis and CG y on the left: $(grep 'CG' "$T/cg.text")"
+# the key gives each curve's unit (the dumb terminal writes no vertical y
+# axis title), and which curves the right axis is
+expect_exit 0 env COLUMNS=80 LINES=25 $KS -v $V -e 'corner 3' -e 'plot roll to terminal'
+expect_out_match ' roll \(deg\) \*+G\*+ +pitch \(deg, right axis\) #+G#+'
+expect_exit 0 env COLUMNS=80 LINES=25 $KS -v $V -e 'plot loads 0 4 2 to terminal'
+expect_out_match 'roll stiffness front \(N m/deg\)'
+expect_out_match 'load transfer front \(N\)'
 # a note in the key (plot gradient's gradient, plot loads' lift-off) is its
 # words alone: no point marker after it (gnuplot's dumb drew pt -1 as "?"), apart
 # from the sample before it
