@@ -191,7 +191,7 @@ enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double s
 
 int chart_stopped(struct rec *chart, const struct rec *rows, enum ks_status st, const struct ks_err *err)
 {
-	char why[600];
+	char why[sizeof err->msg + 64];
 	if (st == KS_OK || st == KS_EINTR || st == KS_ENOMEM || !rows || rows->n == 0)
 		return 0;
 	snprintf(why, sizeof why, "%s; the %d row%s before it %s kept", err->msg, rows->n, rows->n == 1 ? "" : "s",

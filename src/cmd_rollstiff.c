@@ -119,7 +119,7 @@ static void rec_roll_report(struct rec *r, const struct vehicle *v, const struct
 void rec_roll_sections(struct rec *r, const struct vehicle *v, const struct roll_report *rr, enum ks_status st,
 		const struct ks_err *why, int split)
 {
-	char note[600];
+	char note[sizeof why->msg + 32];
 	if (st == KS_OK) {
 		rec_roll_report(r, v, rr, split);
 		return;

@@ -17,6 +17,8 @@
 #include "range.h"
 #include "study.h"
 
+_Static_assert(DESIGN_MAXQ >= QTY_COUNT, "a design file may list every quantity");
+
 #include <json.h>
 
 #include <errno.h>

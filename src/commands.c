@@ -339,7 +339,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "solves each exactly, and ranks the central differences of QUANTITY by their magnitude, with their "
 	  "units (deg/mm, N/mm per mm, ...). side=both (default) moves an axle's left and right point as "
 	  "mirrors, side=left the left corner's alone. AY (default the last corner's, else 3 m/s^2) is that of "
-	  "the AY quantities (roll, pitch, heave, roll_linear). The JSON has rows {point, axis, derivative, unit}. "
+	  "the AY quantities (roll, pitch, heave, roll_linear, wheel_load_FL ..., load_transfer_front and _rear). The JSON has rows {point, axis, derivative, unit}. "
 	  "The quantities (of mc and doe too): roll, pitch, heave (the equilibrium at AY), roll_linear (the linear "
 	  "kinestatics at AY), each corner's K_FL and ratio_FL, roll_gradient (deg/g), front_roll_share (%), "
 	  "rc_height_front and rc_height_rear, each corner's camber_gain_FL and bump_steer_FL (deg/mm), caster_FL, "

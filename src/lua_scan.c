@@ -83,6 +83,8 @@ int lua_token(const struct lua_text *s, size_t *i, size_t *at, size_t *end)
 			(*i)++;
 		}
 		(*i)++;
+		if (*i > s->len) /* an unfinished string, a '\' last */
+			*i = s->len;
 		*end = *i;
 		return 's';
 	}
@@ -107,22 +109,22 @@ static int line_of(const struct lua_text *s, size_t at)
 int lua_field_line(const struct lua_text *s, int line, const char *path)
 {
 	size_t i = 0, at, end;
-	int kind, depth = 0, want = 1, prev = 0;
+	int kind, depth = 0, want = 1, prev = 0, found = 0;
 	size_t name_at = 0, name_len = 0;
 	const char *comp = path;
 	for (int l = 1; l < line && i < s->len; i++) /* the start of the line */
 		l += s->t[i] == '\n';
 	while ((kind = lua_token(s, &i, &at, &end)) && kind != '{')
 		;
-	if (!kind)
-		return line;
+	if (!kind || line_of(s, at) != line)
+		return 0; /* no table opens on the line (a corner made of a variable's table) */
 	depth = 1;
 	while ((kind = lua_token(s, &i, &at, &end))) {
 		if (kind == '{') {
 			depth++;
 		} else if (kind == '}') {
 			if (--depth < want)
-				return line; /* the table (or the one the path entered) ended */
+				return found; /* the table (or the one the path entered) ended */
 		} else if (kind == '=' && prev == 'i' && depth == want) {
 			size_t j = i, a2, e2;
 			size_t clen = strcspn(comp, ".");
@@ -133,9 +135,9 @@ int lua_field_line(const struct lua_text *s, int line, const char *path)
 			}
 			if (name_len == clen && !memcmp(s->t + name_at, comp, clen)) {
 				int k;
-				line = line_of(s, name_at);
+				found = line_of(s, name_at);
 				if (!comp[clen])
-					return line;
+					return found;
 				/* into the value's table: `key = {`, `key = name {` or `key = name({` */
 				j = i;
 				k = lua_token(s, &j, &a2, &e2);
@@ -144,7 +146,7 @@ int lua_field_line(const struct lua_text *s, int line, const char *path)
 				if (k == '(')
 					k = lua_token(s, &j, &a2, &e2);
 				if (k != '{')
-					return line; /* its value is no table: the key is as far as the path goes */
+					return found; /* its value is no table: the key is as far as the path goes */
 				comp += clen + 1;
 				want++;
 			}
@@ -155,5 +157,5 @@ int lua_field_line(const struct lua_text *s, int line, const char *path)
 		}
 		prev = kind;
 	}
-	return line;
+	return found;
 }

@@ -20,8 +20,9 @@ int lua_token(const struct lua_text *s, size_t *i, size_t *at, size_t *end);
 
 /* The line (from 1) of the field named by path ("N6", "strut_box.N1":
  * keys of nested tables, `key = value`) in the table whose constructor
- * opens at the first '{' from the start of line `line`; `line` itself
- * when the text holds no such field there. */
+ * opens on line `line` (its first '{' from the line's start; of a path
+ * only partly there, the deepest key found); 0 when no table opens on the
+ * line or it holds no such field. */
 int lua_field_line(const struct lua_text *s, int line, const char *path);
 
 #endif

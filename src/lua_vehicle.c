@@ -889,6 +889,8 @@ static void field_of(const char *rest, char *buf, size_t n)
 	for (size_t u = 0; u < sizeof unknown / sizeof unknown[0]; u++)
 		if (!strncmp(rest, unknown[u], strlen(unknown[u])))
 			q = rest + strlen(unknown[u]);
+	if (!strncmp(rest, "joints ", 7)) /* "joints N51 and N52 coincide": the first */
+		rest += 7;
 	if (!q) {
 		while (k + 1 < n && (isalnum((unsigned char)rest[k]) || rest[k] == '_' || rest[k] == '.'))
 			buf[k] = rest[k], k++;
@@ -917,30 +919,55 @@ static void field_of(const char *rest, char *buf, size_t n)
 		buf[0] = 0;
 }
 
+/* The context a message of the vocabulary or of the core's check starts
+ * with ("front corner FL", "front", "front axle", "vehicle"), followed by
+ * ": "; its length, or 0 for any other message (Lua's own, a file's
+ * error()). */
+static size_t known_context(const char *rest)
+{
+	char c[64];
+	if (!strncmp(rest, "vehicle: ", 9))
+		return 7;
+	for (int a = 0; a < KS_NAXLES; a++) {
+		for (int k = 0; k < 2; k++) {
+			size_t n = (size_t)snprintf(c, sizeof c, "%s%s: ", ks_axle_names[a], k ? " axle" : "");
+			if (!strncmp(rest, c, n))
+				return n - 2;
+		}
+	}
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		size_t n = (size_t)snprintf(c, sizeof c, "%s: ", ks_corner_label(i));
+		if (!strncmp(rest, c, n))
+			return n - 2;
+	}
+	return 0;
+}
+
 /* A message on a field of a table names the table's constructor line (the
  * line Lua knows, of the call); the field's own line, found in the text,
- * is the one to fix: the message is given that line. */
+ * is the one to fix: the message is given that line.  A hardpoint the file
+ * writes by its alias is found by it too. */
 static void point_at_field(const char *path, const char *text, size_t len, struct ks_err *err)
 {
-	char *m = err->msg, *p, *end, field[96], *own = NULL;
+	char *m = err->msg, *p = NULL, *end, field[96], *own = NULL;
 	long line;
 	const char *rest;
+	size_t ctx, plen = strlen(path);
 	int at;
-	/* SRC:LINE: CONTEXT: REST, SRC the path or Lua's shortened "...path" */
-	size_t plen = strlen(path);
+	/* SRC:LINE: CONTEXT: REST, SRC the path or Lua's "..." and the path's end */
 	if (!strncmp(m, path, plen) && m[plen] == ':')
 		p = m + plen + 1;
-	else if (!strncmp(m, "...", 3) && (p = strchr(m, ':')))
-		p++;
-	else
+	else if (!strncmp(m, "...", 3))
+		for (size_t q = 0; q < plen && !p; q++)
+			if (!strncmp(m + 3, path + q, plen - q) && m[3 + plen - q] == ':')
+				p = m + 3 + plen - q + 1;
+	if (!p)
 		return;
 	line = strtol(p, &end, 10);
-	if (end == p || line < 1 || line > INT_MAX || strncmp(end, ": ", 2))
+	if (end == p || line < 1 || line > INT_MAX || strncmp(end, ": ", 2) || !(ctx = known_context(end + 2)))
 		return;
-	rest = end + 2;
-	if (!(rest = strstr(rest, ": ")))  /* past the context: "front corner FL", "vehicle" */
-		return;
-	field_of(rest + 2, field, sizeof field);
+	rest = end + 2 + ctx + 2;
+	field_of(rest, field, sizeof field);
 	if (!field[0])
 		return;
 	if (!text) {
@@ -954,9 +981,20 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 		own[len] = 0;
 		text = own;
 	}
-	at = lua_field_line(&(struct lua_text){ text, len }, (int)line, field);
+	{
+		struct lua_text t = { text, len };
+		at = lua_field_line(&t, (int)line, field);
+		/* a hardpoint by its alias (the corner's kind is not known here:
+		 * each kind's alias of the name, in the corner's own table) */
+		for (int k = 0; !at && !strchr(field, '.') && k < susp_nkinds(); k++) {
+			int i = susp_point_index((enum susp_kind)k, field);
+			const struct susp_layout *L = susp_layout((enum susp_kind)k);
+			if (i >= 0 && L->alias[i] && strcmp(L->alias[i], field))
+				at = lua_field_line(&t, (int)line, L->alias[i]);
+		}
+	}
 	free(own);
-	if (at != line) {
+	if (at > 0 && at != line) {
 		char tail[sizeof err->msg];
 		snprintf(tail, sizeof tail, "%s", end);
 		snprintf(p, sizeof err->msg - (size_t)(p - m), "%d%s", at, tail);

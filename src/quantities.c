@@ -82,7 +82,7 @@ int qty_find(const char *name)
 enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const int *idx, int n, double *out,
 		struct cornering *work, struct ks_err *err)
 {
-	int need[QTY_NSOURCES] = { 0 };
+	int need[QTY_NSOURCES] = { 0 }, need_loads = 0;
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic ks;
@@ -96,6 +96,7 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		if (idx[i] < 0 || idx[i] >= qty_count)
 			return ks_fail(err, KS_EINPUT, "no such quantity (%d)", idx[i]);
 		need[qty_table[idx[i]].source] = 1;
+		need_loads |= qty_table[idx[i]].kind == QK_WHEEL_LOAD || qty_table[idx[i]].kind == QK_LOAD_TRANSFER;
 	}
 	if ((need[QTY_KIN] || need[QTY_LINEAR]) &&
 	    ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err))))
@@ -116,7 +117,7 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		st = corn_solve(v, c->ay, c->model, corn, err);
 		if (!st && !corn->converged)
 			st = ks_fail(err, KS_ENOCONV, "the cornering did not converge in %d iterations", corn->iterations);
-		if (!st)
+		if (!st && need_loads)
 			st = wload_fill(v, corn->fz, &wl, err);
 		if (st) {
 			if (corn != work)

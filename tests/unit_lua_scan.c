@@ -2,7 +2,8 @@
  * a load error names): a field of the table whose constructor opens on the
  * given line, a field of a table inside it ("strut_box.N1": `key = {` and
  * `key = name {`), never a key of another table, a name in a comment or a
- * string, or the left side of `==`; the given line when there is none. */
+ * string, or the left side of `==`; 0 when there is none, or no table opens
+ * on the line. */
 #include "check.h"
 #include "lua_scan.h"
 
@@ -57,18 +58,32 @@ int main(void)
 		CHECK(at(car, 17, "N6") == 18);
 		CHECK(at(car, 17, "spring") == 18);
 		CHECK(at(car, 2, "mass") == 20);
-		CHECK(at(car, 2, "N6") == 2);      /* a key of the corners' tables, not the vehicle's */
+		CHECK(at(car, 2, "N6") == 0);      /* a key of the corners' tables, not the vehicle's */
 		CHECK(at(car, 2, "front.N8") == 15);
 	}
-	TEST("no such field, a line past the end, an unclosed table: the given line") {
-		CHECK(at(car, 4, "N99") == 4);
-		CHECK(at(car, 4, "missing") == 4);
-		CHECK(at(car, 40, "N6") == 40);
+	TEST("no such field, no table opening on the line, a line past the end, an unclosed table: 0 unless found") {
+		CHECK(at(car, 4, "N99") == 0);
+		CHECK(at(car, 4, "missing") == 0);
+		CHECK(at(car, 40, "N6") == 0);
+		CHECK(at(car, 1, "N6") == 0); /* the comment's line: the next table opens on line 2 */
+		CHECK(at(car, 3, "N6") == 0); /* a string's braces are no table */
 		CHECK(at("x = { N6 = {1, 2", 1, "N6") == 1);
 		CHECK(at("x = {\n N6 = {1, 2", 1, "N6") == 2);
-		CHECK(at("", 1, "N6") == 1);
+		CHECK(at("", 1, "N6") == 0);
+		/* a corner made of a variable's table: the call's line opens none */
+		CHECK(at("local b = {\n N6 = {1, 2},\n}\nlocal f = double_wishbone(b)\nlocal r = multilink {\n N6 = {3},\n}", 4,
+			"N6") == 0);
 		/* a key whose value is no table ends the path there, not in the next table */
 		CHECK(at("v {\n a = 5,\n b = { c = 1 },\n}", 1, "a.c") == 2);
+	}
+	TEST("a token never ends past the text: an unfinished string ending in a backslash") {
+		static const char t[] = "x = 'abc\\";
+		struct lua_text lt = { t, strlen(t) };
+		size_t i = 0, a = 0, e = 0;
+		int k, n = 0;
+		while ((k = lua_token(&lt, &i, &a, &e)) && n++ < 10)
+			CHECK(a <= e && e <= lt.len);
+		CHECK(k == 0 && n == 3);
 	}
 	return check_report();
 }

@@ -26,12 +26,22 @@ check nonnum "$d/nonnum.lua:$(line_of $d/nonnum.lua ' N3 ='): front corner FL: N
 mk notfinite 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 0\/0, 202}/'
 check notfinite "$d/notfinite.lua:$(line_of $d/notfinite.lua ' N8 ='): front corner FL: N8: coordinate y is not a finite number"
 mk coincident 's/N52 = {1509, 420, 678}/N52 = {1294, 420, 666}/'
-check coincident "$d/coincident.lua:$FL: front corner FL: joints N51 and N52 coincide"
+check coincident "$d/coincident.lua:$(line_of $d/coincident.lua ' N51 ='): front corner FL: joints N51 and N52 coincide"
 # rank 4: the rear links N6-N7 and N4-N5 on one line
 mk rank 's/N7 = {-1255, 496, 682.9}/N7 = {-1492, 465, 682.9}/'
 check rank "$d/rank.lua:$RL: rear corner RL: singular linkage: the constraint wrenches have rank 4, not 5 \(dependent lines: N4-N5, N6-N7\)"
 mk strut 's/N3 = {-1492, 465, 782.9}/N3 = {-1256.2, 796.6, 210.9}/'
-check strut "$d/strut.lua:$RL: rear corner RL: joints N1 and N3 coincide: the strut has zero length"
+check strut "$d/strut.lua:$(line_of $d/strut.lua 'N1 = [{]-1256'): rear corner RL: joints N1 and N3 coincide: the strut has zero length"
+# a hardpoint written by its alias is found by it; a corner made of a
+# table built before names the line of its call (no table opens there); a
+# file's own error() keeps the line it gives
+mk alias 's/N6 = {1220, 702.5, 336.8}/tie_rod_outer = {1220, 702.5, 1e9}/'
+check alias "$d/alias.lua:$(line_of $d/alias.lua 'tie_rod_outer ='): front corner FL: N6: coordinate z = 1e\+09 mm is out of range"
+sed -n '/^  front = double_wishbone {$/,/^  },$/p' "$V" | sed -e '1s/.*/local F = {/' -e '$s/.*/}/' -e 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 736.7, "x"}/' > "$d/F.lua"
+{ cat "$d/F.lua"; sed -e 's/^  front = double_wishbone {$/  front = double_wishbone(F),/' "$V" | awk '/^  front = double_wishbone\(F\),$/ { print; skip = 1; next } skip && /^  },$/ { skip = 0; next } !skip'; } > "$d/var.lua"
+check var "$d/var.lua:$(line_of $d/var.lua 'double_wishbone[(]F[)]'): front corner FL: N8: coordinate z is string, not a number"
+printf 'error("check: spring is not set")\nreturn vehicle { spring = 30 }\n' > "$d/own.lua"
+check own "^kinestat: $d/own.lua:1: check: spring is not set$"
 # an explicit right corner that is broken is named as such
 sed -e 's/^}$/  FR = double_wishbone { contact = {1360, -770, 0}, spring = 30, N1 = {1340, -650, 205}, N3 = {1401.5, -420, 672}, N4 = {1330, -664.5, 687}, N51 = {1294, -420, 666}, N52 = {1294, -420, 666}, N6 = {1220, -702.5, 336.8}, N7 = {1185, -370, 332}, N8 = {1359.5, -736.7, 202}, N91 = {1007, -367.5, 219}, N92 = {1334, -353.5, 212} },\n}/' "$V" > "$d/fr.lua"
 check fr "$d/fr.lua:[0-9]+: front corner FR: joints N51 and N52 coincide"

@@ -4,10 +4,12 @@
 # --merge joins shards run elsewhere (a Slurm job array); bad calls are
 # refused.
 . tests/lib.sh
-need parallel
+need parallel bash
 scratch mc_parallel
 D=$T
 P=scripts/kinestat-parallel
+# the script is POSIX sh: dash and bash (as `bash scripts/kinestat-parallel`) both read it
+for s in sh bash; do $s -n $P 2> /tmp/ks_err.$$ || fail "$s -n $P: $(err)"; done
 # the binary under test (the sanitizer pass has its own)
 PK="sh $P --kinestat $KSABS"
 MC='mc 90 seed=11 quantities=roll,K_RL'

@@ -61,6 +61,6 @@ expect_err_match 'a shard failed'
 # a host whose worker cannot start the job (no login shell): parallel ends
 # well and no rows come back, which is said, and no rows file is written
 expect_exit 1 env KS_REMOTE_SHELL= timeout 120 sh $P -n 2 -S hostA --kinestat $KSABS -v $V -o $D/noshell.csv "$MC"
-expect_err_match 'shard 1/2 ended without its rows \(did kinestat run on its host\?'
+expect_err_match 'shard 1/2 ended without its rows \(did kinestat run on its host\? parallel runs it with the \$SHELL of the host\)$'
 [ -e $D/noshell.csv ] && fail "a run whose rows did not come back left $D/noshell.csv"
 finish
