@@ -40,6 +40,12 @@ check alias "$d/alias.lua:$(line_of $d/alias.lua 'tie_rod_outer ='): front corne
 sed -n '/^  front = double_wishbone {$/,/^  },$/p' "$V" | sed -e '1s/.*/local F = {/' -e '$s/.*/}/' -e 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 736.7, "x"}/' > "$d/F.lua"
 { cat "$d/F.lua"; sed -e 's/^  front = double_wishbone {$/  front = double_wishbone(F),/' "$V" | awk '/^  front = double_wishbone\(F\),$/ { print; skip = 1; next } skip && /^  },$/ { skip = 0; next } !skip'; } > "$d/var.lua"
 check var "$d/var.lua:$(line_of $d/var.lua 'double_wishbone[(]F[)]'): front corner FL: N8: coordinate z is string, not a number"
+# a path longer than Lua's 60 characters of a chunk name ("...", its end),
+# with a colon and digits in it: the line moved is the message's, not the path's
+long="$d/$(printf '%040d' 0)/run:1: $(printf '%010d' 0)"
+mkdir -p "$long" && cp "$d/nonnum.lua" "$long/b.lua"
+expect_exit 1 $KS -v "$long/b.lua" -e 'analyze 3'
+expect_err_match "^kinestat: \.\.\.0+/run:1: 0+/b\.lua:$(line_of $d/nonnum.lua ' N3 ='): front corner FL: N3: coordinate y is string"
 printf 'error("check: spring is not set")\nreturn vehicle { spring = 30 }\n' > "$d/own.lua"
 check own "^kinestat: $d/own.lua:1: check: spring is not set$"
 # an explicit right corner that is broken is named as such
