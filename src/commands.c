@@ -555,31 +555,6 @@ const struct command *cmd_find(const char *name)
 	return NULL;
 }
 
-/* issue 14: the edits (insert, delete, replace, swap two neighbours) from
- * a to b, at most max + 1 */
-static int edits(const char *a, const char *b, int max)
-{
-	int la = (int)strlen(a), lb = (int)strlen(b), d[34][34];
-	if (la > 32 || lb > 32 || abs(la - lb) > max)
-		return max + 1;
-	for (int i = 0; i <= la; i++)
-		d[i][0] = i;
-	for (int j = 0; j <= lb; j++)
-		d[0][j] = j;
-	for (int i = 1; i <= la; i++)
-		for (int j = 1; j <= lb; j++) {
-			int c = tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]), v = d[i - 1][j - 1] + c;
-			if (d[i - 1][j] + 1 < v)
-				v = d[i - 1][j] + 1;
-			if (d[i][j - 1] + 1 < v)
-				v = d[i][j - 1] + 1;
-			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
-				v = d[i - 2][j - 2] + 1;
-			d[i][j] = v;
-		}
-	return d[la][lb];
-}
-
 const char *cmd_suggest(const char *word)
 {
 	const char *best = NULL;
@@ -590,12 +565,12 @@ const char *cmd_suggest(const char *word)
 		return NULL;
 	for (int i = 0; i < ks_ncommands; i++) {
 		const struct command *c = &ks_commands[i];
-		int d = edits(word, c->name, most);
+		int d = gram_edits(word, c->name, most);
 		/* the start of a single command ("cor" for corner) is one too */
 		if (d > most && n >= 3 && !strncmp(c->name, word, n))
 			d = most;
 		for (int k = 0; k < NALIASES; k++) {
-			int da = strcmp(cmd_aliases[k].name, c->name) ? most + 1 : edits(word, cmd_aliases[k].alias, most);
+			int da = strcmp(cmd_aliases[k].name, c->name) ? most + 1 : gram_edits(word, cmd_aliases[k].alias, most);
 			if (da < d)
 				d = da;
 		}

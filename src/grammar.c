@@ -291,6 +291,58 @@ static enum ks_status with_usage(const struct command *c, const struct gform *f,
 	return st;
 }
 
+/* issue 14: the edits (insert, delete, replace, swap two neighbours) from
+ * a to b, at most max + 1 */
+int gram_edits(const char *a, const char *b, int max)
+{
+	int la = (int)strlen(a), lb = (int)strlen(b), d[34][34];
+	if (la > 32 || lb > 32 || abs(la - lb) > max)
+		return max + 1;
+	for (int i = 0; i <= la; i++)
+		d[i][0] = i;
+	for (int j = 0; j <= lb; j++)
+		d[0][j] = j;
+	for (int i = 1; i <= la; i++)
+		for (int j = 1; j <= lb; j++) {
+			int c = tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]), v = d[i - 1][j - 1] + c;
+			if (d[i - 1][j] + 1 < v)
+				v = d[i - 1][j] + 1;
+			if (d[i][j - 1] + 1 < v)
+				v = d[i][j - 1] + 1;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
+				v = d[i - 2][j - 2] + 1;
+			d[i][j] = v;
+		}
+	return d[la][lb];
+}
+
+const char *gram_suggest(const char *w, const char *const *vals, int n)
+{
+	size_t len = strlen(w);
+	int most = len <= 4 ? 1 : 2, bestd = most + 1;
+	const char *best = NULL;
+	if (len < 3) /* 'w' is one edit from 'x': no guess from so little */
+		return NULL;
+	for (int i = 0; i < n; i++) {
+		int d = gram_edits(w, vals[i], most);
+		if (d < bestd) {
+			bestd = d;
+			best = vals[i];
+		}
+	}
+	return best;
+}
+
+/* "; did you mean 'roll'?" after an unknown word w of vals, or "" */
+static const char *did_you_mean(char *buf, size_t n, const char *w, const char *const *vals, int nv)
+{
+	const char *s = gram_suggest(w, vals, nv);
+	if (!s)
+		return "";
+	snprintf(buf, n, "; did you mean '%s'?", s);
+	return buf;
+}
+
 static int word_index(const char *const *vals, int n, const char *w)
 {
 	for (int i = 0; i < n; i++)
@@ -479,7 +531,11 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 		join(&b, vals, n, ", ");
 		list = sb_take(&b);
 		spec_noun(sp, noun, sizeof noun);
-		ks_fail(err, KS_EINPUT, "%s: unknown %s '%s' (accepted: %s)", lab, noun, w, list);
+		{
+			char dym[80];
+			ks_fail(err, KS_EINPUT, "%s: unknown %s '%s'%s (accepted: %s)", lab, noun, w,
+				did_you_mean(dym, sizeof dym, w, vals, n), list);
+		}
 		free(list);
 		return KS_EINPUT;
 	}
@@ -674,16 +730,21 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 	if (!f) {
 		/* every form starts with a lead, and none matched */
 		struct sbuf b = { 0 };
-		char *list, *u;
+		char *list, *u, dym[80];
+		const char *leads[G_MAXFORMS];
+		int nl = 0;
 		for (int i = 0; i < gram_nforms(c); i++) {
 			if (i)
 				sb_puts(&b, ", ");
 			sb_puts(&b, gram_lead(&c->forms[i]));
+			if (nl < G_MAXFORMS)
+				leads[nl++] = gram_lead(&c->forms[i]);
 		}
 		list = sb_take(&b);
 		if (argc > 1)
-			ks_fail(err, KS_EINPUT, "%s: unknown %s '%s' (accepted: %s); usage: %s", c->name,
-				c->lead_noun ? c->lead_noun : "word", argv[1], list, u = gram_usage(c, -1));
+			ks_fail(err, KS_EINPUT, "%s: unknown %s '%s'%s (accepted: %s); usage: %s", c->name,
+				c->lead_noun ? c->lead_noun : "word", argv[1], did_you_mean(dym, sizeof dym, argv[1], leads, nl),
+				list, u = gram_usage(c, -1));
 		else
 			ks_fail(err, KS_EINPUT, "%s: which %s? (accepted: %s); usage: %s", c->name,
 				c->lead_noun ? c->lead_noun : "word", list, u = gram_usage(c, -1));
@@ -758,18 +819,27 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 				ident &= isalnum((unsigned char)*p) || *p == '_';
 			if (ident && !(npw < np && (f->pos[npw].kind == G_FILE || f->pos[npw].kind == G_TEXT))) {
 				struct sbuf b = { 0 };
-				char *list, lab[64];
+				char *list, lab[64], key[32], dym[80];
+				const char *keys[G_MAXOPTS];
+				int nk = 0;
 				for (int j = 0; j < nopts(f); j++) {
 					if (j)
 						sb_puts(&b, ", ");
 					sb_puts(&b, f->opts[j]->key);
-					if (f->opts[j]->style == O_VALUE)
+					if (f->opts[j]->style == O_VALUE) {
 						sb_putc(&b, '=');
+						if (nk < G_MAXOPTS)
+							keys[nk++] = f->opts[j]->key;
+					}
 				}
 				list = sb_take(&b);
 				gram_label(c, f, lab, sizeof lab);
-				ks_fail(err, KS_EINPUT, "%s: unknown option '%s' (%s%s)", lab, w, *list ? "accepted: " :
-					"it takes none", list);
+				snprintf(key, sizeof key, "%.*s", (int)(eq - w), w);
+				dym[0] = 0;
+				if (gram_suggest(key, keys, nk))
+					snprintf(dym, sizeof dym, "; did you mean '%s='?", gram_suggest(key, keys, nk));
+				ks_fail(err, KS_EINPUT, "%s: unknown option '%s'%s (%s%s)", lab, w, dym,
+					*list ? "accepted: " : "it takes none", list);
 				free(list);
 				return KS_EINPUT;
 			}

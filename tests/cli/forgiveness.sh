@@ -1,5 +1,6 @@
 # Issue 14, forgiveness: a mistyped command is said to be one, with the
-# command it most likely meant, once, in -e, a pipe and Lua alike; British
+# command it most likely meant, once, in -e, a pipe and Lua alike (and so a
+# mistyped word, quantity or option key); British
 # and American spellings are the same command; a bare word that is neither
 # a command nor a Lua value is an error (exit status 1), not a silent nil.
 . tests/lib.sh
@@ -44,4 +45,21 @@ expect_out_match '^3\.14159'
 # a wrong option of a form: one message naming the word and what applies
 expect_exit 1 "$KS" "$V" -e 'plot geometry maxiter=3'
 once "^kinestat: plot geometry: unknown option 'maxiter=3' \(accepted: "
+# a mistyped word, quantity or option key: the one it most likely meant,
+# then what is accepted; a word far from every one, or of under three
+# letters, gets no guess
+expect_exit 1 "$KS" "$V" -e 'corner 3 model=lnkage'
+once "^kinestat: corner: unknown model 'lnkage'; did you mean 'linkage'\? \(accepted: paper, linkage\); usage: corner AY"
+expect_exit 1 "$KS" "$V" -e 'corner 3 maxitr=5'
+once "^kinestat: corner: unknown option 'maxitr=5'; did you mean 'maxiter='\? \(accepted: model=, check, maxiter=, history\)$"
+expect_exit 1 "$KS" "$V" -e 'opt strut frnt'
+once "^kinestat: opt strut: unknown axle 'frnt'; did you mean 'front'\? \(accepted: front, rear, both\)"
+expect_exit 1 "$KS" "$V" -e 'mc 10 quantities=K_FL,whel_load_FL'
+once "^kinestat: mc: unknown quantity 'whel_load_FL'; did you mean 'wheel_load_FL'\? \(accepted: roll, "
+expect_exit 1 "$KS" "$V" -e 'plot rol'
+once "^kinestat: plot: unknown chart 'rol'; did you mean 'roll'\? \(accepted: roll, springs"
+expect_exit 1 "$KS" "$V" -e 'sweep front.N3 w 600 700 10'
+once "^kinestat: sweep: unknown axis 'w' \(accepted: x, y, z\)"
+expect_exit 1 "$KS" "$V" -e 'corner 3 model=adams'
+once "^kinestat: corner: unknown model 'adams' \(accepted: paper, linkage\)"
 finish

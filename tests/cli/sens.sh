@@ -107,7 +107,7 @@ for q in $qs; do
 done
 # bad words
 expect_exit 1 $KS -v $V -e 'sens rol'
-expect_err_match "sens: unknown quantity 'rol' \(accepted: roll, pitch, heave, roll_linear, K_FL"
+expect_err_match "sens: unknown quantity 'rol'; did you mean 'roll'\? \(accepted: roll, pitch, heave, roll_linear, K_FL"
 expect_exit 1 $KS -v $V -e 'sens roll side=right'
 expect_err_match "sens: unknown side 'right' \(accepted: both, left\)"
 expect_exit 1 $KS -v $V -e 'sens roll step=0'
