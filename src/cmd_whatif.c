@@ -136,6 +136,7 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	double *base, *now;
 	struct cornering *work;
 	struct rec *r, *res;
+	int only_changed = args_has(a, A_CHANGED), unchanged = 0;
 	if (!s->baseline)
 		return ks_fail(err, KS_EINPUT, "%s: no baseline yet (%s pins the design as it is; change it, then %s)",
 			a->cmd->name, gram_command_name(a, KC_BASELINE), a->cmd->name);
@@ -161,11 +162,19 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	res = rec_table(rec_label(rec_obj(r, "results"), "result"), REC_T_ROWS);
 	for (int i = 0; i < qty_count; i++) {
 		const struct qty_def *q = &qty_table[i];
-		struct rec *o = rec_label(rec_obj(res, q->name), q->label);
+		struct rec *o;
+		/* changed: the same to the bit (the solves are deterministic) is unchanged */
+		if (only_changed && (now[i] == base[i] || (isnan(now[i]) && isnan(base[i])))) {
+			unchanged++;
+			continue;
+		}
+		o = rec_label(rec_obj(res, q->name), q->label);
 		num_or_null(o, "baseline", base[i], q->unit);
 		num_or_null(o, "now", now[i], q->unit);
 		num_or_null(o, "change", now[i] - base[i], q->unit);
 	}
+	if (only_changed)
+		rec_label(rec_int(r, "unchanged", unchanged), "results the same (not listed)");
 	changes(r, s->baseline, &s->model.veh);
 	free(base);
 	*out = r;

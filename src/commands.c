@@ -164,6 +164,8 @@ static const struct gopt opt_force = { "force", O_FLAG, FLAG(A_FORCE),
 	"write the file anew, even over one written by hand (its comments go)", 0 };
 static const struct gopt opt_history = { "history", O_FLAG, FLAG(A_HISTORY),
 	"also the table of every iteration (roll, pitch, heave, CG, spring changes and forces)", 0 };
+static const struct gopt opt_changed = { "changed", O_FLAG, FLAG(A_CHANGED),
+	"only the results that changed (the others are counted)", 0 };
 static const struct gopt opt_clear = { "clear", O_FLAG, FLAG(A_BASELINE_CLEAR), "forget the baseline", 0 };
 static const struct gopt opt_view = { "view", O_VALUE, WORDS(A_VIEW, "VIEW", ks_plot_views, 0),
 	"3d (the default), or seen from the front, the side or the top", 0 };
@@ -407,12 +409,13 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "The model is left alone.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_baseline, NULL, FORMS( { .opts = OPTS(&opt_clear) } ) },
 	[KC_COMPARE] = { "compare", "the baseline's results beside the live model's, with their change",
-	  "Computes every named result (roll, pitch and heave at the cornering equilibrium of AY, the linear "
-	  "roll, each corner's K and motion ratio) for the baseline and for the live model, and lists them "
-	  "with their change, then what was moved or changed between the two. AY: the last corner's, else "
-	  "3 m/s^2; model= as for corner. Needs a baseline.",
+	  "Computes every named result (the quantities of sens: roll, pitch and heave at the cornering "
+	  "equilibrium of AY, the linear roll, each corner's K and motion ratio, the wheel geometry, the roll "
+	  "stiffness, the wheel loads and load transfer) for the baseline and for the live model, and lists "
+	  "them with their change, then what was moved or changed between the two; changed lists only the "
+	  "results that changed. AY: the last corner's, else 3 m/s^2; model= as for corner. Needs a baseline.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_compare, NULL,
-	  FORMS( { .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)), .opts = OPTS(&opt_model) } ) },
+	  FORMS( { .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)), .opts = OPTS(&opt_model, &opt_changed) } ) },
 	[KC_EXPLAIN] = { "explain", "walk through the paper's equations with the live vehicle's numbers",
 	  "Each step of the computation in the paper's order: what it means in words, its formula and the "
 	  "live vehicle's numbers. analyze: eqs. 12-35 at AY (default 3 m/s^2), the front-left corner for "

@@ -79,6 +79,7 @@ enum arg_id {
 	A_DESIGN, A_LHS, A_FACTOR,
 	/* issue 14 */
 	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY, A_FORCE, A_VIEW,
+	A_CHANGED, /* compare changed */
 };
 
 /* the value sets (vocab.c) */

@@ -53,6 +53,26 @@ expect_out_match '^K, wheel rate FL +22\.1871 +22\.7209 +0\.5338 +N/mm$'
 expect_out_match '^roll at AY \(equilibrium\) +3\.0526 +3\.0151 +-0\.0375 +deg$'
 expect_out_match '^  FL\.N3 +0\.0000 +0\.0000 +28\.0000 +mm$'
 awk 'length($0) > 80 { bad = 1 } END { exit bad }' /tmp/ks_out.$$ || fail "compare: a line wider than 80 columns"
+# compare changed: only what the move changed (the top mount moves K, the
+# roll and its split, the wheel loads; no wheel geometry, nothing of the
+# rear's own), the others counted
+expect_exit 0 "$KS" "$V" -e baseline -e 'set front.N3 dz=+28' -e 'compare changed'
+expect_out_match '^K, wheel rate FL +22\.1871 +22\.7209 +0\.5338 +N/mm$'
+expect_out_match '^roll stiffness, front +459\.1859 +470\.2343 +11\.0484 +N m/deg$'
+expect_out_match '^results the same \(not listed\) +35$'
+out | grep -Eq '^(K, wheel rate RL|caster FL|roll stiffness, rear|roll-centre height) ' && fail "compare changed lists an unchanged result: $(out)"
+expect_exit 0 "$KS" "$V" --json -e baseline -e 'set front.N3 dz=+28' -e 'compare changed'
+out | tail -1 > "$T/changed.json"
+"$KS" -s /dev/stdin "$T/changed.json" <<'LUA' || fail "compare changed in JSON"
+local c = dofile("tests/json.lua").decode(assert(io.open(arg[1])):read("a"))
+local n = 0
+for k, r in pairs(c.results) do
+  n = n + 1
+  assert(r.change ~= 0, k .. " listed with no change")
+end
+assert(n == 17 and c.unchanged == 35, string.format("%d listed, %s the same", n, tostring(c.unchanged)))
+assert(c.results.K_RL == nil and c.results.caster_FL == nil and c.results.wheel_load_FL.change < 0, "which are listed")
+LUA
 # save over a hand-written file: its comments stay, the changed numbers change
 cp "$V" "$T/car.lua"
 expect_exit 0 "$KS" "$T/car.lua" -e 'set front.N3 dz=+28' -e 'spring rear 25' -e "save $T/car.lua"
