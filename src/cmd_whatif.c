@@ -163,8 +163,11 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	for (int i = 0; i < qty_count; i++) {
 		const struct qty_def *q = &qty_table[i];
 		struct rec *o;
-		/* changed: the same to the bit (the solves are deterministic) is unchanged */
-		if (only_changed && (now[i] == base[i] || (isnan(now[i]) && isnan(base[i])))) {
+		/* changed: the same to 1e-9 of its size is unchanged (a move and
+		 * its undo leave rounding behind); one that could not be computed
+		 * (an AY beyond the equilibrium) is listed, as unknown */
+		if (only_changed && isfinite(now[i]) && isfinite(base[i]) &&
+		    fabs(now[i] - base[i]) <= 1e-9 * fmax(1, fabs(base[i]))) {
 			unchanged++;
 			continue;
 		}

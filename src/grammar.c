@@ -309,7 +309,8 @@ int gram_edits(const char *a, const char *b, int max)
 				v = d[i - 1][j] + 1;
 			if (d[i][j - 1] + 1 < v)
 				v = d[i][j - 1] + 1;
-			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
+			if (i > 1 && j > 1 && tolower((unsigned char)a[i - 1]) == tolower((unsigned char)b[j - 2]) &&
+			    tolower((unsigned char)a[i - 2]) == tolower((unsigned char)b[j - 1]) && d[i - 2][j - 2] + 1 < v)
 				v = d[i - 2][j - 2] + 1;
 			d[i][j] = v;
 		}
@@ -321,6 +322,7 @@ const char *gram_suggest(const char *w, const char *const *vals, int n)
 	size_t len = strlen(w);
 	int most = len <= 4 ? 1 : 2, bestd = most + 1;
 	const char *best = NULL;
+	int tie = 0;
 	if (len < 3) /* 'w' is one edit from 'x': no guess from so little */
 		return NULL;
 	for (int i = 0; i < n; i++) {
@@ -328,9 +330,12 @@ const char *gram_suggest(const char *w, const char *const *vals, int n)
 		if (d < bestd) {
 			bestd = d;
 			best = vals[i];
+			tie = 0;
+		} else if (d == bestd && best && strcmp(best, vals[i])) {
+			tie = 1;
 		}
 	}
-	return best;
+	return tie ? NULL : best; /* K_FX: K_FL or K_FR? no guess */
 }
 
 /* "; did you mean 'roll'?" after an unknown word w of vals, or "" */
@@ -820,24 +825,28 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			if (ident && !(npw < np && (f->pos[npw].kind == G_FILE || f->pos[npw].kind == G_TEXT))) {
 				struct sbuf b = { 0 };
 				char *list, lab[64], key[32], dym[80];
-				const char *keys[G_MAXOPTS];
+				const char *keys[G_MAXOPTS], *guess;
 				int nk = 0;
 				for (int j = 0; j < nopts(f); j++) {
 					if (j)
 						sb_puts(&b, ", ");
 					sb_puts(&b, f->opts[j]->key);
-					if (f->opts[j]->style == O_VALUE) {
+					if (f->opts[j]->style == O_VALUE)
 						sb_putc(&b, '=');
-						if (nk < G_MAXOPTS)
-							keys[nk++] = f->opts[j]->key;
-					}
+					if (nk < G_MAXOPTS)
+						keys[nk++] = f->opts[j]->key;
 				}
 				list = sb_take(&b);
 				gram_label(c, f, lab, sizeof lab);
 				snprintf(key, sizeof key, "%.*s", (int)(eq - w), w);
 				dym[0] = 0;
-				if (gram_suggest(key, keys, nk))
-					snprintf(dym, sizeof dym, "; did you mean '%s='?", gram_suggest(key, keys, nk));
+				if ((guess = gram_suggest(key, keys, nk))) { /* a value's key= or a flag (chek=on: check) */
+					const struct gopt *go = NULL;
+					for (int j = 0; j < nopts(f); j++)
+						if (f->opts[j]->key == guess)
+							go = f->opts[j];
+					snprintf(dym, sizeof dym, "; did you mean '%s%s'?", guess, go && go->style == O_VALUE ? "=" : "");
+				}
 				ks_fail(err, KS_EINPUT, "%s: unknown option '%s'%s (%s%s)", lab, w, dym,
 					*list ? "accepted: " : "it takes none", list);
 				free(list);

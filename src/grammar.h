@@ -187,8 +187,8 @@ enum ks_status args_list_item(const struct cmd_args *a, struct session *s, int i
  * aside) from a to b, at most max + 1. */
 int gram_edits(const char *a, const char *b, int max);
 /* The word of vals[0..n-1] that w is a slip of (one edit for a word of up
- * to four letters, two for a longer one; none for under three), or NULL:
- * "did you mean" in the messages. */
+ * to four letters, two for a longer one; none for under three, nor when
+ * two words are as near), or NULL: "did you mean" in the messages. */
 const char *gram_suggest(const char *w, const char *const *vals, int n);
 
 /* How many forms a command has. */

@@ -829,6 +829,21 @@ static lua_State *new_state(struct budget *b, int utf8)
 /* The file at path (or text of len bytes named path) run in the sandbox
  * with the table at index vocab as its constructors; its value on top.  0,
  * or the status with err set (the message names the file). */
+/* The message m past its source "SRC:" (the path, or Lua's "..." and the
+ * path's end when the path is longer than a chunk's name may be), or NULL
+ * when m does not start with it. */
+static char *past_source(char *m, const char *path)
+{
+	size_t plen = strlen(path);
+	if (!strncmp(m, path, plen) && m[plen] == ':')
+		return m + plen + 1;
+	if (!strncmp(m, "...", 3))
+		for (size_t q = 0; q < plen; q++)
+			if (!strncmp(m + 3, path + q, plen - q) && m[3 + plen - q] == ':')
+				return m + 3 + plen - q + 1;
+	return NULL;
+}
+
 static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *path, const char *text, size_t len,
 		int vocab, const char *what, struct ks_err *err)
 {
@@ -849,7 +864,7 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 		else if (strstr(m, "binary chunk"))
 			m = "a compiled Lua chunk (the output of luac), not the text of a vehicle file";
 		st = ks_fail(err, KS_EINPUT, "%s", m);
-		if (!strstr(m, path)) /* ("cannot read PATH: Is a directory" does) */
+		if (!strstr(m, path) && !past_source(err->msg, path)) /* ("cannot read PATH: Is a directory" does) */
 			ks_err_prefix(err, "%s", path);
 		return st;
 	}
@@ -949,19 +964,13 @@ static size_t known_context(const char *rest)
  * writes by its alias is found by it too. */
 static void point_at_field(const char *path, const char *text, size_t len, struct ks_err *err)
 {
-	char *m = err->msg, *p = NULL, *end, field[96], *own = NULL;
+	char *m = err->msg, *p, *end, field[96], *own = NULL;
 	long line;
 	const char *rest;
-	size_t ctx, plen = strlen(path);
+	size_t ctx;
 	int at;
-	/* SRC:LINE: CONTEXT: REST, SRC the path or Lua's "..." and the path's end */
-	if (!strncmp(m, path, plen) && m[plen] == ':')
-		p = m + plen + 1;
-	else if (!strncmp(m, "...", 3))
-		for (size_t q = 0; q < plen && !p; q++)
-			if (!strncmp(m + 3, path + q, plen - q) && m[3 + plen - q] == ':')
-				p = m + 3 + plen - q + 1;
-	if (!p)
+	/* SRC:LINE: CONTEXT: REST */
+	if (!(p = past_source(m, path)))
 		return;
 	line = strtol(p, &end, 10);
 	if (end == p || line < 1 || line > INT_MAX || strncmp(end, ": ", 2) || !(ctx = known_context(end + 2)))

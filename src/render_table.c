@@ -788,6 +788,9 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		wrapped(b, r->first ? v : "none", label_cols(indent, name_of(r)) + 1); /* an empty list says so */
 		sb_putc(b, '\n');
 		free(v);
+	} else if (r->type == REC_OBJ && !r->first && (r->key || r->label)) {
+		label(b, indent, name_of(r)); /* an empty table says so */
+		sb_puts(b, " none\n");
 	} else {
 		const char *outer = row_key;
 		if (r->type == REC_OBJ) /* a chart's record names its rows' key (x) */

@@ -5,7 +5,9 @@
 # the lines of the front and rear constructors (and of N4) in the paper's vehicle
 FL=$(grep -n 'front = double_wishbone' "$V" | cut -d: -f1); RL=$(grep -n 'rear = multilink' "$V" | cut -d: -f1)
 N4=$(grep -n 'N4 = {1330' "$V" | cut -d: -f1)
-d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
+# (under /tmp whatever TMPDIR says: the messages name the whole path only
+# while it is shorter than Lua's chunk names)
+d=$(mktemp -d /tmp/ks_badvehicle.XXXXXX); trap 'rm -rf "$d"' EXIT
 # mk NAME SED-SCRIPT: a variant of the paper's vehicle
 mk() { sed -e "$2" "$V" > "$d/$1.lua"; }
 check() { # check NAME REGEX
@@ -46,6 +48,11 @@ long="$d/$(printf '%040d' 0)/run:1: $(printf '%010d' 0)"
 mkdir -p "$long" && cp "$d/nonnum.lua" "$long/b.lua"
 expect_exit 1 $KS -v "$long/b.lua" -e 'analyze 3'
 expect_err_match "^kinestat: \.\.\.0+/run:1: 0+/b\.lua:$(line_of $d/nonnum.lua ' N3 ='): front corner FL: N3: coordinate y is string"
+# and a syntax error there names the file once, as Lua shortens it
+cp "$d/syntax.lua" "$long/s.lua"
+expect_exit 1 $KS -v "$long/s.lua" -e 'analyze 3'
+expect_err_match "^kinestat: \.\.\.0+/run:1: 0+/s\.lua:$N4: '}' expected"
+[ "$(grep -o 's\.lua' /tmp/ks_err.$$ | wc -l)" = 1 ] || fail "a syntax error under a long path names the file twice: $(err)"
 printf 'error("check: spring is not set")\nreturn vehicle { spring = 30 }\n' > "$d/own.lua"
 check own "^kinestat: $d/own.lua:1: check: spring is not set$"
 # an explicit right corner that is broken is named as such

@@ -62,4 +62,12 @@ expect_exit 1 "$KS" "$V" -e 'sweep front.N3 w 600 700 10'
 once "^kinestat: sweep: unknown axis 'w' \(accepted: x, y, z\)"
 expect_exit 1 "$KS" "$V" -e 'corner 3 model=adams'
 once "^kinestat: corner: unknown model 'adams' \(accepted: paper, linkage\)"
+# two words as near (K_FL, K_FR): no guess; a swap in capitals is a swap;
+# a flag's key gets the flag
+expect_exit 1 "$KS" "$V" -e 'sens K_FX'
+once "^kinestat: sens: unknown quantity 'K_FX' \(accepted: roll, "
+expect_exit 1 "$KS" "$V" -e 'plot ORLL'
+once "^kinestat: plot: unknown chart 'ORLL'; did you mean 'roll'\? "
+expect_exit 1 "$KS" "$V" -e 'corner 3 chek=on'
+once "^kinestat: corner: unknown option 'chek=on'; did you mean 'check'\? \(accepted: "
 finish

@@ -61,6 +61,14 @@ expect_out_match '^K, wheel rate FL +22\.1871 +22\.7209 +0\.5338 +N/mm$'
 expect_out_match '^roll stiffness, front +459\.1859 +470\.2343 +11\.0484 +N m/deg$'
 expect_out_match '^results the same \(not listed\) +35$'
 out | grep -Eq '^(K, wheel rate RL|caster FL|roll stiffness, rear|roll-centre height) ' && fail "compare changed lists an unchanged result: $(out)"
+# nothing changed: an empty list, said so; an AY where the equilibrium
+# cannot be solved: those results are listed as unknown, not counted the same
+expect_exit 0 "$KS" "$V" -e baseline -e 'compare changed'
+expect_out_match '^result +none$'
+expect_out_match '^results the same \(not listed\) +52$'
+expect_exit 0 "$KS" "$V" -e baseline -e 'set front.N3 dz=+28' -e 'compare 30 changed'
+expect_out_match '^roll at AY \(equilibrium\) +- +- +-$'
+expect_out_match '^results the same \(not listed\) +35$'
 expect_exit 0 "$KS" "$V" --json -e baseline -e 'set front.N3 dz=+28' -e 'compare changed'
 out | tail -1 > "$T/changed.json"
 "$KS" -s /dev/stdin "$T/changed.json" <<'LUA' || fail "compare changed in JSON"
