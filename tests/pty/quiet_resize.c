@@ -87,8 +87,9 @@ int main(int argc, char **argv)
 		cfmakeraw(&raw);
 		tcsetattr(0, TCSANOW, &raw);
 	}
-	for (;;) {
-		struct pollfd p[2] = { { .fd = 0, .events = POLLIN }, { .fd = master, .events = POLLIN } };
+	for (int in = 0;;) {
+		/* (in: stdin, until it hangs up; poll ignores a negative fd) */
+		struct pollfd p[2] = { { .fd = in, .events = POLLIN }, { .fd = master, .events = POLLIN } };
 		int r = poll(p, 2, 100);
 		if (resize_now) {
 			resize_now = 0;
@@ -101,7 +102,9 @@ int main(int argc, char **argv)
 		if ((p[1].revents & (POLLIN | POLLHUP | POLLERR)) && copy(master, 1))
 			break; /* the child closed its terminal: it ended */
 		if ((p[0].revents & POLLIN) && copy(0, master))
-			break;
+			in = -1; /* no more keys: the output is still relayed */
+		else if (p[0].revents & (POLLHUP | POLLERR | POLLNVAL))
+			in = -1;
 		if (waitpid(pid, &status, WNOHANG) == pid) {
 			while (poll(p + 1, 1, 0) > 0 && !copy(master, 1))
 				;
