@@ -826,9 +826,6 @@ static lua_State *new_state(struct budget *b, int utf8)
 	return L;
 }
 
-/* The file at path (or text of len bytes named path) run in the sandbox
- * with the table at index vocab as its constructors; its value on top.  0,
- * or the status with err set (the message names the file). */
 /* The message m past its source "SRC:" (the path, or Lua's "..." and the
  * path's end when the path is longer than a chunk's name may be), or NULL
  * when m does not start with it. */
@@ -844,6 +841,9 @@ static char *past_source(char *m, const char *path)
 	return NULL;
 }
 
+/* The file at path (or text of len bytes named path) run in the sandbox
+ * with the table at index vocab as its constructors; its value on top.  0,
+ * or the status with err set (the message names the file). */
 static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *path, const char *text, size_t len,
 		int vocab, const char *what, struct ks_err *err)
 {
@@ -884,7 +884,7 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 			m = "the vehicle file uses too much memory (more than 64 MiB)";
 		st = ks_fail(err, KS_EINPUT, "%s", m);
 		/* every message names the file */
-		if (strncmp(m, path, strlen(path)) && strncmp(m, "...", 3))
+		if (!past_source(err->msg, path))
 			ks_err_prefix(err, "%s", path);
 		return st;
 	}
