@@ -55,6 +55,9 @@ expect_err_match "^kinestat: \.\.\.0+/run:1: 0+/s\.lua:$N4: '}' expected"
 [ "$(grep -o 's\.lua' /tmp/ks_err.$$ | wc -l)" = 1 ] || fail "a syntax error under a long path names the file twice: $(err)"
 printf 'error("check: spring is not set")\nreturn vehicle { spring = 30 }\n' > "$d/own.lua"
 check own "^kinestat: $d/own.lua:1: check: spring is not set$"
+# a file's message that starts with "..." is no shortened path: the file is named
+printf 'error("...no spring", 0)\nreturn vehicle { spring = 30 }\n' > "$d/dots.lua"
+check dots "^kinestat: $d/dots.lua: \.\.\.no spring$"
 # an explicit right corner that is broken is named as such
 sed -e 's/^}$/  FR = double_wishbone { contact = {1360, -770, 0}, spring = 30, N1 = {1340, -650, 205}, N3 = {1401.5, -420, 672}, N4 = {1330, -664.5, 687}, N51 = {1294, -420, 666}, N52 = {1294, -420, 666}, N6 = {1220, -702.5, 336.8}, N7 = {1185, -370, 332}, N8 = {1359.5, -736.7, 202}, N91 = {1007, -367.5, 219}, N92 = {1334, -353.5, 212} },\n}/' "$V" > "$d/fr.lua"
 check fr "$d/fr.lua:[0-9]+: front corner FR: joints N51 and N52 coincide"
