@@ -554,9 +554,12 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 			return ks_fail(err, KS_EINPUT, "%s: %s must be AXLE_OR_CORNER.POINT (e.g. front.N3), not '%s'",
 				lab, sp->name, w);
 		snprintf(target, sizeof target, "%.*s", (int)(dot - w), w);
-		if ((t = word_index(ks_target_names, KS_NTARGETS, target)) < 0 || strcmp(ks_target_names[t], target))
-			return ks_fail(err, KS_EINPUT, "%s: unknown axle or corner '%s' in '%s' (accepted: front, rear, "
-				"FL, FR, RL, RR)", lab, target, w);
+		if ((t = word_index(ks_target_names, KS_NTARGETS, target)) < 0 || strcmp(ks_target_names[t], target)) {
+			char dym[80];
+			return ks_fail(err, KS_EINPUT, "%s: unknown axle or corner '%s' in '%s'%s (accepted: front, rear, "
+				"FL, FR, RL, RR)", lab, target, w, did_you_mean(dym, sizeof dym, target, ks_target_names,
+				KS_NTARGETS));
+		}
 		g->index = t;
 		g->point = dot + 1;
 		g->pt = -1;
@@ -571,19 +574,27 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 				if (idx < 0) {
 					const struct susp_layout *L = susp_layout(cn->kind);
 					struct sbuf b = { 0 };
-					char *names;
+					char *names, dbuf[80];
+					const char *known[2 * SUSP_MAXPTS], *dym;
+					int nk = 0;
 					join(&b, L->pt, L->npts, ", ");
 					names = sb_take(&b);
+					for (int i = 0; i < L->npts; i++) { /* a slip of a paper name or of an alias */
+						known[nk++] = L->pt[i];
+						if (L->alias[i])
+							known[nk++] = L->alias[i];
+					}
+					dym = did_you_mean(dbuf, sizeof dbuf, dot + 1, known, nk);
 					if (sp->flags & G_PARTS)
-						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s' (a %s has %s; the elastic "
-							"parts are %s, %s, %s.JOINT, %s, %s, %s, %s)", lab, w, dot + 1, L->title, names,
+						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s'%s (a %s has %s; the elastic "
+							"parts are %s, %s, %s.JOINT, %s, %s, %s, %s)", lab, w, dot + 1, dym, L->title, names,
 							ks_part_names[KS_PART_TYRE_RATE], ks_part_names[KS_PART_BUSHING],
 							ks_part_names[KS_PART_BUSHINGS], ks_part_names[KS_PART_BAR_RATE],
 							ks_part_names[KS_PART_BAR_PIVOT], ks_part_names[KS_PART_BAR_ARM],
 							ks_part_names[KS_PART_BAR_LINK]);
 					else
-						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s' (a %s has %s)", lab, w,
-							dot + 1, L->title, names);
+						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s'%s (a %s has %s)", lab, w,
+							dot + 1, dym, L->title, names);
 					free(names);
 					return KS_EINPUT;
 				}

@@ -70,4 +70,11 @@ expect_exit 1 "$KS" "$V" -e 'plot ORLL'
 once "^kinestat: plot: unknown chart 'ORLL'; did you mean 'roll'\? "
 expect_exit 1 "$KS" "$V" -e 'corner 3 chek=on'
 once "^kinestat: corner: unknown option 'chek=on'; did you mean 'check'\? \(accepted: "
+# a hardpoint (by its paper name or its alias) and an axle or corner
+expect_exit 1 "$KS" "$V" -e 'set front.tie_rod_outr 1220 702.5 336.8'
+once "^kinestat: set front\.tie_rod_outr: unknown hardpoint 'tie_rod_outr'; did you mean 'tie_rod_outer'\? \(a double wishbone has "
+expect_exit 1 "$KS" "$V" -e 'set frnt.N3 dz=1'
+once "^kinestat: set: unknown axle or corner 'frnt' in 'frnt\.N3'; did you mean 'front'\? \(accepted: front, rear"
+expect_exit 1 "$KS" "$V" -e 'sweep front.N99 z 600 700 10'
+once "^kinestat: sweep front\.N99: unknown hardpoint 'N99' \(a double wishbone has "
 finish
