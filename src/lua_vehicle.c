@@ -1,5 +1,6 @@
 /* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
 #include "lua_vehicle.h"
+#include "grammar.h"
 #include "lua_scan.h"
 #include "sbuf.h"
 #include "antiroll.h"
@@ -1010,6 +1011,37 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 	}
 }
 
+/* "unknown hardpoint 'N33' (a double_wishbone has ...)": the guess of the
+ * name meant, as the commands give one ("; did you mean 'N3'?") */
+static void guess_hardpoint(struct ks_err *err)
+{
+	static const char tag[] = "unknown hardpoint '";
+	char *at = strstr(err->msg, tag), *name, *q, *kind, tail[sizeof err->msg], word[64], kname[64];
+	const struct susp_layout *L;
+	const char *known[2 * SUSP_MAXPTS], *guess;
+	int nk = 0, k;
+	if (!at)
+		return;
+	name = at + strlen(tag);
+	if (!(q = strchr(name, '\'')) || (size_t)(q - name) >= sizeof word || strncmp(q, "' (a ", 5))
+		return;
+	snprintf(word, sizeof word, "%.*s", (int)(q - name), name);
+	kind = q + 5;
+	snprintf(kname, sizeof kname, "%.*s", (int)strcspn(kind, " "), kind);
+	if ((k = susp_kind_named(kname)) < 0)
+		return;
+	L = susp_layout((enum susp_kind)k);
+	for (int i = 0; i < L->npts; i++) {
+		known[nk++] = L->pt[i];
+		if (L->alias[i])
+			known[nk++] = L->alias[i];
+	}
+	if (!(guess = gram_suggest(word, known, nk)))
+		return;
+	snprintf(tail, sizeof tail, "%s", q + 1);
+	snprintf(q + 1, sizeof err->msg - (size_t)(q + 1 - err->msg), "; did you mean '%s'?%s", guess, tail);
+}
+
 /* the file at path, or text of len bytes named path (as vfile_load_text) */
 static enum ks_status load(const char *path, const char *text, size_t len, struct vehicle *out,
 		struct ks_err *err)
@@ -1056,8 +1088,10 @@ static enum ks_status load(const char *path, const char *text, size_t len, struc
 done:
 	loading = 0;
 	lua_close(L);
-	if (st)
+	if (st) {
 		point_at_field(path, text, len, err);
+		guess_hardpoint(err);
+	}
 	return st;
 }
 

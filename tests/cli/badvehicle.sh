@@ -22,7 +22,12 @@ check syntax "^kinestat: $d/syntax.lua:$N4: '}' expected"
 mk missing 's/ N52 = {1509, 420, 678},//'
 check missing "$d/missing.lua:$FL: front corner FL: missing hardpoint N52 \(a double_wishbone\)"
 mk unknown 's/N92 = {1334/N99 = {1334/'
-check unknown "$d/unknown.lua:$(line_of $d/unknown.lua 'N99 ='): front corner FL: unknown hardpoint 'N99'"
+check unknown "$d/unknown.lua:$(line_of $d/unknown.lua 'N99 ='): front corner FL: unknown hardpoint 'N99' \(a double_wishbone"
+# a slip of a name or an alias gets the guess the commands give (N99 none: N91 or N92?)
+mk slip 's/    N3 = {1401.5, 420, 672},/    N3 = {1401.5, 420, 672}, N33 = {1, 2, 3},/'
+check slip "$d/slip.lua:$(line_of $d/slip.lua 'N33 ='): front corner FL: unknown hardpoint 'N33'; did you mean 'N3'\? \(a double_wishbone has "
+mk slip2 's/N7 = {1185, 370, 332}/tie_rod_iner = {1185, 370, 332}/'
+check slip2 "$d/slip2.lua:$(line_of $d/slip2.lua 'tie_rod_iner ='): front corner FL: unknown hardpoint 'tie_rod_iner'; did you mean 'tie_rod_inner'\? "
 mk nonnum 's/N3 = {1401.5, 420, 672}/N3 = {1401.5, "420", 672}/'
 check nonnum "$d/nonnum.lua:$(line_of $d/nonnum.lua ' N3 ='): front corner FL: N3: coordinate y is string, not a number"
 mk notfinite 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 0\/0, 202}/'
