@@ -8,7 +8,7 @@
 -- The hardpoint names and their aliases come from the C layout table
 -- (`layouts`, passed in by the loader), and so do the corner keys and their
 -- names (`corners`: front -> "front corner FL", ...), so there is one list.
-local layouts, corners, where = ...
+local layouts, corners, where, suggest = ...
 
 -- the file:line of the constructor call being checked (set on entry)
 local loc = "?"
@@ -180,8 +180,9 @@ local function check_corner(ctx, c)
       if out.points[n] then fail(string.format("%s: %s is given twice (as %s and an alias)", ctx, n, k)) end
       out.points[n] = point(ctx, k, v)
     else
-      fail(string.format("%s: unknown hardpoint '%s' (a %s has %s)", ctx, tostring(k), kind,
-        table.concat(L.names, ", ")))
+      local guess = type(k) == "string" and suggest(k, kind)
+      fail(string.format("%s: unknown hardpoint '%s'%s (a %s has %s)", ctx, tostring(k),
+        guess and ("; did you mean '" .. guess .. "'?") or "", kind, table.concat(L.names, ", ")))
     end
   end
   for _, n in ipairs(L.names) do

@@ -562,9 +562,8 @@ const char *cmd_suggest(const char *word)
 {
 	const char *best = NULL;
 	size_t n = strlen(word);
-	/* a short word allows one edit, a longer one two */
-	int most = n <= 3 ? 1 : 2, bestd = most + 1;
-	if (n == 0)
+	int most = gram_slip_edits(word), bestd = most + 1;
+	if (!most)
 		return NULL;
 	for (int i = 0; i < ks_ncommands; i++) {
 		const struct command *c = &ks_commands[i];
@@ -747,10 +746,17 @@ enum ks_status cmd_exec_baseline(struct session *s, const char *line, struct rec
 			*out = rec_clone(s->baseline_runs[i].rec, NULL);
 			return KS_OK;
 		}
-	snprintf(name, sizeof name, "%.*s", (int)strcspn(line, " \t"), line);
-	if (!(c = cmd_find(name))) {
-		cmd_unknown(name, err);
-		return KS_EINPUT;
+	{
+		char **argv;
+		int argc = cmd_split(line, &argv);
+		if (argc < 0) /* (its words freed) */
+			return ks_fail(err, KS_EINPUT, "unterminated quote in: %s", line);
+		snprintf(name, sizeof name, "%s", argc > 0 ? argv[0] : "");
+		cmd_free_words(argc, argv);
+		if (!(c = cmd_find(name))) {
+			cmd_unknown(name, err);
+			return KS_EINPUT;
+		}
 	}
 	if (c->flags & CMD_CHANGES_MODEL)
 		return ks_fail(err, KS_EINPUT, "%s changes the model: not run on the baseline", c->name);

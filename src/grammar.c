@@ -317,13 +317,19 @@ int gram_edits(const char *a, const char *b, int max)
 	return d[la][lb];
 }
 
-const char *gram_suggest(const char *w, const char *const *vals, int n)
+int gram_slip_edits(const char *w)
 {
 	size_t len = strlen(w);
-	int most = len <= 4 ? 1 : 2, bestd = most + 1;
+	/* 'w' is one edit from 'x': no guess from so little */
+	return len < 3 ? 0 : len <= 4 ? 1 : 2;
+}
+
+const char *gram_suggest(const char *w, const char *const *vals, int n)
+{
+	int most = gram_slip_edits(w), bestd = most + 1;
 	const char *best = NULL;
 	int tie = 0;
-	if (len < 3) /* 'w' is one edit from 'x': no guess from so little */
+	if (!most)
 		return NULL;
 	for (int i = 0; i < n; i++) {
 		int d = gram_edits(w, vals[i], most);
@@ -576,14 +582,9 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 					struct sbuf b = { 0 };
 					char *names, dbuf[80];
 					const char *known[2 * SUSP_MAXPTS], *dym;
-					int nk = 0;
+					int nk = susp_point_words(L, known); /* a slip of a paper name or of an alias */
 					join(&b, L->pt, L->npts, ", ");
 					names = sb_take(&b);
-					for (int i = 0; i < L->npts; i++) { /* a slip of a paper name or of an alias */
-						known[nk++] = L->pt[i];
-						if (L->alias[i])
-							known[nk++] = L->alias[i];
-					}
 					dym = did_you_mean(dbuf, sizeof dbuf, dot + 1, known, nk);
 					if (sp->flags & G_PARTS)
 						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s'%s (a %s has %s; the elastic "
@@ -836,7 +837,7 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 			if (ident && !(npw < np && (f->pos[npw].kind == G_FILE || f->pos[npw].kind == G_TEXT))) {
 				struct sbuf b = { 0 };
 				char *list, lab[64], key[32], dym[80];
-				const char *keys[G_MAXOPTS], *guess;
+				const char *keys[2 * G_MAXOPTS];
 				int nk = 0;
 				for (int j = 0; j < nopts(f); j++) {
 					if (j)
@@ -844,19 +845,21 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 					sb_puts(&b, f->opts[j]->key);
 					if (f->opts[j]->style == O_VALUE)
 						sb_putc(&b, '=');
-					if (nk < G_MAXOPTS)
-						keys[nk++] = f->opts[j]->key;
 				}
+				/* a value's key as written, key=, and a flag (chek=on: check) */
+				for (int j = 0; j < nopts(f) && nk < G_MAXOPTS; j++)
+					keys[nk++] = f->opts[j]->key;
 				list = sb_take(&b);
 				gram_label(c, f, lab, sizeof lab);
 				snprintf(key, sizeof key, "%.*s", (int)(eq - w), w);
-				dym[0] = 0;
-				if ((guess = gram_suggest(key, keys, nk))) { /* a value's key= or a flag (chek=on: check) */
-					const struct gopt *go = NULL;
-					for (int j = 0; j < nopts(f); j++)
-						if (f->opts[j]->key == guess)
-							go = f->opts[j];
-					snprintf(dym, sizeof dym, "; did you mean '%s%s'?", guess, go && go->style == O_VALUE ? "=" : "");
+				{
+					const char *guess = gram_suggest(key, keys, nk);
+					int value = 0;
+					for (int j = 0; guess && j < nopts(f); j++)
+						value |= f->opts[j]->key == guess && f->opts[j]->style == O_VALUE;
+					dym[0] = 0;
+					if (guess)
+						snprintf(dym, sizeof dym, "; did you mean '%s%s'?", guess, value ? "=" : "");
 				}
 				ks_fail(err, KS_EINPUT, "%s: unknown option '%s'%s (%s%s)", lab, w, dym,
 					*list ? "accepted: " : "it takes none", list);

@@ -186,6 +186,9 @@ enum ks_status args_list_item(const struct cmd_args *a, struct session *s, int i
 /* The edits (insert, delete, replace, swap two neighbours; letters' case
  * aside) from a to b, at most max + 1. */
 int gram_edits(const char *a, const char *b, int max);
+/* How many edits a slip of the word w may be: 0 (no guess) under three
+ * letters, 1 up to four, else 2 (the commands' guess and gram_suggest). */
+int gram_slip_edits(const char *w);
 /* The word of vals[0..n-1] that w is a slip of (one edit for a word of up
  * to four letters, two for a longer one; none for under three, nor when
  * two words are as near), or NULL: "did you mean" in the messages. */

@@ -108,6 +108,20 @@ static void count_hook(lua_State *L, lua_Debug *ar)
 	charge(L, INSN_STEP);
 }
 
+/* suggest(word, kind): the hardpoint name or alias of a corner of that
+ * kind ("double_wishbone") word is a slip of, or nil: the guess the
+ * commands give (gram_suggest). */
+static int l_suggest(lua_State *L)
+{
+	const char *known[2 * SUSP_MAXPTS], *guess;
+	int k = susp_kind_named(luaL_checkstring(L, 2));
+	if (k < 0 || !(guess = gram_suggest(luaL_checkstring(L, 1), known,
+			susp_point_words(susp_layout((enum susp_kind)k), known))))
+		return 0;
+	lua_pushstring(L, guess);
+	return 1;
+}
+
 /* where(level): "chunk:line" of the function at that stack level. */
 static int l_where(lua_State *L)
 {
@@ -896,15 +910,21 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
  * buf ("N6", "strut_box.N1", "antiroll_bar.rate"; "" for none): the
  * vocabulary's and the core's messages name the corner (or "vehicle"),
  * then the field, or say "unknown hardpoint 'NAME'" of one. */
-static void field_of(const char *rest, char *buf, size_t n)
+/* past "unknown hardpoint '" (field, joint) at s: the name's start, or NULL */
+static const char *after_unknown(const char *s)
 {
 	static const char *const unknown[] = { "unknown hardpoint '", "unknown field '", "unknown joint '" };
-	size_t k = 0;
-	const char *q = NULL;
-	buf[0] = 0;
 	for (size_t u = 0; u < sizeof unknown / sizeof unknown[0]; u++)
-		if (!strncmp(rest, unknown[u], strlen(unknown[u])))
-			q = rest + strlen(unknown[u]);
+		if (!strncmp(s, unknown[u], strlen(unknown[u])))
+			return s + strlen(unknown[u]);
+	return NULL;
+}
+
+static void field_of(const char *rest, char *buf, size_t n)
+{
+	size_t k = 0;
+	const char *q = after_unknown(rest);
+	buf[0] = 0;
 	if (!strncmp(rest, "joints ", 7)) /* "joints N51 and N52 coincide": the first */
 		rest += 7;
 	if (!q) {
@@ -918,9 +938,7 @@ static void field_of(const char *rest, char *buf, size_t n)
 		if (strncmp(rest + k, ": ", 2))
 			return;
 		rest += k + 2; /* a table's field may name one of its own: "strut_box: unknown joint 'N2'" */
-		for (size_t u = 0; u < sizeof unknown / sizeof unknown[0]; u++)
-			if (!strncmp(rest, unknown[u], strlen(unknown[u])))
-				q = rest + strlen(unknown[u]);
+		q = after_unknown(rest);
 		if (!q && *rest == '\'')
 			q = rest + 1;
 		if (!q)
@@ -999,7 +1017,7 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 		for (int k = 0; !at && !strchr(field, '.') && k < susp_nkinds(); k++) {
 			int i = susp_point_index((enum susp_kind)k, field);
 			const struct susp_layout *L = susp_layout((enum susp_kind)k);
-			if (i >= 0 && L->alias[i] && strcmp(L->alias[i], field))
+			if (i >= 0 && strcmp(L->alias[i], field))
 				at = lua_field_line(&t, (int)line, L->alias[i]);
 		}
 	}
@@ -1009,37 +1027,6 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 		snprintf(tail, sizeof tail, "%s", end);
 		snprintf(p, sizeof err->msg - (size_t)(p - m), "%d%s", at, tail);
 	}
-}
-
-/* "unknown hardpoint 'N33' (a double_wishbone has ...)": the guess of the
- * name meant, as the commands give one ("; did you mean 'N3'?") */
-static void guess_hardpoint(struct ks_err *err)
-{
-	static const char tag[] = "unknown hardpoint '";
-	char *at = strstr(err->msg, tag), *name, *q, *kind, tail[sizeof err->msg], word[64], kname[64];
-	const struct susp_layout *L;
-	const char *known[2 * SUSP_MAXPTS], *guess;
-	int nk = 0, k;
-	if (!at)
-		return;
-	name = at + strlen(tag);
-	if (!(q = strchr(name, '\'')) || (size_t)(q - name) >= sizeof word || strncmp(q, "' (a ", 5))
-		return;
-	snprintf(word, sizeof word, "%.*s", (int)(q - name), name);
-	kind = q + 5;
-	snprintf(kname, sizeof kname, "%.*s", (int)strcspn(kind, " "), kind);
-	if ((k = susp_kind_named(kname)) < 0)
-		return;
-	L = susp_layout((enum susp_kind)k);
-	for (int i = 0; i < L->npts; i++) {
-		known[nk++] = L->pt[i];
-		if (L->alias[i])
-			known[nk++] = L->alias[i];
-	}
-	if (!(guess = gram_suggest(word, known, nk)))
-		return;
-	snprintf(tail, sizeof tail, "%s", q + 1);
-	snprintf(q + 1, sizeof err->msg - (size_t)(q + 1 - err->msg), "; did you mean '%s'?%s", guess, tail);
 }
 
 /* the file at path, or text of len bytes named path (as vfile_load_text) */
@@ -1061,7 +1048,8 @@ static enum ks_status load(const char *path, const char *text, size_t len, struc
 	push_layouts(L);
 	push_corner_keys(L);
 	lua_pushcfunction(L, l_where);
-	if (lua_pcall(L, 3, 2, 0)) {
+	lua_pushcfunction(L, l_suggest);
+	if (lua_pcall(L, 4, 2, 0)) {
 		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
 		goto done;
 	}
@@ -1088,10 +1076,8 @@ static enum ks_status load(const char *path, const char *text, size_t len, struc
 done:
 	loading = 0;
 	lua_close(L);
-	if (st) {
+	if (st)
 		point_at_field(path, text, len, err);
-		guess_hardpoint(err);
-	}
 	return st;
 }
 

@@ -98,6 +98,17 @@ int susp_point_index(enum susp_kind kind, const char *name)
 	return -1;
 }
 
+int susp_point_words(const struct susp_layout *L, const char *out[2 * SUSP_MAXPTS])
+{
+	int n = 0;
+	for (int i = 0; i < L->npts; i++) {
+		out[n++] = L->pt[i];
+		if (strcmp(L->alias[i], L->pt[i]))
+			out[n++] = L->alias[i];
+	}
+	return n;
+}
+
 int susp_chain_nwrenches(enum chain_kind kind)
 {
 	return kind == CHAIN_ROD ? 1 : 2;

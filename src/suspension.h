@@ -80,6 +80,9 @@ const struct susp_layout *susp_layout(enum susp_kind kind);
 int susp_kind_named(const char *name);
 /* Index of a hardpoint by paper name or alias (case-sensitive), or -1. */
 int susp_point_index(enum susp_kind kind, const char *name);
+/* Every word that names a hardpoint of L, paper names and aliases, into
+ * out; their count (what a slip of a name is a slip of). */
+int susp_point_words(const struct susp_layout *L, const char *out[2 * SUSP_MAXPTS]);
 /* The k-th constraint wrench's name ("N4-N51", "strut N1-N3 at N3"). */
 void susp_wrench_name(const struct susp_layout *L, int k, char *buf, size_t n);
 /* The links of the chains as pairs of points (carrier, body): a rod's, an
