@@ -352,16 +352,11 @@ static void on_line(char *line)
 	le_cb_prompt(prompt());
 }
 
-static void show_progress(double fraction, const char *what)
-{
-	tui_progress(fraction, what);
-}
-
 static void on_progress(struct session *s, double fraction, const char *what)
 {
 	(void)s;
 	tui_check_resize();  /* a resize during a long command redraws at once */
-	fe_progress_paced(fraction, what, show_progress);
+	fe_progress_paced(fraction, what, tui_progress);
 }
 
 /* quit with unsaved changes: the question on the message line, y or n */

@@ -47,6 +47,7 @@ static struct {
 	struct termios tio;         /* the terminal as we found it */
 	int have_tio;
 	int color;
+	struct session *session;    /* the last tui_update's (a resize sizes its charts) */
 	/* records the panels show */
 	struct rec *hp, *corners, *veh, *corn;
 	struct rec *cmp, *geo, *ana;   /* issue 14: compare (a baseline), geometry (issue 10), analyze's axles (11) */
@@ -798,8 +799,7 @@ static int loads_rows(void)
 	return 1 + (have_axles() ? 1 + KS_NAXLES : 0) + (have_wheel_loads() ? 1 + (KS_NCORNERS + 1) / 2 : 0);
 }
 
-/* an axle's roll stiffness (springs, bar and tyres) and its share of the total */
-/* an axle's roll stiffness and its share, as analyze gives them */
+/* an axle's roll stiffness (springs, bar and tyres) and its share, as analyze gives them */
 static void axle_roll(const struct rec *ana, int a, double *k, double *share)
 {
 	*k = num_at(ana, "axles", ks_axle_names[a], "roll_stiffness_Nm_per_deg");
@@ -1235,11 +1235,9 @@ static void free_records(void)
  * commands of other issues: geometry, the elastic parts' keys) */
 static struct rec *fetch_if(struct session *s, const char *cmd)
 {
-	char name[32];
 	struct rec *r = NULL;
 	struct ks_err err;
-	snprintf(name, sizeof name, "%.*s", (int)strcspn(cmd, " "), cmd);
-	if (!cmd_find(name) || cmd_exec(s, cmd, &r, &err)) {
+	if (cmd_exec(s, cmd, &r, &err)) {
 		rec_free(r);
 		return NULL;
 	}
@@ -1265,6 +1263,17 @@ static struct rec *fetch_show(struct session *s, int topic)
 	char cmd[64];
 	snprintf(cmd, sizeof cmd, "%s %s", ks_commands[KC_SHOW].name, ks_show_topics[topic]);
 	return fetch(s, cmd);
+}
+
+/* the room a chart in the terminal has: the output panel, and at least
+ * MIN_CHART_ROWS (or the screen's rows under the title) where it is
+ * shorter, scrolled with PgUp and PgDn: a chart of fewer rows shows no
+ * curve (at 80x24 the panel has 6); after each update and each resize */
+static void chart_room(struct session *s)
+{
+	int screen = LINES - 4 > 6 ? LINES - 4 : 6, least = screen < MIN_CHART_ROWS ? screen : MIN_CHART_ROWS;
+	s->chart_cols = COLS;
+	s->chart_rows = log_rows() - 1 > least ? log_rows() - 1 : least;
 }
 
 void tui_update(struct session *s)
@@ -1300,15 +1309,8 @@ void tui_update(struct session *s)
 		}
 	}
 	draw_all();
-	/* the room a chart in the terminal has: the output panel, and at least
-	 * MIN_CHART_ROWS (or the screen's rows under the title) where it is
-	 * shorter, scrolled with PgUp and PgDn: a chart of fewer rows shows no
-	 * curve (at 80x24 the panel has 6) */
-	s->chart_cols = COLS;
-	{
-		int screen = LINES - 4 > 6 ? LINES - 4 : 6, least = screen < MIN_CHART_ROWS ? screen : MIN_CHART_ROWS;
-		s->chart_rows = log_rows() - 1 > least ? log_rows() - 1 : least;
-	}
+	T.session = s;
+	chart_room(s);
 	refresh();
 }
 
@@ -1587,6 +1589,8 @@ void tui_resize(void)
 		return;
 	layout();
 	place_view();
+	if (T.session)
+		chart_room(T.session);
 	clear();            /* repaint every cell */
 	draw_all();
 	refresh();
