@@ -123,7 +123,6 @@ static void spec_2d(const struct rec *chart, struct plot_spec *sp)
 		s = &sp->series[sp->nseries++];
 		s->column = c->key;
 		s->title = c->label ? c->label : c->key;
-		s->unit = c->unit;
 		s->panel = p;
 		count[p]++;
 	}
@@ -330,13 +329,11 @@ static void line_part(const vec3 p, const vec3 d, const vec3 near, double lo, do
 			b[j] = p[j] + tb * d[j];
 		}
 	} else {
-		vec3 q;
-		double t;
-		v3_sub(near, p, q);
-		t = v3_dot(q, d);
+		vec3 foot;
+		scr_line_nearest(p, d, near, foot);
 		for (int j = 0; j < 3; j++) {
-			a[j] = p[j] + (t - half) * d[j];
-			b[j] = p[j] + (t + half) * d[j];
+			a[j] = foot[j] - half * d[j];
+			b[j] = foot[j] + half * d[j];
 		}
 	}
 }

@@ -220,8 +220,12 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			if (s->title) {
 				/* which curves the right axis is; in the terminal the
 				 * unit too (a text chart draws no vertical axis title) */
-				char t[200];
-				const char *u = sp->text_rows > 0 && s->unit && !strstr(s->title, s->unit) ? s->unit : NULL;
+				char t[200], paren[48];
+				const struct rec *m = rows->first ? member(rows->first, s->column) : NULL;
+				const char *u = sp->text_rows > 0 && m ? m->unit : NULL;
+				snprintf(paren, sizeof paren, "(%s)", u ? u : "");
+				if (u && strstr(s->title, paren)) /* "FL wheel travel (mm, + bump)" says it already */
+					u = NULL;
 				if (u)
 					snprintf(t, sizeof t, "%s (%s%s)", s->title, u, s->y2 ? ", right axis" : "");
 				else
@@ -498,17 +502,11 @@ static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const str
 		sb_puts(b, "}\n");
 }
 
+/* what a scratch file holds, from its start */
 static char *read_all(int fd)
 {
-	struct sbuf b = { 0 };
-	char buf[8192];
-	ssize_t n;
-	if (lseek(fd, 0, SEEK_SET) < 0)
-		return sb_take(&b);
-	while ((n = read(fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
-		for (ssize_t i = 0; i < n; i++)
-			sb_putc(&b, buf[i]);
-	return sb_take(&b);
+	struct sbuf none = { 0 };
+	return lseek(fd, 0, SEEK_SET) < 0 ? sb_take(&none) : sb_read_fd(fd, NULL);
 }
 
 static int temp_fd(void)

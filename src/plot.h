@@ -29,7 +29,6 @@ struct plot_series {
 	const char *with;    /* gnuplot style ("lines lw 2 lc rgb '#d62728'"), NULL: default */
 	int labels;          /* 3-D: draw the row key `point` as text at each row */
 	int y2;              /* issue 14, 2-D: on the panel's second (right) axis, autoscaled apart */
-	const char *unit;    /* 2-D: its values' unit (in the key of a chart in the terminal), NULL: none */
 	int arrows;          /* issue 14, 3-D: each segment an arrow from its first row to its second */
 };
 

@@ -1,10 +1,13 @@
 /* sbuf.c - growable string buffer. */
 #include "sbuf.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static void reserve(struct sbuf *b, size_t extra)
 {
@@ -147,17 +150,26 @@ const char *num_fixed(char *buf, size_t n, double x, int dec)
 	return buf;
 }
 
+char *sb_read_fd(int fd, size_t *len)
+{
+	struct sbuf b = { 0 };
+	char buf[8192];
+	ssize_t n;
+	while ((n = read(fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
+		if (n > 0)
+			sb_putn(&b, buf, (size_t)n);
+	if (len)
+		*len = b.len;
+	return sb_take(&b);
+}
+
 char *sb_read_file(const char *path, size_t *len)
 {
-	FILE *f = fopen(path, "rb");
-	struct sbuf b = { 0 };
-	char buf[4096];
-	size_t n;
-	if (!f)
+	int fd = open(path, O_RDONLY | O_CLOEXEC);
+	char *s;
+	if (fd < 0)
 		return NULL;
-	while ((n = fread(buf, 1, sizeof buf, f)) > 0)
-		sb_putn(&b, buf, n);
-	fclose(f);
-	*len = b.len;
-	return sb_take(&b);
+	s = sb_read_fd(fd, len);
+	close(fd);
+	return s;
 }

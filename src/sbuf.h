@@ -17,6 +17,9 @@ char *sb_take(struct sbuf *b); /* the string (never NULL); the buffer is reset *
 /* The whole file at path, NUL-terminated (its length in *len), or NULL
  * when it cannot be opened. */
 char *sb_read_file(const char *path, size_t *len);
+/* The rest of what fd reads, NUL-terminated (its length in *len when len
+ * is not NULL). */
+char *sb_read_fd(int fd, size_t *len);
 
 /* The bytes of the UTF-8 character at s (1 to 4), or 0 if s does not start
  * with one (a stray byte, an overlong form, a surrogate, beyond U+10FFFF). */
