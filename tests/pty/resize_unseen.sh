@@ -21,6 +21,10 @@ wait_for '\| 90x30 \|' "the status bar after the unannounced resize"
 wait_in 'sed -n 29p' '\| 90x30 \|' "the 29th row (the status bar above the command line)"
 long=$(screen | head -30 | sed 's/ *$//' | awk 'length($0) > 90' | head -1)
 [ -z "$long" ] || fail "a row wider than 90 columns after the resize: $long"
+# a chart drawn in the terminal right after it is sized for the new screen (its
+# record's size: 90 columns), not for the 120 columns the workbench started in
+keys 'r = kinestat.plot("travel", "FL", -10, 10, 10, "to", "terminal"); print("chart " .. r.size[1] .. " columns")' Enter
+wait_for '^chart 90 columns' "the chart's width after the resize"
 keys 'corner 3.0' Enter
 wait_for '^done: corner 3\.0' "a command after the resize"
 keys 'quit' Enter
