@@ -2,7 +2,9 @@
 # (issue 11), sourced after tests/lib.sh: variant NAME FRONT REAR writes
 # $T/NAME.lua, vehicles/zhou2020.lua with the line FRONT added to its front
 # suspension and REAR to its rear one (either may be empty).
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+# (under /tmp whatever TMPDIR says: a message names the whole path only
+# while it is shorter than Lua's chunk names)
+T=$(mktemp -d /tmp/ks_rollstiff.XXXXXX); trap 'rm -rf "$T"' EXIT
 variant() {
   awk -v f="$2" -v r="$3" '{ print }
     /front = double_wishbone \{/ && f != "" { print "    " f "," }

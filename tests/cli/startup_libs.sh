@@ -18,9 +18,9 @@ nm "$KS" 2>/dev/null | grep -q '_gfortrani_init_units' && fail "the Fortran run-
 # linker's own account of the libraries it opened)
 LD_DEBUG=files "$KS" -v vehicles/zhou2020.lua -e 'opt strut front' > /tmp/ks_startup_opt.$$ 2>&1
 grep -q 'file=libnlopt' /tmp/ks_startup_opt.$$ || fail "opt strut front did not open NLopt: $(tail -3 /tmp/ks_startup_opt.$$)"
-grep -Eq 'gain +31\.57' /tmp/ks_startup_opt.$$ || fail "opt strut front: no gain of 31.57 %: $(grep gain /tmp/ks_startup_opt.$$)"
+grep -Eq '^K after \(eq\. 36\) +29\.19[0-9]* +N/mm$' /tmp/ks_startup_opt.$$ || fail "opt strut front: no K after of 29.19 N/mm (Table 6): $(grep K /tmp/ks_startup_opt.$$)"
 LD_DEBUG=files "$KS" -v vehicles/zhou2020.lua -e 'corner 3.0' > /tmp/ks_startup_corner.$$ 2>&1
 grep -q 'file=libnlopt' /tmp/ks_startup_corner.$$ && fail "corner 3.0 opened NLopt"
-grep -Eq '^roll +3\.05' /tmp/ks_startup_corner.$$ || fail "corner 3.0: no roll of 3.05 deg: $(grep -i roll /tmp/ks_startup_corner.$$ | head -2)"
+grep -Eq '^roll +3\.0526 +deg$' /tmp/ks_startup_corner.$$ || fail "corner 3.0: no roll of 3.0526 deg (3.053 of the cornering table): $(grep -i roll /tmp/ks_startup_corner.$$ | head -2)"
 rm -f /tmp/ks_startup_opt.$$ /tmp/ks_startup_corner.$$
 finish
