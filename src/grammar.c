@@ -792,7 +792,9 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 				break;
 			continue;
 		}
-		if (eq && eq > w && (o = find_opt(f, w, (size_t)(eq - w), O_VALUE))) {
+		/* key=VALUE, and so a two-word option given as one (Lua's { to = "terminal" }) */
+		if (eq && eq > w && ((o = find_opt(f, w, (size_t)(eq - w), O_VALUE)) ||
+		                     (o = find_opt(f, w, (size_t)(eq - w), O_KEYWORD)))) {
 			if ((st = add_arg(out, c, f, o->key, o->val.id, &g, err)))
 				return st;
 			if (!eq[1])

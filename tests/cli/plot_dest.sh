@@ -45,5 +45,13 @@ grep -q "set output '/dev/fd/3'" $D/script && ! grep -q "s\.png" $D/script \
   || fail "the file name reached gnuplot's script"
 grep -q 'set terminal pngcairo size 800,600' $D/script && grep -q 'set terminal png size 800,600' $D/script \
   || fail "PNG: pngcairo, else png"
+# a two-word option as one word: to=terminal, and Lua's { to = "terminal", size = "70x20" }
+fake env -u DISPLAY -u WAYLAND_DISPLAY FAKE_TERM=dumb "$KSABS" -v $V -e 'plot travel FL -10 10 10 to=terminal size=70x20' \
+  > $D/out 2> $D/err || fail "to=terminal: $(cat $D/err)"
+grep -q 'set terminal dumb size 70,20' $D/script || fail "to=terminal size=70x20: not dumb at 70x20: $(grep terminal $D/script)"
+fake env -u DISPLAY -u WAYLAND_DISPLAY FAKE_TERM=dumb "$KSABS" -v $V -s /dev/stdin > $D/out 2> $D/err <<'LUA' || fail "Lua { to = ... }: $(cat $D/err)"
+local r = kinestat.plot("travel", "FL", -10, 10, 10, { to = "terminal", size = "70x20" })
+assert(r.size[1] == 70 and r.size[2] == 20, "the chart's size")
+LUA
 rm -rf $D
 finish
