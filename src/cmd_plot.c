@@ -677,7 +677,8 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 
 enum ks_status cmd_plot(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	struct plot_target t = { .dest = PLOT_AUTO, .term_cols = s->chart_cols, .term_rows = s->chart_rows };
+	struct plot_target t = { .dest = PLOT_AUTO, .term_cols = s->chart_cols, .term_rows = s->chart_rows,
+		.interrupted = s->interrupted };
 	const struct garg *dest = args_get(a, A_DEST), *size = args_get(a, A_SIZE);
 	struct plot_done done;
 	struct chart ch;

@@ -18,6 +18,7 @@
 #include <string.h>
 #include <strings.h>
 #include <sys/ioctl.h>
+#include <sys/select.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -550,18 +551,78 @@ static void gnuplot_message(const char *text, char *out, size_t n)
 	snprintf(out, n, "%.*s", (int)(bestlen < 300 ? bestlen : 300), best);
 }
 
-static int write_all(int fd, const char *s, size_t n)
+/* Ctrl-C while gnuplot runs.  SIGINT and SIGCHLD are blocked from before
+ * the fork until gnuplot is done and let through only inside pselect, so
+ * that a signal between a look at the flag and the wait is not lost: the
+ * wait returns, the flag is looked at again.  A gnuplot that never reads
+ * or never ends is so stopped by a Ctrl-C as any other long run. */
+struct gp_wait {
+	volatile sig_atomic_t *stop;  /* the session's Ctrl-C flag, or NULL */
+	sigset_t mask;                /* the signal mask while waiting */
+};
+
+static int stopped(const struct gp_wait *g)
+{
+	return g->stop && *g->stop;
+}
+
+/* until fd (-1: none) can be written or a signal has come */
+static void wait_signal(const struct gp_wait *g, int fd)
+{
+	fd_set w;
+	FD_ZERO(&w);
+	if (fd >= 0)
+		FD_SET(fd, &w);
+	pselect(fd >= 0 ? fd + 1 : 0, NULL, fd >= 0 ? &w : NULL, NULL, NULL, &g->mask);
+}
+
+/* n bytes of s to the pipe fd (O_NONBLOCK): 0, 1 stopped by Ctrl-C, or -1
+ * with errno (EPIPE: gnuplot closed its input) */
+static int write_all(const struct gp_wait *g, int fd, const char *s, size_t n)
 {
 	while (n > 0) {
-		ssize_t w = write(fd, s, n);
-		if (w < 0 && errno == EINTR)
-			continue;
-		if (w <= 0)
+		ssize_t w;
+		if (stopped(g))
+			return 1;
+		w = write(fd, s, n);
+		if (w > 0) {
+			s += w;
+			n -= (size_t)w;
+		} else if (w < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+			wait_signal(g, fd);
+		} else if (!(w < 0 && errno == EINTR)) {
 			return -1;
-		s += w;
-		n -= (size_t)w;
+		}
 	}
 	return 0;
+}
+
+/* gnuplot's exit status in *status (-1: none to be had): 0, or 1 when
+ * Ctrl-C stopped the wait (gnuplot killed and reaped) */
+static int wait_gnuplot(const struct gp_wait *g, pid_t pid, int *status)
+{
+	for (;;) {
+		pid_t r = waitpid(pid, status, WNOHANG);
+		if (r == pid)
+			return 0;
+		if (r < 0 && errno != EINTR) {
+			*status = -1;
+			return 0;
+		}
+		if (stopped(g)) {
+			kill(pid, SIGKILL);
+			while (waitpid(pid, status, 0) < 0 && errno == EINTR)
+				;
+			return 1;
+		}
+		if (r == 0)
+			wait_signal(g, -1); /* until SIGCHLD or SIGINT */
+	}
+}
+
+static void on_sigchld(int sig)
+{
+	(void)sig; /* (it only wakes wait_signal) */
 }
 
 /* gnuplot opens the file itself: say early, and by name, when it cannot */
@@ -600,10 +661,13 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 	char msg[320];
 	struct sbuf b = { 0 };
 	char *script, *body, *outtext, *errtext;
-	int pfd[2], outfd, errfd, status = 0, wfail = 0, werr = 0;
-	struct sigaction ign, old;
+	int pfd[2], outfd, errfd, status = 0, wfail = 0, werr = 0, intr;
+	struct sigaction ign, old, chld, old_chld;
+	struct gp_wait g;
+	sigset_t block, old_mask;
 	pid_t pid;
 
+	g.stop = t->interrupted;
 	terminal_lines(&b, sp, t, done);
 	{ /* issue 14: the title broken to the chart's width (about 8 pixels a character) */
 		struct plot_spec wrapped = *sp;
@@ -635,10 +699,32 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		free(script);
 		return ks_fail(err, KS_EIO, "cannot make a pipe or temporary file for gnuplot: %s", strerror(e));
 	}
+	if (pfd[1] >= FD_SETSIZE || fcntl(pfd[1], F_SETFL, O_NONBLOCK)) { /* (pselect's limit) */
+		close(pfd[0]);
+		close(pfd[1]);
+		close(outfd);
+		close(errfd);
+		free(script);
+		return ks_fail(err, KS_EIO, "cannot make a pipe for gnuplot: too many open files");
+	}
+	sigemptyset(&block);
+	sigaddset(&block, SIGCHLD);
+	if (g.stop) /* (without a flag a Ctrl-C ends the process, as anywhere else) */
+		sigaddset(&block, SIGINT);
+	pthread_sigmask(SIG_BLOCK, &block, &old_mask);
+	g.mask = old_mask;
+	sigdelset(&g.mask, SIGCHLD);
+	memset(&chld, 0, sizeof chld);
+	chld.sa_handler = on_sigchld;
+	chld.sa_flags = SA_NOCLDSTOP;
+	sigemptyset(&chld.sa_mask);
+	sigaction(SIGCHLD, &chld, &old_chld);
 	fflush(NULL);
 	pid = fork();
 	if (pid < 0) {
 		int e = errno;
+		sigaction(SIGCHLD, &old_chld, NULL);
+		pthread_sigmask(SIG_SETMASK, &old_mask, NULL);
 		close(pfd[0]);
 		close(pfd[1]);
 		close(outfd);
@@ -650,6 +736,8 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		char *args[] = { "gnuplot", NULL };
 		int c = chart >= 0 ? fcntl(chart, F_DUPFD, 10) : -1;
 		signal(SIGPIPE, SIG_DFL);
+		sigaction(SIGCHLD, &old_chld, NULL);
+		pthread_sigmask(SIG_SETMASK, &old_mask, NULL);
 		dup2(pfd[0], STDIN_FILENO);
 		dup2(outfd, STDOUT_FILENO);
 		dup2(errfd, STDERR_FILENO);
@@ -670,18 +758,24 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 	ign.sa_handler = SIG_IGN;
 	sigemptyset(&ign.sa_mask);
 	sigaction(SIGPIPE, &ign, &old);
-	if (write_all(pfd[1], script, strlen(script))) {
+	intr = write_all(&g, pfd[1], script, strlen(script));
+	if (intr < 0) {
 		wfail = 1;
 		werr = errno;
 	}
 	close(pfd[1]);
 	sigaction(SIGPIPE, &old, NULL);
 	free(script);
-	while (waitpid(pid, &status, 0) < 0)
-		if (errno != EINTR) {
-			status = -1;
-			break;
-		}
+	intr = wait_gnuplot(&g, pid, &status) || intr > 0;
+	sigaction(SIGCHLD, &old_chld, NULL);
+	pthread_sigmask(SIG_SETMASK, &old_mask, NULL); /* (a SIGINT that waited is handled here) */
+	if (intr) {
+		close(outfd);
+		close(errfd);
+		return ks_fail(err, KS_EINTR, "interrupted (Ctrl-C) before gnuplot (%s) finished the chart: it was "
+			"stopped%s%s%s", gp, t->dest == PLOT_FILE ? "; '" : "", t->dest == PLOT_FILE ? t->file : "",
+			t->dest == PLOT_FILE ? "' is unchanged" : "");
+	}
 	outtext = read_all(outfd);
 	errtext = read_all(errfd);
 	close(outfd);

@@ -17,6 +17,8 @@
 #include "record.h"
 #include "status.h"
 
+#include <signal.h>
+
 #define PLOT_MAXSERIES 24
 #define PLOT_MAXPANELS 4
 #define PLOT_WIDTH 800   /* default size of a file or window, pixels */
@@ -71,6 +73,7 @@ struct plot_target {
 	int width, height;     /* pixels (characters on the terminal); 0: default */
 	int term_cols, term_rows; /* issue 14: a terminal chart's size when none is given (the dashboard's
 	                           * panel); 0: the terminal's */
+	volatile sig_atomic_t *interrupted; /* set by Ctrl-C (the session's flag): gnuplot is stopped; or NULL */
 };
 
 struct plot_done {
@@ -92,8 +95,9 @@ char *plot_script(const struct plot_spec *spec, const struct rec *rows);
 /* Draw the chart with the gnuplot found on PATH.  Fails with a message when
  * gnuplot is missing, cannot be started, closes its input or exits with an
  * error (its message quoted, without the command's name: the caller's);
- * SIGPIPE is ignored while writing.  done->text must be freed by the
- * caller. */
+ * SIGPIPE is ignored while writing.  A Ctrl-C (t->interrupted set) while
+ * gnuplot reads or draws stops it (killed) and fails with KS_EINTR, a
+ * file's chart left as it was.  done->text must be freed by the caller. */
 enum ks_status plot_draw(const struct plot_spec *spec, const struct rec *rows,
 		const struct plot_target *t, struct plot_done *done, struct ks_err *err);
 
