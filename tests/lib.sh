@@ -42,4 +42,25 @@ err() { cat /tmp/ks_err.$$; }
 # expect_err_match REGEX : stderr of the last expect_exit matches
 expect_err_match() { grep -Eq -- "$1" /tmp/ks_err.$$ || fail "stderr does not match /$1/: $(head -c 300 /tmp/ks_err.$$)"; }
 expect_out_match() { grep -Eq -- "$1" /tmp/ks_out.$$ || fail "stdout does not match /$1/: $(head -c 300 /tmp/ks_out.$$)"; }
+# poll CMD...: run CMD until it succeeds, every 0.1 s, at most about 30 s
+# (a machine four times slower than ours, and loaded, is still far inside
+# it); CMD's last status.  What a test waits for is a condition that must
+# come, never a delay.
+poll() { i=0; until "$@"; do [ $i -ge 300 ] && return 1; sleep 0.1; i=$((i + 1)); done; }
+# wait_for REGEX [WHAT [FILE]]: poll until a line of FILE matches REGEX or,
+# without FILE, a line of the tmux pane's screen (screen, tests/tmux.sh,
+# the last one seen in $tmp/screen); 0, or a failure that names WHAT and
+# shows what was there, and 1
+wait_for() {
+  f=${3:-$tmp/screen}
+  poll seen_in "$1" "$3" && return 0
+  fail "${2:-the screen} never showed /$1/; it was:"; cat -v "$f" 2>/dev/null | tail -n 60 | sed 's/^/     | /'
+  return 1
+}
+seen_in() { [ -n "$2" ] || screen > "$tmp/screen" 2>/dev/null; grep -Eaq -- "$1" "${2:-$tmp/screen}" 2>/dev/null; }
+# (Linux) process PID is stopped (SIGSTOP: a test hook's, README); signal
+# number N is pending for it (sent, not yet handled: it will be, before the
+# process runs on)
+stopped() { [ "$(sed 's/.*) //; s/ .*//' "/proc/$1/stat" 2>/dev/null)" = T ]; }
+pending() { m=$(sed -n 's/^ShdPnd:[[:space:]]*//p' "/proc/$1/status" 2>/dev/null); [ -n "$m" ] && [ $((0x$m >> ($2 - 1) & 1)) = 1 ]; }
 finish() { rm -f /tmp/ks_out.$$ /tmp/ks_err.$$; [ "$fails" = 0 ]; }

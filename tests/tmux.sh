@@ -4,8 +4,7 @@
 # that the user's tmux, ~/.kinestat_history and ~/.inputrc are never
 # touched; every wait polls the screen in a bounded loop (nothing depends
 # on timing).
-fails=0
-fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
+# (after tests/lib.sh: its fail, poll and wait_for)
 tmp=$(mktemp -d /tmp/ks_pty.XXXXXX)
 SOCK="ks_pty_$$"; socks=""
 T() { tmux -L "$SOCK" -f /dev/null "$@"; }
@@ -21,38 +20,23 @@ trap cleanup EXIT
 args=""              # the options start passes to kinestat
 wrap=""              # a program start runs kinestat under (tests/pty/quiet_resize)
 screen() { T capture-pane -p -N -t ks; }
-# wait_for REGEX [WHAT]: poll the screen until REGEX shows (at most ~15 s)
-wait_for() {
-  i=0
-  while [ $i -lt 150 ]; do
-    screen > "$tmp/screen" 2>/dev/null
-    grep -Eq -- "$1" "$tmp/screen" && return 0
-    sleep 0.1; i=$((i + 1))
-  done
-  fail "${2:-screen} never showed /$1/; the screen was:"; sed 's/^/     | /' "$tmp/screen"; return 1
-}
 # the line of the cursor (the command line) matches REGEX
 wait_cmdline() {
-  i=0
-  while [ $i -lt 150 ]; do
-    y=$(T display -p -t ks '#{cursor_y}' 2>/dev/null)
-    screen | sed -n "$((${y:-0} + 1))p" > "$tmp/line" 2>/dev/null
-    grep -Eq -- "$1" "$tmp/line" && return 0
-    sleep 0.1; i=$((i + 1))
-  done
+  poll cmdline_is "$1" && return 0
   fail "the command line never showed /$1/ (it shows: $(cat "$tmp/line"))"; return 1
 }
+cmdline_is() {
+  y=$(T display -p -t ks '#{cursor_y}' 2>/dev/null)
+  screen 2>/dev/null | sed -n "$((${y:-0} + 1))p" > "$tmp/line"
+  grep -Eq -- "$1" "$tmp/line"
+}
 # wait_in FILTER REGEX [WHAT]: poll until what FILTER (a command word and its
-# arguments, reading the screen) prints matches REGEX (at most ~15 s)
+# arguments, reading the screen) prints matches REGEX
 wait_in() {
-  i=0
-  while [ $i -lt 150 ]; do
-    screen 2>/dev/null | $1 > "$tmp/view"
-    grep -Eq -- "$2" "$tmp/view" && return 0
-    sleep 0.1; i=$((i + 1))
-  done
+  poll filtered_is "$1" "$2" && return 0
   fail "${3:-the screen} never showed /$2/; it was:"; sed 's/^/     | /' "$tmp/view"; return 1
 }
+filtered_is() { screen 2>/dev/null | $1 > "$tmp/view"; grep -Eq -- "$2" "$tmp/view"; }
 # filters: the screen with wrapped rows (indented by two) joined to the row
 # before and runs of spaces squeezed; the output panel's first row; the N
 # rows above the status bar
@@ -61,7 +45,7 @@ top() { awk '/^-- output/ { getline; print; exit }'; }
 above() { awk -v n="$1" '/\| [0-9]+x[0-9]+ \|/ { for (k = NR - n; k < NR; k++) print row[k]; exit } { row[NR] = $0 }'; }
 # TEXT as an extended regular expression that matches just TEXT
 literal() { printf '%s\n' "$1" | sed 's/[][\.*^$(){}+?|]/\\&/g'; }
-wait_file() { i=0; while [ $i -lt 150 ] && [ ! -s "$1" ]; do sleep 0.1; i=$((i + 1)); done; [ -s "$1" ]; }
+wait_file() { poll test -s "$1"; }
 keys() { T send-keys -t ks "$@"; }
 # start NAME [ENV...]: the workbench on the paper's vehicle in a 120x40 pane;
 # on exit the pane's shell writes the exit status and the terminal state
@@ -72,7 +56,7 @@ cd "$PWD"
 trap : INT   # the pane's shell outlives a Ctrl-C meant for the workbench
 ulimit -c 0  # the SIGSEGV case leaves no core file
 stty -g > "$tmp/$name.before"
-env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* sh -c 'echo \$\$ > "$tmp/$name.pid"; exec $wrap ./kinestat $args vehicles/zhou2020.lua'
+env HOME="$tmp" KINESTAT_HISTORY="$tmp/history" INPUTRC="$tmp/inputrc" TERM=screen $* sh -c 'echo \$\$ > "$tmp/$name.pid"; exec $wrap $KS $args vehicles/zhou2020.lua'
 echo \$? > "$tmp/$name.exit"
 stty -g > "$tmp/$name.after"
 sleep 300
