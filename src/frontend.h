@@ -28,11 +28,19 @@ void fe_error_msg(const char *msg);
  * traceback after the first line to standard error, the output panel). */
 extern void (*fe_error_hook)(const char *msg);
 
+/* a test hook's value: the environment variable name as a number >= 0,
+ * else -1 (unset, empty or not a number) */
+long fe_test_env(const char *name);
 /* the one clock of the front ends: CLOCK_MONOTONIC in milliseconds */
 double fe_now_ms(void);
 /* A command's progress (session_progress) at the pace a person can read:
  * shown through show() once a run has taken 0.3 s, then every 0.05 s; the
- * end (what NULL) shows "done" if anything was shown. */
+ * end (what NULL) shows "done" if anything was shown.  For the tests
+ * (README: the tests' hooks), from the environment:
+ * KINESTAT_TEST_PROGRESS_MS=N shows it after N ms and then every N ms (0:
+ * at every poll); KINESTAT_TEST_STOP_AT=K stops the process (SIGSTOP) at
+ * the K-th report of a run, once it is shown, for the test to look at the
+ * screen and resume it (SIGCONT); once in the process. */
 void fe_progress_paced(double fraction, const char *what, void (*show)(double fraction, const char *what));
 /* A session's progress hook: fe_progress_paced on one line of stderr,
  * "what NN%" redrawn in place, cleared at the end (a terminal's stderr:

@@ -3,6 +3,7 @@
 #include "grammar.h"
 #include "lua_scan.h"
 #include "sbuf.h"
+#include "session.h"
 #include "antiroll.h"
 #include "compliance.h"
 
@@ -31,6 +32,7 @@ struct budget {
 	size_t used;
 	long insns;      /* instructions, and the steps of library loops */
 	long clock_at;   /* insns when the clock was last read */
+	long polls;      /* the clock's readings (the test hook's polls, session.h) */
 	double deadline; /* CLOCK_MONOTONIC, ms */
 	int denied;      /* an allocation was refused */
 	int tripped;     /* a limit was hit: no pcall of the file may catch it */
@@ -94,6 +96,7 @@ static void charge(lua_State *L, long n)
 	}
 	if (b->insns - b->clock_at >= INSN_STEP) {
 		b->clock_at = b->insns;
+		session_test_poll(++b->polls);
 		if (now_ms() > b->deadline) {
 			b->tripped = 1;
 			luaL_error(L, "the vehicle file runs too long (more than %d s): a vehicle file is data, not a program",

@@ -234,6 +234,11 @@ int main(int argc, char **argv)
 		status = 1;
 		goto out;
 	}
+	/* the tests' hook (README: the tests' hooks): a run interrupted at a
+	 * known step; armed after the vehicle given on the command line has
+	 * loaded, where no Ctrl-C is handled yet, for the runs of the -e
+	 * lines, the study or the workbench, each under its SIGINT handler */
+	session_interrupt_at(fe_test_env("KINESTAT_TEST_INTERRUPT_AT"));
 	if (ncmds)
 		status = run_lines(&s, cmds, ncmds, o.json);
 	/* quit (an -e command) ends the session: no study, no workbench after it */

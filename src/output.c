@@ -6,6 +6,7 @@
 #include "sbuf.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -101,25 +102,49 @@ void fe_error(const struct ks_err *err)
 #define PROGRESS_AFTER_MS 300
 #define PROGRESS_EVERY_MS 50
 
+long fe_test_env(const char *name)
+{
+	const char *v = getenv(name);
+	char *end;
+	long n;
+	if (!v || !*v)
+		return -1;
+	errno = 0;
+	n = strtol(v, &end, 10);
+	return *end || errno || n < 0 ? -1 : n;
+}
+
 void fe_progress_paced(double fraction, const char *what, void (*show)(double fraction, const char *what))
 {
-	static double next;
+	static double next, after = -1, every;
 	static int running, shown;
+	static long reports, stop_at = -1;
 	double t = fe_now_ms();
+	if (after < 0) { /* the tests' hooks (frontend.h) */
+		long ms = fe_test_env("KINESTAT_TEST_PROGRESS_MS");
+		after = ms >= 0 ? (double)ms : PROGRESS_AFTER_MS;
+		every = ms >= 0 ? (double)ms : PROGRESS_EVERY_MS;
+		stop_at = fe_test_env("KINESTAT_TEST_STOP_AT");
+	}
 	if (!what) { /* the end */
 		if (shown)
 			show(1.0, "done");
 		running = shown = 0;
+		reports = 0;
 		return;
 	}
 	if (!running) {
 		running = 1;
-		next = t + PROGRESS_AFTER_MS;
+		next = t + after;
 	}
 	if (t >= next) {
 		show(fraction, what);
-		next = t + PROGRESS_EVERY_MS;
+		next = t + every;
 		shown = 1;
+	}
+	if (++reports == stop_at) { /* once: the test looks, then resumes the process */
+		stop_at = -1;
+		raise(SIGSTOP);
 	}
 }
 

@@ -2,6 +2,7 @@
 #include "session.h"
 #include "record.h"
 
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,6 +37,8 @@ int session_interrupted(const struct session *s)
 
 void session_progress(struct session *s, double fraction, const char *what)
 {
+	if (!what)
+		s->polls = 0; /* the end of a run */
 	if (s->progress)
 		s->progress(s, fraction, what);
 }
@@ -55,8 +58,24 @@ enum ks_status session_commit(struct session *s, const struct vehicle *next, con
 	return st;
 }
 
+static long interrupt_at;
+
+void session_interrupt_at(long k)
+{
+	interrupt_at = k > 0 ? k : 0;
+}
+
+void session_test_poll(long n)
+{
+	if (interrupt_at && n == interrupt_at) {
+		interrupt_at = 0;
+		raise(SIGINT); /* the front end's handler has run when raise returns */
+	}
+}
+
 int session_poll(struct session *s, int *stopped, double fraction, const char *what)
 {
+	session_test_poll(++s->polls);
 	if (session_interrupted(s)) {
 		if (stopped)
 			*stopped = 1;

@@ -47,6 +47,7 @@ struct session {
 	/* issue 14: the room the front end has for a chart in the terminal (the
 	 * dashboard's output panel), characters; 0: the terminal's */
 	int chart_cols, chart_rows;
+	long polls;                    /* the polls of the long run going on (session_poll) */
 };
 
 void session_init(struct session *s);
@@ -58,8 +59,19 @@ int  session_interrupted(const struct session *s);
 void session_progress(struct session *s, double fraction, const char *what);
 /* The poll of a long run (par_run's, an optimiser's, a travel's): 1, and
  * *stopped set (if not NULL), when Ctrl-C asks it to stop; else 0, the
- * progress reported as session_progress. */
+ * progress reported as session_progress.  A run's polls are counted from
+ * 1 until its end (session_progress with what NULL), for the test hook
+ * below. */
 int  session_poll(struct session *s, int *stopped, double fraction, const char *what);
+/* A test's hook, armed by the front end (which reads it from the
+ * environment): the first long run that reaches its k-th poll raises
+ * SIGINT on the process there, so that a test sees the real Ctrl-C path
+ * stop a run at a known step; then the hook is spent.  0: none.  A
+ * vehicle file's run counts its looks at its own clock as its polls
+ * (session_test_poll). */
+void session_interrupt_at(long k);
+/* the n-th poll of a run: SIGINT if the hook is armed for it */
+void session_test_poll(long n);
 /* Make next the live model (checked, undoable); results computed on the old
  * model are dropped.  The one way a command changes the model. */
 enum ks_status session_commit(struct session *s, const struct vehicle *next, const char *what,

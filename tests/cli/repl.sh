@@ -110,13 +110,16 @@ expect_out_match '^study batch 3\.0151$'
 expect_exit 1 "$KS" -v "$V" -s "$tmp/bad.lua"
 expect_err_match 'in a study'
 
-# Ctrl-C (SIGINT) stops a study run by -s: a traceback and exit status 1
+# Ctrl-C (SIGINT) stops a study run by -s: a traceback and exit status 1.
+# Once the study has printed, it is in its endless loop, under the handler
+# (installed before it started), whose hook the loop meets: one SIGINT
+# then, whenever it comes, stops it
 printf 'print("start"); io.stdout:flush()\nwhile true do end\n' > "$tmp/loop.lua"
 : > "$tmp/sout"; : > "$tmp/serr"
 "$KS" -v "$V" -s "$tmp/loop.lua" > "$tmp/sout" 2> "$tmp/serr" &
 pid=$!
-i=0; while [ $i -lt 300 ] && ! grep -q '^start$' "$tmp/sout"; do sleep 0.05; i=$((i + 1)); done
-kill -INT $pid
+wait_for '^start$' "-s: the study's start" "$tmp/sout"
+kill -s INT $pid
 wait $pid; st=$?
 [ $st = 1 ] || fail "-s after SIGINT: exit status $st, want 1"
 grep -q 'interrupted!' "$tmp/serr" || fail "-s after SIGINT: no 'interrupted!' ($(cat "$tmp/serr"))"
@@ -138,17 +141,17 @@ expect_exit 0 env KINESTAT_INIT="$tmp/other.lua" "$KS" "$V" < /dev/null
 expect_out_match '^other init$'
 rm -rf "$tmp/.config"
 
-# SIGINT stops a running chunk; the session goes on with the model intact
+# SIGINT stops a running chunk; the session goes on with the model intact.
+# The chunk prints, then loops for ever: once its line shows, it runs (the
+# print and the loop are one chunk), and one SIGINT stops it
 mkfifo "$tmp/fifo"; : > "$tmp/out"; : > "$tmp/err"
 "$KS" "$V" > "$tmp/out" 2> "$tmp/err" < "$tmp/fifo" &
 pid=$!
 exec 3> "$tmp/fifo"
-printf 'set front.N3 1401.5 420 700\nprint("start")\nwhile true do end\n' >&3
-i=0; while [ $i -lt 300 ] && ! grep -q '^start$' "$tmp/out"; do sleep 0.05; i=$((i + 1)); done
-grep -q '^start$' "$tmp/out" || fail "the workbench did not start the chunk"
-# SIGINT until the chunk reports it stopped (the first may come before the loop)
-i=0; while [ $i -lt 200 ] && ! grep -q 'interrupted' "$tmp/err"; do kill -INT $pid; sleep 0.05; i=$((i + 1)); done
-grep -q 'interrupted' "$tmp/err" || fail "SIGINT did not stop the loop: $(cat "$tmp/err")"
+printf 'set front.N3 1401.5 420 700\nprint("start"); io.stdout:flush(); while true do end\n' >&3
+wait_for '^start$' "the workbench's chunk" "$tmp/out"
+kill -s INT $pid
+wait_for 'interrupted' "SIGINT stopping the loop" "$tmp/err"
 printf 'print("K=" .. kinestat.show("corners").corners.FL.K)\nquit\n' >&3
 exec 3>&-
 wait $pid; st=$?

@@ -1,31 +1,20 @@
 # sweep and Ctrl-C: a long sweep stops on SIGINT, keeps the steps finished
 # in order and says where it stopped; the model is unchanged, the sweep is
-# kept with those rows (export sweep writes them), and the workbench goes on
+# kept with those rows (export sweep writes them), and the workbench goes
+# on.  The SIGINT comes from the tests' hook (README: the tests' hooks)
+# at the sweep's 3rd poll, after 3 chunks of 156 steps (one thread), on the
+# real signal path: nothing depends on the machine's speed.
 . tests/lib.sh
-D=tests/out/sweep_interrupt.$$
-mkdir -p $D
-# about 10000 cornering solves: seconds, far longer than the wait below
+scratch sweep_interrupt
+D=$T
 printf 'show vehicle\nsweep front.N3 z 600 750 0.015 corner threads=1\nshow hardpoints\nexport sweep %s/s.csv\nshow vehicle\n' "$D" > $D/in
-$KS --plain $V < $D/in > $D/out 2> $D/err &
-pid=$!
-# wait until the first command has printed: the sweep is next
-i=0
-while ! grep -q '^mass' $D/out 2>/dev/null && [ $i -lt 400 ]; do sleep 0.05; i=$((i + 1)); done
-# Ctrl-C until the sweep says it was interrupted (a signal between two lines is not the sweep's)
-i=0
-while kill -0 $pid 2>/dev/null && ! grep -q '^interrupted' $D/out && [ $i -lt 600 ]; do
-  kill -INT $pid 2>/dev/null; sleep 0.05; i=$((i + 1))
-done
-wait $pid
-rc=$?
-unwrap $D/out > $D/u && mv $D/u $D/out # (the record's texts on one line)
-[ $rc = 0 ] || fail "exit status $rc, want 0 (no line failed)"
-grep -Eq '^interrupted +at front\.N3 z = [0-9.]+ mm, after [0-9]+ of 10001 steps \(Ctrl-C\): the rows are the finished ones$' $D/out \
-  || fail "no interruption in the record: $(head -c 400 $D/out) $(head -c 300 $D/err)"
-k=$(sed -n 's/^interrupted .*, after \([0-9]*\) of 10001 steps.*/\1/p' $D/out)
+expect_exit 0 env KINESTAT_TEST_INTERRUPT_AT=3 $KS --plain $V < $D/in
+unwrap /tmp/ks_out.$$ > $D/out # (the record's texts on one line)
+grep -Eq '^interrupted +at front\.N3 z = 607\.02 mm, after 468 of 10001 steps \(Ctrl-C\): the rows are the finished ones$' $D/out \
+  || fail "not interrupted at 607.02 mm after 468 steps: $(grep -A1 interrupted $D/out) $(err)"
 grep -Eq '^    N3 +1401\.5000 +420\.0000 +672\.0000 +mm' $D/out || fail "N3 moved: $(grep N3 $D/out | head -2)"
 [ "$(grep -c '^mass' $D/out)" = 2 ] || fail "the workbench did not go on after the interruption"
-[ -n "$k" ] && [ "$(wc -l < $D/s.csv)" = $((k + 1)) ] || fail "export sweep: $(wc -l < $D/s.csv 2>&1) lines for the $k steps kept"
+[ "$(wc -l < $D/s.csv)" = 469 ] || fail "export sweep: $(wc -l < $D/s.csv 2>&1) lines for the 468 steps kept"
 sed -n 2p $D/s.csv | grep -q '^600,' || fail "export sweep: the first row is not z = 600: $(sed -n 2p $D/s.csv)"
-rm -rf $D
+tail -n 1 $D/s.csv | grep -q '^607\.005,' || fail "export sweep: the last row is not z = 607.005: $(tail -n 1 $D/s.csv)"
 finish
