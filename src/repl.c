@@ -561,6 +561,7 @@ static void write_timing(void)
 	fprintf(f, "dashboard_update_mean_ms %.3f\n", nupd ? upd_sum / nupd : 0.0);
 	fprintf(f, "dashboard_update_max_ms %.3f\n", upd_max);
 	fprintf(f, "dashboard %s\n", dashboard ? "yes" : "no");
+	fprintf(f, "cmdline_chars_measured %ld\n", tui_cmdline_work());
 	fclose(f);
 }
 

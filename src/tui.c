@@ -23,6 +23,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <locale.h>
 #include <math.h>
 #include <poll.h>
@@ -64,10 +65,11 @@ static struct {
 	char msg[4096];
 	int msg_error;
 	char progress[128];
-	/* command line */
-	char prompt[256], *line;    /* the line: any length */
+	/* command line: the prompt and what shows of the line (tui_cmdline) */
+	char prompt[256], *line;    /* the visible part of the line */
 	size_t line_cap;
-	int point;
+	int line_len, cols;         /* its bytes, the cursor's column in it */
+	long measured;              /* characters measured for the command line (tui_cmdline_work) */
 } T = { .saved_out = -1, .saved_err = -1, .cap = -1 };
 
 enum { C_BAR = 1, C_TITLE, C_ERR, C_OK, C_HEAD };
@@ -1148,35 +1150,17 @@ static void draw_message(void)
 
 static void draw_cmdline(void)
 {
-	const char *line = T.line ? T.line : "";
-	int y = LINES - 1, len = (int)strlen(line), start = 0, end, cols, w = 0, k;
-	int pw = columns(T.prompt, (int)strlen(T.prompt)), room = COLS - pw - 1;
+	int y = LINES - 1, pw = columns(T.prompt, (int)strlen(T.prompt));
 	if (y < 0)
 		return;
 	move(y, 0);
 	clrtoeol();
-	if (room < 1)
-		room = 1;
-	/* scroll the line horizontally so the cursor stays visible: the
-	 * columns up to the cursor are counted once, then less each character
-	 * scrolled out (a pasted line of any length costs its length) */
-	cols = columns(line, T.point);
-	while (start < T.point && cols > room) {
-		cols -= char_cols(line + start, &k);
-		start += k;
-	}
-	for (end = start; end < len; end += k) {
-		int cw = char_cols(line + end, &k);
-		if (w + cw > room)
-			break;
-		w += cw;
-	}
 	attron(A_BOLD);
 	mvaddnstr(y, 0, T.prompt, COLS);
 	attroff(A_BOLD);
-	if (pw < COLS)
-		mvaddnstr(y, pw, line + start, end - start);
-	move(y, pw + cols < COLS ? pw + cols : COLS - 1);
+	if (pw < COLS && T.line)
+		mvaddnstr(y, pw, T.line, T.line_len);
+	move(y, pw + T.cols < COLS ? pw + T.cols : COLS - 1);
 }
 
 static void draw_all(void)
@@ -1555,23 +1539,72 @@ void tui_progress(double fraction, const char *what)
 	refresh();
 }
 
+/* char_cols for the command line, counted (tui_cmdline_work) */
+static int measure(const char *s, int *len)
+{
+	T.measured++;
+	return char_cols(s, len);
+}
+
+/* the start of the character that ends at byte i > 0 of s (a byte that
+ * starts no whole character is one, as char_cols takes it) */
+static int char_before(const char *s, int i)
+{
+	int j = i - 1, k;
+	while (j > 0 && i - j < MB_LEN_MAX && ((unsigned char)s[j] & 0xc0) == 0x80)
+		j--;
+	measure(s + j, &k);
+	return j + k == i ? j : i - 1;
+}
+
+/* The line as the screen shows it, scrolled horizontally so that the
+ * cursor stays visible: from point back as many characters as fit before
+ * the cursor, then on as many as fit after it.  Only what shows is looked
+ * at and kept, never the whole line, so that each key of a pasted line of
+ * any length costs the width of the screen, and the paste its length. */
 void tui_cmdline(const char *prompt, const char *line, int point)
 {
-	size_t n = strlen(line);
+	int room, start = point < 0 ? 0 : point, end, cols = 0, w, k, n = 0;
 	snprintf(T.prompt, sizeof T.prompt, "%s", prompt);
-	if (n + 1 > T.line_cap) {
-		char *p = realloc(T.line, n + 1);
+	room = COLS - columns(T.prompt, (int)strlen(T.prompt)) - 1;
+	if (room < 1)
+		room = 1;
+	point = start;
+	while (start > 0 && n < room) { /* (n: zero-width characters take no column, but a place) */
+		int b = char_before(line, start);
+		w = measure(line + b, &k);
+		if (cols + w > room)
+			break;
+		cols += w;
+		start = b;
+		n++;
+	}
+	for (end = point, w = cols, n = 0; line[end] && n < room; end += k, n++) {
+		int cw = measure(line + end, &k);
+		if (w + cw > room)
+			break;
+		w += cw;
+	}
+	if ((size_t)(end - start) + 1 > T.line_cap) {
+		char *p = realloc(T.line, (size_t)(end - start) + 1);
 		if (!p)
 			return;
 		T.line = p;
-		T.line_cap = n + 1;
+		T.line_cap = (size_t)(end - start) + 1;
 	}
-	memcpy(T.line, line, n + 1);
-	T.point = point < 0 ? 0 : point > (int)n ? (int)n : point;
+	memcpy(T.line, line + start, (size_t)(end - start));
+	T.line[end - start] = 0;
+	T.line_len = end - start;
+	T.cols = cols;
 	if (!T.active)
 		return;
 	draw_cmdline();
 	refresh();
+}
+
+long tui_cmdline_work(void)
+{
+	return T.measured;
 }
 
 void tui_scroll(int pages)

@@ -43,8 +43,13 @@ void tui_print(const char *text);
 void tui_message(int error, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Progress of a long command in the status bar (what NULL: clear). */
 void tui_progress(double fraction, const char *what);
-/* Draw the command line: prompt, text, cursor at byte offset point. */
+/* Draw the command line: prompt, text, cursor at byte offset point (within
+ * the line).  Only the part that shows is read: a key costs the screen's
+ * width whatever the line's length. */
 void tui_cmdline(const char *prompt, const char *line, int point);
+/* The characters of command lines measured so far (for the tests: a pasted
+ * line's count grows with its length, not with its square). */
+long tui_cmdline_work(void);
 /* Scroll the output panel by pages of screen rows (< 0 up, > 0 down). */
 void tui_scroll(int pages);
 /* issue 14: the next page of panels (F2), when they take more than one */

@@ -1,7 +1,9 @@
 #!/bin/sh
-# tests/pty/defects.sh - issue 15, the dashboard's defects, through tmux:
-#   defect 20: a long line pasted into the command line is taken in linear
-#              time (3,000 characters used to take a minute);
+# tests/pty/defects.sh - the dashboard's defects, through tmux:
+#   defect 20: a long line pasted into the command line costs its length,
+#              not its square (3,000 characters once took a minute, and
+#              each key of a paste measured the whole line: 20,000 took
+#              4.4 s, 1 MB hours);
 #   defect 21: a fatal signal that nothing handled (SIGPIPE from a Lua
 #              io.popen, SIGXCPU, SIGUSR1, and every other signal whose
 #              default ends the process, the real-time ones too) gives the
@@ -14,18 +16,35 @@ cd "$(dirname "$0")/../.." || exit 1
 need tmux
 . tests/tmux.sh
 
-# ---- defect 20: a pasted line of 3,000 characters --------------------------
-start paste
-wait_for 'kinestat> *$' "defect 20: the prompt"
-long=$(awk 'BEGIN { for (i = 0; i < 3000; i++) printf "x" }')
-keys -l "n = #\"$long\" -- end of paste"
-wait_cmdline 'xxxxx" -- end of paste *$'
-keys Enter
-wait_for 'Lua: done' "defect 20: the pasted line, run"
-keys 'print(n .. "=len")' Enter
-wait_for '^3000=len *$' "defect 20: the pasted line's length"
-keys 'quit' Enter
-ended paste 0
+# ---- defect 20: a pasted line costs its length, not its square -----------
+# The command line's drawing counts the characters it measures
+# (KINESTAT_TIMING's cmdline_chars_measured): each key of a paste looks at
+# what fits on the 120-column pane, whatever the line's length, so a line
+# four times as long costs four times as much (it cost its square: 16).
+# Counted work, not time: the same on any machine.
+# paste N: a Lua line of N x's pasted and run; its count in $tmp/paste$N.n
+paste() {
+  start "paste$1" KINESTAT_TIMING="$tmp/paste$1.timing"
+  wait_for 'kinestat> *$' "defect 20: the prompt"
+  long=$(awk -v n="$1" 'BEGIN { for (i = 0; i < n; i++) printf "x" }')
+  keys -l "n = #\"$long\" -- end of paste"
+  wait_cmdline 'xxxxx" -- end of paste *$'
+  keys Enter
+  wait_for 'Lua: done' "defect 20: the pasted line, run"
+  keys 'print(n .. "=len")' Enter
+  wait_for "^$1=len *\$" "defect 20: the pasted line's length"
+  keys 'quit' Enter
+  ended "paste$1" 0
+  sed -n 's/^cmdline_chars_measured //p' "$tmp/paste$1.timing" > "$tmp/paste$1.n"
+}
+paste 2000
+paste 8000
+short=$(cat "$tmp/paste2000.n") long=$(cat "$tmp/paste8000.n")
+if [ -z "$short" ] || [ -z "$long" ] || [ "$short" -lt 2000 ]; then
+  fail "defect 20: no count of the command line's work: '$short' '$long'"
+elif [ $((long * 10)) -gt $((short * 45)) ]; then
+  fail "defect 20: 4 x the line, $((long * 10 / short))/10 x the work ($short, $long characters measured)"
+fi
 
 # ---- defect 21: fatal signals restore the terminal -------------------------
 for sig in PIPE XCPU USR1; do
@@ -33,7 +52,9 @@ for sig in PIPE XCPU USR1; do
   wait_for 'kinestat> *$' "defect 21: the prompt"
   wait_file "$tmp/sig$sig.pid"
   if [ $sig = PIPE ]; then   # from the workbench's own Lua: a pipe nobody reads
-    keys 'local p = io.popen("true", "w"); os.execute("sleep 0.5"); for i = 1, 64 do p:write(("x"):rep(65536)) end; p:flush()' Enter
+    # (4 MB to a reader that reads nothing and ends: once the pipe is full
+    # the write waits for it to end, then SIGPIPE, whenever that is)
+    keys 'local p = io.popen("true", "w"); for i = 1, 64 do p:write(("x"):rep(65536)) end; p:flush()' Enter
   else
     kill -"$sig" "$(cat "$tmp/sig$sig.pid")"
   fi
@@ -58,7 +79,7 @@ args="--plain"
 for n in 1 10 15 34; do killed "plain$n" "$n"; done
 start plainPIPE
 wait_for 'kinestat> *$' "defect 21: the plain prompt (SIGPIPE)"
-keys 'local p = io.popen("true", "w"); os.execute("sleep 0.5"); for i = 1, 64 do p:write(("x"):rep(65536)) end; p:flush()' Enter
+keys 'local p = io.popen("true", "w"); for i = 1, 64 do p:write(("x"):rep(65536)) end; p:flush()' Enter
 ended plainPIPE 141
 args=""
 
