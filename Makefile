@@ -176,7 +176,7 @@ endif
 
 # make check: the normal build and every test, then the sanitizer pass; the
 # builds on every core unless make was given -j; the fuzz targets (issue
-# 15) build on the core the tests leave idle, and run a few seconds last
+# 15) build on the core the tests leave idle, and run last
 JOBS = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 1))
 check: deps
 	@$(MAKE) --no-print-directory $(JOBS) all $(UNIT_BIN)
@@ -245,11 +245,14 @@ clean:
 # FUZZ_SECONDS (60) on its corpus, merges what adds coverage into
 # tests/fuzz/corpus/TARGET and keeps a crash, leak or hang in
 # tests/fuzz/crashes/TARGET; make fuzz-check (part of make check) runs each
-# kept crash input once and each target FUZZ_CHECK_SECONDS (3) on its corpus
+# kept crash input once and each target on its corpus and then on a fixed
+# number of new inputs from a fixed seed, FUZZ_CHECK_RUNS (empty: each
+# target's own count) and FUZZ_SEED, the same inputs on any machine
 # (tests/fuzz/run says how)
 FUZZ_CC            ?= clang
 FUZZ_SECONDS       ?= 60
-FUZZ_CHECK_SECONDS ?= 3
+FUZZ_CHECK_RUNS    ?=
+FUZZ_SEED          ?= 1
 FUZZ_TARGETS        = vehicle cmdline
 SAN_fuzz = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 .PHONY: fuzz fuzz-check fuzz-build
@@ -259,7 +262,7 @@ fuzz-build: deps
 fuzz: fuzz-build
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) sh tests/fuzz/run fuzz $(FUZZ_TARGETS)
 fuzz-check: fuzz-build
-	@FUZZ_SECONDS=$(FUZZ_CHECK_SECONDS) sh tests/fuzz/run check $(FUZZ_TARGETS)
+	@FUZZ_RUNS=$(FUZZ_CHECK_RUNS) FUZZ_SEED=$(FUZZ_SEED) sh tests/fuzz/run check $(FUZZ_TARGETS)
 # a target links libFuzzer's main (-fsanitize=fuzzer) with the layer and the core
 build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CMDLIB) $(LIB)
 	@mkdir -p $(@D)
