@@ -31,11 +31,16 @@ csv_ok "$T/real.csv" "the link's target"
 (umask 027; ks -e "export roll $T/new.csv" > /dev/null 2>&1) || fail "export of a new file failed"
 [ "$(mode "$T/new.csv")" = 640 ] || fail "a new CSV under umask 027 has mode $(mode "$T/new.csv"), want 640"
 
-# a FIFO is written in place; without a reader it fails at once instead of hanging
+# a FIFO is written in place; without a reader it fails at once instead of hanging.
+# kinestat opens it without waiting (O_NONBLOCK), which needs a reader there
+# already: the test's own open for writing waits until cat has opened it,
+# and holds it open until kinestat is done (cat's end of file comes after)
 mkfifo "$T/fifo"
 cat "$T/fifo" > "$T/from_fifo" &
 reader=$!
+exec 3> "$T/fifo"
 expect_exit 0 timeout 20 "$KSABS" -v "$VABS" -e 'corner 3' -e "export roll $T/fifo"
+exec 3>&-
 wait $reader
 [ -p "$T/fifo" ] || fail "export replaced the FIFO"
 csv_ok "$T/from_fifo" "through the FIFO"
