@@ -1547,14 +1547,18 @@ static int measure(const char *s, int *len)
 }
 
 /* the start of the character that ends at byte i > 0 of s (a byte that
- * starts no whole character is one, as char_cols takes it) */
-static int char_before(const char *s, int i)
+ * starts no whole character is one, as char_cols takes it), its columns
+ * in *cols */
+static int char_before(const char *s, int i, int *cols)
 {
 	int j = i - 1, k;
 	while (j > 0 && i - j < MB_LEN_MAX && ((unsigned char)s[j] & 0xc0) == 0x80)
 		j--;
-	measure(s + j, &k);
-	return j + k == i ? j : i - 1;
+	*cols = measure(s + j, &k);
+	if (j + k == i)
+		return j;
+	*cols = measure(s + i - 1, &k);
+	return i - 1;
 }
 
 /* The line as the screen shows it, scrolled horizontally so that the
@@ -1571,8 +1575,7 @@ void tui_cmdline(const char *prompt, const char *line, int point)
 		room = 1;
 	point = start;
 	while (start > 0 && n < room) { /* (n: zero-width characters take no column, but a place) */
-		int b = char_before(line, start);
-		w = measure(line + b, &k);
+		int b = char_before(line, start, &w);
 		if (cols + w > room)
 			break;
 		cols += w;
