@@ -2,7 +2,8 @@
 # tests/cli/defect06_tostring_loop.sh - issue 15, defect 6: a __tostring
 # that loops, while a Lua line's result is printed, is stopped by Ctrl-C
 # (printing runs under the interrupt hook, as the line itself), and the
-# workbench goes on.  SIGINT is sent until it answers; bounded by a watchdog.
+# workbench goes on.  The __tostring says it has started before it loops:
+# one SIGINT then stops it, whenever it comes; bounded by a watchdog.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 trap '' PIPE
@@ -12,11 +13,10 @@ mkfifo "$T/in"
 pid=$!
 ( sleep 60; kill -KILL $pid 2>/dev/null ) & watchdog=$!
 exec 3> "$T/in"
-printf 'print("ready")\n' >&3
-i=0; while [ $i -lt 150 ] && ! grep -q '^ready' "$T/out"; do sleep 0.1; i=$((i + 1)); done
-printf '%s\n' 'setmetatable({}, {__tostring = function() while true do end end})' >&3
-i=0
-while [ $i -lt 100 ] && ! grep -q 'interrupted' "$T/err"; do kill -INT $pid 2>/dev/null; sleep 0.1; i=$((i + 1)); done
+printf '%s\n' 'setmetatable({}, {__tostring = function() io.stdout:write("looping\n"); io.stdout:flush(); while true do end end})' >&3
+wait_for '^looping$' "defect 6: the __tostring" "$T/out"
+kill -s INT $pid
+wait_for 'interrupted' "defect 6: the interruption" "$T/err"
 printf 'print("alive")\n' >&3 2>/dev/null
 exec 3>&-
 wait $pid; rc=$?
