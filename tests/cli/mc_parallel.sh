@@ -1,4 +1,4 @@
-# scripts/kinestat-parallel (issue 13): GNU parallel runs the shards of an mc
+# scripts/kinestat-parallel: GNU parallel runs the shards of an mc
 # and of a doe; the merged rows are the whole run's byte for byte, and the
 # statistics printed after an mc are mc summary's of the merged rows;
 # --merge joins shards run elsewhere (a Slurm job array); bad calls are
@@ -54,7 +54,7 @@ for j in 1 2; do
   cd "$top"
   cmp -s $D/work/pdesign$j.csv $D/design.csv || fail "3 shards of doe design.lua (-j $j) differ from the whole run"
   per=$((cores / j)); [ $per -ge 1 ] || per=1
-  [ "$(grep -c -- "--shard [123]/3 -e doe $D/work/design.lua threads=$per rows=shard\.[123]\.csv\$" $D/words)" = 3 ] ||
+  [ "$(grep -c -- "--shard [123]/3 -e doe \"$D/work/design.lua\" threads=$per rows=shard\.[123]\.csv\$" $D/words)" = 3 ] ||
     fail "-j $j on $cores cores: the shards were not run with threads=$per and the design file's absolute path: $(cat $D/words)"
 done
 # a threads= given is kept
