@@ -22,6 +22,10 @@ for n in 1 2 3; do
   cmp -s $D/par$n.stats $D/whole.stats || fail "the statistics of $n merged shards differ: $(diff $D/par$n.stats $D/whole.stats | head -5)"
 done
 grep -Eq '^  mean +3\.05' $D/par3.stats || fail "no mean roll near 3.05 deg: $(head -5 $D/par3.stats)"
+# -S N/: is this machine, N shards at once, run by the kinestat beside the
+# script (not one on the PATH: no other machine is named)
+expect_exit 0 timeout 120 sh $P -n 3 -S 2/: -v $V -o $D/here.csv "$MC"
+cmp -s $D/here.csv $D/whole.csv || fail "3 shards under -S 2/: differ from the whole run: $(err | tail -3)"
 # JSON lines, and a doe
 expect_exit 0 $KS -v $V -e "$MC rows=$D/whole.jsonl"
 expect_exit 0 timeout 120 $PK -n 3 -v $V -o $D/par.jsonl "$MC"

@@ -3,7 +3,8 @@
 # through a shell, so none of the user's text may reach either.  A vehicle
 # file, a kinestat and a temporary directory whose names hold {} are used as
 # named by every shard (not car1.lua in shard 1: another vehicle, and an
-# exit 0); a {= perl =} in the command is kinestat's text, not code; an -S
+# exit 0), and so a design file in a directory named with a blank, quotes
+# and {}; a {= perl =} in the command is kinestat's text, not code; an -S
 # is a machine and an ssh command's words, each one argument, never shell.
 . tests/lib.sh
 need parallel
@@ -29,6 +30,21 @@ mkdir "$D/tmp{} 'a\"b"
 expect_exit 0 env TMPDIR="$D/tmp{} 'a\"b" timeout 120 sh $P --kinestat "$D/ks{}" -n 2 -v "$D/car{}.lua" -o $D/par2.csv "$MC"
 cmp -s $D/par2.csv $D/whole.csv || fail "2 shards by ks{} in tmp{}... differ from the whole run: $(err | tail -3)"
 [ -z "$(ls -A "$D/tmp{} 'a\"b")" ] || fail "left in the temporary directory: $(ls -A "$D/tmp{} 'a\"b")"
+# doe FILE.lua named from a directory whose name has a blank, quotes and {}:
+# the shards get its absolute path as one word of kinestat's
+dir="$D/my \"designs\" {}"
+mkdir "$dir"
+cat > "$dir/d{}.lua" <<'LUA'
+return { factors = { { "front.N3.z", 650, 700, 25 } }, quantities = { "K_FL" } }
+LUA
+kword=$(printf '%s' "$dir/d{}.lua" | sed 's/[\\"]/\\&/g')
+expect_exit 0 $KS -v $V -e "doe \"$kword\" rows=$D/design.csv"
+[ "$(wc -l < $D/design.csv)" = 4 ] || fail "the design's doe: $(wc -l < $D/design.csv) lines, want 3 variants and the header"
+top=$(pwd)
+cd "$dir"
+expect_exit 0 timeout 120 sh "$top/$P" --kinestat $KSABS -n 2 -v "$VABS" -o "$D/pdesign.csv" 'doe d{}.lua'
+cd "$top"
+cmp -s $D/pdesign.csv $D/design.csv || fail "2 shards of doe d{}.lua in a directory with quotes differ from the whole run: $(err | tail -3)"
 # {= perl =} in the command: kinestat's words (an unknown quantity), no code run
 expect_exit 1 timeout 120 sh $P --kinestat $KSABS -n 2 -v $V -o $D/perl.csv \
   "mc 10 quantities=roll{= system(\"touch\", \"$D/perl_ran\"); \$_=\"\" =}"
