@@ -16,8 +16,13 @@ need parallel rsync perl ssh ssh-keygen sshd
 scratch parallel_ssh
 D=$T
 P=scripts/kinestat-parallel
-sshd=$(command -v sshd)
-case $sshd in /*) ;; *) fail "sshd is not an absolute path: $sshd"; finish; exit ;; esac
+# sshd is started by its absolute path (it runs itself again for each
+# login): need found it on the PATH, here is where
+sshd=
+for d in $(printf '%s' "$PATH" | tr ':' ' '); do
+  case $d in /*) [ -x "$d/sshd" ] && { sshd=$d/sshd; break; } ;; esac
+done
+[ -n "$sshd" ] || { fail "sshd is on the PATH in no absolute directory: $PATH"; finish; exit; }
 mkdir $D/home $D/keys
 ssh-keygen -q -t ed25519 -N '' -C kinestat-test-host -f $D/keys/host < /dev/null
 ssh-keygen -q -t ed25519 -N '' -C kinestat-test-user -f $D/keys/user < /dev/null
