@@ -1,4 +1,4 @@
-# scripts/kinestat-parallel (issue 13): GNU parallel runs the shards of an mc
+# scripts/kinestat-parallel: GNU parallel runs the shards of an mc
 # and of a doe; the merged rows are the whole run's byte for byte, and the
 # statistics printed after an mc are mc summary's of the merged rows;
 # --merge joins shards run elsewhere (a Slurm job array); bad calls are
@@ -22,6 +22,10 @@ for n in 1 2 3; do
   cmp -s $D/par$n.stats $D/whole.stats || fail "the statistics of $n merged shards differ: $(diff $D/par$n.stats $D/whole.stats | head -5)"
 done
 grep -Eq '^  mean +3\.05' $D/par3.stats || fail "no mean roll near 3.05 deg: $(head -5 $D/par3.stats)"
+# -S N/: is this machine, N shards at once, run by the kinestat beside the
+# script (not one on the PATH: no other machine is named)
+expect_exit 0 timeout 120 sh $P -n 3 -S 2/: -v $V -o $D/here.csv "$MC"
+cmp -s $D/here.csv $D/whole.csv || fail "3 shards under -S 2/: differ from the whole run: $(err | tail -3)"
 # JSON lines, and a doe
 expect_exit 0 $KS -v $V -e "$MC rows=$D/whole.jsonl"
 expect_exit 0 timeout 120 $PK -n 3 -v $V -o $D/par.jsonl "$MC"
@@ -54,7 +58,7 @@ for j in 1 2; do
   cd "$top"
   cmp -s $D/work/pdesign$j.csv $D/design.csv || fail "3 shards of doe design.lua (-j $j) differ from the whole run"
   per=$((cores / j)); [ $per -ge 1 ] || per=1
-  [ "$(grep -c -- "--shard [123]/3 -e doe $D/work/design.lua threads=$per rows=shard\.[123]\.csv\$" $D/words)" = 3 ] ||
+  [ "$(grep -c -- "--shard [123]/3 -e doe \"$D/work/design.lua\" threads=$per rows=shard\.[123]\.csv\$" $D/words)" = 3 ] ||
     fail "-j $j on $cores cores: the shards were not run with threads=$per and the design file's absolute path: $(cat $D/words)"
 done
 # a threads= given is kept
