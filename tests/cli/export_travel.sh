@@ -8,7 +8,7 @@ expect_exit 0 $KS -v $V --json -e "export travel front -80 80 2 $o/kc.csv" -e "e
   -e "export steer -10 10 5 $o/steer.csv" -e 'travel FL -80 80 2' -e "export travel FL 290 320 10 $o/reach.csv"
 out > $o/out.jsonl
 [ "$(head -1 $o/kc.csv)" = "travel_mm,camber_deg,toe_deg,roll_centre_height_mm" ] || fail "the K&C columns: $(head -1 $o/kc.csv)"
-[ "$(head -1 $o/q.csv)" = "travel_mm,K,camber_gain_deg_per_mm,scrub_mm" ] || fail "the chosen columns: $(head -1 $o/q.csv)"
+[ "$(head -1 $o/q.csv)" = "travel_mm,K_N_per_mm,camber_gain_deg_per_mm,scrub_mm" ] || fail "the chosen columns: $(head -1 $o/q.csv)"
 [ "$(head -1 $o/steer.csv)" = "rack_mm,angle_left_deg,angle_right_deg,ackermann_pct" ] || fail "steer columns: $(head -1 $o/steer.csv)"
 grep -q '^0,[^,]*,[^,]*,$' $o/steer.csv || fail "straight ahead the Ackermann is an empty field: $(cat $o/steer.csv)"
 [ "$(wc -l < $o/reach.csv)" = 3 ] || fail "a travel across the reach exports the rows before it"

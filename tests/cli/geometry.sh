@@ -24,7 +24,7 @@ near(FL.trail_mm, 11.787, 5e-4, "mechanical trail 11.787 mm")
 near(FL.kingpin_offset_mm, 47.889, 5e-4, "kingpin offset at the wheel centre 47.889 mm")
 near(g.axles.front.roll_centre_height_mm, 50.16, 5e-3, "front roll-centre height 50.16 mm")
 -- paper example / 7 with the strut on the carrier (the file's spring_on)
-near(FL.motion_ratio, 0.8600, 5e-5, "motion ratio 0.8600"); near(FL.K, 22.187, 5e-4, "K 22.187 N/mm")
+near(FL.motion_ratio, 0.8600, 5e-5, "motion ratio 0.8600"); near(FL.K_N_per_mm, 22.187, 5e-4, "K 22.187 N/mm")
 assert(FL.spring_on == "carrier")
 -- the rest of item 3: the spin axis, instant centres and swing arms, rates, track, the roll axis
 near(FL.spin_axis[2], 1, 1e-12, "spin axis +Y"); near(g.corners.FR.spin_axis[2], -1, 1e-12, "FR spin axis -Y")
@@ -84,7 +84,7 @@ for l in io.lines("tests/out/geometry_arm.jsonl") do r[#r + 1] = json.decode(l) 
 local function near(got, want, tol, what) assert(math.abs(got - want) <= tol, string.format("%s = %.6g, want %.6g", what, got, want)) end
 local arm, arm_c, arm_l, car_c, car_l = r[1].corners.FL, r[2], r[3], r[4], r[5]
 assert(arm.spring_on == "lower_arm")
-near(arm.motion_ratio, 0.6775, 5e-5, "motion ratio on the lower arm 0.6775"); near(arm.K, 13.771, 5e-4, "K on the lower arm 13.771")
+near(arm.motion_ratio, 0.6775, 5e-5, "motion ratio on the lower arm 0.6775"); near(arm.K_N_per_mm, 13.771, 5e-4, "K on the lower arm 13.771")
 near(arm.camber_gain_deg_per_mm, -0.0115353, 1e-6, "the spring's mount moves no wheel")
 near(arm_c.roll_deg, 3.8138, 5e-4, "roll at 3 m/s^2, strut on the lower arm, model paper")
 near(arm_l.roll_deg, 3.4760, 5e-4, "roll, strut on the lower arm, model linkage")

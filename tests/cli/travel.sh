@@ -19,7 +19,7 @@ assert(#bump.rows == 17 and bump.nrows == 17 and bump.stopped == false, "17 rows
 -- issue 10 item 4: the keys of every row
 for _, row in ipairs(bump.rows) do
   for _, k in ipairs({ "travel_mm", "camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_mm", "trail_mm",
-      "kingpin_offset_mm", "motion_ratio", "K", "roll_centre_height_mm", "track_change_mm" }) do
+      "kingpin_offset_mm", "motion_ratio", "K_N_per_mm", "roll_centre_height_mm", "track_change_mm" }) do
     assert(type(row[k]) == "number", "row key " .. k)
   end
 end
@@ -27,7 +27,9 @@ end
 local z, FL = bump.rows[9], g.corners.FL
 assert(z.travel_mm == 0)
 for _, k in ipairs({ "camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_mm", "trail_mm", "kingpin_offset_mm",
-    "motion_ratio", "K" }) do near(z[k], FL[k], 1e-9, "travel 0: " .. k) end
+    "motion_ratio", "K_N_per_mm" }) do near(z[k], FL[k], 1e-9, "travel 0: " .. k) end
+assert(z.K == nil and FL.K == nil, "K's key names its unit, N/mm")
+near(z.motion_ratio, 0.8600, 5e-5, "travel 0: motion ratio 0.8600"); near(z.K_N_per_mm, 22.187, 5e-4, "travel 0: K 22.187")
 near(z.roll_centre_height_mm, 50.16, 5e-3, "travel 0: front roll centre 50.16 mm")
 near(z.track_change_mm, 0, 1e-9, "travel 0: no track change")
 -- bump: the wheel at 80 mm of bump, the exact closure's figures (both wheels alike, the body level)
@@ -57,7 +59,7 @@ LUA
 # the table: rows in blocks within 80 columns, the abscissa in each
 expect_exit 0 $KS -v $V -e 'travel FL -80 80 40'
 expect_out_match '^ +travel_mm +camber_deg +toe_deg +caster_deg +kpi_deg +scrub_mm +trail_mm$'
-expect_out_match '^ +travel_mm motion_ratio +K roll_centre_height_mm roll_centre_lateral_mm$'
+expect_out_match '^ +travel_mm motion_ratio K_N_per_mm roll_centre_height_mm roll_centre_lateral_mm$'
 expect_out_match '^ +80\.0000 +-1\.4706 +-0\.1572 '
 [ "$(grep -c 'travel_mm' /tmp/ks_out.$$)" -ge 4 ] || fail "travel: the rows are not in blocks"
 awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "travel: a line wider than 80 columns"
