@@ -139,6 +139,7 @@ static enum ks_status steered_vehicle(const struct vehicle *v, struct vehicle *w
 		susp_place(c, &cfg->body, &cfg->carrier[i], &cs);
 		susp_wheel(c, &cs, W, a, P);
 		pose_invert_apply(&cfg->carrier[i], P, c->pt[SUSP_CONTACT]);
+		cfg->contact[i] = CONTACT_CARRIER; /* that point, which the closures hold on the ground */
 	}
 	*use = work;
 	return KS_OK;

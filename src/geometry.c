@@ -312,7 +312,7 @@ static enum ks_status corner_at(const struct vehicle *v, int i, const struct pos
 	if (susp_path_twist(c, &st, HOLD_WHEEL_CENTRE, 0, 1, T))
 		s = ks_fail(err, KS_ESINGULAR, "singular linkage in this position: the links and the wheel centre's "
 			"travel are dependent");
-	else if (!(s = susp_kinematics_twist(c, &st, T, &kin, err)))
+	else if (!(s = susp_kinematics_twist(c, &st, T, CONTACT_WHEEL, &kin, err)))
 		s = geo_corner(c, &st, &kin, out, err);
 	if (s)
 		ks_err_prefix(err, "%s", ks_corner_label(i));

@@ -66,7 +66,8 @@ struct geo_corner {
 	int fv_finite, sv_finite; /* 0: the centre is at infinity (parallel motion) */
 	vec3 fv_ic, sv_ic;      /* (0 when at infinity) */
 	double fvsa, svsa;      /* swing-arm lengths, mm: e (P_y - IC_y), + IC inboard; IC_x - P_x, + IC ahead */
-	/* the spring (README: the paper's numerical example, README: Wheel geometry, the spring on the lower arm) */
+	/* the spring (README: the paper's numerical example, README: Wheel geometry, the spring on the lower arm),
+	 * r_H through P, the wheel's contact in this position (CONTACT_WHEEL) */
 	double motion_ratio, K;
 	screw6 S_H;
 };

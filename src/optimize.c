@@ -25,7 +25,7 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 	if ((s = susp_rest(c, &carrier, err)))
 		return s;
 	susp_place(c, &id, &carrier, &st);
-	if ((s = susp_kinematics(c, &st, &kin, err)))
+	if ((s = susp_kinematics_at(c, &st, susp_rest_contact(c), &kin, err)))
 		return s;
 	memset(f, 0, sizeof *f);
 	scr_copy(kin.S_H, f->S_H);

@@ -10,7 +10,7 @@
 #include "cornering.h"
 
 enum qty_source {
-	QTY_KIN,     /* the design position's screws (susp_kinematics) */
+	QTY_KIN,     /* the screws at rest (veh_kinematics at veh_config_rest: the design position, or steered) */
 	QTY_LINEAR,  /* the paper's linear kinestatics at AY (veh_kinestatic) */
 	QTY_CORNER,  /* the cornering equilibrium at AY (corn_solve) */
 	QTY_GEO,     /* the wheel geometry at rest (geometry.h: geo_vehicle_rest) */

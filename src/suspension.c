@@ -453,7 +453,7 @@ static int wrench_rank(const screw6 w[SUSP_NWRENCH], int skip, double *null, dou
 }
 
 static enum ks_status kin_from_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
-		struct corner_kin *out, struct ks_err *err);
+		enum susp_contact contact, struct corner_kin *out, struct ks_err *err);
 
 /* out cleared and its five wrenches; fails naming a link of zero length */
 static enum ks_status kin_wrenches(const struct corner *c, const struct corner_state *st, struct corner_kin *out,
@@ -475,6 +475,12 @@ int susp_wrench_sv(const struct corner_kin *k, double sv[SUSP_NWRENCH])
 }
 
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
+		struct corner_kin *out, struct ks_err *err)
+{
+	return susp_kinematics_at(c, st, CONTACT_CARRIER, out, err);
+}
+
+enum ks_status susp_kinematics_at(const struct corner *c, const struct corner_state *st, enum susp_contact contact,
 		struct corner_kin *out, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
@@ -503,27 +509,40 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
 	}
 	{
 		screw6 T = { null[0], null[1], null[2], null[3] / SCALE_L, null[4] / SCALE_L, null[5] / SCALE_L };
-		return kin_from_twist(c, st, T, out, err);
+		return kin_from_twist(c, st, T, contact, out, err);
 	}
 }
 
 enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
-		struct corner_kin *out, struct ks_err *err)
+		enum susp_contact contact, struct corner_kin *out, struct ks_err *err)
 {
 	enum ks_status s = kin_wrenches(c, st, out, err);
 	if (s)
 		return s;
 	out->rank = SUSP_NWRENCH;
-	return kin_from_twist(c, st, T, out, err);
+	return kin_from_twist(c, st, T, contact, out, err);
 }
 
-/* S_H from the twist T (normalised, r_H.S_H > 0), r_H, r_s, ratio and K. */
+/* S_H from the twist T (normalised, r_H.S_H > 0), r_H, r_s, ratio and K.
+ * r_H.S_H is the vertical speed of the carrier's point at P; at the lowest
+ * point of the wheel circle the circle's tangent is level, so that is also
+ * the speed of the lowest point itself as the wheel moves and turns: the
+ * ratio is the strut's change per mm of the contact point's height. */
 static enum ks_status kin_from_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
-		struct corner_kin *out, struct ks_err *err)
+		enum susp_contact contact, struct corner_kin *out, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	const double *P = st->pt[SUSP_CONTACT];
+	vec3 W, a, Pw;
 	double rHS;
+	if ((unsigned)contact >= CONTACT_NKINDS)
+		return ks_fail(err, KS_EINPUT, "unknown contact point %d", (int)contact);
+	if (contact == CONTACT_WHEEL) {
+		if (susp_wheel(c, st, W, a, Pw))
+			return ks_fail(err, KS_ESINGULAR, "spindle: the spin axis is vertical in this position, the wheel lies "
+				"flat");
+		P = Pw;
+	}
 	if (scr_twist_normalize(T, out->S_H))
 		return ks_fail(err, KS_ESINGULAR, "the instantaneous twist S_H is zero");
 	{

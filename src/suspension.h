@@ -166,7 +166,7 @@ struct corner_kin {
 	int rank;          /* of the five wrenches (the SVD's rank): 5 for a sound linkage */
 	screw6 S_H;        /* instantaneous twist, |w| = 1, r_H.S_H > 0 */
 	screw6 r_s;        /* strut line through N1 along N1 -> N3 */
-	screw6 r_H;        /* [0 0 1; Py -Px 0] */
+	screw6 r_H;        /* [0 0 1; Py -Px 0], P the contact point (enum susp_contact) */
 	double ratio;      /* motion ratio (r_s.S_H)/(r_H.S_H) */
 	double K;          /* virtual spring, eq. 25 */
 	double strut_length;
@@ -200,15 +200,31 @@ void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, cons
 
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err);
+/* The point r_H passes through: where the wheel stands on the ground.
+ *   CONTACT_CARRIER  the contact point pt[0], a point of the carrier: the
+ *                    paper's model, in the design position and in the
+ *                    positions whose closures hold that point on the ground
+ *                    (HOLD_CONTACT: cornering)
+ *   CONTACT_WHEEL    the lowest point of the wheel circle (susp_wheel), in
+ *                    any position: the wheel's own contact with the road
+ *                    where the wheel travels or steers (the body held, the
+ *                    wheel's height prescribed: travel, steering, a steered
+ *                    wheel at rest).  It is pt[0] in the design position
+ *                    when the wheel centre lies straight above pt[0] and the
+ *                    spin axis is level. */
+enum susp_contact { CONTACT_CARRIER, CONTACT_WHEEL, CONTACT_NKINDS };
+/* susp_kinematics with r_H through the contact point `contact`. */
+enum ks_status susp_kinematics_at(const struct corner *c, const struct corner_state *st, enum susp_contact contact,
+		struct corner_kin *out, struct ks_err *err);
 /* The five constraint wrenches alone (unit lines, as in susp_kinematics,
  * without the SVD).  Fails, naming the link, for a chain of zero length. */
 enum ks_status susp_wrenches(const struct corner *c, const struct corner_state *st, screw6 out[SUSP_NWRENCH],
 		struct ks_err *err);
 /* The same from a known non-zero twist T reciprocal to the five wrenches
  * (a closure's or a small solve's: susp_path_twist): no SVD, the rank taken
- * as 5; S_H is T normalised and signed. */
+ * as 5; S_H is T normalised and signed, r_H through `contact`. */
 enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
-		struct corner_kin *out, struct ks_err *err);
+		enum susp_contact contact, struct corner_kin *out, struct ks_err *err);
 
 /* A kingpin axis more than this far from the vertical is refused: nearly
  * parallel to the ground, it meets the ground far from the wheel and scrub
@@ -303,5 +319,9 @@ enum ks_status susp_follow(const struct corner *c, const struct pose *body, enum
  * position.  A rack beyond the linkage's reach fails naming the rack
  * travel where the reach ends and the link. */
 enum ks_status susp_rest(const struct corner *c, struct pose *carrier, struct ks_err *err);
+/* Where the wheel at rest stands: a steered one on the lowest point of its
+ * circle, which the road holds (CONTACT_WHEEL), else on the contact point
+ * of the design (CONTACT_CARRIER). */
+enum susp_contact susp_rest_contact(const struct corner *c);
 
 #endif

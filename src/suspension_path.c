@@ -186,3 +186,8 @@ enum ks_status susp_rest(const struct corner *c, struct pose *carrier, struct ks
 	*carrier = cp;
 	return KS_OK;
 }
+
+enum susp_contact susp_rest_contact(const struct corner *c)
+{
+	return c->rack != 0 ? CONTACT_WHEEL : CONTACT_CARRIER;
+}

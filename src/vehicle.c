@@ -54,8 +54,10 @@ void veh_names_free(void)
 void veh_config_design(struct vehicle_config *cfg)
 {
 	pose_identity(&cfg->body);
-	for (int i = 0; i < KS_NCORNERS; i++)
+	for (int i = 0; i < KS_NCORNERS; i++) {
 		pose_identity(&cfg->carrier[i]);
+		cfg->contact[i] = CONTACT_CARRIER;
+	}
 }
 
 enum ks_status veh_box_check(const struct strut_box *b, int axle_index, struct ks_err *err)
@@ -100,6 +102,7 @@ enum ks_status veh_config_rest(const struct vehicle *v, struct vehicle_config *c
 			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return st;
 		}
+		out.contact[i] = susp_rest_contact(&v->corner[i]);
 	}
 	*cfg = out;
 	return KS_OK;
@@ -180,7 +183,7 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 		struct corner_state st;
 		enum ks_status s;
 		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
-		s = susp_kinematics(&v->corner[i], &st, &out->c[i], err);
+		s = susp_kinematics_at(&v->corner[i], &st, cfg->contact[i], &out->c[i], err);
 		if (s) {
 			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return s;

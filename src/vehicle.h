@@ -21,17 +21,23 @@ struct vehicle {
 	struct strut_box box[KS_NAXLES];
 };
 
-/* A configuration: the body's pose and each wheel carrier's pose. */
+/* A configuration: the body's pose and each wheel carrier's pose, and
+ * where each wheel stands on the ground (the point its r_H passes through,
+ * suspension.h). */
 struct vehicle_config {
 	struct pose body;
 	struct pose carrier[KS_NCORNERS];
+	enum susp_contact contact[KS_NCORNERS];
 };
-/* Every pose the identity: the design position.  It closes every corner
- * that is not steered; a steered one (rack != 0) closes at veh_config_rest. */
+/* Every pose the identity: the design position, the contact points the
+ * corners' own (CONTACT_CARRIER).  It closes every corner that is not
+ * steered; a steered one (rack != 0) closes at veh_config_rest. */
 void veh_config_design(struct vehicle_config *cfg);
 /* The configuration at rest: the body in its design pose, every carrier at
- * its susp_rest pose (the design pose unless the corner is steered).  On
- * failure (a rack beyond the linkage's reach) err names the corner. */
+ * its susp_rest pose (the design pose unless the corner is steered).  A
+ * steered wheel stands on the lowest point of its circle, which the road
+ * holds (CONTACT_WHEEL).  On failure (a rack beyond the linkage's reach)
+ * err names the corner. */
 enum ks_status veh_config_rest(const struct vehicle *v, struct vehicle_config *cfg, struct ks_err *err);
 
 /* Jacobians of the full vehicle in one configuration. */

@@ -7,6 +7,7 @@
 #include "check.h"
 #include "cornering.h"
 #include "lua_vehicle.h"
+#include "quantities.h"
 #include "steering.h"
 #include "travel.h"
 
@@ -357,6 +358,154 @@ static void test_steer(void)
 	}
 }
 
+/* ---- the motion ratio away from the design position ------------------------------ */
+
+/* The strut's length and the height of the lowest point of the wheel circle
+ * of corner c (the spring on the carrier), the body and the carrier at
+ * their poses (ground frame), from the points alone: the circle of radius
+ * R = W_z - P_z (design) about W in the plane normal to a = (W - S)/|W - S|
+ * is lowest at W_z - R sqrt(1 - a_z^2). */
+static void strut_and_ground(const struct corner *c, const struct pose *body, const struct pose *carrier,
+		double *len, double *pz)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	vec3 n1, n3, w, s, a;
+	double R = c->pt[L->wheel_center][2] - c->pt[SUSP_CONTACT][2];
+	pose_apply(carrier, c->pt[L->strut[0]], n1);
+	pose_apply(body, c->pt[L->strut[1]], n3);
+	*len = v3_dist(n1, n3);
+	pose_apply(carrier, c->pt[L->wheel_center], w);
+	pose_apply(carrier, c->pt[L->spindle], s);
+	v3_sub(w, s, a);
+	v3_normalize(a, a);
+	*pz = w[2] - R * sqrt(1 - a[2] * a[2]);
+}
+
+/* The motion ratio of corner c with the body held at `body` where its held
+ * height `hold` is h0 (the carrier closed there at `carrier`), by finite
+ * differences of exact closures (the links checked to keep their lengths):
+ * the strut's lengthening per mm the contact point sinks, -dl/dPz, each
+ * derivative by the five-point stencil over +-2 steps of 0.01 mm of the held
+ * height.  NAN if a closure fails. */
+static double fd_ratio(const struct corner *c, const struct pose *body, const struct pose *carrier,
+		enum susp_hold hold, double h0)
+{
+	static const int k[4] = { -2, -1, 1, 2 };
+	const double h = 0.01;
+	struct ks_err err;
+	double l[4], z[4], dl, dz;
+	for (int j = 0; j < 4; j++) {
+		struct pose p = *carrier;
+		if (susp_close_held(c, body, hold, h0 + k[j] * h, &p, &err) || link_error(c, body, &p) > 1e-9)
+			return NAN;
+		strut_and_ground(c, body, &p, &l[j], &z[j]);
+	}
+	dl = (8 * (l[2] - l[1]) - (l[3] - l[0])) / (12 * h);
+	dz = (8 * (z[2] - z[1]) - (z[3] - z[0])) / (12 * h);
+	return -dl / dz;
+}
+
+static void test_ratio_away(void)
+{
+	struct vehicle mac, v;
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	struct ks_err err;
+	const struct corner *fl = &paper.corner[KS_FL];
+	double W0 = fl->pt[susp_layout(fl->kind)->wheel_center][2];
+
+	if (vfile_load("vehicles/macpherson.lua", &mac, &err)) {
+		printf("cannot load the MacPherson vehicle: %s\n", err.msg);
+		exit(1);
+	}
+	TEST("travel, paper front-left (wheel_center 300 mm above P, spindle 100 mm inboard): the motion ratio "
+	     "0.8464 at -40 mm and 0.8784 at +40 mm, r_H through the lowest point of the wheel circle") {
+		struct travel_row down, up;
+		CHECK(travel_at(&paper, KS_FL, TRAVEL_BUMP, -40, &down, &err) == KS_OK);
+		CHECK(travel_at(&paper, KS_FL, TRAVEL_BUMP, 40, &up, &err) == KS_OK);
+		CHECK_NEAR(down.c[0].motion_ratio, 0.8464, 5e-5);
+		CHECK_NEAR(up.c[0].motion_ratio, 0.8784, 5e-5);
+		printf("     FL: ratio %.6f at -40 mm, %.6f at +40 mm\n", down.c[0].motion_ratio, up.c[0].motion_ratio);
+	}
+	TEST("travel: the motion ratio and K of every row are the strut's change per mm of the contact point's "
+	     "height from exact closures (to 1e-6; K = ks ratio^2): paper FL -80..80, RL (multi-link) -60..60, "
+	     "MacPherson FL -60..60, FR in roll") {
+		const struct { const struct vehicle *v; int lead; enum travel_mode mode; double from, to; } c[] = {
+			{ &paper, KS_FL, TRAVEL_BUMP, -80, 80 }, { &paper, KS_RL, TRAVEL_BUMP, -60, 60 },
+			{ &mac, KS_FL, TRAVEL_BUMP, -60, 60 }, { &paper, KS_FL, TRAVEL_ROLL, -60, 60 },
+		};
+		for (size_t i = 0; i < sizeof c / sizeof c[0]; i++)
+			for (double s = c[i].from; s <= c[i].to; s += 20) {
+				struct travel_row r;
+				CHECK(travel_at(c[i].v, c[i].lead, c[i].mode, s, &r, &err) == KS_OK);
+				for (int side = 0; side < 2; side++) {
+					const struct corner *cn = &c[i].v->corner[ks_corner_at(c[i].lead / 2, side)];
+					double w0 = cn->pt[susp_layout(cn->kind)->wheel_center][2];
+					double want = fd_ratio(cn, &r.body, &r.carrier[side], HOLD_WHEEL_CENTRE,
+						w0 + r.side_travel[side]);
+					CHECK_NEAR(r.c[side].motion_ratio, want, 1e-6);
+					CHECK_NEAR(r.c[side].K, cn->ks * want * want, 1e-4);
+				}
+			}
+	}
+	TEST("travel 0 is the design: ratio 0.8600, K 22.187 (FL), 0.8408, 21.210 (RL), as analyze gives them") {
+		struct travel_row f, r;
+		CHECK(travel_at(&paper, KS_FL, TRAVEL_BUMP, 0, &f, &err) == KS_OK);
+		CHECK(travel_at(&paper, KS_RL, TRAVEL_BUMP, 0, &r, &err) == KS_OK);
+		CHECK(veh_kinematics_design(&paper, &k, &err) == KS_OK);
+		CHECK_NEAR(f.c[0].motion_ratio, 0.8600, 5e-5);
+		CHECK_NEAR(f.c[0].K, 22.187, 5e-4);
+		CHECK_NEAR(r.c[0].motion_ratio, 0.8408, 5e-5);
+		CHECK_NEAR(r.c[0].K, 21.210, 5e-4);
+		CHECK_NEAR(f.c[0].K, k.c[KS_FL].K, 1e-9);
+		CHECK_NEAR(r.c[0].K, k.c[KS_RL].K, 1e-9);
+		CHECK_NEAR(k.c[KS_FL].ratio, 0.8600, 5e-5);
+		CHECK_NEAR(k.c[KS_RL].ratio, 0.8408, 5e-5);
+		CHECK_NEAR(fd_ratio(fl, &f.body, &f.carrier[0], HOLD_WHEEL_CENTRE, W0), k.c[KS_FL].ratio, 1e-6);
+	}
+	TEST("steering: a steer row's motion ratio and K, the steered rest's (analyze, sens, mc, doe: "
+	     "veh_kinematics) and the geometry's are the strut's change per mm of the contact point's height, the "
+	     "rack held (rack 20 and -30 mm, to 1e-6)") {
+		for (int i = 0; i < 2; i++) {
+			double rack = i ? -30 : 20;
+			struct steer_row row;
+			struct geo_vehicle g;
+			double qv[4];
+			CHECK(steer_at(&paper, KS_FRONT, rack, &row, &err) == KS_OK);
+			CHECK(steer_set(&paper, KS_FRONT, rack, &v, &err) == KS_OK);
+			CHECK(veh_config_rest(&v, &cfg, &err) == KS_OK && veh_kinematics(&v, &cfg, &k, &err) == KS_OK);
+			CHECK(geo_vehicle_rest(&v, &g, &err) == KS_OK);
+			{
+				/* what sens, mc and doe evaluate */
+				const struct qty_case qc = { 0, LOAD_PAPER };
+				int q[4] = { qty_find("K_FL"), qty_find("K_FR"), qty_find("ratio_FL"), qty_find("ratio_FR") };
+				CHECK(qty_eval(&v, &qc, q, 4, qv, NULL, &err) == KS_OK);
+			}
+			for (int side = 0; side < 2; side++) {
+				const struct corner *cn = &v.corner[side];
+				struct corner d = *cn;
+				struct corner_state st;
+				struct pose id;
+				vec3 W, a, P;
+				double want;
+				/* the lowest point of the wheel circle at its design height */
+				pose_identity(&id);
+				d.rack = 0;
+				susp_place(&d, &id, &id, &st);
+				susp_wheel(&d, &st, W, a, P);
+				want = fd_ratio(cn, &id, &row.carrier[side], HOLD_WHEEL_CIRCLE, P[2]);
+				CHECK_NEAR(row.c[side].motion_ratio, want, 1e-6);
+				CHECK_NEAR(k.c[side].ratio, want, 1e-6);
+				CHECK_NEAR(k.c[side].K, cn->ks * want * want, 1e-4);
+				CHECK_NEAR(g.c[side].K, cn->ks * want * want, 1e-4);
+				CHECK_NEAR(qv[side], cn->ks * want * want, 1e-4);
+				CHECK_NEAR(qv[2 + side], want, 1e-6);
+			}
+			printf("     rack %+g mm: FL ratio %.6f, FR %.6f\n", rack, k.c[0].ratio, k.c[1].ratio);
+		}
+	}
+}
+
 /* ---- vehicle files ------------------------------------------------------------- */
 
 static char text[8192];
@@ -450,6 +599,7 @@ int main(void)
 	load();
 	test_travel();
 	test_steer();
+	test_ratio_away();
 	test_files();
 	return check_report();
 }

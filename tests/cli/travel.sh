@@ -30,6 +30,11 @@ for _, k in ipairs({ "camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_mm
     "motion_ratio", "K_N_per_mm" }) do near(z[k], FL[k], 1e-9, "travel 0: " .. k) end
 assert(z.K == nil and FL.K == nil, "K's key names its unit, N/mm")
 near(z.motion_ratio, 0.8600, 5e-5, "travel 0: motion ratio 0.8600"); near(z.K_N_per_mm, 22.187, 5e-4, "travel 0: K 22.187")
+-- away from the design position r_H passes through the lowest point of the wheel circle: the
+-- paper's front-left at -40 and +40 mm (the design contact point carried along gives 0.8468, 0.8781)
+assert(bump.rows[5].travel_mm == -40 and bump.rows[13].travel_mm == 40)
+near(bump.rows[5].motion_ratio, 0.8464, 5e-5, "motion ratio at -40 mm"); near(bump.rows[13].motion_ratio, 0.8784, 5e-5, "motion ratio at +40 mm")
+near(bump.rows[5].K_N_per_mm, 30 * bump.rows[5].motion_ratio ^ 2, 1e-9, "K = ks ratio^2 at -40 mm")
 near(z.roll_centre_height_mm, 50.16, 5e-3, "travel 0: front roll centre 50.16 mm")
 near(z.track_change_mm, 0, 1e-9, "travel 0: no track change")
 -- bump: the wheel at 80 mm of bump, the exact closure's figures (both wheels alike, the body level)
@@ -60,6 +65,7 @@ LUA
 expect_exit 0 $KS -v $V -e 'travel FL -80 80 40'
 expect_out_match '^ +travel_mm +camber_deg +toe_deg +caster_deg +kpi_deg +scrub_mm +trail_mm$'
 expect_out_match '^ +travel_mm motion_ratio K_N_per_mm roll_centre_height_mm roll_centre_lateral_mm$'
+expect_out_match '^ +-40\.0000 +0\.8464 +21\.4930 '
 expect_out_match '^ +80\.0000 +-1\.4706 +-0\.1572 '
 [ "$(grep -c 'travel_mm' /tmp/ks_out.$$)" -ge 4 ] || fail "travel: the rows are not in blocks"
 awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "travel: a line wider than 80 columns"
