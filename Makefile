@@ -191,10 +191,13 @@ check: deps
 # AddressSanitizer (and LeakSanitizer) plus UBSan, or UBSan alone, in
 # build/asan/ or build/ubsan/ (tests/sanitize says which tests and how)
 # (the runtimes linked statically: GCC's shared libubsan beside libasan
-# ignores log_path and writes its reports to stderr, GCC bug 94328)
-SAN_asan  = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined \
-            -static-libasan -static-libubsan
-SAN_ubsan = -fsanitize=undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+# ignores log_path and writes its reports to stderr, GCC bug 94328); a
+# double converted to an integer that cannot hold it is checked too, which
+# GCC's -fsanitize=undefined leaves out
+SAN_asan  = -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer \
+            -fno-sanitize-recover=undefined,float-cast-overflow -static-libasan -static-libubsan
+SAN_ubsan = -fsanitize=undefined,float-cast-overflow -fno-omit-frame-pointer \
+            -fno-sanitize-recover=undefined,float-cast-overflow
 asan ubsan: deps
 	@$(MAKE) --no-print-directory $(JOBS) O=build/$@/ SANFLAGS="$(SAN_$@)" build/$@/kinestat $(UNIT_SRC:tests/%.c=build/$@/tests/%)
 	@CC="$(CC)" SANFLAGS="$(SAN_$@)" sh tests/sanitize $@

@@ -122,8 +122,7 @@ enum ks_status susp_follow(const struct corner *c, const struct pose *body, enum
 	struct corner k = *c;
 	struct corner_state st;
 	struct pose p = *carrier;
-	double r0 = c->rack, h0, span;
-	int n;
+	double r0 = c->rack, h0, span, n;
 
 	*reached = 0;
 	if (!isfinite(rack) || !isfinite(height))
@@ -131,14 +130,19 @@ enum ks_status susp_follow(const struct corner *c, const struct pose *body, enum
 	susp_place(c, body, carrier, &st);
 	h0 = susp_hold_height(c, &st, hold);
 	span = fmax(fabs(rack - r0), fabs(height - h0));
-	n = (int)ceil(span / SUSP_PATH_STEP - 1e-9);
-	for (int j = 1; j <= n; j++) {
-		double f = (double)j / n;
+	if (!isfinite(span))
+		return ks_fail(err, KS_EINPUT, "cannot close: the path from here to the rack travel %g mm and the height %g mm "
+			"is too long to compute", rack, height);
+	/* the steps counted in a double: a path of 1e10 mm has more than an
+	 * int holds, and the linkage's reach ends any path long before */
+	n = ceil(span / SUSP_PATH_STEP - 1e-9);
+	for (double j = 1; j <= n; j++) {
+		double f = j / n;
 		enum ks_status s = step_to(&k, body, hold, j == n ? rack : r0 + f * (rack - r0),
 			j == n ? height : h0 + f * (height - h0), &p, err);
 		if (s) {
 			/* the end of the reach between (j - 1)/n and j/n */
-			double lo = (double)(j - 1) / n, hi = f;
+			double lo = (j - 1) / n, hi = f;
 			char link[48];
 			for (int b = 0; b < REACH_BISECTIONS; b++) {
 				double mid = 0.5 * (lo + hi);

@@ -162,6 +162,26 @@ static void test_travel(void)
 		CHECK(strstr(err.msg, "FR wheel travel -300 mm (bump): beyond the linkage's reach, which ends at -229.") != NULL);
 		CHECK(strstr(err.msg, "link N4-N51 locks") != NULL);
 	}
+	TEST("travel and steering far beyond the reach (1e10 mm: more 2 mm steps than an int holds, 1e300) fail "
+	     "naming where the reach ends, as 1e9 does; the carrier is left where it was") {
+		const double far[3] = { 1e9, 1e10, 1e300 };
+		for (int i = 0; i < 3; i++) {
+			struct travel_row r;
+			struct steer_row sr;
+			struct corner c = paper.corner[KS_FL];
+			struct pose id, p;
+			double reached = -1;
+			pose_identity(&id);
+			pose_identity(&p);
+			CHECK(travel_at(&paper, KS_FL, TRAVEL_BUMP, far[i], &r, &err) == KS_ECLOSE);
+			CHECK(strstr(err.msg, "beyond the linkage's reach, which ends at 300.6 mm: front corner FL: link N8-N92"));
+			CHECK(steer_at(&paper, KS_FRONT, -far[i], &sr, &err) == KS_ECLOSE);
+			CHECK(strstr(err.msg, "beyond the linkage's reach, which ends at -88.64 mm: front corner FL: link N6-N7"));
+			CHECK(susp_follow(&c, &id, HOLD_WHEEL_CENTRE, 0, far[i], &p, &reached, &err) == KS_ECLOSE);
+			CHECK(reached > 0 && reached < 1e-6);
+			CHECK(!memcmp(&p, &id, sizeof p));
+		}
+	}
 	TEST("travel: the rear multi-link travels too (RL -60 60 by 10, exact closure)") {
 		struct rows k = { .v = &paper, .axle = KS_REAR };
 		int n = range(-60, 60, 10, t);

@@ -72,6 +72,23 @@ awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "travel: a line wider th
 # a travel the linkage cannot reach at all fails, naming the travel and the link; exit 1
 expect_exit 1 $KS -v $V -e 'travel FL 400 500 50'
 expect_err_match "^kinestat: travel: FL wheel travel 400 mm \(bump\): beyond the linkage's reach, which ends at 300\.6 mm: front corner FL: link N8-N92"
+# however far beyond the reach: a travel whose count of 2 mm steps is more
+# than an int holds (5e9) is refused as 1e9 is, not answered with the rest
+# position; so is a rack travel as far
+far() {
+  expect_exit 1 $KS -v $V -e "travel front $1 $1 1"
+  expect_err_match "^kinestat: travel: FL wheel travel $2 mm \\(bump\\): beyond the linkage's reach, which ends at $3 mm: front corner FL: link $4 locks"
+}
+far 1e10 '1e\+10' '300\.6' N8-N92
+far -1e10 '-1e\+10' '-229\.4' N4-N51
+far 1e300 '1e\+300' '300\.6' N8-N92
+# rows before it are kept, and the note says where the reach ends
+expect_exit 0 $KS -v $V -e 'travel FL 0 1e10 1e10'
+expect_out_match '^stopped before TO +yes$'
+expect_out_match '^stopped at +10000000000 +mm$'
+expect_out_match '^note +FL wheel travel 1e\+10 mm \(bump\): beyond the$'
+expect_exit 1 $KS -v $V -e 'steer curve 1e10 1e10 1'
+expect_err_match "^kinestat: steer curve: front rack travel 1e\+10 mm: beyond the linkage's reach, which ends at 229\.7 mm: front corner FL: link N6-N7 locks"
 # the reach in the table: the note, wrapped
 expect_exit 0 $KS -v $V -e 'travel FL 250 400 50'
 expect_out_match '^stopped before TO +yes$'
