@@ -19,7 +19,7 @@ assert(#bump.rows == 17 and bump.nrows == 17 and bump.stopped == false, "17 rows
 -- issue 10 item 4: the keys of every row
 for _, row in ipairs(bump.rows) do
   for _, k in ipairs({ "travel_mm", "camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_mm", "trail_mm",
-      "kingpin_offset_mm", "motion_ratio", "K", "roll_centre_height_mm", "track_change_mm" }) do
+      "kingpin_offset_mm", "motion_ratio", "K_N_per_mm", "roll_centre_height_mm", "track_change_mm" }) do
     assert(type(row[k]) == "number", "row key " .. k)
   end
 end
@@ -27,7 +27,14 @@ end
 local z, FL = bump.rows[9], g.corners.FL
 assert(z.travel_mm == 0)
 for _, k in ipairs({ "camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_mm", "trail_mm", "kingpin_offset_mm",
-    "motion_ratio", "K" }) do near(z[k], FL[k], 1e-9, "travel 0: " .. k) end
+    "motion_ratio", "K_N_per_mm" }) do near(z[k], FL[k], 1e-9, "travel 0: " .. k) end
+assert(z.K == nil and FL.K == nil, "K's key names its unit, N/mm")
+near(z.motion_ratio, 0.8600, 5e-5, "travel 0: motion ratio 0.8600"); near(z.K_N_per_mm, 22.187, 5e-4, "travel 0: K 22.187")
+-- away from the design position r_H passes through the lowest point of the wheel circle: the
+-- paper's front-left at -40 and +40 mm (the design contact point carried along gives 0.8468, 0.8781)
+assert(bump.rows[5].travel_mm == -40 and bump.rows[13].travel_mm == 40)
+near(bump.rows[5].motion_ratio, 0.8464, 5e-5, "motion ratio at -40 mm"); near(bump.rows[13].motion_ratio, 0.8784, 5e-5, "motion ratio at +40 mm")
+near(bump.rows[5].K_N_per_mm, 30 * bump.rows[5].motion_ratio ^ 2, 1e-9, "K = ks ratio^2 at -40 mm")
 near(z.roll_centre_height_mm, 50.16, 5e-3, "travel 0: front roll centre 50.16 mm")
 near(z.track_change_mm, 0, 1e-9, "travel 0: no track change")
 -- bump: the wheel at 80 mm of bump, the exact closure's figures (both wheels alike, the body level)
@@ -57,13 +64,31 @@ LUA
 # the table: rows in blocks within 80 columns, the abscissa in each
 expect_exit 0 $KS -v $V -e 'travel FL -80 80 40'
 expect_out_match '^ +travel_mm +camber_deg +toe_deg +caster_deg +kpi_deg +scrub_mm +trail_mm$'
-expect_out_match '^ +travel_mm motion_ratio +K roll_centre_height_mm roll_centre_lateral_mm$'
+expect_out_match '^ +travel_mm motion_ratio K_N_per_mm roll_centre_height_mm roll_centre_lateral_mm$'
+expect_out_match '^ +-40\.0000 +0\.8464 +21\.4930 '
 expect_out_match '^ +80\.0000 +-1\.4706 +-0\.1572 '
 [ "$(grep -c 'travel_mm' /tmp/ks_out.$$)" -ge 4 ] || fail "travel: the rows are not in blocks"
 awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "travel: a line wider than 80 columns"
 # a travel the linkage cannot reach at all fails, naming the travel and the link; exit 1
 expect_exit 1 $KS -v $V -e 'travel FL 400 500 50'
 expect_err_match "^kinestat: travel: FL wheel travel 400 mm \(bump\): beyond the linkage's reach, which ends at 300\.6 mm: front corner FL: link N8-N92"
+# however far beyond the reach: a travel whose count of 2 mm steps is more
+# than an int holds (5e9) is refused as 1e9 is, not answered with the rest
+# position; so is a rack travel as far
+far() {
+  expect_exit 1 $KS -v $V -e "travel front $1 $1 1"
+  expect_err_match "^kinestat: travel: FL wheel travel $2 mm \\(bump\\): beyond the linkage's reach, which ends at $3 mm: front corner FL: link $4 locks"
+}
+far 1e10 '1e\+10' '300\.6' N8-N92
+far -1e10 '-1e\+10' '-229\.4' N4-N51
+far 1e300 '1e\+300' '300\.6' N8-N92
+# rows before it are kept, and the note says where the reach ends
+expect_exit 0 $KS -v $V -e 'travel FL 0 1e10 1e10'
+expect_out_match '^stopped before TO +yes$'
+expect_out_match '^stopped at +10000000000 +mm$'
+expect_out_match '^note +FL wheel travel 1e\+10 mm \(bump\): beyond the$'
+expect_exit 1 $KS -v $V -e 'steer curve 1e10 1e10 1'
+expect_err_match "^kinestat: steer curve: front rack travel 1e\+10 mm: beyond the linkage's reach, which ends at 229\.7 mm: front corner FL: link N6-N7 locks"
 # the reach in the table: the note, wrapped
 expect_exit 0 $KS -v $V -e 'travel FL 250 400 50'
 expect_out_match '^stopped before TO +yes$'
