@@ -75,12 +75,14 @@ static void evaluate(const struct vehicle *v, const struct qty_case *qc, double 
 	free(idx);
 }
 
+/* a result, or null where it could not be computed (the table says
+ * "unknown") */
 static void num_or_null(struct rec *o, const char *key, double x, const char *unit)
 {
 	if (isfinite(x))
 		rec_num(o, key, x, unit);
 	else
-		rec_null(o, key);
+		rec_null_words(o, key, "unknown", NULL);
 }
 
 /* the record's "changed" object, made at the first change */

@@ -21,8 +21,9 @@
  * Numbers: one format for a group of numbers that are read together (a
  * vector, a matrix column, a table column, a row of the corners' table):
  * four decimals, fewer for numbers too large for the column, exponents for
- * a group of only small numbers; a value below 1e-9 (and 1e-12 of the
- * group's largest) prints as 0, never as 9.94e-17 or -0.0000. */
+ * a group of only small numbers (not of angles in degrees: every angle has
+ * fixed decimals); a value below 1e-9 (and 1e-12 of the group's largest)
+ * prints as 0, never as 9.94e-17 or -0.0000. */
 #include "render.h"
 #include "sbuf.h"
 
@@ -77,10 +78,13 @@ struct fmt {
 	double max;   /* the largest magnitude */
 	int dec;      /* decimals of a fixed-point group */
 	int expo;     /* 1: every number with an exponent */
+	int angle;    /* 1: an angle in degrees is among them */
 };
 
 static void fmt_add(struct fmt *f, const struct rec *r)
 {
+	if (r && r->type == REC_NUM && r->unit && !strcmp(r->unit, "deg"))
+		f->angle = 1;
 	if (r && r->type == REC_NUM && isfinite(r->num) && fabs(r->num) > f->max)
 		f->max = fabs(r->num);
 }
@@ -97,7 +101,9 @@ static void fmt_done(struct fmt *f, int width)
 	int digits = f->max >= 1 ? (int)floor(log10(f->max)) + 1 : 1;
 	f->expo = 0;
 	f->dec = 4;
-	if (f->max >= 1e-9 && f->max < 1e-3) { /* only small numbers: their digits, not 0.0000 */
+	/* only small numbers: their digits, not 0.0000; but an angle in degrees
+	 * has fixed decimals however small (pitch 0.0003 deg, as roll 3.0526) */
+	if (f->max >= 1e-9 && f->max < 1e-3 && !f->angle) {
 		f->expo = 1;
 		return;
 	}
@@ -119,9 +125,15 @@ static void fmt_of_vec(struct fmt *f, const struct rec *v, int width)
 	fmt_done(f, width);
 }
 
+/* the table's word for a number that is not known (NaN: a result that
+ * could not be computed), as compare and mc say it */
+#define UNKNOWN "unknown"
+
 static void put_num(struct sbuf *b, const struct fmt *f, double x, int width)
 {
-	if (!isfinite(x))
+	if (isnan(x))
+		sb_printf(b, "%*s", width, UNKNOWN);
+	else if (!isfinite(x))
 		sb_printf(b, "%*s", width, "-");
 	else if (tiny(f, x))
 		sb_printf(b, "%*.*f", width, f->expo ? 4 : f->dec, 0.0);
@@ -400,10 +412,17 @@ static void row_label(char *buf, size_t n, const struct rec *key, int with_unit)
 		snprintf(buf, n, "%s", name_of(key));
 }
 
-static void columns(struct sbuf *b, const struct rec *r, int indent)
+/* the sizes of the corners' table of r at indent: its columns' width, its
+ * label column's, the room its units take at the rows' end (0: the units
+ * are in the labels); 1 if the members fit side by side */
+struct col_sizes {
+	int w, lw, ulen, inlabel;
+};
+
+static int column_sizes(const struct rec *r, int indent, struct col_sizes *z)
 {
 	const struct rec *f = r->first;
-	int w = column_width(r, NUM_W), lw = LABEL_W, ulen = 0, per, nm = r->n, inlabel = 0;
+	int w = column_width(r, NUM_W), lw = LABEL_W, ulen = 0, nm = r->n, inlabel = 0;
 	char lab[160];
 	for (int k = 0; k < f->n; k++)
 		if (unit_len(nth(f, k)) > ulen)
@@ -431,6 +450,34 @@ static void columns(struct sbuf *b, const struct rec *r, int indent)
 	 * longer label has a row of its own */
 	if (inlabel && lw + nm * (w + 1) > TABLE_WIDTH && TABLE_WIDTH - nm * (w + 1) >= indent + 24)
 		lw = TABLE_WIDTH - nm * (w + 1);
+	z->w = w;
+	z->lw = lw;
+	z->ulen = ulen;
+	z->inlabel = inlabel;
+	return lw + nm * (w + 1) + ulen <= TABLE_WIDTH;
+}
+
+/* a text too wide for the corners' table: a text widens its columns so
+ * that the members do not fit side by side (in blocks of one member each
+ * every row would be padded to the longest text); the members are then
+ * shown one after the other, each as a section with its texts wrapped */
+static int text_too_wide(const struct rec *r, int indent)
+{
+	struct col_sizes z;
+	return !column_sizes(r, indent, &z) && z.w > NUM_W;
+}
+
+static void columns(struct sbuf *b, const struct rec *r, int indent)
+{
+	const struct rec *f = r->first;
+	struct col_sizes z;
+	int w, lw, ulen, per, nm = r->n, inlabel;
+	char lab[160];
+	column_sizes(r, indent, &z);
+	w = z.w;
+	lw = z.lw;
+	ulen = z.ulen;
+	inlabel = z.inlabel;
 	per = (TABLE_WIDTH - lw - ulen) / (w + 1);
 	if (per < 1)
 		per = 1;
@@ -510,6 +557,8 @@ static int key_digits(const struct rec *r, const struct col *c, int index)
 			const struct rec *v = cell(e, c, index);
 			if (!v || v->type != REC_NUM)
 				return 0;
+			if (!isfinite(v->num)) /* (shown as such, whatever the digits) */
+				continue;
 			if (prev && prev->num != v->num) {
 				char a[40], b[40];
 				struct sbuf ta = { 0 }, tb = { 0 };
@@ -587,13 +636,13 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 			int l = 1;
 			if (!v)
 				continue;
-			if (v->type == REC_NUM && c->sig)
+			if (v->type == REC_NUM && c->sig && isfinite(v->num))
 				l = snprintf(NULL, 0, "%.*g", c->sig, v->num);
 			else if (v->type == REC_NUM)
 				l = num_len(&c->f, v->num);
 			else if (v->type == REC_INT)
 				l = snprintf(NULL, 0, "%lld", v->ival);
-			else if (v->type == REC_STR)
+			else if (v->type == REC_STR || (v->type == REC_NULL && v->str))
 				l = text_cols(v->str);
 			else if (v->type == REC_BOOL)
 				l = 3;
@@ -654,7 +703,7 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 					int jj = j < 0 ? 0 : j;
 					const struct rec *v = cell(e, &cols[jj], idx[jj]);
 					sb_putc(b, ' ');
-					if (v && v->type == REC_NUM && cols[jj].sig)
+					if (v && v->type == REC_NUM && cols[jj].sig && isfinite(v->num))
 						sb_printf(b, "%*.*g", cols[jj].width, cols[jj].sig, v->num);
 					else if (v && is_scalar(v))
 						scalar(b, v, &cols[jj].f, cols[jj].width);
@@ -759,7 +808,7 @@ static void node(struct sbuf *b, const struct rec *r, int indent)
 		matrix(b, r, indent);
 	} else if (r->table == REC_T_ROWS && alike_objects(r)) {
 		rows_table(b, r, indent, 1);
-	} else if (alike_objects(r)) {
+	} else if (alike_objects(r) && !text_too_wide(r, indent)) {
 		columns(b, r, indent);
 	} else if (r->type == REC_ARR && r->first && r->first->type == REC_OBJ) {
 		rows_table(b, r, indent, 0);

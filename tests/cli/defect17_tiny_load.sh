@@ -30,7 +30,10 @@ assert(string.format("%.4f", g.roll_gradient) == "9.9557", string.format("gradie
 local g7 = kinestat.plot("gradient", 0, 7, "to", "terminal")
 assert(string.format("%.2f", g7.roll_gradient) == "10.08", string.format("gradient 0..7 %.4f", g7.roll_gradient))
 LUA
+# (the table writes angles with fixed decimals: the roll's digits are the
+# JSON's and Lua's, above; the table shows the step taken)
 expect_exit 0 "$KS" -v "$V" -e 'corner 2e-8'
-expect_out_match '^roll +2\.0297e-08 +deg$'
+expect_out_match '^roll +0\.0000 +deg$'
+expect_out_match '^iterations +1$'
 expect_out_match '^converged +yes$'
 finish

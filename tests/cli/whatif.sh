@@ -67,7 +67,7 @@ expect_exit 0 "$KS" "$V" -e baseline -e 'compare changed'
 expect_out_match '^result +none$'
 expect_out_match '^results the same \(not listed\) +52$'
 expect_exit 0 "$KS" "$V" -e baseline -e 'set front.N3 dz=+28' -e 'compare 30 changed'
-expect_out_match '^roll at AY \(equilibrium\) +- +- +-$'
+expect_out_match '^roll at AY \(equilibrium\) +unknown +unknown +unknown$'
 expect_out_match '^results the same \(not listed\) +35$'
 expect_exit 0 "$KS" "$V" --json -e baseline -e 'set front.N3 dz=+28' -e 'compare changed'
 out | tail -1 > "$T/changed.json"
