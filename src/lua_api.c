@@ -14,6 +14,7 @@
 #include <lualib.h>
 
 #include <ctype.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -379,6 +380,19 @@ static int l_shard(lua_State *L)
 	return 2;
 }
 
+/* kinestat.fixed(x [, decimals]): x as text with that many decimals (4 if
+ * not given), never -0.0000, as the tables and explain write numbers;
+ * "unknown" for NaN */
+static int l_fixed(lua_State *L)
+{
+	double x = luaL_checknumber(L, 1);
+	lua_Integer dec = luaL_optinteger(L, 2, 4);
+	char buf[400];
+	luaL_argcheck(L, dec >= 0 && dec <= 17, 2, "decimals from 0 to 17");
+	lua_pushstring(L, isnan(x) ? "unknown" : num_fixed(buf, sizeof buf, x, (int)dec));
+	return 1;
+}
+
 static int open_kinestat(lua_State *L)
 {
 	lua_newtable(L);
@@ -400,6 +414,8 @@ static int open_kinestat(lua_State *L)
 	lua_setfield(L, -2, "vehicle");
 	lua_pushcfunction(L, l_shard);
 	lua_setfield(L, -2, "shard");
+	lua_pushcfunction(L, l_fixed);
+	lua_setfield(L, -2, "fixed");
 	lua_pushstring(L, KS_VERSION);
 	lua_setfield(L, -2, "version");
 	/* kinestat.commands: name -> {usage, summary, help}, from the table */

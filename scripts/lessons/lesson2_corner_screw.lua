@@ -4,23 +4,23 @@
 -- how far per radian; its axis may lie far from the wheel.  The strut adds
 -- no constraint, so its mounts change K but never S_H.
 local lesson = dofile((arg[0]:match("^(.*)/[^/]*$") or ".") .. "/_lesson.lua")
-local print, pause = lesson.print, lesson.pause
+local print, pause, format = lesson.print, lesson.pause, lesson.format
 local v = kinestat.load(arg[1] or "zhou2020")
 print("Lesson 2 - one corner's screw, on " .. v.name)
 local s = v:show("screw", "FL")
-print(string.format("Front-left: S_H turns about an axis along (%.4f, %.4f, %.4f) and slides %.2f mm per radian along it.",
+print(format("Front-left: S_H turns about an axis along (%.4f, %.4f, %.4f) and slides %.2f mm per radian along it.",
   s.SH.direction[1], s.SH.direction[2], s.SH.direction[3], s.SH.pitch))
-print(string.format("Its axis passes %.0f mm from the contact point P.", s.SH.distance_P))
-print(string.format("Per radian the wheel rises %.1f mm at P and the strut travels %.1f mm: motion ratio %.4f,",
+print(format("Its axis passes %.0f mm from the contact point P.", s.SH.distance_P))
+print(format("Per radian the wheel rises %.1f mm at P and the strut travels %.1f mm: motion ratio %.4f,",
   s.ratio.rH_SH, s.ratio.rs_SH, s.ratio.motion_ratio))
-print(string.format("so the %.0f N/mm spring feels like K = %.4f N/mm at the wheel.", s.ratio.ks, s.ratio.K))
+print(format("so the %.0f N/mm spring feels like K = %.4f N/mm at the wheel.", s.ratio.ks, s.ratio.K))
 pause("raise the strut's top mount N3 by 28 mm. Does S_H change? Does K?")
 local w = v:copy()
 w:set("front.N3", { dz = 28 })
 local t = w:show("screw", "FL")
-print(string.format("S_H's pitch %.2f mm/rad (was %.2f): unchanged, the strut is no link.", t.SH.pitch, s.SH.pitch))
-print(string.format("K %.4f N/mm (was %.4f): the strut line turned, its share of the motion grew (ratio %.4f).",
+print(format("S_H's pitch %.2f mm/rad (was %.2f): unchanged, the strut is no link.", t.SH.pitch, s.SH.pitch))
+print(format("K %.4f N/mm (was %.4f): the strut line turned, its share of the motion grew (ratio %.4f).",
   t.ratio.K, s.ratio.K, t.ratio.motion_ratio))
 pause("and the rear-left multi-link: is its pitch positive or negative?")
 local r = v:show("screw", "RL")
-print(string.format("%.1f mm/rad: a left-handed screw (it slides backwards as it turns).", r.SH.pitch))
+print(format("%.1f mm/rad: a left-handed screw (it slides backwards as it turns).", r.SH.pitch))
