@@ -3,6 +3,7 @@
 #include "chrono.h"
 
 #include "chrono_json.h"
+#include "sbuf.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -358,9 +359,9 @@ enum ks_status chrono_read_suspension(const char *path, double tyre_radius, stru
 static void shift_corner(struct corner *c, const vec3 d)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	for (int i = 0; i < L->npts; i++)
+	for (int i = 0; i < L->npts; i++) /* (decimal mm stay decimal: 1194.6 + 47.2 is 1241.8) */
 		for (int j = 0; j < 3; j++)
-			c->pt[i][j] += d[j];
+			c->pt[i][j] = num_decimal_sum(c->pt[i][j], d[j]);
 }
 
 static void axle_corners(struct vehicle *v, int axle, const struct corner c[2])
@@ -430,7 +431,8 @@ static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *
 	snprintf(a.radius_from, sizeof a.radius_from, "%s", why);
 	old = &base->corner[2 * opt->axle];
 	/* the wheel centre keeps the axle's x; the contact points on the ground */
-	d[0] = old->pt[susp_layout(old->kind)->wheel_center][0] - c[0].pt[susp_layout(c[0].kind)->wheel_center][0];
+	d[0] = num_decimal_sum(old->pt[susp_layout(old->kind)->wheel_center][0],
+		-c[0].pt[susp_layout(c[0].kind)->wheel_center][0]);
 	d[1] = 0;
 	d[2] = -c[0].pt[SUSP_CONTACT][2];
 	shift_corner(&c[0], d);
@@ -647,7 +649,7 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 		for (int side = 0; side < 2; side++)
 			shift_corner(&c[k][side], sh);
 		for (int j = 0; j < 3; j++)
-			ci->a[k].offset[j] = loc[k][j] + sh[j];
+			ci->a[k].offset[j] = num_decimal_sum(loc[k][j], sh[j]);
 	}
 	if (!(next = calloc(1, sizeof *next))) {
 		st = ks_fail(err, KS_ENOMEM, "out of memory");

@@ -6,6 +6,7 @@
 #include "lua_vehicle.h"
 #include "plausible.h"
 #include "save_patch.h"
+#include "sbuf.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -213,7 +214,7 @@ static int relative_move(const struct session *s, const struct cmd_args *a, cons
 	desc[0] = 0;
 	for (int j = 0; j < 3; j++) {
 		const struct garg *d = args_get(a, ids[j]);
-		xyz[j] = now[j] + (d ? d->num : 0);
+		xyz[j] = d ? num_decimal_sum(now[j], d->num) : now[j]; /* (205.1 dz=+0.2 is 205.3) */
 		if (d) {
 			len += (size_t)snprintf(desc + len, len < n ? n - len : 0, " %s=%s", gram_opt_key(a->form, ids[j]),
 				d->word);

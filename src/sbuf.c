@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -140,6 +141,37 @@ const char *num_shortest(char buf[32], double x)
 			break;
 	}
 	return buf;
+}
+
+/* the decimals of x as num_shortest writes it (0 for an integer; 7 for
+ * 1e-07) */
+static int shortest_decimals(double x)
+{
+	char buf[32];
+	const char *e, *dot;
+	int dec;
+	num_shortest(buf, x);
+	e = strchr(buf, 'e');
+	dot = strchr(buf, '.');
+	dec = dot ? (int)((e ? e : buf + strlen(buf)) - dot - 1) : 0;
+	if (e)
+		dec -= atoi(e + 1);
+	return dec > 0 ? dec : 0;
+}
+
+double num_decimal_sum(double a, double b)
+{
+	double s = a + b, big = fmax(fabs(a), fabs(b)), t;
+	int da = shortest_decimals(a), db = shortest_decimals(b), dec = da > db ? da : db;
+	int digits = big >= 1 ? (int)floor(log10(big)) + 1 : 1;
+	char buf[64];
+	/* (within 14 digits the binary errors of a, b and their sum stay below
+	 * half a unit of the last decimal: the sum rounded there is exact) */
+	if (!isfinite(s) || dec + digits > 14)
+		return s;
+	snprintf(buf, sizeof buf, "%.*f", dec, s);
+	t = strtod(buf, NULL);
+	return t == 0 ? 0.0 : t;
 }
 
 const char *num_fixed(char *buf, size_t n, double x, int dec)

@@ -36,6 +36,11 @@ void sb_put_visible(struct sbuf *b, const char *s, int flags);
  * as the very same double, in buf (returned): save and the JSON hold the
  * model exactly. */
 const char *num_shortest(char buf[32], double x);
+/* a + b as the sum of the decimals the two are written as (num_shortest):
+ * 205.1 + 0.2 is 205.3, not 205.29999999999998 (which save would write),
+ * when their decimals and the digits before the point come to at most 14;
+ * else a + b as computed. */
+double num_decimal_sum(double a, double b);
 /* x with dec decimals into buf (of n bytes), never "-0.000" (a negative
  * that rounds to zero shows as 0); returns buf */
 const char *num_fixed(char *buf, size_t n, double x, int dec);
