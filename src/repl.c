@@ -61,7 +61,7 @@ static const char *prompt(void)
 static void show_error(const char *msg)
 {
 	if (dashboard)
-		tui_message(1, "error: %s", msg);
+		tui_error("error: %s", msg);
 }
 
 static void run_command(const char *line)
@@ -77,7 +77,7 @@ static void run_command(const char *line)
 		if (dashboard) {
 			const struct rec *c = rec_get(r, "changed"), *stop = rec_get(r, "stopped");
 			if (stop && stop->type == REC_STR) /* a sweep that kept the rows before a failing step */
-				tui_message(1, "stopped %s", stop->str);
+				tui_error("stopped %s", stop->str);
 			else
 				tui_message(0, "%s: %s", c && c->type == REC_STR ? "changed" : "done",
 					c && c->type == REC_STR ? c->str : line);
@@ -135,7 +135,7 @@ static void handle_line(const char *line)
 		free(pending);
 		pending = NULL;
 		if (dashboard && !line_error) /* (an error that says where it stopped stays on the message line) */
-			tui_message(1, "interrupted (Ctrl-C): back at the prompt, the model intact");
+			tui_error("interrupted (Ctrl-C): back at the prompt, the model intact");
 		else
 			fprintf(stderr, "kinestat: interrupted\n");
 	}

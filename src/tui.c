@@ -6,9 +6,11 @@
  *   rows 1..ph         hardpoints (left) | corners, the selected corner's
  *                      screws S_H and r_s [v; w], cornering (right)
  *   row ph+1           the output panel's rule
- *   rows ph+2..H-3-m   output: what commands and scripts printed, a line
- *                      wider than the screen wrapped onto continuation rows
- *                      indented by two (scrolling counts screen rows)
+ *   rows ph+2..H-3-m   output: what commands and scripts printed, and the
+ *                      errors the message line said (in the error colour),
+ *                      a line wider than the screen wrapped onto
+ *                      continuation rows indented by two (scrolling counts
+ *                      screen rows)
  *   rows H-2-m..H-3    message line: m rows, 1 to 3 for a long message
  *                      (then its last row shows the end after "...")
  *   row H-2            status bar
@@ -56,7 +58,7 @@ static struct {
 	char err[sizeof ((struct ks_err *)0)->msg];           /* why the panels are empty */
 	/* the output panel: the lines as printed, each with the screen rows it
 	 * takes wrapped at wrap_w columns; top is a screen row, not a line */
-	struct logline { char *text; int rows; } log[LOG_MAX];
+	struct logline { char *text; int rows, error; } log[LOG_MAX]; /* error: a message said as an error */
 	int nlog, cmd_start, top;
 	int wrap_w, nrows;          /* the width rows were counted at, all lines' rows */
 	char partial[4096];         /* a last line without its newline */
@@ -74,6 +76,7 @@ enum { C_BAR = 1, C_TITLE, C_ERR, C_OK, C_HEAD };
 
 static void free_records(void);
 static int msg_rows(void);
+static void place_view(void);
 
 /* ---- restoring the terminal, whatever happens ------------------------------ */
 
@@ -1092,12 +1095,13 @@ static void draw_log(int y, int rows)
 	for (; r < rows && i < T.nlog; i++) {
 		const char *s = T.log[i].text, *p;
 		int prompt = !strncmp(s, "kinestat> ", 10) || !strncmp(s, ">> ", 3), row = 0, n, x;
+		int attr = T.log[i].error ? attr_of(C_ERR, A_BOLD) : prompt ? (int)A_BOLD : 0;
 		while (r < rows && (x = wrap_row(&s, &row, COLS, &p, &n)) >= 0) {
 			if (skip > 0) {
 				skip--;
 				continue;
 			}
-			put_row(y + r++, x, prompt ? A_BOLD : 0, p, n);
+			put_row(y + r++, x, attr, p, n);
 		}
 	}
 }
@@ -1308,6 +1312,10 @@ void tui_update(struct session *s)
 			}
 		}
 	}
+	/* the panels may take other rows now (a baseline's Δ columns came or
+	 * went): the newest entry placed again in the output panel they leave */
+	layout();
+	place_view();
 	draw_all();
 	T.session = s;
 	chart_room(s);
@@ -1356,8 +1364,9 @@ static size_t visible(char *out, const char *l, size_t n)
 	return (size_t)(o - out);
 }
 
-/* a line for the output panel: as visible() shows it, no trailing spaces */
-static void log_line(const char *l, size_t n)
+/* a line for the output panel: as visible() shows it, no trailing spaces;
+ * error: a message said as an error */
+static void log_line(const char *l, size_t n, int error)
 {
 	char *c, *o;
 	rewrap();
@@ -1379,6 +1388,7 @@ static void log_line(const char *l, size_t n)
 		o--;
 	*o = 0;
 	T.log[T.nlog].text = c;
+	T.log[T.nlog].error = error;
 	T.log[T.nlog].rows = count_rows(c, T.wrap_w);
 	T.nrows += T.log[T.nlog++].rows;
 }
@@ -1392,7 +1402,7 @@ static void log_text(const char *text, size_t n)
 		const char *nl = memchr(p, '\n', (size_t)(end - p));
 		size_t add = (size_t)((nl ? nl : end) - p), have, room;
 		if (nl && !T.partial[0]) {
-			log_line(p, add);
+			log_line(p, add, 0);
 			p = nl + 1;
 			continue;
 		}
@@ -1404,7 +1414,7 @@ static void log_text(const char *text, size_t n)
 		T.partial[have + add] = 0;
 		p += add;
 		if (p == nl || have + add == sizeof T.partial - 1) {
-			log_line(T.partial, have + add);
+			log_line(T.partial, have + add, 0);
 			T.partial[0] = 0;
 			if (p == nl)
 				p++;
@@ -1440,7 +1450,7 @@ void tui_collect_output(void)
 		off += n;
 	}
 	if (T.partial[0]) {
-		log_line(T.partial, strlen(T.partial));
+		log_line(T.partial, strlen(T.partial), 0);
 		T.partial[0] = 0;
 	}
 	if (ftruncate(T.cap, 0) == 0)
@@ -1456,7 +1466,7 @@ void tui_echo(const char *prompt, const char *line)
 	tui_collect_output();
 	snprintf(buf, sizeof buf, "%s%s", prompt, line);
 	T.cmd_start = T.nlog;
-	log_line(buf, strlen(buf));
+	log_line(buf, strlen(buf), 0);
 	place_view();
 	draw_all();
 	refresh();
@@ -1476,7 +1486,7 @@ void tui_print(const char *text)
 		return;
 	log_text(text, strlen(text));
 	if (T.partial[0]) {
-		log_line(T.partial, strlen(T.partial));
+		log_line(T.partial, strlen(T.partial), 0);
 		T.partial[0] = 0;
 	}
 	place_view();
@@ -1484,20 +1494,21 @@ void tui_print(const char *text)
 	refresh();
 }
 
-void tui_message(int error, const char *fmt, ...)
+/* the message line says fmt's text (its first line, no trailing spaces);
+ * log: it goes to the output panel too, as an error */
+static void message(int error, int log, const char *fmt, va_list ap)
 {
-	va_list ap;
 	char *nl;
 	int rows = 0, at_end = 0;
 	size_t n;
 	if (T.active) {
+		if (log)         /* after what the command printed before it */
+			tui_collect_output();
 		rows = msg_rows();
 		clamp_top();
 		at_end = T.top + log_rows() >= T.nrows;
 	}
-	va_start(ap, fmt);
 	vsnprintf(T.msg, sizeof T.msg, fmt, ap);
-	va_end(ap);
 	if ((nl = strchr(T.msg, '\n')))
 		*nl = 0;
 	for (n = strlen(T.msg); n > 0 && T.msg[n - 1] == ' ';)
@@ -1505,7 +1516,11 @@ void tui_message(int error, const char *fmt, ...)
 	T.msg_error = error;
 	if (!T.active)
 		return;
-	if (msg_rows() != rows) {
+	if (log) {
+		log_line(T.msg, strlen(T.msg), 1);
+		place_view();
+		draw_all();
+	} else if (msg_rows() != rows) {
 		/* the output panel shrinks or grows: what showed its end still does */
 		if (at_end)
 			T.top = T.nrows - log_rows();
@@ -1516,6 +1531,22 @@ void tui_message(int error, const char *fmt, ...)
 		draw_cmdline();
 	}
 	refresh();
+}
+
+void tui_message(int error, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	message(error, 0, fmt, ap);
+	va_end(ap);
+}
+
+void tui_error(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	message(1, 1, fmt, ap);
+	va_end(ap);
 }
 
 /* the terminal's size differs from curses' (a resize curses has not seen:

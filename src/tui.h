@@ -41,6 +41,10 @@ void tui_print(const char *text);
  * long message takes up to three rows, and shows its end if even these
  * are too few. */
 void tui_message(int error, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* An error: on the message line as tui_message(1, ...) says it, and kept in
+ * the output panel (after what was printed before it), in the error colour,
+ * where the next command's message does not take it away. */
+void tui_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* Progress of a long command in the status bar (what NULL: clear). */
 void tui_progress(double fraction, const char *what);
 /* Draw the command line: prompt, text, cursor at byte offset point. */

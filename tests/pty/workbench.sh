@@ -118,10 +118,12 @@ wait_for 'roll +3\.01[0-9]* deg' "a command after the Ctrl-Cs"
 # an error goes to the message line, the session goes on
 keys 'set front.N99 1 2 3' Enter
 wait_for 'error: .*unknown hardpoint' "an error on the message line"
-# a mistyped command: said so, once (the message line, not the output panel too)
+# a mistyped command: said so, once on the message line and once in the
+# output panel (the history keeps errors: tests/pty/scrollback.sh)
 keys 'cornr 3' Enter
 wait_for "^error: unknown command 'cornr'; did you mean 'corner'\\? \\(help lists them\\)" "the mistyped command"
-[ "$(grep -c "unknown command 'cornr'" "$tmp/screen")" = 1 ] || fail "the mistyped command's error shows more than once"
+wait_in 'above 1' "^error: unknown command 'cornr'" "the mistyped command on the message line"
+[ "$(grep -c "unknown command 'cornr'" "$tmp/screen")" = 2 ] || fail "the mistyped command's error is not shown twice (message line, output panel): $(grep -c "unknown command 'cornr'" "$tmp/screen")"
 # a vehicle file that is not data: an error line, nothing happens, the model stays
 keys "load $tmp/evil.lua" Enter
 wait_for "error: .*'os' is not available in a vehicle file" "the refused vehicle file"
