@@ -68,16 +68,16 @@ enum ks_status cmd_import(struct session *s, const struct cmd_args *a, struct re
 		free(info);
 		return st;
 	}
-	if (info->naxles == KS_NAXLES)  /* a vehicle file: the model is now its vehicle */
-		snprintf(s->model.path, sizeof s->model.path, "%s", file);
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_bool(r, "ok", 1), "ok");
 	rec_label(rec_str(r, "changed", what), "changed");
 	rec_label(rec_str(r, "vehicle", next->name), "vehicle");
 	rec_label(rec_str(r, "file", file), "file");
-	if (info->naxles == KS_NAXLES) {
+	if (info->naxles == KS_NAXLES) { /* a vehicle file: the model is now its vehicle (one axle: a design change) */
 		rec_label(rec_str(r, "vehicle_name", info->vehicle_name), "Chrono vehicle");
 		rec_label(rec_str(r, "vehicle_note", info->vehicle_note), "vehicle file");
+		session_vehicle_replaced(s, file, r);
+		snprintf(s->model.path, sizeof s->model.path, "%s", file);
 	}
 	axles = rec_label(rec_obj(r, "axles"), "axles");
 	for (int k = 0; k < KS_NAXLES; k++)

@@ -46,10 +46,11 @@ enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec 
 	snprintf(what, sizeof what, "%s %s", a->cmd->name, file);
 	if ((st = commit(s, &v, what, out, err)))
 		return st;
-	snprintf(s->model.path, sizeof s->model.path, "%s", file);
-	model_mark_saved(&s->model);
 	rec_label(rec_str(*out, "vehicle", v.name), "vehicle");
 	rec_label(rec_str(*out, "file", file), "file");
+	session_vehicle_replaced(s, file, *out);
+	snprintf(s->model.path, sizeof s->model.path, "%s", file);
+	model_mark_saved(&s->model);
 	rec_plausibility(*out, &s->model.veh, NULL);
 	return KS_OK;
 }

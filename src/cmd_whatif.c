@@ -22,6 +22,7 @@ void session_set_baseline(struct session *s, const struct vehicle *v, const char
 		return;
 	*s->baseline = *v;
 	snprintf(s->baseline_what, sizeof s->baseline_what, "%s", what);
+	snprintf(s->baseline_file, sizeof s->baseline_file, "%s", s->model.path);
 }
 
 /* what the model is: after its last change, else as loaded */

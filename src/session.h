@@ -37,6 +37,7 @@ struct session {
 	 * changes), or NULL, and what it was */
 	struct vehicle *baseline;
 	char baseline_what[160];
+	char baseline_file[1024];      /* the live model's file when it was pinned */
 	/* the records of the last commands run on the baseline's design
 	 * (cmd_exec_baseline), kept until the baseline changes */
 	struct baseline_run {
@@ -67,6 +68,13 @@ enum ks_status session_commit(struct session *s, const struct vehicle *next, con
 /* issue 14: pin v as the baseline (a copy; NULL: none); the records kept
  * of the old one are dropped */
 void session_set_baseline(struct session *s, const struct vehicle *v, const char *what);
+/* Another vehicle from file has replaced the live model (load, the import
+ * of a whole vehicle; s->model.path still names the old one's file): the
+ * baseline, pinned on another car, is cleared, unless file is the live
+ * model's own file or the one the baseline was pinned on (a file loaded
+ * again after an edit), or the person at the terminal keeps it when asked
+ * (s->confirm). Says which in r's "baseline" when one was pinned. */
+void session_vehicle_replaced(struct session *s, const char *file, struct rec *r);
 /* Drop the records of the commands run on the baseline. */
 void session_forget_baseline_runs(struct session *s);
 /* After undo/redo or anything else that replaced the model: drop results. */
