@@ -76,7 +76,7 @@ enum ks_status cmd_import(struct session *s, const struct cmd_args *a, struct re
 	if (info->naxles == KS_NAXLES) { /* a vehicle file: the model is now its vehicle (one axle: a design change) */
 		rec_label(rec_str(r, "vehicle_name", info->vehicle_name), "Chrono vehicle");
 		rec_label(rec_str(r, "vehicle_note", info->vehicle_note), "vehicle file");
-		session_vehicle_replaced(s, file, r);
+		session_vehicle_replaced(s, file, gram_command_name(a, KC_BASELINE), r);
 		snprintf(s->model.path, sizeof s->model.path, "%s", file);
 	}
 	axles = rec_label(rec_obj(r, "axles"), "axles");

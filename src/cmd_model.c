@@ -48,7 +48,7 @@ enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec 
 		return st;
 	rec_label(rec_str(*out, "vehicle", v.name), "vehicle");
 	rec_label(rec_str(*out, "file", file), "file");
-	session_vehicle_replaced(s, file, *out);
+	session_vehicle_replaced(s, file, gram_command_name(a, KC_BASELINE), *out);
 	snprintf(s->model.path, sizeof s->model.path, "%s", file);
 	model_mark_saved(&s->model);
 	rec_plausibility(*out, &s->model.veh, NULL);

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 void session_set_baseline(struct session *s, const struct vehicle *v, const char *what)
 {
@@ -23,6 +24,36 @@ void session_set_baseline(struct session *s, const struct vehicle *v, const char
 	*s->baseline = *v;
 	snprintf(s->baseline_what, sizeof s->baseline_what, "%s", what);
 	snprintf(s->baseline_file, sizeof s->baseline_file, "%s", s->model.path);
+}
+
+/* a and b name one file */
+static int same_file(const char *a, const char *b)
+{
+	struct stat sa, sb;
+	return *a && *b && stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+void session_vehicle_replaced(struct session *s, const char *file, const char *pin, struct rec *r)
+{
+	char q[1400], note[1400];
+	if (!s->baseline)
+		return;
+	if (same_file(file, s->baseline_file) || same_file(file, s->model.path)) {
+		snprintf(note, sizeof note, "kept (%s): %s loaded again", s->baseline_what,
+			same_file(file, s->baseline_file) ? "the file it was pinned on" : "the live model's file");
+	} else {
+		snprintf(q, sizeof q, "a baseline is pinned (%s): keep it to compare %s, another vehicle, against it? (y/n)",
+			s->baseline_what, file);
+		if (s->confirm && s->confirm(s, q)) {
+			snprintf(note, sizeof note, "kept (%s), as asked: the changes are against another vehicle's design",
+				s->baseline_what);
+		} else {
+			snprintf(note, sizeof note, "cleared: it was %s, another vehicle's design (%s pins this one's)",
+				s->baseline_what, pin);
+			session_set_baseline(s, NULL, NULL);
+		}
+	}
+	rec_label(rec_str(r, "baseline", note), "baseline");
 }
 
 /* what the model is: after its last change, else as loaded */

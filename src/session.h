@@ -73,8 +73,9 @@ void session_set_baseline(struct session *s, const struct vehicle *v, const char
  * baseline, pinned on another car, is cleared, unless file is the live
  * model's own file or the one the baseline was pinned on (a file loaded
  * again after an edit), or the person at the terminal keeps it when asked
- * (s->confirm). Says which in r's "baseline" when one was pinned. */
-void session_vehicle_replaced(struct session *s, const char *file, struct rec *r);
+ * (s->confirm). Says which in r's "baseline" when one was pinned (pin: the
+ * command that pins one, for the message); in cmd_whatif.c. */
+void session_vehicle_replaced(struct session *s, const char *file, const char *pin, struct rec *r);
 /* Drop the records of the commands run on the baseline. */
 void session_forget_baseline_runs(struct session *s);
 /* After undo/redo or anything else that replaced the model: drop results. */

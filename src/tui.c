@@ -1496,6 +1496,7 @@ void tui_print(const char *text)
 
 /* the message line says fmt's text (its first line, no trailing spaces);
  * log: it goes to the output panel too, as an error */
+static void message(int error, int log, const char *fmt, va_list ap) __attribute__((format(printf, 3, 0)));
 static void message(int error, int log, const char *fmt, va_list ap)
 {
 	char *nl;
