@@ -6,6 +6,7 @@
 #include "lua_vehicle.h"
 #include "plausible.h"
 #include "save_patch.h"
+#include "sbuf.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -45,10 +46,11 @@ enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec 
 	snprintf(what, sizeof what, "%s %s", a->cmd->name, file);
 	if ((st = commit(s, &v, what, out, err)))
 		return st;
-	snprintf(s->model.path, sizeof s->model.path, "%s", file);
-	model_mark_saved(&s->model);
 	rec_label(rec_str(*out, "vehicle", v.name), "vehicle");
 	rec_label(rec_str(*out, "file", file), "file");
+	session_vehicle_replaced(s, file, gram_command_name(a, KC_BASELINE), *out);
+	snprintf(s->model.path, sizeof s->model.path, "%s", file);
+	model_mark_saved(&s->model);
 	rec_plausibility(*out, &s->model.veh, NULL);
 	return KS_OK;
 }
@@ -213,7 +215,7 @@ static int relative_move(const struct session *s, const struct cmd_args *a, cons
 	desc[0] = 0;
 	for (int j = 0; j < 3; j++) {
 		const struct garg *d = args_get(a, ids[j]);
-		xyz[j] = now[j] + (d ? d->num : 0);
+		xyz[j] = d ? num_decimal_sum(now[j], d->num) : now[j]; /* (205.1 dz=+0.2 is 205.3) */
 		if (d) {
 			len += (size_t)snprintf(desc + len, len < n ? n - len : 0, " %s=%s", gram_opt_key(a->form, ids[j]),
 				d->word);
