@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sbuf.h"
 #include "suspension.h"
 
 #define MAX_FILE (16L << 20) /* bytes: a suspension file is a few kB */
@@ -75,30 +76,15 @@ enum ks_status cj_load(const char *path, struct cj_doc *d, struct ks_err *err)
 	struct json_tokener *tok;
 	enum json_tokener_error je;
 	enum ks_status st = KS_OK;
-	char *text;
+	char *text, why[128];
+	size_t len;
 	long n, end;
-	FILE *f;
 
 	memset(d, 0, sizeof *d);
 	d->path = path;
-	if (!(f = fopen(path, "rb")))
-		return ks_fail(err, KS_EIO, "%s: cannot open the Chrono file: %s", path, strerror(errno));
-	if (fseek(f, 0, SEEK_END) || (n = ftell(f)) < 0 || n > MAX_FILE || fseek(f, 0, SEEK_SET)) {
-		fclose(f);
-		return ks_fail(err, KS_EIO, "%s: cannot read the Chrono file (or it is larger than %ld MiB)", path,
-			MAX_FILE >> 20);
-	}
-	if (!(text = malloc((size_t)n + 1))) {
-		fclose(f);
-		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
-	}
-	if ((long)fread(text, 1, (size_t)n, f) != n) {
-		fclose(f);
-		free(text);
-		return ks_fail(err, KS_EIO, "%s: cannot read the Chrono file", path);
-	}
-	fclose(f);
-	text[n] = 0;
+	if (!(text = sb_read_path(path, MAX_FILE, &len, why, sizeof why)))
+		return ks_fail(err, KS_EIO, "%s: cannot open the Chrono file: %s", path, why);
+	n = (long)len;
 	if (!(tok = json_tokener_new())) {
 		free(text);
 		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);

@@ -15,6 +15,7 @@
 #include "parallel.h"
 #include "quantities.h"
 #include "range.h"
+#include "sbuf.h"
 #include "study.h"
 
 _Static_assert(DESIGN_MAXQ >= QTY_COUNT, "a design file may list every quantity");
@@ -26,6 +27,7 @@ _Static_assert(DESIGN_MAXQ >= QTY_COUNT, "a design file may list every quantity"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define SENS_STEP 0.5   /* mm: the default step of sens */
 #define SENS_TOP 20     /* rows sens shows by default */
@@ -974,7 +976,9 @@ static void sum_col(void *ctx, int j, const double *ok, double *col)
 static enum ks_status mc_summary(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const char *path = args_word(a, A_FILE, "");
-	FILE *f = fopen(path, "r");
+	char why[128];
+	int fd = sb_open_read(path, why, sizeof why); /* (never waits on a FIFO) */
+	FILE *f = fd < 0 ? NULL : fdopen(fd, "r");
 	struct table t = { 0 };
 	enum ks_status st;
 	int nq = 0, nx = 0, *qcol = NULL, *xcol = NULL, *xaxis = NULL;
@@ -984,8 +988,13 @@ static enum ks_status mc_summary(struct session *s, const struct cmd_args *a, st
 	long failed = 0;
 	struct rec *r;
 	(void)s;
-	if (!f)
-		return ks_fail(err, KS_EIO, "%s: cannot open: %s", path, strerror(errno));
+	if (!f) {
+		if (fd >= 0) {
+			snprintf(why, sizeof why, "%s", strerror(errno));
+			close(fd);
+		}
+		return ks_fail(err, KS_EIO, "%s: cannot open: %s", path, why);
+	}
 	st = read_rows(f, path, a->cmd->name, &t, err);
 	fclose(f);
 	if (st)

@@ -1,23 +1,16 @@
 /* file_replace.c - write a file whole and rename it into place (see
  * file_replace.h). */
 #include "file_replace.h"
+#include "sbuf.h"
 
 #include <errno.h>
 #include <fcntl.h>
-#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
-
-static const char *kind_name(mode_t m)
-{
-	return S_ISDIR(m) ? "a directory" : S_ISCHR(m) ? "a character device" : S_ISBLK(m) ? "a block device"
-		: S_ISFIFO(m) ? "a FIFO (named pipe)" : S_ISSOCK(m) ? "a socket" : S_ISLNK(m) ? "a symbolic link"
-		: "of another kind";
-}
 
 /* after the data (bad: its writing failed): flush, sync and close f;
  * nonzero with errno on any failure */
@@ -34,39 +27,6 @@ static int finish(FILE *f, int bad, int sync)
 		e = errno;
 	errno = e;
 	return e != 0;
-}
-
-/* the descriptor that a name of the process's open files stands for
- * (/dev/stdout, /dev/fd/3, /proc/self/fd/3, through links), or -1 */
-static int fd_name(const char *path)
-{
-	static const char *const std[] = { "/dev/stdin", "/dev/stdout", "/dev/stderr" };
-	char cur[PATH_MAX], next[PATH_MAX], self[40];
-	snprintf(cur, sizeof cur, "%s", path);
-	snprintf(self, sizeof self, "/proc/%ld/fd/", (long)getpid());
-	for (int hop = 0; hop < 40; hop++) {
-		const char *num = NULL;
-		ssize_t n;
-		for (int i = 0; i < 3; i++)
-			if (!strcmp(cur, std[i]))
-				return i;
-		if (!strncmp(cur, "/dev/fd/", 8))
-			num = cur + 8;
-		else if (!strncmp(cur, "/proc/self/fd/", 14))
-			num = cur + 14;
-		else if (!strncmp(cur, self, strlen(self)))
-			num = cur + strlen(self);
-		if (num) {
-			char *end;
-			long fd = strtol(num, &end, 10);
-			return *num && !*end && fd >= 0 && fd < INT_MAX ? (int)fd : -1;
-		}
-		if ((n = readlink(cur, next, sizeof next - 1)) <= 0)
-			return -1;
-		next[n] = 0;
-		memcpy(cur, next, (size_t)n + 1);
-	}
-	return -1;
 }
 
 static enum ks_status fill_fd(const char *path, int fd, int (*fill)(FILE *, void *), void *ud,
@@ -167,8 +127,8 @@ enum ks_status file_replace_begin(const char *path, struct file_new *fn, struct 
 	}
 	if (exists && !S_ISREG(st.st_mode))
 		return ks_fail(err, KS_EIO, "cannot write '%s': it is %s, not a regular file (nothing was written)",
-			path, kind_name(st.st_mode));
-	if (exists && fd_name(path) >= 0)
+			path, sb_kind_name(st.st_mode));
+	if (exists && sb_fd_name(path) >= 0)
 		return ks_fail(err, KS_EIO, "cannot write '%s': it is a file descriptor of this process, not a file "
 			"to replace (nothing was written)", path);
 	if ((rc = check_target(path, exists, &st, err)))
@@ -255,7 +215,7 @@ enum ks_status file_replace_commit(struct file_new *fn, struct ks_err *err)
 	/* something else may have appeared there meanwhile */
 	if (!lstat(fn->real, &lst) && !S_ISREG(lst.st_mode)) {
 		ks_fail(err, KS_EIO, "cannot write '%s': it is %s, not a regular file (nothing was written)", path,
-			kind_name(lst.st_mode));
+			sb_kind_name(lst.st_mode));
 		file_replace_abort(fn);
 		return KS_EIO;
 	}
@@ -280,7 +240,7 @@ enum ks_status file_replace(const char *path, unsigned flags, int (*fill)(FILE *
 	int fd;
 
 	if (path && *path && (flags & FILE_REPLACE_DEVICES) && stat(path, &st) == 0) {
-		if ((fd = fd_name(path)) >= 0)
+		if ((fd = sb_fd_name(path)) >= 0)
 			return to_descriptor(path, fd, fill, ud, err);
 		if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))
 			return in_place(path, st.st_mode, fill, ud, err);

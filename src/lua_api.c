@@ -494,7 +494,7 @@ static int run_file(lua_State *L, const char *path, int traceback)
 	lua_getglobal(L, "arg");
 	lua_insert(L, -2);
 	lua_setglobal(L, "arg");            /* the old arg stays on the stack */
-	st = luaL_loadfile(L, path);
+	st = vfile_loadfile(L, path, NULL); /* (never waits on a FIFO) */
 	if (st == LUA_OK)
 		st = traceback ? docall(L, 0, 0) : lua_pcall(L, 0, 0, 0);
 	lua_pushvalue(L, st ? -2 : -1);

@@ -26,6 +26,8 @@ extern const unsigned long ks_vocab_luac_size;
 #define INSN_LIMIT 20000000L    /* VM instructions a vehicle file may run */
 #define TIME_LIMIT_MS 3000      /* and milliseconds (wall clock) it may take */
 #define INSN_STEP 100           /* the hook runs every INSN_STEP instructions */
+#define FILE_MAX MEM_LIMIT      /* bytes of a vehicle or design file's text */
+#define SCRIPT_MAX (256u << 20) /* bytes of a study's text (vfile_loadfile) */
 
 struct budget {
 	size_t used;
@@ -803,24 +805,56 @@ static int file_msgh(lua_State *L)
 
 /* luaL_loadfilex on text: a UTF-8 byte order mark skipped, a first line
  * that starts with '#' a comment (its line end kept, so that the lines
- * count as in the file), text only, the chunk named @name */
-static int load_text(lua_State *L, const char *name, const char *text, size_t len)
+ * count as in the file, unless a binary chunk follows), the chunk named
+ * @name; mode as load's ("t": text only) */
+static int load_text(lua_State *L, const char *name, const char *text, size_t len, const char *mode)
 {
 	if (len >= 3 && !memcmp(text, "\xEF\xBB\xBF", 3)) {
 		text += 3;
 		len -= 3;
 	}
-	if (len && *text == '#')
+	if (len && *text == '#') {
 		while (len && *text != '\n') {
 			text++;
 			len--;
 		}
+		if (len > 1 && text[1] == LUA_SIGNATURE[0]) {
+			text++;
+			len--;
+		}
+	}
 	lua_pushfstring(L, "@%s", name);
 	{
-		int rc = luaL_loadbufferx(L, text, len, lua_tostring(L, -1), "t");
+		int rc = luaL_loadbufferx(L, text, len, lua_tostring(L, -1), mode);
 		lua_remove(L, -2);
 		return rc;
 	}
+}
+
+/* the text of the file a user named, or NULL with err set ("PATH: cannot
+ * open the WHAT: why"); never waits on a FIFO (sb_open_read) */
+static char *file_text(const char *path, size_t max, const char *what, size_t *len, struct ks_err *err)
+{
+	char why[128];
+	char *text = sb_read_path(path, max, len, why, sizeof why);
+	if (!text)
+		ks_fail(err, KS_EIO, "%s: cannot open the %s: %s", path, what, why);
+	return text;
+}
+
+int vfile_loadfile(lua_State *L, const char *path, const char *mode)
+{
+	char why[128];
+	size_t len;
+	char *text = sb_read_path(path, SCRIPT_MAX, &len, why, sizeof why);
+	int rc;
+	if (!text) {
+		lua_pushfstring(L, "cannot open %s: %s", path, why);
+		return LUA_ERRFILE;
+	}
+	rc = load_text(L, path, text, len, mode);
+	free(text);
+	return rc;
 }
 
 /* A state under the budget b with the libraries the sandbox copies from
@@ -856,20 +890,14 @@ static char *past_source(char *m, const char *path)
 	return NULL;
 }
 
-/* The file at path (or text of len bytes named path) run in the sandbox
- * with the table at index vocab as its constructors; its value on top.  0,
- * or the status with err set (the message names the file). */
+/* The text (len bytes) of the file at path run in the sandbox with the
+ * table at index vocab as its constructors; its value on top.  0, or the
+ * status with err set (the message names the file). */
 static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *path, const char *text, size_t len,
-		int vocab, const char *what, struct ks_err *err)
+		int vocab, struct ks_err *err)
 {
 	int rc;
-	if (!text) {
-		FILE *f = fopen(path, "r");
-		if (!f)
-			return ks_fail(err, KS_EIO, "%s: cannot open the %s", path, what);
-		fclose(f);
-	}
-	if ((rc = text ? load_text(L, path, text, len) : luaL_loadfilex(L, path, "t"))) {
+	if ((rc = load_text(L, path, text, len, "t"))) {
 		const char *m = lua_tostring(L, -1);
 		enum ks_status st;
 		/* every message names the file: Lua's own for a compiled chunk
@@ -879,7 +907,7 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 		else if (strstr(m, "binary chunk"))
 			m = "a compiled Lua chunk (the output of luac), not the text of a vehicle file";
 		st = ks_fail(err, KS_EINPUT, "%s", m);
-		if (!strstr(m, path) && !past_source(err->msg, path)) /* ("cannot read PATH: Is a directory" does) */
+		if (!past_source(err->msg, path))
 			ks_err_prefix(err, "%s", path);
 		return st;
 	}
@@ -998,17 +1026,11 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 	field_of(rest, field, sizeof field);
 	if (!field[0])
 		return;
-	if (!text) {
-		if (!(own = sb_read_file(path, &len)))
-			return;
-		text = own;
-	} else {
-		if (!(own = malloc(len + 1)))
-			return;
-		memcpy(own, text, len);
-		own[len] = 0;
-		text = own;
-	}
+	if (!(own = malloc(len + 1)))
+		return;
+	memcpy(own, text, len);
+	own[len] = 0;
+	text = own;
 	{
 		struct lua_text t = { text, len };
 		at = lua_field_line(&t, (int)line, field);
@@ -1029,7 +1051,7 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 	}
 }
 
-/* the file at path, or text of len bytes named path (as vfile_load_text) */
+/* the text of len bytes named path */
 static enum ks_status load(const char *path, const char *text, size_t len, struct vehicle *out,
 		struct ks_err *err)
 {
@@ -1057,7 +1079,7 @@ static enum ks_status load(const char *path, const char *text, size_t len, struc
 	vocab = lua_gettop(L);
 	lua_pushstring(L, path);
 	lua_setfield(L, LUA_REGISTRYINDEX, "kinestat.path");
-	if ((st = run_sandboxed(L, &b, path, text, len, vocab, "vehicle file", err)))
+	if ((st = run_sandboxed(L, &b, path, text, len, vocab, err)))
 		goto done;
 	/* the hook stays on: reading the table is protected and under the
 	 * limits (it reads only the vocabulary's own checked tables) */
@@ -1083,7 +1105,14 @@ done:
 
 enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err)
 {
-	return load(path, NULL, 0, out, err);
+	size_t len;
+	char *text = file_text(path, FILE_MAX, "vehicle file", &len, err);
+	enum ks_status st;
+	if (!text)
+		return KS_EIO;
+	st = load(path, text, len, out, err);
+	free(text);
+	return st;
 }
 
 enum ks_status vfile_load_text(const char *name, const char *text, size_t len, struct vehicle *out,
@@ -1210,12 +1239,18 @@ static int l_read_design(lua_State *L)
 enum ks_status vfile_load_design(const char *path, struct design_file *out, struct ks_err *err)
 {
 	struct budget b = { 0 };
-	lua_State *L = new_state(&b, 0);
+	size_t len;
+	char *text = file_text(path, FILE_MAX, "design file", &len, err);
+	lua_State *L = text ? new_state(&b, 0) : NULL;
 	enum ks_status st;
-	if (!L)
+	if (!text)
+		return KS_EIO;
+	if (!L) {
+		free(text);
 		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
+	}
 	lua_newtable(L); /* no constructors: a design is a plain table */
-	if ((st = run_sandboxed(L, &b, path, NULL, 0, 1, "design file", err)) == KS_OK) {
+	if ((st = run_sandboxed(L, &b, path, text, len, 1, err)) == KS_OK) {
 		struct design_args a = { path, out };
 		lua_pushcfunction(L, l_read_design);
 		lua_pushlightuserdata(L, &a);
@@ -1227,6 +1262,7 @@ enum ks_status vfile_load_design(const char *path, struct design_file *out, stru
 	}
 	loading = 0;
 	lua_close(L);
+	free(text);
 	return st;
 }
 

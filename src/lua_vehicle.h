@@ -17,6 +17,13 @@ enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *
 enum ks_status vfile_load_text(const char *name, const char *text, size_t len, struct vehicle *out,
 		struct ks_err *err);
 
+/* luaL_loadfilex(L, path, mode) for a study or a script (run, -s): the
+ * file read as vfile_load reads one (sb_open_read: a FIFO, a device or a
+ * directory is refused at once, /dev/stdin read), at most 256 MiB; a
+ * failure pushes "cannot open PATH: why" and returns LUA_ERRFILE. */
+struct lua_State;
+int vfile_loadfile(struct lua_State *L, const char *path, const char *mode);
+
 /* From a SIGINT handler: stop the vehicle file that is loading (the load
  * fails with "interrupted"); nothing when none is. */
 void vfile_interrupt(void);

@@ -3,10 +3,13 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
+#include <stdint.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static void reserve(struct sbuf *b, size_t extra)
@@ -150,26 +153,134 @@ const char *num_fixed(char *buf, size_t n, double x, int dec)
 	return buf;
 }
 
-char *sb_read_fd(int fd, size_t *len)
+const char *sb_kind_name(unsigned mode)
+{
+	mode_t m = (mode_t)mode;
+	return S_ISDIR(m) ? "a directory" : S_ISCHR(m) ? "a character device" : S_ISBLK(m) ? "a block device"
+		: S_ISFIFO(m) ? "a FIFO (named pipe)" : S_ISSOCK(m) ? "a socket" : S_ISLNK(m) ? "a symbolic link"
+		: "of another kind";
+}
+
+int sb_fd_name(const char *path)
+{
+	static const char *const std[] = { "/dev/stdin", "/dev/stdout", "/dev/stderr" };
+	char cur[PATH_MAX], next[PATH_MAX], self[40];
+	snprintf(cur, sizeof cur, "%s", path);
+	snprintf(self, sizeof self, "/proc/%ld/fd/", (long)getpid());
+	for (int hop = 0; hop < 40; hop++) {
+		const char *num = NULL;
+		ssize_t n;
+		for (int i = 0; i < 3; i++)
+			if (!strcmp(cur, std[i]))
+				return i;
+		if (!strncmp(cur, "/dev/fd/", 8))
+			num = cur + 8;
+		else if (!strncmp(cur, "/proc/self/fd/", 14))
+			num = cur + 14;
+		else if (!strncmp(cur, self, strlen(self)))
+			num = cur + strlen(self);
+		if (num) {
+			char *end;
+			long fd = strtol(num, &end, 10);
+			return *num && !*end && fd >= 0 && fd < INT_MAX ? (int)fd : -1;
+		}
+		if ((n = readlink(cur, next, sizeof next - 1)) <= 0)
+			return -1;
+		next[n] = 0;
+		memcpy(cur, next, (size_t)n + 1);
+	}
+	return -1;
+}
+
+int sb_open_read(const char *path, char *why, size_t n)
+{
+	struct stat st;
+	int fd, fl, bad;
+	if ((fd = sb_fd_name(path)) >= 0) {
+		if ((fd = fcntl(fd, F_DUPFD_CLOEXEC, 0)) < 0 && why)
+			snprintf(why, n, "%s", strerror(errno));
+		return fd;
+	}
+	/* O_NONBLOCK: open returns at once on a FIFO no one writes (and on a
+	 * device that would wait for a carrier); fstat of what was opened
+	 * then says what it is, whatever was renamed there meanwhile */
+	if ((fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC)) < 0) {
+		if (why)
+			snprintf(why, n, "%s", strerror(errno));
+		return -1;
+	}
+	if ((bad = fstat(fd, &st) != 0 ? errno : 0) || !S_ISREG(st.st_mode)) {
+		if (why && bad)
+			snprintf(why, n, "%s", strerror(bad));
+		else if (why)
+			snprintf(why, n, "it is %s, not a regular file", sb_kind_name(st.st_mode));
+		close(fd);
+		return -1;
+	}
+	if ((fl = fcntl(fd, F_GETFL)) != -1)
+		fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+	return fd;
+}
+
+/* what fd reads until its end or an error (*e its errno, else 0), at most
+ * max bytes (0: any; a byte more: *e EFBIG) */
+static char *read_upto(int fd, size_t max, size_t *len, int *e)
 {
 	struct sbuf b = { 0 };
 	char buf[8192];
-	ssize_t n;
-	while ((n = read(fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
-		if (n > 0)
-			sb_putn(&b, buf, (size_t)n);
+	ssize_t got;
+	*e = 0;
+	for (;;) {
+		size_t want = sizeof buf;
+		if (max && max - b.len + 1 < want) /* (one byte more tells a file longer than max) */
+			want = max - b.len + 1;
+		if ((got = read(fd, buf, want)) < 0 && errno == EINTR)
+			continue;
+		if (got < 0)
+			*e = errno;
+		if (got <= 0)
+			break;
+		sb_putn(&b, buf, (size_t)got);
+		if (max && b.len > max) {
+			*e = EFBIG;
+			break;
+		}
+	}
 	if (len)
 		*len = b.len;
 	return sb_take(&b);
 }
 
-char *sb_read_file(const char *path, size_t *len)
+char *sb_read_fd(int fd, size_t *len)
 {
-	int fd = open(path, O_RDONLY | O_CLOEXEC);
-	char *s;
+	int e;
+	return read_upto(fd, 0, len, &e);
+}
+
+char *sb_read_path(const char *path, size_t max, size_t *len, char *why, size_t n)
+{
+	int fd = sb_open_read(path, why, n), e = 0;
+	struct stat st;
+	char *s = NULL;
 	if (fd < 0)
 		return NULL;
-	s = sb_read_fd(fd, len);
+	if (max && !fstat(fd, &st) && S_ISREG(st.st_mode) && (uintmax_t)st.st_size > max)
+		e = EFBIG;
+	else
+		s = read_upto(fd, max, len, &e);
 	close(fd);
+	if (e) {
+		free(s);
+		if (why && e == EFBIG)
+			snprintf(why, n, "it is larger than %zu MiB", max >> 20);
+		else if (why)
+			snprintf(why, n, "%s", strerror(e));
+		return NULL;
+	}
 	return s;
+}
+
+char *sb_read_file(const char *path, size_t *len)
+{
+	return sb_read_path(path, 0, len, NULL, 0);
 }

@@ -14,9 +14,26 @@ void sb_puts(struct sbuf *b, const char *s);
 void sb_putc(struct sbuf *b, char c);
 void sb_putn(struct sbuf *b, const char *s, size_t n);
 char *sb_take(struct sbuf *b); /* the string (never NULL); the buffer is reset */
-/* The whole file at path, NUL-terminated (its length in *len), or NULL
- * when it cannot be opened. */
+/* The file a user names, opened for reading: a regular file, opened with
+ * O_NONBLOCK and checked with fstat (so that a FIFO no one writes, a
+ * device or a directory is refused at once, never waited for in open),
+ * then read as usual; or a name of an open file of the process
+ * (/dev/stdin, /dev/fd/N, /proc/self/fd/N, through links: a pipe the
+ * shell gave), read from a duplicate of that descriptor.  The descriptor,
+ * or -1 with why (n bytes) saying why: strerror's text, or "it is a FIFO
+ * (named pipe), not a regular file". */
+int sb_open_read(const char *path, char *why, size_t n);
+/* The whole of such a file, NUL-terminated (its length in *len), or NULL
+ * with why as sb_open_read's, or "it is larger than M MiB" beyond max
+ * bytes (0: no limit). */
+char *sb_read_path(const char *path, size_t max, size_t *len, char *why, size_t n);
+/* sb_read_path without a limit or a reason */
 char *sb_read_file(const char *path, size_t *len);
+/* The descriptor that a name of the process's open files stands for
+ * (/dev/stdin, /dev/stdout, /dev/fd/3, /proc/self/fd/3, through links), or -1. */
+int sb_fd_name(const char *path);
+/* "a directory", "a FIFO (named pipe)", ... of a file's st_mode */
+const char *sb_kind_name(unsigned mode);
 /* The rest of what fd reads, NUL-terminated (its length in *len when len
  * is not NULL). */
 char *sb_read_fd(int fd, size_t *len);
