@@ -8,6 +8,7 @@
  * is itself a chart record, kept in the session for `plot sweep` and
  * `export sweep`. */
 #include "chart.h"
+#include "file_replace.h"
 #include "plot.h"
 #include "roll_stiffness.h"
 
@@ -700,6 +701,10 @@ enum ks_status cmd_plot(struct session *s, const struct cmd_args *a, struct rec 
 			"FILE.svg, FILE.pdf, %s, %s)", a->cmd->name, dest->word, ks_plot_dests[DEST_WINDOW],
 			ks_plot_dests[DEST_TERMINAL]);
 	}
+	if (t.file && (st = file_may_write(t.file, FILE_CHART, s->model.path, err))) {
+		ks_err_prefix(err, "%s", a->cmd->name);
+		return st;
+	}
 	if ((st = chart_build(s, a, &ch, err)))
 		return st;
 	if ((st = plot_draw(&ch.spec, rec_get(ch.rec, "rows"), &t, &done, err))) {
@@ -756,10 +761,15 @@ enum ks_status cmd_export(struct session *s, const struct cmd_args *a, struct re
 	struct rec *r, *cols;
 	enum ks_status st;
 
+	/* the name first: nothing is computed for a file that cannot take it */
+	if ((st = file_may_write(file, FILE_CSV, s->model.path, err))) {
+		ks_err_prefix(err, "%s", a->cmd->name);
+		return st;
+	}
 	if ((st = chart_build(s, a, &ch, err)))
 		return st;
 	rows = rec_get(ch.rec, "rows");
-	if ((st = plot_csv(rows, file, err))) {
+	if ((st = plot_csv(rows, file, s->model.path, err))) {
 		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(ch.rec);
 		return st;

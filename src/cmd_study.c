@@ -27,6 +27,7 @@ _Static_assert(DESIGN_MAXQ >= QTY_COUNT, "a design file may list every quantity"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #define SENS_STEP 0.5   /* mm: the default step of sens */
@@ -328,7 +329,20 @@ enum { ROWS_CSV, ROWS_JSONL };
 static int rows_format(const char *path)
 {
 	size_t n = strlen(path);
-	return n > 6 && !strcmp(path + n - 6, ".jsonl") ? ROWS_JSONL : ROWS_CSV;
+	return n > 6 && !strcasecmp(path + n - 6, ".jsonl") ? ROWS_JSONL : ROWS_CSV;
+}
+
+/* the rows file named by rows= (A_ROWS): whether it may be written (before
+ * the run: file_may_write), or its writing (write: fill with R) */
+static enum ks_status rows_file_write(struct session *s, const struct cmd_args *a, int (*fill)(FILE *, void *),
+		void *R, struct ks_err *err)
+{
+	const char *path = args_word(a, A_ROWS, NULL);
+	enum ks_status st = fill ? file_write_named(path, FILE_ROWS, s->model.path, fill, R, err)
+		: file_may_write(path, FILE_ROWS, s->model.path, err);
+	if (st)
+		ks_err_prefix(err, "%s: %s", a->cmd->name, gram_opt_key(a->form, A_ROWS));
+	return st;
 }
 
 /* what a rows file holds: items [first, last), each a row of nq quantities
@@ -681,7 +695,8 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 
 	if (a->form->id == MC_SUMMARY) /* (its messages named "mc summary") */
 		return gram_named(a, mc_summary(s, a, out, err), err);
-	if ((st = study_quantities(s, a, q, &nq, err)) || (st = mc_coords(s, a, tol, c, &nc, err)))
+	if ((st = study_quantities(s, a, q, &nq, err)) || (st = mc_coords(s, a, tol, c, &nc, err)) ||
+	    (rows_file && (st = rows_file_write(s, a, NULL, NULL, err))))
 		return st;
 	shard_of(s, n, &first, &last);
 	m = last - first;
@@ -739,10 +754,8 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	if (rows_file) {
 		struct rows_src R = { rows_format(rows_file), "sample", first, first + done, nq, nc, qkey, xkey, J.val,
 			mc_row_x, &J, "%.6f" };
-		if ((st = file_replace(rows_file, FILE_REPLACE_DEVICES, put_rows, &R, err))) {
-			ks_err_prefix(err, "%s: %s", a->cmd->name, gram_opt_key(a->form, A_ROWS));
+		if ((st = rows_file_write(s, a, put_rows, &R, err)))
 			goto out;
-		}
 	}
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_int(r, "samples", n), "samples");
@@ -1282,7 +1295,8 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	char (*xkey)[64] = NULL;
 
 	memset(&J, 0, sizeof J);
-	if ((st = doe_design(s, a, f, &nf, &lhs, &seed, &df, &file, err)))
+	if ((st = doe_design(s, a, f, &nf, &lhs, &seed, &df, &file, err)) ||
+	    (rows_file && (st = rows_file_write(s, a, NULL, NULL, err))))
 		return st;
 	if (seed < 0)
 		seed = 1;
@@ -1370,10 +1384,8 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	if (rows_file) {
 		struct rows_src R = { rows_format(rows_file), "variant", first, first + done, nq, nf, qkey, xkey, J.val,
 			doe_row_x, &J, "%.17g" };
-		if ((st = file_replace(rows_file, FILE_REPLACE_DEVICES, put_rows, &R, err))) {
-			ks_err_prefix(err, "%s: %s", a->cmd->name, gram_opt_key(a->form, A_ROWS));
+		if ((st = rows_file_write(s, a, put_rows, &R, err)))
 			goto out;
-		}
 	}
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "design", lhs ? "latin hypercube" : "full factorial"), "design");

@@ -97,7 +97,8 @@ static const struct gopt opt_quantities = { "quantities", O_VALUE,
 	WORDS(A_QUANTITIES, "QUANTITY,...", qty_names, G_LIST),
 	"the quantities (default roll, pitch, heave and each corner's K)", 0 };
 static const struct gopt opt_rows = { "rows", O_VALUE, FILE_(A_ROWS, "FILE.csv|FILE.jsonl", 0),
-	"write every sample (variant) as a row: CSV, or one JSON object a line", 0 };
+	"write every sample (variant) as a row: FILE.csv as CSV, FILE.jsonl one JSON object a line (another "
+	"name, the vehicle file loaded or a file kinestat did not write is refused)", 0 };
 static const struct gopt opt_threads = { "threads", O_VALUE,
 	{ "N", G_COUNT, NULL, 0, 1, PAR_MAXTHREADS, NULL, 0, NULL, A_THREADS },
 	"the threads to solve on (default: the processors online)", 0 };
@@ -385,15 +386,17 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "terminal), else the chart is drawn in the terminal (sixel where known to work or "
 	  "KINESTAT_SIXEL=1, else text). size WxH: pixels (default 800x600; PDF at 100 per inch), "
 	  "characters in the terminal (at most 1024x1024). A file is replaced as by save, once gnuplot has "
-	  "drawn it whole. gnuplot must be on PATH; the result holds the data drawn.",
+	  "drawn it whole, and only a PNG, SVG or PDF file (or an empty one). gnuplot must be on PATH; the "
+	  "result holds the data drawn.",
 #define GEOMETRY_OPTS &opt_view, /* issue 14: plot geometry view= (export's rows are the same) */
 	  CMD_NEEDS_VEHICLE, cmd_plot, "chart", FORMS( CHART_FORMS(, &opt_to, &opt_size) ) },
 #undef GEOMETRY_OPTS
 #define GEOMETRY_OPTS
 	[KC_EXPORT] = { "export", "write the data behind a chart as CSV",
 	  "Writes exactly the rows the chart of plot draws: a header of column names with their units "
-	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot. A file is "
-	  "replaced as by save; a device, a FIFO or /dev/stdout is written in place.",
+	  "(roll_deg, dl_FL_mm, ...), numbers with 10 significant digits. Needs no gnuplot. FILE ends in "
+	  ".csv; a file is replaced as by save, and only a CSV kinestat wrote (its header tells) or an "
+	  "empty one, never the vehicle file loaded; a device, a FIFO or /dev/stdout is written in place.",
 	  CMD_NEEDS_VEHICLE, cmd_export, "chart", FORMS( CHART_FORMS(CSV_FILE_AND, &opt_csv_to) ) },
 	[KC_UNDO] = { "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation. "

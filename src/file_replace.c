@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
@@ -260,4 +261,103 @@ enum ks_status file_replace(const char *path, unsigned flags, int (*fill)(FILE *
 		return KS_EIO;
 	}
 	return file_replace_commit(&fn, err);
+}
+
+/* ---- which files a command may replace ------------------------------------ */
+
+static const struct {
+	const char *ext[4];  /* the endings accepted */
+	const char *what;    /* for the message of a name without one */
+} kinds[] = {
+	[FILE_ROWS] = { { ".csv", ".jsonl" }, "the rows are written as CSV (.csv) or JSON lines (.jsonl)" },
+	[FILE_CSV] = { { ".csv" }, "the data is written as CSV (.csv)" },
+	[FILE_CHART] = { { ".png", ".svg", ".pdf" }, "a chart is written as PNG (.png), SVG (.svg) or PDF (.pdf)" },
+};
+
+/* the first column of every CSV kinestat writes: the rows files' item
+ * (mc's sample, doe's variant) and each chart's abscissa (corner's
+ * iteration, gradient's and loads' ay, travel's travel_mm, steer's
+ * rack_mm, geometry's element, an mc histogram's value, a point sweep's
+ * coordinate) */
+static const char *const csv_first[] = { "sample", "variant", "iteration", "ay", "travel_mm", "rack_mm", "element",
+	"value", "x_mm", "y_mm", "z_mm" };
+
+/* whether the first n bytes of a file (NUL-terminated) are what kinestat
+ * writes as kind */
+static int ours(const char *head, size_t n, enum file_kind kind)
+{
+	if (kind == FILE_CHART)
+		return (n >= 8 && !memcmp(head, "\x89PNG\r\n\x1a\n", 8)) || (n >= 5 && !memcmp(head, "%PDF-", 5)) ||
+			((!strncmp(head, "<?xml", 5) || !strncmp(head, "<svg", 4)) && strstr(head, "<svg"));
+	if (n >= 10 && (!memcmp(head, "{\"sample\":", 10) || (n >= 11 && !memcmp(head, "{\"variant\":", 11))))
+		return 1;
+	for (size_t i = 0; i < sizeof csv_first / sizeof csv_first[0]; i++) {
+		size_t k = strlen(csv_first[i]);
+		if (n > k && !memcmp(head, csv_first[i], k) && head[k] == ',')
+			return 1;
+	}
+	return 0;
+}
+
+static int has_ending(const char *path, enum file_kind kind)
+{
+	size_t n = strlen(path);
+	for (int i = 0; i < 4 && kinds[kind].ext[i]; i++) {
+		size_t k = strlen(kinds[kind].ext[i]);
+		if (n > k && path[n - k - 1] != '/' && !strcasecmp(path + n - k, kinds[kind].ext[i]))
+			return 1;
+	}
+	return 0;
+}
+
+enum ks_status file_may_write(const char *path, enum file_kind kind, const char *keep, struct ks_err *err)
+{
+	struct stat lst, st, ks;
+	char head[1024], why[128];
+	enum ks_status rc;
+	int exists, fd;
+	ssize_t n;
+
+	if (!path || !*path)
+		return ks_fail(err, KS_EINPUT, "no file name");
+	if ((exists = !lstat(path, &lst)) && stat(path, &st) != 0)
+		return KS_OK; /* (a dangling link: file_replace says so) */
+	/* a device, a FIFO, the process's own output: written in place; what
+	 * else is not a regular file, file_replace refuses by name */
+	if (sb_fd_name(path) >= 0 || (exists && !S_ISREG(st.st_mode)))
+		return KS_OK;
+	if (!has_ending(path, kind)) {
+		char ends[64] = "";
+		for (int i = 0; i < 4 && kinds[kind].ext[i]; i++)
+			snprintf(ends + strlen(ends), sizeof ends - strlen(ends), "%s%s", i ? " or " : "", kinds[kind].ext[i]);
+		return ks_fail(err, KS_EINPUT, "'%s': %s; give a name that ends in %s (nothing was written)", path,
+			kinds[kind].what, ends);
+	}
+	if (!exists)
+		return KS_OK;
+	if ((rc = check_target(path, 1, &st, err)))
+		return rc;
+	if (keep && *keep && !stat(keep, &ks) && ks.st_dev == st.st_dev && ks.st_ino == st.st_ino)
+		return ks_fail(err, KS_EINPUT, "'%s' is the file of the vehicle loaded: nothing was written; give another "
+			"name", path);
+	if (st.st_size == 0)
+		return KS_OK;
+	if ((fd = sb_open_read(path, why, sizeof why)) < 0)
+		return ks_fail(err, KS_EIO, "cannot write '%s': it exists and cannot be read to tell whether kinestat "
+			"wrote it (%s; nothing was written)", path, why);
+	while ((n = read(fd, head, sizeof head - 1)) < 0 && errno == EINTR)
+		;
+	close(fd);
+	if (n > 0 && (head[n] = 0, ours(head, (size_t)n, kind)))
+		return KS_OK;
+	return ks_fail(err, KS_EINPUT, "'%s' exists and kinestat did not write it (%s): nothing was written; give "
+		"another name, or remove the file to replace it", path, kind == FILE_CHART ?
+		"it is not a PNG, SVG or PDF file" : "its first line is not the header of kinestat's CSV or JSON lines");
+}
+
+enum ks_status file_write_named(const char *path, enum file_kind kind, const char *keep,
+		int (*fill)(FILE *f, void *ud), void *ud, struct ks_err *err)
+{
+	enum ks_status st = file_may_write(path, kind, keep, err);
+	return st ? st : file_replace(path, FILE_REPLACE_DEVICES, fill, ud, err);
 }

@@ -1,5 +1,6 @@
-/* file_replace.h - write a file whole and put it in place, for `save` and
- * `export`.
+/* file_replace.h - write a file whole and put it in place, for `save`,
+ * `export`, plot's charts and the rows files of mc and doe, and the rule
+ * of which files a command may replace (file_may_write).
  *
  * The data goes to a new temporary file (mkstemp) beside the file, which
  * (named .kinestat.XXXXXX, so a name of any length will do) is renamed
@@ -44,5 +45,38 @@ struct file_new {
 enum ks_status file_replace_begin(const char *path, struct file_new *fn, struct ks_err *err);
 enum ks_status file_replace_commit(struct file_new *fn, struct ks_err *err);
 void file_replace_abort(struct file_new *fn);
+
+/* What a command writes to a file the user names (rows=, export, plot
+ * to FILE), for file_may_write. */
+enum file_kind {
+	FILE_ROWS,  /* mc's and doe's rows: CSV (.csv) or JSON lines (.jsonl) */
+	FILE_CSV,   /* export's data: CSV (.csv) */
+	FILE_CHART, /* plot's chart: PNG (.png), SVG (.svg) or PDF (.pdf) */
+};
+
+/* Whether path may take a file of kind, before anything is computed or
+ * written.  Refused (KS_EINPUT, the message naming the file and saying
+ * how to go on; nothing is written):
+ *   - a name that does not end in one of the kind's endings
+ *     (case-insensitive);
+ *   - the file of the vehicle loaded, keep (the same file by device and
+ *     inode, through links; NULL or "": none);
+ *   - an existing regular file that is not empty and that kinestat did
+ *     not write, as its first bytes tell: kinestat's CSV (export's and the
+ *     rows files') starts with a header of keys whose first is one of the
+ *     first columns kinestat writes (sample, variant, iteration, ay,
+ *     travel_mm, rack_mm, element, value, x_mm, y_mm, z_mm), its JSON lines
+ *     with {"sample": or {"variant":; a chart is a PNG, an SVG or a PDF
+ *     (gnuplot's charts carry no mark of their own).  Another name, or
+ *     the file removed, goes on.
+ * A character device, a FIFO or a descriptor of the process (/dev/stdout,
+ * /dev/null, a named pipe) is taken whatever its name: it is written in
+ * place, nothing there is replaced.  What is not a regular file
+ * otherwise is left to file_replace, which refuses it by name. */
+enum ks_status file_may_write(const char *path, enum file_kind kind, const char *keep, struct ks_err *err);
+/* file_may_write, then file_replace with FILE_REPLACE_DEVICES: the writer
+ * of a file the user names (checked again as it is written) */
+enum ks_status file_write_named(const char *path, enum file_kind kind, const char *keep,
+		int (*fill)(FILE *f, void *ud), void *ud, struct ks_err *err);
 
 #endif

@@ -818,7 +818,7 @@ static int put_text(FILE *f, void *text)
 	return fputs(text, f) < 0;
 }
 
-enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err *err)
+enum ks_status plot_csv(const struct rec *rows, const char *path, const char *keep, struct ks_err *err)
 {
 	struct sbuf b = { 0 };
 	char *text;
@@ -839,7 +839,7 @@ enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err 
 	}
 	text = sb_take(&b);
 	/* a file anew, renamed into place; a device or a FIFO is written as it is */
-	st = file_replace(path, FILE_REPLACE_DEVICES, put_text, text, err);
+	st = file_write_named(path, FILE_CSV, keep, put_text, text, err);
 	free(text);
 	return st;
 }

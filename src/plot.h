@@ -98,11 +98,13 @@ enum ks_status plot_draw(const struct plot_spec *spec, const struct rec *rows,
 		const struct plot_target *t, struct plot_done *done, struct ks_err *err);
 
 /* Write rows as CSV: a header of the row keys, then one line per row,
- * numbers with 10 significant digits.  Written by file_replace: anew and
- * renamed into place (a symbolic link's target, keeping its mode); a
- * character device or a FIFO (/dev/stdout) is written as it is; anything
- * else that is not a regular file is refused (the message names the file,
- * not the command). */
-enum ks_status plot_csv(const struct rec *rows, const char *path, struct ks_err *err);
+ * numbers with 10 significant digits.  Written by file_write_named as
+ * FILE_CSV: only to a name that ends in .csv, never over keep (the file of
+ * the vehicle loaded) or a file kinestat did not write; anew and renamed
+ * into place (a symbolic link's target, keeping its mode); a character
+ * device or a FIFO (/dev/stdout) is written as it is; anything else that
+ * is not a regular file is refused (the message names the file, not the
+ * command). */
+enum ks_status plot_csv(const struct rec *rows, const char *path, const char *keep, struct ks_err *err);
 
 #endif

@@ -8,7 +8,10 @@ cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect09
 need gnuplot
-printf 'the old chart\n' > "$T/old.png"; cp "$T/old.png" "$T/old.svg"; cp "$T/old.png" "$T/old.pdf"
+# (old charts: files of each format, which a chart may replace)
+printf '\211PNG\r\n\032\nthe old chart\n' > "$T/old.png"; printf '<svg>the old chart</svg>\n' > "$T/old.svg"
+printf '%%PDF-1.5 the old chart\n' > "$T/old.pdf"
+for f in png svg pdf; do cp "$T/old.$f" "$T/was.$f"; done
 chmod 640 "$T/old.png"
 # a gnuplot that writes half a chart and exits 0, as one on a full disk can
 mkdir "$T/bin"
@@ -23,7 +26,7 @@ chmod +x "$T/bin/gnuplot"
 for f in png svg pdf; do
   expect_exit 1 env PATH="$T/bin:$PATH" "$KS" -v "$V" -e 'corner 3' -e "plot roll to $T/old.$f"
   expect_err_match "^kinestat: plot: gnuplot's chart for '$T/old.$f' is incomplete \(is the disk full\?\): the file is unchanged$"
-  [ "$(cat "$T/old.$f")" = "the old chart" ] || fail "defect 9: $f: the old chart was changed"
+  cmp -s "$T/old.$f" "$T/was.$f" || fail "defect 9: $f: the old chart was changed"
   out | grep -q 'written to' && fail "defect 9: $f: says 'written to'"
 done
 [ "$(mode "$T/old.png")" = 640 ] || fail "defect 9: the old chart's mode changed"
@@ -31,9 +34,9 @@ done
 ( ulimit -f 8; "$KS" -v "$V" -e 'corner 3' -e "plot roll to $T/old.png size 2000x2000" > "$T/out" 2> "$T/err" ); rc=$?
 [ "$rc" = 1 ] || fail "defect 9: a killed gnuplot: exit $rc, want 1"
 grep -q "^kinestat: plot: gnuplot (.*) was killed by signal" "$T/err" || fail "defect 9: a killed gnuplot: $(cat "$T/err")"
-[ "$(cat "$T/old.png")" = "the old chart" ] || fail "defect 9: a killed gnuplot changed the old chart"
+cmp -s "$T/old.png" "$T/was.png" || fail "defect 9: a killed gnuplot changed the old chart"
 # no new file left behind, whatever failed
-[ -z "$(ls -A "$T" | grep -v '^\(old\.\(png\|svg\|pdf\)\|bin\|out\|err\|history\)$')" ] || fail "defect 9: stray files: $(ls -A "$T")"
+[ -z "$(ls -A "$T" | grep -v '^\(\(old\|was\)\.\(png\|svg\|pdf\)\|bin\|out\|err\|history\)$')" ] || fail "defect 9: stray files: $(ls -A "$T")"
 # and a good chart replaces the old one, keeping its mode
 expect_exit 0 "$KS" -v "$V" -e 'corner 3' -e "plot roll to $T/old.png"
 [ "$(head -c 4 "$T/old.png" | od -An -c | tr -d ' ')" = '211PNG' ] || fail "defect 9: the new chart is no PNG"

@@ -21,7 +21,8 @@ in_order() { # in_order FILE WHAT: corner's output, the whole CSV, then show veh
 }
 
 # a symbolic link: its target is written, keeping its mode; the link stays
-echo old > "$T/real.csv"
+# (the target a CSV kinestat wrote: its header)
+printf 'iteration,roll_deg,pitch_deg\n0,0,0\n' > "$T/real.csv"
 chmod 604 "$T/real.csv"
 ln -s real.csv "$T/link.csv"
 expect_exit 0 ks -e "export roll $T/link.csv"
