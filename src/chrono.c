@@ -3,6 +3,7 @@
 #include "chrono.h"
 
 #include "chrono_json.h"
+#include "sbuf.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -139,9 +140,10 @@ static enum ks_status spring_rate(struct cj_doc *d, json_object *spring, struct 
 				pts[i][j] = json_object_get_double(x);
 			}
 			if (i > 0 && !(pts[i][0] > pts[i - 1][0])) {
-				free(pts);
-				return ks_fail(err, KS_EINPUT, "%s: %s[%d]: the deformations must increase (%g after %g)", d->path,
-					kp, i, pts[i][0], pts[i - 1][0]);
+				ks_fail(err, KS_EINPUT, "%s: %s[%d]: the deformations must increase (%g after %g)", d->path, kp, i,
+					pts[i][0], pts[i - 1][0]);
+				free(pts); /* (after the message, which reads it) */
+				return KS_EINPUT;
 			}
 		}
 		info->free_length = cj_mm(free_m);
@@ -164,6 +166,53 @@ static enum ks_status spring_rate(struct cj_doc *d, json_object *spring, struct 
 			"read (give \"Spring Coefficient\" or \"Spring Curve Data\")", d->path);
 	return ks_fail(err, KS_EINPUT, "%s: \"Spring\": no \"Spring Coefficient\" (N/m) or \"Spring Curve Data\": the "
 		"spring rate is missing", d->path);
+}
+
+/* The "Name" of obj, if it is a string, into out (n bytes) as text: a
+ * byte that is not UTF-8 (a file in Latin-1, say) or a NUL becomes its
+ * decimal escape \ddd, as a terminal shows it, so that the name saves and
+ * loads again; what was repaired is said in warn (wn bytes, appended). */
+static void take_name(struct cj_doc *d, json_object *obj, const char *kp, char *out, size_t n, char *warn,
+		size_t wn)
+{
+	struct sbuf b = { 0 };
+	json_object *v;
+	const char *s;
+	int len, first = 0, cut;
+	char *t;
+	if (!json_object_object_get_ex(obj, "Name", &v) || !json_object_is_type(v, json_type_string))
+		return;
+	cj_take(d, obj, "Name");
+	s = json_object_get_string(v);
+	len = json_object_get_string_len(v);
+	for (int i = 0, k; i < len; i += k) {
+		if (!s[i] || !(k = utf8_char_len(s + i))) {
+			sb_printf(&b, "\\%03d", (unsigned char)s[i]);
+			k = 1;
+			first = first ? first : i + 1;
+		} else {
+			sb_putn(&b, s + i, (size_t)k);
+		}
+	}
+	t = sb_take(&b);
+	if ((cut = strlen(t) >= n)) { /* between characters */
+		size_t at = n - 1;
+		while (at > 0 && ((unsigned char)t[at] & 0xc0) == 0x80)
+			at--;
+		t[at] = 0;
+	}
+	snprintf(out, n, "%s", t);
+	if (first || cut) {
+		size_t wl = strlen(warn);
+		snprintf(warn + wl, wn - wl, "%s%s: %s: ", wl ? "; " : "", d->path, kp);
+		wl = strlen(warn);
+		if (first)
+			snprintf(warn + wl, wn - wl, "byte %d is not UTF-8 text: taken as '%s' (each such byte as its decimal "
+				"escape)", first, out);
+		else
+			snprintf(warn + wl, wn - wl, "longer than %zu bytes: cut to '%s'", n - 1, out);
+	}
+	free(t);
 }
 
 /* the spin axis (left, pointing outboard) of Chrono's spindle turned by
@@ -203,10 +252,7 @@ static enum ks_status read_template(struct cj_doc *d, double R, struct corner ou
 	snprintf(info->template_name, sizeof info->template_name, "%s", T->name);
 	info->kind = T->kind;
 	L = susp_layout(T->kind);
-	if (json_object_object_get_ex(d->root, "Name", &obj) && json_object_is_type(obj, json_type_string)) {
-		cj_take(d, d->root, "Name");
-		snprintf(info->name, sizeof info->name, "%s", json_object_get_string(obj));
-	}
+	take_name(d, d->root, "\"Name\"", info->name, sizeof info->name, info->warning, sizeof info->warning);
 	memset(&c, 0, sizeof c);
 	c.kind = T->kind;
 	for (int i = 0; i < 12 && T->pt[i].obj; i++) {
@@ -457,30 +503,56 @@ static enum ks_status import_template(struct cj_doc *doc, const struct vehicle *
 	return KS_OK;
 }
 
-/* name looked up beside from and in its parent directories */
+/* the parent of directory dir (of n bytes) in place: its last component
+ * dropped ("a/b" -> "a", "a" -> ".", "/a" -> "/"), or ".." added where
+ * the path's text has no parent to give ("." -> "..", "../.." -> "../../..") */
+static void parent_dir(char *dir, size_t n)
+{
+	size_t len = strlen(dir);
+	char *slash, *last;
+	while (len > 1 && dir[len - 1] == '/')
+		dir[--len] = 0;
+	last = (slash = strrchr(dir, '/')) ? slash + 1 : dir;
+	if (!strcmp(last, ".") || !strcmp(last, "..")) {
+		if (!strcmp(dir, "."))
+			snprintf(dir, n, "..");
+		else if (len + 3 < n)
+			memcpy(dir + len, "/..", 4);
+	} else if (!slash) {
+		snprintf(dir, n, ".");
+	} else {
+		*(slash == dir ? slash + 1 : slash) = 0;
+	}
+}
+
+/* name looked up beside from and in its parent directories, up to the
+ * root (from's own text first, then "..": a relative path climbs past
+ * the working directory as an absolute one does) */
 static int resolve(const char *from, const char *name, char *out, size_t n)
 {
 	char dir[1024];
-	struct stat sb;
+	struct stat sb, root, here;
 	char *slash;
 	if (name[0] == '/') {
 		snprintf(out, n, "%s", name);
 		return stat(out, &sb) == 0 && S_ISREG(sb.st_mode) ? 0 : -1;
 	}
+	if (stat("/", &root) != 0)
+		return -1;
 	snprintf(dir, sizeof dir, "%s", from);
 	if ((slash = strrchr(dir, '/')))
-		*slash = 0;
+		*(slash == dir ? slash + 1 : slash) = 0;
 	else
 		snprintf(dir, sizeof dir, ".");
-	for (int up = 0; up < 32; up++) {
-		if ((size_t)snprintf(out, n, "%s/%s", dir, name) < n && stat(out, &sb) == 0 && S_ISREG(sb.st_mode))
+	for (int up = 0; up < 256; up++) {
+		if ((size_t)snprintf(out, n, "%s/%s", dir, name) < n && stat(out, &sb) == 0 && S_ISREG(sb.st_mode)) {
+			if (!strncmp(out, "//", 2)) /* (beside a file in the root) */
+				memmove(out, out + 1, strlen(out));
 			return 0;
-		if (!strcmp(dir, ".") || !strcmp(dir, "/") || !*dir)
+		}
+		if (stat(dir, &here) != 0 || (here.st_dev == root.st_dev && here.st_ino == root.st_ino))
 			return -1;
-		if ((slash = strrchr(dir, '/')))
-			*(slash == dir ? slash + 1 : slash) = 0;
-		else
-			snprintf(dir, sizeof dir, ".");
+		parent_dir(dir, sizeof dir);
 	}
 	return -1;
 }
@@ -552,7 +624,7 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 	struct chrono_import *ci;
 	struct vehicle *next;
 	struct corner c[KS_NAXLES][2];
-	json_object *axles, *chassis, *name;
+	json_object *axles, *chassis;
 	const char *s;
 	char chassis_nt[CHRONO_NOTE] = "", file[1024];
 	double mass = 0, dz[KS_NAXLES], x[KS_NAXLES];
@@ -653,10 +725,7 @@ static enum ks_status import_vehicle(struct cj_doc *d, const struct vehicle *bas
 		st = ks_fail(err, KS_ENOMEM, "out of memory");
 		goto fail;
 	}
-	if (json_object_object_get_ex(d->root, "Name", &name) && json_object_is_type(name, json_type_string)) {
-		cj_take(d, d->root, "Name");
-		snprintf(ci->vehicle_name, sizeof ci->vehicle_name, "%s", json_object_get_string(name));
-	}
+	take_name(d, d->root, "\"Name\"", ci->vehicle_name, sizeof ci->vehicle_name, ci->warning, sizeof ci->warning);
 	{
 		const char *nm = *ci->vehicle_name ? ci->vehicle_name : d->path;
 		next->name = veh_name(nm, strlen(nm));
@@ -729,5 +798,10 @@ enum ks_status chrono_import(const char *path, const struct vehicle *base, const
 				"Suspension, Vehicle)", path, type);
 	}
 	cj_free(&d);
+	for (int k = 0; !st && k < info->naxles; k++) /* the axles' warnings with the vehicle file's */
+		if (*info->a[k].warning) {
+			size_t wl = strlen(info->warning);
+			snprintf(info->warning + wl, sizeof info->warning - wl, "%s%s", wl ? "; " : "", info->a[k].warning);
+		}
 	return st;
 }

@@ -96,6 +96,7 @@ struct chrono_axle {
 	char placed[512];           /* how the axle was placed */
 	char approx[256];           /* a mapping that is not exact, or "" */
 	char not_taken[CHRONO_NOTE]; /* "not taken: masses (Spindle, ...); ..." */
+	char warning[512];          /* what was repaired (a "Name" that is not UTF-8 text), or "" */
 };
 
 /* What a whole import did. */
@@ -104,6 +105,7 @@ struct chrono_import {
 	struct chrono_axle a[KS_NAXLES]; /* a[i].axle tells which */
 	char vehicle_name[128];     /* a vehicle file's "Name", or "" */
 	char vehicle_note[CHRONO_NOTE]; /* a vehicle file's: mass and CG, what it did not take */
+	char warning[2048];         /* what was repaired, the axles' too, or "" */
 };
 
 struct chrono_options {

@@ -57,18 +57,144 @@ static long skip_blank(const char *s, long i, long n)
 	}
 }
 
-static enum ks_status not_json(const char *path, const char *text, long at, const char *why, struct ks_err *err)
+/* the line and column (from 1) of offset at in text */
+static void line_col(const char *text, long at, int *line, int *col)
 {
-	int line = 1, col = 1;
+	*line = *col = 1;
 	for (long i = 0; i < at; i++) {
 		if (text[i] == '\n') {
-			line++;
-			col = 1;
+			++*line;
+			*col = 1;
 		} else {
-			col++;
+			++*col;
 		}
 	}
+}
+
+static enum ks_status not_json(const char *path, const char *text, long at, const char *why, struct ks_err *err)
+{
+	int line, col;
+	line_col(text, at, &line, &col);
 	return ks_fail(err, KS_EINPUT, "%s:%d:%d: not JSON (%s)", path, line, col, why);
+}
+
+/* ---- a key given twice ---------------------------------------------------- */
+
+/* json-c keeps the last of a key given twice in an object, Chrono's
+ * RapidJSON reads the first: such a file means two things, and is
+ * refused, naming the key.  The text (json-c has read it, so it is sound)
+ * is walked once more for its objects' keys. */
+
+#define DK_DEPTH 64 /* deeper than json-c's own limit (32) */
+
+struct dk_level {
+	int obj, want_key;  /* an object, and whether its next string is a key */
+	long index;         /* an array's element */
+	char *key;          /* an object's key being read */
+	json_object *seen;  /* an object's keys so far, each with its offset */
+};
+
+/* the offset after the string that opens at i (with ' or ") */
+static long string_end(const char *s, long i, long n)
+{
+	char q = s[i++];
+	while (i < n && s[i] != q)
+		i += s[i] == '\\' ? 2 : 1;
+	return i < n ? i + 1 : n;
+}
+
+/* the string (quotes included) of len bytes at s as its text, malloc'd */
+static char *string_text(const char *s, long len)
+{
+	char *raw = malloc((size_t)len + 1), *out = NULL;
+	json_object *v;
+	if (!raw)
+		return NULL;
+	memcpy(raw, s, (size_t)len);
+	raw[len] = 0;
+	if (!memchr(raw, '\\', (size_t)len)) { /* (no escape: the bytes between the quotes) */
+		raw[len - 1] = 0;
+		memmove(raw, raw + 1, (size_t)len - 1);
+		return raw;
+	}
+	if ((v = json_tokener_parse(raw)) && json_object_is_type(v, json_type_string))
+		out = strdup(json_object_get_string(v));
+	json_object_put(v);
+	free(raw);
+	return out;
+}
+
+/* the key path of key in the object at level top: "\"Axles\"[1].\"Name\"" */
+static void dk_path(const struct dk_level *lv, int top, const char *key, char *buf, size_t n)
+{
+	size_t len = 0;
+	buf[0] = 0;
+	for (int k = 0; k <= top && len < n; k++) {
+		if (k == top || lv[k].obj)
+			len += (size_t)snprintf(buf + len, n - len, "%s\"%s\"", len ? "." : "", k == top ? key :
+				lv[k].key ? lv[k].key : "");
+		else
+			len += (size_t)snprintf(buf + len, n - len, "[%ld]", lv[k].index);
+	}
+}
+
+static enum ks_status dup_keys(const char *path, const char *text, long n, struct ks_err *err)
+{
+	struct dk_level lv[DK_DEPTH];
+	enum ks_status st = KS_OK;
+	int top = -1;
+	for (long i = skip_blank(text, 0, n); i < n && !st; i = skip_blank(text, i, n)) {
+		char c = text[i];
+		if ((c == '{' || c == '[') && top + 1 < DK_DEPTH) {
+			lv[++top] = (struct dk_level){ c == '{', c == '{', 0, NULL, NULL };
+			i++;
+		} else if ((c == '}' || c == ']') && top >= 0) {
+			free(lv[top].key);
+			json_object_put(lv[top--].seen);
+			i++;
+		} else if (c == ',' && top >= 0) {
+			if (lv[top].obj)
+				lv[top].want_key = 1;
+			else
+				lv[top].index++;
+			i++;
+		} else if (c == '"' || c == '\'') {
+			long end = string_end(text, i, n);
+			struct dk_level *o = top >= 0 ? &lv[top] : NULL;
+			char *key, kp[200];
+			json_object *first;
+			if (o && o->obj && o->want_key) {
+				o->want_key = 0;
+				if (!(key = string_text(text + i, end - i)) || (!o->seen && !(o->seen = json_object_new_object()))) {
+					free(key);
+					st = ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
+					break;
+				}
+				if (json_object_object_get_ex(o->seen, key, &first)) {
+					int line, col, line0, col0;
+					line_col(text, i, &line, &col);
+					line_col(text, (long)json_object_get_int64(first), &line0, &col0);
+					dk_path(lv, top, key, kp, sizeof kp);
+					st = ks_fail(err, KS_EINPUT, "%s:%d:%d: %s: the key is given twice in its object (first at line "
+						"%d): Chrono reads the first, other JSON readers the last; give it once", path, line, col,
+						kp, line0);
+					free(key);
+					break;
+				}
+				json_object_object_add(o->seen, key, json_object_new_int64(i));
+				free(o->key);
+				o->key = key;
+			}
+			i = end;
+		} else {
+			i++;
+		}
+	}
+	for (; top >= 0; top--) {
+		free(lv[top].key);
+		json_object_put(lv[top].seen);
+	}
+	return st;
 }
 
 enum ks_status cj_load(const char *path, struct cj_doc *d, struct ks_err *err)
@@ -100,6 +226,8 @@ enum ks_status cj_load(const char *path, struct cj_doc *d, struct ks_err *err)
 		st = not_json(path, text, end, "more text after the end of the top-level value", err);
 	else if (!json_object_is_type(d->root, json_type_object))
 		st = ks_fail(err, KS_EINPUT, "%s: not a Chrono file (its top level is not a JSON object)", path);
+	else
+		st = dup_keys(path, text, n, err);
 	json_tokener_free(tok);
 	free(text);
 	if (st) {

@@ -79,6 +79,8 @@ enum ks_status cmd_import(struct session *s, const struct cmd_args *a, struct re
 		rec_label(rec_str(r, "vehicle_name", info->vehicle_name), "Chrono vehicle");
 		rec_label(rec_str(r, "vehicle_note", info->vehicle_note), "vehicle file");
 	}
+	if (*info->warning) /* (a name repaired: said on stderr too) */
+		rec_label(rec_str(r, "warning", info->warning), "warning");
 	axles = rec_label(rec_obj(r, "axles"), "axles");
 	for (int k = 0; k < KS_NAXLES; k++)
 		for (int i = 0; i < info->naxles; i++)

@@ -205,8 +205,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "the replaced axle's (its tyre_radius or wheel_center), else it is refused. A WheeledVehicle file "
 	  "replaces the whole model with both its axles (tyre_radius= is then needed), O below its chassis's "
 	  "CG. The record lists per axle what was read, where the rate came from, how it was placed, what is "
-	  "approximate and what was not taken (masses, inertias, dampers, bushings, ...). A file that fails "
-	  "leaves the model as it was; undo takes an import back.",
+	  "approximate and what was not taken (masses, inertias, dampers, bushings, ...). A key given twice "
+	  "in an object is refused; a Name that is not UTF-8 gets each such byte as its \\ddd escape, with "
+	  "a warning. A file that fails leaves the model as it was; undo takes an import back.",
 	  CMD_CHANGES_MODEL, cmd_import, "format",
 	  FORMS( { .lead = "chrono", .id = IMPORT_CHRONO, .pos = POS(FILE_(A_FILE, "FILE.json", 0)),
 	      .opts = OPTS(&opt_import_axle, &opt_tyre_radius),

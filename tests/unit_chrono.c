@@ -9,6 +9,8 @@
 #include "cornering.h"
 #include "fixtures.h"
 
+#include <unistd.h>
+
 #define DATA "tests/data/chrono/"
 #define DEG (180.0 / M_PI)
 
@@ -358,6 +360,93 @@ static void test_bad(void)
 	}
 }
 
+/* the second campaign of hostile Chrono files: each refused or repaired
+ * with the file and the key named, the vehicle untouched */
+static void test_hostile(void)
+{
+	static struct vehicle v, back;
+	static struct chrono_import info;
+	struct chrono_options o = { -1, 300, NULL, NULL };
+	struct ks_err err;
+
+	TEST("hostile: \"Spring Curve Data\" whose deformations do not increase: refused, the message reads the "
+	     "points before they are freed (0.05 after 0.1)") {
+		const char *p = variant("MacPhersonStrut.json", "mp_decreasing.json",
+			"[ [-0.15, -5000], [-0.10, -3250], [-0.05, -1750], [0, 0] ]", "[[0.1,0],[0.05,100]]", NULL, NULL);
+		CHECK(p != NULL);
+		refused(p, &paper, &front300, KS_EINPUT,
+			"\"Spring\".\"Spring Curve Data\"[1]: the deformations must increase (0.05 after 0.1)", NULL);
+	}
+	TEST("hostile: a vehicle \"Name\" that is not UTF-8 (li\\xb2k) is repaired to li\\178k, said in the warning, "
+	     "and saves to a file that loads back") {
+		const char *p = variant("vehicle/Vehicle_MacPherson.json", "veh_latin1.json",
+			"\"kinestat test vehicle: MacPherson front, multi-link rear\"", "\"li\xb2k\"", NULL, NULL);
+		CHECK(p && chrono_import(p, NULL, &o, &v, &info, &err) == KS_OK);
+		CHECK(v.name && !strcmp(v.name, "li\\178k"));
+		CHECK(!strcmp(info.vehicle_name, "li\\178k"));
+		CHECK(strstr(info.warning, "veh_latin1.json: \"Name\": byte 3 is not UTF-8 text: taken as 'li\\178k'") != NULL);
+		CHECK(fixture_round_trip(&v, "tests/out/chrono_latin1.lua", &back) == KS_OK);
+		CHECK(back.name && !strcmp(back.name, "li\\178k"));
+		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
+	}
+	TEST("hostile: a template's \"Name\" with a stray byte and a NUL is repaired in its record, the warning says so") {
+		const char *p = variant("MacPhersonStrut.json", "mp_latin1.json", "\"kinestat test MacPherson strut\"",
+			"\"strut \xe9t\\u0000e\"", NULL, NULL);
+		CHECK(p && chrono_import(p, &paper, &front300, &v, &info, &err) == KS_OK);
+		CHECK(!strcmp(info.a[0].name, "strut \\233t\\000e"));
+		CHECK(strstr(info.warning, "mp_latin1.json: \"Name\": byte 7 is not UTF-8 text") != NULL);
+		CHECK(!strcmp(v.name, paper.name)); /* (a template keeps the vehicle's name) */
+	}
+	TEST("hostile: a valid UTF-8 \"Name\" is taken as it is, with no warning") {
+		CHECK(chrono_import(DATA "vehicle/Vehicle_MacPherson.json", NULL, &o, &v, &info, &err) == KS_OK);
+		CHECK(info.warning[0] == 0);
+	}
+	TEST("hostile: a key given twice is refused with the file, line, key path and the first's line (Chrono reads "
+	     "the first, json-c the last)") {
+		const char *p = variant("MacPhersonStrut.json", "mp_dup.json", "\"Free Length\":              0.4,",
+			"\"Free Length\": 0.4,\n    \"Free Length\": 0.2,", NULL, NULL);
+		CHECK(p != NULL);
+		refused(p, &paper, &front300, KS_EINPUT, "mp_dup.json:61:5: \"Spring\".\"Free Length\": the key is given "
+			"twice in its object (first at line 60)", "Chrono reads the first");
+		/* written with an escape, the same key */
+		p = variant("MacPhersonStrut.json", "mp_dup_escape.json", "\"Free Length\":              0.4,",
+			"\"Free Length\": 0.4, \"Free\\u0020Length\": 0.2,", NULL, NULL);
+		refused(p, &paper, &front300, KS_EINPUT, "\"Spring\".\"Free Length\": the key is given twice", NULL);
+		/* at the top, and in an object in an array */
+		p = variant("vehicle/Vehicle_MacPherson.json", "veh_dup_top.json", "\"Wheelbase\": 2.7,",
+			"\"Wheelbase\": 2.7, \"Template\": \"WheeledVehicle\",", NULL, NULL);
+		refused(p, NULL, &o, KS_EINPUT, ": \"Template\": the key is given twice in its object (first at line 8)",
+			NULL);
+		p = variant("vehicle/Vehicle_MacPherson.json", "veh_dup_axle.json",
+			"\"Suspension Location\":    [ -1.24, 0, 0.1 ],", "\"Suspension Location\": [ -1.24, 0, 0.1 ], "
+			"\"Suspension Location\": [ -1.5, 0, 0.1 ],", NULL, NULL);
+		refused(p, NULL, &o, KS_EINPUT, ": \"Axles\"[1].\"Suspension Location\": the key is given twice", NULL);
+	}
+	TEST("hostile: the same key in two objects, or a key's name as a value, is no duplicate") {
+		const char *p = variant("MacPhersonStrut.json", "mp_not_dup.json", "\"Free Length\":              0.4,",
+			"\"Free Length\": 0.4, \"Note\": \"Free Length\", \"Extra\": { \"Free Length\": 1, \"x\": [ { \"Free Length\": 2 }, "
+			"{ \"Free Length\": 3 } ] },", NULL, NULL);
+		CHECK(p && chrono_import(p, &paper, &front300, &v, &info, &err) == KS_OK);
+		if (p && chrono_import(p, &paper, &front300, &v, &info, &err))
+			printf("     %s\n", err.msg);
+	}
+	TEST("hostile: a vehicle file by a relative name from its own directory finds its templates in the parents") {
+		char cwd[4096];
+		static struct vehicle w;
+		static struct chrono_import wi;
+		CHECK(getcwd(cwd, sizeof cwd) != NULL);
+		CHECK(chrono_import(DATA "vehicle/Vehicle_MacPherson.json", NULL, &o, &w, &wi, &err) == KS_OK);
+		CHECK(chdir(DATA "vehicle") == 0);
+		CHECK(chrono_import("Vehicle_MacPherson.json", NULL, &o, &v, &info, &err) == KS_OK);
+		if (err.msg[0] && info.naxles != 2)
+			printf("     %s\n", err.msg);
+		CHECK(!strcmp(info.a[0].file, "../../chrono/MacPhersonStrut.json"));
+		CHECK(!strcmp(info.a[1].file, "../../chrono/MultiLink.json"));
+		CHECK(chdir(cwd) == 0);
+		CHECK(!memcmp(v.corner, w.corner, sizeof v.corner) && v.mass == w.mass && !memcmp(v.cg, w.cg, sizeof v.cg));
+	}
+}
+
 int main(void)
 {
 	fixture_load("vehicles/zhou2020.lua", &paper);
@@ -365,5 +454,6 @@ int main(void)
 	test_templates();
 	test_vehicle();
 	test_bad();
+	test_hostile();
 	return check_report();
 }

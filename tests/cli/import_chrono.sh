@@ -203,6 +203,27 @@ printf '%s\n' 'show hardpoints' "import chrono $D/bad_type.json axle=front" "imp
 sed -n 3p "$T/lines" | grep -q '"undo":0,' || fail "a refused import left an undo step: $(sed -n 3p "$T/lines")"
 [ "$(wc -l < "$T/lines.err")" = 6 ] || fail "six refusals, one line each: $(cat "$T/lines.err")"
 
+# ---- hostile files ---------------------------------------------------------
+# a vehicle file by a relative name, from its own directory: its templates
+# are found in the parent directories (past the working directory), and it
+# corners as vehicles/macpherson.lua does (README: roll 2.7259 deg at AY 3)
+(cd $D/vehicle && "$KSABS" -e 'import chrono Vehicle_MacPherson.json tyre_radius=300' -e 'corner 3') > "$T/rel" 2>&1 ||
+  fail "a vehicle file by a relative name: $(tail -n 3 "$T/rel")"
+grep -Eq '^roll +2\.7259 +deg' "$T/rel" || fail "a vehicle file by a relative name: not the roll 2.7259: $(grep '^roll' "$T/rel")"
+grep -q '^    file  *\.\./\.\./chrono/MacPhersonStrut\.json$' "$T/rel" || fail "the front's template: $(grep 'file' "$T/rel")"
+# a "Name" in Latin-1 (not UTF-8): taken with the byte as its escape, said on
+# stderr; the saved file loads again with that name
+cp -r $D "$T/chrono"
+sed "s/\"Name\":     \"kinestat test vehicle: MacPherson front, multi-link rear\"/\"Name\": \"li$(printf '\262')k\"/" \
+  $D/vehicle/Vehicle_MacPherson.json > "$T/chrono/vehicle/latin1.json"
+expect_exit 0 "$KSABS" -e "import chrono $T/chrono/vehicle/latin1.json tyre_radius=300" -e "save $T/latin1.lua"
+expect_err_match "^kinestat: warning: $T/chrono/vehicle/latin1\.json: \"Name\": byte 3 is not UTF-8 text: taken as 'li\\\\178k' \(each such byte as its decimal escape\)$"
+expect_exit 0 "$KSABS" -v "$T/latin1.lua" -e 'show vehicle'
+expect_out_match '^vehicle +li\\178k$'
+# a key given twice: refused, naming the key and both lines (Chrono takes the first)
+sed 's/"Free Length":              0.4,/"Free Length": 0.4, "Free Length": 0.2,/' $D/MacPhersonStrut.json > "$T/dup.json"
+refused "import chrono $T/dup.json axle=front" "^kinestat: $T/dup\.json:60:25: \"Spring\"\.\"Free Length\": the key is given twice in its object \(first at line 60\): Chrono reads the first, other JSON readers the last; give it once$"
+
 # ---- the Lua API and help ----------------------------------------------------
 "$KSABS" -v $P -s /dev/stdin <<'LUA' || fail "kinestat.import"
 local r = kinestat.import("chrono", "tests/data/chrono/MacPhersonStrut.json", { axle = "front", tyre_radius = 300 })
