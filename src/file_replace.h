@@ -72,7 +72,8 @@ enum file_kind {
  * A character device, a FIFO or a descriptor of the process (/dev/stdout,
  * /dev/null, a named pipe) is taken whatever its name: it is written in
  * place, nothing there is replaced.  What is not a regular file
- * otherwise is left to file_replace, which refuses it by name. */
+ * otherwise is left to file_replace, which refuses it by name; a
+ * read-only file is refused (KS_EIO) as file_replace refuses it. */
 enum ks_status file_may_write(const char *path, enum file_kind kind, const char *keep, struct ks_err *err);
 /* file_may_write, then file_replace with FILE_REPLACE_DEVICES: the writer
  * of a file the user names (checked again as it is written) */
