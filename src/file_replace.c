@@ -1,23 +1,17 @@
 /* file_replace.c - write a file whole and rename it into place (see
  * file_replace.h). */
 #include "file_replace.h"
+#include "sbuf.h"
 
 #include <errno.h>
 #include <fcntl.h>
-#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
-
-static const char *kind_name(mode_t m)
-{
-	return S_ISDIR(m) ? "a directory" : S_ISCHR(m) ? "a character device" : S_ISBLK(m) ? "a block device"
-		: S_ISFIFO(m) ? "a FIFO (named pipe)" : S_ISSOCK(m) ? "a socket" : S_ISLNK(m) ? "a symbolic link"
-		: "of another kind";
-}
 
 /* after the data (bad: its writing failed): flush, sync and close f;
  * nonzero with errno on any failure */
@@ -34,39 +28,6 @@ static int finish(FILE *f, int bad, int sync)
 		e = errno;
 	errno = e;
 	return e != 0;
-}
-
-/* the descriptor that a name of the process's open files stands for
- * (/dev/stdout, /dev/fd/3, /proc/self/fd/3, through links), or -1 */
-static int fd_name(const char *path)
-{
-	static const char *const std[] = { "/dev/stdin", "/dev/stdout", "/dev/stderr" };
-	char cur[PATH_MAX], next[PATH_MAX], self[40];
-	snprintf(cur, sizeof cur, "%s", path);
-	snprintf(self, sizeof self, "/proc/%ld/fd/", (long)getpid());
-	for (int hop = 0; hop < 40; hop++) {
-		const char *num = NULL;
-		ssize_t n;
-		for (int i = 0; i < 3; i++)
-			if (!strcmp(cur, std[i]))
-				return i;
-		if (!strncmp(cur, "/dev/fd/", 8))
-			num = cur + 8;
-		else if (!strncmp(cur, "/proc/self/fd/", 14))
-			num = cur + 14;
-		else if (!strncmp(cur, self, strlen(self)))
-			num = cur + strlen(self);
-		if (num) {
-			char *end;
-			long fd = strtol(num, &end, 10);
-			return *num && !*end && fd >= 0 && fd < INT_MAX ? (int)fd : -1;
-		}
-		if ((n = readlink(cur, next, sizeof next - 1)) <= 0)
-			return -1;
-		next[n] = 0;
-		memcpy(cur, next, (size_t)n + 1);
-	}
-	return -1;
 }
 
 static enum ks_status fill_fd(const char *path, int fd, int (*fill)(FILE *, void *), void *ud,
@@ -167,8 +128,8 @@ enum ks_status file_replace_begin(const char *path, struct file_new *fn, struct 
 	}
 	if (exists && !S_ISREG(st.st_mode))
 		return ks_fail(err, KS_EIO, "cannot write '%s': it is %s, not a regular file (nothing was written)",
-			path, kind_name(st.st_mode));
-	if (exists && fd_name(path) >= 0)
+			path, sb_kind_name(st.st_mode));
+	if (exists && sb_fd_name(path) >= 0)
 		return ks_fail(err, KS_EIO, "cannot write '%s': it is a file descriptor of this process, not a file "
 			"to replace (nothing was written)", path);
 	if ((rc = check_target(path, exists, &st, err)))
@@ -255,7 +216,7 @@ enum ks_status file_replace_commit(struct file_new *fn, struct ks_err *err)
 	/* something else may have appeared there meanwhile */
 	if (!lstat(fn->real, &lst) && !S_ISREG(lst.st_mode)) {
 		ks_fail(err, KS_EIO, "cannot write '%s': it is %s, not a regular file (nothing was written)", path,
-			kind_name(lst.st_mode));
+			sb_kind_name(lst.st_mode));
 		file_replace_abort(fn);
 		return KS_EIO;
 	}
@@ -280,7 +241,7 @@ enum ks_status file_replace(const char *path, unsigned flags, int (*fill)(FILE *
 	int fd;
 
 	if (path && *path && (flags & FILE_REPLACE_DEVICES) && stat(path, &st) == 0) {
-		if ((fd = fd_name(path)) >= 0)
+		if ((fd = sb_fd_name(path)) >= 0)
 			return to_descriptor(path, fd, fill, ud, err);
 		if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))
 			return in_place(path, st.st_mode, fill, ud, err);
@@ -300,4 +261,103 @@ enum ks_status file_replace(const char *path, unsigned flags, int (*fill)(FILE *
 		return KS_EIO;
 	}
 	return file_replace_commit(&fn, err);
+}
+
+/* ---- which files a command may replace ------------------------------------ */
+
+static const struct {
+	const char *ext[4];  /* the endings accepted */
+	const char *what;    /* for the message of a name without one */
+} kinds[] = {
+	[FILE_ROWS] = { { ".csv", ".jsonl" }, "the rows are written as CSV (.csv) or JSON lines (.jsonl)" },
+	[FILE_CSV] = { { ".csv" }, "the data is written as CSV (.csv)" },
+	[FILE_CHART] = { { ".png", ".svg", ".pdf" }, "a chart is written as PNG (.png), SVG (.svg) or PDF (.pdf)" },
+};
+
+/* the first column of every CSV kinestat writes: the rows files' item
+ * (mc's sample, doe's variant) and each chart's abscissa (corner's
+ * iteration, gradient's and loads' ay, travel's travel_mm, steer's
+ * rack_mm, geometry's element, an mc histogram's value, a point sweep's
+ * coordinate) */
+static const char *const csv_first[] = { "sample", "variant", "iteration", "ay", "travel_mm", "rack_mm", "element",
+	"value", "x_mm", "y_mm", "z_mm" };
+
+/* whether the first n bytes of a file (NUL-terminated) are what kinestat
+ * writes as kind */
+static int ours(const char *head, size_t n, enum file_kind kind)
+{
+	if (kind == FILE_CHART)
+		return (n >= 8 && !memcmp(head, "\x89PNG\r\n\x1a\n", 8)) || (n >= 5 && !memcmp(head, "%PDF-", 5)) ||
+			((!strncmp(head, "<?xml", 5) || !strncmp(head, "<svg", 4)) && strstr(head, "<svg"));
+	if (n >= 10 && (!memcmp(head, "{\"sample\":", 10) || (n >= 11 && !memcmp(head, "{\"variant\":", 11))))
+		return 1;
+	for (size_t i = 0; i < sizeof csv_first / sizeof csv_first[0]; i++) {
+		size_t k = strlen(csv_first[i]);
+		if (n > k && !memcmp(head, csv_first[i], k) && head[k] == ',')
+			return 1;
+	}
+	return 0;
+}
+
+static int has_ending(const char *path, enum file_kind kind)
+{
+	size_t n = strlen(path);
+	for (int i = 0; i < 4 && kinds[kind].ext[i]; i++) {
+		size_t k = strlen(kinds[kind].ext[i]);
+		if (n > k && path[n - k - 1] != '/' && !strcasecmp(path + n - k, kinds[kind].ext[i]))
+			return 1;
+	}
+	return 0;
+}
+
+enum ks_status file_may_write(const char *path, enum file_kind kind, const char *keep, struct ks_err *err)
+{
+	struct stat lst, st, ks;
+	char head[1024], why[128];
+	enum ks_status rc;
+	int exists, fd;
+	ssize_t n;
+
+	if (!path || !*path)
+		return ks_fail(err, KS_EINPUT, "no file name");
+	if ((exists = !lstat(path, &lst)) && stat(path, &st) != 0)
+		return KS_OK; /* (a dangling link: file_replace says so) */
+	/* a device, a FIFO, the process's own output: written in place; what
+	 * else is not a regular file, file_replace refuses by name */
+	if (sb_fd_name(path) >= 0 || (exists && !S_ISREG(st.st_mode)))
+		return KS_OK;
+	if (!has_ending(path, kind)) {
+		char ends[64] = "";
+		for (int i = 0; i < 4 && kinds[kind].ext[i]; i++)
+			snprintf(ends + strlen(ends), sizeof ends - strlen(ends), "%s%s", i ? " or " : "", kinds[kind].ext[i]);
+		return ks_fail(err, KS_EINPUT, "'%s': %s; give a name that ends in %s (nothing was written)", path,
+			kinds[kind].what, ends);
+	}
+	if (!exists)
+		return KS_OK;
+	if ((rc = check_target(path, 1, &st, err)))
+		return rc;
+	if (keep && *keep && !stat(keep, &ks) && ks.st_dev == st.st_dev && ks.st_ino == st.st_ino)
+		return ks_fail(err, KS_EINPUT, "'%s' is the file of the vehicle loaded: nothing was written; give another "
+			"name", path);
+	if (st.st_size == 0)
+		return KS_OK;
+	if ((fd = sb_open_read(path, why, sizeof why)) < 0)
+		return ks_fail(err, KS_EIO, "cannot write '%s': it exists and cannot be read to tell whether kinestat "
+			"wrote it (%s; nothing was written)", path, why);
+	while ((n = read(fd, head, sizeof head - 1)) < 0 && errno == EINTR)
+		;
+	close(fd);
+	if (n > 0 && (head[n] = 0, ours(head, (size_t)n, kind)))
+		return KS_OK;
+	return ks_fail(err, KS_EINPUT, "'%s' exists and kinestat did not write it (%s): nothing was written; give "
+		"another name, or remove the file to replace it", path, kind == FILE_CHART ?
+		"it is not a PNG, SVG or PDF file" : "its first line is not the header of kinestat's CSV or JSON lines");
+}
+
+enum ks_status file_write_named(const char *path, enum file_kind kind, const char *keep,
+		int (*fill)(FILE *f, void *ud), void *ud, struct ks_err *err)
+{
+	enum ks_status st = file_may_write(path, kind, keep, err);
+	return st ? st : file_replace(path, FILE_REPLACE_DEVICES, fill, ud, err);
 }
