@@ -24,7 +24,8 @@ none_left() {
     kill -0 "$p" 2>/dev/null && { fail "gnuplot $p still runs"; kill -KILL "$p"; }
   done < "$T/gnuplot.pids"
 }
-echo old > "$T/chart.png"
+# (an old chart: a PNG's signature, which a chart may replace)
+printf '\211PNG\r\n\032\nold chart\n' > "$T/chart.png"; cp "$T/chart.png" "$T/chart.old"
 # (timeout: before the fix the workbench waited for gnuplot for ever)
 printf '%s\n' 'corner 3' 'plot roll' 'print("after the small chart")' 'plot travel front -50 50 0.01' \
   'print("after the large chart")' "plot roll to $T/chart.png" \
@@ -37,7 +38,7 @@ grep -q 'did not finish the chart' /tmp/ks_err.$$ && fail "a chart said 'did not
 expect_out_match '^after the small chart$'
 expect_out_match '^after the large chart$'
 expect_out_match '^K FL 22\.187$'
-[ "$(cat "$T/chart.png")" = old ] || fail "the interrupted chart replaced the file"
+cmp -s "$T/chart.png" "$T/chart.old" || fail "the interrupted chart replaced the file"
 [ "$(wc -l < "$T/gnuplot.pids")" = 3 ] || fail "gnuplot was not started three times: $(cat "$T/gnuplot.pids")"
 none_left
 # batch: the interrupted -e line is the last one run, exit 130

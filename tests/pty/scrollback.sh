@@ -62,13 +62,15 @@ for size in 80x24 120x40; do
   # a failed load: its error in the history too; the model stays
   keys 'load /nonexistent/car.lua' Enter
   wait_in msg '^error: /nonexistent/car\.lua: cannot open the vehicle file' "$size: the failed load's message"
+  screen | joined | grep -A1 '^kinestat> load /nonexistent/car\.lua' | tail -1 | grep -q '^error: /nonexistent/car\.lua: cannot open' ||
+    fail "$size: the load's error is not under its line"
   keys 'undo' Enter   # (nothing to undo: a second error)
   wait_in msg '^error: undo: nothing to undo' "$size: undo's error"
   keys 'select FL' Enter
   wait_in msg '^done: select FL *$' "$size: select FL"
+  # (in the history: the error is there after two more commands; the page
+  # that shows it may begin with it, its command line on the page above)
   back_to '^error: /nonexistent/car\.lua: cannot open the vehicle file' "$size: the failed load's error in the history"
-  screen | joined | grep -A1 '^kinestat> load /nonexistent/car\.lua' | tail -1 | grep -q '^error: /nonexistent/car\.lua: cannot open' ||
-    fail "$size: the load's error is not under its line"
   while screen | grep -q '^-- output (more below: PgDn)'; do scroll NPage || break; done
   wait_for 'FL +30\.0 +0\.8600 +22\.187|roll centre front|hardpoints' "$size: the panels after the failed load"
   # a Lua error: its message, then its traceback, in the history
