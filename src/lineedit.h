@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <termios.h>
 #include <unistd.h>
@@ -43,10 +44,23 @@ static inline void le_setup(const char *appname, le_completer *complete)
 	using_history();
 }
 
-static inline void le_history_load(const char *path)
+/* The history file is read and written only when it is a regular file or
+ * not there yet: a FIFO (or a device) would block the start or the end of
+ * the session for ever.  0, or -1 when path names something else. */
+static inline int le_history_usable(const char *path)
 {
-	if (path && *path)
-		read_history(path);
+	struct stat st;
+	return stat(path, &st) == 0 && !S_ISREG(st.st_mode) ? -1 : 0;
+}
+
+static inline int le_history_load(const char *path)
+{
+	if (!path || !*path)
+		return 0;
+	if (le_history_usable(path))
+		return -1;
+	read_history(path);
+	return 0;
 }
 
 /* add a line unless it repeats the last one */
@@ -64,7 +78,7 @@ static inline int le_history_save(const char *path, int keep)
 {
 	if (!path || !*path)
 		return 0;
-	if (write_history(path))
+	if (le_history_usable(path) || write_history(path))
 		return -1;
 	history_truncate_file(path, keep);
 	return 0;

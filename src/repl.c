@@ -40,6 +40,9 @@ static int eof;
 static int line_error;     /* the line being run has said an error (the message line holds it) */
 static char *pending;      /* an unfinished Lua chunk */
 static char history_path[1200];
+/* why the history is not kept this session ("": it is), said once the
+ * session's messages have their place */
+static char history_note[1300];
 /* the benchmark's figures (KINESTAT_TIMING=FILE) */
 static double t_start, t_prompt, t_prompt_epoch, upd_sum, upd_max;
 static int nupd;
@@ -293,7 +296,17 @@ static void history_open(void)
 		snprintf(history_path, sizeof history_path, "%s", h); /* "" : no history */
 	else if (home && *home)
 		snprintf(history_path, sizeof history_path, "%s/.kinestat_history", home);
-	le_history_load(history_path);
+	if (le_history_load(history_path)) {
+		snprintf(history_note, sizeof history_note, "history: %s is not a regular file: the history is "
+			"neither read nor kept this session", history_path);
+		history_path[0] = 0;
+	}
+}
+
+static void history_say(void)
+{
+	if (history_note[0])
+		fe_error_msg(history_note);
 }
 
 static void history_close(void)
@@ -438,6 +451,7 @@ static void run_dashboard(void)
 		tui_message(0, "type a command (%s lists them) or Lua; Tab completes", ks_commands[KC_HELP].name);
 	else
 		tui_message(0, "no vehicle: %s (Tab completes file names)", cmd_usage(&ks_commands[KC_LOAD], -1));
+	history_say();
 	run_init();
 	tui_collect_output();
 	tui_update(S);
@@ -503,6 +517,7 @@ static void on_plain_line(char *line)
 
 static void run_plain(void)
 {
+	history_say();
 	run_init();
 	t_prompt = fe_now_ms();
 	if (edit) {
