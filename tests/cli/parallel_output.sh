@@ -64,9 +64,21 @@ printf 'old rows\n' > $D/lim/all.csv
 # limited CMD...: CMD under the limit
 limited() { (trap '' XFSZ; ulimit -f "$limit" && exec "$@"); }
 expect_exit 1 limited timeout 120 $PK -n 4 -v $V -o $D/lim/all.csv "$MC"
-expect_err_match "^kinestat-parallel: cannot write '$D/lim/all.csv': File too large \(it is as it was: nothing was written\)$"
+expect_err_match "^kinestat-parallel: cannot write '$D/lim/all.csv': File too large \(it is as it was: nothing was written; the shards' rows are kept in [^ ]+: kinestat-parallel --merge '$D/lim/all.csv'( '[^']+/shard\.[1-4]\.csv'){4}\)$"
 [ "$(cat $D/lim/all.csv)" = 'old rows' ] || fail "a merge that could not be written changed the old file: $(head -c 100 $D/lim/all.csv)"
 [ -z "$(leftovers $D/lim)" ] || fail "a merge that could not be written left $(leftovers $D/lim)"
+# the shards' rows kept: the command the message gives merges them, once there is room
+again=$(sed -n "s/.*the shards' rows are kept in [^ ]*: kinestat-parallel \(--merge .*\))$/\1/p" /tmp/ks_err.$$)
+kept_dir=$(sed -n "s/.*the shards' rows are kept in \([^ ]*\): .*/\1/p" /tmp/ks_err.$$)
+if [ -n "$again" ] && [ -d "$kept_dir" ]; then
+  eval "set -- $again"
+  expect_exit 0 sh $P "$@"
+  cmp -s $D/lim/all.csv $D/whole.csv || fail "the kept shards merged again are not the unsharded rows"
+  rm -rf -- "$kept_dir"
+else
+  fail "the shards' rows were not kept after the failed merge: '$again' '$kept_dir'"
+fi
+printf 'old rows\n' > $D/lim/all.csv
 expect_exit 1 limited sh $P --merge $D/lim/all.csv $D/h1.csv $D/h2.csv $D/h3.csv $D/h4.csv
 expect_err_match "^kinestat-parallel: cannot write '$D/lim/all.csv': File too large \(it is as it was: nothing was written\)$"
 [ "$(cat $D/lim/all.csv)" = 'old rows' ] && [ -z "$(leftovers $D/lim)" ] || fail "--merge that could not be written: $(ls -A $D/lim)"
@@ -76,7 +88,8 @@ if [ "$(id -u)" = 0 ] && mkdir $D/full && mount -t tmpfs -o size=32k tmpfs $D/fu
   trap 'umount $D/full; rm -rf "$T"' EXIT
   printf 'old rows\n' > $D/full/all.csv
   expect_exit 1 timeout 120 $PK -n 4 -v $V -o $D/full/all.csv "$MC"
-  expect_err_match "^kinestat-parallel: cannot write '$D/full/all.csv': No space left on device \(it is as it was: nothing was written\)$"
+  expect_err_match "^kinestat-parallel: cannot write '$D/full/all.csv': No space left on device \(it is as it was: nothing was written; the shards' rows are kept in "
+  rm -rf -- "$(sed -n "s/.*the shards' rows are kept in \([^ ]*\): .*/\1/p" /tmp/ks_err.$$)"
   [ "$(cat $D/full/all.csv)" = 'old rows' ] || fail "a full disk: the old file changed: $(head -c 100 $D/full/all.csv)"
   [ -z "$(leftovers $D/full)" ] || fail "a full disk: left $(leftovers $D/full)"
   [ "$(df -k $D/full | awk 'NR == 2 { print $3 }')" -le 4 ] || fail "a full disk: space still taken: $(df -k $D/full | tail -1)"
