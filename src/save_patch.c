@@ -323,14 +323,18 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	struct vehicle was, back;
 	struct ks_err e;
 	struct stat sb;
+	char why[200];
 	*text = NULL;
 	*rewritten = 0;
 	/* (only a regular file we may replace is read: a FIFO would block, and
 	 * file_replace refuses, with its own reason, what is not one, a
 	 * read-only file and another user's) */
 	if (force || stat(file, &sb) || !S_ISREG(sb.st_mode) || !(sb.st_mode & 0222) || access(file, W_OK) ||
-	    (geteuid() != 0 && sb.st_uid != geteuid()) || !(old = sb_read_file(file, &len)))
+	    (geteuid() != 0 && sb.st_uid != geteuid()))
 		return KS_OK;                        /* a new file, or forced: written anew */
+	if (!(old = sb_read_path(file, 0, &len, why, sizeof why))) /* (one it cannot judge is not replaced unasked) */
+		return ks_fail(err, KS_EIO, "%s cannot be read (%s) to tell whether kinestat wrote it: %s replaces it, "
+			"or save to another file", file, why, forcing);
 	if (len == 0 || !strncmp(old, VFILE_MARKER, sizeof VFILE_MARKER - 1)) {
 		free(old);
 		return KS_OK;                        /* empty, or one save wrote */

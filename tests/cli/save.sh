@@ -66,4 +66,21 @@ grep -q "save: cannot write '$T/fifo'" "$T/err" || fail "line mode: no message f
 expect_exit 1 "$KSABS" -v "$VABS" -e "save $T/none/x.lua"
 expect_err_match "save: cannot write '$T/none/x.lua': cannot create a file beside it: No such file or directory"
 [ -z "$(leftovers)" ] || fail "temporary files left: $(leftovers)"
+# a file that cannot be read (write-only) cannot be told apart from one of the
+# user's: refused unless force (it was written over); as root, run as nobody,
+# whom the permissions hold
+mkdir "$T/wo"; printf 'my notes\n' > "$T/wo/notes.lua"; chmod 0200 "$T/wo/notes.lua"
+as=""
+if [ "$(id -u)" = 0 ]; then
+  chmod o+x "$T"; chown -R nobody:nogroup "$T/wo"; as="setpriv --reuid=nobody --regid=nogroup --clear-groups"
+fi
+expect_exit 1 $as "$KSABS" -v "$VABS" -e "save $T/wo/notes.lua"
+expect_err_match "save: $T/wo/notes\.lua cannot be read \(Permission denied\) to tell whether kinestat wrote it: save $T/wo/notes\\.lua force replaces it, or save to another file"
+chmod 0600 "$T/wo/notes.lua"
+[ "$(cat "$T/wo/notes.lua")" = "my notes" ] || fail "the unreadable file was replaced: $(head -c 100 "$T/wo/notes.lua")"
+chmod 0200 "$T/wo/notes.lua"
+expect_exit 0 $as "$KSABS" -v "$VABS" -e "save $T/wo/notes.lua force"
+chmod 0600 "$T/wo/notes.lua"
+expect_exit 0 "$KSABS" -v "$T/wo/notes.lua" -e 'show corners'
+expect_out_match '^  K  wheel rate, eq. 25 \(N/mm\) +22\.1871 +22\.1871 +21\.2105'
 finish
