@@ -113,7 +113,7 @@ static void wheel_forces(const struct vehicle *v, const struct vehicle_kin *k, e
  * (veh_config_rest: the body in its design pose, each steered wheel held by
  * the road), every closure keeps the rack offset (susp_place), and the
  * paper's contact point, a point of the carrier (README: Steady-state cornering), becomes the
- * carrier's point at the lowest point of the steered wheel's circle at rest;
+ * carrier's point at the steered wheel's contact point at rest (susp_wheel);
  * the strut lengths of the design stay the springs' free lengths, so the
  * steering's jacking loads the springs. */
 static enum ks_status steered_vehicle(const struct vehicle *v, struct vehicle *work, const struct vehicle **use,

@@ -10,7 +10,7 @@
  * position: both solvers start from veh_config_rest, every closure keeps the
  * tie rods' body joints where the rack put them (susp_place), and the
  * contact point of the paper's model is the carrier's point that touches
- * the road at rest (the lowest point of the steered wheel's circle).  The
+ * the road at rest (the steered wheel's contact point, susp_wheel).  The
  * springs' free lengths stay those of the design, so the steering's jacking
  * loads them: the body moves at AY = 0. */
 #ifndef KS_CORNERING_H

@@ -6,8 +6,9 @@
  * A configuration is the body's and the carriers' poses (struct
  * vehicle_config: the design, a travelled, a steered or a cornering
  * position); everything is measured in the vehicle frame, whose z = 0 is the
- * ground.  The contact point P is the lowest point of the wheel circle
- * (susp_wheel), the wheel's own contact with the road; e = sign(W_y) of the
+ * ground.  The contact point P is the wheel's own contact with the road
+ * (susp_wheel: the file's contact point in the design position, moved as
+ * the lowest point of the wheel circle moves); e = sign(W_y) of the
  * design (+1 on the left).  Definitions and signs (README: Wheel geometry, ISO 8855):
  *   camber   asin(-a_z), + top of the wheel outboard
  *   toe      atan2(a_x, |a_y|), + toe-in
@@ -67,7 +68,8 @@ struct geo_corner {
 	vec3 fv_ic, sv_ic;      /* (0 when at infinity) */
 	double fvsa, svsa;      /* swing-arm lengths, mm: e (P_y - IC_y), + IC inboard; IC_x - P_x, + IC ahead */
 	/* the spring (README: the paper's numerical example, README: Wheel geometry, the spring on the lower arm),
-	 * r_H through P, the wheel's contact in this position (CONTACT_WHEEL) */
+	 * r_H through P, the wheel's contact in this position (CONTACT_WHEEL; the file's contact point in the design
+	 * position, as analyze's) */
 	double motion_ratio, K;
 	screw6 S_H;
 };

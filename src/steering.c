@@ -11,7 +11,7 @@ struct rack_pos {
 	struct vehicle v;
 	int axle;
 	struct pose carrier[2];
-	double ground[2];  /* the lowest point of each wheel circle in the design */
+	double ground[2];  /* the height of each wheel's contact point in the design */
 	double toe0[2];    /* design toe */
 };
 

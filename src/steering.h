@@ -3,8 +3,8 @@
  * The rack travel r (mm, + to the left) moves the tie rods' body joints N7
  * of an axle along the body's Y, both by r (struct corner's rack; the tie
  * rods keep their lengths).  What holds the wheel vertically while it
- * steers: the body, held in its design pose, and the road, which holds the
- * lowest point of each wheel circle at its design height, as the turntables
+ * steers: the body, held in its design pose, and the road, which holds each
+ * wheel's contact point (susp_wheel) at its design height, as the turntables
  * of a K&C rig do; each carrier closes exactly with those (susp_rest,
  * HOLD_WHEEL_CIRCLE), so the jacking of caster and KPI shows as wheel
  * travel.  The geometry of the steered position (geometry.h) and the

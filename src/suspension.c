@@ -246,24 +246,42 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 	place_carrier(c, carrier, 0, out);
 }
 
-int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P)
+/* The lowest point of the circle of radius R about W normal to the unit
+ * axis a: W + R d, d = -(z - a_z a) / |z - a_z a| (|z - a_z a| =
+ * sqrt(1 - a_z^2)).  0, or -1 when a is vertical (then W - R z). */
+static int circle_lowest(const vec3 W, const vec3 a, double R, vec3 out)
 {
-	const struct susp_layout *L = susp_layout(c->kind);
-	double R = susp_tyre_radius(c), h;
+	double h = sqrt(fmax(0.0, 1 - a[2] * a[2]));
 	vec3 d;
-	v3_copy(st->pt[L->wheel_center], W);
-	v3_sub(W, st->pt[L->spindle], a);
-	v3_normalize(a, a);
-	/* d = -(z - a_z a) / |z - a_z a|, |z - a_z a| = sqrt(1 - a_z^2) */
-	h = sqrt(fmax(0.0, 1 - a[2] * a[2]));
 	if (!(h > 1e-12)) {
-		v3_set(P, W[0], W[1], W[2] - R);
+		v3_set(out, W[0], W[1], W[2] - R);
 		return -1;
 	}
 	v3_set(d, a[2] * a[0] / h, a[2] * a[1] / h, -(1 - a[2] * a[2]) / h);
 	for (int i = 0; i < 3; i++)
-		P[i] = W[i] + R * d[i];
+		out[i] = W[i] + R * d[i];
 	return 0;
+}
+
+int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const double *W0 = c->pt[L->wheel_center];
+	double R = susp_tyre_radius(c);
+	vec3 a0, low, low0;
+	int r;
+	v3_copy(st->pt[L->wheel_center], W);
+	v3_sub(W, st->pt[L->spindle], a);
+	v3_normalize(a, a);
+	r = circle_lowest(W, a, R, low);
+	/* the design's circle, whose lowest point the file's contact point
+	 * stands beside: P moves as the lowest point moves */
+	v3_sub(W0, c->pt[L->spindle], a0);
+	v3_normalize(a0, a0);
+	circle_lowest(W0, a0, R, low0);
+	for (int i = 0; i < 3; i++)
+		P[i] = c->pt[SUSP_CONTACT][i] + (low[i] - low0[i]);
+	return r;
 }
 
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier)
@@ -524,10 +542,12 @@ enum ks_status susp_kinematics_twist(const struct corner *c, const struct corner
 }
 
 /* S_H from the twist T (normalised, r_H.S_H > 0), r_H, r_s, ratio and K.
- * r_H.S_H is the vertical speed of the carrier's point at P; at the lowest
- * point of the wheel circle the circle's tangent is level, so that is also
- * the speed of the lowest point itself as the wheel moves and turns: the
- * ratio is the strut's change per mm of the contact point's height. */
+ * r_H.S_H is the vertical speed of the carrier's point at P, the contact
+ * point `contact` names: the ratio is the strut's change per mm the wheel
+ * rises there (the virtual work of a vertical load at P).  Where P is the
+ * lowest point of the wheel circle, whose tangent is level there, that is
+ * also the speed of P itself as the wheel moves and turns: the strut's
+ * change per mm of the contact point's height. */
 static enum ks_status kin_from_twist(const struct corner *c, const struct corner_state *st, const screw6 T,
 		enum susp_contact contact, struct corner_kin *out, struct ks_err *err)
 {

@@ -173,11 +173,28 @@ struct corner_kin {
 	double strut_rate; /* the strut's rate of lengthening under S_H (r_s.S_H on the carrier) */
 };
 
-/* The wheel in a configuration (README: Wheel geometry): the centre W, the spin axis a (unit,
- * spindle -> W, outboard) and the contact point P = W + R d, the lowest
- * point of the wheel circle (d the unit vector normal to a with the most
- * negative z, R = susp_tyre_radius).  Returns 0, or -1 when the spin axis is
- * vertical (the circle has no lowest point; P = W - R z then). */
+/* The wheel in a configuration (README: Wheel geometry): the centre W, the
+ * spin axis a (unit, spindle -> W, outboard) and the contact point P.
+ *
+ * The wheel circle is the circle of radius R = susp_tyre_radius (W_z - P_z
+ * of the design) about W normal to a; its lowest point is W + R d, d the
+ * unit vector normal to a with the most negative z.  In the design position
+ * the wheel stands on the file's contact point P0, the paper's; that is the
+ * circle's lowest point only when a is level and W lies straight above P0
+ * (with W above P0 and a camber g, the circle reaches down to R (1 - cos g)
+ * above P0, R sin g beside it).  In any position P is P0 moved as the
+ * lowest point moves:
+ *
+ *     P = P0 + (lowest point here - lowest point of the design),
+ *
+ * the design's offset P0 - lowest point kept in the ground's frame (the
+ * frame of st): the tyre's patch stays where the file puts it beside the
+ * circle, on the road, as the wheel travels, steers and turns.  So P is P0
+ * to the bit in the design position, and the lowest point itself when the
+ * offset is 0 (a level spin axis, W straight above P0: the defaults, the
+ * paper's vehicle).  Its height moves as the lowest point's, whose rate is
+ * susp_hold_row's HOLD_WHEEL_CIRCLE.  Returns 0, or -1 when the spin axis is
+ * vertical (the circle has no lowest point; W - R z is taken for it). */
 int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P);
 
 /* The strut's length in a configuration (N1 on the carrier or on the arm). */
@@ -205,13 +222,15 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
  *                    paper's model, in the design position and in the
  *                    positions whose closures hold that point on the ground
  *                    (HOLD_CONTACT: cornering)
- *   CONTACT_WHEEL    the lowest point of the wheel circle (susp_wheel), in
- *                    any position: the wheel's own contact with the road
- *                    where the wheel travels or steers (the body held, the
- *                    wheel's height prescribed: travel, steering, a steered
- *                    wheel at rest).  It is pt[0] in the design position
- *                    when the wheel centre lies straight above pt[0] and the
- *                    spin axis is level. */
+ *   CONTACT_WHEEL    the wheel's contact point P of susp_wheel in any
+ *                    position: where the wheel travels or steers (the body
+ *                    held, the wheel's height prescribed: travel, steering,
+ *                    a steered wheel at rest).
+ * Both are the file's contact point in the design position, to the bit, so
+ * that every command gives the design position one K.  Either way r_H.S_H
+ * is the vertical speed of the carrier's point at P, and the motion ratio
+ * (r_s.S_H)/(r_H.S_H) the strut's change per mm the wheel rises there: the
+ * virtual work of a vertical load at P, the road's on the tyre. */
 enum susp_contact { CONTACT_CARRIER, CONTACT_WHEEL, CONTACT_NKINDS };
 /* susp_kinematics with r_H through the contact point `contact`. */
 enum ks_status susp_kinematics_at(const struct corner *c, const struct corner_state *st, enum susp_contact contact,
@@ -271,7 +290,8 @@ enum ks_status susp_close_ground(const struct corner *c, const struct pose *body
 enum susp_hold {
 	HOLD_CONTACT,      /* z of the paper's contact point pt[0], a point of the carrier (README: Steady-state cornering) */
 	HOLD_WHEEL_CENTRE, /* the wheel centre's height relative to the body: (body^-1 W)_z (travel) */
-	HOLD_WHEEL_CIRCLE, /* z of the lowest point of the wheel circle, the contact point P of README: Wheel geometry (steering) */
+	HOLD_WHEEL_CIRCLE, /* z of the wheel's contact point P (susp_wheel), which moves as the lowest point of the wheel
+	                    * circle moves (steering) */
 	HOLD_NKINDS
 };
 /* The held height in the configuration st, and its rate under a small twist
@@ -314,14 +334,14 @@ enum ks_status susp_follow(const struct corner *c, const struct pose *body, enum
 
 /* The carrier's pose at rest, the body in its design pose: the identity for
  * a corner that is not steered; with a rack travel, the closure that holds
- * the lowest point of the wheel circle at its design height (the body and
+ * the wheel's contact point (susp_wheel) at its design height (the body and
  * the road hold the wheel, as on a K&C rig), followed from the design
  * position.  A rack beyond the linkage's reach fails naming the rack
  * travel where the reach ends and the link. */
 enum ks_status susp_rest(const struct corner *c, struct pose *carrier, struct ks_err *err);
-/* Where the wheel at rest stands: a steered one on the lowest point of its
- * circle, which the road holds (CONTACT_WHEEL), else on the contact point
- * of the design (CONTACT_CARRIER). */
+/* Where the wheel at rest stands: a steered one on its contact point of
+ * susp_wheel, which the road holds (CONTACT_WHEEL), else on the contact
+ * point of the design (CONTACT_CARRIER, the same point). */
 enum susp_contact susp_rest_contact(const struct corner *c);
 
 #endif

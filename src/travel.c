@@ -82,27 +82,55 @@ static enum ks_status move_to(struct axle_pos *a, double s, struct ks_err *err)
 	return KS_OK;
 }
 
-/* The row of the axle's position: the body placed on the ground. */
-static enum ks_status make_row(const struct axle_pos *a, double s, struct travel_row *row, struct ks_err *err)
+/* The contact points of the axle's two wheels with the body at G (the
+ * carriers' poses relative to the body composed with it). */
+static void ground_contacts(const struct axle_pos *a, const struct pose *G, vec3 P[2])
 {
-	struct pose id, G;
-	vec3 P[2], q, zero = { 0, 0, 0 };
-	double phi;
-	enum ks_status st;
-	pose_identity(&id);
-	memset(row, 0, sizeof *row);
 	for (int side = 0; side < 2; side++) {
 		const struct corner *c = &a->v->corner[ks_corner_at(a->axle, side)];
 		struct corner_state cs;
+		struct pose carrier;
 		vec3 W, ax;
-		susp_place(c, &id, &a->carrier[side], &cs);
+		pose_compose(G, &a->carrier[side], &carrier);
+		susp_place(c, G, &carrier, &cs);
 		susp_wheel(c, &cs, W, ax, P[side]);
 	}
-	/* roll about X that levels the contact points, then heave onto z = 0 */
-	phi = atan2(-(P[0][2] - P[1][2]), P[0][1] - P[1][1]);
-	pose_from_euler(phi, 0, 0, zero, &G);
-	pose_apply(&G, P[0], q);
-	G.t[2] = -q[2];
+}
+
+/* a placing whose contact points are this close to z = 0 is on the ground */
+#define GROUND_TOL 1e-12 /* mm */
+#define GROUND_ITERATIONS 30
+
+/* The row of the axle's position: the body placed on the ground. */
+static enum ks_status make_row(const struct axle_pos *a, double s, struct travel_row *row, struct ks_err *err)
+{
+	struct pose G;
+	vec3 P[2], zero = { 0, 0, 0 };
+	double phi = 0, heave = 0;
+	enum ks_status st;
+	memset(row, 0, sizeof *row);
+	/* roll about X that levels the contact points, then heave onto z = 0.
+	 * A contact point moves a little with the roll itself (the lowest point
+	 * of a wheel circle is taken along the ground's vertical, the design's
+	 * offset beside it is kept in the ground's frame: suspension.h), so the
+	 * placing is repeated from where it put them until both are on z = 0. */
+	pose_identity(&G);
+	for (int it = 0; it < GROUND_ITERATIONS; it++) {
+		double d;
+		vec3 q;
+		struct pose turn;
+		ground_contacts(a, &G, P);
+		if (fabs(P[0][2]) <= GROUND_TOL && fabs(P[1][2]) <= GROUND_TOL)
+			break;
+		d = atan2(-(P[0][2] - P[1][2]), P[0][1] - P[1][1]);
+		pose_from_euler(d, 0, 0, zero, &turn);
+		P[0][2] -= heave;
+		pose_apply(&turn, P[0], q);
+		phi += d;
+		heave = -q[2];
+		pose_from_euler(phi, 0, 0, zero, &G);
+		G.t[2] = heave;
+	}
 	row->body = G;
 	for (int side = 0; side < 2; side++)
 		pose_compose(&G, &a->carrier[side], &row->carrier[side]);

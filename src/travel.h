@@ -10,8 +10,9 @@
  * (rack travel) travels steered.
  *
  * A row is measured against the ground: the body is placed (heave and roll
- * about X, no pitch) so that both wheels' contact points, the lowest points
- * of the wheel circles, lie on z = 0; camber, toe and the rest of
+ * about X, no pitch) so that both wheels' contact points (susp_wheel: each
+ * moves as the lowest point of its wheel circle moves) lie on z = 0; camber,
+ * toe and the rest of
  * geometry.h are then relative to the ground, as on a K&C rig whose wheel
  * pads carry the tyres.
  *

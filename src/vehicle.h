@@ -35,7 +35,7 @@ struct vehicle_config {
 void veh_config_design(struct vehicle_config *cfg);
 /* The configuration at rest: the body in its design pose, every carrier at
  * its susp_rest pose (the design pose unless the corner is steered).  A
- * steered wheel stands on the lowest point of its circle, which the road
+ * steered wheel stands on its contact point of susp_wheel, which the road
  * holds (CONTACT_WHEEL).  On failure (a rack beyond the linkage's reach)
  * err names the corner. */
 enum ks_status veh_config_rest(const struct vehicle *v, struct vehicle_config *cfg, struct ks_err *err);

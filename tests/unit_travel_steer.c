@@ -7,6 +7,7 @@
 #include "check.h"
 #include "cornering.h"
 #include "lua_vehicle.h"
+#include "optimize.h"
 #include "quantities.h"
 #include "steering.h"
 #include "travel.h"
@@ -380,55 +381,118 @@ static void test_steer(void)
 
 /* ---- the motion ratio away from the design position ------------------------------ */
 
-/* The strut's length and the height of the lowest point of the wheel circle
- * of corner c (the spring on the carrier), the body and the carrier at
- * their poses (ground frame), from the points alone: the circle of radius
- * R = W_z - P_z (design) about W in the plane normal to a = (W - S)/|W - S|
- * is lowest at W_z - R sqrt(1 - a_z^2). */
-static void strut_and_ground(const struct corner *c, const struct pose *body, const struct pose *carrier,
-		double *len, double *pz)
+/* The contact point of corner c, the carrier at its pose (ground frame),
+ * from the points alone: the lowest point of the wheel circle, radius
+ * R = W_z - P_z of the design about W in the plane normal to
+ * a = (W - S)/|W - S|, is W - R n/|n|, n = z - (a.z) a; the contact point is
+ * the file's, moved as that lowest point moves from the design's. */
+static void lowest(const vec3 W, const vec3 S, double R, vec3 out)
 {
-	const struct susp_layout *L = susp_layout(c->kind);
-	vec3 n1, n3, w, s, a;
-	double R = c->pt[L->wheel_center][2] - c->pt[SUSP_CONTACT][2];
-	pose_apply(carrier, c->pt[L->strut[0]], n1);
-	pose_apply(body, c->pt[L->strut[1]], n3);
-	*len = v3_dist(n1, n3);
-	pose_apply(carrier, c->pt[L->wheel_center], w);
-	pose_apply(carrier, c->pt[L->spindle], s);
-	v3_sub(w, s, a);
+	vec3 a, n;
+	v3_sub(W, S, a);
 	v3_normalize(a, a);
-	*pz = w[2] - R * sqrt(1 - a[2] * a[2]);
+	for (int j = 0; j < 3; j++)
+		n[j] = (j == 2) - a[2] * a[j];
+	v3_normalize(n, n);
+	for (int j = 0; j < 3; j++)
+		out[j] = W[j] - R * n[j];
 }
 
-/* The motion ratio of corner c with the body held at `body` where its held
- * height `hold` is h0 (the carrier closed there at `carrier`), by finite
- * differences of exact closures (the links checked to keep their lengths):
- * the strut's lengthening per mm the contact point sinks, -dl/dPz, each
- * derivative by the five-point stencil over +-2 steps of 0.01 mm of the held
- * height.  NAN if a closure fails. */
+static void contact_point(const struct corner *c, const struct pose *carrier, vec3 P)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const double *W0 = c->pt[L->wheel_center], *S0 = c->pt[L->spindle], *P0 = c->pt[SUSP_CONTACT];
+	double R = W0[2] - P0[2];
+	vec3 W, S, low, low0;
+	pose_apply(carrier, W0, W);
+	pose_apply(carrier, S0, S);
+	lowest(W, S, R, low);
+	lowest(W0, S0, R, low0);
+	for (int j = 0; j < 3; j++)
+		P[j] = P0[j] + low[j] - low0[j];
+}
+
+/* The motion ratio of corner c (the spring on the carrier) with the body
+ * held at `body` where its held height `hold` is h0 (the carrier closed
+ * there at `carrier`), by finite differences of exact closures (the links
+ * checked to keep their lengths): the strut's lengthening per mm the wheel
+ * sinks at its contact point P, -dl/dz, z the height of the carrier's point
+ * at P, each derivative by the five-point stencil over +-2 steps of 0.01 mm
+ * of the held height.  Where P is the lowest point of the wheel circle (the
+ * paper's wheel) that is also per mm of P's height, the circle's tangent
+ * being level there.  NAN if a closure fails. */
 static double fd_ratio(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		enum susp_hold hold, double h0)
 {
 	static const int k[4] = { -2, -1, 1, 2 };
+	const struct susp_layout *L = susp_layout(c->kind);
 	const double h = 0.01;
 	struct ks_err err;
 	double l[4], z[4], dl, dz;
+	vec3 P, q;
+	contact_point(c, carrier, P);
+	pose_invert_apply(carrier, P, q); /* the carrier's point at P */
 	for (int j = 0; j < 4; j++) {
 		struct pose p = *carrier;
+		vec3 n1, n3, x;
 		if (susp_close_held(c, body, hold, h0 + k[j] * h, &p, &err) || link_error(c, body, &p) > 1e-9)
 			return NAN;
-		strut_and_ground(c, body, &p, &l[j], &z[j]);
+		pose_apply(&p, c->pt[L->strut[0]], n1);
+		pose_apply(body, c->pt[L->strut[1]], n3);
+		l[j] = v3_dist(n1, n3);
+		pose_apply(&p, q, x);
+		z[j] = x[2];
 	}
 	dl = (8 * (l[2] - l[1]) - (l[3] - l[0])) / (12 * h);
 	dz = (8 * (z[2] - z[1]) - (z[3] - z[0])) / (12 * h);
 	return -dl / dz;
 }
 
+/* Steering the front of v by `rack` mm: the steer row's, the steered rest's
+ * (veh_kinematics: analyze; qty_eval: sens, mc, doe) and the geometry's
+ * ratio and K against fd_ratio with the rack held and the contact point at
+ * its design height, each contact point where contact_point puts it. */
+static void steered_ratio(const struct vehicle *base, double rack)
+{
+	struct vehicle v;
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	struct steer_row row;
+	struct geo_vehicle g;
+	struct ks_err err;
+	struct pose id;
+	const struct qty_case qc = { 0, LOAD_PAPER };
+	int q[4] = { qty_find("K_FL"), qty_find("K_FR"), qty_find("ratio_FL"), qty_find("ratio_FR") };
+	double qv[4];
+	pose_identity(&id);
+	CHECK(steer_at(base, KS_FRONT, rack, &row, &err) == KS_OK);
+	CHECK(steer_set(base, KS_FRONT, rack, &v, &err) == KS_OK);
+	CHECK(veh_config_rest(&v, &cfg, &err) == KS_OK && veh_kinematics(&v, &cfg, &k, &err) == KS_OK);
+	CHECK(geo_vehicle_rest(&v, &g, &err) == KS_OK);
+	CHECK(qty_eval(&v, &qc, q, 4, qv, NULL, &err) == KS_OK);
+	for (int side = 0; side < 2; side++) {
+		const struct corner *cn = &v.corner[side];
+		double want = fd_ratio(cn, &id, &row.carrier[side], HOLD_WHEEL_CIRCLE, cn->pt[SUSP_CONTACT][2]);
+		vec3 P;
+		contact_point(cn, &row.carrier[side], P);
+		for (int j = 0; j < 3; j++) {
+			CHECK_NEAR(row.c[side].P[j], P[j], 1e-9);
+			CHECK_NEAR(g.c[side].P[j], P[j], 1e-9);
+		}
+		CHECK_NEAR(P[2], cn->pt[SUSP_CONTACT][2], 1e-9);
+		CHECK_NEAR(row.c[side].motion_ratio, want, 1e-6);
+		CHECK_NEAR(k.c[side].ratio, want, 1e-6);
+		CHECK_NEAR(k.c[side].K, cn->ks * want * want, 1e-4);
+		CHECK_NEAR(g.c[side].K, cn->ks * want * want, 1e-4);
+		CHECK_NEAR(qv[side], cn->ks * want * want, 1e-4);
+		CHECK_NEAR(qv[2 + side], want, 1e-6);
+	}
+	printf("     rack %+g mm: FL ratio %.6f, FR %.6f\n", rack, k.c[0].ratio, k.c[1].ratio);
+}
+
 static void test_ratio_away(void)
 {
-	struct vehicle mac, v;
-	struct vehicle_config cfg;
+	struct vehicle mac;
 	struct vehicle_kin k;
 	struct ks_err err;
 	const struct corner *fl = &paper.corner[KS_FL];
@@ -486,69 +550,154 @@ static void test_ratio_away(void)
 	TEST("steering: a steer row's motion ratio and K, the steered rest's (analyze, sens, mc, doe: "
 	     "veh_kinematics) and the geometry's are the strut's change per mm of the contact point's height, the "
 	     "rack held (rack 20 and -30 mm, to 1e-6)") {
+		steered_ratio(&paper, 20);
+		steered_ratio(&paper, -30);
+	}
+}
+
+/* ---- a wheel whose contact point is not the lowest point of a level circle -------- */
+
+static char text[8192];
+static void variants(const char *path, int n, const char *const *from, const char *const *to);
+
+/* The paper's linkage and contact points, FL with 1.1458 deg of static
+ * camber (its spindle 2 mm above the wheel centre), RL with -1.4321 deg
+ * (2.5 mm below) and its wheel centre 4 mm ahead of the contact point, so
+ * that neither contact point is the lowest point of its wheel circle. */
+static void test_camber(void)
+{
+	static const char *const from[] = { "spindle = {1360, 670, 300}",
+		"wheel_center = {-1340, 760, 300}, spindle = {-1340, 660, 300}" };
+	static const char *const to[] = { "spindle = {1360, 670, 302}",
+		"wheel_center = {-1336, 760, 300}, spindle = {-1336, 660, 297.5}" };
+	struct vehicle cam;
+	struct ks_err err;
+	struct pose id;
+	const int corners[2] = { KS_FL, KS_RL };
+	const double paper_K[2] = { 22.187, 21.210 }, paper_ratio[2] = { 0.8600, 0.8408 };
+
+	pose_identity(&id);
+	variants("tests/out/cambered.lua", 2, from, to);
+	if (vfile_load("tests/out/cambered.lua", &cam, &err)) {
+		printf("cannot load the cambered vehicle: %s\n", err.msg);
+		exit(1);
+	}
+	TEST("static camber (FL 1.1458 deg; RL -1.4321 deg, its wheel centre 4 mm ahead of P): at the design position "
+	     "geometry, travel 0, analyze (show corners), opt's K and qty_eval (sens, mc, doe) give one K, r_H through "
+	     "the file's contact point: 22.187 and 21.210 N/mm, the strut's change per mm the wheel rises there, from "
+	     "exact closures") {
+		struct geo_vehicle g;
+		struct vehicle_kin kd, kr;
+		struct vehicle_config cfg;
+		double qv[4];
+		const struct qty_case qc = { 0, LOAD_PAPER };
+		int q[4] = { qty_find("K_FL"), qty_find("K_RL"), qty_find("ratio_FL"), qty_find("ratio_RL") };
+		CHECK(geo_vehicle_rest(&cam, &g, &err) == KS_OK);
+		CHECK(veh_kinematics_design(&cam, &kd, &err) == KS_OK);
+		CHECK(veh_config_rest(&cam, &cfg, &err) == KS_OK && veh_kinematics(&cam, &cfg, &kr, &err) == KS_OK);
+		CHECK(qty_eval(&cam, &qc, q, 4, qv, NULL, &err) == KS_OK);
+		CHECK_NEAR(g.c[KS_FL].camber * DEG, 1.1458, 5e-5);
+		CHECK_NEAR(g.c[KS_RL].camber * DEG, -1.4321, 5e-5);
 		for (int i = 0; i < 2; i++) {
-			double rack = i ? -30 : 20;
-			struct steer_row row;
-			struct geo_vehicle g;
-			double qv[4];
-			CHECK(steer_at(&paper, KS_FRONT, rack, &row, &err) == KS_OK);
-			CHECK(steer_set(&paper, KS_FRONT, rack, &v, &err) == KS_OK);
-			CHECK(veh_config_rest(&v, &cfg, &err) == KS_OK && veh_kinematics(&v, &cfg, &k, &err) == KS_OK);
-			CHECK(geo_vehicle_rest(&v, &g, &err) == KS_OK);
-			{
-				/* what sens, mc and doe evaluate */
-				const struct qty_case qc = { 0, LOAD_PAPER };
-				int q[4] = { qty_find("K_FL"), qty_find("K_FR"), qty_find("ratio_FL"), qty_find("ratio_FR") };
-				CHECK(qty_eval(&v, &qc, q, 4, qv, NULL, &err) == KS_OK);
+			const struct corner *c = &cam.corner[corners[i]];
+			const struct susp_layout *L = susp_layout(c->kind);
+			struct travel_row t;
+			struct opt_kfun f;
+			double want = fd_ratio(c, &id, &id, HOLD_WHEEL_CENTRE, c->pt[L->wheel_center][2]);
+			double K = kd.c[corners[i]].K;
+			CHECK(travel_at(&cam, corners[i], TRAVEL_BUMP, 0, &t, &err) == KS_OK);
+			CHECK(opt_kfun_init(c, &f, &err) == KS_OK);
+			CHECK_NEAR(want, paper_ratio[i], 5e-5);
+			CHECK_NEAR(kd.c[corners[i]].ratio, want, 1e-6);
+			CHECK_NEAR(K, c->ks * want * want, 1e-4);
+			CHECK_NEAR(K, paper_K[i], 5e-4);
+			CHECK_NEAR(g.c[corners[i]].K, K, 1e-9);
+			CHECK_NEAR(g.c[corners[i]].motion_ratio, kd.c[corners[i]].ratio, 1e-9);
+			CHECK_NEAR(t.c[0].K, K, 1e-9);
+			CHECK_NEAR(t.c[0].motion_ratio, kd.c[corners[i]].ratio, 1e-9);
+			CHECK_NEAR(kr.c[corners[i]].K, K, 1e-9);
+			CHECK_NEAR(qv[i], K, 1e-9);
+			CHECK_NEAR(qv[2 + i], kd.c[corners[i]].ratio, 1e-9);
+			CHECK_NEAR(opt_kfun_eval(&f, c->pt[L->strut[0]], c->pt[L->strut[1]], NULL, NULL), K, 1e-9);
+			/* the contact point the geometry measures from is the file's */
+			for (int j = 0; j < 3; j++) {
+				CHECK_NEAR(g.c[corners[i]].P[j], c->pt[SUSP_CONTACT][j], 0);
+				CHECK_NEAR(t.c[0].P[j], c->pt[SUSP_CONTACT][j], 1e-9);
 			}
-			for (int side = 0; side < 2; side++) {
-				const struct corner *cn = &v.corner[side];
-				struct corner d = *cn;
-				struct corner_state st;
-				struct pose id;
-				vec3 W, a, P;
-				double want;
-				/* the lowest point of the wheel circle at its design height */
-				pose_identity(&id);
-				d.rack = 0;
-				susp_place(&d, &id, &id, &st);
-				susp_wheel(&d, &st, W, a, P);
-				want = fd_ratio(cn, &id, &row.carrier[side], HOLD_WHEEL_CIRCLE, P[2]);
-				CHECK_NEAR(row.c[side].motion_ratio, want, 1e-6);
-				CHECK_NEAR(k.c[side].ratio, want, 1e-6);
-				CHECK_NEAR(k.c[side].K, cn->ks * want * want, 1e-4);
-				CHECK_NEAR(g.c[side].K, cn->ks * want * want, 1e-4);
-				CHECK_NEAR(qv[side], cn->ks * want * want, 1e-4);
-				CHECK_NEAR(qv[2 + side], want, 1e-6);
-			}
-			printf("     rack %+g mm: FL ratio %.6f, FR %.6f\n", rack, k.c[0].ratio, k.c[1].ratio);
+			printf("     %s: camber %.4f deg, K %.4f N/mm (geometry %.4f, travel 0 %.4f)\n", ks_corner_names[corners[i]],
+				g.c[corners[i]].camber * DEG, K, g.c[corners[i]].K, t.c[0].K);
 		}
+	}
+	TEST("static camber, travel: every row's ratio and K are the strut's change per mm the wheel rises at its "
+	     "contact point, the file's contact point moved as the lowest point of the wheel circle moves, from exact "
+	     "closures (to 1e-6): FL and RL -60..60, FL in roll, and +-0.05 mm about the design; the contact points "
+	     "there to 1e-9 mm and on the ground") {
+		const struct { int lead; enum travel_mode mode; } c[] = {
+			{ KS_FL, TRAVEL_BUMP }, { KS_RL, TRAVEL_BUMP }, { KS_FL, TRAVEL_ROLL },
+		};
+		const double s[] = { -60, -40, -20, -0.05, 0.05, 20, 40, 60 };
+		for (size_t i = 0; i < sizeof c / sizeof c[0]; i++)
+			for (size_t k = 0; k < sizeof s / sizeof s[0]; k++) {
+				struct travel_row r;
+				CHECK(travel_at(&cam, c[i].lead, c[i].mode, s[k], &r, &err) == KS_OK);
+				for (int side = 0; side < 2; side++) {
+					const struct corner *cn = &cam.corner[ks_corner_at(c[i].lead / 2, side)];
+					double w0 = cn->pt[susp_layout(cn->kind)->wheel_center][2];
+					double want = fd_ratio(cn, &r.body, &r.carrier[side], HOLD_WHEEL_CENTRE,
+						w0 + r.side_travel[side]);
+					vec3 P;
+					contact_point(cn, &r.carrier[side], P);
+					for (int j = 0; j < 3; j++)
+						CHECK_NEAR(r.c[side].P[j], P[j], 1e-9);
+					CHECK_NEAR(P[2], 0, 1e-9);
+					CHECK_NEAR(r.c[side].motion_ratio, want, 1e-6);
+					CHECK_NEAR(r.c[side].K, cn->ks * want * want, 1e-4);
+				}
+				if (k == 3 || k == 4) /* beside the design position's */
+					CHECK_NEAR(r.c[0].K, paper_K[c[i].lead / 2], 3e-3);
+			}
+	}
+	TEST("static camber, steering (rack 20 and -30 mm): the steer row's, the steered rest's (veh_kinematics, "
+	     "geometry, qty_eval) ratio and K from exact closures, the contact point held at the design height, the "
+	     "rack held (to 1e-6)") {
+		steered_ratio(&cam, 20);
+		steered_ratio(&cam, -30);
 	}
 }
 
 /* ---- vehicle files ------------------------------------------------------------- */
 
-static char text[8192];
 
-static void variant(const char *path, const char *from, const char *to)
+/* vehicles/zhou2020.lua with the text from[k] replaced by to[k] (each
+ * once), written to path; its text stays in `text` */
+static void variants(const char *path, int n, const char *const *from, const char *const *to)
 {
 	FILE *f = fopen("vehicles/zhou2020.lua", "r");
-	size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
-	char *at, out[8400];
+	size_t len = f ? fread(text, 1, sizeof text - 1, f) : 0;
+	char out[8400];
 	if (f)
 		fclose(f);
-	text[n] = 0;
-	at = strstr(text, from);
-	if (!at) {
-		printf("variant: '%s' is not in the paper's vehicle\n", from);
-		exit(1);
+	text[len] = 0;
+	snprintf(out, sizeof out, "%s", text);
+	for (int k = 0; k < n; k++) {
+		char *at = strstr(out, from[k]), rest[8400];
+		if (!at) {
+			printf("variant: '%s' is not in the paper's vehicle\n", from[k]);
+			exit(1);
+		}
+		snprintf(rest, sizeof rest, "%s", at + strlen(from[k]));
+		snprintf(at, sizeof out - (size_t)(at - out), "%s%s", to[k], rest);
 	}
-	snprintf(out, sizeof out, "%.*s%s%s", (int)(at - text), text, to, at + strlen(from));
 	f = fopen(path, "w");
 	if (!f || fputs(out, f) < 0 || fclose(f)) {
 		printf("variant: cannot write %s\n", path);
 		exit(1);
 	}
+}
+
+static void variant(const char *path, const char *from, const char *to)
+{
+	variants(path, 1, &from, &to);
 }
 
 static int line_of(const char *needle)
@@ -620,6 +769,7 @@ int main(void)
 	test_travel();
 	test_steer();
 	test_ratio_away();
+	test_camber();
 	test_files();
 	return check_report();
 }
