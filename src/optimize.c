@@ -13,6 +13,41 @@
 
 /* ---- K and its gradient --------------------------------------------------- */
 
+/* The map of the strut's lower joint N1 from the design to its place at
+ * rest (st, the carrier at `carrier`): the carrier's pose, or the lower
+ * arm's turn about its pivot axis (an affine map too: read off at the
+ * origin and the three unit points). */
+static void rest_map(const struct corner *c, const struct pose *carrier, const struct corner_state *st,
+		struct opt_kfun *f)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+		vec3 o = { 0, 0, 0 }, p0;
+		susp_arm_place(c, L->lower_arm, o, st, p0);
+		for (int j = 0; j < 3; j++) {
+			vec3 e = { j == 0, j == 1, j == 2 }, p;
+			susp_arm_place(c, L->lower_arm, e, st, p);
+			for (int i = 0; i < 3; i++)
+				f->M[3 * i + j] = p[i] - p0[i];
+		}
+		v3_copy(p0, f->m);
+	} else if (L->on_body[L->strut[0]]) {
+		for (int i = 0; i < 9; i++)
+			f->M[i] = i % 4 == 0;
+		v3_set(f->m, 0, 0, 0);
+	} else {
+		memcpy(f->M, carrier->R, sizeof f->M);
+		v3_copy(carrier->t, f->m);
+	}
+}
+
+/* N1 at rest */
+static void rest_N1(const struct opt_kfun *f, const vec3 N1, vec3 out)
+{
+	for (int i = 0; i < 3; i++)
+		out[i] = f->M[3 * i] * N1[0] + f->M[3 * i + 1] * N1[1] + f->M[3 * i + 2] * N1[2] + f->m[i];
+}
+
 enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
@@ -30,6 +65,7 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 	memset(f, 0, sizeof *f);
 	scr_copy(kin.S_H, f->S_H);
 	scr_copy(kin.S_H, f->T);
+	rest_map(c, &carrier, &st, f);
 	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
 		/* the arm's turn rate r from its ball joint's velocity (see
 		 * susp_arm_velocity), and [r e x B; -r e] */
@@ -72,8 +108,38 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 			for (int j = 0; j < 6; j++)
 				f->B[b][j] = j < 3 ? null[6 * b + j] : null[6 * b + j] / 1000.0;
 		scr_copy(kin.r_H, f->r_H);
+		if (c->rack != 0) {
+			f->closed = 1;
+			f->c = *c;
+		}
 	}
 	return KS_OK;
+}
+
+/* K at the mounts N1, N3 (design coordinates) of a steered corner whose
+ * strut constrains the carrier: the corner with those mounts closed at rest
+ * and its kinematics, as veh_config_rest and veh_kinematics give them once
+ * the mounts are applied.  0 where it does not close or is singular. */
+static double kfun_closed(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double *ratio)
+{
+	const struct susp_layout *L = susp_layout(f->c.kind);
+	struct corner c = f->c;
+	struct corner_state st;
+	struct corner_kin kin;
+	struct pose id, carrier;
+	if (ratio)
+		*ratio = 0;
+	v3_copy(N1, c.pt[L->strut[0]]);
+	v3_copy(N3, c.pt[L->strut[1]]);
+	pose_identity(&id);
+	if (susp_rest(&c, &carrier, NULL))
+		return 0;
+	susp_place(&c, &id, &carrier, &st);
+	if (susp_kinematics_at(&c, &st, susp_rest_contact(&c), &kin, NULL) || !isfinite(kin.K))
+		return 0;
+	if (ratio)
+		*ratio = kin.ratio;
+	return kin.K;
 }
 
 /* K of a corner whose strut constrains the carrier, exactly: S_H = B c is
@@ -131,7 +197,17 @@ static double kfun_full(const struct opt_kfun *f, const vec3 N1, const vec3 N3, 
 
 #define KFUN_FD_STEP 1e-3 /* mm: central differences of the full K */
 
-double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double grad[6],
+/* K of the full kinematics at (N1, N3) in design coordinates */
+static double kfun_moved(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double *ratio)
+{
+	vec3 n1;
+	if (f->closed)
+		return kfun_closed(f, N1, N3, ratio);
+	rest_N1(f, N1, n1);
+	return kfun_full(f, n1, N3, ratio);
+}
+
+double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1_design, const vec3 N3, double grad[6],
 		double *ratio)
 {
 	const double *v = f->T, *w = f->T + 3;
@@ -141,18 +217,19 @@ double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, dou
 				vec3 p[2][2];
 				double K[2];
 				for (int s = 0; s < 2; s++) {
-					v3_copy(N1, p[s][0]);
+					v3_copy(N1_design, p[s][0]);
 					v3_copy(N3, p[s][1]);
 					p[s][j / 3][j % 3] += s ? -KFUN_FD_STEP : KFUN_FD_STEP;
-					K[s] = kfun_full(f, p[s][0], p[s][1], NULL);
+					K[s] = kfun_moved(f, p[s][0], p[s][1], NULL);
 				}
 				grad[j] = (K[0] - K[1]) / (2 * KFUN_FD_STEP);
 			}
-		return kfun_full(f, N1, N3, ratio);
+		return kfun_moved(f, N1_design, N3, ratio);
 	}
-	vec3 d, s, u, wx;
+	vec3 N1, d, s, u, wx;
 	double L, g, c2 = f->rHS * f->rHS;
 
+	rest_N1(f, N1_design, N1);
 	v3_sub(N3, N1, d);
 	L = v3_norm(d);
 	v3_scale(d, 1 / L, s);
@@ -167,10 +244,12 @@ double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, dou
 		for (int j = 0; j < 3; j++)
 			Pu[j] = (u[j] - su * s[j]) / L;  /* (I - s s^T) u / L */
 		v3_cross(s, w, sxw);
-		for (int j = 0; j < 3; j++) {
-			grad[j] = k * (sxw[j] - Pu[j]);
+		for (int j = 0; j < 3; j++)
 			grad[3 + j] = k * Pu[j];
-		}
+		/* dK/dN1 = M^T dK/dN1_rest */
+		for (int j = 0; j < 3; j++)
+			grad[j] = k * (f->M[j] * (sxw[0] - Pu[0]) + f->M[3 + j] * (sxw[1] - Pu[1]) +
+				f->M[6 + j] * (sxw[2] - Pu[2]));
 	}
 	return f->ks * g * g / c2;
 }

@@ -61,20 +61,34 @@ struct opt_monitor {
 };
 
 /* K of one corner as a function of its strut joints: S_H and r_H fixed
- * (a strut that adds no constraint), or from the full kinematics. */
+ * (a strut that adds no constraint), or from the full kinematics.
+ *
+ * The joints are given as the vehicle file gives them, in the design
+ * position (the box's coordinates), and K is the corner's at rest, as
+ * analyze computes it.  A steered corner (a rack travel) rests elsewhere:
+ * N3 stays with the body, in its design pose, but N1 moves with the
+ * carrier (or the lower arm) to N1_rest = M N1 + m, the map of the rest
+ * pose, so u and the gradient take N1 there (dK/dN1 = M^T dK/dN1_rest).  A
+ * steered strut that constrains the carrier moves the rest pose itself with
+ * the mounts: there each evaluation closes the corner anew (susp_rest), as
+ * analyze does after the mounts are applied. */
 struct opt_kfun {
 	screw6 S_H;
 	screw6 T;     /* the twist whose field at N1 gives u: S_H (N1 on the carrier),
 	               * the body's relative to the lower arm (N1 on the arm) */
 	double rHS;   /* r_H . S_H > 0 */
 	double ks;    /* spring rate used for K */
+	double M[9];  /* N1 at rest = M N1 + m (row-major; the identity and 0 unless steered) */
+	vec3 m;
 	int full;     /* the strut constrains the carrier: S_H moves with N1, N3 */
 	screw6 B[3];  /* full: the twists reciprocal to the other three wrenches */
 	screw6 r_H;   /* full: the vertical line through P */
+	int closed;   /* full and steered: K from a closure of the corner with the mounts moved */
+	struct corner c; /* closed: the corner */
 };
 
 /* S_H and r_H of the corner at rest (the design position unless steered),
- * T for its spring mount, and its rate. */
+ * T for its spring mount, the map of N1 to its place at rest, and its rate. */
 enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct ks_err *err);
 /* K at (N1, N3); grad (may be NULL) gets dK/dN1 (0..2) and dK/dN3 (3..5)
  * (derived, or by central differences when f->full).  The motion ratio

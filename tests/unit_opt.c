@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "lua_vehicle.h"
 #include "optimize.h"
+#include "steering.h"
 
 #include <nlopt.h>
 #include <stdlib.h>
@@ -439,6 +440,121 @@ static void test_boxes(void)
 	}
 }
 
+/* ---- a steered model ---------------------------------------------------------- */
+
+/* analyze's K of FL for the steered vehicle v with the front mounts x
+ * applied (veh_config_rest, veh_kinematics); NAN if it does not close */
+static double analyzed_K(const struct vehicle *v, const double x[6], double *ratio)
+{
+	static struct vehicle w;
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	opt_apply(v, KS_FRONT, x, x + 3, &w);
+	if (veh_config_rest(&w, &cfg, NULL) || veh_kinematics(&w, &cfg, &k, NULL))
+		return NAN;
+	if (ratio)
+		*ratio = k.c[KS_FL].ratio;
+	return k.c[KS_FL].K;
+}
+
+/* A steered corner rests elsewhere (the carrier turned by the rack, the
+ * road holding the wheel), and there its N1 has moved with the carrier or
+ * the lower arm: K of any mounts must be analyze's K of the steered model
+ * with those mounts applied, for the paper's front (strut on the carrier,
+ * on the lower arm) and for the MacPherson front, whose steered rest moves
+ * with its mounts; opt's gradient that of central differences of
+ * analyze's K. */
+static void test_steered(void)
+{
+	static const char *const files[3] = { "vehicles/zhou2020.lua", "tests/out/opt_arm.lua", "vehicles/macpherson.lua" };
+	static const char *const field = "spring_on = \"carrier\",";
+	static const double rack[2] = { 20, -30 };
+	struct ks_err err;
+	FILE *f = fopen("tests/out/opt_arm.lua", "w"), *in = fopen("vehicles/zhou2020.lua", "r");
+	{
+		/* the paper's vehicle with its front strut on the lower arm */
+		char text[8192], *at;
+		size_t n = in ? fread(text, 1, sizeof text - 1, in) : 0;
+		text[n] = 0;
+		at = strstr(text, field);
+		CHECK(f && at);
+		if (f && at)
+			fprintf(f, "%.*sspring_on = \"lower_arm\",%s", (int)(at - text), text, at + strlen(field));
+		if (f)
+			fclose(f);
+		if (in)
+			fclose(in);
+	}
+	for (int fi = 0; fi < 3; fi++)
+		for (int ri = 0; ri < 2; ri++) {
+			static struct vehicle base, v;
+			static struct opt_k_result r;
+			struct opt_kfun kf;
+			char name[320];
+			unsigned seed = 31u + (unsigned)(7 * fi + ri);
+			double worst = 0;
+			if (vfile_load(files[fi], &base, &err) || steer_set(&base, KS_FRONT, rack[ri], &v, &err)) {
+				printf("cannot load and steer %s: %s\n", files[fi], err.msg);
+				exit(1);
+			}
+			snprintf(name, sizeof name, "opt on a steered model (%s, rack %g mm): K of 20 mounts of the box is analyze's "
+				"K of the steered model with them applied (to 1e-9), the gradient at 10 of them the central "
+				"differences of analyze's K, K before and after analyze's", files[fi], rack[ri]);
+			TEST(name) {
+				const struct corner *c = &v.corner[KS_FL];
+				const struct susp_layout *L = susp_layout(c->kind);
+				double x[6], ratio, want_ratio = 0;
+				CHECK(c->spring_on == (fi == 1 ? SPRING_ON_LOWER_ARM : SPRING_ON_CARRIER));
+				CHECK(opt_kfun_init(c, &kf, &err) == KS_OK);
+				for (int j = 0; j < 3; j++) {
+					x[j] = c->pt[L->strut[0]][j];
+					x[3 + j] = c->pt[L->strut[1]][j];
+				}
+				CHECK_NEAR(opt_kfun_eval(&kf, x, x + 3, NULL, &ratio), analyzed_K(&v, x, &want_ratio), 1e-9);
+				CHECK_NEAR(ratio, want_ratio, 1e-9);
+				for (int i = 0; i < 20; i++) {
+					double g[6];
+					box_point(&v.box[KS_FRONT], &seed, x);
+					CHECK_NEAR(opt_kfun_eval(&kf, x, x + 3, g, NULL), analyzed_K(&v, x, NULL), 1e-9);
+					for (int j = 0; i < 10 && j < 6; j++) {
+						/* (not opt's own step: a MacPherson's gradient is central differences of
+						 * that K, at 1e-3 mm) */
+						double xp[6], xm[6], h = 2e-3, fd;
+						memcpy(xp, x, sizeof xp);
+						memcpy(xm, x, sizeof xm);
+						xp[j] += h;
+						xm[j] -= h;
+						fd = (analyzed_K(&v, xp, NULL) - analyzed_K(&v, xm, NULL)) / (2 * h);
+						CHECK_NEAR(g[j], fd, 1e-6 + 1e-5 * fabs(fd));
+						worst = fmax(worst, fabs(g[j] - fd));
+					}
+				}
+				CHECK(opt_strut_K(&v, KS_FRONT, NULL, &r, &err) == KS_OK);
+				for (int j = 0; j < 3; j++) {
+					x[j] = c->pt[L->strut[0]][j];
+					x[3 + j] = c->pt[L->strut[1]][j];
+				}
+				CHECK_NEAR(r.a.K_before, analyzed_K(&v, x, &want_ratio), 1e-9);
+				CHECK_NEAR(r.a.ratio_before, want_ratio, 1e-9);
+				memcpy(x, r.a.N1, sizeof(vec3));
+				memcpy(x + 3, r.a.N3, sizeof(vec3));
+				CHECK_NEAR(r.a.K_after, analyzed_K(&v, x, &want_ratio), 1e-9);
+				CHECK_NEAR(r.a.ratio_after, want_ratio, 1e-9);
+				CHECK(r.a.K_after > r.a.K_before);
+				printf("     K %.4f -> %.4f; largest |gradient - central difference| %.3g N/mm per mm\n", r.a.K_before,
+					r.a.K_after, worst);
+			}
+		}
+	TEST("opt on the paper's model steered by 20 mm: K before is analyze's 21.906 N/mm (it was the design's N1 "
+	     "against the steered S_H: 22.18)") {
+		static struct vehicle v;
+		static struct opt_k_result r;
+		CHECK(steer_set(&paper, KS_FRONT, 20, &v, &err) == KS_OK);
+		CHECK(opt_strut_K(&v, KS_FRONT, NULL, &r, &err) == KS_OK);
+		CHECK_NEAR(r.a.K_before, 21.9060, 5e-5);
+	}
+}
+
 /* ---- a strut that constrains the carrier (MacPherson, MacPherson) ------------ */
 
 static void test_macpherson(void)
@@ -687,6 +803,7 @@ int main(void)
 	test_roll();
 	test_boxes();
 	test_macpherson();
+	test_steered();
 	test_command();
 	return check_report();
 }
