@@ -110,19 +110,22 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 	struct poll_ctx pc = { s, cmd };
 	struct opt_monitor mon = { poll_session, &pc };
 	struct vehicle next = s->model.veh;
-	enum ks_status st;
+	enum ks_status st = KS_OK;
 	struct rec *r;
 	int evals = 0;
 
-	for (int a = 0; a < KS_NAXLES; a++) {
-		if (!use[a])
+	for (int a = 0; a < KS_NAXLES && !st; a++) {
+		if (!use[a] || (st = opt_strut_K(&s->model.veh, a, &mon, &res[a], err)))
 			continue;
-		if ((st = opt_strut_K(&s->model.veh, a, &mon, &res[a], err)))
-			return failed(st, cmd, err);
 		evals += res[a].evaluations;
 		opt_apply(&next, a, res[a].a.N1, res[a].a.N3, &next);
 	}
+	/* the run's end, however it ended (done, stopped or failed): the
+	 * front end clears its progress and the next run counts its polls
+	 * from 1 */
 	session_progress(s, 1.0, NULL);
+	if (st)
+		return failed(st, cmd, err);
 	if (do_apply && (st = apply(s, &next, what, err)))
 		return st;
 	if (both) {
@@ -162,11 +165,12 @@ static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int 
 
 	if (!res)
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	if ((st = opt_strut_roll(&s->model.veh, use, ay, model, &mon, res, err))) {
+	st = opt_strut_roll(&s->model.veh, use, ay, model, &mon, res, err);
+	session_progress(s, 1.0, NULL); /* the run's end, however it ended (opt_K) */
+	if (st) {
 		free(res);
 		return failed(st, cmd, err);
 	}
-	session_progress(s, 1.0, NULL);
 	for (int a = 0; a < KS_NAXLES; a++)
 		if (use[a])
 			opt_apply(&next, a, res->a[a].N1, res->a[a].N3, &next);
