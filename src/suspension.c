@@ -749,7 +749,7 @@ void susp_hold_row(const struct corner *c, const struct corner_state *st, enum s
 		return;
 	}
 	case HOLD_WHEEL_CIRCLE: {
-		/* P_z = W_z - R cos(camber), cos(camber) = sqrt(1 - a_z^2), a' = w x a */
+		/* P_z = W_z - R cos(camber) + the design offset's z, cos(camber) = sqrt(1 - a_z^2), a' = w x a */
 		double h, k;
 		susp_wheel(c, st, W, a, P);
 		h = sqrt(fmax(0.0, 1 - a[2] * a[2]));
