@@ -663,11 +663,16 @@ int cmd_is_command(const char *line)
 	name[n] = 0;
 	if (!cmd_find(name))
 		return 0;
-	/* "corner = 3" or "help(...)" is Lua, not a command */
+	/* "corner = 3", "help(...)", "corner .x" or "corner:m()" is Lua, not a
+	 * command; a word that starts with a dot and is a number or a path
+	 * ("corner .5", "load ../v.lua") is the command's (in Lua a name is
+	 * never followed by a number, and "./" or "../" cannot follow one) */
 	line += n;
 	while (*line == ' ' || *line == '\t')
 		line++;
-	return !(*line == '=' || *line == '(' || *line == '.' || *line == ':' || *line == '[');
+	if (*line == '.')
+		return isdigit((unsigned char)line[1]) || line[1] == '/' || (line[1] == '.' && line[2] == '/');
+	return !(*line == '=' || *line == '(' || *line == ':' || *line == '[');
 }
 
 enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)

@@ -41,7 +41,10 @@ const char *cmd_usage(const struct command *c, int form);
  * -1 on an unterminated quote.  Free with cmd_free_words. */
 int  cmd_split(const char *line, char ***argv);
 void cmd_free_words(int argc, char **argv);
-/* 1 if the line starts with a command name (else the REPL runs it as Lua) */
+/* 1 if the line starts with a command name (else the REPL runs it as Lua):
+ * not when the name is followed by '=', '(', ':', '[' or a '.' that starts
+ * no number and no path ("corner = 3", "corner .x" are Lua; "corner .5",
+ * "load ../v.lua" the commands) */
 int  cmd_is_command(const char *line);
 /* help's list: each command's usage and summary, an object "commands" added
  * to parent (NULL: a new record); returns it */

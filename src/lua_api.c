@@ -741,7 +741,10 @@ int lapi_run_line(const char *chunk)
 			 * command comes close) */
 			if (k > 0 && k < 31 && chunk[k] == ' ') {
 				struct ks_err e;
-				if (cmd_suggest(word)) {
+				if (cmd_find(word)) { /* a command's name, then what makes the line Lua */
+					lua_pushfstring(L, "%s (a line of '%s' followed by '=', '(', ':', '[' or '.NAME' is Lua)",
+						lua_tostring(L, -1), word);
+				} else if (cmd_suggest(word)) {
 					cmd_unknown(word, &e);
 					lua_pushstring(L, e.msg);
 				} else {
