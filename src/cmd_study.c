@@ -91,6 +91,31 @@ static const char *per_mm(const char *u)
 	return "1/mm"; /* a ratio's (sens.sh checks that every other unit is in t) */
 }
 
+/* A coordinate given twice (FL.N3.z twice, or front.N3.z and FL.N3.z: the
+ * axle's coordinate moves its corners') would add its two offsets under
+ * two labels of one value: refused, as "CMD: [WHERE: ]FL.N3[.z] is given
+ * twice".  x is checked against c[0 .. n-1] (the same corner, point, and
+ * axis unless whole: mc's points move all three); 0, or the status. */
+static enum ks_status coord_once(const struct cmd_args *a, const char *where, const struct vehicle *v,
+		const struct study_coord *c, int n, const struct study_coord *x, int whole, struct ks_err *err)
+{
+	for (int j = 0; j < n; j++) {
+		if (c[j].pt != x->pt || (!whole && c[j].axis != x->axis))
+			continue;
+		for (int p = 0; p < c[j].ncorners; p++)
+			for (int q = 0; q < x->ncorners; q++) {
+				int k = x->corner[q];
+				char axis[3] = { '.', (char)('x' + x->axis), 0 };
+				if (c[j].corner[p] != k)
+					continue;
+				return ks_fail(err, KS_EINPUT, "%s: %s%s%s.%s%s is given twice", a->cmd->name, where ? where : "",
+					where ? ": " : "", ks_corner_names[k], susp_layout(v->corner[k].kind)->pt[x->pt],
+					whole ? "" : axis);
+			}
+	}
+	return KS_OK;
+}
+
 /* each worker's cornering buffer */
 static struct cornering *work_buffers(int n)
 {
@@ -617,14 +642,12 @@ static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, dou
 			return st;
 		ncs = ks_target_corners(g.index, cs);
 		for (int m = 0; m < ncs; m++) {
-			int p = susp_point_index(v->corner[cs[m]].kind, g.point);
-			for (int j = 0; j < *nc; j++)
-				if (c[j].corner[0] == cs[m] && c[j].pt == p)
-					return ks_fail(err, KS_EINPUT, "%s: %s: %s.%s is given twice", a->cmd->name,
-						gram_opt_key(a->form, A_POINTS), ks_corner_names[cs[m]],
-						susp_layout(v->corner[cs[m]].kind)->pt[p]);
-			for (int ax = 0; ax < 3 && *nc < STUDY_MAXCOORDS; ax++)
-				c[(*nc)++] = (struct study_coord){ { cs[m], cs[m] }, 1, p, ax, isfinite(t) ? t : tol };
+			struct study_coord x = { { cs[m], cs[m] }, 1, susp_point_index(v->corner[cs[m]].kind, g.point), 0,
+				isfinite(t) ? t : tol };
+			if ((st = coord_once(a, gram_opt_key(a->form, A_POINTS), v, c, *nc, &x, 1, err)))
+				return st;
+			for (x.axis = 0; x.axis < 3 && *nc < STUDY_MAXCOORDS; x.axis++)
+				c[(*nc)++] = x;
 		}
 	}
 	return KS_OK;
@@ -1198,6 +1221,16 @@ static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, co
 	return st;
 }
 
+/* factor f[k] moves no coordinate that f[0 .. k-1] move */
+static enum ks_status factor_once(struct session *s, const struct cmd_args *a, const char *where, const struct factor *f,
+		int k, struct ks_err *err)
+{
+	struct study_coord c[DESIGN_MAXFACTORS];
+	for (int j = 0; j < k; j++)
+		c[j] = f[j].c;
+	return coord_once(a, where, &s->model.veh, c, k, &f[k].c, 0, err);
+}
+
 /* the factors from the words (POINT.AXIS FROM TO STEP ...) or the file */
 static enum ks_status doe_design(struct session *s, const struct cmd_args *a, struct factor *f, int *nf, long *lhs,
 		double *seed, struct design_file *df, const char **file, struct ks_err *err)
@@ -1224,12 +1257,14 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 			snprintf(from, sizeof from, "%.17g", df->factor[j].from);
 			snprintf(to, sizeof to, "%.17g", df->factor[j].to);
 			snprintf(step, sizeof step, "%.17g", df->factor[j].step);
-			if ((st = doe_factor(s, a, w, df->factor[j].has_step, *lhs, &f[(*nf)++], err))) {
-				char where[160];
-				snprintf(where, sizeof where, "%s: factors[%d]", *file, j + 1);
+			char where[160];
+			snprintf(where, sizeof where, "%s: factors[%d]", *file, j + 1);
+			if ((st = doe_factor(s, a, w, df->factor[j].has_step, *lhs, &f[*nf], err))) {
 				doe_prefix(a, err, where);
 				return st;
 			}
+			if ((st = factor_once(s, a, where, f, (*nf)++, err)))
+				return st;
 		}
 		return KS_OK;
 	}
@@ -1249,7 +1284,8 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 				a->rest[i],
 				ks_doe_factor[1].name, ks_doe_factor[2].name, ks_doe_factor[3].name), err);
 		has_step = k == 4;
-		if ((st = doe_factor(s, a, w, has_step, *lhs, &f[(*nf)++], err)))
+		if ((st = doe_factor(s, a, w, has_step, *lhs, &f[*nf], err)) ||
+		    (st = factor_once(s, a, NULL, f, (*nf)++, err)))
 			return st;
 		i += k;
 	}
