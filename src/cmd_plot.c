@@ -626,6 +626,12 @@ static enum ks_status chart_mc(struct session *s, const struct cmd_args *a, stru
 		return ks_fail(err, KS_EINPUT, "%s: the last %s has no quantity '%s'", lab, gram_command_name(a, KC_MC),
 			name);
 	}
+	if (!h->first) { /* (mc summary of a column without a value) */
+		char lab[64];
+		gram_label(a->cmd, a->form, lab, sizeof lab);
+		return ks_fail(err, KS_EINPUT, "%s: %s has no value in the last %s: no histogram", lab, h->key,
+			gram_command_name(a, KC_MC));
+	}
 	st = rec_get(rec_get(s->mc, "statistics"), h->key);
 	if (h->first && h->first->first)
 		unit = h->first->first->unit;

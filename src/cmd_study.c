@@ -34,6 +34,13 @@ _Static_assert(DESIGN_MAXQ >= QTY_COUNT, "a design file may list every quantity"
 #define MC_BINS 30      /* histogram bins */
 #define DOE_MAXREC 10000 /* variants the record holds (more: rows= only) */
 #define STUDY_MAXCOORDS (KS_NCORNERS * SUSP_MAXPTS * 3)
+/* what mc summary reads: the columns mc writes at most (sample, every
+ * quantity, every coordinate), and a line of them, each cell a key of 63
+ * bytes and a number of 17 digits at most (JSON lines) with room to spare;
+ * so a file of other columns, or a line without an end, cannot take the
+ * memory: it is refused at the first line past the limit */
+#define ROWS_MAXCOLS (1 + QTY_COUNT + STUDY_MAXCOORDS)
+#define ROWS_MAXLINE (ROWS_MAXCOLS * 128)
 
 /* ---- what the three share -------------------------------------------------- */
 
@@ -338,6 +345,16 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	return KS_OK;
 }
 
+/* a row of nq quantities that has none: its sample or variant failed (a
+ * solved one may leave a quantity unknown, never all) */
+static int row_failed(const double *q, int nq)
+{
+	for (int k = 0; k < nq; k++)
+		if (isfinite(q[k]))
+			return 0;
+	return 1;
+}
+
 /* ---- the rows files of mc and doe --------------------------------------------- */
 
 /* one column of a rows file */
@@ -469,33 +486,41 @@ static enum ks_status mc_sections(struct rec *r, struct rec *hist, const struct 
 	C.scratch = calloc((size_t)nt, sizeof *C.scratch);
 	if (!col || !scratch || !C.qrank || !C.ok || !C.corr || !C.col || !C.rank || !C.scratch)
 		abort();
-	for (long i = 0; i < D->n; i++) {
-		int good = 1;
-		for (int k = 0; k < D->nq; k++)
-			good &= isfinite(D->val[i * D->nq + k]) != 0;
-		C.ok[i] = good ? 1 : NAN;
+	/* a row counts for the correlations when each quantity that has a
+	 * value anywhere has one in it (a quantity unknown in every row would
+	 * leave none) */
+	for (long i = 0; i < D->n; i++)
+		C.ok[i] = 1;
+	for (int k = 0; k < D->nq; k++) {
+		long known = 0;
+		for (long i = 0; i < D->n; i++)
+			known += isfinite(D->val[i * D->nq + k]) != 0;
+		for (long i = 0; i < D->n && known; i++)
+			if (!isfinite(D->val[i * D->nq + k]))
+				C.ok[i] = NAN;
 	}
 	stats = rec_label(rec_obj(r, "statistics"), "statistics");
 	for (int k = 0; k < D->nq; k++) {
+		static const char *const key[] = { "mean", "sd", "p1", "p5", "p50", "p95", "p99", "min", "max" };
+		static const char *const label[] = { "mean", "standard deviation", "1 %", "5 %", "50 % (median)", "95 %",
+			"99 %", "min", "max" };
 		struct study_stats S;
 		struct rec *o, *h;
+		double x[9];
 		for (long i = 0; i < D->n; i++)
 			col[i] = D->val[i * D->nq + k];
 		study_stats(col, (int)D->n, &S);
+		x[0] = S.mean, x[1] = S.sd, x[7] = S.min, x[8] = S.max;
+		memcpy(x + 2, S.p, sizeof S.p);
 		o = rec_obj(stats, D->qname[k]);
 		rec_label(rec_str(o, "unit", D->qunit[k] ? D->qunit[k] : "-"), "unit");
-		rec_label(rec_num(o, "mean", S.mean, NULL), "mean");
-		rec_label(rec_num(o, "sd", S.sd, NULL), "standard deviation");
-		rec_label(rec_num(o, "p1", S.p[0], NULL), "1 %");
-		rec_label(rec_num(o, "p5", S.p[1], NULL), "5 %");
-		rec_label(rec_num(o, "p50", S.p[2], NULL), "50 % (median)");
-		rec_label(rec_num(o, "p95", S.p[3], NULL), "95 %");
-		rec_label(rec_num(o, "p99", S.p[4], NULL), "99 %");
-		rec_label(rec_num(o, "min", S.min, NULL), "min");
-		rec_label(rec_num(o, "max", S.max, NULL), "max");
-		/* the histogram: MC_BINS bins from min to max (one bin when they meet) */
+		/* no value in any row: each statistic unknown (null), not 0 */
+		for (int j = 0; j < 9; j++)
+			rec_label(S.n ? rec_num(o, key[j], x[j], NULL) : rec_null_words(o, key[j], "unknown", NULL), label[j]);
+		/* the histogram: MC_BINS bins from min to max (one bin when they
+		 * meet; none without a value) */
 		h = hist ? rec_arr(hist, D->qname[k]) : NULL;
-		if (h) {
+		if (h && S.n) {
 			int nb = S.max > S.min ? MC_BINS : 1;
 			long count[MC_BINS] = { 0 };
 			double w = nb > 1 ? (S.max - S.min) / nb : 1;
@@ -735,7 +760,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	/* the finished prefix counts (Ctrl-C); its failures */
 	J.poll.n = done;
 	for (long i = 0; i < done; i++)
-		nfailed += !isfinite(J.val[(size_t)i * nq]);
+		nfailed += row_failed(J.val + (size_t)i * nq, nq);
 	solved = done - nfailed;
 	if (done > 0 && solved == 0) {
 		st = ks_fail(err, KS_ECLOSE, "%s: every one of the %ld samples failed (the first: %s); a smaller %s= may "
@@ -814,11 +839,20 @@ struct table {
 	double *v;      /* nrow x ncol, NaN: empty */
 };
 
-static int table_add_col(struct table *t, const char *k, size_t len)
+/* a column of key k (len bytes); -1 and why when it cannot be */
+static int table_add_col(struct table *t, const char *k, size_t len, char *why, size_t n)
 {
-	char (*nk)[64] = realloc(t->key, (size_t)(t->ncol + 1) * sizeof *nk);
-	if (!nk || len >= sizeof nk[0])
-		return -1;
+	char (*nk)[64];
+	if (len >= sizeof nk[0])
+		return snprintf(why, n, "a key of more than 63 bytes"), -1;
+	for (int j = 0; j < t->ncol; j++)
+		if (!strncmp(t->key[j], k, len) && !t->key[j][len])
+			return snprintf(why, n, "the column '%s' is given twice", t->key[j]), -1;
+	if (t->ncol >= ROWS_MAXCOLS)
+		return snprintf(why, n, "more than %d columns: mc writes at most %d (sample, %d quantities, %d "
+			"coordinates)", ROWS_MAXCOLS, ROWS_MAXCOLS, QTY_COUNT, STUDY_MAXCOORDS), -1;
+	if (!(nk = realloc(t->key, (size_t)(t->ncol + 1) * sizeof *nk)))
+		return snprintf(why, n, "out of memory"), -1;
 	t->key = nk;
 	memcpy(t->key[t->ncol], k, len);
 	t->key[t->ncol][len] = 0;
@@ -883,10 +917,8 @@ static int jsonl_row(struct json_tokener *tok, const char *line, size_t len, str
 	if (first) {
 		json_object_object_foreach(o, key, val) {
 			(void)val;
-			if (table_add_col(t, key, strlen(key)) < 0) {
-				snprintf(why, n, "a key of more than 63 bytes");
+			if (table_add_col(t, key, strlen(key), why, n) < 0)
 				goto out;
-			}
 		}
 		st = 0;
 		goto out;
@@ -927,18 +959,28 @@ out:
  * command's name, for the messages */
 static enum ks_status read_rows(FILE *f, const char *path, const char *mc, struct table *t, struct ks_err *err)
 {
-	char *line = NULL, why[160] = "";
-	size_t cap = 0;
-	ssize_t len;
+	char *line = malloc(ROWS_MAXLINE + 2), why[200] = "";
+	size_t len;
 	long lineno = 0;
 	int jsonl = rows_format(path) == ROWS_JSONL;
 	struct json_tokener *tok = jsonl ? json_tokener_new() : NULL;
 	enum ks_status st = KS_OK;
-	if (jsonl && !tok)
+	if ((jsonl && !tok) || !line) {
+		free(line);
+		if (tok)
+			json_tokener_free(tok);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	while ((len = getline(&line, &cap, f)) >= 0 && !st) {
+	}
+	/* a line at most ROWS_MAXLINE bytes and its end */
+	while (!st && fgets(line, ROWS_MAXLINE + 2, f)) {
 		double *row;
 		lineno++;
+		len = strlen(line);
+		if (len > ROWS_MAXLINE) {
+			snprintf(why, sizeof why, "a line of more than %d bytes: mc writes shorter ones", ROWS_MAXLINE);
+			st = KS_EINPUT;
+			break;
+		}
 		while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
 			line[--len] = 0;
 		if (!len)
@@ -946,8 +988,7 @@ static enum ks_status read_rows(FILE *f, const char *path, const char *mc, struc
 		if (!jsonl && lineno == 1) {
 			for (char *p = line, *e; ; p = e + 1) {
 				e = strchr(p, ',');
-				if (table_add_col(t, p, e ? (size_t)(e - p) : strlen(p)) < 0) {
-					snprintf(why, sizeof why, "a header key of more than 63 bytes");
+				if (table_add_col(t, p, e ? (size_t)(e - p) : strlen(p), why, sizeof why) < 0) {
 					st = KS_EINPUT;
 					break;
 				}
@@ -977,8 +1018,12 @@ static enum ks_status read_rows(FILE *f, const char *path, const char *mc, struc
 			why[0] ? why : "numbers or empty cells, as many as the header's");
 	if (ferror(f))
 		return ks_fail(err, KS_EIO, "%s: cannot read: %s", path, strerror(errno));
+	if (t->ncol == 0)
+		return ks_fail(err, KS_EINPUT, "%s: empty: not a rows file of %s (a header and a row per sample)", path, mc);
 	if (t->ncol < 2 || strcmp(t->key[0], "sample"))
 		return ks_fail(err, KS_EINPUT, "%s: not a rows file of %s (its first column is not 'sample')", path, mc);
+	if (t->nrow == 0)
+		return ks_fail(err, KS_EINPUT, "%s: a header and no rows: no sample to summarise", path);
 	return KS_OK;
 }
 
@@ -1057,7 +1102,7 @@ static enum ks_status mc_summary(struct session *s, const struct cmd_args *a, st
 	for (long i = 0; i < t.nrow; i++) {
 		for (int k = 0; k < nq; k++)
 			val[i * nq + k] = t.v[i * t.ncol + qcol[k]];
-		failed += !isfinite(val[i * nq]);
+		failed += row_failed(val + i * nq, nq);
 	}
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "file", path), "rows of");
@@ -1379,7 +1424,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 		goto out;
 	}
 	for (long i = 0; i < done; i++)
-		nfailed += !isfinite(J.val[(size_t)i * nq]);
+		nfailed += row_failed(J.val + (size_t)i * nq, nq);
 	if (done > 0 && nfailed == done) {
 		st = ks_fail(err, KS_ECLOSE, "%s: every one of the %ld variants failed (the first: %s)", a->cmd->name, done,
 			ff.msg);

@@ -363,7 +363,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "file (of merged shards). Ctrl-C keeps the finished samples and says so. plot mc draws a histogram.",
 	  CMD_NEEDS_VEHICLE, cmd_mc, "form",
 	  FORMS( { .lead = "summary", .id = MC_SUMMARY, .pos = POS(FILE_(A_FILE, "FILE", 0)),
-	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines)" },
+	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines); a quantity "
+		      "without a value is unknown; at most mc's 245 columns, lines of 31360 bytes" },
 	    { .id = MC_RUN, .pos = POS({ "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT }),
 	      .opts = OPTS(&opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
 			&opt_study_ay, &opt_model),
