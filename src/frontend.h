@@ -46,6 +46,9 @@ int repl_main(struct session *s, const struct options *o);
 
 /* The Lua scripting state (lua_api.c). */
 int  lapi_init(struct session *s);
+/* --json: the values of Lua lines and print's text as lines of JSON (before
+ * the first Lua runs) */
+void lapi_json(int on);
 void lapi_close(void);
 /* Run a study: kinestat -s SCRIPT.lua ARGS; returns 0 or 1 (error printed). */
 int  lapi_run_file(const char *path, int argc, char **argv);

@@ -107,6 +107,217 @@ static void attach_rendering(lua_State *L, int keeper)
 	lua_setmetatable(L, -2);
 }
 
+/* ---- Lua values as JSON (--json) ----------------------------------------- */
+
+/* Under --json every line of standard output is one JSON value: a value a
+ * Lua line gives back is its JSON, and print's text is a JSON string (its
+ * words tab-separated, as print joins them), one line a call.  A record
+ * table (kinestat.corner(3)) is the command's own JSON, its keys in the
+ * record's order (a key set to nil: null; keys added after it: sorted);
+ * another table is an array when its keys are 1..n, else an object of its
+ * keys as text, sorted; a function or a userdata is its tostring text; a
+ * number that is not finite is null, as everywhere in kinestat's JSON.  The
+ * conversion runs protected, its tree held by a record keeper (collected
+ * on an error). */
+static int json_mode;
+
+#define JSON_MAXDEPTH 100
+
+/* the record that the record table at idx renders, or NULL */
+static const struct rec *table_record(lua_State *L, int idx)
+{
+	const struct rec *r = NULL;
+	if (!lua_getmetatable(L, idx))
+		return NULL;
+	lua_pushliteral(L, "__tostring");
+	if (lua_rawget(L, -2) == LUA_TFUNCTION && lua_tocfunction(L, -1) == l_record_tostring &&
+	    lua_getupvalue(L, -1, 1)) {
+		struct lrecord *p = luaL_testudata(L, -1, RECORD_MT);
+		r = p ? p->r : NULL;
+		lua_pop(L, 1);
+	}
+	lua_pop(L, 2);
+	return r;
+}
+
+static int cmp_key(const void *a, const void *b)
+{
+	return strcmp((*(struct rec *const *)a)->key, (*(struct rec *const *)b)->key);
+}
+
+/* the members of o after its first keep in the order of their keys */
+static void sort_members(lua_State *L, struct rec *o, int keep)
+{
+	int n = o->n - keep;
+	struct rec **m, *c = o->first, *before = NULL;
+	if (n < 2)
+		return;
+	m = lua_newuserdatauv(L, (size_t)n * sizeof *m, 0);
+	for (int i = 0; i < keep; i++, c = c->next)
+		before = c;
+	for (int i = 0; i < n; i++, c = c->next)
+		m[i] = c;
+	qsort(m, (size_t)n, sizeof *m, cmp_key);
+	for (int i = 0; i < n; i++)
+		m[i]->next = i + 1 < n ? m[i + 1] : NULL;
+	*(before ? &before->next : &o->first) = m[0];
+	o->last = m[n - 1];
+	lua_pop(L, 1);
+}
+
+/* 1 if the key at idx is the key of a member of shape */
+static int shape_has(lua_State *L, const struct rec *shape, int idx)
+{
+	if (!shape || lua_type(L, idx) != LUA_TSTRING)
+		return 0;
+	for (const struct rec *c = shape->first; c; c = c->next)
+		if (c->key && !strcmp(c->key, lua_tostring(L, idx)))
+			return 1;
+	return 0;
+}
+
+/* the keys of the table at idx (absolute) are 1..n, n > 0 */
+static int is_sequence(lua_State *L, int idx)
+{
+	lua_Integer n = (lua_Integer)lua_rawlen(L, idx), keys = 0;
+	int top = lua_gettop(L), seq = n > 0;
+	lua_pushnil(L);
+	while (seq && lua_next(L, idx)) {
+		seq = lua_isinteger(L, -2) && lua_tointeger(L, -2) >= 1 && lua_tointeger(L, -2) <= n;
+		keys++;
+		lua_pop(L, 1);
+	}
+	lua_settop(L, top);
+	return seq && keys == n;
+}
+
+static void value_rec(lua_State *L, int idx, struct rec *parent, const char *key, const struct rec *shape, int depth);
+
+/* the table at idx into parent; shape (a record's node, or NULL) gives its
+ * kind and its keys' order */
+static void table_rec(lua_State *L, int idx, struct rec *parent, const char *key, const struct rec *shape, int depth)
+{
+	const struct rec *own = table_record(L, idx);
+	int top = lua_gettop(L), shaped;
+	struct rec *o;
+	if (depth > JSON_MAXDEPTH)
+		luaL_error(L, "--json: a table nested more than %d deep (does it hold itself?)", JSON_MAXDEPTH);
+	luaL_checkstack(L, 8, "--json: a table nested too deep");
+	if (own)
+		shape = own;
+	if (shape && shape->type != REC_ARR && shape->type != REC_OBJ)
+		shape = NULL;
+	if (shape ? shape->type == REC_ARR : is_sequence(L, idx)) {
+		const struct rec *sc = shape ? shape->first : NULL;
+		lua_Integer n = (lua_Integer)lua_rawlen(L, idx);
+		if (shape && shape->n > n) /* (a null element is a hole in the Lua table) */
+			n = shape->n;
+		o = rec_arr(parent, key);
+		for (lua_Integer i = 1; i <= n; i++, sc = sc ? sc->next : NULL) {
+			lua_rawgeti(L, idx, i);
+			value_rec(L, top + 1, o, NULL, sc, depth + 1);
+			lua_settop(L, top);
+		}
+		return;
+	}
+	o = rec_obj(parent, key);
+	shaped = shape ? shape->n : 0;
+	for (const struct rec *c = shape ? shape->first : NULL; c; c = c->next) {
+		lua_pushstring(L, c->key ? c->key : "");
+		lua_rawget(L, idx);
+		value_rec(L, top + 1, o, c->key ? c->key : "", c, depth + 1);
+		lua_settop(L, top);
+	}
+	lua_pushnil(L);
+	while (lua_next(L, idx)) { /* the key at top + 1, its value at top + 2 */
+		if (!shape_has(L, shape, top + 1)) {
+			const char *k;
+			lua_pushvalue(L, top + 1); /* the key as text (a copy: lua_next needs it as it is) */
+			k = lua_type(L, -1) == LUA_TNUMBER || lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1)
+				: luaL_tolstring(L, -1, NULL);
+			value_rec(L, top + 2, o, k, NULL, depth + 1);
+		}
+		lua_settop(L, top + 1);
+	}
+	sort_members(L, o, shaped);
+}
+
+static void value_rec(lua_State *L, int idx, struct rec *parent, const char *key, const struct rec *shape, int depth)
+{
+	switch (lua_type(L, idx)) {
+	case LUA_TNIL: rec_null(parent, key); break;
+	case LUA_TBOOLEAN: rec_bool(parent, key, lua_toboolean(L, idx)); break;
+	case LUA_TNUMBER:
+		if (lua_isinteger(L, idx))
+			rec_int(parent, key, (long long)lua_tointeger(L, idx));
+		else
+			rec_num(parent, key, lua_tonumber(L, idx), NULL);
+		break;
+	case LUA_TSTRING: rec_str(parent, key, lua_tostring(L, idx)); break;
+	case LUA_TTABLE: table_rec(L, idx, parent, key, shape, depth); break;
+	default:
+		rec_str(parent, key, luaL_tolstring(L, idx, NULL));
+		lua_pop(L, 1);
+		break;
+	}
+}
+
+static struct lrecord *push_keeper(lua_State *L);
+
+/* each element of the array a on a line of standard output, as JSON */
+static void json_lines(const struct rec *a)
+{
+	for (const struct rec *c = a->first; c; c = c->next) {
+		char *t = rec_to_json(c);
+		fputs(t, stdout);
+		fputc('\n', stdout);
+		free(t);
+	}
+	fe_output_check();
+}
+
+/* each argument, a line of JSON (the values of a Lua line under --json) */
+static int l_json_values(lua_State *L)
+{
+	int n = lua_gettop(L);
+	struct lrecord *keep = push_keeper(L);
+	keep->r = rec_arr(NULL, NULL);
+	for (int i = 1; i <= n; i++)
+		value_rec(L, i, keep->r, NULL, NULL, 0);
+	json_lines(keep->r);
+	rec_free(keep->r);
+	keep->r = NULL;
+	return 0;
+}
+
+/* print under --json: its text, a JSON string on a line */
+static int l_json_print(lua_State *L)
+{
+	int n = lua_gettop(L);
+	struct lrecord *keep;
+	luaL_Buffer b;
+	luaL_buffinit(L, &b);
+	for (int i = 1; i <= n; i++) {
+		if (i > 1)
+			luaL_addchar(&b, '\t');
+		luaL_tolstring(L, i, NULL);
+		luaL_addvalue(&b);
+	}
+	luaL_pushresult(&b);
+	keep = push_keeper(L);
+	keep->r = rec_arr(NULL, NULL);
+	rec_str(keep->r, NULL, lua_tostring(L, -2));
+	json_lines(keep->r);
+	rec_free(keep->r);
+	keep->r = NULL;
+	return 0;
+}
+
+void lapi_json(int on)
+{
+	json_mode = on;
+}
+
 /* ---- running commands from Lua ------------------------------------------ */
 
 /* at most this many words after the command's name */
@@ -624,6 +835,10 @@ static lua_State *state(void)
 	lua_pop(L, 1);
 	luaL_requiref(L, "kinestat", open_kinestat, 1);
 	lua_pop(L, 1);
+	if (json_mode) {
+		lua_pushcfunction(L, l_json_print);
+		lua_setglobal(L, "print");
+	}
 	gL = L;
 	return L;
 }
@@ -768,7 +983,10 @@ int lapi_run_line(const char *chunk)
 	/* the results are printed as the chunk ran: interruptible, and a
 	 * failing __tostring fails the line */
 	if (n > 0) {
-		lua_getglobal(L, "print");
+		if (json_mode)
+			lua_pushcfunction(L, l_json_values);
+		else
+			lua_getglobal(L, "print");
 		lua_insert(L, -(n + 1));
 		if (docall(L, n, 0)) {
 			fe_error_msg(error_text(L));

@@ -229,6 +229,7 @@ int main(int argc, char **argv)
 		status = 1;
 		goto out;
 	}
+	lapi_json(o.json);
 	if (lapi_init(&s)) {
 		fprintf(stderr, "kinestat: cannot start Lua\n");
 		status = 1;
