@@ -34,7 +34,16 @@ struct budget {
 	double deadline; /* CLOCK_MONOTONIC, ms */
 	int denied;      /* an allocation was refused */
 	int tripped;     /* a limit was hit: no pcall of the file may catch it */
+	const char *what; /* "vehicle file" or "design file", for the messages (NULL: a vehicle file) */
 };
+
+/* what the state's file is, for its messages: "vehicle file", "design file" */
+static const char *file_kind(lua_State *L)
+{
+	struct budget *b;
+	lua_getallocf(L, (void **)&b);
+	return b && b->what ? b->what : "vehicle file";
+}
 
 /* Ctrl-C while a vehicle file loads (vfile_interrupt, from a signal
  * handler): the hook of the loader's state stops the file */
@@ -85,19 +94,19 @@ static void charge(lua_State *L, long n)
 	b->insns += n;
 	if (b->insns > INSN_LIMIT) {
 		b->tripped = 1;
-		luaL_error(L, "the vehicle file runs too long (more than %d million instructions): a vehicle file is data, not a program",
-			(int)(INSN_LIMIT / 1000000));
+		luaL_error(L, "the %s runs too long (more than %d million instructions): a %s is data, not a program",
+			file_kind(L), (int)(INSN_LIMIT / 1000000), file_kind(L));
 	}
 	if (load_stop) {
 		b->tripped = 1;
-		luaL_error(L, "interrupted (Ctrl-C) while the vehicle file ran");
+		luaL_error(L, "interrupted (Ctrl-C) while the %s ran", file_kind(L));
 	}
 	if (b->insns - b->clock_at >= INSN_STEP) {
 		b->clock_at = b->insns;
 		if (now_ms() > b->deadline) {
 			b->tripped = 1;
-			luaL_error(L, "the vehicle file runs too long (more than %d s): a vehicle file is data, not a program",
-				TIME_LIMIT_MS / 1000);
+			luaL_error(L, "the %s runs too long (more than %d s): a %s is data, not a program", file_kind(L),
+				TIME_LIMIT_MS / 1000, file_kind(L));
 		}
 	}
 }
@@ -169,7 +178,7 @@ static int l_setmetatable(lua_State *L)
 		charge(L, n);
 		lua_pushliteral(L, "__gc");
 		if (lua_rawget(L, -2) != LUA_TNIL)
-			return luaL_error(L, "'__gc' is not available in a vehicle file (vehicle files are data)");
+			return luaL_error(L, "'__gc' is not available in a %s (%ss are data)", file_kind(L), file_kind(L));
 		lua_pop(L, 1);
 		lua_replace(L, 2);
 	}
@@ -379,8 +388,8 @@ static int l_costly(lua_State *L)
 static int l_forbidden(lua_State *L)
 {
 	const char *k = lua_tostring(L, 2);
-	return luaL_error(L, "'%s' is not available in a vehicle file (vehicle files are data: no os, io, "
-			     "require, load, loadfile, dofile or debug)", k ? k : "?");
+	return luaL_error(L, "'%s' is not available in a %s (%ss are data: no os, io, require, load, loadfile, "
+			     "dofile or debug)", k ? k : "?", file_kind(L), file_kind(L));
 }
 
 /* the vehicle{} keys of corners and their names: front = "front corner FL",
@@ -863,6 +872,7 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 		int vocab, const char *what, struct ks_err *err)
 {
 	int rc;
+	b->what = what;
 	if (!text) {
 		FILE *f = fopen(path, "r");
 		if (!f)
@@ -875,11 +885,12 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 		/* every message names the file: Lua's own for a compiled chunk
 		 * and for memory do not */
 		if (rc == LUA_ERRMEM || b->denied || !m)
-			m = "the vehicle file uses too much memory (more than 64 MiB)";
+			st = ks_fail(err, KS_EINPUT, "the %s uses too much memory (more than %u MiB)", what, MEM_LIMIT >> 20);
 		else if (strstr(m, "binary chunk"))
-			m = "a compiled Lua chunk (the output of luac), not the text of a vehicle file";
-		st = ks_fail(err, KS_EINPUT, "%s", m);
-		if (!strstr(m, path) && !past_source(err->msg, path)) /* ("cannot read PATH: Is a directory" does) */
+			st = ks_fail(err, KS_EINPUT, "a compiled Lua chunk (the output of luac), not the text of a %s", what);
+		else
+			st = ks_fail(err, KS_EINPUT, "%s", m);
+		if (!strstr(err->msg, path) && !past_source(err->msg, path)) /* ("cannot read PATH: Is a directory" does) */
 			ks_err_prefix(err, "%s", path);
 		return st;
 	}
@@ -896,8 +907,9 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 		const char *m = lua_tostring(L, -1);
 		enum ks_status st;
 		if (rc == LUA_ERRMEM || b->denied || !m)
-			m = "the vehicle file uses too much memory (more than 64 MiB)";
-		st = ks_fail(err, KS_EINPUT, "%s", m);
+			st = ks_fail(err, KS_EINPUT, "the %s uses too much memory (more than %u MiB)", what, MEM_LIMIT >> 20);
+		else
+			st = ks_fail(err, KS_EINPUT, "%s", m);
 		/* every message names the file */
 		if (!past_source(err->msg, path))
 			ks_err_prefix(err, "%s", path);
