@@ -635,9 +635,16 @@ static enum ks_status chart_mc(struct session *s, const struct cmd_args *a, stru
 	st = rec_get(rec_get(s->mc, "statistics"), h->key);
 	if (h->first && h->first->first)
 		unit = h->first->first->unit;
-	snprintf(title, sizeof title, "%s of %lld samples: mean %.6g, sd %.4g %s", h->key,
-		(long long)(rec_get(s->mc, "solved") ? rec_get(s->mc, "solved")->ival : 0),
-		st ? rec_get_num(st, "mean", NAN) : NAN, st ? rec_get_num(st, "sd", NAN) : NAN, unit ? unit : "");
+	{ /* (a mean or sd beyond a double is unknown, as the table and the JSON say) */
+		double mean = st ? rec_get_num(st, "mean", NAN) : NAN, sd = st ? rec_get_num(st, "sd", NAN) : NAN;
+		char m[32] = "unknown", d[32] = "unknown";
+		if (isfinite(mean))
+			snprintf(m, sizeof m, "%.6g", mean);
+		if (isfinite(sd))
+			snprintf(d, sizeof d, "%.4g", sd);
+		snprintf(title, sizeof title, "%s of %lld samples: mean %s, sd %s %s", h->key,
+			(long long)(rec_get(s->mc, "solved") ? rec_get(s->mc, "solved")->ival : 0), m, d, unit ? unit : "");
+	}
 	snprintf(xlabel, sizeof xlabel, "%s (%s)", h->key, unit ? unit : "-");
 	ch->rec = chart_record(ks_chart_names[CH_MC], title, "value", xlabel);
 	rec_label(rec_str(ch->rec, "quantity", h->key), "quantity");

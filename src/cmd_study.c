@@ -523,15 +523,16 @@ static enum ks_status mc_sections(struct rec *r, struct rec *hist, const struct 
 		if (h && S.n) {
 			int nb = S.max > S.min ? MC_BINS : 1;
 			long count[MC_BINS] = { 0 };
-			double w = nb > 1 ? (S.max - S.min) / nb : 1;
+			/* (in halves when max - min is beyond a double: 1e308 and -1e308) */
+			double half = isfinite(S.max - S.min) ? 1 : 0.5, w = nb > 1 ? (S.max * half - S.min * half) / nb : 1;
 			for (long i = 0; i < D->n; i++)
 				if (isfinite(col[i])) {
-					int b = nb > 1 ? (int)((col[i] - S.min) / w) : 0;
-					count[b < nb ? b : nb - 1]++;
+					double t = nb > 1 ? (col[i] * half - S.min * half) / w : 0;
+					count[t >= nb ? nb - 1 : t > 0 ? (int)t : 0]++;
 				}
 			for (int b = 0; b < nb; b++) {
 				struct rec *row = rec_obj(h, NULL);
-				rec_num(row, "x", nb > 1 ? S.min + (b + 0.5) * w : S.min, D->qunit[k]);
+				rec_num(row, "x", nb > 1 ? (S.min * half + (b + 0.5) * w) / half : S.min, D->qunit[k]);
 				rec_int(row, "count", count[b]);
 			}
 		}
@@ -791,8 +792,11 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		}
 	}
 	r = rec_obj(NULL, NULL);
-	rec_label(rec_int(r, "samples", n), "samples");
+	/* the samples asked, and those done (solved + failed: what the
+	 * statistics are of; fewer after Ctrl-C) */
+	rec_label(rec_int(r, "samples", n), "samples asked");
 	rec_shard(r, s, first, last, "its samples");
+	rec_label(rec_int(r, "done", done), "samples done");
 	rec_label(rec_int(r, "solved", solved), "solved");
 	rec_label(rec_int(r, "failed", nfailed), "failed (left out)");
 	if (ff.item >= 0 && ff.item < first + done)
@@ -1451,8 +1455,9 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	rec_label(rec_str(r, "design", lhs ? "latin hypercube" : "full factorial"), "design");
 	if (file)
 		rec_label(rec_str(r, "file", file), "design file");
-	rec_label(rec_int(r, "variants", total), "variants");
+	rec_label(rec_int(r, "variants", total), "variants asked");
 	rec_shard(r, s, first, last, "its variants");
+	rec_label(rec_int(r, "done", done), "variants done");
 	rec_label(rec_int(r, "solved", done - nfailed), "solved");
 	rec_label(rec_int(r, "failed", nfailed), "failed");
 	if (ff.item >= 0 && ff.item < first + done)

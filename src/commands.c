@@ -360,7 +360,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "that move it most (Spearman's rank correlation). A sample that cannot be solved is counted and "
 	  "left out; if all fail, mc fails. rows= keeps every sample. With kinestat --shard K/N it solves "
 	  "the K-th of N contiguous shares of the samples. mc summary FILE gives the statistics of a rows "
-	  "file (of merged shards). Ctrl-C keeps the finished samples and says so. plot mc draws a histogram.",
+	  "file (of merged shards). Ctrl-C keeps the finished samples and says so: the record has the samples "
+	  "asked and those done (solved + failed). plot mc draws a histogram.",
 	  CMD_NEEDS_VEHICLE, cmd_mc, "form",
 	  FORMS( { .lead = "summary", .id = MC_SUMMARY, .pos = POS(FILE_(A_FILE, "FILE", 0)),
 	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines); a quantity "
@@ -374,11 +375,12 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "of the factors' values FROM, FROM+STEP, ... TO; with lhs=N a Latin hypercube of N variants over "
 	  "the factors' ranges (STEP may be left out), drawn with seed=S. A factor on an axle moves both "
 	  "sides, mirrored; a coordinate may be a factor once (FL.N3.z twice, or front.N3.z and FL.N3.z, "
-	  "is refused, as a point given twice in mc's points=). doe FILE.lua reads the design from a Lua file of data (run in the vehicle-file "
-	  "sandbox): return { factors = { {\"front.N3.z\", 650, 700, 10}, ... }, lhs = N, seed = S, "
-	  "quantities = {...} }. Each row has the variant, its factor values and the quantities; a variant "
-	  "that cannot be solved has none. rows= writes them; kinestat --shard K/N solves one share. Ctrl-C "
-	  "keeps the variants finished in order and says so.",
+	  "is refused, as a point given twice in mc's points=). doe FILE.lua reads the design from a Lua "
+	  "file of data (run in the vehicle-file sandbox): return { factors = { {\"front.N3.z\", 650, 700, "
+	  "10}, ... }, lhs = N, seed = S, quantities = {...} }. Each row has the variant, its factor values "
+	  "and the quantities; a variant that cannot be solved has none. rows= writes them; kinestat "
+	  "--shard K/N solves one share. Ctrl-C keeps the variants finished in order and says so (the "
+	  "variants asked and those done).",
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
 	  FORMS( { .pos = POS({ "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_REST_WORDS, NULL, A_DESIGN }),
 	      .opts = OPTS(&opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model) } ) },

@@ -14,6 +14,7 @@
 #include <lualib.h>
 
 #include <ctype.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -335,7 +336,9 @@ static void push_word(lua_State *L, int idx)
 			lua_pushfstring(L, "%I", (LUAI_UACINT)lua_tointeger(L, idx));
 		else {
 			char buf[32];
-			lua_pushstring(L, num_shortest(buf, lua_tonumber(L, idx)));
+			double x = lua_tonumber(L, idx);
+			/* (NaN as "nan" whatever its sign bit: the C library writes 0/0 as "-nan") */
+			lua_pushstring(L, isnan(x) ? "nan" : num_shortest(buf, x));
 		}
 	} else if (lua_type(L, idx) == LUA_TBOOLEAN) {
 		lua_pushstring(L, lua_toboolean(L, idx) ? "on" : "off");
@@ -760,9 +763,18 @@ static enum ks_status run_script_hook(struct session *s, int argc, char **argv, 
 	st = run_file(L, argv[0], 1);
 	run_depth--;
 	if (st) {
+		/* the message with its traceback, said once by whoever shows the
+		 * command's error (a traceback too long for it is cut at a line) */
 		const char *msg = error_text(L);
-		fe_error_msg(msg);
-		ks_fail(err, KS_EINPUT, "%s %s: %.*s", ks_commands[KC_RUN].name, argv[0], (int)strcspn(msg, "\n"), msg);
+		int n = snprintf(err->msg, sizeof err->msg, "%s %s: %s", ks_commands[KC_RUN].name, argv[0], msg);
+		if (n >= (int)sizeof err->msg) {
+			static const char more[] = "\n\t...";
+			char *cut = err->msg + sizeof err->msg - sizeof more;
+			*cut = 0;
+			if ((cut = strrchr(err->msg, '\n')) && cut > err->msg + strcspn(err->msg, "\n"))
+				*cut = 0;
+			strcat(err->msg, more);
+		}
 		lua_pop(L, 1);
 		return KS_EINPUT;
 	}

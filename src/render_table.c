@@ -587,7 +587,7 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 			int l = 1;
 			if (!v)
 				continue;
-			if (v->type == REC_NUM && c->sig)
+			if (v->type == REC_NUM && c->sig && isfinite(v->num))
 				l = snprintf(NULL, 0, "%.*g", c->sig, v->num);
 			else if (v->type == REC_NUM)
 				l = num_len(&c->f, v->num);
@@ -654,7 +654,7 @@ static void rows_table(struct sbuf *b, const struct rec *r, int indent, int by_m
 					int jj = j < 0 ? 0 : j;
 					const struct rec *v = cell(e, &cols[jj], idx[jj]);
 					sb_putc(b, ' ');
-					if (v && v->type == REC_NUM && cols[jj].sig)
+					if (v && v->type == REC_NUM && cols[jj].sig && isfinite(v->num))
 						sb_printf(b, "%*.*g", cols[jj].width, cols[jj].sig, v->num);
 					else if (v && is_scalar(v))
 						scalar(b, v, &cols[jj].f, cols[jj].width);

@@ -51,6 +51,17 @@ refused() { expect_exit 1 "$KS" -v "$V" -e "mc summary $T/$1"
   expect_err_match "^kinestat: mc summary: $T/$(printf %s "$1" | sed 's/\./\\./g')$2"; }
 # summed FILE N: mc summary of $T/FILE gives N samples
 summed() { expect_exit 0 "$KS" -v "$V" -e "mc summary $T/$1"; expect_out_match "^samples +$2\$"; }
+# values at the edge of a double (1e308 and -1e308: max - min overflows):
+# no crash (a bin was (int)NaN), 30 bins from min to max (9e306 wide: bins
+# 0, 22 and 29), a mean beyond a double unknown in the chart's title too
+printf 'sample,roll_deg,d_FL_N3_z_mm\n1,1e308,1\n2,-1e308,2\n3,1.7e308,-1\n' > "$T/huge.csv"
+expect_exit 0 "$KS" -v "$V" -e "mc summary $T/huge.csv" -e 'plot mc roll to=terminal' -e "export mc roll $T/h.csv"
+expect_out_match '^ +min +-1\.0000e\+308$'
+expect_out_match '^title +roll of 3 samples: mean unknown, sd unknown deg$'
+out | grep -Eq 'nan|inf' && fail "nan or inf in the table: $(out | grep -E 'nan|inf' | head -3)"
+[ "$(wc -l < "$T/h.csv")" = 31 ] && [ "$(awk -F, '$2 != 0 { printf "%s ", $0 }' "$T/h.csv")" = 'value,count -9.55e+307,1 1.025e+308,1 1.655e+308,1 ' ] ||
+  fail "the histogram of 1e308, -1e308, 1.7e308: $(awk -F, '$2 != 0' "$T/h.csv" | tr '\n' ' ')"
+
 # a header and no rows (a JSON line is a row); an empty file; a column twice
 printf 'sample,roll_deg\n' > "$T/header.csv"
 refused header.csv ': a header and no rows: no sample to summarise$'
