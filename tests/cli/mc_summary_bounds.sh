@@ -84,8 +84,9 @@ summed cols244.csv 1
 # (3 MB): refused at once, in a memory limit far below what they took
 awk 'BEGIN { s = "sample"; for (i = 1; i <= 200000; i++) s = s ",q" i; print s; s = "1"; for (i = 1; i <= 200000; i++) s = s ","; print s }' > "$T/wide.csv"
 head -c 3000000 /dev/zero | tr '\0' 1 > "$T/long.csv"
-# (a sanitizer build reserves more address space than any limit: no limit there)
-lim=; (ulimit -v 262144 && "$KS" --version) > /dev/null 2>&1 && lim='ulimit -v 262144 &&'
+# (a sanitizer build reserves more address space than any limit: no limit
+# there; the probe without the sanitizer's report file)
+lim=; (ulimit -v 262144 && ASAN_OPTIONS= UBSAN_OPTIONS= "$KS" --version) > /dev/null 2>&1 && lim='ulimit -v 262144 &&'
 for f in wide long; do
   expect_exit 1 sh -c "$lim exec \"\$0\" -v \"\$1\" -e \"mc summary \$2\"" "$KS" "$V" "$T/$f.csv"
   expect_err_match "^kinestat: mc summary: $T/$f\.csv:1: not a row of mc's rows file \(a line of more than 31360 bytes: mc writes shorter ones\)$"
