@@ -37,6 +37,13 @@ _Static_assert(DESIGN_MAXQ >= QTY_COUNT, "a design file may list every quantity"
 #define MC_BINS 30      /* histogram bins */
 #define DOE_MAXREC 10000 /* variants the record holds (more: rows= only) */
 #define STUDY_MAXCOORDS (KS_NCORNERS * SUSP_MAXPTS * 3)
+/* what mc summary reads: the columns mc writes at most (sample, every
+ * quantity, every coordinate), and a line of them, each cell a key of 63
+ * bytes and a number of 17 digits at most (JSON lines) with room to spare;
+ * so a file of other columns, or a line without an end, cannot take the
+ * memory: it is refused at the first line past the limit */
+#define ROWS_MAXCOLS (1 + QTY_COUNT + STUDY_MAXCOORDS)
+#define ROWS_MAXLINE (ROWS_MAXCOLS * 128)
 
 /* ---- what the three share -------------------------------------------------- */
 
@@ -92,6 +99,31 @@ static const char *per_mm(const char *u)
 		if (u && !strcmp(u, t[i].u))
 			return t[i].d;
 	return "1/mm"; /* a ratio's (sens.sh checks that every other unit is in t) */
+}
+
+/* A coordinate given twice (FL.N3.z twice, or front.N3.z and FL.N3.z: the
+ * axle's coordinate moves its corners') would add its two offsets under
+ * two labels of one value: refused, as "CMD: [WHERE: ]FL.N3[.z] is given
+ * twice".  x is checked against c[0 .. n-1] (the same corner, point, and
+ * axis unless whole: mc's points move all three); 0, or the status. */
+static enum ks_status coord_once(const struct cmd_args *a, const char *where, const struct vehicle *v,
+		const struct study_coord *c, int n, const struct study_coord *x, int whole, struct ks_err *err)
+{
+	for (int j = 0; j < n; j++) {
+		if (c[j].pt != x->pt || (!whole && c[j].axis != x->axis))
+			continue;
+		for (int p = 0; p < c[j].ncorners; p++)
+			for (int q = 0; q < x->ncorners; q++) {
+				int k = x->corner[q];
+				char axis[3] = { '.', (char)('x' + x->axis), 0 };
+				if (c[j].corner[p] != k)
+					continue;
+				return ks_fail(err, KS_EINPUT, "%s: %s%s%s.%s%s is given twice", a->cmd->name, where ? where : "",
+					where ? ": " : "", ks_corner_names[k], susp_layout(v->corner[k].kind)->pt[x->pt],
+					whole ? "" : axis);
+			}
+	}
+	return KS_OK;
 }
 
 /* each worker's cornering buffer */
@@ -316,6 +348,16 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	return KS_OK;
 }
 
+/* a row of nq quantities that has none: its sample or variant failed (a
+ * solved one may leave a quantity unknown, never all) */
+static int row_failed(const double *q, int nq)
+{
+	for (int k = 0; k < nq; k++)
+		if (isfinite(q[k]))
+			return 0;
+	return 1;
+}
+
 /* ---- the rows files of mc and doe --------------------------------------------- */
 
 /* one column of a rows file */
@@ -460,44 +502,53 @@ static enum ks_status mc_sections(struct rec *r, struct rec *hist, const struct 
 	C.scratch = calloc((size_t)nt, sizeof *C.scratch);
 	if (!col || !scratch || !C.qrank || !C.ok || !C.corr || !C.col || !C.rank || !C.scratch)
 		abort();
-	for (long i = 0; i < D->n; i++) {
-		int good = 1;
-		for (int k = 0; k < D->nq; k++)
-			good &= isfinite(D->val[i * D->nq + k]) != 0;
-		C.ok[i] = good ? 1 : NAN;
+	/* a row counts for the correlations when each quantity that has a
+	 * value anywhere has one in it (a quantity unknown in every row would
+	 * leave none) */
+	for (long i = 0; i < D->n; i++)
+		C.ok[i] = 1;
+	for (int k = 0; k < D->nq; k++) {
+		long known = 0;
+		for (long i = 0; i < D->n; i++)
+			known += isfinite(D->val[i * D->nq + k]) != 0;
+		for (long i = 0; i < D->n && known; i++)
+			if (!isfinite(D->val[i * D->nq + k]))
+				C.ok[i] = NAN;
 	}
 	stats = rec_label(rec_obj(r, "statistics"), "statistics");
 	for (int k = 0; k < D->nq; k++) {
+		static const char *const key[] = { "mean", "sd", "p1", "p5", "p50", "p95", "p99", "min", "max" };
+		static const char *const label[] = { "mean", "standard deviation", "1 %", "5 %", "50 % (median)", "95 %",
+			"99 %", "min", "max" };
 		struct study_stats S;
 		struct rec *o, *h;
+		double x[9];
 		for (long i = 0; i < D->n; i++)
 			col[i] = D->val[i * D->nq + k];
 		study_stats(col, (int)D->n, &S);
+		x[0] = S.mean, x[1] = S.sd, x[7] = S.min, x[8] = S.max;
+		memcpy(x + 2, S.p, sizeof S.p);
 		o = rec_obj(stats, D->qname[k]);
 		rec_label(rec_str(o, "unit", D->qunit[k] ? D->qunit[k] : "-"), "unit");
-		rec_label(rec_num(o, "mean", S.mean, NULL), "mean");
-		rec_label(rec_num(o, "sd", S.sd, NULL), "standard deviation");
-		rec_label(rec_num(o, "p1", S.p[0], NULL), "1 %");
-		rec_label(rec_num(o, "p5", S.p[1], NULL), "5 %");
-		rec_label(rec_num(o, "p50", S.p[2], NULL), "50 % (median)");
-		rec_label(rec_num(o, "p95", S.p[3], NULL), "95 %");
-		rec_label(rec_num(o, "p99", S.p[4], NULL), "99 %");
-		rec_label(rec_num(o, "min", S.min, NULL), "min");
-		rec_label(rec_num(o, "max", S.max, NULL), "max");
-		/* the histogram: MC_BINS bins from min to max (one bin when they meet) */
+		/* no value in any row: each statistic unknown (null), not 0 */
+		for (int j = 0; j < 9; j++)
+			rec_label(S.n ? rec_num(o, key[j], x[j], NULL) : rec_null_words(o, key[j], "unknown", NULL), label[j]);
+		/* the histogram: MC_BINS bins from min to max (one bin when they
+		 * meet; none without a value) */
 		h = hist ? rec_arr(hist, D->qname[k]) : NULL;
-		if (h) {
+		if (h && S.n) {
 			int nb = S.max > S.min ? MC_BINS : 1;
 			long count[MC_BINS] = { 0 };
-			double w = nb > 1 ? (S.max - S.min) / nb : 1;
+			/* (in halves when max - min is beyond a double: 1e308 and -1e308) */
+			double half = isfinite(S.max - S.min) ? 1 : 0.5, w = nb > 1 ? (S.max * half - S.min * half) / nb : 1;
 			for (long i = 0; i < D->n; i++)
 				if (isfinite(col[i])) {
-					int b = nb > 1 ? (int)((col[i] - S.min) / w) : 0;
-					count[b < nb ? b : nb - 1]++;
+					double t = nb > 1 ? (col[i] * half - S.min * half) / w : 0;
+					count[t >= nb ? nb - 1 : t > 0 ? (int)t : 0]++;
 				}
 			for (int b = 0; b < nb; b++) {
 				struct rec *row = rec_obj(h, NULL);
-				rec_num(row, "x", nb > 1 ? S.min + (b + 0.5) * w : S.min, D->qunit[k]);
+				rec_num(row, "x", nb > 1 ? (S.min * half + (b + 0.5) * w) / half : S.min, D->qunit[k]);
 				rec_int(row, "count", count[b]);
 			}
 		}
@@ -633,14 +684,12 @@ static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, dou
 			return st;
 		ncs = ks_target_corners(g.index, cs);
 		for (int m = 0; m < ncs; m++) {
-			int p = susp_point_index(v->corner[cs[m]].kind, g.point);
-			for (int j = 0; j < *nc; j++)
-				if (c[j].corner[0] == cs[m] && c[j].pt == p)
-					return ks_fail(err, KS_EINPUT, "%s: %s: %s.%s is given twice", a->cmd->name,
-						gram_opt_key(a->form, A_POINTS), ks_corner_names[cs[m]],
-						susp_layout(v->corner[cs[m]].kind)->pt[p]);
-			for (int ax = 0; ax < 3 && *nc < STUDY_MAXCOORDS; ax++)
-				c[(*nc)++] = (struct study_coord){ { cs[m], cs[m] }, 1, p, ax, isfinite(t) ? t : tol };
+			struct study_coord x = { { cs[m], cs[m] }, 1, susp_point_index(v->corner[cs[m]].kind, g.point), 0,
+				isfinite(t) ? t : tol };
+			if ((st = coord_once(a, gram_opt_key(a->form, A_POINTS), v, c, *nc, &x, 1, err)))
+				return st;
+			for (x.axis = 0; x.axis < 3 && *nc < STUDY_MAXCOORDS; x.axis++)
+				c[(*nc)++] = x;
 		}
 	}
 	return KS_OK;
@@ -729,7 +778,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	/* the finished prefix counts (Ctrl-C); its failures */
 	J.poll.n = done;
 	for (long i = 0; i < done; i++)
-		nfailed += !isfinite(J.val[(size_t)i * nq]);
+		nfailed += row_failed(J.val + (size_t)i * nq, nq);
 	solved = done - nfailed;
 	if (done > 0 && solved == 0) {
 		st = ks_fail(err, KS_ECLOSE, "%s: every one of the %ld samples failed (the first: %s); a smaller %s= may "
@@ -758,8 +807,11 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 			goto out;
 	}
 	r = rec_obj(NULL, NULL);
-	rec_label(rec_int(r, "samples", n), "samples");
+	/* the samples asked, and those done (solved + failed: what the
+	 * statistics are of; fewer after Ctrl-C) */
+	rec_label(rec_int(r, "samples", n), "samples asked");
 	rec_shard(r, s, first, last, "its samples");
+	rec_label(rec_int(r, "done", done), "samples done");
 	rec_label(rec_int(r, "solved", solved), "solved");
 	rec_label(rec_int(r, "failed", nfailed), "failed (left out)");
 	if (ff.item >= 0 && ff.item < first + done)
@@ -806,11 +858,20 @@ struct table {
 	double *v;      /* nrow x ncol, NaN: empty */
 };
 
-static int table_add_col(struct table *t, const char *k, size_t len)
+/* a column of key k (len bytes); -1 and why when it cannot be */
+static int table_add_col(struct table *t, const char *k, size_t len, char *why, size_t n)
 {
-	char (*nk)[64] = realloc(t->key, (size_t)(t->ncol + 1) * sizeof *nk);
-	if (!nk || len >= sizeof nk[0])
-		return -1;
+	char (*nk)[64];
+	if (len >= sizeof nk[0])
+		return snprintf(why, n, "a key of more than 63 bytes"), -1;
+	for (int j = 0; j < t->ncol; j++)
+		if (!strncmp(t->key[j], k, len) && !t->key[j][len])
+			return snprintf(why, n, "the column '%s' is given twice", t->key[j]), -1;
+	if (t->ncol >= ROWS_MAXCOLS)
+		return snprintf(why, n, "more than %d columns: mc writes at most %d (sample, %d quantities, %d "
+			"coordinates)", ROWS_MAXCOLS, ROWS_MAXCOLS, QTY_COUNT, STUDY_MAXCOORDS), -1;
+	if (!(nk = realloc(t->key, (size_t)(t->ncol + 1) * sizeof *nk)))
+		return snprintf(why, n, "out of memory"), -1;
 	t->key = nk;
 	memcpy(t->key[t->ncol], k, len);
 	t->key[t->ncol][len] = 0;
@@ -875,10 +936,8 @@ static int jsonl_row(struct json_tokener *tok, const char *line, size_t len, str
 	if (first) {
 		json_object_object_foreach(o, key, val) {
 			(void)val;
-			if (table_add_col(t, key, strlen(key)) < 0) {
-				snprintf(why, n, "a key of more than 63 bytes");
+			if (table_add_col(t, key, strlen(key), why, n) < 0)
 				goto out;
-			}
 		}
 		st = 0;
 		goto out;
@@ -919,18 +978,28 @@ out:
  * command's name, for the messages */
 static enum ks_status read_rows(FILE *f, const char *path, const char *mc, struct table *t, struct ks_err *err)
 {
-	char *line = NULL, why[160] = "";
-	size_t cap = 0;
-	ssize_t len;
+	char *line = malloc(ROWS_MAXLINE + 2), why[200] = "";
+	size_t len;
 	long lineno = 0;
 	int jsonl = rows_format(path) == ROWS_JSONL;
 	struct json_tokener *tok = jsonl ? json_tokener_new() : NULL;
 	enum ks_status st = KS_OK;
-	if (jsonl && !tok)
+	if ((jsonl && !tok) || !line) {
+		free(line);
+		if (tok)
+			json_tokener_free(tok);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	while ((len = getline(&line, &cap, f)) >= 0 && !st) {
+	}
+	/* a line at most ROWS_MAXLINE bytes and its end */
+	while (!st && fgets(line, ROWS_MAXLINE + 2, f)) {
 		double *row;
 		lineno++;
+		len = strlen(line);
+		if (len > ROWS_MAXLINE) {
+			snprintf(why, sizeof why, "a line of more than %d bytes: mc writes shorter ones", ROWS_MAXLINE);
+			st = KS_EINPUT;
+			break;
+		}
 		while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
 			line[--len] = 0;
 		if (!len)
@@ -938,8 +1007,7 @@ static enum ks_status read_rows(FILE *f, const char *path, const char *mc, struc
 		if (!jsonl && lineno == 1) {
 			for (char *p = line, *e; ; p = e + 1) {
 				e = strchr(p, ',');
-				if (table_add_col(t, p, e ? (size_t)(e - p) : strlen(p)) < 0) {
-					snprintf(why, sizeof why, "a header key of more than 63 bytes");
+				if (table_add_col(t, p, e ? (size_t)(e - p) : strlen(p), why, sizeof why) < 0) {
 					st = KS_EINPUT;
 					break;
 				}
@@ -969,8 +1037,12 @@ static enum ks_status read_rows(FILE *f, const char *path, const char *mc, struc
 			why[0] ? why : "numbers or empty cells, as many as the header's");
 	if (ferror(f))
 		return ks_fail(err, KS_EIO, "%s: cannot read: %s", path, strerror(errno));
+	if (t->ncol == 0)
+		return ks_fail(err, KS_EINPUT, "%s: empty: not a rows file of %s (a header and a row per sample)", path, mc);
 	if (t->ncol < 2 || strcmp(t->key[0], "sample"))
 		return ks_fail(err, KS_EINPUT, "%s: not a rows file of %s (its first column is not 'sample')", path, mc);
+	if (t->nrow == 0)
+		return ks_fail(err, KS_EINPUT, "%s: a header and no rows: no sample to summarise", path);
 	return KS_OK;
 }
 
@@ -1056,7 +1128,7 @@ static enum ks_status mc_summary(struct session *s, const struct cmd_args *a, st
 	for (long i = 0; i < t.nrow; i++) {
 		for (int k = 0; k < nq; k++)
 			val[i * nq + k] = t.v[i * t.ncol + qcol[k]];
-		failed += !isfinite(val[i * nq]);
+		failed += row_failed(val + i * nq, nq);
 	}
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "file", path), "rows of");
@@ -1220,6 +1292,16 @@ static enum ks_status doe_factor(struct session *s, const struct cmd_args *a, co
 	return st;
 }
 
+/* factor f[k] moves no coordinate that f[0 .. k-1] move */
+static enum ks_status factor_once(struct session *s, const struct cmd_args *a, const char *where, const struct factor *f,
+		int k, struct ks_err *err)
+{
+	struct study_coord c[DESIGN_MAXFACTORS];
+	for (int j = 0; j < k; j++)
+		c[j] = f[j].c;
+	return coord_once(a, where, &s->model.veh, c, k, &f[k].c, 0, err);
+}
+
 /* the factors from the words (POINT.AXIS FROM TO STEP ...) or the file */
 static enum ks_status doe_design(struct session *s, const struct cmd_args *a, struct factor *f, int *nf, long *lhs,
 		double *seed, struct design_file *df, const char **file, struct ks_err *err)
@@ -1246,12 +1328,14 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 			snprintf(from, sizeof from, "%.17g", df->factor[j].from);
 			snprintf(to, sizeof to, "%.17g", df->factor[j].to);
 			snprintf(step, sizeof step, "%.17g", df->factor[j].step);
-			if ((st = doe_factor(s, a, w, df->factor[j].has_step, *lhs, &f[(*nf)++], err))) {
-				char where[160];
-				snprintf(where, sizeof where, "%s: factors[%d]", *file, j + 1);
+			char where[160];
+			snprintf(where, sizeof where, "%s: factors[%d]", *file, j + 1);
+			if ((st = doe_factor(s, a, w, df->factor[j].has_step, *lhs, &f[*nf], err))) {
 				doe_prefix(a, err, where);
 				return st;
 			}
+			if ((st = factor_once(s, a, where, f, (*nf)++, err)))
+				return st;
 		}
 		return KS_OK;
 	}
@@ -1271,7 +1355,8 @@ static enum ks_status doe_design(struct session *s, const struct cmd_args *a, st
 				a->rest[i],
 				ks_doe_factor[1].name, ks_doe_factor[2].name, ks_doe_factor[3].name), err);
 		has_step = k == 4;
-		if ((st = doe_factor(s, a, w, has_step, *lhs, &f[(*nf)++], err)))
+		if ((st = doe_factor(s, a, w, has_step, *lhs, &f[*nf], err)) ||
+		    (st = factor_once(s, a, NULL, f, (*nf)++, err)))
 			return st;
 		i += k;
 	}
@@ -1366,7 +1451,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 		goto out;
 	}
 	for (long i = 0; i < done; i++)
-		nfailed += !isfinite(J.val[(size_t)i * nq]);
+		nfailed += row_failed(J.val + (size_t)i * nq, nq);
 	if (done > 0 && nfailed == done) {
 		st = ks_fail(err, KS_ECLOSE, "%s: every one of the %ld variants failed (the first: %s)", a->cmd->name, done,
 			ff.msg);
@@ -1391,8 +1476,9 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	rec_label(rec_str(r, "design", lhs ? "latin hypercube" : "full factorial"), "design");
 	if (file)
 		rec_label(rec_str(r, "file", file), "design file");
-	rec_label(rec_int(r, "variants", total), "variants");
+	rec_label(rec_int(r, "variants", total), "variants asked");
 	rec_shard(r, s, first, last, "its variants");
+	rec_label(rec_int(r, "done", done), "variants done");
 	rec_label(rec_int(r, "solved", done - nfailed), "solved");
 	rec_label(rec_int(r, "failed", nfailed), "failed");
 	if (ff.item >= 0 && ff.item < first + done)

@@ -363,10 +363,12 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "that move it most (Spearman's rank correlation). A sample that cannot be solved is counted and "
 	  "left out; if all fail, mc fails. rows= keeps every sample. With kinestat --shard K/N it solves "
 	  "the K-th of N contiguous shares of the samples. mc summary FILE gives the statistics of a rows "
-	  "file (of merged shards). Ctrl-C keeps the finished samples and says so. plot mc draws a histogram.",
+	  "file (of merged shards). Ctrl-C keeps the finished samples and says so: the record has the samples "
+	  "asked and those done (solved + failed). plot mc draws a histogram.",
 	  CMD_NEEDS_VEHICLE, cmd_mc, "form",
 	  FORMS( { .lead = "summary", .id = MC_SUMMARY, .pos = POS(FILE_(A_FILE, "FILE", 0)),
-	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines)" },
+	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines); a quantity "
+		      "without a value is unknown; at most mc's 245 columns, lines of 31360 bytes" },
 	    { .id = MC_RUN, .pos = POS({ "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT }),
 	      .opts = OPTS(&opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
 			&opt_study_ay, &opt_model),
@@ -375,11 +377,13 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "doe front.N3.z 650 700 10 rear.N3.x -1500 -1400 50 solves every combination (full factorial) "
 	  "of the factors' values FROM, FROM+STEP, ... TO; with lhs=N a Latin hypercube of N variants over "
 	  "the factors' ranges (STEP may be left out), drawn with seed=S. A factor on an axle moves both "
-	  "sides, mirrored. doe FILE.lua reads the design from a Lua file of data (run in the vehicle-file "
-	  "sandbox): return { factors = { {\"front.N3.z\", 650, 700, 10}, ... }, lhs = N, seed = S, "
-	  "quantities = {...} }. Each row has the variant, its factor values and the quantities; a variant "
-	  "that cannot be solved has none. rows= writes them; kinestat --shard K/N solves one share. Ctrl-C "
-	  "keeps the variants finished in order and says so.",
+	  "sides, mirrored; a coordinate may be a factor once (FL.N3.z twice, or front.N3.z and FL.N3.z, "
+	  "is refused, as a point given twice in mc's points=). doe FILE.lua reads the design from a Lua "
+	  "file of data (run in the vehicle-file sandbox): return { factors = { {\"front.N3.z\", 650, 700, "
+	  "10}, ... }, lhs = N, seed = S, quantities = {...} }. Each row has the variant, its factor values "
+	  "and the quantities; a variant that cannot be solved has none. rows= writes them; kinestat "
+	  "--shard K/N solves one share. Ctrl-C keeps the variants finished in order and says so (the "
+	  "variants asked and those done).",
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
 	  FORMS( { .pos = POS({ "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_REST_WORDS, NULL, A_DESIGN }),
 	      .opts = OPTS(&opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model) } ) },
@@ -669,11 +673,16 @@ int cmd_is_command(const char *line)
 	name[n] = 0;
 	if (!cmd_find(name))
 		return 0;
-	/* "corner = 3" or "help(...)" is Lua, not a command */
+	/* "corner = 3", "help(...)", "corner .x" or "corner:m()" is Lua, not a
+	 * command; a word that starts with a dot and is a number or a path
+	 * ("corner .5", "load ../v.lua") is the command's (in Lua a name is
+	 * never followed by a number, and "./" or "../" cannot follow one) */
 	line += n;
 	while (*line == ' ' || *line == '\t')
 		line++;
-	return !(*line == '=' || *line == '(' || *line == '.' || *line == ':' || *line == '[');
+	if (*line == '.')
+		return isdigit((unsigned char)line[1]) || line[1] == '/' || (line[1] == '.' && line[2] == '/');
+	return !(*line == '=' || *line == '(' || *line == ':' || *line == '[');
 }
 
 enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err)
