@@ -1,7 +1,9 @@
 /* unit_render_nan.c - a number that is not finite is never written as the C
- * library writes it ("-nan", "inf"): the table shows "-" (as for any number
- * it cannot show), also in a chart's key column printed to as many digits
- * as keep its rows apart (where it came out as "-nan"), and the JSON null. */
+ * library writes it ("-nan", "inf"): the table shows a NaN as "unknown" (a
+ * value that could not be computed, as compare and mc summary say) and an
+ * infinity as "-" (as for any number it cannot show), also in a chart's key
+ * column printed to as many digits as keep its rows apart (where it came out
+ * as "-nan"), and the JSON null. */
 #include "check.h"
 #include "record.h"
 #include "render.h"
@@ -34,12 +36,14 @@ int main(void)
 		struct rec *r = chart(bad[k]);
 		char *t = rec_to_table(r), *j = rec_to_json(r);
 		char name[96];
-		snprintf(name, sizeof name, "a chart's key column and a value %s: '-' in the table, null in the JSON",
-			k == 0 ? "0/0" : k == 1 ? "-(0/0)" : k == 2 ? "1/0" : "-1/0");
+		int nan = k < 2;
+		snprintf(name, sizeof name, "a chart's key column and a value %s: '%s' in the table, null in the JSON",
+			k == 0 ? "0/0" : k == 1 ? "-(0/0)" : k == 2 ? "1/0" : "-1/0", nan ? "unknown" : "-");
 		TEST(name) {
 			CHECK(t && j);
 			CHECK(t && !strstr(t, "nan") && !strstr(t, "inf"));
-			CHECK(t && strstr(t, "3.0000000000001") && strstr(t, " -   5.0500\n") && strstr(t, "3.5        -\n"));
+			CHECK(t && strstr(t, "3.0000000000001") && strstr(t, nan ? " unknown   5.0500\n" : " -   5.0500\n") &&
+				strstr(t, nan ? "3.5  unknown\n" : "3.5        -\n"));
 			CHECK(j && !strstr(j, "nan") && !strstr(j, "inf") && strstr(j, "{\"ay\":null,\"roll_deg\":5.05}") &&
 				strstr(j, "{\"ay\":3.5,\"roll_deg\":null}"));
 			if (check_current_failed)
