@@ -230,12 +230,25 @@ static inline void le_catch_fatal(void)
 	}
 }
 
+/* where a plain terminal's prompt, echo and Ctrl-C note go: standard
+ * output, or standard error when standard output is for machines (--json:
+ * every line of it one JSON value) */
+static FILE *le_plain_out;
+static inline FILE *le_term_out(void)
+{
+	return le_plain_out ? le_plain_out : stdout;
+}
+static inline void le_set_term_out(FILE *f)
+{
+	le_plain_out = f;
+}
+
 /* the callback interface in a plain terminal: readline reads and draws
  * itself; the caller polls standard input and calls le_cb_read() */
 static inline void le_cb_start_plain(const char *prompt, le_line_handler *handler)
 {
 	le_catch_fatal();
-	rl_outstream = stdout;
+	rl_outstream = le_term_out();
 	rl_getc_function = rl_getc;
 	rl_input_available_hook = NULL;
 	rl_redisplay_function = rl_redisplay;
@@ -255,8 +268,8 @@ static inline void le_cb_cancel(void);
 static inline void le_cb_interrupt_plain(const char *say, const char *prompt)
 {
 	le_cb_cancel();
-	fputs(say, stdout);
-	fflush(stdout);
+	fputs(say, le_term_out());
+	fflush(le_term_out());
 	rl_set_prompt(prompt);
 	rl_on_new_line();
 	rl_redisplay();

@@ -398,8 +398,8 @@ static int plain_confirm(struct session *s, const char *question)
 {
 	char ans[64];
 	(void)s;
-	fprintf(stdout, "kinestat: %s ", question);
-	fflush(stdout);
+	fprintf(le_term_out(), "kinestat: %s ", question);
+	fflush(le_term_out());
 	if (!fgets(ans, sizeof ans, stdin)) {
 		clearerr(stdin);
 		return 0;
@@ -505,7 +505,7 @@ static void on_plain_line(char *line)
 	le_cb_stop();
 	if (!line) {
 		eof = 1;
-		fputc('\n', stdout);
+		fputc('\n', le_term_out());
 		return;
 	}
 	le_history_add(line);
@@ -596,6 +596,8 @@ int repl_main(struct session *s, const struct options *o)
 	edit = dashboard || isatty(0);
 	if (edit) {
 		le_setup("kinestat", complete);
+		if (o->json)
+			le_set_term_out(stderr);
 		history_open();
 		atexit(history_close);   /* also after os.exit() in a script */
 	}

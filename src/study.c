@@ -116,7 +116,7 @@ static int cmp_double(const void *a, const void *b)
 void study_stats(const double *x, int n, struct study_stats *out)
 {
 	double *v = malloc((size_t)(n > 0 ? n : 1) * sizeof *v), s = 0, ss = 0;
-	int m = 0;
+	int m = 0, e = 0;
 	memset(out, 0, sizeof *out);
 	if (!v)
 		abort();
@@ -129,6 +129,17 @@ void study_stats(const double *x, int n, struct study_stats *out)
 		return;
 	}
 	qsort(v, (size_t)m, sizeof *v, cmp_double);
+	/* values so large that their differences or squares would overflow
+	 * (near 1e308) are worked on scaled by a power of two, exactly, and
+	 * scaled back: every statistic of finite values is finite */
+	{
+		double big = fmax(fabs(v[0]), fabs(v[m - 1]));
+		if (big > 0x1p500) {
+			frexp(big, &e);
+			for (int i = 0; i < m; i++)
+				v[i] = ldexp(v[i], -e);
+		}
+	}
 	/* about the median: equal values give their value and sd 0 exactly */
 	for (int i = 0; i < m; i++)
 		s += v[i] - v[m / 2];
@@ -142,6 +153,14 @@ void study_stats(const double *x, int n, struct study_stats *out)
 		double h = (m - 1) * study_pcts[k] / 100;
 		int lo = (int)floor(h);
 		out->p[k] = lo + 1 < m ? v[lo] + (h - lo) * (v[lo + 1] - v[lo]) : v[m - 1];
+	}
+	if (e) {
+		out->mean = ldexp(out->mean, e);
+		out->sd = ldexp(out->sd, e);
+		out->min = ldexp(out->min, e);
+		out->max = ldexp(out->max, e);
+		for (int k = 0; k < 5; k++)
+			out->p[k] = ldexp(out->p[k], e);
 	}
 	free(v);
 }

@@ -14,7 +14,10 @@ local function str(s, i)
       local e = s:sub(j + 1, j + 1)
       local map = { ['"'] = '"', ["\\"] = "\\", ["/"] = "/", b = "\b", f = "\f", n = "\n", r = "\r", t = "\t" }
       if map[e] then out[#out + 1] = map[e]; j = j + 2
-      elseif e == "u" then out[#out + 1] = utf8.char(tonumber(s:sub(j + 2, j + 5), 16)); j = j + 6
+      elseif e == "u" then
+        local h = s:match("^%x%x%x%x", j + 2)
+        if not h then err(s, j, "bad \\u escape") end
+        out[#out + 1] = utf8.char(tonumber(h, 16)); j = j + 6
       else err(s, j, "bad escape") end
     elseif c:byte() < 32 then err(s, j, "control character in string")
     else out[#out + 1] = c; j = j + 1 end
@@ -57,9 +60,23 @@ function value(s, i)
   elseif s:sub(i, i + 4) == "false" then return false, i + 5
   elseif s:sub(i, i + 3) == "null" then return M.null, i + 4
   else
-    local num = s:match("^-?%d+%.?%d*[eE]?[-+]?%d*", i)
-    if not num or num == "" or not tonumber(num) then err(s, i, "unexpected character") end
-    return tonumber(num), i + #num
+    -- a number as RFC 8259 has it: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][-+]?[0-9]+)?
+    local j = i
+    if s:sub(j, j) == "-" then j = j + 1 end
+    if s:sub(j, j) == "0" then j = j + 1
+    elseif s:find("^[1-9]", j) then j = select(2, s:find("^%d+", j)) + 1
+    else err(s, i, "unexpected character") end
+    if s:sub(j, j) == "." then
+      local _, e = s:find("^%d+", j + 1)
+      if not e then err(s, j, "no digit after the decimal point") end
+      j = e + 1
+    end
+    if s:find("^[eE]", j) then
+      local _, e = s:find("^[-+]?%d+", j + 1)
+      if not e then err(s, j, "no digit in the exponent") end
+      j = e + 1
+    end
+    return tonumber(s:sub(i, j - 1)), j
   end
 end
 M.null = setmetatable({}, { __tostring = function() return "null" end })

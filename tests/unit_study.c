@@ -11,6 +11,7 @@
 #include "quantities.h"
 #include "study.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <time.h>
 
@@ -172,6 +173,30 @@ int main(void)
 			x[i] = 0.1 + 0.2;
 		study_stats(x, 10, &S);
 		CHECK(S.sd == 0 && S.mean == x[0]);
+	}
+
+	TEST("study_stats: values near the largest double (their differences overflow) have finite statistics") {
+		const double x[] = { 1.7e308, -1.7e308, 9e307, -5e307, 1.2e308 };
+		long double mean = 0, ss = 0;
+		struct study_stats S;
+		/* the figures in long double, whose range holds the sums */
+		for (int i = 0; i < 5; i++)
+			mean += x[i];
+		mean /= 5;
+		for (int i = 0; i < 5; i++)
+			ss += ((long double)x[i] - mean) * ((long double)x[i] - mean);
+		study_stats(x, 5, &S);
+		CHECK(S.n == 5);
+		CHECK(isfinite(S.mean) && isfinite(S.sd));
+		CHECK_NEAR(S.mean / 1e307, (double)(mean / 1e307L), 1e-12);
+		CHECK_NEAR(S.sd / 1e307, (double)(sqrtl(ss / 4) / 1e307L), 1e-12);
+		CHECK(S.min == -1.7e308 && S.max == 1.7e308);
+		/* sorted: -1.7e308 -5e307 9e307 1.2e308 1.7e308; p50 the middle one,
+		 * p1 and p5 0.04 and 0.2 of the way from the first to the second */
+		CHECK(S.p[2] == 9e307);
+		CHECK_NEAR(S.p[0] / 1e307, -17 + 0.04 * (-5 + 17), 1e-12);
+		CHECK_NEAR(S.p[1] / 1e307, -17 + 0.2 * (-5 + 17), 1e-12);
+		CHECK(isfinite(S.p[4]) && S.p[4] <= 1.7e308);
 	}
 
 	TEST("study_ranks, study_rank_corr: ties share their mean rank; monotone gives +-1") {

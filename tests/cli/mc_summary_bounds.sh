@@ -53,11 +53,15 @@ refused() { expect_exit 1 "$KS" -v "$V" -e "mc summary $T/$1"
 summed() { expect_exit 0 "$KS" -v "$V" -e "mc summary $T/$1"; expect_out_match "^samples +$2\$"; }
 # values at the edge of a double (1e308 and -1e308: max - min overflows):
 # no crash (a bin was (int)NaN), 30 bins from min to max (9e306 wide: bins
-# 0, 22 and 29), a mean beyond a double unknown in the chart's title too
+# 0, 22 and 29), and the mean and sd of the three, which a double holds
+# (5.6667e307, 1.4012e308: their sums and squares are worked out scaled)
 printf 'sample,roll_deg,d_FL_N3_z_mm\n1,1e308,1\n2,-1e308,2\n3,1.7e308,-1\n' > "$T/huge.csv"
 expect_exit 0 "$KS" -v "$V" -e "mc summary $T/huge.csv" -e 'plot mc roll to=terminal' -e "export mc roll $T/h.csv"
 expect_out_match '^ +min +-1\.0000e\+308$'
-expect_out_match '^title +roll of 3 samples: mean unknown, sd unknown deg$'
+expect_out_match '^    mean +5\.6667e\+307$'
+expect_out_match '^    standard deviation +1\.4012e\+308$'
+out | unwrap | grep -Eq '^title +roll of 3 samples: mean 5\.66667e\+307, sd 1\.401e\+308 deg$' ||
+  fail "the chart's title: $(out | unwrap | grep '^title')"
 out | grep -Eq 'nan|inf' && fail "nan or inf in the table: $(out | grep -E 'nan|inf' | head -3)"
 [ "$(wc -l < "$T/h.csv")" = 31 ] && [ "$(awk -F, '$2 != 0 { printf "%s ", $0 }' "$T/h.csv")" = 'value,count -9.55e+307,1 1.025e+308,1 1.655e+308,1 ' ] ||
   fail "the histogram of 1e308, -1e308, 1.7e308: $(awk -F, '$2 != 0' "$T/h.csv" | tr '\n' ' ')"
