@@ -86,7 +86,9 @@ cols 244 > "$T/cols244.csv"
 summed cols244.csv 1
 # 200,000 columns and a row of them (1.4 MB), and a line without an end
 # (3 MB): refused at once, in a memory limit far below what they took
-awk 'BEGIN { s = "sample"; for (i = 1; i <= 200000; i++) s = s ",q" i; print s; s = "1"; for (i = 1; i <= 200000; i++) s = s ","; print s }' > "$T/wide.csv"
+# (written a column at a time: a string grown 200,000 times costs minutes)
+awk 'BEGIN { printf "sample"; for (i = 1; i <= 200000; i++) printf ",q%d", i; printf "\n1"
+  for (i = 1; i <= 200000; i++) printf ","; printf "\n" }' > "$T/wide.csv"
 head -c 3000000 /dev/zero | tr '\0' 1 > "$T/long.csv"
 # (a sanitizer build reserves more address space than any limit: no limit
 # there; the probe without the sanitizer's report file)
