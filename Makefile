@@ -1,27 +1,49 @@
 # kinestat - a plain Makefile.  `make check` and `make run` install what is
 # missing (scripts/install-deps), build and test or start the workbench.
+# Everything it makes goes under build/ (O): the program build/kinestat,
+# the objects beside their sources' places (build/src/core/screw.o), the
+# libraries, the unit tests and benchmarks (build/tests/), the generated
+# vocabulary and man pages; the tree itself only holds sources.
 PREFIX  ?= /usr/local
 DESTDIR ?=
 BINDIR   = $(PREFIX)/bin
-MANDIR   = $(PREFIX)/share/man/man1
-# the vehicles, scripts and lessons, found by name from any directory (src/datadir.h)
+MANDIR   = $(PREFIX)/share/man
+# the vehicles, scripts and lessons, found by name from any directory (src/cmd/datadir.h)
 DATADIR  = $(PREFIX)/share/kinestat
+
+# $(call changed,STAMP,TEXT): FORCE when the file STAMP does not hold TEXT
+# (read, never written, while the Makefile is read), else nothing: a
+# stamp's rule with it as its prerequisite writes TEXT only when it changed
+changed = $(if $(filter-out x$(subst $(space),_,$(strip $(shell cat $1 2>/dev/null))),x$(subst $(space),_,$(strip $2))),FORCE)
+space := $(subst ,, )
+
+# O: where everything is built; make asan, make ubsan and make fuzz build
+# the same sources under build/asan/, build/ubsan/ and build/fuzz/ with
+# SANFLAGS
+O       ?= build/
+SANFLAGS =
 
 CC      ?= cc
 CFLAGS  ?= -O2 -g
 # CPPFLAGS, LDFLAGS and LDLIBS are the user's too: honoured on every compile and link
 WARN     = -std=c11 -Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-prototypes
-PKGS     = lua5.4 readline ncursesw lapacke nlopt json-c
-# recursive (=) so that pkg-config runs after the dependencies are installed
-PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
-ALL_CPPFLAGS = -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 -Isrc $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS)) $(CPPFLAGS)
+# the libraries, each asked of pkg-config by itself (one that is missing
+# is named, and leaves the others' flags alone); recursive (=), so that
+# pkg-config runs after the dependencies are installed
+PKGS       = lua5.4 readline ncursesw lapacke nlopt json-c
+PKG_CFLAGS = $(foreach p,$(PKGS),$(shell pkg-config --cflags $p 2>/dev/null))
+# the layers, each a folder: the core, the command layer, the front ends
+# (tests/cli/layers.sh holds them to it)
+LAYER_DIRS   = src/core src/cmd src/front
+ALL_CPPFLAGS = -D_DEFAULT_SOURCE -D_XOPEN_SOURCE=700 $(LAYER_DIRS:%=-I%) \
+               $(filter-out -D_XOPEN_SOURCE=600,$(PKG_CFLAGS)) $(CPPFLAGS)
 # Linked at a fixed address (not position-independent), unless PIE=1: a
 # position-independent program has its pointers in static data relocated
 # at every start, each page of them a page fault, a tenth of a corner 3.0
-# run (README, Speed).  Either way with full RELRO (-z now): every library
-# function bound at start and the table of their addresses (the GOT)
-# read-only after, so that it cannot be overwritten at its known address.
-# The user's CFLAGS and LDFLAGS come after, and win.
+# run (man/guide/speed.md).  Either way with full RELRO (-z now): every
+# library function bound at start and the table of their addresses (the
+# GOT) read-only after, so that it cannot be overwritten at its known
+# address.  The user's CFLAGS and LDFLAGS come after, and win.
 PIE        ?= 0
 PIE_CFLAGS  = $(if $(filter 1,$(PIE)),-fPIE,-fno-pie)
 PIE_LDFLAGS = $(if $(filter 1,$(PIE)),-pie,-no-pie) -Wl,-z,relro,-z,now
@@ -29,110 +51,117 @@ PIE_LDFLAGS = $(if $(filter 1,$(PIE)),-pie,-no-pie) -Wl,-z,relro,-z,now
 ALL_CFLAGS = $(WARN) $(PIE_CFLAGS) $(CFLAGS) $(SANFLAGS) -MMD -MP
 LINK       = $(CC) $(PIE_CFLAGS) $(CFLAGS) $(SANFLAGS) $(PIE_LDFLAGS) $(LDFLAGS)
 # Linked statically, so that a process starts as fast as a C program that
-# does nothing (README, Speed): Lua, readline, ncurses and json-c from their
-# .a files, and the reference LAPACK/BLAS (liblapack-dev, libblas-dev: their
-# own directories, since the liblapack.a alternative may be OpenBLAS's),
-# without the Fortran run-time library: the one routine of it that they
-# call is in src/linalg.c.  Only the C library and libm are loaded at
-# start; NLopt (no .a in Debian) is opened by name when an optimisation
-# first runs (src/nlopt_loader.c), its name the SONAME of the libnlopt.so
-# the compiler finds.
+# does nothing (man/guide/speed.md): Lua, readline, ncurses and json-c from
+# their .a files, and the reference LAPACK/BLAS (liblapack-dev,
+# libblas-dev: their own directories, since the liblapack.a alternative
+# may be OpenBLAS's), without the Fortran run-time library: the one routine
+# of it that they call is in src/core/linalg.c.  Only the C library and
+# libm are loaded at start; NLopt (no .a in Debian) is opened by name when
+# an optimisation first runs (src/core/nlopt_loader.c), its name the
+# SONAME of the libnlopt.so the compiler finds.
 MULTIARCH   = $(shell $(CC) -print-multiarch)
 LAPACK_LIBS = /usr/lib/$(MULTIARCH)/liblapacke.a /usr/lib/$(MULTIARCH)/lapack/liblapack.a \
               /usr/lib/$(MULTIARCH)/blas/libblas.a
-LIBS       = -Wl,-Bstatic $(shell pkg-config --libs lua5.4 readline ncursesw json-c) -Wl,-Bdynamic \
-             $(LAPACK_LIBS) -static-libgcc -pthread -lm -ldl $(LDLIBS)
+LIBS       = -Wl,-Bstatic $(foreach p,lua5.4 readline ncursesw json-c,$(shell pkg-config --libs $p 2>/dev/null)) \
+             -Wl,-Bdynamic $(LAPACK_LIBS) -static-libgcc -pthread -lm -ldl $(LDLIBS)
 NLOPT_SONAME = $(or $(shell objdump -p "$$($(CC) -print-file-name=libnlopt.so)" 2>/dev/null | \
                  sed -n 's/^ *SONAME *//p'),libnlopt.so.0)
-$(O)src/nlopt_loader.o: ALL_CPPFLAGS += -DKS_NLOPT_SONAME='"$(NLOPT_SONAME)"'
+$(O)src/core/nlopt_loader.o: ALL_CPPFLAGS += -DKS_NLOPT_SONAME='"$(NLOPT_SONAME)"'
 # the unit tests that compare with NLopt run directly link it
-TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt)
-
-# O: where the objects and programs go; empty, here; make asan and make
-# ubsan build the same sources under build/asan/ and build/ubsan/ with
-# SANFLAGS, leaving the objects here alone
-O        =
-SANFLAGS =
+TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt 2>/dev/null)
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
-       roll_stiffness wheel_loads roll_report nlopt_loader optimize model record quantities geometry travel steering \
+       roll_stiffness wheel_loads roll_report nlopt_loader optimize model quantities geometry travel steering \
        study parallel plausible
 # the command layer: session, grammar, commands, records, renderers, charts,
-# the vehicle-file loader and the Chrono importer; no curses, no readline,
-# calls only the core
-LAYER = sbuf file_replace render_json render_table session grammar vocab commands cmd_model cmd_analysis cmd_opt \
-        cmd_plot cmd_sweep chart range plot lua_vehicle vocab_lua chrono_json chrono
-# issue 12: import chrono
-LAYER += cmd_import
-# issue 11: compliance
-LAYER += cmd_rollstiff
-# issue 10: geometry, travel, steer
-LAYER += cmd_geometry
-# issue 13: sens, mc, doe
-LAYER += cmd_study
-# issue 14: baseline and compare, save keeping comments, teaching, installed data
-LAYER += cmd_whatif lua_scan save_patch cmd_teach datadir
+# the vehicle-file loader, the Chrono importer, what-if and teaching, the
+# installed data; no curses, no readline, calls only the core
+CMD = record sbuf file_replace render_json render_table session grammar vocab commands warnings cmd_model \
+      cmd_analysis cmd_opt cmd_plot cmd_sweep chart range plot lua_vehicle chrono_json chrono cmd_import \
+      cmd_rollstiff cmd_geometry cmd_study cmd_whatif lua_scan save_patch cmd_teach datadir
 # the front ends, on top
 FRONT = output lua_api repl tui main
 
-CORE_OBJ  = $(CORE:%=$(O)src/%.o)
-LAYER_OBJ = $(LAYER:%=$(O)src/%.o)
-FRONT_OBJ = $(FRONT:%=$(O)src/%.o)
-LIB       = $(O)src/libkinestat.a
-CMDLIB    = $(O)src/libkscmd.a
+CORE_OBJ  = $(CORE:%=$(O)src/core/%.o)
+CMD_OBJ   = $(CMD:%=$(O)src/cmd/%.o) $(O)src/cmd/vocab_bytecode.o
+FRONT_OBJ = $(FRONT:%=$(O)src/front/%.o)
+LIB       = $(O)libkinestat.a
+CMDLIB    = $(O)libkscmd.a
+KS        = $(O)kinestat
+MAN_PAGES = $(O)man/kinestat.1
 
-.PHONY: all check test run bench install uninstall clean deps asan ubsan
+.PHONY: all check test run bench install uninstall clean deps asan ubsan FORCE
 
-all: kinestat man/kinestat.1
+all: $(KS) $(MAN_PAGES)
 
 deps:
 	@sh scripts/install-deps
 
+# every library kinestat builds on, by its name when it is missing (a
+# missing one would otherwise show as a header the compiler cannot find);
+# before any compile (an order-only prerequisite: it rebuilds nothing)
+.PHONY: pkgs
+pkgs:
+	@for p in $(PKGS); do pkg-config --exists $$p || { \
+	  echo "$$p is missing: run make deps (scripts/install-deps installs what kinestat needs)" >&2; \
+	  missing=1; }; done; [ -z "$$missing" ]
+
 $(LIB): $(CORE_OBJ)
 	$(AR) rcs $@ $(CORE_OBJ)
 
-$(CMDLIB): $(LAYER_OBJ)
-	$(AR) rcs $@ $(LAYER_OBJ)
+$(CMDLIB): $(CMD_OBJ)
+	$(AR) rcs $@ $(CMD_OBJ)
 
-$(O)kinestat: $(FRONT_OBJ) $(CMDLIB) $(LIB)
+$(KS): $(FRONT_OBJ) $(CMDLIB) $(LIB)
 	$(LINK) -o $@ $(FRONT_OBJ) $(CMDLIB) $(LIB) $(LIBS)
 
-$(O)src/%.o: src/%.c
+$(O)src/%.o: src/%.c | pkgs
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
 
 # the vehicle-file vocabulary, embedded in the binary as Lua bytecode
 # (luac5.4, of the package that gives liblua5.4.a): loading it costs a
 # tenth of parsing it, at every start.  Without its debug information (-s:
-# 8 KB of bytecode, not 12: 4 page faults fewer): a vehicle file's messages name
-# the file's own lines, which the file's chunk keeps
+# 8 KB of bytecode, not 12: 4 page faults fewer): a vehicle file's messages
+# name the file's own lines, which the file's chunk keeps
 LUAC ?= luac5.4
-src/vocab_lua.c: lua/vehicle.lua
-	$(LUAC) -s -o src/vocab_lua.luac $<
+$(O)src/cmd/vocab_bytecode.c: lua/vehicle.lua
+	@mkdir -p $(@D)
+	$(LUAC) -s -o $(@D)/vocab.luac $<
 	@{ echo '/* generated from lua/vehicle.lua by make (luac): do not edit */'; \
 	   echo 'const unsigned char ks_vocab_luac[] = {'; \
-	   od -An -v -tx1 src/vocab_lua.luac | sed -e 's/ *\([0-9a-f][0-9a-f]\)/0x\1,/g'; \
+	   od -An -v -tx1 $(@D)/vocab.luac | sed -e 's/ *\([0-9a-f][0-9a-f]\)/0x\1,/g'; \
 	   echo '};'; \
 	   echo 'const unsigned long ks_vocab_luac_size = sizeof ks_vocab_luac;'; } > $@
-	@rm -f src/vocab_lua.luac
+	@rm -f $(@D)/vocab.luac
+$(O)src/cmd/vocab_bytecode.o: $(O)src/cmd/vocab_bytecode.c | pkgs
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
 
-# the man page: its COMMANDS section comes from the command table
-man/kinestat.1: man/kinestat.1.in kinestat src/datadir.flags
-	./kinestat --help-roff > man/commands.roff.tmp
-	sed -e '/^@COMMANDS@$$/{r man/commands.roff.tmp' -e 'd;}' -e 's|@DATADIR@|$(DATADIR)|g' \
+# the man page: its COMMANDS section comes from the command table, its
+# FILES from DATADIR (made again when that changes: the stamp's rule runs
+# when make builds, never while the Makefile is read)
+$(O)man/kinestat.1: man/kinestat.1.in $(KS) $(O)datadir.flags
+	@mkdir -p $(@D)
+	$(KS) --help-roff > $(@D)/commands.roff.tmp
+	sed -e '/^@COMMANDS@$$/{r $(@D)/commands.roff.tmp' -e 'd;}' -e 's|@DATADIR@|$(DATADIR)|g' \
 	  -e 's|@NLOPT_SONAME@|$(NLOPT_SONAME)|g' man/kinestat.1.in > $@
-	rm -f man/commands.roff.tmp
+	rm -f $(@D)/commands.roff.tmp
+$(O)datadir.flags: $(call changed,$(O)datadir.flags,$(DATADIR))
+	@mkdir -p $(@D)
+	@echo '$(strip $(DATADIR))' > $@
 
 # ---- tests and benchmarks ------------------------------------------------
 # every tests/unit*.c is a C test program linked with the command layer and
-# the core (not with the front ends)
+# the core (not with the front ends), built as build/tests/unit*
 UNIT_SRC = $(wildcard tests/unit*.c)
 UNIT_BIN = $(UNIT_SRC:tests/%.c=$(O)tests/%)
 # every tests/bench_*.c is a benchmark program (make bench runs tests/bench.sh)
 BENCH_SRC = $(wildcard tests/bench_*.c)
-BENCH_BIN = $(BENCH_SRC:.c=)
-TEST_BIN = $(UNIT_BIN) $(BENCH_BIN)
+BENCH_BIN = $(BENCH_SRC:tests/%.c=$(O)tests/%)
+TEST_BIN  = $(UNIT_BIN) $(BENCH_BIN)
+.PHONY: tests
+tests: $(UNIT_BIN)
 
 # (an object among a test's prerequisites, its variant of a core file, is
 # linked before the libraries, and so in place of theirs)
@@ -141,45 +170,47 @@ $(O)tests/unit%: tests/unit%.c $(CMDLIB) $(LIB)
 	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(filter %.o,$^) $(CMDLIB) $(LIB) $(TEST_LIBS)
 
 # unit_layout: the core with one corner type more (tests/layout_row.h)
-$(O)tests/out/suspension_row.o: src/suspension.c
+$(O)tests/variants/suspension_row.o: src/core/suspension.c | pkgs
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"../tests/layout_row.h"' -c -o $@ src/suspension.c
-$(O)tests/unit_layout: $(O)tests/out/suspension_row.o
+	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"layout_row.h"' -c -o $@ src/core/suspension.c
+$(O)tests/unit_layout: $(O)tests/variants/suspension_row.o
 
 # unit_nlopt_missing: the core and the layer with a loader that looks for
 # NLopt under another name, as on a machine without it
-$(O)tests/out/nlopt_missing.o: src/nlopt_loader.c
+$(O)tests/variants/nlopt_missing.o: src/core/nlopt_loader.c | pkgs
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_NLOPT_SONAME='"libnlopt-missing.so.0"' -c -o $@ src/nlopt_loader.c
-$(O)tests/unit_nlopt_missing: $(O)tests/out/nlopt_missing.o
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -DKS_NLOPT_SONAME='"libnlopt-missing.so.0"' -c -o $@ src/core/nlopt_loader.c
+$(O)tests/unit_nlopt_missing: $(O)tests/variants/nlopt_missing.o
 
-tests/bench_%: tests/bench_%.c $(CMDLIB) $(LIB)
+$(O)tests/bench_%: tests/bench_%.c $(CMDLIB) $(LIB)
+	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) $(PIE_LDFLAGS) $(LDFLAGS) -o $@ $< $(CMDLIB) $(LIB) $(LIBS)
 
-ifneq ($(O),)
-# an out-of-tree build is redone when its flags change
-$(CORE_OBJ) $(LAYER_OBJ) $(FRONT_OBJ) $(UNIT_BIN) $(O)kinestat: $(O)flags
-$(O)flags: FORCE
+# a C program that does nothing, started as kinestat is (tests/bench.sh)
+$(O)tests/nop: tests/nop.c
 	@mkdir -p $(@D)
-	@echo 'PIE=$(PIE) $(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' | cmp -s - $@ || \
-	  echo 'PIE=$(PIE) $(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)' > $@
-else
-# the build in the tree is redone when PIE changes (the stamp is brought up
-# to date as the Makefile is read)
-PIE_STAMP := $(shell { echo '$(PIE)' | cmp -s - src/pie.flags || echo '$(PIE)' > src/pie.flags; } 2>/dev/null)
-$(CORE_OBJ) $(LAYER_OBJ) $(FRONT_OBJ) tests/out/suspension_row.o tests/out/nlopt_missing.o: src/pie.flags
-endif
-.PHONY: FORCE
+	$(CC) $(CFLAGS) -o $@ tests/nop.c
 
--include $(CORE_OBJ:.o=.d) $(LAYER_OBJ:.o=.d) $(FRONT_OBJ:.o=.d) $(UNIT_BIN:=.d) $(BENCH_BIN:=.d) \
-	$(O)tests/out/suspension_row.d $(O)tests/out/nlopt_missing.d
+# a build is redone when its flags change: the stamp is written anew (when
+# make builds, never while the Makefile is read) only when what it holds
+# differs from the flags now, so that a build with the same flags, and
+# make -n, find everything up to date
+FLAGS_NOW = PIE=$(PIE) $(CPPFLAGS) $(CFLAGS) $(SANFLAGS) $(LDFLAGS) $(LDLIBS)
+$(CORE_OBJ) $(CMD_OBJ) $(FRONT_OBJ) $(TEST_BIN) $(KS) $(O)tests/variants/suspension_row.o \
+  $(O)tests/variants/nlopt_missing.o: $(O)flags
+$(O)flags: $(call changed,$(O)flags,$(FLAGS_NOW))
+	@mkdir -p $(@D)
+	@echo '$(strip $(FLAGS_NOW))' > $@
+
+-include $(CORE_OBJ:.o=.d) $(CMD_OBJ:.o=.d) $(FRONT_OBJ:.o=.d) $(UNIT_BIN:=.d) $(BENCH_BIN:=.d) \
+	$(O)tests/variants/suspension_row.d $(O)tests/variants/nlopt_missing.d
 
 # make check: the normal build and every test, then the sanitizer pass; the
-# builds on every core unless make was given -j; the fuzz targets (issue
-# 15) build on the core the tests leave idle, and run last
+# builds on every core unless make was given -j; the fuzz targets build on
+# the core the tests leave idle, and run last
 JOBS = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 1))
 check: deps
-	@$(MAKE) --no-print-directory $(JOBS) all $(UNIT_BIN)
+	@$(MAKE) --no-print-directory $(JOBS) all tests
 	@mkdir -p build/fuzz; \
 	  { $(MAKE) --no-print-directory JOBS=-j1 fuzz-build > build/fuzz/build.log 2>&1; echo $$? > build/fuzz/build.rc; } & \
 	  sh tests/run; rc=$$?; wait; [ $$rc = 0 ]
@@ -202,46 +233,34 @@ asan ubsan: deps
 	@$(MAKE) --no-print-directory $(JOBS) O=build/$@/ SANFLAGS="$(SAN_$@)" build/$@/kinestat $(UNIT_SRC:tests/%.c=build/$@/tests/%)
 	@CC="$(CC)" SANFLAGS="$(SAN_$@)" sh tests/sanitize $@
 
-test: all $(UNIT_BIN)
+test: all tests
 	@sh tests/run
 
 run: deps
 	@$(MAKE) --no-print-directory all
-	./kinestat vehicles/zhou2020.lua
+	$(KS) vehicles/zhou2020.lua
 
 bench: deps
-	@$(MAKE) --no-print-directory all $(BENCH_BIN) tests/out/nop
+	@$(MAKE) --no-print-directory all $(BENCH_BIN) $(O)tests/nop
 	@sh tests/bench.sh
 
-# a C program that does nothing, started as kinestat is (tests/bench.sh)
-tests/out/nop: tests/nop.c
-	@mkdir -p tests/out
-	$(CC) $(CFLAGS) -o $@ tests/nop.c
-
 install: all
-	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)
-	install -m 755 kinestat $(DESTDIR)$(BINDIR)/kinestat
-	install -m 644 man/kinestat.1 $(DESTDIR)$(MANDIR)/kinestat.1
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1
+	install -m 755 $(KS) $(DESTDIR)$(BINDIR)/kinestat
+	install -m 644 $(O)man/kinestat.1 $(DESTDIR)$(MANDIR)/man1/kinestat.1
 	install -d $(DESTDIR)$(DATADIR)/vehicles $(DESTDIR)$(DATADIR)/scripts/lessons
 	install -m 644 vehicles/*.lua $(DESTDIR)$(DATADIR)/vehicles
 	install -m 644 scripts/*.lua $(DESTDIR)$(DATADIR)/scripts
 	install -m 644 scripts/lessons/*.lua $(DESTDIR)$(DATADIR)/scripts/lessons
 
 uninstall:
-	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/kinestat.1
+	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/man1/kinestat.1
 	rm -rf $(DESTDIR)$(DATADIR)
 
-# the installed data's place is said in the man page (the program finds it
-# beside itself, src/datadir.h): the page is made again when PREFIX changes
-# (the stamp is brought up to date as the Makefile is read)
-DATADIR_STAMP := $(shell { echo '$(DATADIR)' | cmp -s - src/datadir.flags || echo '$(DATADIR)' > src/datadir.flags; })
-
 clean:
-	rm -f kinestat src/*.o src/*.d src/datadir.flags src/pie.flags $(LIB) $(CMDLIB) src/vocab_lua.c src/vocab_lua.luac man/kinestat.1 \
-	  $(TEST_BIN) $(TEST_BIN:=.d) tests/out/nop
-	rm -rf tests/out build
+	rm -rf build
 
-# ---- fuzzing (issue 15) ------------------------------------------------------
+# ---- fuzzing ---------------------------------------------------------------
 # The fuzz targets of tests/fuzz (libFuzzer, so clang): the vehicle loader
 # and the command line, built with the core and the command layer in
 # build/fuzz/ under AddressSanitizer and UBSan.  make fuzz runs each for
@@ -273,11 +292,11 @@ build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CMDLIB) $(LIB)
 -include $(FUZZ_TARGETS:%=build/fuzz/fuzz_%.d)
 
 # ---- charts ----------------------------------------------------------------
-# the README's charts, drawn from the live computation by gnuplot
+# the guide's charts, drawn from the live computation by gnuplot
 .PHONY: charts
-charts: kinestat
+charts: $(KS)
 	@mkdir -p man/figures
-	./kinestat -v vehicles/zhou2020.lua \
+	$(KS) -v vehicles/zhou2020.lua \
 	  -e 'plot gradient 0 7 to man/figures/gradient.png size 800x500' \
 	  -e 'plot geometry to man/figures/geometry.png size 1000x750' \
 	  -e 'export gradient 0 7 man/figures/gradient.csv' \

@@ -1,6 +1,6 @@
 -- vehicle.lua - the vocabulary of kinestat vehicle files.
 --
--- Loaded by kinestat (src/lua_vehicle.c) into a trusted environment; the
+-- Loaded by kinestat (src/cmd/lua_vehicle.c) into a trusted environment; the
 -- vehicle file itself runs in a sandbox that sees only these constructors
 -- and a few safe libraries.  Each constructor checks its table and returns a
 -- plain table for the C side; errors name the file and line of the call.

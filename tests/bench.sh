@@ -1,10 +1,10 @@
 #!/bin/sh
-# tests/bench.sh - every benchmark: the tests/bench_* programs, then whole
+# tests/bench.sh - every benchmark: the build/tests/bench_* programs, then whole
 # processes timed here.  Prints figures; asserts nothing about time.
 cd "$(dirname "$0")/.." || exit 1
 # one core: the last one (core 0 takes more of the machine's interrupts here)
 pin() { if command -v taskset >/dev/null 2>&1; then taskset -c "$(($(nproc) - 1))" "$@"; else "$@"; fi; }
-for b in tests/bench_*; do
+for b in build/tests/bench_*; do
   case $b in *.c|*.h) continue;; esac
   [ -x "$b" ] || continue
   pin "$b"
@@ -17,17 +17,17 @@ proc_ms() { # proc_ms RUNS CMD...: mean wall time of CMD in ms
   while [ $i -lt "$runs" ]; do "$@" >/dev/null 2>&1; i=$((i + 1)); done
   t1=$(now_ns); echo "scale=3; ($t1 - $t0) / $runs / 1000000" | bc 2>/dev/null || echo "$(( (t1 - t0) / runs / 1000000 ))"
 }
-printf '%-48s %12s ms     (target 20 ms)\n' "process: kinestat -e 'analyze 3.0'" "$(proc_ms 50 ./kinestat -v vehicles/zhou2020.lua -e 'analyze 3.0')"
+printf '%-48s %12s ms     (target 20 ms)\n' "process: kinestat -e 'analyze 3.0'" "$(proc_ms 50 build/kinestat -v vehicles/zhou2020.lua -e 'analyze 3.0')"
 # kinestat -e 'corner 3.0' against a C program that does nothing, started
 # the same way (the loop above), in alternating rounds so that both see the
 # same machine; the ratio's target is 2 (issue 13)
-if [ -x tests/out/nop ]; then
+if [ -x build/tests/nop ]; then
   tk=0; tn=0; r=0
   while [ $r -lt 10 ]; do
     t0=$(now_ns); i=0
-    while [ $i -lt 10 ]; do ./kinestat -v vehicles/zhou2020.lua -e 'corner 3.0' >/dev/null 2>&1; i=$((i + 1)); done
+    while [ $i -lt 10 ]; do build/kinestat -v vehicles/zhou2020.lua -e 'corner 3.0' >/dev/null 2>&1; i=$((i + 1)); done
     t1=$(now_ns); i=0
-    while [ $i -lt 10 ]; do tests/out/nop >/dev/null 2>&1; i=$((i + 1)); done
+    while [ $i -lt 10 ]; do build/tests/nop >/dev/null 2>&1; i=$((i + 1)); done
     t2=$(now_ns)
     tk=$((tk + t1 - t0)); tn=$((tn + t2 - t1)); r=$((r + 1))
   done

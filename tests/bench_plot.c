@@ -43,14 +43,14 @@ int main(void)
 		{ "sweep ay 0 7 0.1", "100 ms", 20 },
 		{ "sweep front.N3 z 600 750 1", "50 ms", 20 },
 		{ "sweep front.N3 z 600 750 1 corner", "-", 5 },
-		{ "export gradient 0 7 0.5 tests/out/bench_plot.csv", "-", 20 },
-		{ "export geometry tests/out/bench_plot.csv", "-", 50 },
-		{ "plot gradient 0 7 to tests/out/bench_plot.png", "-", 3 }, /* gnuplot included */
+		{ "export gradient 0 7 0.5 build/tests/out/bench_plot.csv", "-", 20 },
+		{ "export geometry build/tests/out/bench_plot.csv", "-", 50 },
+		{ "plot gradient 0 7 to build/tests/out/bench_plot.png", "-", 3 }, /* gnuplot included */
 	};
 	struct ks_err err;
 	struct rec *r = NULL;
 
-	mkdir("tests/out", 0777);
+	mkdir("build/tests/out", 0777);
 	session_init(&s);
 	if (cmd_exec(&s, "load vehicles/zhou2020.lua", &r, &err)) {
 		fprintf(stderr, "%s\n", err.msg);

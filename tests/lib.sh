@@ -2,7 +2,7 @@
 # KS is the binary under test; each test file is a shell script that exits 0
 # when every check passed and prints "FAIL ..." lines otherwise.
 # (tests/run sets KS to the sanitizer build in the sanitizer pass.)
-KS=${KS:-./kinestat}
+KS=${KS:-build/kinestat}
 V=${V:-vehicles/zhou2020.lua}
 fails=0
 # absolute paths, for tests that change directory (exported: the tests' Lua reads them)
@@ -25,7 +25,7 @@ line_of() { awk -v re="$2" '{ c = $0; sub(/--.*/, "", c) } c ~ re { print NR; ex
 # test touches the user's history or configuration)
 scratch() { T=$(mktemp -d "/tmp/ks_$1.XXXXXX"); trap 'rm -rf "$T"' EXIT
   export HOME="$T" KINESTAT_HISTORY="$T/history"; }
-mkdir -p tests/out
+mkdir -p build/tests/out
 fail() { echo "     FAIL: $*"; fails=$((fails + 1)); }
 # expect_exit CODE CMD... : run CMD, compare exit status
 expect_exit() { want=$1; shift; "$@" >/tmp/ks_out.$$ 2>/tmp/ks_err.$$; got=$?

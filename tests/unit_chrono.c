@@ -46,8 +46,9 @@ static void replace_all(char *text, size_t n, const char *a, const char *b)
 	free(out);
 }
 
-/* a copy of DATA/from in tests/out with a replaced by b (and a2 by b2);
- * the data directory's file names made to resolve from there */
+/* a copy of DATA/from in build/tests/out with a replaced by b (and a2 by b2);
+ * the data directory's file names made to resolve from there (their
+ * parents' search reaches the tree's top, tests/data/chrono/...) */
 static const char *variant(const char *from, const char *name, const char *a, const char *b, const char *a2,
 		const char *b2)
 {
@@ -56,7 +57,7 @@ static const char *variant(const char *from, const char *name, const char *a, co
 	FILE *f;
 	size_t n;
 	snprintf(src, sizeof src, DATA "%s", from);
-	snprintf(path, sizeof path, "tests/out/%s", name);
+	snprintf(path, sizeof path, "build/tests/out/%s", name);
 	if (!(f = fopen(src, "r")))
 		return NULL;
 	n = fread(text, 1, sizeof text - 1, f);
@@ -67,7 +68,7 @@ static const char *variant(const char *from, const char *name, const char *a, co
 	replace_all(text, sizeof text, a, b);
 	if (a2)
 		replace_all(text, sizeof text, a2, b2);
-	replace_all(text, sizeof text, "\"chrono/", "\"data/chrono/");
+	replace_all(text, sizeof text, "\"chrono/", "\"tests/data/chrono/");
 	if (!(f = fopen(path, "w")))
 		return NULL;
 	fputs(text, f);
@@ -239,7 +240,7 @@ static void test_vehicle(void)
 		CHECK(strstr(info.vehicle_note, "chassis not taken: inertias (Components[0], Components[1])") != NULL);
 	}
 	TEST("save: an imported vehicle is written and loads back identically") {
-		CHECK(fixture_round_trip(&v, "tests/out/chrono_saved.lua", &back) == KS_OK);
+		CHECK(fixture_round_trip(&v, "build/tests/out/chrono_saved.lua", &back) == KS_OK);
 		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
 		CHECK(back.mass == v.mass && !memcmp(back.cg, v.cg, sizeof v.cg));
 	}
@@ -346,9 +347,9 @@ static void test_bad(void)
 	TEST("bad vehicle file: a suspension file not found, or an error in one, names the files and the key") {
 		static const struct { const char *to; enum ks_status st; const char *msg; } cases[] = {
 			{ "chrono/NoSuchLink.json", KS_EIO,
-			  "\"Axles\"[1].\"Suspension Input File\": 'data/chrono/NoSuchLink.json' not found" },
+			  "\"Axles\"[1].\"Suspension Input File\": 'tests/data/chrono/NoSuchLink.json' not found" },
 			{ "chrono/bad_type.json", KS_EINPUT,
-			  "\"Axles\"[1]: tests/data/chrono/bad_type.json: \"Spring\".\"Spring Coefficient\"" },
+			  "\"Axles\"[1]: ./tests/data/chrono/bad_type.json: \"Spring\".\"Spring Coefficient\"" },
 		};
 		struct chrono_options o = { -1, 300, NULL, NULL };
 		for (int i = 0; i < 2; i++) {
@@ -385,7 +386,7 @@ static void test_hostile(void)
 		CHECK(v.name && !strcmp(v.name, "li\\178k"));
 		CHECK(!strcmp(info.vehicle_name, "li\\178k"));
 		CHECK(strstr(info.warning, "veh_latin1.json: \"Name\": byte 3 is not UTF-8 text: taken as 'li\\178k'") != NULL);
-		CHECK(fixture_round_trip(&v, "tests/out/chrono_latin1.lua", &back) == KS_OK);
+		CHECK(fixture_round_trip(&v, "build/tests/out/chrono_latin1.lua", &back) == KS_OK);
 		CHECK(back.name && !strcmp(back.name, "li\\178k"));
 		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
 	}

@@ -40,8 +40,8 @@ int main(void)
 		CHECK(susp_point_index((enum susp_kind)kind, "rod3_inner") == 8);
 	}
 	TEST("layout: a vehicle file uses the new type by its constructor and aliases") {
-		CHECK(fixture_write("tests/out/five_rods.lua", file_text) == 0);
-		CHECK(vfile_load("tests/out/five_rods.lua", &v, &err) == KS_OK);
+		CHECK(fixture_write("build/tests/out/five_rods.lua", file_text) == 0);
+		CHECK(vfile_load("build/tests/out/five_rods.lua", &v, &err) == KS_OK);
 		CHECK((int)v.corner[KS_RL].kind == kind && (int)v.corner[KS_RR].kind == kind);
 	}
 	TEST("layout: the new type's S_H, ratio and K are the multi-link's (paper example, rear)") {
@@ -54,7 +54,7 @@ int main(void)
 			CHECK_NEAR(scr_reciprocal(k.c[KS_RL].wrench[w], k.c[KS_RL].S_H), 0, 1e-9);
 	}
 	TEST("layout: save writes the new type and it loads back identically") {
-		CHECK(fixture_round_trip(&v, "tests/out/five_rods_saved.lua", &back) == KS_OK);
+		CHECK(fixture_round_trip(&v, "build/tests/out/five_rods_saved.lua", &back) == KS_OK);
 		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
 	}
 	return check_report();

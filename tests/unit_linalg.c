@@ -1,4 +1,4 @@
-/* unit_linalg.c - the fixed-size null space and solves of src/linalg.c
+/* unit_linalg.c - the fixed-size null space and solves of src/core/linalg.c
  * against LAPACK (dgesvd, dgecon) on the paper's constraint wrenches and on
  * matrices of known singular values, well and badly conditioned. */
 #include "check.h"
@@ -275,7 +275,7 @@ static void stopped_inside_lapack(void)
 }
 
 /* An illegal argument comes back as INFO < 0, printing nothing and ending
- * nothing (src/linalg.c: what LAPACK calls back); dgesvd's own Fortran
+ * nothing (src/core/linalg.c: what LAPACK calls back); dgesvd's own Fortran
  * string concatenation is ours too, and its SVD exact. */
 static void test_callbacks(void)
 {

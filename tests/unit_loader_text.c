@@ -80,21 +80,21 @@ int main(void)
 	}
 	TEST("an error on line 3 after a '#' first line: the same file and line both ways") {
 		static const char t[] = "#!/usr/bin/env kinestat\nlocal x = 1\nreturn vehicle { mass = , }\n";
-		both("tests/out/unit_text_hash.lua", t, sizeof t - 1, a, b);
+		both("build/tests/out/unit_text_hash.lua", t, sizeof t - 1, a, b);
 		CHECK(!strcmp(a, b));
-		CHECK(!strncmp(a, "tests/out/unit_text_hash.lua:3: ", 32));
+		CHECK(!strncmp(a, "build/tests/out/unit_text_hash.lua:3: ", 38));
 	}
 	TEST("a byte order mark: the same both ways") {
 		static const char t[] = "\xEF\xBB\xBF\nerror('at two')\n";
-		both("tests/out/unit_text_bom.lua", t, sizeof t - 1, a, b);
+		both("build/tests/out/unit_text_bom.lua", t, sizeof t - 1, a, b);
 		CHECK(!strcmp(a, b));
-		CHECK(!strcmp(a, "tests/out/unit_text_bom.lua:2: at two"));
+		CHECK(!strcmp(a, "build/tests/out/unit_text_bom.lua:2: at two"));
 	}
 	TEST("a compiled chunk is refused, naming the file") {
 		static const char t[] = "\033Lua";
-		both("tests/out/unit_text_luac.lua", t, sizeof t - 1, a, b);
+		both("build/tests/out/unit_text_luac.lua", t, sizeof t - 1, a, b);
 		CHECK(!strcmp(a, b));
-		CHECK(!strcmp(a, "tests/out/unit_text_luac.lua: a compiled Lua chunk (the output of luac), not the text of "
+		CHECK(!strcmp(a, "build/tests/out/unit_text_luac.lua: a compiled Lua chunk (the output of luac), not the text of "
 			"a vehicle file"));
 	}
 	TEST("a parse that needs more than 64 MiB is refused, naming the file") {
@@ -104,9 +104,9 @@ int main(void)
 		memcpy(t, "local s = \"", 11);
 		memset(t + 11, 'x', n);
 		memcpy(t + 11 + n, "\"\nreturn s\n", 11);
-		both("tests/out/unit_text_big.lua", t, n + 22, a, b);
+		both("build/tests/out/unit_text_big.lua", t, n + 22, a, b);
 		CHECK(!strcmp(a, b));
-		CHECK(!strcmp(a, "tests/out/unit_text_big.lua: the vehicle file uses too much memory (more than 64 MiB)"));
+		CHECK(!strcmp(a, "build/tests/out/unit_text_big.lua: the vehicle file uses too much memory (more than 64 MiB)"));
 		free(t);
 	}
 	free(paper);

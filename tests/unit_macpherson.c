@@ -259,7 +259,7 @@ static void test_geometry(void)
 /* vehicles/macpherson.lua with one line replaced */
 static const char *variant(const char *from, const char *to)
 {
-	static char path[] = "tests/out/macpherson_bad.lua";
+	static char path[] = "build/tests/out/macpherson_bad.lua";
 	char text[8192], out[8192];
 	FILE *f = fopen("vehicles/macpherson.lua", "r");
 	size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
@@ -331,7 +331,7 @@ static void test_save(void)
 {
 	TEST("save: a MacPherson vehicle is written with macpherson{} and loads back identically") {
 		struct vehicle back;
-		CHECK(fixture_round_trip(&mac, "tests/out/macpherson_saved.lua", &back) == KS_OK);
+		CHECK(fixture_round_trip(&mac, "build/tests/out/macpherson_saved.lua", &back) == KS_OK);
 		CHECK(!memcmp(back.corner, mac.corner, sizeof mac.corner));
 		CHECK(!memcmp(back.box, mac.box, sizeof mac.box));
 	}

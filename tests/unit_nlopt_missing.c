@@ -1,6 +1,6 @@
 /* unit_nlopt_missing.c - NLopt not installed: the core and the command
  * layer linked with a loader that looks for a library of another name
- * (tests/out/nlopt_missing.o, the Makefile), so that opening it fails as on
+ * (build/tests/out/nlopt_missing.o, the Makefile), so that opening it fails as on
  * a machine without libnlopt.  Every optimisation says so, naming the
  * library; the model stays as it was; everything else works. */
 #include "check.h"

@@ -466,11 +466,11 @@ static double analyzed_K(const struct vehicle *v, const double x[6], double *rat
  * analyze's K. */
 static void test_steered(void)
 {
-	static const char *const files[3] = { "vehicles/zhou2020.lua", "tests/out/opt_arm.lua", "vehicles/macpherson.lua" };
+	static const char *const files[3] = { "vehicles/zhou2020.lua", "build/tests/out/opt_arm.lua", "vehicles/macpherson.lua" };
 	static const char *const field = "spring_on = \"carrier\",";
 	static const double rack[2] = { 20, -30 };
 	struct ks_err err;
-	FILE *f = fopen("tests/out/opt_arm.lua", "w"), *in = fopen("vehicles/zhou2020.lua", "r");
+	FILE *f = fopen("build/tests/out/opt_arm.lua", "w"), *in = fopen("vehicles/zhou2020.lua", "r");
 	{
 		/* the paper's vehicle with its front strut on the lower arm */
 		char text[8192], *at;

@@ -577,8 +577,8 @@ static void test_camber(void)
 	const double paper_K[2] = { 22.187, 21.210 }, paper_ratio[2] = { 0.8600, 0.8408 };
 
 	pose_identity(&id);
-	variants("tests/out/cambered.lua", 2, from, to);
-	if (vfile_load("tests/out/cambered.lua", &cam, &err)) {
+	variants("build/tests/out/cambered.lua", 2, from, to);
+	if (vfile_load("build/tests/out/cambered.lua", &cam, &err)) {
 		printf("cannot load the cambered vehicle: %s\n", err.msg);
 		exit(1);
 	}
@@ -714,7 +714,7 @@ static void bad_file(const char *name, const char *from, const char *to, const c
 	char path[128], where[160];
 	struct vehicle v;
 	struct ks_err err;
-	snprintf(path, sizeof path, "tests/out/geometry_%s.lua", name);
+	snprintf(path, sizeof path, "build/tests/out/geometry_%s.lua", name);
 	variant(path, from, to);
 	/* the line of the field at fault: the one the variant changed */
 	snprintf(where, sizeof where, "%s:%d: front corner %s: ", path, line_of(from), corner);
@@ -753,11 +753,11 @@ static void test_files(void)
 		struct ks_err err;
 		FILE *f;
 		CHECK(steer_set(&paper, KS_FRONT, 12.5, &v, &err) == KS_OK);
-		f = fopen("tests/out/geometry_steered.lua", "w");
+		f = fopen("build/tests/out/geometry_steered.lua", "w");
 		CHECK(f && vfile_write(f, &v) == 0);
 		if (f)
 			fclose(f);
-		CHECK(vfile_load("tests/out/geometry_steered.lua", &back, &err) == KS_OK);
+		CHECK(vfile_load("build/tests/out/geometry_steered.lua", &back, &err) == KS_OK);
 		CHECK(!memcmp(back.corner, v.corner, sizeof v.corner));
 		CHECK_NEAR(back.corner[KS_FR].rack, 12.5, 0);
 	}

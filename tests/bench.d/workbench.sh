@@ -13,7 +13,7 @@ if command -v tmux >/dev/null 2>&1; then
   # wb_session KEYS...: one dashboard session on the paper's vehicle
   wb_session() {
     rm -f "$wb_tmp/t" "$wb_tmp/t0"
-    WB new-session -d -x 120 -y 40 "date +%s%N > $wb_tmp/t0; exec env KINESTAT_HISTORY= KINESTAT_TIMING=$wb_tmp/t TERM=screen ./kinestat vehicles/zhou2020.lua"
+    WB new-session -d -x 120 -y 40 "date +%s%N > $wb_tmp/t0; exec env KINESTAT_HISTORY= KINESTAT_TIMING=$wb_tmp/t TERM=screen build/kinestat vehicles/zhou2020.lua"
     WB send-keys "$@" 'quit!' Enter   # (quit! : the changes unsaved, quit would ask)
     i=0; while [ ! -s "$wb_tmp/t" ] && [ $i -lt 300 ]; do sleep 0.05; i=$((i + 1)); done
     WB kill-server 2>/dev/null

@@ -1,10 +1,10 @@
 # analyze: the paper's numerical example as a table and as JSON (paper example)
 . tests/lib.sh
 expect_exit 0 $KS -v $V -e 'analyze 3.0' --json
-out > tests/out/analyze.json
+out > build/tests/out/analyze.json
 ks_lua <<'LUA' || fail "analyze JSON does not hold the paper example's figures"
 local json = dofile("tests/json.lua")
-local f = assert(io.open("tests/out/analyze.json")); local lines = {}
+local f = assert(io.open("build/tests/out/analyze.json")); local lines = {}
 for l in f:lines() do lines[#lines + 1] = l end
 assert(#lines == 1, "one JSON document on one line, got " .. #lines)
 local r = json.decode(lines[1])

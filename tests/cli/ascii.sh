@@ -38,7 +38,7 @@ done
 # the sources spell no non-ASCII character in a string (\u, \U, octal or hex
 # above 127; "\\u" is JSON's escape, written out; a comparison with input's
 # bytes, the byte-order mark a vehicle file may start with, is no output)
-esc=$(grep -n -P '(^|[^\\])(\\\\)*\\(u[0-9a-fA-F]{4}|U[0-9a-fA-F]{8}|x[89a-fA-F][0-9a-fA-F]|[23][0-7][0-7])' src/*.c src/*.h |
+esc=$(grep -n -P '(^|[^\\])(\\\\)*\\(u[0-9a-fA-F]{4}|U[0-9a-fA-F]{8}|x[89a-fA-F][0-9a-fA-F]|[23][0-7][0-7])' src/*/*.c src/*/*.h |
   grep -v 'memcmp(' | head -3)
 [ -z "$esc" ] || fail "a non-ASCII character spelled in src: $esc"
 finish

@@ -35,10 +35,10 @@ grep -q 'FAIL' "$T/pass.out" && fail "pass: a FAIL line: $(cat "$T/pass.out")"
 # the runner counts the stray failure of a unit program
 mkdir -p "$T/tree/tests"
 cp tests/run "$T/tree/tests/run"
-cp "$T/stray" "$T/tree/tests/unit_stray"
+mkdir -p "$T/tree/build/tests"; cp "$T/stray" "$T/tree/build/tests/unit_stray"
 sh "$T/tree/tests/run" > "$T/run.out" 2>&1
 rc=$?
 [ $rc = 1 ] || fail "tests/run with a stray failed check: exit $rc, want 1"
-grep -q '^FAIL tests/unit_stray$' "$T/run.out" || fail "tests/run does not report the unit program: $(cat "$T/run.out")"
+grep -q '^FAIL build/tests/unit_stray$' "$T/run.out" || fail "tests/run does not report the unit program: $(cat "$T/run.out")"
 [ "$(tail -n 1 "$T/run.out")" = "1 passed, 1 failed, 0 skipped" ] || fail "tests/run's last line: $(tail -n 1 "$T/run.out")"
 finish

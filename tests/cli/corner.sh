@@ -1,11 +1,11 @@
 # corner: steady-state cornering to equilibrium (cornering table, issue 3)
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'corner 3.0' -e 'spring RR off' -e 'corner 3.0' -e 'spring RR on' -e 'corner 3.0' -e 'corner 3 model=linkage check'
-out > tests/out/corner.jsonl
+out > build/tests/out/corner.jsonl
 ks_lua <<'LUA' || fail "corner JSON does not hold the cornering table figures"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/corner.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/corner.jsonl") do r[#r + 1] = json.decode(l) end
 assert(#r == 6, "six JSON lines, got " .. #r)
 local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.6g, want %.6g", what, a, b)) end
 local a, off, back, lk = r[1], r[3], r[5], r[6]
@@ -42,9 +42,9 @@ expect_err_match "unknown model 'adams' \(accepted: paper, linkage\)"
 expect_exit 1 $KS -v $V -e 'spring XX off'
 expect_err_match "spring: unknown axle or corner 'XX' \\(accepted: front, rear, FL, FR, RL, RR\\); usage: spring AXLE_OR_CORNER off\\|on\\|RATE"
 # a failing corner names the corner, AY and iteration, and leaves the model and the last result
-printf 'corner 3\ncorner 20\nshow result\n' | $KS --plain --json -v $V > tests/out/corner20.out 2> tests/out/corner20.err
-grep -Eq '^kinestat: corner: at AY = 20 m/s\^2: iteration [0-9]+: (front|rear) corner (FL|FR|RL|RR): cannot close' tests/out/corner20.err || fail "corner 20: $(cat tests/out/corner20.err)"
-[ "$(sed -n 1p tests/out/corner20.out)" = "$(sed -n 2p tests/out/corner20.out)" ] || fail "failed corner changed the last result"
+printf 'corner 3\ncorner 20\nshow result\n' | $KS --plain --json -v $V > build/tests/out/corner20.out 2> build/tests/out/corner20.err
+grep -Eq '^kinestat: corner: at AY = 20 m/s\^2: iteration [0-9]+: (front|rear) corner (FL|FR|RL|RR): cannot close' build/tests/out/corner20.err || fail "corner 20: $(cat build/tests/out/corner20.err)"
+[ "$(sed -n 1p build/tests/out/corner20.out)" = "$(sed -n 2p build/tests/out/corner20.out)" ] || fail "failed corner changed the last result"
 # spring front sets both sides; rates
 expect_exit 0 $KS -v $V --json -e 'spring front 45' -e 'analyze'
 out | sed -n 2p | grep -q '"FR":{[^}]*"ks":45' || fail "spring front 45 did not reach FR"

@@ -32,5 +32,5 @@ LUA
 # a batch that runs on after it, and the man page says so
 expect_exit 0 "$KS" -v "$V" --json -e 'corner 3 maxiter=1' -e 'show result'
 [ "$(out | sed -n 1p)" = "$(out | sed -n 2p)" ] || fail "defect 19: show result is not the unconverged corner"
-grep -q 'converged: no, with a warning' man/kinestat.1 || fail "defect 19: the man page does not say what maxiter returns"
+grep -q 'converged: no, with a warning' build/man/kinestat.1 || fail "defect 19: the man page does not say what maxiter returns"
 finish

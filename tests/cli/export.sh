@@ -1,7 +1,7 @@
 # export: a CSV for every chart, its header the record's columns, its rows
 # counted in the record; export needs no gnuplot (issue 6)
 . tests/lib.sh
-D=tests/out/export.$$
+D=build/tests/out/export.$$
 mkdir -p $D
 charts='roll springs cg gradient|0|2|0.5 geometry geometry|rear geometry|RR sweep'
 set -- -v $V --json -e 'corner 3 model=linkage' -e 'sweep front.N1 y 600 700 25'

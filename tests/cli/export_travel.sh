@@ -2,7 +2,7 @@
 # the column names; the columns the QUANTITY words name, else the K&C sheet's
 # (issue 10)
 . tests/lib.sh
-o=tests/out/export_travel
+o=build/tests/out/export_travel
 mkdir -p $o
 expect_exit 0 $KS -v $V --json -e "export travel front -80 80 2 $o/kc.csv" -e "export travel FL -10 10 5 K camber_gain scrub $o/q.csv" \
   -e "export steer -10 10 5 $o/steer.csv" -e 'travel FL -80 80 2' -e "export travel FL 290 320 10 $o/reach.csv"
@@ -15,10 +15,10 @@ grep -q '^0,[^,]*,[^,]*,$' $o/steer.csv || fail "straight ahead the Ackermann is
 ks_lua <<'LUA' || fail "export writes the rows of travel"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/export_travel/out.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/export_travel/out.jsonl") do r[#r + 1] = json.decode(l) end
 assert(r[1].exported == "travel" and r[1].rows == 81 and r[5].rows == 2)
 local rows, i = r[4].rows, 0
-for l in io.lines("tests/out/export_travel/kc.csv") do
+for l in io.lines("build/tests/out/export_travel/kc.csv") do
   if i > 0 then
     local t, c, toe, rc = l:match("^([^,]+),([^,]+),([^,]+),([^,]+)$")
     local row = rows[i]

@@ -13,9 +13,9 @@ grep -E '^clang .* -c ' "$T/all" > "$T/cc"
 [ "$(wc -l < "$T/cc")" -ge 30 ] || fail "fewer than 30 clang compiles: $(head -c 300 "$T/all")"
 grep -v -- '-fsanitize=fuzzer-no-link,address,undefined .* -c -o build/fuzz/src/' "$T/cc" | head -n 1 | grep . &&
   fail "a fuzz compile outside build/fuzz/ or without the sanitizers"
-grep -Eq -- '-o build/fuzz/src/(repl|tui|main|output|lua_api)\.o' "$T/cc" && fail "a front end in the fuzz build"
+grep -Eq -- '-o build/fuzz/src/front/' "$T/cc" && fail "a front end in the fuzz build"
 for t in vehicle cmdline; do
-  grep -Eq "^clang .*-fsanitize=fuzzer .*-o build/fuzz/fuzz_$t tests/fuzz/fuzz_$t\.c build/fuzz/src/libkscmd\.a build/fuzz/src/libkinestat\.a" "$T/all" ||
+  grep -Eq "^clang .*-fsanitize=fuzzer .*-o build/fuzz/fuzz_$t tests/fuzz/fuzz_$t\.c build/fuzz/libkscmd\.a build/fuzz/libkinestat\.a" "$T/all" ||
     fail "no link of build/fuzz/fuzz_$t with libFuzzer and the fuzz build's libraries"
 done
 # the runner refuses what it does not know

@@ -4,11 +4,11 @@
 # of travel, a symmetric vehicle, the defaults and the virtual kingpin said
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'geometry' -e 'geometry FL' -e 'geometry rear'
-out > tests/out/geometry.jsonl
+out > build/tests/out/geometry.jsonl
 ks_lua <<'LUA' || fail "geometry JSON"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/geometry.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/geometry.jsonl") do r[#r + 1] = json.decode(l) end
 local g, fl_only, rear = r[1], r[2], r[3]
 local function near(got, want, tol, what)
   assert(type(got) == "number" and math.abs(got - want) <= tol, string.format("%s = %s, want %.6g", what, tostring(got), want))
@@ -72,15 +72,15 @@ expect_out_match '^signs +ISO 8855 axes'
 awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "geometry: a line wider than 80 columns"
 
 # spring on the arm: the strut on the lower arm (0.6775 / 13.771) against the carrier (0.8600 / 22.187), and the roll each gives
-sed 's/spring_on = "carrier"/spring_on = "lower_arm"/' $V > tests/out/geometry_arm.lua
-expect_exit 0 $KS -v tests/out/geometry_arm.lua --json -e 'geometry FL' -e 'corner 3.0' -e 'corner 3.0 model=linkage check'
-out > tests/out/geometry_arm.jsonl
+sed 's/spring_on = "carrier"/spring_on = "lower_arm"/' $V > build/tests/out/geometry_arm.lua
+expect_exit 0 $KS -v build/tests/out/geometry_arm.lua --json -e 'geometry FL' -e 'corner 3.0' -e 'corner 3.0 model=linkage check'
+out > build/tests/out/geometry_arm.jsonl
 expect_exit 0 $KS -v $V --json -e 'corner 3.0' -e 'corner 3.0 model=linkage'
-out >> tests/out/geometry_arm.jsonl
+out >> build/tests/out/geometry_arm.jsonl
 ks_lua <<'LUA' || fail "spring on the arm through geometry and corner"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/geometry_arm.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/geometry_arm.jsonl") do r[#r + 1] = json.decode(l) end
 local function near(got, want, tol, what) assert(math.abs(got - want) <= tol, string.format("%s = %.6g, want %.6g", what, got, want)) end
 local arm, arm_c, arm_l, car_c, car_l = r[1].corners.FL, r[2], r[3], r[4], r[5]
 assert(arm.spring_on == "lower_arm")
@@ -93,17 +93,17 @@ near(car_c.roll_deg, 3.0526, 5e-4, "roll, strut on the carrier, model paper")
 near(car_l.roll_deg, 2.7950, 5e-4, "roll, strut on the carrier, model linkage")
 LUA
 # opt honours it too: the arm's K before the search is 13.77
-expect_exit 0 $KS -v tests/out/geometry_arm.lua --json -e 'opt strut front'
+expect_exit 0 $KS -v build/tests/out/geometry_arm.lua --json -e 'opt strut front'
 grep -Eq '"K_before":13\.771[0-9]*,"K_after"' /tmp/ks_out.$$ || fail "opt does not start from the arm's K 13.77: $(head -c 300 /tmp/ks_out.$$)"
 
 # the defaults: a file without wheel_center and spindle, and a tyre radius of its own on the rear
 sed -e '/wheel_center = {1360/d' -e 's/    wheel_center = {-1340, 760, 300}, spindle = {-1340, 660, 300},.*/    tyre_radius = 320,/' \
-  $V > tests/out/geometry_defaults.lua
-expect_exit 0 $KS -v tests/out/geometry_defaults.lua --json -e 'geometry'
-out > tests/out/geometry_defaults.jsonl
+  $V > build/tests/out/geometry_defaults.lua
+expect_exit 0 $KS -v build/tests/out/geometry_defaults.lua --json -e 'geometry'
+out > build/tests/out/geometry_defaults.jsonl
 ks_lua <<'LUA' || fail "geometry says when a corner takes the defaults"
 local json = dofile("tests/json.lua")
-local g = json.decode(io.open("tests/out/geometry_defaults.jsonl"):read("l"))
+local g = json.decode(io.open("build/tests/out/geometry_defaults.jsonl"):read("l"))
 assert(g.corners.FL.wheel_center_given == false and g.corners.FL.spindle_given == false)
 assert(g.corners.RL.tyre_radius_mm == 320 and g.corners.RL.wheel_center[3] == 320 and g.corners.FL.tyre_radius_mm == 300)
 assert(g.notes.defaults:find("FL, FR: no wheel_center: the wheel centre W is the contact point raised by the tyre radius " ..

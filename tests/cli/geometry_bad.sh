@@ -6,7 +6,7 @@
 # live model unchanged (a session goes on with the design geometry); never
 # a NaN
 . tests/lib.sh
-d=tests/out/geometry_bad
+d=build/tests/out/geometry_bad
 mkdir -p $d
 # bad NAME SED-SCRIPT: the paper's file with one change
 bad() { sed "$2" $V > $d/$1.lua; }
@@ -51,7 +51,7 @@ grep -q "^kinestat: travel: FL wheel travel 400 mm (bump): beyond the linkage's 
 ks_lua <<'LUA' || fail "the model after the failures"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/geometry_bad/session.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/geometry_bad/session.jsonl") do r[#r + 1] = json.decode(l) end
 assert(#r == 4, "four lines succeeded, got " .. #r)
 local before, reach, after, veh = r[1], r[2], r[3], r[4]
 -- the travel across the reach kept its rows and said where it stopped

@@ -17,11 +17,11 @@ sed -e 's/spindle = {1360, 670, 300}/spindle = {1360, 670, 302}/' \
 grep -q 'spindle = {1360, 670, 302}' $C && grep -q 'spindle = {-1336, 660, 297.5}' $C || fail "the cambered variant of $V"
 expect_exit 0 $KS -v $C --json -e 'geometry' -e 'travel FL -0.5 0.5 0.5' -e 'travel RL -0.5 0.5 0.5' -e 'analyze' \
   -e 'show corners'
-out > tests/out/geometry_camber.jsonl
+out > build/tests/out/geometry_camber.jsonl
 ks_lua <<'LUA' || fail "static camber: K at the design position"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/geometry_camber.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/geometry_camber.jsonl") do r[#r + 1] = json.decode(l) end
 local g, tf, tr, an, sc = r[1], r[2], r[3], r[4], r[5]
 local function near(got, want, tol, what)
   assert(type(got) == "number" and math.abs(got - want) <= tol,

@@ -29,7 +29,7 @@ grep -q '/opt/ks/share/kinestat/vehicles' "$d/opt/ks/share/man/man1/kinestat.1" 
 expect_exit 0 sh scripts/install-deps
 [ -z "$(out)$(err)" ] || fail "install-deps is not quiet when all is installed: $(out)$(err)"
 # the man page's command list is the command table
-for c in $(./kinestat --help | sed -n 's/^  \([a-z]*\) .*/\1/p'); do
-  grep -q "^\.B $c" man/kinestat.1 || fail "command $c missing from the man page"
+for c in $(build/kinestat --help | sed -n 's/^  \([a-z]*\) .*/\1/p'); do
+  grep -q "^\.B $c" build/man/kinestat.1 || fail "command $c missing from the man page"
 done
 finish

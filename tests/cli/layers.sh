@@ -1,11 +1,41 @@
-# The layers call only downward, also at link level (issue 9): the core
-# (src/libkinestat.a) needs nothing of the command layer, the front ends,
-# Lua, curses or readline; the command layer (src/libkscmd.a) nothing of the
-# front ends, curses or readline; and no object of either depends on
-# itself through others (no link-level cycle).
+# The layers are folders and call only downward, in the sources and at link
+# level: a file of src/core includes no header of src/cmd or src/front, one
+# of src/cmd none of src/front, and every source is in one of the three; the
+# core (build/libkinestat.a) needs nothing of the command layer, the front
+# ends, Lua, curses or readline; the command layer (build/libkscmd.a)
+# nothing of the front ends, curses or readline; and no object of either
+# depends on itself through others (no link-level cycle).
 . tests/lib.sh
 need nm tsort
-core=src/libkinestat.a; layer=src/libkscmd.a
+# includes TOP: a line for each #include "..." of TOP/core or TOP/cmd that
+# reaches up a layer, or to a header of no layer
+includes() {
+  for f in "$1"/core/*.[ch] "$1"/cmd/*.[ch]; do
+    [ -f "$f" ] || continue
+    layer=$(basename "$(dirname "$f")")
+    sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f" | while read -r h; do
+      if [ -f "$1/front/$h" ]; then echo "$f includes the front ends' $h"
+      elif [ "$layer" = core ] && [ -f "$1/cmd/$h" ]; then echo "$f includes the command layer's $h"
+      elif [ ! -f "$1/$layer/$h" ] && [ ! -f "$1/core/$h" ]; then echo "$f includes $h, a header of no layer below it"
+      fi
+    done
+  done
+}
+bad=$(includes src); [ -z "$bad" ] || fail "a layer reaches up: $bad"
+stray=$(ls src/*.[ch] 2>/dev/null); [ -z "$stray" ] || fail "sources outside the layers' folders: $stray"
+# (and the check finds a core file that includes a command-layer header,
+# and a command-layer file that includes a front end's)
+d0=$(mktemp -d); mkdir "$d0/core" "$d0/cmd" "$d0/front"
+: > "$d0/core/base.h"; : > "$d0/cmd/session.h"; : > "$d0/front/tui.h"
+printf '#include "base.h"\n#include "session.h"\n' > "$d0/core/status.c"
+printf '#include "tui.h"\n#include "base.h"\n#include "session.h"\n' > "$d0/cmd/x.c"
+planted=$(includes "$d0"); rm -rf "$d0"
+printf '%s\n' "$planted" | grep -q 'core/status\.c includes the command layer.s session\.h' ||
+  fail "the include check misses a core file including session.h: $planted"
+printf '%s\n' "$planted" | grep -q 'cmd/x\.c includes the front ends. tui\.h' ||
+  fail "the include check misses a command-layer file including tui.h: $planted"
+[ "$(printf '%s\n' "$planted" | grep -c .)" = 2 ] || fail "the include check reports more than the two planted: $planted"
+core=build/libkinestat.a; layer=build/libkscmd.a
 [ -f $core ] && [ -f $layer ] || { fail "build first (make)"; finish; exit; }
 d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 # OBJ DEF SYMBOL and OBJ UND SYMBOL lines of an archive

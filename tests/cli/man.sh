@@ -8,8 +8,8 @@ cd "$(dirname "$0")/../.." || exit 1
 tmp=$(mktemp -d /tmp/ks_man.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 export HOME="$tmp" KINESTAT_HISTORY="$tmp/history"
-make --no-print-directory -s man/kinestat.1 >/dev/null 2>&1 || fail "make man/kinestat.1"
-M=man/kinestat.1
+make --no-print-directory -s build/man/kinestat.1 >/dev/null 2>&1 || fail "make build/man/kinestat.1"
+M=build/man/kinestat.1
 for sec in NAME SYNOPSIS DESCRIPTION OPTIONS WORKBENCH COMMANDS 'LUA API' 'VEHICLE FILES' FILES ENVIRONMENT EXAMPLES 'EXIT STATUS'; do
   grep -q "^\.SH $sec\$" $M || fail "no section $sec"
 done

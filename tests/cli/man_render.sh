@@ -8,10 +8,10 @@
 . tests/lib.sh
 need groff man
 scratch man_render
-M=man/kinestat.1
+M=build/man/kinestat.1
 make --no-print-directory -s $M >/dev/null 2>&1 || fail "make $M"
-groff -man -ww -z $M 2> tests/out/man_render.warn
-[ -s tests/out/man_render.warn ] && fail "groff warns: $(head -5 tests/out/man_render.warn)"
+groff -man -ww -z $M 2> build/tests/out/man_render.warn
+[ -s build/tests/out/man_render.warn ] && fail "groff warns: $(head -5 build/tests/out/man_render.warn)"
 
 # markup(FILE): the faults of FILE's .nf/.fi, .RS/.RE and example blocks, one a line
 markup() {

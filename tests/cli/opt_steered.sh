@@ -7,11 +7,11 @@
 for veh in $V vehicles/macpherson.lua; do
   expect_exit 0 $KS --json -v $veh -e 'steer 20' -e 'analyze' -e 'opt strut front apply' -e 'analyze' \
     -e 'opt strut both objective=roll 3'
-  out > tests/out/opt_steered.jsonl
+  out > build/tests/out/opt_steered.jsonl
   ks_lua "$veh" <<'LUA' || fail "$veh steered by 20 mm: opt's K is not analyze's"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/opt_steered.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/opt_steered.jsonl") do r[#r + 1] = json.decode(l) end
 local before, opt, after, roll = r[2], r[3], r[4], r[5]
 local function near(got, want, tol, what)
   assert(type(got) == "number" and math.abs(got - want) <= tol,

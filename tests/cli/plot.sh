@@ -4,7 +4,7 @@
 # cornering table: roll 3.053 deg at AY 3)
 . tests/lib.sh
 need gnuplot
-D=tests/out/plot.$$
+D=build/tests/out/plot.$$
 mkdir -p $D
 # png_size FILE: "WIDTH HEIGHT" from the IHDR chunk, after checking the signature
 png_size() {

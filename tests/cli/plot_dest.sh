@@ -3,7 +3,7 @@
 # A stand-in gnuplot keeps the script it is sent, to see what was chosen
 # (the real gnuplot-nox's fallback: tests/cli/plot_nox.sh).
 . tests/lib.sh
-D=tests/out/plot_dest.$$
+D=build/tests/out/plot_dest.$$
 mkdir -p $D/bin
 cat > $D/bin/gnuplot <<EOF
 #!/bin/sh

@@ -1,7 +1,7 @@
 # plot failures: no gnuplot on PATH, a gnuplot that fails or stops reading,
 # bad arguments; the message is clear and the workbench goes on (issue 6)
 . tests/lib.sh
-D=tests/out/plot_fail.$$
+D=build/tests/out/plot_fail.$$
 mkdir -p $D
 
 # no gnuplot on PATH: plot roll says so, the next command still works, and

@@ -1,7 +1,7 @@
 # plot travel / plot steer: the K&C sheets drawn by gnuplot (issue 10)
 . tests/lib.sh
 need gnuplot
-o=tests/out/plot_travel
+o=build/tests/out/plot_travel
 mkdir -p $o; rm -f $o/*.png $o/*.svg
 expect_exit 0 $KS -v $V --json -e "plot travel front -80 80 2 to $o/kc.png size 800x700" \
   -e "plot steer -60 60 2 to $o/steer.svg" -e "plot travel FL 250 400 10 camber toe to $o/reach.png" \
@@ -12,7 +12,7 @@ grep -q '</svg>' $o/steer.svg || fail "the steer chart is not a whole SVG"
 ks_lua <<'LUA' || fail "plot travel records"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/plot_travel/out.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/plot_travel/out.jsonl") do r[#r + 1] = json.decode(l) end
 local kc, st, reach, roll = r[1], r[2], r[3], r[4]
 assert(kc.terminal and kc.chart == "travel" and #kc.rows == 81 and kc.x == "travel_mm")
 local k = {}

@@ -5,15 +5,15 @@
 # clock in one place (fe_now_ms in main.c).
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
-for h in src/tui.h src/frontend.h; do
+for h in src/front/tui.h src/front/frontend.h; do
   for f in $(sed -n 's/^[a-z][a-z_ ]*[ *]\([a-z_][a-z_0-9]*\)(.*/\1/p' "$h"); do
-    def=$(grep -l "^[a-z].*[ *]$f(" src/*.c | head -1)
+    def=$(grep -l "^[a-z].*[ *]$f(" src/*/*.c | head -1)
     [ -n "$def" ] || { fail "$h declares $f, which no file defines"; continue; }
-    users=$(grep -lw "$f" src/*.c | grep -v "^$def\$")
+    users=$(grep -lw "$f" src/*/*.c | grep -v "^$def\$")
     [ -n "$users" ] || fail "$h declares $f, which nothing outside $def uses"
   done
 done
-n=$(cat src/main.c src/output.c src/repl.c src/tui.c src/lua_api.c | grep -c 'CLOCK_MONOTONIC')
+n=$(cat src/front/main.c src/front/output.c src/front/repl.c src/front/tui.c src/front/lua_api.c | grep -c 'CLOCK_MONOTONIC')
 [ "$n" = 1 ] || fail "the front ends read CLOCK_MONOTONIC in $n places (want 1: fe_now_ms)"
-grep -n 'now_ms(void)' src/repl.c src/tui.c && fail "a clock helper of its own in repl.c or tui.c"
+grep -n 'now_ms(void)' src/front/repl.c src/front/tui.c && fail "a clock helper of its own in repl.c or tui.c"
 finish

@@ -36,9 +36,9 @@ variant bush0 "" "bushing = 0"
 refused "bushing 0" "bush0\.lua:$(line_of "$T/bush0.lua" "bushing ="): rear corner RL: bushing: 0 N/mm is not a rate > 0 up to 1e\+06 N/mm$" "$T/bush0.lua"
 # the rate > 0 check is written once, in the core (susp_rate_check); the
 # vocabulary checks only that a rate is a number
-where=$(grep -n '"[^"]*\(is not a rate\|expected a number > 0\|vertical rate\)' src/*.c lua/*.lua)
-[ "$(printf '%s\n' "$where" | grep -c .)" = 1 ] && printf '%s\n' "$where" | grep -q '^src/suspension\.c:.*is not a rate > 0 up to' ||
-  fail "the rate > 0 check is not written once, in src/suspension.c: $where"
+where=$(grep -n '"[^"]*\(is not a rate\|expected a number > 0\|vertical rate\)' src/*/*.c lua/*.lua)
+[ "$(printf '%s\n' "$where" | grep -c .)" = 1 ] && printf '%s\n' "$where" | grep -q '^src/core/suspension\.c:.*is not a rate > 0 up to' ||
+  fail "the rate > 0 check is not written once, in src/core/suspension.c: $where"
 # a bushing rate that makes the carrier's compliance singular
 variant soft "bushing = 5000, bushings = { N91 = 1e-9 }" ""
 refused "singular compliance" "soft\.lua:$(line_of "$T/soft.lua" "bushing ="): front corner FL: bushing N8-N91: its rate 1e-09 N/mm makes the carrier's compliance singular \(the stiffest link 5000 N/mm, the strut 30 N/mm\)$" "$T/soft.lua"

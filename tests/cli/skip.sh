@@ -37,14 +37,15 @@ cp tests/run "$T/tree/tests/run"
 echo 'exit 0' > "$T/tree/tests/cli/a_pass.sh"
 printf 'echo "skipped: frob is not installed"\nexit 77\n' > "$T/tree/tests/cli/b_skip.sh"
 printf 'echo "     FAIL: it broke"\nexit 1\n' > "$T/tree/tests/cli/c_fail.sh"
-printf '#!/bin/sh\necho "skipped: frob is not installed"\nexit 77\n' > "$T/tree/tests/unit_skip"
-chmod +x "$T/tree/tests/unit_skip"
+mkdir -p "$T/tree/build/tests"
+printf '#!/bin/sh\necho "skipped: frob is not installed"\nexit 77\n' > "$T/tree/build/tests/unit_skip"
+chmod +x "$T/tree/build/tests/unit_skip"
 sh "$T/tree/tests/run" > "$T/out" 2>&1
 rc=$?
 [ $rc = 1 ] || fail "runner with a failure: exit $rc, want 1"
 [ "$(tail -n 1 "$T/out")" = "1 passed, 1 failed, 2 skipped" ] || fail "runner's last line: $(tail -n 1 "$T/out")"
 grep -q '^skip tests/cli/b_skip.sh: skipped: frob is not installed$' "$T/out" || fail "the skip is not reported: $(cat "$T/out")"
-grep -q '^skip tests/unit_skip: skipped: frob is not installed$' "$T/out" || fail "the unit program's skip is not reported: $(cat "$T/out")"
+grep -q '^skip build/tests/unit_skip: skipped: frob is not installed$' "$T/out" || fail "the unit program's skip is not reported: $(cat "$T/out")"
 grep -q '^FAIL tests/cli/c_fail.sh' "$T/out" || fail "the failure is not reported: $(cat "$T/out")"
 rm "$T/tree/tests/cli/c_fail.sh"
 sh "$T/tree/tests/run" > "$T/out" 2>&1

@@ -2,8 +2,8 @@
 # tests/cli/startup_libs.sh - what a start loads (issue 13, README Speed): the
 # program needs only the C library and libm at start.  Lua, readline,
 # ncurses, json-c and LAPACK are linked in, the Fortran run-time library is
-# not linked at all (its start-up costs page faults: src/linalg.c), and
-# NLopt is opened when an optimisation first runs (src/nlopt_loader.c):
+# not linked at all (its start-up costs page faults: src/core/linalg.c), and
+# NLopt is opened when an optimisation first runs (src/core/nlopt_loader.c):
 # `opt` still finds it, and a run that optimises nothing never opens it.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh

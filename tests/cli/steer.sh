@@ -6,11 +6,11 @@
 expect_exit 0 $KS -v $V --json -e 'geometry' -e 'show hardpoints' -e 'steer 0' -e 'show vehicle' -e 'steer 13.7' \
   -e 'geometry FL' -e 'corner 3.0 check' -e 'steer -13.7' -e 'geometry' -e 'show hardpoints' -e 'show vehicle' \
   -e 'undo' -e 'undo' -e 'show vehicle' -e 'steer 10' -e 'steer curve -20 20 0.5' -e 'show vehicle' -e 'steer 5 axle=rear'
-out > tests/out/steer.jsonl
+out > build/tests/out/steer.jsonl
 ks_lua <<'LUA' || fail "steer JSON"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/steer.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/steer.jsonl") do r[#r + 1] = json.decode(l) end
 local g0, hp0, zero, v0, s137, gs, cs, back, g1, hp1, v1, _, _, v2, s10, curve, v3, rear = table.unpack(r)
 local function near(got, want, tol, what)
   assert(type(got) == "number" and math.abs(got - want) <= tol, string.format("%s = %s, want %.6g", what, tostring(got), want))
@@ -75,11 +75,11 @@ awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "steer: a line wider tha
 expect_exit 0 $KS -v $V -e 'steer 10' -e 'undo' -e 'geometry FL'
 expect_out_match '^position +design position$'
 # a steered model saves its rack and loads back to the same steered geometry
-expect_exit 0 $KS -v $V --json -e 'steer 10' -e 'geometry' -e 'save tests/out/steer_saved.lua'
-head -2 /tmp/ks_out.$$ | tail -1 > tests/out/steer_saved.json
-grep -q 'rack = 10,' tests/out/steer_saved.lua || fail "save does not write the rack"
-expect_exit 0 $KS -v tests/out/steer_saved.lua --json -e 'geometry'
-cmp -s /tmp/ks_out.$$ tests/out/steer_saved.json || fail "the saved steered model's geometry differs"
+expect_exit 0 $KS -v $V --json -e 'steer 10' -e 'geometry' -e 'save build/tests/out/steer_saved.lua'
+head -2 /tmp/ks_out.$$ | tail -1 > build/tests/out/steer_saved.json
+grep -q 'rack = 10,' build/tests/out/steer_saved.lua || fail "save does not write the rack"
+expect_exit 0 $KS -v build/tests/out/steer_saved.lua --json -e 'geometry'
+cmp -s /tmp/ks_out.$$ build/tests/out/steer_saved.json || fail "the saved steered model's geometry differs"
 # bad words
 expect_exit 1 $KS -v $V -e 'steer x'
 expect_err_match "steer: RACK_MM \(mm\) must be a finite number, not 'x'"

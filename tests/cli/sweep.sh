@@ -2,7 +2,7 @@
 # `sweep ay` matches corner at each AY, and the model is left as it was
 # (issue 6; paper example: K FL 22.187 N/mm in the design position)
 . tests/lib.sh
-D=tests/out/sweep.$$
+D=build/tests/out/sweep.$$
 mkdir -p $D
 # the what-if sweep, and the model before and after it
 expect_exit 0 $KS -v $V --json -e 'show hardpoints' -e 'sweep front.N3 z 600 750 10' -e 'show hardpoints' \

@@ -5,11 +5,11 @@
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'travel FL -80 80 10' -e 'travel front -20 20 20 mode=roll' -e 'geometry' \
   -e 'travel FL 250 400 50' -e 'show vehicle'
-out > tests/out/travel.jsonl
+out > build/tests/out/travel.jsonl
 ks_lua <<'LUA' || fail "travel JSON"
 local json = dofile("tests/json.lua")
 local r = {}
-for l in io.lines("tests/out/travel.jsonl") do r[#r + 1] = json.decode(l) end
+for l in io.lines("build/tests/out/travel.jsonl") do r[#r + 1] = json.decode(l) end
 local bump, roll, g, reach, veh = r[1], r[2], r[3], r[4], r[5]
 local function near(got, want, tol, what)
   assert(type(got) == "number" and math.abs(got - want) <= tol, string.format("%s = %s, want %.6g", what, tostring(got), want))

@@ -1,8 +1,8 @@
 # A word a user can type is spelled once (issue 9): the names of the
 # commands and of the charts, the option keys and the model's and the
 # targets' words appear as C string literals only in the grammar's tables
-# (src/commands.c, src/vocab.c, src/vocab_lua.c) and the model's own names
-# (src/names.c); the code takes them from there (a->cmd->name, gram_lead,
+# (src/cmd/commands.c, src/cmd/vocab.c, the vocabulary's bytecode) and the model's own names
+# (src/core/names.c); the code takes them from there (a->cmd->name, gram_lead,
 # gram_opt_key, ks_commands[KC_...], ks_chart_names).  The command and
 # chart names and the option keys are read from the man page's list that
 # the table writes (kinestat --help-roff), so that a new command, chart or
@@ -25,17 +25,17 @@
 #    of a record or field function (rec_str(r, "cg", ...), child(r, "undo"),
 #    lua_getfield(L, i, "spring")), a label one that ends a rec_label or
 #    chart_num statement;
-#  - the glossary's terms (src/cmd_teach.c: help terms explains "baseline"
+#  - the glossary's terms (src/cmd/cmd_teach.c: help terms explains "baseline"
 #    and "load model" as the engineering words they are);
 #  - the value sets of other words that happen to be spelled as a chart:
-#    the quantities (src/quantities.c: roll is a quantity) and the travel
-#    modes (src/travel.c: roll is a mode), tables the grammar points to;
-#  - the vehicle file's own words (src/lua_vehicle.c, src/save_patch.c:
+#    the quantities (src/core/quantities.c: roll is a quantity) and the travel
+#    modes (src/core/travel.c: roll is a mode), tables the grammar points to;
+#  - the vehicle file's own words (src/cmd/lua_vehicle.c, src/cmd/save_patch.c:
 #    its fields cg and spring, and the names of Lua's base library, select
 #    among them);
-#  - gnuplot's language: src/plot.c writes gnuplot scripts, whose `set` is
+#  - gnuplot's language: src/cmd/plot.c writes gnuplot scripts, whose `set` is
 #    gnuplot's command (set title, set terminal);
-#  - the dashboard's panels (src/tui.c, the rows it puts): "load FL" is a
+#  - the dashboard's panels (src/front/tui.c, the rows it puts): "load FL" is a
 #    wheel's load, "roll" the quantity of a panel row; its command lines
 #    and its hints take the commands' names from the table
 #    (ks_commands[KC_SHOW].name) like every other file, so the second
@@ -75,7 +75,7 @@ code() {
 }
 # literals DIR: every such literal in DIR's C files outside the tables
 literals() {
-  for f in "$1"/*.c "$1"/*.h; do
+  for f in "$1"/*.c "$1"/*.h "$1"/*/*.c "$1"/*/*.h; do
     [ -f "$f" ] || continue
     case $f in */names.c|*/commands.c|*/vocab.c|*/vocab_lua.c) continue;; esac
     case $f in */quantities.c|*/travel.c|*/lua_vehicle.c|*/save_patch.c|*/tui.c) words=;; *) words=1;; esac
@@ -93,16 +93,16 @@ d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 for plant in '"linkage"' '"mc"' '"springs"' '"tol="' '"sweep: cannot start a thread"' '"set %s: X Y Z is missing"' \
     '"show result: no result"' '"help mc lists them"' '"run corner AY first"' '"load FILE first"' \
     '"%s: no result yet (run corner AY first)"' '"linear (as analyze AY)"' '"quantity (help mc lists them)"'; do
-  cp src/cmd_analysis.c "$d/"
+  cp src/cmd/cmd_analysis.c "$d/"
   printf 'static const char *m = %s;\n' "$plant" >> "$d/cmd_analysis.c"
   literals "$d" | grep -qF "cmd_analysis.c:" || fail "the search misses a planted $plant"
 done
 # (English is no command line: "load transfer", "spring rate")
-cp src/cmd_analysis.c "$d/"
+cp src/cmd/cmd_analysis.c "$d/"
 printf 'static const char *m[] = { "load transfer front", "spring rate" };\n' >> "$d/cmd_analysis.c"
 [ -z "$(literals "$d")" ] || fail "English taken for a command line: $(literals "$d")"
 # and one in a file with its own words, and a record's key and label, which are not
-cp src/tui.c "$d/"
+cp src/front/tui.c "$d/"
 printf 'static const char *m = "sweep: no sweep";\n' >> "$d/tui.c"
 literals "$d" | grep -q 'tui.c:' || fail "the search misses a command's message in the dashboard"
 rm -f "$d"/*.c
@@ -110,6 +110,6 @@ printf 'static void f(struct rec *r)\n{\n\trec_label(rec_str(r, "sweep", "x"), "
 [ -z "$(literals "$d")" ] || fail "a record's key or label taken for the vocabulary: $(literals "$d")"
 # the grammar's tables do hold them all
 for w in paper linkage front rear both gradient geometry; do
-  grep -q "\"$w\"" src/commands.c src/vocab.c src/names.c || fail "\"$w\" is in no table"
+  grep -q "\"$w\"" src/cmd/commands.c src/cmd/vocab.c src/core/names.c || fail "\"$w\" is in no table"
 done
 finish

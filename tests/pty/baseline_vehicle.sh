@@ -18,7 +18,7 @@ msg() { above 3 | joined | tail -1; }
 # joined to their first row, runs of spaces squeezed
 tjoined() { awk 'NR > 1 && substr($0, 1, 33) ~ /^ *$/ && substr($0, 34, 1) ~ /[^ ]/ { sub(/^ +/, ""); prev = prev " " $0; next }
   NR > 1 { print prev } { prev = $0 } END { print prev }' | tr -s ' '; }
-kmac=$(./kinestat -v vehicles/macpherson.lua --json -e 'show corners' | sed -n 's/.*"FL":{[^}]*"K":\([0-9.]*\).*/\1/p')
+kmac=$("$KS" -v vehicles/macpherson.lua --json -e 'show corners' | sed -n 's/.*"FL":{[^}]*"K":\([0-9.]*\).*/\1/p')
 [ -n "$kmac" ] || fail "no K of the MacPherson front from the batch"
 dk=$(awk -v k="$kmac" 'BEGIN { printf "%+.3f", 22.1871 - k }')
 

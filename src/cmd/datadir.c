@@ -27,8 +27,8 @@ static int try_in(const char *dir, const char *sub, const char *name, char *buf,
 const char *ks_find_file(const char *name, int kind, char *buf, size_t n)
 {
 	static const char *const subs[2][3] = { { "vehicles", NULL, NULL }, { "scripts", "scripts/lessons", NULL } };
-	char exe[PATH_MAX], lua[PATH_MAX], share[PATH_MAX + 32], real[PATH_MAX];
-	const char *dirs[3] = { getenv("KINESTAT_DATA"), NULL, NULL };
+	char exe[PATH_MAX], lua[PATH_MAX], share[PATH_MAX + 32], tree[PATH_MAX + 8], real[PATH_MAX];
+	const char *dirs[4] = { getenv("KINESTAT_DATA"), NULL, NULL, NULL };
 	ssize_t k;
 	if (!name || !*name || strchr(name, '/') || readable(name))
 		return name;
@@ -38,7 +38,8 @@ const char *ks_find_file(const char *name, int kind, char *buf, size_t n)
 		return buf;
 	}
 	/* where the program is: PREFIX/bin, so PREFIX/share/kinestat; or the
-	 * build tree, its vehicles/ and scripts/ beside it */
+	 * source tree's build/, its vehicles/ and scripts/ one up (or beside
+	 * a program copied to the top of the tree) */
 	if ((k = readlink("/proc/self/exe", exe, sizeof exe - 1)) > 0) {
 		char *slash;
 		exe[k] = 0;
@@ -49,9 +50,11 @@ const char *ks_find_file(const char *name, int kind, char *buf, size_t n)
 				snprintf(share, sizeof share, "%s", real);
 			dirs[1] = share;
 			dirs[2] = exe;
+			snprintf(tree, sizeof tree, "%s/..", exe);
+			dirs[3] = tree;
 		}
 	}
-	for (int d = 0; d < 3; d++)
+	for (int d = 0; d < 4; d++)
 		for (int s = 0; s < 3 && subs[kind != KS_FIND_VEHICLE][s]; s++)
 			if (try_in(dirs[d], subs[kind != KS_FIND_VEHICLE][s], name, buf, n))
 				return buf;

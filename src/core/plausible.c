@@ -1,6 +1,5 @@
 /* plausible.c - the warnings of a vehicle that looks wrong (plausible.h). */
 #include "plausible.h"
-#include "record.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -70,21 +69,5 @@ void veh_plausibility(const struct vehicle *v, const struct vehicle_kin *k, stru
 		else if (k->c[i].ratio > PLAUS_RATIO_MAX)
 			say(out, "%s: the motion ratio %.4f is above %g: the strut moves more than the wheel",
 				ks_corner_label(i), k->c[i].ratio, PLAUS_RATIO_MAX);
-	}
-}
-
-void rec_plausibility(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k)
-{
-	struct plausibility p;
-	struct vehicle_kin own;
-	struct vehicle_config cfg;
-	struct ks_err e;
-	if (!k && !veh_config_rest(v, &cfg, &e) && !veh_kinematics(v, &cfg, &own, &e))
-		k = &own;
-	veh_plausibility(v, k, &p);
-	if (p.n) {
-		struct rec *w = rec_label(rec_arr(parent, "warnings"), "warnings");
-		for (int i = 0; i < p.n; i++)
-			rec_str(w, NULL, p.msg[i]);
 	}
 }

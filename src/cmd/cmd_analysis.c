@@ -2,7 +2,7 @@
  * (steady-state cornering to equilibrium), and their records. */
 #include "commands.h"
 #include "roll_report.h"
-#include "plausible.h"
+#include "warnings.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -4,7 +4,7 @@
 #include "datadir.h"
 #include "file_replace.h"
 #include "lua_vehicle.h"
-#include "plausible.h"
+#include "warnings.h"
 #include "save_patch.h"
 #include "sbuf.h"
 

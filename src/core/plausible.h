@@ -29,10 +29,4 @@ struct plausibility {
  * are not at hand, and the checks that need them are left out). */
 void veh_plausibility(const struct vehicle *v, const struct vehicle_kin *k, struct plausibility *out);
 
-struct rec;
-/* The warnings as a record's "warnings" (an array of sentences), added to
- * parent only when there are some; k NULL: computed here at rest (left
- * out if that fails: the command's own error says why). */
-void rec_plausibility(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k);
-
 #endif
