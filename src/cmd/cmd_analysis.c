@@ -88,7 +88,8 @@ enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct r
 		rec_null(ax, "point");
 		rec_null(ax, "pitch");
 	}
-	{ /* beyond the paper: bars, tyres, wheel loads (issue 11) */
+	{ /* beyond the paper: the anti-roll bars, tyre rates and wheel loads
+	   * (roll_report.h), so the result shows the roll stiffness a real car has */
 		struct roll_report rr;
 		struct ks_err why;
 		rec_roll_sections(r, v, &rr, rrep_linear(v, &k, &ks, ay, &rr, &why), &why, 1);
@@ -132,13 +133,15 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 		rec_label(rec_num(o, "force_N", c->final.force[i], "N"), "force (compression > 0)");
 		rec_label(rec_bool(o, "on", !v->corner[i].spring_off), "spring on");
 	}
-	{ /* beyond the paper: bars, tyres, wheel loads (issue 11) */
+	{ /* beyond the paper: the anti-roll bars, tyre rates and wheel loads
+	   * (roll_report.h), so the result shows the roll stiffness a real car has */
 		struct roll_report rr;
 		struct ks_err why;
 		rec_roll_sections(r, v, &rr, rrep_cornering(v, c, &rr, &why), &why, 1);
 	}
 	/* the iterations in the JSON and Lua; in a table only when asked for
-	 * (corner AY history, show iterations: issue 14) */
+	 * (corner AY history, show iterations), so the table stays short and
+	 * the convergence can still be read when it is wanted */
 	h = rec_table(rec_label(rec_arr(r, "history"), "iterations"), REC_T_HIDE);
 	for (int i = 0; i < c->nhist; i++)
 		state_fields(rec_obj(h, NULL), &c->hist[i], 1);

@@ -1,5 +1,5 @@
 /* cmd_import.c - `import chrono FILE.json [axle=front|rear] [tyre_radius=MM]`
- * (issue 12): a Project Chrono suspension template replaces one axle of the
+ * a Project Chrono suspension template replaces one axle of the
  * live model, a Chrono vehicle file the whole model (chrono.h does the
  * reading and the placing); one undoable change, and a record that says per
  * axle what was read, where the spring rate came from, how the axle was

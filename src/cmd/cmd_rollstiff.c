@@ -1,5 +1,5 @@
 /* cmd_rollstiff.c - what a ride-and-handling engineer reads off a result
- * (issue 11, the models of roll_report.h): the roll-stiffness sections of
+ * (the models of roll_report.h): the roll-stiffness sections of
  * `analyze` and `corner`, and `compliance [AXLE_OR_CORNER]`, the lateral
  * force compliance of the bushings (compliance.h). */
 #include "commands.h"

@@ -1,4 +1,4 @@
-/* datadir.h - issue 14: the vehicles and scripts kinestat ships, found by
+/* datadir.h - the vehicles and scripts kinestat ships, found by
  * name from any directory (`kinestat zhou2020`, `kinestat -s table4.lua`,
  * `load elastic_zhou2020`, `run lesson1`).
  *

@@ -291,8 +291,9 @@ static enum ks_status with_usage(const struct command *c, const struct gform *f,
 	return st;
 }
 
-/* issue 14: the edits (insert, delete, replace, swap two neighbours) from
- * a to b, at most max + 1 */
+/* the edits (insert, delete, replace, swap two neighbours) from a to b,
+ * at most max + 1: how a mistyped command or word is matched to the one
+ * meant, for the "did you mean" of its message */
 int gram_edits(const char *a, const char *b, int max)
 {
 	int la = (int)strlen(a), lb = (int)strlen(b), d[34][34];
@@ -375,7 +376,8 @@ static int point_part(const char *w)
 static enum ks_status value(const struct command *c, const struct gform *f, struct session *s,
 		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err);
 
-/* G_LIST: every item of the comma-separated word as the kind says (issue 13) */
+/* G_LIST: every item of the comma-separated word as the kind says (the studies take their
+ * points= and quantities= as one word: FL.B1:0.2,FR.B1 or roll,K_FL) */
 static enum ks_status list_value(const struct command *c, const struct gform *f, struct session *s,
 		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err)
 {

@@ -43,19 +43,19 @@ enum {
 	G_REST = 2u,      /* a positional that takes every word left (G_TEXT) */
 	G_OR_NUMBER = 4u, /* G_WORD: or a number in [min, max] (index -1, num) */
 	G_OR_FILE = 8u,   /* G_WORD: or a file name (index -1) */
-	G_PARTS = 16u,    /* G_POINT: or an elastic part of the target (names.h: ks_part_names, issue 11);
+	G_PARTS = 16u,    /* G_POINT: or an elastic part of the target (names.h: ks_part_names);
 	                   * the three positionals after it are the point's coordinates, and a part of one
 	                   * value (a rate) takes one number, RATE in its unit, in their place (the id of
 	                   * the first) */
 	G_MANY = 32u,     /* G_WORD: none or more words of the set ([NAME...]), each once, in a form
 	                   * without G_OPTIONAL or G_REST positionals; those after it take the last
 	                   * words (args_indices) */
-	/* issue 13 */
 	G_LIST = 64u,     /* a comma-separated list of the kind's words (G_WORD, G_POINT); a G_POINT item
 	                   * may end in :NUMBER (mm); walk it with args_list_count / args_list_item */
 	G_REST_WORDS = 128u, /* with G_REST: the words left that are not options (options still parse) */
 	G_WITH_AXIS = 256u,  /* G_POINT: POINT.AXIS (front.N3.z), the axis in garg.axis */
-	G_TOGETHER = 512u, /* issue 14: neighbouring optional positionals given all or none ([X Y Z]) */
+	G_TOGETHER = 512u, /* neighbouring optional positionals given all or none ([X Y Z]):
+	                    * a point is three coordinates or none, never one or two */
 };
 
 /* what a word is: a positional argument, or the value of an option */
@@ -170,7 +170,7 @@ const char *args_word(const struct cmd_args *a, int id, const char *dflt);
  * order typed, at most max; their count. */
 int    args_indices(const struct cmd_args *a, int id, int *idx, int max);
 
-/* issue 13: one word parsed as the spec sp says (messages name the
+/* one word parsed as the spec sp says (messages name the
  * command c), as gram_parse would; g's word and point point into w. */
 enum ks_status gram_word(const struct command *c, struct session *s, const struct gspec *sp, const char *w,
 		struct garg *g, struct ks_err *err);

@@ -23,10 +23,11 @@ struct rec {
 	int n;
 	int verbatim;       /* a string the table shows as it is (a terminal chart);
 	                     * any other shows control characters escaped */
-	int table;          /* issue 14: how the table shows it (REC_T_*), 0 as its shape says */
+	int table;          /* how the table shows it (REC_T_*), 0 as its shape says */
 };
 
-/* issue 14: hints for the table renderer only (the JSON and Lua show all) */
+/* hints for the table renderer only (the JSON and Lua show all): what a
+ * person reads at the terminal stays short, what a program reads is whole */
 enum {
 	REC_T_ROWS = 1,     /* an object of alike objects: one member a row, its members the columns */
 	REC_T_HIDE = 2,     /* left out of the table (corner's iteration history) */

@@ -1,4 +1,4 @@
-/* save_patch.c - issue 14: `save` over a vehicle file a person wrote keeps
+/* save_patch.c - `save` over a vehicle file a person wrote keeps
  * it as it was written (its comments, its layout, its order) and rewrites
  * only the numbers that changed; when that cannot be done, the save is
  * refused unless forced (see save_patch.h). */

@@ -1,4 +1,4 @@
-/* save_patch.h - issue 14: `save` over a vehicle file written by hand.
+/* save_patch.h - `save` over a vehicle file written by hand.
  *
  * A file that `save` wrote (its first line says so), an empty one or a new
  * one is written anew.  A vehicle file a person wrote keeps its comments,

@@ -21,7 +21,6 @@ struct session {
 	struct cornering *cornering;   /* the last cornering result, or NULL */
 	struct rec *sweep;             /* the last sweep's record (plot sweep), or NULL */
 	int selected;                  /* dashboard selection: a target (0 front, 1 rear, 2 + corner) */
-	/* issue 13 */
 	struct rec *mc;                /* the last mc's record (plot mc), or NULL */
 	int shard_k, shard_n;          /* kinestat --shard K/N: mc and doe solve the K-th of N shares (0 0: all) */
 	int quit;                      /* set by `quit` */
@@ -30,11 +29,11 @@ struct session {
 	void (*progress)(struct session *s, double fraction, const char *what);
 	enum ks_status (*run_script)(struct session *s, int argc, char **argv, struct rec **out,
 			struct ks_err *err);
-	/* issue 14: ask the person at the terminal a yes/no question (quit
+	/* ask the person at the terminal a yes/no question (quit
 	 * with unsaved changes); NULL where no one can answer (batch, a pipe) */
 	int (*confirm)(struct session *s, const char *question);
-	/* issue 14: the design `baseline` pinned (compare, the dashboard's
-	 * changes), or NULL, and what it was */
+	/* the design `baseline` pinned, or NULL, and what it was: what compare
+	 * and the dashboard measure the live model's changes against */
 	struct vehicle *baseline;
 	char baseline_what[160];
 	char baseline_file[1024];      /* the live model's file when it was pinned */
@@ -45,7 +44,7 @@ struct session {
 		struct rec *rec;
 	} baseline_runs[SESSION_BASELINE_RUNS];
 	int nbaseline_runs, baseline_next;
-	/* issue 14: the room the front end has for a chart in the terminal (the
+	/* the room the front end has for a chart in the terminal (the
 	 * dashboard's output panel), characters; 0: the terminal's */
 	int chart_cols, chart_rows;
 	long polls;                    /* the polls of the long run going on (session_poll) */
@@ -77,7 +76,7 @@ void session_test_poll(long n);
  * model are dropped.  The one way a command changes the model. */
 enum ks_status session_commit(struct session *s, const struct vehicle *next, const char *what,
 		struct ks_err *err);
-/* issue 14: pin v as the baseline (a copy; NULL: none); the records kept
+/* pin v as the baseline (a copy; NULL: none); the records kept
  * of the old one are dropped */
 void session_set_baseline(struct session *s, const struct vehicle *v, const char *what);
 /* Another vehicle from file has replaced the live model (load, the import

@@ -3,21 +3,21 @@
 #include "commands.h"
 
 const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result",
-	"iterations" /* issue 14 */ };
+	"iterations" };
 const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep",
-	"loads" /* issue 11 */, "travel", "steer" /* issue 10 */, "mc" /* issue 13 */ };
+	"loads", "travel", "steer", "mc" };
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
 const char *const ks_spring_settings[SPRING_NSETTINGS] = { "off", "on" };
 const char *const ks_plot_dests[DEST_N] = { "window", "terminal" };
-/* issue 10: the columns of travel and steer rows a chart draws */
+/* the columns of travel and steer rows a chart draws */
 const char *const ks_travel_quantities[TQ_N] = { "camber", "toe", "caster", "kpi", "scrub", "trail",
 	"kingpin_offset", "camber_gain", "bump_steer", "motion_ratio", "K", "roll_centre", "roll_centre_lateral",
 	"track_change", "other_travel", "other_camber", "other_toe", "body_roll", "roll_centre_body" };
 const char *const ks_steer_quantities[SQ_N] = { "angle_left", "angle_right", "inner", "outer", "ackermann",
 	"ratio", "ratio_left", "ratio_right", "camber_left", "camber_right", "caster_left", "caster_right",
 	"jacking_left", "jacking_right", "roll_centre" };
-/* issue 13 */
+/* the studies' words: which side a point moves on, how its deviations are spread */
 const char *const ks_side_names[SIDE_N] = { "both", "left" };
 const char *const ks_dist_names[DIST_N] = { "normal", "uniform" };
 /* doe's factor words (commands.h), parsed by gram_word: here, not in the
@@ -28,5 +28,5 @@ const struct gspec ks_doe_factor[4] = {
 	{ "TO", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_TO },
 	{ "STEP", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_STEP },
 };
-/* issue 14 */
+/* where plot geometry looks from (view=) */
 const char *const ks_plot_views[4] = { "3d", "front", "side", "top" };

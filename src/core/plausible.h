@@ -1,4 +1,4 @@
-/* plausible.h - warnings, not errors (issue 14): a vehicle that loads and
+/* plausible.h - warnings, not errors: a vehicle that loads and
  * solves but whose numbers look wrong.  Each warning is one sentence naming
  * the corner, the point and the number, for the records of load, set,
  * analyze and show (every front end shows them). */

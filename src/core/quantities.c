@@ -35,7 +35,7 @@ const struct qty_def qty_table[QTY_COUNT] = {
 	{ "heave", "mm", "heave at AY (equilibrium)", QTY_CORNER, -1, QK_HEAVE, "heave_mm" },
 	{ "roll_linear", "deg", "roll at AY (linear kinestatics)", QTY_LINEAR, -1, QK_ROLL_LINEAR, "roll_linear_deg" },
 	CORNER_Q(FL), CORNER_Q(FR), CORNER_Q(RL), CORNER_Q(RR),
-	/* issue 13 */
+	/* the roll stiffness and the wheel geometry, for the studies beyond the paper's K */
 	{ "roll_gradient", "deg/g", "roll gradient (linear, design position)", QTY_ROLL, -1, QK_ROLL_GRADIENT,
 	  "roll_gradient_deg_per_g" },
 	{ "front_roll_share", "%", "front share of the roll stiffness", QTY_ROLL, -1, QK_FRONT_SHARE,

@@ -21,7 +21,7 @@ enum qty_source {
 /* what a quantity is, for qty_eval */
 enum qty_kind {
 	QK_ROLL, QK_PITCH, QK_HEAVE, QK_ROLL_LINEAR, QK_K, QK_RATIO,
-	/* issue 13: the wheel geometry and the roll stiffness */
+	/* the wheel geometry and the roll stiffness */
 	QK_CAMBER_GAIN, QK_BUMP_STEER, QK_CASTER, QK_KPI, QK_SCRUB, QK_RC_HEIGHT, QK_ROLL_GRADIENT,
 	QK_FRONT_SHARE,
 	/* the wheel's alignment at rest, an axle's roll stiffness, the wheel

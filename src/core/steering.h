@@ -1,4 +1,4 @@
-/* steering.h - steering by the rack (issue 10).
+/* steering.h - steering by the rack.
  *
  * The rack travel r (mm, + to the left) moves the tie rods' body joints N7
  * of an axle along the body's Y, both by r (struct corner's rack; the tie
