@@ -1,6 +1,6 @@
 # bad vehicle files: one message naming the file, line, corner and hardpoint
 # (the line of the hardpoint when the file has it, else of the corner's constructor),
-# exit status 1, never a crash or a NaN (issue 2)
+# exit status 1, never a crash or a NaN
 . tests/lib.sh
 # the lines of the front and rear constructors (and of N4) in the paper's vehicle
 FL=$(grep -n 'front = double_wishbone' "$V" | cut -d: -f1); RL=$(grep -n 'rear = multilink' "$V" | cut -d: -f1)

@@ -2,7 +2,7 @@
 # man/figures/*.png beside them, and the program exports the same today
 . tests/lib.sh
 expect_exit 0 $KS -v $V -e 'export gradient 0 7 build/tests/out/charts_gradient.csv' -e 'export geometry build/tests/out/charts_geometry.csv'
-# issue 10: the K&C sheets of wheel travel and steering
+# the K&C sheets of wheel travel and steering
 expect_exit 0 $KS -v $V -e 'export travel front -80 80 2 build/tests/out/charts_travel.csv' -e 'export steer -60 60 2 build/tests/out/charts_steer.csv'
 for c in gradient geometry travel steer; do
   [ -f man/figures/$c.png ] || fail "no man/figures/$c.png"

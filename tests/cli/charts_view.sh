@@ -1,4 +1,4 @@
-# Issue 14, charts a person wants to look at: plot geometry view=3d|front|side|top,
+# Charts a person wants to look at: plot geometry view=3d|front|side|top,
 # with the wheels (a circle of the tyre radius about each wheel centre) and the
 # body's outline; an S_H axis far from the car is an arrow from the contact
 # point towards it (the paper's FL axis runs 3473.92 mm from P); the keys

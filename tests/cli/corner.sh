@@ -1,4 +1,6 @@
-# corner: steady-state cornering to equilibrium (cornering table, issue 3)
+# corner: steady-state cornering to equilibrium, the paper's vehicle at AY 3
+# m/s^2 (roll, pitch, heave, CG, the struts), a spring off and on again, and
+# the linkage solver checked
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'corner 3.0' -e 'spring RR off' -e 'corner 3.0' -e 'spring RR on' -e 'corner 3.0' -e 'corner 3 model=linkage check'
 out > build/tests/out/corner.jsonl

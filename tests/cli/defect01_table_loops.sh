@@ -1,9 +1,9 @@
 #!/bin/sh
-# tests/cli/defect01_table_loops.sh - issue 15, defect 1: the table
-# functions of a vehicle file loop in C; a table whose __len says
-# math.maxinteger (or a string-making __index) cannot keep them there for
-# ever: they are charged against the limits like the VM's instructions.
-# Each case is bounded by timeout; the assertion is the refusal.
+# tests/cli/defect01_table_loops.sh - the table functions of a vehicle file
+# loop in C; a table whose __len says math.maxinteger (or a string-making
+# __index) cannot keep them there for ever: they are charged against the
+# limits like the VM's instructions.  Each case is bounded by timeout; the
+# assertion is the refusal.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect01
@@ -11,9 +11,9 @@ scratch defect01
 evil() { { printf '%s\n' "$2"; cat "$V"; } > "$T/$1.lua"; }
 refused() { # refused NAME REGEX
   expect_exit 1 timeout 60 "$KS" -v "$T/$1.lua" -e 'show vehicle'
-  [ "$got" = 124 ] && fail "defect 1: $1: still runs after 60 s"
+  [ "$got" = 124 ] && fail "$1: still runs after 60 s"
   expect_err_match "^kinestat: $T/$1.lua(:[0-9]+)?: $2"
-  [ -z "$(out)" ] || fail "defect 1: $1: printed a result"
+  [ -z "$(out)" ] || fail "$1: printed a result"
 }
 BIG='setmetatable({}, {__len = function() return math.maxinteger end})'
 evil remove "table.remove($BIG, 1)"

@@ -17,7 +17,7 @@ for f in strings sort; do
   printf 'load %s\nprint("K=" .. kinestat.show("corners").corners.FL.K)\n' "$T/$f.lua" > "$T/in"
   expect_exit 1 env KINESTAT_TEST_INTERRUPT_AT=2 timeout 60 "$KS" "$V" < "$T/in"
   expect_err_match "^kinestat: $T/$f.lua(:1)?: interrupted \(Ctrl-C\) while the vehicle file ran"
-  grep -q 'runs too long' /tmp/ks_err.$$ && fail "defect 4: $f: ran to its limit instead: $(err)"
+  grep -q 'runs too long' /tmp/ks_err.$$ && fail "$f: ran to its limit instead: $(err)"
   expect_out_match '^K=22\.187'
 done
 finish

@@ -1,10 +1,10 @@
 #!/bin/sh
-# tests/cli/defect08_error_objects.sh - issue 15, defect 8: an error object
-# with __tostring is shown by it (as lua.c does); error(), error(nil) and
-# error({}) in a vehicle file say what they are, with the file and line
-# (not "too much memory"); hand-made corner tables (not made by
-# double_wishbone{} or multilink{}) are refused by name, so that no internal
-# error shows and no message takes a location the file forged.
+# tests/cli/defect08_error_objects.sh - an error object with __tostring is
+# shown by it (as lua.c does); error(), error(nil) and error({}) in a
+# vehicle file say what they are, with the file and line (not "too much
+# memory"); hand-made corner tables (not made by double_wishbone{} or
+# multilink{}) are refused by name, so that no internal error shows and no
+# message takes a location the file forged.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect08
@@ -23,7 +23,7 @@ for e in 'error()' 'error(nil)' 'error({})'; do
   { echo "$e"; cat "$V"; } > "$T/err$n.lua"
   expect_exit 1 "$KS" -v "$T/err$n.lua" -e 'show vehicle'
   expect_err_match "^kinestat: $T/err$n.lua:1: an error without a message \(the error object is a (nil|table) value\)$"
-  err | grep -q 'memory' && fail "defect 8: $e reported as memory"
+  err | grep -q 'memory' && fail "$e reported as memory"
 done
 # a hand-made corner: a table of its own, or a constructor replaced by one
 # that makes such tables, with a where of its own
@@ -35,6 +35,6 @@ for w in '{}' '"evil.lua:99: injected"'; do
     sed -e 's/ N52 = {1509, 420, 678},//' "$V"; } > "$T/where.lua"
   expect_exit 1 "$KS" -v "$T/where.lua" -e 'show vehicle'
   expect_err_match "^kinestat: $T/where.lua: vehicle: front must be a suspension"
-  err | grep -q 'injected\|lua/vehicle.lua\|attempt to' && fail "defect 8: where = $w: $(err)"
+  err | grep -q 'injected\|lua/vehicle.lua\|attempt to' && fail "where = $w: $(err)"
 done
 finish

@@ -1,9 +1,8 @@
 #!/bin/sh
-# tests/cli/defect11_names_utf8.sh - issue 15, defect 11: a vehicle's name
-# has no length limit (kept whole on load, save and load again, and in the
-# JSON), is UTF-8 text (a stray byte or a NUL is refused, naming the file
-# and the byte), and the JSON is always valid UTF-8 (a file name that is not
-# is shown with U+FFFD).
+# tests/cli/defect11_names_utf8.sh - a vehicle's name has no length limit
+# (kept whole on load, save and load again, and in the JSON), is UTF-8 text
+# (a stray byte or a NUL is refused, naming the file and the byte), and the
+# JSON is always valid UTF-8 (a file name that is not is shown with U+FFFD).
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect11
@@ -14,11 +13,11 @@ long=$(awk 'BEGIN { for (i = 0; i < 200; i++) printf "é"; }')
 sed -e "s/^  name = \"[^\"]*\"/  name = \"$long\"/" "$V" > "$T/long.lua"
 expect_exit 0 "$KS" -v "$T/long.lua" --json -e 'show vehicle' -e "save $T/saved.lua"
 out > "$T/json"
-valid_utf8 "$T/json" || fail "defect 11: the JSON is not UTF-8"
+valid_utf8 "$T/json" || fail "the JSON is not UTF-8"
 expect_out_match "\"name\":\"$long\""
 expect_exit 0 "$KS" -v "$T/saved.lua" --json -e 'show vehicle'
 expect_out_match "\"name\":\"$long\""
-[ "$(grep -c "$long" "$T/saved.lua")" = 1 ] || fail "defect 11: the saved file does not hold the whole name"
+[ "$(grep -c "$long" "$T/saved.lua")" = 1 ] || fail "the saved file does not hold the whole name"
 # the name in a vehicle object and in tostring
 printf 'local v = kinestat.load(arg[1]); print(#v.name, tostring(v) == "kinestat vehicle: " .. v.name)\n' > "$T/len.lua"
 expect_exit 0 "$KS" -s "$T/len.lua" "$T/saved.lua"
@@ -40,6 +39,6 @@ expect_err_match "^kinestat: $T/nul.lua: vehicle: name: byte 4 is a NUL \(a name
 cp "$V" "$T/$(printf 'car\377.lua')"
 expect_exit 0 "$KS" -v "$T/$(printf 'car\377.lua')" --json -e 'show vehicle'
 out > "$T/json2"
-valid_utf8 "$T/json2" || fail "defect 11: the JSON with a stray byte in the file name is not UTF-8"
+valid_utf8 "$T/json2" || fail "the JSON with a stray byte in the file name is not UTF-8"
 expect_out_match 'car\\ufffd\.lua'
 finish

@@ -1,11 +1,11 @@
 #!/bin/sh
-# tests/cli/defect15_huge_load.sh - issue 15, defect 15: analyze 1e160 gave
-# the roll axis direction (0, 0, 0) and analyze 1e200 a NaN point (w.w of
-# the displacement overflowed), and the load check looked at D_r alone.
-# The linear step is linear in AY, so its roll axis is the same at any AY:
-# at 1e160 and 1e200 m/s^2 it is analyze 3's (direction (1, 0, 0), the
-# point, the pitch 0); a load whose wrench overflows (1e305) is refused,
-# never shown as NaN, also by corner.
+# tests/cli/defect15_huge_load.sh - analyze 1e160 gave the roll axis
+# direction (0, 0, 0) and analyze 1e200 a NaN point (w.w of the displacement
+# overflowed), and the load check looked at D_r alone.  The linear step is
+# linear in AY, so its roll axis is the same at any AY: at 1e160 and 1e200
+# m/s^2 it is analyze 3's (direction (1, 0, 0), the point, the pitch 0); a
+# load whose wrench overflows (1e305) is refused, never shown as NaN, also
+# by corner.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect15
@@ -13,11 +13,11 @@ for ay in 3 1e160 1e200 1e300; do
   expect_exit 0 "$KS" -v "$V" --json -e "analyze $ay"
   out > "$T/$ay.json"
   expect_exit 0 "$KS" -v "$V" -e "analyze $ay"
-  out | grep -Eiq 'nan|inf' && fail "defect 15: analyze $ay shows $(out | grep -Ei 'nan|inf')"
+  out | grep -Eiq 'nan|inf' && fail "analyze $ay shows $(out | grep -Ei 'nan|inf')"
   out | grep -A1 'S_r  roll axis' | grep -q 'direction  *1\.0000  *0\.0000  *0\.0000$' ||
-    fail "defect 15: analyze $ay: $(out | grep -A1 'S_r  roll axis' | tail -n 1)"
+    fail "analyze $ay: $(out | grep -A1 'S_r  roll axis' | tail -n 1)"
 done
-T=$T "$KS" -s /dev/stdin <<'LUA' || fail "defect 15: the roll axis at a huge AY"
+T=$T "$KS" -s /dev/stdin <<'LUA' || fail "the roll axis at a huge AY"
 local json = dofile("tests/json.lua")
 local function read(ay) return json.decode(assert(io.open(os.getenv("T") .. "/" .. ay .. ".json")):read("l")) end
 local ref = read("3").roll_axis
@@ -39,6 +39,6 @@ LUA
 for cmd in 'analyze 1e305' 'corner 1e308'; do
   expect_exit 1 "$KS" -v "$V" -e "$cmd" -e 'show vehicle'
   expect_err_match "^kinestat: (corner: )?at AY = 1e\+30[58] m/s\^2: (iteration 0: )?the load is too large to compute \(its wrench, forces or displacement overflow\)$"
-  out | grep -Eiq 'nan' && fail "defect 15: $cmd shows NaN"
+  out | grep -Eiq 'nan' && fail "$cmd shows NaN"
 done
 finish

@@ -1,16 +1,16 @@
 #!/bin/sh
-# tests/cli/defect17_tiny_load.sh - issue 15, defect 17: the convergence
-# tolerance was absolute (1e-6 mm), so corner 2e-8 returned roll 0 after 0
-# iterations and plot gradient 0 2e-8 1e-8 gave 0 deg/g.  Relative for tiny
-# loads, corner 2e-8 takes the linear step: its roll is 2e-8/3 that of the
-# linear step at 3 m/s^2 (analyze 3: 3.0445 deg), and the gradient at tiny
-# AY is the linear step's, 3.0445 deg / 3 m/s^2 x g = 9.9557 deg/g (g = 9.81; the
-# 10.08 deg/g of plot gradient 0 7 holds the nonlinear rise up to 7 m/s^2).
+# tests/cli/defect17_tiny_load.sh - the convergence tolerance was absolute
+# (1e-6 mm), so corner 2e-8 returned roll 0 after 0 iterations and plot
+# gradient 0 2e-8 1e-8 gave 0 deg/g.  Relative for tiny loads, corner 2e-8
+# takes the linear step: its roll is 2e-8/3 that of the linear step at 3
+# m/s^2 (analyze 3: 3.0445 deg), and the gradient at tiny AY is the linear
+# step's, 3.0445 deg / 3 m/s^2 x g = 9.9557 deg/g (g = 9.81; the 10.08 deg/g
+# of plot gradient 0 7 holds the nonlinear rise up to 7 m/s^2).
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect17
 need gnuplot
-"$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "defect 17: a tiny load"
+"$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "corner and plot gradient at a tiny load"
 local lin = kinestat.analyze(3).roll_deg
 local c3 = kinestat.corner(3)
 assert(c3.history[2].roll_deg == lin, "corner 3's linear step is analyze 3's")

@@ -1,19 +1,19 @@
 #!/bin/sh
-# tests/cli/defect18_json_digits.sh - issue 15, defect 18: JSON numbers
-# carried 12 significant digits while save writes 17, so the JSON could
-# not reproduce the model, and sweep abscissae were rounded to 12 digits
-# (duplicate rows with wrong labels).  Now a JSON number is the shortest
-# decimal that reads back as the same double (1401.5 stays 1401.5,
-# 1401.5 + 2^-42 is 1401.5000000000002, 2000/3 is 666.6666666666666), the
-# JSON of show hardpoints is the model exactly, and the 11 abscissae of
-# sweep ay 3 3.000000000001 1e-13 are 11 different numbers, 3 + i 1e-13,
-# in the JSON and in the table.  An optimum on its box is the bound
-# exactly, and a Lua number reaches a command as its shortest decimal.
+# tests/cli/defect18_json_digits.sh - JSON numbers carried 12 significant
+# digits while save writes 17, so the JSON could not reproduce the model,
+# and sweep abscissae were rounded to 12 digits (duplicate rows with wrong
+# labels).  Now a JSON number is the shortest decimal that reads back as the
+# same double (1401.5 stays 1401.5, 1401.5 + 2^-42 is 1401.5000000000002,
+# 2000/3 is 666.6666666666666), the JSON of show hardpoints is the model
+# exactly, and the 11 abscissae of sweep ay 3 3.000000000001 1e-13 are 11
+# different numbers, 3 + i 1e-13, in the JSON and in the table.  An optimum
+# on its box is the bound exactly, and a Lua number reaches a command as its
+# shortest decimal.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect18
 # a model whose N3 needs 17, 4 and 16 digits
-T=$T "$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "defect 18: set and save"
+T=$T "$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "set and save"
 kinestat.set("front.N3", { 1401.5 + 2^-42, 420.1, 2000 / 3 })
 kinestat.set("rear.N13", { -1031.5, 552 + 2^-43, 287.9 })
 kinestat.save(os.getenv("T") .. "/odd.lua")
@@ -23,9 +23,9 @@ out > "$T/hp.json"
 expect_out_match '"N3":\[1401\.5000000000002,420\.1,666\.6666666666666\]'
 expect_out_match '"N13":\[-1031\.5,552\.0000000000001,287\.9\]'
 expect_out_match '"N1":\[1340,650,205\]'
-out | grep -Eq '[0-9]\.?[0-9]{18}' && fail "defect 18: a number of more than 17 digits: $(out | grep -Eo '[0-9.]{19,}' | head -n 1)"
+out | grep -Eq '[0-9]\.?[0-9]{18}' && fail "a number of more than 17 digits: $(out | grep -Eo '[0-9.]{19,}' | head -n 1)"
 # every number of the JSON is the model's own double
-T=$T "$KS" -v "$T/odd.lua" -s /dev/stdin <<'LUA' || fail "defect 18: the JSON of show hardpoints is not the model"
+T=$T "$KS" -v "$T/odd.lua" -s /dev/stdin <<'LUA' || fail "the JSON of show hardpoints is not the model"
 local json = dofile("tests/json.lua")
 local j = json.decode(assert(io.open(os.getenv("T") .. "/hp.json")):read("l")).hardpoints
 local m = kinestat.show("hardpoints").hardpoints
@@ -45,7 +45,7 @@ LUA
 # sweep abscissae: 11 different values, each 3 + i 1e-13 to its last places
 expect_exit 0 "$KS" -v "$V" --json -e 'sweep ay 3 3.000000000001 1e-13'
 out > "$T/sweep.json"
-T=$T "$KS" -s /dev/stdin <<'LUA' || fail "defect 18: sweep abscissae"
+T=$T "$KS" -s /dev/stdin <<'LUA' || fail "the sweep's abscissae in the JSON"
 local json = dofile("tests/json.lua")
 local rows = json.decode(assert(io.open(os.getenv("T") .. "/sweep.json")):read("l")).rows
 assert(#rows == 11, "rows " .. #rows)
@@ -57,14 +57,14 @@ end
 LUA
 expect_exit 0 "$KS" -v "$V" -e 'sweep ay 3 3.000000000001 1e-13'
 [ "$(out | grep -E '^ +3(\.[0-9]+)? +3\.0526 ' | awk '{ print $1 }' | sort -u | wc -l)" = 11 ] ||
-  fail "defect 18: the table's abscissae are not 11 different labels: $(out | grep -E '^ +3(\.[0-9]+)? ' | awk '{ print $1 }' | tr '\n' ' ')"
+  fail "the table's abscissae are not 11 different labels: $(out | grep -E '^ +3(\.[0-9]+)? ' | awk '{ print $1 }' | tr '\n' ' ')"
 expect_out_match '^ +3\.0000000000001 +3\.0526 '
 # an optimum on its box is the bound itself, not 205.0000000000001
 expect_exit 0 "$KS" -v "$V" --json -e 'opt strut front'
 expect_out_match '"N1":\[1490,625\.[0-9]+,205\],"N3":\[1509\.[0-9]+,570,822\]'
 # a number from Lua reaches the command as its shortest decimal (a message
 # says 0.1, not 0.10000000000000001)
-"$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "defect 18: a Lua number as a word"
+"$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "a Lua number as a word"
 local ok, e = pcall(kinestat.spring, "RR", -0.1)
 assert(not ok and e:find("not '-0.1';", 1, true), e)
 LUA

@@ -1,10 +1,10 @@
 #!/bin/sh
-# tests/cli/defect19_maxiter_unconverged.sh - issue 15, defect 19: corner 3
-# maxiter=1 failed with an error; as the man page says, it returns the state
-# where the iteration stopped, marked converged: false with a warning, exit
-# status 0: after one step that is the linear step (roll 3.0445 deg, the
-# roll of analyze 3), with 1.49 mm of spring change still to go, and it is
-# the last result (show result, plot roll).
+# tests/cli/defect19_maxiter_unconverged.sh - corner 3 maxiter=1 failed with
+# an error; as the man page says, it returns the state where the iteration
+# stopped, marked converged: false with a warning, exit status 0: after one
+# step that is the linear step (roll 3.0445 deg, the roll of analyze 3),
+# with 1.49 mm of spring change still to go, and it is the last result (show
+# result, plot roll).
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect19
@@ -14,7 +14,7 @@ expect_out_match '^iterations +1$'
 expect_out_match '^converged +no$'
 expect_out_match '^warning +not converged after 1 iteration: the largest$'
 expect_out_match '^ +virtual-spring change is 1\.49 mm; the state$'
-"$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "defect 19: maxiter=1 in Lua"
+"$KS" -v "$V" -s /dev/stdin <<'LUA' || fail "maxiter=1 in Lua"
 local r = kinestat.corner(3, { maxiter = 1 })
 assert(r.converged == false, "converged " .. tostring(r.converged))
 assert(r.iterations == 1 and #r.history == 2, "iterations " .. r.iterations .. ", history " .. #r.history)
@@ -31,6 +31,6 @@ assert(c.converged == true and c.iterations == 6 and string.format("%.4f", c.rol
 LUA
 # a batch that runs on after it, and the man page says so
 expect_exit 0 "$KS" -v "$V" --json -e 'corner 3 maxiter=1' -e 'show result'
-[ "$(out | sed -n 1p)" = "$(out | sed -n 2p)" ] || fail "defect 19: show result is not the unconverged corner"
-grep -q 'converged: no, with a warning' build/man/kinestat.1 || fail "defect 19: the man page does not say what maxiter returns"
+[ "$(out | sed -n 1p)" = "$(out | sed -n 2p)" ] || fail "show result is not the unconverged corner"
+grep -q 'converged: no, with a warning' build/man/kinestat.1 || fail "the man page does not say what maxiter returns"
 finish

@@ -1,13 +1,12 @@
 #!/bin/sh
-# tests/cli/defect25_mixed_axle.sh - issue 15, defect 25: on an axle with a
-# double wishbone FL and an explicit multi-link FR, set front.N4 mirrored
-# the double wishbone's upper ball joint onto the multi-link's N4, another
-# joint (link 1's outer end).  A point is mirrored only where both sides are
-# of one type: here set front.N4 is refused with a message naming both
-# corners and their types and what to type instead, the model is unchanged
-# (every hardpoint, no undo step); set FL.N4 and set FR.N4 each move their
-# own corner only, and on the rear axle (both multi-links) rear.N4 still
-# mirrors.
+# tests/cli/defect25_mixed_axle.sh - on an axle with a double wishbone FL
+# and an explicit multi-link FR, set front.N4 mirrored the double wishbone's
+# upper ball joint onto the multi-link's N4, another joint (link 1's outer
+# end).  A point is mirrored only where both sides are of one type: here set
+# front.N4 is refused with a message naming both corners and their types and
+# what to type instead, the model is unchanged (every hardpoint, no undo
+# step); set FL.N4 and set FR.N4 each move their own corner only, and on the
+# rear axle (both multi-links) rear.N4 still mirrors.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect25
@@ -34,7 +33,7 @@ expect_out_match '"FL":\{"type":"double_wishbone".*"FR":\{"type":"multilink"'
 msg='^kinestat: set front\.N4: the front axle.s corners are of two types \(FL double wishbone, FR multi-link\): a point cannot be mirrored from one to the other; move it on each corner \(FL\.N4, FR\.N4\)$'
 expect_exit 1 "$KS" -v "$T/mixed.lua" -e 'set front.N4 1330 664.5 690'
 expect_err_match "$msg"
-"$KS" -v "$T/mixed.lua" -s /dev/stdin <<'LUA' || fail "defect 25: the model after a refused set front.N4"
+"$KS" -v "$T/mixed.lua" -s /dev/stdin <<'LUA' || fail "the model after a refused set front.N4"
 local function copy(t) local c = {} for k, v in pairs(t) do c[k] = type(v) == "table" and copy(v) or v end return c end
 local function same(a, b, where)
   for k, v in pairs(b) do

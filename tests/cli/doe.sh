@@ -1,4 +1,4 @@
-# doe (issue 13): a full factorial's rows are set + analyze at each variant
+# doe: a full factorial's rows are set + analyze at each variant
 # (K 21.717 / 22.248 / 22.721 N/mm at front N3 z 650 / 675 / 700, as sweep
 # gives them); a Latin hypercube puts one value in each of its N strata per
 # factor; a design file gives the rows of the words; shards merge to the

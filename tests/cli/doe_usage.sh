@@ -1,5 +1,6 @@
 # doe's messages give doe's usage as the command table spells it (help doe,
-# kinestat.commands.doe.usage), not a hand-written one (issue 9).
+# kinestat.commands.doe.usage), not a hand-written one, so
+# the two cannot drift apart.
 . tests/lib.sh
 u=$($KS -e 'local _ = io.write(kinestat.commands.doe.usage)')
 [ -n "$u" ] || fail "no usage of doe in kinestat.commands"

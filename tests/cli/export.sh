@@ -1,5 +1,6 @@
 # export: a CSV for every chart, its header the record's columns, its rows
-# counted in the record; export needs no gnuplot (issue 6)
+# counted in the record; export needs no gnuplot (a CSV is
+# the chart's data for a machine without it)
 . tests/lib.sh
 D=build/tests/out/export.$$
 mkdir -p $D

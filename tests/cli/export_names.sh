@@ -17,7 +17,7 @@ unchanged() { # unchanged FILE COPY WHAT
   cmp -s "$1" "$2" || fail "$3: $1 was changed: $(head -c 200 "$1")"
 }
 
-# the vehicle file loaded, by the issue's own commands: refused, left whole
+# the vehicle file loaded, named as mc's or doe's rows= or as export's file: refused, left whole
 expect_exit 1 "$KS" -v "$T/v.lua" -e 'mc 3 quantities=roll rows=v.lua' -e 'show vehicle'
 expect_err_match "^kinestat: mc: rows: 'v.lua': the rows are written as CSV \(\.csv\) or JSON lines \(\.jsonl\); give a name that ends in \.csv or \.jsonl \(nothing was written\)$"
 out | grep -q '^samples' && fail "mc ran before its rows file was refused"

@@ -1,6 +1,5 @@
 # export travel / export steer: the rows plot draws, as CSV with the units in
 # the column names; the columns the QUANTITY words name, else the K&C sheet's
-# (issue 10)
 . tests/lib.sh
 o=build/tests/out/export_travel
 mkdir -p $o

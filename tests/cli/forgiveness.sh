@@ -1,4 +1,4 @@
-# Issue 14, forgiveness: a mistyped command is said to be one, with the
+# Forgiveness: a mistyped command is said to be one, with the
 # command it most likely meant, once, in -e, a pipe and Lua alike (and so a
 # mistyped word, quantity or option key); British
 # and American spellings are the same command; a bare word that is neither

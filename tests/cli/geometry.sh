@@ -1,7 +1,7 @@
-# geometry: the wheel geometry of the position at rest (wheel geometry, issue 10),
-# through the command: the verified figures of the paper's front-left one
-# by one, the strut on the lower arm (spring on the arm), the rates against the slope
-# of travel, a symmetric vehicle, the defaults and the virtual kingpin said
+# geometry: the wheel geometry of the position at rest through the command:
+# the figures of the paper's front-left one by one, the strut on the lower arm
+# (spring on the arm), the rates against the slope of travel, a symmetric
+# vehicle, the defaults and the virtual kingpin said
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'geometry' -e 'geometry FL' -e 'geometry rear'
 out > build/tests/out/geometry.jsonl
@@ -23,10 +23,10 @@ near(FL.scrub_mm, 3.229, 5e-4, "scrub radius 3.229 mm")
 near(FL.trail_mm, 11.787, 5e-4, "mechanical trail 11.787 mm")
 near(FL.kingpin_offset_mm, 47.889, 5e-4, "kingpin offset at the wheel centre 47.889 mm")
 near(g.axles.front.roll_centre_height_mm, 50.16, 5e-3, "front roll-centre height 50.16 mm")
--- paper example / 7 with the strut on the carrier (the file's spring_on)
+-- the paper example's motion ratio and K, the strut on the carrier (the file's spring_on)
 near(FL.motion_ratio, 0.8600, 5e-5, "motion ratio 0.8600"); near(FL.K_N_per_mm, 22.187, 5e-4, "K 22.187 N/mm")
 assert(FL.spring_on == "carrier")
--- the rest of item 3: the spin axis, instant centres and swing arms, rates, track, the roll axis
+-- the rest of the wheel geometry: the spin axis, instant centres and swing arms, rates, track, the roll axis
 near(FL.spin_axis[2], 1, 1e-12, "spin axis +Y"); near(g.corners.FR.spin_axis[2], -1, 1e-12, "FR spin axis -Y")
 near(FL.contact_point[3], 0, 1e-9, "P on the ground")
 assert(type(FL.camber_gain_deg_per_mm) == "number" and type(FL.bump_steer_deg_per_mm) == "number")

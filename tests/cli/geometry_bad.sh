@@ -1,4 +1,4 @@
-# issue 10's bad input through the commands: a spindle on the wheel centre,
+# Bad input of the wheel geometry through the commands: a spindle on the wheel centre,
 # a spin axis more than 45 deg from Y, a kingpin axis nearly parallel to the
 # ground, an unknown spring_on, a rack travel beyond closure (in the file and
 # by steer), a travel range across the reach of a link: one message naming

@@ -1,13 +1,12 @@
-# import chrono FILE.json [axle=front|rear] [tyre_radius=MM] (issue 12,
-# Chrono import) on the Chrono-format files of tests/data/chrono (our own
-# numbers): each template replaces one axle (its figures: the MacPherson's
-# ratio 0.9565 and K 27.448, the double wishbone's spring on the lower arm
-# K 13.771, the multi-link's 21.210), the record says per axle what was
-# read, where the rate came from, how it was placed and what was not taken;
-# undo restores the model exactly; a vehicle file brings both axles; batch
-# conversion saves a vehicle file that loads back and analyses the same;
-# bad files and bad words: one message naming the file and the key, exit 1,
-# the model unchanged.
+# import chrono FILE.json [axle=front|rear] [tyre_radius=MM] on the
+# Chrono-format files of tests/data/chrono (our own numbers): each template
+# replaces one axle (its figures: the MacPherson's ratio 0.9565 and K 27.448,
+# the double wishbone's spring on the lower arm K 13.771, the multi-link's
+# 21.210), the record says per axle what was read, where the rate came from,
+# how it was placed and what was not taken; undo restores the model exactly; a
+# vehicle file brings both axles; batch conversion saves a vehicle file that
+# loads back and analyses the same; bad files and bad words: one message
+# naming the file and the key, exit 1, the model unchanged.
 . tests/lib.sh
 scratch import
 D=tests/data/chrono
@@ -157,7 +156,7 @@ cmp -s "$T/converted" "$T/reloaded" || fail "the saved conversion analyses diffe
 grep -q 'front = macpherson {' "$T/out.lua" || fail "the saved file has no macpherson front"
 expect_exit 0 "$KSABS" -v "$T/out.lua" --json -e 'show hardpoints'
 out | grep -q '"FL":{"type":"macpherson",[^}]*"tyre_radius":470,"contact":\[1360,770,0\]' || fail "tyre radius 470: $(out | head -c 300)"
-# the issue's line, with a vehicle file (a template needs a vehicle to replace an axle of)
+# a Chrono vehicle file with tyre_radius=, saved as a vehicle file (a template needs a vehicle to replace an axle of)
 expect_exit 0 "$KSABS" -e "import chrono $D/vehicle/Vehicle_MacPherson.json tyre_radius=470" -e "save $T/veh.lua"
 expect_exit 0 "$KSABS" -v "$T/veh.lua" -e 'analyze'
 unwrap /tmp/ks_out.$$ | grep -Eq '^vehicle +kinestat test vehicle: MacPherson front, multi-link rear$' ||

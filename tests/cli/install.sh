@@ -9,7 +9,7 @@ grep -q '^\.SH COMMANDS' "$d/opt/ks/share/man/man1/kinestat.1" || fail "installe
 "$d/opt/ks/bin/kinestat" --version | grep -q '^kinestat ' || fail "installed binary does not run"
 # the installed binary carries its vehicle-file vocabulary
 (cd "$d" && "$d/opt/ks/bin/kinestat" -v "$OLDPWD/$V" -e 'analyze' >/dev/null) || fail "installed binary cannot load a vehicle"
-# issue 14: the vehicles, scripts and lessons under PREFIX/share/kinestat, found by name from any
+# the vehicles, scripts and lessons under PREFIX/share/kinestat, found by name from any
 # directory (by the program beside them: PREFIX/bin/kinestat, DESTDIR or not)
 for f in vehicles/zhou2020.lua vehicles/elastic_zhou2020.lua scripts/table4.lua scripts/table6.lua \
     scripts/lessons/lesson1_line_and_twist.lua; do

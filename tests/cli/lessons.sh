@@ -1,4 +1,4 @@
-# Issue 14: the lessons of scripts/lessons run with -s, found by name, from
+# The lessons of scripts/lessons run with -s, found by name, from
 # any directory and without a terminal (the questions wait for a line that
 # never comes), each explaining, changing a hardpoint or a spring, and
 # answering with the live figures.

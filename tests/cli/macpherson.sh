@@ -1,4 +1,4 @@
-# A MacPherson strut front (vehicles/macpherson.lua, issue 12) through every
+# A MacPherson strut front (vehicles/macpherson.lua) through every
 # command a user has: analyze (ratio 0.9565, K 27.448, rank 5), corner with
 # both load models and both solvers (check), opt (K from the full
 # kinematics, the gradient from differences), sweeps, plots (a stand-in
@@ -30,7 +30,7 @@ for l in io.lines(os.getenv("T") .. "/out") do r[#r + 1] = json.decode(l) end
 assert(#r == 14, "14 records, got " .. #r)
 local function near(a, b, t, what) assert(type(a) == "number" and math.abs(a - b) <= t, string.format("%s = %s, want %.6g", what, tostring(a), b)) end
 local an, cp, cl, of, ob, sa, sp, pg, c3, pr, sv, ld, an2, cp2 = table.unpack(r)
--- analyze: issue 12's figures on both front corners, the paper's rear
+-- analyze: the MacPherson's figures (ratio 0.9565, K 27.448) on both front corners, the paper's rear
 for _, c in ipairs({ "FL", "FR" }) do
   near(an.corners[c].motion_ratio, 0.9565, 5e-5, c .. " motion ratio")
   near(an.corners[c].K, 27.448, 5e-4, c .. " K")

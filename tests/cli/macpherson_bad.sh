@@ -1,4 +1,4 @@
-# Bad input for a MacPherson strut (issue 12), as for the other types: a top
+# Bad input for a MacPherson strut, as for the other types: a top
 # mount on the strut's lower point, an axis that cannot reach (a rack beyond
 # the linkage's reach, a kingpin axis N8 -> N3 nearly parallel to the
 # ground), a rank below five (a tie rod through the top mount normal to the

@@ -1,4 +1,4 @@
-# mc (issue 13): tol=0 gives no spread (every sample is the model: roll
+# mc: tol=0 gives no spread (every sample is the model: roll
 # 3.0526 deg at AY 3, cornering table); a seed gives the same rows byte for byte
 # whatever the threads (1, 2, 3) and however the samples are sharded (1, 2
 # and 3 shards, merged); mc summary of the rows gives mc's statistics; the

@@ -1,4 +1,4 @@
-# plot mc and export mc (issue 13): the histogram of the last mc, of its
+# plot mc and export mc: the histogram of the last mc, of its
 # first quantity unless one is named: its bins cover the samples' range,
 # its counts add up to the samples solved, its mean is mc's mean to within
 # half a bin; another quantity by name (plot mc: mc_plot.sh); no mc yet

@@ -1,4 +1,4 @@
-# plot mc (issue 13): gnuplot draws the histogram of the last mc's first
+# plot mc: gnuplot draws the histogram of the last mc's first
 # quantity, or of one named, to a PNG file; the chart's record has the
 # histogram's rows (its counts add up to the samples).
 . tests/lib.sh

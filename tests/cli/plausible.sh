@@ -1,4 +1,4 @@
-# Issue 14, plausibility: warnings (not errors) in the records of load,
+# Plausibility: warnings (not errors) in the records of load,
 # show vehicle, show corners, analyze and set, with the number at fault: a
 # nearly singular linkage (the smallest singular value of the scaled
 # constraint wrenches below 0.01), a negative motion ratio, coordinates and

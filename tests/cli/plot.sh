@@ -1,7 +1,7 @@
 # plot: every chart written to PNG is a PNG of the requested size, the CSV
 # export behind it holds the numbers of the command it shows, and for each
-# kind of chart the export is exactly the rows of the plot record (issue 6;
-# cornering table: roll 3.053 deg at AY 3)
+# kind of chart the export is exactly the rows of the plot record (the
+# paper's vehicle: roll 3.053 deg at AY 3)
 . tests/lib.sh
 need gnuplot
 D=build/tests/out/plot.$$
@@ -105,7 +105,8 @@ for _, row in ipairs(geo) do
   if row.element == "hardpoints" and row.corner == "FL" and row.point == "N3" then N3 = row end
   assert(row.corner ~= "RL" and row.corner ~= "RR", "front only")
 end
--- (issue 14: an S_H axis that runs far from the car is an arrow from P towards it)
+-- (an S_H axis that runs far from the car is an arrow from P towards it, so the
+-- chart keeps the car at a size one can read)
 assert(n.links == 20 and n.struts == 4 and n["contact points"] == 2 and n["S_H axes"] + n["S_H directions"] == 4 and
   n["roll axis S_r"] == 2 and n.wheels == 2 * 37 and n.body == 24,
   string.format("geometry rows: links %d struts %d contact %d S_H %d S_r %d wheels %d body %d", n.links, n.struts,

@@ -1,5 +1,5 @@
 # plot destinations: a window where one can open, else the terminal (dumb
-# sized to it, or sixel where asked), else a file by its extension (issue 6).
+# sized to it, or sixel where asked), else a file by its extension.
 # A stand-in gnuplot keeps the script it is sent, to see what was chosen
 # (the real gnuplot-nox's fallback: tests/cli/plot_nox.sh).
 . tests/lib.sh

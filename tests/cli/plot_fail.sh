@@ -1,5 +1,5 @@
 # plot failures: no gnuplot on PATH, a gnuplot that fails or stops reading,
-# bad arguments; the message is clear and the workbench goes on (issue 6)
+# bad arguments; the message is clear and the workbench goes on
 . tests/lib.sh
 D=build/tests/out/plot_fail.$$
 mkdir -p $D

@@ -1,5 +1,5 @@
 # The man page's examples of plot, sweep and export run, exit 0 and write
-# the files they name (issue 6)
+# the files they name, so the page shows nothing that does not work
 . tests/lib.sh
 need gnuplot
 n=0

@@ -1,6 +1,6 @@
 # plot to a window where gnuplot has no window terminal (gnuplot-nox, which
 # scripts/install-deps installs): the chart comes to the terminal instead,
-# dumb, sized by COLUMNS and LINES (issue 6)
+# dumb, sized by COLUMNS and LINES
 . tests/lib.sh
 need gnuplot
 if echo 'print GPVAL_TERMINALS' | gnuplot 2>&1 | grep -Eq ' (qt|wxt|x11) '; then

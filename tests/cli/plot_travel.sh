@@ -1,4 +1,4 @@
-# plot travel / plot steer: the K&C sheets drawn by gnuplot (issue 10)
+# plot travel / plot steer: the K&C sheets drawn by gnuplot
 . tests/lib.sh
 need gnuplot
 o=build/tests/out/plot_travel

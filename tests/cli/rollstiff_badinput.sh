@@ -1,8 +1,8 @@
-# Bad input of issue 11, through vehicle files and set: a drop link that
-# cannot close at some travel, a bar's pivot on its arm's end, a zero or
-# negative rate or tyre rate, a bushing that makes the compliance singular.
-# One message naming the file (and the item's line), axle or corner and item; exit
-# status 1; the live model unchanged; never a NaN.
+# Bad input of the bars, tyres and bushings, through vehicle files and set: a
+# drop link that cannot close at some travel, a bar's pivot on its arm's end,
+# a zero or negative rate or tyre rate, a bushing that makes the compliance
+# singular.  One message naming the file (and the item's line), axle or corner
+# and item; exit status 1; the live model unchanged; never a NaN.
 . tests/lib.sh
 . tests/rollstiff_lib.sh
 E=vehicles/elastic_zhou2020.lua

@@ -1,6 +1,6 @@
-# The commands of issue 11 beyond analyze and corner: compliance (bars, tyres and bushings's
-# figures), set of the elastic parts with undo, opt and the sweeps with the
-# bars and tyres, the loads chart and its CSV.
+# The roll-stiffness commands beyond analyze and corner: compliance (bars,
+# tyres and bushings's figures), set of the elastic parts with undo, opt and
+# the sweeps with the bars and tyres, the loads chart and its CSV.
 . tests/lib.sh
 . tests/rollstiff_lib.sh
 E=vehicles/elastic_zhou2020.lua

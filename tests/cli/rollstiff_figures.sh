@@ -1,14 +1,15 @@
-# Roll stiffness as real cars have it (issue 11, bars, tyres and bushings) through the
-# commands: the issue's figures from corner and its check, the split of
-# analyze and corner, wheel loads and load transfer, lift-off; the paper's
-# vehicle keeps its figures and shows the new sections in words.
+# Roll stiffness as real cars have it (bars, tyres and bushings) through the
+# commands: the figures of a 20 N m/deg front bar and of 150 N/mm tyres from
+# corner and its check, the split of analyze and corner, wheel loads and load
+# transfer, lift-off; the paper's vehicle keeps its figures and shows the new
+# sections in words.
 . tests/lib.sh
 . tests/rollstiff_lib.sh
 variant bar "$BAR" ""
 variant tyres "tyre_rate = 150" "tyre_rate = 150"
 
-# the issue's figures, from both solvers (corner AY check)
-ks_lua "$T" <<'LUA' || fail "the issue's figures through corner and corner check"
+# the bar's and the tyres' figures, from both solvers (corner AY check)
+ks_lua "$T" <<'LUA' || fail "the bar's and the tyres' figures through corner and corner check"
 local T = arg[1]
 local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.6f, want %.6f", what, a, b)) end
 local bar = kinestat.load(T .. "/bar.lua")
@@ -44,7 +45,7 @@ near(bar:corner(1e-3, "check").check.roll_deg * 1e3, lin, 1e-4 * lin, "analyze =
 near(bar:corner(1e-3).roll_deg * 1e3, lin, 1e-4 * lin, "analyze = slope of corner's roll at AY -> 0")
 LUA
 
-# the split, the front share, the gradient and the wheel loads (JSON keys of the issue)
+# the split, the front share, the gradient and the wheel loads (their JSON keys)
 ks_lua "$T" <<'LUA' || fail "roll-stiffness split, wheel loads and load transfer"
 local T = arg[1]
 local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.6f, want %.6f", what, a, b)) end

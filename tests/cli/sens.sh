@@ -1,4 +1,4 @@
-# sens (issue 13): each derivative agrees with the central difference of two
+# sens: each derivative agrees with the central difference of two
 # set + solve runs (to 1e-6 relative), for a handful of coordinates, mirrored
 # and one-sided; the ranking is the same for steps of 0.25 and 0.5 mm; the
 # geometry quantities at the design are wheel geometry's (caster 3.4807 deg, KPI

@@ -1,5 +1,5 @@
 # steer: the rack of an axle moved on the live model (undoable), and
-# steering curves on a copy (issue 10): road-wheel angles, Ackermann and
+# steering curves on a copy: road-wheel angles, Ackermann and
 # steer ratio; steer 0 changes nothing, +R then -R comes back to 1e-9 mm;
 # geometry and corner in the steered position
 . tests/lib.sh

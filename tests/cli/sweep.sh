@@ -1,6 +1,6 @@
 # sweep: `sweep front.N3 z 600 750 10` matches set + analyze at each step,
 # `sweep ay` matches corner at each AY, and the model is left as it was
-# (issue 6; paper example: K FL 22.187 N/mm in the design position)
+# (paper example: K FL 22.187 N/mm in the design position)
 . tests/lib.sh
 D=build/tests/out/sweep.$$
 mkdir -p $D

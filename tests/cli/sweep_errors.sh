@@ -15,7 +15,7 @@ bad 'sweep: more than 10\^15 steps from 0 to 1 by 1e-300; at most 10001' -e 'swe
 bad 'sweep: 20001 steps from 600 to 800 by 0.01; at most 10001' -e 'sweep front.N3 z 600 800 0.01'
 bad 'sweep: STEP -1 goes away from 0 to 1' -e 'sweep ay 0 1 -1'
 # a failing step: "at AY = ..." once, with the iteration; the rows before it
-# are kept (issue 14), in the record and for plot sweep / export sweep
+# are kept (what was computed is not lost), in the record and for plot sweep / export sweep
 expect_exit 0 $KS -v $V --json -e 'sweep ay 0 1e308 1e307' -e 'export sweep /dev/stdout'
 expect_out_match '"complete":false,"stopped":"at AY = 1e\+307 m/s\^2: iteration 0: the load is too large[^"]*; the 1 row before it is kept"'
 [ "$(grep -o 'at AY = 1e+307' /tmp/ks_out.$$ | wc -l)" = 1 ] || fail "the AY is named more than once: $(out)"

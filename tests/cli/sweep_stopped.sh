@@ -1,4 +1,4 @@
-# Issue 14: a sweep or a plot whose step fails keeps the rows before it and
+# A sweep or a plot whose step fails keeps the rows before it and
 # says where and why it stopped: the paper's vehicle corners up to AY = 10
 # m/s^2 (roll 10.3537 deg), and at 12 its rear-left tie link N6-N7 cannot
 # reach; a point sweep stops where a coordinate leaves the range.  The kept

@@ -1,4 +1,4 @@
-# Issue 14, teaching: show screw FL takes the paper front-left's S_H apart
+# Teaching: show screw FL takes the paper front-left's S_H apart
 # (pitch 1071.08 mm/rad, its axis 3473.92 mm from the contact point, five
 # reciprocal products below 1e-9, ratio 0.8600 and K 22.1871 N/mm from
 # r_s.S_H / r_H.S_H); explain analyze matches its golden file (the paper's

@@ -1,4 +1,4 @@
-# threads= changes how fast, never what (issue 13): doe's rows and sweep's
+# threads= changes how fast, never what: doe's rows and sweep's
 # records are byte for byte the same on 1, 2 and 3 threads (mc's are in
 # mc.sh), and the default (the processors online) gives them too.
 . tests/lib.sh

@@ -1,7 +1,6 @@
-# travel: wheel geometry against wheel travel, exact closure at every step
-# (wheel geometry, issue 10): the rows' keys and figures, bump and roll, the reach
-# of the linkage (rows kept, a note naming the travel and the link), the
-# model left alone
+# travel: wheel geometry against wheel travel, exact closure at every step:
+# the rows' keys and figures, bump and roll, the reach of the linkage (rows
+# kept, a note naming the travel and the link), the model left alone
 . tests/lib.sh
 expect_exit 0 $KS -v $V --json -e 'travel FL -80 80 10' -e 'travel front -20 20 20 mode=roll' -e 'geometry' \
   -e 'travel FL 250 400 50' -e 'show vehicle'
@@ -16,7 +15,7 @@ local function near(got, want, tol, what)
 end
 assert(bump.chart == "travel" and bump.corner == "FL" and bump.axle == "front" and bump.mode == "bump")
 assert(#bump.rows == 17 and bump.nrows == 17 and bump.stopped == false, "17 rows from -80 to 80")
--- issue 10 item 4: the keys of every row
+-- the keys of every row
 for _, row in ipairs(bump.rows) do
   for _, k in ipairs({ "travel_mm", "camber_deg", "toe_deg", "caster_deg", "kpi_deg", "scrub_mm", "trail_mm",
       "kingpin_offset_mm", "motion_ratio", "K_N_per_mm", "roll_centre_height_mm", "track_change_mm" }) do

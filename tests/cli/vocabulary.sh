@@ -1,5 +1,6 @@
-# A word a user can type is spelled once (issue 9): the names of the
-# commands and of the charts, the option keys and the model's and the
+# A word a user can type is spelled once (so help, completion, the man page
+# and the parser cannot disagree): the names of the commands and of the
+# charts, the option keys and the model's and the
 # targets' words appear as C string literals only in the grammar's tables
 # (src/cmd/commands.c, src/cmd/vocab.c, the vocabulary's bytecode) and the model's own names
 # (src/core/names.c); the code takes them from there (a->cmd->name, gram_lead,

@@ -1,4 +1,4 @@
-# Issue 14, what-if: set POINT dx= dy= dz= is the absolute set of the moved
+# What-if: set POINT dx= dy= dz= is the absolute set of the moved
 # point (on an axle both sides, mirrored); baseline + a move + compare shows
 # the change of K and roll (the paper's front strut top mount N3 28 mm up:
 # K FL 22.1871 -> 22.7209 N/mm, roll at 3 m/s^2 3.0526 -> 3.0151 deg); the

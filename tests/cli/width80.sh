@@ -1,4 +1,4 @@
-# Issue 14: every table kinestat prints is at most 80 columns wide: help
+# Every table kinestat prints is at most 80 columns wide: help
 # and help COMMAND of every command, every show, analyze, corner (with its
 # check and its iteration history), opt, sweep, compare, explain, the
 # changes of the model, on the paper's vehicle and on the elastic one.
