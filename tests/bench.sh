@@ -20,7 +20,9 @@ proc_ms() { # proc_ms RUNS CMD...: mean wall time of CMD in ms
 printf '%-48s %12s ms     (target 20 ms)\n' "process: kinestat -e 'analyze 3.0'" "$(proc_ms 50 build/kinestat -v vehicles/zhou2020.lua -e 'analyze 3.0')"
 # kinestat -e 'corner 3.0' against a C program that does nothing, started
 # the same way (the loop above), in alternating rounds so that both see the
-# same machine; the ratio's target is 2 (issue 13)
+# same machine; the ratio's target is 2: loading
+# the vehicle and solving cost no more than starting a process does (what
+# a start loads: tests/cli/startup_libs.sh)
 if [ -x build/tests/nop ]; then
   tk=0; tn=0; r=0
   while [ $r -lt 10 ]; do

@@ -1,5 +1,5 @@
-/* bench_chrono.c - import of Chrono::Vehicle files (issue 12: a template
- * in at most 5 ms): each template of tests/data/chrono into the paper's
+/* bench_chrono.c - import of Chrono::Vehicle files (a template
+ * in at most 5 ms, so that converting a file is never a wait): each template of tests/data/chrono into the paper's
  * vehicle, and the vehicle file with both axles.  Prints figures; asserts
  * nothing about time. */
 #include "bench.h"

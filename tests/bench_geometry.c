@@ -1,4 +1,4 @@
-/* bench_geometry.c - wheel geometry (issue 10): the whole vehicle's
+/* bench_geometry.c - wheel geometry: the whole vehicle's
  * geometry, a travel sweep and a steer sweep with exact closure, time per
  * call on one core; then the commands geometry and travel, their records
  * included. */

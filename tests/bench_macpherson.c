@@ -1,7 +1,7 @@
 /* bench_macpherson.c - the MacPherson corner against the paper's vehicle:
  * analyze (whole vehicle, per call) of both, cornering and the strut
- * optimisation of the MacPherson front (issue 12: analyze as fast as the
- * paper's).  Prints figures; asserts nothing about time. */
+ * optimisation of the MacPherson front (the target: analyze as fast
+ * as on the paper's vehicle).  Prints figures; asserts nothing about time. */
 #include "bench.h"
 #include "lua_vehicle.h"
 #include "optimize.h"

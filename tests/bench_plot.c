@@ -1,4 +1,4 @@
-/* bench_plot.c - the sweeps of issue 6 through the command layer itself:
+/* bench_plot.c - the sweeps through the command layer itself:
  * `sweep ay 0 7 0.1` (71 converged cornering solves, target 100 ms) and
  * `sweep front.N3 z 600 750 1` (151 what-if steps, target 50 ms), building
  * the charts (export), and a whole plot with gnuplot.  Prints figures;

@@ -1,5 +1,5 @@
 /* bench_rollstiff.c - cornering with bars and tyres against without, and
- * the lateral force compliance of four corners (issue 11). */
+ * the lateral force compliance of four corners. */
 #include "bench.h"
 #include "compliance.h"
 #include "cornering.h"

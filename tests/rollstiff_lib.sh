@@ -1,5 +1,5 @@
-# tests/rollstiff_lib.sh - the vehicles of the roll-stiffness tests
-# (issue 11), sourced after tests/lib.sh: variant NAME FRONT REAR writes
+# tests/rollstiff_lib.sh - the vehicles of the roll-stiffness tests,
+# sourced after tests/lib.sh: variant NAME FRONT REAR writes
 # $T/NAME.lua, vehicles/zhou2020.lua with the line FRONT added to its front
 # suspension and REAR to its rear one (either may be empty).
 # (under /tmp whatever TMPDIR says: a message names the whole path only
@@ -10,5 +10,5 @@ variant() {
     /front = double_wishbone \{/ && f != "" { print "    " f "," }
     /rear = multilink \{/ && r != "" { print "    " r "," }' vehicles/zhou2020.lua > "$T/$1.lua"
 }
-# the bar of the issue on the front axle, 20 N m per degree
+# the anti-roll bar the roll-stiffness tests put on the front axle, 20 N m per degree
 BAR='antiroll_bar = { pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400}, rate = 20 }'

@@ -1,4 +1,4 @@
-# study.sh - whole processes of issue 13 on every core (sourced by
+# study.sh - whole processes of the studies on every core (sourced by
 # tests/bench.sh: proc_ms): mc 100000 (target 10 s on this machine's 2
 # cores), a sens over every coordinate, a doe of 1000 variants, and the
 # same mc 20000 on 1 and on all cores (how far the threads scale).

@@ -1,4 +1,4 @@
--- tests/lua/geometry_study.lua - a study of issue 10 through the Lua API: the
+-- tests/lua/geometry_study.lua - a wheel-geometry study through the Lua API: the
 -- front upper ball joint N4 swept in height on a vehicle object, its camber
 -- gain and roll-centre height read from kinestat's geometry and checked
 -- against the slope of its travel rows; the live model untouched.
