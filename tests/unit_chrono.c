@@ -1,9 +1,9 @@
-/* unit_chrono.c - Chrono::Vehicle files in (Chrono import, issue 12): the three
+/* unit_chrono.c - Chrono::Vehicle files in (Chrono import): the three
  * templates of tests/data/chrono (our own numbers in Chrono's format: the
- * paper's corners and issue 12's MacPherson) give back the hardpoints in
- * mm, placed, their springs and the paper's figures; a WheeledVehicle file
- * brings both axles; what is not taken is listed; bad files are refused
- * with the file and the key named, the vehicle untouched. */
+ * paper's corners and the MacPherson of vehicles/macpherson.lua) give back
+ * the hardpoints in mm, placed, their springs and the paper's figures; a
+ * WheeledVehicle file brings both axles; what is not taken is listed; bad
+ * files are refused with the file and the key named, the vehicle untouched. */
 #include "check.h"
 #include "chrono.h"
 #include "cornering.h"
@@ -85,7 +85,7 @@ static void test_templates(void)
 	struct vehicle_kin k;
 	struct ks_err err;
 
-	TEST("Chrono import MacPhersonStrut: hardpoints in mm, W keeping the axle's x, contact on the ground: issue 12's example") {
+	TEST("Chrono import MacPhersonStrut: hardpoints in mm, W keeping the axle's x, contact on the ground, as vehicles/macpherson.lua's front") {
 		CHECK(chrono_import(DATA "MacPhersonStrut.json", &paper, &front300, &v, &info, &err) == KS_OK);
 		CHECK(info.naxles == 1 && info.a[0].axle == KS_FRONT && info.a[0].kind == SUSP_MACPHERSON);
 		CHECK(!strcmp(info.a[0].template_name, "MacPhersonStrut"));
@@ -109,7 +109,7 @@ static void test_templates(void)
 		CHECK_NEAR(info.a[0].free_length, 400, 0);
 		CHECK(strstr(info.a[0].rate_note, "slope of \"Spring Curve Data\" at the design length 344.964 mm") != NULL);
 	}
-	TEST("issue 12 via Chrono: the imported MacPherson gives ratio 0.9565, K 27.448 N/mm") {
+	TEST("via Chrono: the imported MacPherson gives ratio 0.9565, K 27.448 N/mm") {
 		fixture_design_kin(&v, &k);
 		CHECK_NEAR(k.c[KS_FL].ratio, 0.9565, 5e-5);
 		CHECK_NEAR(k.c[KS_FL].K, 27.448, 5e-4);

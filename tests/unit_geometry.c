@@ -1,9 +1,9 @@
-/* unit_geometry.c - wheel geometry (wheel geometry, issue 10): the verified figures
- * of the paper's front-left, one test per quantity; the rates from S_H
- * against finite travel with exact closure; the roll centre from S_H
- * against the exact velocity of P; a symmetric vehicle; wheel geometry's defaults;
- * the multi-link's virtual kingpin against the exact closure; a kingpin
- * parallel to the ground refused. */
+/* unit_geometry.c - wheel geometry: the figures of the paper's front-left,
+ * one test per quantity; the rates from S_H against finite travel with exact
+ * closure; the roll centre from S_H against the exact velocity of P; a
+ * symmetric vehicle; wheel geometry's defaults; the multi-link's virtual
+ * kingpin against the exact closure; a kingpin parallel to the ground
+ * refused. */
 #include "check.h"
 #include "lua_vehicle.h"
 #include "travel.h"
@@ -33,7 +33,7 @@ static void row_at(int lead, enum travel_mode mode, double s, struct travel_row 
 	}
 }
 
-static void test_spec6(void)
+static void test_rest_figures(void)
 {
 	const struct geo_corner *fl = &g.c[KS_FL];
 	TEST("wheel geometry: camber 0 deg (paper front-left, wheel_center {1360, 770, 300}, spindle {1360, 670, 300})")
@@ -96,7 +96,7 @@ static void test_spec6(void)
 
 static void test_rates(void)
 {
-	TEST("issue 10: camber gain and bump steer from S_H equal the slope of travel over +-0.5 mm to 1e-4 deg/mm") {
+	TEST("camber gain and bump steer from S_H equal the slope of travel over +-0.5 mm to 1e-4 deg/mm") {
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			struct travel_row up, down;
 			row_at(i, TRAVEL_BUMP, 0.5, &up);
@@ -107,7 +107,7 @@ static void test_rates(void)
 			CHECK_NEAR(g.c[i].camber_gain, up.c[i % 2].camber - down.c[i % 2].camber, 1e-8);
 		}
 	}
-	TEST("issue 10: the roll-centre height from S_H equals the one from the exact velocity of P "
+	TEST("the roll-centre height from S_H equals the one from the exact velocity of P "
 	     "(central differences of the exact closure, +-0.01 mm)") {
 		for (int a = 0; a < KS_NAXLES; a++) {
 			struct travel_row up, down;
@@ -133,7 +133,7 @@ static void test_rates(void)
 			CHECK_NEAR(y, 0, 1e-6);
 		}
 	}
-	TEST("issue 10: the roll-centre migration equals the slope of travel's roll-centre height over +-0.5 mm") {
+	TEST("the roll-centre migration equals the slope of travel's roll-centre height over +-0.5 mm") {
 		for (int a = 0; a < KS_NAXLES; a++) {
 			struct travel_row up, down;
 			row_at(2 * a, TRAVEL_BUMP, 0.5, &up);
@@ -151,7 +151,7 @@ static void test_rates(void)
 
 static void test_symmetry(void)
 {
-	TEST("issue 10: a symmetric vehicle: each roll centre on y = 0, the left and right figures equal") {
+	TEST("a symmetric vehicle: each roll centre on y = 0, the left and right figures equal") {
 		for (int a = 0; a < KS_NAXLES; a++) {
 			const struct geo_corner *l = &g.c[2 * a], *r = &g.c[2 * a + 1];
 			CHECK_NEAR(g.axle[a].rc[1], 0, 1e-9);
@@ -268,7 +268,7 @@ static void test_defaults_and_kingpin(void)
 int main(void)
 {
 	load();
-	test_spec6();
+	test_rest_figures();
 	test_rates();
 	test_symmetry();
 	test_defaults_and_kingpin();

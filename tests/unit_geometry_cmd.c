@@ -1,7 +1,8 @@
-/* unit_geometry_cmd.c - issue 10 through the command layer: the grammar of
- * the QUANTITY words (G_MANY: none or more words of a set, before the
- * positionals that take the last words), its completion, and the tables of
- * geometry, travel and steer within 80 columns (fitted records). */
+/* unit_geometry_cmd.c - the wheel geometry commands through the command
+ * layer: the grammar of the QUANTITY words (G_MANY: none or more words of a
+ * set, before the positionals that take the last words), its completion, and
+ * the tables of geometry, travel and steer within 80 columns (fitted
+ * records). */
 #include "check.h"
 #include "commands.h"
 #include "render.h"

@@ -1,8 +1,8 @@
-/* unit_macpherson.c - the MacPherson strut corner (MacPherson, issue 12): its
- * layout row, the strut chain's wrenches and closure residuals, S_H and K
- * of the issue's example (vehicles/macpherson.lua), its wheel geometry
- * (wheel geometry) at rest and at +40 mm of bump through the geometry core, both
- * cornering solvers, save, and the bad input it must refuse. */
+/* unit_macpherson.c - the MacPherson strut corner: its layout row, the strut
+ * chain's wrenches and closure residuals, S_H and K of the example vehicle
+ * with a MacPherson front (vehicles/macpherson.lua), its wheel geometry
+ * (wheel geometry) at rest and at +40 mm of bump through the geometry core,
+ * both cornering solvers, save, and the bad input it must refuse. */
 #include "check.h"
 #include "cornering.h"
 #include "fixtures.h"
@@ -68,18 +68,18 @@ static void test_design(void)
 	veh_config_design(&cfg);
 	CHECK(veh_kinematics(&mac, &cfg, &k, &err) == KS_OK);
 
-	TEST("issue 12 must-show: MacPherson front motion ratio 0.9565, K 27.448 N/mm (both sides)") {
+	TEST("MacPherson front motion ratio 0.9565, K 27.448 N/mm (both sides)") {
 		CHECK_NEAR(k.c[KS_FL].ratio, 0.9565, 5e-5);
 		CHECK_NEAR(k.c[KS_FL].K, 27.448, 5e-4);
 		CHECK_NEAR(k.c[KS_FR].K, 27.448, 5e-4);
 		CHECK(k.c[KS_FL].rank == 5);
 	}
-	TEST("issue 12 must-show: S_H reciprocal to its five constraint wrenches to 1e-9") {
+	TEST("S_H reciprocal to its five constraint wrenches to 1e-9") {
 		for (int i = KS_FL; i <= KS_FR; i++)
 			for (int w = 0; w < SUSP_NWRENCH; w++)
 				CHECK_NEAR(scr_reciprocal(k.c[i].wrench[w], k.c[i].S_H), 0, 1e-9);
 	}
-	TEST("issue 12: the rear stays the paper's multi-link (paper example: K 21.210)") {
+	TEST("the rear stays the paper's multi-link (paper example: K 21.210)") {
 		CHECK_NEAR(k.c[KS_RL].K, 21.210, 5e-4);
 	}
 	TEST("MacPherson: the strut's two wrenches are forces through N3 normal to the strut axis N1->N3") {
@@ -205,17 +205,17 @@ static void test_geometry(void)
 
 	if (!ok)
 		printf("geometry at rest: %s\n", err.msg);
-	TEST("issue 12 must-show: MacPherson front-left caster 4.0491 deg")
+	TEST("MacPherson front-left caster 4.0491 deg")
 		CHECK(ok && fabs(fl->caster * DEG - 4.0491) <= 5e-5);
-	TEST("issue 12 must-show: MacPherson front-left kingpin inclination 13.7653 deg")
+	TEST("MacPherson front-left kingpin inclination 13.7653 deg")
 		CHECK(ok && fabs(fl->kpi * DEG - 13.7653) <= 5e-5);
-	TEST("issue 12 must-show: MacPherson front-left scrub radius -16.186 mm")
+	TEST("MacPherson front-left scrub radius -16.186 mm")
 		CHECK(ok && fabs(fl->scrub - -16.186) <= 5e-4);
-	TEST("issue 12 must-show: MacPherson front-left mechanical trail 13.799 mm")
+	TEST("MacPherson front-left mechanical trail 13.799 mm")
 		CHECK(ok && fabs(fl->trail - 13.799) <= 5e-4);
-	TEST("issue 12 must-show: MacPherson front-left kingpin offset at the wheel centre 57.308 mm")
+	TEST("MacPherson front-left kingpin offset at the wheel centre 57.308 mm")
 		CHECK(ok && fabs(fl->kingpin_offset - 57.308) <= 5e-4);
-	TEST("issue 12 must-show: MacPherson front kinematic roll-centre height 64.32 mm")
+	TEST("MacPherson front kinematic roll-centre height 64.32 mm")
 		CHECK(ok && fabs(g.axle[KS_FRONT].rc_height - 64.32) <= 5e-3);
 	TEST("MacPherson: the MacPherson kingpin runs through the ball joint N8 and the top mount N3") {
 		const struct corner *c = &mac.corner[KS_FL];
@@ -238,11 +238,11 @@ static void test_geometry(void)
 	ok = travel_at(&mac, KS_FL, TRAVEL_BUMP, 40, &r, &err) == KS_OK;
 	if (!ok)
 		printf("travel FL +40: %s\n", err.msg);
-	TEST("issue 12 must-show: MacPherson front-left camber at +40 mm bump -0.4856 deg")
+	TEST("MacPherson front-left camber at +40 mm bump -0.4856 deg")
 		CHECK(ok && fabs(r.c[0].camber * DEG - -0.4856) <= 5e-5);
-	TEST("issue 12 must-show: MacPherson front-left toe at +40 mm bump -0.2099 deg")
+	TEST("MacPherson front-left toe at +40 mm bump -0.2099 deg")
 		CHECK(ok && fabs(r.c[0].toe * DEG - -0.2099) <= 5e-5);
-	TEST("issue 12 must-show: MacPherson front roll-centre height at +40 mm bump -1.34 mm "
+	TEST("MacPherson front roll-centre height at +40 mm bump -1.34 mm "
 	     "(the body held: from the design ground)") {
 		vec3 rc;
 		CHECK(ok);

@@ -103,14 +103,14 @@ static void test_gradient(void)
 	}
 }
 
-struct spec5 {
+struct table6_row {
 	const char *name;
 	int axle;
 	double N1[3], N3[3], K_before, K_after, gain_pct;
 	const char *bounds;
 };
 
-static const struct spec5 table6[2] = {
+static const struct table6_row table6[2] = {
 	{ "front", KS_FRONT, { 1490, 625.37, 205 }, { 1509.42, 570, 822 }, 22.19, 29.19, 31.55,
 	  "N1.x=max N1.z=min N3.y=max N3.z=max" },
 	{ "rear", KS_REAR, { -1406.2, 678.68, 211 }, { -1605.0, 615, 933 }, 21.21, 32.87, 54.97,
@@ -122,7 +122,7 @@ static struct opt_k_result best[KS_NAXLES];
 static void test_table6(void)
 {
 	for (int i = 0; i < 2; i++) {
-		const struct spec5 *t = &table6[i];
+		const struct table6_row *t = &table6[i];
 		char name[128];
 		snprintf(name, sizeof name, "Table 6 / optimisation table %s: N1, N3 within 0.5 mm, K %.2f -> %.2f within 0.01",
 			t->name, t->K_before, t->K_after);

@@ -1,4 +1,4 @@
-/* unit_plausible.c - the plausibility warnings' thresholds (issue 14): the
+/* unit_plausible.c - the plausibility warnings' thresholds: the
  * paper's vehicle has none; a motion ratio above PLAUS_RATIO_MAX or below 0
  * is named with its corner and number (no hardpoint layout of the paper's
  * kind reaches a ratio above 2 within the wheel's envelope, so the

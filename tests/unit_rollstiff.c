@@ -1,6 +1,7 @@
-/* unit_rollstiff.c - roll stiffness as real cars have it (issue 11, bars, tyres and bushings):
- * anti-roll bars, tyre rates, bushing compliance, wheel loads; number for
- * number against the issue's figures, and its bad inputs. */
+/* unit_rollstiff.c - roll stiffness as real cars have it (bars, tyres and
+ * bushings): anti-roll bars, tyre rates, bushing compliance, wheel loads;
+ * number for number against the figures of a 20 N m/deg front bar and of
+ * 150 N/mm tyres on the paper's vehicle, and the bad inputs. */
 #include "check.h"
 #include "antiroll.h"
 #include "compliance.h"
@@ -25,7 +26,8 @@ static void load(const char *path, struct vehicle *v)
 	}
 }
 
-/* the issue's front bar on the paper's vehicle, the right end mirrored */
+/* an anti-roll bar of the given rate on the paper's front axle (20 N m/deg for the
+ * figures below), the right end mirrored */
 static void front_bar(struct vehicle *v, double rate)
 {
 	struct corner *l = &v->corner[KS_FL];
@@ -47,7 +49,7 @@ static void setup(void)
 	for (int i = 0; i < KS_NCORNERS; i++)
 		tyres.corner[i].tyre_rate = 150;
 	if (veh_validate(&bar, &err) || veh_validate(&tyres, &err)) {
-		printf("the issue's vehicles are refused: %s\n", err.msg);
+		printf("the vehicles with the front bar and with 150 N/mm tyres are refused: %s\n", err.msg);
 		exit(1);
 	}
 }
@@ -58,7 +60,7 @@ static void design_kin(const struct vehicle *v, struct vehicle_kin *k)
 	CHECK(veh_kinematics_design(v, k, &err) == KS_OK || !printf("     %s\n", err.msg));
 }
 
-/* both solvers at AY against the issue's figures */
+/* both solvers at AY against the figures the test gives */
 static void both_solvers(const struct vehicle *v, double roll, double pitch, const double cg[3], double cg_tol)
 {
 	struct ks_err err;
@@ -78,17 +80,17 @@ static void both_solvers(const struct vehicle *v, double roll, double pitch, con
 	CHECK_NEAR(a.final.pitch * DEG, b.final.pitch * DEG, 0.002);
 }
 
-static void test_issue_figures(void)
+static void test_bar_tyre_figures(void)
 {
-	TEST("issue 11: front bar 20 N m/deg, AY 3, model paper: roll 1.1954, pitch 0.0148, CG (0.232, -18.776, 899.671), both solvers") {
+	TEST("front bar 20 N m/deg, AY 3, model paper: roll 1.1954, pitch 0.0148, CG (0.232, -18.776, 899.671), both solvers") {
 		const double cg[3] = { 0.232, -18.776, 899.671 };
 		both_solvers(&bar, 1.1954, 0.0148, cg, 5e-4);
 	}
-	TEST("issue 11: tyre_rate 150 on all four, AY 3, model paper: roll 3.4933, CG y -54.838, both solvers") {
+	TEST("tyre_rate 150 on all four, AY 3, model paper: roll 3.4933, CG y -54.838, both solvers") {
 		const double cg[3] = { NAN, -54.838, NAN };
 		both_solvers(&tyres, 3.4933, NAN, cg, 5e-4);
 	}
-	TEST("issue 11: the two solvers agree with bar and tyres together, both load models, AY 1..5") {
+	TEST("the two solvers agree with bar and tyres together, both load models, AY 1..5") {
 		struct vehicle v = tyres;
 		struct ks_err err;
 		front_bar(&v, 20);
@@ -107,7 +109,7 @@ static void test_issue_figures(void)
 				CHECK_NEAR(a.final.bar_twist[KS_FRONT], b.final.bar_twist[KS_FRONT], 1e-6);
 			}
 	}
-	TEST("issue 11: a very stiff tyre (1e6 N/mm) gives the rigid-tyre figures back to 0.001 deg (cornering table: 3.053)") {
+	TEST("a very stiff tyre (1e6 N/mm) gives the rigid-tyre figures back to 0.001 deg (cornering table: 3.053)") {
 		struct vehicle v = paper;
 		struct ks_err err;
 		for (int i = 0; i < KS_NCORNERS; i++)
@@ -120,7 +122,7 @@ static void test_issue_figures(void)
 		CHECK(corn_check(&v, 3, LOAD_PAPER, &b, &err) == KS_OK);
 		CHECK_NEAR(b.final.roll * DEG, a.final.roll * DEG, 0.001);
 	}
-	TEST("issue 11: at equilibrium each tyre is deflected by its load change over its rate, both solvers") {
+	TEST("at equilibrium each tyre is deflected by its load change over its rate, both solvers") {
 		struct ks_err err;
 		CHECK(corn_solve(&tyres, 3, LOAD_LINKAGE, &a, &err) == KS_OK);
 		CHECK(corn_check(&tyres, 3, LOAD_LINKAGE, &b, &err) == KS_OK);
@@ -164,10 +166,10 @@ static void slope_case(const struct vehicle *v, const char *what)
 
 static void test_linear(void)
 {
-	TEST("issue 11: the linear roll step with the bar equals the exact solution's slope at AY -> 0") {
+	TEST("the linear roll step with the bar equals the exact solution's slope at AY -> 0") {
 		slope_case(&bar, "bar");
 	}
-	TEST("issue 11: the same with tyres 150 N/mm, and with bar and tyres together") {
+	TEST("the same with tyres 150 N/mm, and with bar and tyres together") {
 		struct vehicle v = tyres;
 		slope_case(&tyres, "tyres");
 		front_bar(&v, 20);
@@ -204,7 +206,7 @@ static void test_linear(void)
 
 static void test_bar(void)
 {
-	TEST("issue 11: a bar adds nothing in parallel bump and its full rate in opposite travel") {
+	TEST("a bar adds nothing in parallel bump and its full rate in opposite travel") {
 		struct vehicle_kin k, k0;
 		struct vehicle_config cfg;
 		struct roll_stiffness rs;
@@ -249,7 +251,7 @@ static void test_bar(void)
 			CHECK_NEAR(rs.axle[KS_REAR].bar_Nm_per_deg, 0, 0);
 		}
 	}
-	TEST("issue 11: the bar's torque is its rate times its twist, and it resists the roll") {
+	TEST("the bar's torque is its rate times its twist, and it resists the roll") {
 		struct ks_err err;
 		CHECK(corn_solve(&bar, 3, LOAD_PAPER, &a, &err) == KS_OK);
 		CHECK(a.final.bar_twist[KS_FRONT] > 0.05); /* the left (inner) wheel droops: +Y arm turn */
@@ -303,7 +305,7 @@ static void test_outputs(void)
 		/* gradient = m g h / total roll stiffness for a symmetric vehicle */
 		CHECK_NEAR(rs.gradient_deg_per_g, 1000 * ROLL_G * 900 * 1e-3 / rs.total_Nm_per_deg, 1e-6);
 	}
-	TEST("issue 11: static wheel loads add up to m g, and balance the CG's moments, also off-centre") {
+	TEST("static wheel loads add up to m g, and balance the CG's moments, also off-centre") {
 		struct wheel_loads w;
 		double zero[KS_NCORNERS] = { 0 };
 		struct ks_err err;
@@ -325,7 +327,7 @@ static void test_outputs(void)
 		CHECK_NEAR(mx, 9810 * 150.0, 1e-6);
 		CHECK_NEAR(my, 9810 * 40.0, 1e-6);
 	}
-	TEST("issue 11: with the bar the front axle's load transfer grows (AY 3, both solvers), the changes add up to zero") {
+	TEST("with the bar the front axle's load transfer grows (AY 3, both solvers), the changes add up to zero") {
 		struct roll_report r0, r1;
 		struct ks_err err;
 		CHECK(corn_solve(&paper, 3, LOAD_PAPER, &a, &err) == KS_OK);
@@ -343,7 +345,7 @@ static void test_outputs(void)
 		CHECK(r1.bar[KS_FRONT] && !r1.bar[KS_REAR] && r1.tyre_rigid[KS_FL]);
 		CHECK_NEAR(r1.bar_torque_Nm[KS_FRONT], 20 * r1.bar_twist_deg[KS_FRONT], 1e-9);
 	}
-	TEST("issue 11: lift-off: with the bar at AY 6 the front inner wheel's load reaches zero and is flagged") {
+	TEST("lift-off: with the bar at AY 6 the front inner wheel's load reaches zero and is flagged") {
 		struct roll_report r;
 		struct ks_err err;
 		char msg[256];
@@ -355,7 +357,7 @@ static void test_outputs(void)
 		CHECK(strstr(msg, "wheel FL lifts off") && strstr(msg, "not physical"));
 		CHECK(wload_warning(&(struct wheel_loads){ 0 }, msg, sizeof msg) == 0 && msg[0] == 0);
 	}
-	TEST("issue 11: analyze's report: the linear step's roll, gradient, loads and tyres (never a NaN)") {
+	TEST("analyze's report: the linear step's roll, gradient, loads and tyres (never a NaN)") {
 		struct vehicle v = tyres;
 		struct vehicle_kin k;
 		struct kinestatic ks;
@@ -380,7 +382,7 @@ static void test_outputs(void)
 
 static void test_compliance(void)
 {
-	TEST("bars, tyres and bushings / issue 11: compliance, paper FL, bushing 5000 N/mm, ks 30: toe +0.0886, camber +0.0788 deg/kN, lateral 0.6848 mm/kN") {
+	TEST("bars, tyres and bushings: compliance, paper FL, bushing 5000 N/mm, ks 30: toe +0.0886, camber +0.0788 deg/kN, lateral 0.6848 mm/kN") {
 		struct vehicle v = paper;
 		struct cmpl_corner c[KS_NCORNERS];
 		struct ks_err err;
@@ -704,7 +706,7 @@ static void test_set(void)
 int main(void)
 {
 	setup();
-	test_issue_figures();
+	test_bar_tyre_figures();
 	test_linear();
 	test_bar();
 	test_outputs();

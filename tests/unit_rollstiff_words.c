@@ -1,6 +1,6 @@
-/* unit_rollstiff_words.c - the words of issue 11 in the grammar: set's
- * elastic parts (one rate or three coordinates) with their messages and
- * completion, and the records' table layout within 80 columns. */
+/* unit_rollstiff_words.c - the words of the bars, tyres and bushings in the
+ * grammar: set's elastic parts (one rate or three coordinates) with their
+ * messages and completion, and the records' table layout within 80 columns. */
 #include "check.h"
 #include "commands.h"
 #include "render.h"

@@ -41,7 +41,7 @@ static void kin(const struct vehicle *v, struct vehicle_kin *k)
 	}
 }
 
-static void test_spec7(void)
+static void test_spring_on_arm(void)
 {
 	struct vehicle_kin k;
 	TEST("spring on the arm: paper front with N1 on the lower arm: motion ratio 0.6775, K 13.771 N/mm") {
@@ -180,7 +180,7 @@ static void test_opt(void)
 int main(void)
 {
 	load();
-	test_spec7();
+	test_spring_on_arm();
 	test_cornering();
 	test_opt();
 	return check_report();

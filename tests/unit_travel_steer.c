@@ -1,5 +1,5 @@
-/* unit_travel_steer.c - wheel travel and steering with exact closure (issue
- * 10): every row closed, bump and roll, the reach of the linkage ending the
+/* unit_travel_steer.c - wheel travel and steering with exact closure:
+ * every row closed, bump and roll, the reach of the linkage ending the
  * rows with a note; steer 0, steer there and back, the steer ratio against
  * the steer curve, symmetric steering, geometry and cornering in the
  * steered position; bad input (rack beyond closure, wheel points and
@@ -97,7 +97,7 @@ static void test_travel(void)
 	struct ks_err err;
 	struct geo_vehicle g;
 
-	TEST("issue 10: travel FL -80 80 1: 161 rows, each closed exactly (links to 1e-9 mm, the wheel centre at "
+	TEST("travel FL -80 80 1: 161 rows, each closed exactly (links to 1e-9 mm, the wheel centre at "
 	     "design + travel, both contact points on the ground)") {
 		struct rows k = { .v = &paper, .axle = KS_FRONT };
 		int n = range(-80, 80, 1, t);
@@ -106,7 +106,7 @@ static void test_travel(void)
 		CHECK(k.worst_link < 1e-9 && k.worst_height < 1e-9 && k.worst_ground < 1e-9 && !k.bad);
 		CHECK_NEAR(k.last.travel, 80, 0);
 	}
-	TEST("issue 10: the travel row at 0 is the geometry at rest") {
+	TEST("the travel row at 0 is the geometry at rest") {
 		struct travel_row r;
 		CHECK(geo_vehicle_rest(&paper, &g, &err) == KS_OK);
 		CHECK(travel_at(&paper, KS_FL, TRAVEL_BUMP, 0, &r, &err) == KS_OK);
@@ -117,7 +117,7 @@ static void test_travel(void)
 		CHECK_NEAR(r.axle.track_change, 0, 1e-9);
 		CHECK_NEAR(r.c[0].K, 22.187, 5e-4);
 	}
-	TEST("issue 10: travel in bump moves the body down onto the wheels, camber grows negative, K rises") {
+	TEST("travel in bump moves the body down onto the wheels, camber grows negative, K rises") {
 		struct travel_row r;
 		CHECK(travel_at(&paper, KS_FL, TRAVEL_BUMP, 40, &r, &err) == KS_OK);
 		CHECK_NEAR(r.side_travel[0], 40, 0);
@@ -127,7 +127,7 @@ static void test_travel(void)
 		CHECK(r.c[0].camber < 0 && r.c[1].camber < 0);
 		CHECK(r.c[0].K > 22.187);
 	}
-	TEST("issue 10: travel in roll: the right wheel opposite, the body rolls towards the bumped side; "
+	TEST("travel in roll: the right wheel opposite, the body rolls towards the bumped side; "
 	     "FL at +s mirrors FR at -s; the roll centre leaves the centreline") {
 		struct travel_row up, down;
 		CHECK(travel_at(&paper, KS_FL, TRAVEL_ROLL, 30, &up, &err) == KS_OK);
@@ -141,7 +141,7 @@ static void test_travel(void)
 		CHECK(fabs(up.axle.rc[1]) > 10);
 		CHECK_NEAR(up.axle.rc_height, down.axle.rc_height, 1e-6);
 	}
-	TEST("issue 10 bad input: a range that crosses the reach (FL 280 to 320 by 5) keeps the rows before it and "
+	TEST("bad input: a range that crosses the reach (FL 280 to 320 by 5) keeps the rows before it and "
 	     "ends with a note naming the travel and the link; the model is unchanged, no NaN") {
 		struct vehicle keep = paper;
 		struct rows k = { .v = &paper, .axle = KS_FRONT };
@@ -154,7 +154,7 @@ static void test_travel(void)
 		      strstr(res.note, "front corner FL: link N8-N92 locks the linkage there"));
 		CHECK(!memcmp(&keep, &paper, sizeof keep));
 	}
-	TEST("issue 10 bad input: a range that starts beyond the reach gives no row and one message") {
+	TEST("bad input: a range that starts beyond the reach gives no row and one message") {
 		const double far[2] = { -300, -290 };
 		struct rows k = { .v = &paper, .axle = KS_FRONT };
 		CHECK(travel_sweep(&paper, KS_FR, TRAVEL_BUMP, 2, far, check_row, &k, &res, &err) == KS_ECLOSE);
@@ -251,14 +251,14 @@ static void test_steer(void)
 	struct ks_err err;
 	struct geo_sweep res;
 
-	TEST("issue 10: steer 0 changes nothing") {
+	TEST("steer 0 changes nothing") {
 		struct geo_vehicle a, b;
 		CHECK(steer_set(&paper, KS_FRONT, 0, &v, &err) == KS_OK);
 		CHECK(!memcmp(&v, &paper, sizeof v));
 		CHECK(geo_vehicle_rest(&paper, &a, &err) == KS_OK && geo_vehicle_rest(&v, &b, &err) == KS_OK);
 		CHECK(!memcmp(&a, &b, sizeof a));
 	}
-	TEST("issue 10: steer +25 then -10 and -15 returns the design position to 1e-9 mm") {
+	TEST("steer +25 then -10 and -15 returns the design position to 1e-9 mm") {
 		CHECK(steer_set(&paper, KS_FRONT, 25, &v, &err) == KS_OK);
 		CHECK(veh_config_rest(&v, &cfg, &err) == KS_OK);
 		CHECK(max_point_offset(&v, &cfg) > 10); /* steered: the carrier points moved */
@@ -267,7 +267,7 @@ static void test_steer(void)
 		CHECK(veh_config_rest(&v, &cfg, &err) == KS_OK);
 		CHECK(max_point_offset(&v, &cfg) < 1e-9);
 	}
-	TEST("issue 10: a steer sweep there and back (0, 5, ..., 40, ..., 5, 0 mm) returns the design position to "
+	TEST("a steer sweep there and back (0, 5, ..., 40, ..., 5, 0 mm) returns the design position to "
 	     "1e-9 mm, every row closed (links with the rack, the wheel circle on the ground)") {
 		double r[17];
 		struct steer_rows k = { .v = &paper };
@@ -282,7 +282,7 @@ static void test_steer(void)
 					CHECK_NEAR(k.last.carrier[side].t[j], 0, 1e-9);
 			}
 	}
-	TEST("issue 10: the steer ratio from the rack's twist equals the slope of the road-wheel angle over "
+	TEST("the steer ratio from the rack's twist equals the slope of the road-wheel angle over "
 	     "+-0.5 mm of rack to 1e-4 deg/mm (at 0 and 30 mm)") {
 		for (int i = 0; i < 2; i++) {
 			double r0 = 30.0 * i;
@@ -294,7 +294,7 @@ static void test_steer(void)
 				CHECK_NEAR(a.ratio[side] * DEG, (up.angle[side] - down.angle[side]) * DEG, 1e-4);
 		}
 	}
-	TEST("issue 10: a symmetric axle steers symmetrically: angle_L(r) = -angle_R(-r), one Ackermann figure at "
+	TEST("a symmetric axle steers symmetrically: angle_L(r) = -angle_R(-r), one Ackermann figure at "
 	     "+-r, none straight ahead") {
 		struct steer_row p, m, z;
 		CHECK(steer_at(&paper, KS_FRONT, 20, &p, &err) == KS_OK);
@@ -317,7 +317,7 @@ static void test_steer(void)
 		printf("     rack +20 mm: left %.3f deg, right %.3f deg, Ackermann %.1f %%, steer ratio %.4f deg/mm\n",
 			p.angle[0] * DEG, p.angle[1] * DEG, p.ackermann, p.ratio_mean * DEG);
 	}
-	TEST("issue 10: geometry in the steered position is the steer row's: toe_L = -angle_L, toe_R = angle_R") {
+	TEST("geometry in the steered position is the steer row's: toe_L = -angle_L, toe_R = angle_R") {
 		struct geo_vehicle gs;
 		struct steer_row s;
 		CHECK(steer_set(&paper, KS_FRONT, 20, &v, &err) == KS_OK);
@@ -329,7 +329,7 @@ static void test_steer(void)
 		CHECK_NEAR(gs.axle[KS_FRONT].rc_height, s.axle.rc_height, 1e-6);
 		CHECK_NEAR(gs.c[KS_RL].toe, 0, 1e-12); /* the rear is not steered */
 	}
-	TEST("issue 10: corner in the steered position (rack 20 mm): both solvers start from the steered rest and "
+	TEST("corner in the steered position (rack 20 mm): both solvers start from the steered rest and "
 	     "agree to 0.01 deg and 0.1 mm, AY 0 and 3, both models") {
 		static struct cornering a, b;
 		CHECK(steer_set(&paper, KS_FRONT, 20, &v, &err) == KS_OK);
@@ -354,7 +354,7 @@ static void test_steer(void)
 				a.final.roll * DEG, straight.final.roll * DEG);
 		}
 	}
-	TEST("issue 10 bad input: rack travel beyond closure (steer front +200) is refused naming the axle, the "
+	TEST("bad input: rack travel beyond closure (steer front +200) is refused naming the axle, the "
 	     "corner, the rack travel, where the reach ends and the link; the vehicle is untouched") {
 		memset(&w, 0x5a, sizeof w);
 		v = w;
@@ -367,7 +367,7 @@ static void test_steer(void)
 		CHECK(steer_sweep(&paper, KS_FRONT, 1, (const double[]){ 150 }, NULL, NULL, &res, &err) == KS_ECLOSE);
 		CHECK(!strncmp(err.msg, "front rack travel 150 mm: beyond the linkage's reach", 52) && !strstr(err.msg, "steer"));
 	}
-	TEST("issue 10: a steer sweep past the reach keeps its rows and ends with a note (0 to 120 by 20)") {
+	TEST("a steer sweep past the reach keeps its rows and ends with a note (0 to 120 by 20)") {
 		double r[7];
 		struct steer_rows k = { .v = &paper };
 		for (int i = 0; i < 7; i++)
@@ -729,22 +729,22 @@ static void bad_file(const char *name, const char *from, const char *to, const c
 
 static void test_files(void)
 {
-	TEST("issue 10 bad input: spindle equal to wheel_center: one message naming the file, line, corner and point")
+	TEST("bad input: spindle equal to wheel_center: one message naming the file, line, corner and point")
 		bad_file("spindle", "spindle = {1360, 670, 300}", "spindle = {1360, 770, 300}", "FL",
 			"spindle: it coincides with wheel_center");
-	TEST("issue 10 bad input: a spin axis more than 45 deg from Y: one message naming the file, line, corner and point")
+	TEST("bad input: a spin axis more than 45 deg from Y: one message naming the file, line, corner and point")
 		bad_file("spin45", "spindle = {1360, 670, 300}", "spindle = {1360, 720, 400}", "FL",
 			"spindle: the spin axis spindle -> wheel_center is 63.4 deg from the outboard Y axis");
-	TEST("issue 10 bad input: a spring_on that is not known: one message naming the file, line, corner and the word")
+	TEST("bad input: a spring_on that is not known: one message naming the file, line, corner and the word")
 		bad_file("spring_on", "spring_on = \"carrier\",", "spring_on = \"tower\",", "FL",
 			"spring_on: 'tower' is not where a double_wishbone's strut can sit (accepted: carrier, lower_arm)");
-	TEST("issue 10 bad input: a kingpin axis parallel to the ground: one message naming the file, line, corner and "
+	TEST("bad input: a kingpin axis parallel to the ground: one message naming the file, line, corner and "
 	     "the joints")
 		bad_file("kingpin", "N4 = {1330, 664.5, 687}", "N4 = {1359.5, 256.7, 207}", "FL",
 			"N4: the kingpin axis N8-N4 is 89.4 deg from the vertical, nearly parallel to the ground (at most 80 deg)");
 	/* the rack moves both inner joints left: FR's inboard, where its tie rod
 	 * reaches less far than FL's */
-	TEST("issue 10 bad input: a rack in a vehicle file beyond closure: one message naming the file, line, corner, "
+	TEST("bad input: a rack in a vehicle file beyond closure: one message naming the file, line, corner, "
 	     "rack travel and link")
 		bad_file("rack", "spring_on = \"carrier\",", "spring_on = \"carrier\", rack = 95,", "FR",
 			"rack travel 95 mm: beyond the linkage's reach, which ends at 88.64 mm: link N6-N7 locks the linkage there");
