@@ -40,7 +40,7 @@ int main(void)
 		CHECK(strstr(err.msg, "NLopt cannot be loaded") != NULL);
 		CHECK(strstr(err.msg, "libnlopt-missing.so.0") != NULL);
 	}
-	TEST("the rest works without NLopt: corner 3.0 rolls 3.0526 deg (the verified figure)") {
+	TEST("the rest works without NLopt: corner 3.0 rolls 3.0526 deg, as with NLopt") {
 		CHECK(cmd_exec(&s, "corner 3.0", &r, &err) == KS_OK);
 		CHECK(s.cornering && s.cornering->converged);
 		if (s.cornering)
