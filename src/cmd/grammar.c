@@ -377,7 +377,7 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err);
 
 /* G_LIST: every item of the comma-separated word as the kind says (the studies take their
- * points= and quantities= as one word: FL.B1:0.2,FR.B1 or roll,K_FL) */
+ * points= and quantities= as one word: FR.N3:0.2,front.N3 or roll,pitch) */
 static enum ks_status list_value(const struct command *c, const struct gform *f, struct session *s,
 		const struct gspec *sp, const char *label, const char *w, struct garg *g, struct ks_err *err)
 {
