@@ -7,8 +7,8 @@
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect23
-H=$(sed -n 's/^The undo history keeps 16 MiB of changes (\([0-9]*\) of them).*/\1/p' README.md)
-[ -n "$H" ] || fail "the README does not say how many changes the history keeps"
+H=$(sed -n 's/^The undo history keeps 16 MiB of changes (\([0-9]*\) of them).*/\1/p' man/guide/workbench.md)
+[ -n "$H" ] || fail "man/guide/workbench.md does not say how many changes the history keeps"
 cat > "$T/many.lua" <<'EOS'
 local H = tonumber(arg[1])
 local notes = {}

@@ -1,17 +1,18 @@
 #!/bin/sh
-# tests/cli/repl_readme.sh - the README's workbench section is real: its
-# line-mode session from a pipe, its study (the `$ cat FILE` block, then the
-# run) and its refused vehicle file print what the README shows.  (The
-# dashboard's screen is checked by tests/pty/workbench.sh, its session 5.)  The check runs in
-# kinestat's own Lua.
+# tests/cli/repl_readme.sh - the workbench's examples in README.md and
+# man/guide/*.md (the workbench chapter's) are real: a line-mode session from
+# a pipe, a study (the `$ cat FILE` block, then the run) and a refused
+# vehicle file print what the page shows.  (The dashboard's screen is
+# checked by tests/pty/workbench.sh, its session 5; the batch runs by
+# readme.sh.)  The check runs in kinestat's own Lua.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch readme; tmp=$T
 cat > "$tmp/check.lua" <<'LUA'
 local tmp = arg[1]
 local ks = os.getenv("KSABS")   -- the binary under test
-local f = assert(io.open("README.md")); local text = f:read("a"); f:close()
-local sec = assert(text:match("<!%-%- section: workbench %-%->(.-)<!%-%- section:"), "no workbench section")
+local pages = { "README.md" }
+for l in io.lines(arg[2]) do pages[#pages + 1] = l end
 local function run(cmd)
   local p = assert(io.popen(cmd .. " 2>&1"))
   local out = {}
@@ -20,18 +21,21 @@ local function run(cmd)
   return out, code
 end
 local function lines(s) local t = {}; for l in (s .. "\n"):gmatch("([^\n]*)\n") do t[#t + 1] = l end; return t end
-local bad, n = 0, 0
+local bad, n, page = 0, 0, nil
 local function compare(cmd, want, got)
   n = n + 1
   for i = 1, math.max(#want, #got) do
     if want[i] ~= got[i] then
       bad = bad + 1
-      io.stderr:write(string.format("README: %s\n  line %d: README says\n    %s\n  the program says\n    %s\n",
-        cmd, i, tostring(want[i]), tostring(got[i])))
+      io.stderr:write(string.format("%s: %s\n  line %d: the page says\n    %s\n  the program says\n    %s\n",
+        page, cmd, i, tostring(want[i]), tostring(got[i])))
       return
     end
   end
 end
+for _, p in ipairs(pages) do
+page = p
+local f = assert(io.open(page)); local sec = f:read("a"); f:close()
 for block in sec:gmatch("```text\n(.-)```") do
   local t = lines(block:gsub("\n$", ""))
   if t[1]:match("^%$ printf .*| kinestat ") then
@@ -57,9 +61,11 @@ for block in sec:gmatch("```text\n(.-)```") do
     assert(not io.open(tmp .. "/marker"), "the evil vehicle file created its marker")
   end
 end
-io.stderr:write(string.format("README workbench: %d examples run\n", n))
-assert(n >= 3, "too few workbench examples in the README")
+end
+io.stderr:write(string.format("README.md and man/guide, the workbench's: %d examples run\n", n))
+assert(n >= 3, "too few workbench examples in README.md and man/guide")
 os.exit(bad == 0)
 LUA
-"$KS" -s "$tmp/check.lua" "$tmp" || fail "the README's workbench examples differ from the program"
+ls man/guide/*.md > "$tmp/pages" || fail "no man/guide/*.md"
+"$KS" -s "$tmp/check.lua" "$tmp" "$tmp/pages" || fail "the workbench's examples in README.md and man/guide differ from the program"
 finish

@@ -205,7 +205,7 @@ keys 'quit' Enter
 ended plain 0
 args=""
 
-# ---- session 5: the README's screen is the dashboard's (100x34) ------------------
+# ---- session 5: the workbench chapter's screen is the dashboard's (100x34) -------
 start readme
 T resize-window -t ks -x 100 -y 34
 wait_for '\| 100x34 \|' "the status bar at 100x34"
@@ -213,8 +213,7 @@ keys 'set front.N3 1401.5 420 700' Enter
 wait_for 'changed: set front\.N3' "the change"
 keys 'corner 3.0' Enter
 wait_for '^done: corner 3\.0' "the corner"
-sed -n '/^<!-- section: workbench -->/,/^<!-- section: charts/p' README.md |
-  awk '/^```text$/ && !n { n = 1; on = 1; next } on && /^```$/ { exit } on' > "$tmp/readme.want"
+awk '/^```text$/ && !n { n = 1; on = 1; next } on && /^```$/ { exit } on' man/guide/workbench.md > "$tmp/readme.want"
 # the dashboard's own rows to the letter (panels, rule, message, status, command
 # line); of the output panel (the table renderer's text) its first lines
 mine() { awk -v n="$(wc -l < "$1")" 'NR <= 24 || NR > n - 3'; }
@@ -227,8 +226,8 @@ while [ $i -lt 100 ]; do
   cmp -s "$tmp/readme.want.mine" "$tmp/readme.got.mine" && break
   sleep 0.1; i=$((i + 1))
 done
-cmp -s "$tmp/readme.want.mine" "$tmp/readme.got.mine" || { fail "the README's dashboard differs from the screen:"; diff "$tmp/readme.want.mine" "$tmp/readme.got.mine" | head -60; }
-[ "$(wc -l < "$tmp/readme.want")" = 34 ] || fail "the README's screen is not 34 lines"
+cmp -s "$tmp/readme.want.mine" "$tmp/readme.got.mine" || { fail "man/guide/workbench.md's dashboard differs from the screen:"; diff "$tmp/readme.want.mine" "$tmp/readme.got.mine" | head -60; }
+[ "$(wc -l < "$tmp/readme.want")" = 34 ] || fail "man/guide/workbench.md's screen is not 34 lines"
 keys 'quit!' Enter   # (the changes unsaved: quit! asks nothing)
 ended readme 0
 
