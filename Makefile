@@ -89,7 +89,7 @@ FRONT_OBJ = $(FRONT:%=$(O)src/front/%.o)
 LIB       = $(O)libkinestat.a
 CMDLIB    = $(O)libkscmd.a
 KS        = $(O)kinestat
-MAN_PAGES = $(O)man/kinestat.1
+MAN_PAGES = $(O)man/kinestat.1 $(O)man/kinestat-vehicle.5 $(O)man/kinestat-lua.7
 
 .PHONY: all check test run bench install uninstall clean deps asan ubsan FORCE
 
@@ -147,6 +147,15 @@ $(O)man/kinestat.1: man/kinestat.1.in $(KS) $(O)datadir.flags
 	sed -e '/^@COMMANDS@$$/{r $(@D)/commands.roff.tmp' -e 'd;}' -e 's|@DATADIR@|$(DATADIR)|g' \
 	  -e 's|@NLOPT_SONAME@|$(NLOPT_SONAME)|g' man/kinestat.1.in > $@
 	rm -f $(@D)/commands.roff.tmp
+# the vehicle file's page (5) and the Lua API's (7): the installed data's
+# folder in their FILES
+MAN_DATADIR = sed -e 's|@DATADIR@|$(DATADIR)|g' $< > $@
+$(O)man/%.5: man/%.5.in $(O)datadir.flags
+	@mkdir -p $(@D)
+	$(MAN_DATADIR)
+$(O)man/%.7: man/%.7.in $(O)datadir.flags
+	@mkdir -p $(@D)
+	$(MAN_DATADIR)
 $(O)datadir.flags: $(call changed,$(O)datadir.flags,$(DATADIR))
 	@mkdir -p $(@D)
 	@echo '$(strip $(DATADIR))' > $@
@@ -245,16 +254,19 @@ bench: deps
 	@sh tests/bench.sh
 
 install: all
-	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5 $(DESTDIR)$(MANDIR)/man7
 	install -m 755 $(KS) $(DESTDIR)$(BINDIR)/kinestat
 	install -m 644 $(O)man/kinestat.1 $(DESTDIR)$(MANDIR)/man1/kinestat.1
+	install -m 644 $(O)man/kinestat-vehicle.5 $(DESTDIR)$(MANDIR)/man5/kinestat-vehicle.5
+	install -m 644 $(O)man/kinestat-lua.7 $(DESTDIR)$(MANDIR)/man7/kinestat-lua.7
 	install -d $(DESTDIR)$(DATADIR)/vehicles $(DESTDIR)$(DATADIR)/scripts/lessons
 	install -m 644 vehicles/*.lua $(DESTDIR)$(DATADIR)/vehicles
 	install -m 644 scripts/*.lua $(DESTDIR)$(DATADIR)/scripts
 	install -m 644 scripts/lessons/*.lua $(DESTDIR)$(DATADIR)/scripts/lessons
 
 uninstall:
-	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/man1/kinestat.1
+	rm -f $(DESTDIR)$(BINDIR)/kinestat $(DESTDIR)$(MANDIR)/man1/kinestat.1 \
+	  $(DESTDIR)$(MANDIR)/man5/kinestat-vehicle.5 $(DESTDIR)$(MANDIR)/man7/kinestat-lua.7
 	rm -rf $(DESTDIR)$(DATADIR)
 
 clean:

@@ -1,8 +1,10 @@
 #!/bin/sh
-# tests/cli/man.sh - the man page: every section is there, the command list
-# is the command table, and every example of its EXAMPLES section runs (jq's
-# way: the manual's examples are tests).  That groff renders it without a
-# warning: tests/cli/man_render.sh.
+# tests/cli/man.sh - the man pages: every section of kinestat(1),
+# kinestat-lua(7) and kinestat-vehicle(5) is there, the command list is the
+# command table, and every example of kinestat(1)'s EXAMPLES section runs
+# (jq's way: the manual's examples are tests).  That groff renders them
+# without a warning and make install puts them in place:
+# tests/cli/man_render.sh and tests/cli/man_pages.sh.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 tmp=$(mktemp -d /tmp/ks_man.XXXXXX)
@@ -16,8 +18,25 @@ done
 for c in $("$KS" --help | sed -n 's/^  \([a-z]*\) .*/\1/p'); do
   grep -q "^\.B $c" $M || fail "command $c missing from the man page"
 done
-for w in KINESTAT_HISTORY '\.kinestat_history' inputrc 'kinestat\.load' 'kinestat\.vehicle' 'v:copy' '\\-\\-plain' Ctrl\\\\-C; do
+for w in KINESTAT_HISTORY '\.kinestat_history' inputrc '\\-\\-plain' Ctrl\\\\-C 'kinestat\\-lua (7)' 'kinestat\\-vehicle (5)'; do
   grep -q -- "$w" $M || fail "the man page does not mention $w"
+done
+# the Lua API's page (7) and the vehicle file's (5): their sections and words
+make --no-print-directory -s build/man/kinestat-lua.7 build/man/kinestat-vehicle.5 >/dev/null 2>&1 ||
+  fail "make build/man/kinestat-lua.7 build/man/kinestat-vehicle.5"
+L=build/man/kinestat-lua.7 F=build/man/kinestat-vehicle.5
+for sec in NAME SYNOPSIS DESCRIPTION FILES 'SEE ALSO'; do
+  grep -q "^\.SH $sec\$" $L || fail "kinestat-lua(7) has no section $sec"
+done
+for sec in NAME SYNOPSIS DESCRIPTION SECURITY FILES 'SEE ALSO'; do
+  grep -q "^\.SH $sec\$" $F || fail "kinestat-vehicle(5) has no section $sec"
+done
+for w in 'kinestat\.load' 'kinestat\.vehicle' 'v:copy' 'kinestat\.shard' 'kinestat\.commands'; do
+  grep -q -- "$w" $L || fail "kinestat-lua(7) does not mention $w"
+done
+for w in double_wishbone multilink macpherson strut_box antiroll_bar tyre_rate bushing upper_ball_joint top_mount \
+    link5_inner 'ISO 8855' 'import chrono' loadfile getmetatable '64 MiB'; do
+  grep -q -- "$w" $F || fail "kinestat-vehicle(5) does not mention $w"
 done
 # the examples: lines of the EXAMPLES section that run kinestat, roff
 # escapes undone; the workbench line runs without a terminal (line mode)
