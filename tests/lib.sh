@@ -58,7 +58,7 @@ wait_for() {
   return 1
 }
 seen_in() { [ -n "$2" ] || screen > "$tmp/screen" 2>/dev/null; grep -Eaq -- "$1" "${2:-$tmp/screen}" 2>/dev/null; }
-# (Linux) process PID is stopped (SIGSTOP: a test hook's, README); signal
+# (Linux) process PID is stopped (SIGSTOP: a test hook's, man/guide/contributing.md); signal
 # number N is pending for it (sent, not yet handled: it will be, before the
 # process runs on)
 stopped() { [ "$(sed 's/.*) //; s/ .*//' "/proc/$1/stat" 2>/dev/null)" = T ]; }

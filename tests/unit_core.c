@@ -1,5 +1,5 @@
 /* unit_core.c - the screw-algebra core, the paper's linear kinestatics and
- * the cornering equilibrium, number for number (the README sections 1-4). */
+ * the cornering equilibrium, number for number (man/guide/paper-example.md and cornering.md). */
 #include "check.h"
 #include "cornering.h"
 #include "fixtures.h"

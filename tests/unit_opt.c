@@ -1,6 +1,6 @@
 /* unit_opt.c - strut-mount optimisation, number for number: the gradient of
  * K (eq. 36) against finite differences, the optima of Table 6 as verified
- * in the README (optimisation table), the cornering with both optima applied, the
+ * in man/guide/optimisation.md, the cornering with both optima applied, the
  * min-roll objective, boxes refused, interruption, and the `opt` command
  * itself (apply, undo, progress, the model left alone). */
 #include "box_sample.h"

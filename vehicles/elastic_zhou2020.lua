@@ -1,6 +1,6 @@
 -- The vehicle of Zhou, Kim & Choi (2020) as a real car has it: the paper's
 -- hardpoints (vehicles/zhou2020.lua, Tables 1-3 and 5) with what its model
--- leaves out (the paper's Appendix 1; README: Anti-roll bars, tyres and bushings):
+-- leaves out (the paper's Appendix 1; man/guide/rollstiff.md):
 --   * a front anti-roll bar: a torsion bar along Y whose arms turn about
 --     the line through `pivot` parallel to Y; each arm's end `arm` is tied
 --     by a drop link to `link`, a point of the wheel carrier;

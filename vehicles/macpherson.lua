@@ -3,7 +3,7 @@
 -- together with a strut instead of the upper arm; the rear is the paper's
 -- multi-link (Table 3).  Coordinates ISO 8855 in mm: X forward, Y left,
 -- Z up, origin on the ground below the CG.  The left side is given; the
--- right side is its mirror.  (README: MacPherson struts; its figures:
+-- right side is its mirror.  (man/guide/macpherson.md; its figures:
 -- motion ratio 0.9565, K 27.448 N/mm at the front.)
 return vehicle {
   name = "MacPherson front, Zhou, Kim & Choi 2020 rear",

@@ -5,7 +5,7 @@
 # to) keeps it, and so does a Chrono template that replaces one axle (a
 # design change of the same car), and a load that fails. Figures: the
 # paper's K FL 22.1871 N/mm, and 22.7209 with N3 28 mm higher (compare's,
-# README).
+# man/guide/whatif.md).
 . tests/lib.sh
 scratch baseline_vehicle
 D=tests/data/chrono

@@ -4,7 +4,7 @@
 # them do not run, and the exit status is 130.  The progress shows on stderr
 # when stderr is a terminal (script(1)'s pseudo-terminal here, all written
 # to it kept in a file), never when it is a file.  Nothing depends on the
-# machine's speed: the tests' hooks (README: the tests' hooks) show the
+# machine's speed: the tests' hooks (man/guide/contributing.md: the tests' hooks) show the
 # progress at every step (KINESTAT_TEST_PROGRESS_MS=0) and raise SIGINT at
 # the 4th (KINESTAT_TEST_INTERRUPT_AT=4), so each run shows exactly three
 # frames and stops after exactly its 4th chunk of 256 items (one thread:

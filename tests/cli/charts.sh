@@ -1,4 +1,4 @@
-# the README's charts are current: `make charts` writes the data behind
+# the guide's charts (man/figures) are current: `make charts` writes the data behind
 # man/figures/*.png beside them, and the program exports the same today
 . tests/lib.sh
 expect_exit 0 $KS -v $V -e 'export gradient 0 7 build/tests/out/charts_gradient.csv' -e 'export geometry build/tests/out/charts_geometry.csv'

@@ -4,7 +4,7 @@
 # workbench's).  Two files that would run to their 3 s limit (or, before
 # the fix, for ever), one in the VM, one in the sandbox's table.sort; the
 # message tells which stopped them.  The SIGINT comes from the tests' hook
-# (README: the tests' hooks) at the loaded file's 2nd look at its clock,
+# (man/guide/contributing.md: the tests' hooks) at the loaded file's 2nd look at its clock,
 # on the real signal path (the workbench's handler); the vehicle given on
 # the command line loads before the hook is armed.  Bounded by timeout.
 cd "$(dirname "$0")/../.." || exit 1

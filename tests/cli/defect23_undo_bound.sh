@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/cli/defect23_undo_bound.sh - issue 15, defect 23: the undo history
 # is bounded by memory (16 MiB of steps: H changes, H from the record's note
-# and from the README): the change that finds it full drops the oldest
+# and from man/guide/workbench.md): the change that finds it full drops the oldest
 # quarter and its record says so; the steps kept still undo one by one,
 # exactly.
 cd "$(dirname "$0")/../.." || exit 1

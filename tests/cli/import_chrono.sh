@@ -206,7 +206,7 @@ sed -n 3p "$T/lines" | grep -q '"undo":0,' || fail "a refused import left an und
 # ---- hostile files ---------------------------------------------------------
 # a vehicle file by a relative name, from its own directory: its templates
 # are found in the parent directories (past the working directory), and it
-# corners as vehicles/macpherson.lua does (README: roll 2.7259 deg at AY 3)
+# corners as vehicles/macpherson.lua does (man/guide/macpherson.md: roll 2.7259 deg at AY 3)
 (cd $D/vehicle && "$KSABS" -e 'import chrono Vehicle_MacPherson.json tyre_radius=300' -e 'corner 3') > "$T/rel" 2>&1 ||
   fail "a vehicle file by a relative name: $(tail -n 3 "$T/rel")"
 grep -Eq '^roll +2\.7259 +deg' "$T/rel" || fail "a vehicle file by a relative name: not the roll 2.7259: $(grep '^roll' "$T/rel")"

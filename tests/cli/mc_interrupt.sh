@@ -1,7 +1,7 @@
 # mc and Ctrl-C: a long mc stops on SIGINT, says so, and keeps the samples
 # finished in order: its rows file holds exactly the first K rows of the
 # same mc run to K samples, and the workbench goes on.  The SIGINT comes
-# from the tests' hook (README: the tests' hooks) at the mc's 5th poll,
+# from the tests' hook (man/guide/contributing.md: the tests' hooks) at the mc's 5th poll,
 # after 5 chunks of 256 samples (one thread), on the real signal path:
 # nothing depends on the machine's speed.
 . tests/lib.sh

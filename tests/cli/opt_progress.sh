@@ -5,7 +5,7 @@
 # or stopped run without ending it: the last frame stayed on the error's
 # line, and the next run's polls were counted on from the opt's, so that an
 # mc meant to stop at its 10th poll stopped at its 6th.)  Nothing here
-# depends on the machine's speed: the tests' hooks (README: the tests'
+# depends on the machine's speed: the tests' hooks (man/guide/contributing.md: the tests'
 # hooks) show the progress at every poll (KINESTAT_TEST_PROGRESS_MS=0),
 # stop the process once the opt's 3rd frame is drawn (KINESTAT_TEST_STOP_AT=3)
 # for a real Ctrl-C, and raise SIGINT at the K-th poll of the first run that

@@ -1,5 +1,5 @@
 #!/bin/sh
-# opt strut (paper eq. 36, Table 6; the README (optimisation table)), black-box: the JSON
+# opt strut (paper eq. 36, Table 6; man/guide/optimisation.md), black-box: the JSON
 # record, apply and undo, cornering with both optima, bad words.
 . tests/lib.sh
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT

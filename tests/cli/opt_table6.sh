@@ -1,6 +1,6 @@
 #!/bin/sh
 # scripts/table6.lua: Table 6 and the roll/pitch reductions, the paper's
-# figures beside kinestat's (the README (optimisation table)).
+# figures beside kinestat's (man/guide/optimisation.md).
 . tests/lib.sh
 expect_exit 0 $KS -s scripts/table6.lua
 expect_out_match '^  front N1 \(mm\) +\(1490, 625\.36, 205\) +\(1490\.00, 625\.37, 205\.00\)$'

@@ -1,7 +1,7 @@
 # sweep and Ctrl-C: a long sweep stops on SIGINT, keeps the steps finished
 # in order and says where it stopped; the model is unchanged, the sweep is
 # kept with those rows (export sweep writes them), and the workbench goes
-# on.  The SIGINT comes from the tests' hook (README: the tests' hooks)
+# on.  The SIGINT comes from the tests' hook (man/guide/contributing.md: the tests' hooks)
 # at the sweep's 3rd poll, after 3 chunks of 156 steps (one thread), on the
 # real signal path: nothing depends on the machine's speed.
 . tests/lib.sh

@@ -2,7 +2,7 @@
 # stops it with the model unchanged, the finished rows kept (export sweep
 # writes them), and the workbench goes on; in the line mode and in the
 # dashboard.  Nothing here depends on the machine's speed: the tests' hooks
-# (README: the tests' hooks) show the progress at every step
+# (man/guide/contributing.md: the tests' hooks) show the progress at every step
 # (KINESTAT_TEST_PROGRESS_MS=0) and stop the process once the 4th step's
 # is drawn (KINESTAT_TEST_STOP_AT=4); the test reads that frame, types
 # Ctrl-C, waits until the SIGINT is pending and lets the process go on: the

@@ -93,7 +93,7 @@ expect_err_match "^kinestat: steer curve: front rack travel 1e\+10 mm: beyond th
 expect_exit 0 $KS -v $V -e 'travel FL 250 400 50'
 expect_out_match '^stopped before TO +yes$'
 expect_out_match '^note +FL wheel travel 350 mm \(bump\): beyond the$'
-# the roll centre two ways (README: MacPherson struts): at +40 mm of bump of
+# the roll centre two ways (man/guide/macpherson.md): at +40 mm of bump of
 # vehicles/macpherson.lua's front, 41.354 mm below the ground the wheels
 # stand on (a rig's pads, raised with the wheels) and 1.34 mm below the
 # design ground, the body's own frame; at rest the two are the same

@@ -8,7 +8,7 @@
 #   kinestat vehicles/zhou2020.lua --json -e 'analyze 3' -e 'corner 3' -e geometry
 #     (before and after each move)
 #   kinestat vehicles/elastic_zhou2020.lua --json -e 'corner 3' -e 'analyze 3'
-# (The README's workbench section and the man page quote these rows.)
+# (man/guide/workbench.md and the man page quote these rows.)
 # Every wait polls the screen in a bounded loop: nothing depends on timing.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh

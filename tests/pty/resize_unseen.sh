@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/pty/resize_unseen.sh - a resize the workbench is not told of (a
 # SIGWINCH lost: one that came while curses was setting up, before its
-# handler was there, was how tests/pty/workbench.sh's README session now and
+# handler was there, was how tests/pty/workbench.sh's session of the guide's screen now and
 # then found a dashboard drawn for the old size): the dashboard looks at the
 # terminal's size each time it wakes (every 0.25 s) and redraws at the new
 # one.  tests/pty/quiet_resize runs kinestat on a terminal of its own and
