@@ -41,27 +41,21 @@ local function fields_of(piece, file, what, n)
   check(k >= n, string.format("%s: %d fields, not %d", what, k, n))
 end
 
-local mac
-for _, b in ipairs(lua_blocks("man/guide/macpherson.md")) do
-  if b:match("^front = macpherson {") then mac = b end
+-- the page's lua block that starts with START, read as the fields of a
+-- table, against the front of the vehicle file FILE (KEY: the block's own
+-- table, or nil for the block's fields themselves); N fields at least
+local function piece(page, start, key, file, n)
+  local blk
+  for _, b in ipairs(lua_blocks(page)) do
+    if b:sub(1, #start) == start then blk = b end
+  end
+  check(blk, page .. ": no block '" .. start .. "'")
+  if not blk then return end
+  local t = as_lua("return { " .. blk .. " }", page)
+  fields_of(key and t[key] or t, assert(loadfile(file, "t", env))().front, page .. " against " .. file .. "'s front", n)
 end
-check(mac, "man/guide/macpherson.md: no block 'front = macpherson {'")
-if mac then
-  local piece = as_lua("return { " .. mac .. " }", "macpherson.md").front
-  local file = assert(loadfile("vehicles/macpherson.lua", "t", env))().front
-  fields_of(piece, file, "macpherson.md's front against vehicles/macpherson.lua", 10)
-end
-
-local rs
-for _, b in ipairs(lua_blocks("man/guide/rollstiff.md")) do
-  if b:match("^antiroll_bar = ") then rs = b end
-end
-check(rs, "man/guide/rollstiff.md: no block 'antiroll_bar = ...'")
-if rs then
-  local piece = as_lua("return { " .. rs .. " }", "rollstiff.md")
-  local file = assert(loadfile("vehicles/elastic_zhou2020.lua", "t", env))().front
-  fields_of(piece, file, "rollstiff.md's words against vehicles/elastic_zhou2020.lua's front", 3)
-end
+piece("man/guide/macpherson.md", "front = macpherson {", "front", "vehicles/macpherson.lua", 10)
+piece("man/guide/rollstiff.md", "antiroll_bar = ", nil, "vehicles/elastic_zhou2020.lua", 3)
 
 -- the design file, and the chapter's doe on the command line
 local studies = text("man/guide/studies.md")
