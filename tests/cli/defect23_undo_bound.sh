@@ -1,13 +1,14 @@
 #!/bin/sh
 # tests/cli/defect23_undo_bound.sh - the undo history is bounded by memory
-# (16 MiB of steps: H changes, H from the record's note and from the
-# README): the change that finds it full drops the oldest quarter and its
-# record says so; the steps kept still undo one by one, exactly.
+# (16 MiB of steps: H changes, H from the record's note and from
+# man/guide/workbench.md): the change that finds it full drops the oldest
+# quarter and its record says so; the steps kept still undo one by one,
+# exactly.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect23
-H=$(sed -n 's/^The undo history keeps 16 MiB of changes (\([0-9]*\) of them).*/\1/p' README.md)
-[ -n "$H" ] || fail "the README does not say how many changes the history keeps"
+H=$(sed -n 's/^The undo history keeps 16 MiB of changes (\([0-9]*\) of them).*/\1/p' man/guide/workbench.md)
+[ -n "$H" ] || fail "man/guide/workbench.md does not say how many changes the history keeps"
 cat > "$T/many.lua" <<'EOS'
 local H = tonumber(arg[1])
 local notes = {}
