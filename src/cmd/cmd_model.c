@@ -109,6 +109,20 @@ static void hardpoints(struct rec *parent, const struct vehicle *v, int i)
 		rec_vec(o, L->pt[k], c->pt[k], 3, "mm");
 }
 
+/* each corner's points' descriptive aliases by their names (the dashboard's
+ * second column): beside the hardpoints, which hold only points, and left
+ * out of the table */
+static void hardpoint_aliases(struct rec *parent, const struct vehicle *v)
+{
+	struct rec *al = rec_table(rec_obj(parent, "aliases"), REC_T_HIDE);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const struct susp_layout *L = susp_layout(v->corner[i].kind);
+		struct rec *o = rec_obj(al, ks_corner_names[i]);
+		for (int k = 0; k < L->npts; k++)
+			rec_str(o, L->pt[k], L->alias[k]);
+	}
+}
+
 enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct vehicle *v = &s->model.veh;
@@ -121,6 +135,7 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 		struct rec *h = rec_obj(r, "hardpoints");
 		for (int i = 0; i < KS_NCORNERS; i++)
 			hardpoints(h, v, i);
+		hardpoint_aliases(r, v);
 	} else if (what == SHOW_CORNERS) {
 		struct vehicle_config cfg;
 		struct vehicle_kin k;

@@ -446,7 +446,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "is the glossary of the paper's symbols and the engineering words.",
 	  0, cmd_help, NULL,
 	  FORMS( { .pos = POS({ "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND }) },
-	    { .lead = "terms", .id = HELP_TERMS_FORM, .help = "the glossary: twist, wrench, reciprocal product, "
+	    { .lead = "terms", .id = HELP_TERMS_FORM, .run = cmd_help_terms, .help = "the glossary: twist, wrench, reciprocal product, "
 	      "pitch, screw axis, S_H, motion ratio, wheel rate, roll axis, roll centre, jacking force, the signs" } ) },
 	[KC_QUIT] = { "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt). While the model "
 	  "differs from its file (a * in the dashboard's title), the workbench asks first; quit! does not.",
@@ -469,8 +469,7 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 {
 	const char *name = args_word(a, A_COMMAND, NULL);
 	struct rec *r;
-	if (a->form->id == HELP_TERMS_FORM) /* issue 14: the glossary */
-		return cmd_help_terms(s, a, out, err);
+	(void)s;
 	r = rec_obj(NULL, NULL);
 	if (name) {
 		const struct command *c = cmd_find(name);
@@ -709,7 +708,7 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 	a.table = ks_commands;
 	a.ntable = ks_ncommands;
 	s->model.dropped = 0;
-	if ((st = c->run(s, &a, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
+	if ((st = (a.form->run ? a.form->run : c->run)(s, &a, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
 	    model_dropped_note(&s->model, note, sizeof note))
 		rec_label(rec_str(*out, "undo_history", note), "undo history");
 	return st;

@@ -89,6 +89,11 @@ struct gopt {
 #define G_MAXOPTS 12
 #define G_MAXFORMS 12
 
+struct cmd_args;
+struct rec;
+typedef enum ks_status (*cmd_fn)(struct session *s, const struct cmd_args *a, struct rec **out,
+		struct ks_err *err);
+
 struct gform {
 	const char *lead;          /* the literal first word that selects this form, or NULL */
 	const char *const *lead_of; /* or the lead is the word this points to, where a value set spells it
@@ -97,6 +102,7 @@ struct gform {
 	const struct gspec *pos;   /* its positionals, ended by one of no name; NULL: none (at most G_MAXPOS) */
 	const struct gopt *const *opts; /* its options, ended by NULL; NULL: none (at most G_MAXOPTS) */
 	const char *help;          /* what this form does (help, the man page) */
+	cmd_fn run;                /* what runs this form; NULL: the command's run */
 };
 
 /* the command table's flags */
@@ -105,12 +111,6 @@ enum {
 	CMD_CHANGES_MODEL = 2u, /* changes the live model (undoable) */
 	CMD_SESSION = 4u,       /* of the session, not of a vehicle: not a vehicle object's method in Lua */
 };
-
-struct cmd_args;
-struct rec;
-
-typedef enum ks_status (*cmd_fn)(struct session *s, const struct cmd_args *a, struct rec **out,
-		struct ks_err *err);
 
 struct command {
 	const char *name;

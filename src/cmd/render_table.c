@@ -369,7 +369,7 @@ static int alike_objects(const struct rec *r)
 		return 0;
 	for (const struct rec *c = f; c; c = c->next) {
 		const struct rec *a, *k;
-		if (c->type != REC_OBJ || c->n != f->n)
+		if (!shown(c) || c->type != REC_OBJ || c->n != f->n) /* (a hidden member is no column) */
 			return 0;
 		for (a = c->first, k = f->first; a && k; a = a->next, k = k->next)
 			if (strcmp(a->key, k->key) || (a->type != k->type && !(is_scalar(a) && is_scalar(k))) ||

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+const char *const corn_model_names[LOAD_NMODELS] = { "paper", "linkage" };
 
 void corn_tyre_forces(const struct vehicle *v, double ay, double F[KS_NCORNERS])
 {

@@ -1,13 +1,11 @@
 /* names.c - the model's own words (see names.h). */
 #include "names.h"
-#include "cornering.h"
 
 #include <string.h>
 
 const char *const ks_corner_names[KS_NCORNERS] = { "FL", "FR", "RL", "RR" };
 const char *const ks_axle_names[KS_NAXLES] = { "front", "rear" };
 const char *const ks_target_names[KS_NTARGETS] = { "front", "rear", "FL", "FR", "RL", "RR" };
-const char *const corn_model_names[LOAD_NMODELS] = { "paper", "linkage" };
 
 int ks_target_corners(int target, int corners[2])
 {

@@ -549,22 +549,12 @@ static int npoints(void)
 	return n;
 }
 
-/* the alias of a hardpoint (the layout's), or NULL */
+/* the alias of a hardpoint (the record's aliases), or NULL */
 static const char *alias_of(const char *name)
 {
-	const struct rec *o = sel_points();
-	const struct susp_layout *L;
-	int k = -1;
-	for (int i = 0; o && i < susp_nkinds(); i++)
-		if ((L = susp_layout((enum susp_kind)i)) && !strcmp(L->name, str(o, "type")))
-			k = i;
-	if (k < 0)
-		return NULL;
-	L = susp_layout((enum susp_kind)k);
-	for (int j = 0; j < L->npts; j++)
-		if (!strcmp(L->pt[j], name))
-			return L->alias[j];
-	return NULL;
+	const struct rec *al = child(child(T.hp, "aliases"), ks_corner_names[sel_corner()]);
+	const struct rec *a = child(al, name);
+	return a && a->type == REC_STR ? a->str : NULL;
 }
 
 static int paper_name(const char *name)
