@@ -6,7 +6,7 @@
 # nothing of the front ends, curses or readline; and no object of either
 # depends on itself through others (no link-level cycle).
 . tests/lib.sh
-need nm tsort
+need nm tsort objdump
 # includes TOP: a line for each #include "..." of TOP/core or TOP/cmd that
 # reaches up a layer, or to a header of no layer
 includes() {
@@ -52,6 +52,31 @@ bad=$(comm -12 "$d/core.und" "$d/layer.def"); [ -z "$bad" ] || fail "the core ne
 bad=$(grep -E "$front|$curses|$readline|$lua" "$d/core.und"); [ -z "$bad" ] || fail "the core needs a front end, curses, readline or Lua: $bad"
 bad=$(awk '$2 == "UND" { print $3 }' "$d/layer" | sort -u | grep -E "$front|$curses|$readline")
 [ -z "$bad" ] || fail "the command layer needs a front end, curses or readline: $bad"
+# The three places where a layer reached past its own: the model's words
+# (names.o, which every file below and above uses) need no other object of
+# the core and define only their own ks_ names (the load models' names are
+# cornering's); the command table's code (commands.o) calls nothing of a
+# command's file, which it reaches through the table's entries only (its
+# data, not its code: help terms is a form's run); the front ends ask the
+# core's layout table nothing (the dashboard reads the points' aliases in
+# the show hardpoints record)
+awk '$1 == "names.o" && $2 == "DEF" { print $3 }' "$d/core" | grep -v '^ks_' > "$d/names.def"
+[ -s "$d/names.def" ] && fail "names.o defines names of other files: $(cat "$d/names.def")"
+awk '$1 != "names.o" && $2 == "DEF" { print $3 }' "$d/core" | sort -u > "$d/core.def.others"
+awk '$1 == "names.o" && $2 == "UND" { print $3 }' "$d/core" | sort -u | comm -12 - "$d/core.def.others" > "$d/names.und"
+[ -s "$d/names.und" ] && fail "names.o needs other objects of the core: $(cat "$d/names.und")"
+awk '$1 ~ /^cmd_/ && $2 == "DEF" { print $3 }' "$d/layer" | sort -u > "$d/cmdfiles.def"
+# (objdump -r of the archive: a "commands.o:" line before each member's
+# relocations, a "RELOCATION RECORDS FOR [.text]:" line before each section's)
+objdump -r $layer | awk '/^[^ ]*\.o: / { o = $1; sub(/:$/, "", o) }
+  /^RELOCATION RECORDS FOR/ { sec = $4 } o == "commands.o" && sec ~ /^\[\.text/ && NF == 3 { v = $3; sub(/[-+]0x[0-9a-f]+$/, "", v); print v }' |
+  sort -u > "$d/commands.text"
+[ -s "$d/commands.text" ] || fail "no relocations found in commands.o's code (objdump output not understood)"
+bad=$(comm -12 "$d/commands.text" "$d/cmdfiles.def"); [ -z "$bad" ] || fail "the command table's code calls a command's file: $bad"
+for o in build/src/front/*.o; do
+  bad=$(nm -u "$o" | awk '{ print $NF }' | grep -E '^susp_(layout|nkinds|kind)') &&
+    fail "$(basename "$o") asks the core's layout table: $bad"
+done
 # object -> object edges within both archives; tsort finds any loop
 cat "$d/core" "$d/layer" > "$d/all"
 awk '$2 == "DEF" { def[$3] = $1 } $2 == "UND" { und[NR] = $1 " " $3 }
