@@ -79,7 +79,7 @@ CORE = status names screw linalg suspension suspension_path antiroll compliance 
 # installed data; no curses, no readline, calls only the core
 CMD = record sbuf file_replace render_json render_table session grammar vocab commands warnings cmd_model \
       cmd_analysis cmd_opt cmd_plot cmd_sweep chart range plot lua_vehicle chrono_json chrono cmd_import \
-      cmd_rollstiff cmd_geometry cmd_study cmd_whatif lua_scan save_patch cmd_teach datadir
+      cmd_rollstiff cmd_geometry cmd_study cmd_whatif lua_scan save_patch cmd_teach datadir dash_records
 # the front ends, on top
 FRONT = output lua_api repl tui main
 

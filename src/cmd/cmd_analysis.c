@@ -37,12 +37,15 @@ static void add_columns(struct rec *parent, const char *key, const char *label, 
 
 enum ks_status cmd_analyze(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	const struct vehicle *v = &s->model.veh;
+	return rec_analyze(&s->model.veh, args_num(a, A_AY, 0), out, err);
+}
+
+enum ks_status rec_analyze(const struct vehicle *v, double ay, struct rec **out, struct ks_err *err)
+{
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic ks;
 	enum ks_status st;
-	double ay = args_num(a, A_AY, 0);
 	screw6 w;
 	struct rec *r, *ax;
 

@@ -286,20 +286,25 @@ static void position_text(const struct vehicle *v, char *buf, size_t n)
 
 enum ks_status cmd_geometry(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	const struct vehicle *v = &s->model.veh;
 	const struct garg *t = args_get(a, A_TARGET);
+	enum ks_status st = rec_geometry(&s->model.veh, t ? t->index : -1, out, err);
+	if (st)
+		ks_err_prefix(err, "%s", a->cmd->name);
+	return st;
+}
+
+enum ks_status rec_geometry(const struct vehicle *v, int target, struct rec **out, struct ks_err *err)
+{
 	int cs[KS_NCORNERS], n = KS_NCORNERS;
 	struct geo_vehicle g;
 	struct rec *r, *cr, *ar;
 	char pos[160];
 	enum ks_status st;
 
-	if ((st = geo_vehicle_rest(v, &g, err))) {
-		ks_err_prefix(err, "%s", a->cmd->name);
+	if ((st = geo_vehicle_rest(v, &g, err)))
 		return st;
-	}
-	if (t)
-		n = ks_target_corners(t->index, cs);
+	if (target >= 0)
+		n = ks_target_corners(target, cs);
 	else
 		for (int i = 0; i < KS_NCORNERS; i++)
 			cs[i] = i;

@@ -13,7 +13,7 @@
 
 void session_set_baseline(struct session *s, const struct vehicle *v, const char *what)
 {
-	session_forget_baseline_runs(s);
+	s->baseline_gen++;
 	if (!v) {
 		free(s->baseline);
 		s->baseline = NULL;

@@ -727,67 +727,6 @@ enum ks_status cmd_exec(struct session *s, const char *line, struct rec **out, s
 	return st;
 }
 
-/* line run on the baseline's design, the live model and cornering put back */
-static enum ks_status exec_on_baseline(struct session *s, const char *line, struct rec **out, struct ks_err *err)
-{
-	struct vehicle *live = malloc(sizeof *live);
-	struct cornering *corn = s->cornering;
-	enum ks_status st;
-	if (!live)
-		return ks_fail(err, KS_ENOMEM, "out of memory");
-	*live = s->model.veh;
-	s->model.veh = *s->baseline;
-	s->cornering = NULL; /* (corner frees the result it replaces, and keeps its own) */
-	st = cmd_exec(s, line, out, err);
-	free(s->cornering);
-	s->cornering = corn;
-	s->model.veh = *live;
-	free(live);
-	return st;
-}
-
-enum ks_status cmd_exec_baseline(struct session *s, const char *line, struct rec **out, struct ks_err *err)
-{
-	char name[32];
-	const struct command *c;
-	struct baseline_run *run;
-	enum ks_status st;
-	*out = NULL;
-	if (!s->baseline)
-		return ks_fail(err, KS_EINPUT, "no baseline yet (%s pins the design as it is)", ks_commands[KC_BASELINE].name);
-	for (int i = 0; i < s->nbaseline_runs; i++)
-		if (!strcmp(s->baseline_runs[i].line, line)) {
-			*out = rec_clone(s->baseline_runs[i].rec, NULL);
-			return KS_OK;
-		}
-	{
-		char **argv;
-		int argc = cmd_split(line, &argv);
-		if (argc < 0) /* (its words freed) */
-			return ks_fail(err, KS_EINPUT, "unterminated quote in: %s", line);
-		snprintf(name, sizeof name, "%s", argc > 0 ? argv[0] : "");
-		cmd_free_words(argc, argv);
-		if (!(c = cmd_find(name))) {
-			cmd_unknown(name, err);
-			return KS_EINPUT;
-		}
-	}
-	if (c->flags & CMD_CHANGES_MODEL)
-		return ks_fail(err, KS_EINPUT, "%s changes the model: not run on the baseline", c->name);
-	if ((st = exec_on_baseline(s, line, out, err)) || strlen(line) >= sizeof run->line)
-		return st;
-	if (s->nbaseline_runs < SESSION_BASELINE_RUNS) {
-		run = &s->baseline_runs[s->nbaseline_runs++];
-	} else { /* the oldest kept makes room */
-		run = &s->baseline_runs[s->baseline_next];
-		s->baseline_next = (s->baseline_next + 1) % SESSION_BASELINE_RUNS;
-		rec_free(run->rec);
-	}
-	snprintf(run->line, sizeof run->line, "%s", line);
-	run->rec = rec_clone(*out, NULL);
-	return KS_OK;
-}
-
 char **cmd_complete(struct session *s, int nwords, char **words, int *files)
 {
 	const struct command *c;

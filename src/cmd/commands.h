@@ -51,12 +51,6 @@ int  cmd_is_command(const char *line);
 struct rec *cmd_list(struct rec *parent);
 enum ks_status cmd_exec(struct session *s, const char *line, struct rec **out, struct ks_err *err);
 enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err);
-/* The record of a command line run on the baseline's design instead of the
- * live model (the dashboard's changes since the baseline): a command that
- * leaves the model alone; the live model and the last cornering stay as
- * they were.  The record is a copy of one kept until the baseline changes,
- * so that the same line is solved once. */
-enum ks_status cmd_exec_baseline(struct session *s, const char *line, struct rec **out, struct ks_err *err);
 /* Completion of the word after the words typed so far of a command line
  * (words[0] the command, or nwords 0 for the command itself): candidates
  * from the table (NULL-terminated, free with gram_free_list); *files when
@@ -166,6 +160,12 @@ CMD(show_screw); CMD(help_terms); CMD(explain);                                 
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */
 struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c);
+/* analyze's record of v at lateral acceleration ay (cmd_analysis.c) */
+enum ks_status rec_analyze(const struct vehicle *v, double ay, struct rec **out, struct ks_err *err);
+/* geometry's record of v: of one target's corners (an index of
+ * ks_target_names), or of all four and the roll axis (target -1)
+ * (cmd_geometry.c) */
+enum ks_status rec_geometry(const struct vehicle *v, int target, struct rec **out, struct ks_err *err);
 /* The roll-stiffness sections of a result (issue 11, cmd_rollstiff.c), from rrep_linear or
  * rrep_cornering and their status: the split per axle (split: with the design position's
  * stiffness, else the result's own figures only), roll gradient, bar twist and torque, wheel

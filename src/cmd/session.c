@@ -12,16 +12,8 @@ void session_init(struct session *s)
 	model_init(&s->model);
 }
 
-void session_forget_baseline_runs(struct session *s)
-{
-	for (int i = 0; i < s->nbaseline_runs; i++)
-		rec_free(s->baseline_runs[i].rec);
-	s->nbaseline_runs = s->baseline_next = 0;
-}
-
 void session_free(struct session *s)
 {
-	session_forget_baseline_runs(s);
 	free(s->cornering);
 	rec_free(s->sweep);
 	rec_free(s->mc);

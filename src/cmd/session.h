@@ -14,8 +14,6 @@
 
 struct rec;
 
-#define SESSION_BASELINE_RUNS 4
-
 struct session {
 	struct model model;
 	struct cornering *cornering;   /* the last cornering result, or NULL */
@@ -38,13 +36,9 @@ struct session {
 	struct vehicle *baseline;
 	char baseline_what[160];
 	char baseline_file[1024];      /* the live model's file when it was pinned */
-	/* the records of the last commands run on the baseline's design
-	 * (cmd_exec_baseline), kept until the baseline changes */
-	struct baseline_run {
-		char line[128];
-		struct rec *rec;
-	} baseline_runs[SESSION_BASELINE_RUNS];
-	int nbaseline_runs, baseline_next;
+	/* counts the baseline's changes: a record made of the baseline is
+	 * good while it stays the same (the dashboard's, dash_records.c) */
+	unsigned long baseline_gen;
 	/* issue 14: the room the front end has for a chart in the terminal (the
 	 * dashboard's output panel), characters; 0: the terminal's */
 	int chart_cols, chart_rows;
@@ -88,8 +82,6 @@ void session_set_baseline(struct session *s, const struct vehicle *v, const char
  * (s->confirm). Says which in r's "baseline" when one was pinned (pin: the
  * command that pins one, for the message); in cmd_whatif.c. */
 void session_vehicle_replaced(struct session *s, const char *file, const char *pin, struct rec *r);
-/* Drop the records of the commands run on the baseline. */
-void session_forget_baseline_runs(struct session *s);
 /* After undo/redo or anything else that replaced the model: drop results. */
 void session_model_changed(struct session *s);
 

@@ -19,6 +19,7 @@
  * Every panel is drawn from a command record: nothing here computes. */
 #include "tui.h"
 #include "commands.h"
+#include "dash_records.h"
 #include "frontend.h"
 #include "term.h"
 #include "sbuf.h"
@@ -51,12 +52,10 @@ static struct {
 	int have_tio;
 	int color;
 	struct session *session;    /* the last tui_update's (a resize sizes its charts) */
-	/* records the panels show */
-	struct rec *hp, *corners, *veh, *corn;
-	struct rec *cmp, *geo, *ana;   /* issue 14: compare (a baseline), geometry (issue 10), analyze's axles (11) */
-	struct rec *bgeo, *bana, *bcorn; /* issue 14: the same records of the baseline (its Δ columns) */
+	/* the records the panels show (the baseline's: its changes' columns),
+	 * and why the panels are empty */
+	struct dash_records rec;
 	int selected, page;           /* the selection, the page of panels shown (F2) */
-	char err[sizeof ((struct ks_err *)0)->msg];           /* why the panels are empty */
 	/* the output panel: the lines as printed, each with the screen rows it
 	 * takes wrapped at wrap_w columns; top is a screen row, not a line */
 	struct logline { char *text; int rows, error; } log[LOG_MAX]; /* error: a message said as an error */
@@ -76,7 +75,6 @@ static struct {
 
 enum { C_BAR = 1, C_TITLE, C_ERR, C_OK, C_HEAD };
 
-static void free_records(void);
 static int msg_rows(void);
 static void place_view(void);
 
@@ -118,7 +116,7 @@ void tui_end(void)
 	if (T.termout)
 		fclose(T.termout);
 	T.termout = NULL;
-	free_records();
+	dash_records_free(&T.rec);
 	for (int i = 0; i < T.nlog; i++)
 		free(T.log[i].text);
 	T.nlog = T.nrows = T.wrap_w = T.top = T.cmd_start = 0;
@@ -486,10 +484,10 @@ static const char *delta(char buf[32], double d, int dec)
 static void draw_title(void)
 {
 	char t[512];
-	if (T.veh)
-		snprintf(t, sizeof t, " kinestat | %s%s | mass %.0f kg | CG %.1f %.1f %.1f mm | %s%s", str(T.veh, "name"),
-			boolean(T.veh, "modified") ? " *" : "", num(T.veh, "mass"), num(T.veh, "cg.0"), num(T.veh, "cg.1"),
-			num(T.veh, "cg.2"), str(T.veh, "file"), boolean(T.veh, "modified") ? " (modified: * until saved)" : "");
+	if (T.rec.veh)
+		snprintf(t, sizeof t, " kinestat | %s%s | mass %.0f kg | CG %.1f %.1f %.1f mm | %s%s", str(T.rec.veh, "name"),
+			boolean(T.rec.veh, "modified") ? " *" : "", num(T.rec.veh, "mass"), num(T.rec.veh, "cg.0"), num(T.rec.veh, "cg.1"),
+			num(T.rec.veh, "cg.2"), str(T.rec.veh, "file"), boolean(T.rec.veh, "modified") ? " (modified: * until saved)" : "");
 	else
 		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (%s)", KS_VERSION,
 			cmd_usage(&ks_commands[KC_LOAD], -1));
@@ -537,7 +535,7 @@ static int sel_corner(void)
 
 static const struct rec *sel_points(void)
 {
-	const struct rec *h = child(T.hp, "hardpoints");
+	const struct rec *h = child(T.rec.hp, "hardpoints");
 	return h ? rec_get(h, ks_corner_names[sel_corner()]) : NULL;
 }
 
@@ -552,7 +550,7 @@ static int npoints(void)
 /* the alias of a hardpoint (the record's aliases), or NULL */
 static const char *alias_of(const char *name)
 {
-	const struct rec *al = child(child(T.hp, "aliases"), ks_corner_names[sel_corner()]);
+	const struct rec *al = child(child(T.rec.hp, "aliases"), ks_corner_names[sel_corner()]);
 	const struct rec *a = child(al, name);
 	return a && a->type == REC_STR ? a->str : NULL;
 }
@@ -568,7 +566,7 @@ static int paper_name(const char *name)
 static const struct rec *moved(const char *name)
 {
 	char key[64];
-	const struct rec *ch = child(T.cmp, "changed");
+	const struct rec *ch = child(T.rec.cmp, "changed");
 	snprintf(key, sizeof key, "%s.%s", ks_corner_names[sel_corner()], name);
 	for (const struct rec *m = ch && ch->type == REC_OBJ ? ch->first : NULL; m; m = m->next)
 		if (m->key && !strcmp(m->key, key))
@@ -585,7 +583,7 @@ static const struct rec *moved(const char *name)
 static void draw_hardpoints(const struct panel *p)
 {
 	const struct rec *o = sel_points();
-	int c = sel_corner(), row = p->y, k = 0, base = T.cmp != NULL;
+	int c = sel_corner(), row = p->y, k = 0, base = T.rec.cmp != NULL;
 	int wide = p->w >= HP_COLS + MOVED_WIDE, room = p->w >= HP_COLS + MOVED_NARROW;
 	char b[3][32], d[3][32], head[64] = "";
 	if (ks_target_is_axle(T.selected))
@@ -595,7 +593,7 @@ static void draw_hardpoints(const struct panel *p)
 		put(row++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "hardpoints corner %s%s", ks_corner_names[c],
 			p->from ? " (cont.)" : "");
 	if (!o) {
-		put(row, p->x, p->w, 0, "%s", T.err[0] ? T.err : "no vehicle loaded");
+		put(row, p->x, p->w, 0, "%s", T.rec.err[0] ? T.rec.err : "no vehicle loaded");
 		return;
 	}
 	if (base && wide)
@@ -633,13 +631,13 @@ static double result_change(const char *name)
 {
 	char key[64];
 	snprintf(key, sizeof key, "results.%s.change", name);
-	return T.cmp ? num(T.cmp, key) : NAN;
+	return T.rec.cmp ? num(T.rec.cmp, key) : NAN;
 }
 
 static void draw_corners(const struct panel *p)
 {
-	const struct rec *cs = child(T.corners, "corners");
-	int base = T.cmp != NULL;
+	const struct rec *cs = child(T.rec.corners, "corners");
+	int base = T.rec.cmp != NULL;
 	char full[128], plain[128];
 	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "corners  K wheel rate = ks ratio^2");
 	snprintf(full, sizeof full, "%-3s %5s %6s %7s %6s %3s %2s", "", "ks", "ratio", "K N/mm", "dK", "spr", "rk");
@@ -660,9 +658,9 @@ static void draw_corners(const struct panel *p)
 		ratio = fmt(b[1], num(c, "motion_ratio"), 4);
 		K = fmt(b[2], num(c, "K"), 3);
 		snprintf(full, sizeof full, "%-3s %5s %6s %7s %6s %3s %2lld", ks_corner_names[i], ks, ratio, K,
-			delta(b[3], result_change(q), 3), boolean(T.veh, key) ? "on" : "OFF", rank);
+			delta(b[3], result_change(q), 3), boolean(T.rec.veh, key) ? "on" : "OFF", rank);
 		snprintf(plain, sizeof plain, "%-3s %5s %6s %7s %3s %2lld", ks_corner_names[i], ks, ratio, K,
-			boolean(T.veh, key) ? "on" : "OFF", rank);
+			boolean(T.rec.veh, key) ? "on" : "OFF", rank);
 		put_fit(p->y + 2 + i, p, i == sel_corner() ? A_BOLD : 0, base ? full : plain, plain);
 	}
 }
@@ -672,7 +670,7 @@ static void draw_screws(const struct panel *p)
 {
 	static const char *const key[2] = { "SH", "rs" };
 	int c = sel_corner();
-	const struct rec *cs = child(T.corners, "corners");
+	const struct rec *cs = child(T.rec.corners, "corners");
 	const struct rec *o = cs ? rec_get(cs, ks_corner_names[c]) : NULL;
 	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "%s: S_H wheel's screw, r_s strut line", ks_corner_names[c]);
 	for (int k = 0; k < 2 && o; k++) {
@@ -698,7 +696,7 @@ static void draw_screws(const struct panel *p)
 
 static void draw_cornering(const struct panel *p)
 {
-	const struct rec *r = T.corn;
+	const struct rec *r = T.rec.corn;
 	char b[4][32], d[32];
 	int y = p->y;
 	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last %s AY)", ks_commands[KC_CORNER].name);
@@ -715,7 +713,7 @@ static void draw_cornering(const struct panel *p)
 		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
 			char row[64], tail[40] = "";
 			snprintf(row, sizeof row, f[i].row, fmt(b[1], num(r, f[i].key), 4));
-			if (T.cmp)
+			if (T.rec.cmp)
 				snprintf(tail, sizeof tail, " %s", delta(d, result_change(f[i].change), 4));
 			put_delta(y++, p, f[i].attr, row, tail);
 		}
@@ -742,7 +740,7 @@ static double num_at(const struct rec *r, const char *a, const char *b, const ch
 /* issue 10's geometry record: the selected corner's wheel angles */
 static int have_geometry(void)
 {
-	return T.geo && isfinite(num_at(T.geo, "corners", ks_corner_names[sel_corner()], "camber_deg"));
+	return T.rec.geo && isfinite(num_at(T.rec.geo, "corners", ks_corner_names[sel_corner()], "camber_deg"));
 }
 
 /* a figure's row: label, value, unit, and (a baseline pinned, its record
@@ -751,7 +749,7 @@ static void put_figure(int y, const struct panel *p, const char *label, double x
 {
 	char row[128], tail[48] = "", b[32], d[32];
 	snprintf(row, sizeof row, "%-17s %8s %s", label, fmt(b, x, dec), unit);
-	if (T.cmp)
+	if (T.rec.cmp)
 		snprintf(tail, sizeof tail, "%*s %7s", 3 - (int)strlen(unit), "", delta(d, x - x0, dec));
 	put_delta(y, p, 0, row, tail);
 }
@@ -767,26 +765,26 @@ static void draw_geometry(const struct panel *p)
 	char label[32];
 	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "wheel %s (geometry)", ks_corner_names[c]);
 	for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
-		double x = num_at(T.geo, "corners", ks_corner_names[c], f[i].key);
+		double x = num_at(T.rec.geo, "corners", ks_corner_names[c], f[i].key);
 		if (isfinite(x))
-			put_figure(y++, p, f[i].label, x, num_at(T.bgeo, "corners", ks_corner_names[c], f[i].key), f[i].unit,
+			put_figure(y++, p, f[i].label, x, num_at(T.rec.bgeo, "corners", ks_corner_names[c], f[i].key), f[i].unit,
 				f[i].dec);
 	}
 	snprintf(label, sizeof label, "roll centre %s", axle);
-	put_figure(y++, p, label, num_at(T.geo, "axles", axle, "roll_centre_height_mm"),
-		num_at(T.bgeo, "axles", axle, "roll_centre_height_mm"), "mm", 2);
+	put_figure(y++, p, label, num_at(T.rec.geo, "axles", axle, "roll_centre_height_mm"),
+		num_at(T.rec.bgeo, "axles", axle, "roll_centre_height_mm"), "mm", 2);
 }
 
 /* issue 11's records: the roll stiffness of each axle (analyze AY) and the
  * wheel loads (the last corner's) */
 static int have_axles(void)
 {
-	return T.ana && isfinite(num_at(T.ana, "axles", ks_axle_names[0], "roll_stiffness_Nm_per_deg"));
+	return T.rec.ana && isfinite(num_at(T.rec.ana, "axles", ks_axle_names[0], "roll_stiffness_Nm_per_deg"));
 }
 
 static int have_wheel_loads(void)
 {
-	return T.corn && isfinite(num_at(T.corn, "wheel_loads", ks_corner_names[0], NULL));
+	return T.rec.corn && isfinite(num_at(T.rec.corn, "wheel_loads", ks_corner_names[0], NULL));
 }
 
 static int loads_rows(void)
@@ -803,7 +801,7 @@ static void axle_roll(const struct rec *ana, int a, double *k, double *share)
 
 static void draw_loads(const struct panel *p)
 {
-	int y = p->y, base = T.cmp != NULL;
+	int y = p->y, base = T.rec.cmp != NULL;
 	char full[128], plain[128], b[4][32], d[2][32];
 	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "roll stiffness (N m/deg), wheel loads");
 	if (have_axles()) {
@@ -813,10 +811,10 @@ static void draw_loads(const struct panel *p)
 		for (int a = 0; a < KS_NAXLES; a++) {
 			double k, sh, k0, sh0;
 			char row[64], tail[40] = "";
-			axle_roll(T.ana, a, &k, &sh);
-			axle_roll(T.bana, a, &k0, &sh0);
+			axle_roll(T.rec.ana, a, &k, &sh);
+			axle_roll(T.rec.bana, a, &k0, &sh0);
 			snprintf(row, sizeof row, "%-5s %7s %4s %6s", ks_axle_names[a], fmt(b[0], k, 1), fmt(b[1], sh, 1),
-				fmt(b[2], num_at(T.ana, "axles", ks_axle_names[a], "bar_Nm_per_deg"), 1));
+				fmt(b[2], num_at(T.rec.ana, "axles", ks_axle_names[a], "bar_Nm_per_deg"), 1));
 			if (base)
 				snprintf(tail, sizeof tail, " %6s %5s", delta(d[0], k - k0, 1), delta(d[1], sh - sh0, 1));
 			put_delta(y++, p, 0, row, tail);
@@ -828,8 +826,8 @@ static void draw_loads(const struct panel *p)
 			size_t nf = 0, np = 0;
 			full[0] = plain[0] = 0;
 			for (int j = i; j < i + 2 && j < KS_NCORNERS; j++) {
-				double w = num_at(T.corn, "wheel_loads", ks_corner_names[j], NULL);
-				double w0 = num_at(T.bcorn, "wheel_loads", ks_corner_names[j], NULL);
+				double w = num_at(T.rec.corn, "wheel_loads", ks_corner_names[j], NULL);
+				double w0 = num_at(T.rec.bcorn, "wheel_loads", ks_corner_names[j], NULL);
 				const char *gap = j > i ? "  " : "";
 				nf += (size_t)snprintf(full + nf, sizeof full - nf, "%s%-2s %7s %6s", gap, ks_corner_names[j],
 					fmt(b[3], w, 1), delta(d[0], w - w0, 1));
@@ -844,13 +842,13 @@ static void draw_loads(const struct panel *p)
 /* the vehicle's plausibility warnings */
 static int nwarnings(void)
 {
-	const struct rec *w = child(T.veh, "warnings");
+	const struct rec *w = child(T.rec.veh, "warnings");
 	return w && w->type == REC_ARR ? w->n : 0;
 }
 
 static void draw_notes(const struct panel *p)
 {
-	const struct rec *w = child(T.veh, "warnings");
+	const struct rec *w = child(T.rec.veh, "warnings");
 	int y = p->y;
 	put(y++, p->x, p->w, attr_of(C_ERR, A_BOLD), "warnings (show vehicle)");
 	for (const struct rec *m = w ? w->first : NULL; m && y < p->y + p->h; m = m->next) {
@@ -931,15 +929,15 @@ static void layout(void)
 	P.n = 0;
 	P.pages = 1;
 	P.ph = 0;
-	if (!room || !T.veh)
+	if (!room || !T.rec.veh)
 		return;
 	{
-		int n = npoints(), per = room - 2, w = HARD_W + (T.cmp ? 8 : 0);
+		int n = npoints(), per = room - 2, w = HARD_W + (T.rec.cmp ? 8 : 0);
 		for (int from = 0; per > 0 && from < n; from += per)
 			add_panel(P_HARD, 2 + (n - from < per ? n - from : per), w, from, per);
 	}
 	add_panel(P_CORNERS, 6, NARROW_W, 0, 0);
-	if (T.corners)
+	if (T.rec.corners)
 		add_panel(P_SCREWS, 5, NARROW_W, 0, 0);
 	add_panel(P_RESULT, 10, NARROW_W, 0, 0);
 	if (have_geometry())
@@ -1107,9 +1105,9 @@ static void draw_status(void)
 		"PgUp/PgDn scroll | Ctrl-C stops | %s leaves", /* (as many as fit: bar) */
 		T.progress[0] ? "[" : "", T.progress, T.progress[0] ? "] " : "",
 		ks_target_names[T.selected >= 0 && T.selected < KS_NTARGETS ? T.selected : 0],
-		child(T.veh, "undo") ? child(T.veh, "undo")->ival : 0LL,
-		child(T.veh, "redo") ? child(T.veh, "redo")->ival : 0LL, COLS, LINES, pages,
-		T.cmp ? "baseline pinned | " : "", ks_commands[KC_QUIT].name);
+		child(T.rec.veh, "undo") ? child(T.rec.veh, "undo")->ival : 0LL,
+		child(T.rec.veh, "redo") ? child(T.rec.veh, "redo")->ival : 0LL, COLS, LINES, pages,
+		T.rec.cmp ? "baseline pinned | " : "", ks_commands[KC_QUIT].name);
 	bar(LINES - 2, C_BAR, t);
 }
 
@@ -1181,68 +1179,6 @@ static void draw_all(void)
 
 /* ---- what repl.c calls -------------------------------------------------------- */
 
-static struct rec *fetch(struct session *s, const char *cmd)
-{
-	struct rec *r = NULL;
-	struct ks_err err;
-	if (cmd_exec(s, cmd, &r, &err)) {
-		snprintf(T.err, sizeof T.err, "%s", err.msg);
-		rec_free(r);
-		return NULL;
-	}
-	return r;
-}
-
-static void free_records(void)
-{
-	rec_free(T.hp);
-	rec_free(T.corners);
-	rec_free(T.veh);
-	rec_free(T.corn);
-	rec_free(T.cmp);
-	rec_free(T.geo);
-	rec_free(T.ana);
-	rec_free(T.bgeo);
-	rec_free(T.bana);
-	rec_free(T.bcorn);
-	T.hp = T.corners = T.veh = T.corn = T.cmp = T.geo = T.ana = NULL;
-	T.bgeo = T.bana = T.bcorn = NULL;
-}
-
-/* a record the panels may show when the command that makes it exists (the
- * commands of other issues: geometry, the elastic parts' keys) */
-static struct rec *fetch_if(struct session *s, const char *cmd)
-{
-	struct rec *r = NULL;
-	struct ks_err err;
-	if (cmd_exec(s, cmd, &r, &err)) {
-		rec_free(r);
-		return NULL;
-	}
-	return r;
-}
-
-/* the record of cmd run on the baseline's design (the Δ columns of the
- * panels whose figures compare has not), or NULL */
-static struct rec *fetch_baseline(struct session *s, const char *cmd)
-{
-	struct rec *r = NULL;
-	struct ks_err err;
-	if (cmd_exec_baseline(s, cmd, &r, &err)) {
-		rec_free(r);
-		return NULL;
-	}
-	return r;
-}
-
-/* show TOPIC's record */
-static struct rec *fetch_show(struct session *s, int topic)
-{
-	char cmd[64];
-	snprintf(cmd, sizeof cmd, "%s %s", ks_commands[KC_SHOW].name, ks_show_topics[topic]);
-	return fetch(s, cmd);
-}
-
 /* the room a chart in the terminal has: the output panel, and at least
  * MIN_CHART_ROWS (or the screen's rows under the title) where it is
  * shorter, scrolled with PgUp and PgDn: a chart of fewer rows shows no
@@ -1258,34 +1194,8 @@ void tui_update(struct session *s)
 {
 	if (!T.active)
 		return;
-	free_records();
-	T.err[0] = 0;
 	T.selected = s->selected;
-	if (s->model.loaded) {
-		char cmd[64];
-		T.veh = fetch_show(s, SHOW_VEHICLE);
-		T.hp = fetch_show(s, SHOW_HARDPOINTS);
-		T.corners = fetch_show(s, SHOW_CORNERS);
-		if (s->cornering)
-			T.corn = rec_cornering(&s->model.veh, s->cornering);
-		T.geo = fetch_if(s, ks_commands[KC_GEOMETRY].name);
-		snprintf(cmd, sizeof cmd, "%s %.17g", ks_commands[KC_ANALYZE].name, s->cornering ? s->cornering->ay : 0.0);
-		T.ana = fetch_if(s, cmd);
-		if (T.ana && !child(T.ana, "axles")) { /* (only its elastic parts' keys are shown) */
-			rec_free(T.ana);
-			T.ana = NULL;
-		}
-		if (s->baseline) { /* the changes since the baseline: compare's, and the baseline's own records */
-			T.cmp = fetch_if(s, ks_commands[KC_COMPARE].name);
-			T.bgeo = fetch_baseline(s, ks_commands[KC_GEOMETRY].name);
-			T.bana = fetch_baseline(s, cmd);
-			if (s->cornering) {
-				snprintf(cmd, sizeof cmd, "%s %.17g %s=%s", ks_commands[KC_CORNER].name, s->cornering->ay,
-					gram_opt_key(&ks_commands[KC_CORNER].forms[0], A_MODEL), corn_model_names[s->cornering->model]);
-				T.bcorn = fetch_baseline(s, cmd);
-			}
-		}
-	}
+	dash_records_update(s, &T.rec);
 	/* the panels may take other rows now (a baseline's Δ columns came or
 	 * went): the newest entry placed again in the output panel they leave */
 	layout();
