@@ -81,7 +81,7 @@ CMD = record sbuf file_replace render_json render_table session grammar vocab co
       cmd_analysis cmd_opt cmd_plot cmd_sweep chart range plot lua_vehicle chrono_json chrono cmd_import \
       cmd_rollstiff cmd_geometry cmd_study cmd_whatif lua_scan save_patch cmd_teach datadir dash_records
 # the front ends, on top
-FRONT = output lua_api repl tui main
+FRONT = output lua_api repl tui tui_layout tui_log tui_text main
 
 CORE_OBJ  = $(CORE:%=$(O)src/core/%.o)
 CMD_OBJ   = $(CMD:%=$(O)src/cmd/%.o) $(O)src/cmd/vocab_bytecode.o

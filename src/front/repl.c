@@ -31,8 +31,8 @@
 #define HISTORY_KEEP 1000
 
 static volatile sig_atomic_t got_sigint;
-static struct session *S;
-static const struct options *O;
+static struct session *repl_session;      /* the session the loop runs commands on */
+static const struct options *repl_opts;  /* the command line's options (--json) */
 static int dashboard;      /* the dashboard runs */
 static int edit;           /* readline (a terminal) */
 static int status;         /* plain, non-terminal: 1 once something failed */
@@ -71,11 +71,11 @@ static void run_command(const char *line)
 {
 	struct rec *r = NULL;
 	struct ks_err err;
-	if (cmd_exec(S, line, &r, &err)) {
+	if (cmd_exec(repl_session, line, &r, &err)) {
 		fe_error(&err);
 		status = 1;
 	} else {
-		if ((!S->quit || O->json) && fe_print(r, O->json))
+		if ((!repl_session->quit || repl_opts->json) && fe_print(r, repl_opts->json))
 			status = 1;
 		if (dashboard) {
 			const struct rec *c = rec_get(r, "changed"), *stop = rec_get(r, "stopped");
@@ -146,7 +146,7 @@ static void handle_line(const char *line)
 		t0 = fe_now_ms();
 		tui_progress(-1, NULL);  /* a finished command's progress goes */
 		tui_collect_output();
-		tui_update(S);
+		tui_update(repl_session);
 		t0 = fe_now_ms() - t0;
 		upd_sum += t0;
 		if (t0 > upd_max)
@@ -244,7 +244,7 @@ static char **complete(const char *text, int start, int end)
 	if (!strncmp(text, "kinestat.", 9) && (nw == 0 || pending || !cmd_find(words[0])))
 		for (int k = 0; k < ks_ncommands; k++)
 			cand_add("kinestat.", ks_commands[k].name);
-	list = pending || (nw > 0 && !cmd_find(words[0])) ? NULL : cmd_complete(S, nw, words, &files);
+	list = pending || (nw > 0 && !cmd_find(words[0])) ? NULL : cmd_complete(repl_session, nw, words, &files);
 	cand_grammar(list, text);
 	gram_free_list(list);
 	for (int k = 0; k < nw; k++)
@@ -444,17 +444,17 @@ static void run_dashboard(void)
 	le_bind("\033[6~", page_down);
 	le_bind("\033OQ", next_panels);   /* F2 (xterm, screen) */
 	le_bind("\033[12~", next_panels); /* F2 (rxvt) */
-	S->progress = on_progress;
-	S->confirm = dashboard_confirm;
+	repl_session->progress = on_progress;
+	repl_session->confirm = dashboard_confirm;
 	fe_error_hook = on_error;
-	if (S->model.loaded)
+	if (repl_session->model.loaded)
 		tui_message(0, "type a command (%s lists them) or Lua; Tab completes", ks_commands[KC_HELP].name);
 	else
 		tui_message(0, "no vehicle: %s (Tab completes file names)", cmd_usage(&ks_commands[KC_LOAD], -1));
 	history_say();
 	run_init();
 	tui_collect_output();
-	tui_update(S);
+	tui_update(repl_session);
 	redisplay();
 	t_prompt = fe_now_ms();
 	{
@@ -462,7 +462,7 @@ static void run_dashboard(void)
 		clock_gettime(CLOCK_REALTIME, &ts);
 		t_prompt_epoch = ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
 	}
-	while (!S->quit && !eof) {
+	while (!repl_session->quit && !eof) {
 		int k = tui_getkey();
 		if (got_sigint) {    /* Ctrl-C at the prompt: drop the line, stay */
 			const char *p, *l;
@@ -490,8 +490,8 @@ static void run_dashboard(void)
 	}
 	le_cb_stop();
 	fe_error_hook = NULL;
-	S->progress = NULL;
-	S->confirm = NULL;
+	repl_session->progress = NULL;
+	repl_session->confirm = NULL;
 	tui_end();
 }
 
@@ -511,7 +511,7 @@ static void on_plain_line(char *line)
 	le_history_add(line);
 	handle_line(line);
 	free(line);
-	if (!S->quit)
+	if (!repl_session->quit)
 		le_cb_start_plain(prompt(), on_plain_line);
 }
 
@@ -522,10 +522,10 @@ static void run_plain(void)
 	t_prompt = fe_now_ms();
 	if (edit) {
 		if (isatty(2))
-			S->progress = fe_progress_stderr;
-		S->confirm = plain_confirm;
+			repl_session->progress = fe_progress_stderr;
+		repl_session->confirm = plain_confirm;
 		le_cb_start_plain(PROMPT1, on_plain_line);
-		while (!S->quit && !eof) {
+		while (!repl_session->quit && !eof) {
 			struct pollfd p = { .fd = 0, .events = POLLIN };
 			int r = poll(&p, 1, -1);
 			if (got_sigint) {   /* Ctrl-C at the plain prompt: a fresh line */
@@ -540,13 +540,13 @@ static void run_plain(void)
 			if (r > 0)
 				le_cb_read();
 		}
-		if (!eof && !S->quit)
+		if (!eof && !repl_session->quit)
 			le_cb_stop();
-		S->progress = NULL;
-		S->confirm = NULL;
+		repl_session->progress = NULL;
+		repl_session->confirm = NULL;
 		return;
 	}
-	while (!S->quit) {
+	while (!repl_session->quit) {
 		char *line = le_read(NULL, 0);
 		if (!line) {
 			if (got_sigint && errno == EINTR) { /* kill -INT while waiting */
@@ -584,8 +584,8 @@ int repl_main(struct session *s, const struct options *o)
 {
 	struct sigaction sa;
 	t_start = fe_start_ms ? fe_start_ms : fe_now_ms();
-	S = s;
-	O = o;
+	repl_session = s;
+	repl_opts = o;
 	s->interrupted = &got_sigint;
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_sigint;   /* no SA_RESTART: a read returns EINTR */
@@ -605,7 +605,7 @@ int repl_main(struct session *s, const struct options *o)
 		run_dashboard();
 	else
 		run_plain();
-	if (pending && !S->quit) { /* the input ended inside a Lua chunk */
+	if (pending && !repl_session->quit) { /* the input ended inside a Lua chunk */
 		lapi_incomplete(pending);
 		status = 1;
 	}

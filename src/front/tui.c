@@ -16,8 +16,15 @@
  *   row H-2            status bar
  *   row H-1            command line (drawn for repl.c's line editor)
  *
- * Every panel is drawn from a command record: nothing here computes. */
+ * Every panel is drawn from a command record (dash_records.c makes them):
+ * nothing here computes.  Here are the terminal (taking it over, giving it
+ * back, the capture of what commands print) and the drawing; where the
+ * panels go is tui_layout.c's, the output panel's scrollback tui_log.c's,
+ * the text's display columns and wrapping tui_text.c's. */
 #include "tui.h"
+#include "tui_layout.h"
+#include "tui_log.h"
+#include "tui_text.h"
 #include "commands.h"
 #include "dash_records.h"
 #include "frontend.h"
@@ -40,8 +47,6 @@
 #include <unistd.h>
 #include <wchar.h>
 
-#define LOG_MAX 4000
-
 static struct {
 	int active;
 	SCREEN *scr;
@@ -56,12 +61,6 @@ static struct {
 	 * and why the panels are empty */
 	struct dash_records rec;
 	int selected, page;           /* the selection, the page of panels shown (F2) */
-	/* the output panel: the lines as printed, each with the screen rows it
-	 * takes wrapped at wrap_w columns; top is a screen row, not a line */
-	struct logline { char *text; int rows, error; } log[LOG_MAX]; /* error: a message said as an error */
-	int nlog, cmd_start, top;
-	int wrap_w, nrows;          /* the width rows were counted at, all lines' rows */
-	char partial[4096];         /* a last line without its newline */
 	/* message line (wrapped onto up to MSG_ROWS rows), status */
 	char msg[4096];
 	int msg_error;
@@ -71,7 +70,7 @@ static struct {
 	size_t line_cap;
 	int line_len, cols;         /* its bytes, the cursor's column in it */
 	long measured;              /* characters measured for the command line (tui_cmdline_work) */
-} T = { .saved_out = -1, .saved_err = -1, .cap = -1 };
+} dash = { .saved_out = -1, .saved_err = -1, .cap = -1 };
 
 enum { C_BAR = 1, C_TITLE, C_ERR, C_OK, C_HEAD };
 
@@ -84,45 +83,43 @@ static void restore_fds(void)
 {
 	fflush(stdout);
 	fflush(stderr);
-	if (T.saved_out >= 0) {
-		dup2(T.saved_out, 1);
-		close(T.saved_out);
-		T.saved_out = -1;
+	if (dash.saved_out >= 0) {
+		dup2(dash.saved_out, 1);
+		close(dash.saved_out);
+		dash.saved_out = -1;
 	}
-	if (T.saved_err >= 0) {
-		dup2(T.saved_err, 2);
-		close(T.saved_err);
-		T.saved_err = -1;
+	if (dash.saved_err >= 0) {
+		dup2(dash.saved_err, 2);
+		close(dash.saved_err);
+		dash.saved_err = -1;
 	}
 }
 
 void tui_end(void)
 {
-	if (!T.active)
+	if (!dash.active)
 		return;
-	T.active = 0;
+	dash.active = 0;
 	endwin();
-	if (T.termout)
-		fflush(T.termout);
-	if (T.have_tio)
-		tcsetattr(0, TCSANOW, &T.tio);
+	if (dash.termout)
+		fflush(dash.termout);
+	if (dash.have_tio)
+		tcsetattr(0, TCSANOW, &dash.tio);
 	restore_fds();
-	if (T.cap >= 0)
-		close(T.cap);
-	T.cap = -1;
-	if (T.scr)
-		delscreen(T.scr);
-	T.scr = NULL;
-	if (T.termout)
-		fclose(T.termout);
-	T.termout = NULL;
-	dash_records_free(&T.rec);
-	for (int i = 0; i < T.nlog; i++)
-		free(T.log[i].text);
-	T.nlog = T.nrows = T.wrap_w = T.top = T.cmd_start = 0;
-	free(T.line);
-	T.line = NULL;
-	T.line_cap = 0;
+	if (dash.cap >= 0)
+		close(dash.cap);
+	dash.cap = -1;
+	if (dash.scr)
+		delscreen(dash.scr);
+	dash.scr = NULL;
+	if (dash.termout)
+		fclose(dash.termout);
+	dash.termout = NULL;
+	dash_records_free(&dash.rec);
+	tui_log_free();
+	free(dash.line);
+	dash.line = NULL;
+	dash.line_cap = 0;
 }
 
 /* SIGSEGV, SIGABRT, SIGTERM, SIGPIPE, SIGUSR1 ... (every signal that
@@ -131,15 +128,15 @@ void tui_end(void)
 static void fatal_signal(int sig)
 {
 	static const char msg[] = "kinestat: fatal signal; the terminal was restored\n";
-	if (T.active) {
-		T.active = 0;
+	if (dash.active) {
+		dash.active = 0;
 		endwin();
-		if (T.have_tio)
-			tcsetattr(0, TCSANOW, &T.tio);
-		if (T.saved_out >= 0)
-			dup2(T.saved_out, 1);
-		if (T.saved_err >= 0)
-			dup2(T.saved_err, 2);
+		if (dash.have_tio)
+			tcsetattr(0, TCSANOW, &dash.tio);
+		if (dash.saved_out >= 0)
+			dup2(dash.saved_out, 1);
+		if (dash.saved_err >= 0)
+			dup2(dash.saved_err, 2);
 		if (sig != SIGTERM && sig != SIGHUP)
 			(void)!write(2, msg, sizeof msg - 1);
 	}
@@ -184,43 +181,43 @@ int tui_start(void)
 	char tpath[1100];
 	int fd;
 
-	if (T.active)
+	if (dash.active)
 		return 0;
 	if (!term || !*term || !strcmp(term, "dumb") || !isatty(0) || !isatty(1))
 		return -1;
 	setlocale(LC_CTYPE, "");
-	T.have_tio = tcgetattr(0, &T.tio) == 0;
+	dash.have_tio = tcgetattr(0, &dash.tio) == 0;
 	fd = dup(1);
 	if (fd >= 0)
 		fcntl(fd, F_SETFD, FD_CLOEXEC);  /* children write to stdout, not past it */
-	if (fd < 0 || !(T.termout = fdopen(fd, "w"))) {
+	if (fd < 0 || !(dash.termout = fdopen(fd, "w"))) {
 		if (fd >= 0)
 			close(fd);
 		return -1;
 	}
-	if (!(T.scr = newterm(NULL, T.termout, stdin))) {
-		fclose(T.termout);
-		T.termout = NULL;
+	if (!(dash.scr = newterm(NULL, dash.termout, stdin))) {
+		fclose(dash.termout);
+		dash.termout = NULL;
 		return -1;
 	}
 	/* stdout and stderr into a scratch file for the output panel */
 	snprintf(tpath, sizeof tpath, "%s/kinestat-out.XXXXXX", tmpdir && *tmpdir ? tmpdir : "/tmp");
-	T.cap = mkstemp(tpath);
-	if (T.cap < 0) {
-		T.cap = mkstemp(path);
+	dash.cap = mkstemp(tpath);
+	if (dash.cap < 0) {
+		dash.cap = mkstemp(path);
 		snprintf(tpath, sizeof tpath, "%s", path);
 	}
-	if (T.cap >= 0) {
+	if (dash.cap >= 0) {
 		unlink(tpath);
 		fflush(stdout);
 		fflush(stderr);
-		T.saved_out = fcntl(1, F_DUPFD_CLOEXEC, 3);
-		T.saved_err = fcntl(2, F_DUPFD_CLOEXEC, 3);
-		fcntl(T.cap, F_SETFD, FD_CLOEXEC);
-		dup2(T.cap, 1);
-		dup2(T.cap, 2);
+		dash.saved_out = fcntl(1, F_DUPFD_CLOEXEC, 3);
+		dash.saved_err = fcntl(2, F_DUPFD_CLOEXEC, 3);
+		fcntl(dash.cap, F_SETFD, FD_CLOEXEC);
+		dup2(dash.cap, 1);
+		dup2(dash.cap, 2);
 	}
-	T.active = 1;
+	dash.active = 1;
 	install_fatal_handlers();
 	cbreak();               /* Ctrl-C stays SIGINT, Ctrl-Z stays SIGTSTP */
 	noecho();
@@ -238,7 +235,7 @@ int tui_start(void)
 		init_pair(C_ERR, COLOR_RED, bg);
 		init_pair(C_OK, COLOR_GREEN, bg);
 		init_pair(C_HEAD, COLOR_CYAN, bg);
-		T.color = 1;
+		dash.color = 1;
 	}
 	return 0;
 }
@@ -247,17 +244,15 @@ int tui_start(void)
 
 static int attr_of(int pair, int extra)
 {
-	return (T.color ? COLOR_PAIR(pair) : (pair == C_BAR || pair == C_TITLE ? A_REVERSE : 0)) | extra;
+	return (dash.color ? COLOR_PAIR(pair) : (pair == C_BAR || pair == C_TITLE ? A_REVERSE : 0)) | extra;
 }
-
-static size_t visible(char *out, const char *l, size_t n);
 
 /* the bottom of the area being drawn (a panel's last row + 1): put() draws
  * nothing below it */
 static int clip_y = 1 << 30;
 
 /* text at (y, x), at most w columns and above clip_y (names and messages
- * may hold anything: visible() shows it) */
+ * may hold anything: tui_visible() shows it) */
 static void put(int y, int x, int w, int attr, const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 static void put(int y, int x, int w, int attr, const char *fmt, ...)
 {
@@ -270,7 +265,7 @@ static void put(int y, int x, int w, int attr, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(buf, sizeof buf, fmt, ap);
 	va_end(ap);
-	visible(vis, buf, strlen(buf));
+	tui_visible(vis, buf, strlen(buf));
 	if (attr)
 		attron(attr);
 	mvaddnstr(y, x, vis, w);
@@ -284,7 +279,7 @@ static void bar(int y, int pair, const char *text)
 	int a = attr_of(pair, 0);
 	char vis[1024];
 	snprintf(vis, sizeof vis, "%s", text);
-	visible(vis, vis, strlen(vis)); /* in place: it never grows */
+	tui_visible(vis, vis, strlen(vis)); /* in place: it never grows */
 	/* too long for the line: its last " | " fields left out whole, not cut */
 	while ((int)strlen(vis) > COLS) {
 		char *sep = NULL;
@@ -322,106 +317,10 @@ static const char *str(const struct rec *r, const char *key)
 	return c && c->type == REC_STR ? c->str : "";
 }
 
-/* ---- long lines: display columns, wrapping ------------------------------------ */
+/* ---- long lines (tui_text.c) ---------------------------------------------------- */
 
-#define WRAP_INDENT 2   /* a wrapped line's continuation rows start this far in */
 #define MSG_ROWS 3      /* a long message takes up to this many rows */
 #define MIN_CHART_ROWS 20 /* a chart in the terminal: the rows that show its curves */
-
-/* the next character of s: its display columns (UTF-8 in a UTF-8 locale),
- * its bytes in *len */
-static int char_cols(const char *s, int *len)
-{
-	mbstate_t st;
-	wchar_t wc;
-	size_t k;
-	int cw;
-	memset(&st, 0, sizeof st);
-	k = mbrtowc(&wc, s, MB_CUR_MAX, &st);
-	if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
-		*len = 1;
-		return 1;
-	}
-	cw = wcwidth(wc);
-	*len = (int)k;
-	return cw < 0 ? 1 : cw;
-}
-
-/* display columns of the first n bytes of s */
-static int columns(const char *s, int n)
-{
-	int w = 0, k;
-	while (n > 0 && *s) {
-		w += char_cols(s, &k);
-		s += k;
-		n -= k;
-	}
-	return w;
-}
-
-/* bytes of the next character of s */
-static int char_len(const char *s)
-{
-	int k;
-	char_cols(s, &k);
-	return k;
-}
-
-/* One screen row of s in at most w columns: the bytes to show (without
- * trailing spaces), and in *next where the following row starts (spaces
- * skipped).  A row ends after the last word that fits; a word is cut only
- * if it alone is wider than the row. */
-static int wrap_span(const char *s, int w, int *next)
-{
-	int n = 0, col = 0, brk = 0, text = 0, k, cw;
-	while (s[n]) {
-		cw = char_cols(s + n, &k);
-		if (col + cw > w)
-			break;
-		if (s[n] != ' ')
-			text = 1;
-		else if (text)          /* a space after some text: a place to break */
-			brk = n;
-		col += cw;
-		n += k;
-	}
-	if (s[n] && s[n] != ' ' && brk > 0)
-		n = brk;
-	if (n == 0 && s[0])         /* not even one character fits */
-		n = char_len(s);
-	*next = n;
-	while (s[*next] == ' ')
-		(*next)++;
-	while (n > 0 && s[n - 1] == ' ')
-		n--;
-	return n;
-}
-
-/* Row by row through the line *s at w columns (*row 0 before the first
- * call): each call sets *p and *n to the next row's bytes and returns the
- * column it starts at (continuation rows are indented), or -1 after the
- * last row.  An empty line has one (empty) row. */
-static int wrap_row(const char **s, int *row, int w, const char **p, int *n)
-{
-	int indent = *row && w > WRAP_INDENT ? WRAP_INDENT : 0, next;
-	if (*row && !**s)
-		return -1;
-	*p = *s;
-	*n = wrap_span(*s, w - indent, &next);
-	*s += next;
-	(*row)++;
-	return indent;
-}
-
-/* the screen rows of s wrapped at w columns */
-static int count_rows(const char *s, int w)
-{
-	const char *p;
-	int row = 0, n;
-	while (wrap_row(&s, &row, w, &p, &n) >= 0)
-		;
-	return row;
-}
 
 /* n bytes of p at (y, x): the caller has made sure they fit */
 static void put_row(int y, int x, int attr, const char *p, int n)
@@ -431,29 +330,6 @@ static void put_row(int y, int x, int attr, const char *p, int n)
 	mvaddnstr(y, x, p, n);
 	if (attr)
 		attroff(attr);
-}
-
-/* count every line's rows again if the width changed (a resize) */
-static void rewrap(void)
-{
-	if (T.wrap_w == COLS)
-		return;
-	T.wrap_w = COLS;
-	T.nrows = 0;
-	for (int i = 0; i < T.nlog; i++) {
-		T.log[i].rows = count_rows(T.log[i].text, COLS);
-		T.nrows += T.log[i].rows;
-	}
-}
-
-/* the first screen row of log line i */
-static int row_of(int i)
-{
-	int r = 0;
-	rewrap();
-	for (int k = 0; k < i && k < T.nlog; k++)
-		r += T.log[k].rows;
-	return r;
 }
 
 /* ---- the panels ------------------------------------------------------------- */
@@ -484,38 +360,25 @@ static const char *delta(char buf[32], double d, int dec)
 static void draw_title(void)
 {
 	char t[512];
-	if (T.rec.veh)
-		snprintf(t, sizeof t, " kinestat | %s%s | mass %.0f kg | CG %.1f %.1f %.1f mm | %s%s", str(T.rec.veh, "name"),
-			boolean(T.rec.veh, "modified") ? " *" : "", num(T.rec.veh, "mass"), num(T.rec.veh, "cg.0"), num(T.rec.veh, "cg.1"),
-			num(T.rec.veh, "cg.2"), str(T.rec.veh, "file"), boolean(T.rec.veh, "modified") ? " (modified: * until saved)" : "");
+	if (dash.rec.veh)
+		snprintf(t, sizeof t, " kinestat | %s%s | mass %.0f kg | CG %.1f %.1f %.1f mm | %s%s", str(dash.rec.veh, "name"),
+			boolean(dash.rec.veh, "modified") ? " *" : "", num(dash.rec.veh, "mass"), num(dash.rec.veh, "cg.0"), num(dash.rec.veh, "cg.1"),
+			num(dash.rec.veh, "cg.2"), str(dash.rec.veh, "file"), boolean(dash.rec.veh, "modified") ? " (modified: * until saved)" : "");
 	else
 		snprintf(t, sizeof t, " kinestat %s | no vehicle loaded (%s)", KS_VERSION,
 			cmd_usage(&ks_commands[KC_LOAD], -1));
 	bar(0, C_TITLE, t);
 }
 
-enum { P_HARD, P_CORNERS, P_SCREWS, P_RESULT, P_GEOM, P_LOADS, P_NOTES, P_NKINDS };
-static const char *const panel_names[P_NKINDS] = { "hardpoints", "corners", "screws", "cornering", "wheel",
-	"roll-loads", "notes" };
-
-struct panel {
-	int kind;
-	int from, count;      /* P_HARD: the points it shows (a long list is cut in parts) */
-	int y, x, h, w, page;
-};
-
-#define MAXPANELS 16
-static struct {
-	struct panel p[MAXPANELS];
-	int n, pages, ph;     /* the panels, the pages they take, the rows of the shown page */
-} P;
+/* the panels and where they go (layout) */
+static struct tui_layout panels;
 
 /* the panel p's row y: full (the row with its changes since the baseline)
  * when the panel is wide enough for it, else plain (the row without them):
  * at a narrow width the changes go before anything is clipped */
 static void put_fit(int y, const struct panel *p, int attr, const char *full, const char *plain)
 {
-	put(y, p->x, p->w, attr, "%s", columns(full, (int)strlen(full)) <= p->w ? full : plain);
+	put(y, p->x, p->w, attr, "%s", tui_columns(full, (int)strlen(full)) <= p->w ? full : plain);
 }
 
 /* the row, and tail (its changes) after it if they fit */
@@ -529,13 +392,13 @@ static void put_delta(int y, const struct panel *p, int attr, const char *row, c
 /* the selected corner (an axle: its left one) and its hardpoints' record */
 static int sel_corner(void)
 {
-	int c = ks_target_corner(T.selected);
+	int c = ks_target_corner(dash.selected);
 	return c >= 0 && c < KS_NCORNERS ? c : 0;
 }
 
 static const struct rec *sel_points(void)
 {
-	const struct rec *h = child(T.rec.hp, "hardpoints");
+	const struct rec *h = child(dash.rec.hp, "hardpoints");
 	return h ? rec_get(h, ks_corner_names[sel_corner()]) : NULL;
 }
 
@@ -550,7 +413,7 @@ static int npoints(void)
 /* the alias of a hardpoint (the record's aliases), or NULL */
 static const char *alias_of(const char *name)
 {
-	const struct rec *al = child(child(T.rec.hp, "aliases"), ks_corner_names[sel_corner()]);
+	const struct rec *al = child(child(dash.rec.hp, "aliases"), ks_corner_names[sel_corner()]);
 	const struct rec *a = child(al, name);
 	return a && a->type == REC_STR ? a->str : NULL;
 }
@@ -566,7 +429,7 @@ static int paper_name(const char *name)
 static const struct rec *moved(const char *name)
 {
 	char key[64];
-	const struct rec *ch = child(T.rec.cmp, "changed");
+	const struct rec *ch = child(dash.rec.cmp, "changed");
 	snprintf(key, sizeof key, "%s.%s", ks_corner_names[sel_corner()], name);
 	for (const struct rec *m = ch && ch->type == REC_OBJ ? ch->first : NULL; m; m = m->next)
 		if (m->key && !strcmp(m->key, key))
@@ -583,17 +446,17 @@ static const struct rec *moved(const char *name)
 static void draw_hardpoints(const struct panel *p)
 {
 	const struct rec *o = sel_points();
-	int c = sel_corner(), row = p->y, k = 0, base = T.rec.cmp != NULL;
+	int c = sel_corner(), row = p->y, k = 0, base = dash.rec.cmp != NULL;
 	int wide = p->w >= HP_COLS + MOVED_WIDE, room = p->w >= HP_COLS + MOVED_NARROW;
 	char b[3][32], d[3][32], head[64] = "";
-	if (ks_target_is_axle(T.selected))
-		put(row++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "hardpoints %s%s: %s (%s mirrored)%s", ks_target_names[T.selected],
+	if (ks_target_is_axle(dash.selected))
+		put(row++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "hardpoints %s%s: %s (%s mirrored)%s", ks_target_names[dash.selected],
 			p->from ? " (cont.)" : "", ks_corner_names[c], ks_corner_names[c + 1], o ? "" : "");
 	else
 		put(row++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "hardpoints corner %s%s", ks_corner_names[c],
 			p->from ? " (cont.)" : "");
 	if (!o) {
-		put(row, p->x, p->w, 0, "%s", T.rec.err[0] ? T.rec.err : "no vehicle loaded");
+		put(row, p->x, p->w, 0, "%s", dash.rec.err[0] ? dash.rec.err : "no vehicle loaded");
 		return;
 	}
 	if (base && wide)
@@ -631,13 +494,13 @@ static double result_change(const char *name)
 {
 	char key[64];
 	snprintf(key, sizeof key, "results.%s.change", name);
-	return T.rec.cmp ? num(T.rec.cmp, key) : NAN;
+	return dash.rec.cmp ? num(dash.rec.cmp, key) : NAN;
 }
 
 static void draw_corners(const struct panel *p)
 {
-	const struct rec *cs = child(T.rec.corners, "corners");
-	int base = T.rec.cmp != NULL;
+	const struct rec *cs = child(dash.rec.corners, "corners");
+	int base = dash.rec.cmp != NULL;
 	char full[128], plain[128];
 	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "corners  K wheel rate = ks ratio^2");
 	snprintf(full, sizeof full, "%-3s %5s %6s %7s %6s %3s %2s", "", "ks", "ratio", "K N/mm", "dK", "spr", "rk");
@@ -658,9 +521,9 @@ static void draw_corners(const struct panel *p)
 		ratio = fmt(b[1], num(c, "motion_ratio"), 4);
 		K = fmt(b[2], num(c, "K"), 3);
 		snprintf(full, sizeof full, "%-3s %5s %6s %7s %6s %3s %2lld", ks_corner_names[i], ks, ratio, K,
-			delta(b[3], result_change(q), 3), boolean(T.rec.veh, key) ? "on" : "OFF", rank);
+			delta(b[3], result_change(q), 3), boolean(dash.rec.veh, key) ? "on" : "OFF", rank);
 		snprintf(plain, sizeof plain, "%-3s %5s %6s %7s %3s %2lld", ks_corner_names[i], ks, ratio, K,
-			boolean(T.rec.veh, key) ? "on" : "OFF", rank);
+			boolean(dash.rec.veh, key) ? "on" : "OFF", rank);
 		put_fit(p->y + 2 + i, p, i == sel_corner() ? A_BOLD : 0, base ? full : plain, plain);
 	}
 }
@@ -670,7 +533,7 @@ static void draw_screws(const struct panel *p)
 {
 	static const char *const key[2] = { "SH", "rs" };
 	int c = sel_corner();
-	const struct rec *cs = child(T.rec.corners, "corners");
+	const struct rec *cs = child(dash.rec.corners, "corners");
 	const struct rec *o = cs ? rec_get(cs, ks_corner_names[c]) : NULL;
 	put(p->y, p->x, p->w, attr_of(C_HEAD, A_BOLD), "%s: S_H wheel's screw, r_s strut line", ks_corner_names[c]);
 	for (int k = 0; k < 2 && o; k++) {
@@ -696,7 +559,7 @@ static void draw_screws(const struct panel *p)
 
 static void draw_cornering(const struct panel *p)
 {
-	const struct rec *r = T.rec.corn;
+	const struct rec *r = dash.rec.corn;
 	char b[4][32], d[32];
 	int y = p->y;
 	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last %s AY)", ks_commands[KC_CORNER].name);
@@ -713,7 +576,7 @@ static void draw_cornering(const struct panel *p)
 		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
 			char row[64], tail[40] = "";
 			snprintf(row, sizeof row, f[i].row, fmt(b[1], num(r, f[i].key), 4));
-			if (T.rec.cmp)
+			if (dash.rec.cmp)
 				snprintf(tail, sizeof tail, " %s", delta(d, result_change(f[i].change), 4));
 			put_delta(y++, p, f[i].attr, row, tail);
 		}
@@ -740,7 +603,7 @@ static double num_at(const struct rec *r, const char *a, const char *b, const ch
 /* issue 10's geometry record: the selected corner's wheel angles */
 static int have_geometry(void)
 {
-	return T.rec.geo && isfinite(num_at(T.rec.geo, "corners", ks_corner_names[sel_corner()], "camber_deg"));
+	return dash.rec.geo && isfinite(num_at(dash.rec.geo, "corners", ks_corner_names[sel_corner()], "camber_deg"));
 }
 
 /* a figure's row: label, value, unit, and (a baseline pinned, its record
@@ -749,7 +612,7 @@ static void put_figure(int y, const struct panel *p, const char *label, double x
 {
 	char row[128], tail[48] = "", b[32], d[32];
 	snprintf(row, sizeof row, "%-17s %8s %s", label, fmt(b, x, dec), unit);
-	if (T.rec.cmp)
+	if (dash.rec.cmp)
 		snprintf(tail, sizeof tail, "%*s %7s", 3 - (int)strlen(unit), "", delta(d, x - x0, dec));
 	put_delta(y, p, 0, row, tail);
 }
@@ -765,26 +628,26 @@ static void draw_geometry(const struct panel *p)
 	char label[32];
 	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "wheel %s (geometry)", ks_corner_names[c]);
 	for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
-		double x = num_at(T.rec.geo, "corners", ks_corner_names[c], f[i].key);
+		double x = num_at(dash.rec.geo, "corners", ks_corner_names[c], f[i].key);
 		if (isfinite(x))
-			put_figure(y++, p, f[i].label, x, num_at(T.rec.bgeo, "corners", ks_corner_names[c], f[i].key), f[i].unit,
+			put_figure(y++, p, f[i].label, x, num_at(dash.rec.bgeo, "corners", ks_corner_names[c], f[i].key), f[i].unit,
 				f[i].dec);
 	}
 	snprintf(label, sizeof label, "roll centre %s", axle);
-	put_figure(y++, p, label, num_at(T.rec.geo, "axles", axle, "roll_centre_height_mm"),
-		num_at(T.rec.bgeo, "axles", axle, "roll_centre_height_mm"), "mm", 2);
+	put_figure(y++, p, label, num_at(dash.rec.geo, "axles", axle, "roll_centre_height_mm"),
+		num_at(dash.rec.bgeo, "axles", axle, "roll_centre_height_mm"), "mm", 2);
 }
 
 /* issue 11's records: the roll stiffness of each axle (analyze AY) and the
  * wheel loads (the last corner's) */
 static int have_axles(void)
 {
-	return T.rec.ana && isfinite(num_at(T.rec.ana, "axles", ks_axle_names[0], "roll_stiffness_Nm_per_deg"));
+	return dash.rec.ana && isfinite(num_at(dash.rec.ana, "axles", ks_axle_names[0], "roll_stiffness_Nm_per_deg"));
 }
 
 static int have_wheel_loads(void)
 {
-	return T.rec.corn && isfinite(num_at(T.rec.corn, "wheel_loads", ks_corner_names[0], NULL));
+	return dash.rec.corn && isfinite(num_at(dash.rec.corn, "wheel_loads", ks_corner_names[0], NULL));
 }
 
 static int loads_rows(void)
@@ -801,7 +664,7 @@ static void axle_roll(const struct rec *ana, int a, double *k, double *share)
 
 static void draw_loads(const struct panel *p)
 {
-	int y = p->y, base = T.rec.cmp != NULL;
+	int y = p->y, base = dash.rec.cmp != NULL;
 	char full[128], plain[128], b[4][32], d[2][32];
 	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "roll stiffness (N m/deg), wheel loads");
 	if (have_axles()) {
@@ -811,10 +674,10 @@ static void draw_loads(const struct panel *p)
 		for (int a = 0; a < KS_NAXLES; a++) {
 			double k, sh, k0, sh0;
 			char row[64], tail[40] = "";
-			axle_roll(T.rec.ana, a, &k, &sh);
-			axle_roll(T.rec.bana, a, &k0, &sh0);
+			axle_roll(dash.rec.ana, a, &k, &sh);
+			axle_roll(dash.rec.bana, a, &k0, &sh0);
 			snprintf(row, sizeof row, "%-5s %7s %4s %6s", ks_axle_names[a], fmt(b[0], k, 1), fmt(b[1], sh, 1),
-				fmt(b[2], num_at(T.rec.ana, "axles", ks_axle_names[a], "bar_Nm_per_deg"), 1));
+				fmt(b[2], num_at(dash.rec.ana, "axles", ks_axle_names[a], "bar_Nm_per_deg"), 1));
 			if (base)
 				snprintf(tail, sizeof tail, " %6s %5s", delta(d[0], k - k0, 1), delta(d[1], sh - sh0, 1));
 			put_delta(y++, p, 0, row, tail);
@@ -826,8 +689,8 @@ static void draw_loads(const struct panel *p)
 			size_t nf = 0, np = 0;
 			full[0] = plain[0] = 0;
 			for (int j = i; j < i + 2 && j < KS_NCORNERS; j++) {
-				double w = num_at(T.rec.corn, "wheel_loads", ks_corner_names[j], NULL);
-				double w0 = num_at(T.rec.bcorn, "wheel_loads", ks_corner_names[j], NULL);
+				double w = num_at(dash.rec.corn, "wheel_loads", ks_corner_names[j], NULL);
+				double w0 = num_at(dash.rec.bcorn, "wheel_loads", ks_corner_names[j], NULL);
 				const char *gap = j > i ? "  " : "";
 				nf += (size_t)snprintf(full + nf, sizeof full - nf, "%s%-2s %7s %6s", gap, ks_corner_names[j],
 					fmt(b[3], w, 1), delta(d[0], w - w0, 1));
@@ -842,19 +705,19 @@ static void draw_loads(const struct panel *p)
 /* the vehicle's plausibility warnings */
 static int nwarnings(void)
 {
-	const struct rec *w = child(T.rec.veh, "warnings");
+	const struct rec *w = child(dash.rec.veh, "warnings");
 	return w && w->type == REC_ARR ? w->n : 0;
 }
 
 static void draw_notes(const struct panel *p)
 {
-	const struct rec *w = child(T.rec.veh, "warnings");
+	const struct rec *w = child(dash.rec.veh, "warnings");
 	int y = p->y;
 	put(y++, p->x, p->w, attr_of(C_ERR, A_BOLD), "warnings (show vehicle)");
 	for (const struct rec *m = w ? w->first : NULL; m && y < p->y + p->h; m = m->next) {
 		const char *s = m->type == REC_STR ? m->str : "", *q;
 		int row = 0, n, x;
-		while (y < p->y + p->h && (x = wrap_row(&s, &row, p->w - 2, &q, &n)) >= 0) {
+		while (y < p->y + p->h && (x = tui_wrap_row(&s, &row, p->w - 2, &q, &n)) >= 0) {
 			char seg[512];
 			snprintf(seg, sizeof seg, "%s%.*s", row == 1 ? "- " : "  ", n, q);
 			put(y++, p->x, p->w, attr_of(C_ERR, 0), "%s", seg);
@@ -862,136 +725,32 @@ static void draw_notes(const struct panel *p)
 	}
 }
 
-/* ---- the layout: panels packed in columns, columns in pages ---------------- */
+/* ---- the panels there are, and where they go (tui_layout.c) ----------------- */
 
 #define HARD_W 52       /* the hardpoints' columns; + 8 with the baseline's "moved" */
 #define NARROW_W 38     /* the other panels' */
-#define OUT_MIN 3       /* the output panel's rows at least (at 24 rows; more on taller screens) */
-#define MIN_COLS 40     /* below 40 x 8 the dashboard says so, and shows only the command line */
-#define MIN_LINES 8
 
-/* the rows the panels may take: what is left of the screen for them */
-static int panel_room(void)
-{
-	int out = OUT_MIN + (LINES > 24 ? (LINES - 24) / 4 : 0), ph = LINES - 5 - out;
-	return ph >= 4 ? ph : 0;
-}
-
-static void add_panel(int kind, int h, int w, int from, int count)
-{
-	struct panel *p;
-	if (P.n >= MAXPANELS || h <= 0)
-		return;
-	p = &P.p[P.n++];
-	memset(p, 0, sizeof *p);
-	p->kind = kind;
-	p->h = h;
-	p->w = w;
-	p->from = from;
-	p->count = count;
-}
-
-/* Put the panels down columns at most lim rows tall, the columns side by
- * side while the width lasts, then on the next page; the pages it takes. */
-static int pack(int lim)
-{
-	int page = 0, x = 0, y = 0, cw = 0;
-	for (int i = 0; i < P.n; i++) {
-		struct panel *p = &P.p[i];
-		if (y > 0 && y + p->h > lim) { /* the next column */
-			x += cw + 1;
-			y = 0;
-			cw = 0;
-		}
-		if (x > 0 && x + p->w > COLS - 1) { /* the next page */
-			page++;
-			x = y = cw = 0;
-		}
-		p->page = page;
-		p->x = x;
-		p->y = y;
-		y += p->h;
-		if (p->w > cw)
-			cw = p->w;
-	}
-	return page + 1;
-}
-
-/* Which panels there are, how tall and wide each wants to be, and where
- * each goes: down columns as short as they can be for every panel to fit
- * on one page, side by side; where the width is too little for that, in
- * pages of columns as tall as the room (F2 turns them).  A hardpoint list
- * taller than the room is cut into parts.  The columns of a page share
- * the width it has. */
+/* Which panels there are and how tall and wide each wants to be (a
+ * hardpoint list taller than the room cut into parts), and where each
+ * goes on the screen now */
 static void layout(void)
 {
-	int room = panel_room(), page = 0;
-	P.n = 0;
-	P.pages = 1;
-	P.ph = 0;
-	if (!room || !T.rec.veh)
+	int room = tui_panel_room(LINES);
+	tui_layout_clear(&panels);
+	if (!room || !dash.rec.veh)
 		return;
-	{
-		int n = npoints(), per = room - 2, w = HARD_W + (T.rec.cmp ? 8 : 0);
-		for (int from = 0; per > 0 && from < n; from += per)
-			add_panel(P_HARD, 2 + (n - from < per ? n - from : per), w, from, per);
-	}
-	add_panel(P_CORNERS, 6, NARROW_W, 0, 0);
-	if (T.rec.corners)
-		add_panel(P_SCREWS, 5, NARROW_W, 0, 0);
-	add_panel(P_RESULT, 10, NARROW_W, 0, 0);
+	tui_layout_add_list(&panels, P_HARD, npoints(), HARD_W + (dash.rec.cmp ? 8 : 0), room);
+	tui_layout_add(&panels, P_CORNERS, 6, NARROW_W, 0, 0);
+	if (dash.rec.corners)
+		tui_layout_add(&panels, P_SCREWS, 5, NARROW_W, 0, 0);
+	tui_layout_add(&panels, P_RESULT, 10, NARROW_W, 0, 0);
 	if (have_geometry())
-		add_panel(P_GEOM, 7, NARROW_W, 0, 0);
+		tui_layout_add(&panels, P_GEOM, 7, NARROW_W, 0, 0);
 	if (have_axles() || have_wheel_loads())
-		add_panel(P_LOADS, loads_rows(), NARROW_W, 0, 0);
+		tui_layout_add(&panels, P_LOADS, loads_rows(), NARROW_W, 0, 0);
 	if (nwarnings())
-		add_panel(P_NOTES, 1 + 2 * nwarnings() + 1, NARROW_W, 0, 0);
-	/* the lowest column height that puts every panel on one page, else
-	 * pages of columns as tall as the room */
-	{
-		int tallest = 0, lim;
-		for (int i = 0; i < P.n; i++) {
-			if (P.p[i].h > room)
-				P.p[i].h = room;
-			if (P.p[i].h > tallest)
-				tallest = P.p[i].h;
-		}
-		for (lim = tallest; lim < room && pack(lim) > 1; lim++)
-			;
-		page = pack(lim) - 1;
-	}
-	P.pages = page + 1;
-	if (T.page >= P.pages)
-		T.page = 0;
-	/* the shown page: its columns widened to fill the width, its height the
-	 * tallest column's */
-	{
-		int xs[MAXPANELS], ws[MAXPANELS], nc = 0, used, extra;
-		for (int i = 0; i < P.n; i++) {
-			struct panel *p = &P.p[i];
-			if (p->page != T.page)
-				continue;
-			if (!nc || xs[nc - 1] != p->x) {
-				xs[nc] = p->x;
-				ws[nc++] = 0;
-			}
-			if (p->w > ws[nc - 1])
-				ws[nc - 1] = p->w;
-			if (p->y + p->h > P.ph)
-				P.ph = p->y + p->h;
-		}
-		used = nc ? xs[nc - 1] + ws[nc - 1] : 0;
-		extra = COLS - 1 - used;
-		for (int c = 0; c < nc; c++) {
-			int add = extra > 0 ? extra / nc + (c == nc - 1 ? extra % nc : 0) : 0, shift = extra > 0 ? c * (extra / nc) : 0;
-			for (int i = 0; i < P.n; i++)
-				if (P.p[i].page == T.page && P.p[i].x == xs[c]) {
-					P.p[i].w = ws[c] + add;
-					P.p[i].x = xs[c] + shift + 1;
-					P.p[i].y += 1;
-				}
-		}
-	}
+		tui_layout_add(&panels, P_NOTES, 1 + 2 * nwarnings() + 1, NARROW_W, 0, 0);
+	tui_layout_place(&panels, room, COLS, &dash.page);
 }
 
 static void draw_panel(const struct panel *p)
@@ -1009,41 +768,12 @@ static void draw_panel(const struct panel *p)
 	clip_y = 1 << 30;
 }
 
-/* KINESTAT_LAYOUT=FILE: the rectangles drawn, for the tests ("NAME ROW COL
- * HEIGHT WIDTH" a line, rows and columns from 0) */
-static void write_layout(int log_y, int log_h)
-{
-	const char *path = getenv("KINESTAT_LAYOUT");
-	FILE *f;
-	if (!path || !*path || !(f = fopen(path, "w")))
-		return;
-	fprintf(f, "screen 0 0 %d %d\npage %d %d\n", LINES, COLS, T.page + 1, P.pages);
-	fprintf(f, "title 0 0 1 %d\n", COLS);
-	for (int i = 0; i < P.n; i++)
-		if (P.p[i].page == T.page)
-			fprintf(f, "panel:%s%s %d %d %d %d\n", panel_names[P.p[i].kind], P.p[i].from ? "+" : "", P.p[i].y,
-				P.p[i].x, P.p[i].h, P.p[i].w);
-	if (log_h > 0)
-		fprintf(f, "output %d 0 %d %d\n", log_y - 1, log_h + 1, COLS);
-	fprintf(f, "message %d 0 %d %d\nstatus %d 0 1 %d\ncommand %d 0 1 %d\n", LINES - 2 - msg_rows(), msg_rows(), COLS,
-		LINES - 2, COLS, LINES - 1, COLS);
-	fclose(f);
-}
-
-/* the output panel's rows with a one-row message line (the panels take
- * P.ph rows under the title; layout() says how many) */
-static int base_log_rows(void)
-{
-	int n = LINES - 4 - (P.ph > 0 ? P.ph + 1 : 1);
-	return n > 0 ? n : 0;
-}
-
 /* the message line's rows: a long message takes up to MSG_ROWS, and the
  * output panel keeps at least one */
 static int msg_rows(void)
 {
-	int most = base_log_rows() < MSG_ROWS ? base_log_rows() : MSG_ROWS;
-	int need = count_rows(T.msg, COLS);
+	int most = tui_layout_log_rows(&panels, LINES) < MSG_ROWS ? tui_layout_log_rows(&panels, LINES) : MSG_ROWS;
+	int need = tui_count_rows(dash.msg, COLS);
 	if (most < 1)
 		most = 1;
 	return need < most ? need : most;
@@ -1051,63 +781,28 @@ static int msg_rows(void)
 
 static int log_rows(void)
 {
-	return base_log_rows() - (msg_rows() - 1);
+	return tui_layout_log_rows(&panels, LINES) - (msg_rows() - 1);
 }
 
-static void clamp_top(void)
+/* the output panel's view: the newest entry from its start, or the
+ * bottom if it fits */
+static void place_view(void)
 {
-	int max;
-	rewrap();
-	max = T.nrows - log_rows();
-	if (max < 0)
-		max = 0;
-	if (T.top > max)
-		T.top = max;
-	if (T.top < 0)
-		T.top = 0;
-}
-
-/* the output panel: rows (screen rows) from T.top on */
-static void draw_log(int y, int rows)
-{
-	char rule[160];
-	int i = 0, skip, r = 0;
-	clamp_top();
-	snprintf(rule, sizeof rule, "-- output%s ", T.top + rows < T.nrows ? " (more below: PgDn)" :
-		T.top > 0 ? " (PgUp scrolls back)" : "");
-	attron(attr_of(C_HEAD, 0));
-	mvhline(y - 1, 0, '-', COLS);
-	mvaddnstr(y - 1, 0, rule, COLS);
-	attroff(attr_of(C_HEAD, 0));
-	/* the line that holds screen row T.top, and how far into it that is */
-	for (skip = T.top; i < T.nlog && skip >= T.log[i].rows; i++)
-		skip -= T.log[i].rows;
-	for (; r < rows && i < T.nlog; i++) {
-		const char *s = T.log[i].text, *p;
-		int prompt = !strncmp(s, "kinestat> ", 10) || !strncmp(s, ">> ", 3), row = 0, n, x;
-		int attr = T.log[i].error ? attr_of(C_ERR, A_BOLD) : prompt ? (int)A_BOLD : 0;
-		while (r < rows && (x = wrap_row(&s, &row, COLS, &p, &n)) >= 0) {
-			if (skip > 0) {
-				skip--;
-				continue;
-			}
-			put_row(y + r++, x, attr, p, n);
-		}
-	}
+	tui_log_place(log_rows());
 }
 
 static void draw_status(void)
 {
 	char t[512], pages[48] = "";
-	if (P.pages > 1)
-		snprintf(pages, sizeof pages, "F2 panels %d/%d | ", T.page + 1, P.pages);
+	if (panels.pages > 1)
+		snprintf(pages, sizeof pages, "F2 panels %d/%d | ", dash.page + 1, panels.pages);
 	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | %s%sTab completes | Ctrl-R searches | "
 		"PgUp/PgDn scroll | Ctrl-C stops | %s leaves", /* (as many as fit: bar) */
-		T.progress[0] ? "[" : "", T.progress, T.progress[0] ? "] " : "",
-		ks_target_names[T.selected >= 0 && T.selected < KS_NTARGETS ? T.selected : 0],
-		child(T.rec.veh, "undo") ? child(T.rec.veh, "undo")->ival : 0LL,
-		child(T.rec.veh, "redo") ? child(T.rec.veh, "redo")->ival : 0LL, COLS, LINES, pages,
-		T.rec.cmp ? "baseline pinned | " : "", ks_commands[KC_QUIT].name);
+		dash.progress[0] ? "[" : "", dash.progress, dash.progress[0] ? "] " : "",
+		ks_target_names[dash.selected >= 0 && dash.selected < KS_NTARGETS ? dash.selected : 0],
+		child(dash.rec.veh, "undo") ? child(dash.rec.veh, "undo")->ival : 0LL,
+		child(dash.rec.veh, "redo") ? child(dash.rec.veh, "redo")->ival : 0LL, COLS, LINES, pages,
+		dash.rec.cmp ? "baseline pinned | " : "", ks_commands[KC_QUIT].name);
 	bar(LINES - 2, C_BAR, t);
 }
 
@@ -1115,22 +810,22 @@ static void draw_status(void)
  * shows the message's end after "..." */
 static void draw_message(void)
 {
-	int m = msg_rows(), y = LINES - 2 - m, attr = T.msg_error ? attr_of(C_ERR, A_BOLD) : 0, row = 0, n, x;
-	const char *s = T.msg, *p;
+	int m = msg_rows(), y = LINES - 2 - m, attr = dash.msg_error ? attr_of(C_ERR, A_BOLD) : 0, row = 0, n, x;
+	const char *s = dash.msg, *p;
 	for (int r = 0; r < m; r++) {
 		move(y + r, 0);
 		clrtoeol();
 	}
-	for (int r = 0; r < m && (x = wrap_row(&s, &row, COLS, &p, &n)) >= 0; r++) {
+	for (int r = 0; r < m && (x = tui_wrap_row(&s, &row, COLS, &p, &n)) >= 0; r++) {
 		if (r == m - 1 && *s && COLS - x > 8) {
-			int room = COLS - x - 3, cols = columns(p, (int)strlen(p)), k;
+			int room = COLS - x - 3, cols = tui_columns(p, (int)strlen(p)), k;
 			const char *sp;
 			while (cols > room) {
-				cols -= char_cols(p, &k);
+				cols -= tui_char_cols(p, &k);
 				p += k;
 			}
 			/* start at a word if one starts soon */
-			if (p > T.msg && p[-1] != ' ' && (sp = strchr(p, ' ')) && sp - p < 16)
+			if (p > dash.msg && p[-1] != ' ' && (sp = strchr(p, ' ')) && sp - p < 16)
 				p = sp + 1;
 			put_row(y + r, x, attr, "...", 3);
 			x += 3;
@@ -1142,38 +837,38 @@ static void draw_message(void)
 
 static void draw_cmdline(void)
 {
-	int y = LINES - 1, pw = columns(T.prompt, (int)strlen(T.prompt));
+	int y = LINES - 1, pw = tui_columns(dash.prompt, (int)strlen(dash.prompt));
 	if (y < 0)
 		return;
 	move(y, 0);
 	clrtoeol();
 	attron(A_BOLD);
-	mvaddnstr(y, 0, T.prompt, COLS);
+	mvaddnstr(y, 0, dash.prompt, COLS);
 	attroff(A_BOLD);
-	if (pw < COLS && T.line)
-		mvaddnstr(y, pw, T.line, T.line_len);
-	move(y, pw + T.cols < COLS ? pw + T.cols : COLS - 1);
+	if (pw < COLS && dash.line)
+		mvaddnstr(y, pw, dash.line, dash.line_len);
+	move(y, pw + dash.cols < COLS ? pw + dash.cols : COLS - 1);
 }
 
 static void draw_all(void)
 {
 	erase();
 	layout();
-	if (COLS < MIN_COLS || LINES < MIN_LINES) { /* one line: what the dashboard needs */
-		P.ph = 0;
-		put(0, 0, COLS, 0, "too small: kinestat needs %dx%d", MIN_COLS, MIN_LINES);
+	if (COLS < TUI_MIN_COLS || LINES < TUI_MIN_LINES) { /* one line: what the dashboard needs */
+		panels.ph = 0;
+		put(0, 0, COLS, 0, "too small: kinestat needs %dx%d", TUI_MIN_COLS, TUI_MIN_LINES);
 		draw_cmdline();
 		return;
 	}
 	draw_title();
-	for (int i = 0; i < P.n; i++)
-		if (P.p[i].page == T.page)
-			draw_panel(&P.p[i]);
+	for (int i = 0; i < panels.n; i++)
+		if (panels.p[i].page == dash.page)
+			draw_panel(&panels.p[i]);
 	if (log_rows() > 0)
-		draw_log(P.ph + 2, log_rows());
+		tui_log_draw(panels.ph + 2, log_rows(), attr_of(C_HEAD, 0), attr_of(C_ERR, A_BOLD));
 	draw_message();
 	draw_status();
-	write_layout(P.ph + 2, log_rows());
+	tui_layout_write(&panels, dash.page, LINES, COLS, panels.ph + 2, log_rows(), msg_rows());
 	draw_cmdline();
 }
 
@@ -1192,16 +887,16 @@ static void chart_room(struct session *s)
 
 void tui_update(struct session *s)
 {
-	if (!T.active)
+	if (!dash.active)
 		return;
-	T.selected = s->selected;
-	dash_records_update(s, &T.rec);
+	dash.selected = s->selected;
+	dash_records_update(s, &dash.rec);
 	/* the panels may take other rows now (a baseline's Δ columns came or
 	 * went): the newest entry placed again in the output panel they leave */
 	layout();
 	place_view();
 	draw_all();
-	T.session = s;
+	dash.session = s;
 	chart_room(s);
 	refresh();
 }
@@ -1209,148 +904,44 @@ void tui_update(struct session *s)
 /* F2: the next page of panels */
 void tui_next_page(void)
 {
-	if (!T.active)
+	if (!dash.active)
 		return;
-	T.page = P.pages > 1 ? (T.page + 1) % P.pages : 0;
+	dash.page = panels.pages > 1 ? (dash.page + 1) % panels.pages : 0;
 	draw_all();
 	refresh();
-}
-
-/* n bytes of l as the screen may show them, into out (n + 1 bytes): tabs
- * to spaces, control characters and whatever is not a printable character
- * here to '?'; returns the bytes written */
-static size_t visible(char *out, const char *l, size_t n)
-{
-	char *o = out;
-	size_t i = 0;
-	while (i < n) {
-		unsigned char b = (unsigned char)l[i];
-		mbstate_t st;
-		wchar_t wc;
-		size_t k;
-		if (b < 128) {
-			*o++ = b == '\t' ? ' ' : b < 32 || b == 127 ? '?' : (char)b;
-			i++;
-			continue;
-		}
-		memset(&st, 0, sizeof st);
-		k = mbrtowc(&wc, l + i, n - i, &st);
-		if (k == (size_t)-1 || k == (size_t)-2 || k == 0 || wcwidth(wc) < 0) {
-			*o++ = '?';
-			i++;
-			continue;
-		}
-		memmove(o, l + i, k);
-		o += k;
-		i += k;
-	}
-	*o = 0;
-	return (size_t)(o - out);
-}
-
-/* a line for the output panel: as visible() shows it, no trailing spaces;
- * error: a message said as an error */
-static void log_line(const char *l, size_t n, int error)
-{
-	char *c, *o;
-	rewrap();
-	if (T.nlog == LOG_MAX) {
-		int drop = LOG_MAX / 4;
-		for (int k = 0; k < drop; k++) {
-			T.nrows -= T.log[k].rows;
-			free(T.log[k].text);
-		}
-		memmove(T.log, T.log + drop, (size_t)(LOG_MAX - drop) * sizeof *T.log);
-		T.nlog -= drop;
-		T.cmd_start = T.cmd_start > drop ? T.cmd_start - drop : 0;
-	}
-	c = malloc(n + 1);
-	if (!c)
-		return;
-	o = c + visible(c, l, n);
-	while (o > c && o[-1] == ' ')
-		o--;
-	*o = 0;
-	T.log[T.nlog].text = c;
-	T.log[T.nlog].error = error;
-	T.log[T.nlog].rows = count_rows(c, T.wrap_w);
-	T.nrows += T.log[T.nlog++].rows;
-}
-
-/* text as printed: whole lines to the log, the rest kept in T.partial (a
- * line longer than T.partial goes to the log in pieces) */
-static void log_text(const char *text, size_t n)
-{
-	const char *p = text, *end = text + n;
-	while (p < end) {
-		const char *nl = memchr(p, '\n', (size_t)(end - p));
-		size_t add = (size_t)((nl ? nl : end) - p), have, room;
-		if (nl && !T.partial[0]) {
-			log_line(p, add, 0);
-			p = nl + 1;
-			continue;
-		}
-		have = strlen(T.partial);
-		room = sizeof T.partial - 1 - have;
-		if (add > room)
-			add = room;
-		memcpy(T.partial + have, p, add);
-		T.partial[have + add] = 0;
-		p += add;
-		if (p == nl || have + add == sizeof T.partial - 1) {
-			log_line(T.partial, have + add, 0);
-			T.partial[0] = 0;
-			if (p == nl)
-				p++;
-		}
-	}
-}
-
-/* place the view: the newest entry from its start, or the bottom if it fits */
-static void place_view(void)
-{
-	int rows = log_rows(), start = row_of(T.cmd_start);
-	if (T.nrows - start > rows)
-		T.top = start;
-	else
-		T.top = T.nrows - rows;
-	clamp_top();
 }
 
 void tui_collect_output(void)
 {
 	char buf[8192];
 	off_t off = 0, end;
-	if (!T.active || T.cap < 0)
+	if (!dash.active || dash.cap < 0)
 		return;
 	fflush(stdout);
 	fflush(stderr);
-	end = lseek(T.cap, 0, SEEK_CUR);
+	end = lseek(dash.cap, 0, SEEK_CUR);
 	while (off < end) {
-		ssize_t n = pread(T.cap, buf, sizeof buf, off);
+		ssize_t n = pread(dash.cap, buf, sizeof buf, off);
 		if (n <= 0)
 			break;
-		log_text(buf, (size_t)n);
+		tui_log_text(buf, (size_t)n);
 		off += n;
 	}
-	if (T.partial[0]) {
-		log_line(T.partial, strlen(T.partial), 0);
-		T.partial[0] = 0;
-	}
-	if (ftruncate(T.cap, 0) == 0)
-		lseek(T.cap, 0, SEEK_SET);
+	tui_log_end_partial();
+	if (ftruncate(dash.cap, 0) == 0)
+		lseek(dash.cap, 0, SEEK_SET);
 	place_view();
 }
 
 void tui_echo(const char *prompt, const char *line)
 {
 	char buf[4400];
-	if (!T.active)
+	if (!dash.active)
 		return;
 	tui_collect_output();
 	snprintf(buf, sizeof buf, "%s%s", prompt, line);
-	T.cmd_start = T.nlog;
-	log_line(buf, strlen(buf), 0);
+	tui_log_entry();
+	tui_log_line(buf, strlen(buf), 0);
 	place_view();
 	draw_all();
 	refresh();
@@ -1358,21 +949,18 @@ void tui_echo(const char *prompt, const char *line)
 
 void tui_entry(void)
 {
-	if (!T.active)
+	if (!dash.active)
 		return;
 	tui_collect_output();
-	T.cmd_start = T.nlog;
+	tui_log_entry();
 }
 
 void tui_print(const char *text)
 {
-	if (!T.active)
+	if (!dash.active)
 		return;
-	log_text(text, strlen(text));
-	if (T.partial[0]) {
-		log_line(T.partial, strlen(T.partial), 0);
-		T.partial[0] = 0;
-	}
+	tui_log_text(text, strlen(text));
+	tui_log_end_partial();
 	place_view();
 	draw_all();
 	refresh();
@@ -1386,30 +974,30 @@ static void message(int error, int log, const char *fmt, va_list ap)
 	char *nl;
 	int rows = 0, at_end = 0;
 	size_t n;
-	if (T.active) {
+	if (dash.active) {
 		if (log)         /* after what the command printed before it */
 			tui_collect_output();
 		rows = msg_rows();
-		clamp_top();
-		at_end = T.top + log_rows() >= T.nrows;
+		at_end = tui_log_at_end(log_rows());
 	}
-	vsnprintf(T.msg, sizeof T.msg, fmt, ap);
-	if ((nl = strchr(T.msg, '\n')))
+	vsnprintf(dash.msg, sizeof dash.msg, fmt, ap);
+	if ((nl = strchr(dash.msg, '\n')))
 		*nl = 0;
-	for (n = strlen(T.msg); n > 0 && T.msg[n - 1] == ' ';)
-		T.msg[--n] = 0;
-	T.msg_error = error;
-	if (!T.active)
+	for (n = strlen(dash.msg); n > 0 && dash.msg[n - 1] == ' ';)
+		dash.msg[--n] = 0;
+	dash.msg_error = error;
+	if (!dash.active)
 		return;
 	if (log) {
-		log_line(T.msg, strlen(T.msg), 1);
+		tui_log_line(dash.msg, strlen(dash.msg), 1);
 		place_view();
 		draw_all();
 	} else if (msg_rows() != rows) {
 		/* the output panel shrinks or grows: what showed its end still does */
 		if (at_end)
-			T.top = T.nrows - log_rows();
-		clamp_top();
+			tui_log_to_end(log_rows());
+		else
+			tui_log_clamp(log_rows());
 		draw_all();
 	} else {
 		draw_message();
@@ -1440,7 +1028,7 @@ void tui_error(const char *fmt, ...)
 static int took_new_size(void)
 {
 	struct winsize ws;
-	if (!T.active || !T.termout || ioctl(fileno(T.termout), TIOCGWINSZ, &ws) || ws.ws_row == 0 || ws.ws_col == 0)
+	if (!dash.active || !dash.termout || ioctl(fileno(dash.termout), TIOCGWINSZ, &ws) || ws.ws_row == 0 || ws.ws_col == 0)
 		return 0;
 	if (ws.ws_row == LINES && ws.ws_col == COLS)
 		return 0;
@@ -1459,12 +1047,12 @@ int tui_check_resize(void)
 void tui_progress(double fraction, const char *what)
 {
 	if (what && fraction >= 0)
-		snprintf(T.progress, sizeof T.progress, "%s %3.0f%%", what, 100 * fraction);
+		snprintf(dash.progress, sizeof dash.progress, "%s %3.0f%%", what, 100 * fraction);
 	else if (what)
-		snprintf(T.progress, sizeof T.progress, "%s", what);
+		snprintf(dash.progress, sizeof dash.progress, "%s", what);
 	else
-		T.progress[0] = 0;
-	if (!T.active)
+		dash.progress[0] = 0;
+	if (!dash.active)
 		return;
 	draw_status();
 	draw_cmdline();
@@ -1474,8 +1062,8 @@ void tui_progress(double fraction, const char *what)
 /* char_cols for the command line, counted (tui_cmdline_work) */
 static int measure(const char *s, int *len)
 {
-	T.measured++;
-	return char_cols(s, len);
+	dash.measured++;
+	return tui_char_cols(s, len);
 }
 
 /* the start of the character that ends at byte i > 0 of s (a byte that
@@ -1501,8 +1089,8 @@ static int char_before(const char *s, int i, int *cols)
 void tui_cmdline(const char *prompt, const char *line, int point)
 {
 	int room, start = point < 0 ? 0 : point, end, cols = 0, w, k, n = 0;
-	snprintf(T.prompt, sizeof T.prompt, "%s", prompt);
-	room = COLS - columns(T.prompt, (int)strlen(T.prompt)) - 1;
+	snprintf(dash.prompt, sizeof dash.prompt, "%s", prompt);
+	room = COLS - tui_columns(dash.prompt, (int)strlen(dash.prompt)) - 1;
 	if (room < 1)
 		room = 1;
 	point = start;
@@ -1520,18 +1108,18 @@ void tui_cmdline(const char *prompt, const char *line, int point)
 			break;
 		w += cw;
 	}
-	if ((size_t)(end - start) + 1 > T.line_cap) {
-		char *p = realloc(T.line, (size_t)(end - start) + 1);
+	if ((size_t)(end - start) + 1 > dash.line_cap) {
+		char *p = realloc(dash.line, (size_t)(end - start) + 1);
 		if (!p)
 			return;
-		T.line = p;
-		T.line_cap = (size_t)(end - start) + 1;
+		dash.line = p;
+		dash.line_cap = (size_t)(end - start) + 1;
 	}
-	memcpy(T.line, line + start, (size_t)(end - start));
-	T.line[end - start] = 0;
-	T.line_len = end - start;
-	T.cols = cols;
-	if (!T.active)
+	memcpy(dash.line, line + start, (size_t)(end - start));
+	dash.line[end - start] = 0;
+	dash.line_len = end - start;
+	dash.cols = cols;
+	if (!dash.active)
 		return;
 	draw_cmdline();
 	refresh();
@@ -1539,26 +1127,25 @@ void tui_cmdline(const char *prompt, const char *line, int point)
 
 long tui_cmdline_work(void)
 {
-	return T.measured;
+	return dash.measured;
 }
 
 void tui_scroll(int pages)
 {
 	int rows = log_rows();
-	T.top += pages * (rows > 2 ? rows - 1 : 1);
-	clamp_top();
+	tui_log_scroll(pages * (rows > 2 ? rows - 1 : 1), rows);
 	draw_all();
 	refresh();
 }
 
 void tui_resize(void)
 {
-	if (!T.active)
+	if (!dash.active)
 		return;
 	layout();
 	place_view();
-	if (T.session)
-		chart_room(T.session);
+	if (dash.session)
+		chart_room(dash.session);
 	clear();            /* repaint every cell */
 	draw_all();
 	refresh();
@@ -1567,7 +1154,7 @@ void tui_resize(void)
 int tui_getkey(void)
 {
 	int c;
-	if (!T.active)
+	if (!dash.active)
 		return TUI_KEY_EOF;
 	c = getch();
 	if (c == KEY_RESIZE)
