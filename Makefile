@@ -175,6 +175,9 @@ $(O)tests/variants/suspension_row.o: src/core/suspension.c | pkgs
 	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"layout_row.h"' -c -o $@ src/core/suspension.c
 $(O)tests/unit_layout: $(O)tests/variants/suspension_row.o
 
+# unit_tui_layout: the dashboard's layout engine, which needs no terminal
+$(O)tests/unit_tui_layout: $(O)src/front/tui_layout.o
+
 # unit_nlopt_missing: the core and the layer with a loader that looks for
 # NLopt under another name, as on a machine without it
 $(O)tests/variants/nlopt_missing.o: src/core/nlopt_loader.c | pkgs
