@@ -43,7 +43,7 @@ static enum ks_status cmd_run(struct session *, const struct cmd_args *, struct 
 #define FILE_(id, name, flags) { name, G_FILE, NULL, 0, 0, 0, NULL, flags, NULL, id }
 #define FLAG(id) { NULL, G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, id }
 
-static const struct gopt opt_model = { "model", O_VALUE, WORDS(A_MODEL, "MODEL", corn_model_names, 0),
+static const struct gopt opt_model = { "model", O_VALUE, WORDS(A_MODEL, "MODEL", ks_load_model_names, 0),
 	"the load model: paper, tyre forces on the body at the contact points (eq. 12); linkage, on the "
 	"wheel carriers (jacking forces)", 0 };
 static const struct gopt opt_check = { "check", O_FLAG, FLAG(A_CHECK),

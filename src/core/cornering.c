@@ -6,7 +6,8 @@
 #include <math.h>
 #include <string.h>
 
-const char *const corn_model_names[LOAD_NMODELS] = { "paper", "linkage" };
+_Static_assert(LOAD_NMODELS == KS_NLOAD_MODELS, "every load model has its name in names.c");
+const char *const *const corn_model_names = ks_load_model_names;
 
 void corn_tyre_forces(const struct vehicle *v, double ay, double F[KS_NCORNERS])
 {

@@ -23,7 +23,9 @@ enum load_model {
 	LOAD_LINKAGE, /* tyre forces on the carriers, through the links (jacking) */
 	LOAD_NMODELS
 };
-extern const char *const corn_model_names[LOAD_NMODELS]; /* "paper", "linkage" */
+/* each model's name: ks_load_model_names (names.h, where the model's
+ * words are spelled) */
+extern const char *const *const corn_model_names;
 
 #define CORN_MAXITER 200
 #define CORN_TOL_DL 1e-6 /* mm: every virtual spring's change below this */

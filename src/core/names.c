@@ -6,6 +6,7 @@
 const char *const ks_corner_names[KS_NCORNERS] = { "FL", "FR", "RL", "RR" };
 const char *const ks_axle_names[KS_NAXLES] = { "front", "rear" };
 const char *const ks_target_names[KS_NTARGETS] = { "front", "rear", "FL", "FR", "RL", "RR" };
+const char *const ks_load_model_names[KS_NLOAD_MODELS] = { "paper", "linkage" };
 
 int ks_target_corners(int target, int corners[2])
 {

@@ -32,6 +32,11 @@ int ks_target_corner(int target);
 /* "front corner FL": how messages name a corner */
 const char *ks_corner_label(int corner);
 
+/* the cornering's load models by name, in the order of enum load_model
+ * (cornering.h): what model= takes */
+#define KS_NLOAD_MODELS 2
+extern const char *const ks_load_model_names[KS_NLOAD_MODELS]; /* "paper", "linkage" */
+
 /* The elastic parts of a corner (README: Anti-roll bars, tyres and bushings) that set names after an axle or a
  * corner, as "front.tyre_rate" names a hardpoint: a rate (one number) or a
  * point of the anti-roll bar's end (three).  "bushings" takes the link's

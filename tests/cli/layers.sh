@@ -54,8 +54,8 @@ bad=$(awk '$2 == "UND" { print $3 }' "$d/layer" | sort -u | grep -E "$front|$cur
 [ -z "$bad" ] || fail "the command layer needs a front end, curses or readline: $bad"
 # The three places where a layer reached past its own: the model's words
 # (names.o, which every file below and above uses) need no other object of
-# the core and define only their own ks_ names (the load models' names are
-# cornering's); the command table's code (commands.o) calls nothing of a
+# the core and define only their own ks_ names (the load models' too:
+# cornering.c refers to them, not they to it); the command table's code (commands.o) calls nothing of a
 # command's file, which it reaches through the table's entries only (its
 # data, not its code: help terms is a form's run); the front ends ask the
 # core's layout table nothing (the dashboard reads the points' aliases in
