@@ -214,7 +214,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	      .opts = OPTS(&opt_import_axle, &opt_tyre_radius),
 	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } ) },
 	[KC_SHOW] = { "show", "show the model or the last result",
-	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
+	  "hardpoints: every corner's joints (the JSON and Lua also have each point's alias: aliases.FL.N1); corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
 	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, FORMS( { .pos = POS(WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL)) },

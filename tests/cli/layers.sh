@@ -74,8 +74,8 @@ objdump -r $layer | awk '/^[^ ]*\.o: / { o = $1; sub(/:$/, "", o) }
 [ -s "$d/commands.text" ] || fail "no relocations found in commands.o's code (objdump output not understood)"
 bad=$(comm -12 "$d/commands.text" "$d/cmdfiles.def"); [ -z "$bad" ] || fail "the command table's code calls a command's file: $bad"
 for o in build/src/front/*.o; do
-  bad=$(nm -u "$o" | awk '{ print $NF }' | grep -E '^susp_(layout|nkinds|kind)') &&
-    fail "$(basename "$o") asks the core's layout table: $bad"
+  bad=$(nm -u "$o" | awk '{ print $NF }' | grep -E '^susp_(layout|nkinds|kind)' | tr '\n' ' ')
+  [ -z "$bad" ] || fail "$(basename "$o") asks the core's layout table: $bad"
 done
 # object -> object edges within both archives; tsort finds any loop
 cat "$d/core" "$d/layer" > "$d/all"
