@@ -79,9 +79,9 @@ CORE = status names screw linalg suspension suspension_path antiroll compliance 
 # installed data; no curses, no readline, calls only the core
 CMD = record sbuf file_replace render_json render_table session grammar vocab commands warnings cmd_model \
       cmd_analysis cmd_opt cmd_plot cmd_sweep chart range plot lua_vehicle chrono_json chrono cmd_import \
-      cmd_rollstiff cmd_geometry cmd_study cmd_whatif lua_scan save_patch cmd_teach datadir
+      cmd_rollstiff cmd_geometry cmd_study cmd_whatif lua_scan save_patch cmd_teach datadir dash_records
 # the front ends, on top
-FRONT = output lua_api repl tui main
+FRONT = output lua_api repl tui tui_layout tui_log tui_text main
 
 CORE_OBJ  = $(CORE:%=$(O)src/core/%.o)
 CMD_OBJ   = $(CMD:%=$(O)src/cmd/%.o) $(O)src/cmd/vocab_bytecode.o
@@ -183,6 +183,9 @@ $(O)tests/variants/suspension_row.o: src/core/suspension.c | pkgs
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CPPFLAGS) -Itests $(ALL_CFLAGS) -DKS_TEST_LAYOUT='"layout_row.h"' -c -o $@ src/core/suspension.c
 $(O)tests/unit_layout: $(O)tests/variants/suspension_row.o
+
+# unit_tui_layout: the dashboard's layout engine, which needs no terminal
+$(O)tests/unit_tui_layout: $(O)src/front/tui_layout.o
 
 # unit_nlopt_missing: the core and the layer with a loader that looks for
 # NLopt under another name, as on a machine without it

@@ -43,7 +43,7 @@ static enum ks_status cmd_run(struct session *, const struct cmd_args *, struct 
 #define FILE_(id, name, flags) { name, G_FILE, NULL, 0, 0, 0, NULL, flags, NULL, id }
 #define FLAG(id) { NULL, G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, id }
 
-static const struct gopt opt_model = { "model", O_VALUE, WORDS(A_MODEL, "MODEL", corn_model_names, 0),
+static const struct gopt opt_model = { "model", O_VALUE, WORDS(A_MODEL, "MODEL", ks_load_model_names, 0),
 	"the load model: paper, tyre forces on the body at the contact points (eq. 12); linkage, on the "
 	"wheel carriers (jacking forces)", 0 };
 static const struct gopt opt_check = { "check", O_FLAG, FLAG(A_CHECK),
@@ -214,7 +214,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	      .opts = OPTS(&opt_import_axle, &opt_tyre_radius),
 	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } ) },
 	[KC_SHOW] = { "show", "show the model or the last result",
-	  "hardpoints: every corner's joints; corners: S_H, r_s, motion ratio and K of each corner; "
+	  "hardpoints: every corner's joints (the JSON and Lua also have each point's alias: aliases.FL.N1); corners: S_H, r_s, motion ratio and K of each corner; "
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
 	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, FORMS( { .pos = POS(WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL)) },
@@ -446,7 +446,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "is the glossary of the paper's symbols and the engineering words.",
 	  0, cmd_help, NULL,
 	  FORMS( { .pos = POS({ "COMMAND", G_COMMAND, NULL, 0, 0, 0, NULL, G_OPTIONAL, NULL, A_COMMAND }) },
-	    { .lead = "terms", .id = HELP_TERMS_FORM, .help = "the glossary: twist, wrench, reciprocal product, "
+	    { .lead = "terms", .id = HELP_TERMS_FORM, .run = cmd_help_terms, .help = "the glossary: twist, wrench, reciprocal product, "
 	      "pitch, screw axis, S_H, motion ratio, wheel rate, roll axis, roll centre, jacking force, the signs" } ) },
 	[KC_QUIT] = { "quit", "leave the workbench", "Ends the session (also Ctrl-D at an empty prompt). While the model "
 	  "differs from its file (a * in the dashboard's title), the workbench asks first; quit! does not.",
@@ -469,8 +469,7 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 {
 	const char *name = args_word(a, A_COMMAND, NULL);
 	struct rec *r;
-	if (a->form->id == HELP_TERMS_FORM) /* issue 14: the glossary */
-		return cmd_help_terms(s, a, out, err);
+	(void)s;
 	r = rec_obj(NULL, NULL);
 	if (name) {
 		const struct command *c = cmd_find(name);
@@ -709,7 +708,7 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 	a.table = ks_commands;
 	a.ntable = ks_ncommands;
 	s->model.dropped = 0;
-	if ((st = c->run(s, &a, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
+	if ((st = (a.form->run ? a.form->run : c->run)(s, &a, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
 	    model_dropped_note(&s->model, note, sizeof note))
 		rec_label(rec_str(*out, "undo_history", note), "undo history");
 	return st;
@@ -726,67 +725,6 @@ enum ks_status cmd_exec(struct session *s, const char *line, struct rec **out, s
 	st = cmd_execv(s, argc, argv, out, err);
 	cmd_free_words(argc, argv);
 	return st;
-}
-
-/* line run on the baseline's design, the live model and cornering put back */
-static enum ks_status exec_on_baseline(struct session *s, const char *line, struct rec **out, struct ks_err *err)
-{
-	struct vehicle *live = malloc(sizeof *live);
-	struct cornering *corn = s->cornering;
-	enum ks_status st;
-	if (!live)
-		return ks_fail(err, KS_ENOMEM, "out of memory");
-	*live = s->model.veh;
-	s->model.veh = *s->baseline;
-	s->cornering = NULL; /* (corner frees the result it replaces, and keeps its own) */
-	st = cmd_exec(s, line, out, err);
-	free(s->cornering);
-	s->cornering = corn;
-	s->model.veh = *live;
-	free(live);
-	return st;
-}
-
-enum ks_status cmd_exec_baseline(struct session *s, const char *line, struct rec **out, struct ks_err *err)
-{
-	char name[32];
-	const struct command *c;
-	struct baseline_run *run;
-	enum ks_status st;
-	*out = NULL;
-	if (!s->baseline)
-		return ks_fail(err, KS_EINPUT, "no baseline yet (%s pins the design as it is)", ks_commands[KC_BASELINE].name);
-	for (int i = 0; i < s->nbaseline_runs; i++)
-		if (!strcmp(s->baseline_runs[i].line, line)) {
-			*out = rec_clone(s->baseline_runs[i].rec, NULL);
-			return KS_OK;
-		}
-	{
-		char **argv;
-		int argc = cmd_split(line, &argv);
-		if (argc < 0) /* (its words freed) */
-			return ks_fail(err, KS_EINPUT, "unterminated quote in: %s", line);
-		snprintf(name, sizeof name, "%s", argc > 0 ? argv[0] : "");
-		cmd_free_words(argc, argv);
-		if (!(c = cmd_find(name))) {
-			cmd_unknown(name, err);
-			return KS_EINPUT;
-		}
-	}
-	if (c->flags & CMD_CHANGES_MODEL)
-		return ks_fail(err, KS_EINPUT, "%s changes the model: not run on the baseline", c->name);
-	if ((st = exec_on_baseline(s, line, out, err)) || strlen(line) >= sizeof run->line)
-		return st;
-	if (s->nbaseline_runs < SESSION_BASELINE_RUNS) {
-		run = &s->baseline_runs[s->nbaseline_runs++];
-	} else { /* the oldest kept makes room */
-		run = &s->baseline_runs[s->baseline_next];
-		s->baseline_next = (s->baseline_next + 1) % SESSION_BASELINE_RUNS;
-		rec_free(run->rec);
-	}
-	snprintf(run->line, sizeof run->line, "%s", line);
-	run->rec = rec_clone(*out, NULL);
-	return KS_OK;
 }
 
 char **cmd_complete(struct session *s, int nwords, char **words, int *files)
