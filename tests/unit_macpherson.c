@@ -6,7 +6,8 @@
 #include "check.h"
 #include "cornering.h"
 #include "fixtures.h"
-#include "model.h"
+#include "model_edit.h"
+#include "model_history.h"
 #include "travel.h"
 
 #define DEG (180.0 / M_PI)

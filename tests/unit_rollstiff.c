@@ -5,7 +5,8 @@
 #include "antiroll.h"
 #include "compliance.h"
 #include "lua_vehicle.h"
-#include "model.h"
+#include "model_edit.h"
+#include "model_history.h"
 #include "roll_report.h"
 
 #include <stdlib.h>

@@ -5,7 +5,7 @@
  * steer`, whose rows are those of travel and steer curve (the columns a
  * chart takes by the words of ks_travel_quantities / ks_steer_quantities).
  * Every table keeps within 80 columns (the table renderer sees to it). */
-#include "chart.h"
+#include "chart_record.h"
 #include "sbuf.h"
 #include "range.h"
 #include "steering.h"

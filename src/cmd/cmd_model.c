@@ -4,6 +4,7 @@
 #include "datadir.h"
 #include "file_replace.h"
 #include "lua_vehicle.h"
+#include "model_edit.h"
 #include "warnings.h"
 #include "save_patch.h"
 #include "sbuf.h"

@@ -1,13 +1,13 @@
 /* cmd_plot.c - `plot` and `export`.
  *
- * Every chart is first a chart record (rows.h): its title, the row key of
+ * Every chart is first a chart record (chart_record.h): its title, the row key of
  * the abscissa, a few figures (the roll gradient, the roll axis) and
  * `rows`, an array of objects of scalars.  `plot` hands those rows to
  * gnuplot (plot.c) and returns the record with where the chart went;
  * `export` writes the very same rows as CSV; a sweep's record (cmd_sweep.c)
  * is itself a chart record, kept in the session for `plot sweep` and
  * `export sweep`. */
-#include "chart.h"
+#include "ay_sweep.h"
 #include "file_replace.h"
 #include "plot.h"
 #include "roll_stiffness.h"
@@ -212,7 +212,7 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 	ch->rec = chart_record(ks_chart_names[CH_GRADIENT], title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_arr(NULL, "rows");
-	if ((st = chart_ay_rows(s, a0, a1, step, model, 0, rows, err)) && !chart_stopped(ch->rec, rows, st, err)) {
+	if ((st = ay_sweep_rows(s, a0, a1, step, model, 0, rows, err)) && !chart_stopped(ch->rec, rows, st, err)) {
 		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(rows);
 		rec_free(ch->rec);
@@ -270,7 +270,7 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 	ch->rec = chart_record(ks_chart_names[CH_LOADS], title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
-	if ((st = chart_ay_rows(s, a0, a1, step, model, CHART_AY_LOADS, rows, err))) {
+	if ((st = ay_sweep_rows(s, a0, a1, step, model, AY_SWEEP_LOADS, rows, err))) {
 		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(ch->rec);
 		ch->rec = NULL;

@@ -9,7 +9,7 @@
  * thread (par_run's poll).  A sample's deviations are a function of the
  * seed, its index and the coordinate's (study.h), so a shard computes
  * exactly the samples the whole run would. */
-#include "chart.h"
+#include "ay_sweep.h"
 #include "file_replace.h"
 #include "lua_vehicle.h"
 #include "parallel.h"
@@ -266,7 +266,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	int done;
 
 	memset(&J, 0, sizeof J);
-	J.qc.ay = chart_ay(s, a);
+	J.qc.ay = ay_current(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	/* the coordinates: every point of every axle (mirrored) or left corner */
 	for (int ax = 0; ax < KS_NAXLES; ax++) {
@@ -755,7 +755,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	J.nc = nc;
 	J.q = q;
 	J.nq = nq;
-	J.qc.ay = chart_ay(s, a);
+	J.qc.ay = ay_current(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.dist = args_index(a, A_DIST, DIST_NORMAL) == DIST_UNIFORM ? STUDY_UNIFORM : STUDY_NORMAL;
 	J.seed = (uint64_t)args_num(a, A_SEED, 1);
@@ -1420,7 +1420,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	J.seed = (uint64_t)seed;
 	J.q = q;
 	J.nq = nq;
-	J.qc.ay = chart_ay(s, a);
+	J.qc.ay = ay_current(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.first = first;
 	J.val = malloc((size_t)(m > 0 ? m : 1) * (size_t)nq * sizeof *J.val);

@@ -1,12 +1,13 @@
 /* cmd_sweep.c - `sweep ay AY0 AY1 STEP` and `sweep POINT AXIS FROM TO STEP`:
  * what-if tables against lateral acceleration or one hardpoint coordinate,
  * on copies of the model (the live model is left as it was).  A sweep's
- * record is a chart record (rows.h), kept in the session for `plot sweep`
+ * record is a chart record (chart_record.h), kept in the session for `plot sweep`
  * and `export sweep`.
  *
  * The AY of a point sweep (the "current AY"): ay=A if given, else the AY of
  * the last `corner`, else 3 m/s^2. */
-#include "chart.h"
+#include "ay_sweep.h"
+#include "model_edit.h"
 #include "parallel.h"
 #include "range.h"
 
@@ -35,7 +36,7 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	rec_label(rec_str(r, a->cmd->name, gram_lead(a->form)), "swept");
 	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(r, "rows"), "data");
-	if ((st = chart_ay_rows_n(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
+	if ((st = ay_sweep_rows_n(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
 			args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online(), &stopped, rows, err)) &&
 	    !chart_stopped(r, rows, st, err)) {
 		ks_err_prefix(err, "%s", a->cmd->name);
@@ -139,7 +140,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 		return st;
 	}
 	P.n = n;
-	P.ay = chart_ay(s, a);
+	P.ay = ay_current(s, a);
 	P.out = calloc((size_t)n, sizeof *P.out);
 	P.work = P.equilibrium ? calloc((size_t)nt, sizeof *P.work) : NULL;
 	if (!P.out || (P.equilibrium && !P.work)) {

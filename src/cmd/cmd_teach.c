@@ -3,7 +3,7 @@
  * `explain analyze|corner|opt` (the paper's equations 12-36 step by step,
  * each with what it means, its formula and the live vehicle's numbers).
  * Each builds one record; nothing is printed here. */
-#include "chart.h"
+#include "ay_sweep.h"
 #include "optimize.h"
 #include "sbuf.h"
 
@@ -492,7 +492,7 @@ enum ks_status cmd_explain(struct session *s, const struct cmd_args *a, struct r
 {
 	const struct vehicle *v = &s->model.veh;
 	int topic = a->form->id;
-	double ay = args_num(a, A_AY, CHART_DEFAULT_AY);
+	double ay = args_num(a, A_AY, AY_DEFAULT);
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic ks;

@@ -2,7 +2,7 @@
  * as it is, `compare` shows every named result (quantities.h) of the
  * baseline beside the live model's, with their change, and what was moved
  * or changed between them.  Both leave the model alone. */
-#include "chart.h"
+#include "ay_sweep.h"
 #include "quantities.h"
 
 #include <math.h>
@@ -174,7 +174,7 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	if (!s->baseline)
 		return ks_fail(err, KS_EINPUT, "%s: no baseline yet (%s pins the design as it is; change it, then %s)",
 			a->cmd->name, gram_command_name(a, KC_BASELINE), a->cmd->name);
-	qc.ay = chart_ay(s, a);
+	qc.ay = ay_current(s, a);
 	qc.model = (enum load_model)args_index(a, A_MODEL, s->cornering && !args_has(a, A_AY) ?
 		(int)s->cornering->model : LOAD_PAPER);
 	base = malloc(2 * (size_t)qty_count * sizeof *base);

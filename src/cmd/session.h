@@ -8,7 +8,7 @@
 #define KS_SESSION_H
 
 #include "cornering.h"
-#include "model.h"
+#include "model_history.h"
 
 #include <signal.h>
 

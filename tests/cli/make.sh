@@ -37,13 +37,13 @@ grep -Eq -- '-o build/tests/unit_core ' "$T/links" && grep -Eq -- '-o build/test
   fail "the unit test and the benchmark are not built under build/tests/: $(cat "$T/links")"
 grep -Eq '^[^#]*\.o *:.*\.h' Makefile && fail "hand-written header dependencies in the Makefile: $(grep -E '^[^#]*\.o *:.*\.h' Makefile)"
 # a header changed: what includes it is rebuilt, nothing else
-[ -f build/src/cmd/chart.d ] || fail "no build/src/cmd/chart.d: the compiler writes no dependencies"
-mk -W src/cmd/chart.h build/kinestat > "$T/rows"
-for c in $(grep -l '#include "chart.h"' src/*/*.c); do
+[ -f build/src/cmd/chart_record.d ] || fail "no build/src/cmd/chart_record.d: the compiler writes no dependencies"
+mk -W src/cmd/chart_record.h build/kinestat > "$T/rows"
+for c in $(grep -l '#include "chart_record.h"' src/*/*.c); do
   o=build/${c%.c}.o
-  grep -q -- "-c -o $o $c" "$T/rows" || fail "src/cmd/chart.h changed: $c is not rebuilt"
+  grep -q -- "-c -o $o $c" "$T/rows" || fail "src/cmd/chart_record.h changed: $c is not rebuilt"
 done
-grep -q 'src/core/status\.c' "$T/rows" && fail "src/cmd/chart.h changed: src/core/status.c is rebuilt"
+grep -q 'src/core/status\.c' "$T/rows" && fail "src/cmd/chart_record.h changed: src/core/status.c is rebuilt"
 mk -W tests/check.h build/tests/unit_core build/tests/unit_opt > "$T/check"
 [ "$(grep -c '^cc .* -o build/tests/unit_' "$T/check")" = 2 ] || fail "tests/check.h changed: the unit tests are not rebuilt: $(cat "$T/check")"
 grep -q -- ' -c ' "$T/check" && fail "tests/check.h changed: an object is rebuilt"

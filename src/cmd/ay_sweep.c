@@ -1,6 +1,7 @@
-/* chart.c - chart records and the rows of cornering against AY (see
- * chart.h). */
-#include "chart.h"
+/* ay_sweep.c - cornering equilibrium against lateral acceleration, the
+ * rows of sweep ay and of the AY charts, and the current AY of the
+ * commands that take one (see ay_sweep.h). */
+#include "ay_sweep.h"
 #include "parallel.h"
 #include "range.h"
 #include "roll_report.h"
@@ -14,28 +15,9 @@ static const char *const force_key[KS_NCORNERS] = { "force_FL_N", "force_FR_N", 
 static const char *const force_label[KS_NCORNERS] = { "strut force FL", "strut force FR",
 	"strut force RL", "strut force RR" };
 
-double chart_ay(const struct session *s, const struct cmd_args *a)
+double ay_current(const struct session *s, const struct cmd_args *a)
 {
-	return args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : CHART_DEFAULT_AY;
-}
-
-struct rec *chart_record(const char *name, const char *title, const char *x, const char *xlabel)
-{
-	struct rec *r = rec_obj(NULL, NULL);
-	rec_label(rec_str(r, "chart", name), "chart");
-	rec_label(rec_str(r, "title", title), "title");
-	/* (the row key's name said in the table only where the axis's label
-	 * does not already say it) */
-	struct rec *key = rec_label(rec_str(r, "x", x), "abscissa (row key)");
-	if (x && xlabel && !strcmp(x, xlabel))
-		rec_table(key, REC_T_HIDE);
-	rec_label(rec_str(r, "xlabel", xlabel), "abscissa");
-	return r;
-}
-
-struct rec *chart_num(struct rec *row, const char *key, double v, const char *unit, const char *label)
-{
-	return rec_label(rec_num(row, key, v, unit), label);
+	return args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : AY_DEFAULT;
 }
 
 /* one AY of the rows, solved on any thread (issue 13) */
@@ -44,7 +26,7 @@ struct ay_step {
 	struct ks_err err;
 	struct corn_state final;
 	int converged, iterations;
-	struct roll_report rr;   /* CHART_AY_LOADS */
+	struct roll_report rr;   /* AY_SWEEP_LOADS */
 };
 
 struct ay_rows {
@@ -69,7 +51,7 @@ static void ay_step(void *ctx, int i, int w)
 	o->final = c->final;
 	o->converged = c->converged;
 	o->iterations = c->iterations;
-	if (A->full == CHART_AY_LOADS && c->converged)
+	if (A->full == AY_SWEEP_LOADS && c->converged)
 		o->st = rrep_cornering(A->v, c, &o->rr, &o->err);
 }
 
@@ -104,20 +86,13 @@ static int ay_poll(void *ctx, int prefix, int done)
 	return session_poll(A->s, &A->stopped, (double)done / A->n, what);
 }
 
-enum ks_status chart_ay_rows(struct session *s, double a0, double a1, double step, enum load_model model,
+enum ks_status ay_sweep_rows(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, struct rec *rows, struct ks_err *err)
 {
-	return chart_ay_rows_n(s, a0, a1, step, model, full, par_online(), NULL, rows, err);
+	return ay_sweep_rows_n(s, a0, a1, step, model, full, par_online(), NULL, rows, err);
 }
 
-void chart_stopped_note(struct rec *r, const char *where, long done, long n)
-{
-	char t[200];
-	snprintf(t, sizeof t, "at %s, after %ld of %ld steps (Ctrl-C): the rows are the finished ones", where, done, n);
-	rec_label(rec_str(r, "interrupted", t), "interrupted");
-}
-
-enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double step, enum load_model model,
+enum ks_status ay_sweep_rows_n(struct session *s, double a0, double a1, double step, enum load_model model,
 		int full, int nthreads, int *stopped, struct rec *rows, struct ks_err *err)
 {
 	struct ay_rows A;
@@ -172,13 +147,13 @@ enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double s
 		const struct corn_state *f = &A.out[i].final;
 		struct rec *row = rec_obj(rows, NULL);
 		chart_num(row, "ay", range_value(a0, step, i), "m/s^2", "lateral acceleration AY");
-		if (full == CHART_AY_LOADS) {
+		if (full == AY_SWEEP_LOADS) {
 			load_columns(A.v, f->roll * DEG, &A.out[i].rr, row);
 			continue;
 		}
 		chart_num(row, "roll_deg", f->roll * DEG, "deg", "roll");
 		chart_num(row, "pitch_deg", f->pitch * DEG, "deg", "pitch");
-		if (full == CHART_AY_FULL) {
+		if (full == AY_SWEEP_FULL) {
 			chart_num(row, "heave_mm", f->heave, "mm", "heave");
 			for (int k = 0; k < KS_NCORNERS; k++)
 				chart_num(row, force_key[k], f->force[k], "N", force_label[k]);
@@ -189,14 +164,3 @@ enum ks_status chart_ay_rows_n(struct session *s, double a0, double a1, double s
 	return st;
 }
 
-int chart_stopped(struct rec *chart, const struct rec *rows, enum ks_status st, const struct ks_err *err)
-{
-	char why[sizeof err->msg + 64];
-	if (st == KS_OK || st == KS_EINTR || st == KS_ENOMEM || !rows || rows->n == 0)
-		return 0;
-	snprintf(why, sizeof why, "%s; the %d row%s before it %s kept", err->msg, rows->n, rows->n == 1 ? "" : "s",
-		rows->n == 1 ? "is" : "are");
-	rec_label(rec_bool(chart, "complete", 0), "complete");
-	rec_label(rec_str(chart, "stopped", why), "stopped");
-	return 1;
-}

@@ -1,8 +1,8 @@
-/* model.h - the live model: the vehicle being worked on, with undo and
+/* model_history.h - the live model: the vehicle being worked on, with undo and
  * redo of every change.  A change is validated before it is taken, so a
  * refused change leaves the model exactly as it was. */
-#ifndef KS_MODEL_H
-#define KS_MODEL_H
+#ifndef KS_MODEL_HISTORY_H
+#define KS_MODEL_HISTORY_H
 
 #include "vehicle.h"
 
@@ -49,26 +49,5 @@ int  model_modified(const struct model *m);
 /* What the last change dropped from the history, as a sentence in buf;
  * NULL if it dropped nothing. */
 const char *model_dropped_note(const struct model *m, char *buf, size_t n);
-
-/* Set one hardpoint (by name or alias) of a target (names.h): on an axle
- * both sides, the right mirrored (both must be of one type), on a corner
- * only that corner.  Validates the result; the message names the point. */
-enum ks_status model_set_point(const struct vehicle *v, int target, const char *point, const double xyz[3],
-		struct vehicle *out, struct ks_err *err);
-
-/* Set a rate of the elastic parts, value > 0:
- *   "tyre_rate"          N/mm, vertical
- *   "bushing"            N/mm on every link of the corner
- *   "bushings.KEY"       N/mm on one link, KEY its body joint (compliance.h: "N51")
- *   "antiroll_bar.rate"  N m/deg; a bar is one piece, so on a corner target
- *                        both ends of its axle
- * and, with model_set_bar_point, the points of a bar end
- * ("antiroll_bar.pivot", ".arm", ".link"; an axle's right end mirrored).
- * On an axle both corners, on a corner only that one.  Validates; a refused
- * change leaves *out untouched. */
-enum ks_status model_set_rate(const struct vehicle *v, int target, const char *name, double value,
-		struct vehicle *out, struct ks_err *err);
-enum ks_status model_set_bar_point(const struct vehicle *v, int target, const char *name,
-		const double xyz[3], struct vehicle *out, struct ks_err *err);
 
 #endif

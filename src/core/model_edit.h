@@ -1,0 +1,29 @@
+/* model_edit.h - one change of a vehicle, checked before it is taken: the
+ * caller commits the result to the live model (model_history.h). */
+#ifndef KS_MODEL_EDIT_H
+#define KS_MODEL_EDIT_H
+
+#include "vehicle.h"
+
+/* Set one hardpoint (by name or alias) of a target (names.h): on an axle
+ * both sides, the right mirrored (both must be of one type), on a corner
+ * only that corner.  Validates the result; the message names the point. */
+enum ks_status model_set_point(const struct vehicle *v, int target, const char *point, const double xyz[3],
+		struct vehicle *out, struct ks_err *err);
+
+/* Set a rate of the elastic parts, value > 0:
+ *   "tyre_rate"          N/mm, vertical
+ *   "bushing"            N/mm on every link of the corner
+ *   "bushings.KEY"       N/mm on one link, KEY its body joint (compliance.h: "N51")
+ *   "antiroll_bar.rate"  N m/deg; a bar is one piece, so on a corner target
+ *                        both ends of its axle
+ * and, with model_set_bar_point, the points of a bar end
+ * ("antiroll_bar.pivot", ".arm", ".link"; an axle's right end mirrored).
+ * On an axle both corners, on a corner only that one.  Validates; a refused
+ * change leaves *out untouched. */
+enum ks_status model_set_rate(const struct vehicle *v, int target, const char *name, double value,
+		struct vehicle *out, struct ks_err *err);
+enum ks_status model_set_bar_point(const struct vehicle *v, int target, const char *name,
+		const double xyz[3], struct vehicle *out, struct ks_err *err);
+
+#endif
