@@ -5,6 +5,7 @@
 #include "sbuf.h"
 #include "session.h"
 #include "antiroll.h"
+#include "clock.h"
 #include "compliance.h"
 
 #include <lauxlib.h>
@@ -17,7 +18,6 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 /* lua/vehicle.lua, embedded at build time as bytecode (luac) */
 extern const unsigned char ks_vocab_luac[];
@@ -35,7 +35,7 @@ struct budget {
 	long insns;      /* instructions, and the steps of library loops */
 	long clock_at;   /* insns when the clock was last read */
 	long polls;      /* the clock's readings (the test hook's polls, session.h) */
-	double deadline; /* CLOCK_MONOTONIC, ms */
+	double deadline; /* ks_now_ms */
 	int denied;      /* an allocation was refused */
 	int tripped;     /* a limit was hit: no pcall of the file may catch it */
 	const char *what; /* "vehicle file" or "design file", for the messages (NULL: a vehicle file) */
@@ -57,13 +57,6 @@ void vfile_interrupt(void)
 {
 	if (loading)
 		load_stop = 1;
-}
-
-static double now_ms(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
 }
 
 static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
@@ -108,7 +101,7 @@ static void charge(lua_State *L, long n)
 	if (b->insns - b->clock_at >= INSN_STEP) {
 		b->clock_at = b->insns;
 		session_test_poll(++b->polls);
-		if (now_ms() > b->deadline) {
+		if (ks_now_ms() > b->deadline) {
 			b->tripped = 1;
 			luaL_error(L, "the %s runs too long (more than %d s): a %s is data, not a program", file_kind(L),
 				TIME_LIMIT_MS / 1000, file_kind(L));
@@ -929,7 +922,7 @@ static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *
 	lua_setupvalue(L, -2, 1);
 	lua_pushcfunction(L, file_msgh);
 	lua_insert(L, -2);
-	b->deadline = now_ms() + TIME_LIMIT_MS;
+	b->deadline = ks_now_ms() + TIME_LIMIT_MS;
 	load_stop = 0;
 	loading = 1;
 	lua_sethook(L, count_hook, LUA_MASKCOUNT, INSN_STEP);

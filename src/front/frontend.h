@@ -2,6 +2,7 @@
 #ifndef KS_FRONTEND_H
 #define KS_FRONTEND_H
 
+#include "clock.h"
 #include "commands.h"
 
 #define KS_VERSION "0.1.0"
@@ -31,8 +32,6 @@ extern void (*fe_error_hook)(const char *msg);
 /* a test hook's value: the environment variable name as a number >= 0,
  * else -1 (unset, empty or not a number) */
 long fe_test_env(const char *name);
-/* the one clock of the front ends: CLOCK_MONOTONIC in milliseconds */
-double fe_now_ms(void);
 /* A command's progress (session_progress) at the pace a person can read:
  * shown through show() once a run has taken 0.3 s, then every 0.05 s; the
  * end (what NULL) shows "done" if anything was shown.  For the tests
@@ -46,7 +45,7 @@ void fe_progress_paced(double fraction, const char *what, void (*show)(double fr
  * "what NN%" redrawn in place, cleared at the end (a terminal's stderr:
  * batch mode and the plain line mode). */
 void fe_progress_stderr(struct session *s, double fraction, const char *what);
-/* when main() started (fe_now_ms), for the start-up figure */
+/* when main() started (ks_now_ms), for the start-up figure */
 extern double fe_start_ms;
 
 /* The interactive workbench (repl.c); returns the exit status. */

@@ -170,7 +170,7 @@ int main(int argc, char **argv)
 	int ncmds = 0, status = 0, sargc = 0, done = 0;
 	char **sargv = NULL;
 
-	fe_start_ms = fe_now_ms();
+	fe_start_ms = ks_now_ms();
 	keep_std_fds();
 	session_init(&s);
 	cmds = calloc((size_t)argc + 1, sizeof *cmds);

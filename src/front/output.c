@@ -1,5 +1,5 @@
 /* output.c - what every front end prints, in one place: a command's
- * record (a table or one line of JSON), errors, the clock, and the pace of
+ * record (a table or one line of JSON), errors, and the pace of
  * progress reports. */
 #include "frontend.h"
 #include "render.h"
@@ -10,18 +10,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 double fe_start_ms;
 void (*fe_error_hook)(const char *msg);
 int fe_output_failed;
-
-double fe_now_ms(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
-}
 
 /* standard output could not be written (a full disk, a closed descriptor):
  * said once, and the exit status is 1 */
@@ -119,7 +111,7 @@ void fe_progress_paced(double fraction, const char *what, void (*show)(double fr
 	static double next, after = -1, every;
 	static int running, shown;
 	static long reports, stop_at = -1;
-	double t = fe_now_ms();
+	double t = ks_now_ms();
 	if (after < 0) { /* the tests' hooks (frontend.h) */
 		long ms = fe_test_env("KINESTAT_TEST_PROGRESS_MS");
 		after = ms >= 0 ? (double)ms : PROGRESS_AFTER_MS;

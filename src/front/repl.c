@@ -143,11 +143,11 @@ static void handle_line(const char *line)
 			fprintf(stderr, "kinestat: interrupted\n");
 	}
 	if (dashboard) {
-		t0 = fe_now_ms();
+		t0 = ks_now_ms();
 		tui_progress(-1, NULL);  /* a finished command's progress goes */
 		tui_collect_output();
 		tui_update(S);
-		t0 = fe_now_ms() - t0;
+		t0 = ks_now_ms() - t0;
 		upd_sum += t0;
 		if (t0 > upd_max)
 			upd_max = t0;
@@ -456,7 +456,7 @@ static void run_dashboard(void)
 	tui_collect_output();
 	tui_update(S);
 	redisplay();
-	t_prompt = fe_now_ms();
+	t_prompt = ks_now_ms();
 	{
 		struct timespec ts;
 		clock_gettime(CLOCK_REALTIME, &ts);
@@ -519,7 +519,7 @@ static void run_plain(void)
 {
 	history_say();
 	run_init();
-	t_prompt = fe_now_ms();
+	t_prompt = ks_now_ms();
 	if (edit) {
 		if (isatty(2))
 			S->progress = fe_progress_stderr;
@@ -583,7 +583,7 @@ static void write_timing(void)
 int repl_main(struct session *s, const struct options *o)
 {
 	struct sigaction sa;
-	t_start = fe_start_ms ? fe_start_ms : fe_now_ms();
+	t_start = fe_start_ms ? fe_start_ms : ks_now_ms();
 	S = s;
 	O = o;
 	s->interrupted = &got_sigint;

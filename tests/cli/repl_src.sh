@@ -1,8 +1,9 @@
 #!/bin/sh
 # tests/cli/repl_src.sh - the front ends carry no dead code: every function
 # the dashboard (tui.h) and the front-end header (frontend.h) declare is used
-# outside the file that defines it, and the front ends read the monotonic
-# clock in one place (fe_now_ms in main.c).
+# outside the file that defines it, and the program reads the monotonic
+# clock in one place (ks_now_ms in src/core/clock.c): the front ends'
+# timings and the vehicle-file sandbox's time limit alike.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 for h in src/front/tui.h src/front/frontend.h; do
@@ -13,7 +14,10 @@ for h in src/front/tui.h src/front/frontend.h; do
     [ -n "$users" ] || fail "$h declares $f, which nothing outside $def uses"
   done
 done
-n=$(cat src/front/main.c src/front/output.c src/front/repl.c src/front/tui.c src/front/lua_api.c | grep -c 'CLOCK_MONOTONIC')
-[ "$n" = 1 ] || fail "the front ends read CLOCK_MONOTONIC in $n places (want 1: fe_now_ms)"
-grep -n 'now_ms(void)' src/front/repl.c src/front/tui.c && fail "a clock helper of its own in repl.c or tui.c"
+[ -f src/core/clock.c ] || fail "no src/core/clock.c"
+n=$(cat src/*/*.c src/*/*.h | grep -c 'CLOCK_MONOTONIC')
+w=$(grep -c 'CLOCK_MONOTONIC' src/core/clock.c)
+[ "$n" = 1 ] && [ "$w" = 1 ] ||
+  fail "the program reads CLOCK_MONOTONIC in $n places, $w of them in src/core/clock.c (want 1: ks_now_ms): $(grep -ln CLOCK_MONOTONIC src/*/*.[ch])"
+grep -n 'now_ms(void)' src/*/*.c | grep -v '^src/core/clock\.c:' && fail "a clock helper of its own beside ks_now_ms"
 finish
