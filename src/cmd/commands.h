@@ -159,7 +159,7 @@ CMD(plot); CMD(export);                                                         
 CMD(import);                                                                               /* cmd_import.c */
 CMD(compliance);                                                                           /* cmd_rollstiff.c */
 CMD(geometry); CMD(travel); CMD(steer);                                                    /* cmd_geometry.c */
-CMD(sens); CMD(mc); CMD(doe);                                                              /* cmd_study.c */
+CMD(sens); CMD(mc); CMD(doe);                                                              /* cmd_sens.c cmd_mc.c cmd_doe.c */
 CMD(baseline); CMD(compare);                                                               /* cmd_whatif.c (issue 14) */
 CMD(show_screw); CMD(help_terms); CMD(explain);                                            /* cmd_teach.c (issue 14) */
 #undef CMD

@@ -1,5 +1,6 @@
 /* lua_vehicle.c - vehicle files: a sandboxed Lua loader and the writer. */
 #include "lua_vehicle.h"
+#include "lua_sandbox.h"
 #include "grammar.h"
 #include "lua_scan.h"
 #include "sbuf.h"
@@ -22,98 +23,6 @@
 /* lua/vehicle.lua, embedded at build time as bytecode (luac) */
 extern const unsigned char ks_vocab_luac[];
 extern const unsigned long ks_vocab_luac_size;
-
-#define MEM_LIMIT (64u << 20)   /* bytes a vehicle file may allocate */
-#define INSN_LIMIT 20000000L    /* VM instructions a vehicle file may run */
-#define TIME_LIMIT_MS 3000      /* and milliseconds (wall clock) it may take */
-#define INSN_STEP 100           /* the hook runs every INSN_STEP instructions */
-#define FILE_MAX MEM_LIMIT      /* bytes of a vehicle or design file's text */
-#define SCRIPT_MAX (256u << 20) /* bytes of a study's text (vfile_loadfile) */
-
-struct budget {
-	size_t used;
-	long insns;      /* instructions, and the steps of library loops */
-	long clock_at;   /* insns when the clock was last read */
-	long polls;      /* the clock's readings (the test hook's polls, session.h) */
-	double deadline; /* ks_now_ms */
-	int denied;      /* an allocation was refused */
-	int tripped;     /* a limit was hit: no pcall of the file may catch it */
-	const char *what; /* "vehicle file" or "design file", for the messages (NULL: a vehicle file) */
-};
-
-/* what the state's file is, for its messages: "vehicle file", "design file" */
-static const char *file_kind(lua_State *L)
-{
-	struct budget *b;
-	lua_getallocf(L, (void **)&b);
-	return b && b->what ? b->what : "vehicle file";
-}
-
-/* Ctrl-C while a vehicle file loads (vfile_interrupt, from a signal
- * handler): the hook of the loader's state stops the file */
-static volatile sig_atomic_t loading, load_stop;
-
-void vfile_interrupt(void)
-{
-	if (loading)
-		load_stop = 1;
-}
-
-static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
-{
-	struct budget *b = ud;
-	void *p;
-	if (!ptr)
-		osize = 0;
-	if (nsize == 0) {
-		free(ptr);
-		b->used -= osize;
-		return NULL;
-	}
-	if (nsize > osize && b->used + (nsize - osize) > MEM_LIMIT) {
-		b->denied = 1;
-		return NULL;
-	}
-	p = realloc(ptr, nsize);
-	if (p)
-		b->used += nsize - osize;
-	return p;
-}
-
-/* Count n more steps against the limits, and raise if one is exceeded: the
- * hook does it for the VM's instructions, the library functions of the
- * sandbox for their own loops and for the bytes they handle, so that nothing
- * a file does escapes the limits in C. */
-static void charge(lua_State *L, long n)
-{
-	struct budget *b;
-	lua_getallocf(L, (void **)&b);
-	b->insns += n;
-	if (b->insns > INSN_LIMIT) {
-		b->tripped = 1;
-		luaL_error(L, "the %s runs too long (more than %d million instructions): a %s is data, not a program",
-			file_kind(L), (int)(INSN_LIMIT / 1000000), file_kind(L));
-	}
-	if (load_stop) {
-		b->tripped = 1;
-		luaL_error(L, "interrupted (Ctrl-C) while the %s ran", file_kind(L));
-	}
-	if (b->insns - b->clock_at >= INSN_STEP) {
-		b->clock_at = b->insns;
-		session_test_poll(++b->polls);
-		if (ks_now_ms() > b->deadline) {
-			b->tripped = 1;
-			luaL_error(L, "the %s runs too long (more than %d s): a %s is data, not a program", file_kind(L),
-				TIME_LIMIT_MS / 1000, file_kind(L));
-		}
-	}
-}
-
-static void count_hook(lua_State *L, lua_Debug *ar)
-{
-	(void)ar;
-	charge(L, INSN_STEP);
-}
 
 /* suggest(word, kind): the hardpoint name or alias of a corner of that
  * kind ("double_wishbone") word is a slip of, or nil: the guess the
@@ -139,255 +48,6 @@ static int l_where(lua_State *L)
 	else if (lua_getfield(L, LUA_REGISTRYINDEX, "kinestat.path") != LUA_TSTRING)
 		lua_pushliteral(L, "?"); /* a tail call (return vehicle {...}) has no line: the file */
 	return 1;
-}
-
-/* pcall for vehicle files: it cannot catch a limit (else `while true do
- * pcall(loop) end` would run for ever) */
-static int l_pcall(lua_State *L)
-{
-	struct budget *b;
-	int st;
-	lua_getallocf(L, (void **)&b);
-	luaL_checkany(L, 1);
-	st = lua_pcall(L, lua_gettop(L) - 1, LUA_MULTRET, 0);
-	if (st != LUA_OK && (b->tripped || b->denied || st == LUA_ERRMEM))
-		return lua_error(L);
-	lua_pushboolean(L, st == LUA_OK);
-	lua_insert(L, 1);
-	return lua_gettop(L);
-}
-
-/* setmetatable for vehicle files: no finalizers (Lua runs __gc without
- * hooks, so a looping finalizer would escape the limits).  The metatable
- * set is a raw copy of the one given, checked by raw access: no metamethod
- * of the file's runs between the check and the setting. */
-static int l_setmetatable(lua_State *L)
-{
-	if (lua_type(L, 2) == LUA_TTABLE) {
-		long n = 0;
-		lua_newtable(L);
-		lua_pushnil(L);
-		while (lua_next(L, 2)) {
-			lua_pushvalue(L, -2);
-			lua_insert(L, -2);
-			lua_rawset(L, -4);
-			n++;
-		}
-		charge(L, n);
-		lua_pushliteral(L, "__gc");
-		if (lua_rawget(L, -2) != LUA_TNIL)
-			return luaL_error(L, "'__gc' is not available in a %s (%ss are data)", file_kind(L), file_kind(L));
-		lua_pop(L, 1);
-		lua_replace(L, 2);
-	}
-	lua_settop(L, 2);
-	lua_pushvalue(L, lua_upvalueindex(1));
-	lua_insert(L, 1);
-	lua_call(L, 2, 1);
-	return 1;
-}
-
-/* ---- the table and string functions of the sandbox --------------------------
- * As Lua's own (ltablib.c), but every step of their loops is charged, so a
- * table whose __len says math.maxinteger cannot keep them in C for ever. */
-
-static lua_Integer tab_len(lua_State *L)
-{
-	luaL_checktype(L, 1, LUA_TTABLE);
-	return luaL_len(L, 1);
-}
-
-static int t_insert(lua_State *L)
-{
-	lua_Integer e = tab_len(L), pos;
-	e = (lua_Integer)((lua_Unsigned)e + 1u); /* the first empty slot */
-	switch (lua_gettop(L)) {
-	case 2:
-		pos = e;
-		break;
-	case 3:
-		pos = luaL_checkinteger(L, 2);
-		luaL_argcheck(L, (lua_Unsigned)pos - 1u < (lua_Unsigned)e, 2, "position out of bounds");
-		for (lua_Integer i = e; i > pos; i--) {
-			charge(L, 1);
-			lua_geti(L, 1, i - 1);
-			lua_seti(L, 1, i);
-		}
-		break;
-	default:
-		return luaL_error(L, "wrong number of arguments to 'insert'");
-	}
-	lua_seti(L, 1, pos);
-	return 0;
-}
-
-static int t_remove(lua_State *L)
-{
-	lua_Integer size = tab_len(L), pos = luaL_optinteger(L, 2, size);
-	if (pos != size)
-		luaL_argcheck(L, (lua_Unsigned)pos - 1u <= (lua_Unsigned)size, 2, "position out of bounds");
-	lua_geti(L, 1, pos);
-	for (; pos < size; pos++) {
-		charge(L, 1);
-		lua_geti(L, 1, pos + 1);
-		lua_seti(L, 1, pos);
-	}
-	lua_pushnil(L);
-	lua_seti(L, 1, pos);
-	return 1;
-}
-
-static void concat_field(lua_State *L, luaL_Buffer *b, lua_Integer i)
-{
-	charge(L, 1);
-	lua_geti(L, 1, i);
-	if (!lua_isstring(L, -1))
-		luaL_error(L, "invalid value (at index %I) in table for 'concat'", (LUAI_UACINT)i);
-	charge(L, (long)(lua_rawlen(L, -1) / 64));
-	luaL_addvalue(b);
-}
-
-static int t_concat(lua_State *L)
-{
-	luaL_Buffer b;
-	size_t lsep;
-	lua_Integer last = tab_len(L), i;
-	const char *sep = luaL_optlstring(L, 2, "", &lsep);
-	i = luaL_optinteger(L, 3, 1);
-	last = luaL_optinteger(L, 4, last);
-	luaL_buffinit(L, &b);
-	for (; i < last; i++) {
-		concat_field(L, &b, i);
-		charge(L, (long)(lsep / 64));
-		luaL_addlstring(&b, sep, lsep);
-	}
-	if (i == last)
-		concat_field(L, &b, i);
-	luaL_pushresult(&b);
-	return 1;
-}
-
-static int t_unpack(lua_State *L)
-{
-	lua_Unsigned n;
-	lua_Integer i = luaL_optinteger(L, 2, 1);
-	lua_Integer e = luaL_opt(L, luaL_checkinteger, 3, luaL_len(L, 1));
-	if (i > e)
-		return 0;
-	n = (lua_Unsigned)e - (lua_Unsigned)i;
-	if (n >= (unsigned int)INT_MAX || !lua_checkstack(L, (int)(++n)))
-		return luaL_error(L, "too many results to unpack");
-	for (; i < e; i++) {
-		charge(L, 1);
-		lua_geti(L, 1, i);
-	}
-	lua_geti(L, 1, e);
-	return (int)n;
-}
-
-static int t_pack(lua_State *L)
-{
-	int n = lua_gettop(L);
-	charge(L, n);
-	lua_createtable(L, n, 1);
-	lua_insert(L, 1);
-	for (int i = n; i >= 1; i--)
-		lua_seti(L, 1, i);
-	lua_pushinteger(L, n);
-	lua_setfield(L, 1, "n");
-	return 1;
-}
-
-/* a < b for table.sort: the order function (argument 2) or Lua's < */
-static int sort_less(lua_State *L, int a, int b)
-{
-	int r;
-	a = lua_absindex(L, a);
-	b = lua_absindex(L, b);
-	charge(L, 1);
-	if (lua_isnoneornil(L, 2))
-		return lua_compare(L, a, b, LUA_OPLT);
-	lua_pushvalue(L, 2);
-	lua_pushvalue(L, a);
-	lua_pushvalue(L, b);
-	lua_call(L, 2, 1);
-	r = lua_toboolean(L, -1);
-	lua_pop(L, 1);
-	return r;
-}
-
-/* heapsort: t[root] sinks below its larger children, within t[1..n] */
-static void sift(lua_State *L, lua_Integer root, lua_Integer n)
-{
-	while (2 * root <= n) {
-		lua_Integer child = 2 * root;
-		charge(L, 1);
-		lua_geti(L, 1, child);
-		if (child + 1 <= n) {
-			lua_geti(L, 1, child + 1);
-			if (sort_less(L, -2, -1)) {
-				child++;
-				lua_remove(L, -2);
-			} else {
-				lua_pop(L, 1);
-			}
-		}
-		lua_geti(L, 1, root);
-		if (!sort_less(L, -1, -2)) {
-			lua_pop(L, 2);
-			return;
-		}
-		lua_seti(L, 1, child); /* t[child] = t[root] */
-		lua_seti(L, 1, root);  /* t[root] = the larger child */
-		root = child;
-	}
-}
-
-static int t_sort(lua_State *L)
-{
-	lua_Integer n = tab_len(L);
-	luaL_argcheck(L, n < INT_MAX, 1, "array too big");
-	if (!lua_isnoneornil(L, 2))
-		luaL_checktype(L, 2, LUA_TFUNCTION);
-	lua_settop(L, 2);
-	for (lua_Integer i = n / 2; i >= 1; i--)
-		sift(L, i, n);
-	for (lua_Integer end = n; end > 1; end--) {
-		lua_geti(L, 1, 1);
-		lua_geti(L, 1, end);
-		lua_seti(L, 1, 1);
-		lua_seti(L, 1, end);
-		sift(L, 1, end - 1);
-	}
-	return 0;
-}
-
-/* a string function of Lua's, charged for the bytes it reads and makes */
-static int l_costly(lua_State *L)
-{
-	int n = lua_gettop(L), nres;
-	size_t bytes = 0;
-	for (int i = 1; i <= n; i++)
-		if (lua_type(L, i) == LUA_TSTRING)
-			bytes += lua_rawlen(L, i);
-	charge(L, 1 + (long)(bytes / 64));
-	lua_pushvalue(L, lua_upvalueindex(1));
-	lua_insert(L, 1);
-	lua_call(L, n, LUA_MULTRET);
-	nres = lua_gettop(L);
-	bytes = 0;
-	for (int i = 1; i <= nres; i++)
-		if (lua_type(L, i) == LUA_TSTRING)
-			bytes += lua_rawlen(L, i);
-	charge(L, (long)(bytes / 64));
-	return nres;
-}
-
-static int l_forbidden(lua_State *L)
-{
-	const char *k = lua_tostring(L, 2);
-	return luaL_error(L, "'%s' is not available in a %s (%ss are data: no os, io, require, load, loadfile, "
-			     "dofile or debug)", k ? k : "?", file_kind(L), file_kind(L));
 }
 
 /* the vehicle{} keys of corners and their names: front = "front corner FL",
@@ -454,96 +114,6 @@ static void push_layouts(lua_State *L)
 		lua_setfield(L, -2, "links");
 		lua_setfield(L, -2, lay->name);
 	}
-}
-
-/* copy the named fields of table at idx (or globals if lib NULL) into the table on top */
-static void copy_fields(lua_State *L, const char *lib, const char *const *names)
-{
-	if (lib) {
-		lua_getglobal(L, lib);
-		lua_newtable(L);
-	} else {
-		lua_pushglobaltable(L);
-		lua_pushvalue(L, -2);
-	}
-	for (; *names; names++) {
-		lua_getfield(L, -2, *names);
-		lua_setfield(L, -2, *names);
-	}
-	if (lib) {
-		lua_setfield(L, -3, lib);
-		lua_pop(L, 1);
-	} else {
-		lua_pop(L, 2);
-	}
-}
-
-static void push_sandbox(lua_State *L, int vocab)
-{
-	static const char *const base[] = { "assert", "error", "ipairs", "next", "pairs", "pcall", "select",
-		"tonumber", "tostring", "type", "rawequal", "rawlen", "rawget", "setmetatable", "getmetatable", NULL };
-	static const char *const mathf[] = { "abs", "acos", "asin", "atan", "ceil", "cos", "deg", "exp", "floor",
-		"fmod", "huge", "log", "max", "min", "modf", "pi", "rad", "sin", "sqrt", "tan", "tointeger",
-		"type", "ult", "maxinteger", "mininteger", NULL };
-	/* no pattern matching: a pattern can backtrack for ever inside C,
-	 * where the instruction limit does not reach */
-	static const char *const stringf[] = { "byte", "char", "format", "len", "lower", "reverse", "sub",
-		"upper", NULL };
-	/* no table.move: it loops in C over any range it is given; the table
-	 * functions are the sandbox's own, charged for every step */
-	static const luaL_Reg tablef[] = { { "concat", t_concat }, { "insert", t_insert }, { "pack", t_pack },
-		{ "remove", t_remove }, { "sort", t_sort }, { "unpack", t_unpack }, { NULL, NULL } };
-	lua_newtable(L);
-	copy_fields(L, NULL, base);
-	copy_fields(L, "math", mathf);
-	copy_fields(L, "string", stringf);
-	lua_newtable(L);
-	luaL_setfuncs(L, tablef, 0);
-	lua_setfield(L, -2, "table");
-	/* every string function is charged for the bytes it handles */
-	lua_getfield(L, -1, "string");
-	for (int i = 0; stringf[i]; i++) {
-		lua_getfield(L, -1, stringf[i]);
-		lua_pushcclosure(L, l_costly, 1);
-		lua_setfield(L, -2, stringf[i]);
-	}
-	lua_pop(L, 1);
-	lua_pushcfunction(L, l_pcall);
-	lua_setfield(L, -2, "pcall");
-	lua_getfield(L, -1, "setmetatable");
-	lua_pushcclosure(L, l_setmetatable, 1);
-	lua_setfield(L, -2, "setmetatable");
-	/* s:method() on strings reaches the sandbox's string table only; a
-	 * missing library function is named in the error */
-	lua_getfield(L, -1, "string");
-	lua_pushliteral(L, "");
-	lua_getmetatable(L, -1);
-	lua_pushvalue(L, -3);
-	lua_setfield(L, -2, "__index");
-	lua_pop(L, 2);
-	for (int i = 0; i < 3; i++) {
-		lua_getfield(L, -2, i == 0 ? "string" : i == 1 ? "math" : "table");
-		lua_newtable(L);
-		lua_pushcfunction(L, l_forbidden);
-		lua_setfield(L, -2, "__index");
-		lua_setmetatable(L, -2);
-		lua_pop(L, 1);
-	}
-	lua_pop(L, 1);
-	lua_getfield(L, -1, "table");
-	lua_getfield(L, -1, "unpack");
-	lua_setfield(L, -3, "unpack");
-	lua_pop(L, 1);
-	lua_pushnil(L);
-	while (lua_next(L, vocab)) { /* the constructors */
-		lua_pushvalue(L, -2);
-		lua_insert(L, -2);
-		lua_settable(L, -4);
-	}
-	lua_newtable(L);
-	lua_pushcfunction(L, l_forbidden);
-	lua_setfield(L, -2, "__index");
-	lua_setmetatable(L, -2);
 }
 
 /* ---- reading the checked table ---------------------------------------- */
@@ -790,158 +360,6 @@ static int l_read_vehicle(lua_State *L)
 	return 0;
 }
 
-/* the message of an error of the file: a string as it was raised;
- * anything else (error(), error(nil), error({})) says what it was, with the
- * line that raised it */
-static int file_msgh(lua_State *L)
-{
-	lua_Debug ar;
-	if (lua_type(L, 1) == LUA_TSTRING)
-		return 1;
-	for (int level = 1; lua_getstack(L, level, &ar); level++)
-		if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
-			lua_pushfstring(L, "%s:%d: an error without a message (the error object is a %s value)",
-				ar.short_src, ar.currentline, luaL_typename(L, 1));
-			return 1;
-		}
-	lua_pushfstring(L, "an error without a message (the error object is a %s value)", luaL_typename(L, 1));
-	return 1;
-}
-
-/* luaL_loadfilex on text: a UTF-8 byte order mark skipped, a first line
- * that starts with '#' a comment (its line end kept, so that the lines
- * count as in the file, unless a binary chunk follows), the chunk named
- * @name; mode as load's ("t": text only) */
-static int load_text(lua_State *L, const char *name, const char *text, size_t len, const char *mode)
-{
-	if (len >= 3 && !memcmp(text, "\xEF\xBB\xBF", 3)) {
-		text += 3;
-		len -= 3;
-	}
-	if (len && *text == '#') {
-		while (len && *text != '\n') {
-			text++;
-			len--;
-		}
-		if (len > 1 && text[1] == LUA_SIGNATURE[0]) {
-			text++;
-			len--;
-		}
-	}
-	lua_pushfstring(L, "@%s", name);
-	{
-		int rc = luaL_loadbufferx(L, text, len, lua_tostring(L, -1), mode);
-		lua_remove(L, -2);
-		return rc;
-	}
-}
-
-/* the text of the file a user named, or NULL with err set ("PATH: cannot
- * open the WHAT: why"); never waits on a FIFO (sb_open_read) */
-static char *file_text(const char *path, size_t max, const char *what, size_t *len, struct ks_err *err)
-{
-	char why[128];
-	char *text = sb_read_path(path, max, len, why, sizeof why);
-	if (!text)
-		ks_fail(err, KS_EIO, "%s: cannot open the %s: %s", path, what, why);
-	return text;
-}
-
-int vfile_loadfile(lua_State *L, const char *path, const char *mode)
-{
-	char why[128];
-	size_t len;
-	char *text = sb_read_path(path, SCRIPT_MAX, &len, why, sizeof why);
-	int rc;
-	if (!text) {
-		lua_pushfstring(L, "cannot open %s: %s", path, why);
-		return LUA_ERRFILE;
-	}
-	rc = load_text(L, path, text, len, mode);
-	free(text);
-	return rc;
-}
-
-/* A state under the budget b with the libraries the sandbox copies from
- * (utf8: the vocabulary's, not the file's), its stack empty; NULL if out of
- * memory. */
-static lua_State *new_state(struct budget *b, int utf8)
-{
-	lua_State *L = lua_newstate(limited_alloc, b);
-	if (!L)
-		return NULL;
-	luaL_requiref(L, LUA_GNAME, luaopen_base, 1);
-	luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
-	luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
-	luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
-	if (utf8)
-		luaL_requiref(L, LUA_UTF8LIBNAME, luaopen_utf8, 1);
-	lua_settop(L, 0);
-	return L;
-}
-
-/* The message m past its source "SRC:" (the path, or Lua's "..." and the
- * path's end when the path is longer than a chunk's name may be), or NULL
- * when m does not start with it. */
-static char *past_source(char *m, const char *path)
-{
-	size_t plen = strlen(path);
-	if (!strncmp(m, path, plen) && m[plen] == ':')
-		return m + plen + 1;
-	if (!strncmp(m, "...", 3))
-		for (size_t q = 0; q < plen; q++)
-			if (!strncmp(m + 3, path + q, plen - q) && m[3 + plen - q] == ':')
-				return m + 3 + plen - q + 1;
-	return NULL;
-}
-
-/* The text (len bytes) of the file at path run in the sandbox with the
- * table at index vocab as its constructors; its value on top.  0, or the
- * status with err set (the message names the file). */
-static enum ks_status run_sandboxed(lua_State *L, struct budget *b, const char *path, const char *text, size_t len,
-		int vocab, const char *what, struct ks_err *err)
-{
-	int rc;
-	b->what = what;
-	if ((rc = load_text(L, path, text, len, "t"))) {
-		const char *m = lua_tostring(L, -1);
-		enum ks_status st;
-		/* every message names the file: Lua's own for a compiled chunk
-		 * and for memory do not */
-		if (rc == LUA_ERRMEM || b->denied || !m)
-			st = ks_fail(err, KS_EINPUT, "the %s uses too much memory (more than %u MiB)", what, MEM_LIMIT >> 20);
-		else if (strstr(m, "binary chunk"))
-			st = ks_fail(err, KS_EINPUT, "a compiled Lua chunk (the output of luac), not the text of a %s", what);
-		else
-			st = ks_fail(err, KS_EINPUT, "%s", m);
-		if (!past_source(err->msg, path))
-			ks_err_prefix(err, "%s", path);
-		return st;
-	}
-	push_sandbox(L, vocab);
-	lua_setupvalue(L, -2, 1);
-	lua_pushcfunction(L, file_msgh);
-	lua_insert(L, -2);
-	b->deadline = ks_now_ms() + TIME_LIMIT_MS;
-	load_stop = 0;
-	loading = 1;
-	lua_sethook(L, count_hook, LUA_MASKCOUNT, INSN_STEP);
-	rc = lua_pcall(L, 0, 1, -2);
-	if (rc) {
-		const char *m = lua_tostring(L, -1);
-		enum ks_status st;
-		if (rc == LUA_ERRMEM || b->denied || !m)
-			st = ks_fail(err, KS_EINPUT, "the %s uses too much memory (more than %u MiB)", what, MEM_LIMIT >> 20);
-		else
-			st = ks_fail(err, KS_EINPUT, "%s", m);
-		/* every message names the file */
-		if (!past_source(err->msg, path))
-			ks_err_prefix(err, "%s", path);
-		return st;
-	}
-	return KS_OK;
-}
-
 /* The field a message "SRC:LINE: CONTEXT: FIELD: ..." is about, into
  * buf ("N6", "strut_box.N1", "antiroll_bar.rate"; "" for none): the
  * vocabulary's and the core's messages name the corner (or "vehicle"),
@@ -1025,7 +443,7 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 	size_t ctx;
 	int at;
 	/* SRC:LINE: CONTEXT: REST */
-	if (!(p = past_source(m, path)))
+	if (!(p = sandbox_past_source(m, path)))
 		return;
 	line = strtol(p, &end, 10);
 	if (end == p || line < 1 || line > INT_MAX || strncmp(end, ": ", 2) || !(ctx = known_context(end + 2)))
@@ -1063,8 +481,8 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 static enum ks_status load(const char *path, const char *text, size_t len, struct vehicle *out,
 		struct ks_err *err)
 {
-	struct budget b = { 0 };
-	lua_State *L = new_state(&b, 1);
+	struct sandbox_budget b = { 0 };
+	lua_State *L = sandbox_new(&b, 1);
 	struct vehicle v;
 	enum ks_status st = KS_OK;
 	int vocab;
@@ -1087,7 +505,7 @@ static enum ks_status load(const char *path, const char *text, size_t len, struc
 	vocab = lua_gettop(L);
 	lua_pushstring(L, path);
 	lua_setfield(L, LUA_REGISTRYINDEX, "kinestat.path");
-	if ((st = run_sandboxed(L, &b, path, text, len, vocab, "vehicle file", err)))
+	if ((st = sandbox_run(L, &b, path, text, len, vocab, "vehicle file", err)))
 		goto done;
 	/* the hook stays on: reading the table is protected and under the
 	 * limits (it reads only the vocabulary's own checked tables) */
@@ -1104,8 +522,7 @@ static enum ks_status load(const char *path, const char *text, size_t len, struc
 		}
 	}
 done:
-	loading = 0;
-	lua_close(L);
+	sandbox_close(L);
 	if (st)
 		point_at_field(path, text, len, err);
 	return st;
@@ -1114,7 +531,7 @@ done:
 enum ks_status vfile_load(const char *path, struct vehicle *out, struct ks_err *err)
 {
 	size_t len;
-	char *text = file_text(path, FILE_MAX, "vehicle file", &len, err);
+	char *text = sandbox_file_text(path, SANDBOX_FILE_MAX, "vehicle file", &len, err);
 	enum ks_status st;
 	if (!text)
 		return KS_EIO;
@@ -1127,151 +544,6 @@ enum ks_status vfile_load_text(const char *name, const char *text, size_t len, s
 		struct ks_err *err)
 {
 	return load(name, text, len, out, err);
-}
-
-/* ---- designs of experiments (issue 13) -------------------------------- */
-
-struct design_args {
-	const char *path;
-	struct design_file *d;
-};
-
-/* a number of the design table, raw (no metamethod of the file runs) */
-static double design_num(lua_State *L, int t, lua_Integer i, const char *field, const char *path, const char *what)
-{
-	double x;
-	if (field)
-		lua_pushstring(L, field), lua_rawget(L, t);
-	else
-		lua_rawgeti(L, t, i);
-	if (lua_type(L, -1) != LUA_TNUMBER)
-		luaL_error(L, "%s: %s must be a number", path, what);
-	x = lua_tonumber(L, -1);
-	lua_pop(L, 1);
-	if (!isfinite(x))
-		luaL_error(L, "%s: %s must be a finite number", path, what);
-	return x;
-}
-
-static int l_read_design(lua_State *L)
-{
-	struct design_args *a = lua_touserdata(L, 1);
-	struct design_file *d = a->d;
-	const char *path = a->path;
-	int t = 2;
-	memset(d, 0, sizeof *d);
-	d->seed = -1;
-	if (!lua_istable(L, t))
-		return luaL_error(L, "%s: a design file returns a table: return { factors = { {\"front.N3.z\", 650, "
-			"700, 10}, ... } }", path);
-	lua_pushliteral(L, "factors");
-	lua_rawget(L, t);
-	if (!lua_istable(L, -1))
-		return luaL_error(L, "%s: factors: a list of {\"POINT.AXIS\", FROM, TO, STEP} is missing", path);
-	{
-		int ft = lua_gettop(L);
-		lua_Integer n = (lua_Integer)lua_rawlen(L, ft);
-		if (n < 1 || n > DESIGN_MAXFACTORS)
-			return luaL_error(L, "%s: factors: 1 to %d factors, not %d", path, DESIGN_MAXFACTORS, (int)n);
-		for (lua_Integer i = 1; i <= n; i++) {
-			char what[48];
-			int f;
-			size_t len;
-			const char *w;
-			lua_rawgeti(L, ft, i);
-			f = lua_gettop(L);
-			if (!lua_istable(L, f))
-				return luaL_error(L, "%s: factors[%d] must be {\"POINT.AXIS\", FROM, TO, STEP}", path, (int)i);
-			lua_rawgeti(L, f, 1);
-			w = lua_type(L, -1) == LUA_TSTRING ? lua_tolstring(L, -1, &len) : NULL;
-			if (!w || len >= sizeof d->factor[0].coord)
-				return luaL_error(L, "%s: factors[%d][1] must be a coordinate such as \"front.N3.z\"", path, (int)i);
-			memcpy(d->factor[i - 1].coord, w, len + 1);
-			lua_pop(L, 1);
-			snprintf(what, sizeof what, "factors[%d][2] (FROM)", (int)i);
-			d->factor[i - 1].from = design_num(L, f, 2, NULL, path, what);
-			snprintf(what, sizeof what, "factors[%d][3] (TO)", (int)i);
-			d->factor[i - 1].to = design_num(L, f, 3, NULL, path, what);
-			lua_rawgeti(L, f, 4);
-			d->factor[i - 1].has_step = !lua_isnil(L, -1);
-			lua_pop(L, 1);
-			if (d->factor[i - 1].has_step) {
-				snprintf(what, sizeof what, "factors[%d][4] (STEP)", (int)i);
-				d->factor[i - 1].step = design_num(L, f, 4, NULL, path, what);
-			}
-			lua_pop(L, 1);
-		}
-		d->nfactors = (int)n;
-	}
-	lua_pop(L, 1);
-	lua_pushliteral(L, "lhs");
-	lua_rawget(L, t);
-	if (!lua_isnil(L, -1)) {
-		double x = design_num(L, t, 0, "lhs", path, "lhs");
-		if (x != floor(x) || x < 1 || x > 1e6)
-			return luaL_error(L, "%s: lhs must be a whole number from 1 to 1000000", path);
-		d->lhs = (long)x;
-	}
-	lua_pop(L, 1);
-	lua_pushliteral(L, "seed");
-	lua_rawget(L, t);
-	if (!lua_isnil(L, -1)) {
-		d->seed = design_num(L, t, 0, "seed", path, "seed");
-		if (d->seed != floor(d->seed) || d->seed < 0 || d->seed > 9007199254740992.0)
-			return luaL_error(L, "%s: seed must be a whole number >= 0", path);
-	}
-	lua_pop(L, 1);
-	lua_pushliteral(L, "quantities");
-	lua_rawget(L, t);
-	if (!lua_isnil(L, -1)) {
-		int qt = lua_gettop(L);
-		lua_Integer n = lua_istable(L, qt) ? (lua_Integer)lua_rawlen(L, qt) : -1;
-		if (n < 1 || n > DESIGN_MAXQ)
-			return luaL_error(L, "%s: quantities must be a list of 1 to %d names", path, DESIGN_MAXQ);
-		for (lua_Integer i = 1; i <= n; i++) {
-			size_t len;
-			const char *w;
-			lua_rawgeti(L, qt, i);
-			w = lua_type(L, -1) == LUA_TSTRING ? lua_tolstring(L, -1, &len) : NULL;
-			if (!w || len >= sizeof d->quantity[0])
-				return luaL_error(L, "%s: quantities[%d] must be a quantity's name", path, (int)i);
-			memcpy(d->quantity[i - 1], w, len + 1);
-			lua_pop(L, 1);
-		}
-		d->nq = (int)n;
-	}
-	lua_pop(L, 1);
-	return 0;
-}
-
-enum ks_status vfile_load_design(const char *path, struct design_file *out, struct ks_err *err)
-{
-	struct budget b = { 0 };
-	size_t len;
-	char *text = file_text(path, FILE_MAX, "design file", &len, err);
-	lua_State *L = text ? new_state(&b, 0) : NULL;
-	enum ks_status st;
-	if (!text)
-		return KS_EIO;
-	if (!L) {
-		free(text);
-		return ks_fail(err, KS_ENOMEM, "%s: out of memory", path);
-	}
-	lua_newtable(L); /* no constructors: a design is a plain table */
-	if ((st = run_sandboxed(L, &b, path, text, len, 1, "design file", err)) == KS_OK) {
-		struct design_args a = { path, out };
-		lua_pushcfunction(L, l_read_design);
-		lua_pushlightuserdata(L, &a);
-		lua_pushvalue(L, -3);
-		if (lua_pcall(L, 2, 0, 0)) {
-			const char *m = lua_tostring(L, -1);
-			st = ks_fail(err, KS_EINPUT, "%s", m ? m : "the design file uses too much memory");
-		}
-	}
-	loading = 0;
-	lua_close(L);
-	free(text);
-	return st;
 }
 
 /* ---- writing ------------------------------------------------------------ */

@@ -21,7 +21,7 @@ const char *const ks_steer_quantities[SQ_N] = { "angle_left", "angle_right", "in
 const char *const ks_side_names[SIDE_N] = { "both", "left" };
 const char *const ks_dist_names[DIST_N] = { "normal", "uniform" };
 /* doe's factor words (commands.h), parsed by gram_word: here, not in the
- * command table, so that cmd_study.o needs nothing of commands.o */
+ * command table, so that cmd_doe.o needs nothing of commands.o */
 const struct gspec ks_doe_factor[4] = {
 	{ "POINT.AXIS", G_POINT, NULL, 0, 0, 0, NULL, G_WITH_AXIS, NULL, A_FACTOR },
 	{ "FROM", G_NUMBER, NULL, 0, 0, 0, "mm", 0, NULL, A_FROM },

@@ -5,6 +5,7 @@
  * the command's record as a table with the JSON's keys. */
 #include "frontend.h"
 #include "render.h"
+#include "lua_sandbox.h"
 #include "lua_vehicle.h"
 #include "parallel.h"
 #include "sbuf.h"

@@ -31,8 +31,8 @@
 #    the quantities (src/core/quantities.c: roll is a quantity) and the travel
 #    modes (src/core/travel.c: roll is a mode), tables the grammar points to;
 #  - the vehicle file's own words (src/cmd/lua_vehicle.c, src/cmd/save_patch.c:
-#    its fields cg and spring, and the names of Lua's base library, select
-#    among them);
+#    its fields cg and spring; src/cmd/lua_sandbox.c: the names of Lua's base
+#    library, select among them);
 #  - gnuplot's language: src/cmd/plot.c writes gnuplot scripts, whose `set` is
 #    gnuplot's command (set title, set terminal);
 #  - the dashboard's panels (src/front/tui.c, the rows it puts): "load FL" is a
@@ -78,7 +78,7 @@ literals() {
   for f in "$1"/*.c "$1"/*.h "$1"/*/*.c "$1"/*/*.h; do
     [ -f "$f" ] || continue
     case $f in */names.c|*/commands.c|*/vocab.c|*/vocab_lua.c) continue;; esac
-    case $f in */quantities.c|*/travel.c|*/lua_vehicle.c|*/save_patch.c|*/tui.c) words=;; *) words=1;; esac
+    case $f in */quantities.c|*/travel.c|*/lua_vehicle.c|*/lua_sandbox.c|*/save_patch.c|*/tui.c) words=;; *) words=1;; esac
     { [ -n "$words" ] && code "$f" | grep -nE -- "$exact"
       code "$f" | grep -nE -- "$lead|$hint" | case $f in */plot.c) grep -v '"set ';; */tui.c) grep -v 'put(';; *) cat;; esac
     } | sort -un | sed "s|^|$f:|"

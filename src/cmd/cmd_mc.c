@@ -1,0 +1,239 @@
+/* cmd_mc.c - `mc N`: how much the quantities scatter under the build
+ * tolerances, N samples of the joints' coordinates each an exact solve of
+ * its own vehicle, on copies of the model (the live model is left as it
+ * was), on every core and in shards (kinestat --shard).  A sample's
+ * deviations are a function of the seed, its index and the coordinate's
+ * (study.h), so a shard computes exactly the samples the whole run would;
+ * `mc summary FILE` (cmd_mc_summary.c) is a form of it. */
+#include "mc_stats.h"
+#include "study_rows.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MC_TOL 0.5      /* mm: the default tolerance of mc */
+
+struct mc_job {
+	const struct vehicle *v;
+	const struct study_coord *c;
+	int nc;
+	const int *q;
+	int nq;
+	struct qty_case qc;
+	enum study_dist dist;
+	uint64_t seed;
+	long first;                /* the global index of item 0 */
+	double *val;               /* per item: nq */
+	struct cornering *work;
+	struct study_fail *fail;
+	long *failed;              /* per worker */
+	struct study_poll_ctx poll;
+};
+
+static void mc_devs(const struct mc_job *J, long global, double *d)
+{
+	for (int j = 0; j < J->nc; j++)
+		d[j] = study_deviation(J->dist, J->c[j].tol, J->seed, (uint64_t)global, (uint64_t)j);
+}
+
+static void mc_one(void *ctx, int i, int w)
+{
+	struct mc_job *J = ctx;
+	double d[STUDY_MAXCOORDS];
+	struct vehicle vv;
+	struct ks_err e;
+	enum ks_status st;
+	long g = J->first + i;
+	mc_devs(J, g, d);
+	if ((st = study_apply(J->v, J->c, d, J->nc, &vv, &e)) == KS_OK)
+		st = qty_eval(&vv, &J->qc, J->q, J->nq, J->val + (size_t)i * J->nq, &J->work[w], &e);
+	if (st) {
+		for (int k = 0; k < J->nq; k++)
+			J->val[(size_t)i * J->nq + k] = NAN;
+		ks_err_prefix(&e, "sample %ld", g + 1);
+		study_fail_note(&J->fail[w], g, &e);
+		J->failed[w]++;
+	}
+}
+
+static void mc_row_x(void *ctx, long i, double *x)
+{
+	mc_devs(ctx, i, x);
+}
+
+/* coordinate j of every sample: its deviations, NaN where the sample failed */
+static void mc_col(void *ctx, int j, const double *ok, double *col)
+{
+	const struct mc_job *J = ctx;
+	long n = J->poll.n;
+	for (long i = 0; i < n; i++)
+		col[i] = isfinite(ok[i]) ? study_deviation(J->dist, J->c[j].tol, J->seed, (uint64_t)(J->first + i),
+			(uint64_t)j) : NAN;
+}
+
+/* the coordinates of mc: points= (each corner apart; a point's own
+ * tolerance after ':') or every joint of every corner */
+static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, double tol, struct study_coord *c,
+		int *nc, struct ks_err *err)
+{
+	const struct vehicle *v = &s->model.veh;
+	int n = args_list_count(a, A_POINTS);
+	*nc = 0;
+	if (!n) {
+		for (int i = 0; i < KS_NCORNERS; i++) {
+			const struct susp_layout *L = susp_layout(v->corner[i].kind);
+			for (int p = 0; p < L->npts; p++) {
+				if (p == SUSP_CONTACT || p == L->wheel_center || p == L->spindle)
+					continue;
+				for (int k = 0; k < 3; k++)
+					c[(*nc)++] = (struct study_coord){ { i, i }, 1, p, k, tol };
+			}
+		}
+		return KS_OK;
+	}
+	for (int k = 0; k < n; k++) {
+		struct garg g;
+		double t;
+		char buf[128];
+		int cs[2], ncs;
+		enum ks_status st = args_list_item(a, s, A_POINTS, k, &g, &t, buf, sizeof buf, err);
+		if (st)
+			return st;
+		ncs = ks_target_corners(g.index, cs);
+		for (int m = 0; m < ncs; m++) {
+			struct study_coord x = { { cs[m], cs[m] }, 1, susp_point_index(v->corner[cs[m]].kind, g.point), 0,
+				isfinite(t) ? t : tol };
+			if ((st = study_coord_once(a, gram_opt_key(a->form, A_POINTS), v, c, *nc, &x, 1, err)))
+				return st;
+			for (x.axis = 0; x.axis < 3 && *nc < STUDY_MAXCOORDS; x.axis++)
+				c[(*nc)++] = x;
+		}
+	}
+	return KS_OK;
+}
+
+enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	const struct vehicle *v = &s->model.veh;
+	struct study_coord c[STUDY_MAXCOORDS];
+	int nc, q[QTY_COUNT], nq, nt = study_threads(a);
+	long n = (long)args_num(a, A_COUNT, 0), first, last, m, solved, nfailed = 0;
+	double tol = args_num(a, A_TOL, MC_TOL);
+	const char *rows_file = args_word(a, A_ROWS, NULL);
+	struct mc_job J;
+	struct study_fail ff;
+	struct rec *r;
+	enum ks_status st;
+	char (*xpoint)[64] = NULL, (*xkey)[64] = NULL;
+	int *xaxis = NULL;
+	const char *qname[QTY_COUNT], *qunit[QTY_COUNT], *qkey[QTY_COUNT];
+	long done;
+
+	if (a->form->id == MC_SUMMARY) /* (its messages named "mc summary") */
+		return gram_named(a, mc_summary(s, a, out, err), err);
+	if ((st = study_quantities(s, a, q, &nq, err)) || (st = mc_coords(s, a, tol, c, &nc, err)) ||
+	    (rows_file && (st = rows_file_write(s, a, NULL, NULL, err))))
+		return st;
+	study_shard(s, n, &first, &last);
+	m = last - first;
+	memset(&J, 0, sizeof J);
+	J.v = v;
+	J.c = c;
+	J.nc = nc;
+	J.q = q;
+	J.nq = nq;
+	J.qc.ay = ay_current(s, a);
+	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
+	J.dist = args_index(a, A_DIST, DIST_NORMAL) == DIST_UNIFORM ? STUDY_UNIFORM : STUDY_NORMAL;
+	J.seed = (uint64_t)args_num(a, A_SEED, 1);
+	J.first = first;
+	J.val = malloc((size_t)(m > 0 ? m : 1) * (size_t)nq * sizeof *J.val);
+	J.work = study_work_buffers(nt);
+	J.fail = calloc((size_t)nt, sizeof *J.fail);
+	J.failed = calloc((size_t)nt, sizeof *J.failed);
+	xpoint = calloc((size_t)nc + 1, sizeof *xpoint);
+	xkey = calloc((size_t)nc + 1, sizeof *xkey);
+	xaxis = calloc((size_t)nc + 1, sizeof *xaxis);
+	if (!J.val || !J.work || !J.fail || !J.failed || !xpoint || !xkey || !xaxis) {
+		st = ks_fail(err, KS_ENOMEM, "%s: out of memory for %ld samples", a->cmd->name, n);
+		goto out;
+	}
+	if ((done = study_run_items(s, a->cmd->name, "samples", m, nt, 0, mc_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
+		st = KS_ENOMEM;
+		goto out;
+	}
+	/* the finished prefix counts (Ctrl-C); its failures */
+	J.poll.n = done;
+	for (long i = 0; i < done; i++)
+		nfailed += study_row_failed(J.val + (size_t)i * nq, nq);
+	solved = done - nfailed;
+	if (done > 0 && solved == 0) {
+		st = ks_fail(err, KS_ECLOSE, "%s: every one of the %ld samples failed (the first: %s); a smaller %s= may "
+			"keep the linkage sound", a->cmd->name, done, ff.msg, gram_opt_key(a->form, A_TOL));
+		goto out;
+	}
+	if (done == 0 && J.poll.stopped) {
+		st = ks_fail(err, KS_EINTR, "%s: interrupted before a sample was finished; the model is unchanged",
+			a->cmd->name);
+		goto out;
+	}
+	for (int k = 0; k < nq; k++) {
+		qname[k] = qty_table[q[k]].name;
+		qunit[k] = qty_table[q[k]].unit;
+		qkey[k] = qty_table[q[k]].key;
+	}
+	for (int j = 0; j < nc; j++) {
+		study_point_name(v, &c[j], xpoint[j], sizeof xpoint[j]);
+		study_coord_key(v, &c[j], "d_", xkey[j], sizeof xkey[j]);
+		xaxis[j] = c[j].axis;
+	}
+	if (rows_file) {
+		struct rows_src R = { rows_format(rows_file), "sample", first, first + done, nq, nc, qkey, xkey, J.val,
+			mc_row_x, &J, "%.6f" };
+		if ((st = rows_file_write(s, a, rows_put, &R, err)))
+			goto out;
+	}
+	r = rec_obj(NULL, NULL);
+	/* the samples asked, and those done (solved + failed: what the
+	 * statistics are of; fewer after Ctrl-C) */
+	rec_label(rec_int(r, "samples", n), "samples asked");
+	study_rec_shard(r, s, first, last, "its samples");
+	rec_label(rec_int(r, "done", done), "samples done");
+	rec_label(rec_int(r, "solved", solved), "solved");
+	rec_label(rec_int(r, "failed", nfailed), "failed (left out)");
+	if (ff.item >= 0 && ff.item < first + done)
+		rec_label(rec_str(r, "first_failure", ff.msg), "first failure");
+	if (J.poll.stopped) {
+		char t[160];
+		snprintf(t, sizeof t, "after %ld of %ld samples (Ctrl-C): the statistics are of the finished ones", done, m);
+		rec_label(rec_str(r, "interrupted", t), "interrupted");
+	}
+	rec_label(rec_num(r, "tol", tol, "mm"), J.dist == STUDY_UNIFORM ? "tolerance (half-width)" :
+		"tolerance (3 sigma)");
+	rec_label(rec_str(r, "dist", ks_dist_names[J.dist == STUDY_UNIFORM]), "distribution");
+	rec_label(rec_int(r, "seed", (long long)J.seed), "seed");
+	rec_label(rec_int(r, "coordinates", nc), "coordinates scattered");
+	if (study_needs_ay(q, nq)) {
+		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
+		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");
+	}
+	if (rows_file)
+		rec_label(rec_str(r, "rows", rows_file), "rows written to");
+	{
+		struct mc_data D = { done, nq, nc, qname, qunit, J.val, xpoint, xaxis, mc_col, &J, nt };
+		struct rec *hist = rec_obj(NULL, NULL);
+		if ((st = mc_sections(r, hist, &D, err))) {
+			rec_free(r);
+			rec_free(hist);
+			goto out;
+		}
+		rec_label(rec_int(r, "threads", nt), "threads");
+		mc_keep(s, r, hist);
+	}
+	*out = r;
+out:
+	free(J.val), free(J.work), free(J.fail), free(J.failed), free(xpoint), free(xkey), free(xaxis);
+	return st;
+}

@@ -1,0 +1,159 @@
+/* study_cmd.c - what sens, mc, mc summary and doe share (see study_cmd.h):
+ * their threads and quantities, coordinates named once, the first failure
+ * of a run, the run of the items with progress and Ctrl-C, the ranking by
+ * magnitude and the shards. */
+#include "study_cmd.h"
+#include "parallel.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int study_threads(const struct cmd_args *a)
+{
+	return args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online();
+}
+
+/* the quantities= list, or the default: roll, pitch, heave and each K */
+enum ks_status study_quantities(struct session *s, const struct cmd_args *a, int *q, int *nq,
+		struct ks_err *err)
+{
+	static const int dflt[] = { 0, 1, 2, 4, 6, 8, 10 }; /* qty_table: roll pitch heave K_FL K_FR K_RL K_RR */
+	int n = args_list_count(a, A_QUANTITIES);
+	*nq = 0;
+	if (!n) {
+		for (size_t i = 0; i < sizeof dflt / sizeof dflt[0]; i++)
+			q[(*nq)++] = dflt[i];
+		return KS_OK;
+	}
+	for (int k = 0; k < n && k < QTY_COUNT; k++) {
+		struct garg g;
+		double num;
+		char buf[64];
+		enum ks_status st = args_list_item(a, s, A_QUANTITIES, k, &g, &num, buf, sizeof buf, err);
+		if (st)
+			return st;
+		for (int j = 0; j < *nq; j++)
+			if (q[j] == g.index)
+				return ks_fail(err, KS_EINPUT, "%s: %s: '%s' is given twice", a->cmd->name,
+					gram_opt_key(a->form, A_QUANTITIES), buf);
+		q[(*nq)++] = g.index;
+	}
+	return KS_OK;
+}
+
+int study_needs_ay(const int *q, int nq)
+{
+	for (int i = 0; i < nq; i++)
+		if (qty_table[q[i]].source == QTY_CORNER || qty_table[q[i]].source == QTY_LINEAR)
+			return 1;
+	return 0;
+}
+
+/* a coordinate of x that c[0 .. n-1] moves already: refused, naming it */
+enum ks_status study_coord_once(const struct cmd_args *a, const char *where, const struct vehicle *v,
+		const struct study_coord *c, int n, const struct study_coord *x, int whole, struct ks_err *err)
+{
+	for (int j = 0; j < n; j++) {
+		if (c[j].pt != x->pt || (!whole && c[j].axis != x->axis))
+			continue;
+		for (int p = 0; p < c[j].ncorners; p++)
+			for (int q = 0; q < x->ncorners; q++) {
+				int k = x->corner[q];
+				char axis[3] = { '.', (char)('x' + x->axis), 0 };
+				if (c[j].corner[p] != k)
+					continue;
+				return ks_fail(err, KS_EINPUT, "%s: %s%s%s.%s%s is given twice", a->cmd->name, where ? where : "",
+					where ? ": " : "", ks_corner_names[k], susp_layout(v->corner[k].kind)->pt[x->pt],
+					whole ? "" : axis);
+			}
+	}
+	return KS_OK;
+}
+
+/* each worker's cornering buffer */
+struct cornering *study_work_buffers(int n)
+{
+	return calloc((size_t)n, sizeof(struct cornering));
+}
+
+void study_fail_note(struct study_fail *f, long item, const struct ks_err *e)
+{
+	if (f->item < 0 || item < f->item) {
+		f->item = item;
+		snprintf(f->msg, sizeof f->msg, "%s", e->msg);
+	}
+}
+
+void study_fail_merge(struct study_fail *into, const struct study_fail *w, int n)
+{
+	into->item = -1;
+	for (int i = 0; i < n; i++)
+		if (w[i].item >= 0 && (into->item < 0 || w[i].item < into->item))
+			*into = w[i];
+}
+
+static int study_poll(void *ctx, int prefix, int done)
+{
+	struct study_poll_ctx *p = ctx;
+	char what[96];
+	(void)prefix;
+	snprintf(what, sizeof what, "%d of %ld %s", done, p->n, p->what);
+	return session_poll(p->s, &p->stopped, p->n ? (double)done / p->n : 1, what);
+}
+
+long study_run_items(struct session *s, const char *cmd, const char *what, long m, int nt, int chunk,
+		void (*job)(void *, int, int), void *ctx, struct study_poll_ctx *poll, struct study_fail *fail,
+		struct study_fail *ff, struct ks_err *err)
+{
+	struct par_run pr = { .n = (int)m, .nthreads = nt, .chunk = chunk, .job = job, .ctx = ctx, .poll = study_poll,
+		.poll_ctx = poll };
+	long done;
+	for (int i = 0; i < nt; i++)
+		fail[i].item = -1;
+	*poll = (struct study_poll_ctx){ s, what, m, 0 };
+	done = m > 0 ? par_run(&pr) : 0;
+	session_progress(s, 1.0, NULL);
+	if (done < 0) {
+		ks_fail(err, KS_ENOMEM, "%s: cannot start a thread", cmd);
+		return -1;
+	}
+	study_fail_merge(ff, fail, nt);
+	return done;
+}
+
+int study_rank_cmp(const void *a, const void *b)
+{
+	const struct study_rank *x = a, *y = b;
+	double ax = fabs(x->d), ay = fabs(y->d);
+	return ax > ay ? -1 : ax < ay ? 1 : (x->j > y->j) - (x->j < y->j);
+}
+
+
+int study_row_failed(const double *q, int nq)
+{
+	for (int k = 0; k < nq; k++)
+		if (isfinite(q[k]))
+			return 0;
+	return 1;
+}
+
+void study_shard(const struct session *s, long n, long *first, long *last)
+{
+	if (s->shard_n > 0)
+		par_shard(n, s->shard_k, s->shard_n, first, last);
+	else
+		*first = 0, *last = n;
+}
+
+void study_rec_shard(struct rec *r, const struct session *s, long first, long last, const char *what)
+{
+	char t[64];
+	if (s->shard_n <= 0)
+		return;
+	snprintf(t, sizeof t, "%d/%d", s->shard_k, s->shard_n);
+	rec_label(rec_str(r, "shard", t), "shard");
+	snprintf(t, sizeof t, "%ld..%ld", first + 1, last);
+	rec_label(rec_str(r, "shard_items", t), what);
+}
