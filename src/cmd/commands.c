@@ -360,7 +360,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "3 sigma (default 0.5 mm), or uniform on +-tol. A sample's deviations depend on the seed and its "
 	  "index only, so a seed gives the same samples whatever the threads or the shards. Shows each "
 	  "quantity's mean, standard deviation, 1/5/50/95/99 percentiles, min and max, and the coordinates "
-	  "that move it most (Spearman's rank correlation). A sample that cannot be solved is counted and "
+	  "that move it most (Spearman's rank correlation). The quantities are those of sens; the AY of the "
+	  "AY quantities is ay=, else the last corner's, else 3 m/s^2. A sample that cannot be solved is "
+	  "counted and "
 	  "left out; if all fail, mc fails. rows= keeps every sample. With kinestat --shard K/N it solves "
 	  "the K-th of N contiguous shares of the samples. mc summary FILE gives the statistics of a rows "
 	  "file (of merged shards). Ctrl-C keeps the finished samples and says so: the record has the samples "
@@ -381,7 +383,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "is refused, as a point given twice in mc's points=). doe FILE.lua reads the design from a Lua "
 	  "file of data (run in the vehicle-file sandbox): return { factors = { {\"front.N3.z\", 650, 700, "
 	  "10}, ... }, lhs = N, seed = S, quantities = {...} }. Each row has the variant, its factor values "
-	  "and the quantities; a variant that cannot be solved has none. rows= writes them; kinestat "
+	  "and the quantities (those of sens); a variant that cannot be solved has none. The AY of the AY "
+	  "quantities is ay=, else the last corner's, else 3 m/s^2. rows= writes them; kinestat "
 	  "--shard K/N solves one share. Ctrl-C keeps the variants finished in order and says so (the "
 	  "variants asked and those done).",
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
