@@ -3,6 +3,7 @@
  * commands that take one (see ay_sweep.h). */
 #include "ay_sweep.h"
 #include "parallel.h"
+#include "sweep_harness.h"
 #include "range.h"
 #include "roll_report.h"
 
@@ -20,7 +21,7 @@ double ay_current(const struct session *s, const struct cmd_args *a)
 	return args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : AY_DEFAULT;
 }
 
-/* one AY of the rows, solved on any thread (issue 13) */
+/* one AY of the rows, solved on any thread */
 struct ay_step {
 	enum ks_status st;
 	struct ks_err err;
@@ -32,20 +33,16 @@ struct ay_step {
 struct ay_rows {
 	const struct vehicle *v;
 	double a0, step;
-	int n;
 	enum load_model model;
 	int full;
 	struct ay_step *out;
-	struct cornering *work;  /* per worker */
-	struct session *s;
-	int stopped;
 };
 
-static void ay_step(void *ctx, int i, int w)
+static void ay_step(void *ctx, int i, int worker, struct cornering *c)
 {
 	struct ay_rows *A = ctx;
 	struct ay_step *o = &A->out[i];
-	struct cornering *c = &A->work[w];
+	(void)worker;
 	if ((o->st = corn_solve(A->v, range_value(A->a0, A->step, i), A->model, c, &o->err)))
 		return;
 	o->final = c->final;
@@ -78,12 +75,11 @@ static void load_columns(const struct vehicle *v, double roll_deg, const struct 
 	rec_label(rec_bool(row, "lift_off", rr->loads.lifted > 0), "a wheel lifts off");
 }
 
-static int ay_poll(void *ctx, int prefix, int done)
+static void ay_what(void *ctx, int prefix, int done, char *buf, size_t n)
 {
 	struct ay_rows *A = ctx;
-	char what[96];
-	snprintf(what, sizeof what, "cornering at AY = %g m/s^2", range_value(A->a0, A->step, prefix));
-	return session_poll(A->s, &A->stopped, (double)done / A->n, what);
+	(void)done;
+	snprintf(buf, n, "cornering at AY = %g m/s^2", range_value(A->a0, A->step, prefix));
 }
 
 enum ks_status ay_sweep_rows(struct session *s, double a0, double a1, double step, enum load_model model,
@@ -96,7 +92,7 @@ enum ks_status ay_sweep_rows_n(struct session *s, double a0, double a1, double s
 		int full, int nthreads, int *stopped, struct rec *rows, struct ks_err *err)
 {
 	struct ay_rows A;
-	struct par_run pr;
+	struct harness h;
 	enum ks_status st = KS_OK;
 	int n, done, upto;
 	if ((st = range_steps(a0, a1, step, &n, err)))
@@ -105,23 +101,14 @@ enum ks_status ay_sweep_rows_n(struct session *s, double a0, double a1, double s
 	A.v = &s->model.veh;
 	A.a0 = a0;
 	A.step = step;
-	A.n = n;
 	A.model = model;
 	A.full = full;
-	A.s = s;
-	nthreads = nthreads < 1 ? 1 : nthreads > n ? n : nthreads;
-	A.out = calloc((size_t)n, sizeof *A.out);
-	A.work = calloc((size_t)nthreads, sizeof *A.work);
-	if (!A.out || !A.work) {
-		free(A.out);
-		free(A.work);
+	if (!(A.out = calloc((size_t)n, sizeof *A.out)))
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	}
-	pr = (struct par_run){ .n = n, .nthreads = nthreads, .job = ay_step, .ctx = &A, .poll = ay_poll, .poll_ctx = &A };
-	done = par_run(&pr);
-	session_progress(s, 1.0, NULL);
-	if (done < 0)
-		st = ks_fail(err, KS_ENOMEM, "cannot start a thread");
+	h = (struct harness){ .s = s, .n = n, .nthreads = nthreads, .scratch = 1, .job = ay_step, .ctx = &A,
+		.what = ay_what };
+	if ((done = harness_run(&h, err)) < 0)
+		st = KS_ENOMEM;
 	upto = done < 0 ? 0 : done;
 	for (int i = 0; i < done && !st; i++) {
 		double ay = range_value(a0, step, i);
@@ -138,8 +125,8 @@ enum ks_status ay_sweep_rows_n(struct session *s, double a0, double a1, double s
 	if (!st)
 		upto = done;
 	if (stopped)
-		*stopped = !st && A.stopped && done < n ? done : -1;
-	if (!st && A.stopped && done < n && !stopped)
+		*stopped = !st && h.stopped && done < n ? done : -1;
+	if (!st && h.stopped && done < n && !stopped)
 		st = ks_fail(err, KS_EINTR, "interrupted at AY = %g m/s^2 (%d of %d steps done); the model is "
 			"unchanged", range_value(a0, step, done), done, n);
 	/* the rows before a failure (or the interruption) stay */
@@ -160,7 +147,6 @@ enum ks_status ay_sweep_rows_n(struct session *s, double a0, double a1, double s
 		}
 	}
 	free(A.out);
-	free(A.work);
 	return st;
 }
 

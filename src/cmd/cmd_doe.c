@@ -36,9 +36,7 @@ struct doe_job {
 	struct qty_case qc;
 	long first;
 	double *val;
-	struct cornering *work;
 	struct study_fail *fail;
-	struct study_poll_ctx poll;
 };
 
 /* the factor values of variant g */
@@ -61,7 +59,7 @@ static void doe_x(const struct doe_job *J, long g, double *x)
 	}
 }
 
-static void doe_one(void *ctx, int i, int w)
+static void doe_one(void *ctx, int i, int w, struct cornering *work)
 {
 	struct doe_job *J = ctx;
 	double x[DESIGN_MAXFACTORS], d[DESIGN_MAXFACTORS];
@@ -77,7 +75,7 @@ static void doe_one(void *ctx, int i, int w)
 	}
 	/* set the factors' values: the left (or only) corner's coordinate is x */
 	if ((st = study_apply(J->v, c, d, J->nf, &vv, &e)) == KS_OK)
-		st = qty_eval(&vv, &J->qc, J->q, J->nq, J->val + (size_t)i * J->nq, &J->work[w], &e);
+		st = qty_eval(&vv, &J->qc, J->q, J->nq, J->val + (size_t)i * J->nq, work, &e);
 	if (st) {
 		for (int k = 0; k < J->nq; k++)
 			J->val[(size_t)i * J->nq + k] = NAN;
@@ -241,6 +239,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	enum ks_status st;
 	const char *qkey[QTY_COUNT];
 	char (*xkey)[64] = NULL;
+	int stopped = 0;
 
 	memset(&J, 0, sizeof J);
 	if ((st = doe_design(s, a, f, &nf, &lhs, &seed, &df, &file, err)) ||
@@ -287,12 +286,11 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.first = first;
 	J.val = malloc((size_t)(m > 0 ? m : 1) * (size_t)nq * sizeof *J.val);
-	J.work = study_work_buffers(nt);
 	J.fail = calloc((size_t)nt, sizeof *J.fail);
 	xkey = calloc((size_t)nf + 1, sizeof *xkey);
 	if (lhs)
 		J.perm = malloc((size_t)nf * (size_t)lhs * sizeof *J.perm);
-	if (!J.val || !J.work || !J.fail || !xkey || (lhs && !J.perm)) {
+	if (!J.val || !J.fail || !xkey || (lhs && !J.perm)) {
 		st = ks_fail(err, KS_ENOMEM, "%s: out of memory", a->cmd->name);
 		goto out;
 	}
@@ -309,7 +307,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 			p[k > i ? i : k] = t;
 		}
 	}
-	if ((done = study_run_items(s, a->cmd->name, "variants", m, nt, 0, doe_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
+	if ((done = study_run_items(s, a->cmd->name, "variants", m, nt, 0, doe_one, &J, J.fail, &ff, &stopped, err)) < 0) {
 		st = KS_ENOMEM;
 		goto out;
 	}
@@ -320,7 +318,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 			ff.msg);
 		goto out;
 	}
-	if (done == 0 && J.poll.stopped) {
+	if (done == 0 && stopped) {
 		st = ks_fail(err, KS_EINTR, "%s: interrupted before a variant was finished; the model is unchanged",
 			a->cmd->name);
 		goto out;
@@ -346,7 +344,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	rec_label(rec_int(r, "failed", nfailed), "failed");
 	if (ff.item >= 0 && ff.item < first + done)
 		rec_label(rec_str(r, "first_failure", ff.msg), "first failure");
-	if (J.poll.stopped) {
+	if (stopped) {
 		char t[160];
 		snprintf(t, sizeof t, "after %ld of %ld variants (Ctrl-C): the rows are the finished ones", done, m);
 		rec_label(rec_str(r, "interrupted", t), "interrupted");
@@ -392,6 +390,6 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	rec_label(rec_int(r, "threads", nt), "threads");
 	*out = r;
 out:
-	free(J.val), free(J.work), free(J.fail), free(J.perm), free(xkey);
+	free(J.val), free(J.fail), free(J.perm), free(xkey);
 	return st;
 }

@@ -26,10 +26,9 @@ struct mc_job {
 	uint64_t seed;
 	long first;                /* the global index of item 0 */
 	double *val;               /* per item: nq */
-	struct cornering *work;
 	struct study_fail *fail;
 	long *failed;              /* per worker */
-	struct study_poll_ctx poll;
+	long done;                 /* the samples finished: the statistics' rows */
 };
 
 static void mc_devs(const struct mc_job *J, long global, double *d)
@@ -38,7 +37,7 @@ static void mc_devs(const struct mc_job *J, long global, double *d)
 		d[j] = study_deviation(J->dist, J->c[j].tol, J->seed, (uint64_t)global, (uint64_t)j);
 }
 
-static void mc_one(void *ctx, int i, int w)
+static void mc_one(void *ctx, int i, int w, struct cornering *work)
 {
 	struct mc_job *J = ctx;
 	double d[STUDY_MAXCOORDS];
@@ -48,7 +47,7 @@ static void mc_one(void *ctx, int i, int w)
 	long g = J->first + i;
 	mc_devs(J, g, d);
 	if ((st = study_apply(J->v, J->c, d, J->nc, &vv, &e)) == KS_OK)
-		st = qty_eval(&vv, &J->qc, J->q, J->nq, J->val + (size_t)i * J->nq, &J->work[w], &e);
+		st = qty_eval(&vv, &J->qc, J->q, J->nq, J->val + (size_t)i * J->nq, work, &e);
 	if (st) {
 		for (int k = 0; k < J->nq; k++)
 			J->val[(size_t)i * J->nq + k] = NAN;
@@ -67,7 +66,7 @@ static void mc_row_x(void *ctx, long i, double *x)
 static void mc_col(void *ctx, int j, const double *ok, double *col)
 {
 	const struct mc_job *J = ctx;
-	long n = J->poll.n;
+	long n = J->done;
 	for (long i = 0; i < n; i++)
 		col[i] = isfinite(ok[i]) ? study_deviation(J->dist, J->c[j].tol, J->seed, (uint64_t)(J->first + i),
 			(uint64_t)j) : NAN;
@@ -130,6 +129,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	int *xaxis = NULL;
 	const char *qname[QTY_COUNT], *qunit[QTY_COUNT], *qkey[QTY_COUNT];
 	long done;
+	int stopped = 0;
 
 	if (a->form->id == MC_SUMMARY) /* (its messages named "mc summary") */
 		return gram_named(a, mc_summary(s, a, out, err), err);
@@ -150,22 +150,21 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	J.seed = (uint64_t)args_num(a, A_SEED, 1);
 	J.first = first;
 	J.val = malloc((size_t)(m > 0 ? m : 1) * (size_t)nq * sizeof *J.val);
-	J.work = study_work_buffers(nt);
 	J.fail = calloc((size_t)nt, sizeof *J.fail);
 	J.failed = calloc((size_t)nt, sizeof *J.failed);
 	xpoint = calloc((size_t)nc + 1, sizeof *xpoint);
 	xkey = calloc((size_t)nc + 1, sizeof *xkey);
 	xaxis = calloc((size_t)nc + 1, sizeof *xaxis);
-	if (!J.val || !J.work || !J.fail || !J.failed || !xpoint || !xkey || !xaxis) {
+	if (!J.val || !J.fail || !J.failed || !xpoint || !xkey || !xaxis) {
 		st = ks_fail(err, KS_ENOMEM, "%s: out of memory for %ld samples", a->cmd->name, n);
 		goto out;
 	}
-	if ((done = study_run_items(s, a->cmd->name, "samples", m, nt, 0, mc_one, &J, &J.poll, J.fail, &ff, err)) < 0) {
+	if ((done = study_run_items(s, a->cmd->name, "samples", m, nt, 0, mc_one, &J, J.fail, &ff, &stopped, err)) < 0) {
 		st = KS_ENOMEM;
 		goto out;
 	}
 	/* the finished prefix counts (Ctrl-C); its failures */
-	J.poll.n = done;
+	J.done = done;
 	for (long i = 0; i < done; i++)
 		nfailed += study_row_failed(J.val + (size_t)i * nq, nq);
 	solved = done - nfailed;
@@ -174,7 +173,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 			"keep the linkage sound", a->cmd->name, done, ff.msg, gram_opt_key(a->form, A_TOL));
 		goto out;
 	}
-	if (done == 0 && J.poll.stopped) {
+	if (done == 0 && stopped) {
 		st = ks_fail(err, KS_EINTR, "%s: interrupted before a sample was finished; the model is unchanged",
 			a->cmd->name);
 		goto out;
@@ -205,7 +204,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	rec_label(rec_int(r, "failed", nfailed), "failed (left out)");
 	if (ff.item >= 0 && ff.item < first + done)
 		rec_label(rec_str(r, "first_failure", ff.msg), "first failure");
-	if (J.poll.stopped) {
+	if (stopped) {
 		char t[160];
 		snprintf(t, sizeof t, "after %ld of %ld samples (Ctrl-C): the statistics are of the finished ones", done, m);
 		rec_label(rec_str(r, "interrupted", t), "interrupted");
@@ -234,6 +233,6 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	}
 	*out = r;
 out:
-	free(J.val), free(J.work), free(J.fail), free(J.failed), free(xpoint), free(xkey), free(xaxis);
+	free(J.val), free(J.fail), free(J.failed), free(xpoint), free(xkey), free(xaxis);
 	return st;
 }

@@ -32,12 +32,10 @@ struct sens_job {
 	struct qty_case qc;
 	double h;
 	double *d;                 /* derivative per coordinate */
-	struct cornering *work;
 	struct study_fail *fail;   /* per worker */
-	struct study_poll_ctx poll;
 };
 
-static void sens_one(void *ctx, int j, int w)
+static void sens_one(void *ctx, int j, int w, struct cornering *work)
 {
 	struct sens_job *J = ctx;
 	struct vehicle vv;
@@ -46,11 +44,11 @@ static void sens_one(void *ctx, int j, int w)
 	enum ks_status st;
 	delta = J->h;
 	if ((st = study_apply(J->v, &J->c[j], &delta, 1, &vv, &e)) == KS_OK)
-		st = qty_eval(&vv, &J->qc, &J->q, 1, &qp, &J->work[w], &e);
+		st = qty_eval(&vv, &J->qc, &J->q, 1, &qp, work, &e);
 	if (st == KS_OK) {
 		delta = -J->h;
 		if ((st = study_apply(J->v, &J->c[j], &delta, 1, &vv, &e)) == KS_OK)
-			st = qty_eval(&vv, &J->qc, &J->q, 1, &qm, &J->work[w], &e);
+			st = qty_eval(&vv, &J->qc, &J->q, 1, &qm, work, &e);
 		if (st)
 			ks_err_prefix(&e, "at -%g mm", J->h);
 	} else {
@@ -79,7 +77,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	struct study_rank *rank;
 	struct rec *r, *rows;
 	enum ks_status st;
-	int done;
+	int done, stopped = 0;
 
 	memset(&J, 0, sizeof J);
 	J.qc.ay = ay_current(s, a);
@@ -112,24 +110,23 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	J.q = q;
 	J.h = h;
 	J.d = calloc((size_t)nc, sizeof *J.d);
-	J.work = study_work_buffers(nt);
 	J.fail = calloc((size_t)nt, sizeof *J.fail);
 	rank = calloc((size_t)nc, sizeof *rank);
-	if (!J.d || !J.work || !J.fail || !rank) {
-		free(J.d), free(J.work), free(J.fail), free(rank);
+	if (!J.d || !J.fail || !rank) {
+		free(J.d), free(J.fail), free(rank);
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	}
-	done = (int)study_run_items(s, a->cmd->name, "coordinates", nc, nt, 1, sens_one, &J, &J.poll, J.fail, &ff, err);
+	done = (int)study_run_items(s, a->cmd->name, "coordinates", nc, nt, 1, sens_one, &J, J.fail, &ff, &stopped, err);
 	st = KS_OK;
 	if (done < 0)
 		st = KS_ENOMEM;
-	else if (J.poll.stopped)
+	else if (stopped)
 		st = ks_fail(err, KS_EINTR, "%s: interrupted after %d of %d coordinates; the model is unchanged",
 			a->cmd->name, done, nc);
 	else if (ff.item >= 0)
 		st = ks_fail(err, KS_ECLOSE, "%s: %s", a->cmd->name, ff.msg);
 	if (st) {
-		free(J.d), free(J.work), free(J.fail), free(rank);
+		free(J.d), free(J.fail), free(rank);
 		return st;
 	}
 	for (int j = 0; j < nc; j++)
@@ -159,7 +156,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 		rec_num(row, "derivative", rank[i].d, NULL);
 		rec_str(row, "unit", per_mm(qd->unit));
 	}
-	free(J.d), free(J.work), free(J.fail), free(rank);
+	free(J.d), free(J.fail), free(rank);
 	*out = r;
 	return KS_OK;
 }

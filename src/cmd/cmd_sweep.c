@@ -9,6 +9,7 @@
 #include "ay_sweep.h"
 #include "model_edit.h"
 #include "parallel.h"
+#include "sweep_harness.h"
 #include "range.h"
 
 #include <math.h>
@@ -54,7 +55,7 @@ static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, stru
 	return KS_OK;
 }
 
-/* one step of a point sweep, solved on any thread (issue 13) */
+/* one step of a point sweep, solved on any thread */
 struct point_step {
 	enum ks_status st;
 	struct ks_err err;
@@ -64,16 +65,13 @@ struct point_step {
 struct point_sweep {
 	const struct vehicle *v;
 	const struct garg *p;
-	int cs[2], nc, axis, idx, equilibrium, n;
+	int cs[2], nc, axis, idx, equilibrium;
 	double from, step, ay;
 	enum load_model model;
 	struct point_step *out;
-	struct cornering *work;  /* per worker */
-	struct session *s;
-	int stopped;
 };
 
-static void point_step(void *ctx, int i, int w)
+static void point_step(void *ctx, int i, int worker, struct cornering *c)
 {
 	struct point_sweep *P = ctx;
 	struct point_step *o = &P->out[i];
@@ -82,8 +80,8 @@ static void point_step(void *ctx, int i, int w)
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic kst;
-	struct cornering *c = P->equilibrium ? &P->work[w] : NULL;
 	screw6 w6;
+	(void)worker;
 	memcpy(xyz, P->v->corner[P->cs[0]].pt[P->idx], sizeof xyz);
 	xyz[P->axis] = x;
 	if ((o->st = model_set_point(P->v, P->p->index, P->p->point, xyz, &next, &o->err)) ||
@@ -103,12 +101,11 @@ static void point_step(void *ctx, int i, int w)
 	}
 }
 
-static int point_poll(void *ctx, int prefix, int done)
+static void point_what(void *ctx, int prefix, int done, char *buf, size_t n)
 {
 	struct point_sweep *P = ctx;
-	char what[96];
-	snprintf(what, sizeof what, "what-if at %g mm", range_value(P->from, P->step, prefix));
-	return session_poll(P->s, &P->stopped, (double)done / P->n, what);
+	(void)done;
+	snprintf(buf, n, "what-if at %g mm", range_value(P->from, P->step, prefix));
 }
 
 static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
@@ -120,14 +117,13 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 	double to = args_num(a, A_TO, 0);
 	int nt = args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online();
 	struct point_sweep P;
-	struct par_run pr;
+	struct harness h;
 	struct rec *r, *rows;
 	enum ks_status st = KS_OK;
 
 	memset(&P, 0, sizeof P);
 	P.v = v;
 	P.p = p;
-	P.s = s;
 	P.nc = ks_target_corners(p->index, P.cs);
 	P.axis = args_index(a, A_AXIS, 0);
 	P.idx = p->pt;
@@ -139,22 +135,15 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 		ks_err_prefix(err, "%s", a->cmd->name);
 		return st;
 	}
-	P.n = n;
 	P.ay = ay_current(s, a);
-	P.out = calloc((size_t)n, sizeof *P.out);
-	P.work = P.equilibrium ? calloc((size_t)nt, sizeof *P.work) : NULL;
-	if (!P.out || (P.equilibrium && !P.work)) {
-		free(P.out);
-		free(P.work);
+	if (!(P.out = calloc((size_t)n, sizeof *P.out)))
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	}
-	pr = (struct par_run){ .n = n, .nthreads = nt, .job = point_step, .ctx = &P, .poll = point_poll, .poll_ctx = &P };
-	done = par_run(&pr);
-	session_progress(s, 1.0, NULL);
-	if (done < 0) {
+	h = (struct harness){ .s = s, .n = n, .nthreads = nt, .scratch = P.equilibrium, .job = point_step, .ctx = &P,
+		.what = point_what };
+	if ((done = harness_run(&h, err)) < 0) {
 		free(P.out);
-		free(P.work);
-		return ks_fail(err, KS_ENOMEM, "%s: cannot start a thread", a->cmd->name);
+		ks_err_prefix(err, "%s", a->cmd->name);
+		return KS_ENOMEM;
 	}
 	/* the first step that failed, in order, among those finished */
 	upto = done;
@@ -166,7 +155,6 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 		}
 	if (st && upto == 0) {
 		free(P.out);
-		free(P.work);
 		ks_err_prefix(err, "%s", a->cmd->name);
 		return st;
 	}
@@ -204,13 +192,12 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 			chart_num(row, "pitch_eq_deg", o->pitch_eq, "deg", "pitch (equilibrium)");
 		}
 	}
-	if (!st && P.stopped && done < n) {
+	if (!st && h.stopped && done < n) {
 		char where[96];
 		snprintf(where, sizeof where, "%s %c = %g mm", p->word, 'x' + P.axis, range_value(P.from, P.step, done));
 		chart_stopped_note(r, where, done, n);
 	}
 	free(P.out);
-	free(P.work);
 	/* the rows before a failing step stay (complete: false, stopped: why) */
 	if (st && !chart_stopped(r, rows, st, err)) {
 		ks_err_prefix(err, "%s", a->cmd->name);

@@ -4,6 +4,7 @@
  * magnitude and the shards. */
 #include "study_cmd.h"
 #include "parallel.h"
+#include "sweep_harness.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -72,12 +73,6 @@ enum ks_status study_coord_once(const struct cmd_args *a, const char *where, con
 	return KS_OK;
 }
 
-/* each worker's cornering buffer */
-struct cornering *study_work_buffers(int n)
-{
-	return calloc((size_t)n, sizeof(struct cornering));
-}
-
 void study_fail_note(struct study_fail *f, long item, const struct ks_err *e)
 {
 	if (f->item < 0 || item < f->item) {
@@ -94,29 +89,33 @@ void study_fail_merge(struct study_fail *into, const struct study_fail *w, int n
 			*into = w[i];
 }
 
-static int study_poll(void *ctx, int prefix, int done)
+/* the progress of a study: "N of M samples" */
+struct items_what {
+	const char *what;   /* "samples", "variants", "coordinates" */
+	long n;
+};
+
+static void items_what(void *ctx, int prefix, int done, char *buf, size_t len)
 {
-	struct study_poll_ctx *p = ctx;
-	char what[96];
+	const struct items_what *w = ctx;
 	(void)prefix;
-	snprintf(what, sizeof what, "%d of %ld %s", done, p->n, p->what);
-	return session_poll(p->s, &p->stopped, p->n ? (double)done / p->n : 1, what);
+	snprintf(buf, len, "%d of %ld %s", done, w->n, w->what);
 }
 
 long study_run_items(struct session *s, const char *cmd, const char *what, long m, int nt, int chunk,
-		void (*job)(void *, int, int), void *ctx, struct study_poll_ctx *poll, struct study_fail *fail,
-		struct study_fail *ff, struct ks_err *err)
+		void (*job)(void *, int, int, struct cornering *), void *ctx, struct study_fail *fail,
+		struct study_fail *ff, int *stopped, struct ks_err *err)
 {
-	struct par_run pr = { .n = (int)m, .nthreads = nt, .chunk = chunk, .job = job, .ctx = ctx, .poll = study_poll,
-		.poll_ctx = poll };
+	struct items_what w = { what, m };
+	struct harness h = { .s = s, .n = (int)m, .nthreads = nt, .chunk = chunk, .scratch = 1, .job = job, .ctx = ctx,
+		.what = items_what, .what_ctx = &w };
 	long done;
 	for (int i = 0; i < nt; i++)
 		fail[i].item = -1;
-	*poll = (struct study_poll_ctx){ s, what, m, 0 };
-	done = m > 0 ? par_run(&pr) : 0;
-	session_progress(s, 1.0, NULL);
+	done = harness_run(&h, err);
+	*stopped = h.stopped;
 	if (done < 0) {
-		ks_fail(err, KS_ENOMEM, "%s: cannot start a thread", cmd);
+		ks_err_prefix(err, "%s", cmd);
 		return -1;
 	}
 	study_fail_merge(ff, fail, nt);

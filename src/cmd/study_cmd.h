@@ -5,7 +5,7 @@
  * of the model (the live model is left as it was), on every core
  * (parallel.h); item i's result is stored at i, so the rows come in item
  * order whatever the threads.  Progress and Ctrl-C go through the session
- * from the calling thread (par_run's poll). */
+ * from the calling thread (sweep_harness.h). */
 #ifndef KS_STUDY_CMD_H
 #define KS_STUDY_CMD_H
 
@@ -30,8 +30,6 @@ int study_needs_ay(const int *q, int nq);
  * axis unless whole: mc's points move all three); 0, or the status. */
 enum ks_status study_coord_once(const struct cmd_args *a, const char *where, const struct vehicle *v,
 		const struct study_coord *c, int n, const struct study_coord *x, int whole, struct ks_err *err);
-/* each worker's cornering buffer, n of them (free) */
-struct cornering *study_work_buffers(int n);
 
 /* the first failure of a run: the lowest item, with its message (workers
  * write it under their own slot; merged after the run) */
@@ -43,19 +41,14 @@ void study_fail_note(struct study_fail *f, long item, const struct ks_err *e);
 /* the lowest of the workers' first failures w[0 .. n-1] */
 void study_fail_merge(struct study_fail *into, const struct study_fail *w, int n);
 
-/* progress and Ctrl-C, from the calling thread */
-struct study_poll_ctx {
-	struct session *s;
-	const char *what;   /* "samples", "variants", "coordinates" */
-	long n;
-	int stopped;
-};
 /* items 0 .. m-1 of a study on nt threads (chunk 0: par_run's choice),
- * progress and Ctrl-C through the session; the finished prefix, with the
- * first failure in *ff, or -1 and err when no thread could start */
+ * each thread with its cornering buffer (sweep_harness.h), progress ("N of
+ * M what") and Ctrl-C (*stopped) through the session; the finished prefix,
+ * with the first failure of the workers' fail[0 .. nt-1] in *ff, or -1 and
+ * err when no thread could start */
 long study_run_items(struct session *s, const char *cmd, const char *what, long m, int nt, int chunk,
-		void (*job)(void *, int, int), void *ctx, struct study_poll_ctx *poll, struct study_fail *fail,
-		struct study_fail *ff, struct ks_err *err);
+		void (*job)(void *, int, int, struct cornering *), void *ctx, struct study_fail *fail,
+		struct study_fail *ff, int *stopped, struct ks_err *err);
 
 /* an item ranked by the magnitude of d (study_rank_cmp: the largest first,
  * then the lower j) */
