@@ -328,7 +328,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	for (int j = 0; j < nf; j++)
 		snprintf(xkey[j], sizeof xkey[j], "%s", f[j].key);
 	if (rows_file) {
-		struct rows_src R = { rows_format(rows_file), "variant", first, first + done, nq, nf, qkey, xkey, J.val,
+		struct rows_src R = { rows_format_of(rows_file), "variant", first, first + done, nq, nf, qkey, xkey, J.val,
 			doe_row_x, &J, "%.17g" };
 		if ((st = rows_file_write(s, a, rows_put, &R, err)))
 			goto out;

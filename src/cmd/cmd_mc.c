@@ -189,7 +189,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		xaxis[j] = c[j].axis;
 	}
 	if (rows_file) {
-		struct rows_src R = { rows_format(rows_file), "sample", first, first + done, nq, nc, qkey, xkey, J.val,
+		struct rows_src R = { rows_format_of(rows_file), "sample", first, first + done, nq, nc, qkey, xkey, J.val,
 			mc_row_x, &J, "%.6f" };
 		if ((st = rows_file_write(s, a, rows_put, &R, err)))
 			goto out;

@@ -6,6 +6,7 @@
  * dumb sized to the terminal, the text handed back for the front end). */
 #include "plot.h"
 #include "file_replace.h"
+#include "rows_write.h"
 #include "sbuf.h"
 
 #include <ctype.h>
@@ -76,32 +77,21 @@ static void title_text(struct sbuf *b, const char *t, int cols)
 	quoted(b, t);
 }
 
-/* one value of a row as the datablock and the CSV write it */
-static void value(struct sbuf *b, const struct rec *v, int csv)
+/* one value of a row as the datablock holds it (NaN: none) */
+static void value(struct sbuf *b, const struct rec *v)
 {
-	if (!v) {
-		sb_puts(b, csv ? "" : "NaN");
-		return;
-	}
-	switch (v->type) {
+	struct rows_out o = { b, ROWS_CSV, 0 };
+	switch (v ? v->type : REC_NULL) {
 	case REC_NUM:
-		if (isfinite(v->num)) /* no -0; in a chart a value below 1e-9 is 0 (issue 14: no axis of 1e-16) */
-			sb_printf(b, "%.10g", v->num == 0 || (!csv && fabs(v->num) < 1e-9) ? 0.0 : v->num);
+		if (isfinite(v->num)) /* no -0; a value below 1e-9 is 0 (no axis of 1e-16) */
+			sb_printf(b, "%.10g", v->num == 0 || fabs(v->num) < 1e-9 ? 0.0 : v->num);
 		else
-			sb_puts(b, csv ? "" : "NaN");
+			sb_puts(b, "NaN");
 		break;
 	case REC_INT: sb_printf(b, "%lld", v->ival); break;
 	case REC_BOOL: sb_printf(b, "%d", (int)v->ival); break;
-	case REC_STR:
-		sb_putc(b, '"');
-		for (const char *p = v->str; *p; p++) {
-			if (*p == '"')
-				sb_putc(b, '"');
-			sb_putc(b, *p);
-		}
-		sb_putc(b, '"');
-		break;
-	default: sb_puts(b, csv ? "" : "NaN"); break;
+	case REC_STR: rows_str(&o, NULL, v->str); break; /* in quotes, as in CSV */
+	default: sb_puts(b, "NaN"); break;
 	}
 }
 
@@ -164,7 +154,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		for (const struct rec *v = r->first; v; v = v->next) {
 			if (v != r->first)
 				sb_putc(b, ' ');
-			value(b, v, 0);
+			value(b, v);
 		}
 		sb_putc(b, '\n');
 	}
@@ -273,7 +263,7 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 				for (int k = 0; k < 3; k++) {
 					if (k)
 						sb_putc(b, ' ');
-					value(b, member(r, key[k]), 0);
+					value(b, member(r, key[k]));
 				}
 				for (int k = 0; k < 3; k++) {
 					const struct rec *a = member(r, key[k]), *z = member(nx, key[k]);
@@ -283,14 +273,14 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 				r = nx;
 				continue;
 			}
-			value(b, member(r, "x_mm"), 0);
+			value(b, member(r, "x_mm"));
 			sb_putc(b, ' ');
-			value(b, member(r, "y_mm"), 0);
+			value(b, member(r, "y_mm"));
 			sb_putc(b, ' ');
-			value(b, member(r, "z_mm"), 0);
+			value(b, member(r, "z_mm"));
 			if (s->labels) {
 				sb_putc(b, ' ');
-				value(b, member(r, "point"), 0);
+				value(b, member(r, "point"));
 			}
 			sb_putc(b, '\n');
 		}
@@ -915,21 +905,26 @@ static int put_text(FILE *f, void *text)
 enum ks_status plot_csv(const struct rec *rows, const char *path, const char *keep, struct ks_err *err)
 {
 	struct sbuf b = { 0 };
+	struct rows_out o = { &b, ROWS_CSV, 0 };
 	char *text;
 	enum ks_status st;
 	if (!rows || rows->type != REC_ARR)
 		return ks_fail(err, KS_EINPUT, "no rows to write");
 	if (rows->first)
 		for (const struct rec *k = rows->first->first; k; k = k->next)
-			sb_printf(&b, "%s%s", k == rows->first->first ? "" : ",", k->key ? k->key : "");
-	sb_putc(&b, '\n');
+			rows_key(&o, k->key);
+	rows_end(&o);
 	for (const struct rec *r = rows->first; r; r = r->next) {
 		for (const struct rec *v = r->first; v; v = v->next) {
-			if (v != r->first)
-				sb_putc(&b, ',');
-			value(&b, v, 1);
+			switch (v->type) {
+			/* 10 significant digits, no -0 */
+			case REC_NUM: rows_num(&o, v->key, v->num == 0 ? 0.0 : v->num, "%.10g"); break;
+			case REC_INT: case REC_BOOL: rows_int(&o, v->key, v->ival); break;
+			case REC_STR: rows_str(&o, v->key, v->str); break;
+			default: rows_none(&o, v->key); break;
+			}
 		}
-		sb_putc(&b, '\n');
+		rows_end(&o);
 	}
 	text = sb_take(&b);
 	/* a file anew, renamed into place; a device or a FIFO is written as it is */

@@ -12,7 +12,7 @@
 #include <string.h>
 #include <strings.h>
 
-int rows_format(const char *path)
+enum rows_format rows_format_of(const char *path)
 {
 	size_t n = strlen(path);
 	return n > 6 && !strcasecmp(path + n - 6, ".jsonl") ? ROWS_JSONL : ROWS_CSV;
@@ -34,46 +34,35 @@ enum ks_status rows_file_write(struct session *s, const struct cmd_args *a, int 
 int rows_put(FILE *f, void *ud)
 {
 	const struct rows_src *R = ud;
+	struct sbuf b = { 0 };
+	struct rows_out o = { &b, R->format, 0 };
 	double *x = malloc((size_t)(R->nx > 0 ? R->nx : 1) * sizeof *x);
 	if (!x)
 		return errno = ENOMEM, -1;
 	if (R->format == ROWS_CSV) {
-		fputs(R->item_key, f);
+		rows_key(&o, R->item_key);
 		for (int j = 0; j < R->nq; j++)
-			fprintf(f, ",%s", R->qkey[j]);
+			rows_key(&o, R->qkey[j]);
 		for (int j = 0; j < R->nx; j++)
-			fprintf(f, ",%s", R->xkey[j]);
-		fputc('\n', f);
+			rows_key(&o, R->xkey[j]);
+		rows_end(&o);
+		fwrite(b.s, 1, b.len, f);
+		b.len = 0;
 	}
+	/* a line at a time: a file of a million rows is never whole in memory */
 	for (long i = R->first; i < R->last && !ferror(f); i++) {
 		const double *q = R->val + (i - R->first) * R->nq;
 		R->get_x(R->ctx, i, x);
-		if (R->format == ROWS_CSV) {
-			fprintf(f, "%ld", i + 1);
-			for (int j = 0; j < R->nq; j++)
-				if (isfinite(q[j]))
-					fprintf(f, ",%.17g", q[j]);
-				else
-					fputc(',', f);
-			for (int j = 0; j < R->nx; j++) {
-				fputc(',', f);
-				fprintf(f, R->xfmt, x[j]);
-			}
-			fputc('\n', f);
-		} else {
-			fprintf(f, "{\"%s\":%ld", R->item_key, i + 1);
-			for (int j = 0; j < R->nq; j++)
-				if (isfinite(q[j]))
-					fprintf(f, ",\"%s\":%.17g", R->qkey[j], q[j]);
-				else
-					fprintf(f, ",\"%s\":null", R->qkey[j]);
-			for (int j = 0; j < R->nx; j++) {
-				fprintf(f, ",\"%s\":", R->xkey[j]);
-				fprintf(f, R->xfmt, x[j]);
-			}
-			fputs("}\n", f);
-		}
+		rows_int(&o, R->item_key, i + 1);
+		for (int j = 0; j < R->nq; j++)
+			rows_num(&o, R->qkey[j], q[j], "%.17g");
+		for (int j = 0; j < R->nx; j++)
+			rows_num(&o, R->xkey[j], x[j], R->xfmt);
+		rows_end(&o);
+		fwrite(b.s, 1, b.len, f);
+		b.len = 0;
 	}
+	free(b.s);
 	free(x);
 	return ferror(f) ? -1 : 0;
 }
@@ -203,7 +192,7 @@ enum ks_status rows_read(FILE *f, const char *path, const char *mc, struct rows_
 	char *line = malloc(ROWS_MAXLINE + 2), why[200] = "";
 	size_t len;
 	long lineno = 0;
-	int jsonl = rows_format(path) == ROWS_JSONL;
+	int jsonl = rows_format_of(path) == ROWS_JSONL;
 	struct json_tokener *tok = jsonl ? json_tokener_new() : NULL;
 	enum ks_status st = KS_OK;
 	if ((jsonl && !tok) || !line) {

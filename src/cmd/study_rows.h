@@ -4,6 +4,7 @@
 #ifndef KS_STUDY_ROWS_H
 #define KS_STUDY_ROWS_H
 
+#include "rows_write.h"
 #include "study_cmd.h"
 
 #include <stdio.h>
@@ -16,9 +17,8 @@
 #define ROWS_MAXCOLS (1 + QTY_COUNT + STUDY_MAXCOORDS)
 #define ROWS_MAXLINE (ROWS_MAXCOLS * 128)
 
-enum { ROWS_CSV, ROWS_JSONL };
 /* the format of a rows file by its name: .jsonl JSON lines, else CSV */
-int rows_format(const char *path);
+enum rows_format rows_format_of(const char *path);
 
 /* the rows file named by rows= (A_ROWS): whether it may be written (before
  * the run, fill NULL: file_may_write), or its writing (fill with R) */
@@ -28,7 +28,7 @@ enum ks_status rows_file_write(struct session *s, const struct cmd_args *a, int 
 /* what a rows file holds: items [first, last), each a row of nq quantities
  * (NaN: failed) and nx coordinates; get_x fills the coordinates of item i */
 struct rows_src {
-	int format;
+	enum rows_format format;
 	const char *item_key;   /* "sample", "variant" */
 	long first, last;
 	int nq, nx;
@@ -37,7 +37,7 @@ struct rows_src {
 	const double *val;      /* (i - first) * nq */
 	void (*get_x)(void *ctx, long i, double *x);
 	void *ctx;
-	const char *xfmt;       /* "%.6f" (deviations) or "%.17g" */
+	const char *xfmt;       /* "%.6f" (mc's deviations, mm to 1e-6) or "%.17g" (doe's factors) */
 };
 /* rows_file_write's fill of a struct rows_src */
 int rows_put(FILE *f, void *rows_src);
