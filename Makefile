@@ -109,11 +109,13 @@ pkgs:
 	  echo "$$p is missing: run make deps (scripts/install-deps installs what kinestat needs)" >&2; \
 	  missing=1; }; done; [ -z "$$missing" ]
 
+# each library anew: ar would keep the object of a file since removed from
+# its list (its symbols beside the new files')
 $(LIB): $(CORE_OBJ)
-	$(AR) rcs $@ $(CORE_OBJ)
+	rm -f $@ && $(AR) rcs $@ $(CORE_OBJ)
 
 $(CMDLIB): $(CMD_OBJ)
-	$(AR) rcs $@ $(CMD_OBJ)
+	rm -f $@ && $(AR) rcs $@ $(CMD_OBJ)
 
 $(KS): $(FRONT_OBJ) $(CMDLIB) $(LIB)
 	$(LINK) -o $@ $(FRONT_OBJ) $(CMDLIB) $(LIB) $(LIBS)

@@ -40,20 +40,20 @@ void rows_json_string(struct sbuf *b, const char *s)
 }
 
 /* a number in the caller's format (printf's, with one double) */
-static void number(struct sbuf *b, double v, const char *fmt)
+static void number(struct sbuf *b, double v, const char *conv)
 {
 	char t[32];
-	if (!fmt) {
+	if (!conv) {
 		sb_puts(b, num_shortest(t, v));
 		return;
 	}
-	sb_printf(b, fmt, v);
+	sb_printf(b, conv, v);
 }
 
-void rows_json_number(struct sbuf *b, double v, const char *fmt)
+void rows_json_number(struct sbuf *b, double v, const char *conv)
 {
 	if (isfinite(v))
-		number(b, v, fmt);
+		number(b, v, conv);
 	else
 		sb_puts(b, "null");
 }
@@ -79,13 +79,13 @@ void rows_key(struct rows_out *o, const char *key)
 	o->cells++;
 }
 
-void rows_num(struct rows_out *o, const char *key, double v, const char *fmt)
+void rows_num(struct rows_out *o, const char *key, double v, const char *conv)
 {
 	cell(o, key);
 	if (o->format == ROWS_JSONL)
-		rows_json_number(o->b, v, fmt);
+		rows_json_number(o->b, v, conv);
 	else if (isfinite(v))
-		number(o->b, v, fmt);
+		number(o->b, v, conv);
 }
 
 void rows_int(struct rows_out *o, const char *key, long long v)
