@@ -72,14 +72,16 @@ TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt 2>/dev/null)
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
-       roll_stiffness wheel_loads roll_report nlopt_loader optimize model quantities geometry travel steering \
-       study parallel plausible
+       roll_stiffness wheel_loads roll_report nlopt_loader clock optimize model_history model_edit quantities \
+       geometry travel steering study parallel plausible
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader, the Chrono importer, what-if and teaching, the
 # installed data; no curses, no readline, calls only the core
-CMD = record sbuf file_replace render_json render_table session grammar vocab commands warnings cmd_model \
-      cmd_analysis cmd_opt cmd_plot cmd_sweep chart range plot lua_vehicle chrono_json chrono cmd_import \
-      cmd_rollstiff cmd_geometry cmd_study cmd_whatif lua_scan save_patch cmd_teach datadir dash_records
+CMD = record sbuf file_replace rows_write render_json render_table session grammar vocab commands warnings \
+      cmd_model cmd_analysis cmd_opt cmd_plot cmd_sweep chart_record ay_sweep sweep_harness range plot \
+      lua_sandbox lua_vehicle lua_design chrono_json chrono cmd_import cmd_rollstiff cmd_geometry study_cmd \
+      study_rows mc_stats cmd_sens cmd_mc cmd_mc_summary cmd_doe cmd_whatif lua_scan save_patch cmd_teach \
+      datadir dash_records
 # the front ends, on top
 FRONT = output lua_api repl tui tui_layout tui_log tui_text main
 
@@ -107,11 +109,13 @@ pkgs:
 	  echo "$$p is missing: run make deps (scripts/install-deps installs what kinestat needs)" >&2; \
 	  missing=1; }; done; [ -z "$$missing" ]
 
+# each library anew: ar would keep the object of a file since removed from
+# its list (its symbols beside the new files')
 $(LIB): $(CORE_OBJ)
-	$(AR) rcs $@ $(CORE_OBJ)
+	rm -f $@ && $(AR) rcs $@ $(CORE_OBJ)
 
 $(CMDLIB): $(CMD_OBJ)
-	$(AR) rcs $@ $(CMD_OBJ)
+	rm -f $@ && $(AR) rcs $@ $(CMD_OBJ)
 
 $(KS): $(FRONT_OBJ) $(CMDLIB) $(LIB)
 	$(LINK) -o $@ $(FRONT_OBJ) $(CMDLIB) $(LIB) $(LIBS)
