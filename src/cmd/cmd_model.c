@@ -129,8 +129,6 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 	const struct vehicle *v = &s->model.veh;
 	int what = args_index(a, A_TOPIC, SHOW_VEHICLE);
 	struct rec *r;
-	if (a->form->id == SHOW_SCREW_FORM) /* issue 14 (cmd_teach.c) */
-		return cmd_show_screw(s, a, out, err);
 	if (what == SHOW_HARDPOINTS) {
 		r = rec_obj(NULL, NULL);
 		struct rec *h = rec_obj(r, "hardpoints");

@@ -218,7 +218,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
 	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, FORMS( { .pos = POS(WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL)) },
-	    { .lead = "screw", .id = SHOW_SCREW_FORM, .pos = POS(TARGET(0)),
+	    { .lead = "screw", .id = SHOW_SCREW_FORM, .run = cmd_show_screw, .pos = POS(TARGET(0)),
 	      .help = "one corner's S_H taken apart: v and w, its pitch and axis, the axis's point nearest the "
 		      "contact point, the five constraint wrenches with their reciprocal products, and the motion "
 		      "ratio and K from them (an axle: its left corner)" } ) },
