@@ -1,4 +1,4 @@
-/* unit_study.c - what sens, mc and doe stand on (issue 13): par_run gives
+/* unit_study.c - what sens, mc and doe stand on: par_run gives
  * the same results in item order for 1 to 8 threads and stops at a prefix
  * when its poll says so; the counter's numbers are uniform and the same for
  * (seed, sample, coordinate) however they are asked; the inverse normal to

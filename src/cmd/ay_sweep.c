@@ -58,7 +58,7 @@ static const char *const transfer_key[KS_NAXLES] = { "transfer_front_N", "transf
 static const char *const transfer_label[KS_NAXLES] = { "load transfer front", "load transfer rear" };
 
 /* each axle's roll stiffness and load transfer in the equilibrium of roll
- * roll_deg and report rr (issue 11) */
+ * roll_deg and report rr: the columns of plot loads */
 static void load_columns(const struct vehicle *v, double roll_deg, const struct roll_report *rr, struct rec *row)
 {
 	for (int a = 0; a < KS_NAXLES; a++) {

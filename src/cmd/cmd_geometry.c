@@ -1,5 +1,5 @@
-/* cmd_geometry.c - issue 10's commands: `geometry` (the wheel geometry of
- * the position at rest, README: Wheel geometry), `travel` (its curves against wheel travel,
+/* cmd_geometry.c - the wheel geometry commands: `geometry` (the wheel geometry of
+ * the position at rest, man/guide/geometry.md), `travel` (its curves against wheel travel,
  * exact closure at every step), `steer` (a rack move of the live model, or
  * steering curves on a copy), and the charts `plot travel` and `plot
  * steer`, whose rows are those of travel and steer curve (the columns a

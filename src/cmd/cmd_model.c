@@ -37,7 +37,7 @@ static enum ks_status commit(struct session *s, const struct vehicle *next, cons
 enum ks_status cmd_load(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	char found[1024];
-	/* issue 14: a shipped vehicle by name (datadir.h) */
+	/* a shipped vehicle by name, from any directory (datadir.h) */
 	const char *file = ks_find_file(args_word(a, A_FILE, ""), KS_FIND_VEHICLE, found, sizeof found);
 	struct vehicle v;
 	char what[1100];
@@ -73,7 +73,9 @@ enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec 
 	char *text = NULL, forcing[1100];
 	int rewritten = 0;
 	enum ks_status st;
-	/* issue 14: a file written by hand keeps what it says, or is refused */
+	/* a file written by hand keeps its comments and layout (only the numbers
+	 * that changed are rewritten), or the save is refused; the message names
+	 * the words that write it anew (forcing: "save FILE force") */
 	snprintf(forcing, sizeof forcing, "%s %s %s", a->cmd->name, file, gram_opt_key(a->form, A_FORCE));
 	if ((st = save_plan(file, &s->model.veh, args_has(a, A_FORCE), forcing, &text, &rewritten, err))) {
 		ks_err_prefix(err, "%s", a->cmd->name);
@@ -168,7 +170,7 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 		if ((st = need_cornering(s, a, ks_show_topics[what], err)))
 			return st;
 		r = rec_cornering(v, s->cornering);
-		if (what == SHOW_ITERATIONS) { /* issue 14: the iterations alone, as a table */
+		if (what == SHOW_ITERATIONS) { /* the iterations alone, as a table (not corner's whole record) */
 			struct rec *h = rec_obj(NULL, NULL);
 			rec_label(rec_num(h, "ay", s->cornering->ay, "m/s^2"), "lateral acceleration AY");
 			rec_label(rec_str(h, "model", corn_model_names[s->cornering->model]), "load model");
@@ -189,8 +191,8 @@ static const char *offset_keys(const struct cmd_args *a, char *buf, size_t n)
 	return buf;
 }
 
-/* set TARGET.PART RATE | X Y Z: a tyre, a bushing, an anti-roll bar (issue
- * 11; the grammar hands a rate in A_X) */
+/* set TARGET.PART RATE | X Y Z: the rate of a tyre, a bushing or an
+ * anti-roll bar, or a point of a bar end (the grammar hands a rate in A_X) */
 static enum ks_status set_part(struct session *s, const struct cmd_args *a, const struct garg *p,
 		struct rec **out, struct ks_err *err)
 {
@@ -217,7 +219,7 @@ static enum ks_status set_part(struct session *s, const struct cmd_args *a, cons
 	return commit(s, &next, what, out, err);
 }
 
-/* issue 14: set POINT dx= dy= dz=: the point of the target's (first)
+/* set POINT dx= dy= dz=: the point of the target's (first)
  * corner moved by the offsets; 0 if no offset is given */
 static int relative_move(const struct session *s, const struct cmd_args *a, const struct garg *p, double xyz[3],
 		char *desc, size_t n)

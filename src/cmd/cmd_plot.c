@@ -55,7 +55,7 @@ static const char *unit_axis(const char *unit)
 	return unit ? unit : "ratio (-)";
 }
 
-/* issue 14: a series whose values span less than a fifth of its panel's
+/* a series whose values span less than a fifth of its panel's
  * (the pitch beside the roll) goes on the panel's second axis, autoscaled
  * to itself, so that a small change stays visible; the series of the
  * largest values keeps the first.  Decided anew for the panels as they are
@@ -253,7 +253,7 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 	return KS_OK;
 }
 
-/* roll stiffness and load transfer against AY (issue 11) */
+/* plot loads: each axle's roll stiffness and load transfer against AY */
 static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, struct chart *ch,
 		struct ks_err *err)
 {
@@ -339,7 +339,7 @@ static void line_part(const vec3 p, const vec3 d, const vec3 near, double lo, do
 	}
 }
 
-/* issue 14: the wheel of a corner as a closed polyline: the circle of its
+/* the wheel of a corner as a closed polyline: the circle of its
  * tyre radius about the wheel centre W, normal to the spin axis */
 static void geo_wheel(struct rec *rows, const struct corner *c, int corner)
 {
@@ -607,7 +607,7 @@ static enum ks_status chart_sweep(struct session *s, const struct cmd_args *a, s
 	return KS_OK;
 }
 
-/* issue 13: the histogram of one quantity of the last mc */
+/* plot mc: the histogram of one quantity of the last mc */
 static enum ks_status chart_mc(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
 {
 	static const int forms[] = { MC_RUN };

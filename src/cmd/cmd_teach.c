@@ -1,4 +1,4 @@
-/* cmd_teach.c - issue 14's teaching commands: `show screw CORNER` (one
+/* cmd_teach.c - the teaching commands: `show screw CORNER` (one
  * corner's screw quantities, taken apart), `help terms` (the glossary) and
  * `explain analyze|corner|opt` (the paper's equations 12-36 step by step,
  * each with what it means, its formula and the live vehicle's numbers).

@@ -1,4 +1,4 @@
-/* cmd_whatif.c - issue 14's what-if commands: `baseline` pins the design
+/* cmd_whatif.c - the what-if commands: `baseline` pins the design
  * as it is, `compare` shows every named result (quantities.h) of the
  * baseline beside the live model's, with their change, and what was moved
  * or changed between them.  Both leave the model alone. */

@@ -38,7 +38,7 @@ static enum ks_status cmd_run(struct session *, const struct cmd_args *, struct 
 #define ACC(id, name, flags) NUMBER(id, name, "m/s^2", flags)
 #define TARGET(flags) { "AXLE_OR_CORNER", G_TARGET, NULL, 0, 0, 0, NULL, flags, NULL, A_TARGET }
 #define POINT { "POINT", G_POINT, NULL, 0, 0, 0, NULL, 0, NULL, A_POINT }
-/* a hardpoint, or an elastic part of the target (issue 11: set front.tyre_rate RATE) */
+/* a hardpoint, or an elastic part of the target (as in set front.tyre_rate RATE) */
 #define POINT_OR_PART { "POINT", G_POINT, NULL, 0, 0, 0, NULL, G_PARTS, NULL, A_POINT }
 #define FILE_(id, name, flags) { name, G_FILE, NULL, 0, 0, 0, NULL, flags, NULL, id }
 #define FLAG(id) { NULL, G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, id }
@@ -61,7 +61,7 @@ static const struct gopt opt_to = { "to", O_KEYWORD, WORDS(A_DEST, "FILE", ks_pl
 static const struct gopt opt_size = { "size", O_KEYWORD,
 	{ "WxH", G_SIZE, NULL, 0, 10, 10000, NULL, 0, NULL, A_SIZE }, "pixels; characters on the terminal", 0 };
 static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to read well: export roll to FILE.csv", 1 };
-/* issue 10: wheel travel and steering */
+/* travel's and steer's options: wheel travel and steering */
 static const struct gopt opt_mode = { "mode", O_VALUE, WORDS(A_MODE, "MODE", travel_mode_names, 0),
 	"bump: both wheels of the axle travel together (the default); roll: the other wheel by minus the travel", 0 };
 static const struct gopt opt_steer_axle = { "axle", O_VALUE, WORDS(A_AXLE, "AXLE", ks_axle_names, 0),
@@ -69,14 +69,14 @@ static const struct gopt opt_steer_axle = { "axle", O_VALUE, WORDS(A_AXLE, "AXLE
 #define TRAVEL_RANGE MM(A_FROM, "FROM"), MM(A_TO, "TO"), MM(A_STEP, "STEP")
 #define QUANTITIES(set) WORDS(A_QUANTITY, "QUANTITY", set, G_MANY)
 
-/* import chrono (issue 12) */
+/* import chrono's options */
 static const struct gopt opt_import_axle = { "axle", O_VALUE, WORDS(A_AXLE, "AXLE", ks_axle_names, 0),
 	"the axle a suspension template replaces (a vehicle file brings both)", 0 };
 static const struct gopt opt_tyre_radius = { "tyre_radius", O_VALUE,
 	{ "MM", G_NUMBER, NULL, 0, 1, CHRONO_MAX_TYRE_RADIUS, "mm", 0, NULL, A_TYRE_RADIUS },
 	"the tyre radius (a Chrono file has none); a template given none takes the replaced axle's", 0 };
 
-/* issue 13: sens, mc, doe and the threads of sweep */
+/* the words of sens, mc, doe and the threads of sweep */
 #define QUANTITY WORDS(A_QUANTITY, "QUANTITY", qty_names, 0)
 static const struct gopt opt_side = { "side", O_VALUE, WORDS(A_SIDE, "SIDE", ks_side_names, 0),
 	"both: an axle's left and right corners moved as mirrors (the default); left: the left corner alone", 0 };
@@ -156,7 +156,7 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
 #define CSV_FILE_AND CSV_FILE,
 
-/* issue 14: set POINT X Y Z, or set POINT dx=MM dy=MM dz=MM (relative) */
+/* set POINT X Y Z, or set POINT dx=MM dy=MM dz=MM (relative) */
 #define SET_XYZ NUMBER(A_X, "X", "mm", G_OPTIONAL | G_TOGETHER), NUMBER(A_Y, "Y", "mm", G_OPTIONAL | G_TOGETHER), \
 	NUMBER(A_Z, "Z", "mm", G_OPTIONAL | G_TOGETHER)
 static const struct gopt opt_dx = { "dx", O_VALUE, MM(A_DX, "MM"), "move by this much along X (mm; axle: both sides)", 0 };
@@ -263,7 +263,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_spring, NULL,
 	  FORMS( { .pos = POS(TARGET(0), { "RATE", G_WORD, ks_spring_settings, NVALS(ks_spring_settings), 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE }) } ) },
-	/* issue 11: the bushings */
+	/* the lateral compliance of the wheel carriers in their bushings */
 	[KC_COMPLIANCE] = { "compliance", "lateral force compliance: toe, camber and side motion per kN",
 	  "The wheel carrier's small motion under a side force of 1 kN at the contact point, towards the "
 	  "vehicle's centreline, the body held: the carrier held by its bushings (bushing or bushings in the "
@@ -303,7 +303,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 		       MM(A_STEP, "STEP")),
 	      .opts = OPTS(&opt_ay, &opt_model, &opt_equilibrium, &opt_threads),
 	      .help = "K, motion ratio and roll with one hardpoint coordinate at each value" } ) },
-	/* issue 10: wheel geometry, travel and steering */
+	/* ---- wheel geometry, travel and steering ---- */
 	[KC_GEOMETRY] = { "geometry", "wheel geometry: alignment, kingpin, roll centres, their rates",
 	  "For every corner (or those of AXLE_OR_CORNER) in the position at rest (steered if a rack has moved): "
 	  "camber, toe, caster, kingpin inclination, scrub radius, mechanical trail, kingpin offset at the wheel "
@@ -338,7 +338,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	      .help = "steer angles, Ackermann and steer ratio at each rack travel; the model is left alone" },
 	    { .id = STEER_MOVE, .pos = POS(MM(A_RACK, "RACK_MM")), .opts = OPTS(&opt_steer_axle),
 	      .help = "move the rack by RACK_MM mm (relative, undoable)" } ) },
-	/* issue 13: which hardpoint matters, and how much it can vary */
+	/* ---- the studies: which hardpoint matters, and how much it can vary ---- */
 	[KC_SENS] = { "sens", "the derivative of a quantity with respect to every hardpoint coordinate, ranked",
 	  "Moves every hardpoint coordinate of every corner by +-step (default 0.5 mm) in a copy of the model, "
 	  "solves each exactly, and ranks the central differences of QUANTITY by their magnitude, with their "
@@ -397,7 +397,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "characters in the terminal (at most 1024x1024). A file is replaced as by save, once gnuplot has "
 	  "drawn it whole, and only a PNG, SVG or PDF file (or an empty one). gnuplot must be on PATH; the "
 	  "result holds the data drawn.",
-#define GEOMETRY_OPTS &opt_view, /* issue 14: plot geometry view= (export's rows are the same) */
+#define GEOMETRY_OPTS &opt_view, /* plot geometry view= (not export's: its rows are the same in every view) */
 	  CMD_NEEDS_VEHICLE, cmd_plot, "chart", FORMS( CHART_FORMS(, &opt_to, &opt_size) ) },
 #undef GEOMETRY_OPTS
 #define GEOMETRY_OPTS
@@ -414,7 +414,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_undo, NULL, FORMS( { 0 } ) },
 	[KC_REDO] = { "redo", "redo the last change taken back", "Re-applies the last undone change.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_redo, NULL, FORMS( { 0 } ) },
-	/* ---- issue 14: what-if, teaching ---- */
+	/* ---- what-if, teaching ---- */
 	[KC_BASELINE] = { "baseline", "pin the design as it is, to compare against",
 	  "Keeps a copy of the live model as the baseline: compare then shows every result of the baseline "
 	  "beside the live model's, and the dashboard each figure's change since it. clear forgets it. "
@@ -459,7 +459,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 };
 const int ks_ncommands = KC_NCOMMANDS;
 
-/* issue 14: other words for a command (British and American spellings),
+/* other words for a command (British and American spellings),
  * accepted as its name and never offered (completion lists the names) */
 static const struct { const char *alias, *name; } cmd_aliases[] = {
 	{ "analyse", "analyze" }, { "optimise", "opt" }, { "optimize", "opt" },
@@ -507,7 +507,7 @@ static enum ks_status cmd_help(struct session *s, const struct cmd_args *a, stru
 static enum ks_status cmd_quit(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	(void)err;
-	/* issue 14: unsaved changes and someone to ask (quit!: no question) */
+	/* unsaved changes and a front end that can ask: ask before leaving (quit! never asks) */
 	if (a->cmd != &ks_commands[KC_QUIT_NOW] && model_modified(&s->model) && s->confirm) {
 		char q[1200];
 		snprintf(q, sizeof q, "the model differs from %s (%d change%s to undo): leave without saving? (y/n)",
@@ -536,7 +536,7 @@ static enum ks_status cmd_run(struct session *s, const struct cmd_args *a, struc
 	int argc = 0;
 	if (!s->run_script)
 		return ks_fail(err, KS_EINPUT, "%s: scripts are not available here", a->cmd->name);
-	/* issue 14: a shipped script or lesson by name (datadir.h) */
+	/* a shipped script or lesson by name (datadir.h) */
 	argv[argc++] = (char *)ks_find_file(args_word(a, A_SCRIPT, ""), KS_FIND_SCRIPT, found, sizeof found);
 	for (int i = 0; i < a->nrest && argc < 63; i++)
 		argv[argc++] = a->rest[i];
@@ -564,7 +564,7 @@ const struct command *cmd_find(const char *name)
 	for (int i = 0; i < ks_ncommands; i++)
 		if (!strcmp(ks_commands[i].name, name))
 			return &ks_commands[i];
-	for (int i = 0; i < NALIASES; i++) /* issue 14: analyse, optimise */
+	for (int i = 0; i < NALIASES; i++) /* analyse, optimise, optimize */
 		if (!strcmp(cmd_aliases[i].alias, name))
 			return cmd_find(cmd_aliases[i].name);
 	return NULL;

@@ -28,7 +28,7 @@ enum ks_command {
 	KC_NCOMMANDS
 };
 const struct command *cmd_find(const char *name);
-/* issue 14: the command a mistyped word most likely meant (within two
+/* the command a mistyped word most likely meant (within two
  * edits, or the start of its name), or NULL; and the message for a word
  * that is no command ("unknown command 'cornr' - did you mean 'corner'?") */
 const char *cmd_suggest(const char *word);
@@ -67,28 +67,29 @@ enum arg_id {
 	A_NONE, A_FILE, A_TOPIC, A_POINT, A_X, A_Y, A_Z, A_TARGET, A_AY, A_AY0, A_AY1, A_STEP, A_MODEL,
 	A_CHECK, A_MAXITER, A_RATE, A_AXLE, A_OBJECTIVE, A_APPLY, A_AXIS, A_FROM, A_TO, A_EQUILIBRIUM,
 	A_DEST, A_SIZE, A_CSV_TO, A_SCRIPT, A_ARGS, A_COMMAND,
-	/* issue 12: import chrono FILE.json [axle=front|rear] [tyre_radius=MM] */
+	/* import chrono FILE.json [axle=front|rear] [tyre_radius=MM] */
 	A_TYRE_RADIUS,
-	/* issue 10: wheel geometry, travel and steering */
+	/* geometry, travel and steer: wheel geometry, travel and steering */
 	A_RACK, A_MODE, A_QUANTITY,  /* (A_QUANTITY: sens's too) */
-	/* issue 13: sens, mc, doe, threads */
+	/* sens, mc, doe, and the threads of sweep and the studies */
 	A_SIDE, A_TOP, A_COUNT, A_TOL, A_DIST, A_SEED, A_POINTS, A_QUANTITIES, A_ROWS, A_THREADS,
 	A_DESIGN, A_LHS, A_FACTOR,
-	/* issue 14 */
+	/* set POINT dx= dy= dz=, baseline clear, corner history, save force,
+	 * plot geometry view= */
 	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY, A_FORCE, A_VIEW,
 	A_CHANGED, /* compare changed */
 };
 
 /* the value sets (vocab.c) */
 /* show TOPIC */
-enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_ITERATIONS /* issue 14 */,
+enum show_topic { SHOW_HARDPOINTS, SHOW_CORNERS, SHOW_VEHICLE, SHOW_RESULT, SHOW_ITERATIONS /* the cornering iterations */,
 	SHOW_NTOPICS };
 extern const char *const ks_show_topics[SHOW_NTOPICS];
 /* the charts of plot and export */
 enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP,
-	CH_LOADS, /* issue 11 */
-	CH_TRAVEL, CH_STEER, /* issue 10 */
-	CH_MC, /* issue 13 */
+	CH_LOADS, /* roll stiffness and load transfer against AY */
+	CH_TRAVEL, CH_STEER, /* the columns of travel and of steer curve */
+	CH_MC, /* the histogram of the last mc */
 	CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
@@ -105,15 +106,15 @@ enum { DEST_WINDOW, DEST_TERMINAL, DEST_N };
 extern const char *const ks_plot_dests[DEST_N];
 /* sweep ay ... | sweep POINT ... */
 enum { SWEEP_AY, SWEEP_POINT };
-/* import chrono ... (issue 12) */
+/* import chrono ...: the forms of import, by what they read */
 enum { IMPORT_CHRONO };
-/* issue 10: the columns of travel rows and of steer curves, by the words
+/* the columns of travel rows and of steer curves, by the words
  * plot and export take for them (QUANTITY...) */
 enum travel_quantity {
 	TQ_CAMBER, TQ_TOE, TQ_CASTER, TQ_KPI, TQ_SCRUB, TQ_TRAIL, TQ_KINGPIN_OFFSET, TQ_CAMBER_GAIN, TQ_BUMP_STEER,
 	TQ_MOTION_RATIO, TQ_K, TQ_ROLL_CENTRE, TQ_RC_LATERAL, TQ_TRACK_CHANGE, TQ_OTHER_TRAVEL, TQ_OTHER_CAMBER,
 	TQ_OTHER_TOE, TQ_BODY_ROLL,
-	TQ_RC_BODY, /* issues 12 and 13 review: the roll centre's height in the body frame */
+	TQ_RC_BODY, /* the roll centre's height in the body frame (TQ_ROLL_CENTRE's is the ground's) */
 	TQ_N
 };
 extern const char *const ks_travel_quantities[TQ_N];
@@ -125,7 +126,7 @@ enum steer_quantity {
 extern const char *const ks_steer_quantities[SQ_N];
 /* steer RACK_MM | steer curve ... */
 enum { STEER_MOVE, STEER_CURVE };
-/* issue 13: sens side=both|left, mc dist=normal|uniform, mc N | mc summary FILE */
+/* sens side=both|left, mc dist=normal|uniform, mc N | mc summary FILE */
 enum { SIDE_BOTH, SIDE_LEFT, SIDE_N };
 extern const char *const ks_side_names[SIDE_N];
 enum { DIST_NORMAL, DIST_UNIFORM, DIST_N };
@@ -133,7 +134,7 @@ extern const char *const ks_dist_names[DIST_N];
 enum { MC_RUN, MC_SUMMARY };
 /* doe's factor words: POINT.AXIS FROM TO [STEP], as the grammar parses them */
 extern const struct gspec ks_doe_factor[4];
-/* issue 14: the forms of show and help; explain analyze|corner|opt (its
+/* the forms of show and help; explain analyze|corner|opt (its
  * leads the names of those commands) */
 enum { SHOW_TOPIC_FORM, SHOW_SCREW_FORM };
 enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
@@ -154,8 +155,8 @@ CMD(import);                                                                    
 CMD(compliance);                                                                           /* cmd_rollstiff.c */
 CMD(geometry); CMD(travel); CMD(steer);                                                    /* cmd_geometry.c */
 CMD(sens); CMD(mc); CMD(doe);                                                              /* cmd_sens.c cmd_mc.c cmd_doe.c */
-CMD(baseline); CMD(compare);                                                               /* cmd_whatif.c (issue 14) */
-CMD(show_screw); CMD(help_terms); CMD(explain);                                            /* cmd_teach.c (issue 14) */
+CMD(baseline); CMD(compare);                                                               /* cmd_whatif.c */
+CMD(show_screw); CMD(help_terms); CMD(explain);                                            /* cmd_teach.c */
 #undef CMD
 
 /* record builders shared by commands and front ends (cmd_analysis.c) */
@@ -166,7 +167,7 @@ enum ks_status rec_analyze(const struct vehicle *v, double ay, struct rec **out,
  * ks_target_names), or of all four and the roll axis (target -1)
  * (cmd_geometry.c) */
 enum ks_status rec_geometry(const struct vehicle *v, int target, struct rec **out, struct ks_err *err);
-/* The roll-stiffness sections of a result (issue 11, cmd_rollstiff.c), from rrep_linear or
+/* The roll-stiffness sections of a result (cmd_rollstiff.c), from rrep_linear or
  * rrep_cornering and their status: the split per axle (split: with the design position's
  * stiffness, else the result's own figures only), roll gradient, bar twist and torque, wheel
  * loads, tyre deflections, load transfer, a lift-off warning; or a note why there are none. */

@@ -55,7 +55,7 @@ static void quoted(struct sbuf *b, const char *s)
 	sb_putc(b, '\'');
 }
 
-/* issue 14: a title in rows of at most cols characters (0: one row),
+/* a title in rows of at most cols characters (0: one row),
  * broken at words, as a gnuplot string expression ('a' . "\n" . 'b'): a
  * title is never clipped by a narrow chart */
 static void title_text(struct sbuf *b, const char *t, int cols)
@@ -158,8 +158,9 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		}
 		sb_putc(b, '\n');
 	}
-	/* issue 14: the key outside the curves, under the title; each axis
-	 * autoscaled to its own series (a second one where they differ) */
+	/* the key outside the curves, so that it never hides one (below the
+	 * plot when key_below, else to its right); each axis autoscaled to its
+	 * own series (a second one where they differ) */
 	sb_puts(b, sp->key_below ? "EOD\nset grid\nset autoscale xfix\nset key below center horizontal nobox width 2\n" :
 		"EOD\nset grid\nset autoscale xfix\nset key outside right top vertical box\n");
 	if (sp->npanels > 1) {
@@ -291,7 +292,7 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	sb_puts(b, "\nset xlabel 'X (mm)'\nset ylabel 'Y (mm)'\nset zlabel 'Z (mm)' rotate parallel\n"
 		"set view equal xyz\nset xyplane at 0\nset grid\nset ztics 200\n"
 		"set key below center horizontal box\nset xtics offset 0,-0.5\n");
-	/* issue 14: from where it is seen (gnuplot's rot_x, rot_z) */
+	/* view=: from where it is seen (gnuplot's set view rot_x, rot_z) */
 	switch (sp->view) {
 	case PLOT_VIEW_FRONT: sb_puts(b, "set view 90, 90, 1.3\nunset xtics\nunset xlabel\n"); break;
 	case PLOT_VIEW_SIDE: sb_puts(b, "set view 90, 0, 1.3\nunset ytics\nunset ylabel\n"); break;
@@ -382,7 +383,7 @@ static int sixel_terminal(void)
 static void terminal_size(const struct plot_target *t, int *cols, int *lines)
 {
 	struct winsize ws;
-	if (t->term_cols > 0) { /* issue 14: the front end's panel */
+	if (t->term_cols > 0) { /* the size the front end gives (the dashboard's chart panel) */
 		*cols = t->term_cols < DUMB_MAX ? t->term_cols : DUMB_MAX;
 		*lines = t->term_rows > 4 ? (t->term_rows < DUMB_MAX ? t->term_rows : DUMB_MAX) : 24;
 		return;
@@ -450,7 +451,7 @@ static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const str
 		sb_puts(b, "set output '/dev/fd/3'\n");
 		return;
 	}
-	if (d == PLOT_WINDOW && !display()) { /* issue 14: no display to open a window on */
+	if (d == PLOT_WINDOW && !display()) { /* no display to open a window on: text instead, and why */
 		snprintf(done->instead, sizeof done->instead, "no window: neither DISPLAY nor WAYLAND_DISPLAY is set "
 			"(no graphical display); drawn as text in the terminal (gnuplot's dumb) instead");
 		d = PLOT_TERMINAL;
@@ -659,7 +660,7 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 
 	g.stop = t->interrupted;
 	terminal_lines(&b, sp, t, done);
-	{ /* issue 14: the title broken to the chart's width (about 8 pixels a character) */
+	{ /* the title broken to the chart's width (about 8 pixels a character) */
 		struct plot_spec wrapped = *sp;
 		int in_terminal = strcmp(done->dest, "file") && strcmp(done->dest, "window"); /* characters, not pixels */
 		int cols = in_terminal ? done->width - 6 : done->width / 8;

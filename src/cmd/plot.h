@@ -30,15 +30,15 @@ struct plot_series {
 	int panel;           /* 2-D: 0 .. npanels-1 */
 	const char *with;    /* gnuplot style ("lines lw 2 lc rgb '#d62728'"), NULL: default */
 	int labels;          /* 3-D: draw the row key `point` as text at each row */
-	int y2;              /* issue 14, 2-D: on the panel's second (right) axis, autoscaled apart */
-	int arrows;          /* issue 14, 3-D: each segment an arrow from its first row to its second */
+	int y2;              /* 2-D: on the panel's second (right) axis, autoscaled apart */
+	int arrows;          /* 3-D: each segment an arrow from its first row to its second */
 };
 
 /* The least and largest finite value of series s in rows (*lo > *hi:
  * none); each widens what *lo and *hi already hold. */
 void plot_series_range(const struct plot_series *s, const struct rec *rows, double *lo, double *hi);
 
-/* issue 14: the views of a 3-D chart */
+/* the views of a 3-D chart (plot geometry view=) */
 enum plot_view { PLOT_VIEW_3D, PLOT_VIEW_FRONT, PLOT_VIEW_SIDE, PLOT_VIEW_TOP, PLOT_NVIEWS };
 
 struct plot_spec {
@@ -52,8 +52,8 @@ struct plot_spec {
 	struct plot_series series[PLOT_MAXSERIES];
 	char note[160];                         /* an extra key line in panel 0 */
 	int three_d;
-	enum plot_view view;                    /* issue 14: 3-D: from where it is seen */
-	int title_cols;                         /* issue 14: the title broken into rows this wide (0: one) */
+	enum plot_view view;                    /* 3-D: from where it is seen */
+	int title_cols;                         /* the title broken into rows this wide (0: one) */
 	int key_below;                          /* the key under the plot, not beside it (a narrow text chart) */
 	int text_rows;                          /* a chart in the terminal: its rows, for tics that fit (0: none) */
 };
@@ -71,7 +71,7 @@ struct plot_target {
 	enum plot_dest dest;
 	const char *file;      /* PLOT_FILE */
 	int width, height;     /* pixels (characters on the terminal); 0: default */
-	int term_cols, term_rows; /* issue 14: a terminal chart's size when none is given (the dashboard's
+	int term_cols, term_rows; /* a terminal chart's size when none is given (the dashboard's
 	                           * panel); 0: the terminal's */
 	volatile sig_atomic_t *interrupted; /* set by Ctrl-C (the session's flag): gnuplot is stopped; or NULL */
 };
@@ -81,7 +81,7 @@ struct plot_done {
 	const char *dest;      /* "file", "window" or "terminal" */
 	int width, height;
 	char *text;            /* the terminal chart (dumb text or sixel), heap; or NULL */
-	char instead[200];     /* issue 14: why a window became a chart in the terminal, or "" */
+	char instead[200];     /* why a window became a chart in the terminal, or "" */
 	int no_gnuplot;        /* plot_draw failed because gnuplot is not on PATH */
 };
 

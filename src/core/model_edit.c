@@ -52,7 +52,7 @@ enum ks_status model_set_point(const struct vehicle *v, int target, const char *
 	return KS_OK;
 }
 
-/* ---- the elastic parts (issue 11) ---------------------------------------- */
+/* ---- the elastic parts: tyres, bushings, anti-roll bars ------------------ */
 
 static enum ks_status commit_checked(struct vehicle *next, struct vehicle *out, struct ks_err *err)
 {

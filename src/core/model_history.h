@@ -10,7 +10,7 @@ struct model_snapshot {
 	struct vehicle veh;
 	char path[1024];       /* the file the vehicle came from */
 	char what[120];        /* what the change did, for messages */
-	unsigned long gen;     /* issue 14: the generation of veh (model.gen) */
+	unsigned long gen;     /* the generation of veh (model.gen), brought back by undo and redo */
 };
 
 /* The history (undo and redo together) holds at most this many bytes of
@@ -26,10 +26,10 @@ struct model {
 	struct model_snapshot *undo, *redo;
 	int nundo, nredo, capundo, capredo;
 	int dropped;           /* the oldest steps the last change dropped, or 0 */
-	/* issue 14: every state of veh a change makes has a generation of its
+	/* every state of veh a change makes has a generation of its
 	 * own (undo and redo bring theirs back); saved is the one the file
 	 * holds (load, save), so the model differs from its file while gen !=
-	 * saved */
+	 * saved, and undoing back to the saved state makes it unmodified again */
 	unsigned long gen, saved, ngens;
 };
 
@@ -41,7 +41,7 @@ enum ks_status model_commit(struct model *m, const struct vehicle *next, const c
 /* 0 and the description of what was undone/redone, or -1 if nothing to do. */
 int model_undo(struct model *m, char *what, size_t n);
 int model_redo(struct model *m, char *what, size_t n);
-/* issue 14: the file (path) now holds the model as it is (after load or
+/* the file (path) now holds the model as it is (after load or
  * save); 1 while the model differs from its file. */
 void model_mark_saved(struct model *m);
 int  model_modified(const struct model *m);

@@ -1,5 +1,6 @@
 /* parallel.h - items 0 .. n-1 of a study on several POSIX threads, with
- * the results in item order whatever the thread count (issue 13).
+ * the results in item order whatever the thread count, so that a study's
+ * rows and figures are the same on one thread or many.
  *
  * Each item is independent: job(ctx, i, worker) computes item i into the
  * caller's arrays (worker 0 .. nthreads-1 names the thread's own scratch).

@@ -1,4 +1,4 @@
-/* study.h - what sens, mc and doe share (issue 13): hardpoint coordinates
+/* study.h - what sens, mc and doe share: hardpoint coordinates
  * to move, a vehicle with them moved, the random deviations of a Monte
  * Carlo sample, and the statistics of a column of results.
  *

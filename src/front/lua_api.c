@@ -575,7 +575,7 @@ static int l_quit(lua_State *L);
 /* kinestat.shard(): K and N of kinestat --shard K/N (1, 1 without it);
  * kinestat.shard(COUNT): the first and last (1-based, inclusive) of this
  * shard's contiguous share of COUNT items, as mc and doe share theirs
- * (first > last when the share is empty) - issue 13 */
+ * (first > last when the share is empty) */
 static int l_shard(lua_State *L)
 {
 	int k = live->shard_n > 0 ? live->shard_k : 1, n = live->shard_n > 0 ? live->shard_n : 1;
@@ -841,7 +841,7 @@ static int l_quit(lua_State *L)
 
 /* The Lua state is made when a Lua line, a study or a script first needs
  * it: a run of commands alone (kinestat -e 'corner 3.0') never pays for
- * it (issue 13: a tenth of such a run's instructions). */
+ * it (making it is a tenth of such a run's instructions). */
 static lua_State *state(void)
 {
 	lua_State *L;
@@ -920,7 +920,7 @@ static int leading_word(const char *p, char word[32])
 	return k;
 }
 
-/* issue 14: a line that is one name, no command and no Lua value ("cornr",
+/* a line that is one name, no command and no Lua value ("cornr",
  * "analyze" mistyped): the name into word (32 bytes), else 0 */
 static int bare_name(const char *chunk, char *word)
 {
@@ -980,7 +980,7 @@ int lapi_run_line(const char *chunk)
 			char word[32];
 			int k = leading_word(chunk, word), pushed = 1;
 			/* "cornr 3": a word, a space, and no Lua: a mistyped command
-			 * (issue 14: said as such, once; Lua's complaint only when no
+			 * (said as such, once; Lua's complaint only when no
 			 * command comes close) */
 			if (k > 0 && k < 31 && chunk[k] == ' ') {
 				struct ks_err e;

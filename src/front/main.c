@@ -138,7 +138,8 @@ static int load_vehicle(struct session *s, const char *path)
 	return 0;
 }
 
-/* --shard K/N (issue 13): 1 <= K <= N */
+/* --shard K/N: mc and doe solve the K-th of N contiguous shares (a
+ * study split over processes or machines); 1 <= K <= N */
 static int parse_shard(const char *w, struct session *s)
 {
 	char *end;
@@ -235,7 +236,7 @@ int main(int argc, char **argv)
 		status = 1;
 		goto out;
 	}
-	/* the tests' hook (README: the tests' hooks): a run interrupted at a
+	/* the tests' hook (man/guide/contributing.md, the tests' hooks): a run interrupted at a
 	 * known step; armed after the vehicle given on the command line has
 	 * loaded, where no Ctrl-C is handled yet, for the runs of the -e
 	 * lines, the study or the workbench, each under its SIGINT handler */
@@ -244,7 +245,7 @@ int main(int argc, char **argv)
 		status = run_lines(&s, cmds, ncmds, o.json);
 	/* quit (an -e command) ends the session: no study, no workbench after it */
 	if (!status && !s.quit && script) {
-		char found[1024]; /* a shipped script or lesson by name (issue 14, datadir.h) */
+		char found[1024]; /* a shipped script or lesson by name (datadir.h) */
 		status = run_study(&s, ks_find_file(script, KS_FIND_SCRIPT, found, sizeof found), sargc, sargv);
 	}
 	if (!status && !s.quit && !ncmds && !script)

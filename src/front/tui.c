@@ -600,7 +600,7 @@ static double num_at(const struct rec *r, const char *a, const char *b, const ch
 	return r ? rec_get_num(r, key, NAN) : NAN;
 }
 
-/* issue 10's geometry record: the selected corner's wheel angles */
+/* geometry's record: the selected corner's wheel angles */
 static int have_geometry(void)
 {
 	return dash.rec.geo && isfinite(num_at(dash.rec.geo, "corners", ks_corner_names[sel_corner()], "camber_deg"));
@@ -638,8 +638,8 @@ static void draw_geometry(const struct panel *p)
 		num_at(dash.rec.bgeo, "axles", axle, "roll_centre_height_mm"), "mm", 2);
 }
 
-/* issue 11's records: the roll stiffness of each axle (analyze AY) and the
- * wheel loads (the last corner's) */
+/* the roll-stiffness records: the roll stiffness of each axle (analyze AY)
+ * and the wheel loads (the last corner's) */
 static int have_axles(void)
 {
 	return dash.rec.ana && isfinite(num_at(dash.rec.ana, "axles", ks_axle_names[0], "roll_stiffness_Nm_per_deg"));

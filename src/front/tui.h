@@ -56,10 +56,11 @@ void tui_cmdline(const char *prompt, const char *line, int point);
 long tui_cmdline_work(void);
 /* Scroll the output panel by pages of screen rows (< 0 up, > 0 down). */
 void tui_scroll(int pages);
-/* issue 14: the next page of panels (F2), when they take more than one */
+/* the next page of panels (F2), when they take more than one */
 void tui_next_page(void);
-/* issue 14: during a long command, redraw at the new size if the terminal
- * was resized (the progress hook calls it); 1 if it was */
+/* during a long command, redraw at the new size if the terminal was
+ * resized (the progress hook calls it, so the screen is never left
+ * garbled until the command ends); 1 if it was */
 int  tui_check_resize(void);
 
 #endif

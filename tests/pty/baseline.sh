@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/pty/baseline.sh - issue 14: after `baseline` the dashboard shows each
+# tests/pty/baseline.sh - after `baseline` the dashboard shows each
 # figure's change since it (the Δ columns): how far each hardpoint moved, dK,
 # the roll stiffness of each axle and its share, the wheel loads, the wheel
 # geometry; and the roll stiffness/wheel loads panel's own figures.

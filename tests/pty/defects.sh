@@ -1,22 +1,22 @@
 #!/bin/sh
 # tests/pty/defects.sh - the dashboard's defects, through tmux:
-#   defect 20: a long line pasted into the command line costs its length,
-#              not its square (3,000 characters once took a minute, and
-#              each key of a paste measured the whole line: 20,000 took
-#              4.4 s, 1 MB hours);
-#   defect 21: a fatal signal that nothing handled (SIGPIPE from a Lua
-#              io.popen, SIGXCPU, SIGUSR1, and every other signal whose
-#              default ends the process, the real-time ones too) gives the
-#              terminal back first, on the dashboard and at the plain
-#              prompt (--plain);
-#   defect 22: below 24 rows the panels stop at their last row, above the
-#              output panel.
+#   - a long line pasted into the command line costs its length, not its
+#     square (3,000 characters once took a minute, and each key of a paste
+#     measured the whole line: 20,000 took 4.4 s, 1 MB hours);
+#   - a fatal signal that nothing handled (SIGPIPE from a Lua io.popen,
+#     SIGXCPU, SIGUSR1, and every other signal whose default ends the
+#     process, the real-time ones too) gives the terminal back first, on the
+#     dashboard and at the plain prompt (--plain);
+#   - below 24 rows the panels stop at their last row, above the output
+#     panel.
+# Each failure message starts with its check's name: pasted line, fatal
+# signal, short terminal.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 need tmux
 . tests/tmux.sh
 
-# ---- defect 20: a pasted line costs its length, not its square -----------
+# ---- a pasted line costs its length, not its square -----------------------
 # The command line's drawing counts the characters it measures
 # (KINESTAT_TIMING's cmdline_chars_measured): each key of a paste looks at
 # what fits on the 120-column pane, whatever the line's length, so a line
@@ -25,14 +25,14 @@ need tmux
 # paste N: a Lua line of N x's pasted and run; its count in $tmp/paste$N.n
 paste() {
   start "paste$1" KINESTAT_TIMING="$tmp/paste$1.timing"
-  wait_for 'kinestat> *$' "defect 20: the prompt"
+  wait_for 'kinestat> *$' "pasted line: the prompt"
   long=$(awk -v n="$1" 'BEGIN { for (i = 0; i < n; i++) printf "x" }')
   keys -l "n = #\"$long\" -- end of paste"
   wait_cmdline 'xxxxx" -- end of paste *$'
   keys Enter
-  wait_for 'Lua: done' "defect 20: the pasted line, run"
+  wait_for 'Lua: done' "pasted line: the pasted line, run"
   keys 'print(n .. "=len")' Enter
-  wait_for "^$1=len *\$" "defect 20: the pasted line's length"
+  wait_for "^$1=len *\$" "pasted line: the pasted line's length"
   keys 'quit' Enter
   ended "paste$1" 0
   sed -n 's/^cmdline_chars_measured //p' "$tmp/paste$1.timing" > "$tmp/paste$1.n"
@@ -41,15 +41,15 @@ paste 2000
 paste 8000
 short=$(cat "$tmp/paste2000.n") long=$(cat "$tmp/paste8000.n")
 if [ -z "$short" ] || [ -z "$long" ] || [ "$short" -lt 2000 ]; then
-  fail "defect 20: no count of the command line's work: '$short' '$long'"
+  fail "pasted line: no count of the command line's work: '$short' '$long'"
 elif [ $((long * 10)) -gt $((short * 45)) ]; then
-  fail "defect 20: 4 x the line, $((long * 10 / short))/10 x the work ($short, $long characters measured)"
+  fail "pasted line: 4 x the line, $((long * 10 / short))/10 x the work ($short, $long characters measured)"
 fi
 
-# ---- defect 21: fatal signals restore the terminal -------------------------
+# ---- fatal signals restore the terminal ------------------------------------
 for sig in PIPE XCPU USR1; do
   start "sig$sig"
-  wait_for 'kinestat> *$' "defect 21: the prompt"
+  wait_for 'kinestat> *$' "fatal signal: the prompt"
   wait_file "$tmp/sig$sig.pid"
   if [ $sig = PIPE ]; then   # from the workbench's own Lua: a pipe nobody reads
     # (4 MB to a reader that reads nothing and ends: once the pipe is full
@@ -68,7 +68,7 @@ done
 # killed NAME N: the workbench (started with $args) sent signal N at its prompt
 killed() {
   start "$1"
-  wait_for 'kinestat> *$' "defect 21: the prompt ($1)"
+  wait_for 'kinestat> *$' "fatal signal: the prompt ($1)"
   wait_file "$tmp/$1.pid"
   kill -"$2" "$(cat "$tmp/$1.pid")"
   ended "$1" $(($2 + 128))
@@ -78,25 +78,25 @@ for n in 1 3 4 5 6 7 8 12 14 16 25 26 27 29 30 31 34 35 50 64; do killed "sig$n"
 args="--plain"
 for n in 1 10 15 34; do killed "plain$n" "$n"; done
 start plainPIPE
-wait_for 'kinestat> *$' "defect 21: the plain prompt (SIGPIPE)"
+wait_for 'kinestat> *$' "fatal signal: the plain prompt (SIGPIPE)"
 keys 'local p = io.popen("true", "w"); for i = 1, 64 do p:write(("x"):rep(65536)) end; p:flush()' Enter
 ended plainPIPE 141
 args=""
 
-# ---- defect 22: short terminals ---------------------------------------------
+# ---- short terminals --------------------------------------------------------
 start short
-wait_for 'kinestat> *$' "defect 22: the prompt"
+wait_for 'kinestat> *$' "short terminal: the prompt"
 keys 'print("line of output")' Enter
-wait_for '^line of output' "defect 22: the output"
+wait_for '^line of output' "short terminal: the output"
 for rows in 20 14 12 10 8; do
   T resize-window -t ks -x 120 -y $rows
-  wait_for "\\| 120x$rows \\|" "defect 22: the status bar at $rows rows"
+  wait_for "\\| 120x$rows \\|" "short terminal: the status bar at $rows rows"
   # the panels' rows end where the output panel's rule starts: no corner
   # row below it
   screen > "$tmp/short"
   awk '/^-- output/ { below = 1; next } below && /(FL|FR|RL|RR) +30\.000|corner +ks N\/mm|hardpoints:|point \(mm\)/ { print; bad = 1 } END { exit bad }' "$tmp/short" \
-    || { fail "defect 22: at $rows rows a panel draws over the output:"; sed 's/^/     | /' "$tmp/short"; }
-  grep -q '^-- output' "$tmp/short" || { fail "defect 22: no output panel at $rows rows"; sed 's/^/     | /' "$tmp/short"; }
+    || { fail "short terminal: at $rows rows a panel draws over the output:"; sed 's/^/     | /' "$tmp/short"; }
+  grep -q '^-- output' "$tmp/short" || { fail "short terminal: no output panel at $rows rows"; sed 's/^/     | /' "$tmp/short"; }
 done
 keys 'quit' Enter
 ended short 0

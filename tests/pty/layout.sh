@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/pty/layout.sh - issue 14: the dashboard at 80x24, 100x30 and 200x60
+# tests/pty/layout.sh - the dashboard at 80x24, 100x30 and 200x60
 # (and RL's fifteen hardpoints at each): no panel overlaps another, checked
 # from the captured screen cell by cell against the rectangles the
 # dashboard reports (KINESTAT_LAYOUT): the rectangles are disjoint and on
