@@ -12,7 +12,7 @@ int main(void)
 {
 	static struct vehicle v;
 	static struct opt_roll_result rr;
-	static const double readme_K[KS_NAXLES] = { 29.19, 32.87 };
+	static const double table6_K[KS_NAXLES] = { 29.19, 32.87 }; /* the paper's Table 6, K after (N/mm) */
 	struct ks_err err;
 	int use[KS_NAXLES] = { 1, 1 };
 	double t0, t;
@@ -39,7 +39,8 @@ int main(void)
 		}
 		t = (bench_now() - t0) / n;
 		snprintf(name, sizeof name, "opt strut %s: %d evals, K %.3f%s", ks_axle_names[a], r.evaluations,
-			r.a.K_after, fabs(r.a.K_after - readme_K[a]) <= 0.01 ? " (as the README)" : " (NOT as the README)");
+			r.a.K_after, fabs(r.a.K_after - table6_K[a]) <= 0.01 ?
+			" (as man/guide/optimisation.md)" : " (NOT as man/guide/optimisation.md)");
 		bench_report(name, t * 1e3, "ms", "20 ms");
 		snprintf(name, sizeof name, "opt strut %s, fastest of %d", ks_axle_names[a], n);
 		bench_report(name, tmin * 1e3, "ms", "20 ms");

@@ -1,5 +1,5 @@
 /* chrono.h - Project Chrono (Chrono::Vehicle) suspension files in, kinestat
- * corners out (README: Importing from Project Chrono).
+ * corners out (man/guide/chrono.md).
  *
  * Chrono keeps a suspension as a JSON template in metres, in the ISO frame
  * of the suspension subsystem, the left side given (the right mirrored).
@@ -16,7 +16,7 @@
  *                   Location Upright = the strut's lower point N1 (Chrono's
  *                   strut: a cylindrical joint on the upright along the
  *                   spring's points, a universal joint on the chassis: the
- *                   strut chain of README: MacPherson struts)
+ *                   strut chain of man/guide/macpherson.md)
  *   MultiLink       "Upper Arm" Upright-Chassis Back N4-N5 and Upright-
  *                   Chassis Front N6-N7 (one ball joint N4 = N6); "Tierod"
  *                   N8-N9 (the layout's steering link); "Lateral" N10-N11;
@@ -40,8 +40,8 @@
  * circle of that radius.  A template given none takes the radius of the
  * axle it replaces when that vehicle states one (the corner's tyre_radius
  * or wheel_center, or the vehicle's tyre_radius: a radius that is only
- * README: Wheel geometry's default is not one); a vehicle file, a vehicle of its own,
- * always needs it given.
+ * the default, 300 mm (man/guide/geometry.md), is not one); a vehicle
+ * file, a vehicle of its own, always needs it given.
  *
  * Placement.  A template replaces one axle of a vehicle: its wheel centre
  * keeps the x of the wheel centre of the axle it replaces (that corner's

@@ -1,4 +1,4 @@
-/* antiroll.h - one end of an anti-roll bar (README: Anti-roll bars, tyres and bushings, paper Appendix 1).
+/* antiroll.h - one end of an anti-roll bar (man/guide/rollstiff.md, paper Appendix 1).
  *
  * The bar of an axle is a torsion bar along Y.  Its left arm turns about the
  * line through `pivot` parallel to Y (fixed in the body) by the angle theta

@@ -1,4 +1,4 @@
-/* compliance.h - the wheel carrier's compliance in its bushings (README: Anti-roll bars, tyres and bushings,
+/* compliance.h - the wheel carrier's compliance in its bushings (man/guide/rollstiff.md,
  * paper Appendix 1).
  *
  * Each of a corner's five constraint lines s_i (the links: a rod's line, an
@@ -16,7 +16,7 @@
  * contact point towards the vehicle's centreline, the body held, reported
  * as toe (deg/kN, + toe-in), camber (deg/kN, + top outboard) and the contact
  * point's lateral motion (mm/kN, + towards the centreline), toe and camber
- * of the spin axis spindle -> wheel_center as in README: Wheel geometry. */
+ * of the spin axis spindle -> wheel_center as in man/guide/geometry.md. */
 #ifndef KS_COMPLIANCE_H
 #define KS_COMPLIANCE_H
 

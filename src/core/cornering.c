@@ -114,7 +114,7 @@ static void wheel_forces(const struct vehicle *v, const struct vehicle_kin *k, e
  * with a rack travel): the solvers start from the rest configuration
  * (veh_config_rest: the body in its design pose, each steered wheel held by
  * the road), every closure keeps the rack offset (susp_place), and the
- * paper's contact point, a point of the carrier (README: Steady-state cornering), becomes the
+ * paper's contact point, a point of the carrier (man/guide/cornering.md), becomes the
  * carrier's point at the steered wheel's contact point at rest (susp_wheel);
  * the strut lengths of the design stay the springs' free lengths, so the
  * steering's jacking loads the springs. */

@@ -39,7 +39,7 @@ struct corn_state {          /* one configuration of the iteration */
 	double dl[KS_NCORNERS];    /* virtual-spring length changes so far (sum of r_Hi.D_r), mm */
 	double force[KS_NCORNERS]; /* strut forces ks (l0 - l), N */
 	double strut_dl[KS_NCORNERS]; /* strut length changes l - l0, mm */
-	/* beyond the paper (README: Anti-roll bars, tyres and bushings) */
+	/* beyond the paper (man/guide/rollstiff.md) */
 	double tyre_dz[KS_NCORNERS];  /* tyre deflections, mm (+ compressed: P below z = 0); 0 for a rigid tyre */
 	double bar_twist[KS_NAXLES];  /* each bar's twist theta_L - theta_R, rad (0 without a bar) */
 	double bar_torque[KS_NAXLES]; /* kt times the twist, N mm */
@@ -77,7 +77,7 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
  * for virtual heave, roll and pitch, all derivatives by central differences
  * of positions (no Jacobian of the paper's method is used).
  *
- * The bars and tyres (README: Anti-roll bars, tyres and bushings) in both solvers: a bar stores
+ * The bars and tyres (man/guide/rollstiff.md) in both solvers: a bar stores
  * 1/2 kt (theta_L - theta_R)^2 with its arms' exact angles (antiroll.h); a
  * tyre of rate Kt lets its contact point sink to z = -dz and carries Kt dz.
  * corn_solve adds each bar's force f_b (r_b.S_H)/(r_H.S_H) to the wheel's

@@ -1,4 +1,4 @@
-/* geometry.h - wheel geometry of a configuration (README: Wheel geometry): camber, toe,
+/* geometry.h - wheel geometry of a configuration (man/guide/geometry.md): camber, toe,
  * the kingpin (caster, KPI, scrub radius, trail, kingpin offset), the
  * carrier's instant centres, the kinematic roll centre, and their rates per
  * mm of wheel travel from S_H.
@@ -9,7 +9,7 @@
  * ground.  The contact point P is the wheel's own contact with the road
  * (susp_wheel: the file's contact point in the design position, moved as
  * the lowest point of the wheel circle moves); e = sign(W_y) of the
- * design (+1 on the left).  Definitions and signs (README: Wheel geometry, ISO 8855):
+ * design (+1 on the left).  Definitions and signs (man/guide/geometry.md, ISO 8855):
  *   camber   asin(-a_z), + top of the wheel outboard
  *   toe      atan2(a_x, |a_y|), + toe-in
  *   caster   atan2(-k_x, k_z), + top of the axis rearward
@@ -47,7 +47,7 @@ struct geo_corner {
 	/* the wheel */
 	vec3 W, a, P;           /* centre, spin axis (unit, outboard), contact point */
 	double tyre_radius;     /* mm, W_z - P_z of the design */
-	int W_given, S_given;   /* the file gave wheel_center / spindle (else the defaults of README: Wheel geometry) */
+	int W_given, S_given;   /* the file gave wheel_center / spindle (else the defaults of man/guide/geometry.md) */
 	double camber, toe;     /* rad */
 	double wheel_travel;    /* mm: the wheel centre's height relative to the body minus the design's */
 	/* the kingpin */
@@ -67,7 +67,7 @@ struct geo_corner {
 	int fv_finite, sv_finite; /* 0: the centre is at infinity (parallel motion) */
 	vec3 fv_ic, sv_ic;      /* (0 when at infinity) */
 	double fvsa, svsa;      /* swing-arm lengths, mm: e (P_y - IC_y), + IC inboard; IC_x - P_x, + IC ahead */
-	/* the spring (README: the paper's numerical example, README: Wheel geometry, the spring on the lower arm),
+	/* the spring (man/guide/paper-example.md; man/guide/geometry.md, a spring on an arm),
 	 * r_H through P, the wheel's contact in this position (CONTACT_WHEEL; the file's contact point in the design
 	 * position, as analyze's) */
 	double motion_ratio, K;
@@ -79,9 +79,10 @@ struct geo_axle {
 	 * each contact point normal to its velocity (P_rate) meet.  By Kennedy's
 	 * theorem it is the body's instant centre relative to the ground, so an
 	 * asymmetric axle (steered, rolled) gives it off the centreline; for a
-	 * symmetric axle it lies on y = 0, the vertical of README: Wheel geometry through the axle's
-	 * middle.  Lines that coincide (both the ground line) give it on the
-	 * ground at the middle; parallel lines fail (at infinity). */
+	 * symmetric axle it lies on y = 0, the vertical through the axle's
+	 * middle (man/guide/geometry.md).  Lines that coincide (both the ground
+	 * line) give it on the ground at the middle; parallel lines fail (at
+	 * infinity). */
 	vec3 rc;                /* x: the mean of the contact points' */
 	double rc_height;       /* mm above the ground line through the two contact points */
 	double rc_lateral;      /* mm: rc_y minus the axle middle's y (+ left) */

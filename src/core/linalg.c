@@ -568,7 +568,7 @@ void LAPACKE_xerbla(const char *name, lapack_int info)
  * routines kinestat calls need (dgesvd joins its two one-letter job options
  * for ILAENV).  Defined here, it keeps that library out of the program: the
  * library's initialisation of its I/O units, at every start, cost a process
- * 16 page faults and a tenth of its time (README, Speed). */
+ * 16 page faults and a tenth of its time (man/guide/speed.md). */
 void _gfortran_concat_string(size_t destlen, char *dest, size_t len1, const char *s1, size_t len2,
 		const char *s2);
 

@@ -37,7 +37,7 @@ const char *ks_corner_label(int corner);
 #define KS_NLOAD_MODELS 2
 extern const char *const ks_load_model_names[KS_NLOAD_MODELS]; /* "paper", "linkage" */
 
-/* The elastic parts of a corner (README: Anti-roll bars, tyres and bushings) that set names after an axle or a
+/* The elastic parts of a corner (man/guide/rollstiff.md) that set names after an axle or a
  * corner, as "front.tyre_rate" names a hardpoint: a rate (one number) or a
  * point of the anti-roll bar's end (three).  "bushings" takes the link's
  * body joint after a dot ("RL.bushings.N7"): ks_part_find gives it in *key. */

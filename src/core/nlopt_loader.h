@@ -2,7 +2,7 @@
  *
  * The library is opened (dlopen) at the first call, not at every start: a
  * process that optimises nothing, as most batch runs, does not pay for
- * loading it (a fifth of a millisecond; README, Speed). */
+ * loading it (a fifth of a millisecond; man/guide/speed.md). */
 #ifndef KS_NLOPT_LOADER_H
 #define KS_NLOPT_LOADER_H
 

@@ -13,7 +13,7 @@
  *     dg/dN3 = P u / L,       dg/dN1 = -P u / L + s x w,
  *
  * so dK = 2 ks g / (r_H . S_H)^2 dg.  With the strut on the lower arm
- * (spring_on = "lower_arm", README: Wheel geometry, the spring on the lower arm) N1 moves with the arm, which turns
+ * (spring_on = "lower_arm", man/guide/geometry.md, a spring on an arm) N1 moves with the arm, which turns
  * about its pivot axis (through B along e) at the rate r that keeps its ball
  * joint with the carrier; the strut's rate of lengthening is then
  * s . (v_N3 - v_N1) = s . (dv + dw x N1) with the twist of the body
@@ -21,7 +21,7 @@
  * S_H in u and in the gradient above (r does not depend on N1).
  *
  * A strut that constrains the carrier (a MacPherson: the strut chain of
- * README: MacPherson struts, layout strut_chain >= 0) is different: its two wrenches pass
+ * man/guide/macpherson.md, layout strut_chain >= 0) is different: its two wrenches pass
  * through N3 normal to the axis N1 -> N3, so S_H itself moves with the
  * mounts.  There K(N1, N3) is recomputed from the full kinematics of the
  * corner at every evaluation: S_H = B c, B a basis of the twists reciprocal

@@ -1,5 +1,5 @@
 /* roll_report.h - what a ride-and-handling engineer reads off one analysis
- * (README: Anti-roll bars, tyres and bushings), in one struct for the command layer: the roll stiffness split
+ * (man/guide/rollstiff.md), in one struct for the command layer: the roll stiffness split
  * (roll_stiffness.h), the wheel loads and load transfer (wheel_loads.h),
  * each bar's twist and torque and each tyre's deflection, from either the
  * paper's linear step (analyze) or the cornering equilibrium (corner). */

@@ -1,5 +1,5 @@
 /* roll_stiffness.h - the roll stiffness of each axle and its split into the
- * struts, the anti-roll bar and the tyres, and the roll gradient (README: Anti-roll bars, tyres and bushings).
+ * struts, the anti-roll bar and the tyres, and the roll gradient (man/guide/rollstiff.md).
  *
  * An axle's roll stiffness is the moment about the X axis per radian of
  * body roll when its wheels move by y_i phi (y_i the contact points' Y), in

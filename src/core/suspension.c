@@ -58,7 +58,7 @@ static const struct susp_layout layouts[] = {
 		.optional = { [8] = 1, [9] = 1 }, .wheel_center = 8, .spindle = 9,
 		/* lower arm N8 | N91-N92, tie rod N6-N7, and the strut: its tube
 		 * fixed to the carrier along N1 -> N3, its rod in the top mount N3
-		 * (README: MacPherson struts) */
+		 * (man/guide/macpherson.md) */
 		.nchains = 3,
 		.chain = { { CHAIN_ARM, 5, 6, 7 }, { CHAIN_ROD, 3, 4, 0 }, { CHAIN_SLIDER, 1, 2, 0 } },
 		.strut = { 1, 2 }, .strut_chain = 2,

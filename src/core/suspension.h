@@ -13,7 +13,7 @@
 
 /* The corner types are the rows of the layout table (suspension.c); these
  * name the built-in rows: double wishbone and multi-link (paper Tables 2, 3),
- * MacPherson strut (README: MacPherson struts).  susp_nkinds() counts them all. */
+ * MacPherson strut (man/guide/macpherson.md).  susp_nkinds() counts them all. */
 enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON };
 
 #define SUSP_MAXPTS 16  /* the contact point, the joints and the wheel's points */
@@ -99,7 +99,7 @@ extern const char *const susp_spring_mounts[SPRING_NMOUNTS]; /* "carrier", "lowe
 
 #define SUSP_TYRE_RADIUS 300.0 /* mm: the tyre radius when a file gives none */
 
-/* One end of an axle's anti-roll bar (README: Anti-roll bars, tyres and bushings), as its corner gives it: a
+/* One end of an axle's anti-roll bar (man/guide/rollstiff.md), as its corner gives it: a
  * torsion bar along Y, its arm turning about the line through `pivot`
  * parallel to Y (a body point), the arm's end `arm` tied by an SS drop link
  * to `link`, a point of the wheel carrier or of the lower arm.  Both ends of
@@ -122,7 +122,7 @@ struct corner {
 	int spring_off;   /* 1: the spring carries no load (rate 0) */
 	enum spring_mount spring_on;
 	double tyre_radius; /* mm; 0: not given for this corner */
-	/* beyond the paper (README: Anti-roll bars, tyres and bushings): the elastic parts of a real corner */
+	/* beyond the paper (man/guide/rollstiff.md): the elastic parts of a real corner */
 	double tyre_rate;   /* N/mm, vertical, in series with the suspension; 0: a rigid tyre (the paper) */
 	double bushing[SUSP_NWRENCH]; /* N/mm along each constraint line (compliance.h); 0: not given */
 	int bushing_each;   /* 1: given link by link (bushings = {...}), 0: one rate for all (bushing = ...) */
@@ -173,7 +173,7 @@ struct corner_kin {
 	double strut_rate; /* the strut's rate of lengthening under S_H (r_s.S_H on the carrier) */
 };
 
-/* The wheel in a configuration (README: Wheel geometry): the centre W, the
+/* The wheel in a configuration (man/guide/geometry.md): the centre W, the
  * spin axis a (unit, spindle -> W, outboard) and the contact point P.
  *
  * The wheel circle is the circle of radius R = susp_tyre_radius (W_z - P_z
@@ -288,7 +288,7 @@ enum ks_status susp_close_ground(const struct corner *c, const struct pose *body
 /* What fixes the corner's one degree of freedom in an exact closure: one
  * height held at a given value. */
 enum susp_hold {
-	HOLD_CONTACT,      /* z of the paper's contact point pt[0], a point of the carrier (README: Steady-state cornering) */
+	HOLD_CONTACT,      /* z of the paper's contact point pt[0], a point of the carrier (man/guide/cornering.md) */
 	HOLD_WHEEL_CENTRE, /* the wheel centre's height relative to the body: (body^-1 W)_z (travel) */
 	HOLD_WHEEL_CIRCLE, /* z of the wheel's contact point P (susp_wheel), which moves as the lowest point of the wheel
 	                    * circle moves (steering) */

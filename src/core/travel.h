@@ -1,4 +1,4 @@
-/* travel.h - wheel travel of an axle with exact closure (README: Wheel geometry).
+/* travel.h - wheel travel of an axle with exact closure (man/guide/geometry.md).
  *
  * Wheel travel is the wheel centre's displacement along the body's z
  * relative to the body, + bump, from the design position.  An axle travels

@@ -48,7 +48,7 @@ struct vehicle_kin {
 	screw6 Jrp[3];         /* columns R_H1..R_H3 in span{S3,S4,S5}, |w| = 1 */
 	double rR[3];          /* r_Hi . R_Hi */
 	double Kmat[3][3];     /* stiffness matrix (eq. 32); with bars and tyres T^T Ktot T, T = [I; n^T] */
-	/* beyond the paper (README: Anti-roll bars, tyres and bushings, vehicle_springs.c): the four virtual springs
+	/* beyond the paper (man/guide/rollstiff.md, vehicle_springs.c): the four virtual springs
 	 * FL FR RL RR with the anti-roll bars between the two of an axle, in
 	 * series with the tyres */
 	int elastic;           /* 1: a bar or a tyre rate is given (else Ks = diag K, Ktot = Ks) */
@@ -68,7 +68,7 @@ struct kinestatic {
 	vec3 axis_dir, axis_point; /* instantaneous screw axis S_r */
 	double axis_pitch;
 	int axis_kind;         /* 0 rotation, 1 translation, -1 none */
-	/* beyond the paper (README: Anti-roll bars, tyres and bushings) */
+	/* beyond the paper (man/guide/rollstiff.md) */
 	double force[4];       /* change of each wheel's vertical load, N: -(Ktot dl)_i (+ more load) */
 	double tyre_dz[4];     /* change of each tyre's deflection, mm (+ compressed; 0 for a rigid tyre) */
 	double bar_twist[KS_NAXLES];  /* each bar's twist theta_L - theta_R, rad */

@@ -1,5 +1,5 @@
 /* vehicle_springs.c - the four virtual springs with the anti-roll bars and
- * the tyres (README: Anti-roll bars, tyres and bushings): their 4x4 stiffness, its series form and the reduced
+ * the tyres (man/guide/rollstiff.md): their 4x4 stiffness, its series form and the reduced
  * 3x3 matrix of the paper's linear kinestatics (vehicle.h).
  *
  * The virtual spring i has the length change dl_i = r_Hi.D_r (the body

@@ -1,6 +1,6 @@
 /* wheel_loads.h - the wheels' vertical loads: static ones from the mass and
  * the CG (g = 9.81 m/s^2), their change in cornering, the lateral load
- * transfer of each axle and lift-off (README: Anti-roll bars, tyres and bushings).
+ * transfer of each axle and lift-off (man/guide/rollstiff.md).
  *
  * Static loads: the axles share m g by the lever rule along X (the design
  * contact points' mean x per axle), each axle's load is shared by its two

@@ -35,7 +35,7 @@ long fe_test_env(const char *name);
 /* A command's progress (session_progress) at the pace a person can read:
  * shown through show() once a run has taken 0.3 s, then every 0.05 s; the
  * end (what NULL) shows "done" if anything was shown.  For the tests
- * (README: the tests' hooks), from the environment:
+ * (man/guide/contributing.md, the tests' hooks), from the environment:
  * KINESTAT_TEST_PROGRESS_MS=N shows it after N ms and then every N ms (0:
  * at every poll); KINESTAT_TEST_STOP_AT=K stops the process (SIGSTOP) at
  * the K-th report of a run, once it is shown, for the test to look at the

@@ -49,7 +49,7 @@ for block in sec:gmatch("```text\n(.-)```") do
     local cmd = t[i]:sub(3):gsub("^kinestat ", ks .. " "):gsub(" " .. name:gsub("%.", "%%.") .. "$", " " .. tmp .. "/" .. name)
     compare(t[i], { table.unpack(t, i + 1) }, run(cmd))
   elseif t[1]:match("^%$ head %-1 evil%.lua$") then
-    -- the evil line as the README shows it, its marker moved into tmp
+    -- the evil line as the page shows it, its marker moved into tmp
     local marker = assert(t[2]:match("touch (%S+)'"), "no marker in the evil line")
     local line = t[2]:gsub(marker:gsub("%p", "%%%0"), tmp .. "/marker")
     local f = assert(io.open(tmp .. "/evil.lua", "w"))

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/cli/startup_libs.sh - what a start loads (README Speed): the
+# tests/cli/startup_libs.sh - what a start loads (man/guide/speed.md): the
 # program needs only the C library and libm at start.  Lua, readline,
 # ncurses, json-c and LAPACK are linked in, the Fortran run-time library is
 # not linked at all (its start-up costs page faults: src/core/linalg.c), and
