@@ -337,17 +337,10 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	rec_label(rec_str(r, "design", lhs ? "latin hypercube" : "full factorial"), "design");
 	if (file)
 		rec_label(rec_str(r, "file", file), "design file");
-	rec_label(rec_int(r, "variants", total), "variants asked");
-	study_rec_shard(r, s, first, last, "its variants");
-	rec_label(rec_int(r, "done", done), "variants done");
-	rec_label(rec_int(r, "solved", done - nfailed), "solved");
-	rec_label(rec_int(r, "failed", nfailed), "failed");
-	if (ff.item >= 0 && ff.item < first + done)
-		rec_label(rec_str(r, "first_failure", ff.msg), "first failure");
-	if (stopped) {
-		char t[160];
-		snprintf(t, sizeof t, "after %ld of %ld variants (Ctrl-C): the rows are the finished ones", done, m);
-		rec_label(rec_str(r, "interrupted", t), "interrupted");
+	{
+		struct study_counts C = { "variants", "failed", "the rows are the finished ones", total, first, last,
+			done, nfailed, m, stopped, &ff };
+		study_rec_counts(r, s, &C);
 	}
 	if (lhs)
 		rec_label(rec_int(r, "seed", (long long)J.seed), "seed");

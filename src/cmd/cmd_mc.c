@@ -195,19 +195,10 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 			goto out;
 	}
 	r = rec_obj(NULL, NULL);
-	/* the samples asked, and those done (solved + failed: what the
-	 * statistics are of; fewer after Ctrl-C) */
-	rec_label(rec_int(r, "samples", n), "samples asked");
-	study_rec_shard(r, s, first, last, "its samples");
-	rec_label(rec_int(r, "done", done), "samples done");
-	rec_label(rec_int(r, "solved", solved), "solved");
-	rec_label(rec_int(r, "failed", nfailed), "failed (left out)");
-	if (ff.item >= 0 && ff.item < first + done)
-		rec_label(rec_str(r, "first_failure", ff.msg), "first failure");
-	if (stopped) {
-		char t[160];
-		snprintf(t, sizeof t, "after %ld of %ld samples (Ctrl-C): the statistics are of the finished ones", done, m);
-		rec_label(rec_str(r, "interrupted", t), "interrupted");
+	{
+		struct study_counts C = { "samples", "failed (left out)", "the statistics are of the finished ones", n,
+			first, last, done, nfailed, m, stopped, &ff };
+		study_rec_counts(r, s, &C);
 	}
 	rec_label(rec_num(r, "tol", tol, "mm"), J.dist == STUDY_UNIFORM ? "tolerance (half-width)" :
 		"tolerance (3 sigma)");

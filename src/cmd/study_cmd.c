@@ -156,3 +156,23 @@ void study_rec_shard(struct rec *r, const struct session *s, long first, long la
 	snprintf(t, sizeof t, "%ld..%ld", first + 1, last);
 	rec_label(rec_str(r, "shard_items", t), what);
 }
+
+void study_rec_counts(struct rec *r, const struct session *s, const struct study_counts *c)
+{
+	char t[160];
+	snprintf(t, sizeof t, "%s asked", c->noun);
+	rec_label(rec_int(r, c->noun, c->asked), t);
+	snprintf(t, sizeof t, "its %s", c->noun);
+	study_rec_shard(r, s, c->first, c->last, t);
+	snprintf(t, sizeof t, "%s done", c->noun);
+	rec_label(rec_int(r, "done", c->done), t);
+	rec_label(rec_int(r, "solved", c->done - c->failed), "solved");
+	rec_label(rec_int(r, "failed", c->failed), c->failed_label);
+	if (c->ff->item >= 0 && c->ff->item < c->first + c->done)
+		rec_label(rec_str(r, "first_failure", c->ff->msg), "first failure");
+	if (c->stopped) {
+		snprintf(t, sizeof t, "after %ld of %ld %s (Ctrl-C): %s", c->done, c->of,
+			c->noun, c->kept);
+		rec_label(rec_str(r, "interrupted", t), "interrupted");
+	}
+}

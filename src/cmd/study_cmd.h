@@ -67,5 +67,18 @@ int study_row_failed(const double *q, int nq);
 void study_shard(const struct session *s, long n, long *first, long *last);
 /* the shard and its items ("what") in the record, with a shard */
 void study_rec_shard(struct rec *r, const struct session *s, long first, long last, const char *what);
+/* The counts of a study's record, as mc and doe give them: the items
+ * asked (key "samples" or "variants"), the shard, those done (solved +
+ * failed: what the results are of; fewer after Ctrl-C), the first failure
+ * among the done ones, and with stopped what the kept results are. */
+struct study_counts {
+	const char *noun;         /* "samples", "variants": the key of the items asked */
+	const char *failed_label; /* the table's label of the failed count */
+	const char *kept;         /* after Ctrl-C, what the results are: "the rows are the finished ones" */
+	long asked, first, last, done, failed, of;   /* of: the items this run had to do */
+	int stopped;
+	const struct study_fail *ff;
+};
+void study_rec_counts(struct rec *r, const struct session *s, const struct study_counts *c);
 
 #endif

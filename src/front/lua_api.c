@@ -23,7 +23,7 @@
 
 #define VEHICLE_MT "kinestat.vehicle"
 
-static lua_State *gL;
+static lua_State *study_lua;
 static struct session *live;
 
 struct lvehicle {
@@ -662,8 +662,8 @@ static volatile sig_atomic_t running; /* Lua code is running: Ctrl-C stops it */
 void lapi_interrupt(void)
 {
 	vfile_interrupt(); /* a vehicle file loading (load, kinestat.load) */
-	if (gL && running)
-		lua_sethook(gL, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
+	if (study_lua && running)
+		lua_sethook(study_lua, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
 }
 
 /* as lua.c's: an error object that is not a string is shown by its
@@ -845,8 +845,8 @@ static int l_quit(lua_State *L)
 static lua_State *state(void)
 {
 	lua_State *L;
-	if (gL)
-		return gL;
+	if (study_lua)
+		return study_lua;
 	if (!(L = luaL_newstate())) {
 		fprintf(stderr, "kinestat: cannot start Lua (out of memory)\n");
 		abort();
@@ -867,7 +867,7 @@ static lua_State *state(void)
 		lua_pushcfunction(L, l_json_print);
 		lua_setglobal(L, "print");
 	}
-	gL = L;
+	study_lua = L;
 	return L;
 }
 
@@ -880,9 +880,9 @@ int lapi_init(struct session *s)
 
 void lapi_close(void)
 {
-	if (gL)
-		lua_close(gL);
-	gL = NULL;
+	if (study_lua)
+		lua_close(study_lua);
+	study_lua = NULL;
 }
 
 int lapi_run_file(const char *path, int argc, char **argv)
