@@ -12,7 +12,7 @@
 #   makes layers.sh fail naming the planted file.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
-need nm tsort
+need nm tsort objdump
 scratch guide_layout
 G=man/guide/contributing.md
 [ -f "$G" ] || { fail "no $G"; finish; exit; }
