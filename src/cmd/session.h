@@ -1,9 +1,10 @@
 /* session.h - what the commands work on: the live model, the last results
  * that depend on it, the dashboard's selection, and the front end's hooks
  * (interrupt flag, progress, the Lua runner).  The command layer never
- * prints and keeps no clock: a long command reports its progress through
+ * prints and paces nothing: a long command reports its progress through
  * session_progress at every step, and the front end decides what to show
- * and when. */
+ * and when (the layer reads the clock only for the vehicle-file sandbox's
+ * time limit). */
 #ifndef KS_SESSION_H
 #define KS_SESSION_H
 
