@@ -220,18 +220,12 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 	lua_getfield(L, idx, "where");
 	snprintf(where, wn, "%s", lua_tostring(L, -1) ? lua_tostring(L, -1) : "?");
 	lua_pop(L, 1);
-	lua_getfield(L, idx, "spring");
-	c->ks = lua_tonumber(L, -1);
-	lua_pop(L, 1);
+	c->ks = read_number(L, idx, "spring");
 	lua_getfield(L, idx, "spring_off");
 	c->spring_off = lua_toboolean(L, -1);
 	lua_pop(L, 1);
-	lua_getfield(L, idx, "tyre_radius");
-	c->tyre_radius = lua_tonumber(L, -1);
-	lua_pop(L, 1);
-	lua_getfield(L, idx, "rack");
-	c->rack = lua_tonumber(L, -1);
-	lua_pop(L, 1);
+	c->tyre_radius = read_number(L, idx, "tyre_radius");
+	c->rack = read_number(L, idx, "rack");
 	c->spring_on = read_mount(L, idx, "spring_on");
 	if (read_elastic(L, idx, c, err))
 		return 1;
@@ -293,13 +287,9 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 	lua_getfield(L, t, "name");
 	v->name = lua_tostring(L, -1) ? lua_tostring(L, -1) : "";
 	lua_pop(L, 1);
-	lua_getfield(L, t, "mass");
-	v->mass = lua_tonumber(L, -1);
-	lua_pop(L, 1);
+	v->mass = read_number(L, t, "mass");
 	read_vec(L, t, "cg", v->cg);
-	lua_getfield(L, t, "tyre_radius");
-	v->tyre_radius = lua_tonumber(L, -1);
-	lua_pop(L, 1);
+	v->tyre_radius = read_number(L, t, "tyre_radius");
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		int explicit_corner, mirror;
 		lua_getfield(L, t, ks_corner_names[i]);
