@@ -33,6 +33,47 @@ extern const char *const *const corn_model_names;
  * units of rounding of a closed linkage, 2e-11 mm for the paper's vehicle */
 #define CORN_TOL_ROUND (64 * 2.220446049250313e-16)
 
+/* A steady load case (man/guide/loadcases.md): the d'Alembert force
+ * -m (AX, AY, 0) at the CG, the tyres holding x, y and yaw, the body free
+ * in heave, roll and pitch.  The lateral tyre forces as model says; the
+ * longitudinal ones always through the links: braking m AX (AX < 0) split
+ * front/rear by bias, equal left/right, on the carrier at P (outboard
+ * brakes) or at W with the shaft's moment (P - W) x F on the body
+ * (inboard); traction (AX > 0) on the driven axle(s) by drive_front, always
+ * at W through the shafts.  gravity: the weight m g at the CG and the
+ * springs' static forces F0 (corn_preload) take part. */
+#define KS_G 9.80665 /* m/s^2 */
+struct load_case {
+	double ay, ax;            /* m/s^2: AY > 0 a left turn; AX > 0 accelerating, < 0 braking */
+	enum load_model model;    /* the lateral tyre forces' path */
+	double bias;              /* front share of the braking force, 0 .. 1 */
+	double drive_front;       /* front share of the traction force, 0 .. 1 */
+	enum ks_brakes brakes[KS_NAXLES];
+	int gravity;              /* 1: weight and preload */
+};
+/* The vehicle's own load case at AY, AX (its bias, drive, brakes and
+ * gravity: vehicle.h struct driveline). */
+void corn_load_case(const struct vehicle *v, double ay, double ax, enum load_model model, struct load_case *lc);
+/* The load case's values are usable (finite accelerations, shares 0 .. 1);
+ * messages name the value. */
+enum ks_status corn_load_case_check(const struct load_case *lc, struct ks_err *err);
+
+/* The tyre forces of a load case, N, on FL FR RL RR. */
+struct tyre_forces {
+	double fy[KS_NCORNERS];  /* lateral, along +Y at P (zero moment about Z: corn_tyre_forces) */
+	double fx[KS_NCORNERS];  /* longitudinal, along +X (+ traction, - braking) */
+	int at_w[KS_NCORNERS];   /* 1: fx on the carrier at W, and (P - W) x F on the body */
+};
+void corn_tyre_loads(const struct vehicle *v, const struct load_case *lc, struct tyre_forces *t);
+
+/* The springs' static forces F0 (N, compression +) that make cfg (the
+ * design position, or the steered rest) the equilibrium under the weight
+ * alone: left = right, front and rear from the heave and pitch equations;
+ * a spring that is off carries none.  N0: each wheel's static vertical load
+ * F0 times its motion ratio, N.  From the kinematics k of cfg. */
+enum ks_status corn_preload(const struct vehicle *v, const struct vehicle_kin *k, double F0[KS_NCORNERS],
+		double N0[KS_NCORNERS], struct ks_err *err);
+
 struct corn_state {          /* one configuration of the iteration */
 	double roll, pitch, heave; /* rad, rad, mm */
 	vec3 cg;                   /* mm */
@@ -47,7 +88,12 @@ struct corn_state {          /* one configuration of the iteration */
 
 struct cornering {
 	double ay;                 /* m/s^2 */
+	double ax;                 /* m/s^2 */
 	enum load_model model;
+	struct load_case lc;       /* the whole load case */
+	struct tyre_forces tyre;   /* its tyre forces */
+	double F0[KS_NCORNERS];    /* the springs' static forces, N (0 without gravity) */
+	double N0[KS_NCORNERS];    /* the wheels' static loads, N (0 without gravity) */
 	int iterations;            /* linear steps taken */
 	int converged;
 	double residual;           /* last max |dl| (paper) or |Newton step| (check) */
@@ -73,6 +119,11 @@ enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model mo
 enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model model, int maxiter,
 		struct cornering *out, struct ks_err *err);
 
+/* The same for a whole load case (corn_solve_n is the vehicle's own load
+ * case at AY, AX = 0: corn_load_case). */
+enum ks_status corn_solve_lc(const struct vehicle *v, const struct load_case *lc, int maxiter,
+		struct cornering *out, struct ks_err *err);
+
 /* The exact check: Newton on the virtual-work residual of springs and loads
  * for virtual heave, roll and pitch, all derivatives by central differences
  * of positions (no Jacobian of the paper's method is used).
@@ -87,6 +138,9 @@ enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model 
  * unknown (so up to seven), whose virtual work is the strut's, the bar's and
  * (model linkage) the side force's work on the carrier minus Kt dz. */
 enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model model,
+		struct cornering *out, struct ks_err *err);
+
+enum ks_status corn_check_lc(const struct vehicle *v, const struct load_case *lc,
 		struct cornering *out, struct ks_err *err);
 
 /* Tyre side forces along +Y on FL FR RL RR, N: zero moment about Z. */

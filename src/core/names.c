@@ -55,3 +55,6 @@ const char *ks_part_unit(int part)
 {
 	return part == KS_PART_BAR_RATE ? "N m/deg" : ks_part_values(part) == 3 ? "mm" : "N/mm";
 }
+
+const char *const ks_drive_names[KS_NDRIVES] = { "rear", "front", "all" };
+const char *const ks_brakes_names[KS_NBRAKES] = { "outboard", "inboard" };

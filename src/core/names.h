@@ -37,6 +37,13 @@ const char *ks_corner_label(int corner);
 #define KS_NLOAD_MODELS 2
 extern const char *const ks_load_model_names[KS_NLOAD_MODELS]; /* "paper", "linkage" */
 
+/* How the longitudinal tyre forces reach the car (vehicle.h struct
+ * driveline): the driven axle(s) and where an axle's brakes sit. */
+enum ks_drive { KS_DRIVE_REAR, KS_DRIVE_FRONT, KS_DRIVE_ALL, KS_NDRIVES };
+extern const char *const ks_drive_names[KS_NDRIVES];  /* "rear", "front", "all" */
+enum ks_brakes { KS_BRAKES_OUTBOARD, KS_BRAKES_INBOARD, KS_NBRAKES };
+extern const char *const ks_brakes_names[KS_NBRAKES]; /* "outboard", "inboard" */
+
 /* The elastic parts of a corner (man/guide/rollstiff.md) that set names after an axle or a
  * corner, as "front.tyre_rate" names a hardpoint: a rate (one number) or a
  * point of the anti-roll bar's end (three).  "bushings" takes the link's

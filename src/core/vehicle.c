@@ -119,6 +119,13 @@ enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struc
 	for (int j = 0; j < 3; j++)
 		if (!isfinite(v->cg[j]))
 			return ks_fail(err, KS_EINPUT, "cg: coordinate %c is not a finite number", "xyz"[j]);
+	if (v->drive.has_bias && !(v->drive.brake_bias >= 0 && v->drive.brake_bias <= 1))
+		return ks_fail(err, KS_EINPUT, "brake_bias: the front share of the braking force must be 0 .. 1");
+	if (v->drive.has_drive_front && !(v->drive.drive_front >= 0 && v->drive.drive_front <= 1))
+		return ks_fail(err, KS_EINPUT, "drive_front: the front share of the traction force must be 0 .. 1");
+	if ((unsigned)v->drive.drive >= KS_NDRIVES || (unsigned)v->drive.brakes[0] >= KS_NBRAKES ||
+	    (unsigned)v->drive.brakes[1] >= KS_NBRAKES)
+		return ks_fail(err, KS_EINPUT, "drive or brakes: not one of the known kinds");
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		/* the linkage, then the bar's end and the bushings on it */
 		if ((st = susp_validate(&v->corner[i], err)) || (st = arb_validate(&v->corner[i], err)) ||
@@ -284,4 +291,18 @@ enum ks_status veh_kinestatic_tyres(const struct vehicle_kin *k, const screw6 w,
 	    !all_finite(out->axis_dir, 3) || !all_finite(out->axis_point, 3) || isnan(out->axis_pitch))
 		return too_large(err);
 	return KS_OK;
+}
+
+double veh_brake_bias(const struct vehicle *v)
+{
+	return v->drive.has_bias ? v->drive.brake_bias : VEH_BRAKE_BIAS;
+}
+
+double veh_drive_front(const struct vehicle *v)
+{
+	switch (v->drive.drive) {
+	case KS_DRIVE_FRONT: return 1.0;
+	case KS_DRIVE_ALL: return v->drive.has_drive_front ? v->drive.drive_front : VEH_DRIVE_FRONT_ALL;
+	default: return 0.0;
+	}
 }

@@ -12,6 +12,22 @@ struct strut_box {
 	double lo[2][3], hi[2][3]; /* [0]: N1, [1]: N3 */
 };
 
+/* Beyond the paper: what the load cases need of the car besides its
+ * hardpoints (man/guide/loadcases.md).  A field the vehicle file leaves out
+ * keeps its default (the veh_* accessors below): bias 0.6, rear drive (an
+ * all-wheel drive's front share 0.5), outboard brakes, no gravity. */
+#define VEH_BRAKE_BIAS 0.6
+#define VEH_DRIVE_FRONT_ALL 0.5
+struct driveline {
+	int has_bias;             /* 1: brake_bias given */
+	double brake_bias;        /* front share of the braking force, 0 .. 1 */
+	enum ks_drive drive;      /* the driven axle(s) */
+	int has_drive_front;      /* 1: drive_front given (KS_DRIVE_ALL only) */
+	double drive_front;       /* front share of the traction force, 0 .. 1 */
+	enum ks_brakes brakes[KS_NAXLES]; /* each axle's brakes: outboard (at P) or inboard (at W) */
+	int gravity;              /* 1: the weight and the springs' preload take part */
+};
+
 struct vehicle {
 	const char *name;                  /* from veh_name: shared by every copy */
 	double mass;                       /* kg */
@@ -19,7 +35,14 @@ struct vehicle {
 	double tyre_radius;                /* mm, for corners that give none; 0: not given */
 	struct corner corner[KS_NCORNERS]; /* FL FR RL RR */
 	struct strut_box box[KS_NAXLES];
+	struct driveline drive;            /* zeroes: the defaults */
 };
+
+/* The front share of the braking force (VEH_BRAKE_BIAS unless given). */
+double veh_brake_bias(const struct vehicle *v);
+/* The front share of the traction force: 0 (rear drive), 1 (front), the
+ * given share or VEH_DRIVE_FRONT_ALL (all). */
+double veh_drive_front(const struct vehicle *v);
 
 /* A configuration: the body's pose and each wheel carrier's pose, and
  * where each wheel stands on the ground (the point its r_H passes through,
