@@ -73,7 +73,7 @@ TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt 2>/dev/null)
 # the numeric core: knows nothing of Lua, curses or readline, never prints
 CORE = status names screw linalg suspension suspension_path antiroll compliance vehicle vehicle_springs cornering \
        roll_stiffness wheel_loads roll_report nlopt_loader clock optimize model_history model_edit quantities \
-       geometry travel steering study parallel plausible
+       geometry anti ride travel steering study parallel plausible
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader, the Chrono importer, what-if and teaching, the
 # installed data; no curses, no readline, calls only the core

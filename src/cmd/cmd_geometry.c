@@ -5,7 +5,9 @@
  * steer`, whose rows are those of travel and steer curve (the columns a
  * chart takes by the words of ks_travel_quantities / ks_steer_quantities).
  * Every table keeps within 80 columns (the table renderer sees to it). */
+#include "anti.h"
 #include "chart_record.h"
+#include "ride.h"
 #include "sbuf.h"
 #include "range.h"
 #include "steering.h"
@@ -41,6 +43,13 @@ static const struct column travel_cols[TQ_N] = {
 	[TQ_OTHER_TOE] = { "other_toe_deg", "deg", "other wheel's toe" },
 	[TQ_BODY_ROLL] = { "body_roll_deg", "deg", "body roll to the ground" },
 	[TQ_RC_BODY] = { "roll_centre_body_mm", "mm", "roll centre above the design ground (body frame)" },
+	[TQ_SV_SLOPE_P] = { "side_view_slope_P", NULL, "side-view slope at P (+ forward in bump)" },
+	[TQ_SV_SLOPE_W] = { "side_view_slope_W", NULL, "side-view slope at W (+ forward in bump)" },
+	[TQ_ROLL_CAMBER] = { "roll_camber_deg_per_deg", "deg/deg", "roll camber (+ top out)" },
+	[TQ_ROLL_STEER] = { "roll_steer_deg_per_deg", "deg/deg", "roll steer (+ toe-in)" },
+	[TQ_WHEELBASE_CHANGE] = { "wheelbase_change_mm_per_mm", "mm/mm", "wheelbase change (+ longer in bump)" },
+	[TQ_ANTI_BRAKING] = { "anti_braking_pct", "%", "anti, braking: dive (front), lift (rear)" },
+	[TQ_ANTI_TRACTION] = { "anti_traction_pct", "%", "anti, traction: lift (front), squat (rear)" },
 };
 
 static const struct column steer_cols[SQ_N] = {
@@ -91,6 +100,14 @@ static double travel_value(int q, const struct travel_row *r, int side)
 	case TQ_RC_BODY: /* the row's roll centre (ground frame) in the body's frame */
 		pose_invert_apply(&r->body, r->axle.rc, rc);
 		return rc[2];
+	case TQ_SV_SLOPE_P: return c->sv_slope_P;
+	case TQ_SV_SLOPE_W: return c->sv_slope_W;
+	case TQ_ROLL_CAMBER: return r->axle.roll_camber[side];
+	case TQ_ROLL_STEER: return r->axle.roll_steer[side];
+	case TQ_WHEELBASE_CHANGE: return r->axle.wheelbase_rate[side];
+	/* (NAN: the table shows -, the JSON null, the CSV an empty field) */
+	case TQ_ANTI_BRAKING: return r->anti_ok ? r->anti.braking_pct : NAN;
+	case TQ_ANTI_TRACTION: return r->anti_ok && r->anti.drive_share > 0 ? r->anti.traction_pct : NAN;
 	case TQ_N: break;
 	}
 	return 0;
@@ -132,6 +149,14 @@ static struct rec *column_num(struct rec *o, const struct column *c, double v)
 	"toe + toe-in, caster + top of the kingpin rearward, KPI + top inboard, scrub + the kingpin meets the " \
 	"ground inboard of the contact point P, trail + ahead of P, kingpin offset + inboard of the wheel " \
 	"centre W; rates per mm of wheel travel (+ bump), the body held"
+#define SIGNS_KC "side-view slope tan(theta) = v_x / v_z of the carrier's point at P or W as the wheel rises (+ it " \
+	"moves forward); anti-dive (front) and anti-lift (rear) under braking, anti-lift (front) and anti-squat " \
+	"(rear) under traction: the % of the pitch's load transfer the linkage holds off (100 keeps the body level " \
+	"there, + resists the pitch), L the design wheelbase, h the CG's height; a wheel's roll camber (+ top " \
+	"outboard) and roll steer (+ toe-in) relative to the ground per deg of body roll towards it (its side down, " \
+	"opposite wheel travel), an axle's roll steer + its wheels steer to the left per deg of roll + left side " \
+	"up (into the turn that rolls it); wheelbase change + longer as the wheel rises; ride rate the wheel rate " \
+	"in series with the tyre"
 
 /* "FL, FR" of the corners whose text is the same as corner i's, once (at
  * the first of them); 0 when an earlier one has it */
@@ -205,7 +230,28 @@ static struct rec *maybe_num(struct rec *o, const char *key, int have, double v,
 	return have ? rec_num(o, key, v, unit) : rec_null(o, key);
 }
 
-static void geometry_corner(struct rec *parent, const struct vehicle *v, int i, const struct geo_corner *g)
+/* the K&C sheet's figures of a corner beyond its wheel geometry: its
+ * side-view slopes, roll camber and steer, wheelbase change, ride (rd:
+ * NULL when the ride figures are not available) */
+static void kc_corner(struct rec *o, int i, const struct geo_corner *g, const struct geo_axle *ax,
+		const struct ride *rd)
+{
+	int side = ks_is_right(i);
+	rec_label(rec_num(o, "side_view_slope_P", g->sv_slope_P, NULL), "side-view slope at P (+ forward in bump)");
+	rec_label(rec_num(o, "side_view_slope_W", g->sv_slope_W, NULL), "side-view slope at W (+ forward in bump)");
+	rec_label(rec_num(o, "wheelbase_change_mm_per_mm", ax->wheelbase_rate[side], "mm/mm"),
+		"wheelbase change (+ longer in bump)");
+	rec_label(rec_num(o, "roll_camber_deg_per_deg", ax->roll_camber[side], "deg/deg"), "roll camber (+ top out)");
+	rec_label(rec_num(o, "roll_steer_deg_per_deg", ax->roll_steer[side], "deg/deg"), "roll steer (+ toe-in)");
+	if (!rd)
+		return;
+	rec_label(rec_num(o, "ride_rate_N_per_mm", rd->c[i].ride_rate, "N/mm"), "ride rate (with the tyre)");
+	rec_label(rec_num(o, "sprung_mass_kg", rd->c[i].sprung_mass, "kg"), "sprung mass (static load / g)");
+	rec_label(rec_num(o, "ride_frequency_Hz", rd->c[i].frequency, "Hz"), "ride frequency");
+}
+
+/* corner i's wheel geometry, its object of parent (returned) */
+static struct rec *geometry_corner(struct rec *parent, const struct vehicle *v, int i, const struct geo_corner *g)
 {
 	const struct corner *c = &v->corner[i];
 	const struct susp_layout *L = susp_layout(c->kind);
@@ -256,9 +302,33 @@ static void geometry_corner(struct rec *parent, const struct vehicle *v, int i, 
 	else
 		rec_label(rec_null(o, "side_view_ic"), "side-view IC (at infinity)");
 	rec_label(maybe_num(o, "svsa_mm", g->sv_finite, g->svsa, "mm"), "side-view swing arm");
+	return o;
 }
 
-static void geometry_axle(struct rec *parent, const struct vehicle *v, int axle, const struct geo_axle *g)
+/* an axle's anti-features (an: NULL when not available) */
+static void anti_axle_rec(struct rec *o, int axle, const struct anti *an)
+{
+	/* (one label for both axles' columns) */
+	const char *braking = "anti, braking: dive (front), lift (rear)", *traction = "anti, traction: lift (front), squat (rear)";
+	const struct anti_axle *x = an ? &an->axle[axle] : NULL;
+	if (!x) {
+		rec_label(rec_null(o, "anti_braking_pct"), braking);
+		rec_label(rec_null(o, "anti_traction_pct"), traction);
+		return;
+	}
+	rec_label(rec_num(o, "anti_braking_pct", x->braking_pct, "%"), braking);
+	rec_label(rec_num(o, "brake_share", x->brake_share, NULL), "share of the braking");
+	if (x->drive_share > 0) {
+		rec_label(rec_num(o, "anti_traction_pct", x->traction_pct, "%"), traction);
+		rec_label(rec_num(o, "drive_share", x->drive_share, NULL), "share of the traction (at W)");
+	} else {
+		rec_label(rec_null_words(o, "anti_traction_pct", "not driven", "%"), traction);
+		rec_label(rec_num(o, "drive_share", 0, NULL), "share of the traction (at W)");
+	}
+}
+
+static void geometry_axle(struct rec *parent, const struct vehicle *v, int axle, const struct geo_axle *g,
+		const struct anti *an)
 {
 	struct rec *o = rec_obj(parent, ks_axle_names[axle]);
 	rec_label(rec_num(o, "roll_centre_height_mm", g->rc_height, "mm"), "roll centre height");
@@ -268,6 +338,40 @@ static void geometry_axle(struct rec *parent, const struct vehicle *v, int axle,
 	rec_label(rec_num(o, "track_mm", g->track, "mm"), "track");
 	rec_label(rec_num(o, "track_change_mm", g->track_change, "mm"), "track change");
 	rec_label(rec_num(o, "rack_mm", v->corner[ks_corner_at(axle, 0)].rack, "mm"), "rack travel (+ left)");
+	rec_label(rec_num(o, "roll_steer_deg_per_deg", g->roll_steer_axle, "deg/deg"), "roll steer (+ steer left)");
+	anti_axle_rec(o, axle, an);
+}
+
+/* the vehicle's part of the K&C sheet: what the anti-features take (L, h,
+ * the load setup) and the body's ride rates; a note for what is missing */
+static void geometry_vehicle_kc(struct rec *r, const struct vehicle *v, const struct anti *an, const struct ride *rd,
+		const char *anti_why, const char *ride_why)
+{
+	struct rec *o = rec_label(rec_obj(r, "load_setup"), "braking and traction (anti-features)");
+	char drive[64];
+	if (an) {
+		rec_label(rec_num(o, "wheelbase_mm", an->wheelbase, "mm"), "wheelbase L (design)");
+		rec_label(rec_num(o, "cg_height_mm", an->cg_height, "mm"), "CG height h");
+	} else {
+		rec_label(rec_str(o, "note", anti_why), "not available");
+	}
+	rec_label(rec_num(o, "brake_bias", veh_brake_bias(v), NULL), "brake bias p (front share)");
+	snprintf(drive, sizeof drive, "%s", ks_drive_names[v->drive.drive]);
+	rec_label(rec_str(o, "drive", drive), "driven axle");
+	rec_label(rec_num(o, "drive_front", veh_drive_front(v), NULL), "front share of the traction");
+	for (int a = 0; a < KS_NAXLES; a++) {
+		char key[24], label[32];
+		snprintf(key, sizeof key, "brakes_%s", ks_axle_names[a]);
+		snprintf(label, sizeof label, "%s brakes", ks_axle_names[a]);
+		rec_label(rec_str(o, key, ks_brakes_names[v->drive.brakes[a]]), label);
+	}
+	o = rec_label(rec_obj(r, "ride"), "the body on its four ride rates");
+	if (!rd) {
+		rec_label(rec_str(o, "note", ride_why), "not available");
+		return;
+	}
+	rec_label(rec_num(o, "heave_rate_N_per_mm", rd->heave_rate, "N/mm"), "heave rate");
+	rec_label(rec_num(o, "pitch_rate_Nm_per_deg", rd->pitch_rate, "N m/deg"), "pitch rate about the CG");
 }
 
 /* "design position", or "steered: front rack +10 mm" */
@@ -297,12 +401,18 @@ enum ks_status rec_geometry(const struct vehicle *v, int target, struct rec **ou
 {
 	int cs[KS_NCORNERS], n = KS_NCORNERS;
 	struct geo_vehicle g;
+	struct anti an;
+	struct ride rd;
+	struct ks_err anti_why, ride_why;
+	int have_anti, have_ride;
 	struct rec *r, *cr, *ar;
 	char pos[160];
 	enum ks_status st;
 
 	if ((st = geo_vehicle_rest(v, &g, err)))
 		return st;
+	have_anti = anti_vehicle(v, &g, &an, &anti_why) == KS_OK;
+	have_ride = ride_vehicle(v, &g, &rd, &ride_why) == KS_OK;
 	if (target >= 0)
 		n = ks_target_corners(target, cs);
 	else
@@ -313,19 +423,23 @@ enum ks_status rec_geometry(const struct vehicle *v, int target, struct rec **ou
 	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
 	rec_label(rec_str(r, "position", pos), "position");
 	rec_label(rec_str(r, "signs", SIGNS), "signs");
+	rec_label(rec_str(r, "signs_kc", SIGNS_KC), "signs (K&C)");
 	cr = rec_label(rec_obj(r, "corners"), "corners");
-	for (int j = 0; j < n; j++)
-		geometry_corner(cr, v, cs[j], &g.c[cs[j]]);
+	for (int j = 0; j < n; j++) {
+		struct rec *o = geometry_corner(cr, v, cs[j], &g.c[cs[j]]);
+		kc_corner(o, cs[j], &g.c[cs[j]], &g.axle[ks_axle_of(cs[j])], have_ride ? &rd : NULL);
+	}
 	ar = rec_label(rec_obj(r, "axles"), "axles");
 	for (int axle = 0; axle < KS_NAXLES; axle++)
 		if (n == KS_NCORNERS || ks_axle_of(cs[0]) == axle)
-			geometry_axle(ar, v, axle, &g.axle[axle]);
+			geometry_axle(ar, v, axle, &g.axle[axle], have_anti ? &an : NULL);
 	if (n == KS_NCORNERS) {
 		struct rec *ax = rec_label(rec_obj(r, "roll_axis"), "roll axis (through the roll centres)");
 		rec_label(rec_vec(ax, "point", g.roll_axis_point, 3, "mm"), "point (front roll centre)");
 		rec_label(rec_vec(ax, "direction", g.roll_axis_dir, 3, NULL), "direction (rear to front)");
 		rec_label(rec_num(ax, "inclination_deg", g.roll_axis_incl * DEG, "deg"), "inclination (+ front up)");
 		rec_label(rec_num(ax, "height_at_cg_mm", g.roll_axis_height_cg, "mm"), "height at the CG's x");
+		geometry_vehicle_kc(r, v, have_anti ? &an : NULL, have_ride ? &rd : NULL, anti_why.msg, ride_why.msg);
 	}
 	geometry_notes(r, v, &g, cs, n);
 	*out = r;

@@ -18,6 +18,7 @@ static const char *per_mm(const char *u)
 	static const struct { const char *u, *d; } t[] = {
 		{ "deg", "deg/mm" }, { "mm", "mm/mm" }, { "N/mm", "N/mm per mm" }, { "deg/mm", "deg/mm per mm" },
 		{ "deg/g", "deg/g per mm" }, { "%", "% per mm" }, { "N", "N/mm" }, { "N m/deg", "N m/deg per mm" },
+		{ "deg/deg", "deg/deg per mm" }, { "Hz", "Hz/mm" },
 	};
 	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
 		if (u && !strcmp(u, t[i].u))

@@ -350,7 +350,11 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "rc_height_front and rc_height_rear, each corner's camber_gain_FL and bump_steer_FL (deg/mm), caster_FL, "
 	  "kpi_FL, camber_FL and toe_FL (deg) and scrub_FL (mm), roll_stiffness_front and roll_stiffness_rear "
 	  "(N m/deg), and at the equilibrium at AY each wheel's wheel_load_FL (N, static + change) and each axle's "
-	  "load_transfer_front and load_transfer_rear (N, + towards the right wheel).",
+	  "load_transfer_front and load_transfer_rear (N, + towards the right wheel); the K&C sheet at rest: "
+	  "anti_braking_front (anti-dive) and anti_braking_rear (anti-lift under braking), anti_traction_front "
+	  "(anti-lift) and anti_traction_rear (anti-squat) under traction (%, 0 for an axle that is not driven), "
+	  "each wheel's roll_steer_FL (deg of toe, + in) and roll_camber_FL (deg, + top outboard, to the ground) per "
+	  "deg of body roll towards that wheel, and its ride_frequency_FL (Hz).",
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
 	  FORMS( { .pos = POS(QUANTITY, ACC(A_AY, "AY", G_OPTIONAL)),
 	      .opts = OPTS(&opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads) } ) },
@@ -370,7 +374,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE, cmd_mc, "form",
 	  FORMS( { .lead = "summary", .id = MC_SUMMARY, .pos = POS(FILE_(A_FILE, "FILE", 0)),
 	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines); a quantity "
-		      "without a value is unknown; at most mc's 245 columns, lines of 31360 bytes" },
+		      "without a value is unknown; at most mc's 261 columns, lines of 33408 bytes" },
 	    { .id = MC_RUN, .pos = POS({ "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT }),
 	      .opts = OPTS(&opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
 			&opt_study_ay, &opt_model),

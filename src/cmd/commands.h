@@ -115,6 +115,10 @@ enum travel_quantity {
 	TQ_MOTION_RATIO, TQ_K, TQ_ROLL_CENTRE, TQ_RC_LATERAL, TQ_TRACK_CHANGE, TQ_OTHER_TRAVEL, TQ_OTHER_CAMBER,
 	TQ_OTHER_TOE, TQ_BODY_ROLL,
 	TQ_RC_BODY, /* the roll centre's height in the body frame (TQ_ROLL_CENTRE's is the ground's) */
+	/* the K&C sheet's: the lead wheel's side-view slopes, roll camber, roll
+	 * steer and wheelbase change, the axle's anti-features */
+	TQ_SV_SLOPE_P, TQ_SV_SLOPE_W, TQ_ROLL_CAMBER, TQ_ROLL_STEER, TQ_WHEELBASE_CHANGE, TQ_ANTI_BRAKING,
+	TQ_ANTI_TRACTION,
 	TQ_N
 };
 extern const char *const ks_travel_quantities[TQ_N];

@@ -12,7 +12,7 @@
  * (lhs, seed and quantities optional; a factor's STEP may be left out with
  * lhs).  The words are checked by the command (doe), not here. */
 #define DESIGN_MAXFACTORS 16
-#define DESIGN_MAXQ 64 /* at least every quantity (cmd_doe.c checks) */
+#define DESIGN_MAXQ 96 /* at least every quantity (cmd_doe.c checks) */
 struct design_file {
 	int nfactors;
 	struct { char coord[96]; double from, to, step; int has_step; } factor[DESIGN_MAXFACTORS];

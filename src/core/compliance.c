@@ -102,12 +102,70 @@ static int softest(const struct corner *c)
 	return m;
 }
 
-enum ks_status cmpl_corner(const struct corner *c, struct cmpl_corner *out, struct ks_err *err)
+void cmpl_load_wrench(const struct corner *c, enum cmpl_load load, screw6 w)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const double *P = c->pt[SUSP_CONTACT], *W = c->pt[L->wheel_center];
+	double e = W[1] >= 0 ? 1 : -1;
+	vec3 f = { 0, 0, 0 };
+	const double *at = P;
+	memset(w, 0, sizeof(screw6));
+	switch (load) {
+	case CMPL_LATERAL: f[1] = -e * CMPL_FORCE; break;
+	case CMPL_LONG_P: f[0] = -CMPL_FORCE; break;
+	case CMPL_LONG_W: f[0] = -CMPL_FORCE; at = W; break;
+	case CMPL_ALIGNING: w[5] = e * CMPL_MOMENT; return;
+	case CMPL_NLOADS: return;
+	}
+	v3_copy(f, w);
+	v3_cross(at, f, w + 3);
+}
+
+/* the twist of the carrier under each load: K T = w, K' = D K D,
+ * D = diag(1, 1, 1, 1/L, 1/L, 1/L) so that forces and moments weigh alike,
+ * w' = D w, T = D T'; 0, or -1 when K is singular */
+static int solve_loads(const struct corner *c, const double K[6][6], screw6 T[CMPL_NLOADS])
+{
+	double Ks[36], x[6 * CMPL_NLOADS];
+	for (int i = 0; i < 6; i++)
+		for (int j = 0; j < 6; j++)
+			Ks[6 * i + j] = K[i][j] / ((i < 3 ? 1 : SCALE_L) * (j < 3 ? 1 : SCALE_L));
+	for (int l = 0; l < CMPL_NLOADS; l++) {
+		screw6 w;
+		cmpl_load_wrench(c, (enum cmpl_load)l, w);
+		for (int i = 0; i < 6; i++)
+			x[i] = i < 3 ? w[i] : w[i] / SCALE_L;
+		if (la_solve_spd(Ks, 6, x, 1e-12))
+			return -1;
+		for (int i = 0; i < 6; i++)
+			T[l][i] = i < 3 ? x[i] : x[i] / SCALE_L;
+	}
+	return 0;
+}
+
+/* toe, camber and the contact point's motion under the twist T */
+static void measure(const struct corner *c, const screw6 T, struct cmpl_case *out)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	const double *P = c->pt[SUSP_CONTACT], *W = c->pt[L->wheel_center], *S = c->pt[L->spindle];
-	double Ks[36], x[6], e = W[1] >= 0 ? 1 : -1;
-	vec3 f = { 0, -e * CMPL_FORCE, 0 }, m, a, da, w, vP;
+	vec3 a, da, w;
+	/* the spin axis turns by w x a; toe = atan2(a_x, |a_y|), camber = asin(-a_z) */
+	v3_sub(W, S, a);
+	v3_normalize(a, a);
+	v3_copy(T + 3, w);
+	v3_cross(w, a, da);
+	scr_copy(T, out->twist);
+	out->toe_deg = (fabs(a[1]) * da[0] - a[0] * (a[1] >= 0 ? da[1] : -da[1])) / (a[0] * a[0] + a[1] * a[1]) * DEG;
+	out->camber_deg = -da[2] / sqrt(fmax(1e-300, 1 - a[2] * a[2])) * DEG;
+	v3_cross(w, P, out->P_motion);
+	v3_add(out->P_motion, T, out->P_motion);
+}
+
+enum ks_status cmpl_corner(const struct corner *c, struct cmpl_corner *out, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	double e = c->pt[L->wheel_center][1] >= 0 ? 1 : -1;
+	screw6 T[CMPL_NLOADS];
 	struct cmpl_corner r;
 	enum ks_status s;
 
@@ -117,14 +175,7 @@ enum ks_status cmpl_corner(const struct corner *c, struct cmpl_corner *out, stru
 	if (!(susp_rate(c) > 0))
 		return ks_fail(err, KS_ESINGULAR, "the strut spring carries no load (rate 0), so nothing "
 			"holds the wheel's travel against a side force");
-	/* K' = D K D, D = diag(1, 1, 1, 1/L, 1/L, 1/L); W' = D W; T = D T' */
-	v3_cross(P, f, m);
-	for (int i = 0; i < 6; i++) {
-		x[i] = i < 3 ? f[i] : m[i - 3] / SCALE_L;
-		for (int j = 0; j < 6; j++)
-			Ks[6 * i + j] = r.K[i][j] / ((i < 3 ? 1 : SCALE_L) * (j < 3 ? 1 : SCALE_L));
-	}
-	if (la_solve_spd(Ks, 6, x, 1e-12)) {
+	if (solve_loads(c, (const double (*)[6])r.K, T)) {
 		char name[48];
 		int k = softest(c);
 		double kmax = 0;
@@ -134,22 +185,16 @@ enum ks_status cmpl_corner(const struct corner *c, struct cmpl_corner *out, stru
 		return ks_fail(err, KS_ESINGULAR, "bushing %s: its rate %g N/mm makes the carrier's compliance "
 			"singular (the stiffest link %g N/mm, the strut %g N/mm)", name, c->bushing[k], kmax, susp_rate(c));
 	}
-	for (int i = 0; i < 6; i++)
-		r.twist[i] = i < 3 ? x[i] : x[i] / SCALE_L;
-	for (int i = 0; i < 6; i++)
-		if (!isfinite(r.twist[i]))
-			return ks_fail(err, KS_ESINGULAR, "the carrier's twist overflows (the bushings are too soft)");
-	/* the spin axis turns by w x a; toe = atan2(a_x, |a_y|), camber = asin(-a_z) */
-	v3_sub(W, S, a);
-	v3_normalize(a, a);
-	v3_copy(r.twist + 3, w);
-	v3_cross(w, a, da);
-	r.toe_deg_per_kN = (fabs(a[1]) * da[0] - a[0] * (a[1] >= 0 ? da[1] : -da[1])) /
-			   (a[0] * a[0] + a[1] * a[1]) * DEG;
-	r.camber_deg_per_kN = -da[2] / sqrt(fmax(1e-300, 1 - a[2] * a[2])) * DEG;
-	v3_cross(w, P, vP);
-	v3_add(vP, r.twist, vP);
-	r.lateral_mm_per_kN = -e * vP[1];
+	for (int l = 0; l < CMPL_NLOADS; l++)
+		for (int i = 0; i < 6; i++)
+			if (!isfinite(T[l][i]))
+				return ks_fail(err, KS_ESINGULAR, "the carrier's twist overflows (the bushings are too soft)");
+	for (int l = 0; l < CMPL_NLOADS; l++)
+		measure(c, T[l], &r.load[l]);
+	scr_copy(T[CMPL_LATERAL], r.twist);
+	r.toe_deg_per_kN = r.load[CMPL_LATERAL].toe_deg;
+	r.camber_deg_per_kN = r.load[CMPL_LATERAL].camber_deg;
+	r.lateral_mm_per_kN = -e * r.load[CMPL_LATERAL].P_motion[1];
 	*out = r;
 	return KS_OK;
 }

@@ -160,7 +160,15 @@ enum ks_status geo_corner(const struct corner *c, const struct corner_state *st,
 		T[j] = kin->S_H[j] / tau;
 	geo_angle_rates(g.a, T, &g.camber_gain, &g.bump_steer);
 	point_velocity(T, g.P, g.P_rate);
+	point_velocity(T, g.W, g.W_rate);
 	g.track_rate = e * g.P_rate[1];
+	susp_hold_row(c, st, HOLD_WHEEL_CIRCLE, row);
+	g.contact_rise = scr_dot(row, T);
+	if (!(fabs(g.P_rate[2]) > 1e-9) || !(fabs(g.W_rate[2]) > 1e-9))
+		return ks_fail(err, KS_ESINGULAR, "%s: the carrier's point there moves horizontally as the wheel rises: "
+			"its side-view slope is infinite", fabs(g.P_rate[2]) > 1e-9 ? "wheel_center" : L->pt[SUSP_CONTACT]);
+	g.sv_slope_P = g.P_rate[0] / g.P_rate[2];
+	g.sv_slope_W = g.W_rate[0] / g.W_rate[2];
 
 	/* instant centres and swing arms */
 	g.fv_finite = view_pole(T, 0, g.P, g.fv_ic);
@@ -175,7 +183,8 @@ enum ks_status geo_corner(const struct corner *c, const struct corner_state *st,
 			{ g.W, 3 }, { g.a, 3 }, { g.P, 3 }, { &g.tyre_radius, 1 }, { &g.camber, 1 }, { &g.toe, 1 },
 			{ &g.wheel_travel, 1 }, { g.k, 3 }, { g.k_point, 3 }, { &g.k_pitch, 1 }, { &g.caster, 1 },
 			{ &g.kpi, 1 }, { g.G, 3 }, { g.H, 3 }, { &g.scrub, 1 }, { &g.trail, 1 }, { &g.kingpin_offset, 1 },
-			{ &g.camber_gain, 1 }, { &g.bump_steer, 1 }, { g.P_rate, 3 }, { &g.track_rate, 1 },
+			{ &g.camber_gain, 1 }, { &g.bump_steer, 1 }, { g.P_rate, 3 }, { g.W_rate, 3 }, { &g.track_rate, 1 },
+			{ &g.contact_rise, 1 }, { &g.sv_slope_P, 1 }, { &g.sv_slope_W, 1 },
 			{ g.fv_ic, 3 }, { g.sv_ic, 3 }, { &g.fvsa, 1 }, { &g.svsa, 1 }, { &g.motion_ratio, 1 },
 			{ &g.K, 1 }, { g.S_H, 6 },
 		};
@@ -238,9 +247,32 @@ static int roll_centre(const vec3 PL, const vec3 vL, const vec3 PR, const vec3 v
 	return 0;
 }
 
+/* Roll camber and roll steer (geometry.h): the wheels' opposite travel s
+ * and -s with the car turned about X by rho to keep both contact points on
+ * the ground, per rad of rho, each wheel's per rad of roll towards it (-rho
+ * for the left).  0, or -1 when the roll does not move the body (both
+ * contact points' rises cancel). */
+static int roll_rates(const struct geo_corner *c[2], double track, struct geo_axle *a)
+{
+	const screw6 turn = { 0, 0, 0, 1, 0, 0 }; /* the car's roll about X, per rad */
+	double sum = c[0]->contact_rise + c[1]->contact_rise, s_per_rho;
+	if (!(fabs(sum) > 1e-9) || !(fabs(track) > 1e-9))
+		return -1;
+	s_per_rho = -track / sum;
+	for (int side = 0; side < 2; side++) {
+		double s = side ? -s_per_rho : s_per_rho, towards = side ? 1 : -1, dc, dt;
+		geo_angle_rates(c[side]->a, turn, &dc, &dt);
+		a->roll_camber[side] = towards * (c[side]->camber_gain * s + dc);
+		a->roll_steer[side] = towards * (c[side]->bump_steer * s + dt);
+	}
+	a->roll_steer_axle = 0.5 * (a->roll_steer[0] + a->roll_steer[1]);
+	return 0;
+}
+
 enum ks_status geo_axle(const struct vehicle *v, int axle, const struct geo_corner *left,
 		const struct geo_corner *right, struct geo_axle *out, struct ks_err *err)
 {
+	const struct geo_corner *c[2] = { left, right };
 	struct geo_axle a;
 	memset(&a, 0, sizeof a);
 	if (roll_centre(left->P, left->P_rate, right->P, right->P_rate, a.rc, &a.rc_height, &a.rc_lateral))
@@ -248,8 +280,17 @@ enum ks_status geo_axle(const struct vehicle *v, int axle, const struct geo_corn
 			"velocities, are parallel: the roll centre is at infinity", ks_axle_names[axle]);
 	a.track = left->P[1] - right->P[1];
 	a.track_change = a.track - design_track(v, axle);
+	if (roll_rates(c, a.track, &a))
+		return ks_fail(err, KS_ESINGULAR, "%s axle: opposite wheel travel does not roll the body in this position "
+			"(the contact points' rises cancel)", ks_axle_names[axle]);
+	for (int side = 0; side < 2; side++)
+		a.wheelbase_rate[side] = (axle == KS_FRONT ? 1 : -1) * c[side]->W_rate[0];
 	if (!all_finite(a.rc, 3) || !all_finite(&a.rc_height, 5))
 		return ks_fail(err, KS_ESINGULAR, "%s axle: the roll centre is not finite in this position", ks_axle_names[axle]);
+	if (!all_finite(a.roll_camber, 2) || !all_finite(a.roll_steer, 2) || !all_finite(&a.roll_steer_axle, 1) ||
+	    !all_finite(a.wheelbase_rate, 2))
+		return ks_fail(err, KS_ESINGULAR, "%s axle: the roll camber and roll steer are not finite in this position",
+			ks_axle_names[axle]);
 	*out = a;
 	return KS_OK;
 }

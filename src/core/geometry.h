@@ -60,7 +60,14 @@ struct geo_corner {
 	/* rates per mm of wheel travel, body held */
 	double camber_gain, bump_steer; /* rad/mm (+ toe-in per mm bump) */
 	vec3 P_rate;            /* velocity of the carrier's point at P, mm/mm */
+	vec3 W_rate;            /* velocity of the carrier's point at W, mm/mm (W_rate_x: the wheel recession, + forward) */
 	double track_rate;      /* e P_rate_y: + P moves outboard in bump, mm/mm */
+	double contact_rise;    /* the rise of the wheel's contact point P (the wheel circle's, HOLD_WHEEL_CIRCLE), mm/mm */
+	/* the side-view slopes tan(theta) = v_x / v_z of the carrier's points P
+	 * and W as the wheel rises (+ the point moves forward): the lines along
+	 * which a longitudinal force at P (outboard brakes) or at W (inboard
+	 * brakes, drive shafts) acts on the body (anti.h) */
+	double sv_slope_P, sv_slope_W;
 	/* instant centres of the carrier relative to the body: the poles of its
 	 * velocities in the front-view plane x = P_x and the side-view plane
 	 * y = P_y (where the instant screw axis meets them when its pitch is 0) */
@@ -88,6 +95,22 @@ struct geo_axle {
 	double rc_lateral;      /* mm: rc_y minus the axle middle's y (+ left) */
 	double track, track_change; /* mm: P_L,y - P_R,y; minus the design's */
 	double rc_migration;    /* mm of height per mm of parallel travel (geo_vehicle; geo_axle leaves 0) */
+	/* Opposite travel (roll), left and right: the left wheel by s, the right
+	 * by -s, and the whole car turned about X (and heaved) so that both
+	 * contact points stay on the ground: the body's roll relative to the
+	 * ground is rho = -s (rise_L + rise_R) / track (rise: contact_rise).
+	 * Each wheel's figures, relative to the ground, per rad of the body's
+	 * roll towards that wheel (its side down, the wheel in bump: the outer
+	 * wheel of a turn), so that a mirrored axle gives the right wheel the
+	 * left's figures: */
+	double roll_camber[2];  /* its camber (+ top outboard), rad/rad */
+	double roll_steer[2];   /* its toe (+ toe-in), rad/rad */
+	/* the road wheels' mean steer angle (+ to the left: -toe_L, +toe_R) per
+	 * rad of the body's roll + left side up (right-hand about +X, as in a
+	 * left turn): + steers into the turn the roll comes from, rad/rad */
+	double roll_steer_axle;
+	double wheelbase_rate[2]; /* the wheelbase's change per mm of each wheel's travel (+ longer: a front W
+	                           * moving forward, a rear one rearward), mm/mm */
 };
 
 struct geo_vehicle {

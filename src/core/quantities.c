@@ -1,7 +1,9 @@
 /* quantities.c - the scalar results of a vehicle (see quantities.h). */
 #include "quantities.h"
 
+#include "anti.h"
 #include "geometry.h"
+#include "ride.h"
 #include "roll_stiffness.h"
 #include "wheel_loads.h"
 
@@ -25,6 +27,13 @@
 #define ALIGN_Q(c) \
 	{ "camber_" #c, "deg", "camber " #c " (+ top outboard)", QTY_GEO, KS_##c, QK_CAMBER, "camber_" #c "_deg" }, \
 	{ "toe_" #c, "deg", "toe " #c " (+ toe-in)", QTY_GEO, KS_##c, QK_TOE, "toe_" #c "_deg" }
+#define KC_Q(c) \
+	{ "roll_steer_" #c, "deg/deg", "roll steer " #c " (+ toe-in per deg of body roll towards it)", QTY_GEO, KS_##c, \
+	  QK_ROLL_STEER, "roll_steer_" #c "_deg_per_deg" }, \
+	{ "roll_camber_" #c, "deg/deg", "roll camber " #c " (+ top outboard per deg of body roll towards it)", QTY_GEO, \
+	  KS_##c, QK_ROLL_CAMBER, "roll_camber_" #c "_deg_per_deg" }, \
+	{ "ride_frequency_" #c, "Hz", "ride frequency " #c " (ride rate, static load / g)", QTY_GEO, KS_##c, \
+	  QK_RIDE_FREQUENCY, "ride_frequency_" #c "_Hz" }
 #define LOAD_Q(c) \
 	{ "wheel_load_" #c, "N", "wheel load " #c " at AY (static + change)", QTY_CORNER, KS_##c, QK_WHEEL_LOAD, \
 	  "wheel_load_" #c "_N" }
@@ -53,6 +62,15 @@ const struct qty_def qty_table[QTY_COUNT] = {
 	  KS_FRONT, QK_LOAD_TRANSFER, "load_transfer_front_N" },
 	{ "load_transfer_rear", "N", "lateral load transfer, rear (+ right)", QTY_CORNER,
 	  KS_REAR, QK_LOAD_TRANSFER, "load_transfer_rear_N" },
+	{ "anti_braking_front", "%", "anti-dive, front (braking)", QTY_GEO, KS_FRONT, QK_ANTI_BRAKING,
+	  "anti_braking_front_pct" },
+	{ "anti_braking_rear", "%", "anti-lift, rear (braking)", QTY_GEO, KS_REAR, QK_ANTI_BRAKING,
+	  "anti_braking_rear_pct" },
+	{ "anti_traction_front", "%", "anti-lift, front (traction; 0 when not driven)", QTY_GEO, KS_FRONT,
+	  QK_ANTI_TRACTION, "anti_traction_front_pct" },
+	{ "anti_traction_rear", "%", "anti-squat, rear (traction; 0 when not driven)", QTY_GEO, KS_REAR,
+	  QK_ANTI_TRACTION, "anti_traction_rear_pct" },
+	KC_Q(FL), KC_Q(FR), KC_Q(RL), KC_Q(RR),
 };
 const int qty_count = QTY_COUNT;
 
@@ -69,6 +87,10 @@ const char *const qty_names[QTY_COUNT] = {
 	"roll_stiffness_front", "roll_stiffness_rear",
 	"wheel_load_FL", "wheel_load_FR", "wheel_load_RL", "wheel_load_RR",
 	"load_transfer_front", "load_transfer_rear",
+	"anti_braking_front", "anti_braking_rear", "anti_traction_front", "anti_traction_rear",
+#define KC_N(c) "roll_steer_" #c, "roll_camber_" #c, "ride_frequency_" #c
+	KC_N(FL), KC_N(FR), KC_N(RL), KC_N(RR),
+#undef KC_N
 };
 
 int qty_find(const char *name)
@@ -82,11 +104,13 @@ int qty_find(const char *name)
 enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const int *idx, int n, double *out,
 		struct cornering *work, struct ks_err *err)
 {
-	int need[QTY_NSOURCES] = { 0 }, need_loads = 0;
+	int need[QTY_NSOURCES] = { 0 }, need_loads = 0, need_anti = 0, need_ride = 0;
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic ks;
 	struct geo_vehicle geo;
+	struct anti anti;
+	struct ride ride;
 	struct roll_stiffness rs;
 	struct wheel_loads wl;
 	struct cornering *corn = work;
@@ -97,6 +121,8 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 			return ks_fail(err, KS_EINPUT, "no such quantity (%d)", idx[i]);
 		need[qty_table[idx[i]].source] = 1;
 		need_loads |= qty_table[idx[i]].kind == QK_WHEEL_LOAD || qty_table[idx[i]].kind == QK_LOAD_TRANSFER;
+		need_anti |= qty_table[idx[i]].kind == QK_ANTI_BRAKING || qty_table[idx[i]].kind == QK_ANTI_TRACTION;
+		need_ride |= qty_table[idx[i]].kind == QK_RIDE_FREQUENCY;
 	}
 	if ((need[QTY_KIN] || need[QTY_LINEAR]) &&
 	    ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err))))
@@ -108,6 +134,8 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 			return st;
 	}
 	if (need[QTY_GEO] && (st = geo_vehicle_rest(v, &geo, err)))
+		return st;
+	if ((need_anti && (st = anti_vehicle(v, &geo, &anti, err))) || (need_ride && (st = ride_vehicle(v, &geo, &ride, err))))
 		return st;
 	if (need[QTY_ROLL] && (st = roll_stiffness(v, &rs, err)))
 		return st;
@@ -127,7 +155,9 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 	}
 	for (int i = 0; i < n; i++) {
 		const struct qty_def *q = &qty_table[idx[i]];
-		const struct geo_corner *g = q->source == QTY_GEO && q->kind != QK_RC_HEIGHT ? &geo.c[q->corner] : NULL;
+		int axle_q = q->kind == QK_RC_HEIGHT || q->kind == QK_ANTI_BRAKING || q->kind == QK_ANTI_TRACTION;
+		const struct geo_corner *g = q->source == QTY_GEO && !axle_q ? &geo.c[q->corner] : NULL;
+		const struct geo_axle *ga = q->source == QTY_GEO && !axle_q ? &geo.axle[ks_axle_of(q->corner)] : NULL;
 		double x = NAN;
 		switch (q->kind) {
 		case QK_ROLL: x = corn->final.roll * DEG_OF_RAD; break;
@@ -149,6 +179,11 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		case QK_AXLE_ROLL: x = rs.axle[q->corner].total_Nm_per_deg; break;
 		case QK_WHEEL_LOAD: x = wl.load_N[q->corner]; break;
 		case QK_LOAD_TRANSFER: x = wl.transfer_N[q->corner]; break;
+		case QK_ANTI_BRAKING: x = anti.axle[q->corner].braking_pct; break;
+		case QK_ANTI_TRACTION: x = anti.axle[q->corner].traction_pct; break;
+		case QK_ROLL_STEER: x = ga->roll_steer[ks_is_right(q->corner)]; break;
+		case QK_ROLL_CAMBER: x = ga->roll_camber[ks_is_right(q->corner)]; break;
+		case QK_RIDE_FREQUENCY: x = ride.c[q->corner].frequency; break;
 		}
 		if (!isfinite(x)) {
 			if (corn != work)

@@ -1,7 +1,8 @@
 /* quantities.h - the scalar results of a vehicle that studies compare,
  * differentiate and scatter (compare, sens, mc, doe): each has a name, a
  * unit and what it takes to compute (the design kinematics, the cornering
- * equilibrium at an AY, the wheel geometry at rest, the roll stiffness).
+ * equilibrium at an AY, the wheel geometry at rest with its anti-features
+ * and ride, the roll stiffness).
  * qty_eval computes any set of them for one vehicle, sharing the solves
  * they need; it keeps no state, so threads may call it at once. */
 #ifndef KS_QUANTITIES_H
@@ -27,6 +28,9 @@ enum qty_kind {
 	/* the wheel's alignment at rest, an axle's roll stiffness, the wheel
 	 * loads and each axle's lateral load transfer at the equilibrium */
 	QK_CAMBER, QK_TOE, QK_AXLE_ROLL, QK_WHEEL_LOAD, QK_LOAD_TRANSFER,
+	/* the K&C sheet at rest: an axle's anti-features, each wheel's roll
+	 * steer and roll camber and its ride frequency */
+	QK_ANTI_BRAKING, QK_ANTI_TRACTION, QK_ROLL_STEER, QK_ROLL_CAMBER, QK_RIDE_FREQUENCY,
 };
 
 struct qty_def {
@@ -40,7 +44,7 @@ struct qty_def {
 };
 
 /* every quantity, in qty_table order (qty_names is the grammar's value set) */
-#define QTY_COUNT 52
+#define QTY_COUNT 68
 extern const struct qty_def qty_table[QTY_COUNT];
 extern const int qty_count;
 /* the names, for the grammar's value sets (qty_table order) */

@@ -136,6 +136,13 @@ static enum ks_status make_row(const struct axle_pos *a, double s, struct travel
 		pose_compose(&G, &a->carrier[side], &row->carrier[side]);
 	if ((st = geo_axle_at(a->v, a->axle, &row->body, row->carrier, row->c, &row->axle, err)))
 		return st;
+	{
+		double L, h;
+		struct ks_err none;
+		row->anti_ok = anti_lever(a->v, &L, &h, &none) == KS_OK;
+		if (row->anti_ok)
+			anti_axle(a->v, a->axle, row->c, L, h, &row->anti);
+	}
 	row->travel = s;
 	row->side_travel[0] = a->travel[0];
 	row->side_travel[1] = a->travel[1];

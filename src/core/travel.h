@@ -21,7 +21,7 @@
 #ifndef KS_TRAVEL_H
 #define KS_TRAVEL_H
 
-#include "geometry.h"
+#include "anti.h"
 
 enum travel_mode { TRAVEL_BUMP, TRAVEL_ROLL, TRAVEL_NMODES };
 extern const char *const travel_mode_names[TRAVEL_NMODES]; /* "bump", "roll" */
@@ -35,6 +35,8 @@ struct travel_row {
 	double heave;           /* mm: the body origin's height above the ground */
 	struct geo_corner c[2]; /* the left and the right corner of the axle */
 	struct geo_axle axle;   /* roll centre (height above the ground), track change */
+	int anti_ok;            /* 1: the axle's anti-features in anti (0: the vehicle has no L or h, anti_lever) */
+	struct anti_axle anti;  /* from the row's side-view slopes, the design's L and h */
 	struct pose body, carrier[2]; /* the configuration, ground frame */
 };
 

@@ -109,7 +109,7 @@ assert(math.abs(rest.roll_centre_body_mm - 64.32) < 5e-3 and math.abs(rest.roll_
 for _, row in ipairs(r[2].rows) do assert(type(row.roll_centre_body_mm) == "number", "roll mode: a number") end
 LUA
 expect_exit 0 $KS -v vehicles/macpherson.lua -e 'travel front 40 40 1'
-expect_out_match '^ +40\.0000 +0\.0000 +-1\.3434$'
+expect_out_match '^ +40\.0000 +0\.0000 +-1\.3434 '
 # bad words: the grammar's messages
 bad() { expect_exit 1 $KS -v $V -e "$1"; expect_err_match "$2"; }
 bad 'travel FL -10 10 1 mode=twist' "travel: unknown mode 'twist' \(accepted: bump, roll\)"
