@@ -423,7 +423,6 @@ enum ks_status rec_geometry(const struct vehicle *v, int target, struct rec **ou
 	rec_label(rec_str(r, "vehicle", v->name), "vehicle");
 	rec_label(rec_str(r, "position", pos), "position");
 	rec_label(rec_str(r, "signs", SIGNS), "signs");
-	rec_label(rec_str(r, "signs_kc", SIGNS_KC), "signs (K&C)");
 	cr = rec_label(rec_obj(r, "corners"), "corners");
 	for (int j = 0; j < n; j++) {
 		struct rec *o = geometry_corner(cr, v, cs[j], &g.c[cs[j]]);
@@ -433,6 +432,7 @@ enum ks_status rec_geometry(const struct vehicle *v, int target, struct rec **ou
 	for (int axle = 0; axle < KS_NAXLES; axle++)
 		if (n == KS_NCORNERS || ks_axle_of(cs[0]) == axle)
 			geometry_axle(ar, v, axle, &g.axle[axle], have_anti ? &an : NULL);
+	rec_label(rec_str(r, "signs_kc", SIGNS_KC), "signs (K&C sheet)");
 	if (n == KS_NCORNERS) {
 		struct rec *ax = rec_label(rec_obj(r, "roll_axis"), "roll axis (through the roll centres)");
 		rec_label(rec_vec(ax, "point", g.roll_axis_point, 3, "mm"), "point (front roll centre)");

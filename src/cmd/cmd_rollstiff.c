@@ -1,7 +1,8 @@
 /* cmd_rollstiff.c - what a ride-and-handling engineer reads off a result
  * (the models of roll_report.h): the roll-stiffness sections of
- * `analyze` and `corner`, and `compliance [AXLE_OR_CORNER]`, the lateral
- * force compliance of the bushings (compliance.h). */
+ * `analyze` and `corner`, and `compliance [AXLE_OR_CORNER]`, the
+ * compliance of the bushings under a side force, a longitudinal force at P
+ * and at W and an aligning moment (compliance.h). */
 #include "commands.h"
 #include "antiroll.h"
 #include "compliance.h"
@@ -130,36 +131,72 @@ void rec_roll_sections(struct rec *r, const struct vehicle *v, const struct roll
 
 /* ---- compliance ---------------------------------------------------------------- */
 
+/* one load's figures of a corner: toe, camber, (a force's) the contact
+ * point's motion along it, the motion's vector; per is "kN" or "kNm" */
+static void compliance_load(struct rec *parent, int corner, const struct cmpl_case *c, const char *per)
+{
+	struct rec *o = rec_obj(parent, ks_corner_names[corner]);
+	char k[48];
+	int force = !strcmp(per, "kN");
+	const char *deg = force ? "deg/kN" : "deg/kN m", *mm = force ? "mm/kN" : "mm/kN m";
+	snprintf(k, sizeof k, "toe_deg_per_%s", per);
+	rec_label(rec_num(o, k, c->toe_deg, deg), "toe (+ in)");
+	snprintf(k, sizeof k, "camber_deg_per_%s", per);
+	rec_label(rec_num(o, k, c->camber_deg, deg), "camber (+ out)");
+	if (force)
+		rec_label(rec_num(o, "longitudinal_mm_per_kN", -c->P_motion[0], mm), "longitudinal (+ rear)");
+	snprintf(k, sizeof k, "contact_motion_mm_per_%s", per);
+	rec_label(rec_vec(o, k, c->P_motion, 3, mm), "contact point moves");
+}
+
 enum ks_status cmd_compliance(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
+	static const struct { enum cmpl_load load; const char *key, *label, *per; } more[] = {
+		{ CMPL_LONG_P, "longitudinal_at_P", "braking force at P, per kN", "kN" },
+		{ CMPL_LONG_W, "longitudinal_at_W", "braking force at W, per kN", "kN" },
+		{ CMPL_ALIGNING, "aligning", "aligning moment, per kN m", "kNm" },
+	};
 	const struct vehicle *v = &s->model.veh;
 	const struct garg *t = args_get(a, A_TARGET);
 	int cs[KS_NCORNERS], n = KS_NCORNERS;
-	struct cmpl_corner c;
+	struct cmpl_corner c[KS_NCORNERS];
 	struct rec *r, *co;
-	char force[96];
+	char force[112];
 
 	if (t)
 		n = ks_target_corners(t->index, cs);
 	else
 		for (int i = 0; i < KS_NCORNERS; i++)
 			cs[i] = i;
+	for (int k = 0; k < n; k++) {
+		enum ks_status st = cmpl_corner(&v->corner[cs[k]], &c[k], err);
+		if (st) {
+			ks_err_prefix(err, "%s: %s", a->cmd->name, ks_corner_label(cs[k]));
+			return st;
+		}
+	}
 	r = rec_obj(NULL, NULL);
 	snprintf(force, sizeof force, "%g N at the contact point, inwards; body held", CMPL_FORCE);
 	rec_label(rec_str(r, "side_force", force), "side force");
 	co = rec_label(rec_obj(r, "corners"), "per kN");
 	for (int k = 0; k < n; k++) {
-		enum ks_status st = cmpl_corner(&v->corner[cs[k]], &c, err);
-		struct rec *o;
-		if (st) {
-			ks_err_prefix(err, "%s: %s", a->cmd->name, ks_corner_label(cs[k]));
-			rec_free(r);
-			return st;
-		}
-		o = rec_obj(co, ks_corner_names[cs[k]]);
-		rec_label(rec_num(o, "toe_deg_per_kN", c.toe_deg_per_kN, "deg/kN"), "toe (+ in)");
-		rec_label(rec_num(o, "camber_deg_per_kN", c.camber_deg_per_kN, "deg/kN"), "camber (+ out)");
-		rec_label(rec_num(o, "lateral_mm_per_kN", c.lateral_mm_per_kN, "mm/kN"), "lateral (+ in)");
+		struct rec *o = rec_obj(co, ks_corner_names[cs[k]]);
+		rec_label(rec_num(o, "toe_deg_per_kN", c[k].toe_deg_per_kN, "deg/kN"), "toe (+ in)");
+		rec_label(rec_num(o, "camber_deg_per_kN", c[k].camber_deg_per_kN, "deg/kN"), "camber (+ out)");
+		rec_label(rec_num(o, "lateral_mm_per_kN", c[k].lateral_mm_per_kN, "mm/kN"), "lateral (+ in)");
+	}
+	snprintf(force, sizeof force, "%g N rearward (braking) at the contact point P, and at the wheel centre W",
+		CMPL_FORCE);
+	rec_label(rec_str(r, "longitudinal_force", force), "longitudinal force");
+	snprintf(force, sizeof force, "%g N m about the vertical, turning the wheel's front outboard", CMPL_MOMENT / 1000);
+	rec_label(rec_str(r, "aligning_moment", force), "aligning moment");
+	rec_label(rec_str(r, "signs", "toe + in, camber + top outboard, lateral + towards the centreline, "
+		"longitudinal + rearward (with the force), the contact point's motion in vehicle axes (X forward, Y left, "
+		"Z up)"), "signs");
+	for (size_t m = 0; m < sizeof more / sizeof more[0]; m++) {
+		co = rec_label(rec_obj(r, more[m].key), more[m].label);
+		for (int k = 0; k < n; k++)
+			compliance_load(co, cs[k], &c[k].load[more[m].load], more[m].per);
 	}
 	*out = r;
 	return KS_OK;

@@ -3,6 +3,7 @@
  * `explain analyze|corner|opt` (the paper's equations 12-36 step by step,
  * each with what it means, its formula and the live vehicle's numbers).
  * Each builds one record; nothing is printed here. */
+#include "anti.h"
 #include "ay_sweep.h"
 #include "optimize.h"
 #include "sbuf.h"
@@ -488,6 +489,91 @@ static void explain_opt(struct steps *st, const struct vehicle *v, const struct 
 	step(st, NULL, "The optimum", means, "max K over the box");
 }
 
+/* the anti-features from S_H: the front-left and rear-left corners' twists,
+ * their points' velocities and slopes, the load transfer and the four
+ * percentages (g: the geometry at rest, an: its anti-features) */
+static void explain_anti(struct steps *st, const struct vehicle *v, const struct geo_vehicle *g, const struct anti *an)
+{
+	static const int cs[2] = { KS_FL, KS_RL };
+	struct sbuf *b = &st->b;
+	const struct anti_axle *f = &an->axle[KS_FRONT], *r = &an->axle[KS_REAR];
+
+	for (int k = 0; k < 2; k++) {
+		sb_printf(b, "%s%s: S_H per mm of travel T = ", k ? "; " : "", ks_corner_names[cs[k]]);
+		putv(b, g->c[cs[k]].T, 6, 5);
+	}
+	sb_puts(b, " (mm/mm; rad/mm)");
+	step(st, NULL, "S_H as the wheel's motion, body held",
+		"S_H is the body's twist relative to the wheel carrier; read the other way round it is the carrier's "
+		"twist relative to the body, signed so that the wheel rises. Scaled to 1 mm of the wheel centre's rise, "
+		"it moves every point of the carrier as the wheel travels in bump.",
+		"T = S_H / (the wheel centre's vertical speed under S_H)");
+
+	for (int k = 0; k < 2; k++) {
+		const struct geo_corner *c = &g->c[cs[k]];
+		sb_printf(b, "%s%s: P ", k ? "; " : "", ks_corner_names[cs[k]]);
+		putv(b, c->P, 3, 1);
+		sb_puts(b, " moves at ");
+		putv(b, c->P_rate, 3, 5);
+		sb_puts(b, ", W ");
+		putv(b, c->W, 3, 1);
+		sb_puts(b, " at ");
+		putv(b, c->W_rate, 3, 5);
+	}
+	sb_puts(b, " mm per mm");
+	step(st, NULL, "The velocities of the contact point P and the wheel centre W",
+		"A point r of the carrier moves with the twist [v; w] at v + w x r. P is where an outboard brake's "
+		"force reaches the carrier (the caliper is on it); W is where an inboard brake's and the drive's do "
+		"(through the shafts).",
+		"v_P = v + w x P, v_W = v + w x W");
+
+	for (int k = 0; k < 2; k++) {
+		const struct geo_corner *c = &g->c[cs[k]];
+		sb_printf(b, "%s%s: tan(theta_P) = %.5f, tan(theta_W) = %.5f", k ? "; " : "", ks_corner_names[cs[k]],
+			c->sv_slope_P, c->sv_slope_W);
+	}
+	sb_printf(b, ". Check: 1 kN of braking at FL's P changes its spring's force by 1000 x %.5f / %.4f = %.2f N "
+		"(the spring extends)", g->c[KS_FL].sv_slope_P, g->c[KS_FL].motion_ratio,
+		1000 * g->c[KS_FL].sv_slope_P / g->c[KS_FL].motion_ratio);
+	step(st, NULL, "The side-view slope tan(theta)",
+		"By virtual work a longitudinal force F_x at the point does F_x v_x as the wheel rises, a vertical force "
+		"F_z does F_z v_z: the linkage turns F_x into the vertical force F_x tan(theta) between the wheel and "
+		"the body, the slope of the point's path in the side view (through the side-view instant centre). "
+		"Braking pulls P rearward: with tan(theta) > 0 at the front it lifts the body (anti-dive), with "
+		"tan(theta) < 0 at the rear it pulls the body down (anti-lift).",
+		"tan(theta) = v_x / v_z; the spring's force changes by F_x tan(theta) / ratio");
+
+	sb_printf(b, "L = %.1f mm, h = %.1f mm, L/h = %.4f; brake bias p = %.3g (front %s, rear %s brakes); traction "
+		"front share %.3g (drive %s)", an->wheelbase, an->cg_height, an->wheelbase / an->cg_height, an->brake_bias,
+		ks_brakes_names[v->drive.brakes[KS_FRONT]], ks_brakes_names[v->drive.brakes[KS_REAR]], an->drive_front,
+		ks_drive_names[v->drive.drive]);
+	step(st, NULL, "The pitch's load transfer and each axle's share of the force",
+		"Braking or accelerating at a, the d'Alembert force m a at the CG, h above the ground, moves m a h / L "
+		"of load between the axles, L apart: the body pitches on its springs unless the linkage carries it. "
+		"Each axle gets its share of the longitudinal force: the bias p of the braking at the front, 1 - p at "
+		"the rear; the traction on the driven axle(s).",
+		"transfer = m a h / L; front braking p m a, rear (1 - p) m a");
+
+	sb_printf(b, "anti-dive %.3f %% (at %s), rear anti-lift %.3f %% (at %s); ", f->braking_pct,
+		f->brakes_at_W ? "W" : "P", r->braking_pct, r->brakes_at_W ? "W" : "P");
+	if (f->drive_share > 0)
+		sb_printf(b, "front anti-lift %.3f %%", f->traction_pct);
+	else
+		sb_puts(b, "front anti-lift: not driven");
+	if (r->drive_share > 0)
+		sb_printf(b, ", rear anti-squat %.3f %%", r->traction_pct);
+	else
+		sb_puts(b, ", rear anti-squat: not driven");
+	sb_printf(b, " (tan(theta) the mean of left and right: front %.5f braking, %.5f traction; rear %.5f, %.5f)",
+		f->slope_brake, f->slope_drive, r->slope_brake, r->slope_drive);
+	step(st, NULL, "Anti-dive, anti-lift and anti-squat",
+		"The vertical force the linkage makes of an axle's longitudinal force, as a share of the load "
+		"transfer: 100 % keeps the body level at that axle, 0 leaves all of the pitch to the springs, more "
+		"than 100 pitches it the other way, below 0 adds to the pitch.",
+		"anti-dive 100 tan(theta_f) (L/h) p; anti-lift (rear) 100 (-tan(theta_r)) (L/h) (1 - p); anti-squat "
+		"100 (-tan(theta_r)) (L/h) share_r; anti-lift (front drive) 100 tan(theta_f) (L/h) share_f");
+}
+
 enum ks_status cmd_explain(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct vehicle *v = &s->model.veh;
@@ -515,6 +601,17 @@ enum ks_status cmd_explain(struct session *s, const struct cmd_args *a, struct r
 		rec_label(rec_num(r, "ay", ay, "m/s^2"), "lateral acceleration AY");
 		st.arr = rec_table(rec_label(rec_arr(r, "steps"), "steps"), REC_T_SECTION);
 		explain_analyze(&st, v, &k, &ks, ay, w);
+	} else if (topic == EXPLAIN_ANTI) {
+		struct geo_vehicle *g = malloc(sizeof *g);
+		struct anti an;
+		if (!g || (stt = geo_vehicle_rest(v, g, err)) || (stt = anti_vehicle(v, g, &an, err))) {
+			free(g);
+			rec_free(r);
+			return g ? stt : ks_fail(err, KS_ENOMEM, "out of memory");
+		}
+		st.arr = rec_table(rec_label(rec_arr(r, "steps"), "steps"), REC_T_SECTION);
+		explain_anti(&st, v, g, &an);
+		free(g);
 	} else if (topic == EXPLAIN_CORNER) {
 		struct cornering *c = malloc(sizeof *c);
 		if (!c || (stt = corn_solve(v, ay, LOAD_PAPER, c, err))) {

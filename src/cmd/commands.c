@@ -264,13 +264,17 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_spring, NULL,
 	  FORMS( { .pos = POS(TARGET(0), { "RATE", G_WORD, ks_spring_settings, NVALS(ks_spring_settings), 0, SUSP_MAX_RATE, "N/mm", G_OR_NUMBER, NULL, A_RATE }) } ) },
 	/* the lateral compliance of the wheel carriers in their bushings */
-	[KC_COMPLIANCE] = { "compliance", "lateral force compliance: toe, camber and side motion per kN",
+	[KC_COMPLIANCE] = { "compliance", "force compliance: toe, camber and the wheel's motion per kN or kN m",
 	  "The wheel carrier's small motion under a side force of 1 kN at the contact point, towards the "
 	  "vehicle's centreline, the body held: the carrier held by its bushings (bushing or bushings in the "
 	  "vehicle file, or set), its strut spring and its anti-roll bar's end. Gives the toe change (deg/kN, "
 	  "+ toe-in), the camber change (deg/kN, + top of the wheel outboard) and the contact point's lateral "
-	  "motion (mm/kN, + towards the centreline) of every corner, or of AXLE_OR_CORNER's. A corner without "
-	  "bushings, or whose strut spring is off, has none: the message names it.",
+	  "motion (mm/kN, + towards the centreline) of every corner, or of AXLE_OR_CORNER's. The same for a "
+	  "longitudinal force of 1 kN rearward (braking) at the contact point P (longitudinal_at_P) and at the "
+	  "wheel centre W (longitudinal_at_W), with the contact point's motion along the force (mm/kN, + "
+	  "rearward), and for an aligning moment of 1 kN m about the vertical that turns the wheel's front "
+	  "outboard (aligning: deg per kN m); each with the contact point's motion in vehicle axes. A corner "
+	  "without bushings, or whose strut spring is off, has none: the message names it.",
 	  CMD_NEEDS_VEHICLE, cmd_compliance, NULL, FORMS( { .pos = POS(TARGET(G_OPTIONAL)) } ) },
 	[KC_OPT] = { "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
 	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
@@ -313,14 +317,27 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "the two roll centres. ISO 8855 axes; camber + top out, toe + in, caster + top rearward, KPI + top "
 	  "inboard, scrub + the axis meets the ground inboard of the contact point, trail + ahead of it. It "
 	  "says which corners take the default wheel (no wheel_center, spindle or tyre_radius in the file) "
-	  "and where a kingpin without ball joints (multi-link) comes from.",
+	  "and where a kingpin without ball joints (multi-link) comes from. The rest of a K&C sheet: each "
+	  "corner's side-view slopes tan(theta) = v_x / v_z of the contact point P and the wheel centre W as the "
+	  "wheel rises (+ forward), the wheelbase change per mm (+ longer), roll camber and roll steer per deg of "
+	  "body roll towards the wheel (opposite wheel travel, to the ground), the ride rate (the wheel rate in "
+	  "series with the tyre), the sprung mass (the static load over g) and the ride frequency; each axle's "
+	  "roll steer (+ the wheels steer left per deg of roll, left side up) and its anti-features: "
+	  "anti_braking_pct (anti-dive at the front, anti-lift at the rear: 100 tan(theta) (L/h) times the axle's "
+	  "share of the braking by the brake bias, tan(theta) of P for outboard brakes, of W for inboard ones; "
+	  "+ resists the pitch) and anti_traction_pct (anti-lift at the front, anti-squat at the rear, at W "
+	  "through the shafts; null when the axle is not driven), each axle's mean of left and right; the "
+	  "vehicle's wheelbase L, CG height h, brake bias, drive and brakes, and the body's heave rate (N/mm) "
+	  "and pitch rate about the CG (N m/deg) on the four ride rates.",
 	  CMD_NEEDS_VEHICLE, cmd_geometry, NULL, FORMS( { .pos = POS(TARGET(G_OPTIONAL)) } ) },
 	[KC_TRAVEL] = { "travel", "wheel geometry against wheel travel, each step closed exactly",
 	  "Moves the wheel centres of the axle of AXLE_OR_CORNER (an axle: its left corner leads) by FROM, "
 	  "FROM+STEP, ... TO mm of wheel travel relative to the body (+ bump), both wheels together "
 	  "(mode=bump) or the other by minus the travel (mode=roll), closes each carrier exactly at each "
 	  "step and tabulates the lead wheel's alignment, kingpin, motion ratio and K with the axle's roll "
-	  "centre and track change, measured against the ground. A travel beyond the linkage's reach ends "
+	  "centre and track change, measured against the ground, and the K&C sheet's figures of geometry in "
+	  "each position: the lead wheel's side-view slopes, roll camber, roll steer and wheelbase change, the "
+	  "axle's anti-braking and anti-traction percentages (- when the axle is not driven). A travel beyond the linkage's reach ends "
 	  "the rows with a note naming the travel and the link (the rows before it are kept). The model is "
 	  "left as it was; Ctrl-C stops it.",
 	  CMD_NEEDS_VEHICLE, cmd_travel, NULL,
@@ -437,13 +454,16 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "Each step of the computation in the paper's order: what it means in words, its formula and the "
 	  "live vehicle's numbers. analyze: eqs. 12-35 at AY (default 3 m/s^2), the front-left corner for "
 	  "the corner steps; corner: the iterations of the cornering at AY; opt: eq. 36 and its gradient for "
-	  "the first axle with a strut_box.",
+	  "the first axle with a strut_box; anti: the anti-features of geometry, from the front-left and "
+	  "rear-left S_H to the side-view slopes of P and W, the load transfer and the percentages.",
 	  CMD_NEEDS_VEHICLE, cmd_explain, "topic",
 	  FORMS( { .lead_of = &ks_commands[KC_ANALYZE].name, .id = EXPLAIN_ANALYZE, .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)),
 	      .help = "the linear kinestatics, eqs. 12-35" },
 	    { .lead_of = &ks_commands[KC_CORNER].name, .id = EXPLAIN_CORNER, .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)),
 	      .help = "the cornering iteration (Fig. 11)" },
-	    { .lead_of = &ks_commands[KC_OPT].name, .id = EXPLAIN_OPT, .help = "the strut-mount optimisation, eq. 36" } ) },
+	    { .lead_of = &ks_commands[KC_OPT].name, .id = EXPLAIN_OPT, .help = "the strut-mount optimisation, eq. 36" },
+	    { .lead = "anti", .id = EXPLAIN_ANTI,
+	      .help = "anti-dive, anti-lift and anti-squat from each corner's S_H (geometry's anti-features)" } ) },
 	[KC_RUN] = { "run", "run a Lua study on the live model",
 	  "Runs SCRIPT.lua with the standard Lua library and the kinestat API; ARGS are in `arg`.",
 	  CMD_SESSION, cmd_run, NULL,

@@ -139,10 +139,10 @@ enum { MC_RUN, MC_SUMMARY };
 /* doe's factor words: POINT.AXIS FROM TO [STEP], as the grammar parses them */
 extern const struct gspec ks_doe_factor[4];
 /* the forms of show and help; explain analyze|corner|opt (its
- * leads the names of those commands) */
+ * leads the names of those commands) and explain anti */
 enum { SHOW_TOPIC_FORM, SHOW_SCREW_FORM };
 enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
-enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_NTOPICS };
+enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_ANTI, EXPLAIN_NTOPICS };
 /* plot geometry view=3d|front|side|top (plot.h's enum plot_view order) */
 extern const char *const ks_plot_views[4];
 

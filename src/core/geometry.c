@@ -158,6 +158,7 @@ enum ks_status geo_corner(const struct corner *c, const struct corner_state *st,
 			"body in this position (its velocity under S_H is horizontal)");
 	for (int j = 0; j < 6; j++)
 		T[j] = kin->S_H[j] / tau;
+	scr_copy(T, g.T);
 	geo_angle_rates(g.a, T, &g.camber_gain, &g.bump_steer);
 	point_velocity(T, g.P, g.P_rate);
 	point_velocity(T, g.W, g.W_rate);
@@ -186,7 +187,7 @@ enum ks_status geo_corner(const struct corner *c, const struct corner_state *st,
 			{ &g.camber_gain, 1 }, { &g.bump_steer, 1 }, { g.P_rate, 3 }, { g.W_rate, 3 }, { &g.track_rate, 1 },
 			{ &g.contact_rise, 1 }, { &g.sv_slope_P, 1 }, { &g.sv_slope_W, 1 },
 			{ g.fv_ic, 3 }, { g.sv_ic, 3 }, { &g.fvsa, 1 }, { &g.svsa, 1 }, { &g.motion_ratio, 1 },
-			{ &g.K, 1 }, { g.S_H, 6 },
+			{ &g.K, 1 }, { g.S_H, 6 }, { g.T, 6 },
 		};
 		for (size_t k = 0; k < sizeof f / sizeof f[0]; k++)
 			if (!all_finite(f[k].x, f[k].n))

@@ -79,6 +79,8 @@ struct geo_corner {
 	 * position, as analyze's) */
 	double motion_ratio, K;
 	screw6 S_H;
+	screw6 T;               /* the carrier's twist per mm of wheel travel, body held: S_H over the wheel
+	                         * centre's vertical speed under it (what the rates above come from) */
 };
 
 struct geo_axle {

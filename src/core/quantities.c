@@ -28,11 +28,11 @@
 	{ "camber_" #c, "deg", "camber " #c " (+ top outboard)", QTY_GEO, KS_##c, QK_CAMBER, "camber_" #c "_deg" }, \
 	{ "toe_" #c, "deg", "toe " #c " (+ toe-in)", QTY_GEO, KS_##c, QK_TOE, "toe_" #c "_deg" }
 #define KC_Q(c) \
-	{ "roll_steer_" #c, "deg/deg", "roll steer " #c " (+ toe-in per deg of body roll towards it)", QTY_GEO, KS_##c, \
+	{ "roll_steer_" #c, "deg/deg", "roll steer " #c " (+ in per deg of roll)", QTY_GEO, KS_##c, \
 	  QK_ROLL_STEER, "roll_steer_" #c "_deg_per_deg" }, \
-	{ "roll_camber_" #c, "deg/deg", "roll camber " #c " (+ top outboard per deg of body roll towards it)", QTY_GEO, \
+	{ "roll_camber_" #c, "deg/deg", "roll camber " #c " (+ out per deg of roll)", QTY_GEO, \
 	  KS_##c, QK_ROLL_CAMBER, "roll_camber_" #c "_deg_per_deg" }, \
-	{ "ride_frequency_" #c, "Hz", "ride frequency " #c " (ride rate, static load / g)", QTY_GEO, KS_##c, \
+	{ "ride_frequency_" #c, "Hz", "ride frequency " #c, QTY_GEO, KS_##c, \
 	  QK_RIDE_FREQUENCY, "ride_frequency_" #c "_Hz" }
 #define LOAD_Q(c) \
 	{ "wheel_load_" #c, "N", "wheel load " #c " at AY (static + change)", QTY_CORNER, KS_##c, QK_WHEEL_LOAD, \
@@ -66,9 +66,9 @@ const struct qty_def qty_table[QTY_COUNT] = {
 	  "anti_braking_front_pct" },
 	{ "anti_braking_rear", "%", "anti-lift, rear (braking)", QTY_GEO, KS_REAR, QK_ANTI_BRAKING,
 	  "anti_braking_rear_pct" },
-	{ "anti_traction_front", "%", "anti-lift, front (traction; 0 when not driven)", QTY_GEO, KS_FRONT,
+	{ "anti_traction_front", "%", "anti-lift, front (traction)", QTY_GEO, KS_FRONT,
 	  QK_ANTI_TRACTION, "anti_traction_front_pct" },
-	{ "anti_traction_rear", "%", "anti-squat, rear (traction; 0 when not driven)", QTY_GEO, KS_REAR,
+	{ "anti_traction_rear", "%", "anti-squat, rear (traction)", QTY_GEO, KS_REAR,
 	  QK_ANTI_TRACTION, "anti_traction_rear_pct" },
 	KC_Q(FL), KC_Q(FR), KC_Q(RL), KC_Q(RR),
 };

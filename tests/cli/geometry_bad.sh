@@ -67,9 +67,10 @@ end
 same(before, after, "geometry")
 LUA
 # never a NaN: no figure of geometry, steer or travel is one, on a wheel far from the design
+# (null only where none is defined: the Ackermann straight ahead, the anti-traction of an axle not driven)
 bad tilted 's|spindle = {1360, 670, 300},|spindle = {1300, 700, 290},|'
 expect_exit 0 $KS -v $d/tilted.lua --json -e 'geometry' -e 'travel FL -60 60 10' -e 'steer curve -30 30 10' -e 'steer 20'
-sed 's/"ackermann_pct":null//g' /tmp/ks_out.$$ | grep -Eqi 'null|nan|inf' && fail "a NaN in the geometry of a tilted wheel"
+sed 's/"ackermann_pct":null//g; s/"anti_traction_pct":null//g' /tmp/ks_out.$$ | grep -Eqi 'null|nan|inf' && fail "a NaN in the geometry of a tilted wheel"
 expect_exit 0 $KS -v $d/tilted.lua -e 'geometry' -e 'travel FL -60 60 10'
 grep -Eq -- '(^| )-?(nan|inf)' /tmp/ks_out.$$ && fail "a NaN in the tables"
 finish

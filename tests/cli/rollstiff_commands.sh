@@ -8,7 +8,7 @@ E=vehicles/elastic_zhou2020.lua
 # compliance, paper front-left, bushing 5000 N/mm on all five links, ks 30:
 # toe +0.0886 deg/kN, camber +0.0788 deg/kN, lateral 0.6848 mm/kN
 expect_exit 0 $KS -v $V --json -e 'set front.bushing 5000' -e 'compliance FL'
-out | sed -n 2p | grep -Eq '^\{"side_force":"1000 N at the contact point, inwards; body held","corners":\{"FL":\{"toe_deg_per_kN":0\.0886[0-9]*,"camber_deg_per_kN":0\.0788[0-9]*,"lateral_mm_per_kN":0\.6848[0-9]*\}\}\}$' ||
+out | sed -n 2p | grep -Eq '^\{"side_force":"1000 N at the contact point, inwards; body held",.*"corners":\{"FL":\{"toe_deg_per_kN":0\.0886[0-9]*,"camber_deg_per_kN":0\.0788[0-9]*,"lateral_mm_per_kN":0\.6848[0-9]*\}\},' ||
   fail "compliance FL, bushing 5000: $(out | sed -n 2p)"
 expect_exit 0 $KS -v $V -e 'set front.bushing 5000' -e 'compliance front'
 expect_out_match '^  toe \(\+ in\) +0\.0886 +0\.0886  deg/kN$'

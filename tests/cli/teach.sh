@@ -92,7 +92,7 @@ done
 expect_out_match 'AY > 0 is a left turn'
 # a wrong topic: the usage with the accepted words
 expect_exit 1 "$KS" "$V" -e 'explain sweep'
-expect_err_match "explain: unknown topic 'sweep' \(accepted: analyze, corner, opt\)"
+expect_err_match "explain: unknown topic 'sweep' \(accepted: analyze, corner, opt, anti\)"
 expect_exit 1 "$KS" "$V" -e 'show screw XX'
 expect_err_match "show screw: unknown axle or corner 'XX'"
 # at most 80 columns, all of it

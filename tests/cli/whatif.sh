@@ -54,21 +54,21 @@ expect_out_match '^roll at AY \(equilibrium\) +3\.0526 +3\.0151 +-0\.0375 +deg$'
 expect_out_match '^  FL\.N3 +0\.0000 +0\.0000 +28\.0000 +mm$'
 awk 'length($0) > 80 { bad = 1 } END { exit bad }' /tmp/ks_out.$$ || fail "compare: a line wider than 80 columns"
 # compare changed: only what the move changed (the top mount moves K, the
-# roll and its split, the wheel loads; no wheel geometry, nothing of the
+# roll and its split, the wheel loads, the front ride frequencies; no wheel geometry, nothing of the
 # rear's own), the others counted
 expect_exit 0 "$KS" "$V" -e baseline -e 'set front.N3 dz=+28' -e 'compare changed'
 expect_out_match '^K, wheel rate FL +22\.1871 +22\.7209 +0\.5338 +N/mm$'
 expect_out_match '^roll stiffness, front +459\.1859 +470\.2343 +11\.0484 +N m/deg$'
-expect_out_match '^results the same \(not listed\) +35$'
+expect_out_match '^results the same \(not listed\) +49$'
 out | grep -Eq '^(K, wheel rate RL|caster FL|roll stiffness, rear|roll-centre height) ' && fail "compare changed lists an unchanged result: $(out)"
 # nothing changed: an empty list, said so; an AY where the equilibrium
 # cannot be solved: those results are listed as unknown, not counted the same
 expect_exit 0 "$KS" "$V" -e baseline -e 'compare changed'
 expect_out_match '^result +none$'
-expect_out_match '^results the same \(not listed\) +52$'
+expect_out_match '^results the same \(not listed\) +68$'
 expect_exit 0 "$KS" "$V" -e baseline -e 'set front.N3 dz=+28' -e 'compare 30 changed'
 expect_out_match '^roll at AY \(equilibrium\) +unknown +unknown +unknown$'
-expect_out_match '^results the same \(not listed\) +35$'
+expect_out_match '^results the same \(not listed\) +49$'
 expect_exit 0 "$KS" "$V" --json -e baseline -e 'set front.N3 dz=+28' -e 'compare changed'
 out | tail -1 > "$T/changed.json"
 "$KS" -s /dev/stdin "$T/changed.json" <<'LUA' || fail "compare changed in JSON"
@@ -78,7 +78,7 @@ for k, r in pairs(c.results) do
   n = n + 1
   assert(r.change ~= 0, k .. " listed with no change")
 end
-assert(n == 17 and c.unchanged == 35, string.format("%d listed, %s the same", n, tostring(c.unchanged)))
+assert(n == 19 and c.unchanged == 49, string.format("%d listed, %s the same", n, tostring(c.unchanged)))
 assert(c.results.K_RL == nil and c.results.caster_FL == nil and c.results.wheel_load_FL.change < 0, "which are listed")
 LUA
 # save over a hand-written file: its comments stay, the changed numbers change
