@@ -50,6 +50,22 @@ static const struct gopt opt_check = { "check", O_FLAG, FLAG(A_CHECK),
 	"also solve by Newton on the virtual work and show both answers and their difference", 0 };
 static const struct gopt opt_maxiter = { "maxiter", O_VALUE,
 	{ "N", G_COUNT, NULL, 0, 1, CORN_MAXITER, NULL, 0, NULL, A_MAXITER }, "stop after N linear steps", 0 };
+/* the load cases' options (corner, brake, accel) */
+static const struct gopt opt_ax = { "ax", O_VALUE, ACC(A_AX, "AX", 0),
+	"the longitudinal acceleration with AY: > 0 accelerating, < 0 braking (default 0)", 0 };
+static const struct gopt opt_bias = { "bias", O_VALUE, { "P", G_NUMBER, NULL, 0, 0, 1, NULL, 0, NULL, A_BIAS },
+	"the brake bias, the front share of the braking force (default the vehicle's brake_bias, else 0.6)", 0 };
+static const struct gopt opt_drive = { "drive", O_VALUE,
+	{ "SHARE", G_WORD, ks_drive_names, NVALS(ks_drive_names), 0, 1, NULL, G_OR_NUMBER, NULL, A_DRIVE },
+	"the driven axle: rear, front, all (half each), or the front share of the traction force, 0 .. 1 "
+	"(default the vehicle's drive, else rear)", 0 };
+static const struct gopt opt_brakes = { "brakes", O_VALUE, WORDS(A_BRAKES, "BRAKES", ks_brakes_names, 0),
+	"both axles' brakes: outboard (the braking force on the carrier at the contact point) or inboard (at the "
+	"wheel centre, the shaft's moment on the body) (default the vehicle's brakes, else outboard)", 0 };
+static const struct gopt opt_gravity = { "gravity", O_VALUE, WORDS(A_GRAVITY, "on|off", ks_switch_names, 0),
+	"on: the weight m g at the CG and the springs' static preloads take part (default the vehicle's "
+	"gravity, else off, the paper's model)", 0 };
+#define LOAD_OPTS &opt_model, &opt_bias, &opt_drive, &opt_brakes, &opt_gravity, &opt_check, &opt_maxiter, &opt_history
 static const struct gopt opt_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0), "the AY of the roll", 0 };
 static const struct gopt opt_objective = { "objective", O_VALUE, WORDS(A_OBJECTIVE, "OBJECTIVE", ks_objective_names, 0),
 	"K: the stiffest virtual springs (eq. 36); roll: the least cornering roll at AY", 0 };
@@ -255,9 +271,31 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "Newton on the virtual work and prints both answers and their difference. maxiter=N stops "
 	  "after N steps (default 200) if the springs still move, and returns the state reached, marked "
 	  "converged: no, with a warning (exit status 0). history adds the table of the iterations "
-	  "(always in the JSON; show iterations shows the last one's).",
+	  "(always in the JSON; show iterations shows the last one's). ax=AX adds a longitudinal "
+	  "acceleration (> 0 accelerating, < 0 braking: a combined load case, as brake and accel; bias=, "
+	  "drive=, brakes= say where its tyre forces go, always through the links); gravity=on adds the "
+	  "weight m g at the CG and the springs' static preloads, which make the design position the "
+	  "equilibrium under the weight alone.",
 	  CMD_NEEDS_VEHICLE, cmd_corner, NULL,
-	  FORMS( { .pos = POS(ACC(A_AY, "AY", 0)), .opts = OPTS(&opt_model, &opt_check, &opt_maxiter, &opt_history) } ) },
+	  FORMS( { .pos = POS(ACC(A_AY, "AY", 0)), .opts = OPTS(&opt_ax, LOAD_OPTS) } ) },
+	[KC_BRAKE] = { "brake", "steady braking to equilibrium: pitch (dive), heave and the springs' forces",
+	  "Solves the steady equilibrium under the deceleration DECEL (m/s^2, > 0 braking): corner 0 "
+	  "ax=-DECEL. The d'Alembert force m DECEL acts forward at the CG; the braking force m DECEL splits "
+	  "front/rear by the brake bias (bias=, the vehicle's brake_bias, else 0.6), equal left and right, "
+	  "and always acts through the links: outboard brakes on the carrier at the contact point, inboard "
+	  "ones at the wheel centre with the shaft's moment on the body (brakes=). The body is free in "
+	  "heave, roll and pitch (pitch > 0 nose down); the springs' forces are the change from static "
+	  "(compression > 0). gravity=on adds the weight and the springs' preload. check, maxiter and history "
+	  "as for corner.",
+	  CMD_NEEDS_VEHICLE, cmd_brake, NULL,
+	  FORMS( { .pos = POS({ "DECEL", G_NUMBER, NULL, 0, 0, 100, "m/s^2", 0, NULL, A_AX }), .opts = OPTS(LOAD_OPTS) } ) },
+	[KC_ACCEL] = { "accel", "steady acceleration to equilibrium: pitch (squat), heave and the springs' forces",
+	  "Solves the steady equilibrium under the acceleration AX (m/s^2, > 0): corner 0 ax=AX. The "
+	  "traction force m AX goes to the driven axle (drive=, the vehicle's drive, else rear; all splits it "
+	  "by the front share) and acts through the drive shafts: on the carrier at the wheel centre, the "
+	  "shaft's moment on the body. pitch < 0 is nose up (squat at the rear). Options as for brake.",
+	  CMD_NEEDS_VEHICLE, cmd_accel, NULL,
+	  FORMS( { .pos = POS(ACC(A_AX, "AX", 0)), .opts = OPTS(LOAD_OPTS) } ) },
 	[KC_SPRING] = { "spring", "switch a strut spring off or on, or set its rate",
 	  "AXLE_OR_CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no "
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",

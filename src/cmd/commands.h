@@ -22,7 +22,7 @@ extern const int ks_ncommands;
  * messages or runs one takes its name from its row (ks_commands[KC_LOAD].name;
  * a command's code through gram_command, grammar.h) */
 enum ks_command {
-	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ANALYZE, KC_CORNER, KC_SPRING, KC_COMPLIANCE,
+	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ANALYZE, KC_CORNER, KC_BRAKE, KC_ACCEL, KC_SPRING, KC_COMPLIANCE,
 	KC_OPT, KC_SWEEP, KC_GEOMETRY, KC_TRAVEL, KC_STEER, KC_SENS, KC_MC, KC_DOE, KC_PLOT, KC_EXPORT, KC_UNDO,
 	KC_REDO, KC_BASELINE, KC_COMPARE, KC_EXPLAIN, KC_RUN, KC_HELP, KC_QUIT, KC_QUIT_NOW /* quit! */,
 	KC_NCOMMANDS
@@ -78,6 +78,8 @@ enum arg_id {
 	 * plot geometry view= */
 	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY, A_FORCE, A_VIEW,
 	A_CHANGED, /* compare changed */
+	/* the load cases: corner AY ax= bias= drive= brakes= gravity=, brake DECEL, accel AX */
+	A_AX, A_BIAS, A_DRIVE, A_BRAKES, A_GRAVITY,
 };
 
 /* the value sets (vocab.c) */
@@ -101,6 +103,9 @@ extern const char *const ks_objective_names[OBJ_N];
 /* spring TARGET off|on|RATE */
 enum { SPRING_OFF, SPRING_ON, SPRING_NSETTINGS };
 extern const char *const ks_spring_settings[SPRING_NSETTINGS];
+/* gravity=off|on */
+enum { SWITCH_OFF, SWITCH_ON, SWITCH_N };
+extern const char *const ks_switch_names[SWITCH_N];
 /* plot ... to window|terminal|FILE */
 enum { DEST_WINDOW, DEST_TERMINAL, DEST_N };
 extern const char *const ks_plot_dests[DEST_N];
@@ -147,7 +152,8 @@ extern const char *const ks_plot_views[4];
 #define CMD(name) enum ks_status cmd_##name(struct session *, const struct cmd_args *, struct rec **, \
 		struct ks_err *)
 CMD(load); CMD(save); CMD(show); CMD(set); CMD(select); CMD(spring); CMD(undo); CMD(redo); /* cmd_model.c */
-CMD(analyze); CMD(corner);                                                                 /* cmd_analysis.c */
+CMD(analyze);                                                                              /* cmd_analysis.c */
+CMD(corner); CMD(brake); CMD(accel);                                                       /* cmd_loadcase.c */
 CMD(opt);                                                                                  /* cmd_opt.c */
 CMD(sweep);                                                                                /* cmd_sweep.c */
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
@@ -159,7 +165,7 @@ CMD(baseline); CMD(compare);                                                    
 CMD(show_screw); CMD(help_terms); CMD(explain);                                            /* cmd_teach.c */
 #undef CMD
 
-/* record builders shared by commands and front ends (cmd_analysis.c) */
+/* record builders shared by commands and front ends (cmd_loadcase.c) */
 struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c);
 /* analyze's record of v at lateral acceleration ay (cmd_analysis.c) */
 enum ks_status rec_analyze(const struct vehicle *v, double ay, struct rec **out, struct ks_err *err);
@@ -177,7 +183,7 @@ void rec_roll_sections(struct rec *r, const struct vehicle *v, const struct roll
 struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k);
 /* KS_OK when the session has a cornering result, else the message "show
  * result: no cornering result yet (run corner AY first)" (a's command, then
- * what of it needs one) (cmd_analysis.c) */
+ * what of it needs one) (cmd_loadcase.c) */
 enum ks_status need_cornering(const struct session *s, const struct cmd_args *a, const char *what,
 		struct ks_err *err);
 

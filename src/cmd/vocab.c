@@ -9,6 +9,7 @@ const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradie
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
 const char *const ks_spring_settings[SPRING_NSETTINGS] = { "off", "on" };
+const char *const ks_switch_names[SWITCH_N] = { "off", "on" };
 const char *const ks_plot_dests[DEST_N] = { "window", "terminal" };
 /* the columns of travel and steer rows a chart draws */
 const char *const ks_travel_quantities[TQ_N] = { "camber", "toe", "caster", "kpi", "scrub", "trail",

@@ -9,16 +9,6 @@
 _Static_assert(LOAD_NMODELS == KS_NLOAD_MODELS, "every load model has its name in names.c");
 const char *const *const corn_model_names = ks_load_model_names;
 
-void corn_tyre_forces(const struct vehicle *v, double ay, double F[KS_NCORNERS])
-{
-	double Fc = v->mass * ay;
-	double xf = 0.5 * (v->corner[KS_FL].pt[SUSP_CONTACT][0] + v->corner[KS_FR].pt[SUSP_CONTACT][0]);
-	double xr = 0.5 * (v->corner[KS_RL].pt[SUSP_CONTACT][0] + v->corner[KS_RR].pt[SUSP_CONTACT][0]);
-	double Ff = Fc * (-xr) / (xf - xr), Fr = Fc * xf / (xf - xr);
-	F[KS_FL] = F[KS_FR] = 0.5 * Ff;
-	F[KS_RL] = F[KS_RR] = 0.5 * Fr;
-}
-
 static void body_pose(const double q[3], struct pose *p)
 {
 	vec3 t = { 0, 0, q[0] };
@@ -82,25 +72,49 @@ static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_c
 	return KS_OK;
 }
 
-/* The vertical force on the body along each corner's r_H, N: the change of
- * the wheel's load.  The strut's force through the motion ratio (eq. 20),
- * the bar's through its drop link (w_B of the paper's Appendix 1) and, with
- * model linkage, the part of the tyre's side force that the links turn into
- * a vertical one (the jacking force).  P at z = -dz[i]. */
-static void wheel_forces(const struct vehicle *v, const struct vehicle_kin *k, enum load_model model,
-		const double l0[KS_NCORNERS], const double F[KS_NCORNERS], const double dz[KS_NCORNERS],
+/* The wheel centre W of corner i in cfg (a point of the carrier). */
+static void wheel_centre(const struct corner *c, const struct pose *carrier, vec3 W)
+{
+	pose_apply(carrier, c->pt[susp_layout(c->kind)->wheel_center], W);
+}
+
+/* The line of a force along +X through X: [x; X x x]. */
+static void x_line(const vec3 X, screw6 l)
+{
+	screw6 x = { 1, 0, 0, 0, X[2], -X[1] };
+	scr_copy(x, l);
+}
+
+/* The vertical force on the body along each corner's r_H, N: the wheel's
+ * load (its change, without gravity).  The strut's force (with its
+ * preload F0) through the motion ratio (eq. 20), the bar's through its
+ * drop link (w_B of the paper's Appendix 1) and the part of the tyre's
+ * forces on the carrier that the links turn into a vertical one (the
+ * jacking force): the side force with model linkage, the longitudinal
+ * force always, at P or (inboard brakes, drive shafts) at W.  P at
+ * z = -dz[i]. */
+static void wheel_forces(const struct vehicle *v, const struct vehicle_kin *k, const struct cornering *lc,
+		const struct vehicle_config *cfg, const double l0[KS_NCORNERS], const double dz[KS_NCORNERS],
 		double fh[KS_NCORNERS])
 {
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner_kin *c = &k->c[i];
 		double rHS = scr_reciprocal(c->r_H, c->S_H);
-		double f = susp_rate(&v->corner[i]) * (l0[i] - c->strut_length);
+		double f = lc->F0[i] + susp_rate(&v->corner[i]) * (l0[i] - c->strut_length);
 		fh[i] = f * c->ratio;  /* eq. 20 */
-		if (model == LOAD_LINKAGE) {
+		if (lc->model == LOAD_LINKAGE) {
 			/* the tyre force on the carrier reaches the body through the
 			 * links: its power over S_H changes the vertical force */
 			screw6 yP = { 0, 1, 0, dz[i], 0, -c->r_H[4] };
-			fh[i] -= F[i] * scr_reciprocal(yP, c->S_H) / rHS;
+			fh[i] -= lc->tyre.fy[i] * scr_reciprocal(yP, c->S_H) / rHS;
+		}
+		if (lc->tyre.fx[i] != 0) {
+			vec3 X = { -c->r_H[4], c->r_H[3], -dz[i] };
+			screw6 xl;
+			if (lc->tyre.at_w[i])
+				wheel_centre(&v->corner[i], &cfg->carrier[i], X);
+			x_line(X, xl);
+			fh[i] -= lc->tyre.fx[i] * scr_reciprocal(xl, c->S_H) / rHS;
 		}
 	}
 	for (int a = 0; a < KS_NAXLES; a++) {
@@ -148,24 +162,30 @@ static enum ks_status steered_vehicle(const struct vehicle *v, struct vehicle *w
 }
 
 /* What both solvers start from: the design position (or the steered rest),
- * its strut lengths and the tyre forces; hist[0] is that position. */
-static enum ks_status corn_begin(const struct vehicle *v0, double ay, enum load_model model,
-		struct cornering *out, double l0[KS_NCORNERS], double F[KS_NCORNERS],
+ * its strut lengths, the load case's tyre forces and (gravity) the springs'
+ * preloads; hist[0] is that position. */
+static enum ks_status corn_begin(const struct vehicle *v0, const struct load_case *lc,
+		struct cornering *out, double l0[KS_NCORNERS],
 		struct vehicle_config *cfg, struct vehicle *work, const struct vehicle **use, struct ks_err *err)
 {
 	const struct vehicle *v;
 	enum ks_status st;
-	if (!isfinite(ay))
-		return ks_fail(err, KS_EINPUT, "the lateral acceleration must be a finite number (m/s^2)");
-	if ((st = steered_vehicle(v0, work, use, cfg, err)))
+	if ((st = corn_load_case_check(lc, err)) || (st = steered_vehicle(v0, work, use, cfg, err)))
 		return st;
 	v = *use;
 	memset(out, 0, offsetof(struct cornering, hist));
 	memset(out->fz, 0, sizeof out->fz);
-	out->ay = ay;
-	out->model = model;
+	out->ay = lc->ay;
+	out->ax = lc->ax;
+	out->model = lc->model;
+	out->lc = *lc;
 	design_lengths(v, l0);
-	corn_tyre_forces(v0, ay, F);
+	corn_tyre_loads(v0, lc, &out->tyre);
+	if (lc->gravity) {
+		struct vehicle_kin k;
+		if ((st = veh_kinematics(v, cfg, &k, err)) || (st = corn_preload(v, &k, out->F0, out->N0, err)))
+			return st;
+	}
 	out->nhist = 1;
 	return fill_state(v, cfg, l0, NULL, NULL, &out->hist[0], err);
 }
@@ -188,18 +208,28 @@ enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model mo
 	return corn_solve_n(v, ay, model, CORN_MAXITER, out, err);
 }
 
-enum ks_status corn_solve_n(const struct vehicle *v0, double ay, enum load_model model, int maxiter,
+enum ks_status corn_solve_n(const struct vehicle *v, double ay, enum load_model model, int maxiter,
 		struct cornering *out, struct ks_err *err)
 {
-	double l0[KS_NCORNERS], F[KS_NCORNERS], dl_sum[KS_NCORNERS] = { 0 }, q[3] = { 0, 0, 0 };
+	struct load_case lc;
+	corn_load_case(v, ay, 0.0, model, &lc);
+	return corn_solve_lc(v, &lc, maxiter, out, err);
+}
+
+enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *lc, int maxiter,
+		struct cornering *out, struct ks_err *err)
+{
+	double l0[KS_NCORNERS], dl_sum[KS_NCORNERS] = { 0 }, q[3] = { 0, 0, 0 };
 	double dz[KS_NCORNERS] = { 0 }, fh[KS_NCORNERS];
-	double Fc = v0->mass * ay, tol = CORN_TOL_DL, round_floor;
+	double m = v0->mass, Fc = m * lc->ay, Fa = m * lc->ax, mg = lc->gravity ? m * KS_G : 0.0;
+	double tol = CORN_TOL_DL, round_floor;
+	const double *F = out->tyre.fy, *Fx = out->tyre.fx;
 	struct vehicle_config cfg;
 	struct vehicle work;
 	const struct vehicle *v;
 	enum ks_status st;
 
-	if ((st = corn_begin(v0, ay, model, out, l0, F, &cfg, &work, &v, err)))
+	if ((st = corn_begin(v0, lc, out, l0, &cfg, &work, &v, err)))
 		return st;
 	round_floor = CORN_TOL_ROUND * vehicle_size(v);
 	for (int it = 0;; it++) {
@@ -213,21 +243,28 @@ enum ks_status corn_solve_n(const struct vehicle *v0, double ay, enum load_model
 			ks_err_prefix(err, "iteration %d", it);
 			return st;
 		}
-		/* eq. 12 in the current configuration */
+		/* eq. 12 in the current configuration: the d'Alembert force
+		 * -m (AX, AY, 0) and the weight -m g z at the CG */
 		veh_cg(v, &cfg, cg);
 		memset(w, 0, sizeof w);
-		w[3] = Fc * cg[2];
-		w[5] = -Fc * cg[0];
-		wheel_forces(v, &k, model, l0, F, dz, fh);
+		w[2] = -mg;
+		w[3] = Fc * cg[2] - mg * cg[1];
+		w[4] = -Fa * cg[2] + mg * cg[0];
+		w[5] = -Fc * cg[0] + Fa * cg[1];
+		wheel_forces(v, &k, out, &cfg, l0, dz, fh);
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			const struct corner_kin *c = &k.c[i];
-			/* the side force F along +Y at P = (Px, Py, -dz) */
+			/* the side force F along +Y and the longitudinal Fx along
+			 * +X at P = (Px, Py, -dz): on the body whole, whether
+			 * through the links or (inboard) partly through the shaft */
 			w[3] += dz[i] * F[i];
 			w[5] += -c->r_H[4] * F[i];
+			w[4] += -dz[i] * Fx[i];
+			w[5] += -c->r_H[3] * Fx[i];
 			for (int j = 0; j < 6; j++)
 				w[j] += fh[i] * c->r_H[j];
-			/* what the tyre does not yet carry */
-			rho[i] = k.Kt[i] > 0 ? fh[i] - k.Kt[i] * dz[i] : 0.0;
+			/* what the tyre does not yet carry (of the change from static) */
+			rho[i] = k.Kt[i] > 0 ? fh[i] - out->N0[i] - k.Kt[i] * dz[i] : 0.0;
 		}
 		/* x, y and yaw are held: the constraint that keeps yaw (of
 		 * R = Rz Ry Rx) at zero reacts the moment about Z with a moment
@@ -288,7 +325,8 @@ enum ks_status corn_solve_n(const struct vehicle *v0, double ay, enum load_model
 	}
 	out->final = out->hist[out->nhist - 1];
 	out->cfg = cfg;
-	memcpy(out->fz, fh, sizeof fh);
+	for (int i = 0; i < KS_NCORNERS; i++)
+		out->fz[i] = fh[i] - out->N0[i];
 	return KS_OK;
 }
 
@@ -298,8 +336,9 @@ enum ks_status corn_solve_n(const struct vehicle *v0, double ay, enum load_model
 
 struct vw_ctx {
 	const struct vehicle *v;
+	const struct cornering *lc; /* the load case, its tyre forces and preloads */
 	enum load_model model;
-	double ay, Fc, l0[KS_NCORNERS], F[KS_NCORNERS];
+	double Fc, Fa, mg, l0[KS_NCORNERS];
 	int n, tyre[KS_NCORNERS];  /* unknowns; x[3 + t] is the deflection of corner tyre[t] */
 	double kt[KS_NAXLES];      /* bar rates, N mm/rad */
 	struct vehicle_config cfg; /* last closed configuration (warm start) */
@@ -328,16 +367,35 @@ static enum ks_status twists(const struct vw_ctx *c, const struct vehicle_config
 	return KS_OK;
 }
 
+/* The body's small rotation from pose b to pose a, rad: the axial vector
+ * of R_a R_b^T - I (its antisymmetric part). */
+static void rotation_between(const struct pose *a, const struct pose *b, vec3 th)
+{
+	double M[9];
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			M[3 * i + j] = a->R[3 * i] * b->R[3 * j] + a->R[3 * i + 1] * b->R[3 * j + 1] +
+				       a->R[3 * i + 2] * b->R[3 * j + 2];
+	th[0] = 0.5 * (M[7] - M[5]);
+	th[1] = 0.5 * (M[2] - M[6]);
+	th[2] = 0.5 * (M[3] - M[1]);
+}
+
 /* Virtual work of springs, bars, tyres and loads for unit virtual heave,
  * roll and pitch (the generalised coordinates q, yaw held at zero) and
- * deflection of each elastic tyre, at x = (q, dz). */
+ * deflection of each elastic tyre, at x = (q, dz).  Every work is a
+ * central difference of positions: the strut lengths, the CG, the points
+ * where the tyre forces act (P, or W for a longitudinal force through a
+ * shaft, whose moment (P - W) x F works on the body's turn). */
 static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, struct ks_err *err)
 {
 	static const double eps[3] = { 1e-3, 1e-6, 1e-6 }, eps_dz = 1e-3;
+	const struct tyre_forces *tf = &c->lc->tyre;
 	struct vehicle_config base = c->cfg;
 	enum ks_status st;
 	double f[KS_NCORNERS], q[3], dz[KS_NCORNERS], tw[KS_NAXLES];
 	vec3 Pb[KS_NCORNERS]; /* body points that coincide with the contact points */
+	vec3 Ms[KS_NCORNERS]; /* the shafts' moments on the body, N mm */
 
 	unknowns(c, x, q, dz);
 	body_pose(q, &base.body);
@@ -345,18 +403,23 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, 
 		return st;
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner *cn = &c->v->corner[i];
-		vec3 P;
-		f[i] = susp_rate(cn) * (c->l0[i] - strut_length(cn, &base.body, &base.carrier[i]));
+		vec3 P, W, PW, F = { tf->fx[i], 0, 0 };
+		f[i] = c->lc->F0[i] + susp_rate(cn) * (c->l0[i] - strut_length(cn, &base.body, &base.carrier[i]));
 		pose_apply(&base.carrier[i], cn->pt[SUSP_CONTACT], P);
 		pose_invert_apply(&base.body, P, Pb[i]);
+		wheel_centre(cn, &base.carrier[i], W);
+		v3_sub(P, W, PW);
+		v3_cross(PW, F, Ms[i]);
 	}
 	for (int j = 0; j < c->n; j++) {
-		double l[2][KS_NCORNERS], cgy[2], py[2][KS_NCORNERS], tws[2][KS_NAXLES];
+		double l[2][KS_NCORNERS], cgp[2][3], py[2][KS_NCORNERS], px[2][KS_NCORNERS], tws[2][KS_NAXLES];
+		struct pose bp[2];
 		int tc = j < 3 ? -1 : c->tyre[j - 3]; /* the corner whose deflection varies */
 		double e = j < 3 ? eps[j] : eps_dz;
+		vec3 th;
 		for (int s = 0; s < 2; s++) {
 			struct vehicle_config d = base;
-			vec3 cg, p;
+			vec3 p;
 			if (tc < 0) {
 				double qq[3] = { q[0], q[1], q[2] };
 				qq[j] += s ? -e : e;
@@ -370,8 +433,8 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, 
 			}
 			if ((st = twists(c, &d, tws[s], err)))
 				return st;
-			veh_cg(c->v, &d, cg);
-			cgy[s] = cg[1];
+			veh_cg(c->v, &d, cgp[s]);
+			bp[s] = d.body;
 			for (int i = 0; i < KS_NCORNERS; i++) {
 				const struct corner *cn = &c->v->corner[i];
 				l[s][i] = strut_length(cn, &d.body, &d.carrier[i]);
@@ -380,15 +443,26 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, 
 				else
 					pose_apply(&d.carrier[i], cn->pt[SUSP_CONTACT], p);
 				py[s][i] = p[1];
+				if (tf->at_w[i])
+					wheel_centre(cn, &d.carrier[i], p);
+				else
+					pose_apply(&d.carrier[i], cn->pt[SUSP_CONTACT], p);
+				px[s][i] = p[0];
 			}
 		}
-		r[j] = -c->Fc * (cgy[0] - cgy[1]) / (2 * e);
-		for (int i = 0; i < KS_NCORNERS; i++)
-			r[j] += f[i] * (l[0][i] - l[1][i]) / (2 * e) + c->F[i] * (py[0][i] - py[1][i]) / (2 * e);
+		rotation_between(&bp[0], &bp[1], th);
+		r[j] = (-c->Fc * (cgp[0][1] - cgp[1][1]) - c->Fa * (cgp[0][0] - cgp[1][0]) -
+			c->mg * (cgp[0][2] - cgp[1][2])) / (2 * e);
+		for (int i = 0; i < KS_NCORNERS; i++) {
+			r[j] += (f[i] * (l[0][i] - l[1][i]) + tf->fy[i] * (py[0][i] - py[1][i]) +
+				 tf->fx[i] * (px[0][i] - px[1][i])) / (2 * e);
+			if (tf->at_w[i])
+				r[j] += v3_dot(Ms[i], th) / (2 * e);
+		}
 		for (int a = 0; a < KS_NAXLES; a++)
 			r[j] -= c->kt[a] * tw[a] * (tws[0][a] - tws[1][a]) / (2 * e);
 		if (tc >= 0)
-			r[j] -= c->v->corner[tc].tyre_rate * dz[tc];
+			r[j] -= c->lc->N0[tc] + c->v->corner[tc].tyre_rate * dz[tc];
 	}
 	c->cfg = base;
 	return KS_OK;
@@ -404,29 +478,40 @@ static double rnorm(const double *r, int n)
 }
 
 /* The wheels' vertical loads in the closed configuration cfg (as corn_solve
- * has them at its last step). */
-static enum ks_status final_forces(const struct vehicle *v, const struct vehicle_config *cfg, enum load_model model,
-		const double l0[KS_NCORNERS], const double F[KS_NCORNERS], const double dz[KS_NCORNERS],
+ * has them at its last step), the change from static. */
+static enum ks_status final_forces(const struct vehicle *v, const struct vehicle_config *cfg,
+		const struct cornering *lc, const double l0[KS_NCORNERS], const double dz[KS_NCORNERS],
 		double fh[KS_NCORNERS], struct ks_err *err)
 {
 	struct vehicle_kin k;
 	enum ks_status st = veh_kinematics(v, cfg, &k, err);
 	if (st)
 		return st;
-	wheel_forces(v, &k, model, l0, F, dz, fh);
+	wheel_forces(v, &k, lc, cfg, l0, dz, fh);
+	for (int i = 0; i < KS_NCORNERS; i++)
+		fh[i] -= lc->N0[i];
 	return KS_OK;
 }
 
 enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err)
 {
+	struct load_case lc;
+	corn_load_case(v, ay, 0.0, model, &lc);
+	return corn_check_lc(v, &lc, out, err);
+}
+
+enum ks_status corn_check_lc(const struct vehicle *v, const struct load_case *lc,
+		struct cornering *out, struct ks_err *err)
+{
 	static const double h[3] = { 1e-2, 1e-5, 1e-5 }, h_dz = 1e-2;
-	struct vw_ctx c = { .v = v, .model = model, .ay = ay, .Fc = v->mass * ay, .n = 3 };
+	struct vw_ctx c = { .v = v, .lc = out, .model = lc->model, .Fc = v->mass * lc->ay, .Fa = v->mass * lc->ax,
+		.mg = lc->gravity ? v->mass * KS_G : 0.0, .n = 3 };
 	double x[VW_MAX] = { 0 }, r[VW_MAX];
 	struct vehicle work;
 	enum ks_status st;
 
-	if ((st = corn_begin(v, ay, model, out, c.l0, c.F, &c.cfg, &work, &c.v, err)))
+	if ((st = corn_begin(v, lc, out, c.l0, &c.cfg, &work, &c.v, err)))
 		return st;
 	v = c.v;
 	for (int i = 0; i < KS_NCORNERS; i++)
@@ -482,7 +567,7 @@ enum ks_status corn_check(const struct vehicle *v, double ay, enum load_model mo
 			out->iterations = c.it;
 			out->final = out->hist[out->nhist - 1];
 			out->cfg = c.cfg;
-			return final_forces(v, &c.cfg, model, c.l0, c.F, dz, out->fz, err);
+			return final_forces(v, &c.cfg, out, c.l0, dz, out->fz, err);
 		}
 	}
 	return ks_fail(err, KS_ENOCONV, "exact check: no convergence after 60 Newton steps");

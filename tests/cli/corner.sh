@@ -37,7 +37,7 @@ expect_out_match 'exact check'
 # bad input: usage messages naming the accepted values; exit 1
 for a in '' 'x' 'inf' 'nan'; do
   expect_exit 1 $KS -v $V -e "corner $a"
-  expect_err_match 'usage: corner AY \[model=paper\|linkage\] \[check\]'
+  expect_err_match 'usage: corner AY \[ax=AX\] \[model=paper\|linkage\] \[bias=P\]'
 done
 expect_exit 1 $KS -v $V -e 'corner 3 model=adams'
 expect_err_match "unknown model 'adams' \(accepted: paper, linkage\)"

@@ -51,7 +51,7 @@ once "^kinestat: plot geometry: unknown option 'maxiter=3' \(accepted: "
 expect_exit 1 "$KS" "$V" -e 'corner 3 model=lnkage'
 once "^kinestat: corner: unknown model 'lnkage'; did you mean 'linkage'\? \(accepted: paper, linkage\); usage: corner AY"
 expect_exit 1 "$KS" "$V" -e 'corner 3 maxitr=5'
-once "^kinestat: corner: unknown option 'maxitr=5'; did you mean 'maxiter='\? \(accepted: model=, check, maxiter=, history\)$"
+once "^kinestat: corner: unknown option 'maxitr=5'; did you mean 'maxiter='\? \(accepted: ax=, model=, bias=, drive=, brakes=, gravity=, check, maxiter=, history\)$"
 expect_exit 1 "$KS" "$V" -e 'opt strut frnt'
 once "^kinestat: opt strut: unknown axle 'frnt'; did you mean 'front'\? \(accepted: front, rear, both\)"
 expect_exit 1 "$KS" "$V" -e 'mc 10 quantities=K_FL,whel_load_FL'

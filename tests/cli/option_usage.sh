@@ -4,7 +4,7 @@
 bad() { re=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$re"; }
 bad "^kinestat: travel: unknown mode 'foo' \(accepted: bump, roll\); usage: travel AXLE_OR_CORNER FROM TO STEP \[mode=bump\|roll\]$" \
   -e 'travel FL 0 10 5 mode=foo'
-bad "^kinestat: corner: unknown model 'x' \(accepted: paper, linkage\); usage: corner AY \[model=paper\|linkage\] \[check\] \[maxiter=N\] \[history\]$" \
+bad "^kinestat: corner: unknown model 'x' \(accepted: paper, linkage\); usage: corner AY \[ax=AX\] \[model=paper\|linkage\] \[bias=P\] \[drive=rear\|front\|all\|SHARE\] \[brakes=outboard\|inboard\] \[gravity=off\|on\] \[check\] \[maxiter=N\] \[history\]$" \
   -e 'corner 3 model=x'
 bad "^kinestat: corner: maxiter must be a whole number from 1 to [0-9]+, not '0'; usage: corner AY " -e 'corner 3 maxiter=0'
 # a keyword's value (size WxH) too

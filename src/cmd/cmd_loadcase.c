@@ -1,0 +1,212 @@
+/* cmd_loadcase.c - the steady load cases to equilibrium: `corner AY`
+ * (with ax= for a combined case), `brake DECEL` and `accel AX`, and their
+ * record. */
+#include "commands.h"
+#include "roll_report.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void state_fields(struct rec *o, const struct corn_state *st, int with_dl)
+{
+	rec_label(rec_num(o, "roll_deg", st->roll * DEG, "deg"), "roll");
+	rec_label(rec_num(o, "pitch_deg", st->pitch * DEG, "deg"), "pitch");
+	rec_label(rec_num(o, "heave_mm", st->heave, "mm"), "heave");
+	rec_label(rec_vec(o, "cg", st->cg, 3, "mm"), "CG");
+	if (with_dl) {
+		rec_vec(o, "dl", st->dl, 4, "mm");
+		rec_vec(o, "force", st->force, 4, "N");
+	}
+}
+
+/* What the load case assumed: where the longitudinal forces go, and
+ * whether the weight takes part. */
+static void rec_load_setup(struct rec *r, const struct cornering *c)
+{
+	const struct load_case *lc = &c->lc;
+	struct rec *o = rec_label(rec_obj(r, "load"), "load case");
+	struct rec *b;
+	rec_label(rec_num(o, "brake_bias", lc->bias, NULL), "brake bias (front share)");
+	rec_label(rec_num(o, "drive_front", lc->drive_front, NULL), "traction's front share");
+	b = rec_label(rec_obj(o, "brakes"), "brakes");
+	for (int a = 0; a < KS_NAXLES; a++)
+		rec_label(rec_str(b, ks_axle_names[a], ks_brakes_names[lc->brakes[a]]), ks_axle_names[a]);
+	rec_label(rec_bool(o, "gravity", lc->gravity), "the weight and the springs' preload");
+	if (lc->ax != 0) {
+		struct rec *t = rec_label(rec_obj(o, "tyres"), "longitudinal tyre forces");
+		for (int i = 0; i < KS_NCORNERS; i++) {
+			struct rec *w = rec_obj(t, ks_corner_names[i]);
+			rec_label(rec_num(w, "fx_N", c->tyre.fx[i], "N"), "force (+ forward)");
+			rec_label(rec_str(w, "at", c->tyre.at_w[i] ? "W" : "P"),
+				c->tyre.at_w[i] ? "on the carrier at: the wheel centre" : "on the carrier at: the contact point");
+		}
+	}
+}
+
+struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
+{
+	struct rec *r = rec_obj(NULL, NULL), *sp, *h;
+	rec_label(rec_num(r, "ay", c->ay, "m/s^2"), "lateral acceleration AY");
+	rec_label(rec_num(r, "ax", c->ax, "m/s^2"), "longitudinal acceleration AX (+ accelerating)");
+	rec_label(rec_str(r, "model", corn_model_names[c->model]), "load model (the side forces)");
+	rec_load_setup(r, c);
+	state_fields(r, &c->final, 0);
+	rec_label(rec_int(r, "iterations", c->iterations), "iterations");
+	rec_label(rec_bool(r, "converged", c->converged), "converged");
+	if (!c->converged) {
+		char w[200];
+		snprintf(w, sizeof w, "not converged after %d iteration%s: the largest virtual-spring change is %.3g mm; "
+			"the state shown is where the iteration stopped", c->iterations, c->iterations == 1 ? "" : "s",
+			c->residual);
+		rec_label(rec_str(r, "warning", w), "warning");
+	}
+	sp = rec_label(rec_obj(r, "springs"), "struts");
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		struct rec *o = rec_obj(sp, ks_corner_names[i]);
+		rec_label(rec_num(o, "length_change_mm", c->final.strut_dl[i], "mm"), "length change");
+		rec_label(rec_num(o, "force_N", c->final.force[i], "N"), "force (compression > 0)");
+		if (c->lc.gravity)
+			rec_label(rec_num(o, "static_N", c->F0[i], "N"), "static force F0 (the weight's)");
+		rec_label(rec_bool(o, "on", !v->corner[i].spring_off), "spring on");
+	}
+	{ /* beyond the paper: the anti-roll bars, tyre rates and wheel loads
+	   * (roll_report.h), so the result shows the roll stiffness a real car has */
+		struct roll_report rr;
+		struct ks_err why;
+		rec_roll_sections(r, v, &rr, rrep_cornering(v, c, &rr, &why), &why, 1);
+	}
+	/* the iterations in the JSON and Lua; in a table only when asked for
+	 * (corner AY history, show iterations), so the table stays short and
+	 * the convergence can still be read when it is wanted */
+	h = rec_table(rec_label(rec_arr(r, "history"), "iterations"), REC_T_HIDE);
+	for (int i = 0; i < c->nhist; i++)
+		state_fields(rec_obj(h, NULL), &c->hist[i], 1);
+	return r;
+}
+
+/* "corner: at AY = 3 m/s^2: ...", "brake: at AX = -5 m/s^2: ..." */
+static enum ks_status at_acc(const char *cmd, const struct load_case *lc, enum ks_status st, struct ks_err *err)
+{
+	if (lc->ax == 0)
+		ks_err_prefix(err, "%s: at AY = %g m/s^2", cmd, lc->ay);
+	else if (lc->ay == 0)
+		ks_err_prefix(err, "%s: at AX = %g m/s^2", cmd, lc->ax);
+	else
+		ks_err_prefix(err, "%s: at AY = %g, AX = %g m/s^2", cmd, lc->ay, lc->ax);
+	return st;
+}
+
+enum ks_status need_cornering(const struct session *s, const struct cmd_args *a, const char *what,
+		struct ks_err *err)
+{
+	char corner[64];
+	if (s->cornering)
+		return KS_OK;
+	return ks_fail(err, KS_EINPUT, "%s %s: no cornering result yet (run %s first)", a->cmd->name, what,
+		gram_say(a, KC_CORNER, 0, corner, sizeof corner));
+}
+
+/* The load case a command asks for: the vehicle's own (corn_load_case)
+ * with the options' changes. */
+static void args_load_case(const struct session *s, const struct cmd_args *a, double ay, double ax,
+		struct load_case *lc)
+{
+	const struct vehicle *v = &s->model.veh;
+	const struct garg *g;
+	corn_load_case(v, ay, ax, (enum load_model)args_index(a, A_MODEL, LOAD_PAPER), lc);
+	if (args_has(a, A_BIAS))
+		lc->bias = args_num(a, A_BIAS, lc->bias);
+	if ((g = args_get(a, A_DRIVE)))
+		lc->drive_front = g->index == KS_DRIVE_REAR ? 0.0 : g->index == KS_DRIVE_FRONT ? 1.0
+				: g->index == KS_DRIVE_ALL ? VEH_DRIVE_FRONT_ALL : g->num;
+	if ((g = args_get(a, A_BRAKES)))
+		lc->brakes[KS_FRONT] = lc->brakes[KS_REAR] = (enum ks_brakes)g->index;
+	if ((g = args_get(a, A_GRAVITY)))
+		lc->gravity = g->index == SWITCH_ON;
+}
+
+/* Solve lc by the paper's iteration (and check= by Newton), record it and
+ * keep it as the session's last load case. */
+static enum ks_status solve(struct session *s, const struct cmd_args *a, const struct load_case *lc,
+		struct rec **out, struct ks_err *err)
+{
+	const struct vehicle *v = &s->model.veh;
+	int check = args_has(a, A_CHECK), maxiter = (int)args_num(a, A_MAXITER, CORN_MAXITER);
+	enum ks_status st;
+	struct cornering *c, *x = NULL;
+
+	c = malloc(sizeof *c);
+	if (!c)
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	if ((st = corn_solve_lc(v, lc, maxiter, c, err))) {
+		free(c);
+		return at_acc(a->cmd->name, lc, st, err);
+	}
+	if (check) {
+		x = malloc(sizeof *x);
+		if (!x || (st = corn_check_lc(v, lc, x, err))) {
+			free(c);
+			free(x);
+			return x ? at_acc(a->cmd->name, lc, st, err) : ks_fail(err, KS_ENOMEM, "out of memory");
+		}
+	}
+	*out = rec_cornering(v, c);
+	if (args_has(a, A_HISTORY))
+		rec_table((struct rec *)rec_get(*out, "history"), 0);
+	if (check) {
+		struct rec *ck = rec_label(rec_obj(*out, "check"), "exact check (Newton on the virtual work)");
+		struct rec *d;
+		state_fields(ck, &x->final, 0);
+		rec_label(rec_int(ck, "iterations", x->iterations), "Newton steps");
+		{
+			struct roll_report rr;
+			struct ks_err why;
+			rec_roll_sections(ck, v, &rr, rrep_cornering(v, x, &rr, &why), &why, 0);
+		}
+		d = rec_label(rec_obj(*out, "difference"), "difference (paper - check)");
+		rec_label(rec_num(d, "roll_deg", (c->final.roll - x->final.roll) * DEG, "deg"), "roll");
+		rec_label(rec_num(d, "pitch_deg", (c->final.pitch - x->final.pitch) * DEG, "deg"), "pitch");
+		rec_label(rec_num(d, "heave_mm", c->final.heave - x->final.heave, "mm"), "heave");
+		{
+			vec3 dc;
+			v3_sub(c->final.cg, x->final.cg, dc);
+			rec_label(rec_vec(d, "cg", dc, 3, "mm"), "CG");
+		}
+		free(x);
+	}
+	free(s->cornering);
+	s->cornering = c;
+	return KS_OK;
+}
+
+enum ks_status cmd_corner(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	struct load_case lc;
+	args_load_case(s, a, args_num(a, A_AY, 0), args_num(a, A_AX, 0), &lc);
+	return solve(s, a, &lc, out, err);
+}
+
+/* brake DECEL: corner 0 ax=-DECEL; accel AX: corner 0 ax=AX (sign -1, +1) */
+static enum ks_status longitudinal(struct session *s, const struct cmd_args *a, int sign, struct rec **out,
+		struct ks_err *err)
+{
+	struct load_case lc;
+	double acc = args_num(a, A_AX, 0);
+	if (!(acc >= 0))
+		return ks_fail(err, KS_EINPUT, sign < 0 ? "brake: DECEL is the deceleration, >= 0 m/s^2 (accel AX accelerates)"
+			: "accel: AX is the acceleration, >= 0 m/s^2 (brake DECEL brakes)");
+	args_load_case(s, a, 0.0, sign * acc, &lc);
+	return solve(s, a, &lc, out, err);
+}
+
+enum ks_status cmd_brake(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	return longitudinal(s, a, -1, out, err);
+}
+
+enum ks_status cmd_accel(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	return longitudinal(s, a, +1, out, err);
+}
