@@ -62,7 +62,7 @@ static const struct gopt opt_drive = { "drive", O_VALUE,
 static const struct gopt opt_brakes = { "brakes", O_VALUE, WORDS(A_BRAKES, "BRAKES", ks_brakes_names, 0),
 	"both axles' brakes: outboard (the braking force on the carrier at the contact point) or inboard (at the "
 	"wheel centre, the shaft's moment on the body) (default the vehicle's brakes, else outboard)", 0 };
-static const struct gopt opt_gravity = { "gravity", O_VALUE, WORDS(A_GRAVITY, "on|off", ks_switch_names, 0),
+static const struct gopt opt_gravity = { "gravity", O_VALUE, WORDS(A_GRAVITY, "GRAVITY", ks_switch_names, 0),
 	"on: the weight m g at the CG and the springs' static preloads take part (default the vehicle's "
 	"gravity, else off, the paper's model)", 0 };
 #define LOAD_OPTS &opt_model, &opt_bias, &opt_drive, &opt_brakes, &opt_gravity, &opt_check, &opt_maxiter, &opt_history
