@@ -28,30 +28,33 @@ static void rec_load_setup(struct rec *r, const struct cornering *c)
 	const struct load_case *lc = &c->lc;
 	struct rec *o = rec_label(rec_obj(r, "load"), "load case");
 	struct rec *b;
+	if (lc->ax == 0 && !lc->gravity)
+		rec_table(o, REC_T_HIDE); /* nothing a lateral case's table needs */
 	rec_label(rec_num(o, "brake_bias", lc->bias, NULL), "brake bias (front share)");
 	rec_label(rec_num(o, "drive_front", lc->drive_front, NULL), "traction's front share");
 	b = rec_label(rec_obj(o, "brakes"), "brakes");
 	for (int a = 0; a < KS_NAXLES; a++)
 		rec_label(rec_str(b, ks_axle_names[a], ks_brakes_names[lc->brakes[a]]), ks_axle_names[a]);
-	rec_label(rec_bool(o, "gravity", lc->gravity), "the weight and the springs' preload");
+	rec_label(rec_bool(o, "gravity", lc->gravity), "gravity (weight, preload)");
 	if (lc->ax != 0) {
 		struct rec *t = rec_label(rec_obj(o, "tyres"), "longitudinal tyre forces");
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			struct rec *w = rec_obj(t, ks_corner_names[i]);
 			rec_label(rec_num(w, "fx_N", c->tyre.fx[i], "N"), "force (+ forward)");
-			rec_label(rec_str(w, "at", c->tyre.at_w[i] ? "W" : "P"),
-				c->tyre.at_w[i] ? "on the carrier at: the wheel centre" : "on the carrier at: the contact point");
+			rec_label(rec_str(w, "at", c->tyre.at_w[i] ? "W" : "P"), "at P or W");
 		}
 	}
 }
 
 struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 {
-	struct rec *r = rec_obj(NULL, NULL), *sp, *h;
+	struct rec *r = rec_obj(NULL, NULL), *sp, *h, *ax;
 	rec_label(rec_num(r, "ay", c->ay, "m/s^2"), "lateral acceleration AY");
-	rec_label(rec_num(r, "ax", c->ax, "m/s^2"), "longitudinal acceleration AX (+ accelerating)");
-	rec_label(rec_str(r, "model", corn_model_names[c->model]), "load model (the side forces)");
-	rec_load_setup(r, c);
+	/* (in a table only when there is one: corner AY alone reads as it did) */
+	ax = rec_label(rec_num(r, "ax", c->ax, "m/s^2"), "longitudinal acceleration AX");
+	if (c->ax == 0)
+		rec_table(ax, REC_T_HIDE);
+	rec_label(rec_str(r, "model", corn_model_names[c->model]), "load model");
 	state_fields(r, &c->final, 0);
 	rec_label(rec_int(r, "iterations", c->iterations), "iterations");
 	rec_label(rec_bool(r, "converged", c->converged), "converged");
@@ -62,13 +65,14 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 			c->residual);
 		rec_label(rec_str(r, "warning", w), "warning");
 	}
+	rec_load_setup(r, c);
 	sp = rec_label(rec_obj(r, "springs"), "struts");
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		struct rec *o = rec_obj(sp, ks_corner_names[i]);
 		rec_label(rec_num(o, "length_change_mm", c->final.strut_dl[i], "mm"), "length change");
 		rec_label(rec_num(o, "force_N", c->final.force[i], "N"), "force (compression > 0)");
 		if (c->lc.gravity)
-			rec_label(rec_num(o, "static_N", c->F0[i], "N"), "static force F0 (the weight's)");
+			rec_label(rec_num(o, "static_N", c->F0[i], "N"), "static force F0");
 		rec_label(rec_bool(o, "on", !v->corner[i].spring_off), "spring on");
 	}
 	{ /* beyond the paper: the anti-roll bars, tyre rates and wheel loads
@@ -188,15 +192,13 @@ enum ks_status cmd_corner(struct session *s, const struct cmd_args *a, struct re
 	return solve(s, a, &lc, out, err);
 }
 
-/* brake DECEL: corner 0 ax=-DECEL; accel AX: corner 0 ax=AX (sign -1, +1) */
+/* brake DECEL: corner 0 ax=-DECEL; accel AX: corner 0 ax=AX (sign -1, +1;
+ * the grammar holds both in 0 .. 100 m/s^2) */
 static enum ks_status longitudinal(struct session *s, const struct cmd_args *a, int sign, struct rec **out,
 		struct ks_err *err)
 {
 	struct load_case lc;
 	double acc = args_num(a, A_AX, 0);
-	if (!(acc >= 0))
-		return ks_fail(err, KS_EINPUT, sign < 0 ? "brake: DECEL is the deceleration, >= 0 m/s^2 (accel AX accelerates)"
-			: "accel: AX is the acceleration, >= 0 m/s^2 (brake DECEL brakes)");
 	args_load_case(s, a, 0.0, sign * acc, &lc);
 	return solve(s, a, &lc, out, err);
 }

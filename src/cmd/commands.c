@@ -295,7 +295,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "by the front share) and acts through the drive shafts: on the carrier at the wheel centre, the "
 	  "shaft's moment on the body. pitch < 0 is nose up (squat at the rear). Options as for brake.",
 	  CMD_NEEDS_VEHICLE, cmd_accel, NULL,
-	  FORMS( { .pos = POS(ACC(A_AX, "AX", 0)), .opts = OPTS(LOAD_OPTS) } ) },
+	  FORMS( { .pos = POS({ "AX", G_NUMBER, NULL, 0, 0, 100, "m/s^2", 0, NULL, A_AX }), .opts = OPTS(LOAD_OPTS) } ) },
 	[KC_SPRING] = { "spring", "switch a strut spring off or on, or set its rate",
 	  "AXLE_OR_CORNER is FL, FR, RL, RR, or front/rear for both sides. off: the spring carries no "
 	  "load; on: back to its rate; RATE: a new rate in N/mm. Undoable.",
@@ -447,7 +447,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE, cmd_export, "chart", FORMS( CHART_FORMS(CSV_FILE_AND, &opt_csv_to) ) },
 	[KC_UNDO] = { "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation. "
-	  "The history keeps 16 MiB of changes (4405); the change that finds it full drops the oldest "
+	  "The history keeps 16 MiB of changes (4350); the change that finds it full drops the oldest "
 	  "quarter and says so (undo history, in the JSON undo_history).",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_undo, NULL, FORMS( { 0 } ) },
 	[KC_REDO] = { "redo", "redo the last change taken back", "Re-applies the last undone change.",

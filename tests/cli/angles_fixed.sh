@@ -7,7 +7,7 @@
 scratch angles_fixed
 M=vehicles/macpherson.lua
 expect_exit 0 "$KS" -v "$M" --json -e 'corner 0.7'
-pitch=$(out | sed -n 's/^{"ay":0\.7,"model":"paper","roll_deg":[^,]*,"pitch_deg":\([^,]*\),.*/\1/p')
+pitch=$(out | sed -n 's/^{"ay":0\.7,"ax":0,"model":"paper","roll_deg":[^,]*,"pitch_deg":\([^,]*\),.*/\1/p')
 [ "$(printf '%.4f' "$pitch")" = -0.0003 ] || fail "the JSON's pitch '$pitch' is not -0.0003 to 4 decimals"
 expect_exit 0 "$KS" -v "$M" -e 'corner 0.7' -e 'show iterations'
 expect_out_match '^pitch +-0\.0003 +deg$'

@@ -56,7 +56,7 @@ LUA
 sed -n 19p "$T/e" | grep -Eq '^\{"3":false,"a":\{"2":"y"\},"b":1\}$' || fail "the table's keys: $(sed -n 19p "$T/e")"
 sed -n 20p "$T/e" | grep -Eq '^""$' || fail "print(): $(sed -n 20p "$T/e")"
 sed -n 21p "$T/e" | grep -Eq '^"kinestat vehicle: Zhou, Kim & Choi 2020, Tables 1-3"$' || fail "a userdata: $(sed -n 21p "$T/e")"
-sed -n 22p "$T/e" | grep -Eq '^\{"ay":3,"model":"paper","roll_deg":null,"pitch_deg":0\.00539.*,"extra":1\}$' ||
+sed -n 22p "$T/e" | grep -Eq '^\{"ay":3,"ax":0,"model":"paper","roll_deg":null,"pitch_deg":0\.00539.*,"extra":1\}$' ||
   fail "a record table changed: $(sed -n 22p "$T/e" | head -c 300)"
 # a table that holds itself: an error, nothing half-written
 expect_exit 1 "$KS" --json -e 'print(1)' -e 'local t = {} t.t = t return t'

@@ -57,9 +57,9 @@ expect_out_match '^longitudinal acceleration AX.* -5\.0000 +m/s\^2'
 expect_out_match 'brake bias \(front share\) +0\.6000'
 # bad input: said, exit 1
 bad() { re=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$re"; }
-bad "^kinestat: brake: DECEL \(m/s\^2\) must be" -e 'brake -1'
+bad "^kinestat: brake: DECEL \(m/s\^2\) must be from 0 to 100, not '-1'" -e 'brake -1'
 bad "^kinestat: brake: DECEL \(m/s\^2\) must be a finite number" -e 'brake nan'
-bad "^kinestat: accel: AX is the acceleration, >= 0 m/s\^2" -e 'accel -2'
+bad "^kinestat: accel: AX \(m/s\^2\) must be from 0 to 100, not '-2'" -e 'accel -2'
 bad "^kinestat: brake: bias must be" -e 'brake 5 bias=1.5'
 bad "^kinestat: accel: drive must be" -e 'accel 3 drive=2'
 bad "^kinestat: accel: drive must be rear, front, all or a .*number.*, not 'middle'" -e 'accel 3 drive=middle'
