@@ -8,9 +8,10 @@
  * with both wheels closed on the ground, the ride frequency, heave and
  * pitch rates from those ride rates and the lever rule, and the compliance
  * under a longitudinal force at P and at W and an aligning moment from a
- * stiffness assembled here out of the exact link lengths' differences; on
- * the paper's vehicle, the MacPherson one and with another bias, drive,
- * brakes and CG height. */
+ * stiffness assembled here out of the exact link lengths' differences, the
+ * preload's share of the wheel rate (gravity on) from the strut's second
+ * difference of exact closures; on the paper's vehicle, the MacPherson
+ * one and with another bias, drive, brakes and CG height. */
 #include "check.h"
 #include "compliance.h"
 #include "fixtures.h"
@@ -541,6 +542,64 @@ static void test_compliance(void)
 	}
 }
 
+/* ---- with the weight: the springs' preload in the wheel rate --------------------------- */
+
+/* the strut's length with corner c's wheel (its circle's lowest point) at
+ * height z, the body held */
+static double strut_at(const struct corner *c, double z)
+{
+	struct pose id, cp;
+	struct ks_err err;
+	pose_identity(&id);
+	pose_identity(&cp);
+	if (susp_close_held(c, &id, HOLD_WHEEL_CIRCLE, z, &cp, &err)) {
+		printf("closure failed: %s\n", err.msg);
+		exit(1);
+	}
+	return susp_strut_length(c, &id, &cp);
+}
+
+static void test_preload(void)
+{
+	TEST("preload (gravity on, paper): F0 2829.71 N front, 2937.32 N rear from the heave and pitch of the weight; "
+	     "its share F0 d(ratio)/dz against the strut's second difference of exact closures") {
+		struct vehicle v = paper;
+		struct geo_vehicle g;
+		struct ride rd;
+		struct ks_err err;
+		double d = 0.5, ratio[KS_NCORNERS], rate[KS_NCORNERS], A[2][2] = { { 0 } }, F[2];
+		v.drive.gravity = 1;
+		geo_of(&v, &g);
+		CHECK(ride_vehicle(&v, &g, &rd, &err) == KS_OK);
+		CHECK(rd.gravity);
+		for (int i = 0; i < KS_NCORNERS; i++) {
+			const struct corner *c = &v.corner[i];
+			double up = strut_at(c, d), mid = strut_at(c, 0), down = strut_at(c, -d);
+			ratio[i] = (down - up) / (2 * d);           /* the strut shortens as the wheel rises */
+			rate[i] = -(up - 2 * mid + down) / (d * d); /* d(ratio)/dz */
+			A[0][ks_axle_of(i)] += ratio[i];
+			A[1][ks_axle_of(i)] += ratio[i] * c->pt[SUSP_CONTACT][0];
+		}
+		/* sum F0 ratio = m g, sum F0 ratio x = m g x_cg, left = right */
+		{
+			double W = v.mass * 9.80665, det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+			F[0] = (W * A[1][1] - W * v.cg[0] * A[0][1]) / det;
+			F[1] = (A[0][0] * W * v.cg[0] - A[1][0] * W) / det;
+		}
+		CHECK_NEAR(F[0], 2829.71, 5e-3);
+		CHECK_NEAR(F[1], 2937.32, 5e-3);
+		for (int i = 0; i < KS_NCORNERS; i++) {
+			CHECK_NEAR(rd.c[i].static_force, F[ks_axle_of(i)], 1e-3);
+			CHECK_NEAR(rd.c[i].preload_rate, F[ks_axle_of(i)] * rate[i], 1e-3 * fabs(F[ks_axle_of(i)] * rate[i]) + 1e-6);
+			CHECK_NEAR(rd.c[i].wheel_rate, rd.c[i].spring_rate + rd.c[i].preload_rate, 1e-12);
+			CHECK(fabs(rd.c[i].preload_rate) > 1e-3); /* not nothing */
+		}
+		/* without gravity none */
+		CHECK(ride_vehicle(&paper, &g, &rd, &err) == KS_OK);
+		CHECK(!rd.gravity && rd.c[KS_FL].preload_rate == 0 && rd.c[KS_FL].wheel_rate == rd.c[KS_FL].spring_rate);
+	}
+}
+
 /* ---- the studies' quantities ------------------------------------------------------------ */
 
 static void test_quantities(void)
@@ -577,6 +636,7 @@ int main(void)
 	test_finite_differences();
 	test_travel_rows();
 	test_compliance();
+	test_preload();
 	test_quantities();
 	return check_report();
 }

@@ -155,8 +155,9 @@ static struct rec *column_num(struct rec *o, const struct column *c, double v)
 	"there, + resists the pitch), L the design wheelbase, h the CG's height; a wheel's roll camber (+ top " \
 	"outboard) and roll steer (+ toe-in) relative to the ground per deg of body roll towards it (its side down, " \
 	"opposite wheel travel), an axle's roll steer + its wheels steer to the left per deg of roll + left side " \
-	"up (into the turn that rolls it); wheelbase change + longer as the wheel rises; ride rate the wheel rate " \
-	"in series with the tyre"
+	"up (into the turn that rolls it); wheelbase change + longer as the wheel rises; with gravity the " \
+	"springs' static forces F0 (compression +) add F0 d(ratio)/dz to the wheel rate K; ride rate the wheel " \
+	"rate in series with the tyre"
 
 /* "FL, FR" of the corners whose text is the same as corner i's, once (at
  * the first of them); 0 when an earlier one has it */
@@ -245,6 +246,14 @@ static void kc_corner(struct rec *o, int i, const struct geo_corner *g, const st
 	rec_label(rec_num(o, "roll_steer_deg_per_deg", ax->roll_steer[side], "deg/deg"), "roll steer (+ toe-in)");
 	if (!rd)
 		return;
+	if (rd->gravity) {
+		rec_label(rec_num(o, "static_spring_N", rd->c[i].static_force, "N"), "spring's static force F0");
+		rec_label(rec_num(o, "preload_rate_N_per_mm", rd->c[i].preload_rate, "N/mm"), "preload's share F0 dratio/dz");
+	} else {
+		rec_label(rec_null_words(o, "static_spring_N", "gravity off", "N"), "spring's static force F0");
+		rec_label(rec_null_words(o, "preload_rate_N_per_mm", "gravity off", "N/mm"), "preload's share F0 dratio/dz");
+	}
+	rec_label(rec_num(o, "wheel_rate_N_per_mm", rd->c[i].wheel_rate, "N/mm"), "wheel rate (K + preload's)");
 	rec_label(rec_num(o, "ride_rate_N_per_mm", rd->c[i].ride_rate, "N/mm"), "ride rate (with the tyre)");
 	rec_label(rec_num(o, "sprung_mass_kg", rd->c[i].sprung_mass, "kg"), "sprung mass (static load / g)");
 	rec_label(rec_num(o, "ride_frequency_Hz", rd->c[i].frequency, "Hz"), "ride frequency");

@@ -6,6 +6,7 @@
 #include "cornering.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 enum ks_status ride_vehicle(const struct vehicle *v, const struct geo_vehicle *g, struct ride *out,
@@ -23,10 +24,27 @@ enum ks_status ride_vehicle(const struct vehicle *v, const struct geo_vehicle *g
 	if (!(share[KS_FRONT] > 0) || !(share[KS_REAR] > 0))
 		return ks_fail(err, KS_EINPUT, "cg: its x %g mm is not between the axles (x %g and %g mm): an axle would "
 			"carry no sprung mass", v->cg[0], r.axle_x[KS_REAR], r.axle_x[KS_FRONT]);
+	if ((r.gravity = v->drive.gravity)) {
+		struct vehicle_config cfg;
+		struct vehicle_kin *k = malloc(sizeof *k);
+		double F0[KS_NCORNERS], N0[KS_NCORNERS], rate[KS_NCORNERS];
+		enum ks_status st = k ? KS_OK : ks_fail(err, KS_ENOMEM, "out of memory");
+		if (!st && !(st = veh_config_rest(v, &cfg, err)) && !(st = veh_kinematics(v, &cfg, k, err)) &&
+		    !(st = corn_preload(v, k, F0, N0, err)))
+			st = ride_preload_rates(v, &cfg, F0, rate, err);
+		free(k);
+		if (st)
+			return st;
+		for (int i = 0; i < KS_NCORNERS; i++) {
+			r.c[i].static_force = F0[i];
+			r.c[i].preload_rate = rate[i];
+		}
+	}
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		struct ride_corner *c = &r.c[i];
 		double dx = g->c[i].P[0] - v->cg[0];
-		c->wheel_rate = g->c[i].K;
+		c->spring_rate = g->c[i].K;
+		c->wheel_rate = c->spring_rate + c->preload_rate;
 		c->tyre_rate = v->corner[i].tyre_rate;
 		c->ride_rate = c->tyre_rate > 0 ? c->wheel_rate * c->tyre_rate / (c->wheel_rate + c->tyre_rate) : c->wheel_rate;
 		c->sprung_mass = 0.5 * v->mass * share[ks_axle_of(i)];

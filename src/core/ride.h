@@ -3,7 +3,8 @@
  * pitch rates, and with the springs' preload its share of the wheel rate.
  *
  *   ride rate    K Kt / (K + Kt): the wheel rate K (eq. 25, at the contact
- *                point) in series with the tyre's Kt; K for a rigid tyre
+ *                point; with the weight on, plus the preload's share below)
+ *                in series with the tyre's Kt; K for a rigid tyre
  *   sprung mass  the corner's static load over g: the mass m shared by the
  *                axles by the lever rule along X (the CG's x between the
  *                axles' design contact points, anti_axle_x), left = right.
@@ -30,7 +31,10 @@
 #define RIDE_STEP 0.1 /* mm of the contact point's rise either side, for d(ratio)/dz */
 
 struct ride_corner {
-	double wheel_rate;     /* K, N/mm */
+	double spring_rate;    /* K = ks ratio^2, N/mm */
+	double static_force;   /* the spring's F0, N (compression +; 0 without gravity) */
+	double preload_rate;   /* F0 d(ratio)/dz, N/mm (0 without gravity) */
+	double wheel_rate;     /* K + preload_rate, N/mm */
 	double tyre_rate;      /* N/mm; 0: rigid */
 	double ride_rate;      /* N/mm */
 	double static_load;    /* N: m_s g */
@@ -39,15 +43,17 @@ struct ride_corner {
 };
 
 struct ride {
+	int gravity;               /* 1: the weight and the springs' preload take part (vehicle.h) */
 	struct ride_corner c[KS_NCORNERS];
 	double axle_x[KS_NAXLES];  /* mm: each axle's design contact points' mean x */
 	double heave_rate;         /* N/mm */
 	double pitch_rate;         /* N m/deg */
 };
 
-/* The ride figures in the position of the wheel geometry g (geo_vehicle;
- * at rest: geo_vehicle_rest).  Fails, naming the CG, when it does not lie
- * between the axles (a sprung mass <= 0). */
+/* The ride figures at rest from its wheel geometry g (geo_vehicle_rest);
+ * with the vehicle's gravity on, F0 from corn_preload and its share.
+ * Fails, naming the CG, when it does not lie between the axles (a sprung
+ * mass <= 0). */
 enum ks_status ride_vehicle(const struct vehicle *v, const struct geo_vehicle *g, struct ride *out,
 		struct ks_err *err);
 
