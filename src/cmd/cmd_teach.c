@@ -183,6 +183,17 @@ static const struct { const char *term, *what; } glossary[] = {
 	{ "jacking force", "the vertical push a linkage gives the body when the tyre's side force acts through "
 	  "it (model=linkage): it lifts (or pulls down) the body in a turn." },
 	{ "heave", "the body's vertical motion (mm), up > 0." },
+	{ "side-view slope", "tan(theta) = v_x / v_z of a point of the wheel carrier (the contact point P, the wheel "
+	  "centre W) as the wheel rises with S_H, + forward: by virtual work the linkage turns a longitudinal force "
+	  "F_x there into the vertical force F_x tan(theta) between the wheel and the body (explain anti)." },
+	{ "anti-dive", "with anti-lift and anti-squat: the share (%) of the pitch's load transfer m a h / L that an axle's "
+	  "linkage holds off in braking (anti-dive at the front, anti-lift at the rear) or traction (anti-lift at "
+	  "the front, anti-squat at the rear): 100 tan(theta) (L/h) times the axle's share of the force; 100 keeps "
+	  "the body level there (geometry)." },
+	{ "roll steer", "with roll camber: a wheel's toe and camber change relative to the ground per degree of the "
+	  "body's roll towards it (opposite wheel travel, both wheels on the ground)." },
+	{ "ride rate", "the wheel rate in series with the tyre; with the corner's sprung mass (its static load over "
+	  "g) it gives the ride frequency sqrt(k / m) / (2 pi)." },
 	{ "baseline", "a pinned copy of the design: compare and the dashboard's changes are against it." },
 };
 

@@ -86,7 +86,8 @@ end
 LUA
 # the glossary
 expect_exit 0 "$KS" "$V" -e 'help terms'
-for t in twist wrench 'reciprocal product' pitch 'screw axis' 'motion ratio' 'wheel rate K' 'roll axis S_r' 'roll centre' 'jacking force' signs; do
+for t in twist wrench 'reciprocal product' pitch 'screw axis' 'motion ratio' 'wheel rate K' 'roll axis S_r' 'roll centre' 'jacking force' signs \
+    'side-view slope' anti-dive 'roll steer' 'ride rate'; do
   grep -q "^  $t  " /tmp/ks_out.$$ || fail "help terms lacks '$t'"
 done
 expect_out_match 'AY > 0 is a left turn'
@@ -96,6 +97,7 @@ expect_err_match "explain: unknown topic 'sweep' \(accepted: analyze, corner, op
 expect_exit 1 "$KS" "$V" -e 'show screw XX'
 expect_err_match "show screw: unknown axle or corner 'XX'"
 # at most 80 columns, all of it
-"$KS" "$V" -e 'show screw FL' -e 'show screw RR' -e 'explain analyze' -e 'explain corner' -e 'explain opt' -e 'help terms' > "$T/all"
+"$KS" "$V" -e 'show screw FL' -e 'show screw RR' -e 'explain analyze' -e 'explain corner' -e 'explain opt' -e 'explain anti' \
+  -e 'help terms' > "$T/all"
 awk 'length($0) > 80 { print; bad = 1 } END { exit bad }' "$T/all" || fail "lines wider than 80 columns"
 finish
