@@ -636,6 +636,10 @@ static void draw_geometry(const struct panel *p)
 	snprintf(label, sizeof label, "roll centre %s", axle);
 	put_figure(y++, p, label, num_at(dash.rec.geo, "axles", axle, "roll_centre_height_mm"),
 		num_at(dash.rec.bgeo, "axles", axle, "roll_centre_height_mm"), "mm", 2);
+	/* the axle's anti-feature in braking: anti-dive at the front, anti-lift at the rear */
+	snprintf(label, sizeof label, "%s %s", ks_axle_of(c) == KS_FRONT ? "anti-dive" : "anti-lift", axle);
+	put_figure(y++, p, label, num_at(dash.rec.geo, "axles", axle, "anti_braking_pct"),
+		num_at(dash.rec.bgeo, "axles", axle, "anti_braking_pct"), "%", 2);
 }
 
 /* the roll-stiffness records: the roll stiffness of each axle (analyze AY)
@@ -745,7 +749,7 @@ static void layout(void)
 		tui_layout_add(&panels, P_SCREWS, 5, NARROW_W, 0, 0);
 	tui_layout_add(&panels, P_RESULT, 10, NARROW_W, 0, 0);
 	if (have_geometry())
-		tui_layout_add(&panels, P_GEOM, 7, NARROW_W, 0, 0);
+		tui_layout_add(&panels, P_GEOM, 8, NARROW_W, 0, 0);
 	if (have_axles() || have_wheel_loads())
 		tui_layout_add(&panels, P_LOADS, loads_rows(), NARROW_W, 0, 0);
 	if (nwarnings())
