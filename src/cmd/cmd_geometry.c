@@ -246,12 +246,9 @@ static void kc_corner(struct rec *o, int i, const struct geo_corner *g, const st
 	rec_label(rec_num(o, "roll_steer_deg_per_deg", ax->roll_steer[side], "deg/deg"), "roll steer (+ toe-in)");
 	if (!rd)
 		return;
-	if (rd->gravity) {
+	if (rd->gravity) { /* (without the weight there is no preload: no keys) */
 		rec_label(rec_num(o, "static_spring_N", rd->c[i].static_force, "N"), "spring's static force F0");
 		rec_label(rec_num(o, "preload_rate_N_per_mm", rd->c[i].preload_rate, "N/mm"), "preload's share F0 dratio/dz");
-	} else {
-		rec_label(rec_null_words(o, "static_spring_N", "gravity off", "N"), "spring's static force F0");
-		rec_label(rec_null_words(o, "preload_rate_N_per_mm", "gravity off", "N/mm"), "preload's share F0 dratio/dz");
 	}
 	rec_label(rec_num(o, "wheel_rate_N_per_mm", rd->c[i].wheel_rate, "N/mm"), "wheel rate (K + preload's)");
 	rec_label(rec_num(o, "ride_rate_N_per_mm", rd->c[i].ride_rate, "N/mm"), "ride rate (with the tyre)");
