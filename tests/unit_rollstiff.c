@@ -312,10 +312,10 @@ static void test_outputs(void)
 		struct ks_err err;
 		struct vehicle v = paper;
 		CHECK(wload_fill(&paper, zero, &w, &err) == KS_OK);
-		CHECK_NEAR(w.static_N[KS_FL] + w.static_N[KS_FR] + w.static_N[KS_RL] + w.static_N[KS_RR], 1000 * 9.81, 1e-9);
-		/* the paper's: front 9810 * 1340 / 2700 shared by two */
-		CHECK_NEAR(w.static_N[KS_FL], 9810.0 * 1340 / 2700 / 2, 1e-9);
-		CHECK_NEAR(w.static_N[KS_RR], 9810.0 * 1360 / 2700 / 2, 1e-9);
+		CHECK_NEAR(w.static_N[KS_FL] + w.static_N[KS_FR] + w.static_N[KS_RL] + w.static_N[KS_RR], 1000 * 9.80665, 1e-9);
+		/* the paper's: front 9806.65 * 1340 / 2700 shared by two */
+		CHECK_NEAR(w.static_N[KS_FL], 9806.65 * 1340 / 2700 / 2, 1e-9);
+		CHECK_NEAR(w.static_N[KS_RR], 9806.65 * 1360 / 2700 / 2, 1e-9);
 		v3_set(v.cg, 150, 40, 500);
 		CHECK(wload_static(&v, w.static_N, &err) == KS_OK);
 		double s = 0, mx = 0, my = 0;
@@ -324,9 +324,9 @@ static void test_outputs(void)
 			mx += w.static_N[i] * v.corner[i].pt[SUSP_CONTACT][0];
 			my += w.static_N[i] * v.corner[i].pt[SUSP_CONTACT][1];
 		}
-		CHECK_NEAR(s, 9810, 1e-9);
-		CHECK_NEAR(mx, 9810 * 150.0, 1e-6);
-		CHECK_NEAR(my, 9810 * 40.0, 1e-6);
+		CHECK_NEAR(s, 9806.65, 1e-9);
+		CHECK_NEAR(mx, 9806.65 * 150.0, 1e-6);
+		CHECK_NEAR(my, 9806.65 * 40.0, 1e-6);
 	}
 	TEST("with the bar the front axle's load transfer grows (AY 3, both solvers), the changes add up to zero") {
 		struct roll_report r0, r1;

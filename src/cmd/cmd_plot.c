@@ -245,7 +245,7 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 		return ks_fail(err, KS_EINPUT, "%s: the range from %g to %g holds AY = %g alone, where the "
 			"vehicle does not roll: no gradient (give AY1 other than AY0)", lab, a0, a1, a0);
 	}
-	rec_label(rec_num(ch->rec, "roll_gradient", rg, "deg/g"), "roll gradient (least squares, g = 9.81)");
+	rec_label(rec_num(ch->rec, "roll_gradient", rg, "deg/g"), "roll gradient (least squares, g = 9.80665)");
 	rec_label(rec_num(ch->rec, "pitch_gradient", pg, "deg/g"), "pitch gradient (least squares)");
 	rec_move_members(rec_label(rec_arr(ch->rec, "rows"), "data"), rows);
 	spec_2d(ch->rec, &ch->spec);

@@ -140,7 +140,7 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	  .pos = CHART_POS(ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos), \
 	  .opts = OPTS(&opt_model, __VA_ARGS__), \
 	  .help = "roll and pitch of corner at AY0 .. AY1 (STEP 0.5 m/s^2 by default), the roll gradient " \
-		  "in deg/g (least squares, g = 9.81) in the key" }, \
+		  "in deg/g (least squares, g = 9.80665) in the key" }, \
 	{ CHART(CH_GEOMETRY), \
 	  .pos = CHART_POS(TARGET(G_OPTIONAL), extra_pos), \
 	  .opts = OPTS(GEOMETRY_OPTS __VA_ARGS__), \

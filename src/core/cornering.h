@@ -42,7 +42,6 @@ extern const char *const *const corn_model_names;
  * (inboard); traction (AX > 0) on the driven axle(s) by drive_front, always
  * at W through the shafts.  gravity: the weight m g at the CG and the
  * springs' static forces F0 (corn_preload) take part. */
-#define KS_G 9.80665 /* m/s^2 */
 struct load_case {
 	double ay, ax;            /* m/s^2: AY > 0 a left turn; AX > 0 accelerating, < 0 braking */
 	enum load_model model;    /* the lateral tyre forces' path */

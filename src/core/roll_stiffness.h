@@ -14,7 +14,7 @@
 
 #include "vehicle.h"
 
-#define ROLL_G 9.81 /* m/s^2: one g */
+#define ROLL_G KS_G /* m/s^2: one g */
 
 struct axle_roll {
 	double springs_Nm_per_deg;

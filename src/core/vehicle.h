@@ -16,6 +16,7 @@ struct strut_box {
  * hardpoints (man/guide/loadcases.md).  A field the vehicle file leaves out
  * keeps its default (the veh_* accessors below): bias 0.6, rear drive (an
  * all-wheel drive's front share 0.5), outboard brakes, no gravity. */
+#define KS_G 9.80665 /* m/s^2: the standard gravity, one g everywhere in the program */
 #define VEH_BRAKE_BIAS 0.6
 #define VEH_DRIVE_FRONT_ALL 0.5
 struct driveline {

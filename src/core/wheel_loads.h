@@ -1,5 +1,5 @@
 /* wheel_loads.h - the wheels' vertical loads: static ones from the mass and
- * the CG (g = 9.81 m/s^2), their change in cornering, the lateral load
+ * the CG (g = 9.80665 m/s^2), their change in cornering, the lateral load
  * transfer of each axle and lift-off (man/guide/rollstiff.md).
  *
  * Static loads: the axles share m g by the lever rule along X (the design
@@ -14,7 +14,7 @@
 
 #include "vehicle.h"
 
-#define WLOAD_G 9.81 /* m/s^2 */
+#define WLOAD_G KS_G /* m/s^2 */
 
 struct wheel_loads {
 	double static_N[KS_NCORNERS];   /* FL FR RL RR */

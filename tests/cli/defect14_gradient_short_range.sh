@@ -4,7 +4,7 @@
 # refused with a message that says so and how to get two values, never "roll
 # gradient nan" or a JSON null; export refuses it too and writes nothing.
 # With two values the gradient is the secant's (roll at 0.4 m/s^2 times g /
-# 0.4: 9.9561 deg/g, g = 9.81).
+# 0.4: 9.9527 deg/g, g = 9.80665).
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect14
@@ -30,9 +30,9 @@ local ok, e = pcall(kinestat.plot, "gradient", 0, 0.4, "to", "terminal")
 assert(not ok and e:find("holds AY = 0 alone", 1, true), "refused in Lua: " .. tostring(e))
 local g = kinestat.plot("gradient", 0, 0.4, 0.4, "to", "terminal")
 local c = kinestat.corner(0.4)
-local want = c.roll_deg * 9.81 / 0.4
+local want = c.roll_deg * 9.80665 / 0.4
 assert(math.abs(g.roll_gradient - want) <= 1e-12 * want, string.format("gradient %.15g, want %.15g", g.roll_gradient, want))
-assert(string.format("%.4f", g.roll_gradient) == "9.9561", string.format("gradient %.6f", g.roll_gradient))
+assert(string.format("%.4f", g.roll_gradient) == "9.9527", string.format("gradient %.6f", g.roll_gradient))
 assert(#g.rows == 2, "rows " .. #g.rows)
 LUA
 finish

@@ -4,7 +4,7 @@
 # gradient 0 2e-8 1e-8 gave 0 deg/g.  Relative for tiny loads, corner 2e-8
 # takes the linear step: its roll is 2e-8/3 that of the linear step at 3
 # m/s^2 (analyze 3: 3.0445 deg), and the gradient at tiny AY is the linear
-# step's, 3.0445 deg / 3 m/s^2 x g = 9.9557 deg/g (g = 9.81; the 10.08 deg/g
+# step's, 3.0445 deg / 3 m/s^2 x g = 9.9523 deg/g (g = 9.80665; the 10.08 deg/g
 # of plot gradient 0 7 holds the nonlinear rise up to 7 m/s^2).
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
@@ -23,9 +23,9 @@ for _, ay in ipairs({ 2e-8, 1e-12, -5e-9 }) do
     string.format("corner %g: roll %.17g deg, want %.17g", ay, c.roll_deg, want))
 end
 local g = kinestat.plot("gradient", 0, 2e-8, 1e-8, "to", "terminal")
-local want = lin / 3 * 9.81
+local want = lin / 3 * 9.80665
 assert(math.abs(g.roll_gradient - want) <= 1e-9 * want, string.format("gradient %.15g, want %.15g", g.roll_gradient, want))
-assert(string.format("%.4f", g.roll_gradient) == "9.9557", string.format("gradient %.6f", g.roll_gradient))
+assert(string.format("%.4f", g.roll_gradient) == "9.9523", string.format("gradient %.6f", g.roll_gradient))
 -- and the larger range holds the nonlinear rise
 local g7 = kinestat.plot("gradient", 0, 7, "to", "terminal")
 assert(string.format("%.2f", g7.roll_gradient) == "10.08", string.format("gradient 0..7 %.4f", g7.roll_gradient))

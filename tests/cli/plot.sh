@@ -90,11 +90,11 @@ for i = 1, 5 do
   near(g[i].ay, cr.ay, 1e-12, "gradient ay " .. i)
   near(g[i].roll_deg, cr.roll_deg, 1e-8, "gradient roll at AY " .. cr.ay)
   near(g[i].pitch_deg, cr.pitch_deg, 1e-8, "gradient pitch at AY " .. cr.ay)
-  local x = cr.ay / 9.81
+  local x = cr.ay / 9.80665
   sx, sy, sxx, sxy = sx + x, sy + cr.roll_deg, sxx + x * x, sxy + x * cr.roll_deg
 end
 near(r[8].roll_gradient, (5 * sxy - sx * sy) / (5 * sxx - sx * sx), 1e-6, "roll gradient deg/g")
-near(r[8].roll_gradient, 3.053 / 3 * 9.81, 0.3, "roll gradient near roll/AY")
+near(r[8].roll_gradient, 3.053 / 3 * 9.80665, 0.3, "roll gradient near roll/AY")
 -- geometry: the hardpoints of the front axle as the model has them (Table 2)
 local geo = csv("geometry.csv")
 local n = { links = 0, struts = 0, hardpoints = 0, ["contact points"] = 0, ["S_H axes"] = 0, ["roll axis S_r"] = 0,

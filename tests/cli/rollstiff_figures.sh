@@ -66,31 +66,31 @@ for _, cmd in ipairs({ "analyze", "corner" }) do
     cmd .. " springs + bar")
   near(b.front_share_pct, 100 * b.axles.front.roll_stiffness_Nm_per_deg / b.roll_stiffness_Nm_per_deg, 1e-9, cmd .. " front share")
   assert(b.front_share_pct > p.front_share_pct + 10, cmd .. ": the bar moves the share forward")
-  -- static loads from m g (g = 9.81) by the lever rule, adding up to m g
+  -- static loads from m g (g = 9.80665) by the lever rule, adding up to m g
   local sum = 0
   for _, c in ipairs({ "FL", "FR", "RL", "RR" }) do
     sum = sum + b.wheels[c].static_N
     near(b.wheel_loads[c], b.wheels[c].static_N + b.wheels[c].change_N, 1e-9, cmd .. " " .. c .. " load")
     assert(b.wheels[c].lift_off == false, cmd .. " no lift-off at 3")
   end
-  near(sum, 1000 * 9.81, 1e-6, cmd .. " static loads add up to m g")
-  near(b.wheels.FL.static_N, 9810 * 1340 / 2700 / 2, 1e-6, cmd .. " FL static load")
+  near(sum, 1000 * 9.80665, 1e-6, cmd .. " static loads add up to m g")
+  near(b.wheels.FL.static_N, 9806.65 * 1340 / 2700 / 2, 1e-6, cmd .. " FL static load")
   -- the load transfer of each axle: (change right - change left) / 2, the front's grows with the bar
   near(b.axles.front.load_transfer_N, (b.wheels.FR.change_N - b.wheels.FL.change_N) / 2, 1e-9, cmd .. " transfer")
   assert(b.axles.front.load_transfer_N > p.axles.front.load_transfer_N + 300, cmd .. ": the front transfer grows with the bar")
   assert(b.axles.rear.load_transfer_N < p.axles.rear.load_transfer_N, cmd .. ": the rear transfer shrinks")
   -- the roll gradient: roll / (AY / g)
-  near(b.roll_gradient_deg_per_g, b.roll_deg / (3 / 9.81), 1e-9, cmd .. " roll gradient")
+  near(b.roll_gradient_deg_per_g, b.roll_deg / (3 / 9.80665), 1e-9, cmd .. " roll gradient")
 end
--- the paper's linear figures: 3.0445 deg at 3, 9.9557 deg/g, transfer front 907.80 N
+-- the paper's linear figures: 3.0445 deg at 3, 9.9523 deg/g, transfer front 907.80 N
 local a = paper:analyze(3)
-near(a.roll_deg, 3.0445, 5e-5, "analyze roll"); near(a.roll_gradient_deg_per_g, 9.9557, 5e-4, "analyze gradient")
+near(a.roll_deg, 3.0445, 5e-5, "analyze roll"); near(a.roll_gradient_deg_per_g, 9.9523, 5e-4, "analyze gradient")
 near(a.axles.front.load_transfer_N, 907.80, 0.01, "analyze front transfer")
 near(paper:corner(3).roll_deg, 3.0526, 5e-5, "corner roll of the paper's vehicle")
 -- at AY = 0 no change, and the gradient of the linear step
 local z = bar:analyze()
 assert(z.wheels.FL.change_N == 0 and z.axles.front.bar_twist_deg == 0, "analyze 0: at rest")
-near(z.roll_gradient_deg_per_g, bar:analyze(9.81).roll_deg, 1e-9, "gradient at AY 0: the linear one")
+near(z.roll_gradient_deg_per_g, bar:analyze(9.80665).roll_deg, 1e-9, "gradient at AY 0: the linear one")
 LUA
 
 # the paper's vehicle: the old figures and keys stay; bar 0, tyres rigid, in words (never NaN)
@@ -111,7 +111,7 @@ out | sed -n '/^anti-roll bars/,$p' | awk 'length > 80 { bad = 1; print "wide: "
 expect_exit 0 $KS -v $V --json -e 'analyze 3.0'
 for k in '"roll_deg":3\.044' '"pitch_deg":' '"axles":\{"front":\{"springs_Nm_per_deg":459\.18' \
     '"bar_Nm_per_deg":0,"tyres_Nm_per_deg":null,"roll_stiffness_Nm_per_deg":459\.18' \
-    '"roll_gradient_deg_per_g":9\.955' '"wheel_loads":\{"FL":1526\.5[0-9]*,"FR":3342\.1[0-9]*,'; do
+    '"roll_gradient_deg_per_g":9\.952' '"wheel_loads":\{"FL":1525\.7[0-9]*,"FR":3341\.3[0-9]*,'; do
   expect_out_match "$k"
 done
 out | grep -qi nan && fail "analyze --json shows a NaN"
@@ -125,9 +125,9 @@ expect_out_match '^    bar twist +9\.20[0-9]* +no bar  deg$'
 
 # lift-off: a warning in the record, in the table and on stderr; the loads stay numbers
 expect_exit 0 $KS -v vehicles/elastic_zhou2020.lua --json -e 'corner 6'
-expect_out_match '"FL":\{"static_N":2434\.3[0-9]*,"change_N":-2[0-9.]*,"tyre_dz_mm":-[0-9.]*,"lift_off":true\}'
-expect_out_match '"lift_off_warning":"wheel FL lifts off \(load -209 N\): beyond lift-off the result is not physical"'
-expect_err_match '^kinestat: warning: wheel FL lifts off \(load -209 N\): beyond lift-off the result is not physical$'
+expect_out_match '"FL":\{"static_N":2433\.5[0-9]*,"change_N":-2[0-9.]*,"tyre_dz_mm":-[0-9.]*,"lift_off":true\}'
+expect_out_match '"lift_off_warning":"wheel FL lifts off \(load -210 N\): beyond lift-off the result is not physical"'
+expect_err_match '^kinestat: warning: wheel FL lifts off \(load -210 N\): beyond lift-off the result is not physical$'
 expect_exit 0 $KS -v vehicles/elastic_zhou2020.lua -e 'corner 6'
 expect_out_match '^warning +wheel FL lifts off'
 expect_out_match '^  lifts off +yes +no +no +no$'

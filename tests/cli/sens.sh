@@ -62,16 +62,16 @@ assert(math.abs(value("kpi_FL") - 8.4672) < 5e-5, "KPI FL")
 assert(math.abs(value("scrub_FL") - 3.229) < 5e-4, "scrub FL")
 assert(math.abs(value("rc_height_front") - 50.16) < 5e-3, "front roll-centre height")
 local lin = v:sens("roll_linear", 3, { top = 1 }).value
-assert(math.abs(value("roll_gradient") - lin / 3 * 9.81) < 1e-9, "roll gradient = linear roll per g")
+assert(math.abs(value("roll_gradient") - lin / 3 * 9.80665) < 1e-9, "roll gradient = linear roll per g")
 local share = value("front_roll_share")
 assert(share > 0 and share < 100, "front roll share in %")
 assert(v:sens("camber_gain_FL").unit == "deg/mm per mm", "camber gain's derivative unit")
 -- the wheel loads, load transfer and roll stiffness at AY 3 are the cornering
--- table's (FL 1530.0526 N, front transfer 908.7469 N, front 459.1859 N m/deg),
+-- table's (FL 1529.2213 N, front transfer 908.7469 N, front 459.1859 N m/deg),
 -- and their derivatives the differences of set + solve runs
 local corner3 = function(c) return c:corner(3) end
-assert(math.abs(value("wheel_load_FL") - 1530.0526) < 5e-5, "wheel load FL at AY 3")
-assert(math.abs(value("wheel_load_RR") - 3323.1288) < 5e-5, "wheel load RR at AY 3")
+assert(math.abs(value("wheel_load_FL") - 1529.2213) < 5e-5, "wheel load FL at AY 3")
+assert(math.abs(value("wheel_load_RR") - 3322.2851) < 5e-5, "wheel load RR at AY 3")
 assert(math.abs(value("load_transfer_front") - 908.7469) < 5e-5, "front lateral load transfer at AY 3")
 assert(math.abs(value("load_transfer_rear") - 856.9282) < 5e-5, "rear lateral load transfer at AY 3")
 assert(math.abs(value("roll_stiffness_front") - 459.1859) < 5e-5, "front roll stiffness")

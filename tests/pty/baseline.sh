@@ -47,13 +47,13 @@ wait_for 'KPI +8\.467 deg +0( |$)' "KPI's Δ 0 after the strut move"
 wait_for 'roll centre front +50\.16 mm +0( |$)' "the front roll centre's Δ 0 after the strut move"
 
 # corner 3: the wheel loads (static + change) and their change since the
-# baseline's own corner 3: FL 1530.053 -> 1519.634, FR 3347.546 -> 3357.708,
-# RL 1609.272 -> 1619.872, RR 3323.129 -> 3312.786 N
+# baseline's own corner 3: FL 1529.221 -> 1518.802, FR 3346.714 -> 3356.876,
+# RL 1608.428 -> 1619.028, RR 3322.285 -> 3311.942 N
 keys 'corner 3' Enter
 wait_for '^done: corner 3' "the corner"
 wait_for 'wheel load N \(static \+ change\)' "the wheel loads' label"
-wait_for 'FL +1519\.6 +-10\.4 +FR +3357\.7 +\+10\.2( |$)' "the front wheel loads and their Δ"
-wait_for 'RL +1619\.9 +\+10\.6 +RR +3312\.8 +-10\.3( |$)' "the rear wheel loads and their Δ"
+wait_for 'FL +1518\.8 +-10\.4 +FR +3356\.9 +\+10\.2( |$)' "the front wheel loads and their Δ"
+wait_for 'RL +1619\.0 +\+10\.6 +RR +3311\.9 +-10\.3( |$)' "the rear wheel loads and their Δ"
 wait_for 'roll +3\.0151 deg -0\.0375' "the roll and its Δ (compare: 3.0526 -> 3.0151)"
 wait_for 'pitch>0 nose down; strut forces are' "the sign note (strut forces)"
 wait_for 'changes from static, compression>0' "the sign note (changes from static)"
@@ -109,12 +109,12 @@ wait_for 'roll stiffness \(N m/deg\), wheel loads' "the panel's title"
 wait_for 'axle +total +% +bar( |$)' "its columns (no baseline: no Δ)"
 wait_for 'front +1149\.2 +75\.4 +1365\.4( |$)' "front: 1149.2 N m/deg, 75.4 %, the bar 1365.4"
 wait_for 'rear +374\.7 +24\.6 +0\.0( |$)' "rear: 374.7 N m/deg, 24.6 %"
-wait_for 'FL +1112\.8 +FR +3757\.8( |$)' "the front wheel loads"
-wait_for 'RL +2033\.9 +RR +2905\.5( |$)' "the rear wheel loads"
-# static + change: the four add to m g (1000 kg x 9.81 m/s^2)
+wait_for 'FL +1111\.9 +FR +3756\.9( |$)' "the front wheel loads"
+wait_for 'RL +2033\.1 +RR +2904\.7( |$)' "the rear wheel loads"
+# static + change: the four add to m g (1000 kg x 9.80665 m/s^2)
 sum=$(sed -n 's/.* FL  *\([0-9.]*\)  *FR  *\([0-9.]*\).*/\1 \2/p; s/.* RL  *\([0-9.]*\)  *RR  *\([0-9.]*\).*/\1 \2/p' "$tmp/screen" |
   awk '{ s += $1 + $2 } END { printf "%.1f", s }')
-[ "$sum" = 9810.0 ] || fail "the wheel loads add to $sum N, not m g = 9810.0 N"
+[ "$sum" = 9806.6 ] || fail "the wheel loads add to $sum N, not m g = 9806.6 N"
 keys 'quit!' Enter
 ended elastic 0
 
