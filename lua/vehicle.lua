@@ -7,8 +7,11 @@
 --
 -- The hardpoint names and their aliases come from the C layout table
 -- (`layouts`, passed in by the loader), and so do the corner keys and their
--- names (`corners`: front -> "front corner FL", ...), so there is one list.
-local layouts, corners, where, suggest = ...
+-- names (`corners`: front -> "front corner FL", ...), so there is one list;
+-- so do the words of the load setup (`words`: the drives, the kinds of
+-- brakes and the axles, each list led by its default; `words.all`, the
+-- drive of every wheel).
+local layouts, corners, where, suggest, words = ...
 
 -- the file:line of the constructor call being checked (set on entry)
 local loc = "?"
@@ -222,7 +225,53 @@ for kind in pairs(layouts) do
   end
 end
 
-local fields = { "name", "mass", "cg", "tyre_radius" }
+-- what a value the file gives is, for a message: 1.5, 'both', table
+local function given(v)
+  if is_finite(v) then return tostring(v) end
+  if type(v) == "number" then return "a number that is not finite" end
+  if type(v) == "string" then return "'" .. v .. "'" end
+  return type(v)
+end
+
+local function one_of(list, v)
+  for _, w in ipairs(list) do
+    if v == w then return true end
+  end
+  return false
+end
+
+-- a front share of a force (the braking's, the traction's): 0 .. 1
+local function share(name, v, force)
+  if not is_finite(v) or v < 0 or v > 1 then
+    fail(string.format("vehicle: %s: expected the front share of the %s force, a number 0 .. 1 (got %s)", name,
+      force, given(v)))
+  end
+  return v
+end
+
+-- brakes = { front = "outboard" | "inboard", rear = ... }: either axle may be left out
+local function brakes(b)
+  local kinds = table.concat(words.brakes, '" | "')
+  if type(b) ~= "table" then
+    fail(string.format('vehicle: brakes: expected { %s = "%s", %s = ... } (got %s)', words.axles[1], kinds,
+      words.axles[2], given(b)))
+  end
+  local out = {}
+  for k, v in pairs(b) do
+    if not one_of(words.axles, k) then
+      fail(string.format("vehicle: brakes: unknown axle %s (%s)", type(k) == "string" and ("'" .. k .. "'") or
+        given(k), table.concat(words.axles, ", ")))
+    end
+    if not one_of(words.brakes, v) then
+      fail(string.format("vehicle: brakes.%s: %s is not where an axle's brakes can sit (accepted: %s)", k, given(v),
+        table.concat(words.brakes, ", ")))
+    end
+    out[k] = v
+  end
+  return out
+end
+
+local fields = { "name", "mass", "cg", "tyre_radius", "brake_bias", "drive", "drive_front", "brakes", "gravity" }
 for k in pairs(corners) do fields[#fields + 1] = k end
 table.sort(fields)
 
@@ -251,6 +300,21 @@ function V.vehicle(t)
     elseif k == "tyre_radius" then
       if not is_finite(v) or v <= 0 then fail("vehicle: tyre_radius: expected a radius > 0 in mm") end
       out.tyre_radius = v
+    elseif k == "brake_bias" then
+      out.brake_bias = share(k, v, "braking")
+    elseif k == "drive_front" then
+      out.drive_front = share(k, v, "traction")
+    elseif k == "drive" then
+      if not one_of(words.drive, v) then
+        fail(string.format("vehicle: drive: %s does not name the driven axle(s) (accepted: %s)", given(v),
+          table.concat(words.drive, ", ")))
+      end
+      out.drive = v
+    elseif k == "brakes" then
+      out.brakes = brakes(v)
+    elseif k == "gravity" then
+      if type(v) ~= "boolean" then fail(string.format("vehicle: gravity: expected true or false (got %s)", given(v))) end
+      out.gravity = v
     elseif corners[k] then
       local c = made[v]
       if not c then
@@ -269,6 +333,11 @@ function V.vehicle(t)
   end
   if not (out.front or (out.FL and out.FR)) then fail("vehicle: missing front (the left front corner)") end
   if not (out.rear or (out.RL and out.RR)) then fail("vehicle: missing rear (the left rear corner)") end
+  -- the traction splits front/rear only when every wheel is driven
+  if out.drive_front ~= nil and out.drive ~= words.all then
+    fail(string.format('vehicle: drive_front: only drive = "%s" splits the traction force between the axles; '
+      .. "this vehicle's drive is %s%s", words.all, out.drive or words.drive[1], out.drive and "" or " (the default)"))
+  end
   out.name = out.name or "unnamed vehicle"
   local token = {}
   checked[token] = out

@@ -126,6 +126,46 @@ static void hardpoint_aliases(struct rec *parent, const struct vehicle *v)
 	}
 }
 
+/* The load setup: brake bias, drive (and its front share), brakes per
+ * axle, gravity; a field the vehicle file leaves out is labelled
+ * "(default)" and listed in defaults (its key, for the JSON and Lua).  A
+ * drive, brakes or gravity the file gives as its default is the default:
+ * the vehicle is the same. */
+struct setup {
+	const char *dflt[KS_NAXLES + 4];
+	int n;
+};
+
+static struct rec *setup_field(struct setup *u, struct rec *node, const char *label, int dflt, const char *key)
+{
+	char l[64];
+	snprintf(l, sizeof l, "%s%s", label, dflt ? " (default)" : "");
+	if (dflt && u->n < (int)(sizeof u->dflt / sizeof u->dflt[0]))
+		u->dflt[u->n++] = key;
+	return rec_label(node, l);
+}
+
+static void load_setup(struct rec *r, const struct vehicle *v)
+{
+	static const char *const brake_keys[KS_NAXLES] = { "brakes.front", "brakes.rear" };
+	const struct driveline *d = &v->drive;
+	struct setup u = { { 0 }, 0 };
+	struct rec *b, *list;
+	setup_field(&u, rec_num(r, "brake_bias", veh_brake_bias(v), NULL), "brake bias (front share)", !d->has_bias,
+		"brake_bias");
+	setup_field(&u, rec_str(r, "drive", ks_drive_names[d->drive]), "drive", d->drive == KS_DRIVE_REAR, "drive");
+	setup_field(&u, rec_num(r, "drive_front", veh_drive_front(v), NULL), "drive, front share",
+		d->drive == KS_DRIVE_ALL && !d->has_drive_front, "drive_front");
+	b = rec_label(rec_obj(r, "brakes"), "brakes");
+	for (int a = 0; a < KS_NAXLES; a++)
+		setup_field(&u, rec_str(b, ks_axle_names[a], ks_brakes_names[d->brakes[a]]), ks_axle_names[a],
+			d->brakes[a] == KS_BRAKES_OUTBOARD, brake_keys[a]);
+	setup_field(&u, rec_bool(r, "gravity", d->gravity), "gravity (weight, preload)", !d->gravity, "gravity");
+	list = rec_table(rec_arr(r, "defaults"), REC_T_HIDE);
+	for (int k = 0; k < u.n; k++)
+		rec_str(list, NULL, u.dflt[k]);
+}
+
 enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	const struct vehicle *v = &s->model.veh;
@@ -161,6 +201,7 @@ enum ks_status cmd_show(struct session *s, const struct cmd_args *a, struct rec 
 				rec_bool(o, "on", !v->corner[i].spring_off);
 			}
 		}
+		load_setup(r, v);
 		rec_label(rec_int(r, "undo", s->model.nundo), "changes to undo");
 		rec_label(rec_int(r, "redo", s->model.nredo), "changes to redo");
 		rec_label(rec_bool(r, "modified", model_modified(&s->model)), "differs from its file");

@@ -66,6 +66,29 @@ static void push_corner_keys(lua_State *L)
 	}
 }
 
+static void push_list(lua_State *L, const char *const *names, int n, const char *field)
+{
+	lua_newtable(L);
+	for (int i = 0; i < n; i++) {
+		lua_pushstring(L, names[i]);
+		lua_rawseti(L, -2, i + 1);
+	}
+	lua_setfield(L, -2, field);
+}
+
+/* the load setup's words: { drive = {"rear", ...}, brakes = {"outboard",
+ * ...}, axles = {"front", "rear"}, all = "all" }, each list led by the
+ * default (the zero of its enum) */
+static void push_load_words(lua_State *L)
+{
+	lua_newtable(L);
+	push_list(L, ks_drive_names, KS_NDRIVES, "drive");
+	push_list(L, ks_brakes_names, KS_NBRAKES, "brakes");
+	push_list(L, ks_axle_names, KS_NAXLES, "axles");
+	lua_pushstring(L, ks_drive_names[KS_DRIVE_ALL]);
+	lua_setfield(L, -2, "all");
+}
+
 static void push_layouts(lua_State *L)
 {
 	lua_newtable(L);
@@ -138,15 +161,50 @@ static double read_number(lua_State *L, int idx, const char *field)
 	return x;
 }
 
+/* the index in names[n] of the word the field holds; 0 (the default) when
+ * it holds none of them or is not given */
+static int read_word(lua_State *L, int idx, const char *field, const char *const *names, int n)
+{
+	int k = 0;
+	lua_getfield(L, idx, field);
+	for (int i = 0; i < n; i++)
+		if (lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), names[i]))
+			k = i;
+	lua_pop(L, 1);
+	return k;
+}
+
 static enum spring_mount read_mount(lua_State *L, int idx, const char *field)
 {
-	enum spring_mount on = SPRING_ON_CARRIER;
-	lua_getfield(L, idx, field);
-	for (int m = 0; m < SPRING_NMOUNTS; m++)
-		if (lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), susp_spring_mounts[m]))
-			on = (enum spring_mount)m;
+	return (enum spring_mount)read_word(L, idx, field, susp_spring_mounts, SPRING_NMOUNTS);
+}
+
+/* a front share the file gives (lua/vehicle.lua has checked 0 .. 1); a
+ * -0 is 0, which save writes as it reads back */
+static int read_share(lua_State *L, int idx, const char *field, double *out)
+{
+	int given = lua_getfield(L, idx, field) == LUA_TNUMBER;
+	double x = lua_tonumber(L, -1);
 	lua_pop(L, 1);
-	return on;
+	*out = given && x != 0 ? x : 0.0;
+	return given;
+}
+
+/* the load setup: what the file leaves out stays zero, the default */
+static void read_driveline(lua_State *L, int idx, struct driveline *d)
+{
+	memset(d, 0, sizeof *d);
+	d->has_bias = read_share(L, idx, "brake_bias", &d->brake_bias);
+	d->drive = (enum ks_drive)read_word(L, idx, "drive", ks_drive_names, KS_NDRIVES);
+	d->has_drive_front = read_share(L, idx, "drive_front", &d->drive_front);
+	if (lua_getfield(L, idx, "brakes") == LUA_TTABLE)
+		for (int a = 0; a < KS_NAXLES; a++)
+			d->brakes[a] = (enum ks_brakes)read_word(L, lua_gettop(L), ks_axle_names[a], ks_brakes_names,
+				KS_NBRAKES);
+	lua_pop(L, 1);
+	lua_getfield(L, idx, "gravity");
+	d->gravity = lua_toboolean(L, -1);
+	lua_pop(L, 1);
 }
 
 /* a rate the file gives (lua/vehicle.lua has checked it is a number):
@@ -290,6 +348,7 @@ static enum ks_status read_vehicle(lua_State *L, const char *path, struct vehicl
 	v->mass = read_number(L, t, "mass");
 	read_vec(L, t, "cg", v->cg);
 	v->tyre_radius = read_number(L, t, "tyre_radius");
+	read_driveline(L, t, &v->drive);
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		int explicit_corner, mirror;
 		lua_getfield(L, t, ks_corner_names[i]);
@@ -357,7 +416,8 @@ static int l_read_vehicle(lua_State *L)
 /* past "unknown hardpoint '" (field, joint) at s: the name's start, or NULL */
 static const char *after_unknown(const char *s)
 {
-	static const char *const unknown[] = { "unknown hardpoint '", "unknown field '", "unknown joint '" };
+	static const char *const unknown[] = { "unknown hardpoint '", "unknown field '", "unknown joint '",
+		"unknown axle '" };
 	for (size_t u = 0; u < sizeof unknown / sizeof unknown[0]; u++)
 		if (!strncmp(s, unknown[u], strlen(unknown[u])))
 			return s + strlen(unknown[u]);
@@ -421,22 +481,58 @@ static size_t known_context(const char *rest)
 	return 0;
 }
 
+/* The line of the field (a path as lua_field_line takes it) in the file's
+ * one vehicle{} table: `return vehicle { ... }` is a tail call, of which Lua
+ * knows no line.  0 when no table opened by `vehicle {` (or `vehicle({`) at
+ * the start of its line holds the field, or more than one does. */
+static int vehicle_field_line(const struct lua_text *t, const char *field)
+{
+	size_t i = 0, at, end, counted = 0;
+	int kind, after = 0, line = 1, found = 0, hits = 0;
+	while ((kind = lua_token(t, &i, &at, &end))) {
+		if (kind == '{' && after) {
+			size_t ls = at, j, a2, e2;
+			int l, k;
+			for (; counted < at; counted++)
+				line += t->t[counted] == '\n';
+			while (ls > 0 && t->t[ls - 1] != '\n')
+				ls--;
+			j = ls;
+			while ((k = lua_token(t, &j, &a2, &e2)) && k != '{' && a2 < at)
+				;
+			if (k == '{' && a2 == at && (l = lua_field_line(t, line, field)) > 0) {
+				found = l;
+				hits++;
+			}
+		}
+		after = kind == 'i' ? end - at == 7 && !memcmp(t->t + at, "vehicle", 7) : kind == '(' && after;
+	}
+	return hits == 1 ? found : 0;
+}
+
 /* A message on a field of a table names the table's constructor line (the
  * line Lua knows, of the call); the field's own line, found in the text,
  * is the one to fix: the message is given that line.  A hardpoint the file
- * writes by its alias is found by it too. */
+ * writes by its alias is found by it too.  A message of vehicle{} without
+ * a line (its call a tail call) gets the line of the field, when the file
+ * has one vehicle{} table that holds it. */
 static void point_at_field(const char *path, const char *text, size_t len, struct ks_err *err)
 {
+	static const char top[] = " vehicle: ";
 	char *m = err->msg, *p, *end, field[96], *own = NULL;
 	long line;
 	const char *rest;
 	size_t ctx;
 	int at;
-	/* SRC:LINE: CONTEXT: REST */
+	/* SRC:LINE: CONTEXT: REST, or SRC: vehicle: REST */
 	if (!(p = sandbox_past_source(m, path)))
 		return;
 	line = strtol(p, &end, 10);
-	if (end == p || line < 1 || line > INT_MAX || strncmp(end, ": ", 2) || !(ctx = known_context(end + 2)))
+	if (end == p && !strncmp(p, top, sizeof top - 1)) {
+		line = 0;
+		end = p - 1; /* (": vehicle: REST", the line to go before it) */
+		ctx = strlen("vehicle");
+	} else if (end == p || line < 1 || line > INT_MAX || strncmp(end, ": ", 2) || !(ctx = known_context(end + 2)))
 		return;
 	rest = end + 2 + ctx + 2;
 	field_of(rest, field, sizeof field);
@@ -449,10 +545,10 @@ static void point_at_field(const char *path, const char *text, size_t len, struc
 	text = own;
 	{
 		struct lua_text t = { text, len };
-		at = lua_field_line(&t, (int)line, field);
+		at = line ? lua_field_line(&t, (int)line, field) : vehicle_field_line(&t, field);
 		/* a hardpoint by its alias (the corner's kind is not known here:
 		 * each kind's alias of the name, in the corner's own table) */
-		for (int k = 0; !at && !strchr(field, '.') && k < susp_nkinds(); k++) {
+		for (int k = 0; line && !at && !strchr(field, '.') && k < susp_nkinds(); k++) {
 			int i = susp_point_index((enum susp_kind)k, field);
 			const struct susp_layout *L = susp_layout((enum susp_kind)k);
 			if (i >= 0 && strcmp(L->alias[i], field))
@@ -487,7 +583,8 @@ static enum ks_status load(const char *path, const char *text, size_t len, struc
 	push_corner_keys(L);
 	lua_pushcfunction(L, l_where);
 	lua_pushcfunction(L, l_suggest);
-	if (lua_pcall(L, 4, 2, 0)) {
+	push_load_words(L);
+	if (lua_pcall(L, 5, 2, 0)) {
 		st = ks_fail(err, KS_EINPUT, "vocabulary: %s", lua_tostring(L, -1));
 		goto done;
 	}
@@ -622,6 +719,28 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 	fprintf(f, "  },\n");
 }
 
+/* the load setup, each field only as the vehicle gives it (the defaults are
+ * zeroes and written as nothing, so that the file reads back to the same bits) */
+static void write_driveline(FILE *f, const struct driveline *d)
+{
+	char b[32];
+	int inboard = 0;
+	if (d->has_bias)
+		fprintf(f, "  brake_bias = %s, -- front share of the braking force\n", num_shortest(b, d->brake_bias));
+	if (d->drive != KS_DRIVE_REAR)
+		fprintf(f, "  drive = \"%s\",\n", ks_drive_names[d->drive]);
+	if (d->drive == KS_DRIVE_ALL && d->has_drive_front)
+		fprintf(f, "  drive_front = %s, -- front share of the traction force\n", num_shortest(b, d->drive_front));
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (d->brakes[a] != KS_BRAKES_OUTBOARD)
+			fprintf(f, "%s %s = \"%s\"", inboard++ ? "," : "  brakes = {", ks_axle_names[a],
+				ks_brakes_names[d->brakes[a]]);
+	if (inboard)
+		fprintf(f, " },\n");
+	if (d->gravity)
+		fprintf(f, "  gravity = true,\n");
+}
+
 int vfile_write(FILE *f, const struct vehicle *v)
 {
 	fprintf(f, VFILE_MARKER "\nreturn vehicle {\n");
@@ -640,6 +759,7 @@ int vfile_write(FILE *f, const struct vehicle *v)
 	fprintf(f, ",\n");
 	if (v->tyre_radius > 0)
 		fprintf(f, "  tyre_radius = %s,\n", num_shortest(b, v->tyre_radius));
+	write_driveline(f, &v->drive);
 	for (int a = 0; a < KS_NAXLES; a++) {
 		const struct corner *l = &v->corner[ks_corner_at(a, 0)], *r = &v->corner[ks_corner_at(a, 1)];
 		struct corner m;

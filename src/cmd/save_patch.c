@@ -22,11 +22,13 @@ struct span {
 	size_t at, len;
 };
 
-/* key = number, key = true|false, or key = { number, number, number } */
+/* key = number, key = true|false, key = "string", or key = { number,
+ * number, number } */
+#define F_STRING (-1)
 struct field {
 	char path[96];      /* the tables around it: "vehicle.front" */
 	char key[40];
-	int n;              /* numbers: 1 or 3; 0 for a boolean */
+	int n;              /* numbers: 1 or 3; 0 for a boolean, F_STRING for a string */
 	struct span v[3];
 };
 
@@ -69,7 +71,8 @@ static void add_field(struct scan *s, const struct frame *st, int depth, const c
 
 /* Walk the text: every table opened by `key = {` or `key = name {` or
  * `name {` is a frame named key (or name); a `key = number`, `key =
- * true|false` or a table of exactly three numbers is a field. */
+ * true|false`, `key = "string"` or a table of exactly three numbers is a
+ * field. */
 static void scan_text(struct scan *s)
 {
 	struct frame st[MAXDEPTH];
@@ -157,6 +160,10 @@ static void scan_text(struct scan *s)
 			prev = '}';
 			continue;
 		}
+		if (kind == 's' && after_eq && prev == '=' && depth > 0) {
+			struct span v[3] = { { at, len } };
+			add_field(s, st, depth, key, F_STRING, v);
+		}
 		if (depth > 0 && kind != ',' && kind != ';')
 			st[depth - 1].other = 1;
 		after_eq = 0;
@@ -214,6 +221,32 @@ static int want(struct patch *p, const struct scan *s, const char *path, const c
 	return 0;
 }
 
+/* an edit of the value at sp to text (a word, a boolean) */
+static int put(struct patch *p, struct span sp, const char *text)
+{
+	if (p->n >= (int)(sizeof p->e / sizeof p->e[0]))
+		return -1;
+	p->e[p->n].at = sp;
+	snprintf(p->e[p->n++].text, sizeof p->e[0].text, "%s", text);
+	return 0;
+}
+
+/* a field written key = true|false to hold on */
+static int want_flag(struct patch *p, const struct scan *s, const char *path, const char *key, int on)
+{
+	const struct field *f = find(s, path, key, 0);
+	return f ? put(p, f->v[0], on ? "true" : "false") : -1;
+}
+
+/* a field written key = "word" to hold word */
+static int want_word(struct patch *p, const struct scan *s, const char *path, const char *key, const char *word)
+{
+	const struct field *f = find(s, path, key, F_STRING);
+	char q[32];
+	snprintf(q, sizeof q, "\"%s\"", word);
+	return f ? put(p, f->v[0], q) : -1;
+}
+
 /* the numbers of one corner block (path "vehicle.front", "vehicle.FR") from
  * the file's corner was to the model's now */
 static int patch_corner(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
@@ -237,18 +270,59 @@ static int patch_corner(struct patch *p, const struct scan *s, const char *path,
 		snprintf(p->why, sizeof p->why, "%s's spring rate is not written as spring = N", label);
 		return -1;
 	}
-	if (was->spring_off != now->spring_off) {
-		const struct field *f = find(s, path, "spring_off", 0);
-		if (!f) {
-			snprintf(p->why, sizeof p->why, "%s's spring %s, and the file says nothing of spring_off", label,
-				now->spring_off ? "is off" : "is on");
-			return -1;
-		}
-		p->e[p->n].at = f->v[0];
-		snprintf(p->e[p->n++].text, sizeof p->e[0].text, "%s", now->spring_off ? "true" : "false");
+	if (was->spring_off != now->spring_off && want_flag(p, s, path, "spring_off", now->spring_off)) {
+		snprintf(p->why, sizeof p->why, "%s's spring %s, and the file says nothing of spring_off", label,
+			now->spring_off ? "is off" : "is on");
+		return -1;
 	}
 	if (was->tyre_rate != now->tyre_rate && want(p, s, path, "tyre_rate", &now->tyre_rate, 1)) {
 		snprintf(p->why, sizeof p->why, "%s's tyre rate is not written as tyre_rate = N", label);
+		return -1;
+	}
+	return 0;
+}
+
+/* a front share (brake_bias, drive_front) from the file's was to the
+ * model's now: rewritten where the file writes it; one the file gives and
+ * the model leaves to its default cannot be taken out */
+static int patch_share(struct patch *p, const struct scan *s, const char *key, int had, double was, int has,
+		double now, const char *what)
+{
+	if (had == has && was == now)
+		return 0;
+	if (!has)
+		snprintf(p->why, sizeof p->why, "the file gives %s and the model leaves it to its default", key);
+	else if (!want(p, s, "vehicle", key, &now, 1))
+		return 0;
+	else
+		snprintf(p->why, sizeof p->why, "the %s is not written as %s = N", what, key);
+	return -1;
+}
+
+/* the load setup (a field the file does not write cannot be added in place) */
+static int patch_driveline(struct patch *p, const struct scan *s, const struct driveline *was,
+		const struct driveline *now)
+{
+	if (patch_share(p, s, "brake_bias", was->has_bias, was->brake_bias, now->has_bias, now->brake_bias,
+		    "brake bias") ||
+	    patch_share(p, s, "drive_front", was->has_drive_front, was->drive_front, now->has_drive_front,
+		    now->drive_front, "front share of the traction"))
+		return -1;
+	if (was->drive != now->drive && want_word(p, s, "vehicle", "drive", ks_drive_names[now->drive])) {
+		snprintf(p->why, sizeof p->why, "the drive is now %s, and the file does not write drive = \"...\"",
+			ks_drive_names[now->drive]);
+		return -1;
+	}
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (was->brakes[a] != now->brakes[a] &&
+		    want_word(p, s, "vehicle.brakes", ks_axle_names[a], ks_brakes_names[now->brakes[a]])) {
+			snprintf(p->why, sizeof p->why, "the %s brakes are now %s, and the file does not write brakes = { "
+				"%s = \"...\" }", ks_axle_names[a], ks_brakes_names[now->brakes[a]], ks_axle_names[a]);
+			return -1;
+		}
+	if (was->gravity != now->gravity && want_flag(p, s, "vehicle", "gravity", now->gravity)) {
+		snprintf(p->why, sizeof p->why, "gravity is now %s, and the file does not write gravity = true|false",
+			now->gravity ? "on" : "off");
 		return -1;
 	}
 	return 0;
@@ -285,7 +359,7 @@ static int patch_vehicle(struct patch *p, const struct scan *s, const struct veh
 			return -1;
 		}
 	}
-	return 0;
+	return patch_driveline(p, s, &was->drive, &now->drive);
 }
 
 static int by_place(const void *a, const void *b)
@@ -296,10 +370,22 @@ static int by_place(const void *a, const void *b)
 
 /* ---- two vehicles alike -------------------------------------------------------- */
 
+static int same_driveline(const struct driveline *a, const struct driveline *b)
+{
+	if (a->has_bias != b->has_bias || a->brake_bias != b->brake_bias || a->drive != b->drive ||
+	    a->has_drive_front != b->has_drive_front || a->drive_front != b->drive_front || a->gravity != b->gravity)
+		return 0;
+	for (int x = 0; x < KS_NAXLES; x++)
+		if (a->brakes[x] != b->brakes[x])
+			return 0;
+	return 1;
+}
+
 static int same_vehicle(const struct vehicle *a, const struct vehicle *b)
 {
 	if (strcmp(a->name ? a->name : "", b->name ? b->name : "") || a->mass != b->mass ||
-	    memcmp(a->cg, b->cg, sizeof a->cg) || a->tyre_radius != b->tyre_radius)
+	    memcmp(a->cg, b->cg, sizeof a->cg) || a->tyre_radius != b->tyre_radius ||
+	    !same_driveline(&a->drive, &b->drive))
 		return 0;
 	for (int i = 0; i < KS_NCORNERS; i++)
 		if (!susp_corner_equal(&a->corner[i], &b->corner[i]))

@@ -72,9 +72,13 @@ printf 'return 42\n' > "$d/num.lua"
 check num "the file must end with 'return vehicle"
 mk huge 's/N8 = {1359.5, 736.7, 202}/N8 = {1359.5, 1e160, 202}/'
 check huge "$d/huge.lua:$(line_of $d/huge.lua ' N8 ='): front corner FL: N8: coordinate y = 1e\+160 mm is out of range"
-# errors outside any constructor's line still name the file
+# a field of `return vehicle {...}` (a tail call, of which Lua knows no
+# line) is named at its own line, found in the file's one vehicle table;
+# an error of no field still names the file
 sed -e 's/mass = 1000,/mass = 0,/' "$V" > "$d/mass0.lua"
-check mass0 "^kinestat: $d/mass0.lua: vehicle: mass must be a number > 0 \(kg\)"
+check mass0 "^kinestat: $d/mass0.lua:$(line_of "$d/mass0.lua" 'mass = 0'): vehicle: mass must be a number > 0 \(kg\)"
+sed -e 's/mass = 1000,//' "$V" > "$d/nomass.lua"
+check nomass "^kinestat: $d/nomass.lua: vehicle: missing mass$"
 printf 'while true do end\n' > "$d/loop.lua"
 check loop "^kinestat: $d/loop.lua: the vehicle file runs too long"
 printf 'local t = {} for i = 1, 1e9 do t[i] = {} end\n' > "$d/mem.lua"
