@@ -127,22 +127,23 @@ static void hardpoint_aliases(struct rec *parent, const struct vehicle *v)
 }
 
 /* The load setup: brake bias, drive (and its front share), brakes per
- * axle, gravity; a field the vehicle file leaves out is labelled
- * "(default)" and listed in defaults (its key, for the JSON and Lua).  A
- * drive, brakes or gravity the file gives as its default is the default:
- * the vehicle is the same. */
+ * axle, gravity; a field the vehicle file leaves out says "(default)" in
+ * the table (in its unit's place) and is listed in defaults (its key, for
+ * the JSON and Lua).  A drive, brakes or gravity the file gives as its
+ * default is the default: the vehicle is the same. */
 struct setup {
 	const char *dflt[KS_NAXLES + 4];
 	int n;
 };
 
-static struct rec *setup_field(struct setup *u, struct rec *node, const char *label, int dflt, const char *key)
+static void setup_field(struct setup *u, struct rec *node, const char *label, int dflt, const char *key)
 {
-	char l[64];
-	snprintf(l, sizeof l, "%s%s", label, dflt ? " (default)" : "");
-	if (dflt && u->n < (int)(sizeof u->dflt / sizeof u->dflt[0]))
+	rec_label(node, label);
+	if (!dflt)
+		return;
+	node->unit = "(default)";
+	if (u->n < (int)(sizeof u->dflt / sizeof u->dflt[0]))
 		u->dflt[u->n++] = key;
-	return rec_label(node, l);
 }
 
 static void load_setup(struct rec *r, const struct vehicle *v)
