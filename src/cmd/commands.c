@@ -215,7 +215,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } ) },
 	[KC_SHOW] = { "show", "show the model or the last result",
 	  "hardpoints: every corner's joints (the JSON and Lua also have each point's alias: aliases.FL.N1); corners: S_H, r_s, motion ratio and K of each corner; "
-	  "vehicle: name, mass, CG, springs (the default); result: the last cornering result; iterations: "
+	  "vehicle: name, mass, CG, springs and the load setup (brake bias, drive, brakes, gravity; the default); result: the last cornering result; iterations: "
 	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, FORMS( { .pos = POS(WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL)) },
 	    { .lead = "screw", .id = SHOW_SCREW_FORM, .run = cmd_show_screw, .pos = POS(TARGET(0)),
