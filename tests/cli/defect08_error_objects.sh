@@ -34,7 +34,7 @@ for w in '{}' '"evil.lua:99: injected"'; do
   { echo "double_wishbone = function(t) return {kind = 'double_wishbone', raw = t, where = $w} end"
     sed -e 's/ N52 = {1509, 420, 678},//' "$V"; } > "$T/where.lua"
   expect_exit 1 "$KS" -v "$T/where.lua" -e 'show vehicle'
-  expect_err_match "^kinestat: $T/where.lua: vehicle: front must be a suspension"
+  expect_err_match "^kinestat: $T/where.lua:$(line_of "$T/where.lua" '^  front = double_wishbone'): vehicle: front must be a suspension"
   err | grep -q 'injected\|lua/vehicle.lua\|attempt to' && fail "where = $w: $(err)"
 done
 finish

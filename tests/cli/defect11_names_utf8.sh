@@ -28,13 +28,13 @@ expect_exit 0 "$KS" -v "$T/huge.lua" -e "save $T/huge2.lua"
 printf 'print(#kinestat.load(arg[1]).name)\n' > "$T/hlen.lua"
 expect_exit 0 "$KS" -s "$T/hlen.lua" "$T/huge2.lua"
 expect_out_match '^131072$'
-# not text: refused, naming the file and the byte
+# not text: refused, naming the file, the line and the byte
 sed -e 's/^  name = "[^"]*"/  name = "ab\\255\\254"/' "$V" > "$T/bytes.lua"
 expect_exit 1 "$KS" -v "$T/bytes.lua" --json -e 'show vehicle'
-expect_err_match "^kinestat: $T/bytes.lua: vehicle: name: byte 3 is not UTF-8 text \(a name is text\)$"
+expect_err_match "^kinestat: $T/bytes.lua:$(line_of "$T/bytes.lua" '^  name = '): vehicle: name: byte 3 is not UTF-8 text \(a name is text\)$"
 sed -e 's/^  name = "[^"]*"/  name = "cut\\0here"/' "$V" > "$T/nul.lua"
 expect_exit 1 "$KS" -v "$T/nul.lua" -e 'show vehicle'
-expect_err_match "^kinestat: $T/nul.lua: vehicle: name: byte 4 is a NUL \(a name is text\)$"
+expect_err_match "^kinestat: $T/nul.lua:$(line_of "$T/nul.lua" '^  name = '): vehicle: name: byte 4 is a NUL \(a name is text\)$"
 # a file name that is not UTF-8: the JSON stays valid
 cp "$V" "$T/$(printf 'car\377.lua')"
 expect_exit 0 "$KS" -v "$T/$(printf 'car\377.lua')" --json -e 'show vehicle'
