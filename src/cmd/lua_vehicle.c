@@ -484,12 +484,17 @@ static size_t known_context(const char *rest)
 /* The line of the field (a path as lua_field_line takes it) in the file's
  * one vehicle{} table: `return vehicle { ... }` is a tail call, of which Lua
  * knows no line.  0 when no table opened by `vehicle {` (or `vehicle({`) at
- * the start of its line holds the field, or more than one does. */
+ * the start of its line holds the field, or more than one does, or the
+ * file makes more than a few (each is scanned: a file of a million would
+ * take a million scans of the text). */
+#define VEHICLE_TABLES_SCANNED 16
 static int vehicle_field_line(const struct lua_text *t, const char *field)
 {
 	size_t i = 0, at, end, counted = 0;
-	int kind, after = 0, line = 1, found = 0, hits = 0;
+	int kind, after = 0, line = 1, found = 0, hits = 0, seen = 0;
 	while ((kind = lua_token(t, &i, &at, &end))) {
+		if (kind == '{' && after && ++seen > VEHICLE_TABLES_SCANNED)
+			return 0;
 		if (kind == '{' && after) {
 			size_t ls = at, j, a2, e2;
 			int l, k;

@@ -79,6 +79,16 @@ sed -e 's/mass = 1000,/mass = 0,/' "$V" > "$d/mass0.lua"
 check mass0 "^kinestat: $d/mass0.lua:$(line_of "$d/mass0.lua" 'mass = 0'): vehicle: mass must be a number > 0 \(kg\)"
 sed -e 's/mass = 1000,//' "$V" > "$d/nomass.lua"
 check nomass "^kinestat: $d/nomass.lua: vehicle: missing mass$"
+# (a line only where it is sure: not when two vehicle tables give the
+# field, nor in a file that makes more than a few)
+{ echo 'local function other() return vehicle { mass = 1 } end'; cat "$d/mass0.lua"; } > "$d/two.lua"
+check two "^kinestat: $d/two.lua: vehicle: mass must be a number > 0 \(kg\)$"
+{ i=0; while [ $i -lt 20 ]; do echo "local function f$i() return vehicle { name = 'x' } end"; i=$((i + 1)); done
+  cat "$d/mass0.lua"; } > "$d/many.lua"
+check many "^kinestat: $d/many.lua: vehicle: mass must be a number > 0 \(kg\)$"
+{ i=0; while [ $i -lt 3 ]; do echo "local function f$i() return vehicle { name = 'x' } end"; i=$((i + 1)); done
+  cat "$d/mass0.lua"; } > "$d/few.lua"
+check few "^kinestat: $d/few.lua:$(line_of "$d/few.lua" 'mass = 0'): vehicle: mass must be a number > 0 \(kg\)$"
 printf 'while true do end\n' > "$d/loop.lua"
 check loop "^kinestat: $d/loop.lua: the vehicle file runs too long"
 printf 'local t = {} for i = 1, 1e9 do t[i] = {} end\n' > "$d/mem.lua"
