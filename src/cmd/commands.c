@@ -5,6 +5,7 @@
 #include "chrono.h"
 #include "commands.h"
 #include "datadir.h"
+#include "link_forces.h"
 #include "parallel.h"
 #include "quantities.h"
 #include "sbuf.h"
@@ -171,6 +172,11 @@ static const struct gopt opt_clear = { "clear", O_FLAG, FLAG(A_BASELINE_CLEAR), 
 static const struct gopt opt_view = { "view", O_VALUE, WORDS(A_VIEW, "VIEW", ks_plot_views, 0),
 	"3d (the default), or seen from the front, the side or the top", 0 };
 static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 };
+/* forces CORNER fx= fy= fz=: the tyre force at the contact point */
+#define FORCE_N(id, name) { name, G_NUMBER, NULL, 0, -LF_MAX_FORCE, LF_MAX_FORCE, "N", 0, NULL, id }
+static const struct gopt opt_fx = { "fx", O_VALUE, FORCE_N(A_FX, "FX"), "the tyre force along X (N, + forward)", 0 };
+static const struct gopt opt_fy = { "fy", O_VALUE, FORCE_N(A_FY, "FY"), "along Y (+ to the left)", 0 };
+static const struct gopt opt_fz = { "fz", O_VALUE, FORCE_N(A_FZ, "FZ"), "along Z (+ up: more load on the wheel)", 0 };
 
 /* a command's forms and their count: an array as long as its forms, with
  * no end marker (the table's pointers are relocated at every start, each
@@ -272,6 +278,29 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "motion (mm/kN, + towards the centreline) of every corner, or of AXLE_OR_CORNER's. A corner without "
 	  "bushings, or whose strut spring is off, has none: the message names it.",
 	  CMD_NEEDS_VEHICLE, cmd_compliance, NULL, FORMS( { .pos = POS(TARGET(G_OPTIONAL)) } ) },
+	/* the statics dual of S_H: link, spring and joint forces */
+	[KC_FORCES] = { "forces", "the forces in a corner's links, spring and joints under a tyre force",
+	  "The forces that hold a wheel carrier in equilibrium under the tyre's force, from one 6x6 solve on "
+	  "the lines of its five links (an arm as its two legs, from the ball joint to each pivot) and its "
+	  "spring. forces CORNER puts the tyre force fx=, fy=, fz= (N, vehicle axes; one left out is 0) at "
+	  "the contact point P of the corner at rest (the design position, or the steered rest), the body "
+	  "held. forces alone takes every corner in the equilibrium of the last load case (corner, brake, "
+	  "accel): its tyre forces, the vertical load the change plus, with gravity, the static load, a "
+	  "longitudinal force at the wheel centre W where the load case puts it there (its moment goes to "
+	  "the body through the shaft), and the whole tyre force on the carrier also after model=paper (a "
+	  "note then says how far the springs' forces differ from the load case's). It gives each link by "
+	  "its points, carrier point first (N4-N51), with its axial force, + in tension (it pulls the "
+	  "carrier towards the body); the spring's force, + in compression; each link's joint's force on "
+	  "the carrier and its magnitude (the ball joints N4 and N8 of a double wishbone: both legs "
+	  "together); a MacPherson strut's side load at the top mount; the rack force (the tie rod's force "
+	  "on its body joint along +Y); and the residual of the carrier's equilibrium (force, and moment "
+	  "about O). With the spring or an anti-roll bar's drop link on the lower arm, the arm's legs are no "
+	  "two-force members: its ball joint's load is given instead, and with the spring the body's "
+	  "reactions at the arm's pivots. An anti-roll bar's end shares a corner's load with the spring by "
+	  "their rates, the bar's other end held.",
+	  CMD_NEEDS_VEHICLE, cmd_forces, NULL,
+	  FORMS( { .pos = POS(WORDS(A_CORNER, "CORNER", ks_corner_names, G_OPTIONAL)),
+	      .opts = OPTS(&opt_fx, &opt_fy, &opt_fz) } ) },
 	[KC_OPT] = { "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
 	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
 	  "strut_box of the vehicle file for the largest virtual-spring stiffness K (NLopt LD_SLSQP with the "

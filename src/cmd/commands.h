@@ -23,7 +23,7 @@ extern const int ks_ncommands;
  * a command's code through gram_command, grammar.h) */
 enum ks_command {
 	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ANALYZE, KC_CORNER, KC_SPRING, KC_COMPLIANCE,
-	KC_OPT, KC_SWEEP, KC_GEOMETRY, KC_TRAVEL, KC_STEER, KC_SENS, KC_MC, KC_DOE, KC_PLOT, KC_EXPORT, KC_UNDO,
+	KC_FORCES, KC_OPT, KC_SWEEP, KC_GEOMETRY, KC_TRAVEL, KC_STEER, KC_SENS, KC_MC, KC_DOE, KC_PLOT, KC_EXPORT, KC_UNDO,
 	KC_REDO, KC_BASELINE, KC_COMPARE, KC_EXPLAIN, KC_RUN, KC_HELP, KC_QUIT, KC_QUIT_NOW /* quit! */,
 	KC_NCOMMANDS
 };
@@ -78,6 +78,7 @@ enum arg_id {
 	 * plot geometry view= */
 	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY, A_FORCE, A_VIEW,
 	A_CHANGED, /* compare changed */
+	A_CORNER, A_FX, A_FY, A_FZ, /* forces CORNER fx= fy= fz= */
 };
 
 /* the value sets (vocab.c) */
@@ -153,6 +154,7 @@ CMD(sweep);                                                                     
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
 CMD(import);                                                                               /* cmd_import.c */
 CMD(compliance);                                                                           /* cmd_rollstiff.c */
+CMD(forces);                                                                               /* cmd_forces.c */
 CMD(geometry); CMD(travel); CMD(steer);                                                    /* cmd_geometry.c */
 CMD(sens); CMD(mc); CMD(doe);                                                              /* cmd_sens.c cmd_mc.c cmd_doe.c */
 CMD(baseline); CMD(compare);                                                               /* cmd_whatif.c */
