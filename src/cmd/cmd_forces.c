@@ -53,7 +53,7 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 	rec_label(rec_num(sp, "force_N", f->spring, "N"), "force");
 	if (c->spring_off)
 		rec_label(rec_str(sp, "note", "the spring is off: it carries no load in the model"), "note");
-	js = rec_label(rec_obj(parent, "joints"), "joints (their force on the carrier)");
+	js = rec_label(rec_obj(parent, "joints"), "joints (on the carrier)");
 	for (int j = 0; j < f->njoints; j++)
 		vec_mag(js, L->pt[f->joint[j]], L->pt[f->joint[j]], f->joint_force[j]);
 	if (f->strut) {
@@ -61,16 +61,14 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 		snprintf(what, sizeof what, "side load at %s", L->pt[f->mount]);
 		rec_label(rec_vec(st, "side_load_N", f->side_load, 3, "N"), what);
 		rec_label(rec_num(st, "side_load_magnitude_N", v3_norm(f->side_load), "N"), "side load's magnitude");
-		snprintf(what, sizeof what, "%s's whole force (side load + spring)", L->pt[f->mount]);
-		rec_label(rec_vec(st, "mount_N", f->mount_force, 3, "N"), what);
-		rec_label(rec_num(st, "mount_magnitude_N", v3_norm(f->mount_force), "N"), "its magnitude");
+		rec_label(rec_vec(st, "mount_N", f->mount_force, 3, "N"), "with the spring: all of it");
+		rec_label(rec_num(st, "mount_magnitude_N", v3_norm(f->mount_force), "N"), "magnitude of all");
 	}
 	if (f->pivots) {
 		struct rec *pv = rec_label(rec_obj(parent, "arm_pivots"), "lower arm's pivots (the body's force on the arm)");
-		for (int k = 0; k < 2; k++) {
-			snprintf(what, sizeof what, "%s, normal to the axis", L->pt[f->pivot[k]]);
-			rec_label(rec_vec(rec_obj(pv, L->pt[f->pivot[k]]), "radial_N", f->pivot_radial[k], 3, "N"), what);
-		}
+		for (int k = 0; k < 2; k++)
+			rec_label(rec_vec(rec_obj(pv, L->pt[f->pivot[k]]), "radial_N", f->pivot_radial[k], 3, "N"),
+				"normal to the axis");
 		snprintf(what, sizeof what, "along %s->%s, both", L->pt[f->pivot[0]], L->pt[f->pivot[1]]);
 		rec_label(rec_num(pv, "axial_N", f->pivot_axial, "N"), what);
 	}
@@ -123,12 +121,14 @@ static enum ks_status load_case(struct session *s, const struct cmd_args *a, str
 	const struct cornering *c = s->cornering;
 	struct lf_case f[KS_NCORNERS];
 	struct rec *r, *cs;
-	char what[512], corner[64];
+	char what[512], corner[64], brake[64], accel[64];
 	double most = 0;
+	int side = 0;
 
 	if (!c)
-		return ks_fail(err, KS_EINPUT, "%s: no load case solved yet (run %s, brake or accel first)", a->cmd->name,
-			gram_say(a, KC_CORNER, 0, corner, sizeof corner));
+		return ks_fail(err, KS_EINPUT, "%s: no load case solved yet (run %s, %s or %s first)", a->cmd->name,
+			gram_say(a, KC_CORNER, 0, corner, sizeof corner), gram_say(a, KC_BRAKE, 0, brake, sizeof brake),
+			gram_say(a, KC_ACCEL, 0, accel, sizeof accel));
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		enum ks_status st = lf_load_case(v, c, i, &f[i], err);
 		if (st) {
@@ -147,7 +147,9 @@ static enum ks_status load_case(struct session *s, const struct cmd_args *a, str
 	if (!c->converged)
 		rec_label(rec_str(r, "unconverged", "the load case stopped before it converged: these are the forces in "
 			"the state it reached"), "warning");
-	if (c->model == LOAD_PAPER) {
+	for (int i = 0; i < KS_NCORNERS; i++)
+		side |= f[i].F[1] != 0;
+	if (c->model == LOAD_PAPER && side) {
 		int n = snprintf(what, sizeof what, "model=%s put the tyres' side forces on the body; here the whole tyre "
 			"force acts on the carrier (what the parts carry), so the springs' forces differ from the load "
 			"case's by", corn_model_names[LOAD_PAPER]);
