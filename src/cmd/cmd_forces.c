@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#define SIGNS "forces on the wheel carrier, N, vehicle axes (ISO 8855: X forward, Y left, Z up); a link's " \
+#define SIGNS "the forces on the wheel carrier, N, vehicle axes (ISO 8855: X forward, Y left, Z up); a link's " \
 	"force + in tension (it pulls the carrier towards the body), the spring's + in compression (it pushes " \
 	"the carrier away from its top joint N3); a joint's force is what it puts on the carrier"
 
@@ -41,7 +41,7 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 		snprintf(what, sizeof what, "the lower arm %s-%s-%s carries the %s, so its legs are no two-force "
 			"members and have no axial force: its ball joint %s's load is what the arm passes on%s",
 			L->pt[ch->a], L->pt[ch->b], L->pt[ch->c],
-			f->pivots ? "spring" : "anti-roll bar's drop link", L->pt[ch->a],
+			f->pivots ? "strut spring" : "anti-roll bar's drop link", L->pt[ch->a],
 			f->pivots ? ", and arm_pivots the body's reactions at its pivots" :
 			"; its pivot reactions are left out (the drop link's own force is not solved here)");
 		rec_label(rec_str(parent, "lower_arm", what), "lower arm");
@@ -61,8 +61,9 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 		snprintf(what, sizeof what, "side load at %s", L->pt[f->mount]);
 		rec_label(rec_vec(st, "side_load_N", f->side_load, 3, "N"), what);
 		rec_label(rec_num(st, "side_load_magnitude_N", v3_norm(f->side_load), "N"), "side load's magnitude");
-		rec_label(rec_vec(st, "mount_N", f->mount_force, 3, "N"), "with the spring: all of it");
-		rec_label(rec_num(st, "mount_magnitude_N", v3_norm(f->mount_force), "N"), "magnitude of all");
+		snprintf(what, sizeof what, "whole load at %s (+ spring)", L->pt[f->mount]);
+		rec_label(rec_vec(st, "mount_N", f->mount_force, 3, "N"), what);
+		rec_label(rec_num(st, "mount_magnitude_N", v3_norm(f->mount_force), "N"), "whole load's magnitude");
 	}
 	if (f->pivots) {
 		struct rec *pv = rec_label(rec_obj(parent, "arm_pivots"), "lower arm's pivots (the body's force on the arm)");
