@@ -18,6 +18,7 @@
 #include "check.h"
 #include "fixtures.h"
 #include "link_forces.h"
+#include "steering.h"
 
 static struct vehicle paper, mac, elastic, arm;
 static struct cornering corn;
@@ -311,6 +312,33 @@ static void test_others(void)
 		for (int n = 0; n < 4; n++) {
 			check_rest(&moved, KS_FL, *loads[n], &r);
 			check_rest(&moved, KS_RR, *loads[n], &r);
+		}
+	}
+	TEST("link forces: a steered corner at rest (rack +20 mm): the force at the steered wheel's contact point, "
+	     "balanced in the rest pose, the spring by the closure that holds that point on the ground") {
+		static struct vehicle steered;
+		struct ks_err err;
+		const vec3 *loads[] = { &FZ, &FY, &FX, &F };
+		CHECK(steer_set(&paper, KS_FRONT, 20, &steered, &err) == KS_OK);
+		for (int i = KS_FL; i <= KS_FR; i++) {
+			struct corner c = steered.corner[i];
+			struct pose body, rest;
+			struct corner_state st;
+			vec3 P, W, a, Pw;
+			double mom;
+			pose_identity(&body);
+			CHECK(susp_rest(&c, &rest, &err) == KS_OK);
+			susp_place(&c, &body, &rest, &st);
+			susp_wheel(&c, &st, W, a, Pw);
+			for (int n = 0; n < 4; n++) {
+				CHECK(lf_rest(&steered, i, *loads[n], &r, P, &err) == KS_OK);
+				CHECK_VEC_DIGITS(P, Pw, 3, 1e-12);
+				CHECK(balance(&c, &st, *loads[n], P, NULL, &r, &mom) < 1e-5 && mom < 1e-2);
+				/* the carrier's point at P as the contact point the closure holds */
+				pose_invert_apply(&rest, Pw, c.pt[SUSP_CONTACT]);
+				CHECK_NEAR(r.spring, spring_closed(&c, &body, &rest, *loads[n], 0), 1e-3);
+				v3_copy(steered.corner[i].pt[SUSP_CONTACT], c.pt[SUSP_CONTACT]);
+			}
 		}
 	}
 	TEST("link forces: an anti-roll bar's end (the elastic vehicle) shares the load with the spring by the "

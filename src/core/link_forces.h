@@ -37,7 +37,7 @@
 #include "cornering.h"
 
 #define LF_MAXJOINTS SUSP_NWRENCH
-/* the largest load accepted, N (and N m of moment arm: F x 1e6 mm stays finite) */
+/* the largest tyre force accepted, N (forces CORNER) */
 #define LF_MAX_FORCE 1e9
 
 struct lf_corner {
