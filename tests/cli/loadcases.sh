@@ -74,4 +74,19 @@ assert(not pcall(kinestat.corner, 3, { bias = 2 }), "bias 2 is refused")
 local r = kinestat.show("result")
 assert(r.ax == -5 and math.abs(r.pitch_deg - 1.0730) < 6e-5, "the brake's result stays")
 LUA
+# the vehicle file's setup is the default of every load case; an option overrides it
+scratch loadcases
+sed 's/^  cg   = {0, 0, 900},.*/  cg = {0, 0, 900}, brake_bias = 0.7, drive = "all", drive_front = 0.3, gravity = true,\n  brakes = { front = "inboard" },/' \
+  $V > "$T/car.lua"
+$KS -v "$T/car.lua" -s /dev/stdin <<'LUA' || fail "the vehicle's load setup is not the load cases' default"
+local b = kinestat.brake(5, { model = "linkage" })
+assert(b.load.brake_bias == 0.7 and b.load.gravity == true, "bias and gravity from the file")
+assert(b.load.brakes.front == "inboard" and b.load.brakes.rear == "outboard", "brakes from the file")
+assert(b.load.tyres.FL.fx_N == -1750 and b.load.tyres.FL.at == "W" and b.load.tyres.RL.at == "P", "inboard front only")
+assert(math.abs(b.springs.FL.static_N - 2829.71) < 6e-3, "gravity's preload")
+local a = kinestat.accel(2, { model = "linkage" })
+assert(a.load.drive_front == 0.3 and a.load.tyres.FL.fx_N == 300, "drive all, 30 % front, from the file")
+local o = kinestat.brake(5, { model = "linkage", bias = 0.6, brakes = "outboard", gravity = "off" })
+assert(math.abs(o.pitch_deg - 1.0730) < 6e-5 and o.load.gravity == false, "the options override the file")
+LUA
 finish
