@@ -5,7 +5,9 @@
 # CG half as high (every anti-percentage doubles); roll camber and roll
 # steer against travel's exact closures in roll (the slope of toe and camber
 # against the body's roll); travel rows, sens, explain anti and compliance's
-# longitudinal and aligning loads; the tables within 80 columns.
+# longitudinal and aligning loads; a vehicle file's bias, drive, brakes and
+# gravity (the preload's share of the wheel rate); the tables within 80
+# columns.
 . tests/lib.sh
 scratch anti
 sed 's/cg   = {0, 0, 900}/cg   = {0, 0, 450}/' $V > "$T/low.lua"
@@ -137,6 +139,44 @@ grep -q 'anti-dive 9\.714 % (at P), rear anti-lift 47\.779 % (at P); front anti-
   fail "explain anti: the percentages"
 grep -q '1000 x 0\.05397 / 0\.8600 = 62\.75 N' "$T/explain.txt" || fail "explain anti: the spring's check"
 awk 'length($0) > 80 { exit 1 }' /tmp/ks_out.$$ || fail "explain anti: a line wider than 80 columns"
+
+# the vehicle file's load setup: bias 0.7, all-wheel drive 30 % front, inboard
+# front brakes, gravity on.  The front brakes at W: anti-dive 100 x 0.00290 x 3
+# x 0.7 = 0.609 %; rear anti-lift 100 x 0.39816 x 3 x 0.3 = 35.834 %; front
+# anti-lift 100 x 0.00290 x 3 x 0.3 = 0.261 %, rear anti-squat 100 x 0.22181 x
+# 3 x 0.7 = 46.581 %; the springs' preload F0 2829.71 N front, 2937.32 N rear
+awk '{ print } /^  mass = 1000,/ { print "  brake_bias = 0.7, drive = \"all\", drive_front = 0.3,\n  brakes = { front = \"inboard\" }, gravity = true," }' \
+  $V > "$T/setup.lua"
+expect_exit 0 $KS -v "$T/setup.lua" --json -e 'geometry'
+out > "$T/setup.json"
+T="$T" ks_lua <<'LUA' || fail "the vehicle file's bias, drive, brakes and gravity in geometry"
+local json = dofile("tests/json.lua")
+local f = assert(io.open(os.getenv("T") .. "/setup.json")); local g = json.decode(f:read("a")); f:close()
+local function near(got, want, tol, what)
+  assert(type(got) == "number" and math.abs(got - want) <= tol, string.format("%s = %s, want %.6g", what, tostring(got), want))
+end
+local fr, re, FL, RL = g.axles.front, g.axles.rear, g.corners.FL, g.corners.RL
+near(fr.anti_braking_pct, 0.609, 5e-4, "anti-dive, inboard front brakes (at W), bias 0.7")
+near(fr.anti_braking_pct, 100 * FL.side_view_slope_W * 3 * 0.7, 1e-9, "anti-dive from W's slope")
+near(re.anti_braking_pct, 35.834, 5e-4, "rear anti-lift, 0.3 of the braking at P")
+near(fr.anti_traction_pct, 0.261, 5e-4, "front anti-lift, 0.3 of the traction")
+near(re.anti_traction_pct, 46.581, 5e-4, "rear anti-squat, 0.7 of the traction")
+near(fr.brake_share, 0.7, 1e-15, "front brake share"); near(re.drive_share, 0.7, 1e-15, "rear drive share")
+assert(g.load_setup.drive == "all" and g.load_setup.brakes_front == "inboard" and g.load_setup.brakes_rear == "outboard")
+near(g.load_setup.brake_bias, 0.7, 0, "bias"); near(g.load_setup.drive_front, 0.3, 0, "drive_front")
+-- gravity: the preloads, their share of the wheel rate, which the ride takes
+near(FL.static_spring_N, 2829.71, 5e-3, "F0 front"); near(RL.static_spring_N, 2937.32, 5e-3, "F0 rear")
+assert(FL.preload_rate_N_per_mm > 1 and FL.preload_rate_N_per_mm < 1.3, "FL's preload share " .. FL.preload_rate_N_per_mm)
+near(FL.wheel_rate_N_per_mm, FL.K_N_per_mm + FL.preload_rate_N_per_mm, 1e-12, "the wheel rate with the preload")
+near(FL.ride_rate_N_per_mm, FL.wheel_rate_N_per_mm, 0, "the ride rate (rigid tyres)")
+near(FL.ride_frequency_Hz, math.sqrt(1000 * FL.wheel_rate_N_per_mm / FL.sprung_mass_kg) / (2 * math.pi), 1e-12, "frequency")
+LUA
+expect_exit 0 $KS -v "$T/setup.lua" -e 'explain anti'
+tr '\n' ' ' < /tmp/ks_out.$$ | tr -s ' ' > "$T/explain2.txt"
+grep -q 'anti-dive 0\.609 % (at W), rear anti-lift 35\.834 % (at P); front anti-lift 0\.261 %, rear anti-squat 46\.581 %' \
+  "$T/explain2.txt" || fail "explain anti with the file's setup: $(grep -o 'anti-dive [^;]*;[^(]*' "$T/explain2.txt")"
+expect_exit 0 $KS -v "$T/setup.lua" -e 'sens anti_traction_front top=1'
+expect_out_match '^its value now +0\.2610  %$'
 
 # compliance: the longitudinal force at P and at W and the aligning moment
 expect_exit 0 $KS -v $V --json -e 'set front.bushing 5000' -e 'compliance FL'
