@@ -152,7 +152,7 @@ static void load_setup(struct rec *r, const struct vehicle *v)
 	const struct driveline *d = &v->drive;
 	struct setup u = { { 0 }, 0 };
 	struct rec *b, *list;
-	setup_field(&u, rec_num(r, "brake_bias", veh_brake_bias(v), NULL), "brake bias (front share)", !d->has_bias,
+	setup_field(&u, rec_num(r, "brake_bias", veh_brake_bias(v), NULL), "bias: braking, front share", !d->has_bias,
 		"brake_bias");
 	setup_field(&u, rec_str(r, "drive", ks_drive_names[d->drive]), "drive", d->drive == KS_DRIVE_REAR, "drive");
 	setup_field(&u, rec_num(r, "drive_front", veh_drive_front(v), NULL), "drive, front share",

@@ -304,7 +304,7 @@ static int patch_driveline(struct patch *p, const struct scan *s, const struct d
 		const struct driveline *now)
 {
 	if (patch_share(p, s, "brake_bias", was->has_bias, was->brake_bias, now->has_bias, now->brake_bias,
-		    "brake bias") ||
+		    "front share of the braking") ||
 	    patch_share(p, s, "drive_front", was->has_drive_front, was->drive_front, now->has_drive_front,
 		    now->drive_front, "front share of the traction"))
 		return -1;

@@ -49,7 +49,7 @@ done
 shows "$V" brake_bias=0.6 'drive="rear"' drive_front=0 'brakes.front="outboard"' 'brakes.rear="outboard"' \
   gravity=false DEFAULTS brake_bias drive brakes.front brakes.rear gravity
 expect_exit 0 "$KS" -v "$V" -e 'show vehicle'
-expect_out_match '^brake bias \(front share\) +0\.6000  \(default\)$'
+expect_out_match '^bias: braking, front share +0\.6000  \(default\)$'
 expect_out_match '^drive +rear  \(default\)$'
 expect_out_match '^drive, front share +0\.0000$'
 expect_out_match '^  front +outboard  \(default\)$'
@@ -61,7 +61,7 @@ mk setup '  brake_bias = 0.65,   -- front share\n  drive = "all", drive_front = 
 shows "$d/setup.lua" brake_bias=0.65 'drive="all"' drive_front=0.35 'brakes.front="inboard"' 'brakes.rear="outboard"' \
   gravity=true DEFAULTS brakes.rear
 expect_exit 0 "$KS" -v "$d/setup.lua" -e 'show vehicle'
-expect_out_match '^brake bias \(front share\) +0\.6500$'
+expect_out_match '^bias: braking, front share +0\.6500$'
 expect_out_match '^drive +all$'
 expect_out_match '^drive, front share +0\.3500$'
 expect_out_match '^  front +inboard$'
@@ -77,7 +77,7 @@ shows "$d/all.lua" brake_bias=0 'drive="all"' drive_front=0.5 'brakes.front="out
   gravity=false DEFAULTS drive_front brakes.front brakes.rear gravity
 expect_exit 0 "$KS" -v "$d/all.lua" -e 'show vehicle'
 expect_out_match '^drive, front share +0\.5000  \(default\)$'
-expect_out_match '^brake bias \(front share\) +0\.0000$'
+expect_out_match '^bias: braking, front share +0\.0000$'
 mk ends '  brake_bias = 1, drive = "all", drive_front = 1,'
 shows "$d/ends.lua" brake_bias=1 drive_front=1 DEFAULTS brakes.front brakes.rear gravity
 # a vehicle{} that is no tail call reads them the same
@@ -222,7 +222,7 @@ refused_save model hand2 'the file gives drive_front and the model leaves it to 
 sed 's/^  gravity = false,$//' "$d/hand0.lua" > "$d/nogravity.lua"
 refused_save model nogravity 'gravity is now on, and the file does not write gravity = true\|false'
 cp "$V" "$d/paper_hand.lua"
-refused_save model paper_hand 'the brake bias is not written as brake_bias = N'
+refused_save model paper_hand 'the front share of the braking is not written as brake_bias = N'
 mk bias_only '  brake_bias = 0.5,'
 refused_save front bias_only 'the file gives brake_bias and the model leaves it to its default'
 mk drive_only '  brake_bias = 0.6,'

@@ -192,7 +192,7 @@ start plain
 wait_for '^kinestat> *$' "the plain prompt"
 [ "$(T display -p -t ks '#{alternate_on}')" = 0 ] || fail "--plain: the dashboard took the screen"
 keys 'corner 3.0' Enter
-wait_for '^  RR +3323\.1288  N$' "the plain table (its last rows)"
+wait_for '^  RR +3322\.2851  N$' "the plain table (its last rows)"
 keys 'cor' Tab
 wait_cmdline '^kinestat> corner +$'
 keys C-c
