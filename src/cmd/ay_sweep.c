@@ -1,6 +1,6 @@
-/* ay_sweep.c - cornering equilibrium against lateral acceleration, the
- * rows of sweep ay and of the AY charts, and the current AY of the
- * commands that take one (see ay_sweep.h). */
+/* ay_sweep.c - steady load cases against the accelerations, the rows of
+ * sweep ay, sweep ax and of the load-case charts, and the current AY of
+ * the commands that take one (see ay_sweep.h). */
 #include "ay_sweep.h"
 #include "parallel.h"
 #include "sweep_harness.h"
@@ -21,34 +21,100 @@ double ay_current(const struct session *s, const struct cmd_args *a)
 	return args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : AY_DEFAULT;
 }
 
-/* one AY of the rows, solved on any thread */
-struct ay_step {
+void lc_sweep_ay(const struct vehicle *v, double ay0, double ay1, double step, enum load_model model,
+		int columns, struct lc_sweep *w)
+{
+	memset(w, 0, sizeof *w);
+	corn_load_case(v, 0.0, 0.0, model, &w->lc);
+	w->ax = (struct acc_range){ 0, 0, 1 };
+	w->ay = (struct acc_range){ ay0, ay1, step };
+	w->columns = columns | LCS_AY;
+}
+
+/* the values of each range */
+static enum ks_status counts(const struct lc_sweep *w, int *nax, int *nay, struct ks_err *err)
+{
+	enum ks_status st;
+	if ((st = range_steps(w->ax.from, w->ax.to, w->ax.step, nax, err)) ||
+	    (st = range_steps(w->ay.from, w->ay.to, w->ay.step, nay, err)))
+		return st;
+	return KS_OK;
+}
+
+enum ks_status lc_sweep_steps(const struct lc_sweep *w, int *n, struct ks_err *err)
+{
+	int nax, nay;
+	enum ks_status st;
+	if ((st = counts(w, &nax, &nay, err)))
+		return st;
+	if ((double)nax * nay > RANGE_MAXSTEPS)
+		return ks_fail(err, KS_EINPUT, "%d AX by %d AY is %.0f steps; at most %d", nax, nay, (double)nax * nay,
+			RANGE_MAXSTEPS);
+	*n = nax * nay;
+	return KS_OK;
+}
+
+/* step i's accelerations (nay: the AY of each AX) */
+static void step_acc(const struct lc_sweep *w, int nay, int i, double *ax, double *ay)
+{
+	*ax = range_value(w->ax.from, w->ax.step, i / nay);
+	*ay = range_value(w->ay.from, w->ay.step, i % nay);
+}
+
+static int ay_count(const struct lc_sweep *w)
+{
+	int nax, nay;
+	struct ks_err e;
+	return counts(w, &nax, &nay, &e) ? 1 : nay;
+}
+
+void lc_sweep_where(const struct lc_sweep *w, int i, char *buf, size_t n)
+{
+	double ax, ay;
+	step_acc(w, ay_count(w), i, &ax, &ay);
+	if ((w->columns & LCS_AX) && (w->columns & LCS_AY))
+		snprintf(buf, n, "AX = %g, AY = %g m/s^2", ax, ay);
+	else if (w->columns & LCS_AX)
+		snprintf(buf, n, "AX = %g m/s^2", ax);
+	else
+		snprintf(buf, n, "AY = %g m/s^2", ay);
+}
+
+void lc_sweep_title(const struct lc_sweep *w, const char *what, char *buf, size_t n)
+{
+	snprintf(buf, n, "%s, model %s, brake bias %g, traction's front share %g%s", what,
+		corn_model_names[w->lc.model], w->lc.bias, w->lc.drive_front, w->lc.gravity ? ", with gravity" : "");
+}
+
+/* one step of the rows, solved on any thread */
+struct lc_step {
 	enum ks_status st;
 	struct ks_err err;
 	struct corn_state final;
 	int converged, iterations;
-	struct roll_report rr;   /* AY_SWEEP_LOADS */
+	struct roll_report rr;   /* LCS_LOADS */
 };
 
-struct ay_rows {
+struct lc_rows {
 	const struct vehicle *v;
-	double a0, step;
-	enum load_model model;
-	int full;
-	struct ay_step *out;
+	const struct lc_sweep *w;
+	int nay;
+	struct lc_step *out;
 };
 
-static void ay_step(void *ctx, int i, int worker, struct cornering *c)
+static void lc_step(void *ctx, int i, int worker, struct cornering *c)
 {
-	struct ay_rows *A = ctx;
-	struct ay_step *o = &A->out[i];
+	struct lc_rows *A = ctx;
+	struct lc_step *o = &A->out[i];
+	struct load_case lc = A->w->lc;
 	(void)worker;
-	if ((o->st = corn_solve(A->v, range_value(A->a0, A->step, i), A->model, c, &o->err)))
+	step_acc(A->w, A->nay, i, &lc.ax, &lc.ay);
+	if ((o->st = corn_solve_lc(A->v, &lc, CORN_MAXITER, c, &o->err)))
 		return;
 	o->final = c->final;
 	o->converged = c->converged;
 	o->iterations = c->iterations;
-	if (A->full == AY_SWEEP_LOADS && c->converged)
+	if ((A->w->columns & LCS_LOADS) && c->converged)
 		o->st = rrep_cornering(A->v, c, &o->rr, &o->err);
 }
 
@@ -75,78 +141,82 @@ static void load_columns(const struct vehicle *v, double roll_deg, const struct 
 	rec_label(rec_bool(row, "lift_off", rr->loads.lifted > 0), "a wheel lifts off");
 }
 
-static void ay_what(void *ctx, int prefix, int done, char *buf, size_t n)
+static void lc_what(void *ctx, int prefix, int done, char *buf, size_t n)
 {
-	struct ay_rows *A = ctx;
+	struct lc_rows *A = ctx;
+	char where[64];
 	(void)done;
-	snprintf(buf, n, "cornering at AY = %g m/s^2", range_value(A->a0, A->step, prefix));
+	lc_sweep_where(A->w, prefix, where, sizeof where);
+	snprintf(buf, n, "%s at %s", A->w->columns & LCS_AX ? "load case" : "cornering", where);
 }
 
-enum ks_status ay_sweep_rows(struct session *s, double a0, double a1, double step, enum load_model model,
-		int full, struct rec *rows, struct ks_err *err)
+/* step i's row */
+static void lc_row(const struct lc_rows *A, int i, struct rec *rows)
 {
-	return ay_sweep_rows_n(s, a0, a1, step, model, full, par_online(), NULL, rows, err);
+	const struct corn_state *f = &A->out[i].final;
+	int col = A->w->columns;
+	double ax, ay;
+	struct rec *row = rec_obj(rows, NULL);
+	step_acc(A->w, A->nay, i, &ax, &ay);
+	if (col & LCS_AX)
+		chart_num(row, "ax", ax, "m/s^2", "longitudinal acceleration AX");
+	if (col & LCS_AY)
+		chart_num(row, "ay", ay, "m/s^2", "lateral acceleration AY");
+	if (col & LCS_LOADS)
+		load_columns(A->v, f->roll * DEG, &A->out[i].rr, row);
+	if (col & LCS_ROLL)
+		chart_num(row, "roll_deg", f->roll * DEG, "deg", "roll");
+	if (col & LCS_PITCH)
+		chart_num(row, "pitch_deg", f->pitch * DEG, "deg", "pitch");
+	if (col & LCS_HEAVE)
+		chart_num(row, "heave_mm", f->heave, "mm", "heave");
+	for (int k = 0; (col & LCS_FORCES) && k < KS_NCORNERS; k++)
+		chart_num(row, force_key[k], f->force[k], "N", force_label[k]);
 }
 
-enum ks_status ay_sweep_rows_n(struct session *s, double a0, double a1, double step, enum load_model model,
-		int full, int nthreads, int *stopped, struct rec *rows, struct ks_err *err)
+enum ks_status lc_sweep_rows(struct session *s, const struct lc_sweep *w, int *stopped, struct rec *rows,
+		struct ks_err *err)
 {
-	struct ay_rows A;
+	struct lc_rows A;
 	struct harness h;
 	enum ks_status st = KS_OK;
-	int n, done, upto;
-	if ((st = range_steps(a0, a1, step, &n, err)))
+	int n, done, upto, nax;
+	char where[64];
+	if ((st = lc_sweep_steps(w, &n, err)) || (st = counts(w, &nax, &A.nay, err)))
 		return st;
-	memset(&A, 0, sizeof A);
 	A.v = &s->model.veh;
-	A.a0 = a0;
-	A.step = step;
-	A.model = model;
-	A.full = full;
+	A.w = w;
 	if (!(A.out = calloc((size_t)n, sizeof *A.out)))
 		return ks_fail(err, KS_ENOMEM, "out of memory");
-	h = (struct harness){ .s = s, .n = n, .nthreads = nthreads, .scratch = 1, .job = ay_step, .ctx = &A,
-		.what = ay_what };
+	h = (struct harness){ .s = s, .n = n, .nthreads = w->nthreads > 0 ? w->nthreads : par_online(), .scratch = 1,
+		.job = lc_step, .ctx = &A, .what = lc_what };
 	if ((done = harness_run(&h, err)) < 0)
 		st = KS_ENOMEM;
 	upto = done < 0 ? 0 : done;
 	for (int i = 0; i < done && !st; i++) {
-		double ay = range_value(a0, step, i);
+		const struct lc_step *o = &A.out[i];
 		upto = i;
-		const struct ay_step *o = &A.out[i];
+		lc_sweep_where(w, i, where, sizeof where);
 		if ((st = o->st)) {
 			*err = o->err;
-			ks_err_prefix(err, "at AY = %g m/s^2", ay);
+			ks_err_prefix(err, "at %s", where);
 		} else if (!o->converged) {
-			st = ks_fail(err, KS_ENOCONV, "at AY = %g m/s^2 the cornering did not converge in %d iterations",
-				ay, o->iterations);
+			st = ks_fail(err, KS_ENOCONV, "at %s the %s did not converge in %d iterations", where,
+				w->columns & LCS_AX ? "load case" : "cornering", o->iterations);
 		}
 	}
 	if (!st)
 		upto = done;
 	if (stopped)
 		*stopped = !st && h.stopped && done < n ? done : -1;
-	if (!st && h.stopped && done < n && !stopped)
-		st = ks_fail(err, KS_EINTR, "interrupted at AY = %g m/s^2 (%d of %d steps done); the model is "
-			"unchanged", range_value(a0, step, done), done, n);
-	/* the rows before a failure (or the interruption) stay */
-	for (int i = 0; i < upto; i++) {
-		const struct corn_state *f = &A.out[i].final;
-		struct rec *row = rec_obj(rows, NULL);
-		chart_num(row, "ay", range_value(a0, step, i), "m/s^2", "lateral acceleration AY");
-		if (full == AY_SWEEP_LOADS) {
-			load_columns(A.v, f->roll * DEG, &A.out[i].rr, row);
-			continue;
-		}
-		chart_num(row, "roll_deg", f->roll * DEG, "deg", "roll");
-		chart_num(row, "pitch_deg", f->pitch * DEG, "deg", "pitch");
-		if (full == AY_SWEEP_FULL) {
-			chart_num(row, "heave_mm", f->heave, "mm", "heave");
-			for (int k = 0; k < KS_NCORNERS; k++)
-				chart_num(row, force_key[k], f->force[k], "N", force_label[k]);
-		}
+	if (!st && h.stopped && done < n && !stopped) {
+		lc_sweep_where(w, done, where, sizeof where);
+		st = ks_fail(err, KS_EINTR, "interrupted at %s (%d of %d steps done); the model is unchanged", where,
+			done, n);
 	}
+	/* the rows before a failure (or the interruption) stay */
+	for (int i = 0; i < upto; i++)
+		lc_row(&A, i, rows);
 	free(A.out);
 	return st;
 }
-

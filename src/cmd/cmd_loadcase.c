@@ -21,21 +21,26 @@ static void state_fields(struct rec *o, const struct corn_state *st, int with_dl
 	}
 }
 
-/* What the load case assumed: where the longitudinal forces go, and
- * whether the weight takes part. */
-static void rec_load_setup(struct rec *r, const struct cornering *c)
+struct rec *rec_load_case(struct rec *r, const struct load_case *lc)
 {
-	const struct load_case *lc = &c->lc;
 	struct rec *o = rec_label(rec_obj(r, "load"), "load case");
 	struct rec *b;
-	if (lc->ax == 0 && !lc->gravity)
-		rec_table(o, REC_T_HIDE); /* nothing a lateral case's table needs */
 	rec_label(rec_num(o, "brake_bias", lc->bias, NULL), "brake bias (front share)");
 	rec_label(rec_num(o, "drive_front", lc->drive_front, NULL), "traction's front share");
 	b = rec_label(rec_obj(o, "brakes"), "brakes");
 	for (int a = 0; a < KS_NAXLES; a++)
 		rec_label(rec_str(b, ks_axle_names[a], ks_brakes_names[lc->brakes[a]]), ks_axle_names[a]);
 	rec_label(rec_bool(o, "gravity", lc->gravity), "gravity (weight, preload)");
+	return o;
+}
+
+/* What the load case assumed (rec_load_case) and its tyre forces. */
+static void rec_load_setup(struct rec *r, const struct cornering *c)
+{
+	const struct load_case *lc = &c->lc;
+	struct rec *o = rec_load_case(r, lc);
+	if (lc->ax == 0 && !lc->gravity)
+		rec_table(o, REC_T_HIDE); /* nothing a lateral case's table needs */
 	if (lc->ax != 0) {
 		struct rec *t = rec_label(rec_obj(o, "tyres"), "longitudinal tyre forces");
 		for (int i = 0; i < KS_NCORNERS; i++) {
@@ -112,9 +117,7 @@ enum ks_status need_cornering(const struct session *s, const struct cmd_args *a,
 		gram_say(a, KC_CORNER, 0, corner, sizeof corner));
 }
 
-/* The load case a command asks for: the vehicle's own (corn_load_case)
- * with the options' changes. */
-static void args_load_case(const struct session *s, const struct cmd_args *a, double ay, double ax,
+void args_load_case(const struct session *s, const struct cmd_args *a, double ay, double ax,
 		struct load_case *lc)
 {
 	const struct vehicle *v = &s->model.veh;

@@ -10,6 +10,7 @@
 #include "ay_sweep.h"
 #include "file_replace.h"
 #include "plot.h"
+#include "range.h"
 #include "roll_stiffness.h"
 
 #include <math.h>
@@ -19,17 +20,19 @@
 #include <time.h>
 
 #define G_STD ROLL_G      /* m/s^2 per g: the g of the roll gradient of analyze and corner */
-#define GRADIENT_STEP 0.5 /* m/s^2, plot gradient without STEP */
 
 static const char *const dl_key[KS_NCORNERS] = { "dl_FL_mm", "dl_FR_mm", "dl_RL_mm", "dl_RR_mm" };
 
-/* least-squares slope of y against x */
-static double slope(const struct rec *rows, const char *xk, const char *yk, double xscale)
+/* least-squares slope of y against x, over the rows whose x has the sign
+ * of side (or is 0; side 0: all rows) */
+static double slope_of(const struct rec *rows, const char *xk, const char *yk, double xscale, int side)
 {
 	double sx = 0, sy = 0, sxx = 0, sxy = 0;
 	int n = 0;
 	for (const struct rec *r = rows->first; r; r = r->next) {
 		double x = rec_get_num(r, xk, NAN) / xscale, y = rec_get_num(r, yk, NAN);
+		if (side * x < 0)
+			continue;
 		sx += x;
 		sy += y;
 		sxx += x * x;
@@ -39,6 +42,11 @@ static double slope(const struct rec *rows, const char *xk, const char *yk, doub
 	if (n < 2 || n * sxx - sx * sx == 0)
 		return n == 1 && sx != 0 ? sy / sx : NAN;
 	return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+static double slope(const struct rec *rows, const char *xk, const char *yk, double xscale)
+{
+	return slope_of(rows, xk, yk, xscale, 0);
 }
 
 /* ---- chart records and their specs ------------------------------------------- */
@@ -201,8 +209,9 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 {
 	char title[200], lab[64];
 	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
-	double a0 = args_num(a, A_AY0, 0), a1 = args_num(a, A_AY1, 0), step = args_num(a, A_STEP, GRADIENT_STEP);
+	double a0 = args_num(a, A_AY0, 0), a1 = args_num(a, A_AY1, 0), step = args_num(a, A_STEP, LCS_STEP);
 	double rg, pg;
+	struct lc_sweep w;
 	struct rec *rows;
 	enum ks_status st;
 	if (a1 < a0 && step > 0)
@@ -212,7 +221,8 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 	ch->rec = chart_record(ks_chart_names[CH_GRADIENT], title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_arr(NULL, "rows");
-	if ((st = ay_sweep_rows(s, a0, a1, step, model, 0, rows, err)) && !chart_stopped(ch->rec, rows, st, err)) {
+	lc_sweep_ay(&s->model.veh, a0, a1, step, model, LCS_ROLL | LCS_PITCH, &w);
+	if ((st = lc_sweep_rows(s, &w, NULL, rows, err)) && !chart_stopped(ch->rec, rows, st, err)) {
 		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(rows);
 		rec_free(ch->rec);
@@ -260,7 +270,8 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 	char title[200], note[160] = "";
 	double lift = NAN;
 	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
-	double a0 = args_num(a, A_AY0, 0), a1 = args_num(a, A_AY1, 0), step = args_num(a, A_STEP, GRADIENT_STEP);
+	double a0 = args_num(a, A_AY0, 0), a1 = args_num(a, A_AY1, 0), step = args_num(a, A_STEP, LCS_STEP);
+	struct lc_sweep w;
 	struct rec *rows;
 	enum ks_status st;
 	if (a1 < a0 && step > 0)
@@ -270,7 +281,8 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 	ch->rec = chart_record(ks_chart_names[CH_LOADS], title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
-	if ((st = ay_sweep_rows(s, a0, a1, step, model, AY_SWEEP_LOADS, rows, err))) {
+	lc_sweep_ay(&s->model.veh, a0, a1, step, model, LCS_LOADS, &w);
+	if ((st = lc_sweep_rows(s, &w, NULL, rows, err))) {
 		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(ch->rec);
 		ch->rec = NULL;
@@ -291,6 +303,146 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 		snprintf(ch->spec.note, sizeof ch->spec.note, "no wheel lifts off");
 	else
 		snprintf(ch->spec.note, sizeof ch->spec.note, "a wheel lifts off from AY = %g m/s^2", lift);
+	return KS_OK;
+}
+
+/* the load case of plot pitch and gg at AY, AX 0 (their options) into w,
+ * and the title (of n bytes) that says it, what[] against where[] */
+static void chart_load_case(struct session *s, const struct cmd_args *a, double ay, struct lc_sweep *w,
+		const char *what, char *title, size_t n)
+{
+	memset(w, 0, sizeof *w);
+	args_load_case(s, a, ay, 0.0, &w->lc);
+	lc_sweep_title(w, what, title, n);
+}
+
+/* the chart record of a load case: its model and assumptions */
+static void chart_load_rec(struct chart *ch, const struct lc_sweep *w)
+{
+	rec_label(rec_str(ch->rec, "model", corn_model_names[w->lc.model]), "load model");
+	rec_load_case(ch->rec, &w->lc);
+}
+
+/* a chart of the load case of w whose rows failed (st, err): the rows
+ * before the failing step are kept (1), else the chart is gone (0) */
+static int chart_kept(struct chart *ch, const struct rec *rows, enum ks_status st, const struct cmd_args *a,
+		struct ks_err *err)
+{
+	if (chart_stopped(ch->rec, rows, st, err))
+		return 1;
+	ks_err_prefix(err, "%s", a->cmd->name);
+	rec_free(ch->rec);
+	ch->rec = NULL;
+	return 0;
+}
+
+/* plot pitch: pitch and heave of the load case against AX (and the roll with
+ * ay=), the pitch gradients of braking and of traction in the key */
+static enum ks_status chart_pitch(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
+{
+	static const char *const side_key[2] = { "pitch_gradient_braking", "pitch_gradient_traction" };
+	static const char *const side_label[2] = { "pitch gradient in braking (AX <= 0, least squares)",
+		"pitch gradient in traction (AX >= 0, least squares)" };
+	static const struct { const char *key, *title; } sign[] = { { "pitch_deg", "pitch, > 0 nose down" },
+		{ "heave_mm", "heave, > 0 up" }, { "roll_deg", "roll, > 0 right-hand about +X" } };
+	double ay = args_num(a, A_AY, 0), a0 = args_num(a, A_AX0, 0), a1 = args_num(a, A_AX1, 0);
+	double step = args_num(a, A_STEP, LCS_STEP), g[2];
+	char title[200], what[96] = "Pitch and heave against longitudinal acceleration";
+	struct lc_sweep w;
+	struct rec *rows;
+	enum ks_status st;
+	size_t len;
+	if (a1 < a0 && step > 0)
+		step = -step;
+	if (ay != 0)
+		snprintf(what, sizeof what, "Pitch, heave and roll against longitudinal acceleration at AY = %g m/s^2", ay);
+	chart_load_case(s, a, ay, &w, what, title, sizeof title);
+	ch->rec = chart_record(ks_chart_names[CH_PITCH], title, "ax", "longitudinal acceleration AX (m/s^2, < 0 braking)");
+	chart_load_rec(ch, &w);
+	rec_label(rec_num(ch->rec, "ay", ay, "m/s^2"), "lateral acceleration AY");
+	w.ax = (struct acc_range){ a0, a1, step };
+	w.ay = (struct acc_range){ ay, ay, 1 };
+	w.columns = LCS_AX | (ay != 0 ? LCS_ROLL : 0) | LCS_PITCH | LCS_HEAVE;
+	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
+	if ((st = lc_sweep_rows(s, &w, NULL, rows, err)) && !chart_kept(ch, rows, st, a, err))
+		return st;
+	spec_2d(ch->rec, &ch->spec);
+	ch->spec.key_below = 1;
+	for (int i = 0; i < ch->spec.nseries; i++) /* the signs in the key */
+		for (size_t k = 0; k < sizeof sign / sizeof sign[0]; k++)
+			if (!strcmp(ch->spec.series[i].column, sign[k].key))
+				ch->spec.series[i].title = sign[k].title;
+	len = (size_t)snprintf(ch->spec.note, sizeof ch->spec.note, "pitch gradient");
+	for (int k = 0; k < 2; k++) {
+		g[k] = slope_of(rows, "ax", "pitch_deg", G_STD, k ? 1 : -1);
+		if (!isfinite(g[k]) || len >= sizeof ch->spec.note)
+			continue;
+		rec_label(rec_num(ch->rec, side_key[k], g[k], "deg/g"), side_label[k]);
+		len += (size_t)snprintf(ch->spec.note + len, sizeof ch->spec.note - len, "%s %s %.3f deg/g",
+			len > 14 ? "," : "", k ? "traction" : "braking", g[k]);
+	}
+	if (len == 14)
+		ch->spec.note[0] = 0;
+	return KS_OK;
+}
+
+/* plot gg: the contour lines of roll and pitch over the grid of AY
+ * (across) and AX (up) */
+static enum ks_status chart_gg(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
+{
+	double axm = args_num(a, A_AXMAX, 0), aym = args_num(a, A_AYMAX, 0), step = args_num(a, A_STEP, LCS_STEP);
+	char title[200], lab[64];
+	struct lc_sweep w;
+	struct rec *rows, *grid;
+	enum ks_status st;
+	int nay, n = 0;
+	gram_label(a->cmd, a->form, lab, sizeof lab);
+	if (!(axm > 0) || !(aym > 0))
+		return ks_fail(err, KS_EINPUT, "%s: AXMAX and AYMAX must be > 0 (the grid runs from -AXMAX to AXMAX and "
+			"from -AYMAX to AYMAX)", lab);
+	if (!(step > 0))
+		return ks_fail(err, KS_EINPUT, "%s: STEP must be > 0 m/s^2", lab);
+	if (step > 2 * axm || step > 2 * aym)
+		return ks_fail(err, KS_EINPUT, "%s: STEP %g leaves one value of AX or AY: no grid to draw contours on "
+			"(a STEP of at most %g gives two)", lab, step, 2 * fmin(axm, aym));
+	chart_load_case(s, a, 0.0, &w, "Roll and pitch over the g-g grid", title, sizeof title);
+	ch->rec = chart_record(ks_chart_names[CH_GG], title, "ay", "lateral acceleration AY (m/s^2, > 0 a left turn)");
+	chart_load_rec(ch, &w);
+	rec_label(rec_str(ch->rec, "y", "ax"), "ordinate (row key)");
+	rec_label(rec_str(ch->rec, "ylabel", "longitudinal acceleration AX (m/s^2, > 0 accelerating)"), "ordinate");
+	w.ax = (struct acc_range){ -axm, axm, step };
+	w.ay = (struct acc_range){ -aym, aym, step };
+	w.columns = LCS_AX | LCS_AY | LCS_ROLL | LCS_PITCH;
+	if ((st = lc_sweep_steps(&w, &n, err)) || (st = range_steps(-aym, aym, step, &nay, err))) {
+		ks_err_prefix(err, "%s", lab);
+		rec_free(ch->rec);
+		ch->rec = NULL;
+		return st;
+	}
+	grid = rec_arr(NULL, "rows");
+	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
+	st = lc_sweep_rows(s, &w, NULL, grid, err);
+	/* a grid cut short keeps its whole lines of AX (contours need a grid) */
+	n = grid->n / nay >= 2 ? grid->n / nay * nay : 0;
+	for (const struct rec *r = grid->first; r && rows->n < n; r = r->next)
+		rec_clone(r, rows);
+	rec_free(grid);
+	if (st && !chart_kept(ch, rows, st, a, err))
+		return st;
+	memset(&ch->spec, 0, sizeof ch->spec);
+	snprintf(ch->spec.name, sizeof ch->spec.name, "%s", ks_chart_names[CH_GG]);
+	snprintf(ch->spec.title, sizeof ch->spec.title, "%s", title);
+	snprintf(ch->spec.xlabel, sizeof ch->spec.xlabel, "%s", rec_get_str(ch->rec, "xlabel", ""));
+	snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "%s", rec_get_str(ch->rec, "ylabel", ""));
+	ch->spec.contour = 1;
+	ch->spec.key_below = 1;
+	ch->spec.x = "ay";
+	ch->spec.y = "ax";
+	ch->spec.npanels = 1;
+	ch->spec.nseries = 2;
+	ch->spec.series[0] = (struct plot_series){ .column = "roll_deg",
+		.title = "roll (deg; > 0 right-hand about +X: a left turn rolls the body to the right)" };
+	ch->spec.series[1] = (struct plot_series){ .column = "pitch_deg", .title = "pitch (deg; > 0 nose down)" };
 	return KS_OK;
 }
 
@@ -683,6 +835,8 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 		return st;
 	}
 	case CH_MC: return chart_mc(s, a, ch, err);
+	case CH_PITCH: return chart_pitch(s, a, ch, err);
+	case CH_GG: return chart_gg(s, a, ch, err);
 	default: return chart_history(s, a, (enum chart_kind)a->form->id, ch, err);
 	}
 }

@@ -1,5 +1,6 @@
-/* cmd_sweep.c - `sweep ay AY0 AY1 STEP` and `sweep POINT AXIS FROM TO STEP`:
- * what-if tables against lateral acceleration or one hardpoint coordinate,
+/* cmd_sweep.c - `sweep ay AY0 AY1 STEP`, `sweep ax AX0 AX1 [STEP]` and
+ * `sweep POINT AXIS FROM TO STEP`: what-if tables against lateral or
+ * longitudinal acceleration or one hardpoint coordinate,
  * on copies of the model (the live model is left as it was).  A sweep's
  * record is a chart record (chart_record.h), kept in the session for `plot sweep`
  * and `export sweep`.
@@ -24,31 +25,49 @@ static const char *const ratio_label[KS_NCORNERS] = { "motion ratio FL", "motion
 	"motion ratio RL", "motion ratio RR" };
 static const char *const axis_key[3] = { "x_mm", "y_mm", "z_mm" };
 
-static enum ks_status sweep_ay(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+/* sweep ay AY0 AY1 STEP (the vehicle's own load case at each AY, as corner
+ * AY solves it) and sweep ax AX0 AX1 [STEP] (the load case of the options
+ * at each AX, with the constant AY of ay=) */
+static enum ks_status sweep_lc(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
-	char title[160];
+	int along_ax = a->form->id == SWEEP_AX, stopped, n, columns = LCS_ROLL | LCS_PITCH | LCS_HEAVE | LCS_FORCES;
+	char title[200], where[96];
+	struct lc_sweep w;
 	struct rec *r, *rows;
 	enum ks_status st;
-	int stopped, n;
-	snprintf(title, sizeof title, "Cornering equilibrium against lateral acceleration, model %s",
-		corn_model_names[model]);
-	r = chart_record(a->cmd->name, title, "ay", "lateral acceleration AY (m/s^2)");
+	if (along_ax) {
+		double ay = args_num(a, A_AY, 0), ax0 = args_num(a, A_AX0, 0), ax1 = args_num(a, A_AX1, 0);
+		memset(&w, 0, sizeof w);
+		args_load_case(s, a, ay, 0.0, &w.lc);
+		w.ax = (struct acc_range){ ax0, ax1, args_num(a, A_STEP, 0) };
+		w.ay = (struct acc_range){ ay, ay, 1 };
+		w.columns = LCS_AX | columns;
+		snprintf(where, sizeof where, "Equilibrium against longitudinal acceleration at AY = %g m/s^2", ay);
+		lc_sweep_title(&w, where, title, sizeof title);
+		r = chart_record(a->cmd->name, title, "ax", "longitudinal acceleration AX (m/s^2, < 0 braking)");
+	} else {
+		lc_sweep_ay(&s->model.veh, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model,
+			columns, &w);
+		snprintf(title, sizeof title, "Cornering equilibrium against lateral acceleration, model %s",
+			corn_model_names[model]);
+		r = chart_record(a->cmd->name, title, "ay", "lateral acceleration AY (m/s^2)");
+	}
+	w.nthreads = args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : 0;
 	rec_label(rec_str(r, a->cmd->name, gram_lead(a->form)), "swept");
 	rec_label(rec_str(r, "model", corn_model_names[model]), "load model");
+	if (along_ax) {
+		rec_label(rec_num(r, "ay", w.ay.from, "m/s^2"), "lateral acceleration AY");
+		rec_load_case(r, &w.lc);
+	}
 	rows = rec_label(rec_arr(r, "rows"), "data");
-	if ((st = ay_sweep_rows_n(s, args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), model, 1,
-			args_has(a, A_THREADS) ? (int)args_num(a, A_THREADS, 1) : par_online(), &stopped, rows, err)) &&
-	    !chart_stopped(r, rows, st, err)) {
+	if ((st = lc_sweep_rows(s, &w, &stopped, rows, err)) && !chart_stopped(r, rows, st, err)) {
 		ks_err_prefix(err, "%s", a->cmd->name);
 		rec_free(r);
 		return st;
 	}
-	if (stopped >= 0 && range_steps(args_num(a, A_AY0, 0), args_num(a, A_AY1, 0), args_num(a, A_STEP, 0), &n,
-			err) == KS_OK) {
-		char where[64];
-		snprintf(where, sizeof where, "AY = %g m/s^2", range_value(args_num(a, A_AY0, 0), args_num(a, A_STEP, 0),
-			stopped));
+	if (stopped >= 0 && lc_sweep_steps(&w, &n, err) == KS_OK) {
+		lc_sweep_where(&w, stopped, where, sizeof where);
 		chart_stopped_note(r, where, stopped, n);
 	}
 	*out = r;
@@ -211,7 +230,7 @@ static enum ks_status sweep_point(struct session *s, const struct cmd_args *a, s
 enum ks_status cmd_sweep(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	struct rec *r = NULL;
-	enum ks_status st = a->form->id == SWEEP_AY ? sweep_ay(s, a, &r, err) : sweep_point(s, a, &r, err);
+	enum ks_status st = a->form->id == SWEEP_POINT ? sweep_point(s, a, &r, err) : sweep_lc(s, a, &r, err);
 	if (st)
 		return st;
 	rec_free(s->sweep);

@@ -67,6 +67,10 @@ static const struct gopt opt_gravity = { "gravity", O_VALUE, WORDS(A_GRAVITY, "G
 	"gravity, else off, the paper's model)", 0 };
 #define LOAD_OPTS &opt_model, &opt_bias, &opt_drive, &opt_brakes, &opt_gravity, &opt_check, &opt_maxiter, &opt_history
 static const struct gopt opt_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0), "the AY of the roll", 0 };
+/* the load case of sweep ax and of the charts against AX (plot pitch, gg, forces) */
+static const struct gopt opt_lc_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
+	"a constant lateral acceleration beside AX (default 0)", 0 };
+#define LC_OPTS &opt_model, &opt_bias, &opt_drive, &opt_brakes, &opt_gravity
 static const struct gopt opt_objective = { "objective", O_VALUE, WORDS(A_OBJECTIVE, "OBJECTIVE", ks_objective_names, 0),
 	"K: the stiffest virtual springs (eq. 36); roll: the least cornering roll at AY", 0 };
 static const struct gopt opt_apply = { "apply", O_FLAG, FLAG(A_APPLY), "write the optimum into the live model", 0 };
@@ -167,8 +171,22 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 		  "angle_left angle_right ackermann)" }, \
 	{ CHART(CH_MC), .pos = CHART_POS(WORDS(A_QUANTITY, "QUANTITY", qty_names, G_OPTIONAL), extra_pos), \
 	  .opts = OPTS(__VA_ARGS__), \
-	  .help = "the histogram of one quantity of the last mc (its first unless named)" }
+	  .help = "the histogram of one quantity of the last mc (its first unless named)" }, \
+	{ CHART(CH_PITCH), \
+	  .pos = CHART_POS(ACC(A_AX0, "AX0", 0), ACC(A_AX1, "AX1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos), \
+	  .opts = OPTS(LC_OPTS, &opt_lc_ay, __VA_ARGS__), \
+	  .help = "pitch (> 0 nose down) and heave (> 0 up) of the load case at AX0 .. AX1 (> 0 accelerating, " \
+		  "< 0 braking; STEP 0.5 m/s^2 by default), as brake and accel solve it, and the roll with ay=; the " \
+		  "pitch gradients in braking and in traction (deg/g, least squares) in the key" }, \
+	{ CHART(CH_GG), \
+	  .pos = CHART_POS(GG_MAX(A_AXMAX, "AXMAX"), GG_MAX(A_AYMAX, "AYMAX"), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos), \
+	  .opts = OPTS(LC_OPTS, __VA_ARGS__), \
+	  .help = "the g-g chart: contour lines of roll (> 0 right-hand about +X: a left turn rolls the body to " \
+		  "the right) and of pitch (> 0 nose down) over the grid of AY -AYMAX .. AYMAX (across) and AX " \
+		  "-AXMAX .. AXMAX (up: accelerating; STEP 0.5 m/s^2 by default)" }
 
+/* plot gg's half-widths of the grid, m/s^2 */
+#define GG_MAX(id, name) { name, G_NUMBER, NULL, 0, 0, 100, "m/s^2", 0, NULL, id }
 #define CSV_FILE FILE_(A_FILE, "FILE.csv", 0)
 #define CSV_FILE_AND CSV_FILE,
 
@@ -336,6 +354,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE, cmd_sweep, NULL,
 	  FORMS( { .lead = "ay", .id = SWEEP_AY, .pos = POS(ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", 0)),
 	      .opts = OPTS(&opt_model, &opt_threads), .help = "the cornering equilibrium at each AY" },
+	    { .lead = "ax", .id = SWEEP_AX, .pos = POS(ACC(A_AX0, "AX0", 0), ACC(A_AX1, "AX1", 0), ACC(A_STEP, "STEP", 0)),
+	      .opts = OPTS(LC_OPTS, &opt_lc_ay, &opt_threads),
+	      .help = "the equilibrium at each AX (> 0 accelerating, < 0 braking), as brake and accel solve it" },
 	    { .id = SWEEP_POINT,
 	      .pos = POS(POINT, { "AXIS", G_AXIS, NULL, 0, 0, 0, NULL, 0, NULL, A_AXIS }, MM(A_FROM, "FROM"), MM(A_TO, "TO"),
 		       MM(A_STEP, "STEP")),

@@ -80,6 +80,8 @@ enum arg_id {
 	A_CHANGED, /* compare changed */
 	/* the load cases: corner AY ax= bias= drive= brakes= gravity=, brake DECEL, accel AX */
 	A_AX, A_BIAS, A_DRIVE, A_BRAKES, A_GRAVITY,
+	/* sweep ax AX0 AX1, plot pitch AX0 AX1, plot gg AXMAX AYMAX, plot forces CORNER ay|ax */
+	A_AX0, A_AX1, A_AXMAX, A_AYMAX, A_ALONG,
 };
 
 /* the value sets (vocab.c) */
@@ -92,6 +94,7 @@ enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP
 	CH_LOADS, /* roll stiffness and load transfer against AY */
 	CH_TRAVEL, CH_STEER, /* the columns of travel and of steer curve */
 	CH_MC, /* the histogram of the last mc */
+	CH_PITCH, CH_GG, /* pitch and heave against AX; roll and pitch over the g-g grid of AX and AY */
 	CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
@@ -109,8 +112,8 @@ extern const char *const ks_switch_names[SWITCH_N];
 /* plot ... to window|terminal|FILE */
 enum { DEST_WINDOW, DEST_TERMINAL, DEST_N };
 extern const char *const ks_plot_dests[DEST_N];
-/* sweep ay ... | sweep POINT ... */
-enum { SWEEP_AY, SWEEP_POINT };
+/* sweep ay ... | sweep POINT ... | sweep ax ... */
+enum { SWEEP_AY, SWEEP_POINT, SWEEP_AX };
 /* import chrono ...: the forms of import, by what they read */
 enum { IMPORT_CHRONO };
 /* the columns of travel rows and of steer curves, by the words
@@ -181,6 +184,13 @@ struct roll_report;
 void rec_roll_sections(struct rec *r, const struct vehicle *v, const struct roll_report *rr, enum ks_status st,
 		const struct ks_err *why, int split);
 struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k);
+/* The load case a command asks for at AY, AX: the vehicle's own
+ * (corn_load_case) with the changes of its options model=, bias=, drive=,
+ * brakes= and gravity= (cmd_loadcase.c). */
+void args_load_case(const struct session *s, const struct cmd_args *a, double ay, double ax, struct load_case *lc);
+/* What a load case assumes, the object "load" of r: the brake bias, the
+ * traction's front share, the brakes, the gravity; returns it (cmd_loadcase.c) */
+struct rec *rec_load_case(struct rec *r, const struct load_case *lc);
 /* KS_OK when the session has a cornering result, else the message "show
  * result: no cornering result yet (run corner AY first)" (a's command, then
  * what of it needs one) (cmd_loadcase.c) */

@@ -278,9 +278,9 @@ static const struct {
  * (mc's sample, doe's variant) and each chart's abscissa (corner's
  * iteration, gradient's and loads' ay, travel's travel_mm, steer's
  * rack_mm, geometry's element, an mc histogram's value, a point sweep's
- * coordinate) */
+ * coordinate, the ax of sweep ax and of the charts pitch and gg) */
 static const char *const csv_first[] = { "sample", "variant", "iteration", "ay", "travel_mm", "rack_mm", "element",
-	"value", "x_mm", "y_mm", "z_mm" };
+	"value", "x_mm", "y_mm", "z_mm", "ax" };
 
 /* whether the first n bytes of a file (NUL-terminated) are what kinestat
  * writes as kind */

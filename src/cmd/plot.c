@@ -146,6 +146,14 @@ static double text_tic_step(const struct plot_spec *sp, const struct rec *rows, 
 	return step <= mag ? mag : step <= 2 * mag ? 2 * mag : step <= 5 * mag ? 5 * mag : 10 * mag;
 }
 
+/* the key outside the curves, so that it never hides one: below the plot
+ * (key_below), else to its right */
+static void key_place(struct sbuf *b, const struct plot_spec *sp)
+{
+	sb_puts(b, sp->key_below ? "set key below center horizontal nobox width 2\n" :
+		"set key outside right top vertical box\n");
+}
+
 static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
 {
 	int xc = column_of(rows, sp->x);
@@ -161,8 +169,8 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	/* the key outside the curves, so that it never hides one (below the
 	 * plot when key_below, else to its right); each axis autoscaled to its
 	 * own series (a second one where they differ) */
-	sb_puts(b, sp->key_below ? "EOD\nset grid\nset autoscale xfix\nset key below center horizontal nobox width 2\n" :
-		"EOD\nset grid\nset autoscale xfix\nset key outside right top vertical box\n");
+	sb_puts(b, "EOD\nset grid\nset autoscale xfix\n");
+	key_place(b, sp);
 	if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
 		title_text(b, sp->title, sp->title_cols);
@@ -240,6 +248,186 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	}
 	if (sp->npanels > 1)
 		sb_puts(b, "unset multiplot\n");
+}
+
+/* The round levels of a contour chart over lo .. hi, about n of them: the
+ * multiples of 1, 2 or 5 times a power of ten (the step nearest a
+ * n-th of the range) inside; their count (at most max). */
+static int contour_levels(double lo, double hi, int n, double *lv, int max)
+{
+	double step, mag;
+	int k = 0;
+	if (!(hi > lo))
+		return 0;
+	step = (hi - lo) / n;
+	mag = pow(10, floor(log10(step)));
+	/* the nearest of 1, 2, 5, 10 times mag (by ratio) */
+	step = step < 1.5 * mag ? mag : step < 3.5 * mag ? 2 * mag : step < 7.5 * mag ? 5 * mag : 10 * mag;
+	/* (none within a twentieth of the range of its ends: a line there is a
+	 * dot in a corner, its value written over the frame) */
+	for (double i = ceil(lo / step); i * step <= hi && k < max; i++)
+		if (i * step > lo + 0.05 * (hi - lo) && i * step < hi - 0.05 * (hi - lo))
+			lv[k++] = i * step == 0 ? 0.0 : i * step;
+	return k;
+}
+
+/* the grid of a contour chart: nx values of x in each of ny scans of y */
+struct grid {
+	const struct rec **row; /* ny * nx, scan by scan */
+	int nx, ny;
+};
+
+static double grid_at(const struct grid *g, int iy, int ix, const char *key)
+{
+	const struct rec *v = member(g->row[iy * g->nx + ix], key);
+	return v && (v->type == REC_NUM || v->type == REC_INT) ? v->num : NAN;
+}
+
+/* the values written on a contour chart so far: where (x, y) */
+struct placed {
+	double x[64], y[64];
+	int n;
+	double dx, dy; /* nearer than this in x and y is on top of one */
+};
+
+static int clear_of(const struct placed *p, double x, double y)
+{
+	for (int i = 0; i < p->n; i++)
+		if (fabs(x - p->x[i]) < p->dx && fabs(y - p->y[i]) < p->dy)
+			return 0;
+	return 1;
+}
+
+/* Where to write level L of key: where it crosses a line of the grid, the
+ * scan (a row of one y) at the share `at` of the height when key changes
+ * most across x, else the column at that share of the width (then the
+ * lines nearest it, but not those on the frame), clear of the values
+ * written already; 0 when there is no such place. */
+static int level_point(const struct grid *g, const struct plot_spec *sp, const char *key, double L, double at,
+		const struct placed *done, double *px, double *py)
+{
+	int across = fabs(grid_at(g, g->ny / 2, g->nx - 1, key) - grid_at(g, g->ny / 2, 0, key)) >=
+		fabs(grid_at(g, g->ny - 1, g->nx / 2, key) - grid_at(g, 0, g->nx / 2, key));
+	int nl = across ? g->ny : g->nx, np = across ? g->nx : g->ny, l0 = (int)lround((nl - 1) * at);
+	for (int d = 0; d < 2 * nl; d++) {
+		int l = l0 + (d % 2 ? -(d + 1) / 2 : d / 2);
+		if (l < (nl > 2) || l >= nl - (nl > 2)) /* (the lines of the frame only when there are no others) */
+			continue;
+		for (int j = 0; j + 1 < np; j++) {
+			int y0 = across ? l : j, x0 = across ? j : l, y1 = across ? l : j + 1, x1 = across ? j + 1 : l;
+			double z0 = grid_at(g, y0, x0, key), z1 = grid_at(g, y1, x1, key), t;
+			if (!((z0 - L) * (z1 - L) <= 0) || z0 == z1)
+				continue;
+			t = (L - z0) / (z1 - z0);
+			*px = grid_at(g, y0, x0, sp->x) + t * (grid_at(g, y1, x1, sp->x) - grid_at(g, y0, x0, sp->x));
+			*py = grid_at(g, y0, x0, sp->y) + t * (grid_at(g, y1, x1, sp->y) - grid_at(g, y0, x0, sp->y));
+			if (clear_of(done, *px, *py))
+				return 1;
+		}
+	}
+	return 0;
+}
+
+/* Contour lines of each series over the grid of x and y: the levels round
+ * numbers (about 10 of each series, 6 in a text chart), found by gnuplot
+ * (into a table of lines), drawn in the series' colour, each level's value
+ * written where it crosses a line of the grid (the first series' on a line
+ * a quarter of the way in, the second's three quarters, each clear of the
+ * values written before it). */
+static void script_contour(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
+{
+	static const char *const colour[] = { "#1f77b4", "#d62728", "#2ca02c", "#9467bd" };
+	int xc = column_of(rows, sp->x), yc = column_of(rows, sp->y), first = 1, ns = sp->nseries;
+	struct plot_series xs = { .column = sp->x }, ys = { .column = sp->y };
+	double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+	const struct rec *prev = NULL;
+	struct grid g = { NULL, 0, 0 };
+	struct placed done = { .n = 0 };
+	if (ns > (int)(sizeof colour / sizeof colour[0]))
+		ns = (int)(sizeof colour / sizeof colour[0]);
+	sb_puts(b, "$data << EOD\n");
+	for (const struct rec *r = rows->first; r; prev = r, r = r->next) {
+		const struct rec *y0 = prev ? member(prev, sp->y) : NULL, *y1 = member(r, sp->y);
+		if (y0 && y1 && y0->num != y1->num)
+			sb_putc(b, '\n'); /* a new scan of the grid */
+		else if (!g.ny)
+			g.nx++;
+		for (const struct rec *v = r->first; v; v = v->next) {
+			if (v != r->first)
+				sb_putc(b, ' ');
+			value(b, v);
+		}
+		sb_putc(b, '\n');
+		if (y0 && y1 && y0->num != y1->num)
+			g.ny = 1;
+	}
+	g.ny = g.nx > 0 ? rows->n / g.nx : 0;
+	if (g.nx >= 2 && g.ny >= 2 && g.nx * g.ny == rows->n && (g.row = malloc((size_t)rows->n * sizeof *g.row))) {
+		int i = 0;
+		for (const struct rec *r = rows->first; r; r = r->next)
+			g.row[i++] = r;
+	}
+	plot_series_range(&xs, rows, &xlo, &xhi);
+	plot_series_range(&ys, rows, &ylo, &yhi);
+	/* a value is about 4 characters wide and 1 high: of a text chart's 70
+	 * columns and 14 rows, or of a file's 700 by 450 pixels */
+	done.dx = (xhi - xlo) * (sp->text_rows > 0 ? 0.08 : 0.05);
+	done.dy = (yhi - ylo) * (sp->text_rows > 0 ? 0.1 : 0.04);
+	sb_puts(b, "EOD\nset view map\nset contour base\nunset surface\nset cntrparam linear\n");
+	for (int i = 0; i < ns; i++) {
+		double lo = INFINITY, hi = -INFINITY, lv[16], px, py;
+		int n;
+		plot_series_range(&sp->series[i], rows, &lo, &hi);
+		n = contour_levels(lo, hi, sp->text_rows > 0 ? 6 : 10, lv, 16);
+		sb_printf(b, "set linetype %d lc rgb '%s' lw 1.5%s\n", i + 1, colour[i], i ? " dt 2" : "");
+		if (n == 0) /* (a flat series: no line) */
+			continue;
+		sb_puts(b, "set cntrparam levels discrete ");
+		for (int k = 0; k < n; k++)
+			sb_printf(b, "%s%.6g", k ? "," : "", lv[k]);
+		sb_printf(b, "\nset table $c%d\nsplot $data using %d:%d:%d with lines notitle\nunset table\n", i, xc, yc,
+			column_of(rows, sp->series[i].column));
+		for (int k = 0; g.row && k < n && done.n < 64; k++)
+			if (level_point(&g, sp, sp->series[i].column, lv[k], i % 2 ? 0.75 : 0.25, &done, &px, &py)) {
+				sb_printf(b, "set label '%.6g' at %.10g,%.10g center front tc lt %d%s\n", lv[k], px, py, i + 1,
+					sp->text_rows > 0 ? "" : " boxed");
+				done.x[done.n] = px;
+				done.y[done.n++] = py;
+			}
+	}
+	free(g.row);
+	sb_puts(b, "unset contour\nset grid\nset style textbox opaque noborder\n");
+	key_place(b, sp);
+	if (xlo < xhi && ylo < yhi)
+		sb_printf(b, "set xrange [%.10g:%.10g]\nset yrange [%.10g:%.10g]\n", xlo, xhi, ylo, yhi);
+	sb_puts(b, "set title ");
+	title_text(b, sp->title, sp->title_cols);
+	sb_puts(b, "\nset xlabel ");
+	quoted(b, sp->xlabel);
+	sb_puts(b, "\nset ylabel ");
+	quoted(b, sp->ylabel[0]);
+	sb_puts(b, "\nplot ");
+	for (int i = 0; i < ns; i++) {
+		double lo = INFINITY, hi = -INFINITY, lv[16];
+		if (!first)
+			sb_puts(b, ", \\\n     ");
+		first = 0;
+		plot_series_range(&sp->series[i], rows, &lo, &hi);
+		if (contour_levels(lo, hi, sp->text_rows > 0 ? 6 : 10, lv, 16) > 0)
+			sb_printf(b, "$c%d using 1:2 with lines lt %d title ", i, i + 1);
+		else /* (its key entry all the same) */
+			sb_printf(b, "NaN with lines lt %d title ", i + 1);
+		quoted(b, sp->series[i].title ? sp->series[i].title : sp->series[i].column);
+	}
+	if (sp->note[0]) {
+		sb_puts(b, first ? "" : ", \\\n     ");
+		sb_puts(b, "keyentry with lines lt nodraw title ");
+		quoted(b, sp->note);
+		first = 0;
+	}
+	if (first)
+		sb_puts(b, "NaN notitle");
+	sb_putc(b, '\n');
 }
 
 static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
@@ -331,6 +519,8 @@ char *plot_script(const struct plot_spec *sp, const struct rec *rows)
 		rows = &empty;
 	if (sp->three_d)
 		script_3d(&b, sp, rows);
+	else if (sp->contour)
+		script_contour(&b, sp, rows);
 	else
 		script_2d(&b, sp, rows);
 	return sb_take(&b);
@@ -665,8 +855,9 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		int in_terminal = strcmp(done->dest, "file") && strcmp(done->dest, "window"); /* characters, not pixels */
 		int cols = in_terminal ? done->width - 6 : done->width / 8;
 		/* a text chart narrower than 160 columns has its key below the plot
-		 * (beside it, the key takes the plot's room) */
-		wrapped.key_below = !sp->three_d && in_terminal && done->width < 160;
+		 * (beside it, the key takes the plot's room), as has a chart that
+		 * asks (its key's entries are long) */
+		wrapped.key_below = sp->key_below || (!sp->three_d && in_terminal && done->width < 160);
 		if (!wrapped.key_below)
 			cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
 		wrapped.title_cols = cols > 16 ? cols : 16;

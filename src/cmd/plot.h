@@ -10,7 +10,12 @@
  * one of up to PLOT_MAXPANELS panels stacked vertically (multiplot).
  * 3-D charts (three_d): rows hold element, segment, x_mm, y_mm, z_mm (and
  * point for labels); a series draws the rows whose element equals
- * `column`, one polyline per segment. */
+ * `column`, one polyline per segment.
+ *
+ * Contour charts (contour): the rows are a grid of row keys `x` and `y`,
+ * the rows of one y together (the same x in each); a series draws the
+ * contour lines of row key `column` over it, each line labelled with its
+ * value. */
 #ifndef KS_PLOT_H
 #define KS_PLOT_H
 
@@ -53,8 +58,11 @@ struct plot_spec {
 	char note[160];                         /* an extra key line in panel 0 */
 	int three_d;
 	enum plot_view view;                    /* 3-D: from where it is seen */
+	int contour;                            /* contour lines over the grid of x and y (ylabel[0]) */
+	const char *y;                          /* contour: row key of the ordinate */
 	int title_cols;                         /* the title broken into rows this wide (0: one) */
-	int key_below;                          /* the key under the plot, not beside it (a narrow text chart) */
+	int key_below;                          /* the key under the plot, not beside it (a narrow text chart,
+	                                         * or a chart of long key entries) */
 	int text_rows;                          /* a chart in the terminal: its rows, for tics that fit (0: none) */
 };
 

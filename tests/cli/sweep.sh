@@ -91,7 +91,7 @@ LUA
 
 # bad arguments name what is accepted; a failed sweep keeps the last one
 bad() { pat=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$pat"; }
-bad 'usage: sweep ay AY0 AY1 STEP \[model=paper\|linkage\] \[threads=N\] \| sweep POINT AXIS FROM TO STEP' -e 'sweep'
+bad 'usage: sweep WORD \[ARGS\] STEP \[model=paper\|linkage\] \[threads=N\]$' -e 'sweep'
 bad 'usage: sweep ay AY0 AY1 STEP' -e 'sweep ay 0 1'
 bad 'sweep: STEP must not be zero' -e 'sweep ay 0 1 0'
 bad 'sweep: STEP -0.1 goes away from 0 to 1' -e 'sweep ay 0 1 -0.1'
