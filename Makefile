@@ -323,4 +323,8 @@ charts: $(KS)
 	  -e 'plot travel front -80 80 2 to man/figures/travel.png size 800x700' \
 	  -e 'export travel front -80 80 2 man/figures/travel.csv' \
 	  -e 'plot steer -60 60 2 to man/figures/steer.png size 800x600' \
-	  -e 'export steer -60 60 2 man/figures/steer.csv' > /dev/null
+	  -e 'export steer -60 60 2 man/figures/steer.csv' \
+	  -e 'plot pitch -6 4 0.5 model=linkage ay=3 to man/figures/pitch.png size 800x600' \
+	  -e 'export pitch -6 4 0.5 model=linkage ay=3 man/figures/pitch.csv' \
+	  -e 'plot gg 5 5 0.5 model=linkage to man/figures/gg.png size 800x600' \
+	  -e 'export gg 5 5 0.5 model=linkage man/figures/gg.csv' > /dev/null

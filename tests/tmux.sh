@@ -46,6 +46,18 @@ above() { awk -v n="$1" '/\| [0-9]+x[0-9]+ \|/ { for (k = NR - n; k < NR; k++) p
 # TEXT as an extended regular expression that matches just TEXT
 literal() { printf '%s\n' "$1" | sed 's/[][\.*^$(){}+?|]/\\&/g'; }
 wait_file() { poll test -s "$1"; }
+# to_page TEXT: F2 from the first page of panels through those the layout
+# reports (KINESTAT_LAYOUT=$tmp/layout) until the screen holds TEXT (a basic
+# regular expression); $page is the page shown then
+to_page() {
+  pages=$(awk '/^page / { print $3 }' "$tmp/layout")
+  page=1
+  while [ "$page" -lt "$pages" ] && ! screen | grep -q -- "$1"; do
+    keys F2
+    page=$((page + 1))
+    wait_in "cat $tmp/layout" "^page $page $pages\$" "page $page after F2"
+  done
+}
 keys() { T send-keys -t ks "$@"; }
 # start NAME [ENV...]: the workbench on the paper's vehicle in a 120x40 pane;
 # on exit the pane's shell writes the exit status and the terminal state

@@ -328,9 +328,11 @@ static void chart_load_rec(struct chart *ch, const struct lc_sweep *w)
 static int chart_kept(struct chart *ch, const struct rec *rows, enum ks_status st, const struct cmd_args *a,
 		struct ks_err *err)
 {
+	char lab[64];
 	if (chart_stopped(ch->rec, rows, st, err))
 		return 1;
-	ks_err_prefix(err, "%s", a->cmd->name);
+	gram_label(a->cmd, a->form, lab, sizeof lab);
+	ks_err_prefix(err, "%s", lab);
 	rec_free(ch->rec);
 	ch->rec = NULL;
 	return 0;

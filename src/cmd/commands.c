@@ -341,9 +341,14 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_opt, "kind of optimisation",
 	  FORMS( { .lead = "strut", .pos = POS(WORDS(A_AXLE, "AXLE", ks_opt_axle_names, 0), ACC(A_AY, "AY", G_OPTIONAL)),
 	      .opts = OPTS(&opt_objective, &opt_model, &opt_apply) } ) },
-	[KC_SWEEP] = { "sweep", "tabulate cornering against AY, or K and roll against one hardpoint coordinate",
+	[KC_SWEEP] = { "sweep", "tabulate cornering against AY, a load case against AX, or K and roll against one "
+	  "hardpoint coordinate",
 	  "sweep ay tabulates the cornering equilibrium (roll, pitch, heave and the four strut forces) at "
-	  "AY0, AY0+STEP, ... AY1 (m/s^2). sweep front.N3 z 600 750 10 moves one coordinate of a hardpoint "
+	  "AY0, AY0+STEP, ... AY1 (m/s^2). sweep ax does the same for the steady load case at AX0, "
+	  "AX0+STEP, ... AX1 (m/s^2, < 0 braking, > 0 accelerating; pitch > 0 nose down, heave > 0 up), "
+	  "each row as brake, accel or corner AY ax=AX solves it, with their options (bias=, drive=, "
+	  "brakes=, gravity=, model=) and ay= for a constant AY beside it. sweep front.N3 z 600 750 10 moves "
+	  "one coordinate of a hardpoint "
 	  "(named as in set: on an axle both sides, the right mirrored) over FROM..TO (mm) in a copy of the "
 	  "model and tabulates K and the motion ratio of the corners it moves and the roll and pitch of the "
 	  "linear kinestatics (as analyze) at the current AY: ay=AY, else the AY of the last corner, else "

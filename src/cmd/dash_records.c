@@ -45,16 +45,23 @@ static struct rec *geometry_of(const struct vehicle *v)
 	return r;
 }
 
-/* corner's record of v at ay with model (as corner AY model=M solves it) */
-static struct rec *corner_at(const struct vehicle *v, double ay, enum load_model model)
+/* the record of load case lc on v (as corner, brake or accel solves it) */
+static struct rec *load_case_of(const struct vehicle *v, const struct load_case *lc)
 {
 	struct cornering *c = malloc(sizeof *c);
 	struct ks_err err;
 	struct rec *r = NULL;
-	if (c && corn_solve_n(v, ay, model, CORN_MAXITER, c, &err) == KS_OK)
+	if (c && corn_solve_lc(v, lc, CORN_MAXITER, c, &err) == KS_OK)
 		r = rec_cornering(v, c);
 	free(c);
 	return r;
+}
+
+static int same_case(const struct load_case *a, const struct load_case *b)
+{
+	return a->ay == b->ay && a->ax == b->ax && a->model == b->model && a->bias == b->bias &&
+		a->drive_front == b->drive_front && a->brakes[KS_FRONT] == b->brakes[KS_FRONT] &&
+		a->brakes[KS_REAR] == b->brakes[KS_REAR] && a->gravity == b->gravity;
 }
 
 static void forget_baseline(struct dash_records *d)
@@ -85,24 +92,26 @@ void dash_records_free(struct dash_records *d)
 	forget_baseline(d);
 }
 
-/* the baseline's records at ay, made again only when the baseline, ay or
- * the cornering's model (or whether there is one) changed */
+/* the baseline's records at ay (and its solve of the last load case),
+ * made again only when the baseline, ay or the load case (or whether there
+ * is one) changed */
 static void baseline_records(struct session *s, struct dash_records *d, double ay)
 {
-	int cornering = s->cornering != NULL, model = cornering ? (int)s->cornering->model : 0;
+	int cornering = s->cornering != NULL;
 	if (d->bkept && d->bgen == s->baseline_gen && d->bay == ay && d->bcornering == cornering &&
-	    d->bmodel == model)
+	    (!cornering || same_case(&d->blc, &s->cornering->lc)))
 		return;
 	forget_baseline(d);
 	d->bgeo = geometry_of(s->baseline);
 	d->bana = analyze_at(s->baseline, ay);
-	if (cornering)
-		d->bcorn = corner_at(s->baseline, ay, (enum load_model)model);
+	if (cornering) {
+		d->bcorn = load_case_of(s->baseline, &s->cornering->lc);
+		d->blc = s->cornering->lc;
+	}
 	d->bkept = 1;
 	d->bgen = s->baseline_gen;
 	d->bay = ay;
 	d->bcornering = cornering;
-	d->bmodel = model;
 }
 
 void dash_records_update(struct session *s, struct dash_records *d)

@@ -302,10 +302,12 @@ static int clear_of(const struct placed *p, double x, double y)
  * scan (a row of one y) at the share `at` of the height when key changes
  * most across x, else the column at that share of the width (then the
  * lines nearest it, but not those on the frame), clear of the values
- * written already; 0 when there is no such place. */
+ * written already; where it first crosses when no place is clear; 0 when
+ * it crosses none. */
 static int level_point(const struct grid *g, const struct plot_spec *sp, const char *key, double L, double at,
 		const struct placed *done, double *px, double *py)
 {
+	double fx = NAN, fy = NAN;
 	int across = fabs(grid_at(g, g->ny / 2, g->nx - 1, key) - grid_at(g, g->ny / 2, 0, key)) >=
 		fabs(grid_at(g, g->ny - 1, g->nx / 2, key) - grid_at(g, 0, g->nx / 2, key));
 	int nl = across ? g->ny : g->nx, np = across ? g->nx : g->ny, l0 = (int)lround((nl - 1) * at);
@@ -323,9 +325,15 @@ static int level_point(const struct grid *g, const struct plot_spec *sp, const c
 			*py = grid_at(g, y0, x0, sp->y) + t * (grid_at(g, y1, x1, sp->y) - grid_at(g, y0, x0, sp->y));
 			if (clear_of(done, *px, *py))
 				return 1;
+			if (isnan(fx)) {
+				fx = *px;
+				fy = *py;
+			}
 		}
 	}
-	return 0;
+	*px = fx;
+	*py = fy;
+	return !isnan(fx);
 }
 
 /* Contour lines of each series over the grid of x and y: the levels round
@@ -370,8 +378,9 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 	plot_series_range(&xs, rows, &xlo, &xhi);
 	plot_series_range(&ys, rows, &ylo, &yhi);
 	/* a value is about 4 characters wide and 1 high: of a text chart's 70
-	 * columns and 14 rows, or of a file's 700 by 450 pixels */
-	done.dx = (xhi - xlo) * (sp->text_rows > 0 ? 0.08 : 0.05);
+	 * columns and 14 rows, or of a file's 700 by 450 pixels (and a little
+	 * room about it) */
+	done.dx = (xhi - xlo) * (sp->text_rows > 0 ? 0.06 : 0.03);
 	done.dy = (yhi - ylo) * (sp->text_rows > 0 ? 0.1 : 0.04);
 	sb_puts(b, "EOD\nset view map\nset contour base\nunset surface\nset cntrparam linear\n");
 	for (int i = 0; i < ns; i++) {

@@ -557,27 +557,47 @@ static void draw_screws(const struct panel *p)
 	}
 }
 
+/* The last load case: its accelerations, roll, pitch and heave (with
+ * their change since the baseline's own solve of the same load case), the
+ * CG, and the signs of the figures shown. */
 static void draw_cornering(const struct panel *p)
 {
 	const struct rec *r = dash.rec.corn;
+	double ay = r ? num(r, "ay") : 0, ax = r ? num(r, "ax") : 0;
 	char b[4][32], d[32];
 	int y = p->y;
-	put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last %s AY)", ks_commands[KC_CORNER].name);
+	if (!r || ax == 0)
+		put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "cornering (the last %s AY)", ks_commands[KC_CORNER].name);
+	else if (ay != 0)
+		put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "combined (the last %s AY ax=AX)",
+			ks_commands[KC_CORNER].name);
+	else if (ax < 0)
+		put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "braking (the last %s DECEL)", ks_commands[KC_BRAKE].name);
+	else
+		put(y++, p->x, p->w, attr_of(C_HEAD, A_BOLD), "traction (the last %s AX)", ks_commands[KC_ACCEL].name);
 	if (!r) {
 		put(y++, p->x, p->w, 0, "no result yet: %s 3 solves at", ks_commands[KC_CORNER].name);
 		put(y++, p->x, p->w, 0, "AY = 3 m/s^2");
 		y += 4;
 	} else {
-		put(y++, p->x, p->w, 0, "AY %s m/s^2, load model %s", fmt(b[0], num(r, "ay"), 3), str(r, "model"));
-		static const struct { const char *key, *change, *row; int attr; } f[] = {
-			{ "roll_deg", "roll", "roll  %10s deg", A_BOLD }, { "pitch_deg", "pitch", "pitch %10s deg", 0 },
-			{ "heave_mm", "heave", "heave %10s mm ", 0 },
+		/* the figure a case is about in bold: the roll of a cornering, the
+		 * pitch of a braking or traction, both of a combined case */
+		struct { const char *key, *row; int attr; } f[] = {
+			{ "roll_deg", "roll  %10s deg", ay != 0 || ax == 0 ? A_BOLD : 0 },
+			{ "pitch_deg", "pitch %10s deg", ax != 0 ? A_BOLD : 0 },
+			{ "heave_mm", "heave %10s mm ", 0 },
 		};
+		if (ax == 0)
+			put(y++, p->x, p->w, 0, "AY %s m/s^2, load model %s", fmt(b[0], ay, 3), str(r, "model"));
+		else if (ay == 0)
+			put(y++, p->x, p->w, 0, "AX %s m/s^2, load model %s", fmt(b[0], ax, 3), str(r, "model"));
+		else
+			put(y++, p->x, p->w, 0, "AY %s AX %s m/s^2, %s", fmt(b[0], ay, 3), fmt(b[1], ax, 3), str(r, "model"));
 		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
 			char row[64], tail[40] = "";
 			snprintf(row, sizeof row, f[i].row, fmt(b[1], num(r, f[i].key), 4));
 			if (dash.rec.cmp)
-				snprintf(tail, sizeof tail, " %s", delta(d, result_change(f[i].change), 4));
+				snprintf(tail, sizeof tail, " %s", delta(d, num(r, f[i].key) - num(dash.rec.bcorn, f[i].key), 4));
 			put_delta(y++, p, f[i].attr, row, tail);
 		}
 		put(y++, p->x, p->w, 0, "CG %s %s %s mm", fmt(b[0], num(r, "cg.0"), 2), fmt(b[1], num(r, "cg.1"), 2),
@@ -586,10 +606,16 @@ static void draw_cornering(const struct panel *p)
 			"%s after %lld iterations", boolean(r, "converged") ? "converged" : "NOT converged",
 			child(r, "iterations") ? child(r, "iterations")->ival : 0LL);
 	}
-	/* the sign conventions, under the figures they are about */
+	/* the sign conventions, under the figures they are about (AX's with a
+	 * longitudinal case) */
 	put(y++, p->x, p->w, A_DIM, "AY>0 left turn; roll>0 left side up;");
-	put(y++, p->x, p->w, A_DIM, "pitch>0 nose down; strut forces are");
-	put(y++, p->x, p->w, A_DIM, "changes from static, compression>0");
+	if (ax == 0) {
+		put(y++, p->x, p->w, A_DIM, "pitch>0 nose down; strut forces are");
+		put(y++, p->x, p->w, A_DIM, "changes from static, compression>0");
+	} else {
+		put(y++, p->x, p->w, A_DIM, "AX>0 accelerating; pitch>0 nose down;");
+		put(y++, p->x, p->w, A_DIM, "struts: force change, compression>0");
+	}
 }
 
 /* a number of a record at a path built from parts, or NAN */

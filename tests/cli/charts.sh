@@ -4,7 +4,10 @@
 expect_exit 0 $KS -v $V -e 'export gradient 0 7 build/tests/out/charts_gradient.csv' -e 'export geometry build/tests/out/charts_geometry.csv'
 # the K&C sheets of wheel travel and steering
 expect_exit 0 $KS -v $V -e 'export travel front -80 80 2 build/tests/out/charts_travel.csv' -e 'export steer -60 60 2 build/tests/out/charts_steer.csv'
-for c in gradient geometry travel steer; do
+# the load cases' charts: pitch, heave and roll against AX at AY 3, the g-g chart
+expect_exit 0 $KS -v $V -e 'export pitch -6 4 0.5 model=linkage ay=3 build/tests/out/charts_pitch.csv' \
+  -e 'export gg 5 5 0.5 model=linkage build/tests/out/charts_gg.csv'
+for c in gradient geometry travel steer pitch gg; do
   [ -f man/figures/$c.png ] || fail "no man/figures/$c.png"
   cmp -s man/figures/$c.csv build/tests/out/charts_$c.csv || fail "man/figures/$c.png is stale: run make charts"
 done

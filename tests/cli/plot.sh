@@ -40,19 +40,7 @@ local D = os.getenv("D")
 local r = {}
 for l in io.lines(D .. "/plot.jsonl") do r[#r + 1] = json.decode(l) end
 assert(#r == 19, "19 JSON lines, got " .. #r)
-local function csv(name)
-  local rows, head = {}, nil
-  for l in io.lines(D .. "/" .. name) do
-    local f = {}
-    for v in (l .. ","):gmatch("([^,]*),") do f[#f + 1] = v end
-    if not head then head = f else
-      local row = {}
-      for i, k in ipairs(head) do row[k] = tonumber(f[i]) or f[i]:gsub('^"(.*)"$', "%1") end
-      rows[#rows + 1] = row
-    end
-  end
-  return rows, head
-end
+local function csv(name) return dofile("tests/rows.lua").csv(D .. "/" .. name) end
 local function near(a, b, t, what) assert(type(a) == "number" and math.abs(a - b) <= t,
   string.format("%s = %s, want %.10g", what, tostring(a), b)) end
 local c = r[1]

@@ -86,13 +86,7 @@ wait_for 'moved dX +dY +dZ *$' "the hardpoints' dX dY dZ columns at 80 columns"
 wait_for '^ N1 +strut_lower +1340\.000 +660\.000 +205\.000 +0 +\+10\.0 +0 *$' "FL N1 moved 0 +10 0"
 wait_for '^ N3 +strut_upper +1401\.500 +420\.000 +700\.000 +0 +0 +\+28\.0 *$' "FL N3 moved 0 0 +28"
 # the page with the geometry: its rows whole, with their Δ
-pages=$(awk '/^page / { print $3 }' "$tmp/layout")
-p=1
-while [ "$p" -lt "$pages" ] && ! screen | grep -q 'roll centre front'; do
-  keys F2
-  p=$((p + 1))
-  wait_in "cat $tmp/layout" "^page $p $pages\$" "page $p after F2"
-done
+to_page 'roll centre front'
 wait_for '^ roll centre front +62\.37 mm +\+12\.21 *$' "the roll centre row whole at 80 columns"
 keys 'quit!' Enter
 ended base 0
