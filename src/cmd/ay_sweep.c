@@ -2,6 +2,7 @@
  * sweep ay, sweep ax and of the load-case charts, and the current AY of
  * the commands that take one (see ay_sweep.h). */
 #include "ay_sweep.h"
+#include "link_forces.h"
 #include "parallel.h"
 #include "sweep_harness.h"
 #include "range.h"
@@ -93,6 +94,7 @@ struct lc_step {
 	struct corn_state final;
 	int converged, iterations;
 	struct roll_report rr;   /* LCS_LOADS */
+	struct lf_case lf;       /* LCS_LINKS */
 };
 
 struct lc_rows {
@@ -116,6 +118,8 @@ static void lc_step(void *ctx, int i, int worker, struct cornering *c)
 	o->iterations = c->iterations;
 	if ((A->w->columns & LCS_LOADS) && c->converged)
 		o->st = rrep_cornering(A->v, c, &o->rr, &o->err);
+	if ((A->w->columns & LCS_LINKS) && c->converged && (o->st = lf_load_case(A->v, c, A->w->corner, &o->lf, &o->err)))
+		ks_err_prefix(&o->err, "%s", ks_corner_label(A->w->corner));
 }
 
 static const char *const stiffness_key[KS_NAXLES] = { "k_front_Nm_per_deg", "k_rear_Nm_per_deg" };
@@ -172,6 +176,19 @@ static void lc_row(const struct lc_rows *A, int i, struct rec *rows)
 		chart_num(row, "heave_mm", f->heave, "mm", "heave");
 	for (int k = 0; (col & LCS_FORCES) && k < KS_NCORNERS; k++)
 		chart_num(row, force_key[k], f->force[k], "N", force_label[k]);
+	if (col & LCS_LINKS) {
+		const struct lf_corner *lf = &A->out[i].lf.f;
+		const struct susp_layout *L = susp_layout(A->v->corner[A->w->corner].kind);
+		char link[48], key[64];
+		for (int k = 0; k < lf->nlinks; k++) {
+			if (!lf->two_force[k])
+				continue;
+			snprintf(link, sizeof link, "%s-%s", L->pt[lf->link[k][0]], L->pt[lf->link[k][1]]);
+			snprintf(key, sizeof key, "%s_N", link);
+			chart_num(row, key, lf->force[k], "N", link);
+		}
+		chart_num(row, "spring_N", lf->spring, "N", "spring");
+	}
 }
 
 enum ks_status lc_sweep_rows(struct session *s, const struct lc_sweep *w, int *stopped, struct rec *rows,

@@ -1,6 +1,7 @@
 /* ay_sweep.h - steady load cases against the accelerations: the rows of
  * sweep ay and sweep ax and of the load-case charts (plot gradient, loads,
- * ax, gg), on every core; and the current AY of the commands that take one. */
+ * pitch, gg, forces), on every core; and the current AY of the commands
+ * that take one. */
 #ifndef KS_AY_SWEEP_H
 #define KS_AY_SWEEP_H
 
@@ -33,6 +34,11 @@ enum {
 	 * AY = 0, the design position's), its lateral load transfer and
 	 * whether a wheel lifts off (roll_report.h) */
 	LCS_LOADS = 64,
+	/* the forces in the links of one corner (N, tension +: each link by its
+	 * points, carrier point first, "N4-N51_N"; an arm that carries the
+	 * spring has none) and in its spring ("spring_N", compression +), in
+	 * the equilibrium (link_forces.h: lf_load_case) */
+	LCS_LINKS = 128,
 };
 
 /* A sweep of a steady load case (cornering.h struct load_case) over a
@@ -41,6 +47,7 @@ struct lc_sweep {
 	struct load_case lc; /* every step's load case, but for its AX and AY */
 	struct acc_range ax, ay;
 	int columns;         /* LCS_...; LCS_AX and LCS_AY also say how a step is named */
+	int corner;          /* LCS_LINKS: whose links */
 	int nthreads;        /* threads to solve on; 0: the processors online */
 };
 

@@ -448,6 +448,56 @@ static enum ks_status chart_gg(struct session *s, const struct cmd_args *a, stru
 	return KS_OK;
 }
 
+/* plot forces CORNER ay|ax FROM TO [STEP]: the forces in one corner's links
+ * and spring against AY or AX, the other acceleration constant */
+static enum ks_status chart_forces(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
+{
+	int i = args_get(a, A_CORNER)->index, along_ax = args_index(a, A_ALONG, ALONG_AY) == ALONG_AX;
+	int other_id = along_ax ? A_AY : A_AX;
+	double a0 = args_num(a, A_FROM, 0), a1 = args_num(a, A_TO, 0), step = args_num(a, A_STEP, LCS_STEP);
+	double other = args_num(a, other_id, 0);
+	char title[240], what[160], at[48] = "", lab[64];
+	struct lc_sweep w;
+	struct rec *rows;
+	enum ks_status st;
+	gram_label(a->cmd, a->form, lab, sizeof lab);
+	if (args_has(a, along_ax ? A_AX : A_AY))
+		return ks_fail(err, KS_EINPUT, "%s: %s= is the acceleration swept (FROM .. TO); %s= sets the other one",
+			lab, gram_opt_key(a->form, along_ax ? A_AX : A_AY), gram_opt_key(a->form, other_id));
+	if (a1 < a0 && step > 0)
+		step = -step;
+	if (other != 0)
+		snprintf(at, sizeof at, " at %s = %g m/s^2", along_ax ? "AY" : "AX", other);
+	/* (the signs in the title: a note would widen the key to one column) */
+	snprintf(what, sizeof what, "Forces in the links (tension > 0) and the spring (compression > 0) of %s "
+		"against %s acceleration%s", ks_corner_names[i], along_ax ? "longitudinal" : "lateral", at);
+	chart_load_case(s, a, 0.0, &w, what, title, sizeof title);
+	ch->rec = chart_record(ks_chart_names[CH_FORCES], title, ks_along_names[along_ax ? ALONG_AX : ALONG_AY],
+		along_ax ? "longitudinal acceleration AX (m/s^2, < 0 braking)" :
+		"lateral acceleration AY (m/s^2, > 0 a left turn)");
+	rec_label(rec_str(ch->rec, "corner", ks_corner_names[i]), "corner");
+	rec_label(rec_num(ch->rec, ks_along_names[along_ax ? ALONG_AY : ALONG_AX], other, "m/s^2"),
+		along_ax ? "lateral acceleration AY" : "longitudinal acceleration AX");
+	chart_load_rec(ch, &w);
+	if (w.lc.model == LOAD_PAPER && (!along_ax || other != 0))
+		rec_label(rec_str(ch->rec, "note", "the whole tyre force acts on the carrier here (what the parts carry), "
+			"also where the load model puts the side forces on the body"), "note");
+	w.ax = along_ax ? (struct acc_range){ a0, a1, step } : (struct acc_range){ other, other, 1 };
+	w.ay = along_ax ? (struct acc_range){ other, other, 1 } : (struct acc_range){ a0, a1, step };
+	w.columns = (along_ax ? LCS_AX : LCS_AY) | LCS_LINKS;
+	w.corner = i;
+	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
+	if ((st = lc_sweep_rows(s, &w, NULL, rows, err)) && !chart_kept(ch, rows, st, a, err))
+		return st;
+	spec_2d(ch->rec, &ch->spec);
+	/* every force on one axis, so that their sizes compare */
+	for (int k = 0; k < ch->spec.nseries; k++)
+		ch->spec.series[k].y2 = 0;
+	snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "force (N)");
+	ch->spec.key_below = 1;
+	return KS_OK;
+}
+
 /* ---- geometry ------------------------------------------------------------- */
 
 /* a row of the geometry: a point, or one end of a segment (the segment
@@ -839,6 +889,7 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 	case CH_MC: return chart_mc(s, a, ch, err);
 	case CH_PITCH: return chart_pitch(s, a, ch, err);
 	case CH_GG: return chart_gg(s, a, ch, err);
+	case CH_FORCES: return chart_forces(s, a, ch, err);
 	default: return chart_history(s, a, (enum chart_kind)a->form->id, ch, err);
 	}
 }

@@ -184,7 +184,15 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	  .opts = OPTS(LC_OPTS, __VA_ARGS__), \
 	  .help = "the g-g chart: contour lines of roll (> 0 right-hand about +X: a left turn rolls the body to " \
 		  "the right) and of pitch (> 0 nose down) over the grid of AY -AYMAX .. AYMAX (across) and AX " \
-		  "-AXMAX .. AXMAX (up: accelerating; STEP 0.5 m/s^2 by default)" }
+		  "-AXMAX .. AXMAX (up: accelerating; STEP 0.5 m/s^2 by default)" }, \
+	{ CHART(CH_FORCES), \
+	  .pos = CHART_POS(WORDS(A_CORNER, "CORNER", ks_corner_names, 0), WORDS(A_ALONG, "ACCELERATION", ks_along_names, 0), \
+		ACC(A_FROM, "FROM", 0), ACC(A_TO, "TO", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos), \
+	  .opts = OPTS(LC_OPTS, &opt_lc_ay, &opt_ax, __VA_ARGS__), \
+	  .help = "the force in each link of CORNER (tension > 0; each by its points, carrier point first) " \
+		  "and in its spring (compression > 0), as forces gives them, in the equilibrium at AY (ay) or AX " \
+		  "(ax) from FROM to TO (m/s^2; STEP 0.5 m/s^2 by default), with ax= or ay= for the other one " \
+		  "constant" }
 
 /* plot gg's half-widths of the grid, m/s^2 */
 #define GG_MAX(id, name) { name, G_NUMBER, NULL, 0, 0, 100, "m/s^2", 0, NULL, id }

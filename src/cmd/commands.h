@@ -96,6 +96,7 @@ enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP
 	CH_TRAVEL, CH_STEER, /* the columns of travel and of steer curve */
 	CH_MC, /* the histogram of the last mc */
 	CH_PITCH, CH_GG, /* pitch and heave against AX; roll and pitch over the g-g grid of AX and AY */
+	CH_FORCES, /* the forces in one corner's links and spring against AY or AX */
 	CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
@@ -150,6 +151,9 @@ enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
 enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_NTOPICS };
 /* plot geometry view=3d|front|side|top (plot.h's enum plot_view order) */
 extern const char *const ks_plot_views[4];
+/* plot forces CORNER ay|ax: the acceleration swept */
+enum { ALONG_AY, ALONG_AX, ALONG_N };
+extern const char *const ks_along_names[ALONG_N];
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 

@@ -5,7 +5,7 @@
 const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result",
 	"iterations" };
 const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep",
-	"loads", "travel", "steer", "mc", "pitch", "gg" };
+	"loads", "travel", "steer", "mc", "pitch", "gg", "forces" };
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
 const char *const ks_spring_settings[SPRING_NSETTINGS] = { "off", "on" };
@@ -31,3 +31,4 @@ const struct gspec ks_doe_factor[4] = {
 };
 /* where plot geometry looks from (view=) */
 const char *const ks_plot_views[4] = { "3d", "front", "side", "top" };
+const char *const ks_along_names[ALONG_N] = { "ay", "ax" };

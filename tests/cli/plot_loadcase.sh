@@ -1,6 +1,9 @@
 # The load cases' charts: plot pitch AX0 AX1 [STEP] (pitch and heave
-# against AX, the roll too with ay=) and plot gg AXMAX AYMAX [STEP] (the
-# contour lines of roll and pitch over the g-g grid).  Their data (export,
+# against AX, the roll too with ay=), plot gg AXMAX AYMAX [STEP] (the
+# contour lines of roll and pitch over the g-g grid) and plot forces CORNER
+# ay|ax FROM TO [STEP] (a corner's link and spring forces against AY or AX,
+# each row the forces record after the single solve, the spring the load
+# case's own).  Their data (export,
 # the plot record) hold the single solves' figures (the paper's vehicle,
 # lateral forces through the links, bias 0.6: brake 5 pitch 1.0730 deg,
 # heave -6.471 mm; accel 3 -0.6681 deg, +7.202 mm; corner 3 ax=-4 roll
@@ -52,11 +55,11 @@ end
 near(pc[1].pitch_deg, 1.0730, 6e-5, "brake 5 pitch"); near(pc[1].heave_mm, -6.471, 6e-4, "brake 5 heave")
 near(pc[9].pitch_deg, -0.6681, 6e-5, "accel 3 pitch"); near(pc[9].heave_mm, 7.202, 6e-4, "accel 3 heave")
 assert(p.rows[1].roll_deg == nil, "no roll column without ay=")
--- the pitch gradients: least squares of pitch against AX/g (g = 9.81) of the single solves, AX <= 0 and AX >= 0
+-- the pitch gradients: least squares of pitch against AX/g (g = 9.80665) of the single solves, AX <= 0 and AX >= 0
 local function lsq(from, to)
   local n, sx, sy, sxx, sxy = 0, 0, 0, 0, 0
   for i = from, to do
-    local x, y = s[i].ax / 9.81, s[i].pitch_deg
+    local x, y = s[i].ax / 9.80665, s[i].pitch_deg
     n, sx, sy, sxx, sxy = n + 1, sx + x, sy + y, sxx + x * x, sxy + x * y
   end
   return (n * sxy - sx * sy) / (n * sxx - sx * sx)
@@ -112,6 +115,65 @@ assert(d.load.brakes.front == "inboard" and d.load.brake_bias == 0.7 and #d.rows
 near(d.rows[5].pitch_deg, s[15].pitch_deg, 1e-9, "brake 2 inboard bias 0.7")
 assert(d.pitch_gradient_traction == nil, "no traction gradient from AX 0 alone")
 LUA
+# plot forces CORNER ay|ax FROM TO [STEP]: each row the forces of the single
+# solve (forces after corner, brake, accel), the spring the load case's own
+expect_exit 0 $KS -v $V --json -e "export forces FL ay 0 5 1 model=linkage $T/fl.csv" \
+  -e "export forces RL ax -5 3 2 model=linkage $T/rl.csv" -e "export forces FR ax -4 -4 1 ay=3 model=linkage $T/fr.csv" \
+  -e 'plot forces RL ax -5 3 2 model=linkage to terminal size 80x24' -e "plot forces FL ay 0 3 to $T/forces.png" \
+  -e 'plot forces RR ay -3 3 3 ax=-2 model=linkage to terminal'
+out > $T/forces.jsonl
+set -- -v $V --json
+for ay in 0 1 2 3 4 5; do set -- "$@" -e "corner $ay model=linkage" -e forces; done
+for c in 'brake 5' 'brake 3' 'brake 1' 'accel 1' 'accel 3' 'corner 3 ax=-4' 'corner -3 ax=-2' 'corner 3 ax=-2'; do
+  set -- "$@" -e "$c model=linkage" -e forces
+done
+expect_exit 0 $KS "$@"
+out > $T/forces_single.jsonl
+T=$T ks_lua <<'LUA' || fail "plot forces' data are not the single solves' forces"
+local t, T = dofile("tests/rows.lua"), os.getenv("T")
+local r, s, near = t.lines(T .. "/forces.jsonl"), t.lines(T .. "/forces_single.jsonl"), t.near
+assert(#r == 6 and #s == 28, "JSON lines: " .. #r .. " and " .. #s)
+-- row's links and spring against the forces record of corner c (and the load case's own spring)
+local function same(row, case, f, c, what)
+  local o = f.corners[c]
+  local n = 0
+  for link, v in pairs(o.links) do
+    near(row[link .. "_N"], v.force_N, 1e-8 * math.max(1, math.abs(v.force_N)), what .. " " .. link); n = n + 1
+  end
+  for k in pairs(row) do assert(k == "ay" or k == "ax" or k == "spring_N" or o.links[k:gsub("_N$", "")], what .. ": column " .. k) end
+  near(row.spring_N, o.spring.force_N, 1e-8 * math.max(1, math.abs(o.spring.force_N)), what .. " spring")
+  near(row.spring_N, case.springs[c].force_N, 1e-6, what .. " spring = the load case's")
+  return n
+end
+local fl, head = t.csv(T .. "/fl.csv")
+assert(table.concat(head, ",") == "ay,N4-N51_N,N4-N52_N,N8-N91_N,N8-N92_N,N6-N7_N,spring_N", "fl.csv " .. table.concat(head, ","))
+assert(#fl == 6, "six AY")
+for i = 1, 6 do
+  assert(fl[i].ay == i - 1, "AY of row " .. i)
+  assert(same(fl[i], s[2 * i - 1], s[2 * i], "FL", "FL at AY " .. i - 1) == 5, "five links")
+end
+local rl, rhead = t.csv(T .. "/rl.csv")
+assert(table.concat(rhead, ",") == "ax,N4-N5_N,N6-N7_N,N8-N9_N,N10-N11_N,N12-N13_N,spring_N", "rl.csv " .. table.concat(rhead, ","))
+for i = 1, 5 do
+  assert(rl[i].ax == 2 * i - 7, "AX of row " .. i)
+  same(rl[i], s[11 + 2 * i], s[12 + 2 * i], "RL", "RL at AX " .. rl[i].ax)
+end
+near(rl[1].spring_N, -464.78, 6e-3, "brake 5: the RL spring")
+local fr = t.csv(T .. "/fr.csv")
+assert(#fr == 1 and fr[1].ax == -4, "FR at AX -4, AY 3")
+same(fr[1], s[23], s[24], "FR", "FR at corner 3 ax=-4")
+near(fr[1].spring_N, 1608.89, 6e-3, "corner 3 ax=-4: the FR spring")
+-- the plot records: where, what, and the signs in the title
+local tx, png, rr = r[4], r[5], r[6]
+assert(tx.chart == "forces" and tx.corner == "RL" and tx.x == "ax" and tx.ay == 0 and tx.size[1] == 80, "plot forces RL ax")
+assert(tx.title:find("links (tension > 0) and the spring (compression > 0) of RL", 1, true), "the signs in the title: " .. tx.title)
+for _, k in ipairs({ "N4-N5 (N)", "N12-N13 (N)", "spring (N)", "(tension > 0)" }) do
+  assert(tx.text:find(k, 1, true), "plot forces' text chart has no '" .. k .. "':\n" .. tx.text)
+end
+assert(png.output == T .. "/forces.png" and png.model == "paper" and png.note:find("whole tyre force", 1, true), "model=paper's note")
+assert(rr.x == "ay" and rr.ax == -2 and #rr.rows == 3, "plot forces RR ay at AX -2")
+same(rr.rows[1], s[25], s[26], "RR", "RR at corner -3 ax=-2"); same(rr.rows[3], s[27], s[28], "RR", "RR at corner 3 ax=-2")
+LUA
 # bad input: said, exit 1, nothing drawn
 bad() { re=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$re"; }
 bad '^kinestat: plot gg: AXMAX and AYMAX must be > 0' -e 'plot gg 0 5'
@@ -121,5 +183,9 @@ bad '^kinestat: plot gg: STEP must be > 0' -e 'plot gg 5 5 -1'
 bad '^kinestat: plot gg: 201 AX by 201 AY is 40401 steps; at most 10001' -e 'plot gg 5 5 0.05'
 bad "^kinestat: plot pitch: bias must be from 0 to 1, not '2'" -e 'plot pitch -5 0 bias=2'
 bad '^kinestat: export pitch: STEP must not be zero' -e "export pitch -5 0 0 $T/x.csv"
+bad '^kinestat: plot forces: ay= is the acceleration swept \(FROM \.\. TO\); ax= sets the other one' -e 'plot forces FL ay 0 3 ay=1'
+bad '^kinestat: export forces: ax= is the acceleration swept \(FROM \.\. TO\); ay= sets the other one' -e "export forces FL ax 0 3 ax=1 $T/x.csv"
+bad "^kinestat: plot forces: unknown corner 'front' \(accepted: FL, FR, RL, RR\)" -e 'plot forces front ay 0 3'
+bad "^kinestat: plot forces: unknown acceleration 'az' \(accepted: ay, ax\)" -e 'plot forces FL az 0 3'
 [ -e $T/x.csv ] && fail "a failed export wrote its file"
 finish
