@@ -213,7 +213,8 @@ enum ks_status lc_sweep_rows(struct session *s, const struct lc_sweep *w, int *s
 	for (int i = 0; i < done && !st; i++) {
 		const struct lc_step *o = &A.out[i];
 		upto = i;
-		lc_sweep_where(w, i, where, sizeof where);
+		if (o->st || !o->converged)
+			lc_sweep_where(w, i, where, sizeof where);
 		if ((st = o->st)) {
 			*err = o->err;
 			ks_err_prefix(err, "at %s", where);

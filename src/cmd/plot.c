@@ -351,24 +351,24 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 	const struct rec *prev = NULL;
 	struct grid g = { NULL, 0, 0 };
 	struct placed done = { .n = 0 };
-	if (ns > (int)(sizeof colour / sizeof colour[0]))
+	if (ns > (int)(sizeof colour / sizeof colour[0])) /* (at most as many series as colours) */
 		ns = (int)(sizeof colour / sizeof colour[0]);
 	sb_puts(b, "$data << EOD\n");
 	for (const struct rec *r = rows->first; r; prev = r, r = r->next) {
 		const struct rec *y0 = prev ? member(prev, sp->y) : NULL, *y1 = member(r, sp->y);
 		if (y0 && y1 && y0->num != y1->num)
 			sb_putc(b, '\n'); /* a new scan of the grid */
-		else if (!g.ny)
-			g.nx++;
 		for (const struct rec *v = r->first; v; v = v->next) {
 			if (v != r->first)
 				sb_putc(b, ' ');
 			value(b, v);
 		}
 		sb_putc(b, '\n');
-		if (y0 && y1 && y0->num != y1->num)
-			g.ny = 1;
 	}
+	/* the grid: the rows of the first scan, and as many scans as they fill */
+	for (const struct rec *r = rows->first; r && member(r, sp->y) && member(r, sp->y)->num ==
+	     member(rows->first, sp->y)->num; r = r->next)
+		g.nx++;
 	g.ny = g.nx > 0 ? rows->n / g.nx : 0;
 	if (g.nx >= 2 && g.ny >= 2 && g.nx * g.ny == rows->n && (g.row = malloc((size_t)rows->n * sizeof *g.row))) {
 		int i = 0;
