@@ -87,7 +87,7 @@ struct gopt {
 
 #define G_MAXPOS 7
 #define G_MAXOPTS 12
-#define G_MAXFORMS 12
+#define G_MAXFORMS 16
 
 struct cmd_args;
 struct rec;
