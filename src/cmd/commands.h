@@ -125,6 +125,10 @@ enum travel_quantity {
 	TQ_MOTION_RATIO, TQ_K, TQ_ROLL_CENTRE, TQ_RC_LATERAL, TQ_TRACK_CHANGE, TQ_OTHER_TRAVEL, TQ_OTHER_CAMBER,
 	TQ_OTHER_TOE, TQ_BODY_ROLL,
 	TQ_RC_BODY, /* the roll centre's height in the body frame (TQ_ROLL_CENTRE's is the ground's) */
+	/* the K&C sheet's: the lead wheel's side-view slopes, roll camber, roll
+	 * steer and wheelbase change, the axle's anti-features */
+	TQ_SV_SLOPE_P, TQ_SV_SLOPE_W, TQ_ROLL_CAMBER, TQ_ROLL_STEER, TQ_WHEELBASE_CHANGE, TQ_ANTI_BRAKING,
+	TQ_ANTI_TRACTION,
 	TQ_N
 };
 extern const char *const ks_travel_quantities[TQ_N];
@@ -145,10 +149,10 @@ enum { MC_RUN, MC_SUMMARY };
 /* doe's factor words: POINT.AXIS FROM TO [STEP], as the grammar parses them */
 extern const struct gspec ks_doe_factor[4];
 /* the forms of show and help; explain analyze|corner|opt (its
- * leads the names of those commands) */
+ * leads the names of those commands) and explain anti */
 enum { SHOW_TOPIC_FORM, SHOW_SCREW_FORM };
 enum { HELP_COMMAND_FORM, HELP_TERMS_FORM };
-enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_NTOPICS };
+enum { EXPLAIN_ANALYZE, EXPLAIN_CORNER, EXPLAIN_OPT, EXPLAIN_ANTI, EXPLAIN_NTOPICS };
 /* plot geometry view=3d|front|side|top (plot.h's enum plot_view order) */
 extern const char *const ks_plot_views[4];
 /* plot forces CORNER ay|ax: the acceleration swept */
