@@ -666,6 +666,14 @@ static void draw_geometry(const struct panel *p)
 	snprintf(label, sizeof label, "%s %s", ks_axle_of(c) == KS_FRONT ? "anti-dive" : "anti-lift", axle);
 	put_figure(y++, p, label, num_at(dash.rec.geo, "axles", axle, "anti_braking_pct"),
 		num_at(dash.rec.bgeo, "axles", axle, "anti_braking_pct"), "%", 2);
+	/* and in traction: anti-lift at the front, anti-squat at the rear (none
+	 * on an axle that is not driven) */
+	snprintf(label, sizeof label, "%s %s", ks_axle_of(c) == KS_FRONT ? "anti-lift" : "anti-squat", axle);
+	if (isfinite(num_at(dash.rec.geo, "axles", axle, "anti_traction_pct")))
+		put_figure(y++, p, label, num_at(dash.rec.geo, "axles", axle, "anti_traction_pct"),
+			num_at(dash.rec.bgeo, "axles", axle, "anti_traction_pct"), "%", 2);
+	else
+		put(y++, p->x, p->w, 0, "%-17s %s", label, "not driven");
 }
 
 /* the roll-stiffness records: the roll stiffness of each axle (analyze AY)
@@ -775,7 +783,7 @@ static void layout(void)
 		tui_layout_add(&panels, P_SCREWS, 5, NARROW_W, 0, 0);
 	tui_layout_add(&panels, P_RESULT, 10, NARROW_W, 0, 0);
 	if (have_geometry())
-		tui_layout_add(&panels, P_GEOM, 8, NARROW_W, 0, 0);
+		tui_layout_add(&panels, P_GEOM, 9, NARROW_W, 0, 0);
 	if (have_axles() || have_wheel_loads())
 		tui_layout_add(&panels, P_LOADS, loads_rows(), NARROW_W, 0, 0);
 	if (nwarnings())

@@ -6,7 +6,8 @@
 # -0.6681 deg, +7.202 mm; corner 3 ax=-4 roll 2.6395, pitch 0.8839 deg)
 # and the sign of AX; with a baseline pinned, each figure's change since
 # the baseline's own solve of the same load case (the batch's, computed
-# here); at 120x40, 200x60 and 80x24 (one F2 away).
+# here); at 120x40, 200x60 and 80x24 (one F2 away).  The geometry panel's
+# anti-features of the selected axle, in braking and in traction.
 # Every wait polls the screen in a bounded loop: nothing depends on timing.
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
@@ -80,4 +81,46 @@ wait_for "pitch +$(literal "$pitch") deg $(literal "$dpitch")( |\$)" "the pitch 
 wait_for 'AX>0 accelerating; pitch>0 nose down;' "the signs at 80x24"
 keys 'quit!' Enter
 ended lc 0
+
+# ---- the geometry panel: the selected axle's anti-features ---------------------
+# in braking and in traction (the paper's vehicle: anti-dive 9.714 %, rear
+# anti-lift 47.779 %, rear anti-squat 66.544 %, the front not driven; with
+# drive all, 30 % front: front anti-lift 100 tan(theta_W) L/h 0.3 = 100 x
+# 0.00290 x 3 x 0.3 = 0.261 %), and their change since a baseline (the
+# batch's geometry before and after the move, computed here)
+awk '{ print } /^  mass = 1000,/ { print "  drive = \"all\", drive_front = 0.3," }' vehicles/zhou2020.lua > "$tmp/awd.lua"
+"$KS" -v vehicles/zhou2020.lua --json -e geometry -e 'set rear.N13 dz=+20' -e geometry > "$tmp/anti.jsonl" || fail "the batch's geometry"
+T=$tmp ks_lua <<'LUA' > "$tmp/anti" || fail "the batch's anti-features"
+local t = dofile("tests/rows.lua")
+local r = t.lines(os.getenv("T") .. "/anti.jsonl")
+local a, b = r[1].axles.rear, r[3].axles.rear
+local function d(x) return string.format("%s%.2f", x > 0 and "+" or "", x) end
+print(string.format("%.2f %s %.2f %s", b.anti_braking_pct, d(b.anti_braking_pct - a.anti_braking_pct),
+  b.anti_traction_pct, d(b.anti_traction_pct - a.anti_traction_pct)))
+LUA
+read lift dlift squat dsquat < "$tmp/anti"
+start anti KINESTAT_LAYOUT="$tmp/layout"
+T resize-window -t ks -x 200 -y 60
+wait_for '\| 200x60 \|' "the status bar at 200x60"
+wait_for 'anti-dive front +9\.71 %' "the front's anti-dive 9.71 %"
+wait_for 'anti-lift front +not driven' "the front not driven"
+keys 'select RL' Enter
+wait_for 'wheel RL \(geometry\)' "RL selected"
+wait_for 'anti-lift rear +47\.78 %' "the rear's anti-lift in braking 47.78 %"
+wait_for 'anti-squat rear +66\.54 %' "the rear's anti-squat 66.54 %"
+keys 'baseline' Enter
+wait_for 'baseline pinned \|' "the baseline"
+keys 'set rear.N13 dz=+20' Enter
+wait_for 'changed: set rear\.N13 dz=\+20' "the move"
+wait_for "anti-lift rear +$(literal "$lift") % +$(literal "$dlift")( |\$)" "the anti-lift $lift and its change $dlift"
+wait_for "anti-squat rear +$(literal "$squat") % +$(literal "$dsquat")( |\$)" "the anti-squat $squat and its change $dsquat"
+keys 'quit!' Enter
+ended anti 0
+start awd
+wait_for 'kinestat> *$' "the prompt"
+keys "load $tmp/awd.lua" Enter
+wait_for '^changed: load ' "the all-wheel-drive vehicle"
+wait_for 'anti-lift front +0\.26 %' "the front's anti-lift 0.26 % with 30 % of the drive"
+keys 'quit!' Enter
+ended awd 0
 finish

@@ -216,7 +216,7 @@ wait_for '^done: corner 3\.0' "the corner"
 awk '/^```text$/ && !n { n = 1; on = 1; next } on && /^```$/ { exit } on' man/guide/workbench.md > "$tmp/readme.want"
 # the dashboard's own rows to the letter (panels, rule, message, status, command
 # line); of the output panel (the table renderer's text) its first lines
-mine() { awk -v n="$(wc -l < "$1")" 'NR <= 24 || NR > n - 3'; }
+mine() { awk -v n="$(wc -l < "$1")" 'NR <= 26 || NR > n - 3'; }
 mine "$tmp/readme.want" < "$tmp/readme.want" > "$tmp/readme.want.mine"
 # (polled, as every wait here: a busy machine may show the screen mid-redraw)
 i=0
