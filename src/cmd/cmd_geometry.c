@@ -203,7 +203,8 @@ static void geometry_notes(struct rec *r, const struct vehicle *v, const struct 
 				"held (Adams/Car's instant-axis steer axis); the carrier also slides along it (kingpin "
 				"pitch)", L->title, L->pt[ch->b], L->pt[ch->a], L->pt[ch->b]);
 		} else if (gc->kingpin == GEO_KINGPIN_NONE) {
-			snprintf(kp[i], sizeof kp[i], "no ball joints and no tie rod: no kingpin (its figures are null)");
+			snprintf(kp[i], sizeof kp[i], "not steered: a %s has no tie rod and no kingpin, so caster, KPI, scrub "
+				"radius, trail and the kingpin offset are null", L->title);
 		}
 	}
 	for (int j = 0; j < n; j++) {
@@ -476,8 +477,14 @@ static int travel_emit(void *ctx, const struct travel_row *row)
 	struct rows_ctx *c = ctx;
 	struct rec *o = rec_obj(c->rows, NULL);
 	chart_num(o, "travel_mm", row->travel, "mm", "wheel travel");
-	for (int k = 0; k < c->nq; k++)
-		column_num(o, &travel_cols[c->q[k]], travel_value(c->q[k], row, c->side));
+	for (int k = 0; k < c->nq; k++) {
+		const struct column *col = &travel_cols[c->q[k]];
+		/* a corner that is not steered has no kingpin: its figures are null */
+		if (row->c[c->side].kingpin == GEO_KINGPIN_NONE && c->q[k] >= TQ_CASTER && c->q[k] <= TQ_KINGPIN_OFFSET)
+			rec_label(rec_null(o, col->key), col->label);
+		else
+			column_num(o, col, travel_value(c->q[k], row, c->side));
+	}
 	return progress(c, row->travel);
 }
 

@@ -43,7 +43,7 @@ static void text(struct rec *o, const char *key, const char *label, struct sbuf 
 
 /* ---- show screw -------------------------------------------------------------- */
 
-static const char *const chain_words[CHAIN_NKINDS] = { "rod", "arm", "strut tube" };
+static const char *const chain_words[CHAIN_NKINDS] = { "rod", "arm", "strut tube", "ball joint", "revolute" };
 
 enum ks_status cmd_show_screw(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {

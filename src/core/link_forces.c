@@ -142,6 +142,16 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 	for (int j = 0; j < 6; j++)
 		if (!isfinite(w[j]))
 			return ks_fail(err, KS_EINPUT, "the load is not a finite number");
+	for (int k = 0; k < L->nchains; k++) {
+		/* a joint at the body carries a resultant, no force along a line */
+		const struct susp_chain *ch = &L->chain[k];
+		if (ch->kind == CHAIN_SPHERICAL)
+			return ks_fail(err, KS_EINPUT, "link forces: a %s's ball joint %s at the body is a joint, not a "
+				"two-force link: its loads are not computed", L->title, L->pt[ch->a]);
+		if (ch->kind == CHAIN_REVOLUTE)
+			return ks_fail(err, KS_EINPUT, "link forces: a %s's revolute %s-%s at the body is a joint, not a "
+				"two-force link: its loads are not computed", L->title, L->pt[ch->a], L->pt[ch->b]);
+	}
 	memset(&r, 0, sizeof r);
 	scr_copy(w, r.load);
 	susp_place(c, body, carrier, &st);

@@ -64,6 +64,36 @@ static const struct susp_layout layouts[] = {
 		.strut = { 1, 2 }, .strut_chain = 2,
 		.kingpin = { 5, 2 }, .tie_rod = 1, .lower_arm = 0,
 	},
+	/* the carrier is the arm, on a revolute about the body axis NA-NB (a
+	 * trailing arm's parallel to Y, a semi-trailing arm's any way); the
+	 * strut's lower point N1 is on the arm */
+#define REVOLUTE_ARM(nm, tt, y) { \
+		.name = nm, .title = tt, .npts = 7, \
+		.pt = { "contact", "N1", "N3", "NA", "NB", "wheel_center", "spindle" }, \
+		.alias = { "contact_point", "strut_lower", "strut_upper", "pivot_outer", "pivot_inner", "wheel_centre", \
+			   "spin_axis" }, \
+		.on_body = { 0, 0, 1, 1, 1, 0, 0 }, \
+		.optional = { [5] = 1, [6] = 1 }, .wheel_center = 5, .spindle = 6, \
+		.nchains = 1, .chain = { { CHAIN_REVOLUTE, 3, 4, 0 } }, \
+		.strut = { 1, 2 }, .strut_chain = -1, \
+		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = -1, .lower_arm = -1, .axis_y = y }
+	[SUSP_TRAILING_ARM] = REVOLUTE_ARM("trailing_arm", "trailing arm", 1),
+	[SUSP_SEMI_TRAILING_ARM] = REVOLUTE_ARM("semi_trailing_arm", "semi-trailing arm", 0),
+#undef REVOLUTE_ARM
+	[SUSP_THREE_LINK] = {
+		.name = "three_link", .title = "three-link", .npts = 10,
+		.pt = { "contact", "N1", "N3", "NA", "N4", "N5", "N6", "N7", "wheel_center", "spindle" },
+		.alias = { "contact_point", "strut_lower", "strut_upper", "arm_pivot", "upper_link_outer",
+			   "upper_link_inner", "lower_link_outer", "lower_link_inner", "wheel_centre", "spin_axis" },
+		.on_body = { 0, 0, 1, 1, 0, 1, 0, 1, 0, 0 },
+		.optional = { [8] = 1, [9] = 1 }, .wheel_center = 8, .spindle = 9,
+		/* the carrier is a trailing arm on a ball joint NA at the body,
+		 * held by the upper link N4-N5 and the lower link N6-N7 */
+		.nchains = 3,
+		.chain = { { CHAIN_SPHERICAL, 3, 3, 0 }, { CHAIN_ROD, 4, 5, 0 }, { CHAIN_ROD, 6, 7, 0 } },
+		.strut = { 1, 2 }, .strut_chain = -1,
+		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = -1, .lower_arm = -1,
+	},
 #ifdef KS_TEST_LAYOUT
 #include KS_TEST_LAYOUT /* a test build's extra row (tests/unit_layout.c) */
 #endif
@@ -111,7 +141,9 @@ int susp_point_words(const struct susp_layout *L, const char *out[2 * SUSP_MAXPT
 
 int susp_chain_nwrenches(enum chain_kind kind)
 {
-	return kind == CHAIN_ROD ? 1 : 2;
+	static const int n[CHAIN_NKINDS] = { [CHAIN_ROD] = 1, [CHAIN_ARM] = 2, [CHAIN_SLIDER] = 2,
+		[CHAIN_SPHERICAL] = 3, [CHAIN_REVOLUTE] = 5 };
+	return (unsigned)kind < CHAIN_NKINDS ? n[kind] : 0;
 }
 
 const struct susp_chain *susp_wrench_chain(const struct susp_layout *L, int k, int *sub)
@@ -133,7 +165,7 @@ int susp_links(const struct susp_layout *L, unsigned char link[SUSP_NWRENCH][2])
 	int n = 0;
 	for (int c = 0; c < L->nchains; c++) {
 		const struct susp_chain *ch = &L->chain[c];
-		if (ch->kind == CHAIN_SLIDER)
+		if (ch->kind == CHAIN_SLIDER || ch->kind == CHAIN_SPHERICAL || ch->kind == CHAIN_REVOLUTE)
 			continue;
 		link[n][0] = ch->a;
 		link[n++][1] = ch->b;
@@ -153,6 +185,12 @@ void susp_wrench_name(const struct susp_layout *L, int k, char *buf, size_t n)
 		snprintf(buf, n, "?");
 	else if (ch->kind == CHAIN_SLIDER)
 		snprintf(buf, n, "strut %s-%s at %s (%d)", L->pt[ch->a], L->pt[ch->b], L->pt[ch->b], sub + 1);
+	else if (ch->kind == CHAIN_SPHERICAL)
+		snprintf(buf, n, "ball joint %s (%c)", L->pt[ch->a], "xyz"[sub]);
+	else if (ch->kind == CHAIN_REVOLUTE && sub < 3)
+		snprintf(buf, n, "revolute %s-%s at %s (%c)", L->pt[ch->a], L->pt[ch->b], L->pt[ch->a], "xyz"[sub]);
+	else if (ch->kind == CHAIN_REVOLUTE)
+		snprintf(buf, n, "revolute %s-%s couple (%d)", L->pt[ch->a], L->pt[ch->b], sub - 2);
 	else
 		snprintf(buf, n, "%s-%s", L->pt[ch->a], L->pt[sub ? ch->c : ch->b]);
 }
@@ -360,6 +398,51 @@ static int chain_eval(const struct corner *c, const struct susp_chain *ch, const
 			}
 		}
 		return 2;
+	}
+	case CHAIN_SPHERICAL:
+	case CHAIN_REVOLUTE: {
+		/* the carrier's copy of a: forces along X, Y, Z through it */
+		vec3 ac;
+		pose_apply(&st->carrier, c->pt[ch->a], ac);
+		for (int j = 0; j < 3; j++) {
+			vec3 u = { 0, 0, 0 };
+			u[j] = 1;
+			scr_line(ac, u, w[j]);
+			if (e) {
+				e[j] = a[j] - ac[j];
+				g[j] = 1;
+			}
+		}
+		if (ch->kind == CHAIN_SPHERICAL)
+			return 3;
+		{
+			/* the axis b - a in the body and in the carrier: the couples
+			 * d_c x p turn the carrier's axis off the body's */
+			vec3 db, d0, dc, u, p[2];
+			double l;
+			v3_sub(b, a, db);
+			v3_sub(c->pt[ch->b], c->pt[ch->a], d0);
+			for (int i = 0; i < 3; i++)
+				dc[i] = st->carrier.R[3 * i] * d0[0] + st->carrier.R[3 * i + 1] * d0[1] +
+					st->carrier.R[3 * i + 2] * d0[2];
+			if (v3_normalize(db, u))
+				return -1;
+			normals(u, p[0], p[1]);
+			for (int j = 0; j < 2; j++) {
+				vec3 m;
+				v3_cross(dc, p[j], m);
+				l = v3_norm(m);
+				if (!(l > 1e-12))
+					return -1;
+				v3_set(w[3 + j], 0, 0, 0);
+				v3_scale(m, SCALE_L / l, w[3 + j] + 3);
+				if (e) {
+					e[3 + j] = v3_dot(p[j], db) - v3_dot(p[j], dc);
+					g[3 + j] = l / SCALE_L;
+				}
+			}
+		}
+		return 5;
 	}
 	default:
 		return -1;
@@ -649,6 +732,25 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 		return ks_fail(err, KS_EINPUT, "the spring rate must be a number from 0 to %g N/mm", SUSP_MAX_RATE);
 	for (int k = 0; k < L->nchains; k++) {
 		const struct susp_chain *ch = &L->chain[k];
+		if (ch->kind == CHAIN_SPHERICAL)
+			continue;
+		if (ch->kind == CHAIN_REVOLUTE) {
+			vec3 u;
+			double off;
+			snprintf(what, sizeof what, "the revolute axis %s-%s through them is undefined (about one "
+				"pivot the carrier turns every way: not one degree of freedom)",
+				L->pt[ch->a], L->pt[ch->b]);
+			if ((s = distinct(L, c, ch->a, ch->b, what, err)))
+				return s;
+			v3_sub(c->pt[ch->b], c->pt[ch->a], u);
+			v3_normalize(u, u);
+			off = acos(fmin(1.0, fabs(u[1]))) * 180 / M_PI;
+			if (L->axis_y && off > SUSP_AXIS_Y_TOL)
+				return ks_fail(err, KS_EINPUT, "%s, %s: the pivot axis %s-%s of a %s must be parallel to Y, but it is "
+					"%.2f deg from it (at most %g; an axis swept in plan or rear view is a semi_trailing_arm)",
+					L->pt[ch->a], L->pt[ch->b], L->pt[ch->a], L->pt[ch->b], L->title, off, SUSP_AXIS_Y_TOL);
+			continue;
+		}
 		if (ch->kind == CHAIN_ARM &&
 		    (s = distinct(L, c, ch->b, ch->c, "the revolute axis through them is undefined", err)))
 			return s;

@@ -13,8 +13,13 @@
 
 /* The corner types are the rows of the layout table (suspension.c); these
  * name the built-in rows: double wishbone and multi-link (paper Tables 2, 3),
- * MacPherson strut (man/guide/macpherson.md).  susp_nkinds() counts them all. */
-enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON };
+ * MacPherson strut (man/guide/macpherson.md), trailing and semi-trailing
+ * arm, three-link (man/guide/trailing-arms.md).  susp_nkinds() counts them
+ * all. */
+enum susp_kind {
+	SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON, SUSP_TRAILING_ARM, SUSP_SEMI_TRAILING_ARM,
+	SUSP_THREE_LINK
+};
 
 #define SUSP_MAXPTS 16  /* the contact point, the joints and the wheel's points */
 #define SUSP_CONTACT 0  /* pt[0] is the contact point P (on the carrier) */
@@ -40,15 +45,28 @@ enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON };
  *                lower point a, its rod ending in a spherical joint b on the
  *                body (a top mount).  Two wrenches: forces through b normal
  *                to the axis a -> b; residuals: the two components of b's
- *                offset from the carrier's axis line, normal to it. */
-enum chain_kind { CHAIN_ROD, CHAIN_ARM, CHAIN_SLIDER, CHAIN_NKINDS };
+ *                offset from the carrier's axis line, normal to it.
+ * The joints a carrier may have to the body itself, at body points (their
+ * carrier's copies are the design points carried by the carrier's pose):
+ *   CHAIN_SPHERICAL a ball joint a.  Three wrenches, the forces along X, Y, Z
+ *                through the carrier's copy of a; residuals: the body's a
+ *                minus the carrier's, along X, Y, Z.
+ *   CHAIN_REVOLUTE a revolute about the body axis a -> b.  Five wrenches: the
+ *                three forces through a (as a spherical) and two couples
+ *                normal to the axis, (b - a) x p for the two unit normals p of
+ *                the body's axis, scaled to SUSP_SCALE_L N mm (a couple of one
+ *                N m weighs as a force of one N); residuals: a's offset (3)
+ *                and the offset of b relative to a normal to the axis (2),
+ *                p.((b - a)_body - (b - a)_carrier), whose rate is the
+ *                couple's. */
+enum chain_kind { CHAIN_ROD, CHAIN_ARM, CHAIN_SLIDER, CHAIN_SPHERICAL, CHAIN_REVOLUTE, CHAIN_NKINDS };
 
 struct susp_chain {
 	enum chain_kind kind;
 	unsigned char a, b, c; /* point indices; c for an arm only */
 };
 
-/* how many wrenches a chain gives (1 or 2) */
+/* how many wrenches a chain gives (1, 2, 3 or 5) */
 int susp_chain_nwrenches(enum chain_kind kind);
 
 /* A corner type: a table row (suspension.c).  Adding a type is adding a
@@ -71,7 +89,10 @@ struct susp_layout {
 	int lower_arm;                    /* the arm that may carry a drop link, or the spring
 	                                   * unless the strut is a chain (then it acts along
 	                                   * the strut, N1 on the carrier); -1: none */
+	int axis_y;                       /* 1: the revolute chain's axis must be parallel to Y
+	                                   * (a trailing arm; within SUSP_AXIS_Y_TOL) */
 };
+#define SUSP_AXIS_Y_TOL 0.5 /* deg */
 
 int susp_nkinds(void);
 /* the row of a type, or NULL */
@@ -87,7 +108,8 @@ int susp_point_words(const struct susp_layout *L, const char *out[2 * SUSP_MAXPT
 void susp_wrench_name(const struct susp_layout *L, int k, char *buf, size_t n);
 /* The links of the chains as pairs of points (carrier, body): a rod's, an
  * arm's two (ball joint to each pivot); a slider has none (it is the
- * strut).  Returns their count, at most SUSP_NWRENCH. */
+ * strut), nor has a joint (spherical, revolute: no two-force link).
+ * Returns their count, at most SUSP_NWRENCH. */
 int susp_links(const struct susp_layout *L, unsigned char link[SUSP_NWRENCH][2]);
 /* The chain and its wrench index of the k-th constraint wrench. */
 const struct susp_chain *susp_wrench_chain(const struct susp_layout *L, int k, int *sub);
