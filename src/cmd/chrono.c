@@ -71,6 +71,26 @@ static const struct tpl templates[] = {
 	  }, { { "Location Link", SPRING_ON_CARRIER,
 		 "the spring's lower seat \"Location Link\" sits on the trailing link; kinestat's multi-link carries "
 		 "N1 on the wheel carrier, so its motion ratio and K are approximate" } } },
+	{ "SemiTrailingArm", SUSP_SEMI_TRAILING_ARM, {
+		/* the arm is the carrier: its revolute about the chassis axis
+		 * Outer-Inner; its "Location Spindle" is a point of the arm */
+		{ "Trailing Arm", "Location Chassis Outer", "NA", "the arm's outer pivot NA" },
+		{ "Trailing Arm", "Location Chassis Inner", "NB", "the arm's inner pivot NB" },
+		{ "Spring", "Location Chassis", "N3", "the spring's upper seat N3" },
+		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
+	  }, { { "Location Arm", SPRING_ON_CARRIER, NULL } } },
+	{ "ThreeLinkIRS", SUSP_THREE_LINK, {
+		/* the trailing arm is the carrier, on a ball joint at the chassis;
+		 * the links' universal joints at the chassis make the same
+		 * constraint line as an SS link */
+		{ "Trailing Arm", "Location Chassis", "NA", "the arm's ball joint NA" },
+		{ "Upper Link", "Location Arm", "N4", "the upper link's joint on the arm N4" },
+		{ "Upper Link", "Location Chassis", "N5", "the upper link's chassis joint N5" },
+		{ "Lower Link", "Location Arm", "N6", "the lower link's joint on the arm N6" },
+		{ "Lower Link", "Location Chassis", "N7", "the lower link's chassis joint N7" },
+		{ "Spring", "Location Chassis", "N3", "the spring's upper seat N3" },
+		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
+	  }, { { "Location Arm", SPRING_ON_CARRIER, NULL } } },
 };
 #define NTEMPLATES (int)(sizeof templates / sizeof templates[0])
 

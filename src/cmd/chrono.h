@@ -3,7 +3,7 @@
  *
  * Chrono keeps a suspension as a JSON template in metres, in the ISO frame
  * of the suspension subsystem, the left side given (the right mirrored).
- * The import reads the three templates kinestat has a model for:
+ * The import reads the templates kinestat has a model for:
  *
  *   DoubleWishbone  "Upper Control Arm" Location Upright N4, Chassis Back N51,
  *                   Chassis Front N52; "Lower Control Arm" Upright N8, Back
@@ -25,8 +25,17 @@
  *                   same constraint line as an SS link); "Spring" Location
  *                   Chassis N3, Location Link N1 (on the trailing link: taken
  *                   as a carrier point, said in a note)
+ *   SemiTrailingArm "Trailing Arm" Location Chassis Outer NA and Inner NB
+ *                   (the arm, the carrier, on a revolute about NA-NB);
+ *                   "Spring" Location Chassis N3, Location Arm N1 (a point
+ *                   of the arm: of the carrier)
+ *   ThreeLinkIRS    "Trailing Arm" Location Chassis NA (the arm, the
+ *                   carrier, on a ball joint); "Upper Link" Location Arm
+ *                   N4, Chassis N5; "Lower Link" Arm N6, Chassis N7 (their
+ *                   universal joints at the chassis make the same line as an
+ *                   SS link); "Spring" Location Chassis N3, Location Arm N1
  *
- * and in all three "Spindle" "COM" = the wheel centre W, the spin axis
+ * and in all of them "Spindle" "COM" = the wheel centre W, the spin axis
  * along Y turned by "Toe Angle (deg)" and "Camber Angle (deg)" as Chrono
  * turns the spindle (Rz(-toe) Rx(-camber) on the left), the spindle point
  * 100 mm inboard of W on it.  Metres become mm (rounded to 1e-6 mm, so

@@ -221,7 +221,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE, cmd_save, NULL, FORMS( { .pos = POS(FILE_(A_FILE, "FILE", 0)), .opts = OPTS(&opt_force) } ) },
 	[KC_IMPORT] = { "import", "bring in a Project Chrono (Chrono::Vehicle) suspension or vehicle file",
 	  "import chrono reads a Chrono::Vehicle JSON file (metres, the suspension's ISO frame, comments "
-	  "allowed). A suspension template (DoubleWishbone, MacPhersonStrut, MultiLink) replaces the axle "
+	  "allowed). A suspension template (DoubleWishbone, MacPhersonStrut, MultiLink, SemiTrailingArm, "
+	  "ThreeLinkIRS) replaces the axle "
 	  "axle= names (front or rear) of the live model, both sides: its hardpoints in mm, its wheel centre "
 	  "keeping the axle's x, its contact points on the ground; the spring rate from Spring Coefficient "
 	  "or the slope of Spring Curve Data at the design length; the tyre radius from tyre_radius=MM, else "

@@ -172,7 +172,7 @@ refused() { # refused LINE REGEX: the line fails on the paper's vehicle with a m
 }
 bad() { refused "import chrono $1 axle=front" "$2"; }
 bad $D/bad_missing_location.json '^kinestat: tests/data/chrono/bad_missing_location\.json: front corners FL and FR: "Control Arm"\."Location Upright": missing \(the lower ball joint N8'
-bad $D/bad_template.json "^kinestat: tests/data/chrono/bad_template\.json: \"Template\": 'SolidAxle' is not a suspension kinestat has a model for \(accepted: DoubleWishbone, MacPhersonStrut, MultiLink\)"
+bad $D/bad_template.json "^kinestat: tests/data/chrono/bad_template\.json: \"Template\": 'SolidAxle' is not a suspension kinestat has a model for \(accepted: DoubleWishbone, MacPhersonStrut, MultiLink, SemiTrailingArm, ThreeLinkIRS\)"
 bad $D/bad_not_json.json '^kinestat: tests/data/chrono/bad_not_json\.json:4:3: not JSON'
 bad $D/bad_type.json '^kinestat: tests/data/chrono/bad_type\.json: front corners FL and FR: "Spring"\."Spring Coefficient": expected a number \(the spring rate in N/m\), got a string'
 bad $D/no_such.json '^kinestat: tests/data/chrono/no_such\.json: cannot open the Chrono file: No such file or directory'

@@ -1,0 +1,153 @@
+# Trailing, semi-trailing and three-link rears through the commands: the
+# semi-trailing saloon (vehicles/semi_trailing.lua) in analyze, geometry,
+# travel and corner (both solvers, check), its motion ratio and its camber
+# and toe through +-30 mm of travel against this test's own turn of the arm
+# about its pivot axis NA-NB (no screws: a rotation about a line); geometry
+# and travel give null for the kingpin's figures and say "not steered";
+# forces refuses a joint at the body by name; Chrono's SemiTrailingArm and
+# ThreeLinkIRS templates import to the same corners as the vehicle files,
+# with their records of what was read and not taken.
+. tests/lib.sh
+scratch trailing
+S=vehicles/semi_trailing.lua
+D=tests/data/chrono
+
+expect_exit 0 $KS -v $S --json -e 'analyze' -e 'geometry RL' -e 'travel RL -30 30 30' -e 'corner 3 check' \
+  -e 'show hardpoints'
+out > "$T/out"
+T=$T ks_lua <<'LUA' || fail "the semi-trailing rear through the commands"
+local json = dofile("tests/json.lua")
+local r = {}
+for l in io.lines(os.getenv("T") .. "/out") do r[#r + 1] = json.decode(l) end
+assert(#r == 5, "5 records, got " .. #r)
+local an, geo, tr, c3, hp = table.unpack(r)
+local function near(a, b, t, what)
+  assert(type(a) == "number" and math.abs(a - b) <= t, string.format("%s = %s, want %.9g", what, tostring(a), b))
+end
+-- the test's own kinematics: the arm (the carrier) turned by th about NA -> NB
+local c = hp.hardpoints.RL
+local A, B = c.NA, c.NB
+local u = { B[1] - A[1], B[2] - A[2], B[3] - A[3] }
+local n = math.sqrt(u[1] ^ 2 + u[2] ^ 2 + u[3] ^ 2)
+for i = 1, 3 do u[i] = u[i] / n end
+local function turn(p, th)
+  local r = { p[1] - A[1], p[2] - A[2], p[3] - A[3] }
+  local d = u[1] * r[1] + u[2] * r[2] + u[3] * r[3]
+  local x = { u[2] * r[3] - u[3] * r[2], u[3] * r[1] - u[1] * r[3], u[1] * r[2] - u[2] * r[1] }
+  local co, si, o = math.cos(th), math.sin(th), {}
+  for i = 1, 3 do o[i] = A[i] + r[i] * co + x[i] * si + u[i] * d * (1 - co) end
+  return o
+end
+local function dist(a, b) return math.sqrt((a[1] - b[1]) ^ 2 + (a[2] - b[2]) ^ 2 + (a[3] - b[3]) ^ 2) end
+local function angles(th)
+  local W, S = turn(c.wheel_center, th), turn(c.spindle, th)
+  local a = { W[1] - S[1], W[2] - S[2], W[3] - S[3] }
+  local m = math.sqrt(a[1] ^ 2 + a[2] ^ 2 + a[3] ^ 2)
+  return math.deg(math.asin(-a[3] / m)), math.deg(math.atan(a[1], math.abs(a[2]))), W[3]
+end
+-- the angle that raises the wheel centre by dz (bisection)
+local function raised(dz)
+  local lo, hi = -0.5, 0.5
+  local function f(th) return select(3, angles(th)) - c.wheel_center[3] - dz end
+  local neg = f(lo) < 0
+  for _ = 1, 200 do
+    local mid = (lo + hi) / 2
+    if (f(mid) < 0) == neg then lo = mid else hi = mid end
+  end
+  return (lo + hi) / 2
+end
+-- the motion ratio: the spring's compression per mm the contact point rises
+local h = 1e-6
+local lm, lp = dist(turn(c.N1, -h), c.N3), dist(turn(c.N1, h), c.N3)
+local ratio = -(lp - lm) / (turn(c.contact, h)[3] - turn(c.contact, -h)[3])
+for _, k in ipairs({ "RL", "RR" }) do
+  near(an.corners[k].motion_ratio, ratio, 1e-6, k .. " motion ratio")
+  near(an.corners[k].K, c.spring * ratio ^ 2, 1e-4, k .. " K")
+  assert(an.corners[k].rank == 5, k .. " rank")
+end
+-- geometry: what exists, and null for the kingpin's figures
+local g = geo.corners.RL
+local gm, tm = angles(raised(-1e-3))
+local gp, tp = angles(raised(1e-3))
+near(g.camber_gain_deg_per_mm, (gp - gm) / 2e-3, 1e-6, "camber gain")
+near(g.bump_steer_deg_per_mm, (tp - tm) / 2e-3, 1e-6, "bump steer")
+near(g.motion_ratio, ratio, 1e-6, "geometry's ratio")
+for _, k in ipairs({ "caster_deg", "kpi_deg", "scrub_mm", "trail_mm", "kingpin_offset_mm" }) do
+  assert(g[k] == json.null, k .. " is null for a corner that is not steered")
+end
+assert(g.kingpin == "none", "kingpin: " .. tostring(g.kingpin))
+assert(type(geo.axles.rear.roll_centre_height_mm) == "number", "the roll centre exists")
+assert(type(g.svsa_mm) == "number" and type(geo.axles.rear.anti_braking_pct) == "number", "the side view and anti")
+assert(geo.notes.virtual_kingpin:find("RL: not steered: a semi-trailing arm has no tie rod and no kingpin", 1, true),
+  "note: " .. tostring(geo.notes.virtual_kingpin))
+-- travel: exact closure at -30, 0, +30 mm against the arm turned
+for i, dz in ipairs({ -30, 0, 30 }) do
+  local row = tr.rows[i]
+  local cam, toe = angles(raised(dz))
+  near(row.travel_mm, dz, 0, "travel")
+  near(row.camber_deg, cam, 1e-6, "camber at " .. dz)
+  near(row.toe_deg, toe, 1e-6, "toe at " .. dz)
+  assert(row.caster_deg == json.null and row.scrub_mm == json.null, "travel's kingpin figures are null")
+end
+-- the travel rows are not trivial: a semi-trailing arm gains negative camber and toe-in in bump
+assert(tr.rows[3].camber_deg < -1 and tr.rows[3].toe_deg > 0.1, "camber and toe at +30 mm")
+-- corner 3: converged, both solvers agree
+assert(c3.converged == true, "corner 3 converged")
+near(c3.difference.roll_deg, 0, 1e-6, "the solvers' roll")
+near(c3.difference.heave_mm, 0, 1e-5, "the solvers' heave")
+assert(c3.roll_deg > 1, "the body rolls")
+LUA
+
+# forces: a joint at the body is no two-force link
+expect_exit 1 $KS -v $S -e 'forces RL fz=1000'
+expect_err_match "forces: rear corner RL: link forces: a semi-trailing arm's revolute NA-NB at the body is a joint, not a two-force link"
+expect_exit 0 $KS -v $S -e 'forces FL fz=1000'
+
+# Chrono: SemiTrailingArm is the saloon's rear (the file's points in the
+# suspension frame); ThreeLinkIRS is a three_link file of the same points
+sed '/^  rear = semi_trailing_arm {/,/^  },/c\
+  rear = three_link {\
+    contact = {-1285, 705, 0}, spring = 55,\
+    wheel_center = {-1285, 705, 290}, spindle = {-1285, 605, 290},\
+    NA = {-900, 520, 300},\
+    N4 = {-1300, 560, 420}, N5 = {-1300, 260, 440},\
+    N6 = {-1320, 600, 160}, N7 = {-1330, 250, 180},\
+    N1 = {-1290, 560, 180}, N3 = {-1300, 520, 470},\
+  },' $S > "$T/three.lua"
+grep -q 'three_link' "$T/three.lua" || fail "the scratch three-link vehicle was not written"
+expect_exit 0 $KS -v $S --json -e 'analyze' -e "import chrono $D/SemiTrailingArm.json axle=rear" -e 'analyze' \
+  -e "import chrono $D/ThreeLinkIRS.json axle=rear" -e 'analyze' -e "load $T/three.lua" -e 'analyze'
+out > "$T/imp"
+T=$T ks_lua <<'LUA' || fail "the Chrono templates"
+local json = dofile("tests/json.lua")
+local r = {}
+for l in io.lines(os.getenv("T") .. "/imp") do r[#r + 1] = json.decode(l) end
+assert(#r == 7, "7 records, got " .. #r)
+local an, is, ans, it, ant, _, an3 = table.unpack(r)
+local function near(a, b, t, what)
+  assert(type(a) == "number" and math.abs(a - b) <= t, string.format("%s = %s, want %.9g", what, tostring(a), b))
+end
+local s, t = is.axles.rear, it.axles.rear
+assert(s.template == "SemiTrailingArm" and s.type == "semi_trailing_arm" and s.spring_on == "carrier", "semi: type")
+assert(s.read:find('NA "Trailing Arm"."Location Chassis Outer", NB "Trailing Arm"."Location Chassis Inner"', 1, true)
+  and s.read:find('N1 "Spring"."Location Arm"', 1, true), "semi read: " .. s.read)
+near(s.rate, 60, 1e-12, "semi rate")
+assert(s.approximations == "none", "semi approximations")
+for _, w in ipairs({ "masses (Spindle, Trailing Arm)", "dampers (Shock)", "Trailing Arm.Location Spindle" }) do
+  assert(s.not_taken:find(w, 1, true), "semi not taken: " .. w .. " in " .. s.not_taken)
+end
+assert(t.template == "ThreeLinkIRS" and t.type == "three_link", "three-link: type")
+assert(t.read:find('NA "Trailing Arm"."Location Chassis", N4 "Upper Link"."Location Arm", N5 "Upper Link"."Location '
+  .. 'Chassis", N6 "Lower Link"."Location Arm", N7 "Lower Link"."Location Chassis"', 1, true), "three read: " .. t.read)
+near(t.rate, 55, 1e-12, "three rate")
+for _, w in ipairs({ "universal-joint axes (Upper Link, Lower Link", "masses (Spindle, Trailing Arm, Upper Link, Lower Link)" }) do
+  assert(t.not_taken:find(w, 1, true), "three not taken: " .. w .. " in " .. t.not_taken)
+end
+for _, k in ipairs({ "RL", "RR" }) do
+  near(ans.corners[k].K, an.corners[k].K, 1e-9, k .. " K: the imported SemiTrailingArm is the saloon's rear")
+  near(ans.corners[k].motion_ratio, an.corners[k].motion_ratio, 1e-12, k .. " ratio (semi)")
+  near(ant.corners[k].K, an3.corners[k].K, 1e-9, k .. " K: the imported ThreeLinkIRS is the three_link file's rear")
+  near(ant.corners[k].motion_ratio, an3.corners[k].motion_ratio, 1e-12, k .. " ratio (three-link)")
+end
+LUA
+finish
