@@ -29,7 +29,7 @@ done
 # that makes such tables, with a where of its own
 { sed -e 's/^return vehicle {/VEH = {/' "$V"; echo 'VEH.front = {raw = {}, kind = "foo"}'; echo 'return vehicle(VEH)'; } > "$T/raw.lua"
 expect_exit 1 "$KS" -v "$T/raw.lua" -e 'show vehicle'
-expect_err_match "^kinestat: $T/raw.lua(:[0-9]+)?: vehicle: front must be a suspension \(double_wishbone\{\.\.\.\}, macpherson\{\.\.\.\} or multilink\{\.\.\.\}\)$"
+expect_err_match "^kinestat: $T/raw.lua(:[0-9]+)?: vehicle: front must be a suspension \(double_wishbone\{\.\.\.\}, macpherson\{\.\.\.\}, multilink\{\.\.\.\}, semi_trailing_arm\{\.\.\.\}, three_link\{\.\.\.\} or trailing_arm\{\.\.\.\}\)$"
 for w in '{}' '"evil.lua:99: injected"'; do
   { echo "double_wishbone = function(t) return {kind = 'double_wishbone', raw = t, where = $w} end"
     sed -e 's/ N52 = {1509, 420, 678},//' "$V"; } > "$T/where.lua"
