@@ -240,9 +240,12 @@ static void test_arm(const char *what, const char *rear, const char *path)
 	const struct corner *c;
 	char name[400];
 	snprintf(name, sizeof name, "%s: loads; the wheel carrier turns about NA-NB", what);
+	int loaded = 0;
 	TEST(name) {
-		CHECK(load(path, rear, &v, &err) == KS_OK);
+		CHECK((loaded = load(path, rear, &v, &err) == KS_OK));
 	}
+	if (!loaded)
+		return;
 	c = &v.corner[KS_RL];
 	v3_sub(c->pt[4], c->pt[3], u);
 	v3_normalize(u, u);
@@ -291,9 +294,12 @@ static void test_three_link(void)
 	double ratio, cg, tg, h = 1e-4;
 	const struct corner *c;
 	char name[400];
+	int loaded = 0;
 	TEST("three-link: loads (ball joint NA, upper link N4-N5, lower link N6-N7)") {
-		CHECK(load("build/tests/out/joints_three.lua", three_rear, &v, &err) == KS_OK);
+		CHECK((loaded = load("build/tests/out/joints_three.lua", three_rear, &v, &err) == KS_OK));
 	}
+	if (!loaded)
+		return;
 	c = &v.corner[KS_RL];
 	CHECK(three_link_close(c, 0, &q0) == 0);
 	CHECK_NEAR(dist(q0.P, c->pt[SUSP_CONTACT]), 0, 1e-9);
