@@ -73,6 +73,22 @@ local function number(ctx, name, v, unit)
   return v
 end
 
+local function one_of(list, v)
+  for _, w in ipairs(list) do
+    if v == w then return true end
+  end
+  return false
+end
+
+-- the word v of a field, one of list (else "... is not WHAT (accepted: ...)")
+local function accepted(ctx, field, v, list, what)
+  if not one_of(list, v) then
+    fail(string.format("%s: %s: %s is not %s (accepted: %s)", ctx, field,
+      type(v) == "string" and ("'" .. v .. "'") or type(v), what, table.concat(list, ", ")))
+  end
+  return v
+end
+
 -- antiroll_bar = { pivot, arm, link, rate | diameter + active_length, link_on }
 local bar_fields = { "pivot", "arm", "link", "rate", "diameter", "active_length", "link_on" }
 local function antiroll_bar(ctx, L, b)
@@ -88,13 +104,7 @@ local function antiroll_bar(ctx, L, b)
     elseif k == "diameter" or k == "active_length" then
       out[k] = number(ctx, "antiroll_bar." .. k, v, "mm, a solid steel bar")
     elseif k == "link_on" then
-      local ok = false
-      for _, m in ipairs(L.mounts) do ok = ok or v == m end
-      if not ok then
-        fail(string.format("%s: antiroll_bar.link_on: %s is not where a %s's drop link can sit (accepted: %s)", ctx,
-          type(v) == "string" and ("'" .. v .. "'") or type(v), L.kind, table.concat(L.mounts, ", ")))
-      end
-      out.link_on = v
+      out.link_on = accepted(ctx, "antiroll_bar.link_on", v, L.mounts, "where a " .. L.kind .. "'s drop link can sit")
     else
       fail(string.format("%s: antiroll_bar: unknown field '%s' (%s)", ctx, tostring(k), table.concat(bar_fields, ", ")))
     end
@@ -111,6 +121,34 @@ local function antiroll_bar(ctx, L, b)
   end
   if not out.rate and not steel then
     fail(ctx .. ": antiroll_bar: missing rate (N m per degree of twist, or diameter + active_length)")
+  end
+  return out
+end
+
+-- rocker = { rod_on = "lower_arm" | "upper_arm" | "carrier", rod = { member point, rocker point },
+--            axis = { body point A, body point B }, spring = { rocker point, body point } }
+local rocker_fields = { "rod_on", "rod", "axis", "spring" }
+local rocker_pairs = { rod = "{ member point, rocker point }", axis = "{ body point A, body point B }",
+  spring = "{ rocker point, body point }" }
+local function rocker(ctx, L, r)
+  if type(r) ~= "table" then
+    fail(ctx .. ": rocker: expected { rod_on = ..., rod = {...}, axis = {...}, spring = {...} }")
+  end
+  local out = {}
+  for k, v in pairs(r) do
+    if rocker_pairs[k] then
+      if type(v) ~= "table" or #v ~= 2 then
+        fail(string.format("%s: rocker.%s: expected two points %s in mm", ctx, k, rocker_pairs[k]))
+      end
+      out[k] = { point(ctx, "rocker." .. k, v[1]), point(ctx, "rocker." .. k, v[2]) }
+    elseif k == "rod_on" then
+      out.rod_on = accepted(ctx, "rocker.rod_on", v, L.rocker_on, "a member of a " .. L.kind .. " the rod can sit on")
+    else
+      fail(string.format("%s: rocker: unknown field '%s' (%s)", ctx, tostring(k), table.concat(rocker_fields, ", ")))
+    end
+  end
+  for _, k in ipairs(rocker_fields) do
+    if not out[k] then fail(string.format("%s: rocker: missing %s", ctx, k)) end
   end
   return out
 end
@@ -165,6 +203,8 @@ local function check_corner(ctx, c)
       out.bushings = bushings(ctx, L, v)
     elseif k == "antiroll_bar" then
       out.antiroll_bar = antiroll_bar(ctx, L, v)
+    elseif k == "rocker" then
+      out.rocker = rocker(ctx, L, v)
     elseif k == "rack" then
       -- a position, not a hardpoint: the steering rack's travel (mm, + left)
       -- in the position the file describes; save writes it for steered wheels
@@ -231,13 +271,6 @@ local function given(v)
   if type(v) == "number" then return "a number that is not finite" end
   if type(v) == "string" then return "'" .. v .. "'" end
   return type(v)
-end
-
-local function one_of(list, v)
-  for _, w in ipairs(list) do
-    if v == w then return true end
-  end
-  return false
 end
 
 -- a front share of a force (the braking's, the traction's): 0 .. 1

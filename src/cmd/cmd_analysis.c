@@ -13,6 +13,9 @@
 struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k)
 {
 	struct rec *cs = rec_label(rec_obj(parent, "corners"), "corners, eqs. 13-25");
+	int rockers = 0;
+	for (int i = 0; i < KS_NCORNERS; i++)
+		rockers |= v->corner[i].rocker.on;
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner_kin *c = &k->c[i];
 		struct rec *o = rec_obj(cs, ks_corner_names[i]);
@@ -20,7 +23,10 @@ struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struc
 		rec_label(rec_vec(o, "SH", c->S_H, 6, NULL), "S_H  instantaneous screw");
 		rec_label(rec_vec(o, "rH", c->r_H, 6, NULL), "r_H  vertical line at P");
 		rec_label(rec_int(o, "rank", c->rank), "rank of the 5 wrenches");
-		rec_label(rec_num(o, "strut_length", c->strut_length, "mm"), "strut length");
+		if (rockers) /* a rocker's spring is not the strut N1-N3: length, ratio and K are the spring's */
+			rec_label(rec_str(o, "spring", v->corner[i].rocker.on ? "rocker" : "strut"),
+				"spring acts through");
+		rec_label(rec_num(o, "strut_length", c->strut_length, "mm"), rockers ? "spring length" : "strut length");
 		rec_label(rec_num(o, "ks", susp_rate(&v->corner[i]), "N/mm"), "ks  strut spring");
 		rec_label(rec_num(o, "motion_ratio", c->ratio, NULL), "motion ratio");
 		rec_label(rec_num(o, "K", c->K, "N/mm"), "K  wheel rate, eq. 25");

@@ -10,6 +10,7 @@
 #include "ride.h"
 #include "sbuf.h"
 #include "range.h"
+#include "rocker.h"
 #include "steering.h"
 #include "travel.h"
 
@@ -50,6 +51,9 @@ static const struct column travel_cols[TQ_N] = {
 	[TQ_WHEELBASE_CHANGE] = { "wheelbase_change_mm_per_mm", "mm/mm", "wheelbase change (+ longer in bump)" },
 	[TQ_ANTI_BRAKING] = { "anti_braking_pct", "%", "anti, braking: dive (front), lift (rear)" },
 	[TQ_ANTI_TRACTION] = { "anti_traction_pct", "%", "anti, traction: lift (front), squat (rear)" },
+	[TQ_ROCKER_RATE] = { "rocker_deg_per_mm", "deg/mm", "rocker rate" },
+	[TQ_ROCKER_ANGLE] = { "rocker_angle_deg", "deg", "rocker angle" },
+	[TQ_SPRING_LENGTH] = { "spring_length_mm", "mm", "spring length" },
 };
 
 static const struct column steer_cols[SQ_N] = {
@@ -108,6 +112,9 @@ static double travel_value(int q, const struct travel_row *r, int side)
 	/* (NAN: the table shows -, the JSON null, the CSV an empty field) */
 	case TQ_ANTI_BRAKING: return r->anti_ok ? r->anti.braking_pct : NAN;
 	case TQ_ANTI_TRACTION: return r->anti_ok && r->anti.drive_share > 0 ? r->anti.traction_pct : NAN;
+	case TQ_ROCKER_RATE: return c->rocker ? c->rocker_rate * DEG : NAN;
+	case TQ_ROCKER_ANGLE: return c->rocker ? c->rocker_angle * DEG : NAN;
+	case TQ_SPRING_LENGTH: return c->spring_length;
 	case TQ_N: break;
 	}
 	return 0;
@@ -275,7 +282,14 @@ static struct rec *geometry_corner(struct rec *parent, const struct vehicle *v, 
 		int kingpin_figure = alignment[k].q >= TQ_CASTER && alignment[k].q <= TQ_KINGPIN_OFFSET;
 		rec_label(maybe_num(o, col->key, kp || !kingpin_figure, alignment[k].v, col->unit), col->label);
 	}
-	rec_label(rec_str(o, "spring_on", susp_spring_mounts[c->spring_on]), "strut's lower joint on");
+	rec_label(rec_str(o, "spring_on", c->rocker.on ? "rocker" : susp_spring_mounts[c->spring_on]),
+		c->rocker.on ? "spring acts through" : "strut's lower joint on");
+	if (c->rocker.on) {
+		rec_label(rec_str(o, "rocker_rod_on", rocker_members[c->rocker.rod_on]), "rocker's rod on");
+		rec_label(rec_num(o, "rocker_deg_per_mm", g->rocker_rate * DEG, "deg/mm"), travel_cols[TQ_ROCKER_RATE].label);
+		rec_label(rec_num(o, "rocker_angle_deg", g->rocker_angle * DEG, "deg"), travel_cols[TQ_ROCKER_ANGLE].label);
+		rec_label(rec_num(o, "spring_length_mm", g->spring_length, "mm"), "spring length");
+	}
 	rec_label(rec_num(o, "wheel_travel_mm", g->wheel_travel, "mm"), "wheel travel at rest");
 	rec_label(rec_num(o, "track_rate", g->track_rate, "mm/mm"), "track rate (+ P outboard)");
 	rec_label(rec_vec(o, "wheel_center", g->W, 3, "mm"), "wheel centre W");
@@ -584,10 +598,14 @@ static enum ks_status steer_rows(struct session *s, const struct cmd_args *a, co
 
 enum ks_status cmd_travel(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
-	int q[TQ_N];
+	/* every column; the rocker's only for an axle with rockers */
+	int q[TQ_N], n = 0, axle = ks_axle_of(ks_target_corner(args_get(a, A_TARGET)->index));
+	int rockers = s->model.veh.corner[ks_corner_at(axle, 0)].rocker.on ||
+		      s->model.veh.corner[ks_corner_at(axle, 1)].rocker.on;
 	for (int k = 0; k < TQ_N; k++)
-		q[k] = k;
-	return travel_rows(s, a, q, TQ_N, out, err);
+		if (rockers || (k != TQ_ROCKER_RATE && k != TQ_ROCKER_ANGLE && k != TQ_SPRING_LENGTH))
+			q[n++] = k;
+	return travel_rows(s, a, q, n, out, err);
 }
 
 /* the columns a chart's QUANTITY words name, else its default */

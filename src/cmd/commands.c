@@ -236,7 +236,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	      .opts = OPTS(&opt_import_axle, &opt_tyre_radius),
 	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } ) },
 	[KC_SHOW] = { "show", "show the model or the last result",
-	  "hardpoints: every corner's joints (the JSON and Lua also have each point's alias: aliases.FL.N1); corners: S_H, r_s, motion ratio and K of each corner; "
+	  "hardpoints: every corner's joints (the JSON and Lua also have each point's alias: aliases.FL.N1); corners: S_H, r_s, motion ratio and K of each corner "
+	  "(a corner whose spring acts through a rocker says so: its strut N1-N3 is not the spring, and the length, "
+	  "ratio and K are the rocker's spring's); "
 	  "vehicle: name, mass, CG, springs and the load setup (brake bias, drive, brakes, gravity; the default); result: the last cornering result; iterations: "
 	  "its iterations; screw CORNER: one corner's screw quantities, explained.",
 	  CMD_NEEDS_VEHICLE, cmd_show, NULL, FORMS( { .pos = POS(WORDS(A_TOPIC, "TOPIC", ks_show_topics, G_OPTIONAL)) },
@@ -379,7 +381,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "For every corner (or those of AXLE_OR_CORNER) in the position at rest (steered if a rack has moved): "
 	  "camber, toe, caster, kingpin inclination, scrub radius, mechanical trail, kingpin offset at the wheel "
 	  "centre, the spin axis, camber gain and bump steer per mm of wheel travel, the front- and side-view "
-	  "instant centres and swing-arm lengths, motion ratio and K; for each axle the kinematic roll centre, "
+	  "instant centres and swing-arm lengths, motion ratio and K (a spring through a rocker: also the rocker's "
+	  "rod_on, rocker_deg_per_mm, its turn per mm of bump at the contact point, rocker_angle_deg, + right-hand "
+	  "about its axis A -> B from the design, and spring_length_mm); for each axle the kinematic roll centre, "
 	  "its migration per mm of parallel travel and the track; for the whole vehicle the roll axis through "
 	  "the two roll centres. ISO 8855 axes; camber + top out, toe + in, caster + top rearward, KPI + top "
 	  "inboard, scrub + the axis meets the ground inboard of the contact point, trail + ahead of it. It "
@@ -405,7 +409,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "step and tabulates the lead wheel's alignment, kingpin, motion ratio and K with the axle's roll "
 	  "centre and track change, measured against the ground, and the K&C sheet's figures of geometry in "
 	  "each position: the lead wheel's side-view slopes, roll camber, roll steer and wheelbase change, the "
-	  "axle's anti-braking and anti-traction percentages (- when the axle is not driven). A travel beyond the linkage's reach ends "
+	  "axle's anti-braking and anti-traction percentages (- when the axle is not driven); an axle whose springs act "
+	  "through rockers adds the rocker's rate (deg/mm), its angle (deg, + right-hand about its axis) and the "
+	  "spring's length, the rocker's angle closed exactly from its rod's length. A travel beyond the linkage's reach ends "
 	  "the rows with a note naming the travel and the link (the rows before it are kept). The model is "
 	  "left as it was; Ctrl-C stops it.",
 	  CMD_NEEDS_VEHICLE, cmd_travel, NULL,

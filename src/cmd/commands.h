@@ -125,6 +125,9 @@ enum travel_quantity {
 	 * steer and wheelbase change, the axle's anti-features */
 	TQ_SV_SLOPE_P, TQ_SV_SLOPE_W, TQ_ROLL_CAMBER, TQ_ROLL_STEER, TQ_WHEELBASE_CHANGE, TQ_ANTI_BRAKING,
 	TQ_ANTI_TRACTION,
+	/* a spring through a rocker: the rocker's rate and angle, the spring's length (`travel` shows them for an
+	 * axle with rockers) */
+	TQ_ROCKER_RATE, TQ_ROCKER_ANGLE, TQ_SPRING_LENGTH,
 	TQ_N
 };
 extern const char *const ks_travel_quantities[TQ_N];

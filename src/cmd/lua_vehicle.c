@@ -8,6 +8,7 @@
 #include "antiroll.h"
 #include "clock.h"
 #include "compliance.h"
+#include "rocker.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -121,6 +122,14 @@ static void push_layouts(lua_State *L)
 				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
 			}
 		lua_setfield(L, -2, "mounts");
+		lua_newtable(L); /* the members a rocker's rod may sit on */
+		for (int m = 0; m < ROCKER_NMEMBERS; m++) {
+			if (susp_rocker_chain((enum susp_kind)k, (enum rocker_member)m) != -2) {
+				lua_pushstring(L, rocker_members[m]);
+				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
+			}
+		}
+		lua_setfield(L, -2, "rocker_on");
 		lua_pushstring(L, lay->name);
 		lua_setfield(L, -2, "kind");
 		lua_newtable(L); /* the bushings' keys and the links' names, one a constraint line */
@@ -262,6 +271,36 @@ static enum ks_status read_elastic(lua_State *L, int idx, struct corner *c, stru
 	return KS_OK;
 }
 
+/* the rocker the file gives (lua/vehicle.lua has checked its shape; its
+ * values are the core's to check: susp_validate) */
+static void read_rocker(lua_State *L, int idx, struct susp_rocker *r)
+{
+	static const char *const pair[3] = { "rod", "axis", "spring" };
+	double (*dst[3])[3] = { r->rod, r->axis, r->spring };
+	int top = lua_gettop(L);
+	memset(r, 0, sizeof *r);
+	if (lua_getfield(L, idx, "rocker") != LUA_TTABLE) {
+		lua_settop(L, top);
+		return;
+	}
+	r->on = 1;
+	r->rod_on = (enum rocker_member)read_word(L, top + 1, "rod_on", rocker_members, ROCKER_NMEMBERS);
+	for (int k = 0; k < 3; k++) {
+		lua_getfield(L, top + 1, pair[k]);
+		for (int j = 0; j < 2; j++) {
+			lua_rawgeti(L, -1, j + 1);
+			for (int i = 0; i < 3; i++) {
+				lua_rawgeti(L, -1, i + 1);
+				dst[k][j][i] = lua_tonumber(L, -1);
+				lua_pop(L, 1);
+			}
+			lua_pop(L, 1);
+		}
+		lua_pop(L, 1);
+	}
+	lua_settop(L, top);
+}
+
 /* -1: not a suspension; 1: a rate refused (err) */
 static int read_corner(lua_State *L, int idx, struct corner *c, char *where, size_t wn, struct ks_err *err)
 {
@@ -285,6 +324,7 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 	c->tyre_radius = read_number(L, idx, "tyre_radius");
 	c->rack = read_number(L, idx, "rack");
 	c->spring_on = read_mount(L, idx, "spring_on");
+	read_rocker(L, idx, &c->rocker);
 	if (read_elastic(L, idx, c, err))
 		return 1;
 	lua_getfield(L, idx, "points");
@@ -708,6 +748,19 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 		fprintf(f, ",\n");
 	}
 	write_elastic(f, c);
+	if (c->rocker.on) {
+		static const char *const pair[3] = { "rod", "axis", "spring" };
+		const double (*pts[3])[3] = { c->rocker.rod, c->rocker.axis, c->rocker.spring };
+		fprintf(f, "    rocker = {\n      rod_on = \"%s\",\n", rocker_members[c->rocker.rod_on]);
+		for (int k = 0; k < 3; k++) {
+			fprintf(f, "      %s = {", pair[k]);
+			write_vec(f, pts[k][0], 3);
+			fprintf(f, ", ");
+			write_vec(f, pts[k][1], 3);
+			fprintf(f, "},\n");
+		}
+		fprintf(f, "    },\n");
+	}
 	if (box && box->set) {
 		fprintf(f, "    strut_box = {\n");
 		for (int j = 0; j < 2; j++) {

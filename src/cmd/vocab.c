@@ -15,7 +15,8 @@ const char *const ks_plot_dests[DEST_N] = { "window", "terminal" };
 const char *const ks_travel_quantities[TQ_N] = { "camber", "toe", "caster", "kpi", "scrub", "trail",
 	"kingpin_offset", "camber_gain", "bump_steer", "motion_ratio", "K", "roll_centre", "roll_centre_lateral",
 	"track_change", "other_travel", "other_camber", "other_toe", "body_roll", "roll_centre_body", "side_view_slope_P",
-	"side_view_slope_W", "roll_camber", "roll_steer", "wheelbase_change", "anti_braking", "anti_traction" };
+	"side_view_slope_W", "roll_camber", "roll_steer", "wheelbase_change", "anti_braking", "anti_traction",
+	"rocker_rate", "rocker_angle", "spring_length" };
 const char *const ks_steer_quantities[SQ_N] = { "angle_left", "angle_right", "inner", "outer", "ackermann",
 	"ratio", "ratio_left", "ratio_right", "camber_left", "camber_right", "caster_left", "caster_right",
 	"jacking_left", "jacking_right", "roll_centre" };

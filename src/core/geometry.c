@@ -179,6 +179,10 @@ enum ks_status geo_corner(const struct corner *c, const struct corner_state *st,
 
 	g.motion_ratio = kin->ratio;
 	g.K = kin->K;
+	g.rocker = c->rocker.on;
+	g.rocker_angle = kin->rocker_angle;
+	g.rocker_rate = kin->rocker_rate;
+	g.spring_length = kin->strut_length;
 	{
 		const struct { const double *x; size_t n; } f[] = {
 			{ g.W, 3 }, { g.a, 3 }, { g.P, 3 }, { &g.tyre_radius, 1 }, { &g.camber, 1 }, { &g.toe, 1 },

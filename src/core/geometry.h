@@ -78,6 +78,11 @@ struct geo_corner {
 	 * r_H through P, the wheel's contact in this position (CONTACT_WHEEL; the file's contact point in the design
 	 * position, as analyze's) */
 	double motion_ratio, K;
+	/* a spring through a rocker (rocker.h; all 0 without one): its angle (rad, right-hand about the rocker's
+	 * axis A -> B, 0 in the design position), its turn per mm the wheel rises at P (rad/mm) and the spring's
+	 * length (mm; the strut's N1-N3 without a rocker) */
+	int rocker;
+	double rocker_angle, rocker_rate, spring_length;
 	screw6 S_H;
 	screw6 T;               /* the carrier's twist per mm of wheel travel, body held: S_H over the wheel
 	                         * centre's vertical speed under it (what the rates above come from) */

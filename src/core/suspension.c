@@ -2,6 +2,7 @@
 #include "suspension.h"
 
 #include "linalg.h"
+#include "rocker.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -167,6 +168,7 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	m.bar.pivot[1] = -m.bar.pivot[1];
 	m.bar.arm[1] = -m.bar.arm[1];
 	m.bar.link[1] = -m.bar.link[1];
+	rocker_mirror(&m.rocker);
 	*out = m;
 }
 
@@ -189,7 +191,7 @@ int susp_corner_equal(const struct corner *a, const struct corner *b)
 	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
 	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
 	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
-	       a->bar.active_length == b->bar.active_length && a->rack == b->rack;
+	       a->bar.active_length == b->bar.active_length && a->rack == b->rack && rocker_equal(&a->rocker, &b->rocker);
 }
 
 void susp_wheel_defaults(struct corner *c, double vehicle_radius)
@@ -288,6 +290,13 @@ double susp_strut_length(const struct corner *c, const struct pose *body, const 
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	vec3 a, b;
+	if (c->rocker.on) {
+		/* the spring acts through the rocker: its length by the rocker's closure */
+		struct corner_state st;
+		struct rocker_pos rp;
+		susp_place(c, body, carrier, &st);
+		return susp_rocker(c, &st, NULL, &rp, NULL, NULL) ? NAN : rp.spring_length;
+	}
 	pose_apply(body, c->pt[L->strut[1]], b);
 	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
 		struct corner_state st;
@@ -455,6 +464,63 @@ void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, cons
 		out[i] = vq[i] + rate * t[i];
 }
 
+int susp_rocker_chain(enum susp_kind kind, enum rocker_member m)
+{
+	const struct susp_layout *L = susp_layout(kind);
+	if (m == ROCKER_ON_CARRIER)
+		return -1;
+	if (m == ROCKER_ON_LOWER_ARM)
+		return L->lower_arm >= 0 ? L->lower_arm : -2;
+	if (m == ROCKER_ON_UPPER_ARM)
+		for (int k = 0; k < L->nchains; k++)
+			if (L->chain[k].kind == CHAIN_ARM && k != L->lower_arm)
+				return k;
+	return -2;
+}
+
+int susp_rocker(const struct corner *c, const struct corner_state *st, const screw6 T, struct rocker_pos *out,
+		double *turn, double *spring_rate)
+{
+	int ch = susp_rocker_chain(c->kind, c->rocker.rod_on);
+	vec3 M, vm, vb;
+	/* the rod's member point: on an arm turned with it, else on the carrier */
+	if (ch >= 0)
+		susp_arm_place(c, ch, c->rocker.rod[0], st, M);
+	else
+		pose_apply(&st->carrier, c->rocker.rod[0], M);
+	if (rocker_place(&c->rocker, &st->body, M, out))
+		return -1;
+	if (!T)
+		return 0;
+	/* its velocity relative to the body: an arm's turn about its pivots
+	 * (its velocity under T less the body's there), the carrier's -T */
+	v3_cross(T + 3, M, vb);
+	v3_add(vb, T, vb);
+	if (ch >= 0) {
+		susp_arm_velocity(c, ch, M, st, T, vm);
+		v3_sub(vm, vb, vm);
+	} else {
+		v3_scale(vb, -1, vm);
+	}
+	return rocker_rates(out, vm, turn, spring_rate) ? -2 : 0;
+}
+
+/* the checks of a spring through a rocker: the member, spring_on, the rocker's own */
+static enum ks_status rocker_validate(const struct corner *c, const struct susp_layout *L, struct ks_err *err)
+{
+	const struct susp_rocker *r = &c->rocker;
+	if ((unsigned)r->rod_on >= ROCKER_NMEMBERS || susp_rocker_chain(c->kind, r->rod_on) == -2)
+		return ks_fail(err, KS_EINPUT, "rocker.rod_on: a %s has no %s to carry the rod (accepted: %s%s%s)", L->title,
+			(unsigned)r->rod_on < ROCKER_NMEMBERS ? rocker_members[r->rod_on] : "such member",
+			susp_rocker_chain(c->kind, ROCKER_ON_LOWER_ARM) >= 0 ? "lower_arm, " : "",
+			susp_rocker_chain(c->kind, ROCKER_ON_UPPER_ARM) >= 0 ? "upper_arm, " : "",
+			rocker_members[ROCKER_ON_CARRIER]);
+	if (c->spring_on != SPRING_ON_CARRIER)
+		return ks_fail(err, KS_EINPUT, "rocker: the spring acts through the rocker, so spring_on (where the strut's "
+			"N1 sits) does not apply: leave spring_on out");
+	return rocker_check(r, err);
+}
+
 /* Rank of the scaled wrench rows, leaving out row `skip` (-1: none). */
 static int wrench_rank(const screw6 w[SUSP_NWRENCH], int skip, double *null, double *sv)
 {
@@ -580,7 +646,23 @@ static enum ks_status kin_from_twist(const struct corner *c, const struct corner
 	if (scr_line_through(st->pt[L->strut[0]], st->pt[L->strut[1]], out->r_s))
 		return ks_fail(err, KS_EINPUT, "strut %s-%s has zero length", L->pt[L->strut[0]], L->pt[L->strut[1]]);
 	out->strut_length = v3_dist(st->pt[L->strut[0]], st->pt[L->strut[1]]);
-	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+	out->rocker_angle = out->rocker_rate = 0;
+	if (c->rocker.on) {
+		/* the spring acts through the rocker (rocker.h): its length and
+		 * rate, the rocker's angle by closure and its turn under S_H */
+		struct rocker_pos rp;
+		double turn;
+		int bad = susp_rocker(c, st, out->S_H, &rp, &turn, &out->strut_rate);
+		if (bad == -1)
+			return ks_fail(err, KS_ECLOSE, "rocker: the rod cannot reach the rocker in this position");
+		if (bad)
+			return ks_fail(err, KS_ESINGULAR, "rocker: the rod is normal to its rocker point's path in this "
+				"position (a toggle: the rocker locks)");
+		out->strut_length = rp.spring_length;
+		out->rocker_angle = rp.angle;
+		/* S_H raises the body over the wheel: the wheel's rise turns it by -turn */
+		out->rocker_rate = -turn / rHS;
+	} else if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
 		/* the strut's ends: N3 moves with the body, N1 with the arm */
 		vec3 v1, v3, s;
 		susp_arm_velocity(c, L->lower_arm, st->pt[L->strut[0]], st, out->S_H, v1);
@@ -637,6 +719,8 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 
 	if (!L)
 		return ks_fail(err, KS_EINPUT, "unknown suspension type");
+	if (c->rocker.on && (s = rocker_validate(c, L, err)))
+		return s;
 	for (int i = 0; i < L->npts; i++)
 		for (int j = 0; j < 3; j++) {
 			if (!isfinite(c->pt[i][j]))

@@ -113,6 +113,21 @@ struct susp_bar {
 	double diameter, active_length; /* mm: a solid steel bar; 0 when given by rate */
 };
 
+/* A spring that acts through a rocker (man/guide/rockers.md): a rod (push or
+ * pull) from a point of a member of the corner to a point of a rocker that
+ * turns about a body axis, and the spring from another point of the rocker
+ * to a body point.  With a rocker the corner's strut N1-N3 is not the
+ * spring (rocker.h). */
+enum rocker_member { ROCKER_ON_LOWER_ARM, ROCKER_ON_UPPER_ARM, ROCKER_ON_CARRIER, ROCKER_NMEMBERS };
+extern const char *const rocker_members[ROCKER_NMEMBERS]; /* "lower_arm", "upper_arm", "carrier" */
+struct susp_rocker {
+	int on;                    /* 1: the spring acts through this rocker */
+	enum rocker_member rod_on; /* the member the rod's first point is on */
+	vec3 rod[2];               /* mm, design: the member's point, the rocker's point */
+	vec3 axis[2];              /* two body points A, B: the rocker turns about A -> B */
+	vec3 spring[2];            /* the rocker's point, the body point */
+};
+
 /* A corner in its design position, vehicle coordinates (mm, N/mm). */
 struct corner {
 	enum susp_kind kind;
@@ -127,6 +142,7 @@ struct corner {
 	double bushing[SUSP_NWRENCH]; /* N/mm along each constraint line (compliance.h); 0: not given */
 	int bushing_each;   /* 1: given link by link (bushings = {...}), 0: one rate for all (bushing = ...) */
 	struct susp_bar bar; /* this corner's end of its axle's anti-roll bar (antiroll.h) */
+	struct susp_rocker rocker; /* the spring through a rocker (rocker.h); rocker.on 0: none */
 	double rack;      /* mm, + left: the steering rack's travel.  The tie rod's
 	                   * body joint (N7) sits rack mm along the body's +Y from
 	                   * its design point; the tie rod keeps its design length.
@@ -171,6 +187,10 @@ struct corner_kin {
 	double K;          /* virtual spring, eq. 25 */
 	double strut_length;
 	double strut_rate; /* the strut's rate of lengthening under S_H (r_s.S_H on the carrier) */
+	/* with a rocker (rocker.h) strut_length and strut_rate are the spring's, which acts through the rocker,
+	 * and r_s stays the line N1-N3 */
+	double rocker_angle; /* rad, right-hand about the rocker's axis A -> B from the design; 0 without a rocker */
+	double rocker_rate;  /* rad per mm the wheel rises at P (+ the rocker turns right-hand about A -> B) */
 };
 
 /* The wheel in a configuration (man/guide/geometry.md): the centre W, the
@@ -217,6 +237,18 @@ void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, cons
 
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err);
+
+/* A spring through a rocker (rocker.h): the arm chain the rod sits on for
+ * the member m (lower_arm, upper_arm: the layout's other arm), -1 on the
+ * carrier, -2 when the type has no such member. */
+int susp_rocker_chain(enum susp_kind kind, enum rocker_member m);
+struct rocker_pos;
+/* The corner's rocker in st (*out; rocker.h), and with T not NULL its turn
+ * and the spring's lengthening rate under T (the body's twist relative to
+ * the carrier, as S_H).  0; -1 when the rod cannot reach the rocker there;
+ * -2 when the rod is normal to its rocker point's path (the rocker locks). */
+int susp_rocker(const struct corner *c, const struct corner_state *st, const screw6 T, struct rocker_pos *out,
+		double *turn, double *spring_rate);
 /* The point r_H passes through: where the wheel stands on the ground.
  *   CONTACT_CARRIER  the contact point pt[0], a point of the carrier: the
  *                    paper's model, in the design position and in the

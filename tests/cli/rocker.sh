@@ -1,0 +1,76 @@
+# A spring through a rocker in a vehicle file: the paper's front with the
+# pushrod rocker of the rocker guide (its figures in geometry and travel:
+# motion ratio 0.8691 / 0.8083 / 0.9290, rocker 0.61222 deg/mm, angle
+# -15.2230 / +15.6868 deg, spring 250.799 / 271.757 / 228.302 mm), show
+# corners saying the strut is not the spring, save writing the rocker back
+# to the same vehicle, the Formula Student car loading; bad rockers refused
+# with one message naming the file, the line and the field, the live model
+# unchanged.
+. tests/lib.sh
+scratch rocker
+R="$T/rocker.lua"
+sed 's|^    spring_on = "carrier",|&\
+    rocker = { rod_on = "lower_arm", rod = { {1350, 700, 215}, {1350, 440, 640} },\
+               axis = { {1300, 380, 600}, {1400, 380, 600} },\
+               spring = { {1350, 400, 680}, {1350, 150, 700} } },|' $V > "$R"
+cmp -s $V "$R" && fail "the rocker not inserted"
+
+expect_exit 0 $KS -v "$R" --json -e 'geometry FL'
+expect_out_match '"motion_ratio":0\.8691[0-9]*,'
+expect_out_match '"rocker_deg_per_mm":0\.61222[0-9]*,'
+expect_out_match '"rocker_angle_deg":0,'
+expect_out_match '"spring_length_mm":250\.79(8[5-9]|9[0-4])[0-9]*,'
+expect_out_match '"spring_on":"rocker"'
+expect_out_match '"rocker_rod_on":"lower_arm"'
+
+expect_exit 0 $KS -v "$R" -e 'travel FL -25 25 25'
+expect_out_match '^ +-25\.0000 +0\.8083 '
+expect_out_match '^ +25\.0000 +0\.9290 '
+expect_out_match '^ travel_mm rocker_deg_per_mm rocker_angle_deg spring_length_mm$'
+expect_out_match '^ +-25\.0000 +0\.6116 +-15\.2230 +271\.7568$'
+expect_out_match '^ +0\.0000 +0\.6122 +0\.0000 +250\.7987$'
+expect_out_match '^ +25\.0000 +0\.6491 +15\.6868 +228\.3020$'
+# a vehicle without rockers gets no rocker columns
+expect_exit 0 $KS -v $V -e 'travel FL -25 25 25'
+out | grep -q rocker && fail "travel of a vehicle without rockers shows rocker columns"
+
+# show corners: the rocker's spring, not the strut
+expect_exit 0 $KS -v "$R" -e 'show corners'
+expect_out_match '^  spring acts through +rocker +rocker +strut +strut$'
+expect_out_match '^  spring length \(mm\) +250\.7987 +250\.7987 +701\.9574 +701\.9574$'
+
+# save writes the rocker; the saved file is the same vehicle (the same figures)
+expect_exit 0 $KS -v "$R" -e "save $T/saved.lua force"
+grep -q 'rod_on = "lower_arm"' "$T/saved.lua" || fail "save: no rocker in $(cat "$T/saved.lua")"
+expect_exit 0 $KS -v "$T/saved.lua" --json -e 'geometry FL'
+expect_out_match '"rocker_deg_per_mm":0\.61222[0-9]*,'
+expect_out_match '"spring_length_mm":250\.79(8[5-9]|9[0-4])[0-9]*,'
+
+# the Formula Student car: pushrods in front, pullrods at the rear
+expect_exit 0 $KS -v vehicles/fs_pushrod.lua -e 'geometry'
+expect_out_match '^  rocker.s rod on +lower_arm +lower_arm +upper_arm +upper_arm$'
+
+# bad rockers: one line naming the file, the line and the field; exit 1
+variant() { sed "s/$2/$3/" "$R" > "$T/$1.lua"; cmp -s "$R" "$T/$1.lua" && fail "variant $1: '$2' not found"; }
+variant zero_rod '{1350, 440, 640} }' '{1350, 700, 215} }'
+variant axis '{1400, 380, 600} }' '{1300, 380, 600} }'
+variant on_axis 'spring = { {1350, 400, 680}' 'spring = { {1380, 380, 600}'
+variant member 'rod_on = "lower_arm"' 'rod_on = "hub"'
+variant field 'rod_on = "lower_arm",' 'rod_on = "lower_arm", pivot = 1,'
+rl=$(line_of "$R" 'rocker = ')
+refused() { # refused NAME LINE REGEX
+  expect_exit 1 $KS -v "$T/$1.lua" -e 'show vehicle'
+  expect_err_match "^kinestat: $T/$1\.lua:$2: front corner FL: $3"
+  [ "$(err | wc -l)" = 1 ] || fail "$1: more than one line: $(err)"
+}
+refused zero_rod $rl 'rocker\.rod: the rod has zero length'
+refused axis $((rl + 1)) 'rocker\.axis: its two points coincide'
+refused on_axis $((rl + 2)) "rocker\.spring: the rocker's point \(1380, 380, 600\) lies on the rocker's axis"
+refused member $rl "rocker\.rod_on: 'hub' is not a member of a double_wishbone the rod can sit on \(accepted: lower_arm, upper_arm, carrier\)"
+refused field $rl "rocker: unknown field 'pivot' \(rod_on, rod, axis, spring\)"
+
+# in line mode a refused load keeps the live model (the rocker's figures stay)
+printf 'load %s\ngeometry FL\n' "$T/zero_rod.lua" | $KS -v "$R" --plain > "$T/lines" 2> "$T/lines.err"
+grep -q 'rocker.rod: the rod has zero length' "$T/lines.err" || fail "line mode: $(cat "$T/lines.err")"
+grep -Eq '^ +rocker rate +0\.6122 +deg/mm' "$T/lines" || fail "line mode: the model changed: $(grep rocker "$T/lines")"
+finish
