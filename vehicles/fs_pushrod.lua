@@ -22,7 +22,7 @@ return vehicle {
     N51 = {620, 250, 300}, N52 = {960, 250, 300},    -- upper arm's chassis pivots
     N8 = {800, 555, 120},                      -- lower ball joint
     N91 = {600, 200, 105}, N92 = {1000, 200, 105},   -- lower arm's chassis pivots
-    N6 = {730, 545, 150}, N7 = {730, 200, 150},      -- tie rod (steering behind the axle)
+    N6 = {730, 545, 150}, N7 = {730, 200, 133},      -- tie rod behind the axle (its inner joint set for little bump steer)
     N1 = {800, 520, 200}, N3 = {800, 250, 450},      -- a damper's line; not the spring (the rocker's)
     -- the pushrod: from the lower arm near its ball joint up and inboard to
     -- the rocker, which turns about an axis along X on the front bulkhead;
