@@ -1,0 +1,80 @@
+/* bench_rocker.c - a vehicle whose springs act through rockers against the
+ * paper's vehicle: analyze 3.0 (whole vehicle, per call; the target: within
+ * 2 us of the paper's) and corner 3.0 (the target: within 20 % of the
+ * paper's), on the paper's vehicle with the pushrod rocker in front and on
+ * the Formula Student car.  Prints figures; asserts nothing about time. */
+#include "bench.h"
+#include "cornering.h"
+#include "lua_vehicle.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* mean of analyze 3.0 in us per call */
+static double analyze(const struct vehicle *v)
+{
+	struct vehicle_config cfg;
+	struct vehicle_kin k;
+	struct kinestatic ks;
+	struct ks_err err;
+	screw6 w;
+	const int n = 2000;
+	double t;
+	veh_config_design(&cfg);
+	veh_cornering_wrench(v, 3.0, w);
+	t = bench_now();
+	for (int i = 0; i < 10 * n; i++) {
+		veh_kinematics(v, &cfg, &k, &err);
+		veh_kinestatic(&k, w, &ks, &err);
+	}
+	return (bench_now() - t) / (10 * n) * 1e6;
+}
+
+/* corner 3.0 in ms per call, its iterations in *it */
+static double corner(const struct vehicle *v, int *it)
+{
+	static struct cornering c;
+	struct ks_err err;
+	const int n = 300;
+	double t = bench_now();
+	for (int i = 0; i < n; i++)
+		corn_solve(v, 3.0, LOAD_PAPER, &c, &err);
+	*it = c.iterations;
+	return (bench_now() - t) / n * 1e3;
+}
+
+int main(void)
+{
+	static struct vehicle paper, rock, fs;
+	const struct susp_rocker r = { 1, ROCKER_ON_LOWER_ARM, { { 1350, 700, 215 }, { 1350, 440, 640 } },
+		{ { 1300, 380, 600 }, { 1400, 380, 600 } }, { { 1350, 400, 680 }, { 1350, 150, 700 } } };
+	struct ks_err err;
+	char name[96];
+	int it;
+	double t;
+	if (vfile_load("vehicles/zhou2020.lua", &paper, &err) || vfile_load("vehicles/fs_pushrod.lua", &fs, &err)) {
+		fprintf(stderr, "%s\n", err.msg);
+		return 1;
+	}
+	rock = paper;
+	rock.corner[KS_FL].rocker = r;
+	susp_mirror(&rock.corner[KS_FL], &rock.corner[KS_FR]);
+	if (veh_validate(&rock, &err)) {
+		fprintf(stderr, "%s\n", err.msg);
+		return 1;
+	}
+	t = analyze(&paper);
+	bench_report("analyze 3.0, the paper's vehicle (per call)", t, "us", "5 us");
+	bench_report("analyze 3.0, paper's with front rockers (per call)", analyze(&rock), "us", "paper's + 2 us");
+	bench_report("analyze 3.0, Formula Student rockers (per call)", analyze(&fs), "us", "paper's + 2 us");
+	t = corner(&paper, &it);
+	snprintf(name, sizeof name, "corner 3.0 the paper's vehicle, %d iterations", it);
+	bench_report(name, t, "ms", "1 ms");
+	t = corner(&rock, &it);
+	snprintf(name, sizeof name, "corner 3.0 paper's with front rockers, %d iterations", it);
+	bench_report(name, t, "ms", "paper's + 20 %");
+	t = corner(&fs, &it);
+	snprintf(name, sizeof name, "corner 3.0 Formula Student rockers, %d iterations", it);
+	bench_report(name, t, "ms", "paper's + 20 %");
+	return 0;
+}
