@@ -2,37 +2,12 @@
  * analyze (whole vehicle, per call) of both, cornering and the strut
  * optimisation of the MacPherson front (the target: analyze as fast
  * as on the paper's vehicle).  Prints figures; asserts nothing about time. */
-#include "bench.h"
+#include "bench_vehicle.h"
 #include "lua_vehicle.h"
 #include "optimize.h"
 
 #include <math.h>
 #include <stdlib.h>
-
-/* mean and fastest batch of analyze 3.0, in us per call */
-static void analyze(const struct vehicle *v, double *mean, double *best)
-{
-	struct vehicle_config cfg;
-	struct vehicle_kin k;
-	struct kinestatic ks;
-	struct ks_err err;
-	screw6 w;
-	const int n = 2000;
-	veh_config_design(&cfg);
-	veh_cornering_wrench(v, 3.0, w);
-	*mean = 0;
-	*best = INFINITY;
-	for (int batch = 0; batch < 10; batch++) {
-		double t = bench_now();
-		for (int i = 0; i < n; i++) {
-			veh_kinematics(v, &cfg, &k, &err);
-			veh_kinestatic(&k, w, &ks, &err);
-		}
-		t = (bench_now() - t) / n * 1e6;
-		*mean += t / 10;
-		*best = fmin(*best, t);
-	}
-}
 
 int main(void)
 {
@@ -48,8 +23,8 @@ int main(void)
 		fprintf(stderr, "%s\n", err.msg);
 		return 1;
 	}
-	analyze(&paper, &mean[0], &best[0]);
-	analyze(&mac, &mean[1], &best[1]);
+	bench_analyze(&paper, &mean[0], &best[0]);
+	bench_analyze(&mac, &mean[1], &best[1]);
 	bench_report("analyze 3.0, the paper's vehicle (per call)", mean[0], "us", "5 us");
 	bench_report("analyze 3.0, MacPherson front (per call)", mean[1], "us", "as the paper's");
 	bench_report("  fastest batches: paper's", best[0], "us", "-");

@@ -3,7 +3,7 @@
  * 2 us of the paper's) and corner 3.0 (the target: within 20 % of the
  * paper's), on the paper's vehicle with the pushrod rocker in front and on
  * the Formula Student car.  Prints figures; asserts nothing about time. */
-#include "bench.h"
+#include "bench_vehicle.h"
 #include "cornering.h"
 #include "lua_vehicle.h"
 
@@ -13,21 +13,9 @@
 /* mean of analyze 3.0 in us per call */
 static double analyze(const struct vehicle *v)
 {
-	struct vehicle_config cfg;
-	struct vehicle_kin k;
-	struct kinestatic ks;
-	struct ks_err err;
-	screw6 w;
-	const int n = 2000;
-	double t;
-	veh_config_design(&cfg);
-	veh_cornering_wrench(v, 3.0, w);
-	t = bench_now();
-	for (int i = 0; i < 10 * n; i++) {
-		veh_kinematics(v, &cfg, &k, &err);
-		veh_kinestatic(&k, w, &ks, &err);
-	}
-	return (bench_now() - t) / (10 * n) * 1e6;
+	double mean, best;
+	bench_analyze(v, &mean, &best);
+	return mean;
 }
 
 /* corner 3.0 in ms per call, its iterations in *it */
