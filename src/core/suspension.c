@@ -2,6 +2,7 @@
 #include "suspension.h"
 
 #include "linalg.h"
+#include "rocker.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -64,6 +65,36 @@ static const struct susp_layout layouts[] = {
 		.strut = { 1, 2 }, .strut_chain = 2,
 		.kingpin = { 5, 2 }, .tie_rod = 1, .lower_arm = 0,
 	},
+	/* the carrier is the arm, on a revolute about the body axis NA-NB (a
+	 * trailing arm's parallel to Y, a semi-trailing arm's any way); the
+	 * strut's lower point N1 is on the arm */
+#define REVOLUTE_ARM(nm, tt, y) { \
+		.name = nm, .title = tt, .npts = 7, \
+		.pt = { "contact", "N1", "N3", "NA", "NB", "wheel_center", "spindle" }, \
+		.alias = { "contact_point", "strut_lower", "strut_upper", "pivot_outer", "pivot_inner", "wheel_centre", \
+			   "spin_axis" }, \
+		.on_body = { 0, 0, 1, 1, 1, 0, 0 }, \
+		.optional = { [5] = 1, [6] = 1 }, .wheel_center = 5, .spindle = 6, \
+		.nchains = 1, .chain = { { CHAIN_REVOLUTE, 3, 4, 0 } }, \
+		.strut = { 1, 2 }, .strut_chain = -1, \
+		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = -1, .lower_arm = -1, .axis_y = y }
+	[SUSP_TRAILING_ARM] = REVOLUTE_ARM("trailing_arm", "trailing arm", 1),
+	[SUSP_SEMI_TRAILING_ARM] = REVOLUTE_ARM("semi_trailing_arm", "semi-trailing arm", 0),
+#undef REVOLUTE_ARM
+	[SUSP_THREE_LINK] = {
+		.name = "three_link", .title = "three-link", .npts = 10,
+		.pt = { "contact", "N1", "N3", "NA", "N4", "N5", "N6", "N7", "wheel_center", "spindle" },
+		.alias = { "contact_point", "strut_lower", "strut_upper", "arm_pivot", "upper_link_outer",
+			   "upper_link_inner", "lower_link_outer", "lower_link_inner", "wheel_centre", "spin_axis" },
+		.on_body = { 0, 0, 1, 1, 0, 1, 0, 1, 0, 0 },
+		.optional = { [8] = 1, [9] = 1 }, .wheel_center = 8, .spindle = 9,
+		/* the carrier is a trailing arm on a ball joint NA at the body,
+		 * held by the upper link N4-N5 and the lower link N6-N7 */
+		.nchains = 3,
+		.chain = { { CHAIN_SPHERICAL, 3, 3, 0 }, { CHAIN_ROD, 4, 5, 0 }, { CHAIN_ROD, 6, 7, 0 } },
+		.strut = { 1, 2 }, .strut_chain = -1,
+		.kingpin = { SUSP_NOPOINT, SUSP_NOPOINT }, .tie_rod = -1, .lower_arm = -1,
+	},
 #ifdef KS_TEST_LAYOUT
 #include KS_TEST_LAYOUT /* a test build's extra row (tests/unit_layout.c) */
 #endif
@@ -111,7 +142,9 @@ int susp_point_words(const struct susp_layout *L, const char *out[2 * SUSP_MAXPT
 
 int susp_chain_nwrenches(enum chain_kind kind)
 {
-	return kind == CHAIN_ROD ? 1 : 2;
+	static const int n[CHAIN_NKINDS] = { [CHAIN_ROD] = 1, [CHAIN_ARM] = 2, [CHAIN_SLIDER] = 2,
+		[CHAIN_SPHERICAL] = 3, [CHAIN_REVOLUTE] = 5 };
+	return (unsigned)kind < CHAIN_NKINDS ? n[kind] : 0;
 }
 
 const struct susp_chain *susp_wrench_chain(const struct susp_layout *L, int k, int *sub)
@@ -133,7 +166,7 @@ int susp_links(const struct susp_layout *L, unsigned char link[SUSP_NWRENCH][2])
 	int n = 0;
 	for (int c = 0; c < L->nchains; c++) {
 		const struct susp_chain *ch = &L->chain[c];
-		if (ch->kind == CHAIN_SLIDER)
+		if (ch->kind == CHAIN_SLIDER || ch->kind == CHAIN_SPHERICAL || ch->kind == CHAIN_REVOLUTE)
 			continue;
 		link[n][0] = ch->a;
 		link[n++][1] = ch->b;
@@ -153,6 +186,12 @@ void susp_wrench_name(const struct susp_layout *L, int k, char *buf, size_t n)
 		snprintf(buf, n, "?");
 	else if (ch->kind == CHAIN_SLIDER)
 		snprintf(buf, n, "strut %s-%s at %s (%d)", L->pt[ch->a], L->pt[ch->b], L->pt[ch->b], sub + 1);
+	else if (ch->kind == CHAIN_SPHERICAL)
+		snprintf(buf, n, "ball joint %s (%c)", L->pt[ch->a], "xyz"[sub]);
+	else if (ch->kind == CHAIN_REVOLUTE && sub < 3)
+		snprintf(buf, n, "revolute %s-%s at %s (%c)", L->pt[ch->a], L->pt[ch->b], L->pt[ch->a], "xyz"[sub]);
+	else if (ch->kind == CHAIN_REVOLUTE)
+		snprintf(buf, n, "revolute %s-%s couple (%d)", L->pt[ch->a], L->pt[ch->b], sub - 2);
 	else
 		snprintf(buf, n, "%s-%s", L->pt[ch->a], L->pt[sub ? ch->c : ch->b]);
 }
@@ -167,6 +206,7 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	m.bar.pivot[1] = -m.bar.pivot[1];
 	m.bar.arm[1] = -m.bar.arm[1];
 	m.bar.link[1] = -m.bar.link[1];
+	rocker_mirror(&m.rocker);
 	*out = m;
 }
 
@@ -189,7 +229,7 @@ int susp_corner_equal(const struct corner *a, const struct corner *b)
 	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
 	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
 	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
-	       a->bar.active_length == b->bar.active_length && a->rack == b->rack;
+	       a->bar.active_length == b->bar.active_length && a->rack == b->rack && rocker_equal(&a->rocker, &b->rocker);
 }
 
 void susp_wheel_defaults(struct corner *c, double vehicle_radius)
@@ -288,6 +328,13 @@ double susp_strut_length(const struct corner *c, const struct pose *body, const 
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	vec3 a, b;
+	if (c->rocker.on) {
+		/* the spring acts through the rocker: its length by the rocker's closure */
+		struct corner_state st;
+		struct rocker_pos rp;
+		susp_place(c, body, carrier, &st);
+		return susp_rocker(c, &st, NULL, &rp, NULL, NULL) ? NAN : rp.spring_length;
+	}
 	pose_apply(body, c->pt[L->strut[1]], b);
 	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
 		struct corner_state st;
@@ -360,6 +407,51 @@ static int chain_eval(const struct corner *c, const struct susp_chain *ch, const
 			}
 		}
 		return 2;
+	}
+	case CHAIN_SPHERICAL:
+	case CHAIN_REVOLUTE: {
+		/* the carrier's copy of a: forces along X, Y, Z through it */
+		vec3 ac;
+		pose_apply(&st->carrier, c->pt[ch->a], ac);
+		for (int j = 0; j < 3; j++) {
+			vec3 u = { 0, 0, 0 };
+			u[j] = 1;
+			scr_line(ac, u, w[j]);
+			if (e) {
+				e[j] = a[j] - ac[j];
+				g[j] = 1;
+			}
+		}
+		if (ch->kind == CHAIN_SPHERICAL)
+			return 3;
+		{
+			/* the axis b - a in the body and in the carrier: the couples
+			 * d_c x p turn the carrier's axis off the body's */
+			vec3 db, d0, dc, u, p[2];
+			double l;
+			v3_sub(b, a, db);
+			v3_sub(c->pt[ch->b], c->pt[ch->a], d0);
+			for (int i = 0; i < 3; i++)
+				dc[i] = st->carrier.R[3 * i] * d0[0] + st->carrier.R[3 * i + 1] * d0[1] +
+					st->carrier.R[3 * i + 2] * d0[2];
+			if (v3_normalize(db, u))
+				return -1;
+			normals(u, p[0], p[1]);
+			for (int j = 0; j < 2; j++) {
+				vec3 m;
+				v3_cross(dc, p[j], m);
+				l = v3_norm(m);
+				if (!(l > 1e-12))
+					return -1;
+				v3_set(w[3 + j], 0, 0, 0);
+				v3_scale(m, SCALE_L / l, w[3 + j] + 3);
+				if (e) {
+					e[3 + j] = v3_dot(p[j], db) - v3_dot(p[j], dc);
+					g[3 + j] = l / SCALE_L;
+				}
+			}
+		}
+		return 5;
 	}
 	default:
 		return -1;
@@ -453,6 +545,63 @@ void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, cons
 	v3_cross(e, rq, t);
 	for (int i = 0; i < 3; i++)
 		out[i] = vq[i] + rate * t[i];
+}
+
+int susp_rocker_chain(enum susp_kind kind, enum rocker_member m)
+{
+	const struct susp_layout *L = susp_layout(kind);
+	if (m == ROCKER_ON_CARRIER)
+		return -1;
+	if (m == ROCKER_ON_LOWER_ARM)
+		return L->lower_arm >= 0 ? L->lower_arm : -2;
+	if (m == ROCKER_ON_UPPER_ARM)
+		for (int k = 0; k < L->nchains; k++)
+			if (L->chain[k].kind == CHAIN_ARM && k != L->lower_arm)
+				return k;
+	return -2;
+}
+
+int susp_rocker(const struct corner *c, const struct corner_state *st, const screw6 T, struct rocker_pos *out,
+		double *turn, double *spring_rate)
+{
+	int ch = susp_rocker_chain(c->kind, c->rocker.rod_on);
+	vec3 M, vm, vb;
+	/* the rod's member point: on an arm turned with it, else on the carrier */
+	if (ch >= 0)
+		susp_arm_place(c, ch, c->rocker.rod[0], st, M);
+	else
+		pose_apply(&st->carrier, c->rocker.rod[0], M);
+	if (rocker_place(&c->rocker, &st->body, M, out))
+		return -1;
+	if (!T)
+		return 0;
+	/* its velocity relative to the body: an arm's turn about its pivots
+	 * (its velocity under T less the body's there), the carrier's -T */
+	v3_cross(T + 3, M, vb);
+	v3_add(vb, T, vb);
+	if (ch >= 0) {
+		susp_arm_velocity(c, ch, M, st, T, vm);
+		v3_sub(vm, vb, vm);
+	} else {
+		v3_scale(vb, -1, vm);
+	}
+	return rocker_rates(out, vm, turn, spring_rate) ? -2 : 0;
+}
+
+/* the checks of a spring through a rocker: the member, spring_on, the rocker's own */
+static enum ks_status rocker_validate(const struct corner *c, const struct susp_layout *L, struct ks_err *err)
+{
+	const struct susp_rocker *r = &c->rocker;
+	if ((unsigned)r->rod_on >= ROCKER_NMEMBERS || susp_rocker_chain(c->kind, r->rod_on) == -2)
+		return ks_fail(err, KS_EINPUT, "rocker.rod_on: a %s has no %s to carry the rod (accepted: %s%s%s)", L->title,
+			(unsigned)r->rod_on < ROCKER_NMEMBERS ? rocker_members[r->rod_on] : "such member",
+			susp_rocker_chain(c->kind, ROCKER_ON_LOWER_ARM) >= 0 ? "lower_arm, " : "",
+			susp_rocker_chain(c->kind, ROCKER_ON_UPPER_ARM) >= 0 ? "upper_arm, " : "",
+			rocker_members[ROCKER_ON_CARRIER]);
+	if (c->spring_on != SPRING_ON_CARRIER)
+		return ks_fail(err, KS_EINPUT, "rocker: the spring acts through the rocker, so spring_on (where the strut's "
+			"N1 sits) does not apply: leave spring_on out");
+	return rocker_check(r, err);
 }
 
 /* Rank of the scaled wrench rows, leaving out row `skip` (-1: none). */
@@ -580,7 +729,23 @@ static enum ks_status kin_from_twist(const struct corner *c, const struct corner
 	if (scr_line_through(st->pt[L->strut[0]], st->pt[L->strut[1]], out->r_s))
 		return ks_fail(err, KS_EINPUT, "strut %s-%s has zero length", L->pt[L->strut[0]], L->pt[L->strut[1]]);
 	out->strut_length = v3_dist(st->pt[L->strut[0]], st->pt[L->strut[1]]);
-	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+	out->rocker_angle = out->rocker_rate = 0;
+	if (c->rocker.on) {
+		/* the spring acts through the rocker (rocker.h): its length and
+		 * rate, the rocker's angle by closure and its turn under S_H */
+		struct rocker_pos rp;
+		double turn;
+		int bad = susp_rocker(c, st, out->S_H, &rp, &turn, &out->strut_rate);
+		if (bad == -1)
+			return ks_fail(err, KS_ECLOSE, "rocker: the rod cannot reach the rocker in this position");
+		if (bad)
+			return ks_fail(err, KS_ESINGULAR, "rocker: the rod is normal to its rocker point's path in this "
+				"position (a toggle: the rocker locks)");
+		out->strut_length = rp.spring_length;
+		out->rocker_angle = rp.angle;
+		/* S_H raises the body over the wheel: the wheel's rise turns it by -turn */
+		out->rocker_rate = -turn / rHS;
+	} else if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
 		/* the strut's ends: N3 moves with the body, N1 with the arm */
 		vec3 v1, v3, s;
 		susp_arm_velocity(c, L->lower_arm, st->pt[L->strut[0]], st, out->S_H, v1);
@@ -637,6 +802,8 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 
 	if (!L)
 		return ks_fail(err, KS_EINPUT, "unknown suspension type");
+	if (c->rocker.on && (s = rocker_validate(c, L, err)))
+		return s;
 	for (int i = 0; i < L->npts; i++)
 		for (int j = 0; j < 3; j++) {
 			if (!isfinite(c->pt[i][j]))
@@ -649,6 +816,25 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 		return ks_fail(err, KS_EINPUT, "the spring rate must be a number from 0 to %g N/mm", SUSP_MAX_RATE);
 	for (int k = 0; k < L->nchains; k++) {
 		const struct susp_chain *ch = &L->chain[k];
+		if (ch->kind == CHAIN_SPHERICAL)
+			continue;
+		if (ch->kind == CHAIN_REVOLUTE) {
+			vec3 u;
+			double off;
+			snprintf(what, sizeof what, "the revolute axis %s-%s through them is undefined (about one "
+				"pivot the carrier turns every way: not one degree of freedom)",
+				L->pt[ch->a], L->pt[ch->b]);
+			if ((s = distinct(L, c, ch->a, ch->b, what, err)))
+				return s;
+			v3_sub(c->pt[ch->b], c->pt[ch->a], u);
+			v3_normalize(u, u);
+			off = acos(fmin(1.0, fabs(u[1]))) * 180 / M_PI;
+			if (L->axis_y && off > SUSP_AXIS_Y_TOL)
+				return ks_fail(err, KS_EINPUT, "%s, %s: the pivot axis %s-%s of a %s must be parallel to Y, but it is "
+					"%.2f deg from it (at most %g; an axis swept in plan or rear view is a semi_trailing_arm)",
+					L->pt[ch->a], L->pt[ch->b], L->pt[ch->a], L->pt[ch->b], L->title, off, SUSP_AXIS_Y_TOL);
+			continue;
+		}
 		if (ch->kind == CHAIN_ARM &&
 		    (s = distinct(L, c, ch->b, ch->c, "the revolute axis through them is undefined", err)))
 			return s;

@@ -13,8 +13,13 @@
 
 /* The corner types are the rows of the layout table (suspension.c); these
  * name the built-in rows: double wishbone and multi-link (paper Tables 2, 3),
- * MacPherson strut (man/guide/macpherson.md).  susp_nkinds() counts them all. */
-enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON };
+ * MacPherson strut (man/guide/macpherson.md), trailing and semi-trailing
+ * arm, three-link (man/guide/trailing-arms.md).  susp_nkinds() counts them
+ * all. */
+enum susp_kind {
+	SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON, SUSP_TRAILING_ARM, SUSP_SEMI_TRAILING_ARM,
+	SUSP_THREE_LINK
+};
 
 #define SUSP_MAXPTS 16  /* the contact point, the joints and the wheel's points */
 #define SUSP_CONTACT 0  /* pt[0] is the contact point P (on the carrier) */
@@ -40,15 +45,28 @@ enum susp_kind { SUSP_DOUBLE_WISHBONE, SUSP_MULTILINK, SUSP_MACPHERSON };
  *                lower point a, its rod ending in a spherical joint b on the
  *                body (a top mount).  Two wrenches: forces through b normal
  *                to the axis a -> b; residuals: the two components of b's
- *                offset from the carrier's axis line, normal to it. */
-enum chain_kind { CHAIN_ROD, CHAIN_ARM, CHAIN_SLIDER, CHAIN_NKINDS };
+ *                offset from the carrier's axis line, normal to it.
+ * The joints a carrier may have to the body itself, at body points (their
+ * carrier's copies are the design points carried by the carrier's pose):
+ *   CHAIN_SPHERICAL a ball joint a.  Three wrenches, the forces along X, Y, Z
+ *                through the carrier's copy of a; residuals: the body's a
+ *                minus the carrier's, along X, Y, Z.
+ *   CHAIN_REVOLUTE a revolute about the body axis a -> b.  Five wrenches: the
+ *                three forces through a (as a spherical) and two couples
+ *                normal to the axis, (b - a) x p for the two unit normals p of
+ *                the body's axis, scaled to SUSP_SCALE_L N mm (a couple of one
+ *                N m weighs as a force of one N); residuals: a's offset (3)
+ *                and the offset of b relative to a normal to the axis (2),
+ *                p.((b - a)_body - (b - a)_carrier), whose rate is the
+ *                couple's. */
+enum chain_kind { CHAIN_ROD, CHAIN_ARM, CHAIN_SLIDER, CHAIN_SPHERICAL, CHAIN_REVOLUTE, CHAIN_NKINDS };
 
 struct susp_chain {
 	enum chain_kind kind;
 	unsigned char a, b, c; /* point indices; c for an arm only */
 };
 
-/* how many wrenches a chain gives (1 or 2) */
+/* how many wrenches a chain gives (1, 2, 3 or 5) */
 int susp_chain_nwrenches(enum chain_kind kind);
 
 /* A corner type: a table row (suspension.c).  Adding a type is adding a
@@ -71,7 +89,10 @@ struct susp_layout {
 	int lower_arm;                    /* the arm that may carry a drop link, or the spring
 	                                   * unless the strut is a chain (then it acts along
 	                                   * the strut, N1 on the carrier); -1: none */
+	int axis_y;                       /* 1: the revolute chain's axis must be parallel to Y
+	                                   * (a trailing arm; within SUSP_AXIS_Y_TOL) */
 };
+#define SUSP_AXIS_Y_TOL 0.5 /* deg */
 
 int susp_nkinds(void);
 /* the row of a type, or NULL */
@@ -87,7 +108,8 @@ int susp_point_words(const struct susp_layout *L, const char *out[2 * SUSP_MAXPT
 void susp_wrench_name(const struct susp_layout *L, int k, char *buf, size_t n);
 /* The links of the chains as pairs of points (carrier, body): a rod's, an
  * arm's two (ball joint to each pivot); a slider has none (it is the
- * strut).  Returns their count, at most SUSP_NWRENCH. */
+ * strut), nor has a joint (spherical, revolute: no two-force link).
+ * Returns their count, at most SUSP_NWRENCH. */
 int susp_links(const struct susp_layout *L, unsigned char link[SUSP_NWRENCH][2]);
 /* The chain and its wrench index of the k-th constraint wrench. */
 const struct susp_chain *susp_wrench_chain(const struct susp_layout *L, int k, int *sub);
@@ -113,6 +135,21 @@ struct susp_bar {
 	double diameter, active_length; /* mm: a solid steel bar; 0 when given by rate */
 };
 
+/* A spring that acts through a rocker (man/guide/rockers.md): a rod (push or
+ * pull) from a point of a member of the corner to a point of a rocker that
+ * turns about a body axis, and the spring from another point of the rocker
+ * to a body point.  With a rocker the corner's strut N1-N3 is not the
+ * spring (rocker.h). */
+enum rocker_member { ROCKER_ON_LOWER_ARM, ROCKER_ON_UPPER_ARM, ROCKER_ON_CARRIER, ROCKER_NMEMBERS };
+extern const char *const rocker_members[ROCKER_NMEMBERS]; /* "lower_arm", "upper_arm", "carrier" */
+struct susp_rocker {
+	int on;                    /* 1: the spring acts through this rocker */
+	enum rocker_member rod_on; /* the member the rod's first point is on */
+	vec3 rod[2];               /* mm, design: the member's point, the rocker's point */
+	vec3 axis[2];              /* two body points A, B: the rocker turns about A -> B */
+	vec3 spring[2];            /* the rocker's point, the body point */
+};
+
 /* A corner in its design position, vehicle coordinates (mm, N/mm). */
 struct corner {
 	enum susp_kind kind;
@@ -127,6 +164,7 @@ struct corner {
 	double bushing[SUSP_NWRENCH]; /* N/mm along each constraint line (compliance.h); 0: not given */
 	int bushing_each;   /* 1: given link by link (bushings = {...}), 0: one rate for all (bushing = ...) */
 	struct susp_bar bar; /* this corner's end of its axle's anti-roll bar (antiroll.h) */
+	struct susp_rocker rocker; /* the spring through a rocker (rocker.h); rocker.on 0: none */
 	double rack;      /* mm, + left: the steering rack's travel.  The tie rod's
 	                   * body joint (N7) sits rack mm along the body's +Y from
 	                   * its design point; the tie rod keeps its design length.
@@ -171,6 +209,10 @@ struct corner_kin {
 	double K;          /* virtual spring, eq. 25 */
 	double strut_length;
 	double strut_rate; /* the strut's rate of lengthening under S_H (r_s.S_H on the carrier) */
+	/* with a rocker (rocker.h) strut_length and strut_rate are the spring's, which acts through the rocker,
+	 * and r_s stays the line N1-N3 */
+	double rocker_angle; /* rad, right-hand about the rocker's axis A -> B from the design; 0 without a rocker */
+	double rocker_rate;  /* rad per mm the wheel rises at P (+ the rocker turns right-hand about A -> B) */
 };
 
 /* The wheel in a configuration (man/guide/geometry.md): the centre W, the
@@ -217,6 +259,18 @@ void susp_arm_velocity(const struct corner *c, int chain, const vec3 q_now, cons
 
 enum ks_status susp_kinematics(const struct corner *c, const struct corner_state *st,
 		struct corner_kin *out, struct ks_err *err);
+
+/* A spring through a rocker (rocker.h): the arm chain the rod sits on for
+ * the member m (lower_arm, upper_arm: the layout's other arm), -1 on the
+ * carrier, -2 when the type has no such member. */
+int susp_rocker_chain(enum susp_kind kind, enum rocker_member m);
+struct rocker_pos;
+/* The corner's rocker in st (*out; rocker.h), and with T not NULL its turn
+ * and the spring's lengthening rate under T (the body's twist relative to
+ * the carrier, as S_H).  0; -1 when the rod cannot reach the rocker there;
+ * -2 when the rod is normal to its rocker point's path (the rocker locks). */
+int susp_rocker(const struct corner *c, const struct corner_state *st, const screw6 T, struct rocker_pos *out,
+		double *turn, double *spring_rate);
 /* The point r_H passes through: where the wheel stands on the ground.
  *   CONTACT_CARRIER  the contact point pt[0], a point of the carrier: the
  *                    paper's model, in the design position and in the
