@@ -6,10 +6,16 @@
  * rotation formula), the three-link closed by the test's own Newton on the
  * two rods' lengths; the motion ratio, the camber and toe change per mm
  * and the exact closure at 30 mm of travel come from those positions.  A
- * corner that is not one degree of freedom is refused naming its joints. */
+ * corner that is not one degree of freedom is refused naming its joints.
+ * The forces on the joints (link_forces.h) are checked by balances summed
+ * here from the points: the carrier's (forces and moments about O), a
+ * revolute arm's about its axis with the tyre and the spring alone, the
+ * rocker's about its axis, the loaded arm's about its pivots, and the
+ * spring's force by the virtual work of the exact closure. */
 #include "check.h"
 #include "fixtures.h"
 #include "geometry.h"
+#include "link_forces.h"
 
 #include <math.h>
 #include <string.h>
@@ -354,11 +360,193 @@ static void test_refused(void)
 	}
 }
 
+
+/* ---- the forces on the joints: balances summed from the points ------------ */
+
+static void add_force(double *F, double *M, const double *at, const double *f)
+{
+	double m[3];
+	v3_add(F, f, F);
+	v3_cross(at, f, m);
+	v3_add(M, m, M);
+}
+
+/* k times the unit vector a -> b */
+static void along(const double *a, const double *b, double k, double *out)
+{
+	v3_sub(b, a, out);
+	v3_scale(out, k / v3_norm(out), out);
+}
+
+/* the moment of f at p about the axis through A along the unit e */
+static double axis_moment(const double *p, const double *f, const double *A, const double *e)
+{
+	double r[3], m[3];
+	v3_sub(p, A, r);
+	v3_cross(r, f, m);
+	return v3_dot(m, e);
+}
+
+/* The forces of corner i (design position) under F at P against the test's
+ * balances; prints the joints' loads in the test's name. */
+static void check_forces(const char *what, const struct vehicle *v, int i, const double *F)
+{
+	const struct corner *c = &v->corner[i];
+	const struct susp_layout *L = susp_layout(c->kind);
+	const struct susp_rocker *rk = &c->rocker;
+	struct lf_corner r;
+	struct ks_err err;
+	double P[3], sf[3] = { 0, 0, 0 }, sm[3] = { 0, 0, 0 }, f[3], scale = v3_norm(F), mr = 0;
+	char name[600];
+	int n;
+	TEST(what) {
+		CHECK(lf_rest(v, i, F, &r, P, &err) == KS_OK);
+	}
+	if (lf_rest(v, i, F, &r, P, &err))
+		return;
+	/* the spring's force from the virtual work of the exact closure */
+	{
+		const double h = 0.01;
+		struct pose body, cp[2];
+		double l[2], W[2][3], work = 0;
+		pose_identity(&body);
+		for (int s = 0; s < 2; s++) {
+			pose_identity(&cp[s]);
+			if (susp_close_ground(c, &body, s ? -h : h, &cp[s], &err))
+				printf("     closure: %s\n", err.msg);
+			pose_apply(&cp[s], c->pt[SUSP_CONTACT], W[s]);
+			l[s] = susp_strut_length(c, &body, &cp[s]);
+		}
+		for (int j = 0; j < 3; j++)
+			work += F[j] * (W[0][j] - W[1][j]);
+		mr = -work / (l[0] - l[1]); /* F.dP + f_s dl = 0 */
+	}
+	n = snprintf(name, sizeof name, "%s: spring %.3f N = -F.dP/dl of the exact closure (%.3f N)", what, r.spring, mr);
+	for (int j = 0; j < r.njoints && n > 0 && (size_t)n < sizeof name; j++)
+		n += snprintf(name + n, sizeof name - (size_t)n, "; %s %.2f N, %.1f N mm", L->pt[r.joint[j]],
+			v3_norm(r.joint_force[j]), v3_norm(r.joint_moment[j]));
+	TEST(name) {
+		CHECK_NEAR(r.spring, mr, 1e-5 * fabs(r.spring));
+	}
+	snprintf(name, sizeof name, "%s: the carrier's balance summed from the points (tyre, rods, joints' forces and "
+		"couples, the spring or the rocker's rod)", what);
+	TEST(name) {
+		add_force(sf, sm, P, F);
+		for (int k = 0; k < r.nlinks; k++)
+			if (r.two_force[k]) {
+				along(c->pt[r.link[k][0]], c->pt[r.link[k][1]], r.force[k], f);
+				add_force(sf, sm, c->pt[r.link[k][0]], f);
+			}
+		for (int j = 0; j < r.njoints; j++) {
+			const struct susp_chain *ch = &L->chain[r.joint_chain[j]];
+			if (ch->kind == CHAIN_SPHERICAL || ch->kind == CHAIN_REVOLUTE || (r.arm_loaded && r.joint[j] == r.arm_ball)) {
+				add_force(sf, sm, c->pt[r.joint[j]], r.joint_force[j]);
+				v3_add(sm, r.joint_moment[j], sm);
+			}
+			if (ch->kind == CHAIN_REVOLUTE) {
+				/* the couple is normal to the axis */
+				double d[3];
+				v3_sub(c->pt[ch->b], c->pt[ch->a], d);
+				CHECK_NEAR(v3_dot(r.joint_moment[j], d) / v3_norm(d), 0, 1e-9 * scale * 1000);
+			}
+		}
+		if (!rk->on) {
+			along(c->pt[L->strut[1]], c->pt[L->strut[0]], r.spring, f); /* away from N3 */
+			add_force(sf, sm, c->pt[L->strut[0]], f);
+		} else if (rk->rod_on == ROCKER_ON_CARRIER) {
+			along(rk->rod[1], rk->rod[0], r.rod_force, f); /* away from the rocker */
+			add_force(sf, sm, rk->rod[0], f);
+		}
+		CHECK_NEAR(v3_norm(sf), 0, 1e-9 * scale);
+		CHECK_NEAR(v3_norm(sm), 0, 1e-6 * scale);
+	}
+	if (L->chain[0].kind == CHAIN_REVOLUTE && !rk->on) {
+		/* the arm's balance about its axis takes the tyre and the spring alone */
+		snprintf(name, sizeof name, "%s: about the axis NA-NB the tyre's moment and the spring's cancel", what);
+		TEST(name) {
+			double e[3], fs[3];
+			v3_sub(c->pt[4], c->pt[3], e);
+			v3_normalize(e, e);
+			along(c->pt[L->strut[1]], c->pt[L->strut[0]], r.spring, fs);
+			CHECK_NEAR(axis_moment(P, F, c->pt[3], e) + axis_moment(c->pt[L->strut[0]], fs, c->pt[3], e), 0,
+				1e-6 * scale);
+		}
+	}
+	if (rk->on) {
+		snprintf(name, sizeof name, "%s: the rocker's balance about its axis (spring %.3f N, rod %.3f N)%s", what,
+			r.spring, r.rod_force, rk->rod_on == ROCKER_ON_CARRIER ? "" : "; the arm's about its pivots");
+		TEST(name) {
+			double e[3], fq[3], fr[3], fm[3];
+			v3_sub(rk->axis[1], rk->axis[0], e);
+			v3_normalize(e, e);
+			along(rk->spring[1], rk->spring[0], r.spring, fq); /* the spring pushes Q away from N */
+			along(rk->rod[0], rk->rod[1], r.rod_force, fr);    /* the rod pushes R away from M */
+			CHECK_NEAR(axis_moment(rk->spring[0], fq, rk->axis[0], e) + axis_moment(rk->rod[1], fr, rk->axis[0], e),
+				0, 1e-6 * scale);
+			v3_scale(fr, -1, fm);
+			CHECK_NEAR(v3_dist(fm, r.rod_member_force), 0, 1e-9 * scale);
+			if (rk->rod_on != ROCKER_ON_CARRIER) {
+				/* the arm: its ball joint's force on the carrier is -(its force on the arm) */
+				const struct susp_chain *ch = &L->chain[r.arm_chain];
+				double d[3], fa[3];
+				int jt = 0;
+				while (jt < r.njoints && r.joint[jt] != ch->a)
+					jt++;
+				v3_sub(c->pt[ch->c], c->pt[ch->b], d);
+				v3_normalize(d, d);
+				v3_scale(r.joint_force[jt], -1, fa);
+				CHECK(jt < r.njoints);
+				CHECK_NEAR(axis_moment(c->pt[ch->a], fa, c->pt[ch->b], d) +
+					axis_moment(rk->rod[0], fm, c->pt[ch->b], d), 0, 1e-6 * scale);
+			}
+		}
+	}
+}
+
+static void test_forces(void)
+{
+	struct vehicle v;
+	struct ks_err err;
+	const double Fz[3] = { 0, 0, 1000 }, Fc[3] = { -800, -1500, 3000 };
+	int ok = 0;
+	TEST("forces: vehicles/semi_trailing.lua, vehicles/fs_pushrod.lua and a three-link load") {
+		CHECK((ok = vfile_load("vehicles/semi_trailing.lua", &v, &err) == KS_OK));
+	}
+	if (!ok)
+		return;
+	check_forces("forces, semi-trailing rear left, 1 kN vertical", &v, KS_RL, Fz);
+	check_forces("forces, semi-trailing rear right, braking and cornering", &v, KS_RR, Fc);
+	if (load("build/tests/out/joints_three_forces.lua", three_rear, &v, &err) == KS_OK) {
+		check_forces("forces, three-link rear left, 1 kN vertical", &v, KS_RL, Fz);
+		check_forces("forces, three-link rear left, braking and cornering", &v, KS_RL, Fc);
+	}
+	if (vfile_load("vehicles/fs_pushrod.lua", &v, &err) == KS_OK) {
+		check_forces("forces, FS pushrod front left (rod on the lower arm), 1 kN vertical", &v, KS_FL, Fz);
+		check_forces("forces, FS pushrod front right, braking and cornering", &v, KS_FR, Fc);
+		check_forces("forces, FS pullrod rear left (rod on the upper arm), braking and cornering", &v, KS_RL, Fc);
+	}
+	if (load("build/tests/out/joints_trailing_forces.lua", trailing_rear, &v, &err) == KS_OK) {
+		/* a rocker on the carrier: a trailing arm's spring through a rocker */
+		struct corner *c = &v.corner[KS_RL];
+		struct susp_rocker rk = { .on = 1, .rod_on = ROCKER_ON_CARRIER,
+			.rod = { { -1180, 640, 200 }, { -1150, 600, 480 } },
+			.axis = { { -1100, 700, 480 }, { -1200, 700, 480 } },
+			.spring = { { -1150, 700, 380 }, { -1150, 400, 390 } } };
+		c->rocker = rk;
+		susp_mirror(c, &v.corner[KS_RR]);
+		TEST("forces: a trailing arm whose spring acts through a rocker on the arm validates") {
+			CHECK(susp_validate(c, &err) == KS_OK);
+		}
+		check_forces("forces, trailing arm, the rod on the carrier, braking and cornering", &v, KS_RL, Fc);
+	}
+}
+
 int main(void)
 {
 	test_arm("semi-trailing arm", semi_rear, "build/tests/out/joints_semi.lua");
 	test_arm("trailing arm", trailing_rear, "build/tests/out/joints_trailing.lua");
 	test_three_link();
 	test_refused();
+	test_forces();
 	return check_report();
 }

@@ -3,6 +3,7 @@
  * equilibrium of the last load case (link_forces.h). */
 #include "commands.h"
 #include "link_forces.h"
+#include "rocker.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -37,25 +38,49 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 		rec_label(rec_num(rec_obj(ls, name), "force_N", f->force[k], "N"), "force");
 	}
 	if (f->arm_loaded) {
-		const struct susp_chain *ch = &L->chain[L->lower_arm];
-		snprintf(what, sizeof what, "the lower arm %s-%s-%s carries the %s, so its legs are no two-force "
-			"members and have no axial force: its ball joint %s's load is what the arm passes on%s",
+		const struct susp_chain *ch = &L->chain[f->arm_chain];
+		const char *arm = f->arm_chain == L->lower_arm ? "lower arm" : "upper arm";
+		snprintf(what, sizeof what, "the %s %s-%s-%s carries the %s, so its legs are no two-force "
+			"members and have no axial force: its ball joint %s's load is what the arm passes on%s", arm,
 			L->pt[ch->a], L->pt[ch->b], L->pt[ch->c],
-			f->pivots ? "strut spring" : "anti-roll bar's drop link", L->pt[ch->a],
+			!f->pivots ? "anti-roll bar's drop link" : f->rocker ? "rocker's rod" : "strut spring", L->pt[ch->a],
 			f->pivots ? ", and arm_pivots the body's reactions at its pivots" :
 			"; its pivot reactions are left out (the drop link's own force is not solved here)");
-		rec_label(rec_str(parent, "lower_arm", what), "lower arm");
+		rec_label(rec_str(parent, "lower_arm", what), arm);
 	}
 	sp = rec_label(rec_obj(parent, "spring"), "spring (compression +)");
-	snprintf(what, sizeof what, "%s-%s, N1 on the %s", L->pt[L->strut[0]], L->pt[L->strut[1]],
-		c->spring_on == SPRING_ON_LOWER_ARM ? "lower arm" : "carrier");
+	if (c->rocker.on)
+		snprintf(what, sizeof what, "through the rocker, its rod on the %s", rocker_members[c->rocker.rod_on]);
+	else
+		snprintf(what, sizeof what, "%s-%s, N1 on the %s", L->pt[L->strut[0]], L->pt[L->strut[1]],
+			c->spring_on == SPRING_ON_LOWER_ARM ? "lower arm" : "carrier");
 	rec_label(rec_str(sp, "line", what), "line");
 	rec_label(rec_num(sp, "force_N", f->spring, "N"), "force");
 	if (c->spring_off)
 		rec_label(rec_str(sp, "note", "the spring is off: it carries no load in the model"), "note");
+	if (f->rocker) {
+		struct rec *rk = rec_label(rec_obj(parent, "rocker"), "rocker's rod (compression +)");
+		rec_label(rec_num(rk, "rod_force_N", f->rod_force, "N"), "rod's force (rocker's balance)");
+		rec_label(rec_vec(rk, "rod_end_mm", f->rod_point, 3, "mm"), "its end on the member");
+		snprintf(what, sizeof what, "its force on the %s there", rocker_members[c->rocker.rod_on]);
+		rec_label(rec_vec(rk, "member_force_N", f->rod_member_force, 3, "N"), what);
+	}
 	js = rec_label(rec_obj(parent, "joints"), "joints (on the carrier)");
-	for (int j = 0; j < f->njoints; j++)
-		vec_mag(js, L->pt[f->joint[j]], L->pt[f->joint[j]], f->joint_force[j]);
+	for (int j = 0; j < f->njoints; j++) {
+		const struct susp_chain *ch = &L->chain[f->joint_chain[j]];
+		struct rec *o;
+		if (ch->kind == CHAIN_REVOLUTE)
+			snprintf(what, sizeof what, "%s (revolute %s-%s)", L->pt[f->joint[j]], L->pt[ch->a], L->pt[ch->b]);
+		else if (ch->kind == CHAIN_SPHERICAL)
+			snprintf(what, sizeof what, "%s (ball joint at the body)", L->pt[f->joint[j]]);
+		else
+			snprintf(what, sizeof what, "%s", L->pt[f->joint[j]]);
+		o = vec_mag(js, L->pt[f->joint[j]], what, f->joint_force[j]);
+		if (ch->kind == CHAIN_REVOLUTE) {
+			rec_label(rec_vec(o, "moment_Nmm", f->joint_moment[j], 3, "N mm"), "couple on the carrier");
+			rec_label(rec_num(o, "moment_magnitude_Nmm", v3_norm(f->joint_moment[j]), "N mm"), "couple's magnitude");
+		}
+	}
 	if (f->strut) {
 		struct rec *st = rec_label(rec_obj(parent, "strut"), "strut (at the top mount)");
 		snprintf(what, sizeof what, "side load at %s", L->pt[f->mount]);
@@ -66,7 +91,8 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 		rec_label(rec_num(st, "mount_magnitude_N", v3_norm(f->mount_force), "N"), "whole load's magnitude");
 	}
 	if (f->pivots) {
-		struct rec *pv = rec_label(rec_obj(parent, "arm_pivots"), "lower arm's pivots (the body's force on the arm)");
+		struct rec *pv = rec_label(rec_obj(parent, "arm_pivots"), f->arm_chain == L->lower_arm ?
+			"lower arm's pivots (the body's force on the arm)" : "upper arm's pivots (the body's force on the arm)");
 		for (int k = 0; k < 2; k++)
 			rec_label(rec_vec(rec_obj(pv, L->pt[f->pivot[k]]), "radial_N", f->pivot_radial[k], 3, "N"),
 				"normal to the axis");

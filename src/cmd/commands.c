@@ -341,8 +341,11 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "on its body joint along +Y); and the residual of the carrier's equilibrium (force, and moment "
 	  "about O). With the spring or an anti-roll bar's drop link on the lower arm, the arm's legs are no "
 	  "two-force members: its ball joint's load is given instead, and with the spring the body's "
-	  "reactions at the arm's pivots. An anti-roll bar's end shares a corner's load with the spring by "
-	  "their rates, the bar's other end held.",
+	  "reactions at the arm's pivots. A joint at the body (a trailing arm's revolute, a three-link's ball "
+	  "joint) gives its resultant on the carrier: a force through its point and a revolute's couple normal "
+	  "to its axis (N mm). A spring through a rocker acts along the rocker's rod, whose force (+ in "
+	  "compression) the rocker's balance about its axis gives. An anti-roll bar's end shares a corner's "
+	  "load with the spring by their rates, the bar's other end held.",
 	  CMD_NEEDS_VEHICLE, cmd_forces, NULL,
 	  FORMS( { .pos = POS(WORDS(A_CORNER, "CORNER", ks_corner_names, G_OPTIONAL)),
 	      .opts = OPTS(&opt_fx, &opt_fy, &opt_fz) } ) },

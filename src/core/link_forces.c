@@ -4,6 +4,7 @@
 
 #include "antiroll.h"
 #include "linalg.h"
+#include "rocker.h"
 
 #include <math.h>
 #include <string.h>
@@ -22,34 +23,65 @@ static void add_scaled(screw6 acc, double k, const screw6 s)
 		acc[j] += k * s[j];
 }
 
-/* The spring's wrench q (q.T = its lengthening for the carrier's twist T,
- * body held): -r_s for N1 on the carrier; for N1 on the lower arm a force
- * through the ball joint A normal to the arm's plane (link_forces.h). */
-static void spring_wrench(const struct corner *c, const struct corner_state *st, screw6 q)
+/* The wrench q of a load on a member of the corner, given as the force g
+ * at its point X per unit of the spring's compression (q.T = -g.v_X for the
+ * carrier's twist T, body held, v_X the member point's velocity): on the
+ * carrier [g; X x g] reversed; on the arm chain ch a force through its ball
+ * joint A normal to the arm's plane, q = k [t; A x t], t = e x (A - B),
+ * k = (g.(e x (X - B))) / |t|^2 (the arm's balance about its pivots). */
+static void member_wrench(const struct corner *c, const struct corner_state *st, int ch, const vec3 X,
+		const vec3 g, screw6 q)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	const double *N1 = st->pt[L->strut[0]], *N3 = st->pt[L->strut[1]];
-	vec3 u;
-	v3_sub(N3, N1, u);
-	v3_normalize(u, u);
-	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0 && L->strut_chain < 0) {
-		const struct susp_chain *ch = &L->chain[L->lower_arm];
-		const double *A = st->pt[ch->a], *B = st->pt[ch->b];
+	if (ch >= 0) {
+		const struct susp_chain *arm = &L->chain[ch];
+		const double *A = st->pt[arm->a], *B = st->pt[arm->b];
 		vec3 e, r, t, n;
-		double k;
-		v3_sub(st->pt[ch->c], B, e);
+		v3_sub(st->pt[arm->c], B, e);
 		v3_normalize(e, e);
 		v3_sub(A, B, r);
 		v3_cross(e, r, t);
-		v3_sub(N1, B, r);
+		v3_sub(X, B, r);
 		v3_cross(e, r, n);
-		k = -v3_dot(u, n) / v3_dot(t, t);
-		v3_scale(t, k, t);
+		v3_scale(t, v3_dot(g, n) / v3_dot(t, t), t);
 		lf_force_wrench(t, A, q);
 		return;
 	}
-	v3_scale(u, -1, u);
-	lf_force_wrench(u, N1, q);
+	lf_force_wrench(g, X, q);
+}
+
+/* Where the spring's load enters the corner: the member (an arm chain, -1
+ * the carrier), the point X and the force g on it per N of the spring's
+ * compression: N1 and -u (u = N1 -> N3), or through a rocker the rod's end M
+ * and the rod's push from the rocker's balance about its axis; sp the unit
+ * line of the rod M -> R (of the spring -u without a rocker). */
+static int spring_load(const struct corner *c, const struct corner_state *st, vec3 X, vec3 g, vec3 sp)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	if (c->rocker.on) {
+		struct rocker_pos rp;
+		vec3 sq, d, tr, tq;
+		if (susp_rocker(c, st, NULL, &rp, NULL, NULL))
+			return -3;
+		v3_sub(rp.R, rp.M, sp);
+		v3_normalize(sp, sp);
+		v3_sub(rp.N, rp.Q, sq);
+		v3_normalize(sq, sq);
+		v3_sub(rp.R, rp.A, d);
+		v3_cross(rp.e, d, tr);
+		v3_sub(rp.Q, rp.A, d);
+		v3_cross(rp.e, d, tq);
+		/* the rod pushes M by -f_p s_p, f_p = f_s (s_q.tq) / (s_p.tr) */
+		v3_scale(sp, -v3_dot(sq, tq) / v3_dot(sp, tr), g);
+		v3_copy(rp.M, X);
+		return susp_rocker_chain(c->kind, c->rocker.rod_on);
+	}
+	v3_copy(st->pt[L->strut[0]], X);
+	v3_sub(st->pt[L->strut[1]], X, g);
+	v3_normalize(g, g);
+	v3_scale(g, -1, g);
+	v3_copy(g, sp);
+	return c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0 && L->strut_chain < 0 ? L->lower_arm : -1;
 }
 
 /* The bar's moment on its arm when it shares the load w with the spring by
@@ -90,29 +122,25 @@ static int first_wrench(const struct susp_layout *L, int k)
 	return n;
 }
 
-/* the body's reactions on the lower arm at its pivots B, C, the arm loaded
- * by the ball joint (-F on it) and the spring at N1 (f_s u, u = N1 -> N3 on
- * it pushed by -f_s u): their sum R = F + f_s u, and about B
- * (C - B) x R_C = (A - B) x F + (N1 - B) x f_s u =: M, so R_C normal to the
+/* the body's reactions on the arm chain ch at its pivots B, C, the arm
+ * loaded by its ball joint (-F on it) and the force P at X (the spring's or
+ * the rocker's rod's): their sum R = F - P, and about B
+ * (C - B) x R_C = (A - B) x F - (X - B) x P =: M, so R_C normal to the
  * axis d = C - B is M x d / |d|^2; along the axis only the sum is known */
-static void arm_pivots(const struct corner *c, const struct corner_state *st, const vec3 F, double fs,
-		struct lf_corner *r)
+static void arm_pivots(const struct corner *c, const struct corner_state *st, int ch_k, const vec3 F,
+		const vec3 X, const vec3 P, struct lf_corner *r)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	const struct susp_chain *ch = &L->chain[L->lower_arm];
+	const struct susp_chain *ch = &L->chain[ch_k];
 	const double *A = st->pt[ch->a], *B = st->pt[ch->b], *C = st->pt[ch->c];
-	const double *N1 = st->pt[L->strut[0]], *N3 = st->pt[L->strut[1]];
-	vec3 u, R, M, m, d, e, rc;
+	vec3 R, M, m, d, e, rc;
 	double dd;
-	v3_sub(N3, N1, u);
-	v3_normalize(u, u);
-	v3_scale(u, fs, u);
-	v3_add(F, u, R);
+	v3_sub(F, P, R);
 	v3_sub(A, B, d);
 	v3_cross(d, F, M);
-	v3_sub(N1, B, d);
-	v3_cross(d, u, m);
-	v3_add(M, m, M);
+	v3_sub(X, B, d);
+	v3_cross(d, P, m);
+	v3_sub(M, m, M);
 	v3_sub(C, B, d);
 	dd = v3_dot(d, d);
 	v3_scale(d, 1 / sqrt(dd), e);
@@ -137,27 +165,20 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 	double A[36], x[6], mb = 0;
 	struct lf_corner r;
 	enum ks_status s;
-	int arm_spring, arm_bar;
+	int spring_arm, bar_arm;
+	vec3 X, g, sp;
 
 	for (int j = 0; j < 6; j++)
 		if (!isfinite(w[j]))
 			return ks_fail(err, KS_EINPUT, "the load is not a finite number");
-	for (int k = 0; k < L->nchains; k++) {
-		/* a joint at the body carries a resultant, no force along a line */
-		const struct susp_chain *ch = &L->chain[k];
-		if (ch->kind == CHAIN_SPHERICAL)
-			return ks_fail(err, KS_EINPUT, "link forces: a %s's ball joint %s at the body is a joint, not a "
-				"two-force link: its loads are not computed", L->title, L->pt[ch->a]);
-		if (ch->kind == CHAIN_REVOLUTE)
-			return ks_fail(err, KS_EINPUT, "link forces: a %s's revolute %s-%s at the body is a joint, not a "
-				"two-force link: its loads are not computed", L->title, L->pt[ch->a], L->pt[ch->b]);
-	}
 	memset(&r, 0, sizeof r);
 	scr_copy(w, r.load);
 	susp_place(c, body, carrier, &st);
 	if ((s = susp_wrenches(c, &st, wr, err)))
 		return s;
-	spring_wrench(c, &st, q);
+	if ((spring_arm = spring_load(c, &st, X, g, sp)) == -3)
+		return ks_fail(err, KS_ECLOSE, "rocker: the rod cannot reach the rocker in this position");
+	member_wrench(c, &st, spring_arm, X, g, q);
 	if (c->bar.on) {
 		double theta;
 		if ((s = arb_angle(c, &st, &theta, err)))
@@ -199,9 +220,17 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 	r.residual_moment = v3_norm(res + 3);
 
 	/* the links, the strut's side load, the joints */
-	arm_spring = c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0 && L->strut_chain < 0;
-	arm_bar = c->bar.on && c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0;
-	r.arm_loaded = arm_spring || arm_bar;
+	bar_arm = c->bar.on && c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0 ? L->lower_arm : -1;
+	r.arm_loaded = spring_arm >= 0 || bar_arm >= 0;
+	r.arm_chain = spring_arm >= 0 ? spring_arm : L->lower_arm;
+	if (c->rocker.on) {
+		r.rocker = 1;
+		r.rod_chain = spring_arm;
+		v3_copy(X, r.rod_point);
+		v3_scale(g, x[5], r.rod_member_force);
+		/* g = -(f_p / f_s) s_p: compression + pushes M away from the rocker */
+		r.rod_force = x[5] * v3_norm(g) * (v3_dot(g, sp) > 0 ? -1 : 1);
+	}
 	r.nlinks = susp_links(L, r.link);
 	for (int k = 0, m = 0, n = 0; k < L->nchains; k++) {
 		const struct susp_chain *ch = &L->chain[k];
@@ -213,12 +242,25 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 				r.side_load[j] = x[m] * wr[m][j] + x[m + 1] * wr[m + 1][j];
 			for (int j = 0; j < 3; j++)
 				r.mount_force[j] = r.side_load[j] + x[5] * q[j];
+		} else if (ch->kind == CHAIN_SPHERICAL || ch->kind == CHAIN_REVOLUTE) {
+			/* a joint at the body: its forces through a, a revolute's couples */
+			int jt = r.njoints++;
+			r.joint[jt] = ch->a;
+			r.joint_chain[jt] = (unsigned char)k;
+			for (int l = 0; l < nw; l++)
+				for (int j = 0; j < 3; j++) {
+					r.joint_force[jt][j] += x[m + l] * wr[m + l][j];
+					if (l >= 3)
+						r.joint_moment[jt][j] += x[m + l] * wr[m + l][3 + j];
+				}
 		} else {
-			int lo = k == L->lower_arm && r.arm_loaded, jt = 0;
+			int lo = k == spring_arm || k == bar_arm, jt = 0;
 			while (jt < r.njoints && r.joint[jt] != ch->a)
 				jt++;
-			if (jt == r.njoints)
+			if (jt == r.njoints) {
+				r.joint_chain[jt] = (unsigned char)k;
 				r.joint[r.njoints++] = ch->a;
+			}
 			for (int l = 0; l < nw; l++, n++) {
 				r.force[n] = lo ? 0 : x[m + l];
 				r.two_force[n] = !lo;
@@ -228,10 +270,14 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 			if (lo) {
 				/* all the arm passes on to the carrier goes through its ball joint */
 				for (int j = 0; j < 3; j++)
-					r.joint_force[jt][j] += (arm_spring ? x[5] * q[j] : 0) + (arm_bar ? mb * b[j] : 0);
-				r.arm_ball = ch->a;
-				if (!arm_bar)
-					arm_pivots(c, &st, r.joint_force[jt], x[5], &r);
+					r.joint_force[jt][j] += (k == spring_arm ? x[5] * q[j] : 0) + (k == bar_arm ? mb * b[j] : 0);
+				if (k == r.arm_chain)
+					r.arm_ball = ch->a;
+				if (k == spring_arm && k != bar_arm) {
+					vec3 P;
+					v3_scale(g, x[5], P);
+					arm_pivots(c, &st, k, r.joint_force[jt], X, P, &r);
+				}
 			}
 		}
 		m += nw;

@@ -23,7 +23,17 @@
  *        and e the pivot axis), k = -(u.(e x (N1 - B))) / |t|^2 (u the unit
  *        vector N1 -> N3): the arm's moment equilibrium about its pivot
  *        axis.  The solve is singular when q is reciprocal to S_H (motion
- *        ratio 0).
+ *        ratio 0).  A spring through a rocker (rocker.h): the rocker's
+ *        balance about its axis A -> B (unit e) gives the rod's force
+ *        f_p = f_s (s_q.(e x (Q - A))) / (s_p.(e x (R - A))) (s_q the unit
+ *        line Q -> N, s_p M -> R; compression +), which pushes the member
+ *        at M by -f_p s_p: q = -(f_p / f_s) [s_p; M x s_p] for the rod on
+ *        the carrier, and through the arm as above (u replaced by the
+ *        rod's force per unit f_s) for the rod on an arm.
+ *   joints at the body: a spherical's three forces through its centre, a
+ *        revolute's through its first pivot and its two couples normal to
+ *        the axis; their intensities are unknowns of the solve like the
+ *        links', and each joint's resultant (force and couple) is given.
  *   b    an anti-roll bar's end: b.T is the turn of its arm (antiroll.h),
  *        m_b the bar's moment on that arm (N mm about +Y), a known load.
  * The arm that carries the spring or the drop link is then no pair of
@@ -48,7 +58,10 @@ struct lf_corner {
 	double spring;                       /* N, compression + */
 	int njoints;                         /* each link's carrier point, once, in the links' order */
 	unsigned char joint[LF_MAXJOINTS];
-	vec3 joint_force[LF_MAXJOINTS];      /* N: the joint's force on the carrier */
+	unsigned char joint_chain[LF_MAXJOINTS]; /* the chain whose joint it is */
+	vec3 joint_force[LF_MAXJOINTS];      /* N: the joint's force on the carrier (a joint at the body: its
+	                                      * resultant force through the point) */
+	vec3 joint_moment[LF_MAXJOINTS];     /* N mm: a revolute's couple on the carrier, normal to its axis (else 0) */
 	int strut;                           /* 1: a strut chain holds the carrier (MacPherson) */
 	unsigned char mount;                 /* its top mount's point (N3) */
 	vec3 side_load;                      /* N: through N3 on the carrier, normal to the strut's axis */
@@ -56,14 +69,20 @@ struct lf_corner {
 	int rack;                            /* 1: a tie rod (the layout's tie_rod) */
 	unsigned char tie_rod[2];            /* its points */
 	double rack_force;                   /* N: the tie rod's force on its body joint along the body's +Y */
-	int arm_loaded;                      /* 1: the lower arm carries the spring or a drop link */
-	unsigned char arm_ball;              /* that arm's ball joint */
+	int arm_loaded;                      /* 1: an arm carries the spring (or its rocker's rod) or a drop link */
+	int arm_chain;                       /* the chain of the arm that carries the spring, else the lower arm */
+	unsigned char arm_ball;              /* the ball joint of the spring's arm (else of the lower arm) */
 	int pivots;                          /* 1: pivot reactions given (the spring on the arm, no drop link) */
 	unsigned char pivot[2];              /* its pivots, B then C */
 	vec3 pivot_radial[2];                /* N: the body's force on the arm at each, normal to the axis */
 	double pivot_axial;                  /* N: along B -> C, both pivots together */
 	int bar;                             /* 1: an anti-roll bar's end on this corner */
 	double bar_moment;                   /* N mm: the bar's moment on this end's arm, about +Y */
+	int rocker;                          /* 1: the spring acts through a rocker */
+	int rod_chain;                       /* the arm chain the rocker's rod is on, -1 the carrier */
+	vec3 rod_point;                      /* mm: the rod's end on its member (placed) */
+	double rod_force;                    /* N, compression +: the rocker's balance about its axis */
+	vec3 rod_member_force;               /* N: the rod's force on its member at rod_point */
 	screw6 load;                         /* w */
 	double residual_force, residual_moment; /* N, N mm: |w + sum ...|, force and moment about O */
 };

@@ -4,7 +4,7 @@
 # and toe through +-30 mm of travel against this test's own turn of the arm
 # about its pivot axis NA-NB (no screws: a rotation about a line); geometry
 # and travel give null for the kingpin's figures and say "not steered";
-# forces refuses a joint at the body by name; Chrono's SemiTrailingArm and
+# forces on the revolute balance the carrier (the test's own sum); Chrono's SemiTrailingArm and
 # ThreeLinkIRS templates import to the same corners as the vehicle files,
 # with their records of what was read and not taken.
 . tests/lib.sh
@@ -98,10 +98,44 @@ near(c3.difference.heave_mm, 0, 1e-5, "the solvers' heave")
 assert(c3.roll_deg > 1, "the body rolls")
 LUA
 
-# forces: a joint at the body is no two-force link
-expect_exit 1 $KS -v $S -e 'forces RL fz=1000'
-expect_err_match "forces: rear corner RL: link forces: a semi-trailing arm's revolute NA-NB at the body is a joint, not a two-force link"
-expect_exit 0 $KS -v $S -e 'forces FL fz=1000'
+# forces: the revolute's resultant on the carrier (a force through NA and a
+# couple normal to the axis) and the spring's, against this test's own
+# balance of the carrier summed from the points (forces and moments about O)
+expect_exit 0 $KS -v $S --json -e 'forces RL fx=-800 fy=-1500 fz=3000' -e 'show hardpoints'
+out > "$T/forces"
+T=$T ks_lua <<'LUA' || fail "forces on the semi-trailing rear's revolute"
+local json = dofile("tests/json.lua")
+local r = {}
+for l in io.lines(os.getenv("T") .. "/forces") do r[#r + 1] = json.decode(l) end
+local f, c = r[1], r[2].hardpoints.RL
+local function cross(a, b) return { a[2] * b[3] - a[3] * b[2], a[3] * b[1] - a[1] * b[3], a[1] * b[2] - a[2] * b[1] } end
+local F, M = { 0, 0, 0 }, { 0, 0, 0 }
+local function add(p, v, m)
+  local mm = m or cross(p, v)
+  for j = 1, 3 do F[j] = F[j] + (m and 0 or v[j]); M[j] = M[j] + mm[j] end
+end
+add(c.contact, { -800, -1500, 3000 })
+local jn = f.joints.NA
+add(c.NA, jn.force_N)
+add(nil, nil, jn.moment_Nmm)
+local d, l = {}, 0
+for j = 1, 3 do d[j] = c.N1[j] - c.N3[j]; l = l + d[j] ^ 2 end
+for j = 1, 3 do d[j] = d[j] / math.sqrt(l) * f.spring.force_N end
+add(c.N1, d)
+for j = 1, 3 do
+  assert(math.abs(F[j]) < 1e-6, "force balance " .. j .. ": " .. F[j])
+  assert(math.abs(M[j]) < 1e-3, "moment balance " .. j .. ": " .. M[j])
+end
+local ax, dot = {}, 0
+for j = 1, 3 do ax[j] = c.NB[j] - c.NA[j] end
+for j = 1, 3 do dot = dot + ax[j] * jn.moment_Nmm[j] end
+assert(math.abs(dot) < 1e-6 * math.sqrt(ax[1] ^ 2 + ax[2] ^ 2 + ax[3] ^ 2) * jn.moment_magnitude_Nmm + 1e-6,
+  "the couple is normal to the axis")
+assert(f.spring.force_N > 1000 and jn.magnitude_N > 1000 and next(f.links) == nil, "loads carried, no links")
+LUA
+expect_exit 0 $KS -v $S -e 'forces RL fz=1000'
+expect_out_match 'NA \(revolute NA-NB\)'
+expect_out_match 'couple on the carrier'
 
 # Chrono: SemiTrailingArm is the saloon's rear (the file's points in the
 # suspension frame); ThreeLinkIRS is a three_link file of the same points
