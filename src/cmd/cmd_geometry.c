@@ -210,7 +210,7 @@ static void geometry_notes(struct rec *r, const struct vehicle *v, const struct 
 				"held (Adams/Car's instant-axis steer axis); the carrier also slides along it (kingpin "
 				"pitch)", L->title, L->pt[ch->b], L->pt[ch->a], L->pt[ch->b]);
 		} else if (gc->kingpin == GEO_KINGPIN_NONE) {
-			snprintf(kp[i], sizeof kp[i], "not steered: a %s has no tie rod and no kingpin, so caster, KPI, scrub "
+			snprintf(kp[i], sizeof kp[i], "a %s has no tie rod and no kingpin, so caster, KPI, scrub "
 				"radius, trail and the kingpin offset are null", L->title);
 		}
 	}
@@ -301,6 +301,8 @@ static struct rec *geometry_corner(struct rec *parent, const struct vehicle *v, 
 	rec_label(rec_bool(o, "spindle_given", g->S_given), "spindle given");
 	if (g->kingpin == GEO_KINGPIN_JOINTS)
 		snprintf(axis, sizeof axis, "%s-%s", L->pt[L->kingpin[0]], L->pt[L->kingpin[1]]);
+	else if (g->kingpin == GEO_KINGPIN_NONE)
+		snprintf(axis, sizeof axis, "not steered");
 	else
 		snprintf(axis, sizeof axis, "%s", geo_kingpin_names[g->kingpin]);
 	rec_label(rec_str(o, "kingpin", axis), "kingpin axis");

@@ -75,10 +75,10 @@ near(g.motion_ratio, ratio, 1e-6, "geometry's ratio")
 for _, k in ipairs({ "caster_deg", "kpi_deg", "scrub_mm", "trail_mm", "kingpin_offset_mm" }) do
   assert(g[k] == json.null, k .. " is null for a corner that is not steered")
 end
-assert(g.kingpin == "none", "kingpin: " .. tostring(g.kingpin))
+assert(g.kingpin == "not steered", "kingpin: " .. tostring(g.kingpin))
 assert(type(geo.axles.rear.roll_centre_height_mm) == "number", "the roll centre exists")
 assert(type(g.svsa_mm) == "number" and type(geo.axles.rear.anti_braking_pct) == "number", "the side view and anti")
-assert(geo.notes.virtual_kingpin:find("RL: not steered: a semi-trailing arm has no tie rod and no kingpin", 1, true),
+assert(geo.notes.virtual_kingpin:find("RL: a semi-trailing arm has no tie rod and no kingpin", 1, true),
   "note: " .. tostring(geo.notes.virtual_kingpin))
 -- travel: exact closure at -30, 0, +30 mm against the arm turned
 for i, dz in ipairs({ -30, 0, 30 }) do
@@ -97,6 +97,10 @@ near(c3.difference.roll_deg, 0, 1e-6, "the solvers' roll")
 near(c3.difference.heave_mm, 0, 1e-5, "the solvers' heave")
 assert(c3.roll_deg > 1, "the body rolls")
 LUA
+# "not steered" once in the table: on the kingpin axis's row, not again in the note
+expect_exit 0 $KS -v $S -e 'geometry RL'
+[ "$(grep -c 'not steered' /tmp/ks_out.$$)" = 1 ] || fail "geometry RL says 'not steered' $(grep -c 'not steered' /tmp/ks_out.$$) times"
+expect_out_match 'kingpin axis +not steered'
 
 # forces: the revolute's resultant on the carrier (a force through NA and a
 # couple normal to the axis) and the spring's, against this test's own
