@@ -18,19 +18,6 @@ static double analyze(const struct vehicle *v)
 	return mean;
 }
 
-/* corner 3.0 in ms per call, its iterations in *it */
-static double corner(const struct vehicle *v, int *it)
-{
-	static struct cornering c;
-	struct ks_err err;
-	const int n = 300;
-	double t = bench_now();
-	for (int i = 0; i < n; i++)
-		corn_solve(v, 3.0, LOAD_PAPER, &c, &err);
-	*it = c.iterations;
-	return (bench_now() - t) / n * 1e3;
-}
-
 int main(void)
 {
 	static struct vehicle paper, rock, fs;
@@ -55,13 +42,13 @@ int main(void)
 	bench_report("analyze 3.0, the paper's vehicle (per call)", t, "us", "5 us");
 	bench_report("analyze 3.0, paper's with front rockers (per call)", analyze(&rock), "us", "paper's + 2 us");
 	bench_report("analyze 3.0, Formula Student rockers (per call)", analyze(&fs), "us", "paper's + 2 us");
-	t = corner(&paper, &it);
+	t = bench_corner(&paper, &it);
 	snprintf(name, sizeof name, "corner 3.0 the paper's vehicle, %d iterations", it);
 	bench_report(name, t, "ms", "1 ms");
-	t = corner(&rock, &it);
+	t = bench_corner(&rock, &it);
 	snprintf(name, sizeof name, "corner 3.0 paper's with front rockers, %d iterations", it);
 	bench_report(name, t, "ms", "paper's + 20 %");
-	t = corner(&fs, &it);
+	t = bench_corner(&fs, &it);
 	snprintf(name, sizeof name, "corner 3.0 Formula Student rockers, %d iterations", it);
 	bench_report(name, t, "ms", "paper's + 20 %");
 	return 0;

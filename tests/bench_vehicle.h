@@ -1,9 +1,10 @@
-/* bench_vehicle.h - the timing of analyze on a whole vehicle, shared by the
+/* bench_vehicle.h - the timing of analyze and corner on a whole vehicle, shared by the
  * benchmarks that set a suspension type against the paper's vehicle. */
 #ifndef KS_BENCH_VEHICLE_H
 #define KS_BENCH_VEHICLE_H
 
 #include "bench.h"
+#include "cornering.h"
 #include "vehicle.h"
 
 #include <math.h>
@@ -32,6 +33,19 @@ static inline void bench_analyze(const struct vehicle *v, double *mean, double *
 		*mean += t / 10;
 		*best = fmin(*best, t);
 	}
+}
+
+/* corner 3.0 (the paper's load model) in ms per call, its iterations in *it */
+static inline double bench_corner(const struct vehicle *v, int *it)
+{
+	static struct cornering c;
+	struct ks_err err;
+	const int n = 300;
+	double t = bench_now();
+	for (int i = 0; i < n; i++)
+		corn_solve(v, 3.0, LOAD_PAPER, &c, &err);
+	*it = c.iterations;
+	return (bench_now() - t) / n * 1e3;
 }
 
 #endif
