@@ -102,6 +102,54 @@ expect_exit 0 $KS -v $S -e 'geometry RL'
 [ "$(grep -c 'not steered' /tmp/ks_out.$$)" = 1 ] || fail "geometry RL says 'not steered' $(grep -c 'not steered' /tmp/ks_out.$$) times"
 expect_out_match 'kingpin axis +not steered'
 
+# the studies on the semi-trailing rear: opt strut rear's K before and after
+# against this test's own motion ratio (the arm turned about NA-NB), the
+# optimum inside the file's strut_box; save then load to the bit; set then undo
+expect_exit 0 $KS -v $S --json -e 'opt strut rear' -e 'show hardpoints'
+out > "$T/opt"
+T=$T ks_lua <<'LUA' || fail "opt strut rear on the semi-trailing rear"
+local json = dofile("tests/json.lua")
+local r = {}
+for l in io.lines(os.getenv("T") .. "/opt") do r[#r + 1] = json.decode(l) end
+local o, c = r[1], r[2].hardpoints.RL
+local function turn(p, A, u, th)
+  local rr, d = { p[1] - A[1], p[2] - A[2], p[3] - A[3] }, 0
+  for j = 1, 3 do d = d + u[j] * rr[j] end
+  local x = { u[2] * rr[3] - u[3] * rr[2], u[3] * rr[1] - u[1] * rr[3], u[1] * rr[2] - u[2] * rr[1] }
+  local q = {}
+  for j = 1, 3 do q[j] = A[j] + rr[j] * math.cos(th) + x[j] * math.sin(th) + u[j] * d * (1 - math.cos(th)) end
+  return q
+end
+local u, n = { c.NB[1] - c.NA[1], c.NB[2] - c.NA[2], c.NB[3] - c.NA[3] }, 0
+n = math.sqrt(u[1] ^ 2 + u[2] ^ 2 + u[3] ^ 2)
+for j = 1, 3 do u[j] = u[j] / n end
+local function len(a, b) return math.sqrt((a[1] - b[1]) ^ 2 + (a[2] - b[2]) ^ 2 + (a[3] - b[3]) ^ 2) end
+local function K(N1, N3)
+  local h = 1e-6
+  local Pm, Pp = turn(c.contact, c.NA, u, -h), turn(c.contact, c.NA, u, h)
+  local mr = (len(turn(N1, c.NA, u, h), N3) - len(turn(N1, c.NA, u, -h), N3)) / (Pp[3] - Pm[3])
+  return 60 * mr * mr
+end
+local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.9g, want %.9g", what, a, b)) end
+near(o.K_before, K(o.N1_before, o.N3_before), 1e-5, "K before")
+near(o.K_after, K(o.N1, o.N3), 1e-5, "K after")
+assert(o.K_after > o.K_before, "the optimum raises K")
+local box = { N1 = { { -1230, -1150 }, { 520, 600 }, { 160, 200 } }, N3 = { { -1260, -1150 }, { 480, 600 }, { 440, 500 } } }
+for name, b in pairs(box) do
+  for j = 1, 3 do
+    assert(o[name][j] >= b[j][1] - 1e-9 and o[name][j] <= b[j][2] + 1e-9, name .. " outside its box")
+  end
+end
+LUA
+expect_exit 0 $KS -v $S -e "save $T/saved.lua"
+expect_exit 0 $KS -v "$T/saved.lua" -e 'set rear.NA dz=5' -e 'undo' -e "save $T/again.lua"
+cmp -s "$T/saved.lua" "$T/again.lua" || fail "set rear.NA then undo does not give the saved file back to the bit"
+$KS -v $S --json -e 'analyze' -e 'geometry RL' > "$T/a1" 2>&1
+$KS -v "$T/saved.lua" --json -e 'analyze' -e 'geometry RL' > "$T/a2" 2>&1
+cmp -s "$T/a1" "$T/a2" || fail "the saved semi-trailing file does not analyze to the bit as the original"
+expect_exit 0 $KS -v $S -e 'set rear.NA dz=5' -e 'geometry RL'
+expect_out_match 'kingpin axis +not steered'
+
 # forces: the revolute's resultant on the carrier (a force through NA and a
 # couple normal to the axis) and the spring's, against this test's own
 # balance of the carrier summed from the points (forces and moments about O)
