@@ -4,7 +4,7 @@
 # and toe through +-30 mm of travel against this test's own turn of the arm
 # about its pivot axis NA-NB (no screws: a rotation about a line); geometry
 # and travel give null for the kingpin's figures and say "not steered";
-# forces refuses a joint at the body by name; Chrono's SemiTrailingArm and
+# forces on the revolute balance the carrier (the test's own sum); Chrono's SemiTrailingArm and
 # ThreeLinkIRS templates import to the same corners as the vehicle files,
 # with their records of what was read and not taken.
 . tests/lib.sh
@@ -75,10 +75,10 @@ near(g.motion_ratio, ratio, 1e-6, "geometry's ratio")
 for _, k in ipairs({ "caster_deg", "kpi_deg", "scrub_mm", "trail_mm", "kingpin_offset_mm" }) do
   assert(g[k] == json.null, k .. " is null for a corner that is not steered")
 end
-assert(g.kingpin == "none", "kingpin: " .. tostring(g.kingpin))
+assert(g.kingpin == "not steered", "kingpin: " .. tostring(g.kingpin))
 assert(type(geo.axles.rear.roll_centre_height_mm) == "number", "the roll centre exists")
 assert(type(g.svsa_mm) == "number" and type(geo.axles.rear.anti_braking_pct) == "number", "the side view and anti")
-assert(geo.notes.virtual_kingpin:find("RL: not steered: a semi-trailing arm has no tie rod and no kingpin", 1, true),
+assert(geo.notes.virtual_kingpin:find("RL: a semi-trailing arm has no tie rod and no kingpin", 1, true),
   "note: " .. tostring(geo.notes.virtual_kingpin))
 -- travel: exact closure at -30, 0, +30 mm against the arm turned
 for i, dz in ipairs({ -30, 0, 30 }) do
@@ -97,11 +97,97 @@ near(c3.difference.roll_deg, 0, 1e-6, "the solvers' roll")
 near(c3.difference.heave_mm, 0, 1e-5, "the solvers' heave")
 assert(c3.roll_deg > 1, "the body rolls")
 LUA
+# "not steered" once in the table: on the kingpin axis's row, not again in the note
+expect_exit 0 $KS -v $S -e 'geometry RL'
+[ "$(grep -c 'not steered' /tmp/ks_out.$$)" = 1 ] || fail "geometry RL says 'not steered' $(grep -c 'not steered' /tmp/ks_out.$$) times"
+expect_out_match 'kingpin axis +not steered'
 
-# forces: a joint at the body is no two-force link
-expect_exit 1 $KS -v $S -e 'forces RL fz=1000'
-expect_err_match "forces: rear corner RL: link forces: a semi-trailing arm's revolute NA-NB at the body is a joint, not a two-force link"
-expect_exit 0 $KS -v $S -e 'forces FL fz=1000'
+# the studies on the semi-trailing rear: opt strut rear's K before and after
+# against this test's own motion ratio (the arm turned about NA-NB), the
+# optimum inside the file's strut_box; save then load to the bit; set then undo
+expect_exit 0 $KS -v $S --json -e 'opt strut rear' -e 'show hardpoints'
+out > "$T/opt"
+T=$T ks_lua <<'LUA' || fail "opt strut rear on the semi-trailing rear"
+local json = dofile("tests/json.lua")
+local r = {}
+for l in io.lines(os.getenv("T") .. "/opt") do r[#r + 1] = json.decode(l) end
+local o, c = r[1], r[2].hardpoints.RL
+local function turn(p, A, u, th)
+  local rr, d = { p[1] - A[1], p[2] - A[2], p[3] - A[3] }, 0
+  for j = 1, 3 do d = d + u[j] * rr[j] end
+  local x = { u[2] * rr[3] - u[3] * rr[2], u[3] * rr[1] - u[1] * rr[3], u[1] * rr[2] - u[2] * rr[1] }
+  local q = {}
+  for j = 1, 3 do q[j] = A[j] + rr[j] * math.cos(th) + x[j] * math.sin(th) + u[j] * d * (1 - math.cos(th)) end
+  return q
+end
+local u, n = { c.NB[1] - c.NA[1], c.NB[2] - c.NA[2], c.NB[3] - c.NA[3] }, 0
+n = math.sqrt(u[1] ^ 2 + u[2] ^ 2 + u[3] ^ 2)
+for j = 1, 3 do u[j] = u[j] / n end
+local function len(a, b) return math.sqrt((a[1] - b[1]) ^ 2 + (a[2] - b[2]) ^ 2 + (a[3] - b[3]) ^ 2) end
+local function K(N1, N3)
+  local h = 1e-6
+  local Pm, Pp = turn(c.contact, c.NA, u, -h), turn(c.contact, c.NA, u, h)
+  local mr = (len(turn(N1, c.NA, u, h), N3) - len(turn(N1, c.NA, u, -h), N3)) / (Pp[3] - Pm[3])
+  return 60 * mr * mr
+end
+local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.9g, want %.9g", what, a, b)) end
+near(o.K_before, K(o.N1_before, o.N3_before), 1e-5, "K before")
+near(o.K_after, K(o.N1, o.N3), 1e-5, "K after")
+assert(o.K_after > o.K_before, "the optimum raises K")
+local box = { N1 = { { -1230, -1150 }, { 520, 600 }, { 160, 200 } }, N3 = { { -1260, -1150 }, { 480, 600 }, { 440, 500 } } }
+for name, b in pairs(box) do
+  for j = 1, 3 do
+    assert(o[name][j] >= b[j][1] - 1e-9 and o[name][j] <= b[j][2] + 1e-9, name .. " outside its box")
+  end
+end
+LUA
+expect_exit 0 $KS -v $S -e "save $T/saved.lua"
+expect_exit 0 $KS -v "$T/saved.lua" -e 'set rear.NA dz=5' -e 'undo' -e "save $T/again.lua"
+cmp -s "$T/saved.lua" "$T/again.lua" || fail "set rear.NA then undo does not give the saved file back to the bit"
+$KS -v $S --json -e 'analyze' -e 'geometry RL' > "$T/a1" 2>&1
+$KS -v "$T/saved.lua" --json -e 'analyze' -e 'geometry RL' > "$T/a2" 2>&1
+cmp -s "$T/a1" "$T/a2" || fail "the saved semi-trailing file does not analyze to the bit as the original"
+expect_exit 0 $KS -v $S -e 'set rear.NA dz=5' -e 'geometry RL'
+expect_out_match 'kingpin axis +not steered'
+
+# forces: the revolute's resultant on the carrier (a force through NA and a
+# couple normal to the axis) and the spring's, against this test's own
+# balance of the carrier summed from the points (forces and moments about O)
+expect_exit 0 $KS -v $S --json -e 'forces RL fx=-800 fy=-1500 fz=3000' -e 'show hardpoints'
+out > "$T/forces"
+T=$T ks_lua <<'LUA' || fail "forces on the semi-trailing rear's revolute"
+local json = dofile("tests/json.lua")
+local r = {}
+for l in io.lines(os.getenv("T") .. "/forces") do r[#r + 1] = json.decode(l) end
+local f, c = r[1], r[2].hardpoints.RL
+local function cross(a, b) return { a[2] * b[3] - a[3] * b[2], a[3] * b[1] - a[1] * b[3], a[1] * b[2] - a[2] * b[1] } end
+local F, M = { 0, 0, 0 }, { 0, 0, 0 }
+local function add(p, v, m)
+  local mm = m or cross(p, v)
+  for j = 1, 3 do F[j] = F[j] + (m and 0 or v[j]); M[j] = M[j] + mm[j] end
+end
+add(c.contact, { -800, -1500, 3000 })
+local jn = f.joints.NA
+add(c.NA, jn.force_N)
+add(nil, nil, jn.moment_Nmm)
+local d, l = {}, 0
+for j = 1, 3 do d[j] = c.N1[j] - c.N3[j]; l = l + d[j] ^ 2 end
+for j = 1, 3 do d[j] = d[j] / math.sqrt(l) * f.spring.force_N end
+add(c.N1, d)
+for j = 1, 3 do
+  assert(math.abs(F[j]) < 1e-6, "force balance " .. j .. ": " .. F[j])
+  assert(math.abs(M[j]) < 1e-3, "moment balance " .. j .. ": " .. M[j])
+end
+local ax, dot = {}, 0
+for j = 1, 3 do ax[j] = c.NB[j] - c.NA[j] end
+for j = 1, 3 do dot = dot + ax[j] * jn.moment_Nmm[j] end
+assert(math.abs(dot) < 1e-6 * math.sqrt(ax[1] ^ 2 + ax[2] ^ 2 + ax[3] ^ 2) * jn.moment_magnitude_Nmm + 1e-6,
+  "the couple is normal to the axis")
+assert(f.spring.force_N > 1000 and jn.magnitude_N > 1000 and next(f.links) == nil, "loads carried, no links")
+LUA
+expect_exit 0 $KS -v $S -e 'forces RL fz=1000'
+expect_out_match 'NA \(revolute NA-NB\)'
+expect_out_match 'couple on the carrier'
 
 # Chrono: SemiTrailingArm is the saloon's rear (the file's points in the
 # suspension frame); ThreeLinkIRS is a three_link file of the same points
