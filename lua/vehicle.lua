@@ -104,7 +104,9 @@ local function antiroll_bar(ctx, L, b)
     elseif k == "diameter" or k == "active_length" then
       out[k] = number(ctx, "antiroll_bar." .. k, v, "mm, a solid steel bar")
     elseif k == "link_on" then
-      out.link_on = accepted(ctx, "antiroll_bar.link_on", v, L.mounts, "where a " .. L.kind .. "'s drop link can sit")
+      local on = { table.unpack(L.mounts) }
+      on[#on + 1] = "rocker"
+      out.link_on = accepted(ctx, "antiroll_bar.link_on", v, on, "where a " .. L.kind .. "'s drop link can sit")
     else
       fail(string.format("%s: antiroll_bar: unknown field '%s' (%s)", ctx, tostring(k), table.concat(bar_fields, ", ")))
     end
@@ -121,6 +123,28 @@ local function antiroll_bar(ctx, L, b)
   end
   if not out.rate and not steel then
     fail(ctx .. ": antiroll_bar: missing rate (N m per degree of twist, or diameter + active_length)")
+  end
+  return out
+end
+
+-- heave_spring = { rate = N/mm, left = rocker point, right = rocker point }
+local heave_fields = { "rate", "left", "right" }
+local function heave_spring(ctx, h)
+  if type(h) ~= "table" then
+    fail(ctx .. ": heave_spring: expected { rate = N/mm, left = {x, y, z}, right = {x, y, z} }")
+  end
+  local out = {}
+  for k, v in pairs(h) do
+    if k == "left" or k == "right" then
+      out[k] = point(ctx, "heave_spring." .. k, v)
+    elseif k == "rate" then
+      out.rate = number(ctx, "heave_spring.rate", v, "N/mm")
+    else
+      fail(string.format("%s: heave_spring: unknown field '%s' (%s)", ctx, tostring(k), table.concat(heave_fields, ", ")))
+    end
+  end
+  for _, k in ipairs(heave_fields) do
+    if not out[k] then fail(string.format("%s: heave_spring: missing %s", ctx, k)) end
   end
   return out
 end
@@ -205,6 +229,8 @@ local function check_corner(ctx, c)
       out.antiroll_bar = antiroll_bar(ctx, L, v)
     elseif k == "rocker" then
       out.rocker = rocker(ctx, L, v)
+    elseif k == "heave_spring" then
+      out.heave_spring = heave_spring(ctx, v)
     elseif k == "rack" then
       -- a position, not a hardpoint: the steering rack's travel (mm, + left)
       -- in the position the file describes; save writes it for steered wheels

@@ -11,6 +11,7 @@
 #include "cornering.h"
 #include "lua_vehicle.h"
 #include "rocker.h"
+#include "rotate_about.h"
 #include "travel.h"
 
 #include <stdlib.h>
@@ -47,18 +48,6 @@ static void load(void)
 }
 
 /* ---- the independent closure ---------------------------------------------------- */
-
-/* p turned by th about the line through A along the unit e (Rodrigues) */
-static void rotate_about(const vec3 A, const vec3 e, double th, const vec3 p, vec3 out)
-{
-	vec3 d, x;
-	double c = cos(th), s = sin(th), ed;
-	v3_sub(p, A, d);
-	ed = v3_dot(e, d);
-	v3_cross(e, d, x);
-	for (int i = 0; i < 3; i++)
-		out[i] = A[i] + c * d[i] + s * x[i] + (1 - c) * ed * e[i];
-}
 
 /* The member's point with the carrier at `carrier` (body at rest): on the
  * carrier by its pose; on an arm (ball joint a, pivots b, c) turned about

@@ -505,7 +505,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE, cmd_export, "chart", FORMS( CHART_FORMS(CSV_FILE_AND, &opt_csv_to) ) },
 	[KC_UNDO] = { "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation. "
-	  "The history keeps 16 MiB of changes (3758); the change that finds it full drops the oldest "
+	  "The history keeps 16 MiB of changes (3554); the change that finds it full drops the oldest "
 	  "quarter and says so (undo history, in the JSON undo_history).",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_undo, NULL, FORMS( { 0 } ) },
 	[KC_REDO] = { "redo", "redo the last change taken back", "Re-applies the last undone change.",

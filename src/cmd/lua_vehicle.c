@@ -266,6 +266,18 @@ static enum ks_status read_elastic(lua_State *L, int idx, struct corner *c, stru
 		c->bar.diameter = read_number(L, b, "diameter");
 		c->bar.active_length = read_number(L, b, "active_length");
 		c->bar.link_on = read_mount(L, b, "link_on");
+		lua_getfield(L, b, "link_on");
+		c->bar.link_rocker = lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), "rocker");
+		lua_pop(L, 1);
+	}
+	lua_settop(L, top);
+	memset(&c->heave, 0, sizeof c->heave);
+	if (lua_getfield(L, idx, "heave_spring") == LUA_TTABLE) {
+		int h = lua_gettop(L);
+		c->heave.on = 1;
+		c->heave.rate = read_number(L, h, "rate");
+		read_vec(L, h, "left", c->heave.left);
+		read_vec(L, h, "right", c->heave.right);
 	}
 	lua_settop(L, top);
 	return KS_OK;
@@ -723,9 +735,18 @@ static void write_elastic(FILE *f, const struct corner *c)
 			fprintf(f, "active_length = %s,", num_shortest(b, c->bar.active_length));
 		} else
 			fprintf(f, "rate = %s,", num_shortest(b, c->bar.rate));
-		if (c->bar.link_on != SPRING_ON_CARRIER)
+		if (c->bar.link_rocker)
+			fprintf(f, " link_on = \"rocker\",");
+		else if (c->bar.link_on != SPRING_ON_CARRIER)
 			fprintf(f, " link_on = \"%s\",", susp_spring_mounts[c->bar.link_on]);
 		fprintf(f, "\n    },\n");
+	}
+	if (c->heave.on) {
+		fprintf(f, "    heave_spring = { rate = %s, left = ", num_shortest(b, c->heave.rate));
+		write_vec(f, c->heave.left, 3);
+		fprintf(f, ", right = ");
+		write_vec(f, c->heave.right, 3);
+		fprintf(f, " },\n");
 	}
 }
 

@@ -2,6 +2,8 @@
  * link, the angle's rate, and the design checks. */
 #include "antiroll.h"
 
+#include "rocker.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -25,7 +27,15 @@ double arb_kt(const struct susp_bar *b)
 void arb_link_place(const struct corner *c, const struct corner_state *st, vec3 out)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	if (c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
+	if (c->bar.link_rocker) {
+		/* a point of the rocker, turned by the rocker's exact angle (NaN
+		 * where the rocker's rod cannot close) */
+		struct rocker_pos rp;
+		if (!c->rocker.on || susp_rocker(c, st, NULL, &rp, NULL, NULL))
+			v3_set(out, NAN, NAN, NAN);
+		else
+			rocker_point(&c->rocker, &st->body, rp.angle, c->bar.link, out);
+	} else if (c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
 		susp_arm_place(c, L->lower_arm, c->bar.link, st, out);
 	else
 		pose_apply(&st->carrier, c->bar.link, out);
@@ -74,6 +84,9 @@ enum ks_status arb_angle(const struct corner *c, const struct corner_state *st, 
 	if (!b->on)
 		return KS_OK;
 	arb_link_place(c, st, T);
+	if (!isfinite(T[0]))
+		return ks_fail(err, KS_ECLOSE, "antiroll_bar: the drop link's rocker cannot close in this position "
+			"(its rod cannot reach it)");
 	pose_invert_apply(&st->body, T, Tb);
 	closure(b, Tb, &a, &bb, &g, &mid);
 	R = hypot(a, bb);
@@ -119,6 +132,16 @@ static void link_velocity(const struct corner *c, const struct corner_state *st,
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	vec3 vb, va = { 0, 0, 0 };
+	if (c->bar.link_rocker) {
+		/* the rocker's turn under S (relative to the body) carries the point */
+		struct rocker_pos rp;
+		double turn, rate;
+		if (susp_rocker(c, st, S, &rp, &turn, &rate))
+			v3_set(out, NAN, NAN, NAN);
+		else
+			rocker_point_velocity(&rp, turn, T, out);
+		return;
+	}
 	v3_cross(S + 3, T, vb);
 	v3_add(vb, S, vb);
 	if (c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
@@ -191,6 +214,19 @@ enum ks_status arb_validate(const struct corner *c, struct ks_err *err)
 	if ((unsigned)b->link_on >= SPRING_NMOUNTS || (b->link_on == SPRING_ON_LOWER_ARM && L->lower_arm < 0))
 		return ks_fail(err, KS_EINPUT, "antiroll_bar.link_on: a %s has no lower arm to carry the drop link "
 			"(accepted: %s)", L->title, susp_spring_mounts[SPRING_ON_CARRIER]);
+	if (b->link_rocker && !c->rocker.on)
+		return ks_fail(err, KS_EINPUT, "antiroll_bar.link_on: \"rocker\", but this corner has no rocker to carry "
+			"the drop link (give rocker = {...}, or link_on \"carrier\")");
+	if (b->link_rocker) {
+		vec3 e, d, t2;
+		v3_sub(c->rocker.axis[1], c->rocker.axis[0], e);
+		v3_normalize(e, e);
+		v3_sub(b->link, c->rocker.axis[0], d);
+		v3_cross(e, d, t2);
+		if (v3_norm(t2) < 1e-6)
+			return ks_fail(err, KS_EINPUT, "antiroll_bar.link: the drop link's rocker point (%g, %g, %g) lies on "
+				"the rocker's axis, so the rocker cannot move it", b->link[0], b->link[1], b->link[2]);
+	}
 	v3_sub(b->arm, b->pivot, r);
 	if (hypot(r[0], r[2]) < 1e-3)
 		return ks_fail(err, KS_EINPUT, "antiroll_bar: the pivot lies on the arm's end (pivot -> arm has no "

@@ -121,6 +121,9 @@ static void wheel_forces(const struct vehicle *v, const struct vehicle_kin *k, c
 		double tw = k->bar_theta[ks_corner_at(a, 0)] - k->bar_theta[ks_corner_at(a, 1)];
 		fh[ks_corner_at(a, 0)] -= k->bar_kt[a] * tw * k->bar_gain[ks_corner_at(a, 0)];
 		fh[ks_corner_at(a, 1)] += k->bar_kt[a] * tw * k->bar_gain[ks_corner_at(a, 1)];
+		/* the heave spring's force (its exact length) through each rocker */
+		for (int s = 0; s < 2; s++)
+			fh[ks_corner_at(a, s)] -= k->heave_k[a] * k->heave_dlen[a] * k->heave_gain[ks_corner_at(a, s)];
 	}
 }
 
@@ -341,6 +344,7 @@ struct vw_ctx {
 	double Fc, Fa, mg, l0[KS_NCORNERS];
 	int n, tyre[KS_NCORNERS];  /* unknowns; x[3 + t] is the deflection of corner tyre[t] */
 	double kt[KS_NAXLES];      /* bar rates, N mm/rad */
+	double kh[KS_NAXLES], h0[KS_NAXLES]; /* heave springs' rates, N/mm, and design lengths, mm */
 	struct vehicle_config cfg; /* last closed configuration (warm start) */
 	int it;
 };
@@ -353,9 +357,9 @@ static void unknowns(const struct vw_ctx *c, const double *x, double q[3], doubl
 		dz[c->tyre[t]] = x[3 + t];
 }
 
-/* the bars' twists in cfg */
+/* the bars' twists in cfg, and the heave springs' length changes hl */
 static enum ks_status twists(const struct vw_ctx *c, const struct vehicle_config *cfg, double tw[KS_NAXLES],
-		struct ks_err *err)
+		double hl[KS_NAXLES], struct ks_err *err)
 {
 	for (int a = 0; a < KS_NAXLES; a++) {
 		double th[2] = { 0, 0 };
@@ -363,6 +367,12 @@ static enum ks_status twists(const struct vw_ctx *c, const struct vehicle_config
 		if (c->kt[a] > 0 && (st = veh_bar_angles(c->v, a, cfg, th, err)))
 			return st;
 		tw[a] = th[0] - th[1];
+		hl[a] = 0;
+		if (c->kh[a] > 0) {
+			if ((st = veh_heave_length(c->v, a, cfg, NULL, &hl[a], NULL, err)))
+				return st;
+			hl[a] -= c->h0[a];
+		}
 	}
 	return KS_OK;
 }
@@ -393,13 +403,13 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, 
 	const struct tyre_forces *tf = &c->lc->tyre;
 	struct vehicle_config base = c->cfg;
 	enum ks_status st;
-	double f[KS_NCORNERS], q[3], dz[KS_NCORNERS], tw[KS_NAXLES];
+	double f[KS_NCORNERS], q[3], dz[KS_NCORNERS], tw[KS_NAXLES], hl[KS_NAXLES];
 	vec3 Pb[KS_NCORNERS]; /* body points that coincide with the contact points */
 	vec3 Ms[KS_NCORNERS]; /* the shafts' moments on the body, N mm */
 
 	unknowns(c, x, q, dz);
 	body_pose(q, &base.body);
-	if ((st = close_all(c->v, &base, dz, c->it, err)) || (st = twists(c, &base, tw, err)))
+	if ((st = close_all(c->v, &base, dz, c->it, err)) || (st = twists(c, &base, tw, hl, err)))
 		return st;
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner *cn = &c->v->corner[i];
@@ -413,6 +423,7 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, 
 	}
 	for (int j = 0; j < c->n; j++) {
 		double l[2][KS_NCORNERS], cgp[2][3], py[2][KS_NCORNERS], px[2][KS_NCORNERS], tws[2][KS_NAXLES];
+		double hls[2][KS_NAXLES];
 		struct pose bp[2];
 		int tc = j < 3 ? -1 : c->tyre[j - 3]; /* the corner whose deflection varies */
 		double e = j < 3 ? eps[j] : eps_dz;
@@ -431,7 +442,7 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, 
 				ks_err_prefix(err, "iteration %d: %s", c->it, ks_corner_label(tc));
 				return st;
 			}
-			if ((st = twists(c, &d, tws[s], err)))
+			if ((st = twists(c, &d, tws[s], hls[s], err)))
 				return st;
 			veh_cg(c->v, &d, cgp[s]);
 			bp[s] = d.body;
@@ -460,7 +471,8 @@ static enum ks_status vw_residual(struct vw_ctx *c, const double *x, double *r, 
 				r[j] += v3_dot(Ms[i], th) / (2 * e);
 		}
 		for (int a = 0; a < KS_NAXLES; a++)
-			r[j] -= c->kt[a] * tw[a] * (tws[0][a] - tws[1][a]) / (2 * e);
+			r[j] -= (c->kt[a] * tw[a] * (tws[0][a] - tws[1][a]) + c->kh[a] * hl[a] * (hls[0][a] - hls[1][a])) /
+				(2 * e);
 		if (tc >= 0)
 			r[j] -= c->lc->N0[tc] + c->v->corner[tc].tyre_rate * dz[tc];
 	}
@@ -517,8 +529,12 @@ enum ks_status corn_check_lc(const struct vehicle *v, const struct load_case *lc
 	for (int i = 0; i < KS_NCORNERS; i++)
 		if (v->corner[i].tyre_rate > 0)
 			c.tyre[c.n++ - 3] = i;
-	for (int a = 0; a < KS_NAXLES; a++)
+	for (int a = 0; a < KS_NAXLES; a++) {
+		const struct susp_heave *hv = &v->corner[ks_corner_at(a, 0)].heave;
 		c.kt[a] = veh_bar_kt(v, a);
+		c.kh[a] = veh_heave_rate(v, a);
+		c.h0[a] = hv->on ? v3_dist(hv->left, hv->right) : 0.0;
+	}
 	if ((st = vw_residual(&c, x, r, err)))
 		return st;
 	for (c.it = 1; c.it <= 60; c.it++) {

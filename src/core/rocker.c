@@ -91,6 +91,23 @@ int rocker_place(const struct susp_rocker *r, const struct pose *body, const vec
 	return 0;
 }
 
+void rocker_point(const struct susp_rocker *r, const struct pose *body, double angle, const vec3 p, vec3 out)
+{
+	vec3 e, q;
+	v3_sub(r->axis[1], r->axis[0], e);
+	v3_normalize(e, e);
+	turn_point(r->axis[0], e, p, angle, q);
+	pose_apply(body, q, out);
+}
+
+void rocker_point_velocity(const struct rocker_pos *p, double turn, const vec3 q, vec3 out)
+{
+	vec3 d;
+	v3_sub(q, p->A, d);
+	v3_cross(p->e, d, out);
+	v3_scale(out, turn, out);
+}
+
 int rocker_rates(const struct rocker_pos *p, const vec3 vm, double *turn, double *spring_rate)
 {
 	vec3 sp, sq, d, t;

@@ -50,6 +50,13 @@ int rocker_place(const struct susp_rocker *r, const struct pose *body, const vec
  * normal to the rocker point's path (the rocker locks). */
 int rocker_rates(const struct rocker_pos *p, const vec3 vm, double *turn, double *spring_rate);
 
+/* A point p of the rocker (design position, vehicle coordinates) with the
+ * rocker turned by `angle` and the body at `body`, placed. */
+void rocker_point(const struct susp_rocker *r, const struct pose *body, double angle, const vec3 p, vec3 out);
+/* The velocity relative to the body of the placed rocker point q of the
+ * rocker at p turning at `turn` (rad per unit twist): turn e x (q - A). */
+void rocker_point_velocity(const struct rocker_pos *p, double turn, const vec3 q, vec3 out);
+
 /* y -> -y of a rocker (its angle keeps its sense about the mirrored A -> B
  * turned: mirroring reverses handedness, so the right side's angle is the
  * left's with the opposite sign) */

@@ -229,7 +229,10 @@ int susp_corner_equal(const struct corner *a, const struct corner *b)
 	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
 	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
 	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
-	       a->bar.active_length == b->bar.active_length && a->rack == b->rack && rocker_equal(&a->rocker, &b->rocker);
+	       a->bar.active_length == b->bar.active_length && a->rack == b->rack && rocker_equal(&a->rocker, &b->rocker) &&
+	       a->bar.link_rocker == b->bar.link_rocker && a->heave.on == b->heave.on &&
+	       (!a->heave.on || (a->heave.rate == b->heave.rate && !memcmp(a->heave.left, b->heave.left, sizeof(vec3)) &&
+				  !memcmp(a->heave.right, b->heave.right, sizeof(vec3))));
 }
 
 void susp_wheel_defaults(struct corner *c, double vehicle_radius)

@@ -131,6 +131,8 @@ struct susp_bar {
 	int on;                   /* 1: this corner has a bar end */
 	vec3 pivot, arm, link;    /* mm, design position */
 	enum spring_mount link_on; /* the drop link's lower end: on the carrier or the lower arm */
+	int link_rocker;          /* 1: the drop link's lower end is a point of the corner's rocker (link_on
+	                           * "rocker"): it turns with the rocker about the rocker's axis */
 	double rate;              /* N m per degree of twist; 0 when given by diameter + active_length */
 	double diameter, active_length; /* mm: a solid steel bar; 0 when given by rate */
 };
@@ -150,6 +152,16 @@ struct susp_rocker {
 	vec3 spring[2];            /* the rocker's point, the body point */
 };
 
+/* An axle's heave (third) spring (man/guide/rockers.md): a spring from a
+ * point of the left corner's rocker to a point of the right corner's, its
+ * free length its design length.  The axle's two corners hold it as the
+ * file gives it (not mirrored: it is the axle's). */
+struct susp_heave {
+	int on;      /* 1: the axle has a heave spring */
+	double rate; /* N/mm */
+	vec3 left, right; /* mm, design: its point on the left rocker, on the right rocker */
+};
+
 /* A corner in its design position, vehicle coordinates (mm, N/mm). */
 struct corner {
 	enum susp_kind kind;
@@ -165,6 +177,7 @@ struct corner {
 	int bushing_each;   /* 1: given link by link (bushings = {...}), 0: one rate for all (bushing = ...) */
 	struct susp_bar bar; /* this corner's end of its axle's anti-roll bar (antiroll.h) */
 	struct susp_rocker rocker; /* the spring through a rocker (rocker.h); rocker.on 0: none */
+	struct susp_heave heave;   /* the axle's heave spring between its two rockers; heave.on 0: none */
 	double rack;      /* mm, + left: the steering rack's travel.  The tie rod's
 	                   * body joint (N7) sits rack mm along the body's +Y from
 	                   * its design point; the tie rod keeps its design length.

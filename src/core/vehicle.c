@@ -141,7 +141,7 @@ enum ks_status veh_check(const struct vehicle *v, struct veh_fault *where, struc
 			return st;
 		}
 	for (int a = 0; a < KS_NAXLES; a++)
-		if ((st = veh_bar_check(v, a, err))) {
+		if ((st = veh_bar_check(v, a, err)) || (st = veh_heave_check(v, a, err))) {
 			where->axle = a;
 			return st;
 		}

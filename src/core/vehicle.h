@@ -82,6 +82,9 @@ struct vehicle_kin {
 	double bar_kt[KS_NAXLES];     /* each axle's bar rate, N mm/rad; 0: no bar */
 	double bar_theta[KS_NCORNERS]; /* each bar arm's exact angle in this configuration, rad */
 	double bar_gain[KS_NCORNERS];  /* its rate d theta / d l_i, rad/mm */
+	double heave_k[KS_NAXLES];     /* each axle's heave spring rate, N/mm; 0: none */
+	double heave_dlen[KS_NAXLES];  /* its exact length change from the design in this configuration, mm */
+	double heave_gain[KS_NCORNERS]; /* its rate of lengthening d len / d l_i through corner i's rocker */
 };
 
 /* The linear kinestatic step for a wrench w on the body (eqs. 31-35). */
@@ -133,6 +136,18 @@ enum ks_status veh_kinestatic(const struct vehicle_kin *k, const screw6 w, struc
  * and gives ddz in out->tyre_dz. */
 enum ks_status veh_kinestatic_tyres(const struct vehicle_kin *k, const screw6 w, const double rho[4],
 		struct kinestatic *out, struct ks_err *err);
+
+/* An axle's heave spring (suspension.h): its rate (0: none), and its checks:
+ * both corners give the same one, both have a rocker, neither point on its
+ * rocker's axis, a rate > 0, a length > 0. */
+double veh_heave_rate(const struct vehicle *v, int axle);
+enum ks_status veh_heave_check(const struct vehicle *v, int axle, struct ks_err *err);
+/* Its length in cfg, each end turned with its rocker's exact angle, and
+ * with kin (not NULL) its rate of lengthening per mm of each corner's
+ * virtual spring (gain[2], left and right).  Fails where a rocker cannot
+ * close. */
+enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct vehicle_config *cfg,
+		const struct vehicle_kin *kin, double *len, double gain[2], struct ks_err *err);
 
 /* vehicle_springs.c: the bars and tyres in the stiffness (called by
  * veh_kinematics, which fills the corners first). */

@@ -14,6 +14,7 @@
 
 #include "antiroll.h"
 #include "linalg.h"
+#include "rocker.h"
 
 #include <math.h>
 #include <string.h>
@@ -52,6 +53,92 @@ enum ks_status veh_bar_angles(const struct vehicle *v, int axle, const struct ve
 			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return e;
 		}
+	}
+	return KS_OK;
+}
+
+double veh_heave_rate(const struct vehicle *v, int axle)
+{
+	const struct corner *l = &v->corner[ks_corner_at(axle, 0)];
+	return l->heave.on ? l->heave.rate : 0.0;
+}
+
+#define HEAVE_MAX_RATE 1e6 /* N/mm */
+
+enum ks_status veh_heave_check(const struct vehicle *v, int axle, struct ks_err *err)
+{
+	const struct corner *c[2] = { &v->corner[ks_corner_at(axle, 0)], &v->corner[ks_corner_at(axle, 1)] };
+	const struct susp_heave *h = &c[0]->heave;
+	const char *an = ks_axle_names[axle];
+	enum ks_status st;
+	if (c[0]->heave.on != c[1]->heave.on || (h->on && (h->rate != c[1]->heave.rate ||
+	    memcmp(h->left, c[1]->heave.left, sizeof(vec3)) || memcmp(h->right, c[1]->heave.right, sizeof(vec3)))))
+		return ks_fail(err, KS_EINPUT, "%s axle: heave_spring: %s and %s give different heave springs (give it on "
+			"the axle)", an, ks_corner_names[ks_corner_at(axle, 0)], ks_corner_names[ks_corner_at(axle, 1)]);
+	if (!h->on)
+		return KS_OK;
+	if ((st = susp_rate_check("heave_spring.rate", h->rate, "N/mm", HEAVE_MAX_RATE, err))) {
+		ks_err_prefix(err, "%s axle", an);
+		return st;
+	}
+	if (!(h->rate > 0))
+		return ks_fail(err, KS_EINPUT, "%s axle: heave_spring.rate: expected a rate > 0 N/mm (got %g)", an, h->rate);
+	for (int s = 0; s < 2; s++) {
+		const double *p = s ? h->right : h->left;
+		const struct susp_rocker *r = &c[s]->rocker;
+		vec3 e, d, t;
+		for (int j = 0; j < 3; j++)
+			if (!isfinite(p[j]) || fabs(p[j]) > SUSP_MAX_COORD)
+				return ks_fail(err, KS_EINPUT, "%s axle: heave_spring.%s: coordinate %c is not a finite number "
+					"within %g mm of O", an, s ? "right" : "left", "xyz"[j], SUSP_MAX_COORD);
+		if (!r->on)
+			return ks_fail(err, KS_EINPUT, "%s axle: heave_spring: %s has no rocker (the heave spring joins the "
+				"axle's two rockers: give rocker = {...})", an, ks_corner_names[ks_corner_at(axle, s)]);
+		v3_sub(r->axis[1], r->axis[0], e);
+		v3_normalize(e, e);
+		v3_sub(p, r->axis[0], d);
+		v3_cross(e, d, t);
+		if (v3_norm(t) < 1e-6)
+			return ks_fail(err, KS_EINPUT, "%s axle: heave_spring.%s: the point (%g, %g, %g) lies on %s's rocker "
+				"axis, so the rocker cannot move it", an, s ? "right" : "left", p[0], p[1], p[2],
+				ks_corner_names[ks_corner_at(axle, s)]);
+	}
+	if (v3_dist(h->left, h->right) < 1e-6)
+		return ks_fail(err, KS_EINPUT, "%s axle: heave_spring: its two points coincide (zero length)", an);
+	return KS_OK;
+}
+
+enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct vehicle_config *cfg,
+		const struct vehicle_kin *kin, double *len, double gain[2], struct ks_err *err)
+{
+	vec3 p[2], vel[2], u;
+	struct rocker_pos rp[2];
+	double turn[2] = { 0, 0 };
+	for (int s = 0; s < 2; s++) {
+		int i = ks_corner_at(axle, s);
+		const struct corner *c = &v->corner[i];
+		struct corner_state st;
+		double rate;
+		int bad;
+		susp_place(c, &cfg->body, &cfg->carrier[i], &st);
+		bad = kin ? susp_rocker(c, &st, kin->c[i].S_H, &rp[s], &turn[s], &rate) : susp_rocker(c, &st, NULL, &rp[s], NULL, NULL);
+		if (bad)
+			return ks_fail(err, bad == -1 ? KS_ECLOSE : KS_ESINGULAR, "%s: heave_spring: the rocker %s in this "
+				"position", ks_corner_label(i), bad == -1 ? "cannot close (its rod cannot reach it)" :
+				"locks (its rod is normal to its point's path)");
+		rocker_point(&c->rocker, &cfg->body, rp[s].angle, s ? c->heave.right : c->heave.left, p[s]);
+	}
+	v3_sub(p[1], p[0], u);
+	*len = v3_norm(u);
+	if (!kin)
+		return KS_OK;
+	v3_normalize(u, u);
+	for (int s = 0; s < 2; s++) {
+		int i = ks_corner_at(axle, s);
+		double rHS = scr_reciprocal(kin->c[i].r_H, kin->c[i].S_H);
+		/* per mm of the virtual spring: the rocker turns turn / rHS */
+		rocker_point_velocity(&rp[s], turn[s] / rHS, p[s], vel[s]);
+		gain[s] = (s ? 1 : -1) * v3_dot(u, vel[s]);
 	}
 	return KS_OK;
 }
@@ -96,6 +183,26 @@ enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config 
 		k->Ks[l][l] += kt * k->bar_gain[l] * k->bar_gain[l];
 		k->Ks[r][r] += kt * k->bar_gain[r] * k->bar_gain[r];
 		k->Ks[l][r] = k->Ks[r][l] = -kt * k->bar_gain[l] * k->bar_gain[r];
+	}
+	for (int a = 0; a < KS_NAXLES; a++) {
+		/* the heave spring: 1/2 kh (g_L e_L + g_R e_R)^2, the bar's
+		 * coupling with the opposite sign: it resists heave, not roll */
+		double kh = k->heave_k[a] = veh_heave_rate(v, a), len, g[2];
+		int l = ks_corner_at(a, 0), r = l + 1;
+		enum ks_status e;
+		k->heave_dlen[a] = k->heave_gain[l] = k->heave_gain[r] = 0;
+		if (kh <= 0)
+			continue;
+		k->elastic = 1;
+		if ((e = veh_heave_length(v, a, cfg, k, &len, g, err)))
+			return e;
+		k->heave_dlen[a] = len - v3_dist(v->corner[l].heave.left, v->corner[l].heave.right);
+		k->heave_gain[l] = g[0];
+		k->heave_gain[r] = g[1];
+		k->Ks[l][l] += kh * g[0] * g[0];
+		k->Ks[r][r] += kh * g[1] * g[1];
+		k->Ks[l][r] += kh * g[0] * g[1];
+		k->Ks[r][l] += kh * g[0] * g[1];
 	}
 	memcpy(k->Ktot, k->Ks, sizeof k->Ks);
 	if (!k->elastic)

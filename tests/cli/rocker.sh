@@ -73,4 +73,47 @@ refused field $rl "rocker: unknown field 'pivot' \(rod_on, rod, axis, spring\)"
 printf 'load %s\ngeometry FL\n' "$T/zero_rod.lua" | $KS -v "$R" --plain > "$T/lines" 2> "$T/lines.err"
 grep -q 'rocker.rod: the rod has zero length' "$T/lines.err" || fail "line mode: $(cat "$T/lines.err")"
 grep -Eq '^ +rocker rate +0\.6122 +deg/mm' "$T/lines" || fail "line mode: the model changed: $(grep rocker "$T/lines")"
+# an anti-roll bar driven by the rockers (its drop link on a rocker point)
+# and a heave spring between the two front rockers: corner 3's roll (the
+# bar 1.7423 deg, with the heave spring 1.7295; 3.1161 without either, the
+# unit test holds each against an independent closure), the exact check
+# agreeing, brake 5's pitch 1.0038 -> 0.6894 deg with the heave spring,
+# save writing both back
+B="$T/bar.lua"
+sed 's|^    spring_on = "carrier",|&\
+    rocker = { rod_on = "lower_arm", rod = { {1350, 700, 215}, {1350, 440, 640} },\
+               axis = { {1300, 380, 600}, {1400, 380, 600} },\
+               spring = { {1350, 400, 680}, {1350, 150, 700} } },\
+    antiroll_bar = { pivot = {1250, 430, 500}, arm = {1350, 430, 500}, link = {1350, 430, 600}, rate = 10,\
+                     link_on = "rocker" },\
+    heave_spring = { rate = 50, left = {1350, 380, 650}, right = {1350, -380, 650} },|' $V > "$B"
+grep -v heave_spring "$B" > "$T/bar_only.lua"
+expect_exit 0 $KS -v "$T/bar_only.lua" -e 'corner 3' -e 'corner 3 check'
+expect_out_match '^roll +1\.7423 +deg$'
+expect_out_match '^  roll +1\.7423 +deg$'
+expect_out_match '^  anti-roll bar +676\.945[0-9] +0\.0000 +N m/deg$'
+expect_exit 0 $KS -v "$B" -e 'corner 3' -e 'corner 3 check'
+expect_out_match '^roll +1\.7295 +deg$'
+expect_out_match '^  roll +1\.7295 +deg$'
+expect_exit 0 $KS -v "$B" -e 'brake 5'
+expect_out_match '^pitch +0\.6894 +deg$'
+expect_exit 0 $KS -v "$B" -e "save $T/bar_saved.lua force"
+grep -q 'link_on = "rocker"' "$T/bar_saved.lua" || fail "save: no bar on the rocker"
+grep -q 'heave_spring = { rate = 50, left = {1350, 380, 650}, right = {1350, -380, 650} }' "$T/bar_saved.lua" ||
+  fail "save: no heave spring in $(cat "$T/bar_saved.lua")"
+expect_exit 0 $KS -v "$T/bar_saved.lua" -e 'corner 3'
+expect_out_match '^roll +1\.7295 +deg$'
+# refused: a bar on a rocker the corner does not have, a heave spring
+# without its rate or on an axle without rockers
+sed 's|^  rear = multilink {|&\
+    antiroll_bar = { pivot = {-1250, 430, 500}, arm = {-1350, 430, 500}, link = {-1350, 430, 600}, rate = 10, link_on = "rocker" },|' $V > "$T/nobar.lua"
+expect_exit 1 $KS -v "$T/nobar.lua" -e 'show vehicle'
+expect_err_match 'rear corner RL: antiroll_bar\.link_on: "rocker", but this corner has no rocker'
+sed 's/heave_spring = { rate = 50, /heave_spring = { /' "$B" > "$T/norate.lua"
+expect_exit 1 $KS -v "$T/norate.lua" -e 'show vehicle'
+expect_err_match "^kinestat: $T/norate\.lua:$(line_of "$T/norate.lua" 'heave_spring'): front corner FL: heave_spring: missing rate$"
+sed 's|^  rear = multilink {|&\
+    heave_spring = { rate = 50, left = {-1350, 380, 650}, right = {-1350, -380, 650} },|' $V > "$T/noheave.lua"
+expect_exit 1 $KS -v "$T/noheave.lua" -e 'show vehicle'
+expect_err_match 'rear axle: heave_spring: RL has no rocker'
 finish
