@@ -13,6 +13,7 @@
  * cornering solvers agree. */
 #include "antiroll.h"
 #include "check.h"
+#include "compliance.h"
 #include "cornering.h"
 #include "lua_vehicle.h"
 #include "rocker.h"
@@ -338,10 +339,53 @@ static void test_heave(void)
 	}
 }
 
+/* the rocker's spring length with the carrier displaced by the twist T, body at rest */
+static double spring_len(const struct corner *c, const screw6 T)
+{
+	struct pose id, carrier;
+	vec3 Q;
+	pose_identity(&id);
+	pose_identity(&carrier);
+	pose_displace(&carrier, T);
+	rocker_pt(c, rocker_angle(c, &id, &carrier), c->rocker.spring[0], Q);
+	return v3_dist(Q, c->rocker.spring[1]);
+}
+
+static void test_compliance(void)
+{
+	TEST("compliance: the rocker's spring in the carrier's stiffness is ks q q^T, q a central difference of the spring's length closed here over the carrier's twist") {
+		struct corner c = rock.corner[KS_FL], off;
+		double K[6][6], K0[6][6], q[6], h = 1e-6, big = 0;
+		struct ks_err err;
+		for (int k = 0; k < SUSP_NWRENCH; k++)
+			c.bushing[k] = 5000;
+		off = c;
+		off.spring_off = 1;
+		CHECK(cmpl_stiffness(&c, K, &err) == KS_OK);
+		CHECK(cmpl_stiffness(&off, K0, &err) == KS_OK);
+		for (int j = 0; j < 6; j++) {
+			screw6 T = { 0, 0, 0, 0, 0, 0 };
+			double lp, lm;
+			T[j] = h;
+			lp = spring_len(&c, T);
+			T[j] = -h;
+			lm = spring_len(&c, T);
+			q[j] = (lp - lm) / (2 * h);
+		}
+		for (int a = 0; a < 6; a++)
+			big = fmax(big, c.ks * q[a] * q[a]);
+		for (int a = 0; a < 6; a++)
+			for (int b = 0; b < 6; b++)
+				CHECK_NEAR(K[a][b] - K0[a][b], c.ks * q[a] * q[b], 1e-6 * big);
+		CHECK(fabs(q[2]) > 0.5); /* the wheel's rise works the spring */
+	}
+}
+
 int main(void)
 {
 	load();
 	test_bar();
 	test_heave();
+	test_compliance();
 	return check_report();
 }

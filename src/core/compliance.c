@@ -3,6 +3,7 @@
 #include "compliance.h"
 
 #include "antiroll.h"
+#include "rocker.h"
 #include "linalg.h"
 
 #include <math.h>
@@ -36,12 +37,25 @@ static void add_row(double K[6][6], double k, const screw6 s)
 			K[a][b] += k * s[a] * s[b];
 }
 
-/* q with q.T = the strut's lengthening for the carrier's twist T, body held:
+/* q with q.T = the spring's lengthening (the strut's, or the rocker's spring's) for the carrier's twist T, body held:
  * the body's twist -T against the carrier */
 static void strut_row(const struct corner *c, const struct corner_state *st, screw6 q)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	screw6 r_s;
+	if (c->rocker.on) {
+		/* the spring through the rocker: its lengthening under the body's
+		 * unit twist e_j against the carrier (rocker.h), of the other sign
+		 * for the carrier's (the design position closes: susp_validate) */
+		for (int j = 0; j < 6; j++) {
+			screw6 e = { 0, 0, 0, 0, 0, 0 };
+			struct rocker_pos rp;
+			double turn, rate;
+			e[j] = 1;
+			q[j] = susp_rocker(c, st, e, &rp, &turn, &rate) ? 0.0 : -rate;
+		}
+		return;
+	}
 	scr_line_through(st->pt[L->strut[0]], st->pt[L->strut[1]], r_s);
 	if (c->spring_on != SPRING_ON_LOWER_ARM || L->lower_arm < 0) {
 		for (int j = 0; j < 6; j++)

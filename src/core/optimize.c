@@ -331,6 +331,10 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 	if ((st = veh_box_check(&v->box[axle], axle, err)))
 		return st;
 	c = &v->corner[ks_corner_at(axle, 0)];
+	if (c->rocker.on)
+		return ks_fail(err, KS_EINPUT, "%s: the spring acts through a rocker, so the strut N1-N3 is not the spring "
+			"and moving it does not change K (opt strut places only a spring along N1-N3; the rocker's points are "
+			"not optimised)", ks_axle_names[axle]);
 	for (int side = 0; side < 2; side++) {
 	}
 	if (susp_rate(c) <= 0)

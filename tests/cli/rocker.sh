@@ -116,4 +116,14 @@ sed 's|^  rear = multilink {|&\
     heave_spring = { rate = 50, left = {-1350, 380, 650}, right = {-1350, -380, 650} },|' $V > "$T/noheave.lua"
 expect_exit 1 $KS -v "$T/noheave.lua" -e 'show vehicle'
 expect_err_match 'rear axle: heave_spring: RL has no rocker'
+# the lateral compliance takes the rocker's spring (toe 0.0858 deg/kN at FL,
+# 0.0886 with the spring along N1-N3; unit_rocker_bar holds its row against
+# a closure); opt strut refuses a rocker axle, naming it
+sed 's|^    spring_on = "carrier",|&\
+    bushing = 5000,|; s|^  rear = multilink {|&\
+    bushing = 5000,|' "$R" > "$T/bush.lua"
+expect_exit 0 $KS -v "$T/bush.lua" -e 'compliance'
+expect_out_match '^  toe \(\+ in\) +0\.0858 +0\.0858 +0\.1073 +0\.1073  deg/kN$'
+expect_exit 1 $KS -v "$R" -e 'opt strut front'
+expect_err_match '^kinestat: opt strut front: front: the spring acts through a rocker, so the strut N1-N3 is not the spring'
 finish
