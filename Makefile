@@ -71,7 +71,7 @@ $(O)src/core/nlopt_loader.o: ALL_CPPFLAGS += -DKS_NLOPT_SONAME='"$(NLOPT_SONAME)
 TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt 2>/dev/null)
 
 # the numeric core: knows nothing of Lua, curses or readline, never prints
-CORE = status names screw linalg suspension suspension_path rocker antiroll compliance vehicle vehicle_springs cornering load_case \
+CORE = status names screw linalg suspension suspension_path rocker ulink antiroll compliance vehicle vehicle_springs cornering load_case \
        link_forces \
        roll_stiffness wheel_loads roll_report nlopt_loader clock optimize model_history model_edit quantities \
        geometry anti ride travel steering study parallel plausible

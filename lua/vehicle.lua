@@ -104,7 +104,7 @@ local function antiroll_bar(ctx, L, b)
     elseif k == "diameter" or k == "active_length" then
       out[k] = number(ctx, "antiroll_bar." .. k, v, "mm, a solid steel bar")
     elseif k == "link_on" then
-      out.link_on = accepted(ctx, "antiroll_bar.link_on", v, L.mounts, "where a " .. L.kind .. "'s drop link can sit")
+      out.link_on = accepted(ctx, "antiroll_bar.link_on", v, L.bar_mounts, "where a " .. L.kind .. "'s drop link can sit")
     else
       fail(string.format("%s: antiroll_bar: unknown field '%s' (%s)", ctx, tostring(k), table.concat(bar_fields, ", ")))
     end
@@ -174,6 +174,25 @@ local function bushings(ctx, L, b)
   return out
 end
 
+-- ujoint = { chassis = {x, y, z}, link = {x, y, z} }: the axes of the
+-- universal joint that holds a spring's link to the body (their values are
+-- the core's to check: not zero, normal)
+local function ujoint(ctx, u)
+  if type(u) ~= "table" then fail(ctx .. ": ujoint: expected { chassis = {x, y, z}, link = {x, y, z} }") end
+  local out = {}
+  for k, v in pairs(u) do
+    if k == "chassis" or k == "link" then
+      out[k] = point(ctx, "ujoint." .. k, v)
+    else
+      fail(string.format("%s: ujoint: unknown field '%s' (chassis, link)", ctx, tostring(k)))
+    end
+  end
+  for _, k in ipairs({ "chassis", "link" }) do
+    if not out[k] then fail(string.format("%s: ujoint: missing %s (an axis {x, y, z})", ctx, k)) end
+  end
+  return out
+end
+
 -- the checks of one corner, run by vehicle{} once it knows which corner it is
 local function check_corner(ctx, c)
   local kind, t = c.kind, c.raw
@@ -218,6 +237,15 @@ local function check_corner(ctx, c)
           type(v) == "string" and ("'" .. v .. "'") or type(v), kind, table.concat(L.mounts, ", ")))
       end
       out.spring_on = v
+    elseif k == "spring_link" then
+      -- the rod N1 sits on with spring_on = "link", by its carrier point
+      if type(v) ~= "string" or not canon[v] then
+        fail(string.format("%s: spring_link: %s is not a hardpoint of a %s (name the link by its carrier point: %s)",
+          ctx, type(v) == "string" and ("'" .. v .. "'") or type(v), kind, table.concat(L.rods, ", ")))
+      end
+      out.spring_link = canon[v]
+    elseif k == "ujoint" then
+      out.ujoint = ujoint(ctx, v)
     elseif type(k) == "string" and canon[k] then
       local n = canon[k]
       if out.points[n] then fail(string.format("%s: %s is given twice (as %s and an alias)", ctx, n, k)) end
@@ -234,6 +262,15 @@ local function check_corner(ctx, c)
     end
   end
   if out.spring == nil then fail(ctx .. ": missing spring (the strut spring rate in N/mm)") end
+  if out.spring_on == "link" and not (out.spring_link and out.ujoint) then
+    fail(string.format("%s: spring_on = \"link\" needs %s (the link N1 sits on, by its carrier point: %s)", ctx,
+      out.spring_link and "ujoint = { chassis = {x, y, z}, link = {x, y, z} } (its universal joint's axes)" or
+      "spring_link", table.concat(L.rods, ", ")))
+  end
+  if (out.spring_link or out.ujoint) and out.spring_on ~= "link" then
+    fail(string.format("%s: %s: the spring's link applies only with spring_on = \"link\"", ctx,
+      out.spring_link and "spring_link" or "ujoint"))
+  end
   if out.bushings and not out.bushing then
     for i, key in ipairs(L.links) do
       if not out.bushings[key] then

@@ -737,7 +737,7 @@ static void test_files(void)
 			"spindle: the spin axis spindle -> wheel_center is 63.4 deg from the outboard Y axis");
 	TEST("bad input: a spring_on that is not known: one message naming the file, line, corner and the word")
 		bad_file("spring_on", "spring_on = \"carrier\",", "spring_on = \"tower\",", "FL",
-			"spring_on: 'tower' is not where a double_wishbone's strut can sit (accepted: carrier, lower_arm)");
+			"spring_on: 'tower' is not where a double_wishbone's strut can sit (accepted: carrier, lower_arm, link)");
 	TEST("bad input: a kingpin axis parallel to the ground: one message naming the file, line, corner and "
 	     "the joints")
 		bad_file("kingpin", "N4 = {1330, 664.5, 687}", "N4 = {1359.5, 256.7, 207}", "FL",

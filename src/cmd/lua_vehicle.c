@@ -90,6 +90,15 @@ static void push_load_words(lua_State *L)
 	lua_setfield(L, -2, "all");
 }
 
+/* 1 if the layout has an SS rod (a spring may sit on it: ulink.h) */
+static int layout_has_rod(const struct susp_layout *lay)
+{
+	for (int k = 0; k < lay->nchains; k++)
+		if (lay->chain[k].kind == CHAIN_ROD)
+			return 1;
+	return 0;
+}
+
 static void push_layouts(lua_State *L)
 {
 	lua_newtable(L);
@@ -117,11 +126,26 @@ static void push_layouts(lua_State *L)
 		lua_setfield(L, -2, "optional");
 		lua_newtable(L); /* where its strut may sit */
 		for (int m = 0; m < SPRING_NMOUNTS; m++)
-			if (m != SPRING_ON_LOWER_ARM || (lay->lower_arm >= 0 && lay->strut_chain < 0)) {
+			if ((m != SPRING_ON_LOWER_ARM || (lay->lower_arm >= 0 && lay->strut_chain < 0)) &&
+			    (m != SPRING_ON_LINK || (layout_has_rod(lay) && lay->strut_chain < 0))) {
 				lua_pushstring(L, susp_spring_mounts[m]);
 				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
 			}
 		lua_setfield(L, -2, "mounts");
+		lua_newtable(L); /* where its anti-roll bar's drop link may sit */
+		for (int m = 0; m < SPRING_NMOUNTS; m++)
+			if (m != SPRING_ON_LINK && (m != SPRING_ON_LOWER_ARM || (lay->lower_arm >= 0 && lay->strut_chain < 0))) {
+				lua_pushstring(L, susp_spring_mounts[m]);
+				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
+			}
+		lua_setfield(L, -2, "bar_mounts");
+		lua_newtable(L); /* the rods a spring may sit on, by their carrier points */
+		for (int ch = 0; ch < lay->nchains; ch++)
+			if (lay->chain[ch].kind == CHAIN_ROD) {
+				lua_pushstring(L, lay->pt[lay->chain[ch].a]);
+				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
+			}
+		lua_setfield(L, -2, "rods");
 		lua_newtable(L); /* the members a rocker's rod may sit on */
 		for (int m = 0; m < ROCKER_NMEMBERS; m++) {
 			if (susp_rocker_chain((enum susp_kind)k, (enum rocker_member)m) != -2) {
@@ -149,6 +173,33 @@ static void push_layouts(lua_State *L)
 }
 
 /* ---- reading the checked table ---------------------------------------- */
+
+static void read_vec(lua_State *L, int idx, const char *field, double out[3]);
+
+/* the spring's link and its universal joint (spring_on = link): the rod
+ * chain whose carrier point spring_link names (-1: none, which the core
+ * refuses naming the type's rods) */
+static void read_ulink(lua_State *L, int idx, struct corner *c)
+{
+	const struct susp_layout *lay = susp_layout(c->kind);
+	const char *name;
+	memset(&c->ulink, 0, sizeof c->ulink);
+	if (c->spring_on != SPRING_ON_LINK)
+		return;
+	c->ulink.chain = -1;
+	lua_getfield(L, idx, "spring_link");
+	name = lua_tostring(L, -1);
+	for (int k = 0; name && k < lay->nchains; k++)
+		if (lay->chain[k].kind == CHAIN_ROD && !strcmp(lay->pt[lay->chain[k].a], name))
+			c->ulink.chain = k;
+	lua_pop(L, 1);
+	if (lua_getfield(L, idx, "ujoint") == LUA_TTABLE) {
+		int t = lua_gettop(L);
+		read_vec(L, t, "chassis", c->ulink.chassis);
+		read_vec(L, t, "link", c->ulink.link);
+	}
+	lua_pop(L, 1);
+}
 
 static void read_vec(lua_State *L, int idx, const char *field, double out[3])
 {
@@ -325,6 +376,7 @@ static int read_corner(lua_State *L, int idx, struct corner *c, char *where, siz
 	c->rack = read_number(L, idx, "rack");
 	c->spring_on = read_mount(L, idx, "spring_on");
 	read_rocker(L, idx, &c->rocker);
+	read_ulink(L, idx, c);
 	if (read_elastic(L, idx, c, err))
 		return 1;
 	lua_getfield(L, idx, "points");
@@ -736,6 +788,14 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 	fprintf(f, "  %s = %s {\n    spring = %s,%s\n", key, L->name, num_shortest(b, c->ks), c->spring_off ? " spring_off = true," : "");
 	if (c->spring_on != SPRING_ON_CARRIER)
 		fprintf(f, "    spring_on = \"%s\",\n", susp_spring_mounts[c->spring_on]);
+	if (c->spring_on == SPRING_ON_LINK && (unsigned)c->ulink.chain < (unsigned)L->nchains) {
+		fprintf(f, "    spring_link = \"%s\", -- N1 is a point of this link\n", L->pt[L->chain[c->ulink.chain].a]);
+		fprintf(f, "    ujoint = { chassis = ");
+		write_vec(f, c->ulink.chassis, 3);
+		fprintf(f, ", link = ");
+		write_vec(f, c->ulink.link, 3);
+		fprintf(f, " },\n");
+	}
 	if (c->tyre_radius > 0)
 		fprintf(f, "    tyre_radius = %s,\n", num_shortest(b, c->tyre_radius));
 	if (c->rack != 0)

@@ -3,6 +3,7 @@
 
 #include "linalg.h"
 #include "rocker.h"
+#include "ulink.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -12,7 +13,7 @@
 
 /* The corner types: one row each.  Points: pt[0] is the contact point P;
  * on_body marks the body's joints; the chains list the constraints. */
-const char *const susp_spring_mounts[SPRING_NMOUNTS] = { "carrier", "lower_arm" };
+const char *const susp_spring_mounts[SPRING_NMOUNTS] = { "carrier", "lower_arm", "link" };
 
 static const struct susp_layout layouts[] = {
 	[SUSP_DOUBLE_WISHBONE] = {
@@ -207,6 +208,8 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	m.bar.arm[1] = -m.bar.arm[1];
 	m.bar.link[1] = -m.bar.link[1];
 	rocker_mirror(&m.rocker);
+	m.ulink.chassis[1] = -m.ulink.chassis[1];
+	m.ulink.link[1] = -m.ulink.link[1];
 	*out = m;
 }
 
@@ -229,7 +232,9 @@ int susp_corner_equal(const struct corner *a, const struct corner *b)
 	       a->bar.on == b->bar.on && !memcmp(a->bar.pivot, b->bar.pivot, sizeof a->bar.pivot) &&
 	       !memcmp(a->bar.arm, b->bar.arm, sizeof a->bar.arm) && !memcmp(a->bar.link, b->bar.link, sizeof a->bar.link) &&
 	       a->bar.link_on == b->bar.link_on && a->bar.rate == b->bar.rate && a->bar.diameter == b->bar.diameter &&
-	       a->bar.active_length == b->bar.active_length && a->rack == b->rack && rocker_equal(&a->rocker, &b->rocker);
+	       a->bar.active_length == b->bar.active_length && a->rack == b->rack && rocker_equal(&a->rocker, &b->rocker) &&
+	       (a->spring_on != SPRING_ON_LINK || (a->ulink.chain == b->ulink.chain &&
+		!memcmp(a->ulink.chassis, b->ulink.chassis, sizeof(vec3)) && !memcmp(a->ulink.link, b->ulink.link, sizeof(vec3))));
 }
 
 void susp_wheel_defaults(struct corner *c, double vehicle_radius)
@@ -265,8 +270,41 @@ static void place_carrier(const struct corner *c, const struct pose *carrier, un
 		if (!L->on_body[i] && (!only || only & (1u << i)))
 			pose_apply(carrier, c->pt[i], st->pt[i]);
 	st->carrier = *carrier;
-	if ((!only || only & (1u << L->strut[0])) && c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
-		susp_arm_place(c, L->lower_arm, c->pt[L->strut[0]], st, st->pt[L->strut[0]]);
+	if ((!only || only & (1u << L->strut[0])) && c->spring_on != SPRING_ON_CARRIER)
+		susp_strut_point(c, c->pt[L->strut[0]], st, st->pt[L->strut[0]]);
+}
+
+int susp_strut_point(const struct corner *c, const vec3 q, const struct corner_state *st, vec3 out)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+		susp_arm_place(c, L->lower_arm, q, st, out);
+		return 0;
+	}
+	if (c->spring_on == SPRING_ON_LINK && (unsigned)c->ulink.chain < (unsigned)L->nchains &&
+	    L->chain[c->ulink.chain].kind == CHAIN_ROD) {
+		if (!ulink_place(c, &L->chain[c->ulink.chain], q, st, out))
+			return 0;
+		pose_apply(&st->carrier, q, out); /* (out of the joint's reach: the caller fails on the rate) */
+		return -1;
+	}
+	pose_apply(&st->carrier, q, out);
+	return 0;
+}
+
+int susp_strut_point_velocity(const struct corner *c, const vec3 q_now, const struct corner_state *st,
+		const screw6 S, vec3 out)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+		susp_arm_velocity(c, L->lower_arm, q_now, st, S, out);
+		return 0;
+	}
+	if (c->spring_on == SPRING_ON_LINK && (unsigned)c->ulink.chain < (unsigned)L->nchains &&
+	    L->chain[c->ulink.chain].kind == CHAIN_ROD)
+		return ulink_velocity(c, &L->chain[c->ulink.chain], q_now, st, S, out);
+	v3_set(out, 0, 0, 0); /* a point of the carrier, which is held */
+	return 0;
 }
 
 void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
@@ -336,9 +374,11 @@ double susp_strut_length(const struct corner *c, const struct pose *body, const 
 		return susp_rocker(c, &st, NULL, &rp, NULL, NULL) ? NAN : rp.spring_length;
 	}
 	pose_apply(body, c->pt[L->strut[1]], b);
-	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+	if (c->spring_on != SPRING_ON_CARRIER) {
 		struct corner_state st;
 		susp_place(c, body, carrier, &st);
+		if (c->spring_on == SPRING_ON_LINK && susp_strut_point(c, c->pt[L->strut[0]], &st, a))
+			return NAN;
 		return v3_dist(st.pt[L->strut[0]], b);
 	}
 	pose_apply(L->on_body[L->strut[0]] ? body : carrier, c->pt[L->strut[0]], a);
@@ -745,10 +785,13 @@ static enum ks_status kin_from_twist(const struct corner *c, const struct corner
 		out->rocker_angle = rp.angle;
 		/* S_H raises the body over the wheel: the wheel's rise turns it by -turn */
 		out->rocker_rate = -turn / rHS;
-	} else if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
-		/* the strut's ends: N3 moves with the body, N1 with the arm */
+	} else if (c->spring_on != SPRING_ON_CARRIER) {
+		/* the strut's ends: N3 moves with the body, N1 with the arm or the link */
 		vec3 v1, v3, s;
-		susp_arm_velocity(c, L->lower_arm, st->pt[L->strut[0]], st, out->S_H, v1);
+		if (susp_strut_point_velocity(c, st->pt[L->strut[0]], st, out->S_H, v1))
+			return ks_fail(err, KS_ESINGULAR, "spring_link: the universal joint of the link %s-%s cannot hold "
+				"its turn about its own line in this position",
+				L->pt[L->chain[c->ulink.chain].a], L->pt[L->chain[c->ulink.chain].b]);
 		v3_cross(out->S_H + 3, st->pt[L->strut[1]], v3);
 		v3_add(v3, out->S_H, v3);
 		v3_sub(v3, v1, v3);
@@ -856,6 +899,16 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 	if ((unsigned)c->spring_on >= SPRING_NMOUNTS || (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm < 0))
 		return ks_fail(err, KS_EINPUT, "spring_on: a %s has no lower arm to carry the strut (accepted: %s)",
 			L->title, susp_spring_mounts[SPRING_ON_CARRIER]);
+	if (c->spring_on == SPRING_ON_LINK && L->strut_chain >= 0)
+		return ks_fail(err, KS_EINPUT, "spring_on: the spring of a %s acts along the strut, whose lower point %s "
+			"is fixed to the carrier (accepted: %s)", L->title, L->pt[L->strut[0]],
+			susp_spring_mounts[SPRING_ON_CARRIER]);
+	if (c->spring_on == SPRING_ON_LINK && (s = ulink_check(L, c, err)))
+		return s;
+	if (c->bar.on && c->bar.link_on == SPRING_ON_LINK)
+		return ks_fail(err, KS_EINPUT, "antiroll_bar.link_on: a drop link on a rod is not modelled (accepted: %s%s%s)",
+			susp_spring_mounts[SPRING_ON_CARRIER], L->lower_arm >= 0 ? ", " : "",
+			L->lower_arm >= 0 ? susp_spring_mounts[SPRING_ON_LOWER_ARM] : "");
 	if (c->spring_on == SPRING_ON_LOWER_ARM && L->strut_chain >= 0)
 		return ks_fail(err, KS_EINPUT, "spring_on: the spring of a %s acts along the strut, whose lower point %s "
 			"is fixed to the carrier (accepted: %s)", L->title, L->pt[L->strut[0]],

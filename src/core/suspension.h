@@ -115,9 +115,18 @@ int susp_links(const struct susp_layout *L, unsigned char link[SUSP_NWRENCH][2])
 const struct susp_chain *susp_wrench_chain(const struct susp_layout *L, int k, int *sub);
 
 /* Where the strut's lower joint N1 sits: on the wheel carrier (the paper's
- * model) or on the lower arm, which turns about its pivot axis. */
-enum spring_mount { SPRING_ON_CARRIER, SPRING_ON_LOWER_ARM, SPRING_NMOUNTS };
-extern const char *const susp_spring_mounts[SPRING_NMOUNTS]; /* "carrier", "lower_arm" */
+ * model), on the lower arm, which turns about its pivot axis, or on one of
+ * the corner's rods held to the body by a universal joint (ulink.h). */
+enum spring_mount { SPRING_ON_CARRIER, SPRING_ON_LOWER_ARM, SPRING_ON_LINK, SPRING_NMOUNTS };
+extern const char *const susp_spring_mounts[SPRING_NMOUNTS]; /* "carrier", "lower_arm", "link" */
+
+/* The link that carries N1 with spring_on = link (ulink.h): the rod chain
+ * `chain`, on a universal joint at its body point whose axes are `chassis`
+ * (fixed in the body) and `link` (fixed in the link), design position. */
+struct susp_ulink {
+	int chain;
+	vec3 chassis, link;
+};
 
 #define SUSP_TYRE_RADIUS 300.0 /* mm: the tyre radius when a file gives none */
 
@@ -165,6 +174,7 @@ struct corner {
 	int bushing_each;   /* 1: given link by link (bushings = {...}), 0: one rate for all (bushing = ...) */
 	struct susp_bar bar; /* this corner's end of its axle's anti-roll bar (antiroll.h) */
 	struct susp_rocker rocker; /* the spring through a rocker (rocker.h); rocker.on 0: none */
+	struct susp_ulink ulink;   /* the link N1 sits on with spring_on = link (ulink.h) */
 	double rack;      /* mm, + left: the steering rack's travel.  The tie rod's
 	                   * body joint (N7) sits rack mm along the body's +Y from
 	                   * its design point; the tie rod keeps its design length.
@@ -239,7 +249,15 @@ struct corner_kin {
  * vertical (the circle has no lowest point; W - R z is taken for it). */
 int susp_wheel(const struct corner *c, const struct corner_state *st, vec3 W, vec3 a, vec3 P);
 
-/* The strut's length in a configuration (N1 on the carrier or on the arm). */
+/* N1's place in st for a point q of its member (design position): the
+ * carrier's, the lower arm's or the link's (spring_on), and its velocity
+ * under the twist S of the body relative to the carrier (carrier held).
+ * 0, or -1 when a link's joint cannot hold it (ulink.h). */
+int susp_strut_point(const struct corner *c, const vec3 q, const struct corner_state *st, vec3 out);
+int susp_strut_point_velocity(const struct corner *c, const vec3 q_now, const struct corner_state *st,
+		const screw6 S, vec3 out);
+
+/* The strut's length in a configuration (N1 on the carrier, the arm or a link). */
 double susp_strut_length(const struct corner *c, const struct pose *body, const struct pose *carrier);
 
 /* Screw quantities of a corner in the configuration st.  Fails (naming the

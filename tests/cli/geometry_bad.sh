@@ -25,7 +25,7 @@ check() { # check NAME FIELD REGEX: the message names the line of FIELD (`FIELD 
 check spindle spindle "spindle: it coincides with wheel_center, so the spin axis is undefined"
 check spin_axis spindle "spindle: the spin axis spindle -> wheel_center is 55\.0 deg from the outboard Y axis \(at most 45"
 check kingpin N4 "N4: the kingpin axis N8-N4 is 88\.7 deg from the vertical, nearly parallel to the ground \(at most 80 deg\)"
-check spring_on spring_on "spring_on: 'strut' is not where a double_wishbone's strut can sit \(accepted: carrier, lower_arm\)"
+check spring_on spring_on "spring_on: 'strut' is not where a double_wishbone's strut can sit \(accepted: carrier, lower_arm, link\)"
 check rack rack "rack travel 500 mm: beyond the linkage's reach, which ends at 229\.7 mm: link N6-N7 locks the linkage there"
 
 # in a session: every bad file and a rack beyond closure fail, the model stays the paper's
