@@ -83,6 +83,9 @@ enum ks_status cmpl_stiffness(const struct corner *c, double K[6][6], struct ks_
 	enum ks_status s;
 	char name[48];
 
+	if (c->spring_on == SPRING_ON_LINK)
+		return ks_fail(err, KS_EINPUT, "a spring on a link (spring_on = \"link\") is not in the compliance yet");
+
 	memset(K, 0, 36 * sizeof(double));
 	for (int k = 0; k < SUSP_NWRENCH; k++)
 		if (!(c->bushing[k] > 0)) {

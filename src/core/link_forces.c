@@ -168,6 +168,10 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 	int spring_arm, bar_arm;
 	vec3 X, g, sp;
 
+	if (c->spring_on == SPRING_ON_LINK)
+		return ks_fail(err, KS_EINPUT, "a spring on a link (spring_on = \"link\") is not in the link forces yet: "
+			"the link then carries more than its axial force");
+
 	for (int j = 0; j < 6; j++)
 		if (!isfinite(w[j]))
 			return ks_fail(err, KS_EINPUT, "the load is not a finite number");
