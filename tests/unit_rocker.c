@@ -13,6 +13,7 @@
 #include "rocker.h"
 #include "rotate_about.h"
 #include "travel.h"
+#include "travel_row_at.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -126,18 +127,6 @@ static struct indep closure(const struct corner *c, double s, double th0)
 	out.length = v3_dist(Q, r->spring[1]);
 	out.height = P[2];
 	return out;
-}
-
-/* the row of the code under test at travel s of the lead corner i */
-static struct geo_corner row_at(const struct vehicle *v, int i, double s)
-{
-	struct travel_row row;
-	struct ks_err err;
-	if (travel_at(v, i, TRAVEL_BUMP, s, &row, &err)) {
-		printf("travel %g: %s\n", s, err.msg);
-		exit(1);
-	}
-	return row.c[ks_is_right(i)];
 }
 
 /* the code's figures at travel s against the independent closure's: the

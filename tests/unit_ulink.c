@@ -13,6 +13,7 @@
 #include "lua_vehicle.h"
 #include "travel.h"
 #include "ulink.h"
+#include "travel_row_at.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -135,17 +136,6 @@ static struct indep closure(const struct corner *c, double s, int link)
 	out.length = v3_dist(N1, c->pt[2]);
 	out.height = P[2];
 	return out;
-}
-
-static struct geo_corner row_at(const struct vehicle *v, int i, double s)
-{
-	struct travel_row row;
-	struct ks_err err;
-	if (travel_at(v, i, TRAVEL_BUMP, s, &row, &err)) {
-		printf("travel %g: %s\n", s, err.msg);
-		exit(1);
-	}
-	return row.c[ks_is_right(i)];
 }
 
 /* the ratio by central differences (+-0.01 mm of travel) against the contact point's height */
