@@ -355,7 +355,7 @@ static void test_refused(void)
 		const char *with = "lower_link_inner = {-1068, 552, 244}"; /* N6 + 0.6 (NA - N6) */
 		memcpy(p, with, strlen(with));
 		CHECK(load("build/tests/out/joints_bad3.lua", rear, &v, &err) != KS_OK);
-		CHECK(strstr(err.msg, "rank 4") && strstr(err.msg, "ball joint NA") && strstr(err.msg, "N6-N7"));
+		CHECK(strstr(err.msg, "rank 4") && strstr(err.msg, "the wheel has 2 degrees of freedom, not 1") && strstr(err.msg, "ball joint NA") && strstr(err.msg, "N6-N7"));
 		printf("     %s\n", err.msg);
 	}
 }

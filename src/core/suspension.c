@@ -714,8 +714,8 @@ enum ks_status susp_kinematics_at(const struct corner *c, const struct corner_st
 			}
 		}
 		return ks_fail(err, KS_ESINGULAR,
-			"singular linkage: the constraint wrenches have rank %d, not 5 (dependent lines: %s)",
-			out->rank, list);
+			"singular linkage: the constraint wrenches have rank %d, not 5: the wheel has %d degrees of "
+			"freedom, not 1 (dependent lines: %s)", out->rank, 6 - out->rank, list);
 	}
 	{
 		screw6 T = { null[0], null[1], null[2], null[3] / SCALE_L, null[4] / SCALE_L, null[5] / SCALE_L };

@@ -36,7 +36,7 @@ mk coincident 's/N52 = {1509, 420, 678}/N52 = {1294, 420, 666}/'
 check coincident "$d/coincident.lua:$(line_of $d/coincident.lua ' N51 ='): front corner FL: joints N51 and N52 coincide"
 # rank 4: the rear links N6-N7 and N4-N5 on one line
 mk rank 's/N7 = {-1255, 496, 682.9}/N7 = {-1492, 465, 682.9}/'
-check rank "$d/rank.lua:$RL: rear corner RL: singular linkage: the constraint wrenches have rank 4, not 5 \(dependent lines: N4-N5, N6-N7\)"
+check rank "$d/rank.lua:$RL: rear corner RL: singular linkage: the constraint wrenches have rank 4, not 5: the wheel has 2 degrees of freedom, not 1 \(dependent lines: N4-N5, N6-N7\)"
 mk strut 's/N3 = {-1492, 465, 782.9}/N3 = {-1256.2, 796.6, 210.9}/'
 check strut "$d/strut.lua:$(line_of $d/strut.lua 'N1 = [{]-1256'): rear corner RL: joints N1 and N3 coincide: the strut has zero length"
 # a hardpoint written by its alias is found by it; a corner made of a

@@ -28,7 +28,7 @@ refused() { # refused NAME REGEX
   [ -s /tmp/ks_out.$$ ] && fail "$1: the refused file printed: $(out | head -c 200)"
 }
 refused mount "^kinestat: $T/mount\.lua:$(line_of $T/mount.lua " N1 ="): front corner FL: joints N1 and N3 coincide: the top mount \(N3\) sits on the strut's lower point \(N1\), so the strut's axis N1 -> N3 is undefined$"
-refused rank "^kinestat: $T/rank\.lua:$front: front corner FL: singular linkage: the constraint wrenches have rank 4, not 5 \(dependent lines: N6-N7, strut N1-N3 at N3 \(1\), strut N1-N3 at N3 \(2\)\)$"
+refused rank "^kinestat: $T/rank\.lua:$front: front corner FL: singular linkage: the constraint wrenches have rank 4, not 5: the wheel has 2 degrees of freedom, not 1 \(dependent lines: N6-N7, strut N1-N3 at N3 \(1\), strut N1-N3 at N3 \(2\)\)$"
 refused kingpin "^kinestat: $T/kingpin\.lua:$N3: front corner FL: N3: the kingpin axis N8-N3 is 85\.8 deg from the vertical, nearly parallel to the ground \(at most 80 deg\)"
 refused rack "^kinestat: $T/rack\.lua:$(line_of $T/rack.lua "rack ="): front corner F[LR]: rack travel 120 mm: beyond the linkage's reach, which ends at 97\.97 mm: link N6-N7 locks the linkage there$"
 refused type_word "^kinestat: $T/type_word\.lua:$N3: front corner FL: N3: expected \{x, y, z\} in mm, got string$"
