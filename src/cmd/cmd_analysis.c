@@ -13,9 +13,11 @@
 struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struct vehicle_kin *k)
 {
 	struct rec *cs = rec_label(rec_obj(parent, "corners"), "corners, eqs. 13-25");
-	int rockers = 0;
-	for (int i = 0; i < KS_NCORNERS; i++)
+	int rockers = 0, heave = 0;
+	for (int i = 0; i < KS_NCORNERS; i++) {
 		rockers |= v->corner[i].rocker.on;
+		heave |= v->corner[i].heave.on;
+	}
 	for (int i = 0; i < KS_NCORNERS; i++) {
 		const struct corner_kin *c = &k->c[i];
 		struct rec *o = rec_obj(cs, ks_corner_names[i]);
@@ -30,6 +32,9 @@ struct rec *rec_corners(struct rec *parent, const struct vehicle *v, const struc
 		rec_label(rec_num(o, "ks", susp_rate(&v->corner[i]), "N/mm"), "ks  strut spring");
 		rec_label(rec_num(o, "motion_ratio", c->ratio, NULL), "motion ratio");
 		rec_label(rec_num(o, "K", c->K, "N/mm"), "K  wheel rate, eq. 25");
+		if (heave) /* the axle's heave spring between its two rockers */
+			rec_label(v->corner[i].heave.on ? rec_num(o, "heave_spring", v->corner[i].heave.rate, "N/mm")
+				: rec_null_words(o, "heave_spring", "none", "N/mm"), "heave spring");
 	}
 	return cs;
 }

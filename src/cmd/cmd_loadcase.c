@@ -2,6 +2,7 @@
  * (with ax= for a combined case), `brake DECEL` and `accel AX`, and their
  * record. */
 #include "commands.h"
+#include "rocker.h"
 #include "roll_report.h"
 
 #include <math.h>
@@ -51,6 +52,43 @@ static void rec_load_setup(struct rec *r, const struct cornering *c)
 	}
 }
 
+/* Each axle's heave spring in the equilibrium cfg (only when an axle has
+ * one): its length change from the design (exact, from both rockers'
+ * angles) and its force kh (l0 - l), compression +, with the two rockers'
+ * angles it comes from. */
+static void rec_heave_springs(struct rec *r, const struct vehicle *v, const struct vehicle_config *cfg)
+{
+	struct rec *hs = NULL;
+	for (int a = 0; a < KS_NAXLES; a++) {
+		double kh = veh_heave_rate(v, a), len;
+		const struct susp_heave *hv = &v->corner[ks_corner_at(a, 0)].heave;
+		struct ks_err why;
+		struct rec *o;
+		if (kh <= 0)
+			continue;
+		if (!hs)
+			hs = rec_label(rec_obj(r, "heave_springs"), "heave springs");
+		o = rec_label(rec_obj(hs, ks_axle_names[a]), ks_axle_names[a]);
+		rec_label(rec_num(o, "rate_N_per_mm", kh, "N/mm"), "rate");
+		if (veh_heave_length(v, a, cfg, NULL, &len, NULL, &why)) {
+			rec_label(rec_str(o, "error", why.msg), "error");
+			continue;
+		}
+		len -= v3_dist(hv->left, hv->right);
+		rec_label(rec_num(o, "length_change_mm", len, "mm"), "length change");
+		rec_label(rec_num(o, "force_N", -kh * len, "N"), "force (compression > 0)");
+		for (int s = 0; s < 2; s++) {
+			int i = ks_corner_at(a, s);
+			struct corner_state st;
+			struct rocker_pos rp;
+			susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
+			if (!susp_rocker(&v->corner[i], &st, NULL, &rp, NULL, NULL))
+				rec_label(rec_num(o, s ? "rocker_angle_right_deg" : "rocker_angle_left_deg", rp.angle * DEG,
+					"deg"), s ? "right rocker's angle" : "left rocker's angle");
+		}
+	}
+}
+
 struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 {
 	struct rec *r = rec_obj(NULL, NULL), *sp, *h, *ax;
@@ -80,6 +118,7 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 			rec_label(rec_num(o, "static_N", c->F0[i], "N"), "static force F0");
 		rec_label(rec_bool(o, "on", !v->corner[i].spring_off), "spring on");
 	}
+	rec_heave_springs(r, v, &c->cfg);
 	{ /* beyond the paper: the anti-roll bars, tyre rates and wheel loads
 	   * (roll_report.h), so the result shows the roll stiffness a real car has */
 		struct roll_report rr;

@@ -103,6 +103,36 @@ grep -q 'heave_spring = { rate = 50, left = {1350, 380, 650}, right = {1350, -38
   fail "save: no heave spring in $(cat "$T/bar_saved.lua")"
 expect_exit 0 $KS -v "$T/bar_saved.lua" -e 'corner 3'
 expect_out_match '^roll +1\.7295 +deg$'
+# the heave spring in corner's record: its length change and force
+# (compression +) against its length computed here from the two rockers'
+# angles the record gives (each point turned about its rocker's axis, +X
+# through (1300, +-380, 600)), the force its rate times the shortening; the
+# left angle also closes FL's rocker spring to its length change in the
+# record; show corners gives the axle's rate, none on the rear
+expect_exit 0 $KS -v "$B" --json -e 'corner 3'
+j=$(out)
+jnum() { printf '%s\n' "$j" | grep -o "\"$1\":[^,}]*" | head -n 1 | sed 's/.*://'; }
+awk -v tl="$(jnum rocker_angle_left_deg)" -v tr="$(jnum rocker_angle_right_deg)" -v dl="$(jnum length_change_mm)" \
+    -v hl="$(printf '%s\n' "$j" | grep -o '"heave_springs":{"front":{[^}]*}' | grep -o '"length_change_mm":[^,]*' | sed 's/.*://')" \
+    -v hf="$(printf '%s\n' "$j" | grep -o '"heave_springs":{"front":{[^}]*}' | grep -o '"force_N":[^,]*' | sed 's/.*://')" 'BEGIN {
+  d = atan2(0, -1) / 180; a = tl * d; b = tr * d
+  yl = 380 - 50 * sin(a); zl = 600 + 50 * cos(a); yr = -380 - 50 * sin(b); zr = 600 + 50 * cos(b)
+  len = sqrt((yl - yr) ^ 2 + (zl - zr) ^ 2) - 760
+  qy = 380 + 20 * cos(a) - 80 * sin(a); qz = 600 + 20 * sin(a) + 80 * cos(a)
+  sl = sqrt((qy - 150) ^ 2 + (qz - 700) ^ 2) - sqrt(250 ^ 2 + 20 ^ 2 + 0)
+  if (tl == "" || tr == "" || hl == "" || hf == "") { print "no heave spring in the record"; exit 1 }
+  if (tl > -15 || tl < -16 || tr > -13 || tr < -14) { print "rocker angles " tl ", " tr; exit 1 }
+  if (len - hl > 1e-6 || hl - len > 1e-6) { print "heave length change " hl ", from the angles " len; exit 1 }
+  if (hf + 50 * len > 1e-4 || -hf - 50 * len > 1e-4) { print "heave force " hf ", 50 N/mm times " len; exit 1 }
+  if (sl - dl > 1e-6 || dl - sl > 1e-6) { print "FL spring " dl ", from the left angle " sl; exit 1 }
+}' || fail "corner 3's heave spring: $(printf '%s\n' "$j" | grep -o '"heave_springs":{[^}]*}')"
+expect_exit 0 $KS -v "$B" -e 'corner 3'
+expect_out_match '^    length change +1\.458[0-9] +mm$'
+expect_out_match '^    force \(compression > 0\) +-72\.91[0-9]{2} +N$'
+expect_exit 0 $KS -v "$B" -e 'show corners'
+expect_out_match '^  heave spring \(N/mm\) +50\.0000 +50\.0000 +none +none$'
+expect_exit 0 $KS -v "$T/bar_only.lua" -e 'corner 3' -e 'show corners'
+out | grep -q 'heave spring' && fail "a vehicle without a heave spring shows one"
 # refused: a bar on a rocker the corner does not have, a heave spring
 # without its rate or on an axle without rockers
 sed 's|^  rear = multilink {|&\
