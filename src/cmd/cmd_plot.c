@@ -568,6 +568,26 @@ static void geo_wheel(struct rec *rows, const struct corner *c, int corner)
 	}
 }
 
+/* A carrier that is itself an arm on the body, which susp_links leaves out
+ * (its joints are no links): a revolute arm's pivot axis NA-NB and its
+ * outline from each pivot to the wheel centre W; a ball-jointed arm's
+ * (a three-link's) line from the ball joint to W. */
+static void geo_arms(struct rec *rows, const struct corner *c, int corner)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const char *w = L->pt[L->wheel_center];
+	const double *W = c->pt[L->wheel_center];
+	for (int k = 0; k < L->nchains; k++) {
+		const struct susp_chain *ch = &L->chain[k];
+		if (ch->kind == CHAIN_REVOLUTE) {
+			geo_segment(rows, "arms", corner, L->pt[ch->a], c->pt[ch->a], L->pt[ch->b], c->pt[ch->b]);
+			geo_segment(rows, "arms", corner, L->pt[ch->b], c->pt[ch->b], w, W);
+		}
+		if (ch->kind == CHAIN_REVOLUTE || ch->kind == CHAIN_SPHERICAL)
+			geo_segment(rows, "arms", corner, L->pt[ch->a], c->pt[ch->a], w, W);
+	}
+}
+
 /* the part of the line through p along d inside the box lo..hi: 1 and its
  * ends, or 0 when it misses the box */
 static int clip_line(const vec3 p, const vec3 d, const double lo[3], const double hi[3], vec3 a, vec3 b)
@@ -629,6 +649,7 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 		{ "body", "lines lw 1 dt 2 lc rgb '#8c564b'" },
 		{ "wheels", "lines lw 1.5 lc rgb '#555555'" },
 		{ "links", "lines lw 2 lc rgb '#1f77b4'" },
+		{ "arms", "lines lw 3 lc rgb '#17becf'" },
 		{ "struts", "lines lw 5 lc rgb '#d62728'" },
 		{ "hardpoints", "points pt 7 ps 0.8 lc rgb '#333333'" },
 		{ "contact points", "points pt 5 ps 1.5 lc rgb '#2ca02c'" },
@@ -706,6 +727,7 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 		for (int l = 0; l < nl; l++)
 			geo_segment(rows, "links", cs[i], L->pt[link[l][0]], c->pt[link[l][0]],
 				L->pt[link[l][1]], c->pt[link[l][1]]);
+		geo_arms(rows, c, cs[i]);
 		geo_segment(rows, "struts", cs[i], L->pt[L->strut[0]], c->pt[L->strut[0]],
 			L->pt[L->strut[1]], c->pt[L->strut[1]]);
 		for (int j = 0; j < L->npts; j++)

@@ -149,7 +149,9 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	{ CHART(CH_GEOMETRY), \
 	  .pos = CHART_POS(TARGET(G_OPTIONAL), extra_pos), \
 	  .opts = OPTS(GEOMETRY_OPTS __VA_ARGS__), \
-	  .help = "hardpoints, links, struts, contact points, the wheels, the body's outline, the S_H axis " \
+	  .help = "hardpoints, links, arms (a trailing or semi-trailing arm's pivot axis NA-NB and its outline " \
+		  "to the wheel centre, a three-link's ball joint NA to the wheel centre), struts, contact " \
+		  "points, the wheels, the body's outline, the S_H axis " \
 		  "of each corner (an arrow towards it when it runs outside the car) and the roll axis S_r, in " \
 		  "3-D or seen from the front, the side or the top" }, \
 	{ CHART(CH_SWEEP), .pos = CHART_POS(extra_pos), .opts = OPTS(__VA_ARGS__), \
