@@ -14,7 +14,12 @@
 #define DATA "tests/data/chrono/"
 #define DEG (180.0 / M_PI)
 
-static struct vehicle paper, mac;
+/* the paper's vehicle and vehicles/macpherson.lua; each again with its
+ * rear spring on the trailing link N12-N13 held to the body by the
+ * universal joint MultiLink.json gives (its axes unscaled, as Chrono's) */
+static struct vehicle paper, mac, paper_link, mac_link;
+#define ON_LINK "  rear = multilink { spring_on = \"link\", spring_link = \"N12\", " \
+	"ujoint = { chassis = {-0.54, 0.84, 0}, link = {0, 0, 1} },"
 
 static int same_points(const struct corner *a, const struct corner *b, double tol)
 {
@@ -28,6 +33,21 @@ static int same_points(const struct corner *a, const struct corner *b, double to
 				return 0;
 			}
 	return 1;
+}
+
+/* the spring's mount and its link's joint, to the bit */
+static int same_link(const struct corner *a, const struct corner *b)
+{
+	if (a->spring_on == b->spring_on && a->ulink.chain == b->ulink.chain &&
+	    !memcmp(a->ulink.chassis, b->ulink.chassis, sizeof a->ulink.chassis) &&
+	    !memcmp(a->ulink.link, b->ulink.link, sizeof a->ulink.link))
+		return 1;
+	printf("     spring_on %d chain %d chassis (%.17g, %.17g, %.17g) link (%.17g, %.17g, %.17g), want %d %d (%.17g, %.17g, "
+		"%.17g) (%.17g, %.17g, %.17g)\n", a->spring_on, a->ulink.chain, a->ulink.chassis[0], a->ulink.chassis[1],
+		a->ulink.chassis[2], a->ulink.link[0], a->ulink.link[1], a->ulink.link[2], b->spring_on, b->ulink.chain,
+		b->ulink.chassis[0], b->ulink.chassis[1], b->ulink.chassis[2], b->ulink.link[0], b->ulink.link[1],
+		b->ulink.link[2]);
+	return 0;
 }
 
 /* replace every a in text (of size n) by b */
@@ -82,7 +102,7 @@ static void test_templates(void)
 {
 	static struct vehicle v;
 	static struct chrono_import info;
-	struct vehicle_kin k;
+	struct vehicle_kin k, kl;
 	struct ks_err err;
 
 	TEST("Chrono import MacPhersonStrut: hardpoints in mm, W keeping the axle's x, contact on the ground, as vehicles/macpherson.lua's front") {
@@ -143,23 +163,35 @@ static void test_templates(void)
 		fixture_design_kin(&v, &k);
 		CHECK_NEAR(k.c[KS_FL].K, 22.187, 5e-4);
 	}
-	TEST("Chrono import MultiLink: the paper's rear as upper arm, tie rod, lateral and trailing links: K 21.210, ratio 0.8408") {
+	TEST("Chrono import MultiLink: the paper's rear with its spring on the trailing link: the vehicle file's corner, K 4.5131, ratio 0.38786") {
 		CHECK(chrono_import(DATA "MultiLink.json", &paper, &rear300, &v, &info, &err) == KS_OK);
 		CHECK(v.corner[KS_RL].kind == SUSP_MULTILINK && info.a[0].axle == KS_REAR);
 		CHECK(same_points(&v.corner[KS_FL], &paper.corner[KS_FL], 0));
-		fixture_design_kin(&v, &k);
-		CHECK_NEAR(k.c[KS_RL].ratio, 0.8408, 5e-5);
-		CHECK_NEAR(k.c[KS_RL].K, 21.210, 5e-4);
-		CHECK_NEAR(k.c[KS_RR].K, 21.210, 5e-4);
 		/* "Upper Arm" is the layout's links N4-N5, N6-N7 sharing N4 = N6,
-		 * "Tierod" its steering link N8-N9: placed, the file is
-		 * vehicles/macpherson.lua's rear, point for point */
-		CHECK(same_points(&v.corner[KS_RL], &mac.corner[KS_RL], 1e-9));
-		CHECK(same_points(&v.corner[KS_RR], &mac.corner[KS_RR], 1e-9));
+		 * "Tierod" its steering link N8-N9, "Location Link" N1 a point of
+		 * the trailing link N12-N13 on its universal joint: placed, the
+		 * file is vehicles/zhou2020.lua's rear with spring_on = "link" */
+		CHECK(v.corner[KS_RL].spring_on == SPRING_ON_LINK && info.a[0].spring_on == SPRING_ON_LINK);
+		CHECK(same_points(&v.corner[KS_RL], &paper_link.corner[KS_RL], 1e-9));
+		CHECK(same_points(&v.corner[KS_RR], &paper_link.corner[KS_RR], 1e-9));
+		CHECK(same_link(&v.corner[KS_RL], &paper_link.corner[KS_RL]));
+		CHECK(same_link(&v.corner[KS_RR], &paper_link.corner[KS_RR]));
+		fixture_design_kin(&v, &k);
+		fixture_design_kin(&paper_link, &kl);
+		CHECK_NEAR(k.c[KS_RL].ratio, kl.c[KS_RL].ratio, 1e-12);
+		CHECK_NEAR(k.c[KS_RL].K, kl.c[KS_RL].K, 1e-9);
+		CHECK_NEAR(k.c[KS_RR].K, kl.c[KS_RR].K, 1e-9);
+		/* the figures unit_ulink holds against its own closure of the
+		 * same corner; a carrier point N1 would give 0.8408 and 21.210 */
+		CHECK_NEAR(k.c[KS_RL].ratio, 0.38786, 5e-6);
+		CHECK_NEAR(k.c[KS_RL].K, 4.5131, 5e-5);
+		CHECK_NEAR(k.c[KS_RR].K, 4.5131, 5e-5);
 	}
-	TEST("Chrono import MultiLink: a spring on the trailing link is said to be approximate; the U-joint axes are listed") {
-		CHECK(strstr(info.a[0].approx, "\"Location Link\" sits on the trailing link") != NULL);
-		CHECK(strstr(info.a[0].not_taken, "universal-joint axes (Lateral, Trailing Link") != NULL);
+	TEST("Chrono import MultiLink: the trailing link's universal-joint axes are read, nothing is approximate; the lateral's are listed") {
+		CHECK(info.a[0].approx[0] == 0);
+		CHECK(strstr(info.a[0].read, "the spring's link N12-N13 on its universal joint \"Trailing Link\".\"Universal Joint Axis "
+				"Chassis\" and \"Universal Joint Axis Link\"") != NULL);
+		CHECK(strstr(info.a[0].not_taken, "universal-joint axes (Lateral: the same constraint line as an SS link)") != NULL);
 	}
 	TEST("Chrono import: camber and toe turn the spin axis as Chrono turns the spindle; P is the wheel circle's lowest point") {
 		const char *p = variant("MacPhersonStrut.json", "mp_camber.json", "\"Camber Angle (deg)\":         0,\n"
@@ -224,10 +256,10 @@ static void test_vehicle(void)
 		CHECK(!strcmp(v.name, "kinestat test vehicle: MacPherson front, multi-link rear"));
 		CHECK(strstr(info.vehicle_note, "mass 1000 kg and CG (100, 0, 700) mm of the chassis frame") != NULL);
 	}
-	TEST("Chrono import WheeledVehicle: its cornering is that of vehicles/macpherson.lua (AY 3, both models)") {
+	TEST("Chrono import WheeledVehicle: its cornering is that of vehicles/macpherson.lua with the rear spring on the link (AY 3, both models)") {
 		for (int m = 0; m < LOAD_NMODELS; m++) {
 			CHECK(corn_solve(&v, 3, (enum load_model)m, &a, &err) == KS_OK);
-			CHECK(corn_solve(&mac, 3, (enum load_model)m, &b, &err) == KS_OK);
+			CHECK(corn_solve(&mac_link, 3, (enum load_model)m, &b, &err) == KS_OK);
 			CHECK_NEAR(a.final.roll, b.final.roll, 1e-9);
 			CHECK_NEAR(a.final.pitch, b.final.pitch, 1e-9);
 		}
@@ -452,6 +484,10 @@ int main(void)
 {
 	fixture_load("vehicles/zhou2020.lua", &paper);
 	fixture_load("vehicles/macpherson.lua", &mac);
+	fixture_load(variant("../../../vehicles/zhou2020.lua", "zhou_link.lua", "  rear = multilink {", ON_LINK, NULL, NULL),
+		&paper_link);
+	fixture_load(variant("../../../vehicles/macpherson.lua", "mac_link.lua", "  rear = multilink {", ON_LINK, NULL, NULL),
+		&mac_link);
 	test_templates();
 	test_vehicle();
 	test_bad();

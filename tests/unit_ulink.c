@@ -160,6 +160,11 @@ int main(void)
 		for (double s = -30; s <= 30.001; s += 15)
 			compare(&link_v, KS_RL, s);
 	}
+	TEST("link spring: the paper's rear at design, N1 on the trailing link: the closure's ratio 0.38786, K 4.5131") {
+		double r = indep_ratio(&link_v.corner[KS_RL], 0, 1);
+		CHECK_NEAR(r, 0.38786, 5e-6);
+		CHECK_NEAR(30 * r * r, 4.5131, 5e-5);
+	}
 	TEST("link spring: a seat near the link's line: length and ratio equal an independent closure, -30 .. +30 mm") {
 		for (double s = -30; s <= 30.001; s += 15)
 			compare(&near_v, KS_RL, s);

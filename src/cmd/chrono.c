@@ -68,9 +68,7 @@ static const struct tpl templates[] = {
 		{ "Trailing Link", "Location Chassis", "N13", "the trailing link's inner joint N13" },
 		{ "Spring", "Location Chassis", "N3", "the spring's upper seat N3" },
 		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
-	  }, { { "Location Link", SPRING_ON_CARRIER,
-		 "the spring's lower seat \"Location Link\" sits on the trailing link; kinestat's multi-link carries "
-		 "N1 on the wheel carrier, so its motion ratio and K are approximate" } } },
+	  }, { { "Location Link", SPRING_ON_LINK, NULL } } },
 	{ "SemiTrailingArm", SUSP_SEMI_TRAILING_ARM, {
 		/* the arm is the carrier: its revolute about the chassis axis
 		 * Outer-Inner; its "Location Spindle" is a point of the arm */
@@ -298,6 +296,27 @@ static enum ks_status read_template(struct cj_doc *d, double R, struct corner ou
 		if ((st = cj_vec3_of(d, v, kp, "the spring's lower seat N1", c.pt[L->strut[0]], err)))
 			return st;
 		c.spring_on = T->lower[i].on;
+		if (c.spring_on == SPRING_ON_LINK) {
+			/* a point of the trailing link N12-N13, which turns with its
+			 * universal joint at the chassis: its two axes */
+			static const char *const ax[2] = { "Universal Joint Axis Chassis", "Universal Joint Axis Link" };
+			json_object *tl;
+			c.ulink.chain = -1;
+			for (int k = 0; k < L->nchains; k++)
+				if (L->chain[k].kind == CHAIN_ROD && !strcmp(L->pt[L->chain[k].a], "N12"))
+					c.ulink.chain = k;
+			if ((st = cj_object(d, d->root, "", "Trailing Link", &tl, err)) ||
+			    (st = cj_vec3(d, tl, "\"Trailing Link\"", ax[0], "the universal joint's chassis axis", c.ulink.chassis,
+					err)) ||
+			    (st = cj_vec3(d, tl, "\"Trailing Link\"", ax[1], "the universal joint's link axis", c.ulink.link, err)))
+				return st;
+			/* directions, not points: the file's own numbers (cj_vec3 gives mm) */
+			for (int k = 0; k < 3; k++)
+				c.ulink.chassis[k] /= 1000, c.ulink.link[k] /= 1000;
+			len = strlen(info->read);
+			snprintf(info->read + len, sizeof info->read - len, ", the spring's link N12-N13 on its universal joint "
+				"\"Trailing Link\".\"%s\" and \"%s\"", ax[0], ax[1]);
+		}
 		len = strlen(info->read);
 		snprintf(info->read + len, sizeof info->read - len, ", %s %s", L->pt[L->strut[0]], kp);
 		snprintf(info->approx, sizeof info->approx, "%s", T->lower[i].approx ? T->lower[i].approx : "");

@@ -1,8 +1,9 @@
 # import chrono FILE.json [axle=front|rear] [tyre_radius=MM] on the
 # Chrono-format files of tests/data/chrono (our own numbers): each template
 # replaces one axle (its figures: the MacPherson's ratio 0.9565 and K 27.448,
-# the double wishbone's spring on the lower arm K 13.771, the multi-link's
-# 21.210), the record says per axle what was read, where the rate came from,
+# the double wishbone's spring on the lower arm K 13.771; the multi-link's
+# spring on its trailing link, K 4.5131 as the paper's rear with spring_on =
+# "link" in a vehicle file), the record says per axle what was read, where the rate came from,
 # how it was placed and what was not taken; undo restores the model exactly; a
 # vehicle file brings both axles; batch conversion saves a vehicle file that
 # loads back and analyses the same; bad files and bad words: one message
@@ -11,6 +12,14 @@
 scratch import
 D=tests/data/chrono
 P=vehicles/zhou2020.lua
+# a vehicle file's rear with its spring on the trailing link N12-N13, held to
+# the body by the universal joint MultiLink.json gives
+on_link() {
+  sed 's/^  rear = multilink {$/  rear = multilink { spring_on = "link", spring_link = "N12", ujoint = { chassis = {-0.54, 0.84, 0}, link = {0, 0, 1} },/' "$1" > "$2"
+  grep -q 'spring_link' "$2" || fail "$2 has no link spring"
+}
+on_link $P "$T/paper_link.lua"
+on_link vehicles/macpherson.lua "$T/mac_link.lua"
 # the checks' helpers: the JSON records of a file in $T, a number near another
 cat > "$T/check.lua" <<'LUA'
 local json = dofile("tests/json.lua")
@@ -33,9 +42,12 @@ out > "$T/templates"
 [ -s /tmp/ks_err.$$ ] && fail "messages on stderr: $(err)"
 expect_exit 0 "$KSABS" -v vehicles/macpherson.lua --json -e 'analyze'
 out > "$T/mac"
+expect_exit 0 "$KSABS" -v "$T/paper_link.lua" --json -e "import chrono $D/DoubleWishbone.json axle=front tyre_radius=300" \
+  -e 'analyze'
+out | sed -n 2p > "$T/paper_link"
 T=$T ks_lua <<'LUA' || fail "templates"
 local lines, near = dofile(os.getenv("T") .. "/check.lua")
-local r, mac = lines("templates"), lines("mac")[1]
+local r, mac, plink = lines("templates"), lines("mac")[1], lines("paper_link")[1]
 assert(#r == 12, "12 records, got " .. #r)
 local orig, imp, an, undone, back, dw, andw, ml, anml, u1, u2, last = table.unpack(r)
 -- the MacPherson template: vehicles/macpherson.lua's front in the paper's vehicle
@@ -78,11 +90,21 @@ assert(d.rate_note == 'spring rate 30 N/mm from "Spring Coefficient" (30000 N/m)
 assert(d.tyre_radius_from == "given" and dw.changed:find("tyre_radius=300", 1, true), "dw: the radius given")
 assert(d.not_taken:find("bushings (Lower Control Arm)", 1, true), "dw: bushings not taken: " .. d.not_taken)
 near(andw.corners.FL.motion_ratio, 0.6775, 5e-5, "dw ratio"); near(andw.corners.FL.K, 13.771, 5e-4, "dw K")
--- the multi-link at the rear: the paper's Table 3 (K 21.210), its spring seat said to be approximate
+-- the multi-link at the rear: the paper's Table 3 with "Location Link" a point of the trailing link,
+-- nothing approximate: K 4.5131 and ratio 0.38786, the vehicle file's with spring_on = "link" (a
+-- carrier point would give 0.8408 and 21.210)
 local m = ml.axles.rear
 assert(m.template == "MultiLink" and m.type == "multilink" and ml.axles.front == nil, "ml")
-assert(m.approximations:find('"Location Link" sits on the trailing link', 1, true), "ml approx: " .. m.approximations)
-near(anml.corners.RL.K, 21.210, 5e-4, "ml K"); near(anml.corners.RL.motion_ratio, 0.8408, 5e-5, "ml ratio")
+assert(m.spring_on == "link", "ml spring_on: " .. tostring(m.spring_on))
+assert(m.approximations == "none", "ml approx: " .. m.approximations)
+assert(m.read:find('the spring\'s link N12-N13 on its universal joint "Trailing Link"."Universal Joint Axis Chassis"', 1, true),
+  "ml read: " .. m.read)
+for _, c in ipairs({ "RL", "RR" }) do
+  near(anml.corners[c].K, plink.corners[c].K, 1e-9, c .. " ml K as the link vehicle's")
+  near(anml.corners[c].motion_ratio, plink.corners[c].motion_ratio, 1e-12, c .. " ml ratio as the link vehicle's")
+  for i = 1, 6 do near(anml.corners[c].SH[i], plink.corners[c].SH[i], 1e-7, c .. " ml S_H as the link vehicle's") end
+end
+near(anml.corners.RL.K, 4.5131, 5e-5, "ml K"); near(anml.corners.RL.motion_ratio, 0.38786, 5e-6, "ml ratio")
 near(anml.corners.FL.K, 13.771, 5e-4, "the front stays the imported double wishbone")
 same(last, orig, "after two undos")
 LUA
@@ -91,7 +113,7 @@ LUA
 expect_exit 0 "$KSABS" --json -e "import chrono $D/vehicle/Vehicle_MacPherson.json tyre_radius=300" -e 'analyze 3' \
   -e 'corner 3' -e 'show vehicle'
 out > "$T/veh"
-expect_exit 0 "$KSABS" -v vehicles/macpherson.lua --json -e 'analyze 3' -e 'corner 3'
+expect_exit 0 "$KSABS" -v "$T/mac_link.lua" --json -e 'analyze 3' -e 'corner 3'
 out > "$T/mac3"
 T=$T ks_lua <<'LUA' || fail "vehicle file"
 local lines, near = dofile(os.getenv("T") .. "/check.lua")
@@ -105,11 +127,12 @@ assert(imp.axles.front.placed:find('"Axles"[0] at its "Suspension Location"', 1,
 assert(sv.file == "tests/data/chrono/vehicle/Vehicle_MacPherson.json" and sv.mass == 1000, "show vehicle")
 near(sv.cg[3], 900, 1e-9, "CG height")
 for _, c in ipairs({ "FL", "FR", "RL", "RR" }) do near(an.corners[c].K, man.corners[c].K, 1e-9, c .. " K") end
-near(co.roll_deg, mco.roll_deg, 1e-9, "roll as vehicles/macpherson.lua's")
-near(co.pitch_deg, mco.pitch_deg, 1e-9, "pitch as vehicles/macpherson.lua's")
+near(co.roll_deg, mco.roll_deg, 1e-9, "roll as vehicles/macpherson.lua's with the rear spring on the link")
+near(co.pitch_deg, mco.pitch_deg, 1e-9, "pitch as vehicles/macpherson.lua's with the rear spring on the link")
 LUA
 
-# ---- the MultiLink template placed is vehicles/macpherson.lua's rear again ---
+# ---- the MultiLink template placed is vehicles/macpherson.lua's rear again,
+# its spring on the trailing link ---
 # its "Upper Arm" is the layout's links N4-N5 and N6-N7 sharing the ball joint
 # N4 = N6, its "Tierod" the steering link N8-N9 (which a rack moves and which
 # defines the virtual kingpin): the same hardpoints, so the same geometry,
@@ -132,17 +155,17 @@ for _, c in ipairs({ "RL", "RR" }) do
 end
 LUA
 for line in 'geometry rear' 'travel rear -30 30 15' 'steer curve -10 10 5 axle=rear' 'steer 4 axle=rear'; do
-  expect_exit 0 "$KSABS" -v $M --json -e "$line"
+  expect_exit 0 "$KSABS" -v "$T/mac_link.lua" --json -e "$line"
   out > "$T/ml_want"
   expect_exit 0 "$KSABS" -v $M --json -e "import chrono $D/MultiLink.json axle=rear" -e "$line"
   out | tail -n 1 > "$T/ml_got"
-  cmp -s "$T/ml_want" "$T/ml_got" || fail "$line after importing the MultiLink differs from vehicles/macpherson.lua's: $(diff "$T/ml_want" "$T/ml_got" | head -6)"
+  cmp -s "$T/ml_want" "$T/ml_got" || fail "$line after importing the MultiLink differs from vehicles/macpherson.lua's with the link spring: $(diff "$T/ml_want" "$T/ml_got" | head -6)"
 done
 # the figures of that rear: camber gain and roll centre at rest, the steer angle at +4 mm of rack
 expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'geometry RL'
 expect_out_match '^ +camber gain +-0\.0134 +deg/mm$'
 expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'travel rear 0 0 1'
-expect_out_match '^ +0\.0000 +0\.8408 +21\.2105 +92\.1647 +0\.0000$'
+expect_out_match '^ +0\.0000 +0\.3879 +4\.5131 +92\.1647 +0\.0000$'
 expect_exit 0 "$KSABS" -v $M -e "import chrono $D/MultiLink.json axle=rear" -e 'steer 4 axle=rear'
 expect_out_match '^steer angle left +-1\.6423 +deg$'
 
@@ -205,10 +228,13 @@ sed -n 3p "$T/lines" | grep -q '"undo":0,' || fail "a refused import left an und
 # ---- hostile files ---------------------------------------------------------
 # a vehicle file by a relative name, from its own directory: its templates
 # are found in the parent directories (past the working directory), and it
-# corners as vehicles/macpherson.lua does (man/guide/macpherson.md: roll 2.7259 deg at AY 3)
+# corners as vehicles/macpherson.lua with its rear spring on the trailing link does (roll 3.8357 deg at
+# AY 3; 2.7259 with the spring on the carrier)
 (cd $D/vehicle && "$KSABS" -e 'import chrono Vehicle_MacPherson.json tyre_radius=300' -e 'corner 3') > "$T/rel" 2>&1 ||
   fail "a vehicle file by a relative name: $(tail -n 3 "$T/rel")"
-grep -Eq '^roll +2\.7259 +deg' "$T/rel" || fail "a vehicle file by a relative name: not the roll 2.7259: $(grep '^roll' "$T/rel")"
+expect_exit 0 "$KSABS" -v "$T/mac_link.lua" -e 'corner 3'
+[ "$(grep '^roll' "$T/rel")" = "$(out | grep '^roll')" ] || fail "a vehicle file by a relative name: not the link vehicle's roll"
+grep -Eq '^roll +3\.8357 +deg' "$T/rel" || fail "a vehicle file by a relative name: not the roll 3.8357: $(grep '^roll' "$T/rel")"
 grep -q '^    file  *\.\./\.\./chrono/MacPhersonStrut\.json$' "$T/rel" || fail "the front's template: $(grep 'file' "$T/rel")"
 # a "Name" in Latin-1 (not UTF-8): taken with the byte as its escape, said on
 # stderr; the saved file loads again with that name

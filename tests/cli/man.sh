@@ -57,9 +57,11 @@ cat "$tmp"/out.* > "$tmp/all"
 grep -Eq '^roll +3\.0526 +deg' "$tmp/all" || fail "the pipe example does not print roll 3.0526"
 grep -Eq '^3\.0151[0-9]*	3\.0525' "$tmp/all" || fail "the Lua example does not print 3.0151 and 3.0526"
 grep -Eq '^ *K .* 22\.72' "$tmp/all" || fail "the saved model does not show K 22.72"
-# the MacPherson's K 27.448 and the Chrono MacPherson front cornering as vehicles/macpherson.lua (2.7259 deg)
+# the MacPherson's K 27.448 and the Chrono MacPherson front cornering as vehicles/macpherson.lua (2.7259 deg);
+# the Chrono vehicle file, whose multi-link rear has its spring on the trailing link, at 3.8357 deg
+# (tests/cli/import_chrono.sh holds that against the vehicle file with spring_on = "link")
 grep -Eq '^  K  wheel rate, eq\. 25 \(N/mm\) +27\.4479 +27\.4479 ' "$tmp/all" || fail "the MacPherson example does not show K 27.4479"
 grep -Eq '^roll +2\.7259 +deg' "$tmp/all" || fail "the Chrono import example does not corner at 2.7259 deg"
-grep -q '"roll_deg":2\.7259' "$tmp/all" || fail "the Chrono vehicle file example does not corner at 2.7259 deg"
+grep -q '"roll_deg":3\.8357' "$tmp/all" || fail "the Chrono vehicle file example does not corner at 3.8357 deg"
 rm -f /tmp/mine.lua
 finish
