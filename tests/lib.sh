@@ -42,6 +42,8 @@ err() { cat /tmp/ks_err.$$; }
 # expect_err_match REGEX : stderr of the last expect_exit matches
 expect_err_match() { grep -Eq -- "$1" /tmp/ks_err.$$ || fail "stderr does not match /$1/: $(head -c 300 /tmp/ks_err.$$)"; }
 expect_out_match() { grep -Eq -- "$1" /tmp/ks_out.$$ || fail "stdout does not match /$1/: $(head -c 300 /tmp/ks_out.$$)"; }
+# expect_refused REGEX ARGS...: kinestat -v $V ARGS... exits 1 with a message matching REGEX
+expect_refused() { re=$1; shift; expect_exit 1 "$KS" -v "$V" "$@"; expect_err_match "$re"; }
 # poll CMD...: run CMD until it succeeds, every 0.1 s, at most about 30 s
 # (a machine four times slower than ours, and loaded, is still far inside
 # it); CMD's last status.  What a test waits for is a condition that must

@@ -80,20 +80,19 @@ for w in "$W" 'doe front.N3.z 650 700 rear.N3.x -1500 -1400 lhs=7 seed=9 quantit
 done
 head -n 1 $D/all.csv | grep -qx 'variant,K_FL_N_per_mm,front_N3_z_mm,rear_N3_x_mm' || fail "doe's header: $(head -n 1 $D/all.csv)"
 # bad designs
-bad() { pat=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$pat"; }
-bad 'doe: the design is missing; usage: doe ' -e 'doe'
-bad "doe: front.N3.z: TO \(mm\) must be a finite number, not 'x'" -e 'doe front.N3.z 650 x 10'
-bad "doe: front.N3.z: STEP is missing" -e 'doe front.N3.z 650 700'
-bad "doe: POINT.AXIS must be AXLE_OR_CORNER.POINT.AXIS \(e.g. front.N3.z\), not 'front.N3.w'" -e 'doe front.N3.w 1 2 1'
-bad "doe front.N39: unknown hardpoint 'N39'" -e 'doe front.N39.z 650 700 10'
-bad "doe: front.N3.z: STEP must not be zero" -e 'doe front.N3.z 650 700 0'
-bad "doe: unknown option 'lhss=3'" -e 'doe front.N3.z 650 700 10 lhss=3'
+expect_refused 'doe: the design is missing; usage: doe ' -e 'doe'
+expect_refused "doe: front.N3.z: TO \(mm\) must be a finite number, not 'x'" -e 'doe front.N3.z 650 x 10'
+expect_refused "doe: front.N3.z: STEP is missing" -e 'doe front.N3.z 650 700'
+expect_refused "doe: POINT.AXIS must be AXLE_OR_CORNER.POINT.AXIS \(e.g. front.N3.z\), not 'front.N3.w'" -e 'doe front.N3.w 1 2 1'
+expect_refused "doe front.N39: unknown hardpoint 'N39'" -e 'doe front.N39.z 650 700 10'
+expect_refused "doe: front.N3.z: STEP must not be zero" -e 'doe front.N3.z 650 700 0'
+expect_refused "doe: unknown option 'lhss=3'" -e 'doe front.N3.z 650 700 10 lhss=3'
 printf 'os.execute("touch %s/pwned")\n' "$D" > $D/evil.lua
-bad "doe: $D/evil.lua:1: 'os' is not available" -e "doe $D/evil.lua"
+expect_refused "doe: $D/evil.lua:1: 'os' is not available" -e "doe $D/evil.lua"
 [ ! -e $D/pwned ] || fail "a design file ran os.execute"
 printf 'return { factors = { {"front.N3.z", 650} } }\n' > $D/short.lua
-bad "doe: $D/short.lua: factors\[1\]\[3\] \(TO\) must be a number" -e "doe $D/short.lua"
+expect_refused "doe: $D/short.lua: factors\[1\]\[3\] \(TO\) must be a number" -e "doe $D/short.lua"
 printf 'return 3\n' > $D/three.lua
-bad "doe: $D/three.lua: a design file returns a table" -e "doe $D/three.lua"
-bad "doe: $D/none.lua: cannot open the design file" -e "doe $D/none.lua"
+expect_refused "doe: $D/three.lua: a design file returns a table" -e "doe $D/three.lua"
+expect_refused "doe: $D/none.lua: cannot open the design file" -e "doe $D/none.lua"
 finish

@@ -126,15 +126,14 @@ expect_out_match '^N4-N51 +-311\.6619 +N$'
 expect_out_match '^  force +1162\.8154 +N$'
 expect_out_match '^residual: force +0\.0000 +N$'
 # bad input: said, exit 1, the model and the last result unchanged
-bad() { re=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$re"; }
-bad "^kinestat: forces: unknown corner 'XX' \(accepted: FL, FR, RL, RR\)" -e 'forces XX fz=1000'
-bad "^kinestat: forces: unknown corner 'front'" -e 'forces front fz=1000'
-bad "^kinestat: forces: fz must be a finite number, not 'nan'" -e 'forces FL fz=nan'
-bad "^kinestat: forces: fy must be a finite number, not 'inf'" -e 'forces FL fy=inf'
-bad "^kinestat: forces: fx must be from -1e\+09 to 1e\+09" -e 'forces FL fx=-1e10'
-bad "^kinestat: forces FL: no tyre force given" -e 'forces FL'
-bad "^kinestat: forces: a tyre force needs its corner" -e 'forces fz=1000'
-bad "^kinestat: forces: no load case solved yet \(run corner AY, brake DECEL or accel AX first\)" -e forces
+expect_refused "^kinestat: forces: unknown corner 'XX' \(accepted: FL, FR, RL, RR\)" -e 'forces XX fz=1000'
+expect_refused "^kinestat: forces: unknown corner 'front'" -e 'forces front fz=1000'
+expect_refused "^kinestat: forces: fz must be a finite number, not 'nan'" -e 'forces FL fz=nan'
+expect_refused "^kinestat: forces: fy must be a finite number, not 'inf'" -e 'forces FL fy=inf'
+expect_refused "^kinestat: forces: fx must be from -1e\+09 to 1e\+09" -e 'forces FL fx=-1e10'
+expect_refused "^kinestat: forces FL: no tyre force given" -e 'forces FL'
+expect_refused "^kinestat: forces: a tyre force needs its corner" -e 'forces fz=1000'
+expect_refused "^kinestat: forces: no load case solved yet \(run corner AY, brake DECEL or accel AX first\)" -e forces
 $KS -v $V -s /dev/stdin <<'LUA' || fail "a refused forces changed the model or the last result"
 local before = kinestat.show("hardpoints")
 kinestat.brake(5, { model = "linkage" })

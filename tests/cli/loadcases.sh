@@ -9,9 +9,7 @@ expect_exit 0 $KS -v $V --json -e 'brake 5 model=linkage' -e 'brake 5 model=link
   -e 'brake 5 model=linkage bias=0.7' -e 'accel 3 model=linkage drive=all' -e 'accel 3 model=linkage drive=0.25'
 out > build/tests/out/loadcases.jsonl
 ks_lua <<'LUA' || fail "the load cases' JSON does not hold the figures"
-local json = dofile("tests/json.lua")
-local r = {}
-for l in io.lines("build/tests/out/loadcases.jsonl") do r[#r + 1] = json.decode(l) end
+local r = dofile("tests/rows.lua").lines("build/tests/out/loadcases.jsonl")
 assert(#r == 10, "ten JSON lines, got " .. #r)
 local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.6g, want %.6g", what, a, b)) end
 local function case(x, ax, roll, pitch, heave, s, what)
@@ -56,16 +54,15 @@ expect_out_match '^pitch +1\.0730 +deg'
 expect_out_match '^longitudinal acceleration AX.* -5\.0000 +m/s\^2'
 expect_out_match 'brake bias \(front share\) +0\.6000'
 # bad input: said, exit 1
-bad() { re=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$re"; }
-bad "^kinestat: brake: DECEL \(m/s\^2\) must be from 0 to 100, not '-1'" -e 'brake -1'
-bad "^kinestat: brake: DECEL \(m/s\^2\) must be a finite number" -e 'brake nan'
-bad "^kinestat: accel: AX \(m/s\^2\) must be from 0 to 100, not '-2'" -e 'accel -2'
-bad "^kinestat: brake: bias must be" -e 'brake 5 bias=1.5'
-bad "^kinestat: accel: drive must be" -e 'accel 3 drive=2'
-bad "^kinestat: accel: drive must be rear, front, all or a .*number.*, not 'middle'" -e 'accel 3 drive=middle'
-bad "^kinestat: corner: unknown brakes 'disc'" -e 'corner 3 ax=-2 brakes=disc'
-bad "^kinestat: corner: unknown gravity 'yes'" -e 'corner 3 gravity=yes'
-bad "^kinestat: corner: ax must be a finite number" -e 'corner 3 ax=inf'
+expect_refused "^kinestat: brake: DECEL \(m/s\^2\) must be from 0 to 100, not '-1'" -e 'brake -1'
+expect_refused "^kinestat: brake: DECEL \(m/s\^2\) must be a finite number" -e 'brake nan'
+expect_refused "^kinestat: accel: AX \(m/s\^2\) must be from 0 to 100, not '-2'" -e 'accel -2'
+expect_refused "^kinestat: brake: bias must be" -e 'brake 5 bias=1.5'
+expect_refused "^kinestat: accel: drive must be" -e 'accel 3 drive=2'
+expect_refused "^kinestat: accel: drive must be rear, front, all or a .*number.*, not 'middle'" -e 'accel 3 drive=middle'
+expect_refused "^kinestat: corner: unknown brakes 'disc'" -e 'corner 3 ax=-2 brakes=disc'
+expect_refused "^kinestat: corner: unknown gravity 'yes'" -e 'corner 3 gravity=yes'
+expect_refused "^kinestat: corner: ax must be a finite number" -e 'corner 3 ax=inf'
 # a failed load case leaves the last result as it was
 $KS -v $V -s /dev/stdin <<'LUA' || fail "a refused accel changed the last result"
 kinestat.brake(5, { model = "linkage" })

@@ -94,23 +94,22 @@ LUA
 # every sample failing is an error; so are bad words
 expect_exit 1 $KS -v $V -e 'mc 4 tol=1000 dist=uniform seed=2 quantities=roll'
 expect_err_match "mc: every one of the 4 samples failed \(the first: sample 1: front corner FR: N4: "
-bad() { pat=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$pat"; }
-bad "mc: N must be a whole number from 1 to 1e\+08, not '0'" -e 'mc 0'
-bad "mc: N must be a whole number from 1 to 1e\+08, not '-5'" -e 'mc -5'
-bad "mc: unknown quantity 'bogus' \(accepted: roll, pitch" -e 'mc 10 quantities=roll,bogus'
-bad "mc front.N99: unknown hardpoint 'N99' \(a double wishbone has contact, N1, N3" -e 'mc 10 points=front.N99'
-bad "mc: unknown axle or corner 'middle' in 'middle.N3'" -e 'mc 10 points=middle.N3'
-bad "mc: points: the tolerance after ':' in 'front.N3:x' must be a finite number >= 0" -e 'mc 10 points=front.N3:x'
-bad "mc: tol must be from 0 to 1000, not '-1'" -e 'mc 10 tol=-1'
-bad "mc: unknown dist 'gauss' \(accepted: normal, uniform\)" -e 'mc 10 dist=gauss'
-bad "kinestat: --shard 4/3: must be K/N with 1 <= K <= N" --shard 4/3 -e 'mc 10'
-bad "kinestat: --shard 0/3: must be K/N" --shard 0/3 -e 'mc 10'
-bad "kinestat: --shard 2: must be K/N" --shard 2 -e 'mc 10'
-bad "mc summary: $D/none.csv: cannot open" -e "mc summary $D/none.csv"
+expect_refused "mc: N must be a whole number from 1 to 1e\+08, not '0'" -e 'mc 0'
+expect_refused "mc: N must be a whole number from 1 to 1e\+08, not '-5'" -e 'mc -5'
+expect_refused "mc: unknown quantity 'bogus' \(accepted: roll, pitch" -e 'mc 10 quantities=roll,bogus'
+expect_refused "mc front.N99: unknown hardpoint 'N99' \(a double wishbone has contact, N1, N3" -e 'mc 10 points=front.N99'
+expect_refused "mc: unknown axle or corner 'middle' in 'middle.N3'" -e 'mc 10 points=middle.N3'
+expect_refused "mc: points: the tolerance after ':' in 'front.N3:x' must be a finite number >= 0" -e 'mc 10 points=front.N3:x'
+expect_refused "mc: tol must be from 0 to 1000, not '-1'" -e 'mc 10 tol=-1'
+expect_refused "mc: unknown dist 'gauss' \(accepted: normal, uniform\)" -e 'mc 10 dist=gauss'
+expect_refused "kinestat: --shard 4/3: must be K/N with 1 <= K <= N" --shard 4/3 -e 'mc 10'
+expect_refused "kinestat: --shard 0/3: must be K/N" --shard 0/3 -e 'mc 10'
+expect_refused "kinestat: --shard 2: must be K/N" --shard 2 -e 'mc 10'
+expect_refused "mc summary: $D/none.csv: cannot open" -e "mc summary $D/none.csv"
 printf 'a,b\n1,2\n' > $D/other.csv
-bad "mc summary: $D/other.csv: not a rows file of mc" -e "mc summary $D/other.csv"
+expect_refused "mc summary: $D/other.csv: not a rows file of mc" -e "mc summary $D/other.csv"
 printf 'sample,roll_deg\n1,3.05\n2,x\n' > $D/broken.csv
-bad "mc summary: $D/broken.csv:3: not a row of mc's rows file" -e "mc summary $D/broken.csv"
+expect_refused "mc summary: $D/broken.csv:3: not a row of mc's rows file" -e "mc summary $D/broken.csv"
 # mc summary reads JSON lines as a JSON library does (json-c): the spaces of
 # Python's json.dumps, keys in another order, a failed sample's null; the
 # statistics are those of the rows as mc wrote them
@@ -127,13 +126,13 @@ expect_exit 0 $KS -v $V -e "mc summary $D/order.jsonl"
 expect_out_match '^failed \(left out\) +1$'
 expect_out_match '^  mean +23\.2500 +3\.2500$'
 printf '{"sample": 1, "roll_deg": 3.0}\n{"sample": 2, "roll_deg": "3.1"}\n' > $D/str.jsonl
-bad "mc summary: $D/str.jsonl:2: not a row of mc's rows file \(\"roll_deg\" is a string, not a number or null\)" -e "mc summary $D/str.jsonl"
+expect_refused "mc summary: $D/str.jsonl:2: not a row of mc's rows file \(\"roll_deg\" is a string, not a number or null\)" -e "mc summary $D/str.jsonl"
 printf '{"sample": 1, "roll_deg": 3.0}\n{"sample": 2}\n' > $D/miss.jsonl
-bad "mc summary: $D/miss.jsonl:2: .*no \"roll_deg\"" -e "mc summary $D/miss.jsonl"
+expect_refused "mc summary: $D/miss.jsonl:2: .*no \"roll_deg\"" -e "mc summary $D/miss.jsonl"
 printf '{"sample": 1, "roll_deg": 3.0}\n{"sample": 2, "roll_deg": 3.1, "pitch_deg": 0}\n' > $D/extra.jsonl
-bad "mc summary: $D/extra.jsonl:2: .*the key \"pitch_deg\" is not one of the first line's" -e "mc summary $D/extra.jsonl"
+expect_refused "mc summary: $D/extra.jsonl:2: .*the key \"pitch_deg\" is not one of the first line's" -e "mc summary $D/extra.jsonl"
 printf '{"sample": 1, "roll_deg": 3.0}\n{"sample": 2, "roll_deg": 3.1\n' > $D/cut.jsonl
-bad "mc summary: $D/cut.jsonl:2: not a row of mc's rows file \(not JSON at column" -e "mc summary $D/cut.jsonl"
+expect_refused "mc summary: $D/cut.jsonl:2: not a row of mc's rows file \(not JSON at column" -e "mc summary $D/cut.jsonl"
 # per-point tolerances: a point with tolerance 0 does not move
 expect_exit 0 $KS -v $V -e "mc 20 points=FL.N3:0,FL.N4 tol=0.2 quantities=K_FL rows=$D/pp.csv"
 awk -F, 'NR > 1 && ($3 != "0.000000" || $4 != "0.000000" || $5 != "0.000000" || $6 == "0.000000") { bad = 1 } END { exit bad }' $D/pp.csv \

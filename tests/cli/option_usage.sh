@@ -1,16 +1,15 @@
 # A bad option value is said with the form's usage, as a bad positional
 # word is: "...; usage: travel AXLE_OR_CORNER FROM TO STEP [mode=bump|roll]".
 . tests/lib.sh
-bad() { re=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$re"; }
-bad "^kinestat: travel: unknown mode 'foo' \(accepted: bump, roll\); usage: travel AXLE_OR_CORNER FROM TO STEP \[mode=bump\|roll\]$" \
+expect_refused "^kinestat: travel: unknown mode 'foo' \(accepted: bump, roll\); usage: travel AXLE_OR_CORNER FROM TO STEP \[mode=bump\|roll\]$" \
   -e 'travel FL 0 10 5 mode=foo'
-bad "^kinestat: corner: unknown model 'x' \(accepted: paper, linkage\); usage: corner AY \[ax=AX\] \[model=paper\|linkage\] \[bias=P\] \[drive=rear\|front\|all\|SHARE\] \[brakes=outboard\|inboard\] \[gravity=off\|on\] \[check\] \[maxiter=N\] \[history\]$" \
+expect_refused "^kinestat: corner: unknown model 'x' \(accepted: paper, linkage\); usage: corner AY \[ax=AX\] \[model=paper\|linkage\] \[bias=P\] \[drive=rear\|front\|all\|SHARE\] \[brakes=outboard\|inboard\] \[gravity=off\|on\] \[check\] \[maxiter=N\] \[history\]$" \
   -e 'corner 3 model=x'
-bad "^kinestat: corner: maxiter must be a whole number from 1 to [0-9]+, not '0'; usage: corner AY " -e 'corner 3 maxiter=0'
+expect_refused "^kinestat: corner: maxiter must be a whole number from 1 to [0-9]+, not '0'; usage: corner AY " -e 'corner 3 maxiter=0'
 # a keyword's value (size WxH) too
-bad "^kinestat: plot roll: size must be WIDTHxHEIGHT, .*; usage: plot roll \[to window\|terminal\|FILE\] \[size WxH\]$" \
+expect_refused "^kinestat: plot roll: size must be WIDTHxHEIGHT, .*; usage: plot roll \[to window\|terminal\|FILE\] \[size WxH\]$" \
   -e 'corner 3' -e 'plot roll size 3x3'
 # the positional words as before
-bad "^kinestat: travel: STEP \(mm\) must be a finite number, not 'x'; usage: travel AXLE_OR_CORNER FROM TO STEP" \
+expect_refused "^kinestat: travel: STEP \(mm\) must be a finite number, not 'x'; usage: travel AXLE_OR_CORNER FROM TO STEP" \
   -e 'travel FL 0 10 x'
 finish

@@ -12,10 +12,8 @@ expect_exit 0 $KS -v $S --json -e "export geometry rear $T/semi.csv" -e "export 
   -e "export geometry rear $T/three.csv" -e 'show hardpoints'
 out > "$T/out"
 T=$T ks_lua <<'LUA' || fail "the arms in plot geometry's data"
-local json = dofile("tests/json.lua")
 local T = os.getenv("T")
-local r = {}
-for l in io.lines(T .. "/out") do r[#r + 1] = json.decode(l) end
+local r = dofile("tests/rows.lua").lines(T .. "/out")
 assert(#r == 6, "6 records, got " .. #r)
 local function csv(name) return dofile("tests/rows.lua").csv(T .. "/" .. name) end
 -- the segments of an element: "corner a-b" -> count, each end at the corner's hardpoint

@@ -175,17 +175,16 @@ assert(rr.x == "ay" and rr.ax == -2 and #rr.rows == 3, "plot forces RR ay at AX 
 same(rr.rows[1], s[25], s[26], "RR", "RR at corner -3 ax=-2"); same(rr.rows[3], s[27], s[28], "RR", "RR at corner 3 ax=-2")
 LUA
 # bad input: said, exit 1, nothing drawn
-bad() { re=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$re"; }
-bad '^kinestat: plot gg: AXMAX and AYMAX must be > 0' -e 'plot gg 0 5'
-bad "^kinestat: plot gg: AYMAX \(m/s\^2\) must be from 0 to 100, not '-1'" -e 'plot gg 5 -1'
-bad '^kinestat: export gg: STEP 8 leaves one value of AX or AY: no grid' -e "export gg 5 3 8 $T/x.csv"
-bad '^kinestat: plot gg: STEP must be > 0' -e 'plot gg 5 5 -1'
-bad '^kinestat: plot gg: 201 AX by 201 AY is 40401 steps; at most 10001' -e 'plot gg 5 5 0.05'
-bad "^kinestat: plot pitch: bias must be from 0 to 1, not '2'" -e 'plot pitch -5 0 bias=2'
-bad '^kinestat: export pitch: STEP must not be zero' -e "export pitch -5 0 0 $T/x.csv"
-bad '^kinestat: plot forces: ay= is the acceleration swept \(FROM \.\. TO\); ax= sets the other one' -e 'plot forces FL ay 0 3 ay=1'
-bad '^kinestat: export forces: ax= is the acceleration swept \(FROM \.\. TO\); ay= sets the other one' -e "export forces FL ax 0 3 ax=1 $T/x.csv"
-bad "^kinestat: plot forces: unknown corner 'front' \(accepted: FL, FR, RL, RR\)" -e 'plot forces front ay 0 3'
-bad "^kinestat: plot forces: unknown acceleration 'az' \(accepted: ay, ax\)" -e 'plot forces FL az 0 3'
+expect_refused '^kinestat: plot gg: AXMAX and AYMAX must be > 0' -e 'plot gg 0 5'
+expect_refused "^kinestat: plot gg: AYMAX \(m/s\^2\) must be from 0 to 100, not '-1'" -e 'plot gg 5 -1'
+expect_refused '^kinestat: export gg: STEP 8 leaves one value of AX or AY: no grid' -e "export gg 5 3 8 $T/x.csv"
+expect_refused '^kinestat: plot gg: STEP must be > 0' -e 'plot gg 5 5 -1'
+expect_refused '^kinestat: plot gg: 201 AX by 201 AY is 40401 steps; at most 10001' -e 'plot gg 5 5 0.05'
+expect_refused "^kinestat: plot pitch: bias must be from 0 to 1, not '2'" -e 'plot pitch -5 0 bias=2'
+expect_refused '^kinestat: export pitch: STEP must not be zero' -e "export pitch -5 0 0 $T/x.csv"
+expect_refused '^kinestat: plot forces: ay= is the acceleration swept \(FROM \.\. TO\); ax= sets the other one' -e 'plot forces FL ay 0 3 ay=1'
+expect_refused '^kinestat: export forces: ax= is the acceleration swept \(FROM \.\. TO\); ay= sets the other one' -e "export forces FL ax 0 3 ax=1 $T/x.csv"
+expect_refused "^kinestat: plot forces: unknown corner 'front' \(accepted: FL, FR, RL, RR\)" -e 'plot forces front ay 0 3'
+expect_refused "^kinestat: plot forces: unknown acceleration 'az' \(accepted: ay, ax\)" -e 'plot forces FL az 0 3'
 [ -e $T/x.csv ] && fail "a failed export wrote its file"
 finish

@@ -90,19 +90,18 @@ near(down.rows[2].roll_deg, r[7].roll_deg, 1e-12, "linkage roll at 1.5")
 LUA
 
 # bad arguments name what is accepted; a failed sweep keeps the last one
-bad() { pat=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$pat"; }
-bad 'usage: sweep WORD \[ARGS\] STEP \[model=paper\|linkage\] \[threads=N\]$' -e 'sweep'
-bad 'usage: sweep ay AY0 AY1 STEP' -e 'sweep ay 0 1'
-bad 'sweep: STEP must not be zero' -e 'sweep ay 0 1 0'
-bad 'sweep: STEP -0.1 goes away from 0 to 1' -e 'sweep ay 0 1 -0.1'
-bad 'sweep: 100001 steps from 0 to 10 by 0.0001; at most 10001' -e 'sweep ay 0 10 0.0001'
-bad 'sweep ay: AY1 \(m/s\^2\) must be a finite number' -e 'sweep ay 0 x 1'
-bad "sweep: POINT must be AXLE_OR_CORNER.POINT \(e.g. front.N3\), not 'N3'" -e 'sweep N3 z 600 700 10'
-bad "sweep: unknown axle or corner 'middle' in 'middle.N3' \(accepted: front, rear, FL, FR, RL, RR\)" -e 'sweep middle.N3 z 600 700 10'
-bad "sweep front.N99: unknown hardpoint 'N99' \(a double wishbone has contact, N1, N3" -e 'sweep front.N99 z 600 700 10'
-bad "sweep: unknown axis 'w' \(accepted: x, y, z\)" -e 'sweep front.N3 w 600 700 10'
-bad 'usage: sweep POINT AXIS FROM TO STEP \[ay=AY\]' -e 'sweep front.N3 z 600 700'
-bad "sweep ay: unknown model 'adams'" -e 'sweep ay 0 1 0.5 model=adams'
+expect_refused 'usage: sweep WORD \[ARGS\] STEP \[model=paper\|linkage\] \[threads=N\]$' -e 'sweep'
+expect_refused 'usage: sweep ay AY0 AY1 STEP' -e 'sweep ay 0 1'
+expect_refused 'sweep: STEP must not be zero' -e 'sweep ay 0 1 0'
+expect_refused 'sweep: STEP -0.1 goes away from 0 to 1' -e 'sweep ay 0 1 -0.1'
+expect_refused 'sweep: 100001 steps from 0 to 10 by 0.0001; at most 10001' -e 'sweep ay 0 10 0.0001'
+expect_refused 'sweep ay: AY1 \(m/s\^2\) must be a finite number' -e 'sweep ay 0 x 1'
+expect_refused "sweep: POINT must be AXLE_OR_CORNER.POINT \(e.g. front.N3\), not 'N3'" -e 'sweep N3 z 600 700 10'
+expect_refused "sweep: unknown axle or corner 'middle' in 'middle.N3' \(accepted: front, rear, FL, FR, RL, RR\)" -e 'sweep middle.N3 z 600 700 10'
+expect_refused "sweep front.N99: unknown hardpoint 'N99' \(a double wishbone has contact, N1, N3" -e 'sweep front.N99 z 600 700 10'
+expect_refused "sweep: unknown axis 'w' \(accepted: x, y, z\)" -e 'sweep front.N3 w 600 700 10'
+expect_refused 'usage: sweep POINT AXIS FROM TO STEP \[ay=AY\]' -e 'sweep front.N3 z 600 700'
+expect_refused "sweep ay: unknown model 'adams'" -e 'sweep ay 0 1 0.5 model=adams'
 # in line mode a failed sweep leaves the last sweep for plot sweep / export sweep
 printf 'sweep ay 0 1 0.5\nsweep ay 0 1 0\nexport sweep %s/last.csv\n' "$D" | $KS --plain $V > $D/out 2> $D/err
 grep -q 'sweep: STEP must not be zero' $D/err || fail "line mode: no message for the bad sweep"

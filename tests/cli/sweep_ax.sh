@@ -120,11 +120,10 @@ unwrap /tmp/ks_out.$$ | grep -Eq '^interrupted +at AX = -4\.532 m/s\^2, after 46
   fail "not interrupted at AX = -4.532 after 468 steps: $(grep -A1 interrupted /tmp/ks_out.$$) $(err)"
 [ "$(wc -l < $T/int.csv)" = 469 ] || fail "export sweep: $(wc -l < $T/int.csv) lines for the 468 steps kept"
 # bad input: said, exit 1
-bad() { re=$1; shift; expect_exit 1 $KS -v $V "$@"; expect_err_match "$re"; }
-bad '^kinestat: sweep ax: STEP \(m/s\^2\) is missing; usage: sweep ax AX0 AX1 STEP \[model=paper\|linkage\] \[bias=P\]' -e 'sweep ax -5 3'
-bad '^kinestat: sweep: STEP must not be zero' -e 'sweep ax -5 3 0'
-bad '^kinestat: sweep: STEP 1 goes away from 3 to -5' -e 'sweep ax 3 -5 1'
-bad "^kinestat: sweep ax: bias must be from 0 to 1, not '1\.5'" -e 'sweep ax -5 0 1 bias=1.5'
-bad "^kinestat: sweep ax: unknown brakes 'drum'" -e 'sweep ax -5 0 1 brakes=drum'
-bad '^kinestat: sweep: 80001 steps from -5 to 3 by 0\.0001; at most 10001' -e 'sweep ax -5 3 0.0001'
+expect_refused '^kinestat: sweep ax: STEP \(m/s\^2\) is missing; usage: sweep ax AX0 AX1 STEP \[model=paper\|linkage\] \[bias=P\]' -e 'sweep ax -5 3'
+expect_refused '^kinestat: sweep: STEP must not be zero' -e 'sweep ax -5 3 0'
+expect_refused '^kinestat: sweep: STEP 1 goes away from 3 to -5' -e 'sweep ax 3 -5 1'
+expect_refused "^kinestat: sweep ax: bias must be from 0 to 1, not '1\.5'" -e 'sweep ax -5 0 1 bias=1.5'
+expect_refused "^kinestat: sweep ax: unknown brakes 'drum'" -e 'sweep ax -5 0 1 brakes=drum'
+expect_refused '^kinestat: sweep: 80001 steps from -5 to 3 by 0\.0001; at most 10001' -e 'sweep ax -5 3 0.0001'
 finish

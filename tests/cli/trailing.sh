@@ -108,9 +108,7 @@ expect_out_match 'kingpin axis +not steered'
 expect_exit 0 $KS -v $S --json -e 'opt strut rear' -e 'show hardpoints'
 out > "$T/opt"
 T=$T ks_lua <<'LUA' || fail "opt strut rear on the semi-trailing rear"
-local json = dofile("tests/json.lua")
-local r = {}
-for l in io.lines(os.getenv("T") .. "/opt") do r[#r + 1] = json.decode(l) end
+local r = dofile("tests/rows.lua").lines(os.getenv("T") .. "/opt")
 local o, c = r[1], r[2].hardpoints.RL
 local function turn(p, A, u, th)
   local rr, d = { p[1] - A[1], p[2] - A[2], p[3] - A[3] }, 0
@@ -156,9 +154,7 @@ expect_out_match 'kingpin axis +not steered'
 expect_exit 0 $KS -v $S --json -e 'forces RL fx=-800 fy=-1500 fz=3000' -e 'show hardpoints'
 out > "$T/forces"
 T=$T ks_lua <<'LUA' || fail "forces on the semi-trailing rear's revolute"
-local json = dofile("tests/json.lua")
-local r = {}
-for l in io.lines(os.getenv("T") .. "/forces") do r[#r + 1] = json.decode(l) end
+local r = dofile("tests/rows.lua").lines(os.getenv("T") .. "/forces")
 local f, c = r[1], r[2].hardpoints.RL
 local function cross(a, b) return { a[2] * b[3] - a[3] * b[2], a[3] * b[1] - a[1] * b[3], a[1] * b[2] - a[2] * b[1] } end
 local F, M = { 0, 0, 0 }, { 0, 0, 0 }
@@ -205,9 +201,7 @@ expect_exit 0 $KS -v $S --json -e 'analyze' -e "import chrono $D/SemiTrailingArm
   -e "import chrono $D/ThreeLinkIRS.json axle=rear" -e 'analyze' -e "load $T/three.lua" -e 'analyze'
 out > "$T/imp"
 T=$T ks_lua <<'LUA' || fail "the Chrono templates"
-local json = dofile("tests/json.lua")
-local r = {}
-for l in io.lines(os.getenv("T") .. "/imp") do r[#r + 1] = json.decode(l) end
+local r = dofile("tests/rows.lua").lines(os.getenv("T") .. "/imp")
 assert(#r == 7, "7 records, got " .. #r)
 local an, is, ans, it, ant, _, an3 = table.unpack(r)
 local function near(a, b, t, what)
