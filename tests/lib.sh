@@ -9,6 +9,10 @@ fails=0
 KSABS=$(cd "$(dirname "$KS")" && pwd)/$(basename "$KS")
 VABS=$(cd "$(dirname "$V")" && pwd)/$(basename "$V")
 export KS KSABS
+# a vehicle or design file's limits are its instructions and its memory: no
+# wall clock, which a slow or loaded machine (or the sanitizers) could meet
+# first (the one test of the clock sets it back: defect03_wall_clock.sh)
+export KINESTAT_TEST_LOAD_MS=0
 # need TOOL...: the one skip policy: without TOOL on PATH the test is skipped
 # (exit 77, which tests/run counts as skipped, never as passed)
 need() { for t; do command -v "$t" >/dev/null 2>&1 || { echo "skipped: $t is not installed"; exit 77; }; done; }

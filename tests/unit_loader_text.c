@@ -4,6 +4,7 @@
  * (a '#' first line and a byte order mark count as luaL_loadfile counts
  * them), and every refusal names the file (a compiled chunk, a parse that
  * needs more than the memory limit). */
+#include "lua_sandbox.h"
 #include "check.h"
 #include "fixtures.h"
 #include "lua_vehicle.h"
@@ -65,6 +66,7 @@ int main(void)
 	char *paper = slurp(PAPER, &len);
 	char a[MSG], b[MSG];
 	CHECK(paper != NULL);
+	sandbox_set_time_limit(0); /* the memory limit decides, however slow the machine */
 	TEST("the paper's vehicle from its text is the vehicle of the file") {
 		struct vehicle byfile, bytext;
 		struct ks_err err;

@@ -7,6 +7,7 @@
 #include "sbuf.h"
 #include "session.h"
 
+#include <stdio.h>
 #include <lauxlib.h>
 #include <lua.h>
 #include <lualib.h>
@@ -17,6 +18,13 @@
 
 #define INSN_LIMIT 20000000L    /* VM instructions a vehicle file may run */
 #define TIME_LIMIT_MS 3000      /* and milliseconds (wall clock) it may take */
+
+static long time_limit_ms = TIME_LIMIT_MS; /* sandbox_set_time_limit */
+
+void sandbox_set_time_limit(long ms)
+{
+	time_limit_ms = ms;
+}
 #define INSN_STEP 100           /* the hook runs every INSN_STEP instructions */
 #define SCRIPT_MAX (256u << 20) /* bytes of a study's text (vfile_loadfile) */
 
@@ -80,10 +88,12 @@ static void charge(lua_State *L, long n)
 	if (b->insns - b->clock_at >= INSN_STEP) {
 		b->clock_at = b->insns;
 		session_test_poll(++b->polls);
-		if (ks_now_ms() > b->deadline) {
+		if (time_limit_ms > 0 && ks_now_ms() > b->deadline) {
+			char secs[32]; /* lua_pushfstring has no %g */
+			snprintf(secs, sizeof secs, "%g", (double)time_limit_ms / 1000);
 			b->tripped = 1;
-			luaL_error(L, "the %s runs too long (more than %d s): a %s is data, not a program", file_kind(L),
-				TIME_LIMIT_MS / 1000, file_kind(L));
+			luaL_error(L, "the %s runs too long (more than %s s): a %s is data, not a program", file_kind(L),
+				secs, file_kind(L));
 		}
 	}
 }
@@ -565,7 +575,7 @@ enum ks_status sandbox_run(lua_State *L, struct sandbox_budget *b, const char *p
 	lua_setupvalue(L, -2, 1);
 	lua_pushcfunction(L, file_msgh);
 	lua_insert(L, -2);
-	b->deadline = ks_now_ms() + TIME_LIMIT_MS;
+	b->deadline = ks_now_ms() + (double)time_limit_ms;
 	load_stop = 0;
 	loading = 1;
 	lua_sethook(L, count_hook, LUA_MASKCOUNT, INSN_STEP);

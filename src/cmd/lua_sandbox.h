@@ -39,6 +39,12 @@ struct lua_State *sandbox_new(struct sandbox_budget *b, int utf8);
  * names the file).  Ctrl-C (vfile_interrupt) stops it until sandbox_close. */
 enum ks_status sandbox_run(struct lua_State *L, struct sandbox_budget *b, const char *path, const char *text,
 		size_t len, int vocab, const char *what, struct ks_err *err);
+/* The wall-clock limit of every later sandbox_run, in ms (3000 unless set;
+ * 0: none, the instruction and memory limits alone).  The tests' hook
+ * KINESTAT_TEST_LOAD_MS sets it, so that a test of the memory or the
+ * instruction limit cannot meet the clock first on a slow or loaded machine,
+ * and a test of the clock can make it short. */
+void sandbox_set_time_limit(long ms);
 /* the end of a state of sandbox_new */
 void sandbox_close(struct lua_State *L);
 /* The text of the file a user named, at most max bytes, or NULL with err

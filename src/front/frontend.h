@@ -39,7 +39,9 @@ long fe_test_env(const char *name);
  * KINESTAT_TEST_PROGRESS_MS=N shows it after N ms and then every N ms (0:
  * at every poll); KINESTAT_TEST_STOP_AT=K stops the process (SIGSTOP) at
  * the K-th report of a run, once it is shown, for the test to look at the
- * screen and resume it (SIGCONT); once in the process. */
+ * screen and resume it (SIGCONT); once in the process.  (main reads one
+ * more: KINESTAT_TEST_LOAD_MS=N, the vehicle and design files' wall-clock
+ * limit in ms, 0 for none: sandbox_set_time_limit.) */
 void fe_progress_paced(double fraction, const char *what, void (*show)(double fraction, const char *what));
 /* A session's progress hook: fe_progress_paced on one line of stderr,
  * "what NN%" redrawn in place, cleared at the end (a terminal's stderr:

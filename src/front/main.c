@@ -1,6 +1,7 @@
 /* main.c - options, batch mode (-e, -s) and the start of the workbench. */
 #include "datadir.h"
 #include "frontend.h"
+#include "lua_sandbox.h"
 #include "lua_vehicle.h"
 #include "render.h"
 #include "sbuf.h"
@@ -174,6 +175,11 @@ int main(int argc, char **argv)
 	fe_start_ms = ks_now_ms();
 	keep_std_fds();
 	session_init(&s);
+	{ /* the tests' hook (frontend.h): the files' wall-clock limit */
+		long ms = fe_test_env("KINESTAT_TEST_LOAD_MS");
+		if (ms >= 0)
+			sandbox_set_time_limit(ms);
+	}
 	cmds = calloc((size_t)argc + 1, sizeof *cmds);
 	if (!cmds) {
 		fprintf(stderr, "kinestat: out of memory\n");

@@ -8,6 +8,9 @@
 cd "$(dirname "$0")/../.." || exit 1
 . tests/lib.sh
 scratch defect03
+# the product's own limit (tests/lib.sh turns it off for the other tests):
+# each file below would run for ever, so it trips on any machine
+export KINESTAT_TEST_LOAD_MS=3000
 # two equal strings of 16 MiB that are not the same object
 BIG='local s = "x"; for i = 1, 24 do s = s .. s end; local b = ("y" .. s):sub(2)'
 { echo "$BIG; while true do local _ = (s == b) end"; cat "$V"; } > "$T/eq.lua"
