@@ -28,14 +28,20 @@ return vehicle {
   -- rear: semi-trailing arms.  Each arm is the wheel carrier itself: it
   -- turns about the body axis through its two rubber-bushed pivots on the
   -- subframe, NA outboard and ahead, NB inboard and behind it: the axis is
-  -- swept 20 deg from the Y axis in the plan view (NB 109 mm behind NA over
-  -- 300 mm of Y) and rises 2.5 deg inboard in the rear view (13 mm).  The
-  -- coil spring sits on the arm between the pivots and the hub.
+  -- swept 20 deg from the Y axis in the plan view (NB 109.2 mm behind NA
+  -- over 300 mm of Y) and rises 8 mm from NA to NB (1.5 deg in the rear
+  -- view, 4.2 deg in the side view), so the wheel toes in as it rises.
+  -- The axis meets the wheel's plane 640 mm ahead of the wheel centre and
+  -- 30 mm above it (the side-view instant centre, which sets the anti-squat
+  -- and the anti-lift), and the transverse plane through the axle 1757 mm
+  -- inboard (the front-view instant centre, which sets the camber gain and
+  -- the roll centre).  The coil spring sits on the arm between the pivots
+  -- and the hub.
   rear = semi_trailing_arm {
-    contact = {-1285, 705, 0}, spring = 60,
+    contact = {-1285, 705, 0}, spring = 50,
     wheel_center = {-1285, 705, 290}, spindle = {-1285, 605, 290},
-    NA = {-1000, 500, 240},                     -- pivot_outer: the arm's outboard front bushing (body)
-    NB = {-1109.2, 200, 253.1},                 -- pivot_inner: its inboard rear bushing (body)
+    NA = {-720, 500, 325},                      -- pivot_outer: the arm's outboard front bushing (body)
+    NB = {-829.2, 200, 333},                    -- pivot_inner: its inboard rear bushing (body)
     N1 = {-1190, 560, 180},                     -- strut_lower: the spring's seat on the arm (carrier)
     N3 = {-1205, 545, 470},                     -- strut_upper: its seat in the body (body)
     strut_box = {

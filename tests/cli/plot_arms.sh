@@ -51,7 +51,7 @@ same(segments(csv("three.csv"), "arms", three_hp), { ["RL NA-wheel_center"] = 1,
 same(segments(csv("three.csv"), "links", three_hp), { ["RL N4-N5"] = 1, ["RL N6-N7"] = 1, ["RR N4-N5"] = 1,
   ["RR N6-N7"] = 1 }, "three-link links")
 same(segments(csv("front.csv"), "arms", semi_hp), {}, "the double wishbones")
-assert(semi_hp.RL.NA[1] == -1000 and semi_hp.RL.NB[2] == 200 and semi_hp.RR.NA[2] == -500, "the saloon's pivots")
+assert(semi_hp.RL.NA[1] == -720 and semi_hp.RL.NB[2] == 200 and semi_hp.RR.NA[2] == -500, "the saloon's pivots")
 LUA
 
 need gnuplot

@@ -90,7 +90,21 @@ for i, dz in ipairs({ -30, 0, 30 }) do
   assert(row.caster_deg == json.null and row.scrub_mm == json.null, "travel's kingpin figures are null")
 end
 -- the travel rows are not trivial: a semi-trailing arm gains negative camber and toe-in in bump
-assert(tr.rows[3].camber_deg < -1 and tr.rows[3].toe_deg > 0.1, "camber and toe at +30 mm")
+assert(tr.rows[3].camber_deg < -0.9 and tr.rows[3].toe_deg > 0.09, "camber and toe at +30 mm")
+-- the side view: P's and W's dx/dz as the arm turns, and the anti-lift (braking at P, the rear's 0.4
+-- of it) and anti-squat (traction at W, rear drive) they give, L 2570 mm and h 520 mm; both resist
+-- the pitch, as a production semi-trailing arm's do
+local function slope(p)
+  local a, b = turn(p, -h), turn(p, h)
+  return (b[1] - a[1]) / (b[3] - a[3])
+end
+local sP, sW = slope(c.contact), slope(c.wheel_center)
+near(g.side_view_slope_P, sP, 1e-6, "side-view slope at P")
+near(g.side_view_slope_W, sW, 1e-6, "side-view slope at W")
+near(geo.axles.rear.anti_braking_pct, 100 * -sP * 2570 / 520 * 0.4, 1e-4, "anti-lift")
+near(geo.axles.rear.anti_traction_pct, 100 * -sW * 2570 / 520, 1e-4, "anti-squat")
+near(geo.axles.rear.anti_braking_pct, 98.7606, 1e-4, "anti-lift's figure")
+near(geo.axles.rear.anti_traction_pct, 22.8202, 1e-4, "anti-squat's figure")
 -- corner 3: converged, both solvers agree
 assert(c3.converged == true, "corner 3 converged")
 near(c3.difference.roll_deg, 0, 1e-6, "the solvers' roll")
@@ -126,7 +140,7 @@ local function K(N1, N3)
   local h = 1e-6
   local Pm, Pp = turn(c.contact, c.NA, u, -h), turn(c.contact, c.NA, u, h)
   local mr = (len(turn(N1, c.NA, u, h), N3) - len(turn(N1, c.NA, u, -h), N3)) / (Pp[3] - Pm[3])
-  return 60 * mr * mr
+  return 50 * mr * mr
 end
 local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.9g, want %.9g", what, a, b)) end
 near(o.K_before, K(o.N1_before, o.N3_before), 1e-5, "K before")
@@ -211,7 +225,7 @@ local s, t = is.axles.rear, it.axles.rear
 assert(s.template == "SemiTrailingArm" and s.type == "semi_trailing_arm" and s.spring_on == "carrier", "semi: type")
 assert(s.read:find('NA "Trailing Arm"."Location Chassis Outer", NB "Trailing Arm"."Location Chassis Inner"', 1, true)
   and s.read:find('N1 "Spring"."Location Arm"', 1, true), "semi read: " .. s.read)
-near(s.rate, 60, 1e-12, "semi rate")
+near(s.rate, 50, 1e-12, "semi rate")
 assert(s.approximations == "none", "semi approximations")
 for _, w in ipairs({ "masses (Spindle, Trailing Arm)", "dampers (Shock)", "Trailing Arm.Location Spindle" }) do
   assert(s.not_taken:find(w, 1, true), "semi not taken: " .. w .. " in " .. s.not_taken)

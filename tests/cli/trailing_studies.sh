@@ -6,11 +6,11 @@
 . tests/lib.sh
 scratch trailing_studies
 S=vehicles/semi_trailing.lua
-expect_exit 0 $KS -v $S --json -e 'doe rear.NA.z 230 250 10 rear.NB.x -1120 -1100 20 quantities=K_RL,ratio_RL,camber_gain_RL'
+expect_exit 0 $KS -v $S --json -e 'doe rear.NA.z 315 335 10 rear.NB.x -840 -820 20 quantities=K_RL,ratio_RL,camber_gain_RL'
 out > $T/doe.jsonl
 set -- -v $S --json
-for z in 230 240 250; do for x in -1120 -1100; do
-  set -- "$@" -e "set rear.NA -1000 500 $z" -e "set rear.NB $x 200 253.1" -e 'show corners' -e 'geometry RL'
+for z in 315 325 335; do for x in -840 -820; do
+  set -- "$@" -e "set rear.NA -720 500 $z" -e "set rear.NB $x 200 333" -e 'show corners' -e 'geometry RL'
 done; done
 expect_exit 0 $KS "$@"
 out > $T/set.jsonl
@@ -22,7 +22,7 @@ assert(doe.variants == 6 and #doe.rows == 6 and doe.failed == 0, "6 variants sol
 local moved = 0
 for i, row in ipairs(doe.rows) do
   local c, g = set[4 * i - 1].corners.RL, set[4 * i].corners.RL
-  assert(row.rear_NA_z_mm == 230 + 10 * ((i - 1) // 2) and row.rear_NB_x_mm == (i % 2 == 1 and -1120 or -1100),
+  assert(row.rear_NA_z_mm == 315 + 10 * ((i - 1) // 2) and row.rear_NB_x_mm == (i % 2 == 1 and -840 or -820),
     "the factors' values, the last fastest")
   assert(math.abs(row.K_RL_N_per_mm - c.K) < 1e-9, string.format("variant %d: K_RL %.9g, set + show corners %.9g",
     i, row.K_RL_N_per_mm, c.K))
@@ -31,8 +31,8 @@ for i, row in ipairs(doe.rows) do
   if i > 1 and math.abs(row.K_RL_N_per_mm - doe.rows[1].K_RL_N_per_mm) > 0.1 then moved = moved + 1 end
 end
 assert(moved >= 4, "the pivots move K_RL")
-assert(math.abs(doe.rows[1].K_RL_N_per_mm - 20.3978) < 1e-4 and math.abs(doe.rows[6].K_RL_N_per_mm - 21.5419) < 1e-4,
-  "K_RL 20.3978 at NA.z 230, NB.x -1120; 21.5419 at 250, -1100")
+assert(math.abs(doe.rows[1].K_RL_N_per_mm - 29.2928) < 1e-4 and math.abs(doe.rows[6].K_RL_N_per_mm - 30.4455) < 1e-4,
+  "K_RL 29.2928 at NA.z 315, NB.x -840; 30.4455 at 335, -820")
 LUA
 
 ks_lua "$S" <<'LUA' || fail "sens K_RL on the semi-trailing rear against set + show corners"
