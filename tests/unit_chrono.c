@@ -142,7 +142,7 @@ static void test_templates(void)
 		CHECK(strstr(nt, "dampers (Shock)") != NULL);
 		CHECK(strstr(nt, "spring preload, free length or stops (Spring") != NULL);
 		CHECK(strstr(nt, "sizes for drawing (Spindle, Upright, Control Arm, Strut)") != NULL);
-		CHECK(strstr(nt, "other") == NULL && info.a[0].approx[0] == 0);
+		CHECK(strstr(nt, "other") == NULL);
 	}
 	TEST("Chrono import DoubleWishbone: \"Location Arm\" means spring_on = lower_arm: spring on the arm's ratio 0.6775, K 13.771") {
 		CHECK(chrono_import(DATA "DoubleWishbone.json", &mac, &front300, &v, &info, &err) == KS_OK);
@@ -187,8 +187,7 @@ static void test_templates(void)
 		CHECK_NEAR(k.c[KS_RL].K, 4.5131, 5e-5);
 		CHECK_NEAR(k.c[KS_RR].K, 4.5131, 5e-5);
 	}
-	TEST("Chrono import MultiLink: the trailing link's universal-joint axes are read, nothing is approximate; the lateral's are listed") {
-		CHECK(info.a[0].approx[0] == 0);
+	TEST("Chrono import MultiLink: the trailing link's universal-joint axes are read; the lateral's are listed") {
 		CHECK(strstr(info.a[0].read, "the spring's link N12-N13 on its universal joint \"Trailing Link\".\"Universal Joint Axis "
 				"Chassis\" and \"Universal Joint Axis Link\"") != NULL);
 		CHECK(strstr(info.a[0].not_taken, "universal-joint axes (Lateral: the same constraint line as an SS link)") != NULL);

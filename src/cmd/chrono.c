@@ -21,7 +21,6 @@ struct tpl_point {
 struct tpl_lower {              /* where the spring's lower seat N1 may be */
 	const char *key;
 	enum spring_mount on;
-	const char *approx;     /* a note when the mapping is not exact */
 };
 struct tpl {
 	const char *name;
@@ -42,7 +41,7 @@ static const struct tpl templates[] = {
 		{ "Tierod", "Location Chassis", "N7", "the tie rod's inner joint N7" },
 		{ "Spring", "Location Chassis", "N3", "the spring's upper seat N3" },
 		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
-	  }, { { "Location Arm", SPRING_ON_LOWER_ARM, NULL }, { "Location Upright", SPRING_ON_CARRIER, NULL } } },
+	  }, { { "Location Arm", SPRING_ON_LOWER_ARM }, { "Location Upright", SPRING_ON_CARRIER } } },
 	{ "MacPhersonStrut", SUSP_MACPHERSON, {
 		{ "Control Arm", "Location Upright", "N8", "the lower ball joint N8" },
 		{ "Control Arm", "Location Chassis Back", "N91", "the lower arm's rear pivot N91" },
@@ -51,7 +50,7 @@ static const struct tpl templates[] = {
 		{ "Tierod", "Location Chassis", "N7", "the tie rod's inner joint N7" },
 		{ "Spring", "Location Chassis", "N3", "the top mount N3" },
 		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
-	  }, { { "Location Upright", SPRING_ON_CARRIER, NULL } } },
+	  }, { { "Location Upright", SPRING_ON_CARRIER } } },
 	{ "MultiLink", SUSP_MULTILINK, {
 		/* the layout's links 1 and 2 (N4-N5, N6-N7) share the carrier joint
 		 * N4 = N6: Chrono's "Upper Arm"; link 3 (N8-N9) is the layout's
@@ -68,7 +67,7 @@ static const struct tpl templates[] = {
 		{ "Trailing Link", "Location Chassis", "N13", "the trailing link's inner joint N13" },
 		{ "Spring", "Location Chassis", "N3", "the spring's upper seat N3" },
 		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
-	  }, { { "Location Link", SPRING_ON_LINK, NULL } } },
+	  }, { { "Location Link", SPRING_ON_LINK } } },
 	{ "SemiTrailingArm", SUSP_SEMI_TRAILING_ARM, {
 		/* the arm is the carrier: its revolute about the chassis axis
 		 * Outer-Inner; its "Location Spindle" is a point of the arm */
@@ -76,7 +75,7 @@ static const struct tpl templates[] = {
 		{ "Trailing Arm", "Location Chassis Inner", "NB", "the arm's inner pivot NB" },
 		{ "Spring", "Location Chassis", "N3", "the spring's upper seat N3" },
 		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
-	  }, { { "Location Arm", SPRING_ON_CARRIER, NULL } } },
+	  }, { { "Location Arm", SPRING_ON_CARRIER } } },
 	{ "ThreeLinkIRS", SUSP_THREE_LINK, {
 		/* the trailing arm is the carrier, on a ball joint at the chassis;
 		 * the links' universal joints at the chassis make the same
@@ -88,7 +87,7 @@ static const struct tpl templates[] = {
 		{ "Lower Link", "Location Chassis", "N7", "the lower link's chassis joint N7" },
 		{ "Spring", "Location Chassis", "N3", "the spring's upper seat N3" },
 		{ "Spindle", "COM", "wheel_center", "the wheel centre" },
-	  }, { { "Location Arm", SPRING_ON_CARRIER, NULL } } },
+	  }, { { "Location Arm", SPRING_ON_CARRIER } } },
 };
 #define NTEMPLATES (int)(sizeof templates / sizeof templates[0])
 
@@ -319,7 +318,6 @@ static enum ks_status read_template(struct cj_doc *d, double R, struct corner ou
 		}
 		len = strlen(info->read);
 		snprintf(info->read + len, sizeof info->read - len, ", %s %s", L->pt[L->strut[0]], kp);
-		snprintf(info->approx, sizeof info->approx, "%s", T->lower[i].approx ? T->lower[i].approx : "");
 		have = 1;
 	}
 	if (!have)

@@ -103,7 +103,6 @@ struct chrono_axle {
 	char read[1024];            /* the points read: "N8 \"Control Arm\".\"Location Upright\", ..." */
 	char rate_note[256];        /* where the rate came from */
 	char placed[512];           /* how the axle was placed */
-	char approx[256];           /* a mapping that is not exact, or "" */
 	char not_taken[CHRONO_NOTE]; /* "not taken: masses (Spindle, ...); ..." */
 	char warning[512];          /* what was repaired (a "Name" that is not UTF-8 text), or "" */
 };

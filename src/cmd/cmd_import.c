@@ -34,7 +34,7 @@ static void axle_record(struct rec *o, const struct chrono_axle *a)
 	rec_label(rec_str(o, "tyre_radius_from", a->radius_from), "tyre radius from");
 	rec_label(rec_vec(o, "offset", a->offset, 3, "mm"), "template + offset = vehicle");
 	rec_label(rec_str(o, "placed", a->placed), "placed");
-	rec_label(rec_str(o, "approximations", *a->approx ? a->approx : "none"), "approximations");
+	rec_label(rec_str(o, "approximations", "none"), "approximations");
 	rec_label(rec_str(o, "not_taken", a->not_taken), "what was not taken");
 }
 
