@@ -105,8 +105,8 @@ int main(void)
 			"set POINT [X Y Z] [dx=MM] [dy=MM] [dz=MM]"));
 		CHECK(fails_with("set front.tyre_ratio 150 1 1", "set front.tyre_ratio: unknown hardpoint 'tyre_ratio' "
 			"(a double wishbone has contact, N1, N3"));
-		CHECK(fails_with("set front.tyre_ratio 150 1 1", "; the elastic parts are tyre_rate, bushing, bushings.JOINT, "
-			"antiroll_bar.rate, antiroll_bar.pivot, antiroll_bar.arm, antiroll_bar.link)"));
+		CHECK(fails_with("set front.tyre_ratio 150 1 1", "; the other parts are tyre_rate, bushing, bushings.JOINT, "
+			"antiroll_bar.rate, heave_spring.rate, antiroll_bar.pivot, antiroll_bar.arm, antiroll_bar.link, rocker.rod1"));
 		CHECK(fails_with("sweep front.tyre_rate z 1 2 1", "sweep front.tyre_rate: unknown hardpoint 'tyre_rate'"));
 		CHECK(fails_with("set front.bushings 5000", "unknown hardpoint 'bushings'"));
 	}

@@ -52,40 +52,84 @@ static void rec_load_setup(struct rec *r, const struct cornering *c)
 	}
 }
 
-/* Each axle's heave spring in the equilibrium cfg (only when an axle has
- * one): its length change from the design (exact, from both rockers'
- * angles) and its force kh (l0 - l), compression +, with the two rockers'
- * angles it comes from. */
-static void rec_heave_springs(struct rec *r, const struct vehicle *v, const struct vehicle_config *cfg)
+/* Each axle's heave spring in a configuration cfg: its length change from
+ * the design (exact, from both rockers' angles) and its force kh (l0 - l),
+ * compression +, with the two rockers' angles it comes from. */
+struct heave_fig {
+	double kh;           /* N/mm; 0: the axle has none */
+	int ok;              /* 0: a rocker cannot close there (why) */
+	double dlen, force;  /* mm, N */
+	int has_angle[2];
+	double angle[2];     /* rad, left, right */
+	struct ks_err why;
+};
+
+static void heave_figures(const struct vehicle *v, const struct vehicle_config *cfg, struct heave_fig h[KS_NAXLES])
 {
-	struct rec *hs = NULL;
 	for (int a = 0; a < KS_NAXLES; a++) {
-		double kh = veh_heave_rate(v, a), len;
 		const struct susp_heave *hv = &v->corner[ks_corner_at(a, 0)].heave;
-		struct ks_err why;
-		struct rec *o;
-		if (kh <= 0)
+		double len;
+		memset(&h[a], 0, sizeof h[a]);
+		if ((h[a].kh = veh_heave_rate(v, a)) <= 0 || veh_heave_length(v, a, cfg, NULL, &len, NULL, &h[a].why))
 			continue;
-		if (!hs)
-			hs = rec_label(rec_obj(r, "heave_springs"), "heave springs");
-		o = rec_label(rec_obj(hs, ks_axle_names[a]), ks_axle_names[a]);
-		rec_label(rec_num(o, "rate_N_per_mm", kh, "N/mm"), "rate");
-		if (veh_heave_length(v, a, cfg, NULL, &len, NULL, &why)) {
-			rec_label(rec_str(o, "error", why.msg), "error");
-			continue;
-		}
-		len -= v3_dist(hv->left, hv->right);
-		rec_label(rec_num(o, "length_change_mm", len, "mm"), "length change");
-		rec_label(rec_num(o, "force_N", -kh * len, "N"), "force (compression > 0)");
+		h[a].ok = 1;
+		h[a].dlen = len - v3_dist(hv->left, hv->right);
+		h[a].force = -h[a].kh * h[a].dlen;
 		for (int s = 0; s < 2; s++) {
 			int i = ks_corner_at(a, s);
 			struct corner_state st;
 			struct rocker_pos rp;
 			susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
-			if (!susp_rocker(&v->corner[i], &st, NULL, &rp, NULL, NULL))
-				rec_label(rec_num(o, s ? "rocker_angle_right_deg" : "rocker_angle_left_deg", rp.angle * DEG,
-					"deg"), s ? "right rocker's angle" : "left rocker's angle");
+			if ((h[a].has_angle[s] = !susp_rocker(&v->corner[i], &st, NULL, &rp, NULL, NULL)))
+				h[a].angle[s] = rp.angle;
 		}
+	}
+}
+
+static const char *const heave_angle_key[2] = { "rocker_angle_left_deg", "rocker_angle_right_deg" };
+static const char *const heave_angle_label[2] = { "left rocker's angle", "right rocker's angle" };
+
+/* the heave springs' section (only when an axle has one) */
+static void rec_heave_springs(struct rec *r, const struct heave_fig h[KS_NAXLES])
+{
+	struct rec *hs = NULL;
+	for (int a = 0; a < KS_NAXLES; a++) {
+		struct rec *o;
+		if (h[a].kh <= 0)
+			continue;
+		if (!hs)
+			hs = rec_label(rec_obj(r, "heave_springs"), "heave springs");
+		o = rec_label(rec_obj(hs, ks_axle_names[a]), ks_axle_names[a]);
+		rec_label(rec_num(o, "rate_N_per_mm", h[a].kh, "N/mm"), "rate");
+		if (!h[a].ok) {
+			rec_label(rec_str(o, "error", h[a].why.msg), "error");
+			continue;
+		}
+		rec_label(rec_num(o, "length_change_mm", h[a].dlen, "mm"), "length change");
+		rec_label(rec_num(o, "force_N", h[a].force, "N"), "force (compression > 0)");
+		for (int s = 0; s < 2; s++)
+			if (h[a].has_angle[s])
+				rec_label(rec_num(o, heave_angle_key[s], h[a].angle[s] * DEG, "deg"), heave_angle_label[s]);
+	}
+}
+
+/* paper - check of the heave springs' figures (where both have them) */
+static void rec_heave_difference(struct rec *d, const struct heave_fig c[KS_NAXLES], const struct heave_fig x[KS_NAXLES])
+{
+	struct rec *hs = NULL;
+	for (int a = 0; a < KS_NAXLES; a++) {
+		struct rec *o;
+		if (c[a].kh <= 0 || !c[a].ok || !x[a].ok)
+			continue;
+		if (!hs)
+			hs = rec_label(rec_obj(d, "heave_springs"), "heave springs");
+		o = rec_label(rec_obj(hs, ks_axle_names[a]), ks_axle_names[a]);
+		rec_label(rec_num(o, "length_change_mm", c[a].dlen - x[a].dlen, "mm"), "length change");
+		rec_label(rec_num(o, "force_N", c[a].force - x[a].force, "N"), "force (compression > 0)");
+		for (int s = 0; s < 2; s++)
+			if (c[a].has_angle[s] && x[a].has_angle[s])
+				rec_label(rec_num(o, heave_angle_key[s], (c[a].angle[s] - x[a].angle[s]) * DEG, "deg"),
+					heave_angle_label[s]);
 	}
 }
 
@@ -118,7 +162,11 @@ struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c)
 			rec_label(rec_num(o, "static_N", c->F0[i], "N"), "static force F0");
 		rec_label(rec_bool(o, "on", !v->corner[i].spring_off), "spring on");
 	}
-	rec_heave_springs(r, v, &c->cfg);
+	{
+		struct heave_fig hf[KS_NAXLES];
+		heave_figures(v, &c->cfg, hf);
+		rec_heave_springs(r, hf);
+	}
 	{ /* beyond the paper: the anti-roll bars, tyre rates and wheel loads
 	   * (roll_report.h), so the result shows the roll stiffness a real car has */
 		struct roll_report rr;
@@ -204,8 +252,13 @@ static enum ks_status solve(struct session *s, const struct cmd_args *a, const s
 	if (check) {
 		struct rec *ck = rec_label(rec_obj(*out, "check"), "exact check (Newton on the virtual work)");
 		struct rec *d;
+		struct heave_fig hc[KS_NAXLES], hx[KS_NAXLES];
 		state_fields(ck, &x->final, 0);
 		rec_label(rec_int(ck, "iterations", x->iterations), "Newton steps");
+		/* the heave springs at the check's own equilibrium */
+		heave_figures(v, &c->cfg, hc);
+		heave_figures(v, &x->cfg, hx);
+		rec_heave_springs(ck, hx);
 		{
 			struct roll_report rr;
 			struct ks_err why;
@@ -220,6 +273,7 @@ static enum ks_status solve(struct session *s, const struct cmd_args *a, const s
 			v3_sub(c->final.cg, x->final.cg, dc);
 			rec_label(rec_vec(d, "cg", dc, 3, "mm"), "CG");
 		}
+		rec_heave_difference(d, hc, hx);
 		free(x);
 	}
 	free(s->cornering);

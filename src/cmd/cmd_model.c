@@ -98,6 +98,34 @@ enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec 
 	return KS_OK;
 }
 
+/* a corner's parts beyond its hardpoints, by the names set takes
+ * (names.h: "rocker.rod1", "heave_spring.left", "ujoint.chassis"): the
+ * rocker, the axle's heave spring (as the file gives it), the link that
+ * carries the spring and its universal joint's axes */
+static void hardpoint_parts(struct rec *o, const struct corner *c)
+{
+	if (c->rocker.on) {
+		rec_str(o, "rocker.rod_on", rocker_members[c->rocker.rod_on]);
+		for (int k = 0; k < 2; k++) {
+			rec_vec(o, ks_part_names[KS_PART_ROCKER_ROD1 + k], c->rocker.rod[k], 3, "mm");
+			rec_vec(o, ks_part_names[KS_PART_ROCKER_AXIS1 + k], c->rocker.axis[k], 3, "mm");
+			rec_vec(o, ks_part_names[KS_PART_ROCKER_SPRING1 + k], c->rocker.spring[k], 3, "mm");
+		}
+	}
+	if (c->heave.on) {
+		rec_num(o, ks_part_names[KS_PART_HEAVE_RATE], c->heave.rate, "N/mm");
+		rec_vec(o, ks_part_names[KS_PART_HEAVE_LEFT], c->heave.left, 3, "mm");
+		rec_vec(o, ks_part_names[KS_PART_HEAVE_RIGHT], c->heave.right, 3, "mm");
+	}
+	if (c->spring_on == SPRING_ON_LINK) {
+		const struct susp_layout *L = susp_layout(c->kind);
+		if ((unsigned)c->ulink.chain < (unsigned)L->nchains)
+			rec_str(o, "spring_link", L->pt[L->chain[c->ulink.chain].a]);
+		rec_vec(o, ks_part_names[KS_PART_UJOINT_CHASSIS], c->ulink.chassis, 3, NULL);
+		rec_vec(o, ks_part_names[KS_PART_UJOINT_LINK], c->ulink.link, 3, NULL);
+	}
+}
+
 static void hardpoints(struct rec *parent, const struct vehicle *v, int i)
 {
 	const struct corner *c = &v->corner[i];
@@ -110,6 +138,7 @@ static void hardpoints(struct rec *parent, const struct vehicle *v, int i)
 	rec_num(o, "tyre_radius", susp_tyre_radius(c), "mm");
 	for (int k = 0; k < L->npts; k++)
 		rec_vec(o, L->pt[k], c->pt[k], 3, "mm");
+	hardpoint_parts(o, c);
 }
 
 /* each corner's points' descriptive aliases by their names (the dashboard's
@@ -249,7 +278,7 @@ static enum ks_status set_part(struct session *s, const struct cmd_args *a, cons
 	if (!args_has(a, A_X))
 		return ks_fail(err, KS_EINPUT, "%s %s: X Y Z (where to) is missing", a->cmd->name, p->word);
 	st = rate ? model_set_rate(&s->model.veh, p->index, p->point, xyz[0], &next, err) :
-		model_set_bar_point(&s->model.veh, p->index, p->point, xyz, &next, err);
+		model_set_part_point(&s->model.veh, p->index, p->point, xyz, &next, err);
 	if (st) { /* (the model's message names the part, and the corner where it matters) */
 		ks_err_prefix(err, "%s %s", a->cmd->name, ks_target_names[p->index]);
 		return st;

@@ -588,14 +588,17 @@ static enum ks_status value(const struct command *c, const struct gform *f, stru
 					join(&b, L->pt, L->npts, ", ");
 					names = sb_take(&b);
 					dym = did_you_mean(dbuf, sizeof dbuf, dot + 1, known, nk);
-					if (sp->flags & G_PARTS)
-						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s'%s (a %s has %s; the elastic "
-							"parts are %s, %s, %s.JOINT, %s, %s, %s, %s)", lab, w, dot + 1, dym, L->title, names,
-							ks_part_names[KS_PART_TYRE_RATE], ks_part_names[KS_PART_BUSHING],
-							ks_part_names[KS_PART_BUSHINGS], ks_part_names[KS_PART_BAR_RATE],
-							ks_part_names[KS_PART_BAR_PIVOT], ks_part_names[KS_PART_BAR_ARM],
-							ks_part_names[KS_PART_BAR_LINK]);
-					else
+					if (sp->flags & G_PARTS) {
+						struct sbuf pb = { 0 };
+						char *parts;
+						for (int q = 0; q < KS_NPARTS; q++)
+							sb_printf(&pb, "%s%s%s", q ? ", " : "", ks_part_names[q],
+								q == KS_PART_BUSHINGS ? ".JOINT" : "");
+						parts = sb_take(&pb);
+						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s'%s (a %s has %s; the other "
+							"parts are %s)", lab, w, dot + 1, dym, L->title, names, parts ? parts : "");
+						free(parts);
+					} else
 						ks_fail(err, KS_EINPUT, "%s %s: unknown hardpoint '%s'%s (a %s has %s)", lab, w,
 							dot + 1, dym, L->title, names);
 					free(names);
@@ -1037,15 +1040,20 @@ static void list_add(struct list *l, const char *a, const char *b)
 	l->v[l->n] = NULL;
 }
 
-/* the elastic parts of a corner, after "front." (G_PARTS): the rates, a
- * bushing for each link by its body joint, the bar's rate and points where
- * the corner has a bar end */
+/* the parts of a corner, after "front." (G_PARTS): the rates, a bushing
+ * for each link by its body joint, and the bar's, the rocker's, the heave
+ * spring's and the universal joint's where the corner has them */
 static void part_candidates(struct list *l, const struct corner *c, const char *pre)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	for (int p = 0; p < KS_NPARTS; p++) {
-		if (p >= KS_PART_BAR_RATE && !c->bar.on)
-			break;
+		int bar = p == KS_PART_BAR_RATE || (p >= KS_PART_BAR_PIVOT && p <= KS_PART_BAR_LINK);
+		int rocker = p >= KS_PART_ROCKER_ROD1 && p <= KS_PART_ROCKER_SPRING2;
+		int heave = p == KS_PART_HEAVE_RATE || p == KS_PART_HEAVE_LEFT || p == KS_PART_HEAVE_RIGHT;
+		int ujoint = p == KS_PART_UJOINT_CHASSIS || p == KS_PART_UJOINT_LINK;
+		if ((bar && !c->bar.on) || (rocker && !c->rocker.on) || (heave && !c->heave.on) ||
+		    (ujoint && c->spring_on != SPRING_ON_LINK))
+			continue;
 		if (p != KS_PART_BUSHINGS) {
 			list_add(l, pre, ks_part_names[p]);
 			continue;

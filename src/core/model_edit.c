@@ -74,14 +74,14 @@ enum ks_status model_set_rate(const struct vehicle *v, int target, const char *n
 	if (!n)
 		return ks_fail(err, KS_EINPUT, "no such axle or corner");
 	if (part < 0 || ks_part_values(part) != 1)
-		return ks_fail(err, KS_EINPUT, "unknown rate '%s' (%s, %s, %s.JOINT, %s)", name,
+		return ks_fail(err, KS_EINPUT, "unknown rate '%s' (%s, %s, %s.JOINT, %s, %s)", name,
 			ks_part_names[KS_PART_TYRE_RATE], ks_part_names[KS_PART_BUSHING], ks_part_names[KS_PART_BUSHINGS],
-			ks_part_names[KS_PART_BAR_RATE]);
+			ks_part_names[KS_PART_BAR_RATE], ks_part_names[KS_PART_HEAVE_RATE]);
 	/* (checked here too, as the file's are when read: 0 would mean "none") */
 	if ((st = susp_rate_check(name, value, ks_part_unit(part), part == KS_PART_BAR_RATE ? ARB_MAX_RATE : SUSP_MAX_RATE,
 			err)))
 		return st;
-	if (part == KS_PART_BAR_RATE && n == 1) { /* the bar is one piece */
+	if ((part == KS_PART_BAR_RATE || part == KS_PART_HEAVE_RATE) && n == 1) { /* the bar (the heave spring) is one piece */
 		cs[0] = ks_corner_at(ks_axle_of(cs[0]), 0);
 		cs[1] = cs[0] + 1;
 		n = 2;
@@ -107,6 +107,11 @@ enum ks_status model_set_rate(const struct vehicle *v, int target, const char *n
 					name, key, L->title, cmpl_bushing_key(L, 0), cmpl_bushing_key(L, 1),
 					cmpl_bushing_key(L, 2), cmpl_bushing_key(L, 3), cmpl_bushing_key(L, 4));
 			c->bushing_each = 1;
+		} else if (part == KS_PART_HEAVE_RATE) {
+			if (!c->heave.on)
+				return ks_fail(err, KS_EINPUT, "%s: the %s axle has no heave spring (it comes from the vehicle "
+					"file)", name, ks_axle_names[ks_axle_of(cs[k])]);
+			c->heave.rate = value;
 		} else {
 			if (!c->bar.on)
 				return ks_fail(err, KS_EINPUT, "%s: the %s axle has no anti-roll bar (its points come from "
@@ -118,29 +123,77 @@ enum ks_status model_set_rate(const struct vehicle *v, int target, const char *n
 	return commit_checked(&next, out, err);
 }
 
-enum ks_status model_set_bar_point(const struct vehicle *v, int target, const char *name,
+/* the point of corner c that part names, and whether c has it (NULL: not) */
+static double *part_point(struct corner *c, int part)
+{
+	switch (part) {
+	case KS_PART_BAR_PIVOT: return c->bar.on ? c->bar.pivot : NULL;
+	case KS_PART_BAR_ARM: return c->bar.on ? c->bar.arm : NULL;
+	case KS_PART_BAR_LINK: return c->bar.on ? c->bar.link : NULL;
+	case KS_PART_ROCKER_ROD1: case KS_PART_ROCKER_ROD2:
+		return c->rocker.on ? c->rocker.rod[part - KS_PART_ROCKER_ROD1] : NULL;
+	case KS_PART_ROCKER_AXIS1: case KS_PART_ROCKER_AXIS2:
+		return c->rocker.on ? c->rocker.axis[part - KS_PART_ROCKER_AXIS1] : NULL;
+	case KS_PART_ROCKER_SPRING1: case KS_PART_ROCKER_SPRING2:
+		return c->rocker.on ? c->rocker.spring[part - KS_PART_ROCKER_SPRING1] : NULL;
+	case KS_PART_HEAVE_LEFT: return c->heave.on ? c->heave.left : NULL;
+	case KS_PART_HEAVE_RIGHT: return c->heave.on ? c->heave.right : NULL;
+	case KS_PART_UJOINT_CHASSIS: return c->spring_on == SPRING_ON_LINK ? c->ulink.chassis : NULL;
+	case KS_PART_UJOINT_LINK: return c->spring_on == SPRING_ON_LINK ? c->ulink.link : NULL;
+	default: return NULL;
+	}
+}
+
+/* what a corner without the part lacks, for the message */
+static const char *part_owner(int part)
+{
+	return part <= KS_PART_BAR_LINK ? "anti-roll bar end" : part <= KS_PART_ROCKER_SPRING2 ? "rocker" :
+		part <= KS_PART_HEAVE_RIGHT ? "heave spring" : "spring on a link (spring_link, ujoint)";
+}
+
+enum ks_status model_set_part_point(const struct vehicle *v, int target, const char *name,
 		const double xyz[3], struct vehicle *out, struct ks_err *err)
 {
 	int cs[2], n = ks_target_corners(target, cs);
 	const char *key;
-	int part = ks_part_find(name, &key);
+	int part = ks_part_find(name, &key), heave;
 	struct vehicle next = *v;
 	if (!n)
 		return ks_fail(err, KS_EINPUT, "no such axle or corner");
 	if (part < 0 || ks_part_values(part) != 3)
-		return ks_fail(err, KS_EINPUT, "%s: unknown point of a bar (%s, .arm, .link)", name,
-			ks_part_names[KS_PART_BAR_PIVOT]);
+		return ks_fail(err, KS_EINPUT, "%s: unknown point of a part (%s, .arm, .link, %s, .rod2, .axis1, .axis2, "
+			".spring1, .spring2, %s, .right, %s, .link)", name, ks_part_names[KS_PART_BAR_PIVOT],
+			ks_part_names[KS_PART_ROCKER_ROD1], ks_part_names[KS_PART_HEAVE_LEFT],
+			ks_part_names[KS_PART_UJOINT_CHASSIS]);
 	for (int j = 0; j < 3; j++)
 		if (!isfinite(xyz[j]))
 			return ks_fail(err, KS_EINPUT, "%s: coordinate %c is not a finite number", name, "xyz"[j]);
+	/* the heave spring is the axle's: both corners hold it as given, not mirrored */
+	heave = part == KS_PART_HEAVE_LEFT || part == KS_PART_HEAVE_RIGHT;
+	if (heave && n == 1) {
+		cs[0] = ks_corner_at(ks_axle_of(cs[0]), 0);
+		cs[1] = cs[0] + 1;
+		n = 2;
+	}
 	for (int k = 0; k < n; k++) {
 		struct corner *c = &next.corner[cs[k]];
-		double *p = part == KS_PART_BAR_PIVOT ? c->bar.pivot : part == KS_PART_BAR_ARM ? c->bar.arm : c->bar.link;
-		if (!c->bar.on)
-			return ks_fail(err, KS_EINPUT, "%s: %s has no anti-roll bar end", name, ks_corner_label(cs[k]));
+		double *p = part_point(c, part);
+		if (!p)
+			return ks_fail(err, KS_EINPUT, "%s: %s has no %s", name, ks_corner_label(cs[k]), part_owner(part));
 		memcpy(p, xyz, sizeof(vec3));
-		if (n == 2 && ks_is_right(cs[k]))
+		if (!heave && n == 2 && ks_is_right(cs[k]))
 			p[1] = -xyz[1];
 	}
 	return commit_checked(&next, out, err);
+}
+
+enum ks_status model_set_bar_point(const struct vehicle *v, int target, const char *name,
+		const double xyz[3], struct vehicle *out, struct ks_err *err)
+{
+	const char *key;
+	int part = ks_part_find(name, &key);
+	if (part < KS_PART_BAR_PIVOT || part > KS_PART_BAR_LINK)
+		return ks_fail(err, KS_EINPUT, "%s: unknown point of a bar (%s, .arm, .link)", name,
+			ks_part_names[KS_PART_BAR_PIVOT]);
+	return model_set_part_point(v, target, name, xyz, out, err);
 }

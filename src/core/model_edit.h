@@ -25,5 +25,15 @@ enum ks_status model_set_rate(const struct vehicle *v, int target, const char *n
 		struct vehicle *out, struct ks_err *err);
 enum ks_status model_set_bar_point(const struct vehicle *v, int target, const char *name,
 		const double xyz[3], struct vehicle *out, struct ks_err *err);
+/* Any point of a part (names.h): a bar end's, the rocker's ("rocker.rod1",
+ * ".rod2", ".axis1", ".axis2", ".spring1", ".spring2": the pairs of the
+ * vehicle file's rocker table), the heave spring's ("heave_spring.left",
+ * ".right", as the file gives them: the axle's, on a corner target both
+ * corners, never mirrored) and the universal joint's axes of a spring on a
+ * link ("ujoint.chassis", ".link").  "heave_spring.rate" goes to
+ * model_set_rate (the axle's, as the bar's rate).  A corner without the
+ * part is refused naming it; validated as model_set_point. */
+enum ks_status model_set_part_point(const struct vehicle *v, int target, const char *name,
+		const double xyz[3], struct vehicle *out, struct ks_err *err);
 
 #endif

@@ -35,7 +35,9 @@ const char *ks_corner_label(int corner)
 }
 
 const char *const ks_part_names[KS_NPARTS] = { "tyre_rate", "bushing", "bushings", "antiroll_bar.rate",
-	"antiroll_bar.pivot", "antiroll_bar.arm", "antiroll_bar.link" };
+	"heave_spring.rate", "antiroll_bar.pivot", "antiroll_bar.arm", "antiroll_bar.link", "rocker.rod1",
+	"rocker.rod2", "rocker.axis1", "rocker.axis2", "rocker.spring1", "rocker.spring2", "heave_spring.left",
+	"heave_spring.right", "ujoint.chassis", "ujoint.link" };
 
 int ks_part_find(const char *name, const char **key)
 {
@@ -53,7 +55,8 @@ int ks_part_find(const char *name, const char **key)
 
 const char *ks_part_unit(int part)
 {
-	return part == KS_PART_BAR_RATE ? "N m/deg" : ks_part_values(part) == 3 ? "mm" : "N/mm";
+	return part == KS_PART_BAR_RATE ? "N m/deg" : part >= KS_PART_UJOINT_CHASSIS ? "" :
+		ks_part_values(part) == 3 ? "mm" : "N/mm";
 }
 
 const char *const ks_drive_names[KS_NDRIVES] = { "rear", "front", "all" };

@@ -44,13 +44,19 @@ extern const char *const ks_drive_names[KS_NDRIVES];  /* "rear", "front", "all" 
 enum ks_brakes { KS_BRAKES_OUTBOARD, KS_BRAKES_INBOARD, KS_NBRAKES };
 extern const char *const ks_brakes_names[KS_NBRAKES]; /* "outboard", "inboard" */
 
-/* The elastic parts of a corner (man/guide/rollstiff.md) that set names after an axle or a
- * corner, as "front.tyre_rate" names a hardpoint: a rate (one number) or a
- * point of the anti-roll bar's end (three).  "bushings" takes the link's
- * body joint after a dot ("RL.bushings.N7"): ks_part_find gives it in *key. */
+/* The parts of a corner beyond its hardpoints (man/guide/rollstiff.md,
+ * man/guide/rockers.md) that set names after an axle or a corner, as
+ * "front.tyre_rate" names a hardpoint: a rate (one number) or a point (three)
+ * of the anti-roll bar's end, the rocker (its rod's, axis's and spring's two
+ * points each), the axle's heave spring, or an axis of the universal joint
+ * of the link that carries the spring.  "bushings" takes the link's body
+ * joint after a dot ("RL.bushings.N7"): ks_part_find gives it in *key. */
 enum ks_part {
-	KS_PART_TYRE_RATE, KS_PART_BUSHING, KS_PART_BUSHINGS, KS_PART_BAR_RATE,
-	KS_PART_BAR_PIVOT, KS_PART_BAR_ARM, KS_PART_BAR_LINK, KS_NPARTS
+	KS_PART_TYRE_RATE, KS_PART_BUSHING, KS_PART_BUSHINGS, KS_PART_BAR_RATE, KS_PART_HEAVE_RATE,
+	KS_PART_BAR_PIVOT, KS_PART_BAR_ARM, KS_PART_BAR_LINK,
+	KS_PART_ROCKER_ROD1, KS_PART_ROCKER_ROD2, KS_PART_ROCKER_AXIS1, KS_PART_ROCKER_AXIS2,
+	KS_PART_ROCKER_SPRING1, KS_PART_ROCKER_SPRING2, KS_PART_HEAVE_LEFT, KS_PART_HEAVE_RIGHT,
+	KS_PART_UJOINT_CHASSIS, KS_PART_UJOINT_LINK, KS_NPARTS
 };
 extern const char *const ks_part_names[KS_NPARTS]; /* "tyre_rate", ..., "antiroll_bar.link" */
 /* The part a name is (key: after "bushings.", else NULL), or -1. */
