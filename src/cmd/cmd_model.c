@@ -106,11 +106,12 @@ static void hardpoint_parts(struct rec *o, const struct corner *c)
 {
 	if (c->rocker.on) {
 		rec_str(o, "rocker.rod_on", rocker_members[c->rocker.rod_on]);
-		for (int k = 0; k < 2; k++) {
+		for (int k = 0; k < 2; k++)
 			rec_vec(o, ks_part_names[KS_PART_ROCKER_ROD1 + k], c->rocker.rod[k], 3, "mm");
+		for (int k = 0; k < 2; k++)
 			rec_vec(o, ks_part_names[KS_PART_ROCKER_AXIS1 + k], c->rocker.axis[k], 3, "mm");
+		for (int k = 0; k < 2; k++)
 			rec_vec(o, ks_part_names[KS_PART_ROCKER_SPRING1 + k], c->rocker.spring[k], 3, "mm");
-		}
 	}
 	if (c->heave.on) {
 		rec_num(o, ks_part_names[KS_PART_HEAVE_RATE], c->heave.rate, "N/mm");

@@ -75,6 +75,9 @@ static void rec_roll_report(struct rec *r, const struct vehicle *v, const struct
 		if (split) {
 			rec_label(rec_num(o, "springs_Nm_per_deg", x->springs_Nm_per_deg, "N m/deg"), "springs (struts)");
 			rec_label(rec_num(o, "bar_Nm_per_deg", x->bar_Nm_per_deg, "N m/deg"), "anti-roll bar");
+			if (rr->heave[0] || rr->heave[1]) /* (a row only on a vehicle with a heave spring) */
+				rec_label(rr->heave[a] ? rec_num(o, "heave_spring_Nm_per_deg", rr->heave_Nm_per_deg[a], "N m/deg")
+					: rec_null_words(o, "heave_spring_Nm_per_deg", "none", "N m/deg"), "heave spring");
 			if (x->tyres_rigid)
 				rec_label(rec_null_words(o, "tyres_Nm_per_deg", "rigid", "N m/deg"), "tyres (in series)");
 			else

@@ -7,6 +7,7 @@
 #include "lua_vehicle.h"
 #include "sbuf.h"
 
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,6 +44,7 @@ struct frame {
 	char key[40];
 	int nums;           /* its numbers, as long as it holds nothing else */
 	int other;
+	int tables;         /* the tables in it without a key (a rocker's rod = { {..}, {..} }) */
 	struct span v[3];
 };
 
@@ -141,6 +143,9 @@ static void scan_text(struct scan *s)
 			f = &st[depth++];
 			memset(f, 0, sizeof *f);
 			snprintf(f->key, sizeof f->key, "%s", after_eq ? key : prev == 'i' ? name : "");
+			/* a table without a key in a table is its position: "rod.1", "rod.2" */
+			if (!f->key[0] && depth > 1)
+				snprintf(f->key, sizeof f->key, "%d", ++st[depth - 2].tables);
 			after_eq = 0;
 			prev = '{';
 			continue;
@@ -247,6 +252,58 @@ static int want_word(struct patch *p, const struct scan *s, const char *path, co
 	return f ? put(p, f->v[0], q) : -1;
 }
 
+/* n numbers (1 or 3) of the table `sub` of a corner block (key "1", "2":
+ * the pair's first and second), from was to now */
+static int patch_sub(struct patch *p, const struct scan *s, const char *path, const char *sub, const char *key,
+		const double *was, const double *now, int n, const char *label)
+{
+	char at[160];
+	if (!memcmp(was, now, (size_t)n * sizeof(double)))
+		return 0;
+	snprintf(at, sizeof at, "%s.%s", path, sub);
+	if (!want(p, s, at, key, now, n))
+		return 0;
+	if (isdigit((unsigned char)key[0]))
+		snprintf(p->why, sizeof p->why, "%s's %s is not written as %s = { {x, y, z}, {x, y, z} } in the file", label,
+			sub, sub);
+	else
+		snprintf(p->why, sizeof p->why, "%s's %s.%s is not written as %s = %s in the file", label, sub, key, key,
+			n == 3 ? "{x, y, z}" : "N");
+	return -1;
+}
+
+/* a corner's parts beyond its hardpoints: the bar end, the rocker, the
+ * heave spring, the universal joint's axes (the file must give each part
+ * that changed; one it adds or takes away is no number to rewrite) */
+static int patch_parts(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
+		const struct corner *now, const char *label)
+{
+	static const char *const pos[2] = { "1", "2" };
+	if (was->bar.on && now->bar.on &&
+	    (patch_sub(p, s, path, "antiroll_bar", "pivot", was->bar.pivot, now->bar.pivot, 3, label) ||
+	     patch_sub(p, s, path, "antiroll_bar", "arm", was->bar.arm, now->bar.arm, 3, label) ||
+	     patch_sub(p, s, path, "antiroll_bar", "link", was->bar.link, now->bar.link, 3, label) ||
+	     patch_sub(p, s, path, "antiroll_bar", "rate", &was->bar.rate, &now->bar.rate, 1, label)))
+		return -1;
+	if (was->rocker.on && now->rocker.on)
+		for (int k = 0; k < 2; k++)
+			if (patch_sub(p, s, path, "rocker.rod", pos[k], was->rocker.rod[k], now->rocker.rod[k], 3, label) ||
+			    patch_sub(p, s, path, "rocker.axis", pos[k], was->rocker.axis[k], now->rocker.axis[k], 3, label) ||
+			    patch_sub(p, s, path, "rocker.spring", pos[k], was->rocker.spring[k], now->rocker.spring[k], 3,
+				    label))
+				return -1;
+	if (was->heave.on && now->heave.on &&
+	    (patch_sub(p, s, path, "heave_spring", "rate", &was->heave.rate, &now->heave.rate, 1, label) ||
+	     patch_sub(p, s, path, "heave_spring", "left", was->heave.left, now->heave.left, 3, label) ||
+	     patch_sub(p, s, path, "heave_spring", "right", was->heave.right, now->heave.right, 3, label)))
+		return -1;
+	if (was->spring_on == SPRING_ON_LINK && now->spring_on == SPRING_ON_LINK &&
+	    (patch_sub(p, s, path, "ujoint", "chassis", was->ulink.chassis, now->ulink.chassis, 3, label) ||
+	     patch_sub(p, s, path, "ujoint", "link", was->ulink.link, now->ulink.link, 3, label)))
+		return -1;
+	return 0;
+}
+
 /* the numbers of one corner block (path "vehicle.front", "vehicle.FR") from
  * the file's corner was to the model's now */
 static int patch_corner(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
@@ -279,7 +336,7 @@ static int patch_corner(struct patch *p, const struct scan *s, const char *path,
 		snprintf(p->why, sizeof p->why, "%s's tyre rate is not written as tyre_rate = N", label);
 		return -1;
 	}
-	return 0;
+	return patch_parts(p, s, path, was, now, label);
 }
 
 /* a front share (brake_bias, drive_front) from the file's was to the

@@ -7,6 +7,17 @@
 
 #define DEG (180.0 / M_PI)
 
+/* the heave springs' share of the roll stiffness, from the design kinematics k */
+static void heave_roll(const struct vehicle_kin *k, struct roll_report *r)
+{
+	for (int a = 0; a < KS_NAXLES; a++) {
+		int l = ks_corner_at(a, 0), rt = l + 1;
+		double h = k->heave_gain[l] * k->c[l].r_H[3] + k->heave_gain[rt] * k->c[rt].r_H[3];
+		r->heave[a] = k->heave_k[a] > 0;
+		r->heave_Nm_per_deg[a] = r->heave[a] ? k->heave_k[a] * h * h * 1e-3 / DEG : 0.0;
+	}
+}
+
 /* what both sources share: the bars and tyres present, the gradient */
 static enum ks_status finish(const struct vehicle *v, struct roll_report *r, struct ks_err *err)
 {
@@ -35,6 +46,7 @@ enum ks_status rrep_linear(const struct vehicle *v, const struct vehicle_kin *k,
 	r.ay = ay;
 	if ((st = roll_stiffness_kin(v, k, &r.stiffness, err)) || (st = wload_fill(v, ks->force, &r.loads, err)))
 		return st;
+	heave_roll(k, &r);
 	r.roll_deg = ks->Dr[3] * DEG;
 	for (int a = 0; a < KS_NAXLES; a++) {
 		r.bar_twist_deg[a] = ks->bar_twist[a] * DEG;
@@ -51,11 +63,14 @@ enum ks_status rrep_cornering(const struct vehicle *v, const struct cornering *c
 		struct ks_err *err)
 {
 	struct roll_report r;
+	struct vehicle_kin k;
 	enum ks_status st;
 	memset(&r, 0, sizeof r);
 	r.ay = c->ay;
-	if ((st = roll_stiffness(v, &r.stiffness, err)) || (st = wload_fill(v, c->fz, &r.loads, err)))
+	if ((st = veh_kinematics_design(v, &k, err)) || (st = roll_stiffness_kin(v, &k, &r.stiffness, err)) ||
+	    (st = wload_fill(v, c->fz, &r.loads, err)))
 		return st;
+	heave_roll(&k, &r);
 	r.roll_deg = c->final.roll * DEG;
 	for (int a = 0; a < KS_NAXLES; a++) {
 		r.bar_twist_deg[a] = c->final.bar_twist[a] * DEG;

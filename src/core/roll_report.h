@@ -17,6 +17,13 @@ struct roll_report {
 	double roll_deg;                       /* of this result */
 	double roll_gradient_deg_per_g;        /* of this result, roll / (AY / g); at AY = 0 the linear one */
 	int bar[KS_NAXLES];                    /* 1: the axle has a bar */
+	/* an axle's heave spring in the roll stiffness, design position: kh (h_L y_L + h_R y_R)^2,
+	 * h_i its rate of lengthening per mm of corner i's virtual spring, y_i that spring's change
+	 * per radian of roll (r_H's roll component).  Mirrored rockers have h_L = h_R and y_L = -y_R:
+	 * it is 0 there (the rockers turn opposite ways, the spring's length changes only at second
+	 * order), and it is already in stiffness's roll stiffness (vehicle_springs.c) */
+	int heave[KS_NAXLES];                  /* 1: the axle has a heave spring */
+	double heave_Nm_per_deg[KS_NAXLES];
 	double bar_twist_deg[KS_NAXLES];       /* theta_L - theta_R */
 	double bar_torque_Nm[KS_NAXLES];
 	int tyre_rigid[KS_NCORNERS];
