@@ -10,9 +10,13 @@
  * on the ground), the heave spring's rate of lengthening against a central
  * difference of its length over the wheel's travel; the heave spring adds
  * nothing to the roll stiffness and lessens the pitch in braking; the two
- * cornering solvers agree. */
+ * cornering solvers agree.  In the records (tests/data/zhou2020_rockers.lua):
+ * corner check's heave springs at the check's own equilibrium and their
+ * differences against the closure here, and the roll table's heave spring
+ * row against a central difference of its energy over the body's roll. */
 #include "antiroll.h"
 #include "check.h"
+#include "commands.h"
 #include "compliance.h"
 #include "cornering.h"
 #include "lua_vehicle.h"
@@ -381,11 +385,115 @@ static void test_compliance(void)
 	}
 }
 
+/* ---- the records: corner check's heave springs, the roll table's row ----------- */
+
+static struct session ses;
+
+static struct rec *run(const char *line)
+{
+	struct rec *r = NULL;
+	struct ks_err err;
+	if (cmd_exec(&ses, line, &r, &err)) {
+		printf("     %s: %s\n", line, err.msg);
+		exit(1);
+	}
+	return r;
+}
+
+/* the heave spring's length change, force and rockers' angles (deg) in cfg, closed here */
+static void heave_closed(const struct vehicle *v, const struct vehicle_config *cfg, double f[4])
+{
+	const struct corner *l = &v->corner[KS_FL], *r = &v->corner[KS_FR];
+	f[0] = heave_len(v, cfg) - v3_dist(l->heave.left, l->heave.right);
+	f[1] = -l->heave.rate * f[0];
+	f[2] = rocker_angle(l, &cfg->body, &cfg->carrier[KS_FL]) * 180 / M_PI;
+	f[3] = rocker_angle(r, &cfg->body, &cfg->carrier[KS_FR]) * 180 / M_PI;
+}
+
+static void test_records(void)
+{
+	static const char *const key[4] = { "length_change_mm", "force_N", "rocker_angle_left_deg",
+		"rocker_angle_right_deg" };
+	session_init(&ses);
+	rec_free(run("load tests/data/zhou2020_rockers.lua"));
+	TEST("corner 3 check: the check's heave spring (length change, force, both rockers' angles) is the closure written here at the check's own equilibrium, and the difference lines are paper - check of the same") {
+		static struct cornering c, x;
+		const struct vehicle *v = &ses.model.veh;
+		struct ks_err err;
+		struct rec *r = run("corner 3 check");
+		double fc[4], fx[4];
+		char path[128];
+		CHECK(corn_solve(v, 3, LOAD_PAPER, &c, &err) == KS_OK);
+		CHECK(corn_check(v, 3, LOAD_PAPER, &x, &err) == KS_OK);
+		heave_closed(v, &c.cfg, fc);
+		heave_closed(v, &x.cfg, fx);
+		CHECK_NEAR(rec_get_num(r, "check.roll_deg", 0), 1.7295, 5e-5);
+		CHECK_NEAR(rec_get_num(r, "check.heave_springs.front.rate_N_per_mm", 0), 50, 0);
+		for (int k = 0; k < 4; k++) {
+			snprintf(path, sizeof path, "check.heave_springs.front.%s", key[k]);
+			CHECK_NEAR(rec_get_num(r, path, NAN), fx[k], 1e-8 * fmax(1, fabs(fx[k])));
+			snprintf(path, sizeof path, "heave_springs.front.%s", key[k]);
+			CHECK_NEAR(rec_get_num(r, path, NAN), fc[k], 1e-8 * fmax(1, fabs(fc[k])));
+			snprintf(path, sizeof path, "difference.heave_springs.front.%s", key[k]);
+			CHECK_NEAR(rec_get_num(r, path, NAN), fc[k] - fx[k], 1e-8 * fmax(1, fabs(fc[k])));
+			CHECK(fabs(fx[k]) > 1); /* the spring works: 1.46 mm, -72.9 N, -15.18 and -13.45 deg */
+		}
+		CHECK(fabs(fx[2] - fx[3]) > 1); /* in roll the two rockers' angles differ */
+		CHECK(rec_get(r, "check.heave_springs.rear") == NULL);
+		CHECK(rec_get(r, "difference.heave_springs.rear") == NULL);
+		rec_free(r);
+	}
+	TEST("brake 5 check: the check's heave spring and its difference, against the closure here") {
+		static struct cornering c, x;
+		const struct vehicle *v = &ses.model.veh;
+		struct load_case lc;
+		struct ks_err err;
+		struct rec *r = run("brake 5 check");
+		double fc[4], fx[4];
+		corn_load_case(v, 0.0, -5.0, LOAD_PAPER, &lc);
+		CHECK(corn_solve_lc(v, &lc, CORN_MAXITER, &c, &err) == KS_OK);
+		CHECK(corn_check_lc(v, &lc, &x, &err) == KS_OK);
+		heave_closed(v, &c.cfg, fc);
+		heave_closed(v, &x.cfg, fx);
+		CHECK_NEAR(rec_get_num(r, "check.heave_springs.front.force_N", NAN), fx[1], 1e-8 * fmax(1, fabs(fx[1])));
+		CHECK_NEAR(rec_get_num(r, "difference.heave_springs.front.length_change_mm", NAN), fc[0] - fx[0], 1e-9);
+		CHECK(fabs(fx[0]) > 0.1);
+		rec_free(r);
+	}
+	TEST("roll table: the heave spring's row is its roll stiffness kh (h_L y_L + h_R y_R)^2: 0 on mirrored rockers, and on a heave spring whose right point is not the left's mirror a central difference of its energy over the body's roll, both wheels closed") {
+		struct rec *r = run("corner 3");
+		const struct rec *rear;
+		struct roll_stiffness rs;
+		struct ks_err err;
+		double h = 1e-3, E[3], d2, row, before;
+		CHECK(rec_get_num(r, "axles.front.heave_spring_Nm_per_deg", NAN) == 0);
+		rear = rec_get(r, "axles.rear.heave_spring_Nm_per_deg");
+		CHECK(rear && rear->type == REC_NULL); /* "none" */
+		before = rec_get_num(r, "axles.front.roll_stiffness_Nm_per_deg", NAN);
+		rec_free(r);
+		rec_free(run("set front.heave_spring.right 1350 -330 700"));
+		for (int k = 0; k < 3; k++)
+			E[k] = roll_energy(&ses.model.veh, 1, (k - 1) * h);
+		d2 = (E[0] - 2 * E[1] + E[2]) / (h * h) * 1e-3 * M_PI / 180.0; /* N mm/rad -> N m/deg */
+		r = run("analyze");
+		row = rec_get_num(r, "axles.front.heave_spring_Nm_per_deg", NAN);
+		CHECK_NEAR(row, d2, 2e-3 * d2);
+		CHECK(d2 > 100); /* 168.4 N m/deg */
+		/* it is in the axle's roll stiffness (rigid tyres: the rows add up) */
+		CHECK(roll_stiffness(&ses.model.veh, &rs, &err) == KS_OK);
+		CHECK_NEAR(rec_get_num(r, "axles.front.roll_stiffness_Nm_per_deg", NAN), before + row, 1e-6 * before);
+		CHECK_NEAR(rs.axle[KS_FRONT].total_Nm_per_deg, before + row, 1e-6 * before);
+		rec_free(r);
+		rec_free(run("undo"));
+	}
+}
+
 int main(void)
 {
 	load();
 	test_bar();
 	test_heave();
 	test_compliance();
+	test_records();
 	return check_report();
 }

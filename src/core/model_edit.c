@@ -185,7 +185,8 @@ enum ks_status model_set_part_point(const struct vehicle *v, int target, const c
 			p[1] = -xyz[1];
 	}
 	if (part > KS_PART_BAR_LINK && veh_validate(&next, err)) { /* (the message names the point moved) */
-		ks_err_prefix(err, "%s", name);
+		if (!strstr(err->msg, name))
+			ks_err_prefix(err, "%s", name);
 		return KS_EINPUT;
 	}
 	return commit_checked(&next, out, err);
