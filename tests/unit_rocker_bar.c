@@ -410,6 +410,18 @@ static void heave_closed(const struct vehicle *v, const struct vehicle_config *c
 	f[3] = rocker_angle(r, &cfg->body, &cfg->carrier[KS_FR]) * 180 / M_PI;
 }
 
+/* the candidates for the word after "set" hold want (or, with 0, do not) */
+static int set_offers(const char *want)
+{
+	static const char *const set[] = { "set" };
+	int files, hit = 0;
+	char **v = cmd_complete(&ses, 1, (char **)set, &files);
+	for (int i = 0; v && v[i]; i++)
+		hit |= !strcmp(v[i], want);
+	gram_free_list(v);
+	return hit;
+}
+
 static void test_records(void)
 {
 	static const char *const key[4] = { "length_change_mm", "force_N", "rocker_angle_left_deg",
@@ -485,6 +497,17 @@ static void test_records(void)
 		CHECK_NEAR(rs.axle[KS_FRONT].total_Nm_per_deg, before + row, 1e-6 * before);
 		rec_free(r);
 		rec_free(run("undo"));
+	}
+	TEST("set completes the rocker's, the heave spring's points and rate where the corner has them") {
+		static const char *const front[] = { "front.rocker.rod1", "FL.rocker.rod2", "FR.rocker.axis1",
+			"front.rocker.axis2", "front.rocker.spring1", "FL.rocker.spring2", "front.heave_spring.rate",
+			"front.heave_spring.left", "FR.heave_spring.right" };
+		for (size_t k = 0; k < sizeof front / sizeof front[0]; k++)
+			CHECK(set_offers(front[k]));
+		CHECK(!set_offers("rear.rocker.rod1"));          /* the rear has no rocker */
+		CHECK(!set_offers("RL.heave_spring.rate"));
+		CHECK(!set_offers("front.ujoint.chassis"));      /* nor a spring on a link */
+		CHECK(set_offers("front.antiroll_bar.pivot"));
 	}
 }
 
