@@ -265,7 +265,11 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	      .opts = OPTS(&opt_import_axle, &opt_tyre_radius),
 	      .help = "a Chrono::Vehicle suspension template (one axle) or WheeledVehicle file (both)" } ) },
 	[KC_SHOW] = { "show", "show the model or the last result",
-	  "hardpoints: every corner's joints (the JSON and Lua also have each point's alias: aliases.FL.N1); corners: S_H, r_s, motion ratio and K of each corner "
+	  "hardpoints: every corner's joints (the JSON and Lua also have each point's alias: aliases.FL.N1), "
+	  "and where the corner has them its rocker (rocker.rod_on, rocker.rod1, .rod2, .axis1, .axis2, .spring1, "
+	  ".spring2), its axle's heave spring (heave_spring.rate, .left, .right, as the file gives them) and the "
+	  "link that carries its spring (spring_link, ujoint.chassis, .link), under the names set takes; "
+	  "corners: S_H, r_s, motion ratio and K of each corner "
 	  "(a corner whose spring acts through a rocker says so: its strut N1-N3 is not the spring, and the length, "
 	  "ratio and K are the rocker's spring's); "
 	  "vehicle: name, mass, CG, springs and the load setup (brake bias, drive, brakes, gravity; the default); result: the last cornering result; iterations: "
@@ -275,7 +279,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	      .help = "one corner's S_H taken apart: v and w, its pitch and axis, the axis's point nearest the "
 		      "contact point, the five constraint wrenches with their reciprocal products, and the motion "
 		      "ratio and K from them (an axle: its left corner)" } ) },
-	[KC_SET] = { "set", "move a hardpoint (mm), or set a tyre, bushing or anti-roll bar",
+	[KC_SET] = { "set", "move a hardpoint (mm), or set a tyre, bushing, anti-roll bar, rocker or heave spring",
 	  "Moves a hardpoint, named as in the paper (N1, N3, N51, ...) or by its alias, to X Y Z, or by "
 	  "dx=, dy=, dz= from where it is (set FL.N1 dy=+10). "
 	  "On an axle (front.N3) both sides move, the right mirrored; on a corner (FL.N3) only that corner. "
@@ -287,7 +291,14 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "front.antiroll_bar.rate (N m/deg; the bar is one piece, so FL names both its ends); or by X Y Z: "
 	  "front.antiroll_bar.pivot, .arm, .link (the bar's points, the right end mirrored). A bar's parts "
 	  "need a bar from the vehicle file; a rate must be > 0, and one that leaves a drop link unable to "
-	  "close or the carrier's compliance singular is refused.",
+	  "close or the carrier's compliance singular is refused. "
+	  "A rocker's points by X Y Z: front.rocker.rod1, .rod2 (the rod's point on its member, on the rocker), "
+	  ".axis1, .axis2 (the axis A, B), .spring1, .spring2 (the spring's point on the rocker, on the body), "
+	  "the right rocker mirrored; the axle's heave spring: front.heave_spring.rate RATE (N/mm), "
+	  ".left, .right X Y Z (its points on the two rockers, as the file gives them: not mirrored, and FL "
+	  "names the axle's); a spring on a link: RL.ujoint.chassis, .link (its universal joint's axes). Each "
+	  "needs its part in the vehicle file; a point on the rocker's axis, a rod or spring of zero length or "
+	  "a rod that cannot turn the rocker is refused naming the point.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
 	  FORMS( { .pos = POS(POINT_OR_PART, SET_XYZ), .opts = OPTS(&opt_dx, &opt_dy, &opt_dz) } ) },
 	[KC_SELECT] = { "select", "choose the axle or corner the dashboard shows",
