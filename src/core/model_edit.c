@@ -148,7 +148,7 @@ static double *part_point(struct corner *c, int part)
 static const char *part_owner(int part)
 {
 	return part <= KS_PART_BAR_LINK ? "anti-roll bar end" : part <= KS_PART_ROCKER_SPRING2 ? "rocker" :
-		part <= KS_PART_HEAVE_RIGHT ? "heave spring" : "spring on a link (spring_link, ujoint)";
+		part <= KS_PART_HEAVE_RIGHT ? "heave spring" : "link that carries its spring (spring_link, ujoint)";
 }
 
 enum ks_status model_set_part_point(const struct vehicle *v, int target, const char *name,

@@ -61,7 +61,7 @@ expect_refused '^kinestat: set front: front axle: heave_spring\.left: the point 
 expect_refused '^kinestat: set front: heave_spring\.rate: 0 N/mm is not a rate > 0' -e 'set front.heave_spring.rate 0'
 expect_refused '^kinestat: set rear: rocker\.rod1: rear corner RL has no rocker$' -e 'set rear.rocker.rod1 1 2 3'
 expect_refused '^kinestat: set RL: heave_spring\.rate: the rear axle has no heave spring' -e 'set RL.heave_spring.rate 50'
-expect_refused '^kinestat: set front: ujoint\.link: front corner FL has no spring on a link' -e 'set front.ujoint.link 0 0 1'
+expect_refused '^kinestat: set front: ujoint\.link: front corner FL has no link that carries its spring' -e 'set front.ujoint.link 0 0 1'
 # the live model after a refusal, in the workbench
 printf 'set front.rocker.spring2 1350 400 680\nshow hardpoints\n' | $KS -v $R > "$T/after" 2>&1
 grep -Eq '^    rocker\.spring2 +1350\.0000 +150\.0000 +700\.0000  mm$' "$T/after" ||
