@@ -2,7 +2,9 @@
  * of rows that stopped short (see chart_record.h). */
 #include "chart_record.h"
 
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 struct rec *chart_record(const char *name, const char *title, const char *x, const char *xlabel)
@@ -41,4 +43,119 @@ int chart_stopped(struct rec *chart, const struct rec *rows, enum ks_status st, 
 	rec_label(rec_bool(chart, "complete", 0), "complete");
 	rec_label(rec_str(chart, "stopped", why), "stopped");
 	return 1;
+}
+
+struct session *chart_baseline_session(const struct session *s)
+{
+	struct session *b;
+	if (!s->baseline || !(b = malloc(sizeof *b)))
+		return NULL;
+	*b = *s; /* (its hooks, flag and results; read only, never freed as a session) */
+	b->model.veh = *s->baseline;
+	b->sweep = NULL;
+	b->mc = NULL;
+	return b;
+}
+
+static int is_number(const struct rec *v)
+{
+	return v && (v->type == REC_NUM || v->type == REC_INT);
+}
+
+static double number(const struct rec *v)
+{
+	return !is_number(v) ? NAN : v->type == REC_INT ? (double)v->ival : v->num;
+}
+
+static const struct rec *member_of(const struct rec *row, const char *key)
+{
+	for (const struct rec *c = row ? row->first : NULL; c; c = c->next)
+		if (c->key && !strcmp(c->key, key))
+			return c;
+	return NULL;
+}
+
+/* a column of the baseline's rows that is drawn: a number, not the abscissa */
+static int drawn_column(const struct rec *c, const char *x)
+{
+	return c->key && strcmp(c->key, x) && is_number(c);
+}
+
+/* the member c of the baseline's row as baseline_KEY, "LABEL (baseline)" (NULL: a null) */
+static void baseline_member(struct rec *row, const struct rec *c, const struct rec *v)
+{
+	char key[128], label[200];
+	struct rec *m;
+	snprintf(key, sizeof key, "%s%s", CHART_BASELINE_PREFIX, c->key);
+	snprintf(label, sizeof label, "%s, baseline", c->label ? c->label : c->key);
+	if (is_number(v)) {
+		m = rec_num(row, key, number(v), c->unit);
+	} else {
+		m = rec_null(row, key);
+		m->unit = c->unit;
+	}
+	rec_label(m, label);
+}
+
+/* the same abscissa (the grids of the two are one range) */
+static int same_x(double a, double b)
+{
+	return a == b || fabs(a - b) <= 1e-9 * fmax(1.0, fmax(fabs(a), fabs(b)));
+}
+
+void chart_merge_baseline(struct rec *chart, const struct rec *base, const char *what)
+{
+	struct rec *rows = (struct rec *)rec_get(chart, "rows");
+	const struct rec *brows = base ? rec_get(base, "rows") : NULL, *head;
+	const char *x = rec_get_str(chart, "x", "");
+	int nb, *used;
+	if (!rows || rows->type != REC_ARR || !brows || !brows->first || !(head = brows->first->first))
+		return;
+	nb = brows->n;
+	if (!(used = calloc((size_t)nb, sizeof *used)))
+		return;
+	/* each row gets the baseline's values at its abscissa (null where the
+	 * baseline has none: it stopped short) */
+	for (struct rec *r = rows->first; r; r = r->next) {
+		double xv = number(member_of(r, x));
+		const struct rec *match = NULL;
+		int i = 0;
+		for (const struct rec *b = brows->first; b && !match; b = b->next, i++)
+			if (!used[i] && same_x(number(member_of(b, x)), xv)) {
+				match = b;
+				used[i] = 1;
+			}
+		for (const struct rec *c = head; c; c = c->next)
+			if (drawn_column(c, x))
+				baseline_member(r, c, match ? member_of(match, c->key) : NULL);
+	}
+	/* the baseline's rows beyond the live model's (the live one stopped
+	 * short): its abscissa, the live columns null */
+	{
+		const struct rec *first = rows->first;
+		int i = 0;
+		for (const struct rec *b = brows->first; b && first; b = b->next, i++) {
+			struct rec *r;
+			if (used[i])
+				continue;
+			r = rec_obj(rows, NULL);
+			for (const struct rec *c = first->first; c; c = c->next) {
+				size_t np = strlen(CHART_BASELINE_PREFIX);
+				if (!strcmp(c->key, x)) {
+					rec_clone(member_of(b, x), r);
+				} else if (!strncmp(c->key, CHART_BASELINE_PREFIX, np)) {
+					const struct rec *bc = member_of(b, c->key + np);
+					struct rec *m = is_number(bc) ? rec_num(r, c->key, number(bc), c->unit) : rec_null(r, c->key);
+					m->unit = c->unit;
+					rec_label(m, c->label);
+				} else {
+					struct rec *m = rec_null(r, c->key);
+					m->unit = c->unit;
+					rec_label(m, c->label);
+				}
+			}
+		}
+	}
+	free(used);
+	rec_label(rec_str(chart, "baseline", what), "baseline (dashed)");
 }

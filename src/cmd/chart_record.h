@@ -29,4 +29,19 @@ enum ks_status chart_steer(struct session *s, const struct cmd_args *a, struct r
  * on with the rows); 0 when st is no such failure. */
 int chart_stopped(struct rec *chart, const struct rec *rows, enum ks_status st, const struct ks_err *err);
 
+/* The baseline's curves beside the live model's: chart_baseline_session
+ * is a copy of the session (heap, freed with free(); NULL without a
+ * baseline) whose model is the baseline, for a chart's builder to make the
+ * same chart of it; chart_merge_baseline then adds to each row of chart
+ * the drawn columns of base's row of the same abscissa as
+ * baseline_KEY (labelled "LABEL, baseline"; null where the baseline has
+ * no such row), and the baseline's rows past the live model's last (its
+ * columns null there), and says what the baseline is in "baseline". */
+#define CHART_BASELINE_PREFIX "baseline_"
+struct session *chart_baseline_session(const struct session *s);
+/* A sweep's record kept in the session holds the baseline's sweep (its
+ * rows, and baseline_gen: the baseline it was made of) as this member. */
+#define CHART_BASELINE_SWEEP "baseline_sweep"
+void chart_merge_baseline(struct rec *chart, const struct rec *base, const char *what);
+
 #endif

@@ -13,6 +13,7 @@
 #include "range.h"
 #include "roll_stiffness.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,11 +69,9 @@ static const char *unit_axis(const char *unit)
  * to itself, so that a small change stays visible; the series of the
  * largest values keeps the first.  Decided anew for the panels as they are
  * (a chart that moves a series to a panel of its own asks again). */
-static void second_axes(const struct rec *rows, struct plot_spec *sp)
+static void second_axes_panel(const struct rec *rows, struct plot_spec *sp, int p)
 {
-	for (int i = 0; i < sp->nseries; i++)
-		sp->series[i].y2 = 0;
-	for (int p = 0; rows && p < sp->npanels; p++) {
+	{
 		double lo[PLOT_MAXSERIES], hi[PLOT_MAXSERIES], plo = INFINITY, phi = -INFINITY;
 		int in = 0, small = 0;
 		for (int i = 0; i < sp->nseries; i++) {
@@ -101,6 +100,14 @@ static void second_axes(const struct rec *rows, struct plot_spec *sp)
 	}
 }
 
+static void second_axes(const struct rec *rows, struct plot_spec *sp)
+{
+	for (int i = 0; i < sp->nseries; i++)
+		sp->series[i].y2 = 0;
+	for (int p = 0; rows && p < sp->npanels; p++)
+		second_axes_panel(rows, sp, p);
+}
+
 /* The 2-D spec of a chart record: every numeric member of the rows but the
  * abscissa is a series; series of one unit share a panel. */
 static void spec_2d(const struct rec *chart, struct plot_spec *sp)
@@ -118,8 +125,9 @@ static void spec_2d(const struct rec *chart, struct plot_spec *sp)
 	for (const struct rec *c = rows->first->first; c && sp->nseries < PLOT_MAXSERIES; c = c->next) {
 		struct plot_series *s;
 		int p;
-		if (!strcmp(c->key, sp->x) || (c->type != REC_NUM && c->type != REC_INT))
-			continue;
+		if (!strcmp(c->key, sp->x) || (c->type != REC_NUM && c->type != REC_INT) ||
+		    !strncmp(c->key, CHART_BASELINE_PREFIX, strlen(CHART_BASELINE_PREFIX)))
+			continue; /* (the baseline's curves are drawn beside their own: baseline_series) */
 		for (p = 0; p < sp->npanels; p++)
 			if ((!units[p] && !c->unit) || (units[p] && c->unit && !strcmp(units[p], c->unit)))
 				break;
@@ -217,7 +225,7 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 	if (a1 < a0 && step > 0)
 		step = -step;
 	gram_label(a->cmd, a->form, lab, sizeof lab);
-	snprintf(title, sizeof title, "Roll and pitch against lateral acceleration, model %s", corn_model_names[model]);
+	snprintf(title, sizeof title, "Roll and pitch against lateral acceleration, load model %s", corn_model_names[model]);
 	ch->rec = chart_record(ks_chart_names[CH_GRADIENT], title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_arr(NULL, "rows");
@@ -260,6 +268,7 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 	rec_move_members(rec_label(rec_arr(ch->rec, "rows"), "data"), rows);
 	spec_2d(ch->rec, &ch->spec);
 	snprintf(ch->spec.note, sizeof ch->spec.note, "roll gradient %.3f deg/g", rg);
+	ch->spec.key_below = 1; /* (beside the plot it takes a third of the width) */
 	return KS_OK;
 }
 
@@ -277,7 +286,7 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 	if (a1 < a0 && step > 0)
 		step = -step;
 	snprintf(title, sizeof title, "Roll stiffness and lateral load transfer of each axle against lateral "
-		"acceleration, model %s", corn_model_names[model]);
+		"acceleration, load model %s", corn_model_names[model]);
 	ch->rec = chart_record(ks_chart_names[CH_LOADS], title, "ay", "lateral acceleration AY (m/s^2)");
 	rec_label(rec_str(ch->rec, "model", corn_model_names[model]), "load model");
 	rows = rec_label(rec_arr(ch->rec, "rows"), "data");
@@ -295,14 +304,25 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 		snprintf(note, sizeof note, "a wheel lifts off from AY = %g m/s^2: beyond it the result is not physical",
 			lift);
 		rec_label(rec_str(ch->rec, "lift_off_warning", note), "warning");
+		rec_label(rec_num(ch->rec, "lift_off_ay", lift, "m/s^2"), "a wheel lifts off from AY (marked)");
 	}
 	spec_2d(ch->rec, &ch->spec);
+	/* the axles' roll stiffness on one axis from 0, so that their sizes
+	 * compare (a second axis autoscaled apart could cross them) */
+	for (int i = 0; i < ch->spec.nseries; i++)
+		ch->spec.series[i].y2 = 0;
+	second_axes_panel(rec_get(ch->rec, "rows"), &ch->spec, 1);
+	ch->spec.from_zero[0] = 1;
 	snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "roll stiffness (N m/deg)");
 	snprintf(ch->spec.ylabel[1], sizeof ch->spec.ylabel[1], "lateral load transfer (N)");
-	if (isnan(lift))
+	if (isnan(lift)) {
 		snprintf(ch->spec.note, sizeof ch->spec.note, "no wheel lifts off");
-	else
-		snprintf(ch->spec.note, sizeof ch->spec.note, "a wheel lifts off from AY = %g m/s^2", lift);
+	} else {
+		snprintf(ch->spec.note, sizeof ch->spec.note, "a wheel lifts off at AY = %g m/s^2",
+			lift);
+		ch->spec.xmark = lift;
+		snprintf(ch->spec.xmark_label, sizeof ch->spec.xmark_label, "lift-off: not physical beyond");
+	}
 	return KS_OK;
 }
 
@@ -828,7 +848,10 @@ static enum ks_status chart_sweep(struct session *s, const struct cmd_args *a, s
 	static const int forms[] = { SWEEP_AY, SWEEP_POINT };
 	if (!s->sweep)
 		return none_yet(a, KC_SWEEP, forms, 2, err);
-	ch->rec = rec_clone(s->sweep, NULL);
+	ch->rec = rec_obj(NULL, NULL);
+	for (const struct rec *c = s->sweep->first; c; c = c->next)
+		if (!c->key || strcmp(c->key, CHART_BASELINE_SWEEP)) /* (the baseline's: chart_build) */
+			rec_clone(c, ch->rec);
 	spec_2d(ch->rec, &ch->spec);
 	return KS_OK;
 }
@@ -889,7 +912,7 @@ static enum ks_status chart_mc(struct session *s, const struct cmd_args *a, stru
 }
 
 /* the chart of the form that was parsed */
-static enum ks_status chart_build(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
+static enum ks_status chart_make(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
 {
 	memset(ch, 0, sizeof *ch);
 	switch (a->form->id) {
@@ -914,6 +937,96 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 	case CH_FORCES: return chart_forces(s, a, ch, err);
 	default: return chart_history(s, a, (enum chart_kind)a->form->id, ch, err);
 	}
+}
+
+/* every chart's title says which vehicle it is of: "NAME: what" (unless it
+ * says so already), in the record and on the chart */
+static void chart_named(struct chart *ch, const char *name)
+{
+	struct rec *t = (struct rec *)rec_get(ch->rec, "title");
+	char buf[sizeof ch->spec.title];
+	if (!name || !name[0] || !t || t->type != REC_STR || !t->str || strstr(t->str, name))
+		return;
+	snprintf(buf, sizeof buf, "%s: %c%s", name, t->str[0] && islower((unsigned char)t->str[1]) ?
+		tolower((unsigned char)t->str[0]) : t->str[0], t->str[0] ? t->str + 1 : "");
+	free(t->str);
+	t->str = strdup(buf);
+	snprintf(ch->spec.title, sizeof ch->spec.title, "%s", buf);
+}
+
+/* the charts of curves the baseline's own are drawn beside: those made anew
+ * here from the model (and the sweep's, kept by sweep) */
+static int baseline_chart(int id)
+{
+	return id == CH_GRADIENT || id == CH_LOADS || id == CH_TRAVEL || id == CH_STEER || id == CH_PITCH ||
+		id == CH_FORCES;
+}
+
+/* a series for each baseline_KEY column of the rows: drawn after the
+ * series of KEY, in its panel, on its axis, its key entry its title and
+ * "(baseline)" */
+static void baseline_series(struct chart *ch)
+{
+	const struct rec *rows = rec_get(ch->rec, "rows");
+	struct plot_spec *sp = &ch->spec;
+	int n = sp->nseries;
+	if (!rows || !rows->first)
+		return;
+	for (int i = 0; i < n && sp->nseries < PLOT_MAXSERIES; i++) {
+		char key[128], title[200];
+		struct rec *m = NULL;
+		snprintf(key, sizeof key, "%s%s", CHART_BASELINE_PREFIX, sp->series[i].column);
+		for (struct rec *c = rows->first->first; c && !m; c = c->next)
+			if (!strcmp(c->key, key))
+				m = c;
+		if (!m)
+			continue;
+		snprintf(title, sizeof title, "%s, baseline", sp->series[i].title ? sp->series[i].title : sp->series[i].column);
+		rec_label(m, title); /* (the key entry's text, kept as long as the chart) */
+		sp->series[sp->nseries++] = (struct plot_series){ .column = m->key, .title = m->label,
+			.panel = sp->series[i].panel, .y2 = sp->series[i].y2, .mirror = i + 1 };
+	}
+}
+
+/* The chart, and with a baseline pinned the baseline's curves beside the
+ * live model's: the same chart made of the baseline (a sweep's when the
+ * sweep was run), its columns merged into the rows (chart_merge_baseline).
+ * A baseline whose chart cannot be made leaves the live one, and a note
+ * why. */
+static enum ks_status chart_build(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
+{
+	enum ks_status st = chart_make(s, a, ch, err);
+	const struct rec *kept;
+	if (st)
+		return st;
+	chart_named(ch, s->model.veh.name);
+	if (a->form->id == CH_STEER) /* the sign of the steer angles on their axis */
+		for (int p = 0; p < ch->spec.npanels; p++)
+			if (!strcmp(ch->spec.ylabel[p], "angle (deg)"))
+				snprintf(ch->spec.ylabel[p], sizeof ch->spec.ylabel[p], "steer angle (deg, > 0 to the left)");
+	if (!s->baseline)
+		return KS_OK;
+	if (baseline_chart(a->form->id)) {
+		struct session *b = chart_baseline_session(s);
+		struct chart bc;
+		struct ks_err berr = { "" };
+		if (!b)
+			return KS_OK;
+		if (chart_make(b, a, &bc, &berr) == KS_OK) {
+			chart_merge_baseline(ch->rec, bc.rec, s->baseline_what);
+			rec_free(bc.rec);
+		} else {
+			rec_label(rec_str(ch->rec, "baseline_failed", berr.msg), "the baseline's curves (not drawn)");
+		}
+		free(b);
+	} else if (a->form->id == CH_SWEEP && (kept = rec_get(s->sweep, CHART_BASELINE_SWEEP)) &&
+		   rec_get_num(kept, "baseline_gen", -1) == (double)s->baseline_gen) {
+		chart_merge_baseline(ch->rec, kept, s->baseline_what);
+	} else {
+		return KS_OK;
+	}
+	baseline_series(ch);
+	return KS_OK;
 }
 
 /* ---- plot ------------------------------------------------------------------- */

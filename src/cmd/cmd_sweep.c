@@ -235,6 +235,17 @@ enum ks_status cmd_sweep(struct session *s, const struct cmd_args *a, struct rec
 		return st;
 	rec_free(s->sweep);
 	s->sweep = rec_clone(r, NULL);
+	if (s->baseline && !rec_get(r, "interrupted")) { /* the baseline's too, for plot sweep to draw beside it */
+		struct session *b = chart_baseline_session(s);
+		struct rec *br = NULL;
+		struct ks_err e = { "" };
+		if (b && (a->form->id == SWEEP_POINT ? sweep_point(b, a, &br, &e) : sweep_lc(b, a, &br, &e)) == KS_OK) {
+			struct rec *k = rec_table(rec_obj(s->sweep, CHART_BASELINE_SWEEP), REC_T_HIDE);
+			rec_int(k, "baseline_gen", (long long)s->baseline_gen);
+			rec_move_members(k, br);
+		}
+		free(b);
+	}
 	*out = r;
 	return KS_OK;
 }

@@ -154,9 +154,31 @@ static void key_place(struct sbuf *b, const struct plot_spec *sp)
 		"set key outside right top vertical box\n");
 }
 
+/* the colour of series i of a 2-D chart: one of ten by its place among the
+ * series that mirror none, the same in every panel and for its baseline */
+static const char *series_colour(const struct plot_spec *sp, int i)
+{
+	static const char *const colour[] = { "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+		"#e377c2", "#17becf", "#7f7f7f", "#bcbd22" };
+	int k = 0;
+	for (int j = 0; j < i && j < sp->nseries; j++)
+		k += !sp->series[j].mirror;
+	return colour[k % (int)(sizeof colour / sizeof colour[0])];
+}
+
 static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
 {
-	int xc = column_of(rows, sp->x);
+	int xc = column_of(rows, sp->x), order[PLOT_MAXSERIES], no = 0;
+	for (int i = 0; i < sp->nseries; i++) /* a series, then its baseline's */
+		if (!sp->series[i].mirror) {
+			order[no++] = i;
+			for (int j = 0; j < sp->nseries; j++)
+				if (sp->series[j].mirror == i + 1)
+					order[no++] = j;
+		}
+	for (int i = 0; i < sp->nseries; i++) /* (a baseline's of a series not drawn) */
+		if (sp->series[i].mirror && (sp->series[i].mirror > sp->nseries || sp->series[sp->series[i].mirror - 1].mirror))
+			order[no++] = i;
 	sb_puts(b, "$data << EOD\n");
 	for (const struct rec *r = rows->first; r; r = r->next) {
 		for (const struct rec *v = r->first; v; v = v->next) {
@@ -171,6 +193,33 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	 * own series (a second one where they differ) */
 	sb_puts(b, "EOD\nset grid\nset autoscale xfix\n");
 	key_place(b, sp);
+	if (sp->npanels > 1) {
+		/* the panels' x axes one above the other: margins of fixed widths
+		 * (characters), not each panel's own by its tics and key */
+		int second = 0, keyw = 0;
+		for (int i = 0; i < sp->nseries; i++) {
+			const struct plot_series *s = &sp->series[i];
+			int len = (int)strlen(s->title ? s->title : s->column) + (s->y2 ? 14 : 0);
+			second |= s->y2;
+			keyw = len > keyw ? len : keyw;
+		}
+		if (sp->note[0] && (int)strlen(sp->note) > keyw)
+			keyw = (int)strlen(sp->note);
+		sb_printf(b, "set lmargin %d\nset rmargin %d\n", 12,
+			(second ? 9 : 2) + (sp->key_below ? 0 : keyw + 10));
+	}
+	if (sp->xmark_label[0] && isfinite(sp->xmark)) {
+		/* the line, and the abscissae beyond it shaded (in the terminal, the
+		 * line alone) */
+		sb_printf(b, "set arrow 1 from %.10g, graph 0 to %.10g, graph 1 nohead dt 3 lw 1.5 lc rgb '#555555' front\n",
+			sp->xmark, sp->xmark);
+		if (!sp->text_rows)
+			sb_printf(b, "set object 1 rect from %.10g, graph 0 to graph 1, graph 1 behind fc rgb '#e8e8e8' "
+				"fs solid noborder\n", sp->xmark);
+		sb_puts(b, "set label 1 ");
+		quoted(b, sp->xmark_label);
+		sb_printf(b, " at %.10g, graph 0.06 right offset -0.5,0 front\n", sp->xmark);
+	}
 	if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
 		title_text(b, sp->title, sp->title_cols);
@@ -190,7 +239,9 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			sb_puts(b, "unset xlabel\n");
 		}
 		sb_puts(b, "set ylabel ");
-		quoted(b, sp->ylabel[p]);
+		/* (text: the key gives each curve's unit; a title in the fixed
+		 * margin would be read as a tic) */
+		quoted(b, sp->text_rows > 0 && sp->npanels > 1 ? "" : sp->ylabel[p]);
 		{
 			int second = 0;
 			for (int i = 0; i < sp->nseries; i++)
@@ -200,6 +251,32 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 				sb_puts(b, "\nset y2tics\nset ytics nomirror");
 			else
 				sb_puts(b, "\nunset y2tics\nset ytics mirror");
+			sb_puts(b, "\nset y2label ");
+			if (sp->text_rows > 0) { /* (text: the key says which it is, with its unit) */
+				quoted(b, "");
+			} else if (second && !sp->y2label[p][0]) {
+				/* the right axis's series by name (one) or its unit (several) */
+				char lab[128] = "";
+				int k = 0;
+				for (int i = 0; i < sp->nseries; i++) {
+					const struct plot_series *s = &sp->series[i];
+					const struct rec *m = rows->first ? member(rows->first, s->column) : NULL;
+					if (s->panel != p || !s->y2 || s->mirror)
+						continue;
+					if (k++ == 0)
+						snprintf(lab, sizeof lab, "%s (%s)", s->title ? s->title : s->column,
+							m && m->unit ? m->unit : "-");
+					else
+						snprintf(lab, sizeof lab, "right axis (%s)", m && m->unit ? m->unit : "-");
+				}
+				quoted(b, lab);
+			} else {
+				quoted(b, second ? sp->y2label[p] : "");
+			}
+			if (sp->from_zero[p])
+				sb_puts(b, "\nset yrange [0:*]");
+			else if (p > 0 && sp->from_zero[p - 1])
+				sb_puts(b, "\nset autoscale y");
 			for (int y2 = 0; sp->text_rows > 0 && y2 <= second; y2++) {
 				double step = text_tic_step(sp, rows, p, y2);
 				if (step > 0)
@@ -207,16 +284,23 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			}
 		}
 		sb_puts(b, "\nplot ");
-		for (int i = 0; i < sp->nseries; i++) {
-			const struct plot_series *s = &sp->series[i];
+		for (int o = 0; o < sp->nseries; o++) {
+			/* each series, and after it the baseline's of it */
+			const struct plot_series *s = &sp->series[order[o]];
 			int yc = column_of(rows, s->column);
+			char style[96];
 			if (s->panel != p || !yc)
 				continue;
 			if (!first)
 				sb_puts(b, ", \\\n     ");
 			first = 0;
+			if (s->mirror)
+				snprintf(style, sizeof style, "lines lw 1.5 dt 2 lc rgb '%s'", series_colour(sp, s->mirror - 1));
+			else
+				snprintf(style, sizeof style, "linespoints lw 1.5 pt 7 ps 0.5 lc rgb '%s'",
+					series_colour(sp, (int)(s - sp->series)));
 			sb_printf(b, "$data using %d:%d%s with %s ", xc, yc, s->y2 ? " axes x1y2" : "",
-				s->with ? s->with : "linespoints lw 1.5 pt 7 ps 0.5");
+				s->with ? s->with : style);
 			if (s->title) {
 				/* which curves the right axis is; in the terminal the
 				 * unit too (a text chart draws no vertical axis title) */
@@ -487,8 +571,20 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	sb_puts(b, "set title ");
 	title_text(b, sp->title, sp->title_cols);
 	sb_puts(b, "\nset xlabel 'X (mm)'\nset ylabel 'Y (mm)'\nset zlabel 'Z (mm)' rotate parallel\n"
-		"set view equal xyz\nset xyplane at 0\nset grid\nset ztics 200\n"
-		"set key below center horizontal box\nset xtics offset 0,-0.5\n");
+		"set view equal xyz\nset xyplane at 0\nset grid\n"
+		/* (the heights from 0 up: a tic below the ground meets the
+		 * corner's x or y tic, "-200-2000") */
+		"set ztics 0,200\n");
+	/* the key beside the picture: below it, a row of many entries runs off
+	 * the left edge and over the axes' titles (in the terminal: below, in
+	 * columns that fit) */
+	if (sp->text_rows > 0)
+		sb_puts(b, "set key below center horizontal nobox maxrows 3\n");
+	else if (sp->view == PLOT_VIEW_TOP) /* (its y tics run up the right side) */
+		sb_puts(b, "set key outside right top vertical box\n");
+	else
+		sb_puts(b, "set key at screen 0.99, 0.97 right top vertical box opaque\n");
+	sb_puts(b, "set xtics offset 0,-0.5\n");
 	/* view=: from where it is seen (gnuplot's set view rot_x, rot_z) */
 	switch (sp->view) {
 	case PLOT_VIEW_FRONT: sb_puts(b, "set view 90, 90, 1.3\nunset xtics\nunset xlabel\n"); break;
@@ -496,14 +592,22 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	case PLOT_VIEW_TOP: sb_puts(b, "set view 0, 0, 1.3\nunset ztics\nunset zlabel\n"); break;
 	default: sb_puts(b, "set view 62, 32, 1.3\n"); break;
 	}
+	if (sp->text_rows > 0) { /* text: the picture smaller, clear of the key below it, and the
+	                          * tics of the slanted axes (which run into one another as text) left out */
+		sb_puts(b, "set view ,,1.0\n");
+		if (sp->view == PLOT_VIEW_3D)
+			sb_puts(b, "unset xtics\nunset ytics\nunset xlabel\nunset ylabel\n");
+	}
 	sb_puts(b, "splot ");
 	for (int i = 0; i < sp->nseries; i++) {
 		const struct plot_series *s = &sp->series[i];
 		if (!first)
 			sb_puts(b, ", \\\n      ");
 		first = 0;
-		if (s->labels)
-			sb_printf(b, "$e%d using 1:2:3:4 with labels offset 0.8,0.6 font ',8' ", i);
+		if (s->labels) /* every other label on the other side: two points close together
+		                  * (wheel_center, spindle) have their names apart */
+			sb_printf(b, "$e%d using 1:2:3:4 every 2 with labels left offset 0.8,0.6 font ',8' notitle, \\\n"
+				"      $e%d using 1:2:3:4 every 2::1 with labels right offset -0.8,-0.6 font ',8' ", i, i);
 		else if (s->arrows)
 			sb_printf(b, "$e%d using 1:2:3:4:5:6 with vectors head filled %s ", i, s->with ? s->with : "");
 		else

@@ -37,6 +37,8 @@ struct plot_series {
 	int labels;          /* 3-D: draw the row key `point` as text at each row */
 	int y2;              /* 2-D: on the panel's second (right) axis, autoscaled apart */
 	int arrows;          /* 3-D: each segment an arrow from its first row to its second */
+	int mirror;          /* 2-D: 1 + the series this one is the baseline of, drawn after it in
+	                      * its colour, dashed, on its axis; 0: none */
 };
 
 /* The least and largest finite value of series s in rows (*lo > *hi:
@@ -64,6 +66,10 @@ struct plot_spec {
 	int key_below;                          /* the key under the plot, not beside it (a narrow text chart,
 	                                         * or a chart of long key entries) */
 	int text_rows;                          /* a chart in the terminal: its rows, for tics that fit (0: none) */
+	char y2label[PLOT_MAXPANELS][96];       /* 2-D: the label of a panel's second axis ("": none) */
+	int from_zero[PLOT_MAXPANELS];          /* 2-D: the panel's first axis from 0 (sizes compare by eye) */
+	double xmark;                           /* 2-D: a vertical line at this abscissa (xmark_label[0]: none) */
+	char xmark_label[64];                   /* its text, at its top */
 };
 
 enum plot_dest {

@@ -76,9 +76,10 @@ grep -Eq "using 1:4 with .*title 'CG height z \(mm\)'" "$T/script" || fail "plot
 # entries two columns apart (a note ran into the sample before it)
 grep -q '^set key below center horizontal nobox width 2$' "$T/script" || fail "plot cg: the key: $(grep 'set key' "$T/script")"
 # titles broken to the width: a 60-column chart has its key below the plot
-# (beside it, it would take the plot's room) and its title in rows of at most 54
+# (beside it, it would take the plot's room) and its title (the vehicle's name first) in rows of
+# at most 54
 expect_exit 0 fake "$KS" "$V" -e 'corner 3' -e 'plot roll to terminal size 60x20'
-grep -q "^set title 'Roll and pitch during steady-state cornering, AY = 3' . \"\\\\n\" . " "$T/script" || fail "the title is not broken: $(grep title "$T/script" | head -2)"
+grep -q "^set title 'Zhou, Kim & Choi 2020, Tables 1-3: roll and pitch' . \"\\\\n\" . " "$T/script" || fail "the title is not broken: $(grep title "$T/script" | head -2)"
 grep -q '^set key below' "$T/script" || fail "a 60-column chart's key is not below it: $(grep 'set key' "$T/script")"
 [ "$(out | grep -c '^abscissa')" = 1 ] || fail "plot roll's table says its abscissa more than once: $(out | grep '^abscissa')"
 expect_out_match '^abscissa +iteration$'
