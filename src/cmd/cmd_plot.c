@@ -318,10 +318,10 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 	if (isnan(lift)) {
 		snprintf(ch->spec.note, sizeof ch->spec.note, "no wheel lifts off");
 	} else {
-		snprintf(ch->spec.note, sizeof ch->spec.note, "a wheel lifts off at AY = %g m/s^2",
-			lift);
+		/* (on the chart, at the AY: not in the key, which it would widen) */
 		ch->spec.xmark = lift;
-		snprintf(ch->spec.xmark_label, sizeof ch->spec.xmark_label, "lift-off: not physical beyond");
+		snprintf(ch->spec.xmark_label, sizeof ch->spec.xmark_label, "lift-off at %g m/s^2: not physical beyond",
+			lift);
 	}
 	return KS_OK;
 }

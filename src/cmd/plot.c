@@ -150,8 +150,10 @@ static double text_tic_step(const struct plot_spec *sp, const struct rec *rows, 
  * (key_below), else to its right */
 static void key_place(struct sbuf *b, const struct plot_spec *sp)
 {
-	sb_puts(b, sp->key_below ? "set key below center horizontal nobox width 2\n" :
-		"set key outside right top vertical box\n");
+	/* (a file's key below gets a row's more room: gnuplot's own runs into
+	 * the x axis's title) */
+	sb_puts(b, !sp->key_below ? "set key outside right top vertical box\n" : sp->text_rows > 0 ?
+		"set key below center horizontal nobox width 2\n" : "set key below center horizontal nobox width 2 height 1\n");
 }
 
 /* the colour of series i of a 2-D chart: one of ten by its place among the
@@ -206,7 +208,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		if (sp->note[0] && (int)strlen(sp->note) > keyw)
 			keyw = (int)strlen(sp->note);
 		sb_printf(b, "set lmargin %d\nset rmargin %d\n", 12,
-			(second ? 9 : 2) + (sp->key_below ? 0 : keyw + 10));
+			(second ? 9 : 2) + (sp->key_below ? 0 : keyw + 12));
 	}
 	if (sp->xmark_label[0] && isfinite(sp->xmark)) {
 		/* the line, and the abscissae beyond it shaded (in the terminal, the

@@ -44,7 +44,7 @@ awk '/^plot / { p++ } p == 0 && /^set yrange \[0:\*\]$/ { z = 1 } p == 1 && /axe
      END { exit !(z && !y2) }' "$T/script" || fail "loads: the roll stiffness not on one axis from 0: $(grep -E 'yrange|x1y2' "$T/script")"
 grep -q '^set arrow 1 from 8.5, graph 0 to 8.5, graph 1 nohead' "$T/script" || fail "loads: the lift-off not marked: $(grep arrow "$T/script")"
 grep -q '^set object 1 rect from 8.5, graph 0 to graph 1, graph 1' "$T/script" || fail "loads: the AY past the lift-off not shaded"
-grep -q "^set label 1 'lift-off: not physical beyond' at 8.5" "$T/script" || fail "loads: the lift-off's label"
+grep -q "^set label 1 'lift-off at 8.5 m/s^2: not physical beyond' at 8.5" "$T/script" || fail "loads: the lift-off's label"
 # fixed margins before the panels
 for c in "plot loads 0 9" "plot travel FL -50 50 10" "plot steer -40 40 5"; do
   expect_exit 0 fake "$KS" -v "$V" -e "$c to $T/c.png"

@@ -1,0 +1,18 @@
+#!/bin/sh
+# scripts/guide-pictures.sh [DIR] - draw the overlay charts of the guide's
+# charts chapter (man/guide/charts.md) into DIR (default man/guide/pictures):
+# the paper's vehicle pinned as the baseline, then its front strut tops raised
+# 28 mm, its front lower arms' pivots 15 mm and its tie rods' inner points
+# 10 mm, each chart with the
+# baseline's curves dashed beside the changed design's.  PNG by gnuplot's
+# pngcairo, 800x500.  KS names the kinestat to run (default build/kinestat).
+set -e
+dir=${1:-man/guide/pictures}
+ks=${KS:-build/kinestat}
+mkdir -p "$dir"
+"$ks" -v vehicles/zhou2020.lua -e baseline -e 'set front.N3 dz=+28' -e 'set front.N91 dz=+15' \
+  -e 'set front.N92 dz=+15' -e 'set front.N7 dz=+10' \
+  -e "plot travel front -60 60 5 to $dir/travel-baseline.png size 800x500" \
+  -e "plot steer -40 40 4 to $dir/steer-baseline.png size 800x500" \
+  -e "plot gradient 0 7 to $dir/gradient-baseline.png size 800x500" \
+  -e "plot loads 0 9 to $dir/loads-baseline.png size 800x500" > /dev/null
