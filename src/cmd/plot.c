@@ -139,6 +139,8 @@ static double text_tic_step(const struct plot_spec *sp, const struct rec *rows, 
 	for (int i = 0; i < sp->nseries; i++)
 		if (sp->series[i].panel == p && !sp->series[i].y2 == !y2)
 			plot_series_range(&sp->series[i], rows, &lo, &hi);
+	if (!y2 && sp->from_zero[p] && isfinite(lo)) /* (its axis from 0) */
+		lo = fmin(lo, 0);
 	if (!(hi > lo))
 		return 0;
 	step = (hi - lo) / most;
@@ -978,6 +980,12 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		wrapped.title_cols = cols > 16 ? cols : 16;
 		if (in_terminal)
 			wrapped.text_rows = done->height;
+		if (in_terminal && wrapped.xmark_label[0] && !wrapped.note[0]) {
+			/* text: the mark's words in the key (a line and its words would
+			 * be drawn over the few rows of a panel) */
+			snprintf(wrapped.note, sizeof wrapped.note, "%s", wrapped.xmark_label);
+			wrapped.xmark_label[0] = 0;
+		}
 		body = plot_script(&wrapped, rows);
 	}
 	sb_puts(&b, body);

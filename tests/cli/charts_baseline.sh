@@ -5,7 +5,7 @@
 # alone, the live ones those of the changed design (saved) plotted alone; the
 # CSV of export holds them too.  The drawing: each baseline series dashed, in
 # its curve's colour, on its axis, "..., baseline" in the key (the script a
-# stand-in gnuplot keeps), and a real gnuplot's SVG draws them so.
+# stand-in gnuplot keeps; charts_render.sh has a real gnuplot draw them).
 . tests/lib.sh
 scratch charts_baseline
 export KINESTAT_INIT=
@@ -87,12 +87,4 @@ done
 # without a baseline none
 [ "$(ls "$T/gp" | wc -l)" = 16 ] || fail "the charts alone: $(ls "$T/gp" | wc -l) scripts"
 grep -l 'baseline' "$T"/gp/* && fail "a chart without a baseline draws one"
-# a real gnuplot draws them: dashed paths and the key's words in the SVG
-if command -v gnuplot >/dev/null 2>&1; then
-  expect_exit 0 "$KS" -v "$V" -e baseline -e 'set front.N3 dz=+28' -e "plot travel front -40 40 10 to $T/t.svg"
-  grep -q 'camber, baseline' "$T/t.svg" || fail "the SVG's key has no 'camber, baseline'"
-  grep -q 'stroke-dasharray' "$T/t.svg" || fail "the SVG has no dashed curve"
-  expect_exit 0 "$KS" -v "$V" -e "plot travel front -40 40 10 to $T/u.svg"
-  grep -q 'baseline' "$T/u.svg" && fail "a chart without a baseline names one"
-fi
 finish

@@ -8,7 +8,7 @@
 #   autoscaled apart crossed the curves of a front 4x the rear), the AY past
 #   the lift-off shaded and marked;
 # - charts of two or more panels: margins of fixed widths, so that the x
-#   axes line up (the frames of a real gnuplot's text chart at the same columns);
+#   axes line up (charts_render.sh: a real gnuplot's frames at the same columns);
 # - plot geometry: its key clear of the picture (below, it ran off the left
 #   edge), the heights' tics from 0 (a tic at -200 met the x tic -2000 as
 #   "-200-2000"), every other point's name on the other side (wheel_center
@@ -62,20 +62,4 @@ for v in 3d top; do
 done
 grep -q 'every 2 with labels left offset 0.8,0.6' "$T/script" && grep -q 'every 2::1 with labels right offset -0.8,-0.6' "$T/script" ||
   fail "geometry: the points' names all on one side: $(grep labels "$T/script")"
-# a real gnuplot: the panels' frames at the same columns (a point sweep's last
-# panel has a second axis, the others none)
-if command -v gnuplot >/dev/null 2>&1; then
-  expect_exit 0 "$KS" -v "$V" --json -e 'sweep front.N3 z 600 750 10' -e 'plot sweep to terminal size 100x60'
-  tail -1 /tmp/ks_out.$$ > "$T/sweep.json"
-  ks_lua "$T/sweep.json" <<'LUA' || fail "the panels' x axes do not line up"
-local t = dofile("tests/rows.lua").lines(arg[1])[1].text
-local frames = {}
-for l in t:gmatch("[^\n]+") do
-  local a, b = l:find("%+%-%-%-%-[-+]*%+")
-  if a then frames[#frames + 1] = a .. "-" .. b end
-end
-assert(#frames >= 6, "frames: " .. #frames .. "\n" .. t)
-for i = 2, #frames do assert(frames[i] == frames[1], "frame " .. i .. " at " .. frames[i] .. ", the first at " .. frames[1] .. "\n" .. t) end
-LUA
-fi
 finish

@@ -60,7 +60,7 @@ expect_exit 0 "$KS" -v "$V" -e "mc summary $T/huge.csv" -e 'plot mc roll to=term
 expect_out_match '^ +min +-1\.0000e\+308$'
 expect_out_match '^    mean +5\.6667e\+307$'
 expect_out_match '^    standard deviation +1\.4012e\+308$'
-out | unwrap | grep -Eq '^title +roll of 3 samples: mean 5\.66667e\+307, sd 1\.401e\+308 deg$' ||
+out | unwrap | grep -Eq '^title +Zhou, Kim & Choi 2020, Tables 1-3: roll of 3 samples: mean 5\.66667e\+307, sd 1\.401e\+308 deg$' ||
   fail "the chart's title: $(out | unwrap | grep '^title')"
 out | grep -Eq 'nan|inf' && fail "nan or inf in the table: $(out | grep -E 'nan|inf' | head -3)"
 [ "$(wc -l < "$T/h.csv")" = 31 ] && [ "$(awk -F, '$2 != 0 { printf "%s ", $0 }' "$T/h.csv")" = 'value,count -9.55e+307,1 1.025e+308,1 1.655e+308,1 ' ] ||
