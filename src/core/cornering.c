@@ -9,6 +9,10 @@
 _Static_assert(LOAD_NMODELS == KS_NLOAD_MODELS, "every load model has its name in names.c");
 const char *const *const corn_model_names = ks_load_model_names;
 
+/* the least change of a rocker's spring length (mm) between two iterates
+ * that gives its secant (rocker_step_stiffness) */
+#define SECANT_MIN_DS 1e-6
+
 static void body_pose(const double q[3], struct pose *p)
 {
 	vec3 t = { 0, 0, q[0] };
@@ -205,6 +209,76 @@ static double vehicle_size(const struct vehicle *v)
 	return size;
 }
 
+/* The linear step's stiffness where a rocker's progression is in it.  The
+ * wheel's force through corner i's spring is f ratio (eq. 20, f the
+ * spring's force, compression +), so its stiffness against the virtual
+ * spring's change dl is K - f d(ratio)/d(dl), and the bar's and the heave
+ * spring's, through gains g, add kt twist dg/d(dl) and kh dlen dg/d(dl).
+ * The paper's step (eq. 32) takes K alone, which for its struts and arms,
+ * whose ratios change only as the linkage's angles do, costs nothing it
+ * shows; a rocker is laid out to give a rising rate (its bell crank), and
+ * there the missing term is some 10 % of K and costs iterations.  So the
+ * term is added only through a rocker: its spring, a bar whose drop link
+ * stands on it, its heave spring, and each derivative is the secant over
+ * the spring's length s between this iterate and the last one,
+ * d/d(dl) = ratio d/ds.  (The rocker's own closure differentiated twice
+ * gives only half of it: the other half is the member's path curving, the
+ * linkage's second order.  A central difference along the path gives what
+ * the secant does in as many iterations, at two closures more per rocker
+ * and iteration.)  The step only moves the iterate: the converged
+ * position, where the wrench balances, is the same, and the paper's types'
+ * steps are the paper's to the bit. */
+struct rocker_secant {
+	int have[KS_NCORNERS];
+	double s[KS_NCORNERS], ratio[KS_NCORNERS], bar_gain[KS_NCORNERS], heave_gain[KS_NCORNERS];
+};
+
+static void rocker_step_stiffness(const struct vehicle *v, const struct cornering *lc, const double l0[KS_NCORNERS],
+		struct rocker_secant *sec, struct vehicle_kin *k)
+{
+	double Ks[4][4], Ktot[4][4], Kmat[3][3];
+	struct ks_err err;
+	int changed = 0;
+	memcpy(Ks, k->Ks, sizeof Ks);
+	memcpy(Ktot, k->Ktot, sizeof Ktot);
+	memcpy(Kmat, k->Kmat, sizeof Kmat);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const struct corner *cn = &v->corner[i];
+		const struct corner_kin *c = &k->c[i];
+		int a = ks_axle_of(i), l = ks_corner_at(a, 0);
+		double ds = c->strut_length - sec->s[i], d = 0;
+		if (!cn->rocker.on)
+			continue;
+		if (sec->have[i] && fabs(ds) > SECANT_MIN_DS) {
+			double per = c->ratio / ds; /* d/d(dl) of a change over ds */
+			double f = lc->F0[i] + susp_rate(cn) * (l0[i] - c->strut_length);
+			d = -f * (c->ratio - sec->ratio[i]) * per;
+			if (cn->bar.on && cn->bar.link_rocker) /* fh_L -= kt tw g_L, fh_R += kt tw g_R */
+				d += (i == l ? 1 : -1) * k->bar_kt[a] * (k->bar_theta[l] - k->bar_theta[ks_corner_at(a, 1)]) *
+					(k->bar_gain[i] - sec->bar_gain[i]) * per;
+			d += k->heave_k[a] * k->heave_dlen[a] * (k->heave_gain[i] - sec->heave_gain[i]) * per;
+			/* the step's rate stays positive, a tenth to twice the paper's
+			 * (a secant across a step that turned back is no derivative) */
+			d = fmax(-0.9 * k->Ks[i][i], fmin(k->Ks[i][i], d));
+		}
+		sec->have[i] = 1;
+		sec->s[i] = c->strut_length;
+		sec->ratio[i] = c->ratio;
+		sec->bar_gain[i] = k->bar_gain[i];
+		sec->heave_gain[i] = k->heave_gain[i];
+		if (d != 0) {
+			k->Ks[i][i] += d;
+			changed = 1;
+		}
+	}
+	if (changed && veh_springs_series(k, &err)) {
+		/* singular with the term: the paper's step */
+		memcpy(k->Ks, Ks, sizeof Ks);
+		memcpy(k->Ktot, Ktot, sizeof Ktot);
+		memcpy(k->Kmat, Kmat, sizeof Kmat);
+	}
+}
+
 enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err)
 {
@@ -229,11 +303,13 @@ enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *l
 	const double *F = out->tyre.fy, *Fx = out->tyre.fx;
 	struct vehicle_config cfg;
 	struct vehicle work;
+	struct rocker_secant sec;
 	const struct vehicle *v;
 	enum ks_status st;
 
 	if ((st = corn_begin(v0, lc, out, l0, &cfg, &work, &v, err)))
 		return st;
+	memset(&sec, 0, sizeof sec);
 	round_floor = CORN_TOL_ROUND * vehicle_size(v);
 	for (int it = 0;; it++) {
 		struct vehicle_kin k;
@@ -255,6 +331,7 @@ enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *l
 		w[4] = -Fa * cg[2] + mg * cg[0];
 		w[5] = -Fc * cg[0] + Fa * cg[1];
 		wheel_forces(v, &k, out, &cfg, l0, dz, fh);
+		rocker_step_stiffness(v, out, l0, &sec, &k);
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			const struct corner_kin *c = &k.c[i];
 			/* the side force F along +Y and the longitudinal Fx along

@@ -153,6 +153,9 @@ enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct 
  * veh_kinematics, which fills the corners first). */
 enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config *cfg, struct vehicle_kin *k,
 		struct ks_err *err);
+/* Ktot and Kmat from k->Ks and k->Kt (the tail of veh_springs, for a
+ * caller that changed Ks); fails where the series stiffness is singular. */
+enum ks_status veh_springs_series(struct vehicle_kin *k, struct ks_err *err);
 /* -T^T Ktot Ct rho added to the generalised load dl (3), and the step's
  * wheel loads, tyre deflections and bar twists (veh_kinestatic_tyres);
  * veh_spring_step returns -1 if (I + Ct Ks) is singular. */

@@ -207,6 +207,11 @@ enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config 
 	memcpy(k->Ktot, k->Ks, sizeof k->Ks);
 	if (!k->elastic)
 		return KS_OK;
+	return veh_springs_series(k, err);
+}
+
+enum ks_status veh_springs_series(struct vehicle_kin *k, struct ks_err *err)
+{
 	/* Ktot = Ks (I + Ct Ks)^-1 is symmetric: Ktot = (I + Ks Ct)^-1 Ks, a
 	 * column of Ks at a time through the transpose B^T = I + Ks Ct */
 	for (int j = 0; j < 4; j++) {
