@@ -12,10 +12,10 @@ const char *const rocker_members[ROCKER_NMEMBERS] = { "lower_arm", "upper_arm", 
  * point's path cannot turn the rocker: a toggle position */
 #define TOGGLE 1e-6
 
-/* The point p of the rocker turned by theta about the axis through A along
- * the unit e: A + h + cos u + sin (e x u), h the axial, u the radial part of
- * p - A. */
-static void turn_point(const vec3 A, const vec3 e, const vec3 p, double theta, vec3 out)
+/* The point p of the rocker turned by theta (its cosine c and sine s)
+ * about the axis through A along the unit e: A + h e + c u + s (e x u), h
+ * the axial, u the radial part of p - A. */
+static void turn_point_cs(const vec3 A, const vec3 e, const vec3 p, double c, double s, vec3 out)
 {
 	vec3 d, u, w;
 	double h;
@@ -25,17 +25,27 @@ static void turn_point(const vec3 A, const vec3 e, const vec3 p, double theta, v
 		u[i] = d[i] - h * e[i];
 	v3_cross(e, u, w);
 	for (int i = 0; i < 3; i++)
-		out[i] = A[i] + h * e[i] + cos(theta) * u[i] + sin(theta) * w[i];
+		out[i] = A[i] + h * e[i] + c * u[i] + s * w[i];
+}
+
+static void turn_point(const vec3 A, const vec3 e, const vec3 p, double theta, vec3 out)
+{
+	turn_point_cs(A, e, p, cos(theta), sin(theta), out);
 }
 
 /* The rocker angle at which R (design point R0, turning about A, e, body
  * frame) lies at distance L from M (body frame): a cos + b sin = k on its
  * circle, the root of the design's branch (the sign of the rod's tangential
- * component at the design: sgn).  0, or -1 when M is out of reach. */
-static int close_angle(const vec3 A, const vec3 e, const vec3 R0, const vec3 M, double L, double sgn, double *theta)
+ * component at the design: sgn), as its cosine and sine.  With rho =
+ * hypot(a, b), phi = atan2(b, a) and al = acos(k / rho) the root is
+ * theta = phi - sg al (sg = +-1), whose cosine and sine are
+ * (a k + sg b m) / rho^2 and (b k - sg a m) / rho^2, m = rho sin al =
+ * sqrt(rho^2 - k^2).  0, or -1 when M is out of reach. */
+static int close_angle(const vec3 A, const vec3 e, const vec3 R0, const vec3 M, double L, double sgn, double *c,
+		double *s)
 {
 	vec3 d, u, w, C;
-	double h, a, b, k, rho, phi, al;
+	double h, a, b, k, rho, rho2, m, sg = sgn >= 0 ? 1 : -1;
 	v3_sub(R0, A, d);
 	h = v3_dot(d, e);
 	for (int i = 0; i < 3; i++) {
@@ -49,11 +59,13 @@ static int close_angle(const vec3 A, const vec3 e, const vec3 R0, const vec3 M, 
 	rho = hypot(a, b);
 	if (!(rho > 0) || fabs(k) > rho * (1 + 1e-12))
 		return -1;
-	phi = atan2(b, a);
-	al = acos(fmax(-1.0, fmin(1.0, k / rho)));
 	/* at theta = phi + s al the rod's tangential rate -a sin + b cos is
 	 * -s rho sin al: the design's branch has the design's sign */
-	*theta = remainder(phi - (sgn >= 0 ? 1 : -1) * al, 2 * M_PI);
+	k = fmax(-rho, fmin(rho, k));
+	rho2 = rho * rho;
+	m = sqrt(fmax(0.0, rho2 - k * k));
+	*c = (a * k + sg * b * m) / rho2;
+	*s = (b * k - sg * a * m) / rho2;
 	return 0;
 }
 
@@ -70,17 +82,17 @@ static double design_branch(const struct susp_rocker *r, const vec3 e)
 int rocker_place(const struct susp_rocker *r, const struct pose *body, const vec3 M, struct rocker_pos *out)
 {
 	vec3 e, Mb, Rb, Qb;
-	double L = v3_dist(r->rod[0], r->rod[1]), theta;
+	double L = v3_dist(r->rod[0], r->rod[1]), c, s;
 	v3_sub(r->axis[1], r->axis[0], e);
 	if (v3_normalize(e, e))
 		return -1;
 	/* in the body's frame (the design's): the axis, the rocker and N stay */
 	pose_invert_apply(body, M, Mb);
-	if (close_angle(r->axis[0], e, r->rod[1], Mb, L, design_branch(r, e), &theta))
+	if (close_angle(r->axis[0], e, r->rod[1], Mb, L, design_branch(r, e), &c, &s))
 		return -1;
-	turn_point(r->axis[0], e, r->rod[1], theta, Rb);
-	turn_point(r->axis[0], e, r->spring[0], theta, Qb);
-	out->angle = theta;
+	turn_point_cs(r->axis[0], e, r->rod[1], c, s, Rb);
+	turn_point_cs(r->axis[0], e, r->spring[0], c, s, Qb);
+	out->angle = atan2(s, c);
 	out->spring_length = v3_dist(Qb, r->spring[1]);
 	v3_copy(M, out->M);
 	pose_apply(body, Rb, out->R);

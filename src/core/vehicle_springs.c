@@ -212,9 +212,14 @@ enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config 
 
 enum ks_status veh_springs_series(struct vehicle_kin *k, struct ks_err *err)
 {
+	int tyres = 0;
+	for (int i = 0; i < 4; i++)
+		tyres |= k->Kt[i] > 0;
+	/* rigid tyres (Ct = 0): Ktot = Ks, which the solves below give to the bit */
+	memcpy(k->Ktot, k->Ks, sizeof k->Ks);
 	/* Ktot = Ks (I + Ct Ks)^-1 is symmetric: Ktot = (I + Ks Ct)^-1 Ks, a
 	 * column of Ks at a time through the transpose B^T = I + Ks Ct */
-	for (int j = 0; j < 4; j++) {
+	for (int j = 0; j < 4 && tyres; j++) {
 		double B[16], col[4];
 		for (int r = 0; r < 4; r++) {
 			col[r] = k->Ks[r][j];
