@@ -47,8 +47,11 @@ static enum ks_status close_all(const struct vehicle *v, struct vehicle_config *
 	return KS_OK;
 }
 
-static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_config *cfg,
-		const double l0[KS_NCORNERS], const double dl_sum[KS_NCORNERS], const double *dz,
+/* The state of cfg in s.  With later set, the rockers' springs and the
+ * bars, which the next veh_kinematics finds in cfg as it is (the same
+ * closures, to the bit), are left to fill_from_kin. */
+static enum ks_status fill_state_from(const struct vehicle *v, const struct vehicle_config *cfg,
+		const double l0[KS_NCORNERS], const double dl_sum[KS_NCORNERS], const double *dz, int later,
 		struct corn_state *s, struct ks_err *err)
 {
 	double yaw;
@@ -56,7 +59,8 @@ static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_c
 	s->heave = cfg->body.t[2];
 	veh_cg(v, cfg, s->cg);
 	for (int i = 0; i < KS_NCORNERS; i++) {
-		double l = strut_length(&v->corner[i], &cfg->body, &cfg->carrier[i]);
+		double l = later && v->corner[i].rocker.on ? l0[i] :
+			strut_length(&v->corner[i], &cfg->body, &cfg->carrier[i]);
 		s->strut_dl[i] = l - l0[i];
 		s->force[i] = susp_rate(&v->corner[i]) * (l0[i] - l);
 		s->dl[i] = dl_sum ? dl_sum[i] : 0.0;
@@ -66,7 +70,7 @@ static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_c
 		double kt = veh_bar_kt(v, a), th[2];
 		enum ks_status st;
 		s->bar_twist[a] = s->bar_torque[a] = 0;
-		if (kt <= 0)
+		if (kt <= 0 || later)
 			continue;
 		if ((st = veh_bar_angles(v, a, cfg, th, err)))
 			return st;
@@ -74,6 +78,30 @@ static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_c
 		s->bar_torque[a] = kt * s->bar_twist[a];
 	}
 	return KS_OK;
+}
+
+static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_config *cfg,
+		const double l0[KS_NCORNERS], const double dl_sum[KS_NCORNERS], const double *dz,
+		struct corn_state *s, struct ks_err *err)
+{
+	return fill_state_from(v, cfg, l0, dl_sum, dz, 0, s, err);
+}
+
+/* What fill_state_from left for later, from the kinematics k of its cfg. */
+static void fill_from_kin(const struct vehicle *v, const struct vehicle_kin *k, const double l0[KS_NCORNERS],
+		struct corn_state *s)
+{
+	for (int i = 0; i < KS_NCORNERS; i++)
+		if (v->corner[i].rocker.on) {
+			double l = k->c[i].strut_length;
+			s->strut_dl[i] = l - l0[i];
+			s->force[i] = susp_rate(&v->corner[i]) * (l0[i] - l);
+		}
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (k->bar_kt[a] > 0) {
+			s->bar_twist[a] = k->bar_theta[ks_corner_at(a, 0)] - k->bar_theta[ks_corner_at(a, 1)];
+			s->bar_torque[a] = k->bar_kt[a] * s->bar_twist[a];
+		}
 }
 
 /* The wheel centre W of corner i in cfg (a point of the carrier). */
@@ -322,6 +350,8 @@ enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *l
 			ks_err_prefix(err, "iteration %d", it);
 			return st;
 		}
+		if (it > 0)
+			fill_from_kin(v, &k, l0, &out->hist[out->nhist - 1]);
 		/* eq. 12 in the current configuration: the d'Alembert force
 		 * -m (AX, AY, 0) and the weight -m g z at the CG */
 		veh_cg(v, &cfg, cg);
@@ -398,7 +428,7 @@ enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *l
 		body_pose(q, &cfg.body);
 		if ((st = close_all(v, &cfg, dz, it + 1, err)))
 			return st;
-		if ((st = fill_state(v, &cfg, l0, dl_sum, dz, &out->hist[out->nhist++], err))) {
+		if ((st = fill_state_from(v, &cfg, l0, dl_sum, dz, 1, &out->hist[out->nhist++], err))) {
 			ks_err_prefix(err, "iteration %d", it + 1);
 			return st;
 		}
