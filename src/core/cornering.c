@@ -9,6 +9,10 @@
 _Static_assert(LOAD_NMODELS == KS_NLOAD_MODELS, "every load model has its name in names.c");
 const char *const *const corn_model_names = ks_load_model_names;
 
+/* the least change of a rocker's spring length (mm) between two iterates
+ * that gives its secant (rocker_step_stiffness) */
+#define SECANT_MIN_DS 1e-6
+
 static void body_pose(const double q[3], struct pose *p)
 {
 	vec3 t = { 0, 0, q[0] };
@@ -43,8 +47,11 @@ static enum ks_status close_all(const struct vehicle *v, struct vehicle_config *
 	return KS_OK;
 }
 
-static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_config *cfg,
-		const double l0[KS_NCORNERS], const double dl_sum[KS_NCORNERS], const double *dz,
+/* The state of cfg in s.  With later set, the rockers' springs and the
+ * bars, which the next veh_kinematics finds in cfg as it is (the same
+ * closures, to the bit), are left to fill_from_kin. */
+static enum ks_status fill_state_from(const struct vehicle *v, const struct vehicle_config *cfg,
+		const double l0[KS_NCORNERS], const double dl_sum[KS_NCORNERS], const double *dz, int later,
 		struct corn_state *s, struct ks_err *err)
 {
 	double yaw;
@@ -52,7 +59,8 @@ static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_c
 	s->heave = cfg->body.t[2];
 	veh_cg(v, cfg, s->cg);
 	for (int i = 0; i < KS_NCORNERS; i++) {
-		double l = strut_length(&v->corner[i], &cfg->body, &cfg->carrier[i]);
+		double l = later && v->corner[i].rocker.on ? l0[i] :
+			strut_length(&v->corner[i], &cfg->body, &cfg->carrier[i]);
 		s->strut_dl[i] = l - l0[i];
 		s->force[i] = susp_rate(&v->corner[i]) * (l0[i] - l);
 		s->dl[i] = dl_sum ? dl_sum[i] : 0.0;
@@ -62,7 +70,7 @@ static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_c
 		double kt = veh_bar_kt(v, a), th[2];
 		enum ks_status st;
 		s->bar_twist[a] = s->bar_torque[a] = 0;
-		if (kt <= 0)
+		if (kt <= 0 || later)
 			continue;
 		if ((st = veh_bar_angles(v, a, cfg, th, err)))
 			return st;
@@ -70,6 +78,30 @@ static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_c
 		s->bar_torque[a] = kt * s->bar_twist[a];
 	}
 	return KS_OK;
+}
+
+static enum ks_status fill_state(const struct vehicle *v, const struct vehicle_config *cfg,
+		const double l0[KS_NCORNERS], const double dl_sum[KS_NCORNERS], const double *dz,
+		struct corn_state *s, struct ks_err *err)
+{
+	return fill_state_from(v, cfg, l0, dl_sum, dz, 0, s, err);
+}
+
+/* What fill_state_from left for later, from the kinematics k of its cfg. */
+static void fill_from_kin(const struct vehicle *v, const struct vehicle_kin *k, const double l0[KS_NCORNERS],
+		struct corn_state *s)
+{
+	for (int i = 0; i < KS_NCORNERS; i++)
+		if (v->corner[i].rocker.on) {
+			double l = k->c[i].strut_length;
+			s->strut_dl[i] = l - l0[i];
+			s->force[i] = susp_rate(&v->corner[i]) * (l0[i] - l);
+		}
+	for (int a = 0; a < KS_NAXLES; a++)
+		if (k->bar_kt[a] > 0) {
+			s->bar_twist[a] = k->bar_theta[ks_corner_at(a, 0)] - k->bar_theta[ks_corner_at(a, 1)];
+			s->bar_torque[a] = k->bar_kt[a] * s->bar_twist[a];
+		}
 }
 
 /* The wheel centre W of corner i in cfg (a point of the carrier). */
@@ -205,6 +237,76 @@ static double vehicle_size(const struct vehicle *v)
 	return size;
 }
 
+/* The linear step's stiffness where a rocker's progression is in it.  The
+ * wheel's force through corner i's spring is f ratio (eq. 20, f the
+ * spring's force, compression +), so its stiffness against the virtual
+ * spring's change dl is K - f d(ratio)/d(dl), and the bar's and the heave
+ * spring's, through gains g, add kt twist dg/d(dl) and kh dlen dg/d(dl).
+ * The paper's step (eq. 32) takes K alone, which for its struts and arms,
+ * whose ratios change only as the linkage's angles do, costs nothing it
+ * shows; a rocker is laid out to give a rising rate (its bell crank), and
+ * there the missing term is some 10 % of K and costs iterations.  So the
+ * term is added only through a rocker: its spring, a bar whose drop link
+ * stands on it, its heave spring, and each derivative is the secant over
+ * the spring's length s between this iterate and the last one,
+ * d/d(dl) = ratio d/ds.  (The rocker's own closure differentiated twice
+ * gives only half of it: the other half is the member's path curving, the
+ * linkage's second order.  A central difference along the path gives what
+ * the secant does in as many iterations, at two closures more per rocker
+ * and iteration.)  The step only moves the iterate: the converged
+ * position, where the wrench balances, is the same, and the paper's types'
+ * steps are the paper's to the bit. */
+struct rocker_secant {
+	int have[KS_NCORNERS];
+	double s[KS_NCORNERS], ratio[KS_NCORNERS], bar_gain[KS_NCORNERS], heave_gain[KS_NCORNERS];
+};
+
+static void rocker_step_stiffness(const struct vehicle *v, const struct cornering *lc, const double l0[KS_NCORNERS],
+		struct rocker_secant *sec, struct vehicle_kin *k)
+{
+	double Ks[4][4], Ktot[4][4], Kmat[3][3];
+	struct ks_err err;
+	int changed = 0;
+	memcpy(Ks, k->Ks, sizeof Ks);
+	memcpy(Ktot, k->Ktot, sizeof Ktot);
+	memcpy(Kmat, k->Kmat, sizeof Kmat);
+	for (int i = 0; i < KS_NCORNERS; i++) {
+		const struct corner *cn = &v->corner[i];
+		const struct corner_kin *c = &k->c[i];
+		int a = ks_axle_of(i), l = ks_corner_at(a, 0);
+		double ds = c->strut_length - sec->s[i], d = 0;
+		if (!cn->rocker.on)
+			continue;
+		if (sec->have[i] && fabs(ds) > SECANT_MIN_DS) {
+			double per = c->ratio / ds; /* d/d(dl) of a change over ds */
+			double f = lc->F0[i] + susp_rate(cn) * (l0[i] - c->strut_length);
+			d = -f * (c->ratio - sec->ratio[i]) * per;
+			if (cn->bar.on && cn->bar.link_rocker) /* fh_L -= kt tw g_L, fh_R += kt tw g_R */
+				d += (i == l ? 1 : -1) * k->bar_kt[a] * (k->bar_theta[l] - k->bar_theta[ks_corner_at(a, 1)]) *
+					(k->bar_gain[i] - sec->bar_gain[i]) * per;
+			d += k->heave_k[a] * k->heave_dlen[a] * (k->heave_gain[i] - sec->heave_gain[i]) * per;
+			/* the step's rate stays positive, a tenth to twice the paper's
+			 * (a secant across a step that turned back is no derivative) */
+			d = fmax(-0.9 * k->Ks[i][i], fmin(k->Ks[i][i], d));
+		}
+		sec->have[i] = 1;
+		sec->s[i] = c->strut_length;
+		sec->ratio[i] = c->ratio;
+		sec->bar_gain[i] = k->bar_gain[i];
+		sec->heave_gain[i] = k->heave_gain[i];
+		if (d != 0) {
+			k->Ks[i][i] += d;
+			changed = 1;
+		}
+	}
+	if (changed && veh_springs_series(k, &err)) {
+		/* singular with the term: the paper's step */
+		memcpy(k->Ks, Ks, sizeof Ks);
+		memcpy(k->Ktot, Ktot, sizeof Ktot);
+		memcpy(k->Kmat, Kmat, sizeof Kmat);
+	}
+}
+
 enum ks_status corn_solve(const struct vehicle *v, double ay, enum load_model model,
 		struct cornering *out, struct ks_err *err)
 {
@@ -229,11 +331,13 @@ enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *l
 	const double *F = out->tyre.fy, *Fx = out->tyre.fx;
 	struct vehicle_config cfg;
 	struct vehicle work;
+	struct rocker_secant sec;
 	const struct vehicle *v;
 	enum ks_status st;
 
 	if ((st = corn_begin(v0, lc, out, l0, &cfg, &work, &v, err)))
 		return st;
+	memset(&sec, 0, sizeof sec);
 	round_floor = CORN_TOL_ROUND * vehicle_size(v);
 	for (int it = 0;; it++) {
 		struct vehicle_kin k;
@@ -246,6 +350,8 @@ enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *l
 			ks_err_prefix(err, "iteration %d", it);
 			return st;
 		}
+		if (it > 0)
+			fill_from_kin(v, &k, l0, &out->hist[out->nhist - 1]);
 		/* eq. 12 in the current configuration: the d'Alembert force
 		 * -m (AX, AY, 0) and the weight -m g z at the CG */
 		veh_cg(v, &cfg, cg);
@@ -255,6 +361,7 @@ enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *l
 		w[4] = -Fa * cg[2] + mg * cg[0];
 		w[5] = -Fc * cg[0] + Fa * cg[1];
 		wheel_forces(v, &k, out, &cfg, l0, dz, fh);
+		rocker_step_stiffness(v, out, l0, &sec, &k);
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			const struct corner_kin *c = &k.c[i];
 			/* the side force F along +Y and the longitudinal Fx along
@@ -321,7 +428,7 @@ enum ks_status corn_solve_lc(const struct vehicle *v0, const struct load_case *l
 		body_pose(q, &cfg.body);
 		if ((st = close_all(v, &cfg, dz, it + 1, err)))
 			return st;
-		if ((st = fill_state(v, &cfg, l0, dl_sum, dz, &out->hist[out->nhist++], err))) {
+		if ((st = fill_state_from(v, &cfg, l0, dl_sum, dz, 1, &out->hist[out->nhist++], err))) {
 			ks_err_prefix(err, "iteration %d", it + 1);
 			return st;
 		}
