@@ -51,6 +51,9 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 	sp = rec_label(rec_obj(parent, "spring"), "spring (compression +)");
 	if (c->rocker.on)
 		snprintf(what, sizeof what, "through the rocker, its rod on the %s", rocker_members[c->rocker.rod_on]);
+	else if (c->spring_on == SPRING_ON_LINK)
+		snprintf(what, sizeof what, "%s-%s, N1 on the link %s-%s", L->pt[L->strut[0]], L->pt[L->strut[1]],
+			L->pt[L->chain[c->ulink.chain].a], L->pt[L->chain[c->ulink.chain].b]);
 	else
 		snprintf(what, sizeof what, "%s-%s, N1 on the %s", L->pt[L->strut[0]], L->pt[L->strut[1]],
 			c->spring_on == SPRING_ON_LOWER_ARM ? "lower arm" : "carrier");
@@ -98,6 +101,17 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 				"normal to the axis");
 		snprintf(what, sizeof what, "along %s->%s, both", L->pt[f->pivot[0]], L->pt[f->pivot[1]]);
 		rec_label(rec_num(pv, "axial_N", f->pivot_axial, "N"), what);
+	}
+	if (f->ujoint) {
+		const struct susp_chain *ch = &L->chain[f->ujoint_chain];
+		struct rec *uj;
+		snprintf(what, sizeof what, "link %s-%s's universal joint at %s (the body's load on the link)",
+			L->pt[ch->a], L->pt[ch->b], L->pt[f->ujoint_point]);
+		uj = rec_label(rec_obj(parent, "ujoint"), what);
+		rec_label(rec_vec(uj, "force_N", f->ujoint_force, 3, "N"), "force");
+		rec_label(rec_num(uj, "force_magnitude_N", v3_norm(f->ujoint_force), "N"), "force's magnitude");
+		rec_label(rec_vec(uj, "couple_Nmm", f->ujoint_couple, 3, "N mm"), "couple (normal to both axes)");
+		rec_label(rec_num(uj, "couple_magnitude_Nmm", v3_norm(f->ujoint_couple), "N mm"), "couple's magnitude");
 	}
 	if (f->bar)
 		rec_label(rec_num(rec_label(rec_obj(parent, "antiroll_bar"), "anti-roll bar"), "moment_Nmm", f->bar_moment,

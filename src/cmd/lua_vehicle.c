@@ -124,20 +124,15 @@ static void push_layouts(lua_State *L)
 				lua_rawseti(L, -2, ++n);
 			}
 		lua_setfield(L, -2, "optional");
-		lua_newtable(L); /* where its strut may sit */
+		lua_newtable(L); /* where its strut may sit, and its anti-roll bar's drop link */
 		for (int m = 0; m < SPRING_NMOUNTS; m++)
 			if ((m != SPRING_ON_LOWER_ARM || (lay->lower_arm >= 0 && lay->strut_chain < 0)) &&
 			    (m != SPRING_ON_LINK || (layout_has_rod(lay) && lay->strut_chain < 0))) {
 				lua_pushstring(L, susp_spring_mounts[m]);
 				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
 			}
-		lua_setfield(L, -2, "mounts");
-		lua_newtable(L); /* where its anti-roll bar's drop link may sit */
-		for (int m = 0; m < SPRING_NMOUNTS; m++)
-			if (m != SPRING_ON_LINK && (m != SPRING_ON_LOWER_ARM || (lay->lower_arm >= 0 && lay->strut_chain < 0))) {
-				lua_pushstring(L, susp_spring_mounts[m]);
-				lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
-			}
+		lua_pushvalue(L, -1);
+		lua_setfield(L, -3, "mounts");
 		lua_setfield(L, -2, "bar_mounts");
 		lua_newtable(L); /* the rods a spring may sit on, by their carrier points */
 		for (int ch = 0; ch < lay->nchains; ch++)

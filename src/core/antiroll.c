@@ -3,6 +3,7 @@
 #include "antiroll.h"
 
 #include "rocker.h"
+#include "ulink.h"
 
 #include <math.h>
 #include <string.h>
@@ -37,7 +38,12 @@ void arb_link_place(const struct corner *c, const struct corner_state *st, vec3 
 			rocker_point(&c->rocker, &st->body, rp.angle, c->bar.link, out);
 	} else if (c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
 		susp_arm_place(c, L->lower_arm, c->bar.link, st, out);
-	else
+	else if (c->bar.link_on == SPRING_ON_LINK && (unsigned)c->ulink.chain < (unsigned)L->nchains) {
+		/* a point of the spring's link, carried by its universal joint
+		 * (NaN where the joint cannot hold the link there) */
+		if (ulink_place(c, &L->chain[c->ulink.chain], c->bar.link, st, out))
+			v3_set(out, NAN, NAN, NAN);
+	} else
 		pose_apply(&st->carrier, c->bar.link, out);
 }
 
@@ -85,8 +91,9 @@ enum ks_status arb_angle(const struct corner *c, const struct corner_state *st, 
 		return KS_OK;
 	arb_link_place(c, st, T);
 	if (!isfinite(T[0]))
-		return ks_fail(err, KS_ECLOSE, "antiroll_bar: the drop link's rocker cannot close in this position "
-			"(its rod cannot reach it)");
+		return ks_fail(err, KS_ECLOSE, b->link_rocker ? "antiroll_bar: the drop link's rocker cannot close in this "
+			"position (its rod cannot reach it)" : "antiroll_bar: the universal joint of the drop link's link cannot "
+			"hold the link in this position");
 	pose_invert_apply(&st->body, T, Tb);
 	closure(b, Tb, &a, &bb, &g, &mid);
 	R = hypot(a, bb);
@@ -146,6 +153,11 @@ static void link_velocity(const struct corner *c, const struct corner_state *st,
 	v3_add(vb, S, vb);
 	if (c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
 		susp_arm_velocity(c, L->lower_arm, T, st, S, va);
+	else if (c->bar.link_on == SPRING_ON_LINK && (unsigned)c->ulink.chain < (unsigned)L->nchains &&
+	    ulink_velocity(c, &L->chain[c->ulink.chain], T, st, S, va)) {
+		v3_set(out, NAN, NAN, NAN);
+		return;
+	}
 	v3_sub(va, vb, out);
 }
 
@@ -180,6 +192,14 @@ void arb_carrier_row(const struct corner *c, const struct corner_state *st, doub
 		link_velocity(c, st, T, e, vrel);
 		out[j] = -v3_dot(u, vrel) / den;
 	}
+}
+
+void arb_link_force(const struct corner *c, const struct corner_state *st, double theta, double mb, vec3 T,
+		vec3 D)
+{
+	vec3 u, t;
+	double den = link_geometry(c, st, theta, T, u, t);
+	v3_scale(u, mb / den, D);
 }
 
 enum ks_status arb_validate(const struct corner *c, struct ks_err *err)

@@ -59,6 +59,14 @@ double arb_gain(const struct corner *c, const struct corner_state *st, const str
  * body held (compliance.c): ray coordinates. */
 void arb_carrier_row(const struct corner *c, const struct corner_state *st, double theta, screw6 out);
 
+/* The drop link's force D (N) on its lower end's member at that end T
+ * (placed), the bar's moment mb (N mm about +Y) on its arm at the angle
+ * theta: along the link, D = (mb / (u.t)) u (u the link's unit vector from
+ * T to the arm's end, t the end's velocity per unit turn), so that D.v_T
+ * = mb b.T for every twist of the carrier (b of arb_carrier_row). */
+void arb_link_force(const struct corner *c, const struct corner_state *st, double theta, double mb, vec3 T,
+		vec3 D);
+
 /* Design checks of a bar end: finite points, a rate > 0 (or a diameter and
  * an active length > 0), an arm with length normal to Y, a drop link of
  * non-zero length at least 5.7 deg off the arm's line (else it can hardly

@@ -39,7 +39,7 @@ static void add_row(double K[6][6], double k, const screw6 s)
 
 /* q with q.T = the spring's lengthening (the strut's, or the rocker's spring's) for the carrier's twist T, body held:
  * the body's twist -T against the carrier */
-static void strut_row(const struct corner *c, const struct corner_state *st, screw6 q)
+static int strut_row(const struct corner *c, const struct corner_state *st, screw6 q)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	screw6 r_s;
@@ -54,24 +54,29 @@ static void strut_row(const struct corner *c, const struct corner_state *st, scr
 			e[j] = 1;
 			q[j] = susp_rocker(c, st, e, &rp, &turn, &rate) ? 0.0 : -rate;
 		}
-		return;
+		return 0;
 	}
 	scr_line_through(st->pt[L->strut[0]], st->pt[L->strut[1]], r_s);
-	if (c->spring_on != SPRING_ON_LOWER_ARM || L->lower_arm < 0) {
+	if (c->spring_on == SPRING_ON_CARRIER || (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm < 0)) {
 		for (int j = 0; j < 6; j++)
 			q[j] = -r_s[j];
-		return;
+		return 0;
 	}
+	/* N1 on the lower arm or on a link: it moves with its member, which
+	 * follows the carrier (the arm about its pivots, the link on its
+	 * universal joint) */
 	for (int j = 0; j < 6; j++) {
 		screw6 e = { 0, 0, 0, 0, 0, 0 };
 		vec3 v1, v3;
 		e[j] = 1;
-		susp_arm_velocity(c, L->lower_arm, st->pt[L->strut[0]], st, e, v1);
+		if (susp_strut_point_velocity(c, st->pt[L->strut[0]], st, e, v1))
+			return -1;
 		v3_cross(e + 3, st->pt[L->strut[1]], v3);
 		v3_add(v3, e, v3);
 		v3_sub(v3, v1, v3);
 		q[j] = -v3_dot(r_s, v3);
 	}
+	return 0;
 }
 
 enum ks_status cmpl_stiffness(const struct corner *c, double K[6][6], struct ks_err *err)
@@ -82,9 +87,6 @@ enum ks_status cmpl_stiffness(const struct corner *c, double K[6][6], struct ks_
 	screw6 q, w[SUSP_NWRENCH];
 	enum ks_status s;
 	char name[48];
-
-	if (c->spring_on == SPRING_ON_LINK)
-		return ks_fail(err, KS_EINPUT, "a spring on a link (spring_on = \"link\") is not in the compliance yet");
 
 	memset(K, 0, 36 * sizeof(double));
 	for (int k = 0; k < SUSP_NWRENCH; k++)
@@ -99,7 +101,10 @@ enum ks_status cmpl_stiffness(const struct corner *c, double K[6][6], struct ks_
 		return s;
 	for (int k = 0; k < SUSP_NWRENCH; k++)
 		add_row(K, c->bushing[k], w[k]);
-	strut_row(c, &st, q);
+	if (strut_row(c, &st, q))
+		return ks_fail(err, KS_ESINGULAR, "spring_link: the link %s-%s lies in the plane of its universal joint's "
+			"axes, so the joint does not hold its turn about its own line", L->pt[L->chain[c->ulink.chain].a],
+			L->pt[L->chain[c->ulink.chain].b]);
 	add_row(K, susp_rate(c), q);
 	if (c->bar.on) {
 		screw6 b;

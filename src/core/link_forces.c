@@ -5,6 +5,7 @@
 #include "antiroll.h"
 #include "linalg.h"
 #include "rocker.h"
+#include "ulink.h"
 
 #include <math.h>
 #include <string.h>
@@ -156,6 +157,45 @@ static void arm_pivots(const struct corner *c, const struct corner_state *st, in
 	r->pivots = 1;
 }
 
+/* The link chain k (on its universal joint) loaded by the spring (fs g at
+ * X) and the drop link (the bar's moment mb at theta): the loads on it, and
+ * the body's force and couple on it at the joint, its rod's axial force fa
+ * along the unit line s (on the carrier) included: the carrier pulls the
+ * link by -fa s at its ball, the body holds it by +fa s at the joint. */
+static enum ks_status link_free(const struct corner *c, int k, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	return ks_fail(err, KS_ESINGULAR, "spring_link: the universal joint of the link %s-%s cannot hold its turn "
+		"about its own line in this position", L->pt[L->chain[k].a], L->pt[L->chain[k].b]);
+}
+
+static enum ks_status link_joint(const struct corner *c, const struct corner_state *st, int k, int spring,
+		double fs, const vec3 X, const vec3 g, int bar, double mb, double theta, double fa, const screw6 s,
+		struct lf_corner *r, struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	vec3 F;
+	int n = 0;
+	if (spring) {
+		v3_copy(X, r->link_load_point[n]);
+		v3_scale(g, fs, r->link_load[n++]);
+	}
+	if (bar) {
+		arb_link_force(c, st, theta, mb, r->link_load_point[n], r->link_load[n]);
+		n++;
+	}
+	if (ulink_transfer(c, &L->chain[k], st, n, (const vec3 *)r->link_load_point, (const vec3 *)r->link_load, F,
+			r->ujoint_force, r->ujoint_couple))
+		return link_free(c, k, err);
+	for (int j = 0; j < 3; j++)
+		r->ujoint_force[j] += fa * s[j];
+	r->ujoint = 1;
+	r->ujoint_chain = k;
+	r->ujoint_point = L->chain[k].b;
+	r->link_nloads = n;
+	return KS_OK;
+}
+
 enum ks_status lf_solve(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		const screw6 w, const double *bar_moment, struct lf_corner *out, struct ks_err *err)
 {
@@ -165,12 +205,9 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 	double A[36], x[6], mb = 0;
 	struct lf_corner r;
 	enum ks_status s;
-	int spring_arm, bar_arm;
+	int spring_arm, bar_arm, spring_link, bar_link;
+	double theta = 0;
 	vec3 X, g, sp;
-
-	if (c->spring_on == SPRING_ON_LINK)
-		return ks_fail(err, KS_EINPUT, "a spring on a link (spring_on = \"link\") is not in the link forces yet: "
-			"the link then carries more than its axial force");
 
 	for (int j = 0; j < 6; j++)
 		if (!isfinite(w[j]))
@@ -182,9 +219,18 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 		return s;
 	if ((spring_arm = spring_load(c, &st, X, g, sp)) == -3)
 		return ks_fail(err, KS_ECLOSE, "rocker: the rod cannot reach the rocker in this position");
-	member_wrench(c, &st, spring_arm, X, g, q);
+	spring_link = !c->rocker.on && c->spring_on == SPRING_ON_LINK ? c->ulink.chain : -1;
+	bar_link = c->bar.on && !c->bar.link_rocker && c->bar.link_on == SPRING_ON_LINK ? c->ulink.chain : -1;
+	if (spring_link >= 0) {
+		/* the link passes the spring's load on to the carrier through its
+		 * ball, its universal joint taking the rest (ulink.h) */
+		vec3 F, Fj, M;
+		if (ulink_transfer(c, &L->chain[spring_link], &st, 1, (const vec3 *)&X, (const vec3 *)&g, F, Fj, M))
+			return link_free(c, spring_link, err);
+		lf_force_wrench(F, st.pt[L->chain[spring_link].a], q);
+	} else
+		member_wrench(c, &st, spring_arm, X, g, q);
 	if (c->bar.on) {
-		double theta;
 		if ((s = arb_angle(c, &st, &theta, err)))
 			return s;
 		arb_carrier_row(c, &st, theta, b);
@@ -258,7 +304,7 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 						r.joint_moment[jt][j] += x[m + l] * wr[m + l][3 + j];
 				}
 		} else {
-			int lo = k == spring_arm || k == bar_arm, jt = 0;
+			int lo = k == spring_arm || k == bar_arm || k == spring_link || k == bar_link, jt = 0;
 			while (jt < r.njoints && r.joint[jt] != ch->a)
 				jt++;
 			if (jt == r.njoints) {
@@ -274,7 +320,8 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 			if (lo) {
 				/* all the arm passes on to the carrier goes through its ball joint */
 				for (int j = 0; j < 3; j++)
-					r.joint_force[jt][j] += (k == spring_arm ? x[5] * q[j] : 0) + (k == bar_arm ? mb * b[j] : 0);
+					r.joint_force[jt][j] += (k == spring_arm || k == spring_link ? x[5] * q[j] : 0) +
+						(k == bar_arm || k == bar_link ? mb * b[j] : 0);
 				if (k == r.arm_chain)
 					r.arm_ball = ch->a;
 				if (k == spring_arm && k != bar_arm) {
@@ -282,6 +329,10 @@ enum ks_status lf_solve(const struct corner *c, const struct pose *body, const s
 					v3_scale(g, x[5], P);
 					arm_pivots(c, &st, k, r.joint_force[jt], X, P, &r);
 				}
+				if ((k == spring_link || k == bar_link) &&
+				    (s = link_joint(c, &st, k, k == spring_link, x[5], X, g, k == bar_link, mb, theta, x[m], wr[m],
+					&r, err)))
+					return s;
 			}
 		}
 		m += nw;

@@ -83,6 +83,13 @@ struct lf_corner {
 	vec3 rod_point;                      /* mm: the rod's end on its member (placed) */
 	double rod_force;                    /* N, compression +: the rocker's balance about its axis */
 	vec3 rod_member_force;               /* N: the rod's force on its member at rod_point */
+	int ujoint;                          /* 1: a link on a universal joint carries the spring or a drop link */
+	int ujoint_chain;                    /* its chain (a rod: its force above is not reported, two_force 0) */
+	unsigned char ujoint_point;          /* the joint's centre, the link's body point */
+	vec3 ujoint_force;                   /* N: the body's force on the link there */
+	vec3 ujoint_couple;                  /* N mm: the joint's couple on the link, normal to both its axes */
+	int link_nloads;                     /* the loads on the link: the spring's at N1, the drop link's */
+	vec3 link_load_point[2], link_load[2]; /* mm (placed), N: where, and the force on the link */
 	screw6 load;                         /* w */
 	double residual_force, residual_moment; /* N, N mm: |w + sum ...|, force and moment about O */
 };

@@ -908,10 +908,10 @@ enum ks_status susp_validate(const struct corner *c, struct ks_err *err)
 			susp_spring_mounts[SPRING_ON_CARRIER]);
 	if (c->spring_on == SPRING_ON_LINK && (s = ulink_check(L, c, err)))
 		return s;
-	if (c->bar.on && c->bar.link_on == SPRING_ON_LINK)
-		return ks_fail(err, KS_EINPUT, "antiroll_bar.link_on: a drop link on a rod is not modelled (accepted: %s%s%s)",
-			susp_spring_mounts[SPRING_ON_CARRIER], L->lower_arm >= 0 ? ", " : "",
-			L->lower_arm >= 0 ? susp_spring_mounts[SPRING_ON_LOWER_ARM] : "");
+	if (c->bar.on && !c->bar.link_rocker && c->bar.link_on == SPRING_ON_LINK && c->spring_on != SPRING_ON_LINK)
+		return ks_fail(err, KS_EINPUT, "antiroll_bar.link_on: \"link\" puts the drop link on the spring's link, "
+			"but this corner's spring is not on a link (give spring_on = \"link\", spring_link and ujoint, or "
+			"link_on \"carrier\")");
 	if (c->spring_on == SPRING_ON_LOWER_ARM && L->strut_chain >= 0)
 		return ks_fail(err, KS_EINPUT, "spring_on: the spring of a %s acts along the strut, whose lower point %s "
 			"is fixed to the carrier (accepted: %s)", L->title, L->pt[L->strut[0]],

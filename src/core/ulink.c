@@ -78,21 +78,32 @@ int ulink_place(const struct corner *c, const struct susp_chain *ch, const vec3 
 	return 0;
 }
 
-int ulink_velocity(const struct corner *c, const struct susp_chain *ch, const vec3 q_now,
-		const struct corner_state *st, const screw6 S, vec3 out)
+/* l x c, the joint's axes placed in st: the link's turned by its rotation
+ * and the body, the chassis's by the body.  0, or -1 (link_rotation) */
+static int joint_normal(const struct corner *c, const struct susp_chain *ch, const struct corner_state *st,
+		vec3 n)
 {
-	const double *A = st->pt[ch->a], *B = st->pt[ch->b];
-	double R[9], rr, den, lam;
-	vec3 r, d, u, om, l0, l, cb, n, rq, t;
+	double R[9];
+	vec3 l0, l, cb;
 	if (link_rotation(c, ch, st, R))
 		return -1;
-	/* the joint's axes placed: the link's turned by R and the body, the chassis's by the body */
 	v3_normalize(c->ulink.link, l0);
 	mat_vec(R, l0, l);
 	pose_rotate(&st->body, l, l);
 	v3_normalize(c->ulink.chassis, cb);
 	pose_rotate(&st->body, cb, cb);
 	v3_cross(l, cb, n);
+	return 0;
+}
+
+int ulink_velocity(const struct corner *c, const struct susp_chain *ch, const vec3 q_now,
+		const struct corner_state *st, const screw6 S, vec3 out)
+{
+	const double *A = st->pt[ch->a], *B = st->pt[ch->b];
+	double rr, den, lam;
+	vec3 r, d, u, om, n, rq, t;
+	if (joint_normal(c, ch, st, n))
+		return -1;
 	/* Omega x r = u, u = -(v + w x A): the ball stays with the carrier */
 	v3_sub(A, B, r);
 	rr = v3_dot(r, r);
@@ -114,6 +125,40 @@ int ulink_velocity(const struct corner *c, const struct susp_chain *ch, const ve
 	v3_sub(q_now, B, rq);
 	v3_cross(om, rq, t);
 	v3_add(out, t, out);
+	return 0;
+}
+
+int ulink_transfer(const struct corner *c, const struct susp_chain *ch, const struct corner_state *st, int n,
+		const vec3 *X, const vec3 *P, vec3 F, vec3 F_joint, vec3 couple)
+{
+	const double *A = st->pt[ch->a], *B = st->pt[ch->b];
+	double rr, den, M;
+	vec3 r, m, nn, t, sum = { 0, 0, 0 };
+	if (joint_normal(c, ch, st, nn))
+		return -1;
+	v3_normalize(nn, nn);
+	v3_sub(A, B, r);
+	rr = v3_dot(r, r);
+	/* the loads' moment about the joint's centre */
+	v3_set(m, 0, 0, 0);
+	for (int i = 0; i < n; i++) {
+		v3_sub(X[i], B, t);
+		v3_cross(t, P[i], t);
+		v3_add(m, t, m);
+		v3_add(sum, P[i], sum);
+	}
+	/* about B: r x F = m + M n, solvable when (m + M n).r = 0 */
+	den = v3_dot(nn, r);
+	if (!(fabs(den) > ROLL_FREE * sqrt(rr)))
+		return -1;
+	M = -v3_dot(m, r) / den;
+	for (int i = 0; i < 3; i++)
+		m[i] += M * nn[i];
+	v3_cross(m, r, F);
+	v3_scale(F, 1 / rr, F);
+	v3_scale(nn, M, couple);
+	/* the link's forces: -F from the carrier, the loads, F_joint from the body */
+	v3_sub(F, sum, F_joint);
 	return 0;
 }
 

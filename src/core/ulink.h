@@ -40,6 +40,20 @@ int ulink_place(const struct corner *c, const struct susp_chain *ch, const vec3 
  * link lies in the plane of the joint's axes (its roll is not held). */
 int ulink_velocity(const struct corner *c, const struct susp_chain *ch, const vec3 q_now,
 		const struct corner_state *st, const screw6 S, vec3 out);
+/* The statics of the link in st under the loads P[i] at its points X[i]
+ * (placed; N): the link's force F on the carrier at its ball a, normal to
+ * the link (its part along the link is the rod's own axial force, which
+ * the carrier's solve finds), the body's force F_joint on the link at the
+ * joint's centre b and the joint's couple on the link (N mm), along
+ * n = l x c (l the link's axis, c the chassis's, placed: the one turn a
+ * universal joint does not let through).  From the link's balance about b,
+ * r x F = m + M n (r = a - b, m the loads' moment about b), whose M makes
+ * the right side normal to r: M = -(m.r)/(n.r), F = (m + M n) x r / |r|^2;
+ * and F_joint = F - sum P (plus the rod's axial force, which goes through
+ * both ends).  0, or -1 when the link lies in the plane of the joint's
+ * axes or no roll holds them. */
+int ulink_transfer(const struct corner *c, const struct susp_chain *ch, const struct corner_state *st, int n,
+		const vec3 *X, const vec3 *P, vec3 F, vec3 F_joint, vec3 couple);
 /* The design's checks, naming the field: spring_link one of the type's
  * rods (of its layout L), the axes finite, not zero, normal (within ULINK_NORMAL_TOL), the
  * link not in the plane of the two axes. */
