@@ -13,6 +13,7 @@
 #include "compliance.h"
 #include "cornering.h"
 #include "link_forces.h"
+#include "optimize.h"
 #include "lua_vehicle.h"
 #include "travel.h"
 #include "ulink.h"
@@ -357,6 +358,95 @@ static void check_case(const struct vehicle *v)
 	}
 }
 
+/* K of the corner with its spring's mounts at N1 (a point of the link,
+ * design position) and N3 by the test's own closure: the carrier closed at
+ * +-0.01 mm of travel (cr, with the contact point's heights Pz; the
+ * spring adds no constraint, so the carrier's motion does not depend on the
+ * mounts), N1 placed by the link, the ratio by central differences */
+struct kclose {
+	struct pose cr[2];
+	double Pz[2];
+};
+
+static void kclose_init(const struct corner *c, struct kclose *k)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	struct pose id;
+	struct ks_err err;
+	pose_identity(&id);
+	for (int j = 0; j < 2; j++) {
+		struct corner_state st;
+		vec3 W, ax, P;
+		pose_identity(&k->cr[j]);
+		if (susp_close_held(c, &id, HOLD_WHEEL_CENTRE, c->pt[L->wheel_center][2] + (j ? -0.01 : 0.01), &k->cr[j], &err)) {
+			printf("closure: %s\n", err.msg);
+			exit(1);
+		}
+		susp_place(c, &id, &k->cr[j], &st);
+		susp_wheel(c, &st, W, ax, P);
+		k->Pz[j] = P[2];
+	}
+}
+
+static double kclose_K(const struct corner *c, const struct kclose *k, const vec3 N1, const vec3 N3)
+{
+	double l[2], r;
+	for (int j = 0; j < 2; j++) {
+		vec3 X;
+		link_pt(c, &k->cr[j], N1, X);
+		l[j] = v3_dist(X, N3);
+	}
+	r = -(l[0] - l[1]) / (k->Pz[0] - k->Pz[1]);
+	return c->ks * r * r;
+}
+
+/* the test's own search of the box for the largest K: 4000 pseudo-random
+ * points, then a compass search (each coordinate +-step inside the box, the
+ * step halved when nothing improves) from the best five */
+static double search_box(const struct corner *c, const struct kclose *k, const struct strut_box *b)
+{
+	static double pts[4000][6], K[4000];
+	unsigned long long seed = 12345;
+	double best = 0;
+	for (int i = 0; i < 4000; i++) {
+		for (int j = 0; j < 6; j++) {
+			seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+			pts[i][j] = b->lo[j / 3][j % 3] + (double)(seed >> 11) / 9007199254740992.0 * (b->hi[j / 3][j % 3] -
+				b->lo[j / 3][j % 3]);
+		}
+		K[i] = kclose_K(c, k, pts[i], pts[i] + 3);
+	}
+	for (int start = 0; start < 5; start++) {
+		int m = 0;
+		double x[6], Kx, step = 0.25;
+		for (int i = 1; i < 4000; i++)
+			if (K[i] > K[m])
+				m = i;
+		memcpy(x, pts[m], sizeof x);
+		Kx = K[m];
+		K[m] = -1;
+		while (step > 1e-7) {
+			int moved = 0;
+			for (int j = 0; j < 6; j++)
+				for (int sg = -1; sg <= 1; sg += 2) {
+					double y[6], lo = b->lo[j / 3][j % 3], hi = b->hi[j / 3][j % 3], Ky;
+					memcpy(y, x, sizeof y);
+					y[j] = fmin(hi, fmax(lo, x[j] + sg * step * (hi - lo)));
+					Ky = kclose_K(c, k, y, y + 3);
+					if (Ky > Kx) {
+						memcpy(x, y, sizeof x);
+						Kx = Ky;
+						moved = 1;
+					}
+				}
+			if (!moved)
+				step /= 2;
+		}
+		best = fmax(best, Kx);
+	}
+	return best;
+}
+
 int main(void)
 {
 	load();
@@ -490,6 +580,48 @@ int main(void)
 		c.spring_on = SPRING_ON_CARRIER;
 		CHECK(susp_validate(&c, &err) == KS_EINPUT && strstr(err.msg, "antiroll_bar.link_on: \"link\" puts the "
 			"drop link on the spring's link") != NULL);
+	}
+	TEST("link spring: opt strut rear moves N1 (a point of the link) and N3 in their boxes: K before and after equal "
+	     "the test's own closure, and no point of its own search of the box gives a larger K") {
+		static struct opt_k_result r;
+		const struct corner *c = &near_v.corner[KS_RL];
+		struct kclose k;
+		struct ks_err err;
+		double best;
+		CHECK(opt_strut_K(&near_v, KS_REAR, NULL, &r, &err) == KS_OK);
+		kclose_init(c, &k);
+		CHECK_NEAR(r.a.K_before, kclose_K(c, &k, c->pt[1], c->pt[2]), 1e-6 * r.a.K_before);
+		CHECK_NEAR(r.a.K_after, kclose_K(c, &k, r.a.N1, r.a.N3), 1e-6 * r.a.K_after);
+		best = search_box(c, &k, &near_v.box[KS_REAR]);
+		printf("     K %.4f -> %.4f N/mm by opt strut, %.4f by the test's search\n", r.a.K_before, r.a.K_after, best);
+		CHECK(r.a.K_after >= best * (1 - 1e-6));
+		CHECK(r.a.K_after <= best * (1 + 1e-4));
+		for (int j = 0; j < 3; j++) {
+			CHECK(r.a.N1[j] >= near_v.box[KS_REAR].lo[0][j] && r.a.N1[j] <= near_v.box[KS_REAR].hi[0][j]);
+			CHECK(r.a.N3[j] >= near_v.box[KS_REAR].lo[1][j] && r.a.N3[j] <= near_v.box[KS_REAR].hi[1][j]);
+		}
+	}
+	TEST("link spring: opt's gradient of K in N1 and N3 equals central differences of the test's own closure") {
+		struct opt_kfun f;
+		struct kclose k;
+		struct ks_err err;
+		const struct corner *c = &near_v.corner[KS_RL];
+		double g[6];
+		vec3 N1 = { -1200, 700, 250 }, N3 = { -1450, 500, 800 };
+		CHECK(opt_kfun_init(c, &f, &err) == KS_OK);
+		kclose_init(c, &k);
+		CHECK_NEAR(opt_kfun_eval(&f, N1, N3, g, NULL), kclose_K(c, &k, N1, N3), 1e-6 * kclose_K(c, &k, N1, N3));
+		for (int j = 0; j < 6; j++) {
+			vec3 p[2][2];
+			double K[2], h = 1e-3;
+			for (int sg = 0; sg < 2; sg++) {
+				v3_copy(N1, p[sg][0]);
+				v3_copy(N3, p[sg][1]);
+				p[sg][j / 3][j % 3] += sg ? -h : h;
+				K[sg] = kclose_K(c, &k, p[sg][0], p[sg][1]);
+			}
+			CHECK_NEAR(g[j], (K[0] - K[1]) / (2 * h), 1e-5 * (fabs(g[j]) + 1e-3));
+		}
 	}
 	return check_report();
 }

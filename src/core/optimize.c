@@ -4,6 +4,7 @@
 
 #include "linalg.h"
 #include "nlopt_loader.h"
+#include "ulink.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -15,18 +16,19 @@
 
 /* The map of the strut's lower joint N1 from the design to its place at
  * rest (st, the carrier at `carrier`): the carrier's pose, or the lower
- * arm's turn about its pivot axis (an affine map too: read off at the
- * origin and the three unit points). */
+ * arm's turn about its pivot axis, or the link's turn on its universal
+ * joint (affine maps too: read off at the origin and the three unit
+ * points). */
 static void rest_map(const struct corner *c, const struct pose *carrier, const struct corner_state *st,
 		struct opt_kfun *f)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
+	if ((c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) || c->spring_on == SPRING_ON_LINK) {
 		vec3 o = { 0, 0, 0 }, p0;
-		susp_arm_place(c, L->lower_arm, o, st, p0);
+		susp_strut_point(c, o, st, p0);
 		for (int j = 0; j < 3; j++) {
 			vec3 e = { j == 0, j == 1, j == 2 }, p;
-			susp_arm_place(c, L->lower_arm, e, st, p);
+			susp_strut_point(c, e, st, p);
 			for (int i = 0; i < 3; i++)
 				f->M[3 * i + j] = p[i] - p0[i];
 		}
@@ -66,6 +68,18 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
 	scr_copy(kin.S_H, f->S_H);
 	scr_copy(kin.S_H, f->T);
 	rest_map(c, &carrier, &st, f);
+	if (c->spring_on == SPRING_ON_LINK) {
+		/* the link's turn Omega relative to the body (ulink.h), which
+		 * does not depend on N1: the body's twist relative to the link
+		 * [Omega x B; -Omega], B its joint's centre */
+		const struct susp_chain *ch = &L->chain[c->ulink.chain];
+		vec3 om;
+		if (ulink_rate(c, ch, &st, kin.S_H, om))
+			return ks_fail(err, KS_ESINGULAR, "spring_link: the universal joint of the link %s-%s cannot hold its "
+				"turn about its own line at rest", L->pt[ch->a], L->pt[ch->b]);
+		v3_cross(om, st.pt[ch->b], f->T);
+		v3_scale(om, -1, f->T + 3);
+	}
 	if (c->spring_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0) {
 		/* the arm's turn rate r from its ball joint's velocity (see
 		 * susp_arm_velocity), and [r e x B; -r e] */
@@ -331,9 +345,6 @@ static enum ks_status axle_setup(const struct vehicle *v, int axle, struct opt_k
 	if ((st = veh_box_check(&v->box[axle], axle, err)))
 		return st;
 	c = &v->corner[ks_corner_at(axle, 0)];
-	if (c->spring_on == SPRING_ON_LINK)
-		return ks_fail(err, KS_EINPUT, "%s: the spring sits on a link (spring_on = \"link\"): opt strut does not "
-			"move it yet", ks_axle_names[axle]);
 	if (c->rocker.on)
 		return ks_fail(err, KS_EINPUT, "%s: the spring acts through a rocker, so the strut N1-N3 is not the spring "
 			"and moving it does not change K (opt strut places only a spring along N1-N3; the rocker's points are "

@@ -18,7 +18,12 @@
  * joint with the carrier; the strut's rate of lengthening is then
  * s . (v_N3 - v_N1) = s . (dv + dw x N1) with the twist of the body
  * relative to the arm, [dv; dw] = [r e x B; -r e], which takes the place of
- * S_H in u and in the gradient above (r does not depend on N1).
+ * S_H in u and in the gradient above (r does not depend on N1).  With the
+ * spring on a link held by a universal joint (spring_on = "link", ulink.h)
+ * N1 is a point of the link, which turns relative to the body at the rate
+ * Omega its ball and its joint's axes set (nor does Omega depend on N1):
+ * the twist [Omega x B; -Omega], B the joint's centre, takes the place of
+ * S_H the same way, and the box moves N1 as a point of the link.
  *
  * A strut that constrains the carrier (a MacPherson: the strut chain of
  * man/guide/macpherson.md, layout strut_chain >= 0) is different: its two wrenches pass

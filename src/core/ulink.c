@@ -96,12 +96,12 @@ static int joint_normal(const struct corner *c, const struct susp_chain *ch, con
 	return 0;
 }
 
-int ulink_velocity(const struct corner *c, const struct susp_chain *ch, const vec3 q_now,
-		const struct corner_state *st, const screw6 S, vec3 out)
+int ulink_rate(const struct corner *c, const struct susp_chain *ch, const struct corner_state *st, const screw6 S,
+		vec3 om)
 {
 	const double *A = st->pt[ch->a], *B = st->pt[ch->b];
 	double rr, den, lam;
-	vec3 r, d, u, om, n, rq, t;
+	vec3 r, d, u, n;
 	if (joint_normal(c, ch, st, n))
 		return -1;
 	/* Omega x r = u, u = -(v + w x A): the ball stays with the carrier */
@@ -120,9 +120,18 @@ int ulink_velocity(const struct corner *c, const struct susp_chain *ch, const ve
 	lam = -v3_dot(om, n) / den;
 	for (int i = 0; i < 3; i++)
 		om[i] += lam * d[i];
+	return 0;
+}
+
+int ulink_velocity(const struct corner *c, const struct susp_chain *ch, const vec3 q_now,
+		const struct corner_state *st, const screw6 S, vec3 out)
+{
+	vec3 om, rq, t;
+	if (ulink_rate(c, ch, st, S, om))
+		return -1;
 	v3_cross(S + 3, q_now, out);
 	v3_add(out, S, out);
-	v3_sub(q_now, B, rq);
+	v3_sub(q_now, st->pt[ch->b], rq);
 	v3_cross(om, rq, t);
 	v3_add(out, t, out);
 	return 0;

@@ -40,6 +40,11 @@ int ulink_place(const struct corner *c, const struct susp_chain *ch, const vec3 
  * link lies in the plane of the joint's axes (its roll is not held). */
 int ulink_velocity(const struct corner *c, const struct susp_chain *ch, const vec3 q_now,
 		const struct corner_state *st, const screw6 S, vec3 out);
+/* Omega above: the link's angular velocity relative to the body under the
+ * twist S of the body relative to the carrier (carrier held).  0, or -1 as
+ * ulink_velocity. */
+int ulink_rate(const struct corner *c, const struct susp_chain *ch, const struct corner_state *st, const screw6 S,
+		vec3 om);
 /* The statics of the link in st under the loads P[i] at its points X[i]
  * (placed; N): the link's force F on the carrier at its ball a, normal to
  * the link (its part along the link is the rod's own axial force, which

@@ -1,7 +1,8 @@
 # A spring on a multi-link's link (spring_on = "link", held to the body by a
 # universal joint): the vehicle file reads and saves it to the bit; forces
 # take the link's own balance (its universal joint's force and couple),
-# compliance the spring through the link, and a bar's drop link may sit on
+# compliance the spring through the link, opt strut its seat on the link,
+# and a bar's drop link may sit on
 # the same link (unit_ulink holds their figures against an independent
 # closure and virtual work).
 . tests/lib.sh
@@ -55,6 +56,16 @@ sed 's/^  rear = multilink {/& antiroll_bar = { pivot = {-1000, 560, 420}, arm =
   $V > "$T/bar_c.lua"
 expect_exit 1 $KS -v "$T/bar_c.lua" -e 'show corners'
 expect_err_match 'antiroll_bar.link_on: "link" puts the drop link on the spring.s link'
-expect_exit 1 $KS -v "$T/link.lua" -e 'opt strut rear'
-expect_err_match 'opt strut rear: rear: the spring sits on a link'
+# opt strut moves the spring's seat on the link and its body mount in their
+# boxes: K before is the link spring's (4.5131, unit_ulink's closure), after
+# the optimum that unit_ulink's own search of the box finds, 150.9193 N/mm
+expect_exit 0 $KS -v "$T/link.lua" --json -e 'opt strut rear'
+out | sed -n 1p > "$T/o.json"
+ks_lua <<LUA || fail "opt strut on the link spring"
+local json, t = dofile("tests/json.lua"), dofile("tests/rows.lua")
+local f = io.open("$T/o.json"); local r = json.decode(f:read("a")); f:close()
+t.near(r.K_before, 4.5131, 5e-5, "K before")
+t.near(r.K_after, 150.9193, 5e-4, "K after")
+assert(r.on_bounds == "N1.x=min N1.y=min N1.z=min N3.y=max N3.z=max", r.on_bounds)
+LUA
 finish
