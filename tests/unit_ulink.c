@@ -325,8 +325,10 @@ static void check_rest(const struct vehicle *v, const vec3 F)
 	hi = closure(c, h, 1);
 	v3_sub(hi.contact, lo.contact, dP);
 	fs = -(v3_dot(F, dP) + r.bar_moment * (hi.bar - lo.bar)) / (hi.length - lo.length);
-	printf("     spring %.4f N by the solve, %.4f N by virtual work; bar moment %.1f N mm\n", r.spring, fs,
-		r.bar_moment);
+	printf("     spring %.4f N by the solve, %.4f N by virtual work", r.spring, fs);
+	if (c->bar.on)
+		printf("; the bar's moment %.1f N mm", r.bar_moment);
+	printf("\n");
 	CHECK_NEAR(r.spring, fs, 2e-6 * fabs(fs) + 1e-6);
 }
 

@@ -157,11 +157,7 @@ static void arm_pivots(const struct corner *c, const struct corner_state *st, in
 	r->pivots = 1;
 }
 
-/* The link chain k (on its universal joint) loaded by the spring (fs g at
- * X) and the drop link (the bar's moment mb at theta): the loads on it, and
- * the body's force and couple on it at the joint, its rod's axial force fa
- * along the unit line s (on the carrier) included: the carrier pulls the
- * link by -fa s at its ball, the body holds it by +fa s at the joint. */
+/* the link k's universal joint does not hold its roll here */
 static enum ks_status link_free(const struct corner *c, int k, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
@@ -169,6 +165,11 @@ static enum ks_status link_free(const struct corner *c, int k, struct ks_err *er
 		"about its own line in this position", L->pt[L->chain[k].a], L->pt[L->chain[k].b]);
 }
 
+/* The link chain k (on its universal joint) loaded by the spring (fs g at
+ * X) and the drop link (the bar's moment mb at theta): the loads on it, and
+ * the body's force and couple on it at the joint, its rod's axial force fa
+ * along the unit line s (on the carrier) included: the carrier pulls the
+ * link by -fa s at its ball, the body holds it by +fa s at the joint. */
 static enum ks_status link_joint(const struct corner *c, const struct corner_state *st, int k, int spring,
 		double fs, const vec3 X, const vec3 g, int bar, double mb, double theta, double fa, const screw6 s,
 		struct lf_corner *r, struct ks_err *err)

@@ -34,9 +34,15 @@
  *        revolute's through its first pivot and its two couples normal to
  *        the axis; their intensities are unknowns of the solve like the
  *        links', and each joint's resultant (force and couple) is given.
+ *        A spring on a link held by a universal joint (ulink.h): the
+ *        link's balance about the joint's centre gives the force its ball
+ *        passes on to the carrier per N of the spring, normal to the link
+ *        (ulink_transfer), q = [F; A x F]; the rod's own line stays a column
+ *        of the solve (its axial force), and the joint's force and couple on
+ *        the link (the couple about the normal to both its axes) follow.
  *   b    an anti-roll bar's end: b.T is the turn of its arm (antiroll.h),
  *        m_b the bar's moment on that arm (N mm about +Y), a known load.
- * The arm that carries the spring or the drop link is then no pair of
+ * The arm (or the link) that carries the spring or the drop link is then no pair of
  * two-force members: its legs' f_k are no axial forces (not reported); its
  * ball joint's load is everything the arm passes on, and the body's
  * reactions at its pivots follow from the arm's equilibrium (normal to the
