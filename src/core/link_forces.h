@@ -34,9 +34,15 @@
  *        revolute's through its first pivot and its two couples normal to
  *        the axis; their intensities are unknowns of the solve like the
  *        links', and each joint's resultant (force and couple) is given.
+ *        A spring on a link held by a universal joint (ulink.h): the
+ *        link's balance about the joint's centre gives the force its ball
+ *        passes on to the carrier per N of the spring, normal to the link
+ *        (ulink_transfer), q = [F; A x F]; the rod's own line stays a column
+ *        of the solve (its axial force), and the joint's force and couple on
+ *        the link (the couple about the normal to both its axes) follow.
  *   b    an anti-roll bar's end: b.T is the turn of its arm (antiroll.h),
  *        m_b the bar's moment on that arm (N mm about +Y), a known load.
- * The arm that carries the spring or the drop link is then no pair of
+ * The arm (or the link) that carries the spring or the drop link is then no pair of
  * two-force members: its legs' f_k are no axial forces (not reported); its
  * ball joint's load is everything the arm passes on, and the body's
  * reactions at its pivots follow from the arm's equilibrium (normal to the
@@ -83,6 +89,13 @@ struct lf_corner {
 	vec3 rod_point;                      /* mm: the rod's end on its member (placed) */
 	double rod_force;                    /* N, compression +: the rocker's balance about its axis */
 	vec3 rod_member_force;               /* N: the rod's force on its member at rod_point */
+	int ujoint;                          /* 1: a link on a universal joint carries the spring or a drop link */
+	int ujoint_chain;                    /* its chain (a rod: its force above is not reported, two_force 0) */
+	unsigned char ujoint_point;          /* the joint's centre, the link's body point */
+	vec3 ujoint_force;                   /* N: the body's force on the link there */
+	vec3 ujoint_couple;                  /* N mm: the joint's couple on the link, normal to both its axes */
+	int link_nloads;                     /* the loads on the link: the spring's at N1, the drop link's */
+	vec3 link_load_point[2], link_load[2]; /* mm (placed), N: where, and the force on the link */
 	screw6 load;                         /* w */
 	double residual_force, residual_moment; /* N, N mm: |w + sum ...|, force and moment about O */
 };
