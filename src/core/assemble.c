@@ -1,0 +1,314 @@
+/* assemble.c - a corner built from its parts and closed at the design
+ * wheel-centre height (see assemble.h).  Newton on the carrier's pose: six
+ * equations (the five of the chains, the height of W), their Jacobian by
+ * central differences of the pose. */
+#include "assemble.h"
+
+#include "linalg.h"
+#include "model_edit.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* the distance of a from the line through b and c */
+static double axis_distance(const vec3 a, const vec3 b, const vec3 c)
+{
+	vec3 u, d, x;
+	v3_sub(c, b, u);
+	v3_normalize(u, u);
+	v3_sub(a, b, d);
+	v3_cross(u, d, x);
+	return v3_norm(x);
+}
+
+void asm_parts_design(const struct corner *c, struct asm_parts *p)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	unsigned char link[SUSP_NWRENCH][2];
+	memset(p, 0, sizeof *p);
+	for (int i = 0; i < L->npts; i++) {
+		v3_copy(c->pt[i], p->mount[i]);
+		v3_copy(c->pt[i], p->part[i]);
+	}
+	p->nlinks = susp_links(L, link);
+	for (int k = 0, li = 0; k < L->nchains; k++) {
+		const struct susp_chain *ch = &L->chain[k];
+		if (ch->kind == CHAIN_ROD || ch->kind == CHAIN_ARM)
+			p->len[li++] = v3_dist(c->pt[ch->a], c->pt[ch->b]);
+		if (ch->kind == CHAIN_ARM)
+			p->len[li++] = axis_distance(c->pt[ch->a], c->pt[ch->b], c->pt[ch->c]);
+	}
+}
+
+/* two unit normals of the unit vector u, from X (or Y near X) */
+static void normals(const vec3 u, vec3 p1, vec3 p2)
+{
+	const vec3 ref = { fabs(u[0]) < 0.9, fabs(u[0]) >= 0.9, 0 };
+	v3_cross(u, ref, p1);
+	v3_normalize(p1, p1);
+	v3_cross(u, p1, p2);
+}
+
+/* the six residuals of the carrier at pose cp (mm; the revolute's axis
+ * directions scaled by 1000 mm); the chain of each in who[] (5: the height) */
+static void residuals(const struct corner *c, const struct asm_parts *p, const struct pose *cp, double r[6],
+		int who[6])
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	int m = 0, li = 0;
+	vec3 a, d, u, q[2];
+	for (int k = 0; k < L->nchains && m < 5; k++) {
+		const struct susp_chain *ch = &L->chain[k];
+		pose_apply(cp, p->part[ch->a], a);
+		switch (ch->kind) {
+		case CHAIN_ROD:
+			who[m] = k;
+			r[m++] = v3_dist(a, p->mount[ch->b]) - p->len[li++];
+			break;
+		case CHAIN_ARM:
+			/* the arm turns about the axis through its mounts b -> c: the ball
+			 * joint at its distance from b and from the axis */
+			who[m] = k;
+			r[m++] = v3_dist(a, p->mount[ch->b]) - p->len[li++];
+			if (m < 5) {
+				who[m] = k;
+				r[m++] = axis_distance(a, p->mount[ch->b], p->mount[ch->c]) - p->len[li++];
+			}
+			break;
+		case CHAIN_SLIDER:
+			/* the mount b on the carrier's strut axis (its tube's a -> b) */
+			v3_sub(p->part[ch->b], p->part[ch->a], d);
+			pose_rotate(cp, d, u);
+			v3_normalize(u, u);
+			normals(u, q[0], q[1]);
+			v3_sub(p->mount[ch->b], a, d);
+			for (int j = 0; j < 2 && m < 5; j++) {
+				who[m] = k;
+				r[m++] = v3_dot(q[j], d);
+			}
+			break;
+		case CHAIN_SPHERICAL:
+		case CHAIN_REVOLUTE:
+			for (int j = 0; j < 3 && m < 5; j++) {
+				who[m] = k;
+				r[m++] = p->mount[ch->a][j] - a[j];
+			}
+			if (ch->kind == CHAIN_REVOLUTE) {
+				/* the carrier's pivot axis along the body's */
+				vec3 db, dc;
+				v3_sub(p->mount[ch->b], p->mount[ch->a], db);
+				v3_normalize(db, db);
+				v3_sub(p->part[ch->b], p->part[ch->a], d);
+				pose_rotate(cp, d, dc);
+				v3_normalize(dc, dc);
+				normals(db, q[0], q[1]);
+				for (int j = 0; j < 2 && m < 5; j++) {
+					who[m] = k;
+					r[m++] = 1000.0 * v3_dot(q[j], dc);
+				}
+			}
+			break;
+		default:
+			break;
+		}
+	}
+	while (m < 5) {
+		who[m] = -1;
+		r[m++] = 0;
+	}
+	pose_apply(cp, p->part[L->wheel_center], a);
+	who[5] = 5;
+	r[5] = a[2] - c->pt[L->wheel_center][2];
+}
+
+/* the point q of the arm chain ch carried from the design's frame of the arm
+ * (ball a0, pivots b0, c0) to the built one (a1, b1, c1) */
+static void arm_carry(const vec3 a0, const vec3 b0, const vec3 c0, const vec3 a1, const vec3 b1, const vec3 c1,
+		const vec3 q, vec3 out)
+{
+	vec3 e0[3], e1[3], d, t;
+	const double *A[2] = { a0, a1 }, *B[2] = { b0, b1 }, *C[2] = { c0, c1 };
+	vec3 *E[2] = { e0, e1 };
+	double l[3];
+	for (int s = 0; s < 2; s++) {
+		/* x along the pivot axis, z normal to the arm's plane */
+		v3_sub(C[s], B[s], E[s][0]);
+		v3_normalize(E[s][0], E[s][0]);
+		v3_sub(A[s], B[s], t);
+		v3_cross(E[s][0], t, E[s][2]);
+		v3_normalize(E[s][2], E[s][2]);
+		v3_cross(E[s][2], E[s][0], E[s][1]);
+	}
+	v3_sub(q, b0, d);
+	for (int i = 0; i < 3; i++)
+		l[i] = v3_dot(d, e0[i]);
+	for (int i = 0; i < 3; i++)
+		out[i] = b1[i] + l[0] * e1[0][i] + l[1] * e1[1][i] + l[2] * e1[2][i];
+}
+
+enum ks_status asm_corner(const struct corner *c, const struct asm_parts *p, struct corner *out,
+		struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	struct pose cp;
+	struct corner next;
+	double worst = 0;
+	int wk = 0, who[6];
+
+	if (c->rocker.on)
+		return ks_fail(err, KS_EINPUT, "a %s whose spring acts through a rocker cannot be assembled from its "
+			"parts (the rocker's parts are not modelled)", L->title);
+	if (c->spring_on == SPRING_ON_LINK)
+		return ks_fail(err, KS_EINPUT, "a %s whose spring sits on a link cannot be assembled from its parts "
+			"(the link's joint is not modelled)", L->title);
+	for (int i = 0; i < L->npts; i++)
+		for (int j = 0; j < 3; j++)
+			if (!isfinite(p->mount[i][j]) || !isfinite(p->part[i][j]))
+				return ks_fail(err, KS_EINPUT, "%s: coordinate %c is not a finite number", L->pt[i], "xyz"[j]);
+	for (int k = 0; k < p->nlinks; k++)
+		if (!(p->len[k] > 0) || !isfinite(p->len[k]))
+			return ks_fail(err, KS_EINPUT, "a link's length must be > 0 mm");
+	pose_identity(&cp);
+	for (int it = 0; it < 60; it++) {
+		double r[6], J[36], rp[6], rm[6], step;
+		screw6 T;
+		residuals(c, p, &cp, r, who);
+		worst = 0;
+		for (int k = 0; k < 6; k++)
+			if (fabs(r[k]) > worst) {
+				worst = fabs(r[k]);
+				wk = k;
+			}
+		if (worst < 1e-10)
+			break;
+		/* the Jacobian by central differences: 1e-4 mm, 1e-7 rad */
+		for (int j = 0; j < 6; j++) {
+			struct pose pp = cp, pm = cp;
+			screw6 h = { 0, 0, 0, 0, 0, 0 };
+			double hj = j < 3 ? 1e-4 : 1e-7;
+			int dummy[6];
+			h[j] = hj;
+			pose_displace(&pp, h);
+			h[j] = -hj;
+			pose_displace(&pm, h);
+			residuals(c, p, &pp, rp, dummy);
+			residuals(c, p, &pm, rm, dummy);
+			for (int k = 0; k < 6; k++)
+				J[6 * k + j] = (rp[k] - rm[k]) / (2 * hj) * (j < 3 ? 1.0 : 1.0 / SUSP_SCALE_L);
+		}
+		for (int k = 0; k < 6; k++)
+			r[k] = -r[k];
+		if (la_solve_small(J, 6, r, 1e-12))
+			return ks_fail(err, KS_ECLOSE, "cannot assemble: the linkage is singular with these parts");
+		for (int j = 0; j < 3; j++) {
+			T[j] = r[j];
+			T[3 + j] = r[3 + j] / SUSP_SCALE_L;
+		}
+		step = fmax(v3_norm(T + 3) / 0.2, v3_norm(T) / 200.0);
+		if (step > 1)
+			for (int j = 0; j < 6; j++)
+				T[j] /= step;
+		pose_displace(&cp, T);
+	}
+	if (worst >= 1e-10) {
+		if (who[wk] == 5)
+			return ks_fail(err, KS_ECLOSE, "cannot assemble: the wheel centre cannot reach its design height "
+				"(%.3g mm off)", worst);
+		if (who[wk] >= 0) {
+			const struct susp_chain *ch = &L->chain[who[wk]];
+			return ks_fail(err, KS_ECLOSE, "cannot assemble: the chain %s-%s cannot reach with these parts "
+				"(%.3g mm off)", L->pt[ch->a], L->pt[ch->b], worst);
+		}
+	}
+	next = *c;
+	for (int i = 0; i < L->npts; i++) {
+		if (L->on_body[i])
+			v3_copy(p->mount[i], next.pt[i]);
+		else
+			pose_apply(&cp, p->part[i], next.pt[i]);
+	}
+	/* the wheel stands on the ground where it stood */
+	next.pt[SUSP_CONTACT][2] = c->pt[SUSP_CONTACT][2];
+	if (L->lower_arm >= 0 && L->chain[L->lower_arm].kind == CHAIN_ARM) {
+		const struct susp_chain *ch = &L->chain[L->lower_arm];
+		const double *a0 = c->pt[ch->a], *b0 = c->pt[ch->b], *c0 = c->pt[ch->c];
+		const double *a1 = next.pt[ch->a], *b1 = next.pt[ch->b], *c1 = next.pt[ch->c];
+		if (c->spring_on == SPRING_ON_LOWER_ARM)
+			arm_carry(a0, b0, c0, a1, b1, c1, p->part[L->strut[0]], next.pt[L->strut[0]]);
+		if (c->bar.on && c->bar.link_on == SPRING_ON_LOWER_ARM && !c->bar.link_rocker)
+			arm_carry(a0, b0, c0, a1, b1, c1, c->bar.link, next.bar.link);
+	}
+	if (c->bar.on && c->bar.link_on == SPRING_ON_CARRIER && !c->bar.link_rocker)
+		pose_apply(&cp, c->bar.link, next.bar.link);
+	*out = next;
+	return KS_OK;
+}
+
+enum ks_status asm_study_apply(const struct vehicle *base, const struct study_coord *c, const double *delta,
+		int n, struct vehicle *out, struct ks_err *err)
+{
+	struct asm_parts P[KS_NCORNERS];
+	unsigned touched = 0;
+	enum ks_status st;
+	*out = *base;
+	for (int i = 0; i < n; i++)
+		for (int k = 0; k < c[i].ncorners; k++) {
+			int ci = c[i].corner[k];
+			const struct corner *cn = &base->corner[ci];
+			const struct susp_layout *L = susp_layout(cn->kind);
+			double d = c[i].ncorners == 2 && k == 1 && c[i].axis == 1 ? -delta[i] : delta[i];
+			if (!(touched & 1u << ci))
+				asm_parts_design(cn, &P[ci]);
+			touched |= 1u << ci;
+			if (c[i].axis == ASM_LENGTH) {
+				if (c[i].pt >= 0 && c[i].pt < P[ci].nlinks)
+					P[ci].len[c[i].pt] += delta[i];
+			} else if (L->on_body[c[i].pt])
+				P[ci].mount[c[i].pt][c[i].axis] += d;
+			else
+				P[ci].part[c[i].pt][c[i].axis] += d;
+			if (c[i].axis != ASM_LENGTH && L->optional[c[i].pt])
+				out->corner[ci].given |= 1u << c[i].pt;
+		}
+	for (int ci = 0; ci < KS_NCORNERS; ci++)
+		if (touched & 1u << ci) {
+			unsigned given = out->corner[ci].given;
+			if ((st = asm_corner(&base->corner[ci], &P[ci], &out->corner[ci], err))) {
+				ks_err_prefix(err, "%s", ks_corner_label(ci));
+				return st;
+			}
+			out->corner[ci].given = given;
+		}
+	return veh_validate(out, err);
+}
+
+enum ks_status asm_set_mount(const struct vehicle *v, int target, const char *point, const double xyz[3],
+		struct vehicle *out, struct ks_err *err)
+{
+	int cs[2], n = ks_target_corners(target, cs);
+	struct vehicle moved, next = *v;
+	enum ks_status st;
+	/* the point moved in the design: its name, the mirror, the numbers checked */
+	if ((st = model_set_point(v, target, point, xyz, &moved, err)))
+		return st;
+	for (int k = 0; k < n; k++) {
+		const struct corner *c = &v->corner[cs[k]];
+		const struct susp_layout *L = susp_layout(c->kind);
+		int idx = susp_point_index(c->kind, point);
+		struct asm_parts P;
+		if (!L->on_body[idx])
+			return ks_fail(err, KS_EINPUT, "%s.%s is a point of the wheel carrier, not a mount on the body: "
+				"with the parts kept it cannot move", ks_corner_names[cs[k]], L->pt[idx]);
+		asm_parts_design(c, &P);
+		v3_copy(moved.corner[cs[k]].pt[idx], P.mount[idx]);
+		if ((st = asm_corner(c, &P, &next.corner[cs[k]], err))) {
+			ks_err_prefix(err, "%s.%s", ks_corner_names[cs[k]], L->pt[idx]);
+			return st;
+		}
+	}
+	if ((st = veh_validate(&next, err)))
+		return st;
+	*out = next;
+	return KS_OK;
+}

@@ -1,0 +1,69 @@
+/* assemble.h - a corner as a plant builds it: its parts (the links, the
+ * arms, the wheel carrier) made to their own dimensions, bolted to the
+ * body's mounting points where those are, and the whole closed exactly
+ * with the wheel centre at its design height.
+ *
+ * A corner's design fixes where its points are.  A built corner fixes
+ * instead
+ *   - each body point: where the body's mount is (vehicle coordinates);
+ *   - each point of the wheel carrier (the wheel centre W and the spindle S
+ *     among them) where it sits on the carrier, given in the design
+ *     position's frame; for a joint of the carrier to the body (spherical,
+ *     revolute) and a strut whose tube is on the carrier, the carrier's own
+ *     copy of the body point (its ball, its pivot axis, the strut's axis);
+ *   - each link's dimensions, in the order of susp_links: a rod's length;
+ *     an arm's two, the distance of its ball joint from its first pivot
+ *     and from its pivot axis (the arm, a rigid part, turns about the axis
+ *     through its two mounts, held along it at the first).
+ * Assembling finds the carrier's pose that closes every chain with these
+ * parts and holds the height of W at the design's (the body in its design
+ * pose); the built corner is then the design corner with its body points
+ * at the mounts and the carrier's points carried by that pose: static toe,
+ * camber, caster, KPI and the roll centre follow from it as from any
+ * design.  With the design's parts and mounts the pose is the identity.
+ *
+ * The strut's lower joint on the lower arm and an anti-roll bar's drop-link
+ * point on the lower arm turn with the arm (its frame of ball joint and
+ * pivots); one on the carrier moves with the carrier; the contact point
+ * moves with the carrier and stays on the ground (its design height).  Not
+ * modelled, and refused: a corner whose spring acts through a rocker or
+ * sits on a link (the rocker's and the link's own parts are not built
+ * here). */
+#ifndef KS_ASSEMBLE_H
+#define KS_ASSEMBLE_H
+
+#include "study.h"
+#include "vehicle.h"
+
+struct asm_parts {
+	vec3 mount[SUSP_MAXPTS];  /* body points: the mounts (vehicle coordinates) */
+	vec3 part[SUSP_MAXPTS];   /* every point as the carrier holds it (design frame) */
+	double len[SUSP_NWRENCH]; /* the links' lengths, mm (susp_links order) */
+	int nlinks;
+};
+
+/* The parts of the design itself. */
+void asm_parts_design(const struct corner *c, struct asm_parts *p);
+
+/* Assemble: out is c with the parts p, closed at the design height of W
+ * (out may be c).  KS_EINPUT for a corner that is not modelled, KS_ECLOSE
+ * naming the link that cannot reach; out untouched on failure. */
+enum ks_status asm_corner(const struct corner *c, const struct asm_parts *p, struct corner *out,
+		struct ks_err *err);
+
+/* A study's coordinates as deviations of the built parts (study.h):
+ * axis 0..2 of a body point moves its mount, of a carrier point the point
+ * on the carrier; axis ASM_LENGTH is the length of link pt (susp_links
+ * order).  The corners touched are assembled, then the vehicle is checked
+ * (veh_validate).  out is written even on failure. */
+#define ASM_LENGTH 3
+enum ks_status asm_study_apply(const struct vehicle *base, const struct study_coord *c, const double *delta,
+		int n, struct vehicle *out, struct ks_err *err);
+
+/* Move the body point `point` of target (an axle: both sides, the right
+ * mirrored) to xyz with every part kept, reassembled.  A carrier point is
+ * refused (its part would change).  Validates; *out untouched on failure. */
+enum ks_status asm_set_mount(const struct vehicle *v, int target, const char *point, const double xyz[3],
+		struct vehicle *out, struct ks_err *err);
+
+#endif
