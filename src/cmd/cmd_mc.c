@@ -1,10 +1,15 @@
 /* cmd_mc.c - `mc N`: how much the quantities scatter under the build
- * tolerances, N samples of the joints' coordinates each an exact solve of
- * its own vehicle, on copies of the model (the live model is left as it
- * was), on every core and in shards (kinestat --shard).  A sample's
+ * tolerances, N samples each an exact solve of its own vehicle, on copies
+ * of the model (the live model is left as it was), on every core and in
+ * shards (kinestat --shard).  By default (keep=parts) a sample is a vehicle
+ * as a plant builds it: the body's mounts, the wheel carrier's own points
+ * and the links' dimensions deviate and each corner is assembled at the
+ * design wheel-centre height (assemble.h); keep=points moves the design's
+ * joints as given.  A sample's
  * deviations are a function of the seed, its index and the coordinate's
  * (study.h), so a shard computes exactly the samples the whole run would;
  * `mc summary FILE` (cmd_mc_summary.c) is a form of it. */
+#include "assemble.h"
 #include "mc_stats.h"
 #include "study_rows.h"
 
@@ -23,6 +28,7 @@ struct mc_job {
 	int nq;
 	struct qty_case qc;
 	enum study_dist dist;
+	int parts;                 /* keep=parts: the corners assembled from their parts */
 	uint64_t seed;
 	long first;                /* the global index of item 0 */
 	double *val;               /* per item: nq */
@@ -46,7 +52,7 @@ static void mc_one(void *ctx, int i, int w, struct cornering *work)
 	enum ks_status st;
 	long g = J->first + i;
 	mc_devs(J, g, d);
-	if ((st = study_apply(J->v, J->c, d, J->nc, &vv, &e)) == KS_OK)
+	if ((st = (J->parts ? asm_study_apply : study_apply)(J->v, J->c, d, J->nc, &vv, &e)) == KS_OK)
 		st = qty_eval(&vv, &J->qc, J->q, J->nq, J->val + (size_t)i * J->nq, work, &e);
 	if (st) {
 		for (int k = 0; k < J->nq; k++)
@@ -72,10 +78,40 @@ static void mc_col(void *ctx, int j, const double *ok, double *col)
 			(uint64_t)j) : NAN;
 }
 
+/* A coordinate's name and column key: a point's (study.h), or a link
+ * dimension's (keep=parts): "FL.N6-N7", a rod's length or an arm's ball
+ * joint to its first pivot, "FL.N8-N91-N92", an arm's ball joint from its
+ * pivot axis; key "d_FL_N6-N7_l_mm" (axis l: a length). */
+static void mc_coord_names(const struct vehicle *v, const struct study_coord *c, char *name, size_t nn, char *key,
+		size_t nk)
+{
+	const struct susp_layout *L = susp_layout(v->corner[c->corner[0]].kind);
+	const char *who = ks_corner_names[c->corner[0]];
+	char link[48] = "";
+	if (c->axis != ASM_LENGTH) {
+		study_point_name(v, c, name, nn);
+		study_coord_key(v, c, "d_", key, nk);
+		return;
+	}
+	for (int k = 0, li = 0; k < L->nchains; k++) {
+		const struct susp_chain *ch = &L->chain[k];
+		if (ch->kind != CHAIN_ROD && ch->kind != CHAIN_ARM)
+			continue;
+		if (li == c->pt)
+			snprintf(link, sizeof link, "%s-%s", L->pt[ch->a], L->pt[ch->b]);
+		else if (ch->kind == CHAIN_ARM && li + 1 == c->pt)
+			snprintf(link, sizeof link, "%s-%s-%s", L->pt[ch->a], L->pt[ch->b], L->pt[ch->c]);
+		li += ch->kind == CHAIN_ARM ? 2 : 1;
+	}
+	snprintf(name, nn, "%s.%s", who, link);
+	snprintf(key, nk, "d_%s_%s_l_mm", who, link);
+}
+
 /* the coordinates of mc: points= (each corner apart; a point's own
- * tolerance after ':') or every joint of every corner */
-static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, double tol, struct study_coord *c,
-		int *nc, struct ks_err *err)
+ * tolerance after ':') or every joint of every corner; with the parts
+ * kept also the wheel's points on the carrier and every link dimension */
+static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, double tol, int parts,
+		struct study_coord *c, int *nc, struct ks_err *err)
 {
 	const struct vehicle *v = &s->model.veh;
 	int n = args_list_count(a, A_POINTS);
@@ -83,12 +119,15 @@ static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, dou
 	if (!n) {
 		for (int i = 0; i < KS_NCORNERS; i++) {
 			const struct susp_layout *L = susp_layout(v->corner[i].kind);
+			unsigned char link[SUSP_NWRENCH][2];
 			for (int p = 0; p < L->npts; p++) {
-				if (p == SUSP_CONTACT || p == L->wheel_center || p == L->spindle)
+				if (p == SUSP_CONTACT || (!parts && (p == L->wheel_center || p == L->spindle)))
 					continue;
-				for (int k = 0; k < 3; k++)
+				for (int k = 0; k < 3 && *nc < STUDY_MAXCOORDS; k++)
 					c[(*nc)++] = (struct study_coord){ { i, i }, 1, p, k, tol };
 			}
+			for (int k = 0, nl = parts ? susp_links(L, link) : 0; k < nl && *nc < STUDY_MAXCOORDS; k++)
+				c[(*nc)++] = (struct study_coord){ { i, i }, 1, k, ASM_LENGTH, tol };
 		}
 		return KS_OK;
 	}
@@ -120,6 +159,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	int nc, q[QTY_COUNT], nq, nt = study_threads(a);
 	long n = (long)args_num(a, A_COUNT, 0), first, last, m, solved, nfailed = 0;
 	double tol = args_num(a, A_TOL, MC_TOL);
+	int parts = args_index(a, A_KEEP, KEEP_PARTS) == KEEP_PARTS;
 	const char *rows_file = args_word(a, A_ROWS, NULL);
 	struct mc_job J;
 	struct study_fail ff;
@@ -133,7 +173,8 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 
 	if (a->form->id == MC_SUMMARY) /* (its messages named "mc summary") */
 		return gram_named(a, mc_summary(s, a, out, err), err);
-	if ((st = study_quantities(s, a, q, &nq, err)) || (st = mc_coords(s, a, tol, c, &nc, err)) ||
+	if ((st = study_quantities(s, a, q, &nq, err)) || (st = mc_coords(s, a, tol, parts, c, &nc, err)) ||
+	    (parts && (st = keep_parts_check(a, v, c, nc, err))) ||
 	    (rows_file && (st = rows_file_write(s, a, NULL, NULL, err))))
 		return st;
 	study_shard(s, n, &first, &last);
@@ -147,6 +188,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	J.qc.ay = ay_current(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.dist = args_index(a, A_DIST, DIST_NORMAL) == DIST_UNIFORM ? STUDY_UNIFORM : STUDY_NORMAL;
+	J.parts = parts;
 	J.seed = (uint64_t)args_num(a, A_SEED, 1);
 	J.first = first;
 	J.val = malloc((size_t)(m > 0 ? m : 1) * (size_t)nq * sizeof *J.val);
@@ -184,8 +226,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		qkey[k] = qty_table[q[k]].key;
 	}
 	for (int j = 0; j < nc; j++) {
-		study_point_name(v, &c[j], xpoint[j], sizeof xpoint[j]);
-		study_coord_key(v, &c[j], "d_", xkey[j], sizeof xkey[j]);
+		mc_coord_names(v, &c[j], xpoint[j], sizeof xpoint[j], xkey[j], sizeof xkey[j]);
 		xaxis[j] = c[j].axis;
 	}
 	if (rows_file) {
@@ -205,6 +246,8 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	rec_label(rec_str(r, "dist", ks_dist_names[J.dist == STUDY_UNIFORM]), "distribution");
 	rec_label(rec_int(r, "seed", (long long)J.seed), "seed");
 	rec_label(rec_int(r, "coordinates", nc), "coordinates scattered");
+	rec_label(rec_str(r, "keep", ks_keep_names[parts ? KEEP_PARTS : KEEP_POINTS]), parts ?
+		"kept (assembled from the parts)" : "kept (the design's other points)");
 	if (study_needs_ay(q, nq)) {
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");

@@ -66,7 +66,7 @@ enum ks_status mc_summary(struct session *s, const struct cmd_args *a, struct re
 		const char *k = t.key[j];
 		size_t len = strlen(k);
 		if (!strncmp(k, "d_", 2) && len > 7 && !strcmp(k + len - 3, "_mm") && k[len - 5] == '_' &&
-		    k[len - 4] >= 'x' && k[len - 4] <= 'z') {
+		    ((k[len - 4] >= 'x' && k[len - 4] <= 'z') || k[len - 4] == 'l')) {
 			const char *u = strchr(k + 2, '_');
 			if (!u || u > k + len - 5) {
 				st = ks_fail(err, KS_EINPUT, "%s: column '%s' is no deviation d_CORNER_POINT_AXIS_mm",
@@ -75,7 +75,7 @@ enum ks_status mc_summary(struct session *s, const struct cmd_args *a, struct re
 			}
 			snprintf(xpoint[nx], sizeof xpoint[nx], "%.*s.%.*s", (int)(u - k - 2), k + 2, (int)(k + len - 5 - u - 1),
 				u + 1);
-			xaxis[nx] = k[len - 4] - 'x';
+			xaxis[nx] = k[len - 4] == 'l' ? 3 : k[len - 4] - 'x'; /* l: a link's dimension */
 			xcol[nx++] = j;
 		} else {
 			int qi = -1;

@@ -4,6 +4,7 @@
 #include "datadir.h"
 #include "file_replace.h"
 #include "lua_vehicle.h"
+#include "assemble.h"
 #include "model_edit.h"
 #include "warnings.h"
 #include "save_patch.h"
@@ -290,6 +291,10 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 	char what[256], rel[96], keys[64];
 	struct vehicle next;
 	enum ks_status st;
+	int parts = args_index(a, A_KEEP, KEEP_POINTS) == KEEP_PARTS;
+	if (p->part >= 0 && args_has(a, A_KEEP))
+		return ks_fail(err, KS_EINPUT, "%s %s: %s= is for a hardpoint, not a rate", a->cmd->name, p->word,
+			gram_opt_key(a->form, A_KEEP));
 	if (p->part >= 0)
 		return set_part(s, a, p, out, err);
 	double moved[3];
@@ -302,15 +307,17 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 			p->word, offset_keys(a, keys, sizeof keys));
 	if (relative)
 		memcpy(xyz, moved, sizeof xyz);
-	if ((st = model_set_point(&s->model.veh, p->index, p->point, xyz, &next, err))) {
+	/* keep=parts: a body mount moved, the corner reassembled from its parts (assemble.h) */
+	if ((st = (parts ? asm_set_mount : model_set_point)(&s->model.veh, p->index, p->point, xyz, &next, err))) {
 		ks_err_prefix(err, "%s %s", a->cmd->name, p->word);
 		return st;
 	}
 	if (relative)
-		snprintf(what, sizeof what, "%s %s%s (to %.10g %.10g %.10g)", a->cmd->name, p->word, rel, xyz[0], xyz[1],
-			xyz[2]);
+		snprintf(what, sizeof what, "%s %s%s (to %.10g %.10g %.10g)%s", a->cmd->name, p->word, rel, xyz[0], xyz[1],
+			xyz[2], parts ? " keep=parts" : "");
 	else
-		snprintf(what, sizeof what, "%s %s %.10g %.10g %.10g", a->cmd->name, p->word, xyz[0], xyz[1], xyz[2]);
+		snprintf(what, sizeof what, "%s %s %.10g %.10g %.10g%s", a->cmd->name, p->word, xyz[0], xyz[1], xyz[2],
+			parts ? " keep=parts" : "");
 	if ((st = commit(s, &next, what, out, err)))
 		return st;
 	rec_plausibility(*out, &s->model.veh, NULL);

@@ -216,6 +216,16 @@ static const struct gopt opt_clear = { "clear", O_FLAG, FLAG(A_BASELINE_CLEAR), 
 static const struct gopt opt_view = { "view", O_VALUE, WORDS(A_VIEW, "VIEW", ks_plot_views, 0),
 	"3d (the default), or seen from the front, the side or the top", 0 };
 static const struct gopt opt_dz = { "dz", O_VALUE, MM(A_DZ, "MM"), "along Z", 0 };
+/* set's keep=: the design's points (the default) or the parts, reassembled */
+static const struct gopt opt_set_keep = { "keep", O_VALUE, WORDS(A_KEEP, "KEEP", ks_keep_names, 0),
+	"points: the hardpoint moves in the design, every other point stays (the default); parts: a body mount "
+	"moves with every part kept (the links' lengths, the arms, the wheel carrier's own points) and the "
+	"corner is reassembled at the design wheel-centre height, so the carrier moves and static toe, camber, "
+	"caster and KPI change as on the car", 0 };
+/* mc's and doe's keep=: the parts (the default) or the design's points */
+static const struct gopt opt_study_keep = { "keep", O_VALUE, WORDS(A_KEEP, "KEEP", ks_keep_names, 0),
+	"parts: each corner is built from its parts and mounts and assembled at the design wheel-centre height "
+	"(the default); points: the design's points moved as given, the others where they are", 0 };
 /* forces CORNER fx= fy= fz=: the tyre force at the contact point */
 #define FORCE_N(id, name) { name, G_NUMBER, NULL, 0, -LF_MAX_FORCE, LF_MAX_FORCE, "N", 0, NULL, id }
 static const struct gopt opt_fx = { "fx", O_VALUE, FORCE_N(A_FX, "FX"), "the tyre force along X (N, + forward)", 0 };
@@ -287,9 +297,15 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "front.antiroll_bar.rate (N m/deg; the bar is one piece, so FL names both its ends); or by X Y Z: "
 	  "front.antiroll_bar.pivot, .arm, .link (the bar's points, the right end mirrored). A bar's parts "
 	  "need a bar from the vehicle file; a rate must be > 0, and one that leaves a drop link unable to "
-	  "close or the carrier's compliance singular is refused.",
+	  "close or the carrier's compliance singular is refused. "
+	  "keep=parts moves a body mount as a plant would (set FL.N7 dy=1 keep=parts): every part keeps its "
+	  "dimensions (a link's length, an arm about the axis through its mounts, the wheel carrier with its "
+	  "points, W and the spindle among them) and the corner is closed again with the wheel centre at its "
+	  "design height, so the carrier moves with it and the static toe, camber, caster and KPI change; "
+	  "a point of the carrier is refused, as is a corner whose spring acts through a rocker or sits on a "
+	  "link. keep=points (the default) moves the point in the design alone.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
-	  FORMS( { .pos = POS(POINT_OR_PART, SET_XYZ), .opts = OPTS(&opt_dx, &opt_dy, &opt_dz) } ) },
+	  FORMS( { .pos = POS(POINT_OR_PART, SET_XYZ), .opts = OPTS(&opt_dx, &opt_dy, &opt_dz, &opt_set_keep) } ) },
 	[KC_SELECT] = { "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, FORMS( { .pos = POS(TARGET(0)) } ) },
@@ -508,7 +524,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 		      "without a value is unknown; at most mc's 261 columns, lines of 33408 bytes" },
 	    { .id = MC_RUN, .pos = POS({ "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT }),
 	      .opts = OPTS(&opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
-			&opt_study_ay, &opt_model),
+			&opt_study_ay, &opt_model, &opt_study_keep),
 	      .help = "solve N samples and give their statistics" } ) },
 	[KC_DOE] = { "doe", "a design of experiments over hardpoint coordinates: one row per variant",
 	  "doe front.N3.z 650 700 10 rear.N3.x -1500 -1400 50 solves every combination (full factorial) "
@@ -524,7 +540,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "variants asked and those done).",
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
 	  FORMS( { .pos = POS({ "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_REST_WORDS, NULL, A_DESIGN }),
-	      .opts = OPTS(&opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model) } ) },
+	      .opts = OPTS(&opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model,
+			&opt_study_keep) } ) },
 	[KC_PLOT] = { "plot", "draw a chart with gnuplot (window, terminal or file)",
 	  "Without to, a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window "
 	  "terminal), else the chart is drawn in the terminal (sixel where known to work or "

@@ -74,6 +74,7 @@ enum arg_id {
 	/* sens, mc, doe, and the threads of sweep and the studies */
 	A_SIDE, A_TOP, A_COUNT, A_TOL, A_DIST, A_SEED, A_POINTS, A_QUANTITIES, A_ROWS, A_THREADS,
 	A_DESIGN, A_LHS, A_FACTOR,
+	A_KEEP, /* set, mc, doe keep=parts|points: the parts kept (assembled) or the other points */
 	/* set POINT dx= dy= dz=, baseline clear, corner history, save force,
 	 * plot geometry view= */
 	A_DX, A_DY, A_DZ, A_BASELINE_CLEAR, A_HISTORY, A_FORCE, A_VIEW,
@@ -149,6 +150,9 @@ extern const char *const ks_side_names[SIDE_N];
 enum { DIST_NORMAL, DIST_UNIFORM, DIST_N };
 extern const char *const ks_dist_names[DIST_N];
 enum { MC_RUN, MC_SUMMARY };
+/* set, mc and doe keep=: parts (the corner reassembled from its parts) or points (the design's points moved as given) */
+enum { KEEP_PARTS, KEEP_POINTS, KEEP_N };
+extern const char *const ks_keep_names[KEEP_N];
 /* doe's factor words: POINT.AXIS FROM TO [STEP], as the grammar parses them */
 extern const struct gspec ks_doe_factor[4];
 /* the forms of show and help; explain analyze|corner|opt (its

@@ -1,5 +1,7 @@
 /* mc_stats.c - the statistics of mc and of mc summary (see mc_stats.h). */
 #include "mc_stats.h"
+
+#include "assemble.h"
 #include "parallel.h"
 
 #include <math.h>
@@ -127,9 +129,10 @@ enum ks_status mc_sections(struct rec *r, struct rec *hist, const struct mc_data
 		 * nothing and is not listed */
 		for (int i = 0; i < D->nx && i < MC_TOPC && ri[i].d != 0; i++) {
 			struct rec *row = rec_obj(list, NULL);
+			/* axis 3: a link's dimension (keep=parts) */
 			char axis[2] = { (char)('x' + D->xaxis[ri[i].j]), 0 };
 			rec_str(row, "point", D->xpoint[ri[i].j]);
-			rec_str(row, "axis", axis);
+			rec_str(row, "axis", D->xaxis[ri[i].j] == 3 ? "length" : axis);
 			rec_num(row, "rank_corr", ri[i].d, NULL);
 		}
 		free(ri);
@@ -145,4 +148,17 @@ void mc_keep(struct session *s, const struct rec *r, struct rec *hist)
 	rec_free(s->mc);
 	s->mc = rec_clone(r, NULL);
 	rec_move_members(rec_obj(s->mc, "histograms"), hist);
+}
+
+enum ks_status keep_parts_check(const struct cmd_args *a, const struct vehicle *v, const struct study_coord *c,
+		int n, struct ks_err *err)
+{
+	enum ks_status st = asm_study_check(v, c, n, err);
+	if (st) {
+		char m[sizeof err->msg];
+		snprintf(m, sizeof m, "%s", err->msg);
+		ks_fail(err, st, "%s: %.700s; %s=%s moves the design's points as given", a->cmd->name, m,
+			gram_opt_key(a->form, A_KEEP), ks_keep_names[KEEP_POINTS]);
+	}
+	return st;
 }

@@ -26,6 +26,11 @@ enum ks_status mc_sections(struct rec *r, struct rec *hist, const struct mc_data
 /* the last mc for plot mc: its record with the histograms (which the
  * record itself does not show) */
 void mc_keep(struct session *s, const struct rec *r, struct rec *hist);
+/* keep=parts of mc and doe: every corner the coordinates c[0..n-1] touch
+ * can be assembled from its parts (assemble.h), else the refusal naming the
+ * corner and keep=points */
+enum ks_status keep_parts_check(const struct cmd_args *a, const struct vehicle *v, const struct study_coord *c,
+		int n, struct ks_err *err);
 /* mc summary FILE (cmd_mc_summary.c), mc's form */
 enum ks_status mc_summary(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err);
 

@@ -23,6 +23,7 @@ const char *const ks_steer_quantities[SQ_N] = { "angle_left", "angle_right", "in
 /* the studies' words: which side a point moves on, how its deviations are spread */
 const char *const ks_side_names[SIDE_N] = { "both", "left" };
 const char *const ks_dist_names[DIST_N] = { "normal", "uniform" };
+const char *const ks_keep_names[KEEP_N] = { "parts", "points" };
 /* doe's factor words (commands.h), parsed by gram_word: here, not in the
  * command table, so that cmd_doe.o needs nothing of commands.o */
 const struct gspec ks_doe_factor[4] = {

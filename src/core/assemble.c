@@ -283,6 +283,23 @@ enum ks_status asm_study_apply(const struct vehicle *base, const struct study_co
 	return veh_validate(out, err);
 }
 
+enum ks_status asm_study_check(const struct vehicle *v, const struct study_coord *c, int n, struct ks_err *err)
+{
+	for (int i = 0; i < n; i++)
+		for (int k = 0; k < c[i].ncorners; k++) {
+			const struct corner *cn = &v->corner[c[i].corner[k]];
+			struct asm_parts P;
+			struct corner out;
+			enum ks_status st;
+			asm_parts_design(cn, &P);
+			if ((st = asm_corner(cn, &P, &out, err))) {
+				ks_err_prefix(err, "%s", ks_corner_label(c[i].corner[k]));
+				return st;
+			}
+		}
+	return KS_OK;
+}
+
 enum ks_status asm_set_mount(const struct vehicle *v, int target, const char *point, const double xyz[3],
 		struct vehicle *out, struct ks_err *err)
 {

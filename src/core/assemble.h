@@ -60,6 +60,11 @@ enum ks_status asm_corner(const struct corner *c, const struct asm_parts *p, str
 enum ks_status asm_study_apply(const struct vehicle *base, const struct study_coord *c, const double *delta,
 		int n, struct vehicle *out, struct ks_err *err);
 
+/* Whether every corner the coordinates touch can be assembled (a corner
+ * whose spring acts through a rocker cannot): KS_OK, or the first refusal
+ * naming its corner. */
+enum ks_status asm_study_check(const struct vehicle *v, const struct study_coord *c, int n, struct ks_err *err);
+
 /* Move the body point `point` of target (an axle: both sides, the right
  * mirrored) to xyz with every part kept, reassembled.  A carrier point is
  * refused (its part would change).  Validates; *out untouched on failure. */
