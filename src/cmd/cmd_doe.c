@@ -2,8 +2,13 @@
  * hypercube of hardpoint coordinates given as words or a design file
  * (lua_design.h), each variant an exact solve of its own vehicle, on
  * copies of the model (the live model is left as it was), on every core
- * and in shards (kinestat --shard). */
+ * and in shards (kinestat --shard).  With keep=parts (the default) a
+ * factor on a body point moves the mount, one on a carrier point the point
+ * on the carrier, and each corner is assembled from its parts at the design
+ * wheel-centre height (assemble.h); keep=points moves the design's point. */
+#include "assemble.h"
 #include "lua_design.h"
+#include "mc_stats.h"
 #include "range.h"
 #include "study_cmd.h"
 #include "study_rows.h"
@@ -29,6 +34,7 @@ struct doe_job {
 	struct factor *f;
 	int nf;
 	long lhs;                  /* 0: full factorial */
+	int parts;                 /* keep=parts: the corners assembled from their parts */
 	uint64_t seed;
 	uint64_t *perm;            /* lhs: nf x lhs strata */
 	const int *q;
@@ -74,7 +80,7 @@ static void doe_one(void *ctx, int i, int w, struct cornering *work)
 		d[j] = x[j] - J->v->corner[c[j].corner[0]].pt[c[j].pt][c[j].axis];
 	}
 	/* set the factors' values: the left (or only) corner's coordinate is x */
-	if ((st = study_apply(J->v, c, d, J->nf, &vv, &e)) == KS_OK)
+	if ((st = (J->parts ? asm_study_apply : study_apply)(J->v, c, d, J->nf, &vv, &e)) == KS_OK)
 		st = qty_eval(&vv, &J->qc, J->q, J->nq, J->val + (size_t)i * J->nq, work, &e);
 	if (st) {
 		for (int k = 0; k < J->nq; k++)
@@ -279,6 +285,14 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	J.f = f;
 	J.nf = nf;
 	J.lhs = lhs;
+	J.parts = args_index(a, A_KEEP, KEEP_PARTS) == KEEP_PARTS;
+	if (J.parts) {
+		struct study_coord c[DESIGN_MAXFACTORS];
+		for (int j = 0; j < nf; j++)
+			c[j] = f[j].c;
+		if ((st = keep_parts_check(a, v, c, nf, err)))
+			return st;
+	}
 	J.seed = (uint64_t)seed;
 	J.q = q;
 	J.nq = nq;
@@ -344,6 +358,8 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	}
 	if (lhs)
 		rec_label(rec_int(r, "seed", (long long)J.seed), "seed");
+	rec_label(rec_str(r, "keep", ks_keep_names[J.parts ? KEEP_PARTS : KEEP_POINTS]), J.parts ?
+		"kept (assembled from the parts)" : "kept (the design's other points)");
 	if (study_needs_ay(q, nq)) {
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");
