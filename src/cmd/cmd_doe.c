@@ -358,8 +358,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	}
 	if (lhs)
 		rec_label(rec_int(r, "seed", (long long)J.seed), "seed");
-	rec_label(rec_str(r, "keep", ks_keep_names[J.parts ? KEEP_PARTS : KEEP_POINTS]), J.parts ?
-		"kept (assembled from the parts)" : "kept (the design's other points)");
+	rec_label(rec_str(r, "keep", ks_keep_names[J.parts ? KEEP_PARTS : KEEP_POINTS]), "kept");
 	if (study_needs_ay(q, nq)) {
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");

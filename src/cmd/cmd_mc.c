@@ -246,8 +246,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	rec_label(rec_str(r, "dist", ks_dist_names[J.dist == STUDY_UNIFORM]), "distribution");
 	rec_label(rec_int(r, "seed", (long long)J.seed), "seed");
 	rec_label(rec_int(r, "coordinates", nc), "coordinates scattered");
-	rec_label(rec_str(r, "keep", ks_keep_names[parts ? KEEP_PARTS : KEEP_POINTS]), parts ?
-		"kept (assembled from the parts)" : "kept (the design's other points)");
+	rec_label(rec_str(r, "keep", ks_keep_names[parts ? KEEP_PARTS : KEEP_POINTS]), "kept");
 	if (study_needs_ay(q, nq)) {
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");

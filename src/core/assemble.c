@@ -320,7 +320,8 @@ enum ks_status asm_set_mount(const struct vehicle *v, int target, const char *po
 		asm_parts_design(c, &P);
 		v3_copy(moved.corner[cs[k]].pt[idx], P.mount[idx]);
 		if ((st = asm_corner(c, &P, &next.corner[cs[k]], err))) {
-			ks_err_prefix(err, "%s.%s", ks_corner_names[cs[k]], L->pt[idx]);
+			if (n == 2) /* (the caller names the target) */
+				ks_err_prefix(err, "%s", ks_corner_names[cs[k]]);
 			return st;
 		}
 	}

@@ -38,7 +38,7 @@ cat $D/b1.jsonl $D/b2.jsonl | cmp -s - $D/a.jsonl || fail "JSON lines of 2 shard
 expect_exit 0 $KS -v $V --json -e "$MC" -e "mc summary $D/t1.csv" -e "mc summary $D/a.jsonl" \
   -e 'mc 20 tol=0 quantities=roll,K_FL' -e 'corner 3' \
   -e 'mc 400 tol=0.01 seed=3 quantities=roll,K_FL' -e 'mc 400 tol=0.02 seed=3 quantities=roll,K_FL' \
-  -e 'mc 4 tol=1000 dist=uniform seed=1 quantities=roll' -e 'analyze' \
+  -e 'mc 4 tol=1000 dist=uniform seed=1 quantities=roll keep=points' -e 'analyze' \
   -e 'mc 300 tol=0.01 dist=uniform seed=3 quantities=roll,K_FL'
 out > $D/stats.jsonl
 D=$D ks_lua <<'LUA' || fail "mc statistics"
@@ -59,7 +59,7 @@ local function same(x, y, what)
     end
   end
 end
-assert(mc.samples == 60 and mc.solved == 60 and mc.failed == 0 and mc.coordinates == 132, "mc 60: 132 coordinates")
+assert(mc.samples == 60 and mc.solved == 60 and mc.failed == 0 and mc.coordinates == 176, "mc 60: 176 coordinates (every point but the contact point, and the 5 link dimensions, of each corner)")
 same(mc, sumc, "mc summary of the CSV")
 same(mc, sumj, "mc summary of the JSON lines")
 assert(sumc.samples == 60, "mc summary counts the rows")
@@ -92,7 +92,7 @@ assert(bad.samples == 4 and bad.failed == 3 and bad.solved == 1, "failed samples
 assert(bad.first_failure:match("^sample %d+: "), "the first failure names its sample")
 LUA
 # every sample failing is an error; so are bad words
-expect_exit 1 $KS -v $V -e 'mc 4 tol=1000 dist=uniform seed=2 quantities=roll'
+expect_exit 1 $KS -v $V -e 'mc 4 tol=1000 dist=uniform seed=2 quantities=roll keep=points'
 expect_err_match "mc: every one of the 4 samples failed \(the first: sample 1: front corner FR: N4: "
 expect_refused "mc: N must be a whole number from 1 to 1e\+08, not '0'" -e 'mc 0'
 expect_refused "mc: N must be a whole number from 1 to 1e\+08, not '-5'" -e 'mc -5'

@@ -1,12 +1,12 @@
 # The studies on a semi-trailing-arm rear (vehicles/semi_trailing.lua):
-# doe over the arm's two pivots gives at each variant the K_RL, ratio_RL and
+# doe over the arm's two pivots (keep=points: the design's points, as set moves them) gives at each variant the K_RL, ratio_RL and
 # camber_gain_RL of set + show corners / geometry at that point; sens of
 # K_RL agrees with the central difference of set + show corners for the
 # pivots' and the spring seat's coordinates, mirrored and one-sided.
 . tests/lib.sh
 scratch trailing_studies
 S=vehicles/semi_trailing.lua
-expect_exit 0 $KS -v $S --json -e 'doe rear.NA.z 230 250 10 rear.NB.x -1120 -1100 20 quantities=K_RL,ratio_RL,camber_gain_RL'
+expect_exit 0 $KS -v $S --json -e 'doe rear.NA.z 230 250 10 rear.NB.x -1120 -1100 20 quantities=K_RL,ratio_RL,camber_gain_RL keep=points'
 out > $T/doe.jsonl
 set -- -v $S --json
 for z in 230 240 250; do for x in -1120 -1100; do

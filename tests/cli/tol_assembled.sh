@@ -1,0 +1,165 @@
+# Tolerances at the assembled position: set keep=parts moves a body mount
+# with the parts kept and reassembles the corner at the design wheel-centre
+# height (paper FL: N7 +1 mm y: static toe +0.4402, camber -0.0263 deg; N7
+# +1 mm z: toe +0.0057; N92 +1 mm y: toe -0.3065, camber -0.1073, caster
+# 3.3473, KPI 8.5914), undo takes it back, a carrier point is refused;
+# mc and doe build each sample from its parts by default (keep=parts):
+# static toe and camber scatter, a sample's toe is set keep=parts' with the
+# sample's deviations, a doe variant is set keep=parts' at its value;
+# keep=points is the old model (no static toe spread); shards and GNU
+# parallel give the whole run's rows; mc summary reads the link dimensions'
+# columns; the MacPherson strut and the semi-trailing arm are assembled,
+# a corner with a rocker is refused naming keep=points.
+. tests/lib.sh
+scratch tol_assembled
+D=$T
+G='geometry FL'
+expect_exit 0 $KS -v $V --json -e "$G" -e 'set FL.N7 dy=1 keep=parts' -e "$G" -e 'undo' -e "$G" \
+  -e 'set FL.N7 dz=1 keep=parts' -e "$G" -e 'undo' -e 'set FL.N92 dy=1 keep=parts' -e "$G" -e 'show hardpoints' \
+  -e 'undo' -e 'set FL.N7 dy=1' -e "$G"
+out > $D/set.jsonl
+D=$D ks_lua <<'LUA' || fail "set keep=parts: the paper's figures, undo, the design moved alone"
+local t = dofile("tests/rows.lua")
+local r = t.lines(os.getenv("D") .. "/set.jsonl")
+local g0, y, back, z, n92, hp, pts = r[1].corners.FL, r[3].corners.FL, r[5].corners.FL, r[7].corners.FL,
+  r[10].corners.FL, r[11].hardpoints.FL, r[14].corners.FL
+local function near(a, b, tol, what) assert(math.abs(a - b) <= tol, string.format("%s: %.6f, want %.6f", what, a, b)) end
+assert(r[2].changed:match("keep=parts"), "the change says keep=parts: " .. tostring(r[2].changed))
+near(y.toe_deg - g0.toe_deg, 0.4402, 5e-5, "N7 +1 y: toe")
+near(y.camber_deg - g0.camber_deg, -0.0263, 5e-5, "N7 +1 y: camber")
+near(back.toe_deg, g0.toe_deg, 0, "undo: toe")
+near(z.toe_deg - g0.toe_deg, 0.0057, 5e-5, "N7 +1 z: toe")
+near(n92.toe_deg - g0.toe_deg, -0.3065, 5e-5, "N92 +1 y: toe")
+near(n92.camber_deg - g0.camber_deg, -0.1073, 5e-5, "N92 +1 y: camber")
+near(n92.caster_deg, 3.3473, 5e-5, "N92 +1 y: caster")
+near(n92.kpi_deg, 8.5914, 5e-5, "N92 +1 y: KPI")
+-- the carrier moved: W kept its height, moved in x and y
+near(hp.wheel_center[3], 300, 1e-9, "W's height")
+assert(math.abs(hp.wheel_center[2] - 770) > 1e-3, "W moved sideways")
+-- the design moved alone (keep=points, the default): static toe stays
+near(pts.toe_deg, g0.toe_deg, 1e-12, "set without keep=parts: toe")
+LUA
+expect_exit 0 $KS -v $V -e 'show hardpoints'
+out > $D/hp0
+expect_exit 1 $KS -v $V -e 'set FL.N4 dx=1 keep=parts' -e 'show hardpoints'
+expect_err_match "set FL.N4: FL.N4 is a point of the wheel carrier, not a mount on the body"
+expect_exit 1 $KS -v $V -e 'set FL.N7 0 0 300 keep=parts'
+expect_err_match "set FL.N7: cannot assemble: the chain N[0-9]+-N[0-9]+ cannot reach with these parts"
+expect_refused "set front.tyre_rate: keep= is for a hardpoint, not a rate" -e 'set front.tyre_rate 200 keep=parts'
+expect_refused "set: unknown keep 'both' \(accepted: parts, points\)" -e 'set FL.N7 dy=1 keep=both'
+
+# mc: toe and camber scatter with the parts (the default), not with the points
+Q='quantities=toe_FL,camber_FL,caster_FL,kpi_FL,rc_height_front'
+expect_exit 0 $KS -v $V --json -e "mc 200 tol=1 seed=5 $Q rows=$D/mc.csv" -e "mc summary $D/mc.csv" \
+  -e "mc 50 tol=1 $Q keep=points" -e "mc 30 seed=2 points=FL.N7:1 quantities=toe_FL,camber_FL rows=$D/n7.csv"
+out > $D/mc.jsonl
+D=$D ks_lua <<'LUA' || fail "mc keep=parts: the assembled scatter, mc summary, keep=points"
+local t = dofile("tests/rows.lua")
+local r = t.lines(os.getenv("D") .. "/mc.jsonl")
+local mc, sum, old = r[1], r[2], r[3]
+assert(mc.keep == "parts" and old.keep == "points", "the record says what was kept")
+assert(mc.coordinates == 176, "176 coordinates: " .. mc.coordinates)
+for _, q in ipairs({ "toe_FL", "camber_FL", "caster_FL", "kpi_FL", "rc_height_front" }) do
+  assert(mc.statistics[q].sd > 0.01, q .. " scatters with the parts: " .. mc.statistics[q].sd)
+  for k, v in pairs(mc.statistics[q]) do assert(sum.statistics[q][k] == v, "mc summary: " .. q .. " " .. k) end
+end
+assert(old.statistics.toe_FL.sd == 0 and old.statistics.camber_FL.sd == 0, "keep=points: no static toe or camber spread")
+-- the tie rod's dimensions move toe most: a link's length among the contributors
+local lengths = 0
+for _, c in ipairs(mc.contributions.toe_FL) do if c.axis == "length" then lengths = lengths + 1 end end
+assert(lengths > 0, "a link dimension among toe's contributors")
+local seen = false
+for _, c in ipairs(sum.contributions.toe_FL) do
+  if c.axis == "length" and c.point == "FL.N6-N7" then seen = true end
+end
+assert(seen, "mc summary names the tie rod's length FL.N6-N7")
+LUA
+head -n 1 $D/mc.csv | grep -q ',d_FL_N6-N7_l_mm,' || fail "the tie rod's length column: $(head -c 300 $D/mc.csv)"
+
+# a sample is set keep=parts with its deviations: three samples of N7 alone
+set -- -v $V --json
+for i in 1 2 3; do
+  row=$(sed -n "$((i + 1))p" $D/n7.csv)
+  dx=$(echo "$row" | cut -d, -f4); dy=$(echo "$row" | cut -d, -f5); dz=$(echo "$row" | cut -d, -f6)
+  set -- "$@" -e "set FL.N7 dx=$dx dy=$dy dz=$dz keep=parts" -e "$G" -e 'undo'
+done
+head -n 1 $D/n7.csv | grep -q '^sample,toe_FL_deg,camber_FL_deg,d_FL_N7_x_mm,d_FL_N7_y_mm,d_FL_N7_z_mm$' \
+  || fail "the rows of points=FL.N7: $(head -n 1 $D/n7.csv)"
+expect_exit 0 $KS "$@"
+out > $D/n7set.jsonl
+D=$D ks_lua <<'LUA' || fail "mc samples against set keep=parts"
+local t = dofile("tests/rows.lua")
+local r = t.lines(os.getenv("D") .. "/n7set.jsonl")
+local rows = t.csv(os.getenv("D") .. "/n7.csv")
+for i = 1, 3 do
+  local g = r[3 * i - 1].corners.FL
+  assert(math.abs(rows[i].toe_FL_deg - g.toe_deg) < 1e-5 and math.abs(rows[i].camber_FL_deg - g.camber_deg) < 1e-5,
+    string.format("sample %d: toe %.6f, set keep=parts %.6f", i, rows[i].toe_FL_deg, g.toe_deg))
+  assert(math.abs(g.toe_deg) > 1e-4, "sample " .. i .. " moves toe")
+end
+LUA
+
+# doe: keep=parts (the default) as set keep=parts at each variant (N7, then
+# N92: the parts stay those of the design, so the order does not matter)
+expect_exit 0 $KS -v $V --json -e 'doe FL.N7.y 369 371 1 FL.N92.y 353.5 355.5 2 quantities=toe_FL,camber_FL' \
+  -e 'doe FL.N7.y 369 371 1 quantities=toe_FL keep=points'
+out > $D/doe.jsonl
+set -- -v $V --json
+for y7 in 369 370 371; do for y92 in 353.5 355.5; do
+  set -- "$@" -e "set FL.N7 1185 $y7 332 keep=parts" -e "set FL.N92 1334 $y92 212 keep=parts" -e "$G" -e 'undo' -e 'undo'
+done; done
+expect_exit 0 $KS "$@"
+out > $D/doeset.jsonl
+D=$D ks_lua <<'LUA' || fail "doe keep=parts against set keep=parts"
+local t = dofile("tests/rows.lua")
+local r, s = t.lines(os.getenv("D") .. "/doe.jsonl"), t.lines(os.getenv("D") .. "/doeset.jsonl")
+local d, p = r[1], r[2]
+assert(d.keep == "parts" and #d.rows == 6 and d.failed == 0, "6 variants assembled")
+for i, row in ipairs(d.rows) do
+  local g = s[5 * i - 2].corners.FL
+  assert(math.abs(row.toe_FL_deg - g.toe_deg) < 1e-9 and math.abs(row.camber_FL_deg - g.camber_deg) < 1e-9,
+    string.format("variant %d: toe %.9f, set keep=parts %.9f", i, row.toe_FL_deg, g.toe_deg))
+end
+assert(math.abs(d.rows[5].toe_FL_deg - 0.4402) < 5e-5, "N7 371, N92 design: toe +0.4402")
+for _, row in ipairs(p.rows) do assert(row.toe_FL_deg == 0, "keep=points: toe stays 0") end
+LUA
+
+# shards: --shard K/N merged, and GNU parallel, give the whole run's rows
+MC="mc 40 tol=1 seed=9 $Q"
+expect_exit 0 $KS -v $V -e "$MC rows=$D/whole.csv"
+expect_exit 0 $KS -v $V --shard 1/2 -e "$MC rows=$D/s1.csv"
+expect_exit 0 $KS -v $V --shard 2/2 -e "$MC rows=$D/s2.csv"
+{ cat $D/s1.csv; tail -n +2 $D/s2.csv; } | cmp -s - $D/whole.csv || fail "2 shards of mc keep=parts differ from the whole run"
+W='doe FL.N7.y 368 372 1 FL.N92.x 1333 1335 1 quantities=toe_FL,camber_FL'
+expect_exit 0 $KS -v $V -e "$W rows=$D/doe.csv"
+if command -v parallel >/dev/null 2>&1; then
+  PK="sh scripts/kinestat-parallel --kinestat $KSABS"
+  expect_exit 0 timeout 120 $PK -n 3 -j 2 -v $V -o $D/par.csv "$MC"
+  cmp -s $D/par.csv $D/whole.csv || fail "3 shards of mc keep=parts under parallel differ from the whole run"
+  expect_exit 0 timeout 120 $PK -n 3 -v $V -o $D/pdoe.csv "$W"
+  cmp -s $D/pdoe.csv $D/doe.csv || fail "3 shards of a doe keep=parts under parallel differ"
+else
+  echo "     (GNU parallel is not installed: its shards not run)"
+fi
+
+# the MacPherson strut and the semi-trailing arm: assembled; a rocker: refused
+expect_exit 0 $KS -v vehicles/macpherson.lua --json -e 'mc 60 tol=1 quantities=toe_FL,camber_FL,kpi_FL' \
+  -e 'set FL.N3 dy=1 keep=parts' -e "$G"
+out > $D/mac.jsonl
+expect_exit 0 $KS -v vehicles/semi_trailing.lua --json -e 'mc 60 tol=1 quantities=toe_RL,camber_RL' \
+  -e 'set RL.NA dz=1 keep=parts' -e 'geometry RL'
+out > $D/semi.jsonl
+D=$D ks_lua <<'LUA' || fail "MacPherson and semi-trailing arm assembled"
+local t = dofile("tests/rows.lua")
+local m, s = t.lines(os.getenv("D") .. "/mac.jsonl"), t.lines(os.getenv("D") .. "/semi.jsonl")
+assert(m[1].failed == 0 and m[1].statistics.toe_FL.sd > 0.01 and m[1].statistics.kpi_FL.sd > 0.01, "MacPherson scatters")
+assert(math.abs(m[3].corners.FL.camber_deg) > 0.01, "MacPherson: the top mount moved leans the strut")
+assert(s[1].failed == 0 and s[1].statistics.toe_RL.sd > 0.01 and s[1].statistics.camber_RL.sd > 0.01,
+  "semi-trailing arm scatters")
+assert(math.abs(s[3].corners.RL.camber_deg - 0) > 1e-4 or math.abs(s[3].corners.RL.toe_deg) > 1e-4,
+  "semi-trailing: a pivot moved turns the arm")
+LUA
+expect_exit 1 $KS -v vehicles/fs_pushrod.lua -e 'mc 10 quantities=roll'
+expect_err_match "mc: .*spring acts through a rocker cannot be assembled from its parts.*; keep=points moves the design's points as given"
+expect_exit 0 $KS -v vehicles/fs_pushrod.lua -e 'mc 10 quantities=roll keep=points'
+finish
