@@ -506,9 +506,16 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  FORMS( { .pos = POS(QUANTITY, ACC(A_AY, "AY", G_OPTIONAL)),
 	      .opts = OPTS(&opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads) } ) },
 	[KC_MC] = { "mc", "Monte Carlo tolerance analysis: the scatter of the results under hardpoint tolerances",
-	  "Solves N samples of the model, each with every chosen hardpoint coordinate (points=, default "
-	  "every joint of every corner, each corner apart) moved by a random deviation: normal with tol = "
-	  "3 sigma (default 0.5 mm), or uniform on +-tol. A sample's deviations depend on the seed and its "
+	  "Solves N samples of the model, each with every chosen coordinate (points=, default "
+	  "every point of every corner but the contact point and each link's dimensions, each corner apart) "
+	  "moved by a random deviation: normal with tol = "
+	  "3 sigma (default 0.5 mm), or uniform on +-tol. With keep=parts (the default) a sample is built as a "
+	  "plant builds it: a body point's deviation moves its mount, a carrier point's (W and the spindle "
+	  "among them) the point on the carrier, a link's its length (d_FL_N6-N7_l_mm; an arm's ball joint "
+	  "from its first pivot, N8-N91, and from its pivot axis, N8-N91-N92), and each corner is assembled "
+	  "by exact closure with the wheel centre at its design height, so static toe, camber, caster, KPI "
+	  "and the roll centre scatter; a corner whose spring acts through a rocker or sits on a link is "
+	  "refused. keep=points moves the design's joints as given (static toe and camber then stay). A sample's deviations depend on the seed and its "
 	  "index only, so a seed gives the same samples whatever the threads or the shards. Shows each "
 	  "quantity's mean, standard deviation, 1/5/50/95/99 percentiles, min and max, and the coordinates "
 	  "that move it most (Spearman's rank correlation). The quantities are those of sens; the AY of the "
@@ -529,7 +536,10 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	[KC_DOE] = { "doe", "a design of experiments over hardpoint coordinates: one row per variant",
 	  "doe front.N3.z 650 700 10 rear.N3.x -1500 -1400 50 solves every combination (full factorial) "
 	  "of the factors' values FROM, FROM+STEP, ... TO; with lhs=N a Latin hypercube of N variants over "
-	  "the factors' ranges (STEP may be left out), drawn with seed=S. A factor on an axle moves both "
+	  "the factors' ranges (STEP may be left out), drawn with seed=S. With keep=parts (the default) a "
+	  "factor on a body point moves its mount with the parts kept and one on a carrier point the point on "
+	  "the carrier, each corner assembled at the design wheel-centre height (as set POINT keep=parts); "
+	  "keep=points moves the design's point as given. A factor on an axle moves both "
 	  "sides, mirrored; a coordinate may be a factor once (FL.N3.z twice, or front.N3.z and FL.N3.z, "
 	  "is refused, as a point given twice in mc's points=). doe FILE.lua reads the design from a Lua "
 	  "file of data (run in the vehicle-file sandbox): return { factors = { {\"front.N3.z\", 650, 700, "

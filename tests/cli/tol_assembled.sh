@@ -48,6 +48,16 @@ expect_err_match "set FL.N7: cannot assemble: the chain N[0-9]+-N[0-9]+ cannot r
 expect_refused "set front.tyre_rate: keep= is for a hardpoint, not a rate" -e 'set front.tyre_rate 200 keep=parts'
 expect_refused "set: unknown keep 'both' \(accepted: parts, points\)" -e 'set FL.N7 dy=1 keep=both'
 
+# from Lua: set's and mc's keep as options
+ks_lua <<'LUA' || fail "Lua: v:set(..., { keep = 'parts' }), v:mc(N, { keep = 'points' })"
+local v = kinestat.load("vehicles/zhou2020.lua")
+local p = v:show("hardpoints").hardpoints.FL.N7
+v:set("FL.N7", { p[1], p[2] + 1, p[3] }, { keep = "parts" })
+assert(math.abs(v:geometry("FL").corners.FL.toe_deg - 0.4402) < 5e-5, "toe +0.4402 from Lua")
+local m = v:mc(20, { quantities = "toe_FL", keep = "points" })
+assert(m.keep == "points" and m.statistics.toe_FL.sd == 0, "keep=points from Lua")
+LUA
+
 # mc: toe and camber scatter with the parts (the default), not with the points
 Q='quantities=toe_FL,camber_FL,caster_FL,kpi_FL,rc_height_front'
 expect_exit 0 $KS -v $V --json -e "mc 200 tol=1 seed=5 $Q rows=$D/mc.csv" -e "mc summary $D/mc.csv" \
