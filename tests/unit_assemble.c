@@ -42,8 +42,9 @@ static void turn(const double q[6], const vec3 x, vec3 out)
 }
 
 struct built {
-	const struct corner *c; /* the design: the carrier's points, the lengths */
+	const struct corner *c; /* the design: the lengths, the arms */
 	vec3 mount[SUSP_MAXPTS];
+	vec3 part[SUSP_MAXPTS]; /* the points as the carrier holds them */
 };
 
 /* the equations of the built corner: up to 7 (a strut gives 3 for its 2) */
@@ -56,7 +57,7 @@ static int eqs(const struct built *B, const double q[6], double *r)
 	vec3 a, u, u0, d;
 	for (int k = 0; k < L->nchains; k++) {
 		const struct susp_chain *ch = &L->chain[k];
-		carry(q, W0, c->pt[ch->a], a);
+		carry(q, W0, B->part[ch->a], a);
 		switch (ch->kind) {
 		case CHAIN_ARM: {
 			/* a rigid arm on the axis through its mounts b -> c, held along it
@@ -80,7 +81,7 @@ static int eqs(const struct built *B, const double q[6], double *r)
 			break;
 		case CHAIN_SLIDER:
 			/* (b - a) x u = 0, u the strut's design axis turned with the carrier */
-			v3_sub(c->pt[ch->b], c->pt[ch->a], u0);
+			v3_sub(B->part[ch->b], B->part[ch->a], u0);
 			v3_normalize(u0, u0);
 			turn(q, u0, u);
 			v3_sub(B->mount[ch->b], a, d);
@@ -93,7 +94,7 @@ static int eqs(const struct built *B, const double q[6], double *r)
 			vec3 ub;
 			for (int j = 0; j < 3; j++)
 				r[m++] = a[j] - B->mount[ch->a][j];
-			v3_sub(c->pt[ch->b], c->pt[ch->a], u0);
+			v3_sub(B->part[ch->b], B->part[ch->a], u0);
 			v3_normalize(u0, u0);
 			turn(q, u0, u);
 			v3_sub(B->mount[ch->b], B->mount[ch->a], ub);
@@ -189,13 +190,15 @@ static void angles_of(const struct susp_layout *L, const vec3 W, const vec3 S, c
 static void own_angles(const struct corner *c, const char *point, const vec3 d, struct angles *g)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
-	struct built B = { c, { { 0 } } };
+	struct built B = { c, { { 0 } }, { { 0 } } };
 	int p = susp_point_index(c->kind, point);
 	double q[6];
 	vec3 W, S, lo, up;
 	const double *W0 = c->pt[L->wheel_center];
-	for (int i = 0; i < L->npts; i++)
+	for (int i = 0; i < L->npts; i++) {
 		v3_copy(c->pt[i], B.mount[i]);
+		v3_copy(c->pt[i], B.part[i]);
+	}
 	v3_add(B.mount[p], d, B.mount[p]);
 	own_assemble(&B, q);
 	carry(q, W0, c->pt[L->wheel_center], W);
@@ -395,6 +398,42 @@ static void test_study(void)
 	}
 }
 
+static void test_carrier_copies(void)
+{
+	TEST("assemble: semi-trailing RL, the arm's pivots on the arm (NA +1 mm z, NB +1 mm x): W and S as the test's own") {
+		const struct corner *c = &semi.corner[KS_RL];
+		const struct susp_layout *L = susp_layout(c->kind);
+		int na = susp_point_index(c->kind, "NA"), nb = susp_point_index(c->kind, "NB");
+		struct study_coord on[2] = { { { KS_RL, KS_RL }, 1, na, ASM_ON_CARRIER + 2, 1 },
+			{ { KS_RL, KS_RL }, 1, nb, ASM_ON_CARRIER + 0, 1 } };
+		double d[2] = { 1, 1 }, q[6];
+		struct built B = { c, { { 0 } }, { { 0 } } };
+		struct vehicle a;
+		struct ks_err err;
+		vec3 W, S;
+		for (int i = 0; i < L->npts; i++) {
+			v3_copy(c->pt[i], B.mount[i]);
+			v3_copy(c->pt[i], B.part[i]);
+		}
+		B.part[na][2] += 1;
+		B.part[nb][0] += 1;
+		own_assemble(&B, q);
+		carry(q, c->pt[L->wheel_center], c->pt[L->wheel_center], W);
+		carry(q, c->pt[L->wheel_center], c->pt[L->spindle], S);
+		CHECK(asm_carrier_copies(c) == (1u << na | 1u << nb));
+		CHECK(asm_study_apply(&semi, on, d, 2, &a, &err) == KS_OK);
+		CHECK(v3_dist(a.corner[KS_RL].pt[L->wheel_center], W) < 1e-7);
+		CHECK(v3_dist(a.corner[KS_RL].pt[L->spindle], S) < 1e-7);
+		CHECK(fabs(S[0] - c->pt[L->spindle][0]) > 1e-3); /* the arm turned */
+		CHECK_NEAR(a.corner[KS_RL].pt[na][2], c->pt[na][2], 0); /* the mounts stay */
+	}
+	TEST("assemble: the copies of a MacPherson's top mount (its tube's axis) and of a double wishbone (none)") {
+		int n3 = susp_point_index(mac.corner[KS_FL].kind, "N3");
+		CHECK(asm_carrier_copies(&mac.corner[KS_FL]) == 1u << n3);
+		CHECK(asm_carrier_copies(&zhou.corner[KS_FL]) == 0);
+	}
+}
+
 static void test_refused(void)
 {
 	struct vehicle out;
@@ -430,6 +469,7 @@ int main(void)
 	test_paper_front_left();
 	test_other_types();
 	test_study();
+	test_carrier_copies();
 	test_refused();
 	return check_report();
 }

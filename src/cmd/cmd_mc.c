@@ -78,16 +78,22 @@ static void mc_col(void *ctx, int j, const double *ok, double *col)
 			(uint64_t)j) : NAN;
 }
 
-/* A coordinate's name and column key: a point's (study.h), or a link
- * dimension's (keep=parts): "FL.N6-N7", a rod's length or an arm's ball
- * joint to its first pivot, "FL.N8-N91-N92", an arm's ball joint from its
- * pivot axis; key "d_FL_N6-N7_l_mm" (axis l: a length). */
+/* A coordinate's name and column key: a point's (study.h), or with
+ * keep=parts a link dimension's: "FL.N6-N7", a rod's length or an arm's
+ * ball joint to its first pivot, "FL.N8-N91-N92", an arm's ball joint from
+ * its pivot axis, key "d_FL_N6-N7_l_mm" (axis l: a length); or a body
+ * point's copy on the carrier, "RL.NA@carrier", key "d_RL_NA@carrier_x_mm". */
 static void mc_coord_names(const struct vehicle *v, const struct study_coord *c, char *name, size_t nn, char *key,
 		size_t nk)
 {
 	const struct susp_layout *L = susp_layout(v->corner[c->corner[0]].kind);
 	const char *who = ks_corner_names[c->corner[0]];
 	char link[48] = "";
+	if (c->axis >= ASM_ON_CARRIER) {
+		snprintf(name, nn, "%s.%s@carrier", who, L->pt[c->pt]);
+		snprintf(key, nk, "d_%s_%s@carrier_%c_mm", who, L->pt[c->pt], 'x' + c->axis - ASM_ON_CARRIER);
+		return;
+	}
 	if (c->axis != ASM_LENGTH) {
 		study_point_name(v, c, name, nn);
 		study_coord_key(v, c, "d_", key, nk);
@@ -128,6 +134,11 @@ static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, dou
 			}
 			for (int k = 0, nl = parts ? susp_links(L, link) : 0; k < nl && *nc < STUDY_MAXCOORDS; k++)
 				c[(*nc)++] = (struct study_coord){ { i, i }, 1, k, ASM_LENGTH, tol };
+			/* the carrier's own copies: a revolute arm's pivots on the arm, a strut's tube axis */
+			for (int p = 0; p < L->npts && parts; p++)
+				for (int k = 0; k < 3 && (asm_carrier_copies(&v->corner[i]) >> p & 1) &&
+				     *nc < STUDY_MAXCOORDS; k++)
+					c[(*nc)++] = (struct study_coord){ { i, i }, 1, p, ASM_ON_CARRIER + k, tol };
 		}
 		return KS_OK;
 	}
@@ -227,7 +238,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	}
 	for (int j = 0; j < nc; j++) {
 		mc_coord_names(v, &c[j], xpoint[j], sizeof xpoint[j], xkey[j], sizeof xkey[j]);
-		xaxis[j] = c[j].axis;
+		xaxis[j] = c[j].axis >= ASM_ON_CARRIER ? c[j].axis - ASM_ON_CARRIER : c[j].axis;
 	}
 	if (rows_file) {
 		struct rows_src R = { rows_format_of(rows_file), "sample", first, first + done, nq, nc, qkey, xkey, J.val,

@@ -264,11 +264,14 @@ enum ks_status asm_study_apply(const struct vehicle *base, const struct study_co
 			if (c[i].axis == ASM_LENGTH) {
 				if (c[i].pt >= 0 && c[i].pt < P[ci].nlinks)
 					P[ci].len[c[i].pt] += delta[i];
+			} else if (c[i].axis >= ASM_ON_CARRIER) {
+				d = c[i].ncorners == 2 && k == 1 && c[i].axis == ASM_ON_CARRIER + 1 ? -delta[i] : delta[i];
+				P[ci].part[c[i].pt][c[i].axis - ASM_ON_CARRIER] += d;
 			} else if (L->on_body[c[i].pt])
 				P[ci].mount[c[i].pt][c[i].axis] += d;
 			else
 				P[ci].part[c[i].pt][c[i].axis] += d;
-			if (c[i].axis != ASM_LENGTH && L->optional[c[i].pt])
+			if (c[i].axis < ASM_LENGTH && L->optional[c[i].pt])
 				out->corner[ci].given |= 1u << c[i].pt;
 		}
 	for (int ci = 0; ci < KS_NCORNERS; ci++)
@@ -281,6 +284,20 @@ enum ks_status asm_study_apply(const struct vehicle *base, const struct study_co
 			out->corner[ci].given = given;
 		}
 	return veh_validate(out, err);
+}
+
+unsigned asm_carrier_copies(const struct corner *c)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	unsigned m = 0;
+	for (int k = 0; k < L->nchains; k++) {
+		const struct susp_chain *ch = &L->chain[k];
+		if (ch->kind == CHAIN_SPHERICAL || ch->kind == CHAIN_REVOLUTE)
+			m |= 1u << ch->a;
+		if (ch->kind == CHAIN_REVOLUTE || ch->kind == CHAIN_SLIDER)
+			m |= 1u << ch->b;
+	}
+	return m;
 }
 
 enum ks_status asm_study_check(const struct vehicle *v, const struct study_coord *c, int n, struct ks_err *err)

@@ -53,10 +53,17 @@ enum ks_status asm_corner(const struct corner *c, const struct asm_parts *p, str
 
 /* A study's coordinates as deviations of the built parts (study.h):
  * axis 0..2 of a body point moves its mount, of a carrier point the point
- * on the carrier; axis ASM_LENGTH is the length of link pt (susp_links
- * order).  The corners touched are assembled, then the vehicle is checked
- * (veh_validate).  out is written even on failure. */
+ * on the carrier; axis ASM_LENGTH is dimension pt of the links (susp_links
+ * order, as asm_parts.len); axes ASM_ON_CARRIER + 0..2 move the carrier's
+ * own copy of the body point pt (asm_carrier_copies).  The corners touched
+ * are assembled, then the vehicle is checked (veh_validate).  out is
+ * written even on failure. */
 #define ASM_LENGTH 3
+#define ASM_ON_CARRIER 4
+/* The body points of c whose carrier holds a copy of its own (a spherical's
+ * ball, a revolute's pivots, a strut's top mount, which sets the axis of
+ * its tube): bit i for point i. */
+unsigned asm_carrier_copies(const struct corner *c);
 enum ks_status asm_study_apply(const struct vehicle *base, const struct study_coord *c, const double *delta,
 		int n, struct vehicle *out, struct ks_err *err);
 

@@ -8,7 +8,8 @@
 # sample's deviations, a doe variant is set keep=parts' at its value;
 # keep=points is the old model (no static toe spread); shards and GNU
 # parallel give the whole run's rows; mc summary reads the link dimensions'
-# columns; the MacPherson strut and the semi-trailing arm are assembled,
+# columns; the MacPherson strut and the semi-trailing arm are assembled
+# (the arm's pivots on the arm scatter too),
 # a corner with a rocker is refused naming keep=points.
 . tests/lib.sh
 scratch tol_assembled
@@ -156,7 +157,7 @@ fi
 expect_exit 0 $KS -v vehicles/macpherson.lua --json -e 'mc 60 tol=1 quantities=toe_FL,camber_FL,kpi_FL' \
   -e 'set FL.N3 dy=1 keep=parts' -e "$G"
 out > $D/mac.jsonl
-expect_exit 0 $KS -v vehicles/semi_trailing.lua --json -e 'mc 60 tol=1 quantities=toe_RL,camber_RL' \
+expect_exit 0 $KS -v vehicles/semi_trailing.lua --json -e "mc 60 tol=1 quantities=toe_RL,camber_RL rows=$D/semi.csv" \
   -e 'set RL.NA dz=1 keep=parts' -e 'geometry RL'
 out > $D/semi.jsonl
 D=$D ks_lua <<'LUA' || fail "MacPherson and semi-trailing arm assembled"
@@ -169,6 +170,8 @@ assert(s[1].failed == 0 and s[1].statistics.toe_RL.sd > 0.01 and s[1].statistics
 assert(math.abs(s[3].corners.RL.camber_deg - 0) > 1e-4 or math.abs(s[3].corners.RL.toe_deg) > 1e-4,
   "semi-trailing: a pivot moved turns the arm")
 LUA
+head -n 1 $D/semi.csv | grep -q ',d_RL_NA@carrier_x_mm,d_RL_NA@carrier_y_mm,d_RL_NA@carrier_z_mm,d_RL_NB@carrier_x_mm,' \
+  || fail "the arm's pivots on the arm scatter: $(head -c 400 $D/semi.csv)"
 expect_exit 1 $KS -v vehicles/fs_pushrod.lua -e 'mc 10 quantities=roll'
 expect_err_match "mc: .*spring acts through a rocker cannot be assembled from its parts.*; keep=points moves the design's points as given"
 expect_exit 0 $KS -v vehicles/fs_pushrod.lua -e 'mc 10 quantities=roll keep=points'
