@@ -6,8 +6,8 @@
 # mc and doe build each sample from its parts by default (keep=parts):
 # static toe and camber scatter, a sample's toe is set keep=parts' with the
 # sample's deviations, a doe variant is set keep=parts' at its value;
-# keep=points is the old model (no static toe spread); shards and GNU
-# parallel give the whole run's rows; mc summary reads the link dimensions'
+# keep=points is the old model (no static toe spread); shards give the
+# whole run's rows (GNU parallel's: tests/cli/tol_parallel.sh); mc summary reads the link dimensions'
 # columns; the MacPherson strut and the semi-trailing arm are assembled
 # (the arm's pivots on the arm scatter too),
 # a corner with a rocker is refused naming keep=points.
@@ -135,7 +135,7 @@ assert(math.abs(d.rows[5].toe_FL_deg - 0.4402) < 5e-5, "N7 371, N92 design: toe 
 for _, row in ipairs(p.rows) do assert(row.toe_FL_deg == 0, "keep=points: toe stays 0") end
 LUA
 
-# shards: --shard K/N merged, and GNU parallel, give the whole run's rows
+# shards: --shard K/N merged give the whole run's rows, an mc's and a doe's
 MC="mc 40 tol=1 seed=9 $Q"
 expect_exit 0 $KS -v $V -e "$MC rows=$D/whole.csv"
 expect_exit 0 $KS -v $V --shard 1/2 -e "$MC rows=$D/s1.csv"
@@ -143,15 +143,10 @@ expect_exit 0 $KS -v $V --shard 2/2 -e "$MC rows=$D/s2.csv"
 { cat $D/s1.csv; tail -n +2 $D/s2.csv; } | cmp -s - $D/whole.csv || fail "2 shards of mc keep=parts differ from the whole run"
 W='doe FL.N7.y 368 372 1 FL.N92.x 1333 1335 1 quantities=toe_FL,camber_FL'
 expect_exit 0 $KS -v $V -e "$W rows=$D/doe.csv"
-if command -v parallel >/dev/null 2>&1; then
-  PK="sh scripts/kinestat-parallel --kinestat $KSABS"
-  expect_exit 0 timeout 120 $PK -n 3 -j 2 -v $V -o $D/par.csv "$MC"
-  cmp -s $D/par.csv $D/whole.csv || fail "3 shards of mc keep=parts under parallel differ from the whole run"
-  expect_exit 0 timeout 120 $PK -n 3 -v $V -o $D/pdoe.csv "$W"
-  cmp -s $D/pdoe.csv $D/doe.csv || fail "3 shards of a doe keep=parts under parallel differ"
-else
-  echo "     (GNU parallel is not installed: its shards not run)"
-fi
+expect_exit 0 $KS -v $V --shard 1/3 -e "$W rows=$D/d1.csv"
+expect_exit 0 $KS -v $V --shard 2/3 -e "$W rows=$D/d2.csv"
+expect_exit 0 $KS -v $V --shard 3/3 -e "$W rows=$D/d3.csv"
+{ cat $D/d1.csv; tail -n +2 $D/d2.csv; tail -n +2 $D/d3.csv; } | cmp -s - $D/doe.csv || fail "3 shards of a doe keep=parts differ"
 
 # the MacPherson strut and the semi-trailing arm: assembled; a rocker: refused
 expect_exit 0 $KS -v vehicles/macpherson.lua --json -e 'mc 60 tol=1 quantities=toe_FL,camber_FL,kpi_FL' \
