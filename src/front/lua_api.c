@@ -9,12 +9,14 @@
 #include "lua_vehicle.h"
 #include "parallel.h"
 #include "sbuf.h"
+#include "grammar.h"
 
 #include <lauxlib.h>
 #include <lua.h>
 #include <lualib.h>
 
 #include <ctype.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -44,10 +46,118 @@ static struct lvehicle *checkvehicle(lua_State *L, int i)
 
 /* ---- records to tables -------------------------------------------------- */
 
-static void push_rec(lua_State *L, const struct rec *r)
+/* A record's table answers a key it does not have with an error that
+ * guesses the key meant (kinestat.corner(3).roll: "no field 'roll'; did
+ * you mean 'roll_deg'?") instead of nil, so that a mistyped key fails where
+ * it is written and not three lines later on "attempt to do arithmetic on
+ * a nil value".  Every object of the record (r, r.corners, r.corners.FL)
+ * does so.  A key that the record has with no value (its JSON's null:
+ * roll_axis of a chart without one) or that the script set to nil reads as
+ * nil; a key that the record does not have at all (an optional member,
+ * "note") is tested with kinestat.has(r, "note") or rawget(r, "note").
+ * Keys that are not strings (r[1], ipairs over an object) read as nil.
+ *
+ * The objects' __index closures share two upvalues: the record's keeper
+ * (a RECORD_MT userdata, kept alive by every table of the record) and a
+ * weak-keyed map from each object table to its node of the record. */
+#define RECORD_MT "kinestat.record"
+
+struct lrecord {
+	struct rec *r;
+};
+
+/* how far key is from word, for the guess: the edits from one to the
+ * other, or less when one starts with the other (roll for roll_deg) */
+static int key_distance(const char *word, const char *key)
+{
+	size_t n = strlen(word), m = strlen(key);
+	int d = gram_edits(word, key, 64);
+	if (n >= 2 && m > n && !strncmp(key, word, n))
+		return d < 1 ? d : 1;
+	if (m >= 3 && n > m && !strncmp(word, key, m))
+		return d < 1 ? d : 1;
+	return d;
+}
+
+/* the error for the string key k that the object at t (absolute) with the
+ * record node o does not have */
+static int no_field(lua_State *L, int t, const struct rec *o, const char *k)
+{
+	const char *best = NULL;
+	int bestd = INT_MAX, most = gram_slip_edits(k) > 0 ? gram_slip_edits(k) : 1;
+	luaL_Buffer b;
+	for (const struct rec *c = o ? o->first : NULL; c; c = c->next) {
+		int d = c->key ? key_distance(k, c->key) : INT_MAX;
+		if (d < bestd)
+			bestd = d, best = c->key;
+	}
+	lua_pushnil(L);
+	while (lua_next(L, t)) { /* the keys a script added */
+		if (lua_type(L, -2) == LUA_TSTRING) {
+			int d = key_distance(k, lua_tostring(L, -2));
+			if (d < bestd)
+				bestd = d, best = lua_tostring(L, -2);
+		}
+		lua_pop(L, 1);
+	}
+	if (best && bestd <= most)
+		return luaL_error(L, "no field '%s'; did you mean '%s'?", k, best);
+	luaL_buffinit(L, &b);
+	luaL_where(L, 1);
+	luaL_addvalue(&b);
+	lua_pushfstring(L, "no field '%s' (the fields: ", k);
+	luaL_addvalue(&b);
+	{
+		int n = 0, more = 0;
+		for (const struct rec *c = o ? o->first : NULL; c; c = c->next) {
+			if (!c->key)
+				continue;
+			if (n >= 40) {
+				more++;
+				continue;
+			}
+			if (n++)
+				luaL_addstring(&b, ", ");
+			luaL_addstring(&b, c->key);
+		}
+		if (!n)
+			luaL_addstring(&b, "none");
+		if (more) {
+			lua_pushfstring(L, " and %d more", more);
+			luaL_addvalue(&b);
+		}
+	}
+	luaL_addchar(&b, ')');
+	luaL_pushresult(&b);
+	return lua_error(L);
+}
+
+/* __index of a record's object: nil for a key of its node or a key that is
+ * no string, else the error that guesses */
+static int l_record_index(lua_State *L)
+{
+	const struct rec *o = NULL;
+	const char *k;
+	struct lrecord *keep = lua_touserdata(L, lua_upvalueindex(1));
+	if (lua_type(L, 2) != LUA_TSTRING || !keep || !keep->r)
+		return 0;
+	k = lua_tostring(L, 2);
+	lua_pushvalue(L, 1);
+	if (lua_rawget(L, lua_upvalueindex(2)) == LUA_TLIGHTUSERDATA)
+		o = lua_touserdata(L, -1);
+	lua_pop(L, 1);
+	for (const struct rec *c = o ? o->first : NULL; c; c = c->next)
+		if (c->key && !strcmp(c->key, k))
+			return 0;
+	return no_field(L, 1, o, k);
+}
+
+/* push r as tables; its objects below the top one get the metatable at
+ * mt and a place in the map at map (both absolute; 0: none) */
+static void push_rec_in(lua_State *L, const struct rec *r, int map, int mt, int depth)
 {
 	int i = 1;
-	luaL_checkstack(L, 4, "record too deep");
+	luaL_checkstack(L, 6, "record too deep");
 	switch (r->type) {
 	case REC_NULL: lua_pushnil(L); break;
 	case REC_NUM: lua_pushnumber(L, r->num); break;
@@ -58,24 +168,24 @@ static void push_rec(lua_State *L, const struct rec *r)
 	case REC_OBJ:
 		lua_createtable(L, r->type == REC_ARR ? r->n : 0, r->type == REC_OBJ ? r->n : 0);
 		for (const struct rec *c = r->first; c; c = c->next, i++) {
-			push_rec(L, c);
+			push_rec_in(L, c, map, mt, depth + 1);
 			if (r->type == REC_ARR)
 				lua_rawseti(L, -2, i);
 			else
 				lua_setfield(L, -2, c->key);
 		}
+		if (r->type == REC_OBJ && map) {
+			lua_pushvalue(L, -1);
+			lua_pushlightuserdata(L, (void *)r);
+			lua_rawset(L, map);
+			if (depth > 0) {
+				lua_pushvalue(L, mt);
+				lua_setmetatable(L, -2);
+			}
+		}
 		break;
 	}
 }
-
-/* A record table prints as the command's table: tostring(kinestat.corner(3))
- * (and so the REPL's `kinestat.corner(3)`) shows what the command shows.
- * Its metatable's __tostring holds the record, rendered only when asked. */
-#define RECORD_MT "kinestat.record"
-
-struct lrecord {
-	struct rec *r;
-};
 
 static int l_record_gc(lua_State *L)
 {
@@ -97,23 +207,57 @@ static int l_record_tostring(lua_State *L)
 	return 1;
 }
 
-/* give the table on top a metatable that renders the record of the keeper
- * (a RECORD_MT userdata) at index keeper */
-static void attach_rendering(lua_State *L, int keeper)
+/* the record r of the keeper at index keeper as tables on top: the top one
+ * renders the record (__tostring) and every object guesses mistyped keys */
+static void push_record_tables(lua_State *L, const struct rec *r, int keeper)
 {
+	int map, nested;
 	keeper = lua_absindex(L, keeper);
+	lua_newtable(L); /* the map, weak in its keys */
 	lua_createtable(L, 0, 1);
-	lua_pushvalue(L, keeper);
-	lua_pushcclosure(L, l_record_tostring, 1);
-	lua_setfield(L, -2, "__tostring");
+	lua_pushliteral(L, "k");
+	lua_setfield(L, -2, "__mode");
 	lua_setmetatable(L, -2);
+	map = lua_gettop(L);
+	lua_createtable(L, 0, 1); /* the nested objects' metatable */
+	lua_pushvalue(L, keeper);
+	lua_pushvalue(L, map);
+	lua_pushcclosure(L, l_record_index, 2);
+	lua_setfield(L, -2, "__index");
+	nested = lua_gettop(L);
+	push_rec_in(L, r, map, nested, 0);
+	if (lua_istable(L, -1)) {
+		lua_createtable(L, 0, 2);
+		lua_pushvalue(L, keeper);
+		lua_pushcclosure(L, l_record_tostring, 1);
+		lua_setfield(L, -2, "__tostring");
+		if (r->type == REC_OBJ) {
+			lua_getfield(L, nested, "__index");
+			lua_setfield(L, -2, "__index");
+		}
+		lua_setmetatable(L, -2);
+	}
+	lua_replace(L, map);
+	lua_settop(L, map);
+}
+
+/* kinestat.has(t, key): whether the table t holds key, without the error a
+ * record gives for a key it does not have */
+static int l_has(lua_State *L)
+{
+	luaL_checktype(L, 1, LUA_TTABLE);
+	luaL_checkany(L, 2);
+	lua_pushvalue(L, 2);
+	lua_pushboolean(L, lua_rawget(L, 1) != LUA_TNIL);
+	return 1;
 }
 
 /* ---- Lua values as JSON (--json) ----------------------------------------- */
 
 /* Under --json every line of standard output is one JSON value: a value a
- * Lua line gives back is its JSON, and print's text is a JSON string (its
- * words tab-separated, as print joins them), one line a call.  A record
+ * Lua line gives back is its JSON, and so is each value a study hands to
+ * kinestat.emit (which writes JSON without --json too); print's text goes
+ * to standard error, as print writes it.  A record
  * table (kinestat.corner(3)) is the command's own JSON, its keys in the
  * record's order (a key set to nil: null; keys added after it: sorted);
  * another table is an array when its keys are 1..n, else an object of its
@@ -292,23 +436,36 @@ static int l_json_values(lua_State *L)
 	return 0;
 }
 
-/* print under --json: its text, a JSON string on a line */
+/* print under --json: its text on standard error, as Lua's print writes
+ * it, so that standard output holds JSON lines alone (a study's results
+ * through kinestat.emit, the values of Lua lines) */
 static int l_json_print(lua_State *L)
 {
 	int n = lua_gettop(L);
-	struct lrecord *keep;
-	luaL_Buffer b;
-	luaL_buffinit(L, &b);
 	for (int i = 1; i <= n; i++) {
+		size_t len;
+		const char *t = luaL_tolstring(L, i, &len);
 		if (i > 1)
-			luaL_addchar(&b, '\t');
-		luaL_tolstring(L, i, NULL);
-		luaL_addvalue(&b);
+			fputc('\t', stderr);
+		fwrite(t, 1, len, stderr);
+		lua_pop(L, 1);
 	}
-	luaL_pushresult(&b);
+	fputc('\n', stderr);
+	fflush(stderr);
+	return 0;
+}
+
+/* kinestat.emit(v): v (a table, a record table, a number, ...) as one line
+ * of JSON on standard output, converted as the values of Lua lines are
+ * under --json: how a study gives its result to a program */
+static int l_emit(lua_State *L)
+{
+	struct lrecord *keep;
+	if (lua_gettop(L) != 1)
+		return luaL_error(L, "usage: kinestat.emit(VALUE) (one value, a line of JSON)");
 	keep = push_keeper(L);
 	keep->r = rec_arr(NULL, NULL);
-	rec_str(keep->r, NULL, lua_tostring(L, -2));
+	value_rec(L, 1, keep->r, NULL, NULL, 0);
 	json_lines(keep->r);
 	rec_free(keep->r);
 	keep->r = NULL;
@@ -408,9 +565,7 @@ static struct lrecord *push_keeper(lua_State *L)
 /* the record of the keeper on top as a table that prints as the record */
 static int push_result(lua_State *L, const struct rec *r)
 {
-	push_rec(L, r);
-	if (lua_istable(L, -1))
-		attach_rendering(L, -2);   /* the keeper renders r */
+	push_record_tables(L, r, -1); /* the keeper on top renders r */
 	return 1;
 }
 
@@ -553,6 +708,14 @@ static int l_vehicle_index(lua_State *L)
 		lua_pushcclosure(L, l_vehicle_command, 1);
 		return 1;
 	}
+	{ /* a slip of a command's name or of the object's own keys */
+		static const char *const own[] = { "name", "file", "copy" };
+		const char *guess = cmd_suggest(k);
+		if (!guess || (cmd_find(guess)->flags & CMD_SESSION))
+			guess = gram_suggest(k, own, 3);
+		if (guess)
+			return luaL_error(L, "a kinestat vehicle has no method '%s'; did you mean '%s'?", k, guess);
+	}
 	return luaL_error(L, "a kinestat vehicle has no method '%s' (it has name, file, copy and the commands)", k);
 }
 
@@ -630,6 +793,10 @@ static int open_kinestat(lua_State *L)
 	lua_setfield(L, -2, "shard");
 	lua_pushcfunction(L, l_fixed);
 	lua_setfield(L, -2, "fixed");
+	lua_pushcfunction(L, l_has);
+	lua_setfield(L, -2, "has");
+	lua_pushcfunction(L, l_emit);
+	lua_setfield(L, -2, "emit");
 	lua_pushstring(L, KS_VERSION);
 	lua_setfield(L, -2, "version");
 	/* kinestat.commands: name -> {usage, summary, help}, from the table */
