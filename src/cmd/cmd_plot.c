@@ -10,6 +10,7 @@
 #include "ay_sweep.h"
 #include "file_replace.h"
 #include "plot.h"
+#include "plot_screw.h"
 #include "range.h"
 #include "roll_stiffness.h"
 
@@ -912,6 +913,7 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 	case CH_PITCH: return chart_pitch(s, a, ch, err);
 	case CH_GG: return chart_gg(s, a, ch, err);
 	case CH_FORCES: return chart_forces(s, a, ch, err);
+	case CH_SCREW: return chart_screw(s, a, &ch->rec, &ch->spec, err);
 	default: return chart_history(s, a, (enum chart_kind)a->form->id, ch, err);
 	}
 }

@@ -194,7 +194,14 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	  .help = "the force in each link of CORNER (tension > 0; each by its points, carrier point first) " \
 		  "and in its spring (compression > 0), as forces gives them, in the equilibrium at AY (ay) or AX " \
 		  "(ax) from FROM to TO (m/s^2; STEP 0.5 m/s^2 by default), with ax= or ay= for the other one " \
-		  "constant" }
+		  "constant" }, \
+	{ CHART(CH_SCREW), .pos = CHART_POS(WORDS(A_CORNER, "CORNER", ks_corner_names, 0), extra_pos), \
+	  .opts = OPTS(GEOMETRY_OPTS __VA_ARGS__), \
+	  .help = "the picture beside show screw CORNER: the corner's five constraint wrenches s1-s5 as their " \
+		  "lines (each link's line through its two joints, drawn past both), the joints by name, the " \
+		  "screw axis S_H labelled with its pitch (mm/rad) about its point nearest the contact point P, " \
+		  "and P with its distance to the axis, to scale in 3-D or seen from the front, the side or the " \
+		  "top" }
 
 /* plot gg's half-widths of the grid, m/s^2 */
 #define GG_MAX(id, name) { name, G_NUMBER, NULL, 0, 0, 100, "m/s^2", 0, NULL, id }

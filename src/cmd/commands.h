@@ -97,6 +97,7 @@ enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP
 	CH_MC, /* the histogram of the last mc */
 	CH_PITCH, CH_GG, /* pitch and heave against AX; roll and pitch over the g-g grid of AX and AY */
 	CH_FORCES, /* the forces in one corner's links and spring against AY or AX */
+	CH_SCREW, /* one corner's constraint wrenches and screw axis (plot_screw.c) */
 	CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */

@@ -55,7 +55,8 @@ static struct lvehicle *checkvehicle(lua_State *L, int i)
  * roll_axis of a chart without one) or that the script set to nil reads as
  * nil; a key that the record does not have at all (an optional member,
  * "note") is tested with kinestat.has(r, "note") or rawget(r, "note").
- * Keys that are not strings (r[1], ipairs over an object) read as nil.
+ * Keys that are not strings (r[1], ipairs over an object) or not Lua names
+ * (changed["FL.N1"], a key of data that a dot cannot write) read as nil.
  *
  * The objects' __index closures share two upvalues: the record's keeper
  * (a RECORD_MT userdata, kept alive by every table of the record) and a
@@ -132,8 +133,19 @@ static int no_field(lua_State *L, int t, const struct rec *o, const char *k)
 	return lua_error(L);
 }
 
-/* __index of a record's object: nil for a key of its node or a key that is
- * no string, else the error that guesses */
+/* k is a Lua name (r.roll_deg can be written): only those are guessed */
+static int is_name(const char *k)
+{
+	if (!isalpha((unsigned char)*k) && *k != '_')
+		return 0;
+	while (*++k)
+		if (!isalnum((unsigned char)*k) && *k != '_')
+			return 0;
+	return 1;
+}
+
+/* __index of a record's object: nil for a key of its node, a key that is
+ * no string or no Lua name, else the error that guesses */
 static int l_record_index(lua_State *L)
 {
 	const struct rec *o = NULL;
@@ -142,6 +154,8 @@ static int l_record_index(lua_State *L)
 	if (lua_type(L, 2) != LUA_TSTRING || !keep || !keep->r)
 		return 0;
 	k = lua_tostring(L, 2);
+	if (!is_name(k)) /* a key of data, not a field (changed["FL.N1"]) */
+		return 0;
 	lua_pushvalue(L, 1);
 	if (lua_rawget(L, lua_upvalueindex(2)) == LUA_TLIGHTUSERDATA)
 		o = lua_touserdata(L, -1);

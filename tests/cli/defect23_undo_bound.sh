@@ -15,7 +15,7 @@ local notes = {}
 -- H sets fill the history, the next one finds it full, ten more follow
 for i = 1, H + 11 do
   local r = kinestat.set("front.N3", {1401.5, 420, 600 + i / 100})
-  if r.undo_history then notes[#notes + 1] = i .. ": " .. r.undo_history end
+  if kinestat.has(r, "undo_history") then notes[#notes + 1] = i .. ": " .. r.undo_history end
 end
 print("notes " .. #notes)
 print(notes[1])

@@ -51,6 +51,9 @@ for _ in ipairs(r) do error("an object has no array part") end
 local n = 0
 for _ in pairs(kinestat.corner(3).wheels) do n = n + 1 end
 assert(n == 4, "pairs over an object: " .. n)
+-- a key that is no Lua name is a key of data (a point's name), not a
+-- field: nil, as compare's changed["FL.N1"] of a point that did not move
+assert(kinestat.show("hardpoints").hardpoints["FL.N1"] == nil)
 -- a plain table and an array of the record are left alone
 assert(({}).anything == nil)
 assert(kinestat.corner(3).cg[4] == nil)

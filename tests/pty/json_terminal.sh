@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/pty/json_terminal.sh - --json with a terminal on standard input and
-# standard output to a file: the prompt, the echo, the Ctrl-C note and the
-# quit question go to the terminal (standard error), so that every line of
+# standard output to a file: the prompt, the echo, print's text, the Ctrl-C
+# note and the quit question go to the terminal (standard error), so that every line of
 # standard output is one JSON value (the prompt went to standard output,
 # into the JSON lines).  Every wait polls in a bounded loop.
 cd "$(dirname "$0")/../.." || exit 1
@@ -14,7 +14,8 @@ start j
 wait_for 'kinestat> *$' "the prompt on the terminal"
 keys 'corner 3' Enter
 wait_file "$tmp/out.jsonl"
-keys 'print("x")' Enter
+keys 'print("x" .. "y")' Enter
+wait_for '^xy *$' "print's text on the terminal (standard error)"
 keys C-c
 wait_for '\^C \(quit or Ctrl-D leaves\)' "the Ctrl-C note on the terminal"
 keys 'set FL.N3 dz=1' Enter
@@ -27,10 +28,9 @@ F=$tmp/out.jsonl "$KS" -s /dev/stdin <<'LUA' || fail "standard output is not JSO
 local json = dofile("tests/json.lua")
 local v = {}
 for line in io.lines(os.getenv("F")) do v[#v + 1] = json.decode(line) end
-assert(#v == 4, "lines: " .. #v)
+assert(#v == 3, "lines: " .. #v)
 assert(math.abs(v[1].roll_deg - 3.0526) < 5e-5, "corner 3's roll: " .. tostring(v[1].roll_deg))
-assert(v[2] == "x", "print's line: " .. tostring(v[2]))
-assert(type(v[3]) == "table" and v[3].changed == "set FL.N3 dz=1 (to 1401.5 420 673)", "set's record")
-assert(type(v[4]) == "table" and v[4].quit == true, "quit's record")
+assert(type(v[2]) == "table" and v[2].changed == "set FL.N3 dz=1 (to 1401.5 420 673)", "set's record")
+assert(type(v[3]) == "table" and v[3].quit == true, "quit's record")
 LUA
 finish
