@@ -328,4 +328,5 @@ charts: $(KS)
 	  -e 'plot pitch -6 4 0.5 model=linkage ay=3 to man/figures/pitch.png size 800x600' \
 	  -e 'export pitch -6 4 0.5 model=linkage ay=3 man/figures/pitch.csv' \
 	  -e 'plot gg 5 5 0.5 model=linkage to man/figures/gg.png size 800x600' \
-	  -e 'export gg 5 5 0.5 model=linkage man/figures/gg.csv' > /dev/null
+	  -e 'export gg 5 5 0.5 model=linkage man/figures/gg.csv' \
+	  -e 'plot screw FL to man/figures/screw.png size 900x700' -e 'export screw FL man/figures/screw.csv' > /dev/null

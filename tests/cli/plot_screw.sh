@@ -110,6 +110,8 @@ LUA
 check "$V" FL
 [ "$(sed -n 1p "$T/FL.json" | grep -o '"pitch":1071\.08[0-9]*' | cut -c9-15)" = 1071.08 ] ||
   fail "the paper's FL: pitch $(grep -o '"pitch":[0-9.]*' "$T/FL.json" | head -1)"
+# the teaching guide's figure (man/figures/screw.png, by make charts) is current
+cmp -s "$T/FL.csv" man/figures/screw.csv || fail "man/figures/screw.png is stale: run make charts"
 check vehicles/macpherson.lua FR
 check vehicles/semi_trailing.lua RL
 # the corner is named: refused without one, or with a wrong one, and nothing written
