@@ -23,16 +23,16 @@ lesson lesson1_line_and_twist 'It is 0 \(below 1e-9\)\. The tie rod does no work
   "No: the moved line's product with the old S_H is 104\.28 mm/rad" 'is reciprocal again: 0 \(below 1e-9\)'
 lesson lesson2_corner_screw 'slides 1071\.08 mm per radian' 'passes 3474 mm from the contact point' \
   'K 22\.7209 N/mm \(was 22\.1871\)' '^-139\.4 mm/rad'
-# lesson 2 draws plot screw FL (seen from the front) where gnuplot is, and
-# answers with the five reciprocal products
+# lesson 2 draws plot screw FL (seen from the front), or says why it cannot
+# (no gnuplot), and answers with the five reciprocal products
 grep -Eq 'it is 0 for all five \(at most 0\.0000 mm here' "$T/lesson2_corner_screw.joined" ||
   fail "lesson2: no reciprocal products"
-if command -v gnuplot > /dev/null 2>&1; then
+if ! grep -q '^(no chart here: ' "$T/lesson2_corner_screw.joined"; then
   for re in 'S_H h = 1071\.08 mm/rad' 's3 N8-N91' 'N92' 'S_H runs 3474 mm from P'; do
     grep -Eq "$re" "$T/lesson2_corner_screw.joined" || fail "lesson2: the chart has no /$re/"
   done
 else
-  grep -q '(no chart here: ' "$T/lesson2_corner_screw.joined" || fail "lesson2 without gnuplot: no note"
+  grep -q '^(no chart here: .*gnuplot' "$T/lesson2_corner_screw.joined" || fail "lesson2: no chart, and no gnuplot named"
 fi
 lesson lesson3_jacobian 'lambda = \(1753\.25, -1753\.25, 0\.00\) N' 'the body rolls 3\.0445 deg' \
   '^Less: 2\.5964 deg' 'roll 5\.8800 deg and pitch -1\.6551 deg'
