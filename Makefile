@@ -82,7 +82,7 @@ CMD = record sbuf file_replace rows_write render_json render_table session gramm
       cmd_model cmd_analysis cmd_loadcase cmd_opt cmd_plot cmd_sweep chart_record ay_sweep sweep_harness range plot \
       lua_sandbox lua_vehicle lua_design chrono_json chrono cmd_import cmd_rollstiff cmd_geometry study_cmd \
       study_rows mc_stats cmd_sens cmd_mc cmd_mc_summary cmd_doe cmd_whatif lua_scan save_patch cmd_teach \
-      datadir dash_records cmd_forces
+      datadir dash_records cmd_forces plot_screw
 # the front ends, on top
 FRONT = output lua_api repl tui tui_layout tui_log tui_text main
 
@@ -328,4 +328,5 @@ charts: $(KS)
 	  -e 'plot pitch -6 4 0.5 model=linkage ay=3 to man/figures/pitch.png size 800x600' \
 	  -e 'export pitch -6 4 0.5 model=linkage ay=3 man/figures/pitch.csv' \
 	  -e 'plot gg 5 5 0.5 model=linkage to man/figures/gg.png size 800x600' \
-	  -e 'export gg 5 5 0.5 model=linkage man/figures/gg.csv' > /dev/null
+	  -e 'export gg 5 5 0.5 model=linkage man/figures/gg.csv' \
+	  -e 'plot screw FL to man/figures/screw.png size 900x700' -e 'export screw FL man/figures/screw.csv' > /dev/null
