@@ -130,9 +130,9 @@ enum ks_status cmd_show_screw(struct session *s, const struct cmd_args *a, struc
 		ck->ratio, susp_rate(cn), ck->ratio, ck->K);
 	text(o, "meaning", "so", &b);
 	/* (the commands' names as words: the table of commands.c lists this file's commands) */
-	sb_printf(&b, "plot %s %s draws the five lines s1-s5 and S_H with its pitch in 3-D; export %s %s FILE.csv "
-		"writes its data", ks_chart_names[CH_SCREW], ks_corner_names[c], ks_chart_names[CH_SCREW],
-		ks_corner_names[c]);
+	sb_printf(&b, "%s %s %s draws the five lines s1-s5 and S_H with its pitch in 3-D; %s %s %s FILE.csv "
+		"writes its data", ks_commands[KC_PLOT].name, ks_chart_names[CH_SCREW], ks_corner_names[c],
+		ks_commands[KC_EXPORT].name, ks_chart_names[CH_SCREW], ks_corner_names[c]);
 	text(r, "picture", "the picture", &b);
 	*out = r;
 	return KS_OK;

@@ -587,14 +587,17 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	else if (sp->view == PLOT_VIEW_TOP) /* (its y tics run up the right side) */
 		sb_puts(b, "set key outside right top vertical box\n");
 	else
-		sb_puts(b, "set key at screen 0.99, 0.97 right top vertical box opaque\n");
+		/* (small and without a box: a box's width runs over the lines
+		 * below it; the picture drawn a little lower and to the left,
+		 * clear of it, its x axis's title inside the image) */
+		sb_puts(b, "set key at screen 0.99, 0.97 right top vertical nobox font ',10' samplen 2 spacing 0.9\n");
 	sb_puts(b, "set xtics offset 0,-0.5\n");
 	/* view=: from where it is seen (gnuplot's set view rot_x, rot_z) */
 	switch (sp->view) {
 	case PLOT_VIEW_FRONT: sb_puts(b, "set view 90, 90, 1.3\nunset xtics\nunset xlabel\n"); break;
 	case PLOT_VIEW_SIDE: sb_puts(b, "set view 90, 0, 1.3\nunset ytics\nunset ylabel\n"); break;
 	case PLOT_VIEW_TOP: sb_puts(b, "set view 0, 0, 1.3\nunset ztics\nunset zlabel\n"); break;
-	default: sb_puts(b, "set view 62, 32, 1.3\n"); break;
+	default: sb_puts(b, sp->text_rows > 0 ? "set view 62, 32, 1.3\n" : "set view 62, 32, 1.2\nset origin -0.04, -0.03\n"); break;
 	}
 	if (sp->text_rows > 0) { /* text: the picture smaller, clear of the key below it, and the
 	                          * tics of the slanted axes (which run into one another as text) left out */

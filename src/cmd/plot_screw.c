@@ -237,8 +237,8 @@ enum ks_status chart_screw(struct session *s, const struct cmd_args *a, struct r
 			{ "P", "contact point P", "points pt 5 ps 1.5 lc rgb '#2ca02c'", 0 },
 			{ "S_H", "S_H, the screw axis", "lines lw 3.5 lc rgb '#9467bd'", 0 },
 			{ "P to S_H", "P to S_H", "lines lw 1 dt 3 lc rgb '#999999'", 0 },
-			{ "towards S_H", "towards S_H (outside the corner)", "lw 1.5 dt 3 lc rgb '#9467bd'", 1 },
-			{ "S_H direction", "S_H's direction (parallel to the axis)", "lines lw 3.5 dt 2 lc rgb '#9467bd'", 0 },
+			{ "towards S_H", "towards S_H", "lw 1.5 dt 3 lc rgb '#9467bd'", 1 },
+			{ "S_H direction", "S_H's direction", "lines lw 3.5 dt 2 lc rgb '#9467bd'", 0 },
 			{ "S_H translation", "S_H, a translation", "lw 2 lc rgb '#9467bd'", 1 },
 		};
 		for (size_t i = 0; i < sizeof rest / sizeof rest[0]; i++) {
