@@ -49,7 +49,7 @@ want $V 'corner 5' 7
 want $V 'corner 3 gravity=on' 9
 want vehicles/macpherson.lua 'corner 3' 6
 want vehicles/elastic_zhou2020.lua 'corner 3' 5
-want vehicles/semi_trailing.lua 'corner 3' 5
+want vehicles/semi_trailing.lua 'corner 3' 4
 # rockers: as many as the paper's vehicle, or fewer (9, 7, 4 and 11
 # before the step took the rocker's progression)
 want "$R" 'corner 3' 6
