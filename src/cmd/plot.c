@@ -150,11 +150,18 @@ static double text_tic_step(const struct plot_spec *sp, const struct rec *rows, 
 
 /* the key outside the curves, so that it never hides one: below the plot
  * (key_below), else to its right */
+static int key_below(const struct plot_spec *sp)
+{
+	/* (panels one above the other: a key beside them takes the right third
+	 * of every panel's width, below each it takes a row or two) */
+	return sp->key_below || sp->npanels > 1;
+}
+
 static void key_place(struct sbuf *b, const struct plot_spec *sp)
 {
 	/* (a file's key below gets a row's more room: gnuplot's own runs into
 	 * the x axis's title) */
-	sb_puts(b, !sp->key_below ? "set key outside right top vertical box\n" : sp->text_rows > 0 ?
+	sb_puts(b, !key_below(sp) ? "set key outside right top vertical box\n" : sp->text_rows > 0 ?
 		"set key below center horizontal nobox width 2\n" : "set key below center horizontal nobox width 2 height 1\n");
 }
 
@@ -210,7 +217,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		if (sp->note[0] && (int)strlen(sp->note) > keyw)
 			keyw = (int)strlen(sp->note);
 		sb_printf(b, "set lmargin %d\nset rmargin %d\n", 12,
-			(second ? 9 : 2) + (sp->key_below ? 0 : keyw + 12));
+			(second ? 9 : 2) + (key_below(sp) ? 0 : keyw + 12));
 	}
 	if (sp->xmark_label[0] && isfinite(sp->xmark)) {
 		/* the line, and the abscissae beyond it shaded (in the terminal, the
