@@ -578,7 +578,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "KINESTAT_SIXEL=1, else text). size WxH: pixels (default 800x600; PDF at 100 per inch), "
 	  "characters in the terminal (at most 1024x1024). A file is replaced as by save, once gnuplot has "
 	  "drawn it whole, and only a PNG, SVG or PDF file (or an empty one). gnuplot must be on PATH; the "
-	  "result holds the data drawn.",
+	  "result holds the data drawn. With a baseline pinned, the charts of curves (travel, steer, "
+	  "gradient, loads, pitch, forces, sweep) draw the baseline's curves beside the live model's, each "
+	  "in its curve's colour, dashed, titled KEY, baseline; their rows hold them as baseline_KEY.",
 #define GEOMETRY_OPTS &opt_view, /* plot geometry view= (not export's: its rows are the same in every view) */
 	  CMD_NEEDS_VEHICLE, cmd_plot, "chart", FORMS( CHART_FORMS(, &opt_to, &opt_size) ) },
 #undef GEOMETRY_OPTS
