@@ -74,7 +74,7 @@ TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt 2>/dev/null)
 CORE = status names screw linalg suspension suspension_path rocker ulink antiroll compliance vehicle vehicle_springs cornering load_case \
        link_forces \
        roll_stiffness wheel_loads roll_report nlopt_loader clock optimize model_history model_edit quantities \
-       geometry anti ride travel steering study parallel plausible
+       geometry anti ride travel steering study parallel plausible synth
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader, the Chrono importer, what-if and teaching, the
 # installed data; no curses, no readline, calls only the core
@@ -82,7 +82,7 @@ CMD = record sbuf file_replace rows_write render_json render_table session gramm
       cmd_model cmd_analysis cmd_loadcase cmd_opt cmd_plot cmd_sweep chart_record ay_sweep sweep_harness range plot \
       lua_sandbox lua_vehicle lua_design chrono_json chrono cmd_import cmd_rollstiff cmd_geometry study_cmd \
       study_rows mc_stats cmd_sens cmd_mc cmd_mc_summary cmd_doe cmd_whatif lua_scan save_patch cmd_teach \
-      datadir dash_records cmd_forces
+      datadir dash_records cmd_forces cmd_synth plot_opt
 # the front ends, on top
 FRONT = output lua_api repl tui tui_layout tui_log tui_text main
 

@@ -4,6 +4,7 @@
  * progress, writes the optimum into the live model on `apply`. */
 #include "commands.h"
 #include "optimize.h"
+#include "synth_cmd.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -217,6 +218,8 @@ enum ks_status cmd_opt(struct session *s, const struct cmd_args *a, struct rec *
 	char cmd[96], what[160];
 	int len;
 
+	if (a->form->id == OPT_SYNTH)
+		return cmd_opt_synth(s, a, out, err);
 	/* the command's words, for its messages ("opt strut front objective=roll") */
 	len = snprintf(cmd, sizeof cmd, "%s %s %s", a->cmd->name, gram_lead(a->form), args_word(a, A_AXLE, ""));
 	if (roll)

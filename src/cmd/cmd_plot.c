@@ -12,6 +12,7 @@
 #include "plot.h"
 #include "range.h"
 #include "roll_stiffness.h"
+#include "synth_cmd.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -912,6 +913,12 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 	case CH_PITCH: return chart_pitch(s, a, ch, err);
 	case CH_GG: return chart_gg(s, a, ch, err);
 	case CH_FORCES: return chart_forces(s, a, ch, err);
+	case CH_OPT: { /* plot_opt.c */
+		enum ks_status st = chart_opt(s, a, &ch->rec, err);
+		if (!st)
+			spec_2d(ch->rec, &ch->spec);
+		return st;
+	}
 	default: return chart_history(s, a, (enum chart_kind)a->form->id, ch, err);
 	}
 }

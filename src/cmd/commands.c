@@ -9,6 +9,7 @@
 #include "parallel.h"
 #include "quantities.h"
 #include "sbuf.h"
+#include "synth.h"
 #include "travel.h"
 
 #include <ctype.h>
@@ -127,6 +128,22 @@ static const struct gopt opt_lhs = { "lhs", O_VALUE, { "N", G_COUNT, NULL, 0, 1,
 	"a Latin hypercube of N variants over the factors' ranges instead of the full factorial", 0 };
 static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	"the AY of the AY quantities (default: the last corner's, else 3 m/s^2)", 0 };
+/* opt points=... targets=...: the hardpoint synthesis */
+static const struct gopt opt_synth_points = { "points", O_VALUE,
+	{ "POINT[+POINT...][.AXES][:MM],...", G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, A_POINTS },
+	"the hardpoints to move: front.N7.z (an axle: both sides mirrored; FL.N7.z one corner), the axes it may "
+	"move along (default xyz), +-MM its box (default the vehicle file's strut_box for N1 and N3, else +-50 mm); "
+	"front.N91+N92.z moves both points' z together", 0 };
+static const struct gopt opt_targets = { "targets", O_VALUE,
+	{ "QUANTITY=VALUE[+-BAND][@WEIGHT],...", G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, A_TARGETS },
+	"the quantities of sens and their values: bump_steer_FL=0, rc_height_front=100@2 (weight 2), "
+	"bump_steer_FL=0+-0.002 (a band)", 0 };
+static const struct gopt opt_over = { "over", O_VALUE,
+	{ "RANGE", G_WORD, synth_over_names + 1, SYNTH_NOVER - 1, 0, 0, NULL, 0, NULL, A_OVER },
+	"the targets along wheel travel, rack travel or AY, FROM TO STEP after it (least squares over the curve)", 0 };
+static const struct gopt opt_keep = { "keep", O_VALUE,
+	{ "QUANTITY<=VALUE,...", G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, A_KEEP },
+	"constraints that must hold (<= or >=), along the range where they change along it", 0 };
 
 /* the charts' own words, for plot and export: each form's lead is the
  * chart's name (ks_chart_names), its id the chart; extra_pos, positionals
@@ -194,7 +211,10 @@ static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	  .help = "the force in each link of CORNER (tension > 0; each by its points, carrier point first) " \
 		  "and in its spring (compression > 0), as forces gives them, in the equilibrium at AY (ay) or AX " \
 		  "(ax) from FROM to TO (m/s^2; STEP 0.5 m/s^2 by default), with ax= or ay= for the other one " \
-		  "constant" }
+		  "constant" }, \
+	{ CHART(CH_OPT), .pos = CHART_POS(extra_pos), .opts = OPTS(__VA_ARGS__), \
+	  .help = "the targets of the last opt points=... before and after: along its range, or for targets at " \
+		  "the design position along wheel travel -50 .. 50 mm, with the target's value" }
 
 /* plot gg's half-widths of the grid, m/s^2 */
 #define GG_MAX(id, name) { name, G_NUMBER, NULL, 0, 0, 100, "m/s^2", 0, NULL, id }
@@ -377,19 +397,47 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE, cmd_forces, NULL,
 	  FORMS( { .pos = POS(WORDS(A_CORNER, "CORNER", ks_corner_names, G_OPTIONAL)),
 	      .opts = OPTS(&opt_fx, &opt_fy, &opt_fz) } ) },
-	[KC_OPT] = { "opt", "optimise the strut mounts inside their boxes (paper eq. 36, Table 6)",
-	  "Searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
+	[KC_OPT] = { "opt", "optimise the strut mounts (paper eq. 36, Table 6), or move any hardpoints until the "
+	  "geometry meets its targets",
+	  "opt strut searches the strut joints N1 and N3 of an axle (left side; the right mirrors it) inside the "
 	  "strut_box of the vehicle file for the largest virtual-spring stiffness K (NLopt LD_SLSQP with the "
 	  "analytic gradient, multi-start), and shows the mounts before and after, K, its gain and the "
 	  "evaluations; both does each axle. objective=roll minimises instead the cornering roll at AY "
 	  "(default 3 m/s^2; model=paper by default) over the mounts (NLopt LN_BOBYQA), beside the roll, "
 	  "pitch and K of the max-K optimum. It proposes and leaves the model alone; with apply the optimum "
 	  "is written into the live model (one undo step). A long run shows its progress; Ctrl-C stops it "
-	  "and leaves the model unchanged. NLopt is opened the first time an optimisation runs; where it is "
+	  "and leaves the model unchanged. "
+	  "opt points=... targets=... synthesises hardpoints: it moves the coordinates points= names (front.N7.z; "
+	  "an axle's point on both sides, the right mirrored; front.N91+N92.z moves two points together; "
+	  "front.N91.yz two coordinates), each inside its box (:MM for +-MM, else the vehicle file's strut_box "
+	  "for N1 and N3, else +-50 mm), until the quantities targets= names (those of sens, by name, by their "
+	  "key with the unit, or without the corner, which is then the first point's: bump_steer_deg_per_mm) "
+	  "reach their values, in the least squares: each deviation counted in its unit's tolerance (deg/mm "
+	  "0.001, mm 1, deg 0.1, % 1, N/mm 1, a ratio 0.01) times its weight (@W); a band VALUE+-B counts only "
+	  "outside it. over=travel FROM TO STEP (mm of wheel travel, both wheels in bump), over=steer (mm of "
+	  "rack) or over=ay (m/s^2) takes every target that changes along the range at each step (least squares "
+	  "over the curve); the others stay at the design position. keep=QUANTITY<=VALUE or >=VALUE must hold "
+	  "(along the range where it changes). NLopt LD_SLSQP with bounds and the keeps as inequality "
+	  "constraints, its gradients by central differences (0.001 mm) of the exact closure, from the points "
+	  "as they are; when that meets every target it is the answer (the nearest), else the best of further "
+	  "runs from a quasi-random screening of the boxes. The record has the rows points {point, axis, before, "
+	  "after, move, box_min, box_max, on_box} (mm, an axle's left corner) and targets {quantity, target, "
+	  "band, weight, along, before, after, worst_after, met} (along a range before and after are the RMS "
+	  "deviation from the target), whether every target was met, what it missed by and which box limits "
+	  "bind; plot opt draws the curves before and after. Ctrl-C keeps the best point so far. "
+	  "NLopt is opened the first time an optimisation runs; where it is "
 	  "not installed, opt says so, naming the library, and the rest of kinestat works.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_opt, "kind of optimisation",
-	  FORMS( { .lead = "strut", .pos = POS(WORDS(A_AXLE, "AXLE", ks_opt_axle_names, 0), ACC(A_AY, "AY", G_OPTIONAL)),
-	      .opts = OPTS(&opt_objective, &opt_model, &opt_apply) } ) },
+	  FORMS( { .lead = "strut", .id = OPT_STRUT,
+	      .pos = POS(WORDS(A_AXLE, "AXLE", ks_opt_axle_names, 0), ACC(A_AY, "AY", G_OPTIONAL)),
+	      .opts = OPTS(&opt_objective, &opt_model, &opt_apply),
+	      .help = "the strut mounts N1 and N3 of an axle inside its strut_box, for the largest K or the least roll" },
+	    { .id = OPT_SYNTH,
+	      .pos = POS(NUMBER(A_FROM, "FROM", NULL, G_OPTIONAL | G_TOGETHER), NUMBER(A_TO, "TO", NULL, G_OPTIONAL | G_TOGETHER),
+		NUMBER(A_STEP, "STEP", NULL, G_OPTIONAL | G_TOGETHER)),
+	      .opts = OPTS(&opt_synth_points, &opt_targets, &opt_over, &opt_keep, &opt_study_ay, &opt_model, &opt_apply),
+	      .help = "hardpoint synthesis: move the points, each inside its box, until the targets are met (least "
+		      "squares), at the design position or along over=travel|steer|ay FROM TO STEP, keep= holding" } ) },
 	[KC_SWEEP] = { "sweep", "tabulate cornering against AY, a load case against AX, or K and roll against one "
 	  "hardpoint coordinate",
 	  "sweep ay tabulates the cornering equilibrium (roll, pitch, heave and the four strut forces) at "

@@ -83,6 +83,7 @@ enum arg_id {
 	A_CORNER, A_FX, A_FY, A_FZ, /* forces CORNER fx= fy= fz= */
 	/* sweep ax AX0 AX1, plot pitch AX0 AX1, plot gg AXMAX AYMAX, plot forces CORNER ay|ax */
 	A_AX0, A_AX1, A_AXMAX, A_AYMAX, A_ALONG,
+	A_TARGETS, A_OVER, A_KEEP, /* opt points= targets= over= keep= */
 };
 
 /* the value sets (vocab.c) */
@@ -97,10 +98,13 @@ enum chart_kind { CH_ROLL, CH_SPRINGS, CH_CG, CH_GRADIENT, CH_GEOMETRY, CH_SWEEP
 	CH_MC, /* the histogram of the last mc */
 	CH_PITCH, CH_GG, /* pitch and heave against AX; roll and pitch over the g-g grid of AX and AY */
 	CH_FORCES, /* the forces in one corner's links and spring against AY or AX */
+	CH_OPT, /* the targets of the last opt points=... before and after */
 	CH_NKINDS };
 extern const char *const ks_chart_names[CH_NKINDS];
 /* opt strut AXLE: an axle or both */
 enum { OPT_BOTH = KS_NAXLES };
+/* opt strut ... | opt points=... targets=... */
+enum { OPT_STRUT, OPT_SYNTH };
 extern const char *const ks_opt_axle_names[KS_NAXLES + 1];
 /* opt objective=... */
 enum opt_objective { OBJ_K, OBJ_ROLL, OBJ_N };

@@ -17,6 +17,7 @@ void session_free(struct session *s)
 	free(s->cornering);
 	rec_free(s->sweep);
 	rec_free(s->mc);
+	rec_free(s->opt);
 	free(s->baseline);
 	model_free(&s->model);
 	memset(s, 0, sizeof *s);

@@ -43,6 +43,7 @@ struct session {
 	 * dashboard's output panel), characters; 0: the terminal's */
 	int chart_cols, chart_rows;
 	long polls;                    /* the polls of the long run going on (session_poll) */
+	struct rec *opt;               /* the last opt points=...'s record (plot opt), or NULL */
 };
 
 void session_init(struct session *s);

@@ -5,7 +5,7 @@
 const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "vehicle", "result",
 	"iterations" };
 const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep",
-	"loads", "travel", "steer", "mc", "pitch", "gg", "forces" };
+	"loads", "travel", "steer", "mc", "pitch", "gg", "forces", "opt" };
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
 const char *const ks_spring_settings[SPRING_NSETTINGS] = { "off", "on" };

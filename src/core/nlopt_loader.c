@@ -43,7 +43,7 @@ static void load(void)
 	if (SYM(create) || SYM(destroy) || SYM(optimize) || SYM(force_stop) || SYM(set_lower_bounds) ||
 			SYM(set_upper_bounds) || SYM(set_max_objective) || SYM(set_min_objective) ||
 			SYM(set_initial_step) || SYM(set_xtol_abs1) || SYM(set_ftol_rel) || SYM(set_ftol_abs) ||
-			SYM(set_maxeval)) {
+			SYM(set_maxeval) || SYM(add_inequality_constraint) || SYM(remove_inequality_constraints)) {
 		dlclose(lib);
 		return;
 	}

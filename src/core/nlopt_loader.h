@@ -25,6 +25,9 @@ struct nlopt_fns {
 	__typeof__(nlopt_set_ftol_rel) *set_ftol_rel;
 	__typeof__(nlopt_set_ftol_abs) *set_ftol_abs;
 	__typeof__(nlopt_set_maxeval) *set_maxeval;
+	/* the hardpoint synthesis's constraints (synth.c) */
+	__typeof__(nlopt_add_inequality_constraint) *add_inequality_constraint;
+	__typeof__(nlopt_remove_inequality_constraints) *remove_inequality_constraints;
 };
 
 /* NLopt's routines, the library opened at the first call (from any
