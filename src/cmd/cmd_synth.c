@@ -230,6 +230,15 @@ static int number(const char *w, size_t n, double *x)
 	return end != buf && !*end && isfinite(*x);
 }
 
+/* the plus-minus sign of the input (U+00B1 in UTF-8), or NULL */
+static const char *plus_minus(const char *v)
+{
+	for (; v[0] && v[1]; v++)
+		if (!memcmp(v, "\302\261", 2)) /* input's bytes, never output */
+			return v;
+	return NULL;
+}
+
 /* targets=QUANTITY=VALUE[+-BAND][@WEIGHT] (the band also as VALUE(U+00B1)BAND) */
 static enum ks_status parse_target(const struct cmd_args *a, const char *item, struct parsed *P, struct ks_err *err)
 {
@@ -252,8 +261,8 @@ static enum ks_status parse_target(const struct cmd_args *a, const char *item, s
 	v = eq + 1;
 	at = strchr(v, '@');
 	pm = strstr(v, "+-");
-	if (!pm && (pm = strstr(v, "\xc2\xb1")))
-		pmlen = 2;
+	if (!pm)
+		pm = plus_minus(v); /* (2 bytes too) */
 	if (!number(v, (size_t)((pm ? pm : at ? at : v + strlen(v)) - v), &t->value) ||
 			(pm && (!number(pm + pmlen, (size_t)((at ? at : pm + strlen(pm)) - (pm + pmlen)), &t->band) ||
 				!(t->band >= 0))) ||

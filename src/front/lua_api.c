@@ -348,6 +348,48 @@ static void push_word(lua_State *L, int idx)
 	}
 }
 
+/* push an option's value: a word, or a table's items (v:opt{points =
+ * {"front.N7.z", "front.N91+N92.z"}, targets = {bump_steer_FL = 0}}) as one
+ * word of comma-separated items, its array's words first, then KEY=VALUE
+ * for its string keys */
+static void push_value(lua_State *L, int idx)
+{
+	luaL_Buffer b;
+	lua_Integer len;
+	int first = 1;
+	idx = lua_absindex(L, idx);
+	if (!lua_istable(L, idx)) {
+		push_word(L, idx);
+		return;
+	}
+	len = luaL_len(L, idx);
+	luaL_buffinit(L, &b);
+	for (lua_Integer k = 1; k <= len; k++) {
+		if (!first)
+			luaL_addchar(&b, ',');
+		first = 0;
+		lua_geti(L, idx, k);
+		push_word(L, -1);
+		lua_remove(L, -2);
+		luaL_addvalue(&b);
+	}
+	lua_pushnil(L);
+	while (lua_next(L, idx)) {
+		if (lua_type(L, -2) == LUA_TSTRING) {
+			if (!first)
+				luaL_addchar(&b, ',');
+			first = 0;
+			lua_pushvalue(L, -2);
+			luaL_addvalue(&b);
+			luaL_addchar(&b, '=');
+			push_word(L, -1);
+			luaL_addvalue(&b);
+		}
+		lua_pop(L, 1);
+	}
+	luaL_pushresult(&b);
+}
+
 /* append the string on top to the word list at index words (n words so far) */
 static int add_word(lua_State *L, int words, int n)
 {
@@ -382,7 +424,7 @@ static int collect_words(lua_State *L, int first)
 				if (lua_type(L, -2) == LUA_TSTRING) {
 					lua_pushvalue(L, -2);       /* key */
 					lua_pushliteral(L, "=");
-					push_word(L, -3);           /* value */
+					push_value(L, -3);          /* value */
 					lua_concat(L, 3);
 					n = add_word(L, words, n);
 				}
