@@ -505,6 +505,7 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 			for (int k = 0; k < c->nsteps; k++) {
 				struct rec *o = rec_obj(curves, NULL);
 				rec_str(o, "quantity", qty_table[t->q].name);
+				rec_str(o, "key", qty_table[t->q].key);
 				rec_num(o, "at", p->at[k], p->over == SYNTH_AY ? "m/s^2" : "mm");
 				rec_num(o, "before", c->before[k], unit_of(t->q));
 				rec_num(o, "after", c->after[k], unit_of(t->q));
@@ -517,6 +518,7 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 			for (int k = 0; k < CURVE_N; k++) {
 				struct rec *o = rec_obj(curves, NULL);
 				rec_str(o, "quantity", qty_table[t->q].name);
+				rec_str(o, "key", qty_table[t->q].key);
 				rec_num(o, "at", CURVE_FROM + k * CURVE_STEP, "mm");
 				rec_num(o, "before", cb.y[k], unit_of(t->q));
 				rec_num(o, "after", ca.y[k], unit_of(t->q));
@@ -524,8 +526,10 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 			}
 		}
 	}
-	rec_label(rec_str(r, "curves_along", p->over == SYNTH_DESIGN || p->over == SYNTH_TRAVEL ? "wheel travel (mm)"
-		: p->over == SYNTH_STEER ? "rack travel (mm)" : "AY (m/s^2)"), "curves along");
+	rec_table(rec_str(r, "curves_along", p->over == SYNTH_DESIGN || p->over == SYNTH_TRAVEL ? "wheel travel (mm)"
+		: p->over == SYNTH_STEER ? "rack travel (mm)" : "AY (m/s^2)"), REC_T_HIDE);
+	rec_table(rec_str(r, "curves_x", p->over == SYNTH_DESIGN || p->over == SYNTH_TRAVEL ? "travel_mm"
+		: p->over == SYNTH_STEER ? "rack_mm" : "ay_m_per_s2"), REC_T_HIDE);
 	return r;
 }
 

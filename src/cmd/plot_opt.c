@@ -21,7 +21,7 @@ enum ks_status chart_opt(struct session *s, const struct cmd_args *a, struct rec
 	const struct rec *curves = s->opt ? rec_get(s->opt, "curves") : NULL, *first;
 	struct rec *ch, *rows;
 	char title[200], xlabel[64], lab[64];
-	const char *along;
+	const char *along, *x;
 
 	gram_label(a->cmd, a->form, lab, sizeof lab);
 	if (!s->opt)
@@ -30,9 +30,10 @@ enum ks_status chart_opt(struct session *s, const struct cmd_args *a, struct rec
 		return ks_fail(err, KS_EINPUT, "%s: the last %s has no curve (its targets do not change along wheel "
 			"travel: %s)", lab, gram_command_name(a, KC_OPT), rec_get_str(s->opt, "over", ""));
 	along = rec_get_str(s->opt, "curves_along", "wheel travel (mm)");
+	x = rec_get_str(s->opt, "curves_x", "travel_mm");
 	snprintf(title, sizeof title, "opt: the targets before and after (%s)", rec_get_str(s->opt, "over", ""));
 	snprintf(xlabel, sizeof xlabel, "%s", along);
-	ch = chart_record(ks_chart_names[CH_OPT], title, "at", xlabel);
+	ch = chart_record(ks_chart_names[CH_OPT], title, x, xlabel);
 	rows = rec_label(rec_arr(ch, "rows"), "data");
 	first = curves->first;
 	/* the rows of the first quantity give the abscissae; every quantity's
@@ -45,22 +46,19 @@ enum ks_status chart_opt(struct session *s, const struct cmd_args *a, struct rec
 			double at = rec_get_num(c, "at", NAN);
 			const struct rec *atn = rec_get(c, "at");
 			struct rec *row = rec_obj(rows, NULL);
-			chart_num(row, "at", at, atn ? atn->unit : NULL, along);
+			chart_num(row, x, at, atn ? atn->unit : NULL, along);
 			for (const struct rec *d = curves->first; d; d = d->next) {
 				const struct rec *b = rec_get(d, "before");
 				char key[96], l[120];
 				if (rec_get_num(d, "at", NAN) != at)
 					continue;
+				static const char *const which[3] = { "before", "after", "target" };
 				q = rec_get_str(d, "quantity", "");
-				snprintf(key, sizeof key, "%s_before", q);
-				snprintf(l, sizeof l, "%s before", q);
-				chart_num(row, key, rec_get_num(d, "before", NAN), b ? b->unit : NULL, l);
-				snprintf(key, sizeof key, "%s_after", q);
-				snprintf(l, sizeof l, "%s after", q);
-				chart_num(row, key, rec_get_num(d, "after", NAN), b ? b->unit : NULL, l);
-				snprintf(key, sizeof key, "%s_target", q);
-				snprintf(l, sizeof l, "%s target", q);
-				chart_num(row, key, rec_get_num(d, "target", NAN), b ? b->unit : NULL, l);
+				for (int k = 0; k < 3; k++) {
+					snprintf(key, sizeof key, "%s_%s", which[k], rec_get_str(d, "key", q));
+					snprintf(l, sizeof l, "%s %s", q, which[k]);
+					chart_num(row, key, rec_get_num(d, which[k], NAN), b ? b->unit : NULL, l);
+				}
 			}
 		}
 	}
