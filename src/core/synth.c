@@ -570,8 +570,8 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 	S->nl->set_lower_bounds(S->opt, lb);
 	S->nl->set_upper_bounds(S->opt, ub);
 	S->nl->set_min_objective(S->opt, f_nlopt, S);
-	S->nl->set_xtol_abs1(S->opt, 1e-9);
-	S->nl->set_ftol_rel(S->opt, 1e-14);
+	S->nl->set_xtol_abs1(S->opt, 1e-6);
+	S->nl->set_ftol_rel(S->opt, 1e-10);
 	S->nl->set_ftol_abs(S->opt, 1e-24);
 	S->nl->set_maxeval(S->opt, RUN_MAXEVAL);
 	for (int s = p->ntarget; s < S->nslots; s++)
