@@ -43,15 +43,27 @@ static void target(struct synth_problem *p, const char *q, double value)
 	t->weight = 1;
 }
 
+/* the mean time of n solves of p (s), or -1 */
+static double timed(const struct synth_problem *p, int n, struct synth_result *r)
+{
+	struct ks_err err;
+	double t0 = bench_now();
+	for (int i = 0; i < n; i++)
+		if (synth_solve(p, NULL, r, &err)) {
+			fprintf(stderr, "%s\n", err.msg);
+			return -1;
+		}
+	return (bench_now() - t0) / n;
+}
+
 int main(void)
 {
 	static struct vehicle v;
 	static struct synth_problem p;
 	static struct synth_result r;
 	struct ks_err err;
-	double t0, t;
+	double t;
 	char name[128];
-	int n;
 
 	if (vfile_load("vehicles/zhou2020.lua", &v, &err)) {
 		fprintf(stderr, "%s\n", err.msg);
@@ -63,14 +75,8 @@ int main(void)
 	p.qc.ay = 3;
 	var(&p, front(&v, "N7", 2));
 	target(&p, "bump_steer_FL", 0);
-	n = 20;
-	t0 = bench_now();
-	for (int i = 0; i < n; i++)
-		if (synth_solve(&p, NULL, &r, &err)) {
-			fprintf(stderr, "%s\n", err.msg);
-			return 1;
-		}
-	t = (bench_now() - t0) / n;
+	if ((t = timed(&p, 20, &r)) < 0)
+		return 1;
 	snprintf(name, sizeof name, "opt N7.z bump steer 0: %d solves, dz %.4f%s", r.evaluations, r.d[0],
 		fabs(r.d[0] - 3.6721) <= 1e-4 ? "" : " (NOT +3.6721)");
 	bench_report(name, t * 1e3, "ms", "50 ms");
@@ -87,14 +93,8 @@ int main(void)
 	p.nsteps = 9;
 	for (int k = 0; k < 9; k++)
 		p.at[k] = -40 + 10 * k;
-	n = 2;
-	t0 = bench_now();
-	for (int i = 0; i < n; i++)
-		if (synth_solve(&p, NULL, &r, &err)) {
-			fprintf(stderr, "%s\n", err.msg);
-			return 1;
-		}
-	t = (bench_now() - t0) / n;
+	if ((t = timed(&p, 2, &r)) < 0)
+		return 1;
 	snprintf(name, sizeof name, "opt 3 coords, 2 curves x 9: %d solves, %d runs", r.evaluations, r.starts);
 	bench_report(name, t * 1e3, "ms", "2000 ms on 2 cores");
 	return 0;
