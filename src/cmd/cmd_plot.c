@@ -917,6 +917,8 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 		enum ks_status st = chart_opt(s, a, &ch->rec, err);
 		if (!st)
 			spec_2d(ch->rec, &ch->spec);
+		for (int i = 0; !st && i < ch->spec.nseries; i++)
+			ch->spec.series[i].y2 = 0; /* (a target is a constant: on its quantity's axis) */
 		return st;
 	}
 	default: return chart_history(s, a, (enum chart_kind)a->form->id, ch, err);

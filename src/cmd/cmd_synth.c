@@ -40,6 +40,12 @@ static const char *label(const struct cmd_args *a)
 	return a->cmd->name;
 }
 
+/* over='s word for a range */
+static const char *over_name(enum synth_over o)
+{
+	return o >= SYNTH_TRAVEL && o <= SYNTH_AY ? ks_over_names[o - SYNTH_TRAVEL] : "design";
+}
+
 /* ---- points=POINT[+POINT...][.AXES][:MM],... -------------------------------- */
 
 static enum ks_status parse_point(struct session *s, const struct cmd_args *a, char *item, struct parsed *P,
@@ -214,8 +220,8 @@ static int find_quantity(const char *w, int def_target)
 static enum ks_status unknown_quantity(const struct cmd_args *a, const char *opt, const char *w, struct ks_err *err)
 {
 	const char *g = gram_suggest(w, qty_names, qty_count);
-	return ks_fail(err, KS_EINPUT, "%s: %s: unknown quantity '%s'%s%s%s (the quantities of sens: help sens)", label(a),
-		opt, w, g ? " - did you mean '" : "", g ? g : "", g ? "'?" : "");
+	return ks_fail(err, KS_EINPUT, "%s: %s: unknown quantity '%s'%s%s%s (accepted: the quantities of %s)", label(a),
+		opt, w, g ? " - did you mean '" : "", g ? g : "", g ? "'?" : "", gram_command_name(a, KC_SENS));
 }
 
 /* a number of a target: all of w, finite */
@@ -341,13 +347,14 @@ static enum ks_status keep_item(struct session *s, const struct cmd_args *a, cha
 
 struct poll_ctx {
 	struct session *s;
+	const char *cmd;
 };
 
 static int poll_session(void *ctx, double fraction, const char *what)
 {
 	const struct poll_ctx *p = ctx;
 	char line[200];
-	snprintf(line, sizeof line, "opt: %s", what);
+	snprintf(line, sizeof line, "%s: %s", p->cmd, what);
 	return session_poll(p->s, NULL, fraction, line);
 }
 
@@ -402,6 +409,17 @@ static void target_text(const struct synth_target *t, char *buf, size_t n)
 		snprintf(buf + len, n - (size_t)len, " @ %.10g", t->weight);
 }
 
+/* a curve row's target: its value, or its band's ends */
+static void target_rows(struct rec *o, const struct synth_target *t)
+{
+	if (t->band > 0) {
+		rec_num(o, "low", t->value - t->band, unit_of(t->q));
+		rec_num(o, "high", t->value + t->band, unit_of(t->q));
+	} else {
+		rec_num(o, "target", t->value, unit_of(t->q));
+	}
+}
+
 static struct rec *build_record(const struct session *s, const struct parsed *P, const struct synth_result *R,
 		const char *over_text)
 {
@@ -447,7 +465,7 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 		rec_num(o, "target", t->value, unit_of(t->q));
 		rec_num(o, "band", t->band, unit_of(t->q));
 		rec_num(o, "weight", t->weight, NULL);
-		rec_str(o, "along", curve ? synth_over_names[p->over] : synth_over_names[SYNTH_DESIGN]);
+		rec_str(o, "along", curve ? over_name(p->over) : "design");
 		rec_num(o, "before", curve ? c->rms_before : c->before[0], unit_of(t->q));
 		rec_num(o, "after", curve ? c->rms_after : c->after[0], unit_of(t->q));
 		rec_num(o, "worst_after", c->worst_after, unit_of(t->q));
@@ -509,7 +527,7 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 				rec_num(o, "at", p->at[k], p->over == SYNTH_AY ? "m/s^2" : "mm");
 				rec_num(o, "before", c->before[k], unit_of(t->q));
 				rec_num(o, "after", c->after[k], unit_of(t->q));
-				rec_num(o, "target", t->value, unit_of(t->q));
+				target_rows(o, t);
 			}
 		} else if (p->over == SYNTH_DESIGN) {
 			struct tcurve cb, ca;
@@ -522,7 +540,7 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 				rec_num(o, "at", CURVE_FROM + k * CURVE_STEP, "mm");
 				rec_num(o, "before", cb.y[k], unit_of(t->q));
 				rec_num(o, "after", ca.y[k], unit_of(t->q));
-				rec_num(o, "target", t->value, unit_of(t->q));
+				target_rows(o, t);
 			}
 		}
 	}
@@ -539,7 +557,7 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 {
 	struct parsed *P = calloc(1, sizeof *P);
 	struct synth_result *R = NULL;
-	struct poll_ctx pc = { s };
+	struct poll_ctx pc = { s, a->cmd->name };
 	struct opt_monitor mon = { poll_session, &pc };
 	const struct garg *over = args_get(a, A_OVER);
 	int do_apply = args_has(a, A_APPLY), have_range = args_has(a, A_FROM);
@@ -551,8 +569,8 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 		return ks_fail(err, KS_ENOMEM, "out of memory");
 	P->def_target = -1;
 	if (!args_has(a, A_POINTS) || !args_has(a, A_TARGETS)) {
-		char *u = gram_usage(a->cmd, gram_form_of(a->cmd, OPT_SYNTH));
-		ks_fail(err, KS_EINPUT, "%s: points= and targets= are needed (usage: %s)", label(a), u ? u : "");
+		char *u = gram_usage(a->cmd, -1);
+		ks_fail(err, KS_EINPUT, "%s: points= and targets= are needed; usage: %s", label(a), u ? u : "");
 		free(u);
 		free(P);
 		return KS_EINPUT;
@@ -576,20 +594,20 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 		int n;
 		P->p.over = (enum synth_over)(over->index + 1);
 		if ((st = range_steps(from, to, step, &n, err))) {
-			ks_err_prefix(err, "%s: over=%s", label(a), synth_over_names[P->p.over]);
+			ks_err_prefix(err, "%s: over=%s", label(a), over_name(P->p.over));
 			free(P);
 			return st;
 		}
 		if (n > SYNTH_MAXSTEPS) {
 			ks_fail(err, KS_EINPUT, "%s: over=%s %g %g %g: %d values, at most %d", label(a),
-				synth_over_names[P->p.over], from, to, step, n, SYNTH_MAXSTEPS);
+				over_name(P->p.over), from, to, step, n, SYNTH_MAXSTEPS);
 			free(P);
 			return KS_EINPUT;
 		}
 		P->p.nsteps = n;
 		for (int k = 0; k < n; k++)
 			P->p.at[k] = range_value(from, step, k);
-		snprintf(over_text, sizeof over_text, "%s %g .. %g %s, %d steps", synth_over_names[P->p.over], from,
+		snprintf(over_text, sizeof over_text, "%s %g .. %g %s, %d steps", over_name(P->p.over), from,
 			P->p.at[n - 1], P->p.over == SYNTH_AY ? "m/s^2" : "mm", n);
 		{
 			int any = 0;
@@ -597,7 +615,7 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 				any |= synth_along(P->p.v, P->p.target[i].q, P->p.over);
 			if (!any) {
 				ks_fail(err, KS_EINPUT, "%s: over=%s: no target changes along it (%s does not)", label(a),
-					synth_over_names[P->p.over], qty_table[P->p.target[0].q].name);
+					over_name(P->p.over), qty_table[P->p.target[0].q].name);
 				free(P);
 				return KS_EINPUT;
 			}

@@ -9,7 +9,6 @@
 #include "parallel.h"
 #include "quantities.h"
 #include "sbuf.h"
-#include "synth.h"
 #include "travel.h"
 
 #include <ctype.h>
@@ -139,7 +138,7 @@ static const struct gopt opt_targets = { "targets", O_VALUE,
 	"the quantities of sens and their values: bump_steer_FL=0, rc_height_front=100@2 (weight 2), "
 	"bump_steer_FL=0+-0.002 (a band)", 0 };
 static const struct gopt opt_over = { "over", O_VALUE,
-	{ "RANGE", G_WORD, synth_over_names + 1, SYNTH_NOVER - 1, 0, 0, NULL, 0, NULL, A_OVER },
+	{ "RANGE", G_WORD, ks_over_names, NVALS(ks_over_names), 0, 0, NULL, 0, NULL, A_OVER },
 	"the targets along wheel travel, rack travel or AY, FROM TO STEP after it (least squares over the curve)", 0 };
 static const struct gopt opt_keep = { "keep", O_VALUE,
 	{ "QUANTITY<=VALUE,...", G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, A_KEEP },

@@ -105,6 +105,8 @@ extern const char *const ks_chart_names[CH_NKINDS];
 enum { OPT_BOTH = KS_NAXLES };
 /* opt strut ... | opt points=... targets=... */
 enum { OPT_STRUT, OPT_SYNTH };
+/* opt over=travel|steer|ay: the ranges of synth.h, SYNTH_TRAVEL .. SYNTH_AY in order */
+extern const char *const ks_over_names[3];
 extern const char *const ks_opt_axle_names[KS_NAXLES + 1];
 /* opt objective=... */
 enum opt_objective { OBJ_K, OBJ_ROLL, OBJ_N };

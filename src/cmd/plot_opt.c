@@ -27,11 +27,12 @@ enum ks_status chart_opt(struct session *s, const struct cmd_args *a, struct rec
 	if (!s->opt)
 		return ks_fail(err, KS_EINPUT, "%s: no %s points=... yet (run it first)", lab, gram_command_name(a, KC_OPT));
 	if (!curves || !curves->first)
-		return ks_fail(err, KS_EINPUT, "%s: the last %s has no curve (its targets do not change along wheel "
-			"travel: %s)", lab, gram_command_name(a, KC_OPT), rec_get_str(s->opt, "over", ""));
+		return ks_fail(err, KS_EINPUT, "%s: the last %s has no curve (its targets do not change with the wheel's "
+			"travel, %s)", lab, gram_command_name(a, KC_OPT), rec_get_str(s->opt, "over", ""));
 	along = rec_get_str(s->opt, "curves_along", "wheel travel (mm)");
 	x = rec_get_str(s->opt, "curves_x", "travel_mm");
-	snprintf(title, sizeof title, "opt: the targets before and after (%s)", rec_get_str(s->opt, "over", ""));
+	snprintf(title, sizeof title, "%s: before and after, %s", gram_command_name(a, KC_OPT),
+		rec_get_str(s->opt, "over", ""));
 	snprintf(xlabel, sizeof xlabel, "%s", along);
 	ch = chart_record(ks_chart_names[CH_OPT], title, x, xlabel);
 	rows = rec_label(rec_arr(ch, "rows"), "data");
@@ -52,9 +53,11 @@ enum ks_status chart_opt(struct session *s, const struct cmd_args *a, struct rec
 				char key[96], l[120];
 				if (rec_get_num(d, "at", NAN) != at)
 					continue;
-				static const char *const which[3] = { "before", "after", "target" };
+				static const char *const which[5] = { "before", "after", "target", "low", "high" };
 				q = rec_get_str(d, "quantity", "");
-				for (int k = 0; k < 3; k++) {
+				for (int k = 0; k < 5; k++) {
+					if (!rec_get(d, which[k]))
+						continue;
 					snprintf(key, sizeof key, "%s_%s", which[k], rec_get_str(d, "key", q));
 					snprintf(l, sizeof l, "%s %s", q, which[k]);
 					chart_num(row, key, rec_get_num(d, which[k], NAN), b ? b->unit : NULL, l);

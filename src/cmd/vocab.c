@@ -7,6 +7,7 @@ const char *const ks_show_topics[SHOW_NTOPICS] = { "hardpoints", "corners", "veh
 const char *const ks_chart_names[CH_NKINDS] = { "roll", "springs", "cg", "gradient", "geometry", "sweep",
 	"loads", "travel", "steer", "mc", "pitch", "gg", "forces", "opt" };
 const char *const ks_objective_names[OBJ_N] = { "K", "roll" };
+const char *const ks_over_names[3] = { "travel", "steer", "ay" };
 const char *const ks_opt_axle_names[KS_NAXLES + 1] = { "front", "rear", "both" };
 const char *const ks_spring_settings[SPRING_NSETTINGS] = { "off", "on" };
 const char *const ks_switch_names[SWITCH_N] = { "off", "on" };

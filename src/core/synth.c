@@ -15,8 +15,6 @@
 
 #define DEG_OF_RAD (180.0 / M_PI)
 
-const char *const synth_over_names[SYNTH_NOVER] = { "design", "travel", "steer", "ay" };
-
 #define NSLOTS (SYNTH_MAXTARGETS + SYNTH_MAXKEEPS)
 #define NCOORDS (SYNTH_MAXVARS * SYNTH_MAXCOUPLED)
 #define FAILED_F 1e12        /* the objective where the moved vehicle cannot be solved */
@@ -97,11 +95,10 @@ enum ks_status synth_check(const struct synth_problem *p, struct ks_err *err)
 				qty_table[t->q].name);
 	}
 	if (p->over != SYNTH_DESIGN && (p->nsteps < 1 || p->nsteps > SYNTH_MAXSTEPS))
-		return ks_fail(err, KS_EINPUT, "over=%s: between 1 and %d values", synth_over_names[p->over],
-			SYNTH_MAXSTEPS);
+		return ks_fail(err, KS_EINPUT, "the range: between 1 and %d values", SYNTH_MAXSTEPS);
 	for (int k = 0; p->over != SYNTH_DESIGN && k < p->nsteps; k++)
 		if (!isfinite(p->at[k]))
-			return ks_fail(err, KS_EINPUT, "over=%s: the values must be finite", synth_over_names[p->over]);
+			return ks_fail(err, KS_EINPUT, "the range: its values must be finite");
 	return KS_OK;
 }
 

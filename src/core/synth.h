@@ -58,7 +58,6 @@ struct synth_var {
 
 /* what a range runs along */
 enum synth_over { SYNTH_DESIGN, SYNTH_TRAVEL, SYNTH_STEER, SYNTH_AY, SYNTH_NOVER };
-extern const char *const synth_over_names[SYNTH_NOVER]; /* "design", "travel", "steer", "ay" */
 
 enum synth_goal { SYNTH_EQ, SYNTH_LE, SYNTH_GE };
 

@@ -358,8 +358,10 @@ static void push_value(lua_State *L, int idx)
 	lua_Integer len;
 	int first = 1;
 	idx = lua_absindex(L, idx);
-	if (!lua_istable(L, idx)) {
-		push_word(L, idx);
+	if (!lua_istable(L, idx) || luaL_getmetafield(L, idx, "__tostring") != LUA_TNIL) {
+		if (lua_istable(L, idx))
+			lua_pop(L, 1); /* (the metafield) */
+		push_word(L, idx); /* (by its __tostring) */
 		return;
 	}
 	len = luaL_len(L, idx);
