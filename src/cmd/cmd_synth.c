@@ -561,7 +561,7 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 	struct opt_monitor mon = { poll_session, &pc };
 	const struct garg *over = args_get(a, A_OVER);
 	int do_apply = args_has(a, A_APPLY), have_range = args_has(a, A_FROM);
-	char over_text[96] = "design position";
+	char over_text[96] = "design position", what[1200];
 	enum ks_status st;
 	struct rec *r;
 
@@ -639,10 +639,22 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 		return st;
 	}
 	r = build_record(s, P, R, over_text);
+	/* the command's words: what the undo history calls the change, and how to apply it */
+	{
+		const int ids[3] = { A_POINTS, A_TARGETS, A_KEEP };
+		size_t n = 0;
+		n += (size_t)snprintf(what + n, sizeof what - n, "%s", label(a));
+		for (int i = 0; i < 3 && n < sizeof what; i++)
+			if (args_has(a, ids[i]))
+				n += (size_t)snprintf(what + n, sizeof what - n, " %s=%s", gram_opt_key(a->form, ids[i]),
+					args_word(a, ids[i], ""));
+		if (over && n < sizeof what)
+			n += (size_t)snprintf(what + n, sizeof what - n, " %s=%s %g %g %g", gram_opt_key(a->form, A_OVER),
+				over_name(P->p.over), args_num(a, A_FROM, 0), args_num(a, A_TO, 0), args_num(a, A_STEP, 0));
+		if (n < sizeof what)
+			snprintf(what + n, sizeof what - n, " %s", gram_opt_key(a->form, A_APPLY));
+	}
 	if (do_apply) {
-		char what[160];
-		snprintf(what, sizeof what, "%s points=%s targets=%s", label(a), args_word(a, A_POINTS, ""),
-			args_word(a, A_TARGETS, ""));
 		if ((st = session_commit(s, &R->after, what, err))) {
 			rec_free(r);
 			free(P);
@@ -652,7 +664,7 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 	}
 	rec_label(rec_bool(r, "applied", do_apply), "applied to the model");
 	if (!do_apply)
-		rec_label(rec_str(r, "apply_with", "the same opt with apply (undo takes it back)"), "to apply it");
+		rec_label(rec_str(r, "apply_with", what), "to apply it (undo takes it back)");
 	synth_keep_record(s, r);
 	free(P);
 	free(R);
