@@ -415,7 +415,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "0.001, mm 1, deg 0.1, % 1, N/mm 1, a ratio 0.01) times its weight (@W); a band VALUE+-B counts only "
 	  "outside it. over=travel FROM TO STEP (mm of wheel travel, both wheels in bump), over=steer (mm of "
 	  "rack) or over=ay (m/s^2) takes every target that changes along the range at each step (least squares "
-	  "over the curve); the others stay at the design position. keep=QUANTITY<=VALUE or >=VALUE must hold "
+	  "over the curve); the others stay at the design position; ay= is the AY of the AY quantities (default: "
+	  "the last corner's, else 3 m/s^2). keep=QUANTITY<=VALUE or >=VALUE must hold "
 	  "(along the range where it changes). NLopt LD_SLSQP with bounds and the keeps as inequality "
 	  "constraints, its gradients by central differences (0.001 mm) of the exact closure, from the points "
 	  "as they are; when that meets every target it is the answer (the nearest), else the best of further "
@@ -423,7 +424,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "after, move, box_min, box_max, on_box} (mm, an axle's left corner) and targets {quantity, target, "
 	  "band, weight, along, before, after, worst_after, met} (along a range before and after are the RMS "
 	  "deviation from the target), whether every target was met, what it missed by and which box limits "
-	  "bind; plot opt draws the curves before and after. Ctrl-C keeps the best point so far. "
+	  "bind; plot opt draws the curves before and after. Ctrl-C keeps the best point so far (with apply, "
+	  "applied). "
 	  "NLopt is opened the first time an optimisation runs; where it is "
 	  "not installed, opt says so, naming the library, and the rest of kinestat works.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_opt, "kind of optimisation",

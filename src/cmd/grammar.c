@@ -654,6 +654,17 @@ static const struct gform *select_form(const struct command *c, int argc, char *
 			return &c->forms[i];
 		}
 	}
+	/* a form without a lead whose words may all be left out (opt's
+	 * [FROM TO STEP] points=...) does not take a first word that is none
+	 * of them: no number, no option (opt spring: an unknown kind of opt) */
+	if (plain && n > 1 && argc > 1 && plain->pos && plain->pos[0].kind == G_NUMBER &&
+	    (plain->pos[0].flags & G_OPTIONAL) && !strchr(argv[1], '=') &&
+	    !find_opt(plain, argv[1], strlen(argv[1]), O_FLAG) && !find_opt(plain, argv[1], strlen(argv[1]), O_KEYWORD)) {
+		char *end;
+		double x = strtod(argv[1], &end);
+		if (end == argv[1] || *end || !isfinite(x))
+			return NULL;
+	}
 	return plain;
 }
 
@@ -747,13 +758,15 @@ enum ks_status gram_parse(const struct command *c, struct session *s, int argc, 
 	out->cmd = c;
 	f = select_form(c, argc, argv, &used);
 	if (!f) {
-		/* every form starts with a lead, and none matched */
+		/* no form took the first word: none's lead, nor the words of one without */
 		struct sbuf b = { 0 };
 		char *list, *u, dym[80];
 		const char *leads[G_MAXFORMS];
 		int nl = 0;
 		for (int i = 0; i < gram_nforms(c); i++) {
-			if (i)
+			if (!gram_lead(&c->forms[i]))
+				continue; /* (a form without a lead that did not take the word) */
+			if (nl)
 				sb_puts(&b, ", ");
 			sb_puts(&b, gram_lead(&c->forms[i]));
 			if (nl < G_MAXFORMS)

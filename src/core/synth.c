@@ -545,13 +545,9 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 	}
 	S->evals++;
 	fill_curves(S, out, 0);
-	S->have_last = 0;
-	{
-		double F0;
-		ensure(S, zero, 0);
-		F0 = objective_of(S, NULL);
-		out->F_before = F0;
-	}
+	memcpy(S->last, zero, sizeof zero); /* (the values of the point evaluated last) */
+	S->have_last = S->last_ok = 1;
+	out->F_before = objective_of(S, NULL);
 
 	for (int j = 0; j < nv; j++) {
 		lb[j] = p->var[j].lo;

@@ -6,10 +6,10 @@
 # is 2.5, and ay= (or the AY word) wins; compare's roll at the default is
 # corner 3's.
 . tests/lib.sh
-cmds="sweep sens mc doe compare"
+cmds="sweep sens mc doe compare opt"
 for f in $(grep -l 'ay_current(' src/*/*.c); do
   case $f in
-    src/cmd/ay_sweep.c|src/cmd/cmd_sweep.c|src/cmd/cmd_sens.c|src/cmd/cmd_mc.c|src/cmd/cmd_doe.c|src/cmd/cmd_whatif.c) ;;
+    src/cmd/ay_sweep.c|src/cmd/cmd_sweep.c|src/cmd/cmd_sens.c|src/cmd/cmd_mc.c|src/cmd/cmd_doe.c|src/cmd/cmd_whatif.c|src/cmd/cmd_synth.c) ;;
     *) fail "$f calls ay_current: state the default AY in its command's help and name it here" ;;
   esac
 done

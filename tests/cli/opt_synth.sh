@@ -7,7 +7,8 @@
 # reach, reported with how near it came and the box limit that binds; keep=
 # constraints that hold; a strut joint's box from the vehicle file; over=ay
 # and over=steer; plot opt's data (export opt); Ctrl-C keeping the best so
-# far (the tests' interrupt hook, no timing); bad words refused naming them,
+# far (the tests' interrupt hook, no timing; its progress on a terminal in
+# opt_synth_progress.sh); bad words refused naming them,
 # the model unchanged.
 . tests/lib.sh
 scratch opt_synth

@@ -45,8 +45,8 @@ bad() { # bad REGEX COMMAND...
   expect_exit 1 $KS -v $V "$@"
   expect_err_match "$pat"
 }
-bad 'plot: which chart\? \(accepted: roll, springs, cg, gradient, geometry, sweep, loads, travel, steer, mc, pitch, gg, forces\); usage: plot CHART \[ARGS\] \[to window\|terminal\|FILE\] \[size WxH\]' -e 'plot'
-bad "plot: unknown chart 'rol'; did you mean 'roll'\? \(accepted: roll, springs, cg, gradient, geometry, sweep, loads, travel, steer, mc, pitch, gg, forces\)" -e 'plot rol'
+bad 'plot: which chart\? \(accepted: roll, springs, cg, gradient, geometry, sweep, loads, travel, steer, mc, pitch, gg, forces, opt\); usage: plot CHART \[ARGS\] \[to window\|terminal\|FILE\] \[size WxH\]' -e 'plot'
+bad "plot: unknown chart 'rol'; did you mean 'roll'\? \(accepted: roll, springs, cg, gradient, geometry, sweep, loads, travel, steer, mc, pitch, gg, forces, opt\)" -e 'plot rol'
 bad 'plot roll: no cornering result yet \(run corner AY first\)' -e 'plot roll to x.png'
 bad 'plot springs: no cornering result yet' -e 'plot springs'
 bad 'plot sweep: no sweep yet' -e 'plot sweep'
