@@ -13,6 +13,7 @@
 #include "plot_screw.h"
 #include "range.h"
 #include "roll_stiffness.h"
+#include "synth_cmd.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -937,6 +938,14 @@ static enum ks_status chart_make(struct session *s, const struct cmd_args *a, st
 	case CH_GG: return chart_gg(s, a, ch, err);
 	case CH_FORCES: return chart_forces(s, a, ch, err);
 	case CH_SCREW: return chart_screw(s, a, &ch->rec, &ch->spec, err);
+	case CH_OPT: { /* plot_opt.c */
+		enum ks_status st = chart_opt(s, a, &ch->rec, err);
+		if (!st)
+			spec_2d(ch->rec, &ch->spec);
+		for (int i = 0; !st && i < ch->spec.nseries; i++)
+			ch->spec.series[i].y2 = 0; /* (a target is a constant: on its quantity's axis) */
+		return st;
+	}
 	default: return chart_history(s, a, (enum chart_kind)a->form->id, ch, err);
 	}
 }
