@@ -35,7 +35,7 @@ void arb_link_place(const struct corner *c, const struct corner_state *st, vec3 
 		if (!c->rocker.on || susp_rocker(c, st, NULL, &rp, NULL, NULL))
 			v3_set(out, NAN, NAN, NAN);
 		else
-			rocker_point(&c->rocker, &st->body, rp.angle, c->bar.link, out);
+			rocker_pos_point(&c->rocker, &rp, &st->body, c->bar.link, out);
 	} else if (c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
 		susp_arm_place(c, L->lower_arm, c->bar.link, st, out);
 	else if (c->bar.link_on == SPRING_ON_LINK && (unsigned)c->ulink.chain < (unsigned)L->nchains) {

@@ -93,6 +93,11 @@ int rocker_place(const struct susp_rocker *r, const struct pose *body, const vec
 	turn_point_cs(r->axis[0], e, r->rod[1], c, s, Rb);
 	turn_point_cs(r->axis[0], e, r->spring[0], c, s, Qb);
 	out->angle = atan2(s, c);
+	/* the rocker's other points turn by the angle's own cosine and sine
+	 * (rocker_point's, to the bit) */
+	out->ca = cos(out->angle);
+	out->sa = sin(out->angle);
+	v3_copy(e, out->eb);
 	out->spring_length = v3_dist(Qb, r->spring[1]);
 	v3_copy(M, out->M);
 	pose_apply(body, Rb, out->R);
@@ -110,6 +115,14 @@ void rocker_point(const struct susp_rocker *r, const struct pose *body, double a
 	v3_normalize(e, e);
 	turn_point(r->axis[0], e, p, angle, q);
 	pose_apply(body, q, out);
+}
+
+void rocker_pos_point(const struct susp_rocker *r, const struct rocker_pos *p, const struct pose *body, const vec3 q,
+		vec3 out)
+{
+	vec3 t;
+	turn_point_cs(r->axis[0], p->eb, q, p->ca, p->sa, t);
+	pose_apply(body, t, out);
 }
 
 void rocker_point_velocity(const struct rocker_pos *p, double turn, const vec3 q, vec3 out)

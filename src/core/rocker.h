@@ -25,12 +25,8 @@
 
 #include "suspension.h"
 
-/* A rocker in a configuration */
-struct rocker_pos {
-	double angle;          /* rad, right-hand about A -> B */
-	double spring_length;  /* mm, Q - N */
-	vec3 M, R, Q, N, A, e; /* placed: the member's and the rocker's rod ends, the spring's ends, A, the unit axis */
-};
+/* (struct rocker_pos, a rocker in a configuration, is in suspension.h: a
+ * corner_state keeps its rocker's) */
 
 /* The rocker's own checks (the member and the corner's: susp_validate),
  * messages naming the field (rocker.rod, rocker.axis, rocker.spring): a
@@ -53,6 +49,10 @@ int rocker_rates(const struct rocker_pos *p, const vec3 vm, double *turn, double
 /* A point p of the rocker (design position, vehicle coordinates) with the
  * rocker turned by `angle` and the body at `body`, placed. */
 void rocker_point(const struct susp_rocker *r, const struct pose *body, double angle, const vec3 p, vec3 out);
+/* The same for the rocker placed at p (rocker_place) with the body at
+ * `body`: rocker_point at p's angle, to the bit, without its trigonometry. */
+void rocker_pos_point(const struct susp_rocker *r, const struct rocker_pos *p, const struct pose *body, const vec3 q,
+		vec3 out);
 /* The velocity relative to the body of the placed rocker point q of the
  * rocker at p turning at `turn` (rad per unit twist): turn e x (q - A). */
 void rocker_point_velocity(const struct rocker_pos *p, double turn, const vec3 q, vec3 out);

@@ -273,6 +273,7 @@ static void place_carrier(const struct corner *c, const struct pose *carrier, un
 		if (!L->on_body[i] && (!only || only & (1u << i)))
 			pose_apply(carrier, c->pt[i], st->pt[i]);
 	st->carrier = *carrier;
+	st->rocker_ok = 0; /* (the rocker is placed by susp_place) */
 	if ((!only || only & (1u << L->strut[0])) && c->spring_on != SPRING_ON_CARRIER)
 		susp_strut_point(c, c->pt[L->strut[0]], st, st->pt[L->strut[0]]);
 }
@@ -310,7 +311,10 @@ int susp_strut_point_velocity(const struct corner *c, const vec3 q_now, const st
 	return 0;
 }
 
-void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
+static int rocker_close(const struct corner *c, const struct corner_state *st, struct rocker_pos *out);
+
+/* susp_place without the rocker (for the closure's steps, which never read it) */
+static void place_points(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		struct corner_state *out)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
@@ -325,6 +329,14 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 	}
 	out->body = *body;
 	place_carrier(c, carrier, 0, out);
+}
+
+void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
+		struct corner_state *out)
+{
+	place_points(c, body, carrier, out);
+	if (c->rocker.on)
+		out->rocker_ok = rocker_close(c, out, &out->rocker) ? -1 : 1;
 }
 
 /* The lowest point of the circle of radius R about W normal to the unit
@@ -604,20 +616,36 @@ int susp_rocker_chain(enum susp_kind kind, enum rocker_member m)
 	return -2;
 }
 
-int susp_rocker(const struct corner *c, const struct corner_state *st, const screw6 T, struct rocker_pos *out,
-		double *turn, double *spring_rate)
+/* the rocker by exact closure for the points of st: 0, or -1 when the rod cannot reach it */
+static int rocker_close(const struct corner *c, const struct corner_state *st, struct rocker_pos *out)
 {
 	int ch = susp_rocker_chain(c->kind, c->rocker.rod_on);
-	vec3 M, vm, vb;
+	vec3 M;
 	/* the rod's member point: on an arm turned with it, else on the carrier */
 	if (ch >= 0)
 		susp_arm_place(c, ch, c->rocker.rod[0], st, M);
 	else
 		pose_apply(&st->carrier, c->rocker.rod[0], M);
-	if (rocker_place(&c->rocker, &st->body, M, out))
+	return rocker_place(&c->rocker, &st->body, M, out);
+}
+
+int susp_rocker(const struct corner *c, const struct corner_state *st, const screw6 T, struct rocker_pos *out,
+		double *turn, double *spring_rate)
+{
+	int ch;
+	const double *M;
+	vec3 vm, vb;
+	/* closed once per configuration, by susp_place */
+	if (st->rocker_ok == -1)
+		return -1;
+	if (st->rocker_ok == 1)
+		*out = st->rocker;
+	else if (rocker_close(c, st, out))
 		return -1;
 	if (!T)
 		return 0;
+	ch = susp_rocker_chain(c->kind, c->rocker.rod_on);
+	M = out->M;
 	/* its velocity relative to the body: an arm's turn about its pivots
 	 * (its velocity under T less the body's there), the carrier's -T */
 	v3_cross(T + 3, M, vb);
@@ -1036,7 +1064,7 @@ enum ks_status susp_close_held(const struct corner *c, const struct pose *body, 
 	if (hold != HOLD_CONTACT) /* the wheel's points */
 		used |= 1u << L->wheel_center | 1u << L->spindle;
 	/* the body is held: its points are placed once, the carrier's each step */
-	susp_place(c, body, &cp, &st);
+	place_points(c, body, &cp, &st);
 	for (int it = 0; it < 60; it++) {
 		double J[36], e[6], g[SUSP_NWRENCH];
 		screw6 w[SUSP_NWRENCH], T, row;

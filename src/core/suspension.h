@@ -212,12 +212,26 @@ void   susp_wheel_defaults(struct corner *c, double vehicle_radius);
 /* The tyre radius of a corner: W_z - P_z in the design position. */
 double susp_tyre_radius(const struct corner *c);
 
+/* A rocker in a configuration (rocker.h) */
+struct rocker_pos {
+	double angle;          /* rad, right-hand about A -> B */
+	double ca, sa;         /* cos(angle), sin(angle): the rocker's other points turn by these */
+	double spring_length;  /* mm, Q - N */
+	vec3 M, R, Q, N, A, e; /* placed: the member's and the rocker's rod ends, the spring's ends, A, the unit axis */
+	vec3 eb;               /* the unit axis in the body's frame (the design's) */
+};
+
 /* Hardpoints placed in one configuration: carrier points by the carrier's
  * pose, body points by the body's (the tie rod's body joint offset by the
- * rack), a strut joint on the lower arm by the arm's turn. */
+ * rack), a strut joint on the lower arm by the arm's turn; and the rocker,
+ * closed once here for everything that reads it in this configuration (the
+ * spring's length and rate, the bar's drop link, the heave spring). */
 struct corner_state {
 	vec3 pt[SUSP_MAXPTS];
 	struct pose body, carrier;
+	int rocker_ok;            /* 1: rocker placed; -1: the rod cannot reach the rocker here; 0: no rocker, or
+	                           * not placed (susp_rocker closes it then) */
+	struct rocker_pos rocker;
 };
 void susp_place(const struct corner *c, const struct pose *body, const struct pose *carrier,
 		struct corner_state *out);
@@ -295,8 +309,7 @@ enum ks_status susp_kinematics(const struct corner *c, const struct corner_state
  * the member m (lower_arm, upper_arm: the layout's other arm), -1 on the
  * carrier, -2 when the type has no such member. */
 int susp_rocker_chain(enum susp_kind kind, enum rocker_member m);
-struct rocker_pos;
-/* The corner's rocker in st (*out; rocker.h), and with T not NULL its turn
+/* The corner's rocker in st (*out; rocker.h: as susp_place closed it), and with T not NULL its turn
  * and the spring's lengthening rate under T (the body's twist relative to
  * the carrier, as S_H).  0; -1 when the rod cannot reach the rocker there;
  * -2 when the rod is normal to its rocker point's path (the rocker locks). */

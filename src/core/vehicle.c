@@ -185,12 +185,12 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 		struct vehicle_kin *out, struct ks_err *err)
 {
 	double A[9], b[3];
+	struct corner_state st[KS_NCORNERS];
 	memset(out, 0, sizeof *out);
 	for (int i = 0; i < KS_NCORNERS; i++) {
-		struct corner_state st;
 		enum ks_status s;
-		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
-		s = susp_kinematics_at(&v->corner[i], &st, cfg->contact[i], &out->c[i], err);
+		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st[i]);
+		s = susp_kinematics_at(&v->corner[i], &st[i], cfg->contact[i], &out->c[i], err);
 		if (s) {
 			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return s;
@@ -233,7 +233,7 @@ enum ks_status veh_kinematics(const struct vehicle *v, const struct vehicle_conf
 			for (int c = 0; c < 3; c++)
 				out->Kmat[r][c] = n[r] * n[c] * K4 + (r == c ? out->c[r].K : 0.0);
 	}
-	return veh_springs(v, cfg, out, err); /* the bars and tyres, if any */
+	return veh_springs(v, st, out, err); /* the bars and tyres, if any */
 }
 
 static int all_finite(const double *x, int n)

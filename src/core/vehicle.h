@@ -150,8 +150,9 @@ enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct 
 		const struct vehicle_kin *kin, double *len, double gain[2], struct ks_err *err);
 
 /* vehicle_springs.c: the bars and tyres in the stiffness (called by
- * veh_kinematics, which fills the corners first). */
-enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config *cfg, struct vehicle_kin *k,
+ * veh_kinematics, which fills the corners first), st the corners placed in
+ * the configuration (susp_place: each rocker closed there once). */
+enum ks_status veh_springs(const struct vehicle *v, const struct corner_state st[KS_NCORNERS], struct vehicle_kin *k,
 		struct ks_err *err);
 /* Ktot and Kmat from k->Ks and k->Kt (the tail of veh_springs, for a
  * caller that changed Ks); fails where the series stiffness is singular. */

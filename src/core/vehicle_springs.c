@@ -38,23 +38,41 @@ enum ks_status veh_bar_check(const struct vehicle *v, int axle, struct ks_err *e
 	return KS_OK;
 }
 
-enum ks_status veh_bar_angles(const struct vehicle *v, int axle, const struct vehicle_config *cfg,
+/* veh_bar_angles with the axle's two corners placed (st[s], left and right) */
+static enum ks_status bar_angles_placed(const struct vehicle *v, int axle, const struct corner_state *const st[2],
 		double theta[2], struct ks_err *err)
 {
 	for (int s = 0; s < 2; s++) {
 		int i = ks_corner_at(axle, s);
-		struct corner_state st;
 		enum ks_status e;
 		theta[s] = 0;
 		if (!v->corner[i].bar.on)
 			continue;
-		susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
-		if ((e = arb_angle(&v->corner[i], &st, &theta[s], err))) {
+		if ((e = arb_angle(&v->corner[i], st[s], &theta[s], err))) {
 			ks_err_prefix(err, "%s", ks_corner_label(i));
 			return e;
 		}
 	}
 	return KS_OK;
+}
+
+/* an axle's two corners placed in cfg (only those with a bar or a heave spring) */
+static void place_axle(const struct vehicle *v, int axle, const struct vehicle_config *cfg, struct corner_state st[2])
+{
+	for (int s = 0; s < 2; s++) {
+		int i = ks_corner_at(axle, s);
+		if (v->corner[i].bar.on || v->corner[i].heave.on)
+			susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st[s]);
+	}
+}
+
+enum ks_status veh_bar_angles(const struct vehicle *v, int axle, const struct vehicle_config *cfg,
+		double theta[2], struct ks_err *err)
+{
+	struct corner_state st[2];
+	const struct corner_state *const side[2] = { &st[0], &st[1] };
+	place_axle(v, axle, cfg, st);
+	return bar_angles_placed(v, axle, side, theta, err);
 }
 
 double veh_heave_rate(const struct vehicle *v, int axle)
@@ -108,7 +126,8 @@ enum ks_status veh_heave_check(const struct vehicle *v, int axle, struct ks_err 
 	return KS_OK;
 }
 
-enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct vehicle_config *cfg,
+/* veh_heave_length with the axle's two corners placed (st[s], left and right) */
+static enum ks_status heave_length_placed(const struct vehicle *v, int axle, const struct corner_state *const st[2],
 		const struct vehicle_kin *kin, double *len, double gain[2], struct ks_err *err)
 {
 	vec3 p[2], vel[2], u;
@@ -117,16 +136,15 @@ enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct 
 	for (int s = 0; s < 2; s++) {
 		int i = ks_corner_at(axle, s);
 		const struct corner *c = &v->corner[i];
-		struct corner_state st;
 		double rate;
 		int bad;
-		susp_place(c, &cfg->body, &cfg->carrier[i], &st);
-		bad = kin ? susp_rocker(c, &st, kin->c[i].S_H, &rp[s], &turn[s], &rate) : susp_rocker(c, &st, NULL, &rp[s], NULL, NULL);
+		bad = kin ? susp_rocker(c, st[s], kin->c[i].S_H, &rp[s], &turn[s], &rate) :
+			susp_rocker(c, st[s], NULL, &rp[s], NULL, NULL);
 		if (bad)
 			return ks_fail(err, bad == -1 ? KS_ECLOSE : KS_ESINGULAR, "%s: heave_spring: the rocker %s in this "
 				"position", ks_corner_label(i), bad == -1 ? "cannot close (its rod cannot reach it)" :
 				"locks (its rod is normal to its point's path)");
-		rocker_point(&c->rocker, &cfg->body, rp[s].angle, s ? c->heave.right : c->heave.left, p[s]);
+		rocker_pos_point(&c->rocker, &rp[s], &st[s]->body, s ? c->heave.right : c->heave.left, p[s]);
 	}
 	v3_sub(p[1], p[0], u);
 	*len = v3_norm(u);
@@ -143,6 +161,15 @@ enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct 
 	return KS_OK;
 }
 
+enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct vehicle_config *cfg,
+		const struct vehicle_kin *kin, double *len, double gain[2], struct ks_err *err)
+{
+	struct corner_state st[2];
+	const struct corner_state *const side[2] = { &st[0], &st[1] };
+	place_axle(v, axle, cfg, st);
+	return heave_length_placed(v, axle, side, kin, len, gain, err);
+}
+
 /* y = (I + Ct Ks)^-1 x; -1 if singular */
 static int tyre_solve(const struct vehicle_kin *k, const double x[4], double y[4])
 {
@@ -154,7 +181,7 @@ static int tyre_solve(const struct vehicle_kin *k, const double x[4], double y[4
 	return la_solve(B, 4, y, 1e-14);
 }
 
-enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config *cfg, struct vehicle_kin *k,
+enum ks_status veh_springs(const struct vehicle *v, const struct corner_state st[KS_NCORNERS], struct vehicle_kin *k,
 		struct ks_err *err)
 {
 	memset(k->Ks, 0, sizeof k->Ks);
@@ -169,17 +196,15 @@ enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config 
 	for (int a = 0; a < KS_NAXLES; a++) {
 		double kt = k->bar_kt[a] = veh_bar_kt(v, a);
 		int l = ks_corner_at(a, 0), r = l + 1;
+		const struct corner_state *const side[2] = { &st[l], &st[r] };
 		enum ks_status e;
 		if (kt <= 0)
 			continue;
 		k->elastic = 1;
-		if ((e = veh_bar_angles(v, a, cfg, &k->bar_theta[l], err)))
+		if ((e = bar_angles_placed(v, a, side, &k->bar_theta[l], err)))
 			return e;
-		for (int i = l; i <= r; i++) {
-			struct corner_state st;
-			susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st);
-			k->bar_gain[i] = arb_gain(&v->corner[i], &st, &k->c[i], k->bar_theta[i]);
-		}
+		for (int i = l; i <= r; i++)
+			k->bar_gain[i] = arb_gain(&v->corner[i], &st[i], &k->c[i], k->bar_theta[i]);
 		k->Ks[l][l] += kt * k->bar_gain[l] * k->bar_gain[l];
 		k->Ks[r][r] += kt * k->bar_gain[r] * k->bar_gain[r];
 		k->Ks[l][r] = k->Ks[r][l] = -kt * k->bar_gain[l] * k->bar_gain[r];
@@ -189,12 +214,13 @@ enum ks_status veh_springs(const struct vehicle *v, const struct vehicle_config 
 		 * coupling with the opposite sign: it resists heave, not roll */
 		double kh = k->heave_k[a] = veh_heave_rate(v, a), len, g[2];
 		int l = ks_corner_at(a, 0), r = l + 1;
+		const struct corner_state *const side[2] = { &st[l], &st[r] };
 		enum ks_status e;
 		k->heave_dlen[a] = k->heave_gain[l] = k->heave_gain[r] = 0;
 		if (kh <= 0)
 			continue;
 		k->elastic = 1;
-		if ((e = veh_heave_length(v, a, cfg, k, &len, g, err)))
+		if ((e = heave_length_placed(v, a, side, k, &len, g, err)))
 			return e;
 		k->heave_dlen[a] = len - v3_dist(v->corner[l].heave.left, v->corner[l].heave.right);
 		k->heave_gain[l] = g[0];
