@@ -93,10 +93,7 @@ int rocker_place(const struct susp_rocker *r, const struct pose *body, const vec
 	turn_point_cs(r->axis[0], e, r->rod[1], c, s, Rb);
 	turn_point_cs(r->axis[0], e, r->spring[0], c, s, Qb);
 	out->angle = atan2(s, c);
-	/* the rocker's other points turn by the angle's own cosine and sine
-	 * (rocker_point's, to the bit) */
-	out->ca = cos(out->angle);
-	out->sa = sin(out->angle);
+	out->turned = 0;
 	v3_copy(e, out->eb);
 	out->spring_length = v3_dist(Qb, r->spring[1]);
 	v3_copy(M, out->M);
@@ -117,11 +114,22 @@ void rocker_point(const struct susp_rocker *r, const struct pose *body, double a
 	pose_apply(body, q, out);
 }
 
+void rocker_pos_turn(struct rocker_pos *p)
+{
+	/* the angle's own cosine and sine (rocker_point's, to the bit) */
+	p->ca = cos(p->angle);
+	p->sa = sin(p->angle);
+	p->turned = 1;
+}
+
 void rocker_pos_point(const struct susp_rocker *r, const struct rocker_pos *p, const struct pose *body, const vec3 q,
 		vec3 out)
 {
 	vec3 t;
-	turn_point_cs(r->axis[0], p->eb, q, p->ca, p->sa, t);
+	if (p->turned)
+		turn_point_cs(r->axis[0], p->eb, q, p->ca, p->sa, t);
+	else
+		turn_point(r->axis[0], p->eb, q, p->angle, t);
 	pose_apply(body, t, out);
 }
 

@@ -50,7 +50,10 @@ int rocker_rates(const struct rocker_pos *p, const vec3 vm, double *turn, double
  * rocker turned by `angle` and the body at `body`, placed. */
 void rocker_point(const struct susp_rocker *r, const struct pose *body, double angle, const vec3 p, vec3 out);
 /* The same for the rocker placed at p (rocker_place) with the body at
- * `body`: rocker_point at p's angle, to the bit, without its trigonometry. */
+ * `body`: rocker_point at p's angle, to the bit; without its trigonometry
+ * once rocker_pos_turn has kept the angle's cosine and sine in p (for a
+ * rocker that carries more points than its rod's and its spring's). */
+void rocker_pos_turn(struct rocker_pos *p);
 void rocker_pos_point(const struct susp_rocker *r, const struct rocker_pos *p, const struct pose *body, const vec3 q,
 		vec3 out);
 /* The velocity relative to the body of the placed rocker point q of the

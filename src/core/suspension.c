@@ -335,8 +335,12 @@ void susp_place(const struct corner *c, const struct pose *body, const struct po
 		struct corner_state *out)
 {
 	place_points(c, body, carrier, out);
-	if (c->rocker.on)
+	if (c->rocker.on) {
 		out->rocker_ok = rocker_close(c, out, &out->rocker) ? -1 : 1;
+		/* a bar's drop link or a heave spring on the rocker: their points turn with it */
+		if (out->rocker_ok == 1 && ((c->bar.on && c->bar.link_rocker) || c->heave.on))
+			rocker_pos_turn(&out->rocker);
+	}
 }
 
 /* The lowest point of the circle of radius R about W normal to the unit

@@ -215,7 +215,8 @@ double susp_tyre_radius(const struct corner *c);
 /* A rocker in a configuration (rocker.h) */
 struct rocker_pos {
 	double angle;          /* rad, right-hand about A -> B */
-	double ca, sa;         /* cos(angle), sin(angle): the rocker's other points turn by these */
+	int turned;            /* 1: ca, sa hold cos(angle), sin(angle), by which its other points turn (rocker_pos_turn) */
+	double ca, sa;
 	double spring_length;  /* mm, Q - N */
 	vec3 M, R, Q, N, A, e; /* placed: the member's and the rocker's rod ends, the spring's ends, A, the unit axis */
 	vec3 eb;               /* the unit axis in the body's frame (the design's) */

@@ -259,10 +259,16 @@ enum ks_status veh_springs_series(struct vehicle_kin *k, struct ks_err *err)
 	}
 	for (int r = 0; r < 3; r++)
 		for (int c = 0; c < 3; c++) {
+			/* (T^T Ktot T)[r][c], T = [I; n^T]: the sum over i, j of
+			 * T[i][r] Ktot[i][j] T[j][c] in that order, less its terms
+			 * with a zero of I (each +-0, which leaves a sum from +0
+			 * as it is, to the bit) */
+			const double *n = k->n;
 			double s = 0;
-			for (int i = 0; i < 4; i++)
-				for (int j = 0; j < 4; j++)
-					s += (i < 3 ? (i == r) : k->n[r]) * k->Ktot[i][j] * (j < 3 ? (j == c) : k->n[c]);
+			s += k->Ktot[r][c];
+			s += k->Ktot[r][3] * n[c];
+			s += n[r] * k->Ktot[3][c];
+			s += n[r] * k->Ktot[3][3] * n[c];
 			if (!isfinite(s))
 				return ks_fail(err, KS_ESINGULAR, "the stiffness with the bars and tyres is not finite");
 			k->Kmat[r][c] = s;
