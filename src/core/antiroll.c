@@ -169,7 +169,15 @@ double arb_gain(const struct corner *c, const struct corner_state *st, const str
 	if (!c->bar.on)
 		return 0;
 	den = link_geometry(c, st, theta, T, u, t);
-	link_velocity(c, st, T, kin->S_H, vrel);
+	if (c->bar.link_rocker) {
+		/* the rocker's turn under S_H, which the kinematics found */
+		struct rocker_pos rp;
+		if (susp_rocker(c, st, NULL, &rp, NULL, NULL))
+			v3_set(vrel, NAN, NAN, NAN);
+		else
+			rocker_point_velocity(&rp, kin->rocker_turn, T, vrel);
+	} else
+		link_velocity(c, st, T, kin->S_H, vrel);
 	rHS = scr_reciprocal(kin->r_H, kin->S_H);
 	/* the link keeps its length: u.(theta' t - vrel) = 0 */
 	return v3_dot(u, vrel) / den / rHS;

@@ -804,7 +804,7 @@ static enum ks_status kin_from_twist(const struct corner *c, const struct corner
 	if (scr_line_through(st->pt[L->strut[0]], st->pt[L->strut[1]], out->r_s))
 		return ks_fail(err, KS_EINPUT, "strut %s-%s has zero length", L->pt[L->strut[0]], L->pt[L->strut[1]]);
 	out->strut_length = v3_dist(st->pt[L->strut[0]], st->pt[L->strut[1]]);
-	out->rocker_angle = out->rocker_rate = 0;
+	out->rocker_angle = out->rocker_rate = out->rocker_turn = 0;
 	if (c->rocker.on) {
 		/* the spring acts through the rocker (rocker.h): its length and
 		 * rate, the rocker's angle by closure and its turn under S_H */
@@ -820,6 +820,7 @@ static enum ks_status kin_from_twist(const struct corner *c, const struct corner
 		out->rocker_angle = rp.angle;
 		/* S_H raises the body over the wheel: the wheel's rise turns it by -turn */
 		out->rocker_rate = -turn / rHS;
+		out->rocker_turn = turn;
 	} else if (c->spring_on != SPRING_ON_CARRIER) {
 		/* the strut's ends: N3 moves with the body, N1 with the arm or the link */
 		vec3 v1, v3, s;

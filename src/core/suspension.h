@@ -251,6 +251,7 @@ struct corner_kin {
 	 * and r_s stays the line N1-N3 */
 	double rocker_angle; /* rad, right-hand about the rocker's axis A -> B from the design; 0 without a rocker */
 	double rocker_rate;  /* rad per mm the wheel rises at P (+ the rocker turns right-hand about A -> B) */
+	double rocker_turn;  /* the rocker's turn under S_H, rad (susp_rocker's), for what else rides on it */
 };
 
 /* The wheel in a configuration (man/guide/geometry.md): the centre W, the

@@ -136,10 +136,10 @@ static enum ks_status heave_length_placed(const struct vehicle *v, int axle, con
 	for (int s = 0; s < 2; s++) {
 		int i = ks_corner_at(axle, s);
 		const struct corner *c = &v->corner[i];
-		double rate;
-		int bad;
-		bad = kin ? susp_rocker(c, st[s], kin->c[i].S_H, &rp[s], &turn[s], &rate) :
-			susp_rocker(c, st[s], NULL, &rp[s], NULL, NULL);
+		/* (its turn under S_H the kinematics found, which closed it here) */
+		int bad = susp_rocker(c, st[s], NULL, &rp[s], NULL, NULL);
+		if (kin)
+			turn[s] = kin->c[i].rocker_turn;
 		if (bad)
 			return ks_fail(err, bad == -1 ? KS_ECLOSE : KS_ESINGULAR, "%s: heave_spring: the rocker %s in this "
 				"position", ks_corner_label(i), bad == -1 ? "cannot close (its rod cannot reach it)" :
