@@ -56,12 +56,13 @@ static enum ks_status bar_angles_placed(const struct vehicle *v, int axle, const
 	return KS_OK;
 }
 
-/* an axle's two corners placed in cfg (only those with a bar or a heave spring) */
-static void place_axle(const struct vehicle *v, int axle, const struct vehicle_config *cfg, struct corner_state st[2])
+/* an axle's two corners placed in cfg (with `bars`, only those with a bar end) */
+static void place_axle(const struct vehicle *v, int axle, const struct vehicle_config *cfg, int bars,
+		struct corner_state st[2])
 {
 	for (int s = 0; s < 2; s++) {
 		int i = ks_corner_at(axle, s);
-		if (v->corner[i].bar.on || v->corner[i].heave.on)
+		if (!bars || v->corner[i].bar.on)
 			susp_place(&v->corner[i], &cfg->body, &cfg->carrier[i], &st[s]);
 	}
 }
@@ -71,7 +72,7 @@ enum ks_status veh_bar_angles(const struct vehicle *v, int axle, const struct ve
 {
 	struct corner_state st[2];
 	const struct corner_state *const side[2] = { &st[0], &st[1] };
-	place_axle(v, axle, cfg, st);
+	place_axle(v, axle, cfg, 1, st);
 	return bar_angles_placed(v, axle, side, theta, err);
 }
 
@@ -136,14 +137,13 @@ static enum ks_status heave_length_placed(const struct vehicle *v, int axle, con
 	for (int s = 0; s < 2; s++) {
 		int i = ks_corner_at(axle, s);
 		const struct corner *c = &v->corner[i];
-		/* (its turn under S_H the kinematics found, which closed it here) */
-		int bad = susp_rocker(c, st[s], NULL, &rp[s], NULL, NULL);
+		if (susp_rocker(c, st[s], NULL, &rp[s], NULL, NULL))
+			return ks_fail(err, KS_ECLOSE, "%s: heave_spring: the rocker cannot close (its rod cannot reach it) "
+				"in this position", ks_corner_label(i));
+		/* its turn under S_H, which the kinematics found (a rocker that
+		 * locks there fails them first) */
 		if (kin)
 			turn[s] = kin->c[i].rocker_turn;
-		if (bad)
-			return ks_fail(err, bad == -1 ? KS_ECLOSE : KS_ESINGULAR, "%s: heave_spring: the rocker %s in this "
-				"position", ks_corner_label(i), bad == -1 ? "cannot close (its rod cannot reach it)" :
-				"locks (its rod is normal to its point's path)");
 		rocker_pos_point(&c->rocker, &rp[s], &st[s]->body, s ? c->heave.right : c->heave.left, p[s]);
 	}
 	v3_sub(p[1], p[0], u);
@@ -166,7 +166,7 @@ enum ks_status veh_heave_length(const struct vehicle *v, int axle, const struct 
 {
 	struct corner_state st[2];
 	const struct corner_state *const side[2] = { &st[0], &st[1] };
-	place_axle(v, axle, cfg, st);
+	place_axle(v, axle, cfg, 0, st);
 	return heave_length_placed(v, axle, side, kin, len, gain, err);
 }
 
