@@ -35,7 +35,7 @@ void arb_link_place(const struct corner *c, const struct corner_state *st, vec3 
 		if (!c->rocker.on || susp_rocker(c, st, NULL, &rp, NULL, NULL))
 			v3_set(out, NAN, NAN, NAN);
 		else
-			rocker_point(&c->rocker, &st->body, rp.angle, c->bar.link, out);
+			rocker_pos_point(&c->rocker, &rp, &st->body, c->bar.link, out);
 	} else if (c->bar.link_on == SPRING_ON_LOWER_ARM && L->lower_arm >= 0)
 		susp_arm_place(c, L->lower_arm, c->bar.link, st, out);
 	else if (c->bar.link_on == SPRING_ON_LINK && (unsigned)c->ulink.chain < (unsigned)L->nchains) {
@@ -169,7 +169,15 @@ double arb_gain(const struct corner *c, const struct corner_state *st, const str
 	if (!c->bar.on)
 		return 0;
 	den = link_geometry(c, st, theta, T, u, t);
-	link_velocity(c, st, T, kin->S_H, vrel);
+	if (c->bar.link_rocker) {
+		/* the rocker's turn under S_H, which the kinematics found */
+		struct rocker_pos rp;
+		if (susp_rocker(c, st, NULL, &rp, NULL, NULL))
+			v3_set(vrel, NAN, NAN, NAN);
+		else
+			rocker_point_velocity(&rp, kin->rocker_turn, T, vrel);
+	} else
+		link_velocity(c, st, T, kin->S_H, vrel);
 	rHS = scr_reciprocal(kin->r_H, kin->S_H);
 	/* the link keeps its length: u.(theta' t - vrel) = 0 */
 	return v3_dot(u, vrel) / den / rHS;
