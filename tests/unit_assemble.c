@@ -5,15 +5,20 @@
  * equations in a rotation-vector parametrisation about W, the wheel
  * centre's height held); the multi-link rear, the MacPherson strut and the
  * semi-trailing arm against the same; the study's deviations of a link's
- * length and of a carrier point; what is refused. */
+ * length and of a carrier point; a spring through a rocker (the rocker's
+ * angle by the test's own closure of the pushrod at its length, turning
+ * the rocker about its axis) and a spring on a link (the link's shape
+ * kept); what is refused. */
 #include "assemble.h"
 #include "check.h"
 #include "fixtures.h"
 #include "model_edit.h"
 
+#include <unistd.h>
+
 #define DEG (180.0 / M_PI)
 
-static struct vehicle zhou, mac, semi;
+static struct vehicle zhou, mac, semi, fs, ulk;
 
 /* ---- the test's own assembly ------------------------------------------------ */
 
@@ -434,6 +439,288 @@ static void test_carrier_copies(void)
 	}
 }
 
+/* ---- a spring through a rocker, a spring on a link ---------------------------- */
+
+/* x turned by th about the axis through A along the unit e (Rodrigues) */
+static void turn_about(const vec3 A, const vec3 e, double th, const vec3 x, vec3 out)
+{
+	vec3 d, exd;
+	double ed;
+	v3_sub(x, A, d);
+	v3_cross(e, d, exd);
+	ed = v3_dot(e, d);
+	for (int i = 0; i < 3; i++)
+		out[i] = A[i] + d[i] * cos(th) + exd[i] * sin(th) + e[i] * ed * (1 - cos(th));
+}
+
+/* the test's own rocker: the rocker (its points R0, Q0 as they sit on its
+ * axis A -> B) turned about its axis until |R - M| = len (Newton from 0);
+ * the angle, R, Q and the spring's length to its body point N */
+struct own_rocker {
+	double angle, spring;
+	vec3 R, Q;
+};
+static void own_rocker_close(const vec3 A, const vec3 B, const vec3 R0, const vec3 Q0, const vec3 N, const vec3 M,
+		double len, struct own_rocker *o)
+{
+	vec3 e, R;
+	double th = 0;
+	v3_sub(B, A, e);
+	v3_normalize(e, e);
+	for (int it = 0; it < 50; it++) {
+		vec3 Rp, Rm;
+		double f, df, h = 1e-7;
+		turn_about(A, e, th, R0, R);
+		f = v3_dist(R, M) - len;
+		if (fabs(f) < 1e-12)
+			break;
+		turn_about(A, e, th + h, R0, Rp);
+		turn_about(A, e, th - h, R0, Rm);
+		df = (v3_dist(Rp, M) - v3_dist(Rm, M)) / (2 * h);
+		th -= f / df;
+	}
+	o->angle = th;
+	turn_about(A, e, th, R0, o->R);
+	turn_about(A, e, th, Q0, o->Q);
+	o->spring = v3_dist(o->Q, N);
+}
+
+/* the arm b -> c turned about its (unmoved) axis so that its ball goes from a0 to a1: where its point q0 goes */
+static void own_arm_turn(const vec3 a0, const vec3 b, const vec3 c, const vec3 a1, const vec3 q0, vec3 out)
+{
+	vec3 e, r0, r1, x;
+	v3_sub(c, b, e);
+	v3_normalize(e, e);
+	v3_sub(a0, b, r0);
+	v3_sub(a1, b, r1);
+	/* the radial parts' angle about e */
+	v3_scale(e, v3_dot(r0, e), x);
+	v3_sub(r0, x, r0);
+	v3_scale(e, v3_dot(r1, e), x);
+	v3_sub(r1, x, r1);
+	v3_cross(r0, r1, x);
+	turn_about(b, e, atan2(v3_dot(x, e), v3_dot(r0, r1)), q0, out);
+}
+
+/* the test's own carrier of corner ci with the mount `point` moved by d: the pose q */
+static void own_carrier(const struct corner *c, const char *point, const vec3 d, double q[6])
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	struct built B = { c, { { 0 } }, { { 0 } } };
+	for (int i = 0; i < L->npts; i++) {
+		v3_copy(c->pt[i], B.mount[i]);
+		v3_copy(c->pt[i], B.part[i]);
+	}
+	if (point)
+		v3_add(B.mount[susp_point_index(c->kind, point)], d, B.mount[susp_point_index(c->kind, point)]);
+	own_assemble(&B, q);
+}
+
+/* the built corner's kinematics in its design position: the rocker's angle and the spring's length there */
+static void built_design_kin(const struct vehicle *v, int ci, double *angle, double *spring, double *ratio)
+{
+	static struct vehicle_kin k;
+	struct ks_err err;
+	if (veh_kinematics_design(v, &k, &err)) {
+		printf("kinematics of the built vehicle: %s\n", err.msg);
+		exit(1);
+	}
+	*angle = k.c[ci].rocker_angle;
+	*spring = k.c[ci].strut_length;
+	*ratio = k.c[ci].ratio;
+}
+
+static void test_rocker(void)
+{
+	const struct corner *c = &fs.corner[KS_FL];
+	const struct susp_layout *L = susp_layout(c->kind);
+	const struct susp_chain *lo = &L->chain[L->lower_arm];
+	const double *W0 = c->pt[L->wheel_center];
+	double ratio0, a0, s0;
+	built_design_kin(&fs, KS_FL, &a0, &s0, &ratio0);
+	TEST("assemble: fs_pushrod FL, the design's parts: the rocker as designed (angle 0, its points kept to 1e-9 mm)") {
+		struct asm_parts P;
+		struct corner out;
+		struct asm_info in;
+		struct ks_err err;
+		asm_parts_design(c, &P);
+		CHECK(asm_corner_info(c, &P, &out, &in, &err) == KS_OK);
+		CHECK_NEAR(in.rocker_angle, 0, 1e-12);
+		CHECK_NEAR(in.spring_length, v3_dist(c->rocker.spring[0], c->rocker.spring[1]), 1e-9);
+		CHECK(v3_dist(out.rocker.rod[1], c->rocker.rod[1]) < 1e-9 && v3_dist(out.rocker.spring[0], c->rocker.spring[0]) < 1e-9);
+	}
+	TEST("assemble: fs_pushrod FL, N51 +1 mm z (parts kept): the rocker's angle and the spring's length as the test's own closure") {
+		const vec3 dz = { 0, 0, 1 };
+		vec3 x, a1, M;
+		double q[6], ang, spr, ratio;
+		struct own_rocker o;
+		struct vehicle out;
+		struct asm_parts P;
+		struct asm_info in;
+		struct corner oc;
+		struct ks_err err;
+		int n51 = susp_point_index(c->kind, "N51");
+		/* the test's: the carrier, the lower arm turned to its ball, the pushrod closed */
+		own_carrier(c, "N51", dz, q);
+		carry(q, W0, c->pt[lo->a], a1);
+		own_arm_turn(c->pt[lo->a], c->pt[lo->b], c->pt[lo->c], a1, c->rocker.rod[0], M);
+		own_rocker_close(c->rocker.axis[0], c->rocker.axis[1], c->rocker.rod[1], c->rocker.spring[0],
+			c->rocker.spring[1], M, v3_dist(c->rocker.rod[0], c->rocker.rod[1]), &o);
+		/* the code's, by set keep=parts's route and by the parts */
+		v3_add(c->pt[n51], dz, x);
+		CHECK(asm_set_mount(&fs, ks_target_of_corner(KS_FL), "N51", x, &out, &err) == KS_OK);
+		asm_parts_design(c, &P);
+		v3_copy(x, P.mount[n51]);
+		CHECK(asm_corner_info(c, &P, &oc, &in, &err) == KS_OK);
+		CHECK(fabs(o.angle) > 1e-4); /* the rocker did turn */
+		CHECK_NEAR(in.rocker_angle, o.angle, 1e-9);
+		CHECK_NEAR(in.spring_length, o.spring, 1e-7);
+		CHECK(v3_dist(out.corner[KS_FL].rocker.rod[0], M) < 1e-7);
+		CHECK(v3_dist(out.corner[KS_FL].rocker.rod[1], o.R) < 1e-7);
+		CHECK(v3_dist(out.corner[KS_FL].rocker.spring[0], o.Q) < 1e-7);
+		CHECK(fabs(o.spring - v3_dist(c->rocker.spring[0], c->rocker.spring[1])) > 1e-3);
+		/* the built corner is the new design: its rocker at angle 0, the spring at its installed length */
+		built_design_kin(&out, KS_FL, &ang, &spr, &ratio);
+		CHECK_NEAR(ang, 0, 1e-12);
+		CHECK_NEAR(spr, o.spring, 1e-7);
+		CHECK(fabs(ratio - ratio0) > 1e-5);
+		CHECK(susp_corner_equal(&out.corner[KS_FR], &fs.corner[KS_FR]));
+	}
+	TEST("assemble: fs_pushrod FL, the pushrod 1 mm longer: the rocker's angle and the spring's length as the test's own") {
+		struct asm_parts P;
+		struct asm_info in;
+		struct corner oc;
+		struct own_rocker o;
+		struct ks_err err;
+		double len = v3_dist(c->rocker.rod[0], c->rocker.rod[1]) + 1;
+		asm_parts_design(c, &P);
+		P.rod_len = len;
+		CHECK(asm_corner_info(c, &P, &oc, &in, &err) == KS_OK);
+		/* the carrier as designed: the rod's member point stays */
+		own_rocker_close(c->rocker.axis[0], c->rocker.axis[1], c->rocker.rod[1], c->rocker.spring[0],
+			c->rocker.spring[1], c->rocker.rod[0], len, &o);
+		CHECK(fabs(o.angle) > 1e-3);
+		CHECK_NEAR(in.rocker_angle, o.angle, 1e-9);
+		CHECK_NEAR(in.spring_length, o.spring, 1e-7);
+		CHECK(v3_dist(oc.rocker.rod[1], o.R) < 1e-7 && v3_dist(oc.rocker.spring[0], o.Q) < 1e-7);
+		CHECK_NEAR(v3_dist(oc.rocker.rod[0], oc.rocker.rod[1]), len, 1e-9);
+		/* the rocker does not constrain the wheel: the carrier as designed */
+		CHECK(v3_dist(oc.pt[L->spindle], c->pt[L->spindle]) < 1e-9);
+	}
+	TEST("assemble: fs_pushrod RL (a pullrod on the upper arm), the rocker's mounts 1 mm up: as the test's own") {
+		const struct corner *r = &fs.corner[KS_RL];
+		const vec3 up = { 0, 0, 1 };
+		struct asm_parts P;
+		struct asm_info in;
+		struct corner oc;
+		struct own_rocker o;
+		struct ks_err err;
+		vec3 A, B, R0, Q0;
+		asm_parts_design(r, &P);
+		v3_add(P.rocker_axis[0], up, P.rocker_axis[0]);
+		v3_add(P.rocker_axis[1], up, P.rocker_axis[1]);
+		CHECK(asm_corner_info(r, &P, &oc, &in, &err) == KS_OK);
+		/* the rocker as made set 1 mm up on its bearing, the spring's body point not */
+		v3_add(r->rocker.axis[0], up, A);
+		v3_add(r->rocker.axis[1], up, B);
+		v3_add(r->rocker.rod[1], up, R0);
+		v3_add(r->rocker.spring[0], up, Q0);
+		own_rocker_close(A, B, R0, Q0, r->rocker.spring[1], r->rocker.rod[0], v3_dist(r->rocker.rod[0], r->rocker.rod[1]),
+			&o);
+		CHECK(fabs(o.angle) > 1e-3);
+		CHECK_NEAR(in.rocker_angle, o.angle, 1e-9);
+		CHECK_NEAR(in.spring_length, o.spring, 1e-7);
+		CHECK(v3_dist(oc.rocker.rod[1], o.R) < 1e-7 && v3_dist(oc.rocker.spring[0], o.Q) < 1e-7);
+		CHECK(v3_dist(oc.rocker.axis[0], A) < 1e-12);
+	}
+	TEST("assemble: fs_pushrod, a study's deviation on every corner: the motion ratio scatters, each rocker's rod kept") {
+		struct study_coord sc[4];
+		double d[4] = { 0.5, -0.5, 0.5, -0.5 };
+		struct vehicle out;
+		struct ks_err err;
+		for (int i = 0; i < 4; i++)
+			sc[i] = (struct study_coord){ { i, i }, 1, L->wheel_center, 2, 0.5 };
+		CHECK(asm_study_apply(&fs, sc, d, 4, &out, &err) == KS_OK);
+		for (int i = 0; i < 4; i++) {
+			double ang, spr, ratio, a, s, r0;
+			built_design_kin(&fs, i, &a, &s, &r0);
+			built_design_kin(&out, i, &ang, &spr, &ratio);
+			CHECK(fabs(ratio - r0) > 1e-5);
+			CHECK_NEAR(v3_dist(out.corner[i].rocker.rod[0], out.corner[i].rocker.rod[1]),
+				v3_dist(fs.corner[i].rocker.rod[0], fs.corner[i].rocker.rod[1]), 1e-9);
+		}
+	}
+}
+
+/* the link of the paper's rear with spring_on = "link": its shape kept as it moves */
+static void check_link_shape(const struct corner *c, const struct corner *b, int *ok_)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const struct susp_chain *ch = &L->chain[c->ulink.chain];
+	int n1 = L->strut[0], ok = 1;
+	vec3 d0, d1, l0, l1, ch0, q0, q1, x0, x1;
+	v3_sub(c->pt[ch->a], c->pt[ch->b], d0);
+	v3_sub(b->pt[ch->a], b->pt[ch->b], d1);
+	v3_normalize(d0, d0);
+	v3_normalize(d1, d1);
+	v3_normalize(c->ulink.link, l0);
+	v3_copy(b->ulink.link, l1);
+	v3_normalize(c->ulink.chassis, ch0);
+	v3_sub(c->pt[n1], c->pt[ch->b], q0);
+	v3_sub(b->pt[n1], b->pt[ch->b], q1);
+	/* a rigid link: the seat's place in the frame of its line and its joint axis, the axis's angle to the line */
+	ok &= fabs(v3_norm(l1) - 1) < 1e-9;
+	ok &= fabs(v3_dot(l1, d1) - v3_dot(l0, d0)) < 1e-9;
+	v3_cross(d0, l0, x0);
+	v3_cross(d1, l1, x1);
+	ok &= fabs(v3_dot(q1, d1) - v3_dot(q0, d0)) < 1e-7;
+	ok &= fabs(v3_dot(q1, l1) - v3_dot(q0, l0)) < 1e-7;
+	ok &= fabs(v3_dot(q1, x1) - v3_dot(q0, x0)) < 1e-7;
+	/* the universal joint: the link's axis at its angle to the body's, which stays */
+	ok &= fabs(v3_dot(l1, ch0) - v3_dot(l0, ch0)) < 1e-9;
+	ok &= v3_dist(b->ulink.chassis, c->ulink.chassis) == 0;
+	*ok_ = ok;
+}
+
+static void test_link_spring(void)
+{
+	const struct corner *c = &ulk.corner[KS_RL];
+	const struct susp_layout *L = susp_layout(c->kind);
+	TEST("assemble: the paper's rear with its spring on the link N12-N13, N9 +1 mm y: the link keeps its shape") {
+		int n9 = susp_point_index(c->kind, "N9"), n1 = L->strut[0], ok = 0;
+		const struct susp_chain *ch = &L->chain[c->ulink.chain];
+		struct vehicle out;
+		struct ks_err err;
+		vec3 x, carried;
+		double q[6];
+		const vec3 dy = { 0, 1, 0 };
+		CHECK(c->spring_on == SPRING_ON_LINK);
+		v3_add(c->pt[n9], dy, x);
+		CHECK(asm_set_mount(&ulk, ks_target_of_corner(KS_RL), "N9", x, &out, &err) == KS_OK);
+		check_link_shape(c, &out.corner[KS_RL], &ok);
+		CHECK(ok);
+		/* the link's ball is the carrier's (the test's own assembly); N1 is not carried with the carrier */
+		own_carrier(c, "N9", dy, q);
+		carry(q, c->pt[L->wheel_center], c->pt[ch->a], x);
+		CHECK(v3_dist(out.corner[KS_RL].pt[ch->a], x) < 1e-7);
+		carry(q, c->pt[L->wheel_center], c->pt[n1], carried);
+		CHECK(v3_dist(out.corner[KS_RL].pt[n1], carried) > 1e-3);
+		CHECK(v3_dist(out.corner[KS_RL].pt[n1], c->pt[n1]) > 1e-3);
+	}
+	TEST("assemble: the link's own mount N13 +1 mm z: the link keeps its shape, its joint's axis turned with it") {
+		int n13 = susp_point_index(c->kind, "N13"), ok = 0;
+		struct vehicle out;
+		struct ks_err err;
+		vec3 x;
+		const vec3 dz = { 0, 0, 1 };
+		v3_add(c->pt[n13], dz, x);
+		CHECK(asm_set_mount(&ulk, ks_target_of_corner(KS_RL), "N13", x, &out, &err) == KS_OK);
+		check_link_shape(c, &out.corner[KS_RL], &ok);
+		CHECK(ok);
+		CHECK(v3_dist(out.corner[KS_RL].ulink.link, c->ulink.link) > 1e-5);
+	}
+}
+
 static void test_refused(void)
 {
 	struct vehicle out;
@@ -451,14 +738,43 @@ static void test_refused(void)
 		CHECK(asm_set_mount(&zhou, ks_target_of_corner(KS_FL), "N7", far, &out, &err) == KS_ECLOSE);
 		CHECK(strstr(err.msg, "cannot assemble: the chain") != NULL);
 	}
-	TEST("assemble: a corner whose spring acts through a rocker is refused (not modelled)") {
-		struct vehicle r = zhou;
+	TEST("assemble: a rocker's rod too short to reach it is refused, naming the rod; out untouched") {
+		const struct corner *c = &fs.corner[KS_FL];
 		struct asm_parts P;
-		r.corner[KS_FL].rocker.on = 1;
-		asm_parts_design(&r.corner[KS_FL], &P);
-		CHECK(asm_corner(&r.corner[KS_FL], &P, &out.corner[KS_FL], &err) == KS_EINPUT);
-		CHECK(strstr(err.msg, "rocker") != NULL);
+		struct corner oc = *c;
+		asm_parts_design(c, &P);
+		P.rod_len = 20;
+		oc.ks = -1;
+		CHECK(asm_corner(c, &P, &oc, &err) == KS_ECLOSE);
+		CHECK(strstr(err.msg, "rocker's rod") != NULL);
+		CHECK(oc.ks == -1);
 	}
+}
+
+/* the paper's vehicle with its rear spring on the link N12-N13 (a universal joint at N13) */
+static void load_link_spring(struct vehicle *v)
+{
+	static char text[1 << 16], path[] = "/tmp/unit_assemble_linkXXXXXX";
+	const char *key = "  rear = multilink {\n";
+	FILE *f = fopen("vehicles/zhou2020.lua", "r");
+	size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+	char *at, out[sizeof text + 256];
+	int fd;
+	if (f)
+		fclose(f);
+	text[n] = 0;
+	if (!(at = strstr(text, key))) {
+		printf("vehicles/zhou2020.lua has no multi-link rear\n");
+		exit(1);
+	}
+	snprintf(out, sizeof out, "%.*s  rear = multilink { spring_on = \"link\", spring_link = \"N12\", ujoint = { chassis "
+		"= {-0.54, 0.84, 0}, link = {0, 0, 1} },\n%s", (int)(at - text), text, at + strlen(key));
+	if ((fd = mkstemp(path)) < 0 || close(fd) || fixture_write(path, out)) {
+		printf("cannot write %s\n", path);
+		exit(1);
+	}
+	fixture_load(path, v);
+	remove(path);
 }
 
 int main(void)
@@ -466,10 +782,14 @@ int main(void)
 	fixture_load("vehicles/zhou2020.lua", &zhou);
 	fixture_load("vehicles/macpherson.lua", &mac);
 	fixture_load("vehicles/semi_trailing.lua", &semi);
+	fixture_load("vehicles/fs_pushrod.lua", &fs);
+	load_link_spring(&ulk);
 	test_paper_front_left();
 	test_other_types();
 	test_study();
 	test_carrier_copies();
+	test_rocker();
+	test_link_spring();
 	test_refused();
 	return check_report();
 }

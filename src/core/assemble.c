@@ -6,6 +6,8 @@
 
 #include "linalg.h"
 #include "model_edit.h"
+#include "rocker.h"
+#include "ulink.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -32,6 +34,10 @@ void asm_parts_design(const struct corner *c, struct asm_parts *p)
 		v3_copy(c->pt[i], p->part[i]);
 	}
 	p->nlinks = susp_links(L, link);
+	v3_copy(c->rocker.axis[0], p->rocker_axis[0]);
+	v3_copy(c->rocker.axis[1], p->rocker_axis[1]);
+	v3_copy(c->rocker.spring[1], p->rocker_mount);
+	p->rod_len = v3_dist(c->rocker.rod[0], c->rocker.rod[1]);
 	for (int k = 0, li = 0; k < L->nchains; k++) {
 		const struct susp_chain *ch = &L->chain[k];
 		if (ch->kind == CHAIN_ROD || ch->kind == CHAIN_ARM)
@@ -147,8 +153,150 @@ static void arm_carry(const vec3 a0, const vec3 b0, const vec3 c0, const vec3 a1
 		out[i] = b1[i] + l[0] * e1[0][i] + l[1] * e1[1][i] + l[2] * e1[2][i];
 }
 
+/* The rocker's point q (design) set rigidly on the built axis: the least
+ * rotation taking the design axis A0 -> B0 to the built A1 -> B1, A0 to A1. */
+static void rocker_set(const struct susp_rocker *r, const vec3 A1, const vec3 B1, const vec3 q, vec3 out)
+{
+	vec3 e0, e1, k, w, d;
+	double R[9];
+	v3_sub(r->axis[1], r->axis[0], e0);
+	v3_sub(B1, A1, e1);
+	v3_normalize(e0, e0);
+	v3_normalize(e1, e1);
+	/* the rotation vector along e0 x e1, its angle atan2(|e0 x e1|, e0.e1) */
+	v3_cross(e0, e1, k);
+	v3_scale(k, atan2(v3_norm(k), v3_dot(e0, e1)) / fmax(v3_norm(k), 1e-300), w);
+	rot_from_vector(w, R);
+	v3_sub(q, r->axis[0], d);
+	for (int i = 0; i < 3; i++)
+		out[i] = A1[i] + R[3 * i] * d[0] + R[3 * i + 1] * d[1] + R[3 * i + 2] * d[2];
+}
+
+/* The built rocker of the corner next (its carrier and arms assembled; c
+ * the design, p the parts): the rod's member point carried with its
+ * member, the rocker set on its axis and turned until the rod closes at its
+ * length, its points (the spring's, the heave spring's on this side, a
+ * bar's drop link's) turned with it.  The new design's rocker is the built
+ * one (its angle 0 there). */
+static enum ks_status rocker_build(const struct corner *c, const struct asm_parts *p, const struct pose *cp,
+		struct corner *next, struct asm_info *info, struct ks_err *err)
+{
+	const struct susp_rocker *r = &c->rocker;
+	struct susp_rocker t = *r;
+	struct rocker_pos pos;
+	struct pose id;
+	int ch = susp_rocker_chain(c->kind, r->rod_on);
+	vec3 M, d;
+	double L;
+	for (int j = 0; j < 3; j++)
+		if (!isfinite(p->rocker_axis[0][j]) || !isfinite(p->rocker_axis[1][j]) || !isfinite(p->rocker_mount[j]))
+			return ks_fail(err, KS_EINPUT, "rocker: a mount's coordinate %c is not a finite number", "xyz"[j]);
+	if (!(p->rod_len > 0) || !isfinite(p->rod_len))
+		return ks_fail(err, KS_EINPUT, "rocker.rod: the rod's length must be > 0 mm");
+	if (!(v3_dist(p->rocker_axis[0], p->rocker_axis[1]) > 1e-6))
+		return ks_fail(err, KS_EINPUT, "rocker.axis: its two mounts coincide, so the rocker's axis is undefined");
+	/* the rod's point on its member: an arm's turned with the arm, else the carrier's */
+	if (ch >= 0) {
+		const struct susp_chain *a = &susp_layout(c->kind)->chain[ch];
+		arm_carry(c->pt[a->a], c->pt[a->b], c->pt[a->c], next->pt[a->a], next->pt[a->b], next->pt[a->c], r->rod[0],
+			M);
+	} else {
+		pose_apply(cp, r->rod[0], M);
+	}
+	/* the rocker set on its built axis as made */
+	v3_copy(p->rocker_axis[0], t.axis[0]);
+	v3_copy(p->rocker_axis[1], t.axis[1]);
+	rocker_set(r, t.axis[0], t.axis[1], r->rod[1], t.rod[1]);
+	rocker_set(r, t.axis[0], t.axis[1], r->spring[0], t.spring[0]);
+	v3_copy(p->rocker_mount, t.spring[1]);
+	/* the rod of its length from the rocker's point towards M, so that
+	 * rocker_place closes it at that length on the design's branch */
+	v3_sub(M, t.rod[1], d);
+	L = v3_norm(d);
+	if (!(L > 0))
+		return ks_fail(err, KS_ECLOSE, "cannot assemble: the rod's member point lies on the rocker's point");
+	for (int i = 0; i < 3; i++)
+		t.rod[0][i] = t.rod[1][i] + d[i] * p->rod_len / L;
+	pose_identity(&id);
+	if (rocker_place(&t, &id, M, &pos))
+		return ks_fail(err, KS_ECLOSE, "cannot assemble: the rocker's rod (%.6g mm) cannot reach the rocker from "
+			"its member with these parts", p->rod_len);
+	next->rocker = t;
+	v3_copy(M, next->rocker.rod[0]);
+	v3_copy(pos.R, next->rocker.rod[1]);
+	v3_copy(pos.Q, next->rocker.spring[0]);
+	if (c->heave.on) {
+		const double *h = p->right ? c->heave.right : c->heave.left;
+		vec3 hs;
+		rocker_set(r, t.axis[0], t.axis[1], h, hs);
+		rocker_point(&t, &id, pos.angle, hs, p->right ? next->heave.right : next->heave.left);
+	}
+	if (c->bar.on && c->bar.link_rocker) {
+		vec3 bs;
+		rocker_set(r, t.axis[0], t.axis[1], c->bar.link, bs);
+		rocker_point(&t, &id, pos.angle, bs, next->bar.link);
+	}
+	if (info) {
+		info->rocker_angle = pos.angle;
+		info->spring_length = pos.spring_length;
+	}
+	return KS_OK;
+}
+
+/* The link of a spring on a link (ulink.h) moved to the built position
+ * with its shape: its point q (design) placed, the joint's centre at its
+ * mount b1 and its ball at a1.  0, or -1 when the joint cannot hold its
+ * axes' angle there. */
+static int link_carry(const struct corner *c, const struct susp_chain *ch, const vec3 a1, const vec3 b1,
+		const vec3 q, vec3 out)
+{
+	struct corner sh = *c;
+	struct corner_state st;
+	vec3 off, qs;
+	/* the design link translated to the mount, then turned by ulink's rotation */
+	v3_sub(b1, c->pt[ch->b], off);
+	v3_copy(b1, sh.pt[ch->b]);
+	v3_add(c->pt[ch->a], off, sh.pt[ch->a]);
+	memset(&st, 0, sizeof st);
+	pose_identity(&st.body);
+	pose_identity(&st.carrier);
+	v3_copy(a1, st.pt[ch->a]);
+	v3_add(q, off, qs);
+	return ulink_place(&sh, ch, qs, &st, out);
+}
+
+static enum ks_status link_build(const struct corner *c, const struct asm_parts *p, struct corner *next,
+		struct ks_err *err)
+{
+	const struct susp_layout *L = susp_layout(c->kind);
+	const struct susp_chain *ch;
+	const double *a1, *b1;
+	vec3 tip, o;
+	if ((unsigned)c->ulink.chain >= (unsigned)L->nchains || L->chain[c->ulink.chain].kind != CHAIN_ROD)
+		return ks_fail(err, KS_EINPUT, "spring_link: the spring's link is not one of the %s's rods", L->title);
+	ch = &L->chain[c->ulink.chain];
+	a1 = next->pt[ch->a];
+	b1 = next->pt[ch->b];
+	if (link_carry(c, ch, a1, b1, p->part[L->strut[0]], next->pt[L->strut[0]]))
+		return ks_fail(err, KS_ECLOSE, "cannot assemble: the spring's link %s-%s turns out of its universal "
+			"joint's reach with these parts", L->pt[ch->a], L->pt[ch->b]);
+	if (c->bar.on && !c->bar.link_rocker && c->bar.link_on == SPRING_ON_LINK)
+		link_carry(c, ch, a1, b1, c->bar.link, next->bar.link);
+	/* the joint's axis fixed in the link turns with it */
+	v3_add(c->pt[ch->b], c->ulink.link, tip);
+	link_carry(c, ch, a1, b1, tip, o);
+	v3_sub(o, b1, next->ulink.link);
+	return KS_OK;
+}
+
 enum ks_status asm_corner(const struct corner *c, const struct asm_parts *p, struct corner *out,
 		struct ks_err *err)
+{
+	return asm_corner_info(c, p, out, NULL, err);
+}
+
+enum ks_status asm_corner_info(const struct corner *c, const struct asm_parts *p, struct corner *out,
+		struct asm_info *info, struct ks_err *err)
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	struct pose cp;
@@ -156,12 +304,10 @@ enum ks_status asm_corner(const struct corner *c, const struct asm_parts *p, str
 	double worst = 0;
 	int wk = 0, who[6];
 
-	if (c->rocker.on)
-		return ks_fail(err, KS_EINPUT, "a %s whose spring acts through a rocker cannot be assembled from its "
-			"parts (the rocker's parts are not modelled)", L->title);
-	if (c->spring_on == SPRING_ON_LINK)
-		return ks_fail(err, KS_EINPUT, "a %s whose spring sits on a link cannot be assembled from its parts "
-			"(the link's joint is not modelled)", L->title);
+	enum ks_status st;
+
+	if (info)
+		info->rocker_angle = info->spring_length = 0;
 	for (int i = 0; i < L->npts; i++)
 		for (int j = 0; j < 3; j++)
 			if (!isfinite(p->mount[i][j]) || !isfinite(p->part[i][j]))
@@ -241,8 +387,26 @@ enum ks_status asm_corner(const struct corner *c, const struct asm_parts *p, str
 	}
 	if (c->bar.on && c->bar.link_on == SPRING_ON_CARRIER && !c->bar.link_rocker)
 		pose_apply(&cp, c->bar.link, next.bar.link);
+	if (c->spring_on == SPRING_ON_LINK && !c->rocker.on && (st = link_build(c, p, &next, err)))
+		return st;
+	if (c->rocker.on && (st = rocker_build(c, p, &cp, &next, info, err)))
+		return st;
 	*out = next;
 	return KS_OK;
+}
+
+/* An axle's heave spring is held by both corners alike: each side's point
+ * is its own rocker's, so the left corner's left point and the right's
+ * right point go to both. */
+static void heave_share(struct vehicle *v)
+{
+	for (int a = 0; a < KS_NAXLES; a++) {
+		struct corner *l = &v->corner[ks_corner_at(a, 0)], *r = &v->corner[ks_corner_at(a, 1)];
+		if (l->heave.on && r->heave.on) {
+			v3_copy(l->heave.left, r->heave.left);
+			v3_copy(r->heave.right, l->heave.right);
+		}
+	}
 }
 
 enum ks_status asm_study_apply(const struct vehicle *base, const struct study_coord *c, const double *delta,
@@ -258,8 +422,10 @@ enum ks_status asm_study_apply(const struct vehicle *base, const struct study_co
 			const struct corner *cn = &base->corner[ci];
 			const struct susp_layout *L = susp_layout(cn->kind);
 			double d = c[i].ncorners == 2 && k == 1 && c[i].axis == 1 ? -delta[i] : delta[i];
-			if (!(touched & 1u << ci))
+			if (!(touched & 1u << ci)) {
 				asm_parts_design(cn, &P[ci]);
+				P[ci].right = ks_is_right(ci);
+			}
 			touched |= 1u << ci;
 			if (c[i].axis == ASM_LENGTH) {
 				if (c[i].pt >= 0 && c[i].pt < P[ci].nlinks)
@@ -283,6 +449,7 @@ enum ks_status asm_study_apply(const struct vehicle *base, const struct study_co
 			}
 			out->corner[ci].given = given;
 		}
+	heave_share(out);
 	return veh_validate(out, err);
 }
 
@@ -309,6 +476,7 @@ enum ks_status asm_study_check(const struct vehicle *v, const struct study_coord
 			struct corner out;
 			enum ks_status st;
 			asm_parts_design(cn, &P);
+			P.right = ks_is_right(c[i].corner[k]);
 			if ((st = asm_corner(cn, &P, &out, err))) {
 				ks_err_prefix(err, "%s", ks_corner_label(c[i].corner[k]));
 				return st;
@@ -335,6 +503,7 @@ enum ks_status asm_set_mount(const struct vehicle *v, int target, const char *po
 			return ks_fail(err, KS_EINPUT, "%s.%s is a point of the wheel carrier, not a mount on the body: "
 				"with the parts kept it cannot move", ks_corner_names[cs[k]], L->pt[idx]);
 		asm_parts_design(c, &P);
+		P.right = ks_is_right(cs[k]);
 		v3_copy(moved.corner[cs[k]].pt[idx], P.mount[idx]);
 		if ((st = asm_corner(c, &P, &next.corner[cs[k]], err))) {
 			if (n == 2) /* (the caller names the target) */
@@ -342,6 +511,7 @@ enum ks_status asm_set_mount(const struct vehicle *v, int target, const char *po
 			return st;
 		}
 	}
+	heave_share(&next);
 	if ((st = veh_validate(&next, err)))
 		return st;
 	*out = next;

@@ -25,10 +25,29 @@
  * The strut's lower joint on the lower arm and an anti-roll bar's drop-link
  * point on the lower arm turn with the arm (its frame of ball joint and
  * pivots); one on the carrier moves with the carrier; the contact point
- * moves with the carrier and stays on the ground (its design height).  Not
- * modelled, and refused: a corner whose spring acts through a rocker or
- * sits on a link (the rocker's and the link's own parts are not built
- * here). */
+ * moves with the carrier and stays on the ground (its design height).
+ *
+ * A spring through a rocker (rocker.h): the rocker is a part, its bearing
+ * axis on the body's mounts A, B, its points (the rod's, the spring's, a
+ * heave spring's, a bar's drop link's) where they sit on the rocker; the
+ * pushrod (or pullrod) a link of given length; the spring's body point a
+ * mount.  The rocker does not constrain the wheel, so the carrier is
+ * assembled as without it; then the rocker, set on its axis as made (its
+ * design carried by the least rotation that takes the design axis to the
+ * mounts' and A to its mount), turns about that axis until the rod closes
+ * at its length (rocker_place, the design's branch), and its points turn
+ * with it: the spring's installed length and the motion ratio follow.
+ * The built corner is a new design: its rocker's points are where the
+ * assembly put them, so the kinematics' rocker angle (0 in the design
+ * position) is measured from the assembled rocker, and the rocker's turn
+ * from its design is asm_info.rocker_angle.
+ *
+ * A spring on a link (spring_on = link, ulink.h): the link is a part, its
+ * universal joint's centre on the body's mount and its ball on the
+ * carrier; it keeps its shape as it moves to the assembled position (the
+ * link's rotation of ulink.h, which holds its joint axis at its design
+ * angle to the body's), so the spring's seat N1 on it, a bar's drop-link
+ * point on it and the joint's axis fixed in the link turn with it. */
 #ifndef KS_ASSEMBLE_H
 #define KS_ASSEMBLE_H
 
@@ -40,6 +59,19 @@ struct asm_parts {
 	vec3 part[SUSP_MAXPTS];   /* every point as the carrier holds it (design frame) */
 	double len[SUSP_NWRENCH]; /* the links' lengths, mm (susp_links order) */
 	int nlinks;
+	/* with a rocker: its bearing's mounts A, B and the spring's body point
+	 * N (vehicle coordinates), the rod's length (mm); the rocker's own
+	 * points and the rod's point on its member are the design's */
+	vec3 rocker_axis[2], rocker_mount;
+	double rod_len;
+	int right; /* 1: the axle's right corner (which heave-spring point is on this rocker) */
+};
+
+/* What the assembly found beyond the corner: with a rocker, its turn (rad,
+ * right-hand about the built axis A -> B) from the rocker set on that axis
+ * as designed, and the spring's installed length (mm); 0 without one. */
+struct asm_info {
+	double rocker_angle, spring_length;
 };
 
 /* The parts of the design itself. */
@@ -50,6 +82,9 @@ void asm_parts_design(const struct corner *c, struct asm_parts *p);
  * naming the link that cannot reach; out untouched on failure. */
 enum ks_status asm_corner(const struct corner *c, const struct asm_parts *p, struct corner *out,
 		struct ks_err *err);
+/* The same, with what the assembly found into *info (may be NULL). */
+enum ks_status asm_corner_info(const struct corner *c, const struct asm_parts *p, struct corner *out,
+		struct asm_info *info, struct ks_err *err);
 
 /* A study's coordinates as deviations of the built parts (study.h):
  * axis 0..2 of a body point moves its mount, of a carrier point the point
@@ -67,9 +102,8 @@ unsigned asm_carrier_copies(const struct corner *c);
 enum ks_status asm_study_apply(const struct vehicle *base, const struct study_coord *c, const double *delta,
 		int n, struct vehicle *out, struct ks_err *err);
 
-/* Whether every corner the coordinates touch can be assembled (a corner
- * whose spring acts through a rocker cannot): KS_OK, or the first refusal
- * naming its corner. */
+/* Whether every corner the coordinates touch can be assembled with the
+ * design's parts: KS_OK, or the first refusal naming its corner. */
 enum ks_status asm_study_check(const struct vehicle *v, const struct study_coord *c, int n, struct ks_err *err);
 
 /* Move the body point `point` of target (an axle: both sides, the right
