@@ -9,8 +9,9 @@
 # keep=points is the old model (no static toe spread); shards give the
 # whole run's rows (GNU parallel's: tests/cli/tol_parallel.sh); mc summary reads the link dimensions'
 # columns; the MacPherson strut and the semi-trailing arm are assembled
-# (the arm's pivots on the arm scatter too),
-# a corner with a rocker is refused naming keep=points.
+# (the arm's pivots on the arm scatter too), and so are a corner whose
+# spring acts through a rocker (the rocker turned to close its pushrod) and
+# one whose spring sits on a link (the link keeps its shape).
 . tests/lib.sh
 scratch tol_assembled
 D=$T
@@ -148,7 +149,7 @@ expect_exit 0 $KS -v $V --shard 2/3 -e "$W rows=$D/d2.csv"
 expect_exit 0 $KS -v $V --shard 3/3 -e "$W rows=$D/d3.csv"
 { cat $D/d1.csv; tail -n +2 $D/d2.csv; tail -n +2 $D/d3.csv; } | cmp -s - $D/doe.csv || fail "3 shards of a doe keep=parts differ"
 
-# the MacPherson strut and the semi-trailing arm: assembled; a rocker: refused
+# the MacPherson strut and the semi-trailing arm: assembled
 expect_exit 0 $KS -v vehicles/macpherson.lua --json -e 'mc 60 tol=1 quantities=toe_FL,camber_FL,kpi_FL' \
   -e 'set FL.N3 dy=1 keep=parts' -e "$G"
 out > $D/mac.jsonl
@@ -167,7 +168,61 @@ assert(math.abs(s[3].corners.RL.camber_deg - 0) > 1e-4 or math.abs(s[3].corners.
 LUA
 head -n 1 $D/semi.csv | grep -q ',d_RL_NA@carrier_x_mm,d_RL_NA@carrier_y_mm,d_RL_NA@carrier_z_mm,d_RL_NB@carrier_x_mm,' \
   || fail "the arm's pivots on the arm scatter: $(head -c 400 $D/semi.csv)"
-expect_exit 1 $KS -v vehicles/fs_pushrod.lua -e 'mc 10 quantities=roll'
-expect_err_match "mc: .*spring acts through a rocker cannot be assembled from its parts.*; keep=points moves the design's points as given"
-expect_exit 0 $KS -v vehicles/fs_pushrod.lua -e 'mc 10 quantities=roll keep=points'
+# a spring through a rocker: the rocker a part, the pushrod a link of its
+# length; mc's default scatters the motion ratio and the static toe and
+# camber; set keep=parts turns the rocker to close the pushrod (N51 +1 mm z:
+# the spring installed at 180.266533 mm, the test's own closure in
+# unit_assemble), the built corner is the new design (its rocker angle 0)
+F=vehicles/fs_pushrod.lua
+expect_exit 0 $KS -v $F --json -e 'mc 100 quantities=ratio_FL,ratio_RL,toe_FL,camber_FL,toe_RL,camber_RL' \
+  -e 'geometry FL' -e 'set FL.N51 dz=1 keep=parts' -e 'geometry FL' -e 'show hardpoints' -e 'undo' -e 'geometry FL'
+out > $D/fs.jsonl
+D=$D ks_lua <<'LUA' || fail "a rocker corner assembled: mc's scatter, set keep=parts"
+local t = dofile("tests/rows.lua")
+local r = t.lines(os.getenv("D") .. "/fs.jsonl")
+local mc, g0, g1, hp, back = r[1], r[2].corners.FL, r[4].corners.FL, r[5].hardpoints.FL, r[7].corners.FL
+assert(mc.keep == "parts" and mc.failed == 0 and mc.solved == 100, "mc keep=parts on the rockers: all solved")
+for _, q in ipairs({ "ratio_FL", "ratio_RL" }) do
+  assert(mc.statistics[q].sd > 1e-4, q .. " scatters: " .. mc.statistics[q].sd)
+end
+for _, q in ipairs({ "toe_FL", "camber_FL", "toe_RL", "camber_RL" }) do
+  assert(mc.statistics[q].sd > 0.01, q .. " scatters: " .. mc.statistics[q].sd)
+end
+local function near(a, b, tol, what) assert(math.abs(a - b) <= tol, string.format("%s: %.9f, want %.9f", what, a, b)) end
+near(g0.spring_length_mm, math.sqrt(180 ^ 2 + 10 ^ 2), 1e-9, "the design's spring")
+near(g1.spring_length_mm, 180.266533, 5e-7, "N51 +1 z: the spring's installed length")
+near(g1.rocker_angle_deg, 0, 1e-9, "the built rocker is the new design's")
+assert(math.abs(g1.motion_ratio - g0.motion_ratio) > 1e-4, "the motion ratio moved")
+local function dist(a, b) return math.sqrt((a[1] - b[1]) ^ 2 + (a[2] - b[2]) ^ 2 + (a[3] - b[3]) ^ 2) end
+near(dist(hp["rocker.rod1"], hp["rocker.rod2"]), dist({ 800, 520, 135 }, { 800, 250, 420 }), 1e-9, "the pushrod's length")
+assert(dist(hp["rocker.rod2"], { 800, 250, 420 }) > 1e-3, "the rocker's rod point turned")
+near(hp["rocker.axis1"][3], 380, 0, "the rocker's axis on its mounts")
+near(back.spring_length_mm, g0.spring_length_mm, 0, "undo")
+LUA
+
+# a spring on a link (the paper's rear with spring_on = "link", as
+# tests/cli/ulink.sh): the link keeps its shape, N1 moves with it
+sed 's/^  rear = multilink {$/  rear = multilink { spring_on = "link", spring_link = "N12", ujoint = { chassis = {-0.54, 0.84, 0}, link = {0, 0, 1} },/' \
+  $V > $D/link.lua
+grep -q 'spring_link' $D/link.lua || fail "the test's vehicle has no link spring"
+expect_exit 0 $KS -v $D/link.lua --json -e 'mc 60 tol=1 quantities=toe_RL,camber_RL,ratio_RL' -e 'show hardpoints' \
+  -e 'set RL.N9 dy=1 keep=parts' -e 'show hardpoints' -e 'geometry RL'
+out > $D/link.jsonl
+D=$D ks_lua <<'LUA' || fail "a link-spring corner assembled"
+local t = dofile("tests/rows.lua")
+local r = t.lines(os.getenv("D") .. "/link.jsonl")
+local mc, h0, h1 = r[1], r[2].hardpoints.RL, r[4].hardpoints.RL
+assert(mc.keep == "parts" and mc.failed == 0, "mc keep=parts on the link spring: all solved")
+for _, q in ipairs({ "toe_RL", "camber_RL", "ratio_RL" }) do
+  assert(mc.statistics[q].sd > 1e-4, q .. " scatters: " .. mc.statistics[q].sd)
+end
+local function dist(a, b) return math.sqrt((a[1] - b[1]) ^ 2 + (a[2] - b[2]) ^ 2 + (a[3] - b[3]) ^ 2) end
+-- N1 rides on the link N12-N13: its distances to both ends kept, yet it moved
+for _, e in ipairs({ "N12", "N13" }) do
+  assert(math.abs(dist(h1.N1, h1[e]) - dist(h0.N1, h0[e])) < 1e-7, "N1 to " .. e .. " kept")
+end
+assert(dist(h1.N1, h0.N1) > 1e-3, "N1 moved with the link")
+assert(r[5].corners.RL.spring_on == "link", "still on the link")
+LUA
+expect_exit 0 $KS -v $F -e 'mc 10 quantities=roll keep=points'
 finish
