@@ -320,8 +320,11 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "dimensions (a link's length, an arm about the axis through its mounts, the wheel carrier with its "
 	  "points, W and the spindle among them) and the corner is closed again with the wheel centre at its "
 	  "design height, so the carrier moves with it and the static toe, camber, caster and KPI change; "
-	  "a point of the carrier is refused, as is a corner whose spring acts through a rocker or sits on a "
-	  "link. keep=points (the default) moves the point in the design alone.",
+	  "a spring through a rocker has its rocker turned on its axis's mounts until the pushrod closes at "
+	  "its length (the spring's installed length and the motion ratio follow; the built rocker is the "
+	  "design's from then on, its angle 0 there), a spring on a link rides on the link, which keeps its "
+	  "shape; a point of the carrier is refused. keep=points (the default) moves the point in the design "
+	  "alone.",
 	  CMD_NEEDS_VEHICLE | CMD_CHANGES_MODEL, cmd_set, NULL,
 	  FORMS( { .pos = POS(POINT_OR_PART, SET_XYZ), .opts = OPTS(&opt_dx, &opt_dy, &opt_dz, &opt_set_keep) } ) },
 	[KC_SELECT] = { "select", "choose the axle or corner the dashboard shows",
@@ -534,8 +537,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "carrier where the carrier holds a joint of its own (a revolute arm's pivots on the arm, a strut's "
 	  "top mount for its tube's axis: RL.NA@carrier), and each corner is assembled "
 	  "by exact closure with the wheel centre at its design height, so static toe, camber, caster, KPI "
-	  "and the roll centre scatter; a corner whose spring acts through a rocker or sits on a link is "
-	  "refused. keep=points moves the design's joints as given (static toe and camber then stay). A sample's deviations depend on the seed and its "
+	  "and the roll centre scatter; a spring's rocker turns until its pushrod closes at its length, so the "
+	  "motion ratio scatters, and a spring's link keeps its shape. keep=points moves the design's joints as given (static toe and camber then stay). A sample's deviations depend on the seed and its "
 	  "index only, so a seed gives the same samples whatever the threads or the shards. Shows each "
 	  "quantity's mean, standard deviation, 1/5/50/95/99 percentiles, min and max, and the coordinates "
 	  "that move it most (Spearman's rank correlation). The quantities are those of sens; the AY of the "
@@ -558,7 +561,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "of the factors' values FROM, FROM+STEP, ... TO; with lhs=N a Latin hypercube of N variants over "
 	  "the factors' ranges (STEP may be left out), drawn with seed=S. With keep=parts (the default) a "
 	  "factor on a body point moves its mount with the parts kept and one on a carrier point the point on "
-	  "the carrier, each corner assembled at the design wheel-centre height (as set POINT keep=parts); "
+	  "the carrier, each corner assembled at the design wheel-centre height, its rocker or spring link "
+	  "with it (as set POINT keep=parts); "
 	  "keep=points moves the design's point as given. A factor on an axle moves both "
 	  "sides, mirrored; a coordinate may be a factor once (FL.N3.z twice, or front.N3.z and FL.N3.z, "
 	  "is refused, as a point given twice in mc's points=). doe FILE.lua reads the design from a Lua "
