@@ -18,7 +18,7 @@
 
 #define DEG (180.0 / M_PI)
 
-static struct vehicle zhou, mac, semi, fs, ulk;
+static struct vehicle zhou, mac, semi, fs, ulk, rk;
 
 /* ---- the test's own assembly ------------------------------------------------ */
 
@@ -633,6 +633,80 @@ static void test_rocker(void)
 		CHECK(v3_dist(oc.rocker.rod[1], o.R) < 1e-7 && v3_dist(oc.rocker.spring[0], o.Q) < 1e-7);
 		CHECK(v3_dist(oc.rocker.axis[0], A) < 1e-12);
 	}
+	TEST("assemble: fs_pushrod RL, the rocker's mount B 1 mm up (its axis tilts): set by the least rotation, as the test's own") {
+		const struct corner *r = &fs.corner[KS_RL];
+		struct asm_parts P;
+		struct asm_info in;
+		struct corner oc;
+		struct own_rocker o;
+		struct ks_err err;
+		vec3 e0, e1, k, R0, Q0;
+		asm_parts_design(r, &P);
+		P.rocker_axis[1][2] += 1;
+		CHECK(asm_corner_info(r, &P, &oc, &in, &err) == KS_OK);
+		/* the test's: the rocker turned about e0 x e1 through A by the angle between the axes */
+		v3_sub(r->rocker.axis[1], r->rocker.axis[0], e0);
+		v3_sub(P.rocker_axis[1], P.rocker_axis[0], e1);
+		v3_normalize(e0, e0);
+		v3_normalize(e1, e1);
+		v3_cross(e0, e1, k);
+		v3_normalize(k, k);
+		turn_about(r->rocker.axis[0], k, acos(v3_dot(e0, e1)), r->rocker.rod[1], R0);
+		turn_about(r->rocker.axis[0], k, acos(v3_dot(e0, e1)), r->rocker.spring[0], Q0);
+		own_rocker_close(P.rocker_axis[0], P.rocker_axis[1], R0, Q0, r->rocker.spring[1], r->rocker.rod[0],
+			v3_dist(r->rocker.rod[0], r->rocker.rod[1]), &o);
+		CHECK_NEAR(in.rocker_angle, o.angle, 1e-9);
+		CHECK_NEAR(in.spring_length, o.spring, 1e-7);
+		CHECK(v3_dist(oc.rocker.rod[1], o.R) < 1e-7 && v3_dist(oc.rocker.spring[0], o.Q) < 1e-7);
+		CHECK(v3_dist(oc.rocker.axis[1], P.rocker_axis[1]) == 0);
+	}
+	TEST("assemble: the rockers' bar and heave spring (tests/data), FL.N51 +1 mm z: their rocker points turn with FL's rocker") {
+		const struct corner *cf = &rk.corner[KS_FL];
+		const struct susp_layout *Lf = susp_layout(cf->kind);
+		const struct susp_chain *lf = &Lf->chain[Lf->lower_arm];
+		const vec3 dz = { 0, 0, 1 };
+		struct own_rocker o;
+		struct vehicle out;
+		struct ks_err err;
+		vec3 x, a1, M, e, h, b;
+		double q[6];
+		int n51 = susp_point_index(cf->kind, "N51");
+		CHECK(cf->heave.on && cf->bar.on && cf->bar.link_rocker);
+		own_carrier(cf, "N51", dz, q);
+		carry(q, cf->pt[Lf->wheel_center], cf->pt[lf->a], a1);
+		own_arm_turn(cf->pt[lf->a], cf->pt[lf->b], cf->pt[lf->c], a1, cf->rocker.rod[0], M);
+		own_rocker_close(cf->rocker.axis[0], cf->rocker.axis[1], cf->rocker.rod[1], cf->rocker.spring[0],
+			cf->rocker.spring[1], M, v3_dist(cf->rocker.rod[0], cf->rocker.rod[1]), &o);
+		v3_sub(cf->rocker.axis[1], cf->rocker.axis[0], e);
+		v3_normalize(e, e);
+		turn_about(cf->rocker.axis[0], e, o.angle, cf->heave.left, h);
+		turn_about(cf->rocker.axis[0], e, o.angle, cf->bar.link, b);
+		v3_add(cf->pt[n51], dz, x);
+		CHECK(asm_set_mount(&rk, ks_target_of_corner(KS_FL), "N51", x, &out, &err) == KS_OK);
+		CHECK(fabs(o.angle) > 1e-5);
+		CHECK(v3_dist(out.corner[KS_FL].heave.left, h) < 1e-7);
+		CHECK(v3_dist(out.corner[KS_FR].heave.left, h) < 1e-7); /* both corners hold the axle's heave spring */
+		CHECK(v3_dist(out.corner[KS_FR].heave.right, cf->heave.right) == 0);
+		CHECK(v3_dist(out.corner[KS_FL].heave.right, cf->heave.right) == 0);
+		CHECK(v3_dist(out.corner[KS_FL].bar.link, b) < 1e-7);
+		CHECK(v3_dist(out.corner[KS_FR].bar.link, rk.corner[KS_FR].bar.link) == 0);
+	}
+	TEST("assemble: the rockers' heave spring, an axle's mount front.N51 +1 mm z: each side's point turns with its own rocker") {
+		const struct corner *cf = &rk.corner[KS_FL];
+		struct vehicle out, one;
+		struct ks_err err;
+		vec3 x;
+		int n51 = susp_point_index(cf->kind, "N51");
+		v3_add(cf->pt[n51], (const double[3]){ 0, 0, 1 }, x);
+		CHECK(asm_set_mount(&rk, ks_target_of_axle(KS_FRONT), "N51", x, &out, &err) == KS_OK);
+		CHECK(asm_set_mount(&rk, ks_target_of_corner(KS_FL), "N51", x, &one, &err) == KS_OK);
+		/* the right rocker mirrors the left: its point the left's mirrored */
+		CHECK(fabs(out.corner[KS_FL].heave.right[1] + out.corner[KS_FL].heave.left[1]) < 1e-9);
+		CHECK(fabs(out.corner[KS_FL].heave.right[2] - out.corner[KS_FL].heave.left[2]) < 1e-9);
+		CHECK(v3_dist(out.corner[KS_FL].heave.left, one.corner[KS_FL].heave.left) < 1e-12);
+		CHECK(v3_dist(out.corner[KS_FR].heave.right, cf->heave.right) > 1e-5);
+		CHECK(!memcmp(out.corner[KS_FR].heave.right, out.corner[KS_FL].heave.right, sizeof(vec3)));
+	}
 	TEST("assemble: fs_pushrod, a study's deviation on every corner: the motion ratio scatters, each rocker's rod kept") {
 		struct study_coord sc[4];
 		double d[4] = { 0.5, -0.5, 0.5, -0.5 };
@@ -783,6 +857,7 @@ int main(void)
 	fixture_load("vehicles/macpherson.lua", &mac);
 	fixture_load("vehicles/semi_trailing.lua", &semi);
 	fixture_load("vehicles/fs_pushrod.lua", &fs);
+	fixture_load("tests/data/zhou2020_rockers.lua", &rk);
 	load_link_spring(&ulk);
 	test_paper_front_left();
 	test_other_types();
