@@ -707,6 +707,26 @@ static void test_rocker(void)
 		CHECK(v3_dist(out.corner[KS_FR].heave.right, cf->heave.right) > 1e-5);
 		CHECK(!memcmp(out.corner[KS_FR].heave.right, out.corner[KS_FL].heave.right, sizeof(vec3)));
 	}
+	TEST("assemble: a study's rocker rod 1 mm longer (ASM_ROD_LENGTH) on FR: its rocker as the parts' rod_len, FL untouched") {
+		struct study_coord sc = { { KS_FR, KS_FR }, 1, 0, ASM_ROD_LENGTH, 1 };
+		const struct corner *r = &fs.corner[KS_FR];
+		double d = 1, len = v3_dist(r->rocker.rod[0], r->rocker.rod[1]) + 1;
+		struct vehicle out;
+		struct asm_parts P;
+		struct corner oc;
+		struct own_rocker o;
+		struct ks_err err;
+		CHECK(asm_study_apply(&fs, &sc, &d, 1, &out, &err) == KS_OK);
+		asm_parts_design(r, &P);
+		P.rod_len = len;
+		CHECK(asm_corner(r, &P, &oc, &err) == KS_OK);
+		own_rocker_close(r->rocker.axis[0], r->rocker.axis[1], r->rocker.rod[1], r->rocker.spring[0],
+			r->rocker.spring[1], r->rocker.rod[0], len, &o);
+		CHECK(v3_dist(out.corner[KS_FR].rocker.rod[1], o.R) < 1e-7);
+		CHECK(v3_dist(out.corner[KS_FR].rocker.spring[0], oc.rocker.spring[0]) < 1e-12);
+		CHECK_NEAR(v3_dist(out.corner[KS_FR].rocker.rod[0], out.corner[KS_FR].rocker.rod[1]), len, 1e-9);
+		CHECK(susp_corner_equal(&out.corner[KS_FL], &fs.corner[KS_FL]));
+	}
 	TEST("assemble: fs_pushrod, a study's deviation on every corner: the motion ratio scatters, each rocker's rod kept") {
 		struct study_coord sc[4];
 		double d[4] = { 0.5, -0.5, 0.5, -0.5 };

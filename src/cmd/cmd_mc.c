@@ -89,6 +89,11 @@ static void mc_coord_names(const struct vehicle *v, const struct study_coord *c,
 	const struct susp_layout *L = susp_layout(v->corner[c->corner[0]].kind);
 	const char *who = ks_corner_names[c->corner[0]];
 	char link[48] = "";
+	if (c->axis == ASM_ROD_LENGTH) {
+		snprintf(name, nn, "%s.rocker.rod", who);
+		snprintf(key, nk, "d_%s_rocker.rod_l_mm", who);
+		return;
+	}
 	if (c->axis >= ASM_ON_CARRIER) {
 		snprintf(name, nn, "%s.%s@carrier", who, L->pt[c->pt]);
 		snprintf(key, nk, "d_%s_%s@carrier_%c_mm", who, L->pt[c->pt], 'x' + c->axis - ASM_ON_CARRIER);
@@ -139,6 +144,9 @@ static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, dou
 				for (int k = 0; k < 3 && (asm_carrier_copies(&v->corner[i]) >> p & 1) &&
 				     *nc < STUDY_MAXCOORDS; k++)
 					c[(*nc)++] = (struct study_coord){ { i, i }, 1, p, ASM_ON_CARRIER + k, tol };
+			/* the rod of a spring's rocker: a link of its length */
+			if (parts && v->corner[i].rocker.on && *nc < STUDY_MAXCOORDS)
+				c[(*nc)++] = (struct study_coord){ { i, i }, 1, 0, ASM_ROD_LENGTH, tol };
 		}
 		return KS_OK;
 	}
@@ -238,7 +246,8 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	}
 	for (int j = 0; j < nc; j++) {
 		mc_coord_names(v, &c[j], xpoint[j], sizeof xpoint[j], xkey[j], sizeof xkey[j]);
-		xaxis[j] = c[j].axis >= ASM_ON_CARRIER ? c[j].axis - ASM_ON_CARRIER : c[j].axis;
+		xaxis[j] = c[j].axis == ASM_ROD_LENGTH ? ASM_LENGTH
+			: c[j].axis >= ASM_ON_CARRIER ? c[j].axis - ASM_ON_CARRIER : c[j].axis;
 	}
 	if (rows_file) {
 		struct rows_src R = { rows_format_of(rows_file), "sample", first, first + done, nq, nc, qkey, xkey, J.val,

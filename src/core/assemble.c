@@ -430,6 +430,8 @@ enum ks_status asm_study_apply(const struct vehicle *base, const struct study_co
 			if (c[i].axis == ASM_LENGTH) {
 				if (c[i].pt >= 0 && c[i].pt < P[ci].nlinks)
 					P[ci].len[c[i].pt] += delta[i];
+			} else if (c[i].axis == ASM_ROD_LENGTH) {
+				P[ci].rod_len += delta[i];
 			} else if (c[i].axis >= ASM_ON_CARRIER) {
 				d = c[i].ncorners == 2 && k == 1 && c[i].axis == ASM_ON_CARRIER + 1 ? -delta[i] : delta[i];
 				P[ci].part[c[i].pt][c[i].axis - ASM_ON_CARRIER] += d;

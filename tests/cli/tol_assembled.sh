@@ -174,14 +174,18 @@ head -n 1 $D/semi.csv | grep -q ',d_RL_NA@carrier_x_mm,d_RL_NA@carrier_y_mm,d_RL
 # the spring installed at 180.266533 mm, the test's own closure in
 # unit_assemble), the built corner is the new design (its rocker angle 0)
 F=vehicles/fs_pushrod.lua
-expect_exit 0 $KS -v $F --json -e 'mc 100 quantities=ratio_FL,ratio_RL,toe_FL,camber_FL,toe_RL,camber_RL' \
+expect_exit 0 $KS -v $F --json -e "mc 100 quantities=ratio_FL,ratio_RL,toe_FL,camber_FL,toe_RL,camber_RL rows=$D/fs.csv" \
+  -e "mc summary $D/fs.csv" \
   -e 'geometry FL' -e 'set FL.N51 dz=1 keep=parts' -e 'geometry FL' -e 'show hardpoints' -e 'undo' -e 'geometry FL'
 out > $D/fs.jsonl
 D=$D ks_lua <<'LUA' || fail "a rocker corner assembled: mc's scatter, set keep=parts"
 local t = dofile("tests/rows.lua")
 local r = t.lines(os.getenv("D") .. "/fs.jsonl")
-local mc, g0, g1, hp, back = r[1], r[2].corners.FL, r[4].corners.FL, r[5].hardpoints.FL, r[7].corners.FL
+local mc, sum, g0, g1, hp, back = r[1], r[2], r[3].corners.FL, r[5].corners.FL, r[6].hardpoints.FL, r[8].corners.FL
 assert(mc.keep == "parts" and mc.failed == 0 and mc.solved == 100, "mc keep=parts on the rockers: all solved")
+-- 164 of the corners' points, links and copies, and each rocker's pushrod length
+assert(mc.coordinates == 168, "168 coordinates: " .. mc.coordinates)
+for k, v in pairs(mc.statistics.ratio_FL) do assert(sum.statistics.ratio_FL[k] == v, "mc summary: ratio_FL " .. k) end
 for _, q in ipairs({ "ratio_FL", "ratio_RL" }) do
   assert(mc.statistics[q].sd > 1e-4, q .. " scatters: " .. mc.statistics[q].sd)
 end
@@ -199,6 +203,9 @@ assert(dist(hp["rocker.rod2"], { 800, 250, 420 }) > 1e-3, "the rocker's rod poin
 near(hp["rocker.axis1"][3], 380, 0, "the rocker's axis on its mounts")
 near(back.spring_length_mm, g0.spring_length_mm, 0, "undo")
 LUA
+for c in FL FR RL RR; do
+  head -n 1 $D/fs.csv | grep -q ",d_${c}_rocker.rod_l_mm" || fail "$c's pushrod's length column: $(head -n 1 $D/fs.csv)"
+done
 
 # a spring on a link (the paper's rear with spring_on = "link", as
 # tests/cli/ulink.sh): the link keeps its shape, N1 moves with it
