@@ -13,7 +13,10 @@
 #include "quantities.h"
 #include "study.h"
 
-#define STUDY_MAXCOORDS (KS_NCORNERS * SUSP_MAXPTS * 3)
+/* a study's coordinates at most: what mc's default list can hold with the
+ * parts kept (each corner's points, their copies on the carrier, its link
+ * lengths and a rocker's rod), so that no list is ever cut short */
+#define STUDY_MAXCOORDS (KS_NCORNERS * (2 * SUSP_MAXPTS * 3 + SUSP_NWRENCH + 1))
 
 /* threads= (A_THREADS), else the processors online */
 int study_threads(const struct cmd_args *a);
