@@ -1,6 +1,6 @@
 #!/bin/sh
 # scripts/guide-pictures.sh [DIR] - draw the overlay charts of the guide's
-# charts chapter (man/guide/charts.md) into DIR (default man/guide/pictures):
+# charts chapter (man/guide/charts.md) and the synthesis chapter into DIR (default man/guide/pictures):
 # the paper's vehicle pinned as the baseline, then its front strut tops raised
 # 28 mm, its front lower arms' pivots 15 mm and its tie rods' inner points
 # 10 mm, each chart with the
@@ -16,3 +16,9 @@ mkdir -p "$dir"
   -e "plot steer -40 40 4 to $dir/steer-baseline.png size 800x500" \
   -e "plot gradient 0 7 to $dir/gradient-baseline.png size 800x500" \
   -e "plot loads 0 9 to $dir/loads-baseline.png size 800x500" > /dev/null
+# the hardpoint synthesis chapter's (man/guide/synthesis.md): bump steer within
+# +-0.002 deg/mm over +-40 mm of travel by the tie rods' inner points, before
+# and after
+"$ks" -v vehicles/zhou2020.lua \
+  -e 'opt points=front.N7.yz targets=bump_steer_deg_per_mm=0+-0.002 over=travel -40 40 10' \
+  -e "plot opt to $dir/synthesis.png size 800x500" > /dev/null

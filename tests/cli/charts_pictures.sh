@@ -16,6 +16,6 @@ for f in $drawn; do
   head -c 24 "$T/pictures/$f" | od -An -tx1 | tr -d ' \n' |
     grep -q '^89504e470d0a1a0a0000000d49484452000003200*1f4$' || fail "$f: not an 800x500 PNG: $(head -c 24 "$T/pictures/$f" | od -An -tx1)"
   tail -c 8 "$T/pictures/$f" | od -An -tx1 | tr -d ' \n' | grep -q '^49454e44ae426082$' || fail "$f: cut short"
-  grep -q "](pictures/$f)" man/guide/charts.md || fail "the charts chapter does not show pictures/$f"
+  cat man/guide/*.md | grep -q "](pictures/$f)" || fail "no guide chapter shows pictures/$f"
 done
 finish
