@@ -351,9 +351,20 @@ enum ks_status cmd_select(struct session *s, const struct cmd_args *a, struct re
 {
 	(void)err;
 	s->selected = args_index(a, A_TARGET, 0);
+	s->selection_made = 1;
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	rec_label(rec_str(*out, "selected", ks_target_names[s->selected]), "selected");
+	return KS_OK;
+}
+
+enum ks_status cmd_zoom(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	(void)err;
+	s->output_full = args_has(a, A_ZOOM) ? args_index(a, A_ZOOM, SWITCH_OFF) == SWITCH_ON : !s->output_full;
+	*out = rec_obj(NULL, NULL);
+	rec_bool(*out, "ok", 1);
+	rec_label(rec_str(*out, "output", s->output_full ? "the whole screen" : "under the panels"), "output panel");
 	return KS_OK;
 }
 

@@ -304,6 +304,13 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	[KC_SELECT] = { "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, FORMS( { .pos = POS(TARGET(0)) } ) },
+	[KC_ZOOM] = { "zoom", "give the dashboard's output panel the whole screen, and back",
+	  "on gives the output panel (what commands print, a chart in the terminal) every row but the title, "
+	  "message, status and command lines; off puts the panels back above it; no word turns it over (F3 "
+	  "does the same). PgUp and PgDn scroll the panel by its height less a row. A chart in the terminal is "
+	  "sized to the output panel; where the panel is too short for one it is drawn as tall as the whole "
+	  "screen's panel, which zoom shows at once. Outside the dashboard it only says what it would do.",
+	  CMD_SESSION, cmd_zoom, NULL, FORMS( { .pos = POS(WORDS(A_ZOOM, "on|off", ks_switch_names, G_OPTIONAL)) } ) },
 	[KC_ANALYZE] = { "analyze", "the paper's linear kinestatics at lateral acceleration AY",
 	  "Computes, in the design position, every quantity of the paper's numerical example: each "
 	  "corner's constraint-wrench rank, S_H, r_s, r_H, motion ratio and K; Jp, n, Jrp, the stiffness "

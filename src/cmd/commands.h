@@ -22,7 +22,7 @@ extern const int ks_ncommands;
  * messages or runs one takes its name from its row (ks_commands[KC_LOAD].name;
  * a command's code through gram_command, grammar.h) */
 enum ks_command {
-	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ANALYZE, KC_CORNER, KC_BRAKE, KC_ACCEL, KC_SPRING, KC_COMPLIANCE,
+	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ZOOM, KC_ANALYZE, KC_CORNER, KC_BRAKE, KC_ACCEL, KC_SPRING, KC_COMPLIANCE,
 	KC_FORCES, KC_OPT, KC_SWEEP, KC_GEOMETRY, KC_TRAVEL, KC_STEER, KC_SENS, KC_MC, KC_DOE, KC_PLOT, KC_EXPORT, KC_UNDO,
 	KC_REDO, KC_BASELINE, KC_COMPARE, KC_EXPLAIN, KC_RUN, KC_HELP, KC_QUIT, KC_QUIT_NOW /* quit! */,
 	KC_NCOMMANDS
@@ -83,6 +83,7 @@ enum arg_id {
 	A_CORNER, A_FX, A_FY, A_FZ, /* forces CORNER fx= fy= fz= */
 	/* sweep ax AX0 AX1, plot pitch AX0 AX1, plot gg AXMAX AYMAX, plot forces CORNER ay|ax */
 	A_AX0, A_AX1, A_AXMAX, A_AYMAX, A_ALONG,
+	A_ZOOM, /* zoom on|off */
 };
 
 /* the value sets (vocab.c) */
@@ -166,7 +167,7 @@ extern const char *const ks_along_names[ALONG_N];
 
 #define CMD(name) enum ks_status cmd_##name(struct session *, const struct cmd_args *, struct rec **, \
 		struct ks_err *)
-CMD(load); CMD(save); CMD(show); CMD(set); CMD(select); CMD(spring); CMD(undo); CMD(redo); /* cmd_model.c */
+CMD(load); CMD(save); CMD(show); CMD(set); CMD(select); CMD(zoom); CMD(spring); CMD(undo); CMD(redo); /* cmd_model.c */
 CMD(analyze);                                                                              /* cmd_analysis.c */
 CMD(corner); CMD(brake); CMD(accel);                                                       /* cmd_loadcase.c */
 CMD(opt);                                                                                  /* cmd_opt.c */

@@ -20,6 +20,9 @@ struct session {
 	struct cornering *cornering;   /* the last cornering result, or NULL */
 	struct rec *sweep;             /* the last sweep's record (plot sweep), or NULL */
 	int selected;                  /* dashboard selection: a target (0 front, 1 rear, 2 + corner) */
+	int selection_made;            /* set takes a bare point name of the selection: the dashboard's
+	                                  (always one), or after `select` */
+	int output_full;               /* zoom: the dashboard's output panel has the whole screen */
 	struct rec *mc;                /* the last mc's record (plot mc), or NULL */
 	int shard_k, shard_n;          /* kinestat --shard K/N: mc and doe solve the K-th of N shares (0 0: all) */
 	int quit;                      /* set by `quit` */

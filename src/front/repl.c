@@ -415,6 +415,14 @@ static int next_panels(int count, int key)
 	return 0;
 }
 
+static int zoom_output(int count, int key)
+{
+	(void)count;
+	(void)key;
+	tui_toggle_full(repl_session);
+	return 0;
+}
+
 static void on_error(const char *msg)
 {
 	line_error = 1;
@@ -444,6 +452,9 @@ static void run_dashboard(void)
 	le_bind("\033[6~", page_down);
 	le_bind("\033OQ", next_panels);   /* F2 (xterm, screen) */
 	le_bind("\033[12~", next_panels); /* F2 (rxvt) */
+	le_bind("\033OR", zoom_output);   /* F3 (xterm, screen) */
+	le_bind("\033[13~", zoom_output); /* F3 (rxvt) */
+	repl_session->selection_made = 1;  /* the status bar shows one: set takes its bare point names */
 	repl_session->progress = on_progress;
 	repl_session->confirm = dashboard_confirm;
 	fe_error_hook = on_error;

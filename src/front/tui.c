@@ -61,6 +61,7 @@ static struct {
 	 * and why the panels are empty */
 	struct dash_records rec;
 	int selected, page;           /* the selection, the page of panels shown (F2) */
+	int full;                     /* the output panel has the whole screen (F3, zoom) */
 	/* message line (wrapped onto up to MSG_ROWS rows), status */
 	char msg[4096];
 	int msg_error;
@@ -688,9 +689,15 @@ static int have_wheel_loads(void)
 	return dash.rec.corn && isfinite(num_at(dash.rec.corn, "wheel_loads", ks_corner_names[0], NULL));
 }
 
+/* the wheel loads' column heads with a baseline: each corner's load
+ * (static + change), then its change against the baseline ("d", as dK
+ * and dtotal) */
+#define WHEEL_BASE_HEAD "    load N d base      load N d base"
+
 static int loads_rows(void)
 {
-	return 1 + (have_axles() ? 1 + KS_NAXLES : 0) + (have_wheel_loads() ? 1 + (KS_NCORNERS + 1) / 2 : 0);
+	return 1 + (have_axles() ? 1 + KS_NAXLES : 0) +
+		(have_wheel_loads() ? 1 + (dash.rec.cmp != NULL) + (KS_NCORNERS + 1) / 2 : 0);
 }
 
 /* an axle's roll stiffness (springs, bar and tyres) and its share, as analyze gives them */
@@ -722,7 +729,14 @@ static void draw_loads(const struct panel *p)
 		}
 	}
 	if (have_wheel_loads()) {
-		put(y++, p->x, p->w, A_UNDERLINE, "wheel load N (static + change)");
+		/* each figure is the load of the last load case (the static load
+		 * plus its change); with a baseline, the column after it is the
+		 * change against the baseline's own solve of the same case */
+		if (base && tui_columns(WHEEL_BASE_HEAD, (int)strlen(WHEEL_BASE_HEAD)) <= p->w) {
+			put(y++, p->x, p->w, attr_of(C_HEAD, 0), "wheel load N = static + change");
+			put(y++, p->x, p->w, A_UNDERLINE, "%s", WHEEL_BASE_HEAD);
+		} else
+			put(y++, p->x, p->w, A_UNDERLINE, "wheel load N = static + change");
 		for (int i = 0; i < KS_NCORNERS; i += 2) {
 			size_t nf = 0, np = 0;
 			full[0] = plain[0] = 0;
@@ -775,7 +789,7 @@ static void layout(void)
 {
 	int room = tui_panel_room(LINES);
 	tui_layout_clear(&panels);
-	if (!room || !dash.rec.veh)
+	if (!room || !dash.rec.veh || dash.full) /* (zoomed: no panels, the output under the title) */
 		return;
 	tui_layout_add_list(&panels, P_HARD, npoints(), HARD_W + (dash.rec.cmp ? 8 : 0), room);
 	tui_layout_add(&panels, P_CORNERS, 6, NARROW_W, 0, 0);
@@ -831,9 +845,13 @@ static void place_view(void)
 
 static void draw_status(void)
 {
-	char t[512], pages[48] = "";
-	if (panels.pages > 1)
-		snprintf(pages, sizeof pages, "F2 panels %d/%d | ", dash.page + 1, panels.pages);
+	char t[512], pages[64] = "";
+	if (dash.full)
+		snprintf(pages, sizeof pages, "F3 panels back | ");
+	else if (panels.pages > 1)
+		snprintf(pages, sizeof pages, "F2 panels %d/%d | F3 output full | ", dash.page + 1, panels.pages);
+	else
+		snprintf(pages, sizeof pages, "F3 output full | ");
 	snprintf(t, sizeof t, " %s%s%sselected %s | undo %lld redo %lld | %dx%d | %s%sTab completes | Ctrl-R searches | "
 		"PgUp/PgDn scroll | Ctrl-C stops | %s leaves", /* (as many as fit: bar) */
 		dash.progress[0] ? "[" : "", dash.progress, dash.progress[0] ? "] " : "",
@@ -912,15 +930,19 @@ static void draw_all(void)
 
 /* ---- what repl.c calls -------------------------------------------------------- */
 
-/* the room a chart in the terminal has: the output panel, and at least
- * MIN_CHART_ROWS (or the screen's rows under the title) where it is
- * shorter, scrolled with PgUp and PgDn: a chart of fewer rows shows no
- * curve (at 80x24 the panel has 6); after each update and each resize */
+/* the room a chart in the terminal has: the output panel less the row of
+ * the command's echo; where the panel is shorter than MIN_CHART_ROWS (and
+ * than the whole screen's panel), the panel it has zoomed (F3), so that
+ * the chart shows whole there: a chart of fewer rows shows no curve (at
+ * 80x24 the panel under the panels has 4 rows, zoomed 19); after each
+ * update and each resize */
 static void chart_room(struct session *s)
 {
-	int screen = LINES - 4 > 6 ? LINES - 4 : 6, least = screen < MIN_CHART_ROWS ? screen : MIN_CHART_ROWS;
+	int here = log_rows() - 1, whole = LINES - 5 - (msg_rows() - 1) - 1;
+	if (whole < 6)
+		whole = 6;
 	s->chart_cols = COLS;
-	s->chart_rows = log_rows() - 1 > least ? log_rows() - 1 : least;
+	s->chart_rows = here >= MIN_CHART_ROWS || here >= whole ? here : whole;
 }
 
 void tui_update(struct session *s)
@@ -928,6 +950,7 @@ void tui_update(struct session *s)
 	if (!dash.active)
 		return;
 	dash.selected = s->selected;
+	dash.full = s->output_full;
 	dash_records_update(s, &dash.rec);
 	/* the panels may take other rows now (a baseline's Δ columns came or
 	 * went): the newest entry placed again in the output panel they leave */
@@ -936,6 +959,22 @@ void tui_update(struct session *s)
 	draw_all();
 	dash.session = s;
 	chart_room(s);
+	refresh();
+}
+
+/* F3: the output panel the whole screen, or the panels back (the
+ * session's zoom, which the zoom command sets too) */
+void tui_toggle_full(struct session *s)
+{
+	if (!dash.active || !s)
+		return;
+	s->output_full = dash.full = !dash.full;
+	dash.session = s;
+	layout();
+	place_view();
+	chart_room(s);
+	clear();
+	draw_all();
 	refresh();
 }
 

@@ -56,6 +56,9 @@ void tui_cmdline(const char *prompt, const char *line, int point);
 long tui_cmdline_work(void);
 /* Scroll the output panel by pages of screen rows (< 0 up, > 0 down). */
 void tui_scroll(int pages);
+/* F3: the output panel the whole screen, or the panels back (s's
+ * output_full, which the zoom command sets) */
+void tui_toggle_full(struct session *s);
 /* the next page of panels (F2), when they take more than one */
 void tui_next_page(void);
 /* during a long command, redraw at the new size if the terminal was

@@ -51,7 +51,8 @@ wait_for 'roll centre front +50\.16 mm +0( |$)' "the front roll centre's Δ 0 af
 # RL 1608.428 -> 1619.028, RR 3322.285 -> 3311.942 N
 keys 'corner 3' Enter
 wait_for '^done: corner 3' "the corner"
-wait_for 'wheel load N \(static \+ change\)' "the wheel loads' label"
+wait_for 'wheel load N = static \+ change' "the wheel loads' label: each figure is static + change"
+wait_for ' load N d base +load N d base' "the columns: the load, then its change against the baseline"
 wait_for 'FL +1518\.8 +-10\.4 +FR +3356\.9 +\+10\.2( |$)' "the front wheel loads and their Δ"
 wait_for 'RL +1619\.0 +\+10\.6 +RR +3311\.9 +-10\.3( |$)' "the rear wheel loads and their Δ"
 wait_for 'roll +3\.0151 deg -0\.0375' "the roll and its Δ (compare: 3.0526 -> 3.0151)"

@@ -170,13 +170,14 @@ wait_for '^too small: kinestat needs 40x8 *$' "the one line of a tiny terminal"
 T resize-window -t ks -x 100 -y 30
 wait_for '\| 100x30 \|' "the status bar again"
 # a chart in the terminal is sized to the output panel: as wide as the screen,
-# as tall as the panel, and at least 20 rows (PgUp and PgDn scroll it)
+# as tall as the panel less the echo's row; where that is under 20 rows, as
+# tall as the panel zoomed (F3: 30 - 5 rows, less the echo)
 keys 'corner 3' Enter
 wait_for '^done: corner 3' "the corner at 100x30"
 keys 'plot roll to terminal' Enter
 wait_for '^done: plot roll to terminal' "the terminal chart"
-rows=$(awk '/^output / { r = $4 - 2; print (r > 20 ? r : 20) }' "$tmp/layout")   # (at least 20 at 30 rows)
-wait_for "^size \\(characters\\) +100 +$rows\$" "a chart of 100 x $rows characters (the output panel's)"
+rows=$(awk '/^output / { r = $4 - 2; print (r >= 20 ? r : 30 - 6) }' "$tmp/layout")
+wait_for "^size \\(characters\\) +100 +$rows\$" "a chart of 100 x $rows characters (the output panel's, zoomed)"
 # a resize while a long run of sweeps goes on: redrawn at once, at the new size
 keys 'for i = 1, 100000 do kinestat.sweep("ay", 0, 7, 0.001) end' Enter
 wait_for 'kinestat> for i = 1, 100000 do' "the long run"
