@@ -347,6 +347,24 @@ enum ks_status cmd_set(struct session *s, const struct cmd_args *a, struct rec *
 	return KS_OK;
 }
 
+char *cmd_set_selected_word(const struct session *s, const char *word)
+{
+	const char *dot = strchr(word, '.');
+	size_t n = dot ? (size_t)(dot - word) : strlen(word);
+	char *q;
+	if (!s->selection_made || !s->model.loaded || !*word || strchr(word, '=') ||
+	    (unsigned)s->selected >= (unsigned)KS_NTARGETS)
+		return NULL;
+	for (int t = 0; t < KS_NTARGETS; t++) /* already an axle's or a corner's */
+		if (strlen(ks_target_names[t]) == n && !strncmp(ks_target_names[t], word, n))
+			return NULL;
+	n = strlen(ks_target_names[s->selected]) + 1 + strlen(word) + 1;
+	if (!(q = malloc(n)))
+		return NULL;
+	snprintf(q, n, "%s.%s", ks_target_names[s->selected], word);
+	return q;
+}
+
 enum ks_status cmd_select(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	(void)err;

@@ -862,14 +862,25 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 		free(load);
 		return KS_EINPUT;
 	}
+	/* set POINT: a bare point name is the selection's (cmd_model.c) */
+	char *sel = c == &ks_commands[KC_SET] && argc > 1 ? cmd_set_selected_word(s, argv[1]) : NULL, *given = NULL;
+	if (sel) {
+		given = argv[1];
+		argv[1] = sel;
+	}
 	if ((st = gram_parse(c, s, argc, argv, &a, err)))
-		return st;
+		goto done;
 	a.table = ks_commands;
 	a.ntable = ks_ncommands;
 	s->model.dropped = 0;
 	if ((st = (a.form->run ? a.form->run : c->run)(s, &a, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
 	    model_dropped_note(&s->model, note, sizeof note))
 		rec_label(rec_str(*out, "undo_history", note), "undo history");
+done:
+	if (sel) {
+		argv[1] = given;
+		free(sel);
+	}
 	return st;
 }
 

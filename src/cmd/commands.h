@@ -182,6 +182,12 @@ CMD(baseline); CMD(compare);                                                    
 CMD(show_screw); CMD(help_terms); CMD(explain);                                            /* cmd_teach.c */
 #undef CMD
 
+/* set's POINT given bare ("strut_upper", "tyre_rate", "antiroll_bar.rate")
+ * while an axle or corner is selected (the dashboard, or `select`): the
+ * word with the selection before it ("front.strut_upper"), to free; else
+ * NULL (cmd_model.c) */
+char *cmd_set_selected_word(const struct session *s, const char *word);
+
 /* record builders shared by commands and front ends (cmd_loadcase.c) */
 struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c);
 /* analyze's record of v at lateral acceleration ay (cmd_analysis.c) */

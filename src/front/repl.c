@@ -221,6 +221,23 @@ static void cand_grammar(char **list, const char *text)
 		le_set_append_char(0);
 }
 
+/* set's point named bare: the selected axle's or corner's points and parts
+ * (the grammar's "front.N1" without "front."), as set takes them
+ * (cmd_set_selected_word) */
+static void cand_selected(char **list, const char *text)
+{
+	const char *sel;
+	size_t n;
+	if (!repl_session->selection_made || strchr(text, '.') ||
+	    (unsigned)repl_session->selected >= (unsigned)KS_NTARGETS)
+		return;
+	sel = ks_target_names[repl_session->selected];
+	n = strlen(sel);
+	for (int i = 0; list && list[i]; i++)
+		if (!strncmp(list[i], sel, n) && list[i][n] == '.' && !strncmp(list[i] + n + 1, text, strlen(text)))
+			cand_once(list[i] + n + 1);
+}
+
 static char **complete(const char *text, int start, int end)
 {
 	const char *buf = le_buffer();
@@ -246,6 +263,8 @@ static char **complete(const char *text, int start, int end)
 			cand_add("kinestat.", ks_commands[k].name);
 	list = pending || (nw > 0 && !cmd_find(words[0])) ? NULL : cmd_complete(repl_session, nw, words, &files);
 	cand_grammar(list, text);
+	if (nw == 1 && cmd_find(words[0]) == &ks_commands[KC_SET])
+		cand_selected(list, text);
 	gram_free_list(list);
 	for (int k = 0; k < nw; k++)
 		free(words[k]);
