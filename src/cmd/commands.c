@@ -868,6 +868,8 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 		given = argv[1];
 		argv[1] = sel;
 	}
+	if (c == &ks_commands[KC_SET] && cmd_set_whole_part(s, argc, argv, out, err, &st))
+		goto done;
 	if ((st = gram_parse(c, s, argc, argv, &a, err)))
 		goto done;
 	a.table = ks_commands;

@@ -279,6 +279,11 @@ static int patch_parts(struct patch *p, const struct scan *s, const char *path, 
 		const struct corner *now, const char *label)
 {
 	static const char *const pos[2] = { "1", "2" };
+	if (was->bar.on != now->bar.on) {
+		snprintf(p->why, sizeof p->why, "%s's anti-roll bar is %s (a part, not a number of the file)", label,
+			now->bar.on ? "added" : "taken away");
+		return -1;
+	}
 	if (was->bar.on && now->bar.on &&
 	    (patch_sub(p, s, path, "antiroll_bar", "pivot", was->bar.pivot, now->bar.pivot, 3, label) ||
 	     patch_sub(p, s, path, "antiroll_bar", "arm", was->bar.arm, now->bar.arm, 3, label) ||
@@ -330,6 +335,11 @@ static int patch_corner(struct patch *p, const struct scan *s, const char *path,
 	if (was->spring_off != now->spring_off && want_flag(p, s, path, "spring_off", now->spring_off)) {
 		snprintf(p->why, sizeof p->why, "%s's spring %s, and the file says nothing of spring_off", label,
 			now->spring_off ? "is off" : "is on");
+		return -1;
+	}
+	if ((was->tyre_rate > 0) != (now->tyre_rate > 0)) {
+		snprintf(p->why, sizeof p->why, "%s's tyre rate is %s (a part, not a number of the file)", label,
+			now->tyre_rate > 0 ? "added" : "taken away");
 		return -1;
 	}
 	if (was->tyre_rate != now->tyre_rate && want(p, s, path, "tyre_rate", &now->tyre_rate, 1)) {

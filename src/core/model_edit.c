@@ -202,3 +202,102 @@ enum ks_status model_set_bar_point(const struct vehicle *v, int target, const ch
 			ks_part_names[KS_PART_BAR_PIVOT]);
 	return model_set_part_point(v, target, name, xyz, out, err);
 }
+
+/* the two corners of the axle of target (a bar is one piece) */
+static int axle_corners(int target, int cs[2])
+{
+	int n = ks_target_corners(target, cs);
+	if (n == 1) {
+		cs[0] = ks_corner_at(ks_axle_of(cs[0]), 0);
+		cs[1] = cs[0] + 1;
+		n = 2;
+	}
+	return n;
+}
+
+enum ks_status model_add_bar(const struct vehicle *v, int target, const double pivot[3], const double arm[3],
+		const double link[3], double rate, struct vehicle *out, struct ks_err *err)
+{
+	static const char *const names[3] = { "antiroll_bar.pivot", "antiroll_bar.arm", "antiroll_bar.link" };
+	const double *p[3] = { pivot, arm, link };
+	int cs[2], n = axle_corners(target, cs);
+	struct vehicle next = *v;
+	enum ks_status st;
+	if (!n)
+		return ks_fail(err, KS_EINPUT, "no such axle or corner");
+	for (int k = 0; k < 3; k++)
+		for (int j = 0; j < 3; j++)
+			if (!isfinite(p[k][j]))
+				return ks_fail(err, KS_EINPUT, "%s: coordinate %c is not a finite number", names[k], "xyz"[j]);
+	if ((st = susp_rate_check(ks_part_names[KS_PART_BAR_RATE], rate, ks_part_unit(KS_PART_BAR_RATE), ARB_MAX_RATE,
+			err)))
+		return st;
+	for (int k = 0; k < n; k++) {
+		struct susp_bar *b = &next.corner[cs[k]].bar;
+		memset(b, 0, sizeof *b);
+		b->on = 1;
+		memcpy(b->pivot, pivot, sizeof(vec3));
+		memcpy(b->arm, arm, sizeof(vec3));
+		memcpy(b->link, link, sizeof(vec3));
+		if (ks_is_right(cs[k]))
+			b->pivot[1] = -b->pivot[1], b->arm[1] = -b->arm[1], b->link[1] = -b->link[1];
+		b->rate = rate;
+	}
+	if ((st = veh_validate(&next, err))) {
+		if (!strstr(err->msg, "antiroll_bar"))
+			ks_err_prefix(err, "antiroll_bar");
+		return st;
+	}
+	*out = next;
+	return KS_OK;
+}
+
+enum ks_status model_remove_part(const struct vehicle *v, int target, const char *name, struct vehicle *out,
+		struct ks_err *err)
+{
+	int cs[2], n = ks_target_corners(target, cs), had = 0;
+	const char *key = NULL;
+	int part = strcmp(name, "antiroll_bar") ? ks_part_find(name, &key) : KS_PART_BAR_RATE;
+	struct vehicle next = *v;
+	if (!n)
+		return ks_fail(err, KS_EINPUT, "no such axle or corner");
+	if (part != KS_PART_BAR_RATE && part != KS_PART_TYRE_RATE && part != KS_PART_BUSHING && part != KS_PART_BUSHINGS)
+		return ks_fail(err, KS_EINPUT, "%s: not a part that can be taken away (antiroll_bar, %s, %s, %s.JOINT)",
+			name, ks_part_names[KS_PART_TYRE_RATE], ks_part_names[KS_PART_BUSHING], ks_part_names[KS_PART_BUSHINGS]);
+	if (part == KS_PART_BAR_RATE)
+		n = axle_corners(target, cs);
+	for (int k = 0; k < n; k++) {
+		struct corner *c = &next.corner[cs[k]];
+		const struct susp_layout *L = susp_layout(c->kind);
+		if (part == KS_PART_BAR_RATE) {
+			had |= c->bar.on;
+			memset(&c->bar, 0, sizeof c->bar);
+		} else if (part == KS_PART_TYRE_RATE) {
+			had |= c->tyre_rate > 0;
+			c->tyre_rate = 0;
+		} else if (part == KS_PART_BUSHING) {
+			for (int w = 0; w < SUSP_NWRENCH; w++) {
+				had |= c->bushing[w] != 0;
+				c->bushing[w] = 0;
+			}
+			c->bushing_each = 0;
+		} else {
+			int idx = susp_point_index(c->kind, key), hit = 0;
+			for (int w = 0; w < SUSP_NWRENCH; w++)
+				if (idx >= 0 && !strcmp(cmpl_bushing_key(L, w), L->pt[idx])) {
+					had |= c->bushing[w] != 0;
+					c->bushing[w] = 0;
+					hit = 1;
+				}
+			if (!hit)
+				return ks_fail(err, KS_EINPUT, "%s: '%s' is not a link's body joint of a %s", name, key ? key : "",
+					L->title);
+			c->bushing_each = 1;
+		}
+	}
+	if (!had)
+		return ks_fail(err, KS_EINPUT, "%s %s has no %s to take away", ks_target_is_axle(target) ? "the" : "corner",
+			ks_target_names[target],
+			part == KS_PART_BAR_RATE ? "anti-roll bar" : part == KS_PART_TYRE_RATE ? "tyre rate" : "bushing");
+	return commit_checked(&next, out, err);
+}

@@ -35,5 +35,19 @@ enum ks_status model_set_bar_point(const struct vehicle *v, int target, const ch
  * part is refused naming it; validated as model_set_point. */
 enum ks_status model_set_part_point(const struct vehicle *v, int target, const char *name,
 		const double xyz[3], struct vehicle *out, struct ks_err *err);
+/* Give an axle an anti-roll bar, or replace the one it has: the left end's
+ * pivot, arm and link points (mm; the right end mirrored, the drop link's
+ * lower end on the lower arm or carrier as the file's default) and the
+ * bar's rate (N m/deg, > 0).  On a corner target its axle (a bar is one
+ * piece).  Checked as the file's bars are: a drop link that cannot close is
+ * refused naming the point. */
+enum ks_status model_add_bar(const struct vehicle *v, int target, const double pivot[3], const double arm[3],
+		const double link[3], double rate, struct vehicle *out, struct ks_err *err);
+/* Take an elastic part away: "antiroll_bar" (the axle's whole bar),
+ * "tyre_rate" (a rigid tyre again), "bushing" (rigid links) or
+ * "bushings.KEY" (one link rigid).  A target without the part is refused
+ * naming it; validated as the others. */
+enum ks_status model_remove_part(const struct vehicle *v, int target, const char *name, struct vehicle *out,
+		struct ks_err *err);
 
 #endif
