@@ -79,7 +79,7 @@ CORE = status names screw linalg suspension suspension_path rocker ulink antirol
 # the vehicle-file loader, the Chrono importer, what-if and teaching, the
 # installed data; no curses, no readline, calls only the core
 CMD = record sbuf file_replace rows_write render_json render_table session grammar vocab commands warnings \
-      cmd_model cmd_analysis cmd_loadcase cmd_opt cmd_plot cmd_sweep chart_record ay_sweep sweep_harness range plot \
+      cmd_model set_words cmd_analysis cmd_loadcase cmd_opt cmd_plot cmd_sweep chart_record ay_sweep sweep_harness range plot \
       lua_sandbox lua_vehicle lua_design chrono_json chrono cmd_import cmd_rollstiff cmd_geometry study_cmd \
       study_rows mc_stats cmd_sens cmd_mc cmd_mc_summary cmd_doe cmd_whatif lua_scan save_patch cmd_teach \
       datadir dash_records cmd_forces

@@ -185,12 +185,12 @@ CMD(show_screw); CMD(help_terms); CMD(explain);                                 
 /* set's POINT given bare ("strut_upper", "tyre_rate", "antiroll_bar.rate")
  * while an axle or corner is selected (the dashboard, or `select`): the
  * word with the selection before it ("front.strut_upper"), to free; else
- * NULL (cmd_model.c) */
+ * NULL (set_words.c) */
 char *cmd_set_selected_word(const struct session *s, const char *word);
 /* set AXLE.antiroll_bar pivot X Y Z arm X Y Z link X Y Z rate R (a bar
  * added), set TARGET.antiroll_bar|tyre_rate|bushing|bushings.JOINT none (a
  * part taken away): 1 and *st its status if argv is one of these, else 0
- * (the grammar's set) (cmd_model.c) */
+ * (the grammar's set) (set_words.c) */
 int cmd_set_whole_part(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err,
 		enum ks_status *st);
 
