@@ -41,23 +41,25 @@ for size in 80x24 120x40; do
   wait_for "\\| ${w}x${h} \\|" "the status bar at $size"
   wait_for 'kinestat> *$' "the prompt"
   # a command that fails: the message line, and the output panel under its line
-  keys 'set strut_upper dz=20' Enter
-  msg="error: set: POINT must be AXLE_OR_CORNER.POINT (e.g. front.N3), not 'strut_upper'"
+  keys 'set front.N3 1 2 3 dz=20' Enter
+  msg="error: set front.N3: give X Y Z or dx=, dy=, dz=, not both"
   wait_in msg "^$(literal "$msg") *\$" "$size: the error on the message line"
-  wait_in joined "^kinestat> set strut_upper dz=20 *\$" "$size: the line typed, in the output panel"
-  screen | joined | grep -A1 '^kinestat> set strut_upper dz=20' | tail -1 | grep -Eq "^$(literal "$msg") *\$" ||
-    fail "$size: the error is not in the output panel under its line: $(screen | joined | grep -A1 '^kinestat> set strut_upper')"
-  colours_of "kinestat> set strut_upper" | grep -q '31m' && fail "$size: the command line's row is in the error colour"
+  wait_in joined "^kinestat> set front.N3 1 2 3 dz=20 *\$" "$size: the line typed, in the output panel"
+  screen | joined | grep -A1 '^kinestat> set front.N3 1 2 3 dz=20' | tail -1 | grep -Eq "^$(literal "$msg") *\$" ||
+    fail "$size: the error is not in the output panel under its line: $(screen | joined | grep -A1 '^kinestat> set front.N3')"
+  colours_of "kinestat> set front.N3" | grep -q '31m' && fail "$size: the command line's row is in the error colour"
   # (the output panel's row: the one above the message line's)
-  T capture-pane -p -e -t ks | grep -F -A1 -- "kinestat> set strut_upper dz=20" | tail -1 > "$tmp/errrow"
-  grep -q 'error: set: POINT' "$tmp/errrow" && grep -q '31m' "$tmp/errrow" ||
+  T capture-pane -p -e -t ks | grep -F -A1 -- "kinestat> set front.N3 1 2 3 dz=20" | tail -1 > "$tmp/errrow"
+  grep -q 'error: set front.N3: give' "$tmp/errrow" && grep -q '31m' "$tmp/errrow" ||
     fail "$size: the error's row in the output panel is not in the error colour: $(cat -v "$tmp/errrow")"
   # the next command: its message takes the message line; the error stays in the history
   keys 'select FR' Enter
   wait_in msg '^done: select FR *$' "$size: the next command's message"
   back_to "^$(literal "${msg%% not*}")" "$size: the error in the history after the next command (PgUp)"
-  screen | joined | grep -A1 '^kinestat> set strut_upper dz=20' | tail -1 | grep -Eq "^$(literal "$msg") *\$" ||
-    fail "$size: the error is not under its line in the history: $(screen | joined | grep -A1 '^kinestat> set strut_upper')"
+  # (the error on the panel's top row: one PgUp more shows its line above it)
+  screen | grep -q '^kinestat> set front\.N3 1 2 3 dz=20' || scroll PPage
+  screen | joined | grep -A1 '^kinestat> set front.N3 1 2 3 dz=20' | tail -1 | grep -Eq "^$(literal "$msg") *\$" ||
+    fail "$size: the error is not under its line in the history: $(screen | joined | grep -A1 '^kinestat> set front.N3')"
   while screen | grep -q '^-- output (more below: PgDn)'; do scroll NPage || break; done
   # a failed load: its error in the history too; the model stays
   keys 'load /nonexistent/car.lua' Enter
