@@ -296,7 +296,7 @@ enum ks_status model_remove_part(const struct vehicle *v, int target, const char
 		}
 	}
 	if (!had)
-		return ks_fail(err, KS_EINPUT, "%s %s has no %s to take away", ks_target_is_axle(target) ? "the" : "corner",
+		return ks_fail(err, KS_EINPUT, "the %s%s has no %s to take away", ks_target_is_axle(target) ? "" : "corner ",
 			ks_target_names[target],
 			part == KS_PART_BAR_RATE ? "anti-roll bar" : part == KS_PART_TYRE_RATE ? "tyre rate" : "bushing");
 	return commit_checked(&next, out, err);
