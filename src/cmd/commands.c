@@ -325,9 +325,14 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "POINT may also be an elastic part, followed by one RATE: front.tyre_rate (N/mm, vertical), "
 	  "front.bushing (N/mm on each of the five links), RL.bushings.N7 (one link, by its body joint), "
 	  "front.antiroll_bar.rate (N m/deg; the bar is one piece, so FL names both its ends); or by X Y Z: "
-	  "front.antiroll_bar.pivot, .arm, .link (the bar's points, the right end mirrored). A bar's parts "
-	  "need a bar from the vehicle file; a rate must be > 0, and one that leaves a drop link unable to "
-	  "close or the carrier's compliance singular is refused. "
+	  "front.antiroll_bar.pivot, .arm, .link (the bar's points, the right end mirrored). "
+	  "set front.antiroll_bar pivot X Y Z arm X Y Z link X Y Z rate R gives the axle a bar (or a new one: "
+	  "the left end's points, the right mirrored, the drop link's lower end on the carrier); "
+	  "set TARGET.antiroll_bar none, .tyre_rate none, .bushing none take the part away (a rigid tyre, "
+	  "rigid links). A rate must be > 0, and one that leaves a drop link unable to "
+	  "close or the carrier's compliance singular is refused, as is a bar whose pivot lies on its arm's end. "
+	  "In the dashboard (or after select) a bare name is the selection's: with front selected, "
+	  "set strut_upper dz=20 moves front.strut_upper, and Tab completes the selection's points. "
 	  "A rocker's points by X Y Z: front.rocker.rod1, .rod2 (the rod's point on its member, on the rocker), "
 	  ".axis1, .axis2 (the axis A, B), .spring1, .spring2 (the spring's point on the rocker, on the body), "
 	  "the right rocker mirrored; the axle's heave spring: front.heave_spring.rate RATE (N/mm), "
@@ -349,6 +354,13 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	[KC_SELECT] = { "select", "choose the axle or corner the dashboard shows",
 	  "Selects front, rear, FL, FR, RL or RR for the dashboard's hardpoint panel.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_select, NULL, FORMS( { .pos = POS(TARGET(0)) } ) },
+	[KC_ZOOM] = { "zoom", "give the dashboard's output panel the whole screen, and back",
+	  "on gives the output panel (what commands print, a chart in the terminal) every row but the title, "
+	  "message, status and command lines; off puts the panels back above it; no word turns it over (F3 "
+	  "does the same). PgUp and PgDn scroll the panel by its height less a row. A chart in the terminal is "
+	  "sized to the output panel; where the panel is too short for one it is drawn as tall as the whole "
+	  "screen's panel, which zoom shows at once. Outside the dashboard it only says what it would do.",
+	  CMD_SESSION, cmd_zoom, NULL, FORMS( { .pos = POS(WORDS(A_ZOOM, "on|off", ks_switch_names, G_OPTIONAL)) } ) },
 	[KC_ANALYZE] = { "analyze", "the paper's linear kinestatics at lateral acceleration AY",
 	  "Computes, in the design position, every quantity of the paper's numerical example: each "
 	  "corner's constraint-wrench rank, S_H, r_s, r_H, motion ratio and K; Jp, n, Jrp, the stiffness "
@@ -947,14 +959,27 @@ enum ks_status cmd_execv(struct session *s, int argc, char **argv, struct rec **
 		free(load);
 		return KS_EINPUT;
 	}
+	/* set POINT: a bare point name is the selection's (cmd_model.c) */
+	char *sel = c == &ks_commands[KC_SET] && argc > 1 ? cmd_set_selected_word(s, argv[1]) : NULL, *given = NULL;
+	if (sel) {
+		given = argv[1];
+		argv[1] = sel;
+	}
+	if (c == &ks_commands[KC_SET] && cmd_set_whole_part(s, argc, argv, out, err, &st))
+		goto done;
 	if ((st = gram_parse(c, s, argc, argv, &a, err)))
-		return st;
+		goto done;
 	a.table = ks_commands;
 	a.ntable = ks_ncommands;
 	s->model.dropped = 0;
 	if ((st = (a.form->run ? a.form->run : c->run)(s, &a, out, err)) == KS_OK && *out && (*out)->type == REC_OBJ &&
 	    model_dropped_note(&s->model, note, sizeof note))
 		rec_label(rec_str(*out, "undo_history", note), "undo history");
+done:
+	if (sel) {
+		argv[1] = given;
+		free(sel);
+	}
 	return st;
 }
 

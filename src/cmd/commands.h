@@ -22,7 +22,7 @@ extern const int ks_ncommands;
  * messages or runs one takes its name from its row (ks_commands[KC_LOAD].name;
  * a command's code through gram_command, grammar.h) */
 enum ks_command {
-	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ANALYZE, KC_CORNER, KC_BRAKE, KC_ACCEL, KC_SPRING, KC_COMPLIANCE,
+	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ZOOM, KC_ANALYZE, KC_CORNER, KC_BRAKE, KC_ACCEL, KC_SPRING, KC_COMPLIANCE,
 	KC_FORCES, KC_OPT, KC_SWEEP, KC_GEOMETRY, KC_TRAVEL, KC_STEER, KC_SENS, KC_MC, KC_DOE, KC_PLOT, KC_EXPORT, KC_UNDO,
 	KC_REDO, KC_BASELINE, KC_COMPARE, KC_EXPLAIN, KC_RUN, KC_HELP, KC_QUIT, KC_QUIT_NOW /* quit! */,
 	KC_NCOMMANDS
@@ -85,6 +85,7 @@ enum arg_id {
 	/* sweep ax AX0 AX1, plot pitch AX0 AX1, plot gg AXMAX AYMAX, plot forces CORNER ay|ax */
 	A_AX0, A_AX1, A_AXMAX, A_AYMAX, A_ALONG,
 	A_TARGETS, A_OVER, A_CONSTRAINTS, /* opt points= targets= over= keep= */
+	A_ZOOM, /* zoom on|off */
 };
 
 /* the value sets (vocab.c) */
@@ -177,7 +178,7 @@ extern const char *const ks_along_names[ALONG_N];
 
 #define CMD(name) enum ks_status cmd_##name(struct session *, const struct cmd_args *, struct rec **, \
 		struct ks_err *)
-CMD(load); CMD(save); CMD(show); CMD(set); CMD(select); CMD(spring); CMD(undo); CMD(redo); /* cmd_model.c */
+CMD(load); CMD(save); CMD(show); CMD(set); CMD(select); CMD(zoom); CMD(spring); CMD(undo); CMD(redo); /* cmd_model.c */
 CMD(analyze);                                                                              /* cmd_analysis.c */
 CMD(corner); CMD(brake); CMD(accel);                                                       /* cmd_loadcase.c */
 CMD(opt);                                                                                  /* cmd_opt.c */
@@ -191,6 +192,18 @@ CMD(sens); CMD(mc); CMD(doe);                                                   
 CMD(baseline); CMD(compare);                                                               /* cmd_whatif.c */
 CMD(show_screw); CMD(help_terms); CMD(explain);                                            /* cmd_teach.c */
 #undef CMD
+
+/* set's POINT given bare ("strut_upper", "tyre_rate", "antiroll_bar.rate")
+ * while an axle or corner is selected (the dashboard, or `select`): the
+ * word with the selection before it ("front.strut_upper"), to free; else
+ * NULL (set_words.c) */
+char *cmd_set_selected_word(const struct session *s, const char *word);
+/* set AXLE.antiroll_bar pivot X Y Z arm X Y Z link X Y Z rate R (a bar
+ * added), set TARGET.antiroll_bar|tyre_rate|bushing|bushings.JOINT none (a
+ * part taken away): 1 and *st its status if argv is one of these, else 0
+ * (the grammar's set) (set_words.c) */
+int cmd_set_whole_part(struct session *s, int argc, char **argv, struct rec **out, struct ks_err *err,
+		enum ks_status *st);
 
 /* record builders shared by commands and front ends (cmd_loadcase.c) */
 struct rec *rec_cornering(const struct vehicle *v, const struct cornering *c);
