@@ -82,7 +82,7 @@ CMD = record sbuf file_replace rows_write render_json render_table session gramm
       cmd_model cmd_analysis cmd_loadcase cmd_opt cmd_plot cmd_sweep chart_record ay_sweep sweep_harness range plot \
       lua_sandbox lua_vehicle lua_design chrono_json chrono cmd_import cmd_rollstiff cmd_geometry study_cmd \
       study_rows mc_stats cmd_sens cmd_mc cmd_mc_summary cmd_doe cmd_whatif lua_scan save_patch cmd_teach \
-      datadir dash_records cmd_forces
+      datadir dash_records cmd_forces cmd_report report_pdf
 # the front ends, on top
 FRONT = output lua_api repl tui tui_layout tui_log tui_text main
 

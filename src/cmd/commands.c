@@ -8,6 +8,7 @@
 #include "link_forces.h"
 #include "parallel.h"
 #include "quantities.h"
+#include "report_pdf.h"
 #include "sbuf.h"
 #include "travel.h"
 
@@ -82,6 +83,11 @@ static const struct gopt opt_to = { "to", O_KEYWORD, WORDS(A_DEST, "FILE", ks_pl
 static const struct gopt opt_size = { "size", O_KEYWORD,
 	{ "WxH", G_SIZE, NULL, 0, 10, 10000, NULL, 0, NULL, A_SIZE }, "pixels; characters on the terminal", 0 };
 static const struct gopt opt_csv_to = { "to", O_FLAG, FLAG(A_CSV_TO), "a word to read well: export roll to FILE.csv", 1 };
+/* report's options */
+static const struct gopt opt_paper = { "paper", O_VALUE, WORDS(A_PAPER, "PAPER", ks_paper_names, 0),
+	"the PDF's paper: a4 (the default) or letter", 0 };
+static const struct gopt opt_report_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
+	"the lateral acceleration of the tables (analyze, forces, compare; default 3 m/s^2)", 0 };
 /* travel's and steer's options: wheel travel and steering */
 static const struct gopt opt_mode = { "mode", O_VALUE, WORDS(A_MODE, "MODE", travel_mode_names, 0),
 	"bump: both wheels of the axle travel together (the default); roll: the other wheel by minus the travel", 0 };
@@ -553,6 +559,25 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  ".csv; a file is replaced as by save, and only a CSV kinestat wrote (its header tells) or an "
 	  "empty one, never the vehicle file loaded; a device, a FIFO or /dev/stdout is written in place.",
 	  CMD_NEEDS_VEHICLE, cmd_export, "chart", FORMS( CHART_FORMS(CSV_FILE_AND, &opt_csv_to) ) },
+	[KC_REPORT] = { "report", "write a K&C report of the live model: a PDF to circulate or one HTML page",
+	  "Writes the vehicle and its hardpoints, the wheel geometry at rest (geometry: camber, toe, caster, "
+	  "KPI, scrub, roll centres, anti-features), charts of camber, toe, caster, KPI, scrub and roll centre "
+	  "against bump (-50 .. 50 mm) and roll travel of each axle and of the steer angles against the rack "
+	  "(-40 .. 40 mm), the linear kinestatics with the roll-stiffness split (analyze AY), roll and pitch "
+	  "against AY (plot gradient 0 8), each axle's roll stiffness and load transfer (plot loads 0 8), pitch "
+	  "and heave against AX (plot pitch -6 6), the compliance, the forces in the links and struts at the "
+	  "cornering equilibrium of AY (forces) and against AY (plot forces FL ay 0 8); with a baseline pinned "
+	  "every chart draws the baseline's curves beside the live ones (dashed) and a last page gives compare "
+	  "AY (the results and the hardpoints moved). Each table is the command's own, each chart plot's; a "
+	  "section whose command fails (compliance without bushings) is left out with its message on its page "
+	  "and in left_out. FILE.pdf: text pages on A4 (or paper=letter) and a landscape page a chart, drawn "
+	  "by gnuplot (pdfcairo) and joined by pdfunite (poppler-utils); FILE.html: one page with nothing "
+	  "outside it, the tables as HTML tables and the charts as inline SVG. AY: the tables' lateral "
+	  "acceleration (default 3 m/s^2). The file is written whole and renamed into place, and only over a "
+	  "PDF or a report kinestat wrote (or an empty file), never the vehicle file loaded. The live model "
+	  "and the last results are unchanged; Ctrl-C stops it and writes nothing. gnuplot must be on PATH.",
+	  CMD_NEEDS_VEHICLE, cmd_report, NULL,
+	  FORMS( { .pos = POS(FILE_(A_FILE, "FILE.pdf|FILE.html", 0)), .opts = OPTS(&opt_paper, &opt_report_ay) } ) },
 	[KC_UNDO] = { "undo", "take back the last change of the model",
 	  "Restores the model exactly as it was before the last load, set, spring or applied optimisation. "
 	  "The history keeps 16 MiB of changes (3393); the change that finds it full drops the oldest "

@@ -23,7 +23,7 @@ extern const int ks_ncommands;
  * a command's code through gram_command, grammar.h) */
 enum ks_command {
 	KC_LOAD, KC_SAVE, KC_IMPORT, KC_SHOW, KC_SET, KC_SELECT, KC_ANALYZE, KC_CORNER, KC_BRAKE, KC_ACCEL, KC_SPRING, KC_COMPLIANCE,
-	KC_FORCES, KC_OPT, KC_SWEEP, KC_GEOMETRY, KC_TRAVEL, KC_STEER, KC_SENS, KC_MC, KC_DOE, KC_PLOT, KC_EXPORT, KC_UNDO,
+	KC_FORCES, KC_OPT, KC_SWEEP, KC_GEOMETRY, KC_TRAVEL, KC_STEER, KC_SENS, KC_MC, KC_DOE, KC_PLOT, KC_EXPORT, KC_REPORT, KC_UNDO,
 	KC_REDO, KC_BASELINE, KC_COMPARE, KC_EXPLAIN, KC_RUN, KC_HELP, KC_QUIT, KC_QUIT_NOW /* quit! */,
 	KC_NCOMMANDS
 };
@@ -83,6 +83,7 @@ enum arg_id {
 	A_CORNER, A_FX, A_FY, A_FZ, /* forces CORNER fx= fy= fz= */
 	/* sweep ax AX0 AX1, plot pitch AX0 AX1, plot gg AXMAX AYMAX, plot forces CORNER ay|ax */
 	A_AX0, A_AX1, A_AXMAX, A_AYMAX, A_ALONG,
+	A_PAPER, /* report FILE paper=a4|letter */
 };
 
 /* the value sets (vocab.c) */
@@ -172,6 +173,7 @@ CMD(corner); CMD(brake); CMD(accel);                                            
 CMD(opt);                                                                                  /* cmd_opt.c */
 CMD(sweep);                                                                                /* cmd_sweep.c */
 CMD(plot); CMD(export);                                                                    /* cmd_plot.c */
+CMD(report);                                                                               /* cmd_report.c */
 CMD(import);                                                                               /* cmd_import.c */
 CMD(compliance);                                                                           /* cmd_rollstiff.c */
 CMD(forces);                                                                               /* cmd_forces.c */

@@ -272,6 +272,7 @@ static const struct {
 	[FILE_ROWS] = { { ".csv", ".jsonl" }, "the rows are written as CSV (.csv) or JSON lines (.jsonl)" },
 	[FILE_CSV] = { { ".csv" }, "the data is written as CSV (.csv)" },
 	[FILE_CHART] = { { ".png", ".svg", ".pdf" }, "a chart is written as PNG (.png), SVG (.svg) or PDF (.pdf)" },
+	[FILE_REPORT] = { { ".pdf", ".html" }, "a report is written as PDF (.pdf) or HTML (.html)" },
 };
 
 /* the first column of every CSV kinestat writes: the rows files' item
@@ -286,6 +287,8 @@ static const char *const csv_first[] = { "sample", "variant", "iteration", "ay",
  * writes as kind */
 static int ours(const char *head, size_t n, enum file_kind kind)
 {
+	if (kind == FILE_REPORT) /* a PDF, or the HTML page report writes */
+		return (n >= 5 && !memcmp(head, "%PDF-", 5)) || !strncmp(head, REPORT_HTML_HEAD, strlen(REPORT_HTML_HEAD));
 	if (kind == FILE_CHART)
 		return (n >= 8 && !memcmp(head, "\x89PNG\r\n\x1a\n", 8)) || (n >= 5 && !memcmp(head, "%PDF-", 5)) ||
 			((!strncmp(head, "<?xml", 5) || !strncmp(head, "<svg", 4)) && strstr(head, "<svg"));
@@ -352,7 +355,7 @@ enum ks_status file_may_write(const char *path, enum file_kind kind, const char 
 		return KS_OK;
 	return ks_fail(err, KS_EINPUT, "'%s' exists and kinestat did not write it (%s): nothing was written; give "
 		"another name, or remove the file to replace it", path, kind == FILE_CHART ?
-		"it is not a PNG, SVG or PDF file" : "its first line is not the header of kinestat's CSV or JSON lines");
+		"it is not a PNG, SVG or PDF file" : kind == FILE_REPORT ? "it is not a PDF file or kinestat's HTML report" : "its first line is not the header of kinestat's CSV or JSON lines");
 }
 
 enum ks_status file_write_named(const char *path, enum file_kind kind, const char *keep,

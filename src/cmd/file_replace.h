@@ -52,6 +52,7 @@ enum file_kind {
 	FILE_ROWS,  /* mc's and doe's rows: CSV (.csv) or JSON lines (.jsonl) */
 	FILE_CSV,   /* export's data: CSV (.csv) */
 	FILE_CHART, /* plot's chart: PNG (.png), SVG (.svg) or PDF (.pdf) */
+	FILE_REPORT, /* report's: PDF (.pdf) or HTML (.html) */
 };
 
 /* Whether path may take a file of kind, before anything is computed or
@@ -74,6 +75,8 @@ enum file_kind {
  * place, nothing there is replaced.  What is not a regular file
  * otherwise is left to file_replace, which refuses it by name; a
  * read-only file is refused (KS_EIO) as file_replace refuses it. */
+/* how report's HTML page starts, which tells it is one */
+#define REPORT_HTML_HEAD "<!DOCTYPE html>\n<!-- kinestat report -->\n"
 enum ks_status file_may_write(const char *path, enum file_kind kind, const char *keep, struct ks_err *err);
 /* file_may_write, then file_replace with FILE_REPLACE_DEVICES: the writer
  * of a file the user names (checked again as it is written) */

@@ -1,0 +1,603 @@
+/* cmd_report.c - `report FILE.pdf|FILE.html`: a K&C report of the live
+ * model in one file.
+ *
+ * The report computes nothing of its own: each section is another
+ * command run on the session as a user would type it (show, geometry,
+ * analyze, compliance, corner and forces, compare) and rendered as that
+ * command's table, or a chart drawn by plot (its gnuplot terminal lines:
+ * pdfcairo for a PDF, svg for the HTML page) into a scratch directory.
+ * With a baseline pinned, plot draws the baseline's curves beside the
+ * live ones and compare's page says what changed.
+ *
+ * A PDF's text pages are report_pdf.c's, each chart one landscape page
+ * of gnuplot's own; pdfunite (poppler-utils) joins them in order.  The
+ * HTML page holds everything: the tables as HTML tables (the table's
+ * lines, their columns split where the table leaves two spaces or more),
+ * the charts as inline SVG.  Either is written whole and renamed into
+ * place (file_replace.h).  The live model is not touched; the cornering
+ * result that forces needs is made aside and the session's own put back. */
+#include "commands.h"
+#include "file_replace.h"
+#include "plot.h"
+#include "render.h"
+#include "report_pdf.h"
+#include "sbuf.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
+#define REPORT_AY 3.0       /* m/s^2: the tables' AY when none is given (compare's and sens's default) */
+#define REPORT_AYMAX 8.0    /* the charts against AY: 0 .. 8 m/s^2 */
+#define REPORT_AXMAX 6.0    /* against AX: -6 .. 6 m/s^2 */
+#define MAXSECTIONS 32
+
+enum sec_kind { SEC_TABLE, SEC_CHART, SEC_NOTE };
+
+struct section {
+	enum sec_kind kind;
+	char title[200];
+	char *text;        /* SEC_TABLE: the table; SEC_NOTE: why the section is missing */
+	char file[64];     /* SEC_CHART: its file in the scratch directory */
+};
+
+struct report {
+	struct session *s;
+	const struct cmd_args *a;
+	int html;
+	enum report_paper paper;
+	double ay;
+	char dir[1024];    /* the scratch directory */
+	struct section sec[MAXSECTIONS];
+	int nsec, step, nsteps, charts;
+};
+
+static const char *vname(const struct session *s)
+{
+	return s->model.veh.name && s->model.veh.name[0] ? s->model.veh.name : "(no name)";
+}
+
+/* ---- the steps --------------------------------------------------------------- */
+
+/* run one command line on the session (extra words, if any, after it) */
+static enum ks_status run_line(struct session *s, const char *line, const char *const *extra, int nextra,
+		struct rec **out, struct ks_err *err)
+{
+	char **argv = NULL, **all;
+	int argc = cmd_split(line, &argv);
+	enum ks_status st;
+	if (argc < 0)
+		return ks_fail(err, KS_EINPUT, "unterminated quote in '%s'", line);
+	if (!(all = calloc((size_t)argc + (size_t)nextra + 1, sizeof *all))) {
+		cmd_free_words(argc, argv);
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	}
+	memcpy(all, argv, (size_t)argc * sizeof *all);
+	for (int i = 0; i < nextra; i++)
+		all[argc + i] = (char *)extra[i];
+	st = cmd_execv(s, argc + nextra, all, out, err);
+	free(all);
+	cmd_free_words(argc, argv);
+	return st;
+}
+
+/* the poll before each step: Ctrl-C stops the report there */
+static enum ks_status step_poll(struct report *r, const char *line, struct ks_err *err)
+{
+	char what[160];
+	snprintf(what, sizeof what, "%s: %d of %d: %s", r->a->cmd->name, r->step + 1, r->nsteps, line);
+	if (session_poll(r->s, NULL, (double)r->step / r->nsteps, what))
+		return ks_fail(err, KS_EINTR, "%s: interrupted (Ctrl-C) at %d of %d sections: nothing was written; the "
+			"model is unchanged", r->a->cmd->name, r->step + 1, r->nsteps);
+	r->step++;
+	return KS_OK;
+}
+
+static struct section *new_section(struct report *r, enum sec_kind kind, const char *title)
+{
+	struct section *c = &r->sec[r->nsec < MAXSECTIONS ? r->nsec++ : MAXSECTIONS - 1];
+	free(c->text);
+	memset(c, 0, sizeof *c);
+	c->kind = kind;
+	snprintf(c->title, sizeof c->title, "%s", title);
+	return c;
+}
+
+/* a failure that leaves the section out (a note says why) and one that
+ * stops the report */
+static int fatal(enum ks_status st)
+{
+	return st == KS_EINTR || st == KS_ENOMEM;
+}
+
+static void note(struct report *r, const char *title, const char *line, const struct ks_err *why)
+{
+	struct section *c = new_section(r, SEC_NOTE, title);
+	struct sbuf b = { 0 };
+	sb_printf(&b, "not in this report: %s failed: %s", line, why->msg);
+	c->text = sb_take(&b);
+}
+
+/* a section that is a command's table */
+static enum ks_status table(struct report *r, const char *title, const char *line, struct ks_err *err)
+{
+	struct rec *out = NULL;
+	struct ks_err why = { "" };
+	enum ks_status st;
+	if ((st = step_poll(r, line, err)))
+		return st;
+	if ((st = run_line(r->s, line, NULL, 0, &out, &why))) {
+		if (fatal(st)) {
+			*err = why;
+			return st;
+		}
+		note(r, title, line, &why);
+		return KS_OK;
+	}
+	{
+		struct section *c = new_section(r, SEC_TABLE, title);
+		struct sbuf b = { 0 };
+		char *t = rec_to_table(out);
+		sb_printf(&b, "$ %s\n\n%s", line, t ? t : "");
+		free(t);
+		c->text = sb_take(&b);
+	}
+	rec_free(out);
+	return KS_OK;
+}
+
+/* a section that is a chart of plot, drawn into the scratch directory */
+static enum ks_status chart(struct report *r, const char *line, struct ks_err *err)
+{
+	char path[1200], size[32];
+	const char *extra[4];
+	struct rec *out = NULL;
+	struct ks_err why = { "" };
+	enum ks_status st;
+	struct section *c;
+	if ((st = step_poll(r, line, err)))
+		return st;
+	c = new_section(r, SEC_CHART, line);
+	snprintf(c->file, sizeof c->file, "chart%02d.%s", r->charts++, r->html ? "svg" : "pdf");
+	snprintf(path, sizeof path, "%s/%s", r->dir, c->file);
+	if (r->html) /* a page's width; a PDF's chart fills a landscape page (100 pixels an inch) */
+		snprintf(size, sizeof size, "900x600");
+	else
+		snprintf(size, sizeof size, r->paper == PAPER_LETTER ? "1100x850" : "1169x827");
+	extra[0] = "to";
+	extra[1] = path;
+	extra[2] = "size";
+	extra[3] = size;
+	if ((st = run_line(r->s, line, extra, 4, &out, &why))) {
+		r->nsec--;
+		if (fatal(st)) {
+			*err = why;
+			return st;
+		}
+		note(r, line, line, &why);
+		return KS_OK;
+	}
+	snprintf(c->title, sizeof c->title, "%s", rec_get_str(out, "title", line));
+	rec_free(out);
+	return KS_OK;
+}
+
+/* forces' table in the equilibrium of corner AY, made aside: the
+ * session's own cornering result is put back after */
+static enum ks_status forces(struct report *r, struct ks_err *err)
+{
+	struct cornering *kept = r->s->cornering;
+	struct rec *out = NULL;
+	struct ks_err why = { "" };
+	char line[64];
+	enum ks_status st;
+	snprintf(line, sizeof line, "corner %g", r->ay);
+	if ((st = step_poll(r, line, err)))
+		return st;
+	r->s->cornering = NULL;
+	st = run_line(r->s, line, NULL, 0, &out, &why);
+	rec_free(out);
+	if (st == KS_OK)
+		st = table(r, "The links' and struts' forces at the cornering equilibrium", "forces", err);
+	else if (!fatal(st))
+		note(r, "The links' and struts' forces", line, &why), st = KS_OK;
+	else
+		*err = why;
+	free(r->s->cornering);
+	r->s->cornering = kept;
+	return st;
+}
+
+/* every section, in the report's order */
+static enum ks_status sections(struct report *r, struct ks_err *err)
+{
+	static const char *const axles[2] = { "front", "rear" };
+	char line[200];
+	enum ks_status st = KS_OK;
+	r->nsteps = 6 + 10 + (r->s->baseline ? 1 : 0);
+#define DO(x) do { if ((st = (x))) return st; } while (0)
+	DO(table(r, "The vehicle", "show vehicle", err));
+	DO(table(r, "Hardpoints", "show hardpoints", err));
+	DO(table(r, "Wheel geometry at rest (alignment, kingpin, roll centres, anti-features)", "geometry", err));
+	for (int i = 0; i < 2; i++) {
+		snprintf(line, sizeof line, "plot travel %s -50 50 5 camber toe caster kpi", axles[i]);
+		DO(chart(r, line, err));
+		snprintf(line, sizeof line, "plot travel %s -50 50 5 scrub roll_centre", axles[i]);
+		DO(chart(r, line, err));
+		snprintf(line, sizeof line, "plot travel %s -50 50 5 camber toe roll_centre mode=roll", axles[i]);
+		DO(chart(r, line, err));
+	}
+	DO(chart(r, "plot steer -40 40 5", err));
+	snprintf(line, sizeof line, "analyze %g", r->ay);
+	DO(table(r, "Linear kinestatics and the roll-stiffness split", line, err));
+	snprintf(line, sizeof line, "plot gradient 0 %g", REPORT_AYMAX);
+	DO(chart(r, line, err));
+	snprintf(line, sizeof line, "plot loads 0 %g", REPORT_AYMAX);
+	DO(chart(r, line, err));
+	snprintf(line, sizeof line, "plot pitch %g %g", -REPORT_AXMAX, REPORT_AXMAX);
+	DO(chart(r, line, err));
+	DO(table(r, "Compliance", "compliance", err));
+	DO(forces(r, err));
+	snprintf(line, sizeof line, "plot forces FL ay 0 %g", REPORT_AYMAX);
+	DO(chart(r, line, err));
+	if (r->s->baseline) {
+		snprintf(line, sizeof line, "compare %g", r->ay);
+		DO(table(r, "What changed since the baseline", line, err));
+	}
+#undef DO
+	return st;
+}
+
+/* ---- the PDF ----------------------------------------------------------------- */
+
+static int copy_file(FILE *f, void *path)
+{
+	size_t len;
+	char *data = sb_read_file(path, &len);
+	int bad;
+	if (!data)
+		return -1;
+	bad = fwrite(data, 1, len, f) != len;
+	free(data);
+	return bad;
+}
+
+/* pdfunite FILES... OUT, its messages in the scratch directory */
+static enum ks_status unite(struct report *r, char **files, int n, const char *out, struct ks_err *err)
+{
+	char **argv = calloc((size_t)n + 3, sizeof *argv), msgs[1100];
+	posix_spawn_file_actions_t fa;
+	pid_t pid;
+	int rc, status = 0;
+	if (!argv)
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	argv[0] = "pdfunite";
+	memcpy(argv + 1, files, (size_t)n * sizeof *argv);
+	argv[n + 1] = (char *)out;
+	snprintf(msgs, sizeof msgs, "%s/pdfunite.txt", r->dir);
+	posix_spawn_file_actions_init(&fa);
+	posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+	posix_spawn_file_actions_addopen(&fa, 2, msgs, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+	rc = posix_spawnp(&pid, "pdfunite", &fa, NULL, argv, environ);
+	posix_spawn_file_actions_destroy(&fa);
+	free(argv);
+	if (rc)
+		return ks_fail(err, KS_EIO, "%s: cannot run pdfunite (%s), which joins a PDF report's pages: install "
+			"Debian's poppler-utils, or write FILE.html (nothing was written)", r->a->cmd->name,
+			rc == ENOENT ? "it is not on PATH" : strerror(rc));
+	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+		;
+	if (session_interrupted(r->s))
+		return ks_fail(err, KS_EINTR, "%s: interrupted (Ctrl-C) while the pages were joined: nothing was "
+			"written; the model is unchanged", r->a->cmd->name);
+	if (!WIFEXITED(status) || WEXITSTATUS(status)) {
+		size_t len = 0;
+		char *m = sb_read_file(msgs, &len);
+		if (m && len && m[len - 1] == '\n')
+			m[len - 1] = 0;
+		ks_fail(err, KS_EIO, "%s: pdfunite failed joining the pages (%s): nothing was written",
+			r->a->cmd->name, m && *m ? m : "no message");
+		free(m);
+		return KS_EIO;
+	}
+	return KS_OK;
+}
+
+/* the title page: what the report holds and what it left out */
+static char *contents(const struct report *r)
+{
+	struct sbuf b = { 0 };
+	const struct session *s = r->s;
+	sb_printf(&b, "vehicle          %s\n", vname(s));
+	sb_printf(&b, "file             %s\n", s->model.path[0] ? s->model.path : "(none)");
+	sb_printf(&b, "baseline         %s\n", s->baseline ? s->baseline_what : "none pinned (every curve the live "
+		"model's alone)");
+	sb_printf(&b, "tables at AY     %g m/s^2\n\n", r->ay);
+	sb_puts(&b, "contents\n");
+	for (int i = 0; i < r->nsec; i++)
+		sb_printf(&b, "  %2d  %s%s\n", i + 1, r->sec[i].title, r->sec[i].kind == SEC_NOTE ? " (left out: see "
+			"its page)" : r->sec[i].kind == SEC_CHART ? " (chart)" : "");
+	sb_puts(&b, "\nsigns: ISO 8855 axes (X forward, Y left, Z up); camber + top outboard, toe + in, caster + top\n"
+		"rearward, KPI + top inboard; wheel travel + bump; steer angle + to the left; roll + right-hand\n"
+		"about +X (a left turn rolls the body to the right); pitch + nose down.\n");
+	if (s->baseline)
+		sb_puts(&b, "\nOn every chart the baseline's curves are dashed, in the colour of the live model's.\n");
+	return sb_take(&b);
+}
+
+static enum ks_status write_pdf(struct report *r, const char *file, int *pages, struct ks_err *err)
+{
+	char **files = calloc((size_t)r->nsec + 1, sizeof *files), out[1100], footer[300];
+	int n = 0;
+	enum ks_status st = KS_OK;
+	char *first = contents(r);
+	if (!files) {
+		free(first);
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	}
+	snprintf(footer, sizeof footer, "kinestat report: %s", vname(r->s));
+	*pages = 0;
+	for (int i = -1; i < r->nsec && !st; i++) {
+		char path[1100];
+		const struct section *c = i < 0 ? NULL : &r->sec[i];
+		if (c && c->kind == SEC_CHART) {
+			snprintf(path, sizeof path, "%s/%s", r->dir, c->file);
+			(*pages)++;
+		} else {
+			char title[260];
+			FILE *f;
+			int np;
+			snprintf(path, sizeof path, "%s/text%02d.pdf", r->dir, i + 1);
+			if (c)
+				snprintf(title, sizeof title, "%d  %s", i + 1, c->title);
+			else
+				snprintf(title, sizeof title, "%s: K&C report", vname(r->s));
+			if (!(f = fopen(path, "w")) || (np = report_pdf_text(f, r->paper, title, c ? c->text : first,
+					footer)) < 0 || fclose(f)) {
+				st = ks_fail(err, KS_EIO, "%s: cannot write the scratch file '%s': %s", r->a->cmd->name, path,
+					strerror(errno));
+				break;
+			}
+			*pages += np;
+		}
+		files[n++] = strdup(path);
+	}
+	free(first);
+	snprintf(out, sizeof out, "%s/report.pdf", r->dir);
+	if (!st)
+		st = unite(r, files, n, out, err);
+	for (int i = 0; i < n; i++)
+		free(files[i]);
+	free(files);
+	if (!st && (st = file_write_named(file, FILE_REPORT, r->s->model.path, copy_file, out, err)))
+		ks_err_prefix(err, "%s", r->a->cmd->name);
+	return st;
+}
+
+/* ---- the HTML page ---------------------------------------------------------- */
+
+static void html_text(struct sbuf *b, const char *s, size_t n)
+{
+	for (size_t i = 0; i < n; i++)
+		switch (s[i]) {
+		case '&': sb_puts(b, "&amp;"); break;
+		case '<': sb_puts(b, "&lt;"); break;
+		case '>': sb_puts(b, "&gt;"); break;
+		case '"': sb_puts(b, "&quot;"); break;
+		default: sb_putc(b, s[i]);
+		}
+}
+
+static int numeric(const char *s, size_t n)
+{
+	char buf[64], *end;
+	if (!n || n >= sizeof buf)
+		return 0;
+	memcpy(buf, s, n);
+	buf[n] = 0;
+	strtod(buf, &end);
+	return end != buf && !*end;
+}
+
+/* a table's lines as rows: the cells where two spaces or more part them,
+ * a line's indent kept */
+static void html_table(struct sbuf *b, const char *text)
+{
+	const char *line = text;
+	sb_puts(b, "<table class=\"rec\">\n");
+	while (*line) {
+		const char *end = strchr(line, '\n'), *p = line;
+		size_t n = end ? (size_t)(end - line) : strlen(line);
+		int indent = 0;
+		while ((size_t)(p - line) < n && *p == ' ')
+			p++, indent++;
+		sb_printf(b, "<tr%s>", indent ? " class=\"sub\"" : "");
+		while ((size_t)(p - line) < n) {
+			const char *q = p;
+			size_t k;
+			while ((size_t)(q - line) < n && !(q[0] == ' ' && (size_t)(q + 1 - line) < n && q[1] == ' '))
+				q++;
+			k = (size_t)(q - p);
+			sb_printf(b, "<td%s>", numeric(p, k) ? " class=\"n\"" : "");
+			html_text(b, p, k);
+			sb_puts(b, "</td>");
+			p = q;
+			while ((size_t)(p - line) < n && *p == ' ')
+				p++;
+		}
+		sb_puts(b, "</tr>\n");
+		line += n + (end ? 1 : 0);
+	}
+	sb_puts(b, "</table>\n");
+}
+
+static int put_html(FILE *f, void *page)
+{
+	size_t n = strlen(page);
+	return fwrite(page, 1, n, f) != n;
+}
+
+static enum ks_status write_html(struct report *r, const char *file, struct ks_err *err)
+{
+	struct sbuf b = { 0 };
+	const char *name = vname(r->s);
+	char *first = contents(r), *page;
+	enum ks_status st = KS_OK;
+	sb_puts(&b, REPORT_HTML_HEAD);
+	sb_puts(&b, "<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>");
+	html_text(&b, name, strlen(name));
+	sb_puts(&b, ": K&amp;C report</title>\n<style>\n"
+		"body { font-family: sans-serif; margin: 2em auto; max-width: 960px; color: #111; background: #fff; }\n"
+		"h1 { font-size: 1.6em; } h2 { font-size: 1.2em; border-bottom: 1px solid #999; margin-top: 2em; }\n"
+		"table.rec { border-collapse: collapse; font-family: monospace; font-size: 0.85em; }\n"
+		"table.rec td { padding: 0.1em 0.8em 0.1em 0; white-space: pre; vertical-align: top; }\n"
+		"table.rec td.n { text-align: right; }\n"
+		"table.rec tr.sub td:first-child { padding-left: 1.5em; }\n"
+		"figure { margin: 0; } figure svg { max-width: 100%; height: auto; }\n"
+		"p.note { color: #a00; }\n"
+		"</style>\n</head>\n<body>\n<h1>");
+	html_text(&b, name, strlen(name));
+	sb_puts(&b, ": K&amp;C report</h1>\n<section id=\"s0\">\n");
+	html_table(&b, first);
+	sb_puts(&b, "</section>\n");
+	free(first);
+	for (int i = 0; i < r->nsec && !st; i++) {
+		const struct section *c = &r->sec[i];
+		sb_printf(&b, "<section id=\"s%d\">\n<h2>%d&nbsp; ", i + 1, i + 1);
+		html_text(&b, c->title, strlen(c->title));
+		sb_puts(&b, "</h2>\n");
+		if (c->kind == SEC_TABLE) {
+			html_table(&b, c->text);
+		} else if (c->kind == SEC_NOTE) {
+			sb_puts(&b, "<p class=\"note\">");
+			html_text(&b, c->text, strlen(c->text));
+			sb_puts(&b, "</p>\n");
+		} else {
+			char path[1100];
+			size_t len;
+			char *svg, *at;
+			snprintf(path, sizeof path, "%s/%s", r->dir, c->file);
+			if (!(svg = sb_read_file(path, &len)) || !(at = strstr(svg, "<svg"))) {
+				st = ks_fail(err, KS_EIO, "%s: cannot read the chart '%s' gnuplot drew", r->a->cmd->name, path);
+			} else {
+				sb_puts(&b, "<figure>\n");
+				sb_puts(&b, at);
+				sb_puts(&b, "</figure>\n");
+			}
+			free(svg);
+		}
+		sb_puts(&b, "</section>\n");
+	}
+	sb_puts(&b, "</body>\n</html>\n");
+	page = sb_take(&b);
+	if (!st && (st = file_write_named(file, FILE_REPORT, r->s->model.path, put_html, page, err)))
+		ks_err_prefix(err, "%s", r->a->cmd->name);
+	free(page);
+	return st;
+}
+
+/* ---- the command ------------------------------------------------------------- */
+
+static void remove_dir(const char *dir, const struct report *r)
+{
+	char path[1100];
+	for (int i = 0; i <= r->nsec; i++) {
+		snprintf(path, sizeof path, "%s/text%02d.pdf", dir, i);
+		unlink(path);
+	}
+	for (int i = 0; i < r->charts; i++) {
+		snprintf(path, sizeof path, "%s/chart%02d.%s", dir, i, r->html ? "svg" : "pdf");
+		unlink(path);
+	}
+	snprintf(path, sizeof path, "%s/report.pdf", dir);
+	unlink(path);
+	snprintf(path, sizeof path, "%s/pdfunite.txt", dir);
+	unlink(path);
+	rmdir(dir);
+}
+
+/* the directory a new file goes in must be there */
+static enum ks_status dir_of(const char *file, const char *cmd, struct ks_err *err)
+{
+	char dir[1024];
+	const char *slash = strrchr(file, '/');
+	struct stat st;
+	if (!slash)
+		return KS_OK;
+	snprintf(dir, sizeof dir, "%.*s", (int)(slash - file) + (slash == file), file);
+	if (stat(dir, &st) || !S_ISDIR(st.st_mode))
+		return ks_fail(err, KS_EINPUT, "%s: cannot write '%s': '%s' is not a directory (nothing was written)", cmd,
+			file, dir);
+	return KS_OK;
+}
+
+enum ks_status cmd_report(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
+{
+	const char *file = args_word(a, A_FILE, "");
+	const char *tmp = getenv("TMPDIR");
+	size_t n = strlen(file);
+	struct report *r;
+	enum ks_status st;
+	int pages = 0;
+	struct rec *o, *list;
+
+	if ((st = file_may_write(file, FILE_REPORT, s->model.path, err))) {
+		ks_err_prefix(err, "%s", a->cmd->name);
+		return st;
+	}
+	if ((st = dir_of(file, a->cmd->name, err)))
+		return st;
+	if (!(r = calloc(1, sizeof *r)))
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	r->s = s;
+	r->a = a;
+	r->html = n >= 5 && !strcasecmp(file + n - 5, ".html");
+	r->paper = args_get(a, A_PAPER) ? (enum report_paper)args_get(a, A_PAPER)->index : PAPER_A4;
+	r->ay = args_num(a, A_AY, REPORT_AY);
+	snprintf(r->dir, sizeof r->dir, "%s/kinestat-report.XXXXXX", tmp && *tmp ? tmp : "/tmp");
+	if (!mkdtemp(r->dir)) {
+		st = ks_fail(err, KS_EIO, "%s: cannot make a scratch directory in %s: %s", a->cmd->name,
+			tmp && *tmp ? tmp : "/tmp", strerror(errno));
+		free(r);
+		return st;
+	}
+	st = sections(r, err);
+	session_progress(s, 1, NULL);
+	if (!st)
+		st = r->html ? write_html(r, file, err) : write_pdf(r, file, &pages, err);
+	if (!st) {
+		o = rec_obj(NULL, NULL);
+		rec_label(rec_str(o, "output", file), "written to");
+		rec_label(rec_str(o, "format", r->html ? "html" : "pdf"), "format");
+		if (!r->html) {
+			rec_label(rec_str(o, "paper", ks_paper_names[r->paper]), "paper");
+			rec_label(rec_int(o, "pages", pages), "pages");
+		}
+		rec_label(rec_str(o, "vehicle", vname(s)), "vehicle");
+		rec_label(rec_str(o, "baseline", s->baseline ? s->baseline_what : "none"), "baseline");
+		rec_label(rec_num(o, "ay", r->ay, "m/s^2"), "tables at AY");
+		list = rec_label(rec_arr(o, "sections"), "sections");
+		for (int i = 0; i < r->nsec; i++)
+			rec_str(list, NULL, r->sec[i].title);
+		list = rec_label(rec_arr(o, "left_out"), "left out");
+		for (int i = 0; i < r->nsec; i++)
+			if (r->sec[i].kind == SEC_NOTE)
+				rec_str(list, NULL, r->sec[i].text);
+		*out = o;
+	}
+	remove_dir(r->dir, r);
+	for (int i = 0; i < MAXSECTIONS; i++)
+		free(r->sec[i].text);
+	free(r);
+	return st;
+}
