@@ -23,6 +23,7 @@
 #include "report_pdf.h"
 #include "sbuf.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -187,7 +188,13 @@ static enum ks_status chart(struct report *r, const char *line, struct ks_err *e
 		note(r, line, line, &why);
 		return KS_OK;
 	}
-	snprintf(c->title, sizeof c->title, "%s", rec_get_str(out, "title", line));
+	{ /* the chart's title without the vehicle's name the report gives once */
+		const char *t = rec_get_str(out, "title", line), *name = vname(r->s);
+		size_t k = strlen(name);
+		if (!strncmp(t, name, k) && t[k] == ':' && t[k + 1] == ' ')
+			t += k + 2;
+		snprintf(c->title, sizeof c->title, "%c%s", toupper((unsigned char)t[0]), t[0] ? t + 1 : "");
+	}
 	rec_free(out);
 	return KS_OK;
 }
@@ -313,6 +320,11 @@ static enum ks_status unite(struct report *r, char **files, int n, const char *o
 	return KS_OK;
 }
 
+#define SIGNS "ISO 8855 axes (X forward, Y left, Z up); camber + top outboard, toe + in, caster + top " \
+	"rearward, KPI + top inboard; wheel travel + bump; steer angle + to the left; roll + right-hand about +X " \
+	"(a left turn rolls the body to the right); pitch + nose down."
+#define BASELINE_DASHED "On every chart the baseline's curves are dashed, in the colour of the live model's."
+
 /* the title page: what the report holds and what it left out */
 static char *contents(const struct report *r)
 {
@@ -327,11 +339,9 @@ static char *contents(const struct report *r)
 	for (int i = 0; i < r->nsec; i++)
 		sb_printf(&b, "  %2d  %s%s\n", i + 1, r->sec[i].title, r->sec[i].kind == SEC_NOTE ? " (left out: see "
 			"its page)" : r->sec[i].kind == SEC_CHART ? " (chart)" : "");
-	sb_puts(&b, "\nsigns: ISO 8855 axes (X forward, Y left, Z up); camber + top outboard, toe + in, caster + top\n"
-		"rearward, KPI + top inboard; wheel travel + bump; steer angle + to the left; roll + right-hand\n"
-		"about +X (a left turn rolls the body to the right); pitch + nose down.\n");
+	sb_puts(&b, "\nsigns: " SIGNS "\n");
 	if (s->baseline)
-		sb_puts(&b, "\nOn every chart the baseline's curves are dashed, in the colour of the live model's.\n");
+		sb_puts(&b, "\n" BASELINE_DASHED "\n");
 	return sb_take(&b);
 }
 
@@ -409,36 +419,80 @@ static int numeric(const char *s, size_t n)
 	return end != buf && !*end;
 }
 
-/* a table's lines as rows: the cells where two spaces or more part them,
- * a line's indent kept */
+/* where a table's line has its label and its value: the label from
+ * *l to *e, the value from *v (n: none) */
+static void line_parts(const char *line, size_t n, size_t *l, size_t *e, size_t *v)
+{
+	size_t i = 0;
+	while (i < n && line[i] == ' ')
+		i++;
+	*l = i;
+	while (i < n && !(line[i] == ' ' && i + 1 < n && line[i + 1] == ' '))
+		i++;
+	*e = i;
+	if (numeric(line + *l, *e - *l)) /* a row of figures alone (a vector's next line) */
+		*e = *l, i = *l;
+	while (i < n && line[i] == ' ')
+		i++;
+	*v = i;
+}
+
+/* a table's lines as rows of two cells: the label (its indent kept) and
+ * the rest of the line as the table has it, its spaces kept from the
+ * column where the values of its block of lines start, so that the
+ * columns of figures stay aligned under each other */
 static void html_table(struct sbuf *b, const char *text)
 {
 	const char *line = text;
 	sb_puts(b, "<table class=\"rec\">\n");
 	while (*line) {
-		const char *end = strchr(line, '\n'), *p = line;
-		size_t n = end ? (size_t)(end - line) : strlen(line);
-		int indent = 0;
-		while ((size_t)(p - line) < n && *p == ' ')
-			p++, indent++;
-		sb_printf(b, "<tr%s>", indent ? " class=\"sub\"" : "");
-		while ((size_t)(p - line) < n) {
-			const char *q = p;
-			size_t k;
-			while ((size_t)(q - line) < n && !(q[0] == ' ' && (size_t)(q + 1 - line) < n && q[1] == ' '))
-				q++;
-			k = (size_t)(q - p);
-			sb_printf(b, "<td%s>", numeric(p, k) ? " class=\"n\"" : "");
-			html_text(b, p, k);
-			sb_puts(b, "</td>");
-			p = q;
-			while ((size_t)(p - line) < n && *p == ' ')
-				p++;
+		const char *blk = line, *next;
+		size_t col = (size_t)-1;
+		/* a block: the lines up to one without a value */
+		for (next = blk; *next;) {
+			const char *end = strchr(next, '\n');
+			size_t n = end ? (size_t)(end - next) : strlen(next), l, e, v;
+			line_parts(next, n, &l, &e, &v);
+			next += n + (end ? 1 : 0);
+			if (v >= n)
+				break;
+			if (v < col)
+				col = v;
 		}
-		sb_puts(b, "</tr>\n");
-		line += n + (end ? 1 : 0);
+		for (; line < next;) {
+			const char *end = strchr(line, '\n');
+			size_t n = end ? (size_t)(end - line) : strlen(line), l, e, v, at;
+			line_parts(line, n, &l, &e, &v);
+			at = v < n && col < v ? (col > e ? col : e) : v;
+			sb_printf(b, "<tr><td style=\"padding-left: %.1fem\">", l * 0.6);
+			html_text(b, line + l, e - l);
+			sb_puts(b, "</td><td>");
+			if (at < n)
+				html_text(b, line + at, n - at);
+			sb_puts(b, "</td></tr>\n");
+			line += n + (end ? 1 : 0);
+		}
 	}
 	sb_puts(b, "</table>\n");
+}
+
+/* the first section: the vehicle, the baseline, the contents */
+static void html_contents(struct sbuf *b, const struct report *r)
+{
+	char *head = contents(r), *cut = strstr(head, "\ncontents\n");
+	if (cut)
+		cut[1] = 0;
+	html_table(b, head);
+	free(head);
+	sb_puts(b, "<h2>Contents</h2>\n<ol>\n");
+	for (int i = 0; i < r->nsec; i++) {
+		sb_printf(b, "<li><a href=\"#s%d\">", i + 1);
+		html_text(b, r->sec[i].title, strlen(r->sec[i].title));
+		sb_printf(b, "</a>%s</li>\n", r->sec[i].kind == SEC_NOTE ? " (left out)" : "");
+	}
+	sb_puts(b, "</ol>\n<p>" SIGNS "</p>\n");
+	if (r->s->baseline)
+		sb_puts(b, "<p>" BASELINE_DASHED "</p>\n");
 }
 
 static int put_html(FILE *f, void *page)
@@ -451,7 +505,7 @@ static enum ks_status write_html(struct report *r, const char *file, struct ks_e
 {
 	struct sbuf b = { 0 };
 	const char *name = vname(r->s);
-	char *first = contents(r), *page;
+	char *page;
 	enum ks_status st = KS_OK;
 	sb_puts(&b, REPORT_HTML_HEAD);
 	sb_puts(&b, "<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>");
@@ -460,17 +514,14 @@ static enum ks_status write_html(struct report *r, const char *file, struct ks_e
 		"body { font-family: sans-serif; margin: 2em auto; max-width: 960px; color: #111; background: #fff; }\n"
 		"h1 { font-size: 1.6em; } h2 { font-size: 1.2em; border-bottom: 1px solid #999; margin-top: 2em; }\n"
 		"table.rec { border-collapse: collapse; font-family: monospace; font-size: 0.85em; }\n"
-		"table.rec td { padding: 0.1em 0.8em 0.1em 0; white-space: pre; vertical-align: top; }\n"
-		"table.rec td.n { text-align: right; }\n"
-		"table.rec tr.sub td:first-child { padding-left: 1.5em; }\n"
+		"table.rec td { padding: 0 0.5em 0 0; white-space: pre; vertical-align: top; }\n"
 		"figure { margin: 0; } figure svg { max-width: 100%; height: auto; }\n"
 		"p.note { color: #a00; }\n"
 		"</style>\n</head>\n<body>\n<h1>");
 	html_text(&b, name, strlen(name));
 	sb_puts(&b, ": K&amp;C report</h1>\n<section id=\"s0\">\n");
-	html_table(&b, first);
+	html_contents(&b, r);
 	sb_puts(&b, "</section>\n");
-	free(first);
 	for (int i = 0; i < r->nsec && !st; i++) {
 		const struct section *c = &r->sec[i];
 		sb_printf(&b, "<section id=\"s%d\">\n<h2>%d&nbsp; ", i + 1, i + 1);

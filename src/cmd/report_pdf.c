@@ -15,8 +15,8 @@
 const char *const ks_paper_names[PAPER_N] = { "a4", "letter" };
 
 #define MARGIN 48.0      /* pt, every side */
-#define BODY_PT 8.0      /* Courier: each character 0.6 em wide */
-#define LEAD_PT 9.6
+#define BODY_PT 9.0      /* Courier: each character 0.6 em wide */
+#define LEAD_PT 10.8
 #define HEAD_PT 13.0
 #define FOOT_PT 7.0
 #define MAXPAGES 4096
@@ -86,8 +86,12 @@ int report_pdf_text(FILE *f, enum report_paper p, const char *heading, const cha
 		size_t n = end ? (size_t)(end - line) : strlen(line), at = 0;
 		do { /* a line too long for the page goes on below, indented */
 			size_t k = n - at, room = (size_t)cols - (at ? 4 : 0);
-			if (k > room)
-				k = room;
+			if (k > room) { /* at a space if there is one in its second half */
+				size_t sp = room;
+				while (sp > room / 2 && line[at + sp] != ' ')
+					sp--;
+				k = sp > room / 2 ? sp + 1 : room;
+			}
 			if (y < MARGIN + LEAD_PT) {
 				page_foot(page, footer);
 				streams[npages++] = sb_take(page);
