@@ -231,7 +231,7 @@ static enum ks_status sections(struct report *r, struct ks_err *err)
 	static const char *const axles[2] = { "front", "rear" };
 	char line[200];
 	enum ks_status st = KS_OK;
-	r->nsteps = 6 + 10 + (r->s->baseline ? 1 : 0);
+	r->nsteps = 18 + (r->s->baseline ? 1 : 0); /* the steps below, each polled once */
 #define DO(x) do { if ((st = (x))) return st; } while (0)
 	DO(table(r, "The vehicle", "show vehicle", err));
 	DO(table(r, "Hardpoints", "show hardpoints", err));
