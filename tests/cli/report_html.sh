@@ -1,0 +1,60 @@
+# report FILE.html: one page with nothing outside it (no script, no link,
+# no src, no address but its own anchors), a figure of inline SVG for each
+# chart the record lists (gnuplot's svg, the baseline's curves dashed), an
+# HTML table for each table, holding every line of geometry and compare 3
+# as those commands print them; a headless chromium opens it and its
+# screenshot is not blank (skipped with a note where chromium cannot run).
+. tests/lib.sh
+need gnuplot
+scratch report_html
+export KINESTAT_INIT=
+norm() { sed 's/[[:space:]]\{1,\}/ /g; s/^ //; s/ $//' "$@"; }
+for c in geometry "compare 3"; do
+  expect_exit 0 "$KS" -v "$V" -e baseline -e 'set FL.N7 dy=2' -e "$c"
+  out | sed -n '/^changed /,$p' | sed 1d | norm > "$T/$(echo "$c" | tr ' ' _).txt"
+done
+expect_exit 0 "$KS" -v "$V" --json -e baseline -e 'set FL.N7 dy=2' -e "report $T/r.html"
+tail -1 /tmp/ks_out.$$ > "$T/rec.json"
+h="$T/r.html"
+head -c 41 "$h" | grep -q '^<!DOCTYPE html>' || fail "not an HTML page: $(head -c 60 "$h")"
+grep -q '</html>' "$h" || fail "the page has no end"
+grep -Eiq '<script|<link|<img|<iframe|src=|@import|url\(|href="[^#]|href=.http' "$h" && fail "the page refers to something outside it: $(grep -Eio '<script|<link|<img|<iframe|src=[^ ]*|@import|url\([^)]*|href="[^#][^"]*' "$h" | head -3)"
+# the record's sections: charts and tables
+ks_lua "$T/rec.json" "$h" > "$T/counts" <<'LUA' || fail "the record: $(cat "$T/counts")"
+local r = dofile("tests/rows.lua").lines(arg[1])[1]
+assert(r.output:match("r%.html$") and r.format == "html", "output " .. tostring(r.output))
+local charts = 0
+for _, s in ipairs(r.sections) do if s:match("against") then charts = charts + 1 end end
+print(#r.sections, charts, #r.left_out)
+LUA
+set -- $(cat "$T/counts")
+[ "$1" = 18 ] || fail "$1 sections, not 18"
+[ "$(grep -c '^<svg' "$h")" = 11 ] || fail "$(grep -c '^<svg' "$h") inline SVG charts, not 11"
+[ "$(grep -c '^<figure>' "$h")" = 11 ] || fail "not 11 figures"
+[ "$(grep -c '<table class="rec">' "$h")" = $((1 + 18 - 11 - $3)) ] || fail "$(grep -c '<table class="rec">' "$h") tables"
+grep -q 'stroke-dasharray' "$h" || fail "no dashed (baseline) curve in the SVG"
+grep -q 'camber, baseline' "$h" || fail "no 'camber, baseline' in the charts' keys"
+grep -q '<h2>18&nbsp; What changed since the baseline</h2>' "$h" || fail "no section of what changed"
+# the tables' lines as the commands print them
+sed -n 's/^<tr><td[^>]*>\(.*\)<\/td><td>\(.*\)<\/td><\/tr>$/\1  \2/p' "$h" |
+  sed 's/&lt;/</g; s/&gt;/>/g; s/&quot;/"/g; s/&amp;/\&/g' | norm > "$T/rows.txt"
+for f in geometry compare_3; do
+  [ -s "$T/$f.txt" ] || fail "$f: no table from the command"
+  miss=$(while IFS= read -r l; do [ -z "$l" ] || grep -qxF -- "$l" "$T/rows.txt" || echo "$l"; done < "$T/$f.txt" | head -3)
+  [ -z "$miss" ] || fail "$f: lines not in the page's tables: $miss"
+done
+grep -qx 'roll gradient (linear, design position) 9.9523 9.9522 -0.0001 deg/g' "$T/rows.txt" || fail "compare's roll gradient not in the page"
+[ "$fails" = 0 ] || { finish; exit; }
+# a browser draws it
+command -v chromium >/dev/null 2>&1 || { echo "skipped: chromium is not installed (the page's structure was checked)"; finish; exit 77; }
+chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir="$T/chromium" --window-size=1000,3000 \
+  --screenshot="$T/shot.png" "file://$h" > "$T/chromium.log" 2>&1
+if [ ! -s "$T/shot.png" ]; then
+  echo "skipped: chromium cannot run here: $(grep -v '^\[' "$T/chromium.log" | head -c 200) $(tail -c 200 "$T/chromium.log")"
+  finish
+  exit 77
+fi
+gnuplot -e "set table '$T/shot.txt'; plot '$T/shot.png' binary filetype=png with rgbimage" 2>/dev/null
+ink=$(awk 'NF >= 5 && $3 < 200 { n++ } END { print n + 0 }' "$T/shot.txt")
+[ "$ink" -gt 20000 ] || fail "the screenshot is blank: $ink dark pixels"
+finish
