@@ -70,26 +70,51 @@ static const char *vname(const struct session *s)
 
 /* ---- the steps --------------------------------------------------------------- */
 
-/* run one command line on the session (extra words, if any, after it) */
-static enum ks_status run_line(struct session *s, const char *line, const char *const *extra, int nextra,
-		struct rec **out, struct ks_err *err)
+/* run the command id on the session: line is what a user would type
+ * (its name first, words parted by spaces), extra the words after it.  Its
+ * row comes from the table the report's own is a row of (gram_command),
+ * so that the report links to no table of commands. */
+static enum ks_status run_line(const struct report *r, int id, const char *line, const char *const *extra,
+		int nextra, struct rec **out, struct ks_err *err)
 {
-	char **argv = NULL, **all;
-	int argc = cmd_split(line, &argv);
+	const struct command *c = gram_command(r->a, id);
+	char *copy = strdup(line), *argv[G_MAXARGS + 8], *w, *save = NULL;
+	struct cmd_args sub;
+	int argc = 0;
 	enum ks_status st;
-	if (argc < 0)
-		return ks_fail(err, KS_EINPUT, "unterminated quote in '%s'", line);
-	if (!(all = calloc((size_t)argc + (size_t)nextra + 1, sizeof *all))) {
-		cmd_free_words(argc, argv);
+	*out = NULL;
+	if (!copy)
 		return ks_fail(err, KS_ENOMEM, "out of memory");
+	if (!c) {
+		free(copy);
+		return ks_fail(err, KS_EINPUT, "%s: no table of commands at hand", r->a->cmd->name);
 	}
-	memcpy(all, argv, (size_t)argc * sizeof *all);
+	for (w = strtok_r(copy, " ", &save); w && argc < G_MAXARGS; w = strtok_r(NULL, " ", &save))
+		argv[argc++] = w;
 	for (int i = 0; i < nextra; i++)
-		all[argc + i] = (char *)extra[i];
-	st = cmd_execv(s, argc + nextra, all, out, err);
-	free(all);
-	cmd_free_words(argc, argv);
+		argv[argc++] = (char *)extra[i];
+	argv[argc] = NULL;
+	if ((st = gram_parse(c, r->s, argc, argv, &sub, err)) == KS_OK) {
+		sub.table = r->a->table;
+		sub.ntable = r->a->ntable;
+		st = (sub.form->run ? sub.form->run : c->run)(r->s, &sub, out, err);
+	}
+	free(copy);
 	return st;
+}
+
+/* what to type for the command id with the words of fmt */
+static const char *cmdline(const struct report *r, char *buf, size_t n, int id, const char *fmt, ...)
+	__attribute__((format(printf, 5, 6)));
+static const char *cmdline(const struct report *r, char *buf, size_t n, int id, const char *fmt, ...)
+{
+	va_list ap;
+	int k = snprintf(buf, n, "%s%s", gram_command_name(r->a, id), *fmt ? " " : "");
+	va_start(ap, fmt);
+	if (k >= 0 && (size_t)k < n)
+		vsnprintf(buf + k, n - (size_t)k, fmt, ap);
+	va_end(ap);
+	return buf;
 }
 
 /* the poll before each step: Ctrl-C stops the report there */
@@ -130,14 +155,14 @@ static void note(struct report *r, const char *title, const char *line, const st
 }
 
 /* a section that is a command's table */
-static enum ks_status table(struct report *r, const char *title, const char *line, struct ks_err *err)
+static enum ks_status table(struct report *r, const char *title, int id, const char *line, struct ks_err *err)
 {
 	struct rec *out = NULL;
 	struct ks_err why = { "" };
 	enum ks_status st;
 	if ((st = step_poll(r, line, err)))
 		return st;
-	if ((st = run_line(r->s, line, NULL, 0, &out, &why))) {
+	if ((st = run_line(r, id, line, NULL, 0, &out, &why))) {
 		if (fatal(st)) {
 			*err = why;
 			return st;
@@ -179,7 +204,7 @@ static enum ks_status chart(struct report *r, const char *line, struct ks_err *e
 	extra[1] = path;
 	extra[2] = "size";
 	extra[3] = size;
-	if ((st = run_line(r->s, line, extra, 4, &out, &why))) {
+	if ((st = run_line(r, KC_PLOT, line, extra, 4, &out, &why))) {
 		r->nsec--;
 		if (fatal(st)) {
 			*err = why;
@@ -206,16 +231,17 @@ static enum ks_status forces(struct report *r, struct ks_err *err)
 	struct cornering *kept = r->s->cornering;
 	struct rec *out = NULL;
 	struct ks_err why = { "" };
-	char line[64];
+	char line[64], fl[64];
 	enum ks_status st;
-	snprintf(line, sizeof line, "corner %g", r->ay);
+	cmdline(r, line, sizeof line, KC_CORNER, "%g", r->ay);
 	if ((st = step_poll(r, line, err)))
 		return st;
 	r->s->cornering = NULL;
-	st = run_line(r->s, line, NULL, 0, &out, &why);
+	st = run_line(r, KC_CORNER, line, NULL, 0, &out, &why);
 	rec_free(out);
 	if (st == KS_OK)
-		st = table(r, "The links' and struts' forces at the cornering equilibrium", "forces", err);
+		st = table(r, "The links' and struts' forces at the cornering equilibrium", KC_FORCES,
+			cmdline(r, fl, sizeof fl, KC_FORCES, "%s", ""), err);
 	else if (!fatal(st))
 		note(r, "The links' and struts' forces", line, &why), st = KS_OK;
 	else
@@ -231,36 +257,31 @@ static enum ks_status sections(struct report *r, struct ks_err *err)
 	static const char *const axles[2] = { "front", "rear" };
 	char line[200];
 	enum ks_status st = KS_OK;
+	const size_t n = sizeof line;
 	r->nsteps = 18 + (r->s->baseline ? 1 : 0); /* the steps below, each polled once */
 #define DO(x) do { if ((st = (x))) return st; } while (0)
-	DO(table(r, "The vehicle", "show vehicle", err));
-	DO(table(r, "Hardpoints", "show hardpoints", err));
-	DO(table(r, "Wheel geometry at rest (alignment, kingpin, roll centres, anti-features)", "geometry", err));
+	DO(table(r, "The vehicle", KC_SHOW, cmdline(r, line, n, KC_SHOW, "vehicle"), err));
+	DO(table(r, "Hardpoints", KC_SHOW, cmdline(r, line, n, KC_SHOW, "hardpoints"), err));
+	DO(table(r, "Wheel geometry at rest (alignment, kingpin, roll centres, anti-features)", KC_GEOMETRY,
+		cmdline(r, line, n, KC_GEOMETRY, "%s", ""), err));
 	for (int i = 0; i < 2; i++) {
-		snprintf(line, sizeof line, "plot travel %s -50 50 5 camber toe caster kpi", axles[i]);
-		DO(chart(r, line, err));
-		snprintf(line, sizeof line, "plot travel %s -50 50 5 scrub roll_centre", axles[i]);
-		DO(chart(r, line, err));
-		snprintf(line, sizeof line, "plot travel %s -50 50 5 camber toe roll_centre mode=roll", axles[i]);
-		DO(chart(r, line, err));
+		DO(chart(r, cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 camber toe caster kpi", axles[i]), err));
+		DO(chart(r, cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 scrub roll_centre", axles[i]), err));
+		DO(chart(r, cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 camber toe roll_centre mode=roll", axles[i]),
+			err));
 	}
-	DO(chart(r, "plot steer -40 40 5", err));
-	snprintf(line, sizeof line, "analyze %g", r->ay);
-	DO(table(r, "Linear kinestatics and the roll-stiffness split", line, err));
-	snprintf(line, sizeof line, "plot gradient 0 %g", REPORT_AYMAX);
-	DO(chart(r, line, err));
-	snprintf(line, sizeof line, "plot loads 0 %g", REPORT_AYMAX);
-	DO(chart(r, line, err));
-	snprintf(line, sizeof line, "plot pitch %g %g", -REPORT_AXMAX, REPORT_AXMAX);
-	DO(chart(r, line, err));
-	DO(table(r, "Compliance", "compliance", err));
+	DO(chart(r, cmdline(r, line, n, KC_PLOT, "steer -40 40 5"), err));
+	DO(table(r, "Linear kinestatics and the roll-stiffness split", KC_ANALYZE,
+		cmdline(r, line, n, KC_ANALYZE, "%g", r->ay), err));
+	DO(chart(r, cmdline(r, line, n, KC_PLOT, "gradient 0 %g", REPORT_AYMAX), err));
+	DO(chart(r, cmdline(r, line, n, KC_PLOT, "loads 0 %g", REPORT_AYMAX), err));
+	DO(chart(r, cmdline(r, line, n, KC_PLOT, "pitch %g %g", -REPORT_AXMAX, REPORT_AXMAX), err));
+	DO(table(r, "Compliance", KC_COMPLIANCE, cmdline(r, line, n, KC_COMPLIANCE, "%s", ""), err));
 	DO(forces(r, err));
-	snprintf(line, sizeof line, "plot forces FL ay 0 %g", REPORT_AYMAX);
-	DO(chart(r, line, err));
-	if (r->s->baseline) {
-		snprintf(line, sizeof line, "compare %g", r->ay);
-		DO(table(r, "What changed since the baseline", line, err));
-	}
+	DO(chart(r, cmdline(r, line, n, KC_PLOT, "forces FL ay 0 %g", REPORT_AYMAX), err));
+	if (r->s->baseline)
+		DO(table(r, "What changed since the baseline", KC_COMPARE, cmdline(r, line, n, KC_COMPARE, "%g", r->ay),
+			err));
 #undef DO
 	return st;
 }

@@ -44,7 +44,7 @@ grep -Eq '^    N7 +1185\.0000 +370\.0000 +332\.0000 +mm' "$T/out" || fail "the w
 
 # no pdfunite: the PDF refused by name, the HTML page still written
 mkdir "$T/bin"
-ln -s "$(command -v gnuplot)" "$T/bin/gnuplot"
+for d in $(echo "$PATH" | tr : ' '); do [ -x "$d/gnuplot" ] && ln -sf "$d/gnuplot" "$T/bin/gnuplot" && break; done
 expect_exit 1 env PATH="$T/bin" "$KSABS" -v "$V" -e "report $T/p.pdf"
 expect_err_match "^kinestat: report: cannot run pdfunite \(it is not on PATH\), which joins a PDF report's pages: install Debian's poppler-utils, or write FILE\.html \(nothing was written\)"
 [ -e "$T/p.pdf" ] && fail "p.pdf was written without pdfunite"

@@ -2,8 +2,7 @@
 # no src, no address but its own anchors), a figure of inline SVG for each
 # chart the record lists (gnuplot's svg, the baseline's curves dashed), an
 # HTML table for each table, holding every line of geometry and compare 3
-# as those commands print them; a headless chromium opens it and its
-# screenshot is not blank (skipped with a note where chromium cannot run).
+# as those commands print them (a browser draws it: report_browser.sh).
 . tests/lib.sh
 need gnuplot
 scratch report_html
@@ -44,17 +43,4 @@ for f in geometry compare_3; do
   [ -z "$miss" ] || fail "$f: lines not in the page's tables: $miss"
 done
 grep -qx 'roll gradient (linear, design position) 9.9523 9.9522 -0.0001 deg/g' "$T/rows.txt" || fail "compare's roll gradient not in the page"
-[ "$fails" = 0 ] || { finish; exit; }
-# a browser draws it
-command -v chromium >/dev/null 2>&1 || { echo "skipped: chromium is not installed (the page's structure was checked)"; finish; exit 77; }
-chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir="$T/chromium" --window-size=1000,3000 \
-  --screenshot="$T/shot.png" "file://$h" > "$T/chromium.log" 2>&1
-if [ ! -s "$T/shot.png" ]; then
-  echo "skipped: chromium cannot run here: $(grep -v '^\[' "$T/chromium.log" | head -c 200) $(tail -c 200 "$T/chromium.log")"
-  finish
-  exit 77
-fi
-gnuplot -e "set table '$T/shot.txt'; plot '$T/shot.png' binary filetype=png with rgbimage" 2>/dev/null
-ink=$(awk 'NF >= 5 && $3 < 200 { n++ } END { print n + 0 }' "$T/shot.txt")
-[ "$ink" -gt 20000 ] || fail "the screenshot is blank: $ink dark pixels"
 finish
