@@ -23,7 +23,6 @@
 #include "report_pdf.h"
 #include "sbuf.h"
 
-#include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -100,6 +99,11 @@ static enum ks_status run_line(const struct report *r, int id, const char *line,
 		st = (sub.form->run ? sub.form->run : c->run)(r->s, &sub, out, err);
 	}
 	free(copy);
+	if (st == KS_OK && session_interrupted(r->s)) { /* a run that keeps what it did (a sweep) */
+		rec_free(*out);
+		*out = NULL;
+		st = ks_fail(err, KS_EINTR, "interrupted (Ctrl-C)");
+	}
 	return st;
 }
 
@@ -109,11 +113,15 @@ static const char *cmdline(const struct report *r, char *buf, size_t n, int id, 
 static const char *cmdline(const struct report *r, char *buf, size_t n, int id, const char *fmt, ...)
 {
 	va_list ap;
-	int k = snprintf(buf, n, "%s%s", gram_command_name(r->a, id), *fmt ? " " : "");
+	int k = snprintf(buf, n, "%s ", gram_command_name(r->a, id));
+	size_t len;
 	va_start(ap, fmt);
 	if (k >= 0 && (size_t)k < n)
 		vsnprintf(buf + k, n - (size_t)k, fmt, ap);
 	va_end(ap);
+	len = strlen(buf);
+	if (len && buf[len - 1] == ' ') /* (no words) */
+		buf[len - 1] = 0;
 	return buf;
 }
 
@@ -182,8 +190,9 @@ static enum ks_status table(struct report *r, const char *title, int id, const c
 	return KS_OK;
 }
 
-/* a section that is a chart of plot, drawn into the scratch directory */
-static enum ks_status chart(struct report *r, const char *line, struct ks_err *err)
+/* a section that is a chart of plot, drawn into the scratch directory;
+ * its title says what it shows (the chart's own is on the chart) */
+static enum ks_status chart(struct report *r, const char *title, const char *line, struct ks_err *err)
 {
 	char path[1200], size[32];
 	const char *extra[4];
@@ -193,7 +202,7 @@ static enum ks_status chart(struct report *r, const char *line, struct ks_err *e
 	struct section *c;
 	if ((st = step_poll(r, line, err)))
 		return st;
-	c = new_section(r, SEC_CHART, line);
+	c = new_section(r, SEC_CHART, title);
 	snprintf(c->file, sizeof c->file, "chart%02d.%s", r->charts++, r->html ? "svg" : "pdf");
 	snprintf(path, sizeof path, "%s/%s", r->dir, c->file);
 	if (r->html) /* a page's width; a PDF's chart fills a landscape page (100 pixels an inch) */
@@ -210,15 +219,8 @@ static enum ks_status chart(struct report *r, const char *line, struct ks_err *e
 			*err = why;
 			return st;
 		}
-		note(r, line, line, &why);
+		note(r, title, line, &why);
 		return KS_OK;
-	}
-	{ /* the chart's title without the vehicle's name the report gives once */
-		const char *t = rec_get_str(out, "title", line), *name = vname(r->s);
-		size_t k = strlen(name);
-		if (!strncmp(t, name, k) && t[k] == ':' && t[k + 1] == ' ')
-			t += k + 2;
-		snprintf(c->title, sizeof c->title, "%c%s", toupper((unsigned char)t[0]), t[0] ? t + 1 : "");
 	}
 	rec_free(out);
 	return KS_OK;
@@ -251,6 +253,34 @@ static enum ks_status forces(struct report *r, struct ks_err *err)
 	return st;
 }
 
+/* a chart of plot sweep after the sweep of words, made aside: the
+ * session's own last sweep is put back after */
+static enum ks_status sweep_chart(struct report *r, const char *title, const char *words, struct ks_err *err)
+{
+	struct rec *kept = r->s->sweep, *out = NULL;
+	struct ks_err why = { "" };
+	char line[160];
+	enum ks_status st;
+	cmdline(r, line, sizeof line, KC_SWEEP, "%s", words);
+	if ((st = step_poll(r, line, err)))
+		return st;
+	r->s->sweep = NULL;
+	st = run_line(r, KC_SWEEP, line, NULL, 0, &out, &why);
+	rec_free(out);
+	if (st == KS_OK) {
+		char plot[64];
+		st = chart(r, title, cmdline(r, plot, sizeof plot, KC_PLOT, "sweep"), err);
+	} else if (!fatal(st)) {
+		note(r, title, line, &why);
+		st = KS_OK;
+	} else {
+		*err = why;
+	}
+	rec_free(r->s->sweep);
+	r->s->sweep = kept;
+	return st;
+}
+
 /* every section, in the report's order */
 static enum ks_status sections(struct report *r, struct ks_err *err)
 {
@@ -258,27 +288,39 @@ static enum ks_status sections(struct report *r, struct ks_err *err)
 	char line[200];
 	enum ks_status st = KS_OK;
 	const size_t n = sizeof line;
-	r->nsteps = 18 + (r->s->baseline ? 1 : 0); /* the steps below, each polled once */
+	r->nsteps = 22 + (r->s->baseline ? 1 : 0); /* the steps below, each polled once */
 #define DO(x) do { if ((st = (x))) return st; } while (0)
 	DO(table(r, "The vehicle", KC_SHOW, cmdline(r, line, n, KC_SHOW, "vehicle"), err));
 	DO(table(r, "Hardpoints", KC_SHOW, cmdline(r, line, n, KC_SHOW, "hardpoints"), err));
 	DO(table(r, "Wheel geometry at rest (alignment, kingpin, roll centres, anti-features)", KC_GEOMETRY,
 		cmdline(r, line, n, KC_GEOMETRY, "%s", ""), err));
 	for (int i = 0; i < 2; i++) {
-		DO(chart(r, cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 camber toe caster kpi", axles[i]), err));
-		DO(chart(r, cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 scrub roll_centre", axles[i]), err));
-		DO(chart(r, cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 camber toe roll_centre mode=roll", axles[i]),
-			err));
+		char t[3][96];
+		snprintf(t[0], sizeof t[0], "The %s axle: camber, toe, caster and KPI against bump", axles[i]);
+		snprintf(t[1], sizeof t[1], "The %s axle: scrub radius and roll centre against bump", axles[i]);
+		snprintf(t[2], sizeof t[2], "The %s axle: camber, toe and roll centre against roll travel", axles[i]);
+		DO(chart(r, t[0], cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 camber toe caster kpi", axles[i]), err));
+		DO(chart(r, t[1], cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 scrub roll_centre", axles[i]), err));
+		DO(chart(r, t[2], cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 camber toe roll_centre mode=roll",
+			axles[i]), err));
 	}
-	DO(chart(r, cmdline(r, line, n, KC_PLOT, "steer -40 40 5"), err));
+	DO(chart(r, "Steering: the steer angles and the Ackermann against the rack", cmdline(r, line, n, KC_PLOT,
+		"steer -40 40 5"), err));
 	DO(table(r, "Linear kinestatics and the roll-stiffness split", KC_ANALYZE,
 		cmdline(r, line, n, KC_ANALYZE, "%g", r->ay), err));
-	DO(chart(r, cmdline(r, line, n, KC_PLOT, "gradient 0 %g", REPORT_AYMAX), err));
-	DO(chart(r, cmdline(r, line, n, KC_PLOT, "loads 0 %g", REPORT_AYMAX), err));
-	DO(chart(r, cmdline(r, line, n, KC_PLOT, "pitch %g %g", -REPORT_AXMAX, REPORT_AXMAX), err));
+	DO(chart(r, "Roll and pitch against AY", cmdline(r, line, n, KC_PLOT, "gradient 0 %g", REPORT_AYMAX), err));
+	DO(chart(r, "The roll-stiffness split and the lateral load transfer against AY", cmdline(r, line, n, KC_PLOT,
+		"loads 0 %g", REPORT_AYMAX), err));
+	DO(chart(r, "Pitch and heave against AX", cmdline(r, line, n, KC_PLOT, "pitch %g %g", -REPORT_AXMAX,
+		REPORT_AXMAX), err));
 	DO(table(r, "Compliance", KC_COMPLIANCE, cmdline(r, line, n, KC_COMPLIANCE, "%s", ""), err));
 	DO(forces(r, err));
-	DO(chart(r, cmdline(r, line, n, KC_PLOT, "forces FL ay 0 %g", REPORT_AYMAX), err));
+	DO(chart(r, "FL: the links' and the strut's forces against AY", cmdline(r, line, n, KC_PLOT,
+		"forces FL ay 0 %g", REPORT_AYMAX), err));
+	snprintf(line, n, "ay 0 %g 0.5", REPORT_AYMAX);
+	DO(sweep_chart(r, "The four struts' forces, roll, pitch and heave against AY", line, err));
+	snprintf(line, n, "ax %g %g 0.5", -REPORT_AXMAX, REPORT_AXMAX);
+	DO(sweep_chart(r, "The four struts' forces, roll, pitch and heave against AX", line, err));
 	if (r->s->baseline)
 		DO(table(r, "What changed since the baseline", KC_COMPARE, cmdline(r, line, n, KC_COMPARE, "%g", r->ay),
 			err));

@@ -48,7 +48,8 @@ for t in '1 The vehicle' '2 Hardpoints' '3 Wheel geometry at rest' 'Linear kines
     "The links' and struts' forces at the cornering equilibrium" 'What changed since the baseline' \
     'wheel travel of the front axle, bump' 'wheel travel of the rear axle, roll' 'steering of the front axle against' \
     'roll and pitch against lateral acceleration' 'roll stiffness and lateral load' 'pitch and heave against longitudinal' \
-    'forces in the links (tension > 0)' 'camber, baseline' 'kingpin inclination, baseline' 'Ackermann, baseline' 'load transfer front, baseline' 'kinestat report: Zhou, Kim & Choi 2020'; do
+    'forces in the links (tension > 0)' 'cornering equilibrium against lateral' \
+    'equilibrium against longitudinal' 'strut force FL' 'camber, baseline' 'kingpin inclination, baseline' 'Ackermann, baseline' 'load transfer front, baseline' 'kinestat report: Zhou, Kim & Choi 2020'; do
   grep -qF -- "$t" "$T/all.txt" || fail "no '$t' in the PDF's text"
 done
 grep -q 'Compliance' "$T/all.txt" && grep -q 'not in this report: compliance failed: compliance: front corner FL: bushing N4-N51' "$T/all.txt" \

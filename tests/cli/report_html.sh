@@ -22,18 +22,16 @@ grep -Eiq '<script|<link|<img|<iframe|src=|@import|url\(|href="[^#]|href=.http' 
 ks_lua "$T/rec.json" "$h" > "$T/counts" <<'LUA' || fail "the record: $(cat "$T/counts")"
 local r = dofile("tests/rows.lua").lines(arg[1])[1]
 assert(r.output:match("r%.html$") and r.format == "html", "output " .. tostring(r.output))
-local charts = 0
-for _, s in ipairs(r.sections) do if s:match("against") then charts = charts + 1 end end
-print(#r.sections, charts, #r.left_out)
+print(#r.sections, #r.left_out)
 LUA
 set -- $(cat "$T/counts")
-[ "$1" = 18 ] || fail "$1 sections, not 18"
-[ "$(grep -c '^<svg' "$h")" = 11 ] || fail "$(grep -c '^<svg' "$h") inline SVG charts, not 11"
-[ "$(grep -c '^<figure>' "$h")" = 11 ] || fail "not 11 figures"
-[ "$(grep -c '<table class="rec">' "$h")" = $((1 + 18 - 11 - $3)) ] || fail "$(grep -c '<table class="rec">' "$h") tables"
+[ "$1" = 20 ] || fail "$1 sections, not 20"
+[ "$(grep -c '^<svg' "$h")" = 13 ] || fail "$(grep -c "^<svg" "$h") inline SVG charts, not 13"
+[ "$(grep -c "^<figure>" "$h")" = 13 ] || fail "not 13 figures"
+[ "$(grep -c '<table class="rec">' "$h")" = $((1 + 20 - 13 - $2)) ] || fail "$(grep -c '<table class="rec">' "$h") tables"
 grep -q 'stroke-dasharray' "$h" || fail "no dashed (baseline) curve in the SVG"
 grep -q 'camber, baseline' "$h" || fail "no 'camber, baseline' in the charts' keys"
-grep -q '<h2>18&nbsp; What changed since the baseline</h2>' "$h" || fail "no section of what changed"
+grep -q '<h2>20&nbsp; What changed since the baseline</h2>' "$h" || fail "no section of what changed"
 # the tables' lines as the commands print them
 sed -n 's/^<tr><td[^>]*>\(.*\)<\/td><td>\(.*\)<\/td><\/tr>$/\1  \2/p' "$h" |
   sed 's/&lt;/</g; s/&gt;/>/g; s/&quot;/"/g; s/&amp;/\&/g' | norm > "$T/rows.txt"
