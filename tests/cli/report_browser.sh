@@ -8,6 +8,7 @@ need gnuplot chromium
 scratch report_browser
 export KINESTAT_INIT=
 expect_exit 0 "$KS" -v "$V" -e baseline -e 'set FL.N7 dy=2' -e "report $T/r.html"
+[ -s "$T/r.html" ] || { fail "no report was written"; finish; exit 1; }
 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir="$T/chromium" --window-size=1000,6000 \
   --screenshot="$T/shot.png" "file://$T/r.html" > "$T/chromium.log" 2>&1
 if [ ! -s "$T/shot.png" ]; then
