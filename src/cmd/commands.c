@@ -566,16 +566,18 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "(-40 .. 40 mm), the linear kinestatics with the roll-stiffness split (analyze AY), roll and pitch "
 	  "against AY (plot gradient 0 8), each axle's roll stiffness and load transfer (plot loads 0 8), pitch "
 	  "and heave against AX (plot pitch -6 6), the compliance, the forces in the links and struts at the "
-	  "cornering equilibrium of AY (forces) and against AY (plot forces FL ay 0 8); with a baseline pinned "
-	  "every chart draws the baseline's curves beside the live ones (dashed) and a last page gives compare "
-	  "AY (the results and the hardpoints moved). Each table is the command's own, each chart plot's; a "
-	  "section whose command fails (compliance without bushings) is left out with its message on its page "
-	  "and in left_out. FILE.pdf: text pages on A4 (or paper=letter) and a landscape page a chart, drawn "
-	  "by gnuplot (pdfcairo) and joined by pdfunite (poppler-utils); FILE.html: one page with nothing "
-	  "outside it, the tables as HTML tables and the charts as inline SVG. AY: the tables' lateral "
-	  "acceleration (default 3 m/s^2). The file is written whole and renamed into place, and only over a "
-	  "PDF or a report kinestat wrote (or an empty file), never the vehicle file loaded. The live model "
-	  "and the last results are unchanged; Ctrl-C stops it and writes nothing. gnuplot must be on PATH.",
+	  "cornering equilibrium of AY (forces) and against AY (plot forces FL ay 0 8), the four struts' forces "
+	  "with roll, pitch and heave against AY and AX (sweep ay 0 8 0.5, sweep ax -6 6 0.5, plot sweep); with "
+	  "a baseline pinned every chart draws the baseline's curves beside the live ones (dashed) and a last "
+	  "page gives compare AY (the results and the hardpoints moved). Each table is the command's own, each "
+	  "chart plot's; a section whose command fails (compliance without bushings) is left out with its "
+	  "message on its page and in left_out. FILE.pdf: text pages on A4 (or paper=letter) and a landscape "
+	  "page a chart, drawn by gnuplot (pdfcairo) and joined by pdfunite (poppler-utils); FILE.html: one page "
+	  "with nothing outside it, the tables as HTML tables and the charts as inline SVG (paper= does not "
+	  "apply). AY: the tables' lateral acceleration (default 3 m/s^2). The file is written whole and renamed "
+	  "into place, and only over a PDF or a report kinestat wrote (or an empty file), never the vehicle file "
+	  "loaded. The live model and the last results (corner's, sweep's) are unchanged; Ctrl-C stops it and "
+	  "writes nothing. gnuplot must be on PATH.",
 	  CMD_NEEDS_VEHICLE, cmd_report, NULL,
 	  FORMS( { .pos = POS(FILE_(A_FILE, "FILE.pdf|FILE.html", 0)), .opts = OPTS(&opt_paper, &opt_report_ay) } ) },
 	[KC_UNDO] = { "undo", "take back the last change of the model",
