@@ -18,10 +18,12 @@
  * result that forces needs is made aside and the session's own put back. */
 #include "commands.h"
 #include "file_replace.h"
+#include "names.h"
 #include "plot.h"
 #include "render.h"
 #include "report_pdf.h"
 #include "sbuf.h"
+#include "travel.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -269,7 +271,7 @@ static enum ks_status sweep_chart(struct report *r, const char *title, const cha
 	rec_free(out);
 	if (st == KS_OK) {
 		char plot[64];
-		st = chart(r, title, cmdline(r, plot, sizeof plot, KC_PLOT, "sweep"), err);
+		st = chart(r, title, cmdline(r, plot, sizeof plot, KC_PLOT, "%s", ks_chart_names[CH_SWEEP]), err);
 	} else if (!fatal(st)) {
 		note(r, title, line, &why);
 		st = KS_OK;
@@ -281,45 +283,60 @@ static enum ks_status sweep_chart(struct report *r, const char *title, const cha
 	return st;
 }
 
-/* every section, in the report's order */
+/* the lead of form id of the command cmd ("ay" of sweep ay) */
+static const char *lead_of(const struct report *r, int cmd, int id)
+{
+	const struct command *c = gram_command(r->a, cmd);
+	const char *w = c ? gram_lead(&c->forms[gram_form_of(c, id)]) : NULL;
+	return w ? w : "";
+}
+
+/* every section, in the report's order; each command line's words from
+ * the grammar's tables */
 static enum ks_status sections(struct report *r, struct ks_err *err)
 {
-	static const char *const axles[2] = { "front", "rear" };
+	const char *const *ch = ks_chart_names, *const *tq = ks_travel_quantities;
+	const struct command *plot = gram_command(r->a, KC_PLOT);
+	const char *mode = plot ? gram_opt_key(&plot->forms[gram_form_of(plot, CH_TRAVEL)], A_MODE) : NULL;
 	char line[200];
 	enum ks_status st = KS_OK;
 	const size_t n = sizeof line;
 	r->nsteps = 22 + (r->s->baseline ? 1 : 0); /* the steps below, each polled once */
 #define DO(x) do { if ((st = (x))) return st; } while (0)
-	DO(table(r, "The vehicle", KC_SHOW, cmdline(r, line, n, KC_SHOW, "vehicle"), err));
-	DO(table(r, "Hardpoints", KC_SHOW, cmdline(r, line, n, KC_SHOW, "hardpoints"), err));
+	DO(table(r, "The vehicle", KC_SHOW, cmdline(r, line, n, KC_SHOW, "%s", ks_show_topics[SHOW_VEHICLE]), err));
+	DO(table(r, "Hardpoints", KC_SHOW, cmdline(r, line, n, KC_SHOW, "%s", ks_show_topics[SHOW_HARDPOINTS]), err));
 	DO(table(r, "Wheel geometry at rest (alignment, kingpin, roll centres, anti-features)", KC_GEOMETRY,
 		cmdline(r, line, n, KC_GEOMETRY, "%s", ""), err));
-	for (int i = 0; i < 2; i++) {
+	for (int i = 0; i < KS_NAXLES; i++) {
+		const char *axle = ks_axle_names[i];
 		char t[3][96];
-		snprintf(t[0], sizeof t[0], "The %s axle: camber, toe, caster and KPI against bump", axles[i]);
-		snprintf(t[1], sizeof t[1], "The %s axle: scrub radius and roll centre against bump", axles[i]);
-		snprintf(t[2], sizeof t[2], "The %s axle: camber, toe and roll centre against roll travel", axles[i]);
-		DO(chart(r, t[0], cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 camber toe caster kpi", axles[i]), err));
-		DO(chart(r, t[1], cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 scrub roll_centre", axles[i]), err));
-		DO(chart(r, t[2], cmdline(r, line, n, KC_PLOT, "travel %s -50 50 5 camber toe roll_centre mode=roll",
-			axles[i]), err));
+		snprintf(t[0], sizeof t[0], "The %s axle: camber, toe, caster and KPI against bump", axle);
+		snprintf(t[1], sizeof t[1], "The %s axle: scrub radius and roll centre against bump", axle);
+		snprintf(t[2], sizeof t[2], "The %s axle: camber, toe and roll centre against roll travel", axle);
+		DO(chart(r, t[0], cmdline(r, line, n, KC_PLOT, "%s %s -50 50 5 %s %s %s %s", ch[CH_TRAVEL], axle,
+			tq[TQ_CAMBER], tq[TQ_TOE], tq[TQ_CASTER], tq[TQ_KPI]), err));
+		DO(chart(r, t[1], cmdline(r, line, n, KC_PLOT, "%s %s -50 50 5 %s %s", ch[CH_TRAVEL], axle, tq[TQ_SCRUB],
+			tq[TQ_ROLL_CENTRE]), err));
+		DO(chart(r, t[2], cmdline(r, line, n, KC_PLOT, "%s %s -50 50 5 %s %s %s %s=%s", ch[CH_TRAVEL], axle,
+			tq[TQ_CAMBER], tq[TQ_TOE], tq[TQ_ROLL_CENTRE], mode ? mode : "", travel_mode_names[TRAVEL_ROLL]), err));
 	}
 	DO(chart(r, "Steering: the steer angles and the Ackermann against the rack", cmdline(r, line, n, KC_PLOT,
-		"steer -40 40 5"), err));
+		"%s -40 40 5", ch[CH_STEER]), err));
 	DO(table(r, "Linear kinestatics and the roll-stiffness split", KC_ANALYZE,
 		cmdline(r, line, n, KC_ANALYZE, "%g", r->ay), err));
-	DO(chart(r, "Roll and pitch against AY", cmdline(r, line, n, KC_PLOT, "gradient 0 %g", REPORT_AYMAX), err));
+	DO(chart(r, "Roll and pitch against AY", cmdline(r, line, n, KC_PLOT, "%s 0 %g", ch[CH_GRADIENT], REPORT_AYMAX),
+		err));
 	DO(chart(r, "The roll-stiffness split and the lateral load transfer against AY", cmdline(r, line, n, KC_PLOT,
-		"loads 0 %g", REPORT_AYMAX), err));
-	DO(chart(r, "Pitch and heave against AX", cmdline(r, line, n, KC_PLOT, "pitch %g %g", -REPORT_AXMAX,
+		"%s 0 %g", ch[CH_LOADS], REPORT_AYMAX), err));
+	DO(chart(r, "Pitch and heave against AX", cmdline(r, line, n, KC_PLOT, "%s %g %g", ch[CH_PITCH], -REPORT_AXMAX,
 		REPORT_AXMAX), err));
 	DO(table(r, "Compliance", KC_COMPLIANCE, cmdline(r, line, n, KC_COMPLIANCE, "%s", ""), err));
 	DO(forces(r, err));
-	DO(chart(r, "FL: the links' and the strut's forces against AY", cmdline(r, line, n, KC_PLOT,
-		"forces FL ay 0 %g", REPORT_AYMAX), err));
-	snprintf(line, n, "ay 0 %g 0.5", REPORT_AYMAX);
+	DO(chart(r, "FL: the links' and the strut's forces against AY", cmdline(r, line, n, KC_PLOT, "%s %s %s 0 %g",
+		ch[CH_FORCES], ks_corner_names[0], ks_along_names[ALONG_AY], REPORT_AYMAX), err));
+	snprintf(line, n, "%s 0 %g 0.5", lead_of(r, KC_SWEEP, SWEEP_AY), REPORT_AYMAX);
 	DO(sweep_chart(r, "The four struts' forces, roll, pitch and heave against AY", line, err));
-	snprintf(line, n, "ax %g %g 0.5", -REPORT_AXMAX, REPORT_AXMAX);
+	snprintf(line, n, "%s %g %g 0.5", lead_of(r, KC_SWEEP, SWEEP_AX), -REPORT_AXMAX, REPORT_AXMAX);
 	DO(sweep_chart(r, "The four struts' forces, roll, pitch and heave against AX", line, err));
 	if (r->s->baseline)
 		DO(table(r, "What changed since the baseline", KC_COMPARE, cmdline(r, line, n, KC_COMPARE, "%g", r->ay),
