@@ -3,6 +3,7 @@
 
 #include "anti.h"
 #include "geometry.h"
+#include "link_forces.h"
 #include "ride.h"
 #include "roll_stiffness.h"
 #include "wheel_loads.h"
@@ -37,6 +38,11 @@
 #define LOAD_Q(c) \
 	{ "wheel_load_" #c, "N", "wheel load " #c " at AY (static + change)", QTY_CORNER, KS_##c, QK_WHEEL_LOAD, \
 	  "wheel_load_" #c "_N" }
+#define FORCE_Q(c) \
+	{ "spring_force_" #c, "N", "spring's force " #c " at AY (compression +)", QTY_CORNER, KS_##c, \
+	  QK_SPRING_FORCE, "spring_force_" #c "_N" }, \
+	{ "max_link_force_" #c, "N", "largest |link force| " #c " at AY", QTY_CORNER, \
+	  KS_##c, QK_MAX_LINK_FORCE, "max_link_force_" #c "_N" }
 
 const struct qty_def qty_table[QTY_COUNT] = {
 	{ "roll", "deg", "roll at AY (equilibrium)", QTY_CORNER, -1, QK_ROLL, "roll_deg" },
@@ -71,6 +77,7 @@ const struct qty_def qty_table[QTY_COUNT] = {
 	{ "anti_traction_rear", "%", "anti-squat, rear (traction)", QTY_GEO, KS_REAR,
 	  QK_ANTI_TRACTION, "anti_traction_rear_pct" },
 	KC_Q(FL), KC_Q(FR), KC_Q(RL), KC_Q(RR),
+	FORCE_Q(FL), FORCE_Q(FR), FORCE_Q(RL), FORCE_Q(RR),
 };
 const int qty_count = QTY_COUNT;
 
@@ -91,6 +98,9 @@ const char *const qty_names[QTY_COUNT] = {
 #define KC_N(c) "roll_steer_" #c, "roll_camber_" #c, "ride_frequency_" #c
 	KC_N(FL), KC_N(FR), KC_N(RL), KC_N(RR),
 #undef KC_N
+#define FORCE_N(c) "spring_force_" #c, "max_link_force_" #c
+	FORCE_N(FL), FORCE_N(FR), FORCE_N(RL), FORCE_N(RR),
+#undef FORCE_N
 };
 
 int qty_find(const char *name)
@@ -104,7 +114,8 @@ int qty_find(const char *name)
 enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const int *idx, int n, double *out,
 		struct cornering *work, struct ks_err *err)
 {
-	int need[QTY_NSOURCES] = { 0 }, need_loads = 0, need_anti = 0, need_ride = 0;
+	int need[QTY_NSOURCES] = { 0 }, need_loads = 0, need_anti = 0, need_ride = 0, need_lf[KS_NCORNERS] = { 0 };
+	struct lf_case lf[KS_NCORNERS];
 	struct vehicle_config cfg;
 	struct vehicle_kin k;
 	struct kinestatic ks;
@@ -123,6 +134,8 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		need_loads |= qty_table[idx[i]].kind == QK_WHEEL_LOAD || qty_table[idx[i]].kind == QK_LOAD_TRANSFER;
 		need_anti |= qty_table[idx[i]].kind == QK_ANTI_BRAKING || qty_table[idx[i]].kind == QK_ANTI_TRACTION;
 		need_ride |= qty_table[idx[i]].kind == QK_RIDE_FREQUENCY;
+		if (qty_table[idx[i]].kind == QK_SPRING_FORCE || qty_table[idx[i]].kind == QK_MAX_LINK_FORCE)
+			need_lf[qty_table[idx[i]].corner] = 1;
 	}
 	if ((need[QTY_KIN] || need[QTY_LINEAR]) &&
 	    ((st = veh_config_rest(v, &cfg, err)) || (st = veh_kinematics(v, &cfg, &k, err))))
@@ -147,6 +160,10 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 			st = ks_fail(err, KS_ENOCONV, "the cornering did not converge in %d iterations", corn->iterations);
 		if (!st && need_loads)
 			st = wload_fill(v, corn->fz, &wl, err);
+		/* the corner's parts in the equilibrium, as `forces` after `corner` */
+		for (int i = 0; !st && i < KS_NCORNERS; i++)
+			if (need_lf[i] && (st = lf_load_case(v, corn, i, &lf[i], err)))
+				ks_err_prefix(err, "the forces of %s", ks_corner_label(i));
 		if (st) {
 			if (corn != work)
 				free(corn);
@@ -184,6 +201,18 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		case QK_ROLL_STEER: x = ga->roll_steer[ks_is_right(q->corner)]; break;
 		case QK_ROLL_CAMBER: x = ga->roll_camber[ks_is_right(q->corner)]; break;
 		case QK_RIDE_FREQUENCY: x = ride.c[q->corner].frequency; break;
+		case QK_SPRING_FORCE: x = lf[q->corner].f.spring; break;
+		case QK_MAX_LINK_FORCE:
+			for (int j = 0; j < lf[q->corner].f.nlinks; j++)
+				if (lf[q->corner].f.two_force[j])
+					x = isnan(x) ? fabs(lf[q->corner].f.force[j]) : fmax(x, fabs(lf[q->corner].f.force[j]));
+			if (isnan(x)) {
+				if (corn != work)
+					free(corn);
+				return ks_fail(err, KS_EINPUT, "%s: the %s has no two-force link (joints at the body hold its "
+					"carrier: forces gives their loads)", q->name, ks_corner_label(q->corner));
+			}
+			break;
 		}
 		if (!isfinite(x)) {
 			if (corn != work)

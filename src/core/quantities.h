@@ -2,7 +2,8 @@
  * differentiate and scatter (compare, sens, mc, doe): each has a name, a
  * unit and what it takes to compute (the design kinematics, the cornering
  * equilibrium at an AY, the wheel geometry at rest with its anti-features
- * and ride, the roll stiffness).
+ * and ride, the roll stiffness, the forces in a corner's parts at the
+ * cornering equilibrium).
  * qty_eval computes any set of them for one vehicle, sharing the solves
  * they need; it keeps no state, so threads may call it at once. */
 #ifndef KS_QUANTITIES_H
@@ -31,6 +32,12 @@ enum qty_kind {
 	/* the K&C sheet at rest: an axle's anti-features, each wheel's roll
 	 * steer and roll camber and its ride frequency */
 	QK_ANTI_BRAKING, QK_ANTI_TRACTION, QK_ROLL_STEER, QK_ROLL_CAMBER, QK_RIDE_FREQUENCY,
+	/* the forces in each corner's parts at the equilibrium at AY, as
+	 * `forces` gives them after `corner` (link_forces.h: lf_load_case, the
+	 * whole tyre force on the carrier whatever the load model): the
+	 * spring's (compression +) and the largest |force| of its links (the
+	 * two-force members, tension or compression) */
+	QK_SPRING_FORCE, QK_MAX_LINK_FORCE,
 };
 
 struct qty_def {
@@ -44,7 +51,7 @@ struct qty_def {
 };
 
 /* every quantity, in qty_table order (qty_names is the grammar's value set) */
-#define QTY_COUNT 68
+#define QTY_COUNT 76
 extern const struct qty_def qty_table[QTY_COUNT];
 extern const int qty_count;
 /* the names, for the grammar's value sets (qty_table order) */

@@ -24,7 +24,7 @@ enum ks_status {
 };
 
 struct ks_err {
-	char msg[1024]; /* a sentence; an accepted-words list of every quantity is about 800 */
+	char msg[2048]; /* a sentence; an accepted-words list of every quantity is about 1100 */
 };
 
 /* Format a message into err (if not NULL) and return st. */

@@ -54,7 +54,8 @@ expect_out_match '^roll at AY \(equilibrium\) +3\.0526 +3\.0151 +-0\.0375 +deg$'
 expect_out_match '^  FL\.N3 +0\.0000 +0\.0000 +28\.0000 +mm$'
 awk 'length($0) > 80 { bad = 1 } END { exit bad }' /tmp/ks_out.$$ || fail "compare: a line wider than 80 columns"
 # compare changed: only what the move changed (the top mount moves K, the
-# roll and its split, the wheel loads, the front ride frequencies; no wheel geometry, nothing of the
+# roll and its split, the wheel loads, the front ride frequencies, every
+# corner's spring and link forces at AY; no wheel geometry, nothing of the
 # rear's own), the others counted
 expect_exit 0 "$KS" "$V" -e baseline -e 'set front.N3 dz=+28' -e 'compare changed'
 expect_out_match '^K, wheel rate FL +22\.1871 +22\.7209 +0\.5338 +N/mm$'
@@ -65,7 +66,7 @@ out | grep -Eq '^(K, wheel rate RL|caster FL|roll stiffness, rear|roll-centre he
 # cannot be solved: those results are listed as unknown, not counted the same
 expect_exit 0 "$KS" "$V" -e baseline -e 'compare changed'
 expect_out_match '^result +none$'
-expect_out_match '^results the same \(not listed\) +68$'
+expect_out_match '^results the same \(not listed\) +76$'
 expect_exit 0 "$KS" "$V" -e baseline -e 'set front.N3 dz=+28' -e 'compare 30 changed'
 expect_out_match '^roll at AY \(equilibrium\) +unknown +unknown +unknown$'
 expect_out_match '^results the same \(not listed\) +49$'
@@ -78,8 +79,9 @@ for k, r in pairs(c.results) do
   n = n + 1
   assert(r.change ~= 0, k .. " listed with no change")
 end
-assert(n == 19 and c.unchanged == 49, string.format("%d listed, %s the same", n, tostring(c.unchanged)))
-assert(c.results.K_RL == nil and c.results.caster_FL == nil and c.results.wheel_load_FL.change < 0, "which are listed")
+assert(n == 27 and c.unchanged == 49, string.format("%d listed, %s the same", n, tostring(c.unchanged)))
+assert(c.results.K_RL == nil and c.results.caster_FL == nil and c.results.wheel_load_FL.change < 0 and
+  c.results.spring_force_RL.change ~= 0, "which are listed")
 LUA
 # save over a hand-written file: its comments stay, the changed numbers change
 cp "$V" "$T/car.lua"
