@@ -13,6 +13,20 @@ scratch quantity_forces
 # run NAME ARGS...: kinestat --json ARGS..., its last record into $T/NAME.json
 run() { n=$1; shift; expect_exit 0 "$KS" --json "$@"; out | tail -1 > "$T/$n.json"; }
 
+# the checks' helpers: a record read, a figure near another, a corner's largest |link force|
+cat > "$T/lib.lua" <<'LUA'
+local json = dofile("tests/json.lua")
+local T = os.getenv("T")
+local function read(name) return json.decode(assert(io.open(T .. "/" .. name)):read("l")) end
+local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.9g, want %.9g", what, a, b)) end
+local function maxlink(corner)
+  local m
+  for _, l in pairs(corner.links) do m = math.max(m or 0, math.abs(l.force_N)) end
+  return m
+end
+return json, T, read, near, maxlink
+LUA
+
 # the value now, and forces after corner, at AY 3 (the default) and 5
 run sens3 -v $V -e 'sens spring_force_FL top=200' -e 'sens max_link_force_RR top=200'
 out | tail -2 | head -1 > "$T/sens3.json"; out | tail -1 > "$T/sensrr.json"
@@ -35,15 +49,7 @@ for car in vehicles/macpherson.lua vehicles/fs_pushrod.lua "$T/arm.lua" "$T/link
   out | tail -6 > "$T/kind_$b.jsonl"
 done
 T=$T ks_lua <<'LUA' || fail "the force quantities are not forces' figures"
-local json = dofile("tests/json.lua")
-local T = os.getenv("T")
-local function read(name) return json.decode(assert(io.open(T .. "/" .. name)):read("l")) end
-local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.9g, want %.9g", what, a, b)) end
-local function maxlink(corner)
-  local m
-  for _, l in pairs(corner.links) do m = math.max(m or 0, math.abs(l.force_N)) end
-  return m
-end
+local json, T, read, near, maxlink = dofile(os.getenv("T") .. "/lib.lua")
 local s, rr, f = read("sens3.json"), read("sensrr.json"), read("forces3.json")
 assert(s.quantity == "spring_force_FL" and s.unit == "N/mm" and s.ay == 3, "sens spring_force_FL at AY 3")
 near(s.value, f.corners.FL.spring.force_N, 1e-9, "spring_force_FL")
@@ -94,15 +100,7 @@ for k in 1 2; do
   run mc$k -v $V -e "set FL.N3 $xyz" -e 'corner 3' -e forces
 done
 T=$T ks_lua <<'LUA' || fail "doe's and mc's rows are not forces' figures"
-local json = dofile("tests/json.lua")
-local T = os.getenv("T")
-local function read(name) return json.decode(assert(io.open(T .. "/" .. name)):read("l")) end
-local function near(a, b, t, what) assert(math.abs(a - b) <= t, string.format("%s = %.9g, want %.9g", what, a, b)) end
-local function maxlink(corner)
-  local m
-  for _, l in pairs(corner.links) do m = math.max(m or 0, math.abs(l.force_N)) end
-  return m
-end
+local json, T, read, near, maxlink = dofile(os.getenv("T") .. "/lib.lua")
 local function csv(name)
   local rows = {}
   for l in io.lines(T .. "/" .. name) do
