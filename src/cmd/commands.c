@@ -561,7 +561,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "solves each exactly, and ranks the central differences of QUANTITY by their magnitude, with their "
 	  "units (deg/mm, N/mm per mm, ...). side=both (default) moves an axle's left and right point as "
 	  "mirrors, side=left the left corner's alone. AY (default the last corner's, else 3 m/s^2) is that of "
-	  "the AY quantities (roll, pitch, heave, roll_linear, wheel_load_FL ..., load_transfer_front and _rear). The JSON has rows {point, axis, derivative, unit}. "
+	  "the AY quantities (roll, pitch, heave, roll_linear, wheel_load_FL ..., load_transfer_front and _rear, "
+	  "spring_force_FL ..., max_link_force_FL ...). The JSON has rows {point, axis, derivative, unit}. "
 	  "The quantities (of mc and doe too): roll, pitch, heave (the equilibrium at AY), roll_linear (the linear "
 	  "kinestatics at AY), each corner's K_FL and ratio_FL, roll_gradient (deg/g), front_roll_share (%), "
 	  "rc_height_front and rc_height_rear, each corner's camber_gain_FL and bump_steer_FL (deg/mm), caster_FL, "
@@ -571,7 +572,10 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "anti_braking_front (anti-dive) and anti_braking_rear (anti-lift under braking), anti_traction_front "
 	  "(anti-lift) and anti_traction_rear (anti-squat) under traction (%, 0 for an axle that is not driven), "
 	  "each wheel's roll_steer_FL (deg of toe, + in) and roll_camber_FL (deg, + top outboard, to the ground) per "
-	  "deg of body roll towards that wheel, and its ride_frequency_FL (Hz).",
+	  "deg of body roll towards that wheel, and its ride_frequency_FL (Hz); and at the equilibrium at AY, as "
+	  "forces gives them after corner AY (the whole tyre force on the carrier), each corner's spring_force_FL "
+	  "(N, compression +) and max_link_force_FL (N, the largest |force| of its two-force links, tension or "
+	  "compression; a corner held by joints at the body alone has none).",
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
 	  FORMS( { .pos = POS(QUANTITY, ACC(A_AY, "AY", G_OPTIONAL)),
 	      .opts = OPTS(&opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads) } ) },

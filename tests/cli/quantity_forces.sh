@@ -146,6 +146,6 @@ local r = dofile("tests/json.lua").decode(assert(io.open(os.getenv("T") .. "/che
 local f, z = r.corners.FL.spring.force_N, tonumber(os.getenv("Z"))
 assert(math.abs(f + 987) < 1e-3, string.format("FL spring %.6f N at N3 z %.4f, want -987", f, z))
 assert(math.abs(r.corners.FR.spring.force_N - f) > 1, "FR is not FL's (the car corners)")
-assert(z > 600 and z < 640, "N3 z " .. z)
+assert(math.abs(z - 616.6312) < 5e-4, "N3 z " .. z .. ", want 616.6312 (the synthesis chapter's figure)")
 LUA
 finish
