@@ -116,9 +116,10 @@ static void rec_lf(struct rec *parent, const struct vehicle *v, int i, const str
 	if (f->bar)
 		rec_label(rec_num(rec_label(rec_obj(parent, "antiroll_bar"), "anti-roll bar"), "moment_Nmm", f->bar_moment,
 			"N mm"), "its moment on this arm (+Y)");
-	if (f->rack) {
-		struct rec *rk = rec_label(rec_obj(parent, "rack"), "rack");
-		snprintf(what, sizeof what, "tie rod's force on %s, +Y", L->pt[f->tie_rod[1]]);
+	if (f->rack) { /* the steering rack of the front; a rear axle's rod is its toe link, its body joint fixed */
+		int front = ks_axle_of(i) == KS_FRONT;
+		struct rec *rk = rec_label(rec_obj(parent, front ? "rack" : "toe_link"), front ? "rack" : "toe link");
+		snprintf(what, sizeof what, "%s's force on %s, +Y", front ? "tie rod" : "toe link", L->pt[f->tie_rod[1]]);
 		rec_label(rec_num(rk, "force_N", f->rack_force, "N"), what);
 	}
 	rec_label(rec_num(parent, "residual_N", f->residual_force, "N"), "residual: force");

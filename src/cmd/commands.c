@@ -440,7 +440,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "carrier towards the body); the spring's force, + in compression; each link's joint's force on "
 	  "the carrier and its magnitude (the ball joints N4 and N8 of a double wishbone: both legs "
 	  "together); a MacPherson strut's side load at the top mount; the rack force (the tie rod's force "
-	  "on its body joint along +Y); and the residual of the carrier's equilibrium (force, and moment "
+	  "on its body joint along +Y; a rear axle's: its toe link's); and the residual of the carrier's equilibrium (force, and moment "
 	  "about O). With the spring or an anti-roll bar's drop link on the lower arm, the arm's legs are no "
 	  "two-force members: its ball joint's load is given instead, and with the spring the body's "
 	  "reactions at the arm's pivots. A joint at the body (a trailing arm's revolute, a three-link's ball "

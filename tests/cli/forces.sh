@@ -49,6 +49,13 @@ near(x.joints.N6.magnitude_N, 201.23, 0.005, "the tie rod's joint carries the ti
 assert(x.corner == "FL" and x.tyre_force_N[3] == 1000 and x.contact_point_mm[1] == 1360, "the load said")
 -- the rack: the tie rod's force on N7 along +Y (tension pulls the rack outboard, to the left)
 assert(x.rack.force_N > 0 and x.rack.force_N < 201.23, "rack " .. x.rack.force_N)
+-- a rear corner's rod is its toe link (no rack): named so, its force along +Y
+-- the toe link's tension times nearly 1 (the link runs nearly along Y)
+local rl = r[4]
+assert(rl.rack == nil and rl.toe_link, "the rear's rod is called a toe link, not a rack")
+local tl = rl.links["N8-N9"].force_N
+assert(rl.toe_link.force_N * tl > 0 and math.abs(rl.toe_link.force_N) <= math.abs(tl)
+  and math.abs(rl.toe_link.force_N) > 0.99 * math.abs(tl), "toe link " .. rl.toe_link.force_N .. " of " .. tl)
 -- after the load cases
 r = lines("case.jsonl", 12)
 local corners = { "FL", "FR", "RL", "RR" }
