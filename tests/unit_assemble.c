@@ -727,6 +727,41 @@ static void test_rocker(void)
 		CHECK_NEAR(v3_dist(out.corner[KS_FR].rocker.rod[0], out.corner[KS_FR].rocker.rod[1]), len, 1e-9);
 		CHECK(susp_corner_equal(&out.corner[KS_FL], &fs.corner[KS_FL]));
 	}
+	TEST("assemble: a study's rocker mounts (ASM_ROCKER) on an axle: the spring's body mount moved, y mirrored; an axis mount moved, the rocker rigid on it and the rod kept") {
+		/* the spring's body mount, z +1 and y +1 on the front axle: the
+		 * right's y mirrored, the rocker and the rod as designed */
+		struct study_coord sc[2] = { { { KS_FL, KS_FR }, 2, 0, ASM_ROCKER + 3 * 2 + 2, 1 },
+			{ { KS_FL, KS_FR }, 2, 0, ASM_ROCKER + 3 * 2 + 1, 1 } };
+		double d[2] = { 1, 1 };
+		struct vehicle out;
+		struct ks_err err;
+		CHECK(asm_study_apply(&fs, sc, d, 2, &out, &err) == KS_OK);
+		for (int i = KS_FL; i <= KS_FR; i++) {
+			const struct susp_rocker *r0 = &fs.corner[i].rocker, *r1 = &out.corner[i].rocker;
+			double want[3] = { r0->spring[1][0], r0->spring[1][1] + (i == KS_FR ? -1 : 1), r0->spring[1][2] + 1 };
+			CHECK(v3_dist(r1->spring[1], want) < 1e-12);
+			CHECK(v3_dist(r1->rod[1], r0->rod[1]) < 1e-9 && v3_dist(r1->spring[0], r0->spring[0]) < 1e-9);
+			CHECK(v3_dist(r1->axis[0], r0->axis[0]) < 1e-12 && v3_dist(r1->axis[1], r0->axis[1]) < 1e-12);
+		}
+		CHECK(susp_corner_equal(&out.corner[KS_RL], &fs.corner[KS_RL]));
+		/* the axis's first mount, x +1 on RL alone: the mount moved, the
+		 * rocker's points as far from it as in the design (the rocker a
+		 * rigid part turning on its axis), the rod's length kept, its
+		 * member's point where it was */
+		struct study_coord ax = { { KS_RL, KS_RL }, 1, 0, ASM_ROCKER + 0, 1 };
+		double one = 1;
+		CHECK(asm_study_apply(&fs, &ax, &one, 1, &out, &err) == KS_OK);
+		const struct susp_rocker *r0 = &fs.corner[KS_RL].rocker, *r1 = &out.corner[KS_RL].rocker;
+		double want[3] = { r0->axis[0][0] + 1, r0->axis[0][1], r0->axis[0][2] };
+		CHECK(v3_dist(r1->axis[0], want) < 1e-12 && v3_dist(r1->axis[1], r0->axis[1]) < 1e-12);
+		CHECK_NEAR(v3_dist(r1->rod[1], r1->axis[0]), v3_dist(r0->rod[1], r0->axis[0]), 1e-9);
+		CHECK_NEAR(v3_dist(r1->spring[0], r1->axis[0]), v3_dist(r0->spring[0], r0->axis[0]), 1e-9);
+		CHECK_NEAR(v3_dist(r1->rod[1], r1->spring[0]), v3_dist(r0->rod[1], r0->spring[0]), 1e-9);
+		CHECK_NEAR(v3_dist(r1->rod[0], r1->rod[1]), v3_dist(r0->rod[0], r0->rod[1]), 1e-9);
+		CHECK(v3_dist(r1->rod[0], r0->rod[0]) < 1e-9);
+		CHECK(v3_dist(r1->rod[1], r0->rod[1]) > 1e-3);
+		CHECK(susp_corner_equal(&out.corner[KS_RR], &fs.corner[KS_RR]));
+	}
 	TEST("assemble: fs_pushrod, a study's deviation on every corner: the motion ratio scatters, each rocker's rod kept") {
 		struct study_coord sc[4];
 		double d[4] = { 0.5, -0.5, 0.5, -0.5 };

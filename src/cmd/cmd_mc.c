@@ -89,6 +89,13 @@ static void mc_coord_names(const struct vehicle *v, const struct study_coord *c,
 	const struct susp_layout *L = susp_layout(v->corner[c->corner[0]].kind);
 	const char *who = ks_corner_names[c->corner[0]];
 	char link[48] = "";
+	if (c->axis >= ASM_ROCKER) {
+		static const char *const mount[ASM_ROCKER_MOUNTS] = { "axis1", "axis2", "spring2" };
+		int m = (c->axis - ASM_ROCKER) / 3;
+		snprintf(name, nn, "%s.rocker.%s", who, mount[m]);
+		snprintf(key, nk, "d_%s_rocker.%s_%c_mm", who, mount[m], 'x' + (c->axis - ASM_ROCKER) % 3);
+		return;
+	}
 	if (c->axis == ASM_ROD_LENGTH) {
 		snprintf(name, nn, "%s.rocker.rod", who);
 		snprintf(key, nk, "d_%s_rocker.rod_l_mm", who);
@@ -147,6 +154,10 @@ static enum ks_status mc_coords(struct session *s, const struct cmd_args *a, dou
 			/* the rod of a spring's rocker: a link of its length */
 			if (parts && v->corner[i].rocker.on && *nc < STUDY_MAXCOORDS)
 				c[(*nc)++] = (struct study_coord){ { i, i }, 1, 0, ASM_ROD_LENGTH, tol };
+			/* the rocker's body mounts: its axis's two and the spring's */
+			for (int k = 0; k < 3 * ASM_ROCKER_MOUNTS && parts && v->corner[i].rocker.on &&
+			     *nc < STUDY_MAXCOORDS; k++)
+				c[(*nc)++] = (struct study_coord){ { i, i }, 1, 0, ASM_ROCKER + k, tol };
 		}
 		return KS_OK;
 	}
@@ -246,7 +257,8 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	}
 	for (int j = 0; j < nc; j++) {
 		mc_coord_names(v, &c[j], xpoint[j], sizeof xpoint[j], xkey[j], sizeof xkey[j]);
-		xaxis[j] = c[j].axis == ASM_ROD_LENGTH ? ASM_LENGTH
+		xaxis[j] = c[j].axis >= ASM_ROCKER ? (c[j].axis - ASM_ROCKER) % 3
+			: c[j].axis == ASM_ROD_LENGTH ? ASM_LENGTH
 			: c[j].axis >= ASM_ON_CARRIER ? c[j].axis - ASM_ON_CARRIER : c[j].axis;
 	}
 	if (rows_file) {

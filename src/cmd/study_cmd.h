@@ -9,14 +9,16 @@
 #ifndef KS_STUDY_CMD_H
 #define KS_STUDY_CMD_H
 
+#include "assemble.h"
 #include "ay_sweep.h"
 #include "quantities.h"
 #include "study.h"
 
 /* a study's coordinates at most: what mc's default list can hold with the
  * parts kept (each corner's points, their copies on the carrier, its link
- * lengths and a rocker's rod), so that no list is ever cut short */
-#define STUDY_MAXCOORDS (KS_NCORNERS * (2 * SUSP_MAXPTS * 3 + SUSP_NWRENCH + 1))
+ * lengths, a rocker's rod and its body mounts), so that no list is ever
+ * cut short */
+#define STUDY_MAXCOORDS (KS_NCORNERS * (2 * SUSP_MAXPTS * 3 + SUSP_NWRENCH + 1 + 3 * ASM_ROCKER_MOUNTS))
 
 /* threads= (A_THREADS), else the processors online */
 int study_threads(const struct cmd_args *a);

@@ -430,6 +430,10 @@ enum ks_status asm_study_apply(const struct vehicle *base, const struct study_co
 			if (c[i].axis == ASM_LENGTH) {
 				if (c[i].pt >= 0 && c[i].pt < P[ci].nlinks)
 					P[ci].len[c[i].pt] += delta[i];
+			} else if (c[i].axis >= ASM_ROCKER) {
+				int m = (c[i].axis - ASM_ROCKER) / 3, j = (c[i].axis - ASM_ROCKER) % 3;
+				double *x = m < 2 ? P[ci].rocker_axis[m] : P[ci].rocker_mount;
+				x[j] += c[i].ncorners == 2 && k == 1 && j == 1 ? -delta[i] : delta[i];
 			} else if (c[i].axis == ASM_ROD_LENGTH) {
 				P[ci].rod_len += delta[i];
 			} else if (c[i].axis >= ASM_ON_CARRIER) {

@@ -91,12 +91,18 @@ enum ks_status asm_corner_info(const struct corner *c, const struct asm_parts *p
  * on the carrier; axis ASM_LENGTH is dimension pt of the links (susp_links
  * order, as asm_parts.len); axes ASM_ON_CARRIER + 0..2 move the carrier's
  * own copy of the body point pt (asm_carrier_copies); axis ASM_ROD_LENGTH
- * is the length of the rod of the corner's rocker (pt unused).  The corners
+ * is the length of the rod of the corner's rocker (pt unused), ASM_ROCKER
+ * ones its body mounts (pt unused; y mirrored on a right corner of an axle
+ * coordinate, as a point's).  The corners
  * touched are assembled, then the vehicle is checked (veh_validate).  out
  * is written even on failure. */
 #define ASM_LENGTH 3
 #define ASM_ON_CARRIER 4
 #define ASM_ROD_LENGTH 7
+/* axes ASM_ROCKER + 3 m + k: coordinate k of the rocker's body mount m
+ * (0, 1: the mounts of its axis; 2: the spring's body mount) */
+#define ASM_ROCKER 8
+#define ASM_ROCKER_MOUNTS 3
 /* The body points of c whose carrier holds a copy of its own (a spherical's
  * ball, a revolute's pivots, a strut's top mount, which sets the axis of
  * its tube): bit i for point i. */

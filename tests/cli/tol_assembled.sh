@@ -183,8 +183,9 @@ local t = dofile("tests/rows.lua")
 local r = t.lines(os.getenv("D") .. "/fs.jsonl")
 local mc, sum, g0, g1, hp, back = r[1], r[2], r[3].corners.FL, r[5].corners.FL, r[6].hardpoints.FL, r[8].corners.FL
 assert(mc.keep == "parts" and mc.failed == 0 and mc.solved == 100, "mc keep=parts on the rockers: all solved")
--- 164 of the corners' points, links and copies, and each rocker's pushrod length
-assert(mc.coordinates == 168, "168 coordinates: " .. mc.coordinates)
+-- 164 of the corners' points, links and copies, each rocker's pushrod length
+-- and its three body mounts (its axis's two and the spring's)
+assert(mc.coordinates == 204, "204 coordinates: " .. mc.coordinates)
 for k, v in pairs(mc.statistics.ratio_FL) do assert(sum.statistics.ratio_FL[k] == v, "mc summary: ratio_FL " .. k) end
 for _, q in ipairs({ "ratio_FL", "ratio_RL" }) do
   assert(mc.statistics[q].sd > 1e-4, q .. " scatters: " .. mc.statistics[q].sd)
@@ -205,6 +206,9 @@ near(back.spring_length_mm, g0.spring_length_mm, 0, "undo")
 LUA
 for c in FL FR RL RR; do
   head -n 1 $D/fs.csv | grep -q ",d_${c}_rocker.rod_l_mm" || fail "$c's pushrod's length column: $(head -n 1 $D/fs.csv)"
+  for m in axis1_x axis2_y spring2_z; do
+    head -n 1 $D/fs.csv | grep -q ",d_${c}_rocker.${m}_mm" || fail "$c's rocker mount column $m: $(head -n 1 $D/fs.csv)"
+  done
 done
 
 # a spring on a link (the paper's rear with spring_on = "link", as
