@@ -405,6 +405,7 @@ static enum ks_status undo_redo(struct session *s, const char *cmd, int redo, st
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	rec_label(rec_str(*out, redo ? "redone" : "undone", what), redo ? "redone" : "undone");
+	session_baseline_undone(s, *out);
 	return KS_OK;
 }
 

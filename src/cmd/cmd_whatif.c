@@ -11,7 +11,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-void session_set_baseline(struct session *s, const struct vehicle *v, const char *what)
+/* the baseline as it is (NULL: none) pinned: what baseline and a load's undo share */
+static void baseline_pin(struct session *s, const struct vehicle *v, const char *what, const char *file)
 {
 	s->baseline_gen++;
 	if (!v) {
@@ -23,7 +24,32 @@ void session_set_baseline(struct session *s, const struct vehicle *v, const char
 		return;
 	*s->baseline = *v;
 	snprintf(s->baseline_what, sizeof s->baseline_what, "%s", what);
-	snprintf(s->baseline_file, sizeof s->baseline_file, "%s", s->model.path);
+	snprintf(s->baseline_file, sizeof s->baseline_file, "%s", file);
+}
+
+void session_set_baseline(struct session *s, const struct vehicle *v, const char *what)
+{
+	free(s->cleared); /* (a baseline pinned or cleared by hand: no load's undo brings the old one back) */
+	s->cleared = NULL;
+	baseline_pin(s, v, what, s->model.path);
+}
+
+void session_baseline_undone(struct session *s, struct rec *r)
+{
+	char note[400];
+	if (!s->cleared)
+		return;
+	if (!s->baseline && s->model.gen == s->cleared_before) {
+		baseline_pin(s, s->cleared, s->cleared_what, s->cleared_file);
+		snprintf(note, sizeof note, "pinned again (%s): the load that cleared it undone", s->baseline_what);
+	} else if (s->baseline && s->model.gen == s->cleared_after &&
+		   !memcmp(s->baseline, s->cleared, sizeof *s->baseline)) {
+		baseline_pin(s, NULL, NULL, NULL);
+		snprintf(note, sizeof note, "cleared again: it was %s, another vehicle's design", s->cleared_what);
+	} else {
+		return;
+	}
+	rec_label(rec_str(r, "baseline", note), "baseline");
 }
 
 /* a and b name one file */
@@ -48,9 +74,16 @@ void session_vehicle_replaced(struct session *s, const char *file, const char *p
 			snprintf(note, sizeof note, "kept (%s), as asked: the changes are against another vehicle's design",
 				s->baseline_what);
 		} else {
-			snprintf(note, sizeof note, "cleared: it was %s, another vehicle's design (%s pins this one's)",
-				s->baseline_what, pin);
-			session_set_baseline(s, NULL, NULL);
+			snprintf(note, sizeof note, "cleared: it was %s, another vehicle's design (%s pins this one's; "
+				"undo brings it back)", s->baseline_what, pin);
+			free(s->cleared);
+			s->cleared = s->baseline; /* (kept for the load's undo: the model's previous state is the last step) */
+			snprintf(s->cleared_what, sizeof s->cleared_what, "%s", s->baseline_what);
+			snprintf(s->cleared_file, sizeof s->cleared_file, "%s", s->baseline_file);
+			s->cleared_before = s->model.nundo > 0 ? s->model.undo[s->model.nundo - 1].gen : 0;
+			s->cleared_after = s->model.gen;
+			s->baseline = NULL;
+			s->baseline_gen++;
 		}
 	}
 	rec_label(rec_str(r, "baseline", note), "baseline");

@@ -700,7 +700,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "Keeps a copy of the live model as the baseline: compare then shows every result of the baseline "
 	  "beside the live model's, and the dashboard each figure's change since it. clear forgets it. "
 	  "The model is left alone. A load of another file or the import of a whole Chrono vehicle clears it "
-	  "(in a terminal kinestat asks first; y keeps it); the same file loaded again keeps it.",
+	  "(in a terminal kinestat asks first; y keeps it), and undo of that load pins it again; the same file "
+	  "loaded again keeps it.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_baseline, NULL, FORMS( { .opts = OPTS(&opt_clear) } ) },
 	[KC_COMPARE] = { "compare", "the baseline's results beside the live model's, with their change",
 	  "Computes every named result (the quantities of sens: roll, pitch and heave at the cornering "

@@ -19,6 +19,7 @@ void session_free(struct session *s)
 	rec_free(s->mc);
 	rec_free(s->opt);
 	free(s->baseline);
+	free(s->cleared);
 	model_free(&s->model);
 	memset(s, 0, sizeof *s);
 }

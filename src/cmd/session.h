@@ -42,6 +42,13 @@ struct session {
 	/* counts the baseline's changes: a record made of the baseline is
 	 * good while it stays the same (the dashboard's, dash_records.c) */
 	unsigned long baseline_gen;
+	/* the baseline the last load cleared, and the model's generations
+	 * before and after that load: undo back to `before` pins it again,
+	 * redo to `after` clears it again (session_baseline_undone); NULL once
+	 * another baseline is pinned or cleared by hand */
+	struct vehicle *cleared;
+	char cleared_what[160], cleared_file[1024];
+	unsigned long cleared_before, cleared_after;
 	/* the room the front end has for a chart in the terminal (the
 	 * dashboard's output panel), characters; 0: the terminal's */
 	int chart_cols, chart_rows;
@@ -86,6 +93,10 @@ void session_set_baseline(struct session *s, const struct vehicle *v, const char
  * (s->confirm). Says which in r's "baseline" when one was pinned (pin: the
  * command that pins one, for the message); in cmd_whatif.c. */
 void session_vehicle_replaced(struct session *s, const char *file, const char *pin, struct rec *r);
+/* After undo or redo: the baseline a load cleared back when the model is
+ * back before that load, cleared again when redo loads it again; says so
+ * in r's "baseline" (cmd_whatif.c). */
+void session_baseline_undone(struct session *s, struct rec *r);
 /* After undo/redo or anything else that replaced the model: drop results. */
 void session_model_changed(struct session *s);
 

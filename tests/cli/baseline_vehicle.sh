@@ -14,9 +14,38 @@ joined() { awk 'NR > 1 && substr($0, 1, 33) ~ /^ *$/ && substr($0, 34, 1) ~ /[^ 
   NR > 1 { print prev } { prev = $0 } END { print prev }' /tmp/ks_out.$$; }
 # another file: cleared, said so; compare has no baseline
 expect_exit 1 "$KS" -v "$V" -e baseline -e 'load vehicles/macpherson.lua' -e compare
-joined | grep -qx 'baseline                         cleared: it was as loaded from vehicles/zhou2020\.lua, another vehicle'"'"'s design (baseline pins this one'"'"'s)' ||
+joined | grep -qx 'baseline                         cleared: it was as loaded from vehicles/zhou2020\.lua, another vehicle'"'"'s design (baseline pins this one'"'"'s; undo brings it back)' ||
   fail "load of another file: $(joined | grep '^baseline ')"
 expect_err_match '^kinestat: compare: no baseline yet'
+# undo of that load pins the baseline again (compare: the paper's K FL
+# 22.1871 both sides, a change made after it measured against it); redo
+# clears it again; one pinned or cleared by hand is not brought back
+V=$V ks_lua <<'LUA' || fail "the baseline a load cleared, back with its undo"
+local live = kinestat.vehicle()
+live:load(os.getenv("V"))
+kinestat.baseline()
+local r = live:load("vehicles/macpherson.lua")
+assert(r.baseline:match("^cleared: .*undo brings it back%)$"), r.baseline)
+r = kinestat.undo()
+assert(r.baseline == "pinned again (as loaded from " .. os.getenv("V") .. "): the load that cleared it undone", tostring(r.baseline))
+r = kinestat.redo() -- the load again
+assert(r.baseline:match("^cleared again: it was as loaded from "), tostring(r.baseline))
+assert(not pcall(kinestat.compare), "compare after redo of the load")
+r = kinestat.undo()
+assert(r.baseline:match("^pinned again "), tostring(r.baseline))
+live:set("front.N3", { dz = 28 })
+local c = kinestat.compare()
+assert(string.format("%.4f %.4f", c.results.K_FL.baseline, c.results.K_FL.now) == "22.1871 22.7209",
+  c.results.K_FL.baseline .. " " .. c.results.K_FL.now)
+r = kinestat.undo() -- the set: the baseline stays as it is
+assert(not kinestat.has(r, "baseline") and kinestat.compare().baseline:match("^as loaded from "), "undo of a set")
+-- another baseline pinned by hand after the load: the load's undo keeps it
+live:load("vehicles/macpherson.lua")
+kinestat.baseline()
+r = kinestat.undo()
+assert(not kinestat.has(r, "baseline"), "a baseline pinned by hand replaced by the old one")
+assert(kinestat.compare().baseline:match("^after load vehicles/macpherson"), kinestat.compare().baseline)
+LUA
 # no baseline pinned: the load says nothing of one
 expect_exit 0 "$KS" -v "$V" -e 'load vehicles/macpherson.lua'
 out | grep -q '^baseline' && fail "a load without a baseline speaks of one: $(out | grep '^baseline')"

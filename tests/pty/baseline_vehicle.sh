@@ -33,7 +33,7 @@ wait_in msg '^a baseline is pinned \(as loaded from vehicles/zhou2020\.lua\): ke
   "the question on the message line"
 keys n
 wait_in msg '^changed: load vehicles/macpherson\.lua *$' "the load done"
-wait_in tjoined '^baseline cleared: it was as loaded from vehicles/zhou2020\.lua, another vehicle.s design \(baseline pins this one.s\) *$' \
+wait_in tjoined '^baseline cleared: it was as loaded from vehicles/zhou2020\.lua, another vehicle.s design \(baseline pins this one.s; undo brings it back\) *$' \
   "the record says the baseline was cleared"
 gone() { # REGEX no longer on the screen (polled)
   i=0
