@@ -2,6 +2,7 @@
  * derivative of a quantity by each coordinate of every axle (or left
  * corner) by central differences, ranked by magnitude, on copies of the
  * model (the live model is left as it was) and on every core. */
+#include "mc_stats.h"
 #include "study_cmd.h"
 
 #include <math.h>
@@ -30,6 +31,7 @@ struct sens_job {
 	const struct vehicle *v;
 	const struct study_coord *c;
 	int q;
+	int parts;                 /* keep=parts: each moved corner assembled from its parts */
 	struct qty_case qc;
 	double h;
 	double *d;                 /* derivative per coordinate */
@@ -43,12 +45,14 @@ static void sens_one(void *ctx, int j, int w, struct cornering *work)
 	struct ks_err e;
 	double qp, qm, delta;
 	enum ks_status st;
+	enum ks_status (*apply)(const struct vehicle *, const struct study_coord *, const double *, int,
+		struct vehicle *, struct ks_err *) = J->parts ? asm_study_apply : study_apply;
 	delta = J->h;
-	if ((st = study_apply(J->v, &J->c[j], &delta, 1, &vv, &e)) == KS_OK)
+	if ((st = apply(J->v, &J->c[j], &delta, 1, &vv, &e)) == KS_OK)
 		st = qty_eval(&vv, &J->qc, &J->q, 1, &qp, work, &e);
 	if (st == KS_OK) {
 		delta = -J->h;
-		if ((st = study_apply(J->v, &J->c[j], &delta, 1, &vv, &e)) == KS_OK)
+		if ((st = apply(J->v, &J->c[j], &delta, 1, &vv, &e)) == KS_OK)
 			st = qty_eval(&vv, &J->qc, &J->q, 1, &qm, work, &e);
 		if (st)
 			ks_err_prefix(&e, "at -%g mm", J->h);
@@ -83,6 +87,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 	memset(&J, 0, sizeof J);
 	J.qc.ay = ay_current(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
+	J.parts = args_index(a, A_KEEP, KEEP_POINTS) == KEEP_PARTS;
 	/* the coordinates: every point of every axle (mirrored) or left corner */
 	for (int ax = 0; ax < KS_NAXLES; ax++) {
 		int l = ks_corner_at(ax, 0), rt = ks_corner_at(ax, 1);
@@ -92,7 +97,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 				"mirrors (%s=%s moves the left corner alone)", a->cmd->name, ks_axle_names[ax],
 				gram_opt_key(a->form, A_SIDE), ks_side_names[SIDE_LEFT]);
 		for (int p = 0; p < L->npts; p++)
-			for (int k = 0; k < 3; k++) {
+			for (int k = 0; k < 3 && !(J.parts && p == SUSP_CONTACT); k++) {
 				struct study_coord *cc = &c[nc++];
 				memset(cc, 0, sizeof *cc);
 				cc->corner[0] = l;
@@ -102,6 +107,8 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 				cc->axis = k;
 			}
 	}
+	if (J.parts && (st = keep_parts_check(a, v, c, nc, err)))
+		return st;
 	if ((st = qty_eval(v, &J.qc, &q, 1, &nominal, NULL, err))) {
 		ks_err_prefix(err, "%s: %s of the model as it is", a->cmd->name, qd->name);
 		return st;
@@ -143,6 +150,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");
 	}
 	rec_label(rec_str(r, "side", ks_side_names[side]), "moved");
+	rec_label(rec_str(r, "keep", ks_keep_names[J.parts ? KEEP_PARTS : KEEP_POINTS]), "kept");
 	rec_label(rec_num(r, "step", h, "mm"), "central-difference step");
 	rec_label(rec_int(r, "coordinates", nc), "coordinates");
 	rec_label(rec_str(r, "unit", per_mm(qd->unit)), "derivative unit");

@@ -258,6 +258,11 @@ static const struct gopt opt_set_keep = { "keep", O_VALUE, WORDS(A_KEEP, "KEEP",
 static const struct gopt opt_study_keep = { "keep", O_VALUE, WORDS(A_KEEP, "KEEP", ks_keep_names, 0),
 	"parts: each corner is built from its parts and mounts and assembled at the design wheel-centre height "
 	"(the default); points: the design's points moved as given, the others where they are", 0 };
+/* sens's keep=: the design's points (the default) or the parts */
+static const struct gopt opt_sens_keep = { "keep", O_VALUE, WORDS(A_KEEP, "KEEP", ks_keep_names, 0),
+	"points (the default): each coordinate moves the design's point, the others where they are; parts: "
+	"the corner is built from its parts with the point moved and assembled at the design wheel-centre "
+	"height, so a body mount's tolerance moves static toe and camber as on the car", 0 };
 /* forces CORNER fx= fy= fz=: the tyre force at the contact point */
 #define FORCE_N(id, name) { name, G_NUMBER, NULL, 0, -LF_MAX_FORCE, LF_MAX_FORCE, "N", 0, NULL, id }
 static const struct gopt opt_fx = { "fx", O_VALUE, FORCE_N(A_FX, "FX"), "the tyre force along X (N, + forward)", 0 };
@@ -578,7 +583,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "Moves every hardpoint coordinate of every corner by +-step (default 0.5 mm) in a copy of the model, "
 	  "solves each exactly, and ranks the central differences of QUANTITY by their magnitude, with their "
 	  "units (deg/mm, N/mm per mm, ...). side=both (default) moves an axle's left and right point as "
-	  "mirrors, side=left the left corner's alone. AY (default the last corner's, else 3 m/s^2) is that of "
+	  "mirrors, side=left the left corner's alone. keep=parts assembles each moved corner from its parts "
+	  "(as mc and doe do) instead of moving the design's point. AY (default the last corner's, else 3 m/s^2) is that of "
 	  "the AY quantities (roll, pitch, heave, roll_linear, wheel_load_FL ..., load_transfer_front and _rear, "
 	  "spring_force_FL ..., max_link_force_FL ...). The JSON has rows {point, axis, derivative, unit}. "
 	  "The quantities (of mc and doe too): roll, pitch, heave (the equilibrium at AY), roll_linear (the linear "
@@ -596,7 +602,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "compression; a corner held by joints at the body alone has none).",
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
 	  FORMS( { .pos = POS(QUANTITY, ACC(A_AY, "AY", G_OPTIONAL)),
-	      .opts = OPTS(&opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_threads) } ) },
+	      .opts = OPTS(&opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_sens_keep, &opt_threads) } ) },
 	[KC_MC] = { "mc", "Monte Carlo tolerance analysis: the scatter of the results under hardpoint tolerances",
 	  "Solves N samples of the model, each with every chosen coordinate (points=, default "
 	  "every point of every corner but the contact point and each link's dimensions, each corner apart) "

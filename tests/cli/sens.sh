@@ -105,6 +105,31 @@ for q in $qs; do
     *:1/mm|*:) fail "sens $q: the derivative's unit is '$u'" ;;
   esac
 done
+# keep=parts: each moved corner assembled from its parts, so a tie-rod
+# mount's tolerance moves static toe (the central difference of two set
+# keep=parts runs, to 1e-9; about the one-sided +0.4402 deg/mm of N7 +1 y
+# and -0.3065 of N92 +1 y); keep=points (the default) leaves static toe to
+# the wheel's own points (N7 y: 0)
+expect_exit 0 $KS -v $V --json -e 'sens toe_FL side=left step=1 keep=parts top=100' -e 'sens toe_FL side=left top=100' \
+  -e 'set FL.N7 dy=1 keep=parts' -e 'geometry FL' -e undo -e 'set FL.N7 dy=-1 keep=parts' -e 'geometry FL' -e undo
+out > "$T/parts.jsonl"
+T=$T ks_lua <<'LUA' || fail "sens keep=parts"
+local r = dofile("tests/rows.lua").lines(os.getenv("T") .. "/parts.jsonl")
+local p, q = r[1], r[2]
+assert(p.keep == "parts" and q.keep == "points" and p.coordinates == 78 and q.coordinates == 84,
+  "kept, and the contact point not moved with the parts: " .. p.coordinates)
+local function d(s, point, axis)
+  for _, row in ipairs(s.rows) do if row.point == point and row.axis == axis then return row.derivative end end
+  error(point .. " " .. axis .. " not ranked")
+end
+local want = (r[4].corners.FL.toe_deg - r[7].corners.FL.toe_deg) / 2
+assert(math.abs(d(p, "FL.N7", "y") - want) < 1e-9, string.format("N7 y: %.12f, set keep=parts %.12f", d(p, "FL.N7", "y"), want))
+assert(math.abs(d(p, "FL.N7", "y") - 0.4402) < 2e-3, "N7 y about +0.4402 deg/mm")
+assert(math.abs(d(p, "FL.N92", "y") + 0.3065) < 2e-3, "N92 y about -0.3065 deg/mm")
+assert(math.abs(d(q, "FL.N7", "y")) < 1e-12, "keep=points: N7 y leaves static toe")
+LUA
+expect_exit 1 $KS -v $V -e 'sens toe_FL keep=part'
+expect_err_match "sens: unknown .*'part'"
 # bad words
 expect_exit 1 $KS -v $V -e 'sens rol'
 expect_err_match "sens: unknown quantity 'rol'; did you mean 'roll'\? \(accepted: roll, pitch, heave, roll_linear, K_FL"
