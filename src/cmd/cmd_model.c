@@ -72,13 +72,14 @@ enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec 
 {
 	const char *file = args_word(a, A_FILE, "");
 	char *text = NULL, forcing[1100];
-	int rewritten = 0;
+	int rewritten = 0, parts = 0;
 	enum ks_status st;
 	/* a file written by hand keeps its comments and layout (only the numbers
-	 * that changed are rewritten), or the save is refused; the message names
-	 * the words that write it anew (forcing: "save FILE force") */
+	 * that changed are rewritten, the parts added or taken away written in or
+	 * taken out), or the save is refused; the message names the words that
+	 * write it anew (forcing: "save FILE force") */
 	snprintf(forcing, sizeof forcing, "%s %s %s", a->cmd->name, file, gram_opt_key(a->form, A_FORCE));
-	if ((st = save_plan(file, &s->model.veh, args_has(a, A_FORCE), forcing, &text, &rewritten, err))) {
+	if ((st = save_plan(file, &s->model.veh, args_has(a, A_FORCE), forcing, &text, &rewritten, &parts, err))) {
 		ks_err_prefix(err, "%s", a->cmd->name);
 		return st;
 	}
@@ -94,8 +95,10 @@ enum ks_status cmd_save(struct session *s, const struct cmd_args *a, struct rec 
 	*out = rec_obj(NULL, NULL);
 	rec_bool(*out, "ok", 1);
 	rec_label(rec_str(*out, "saved", file), "saved to");
-	if (text)
+	if (text) {
 		rec_label(rec_int(*out, "rewritten", rewritten), "numbers rewritten in place (comments kept)");
+		rec_label(rec_int(*out, "parts", parts), "parts written in or taken out");
+	}
 	return KS_OK;
 }
 

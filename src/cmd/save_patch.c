@@ -4,6 +4,7 @@
  * refused unless forced (see save_patch.h). */
 #include "save_patch.h"
 #include "lua_scan.h"
+#include "compliance.h"
 #include "lua_vehicle.h"
 #include "sbuf.h"
 
@@ -33,10 +34,29 @@ struct field {
 	struct span v[3];
 };
 
+/* one entry of a table as written: `key = value` (key "" for anything
+ * else), from its first token to past its last, and the ',' or ';' after
+ * it; a value that is a table written in place (key = {..}, key = name
+ * {..}) has its braces */
+#define MAXITEMS 1024
+#define NO_SEP ((size_t)-1)
+struct item {
+	char path[96];      /* the table it is in: "vehicle.front" */
+	char key[40];
+	size_t at, end, sep;
+	int ntok;
+	int tok3;           /* its third token's kind (after key =) */
+	int table;          /* its value is a table constructor and nothing else */
+	size_t open, close; /* that table's '{' and '}' */
+};
+
 struct scan {
 	struct lua_text text;
 	struct field f[MAXFIELDS];
 	int nf;
+	struct item it[MAXITEMS];
+	int ni;
+	int spaced;         /* the file writes {x, y, z} as { x, y, z } */
 	int ok;             /* 0: something the scan does not follow */
 };
 
@@ -46,6 +66,9 @@ struct frame {
 	int other;
 	int tables;         /* the tables in it without a key (a rocker's rod = { {..}, {..} }) */
 	struct span v[3];
+	int item;           /* its entry being read (s->it), or -1 */
+	int paren;          /* ( and [ open in it */
+	int self;           /* the entry of the table around it whose value it is, or -1 */
 };
 
 static void path_of(const struct frame *st, int depth, char *buf, size_t n)
@@ -71,6 +94,52 @@ static void add_field(struct scan *s, const struct frame *st, int depth, const c
 	memcpy(f->v, v, sizeof f->v);
 }
 
+/* a token at depth (of the table st[depth - 1]) into that table's entries */
+static void touch(struct scan *s, struct frame *st, int depth, int kind, size_t at, size_t end)
+{
+	struct frame *f;
+	struct item *it;
+	if (depth <= 0)
+		return;
+	f = &st[depth - 1];
+	if ((kind == ',' || kind == ';') && !f->paren) {
+		if (f->item >= 0)
+			s->it[f->item].sep = at;
+		f->item = -1;
+		return;
+	}
+	if (f->item < 0) {
+		if (s->ni >= MAXITEMS) {
+			s->ok = 0;
+			return;
+		}
+		it = &s->it[s->ni];
+		memset(it, 0, sizeof *it);
+		path_of(st, depth, it->path, sizeof it->path);
+		it->at = at;
+		it->sep = NO_SEP;
+		f->item = s->ni++;
+	}
+	it = &s->it[f->item];
+	it->table = 0; /* (anything after its table's '}' makes the value more than a table) */
+	it->end = end;
+	it->ntok++;
+	if (it->ntok == 2 && kind == '=' && s->it[f->item].key[0] == 0 && at > it->at) {
+		size_t n = at - it->at;
+		const char *t = s->text.t + it->at;
+		while (n && isspace((unsigned char)t[n - 1]))
+			n--;
+		if (n < sizeof it->key && (isalpha((unsigned char)t[0]) || t[0] == '_'))
+			snprintf(it->key, sizeof it->key, "%.*s", (int)n, t);
+	}
+	if (it->ntok == 3)
+		it->tok3 = kind;
+	if (kind == '(' || kind == '[')
+		f->paren++;
+	else if ((kind == ')' || kind == ']') && f->paren)
+		f->paren--;
+}
+
 /* Walk the text: every table opened by `key = {` or `key = name {` or
  * `name {` is a frame named key (or name); a `key = number`, `key =
  * true|false`, `key = "string"` or a table of exactly three numbers is a
@@ -85,8 +154,21 @@ static void scan_text(struct scan *s)
 	int after_eq = 0;    /* right after `key =` (key set) */
 	s->ok = 1;
 	s->nf = 0;
+	s->ni = 0;
+	s->spaced = -1;
 	while ((kind = lua_token(&s->text, &i, &at, &end))) {
 		size_t len = end - at;
+		if (kind == '-' && (prev == '=' || prev == '{' || prev == ',')) { /* a negative number */
+			size_t j = i, a2, e2;
+			if (lua_token(&s->text, &j, &a2, &e2) == 'n') {
+				kind = 'n';
+				i = j;
+				end = e2;
+				len = end - at;
+			}
+		}
+		if (kind != '}')
+			touch(s, st, depth, kind, at, end);
 		if (kind == 'i' && len < sizeof name) {
 			char w[40];
 			snprintf(w, sizeof w, "%.*s", (int)len, s->text.t + at);
@@ -108,15 +190,6 @@ static void scan_text(struct scan *s)
 			after_eq = 1;
 			prev = '=';
 			continue;
-		}
-		if (kind == '-' && (prev == '=' || prev == '{' || prev == ',')) { /* a negative number */
-			size_t j = i, a2, e2;
-			if (lua_token(&s->text, &j, &a2, &e2) == 'n') {
-				kind = 'n';
-				i = j;
-				end = e2;
-				len = end - at;
-			}
 		}
 		if (kind == 'n') {
 			struct span v[3] = { { at, len } };
@@ -142,6 +215,15 @@ static void scan_text(struct scan *s)
 				st[depth - 1].other = 1;
 			f = &st[depth++];
 			memset(f, 0, sizeof *f);
+			f->item = f->self = -1;
+			if (depth > 1 && st[depth - 2].item >= 0) {
+				struct item *it = &s->it[st[depth - 2].item];
+				/* key = {  or  key = name {: the entry's value */
+				if (it->key[0] && ((it->ntok == 3) || (it->ntok == 4 && it->tok3 == 'i'))) {
+					f->self = st[depth - 2].item;
+					it->open = at;
+				}
+			}
 			snprintf(f->key, sizeof f->key, "%s", after_eq ? key : prev == 'i' ? name : "");
 			/* a table without a key in a table is its position: "rod.1", "rod.2" */
 			if (!f->key[0] && depth > 1)
@@ -157,6 +239,13 @@ static void scan_text(struct scan *s)
 				return;
 			}
 			f = &st[--depth];
+			touch(s, st, depth, kind, at, end);
+			if (f->self >= 0 && depth > 0 && st[depth - 1].item == f->self) {
+				s->it[f->self].table = 1;
+				s->it[f->self].close = at;
+			}
+			if (f->nums == 3 && !f->other && s->spaced < 0 && f->v[0].at > 0)
+				s->spaced = isspace((unsigned char)s->text.t[f->v[0].at - 1]);
 			if (f->nums == 3 && !f->other && depth > 0 && f->key[0])
 				add_field(s, st, depth, f->key, 3, f->v);
 			if (depth > 0 && (f->nums || f->other))
@@ -189,15 +278,21 @@ static const struct field *find(const struct scan *s, const char *path, const ch
 
 /* ---- the rewrite -------------------------------------------------------------- */
 
+/* the bytes at `at` replaced by text (a number, a word), or by big (an
+ * entry written in or taken out: a table, a rate); seq: the order of two
+ * edits at one place */
 struct edit {
 	struct span at;
 	char text[32];
+	char *big;
+	int seq;
 };
 
 struct patch {
 	struct edit e[MAXFIELDS * 3];
 	int n;
-	char why[200];     /* the change that cannot be written in place */
+	int parts;         /* the entries written in, rewritten whole or taken out */
+	char why[300];     /* the change that cannot be written in place */
 };
 
 /* the value the file gives at a span */
@@ -220,7 +315,9 @@ static int want(struct patch *p, const struct scan *s, const char *path, const c
 			continue;
 		if (p->n >= (int)(sizeof p->e / sizeof p->e[0]))
 			return -1;
+		memset(&p->e[p->n], 0, sizeof p->e[0]);
 		p->e[p->n].at = f->v[k];
+		p->e[p->n].seq = p->n;
 		num_shortest(p->e[p->n++].text, x[k]);
 	}
 	return 0;
@@ -231,10 +328,36 @@ static int put(struct patch *p, struct span sp, const char *text)
 {
 	if (p->n >= (int)(sizeof p->e / sizeof p->e[0]))
 		return -1;
+	memset(&p->e[p->n], 0, sizeof p->e[0]);
 	p->e[p->n].at = sp;
+	p->e[p->n].seq = p->n;
 	snprintf(p->e[p->n++].text, sizeof p->e[0].text, "%s", text);
 	return 0;
 }
+
+/* an edit of the bytes [at, at + len) to text, which the patch keeps */
+static int put_big(struct patch *p, size_t at, size_t len, char *text)
+{
+	if (p->n >= (int)(sizeof p->e / sizeof p->e[0])) {
+		free(text);
+		snprintf(p->why, sizeof p->why, "too many changes");
+		return -1;
+	}
+	memset(&p->e[p->n], 0, sizeof p->e[0]);
+	p->e[p->n].at.at = at;
+	p->e[p->n].at.len = len;
+	p->e[p->n].seq = p->n;
+	p->e[p->n++].big = text;
+	return 0;
+}
+
+/* the edits from the n-th on taken back */
+static void drop_edits(struct patch *p, int n)
+{
+	while (p->n > n)
+		free(p->e[--p->n].big);
+}
+
 
 /* a field written key = true|false to hold on */
 static int want_flag(struct patch *p, const struct scan *s, const char *path, const char *key, int on)
@@ -250,6 +373,458 @@ static int want_word(struct patch *p, const struct scan *s, const char *path, co
 	char q[32];
 	snprintf(q, sizeof q, "\"%s\"", word);
 	return f ? put(p, f->v[0], q) : -1;
+}
+
+/* ---- entries written in and taken out ------------------------------------------ */
+
+static int line_no(const struct scan *s, size_t at)
+{
+	int line = 1;
+	for (size_t k = 0; k < at && k < s->text.len; k++)
+		line += s->text.t[k] == '\n';
+	return line;
+}
+
+static size_t line_start(const struct scan *s, size_t at)
+{
+	while (at > 0 && s->text.t[at - 1] != '\n')
+		at--;
+	return at;
+}
+
+/* past the blanks from at (not past the line's end) */
+static size_t skip_blank(const struct scan *s, size_t at)
+{
+	while (at < s->text.len && (s->text.t[at] == ' ' || s->text.t[at] == '\t'))
+		at++;
+	return at;
+}
+
+/* only blanks between the line's start and at */
+static int starts_line(const struct scan *s, size_t at)
+{
+	return skip_blank(s, line_start(s, at)) == at;
+}
+
+/* from at on, nothing but blanks and a short comment to the line's end:
+ * past that line's '\n' (or the text's end), else 0 */
+static size_t line_rest(const struct scan *s, size_t at)
+{
+	const char *t = s->text.t;
+	at = skip_blank(s, at);
+	if (at + 1 < s->text.len && t[at] == '-' && t[at + 1] == '-') {
+		size_t k = at + 2;
+		if (t[k] == '[' && (t[k + 1] == '[' || t[k + 1] == '='))
+			return 0; /* a long comment may run on */
+		while (at < s->text.len && t[at] != '\n')
+			at++;
+	}
+	if (at < s->text.len && t[at] != '\n' && t[at] != '\r')
+		return 0;
+	if (at < s->text.len && t[at] == '\r')
+		at++;
+	return at < s->text.len ? at + 1 : at;
+}
+
+/* the line starting at ls is a short comment and nothing else, indented by
+ * the n bytes ind */
+static int comment_line(const struct scan *s, size_t ls, const char *ind, size_t n)
+{
+	size_t b = skip_blank(s, ls);
+	return b - ls == n && !memcmp(s->text.t + ls, ind, n) && b + 1 < s->text.len && s->text.t[b] == '-' &&
+	       s->text.t[b + 1] == '-' && line_rest(s, b);
+}
+
+/* the last entry key of the table at path ("vehicle.front"), and how many */
+static const struct item *find_item(const struct scan *s, const char *path, const char *key, int *count)
+{
+	const struct item *hit = NULL;
+	int n = 0;
+	for (int i = 0; i < s->ni; i++)
+		if (!strcmp(s->it[i].path, path) && !strcmp(s->it[i].key, key))
+			hit = &s->it[i], n++;
+	if (count)
+		*count = n;
+	return hit;
+}
+
+/* the entry whose value is the table at path ("vehicle.front": the entry
+ * front of the table vehicle) */
+static const struct item *table_item(const struct scan *s, const char *path)
+{
+	char parent[96];
+	const char *dot = strrchr(path, '.');
+	if (!dot || (size_t)(dot - path) >= sizeof parent)
+		return NULL;
+	snprintf(parent, sizeof parent, "%.*s", (int)(dot - path), path);
+	return find_item(s, parent, dot + 1, NULL);
+}
+
+/* how a new entry is written: on lines of its own, indented ind (its
+ * inner lines ind + unit), or inline */
+struct style {
+	int lines;
+	char ind[64], unit[32];
+	int spaced;
+};
+
+static void put_vec(struct sbuf *b, const struct style *y, const double *x)
+{
+	char n[32];
+	sb_puts(b, y->spaced ? "{ " : "{");
+	for (int k = 0; k < 3; k++)
+		sb_printf(b, "%s%s", k ? ", " : "", num_shortest(n, x[k]));
+	sb_puts(b, y->spaced ? " }" : "}");
+}
+
+/* an axle's bar end as lua/vehicle.lua reads it */
+static void bar_text(struct sbuf *b, const struct style *y, const struct susp_bar *bar)
+{
+	char n[32];
+	const char *nl = y->lines ? "\n" : " ";
+	sb_printf(b, "antiroll_bar = {%s", nl);
+	if (y->lines)
+		sb_printf(b, "%s%s", y->ind, y->unit);
+	sb_puts(b, "pivot = ");
+	put_vec(b, y, bar->pivot);
+	sb_puts(b, ", arm = ");
+	put_vec(b, y, bar->arm);
+	sb_puts(b, ", link = ");
+	put_vec(b, y, bar->link);
+	sb_puts(b, ",");
+	if (y->lines)
+		sb_printf(b, "\n%s%s", y->ind, y->unit);
+	else
+		sb_puts(b, " ");
+	if (bar->diameter > 0) {
+		sb_printf(b, "diameter = %s, ", num_shortest(n, bar->diameter));
+		sb_printf(b, "active_length = %s", num_shortest(n, bar->active_length));
+	} else
+		sb_printf(b, "rate = %s", num_shortest(n, bar->rate));
+	if (bar->link_rocker)
+		sb_puts(b, ", link_on = \"rocker\"");
+	else if (bar->link_on != SPRING_ON_CARRIER)
+		sb_printf(b, ", link_on = \"%s\"", susp_spring_mounts[bar->link_on]);
+	if (y->lines)
+		sb_printf(b, ",\n%s}", y->ind);
+	else
+		sb_puts(b, " }");
+}
+
+/* a corner's bushings: bushing = N (one rate), or bushings = { JOINT = N, ... } */
+static void bushing_text(struct sbuf *b, const struct corner *c)
+{
+	char n[32];
+	const struct susp_layout *L = susp_layout(c->kind);
+	if (!c->bushing_each) {
+		sb_printf(b, "bushing = %s", num_shortest(n, c->bushing[0]));
+		return;
+	}
+	sb_puts(b, "bushings = {");
+	for (int k = 0, first = 1; k < SUSP_NWRENCH; k++) {
+		const char *key = cmpl_bushing_key(L, k);
+		int seen = 0;
+		for (int j = 0; j < k; j++)
+			seen |= !strcmp(key, cmpl_bushing_key(L, j));
+		if (seen)
+			continue;
+		sb_printf(b, "%s %s = %s", first ? "" : ",", key, num_shortest(n, c->bushing[k]));
+		first = 0;
+	}
+	sb_puts(b, " }");
+}
+
+enum entry_kind { ENTRY_BAR, ENTRY_TYRE, ENTRY_BUSHINGS };
+
+static char *entry_text(const struct style *y, enum entry_kind k, const struct corner *c)
+{
+	struct sbuf b = { 0 };
+	char n[32];
+	if (k == ENTRY_BAR)
+		bar_text(&b, y, &c->bar);
+	else if (k == ENTRY_TYRE)
+		sb_printf(&b, "tyre_rate = %s", num_shortest(n, c->tyre_rate));
+	else
+		bushing_text(&b, c);
+	return sb_take(&b);
+}
+
+/* the indentation of the line of at (its n bytes into buf) */
+static size_t indent_of(const struct scan *s, size_t at, char *buf, size_t n)
+{
+	size_t ls = line_start(s, at), k = skip_blank(s, ls) - ls;
+	if (k >= n)
+		k = n - 1;
+	memcpy(buf, s->text.t + ls, k);
+	buf[k] = 0;
+	return k;
+}
+
+/* the table (its entry tab) written on lines of its own, each entry
+ * indented ind: the step of one level from the table's own line to ind */
+static void style_unit(const struct scan *s, const struct item *tab, struct style *y)
+{
+	char outer[64];
+	size_t n = indent_of(s, tab->at, outer, sizeof outer), m = strlen(y->ind);
+	if (m > n && !strncmp(y->ind, outer, n) && m - n < sizeof y->unit)
+		snprintf(y->unit, sizeof y->unit, "%s", y->ind + n);
+	else
+		snprintf(y->unit, sizeof y->unit, "  ");
+}
+
+/* the entry (kind k, of the model's corner c) written into the table at path
+ * (a corner's: "vehicle.front"): in place of one the table gives with that
+ * key, else before its strut_box (and the comment lines above that) or after
+ * its last entry, in the table's own indentation; on the table's line when
+ * it is written on one.  what: the part, for the reason when it cannot go. */
+static int put_entry(struct patch *p, const struct scan *s, const char *path, const char *key, enum entry_kind k,
+		const struct corner *c, const char *what)
+{
+	const struct item *tab = table_item(s, path), *old, *last = NULL, *box;
+	struct style y = { 0 };
+	char *text;
+	struct sbuf b = { 0 };
+	int n;
+	const char *axle = strrchr(path, '.') + 1;
+	y.spaced = s->spaced > 0;
+	if (!tab) {
+		snprintf(p->why, sizeof p->why, "%s has no place in the file: it writes no %s = TYPE { ... } in its "
+			"vehicle table (the table is built some other way)", what, axle);
+		return -1;
+	}
+	if (!tab->table) {
+		snprintf(p->why, sizeof p->why, "%s has no place in the file: line %d gives %s as an expression (a local "
+			"variable's table, or one a function or a loop builds), not as a table written in place", what,
+			line_no(s, tab->at), axle);
+		return -1;
+	}
+	for (int i = 0; i < s->ni; i++)
+		if (!strcmp(s->it[i].path, path))
+			last = &s->it[i];
+	if ((old = find_item(s, path, key, &n))) {
+		/* rewritten whole where the file gives it */
+		if (n > 1) {
+			snprintf(p->why, sizeof p->why, "%s: the file gives %s %d times in %s (line %d)", what, key, n,
+				axle, line_no(s, old->at));
+			return -1;
+		}
+		y.lines = starts_line(s, old->at) && line_no(s, tab->open) != line_no(s, tab->close);
+		indent_of(s, old->at, y.ind, sizeof y.ind);
+		style_unit(s, tab, &y);
+		p->parts++;
+		return put_big(p, old->at, old->end - old->at, entry_text(&y, k, c));
+	}
+	if (!last) {
+		snprintf(p->why, sizeof p->why, "%s has no place in the file: %s's table (line %d) is empty", what, axle,
+			line_no(s, tab->at));
+		return -1;
+	}
+	p->parts++;
+	if (line_no(s, last->end) == line_no(s, tab->close)) {
+		/* a table written on one line: the entry after its last */
+		sb_puts(&b, last->sep != NO_SEP ? " " : ", ");
+		text = entry_text(&y, k, c);
+		sb_puts(&b, text);
+		free(text);
+		if (last->sep != NO_SEP)
+			sb_puts(&b, ",");
+		return put_big(p, last->sep != NO_SEP ? last->sep + 1 : last->end, 0, sb_take(&b));
+	}
+	y.lines = 1;
+	box = find_item(s, path, "strut_box", NULL);
+	if (box && starts_line(s, box->at)) {
+		/* before the strut_box and its comment lines */
+		size_t at = line_start(s, box->at);
+		size_t m = indent_of(s, box->at, y.ind, sizeof y.ind);
+		while (at > 0 && comment_line(s, line_start(s, at - 1), y.ind, m))
+			at = line_start(s, at - 1);
+		style_unit(s, tab, &y);
+		text = entry_text(&y, k, c);
+		sb_printf(&b, "%s%s,\n", y.ind, text);
+		free(text);
+		return put_big(p, at, 0, sb_take(&b));
+	}
+	{
+		/* after the last entry's line (a ',' after it if it has none) */
+		size_t after = last->sep != NO_SEP ? last->sep + 1 : last->end, at = line_rest(s, after);
+		size_t first = skip_blank(s, line_start(s, last->end));
+		if (!at || first <= tab->open) {
+			p->parts--;
+			snprintf(p->why, sizeof p->why, "%s has no place in the file: line %d of %s's table goes on after "
+				"its last entry", what, line_no(s, last->end), axle);
+			return -1;
+		}
+		indent_of(s, last->end, y.ind, sizeof y.ind);
+		style_unit(s, tab, &y);
+		if (last->sep == NO_SEP && put_big(p, last->end, 0, strdup(",")))
+			return -1;
+		text = entry_text(&y, k, c);
+		if (at == s->text.len && (!at || s->text.t[at - 1] != '\n'))
+			sb_puts(&b, "\n");
+		sb_printf(&b, "%s%s,\n", y.ind, text);
+		free(text);
+		return put_big(p, at, 0, sb_take(&b));
+	}
+}
+
+/* the entry key of the table at path taken out: on lines of its own, those
+ * lines (its comment after it, and the comment lines just above it at its
+ * indentation, which are its own); else the entry, its ',' and the blanks
+ * that set it apart on its line */
+static int drop_entry(struct patch *p, const struct scan *s, const char *path, const char *key, const char *what)
+{
+	int n;
+	const struct item *it = find_item(s, path, key, &n);
+	size_t after, rest;
+	if (!it) {
+		snprintf(p->why, sizeof p->why, "%s, and the file does not write %s = ... in %s's table", what, key,
+			strrchr(path, '.') + 1);
+		return -1;
+	}
+	if (n > 1) {
+		snprintf(p->why, sizeof p->why, "%s, and the file gives %s %d times (line %d)", what, key, n,
+			line_no(s, it->at));
+		return -1;
+	}
+	after = it->sep != NO_SEP ? it->sep + 1 : it->end;
+	p->parts++;
+	if (starts_line(s, it->at) && (rest = line_rest(s, after))) {
+		char ind[64];
+		size_t m = indent_of(s, it->at, ind, sizeof ind), at = line_start(s, it->at);
+		while (at > 0 && comment_line(s, line_start(s, at - 1), ind, m))
+			at = line_start(s, at - 1);
+		return put_big(p, at, rest - at, strdup(""));
+	}
+	if (starts_line(s, it->at)) /* others after it on its line */
+		return put_big(p, it->at, skip_blank(s, after) - it->at, strdup(""));
+	if (it->sep != NO_SEP) { /* the blanks before it, it and its ',' */
+		size_t at = it->at;
+		while (at > 0 && (s->text.t[at - 1] == ' ' || s->text.t[at - 1] == '\t'))
+			at--;
+		return put_big(p, at, after - at, strdup(""));
+	}
+	{ /* the last entry without a ',': from the ',' before it */
+		size_t at = it->at;
+		while (at > 0 && s->text.t[at - 1] != ',' && s->text.t[at - 1] != ';' && s->text.t[at - 1] != '{')
+			at--;
+		if (at > 0 && s->text.t[at - 1] != '{')
+			at--;
+		return put_big(p, at, it->end - at, strdup(""));
+	}
+}
+
+static int same_bar(const struct susp_bar *a, const struct susp_bar *b)
+{
+	return a->on == b->on && !memcmp(a->pivot, b->pivot, sizeof a->pivot) &&
+	       !memcmp(a->arm, b->arm, sizeof a->arm) && !memcmp(a->link, b->link, sizeof a->link) &&
+	       a->link_on == b->link_on && a->link_rocker == b->link_rocker && a->rate == b->rate &&
+	       a->diameter == b->diameter && a->active_length == b->active_length;
+}
+
+static int patch_sub(struct patch *p, const struct scan *s, const char *path, const char *sub, const char *key,
+		const double *was, const double *now, int n, const char *label);
+
+/* the corner's bar end: written in (added), taken out (taken away), its
+ * numbers rewritten, or the whole table written anew where the file writes
+ * it in place but not its numbers (a rate for a diameter, another link_on) */
+static int patch_bar(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
+		const struct corner *now, const char *label)
+{
+	char what[96];
+	int n0 = p->n;
+	const struct item *it;
+	if (same_bar(&was->bar, &now->bar))
+		return 0;
+	snprintf(what, sizeof what, "%s's anti-roll bar %s", label, now->bar.on ? "added" : "taken away");
+	if (!now->bar.on)
+		return drop_entry(p, s, path, "antiroll_bar", what);
+	if (!was->bar.on)
+		return put_entry(p, s, path, "antiroll_bar", ENTRY_BAR, now, what);
+	if (was->bar.link_on == now->bar.link_on && was->bar.link_rocker == now->bar.link_rocker &&
+	    was->bar.diameter == now->bar.diameter && was->bar.active_length == now->bar.active_length &&
+	    !patch_sub(p, s, path, "antiroll_bar", "pivot", was->bar.pivot, now->bar.pivot, 3, label) &&
+	    !patch_sub(p, s, path, "antiroll_bar", "arm", was->bar.arm, now->bar.arm, 3, label) &&
+	    !patch_sub(p, s, path, "antiroll_bar", "link", was->bar.link, now->bar.link, 3, label) &&
+	    !patch_sub(p, s, path, "antiroll_bar", "rate", &was->bar.rate, &now->bar.rate, 1, label))
+		return 0;
+	drop_edits(p, n0);
+	if (!(it = find_item(s, path, "antiroll_bar", NULL)) || !it->table) {
+		if (!p->why[0])
+			snprintf(p->why, sizeof p->why, "%s's anti-roll bar is not written as antiroll_bar = { ... } in "
+				"the file", label);
+		return -1;
+	}
+	p->why[0] = 0;
+	snprintf(what, sizeof what, "%s's anti-roll bar", label);
+	return put_entry(p, s, path, "antiroll_bar", ENTRY_BAR, now, what);
+}
+
+/* the corner's tyre rate: written in, taken out or rewritten */
+static int patch_tyre(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
+		const struct corner *now, const char *label)
+{
+	char what[96];
+	if (was->tyre_rate == now->tyre_rate)
+		return 0;
+	snprintf(what, sizeof what, "%s's tyre rate %s", label, now->tyre_rate > 0 ? "added" : "taken away");
+	if (now->tyre_rate <= 0)
+		return drop_entry(p, s, path, "tyre_rate", what);
+	if (was->tyre_rate <= 0)
+		return put_entry(p, s, path, "tyre_rate", ENTRY_TYRE, now, what);
+	if (want(p, s, path, "tyre_rate", &now->tyre_rate, 1)) {
+		snprintf(p->why, sizeof p->why, "%s's tyre rate is not written as tyre_rate = N", label);
+		return -1;
+	}
+	return 0;
+}
+
+/* the corner's bushings: bushing = N or bushings = { JOINT = N, ... }
+ * written in, taken out, their numbers rewritten, or the one written in
+ * place of the other */
+static int patch_bushings(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
+		const struct corner *now, const char *label)
+{
+	const struct susp_layout *L = susp_layout(now->kind);
+	int had = cmpl_has_bushings(was), has = cmpl_has_bushings(now);
+	const char *key = now->bushing_each ? "bushings" : "bushing", *oldkey = was->bushing_each ? "bushings" : "bushing";
+	char what[96], at[160];
+	if (!memcmp(was->bushing, now->bushing, sizeof now->bushing) && (!has || was->bushing_each == now->bushing_each))
+		return 0;
+	snprintf(what, sizeof what, "%s's bushings %s", label, has ? "added" : "taken away");
+	if (!has)
+		return drop_entry(p, s, path, oldkey, what);
+	if (!had)
+		return put_entry(p, s, path, key, ENTRY_BUSHINGS, now, what);
+	if (was->bushing_each != now->bushing_each) {
+		/* the other form, in place of the file's entry */
+		const struct item *it = find_item(s, path, oldkey, NULL);
+		snprintf(what, sizeof what, "%s's bushings", label);
+		if (!it || find_item(s, path, key, NULL)) {
+			snprintf(p->why, sizeof p->why, "%s are now given %s, and the file does not write %s = ... alone",
+				what, now->bushing_each ? "link by link" : "as one rate", oldkey);
+			return -1;
+		}
+		p->parts++;
+		{
+			struct style y = { 0 };
+			return put_big(p, it->at, it->end - it->at, entry_text(&y, ENTRY_BUSHINGS, now));
+		}
+	}
+	if (!now->bushing_each) {
+		if (want(p, s, path, "bushing", &now->bushing[0], 1)) {
+			snprintf(p->why, sizeof p->why, "%s's bushing rate is not written as bushing = N", label);
+			return -1;
+		}
+		return 0;
+	}
+	snprintf(at, sizeof at, "%s.bushings", path);
+	for (int k = 0; k < SUSP_NWRENCH; k++)
+		if (was->bushing[k] != now->bushing[k] && want(p, s, at, cmpl_bushing_key(L, k), &now->bushing[k], 1)) {
+			snprintf(p->why, sizeof p->why, "%s's bushing %s is not written as bushings = { %s = N } in the file",
+				label, cmpl_bushing_key(L, k), cmpl_bushing_key(L, k));
+			return -1;
+		}
+	return 0;
 }
 
 /* n numbers (1 or 3) of the table `sub` of a corner block (key "1", "2":
@@ -272,24 +847,14 @@ static int patch_sub(struct patch *p, const struct scan *s, const char *path, co
 	return -1;
 }
 
-/* a corner's parts beyond its hardpoints: the bar end, the rocker, the
- * heave spring, the universal joint's axes (the file must give each part
- * that changed; one it adds or takes away is no number to rewrite) */
+/* a corner's parts beyond its hardpoints: the bar end (written in or
+ * taken out as a whole), the rocker, the heave spring, the universal
+ * joint's axes (the file must give each of these that changed: a rocker
+ * added or taken away is more than a number to rewrite) */
 static int patch_parts(struct patch *p, const struct scan *s, const char *path, const struct corner *was,
 		const struct corner *now, const char *label)
 {
 	static const char *const pos[2] = { "1", "2" };
-	if (was->bar.on != now->bar.on) {
-		snprintf(p->why, sizeof p->why, "%s's anti-roll bar is %s (a part, not a number of the file)", label,
-			now->bar.on ? "added" : "taken away");
-		return -1;
-	}
-	if (was->bar.on && now->bar.on &&
-	    (patch_sub(p, s, path, "antiroll_bar", "pivot", was->bar.pivot, now->bar.pivot, 3, label) ||
-	     patch_sub(p, s, path, "antiroll_bar", "arm", was->bar.arm, now->bar.arm, 3, label) ||
-	     patch_sub(p, s, path, "antiroll_bar", "link", was->bar.link, now->bar.link, 3, label) ||
-	     patch_sub(p, s, path, "antiroll_bar", "rate", &was->bar.rate, &now->bar.rate, 1, label)))
-		return -1;
 	if (was->rocker.on && now->rocker.on)
 		for (int k = 0; k < 2; k++)
 			if (patch_sub(p, s, path, "rocker.rod", pos[k], was->rocker.rod[k], now->rocker.rod[k], 3, label) ||
@@ -337,15 +902,9 @@ static int patch_corner(struct patch *p, const struct scan *s, const char *path,
 			now->spring_off ? "is off" : "is on");
 		return -1;
 	}
-	if ((was->tyre_rate > 0) != (now->tyre_rate > 0)) {
-		snprintf(p->why, sizeof p->why, "%s's tyre rate is %s (a part, not a number of the file)", label,
-			now->tyre_rate > 0 ? "added" : "taken away");
+	if (patch_bar(p, s, path, was, now, label) || patch_tyre(p, s, path, was, now, label) ||
+	    patch_bushings(p, s, path, was, now, label))
 		return -1;
-	}
-	if (was->tyre_rate != now->tyre_rate && want(p, s, path, "tyre_rate", &now->tyre_rate, 1)) {
-		snprintf(p->why, sizeof p->why, "%s's tyre rate is not written as tyre_rate = N", label);
-		return -1;
-	}
 	return patch_parts(p, s, path, was, now, label);
 }
 
@@ -419,8 +978,7 @@ static int patch_vehicle(struct patch *p, const struct scan *s, const struct veh
 		    find(s, rpath, susp_layout(now->corner[r].kind)->alias[0], 3)) {
 			if (patch_corner(p, s, rpath, &was->corner[r], &now->corner[r], ks_corner_names[r]))
 				return -1;
-		} else if (!susp_corner_same_points(&mirror, &now->corner[r]) || mirror.ks != now->corner[r].ks ||
-			   mirror.spring_off != now->corner[r].spring_off) {
+		} else if (!susp_corner_equal(&mirror, &now->corner[r])) {
 			snprintf(p->why, sizeof p->why, "%s is no longer the mirror of %s, and the file gives no %s of its own",
 				ks_corner_names[r], ks_corner_names[l], ks_corner_names[r]);
 			return -1;
@@ -432,7 +990,9 @@ static int patch_vehicle(struct patch *p, const struct scan *s, const struct veh
 static int by_place(const void *a, const void *b)
 {
 	const struct edit *x = a, *y = b;
-	return x->at.at < y->at.at ? -1 : x->at.at > y->at.at;
+	if (x->at.at != y->at.at)
+		return x->at.at < y->at.at ? -1 : 1;
+	return x->seq < y->seq ? -1 : x->seq > y->seq;
 }
 
 /* ---- two vehicles alike -------------------------------------------------------- */
@@ -467,7 +1027,7 @@ static int same_vehicle(const struct vehicle *a, const struct vehicle *b)
 /* ---- the entry ------------------------------------------------------------------- */
 
 enum ks_status save_plan(const char *file, const struct vehicle *now, int force, const char *forcing, char **text,
-		int *rewritten, struct ks_err *err)
+		int *rewritten, int *parts, struct ks_err *err)
 {
 	size_t len;
 	char *old;
@@ -478,7 +1038,7 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	struct stat sb;
 	char why[200];
 	*text = NULL;
-	*rewritten = 0;
+	*rewritten = *parts = 0;
 	/* (only a regular file we may replace is read: a FIFO would block, and
 	 * file_replace refuses, with its own reason, what is not one, a
 	 * read-only file and another user's) */
@@ -515,27 +1075,32 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 		size_t at = 0;
 		qsort(p->e, (size_t)p->n, sizeof p->e[0], by_place);
 		for (int i = 0; i < p->n; i++) {
-			if (p->e[i].at.at > at) /* (the edits are sorted and apart) */
-				sb_putn(&b, old + at, p->e[i].at.at - at);
-			sb_puts(&b, p->e[i].text);
-			at = p->e[i].at.at + p->e[i].at.len;
+			size_t from = p->e[i].at.at, to = from + p->e[i].at.len;
+			if (from > at) /* (the edits are sorted; two lines taken out may meet) */
+				sb_putn(&b, old + at, from - at);
+			sb_puts(&b, p->e[i].big ? p->e[i].big : p->e[i].text);
+			if (to > at)
+				at = to;
+			*rewritten += !p->e[i].big;
 		}
 		sb_putn(&b, old + at, len - at);
 		if (!b.s)
 			sb_puts(&b, "");
 		*text = sb_take(&b);
-		*rewritten = p->n;
+		*parts = p->parts;
 		/* what is written must load to the model exactly */
 		if (vfile_load_text(file, *text, strlen(*text), &back, &e) || !same_vehicle(&back, now)) {
-			snprintf(p->why, sizeof p->why, "the file with its numbers rewritten would not load to the model "
-				"exactly");
+			snprintf(p->why, sizeof p->why, "the file with its numbers rewritten%s would not load to the model "
+				"exactly", p->parts ? " and its parts written in or taken out" : "");
 			free(*text);
 			*text = NULL;
 		}
 	}
 	free(old);
 	free(s);
+	drop_edits(p, 0);
 	if (!*text) {
+		*rewritten = *parts = 0;
 		ks_fail(err, KS_EINPUT, "%s is a vehicle file written by hand (its comments and layout would be lost) "
 			"and the changes cannot be written into it in place: %s; %s rewrites it without its "
 			"comments, or save to another file", file, p->why, forcing);

@@ -204,9 +204,11 @@ void susp_mirror(const struct corner *c, struct corner *out)
 	struct corner m = *c;
 	for (int i = 0; i < SUSP_MAXPTS; i++)
 		m.pt[i][1] = -m.pt[i][1];
-	m.bar.pivot[1] = -m.bar.pivot[1];
-	m.bar.arm[1] = -m.bar.arm[1];
-	m.bar.link[1] = -m.bar.link[1];
+	if (m.bar.on) { /* (no bar: its zeroes stay +0, as a bar taken away leaves them) */
+		m.bar.pivot[1] = -m.bar.pivot[1];
+		m.bar.arm[1] = -m.bar.arm[1];
+		m.bar.link[1] = -m.bar.link[1];
+	}
 	rocker_mirror(&m.rocker);
 	m.ulink.chassis[1] = -m.ulink.chassis[1];
 	m.ulink.link[1] = -m.ulink.link[1];
