@@ -60,16 +60,20 @@ expect_exit 1 $KS -v $V -e 'set front.bushing none'
 expect_err_match '^kinestat: set front\.bushing: the front has no bushing to take away$'
 
 # save into a hand-written file: a changed bar rate in place (its comments
-# kept); a bar added is no number of the file: refused, naming it, and
-# force writes it anew
+# kept); a bar added is written into the axle's table (tests/cli/save_parts.sh
+# has the layouts), and force writes the file anew
 cp $E $T/hand.lua
 expect_exit 0 $KS -v $T/hand.lua -e 'set front.antiroll_bar.rate 25' -e "save $T/hand.lua"
 expect_out_match 'numbers rewritten in place \(comments kept\) +1$'
 [ "$(grep -c -- '--' $T/hand.lua)" = "$(grep -c -- '--' $E)" ] || fail "the comments were not kept"
 cp $V $T/paper.lua
-expect_exit 1 $KS -v $T/paper.lua -e "set front.antiroll_bar $BAR" -e "save $T/paper.lua"
-expect_err_match "FL's anti-roll bar is added \(a part, not a number of the file\); save .*paper\.lua force rewrites it"
-cmp -s $V $T/paper.lua || fail "the refused save changed the file"
+expect_exit 0 $KS -v $T/paper.lua -e "set front.antiroll_bar $BAR" -e "save $T/paper.lua"
+expect_out_match '^parts written in or taken out +1$'
+[ "$(diff $V $T/paper.lua | grep -c '^>')" = 4 ] && ! diff $V $T/paper.lua | grep -q '^<' ||
+  fail "the bar was not written in as four lines: $(diff $V $T/paper.lua)"
+expect_exit 0 $KS -v $T/paper.lua --json -e 'analyze'
+[ "$(bar_of)" = "$b1" ] || fail "saved in place: $(bar_of), want $b1"
+cp $V $T/paper.lua
 expect_exit 0 $KS -v $T/paper.lua -e "set front.antiroll_bar $BAR" -e "save $T/paper.lua force"
 expect_exit 0 $KS -v $T/paper.lua --json -e 'analyze'
 [ "$(bar_of)" = "$b1" ] || fail "forced save: $(bar_of), want $b1"

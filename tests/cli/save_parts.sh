@@ -1,0 +1,230 @@
+# save into a vehicle file written by hand: an anti-roll bar, tyre rates and
+# bushings added by set are written into the axle's table, in the file's own
+# indentation, and nothing else of the file changes (diff: the new lines
+# only); taken away again, the file is the original to the byte.  The
+# figures, from a file written independently: the paper's vehicle given the
+# front bar, the 150 N/mm tyres and the bushings of
+# vehicles/elastic_zhou2020.lua, saved into a copy of vehicles/zhou2020.lua
+# and loaded again, gives that file's `corner 3` and `compliance` to the
+# last digit of the JSON (the roll stiffness split among them, front share
+# 75.41268686664095 %).  A layout that save cannot write into (an axle's
+# table held by a local variable, made by a function or in a loop) is
+# refused, naming the file and the line, and the file stays as it was.
+. tests/lib.sh
+scratch save_parts
+E=vehicles/elastic_zhou2020.lua
+BAR='pivot 1200 560 230 arm 1380 560 240 link 1380 600 400 rate 20'
+# only_added ORIG NEW: NEW is ORIG with lines added, none changed or taken out
+only_added() { diff "$1" "$2" > $T/diff; [ $? -le 1 ] && ! grep -q '^[<-]' $T/diff || fail "$2 is not $1 with lines added: $(head -c 400 $T/diff)"; }
+added() { grep '^>' $T/diff | sed 's/^> //'; }
+split() { grep -E '^(  roll stiffness|  share of the total|  anti-roll bar|front share|roll  )' $T/fig; }
+# save_keeps FILE WHAT FORCE SET...: the sets, then `save FILE FORCE`; FILE
+# loaded again gives corner 3's roll and roll stiffness split as printed before
+save_keeps() { f=$1; what=$2; force=$3; shift 3
+  n=$#; for c; do set -- "$@" -e "$c"; done; shift $n
+  expect_exit 0 $KS -v $f "$@" -e 'corner 3' -e "save $f$force"
+  out > $T/fig; before=$(split)
+  expect_exit 0 $KS -v $f -e 'corner 3'; out > $T/fig
+  [ "$(split)" = "$before" ] || fail "$what: corner 3 after the save: $(split), before: $before"; }
+
+# ---- the paper's vehicle given the elastic file's parts ----
+cp $V $T/z.lua
+expect_exit 0 $KS -v $T/z.lua -e "set front.antiroll_bar $BAR" -e 'set front.tyre_rate 150' \
+  -e 'set rear.tyre_rate 150' -e 'set front.bushing 5000' -e 'set rear.bushing 5000' -e 'set rear.bushings.N9 8000' \
+  -e 'corner 3' -e "save $T/z.lua"
+out > $T/fig
+before=$(split)
+[ -n "$before" ] || fail "corner 3 printed no roll stiffness split"
+expect_out_match '^numbers rewritten in place \(comments kept\) +0$'
+expect_out_match '^parts written in or taken out +5$'
+only_added $V $T/z.lua
+cat > $T/want <<'EOF'
+    antiroll_bar = {
+      pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400},
+      rate = 20,
+    },
+    tyre_rate = 150,
+    bushing = 5000,
+    tyre_rate = 150,
+    bushings = { N5 = 5000, N7 = 5000, N9 = 8000, N11 = 5000, N13 = 5000 },
+EOF
+added > $T/got
+cmp -s $T/want $T/got || fail "the lines written in: $(cat $T/got)"
+# (before each axle's strut_box: the front's after its lower arm pivots)
+grep -q '^28a29,34$' $T/diff && grep -q '^44a51,52$' $T/diff || fail "written in elsewhere: $(grep '^[0-9]' $T/diff)"
+# loaded again: the split printed before the save, and the elastic file's figures to the bit
+expect_exit 0 $KS -v $T/z.lua -e 'corner 3'
+out > $T/fig
+[ "$(split)" = "$before" ] || fail "corner 3 after the save: $(split), before: $before"
+expect_out_match '^front share +75\.4127 +%$'
+expect_exit 0 $KS -v $T/z.lua --json -e 'corner 3' -e 'compliance'
+out > $T/saved.json
+expect_exit 0 $KS -v $E --json -e 'corner 3' -e 'compliance'
+out > $T/elastic.json
+cmp -s $T/saved.json $T/elastic.json || fail "the saved file does not give vehicles/elastic_zhou2020.lua's figures"
+grep -q '"front_share_pct":75.41268686664095' $T/saved.json || fail "front share: $(grep -o '"front_share_pct":[0-9.]*' $T/saved.json)"
+# taken away again: the original file to the byte
+expect_exit 0 $KS -v $T/z.lua -e 'set front.antiroll_bar none' -e 'set front.tyre_rate none' \
+  -e 'set rear.tyre_rate none' -e 'set front.bushing none' -e 'set rear.bushing none' -e "save $T/z.lua"
+expect_out_match '^parts written in or taken out +5$'
+cmp -s $V $T/z.lua || fail "the parts taken away did not give back the original: $(diff $V $T/z.lua | head -c 300)"
+
+# ---- two other vehicles: a MacPherson front (a strut_box with comment lines
+# above it) and semi-trailing arms (a front table without strut_box) ----
+for car in macpherson semi_trailing fs_pushrod; do
+  cp vehicles/$car.lua $T/$car.lua
+  save_keeps $T/$car.lua $car '' "set front.antiroll_bar $BAR" 'set rear.tyre_rate 180' 'set front.bushing 4000'
+  only_added vehicles/$car.lua $T/$car.lua
+  [ "$(grep -c "^>" $T/diff)" = 6 ] || fail "$car: $(grep -c "^>" $T/diff) lines written in, want 6"
+  added | grep -q '^    antiroll_bar = {$' && added | grep -q '^    tyre_rate = 180,$' &&
+    added | grep -q '^    bushing = 4000,$' || fail "$car: the lines written in: $(added)"
+  expect_exit 0 $KS -v $T/$car.lua -e 'set front.antiroll_bar none' -e 'set rear.tyre_rate none' \
+    -e 'set front.bushing none' -e "save $T/$car.lua"
+  cmp -s vehicles/$car.lua $T/$car.lua || fail "$car: not the original again: $(diff vehicles/$car.lua $T/$car.lua | head -c 300)"
+done
+# the MacPherson's bar goes above the comment lines of its strut_box
+cp vehicles/macpherson.lua $T/mac.lua
+expect_exit 0 $KS -v $T/mac.lua -e "set front.antiroll_bar $BAR" -e "save $T/mac.lua"
+grep -A6 'N91 = {1007, 367.5, 219}' $T/mac.lua | sed -n 2p | grep -q '^    antiroll_bar = {$' ||
+  fail "macpherson: the bar is not after the lower arm pivots: $(grep -A6 'N91 = ' $T/mac.lua | head -3)"
+
+# ---- taken out of the elastic file: the bar with the comment lines above it,
+# the tyre rate and bushing with their comments, the rear bushings ----
+cp $E $T/e.lua
+expect_exit 0 $KS -v $T/e.lua -e 'set front.antiroll_bar none' -e 'set front.tyre_rate none' \
+  -e 'set front.bushing none' -e 'set rear.bushing none' -e "save $T/e.lua"
+diff $E $T/e.lua > $T/diff
+grep -q '^[>]' $T/diff && fail "lines written in: $(grep '^>' $T/diff)"
+[ "$(grep -c '^<' $T/diff)" = 13 ] || fail "$(grep -c '^<' $T/diff) lines taken out, want 13: $(cat $T/diff)"
+grep -q 'the bar: pivot on its axis' $T/e.lua && fail "the bar's comment lines stayed"
+grep -q 'the toe link N8-N9' $T/e.lua && fail "the rear bushings' comment lines stayed"
+grep -q 'tyres of 150 N/mm vertical rate' $T/e.lua || fail "the file's head comment was taken out"
+grep -q '^    tyre_rate = 150,$' $T/e.lua || fail "the rear tyre rate was taken out"
+# what is left loads to the paper's vehicle with rigid front tyres
+expect_exit 0 $KS -v $T/e.lua --json -e 'analyze'
+expect_out_match '"antiroll_bars":"front none, rear none"|"bar_Nm_per_deg":0'
+# one rate for all become link by link: the entry rewritten whole, its comment kept
+cp $E $T/e2.lua
+expect_exit 0 $KS -v $T/e2.lua -e 'set front.bushings.N7 8000' -e "save $T/e2.lua"
+diff $E $T/e2.lua > $T/diff
+grep -q '^>     bushings = { N51 = 5000, N52 = 5000, N91 = 5000, N92 = 5000, N7 = 8000 }, *-- N/mm along N4-N51' $T/diff ||
+  fail "the bushings not rewritten in place: $(cat $T/diff)"
+[ "$(grep -c '^[<>]' $T/diff)" = 2 ] || fail "more than the bushing line changed: $(cat $T/diff)"
+# a bar on a rocker replaced by one on the carrier: the bar's entry written anew in its place
+cp tests/data/zhou2020_rockers.lua $T/rk.lua
+save_keeps $T/rk.lua rockers '' "set front.antiroll_bar $BAR"
+grep -q 'link_on = "rocker"' $T/rk.lua && fail "rockers: the old bar stayed"
+
+# ---- undo after set, then save: the file as it was ----
+cp $V $T/u.lua
+expect_exit 0 $KS -v $T/u.lua -e "set front.antiroll_bar $BAR" -e 'set rear.tyre_rate 150' -e 'undo' -e 'undo' \
+  -e "save $T/u.lua"
+expect_out_match '^parts written in or taken out +0$'
+cmp -s $V $T/u.lua || fail "undone, saved: the file changed"
+cp $E $T/u2.lua
+expect_exit 0 $KS -v $T/u2.lua -e 'set front.antiroll_bar none' -e 'undo' -e 'set rear.tyre_rate none' -e 'undo' \
+  -e 'set front.bushing none' -e 'undo' -e 'redo' -e "save $T/u2.lua"
+diff $E $T/u2.lua > $T/diff
+[ "$(grep -c '^<' $T/diff)" = 1 ] && grep -q '^<     bushing = 5000, ' $T/diff && ! grep -q '^>' $T/diff ||
+  fail "after undo and redo: $(cat $T/diff)"
+
+# ---- an axle's table written on one line: the entry after its last ----
+cat > $T/inline.lua <<'EOF'
+-- the paper's vehicle, each axle's table written inline
+return vehicle {
+  name = "inline", mass = 1000, cg = {0, 0, 900},
+  front = double_wishbone { contact = {1360, 770, 0}, spring = 30, spring_on = "carrier",
+    N1 = {1340, 650, 205}, N3 = {1401.5, 420, 672}, N4 = {1330, 664.5, 687}, N51 = {1294, 420, 666},
+    N52 = {1509, 420, 678}, N6 = {1220, 702.5, 336.8}, N7 = {1185, 370, 332}, N8 = {1359.5, 736.7, 202}, N91 = {1007, 367.5, 219}, N92 = {1334, 353.5, 212} },
+  rear = multilink { contact = {-1340, 760, 0}, spring = 30, N1 = {-1256.2, 796.6, 210.9}, N3 = {-1492, 465, 782.9}, N4 = {-1360, 680, 690.9}, N5 = {-1492, 465, 682.9}, N6 = {-1360, 680, 690.9}, N7 = {-1255, 496, 682.9}, N8 = {-1493, 726, 233.9}, N9 = {-1495, 250, 264.9}, N10 = {-1351, 720, 187.9}, N11 = {-1351, 270, 222.9}, N12 = {-1256.2, 696.6, 210.9}, N13 = {-1031.5, 552, 287.9}, },
+}
+EOF
+cp $T/inline.lua $T/inline0.lua
+save_keeps $T/inline.lua inline '' "set front.antiroll_bar $BAR" 'set front.tyre_rate 120' 'set rear.tyre_rate 100'
+grep -q 'N92 = {1334, 353.5, 212}, antiroll_bar = { pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400}, rate = 20 }, tyre_rate = 120 },$' $T/inline.lua ||
+  fail "inline front: $(grep 'N92' $T/inline.lua)"
+grep -q 'N13 = {-1031.5, 552, 287.9}, tyre_rate = 100, },$' $T/inline.lua || fail "inline rear: $(grep 'N13' $T/inline.lua)"
+expect_exit 0 $KS -v $T/inline.lua -e 'set front.antiroll_bar none' -e 'set front.tyre_rate none' \
+  -e 'set rear.tyre_rate none' -e "save $T/inline.lua"
+cmp -s $T/inline0.lua $T/inline.lua || fail "inline: not the original again: $(diff $T/inline0.lua $T/inline.lua)"
+
+# ---- layouts save cannot write into: refused, naming the file and the line ----
+# the front axle's table held by a local variable
+{ sed -n '1,4p' $V
+  echo 'local front = double_wishbone {'
+  sed -n '/^  front = double_wishbone {$/,/^  },$/p' $V | sed '1d;$d' | sed 's/^  //'
+  echo '}'
+  sed -n '/^return vehicle {$/,/^  -- front: /p' $V | sed '$d'
+  echo '  front = front, -- the table above'
+  echo
+  sed -n '/^  -- rear: /,$p' $V; } > $T/local.lua
+cp $T/local.lua $T/local0.lua
+line=$(line_of $T/local.lua '^  front = front,')
+expect_exit 0 $KS -v $T/local.lua -e 'corner 3'
+expect_exit 1 $KS -v $T/local.lua -e "set front.antiroll_bar $BAR" -e "save $T/local.lua"
+expect_err_match "^kinestat: save: $T/local\.lua is a vehicle file written by hand .*: FL's anti-roll bar added has no place in the file: line $line gives front as an expression \(a local variable's table, or one a function or a loop builds\), not as a table written in place; save $T/local\.lua force rewrites it"
+cmp -s $T/local0.lua $T/local.lua || fail "the refused save changed the file"
+# (the rear, written in place in the same file, takes its parts)
+expect_exit 0 $KS -v $T/local.lua -e 'set rear.tyre_rate 100' -e "save $T/local.lua"
+only_added $T/local0.lua $T/local.lua
+[ "$(added)" = '    tyre_rate = 100,' ] || fail "local: $(added)"
+# the front axle made by a function
+cat > $T/fn.lua <<'EOF'
+-- the paper's vehicle, its front made by a function
+local function axle(kind, x, t)
+  t.contact = {x, 770, 0}
+  t.spring = 30
+  return kind(t)
+end
+return vehicle {
+  name = "made by a function", mass = 1000, cg = {0, 0, 900},
+  front = axle(double_wishbone, 1360, {
+    spring_on = "carrier",
+    N1 = {1340, 650, 205}, N3 = {1401.5, 420, 672}, N4 = {1330, 664.5, 687},
+    N51 = {1294, 420, 666}, N52 = {1509, 420, 678}, N6 = {1220, 702.5, 336.8}, N7 = {1185, 370, 332},
+    N8 = {1359.5, 736.7, 202}, N91 = {1007, 367.5, 219}, N92 = {1334, 353.5, 212},
+  }),
+  rear = multilink {
+    contact = {-1340, 760, 0}, spring = 30,
+    N1 = {-1256.2, 796.6, 210.9}, N3 = {-1492, 465, 782.9}, N4 = {-1360, 680, 690.9}, N5 = {-1492, 465, 682.9},
+    N6 = {-1360, 680, 690.9}, N7 = {-1255, 496, 682.9}, N8 = {-1493, 726, 233.9}, N9 = {-1495, 250, 264.9},
+    N10 = {-1351, 720, 187.9}, N11 = {-1351, 270, 222.9}, N12 = {-1256.2, 696.6, 210.9}, N13 = {-1031.5, 552, 287.9},
+  },
+}
+EOF
+cp $T/fn.lua $T/fn0.lua
+expect_exit 1 $KS -v $T/fn.lua -e 'set front.tyre_rate 100' -e "save $T/fn.lua"
+expect_err_match "FL's tyre rate added has no place in the file: line 9 gives front as an expression"
+cmp -s $T/fn0.lua $T/fn.lua || fail "the refused save changed the file"
+# the axles' tables made in a loop
+cat > $T/loop.lua <<'EOF'
+-- the paper's vehicle, its axles made in a loop
+local axles = {
+  front = { double_wishbone, {1360, 770, 0}, { spring_on = "carrier",
+    N1 = {1340, 650, 205}, N3 = {1401.5, 420, 672}, N4 = {1330, 664.5, 687},
+    N51 = {1294, 420, 666}, N52 = {1509, 420, 678}, N6 = {1220, 702.5, 336.8}, N7 = {1185, 370, 332},
+    N8 = {1359.5, 736.7, 202}, N91 = {1007, 367.5, 219}, N92 = {1334, 353.5, 212} } },
+  rear = { multilink, {-1340, 760, 0}, {
+    N1 = {-1256.2, 796.6, 210.9}, N3 = {-1492, 465, 782.9}, N4 = {-1360, 680, 690.9}, N5 = {-1492, 465, 682.9},
+    N6 = {-1360, 680, 690.9}, N7 = {-1255, 496, 682.9}, N8 = {-1493, 726, 233.9}, N9 = {-1495, 250, 264.9},
+    N10 = {-1351, 720, 187.9}, N11 = {-1351, 270, 222.9}, N12 = {-1256.2, 696.6, 210.9}, N13 = {-1031.5, 552, 287.9} } },
+}
+local v = { name = "made in a loop", mass = 1000, cg = {0, 0, 900} }
+for name, a in pairs(axles) do
+  a[3].contact, a[3].spring = a[2], 30
+  v[name] = a[1](a[3])
+end
+return vehicle(v)
+EOF
+cp $T/loop.lua $T/loop0.lua
+expect_exit 0 $KS -v $T/loop.lua -e 'corner 3'
+expect_exit 1 $KS -v $T/loop.lua -e 'set rear.bushing 5000' -e "save $T/loop.lua"
+expect_err_match "RL's bushings added has no place in the file: it writes no rear = TYPE \{ \.\.\. \} in its vehicle table"
+cmp -s $T/loop0.lua $T/loop.lua || fail "the refused save changed the file"
+# force writes it anew, and it loads to the model
+save_keeps $T/loop.lua forced ' force' 'set rear.bushing 5000'
+
+# ---- a save to another file after a bar is taken away: no right corner of its own ----
+expect_exit 0 $KS -v $E -e 'set front.antiroll_bar none' -e "save $T/new.lua"
+grep -q 'FR = ' $T/new.lua && fail "the corner whose bar was taken away was saved as a right corner of its own"
+finish
