@@ -285,9 +285,10 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "written, the permissions, owner and group are kept, and anything but a regular file is refused, "
 	  "as is a read-only file or one whose owner or group the new file cannot keep. "
 	  "A vehicle file written by hand keeps its comments and layout: only the numbers that changed are "
-	  "rewritten; when a change has no place in it (or the file is no vehicle file), the save is "
-	  "refused and says why, unless force (then the file is written anew); so is a file that cannot be "
-	  "read, which cannot be told apart from one of the user's.",
+	  "rewritten, and a part added or taken away (an anti-roll bar, a tyre rate, bushings) is written "
+	  "into its axle's table or taken out of it; when a change has no place in it (or the file is no "
+	  "vehicle file), the save is refused and says why, unless force (then the file is written anew); "
+	  "so is a file that cannot be read, which cannot be told apart from one of the user's.",
 	  CMD_NEEDS_VEHICLE, cmd_save, NULL, FORMS( { .pos = POS(FILE_(A_FILE, "FILE", 0)), .opts = OPTS(&opt_force) } ) },
 	[KC_IMPORT] = { "import", "bring in a Project Chrono (Chrono::Vehicle) suspension or vehicle file",
 	  "import chrono reads a Chrono::Vehicle JSON file (metres, the suspension's ISO frame, comments "

@@ -669,8 +669,8 @@ static int put_entry(struct patch *p, const struct scan *s, const char *path, co
 
 /* the entry key of the table at path taken out: on lines of its own, those
  * lines (its comment after it, and the comment lines just above it at its
- * indentation, which are its own); else the entry, its ',' and the blanks
- * that set it apart on its line */
+ * indentation, which are its own); else the entry and the ',' that sets
+ * it apart on its line */
 static int drop_entry(struct patch *p, const struct scan *s, const char *path, const char *key, const char *what)
 {
 	int n;
@@ -695,21 +695,15 @@ static int drop_entry(struct patch *p, const struct scan *s, const char *path, c
 			at = line_start(s, at - 1);
 		return put_big(p, at, rest - at, strdup(""));
 	}
-	if (starts_line(s, it->at)) /* others after it on its line */
-		return put_big(p, it->at, skip_blank(s, after) - it->at, strdup(""));
-	if (it->sep != NO_SEP) { /* the blanks before it, it and its ',' */
+	{
+		/* on a line with others: the ',' before it and it (the one before
+		 * it on its line), else it, its ',' and the blanks after them */
 		size_t at = it->at;
 		while (at > 0 && (s->text.t[at - 1] == ' ' || s->text.t[at - 1] == '\t'))
 			at--;
-		return put_big(p, at, after - at, strdup(""));
-	}
-	{ /* the last entry without a ',': from the ',' before it */
-		size_t at = it->at;
-		while (at > 0 && s->text.t[at - 1] != ',' && s->text.t[at - 1] != ';' && s->text.t[at - 1] != '{')
-			at--;
-		if (at > 0 && s->text.t[at - 1] != '{')
-			at--;
-		return put_big(p, at, it->end - at, strdup(""));
+		if (!starts_line(s, it->at) && at > 0 && (s->text.t[at - 1] == ',' || s->text.t[at - 1] == ';'))
+			return put_big(p, at - 1, it->end - (at - 1), strdup(""));
+		return put_big(p, it->at, skip_blank(s, after) - it->at, strdup(""));
 	}
 }
 
