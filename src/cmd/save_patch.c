@@ -38,7 +38,7 @@ struct field {
  * else), from its first token to past its last, and the ',' or ';' after
  * it; a value that is a table written in place (key = {..}, key = name
  * {..}) has its braces */
-#define MAXITEMS 1024
+#define MAXITEMS (1 << 20)
 #define NO_SEP ((size_t)-1)
 struct item {
 	char path[96];      /* the table it is in: "vehicle.front" */
@@ -54,8 +54,8 @@ struct scan {
 	struct lua_text text;
 	struct field f[MAXFIELDS];
 	int nf;
-	struct item it[MAXITEMS];
-	int ni;
+	struct item *it;    /* (grown as the text needs: every number of a {x, y, z} is one) */
+	int ni, cap;
 	int spaced;         /* the file writes {x, y, z} as { x, y, z } */
 	int ok;             /* 0: something the scan does not follow */
 };
@@ -109,9 +109,14 @@ static void touch(struct scan *s, struct frame *st, int depth, int kind, size_t 
 		return;
 	}
 	if (f->item < 0) {
-		if (s->ni >= MAXITEMS) {
-			s->ok = 0;
-			return;
+		if (s->ni >= s->cap) {
+			struct item *more = s->cap < MAXITEMS ? realloc(s->it, 2 * (size_t)(s->cap + 256) * sizeof *more) : NULL;
+			if (!more) {
+				s->ok = 0;
+				return;
+			}
+			s->it = more;
+			s->cap = 2 * (s->cap + 256);
 		}
 		it = &s->it[s->ni];
 		memset(it, 0, sizeof *it);
@@ -1091,6 +1096,7 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 		}
 	}
 	free(old);
+	free(s->it);
 	free(s);
 	drop_edits(p, 0);
 	if (!*text) {
