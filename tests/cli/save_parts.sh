@@ -88,6 +88,20 @@ expect_exit 0 $KS -v $T/mac.lua -e "set front.antiroll_bar $BAR" -e "save $T/mac
 grep -A6 'N91 = {1007, 367.5, 219}' $T/mac.lua | sed -n 2p | grep -q '^    antiroll_bar = {$' ||
   fail "macpherson: the bar is not after the lower arm pivots: $(grep -A6 'N91 = ' $T/mac.lua | head -3)"
 
+# the file's own style: numbers written { x, y, z }, tables indented by tabs
+sed -E 's/\{(-?[0-9][^{}]*)\}/{ \1 }/g' vehicles/semi_trailing.lua > $T/spaced.lua
+sed -E 's/^      /\t\t\t/; s/^    /\t\t/; s/^  /\t/' $V > $T/tabs.lua
+for f in spaced tabs; do
+  cp $T/$f.lua $T/${f}0.lua
+  expect_exit 0 $KS -v $T/$f.lua -e "set front.antiroll_bar $BAR" -e "save $T/$f.lua"
+  only_added $T/${f}0.lua $T/$f.lua
+  added > $T/got
+done
+printf '\t\tantiroll_bar = {\n\t\t\tpivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400},\n\t\t\trate = 20,\n\t\t},\n' > $T/want
+cmp -s $T/want $T/got || fail "tabs: $(cat -A $T/got)"
+diff $T/spaced0.lua $T/spaced.lua | grep -q '^>       pivot = { 1200, 560, 230 }, arm = { 1380, 560, 240 }, link = { 1380, 600, 400 },$' ||
+  fail "spaced: $(diff $T/spaced0.lua $T/spaced.lua)"
+
 # ---- taken out of the elastic file: the bar with the comment lines above it,
 # the tyre rate and bushing with their comments, the rear bushings ----
 cp $E $T/e.lua
