@@ -29,6 +29,7 @@ save_keeps() { f=$1; what=$2; force=$3; shift 3
 
 # ---- the paper's vehicle given the elastic file's parts ----
 cp $V $T/z.lua
+ino=$(stat -c %i $T/z.lua)
 expect_exit 0 $KS -v $T/z.lua -e "set front.antiroll_bar $BAR" -e 'set front.tyre_rate 150' \
   -e 'set rear.tyre_rate 150' -e 'set front.bushing 5000' -e 'set rear.bushing 5000' -e 'set rear.bushings.N9 8000' \
   -e 'corner 3' -e "save $T/z.lua"
@@ -38,6 +39,9 @@ before=$(split)
 expect_out_match '^numbers rewritten in place \(comments kept\) +0$'
 expect_out_match '^parts written in or taken out +5$'
 only_added $V $T/z.lua
+# (a new file renamed into place, no leftover beside it)
+[ "$(stat -c %i $T/z.lua)" != "$ino" ] || fail "the file was written over, not replaced by a new one"
+ls -A $T | grep -q '^z\.lua\..' && fail "a temporary file was left: $(ls -A $T)"
 cat > $T/want <<'EOF'
     antiroll_bar = {
       pivot = {1200, 560, 230}, arm = {1380, 560, 240}, link = {1380, 600, 400},
