@@ -7,6 +7,7 @@
 #include "sweep_harness.h"
 #include "range.h"
 #include "roll_report.h"
+#include "wheel_loads.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -16,6 +17,9 @@
 static const char *const force_key[KS_NCORNERS] = { "force_FL_N", "force_FR_N", "force_RL_N", "force_RR_N" };
 static const char *const force_label[KS_NCORNERS] = { "strut force FL", "strut force FR",
 	"strut force RL", "strut force RR" };
+static const char *const wheel_key[KS_NCORNERS] = { "load_FL_N", "load_FR_N", "load_RL_N", "load_RR_N" };
+static const char *const wheel_label[KS_NCORNERS] = { "wheel load FL", "wheel load FR", "wheel load RL",
+	"wheel load RR" };
 
 double ay_current(const struct session *s, const struct cmd_args *a)
 {
@@ -95,6 +99,7 @@ struct lc_step {
 	int converged, iterations;
 	struct roll_report rr;   /* LCS_LOADS */
 	struct lf_case lf;       /* LCS_LINKS */
+	struct wheel_loads wl;   /* LCS_WHEELS */
 };
 
 struct lc_rows {
@@ -118,6 +123,8 @@ static void lc_step(void *ctx, int i, int worker, struct cornering *c)
 	o->iterations = c->iterations;
 	if ((A->w->columns & LCS_LOADS) && c->converged)
 		o->st = rrep_cornering(A->v, c, &o->rr, &o->err);
+	if ((A->w->columns & LCS_WHEELS) && c->converged && !o->st)
+		o->st = wload_fill(A->v, c->fz, &o->wl, &o->err);
 	if ((A->w->columns & LCS_LINKS) && c->converged && (o->st = lf_load_case(A->v, c, A->w->corner, &o->lf, &o->err)))
 		ks_err_prefix(&o->err, "%s", ks_corner_label(A->w->corner));
 }
@@ -176,6 +183,10 @@ static void lc_row(const struct lc_rows *A, int i, struct rec *rows)
 		chart_num(row, "heave_mm", f->heave, "mm", "heave");
 	for (int k = 0; (col & LCS_FORCES) && k < KS_NCORNERS; k++)
 		chart_num(row, force_key[k], f->force[k], "N", force_label[k]);
+	for (int k = 0; (col & LCS_WHEELS) && k < KS_NCORNERS; k++)
+		chart_num(row, wheel_key[k], A->out[i].wl.load_N[k], "N", wheel_label[k]);
+	if ((col & LCS_WHEELS) && !(col & LCS_LOADS))
+		rec_label(rec_bool(row, "lift_off", A->out[i].wl.lifted > 0), "a wheel lifts off");
 	if (col & LCS_LINKS) {
 		const struct lf_corner *lf = &A->out[i].lf.f;
 		const struct susp_layout *L = susp_layout(A->v->corner[A->w->corner].kind);

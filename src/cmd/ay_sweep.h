@@ -39,6 +39,10 @@ enum {
 	 * spring has none) and in its spring ("spring_N", compression +), in
 	 * the equilibrium (link_forces.h: lf_load_case) */
 	LCS_LINKS = 128,
+	/* load_FL_N ...: the four wheels' vertical loads, static + change (N,
+	 * wheel_loads.h, as corner, brake and accel give them), and lift_off:
+	 * whether a wheel's load has reached zero (its own with LCS_LOADS) */
+	LCS_WHEELS = 256,
 };
 
 /* A sweep of a steady load case (cornering.h struct load_case) over a

@@ -274,6 +274,19 @@ static enum ks_status chart_gradient(struct session *s, const struct cmd_args *a
 	return KS_OK;
 }
 
+/* the acceleration lift (NAN: none) where a wheel lifts off, marked on the
+ * chart at its abscissa (not in the key, which it would widen), or the key
+ * says none does */
+static void lift_off_mark(struct plot_spec *sp, double lift)
+{
+	if (isnan(lift)) {
+		snprintf(sp->note, sizeof sp->note, "no wheel lifts off");
+	} else {
+		sp->xmark = lift;
+		snprintf(sp->xmark_label, sizeof sp->xmark_label, "lift-off at %g m/s^2: not physical beyond", lift);
+	}
+}
+
 /* plot loads: each axle's roll stiffness and load transfer against AY */
 static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, struct chart *ch,
 		struct ks_err *err)
@@ -317,14 +330,7 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 	ch->spec.from_zero[0] = 1;
 	snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "roll stiffness (N m/deg)");
 	snprintf(ch->spec.ylabel[1], sizeof ch->spec.ylabel[1], "lateral load transfer (N)");
-	if (isnan(lift)) {
-		snprintf(ch->spec.note, sizeof ch->spec.note, "no wheel lifts off");
-	} else {
-		/* (on the chart, at the AY: not in the key, which it would widen) */
-		ch->spec.xmark = lift;
-		snprintf(ch->spec.xmark_label, sizeof ch->spec.xmark_label, "lift-off at %g m/s^2: not physical beyond",
-			lift);
-	}
+	lift_off_mark(&ch->spec, lift);
 	return KS_OK;
 }
 
@@ -845,16 +851,103 @@ static enum ks_status none_yet(const struct cmd_args *a, int id, const int *form
 	return ks_fail(err, KS_EINPUT, "%s: no %s yet (run %s first)", lab, gram_command_name(a, id), run);
 }
 
+/* a member of a sweep's row that plot sweep loads keeps: the abscissa x,
+ * the wheel loads (load_FL_N ...) and lift_off */
+static int wheel_column(const char *key, const char *x)
+{
+	size_t n = strlen(key);
+	return !strcmp(key, x) || !strcmp(key, "lift_off") || (!strncmp(key, "load_", 5) && n > 2 &&
+		!strcmp(key + n - 2, "_N"));
+}
+
+/* a copy of rows (its key and label) under parent, each row with the
+ * members of plot sweep loads only; NULL when a row has no wheel load */
+static struct rec *wheel_rows(const struct rec *rows, const char *x, struct rec *parent)
+{
+	struct rec *out = rec_label(rec_arr(parent, rows->key), rows->label);
+	for (const struct rec *r = rows->first; r; r = r->next) {
+		struct rec *o = rec_obj(out, NULL);
+		for (const struct rec *c = r->first; c; c = c->next)
+			if (wheel_column(c->key, x))
+				rec_clone(c, o);
+		if (!rec_get(o, "load_FL_N"))
+			return NULL;
+	}
+	return out;
+}
+
+/* a copy of the baseline's sweep kept by sweep (its baseline_gen and its
+ * rows), its rows those of plot sweep loads */
+static struct rec *wheel_baseline(const struct rec *kept, const char *x)
+{
+	struct rec *k = rec_obj(NULL, NULL);
+	const struct rec *rows = rec_get(kept, "rows");
+	rec_clone(rec_get(kept, "baseline_gen"), k);
+	if (rows && rows->type == REC_ARR)
+		wheel_rows(rows, x, k);
+	return k;
+}
+
+/* plot sweep: the last sweep's columns but the wheel loads (those of the
+ * rows, which export writes whole); plot sweep loads: the four wheel loads
+ * alone, on one axis from 0, the acceleration where a wheel lifts off
+ * marked */
 static enum ks_status chart_sweep(struct session *s, const struct cmd_args *a, struct chart *ch, struct ks_err *err)
 {
 	static const int forms[] = { SWEEP_AY, SWEEP_POINT };
+	int loads = args_has(a, A_QUANTITY);
+	const char *x;
+	char key[32];
+	double lift;
 	if (!s->sweep)
 		return none_yet(a, KC_SWEEP, forms, 2, err);
+	x = rec_get_str(s->sweep, "x", "");
 	ch->rec = rec_obj(NULL, NULL);
-	for (const struct rec *c = s->sweep->first; c; c = c->next)
-		if (!c->key || strcmp(c->key, CHART_BASELINE_SWEEP)) /* (the baseline's: chart_build) */
+	for (const struct rec *c = s->sweep->first; c; c = c->next) {
+		if (c->key && !strcmp(c->key, CHART_BASELINE_SWEEP)) /* (the baseline's: chart_build) */
+			continue;
+		if (!loads || !c->key || strcmp(c->key, "rows") || c->type != REC_ARR) {
 			rec_clone(c, ch->rec);
+		} else if (!wheel_rows(c, x, ch->rec)) {
+			char lab[64], say[2][96];
+			static const int with[] = { SWEEP_AY, SWEEP_AX };
+			gram_label(a->cmd, a->form, lab, sizeof lab);
+			rec_free(ch->rec);
+			ch->rec = NULL;
+			return ks_fail(err, KS_EINPUT, "%s: the last %s has no wheel loads (run %s or %s first)", lab,
+				gram_command_name(a, KC_SWEEP), gram_say(a, KC_SWEEP, with[0], say[0], sizeof say[0]),
+				gram_say(a, KC_SWEEP, with[1], say[1], sizeof say[1]));
+		}
+	}
+	if (loads) {
+		struct rec *t = (struct rec *)rec_get(ch->rec, "title");
+		if (t && t->type == REC_STR && t->str) {
+			char buf[400];
+			snprintf(buf, sizeof buf, "The four wheel loads (static + change) in the %c%s",
+				tolower((unsigned char)t->str[0]), t->str[0] ? t->str + 1 : "");
+			free(t->str);
+			t->str = strdup(buf);
+		}
+	}
 	spec_2d(ch->rec, &ch->spec);
+	if (!loads) { /* (the wheel loads have a chart of their own) */
+		int n = 0;
+		for (int i = 0; i < ch->spec.nseries; i++)
+			if (!wheel_column(ch->spec.series[i].column, x))
+				ch->spec.series[n++] = ch->spec.series[i];
+		ch->spec.nseries = n;
+		second_axes(rec_get(ch->rec, "rows"), &ch->spec);
+		return KS_OK;
+	}
+	/* the four on one axis from 0, so that their sizes compare */
+	for (int i = 0; i < ch->spec.nseries; i++)
+		ch->spec.series[i].y2 = 0;
+	ch->spec.from_zero[0] = 1;
+	snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "wheel load, static + change (N)");
+	ch->spec.key_below = 1; /* (beside the plot it takes a third of the width) */
+	snprintf(key, sizeof key, "lift_off_%s", x);
+	lift = rec_get_num(ch->rec, key, NAN);
+	lift_off_mark(&ch->spec, lift);
 	return KS_OK;
 }
 
@@ -1032,7 +1125,13 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 		free(b);
 	} else if (a->form->id == CH_SWEEP && (kept = rec_get(s->sweep, CHART_BASELINE_SWEEP)) &&
 		   rec_get_num(kept, "baseline_gen", -1) == (double)s->baseline_gen) {
-		chart_merge_baseline(ch->rec, kept, s->baseline_what);
+		if (args_has(a, A_QUANTITY)) { /* plot sweep loads: the baseline's wheel loads alone */
+			struct rec *k = wheel_baseline(kept, rec_get_str(ch->rec, "x", ""));
+			chart_merge_baseline(ch->rec, k, s->baseline_what);
+			rec_free(k);
+		} else {
+			chart_merge_baseline(ch->rec, kept, s->baseline_what);
+		}
 	} else {
 		return KS_OK;
 	}

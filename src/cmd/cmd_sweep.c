@@ -25,13 +25,47 @@ static const char *const ratio_label[KS_NCORNERS] = { "motion ratio FL", "motion
 	"motion ratio RL", "motion ratio RR" };
 static const char *const axis_key[3] = { "x_mm", "y_mm", "z_mm" };
 
+/* the first row of rows (abscissa x, "ay" or "ax") where a wheel lifts off
+ * (its load load_C_N <= 0), said in r: lift_off_warning names the wheels
+ * and the acceleration, lift_off_ay or lift_off_ax holds it (plot sweep
+ * loads marks it) */
+static void lift_off_note(struct rec *r, const struct rec *rows, const char *x)
+{
+	for (const struct rec *row = rows->first; row; row = row->next) {
+		const char *off[KS_NCORNERS];
+		char words[240], key[32];
+		size_t used;
+		int n = 0;
+		double at = rec_get_num(row, x, 0);
+		if (!rec_get(row, "lift_off") || !rec_get(row, "lift_off")->ival)
+			continue;
+		for (int i = 0; i < KS_NCORNERS; i++) {
+			snprintf(key, sizeof key, "load_%s_N", ks_corner_names[i]);
+			if (rec_get_num(row, key, 1) <= 0)
+				off[n++] = ks_corner_names[i];
+		}
+		used = (size_t)snprintf(words, sizeof words, "wheel%s", n > 1 ? "s" : "");
+		for (int i = 0; i < n && used < sizeof words; i++)
+			used += (size_t)snprintf(words + used, sizeof words - used, "%s%s",
+				i == 0 ? " " : i == n - 1 ? " and " : ", ", off[i]);
+		if (used < sizeof words)
+			snprintf(words + used, sizeof words - used, " lift%s off from %s = %g m/s^2 (load <= 0): beyond "
+				"it the result is not physical", n > 1 ? "" : "s", !strcmp(x, "ax") ? "AX" : "AY", at);
+		rec_label(rec_str(r, "lift_off_warning", words), "warning");
+		snprintf(key, sizeof key, "lift_off_%s", x);
+		rec_label(rec_num(r, key, at, "m/s^2"), "a wheel lifts off from");
+		return;
+	}
+}
+
 /* sweep ay AY0 AY1 STEP (the vehicle's own load case at each AY, as corner
  * AY solves it) and sweep ax AX0 AX1 [STEP] (the load case of the options
  * at each AX, with the constant AY of ay=) */
 static enum ks_status sweep_lc(struct session *s, const struct cmd_args *a, struct rec **out, struct ks_err *err)
 {
 	enum load_model model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
-	int along_ax = a->form->id == SWEEP_AX, stopped, n, columns = LCS_ROLL | LCS_PITCH | LCS_HEAVE | LCS_FORCES;
+	int along_ax = a->form->id == SWEEP_AX, stopped, n, columns = LCS_ROLL | LCS_PITCH | LCS_HEAVE | LCS_FORCES |
+		LCS_WHEELS;
 	char title[200], where[96];
 	struct lc_sweep w;
 	struct rec *r, *rows;
@@ -66,6 +100,7 @@ static enum ks_status sweep_lc(struct session *s, const struct cmd_args *a, stru
 		rec_free(r);
 		return st;
 	}
+	lift_off_note(r, rows, along_ax ? "ax" : "ay");
 	if (stopped >= 0 && lc_sweep_steps(&w, &n, err) == KS_OK) {
 		lc_sweep_where(&w, stopped, where, sizeof where);
 		chart_stopped_note(r, where, stopped, n);

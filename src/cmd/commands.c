@@ -176,8 +176,11 @@ static const struct gopt opt_keep = { "keep", O_VALUE,
 		  "points, the wheels, the body's outline, the S_H axis " \
 		  "of each corner (an arrow towards it when it runs outside the car) and the roll axis S_r, in " \
 		  "3-D or seen from the front, the side or the top" }, \
-	{ CHART(CH_SWEEP), .pos = CHART_POS(extra_pos), .opts = OPTS(__VA_ARGS__), \
-	  .help = "the last sweep" }, \
+	{ CHART(CH_SWEEP), .pos = CHART_POS(WORDS(A_QUANTITY, "PART", ks_sweep_charts, G_OPTIONAL), extra_pos), \
+	  .opts = OPTS(__VA_ARGS__), \
+	  .help = "the last sweep: every column but the wheel loads; PART loads: the four wheel loads of a " \
+		  "sweep ay or ax (static + change, N) on one axis from 0, the acceleration where a wheel lifts off " \
+		  "marked" }, \
 	{ CHART(CH_LOADS), \
 	  .pos = CHART_POS(ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", G_OPTIONAL), extra_pos), \
 	  .opts = OPTS(&opt_model, __VA_ARGS__), \
@@ -496,7 +499,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 		      "squares), at the design position or along over=travel|steer|ay FROM TO STEP, keep= holding" } ) },
 	[KC_SWEEP] = { "sweep", "tabulate cornering against AY, a load case against AX, or K and roll against one "
 	  "hardpoint coordinate",
-	  "sweep ay tabulates the cornering equilibrium (roll, pitch, heave and the four strut forces) at "
+	  "sweep ay tabulates the cornering equilibrium (roll, pitch, heave, the four strut forces and the "
+	  "four wheel loads load_FL_N ..., static + change as corner gives them, lift_off when one is <= 0) at "
 	  "AY0, AY0+STEP, ... AY1 (m/s^2). sweep ax does the same for the steady load case at AX0, "
 	  "AX0+STEP, ... AX1 (m/s^2, < 0 braking, > 0 accelerating; pitch > 0 nose down, heave > 0 up), "
 	  "each row as brake, accel or corner AY ax=AX solves it, with their options (bias=, drive=, "
@@ -507,7 +511,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "linear kinestatics (as analyze) at the current AY: ay=AY, else the AY of the last corner, else "
 	  "3 m/s^2; corner adds the equilibrium roll and pitch (as corner). The live model is left exactly "
 	  "as it was. A long sweep shows its progress; Ctrl-C stops it, keeping the steps finished in order "
-	  "and saying where it stopped. plot sweep draws the last sweep, "
+	  "and saying where it stopped. plot sweep draws the last sweep (plot sweep loads its wheel loads), "
 	  "export sweep writes it.",
 	  CMD_NEEDS_VEHICLE, cmd_sweep, NULL,
 	  FORMS( { .lead = "ay", .id = SWEEP_AY, .pos = POS(ACC(A_AY0, "AY0", 0), ACC(A_AY1, "AY1", 0), ACC(A_STEP, "STEP", 0)),

@@ -174,6 +174,7 @@ extern const char *const ks_plot_views[4];
 /* plot forces CORNER ay|ax: the acceleration swept */
 enum { ALONG_AY, ALONG_AX, ALONG_N };
 extern const char *const ks_along_names[ALONG_N];
+extern const char *const ks_sweep_charts[1];
 
 /* ---- the commands (cmd_*.c) ---------------------------------------------------- */
 

@@ -36,3 +36,5 @@ const struct gspec ks_doe_factor[4] = {
 /* where plot geometry looks from (view=) */
 const char *const ks_plot_views[4] = { "3d", "front", "side", "top" };
 const char *const ks_along_names[ALONG_N] = { "ay", "ax" };
+/* what plot sweep draws besides the sweep's own columns */
+const char *const ks_sweep_charts[1] = { "loads" };

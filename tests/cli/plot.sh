@@ -134,6 +134,8 @@ for _, i in ipairs({ 2, 4, 6, 8, 15, 18 }) do
       local want, got = row[key], rows[k][key]
       if type(want) == "number" then
         near(got, want, 1e-9 * math.max(1, math.abs(want)), e.exported .. " row " .. k .. " " .. key)
+      elseif type(want) == "boolean" then -- (a CSV's 1 or 0)
+        assert(got == (want and 1 or 0), string.format("%s row %d %s: csv %s, chart %s", e.exported, k, key, tostring(got), tostring(want)))
       else
         assert(got == want, string.format("%s row %d %s: csv %s, chart %s", e.exported, k, key, tostring(got), tostring(want)))
       end

@@ -67,8 +67,8 @@ bad "export: cannot write '/nonexistent/x.csv'" -e 'corner 3' -e 'export roll /n
 bad "export roll: one word too many \('b'\); usage: export roll FILE\.csv" -e 'corner 3' -e 'export roll a b'
 bad "export geometry: one word too many \('c'\); usage: export geometry \[AXLE_OR_CORNER\] FILE\.csv" -e 'export geometry a b c'
 bad 'export gradient: FILE.csv is missing; usage: export gradient AY0 AY1 \[STEP\] FILE\.csv \[model=paper\|linkage\]' -e 'export gradient 0 g.csv'
-bad "export sweep: one word too many \('b'\); usage: export sweep FILE\.csv" \
-  -e 'sweep ay 0 1 1' -e 'export sweep a b'
+bad "export sweep: one word too many \('b'\); usage: export sweep \[loads\] FILE\.csv" \
+  -e 'sweep ay 0 1 1' -e 'export sweep loads a b'
 expect_exit 1 $KS -v $V -e 'corner 3' -e 'export roll a b'
 grep -q 'FILE.png\|size WxH' /tmp/ks_err.$$ && fail "export's usage offers plot's destinations: $(err)"
 bad "plot roll: one word too many \('3'\); usage: plot roll \[to window\|terminal\|FILE\] \[size WxH\]" -e 'corner 3' -e 'plot roll 3'

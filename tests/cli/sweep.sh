@@ -105,7 +105,7 @@ expect_refused "sweep ay: unknown model 'adams'" -e 'sweep ay 0 1 0.5 model=adam
 # in line mode a failed sweep leaves the last sweep for plot sweep / export sweep
 printf 'sweep ay 0 1 0.5\nsweep ay 0 1 0\nexport sweep %s/last.csv\n' "$D" | $KS --plain $V > $D/out 2> $D/err
 grep -q 'sweep: STEP must not be zero' $D/err || fail "line mode: no message for the bad sweep"
-[ "$(wc -l < $D/last.csv)" = 4 ] && [ "$(head -n 1 $D/last.csv)" = "ay,roll_deg,pitch_deg,heave_mm,force_FL_N,force_FR_N,force_RL_N,force_RR_N" ] \
+[ "$(wc -l < $D/last.csv)" = 4 ] && [ "$(head -n 1 $D/last.csv)" = "ay,roll_deg,pitch_deg,heave_mm,force_FL_N,force_FR_N,force_RL_N,force_RR_N,load_FL_N,load_FR_N,load_RL_N,load_RR_N,lift_off" ] \
   || fail "export sweep after a failed sweep: $(cat $D/last.csv)"
 rm -rf $D
 finish

@@ -86,10 +86,14 @@ same(d.rows[1], s[22], "AX 3, model paper"); same(d.rows[2], s[23], "AX -1"); sa
 -- the CSV behind plot sweep: the rows, AX first
 local csv, names = t.csv(T .. "/ax.csv")
 local head = table.concat(names, ",")
-assert(head == "ax,roll_deg,pitch_deg,heave_mm,force_FL_N,force_FR_N,force_RL_N,force_RR_N", "CSV header " .. head)
+assert(head == "ax,roll_deg,pitch_deg,heave_mm,force_FL_N,force_FR_N,force_RL_N,force_RR_N,load_FL_N,load_FR_N,load_RL_N,load_RR_N,lift_off", "CSV header " .. head)
 assert(#csv == 9, "CSV: nine rows")
 for i, row in ipairs(csv) do
-  for k, v in pairs(row) do near(v, sw.rows[i][k], 1e-8 * math.max(1, math.abs(v)), "CSV row " .. i .. " " .. k) end
+  for k, v in pairs(row) do
+    local want = sw.rows[i][k]
+    if type(want) == "boolean" then assert(v == (want and 1 or 0), "CSV row " .. i .. " " .. k)
+    else near(v, want, 1e-8 * math.max(1, math.abs(v)), "CSV row " .. i .. " " .. k) end
+  end
 end
 LUA
 # the table: a column of AX beside roll, pitch, heave and the forces
