@@ -255,9 +255,11 @@ static enum ks_status forces(struct report *r, struct ks_err *err)
 	return st;
 }
 
-/* a chart of plot sweep after the sweep of words, made aside: the
- * session's own last sweep is put back after */
-static enum ks_status sweep_chart(struct report *r, const char *title, const char *words, struct ks_err *err)
+/* the charts of plot sweep and plot sweep loads (titled title and
+ * loads_title) after the sweep of words, made aside: the session's own
+ * last sweep is put back after */
+static enum ks_status sweep_chart(struct report *r, const char *title, const char *loads_title, const char *words,
+		struct ks_err *err)
 {
 	struct rec *kept = r->s->sweep, *out = NULL;
 	struct ks_err why = { "" };
@@ -272,8 +274,12 @@ static enum ks_status sweep_chart(struct report *r, const char *title, const cha
 	if (st == KS_OK) {
 		char plot[64];
 		st = chart(r, title, cmdline(r, plot, sizeof plot, KC_PLOT, "%s", ks_chart_names[CH_SWEEP]), err);
+		if (st == KS_OK)
+			st = chart(r, loads_title, cmdline(r, plot, sizeof plot, KC_PLOT, "%s %s", ks_chart_names[CH_SWEEP],
+				ks_sweep_charts[0]), err);
 	} else if (!fatal(st)) {
 		note(r, title, line, &why);
+		note(r, loads_title, line, &why);
 		st = KS_OK;
 	} else {
 		*err = why;
@@ -301,7 +307,7 @@ static enum ks_status sections(struct report *r, struct ks_err *err)
 	char line[200];
 	enum ks_status st = KS_OK;
 	const size_t n = sizeof line;
-	r->nsteps = 22 + (r->s->baseline ? 1 : 0); /* the steps below, each polled once */
+	r->nsteps = 24 + (r->s->baseline ? 1 : 0); /* the steps below, each polled once */
 #define DO(x) do { if ((st = (x))) return st; } while (0)
 	DO(table(r, "The vehicle", KC_SHOW, cmdline(r, line, n, KC_SHOW, "%s", ks_show_topics[SHOW_VEHICLE]), err));
 	DO(table(r, "Hardpoints", KC_SHOW, cmdline(r, line, n, KC_SHOW, "%s", ks_show_topics[SHOW_HARDPOINTS]), err));
@@ -335,9 +341,11 @@ static enum ks_status sections(struct report *r, struct ks_err *err)
 	DO(chart(r, "FL: the links' and the strut's forces against AY", cmdline(r, line, n, KC_PLOT, "%s %s %s 0 %g",
 		ch[CH_FORCES], ks_corner_names[0], ks_along_names[ALONG_AY], REPORT_AYMAX), err));
 	snprintf(line, n, "%s 0 %g 0.5", lead_of(r, KC_SWEEP, SWEEP_AY), REPORT_AYMAX);
-	DO(sweep_chart(r, "The four struts' forces, roll, pitch and heave against AY", line, err));
+	DO(sweep_chart(r, "The four struts' forces, roll, pitch and heave against AY",
+		"The four wheel loads against AY", line, err));
 	snprintf(line, n, "%s %g %g 0.5", lead_of(r, KC_SWEEP, SWEEP_AX), -REPORT_AXMAX, REPORT_AXMAX);
-	DO(sweep_chart(r, "The four struts' forces, roll, pitch and heave against AX", line, err));
+	DO(sweep_chart(r, "The four struts' forces, roll, pitch and heave against AX",
+		"The four wheel loads against AX", line, err));
 	if (r->s->baseline)
 		DO(table(r, "What changed since the baseline", KC_COMPARE, cmdline(r, line, n, KC_COMPARE, "%g", r->ay),
 			err));

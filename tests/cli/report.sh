@@ -1,7 +1,8 @@
 # report FILE.pdf: with a baseline pinned and a tie-rod point moved, the
 # PDF has the record's pages, A4 (paper=letter: Letter), each rendered by
 # pdftoppm not blank; pdftotext finds its titles (the report's, each
-# section's, the charts' own with "camber, baseline" in their key) and
+# section's (the four wheel loads against AY and against AX among them),
+# the charts' own with "camber, baseline" in their key) and
 # every line of the tables of show hardpoints, geometry, analyze 3,
 # forces (at corner 3) and compare 3 as those commands print them, the roll
 # gradient 9.9523 deg/g of the paper's vehicle (SPEC) among them; the live
@@ -49,7 +50,11 @@ for t in '1 The vehicle' '2 Hardpoints' '3 Wheel geometry at rest' 'Linear kines
     'wheel travel of the front axle, bump' 'wheel travel of the rear axle, roll' 'steering of the front axle against' \
     'roll and pitch against lateral acceleration' 'roll stiffness and lateral load' 'pitch and heave against longitudinal' \
     'forces in the links (tension > 0)' 'cornering equilibrium against lateral' \
-    'equilibrium against longitudinal' 'strut force FL' 'camber, baseline' 'kingpin inclination, baseline' 'Ackermann, baseline' 'load transfer front, baseline' 'kinestat report: Zhou, Kim & Choi 2020'; do
+    'equilibrium against longitudinal' 'strut force FL' 'camber, baseline' 'kingpin inclination, baseline' 'Ackermann, baseline' 'load transfer front, baseline' 'kinestat report: Zhou, Kim & Choi 2020' \
+    '19 The four wheel loads against AY' '21 The four wheel loads against AX' \
+    'the four wheel loads (static + change) in the cornering equilibrium against lateral' \
+    'the four wheel loads (static + change) in the equilibrium against longitudinal' \
+    'wheel load, static + change (N)' 'wheel load RR, baseline'; do
   grep -qF -- "$t" "$T/all.txt" || fail "no '$t' in the PDF's text"
 done
 grep -q 'Compliance' "$T/all.txt" && grep -q 'not in this report: compliance failed: compliance: front corner FL: bushing N4-N51' "$T/all.txt" \

@@ -36,7 +36,7 @@ head -c 15 "$T/r.html" | grep -q '<!DOCTYPE html>' || fail "the second report is
 printf 'report %s/r.html\nshow hardpoints\n' "$T" > "$T/in"
 expect_exit 1 env KINESTAT_TEST_INTERRUPT_AT=4 "$KS" --plain "$V" < "$T/in"
 unwrap /tmp/ks_out.$$ > "$T/out"
-grep -q 'report: interrupted (Ctrl-C) at 4 of 22 sections: nothing was written; the model is unchanged' "$T/out" /tmp/ks_err.$$ \
+grep -q 'report: interrupted (Ctrl-C) at 4 of 24 sections: nothing was written; the model is unchanged' "$T/out" /tmp/ks_err.$$ \
   || fail "not interrupted at the 4th section: $(cat "$T/out" /tmp/ks_err.$$ | grep -i interr)"
 cmp -s "$T/r.html" "$T/old.html" || fail "the interrupted report changed the old one"
 grep -Eq '^    N7 +1185\.0000 +370\.0000 +332\.0000 +mm' "$T/out" || fail "the workbench did not go on, or N7 moved"

@@ -1,6 +1,7 @@
 # report FILE.html: one page with nothing outside it (no script, no link,
 # no src, no address but its own anchors), a figure of inline SVG for each
-# chart the record lists (gnuplot's svg, the baseline's curves dashed), an
+# chart the record lists (gnuplot's svg, the baseline's curves dashed; the
+# four wheel loads against AY and against AX among them), an
 # HTML table for each table, holding every line of geometry and compare 3
 # as those commands print them (a browser draws it: report_browser.sh).
 . tests/lib.sh
@@ -25,13 +26,18 @@ assert(r.output:match("r%.html$") and r.format == "html", "output " .. tostring(
 print(#r.sections, #r.left_out)
 LUA
 set -- $(cat "$T/counts")
-[ "$1" = 20 ] || fail "$1 sections, not 20"
-[ "$(grep -c '^<svg' "$h")" = 13 ] || fail "$(grep -c "^<svg" "$h") inline SVG charts, not 13"
-[ "$(grep -c "^<figure>" "$h")" = 13 ] || fail "not 13 figures"
-[ "$(grep -c '<table class="rec">' "$h")" = $((1 + 20 - 13 - $2)) ] || fail "$(grep -c '<table class="rec">' "$h") tables"
+[ "$1" = 22 ] || fail "$1 sections, not 22"
+[ "$(grep -c '^<svg' "$h")" = 15 ] || fail "$(grep -c "^<svg" "$h") inline SVG charts, not 15"
+[ "$(grep -c "^<figure>" "$h")" = 15 ] || fail "not 15 figures"
+[ "$(grep -c '<table class="rec">' "$h")" = $((1 + 22 - 15 - $2)) ] || fail "$(grep -c '<table class="rec">' "$h") tables"
 grep -q 'stroke-dasharray' "$h" || fail "no dashed (baseline) curve in the SVG"
 grep -q 'camber, baseline' "$h" || fail "no 'camber, baseline' in the charts' keys"
-grep -q '<h2>20&nbsp; What changed since the baseline</h2>' "$h" || fail "no section of what changed"
+grep -q '<h2>22&nbsp; What changed since the baseline</h2>' "$h" || fail "no section of what changed"
+# the wheel loads' two charts, each with the baseline's curves
+grep -q '<h2>19&nbsp; The four wheel loads against AY</h2>' "$h" || fail "no chart of the wheel loads against AY"
+grep -q '<h2>21&nbsp; The four wheel loads against AX</h2>' "$h" || fail "no chart of the wheel loads against AX"
+[ "$(grep -c 'wheel load FL, baseline' "$h")" = 2 ] || fail "$(grep -c 'wheel load FL, baseline' "$h") wheel-load charts with the baseline's curves, not 2"
+grep -q 'the four wheel loads (static + change) in the equilibrium against' "$h" || fail "no wheel-load chart's own title against AX"
 # the tables' lines as the commands print them
 sed -n 's/^<tr><td[^>]*>\(.*\)<\/td><td>\(.*\)<\/td><\/tr>$/\1  \2/p' "$h" |
   sed 's/&lt;/</g; s/&gt;/>/g; s/&quot;/"/g; s/&amp;/\&/g' | norm > "$T/rows.txt"
