@@ -19,7 +19,7 @@ bad 'sweep: STEP -1 goes away from 0 to 1' -e 'sweep ay 0 1 -1'
 expect_exit 0 $KS -v $V --json -e 'sweep ay 0 1e308 1e307' -e 'export sweep /dev/stdout'
 expect_out_match '"complete":false,"stopped":"at AY = 1e\+307 m/s\^2: iteration 0: the load is too large[^"]*; the 1 row before it is kept"'
 [ "$(grep -o 'at AY = 1e+307' /tmp/ks_out.$$ | wc -l)" = 1 ] || fail "the AY is named more than once: $(out)"
-expect_out_match '^0,0,0,0,0,0,0,0$'
+expect_out_match '^0,0,0,0,0,0,0,0,2433\.502037,2433\.502037,2469\.822963,2469\.822963,0$'
 # (a gradient needs two rows: one kept before the failure gives none, never NaN)
 bad '^kinestat: export gradient: no gradient of the one AY before the failing step: at AY = 1e\+307 m/s\^2: iteration 0:' \
   -e 'export gradient 0 1e308 1e307 /dev/stdout'

@@ -11,7 +11,7 @@
 # loads draws them: its rows (--json and export sweep loads) are the
 # abscissa and the loads alone, its script (a stand-in gnuplot keeps it)
 # puts the four on one axis from 0, the lift-off marked, the baseline's
-# dashed; a real gnuplot renders it to a PNG that is not blank.
+# dashed (sweep_loads_render.sh has a real gnuplot render it).
 . tests/lib.sh
 scratch sweep_loads
 export KINESTAT_INIT=
@@ -186,14 +186,4 @@ expect_refused "plot sweep: the last sweep has no wheel loads \(run sweep ay AY0
   -e 'sweep front.N3 z 600 700 50' -e 'plot sweep loads'
 expect_refused "plot sweep: unknown part 'lods'; did you mean 'loads'\? \(accepted: loads\)" -e 'sweep ay 0 2 1' -e 'plot sweep lods'
 
-# a real gnuplot renders it: a PNG with dark pixels
-if command -v gnuplot >/dev/null 2>&1 && gnuplot -e 'set terminal' 2>&1 | grep -q pngcairo; then
-  expect_exit 0 $KS -v $V -e 'sweep ay 0 10 1' -e "plot sweep loads to $T/l.png size 800x600"
-  [ "$(head -c 4 "$T/l.png" | od -An -c | tr -d ' ')" = '211PNG' ] || fail "plot sweep loads: not a PNG"
-  gnuplot -e "set table '$T/l.txt'; plot '$T/l.png' binary filetype=png with rgbimage" 2>/dev/null
-  d=$(awk 'NF >= 5 && $3 < 200 { n++ } END { print n + 0 }' "$T/l.txt")
-  [ "$d" -gt 2000 ] || fail "plot sweep loads: the PNG is blank ($d dark pixels)"
-else
-  echo "note: no gnuplot with pngcairo: the PNG is not rendered"
-fi
 finish
