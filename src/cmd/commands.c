@@ -178,7 +178,7 @@ static const struct gopt opt_keep = { "keep", O_VALUE,
 		  "3-D or seen from the front, the side or the top" }, \
 	{ CHART(CH_SWEEP), .pos = CHART_POS(WORDS(A_QUANTITY, "PART", ks_sweep_charts, G_OPTIONAL), extra_pos), \
 	  .opts = OPTS(__VA_ARGS__), \
-	  .help = "the last sweep: every column but the wheel loads; PART loads: the four wheel loads of a " \
+	  .help = "the last sweep: every column but the wheel loads; loads: the four wheel loads of a " \
 		  "sweep ay or ax (static + change, N) on one axis from 0, the acceleration where a wheel lifts off " \
 		  "marked" }, \
 	{ CHART(CH_LOADS), \
