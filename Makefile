@@ -74,7 +74,7 @@ TEST_LIBS  = $(LIBS) $(shell pkg-config --libs nlopt 2>/dev/null)
 CORE = status names screw linalg suspension suspension_path rocker ulink antiroll compliance vehicle vehicle_springs cornering load_case \
        link_forces \
        roll_stiffness wheel_loads roll_report nlopt_loader clock optimize model_history model_edit quantities \
-       geometry anti ride travel steering study assemble parallel plausible synth
+       geometry anti ride travel steering study assemble parallel plausible synth synth_grad
 # the command layer: session, grammar, commands, records, renderers, charts,
 # the vehicle-file loader, the Chrono importer, what-if and teaching, the
 # installed data; no curses, no readline, calls only the core
