@@ -420,6 +420,13 @@ static void target_rows(struct rec *o, const struct synth_target *t)
 	}
 }
 
+/* how a target's gradient was taken */
+static const char *gradient_word(const struct synth_result *R, int i)
+{
+	return R->independent[i] ? "none (no chosen point moves it)" : R->fd_grads[i] == 0 ? "exact"
+		: R->exact_grads[i] == 0 ? "differences" : "exact, differences";
+}
+
 static struct rec *build_record(const struct session *s, const struct parsed *P, const struct synth_result *R,
 		const char *over_text)
 {
@@ -470,6 +477,21 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 		rec_num(o, "after", curve ? c->rms_after : c->after[0], unit_of(t->q));
 		rec_num(o, "worst_after", c->worst_after, unit_of(t->q));
 		rec_bool(o, "met", c->met);
+		rec_table(rec_str(o, "gradient", gradient_word(R, i)), REC_T_HIDE);
+	}
+	{
+		/* a target that none of the coordinates can move: said, not only missed */
+		char ind[400] = "", pts[200] = "";
+		size_t il = 0, pl = 0;
+		for (int i = 0; i < P->nrows && pl + 64 < sizeof pts; i++)
+			pl += (size_t)snprintf(pts + pl, sizeof pts - pl, "%s%s.%c", pl ? ", " : "", P->row[i].point,
+				'x' + P->row[i].axis);
+		for (int i = 0; i < p->ntarget && il + 100 + pl < sizeof ind; i++)
+			if (R->independent[i])
+				il += (size_t)snprintf(ind + il, sizeof ind - il, "%s%s does not depend on %s", il ? "; " : "",
+					qty_table[p->target[i].q].name, pts);
+		if (il)
+			rec_label(rec_str(r, "independent", ind), "targets no chosen point moves");
 	}
 	if (p->nkeep) {
 		rows = rec_label(rec_arr(r, "keeps"), "constraints (the worst value over the range)");
@@ -509,9 +531,18 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 	rec_label(rec_num(r, "objective_after", R->F_after, NULL), "objective after");
 	rec_label(rec_int(r, "starts", R->starts), "local runs");
 	rec_label(rec_int(r, "evaluations", R->evaluations), "solves of the moved vehicle");
-	rec_label(rec_str(r, "method", "NLopt LD_SLSQP on the least squares, gradients by central differences "
-		"(0.001 mm) of the exact closure, from the points as they are, then from the best of a Halton screening"),
-		"method");
+	rec_label(rec_str(r, "method", "NLopt LD_SLSQP on the least squares, gradients exact through the screws at "
+		"the design position (else central differences, 0.001 mm, of the exact closure), from the points as they "
+		"are, then from the best of a Halton screening"), "method");
+	{
+		char gw[400];
+		size_t gl = 0;
+		gw[0] = 0;
+		for (int i = 0; i < p->ntarget && gl + 80 < sizeof gw; i++)
+			gl += (size_t)snprintf(gw + gl, sizeof gw - gl, "%s%s %s", gl ? "; " : "", qty_table[p->target[i].q].name,
+				gradient_word(R, i));
+		rec_label(rec_str(r, "gradients", gw), "each target's gradient");
+	}
 	if (R->stopped)
 		rec_label(rec_str(r, "interrupted", "Ctrl-C: the best point so far"), "interrupted");
 	/* the curves, before and after: those of the range, else each target along travel */

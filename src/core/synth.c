@@ -6,6 +6,7 @@
 #include "optimize.h"
 #include "parallel.h"
 #include "steering.h"
+#include "synth_grad.h"
 #include "travel.h"
 
 #include <math.h>
@@ -108,6 +109,8 @@ enum ks_status synth_check(const struct synth_problem *p, struct ks_err *err)
 struct slot {
 	int q;
 	int along;           /* its values are the range's (else one, at the design position) */
+	int independent;     /* none of the coordinates can move it (synth_grad.h): its gradient is 0 */
+	int n_exact, n_fd;   /* gradients taken exactly, by differences */
 	int n;               /* its values: nsteps or 1 */
 	double scale;
 	const struct synth_target *t;
@@ -133,6 +136,8 @@ struct solver {
 	double *jac;         /* nvals x nvar */
 	double *fd;          /* the differences' values: 2 nvar x nvals */
 	int *fd_ok;
+	int fd_var[2 * SYNTH_MAXVARS], nfd; /* the differences' jobs: the variables differenced */
+	struct vehicle *gv;  /* the moved vehicle of the exact derivatives */
 	/* the search */
 	nlopt_opt opt;
 	const struct opt_monitor *mon;
@@ -284,8 +289,80 @@ static void fd_job(void *ctx, int i, int w)
 	double d[SYNTH_MAXVARS];
 	struct ks_err e;
 	memcpy(d, S->last, sizeof d);
-	d[i / 2] += i % 2 ? -SYNTH_FD_STEP : SYNTH_FD_STEP;
+	d[S->fd_var[i / 2]] += i % 2 ? -SYNTH_FD_STEP : SYNTH_FD_STEP;
 	S->fd_ok[i] = evaluate(S, w, d, S->fd + (size_t)i * S->nvals, &e) == KS_OK;
+}
+
+/* The derivatives of the values at the last point: exact where synth_grad
+ * has them (the design position's quantities), 0 for a quantity that none
+ * of the coordinates can move, else central differences of the closure,
+ * for the variables that such a quantity can depend on. */
+static void gradients(struct solver *S)
+{
+	const struct synth_problem *p = S->p;
+	const int nv = p->nvar;
+	int idx[NSLOTS], slot_of[NSLOTS], n = 0, ok[NSLOTS], exact[NSLOTS] = { 0 }, need[SYNTH_MAXVARS] = { 0 };
+	double g[NSLOTS * SYNTH_MAXVARS];
+
+	memset(S->jac, 0, sizeof *S->jac * (size_t)S->nvals * (size_t)nv);
+	for (int s = 0; s < S->nslots; s++)
+		if (!S->slot[s].along && !S->slot[s].independent) {
+			slot_of[n] = s;
+			idx[n++] = S->slot[s].q;
+		}
+	if (n) {
+		double delta[NCOORDS];
+		for (int i = 0; i < S->ncoord; i++)
+			delta[i] = S->last[S->var_of[i]];
+		study_move(p->v, S->coord, delta, S->ncoord, S->gv);
+		sgrad_eval(S->gv, S->coord, S->var_of, S->ncoord, nv, idx, n, g, ok);
+		for (int k = 0; k < n; k++) {
+			int s = slot_of[k];
+			if (!(exact[s] = ok[k]))
+				continue;
+			memcpy(S->jac + (size_t)S->off[s] * nv, g + (size_t)k * nv, sizeof *g * (size_t)nv);
+			S->slot[s].n_exact++;
+		}
+	}
+	/* the variables a quantity without exact derivatives may depend on */
+	for (int s = 0; s < S->nslots; s++) {
+		if (exact[s] || S->slot[s].independent)
+			continue;
+		S->slot[s].n_fd++;
+		for (int j = 0; j < nv; j++) {
+			struct study_coord c[SYNTH_MAXCOUPLED];
+			int m = 0;
+			for (int i = 0; i < S->ncoord; i++)
+				if (S->var_of[i] == j)
+					c[m++] = S->coord[i];
+			need[j] |= sgrad_depends(p->v, S->slot[s].q, c, m);
+		}
+	}
+	S->nfd = 0;
+	for (int j = 0; j < nv; j++)
+		if (need[j])
+			S->fd_var[S->nfd++] = j;
+	if (S->nfd) {
+		struct fd_ctx c = { S };
+		struct par_run r = { 2 * S->nfd, S->nthreads, 1, fd_job, &c, NULL, NULL };
+		if (r.nthreads < 2 || par_run(&r) < 0) {
+			for (int i = 0; i < 2 * S->nfd; i++)
+				fd_job(&c, i, 0);
+		}
+		S->evals += 2 * S->nfd;
+		for (int f = 0; f < S->nfd; f++) {
+			int j = S->fd_var[f], ok2 = S->fd_ok[2 * f] && S->fd_ok[2 * f + 1];
+			const double *vp = S->fd + (size_t)(2 * f) * S->nvals, *vm = vp + S->nvals;
+			for (int s = 0; s < S->nslots; s++) {
+				if (exact[s] || S->slot[s].independent)
+					continue;
+				for (int k = 0; k < S->slot[s].n; k++) {
+					int i = S->off[s] + k;
+					S->jac[(size_t)i * nv + j] = ok2 ? (vp[i] - vm[i]) / (2 * SYNTH_FD_STEP) : 0;
+				}
+			}
+		}
+	}
 }
 
 /* the values at d (and their derivatives when grad), once per point */
@@ -301,19 +378,7 @@ static int ensure(struct solver *S, const double *d, int grad)
 		S->evals++;
 	}
 	if (grad && !S->have_grad && S->last_ok) {
-		struct fd_ctx c = { S };
-		struct par_run r = { 2 * nv, S->nthreads, 1, fd_job, &c, NULL, NULL };
-		if (r.nthreads < 2 || par_run(&r) < 0) {
-			for (int i = 0; i < 2 * nv; i++)
-				fd_job(&c, i, 0);
-		}
-		S->evals += 2 * nv;
-		for (int j = 0; j < nv; j++) {
-			int ok = S->fd_ok[2 * j] && S->fd_ok[2 * j + 1];
-			const double *vp = S->fd + (size_t)(2 * j) * S->nvals, *vm = vp + S->nvals;
-			for (int i = 0; i < S->nvals; i++)
-				S->jac[(size_t)i * nv + j] = ok ? (vp[i] - vm[i]) / (2 * SYNTH_FD_STEP) : 0;
-		}
+		gradients(S);
 		S->have_grad = 1;
 	}
 	return S->last_ok;
@@ -475,6 +540,7 @@ static void solver_free(struct solver *S)
 	free(S->jac);
 	free(S->fd);
 	free(S->fd_ok);
+	free(S->gv);
 }
 
 enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monitor *mon,
@@ -508,6 +574,9 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 		sl->scale = synth_unit_scale(qty_table[sl->q].unit);
 		S->off[s] = S->nvals;
 		S->nvals += sl->n;
+		sl->independent = 1;
+		for (int j = 0; j < nv; j++)
+			sl->independent &= !sgrad_depends(p->v, sl->q, p->var[j].c, p->var[j].nc);
 		if (sl->along && p->over != SYNTH_AY)
 			S->axles[qty_axle(&qty_table[sl->q])] = 1;
 	}
@@ -526,9 +595,10 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 	S->jac = malloc(sizeof *S->jac * (size_t)S->nvals * (size_t)nv);
 	S->fd = malloc(sizeof *S->fd * (size_t)S->nvals * 2 * (size_t)nv);
 	S->fd_ok = malloc(sizeof *S->fd_ok * 2 * (size_t)nv);
+	S->gv = malloc(sizeof *S->gv);
 	nscreen = NSCREEN_PER_VAR * nv < 16 ? 16 : NSCREEN_PER_VAR * nv;
 	starts = malloc(sizeof *starts * (size_t)(nscreen + 1));
-	if (!S->vv || !S->corn || !S->val || !S->jac || !S->fd || !S->fd_ok || !starts) {
+	if (!S->vv || !S->corn || !S->val || !S->jac || !S->fd || !S->fd_ok || !S->gv || !starts) {
 		free(starts);
 		solver_free(S);
 		free(S);
@@ -578,6 +648,16 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 	S->nruns = nstarts;
 	for (int j = 0; j < nv; j++)
 		starts[0][j] = fmin(fmax(0, lb[j]), ub[j]);
+	/* no target that any coordinate can move, and the keeps hold: the points stay */
+	{
+		int all_ind = 1;
+		for (int s = 0; s < p->ntarget; s++)
+			all_ind &= S->slot[s].independent;
+		if (all_ind && feasible(S)) {
+			note_best(S, starts[0], out->F_before);
+			nstarts = 0;
+		}
+	}
 	for (S->run = 0; S->run < nstarts && !S->stopped; S->run++) {
 		double F;
 		memcpy(d, starts[S->run], sizeof d);
@@ -598,7 +678,7 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 				fill_curves(S, out, 1);
 				int met = 1;
 				for (int s = 0; s < p->ntarget; s++)
-					met &= out->target[s].met;
+					met &= out->target[s].met || S->slot[s].independent; /* (no move meets those) */
 				if (met)
 					break;
 			}
@@ -668,6 +748,11 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 	out->all_met = 1;
 	for (int s = 0; s < p->ntarget; s++)
 		out->all_met &= out->target[s].met;
+	for (int s = 0; s < p->ntarget; s++) {
+		out->independent[s] = (signed char)S->slot[s].independent;
+		out->exact_grads[s] = S->slot[s].n_exact;
+		out->fd_grads[s] = S->slot[s].n_fd;
+	}
 	out->keeps_hold = 1;
 	for (int s = 0; s < p->nkeep; s++)
 		out->keeps_hold &= out->keep[s].met;

@@ -21,11 +21,18 @@
  * q <= v or q >= v must hold at every step (its quantity along the range)
  * or at the design position (one that the range does not move).
  *
- * The search.  NLopt's LD_SLSQP (bounds and inequality constraints) on F,
- * its gradient and the constraints' by central differences of the exact
- * closure (SYNTH_FD_STEP): every evaluation solves the moved vehicle as
- * the commands do (qty_eval, travel_sweep, steer_sweep), so the derivative
- * is that of the figures the user reads, to second order in the step.  A
+ * The search.  NLopt's LD_SLSQP (bounds and inequality constraints) on F
+ * and the constraints, with their gradients.  A quantity at the design
+ * position that synth_grad.h differentiates exactly (the wheel geometry,
+ * the roll centre's height, K and ratio of the usual layouts) takes its
+ * derivatives from there, at no solve; one that none of the coordinates can
+ * move (a corner's geometry by another corner's points, an axle's roll
+ * centre by the other axle's) has a gradient of 0 and is reported as such;
+ * every other quantity, and every quantity along a range, by central
+ * differences of the exact closure (SYNTH_FD_STEP) for the variables it
+ * may depend on: each evaluation solves the moved vehicle as the commands
+ * do (qty_eval, travel_sweep, steer_sweep), so the derivative is that of
+ * the figures the user reads, to second order in the step.  A
  * local run starts from the coordinates as they are; when it meets every
  * target the search ends there (the nearest solution), else it goes on
  * from the best points of a quasi-random (Halton) screening of the box and
@@ -103,6 +110,10 @@ struct synth_result {
 	double F_before, F_after;      /* the objective */
 	int all_met, keeps_hold;
 	int evaluations;               /* solves of the moved vehicle (screening and differences included) */
+	signed char independent[SYNTH_MAXTARGETS]; /* 1: none of the coordinates can move the target: its
+	                                            * gradient is 0 everywhere in the box (synth_grad.h) */
+	int exact_grads[SYNTH_MAXTARGETS], fd_grads[SYNTH_MAXTARGETS]; /* the target's gradients taken exactly,
+	                                            * by differences of the closure */
 	int starts;                    /* local runs */
 	int stopped;                   /* 1: interrupted (the monitor); the result is the best so far */
 	struct vehicle after;          /* the vehicle with the offsets applied (checked) */
