@@ -31,6 +31,10 @@ do
   near(p.before, 332, 1e-12, "N7 z before")
   near(p.after, 335.6721, 5e-5, "N7 z after"); near(p.move, 3.6721, 5e-5, "N7 z move")
   assert(r.met and r.targets[1].met and r.on_box == "none" and not r.applied, "met, inside the box, not applied")
+  -- the gradient is exact (through the screws): no solve for it, so fewer solves than the 20 that
+  -- central differences took
+  assert(r.targets[1].gradient == "exact", "bump steer's gradient: " .. tostring(r.targets[1].gradient))
+  assert(r.evaluations <= 10, "solves: " .. r.evaluations)
   near(r.targets[1].after, 0, 1e-9, "bump steer after (the record)")
   -- independently: set the point there and read the geometry back
   local w = kinestat.load("vehicles/zhou2020.lua")
@@ -55,6 +59,7 @@ do
   local m = moves(r)
   near(m["front.N91.z"].move, 18.7126, 5e-5, "N91 z move"); near(m["front.N92.z"].move, 18.7126, 5e-5, "N92 z move")
   near(m["front.N91.z"].move - m["front.N92.z"].move, 0, 1e-12, "N91 and N92 move together")
+  assert(r.targets[1].gradient == "exact" and r.evaluations <= 9, "roll centre: exact, solves " .. r.evaluations)
   -- the right side mirrors the left (an axle's point): FR.N91 moved by the same z
   local w = kinestat.load("vehicles/zhou2020.lua")
   local d = m["front.N91.z"].move
@@ -73,6 +78,8 @@ do
   near(m["front.N7.z"].move, 15.1385, 5e-5, "both: N7 z move")
   near(m["front.N91.z"].move, 17.5917, 5e-5, "both: N91 z move"); near(m["front.N92.z"].move, 17.5917, 5e-5, "both: N92 z move")
   assert(r.met, "both targets met")
+  assert(r.targets[1].gradient == "exact" and r.targets[2].gradient == "exact", "both: exact gradients")
+  assert(r.evaluations <= 23, "both: solves " .. r.evaluations .. " (46 by differences)")
   -- independently: both quantities at their targets with the points set, and the
   -- Jacobian of the two quantities by the two offsets (central differences) is
   -- regular there, so the root is isolated and the least squares' minimum
@@ -97,7 +104,30 @@ do
   end
 end
 
--- 4. apply is one undoable change of the live model
+-- 4. a target no chosen point can move: the rear roll centre by the front tie rod's joint.  The
+-- record says so, the point stays, and independently the rear roll centre is the same to the bit
+-- with N7 set 10 mm up or down; beside a target it can meet, that one is met as alone
+do
+  local v = kinestat.load("vehicles/zhou2020.lua")
+  local rrc = function(w) return w:geometry("rear").axles.rear.roll_centre_height_mm end
+  local r = v:opt{points = "front.N7.z", targets = "rc_height_rear=100"}
+  assert(r.independent == "rc_height_rear does not depend on front.N7.z", "independent: " .. tostring(r.independent))
+  assert(r.targets[1].gradient:match("^none") and not r.targets[1].met and not r.met, "not met, no gradient")
+  near(moves(r)["front.N7.z"].move, 0, 0, "N7 stays")
+  near(r.targets[1].after, r.targets[1].before, 0, "the rear roll centre after")
+  local w = kinestat.load("vehicles/zhou2020.lua")
+  local h0 = rrc(w)
+  near(r.targets[1].before, h0, 1e-9, "the rear roll centre before")
+  w:set("front.N7", { dz = 10 }); near(rrc(w), h0, 0, "rear roll centre with N7 10 mm up")
+  w:set("front.N7", { dz = -20 }); near(rrc(w), h0, 0, "rear roll centre with N7 10 mm down")
+  local r2 = v:opt{points = "front.N7.z", targets = { "rc_height_rear=100", "bump_steer_FL=0" }}
+  assert(r2.independent == "rc_height_rear does not depend on front.N7.z", "independent beside another target")
+  near(moves(r2)["front.N7.z"].after, 335.6721, 5e-5, "N7 z with the independent target beside")
+  assert(r2.targets[2].met and r2.starts == 1, "bump steer met in the first local run")
+  assert(r2.gradients == "rc_height_rear none (no chosen point moves it); bump_steer_FL exact", r2.gradients)
+end
+
+-- 5. apply is one undoable change of the live model
 do
   local r = kinestat.opt{points = "front.N7.z", targets = "bump_steer_FL=0", apply = true}
   assert(r.applied, "applied")
