@@ -5,11 +5,12 @@
  * the fourth-order central difference; each exact derivative within 1e-6
  * of it, relative to the largest derivative of that quantity over the
  * coordinates.  On the paper's vehicle (double wishbone front, multi-link
- * rear: its kingpin is an instant axis, left to differences), the
- * MacPherson front (a slider), the semi-trailing-arm rear (a revolute) and
- * the pushrod car (rockers: K and ratio left to differences); axle points
- * (both corners mirrored), a corner's own points and two points moved
- * together.  And which quantities cannot depend on which coordinates. */
+ * rear: its kingpin the instant axis of the tie rod's steer), the
+ * MacPherson front (a slider), the semi-trailing-arm rear (a revolute), the
+ * pushrod car (rockers: K and ratio left to differences) and the paper's
+ * front with the spring on the lower arm; axle points (both corners
+ * mirrored), a corner's own points and two points moved together.  And
+ * which quantities cannot depend on which coordinates. */
 #include "check.h"
 #include "lua_vehicle.h"
 #include "quantities.h"
@@ -23,7 +24,7 @@
 static int compared; /* quantities compared with a non-zero derivative */
 
 static const char *const corner_q[] = { "camber_gain", "bump_steer", "camber", "toe", "caster", "kpi", "scrub",
-	"K", "ratio" };
+	"K", "ratio", "roll_steer", "roll_camber" };
 #define NCQ (sizeof corner_q / sizeof corner_q[0])
 
 /* the quantities of corner ci and its axle's roll centre */
@@ -79,7 +80,8 @@ static struct study_coord coord(int c0, int c1, int pt, int axis)
 /* Every coordinate of corner ci's layout points, as an axle's (mirrored)
  * or the corner's own; with `pair` also the two points moved together.
  * expect_ok[q]: the quantities that must be exact (the others must not). */
-static void check_corner(const char *file, int ci, int axle_pts, const char *const *not_exact, int pair_a, int pair_b)
+static void check_corner(const char *file, int ci, int axle_pts, const char *const *not_exact, int pair_a, int pair_b,
+		int arm_spring)
 {
 	struct vehicle v;
 	struct ks_err err;
@@ -94,6 +96,9 @@ static void check_corner(const char *file, int ci, int axle_pts, const char *con
 		CHECK(0);
 		return;
 	}
+	if (arm_spring) /* the strut's N1 on the lower arm, both corners of the axle */
+		for (int side = 0; side < 2; side++)
+			v.corner[ks_corner_at(ks_axle_of(ci), side)].spring_on = SPRING_ON_LOWER_ARM;
 	L = susp_layout(v.corner[ci].kind);
 	n = quantities(ci, idx);
 	for (int p = 0; p < L->npts; p++)
@@ -150,7 +155,6 @@ static void check_corner(const char *file, int ci, int axle_pts, const char *con
 
 int main(void)
 {
-	static const char *const multilink[] = { "caster", "kpi", "scrub", NULL };
 	static const char *const rocker[] = { "K_", "ratio_", NULL };
 	struct vehicle v;
 	struct ks_err err;
@@ -158,7 +162,7 @@ int main(void)
 	TEST("paper front (double wishbone): axle points, N91+N92 together") {
 		CHECK(vfile_load("vehicles/zhou2020.lua", &v, &err) == KS_OK);
 		check_corner("vehicles/zhou2020.lua", KS_FL, 1, NULL, susp_point_index(v.corner[KS_FL].kind, "N91"),
-			susp_point_index(v.corner[KS_FL].kind, "N92"));
+			susp_point_index(v.corner[KS_FL].kind, "N92"), 0);
 	}
 	TEST("paper front-left: d bump steer / d N7 z as sens gives it") {
 		struct study_coord n7 = coord(KS_FL, KS_FR, susp_point_index(v.corner[KS_FL].kind, "N7"), 2);
@@ -167,24 +171,27 @@ int main(void)
 		sgrad_eval(&v, &n7, &var, 1, 1, &q, 1, &d, &ok);
 		CHECK(ok);
 		CHECK_NEAR(d, 0.00128, 5e-5);
-		CHECK(compared == 10); /* every quantity of the corner and the axle's roll centre */
+		CHECK(compared == 12); /* every quantity of the corner and the axle's roll centre */
 	}
 	{
 		static const struct {
 			const char *what, *file;
 			int corner, axle_pts;
 			const char *const *not_exact;
+			int arm_spring;
 		} cases[] = {
-			{ "paper front right (double wishbone): the mirrored corner", "vehicles/zhou2020.lua", KS_FR, 1, NULL },
-			{ "paper front-left: the corner's own points", "vehicles/zhou2020.lua", KS_FL, 0, NULL },
-			{ "paper rear (multi-link): instant kingpin by differences", "vehicles/zhou2020.lua", KS_RL, 1, multilink },
-			{ "MacPherson front (slider)", "vehicles/macpherson.lua", KS_FL, 1, NULL },
-			{ "semi-trailing-arm rear (revolute)", "vehicles/semi_trailing.lua", KS_RL, 1, NULL },
-			{ "pushrod front (rocker): K and ratio by differences", "vehicles/fs_pushrod.lua", KS_FL, 1, rocker },
+			{ "paper front right (double wishbone): the mirrored corner", "vehicles/zhou2020.lua", KS_FR, 1, NULL, 0 },
+			{ "paper front-left: the corner's own points", "vehicles/zhou2020.lua", KS_FL, 0, NULL, 0 },
+			{ "paper rear (multi-link): its kingpin the instant axis", "vehicles/zhou2020.lua", KS_RL, 1, NULL, 0 },
+			{ "MacPherson front (slider)", "vehicles/macpherson.lua", KS_FL, 1, NULL, 0 },
+			{ "semi-trailing-arm rear (revolute)", "vehicles/semi_trailing.lua", KS_RL, 1, NULL, 0 },
+			{ "pushrod front (rocker): K and ratio by differences", "vehicles/fs_pushrod.lua", KS_FL, 1, rocker, 0 },
+			{ "paper front, the spring on the lower arm", "vehicles/zhou2020.lua", KS_FL, 1, NULL, 1 },
 		};
 		for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++)
 			TEST(cases[k].what) {
-				check_corner(cases[k].file, cases[k].corner, cases[k].axle_pts, cases[k].not_exact, -1, -1);
+				check_corner(cases[k].file, cases[k].corner, cases[k].axle_pts, cases[k].not_exact, -1, -1,
+					cases[k].arm_spring);
 			}
 	}
 	TEST("what cannot depend on what") {

@@ -96,6 +96,8 @@ struct dcorner {
 	dn camber, toe, camber_gain, bump_steer;
 	int kingpin_ok;               /* through joints (or none: all 0) */
 	dn caster, kpi, scrub;
+	dn contact_rise;              /* the rise of the wheel's contact point per mm (HOLD_WHEEL_CIRCLE) */
+	dn roll_dc, roll_dt;          /* camber's and toe's rates under the car's roll about X */
 	int spring_ok;                /* the strut N1 -> N3 on the carrier, no rocker */
 	dn ratio, K;
 };
@@ -134,6 +136,37 @@ static int solve6(double A[36], double b[6])
 			s -= A[6 * k + j] * b[j];
 		b[k] = s / A[6 * k + k];
 	}
+	return 0;
+}
+
+/* x of A x = b with its rate, A's rows the five wrenches and `row` (dual):
+ * A dx = db - dA x.  The moments' columns scaled by 1/SUSP_SCALE_L, as the
+ * closure's rows are.  0, or -1 when singular. */
+static int d_solve(dn w[SUSP_NWRENCH][6], const dn row[6], const dn b[6], dn x[6])
+{
+	double A[36], A2[36], r[6], xv[6];
+	for (int k = 0; k < 6; k++) {
+		for (int j = 0; j < 6; j++) {
+			double a = k < 5 ? w[k][j].v : row[j].v;
+			A[6 * k + j] = j < 3 ? a : a / SUSP_SCALE_L;
+		}
+		r[k] = b[k].v;
+	}
+	memcpy(A2, A, sizeof A);
+	if (solve6(A2, r))
+		return -1;
+	for (int j = 0; j < 6; j++)
+		xv[j] = j < 3 ? r[j] : r[j] / SUSP_SCALE_L;
+	for (int k = 0; k < 6; k++) {
+		double s = b[k].d;
+		for (int j = 0; j < 6; j++)
+			s -= (k < 5 ? w[k][j].d : row[j].d) * xv[j];
+		r[k] = s;
+	}
+	if (solve6(A, r))
+		return -1;
+	for (int j = 0; j < 6; j++)
+		x[j] = (dn){ xv[j], j < 3 ? r[j] : r[j] / SUSP_SCALE_L };
 	return 0;
 }
 
@@ -218,7 +251,6 @@ static void d_corner(const struct corner *c, const double dpt[SUSP_MAXPTS][3], s
 {
 	const struct susp_layout *L = susp_layout(c->kind);
 	dn pt[SUSP_MAXPTS][3], w[SUSP_NWRENCH][6], row[6];
-	double A[36], b[6] = { 0, 0, 0, 0, 0, 1 }, Tv[6];
 	const double e = c->pt[L->wheel_center][1] >= 0 ? 1 : -1;
 	const dn *Wc, *P;
 
@@ -235,31 +267,11 @@ static void d_corner(const struct corner *c, const double dpt[SUSP_MAXPTS][3], s
 	row[3] = Wc[1];
 	row[4] = dn_scale(Wc[0], -1);
 	row[5] = dn_c(0);
-	/* T, the moments' columns scaled by 1/SUSP_SCALE_L as the closure's rows */
-	for (int k = 0; k < 6; k++)
-		for (int j = 0; j < 6; j++) {
-			double x = k < 5 ? w[k][j].v : row[j].v;
-			A[6 * k + j] = j < 3 ? x : x / SUSP_SCALE_L;
-		}
 	{
-		double A2[36];
-		memcpy(A2, A, sizeof A);
-		if (solve6(A2, b))
+		dn up[6] = { dn_c(0), dn_c(0), dn_c(0), dn_c(0), dn_c(0), dn_c(1) };
+		if (d_solve(w, row, up, g->T))
 			return;
 	}
-	for (int j = 0; j < 6; j++)
-		Tv[j] = j < 3 ? b[j] : b[j] / SUSP_SCALE_L;
-	/* [W; row] dT = -[dW; drow] T */
-	for (int k = 0; k < 6; k++) {
-		double s = 0;
-		for (int j = 0; j < 6; j++)
-			s += (k < 5 ? w[k][j].d : row[j].d) * Tv[j];
-		b[k] = -s;
-	}
-	if (solve6(A, b))
-		return;
-	for (int j = 0; j < 6; j++)
-		g->T[j] = (dn){ Tv[j], j < 3 ? b[j] : b[j] / SUSP_SCALE_L };
 	g->ok = 1;
 
 	/* the wheel: spin axis spindle -> W; in the design position P is the
@@ -281,12 +293,39 @@ static void d_corner(const struct corner *c, const double dpt[SUSP_MAXPTS][3], s
 	for (int i = 0; i < 3; i++)
 		g->P_rate[i] = dn_add(g->P_rate[i], g->T[i]);
 
-	/* the kingpin through its joints, lower -> upper, up */
-	if (L->kingpin[0] != SUSP_NOPOINT) {
-		dn k[3], t, Gy;
-		const dn *lo = pt[L->kingpin[0]];
-		dv_sub(pt[L->kingpin[1]], lo, k);
-		if (!dv_normalize(k, k)) {
+	/* the kingpin: through its joints, lower -> upper; else (a tie rod, no
+	 * ball joints) the instant axis of the carrier's twist T2 when the tie
+	 * rod's body joint moves along Y with the wheel centre's height held
+	 * (susp_path_twist): [W; row] T2 = the tie rod's direction's y at its
+	 * row; the axis along w through w x v / w.w (scr_twist_axis) */
+	if (L->kingpin[0] != SUSP_NOPOINT || L->tie_rod >= 0) {
+		dn k[3], lo[3], t, Gy;
+		int bad = 0;
+		if (L->kingpin[0] != SUSP_NOPOINT) {
+			memcpy(lo, pt[L->kingpin[0]], sizeof lo);
+			dv_sub(pt[L->kingpin[1]], lo, k);
+			bad = dv_normalize(k, k);
+		} else {
+			dn b2[6] = { dn_c(0), dn_c(0), dn_c(0), dn_c(0), dn_c(0), dn_c(0) }, T2[6], ww;
+			int kr = 0;
+			for (int ch = 0; ch < L->tie_rod; ch++)
+				kr += susp_chain_nwrenches(L->chain[ch].kind);
+			b2[kr] = w[kr][1];
+			if (d_solve(w, row, b2, T2))
+				bad = 1;
+			else {
+				ww = dv_dot(T2 + 3, T2 + 3);
+				if (!(ww.v > 1e-24))
+					bad = 1;
+				else {
+					dv_cross(T2 + 3, T2, lo);
+					for (int j = 0; j < 3; j++)
+						lo[j] = dn_div(lo[j], ww);
+					bad = dv_normalize(T2 + 3, k);
+				}
+			}
+		}
+		if (!bad) {
 			if (k[2].v < 0)
 				for (int j = 0; j < 3; j++)
 					k[j] = dn_scale(k[j], -1);
@@ -299,18 +338,66 @@ static void d_corner(const struct corner *c, const double dpt[SUSP_MAXPTS][3], s
 				g->kingpin_ok = 1;
 			}
 		}
-	} else if (L->tie_rod < 0) {
+	} else {
 		g->kingpin_ok = 1; /* no kingpin: its quantities are 0 */
 	}
 
-	/* the spring: ratio (r_s.T)/(r_H.T), K = ks ratio^2 */
-	if (!c->rocker.on && c->spring_on == SPRING_ON_CARRIER) {
-		dn s[3], rs[6], rsT = dn_c(0), rHT;
-		dv_sub(pt[L->strut[1]], pt[L->strut[0]], s);
+	/* the rise of the wheel circle's lowest point under T (susp_hold_row,
+	 * HOLD_WHEEL_CIRCLE), R = W_z - P_z of the design; the angles' rates
+	 * under the car's roll about X */
+	{
+		dn h = dn_sqrt(dn_sub(dn_c(1), dn_mul(g->a[2], g->a[2]))), R = dn_sub(Wc[2], P[2]), kk, rc[6];
+		const dn turn[6] = { dn_c(0), dn_c(0), dn_c(0), dn_c(1), dn_c(0), dn_c(0) };
+		kk = h.v > 1e-12 ? dn_div(dn_mul(R, g->a[2]), h) : dn_c(0);
+		rc[0] = rc[1] = rc[5] = dn_c(0);
+		rc[2] = dn_c(1);
+		rc[3] = dn_add(Wc[1], dn_mul(kk, g->a[1]));
+		rc[4] = dn_scale(dn_add(Wc[0], dn_mul(kk, g->a[0])), -1);
+		g->contact_rise = dn_c(0);
+		for (int j = 0; j < 6; j++)
+			g->contact_rise = dn_add(g->contact_rise, dn_mul(rc[j], g->T[j]));
+		d_angle_rates(g->a, turn, &g->roll_dc, &g->roll_dt);
+	}
+
+	/* the spring: ratio = the strut's lengthening rate over r_H.T, K = ks
+	 * ratio^2; the rate r_s.T with N1 on the carrier, s.(v3 - v1) with N1
+	 * on the lower arm, which turns about its pivots B -> C so that its
+	 * ball joint A stays with the carrier (susp_arm_velocity) */
+	if (!c->rocker.on && (c->spring_on == SPRING_ON_CARRIER || (c->spring_on == SPRING_ON_LOWER_ARM &&
+			L->lower_arm >= 0 && L->chain[L->lower_arm].kind == CHAIN_ARM))) {
+		const dn *N1 = pt[L->strut[0]], *N3 = pt[L->strut[1]];
+		dn s[3], rsT = dn_c(0), rHT;
+		dv_sub(N3, N1, s);
 		if (!dv_normalize(s, s)) {
-			d_line(pt[L->strut[0]], s, rs);
-			for (int j = 0; j < 6; j++)
-				rsT = dn_add(rsT, dn_mul(rs[j], g->T[j]));
+			if (c->spring_on == SPRING_ON_CARRIER) {
+				dn rs[6];
+				d_line(N1, s, rs);
+				for (int j = 0; j < 6; j++)
+					rsT = dn_add(rsT, dn_mul(rs[j], g->T[j]));
+			} else {
+				const struct susp_chain *ch = &L->chain[L->lower_arm];
+				dn ea[3], vA[3], rA[3], t[3], tt, rate, v1[3], v3[3], rq[3], t1[3], dv[3];
+				dv_sub(pt[ch->c], pt[ch->b], ea);
+				dv_normalize(ea, ea);
+				dv_cross(g->T + 3, pt[ch->a], vA);
+				dv_cross(g->T + 3, N1, v1);
+				dv_cross(g->T + 3, N3, v3);
+				for (int j = 0; j < 3; j++) {
+					vA[j] = dn_add(vA[j], g->T[j]);
+					v1[j] = dn_add(v1[j], g->T[j]);
+					v3[j] = dn_add(v3[j], g->T[j]);
+				}
+				dv_sub(pt[ch->a], pt[ch->b], rA);
+				dv_cross(ea, rA, t);
+				tt = dv_dot(t, t);
+				rate = tt.v > 0 ? dn_scale(dn_div(dv_dot(vA, t), tt), -1) : dn_c(0);
+				dv_sub(N1, pt[ch->b], rq);
+				dv_cross(ea, rq, t1);
+				for (int j = 0; j < 3; j++)
+					v1[j] = dn_add(v1[j], dn_mul(rate, t1[j]));
+				dv_sub(v3, v1, dv);
+				rsT = dv_dot(s, dv);
+			}
 			/* r_H = [0 0 1; P_y -P_x 0] */
 			rHT = dn_add(dn_add(g->T[2], dn_mul(P[1], g->T[3])), dn_scale(dn_mul(P[0], g->T[4]), -1));
 			if (fabs(rHT.v) > 1e-12) {
@@ -400,6 +487,25 @@ static int d_value(int qi, const struct dcorner *g, dn *x)
 		const struct dcorner *l = &g[ks_corner_at(q->corner, 0)], *r = &g[ks_corner_at(q->corner, 1)];
 		return l->ok && r->ok && !d_rc_height(l, r, x);
 	}
+	case QK_ROLL_STEER:
+	case QK_ROLL_CAMBER: {
+		/* geometry.c, roll_rates: the wheels' opposite travel s, -s per rad
+		 * of the body's roll, s = -track / (rise_L + rise_R) */
+		int axle = ks_axle_of(q->corner), side = ks_is_right(q->corner);
+		const struct dcorner *l = &g[ks_corner_at(axle, 0)], *r = &g[ks_corner_at(axle, 1)];
+		dn sum, track, sp;
+		if (!l->ok || !r->ok)
+			return 0;
+		sum = dn_add(l->contact_rise, r->contact_rise);
+		track = dn_sub(l->P[1], r->P[1]);
+		if (!(fabs(sum.v) > 1e-9) || !(fabs(track.v) > 1e-9))
+			return 0;
+		sp = dn_scale(dn_div(track, sum), side ? 1 : -1);
+		*x = q->kind == QK_ROLL_STEER ? dn_add(dn_mul(c->bump_steer, sp), c->roll_dt)
+			: dn_add(dn_mul(c->camber_gain, sp), c->roll_dc);
+		*x = dn_scale(*x, side ? 1 : -1);
+		return 1;
+	}
 	default:
 		return 0;
 	}
@@ -413,7 +519,7 @@ void sgrad_eval(const struct vehicle *v, const struct study_coord *coord, const 
 	memset(jac, 0, sizeof *jac * (size_t)n * (size_t)nvar);
 	for (int i = 0; i < n; i++) {
 		int cs[2], nc = qty_corners(idx[i], cs);
-		ok[i] = nc > 0 && qty_table[idx[i]].kind != QK_ROLL_STEER && qty_table[idx[i]].kind != QK_ROLL_CAMBER;
+		ok[i] = nc > 0;
 		for (int m = 0; ok[i] && m < nc; m++)
 			need[cs[m]] = 1;
 	}

@@ -19,16 +19,22 @@
  * Exact here, at the design position:
  *   camber gain, bump steer  geo_angle_rates of the spin axis (W - S) and T
  *   camber, toe              of the spin axis
- *   caster, KPI, scrub       of the kingpin through its two joints and P
- *                            (a layout without a kingpin: 0, constant)
+ *   caster, KPI, scrub       of the kingpin through its two joints and P, or
+ *                            of the instant axis of the carrier's twist as
+ *                            the tie rod's body joint moves along Y (a
+ *                            multi-link: the same six equations with the tie
+ *                            rod's right-hand side); 0 without a kingpin
  *   rc_height                of both corners' P and P's velocity under T
- *   K, ratio                 ks ((r_s.T)/(r_H.T))^2 with the strut N1 -> N3
- *                            on the carrier (no rocker, no arm or link mount)
+ *   roll steer, roll camber  of both corners' T, spin axes, contact points
+ *                            and the rise of the wheel circle's lowest point
+ *   K, ratio                 ks (rate / (r_H.T))^2, the strut's rate of
+ *                            lengthening with N1 on the carrier (r_s.T) or
+ *                            on the lower arm (turning about its pivots)
  * Not here (the synthesis differences the closure for them): a steered
- * corner at rest (the rest is a closure), a kingpin that is an instant axis
- * (multi-link), K and ratio through a rocker or on an arm or a link, roll
- * centres at infinity, every other quantity and every quantity along a
- * range.
+ * corner at rest (the rest is a closure), K and ratio through a rocker or
+ * with N1 on a link, roll centres at infinity, every other quantity (the
+ * cornering equilibrium's, the anti-features, the roll stiffness, the
+ * forces) and every quantity along a range.
  *
  * A direction is a set of coordinates moved by one offset: the coordinates
  * coord[i] with var_of[i] == j for variable j (an axle's point moves both
