@@ -648,9 +648,10 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 	S->nruns = nstarts;
 	for (int j = 0; j < nv; j++)
 		starts[0][j] = fmin(fmax(0, lb[j]), ub[j]);
-	/* no target that any coordinate can move, and the keeps hold: the points stay */
+	/* no target that any coordinate can move, the boxes hold the points as
+	 * they are and so do the keeps: the points stay */
 	{
-		int all_ind = 1;
+		int all_ind = !memcmp(starts[0], zero, sizeof(double) * (size_t)nv);
 		for (int s = 0; s < p->ntarget; s++)
 			all_ind &= S->slot[s].independent;
 		if (all_ind && feasible(S)) {
