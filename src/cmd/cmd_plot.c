@@ -66,40 +66,75 @@ static const char *unit_axis(const char *unit)
 	return unit ? unit : "ratio (-)";
 }
 
-/* a series whose values span less than a fifth of its panel's
- * (the pitch beside the roll) goes on the panel's second axis, autoscaled
- * to itself, so that a small change stays visible; the series of the
- * largest values keeps the first.  Decided anew for the panels as they are
- * (a chart that moves a series to a panel of its own asks again). */
+/* A series whose values are less than a fifth of the largest of its
+ * panel's (the pitch beside the roll, camber and toe beside caster and
+ * KPI) goes on the panel's second axis, autoscaled to itself, so that a
+ * small change stays visible; the series of the largest values keep the
+ * first.  A series with no value at all (the anti-traction of an axle not
+ * driven) stays on the first axis: a second axis of no values is one
+ * gnuplot cannot draw; so does a constant (the roll of a straight-line
+ * sweep), which an axis of its own would not show better.  Decided anew for the panels as they are (a chart
+ * that moves a series to a panel of its own asks again). */
 static void second_axes_panel(const struct rec *rows, struct plot_spec *sp, int p)
 {
-	{
-		double lo[PLOT_MAXSERIES], hi[PLOT_MAXSERIES], plo = INFINITY, phi = -INFINITY;
-		int in = 0, small = 0;
-		for (int i = 0; i < sp->nseries; i++) {
-			lo[i] = INFINITY;
-			hi[i] = -INFINITY;
-			if (sp->series[i].panel != p)
-				continue;
-			in++;
-			plot_series_range(&sp->series[i], rows, &lo[i], &hi[i]);
-			plo = fmin(plo, lo[i]);
-			phi = fmax(phi, hi[i]);
-		}
-		{ /* the series of the largest values keeps the first axis */
-			int big = -1;
-			for (int i = 0; i < sp->nseries; i++)
-				if (sp->series[i].panel == p && isfinite(lo[i]) &&
-				    (big < 0 || fmax(fabs(lo[i]), fabs(hi[i])) > fmax(fabs(lo[big]), fabs(hi[big]))))
-					big = i;
-			for (int i = 0; i < sp->nseries && in > 1; i++)
-				if (sp->series[i].panel == p && i != big && hi[i] - lo[i] < 0.2 * (phi - plo) &&
-				    small + 1 < in) {
-					sp->series[i].y2 = 1;
-					small++;
-				}
-		}
+	double size[PLOT_MAXSERIES], most = 0;
+	int in = 0;
+	for (int i = 0; i < sp->nseries; i++) {
+		double lo = INFINITY, hi = -INFINITY;
+		size[i] = NAN;
+		if (sp->series[i].panel != p)
+			continue;
+		plot_series_range(&sp->series[i], rows, &lo, &hi);
+		if (!(lo <= hi))
+			continue;
+		size[i] = lo < hi ? fmax(fabs(lo), fabs(hi)) : NAN; /* (a constant: nothing to see on an axis of its own) */
+		most = fmax(most, fmax(fabs(lo), fabs(hi)));
+		in++;
 	}
+	for (int i = 0; i < sp->nseries && in > 1; i++)
+		if (sp->series[i].panel == p && size[i] < 0.2 * most)
+			sp->series[i].y2 = 1;
+}
+
+/* the series of panel p on its axis y2 (0 the first, 1 the second) by
+ * name, and their unit: "camber, toe (+ in) (deg)" (the unit's axis alone,
+ * "angle (deg)", when the names do not fit); 0 when there are none */
+static int axis_names(const struct rec *rows, const struct plot_spec *sp, int p, int y2, char *lab, size_t n)
+{
+	const struct rec *first = rows && rows->first ? rows->first : NULL;
+	const char *unit = NULL;
+	size_t len = 0;
+	int k = 0;
+	lab[0] = 0;
+	for (int i = 0; i < sp->nseries; i++) {
+		const struct plot_series *s = &sp->series[i];
+		const struct rec *m = first ? rec_get(first, s->column) : NULL;
+		if (s->panel != p || !s->y2 != !y2 || s->mirror)
+			continue;
+		if (!unit && m && m->unit)
+			unit = m->unit;
+		if (len < n)
+			len += (size_t)snprintf(lab + len, n - len, "%s%s", k++ ? ", " : "", s->title ? s->title : s->column);
+	}
+	if (!k)
+		return 0;
+	if (len + strlen(unit ? unit : "-") + 3 >= n || len > 60)
+		snprintf(lab, n, "%s", unit_axis(unit));
+	else
+		snprintf(lab + len, n - len, " (%s)", unit ? unit : "-");
+	return 1;
+}
+
+/* a panel of two axes has each labelled with the series on it, so that
+ * the reader knows which curve to read against which */
+static void axis_labels(const struct rec *rows, struct plot_spec *sp, int p)
+{
+	char lab[96];
+	if (!axis_names(rows, sp, p, 1, lab, sizeof lab))
+		return;
+	snprintf(sp->y2label[p], sizeof sp->y2label[p], "%s", lab);
+	if (axis_names(rows, sp, p, 0, lab, sizeof lab))
+		snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s", lab);
 }
 
 static void second_axes(const struct rec *rows, struct plot_spec *sp)
@@ -155,6 +190,7 @@ static void spec_2d(const struct rec *chart, struct plot_spec *sp)
 			snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s (%s)", only->title, units[p]);
 		else
 			snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s", unit_axis(units[p]));
+		axis_labels(rows, sp, p);
 	}
 }
 
@@ -211,6 +247,8 @@ static enum ks_status chart_history(struct session *s, const struct cmd_args *a,
 		snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "CG x, y (mm)");
 		snprintf(ch->spec.ylabel[1], sizeof ch->spec.ylabel[1], "CG height z (mm)");
 	}
+	for (int p = 0; p < ch->spec.npanels; p++)
+		axis_labels(rec_get(ch->rec, "rows"), &ch->spec, p);
 	return KS_OK;
 }
 
@@ -317,6 +355,7 @@ static enum ks_status chart_loads(struct session *s, const struct cmd_args *a, s
 	ch->spec.from_zero[0] = 1;
 	snprintf(ch->spec.ylabel[0], sizeof ch->spec.ylabel[0], "roll stiffness (N m/deg)");
 	snprintf(ch->spec.ylabel[1], sizeof ch->spec.ylabel[1], "lateral load transfer (N)");
+	axis_labels(rec_get(ch->rec, "rows"), &ch->spec, 1);
 	if (isnan(lift)) {
 		snprintf(ch->spec.note, sizeof ch->spec.note, "no wheel lifts off");
 	} else {
@@ -396,6 +435,8 @@ static enum ks_status chart_pitch(struct session *s, const struct cmd_args *a, s
 		for (size_t k = 0; k < sizeof sign / sizeof sign[0]; k++)
 			if (!strcmp(ch->spec.series[i].column, sign[k].key))
 				ch->spec.series[i].title = sign[k].title;
+	for (int p = 0; p < ch->spec.npanels; p++) /* (the axes named by the titles with their signs) */
+		axis_labels(rec_get(ch->rec, "rows"), &ch->spec, p);
 	len = (size_t)snprintf(ch->spec.note, sizeof ch->spec.note, "pitch gradient");
 	for (int k = 0; k < 2; k++) {
 		g[k] = slope_of(rows, "ax", "pitch_deg", G_STD, k ? 1 : -1);

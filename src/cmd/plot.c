@@ -177,6 +177,37 @@ static const char *series_colour(const struct plot_spec *sp, int i)
 	return colour[k % (int)(sizeof colour / sizeof colour[0])];
 }
 
+/* the title's font, where the chart asks for one of its own */
+static void title_font(struct sbuf *b, const struct plot_spec *sp)
+{
+	if (sp->title_pt > 0)
+		sb_printf(b, " font ',%d'", sp->title_pt);
+}
+
+/* a margin about the whole chart (a page's: clear of the paper's edge,
+ * where a printer does not print): a single plot drawn smaller and
+ * inside; the panels of a multiplot (in) scaled and moved in alike */
+static void page_margin(struct sbuf *b, const struct plot_spec *sp, int multiplot)
+{
+	double m = sp->page_margin;
+	if (!(m > 0 && m < 0.25))
+		return;
+	if (multiplot)
+		sb_printf(b, " scale %.4g,%.4g", 1 - 2 * m, 1 - 2 * m);
+	else
+		sb_printf(b, "set origin %.4g,%.4g\nset size %.4g,%.4g\n", m, m, 1 - 2 * m, 1 - 2 * m);
+}
+
+/* whether a series of panel p has a value to draw */
+static int panel_values(const struct plot_spec *sp, const struct rec *rows, int p)
+{
+	double lo = INFINITY, hi = -INFINITY;
+	for (int i = 0; i < sp->nseries; i++)
+		if (sp->series[i].panel == p)
+			plot_series_range(&sp->series[i], rows, &lo, &hi);
+	return lo <= hi;
+}
+
 static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
 {
 	int xc = column_of(rows, sp->x), order[PLOT_MAXSERIES], no = 0;
@@ -234,11 +265,15 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
 		title_text(b, sp->title, sp->title_cols);
+		title_font(b, sp);
+		page_margin(b, sp, 1);
 		sb_putc(b, '\n');
 	} else {
 		sb_puts(b, "set title ");
 		title_text(b, sp->title, sp->title_cols);
+		title_font(b, sp);
 		sb_putc(b, '\n');
+		page_margin(b, sp, 0);
 	}
 	for (int p = 0; p < (sp->npanels > 0 ? sp->npanels : 1); p++) {
 		int first = 1;
@@ -266,7 +301,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			if (sp->text_rows > 0) { /* (text: the key says which it is, with its unit) */
 				quoted(b, "");
 			} else if (second && !sp->y2label[p][0]) {
-				/* the right axis's series by name (one) or its unit (several) */
+				/* the second axis's series by name (one) or its unit (several) */
 				char lab[128] = "";
 				int k = 0;
 				for (int i = 0; i < sp->nseries; i++) {
@@ -278,15 +313,17 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 						snprintf(lab, sizeof lab, "%s (%s)", s->title ? s->title : s->column,
 							m && m->unit ? m->unit : "-");
 					else
-						snprintf(lab, sizeof lab, "right axis (%s)", m && m->unit ? m->unit : "-");
+						snprintf(lab, sizeof lab, "%s", m && m->unit ? m->unit : "-");
 				}
 				quoted(b, lab);
 			} else {
 				quoted(b, second ? sp->y2label[p] : "");
 			}
-			if (sp->from_zero[p])
+			if (!panel_values(sp, rows, p)) /* (no value to scale it to: gnuplot would fail) */
+				sb_puts(b, "\nset yrange [-1:1]");
+			else if (sp->from_zero[p])
 				sb_puts(b, "\nset yrange [0:*]");
-			else if (p > 0 && sp->from_zero[p - 1])
+			else if (p > 0 && (sp->from_zero[p - 1] || !panel_values(sp, rows, p - 1)))
 				sb_puts(b, "\nset autoscale y");
 			for (int y2 = 0; sp->text_rows > 0 && y2 <= second; y2++) {
 				double step = text_tic_step(sp, rows, p, y2);
@@ -321,10 +358,16 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 				snprintf(paren, sizeof paren, "(%s)", u ? u : "");
 				if (u && strstr(s->title, paren)) /* "FL wheel travel (mm, + bump)" says it already */
 					u = NULL;
-				if (u)
+				double lo = INFINITY, hi = -INFINITY;
+				plot_series_range(s, rows, &lo, &hi);
+				/* (a file's axes are titled by their series: the key needs
+				 * not say which is on the right) */
+				if (!(lo <= hi))
+					snprintf(t, sizeof t, "%s (no values)", s->title);
+				else if (u)
 					snprintf(t, sizeof t, "%s (%s%s)", s->title, u, s->y2 ? ", right axis" : "");
 				else
-					snprintf(t, sizeof t, "%s%s", s->title, s->y2 ? " (right axis)" : "");
+					snprintf(t, sizeof t, "%s%s", s->title, s->y2 && sp->text_rows > 0 ? " (right axis)" : "");
 				sb_puts(b, "title ");
 				quoted(b, t);
 			} else {
@@ -506,11 +549,14 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 		sb_printf(b, "set xrange [%.10g:%.10g]\nset yrange [%.10g:%.10g]\n", xlo, xhi, ylo, yhi);
 	sb_puts(b, "set title ");
 	title_text(b, sp->title, sp->title_cols);
+	title_font(b, sp);
 	sb_puts(b, "\nset xlabel ");
 	quoted(b, sp->xlabel);
 	sb_puts(b, "\nset ylabel ");
 	quoted(b, sp->ylabel[0]);
-	sb_puts(b, "\nplot ");
+	sb_putc(b, '\n');
+	page_margin(b, sp, 0);
+	sb_puts(b, "plot ");
 	for (int i = 0; i < ns; i++) {
 		double lo = INFINITY, hi = -INFINITY, lv[16];
 		if (!first)
@@ -581,6 +627,7 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	}
 	sb_puts(b, "set title ");
 	title_text(b, sp->title, sp->title_cols);
+	title_font(b, sp);
 	sb_puts(b, "\nset xlabel 'X (mm)'\nset ylabel 'Y (mm)'\nset zlabel 'Z (mm)' rotate parallel\n"
 		"set view equal xyz\nset xyplane at 0\nset grid\n"
 		/* (the heights from 0 up: a tic below the ground meets the
@@ -737,6 +784,17 @@ static enum plot_dest destination(const struct plot_target *t)
 	return display() ? PLOT_WINDOW : PLOT_TERMINAL;
 }
 
+/* A PDF's fonts in points, as they print: pixels are taken at 100 an inch,
+ * so that a chart of a page's size (1169x827, A4) prints its tics and
+ * labels at PDF_FONT_PT and its title at PDF_TITLE_PT (a report's page,
+ * as a printed K&C report has them); a PNG's and an SVG's title a few
+ * points above their text. */
+#define PDF_FONT_PT 11
+#define PDF_TITLE_PT 14
+#define PNG_FONT_PT 10
+#define SVG_FONT_PT 12
+#define PDF_MARGIN 0.04  /* of the page's width and height, each side: 0.47 x 0.33 in on A4 */
+
 /* the lines that choose gnuplot's terminal and output (a file: the new
  * file that file_replace_begin opened, descriptor 3 of gnuplot) */
 static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const struct plot_target *t,
@@ -754,15 +812,16 @@ static void terminal_lines(struct sbuf *b, const struct plot_spec *sp, const str
 		switch (plot_file_format(t->file)) {
 		case PLOT_PNG:
 			sb_printf(b, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-				"  set terminal pngcairo size %d,%d noenhanced font 'Sans,10'\n} else {\n"
-				"  set terminal png size %d,%d noenhanced\n}\n", w, h, w, h);
+				"  set terminal pngcairo size %d,%d noenhanced font 'Sans,%d'\n} else {\n"
+				"  set terminal png size %d,%d noenhanced\n}\n", w, h, PNG_FONT_PT, w, h);
 			break;
 		case PLOT_SVG:
-			sb_printf(b, "set terminal svg size %d,%d noenhanced font 'Sans,12' background rgb 'white'\n", w, h);
+			sb_printf(b, "set terminal svg size %d,%d noenhanced font 'Sans,%d' background rgb 'white'\n", w, h,
+				SVG_FONT_PT);
 			break;
 		default: /* PDF: pixels at 100 per inch */
-			sb_printf(b, "set terminal pdfcairo size %.2fin,%.2fin noenhanced font 'Sans,9'\n",
-				w / 100.0, h / 100.0);
+			sb_printf(b, "set terminal pdfcairo size %.2fin,%.2fin noenhanced font 'Sans,%d'\n",
+				w / 100.0, h / 100.0, PDF_FONT_PT);
 			break;
 		}
 		sb_puts(b, "set output '/dev/fd/3'\n");
@@ -980,12 +1039,22 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 	{ /* the title broken to the chart's width (about 8 pixels a character) */
 		struct plot_spec wrapped = *sp;
 		int in_terminal = strcmp(done->dest, "file") && strcmp(done->dest, "window"); /* characters, not pixels */
+		enum plot_format f = t->dest == PLOT_FILE ? plot_file_format(t->file) : PLOT_NOFORMAT;
 		int cols = in_terminal ? done->width - 6 : done->width / 8;
+		if (f != PLOT_NOFORMAT) { /* a file's title a size above its text, and a PDF's page a margin */
+			wrapped.title_pt = f == PLOT_PDF ? PDF_TITLE_PT : f == PLOT_SVG ? SVG_FONT_PT + 3 : PNG_FONT_PT + 3;
+			if (f == PLOT_PDF) { /* (about 0.55 em a character, 100 pixels an inch) */
+				wrapped.page_margin = PDF_MARGIN;
+				cols = (int)(done->width * (1 - 2 * PDF_MARGIN) / (0.55 * PDF_TITLE_PT * 100 / 72.0));
+			}
+		}
 		/* a text chart narrower than 160 columns has its key below the plot
 		 * (beside it, the key takes the plot's room), as has a chart that
-		 * asks (its key's entries are long) */
-		wrapped.key_below = sp->key_below || (!sp->three_d && in_terminal && done->width < 160);
-		if (!wrapped.key_below)
+		 * asks (its key's entries are long), and a PDF's (a report's page:
+		 * beside the plot the key takes a fifth of its width, and halves
+		 * the title's) */
+		wrapped.key_below = sp->key_below || (!sp->three_d && in_terminal && done->width < 160) || f == PLOT_PDF;
+		if (!key_below(&wrapped) && !sp->three_d)
 			cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
 		wrapped.title_cols = cols > 16 ? cols : 16;
 		if (in_terminal)

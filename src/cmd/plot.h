@@ -70,6 +70,9 @@ struct plot_spec {
 	int from_zero[PLOT_MAXPANELS];          /* 2-D: the panel's first axis from 0 (sizes compare by eye) */
 	double xmark;                           /* 2-D: a vertical line at this abscissa (xmark_label[0]: none) */
 	char xmark_label[64];                   /* its text, at its top */
+	int title_pt;                           /* the title's font size, points (0: the terminal's font) */
+	double page_margin;                     /* a margin of this share of the width and height about the
+	                                         * chart (0: none: gnuplot's own, at the image's edges) */
 };
 
 enum plot_dest {

@@ -147,7 +147,9 @@ expect_exit 0 $KS -v $V -e 'corner 3' -e "plot roll to $D/roll.svg" -e "plot gra
   -e "plot springs to $D/springs.svg" -e "plot geometry to $D/geometry.svg" -e "plot roll to $D/roll.pdf"
 grep -q '<svg' $D/roll.svg || fail "roll.svg is not SVG"
 grep -q '>iteration<' $D/roll.svg || fail "roll.svg: no x label 'iteration'"
-grep -q 'angle (deg)' $D/roll.svg || fail "roll.svg: no y label 'angle (deg)'"
+# (the pitch, far smaller, on a second axis: each axis named by its curve)
+grep -q '>roll (deg)<' $D/roll.svg || fail "roll.svg: no y label 'roll (deg)'"
+grep -q '>pitch (deg)<' $D/roll.svg || fail "roll.svg: no second y label 'pitch (deg)'"
 grep -q 'lateral acceleration AY (m/s^2)' $D/gradient.svg || fail "gradient.svg: no x label with unit"
 grep -Eq 'roll gradient [0-9]+\.[0-9]{3} deg/g' $D/gradient.svg || fail "gradient.svg: no roll gradient in deg/g in the key"
 grep -q 'width="600"' $D/gradient.svg || fail "gradient.svg: not 600 wide"
