@@ -87,7 +87,8 @@ static void second_axes_panel(const struct rec *rows, struct plot_spec *sp, int 
 		plot_series_range(&sp->series[i], rows, &lo, &hi);
 		if (!(lo <= hi))
 			continue;
-		size[i] = lo < hi ? fmax(fabs(lo), fabs(hi)) : NAN; /* (a constant: nothing to see on an axis of its own) */
+		/* (a constant, to rounding: nothing to see on an axis of its own) */
+		size[i] = hi - lo > 1e-9 * fmax(1, fmax(fabs(lo), fabs(hi))) ? fmax(fabs(lo), fabs(hi)) : NAN;
 		most = fmax(most, fmax(fabs(lo), fabs(hi)));
 		in++;
 	}
@@ -98,8 +99,10 @@ static void second_axes_panel(const struct rec *rows, struct plot_spec *sp, int 
 
 /* the series of panel p on its axis y2 (0 the first, 1 the second) by
  * name, and their unit: "camber, toe (+ in) (deg)" (the unit's axis alone,
- * "angle (deg)", when the names do not fit); 0 when there are none */
-static int axis_names(const struct rec *rows, const struct plot_spec *sp, int p, int y2, char *lab, size_t n)
+ * "angle (deg)", when the names are longer than most); 0 when there are
+ * none */
+static int axis_names(const struct rec *rows, const struct plot_spec *sp, int p, int y2, size_t most, char *lab,
+		size_t n)
 {
 	const struct rec *first = rows && rows->first ? rows->first : NULL;
 	const char *unit = NULL;
@@ -118,7 +121,7 @@ static int axis_names(const struct rec *rows, const struct plot_spec *sp, int p,
 	}
 	if (!k)
 		return 0;
-	if (len + strlen(unit ? unit : "-") + 3 >= n || len > 60)
+	if (len + strlen(unit ? unit : "-") + 3 >= n || len > most)
 		snprintf(lab, n, "%s", unit_axis(unit));
 	else
 		snprintf(lab + len, n - len, " (%s)", unit ? unit : "-");
@@ -130,10 +133,10 @@ static int axis_names(const struct rec *rows, const struct plot_spec *sp, int p,
 static void axis_labels(const struct rec *rows, struct plot_spec *sp, int p)
 {
 	char lab[96];
-	if (!axis_names(rows, sp, p, 1, lab, sizeof lab))
+	if (!axis_names(rows, sp, p, 1, 60, lab, sizeof lab))
 		return;
 	snprintf(sp->y2label[p], sizeof sp->y2label[p], "%s", lab);
-	if (axis_names(rows, sp, p, 0, lab, sizeof lab))
+	if (axis_names(rows, sp, p, 0, 60, lab, sizeof lab))
 		snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s", lab);
 }
 
@@ -188,8 +191,9 @@ static void spec_2d(const struct rec *chart, struct plot_spec *sp)
 				only = &sp->series[i];
 		if (count[p] == 1 && units[p])
 			snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s (%s)", only->title, units[p]);
-		else
-			snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s", unit_axis(units[p]));
+		else if (!units[p] || !axis_names(rows, sp, p, 0, 40, sp->ylabel[p], sizeof sp->ylabel[p]))
+			snprintf(sp->ylabel[p], sizeof sp->ylabel[p], "%s", unit_axis(units[p])); /* (its curves by name
+			                                                       * where they fit: "roll, pitch (deg)") */
 		axis_labels(rows, sp, p);
 	}
 }
@@ -1040,6 +1044,19 @@ static void baseline_series(struct chart *ch)
 	}
 }
 
+/* whether panel p of a steering chart holds the steer angles alone, on one axis */
+static int steer_angles_alone(const struct plot_spec *sp, int p)
+{
+	int n = 0;
+	for (int i = 0; i < sp->nseries; i++)
+		if (sp->series[i].panel == p) {
+			if (strncmp(sp->series[i].column, "angle_", 6) || sp->series[i].y2)
+				return 0;
+			n++;
+		}
+	return n > 0;
+}
+
 /* The chart, and with a baseline pinned the baseline's curves beside the
  * live model's: the same chart made of the baseline (a sweep's when the
  * sweep was run), its columns merged into the rows (chart_merge_baseline).
@@ -1052,9 +1069,9 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 	if (st)
 		return st;
 	chart_named(ch, s->model.veh.name);
-	if (a->form->id == CH_STEER) /* the sign of the steer angles on their axis */
+	if (a->form->id == CH_STEER) /* the sign of the steer angles on their axis (of them alone) */
 		for (int p = 0; p < ch->spec.npanels; p++)
-			if (!strcmp(ch->spec.ylabel[p], "angle (deg)"))
+			if (steer_angles_alone(&ch->spec, p))
 				snprintf(ch->spec.ylabel[p], sizeof ch->spec.ylabel[p], "steer angle (deg, > 0 to the left)");
 	if (!s->baseline)
 		return KS_OK;

@@ -57,9 +57,10 @@ static void quoted(struct sbuf *b, const char *s)
 
 /* a title in rows of at most cols characters (0: one row),
  * broken at words, as a gnuplot string expression ('a' . "\n" . 'b'): a
- * title is never clipped by a narrow chart */
-static void title_text(struct sbuf *b, const char *t, int cols)
+ * title is never clipped by a narrow chart; its rows */
+static int title_text(struct sbuf *b, const char *t, int cols)
 {
+	int rows = 1;
 	while (cols >= 16 && t && (int)strlen(t) > cols) {
 		int cut = cols;
 		char row[256];
@@ -73,8 +74,10 @@ static void title_text(struct sbuf *b, const char *t, int cols)
 		t += cut;
 		while (*t == ' ')
 			t++;
+		rows++;
 	}
 	quoted(b, t);
+	return rows;
 }
 
 /* one value of a row as the datablock holds it (NaN: none) */
@@ -184,18 +187,32 @@ static void title_font(struct sbuf *b, const struct plot_spec *sp)
 		sb_printf(b, " font ',%d'", sp->title_pt);
 }
 
-/* a margin about the whole chart (a page's: clear of the paper's edge,
- * where a printer does not print): a single plot drawn smaller and
- * inside; the panels of a multiplot (in) scaled and moved in alike */
-static void page_margin(struct sbuf *b, const struct plot_spec *sp, int multiplot)
+/* a chart drawn inside a margin of its page (clear of the paper's edge,
+ * where a printer does not print) */
+static int paged(const struct plot_spec *sp)
+{
+	return sp->page_margin > 0 && sp->page_margin < 0.25 && sp->page_h_pt > 0;
+}
+
+/* a single plot drawn smaller, inside the page's margin */
+static void page_margin(struct sbuf *b, const struct plot_spec *sp)
 {
 	double m = sp->page_margin;
-	if (!(m > 0 && m < 0.25))
-		return;
-	if (multiplot)
-		sb_printf(b, " scale %.4g,%.4g", 1 - 2 * m, 1 - 2 * m);
-	else
+	if (paged(sp))
 		sb_printf(b, "set origin %.4g,%.4g\nset size %.4g,%.4g\n", m, m, 1 - 2 * m, 1 - 2 * m);
+}
+
+/* panel p of a page's chart: the pages's height less its margins and the
+ * title's rows (two blank ones above them: the panel's own top margin is
+ * about one), shared alike, top to bottom */
+static void panel_place(struct sbuf *b, const struct plot_spec *sp, int p)
+{
+	struct sbuf scratch = { 0 };
+	double m = sp->page_margin, rows = 1 + title_text(&scratch, sp->title, sp->title_cols), title, h;
+	free(scratch.s);
+	title = rows * 1.25 * (sp->title_pt > 0 ? sp->title_pt : 12) / sp->page_h_pt;
+	h = (1 - 2 * m - title) / sp->npanels;
+	sb_printf(b, "set origin %.4g,%.4g\nset size %.4g,%.4g\n", m, 1 - m - title - (p + 1) * h, 1 - 2 * m, h);
 }
 
 /* whether a series of panel p has a value to draw */
@@ -262,21 +279,29 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		quoted(b, sp->xmark_label);
 		sb_printf(b, " at %.10g, graph 0.06 right offset -0.5,0 front\n", sp->xmark);
 	}
-	if (sp->npanels > 1) {
+	if (sp->npanels > 1 && paged(sp)) {
+		/* a page's panels placed here: below the title (two blank rows
+		 * above it, clear of the paper's edge), inside the margin */
+		sb_puts(b, "set multiplot title \"\\n\\n\" . ");
+		title_text(b, sp->title, sp->title_cols);
+		title_font(b, sp);
+		sb_putc(b, '\n');
+	} else if (sp->npanels > 1) {
 		sb_printf(b, "set multiplot layout %d,1 title ", sp->npanels);
 		title_text(b, sp->title, sp->title_cols);
 		title_font(b, sp);
-		page_margin(b, sp, 1);
 		sb_putc(b, '\n');
 	} else {
 		sb_puts(b, "set title ");
 		title_text(b, sp->title, sp->title_cols);
 		title_font(b, sp);
 		sb_putc(b, '\n');
-		page_margin(b, sp, 0);
+		page_margin(b, sp);
 	}
 	for (int p = 0; p < (sp->npanels > 0 ? sp->npanels : 1); p++) {
 		int first = 1;
+		if (sp->npanels > 1 && paged(sp))
+			panel_place(b, sp, p);
 		if (p == sp->npanels - 1 || sp->npanels <= 1) {
 			sb_puts(b, "set xlabel ");
 			quoted(b, sp->xlabel);
@@ -555,7 +580,7 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 	sb_puts(b, "\nset ylabel ");
 	quoted(b, sp->ylabel[0]);
 	sb_putc(b, '\n');
-	page_margin(b, sp, 0);
+	page_margin(b, sp);
 	sb_puts(b, "plot ");
 	for (int i = 0; i < ns; i++) {
 		double lo = INFINITY, hi = -INFINITY, lv[16];
@@ -1045,6 +1070,7 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 			wrapped.title_pt = f == PLOT_PDF ? PDF_TITLE_PT : f == PLOT_SVG ? SVG_FONT_PT + 3 : PNG_FONT_PT + 3;
 			if (f == PLOT_PDF) { /* (about 0.55 em a character, 100 pixels an inch) */
 				wrapped.page_margin = PDF_MARGIN;
+				wrapped.page_h_pt = done->height * 0.72;
 				cols = (int)(done->width * (1 - 2 * PDF_MARGIN) / (0.55 * PDF_TITLE_PT * 100 / 72.0));
 			}
 		}

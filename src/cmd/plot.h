@@ -73,6 +73,7 @@ struct plot_spec {
 	int title_pt;                           /* the title's font size, points (0: the terminal's font) */
 	double page_margin;                     /* a margin of this share of the width and height about the
 	                                         * chart (0: none: gnuplot's own, at the image's edges) */
+	double page_h_pt;                       /* with page_margin: the page's height, points (the title's room) */
 };
 
 enum plot_dest {

@@ -58,9 +58,12 @@ LUA
 expect_exit 0 fake "$KS" "$V" -e 'plot geometry FL to terminal'
 grep -q 'with vectors head filled' "$T/script" || fail "one corner: its far S_H axis is no arrow"
 grep -q "FL S_H 3.47 m" "$T/script" || fail "the arrow's label says how far the axis is"
-# the pitch on the second axis beside the roll, each autoscaled
+# the pitch of this sweep is 0 to rounding (|pitch| < 1e-15 deg): it stays
+# on the roll's axis (an axis of its own would be scaled to nothing), each
+# axis autoscaled
 expect_exit 0 fake "$KS" "$V" -e 'sweep front.N3 z 600 750 10' -e 'plot sweep to terminal size 80x40'
-grep -q 'using 1:7 axes x1y2 with' "$T/script" || fail "the pitch is not on the second axis: $(grep using "$T/script")"
+grep -q 'using 1:7 with' "$T/script" || fail "the pitch (0) is not on the first axis: $(grep using "$T/script")"
+grep -q 'x1y2' "$T/script" && fail "a second axis: $(grep x1y2 "$T/script")"
 grep -Eq 'using 1:6 with' "$T/script" || fail "the roll is not on the first axis"
 grep -Eq '^set [xy]range|^set y2range' "$T/script" && fail "a fixed range: $(grep range "$T/script")"
 # plot cg: the height on a panel of its own, and then the second axis
