@@ -5,7 +5,10 @@
 # 28 mm, its front lower arms' pivots 15 mm and its tie rods' inner points
 # 10 mm, each chart with the
 # baseline's curves dashed beside the changed design's.  PNG by gnuplot's
-# pngcairo, 800x500.  KS names the kinestat to run (default build/kinestat).
+# pngcairo, 800x500.  And the report chapter's (man/guide/report.md): the
+# first chart page of the K&C report of the paper's vehicle pinned, its
+# front tie rods' inner points raised 10 mm, as pdftoppm renders it at 70
+# dpi (818x579).  KS names the kinestat to run (default build/kinestat).
 set -e
 dir=${1:-man/guide/pictures}
 ks=${KS:-build/kinestat}
@@ -22,3 +25,16 @@ mkdir -p "$dir"
 "$ks" -v vehicles/zhou2020.lua \
   -e 'opt points=front.N7.yz targets=bump_steer_deg_per_mm=0+-0.002 over=travel -40 40 10' \
   -e "plot opt to $dir/synthesis.png size 800x500" > /dev/null
+# the report chapter's: the page of the front axle's camber, toe, caster and
+# KPI against bump (the first that names it)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$dir/report"
+"$ks" -v vehicles/zhou2020.lua -e baseline -e 'set front.N7 dz=+10' -e "report $tmp/r.pdf" > /dev/null
+n=$(pdfinfo "$tmp/r.pdf" | sed -n 's/^Pages: *//p')
+p=1
+while [ "$p" -le "$n" ] && ! pdftotext -f "$p" -l "$p" "$tmp/r.pdf" - | grep -q 'wheel travel of the front axle, bump'; do
+  p=$((p + 1))
+done
+[ "$p" -le "$n" ] || { echo "guide-pictures.sh: no chart page of the front axle against bump" >&2; exit 1; }
+pdftoppm -png -r 70 -f "$p" -l "$p" -singlefile "$tmp/r.pdf" "$dir/report/chart-page"

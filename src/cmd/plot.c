@@ -1061,13 +1061,16 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 
 	g.stop = t->interrupted;
 	terminal_lines(&b, sp, t, done);
-	{ /* the title broken to the chart's width (about 8 pixels a character) */
+	{ /* the title broken to the chart's width (a window's: about 8 pixels a character) */
 		struct plot_spec wrapped = *sp;
 		int in_terminal = strcmp(done->dest, "file") && strcmp(done->dest, "window"); /* characters, not pixels */
 		enum plot_format f = t->dest == PLOT_FILE ? plot_file_format(t->file) : PLOT_NOFORMAT;
 		int cols = in_terminal ? done->width - 6 : done->width / 8;
 		if (f != PLOT_NOFORMAT) { /* a file's title a size above its text, and a PDF's page a margin */
 			wrapped.title_pt = f == PLOT_PDF ? PDF_TITLE_PT : f == PLOT_SVG ? SVG_FONT_PT + 3 : PNG_FONT_PT + 3;
+			/* (a character of the title's font at most 0.8 of its size
+			 * in pixels: 10 at 13) */
+			cols = (int)(done->width / (0.8 * wrapped.title_pt));
 			if (f == PLOT_PDF) { /* (about 0.55 em a character, 100 pixels an inch) */
 				wrapped.page_margin = PDF_MARGIN;
 				wrapped.page_h_pt = done->height * 0.72;
@@ -1080,7 +1083,7 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		 * beside the plot the key takes a fifth of its width, and halves
 		 * the title's) */
 		wrapped.key_below = sp->key_below || (!sp->three_d && in_terminal && done->width < 160) || f == PLOT_PDF;
-		if (!key_below(&wrapped) && !sp->three_d)
+		if (!key_below(&wrapped))
 			cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
 		wrapped.title_cols = cols > 16 ? cols : 16;
 		if (in_terminal)

@@ -23,7 +23,7 @@ for q in "front -50 50 5 anti_braking anti_traction" "front -50 50 5 anti_tracti
     "front -50 50 10 anti_traction anti_braking track_change"; do
   rm -f "$T/a.png"
   expect_exit 0 env -u DISPLAY -u WAYLAND_DISPLAY "$KS" -v "$V" -e "plot travel $q to $T/a.png"
-  [ "$(head -c 4 "$T/a.png" | od -An -c | tr -d ' ')" = '211PNG' ] || fail "plot travel $q: no PNG: $(err)"
+  [ "$(head -c 4 "$T/a.png" 2>/dev/null | od -An -c | tr -d ' ')" = '211PNG' ] || fail "plot travel $q: no PNG: $(err)"
 done
 expect_exit 0 env -u DISPLAY -u WAYLAND_DISPLAY "$KS" -v "$V" -e "plot travel front -50 50 5 anti_braking anti_traction to terminal size 80x24"
 expect_out_match 'anti, traction: .*\(no values\)'
