@@ -59,7 +59,7 @@ for q in "front -50 50 5 camber toe caster kpi" "front -50 50 5 anti_braking ant
   expect_exit 0 fake "$KS" -v "$V" -e "plot travel $q to $T/c.pdf size 1169x827" -e "export travel $q to $T/c.csv"
   [ "$(y2cols)" = "$(y2data "$T/c.csv")" ] || fail "plot travel $q: the second axis holds columns '$(y2cols)', the data says '$(y2data "$T/c.csv")'"
 done
-# the figures behind it: the front's caster 3.01..3.96 and KPI 8.07..9.27
+# the figures behind it: the front's caster 3.01..3.92 and KPI 8.07..9.26
 # deg keep the first axis, camber (|0.78|) and toe (|0.32|) go on the second
 expect_exit 0 fake "$KS" -v "$V" -e "plot travel front -50 50 5 camber toe caster kpi to $T/c.pdf size 1169x827"
 [ "$(y2cols)" = "2 3 " ] || fail "camber and toe are not the second axis's: '$(y2cols)'"
