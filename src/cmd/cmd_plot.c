@@ -58,7 +58,8 @@ static const char *unit_axis(const char *unit)
 {
 	static const struct { const char *unit, *axis; } names[] = {
 		{ "deg", "angle (deg)" }, { "mm", "length (mm)" }, { "N", "force (N)" },
-		{ "N/mm", "stiffness (N/mm)" }, { "m/s^2", "acceleration (m/s^2)" },
+		{ "N/mm", "stiffness (N/mm)" }, { "m/s^2", "acceleration (m/s^2)" }, { "%", "percentage (%)" },
+		{ "deg/mm", "angle per mm of travel (deg/mm)" }, { "N m/deg", "roll stiffness (N m/deg)" },
 	};
 	for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
 		if (unit && !strcmp(unit, names[i].unit))

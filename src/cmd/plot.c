@@ -1079,10 +1079,10 @@ static enum ks_status gnuplot_run(const char *gp, const struct plot_spec *sp, co
 		}
 		/* a text chart narrower than 160 columns has its key below the plot
 		 * (beside it, the key takes the plot's room), as has a chart that
-		 * asks (its key's entries are long), and a PDF's (a report's page:
-		 * beside the plot the key takes a fifth of its width, and halves
-		 * the title's) */
-		wrapped.key_below = sp->key_below || (!sp->three_d && in_terminal && done->width < 160) || f == PLOT_PDF;
+		 * asks (its key's entries are long), and a file's (a page's or a
+		 * document's: beside the plot the key takes a fifth to a third of
+		 * its width, and halves the title's) */
+		wrapped.key_below = sp->key_below || (!sp->three_d && (in_terminal ? done->width < 160 : f != PLOT_NOFORMAT));
 		if (!key_below(&wrapped))
 			cols /= 2; /* centred over the plot, the key beside it on the right: half the width */
 		wrapped.title_cols = cols > 16 ? cols : 16;
