@@ -676,7 +676,7 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	case PLOT_VIEW_FRONT: sb_puts(b, "set view 90, 90, 1.3\nunset xtics\nunset xlabel\n"); break;
 	case PLOT_VIEW_SIDE: sb_puts(b, "set view 90, 0, 1.3\nunset ytics\nunset ylabel\n"); break;
 	case PLOT_VIEW_TOP: sb_puts(b, "set view 0, 0, 1.3\nunset ztics\nunset zlabel\n"); break;
-	default: sb_puts(b, sp->text_rows > 0 ? "set view 62, 32, 1.3\n" : "set view 62, 32, 1.2\nset origin -0.04, -0.03\n"); break;
+	default: sb_puts(b, sp->text_rows > 0 ? "set view 62, 32, 1.3\n" : "set view 62, 32, 1.2\nset origin -0.04, 0\n"); break;
 	}
 	if (sp->text_rows > 0) { /* text: the picture smaller, clear of the key below it, and the
 	                          * tics of the slanted axes (which run into one another as text) left out */
