@@ -265,7 +265,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		if (sp->note[0] && (int)strlen(sp->note) > keyw)
 			keyw = (int)strlen(sp->note);
 		sb_printf(b, "set lmargin %d\nset rmargin %d\n", 12,
-			(second ? 9 : 2) + (key_below(sp) ? 0 : keyw + 12));
+			(second ? 11 : 2) + (key_below(sp) ? 0 : keyw + 12));
 	}
 	if (sp->xmark_label[0] && isfinite(sp->xmark)) {
 		/* the line, and the abscissae beyond it shaded (in the terminal, the
@@ -676,7 +676,7 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	case PLOT_VIEW_FRONT: sb_puts(b, "set view 90, 90, 1.3\nunset xtics\nunset xlabel\n"); break;
 	case PLOT_VIEW_SIDE: sb_puts(b, "set view 90, 0, 1.3\nunset ytics\nunset ylabel\n"); break;
 	case PLOT_VIEW_TOP: sb_puts(b, "set view 0, 0, 1.3\nunset ztics\nunset zlabel\n"); break;
-	default: sb_puts(b, sp->text_rows > 0 ? "set view 62, 32, 1.3\n" : "set view 62, 32, 1.2\nset origin -0.04, 0\n"); break;
+	default: sb_puts(b, sp->text_rows > 0 ? "set view 62, 32, 1.3\n" : "set view 62, 32, 1.1\nset origin -0.04, 0\n"); break;
 	}
 	if (sp->text_rows > 0) { /* text: the picture smaller, clear of the key below it, and the
 	                          * tics of the slanted axes (which run into one another as text) left out */

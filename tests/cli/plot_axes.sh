@@ -89,4 +89,20 @@ for c in "travel front -50 50 5 camber toe caster kpi" "travel front -50 50 5 sc
                if (two && y2 == "set y2label '\'''\''") { print c ": a second axis without a label"; bad = 1 } }
     END { exit bad }' "$T/script" >> "$T/bad" || fail "$(tail -1 "$T/bad")"
 done
+
+# every chart as SVG (800x600): each text's anchor inside the image, at
+# least 4 pixels from its edges (plot screw FL's x tics sat at y 602.9 of
+# 600, off the foot)
+expect_exit 0 env -u DISPLAY -u WAYLAND_DISPLAY "$KS" -v "$V" -e 'corner 3' -e 'sweep ay 0 8 0.5' -e 'mc 100 tol=1' \
+  -e "plot roll to $T/roll.svg" -e "plot cg to $T/cg.svg" -e "plot springs to $T/springs.svg" \
+  -e "plot gradient 0 8 to $T/gradient.svg" -e "plot loads 0 9 to $T/loads.svg" -e "plot pitch -6 6 to $T/pitch.svg" \
+  -e "plot travel front -50 50 5 camber toe caster kpi to $T/travel.svg" -e "plot steer -40 40 5 to $T/steer.svg" \
+  -e "plot gg 6 6 to $T/gg.svg" -e "plot forces FL ay 0 8 to $T/forces.svg" -e "plot sweep to $T/sweep.svg" \
+  -e "plot mc to $T/mc.svg" -e "plot geometry to $T/geometry.svg" -e "plot geometry FL view=top to $T/top.svg" \
+  -e "plot screw FL to $T/screw.svg"
+for f in roll cg springs gradient loads pitch travel steer gg forces sweep mc geometry top screw; do
+  grep -o 'translate([-0-9.]*,[-0-9.]*)' "$T/$f.svg" | tr '(,)' '   ' |
+    awk -v f="$f" '$2 < 4 || $2 > 796 || $3 < 4 || $3 > 596 { print f ": a text at " $2 ", " $3 " of 800x600"; bad = 1; exit }
+      END { exit bad }' >> "$T/bad" || fail "$(tail -1 "$T/bad")"
+done
 finish
