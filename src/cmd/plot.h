@@ -69,7 +69,11 @@ struct plot_spec {
 	char y2label[PLOT_MAXPANELS][96];       /* 2-D: the label of a panel's second axis ("": none) */
 	int from_zero[PLOT_MAXPANELS];          /* 2-D: the panel's first axis from 0 (sizes compare by eye) */
 	double xmark;                           /* 2-D: a vertical line at this abscissa (xmark_label[0]: none) */
-	char xmark_label[64];                   /* its text, at its top */
+	char xmark_label[96];                   /* its text, at its top */
+	int title_pt;                           /* the title's font size, points (0: the terminal's font) */
+	double page_margin;                     /* a margin of this share of the width and height about the
+	                                         * chart (0: none: gnuplot's own, at the image's edges) */
+	double page_h_pt;                       /* with page_margin: the page's height, points (the title's room) */
 };
 
 enum plot_dest {

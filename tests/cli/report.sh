@@ -52,8 +52,8 @@ for t in '1 The vehicle' '2 Hardpoints' '3 Wheel geometry at rest' 'Linear kines
     'forces in the links (tension > 0)' 'cornering equilibrium against lateral' \
     'equilibrium against longitudinal' 'strut force FL' 'camber, baseline' 'kingpin inclination, baseline' 'Ackermann, baseline' 'load transfer front, baseline' 'kinestat report: Zhou, Kim & Choi 2020' \
     '19 The four wheel loads against AY' '21 The four wheel loads against AX' \
-    'the four wheel loads (static + change) in the cornering equilibrium against lateral' \
-    'the four wheel loads (static + change) in the equilibrium against longitudinal' \
+    'the four wheel loads (static + change) in the cornering' \
+    'the four wheel loads (static + change) in the equilibrium against' \
     'wheel load, static + change (N)' 'wheel load RR, baseline'; do
   grep -qF -- "$t" "$T/all.txt" || fail "no '$t' in the PDF's text"
 done

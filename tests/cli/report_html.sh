@@ -37,7 +37,7 @@ grep -q '<h2>22&nbsp; What changed since the baseline</h2>' "$h" || fail "no sec
 grep -q '<h2>19&nbsp; The four wheel loads against AY</h2>' "$h" || fail "no chart of the wheel loads against AY"
 grep -q '<h2>21&nbsp; The four wheel loads against AX</h2>' "$h" || fail "no chart of the wheel loads against AX"
 [ "$(grep -c 'wheel load FL, baseline' "$h")" = 2 ] || fail "$(grep -c 'wheel load FL, baseline' "$h") wheel-load charts with the baseline's curves, not 2"
-grep -q 'the four wheel loads (static + change) in the equilibrium against' "$h" || fail "no wheel-load chart's own title against AX"
+grep -q '<text>in the equilibrium against longitudinal acceleration' "$h" || fail "no wheel-load chart's own title against AX"
 # the tables' lines as the commands print them
 sed -n 's/^<tr><td[^>]*>\(.*\)<\/td><td>\(.*\)<\/td><\/tr>$/\1  \2/p' "$h" |
   sed 's/&lt;/</g; s/&gt;/>/g; s/&quot;/"/g; s/&amp;/\&/g' | norm > "$T/rows.txt"

@@ -176,7 +176,7 @@ done
 grep -q 'set yrange \[0:\*\]' "$s0" || fail "plot sweep loads: its axis is not from 0"
 grep -q 'x1y2' "$s0" && fail "plot sweep loads: a second axis"
 grep -q 'wheel load, static + change (N)' "$s0" || fail "plot sweep loads: the axis' label"
-grep -q 'lift-off at 10 m/s^2: not physical beyond' "$s0" || fail "plot sweep loads: the lift-off is not marked"
+grep -q 'lift-off between 8 and 10 m/s^2: not physical beyond' "$s0" || fail "plot sweep loads: the lift-off is not marked"
 grep -q 'no wheel lifts off' "$s2" || fail "plot sweep loads -6 .. 6: the key does not say no wheel lifts off"
 grep -q 'strut force FL' "$s1" || fail "plot sweep: the strut forces are gone"
 [ "$(grep -c 'dt 2\|dashtype' "$s2")" -ge 4 ] || fail "plot sweep loads: the baseline's curves are not dashed: $(grep -c dashtype "$s2")"
