@@ -75,10 +75,11 @@ static const struct rec *member_of(const struct rec *row, const char *key)
 	return NULL;
 }
 
-/* a column of the baseline's rows that is drawn: a number, not the abscissa */
-static int drawn_column(const struct rec *c, const char *x)
+/* a column of the baseline's rows that is drawn: a number, not the
+ * abscissa (nor the ordinate y of a grid) */
+static int drawn_column(const struct rec *c, const char *x, const char *y)
 {
-	return c->key && strcmp(c->key, x) && is_number(c);
+	return c->key && strcmp(c->key, x) && strcmp(c->key, y) && is_number(c);
 }
 
 /* the member c of the baseline's row as baseline_KEY, "LABEL (baseline)" (NULL: a null) */
@@ -107,7 +108,7 @@ void chart_merge_baseline(struct rec *chart, const struct rec *base, const char 
 {
 	struct rec *rows = (struct rec *)rec_get(chart, "rows");
 	const struct rec *brows = base ? rec_get(base, "rows") : NULL, *head;
-	const char *x = rec_get_str(chart, "x", "");
+	const char *x = rec_get_str(chart, "x", ""), *y = rec_get_str(chart, "y", "");
 	int nb, *used;
 	if (!rows || rows->type != REC_ARR || !brows || !brows->first || !(head = brows->first->first))
 		return;
@@ -117,16 +118,17 @@ void chart_merge_baseline(struct rec *chart, const struct rec *base, const char 
 	/* each row gets the baseline's values at its abscissa (null where the
 	 * baseline has none: it stopped short) */
 	for (struct rec *r = rows->first; r; r = r->next) {
-		double xv = number(member_of(r, x));
+		double xv = number(member_of(r, x)), yv = y[0] ? number(member_of(r, y)) : 0;
 		const struct rec *match = NULL;
 		int i = 0;
 		for (const struct rec *b = brows->first; b && !match; b = b->next, i++)
-			if (!used[i] && same_x(number(member_of(b, x)), xv)) {
+			if (!used[i] && same_x(number(member_of(b, x)), xv) &&
+			    (!y[0] || same_x(number(member_of(b, y)), yv))) {
 				match = b;
 				used[i] = 1;
 			}
 		for (const struct rec *c = head; c; c = c->next)
-			if (drawn_column(c, x))
+			if (drawn_column(c, x, y))
 				baseline_member(r, c, match ? member_of(match, c->key) : NULL);
 	}
 	/* the baseline's rows beyond the live model's (the live one stopped
@@ -141,8 +143,8 @@ void chart_merge_baseline(struct rec *chart, const struct rec *base, const char 
 			r = rec_obj(rows, NULL);
 			for (const struct rec *c = first->first; c; c = c->next) {
 				size_t np = strlen(CHART_BASELINE_PREFIX);
-				if (!strcmp(c->key, x)) {
-					rec_clone(member_of(b, x), r);
+				if (!strcmp(c->key, x) || (y[0] && !strcmp(c->key, y))) {
+					rec_clone(member_of(b, c->key), r);
 				} else if (!strncmp(c->key, CHART_BASELINE_PREFIX, np)) {
 					const struct rec *bc = member_of(b, c->key + np);
 					struct rec *m = is_number(bc) ? rec_num(r, c->key, number(bc), c->unit) : rec_null(r, c->key);
@@ -154,6 +156,85 @@ void chart_merge_baseline(struct rec *chart, const struct rec *base, const char 
 					rec_label(m, c->label);
 				}
 			}
+		}
+	}
+	free(used);
+	rec_label(rec_str(chart, "baseline", what), "baseline (dashed)");
+}
+
+/* the string member key of row ("" when none) */
+static const char *str_of(const struct rec *row, const char *key)
+{
+	const struct rec *m = member_of(row, key);
+	return m && m->type == REC_STR && m->str ? m->str : "";
+}
+
+/* the same place of a picture: its element, corner and point by name */
+static int same_place(const struct rec *a, const struct rec *b)
+{
+	static const char *const names[] = { "element", "corner", "point" };
+	for (size_t k = 0; k < sizeof names / sizeof names[0]; k++)
+		if (strcmp(str_of(a, names[k]), str_of(b, names[k])))
+			return 0;
+	return 1;
+}
+
+/* the numbers of row key of the baseline's row b (NULL: nulls) into r */
+static void place_numbers(struct rec *r, const struct rec *like, const struct rec *b, const char *const *keys,
+		int nk, int baseline)
+{
+	for (int k = 0; k < nk; k++) {
+		const struct rec *c = member_of(like, keys[k]), *v = b ? member_of(b, keys[k]) : NULL;
+		char key[64], label[96];
+		struct rec *m;
+		snprintf(key, sizeof key, "%s%s", baseline ? CHART_BASELINE_PREFIX : "", keys[k]);
+		snprintf(label, sizeof label, "%s%s", c && c->label ? c->label : keys[k], baseline ? ", baseline" : "");
+		m = is_number(v) ? rec_num(r, key, number(v), c ? c->unit : NULL) : rec_null(r, key);
+		if (c)
+			m->unit = c->unit;
+		rec_label(m, label);
+	}
+}
+
+void chart_merge_points(struct rec *chart, const struct rec *base, const char *what)
+{
+	static const char *const xyz[] = { "x_mm", "y_mm", "z_mm" };
+	struct rec *rows = (struct rec *)rec_get(chart, "rows");
+	const struct rec *brows = base ? rec_get(base, "rows") : NULL, *first;
+	int nb, nl, *used;
+	if (!rows || rows->type != REC_ARR || !(first = rows->first) || !brows || !brows->first)
+		return;
+	nb = brows->n;
+	nl = rows->n;
+	if (!(used = calloc((size_t)nb, sizeof *used)))
+		return;
+	/* each row: the baseline's row of its place, the k-th of it for the k-th */
+	for (struct rec *r = rows->first; r; r = r->next) {
+		const struct rec *match = NULL;
+		int i = 0;
+		for (const struct rec *b = brows->first; b && !match; b = b->next, i++)
+			if (!used[i] && same_place(r, b)) {
+				match = b;
+				used[i] = 1;
+			}
+		place_numbers(r, first, match, xyz, 3, 1);
+	}
+	/* the baseline's rows of no live one (an axis drawn in one and an arrow
+	 * in the other): the live coordinates null, its segments numbered apart */
+	{
+		int i = 0;
+		for (const struct rec *b = brows->first; b; b = b->next, i++) {
+			const struct rec *sg = member_of(b, "segment");
+			struct rec *r;
+			if (used[i])
+				continue;
+			r = rec_obj(rows, NULL);
+			rec_str(r, "element", str_of(b, "element"));
+			rec_str(r, "corner", str_of(b, "corner"));
+			rec_str(r, "point", str_of(b, "point"));
+			rec_int(r, "segment", (long long)nl + (sg && sg->type == REC_INT ? sg->ival : 0));
+			place_numbers(r, first, NULL, xyz, 3, 0);
+			place_numbers(r, first, b, xyz, 3, 1);
 		}
 	}
 	free(used);

@@ -33,7 +33,8 @@ int chart_stopped(struct rec *chart, const struct rec *rows, enum ks_status st, 
  * is a copy of the session (heap, freed with free(); NULL without a
  * baseline) whose model is the baseline, for a chart's builder to make the
  * same chart of it; chart_merge_baseline then adds to each row of chart
- * the drawn columns of base's row of the same abscissa as
+ * the drawn columns of base's row of the same abscissa (and ordinate y, a
+ * grid's) as
  * baseline_KEY (labelled "LABEL, baseline"; null where the baseline has
  * no such row), and the baseline's rows past the live model's last (its
  * columns null there), and says what the baseline is in "baseline". */
@@ -43,5 +44,11 @@ struct session *chart_baseline_session(const struct session *s);
  * rows, and baseline_gen: the baseline it was made of) as this member. */
 #define CHART_BASELINE_SWEEP "baseline_sweep"
 void chart_merge_baseline(struct rec *chart, const struct rec *base, const char *what);
+/* The same for a picture (plot geometry): each row of chart gets the
+ * coordinates of base's row of the same element, corner and point (the
+ * k-th such for the k-th) as baseline_x_mm, baseline_y_mm, baseline_z_mm
+ * (null where the baseline has none), and base's rows of no live one are
+ * added, their live coordinates null. */
+void chart_merge_points(struct rec *chart, const struct rec *base, const char *what);
 
 #endif

@@ -11,6 +11,7 @@
 #include "file_replace.h"
 #include "plot.h"
 #include "plot_screw.h"
+#include "quantities.h"
 #include "range.h"
 #include "roll_stiffness.h"
 #include "synth_cmd.h"
@@ -1117,11 +1118,111 @@ static void chart_named(struct chart *ch, const char *name)
 }
 
 /* the charts of curves the baseline's own are drawn beside: those made anew
- * here from the model (and the sweep's, kept by sweep) */
+ * here from the model (and the sweep's, kept by sweep; the cornering
+ * iterations' of the baseline solved at the same load case: history_chart) */
 static int baseline_chart(int id)
 {
 	return id == CH_GRADIENT || id == CH_LOADS || id == CH_TRAVEL || id == CH_STEER || id == CH_PITCH ||
-		id == CH_FORCES;
+		id == CH_FORCES || id == CH_GG;
+}
+
+static int history_chart(int id)
+{
+	return id == CH_ROLL || id == CH_SPRINGS || id == CH_CG;
+}
+
+/* the baseline's cornering at the live result's load case (the baseline's
+ * own mass and driveline, the options the live one was solved with), as
+ * many steps at most as the live one was allowed: heap, or NULL and err */
+static struct cornering *baseline_cornering(const struct session *s, struct ks_err *err)
+{
+	const struct cornering *live = s->cornering;
+	struct cornering *c = malloc(sizeof *c);
+	struct load_case lc;
+	if (!c) {
+		ks_fail(err, KS_ENOMEM, "out of memory");
+		return NULL;
+	}
+	corn_load_case(s->baseline, live->lc.ay, live->lc.ax, live->lc.model, &lc);
+	lc.bias = live->lc.bias;
+	lc.drive_front = live->lc.drive_front;
+	lc.brakes[KS_FRONT] = live->lc.brakes[KS_FRONT];
+	lc.brakes[KS_REAR] = live->lc.brakes[KS_REAR];
+	lc.gravity = live->lc.gravity;
+	if (corn_solve_lc(s->baseline, &lc, live->converged ? CORN_MAXITER : live->iterations, c, err)) {
+		free(c);
+		return NULL;
+	}
+	return c;
+}
+
+/* plot geometry: the baseline's linkage beside the live one, each part in
+ * a faded shade of its colour, dashed, over it (light dashes on a line:
+ * that part did not move; alone: where it was), the hardpoints as open
+ * circles, so that what moved shows */
+static void geometry_baseline_series(struct chart *ch)
+{
+	static const struct { const char *element, *with; } styles[] = {
+		{ "links", "lines lw 1.5 dt 2 lc rgb '#8fc1ea'" },
+		{ "arms", "lines lw 1.5 dt 2 lc rgb '#9be7ef'" },
+		{ "struts", "lines lw 2 dt 2 lc rgb '#f2a3a3'" },
+		{ "hardpoints", "points pt 6 ps 1.3 lc rgb '#777777'" },
+	};
+	struct plot_spec *sp = &ch->spec;
+	int n = sp->nseries;
+	for (size_t k = 0; k < sizeof styles / sizeof styles[0]; k++)
+		for (int i = 0; i < n && sp->nseries < PLOT_MAXSERIES; i++)
+			if (!sp->series[i].labels && !strcmp(sp->series[i].column, styles[k].element)) {
+				static char titles[4][32];
+				snprintf(titles[k], sizeof titles[k], "%s, baseline", styles[k].element);
+				sp->series[sp->nseries++] = (struct plot_series){ .column = styles[k].element,
+					.title = titles[k], .with = styles[k].with, .mirror = i + 1 };
+				break;
+			}
+}
+
+/* plot mc: the design's nominal value of the quantity (the live model,
+ * unscattered) and, with a baseline, the baseline's, each a vertical
+ * line named in the key with its value, and in the record and every row
+ * (nominal, baseline_nominal), so that export writes them too */
+static void mc_nominals(struct session *s, struct chart *ch)
+{
+	const char *q = rec_get_str(ch->rec, "quantity", ""), *model = rec_get_str(s->mc, "model", "");
+	const struct rec *first = rec_get(ch->rec, "rows") ? rec_get(ch->rec, "rows")->first : NULL;
+	const char *unit = first && first->first ? first->first->unit : NULL;
+	int idx = qty_find(q);
+	struct qty_case qc = { rec_get_num(s->mc, "ay", 0), LOAD_PAPER };
+	double v[2] = { NAN, NAN };
+	const struct vehicle *veh[2] = { &s->model.veh, s->baseline };
+	static const char *const key[2] = { "nominal", CHART_BASELINE_PREFIX "nominal" };
+	static const char *const what[2] = { "nominal (the design, unscattered)", "nominal of the baseline" };
+	struct plot_spec *sp = &ch->spec;
+	if (idx < 0)
+		return;
+	for (int m = 0; m < LOAD_NMODELS; m++)
+		if (!strcmp(model, corn_model_names[m]))
+			qc.model = (enum load_model)m;
+	for (int k = 0; k < 2 && veh[k]; k++) {
+		struct ks_err e = { "" };
+		if (qty_eval(veh[k], &qc, &idx, 1, &v[k], NULL, &e)) {
+			rec_label(rec_str(ch->rec, k ? "baseline_nominal_failed" : "nominal_failed", e.msg),
+				k ? "the baseline's nominal (not drawn)" : "the nominal (not drawn)");
+			continue;
+		}
+		rec_label(rec_num(ch->rec, key[k], v[k], unit), what[k]);
+		for (struct rec *r = (struct rec *)first; r; r = r->next)
+			rec_label(rec_num(r, key[k], v[k], unit), what[k]);
+		if (sp->nvlines < 2) {
+			struct plot_vline *l = &sp->vline[sp->nvlines++];
+			l->x = v[k];
+			l->dashed = k;
+			l->colour = k ? "#d62728" : "#000000";
+			snprintf(l->title, sizeof l->title, "%s %.5g %s", k ? "baseline, nominal" : "nominal", v[k],
+				unit ? unit : "");
+		}
+	}
+	if (veh[1])
+		rec_label(rec_str(ch->rec, "baseline", s->baseline_what), "baseline (dashed)");
 }
 
 /* a series for each baseline_KEY column of the rows: drawn after the
@@ -1179,21 +1280,39 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 		for (int p = 0; p < ch->spec.npanels; p++)
 			if (steer_angles_alone(&ch->spec, p))
 				snprintf(ch->spec.ylabel[p], sizeof ch->spec.ylabel[p], "steer angle (deg, > 0 to the left)");
+	if (a->form->id == CH_MC)
+		mc_nominals(s, ch);
 	if (!s->baseline)
 		return KS_OK;
-	if (baseline_chart(a->form->id)) {
+	if (baseline_chart(a->form->id) || history_chart(a->form->id) || a->form->id == CH_GEOMETRY) {
 		struct session *b = chart_baseline_session(s);
+		struct cornering *corn = NULL;
 		struct chart bc;
 		struct ks_err berr = { "" };
 		if (!b)
 			return KS_OK;
+		if (history_chart(a->form->id) && !(corn = baseline_cornering(s, &berr))) {
+			rec_label(rec_str(ch->rec, "baseline_failed", berr.msg), "the baseline's curves (not drawn)");
+			free(b);
+			return KS_OK;
+		}
+		if (corn)
+			b->cornering = corn;
 		if (chart_make(b, a, &bc, &berr) == KS_OK) {
-			chart_merge_baseline(ch->rec, bc.rec, s->baseline_what);
+			if (a->form->id == CH_GEOMETRY)
+				chart_merge_points(ch->rec, bc.rec, s->baseline_what);
+			else
+				chart_merge_baseline(ch->rec, bc.rec, s->baseline_what);
 			rec_free(bc.rec);
 		} else {
 			rec_label(rec_str(ch->rec, "baseline_failed", berr.msg), "the baseline's curves (not drawn)");
 		}
+		free(corn);
 		free(b);
+		if (a->form->id == CH_GEOMETRY) {
+			geometry_baseline_series(ch);
+			return KS_OK;
+		}
 	} else if (a->form->id == CH_SWEEP && (kept = rec_get(s->sweep, CHART_BASELINE_SWEEP)) &&
 		   rec_get_num(kept, "baseline_gen", -1) == (double)s->baseline_gen) {
 		if (args_has(a, A_QUANTITY)) { /* plot sweep loads: the baseline's wheel loads alone */
@@ -1207,6 +1326,11 @@ static enum ks_status chart_build(struct session *s, const struct cmd_args *a, s
 		return KS_OK;
 	}
 	baseline_series(ch);
+	if (a->form->id == CH_GG) /* (the signs are in the live entries: these say which they are) */
+		for (int i = 0; i < ch->spec.nseries; i++)
+			if (ch->spec.series[i].mirror)
+				ch->spec.series[i].title = !strcmp(ch->spec.series[i].column, "baseline_roll_deg") ?
+					"roll, baseline (same levels, dashed)" : "pitch, baseline (same levels, dashed)";
 	return KS_OK;
 }
 

@@ -106,6 +106,13 @@ static const struct rec *member(const struct rec *row, const char *key)
 	return NULL;
 }
 
+/* whether row's member key is a finite number */
+static int number_at(const struct rec *row, const char *key)
+{
+	const struct rec *v = member(row, key);
+	return v && ((v->type == REC_NUM && isfinite(v->num)) || v->type == REC_INT);
+}
+
 /* 1-based column of key in the rows' first object, 0 if absent */
 static int column_of(const struct rec *rows, const char *key)
 {
@@ -279,6 +286,24 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 		quoted(b, sp->xmark_label);
 		sb_printf(b, " at %.10g, graph 0.06 right offset -0.5,0 front\n", sp->xmark);
 	}
+	if (sp->nvlines > 0) { /* the abscissae of the rows and the lines, a little room each side */
+		struct plot_series xs = { .column = sp->x };
+		double lo = INFINITY, hi = -INFINITY, pad;
+		plot_series_range(&xs, rows, &lo, &hi);
+		for (int k = 0; k < sp->nvlines && k < 2; k++)
+			if (isfinite(sp->vline[k].x)) {
+				lo = fmin(lo, sp->vline[k].x);
+				hi = fmax(hi, sp->vline[k].x);
+			}
+		pad = hi > lo ? 0.06 * (hi - lo) : fmax(1e-6, 0.06 * fabs(lo));
+		if (lo <= hi)
+			sb_printf(b, "set xrange [%.10g:%.10g]\n", lo - pad, hi + pad);
+	}
+	for (int k = 0; k < sp->nvlines && k < 2; k++) /* (named in the key: two close together keep their words apart) */
+		/* (text: a row short of the top, where the dumb terminal runs one row over) */
+		sb_printf(b, "set arrow %d from %.10g, graph 0 to %.10g, graph %s nohead lw 2%s lc rgb '%s' front\n", 10 + k,
+			sp->vline[k].x, sp->vline[k].x, sp->text_rows > 0 ? "0.95" : "1", sp->vline[k].dashed ? " dt 2" : "",
+			sp->vline[k].colour ? sp->vline[k].colour : "#000000");
 	if (sp->npanels > 1 && paged(sp)) {
 		/* a page's panels placed here: below the title (two blank rows
 		 * above it, clear of the paper's edge), inside the margin */
@@ -405,6 +430,13 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			quoted(b, sp->note);
 			first = 0;
 		}
+		for (int k = 0; p == 0 && k < sp->nvlines && k < 2; k++) {
+			sb_puts(b, first ? "" : ", \\\n     ");
+			sb_printf(b, "keyentry with lines lw 2%s lc rgb '%s' title ", sp->vline[k].dashed ? " dt 2" : "",
+				sp->vline[k].colour ? sp->vline[k].colour : "#000000");
+			quoted(b, sp->vline[k].title);
+			first = 0;
+		}
 		if (first) /* an empty panel still draws its axes */
 			sb_puts(b, "NaN notitle");
 		sb_putc(b, '\n');
@@ -499,16 +531,27 @@ static int level_point(const struct grid *g, const struct plot_spec *sp, const c
 	return !isnan(fx);
 }
 
+/* the range of the values of series own of a contour chart and of its
+ * baseline's (whose lines are drawn at the same levels) */
+static void contour_range(const struct plot_spec *sp, const struct rec *rows, int own, int ns, double *lo, double *hi)
+{
+	for (int j = 0; j < ns; j++)
+		if (j == own || sp->series[j].mirror == own + 1)
+			plot_series_range(&sp->series[j], rows, lo, hi);
+}
+
 /* Contour lines of each series over the grid of x and y: the levels round
  * numbers (about 10 of each series, 6 in a text chart), found by gnuplot
  * (into a table of lines), drawn in the series' colour, each level's value
  * written where it crosses a line of the grid (the first series' on a line
  * a quarter of the way in, the second's three quarters, each clear of the
- * values written before it). */
+ * values written before it); a baseline's series (mirror) at the levels of
+ * its own, in its colour, dashed, unlabelled (its shift from the labelled
+ * line of the same colour is what moved). */
 static void script_contour(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
 {
 	static const char *const colour[] = { "#1f77b4", "#d62728", "#2ca02c", "#9467bd" };
-	int xc = column_of(rows, sp->x), yc = column_of(rows, sp->y), first = 1, ns = sp->nseries;
+	int xc = column_of(rows, sp->x), yc = column_of(rows, sp->y), first = 1, ns = sp->nseries, mirrored = 0;
 	struct plot_series xs = { .column = sp->x }, ys = { .column = sp->y };
 	double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
 	const struct rec *prev = NULL;
@@ -546,12 +589,18 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 	done.dx = (xhi - xlo) * (sp->text_rows > 0 ? 0.06 : 0.03);
 	done.dy = (yhi - ylo) * (sp->text_rows > 0 ? 0.1 : 0.04);
 	sb_puts(b, "EOD\nset view map\nset contour base\nunset surface\nset cntrparam linear\n");
+	for (int i = 0; i < ns; i++)
+		mirrored |= sp->series[i].mirror > 0 && sp->series[i].mirror <= ns;
 	for (int i = 0; i < ns; i++) {
+		const struct plot_series *s = &sp->series[i];
 		double lo = INFINITY, hi = -INFINITY, lv[16], px, py;
-		int n;
-		plot_series_range(&sp->series[i], rows, &lo, &hi);
+		int n, own = s->mirror > 0 && s->mirror <= ns ? s->mirror - 1 : i;
+		contour_range(sp, rows, own, ns, &lo, &hi);
 		n = contour_levels(lo, hi, sp->text_rows > 0 ? 6 : 10, lv, 16);
-		sb_printf(b, "set linetype %d lc rgb '%s' lw 1.5%s\n", i + 1, colour[i], i ? " dt 2" : "");
+		/* (without a baseline the second series dashed; with one, the
+		 * baseline's lines, in their series' colour) */
+		sb_printf(b, "set linetype %d lc rgb '%s' lw %s%s\n", i + 1, colour[own], s->mirror ? "1.2" : "1.5",
+			(mirrored ? s->mirror > 0 : i > 0) ? " dt 2" : "");
 		if (n == 0) /* (a flat series: no line) */
 			continue;
 		sb_puts(b, "set cntrparam levels discrete ");
@@ -559,7 +608,7 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 			sb_printf(b, "%s%.6g", k ? "," : "", lv[k]);
 		sb_printf(b, "\nset table $c%d\nsplot $data using %d:%d:%d with lines notitle\nunset table\n", i, xc, yc,
 			column_of(rows, sp->series[i].column));
-		for (int k = 0; g.row && k < n && done.n < 64; k++)
+		for (int k = 0; g.row && !s->mirror && k < n && done.n < 64; k++)
 			if (level_point(&g, sp, sp->series[i].column, lv[k], i % 2 ? 0.75 : 0.25, &done, &px, &py)) {
 				sb_printf(b, "set label '%.6g' at %.10g,%.10g center front tc lt %d%s\n", lv[k], px, py, i + 1,
 					sp->text_rows > 0 ? "" : " boxed");
@@ -587,7 +636,8 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 		if (!first)
 			sb_puts(b, ", \\\n     ");
 		first = 0;
-		plot_series_range(&sp->series[i], rows, &lo, &hi);
+		contour_range(sp, rows, sp->series[i].mirror > 0 && sp->series[i].mirror <= ns ? sp->series[i].mirror - 1 : i,
+			ns, &lo, &hi);
 		if (contour_levels(lo, hi, sp->text_rows > 0 ? 6 : 10, lv, 16) > 0)
 			sb_printf(b, "$c%d using 1:2 with lines lt %d title ", i, i + 1);
 		else /* (its key entry all the same) */
@@ -610,12 +660,17 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	int first = 1;
 	for (int i = 0; i < sp->nseries; i++) {
 		const struct plot_series *s = &sp->series[i];
+		static const char *const live[3] = { "x_mm", "y_mm", "z_mm" },
+			*const base[3] = { "baseline_x_mm", "baseline_y_mm", "baseline_z_mm" };
+		const char *const *key = s->mirror ? base : live;
 		long seg = -1;
 		sb_printf(b, "$e%d << EOD\n", i);
 		for (const struct rec *r = rows->first; r; r = r->next) {
 			const struct rec *el = member(r, "element"), *sg = member(r, "segment");
 			if (!el || el->type != REC_STR || strcmp(el->str, s->column))
 				continue;
+			if (!number_at(r, key[0]) || !number_at(r, key[1]) || !number_at(r, key[2]))
+				continue; /* (a place of the baseline's alone, or of the live model's alone) */
 			if (sg && seg >= 0 && sg->ival != seg)
 				sb_puts(b, "\n\n"); /* two: one would join the polylines into a mesh */
 			seg = sg ? (long)sg->ival : 0;
@@ -623,7 +678,6 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 				const struct rec *nx = r->next;
 				if (!nx || member(nx, "segment") == NULL || member(nx, "segment")->ival != seg)
 					continue;
-				static const char *const key[3] = { "x_mm", "y_mm", "z_mm" };
 				for (int k = 0; k < 3; k++) {
 					if (k)
 						sb_putc(b, ' ');
@@ -637,11 +691,11 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 				r = nx;
 				continue;
 			}
-			value(b, member(r, "x_mm"));
+			value(b, member(r, key[0]));
 			sb_putc(b, ' ');
-			value(b, member(r, "y_mm"));
+			value(b, member(r, key[1]));
 			sb_putc(b, ' ');
-			value(b, member(r, "z_mm"));
+			value(b, member(r, key[2]));
 			if (s->labels) {
 				sb_putc(b, ' ');
 				value(b, member(r, "point"));
@@ -661,8 +715,14 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 	/* the key beside the picture: below it, a row of many entries runs off
 	 * the left edge and over the axes' titles (in the terminal: below, in
 	 * columns that fit) */
-	if (sp->text_rows > 0)
-		sb_puts(b, "set key below center horizontal nobox maxrows 3\n");
+	if (sp->text_rows > 0) { /* (in two columns: a third runs over the second's samples) */
+		int titled = 0, mirrors = 0;
+		for (int i = 0; i < sp->nseries; i++) {
+			titled += sp->series[i].title && (!sp->series[i].mirror || !mirrors);
+			mirrors += sp->series[i].mirror > 0;
+		}
+		sb_printf(b, "set key below center horizontal nobox maxrows %d\n", titled > 6 ? (titled + 1) / 2 : 3);
+	}
 	else if (sp->view == PLOT_VIEW_TOP) /* (its y tics run up the right side) */
 		sb_puts(b, "set key outside right top vertical box\n");
 	else
@@ -685,11 +745,14 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			sb_puts(b, "unset xtics\nunset ytics\nunset xlabel\nunset ylabel\n");
 	}
 	sb_puts(b, "splot ");
-	for (int i = 0; i < sp->nseries; i++) {
+	for (int i = 0, mirrors = 0; i < sp->nseries; i++) {
 		const struct plot_series *s = &sp->series[i];
+		const char *title = s->title;
 		if (!first)
 			sb_puts(b, ", \\\n      ");
 		first = 0;
+		if (s->mirror && sp->text_rows > 0) /* text: the baseline's parts in one entry (the key's room is short) */
+			title = mirrors++ ? NULL : "baseline: dashed, o";
 		if (s->labels) /* every other label on the other side: two points close together
 		                  * (wheel_center, spindle) have their names apart */
 			sb_printf(b, "$e%d using 1:2:3:4 every 2 with labels left offset 0.8,0.6 font ',8' notitle, \\\n"
@@ -698,9 +761,9 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			sb_printf(b, "$e%d using 1:2:3:4:5:6 with vectors head filled %s ", i, s->with ? s->with : "");
 		else
 			sb_printf(b, "$e%d using 1:2:3 with %s ", i, s->with ? s->with : "lines lw 1.5");
-		if (s->title) {
+		if (title) {
 			sb_puts(b, "title ");
-			quoted(b, s->title);
+			quoted(b, title);
 		} else {
 			sb_puts(b, "notitle");
 		}

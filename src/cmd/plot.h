@@ -37,8 +37,10 @@ struct plot_series {
 	int labels;          /* 3-D: draw the row key `point` as text at each row */
 	int y2;              /* 2-D: on the panel's second (right) axis, autoscaled apart */
 	int arrows;          /* 3-D: each segment an arrow from its first row to its second */
-	int mirror;          /* 2-D: 1 + the series this one is the baseline of, drawn after it in
-	                      * its colour, dashed, on its axis; 0: none */
+	int mirror;          /* 1 + the series this one is the baseline of; 0: none.  2-D: drawn
+	                      * after it in its colour, dashed, on its axis; contour: its lines at
+	                      * the same levels, in its colour, dashed, unlabelled; 3-D: the rows
+	                      * of its element at baseline_x_mm, baseline_y_mm, baseline_z_mm */
 };
 
 /* The least and largest finite value of series s in rows (*lo > *hi:
@@ -70,6 +72,13 @@ struct plot_spec {
 	int from_zero[PLOT_MAXPANELS];          /* 2-D: the panel's first axis from 0 (sizes compare by eye) */
 	double xmark;                           /* 2-D: a vertical line at this abscissa (xmark_label[0]: none) */
 	char xmark_label[96];                   /* its text, at its top */
+	int nvlines;                            /* 2-D: vertical lines named in the key (a nominal value) */
+	struct plot_vline {
+		double x;
+		char title[96];                 /* its key entry */
+		int dashed;
+		const char *colour;             /* "#000000" */
+	} vline[2];
 	int title_pt;                           /* the title's font size, points (0: the terminal's font) */
 	double page_margin;                     /* a margin of this share of the width and height about the
 	                                         * chart (0: none: gnuplot's own, at the image's edges) */
