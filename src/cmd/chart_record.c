@@ -169,12 +169,12 @@ static const char *str_of(const struct rec *row, const char *key)
 	return m && m->type == REC_STR && m->str ? m->str : "";
 }
 
-/* the same place of a picture: its element, corner and point by name */
+/* the same place of a picture: every text member of a (its element,
+ * corner and point by name) the same in b */
 static int same_place(const struct rec *a, const struct rec *b)
 {
-	static const char *const names[] = { "element", "corner", "point" };
-	for (size_t k = 0; k < sizeof names / sizeof names[0]; k++)
-		if (strcmp(str_of(a, names[k]), str_of(b, names[k])))
+	for (const struct rec *c = a->first; c; c = c->next)
+		if (c->key && c->type == REC_STR && strcmp(c->str ? c->str : "", str_of(b, c->key)))
 			return 0;
 	return 1;
 }
@@ -229,9 +229,9 @@ void chart_merge_points(struct rec *chart, const struct rec *base, const char *w
 			if (used[i])
 				continue;
 			r = rec_obj(rows, NULL);
-			rec_str(r, "element", str_of(b, "element"));
-			rec_str(r, "corner", str_of(b, "corner"));
-			rec_str(r, "point", str_of(b, "point"));
+			for (const struct rec *c = b->first; c; c = c->next)
+				if (c->type == REC_STR)
+					rec_clone(c, r);
 			rec_int(r, "segment", (long long)nl + (sg && sg->type == REC_INT ? sg->ival : 0));
 			place_numbers(r, first, NULL, xyz, 3, 0);
 			place_numbers(r, first, b, xyz, 3, 1);

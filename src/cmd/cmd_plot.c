@@ -1183,8 +1183,10 @@ static void geometry_baseline_series(struct chart *ch)
 
 /* plot mc: the design's nominal value of the quantity (the live model,
  * unscattered) and, with a baseline, the baseline's, each a vertical
- * line named in the key with its value, and in the record and every row
- * (nominal, baseline_nominal), so that export writes them too */
+ * line named in the key with its value and in the record (nominal,
+ * baseline_nominal); with a baseline in every row too, so that export
+ * writes them as it writes the other charts' baseline columns.  None for
+ * the statistics of a rows file (mc summary), whose design is not known. */
 static void mc_nominals(struct session *s, struct chart *ch)
 {
 	const char *q = rec_get_str(ch->rec, "quantity", ""), *model = rec_get_str(s->mc, "model", "");
@@ -1197,7 +1199,7 @@ static void mc_nominals(struct session *s, struct chart *ch)
 	static const char *const key[2] = { "nominal", CHART_BASELINE_PREFIX "nominal" };
 	static const char *const what[2] = { "nominal (the design, unscattered)", "nominal of the baseline" };
 	struct plot_spec *sp = &ch->spec;
-	if (idx < 0)
+	if (idx < 0 || rec_get(s->mc, "file"))
 		return;
 	for (int m = 0; m < LOAD_NMODELS; m++)
 		if (!strcmp(model, corn_model_names[m]))
@@ -1210,7 +1212,7 @@ static void mc_nominals(struct session *s, struct chart *ch)
 			continue;
 		}
 		rec_label(rec_num(ch->rec, key[k], v[k], unit), what[k]);
-		for (struct rec *r = (struct rec *)first; r; r = r->next)
+		for (struct rec *r = (struct rec *)first; r && s->baseline; r = r->next)
 			rec_label(rec_num(r, key[k], v[k], unit), what[k]);
 		if (sp->nvlines < 2) {
 			struct plot_vline *l = &sp->vline[sp->nvlines++];

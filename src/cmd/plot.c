@@ -296,7 +296,7 @@ static void script_2d(struct sbuf *b, const struct plot_spec *sp, const struct r
 				hi = fmax(hi, sp->vline[k].x);
 			}
 		pad = hi > lo ? 0.06 * (hi - lo) : fmax(1e-6, 0.06 * fabs(lo));
-		if (lo <= hi)
+		if (lo <= hi && isfinite(lo - pad) && isfinite(hi + pad) && isfinite(pad))
 			sb_printf(b, "set xrange [%.10g:%.10g]\n", lo - pad, hi + pad);
 	}
 	for (int k = 0; k < sp->nvlines && k < 2; k++) /* (named in the key: two close together keep their words apart) */
@@ -551,7 +551,7 @@ static void contour_range(const struct plot_spec *sp, const struct rec *rows, in
 static void script_contour(struct sbuf *b, const struct plot_spec *sp, const struct rec *rows)
 {
 	static const char *const colour[] = { "#1f77b4", "#d62728", "#2ca02c", "#9467bd" };
-	int xc = column_of(rows, sp->x), yc = column_of(rows, sp->y), first = 1, ns = sp->nseries, mirrored = 0;
+	int xc = column_of(rows, sp->x), yc = column_of(rows, sp->y), first = 1, ns = sp->nseries, mirrored = 0, nlevels;
 	struct plot_series xs = { .column = sp->x }, ys = { .column = sp->y };
 	double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
 	const struct rec *prev = NULL;
@@ -591,12 +591,14 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 	sb_puts(b, "EOD\nset view map\nset contour base\nunset surface\nset cntrparam linear\n");
 	for (int i = 0; i < ns; i++)
 		mirrored |= sp->series[i].mirror > 0 && sp->series[i].mirror <= ns;
+	/* (text: fewer with a baseline's, whose lines would fill every row) */
+	nlevels = sp->text_rows > 0 ? mirrored ? 3 : 6 : 10;
 	for (int i = 0; i < ns; i++) {
 		const struct plot_series *s = &sp->series[i];
 		double lo = INFINITY, hi = -INFINITY, lv[16], px, py;
 		int n, own = s->mirror > 0 && s->mirror <= ns ? s->mirror - 1 : i;
 		contour_range(sp, rows, own, ns, &lo, &hi);
-		n = contour_levels(lo, hi, sp->text_rows > 0 ? 6 : 10, lv, 16);
+		n = contour_levels(lo, hi, nlevels, lv, 16);
 		/* (without a baseline the second series dashed; with one, the
 		 * baseline's lines, in their series' colour) */
 		sb_printf(b, "set linetype %d lc rgb '%s' lw %s%s\n", i + 1, colour[own], s->mirror ? "1.2" : "1.5",
@@ -638,7 +640,7 @@ static void script_contour(struct sbuf *b, const struct plot_spec *sp, const str
 		first = 0;
 		contour_range(sp, rows, sp->series[i].mirror > 0 && sp->series[i].mirror <= ns ? sp->series[i].mirror - 1 : i,
 			ns, &lo, &hi);
-		if (contour_levels(lo, hi, sp->text_rows > 0 ? 6 : 10, lv, 16) > 0)
+		if (contour_levels(lo, hi, nlevels, lv, 16) > 0)
 			sb_printf(b, "$c%d using 1:2 with lines lt %d title ", i, i + 1);
 		else /* (its key entry all the same) */
 			sb_printf(b, "NaN with lines lt %d title ", i + 1);
@@ -752,7 +754,7 @@ static void script_3d(struct sbuf *b, const struct plot_spec *sp, const struct r
 			sb_puts(b, ", \\\n      ");
 		first = 0;
 		if (s->mirror && sp->text_rows > 0) /* text: the baseline's parts in one entry (the key's room is short) */
-			title = mirrors++ ? NULL : "baseline: dashed, o";
+			title = mirrors++ ? NULL : "baseline (dashed, o)";
 		if (s->labels) /* every other label on the other side: two points close together
 		                  * (wheel_center, spindle) have their names apart */
 			sb_printf(b, "$e%d using 1:2:3:4 every 2 with labels left offset 0.8,0.6 font ',8' notitle, \\\n"
