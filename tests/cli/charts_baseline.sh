@@ -9,17 +9,7 @@
 . tests/lib.sh
 scratch charts_baseline
 export KINESTAT_INIT=
-mkdir "$T/bin"
-cat > "$T/bin/gnuplot" <<EOF2
-#!/bin/sh
-n=\$(ls "$T"/gp 2>/dev/null | wc -l)
-cat > "$T/gp/script.\$n"
-echo "kinestat-terminal: dumb" >&2
-echo "a text chart"
-EOF2
-chmod +x "$T/bin/gnuplot"
-mkdir "$T/gp"
-fake() { env -u DISPLAY -u WAYLAND_DISPLAY PATH="$T/bin:$PATH" "$@"; }
+. tests/charts_baseline_lib.sh
 charts='plot travel front -40 40 10|plot steer -30 30 10|plot gradient 0 6 1|plot loads 0 6 2|plot pitch -6 6 2|plot forces FL ay 0 6 2|plot sweep|plot sweep'
 # each chart as: the live model with the baseline, the baseline's file alone, the changed design alone
 run() { # OUT PRE...
@@ -74,15 +64,7 @@ i=0
 for c in travel steer gradient loads pitch forces sweep sweep; do
   s="$T/both.gp/script.$i"; i=$((i + 1))
   grep -q ', baseline' "$s" || { fail "$c: no baseline in the key: $(grep title "$s" | head -3)"; continue; }
-  awk -v c="$c" '/^plot |^     \$data/ {
-      line = $0; col = ""; if (match(line, /lc rgb .#[0-9a-f]+./)) col = substr(line, RSTART + 8, 7)
-      ax = line ~ /axes x1y2/ ? 2 : 1
-      if (line ~ /, baseline/) {
-        if (line !~ / dt 2 /) { print c ": a baseline not dashed: " line; bad = 1 }
-        if (col != pcol || ax != pax) { print c ": a baseline not in its curve colour or axis: " line; bad = 1 }
-        nb++
-      } else { pcol = col; pax = ax; if (line ~ / dt 2 /) { print c ": a live curve dashed"; bad = 1 } }
-    } END { if (!nb) { print c ": no baseline series"; bad = 1 } exit bad }' "$s" || fail "$c: the baseline's series"
+  baseline_series "$c" "$s" 1 || fail "$c: the baseline's series"
 done
 # without a baseline none
 [ "$(ls "$T/gp" | wc -l)" = 16 ] || fail "the charts alone: $(ls "$T/gp" | wc -l) scripts"

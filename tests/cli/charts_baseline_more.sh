@@ -12,16 +12,7 @@
 . tests/lib.sh
 scratch charts_baseline_more
 export KINESTAT_INIT=
-mkdir "$T/bin" "$T/gp"
-cat > "$T/bin/gnuplot" <<EOF2
-#!/bin/sh
-n=\$(ls "$T"/gp 2>/dev/null | wc -l)
-cat > "$T/gp/script.\$n"
-echo "kinestat-terminal: dumb" >&2
-echo "a text chart"
-EOF2
-chmod +x "$T/bin/gnuplot"
-fake() { env -u DISPLAY -u WAYLAND_DISPLAY PATH="$T/bin:$PATH" "$@"; }
+. tests/charts_baseline_lib.sh
 # each chart: the live model with the baseline, the baseline's file alone, the changed design alone
 run() { # OUT PRE...
   o=$1; shift
@@ -133,15 +124,7 @@ grep -q "\$c2 using 1:2 with lines lt 3 title 'roll, baseline" "$s/script.0" &&
   grep -q "\$c3 using 1:2 with lines lt 4 title 'pitch, baseline" "$s/script.0" || fail "gg: the baseline's key"
 # roll, springs, cg: each baseline series after its curve, dashed, in its colour, on its axis
 for i in 1 2 3; do
-  awk -v c="script $i" '/^plot |^     \$data/ {
-      line = $0; col = ""; if (match(line, /lc rgb .#[0-9a-f]+./)) col = substr(line, RSTART + 8, 7)
-      ax = line ~ /axes x1y2/ ? 2 : 1
-      if (line ~ /, baseline/) {
-        if (line !~ / dt 2 /) { print c ": a baseline not dashed: " line; bad = 1 }
-        if (col != pcol || ax != pax) { print c ": a baseline not in its curve colour or axis: " line; bad = 1 }
-        nb++
-      } else { pcol = col; pax = ax; if (line ~ / dt 2 /) { print c ": a live curve dashed"; bad = 1 } }
-    } END { if (nb < 2) { print c ": " nb " baseline series"; bad = 1 } exit bad }' "$s/script.$i" || fail "the iterations' baseline"
+  baseline_series "script $i" "$s/script.$i" 2 || fail "the iterations' baseline"
 done
 # geometry: the baseline's links and struts dashed, its hardpoints open circles, in one key entry in the terminal
 grep -q "with lines lw 1.5 dt 2 lc rgb '#8fc1ea' title 'baseline (dashed, o)'" "$s/script.4" &&
