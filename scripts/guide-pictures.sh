@@ -4,7 +4,9 @@
 # the paper's vehicle pinned as the baseline, then its front strut tops raised
 # 28 mm, its front lower arms' pivots 15 mm and its tie rods' inner points
 # 10 mm, each chart with the
-# baseline's curves dashed beside the changed design's.  PNG by gnuplot's
+# baseline's curves dashed beside the changed design's (the g-g contours, the
+# linkage, the cornering iterations at 5 m/s^2 too, and the histogram of the
+# roll at 5 m/s^2 with both nominals marked).  PNG by gnuplot's
 # pngcairo, 800x500.  And the report chapter's (man/guide/report.md): the
 # first chart page of the K&C report of the paper's vehicle pinned, its
 # front tie rods' inner points raised 10 mm, as pdftoppm renders it at 70
@@ -18,7 +20,11 @@ mkdir -p "$dir"
   -e "plot travel front -60 60 5 to $dir/travel-baseline.png size 800x500" \
   -e "plot steer -40 40 4 to $dir/steer-baseline.png size 800x500" \
   -e "plot gradient 0 7 to $dir/gradient-baseline.png size 800x500" \
-  -e "plot loads 0 9 to $dir/loads-baseline.png size 800x500" > /dev/null
+  -e "plot loads 0 9 to $dir/loads-baseline.png size 800x500" \
+  -e "plot gg 6 6 1 to $dir/gg-baseline.png size 800x500" \
+  -e "plot geometry FL to $dir/geometry-baseline.png size 800x500" \
+  -e 'corner 5' -e "plot roll to $dir/roll-baseline.png size 800x500" \
+  -e 'mc 300 tol=0.5 quantities=roll ay=5' -e "plot mc roll to $dir/mc-baseline.png size 800x500" > /dev/null
 # the hardpoint synthesis chapter's (man/guide/synthesis.md): bump steer within
 # +-0.002 deg/mm over +-40 mm of travel by the tie rods' inner points, before
 # and after

@@ -670,7 +670,12 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "drawn it whole, and only a PNG, SVG or PDF file (or an empty one). gnuplot must be on PATH; the "
 	  "result holds the data drawn. With a baseline pinned, the charts of curves (travel, steer, "
 	  "gradient, loads, pitch, forces, sweep) draw the baseline's curves beside the live model's, each "
-	  "in its curve's colour, dashed, titled KEY, baseline; their rows hold them as baseline_KEY.",
+	  "in its curve's colour, dashed, titled KEY, baseline; their rows hold them as baseline_KEY. So do "
+	  "roll, springs and cg (the baseline solved at the last corner's load case) and gg (its contour "
+	  "lines at the same levels, dashed, unlabelled); geometry draws the baseline's links, arms and "
+	  "struts dashed and faded and its hardpoints as open circles (baseline_x_mm ...); mc marks the "
+	  "design's nominal value with a solid line and the baseline's with a dashed one, each named in the "
+	  "key with its value (nominal, baseline_nominal).",
 #define GEOMETRY_OPTS &opt_view, /* plot geometry view= (not export's: its rows are the same in every view) */
 	  CMD_NEEDS_VEHICLE, cmd_plot, "chart", FORMS( CHART_FORMS(, &opt_to, &opt_size) ) },
 #undef GEOMETRY_OPTS
