@@ -10,6 +10,7 @@
 # dashed, in the curve's colour, "..., baseline" in the key; in a real
 # gnuplot to PNG and to an 80x24 terminal.
 . tests/lib.sh
+need gnuplot
 scratch charts_baseline_more
 export KINESTAT_INIT=
 . tests/charts_baseline_lib.sh
@@ -143,14 +144,13 @@ done
 grep -l 'baseline' "$T"/gp/* && fail "a chart without a baseline draws one"
 grep -q '^set arrow 10 ' "$T/gp/script.12" && ! grep -q '^set arrow 11 ' "$T/gp/script.12" || fail "mc alone: its nominal alone"
 # a real gnuplot draws them, to PNG and in an 80x24 terminal, the key saying baseline
-if command -v gnuplot >/dev/null 2>&1; then
-  set -- -v "$V" -e baseline -e 'set front.N3 dz=+28' -e 'set front.N92 dz=+20' -e 'corner 5' -e 'mc 40 tol=0.5 quantities=roll'
-  for c in "gg 4 4 1" roll springs cg "geometry FL" "geometry" "mc roll"; do
-    rm -f "$T/c.png"
-    expect_exit 0 env -u DISPLAY -u WAYLAND_DISPLAY "$KS" "$@" -e "plot $c to $T/c.png"
-    [ "$(head -c 4 "$T/c.png" 2>/dev/null | od -An -c | tr -d ' ')" = '211PNG' ] || fail "plot $c: no PNG: $(err)"
-    expect_exit 0 env -u DISPLAY -u WAYLAND_DISPLAY "$KS" --json "$@" -e "plot $c to terminal size 80x24"
-    ks_lua "$(tail -1 /tmp/ks_out.$$)" "$c" <<'LUA' || fail "plot $c in the terminal"
+set -- -v "$V" -e baseline -e 'set front.N3 dz=+28' -e 'set front.N92 dz=+20' -e 'corner 5' -e 'mc 40 tol=0.5 quantities=roll'
+for c in "gg 4 4 1" roll springs cg "geometry FL" "geometry" "mc roll"; do
+  rm -f "$T/c.png"
+  expect_exit 0 env -u DISPLAY -u WAYLAND_DISPLAY "$KS" "$@" -e "plot $c to $T/c.png"
+  [ "$(head -c 4 "$T/c.png" 2>/dev/null | od -An -c | tr -d ' ')" = '211PNG' ] || fail "plot $c: no PNG: $(err)"
+  expect_exit 0 env -u DISPLAY -u WAYLAND_DISPLAY "$KS" --json "$@" -e "plot $c to terminal size 80x24"
+  ks_lua "$(tail -1 /tmp/ks_out.$$)" "$c" <<'LUA' || fail "plot $c in the terminal"
 local r = dofile("tests/json.lua").decode(arg[1])
 local n, wide, base = 0, 0, false
 for l in (r.text .. "\n"):gmatch("([^\n]*)\n") do
@@ -160,6 +160,5 @@ for l in (r.text .. "\n"):gmatch("([^\n]*)\n") do
 end
 assert(r.terminal == "dumb" and n <= 26 and wide == 0 and base, arg[2] .. ": " .. n .. " rows, " .. wide .. " too wide, baseline " .. tostring(base))
 LUA
-  done
-fi
+done
 finish
