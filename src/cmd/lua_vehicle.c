@@ -853,6 +853,12 @@ static void write_corner(FILE *f, const char *key, const struct corner *c, const
 	fprintf(f, "  },\n");
 }
 
+int vfile_write_corner(FILE *f, const char *key, const struct corner *c)
+{
+	write_corner(f, key, c, NULL);
+	return ferror(f) ? -1 : 0;
+}
+
 /* the load setup, each field only as the vehicle gives it (the defaults are
  * zeroes and written as nothing, so that the file reads back to the same bits) */
 static void write_driveline(FILE *f, const struct driveline *d)

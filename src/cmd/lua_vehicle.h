@@ -20,6 +20,9 @@ enum ks_status vfile_load_text(const char *name, const char *text, size_t len, s
 
 /* Write v as a vehicle file that loads back to the identical model. */
 int vfile_write(FILE *f, const struct vehicle *v);
+/* One corner as vfile_write writes it, `  key = TYPE {` to `  },` (each
+ * line indented by two spaces a level): a right corner of its own. */
+int vfile_write_corner(FILE *f, const char *key, const struct corner *c);
 /* the first line vfile_write writes: a file that starts with it is one
  * save wrote (save_patch.c writes such a file anew) */
 #define VFILE_MARKER "-- kinestat vehicle file (written by kinestat save)"

@@ -291,12 +291,14 @@ struct edit {
 	char text[32];
 	char *big;
 	int seq;
+	int tail;           /* an entry written after its table's last, which has no ',': 1 + that item */
 };
 
 struct patch {
 	struct edit e[MAXFIELDS * 3];
 	int n;
 	int parts;         /* the entries written in, rewritten whole or taken out */
+	char *gone;        /* of each entry of the scan, 1 when it is taken out */
 	char why[300];     /* the change that cannot be written in place */
 };
 
@@ -577,6 +579,54 @@ static void style_unit(const struct scan *s, const struct item *tab, struct styl
 		snprintf(y->unit, sizeof y->unit, "  ");
 }
 
+/* text (lines, the last ending ",\n") written in at `at`, after the entry
+ * last of its table: an entry of the table's last without a ',' is marked,
+ * so that fix_tails leaves the table's last entry without one as the file
+ * wrote it */
+static int put_tail(struct patch *p, const struct scan *s, const struct item *last, size_t at, char *text)
+{
+	if (put_big(p, at, 0, text))
+		return -1;
+	if (last->sep == NO_SEP)
+		p->e[p->n - 1].tail = (int)(last - s->it) + 1;
+	return 0;
+}
+
+/* A table whose last entry the file writes without ',' keeps its last
+ * entry without one: entries written in after it, the last of them loses
+ * its ',' and the one before it gains one; its last taken out, the ','
+ * of the entry that is last now goes.  So that an entry written in and
+ * taken out again gives back the table to the byte, with no ',' to add
+ * and leave behind. */
+static int fix_tails(struct patch *p, const struct scan *s)
+{
+	int n = p->n;
+	for (int l = 0; l < s->ni; l++) {
+		const struct item *last = &s->it[l], *keep = NULL;
+		struct edit *fin = NULL;
+		if (last->sep != NO_SEP)
+			continue;
+		for (int i = 0; i < n; i++)
+			if (p->e[i].tail == l + 1 && (!fin || p->e[i].seq > fin->seq))
+				fin = &p->e[i];
+		if (!fin && !p->gone[l])
+			continue;
+		for (int i = 0; i <= l; i++) /* the table's last entry that stays */
+			if (!p->gone[i] && !strcmp(s->it[i].path, last->path))
+				keep = &s->it[i];
+		if (fin) {
+			size_t k = strlen(fin->big);
+			if (k >= 2 && fin->big[k - 2] == ',')
+				memmove(fin->big + k - 2, fin->big + k - 1, 2);
+			if (keep == last && put_big(p, last->end, 0, strdup(",")))
+				return -1;
+		} else if (keep && keep->sep != NO_SEP && put_big(p, keep->sep, 1, strdup(""))) {
+			return -1;
+		}
+	}
+	return 0;
+}
+
 /* the entry (kind k, of the model's corner c) written into the table at path
  * (a corner's: "vehicle.front"): in place of one the table gives with that
  * key, else before its strut_box (and the comment lines above that) or after
@@ -661,14 +711,12 @@ static int put_entry(struct patch *p, const struct scan *s, const char *path, co
 		}
 		indent_of(s, last->end, y.ind, sizeof y.ind);
 		style_unit(s, tab, &y);
-		if (last->sep == NO_SEP && put_big(p, last->end, 0, strdup(",")))
-			return -1;
 		text = entry_text(&y, k, c);
 		if (at == s->text.len && (!at || s->text.t[at - 1] != '\n'))
 			sb_puts(&b, "\n");
 		sb_printf(&b, "%s%s,\n", y.ind, text);
 		free(text);
-		return put_big(p, at, 0, sb_take(&b));
+		return put_tail(p, s, last, at, sb_take(&b));
 	}
 }
 
@@ -693,6 +741,7 @@ static int drop_entry(struct patch *p, const struct scan *s, const char *path, c
 	}
 	after = it->sep != NO_SEP ? it->sep + 1 : it->end;
 	p->parts++;
+	p->gone[it - s->it] = 1;
 	if (starts_line(s, it->at) && (rest = line_rest(s, after))) {
 		char ind[64];
 		size_t m = indent_of(s, it->at, ind, sizeof ind), at = line_start(s, it->at);
@@ -953,6 +1002,86 @@ static int patch_driveline(struct patch *p, const struct scan *s, const struct d
 	return 0;
 }
 
+/* a right corner of its own as vfile_write writes it, in the file's style:
+ * its first line indented y->ind, each level in by y->unit, its numbers
+ * { x, y, z } where the file spaces them; NULL when out of memory */
+static char *corner_text(const struct style *y, const char *key, const struct corner *c)
+{
+	char *raw = NULL;
+	size_t rawlen = 0;
+	struct sbuf b = { 0 };
+	FILE *f = open_memstream(&raw, &rawlen);
+	if (!f)
+		return NULL;
+	if (vfile_write_corner(f, key, c) | fclose(f)) {
+		free(raw);
+		return NULL;
+	}
+	for (const char *l = raw; *l;) {
+		size_t n = strcspn(l, "\n"), sp = strspn(l, " ");
+		sb_puts(&b, y->ind);
+		for (size_t k = 2; k < sp; k += 2)
+			sb_puts(&b, y->unit);
+		for (size_t k = sp; k < n; k++) {
+			int num_after = k + 1 < n && (isdigit((unsigned char)l[k + 1]) || l[k + 1] == '-');
+			int num_before = k > 0 && (isdigit((unsigned char)l[k - 1]) || l[k - 1] == '.');
+			if (y->spaced && l[k] == '{' && num_after)
+				sb_puts(&b, "{ ");
+			else if (y->spaced && l[k] == '}' && num_before)
+				sb_puts(&b, " }");
+			else
+				sb_putc(&b, l[k]);
+		}
+		sb_putc(&b, '\n');
+		l += n + (l[n] == '\n');
+	}
+	free(raw);
+	return sb_take(&b);
+}
+
+/* the right corner r (label) of the axle whose left corner the file gives
+ * by the entry `axle = ...` of its vehicle table: a table of its own
+ * (`FR = TYPE { ... }`, as the file's format gives a corner that is not
+ * the mirror of the left) written in after that entry, at its indentation */
+static int put_corner(struct patch *p, const struct scan *s, const char *axle, const struct corner *r,
+		const char *label, const char *left)
+{
+	const struct item *ax = find_item(s, "vehicle", axle, NULL), *in = NULL;
+	struct style y = { 0 };
+	char path[64], *text;
+	size_t at;
+	if (!ax || !starts_line(s, ax->at) ||
+	    !(at = line_rest(s, ax->sep != NO_SEP ? ax->sep + 1 : ax->end))) {
+		if (!ax)
+			snprintf(p->why, sizeof p->why, "%s is no longer the mirror of %s, and the file writes no %s = "
+				"TYPE { ... } in its vehicle table to write %s = TYPE { ... } after", label, left, axle, label);
+		else
+			snprintf(p->why, sizeof p->why, "%s is no longer the mirror of %s, and %s = TYPE { ... } (a right "
+				"corner of its own) has no place in the file: line %d goes on after its %s entry", label, left,
+				label, line_no(s, ax->end), axle);
+		return -1;
+	}
+	y.spaced = s->spaced > 0;
+	indent_of(s, ax->at, y.ind, sizeof y.ind);
+	snprintf(path, sizeof path, "vehicle.%s", axle);
+	for (int i = 0; i < s->ni && !in; i++) /* the axle's table's first entry on a line of its own */
+		if (!strcmp(s->it[i].path, path) && starts_line(s, s->it[i].at))
+			in = &s->it[i];
+	if (in) {
+		indent_of(s, in->at, y.ind, sizeof y.ind);
+		style_unit(s, ax, &y);
+		indent_of(s, ax->at, y.ind, sizeof y.ind);
+	} else {
+		snprintf(y.unit, sizeof y.unit, "%s", strchr(y.ind, '\t') ? "\t" : "  ");
+	}
+	if (!(text = corner_text(&y, label, r))) {
+		snprintf(p->why, sizeof p->why, "out of memory");
+		return -1;
+	}
+	p->parts++;
+	return put_tail(p, s, ax, at, text);
+}
+
 static int patch_vehicle(struct patch *p, const struct scan *s, const struct vehicle *was, const struct vehicle *now)
 {
 	if (was->mass != now->mass && want(p, s, "vehicle", "mass", &now->mass, 1)) {
@@ -964,22 +1093,29 @@ static int patch_vehicle(struct patch *p, const struct scan *s, const struct veh
 		return -1;
 	}
 	for (int a = 0; a < KS_NAXLES; a++) {
-		int l = ks_corner_at(a, 0), r = ks_corner_at(a, 1);
+		int l = ks_corner_at(a, 0), r = ks_corner_at(a, 1), was_mirror, is_mirror;
+		const char *rname = ks_corner_names[r];
 		char path[64], rpath[64];
 		struct corner mirror;
 		snprintf(path, sizeof path, "vehicle.%s", ks_axle_names[a]);
-		snprintf(rpath, sizeof rpath, "vehicle.%s", ks_corner_names[r]);
+		snprintf(rpath, sizeof rpath, "vehicle.%s", rname);
 		if (patch_corner(p, s, path, &was->corner[l], &now->corner[l], ks_corner_names[l]))
 			return -1;
+		susp_mirror(&was->corner[l], &mirror);
+		was_mirror = susp_corner_equal(&mirror, &was->corner[r]);
 		susp_mirror(&now->corner[l], &mirror);
-		/* the right corner: its own block, or the mirror of the left */
+		is_mirror = susp_corner_equal(&mirror, &now->corner[r]);
+		/* the right corner: its own block, or the mirror of the left; a
+		 * block of its own written in when it no longer mirrors the left,
+		 * taken out when it mirrors it once more */
 		if (find(s, rpath, susp_layout(now->corner[r].kind)->pt[0], 3) ||
 		    find(s, rpath, susp_layout(now->corner[r].kind)->alias[0], 3)) {
-			if (patch_corner(p, s, rpath, &was->corner[r], &now->corner[r], ks_corner_names[r]))
+			char what[96];
+			snprintf(what, sizeof what, "%s is the mirror of %s once more", rname, ks_corner_names[l]);
+			if (!was_mirror && is_mirror ? drop_entry(p, s, "vehicle", rname, what) :
+			    patch_corner(p, s, rpath, &was->corner[r], &now->corner[r], rname))
 				return -1;
-		} else if (!susp_corner_equal(&mirror, &now->corner[r])) {
-			snprintf(p->why, sizeof p->why, "%s is no longer the mirror of %s, and the file gives no %s of its own",
-				ks_corner_names[r], ks_corner_names[l], ks_corner_names[r]);
+		} else if (!is_mirror && put_corner(p, s, ks_axle_names[a], &now->corner[r], rname, ks_corner_names[l])) {
 			return -1;
 		}
 	}
@@ -1067,9 +1203,11 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	s->text.t = old;
 	s->text.len = len;
 	scan_text(s);
+	if (s->ok && !(p->gone = calloc((size_t)s->ni + 1, 1)))
+		s->ok = 0;
 	if (!s->ok)
 		snprintf(p->why, sizeof p->why, "its tables could not be followed");
-	if (s->ok && !patch_vehicle(p, s, &was, now)) {
+	if (s->ok && !patch_vehicle(p, s, &was, now) && !fix_tails(p, s)) {
 		struct sbuf b = { 0 };
 		size_t at = 0;
 		qsort(p->e, (size_t)p->n, sizeof p->e[0], by_place);
@@ -1098,6 +1236,7 @@ enum ks_status save_plan(const char *file, const struct vehicle *now, int force,
 	free(old);
 	free(s->it);
 	free(s);
+	free(p->gone);
 	drop_edits(p, 0);
 	if (!*text) {
 		*rewritten = *parts = 0;

@@ -95,12 +95,14 @@ grep -q '^>     N3 = {1401.5, 420, 700}, *-- strut, upper joint (body)$' "$T/dif
 grep -q '^>     contact = {-1340, 760, 0}, spring = 25,$' "$T/diff" || fail "the rear spring not rewritten: $(cat "$T/diff")"
 expect_exit 0 "$KS" "$T/car.lua" --json -e 'show corners'
 expect_out_match '"FL":\{[^}]*"K":22\.7208'
-# a change the file has no place for: refused, file and model unchanged
-cp "$V" "$T/car.lua"
-expect_exit 1 "$KS" "$T/car.lua" -e 'spring RR off' -e "save $T/car.lua"
-expect_err_match "save: .*car\.lua is a vehicle file written by hand .* RR is no longer the mirror of RL, and the file gives no RR of its own; save .*car\.lua force rewrites it"
-cmp -s "$V" "$T/car.lua" || fail "the refused save changed the file"
-expect_exit 0 "$KS" "$T/car.lua" -e 'spring RR off' -e "save $T/car.lua force"
+# a change the file has no place for (a rate it computes): refused, file and model unchanged
+sed 's/^\(    contact = {-1340, 760, 0}, spring = \)30,$/\115 * 2,/' "$V" > "$T/car.lua"
+cp "$T/car.lua" "$T/car0.lua"
+grep -q 'spring = 15 \* 2,$' "$T/car.lua" || fail "the rear spring was not made an expression"
+expect_exit 1 "$KS" "$T/car.lua" -e 'spring rear 25' -e "save $T/car.lua"
+expect_err_match "save: .*car\.lua is a vehicle file written by hand .* the file with its numbers rewritten would not load to the model exactly; save .*car\.lua force rewrites it"
+cmp -s "$T/car0.lua" "$T/car.lua" || fail "the refused save changed the file"
+expect_exit 0 "$KS" "$T/car.lua" -e 'spring rear 25' -e "save $T/car.lua force"
 head -1 "$T/car.lua" | grep -q '^-- kinestat vehicle file (written by kinestat save)$' || fail "force: not written anew"
 # a file that is no vehicle file is not ours to replace without force
 echo 'my notes' > "$T/notes.txt"
