@@ -10,6 +10,15 @@
 # 75.41268686664095 %).  A layout that save cannot write into (an axle's
 # table held by a local variable, made by a function or in a loop) is
 # refused, naming the file and the line, and the file stays as it was.
+# One corner set apart from its axle (a tyre rate, a bushing, a spring on
+# FR or RL alone) is written as the file's format gives such a corner, a
+# right corner of its own (FR = TYPE { ... }, its points the mirror of the
+# axle's) after the axle's table; loaded again it gives the figures of
+# before the save (analyze's tyres, compliance's column of that corner, the
+# others as the original's) and those of the vehicle saved anew; set back
+# or undone, the file is the original to the byte.  A table whose last
+# entry has no ',' keeps its last entry without one: nothing is added that
+# stays behind.
 . tests/lib.sh
 scratch save_parts
 E=vehicles/elastic_zhou2020.lua
@@ -241,6 +250,152 @@ expect_err_match "RL's bushings added has no place in the file: it writes no rea
 cmp -s $T/loop0.lua $T/loop.lua || fail "the refused save changed the file"
 # force writes it anew, and it loads to the model
 save_keeps $T/loop.lua forced ' force' 'set rear.bushing 5000'
+
+# ---- one corner set apart from its axle: the right corner written in as a
+# corner of its own (FR = TYPE { ... }, the file's way of giving a corner
+# that does not mirror the left), taken out when it mirrors the left again ----
+# col FILE ROW N: the N-th figure of the table row ROW (a corner's column)
+col() { grep -m1 "^  $2 " "$1" | sed "s/^  $2 *//" | awk -v n=$3 '{ print $n }'; }
+# one_corner FILE WHAT FIG SET UNSET: FILE given SET, its FIG (a command with
+# --json) printed, saved in place: lines written in only; loaded again, FIG
+# as before the save and as the same vehicle saved anew (save's own writer)
+# gives it; UNSET and saved again: the original to the byte, as SET saved,
+# undone and saved again in one session
+one_corner() { f=$1 what=$2 fig=$3 set=$4 unset=$5
+  cp $f $T/orig.lua
+  expect_exit 0 $KS -v $f --json -e "$set" -e "$fig" -e "save $T/anew.lua" -e "save $f"
+  out | sed -n 2p > $T/before.json
+  only_added $T/orig.lua $f
+  expect_exit 0 $KS -v $f --json -e "$fig"; out > $T/after.json
+  expect_exit 0 $KS -v $T/anew.lua --json -e "$fig"; out > $T/anew.json
+  cmp -s $T/before.json $T/after.json || fail "$what: $fig after the save: $(cat $T/after.json | head -c 300)"
+  cmp -s $T/anew.json $T/after.json || fail "$what: $fig not as the vehicle saved anew gives it"
+  expect_exit 0 $KS -v $f -e "$unset" -e "save $f"
+  cmp -s $T/orig.lua $f || fail "$what: set back, not the original again: $(diff $T/orig.lua $f | head -c 300)"
+  cp $T/orig.lua $T/undo.lua
+  expect_exit 0 $KS -v $T/undo.lua -e "$set" -e "save $T/undo.lua" -e 'undo' -e "save $T/undo.lua"
+  cmp -s $T/orig.lua $T/undo.lua || fail "$what: undone: not the original again: $(diff $T/orig.lua $T/undo.lua | head -c 300)"; }
+
+# the paper's vehicle, one front tyre of 200 N/mm (FR): the front's table stays,
+# FR's own table goes after it, its points the mirror of the front's
+cp $V $T/c.lua
+expect_exit 0 $KS -v $T/c.lua -e 'set FR.tyre_rate 200' -e 'analyze'
+out | sed 1,2d > $T/fig
+expect_out_match '^tyres +FL rigid, FR 200, RL rigid, RR rigid N/mm$'
+expect_exit 0 $KS -v $T/c.lua -e 'set FR.tyre_rate 200' -e "save $T/c.lua"
+expect_out_match '^parts written in or taken out +1$'
+only_added $V $T/c.lua
+grep -q '^33a34,50$' $T/diff || fail "FR written in elsewhere than after the front's table: $(grep '^[0-9]' $T/diff)"
+added > $T/got
+[ "$(sed -n '1p;2p;3p;16p;17p' $T/got)" = "$(printf '%s\n' '  FR = double_wishbone {' '    spring = 30,' \
+  '    contact = {1360, -770, 0},' '    tyre_rate = 200,' '  },')" ] || fail "FR's table: $(cat $T/got)"
+# (each point of FR's the mirror of the front's, as the file writes it)
+for pt in N1 N3 N4 N51 N52 N6 N7 N8 N91 N92 wheel_center spindle; do
+  l=$(grep -o "$pt = {[^}]*}" $V | head -1 | awk -F'[{},]' '{ printf "%s{%s,%s,%s}", $1, $2, ($3 ~ /^ *-/ ? $3 : " -" substr($3, 2)), $4 }')
+  grep -q "^    $l,$" $T/got || fail "FR.$pt: not the mirror of the front's ($l): $(grep "$pt =" $T/got)"
+done
+expect_exit 0 $KS -v $T/c.lua -e 'analyze'
+out > $T/fig2
+cmp -s $T/fig $T/fig2 || fail "analyze after the save: $(diff $T/fig $T/fig2 | head -c 300)"
+# the other corners as in the original: the wheel rates, the tyre compression at rest
+expect_exit 0 $KS -v $V -e 'set FR.tyre_rate 200' -e 'undo' -e 'analyze'
+out > $T/fig0
+grep '^  K  wheel rate' $T/fig0 > $T/want; grep '^  K  wheel rate' $T/fig2 > $T/got
+cmp -s $T/want $T/got || fail "the wheel rates changed: $(cat $T/got)"
+[ "$(col $T/fig2 'tyre compression' 1)" = rigid ] && [ "$(col $T/fig2 'tyre compression' 3)" = rigid ] &&
+  [ "$(col $T/fig2 'tyre compression' 4)" = rigid ] && [ "$(col $T/fig2 'tyre compression' 2)" = 0.0000 ] ||
+  fail "tyre compression: $(grep 'tyre compression' $T/fig2)"
+# undone in the workbench, saved: FR mirrors the front again, its table taken out
+expect_exit 0 $KS -v $T/c.lua -e 'set FR.tyre_rate none' -e "save $T/c.lua"
+expect_out_match '^parts written in or taken out +1$'
+cmp -s $V $T/c.lua || fail "FR's tyre taken away: not the original again: $(diff $V $T/c.lua | head -c 300)"
+# set and undone in one session, saved each time: RR's table written in, then taken out
+cp $V $T/c.lua
+expect_exit 0 $KS -v $T/c.lua -e 'set RR.tyre_rate 180' -e "save $T/c.lua" -e 'show hardpoints' -e 'undo' \
+  -e "save $T/c.lua"
+[ "$(out | grep -c '^parts written in or taken out  *1$')" = 2 ] || fail "RR set and undone: $(out | head -c 300)"
+cmp -s $V $T/c.lua || fail "RR set and undone: not the original again: $(diff $V $T/c.lua | head -c 300)"
+
+# the left corner set alone: its number in the axle's table, the right one
+# (as the file had it) a table of its own
+one_corner $T/c.lua 'FL tyre' analyze 'set FL.tyre_rate 200' 'set FL.tyre_rate none'
+expect_exit 0 $KS -v $T/c.lua -e 'set FL.tyre_rate 200' -e "save $T/c.lua"
+only_added $V $T/c.lua
+[ "$(added | head -1)" = '    tyre_rate = 200,' ] && added | grep -q '^  FR = double_wishbone {$' &&
+  [ "$(added | grep -c tyre_rate)" = 1 ] || fail "FL tyre: $(added)"
+cp $V $T/c.lua
+# the elastic file, a worn bushing on one front corner (FR 3000 N/mm, FL's
+# 5000 as before): compliance's FR column changes, the others stay as the file's
+cp $E $T/ce.lua
+one_corner $T/ce.lua 'FR bushing' compliance 'set FR.bushing 3000' 'set FR.bushing 5000'
+expect_exit 0 $KS -v $T/ce.lua -e 'set FR.bushing 3000' -e 'compliance'
+out | sed 1,2d > $T/fig
+expect_exit 0 $KS -v $T/ce.lua -e 'set FR.bushing 3000' -e "save $T/ce.lua"
+expect_exit 0 $KS -v $E -e 'compliance'
+out > $T/fig0
+for row in 'toe (+ in)' 'camber (+ out)' 'lateral (+ in)'; do
+  for k in 1 3 4; do
+    [ "$(col $T/fig "$row" $k)" = "$(col $T/fig0 "$row" $k)" ] || fail "compliance $row, corner $k changed"
+  done
+  [ "$(col $T/fig "$row" 2)" != "$(col $T/fig0 "$row" 2)" ] || fail "compliance $row: FR's bushing made no change"
+done
+expect_exit 0 $KS -v $T/ce.lua -e 'compliance'
+out > $T/fig2
+cmp -s $T/fig $T/fig2 || fail "compliance after the save: $(diff $T/fig $T/fig2 | head -c 300)"
+only_added $E $T/ce.lua
+grep -q '^  FR = double_wishbone {$' $T/ce.lua && added | grep -q '^    bushing = 3000,$' &&
+  [ "$(added | grep -c 'bushing')" = 1 ] || fail "FR's table: $(added)"
+# a MacPherson front and a spring switched off on one corner; semi-trailing
+# arms in the file's own style (tabs, { x, y, z })
+cp vehicles/macpherson.lua $T/cm.lua
+one_corner $T/cm.lua 'macpherson FR tyre' analyze 'set FR.tyre_rate 220' 'set FR.tyre_rate none'
+one_corner $T/cm.lua 'macpherson RR spring' 'corner 3' 'spring RR off' 'spring RR on'
+sed -E 's/\{(-?[0-9][^{}]*)\}/{ \1 }/g' vehicles/semi_trailing.lua | sed -E 's/^      /\t\t\t/; s/^    /\t\t/; s/^  /\t/' > $T/cs.lua
+one_corner $T/cs.lua 'semi-trailing RL bushing' 'corner 3' 'set RL.bushing 2000' 'set RL.bushing none'
+expect_exit 0 $KS -v $T/cs.lua -e 'set RR.bushing 2000' -e "save $T/cs.lua"
+only_added $T/orig.lua $T/cs.lua
+added > $T/got
+[ "$(head -3 $T/got)" = "$(printf '\tRR = semi_trailing_arm {\n\t\tspring = 50,\n\t\tcontact = { -1285, -705, 0 },')" ] &&
+  [ "$(tail -2 $T/got)" = "$(printf '\t\tbushing = 2000,\n\t},')" ] || fail "RR in the file's style: $(cat -A $T/got)"
+# a file whose vehicle table is built in a loop has no axle entry to write FR after
+cp $T/loop0.lua $T/loop.lua
+expect_exit 1 $KS -v $T/loop.lua -e 'set RR.bushing 5000' -e "save $T/loop.lua"
+expect_err_match "RR is no longer the mirror of RL, and the file writes no rear = TYPE \{ \.\.\. \} in its vehicle table to write RR = TYPE \{ \.\.\. \} after; save $T/loop\.lua force rewrites it"
+cmp -s $T/loop0.lua $T/loop.lua || fail "the refused save changed the file"
+# nor one whose axle's entry goes on along its line
+sed -e ':a;N;$!ba' -e 's/\n  },\n\n  -- rear: [^\n]*\n  rear = multilink {/\n  }, rear = multilink {/' $V > $T/one.lua
+grep -q '^  }, rear = multilink {$' $T/one.lua || fail "one.lua: the rear not on the front's last line"
+cp $T/one.lua $T/one0.lua
+expect_exit 1 $KS -v $T/one.lua -e 'set FR.tyre_rate 200' -e "save $T/one.lua"
+expect_err_match "FR is no longer the mirror of FL, and FR = TYPE \{ \.\.\. \} \(a right corner of its own\) has no place in the file: line 33 goes on after its front entry"
+cmp -s $T/one0.lua $T/one.lua || fail "the refused save changed the file"
+
+# ---- a table whose last entry has no ',': entries written in after it, the
+# last of them without one; taken out again, the file to the byte ----
+sed -e '/strut_box = {/,/^    },$/d' $V | sed -E 's/^(    N91 = .*212\}),(  -- lower arm pivot axis)$/\1\2/;
+  s/^(    N12 = .*287\.9\}),$/\1/; s/^  \},$/  }/' | sed '0,/^  }$/s//  },/' > $T/nc.lua
+grep -q '^    N12 = {-1256.2, 696.6, 210.9}, N13 = {-1031.5, 552, 287.9}$' $T/nc.lua &&
+  grep -q '212}  -- lower arm pivot axis$' $T/nc.lua && grep -c '^  }$' $T/nc.lua | grep -q '^1$' ||
+  fail "nc.lua: the tables' last entries still have their ','"
+cp $T/nc.lua $T/nc0.lua
+save_keeps $T/nc.lua 'no last comma' '' 'set front.tyre_rate 150' 'set front.bushing 4000' 'set rear.tyre_rate 180' \
+  "set rear.antiroll_bar $BAR" 'set RR.bushing 3000'
+diff $T/nc0.lua $T/nc.lua > $T/diff
+grep -q '^>     N91 = {1007, 367.5, 219}, N92 = {1334, 353.5, 212},  -- lower arm pivot axis$' $T/diff &&
+  grep -q '^>     bushing = 4000$' $T/diff && grep -q '^>     tyre_rate = 180$' $T/diff &&
+  grep -q '^>     N12 = {-1256.2, 696.6, 210.9}, N13 = {-1031.5, 552, 287.9},$' $T/diff &&
+  grep -q '^>   },$' $T/diff && [ "$(tail -2 $T/nc.lua)" = "$(printf '  }\n}')" ] || fail "no last comma: $(cat $T/diff)"
+# the last one written in taken out: the ',' before it goes with it
+expect_exit 0 $KS -v $T/nc.lua -e 'set front.bushing none' -e 'set rear.tyre_rate none' -e "save $T/nc.lua"
+grep -q '^    tyre_rate = 150$' $T/nc.lua && grep -q '^    },$' $T/nc.lua ||
+  fail "the last taken out: $(diff $T/nc0.lua $T/nc.lua)"
+expect_exit 0 $KS -v $T/nc.lua -e 'set front.tyre_rate none' -e 'set rear.antiroll_bar none' -e 'set RR.bushing none' \
+  -e "save $T/nc.lua"
+cmp -s $T/nc0.lua $T/nc.lua || fail "no last comma: not the original again: $(diff $T/nc0.lua $T/nc.lua)"
+# one written in, taken out again
+expect_exit 0 $KS -v $T/nc.lua -e 'set rear.tyre_rate 180' -e "save $T/nc.lua"
+expect_exit 0 $KS -v $T/nc.lua -e 'set rear.tyre_rate none' -e "save $T/nc.lua"
+cmp -s $T/nc0.lua $T/nc.lua || fail "one tyre rate: not the original again: $(diff $T/nc0.lua $T/nc.lua)"
 
 # ---- a save to another file after a bar is taken away: no right corner of its own ----
 expect_exit 0 $KS -v $E -e 'set front.antiroll_bar none' -e "save $T/new.lua"

@@ -66,6 +66,33 @@ w:set("rear.tyre_rate", 160)
 w:undo()
 r = w:save(tmp)
 assert(r.parts == 0 and read(tmp) == orig, "undone: the file changed")
+
+-- one corner set apart from its axle (a rear tyre of 170 N/mm on RL alone):
+-- the rear's table takes the tyre rate, RR (as it was) a table of its own
+-- after it; loaded again, the tyres and corner 3 as before; undone and
+-- saved, the original to the byte
+write(tmp, orig)
+v = kinestat.load(tmp)
+v:set("RL.tyre_rate", 170)
+before = split(v)
+local tyres = v:analyze().tyres
+assert(tyres == "FL rigid, FR rigid, RL 170, RR rigid N/mm", "tyres: " .. tostring(tyres))
+r = v:save(tmp)
+assert(r.parts == 2 and r.rewritten == 0, "RL: parts " .. tostring(r.parts) .. ", numbers " .. tostring(r.rewritten))
+a, b, i, added = lines(orig), lines(read(tmp)), 1, {}
+for _, s in ipairs(b) do
+  if s == a[i] then i = i + 1 else added[#added + 1] = s end
+end
+assert(i == #a + 1, "RL: an original line is missing or changed: " .. tostring(a[i]))
+local rr = table.concat(added, "\n")
+assert(added[1] == "    tyre_rate = 170," and rr:find("\n  RR = semi_trailing_arm {\n", 1, true) and
+  not rr:find("tyre_rate", 22, true), "RL: " .. rr)
+w = kinestat.load(tmp)
+same(before, split(w), "RL, loaded again")
+assert(w:analyze().tyres == tyres, "RL, loaded again: " .. tostring(w:analyze().tyres))
+v:undo()
+v:save(tmp)
+assert(read(tmp) == orig, "RL undone: the file is not the original")
 os.remove(tmp)
 
 -- the bar the elastic file has, given to the paper's vehicle: that file's figure
