@@ -294,7 +294,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "as is a read-only file or one whose owner or group the new file cannot keep. "
 	  "A vehicle file written by hand keeps its comments and layout: only the numbers that changed are "
 	  "rewritten, and a part added or taken away (an anti-roll bar, a tyre rate, bushings) is written "
-	  "into its axle's table or taken out of it; when a change has no place in it (or the file is no "
+	  "into its axle's table or taken out of it, and a right corner that no longer mirrors the left is "
+	  "written as a corner of its own (FR = TYPE { ... }) after its axle's table, taken out again when "
+	  "it mirrors the left once more; when a change has no place in it (or the file is no "
 	  "vehicle file), the save is refused and says why, unless force (then the file is written anew); "
 	  "so is a file that cannot be read, which cannot be told apart from one of the user's.",
 	  CMD_NEEDS_VEHICLE, cmd_save, NULL, FORMS( { .pos = POS(FILE_(A_FILE, "FILE", 0)), .opts = OPTS(&opt_force) } ) },

@@ -7,8 +7,13 @@
  * mass, cg, the parts' points and rates) are rewritten in place; a part
  * added (an anti-roll bar, a tyre rate, bushings) is written into its
  * corner's table, in the table's own indentation, before its strut_box or
- * after its last entry; a part taken away is taken out with its ',' and
- * the comment lines that are its own; every other byte stays.  The file so
+ * after its last entry (a last entry the file writes without ',' stays
+ * the last without one); a part taken away is taken out with its ',' and
+ * the comment lines that are its own; a right corner that no longer
+ * mirrors the left, in a file that gives only the axle, is written in as a
+ * corner of its own (FR = TYPE { ... }, as vfile_write writes it, in the
+ * file's indentation) after the axle's entry, and taken out again when it
+ * mirrors the left once more; every other byte stays.  The file so
  * changed must load to the model exactly; otherwise (a change the file has
  * no place for, numbers computed by expressions, a corner's table made by a
  * variable, a function or a loop, a file that is no vehicle file) the save
