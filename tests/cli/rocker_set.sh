@@ -85,16 +85,18 @@ for f in hand new; do
 done
 expect_exit 0 $KS -v "$T/new.lua" -e 'show hardpoints'
 expect_out_match '^    rocker\.axis2 +1400\.0000 +-381\.0000 +600\.0000  mm$'
-# one corner's rocker moved: the file gives the axle's, so in place is refused (to a new file it is written)
+# one corner's rocker moved: the file gives the axle's, so in place FR (as it
+# was) is written in as a corner of its own; to a new file it is written anew
 cp $R "$T/hand2.lua"
-expect_exit 1 $KS -v "$T/hand2.lua" -e 'set FL.rocker.axis2 1400 381 600' -e "save $T/hand2.lua"
-expect_err_match 'cannot be written into it in place'
-cmp -s $R "$T/hand2.lua" || fail "a refused save changed the file"
-expect_exit 0 $KS -v "$T/hand2.lua" -e 'set FL.rocker.axis2 1400 381 600' -e 'corner 3' -e "save $T/new2.lua" --json
+expect_exit 0 $KS -v "$T/hand2.lua" -e 'set FL.rocker.axis2 1400 381 600' -e 'corner 3' -e "save $T/new2.lua" \
+  -e "save $T/hand2.lua" --json
 out | sed -n 2p > "$T/live2.json"
-expect_exit 0 $KS -v "$T/new2.lua" -e 'corner 3' --json
-out | sed -n 1p > "$T/out2.json"
-cmp -s "$T/live2.json" "$T/out2.json" || fail "FL's rocker alone moved: save to a new file then load changed corner 3"
+grep -q '^  FR = double_wishbone {$' "$T/hand2.lua" || fail "FL's rocker alone moved: FR not written in as a corner of its own"
+for f in new2 hand2; do
+  expect_exit 0 $KS -v "$T/$f.lua" -e 'corner 3' --json
+  out | sed -n 1p > "$T/out2.json"
+  cmp -s "$T/live2.json" "$T/out2.json" || fail "FL's rocker alone moved: save to $f.lua then load changed corner 3"
+done
 
 # a spring on a link: its universal joint's axes, set and saved
 sed 's/^  rear = multilink {$/  rear = multilink { spring_on = "link", spring_link = "N12", ujoint = { chassis = {-0.54, 0.84, 0}, link = {0, 0, 1} },/' \
