@@ -1057,8 +1057,9 @@ static int put_corner(struct patch *p, const struct scan *s, const char *axle, c
 				"TYPE { ... } in its vehicle table to write %s = TYPE { ... } after", label, left, axle, label);
 		else
 			snprintf(p->why, sizeof p->why, "%s is no longer the mirror of %s, and %s = TYPE { ... } (a right "
-				"corner of its own) has no place in the file: line %d goes on after its %s entry", label, left,
-				label, line_no(s, ax->end), axle);
+				"corner of its own) has no place in the file: line %d %s its %s entry", label, left, label,
+				line_no(s, starts_line(s, ax->at) ? ax->end : ax->at),
+				starts_line(s, ax->at) ? "goes on after" : "has more before", axle);
 		return -1;
 	}
 	y.spaced = s->spaced > 0;

@@ -369,6 +369,9 @@ cp $T/one.lua $T/one0.lua
 expect_exit 1 $KS -v $T/one.lua -e 'set FR.tyre_rate 200' -e "save $T/one.lua"
 expect_err_match "FR is no longer the mirror of FL, and FR = TYPE \{ \.\.\. \} \(a right corner of its own\) has no place in the file: line 33 goes on after its front entry"
 cmp -s $T/one0.lua $T/one.lua || fail "the refused save changed the file"
+expect_exit 1 $KS -v $T/one.lua -e 'set RR.tyre_rate 200' -e "save $T/one.lua"
+expect_err_match "RR = TYPE \{ \.\.\. \} \(a right corner of its own\) has no place in the file: line 33 has more before its rear entry"
+cmp -s $T/one0.lua $T/one.lua || fail "the refused save changed the file"
 
 # ---- a table whose last entry has no ',': entries written in after it, the
 # last of them without one; taken out again, the file to the byte ----
