@@ -598,31 +598,43 @@ static int put_tail(struct patch *p, const struct scan *s, const struct item *la
  * of the entry that is last now goes.  So that an entry written in and
  * taken out again gives back the table to the byte, with no ',' to add
  * and leave behind. */
+static const struct item *last_kept(const struct patch *p, const struct scan *s, int l)
+{
+	const struct item *keep = NULL;
+	for (int i = 0; i <= l; i++) /* the entries of that table, in the file's order */
+		if (!p->gone[i] && !strcmp(s->it[i].path, s->it[l].path))
+			keep = &s->it[i];
+	return keep;
+}
+
 static int fix_tails(struct patch *p, const struct scan *s)
 {
 	int n = p->n;
+	for (int i = 0; i < n; i++) {
+		struct edit *fin = &p->e[i];
+		int l = fin->tail - 1, later = 0;
+		size_t k;
+		if (!fin->tail)
+			continue;
+		for (int j = 0; j < n; j++)
+			later |= p->e[j].tail == fin->tail && p->e[j].seq > fin->seq;
+		if (later)
+			continue; /* (not the last written in after it) */
+		k = strlen(fin->big);
+		if (k >= 2 && fin->big[k - 2] == ',')
+			memmove(fin->big + k - 2, fin->big + k - 1, 2);
+		if (last_kept(p, s, l) == &s->it[l] && put_big(p, s->it[l].end, 0, strdup(",")))
+			return -1;
+	}
 	for (int l = 0; l < s->ni; l++) {
-		const struct item *last = &s->it[l], *keep = NULL;
-		struct edit *fin = NULL;
-		if (last->sep != NO_SEP)
+		const struct item *keep;
+		int after = 0;
+		if (!p->gone[l] || s->it[l].sep != NO_SEP)
 			continue;
 		for (int i = 0; i < n; i++)
-			if (p->e[i].tail == l + 1 && (!fin || p->e[i].seq > fin->seq))
-				fin = &p->e[i];
-		if (!fin && !p->gone[l])
-			continue;
-		for (int i = 0; i <= l; i++) /* the table's last entry that stays */
-			if (!p->gone[i] && !strcmp(s->it[i].path, last->path))
-				keep = &s->it[i];
-		if (fin) {
-			size_t k = strlen(fin->big);
-			if (k >= 2 && fin->big[k - 2] == ',')
-				memmove(fin->big + k - 2, fin->big + k - 1, 2);
-			if (keep == last && put_big(p, last->end, 0, strdup(",")))
-				return -1;
-		} else if (keep && keep->sep != NO_SEP && put_big(p, keep->sep, 1, strdup(""))) {
+			after |= p->e[i].tail == l + 1;
+		if (!after && (keep = last_kept(p, s, l)) && keep->sep != NO_SEP && put_big(p, keep->sep, 1, strdup("")))
 			return -1;
-		}
 	}
 	return 0;
 }
