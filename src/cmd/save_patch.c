@@ -592,12 +592,7 @@ static int put_tail(struct patch *p, const struct scan *s, const struct item *la
 	return 0;
 }
 
-/* A table whose last entry the file writes without ',' keeps its last
- * entry without one: entries written in after it, the last of them loses
- * its ',' and the one before it gains one; its last taken out, the ','
- * of the entry that is last now goes.  So that an entry written in and
- * taken out again gives back the table to the byte, with no ',' to add
- * and leave behind. */
+/* the last entry of the table of entry l (l among them) that is not taken out */
 static const struct item *last_kept(const struct patch *p, const struct scan *s, int l)
 {
 	const struct item *keep = NULL;
@@ -607,6 +602,12 @@ static const struct item *last_kept(const struct patch *p, const struct scan *s,
 	return keep;
 }
 
+/* A table whose last entry the file writes without ',' keeps its last
+ * entry without one: entries written in after it, the last of them loses
+ * its ',' and the one before it gains one; its last taken out, the ','
+ * of the entry that is last now goes.  So that an entry written in and
+ * taken out again gives back the table to the byte, with no ',' to add
+ * and leave behind. */
 static int fix_tails(struct patch *p, const struct scan *s)
 {
 	int n = p->n;
