@@ -155,16 +155,7 @@ near(rows[3].baseline_load_FL_N, f[1].wheel_loads.FL, 1e-6, "CSV baseline load F
 LUA
 
 # what plot sweep loads draws: the script of a stand-in gnuplot
-mkdir "$T/bin" "$T/gp"
-cat > "$T/bin/gnuplot" <<EOF2
-#!/bin/sh
-n=\$(ls "$T"/gp | wc -l)
-cat > "$T/gp/script.\$n"
-echo "kinestat-terminal: dumb" >&2
-echo "a text chart"
-EOF2
-chmod +x "$T/bin/gnuplot"
-fake() { env -u DISPLAY -u WAYLAND_DISPLAY PATH="$T/bin:$PATH" "$@"; }
+. tests/charts_baseline_lib.sh
 expect_exit 0 fake $KS -v $V -e 'sweep ay 0 10 2' -e 'plot sweep loads to terminal' -e 'plot sweep to terminal' \
   -e baseline -e 'set front.N3 dz=+28' -e 'sweep ax -6 6 2' -e 'plot sweep loads to terminal'
 s0=$T/gp/script.0 s1=$T/gp/script.1 s2=$T/gp/script.2
