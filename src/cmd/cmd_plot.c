@@ -1186,7 +1186,9 @@ static void geometry_baseline_series(struct chart *ch)
  * line named in the key with its value and in the record (nominal,
  * baseline_nominal); with a baseline in every row too, so that export
  * writes them as it writes the other charts' baseline columns.  None for
- * the statistics of a rows file (mc summary), whose design is not known. */
+ * the statistics of a rows file (mc summary), whose design is not known,
+ * and no live one once the model has changed since the mc (its samples
+ * scatter the design as it was then): the record says so. */
 static void mc_nominals(struct session *s, struct chart *ch)
 {
 	const char *q = rec_get_str(ch->rec, "quantity", ""), *model = rec_get_str(s->mc, "model", "");
@@ -1204,8 +1206,15 @@ static void mc_nominals(struct session *s, struct chart *ch)
 	for (int m = 0; m < LOAD_NMODELS; m++)
 		if (!strcmp(model, corn_model_names[m]))
 			qc.model = (enum load_model)m;
-	for (int k = 0; k < 2 && veh[k]; k++) {
+	for (int k = 0; k < 2; k++) {
 		struct ks_err e = { "" };
+		if (!veh[k])
+			continue;
+		if (k == 0 && s->mc_gen != s->model.gen) {
+			rec_label(rec_str(ch->rec, "nominal_failed", "the model has changed since the mc: its samples "
+				"scatter the design as it was then"), "the nominal (not drawn)");
+			continue;
+		}
 		if (qty_eval(veh[k], &qc, &idx, 1, &v[k], NULL, &e)) {
 			rec_label(rec_str(ch->rec, k ? "baseline_nominal_failed" : "nominal_failed", e.msg),
 				k ? "the baseline's nominal (not drawn)" : "the nominal (not drawn)");

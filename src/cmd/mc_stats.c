@@ -147,6 +147,7 @@ void mc_keep(struct session *s, const struct rec *r, struct rec *hist)
 {
 	rec_free(s->mc);
 	s->mc = rec_clone(r, NULL);
+	s->mc_gen = s->model.gen;
 	rec_move_members(rec_obj(s->mc, "histograms"), hist);
 }
 

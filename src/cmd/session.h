@@ -24,6 +24,7 @@ struct session {
 	                                  (always one), or after `select` */
 	int output_full;               /* zoom: the dashboard's output panel has the whole screen */
 	struct rec *mc;                /* the last mc's record (plot mc), or NULL */
+	unsigned long mc_gen;          /* the model's generation it was made of (model.gen) */
 	int shard_k, shard_n;          /* kinestat --shard K/N: mc and doe solve the K-th of N shares (0 0: all) */
 	int quit;                      /* set by `quit` */
 	volatile sig_atomic_t *interrupted; /* set by SIGINT; commands poll it */

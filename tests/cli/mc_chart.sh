@@ -39,4 +39,14 @@ expect_err_match 'export mc: no mc yet \(run mc N first\)'
 [ -e "$T/none.csv" ] && fail "export mc without an mc wrote a file"
 expect_exit 1 $KS -v $V -e "$MC" -e "export mc pitch $T/bad.csv"
 expect_err_match "export mc: the last mc has no quantity 'pitch'"
+# the design's nominal is drawn while the model is the one the mc scattered
+# (its corner 3 roll, 3.0526 deg); changed since, none and the reason; undone, back
+expect_exit 0 $KS -v $V --json -e 'mc 20 quantities=roll' -e "plot mc roll to $T/n0.svg" -e 'set front.N3 dz=28' \
+  -e "plot mc roll to $T/n1.svg" -e undo -e "plot mc roll to $T/n2.svg"
+out > "$T/nominal.jsonl"
+T=$T ks_lua <<'LUA' || fail "plot mc's nominal after a change"
+local r = dofile("tests/rows.lua").lines(os.getenv("T") .. "/nominal.jsonl")
+assert(math.abs(r[2].nominal - 3.0526) < 5e-5 and math.abs(r[6].nominal - r[2].nominal) == 0, "the nominal, and after undo")
+assert(r[4].nominal == nil and r[4].nominal_failed:match("^the model has changed since the mc"), "changed since the mc")
+LUA
 finish
