@@ -610,7 +610,7 @@ static void test_quantities(void)
 			"roll_steer_FL", "roll_camber_RR", "ride_frequency_RL" };
 		int idx[7];
 		double x[7], cam, steer, axle_steer;
-		struct qty_case qc = { 3, LOAD_PAPER };
+		struct qty_case qc = { 3, LOAD_PAPER, 0 };
 		struct ks_err err;
 		struct fd_corner f = fd_corner(&paper.corner[KS_RL]);
 		for (int k = 0; k < 7; k++)

@@ -232,7 +232,7 @@ int main(void)
 		int q[] = { qty_find("roll"), qty_find("K_FL"), qty_find("caster_FL"), qty_find("rc_height_front"),
 			qty_find("kpi_FL") };
 		double out[5];
-		struct qty_case c = { 3.0, LOAD_PAPER };
+		struct qty_case c = { 3.0, LOAD_PAPER, 0 };
 		CHECK(qty_eval(&paper, &c, q, 5, out, NULL, &err) == KS_OK);
 		CHECK_NEAR(out[0], 3.0526, 5e-5);
 		CHECK_NEAR(out[1], 22.187, 5e-4);

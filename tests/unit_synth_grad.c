@@ -46,7 +46,7 @@ static int quantities(int ci, int *idx)
 static double value_at(const struct vehicle *v, const struct study_coord *c, int nc, double d, int q)
 {
 	struct vehicle w;
-	struct qty_case qc = { 0, 0 };
+	struct qty_case qc = { 0, 0, 0 };
 	double delta[4] = { d, d, d, d }, x;
 	struct ks_err err;
 	study_move(v, c, delta, nc, &w);

@@ -461,7 +461,7 @@ static void steered_ratio(const struct vehicle *base, double rack)
 	struct geo_vehicle g;
 	struct ks_err err;
 	struct pose id;
-	const struct qty_case qc = { 0, LOAD_PAPER };
+	const struct qty_case qc = { 0, LOAD_PAPER, 0 };
 	int q[4] = { qty_find("K_FL"), qty_find("K_FR"), qty_find("ratio_FL"), qty_find("ratio_FR") };
 	double qv[4];
 	pose_identity(&id);
@@ -590,7 +590,7 @@ static void test_camber(void)
 		struct vehicle_kin kd, kr;
 		struct vehicle_config cfg;
 		double qv[4];
-		const struct qty_case qc = { 0, LOAD_PAPER };
+		const struct qty_case qc = { 0, LOAD_PAPER, 0 };
 		int q[4] = { qty_find("K_FL"), qty_find("K_RL"), qty_find("ratio_FL"), qty_find("ratio_RL") };
 		CHECK(geo_vehicle_rest(&cam, &g, &err) == KS_OK);
 		CHECK(veh_kinematics_design(&cam, &kd, &err) == KS_OK);

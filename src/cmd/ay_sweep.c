@@ -1,5 +1,5 @@
 /* ay_sweep.c - steady load cases against the accelerations, the rows of
- * sweep ay, sweep ax and of the load-case charts, and the current AY of
+ * sweep ay, sweep ax and of the load-case charts, and the current AY and AX of
  * the commands that take one (see ay_sweep.h). */
 #include "ay_sweep.h"
 #include "link_forces.h"
@@ -24,6 +24,12 @@ static const char *const wheel_label[KS_NCORNERS] = { "wheel load FL", "wheel lo
 double ay_current(const struct session *s, const struct cmd_args *a)
 {
 	return args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering ? s->cornering->ay : AY_DEFAULT;
+}
+
+double ax_current(const struct session *s, const struct cmd_args *a)
+{
+	return args_has(a, A_AX) ? args_num(a, A_AX, 0) : s->cornering && s->cornering->ax != 0 ? s->cornering->ax
+		: AX_DEFAULT;
 }
 
 void lc_sweep_ay(const struct vehicle *v, double ay0, double ay1, double step, enum load_model model,

@@ -1,6 +1,6 @@
 /* ay_sweep.h - steady load cases against the accelerations: the rows of
  * sweep ay and sweep ax and of the load-case charts (plot gradient, loads,
- * pitch, gg, forces), on every core; and the current AY of the commands
+ * pitch, gg, forces), on every core; and the current AY and AX of the commands
  * that take one. */
 #ifndef KS_AY_SWEEP_H
 #define KS_AY_SWEEP_H
@@ -14,6 +14,11 @@
  * else the last corner's, else AY_DEFAULT (sweep POINT, sens, mc, doe,
  * compare; their help texts say so). */
 double ay_current(const struct session *s, const struct cmd_args *a);
+/* The AX of a command's AX quantities (quantities.h: QTY_LONG): its ax=
+ * (A_AX), else the last load case's when it had one (brake, accel, corner
+ * AY ax=AX), else AX_DEFAULT, a firm braking. */
+#define AX_DEFAULT -5.0 /* m/s^2 */
+double ax_current(const struct session *s, const struct cmd_args *a);
 
 /* The values of one acceleration (m/s^2): from, from + step, ... to
  * (range.h); a constant is the range (x, x, 1) of one value. */

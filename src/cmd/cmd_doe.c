@@ -297,6 +297,7 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 	J.q = q;
 	J.nq = nq;
 	J.qc.ay = ay_current(s, a);
+	J.qc.ax = ax_current(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.first = first;
 	J.val = malloc((size_t)(m > 0 ? m : 1) * (size_t)nq * sizeof *J.val);
@@ -363,6 +364,8 @@ enum ks_status cmd_doe(struct session *s, const struct cmd_args *a, struct rec *
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");
 	}
+	if (study_needs_ax(q, nq))
+		rec_label(rec_num(r, "ax", J.qc.ax, "m/s^2"), "longitudinal acceleration AX");
 	if (rows_file)
 		rec_label(rec_str(r, "rows_file", rows_file), "rows written to");
 	fs = rec_label(rec_obj(r, "factors"), "factors");

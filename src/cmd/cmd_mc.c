@@ -216,6 +216,7 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 	J.q = q;
 	J.nq = nq;
 	J.qc.ay = ay_current(s, a);
+	J.qc.ax = ax_current(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.dist = args_index(a, A_DIST, DIST_NORMAL) == DIST_UNIFORM ? STUDY_UNIFORM : STUDY_NORMAL;
 	J.parts = parts;
@@ -283,6 +284,8 @@ enum ks_status cmd_mc(struct session *s, const struct cmd_args *a, struct rec **
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");
 	}
+	if (study_needs_ax(q, nq))
+		rec_label(rec_num(r, "ax", J.qc.ax, "m/s^2"), "longitudinal acceleration AX");
 	if (rows_file)
 		rec_label(rec_str(r, "rows", rows_file), "rows written to");
 	{

@@ -1193,7 +1193,7 @@ static void mc_nominals(struct session *s, struct chart *ch)
 	const struct rec *first = rec_get(ch->rec, "rows") ? rec_get(ch->rec, "rows")->first : NULL;
 	const char *unit = first && first->first ? first->first->unit : NULL;
 	int idx = qty_find(q);
-	struct qty_case qc = { rec_get_num(s->mc, "ay", 0), LOAD_PAPER };
+	struct qty_case qc = { rec_get_num(s->mc, "ay", 0), LOAD_PAPER, rec_get_num(s->mc, "ax", 0) };
 	double v[2] = { NAN, NAN };
 	const struct vehicle *veh[2] = { &s->model.veh, s->baseline };
 	static const char *const key[2] = { "nominal", CHART_BASELINE_PREFIX "nominal" };

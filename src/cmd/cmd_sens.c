@@ -86,6 +86,7 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 
 	memset(&J, 0, sizeof J);
 	J.qc.ay = ay_current(s, a);
+	J.qc.ax = ax_current(s, a);
 	J.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	J.parts = args_index(a, A_KEEP, KEEP_POINTS) == KEEP_PARTS;
 	/* the coordinates: every point of every axle (mirrored) or left corner */
@@ -149,6 +150,8 @@ enum ks_status cmd_sens(struct session *s, const struct cmd_args *a, struct rec 
 		rec_label(rec_num(r, "ay", J.qc.ay, "m/s^2"), "lateral acceleration AY");
 		rec_label(rec_str(r, "model", corn_model_names[J.qc.model]), "load model");
 	}
+	if (study_needs_ax(&q, 1))
+		rec_label(rec_num(r, "ax", J.qc.ax, "m/s^2"), "longitudinal acceleration AX");
 	rec_label(rec_str(r, "side", ks_side_names[side]), "moved");
 	rec_label(rec_str(r, "keep", ks_keep_names[J.parts ? KEEP_PARTS : KEEP_POINTS]), "kept");
 	rec_label(rec_num(r, "step", h, "mm"), "central-difference step");

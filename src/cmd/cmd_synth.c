@@ -608,6 +608,7 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 	}
 	P->p.v = &s->model.veh;
 	P->p.qc.ay = ay_current(s, a);
+	P->p.qc.ax = ax_current(s, a);
 	P->p.qc.model = (enum load_model)args_index(a, A_MODEL, LOAD_PAPER);
 	if ((st = each_item(s, a, A_POINTS, P, parse_point, err)) ||
 	    (st = each_item(s, a, A_TARGETS, P, target_item, err)) ||

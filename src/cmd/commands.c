@@ -133,6 +133,10 @@ static const struct gopt opt_lhs = { "lhs", O_VALUE, { "N", G_COUNT, NULL, 0, 1,
 	"a Latin hypercube of N variants over the factors' ranges instead of the full factorial", 0 };
 static const struct gopt opt_study_ay = { "ay", O_VALUE, ACC(A_AY, "AY", 0),
 	"the AY of the AY quantities (default: the last corner's, else 3 m/s^2)", 0 };
+static const struct gopt opt_study_ax = { "ax", O_VALUE,
+	{ "AX", G_NUMBER, NULL, 0, -100, 100, "m/s^2", 0, NULL, A_AX },
+	"the AX of the AX quantities, < 0 braking, > 0 accelerating (default: the last load case's, brake, accel "
+	"or corner AY ax=AX, else -5 m/s^2)", 0 };
 /* opt points=... targets=...: the hardpoint synthesis */
 static const struct gopt opt_synth_points = { "points", O_VALUE,
 	{ "POINT[+POINT...][.AXES][:MM],...", G_TEXT, NULL, 0, 0, 0, NULL, 0, NULL, A_POINTS },
@@ -505,7 +509,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	    { .id = OPT_SYNTH,
 	      .pos = POS(NUMBER(A_FROM, "FROM", NULL, G_OPTIONAL | G_TOGETHER), NUMBER(A_TO, "TO", NULL, G_OPTIONAL | G_TOGETHER),
 		NUMBER(A_STEP, "STEP", NULL, G_OPTIONAL | G_TOGETHER)),
-	      .opts = OPTS(&opt_synth_points, &opt_targets, &opt_over, &opt_keep, &opt_study_ay, &opt_model, &opt_apply),
+	      .opts = OPTS(&opt_synth_points, &opt_targets, &opt_over, &opt_keep, &opt_study_ay, &opt_study_ax, &opt_model,
+			&opt_apply),
 	      .help = "hardpoint synthesis: move the points, each inside its box, until the targets are met (least "
 		      "squares), at the design position or along over=travel|steer|ay FROM TO STEP, keep= holding" } ) },
 	[KC_SWEEP] = { "sweep", "tabulate cornering against AY, a load case against AX, or K and roll against one "
@@ -612,7 +617,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "compression; a corner held by joints at the body alone has none).",
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
 	  FORMS( { .pos = POS(QUANTITY, ACC(A_AY, "AY", G_OPTIONAL)),
-	      .opts = OPTS(&opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_sens_keep, &opt_threads) } ) },
+	      .opts = OPTS(&opt_study_ax, &opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_sens_keep,
+			&opt_threads) } ) },
 	[KC_MC] = { "mc", "Monte Carlo tolerance analysis: the scatter of the results under hardpoint tolerances",
 	  "Solves N samples of the model, each with every chosen coordinate (points=, default "
 	  "every point of every corner but the contact point and each link's dimensions, each corner apart) "
@@ -639,10 +645,10 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  CMD_NEEDS_VEHICLE, cmd_mc, "form",
 	  FORMS( { .lead = "summary", .id = MC_SUMMARY, .pos = POS(FILE_(A_FILE, "FILE", 0)),
 	      .help = "the statistics and contributions of a rows file of mc (CSV or JSON lines); a quantity "
-		      "without a value is unknown; at most mc's 261 columns, lines of 33408 bytes" },
+		      "without a value is unknown; at most mc's 527 columns, lines of 67456 bytes" },
 	    { .id = MC_RUN, .pos = POS({ "N", G_COUNT, NULL, 0, 1, 100000000, NULL, 0, NULL, A_COUNT }),
 	      .opts = OPTS(&opt_tol, &opt_dist, &opt_seed, &opt_points, &opt_quantities, &opt_rows, &opt_threads,
-			&opt_study_ay, &opt_model, &opt_study_keep),
+			&opt_study_ay, &opt_study_ax, &opt_model, &opt_study_keep),
 	      .help = "solve N samples and give their statistics" } ) },
 	[KC_DOE] = { "doe", "a design of experiments over hardpoint coordinates: one row per variant",
 	  "doe front.N3.z 650 700 10 rear.N3.x -1500 -1400 50 solves every combination (full factorial) "
@@ -662,8 +668,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "variants asked and those done).",
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
 	  FORMS( { .pos = POS({ "FILE.lua|POINT.AXIS FROM TO STEP", G_TEXT, NULL, 0, 0, 0, NULL, G_REST | G_REST_WORDS, NULL, A_DESIGN }),
-	      .opts = OPTS(&opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_model,
-			&opt_study_keep) } ) },
+	      .opts = OPTS(&opt_lhs, &opt_seed, &opt_quantities, &opt_rows, &opt_threads, &opt_study_ay, &opt_study_ax,
+			&opt_model, &opt_study_keep) } ) },
 	[KC_PLOT] = { "plot", "draw a chart with gnuplot (window, terminal or file)",
 	  "Without to, a window opens where one can (DISPLAY or WAYLAND_DISPLAY and a gnuplot window "
 	  "terminal), else the chart is drawn in the terminal (sixel where known to work or "
@@ -731,7 +737,7 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "them with their change, then what was moved or changed between the two; changed lists only the "
 	  "results that changed. AY: the last corner's, else 3 m/s^2; model= as for corner. Needs a baseline.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_compare, NULL,
-	  FORMS( { .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)), .opts = OPTS(&opt_model, &opt_changed) } ) },
+	  FORMS( { .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)), .opts = OPTS(&opt_study_ax, &opt_model, &opt_changed) } ) },
 	[KC_EXPLAIN] = { "explain", "walk through the paper's equations with the live vehicle's numbers",
 	  "Each step of the computation in the paper's order: what it means in words, its formula and the "
 	  "live vehicle's numbers. analyze: eqs. 12-35 at AY (default 3 m/s^2), the front-left corner for "

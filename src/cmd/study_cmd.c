@@ -52,6 +52,14 @@ int study_needs_ay(const int *q, int nq)
 	return 0;
 }
 
+int study_needs_ax(const int *q, int nq)
+{
+	for (int i = 0; i < nq; i++)
+		if (qty_table[q[i]].source == QTY_LONG)
+			return 1;
+	return 0;
+}
+
 /* a coordinate of x that c[0 .. n-1] moves already: refused, naming it */
 enum ks_status study_coord_once(const struct cmd_args *a, const char *where, const struct vehicle *v,
 		const struct study_coord *c, int n, const struct study_coord *x, int whole, struct ks_err *err)

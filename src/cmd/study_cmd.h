@@ -28,6 +28,8 @@ enum ks_status study_quantities(struct session *s, const struct cmd_args *a, int
 		struct ks_err *err);
 /* whether one of the quantities q[0 .. nq-1] is of an AY (ay_current) */
 int study_needs_ay(const int *q, int nq);
+/* whether one of them is of an AX (ax_current: braking or traction) */
+int study_needs_ax(const int *q, int nq);
 /* A coordinate given twice (FL.N3.z twice, or front.N3.z and FL.N3.z: the
  * axle's coordinate moves its corners') would add its two offsets under
  * two labels of one value: refused, as "CMD: [WHERE: ]FL.N3[.z] is given

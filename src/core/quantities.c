@@ -43,6 +43,9 @@
 	  QK_SPRING_FORCE, "spring_force_" #c "_N" }, \
 	{ "max_link_force_" #c, "N", "largest |link force| " #c " at AY", QTY_CORNER, \
 	  KS_##c, QK_MAX_LINK_FORCE, "max_link_force_" #c "_N" }
+#define LOAD_AX_Q(c) \
+	{ "wheel_load_ax_" #c, "N", "wheel load " #c " at AX (static + change)", QTY_LONG, KS_##c, \
+	  QK_WHEEL_LOAD_AX, "wheel_load_ax_" #c "_N" }
 
 const struct qty_def qty_table[QTY_COUNT] = {
 	{ "roll", "deg", "roll at AY (equilibrium)", QTY_CORNER, -1, QK_ROLL, "roll_deg" },
@@ -78,6 +81,10 @@ const struct qty_def qty_table[QTY_COUNT] = {
 	  QK_ANTI_TRACTION, "anti_traction_rear_pct" },
 	KC_Q(FL), KC_Q(FR), KC_Q(RL), KC_Q(RR),
 	FORCE_Q(FL), FORCE_Q(FR), FORCE_Q(RL), FORCE_Q(RR),
+	/* braking (AX < 0) or traction (AX > 0), as brake and accel solve it */
+	{ "pitch_ax", "deg", "pitch at AX (equilibrium, + nose down)", QTY_LONG, -1, QK_PITCH_AX, "pitch_ax_deg" },
+	{ "heave_ax", "mm", "heave at AX (equilibrium, + up)", QTY_LONG, -1, QK_HEAVE_AX, "heave_ax_mm" },
+	LOAD_AX_Q(FL), LOAD_AX_Q(FR), LOAD_AX_Q(RL), LOAD_AX_Q(RR),
 };
 const int qty_count = QTY_COUNT;
 
@@ -101,6 +108,7 @@ const char *const qty_names[QTY_COUNT] = {
 #define FORCE_N(c) "spring_force_" #c, "max_link_force_" #c
 	FORCE_N(FL), FORCE_N(FR), FORCE_N(RL), FORCE_N(RR),
 #undef FORCE_N
+	"pitch_ax", "heave_ax", "wheel_load_ax_FL", "wheel_load_ax_FR", "wheel_load_ax_RL", "wheel_load_ax_RR",
 };
 
 int qty_find(const char *name)
@@ -125,6 +133,7 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 	struct roll_stiffness rs;
 	struct wheel_loads wl;
 	struct cornering *corn = work;
+	double pitch_ax = NAN, heave_ax = NAN, load_ax[KS_NCORNERS];
 	enum ks_status st = KS_OK;
 
 	for (int i = 0; i < n; i++) {
@@ -152,9 +161,31 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		return st;
 	if (need[QTY_ROLL] && (st = roll_stiffness(v, &rs, err)))
 		return st;
+	if ((need[QTY_CORNER] || need[QTY_LONG]) && !corn && !(corn = malloc(sizeof *corn)))
+		return ks_fail(err, KS_ENOMEM, "out of memory");
+	if (need[QTY_LONG]) {
+		/* the load case of brake and accel (AY = 0, the vehicle's own bias,
+		 * drive, brakes and gravity), solved first: its figures are kept
+		 * and the buffer serves the cornering after it */
+		struct load_case lc;
+		struct wheel_loads wx;
+		corn_load_case(v, 0.0, c->ax, c->model, &lc);
+		st = corn_solve_lc(v, &lc, CORN_MAXITER, corn, err);
+		if (!st && !corn->converged)
+			st = ks_fail(err, KS_ENOCONV, "did not converge in %d iterations", corn->iterations);
+		if (!st && !(st = wload_fill(v, corn->fz, &wx, err))) {
+			pitch_ax = corn->final.pitch * DEG_OF_RAD;
+			heave_ax = corn->final.heave;
+			memcpy(load_ax, wx.load_N, sizeof load_ax);
+		}
+		if (st) {
+			ks_err_prefix(err, "the equilibrium at AX = %g m/s^2", c->ax);
+			if (corn != work)
+				free(corn);
+			return st;
+		}
+	}
 	if (need[QTY_CORNER]) {
-		if (!corn && !(corn = malloc(sizeof *corn)))
-			return ks_fail(err, KS_ENOMEM, "out of memory");
 		st = corn_solve(v, c->ay, c->model, corn, err);
 		if (!st && !corn->converged)
 			st = ks_fail(err, KS_ENOCONV, "the cornering did not converge in %d iterations", corn->iterations);
@@ -202,6 +233,9 @@ enum ks_status qty_eval(const struct vehicle *v, const struct qty_case *c, const
 		case QK_ROLL_CAMBER: x = ga->roll_camber[ks_is_right(q->corner)]; break;
 		case QK_RIDE_FREQUENCY: x = ride.c[q->corner].frequency; break;
 		case QK_SPRING_FORCE: x = lf[q->corner].f.spring; break;
+		case QK_PITCH_AX: x = pitch_ax; break;
+		case QK_HEAVE_AX: x = heave_ax; break;
+		case QK_WHEEL_LOAD_AX: x = load_ax[q->corner]; break;
 		case QK_MAX_LINK_FORCE:
 			for (int j = 0; j < lf[q->corner].f.nlinks; j++)
 				if (lf[q->corner].f.two_force[j])

@@ -3,7 +3,7 @@
  * unit and what it takes to compute (the design kinematics, the cornering
  * equilibrium at an AY, the wheel geometry at rest with its anti-features
  * and ride, the roll stiffness, the forces in a corner's parts at the
- * cornering equilibrium).
+ * cornering equilibrium, the equilibrium of braking or traction at an AX).
  * qty_eval computes any set of them for one vehicle, sharing the solves
  * they need; it keeps no state, so threads may call it at once. */
 #ifndef KS_QUANTITIES_H
@@ -17,6 +17,7 @@ enum qty_source {
 	QTY_CORNER,  /* the cornering equilibrium at AY (corn_solve) */
 	QTY_GEO,     /* the wheel geometry at rest (geometry.h: geo_vehicle_rest) */
 	QTY_ROLL,    /* the roll stiffness and its split (roll_stiffness.h) */
+	QTY_LONG,    /* the equilibrium of the vehicle's own load case at AX, AY = 0 (corn_solve_lc, as brake and accel) */
 	QTY_NSOURCES
 };
 
@@ -38,6 +39,10 @@ enum qty_kind {
 	 * spring's (compression +) and the largest |force| of its links (the
 	 * two-force members, tension or compression) */
 	QK_SPRING_FORCE, QK_MAX_LINK_FORCE,
+	/* the equilibrium of braking (AX < 0) or traction (AX > 0) at AX, as
+	 * brake and accel give it: pitch (+ nose down), heave (+ up) and each
+	 * wheel's load (static + change) */
+	QK_PITCH_AX, QK_HEAVE_AX, QK_WHEEL_LOAD_AX,
 };
 
 struct qty_def {
@@ -51,7 +56,7 @@ struct qty_def {
 };
 
 /* every quantity, in qty_table order (qty_names is the grammar's value set) */
-#define QTY_COUNT 76
+#define QTY_COUNT 82
 extern const struct qty_def qty_table[QTY_COUNT];
 extern const int qty_count;
 /* the names, for the grammar's value sets (qty_table order) */
@@ -60,10 +65,13 @@ extern const char *const qty_names[QTY_COUNT];
 /* Index of a quantity by name, or -1. */
 int qty_find(const char *name);
 
-/* What to evaluate with: the AY and load model of the AY quantities. */
+/* What to evaluate with: the AY and load model of the AY quantities, and
+ * the AX of the AX quantities (QTY_LONG: the vehicle's own brake bias,
+ * drive, brakes and gravity, corn_load_case, with this load model). */
 struct qty_case {
 	double ay;
 	enum load_model model;
+	double ax;
 };
 
 /* Evaluate the n quantities idx[0..n-1] of v for the case c into out[].

@@ -76,14 +76,14 @@ refused empty.csv ': empty: not a rows file of mc'
 printf 'sample,roll_deg,K_FL_N_per_mm,roll_deg\n1,3,22,3\n' > "$T/twice.csv"
 refused twice.csv ":1: not a row of mc's rows file \(the column 'roll_deg' is given twice\)$"
 
-# more columns than mc writes (1 + 76 quantities + 444 coordinates: 4 corners of 16 points, their copies on the carrier, 5 link lengths, a rocker rod and its 3 body mounts): a header of
+# more columns than mc writes (1 + 82 quantities + 444 coordinates: 4 corners of 16 points, their copies on the carrier, 5 link lengths, a rocker rod and its 3 body mounts): a header of
 # sample and N quantities, and a row
 cols() { awk -v n="$1" 'BEGIN { s = "sample"; for (i = 1; i <= n; i++) s = s ",q" i; print s
   s = "1"; for (i = 1; i <= n; i++) s = s "," i; print s }'; }
-cols 521 > "$T/cols.csv"
-refused cols.csv ":1: not a row of mc's rows file \(more than 521 columns: mc writes at most 521 \(sample, 76 quantities, 444 coordinates\)\)$"
-cols 520 > "$T/cols520.csv"
-summed cols520.csv 1
+cols 527 > "$T/cols.csv"
+refused cols.csv ":1: not a row of mc's rows file \(more than 527 columns: mc writes at most 527 \(sample, 82 quantities, 444 coordinates\)\)$"
+cols 526 > "$T/cols526.csv"
+summed cols526.csv 1
 # 200,000 columns and a row of them (1.4 MB), and a line without an end
 # (3 MB): refused at once, in a memory limit far below what they took
 # (written a column at a time: a string grown 200,000 times costs minutes)
@@ -95,6 +95,6 @@ head -c 3000000 /dev/zero | tr '\0' 1 > "$T/long.csv"
 lim=; (ulimit -v 262144 && ASAN_OPTIONS= UBSAN_OPTIONS= "$KS" --version) > /dev/null 2>&1 && lim='ulimit -v 262144 &&'
 for f in wide long; do
   expect_exit 1 sh -c "$lim exec \"\$0\" -v \"\$1\" -e \"mc summary \$2\"" "$KS" "$V" "$T/$f.csv"
-  expect_err_match "^kinestat: mc summary: $T/$f\.csv:1: not a row of mc's rows file \(a line of more than 66688 bytes: mc writes shorter ones\)$"
+  expect_err_match "^kinestat: mc summary: $T/$f\.csv:1: not a row of mc's rows file \(a line of more than 67456 bytes: mc writes shorter ones\)$"
 done
 finish

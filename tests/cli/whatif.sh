@@ -66,7 +66,7 @@ out | grep -Eq '^(K, wheel rate RL|caster FL|roll stiffness, rear|roll-centre he
 # cannot be solved: those results are listed as unknown, not counted the same
 expect_exit 0 "$KS" "$V" -e baseline -e 'compare changed'
 expect_out_match '^result +none$'
-expect_out_match '^results the same \(not listed\) +76$'
+expect_out_match '^results the same \(not listed\) +82$'
 expect_exit 0 "$KS" "$V" -e baseline -e 'set front.N3 dz=+28' -e 'compare 30 changed'
 expect_out_match '^roll at AY \(equilibrium\) +unknown +unknown +unknown$'
 expect_out_match '^results the same \(not listed\) +49$'
@@ -79,7 +79,8 @@ for k, r in pairs(c.results) do
   n = n + 1
   assert(r.change ~= 0, k .. " listed with no change")
 end
-assert(n == 27 and c.unchanged == 49, string.format("%d listed, %s the same", n, tostring(c.unchanged)))
+-- (27 at AY and at rest, and the 6 of braking at the default AX = -5 m/s^2)
+assert(n == 33 and c.unchanged == 49, string.format("%d listed, %s the same", n, tostring(c.unchanged)))
 assert(c.results.K_RL == nil and c.results.caster_FL == nil and c.results.wheel_load_FL.change < 0 and
   c.results.spring_force_RL.change ~= 0, "which are listed")
 LUA
