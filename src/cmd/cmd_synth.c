@@ -673,10 +673,11 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 	r = build_record(s, P, R, over_text);
 	/* the command's words: what the undo history calls the change, and how to apply it */
 	{
-		const int ids[3] = { A_POINTS, A_TARGETS, A_CONSTRAINTS };
+		/* (with the AY, AX and load model it was given: their defaults follow the last load case) */
+		const int ids[6] = { A_POINTS, A_TARGETS, A_CONSTRAINTS, A_AY, A_AX, A_MODEL };
 		size_t n = 0;
 		n += (size_t)snprintf(what + n, sizeof what - n, "%s", label(a));
-		for (int i = 0; i < 3 && n < sizeof what; i++)
+		for (int i = 0; i < 6 && n < sizeof what; i++)
 			if (args_has(a, ids[i]))
 				n += (size_t)snprintf(what + n, sizeof what - n, " %s=%s", gram_opt_key(a->form, ids[i]),
 					args_word(a, ids[i], ""));

@@ -226,7 +226,7 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "baseline", s->baseline_what), "baseline");
 	rec_label(rec_num(r, "ay", qc.ay, "m/s^2"), "lateral acceleration AY");
-	rec_label(rec_num(r, "ax", qc.ax, "m/s^2"), "longitudinal acceleration AX (the AX results)");
+	rec_label(rec_num(r, "ax", qc.ax, "m/s^2"), "longitudinal acceleration AX");
 	rec_label(rec_str(r, "model", corn_model_names[qc.model]), "load model");
 	res = rec_table(rec_label(rec_obj(r, "results"), "result"), REC_T_ROWS);
 	for (int i = 0; i < qty_count; i++) {
