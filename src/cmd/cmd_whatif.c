@@ -226,7 +226,6 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 	r = rec_obj(NULL, NULL);
 	rec_label(rec_str(r, "baseline", s->baseline_what), "baseline");
 	rec_label(rec_num(r, "ay", qc.ay, "m/s^2"), "lateral acceleration AY");
-	rec_label(rec_num(r, "ax", qc.ax, "m/s^2"), "longitudinal acceleration AX");
 	rec_label(rec_str(r, "model", corn_model_names[qc.model]), "load model");
 	res = rec_table(rec_label(rec_obj(r, "results"), "result"), REC_T_ROWS);
 	for (int i = 0; i < qty_count; i++) {
@@ -245,6 +244,8 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 		num_or_null(o, "now", now[i], q->unit);
 		num_or_null(o, "change", now[i] - base[i], q->unit);
 	}
+	/* (after the results: the AX of their last rows, those of braking or traction) */
+	rec_label(rec_num(r, "ax", qc.ax, "m/s^2"), "AX of the results at AX");
 	if (only_changed)
 		rec_label(rec_int(r, "unchanged", unchanged), "results the same (not listed)");
 	changes(r, s->baseline, &s->model.veh);

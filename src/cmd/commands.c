@@ -486,7 +486,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "outside it. over=travel FROM TO STEP (mm of wheel travel, both wheels in bump), over=steer (mm of "
 	  "rack) or over=ay (m/s^2) takes every target that changes along the range at each step (least squares "
 	  "over the curve); the others stay at the design position; ay= is the AY of the AY quantities (default: "
-	  "the last corner's, else 3 m/s^2). keep=QUANTITY<=VALUE or >=VALUE must hold "
+	  "the last corner's, else 3 m/s^2), ax= the AX of the AX quantities (default: the last load case's, "
+	  "else -5 m/s^2). keep=QUANTITY<=VALUE or >=VALUE must hold "
 	  "(along the range where it changes). NLopt LD_SLSQP with bounds and the keeps as inequality "
 	  "constraints; its gradients exact through the screws for the wheel geometry, roll centre, roll steer "
 	  "and camber, K and ratio at the design position, else by central differences (0.001 mm) of the exact "
@@ -614,7 +615,11 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "deg of body roll towards that wheel, and its ride_frequency_FL (Hz); and at the equilibrium at AY, as "
 	  "forces gives them after corner AY (the whole tyre force on the carrier), each corner's spring_force_FL "
 	  "(N, compression +) and max_link_force_FL (N, the largest |force| of its two-force links, tension or "
-	  "compression; a corner held by joints at the body alone has none).",
+	  "compression; a corner held by joints at the body alone has none); and at the equilibrium of braking "
+	  "(AX < 0) or traction (AX > 0) at AX, as brake and accel give it (AY 0, the vehicle's brake bias, "
+	  "drive, brakes and gravity), pitch_ax (deg, + nose down), heave_ax (mm, + up) and each wheel's "
+	  "wheel_load_ax_FL (N, static + change). ax= is the AX of these: else the last load case's (brake, "
+	  "accel, corner AY ax=AX), else -5 m/s^2.",
 	  CMD_NEEDS_VEHICLE, cmd_sens, NULL,
 	  FORMS( { .pos = POS(QUANTITY, ACC(A_AY, "AY", G_OPTIONAL)),
 	      .opts = OPTS(&opt_study_ax, &opt_side, &opt_sens_step, &opt_top, &opt_model, &opt_sens_keep,
@@ -636,7 +641,9 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "index only, so a seed gives the same samples whatever the threads or the shards. Shows each "
 	  "quantity's mean, standard deviation, 1/5/50/95/99 percentiles, min and max, and the coordinates "
 	  "that move it most (Spearman's rank correlation). The quantities are those of sens; the AY of the "
-	  "AY quantities is ay=, else the last corner's, else 3 m/s^2. A sample that cannot be solved is "
+	  "AY quantities is ay=, else the last corner's, else 3 m/s^2, and the AX of the AX quantities "
+	  "(pitch_ax, heave_ax, wheel_load_ax_FL ...) ax=, else the last load case's, else -5 m/s^2. A sample "
+	  "that cannot be solved is "
 	  "counted and "
 	  "left out; if all fail, mc fails. rows= keeps every sample. With kinestat --shard K/N it solves "
 	  "the K-th of N contiguous shares of the samples. mc summary FILE gives the statistics of a rows "
@@ -663,7 +670,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	  "file of data (run in the vehicle-file sandbox): return { factors = { {\"front.N3.z\", 650, 700, "
 	  "10}, ... }, lhs = N, seed = S, quantities = {...} }. Each row has the variant, its factor values "
 	  "and the quantities (those of sens); a variant that cannot be solved has none. The AY of the AY "
-	  "quantities is ay=, else the last corner's, else 3 m/s^2. rows= writes them; kinestat "
+	  "quantities is ay=, else the last corner's, else 3 m/s^2; the AX of the AX quantities ax=, else the "
+	  "last load case's, else -5 m/s^2. rows= writes them; kinestat "
 	  "--shard K/N solves one share. Ctrl-C keeps the variants finished in order and says so (the "
 	  "variants asked and those done).",
 	  CMD_NEEDS_VEHICLE, cmd_doe, NULL,
@@ -733,9 +741,12 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	[KC_COMPARE] = { "compare", "the baseline's results beside the live model's, with their change",
 	  "Computes every named result (the quantities of sens: roll, pitch and heave at the cornering "
 	  "equilibrium of AY, the linear roll, each corner's K and motion ratio, the wheel geometry, the roll "
-	  "stiffness, the wheel loads and load transfer) for the baseline and for the live model, and lists "
+	  "stiffness, the wheel loads and load transfer, and pitch, heave and the wheel loads under braking or "
+	  "traction at AX) for the baseline and for the live model, and lists "
 	  "them with their change, then what was moved or changed between the two; changed lists only the "
-	  "results that changed. AY: the last corner's, else 3 m/s^2; model= as for corner. Needs a baseline.",
+	  "results that changed. AY: the last corner's, else 3 m/s^2; ax=: the AX of the AX results, else the "
+	  "last load case's (brake, accel, corner AY ax=AX), else -5 m/s^2; model= as for corner. Needs a "
+	  "baseline.",
 	  CMD_NEEDS_VEHICLE | CMD_SESSION, cmd_compare, NULL,
 	  FORMS( { .pos = POS(ACC(A_AY, "AY", G_OPTIONAL)), .opts = OPTS(&opt_study_ax, &opt_model, &opt_changed) } ) },
 	[KC_EXPLAIN] = { "explain", "walk through the paper's equations with the live vehicle's numbers",

@@ -139,7 +139,7 @@ LUA
 # compare: the baseline's and the live model's figures are their own accel 3's (the last load case's
 # AX), and ax= sets another
 expect_exit 0 "$KS" -v "$V" -e baseline -e 'set front.N3 dz=+28' -e 'accel 3' -e 'compare'
-expect_out_match '^longitudinal acceleration AX +3\.0000 +m/s\^2$'
+expect_out_match '^AX of the results at AX +3\.0000 +m/s\^2$'
 expect_out_match '^pitch at AX \(equilibrium, \+ nose down\) +-0\.6681 +-0\.6[0-9]{3} +0\.0[0-9]{3} +deg$'
 T=$T ks_lua "$V" <<'LUA' || fail "compare's AX results against brake and accel"
 local v = kinestat.vehicle()
