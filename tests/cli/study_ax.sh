@@ -120,6 +120,13 @@ end
 assert(n == 4, "4 samples")
 LUA
 
+# plot mc's nominal (the design, unscattered; with a baseline, in export's rows) is at the mc's AX:
+# accel 3's pitch, -0.6681415439 deg to export's 10 digits
+expect_exit 0 "$KS" -v "$V" -e baseline -e 'mc 20 quantities=pitch_ax ax=3' -e "export mc pitch_ax $T/h.csv"
+[ "$(sed -n 2p "$T/h.csv" | cut -d, -f3-)" = "-0.6681415439,-0.6681415439" ] ||
+  fail "mc's nominal pitch_ax at AX 3: $(sed -n 1,2p "$T/h.csv" | tr '\n' ' ')"
+"$KS" -v "$V" -e 'accel 3' --json | grep -q '"pitch_deg":-0\.66814154' || fail "accel 3's pitch is not -0.66814154 deg"
+
 # doe: each variant's figures are set + accel 3's at its factor's value
 ks_lua "$V" <<'LUA' || fail "doe's variants against set + accel"
 local v = kinestat.load(arg[1])
