@@ -510,8 +510,8 @@ const struct command ks_commands[KC_NCOMMANDS] = {
 	    { .id = OPT_SYNTH,
 	      .pos = POS(NUMBER(A_FROM, "FROM", NULL, G_OPTIONAL | G_TOGETHER), NUMBER(A_TO, "TO", NULL, G_OPTIONAL | G_TOGETHER),
 		NUMBER(A_STEP, "STEP", NULL, G_OPTIONAL | G_TOGETHER)),
-	      .opts = OPTS(&opt_synth_points, &opt_targets, &opt_over, &opt_keep, &opt_study_ay, &opt_study_ax, &opt_model,
-			&opt_apply),
+	      .opts = OPTS(&opt_synth_points, &opt_targets, &opt_over, &opt_keep, &opt_study_ay, &opt_study_ax,
+			&opt_model, &opt_apply),
 	      .help = "hardpoint synthesis: move the points, each inside its box, until the targets are met (least "
 		      "squares), at the design position or along over=travel|steer|ay FROM TO STEP, keep= holding" } ) },
 	[KC_SWEEP] = { "sweep", "tabulate cornering against AY, a load case against AX, or K and roll against one "

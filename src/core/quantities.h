@@ -17,7 +17,7 @@ enum qty_source {
 	QTY_CORNER,  /* the cornering equilibrium at AY (corn_solve) */
 	QTY_GEO,     /* the wheel geometry at rest (geometry.h: geo_vehicle_rest) */
 	QTY_ROLL,    /* the roll stiffness and its split (roll_stiffness.h) */
-	QTY_LONG,    /* the equilibrium of the vehicle's own load case at AX, AY = 0 (corn_solve_lc, as brake and accel) */
+	QTY_LONG,    /* braking or traction at AX, AY = 0 (corn_solve_lc, as brake and accel) */
 	QTY_NSOURCES
 };
 
