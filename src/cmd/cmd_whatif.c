@@ -208,6 +208,7 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 		return ks_fail(err, KS_EINPUT, "%s: no baseline yet (%s pins the design as it is; change it, then %s)",
 			a->cmd->name, gram_command_name(a, KC_BASELINE), a->cmd->name);
 	qc.ay = ay_current(s, a);
+	qc.ax = ax_current(s, a);
 	qc.model = (enum load_model)args_index(a, A_MODEL, s->cornering && !args_has(a, A_AY) ?
 		(int)s->cornering->model : LOAD_PAPER);
 	base = malloc(2 * (size_t)qty_count * sizeof *base);
@@ -243,6 +244,8 @@ enum ks_status cmd_compare(struct session *s, const struct cmd_args *a, struct r
 		num_or_null(o, "now", now[i], q->unit);
 		num_or_null(o, "change", now[i] - base[i], q->unit);
 	}
+	/* (after the results: the AX of their last rows, those of braking or traction) */
+	rec_label(rec_num(r, "ax", qc.ax, "m/s^2"), "AX of the results at AX");
 	if (only_changed)
 		rec_label(rec_int(r, "unchanged", unchanged), "results the same (not listed)");
 	changes(r, s->baseline, &s->model.veh);
