@@ -317,8 +317,7 @@ enum ks_status asm_corner_info(const struct corner *c, const struct asm_parts *p
 			return ks_fail(err, KS_EINPUT, "a link's length must be > 0 mm");
 	pose_identity(&cp);
 	for (int it = 0; it < 60; it++) {
-		double r[6], J[36], rp[6], rm[6], step;
-		screw6 T;
+		double r[6], J[36], rp[6], rm[6];
 		residuals(c, p, &cp, r, who);
 		worst = 0;
 		for (int k = 0; k < 6; k++)
@@ -345,17 +344,8 @@ enum ks_status asm_corner_info(const struct corner *c, const struct asm_parts *p
 		}
 		for (int k = 0; k < 6; k++)
 			r[k] = -r[k];
-		if (la_solve_small(J, 6, r, 1e-12))
+		if (susp_newton_step(J, r, &cp))
 			return ks_fail(err, KS_ECLOSE, "cannot assemble: the linkage is singular with these parts");
-		for (int j = 0; j < 3; j++) {
-			T[j] = r[j];
-			T[3 + j] = r[3 + j] / SUSP_SCALE_L;
-		}
-		step = fmax(v3_norm(T + 3) / 0.2, v3_norm(T) / 200.0);
-		if (step > 1)
-			for (int j = 0; j < 6; j++)
-				T[j] /= step;
-		pose_displace(&cp, T);
 	}
 	if (worst >= 1e-10) {
 		if (who[wk] == 5)

@@ -1044,6 +1044,25 @@ void susp_hold_row(const struct corner *c, const struct corner_state *st, enum s
 	}
 }
 
+int susp_newton_step(const double *J, double *r, struct pose *cp)
+{
+	screw6 T;
+	double step;
+	if (la_solve_small(J, 6, r, 1e-12))
+		return -1;
+	for (int j = 0; j < 3; j++) {
+		T[j] = r[j];
+		T[3 + j] = r[3 + j] / SCALE_L;
+	}
+	/* damp wild steps: at most 0.2 rad and 200 mm at a time */
+	step = fmax(v3_norm(T + 3) / 0.2, v3_norm(T) / 200.0);
+	if (step > 1)
+		for (int j = 0; j < 6; j++)
+			T[j] /= step;
+	pose_displace(cp, T);
+	return 0;
+}
+
 enum ks_status susp_close(const struct corner *c, const struct pose *body, struct pose *carrier,
 		struct ks_err *err)
 {
@@ -1074,8 +1093,7 @@ enum ks_status susp_close_held(const struct corner *c, const struct pose *body, 
 	place_points(c, body, &cp, &st);
 	for (int it = 0; it < 60; it++) {
 		double J[36], e[6], g[SUSP_NWRENCH];
-		screw6 w[SUSP_NWRENCH], T, row;
-		double step;
+		screw6 w[SUSP_NWRENCH], row;
 
 		if (it)
 			place_carrier(c, &cp, used, &st);
@@ -1105,19 +1123,9 @@ enum ks_status susp_close_held(const struct corner *c, const struct pose *body, 
 		}
 		for (int j = 0; j < 6; j++)
 			e[j] = -e[j];
-		if (la_solve_small(J, 6, e, 1e-12))
+		if (susp_newton_step(J, e, &cp))
 			return ks_fail(err, KS_ECLOSE, "cannot close: the linkage is singular in this position (%s)",
 				hold == HOLD_CONTACT ? "the wheel cannot reach the ground" : held[hold]);
-		for (int j = 0; j < 3; j++) {
-			T[j] = e[j];
-			T[3 + j] = e[3 + j] / SCALE_L;
-		}
-		/* damp wild steps: at most 0.2 rad and 200 mm at a time */
-		step = fmax(v3_norm(T + 3) / 0.2, v3_norm(T) / 200.0);
-		if (step > 1)
-			for (int j = 0; j < 6; j++)
-				T[j] /= step;
-		pose_displace(&cp, T);
 	}
 	if (wk == 5)
 		return ks_fail(err, KS_ECLOSE, "cannot close: %s (%.3g mm off)", held[hold], worst);

@@ -401,6 +401,11 @@ void   susp_hold_row(const struct corner *c, const struct corner_state *st, enum
 /* susp_close with the height `hold` at `height` instead of P on z = 0
  * (susp_close is HOLD_CONTACT at 0).  A failure names the link that cannot
  * reach or the height; *carrier is left unchanged. */
+/* One damped Newton step of a carrier's closure: J t = r solved (6x6,
+ * row-major; r overwritten), the twist t (rotation, then translation with
+ * moments scaled by SUSP_SCALE_L) applied to *cp, at most 0.2 rad and
+ * 200 mm at a time.  -1 (cp untouched) when J is singular. */
+int susp_newton_step(const double *J, double *r, struct pose *cp);
 enum ks_status susp_close_held(const struct corner *c, const struct pose *body, enum susp_hold hold,
 		double height, struct pose *carrier, struct ks_err *err);
 /* The five constraint wrenches in the configuration st (unit lines, ray
