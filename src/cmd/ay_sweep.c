@@ -23,9 +23,9 @@ static const char *const wheel_label[KS_NCORNERS] = { "wheel load FL", "wheel lo
 
 double ay_current(const struct session *s, const struct cmd_args *a)
 {
-	/* (a load case of braking or traction alone has AY 0: the cornering quantities are not its) */
-	return args_has(a, A_AY) ? args_num(a, A_AY, 0) : s->cornering && s->cornering->ay != 0 ? s->cornering->ay
-		: AY_DEFAULT;
+	/* (a load case of braking or traction alone, AY 0 and AX not: the cornering quantities are not its) */
+	return args_has(a, A_AY) ? args_num(a, A_AY, 0)
+		: s->cornering && !(s->cornering->ay == 0 && s->cornering->ax != 0) ? s->cornering->ay : AY_DEFAULT;
 }
 
 double ax_current(const struct session *s, const struct cmd_args *a)

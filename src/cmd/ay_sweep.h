@@ -11,8 +11,8 @@
 #define LCS_STEP 0.5   /* m/s^2: the step of a sweep or chart of accelerations that gives none */
 
 /* The AY of a command's AY quantities (the "current AY"): its ay= (A_AY),
- * else the last corner's (when not 0: a braking or traction case alone is
- * no cornering), else AY_DEFAULT (sweep POINT, sens, mc, doe,
+ * else the last corner's (a braking or traction case alone, AY 0 and AX
+ * not, is no cornering), else AY_DEFAULT (sweep POINT, sens, mc, doe,
  * compare; their help texts say so). */
 double ay_current(const struct session *s, const struct cmd_args *a);
 /* The AX of a command's AX quantities (quantities.h: QTY_LONG): its ax=

@@ -11,23 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- progress and Ctrl-C -------------------------------------------------- */
-
-/* the optimiser's monitor: every poll goes to the front end, which shows
- * what it wants when it wants, after the command's words; a Ctrl-C stops
- * the run */
-struct poll_ctx {
-	struct session *s;
-	const char *cmd;   /* "opt strut front objective=roll" */
-};
-
-static int poll_session(void *ctx, double fraction, const char *what)
-{
-	const struct poll_ctx *p = ctx;
-	char line[256];
-	snprintf(line, sizeof line, "%s: %s", p->cmd, what);
-	return session_poll(p->s, NULL, fraction, line);
-}
+/* (progress and Ctrl-C: opt_poll_session, synth_cmd.h) */
 
 /* ---- records ---------------------------------------------------------------- */
 
@@ -108,8 +92,8 @@ static enum ks_status opt_K(struct session *s, const int use[KS_NAXLES], int bot
 		const char *cmd, const char *what, struct rec **out, struct ks_err *err)
 {
 	struct opt_k_result res[KS_NAXLES];
-	struct poll_ctx pc = { s, cmd };
-	struct opt_monitor mon = { poll_session, &pc };
+	struct opt_poll_ctx pc = { s, cmd };
+	struct opt_monitor mon = { opt_poll_session, &pc };
 	struct vehicle next = s->model.veh;
 	enum ks_status st = KS_OK;
 	struct rec *r;
@@ -158,8 +142,8 @@ static enum ks_status opt_roll(struct session *s, const int use[KS_NAXLES], int 
 		struct ks_err *err)
 {
 	struct opt_roll_result *res = malloc(sizeof *res);
-	struct poll_ctx pc = { s, cmd };
-	struct opt_monitor mon = { poll_session, &pc };
+	struct opt_poll_ctx pc = { s, cmd };
+	struct opt_monitor mon = { opt_poll_session, &pc };
 	struct vehicle next = s->model.veh;
 	enum ks_status st;
 	struct rec *r, *o;

@@ -1131,25 +1131,18 @@ static int history_chart(int id)
 	return id == CH_ROLL || id == CH_SPRINGS || id == CH_CG;
 }
 
-/* the baseline's cornering at the live result's load case (the baseline's
- * own mass and driveline, the options the live one was solved with), as
- * many steps at most as the live one was allowed: heap, or NULL and err */
+/* the baseline's cornering at the live result's load case (its AY, AX,
+ * model, bias, drive, brakes and gravity, as it was solved), as many steps
+ * at most as the live one was allowed: heap, or NULL and err */
 static struct cornering *baseline_cornering(const struct session *s, struct ks_err *err)
 {
 	const struct cornering *live = s->cornering;
 	struct cornering *c = malloc(sizeof *c);
-	struct load_case lc;
 	if (!c) {
 		ks_fail(err, KS_ENOMEM, "out of memory");
 		return NULL;
 	}
-	corn_load_case(s->baseline, live->lc.ay, live->lc.ax, live->lc.model, &lc);
-	lc.bias = live->lc.bias;
-	lc.drive_front = live->lc.drive_front;
-	lc.brakes[KS_FRONT] = live->lc.brakes[KS_FRONT];
-	lc.brakes[KS_REAR] = live->lc.brakes[KS_REAR];
-	lc.gravity = live->lc.gravity;
-	if (corn_solve_lc(s->baseline, &lc, live->converged ? CORN_MAXITER : live->iterations, c, err)) {
+	if (corn_solve_lc(s->baseline, &live->lc, live->converged ? CORN_MAXITER : live->iterations, c, err)) {
 		free(c);
 		return NULL;
 	}

@@ -16,6 +16,7 @@
  * the charts as inline SVG.  Either is written whole and renamed into
  * place (file_replace.h).  The live model is not touched; the cornering
  * result that forces needs is made aside and the session's own put back. */
+#include "ay_sweep.h"
 #include "commands.h"
 #include "file_replace.h"
 #include "names.h"
@@ -39,7 +40,6 @@
 
 extern char **environ;
 
-#define REPORT_AY 3.0       /* m/s^2: the tables' AY when none is given (compare's and sens's default) */
 #define REPORT_AYMAX 8.0    /* the charts against AY: 0 .. 8 m/s^2 */
 #define REPORT_AXMAX 6.0    /* against AX: -6 .. 6 m/s^2 */
 #define MAXSECTIONS 32
@@ -702,7 +702,7 @@ enum ks_status cmd_report(struct session *s, const struct cmd_args *a, struct re
 	r->a = a;
 	r->html = n >= 5 && !strcasecmp(file + n - 5, ".html");
 	r->paper = args_get(a, A_PAPER) ? (enum report_paper)args_get(a, A_PAPER)->index : PAPER_A4;
-	r->ay = args_num(a, A_AY, REPORT_AY);
+	r->ay = args_num(a, A_AY, AY_DEFAULT); /* (the tables' AY when none is given: compare's and sens's default) */
 	snprintf(r->dir, sizeof r->dir, "%s/kinestat-report.XXXXXX", tmp && *tmp ? tmp : "/tmp");
 	if (!mkdtemp(r->dir)) {
 		st = ks_fail(err, KS_EIO, "%s: cannot make a scratch directory in %s: %s", a->cmd->name,

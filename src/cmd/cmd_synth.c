@@ -345,15 +345,10 @@ static enum ks_status keep_item(struct session *s, const struct cmd_args *a, cha
 
 /* ---- progress ------------------------------------------------------------------- */
 
-struct poll_ctx {
-	struct session *s;
-	const char *cmd;
-};
-
-static int poll_session(void *ctx, double fraction, const char *what)
+int opt_poll_session(void *ctx, double fraction, const char *what)
 {
-	const struct poll_ctx *p = ctx;
-	char line[200];
+	const struct opt_poll_ctx *p = ctx;
+	char line[256];
 	snprintf(line, sizeof line, "%s: %s", p->cmd, what);
 	return session_poll(p->s, NULL, fraction, line);
 }
@@ -588,8 +583,8 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 {
 	struct parsed *P = calloc(1, sizeof *P);
 	struct synth_result *R = NULL;
-	struct poll_ctx pc = { s, a->cmd->name };
-	struct opt_monitor mon = { poll_session, &pc };
+	struct opt_poll_ctx pc = { s, a->cmd->name };
+	struct opt_monitor mon = { opt_poll_session, &pc };
 	const struct garg *over = args_get(a, A_OVER);
 	int do_apply = args_has(a, A_APPLY), have_range = args_has(a, A_FROM);
 	char over_text[96] = "design position", what[1200];

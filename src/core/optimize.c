@@ -403,10 +403,9 @@ static double k_objective(unsigned n, const double *t, double *grad, void *data)
 	return K;
 }
 
-/* Halton point i in dimension k (bases 2, 3, 5, 7, 11, 13) */
-static double halton(int i, int k)
+double opt_halton(int i, int k)
 {
-	static const int base[6] = { 2, 3, 5, 7, 11, 13 };
+	static const int base[OPT_HALTON_DIMS] = { 2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53 };
 	double f = 1, r = 0;
 	for (int n = i + 1; n > 0; n /= base[k]) {
 		f /= base[k];
@@ -449,7 +448,7 @@ enum ks_status opt_strut_K(const struct vehicle *v, int axle, const struct opt_m
 		double t[6], K;
 		int k;
 		for (int j = 0; j < 6; j++)
-			t[j] = halton(i, j);
+			t[j] = opt_halton(i, j);
 		K = k_objective(6, t, NULL, &d);
 		if (nbest < NSCREEN_STARTS)
 			k = nbest++;

@@ -99,6 +99,10 @@ enum ks_status opt_kfun_init(const struct corner *c, struct opt_kfun *f, struct 
  * (derived, or by central differences when f->full).  The motion ratio
  * (r_s.S_H)/(r_H.S_H) goes to *ratio if not NULL (0 where the linkage is
  * singular).  N1 and N3 must differ. */
+/* Halton point i (from 0) in dimension k < OPT_HALTON_DIMS (the first
+ * primes as bases): the quasi-random screening of the multi-starts */
+#define OPT_HALTON_DIMS 16
+double opt_halton(int i, int k);
 double opt_kfun_eval(const struct opt_kfun *f, const vec3 N1, const vec3 N3, double grad[6],
 		double *ratio);
 

@@ -494,18 +494,6 @@ static double g_nlopt(unsigned n, const double *d, double *grad, void *data)
 	return keep_g(sl->t, S->val[i]) / sl->scale;
 }
 
-/* Halton point i in dimension k (the first 16 primes as bases) */
-static double halton(int i, int k)
-{
-	static const int base[16] = { 2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53 };
-	double f = 1, r = 0;
-	for (int n = i + 1; n > 0; n /= base[k]) {
-		f /= base[k];
-		r += f * (n % base[k]);
-	}
-	return r;
-}
-
 /* the curves of the last point into after (or before) */
 static void fill_curves(const struct solver *S, struct synth_result *out, int after)
 {
@@ -690,7 +678,7 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 				for (int i = 0; i < nscreen && !S->stopped; i++) {
 					double t[SYNTH_MAXVARS];
 					for (int j = 0; j < nv; j++)
-						t[j] = lb[j] + halton(i, j) * (ub[j] - lb[j]);
+						t[j] = lb[j] + opt_halton(i, j) * (ub[j] - lb[j]);
 					Fs[i] = f_nlopt((unsigned)nv, t, NULL, S);
 					if (!feasible(S))
 						Fs[i] += FAILED_F;

@@ -43,12 +43,11 @@
 #define KS_SYNTH_H
 
 #include "anti.h"
+#include "optimize.h"
 #include "quantities.h"
 #include "study.h"
 
-struct opt_monitor; /* optimize.h: progress and interruption */
-
-#define SYNTH_MAXVARS 16     /* variables (offsets) */
+#define SYNTH_MAXVARS OPT_HALTON_DIMS /* variables (offsets): one screening dimension each */
 #define SYNTH_MAXCOUPLED 8   /* coordinates one variable moves */
 #define SYNTH_MAXTARGETS 12
 #define SYNTH_MAXKEEPS 8

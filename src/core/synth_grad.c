@@ -2,6 +2,7 @@
  * by hardpoint coordinates, in forward mode (see synth_grad.h). */
 #include "synth_grad.h"
 
+#include "linalg.h"
 #include "quantities.h"
 
 #include <math.h>
@@ -102,49 +103,12 @@ struct dcorner {
 	dn ratio, K;
 };
 
-/* Gaussian elimination with partial pivoting of the 6 x 6 system A x = b
- * (in place); -1 when singular */
-static int solve6(double A[36], double b[6])
-{
-	for (int k = 0; k < 6; k++) {
-		int p = k;
-		for (int i = k + 1; i < 6; i++)
-			if (fabs(A[6 * i + k]) > fabs(A[6 * p + k]))
-				p = i;
-		if (!(fabs(A[6 * p + k]) > 1e-13))
-			return -1;
-		if (p != k) {
-			for (int j = 0; j < 6; j++) {
-				double t = A[6 * k + j];
-				A[6 * k + j] = A[6 * p + j];
-				A[6 * p + j] = t;
-			}
-			double t = b[k];
-			b[k] = b[p];
-			b[p] = t;
-		}
-		for (int i = k + 1; i < 6; i++) {
-			double f = A[6 * i + k] / A[6 * k + k];
-			for (int j = k; j < 6; j++)
-				A[6 * i + j] -= f * A[6 * k + j];
-			b[i] -= f * b[k];
-		}
-	}
-	for (int k = 5; k >= 0; k--) {
-		double s = b[k];
-		for (int j = k + 1; j < 6; j++)
-			s -= A[6 * k + j] * b[j];
-		b[k] = s / A[6 * k + k];
-	}
-	return 0;
-}
-
 /* x of A x = b with its rate, A's rows the five wrenches and `row` (dual):
  * A dx = db - dA x.  The moments' columns scaled by 1/SUSP_SCALE_L, as the
  * closure's rows are.  0, or -1 when singular. */
 static int d_solve(dn w[SUSP_NWRENCH][6], const dn row[6], const dn b[6], dn x[6])
 {
-	double A[36], A2[36], r[6], xv[6];
+	double A[36], r[6], xv[6];
 	for (int k = 0; k < 6; k++) {
 		for (int j = 0; j < 6; j++) {
 			double a = k < 5 ? w[k][j].v : row[j].v;
@@ -152,8 +116,7 @@ static int d_solve(dn w[SUSP_NWRENCH][6], const dn row[6], const dn b[6], dn x[6
 		}
 		r[k] = b[k].v;
 	}
-	memcpy(A2, A, sizeof A);
-	if (solve6(A2, r))
+	if (la_solve_small(A, 6, r, 1e-12))
 		return -1;
 	for (int j = 0; j < 6; j++)
 		xv[j] = j < 3 ? r[j] : r[j] / SUSP_SCALE_L;
@@ -163,7 +126,7 @@ static int d_solve(dn w[SUSP_NWRENCH][6], const dn row[6], const dn b[6], dn x[6
 			s -= (k < 5 ? w[k][j].d : row[j].d) * xv[j];
 		r[k] = s;
 	}
-	if (solve6(A, r))
+	if (la_solve_small(A, 6, r, 1e-12))
 		return -1;
 	for (int j = 0; j < 6; j++)
 		x[j] = (dn){ xv[j], j < 3 ? r[j] : r[j] / SUSP_SCALE_L };

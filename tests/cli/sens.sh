@@ -129,13 +129,16 @@ assert(math.abs(d(p, "FL.N92", "y") + 0.3065) < 2e-3, "N92 y about -0.3065 deg/m
 assert(math.abs(d(q, "FL.N7", "y")) < 1e-12, "keep=points: N7 y leaves static toe")
 LUA
 # after a braking case alone (AY 0) the AY quantities are at the default AY
-# 3 (the cornering table's roll 3.0526 deg), after corner 5 at its AY
-expect_exit 0 $KS -v $V --json -e 'brake 5' -e 'sens roll top=1' -e 'corner 5' -e 'sens roll top=1'
+# 3 (the cornering table's roll 3.0526 deg), after corner 5 at its AY, after
+# corner 0 at AY 0 (no roll)
+expect_exit 0 $KS -v $V --json -e 'brake 5' -e 'sens roll top=1' -e 'corner 5' -e 'sens roll top=1' \
+  -e 'corner 0' -e 'sens roll top=1'
 out > "$T/ay.jsonl"
 T=$T ks_lua <<'LUA' || fail "sens's AY after a braking case"
 local r = dofile("tests/rows.lua").lines(os.getenv("T") .. "/ay.jsonl")
 assert(r[2].ay == 3 and math.abs(r[2].value - 3.0526) < 5e-5, "after brake 5: AY " .. r[2].ay)
 assert(r[4].ay == 5 and math.abs(r[4].value - r[3].roll_deg) < 1e-12, "after corner 5: AY " .. r[4].ay)
+assert(r[6].ay == 0 and math.abs(r[6].value) < 1e-12, "after corner 0: AY " .. r[6].ay)
 LUA
 expect_exit 1 $KS -v $V -e 'sens toe_FL keep=part'
 expect_err_match "sens: unknown .*'part'"

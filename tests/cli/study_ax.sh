@@ -74,6 +74,8 @@ local function check(q, side, ax, solve)
 end
 local s = check("pitch_ax", "both", -5, function(c) return c:brake(5).pitch_deg end)
 assert(s.unit == "deg/mm" and math.abs(s.value - 1.0730) < 5e-5, "pitch 1.0730 deg under brake 5: " .. s.value)
+local h = v:sens("heave_ax", { ax = -5, top = 1 }).value
+assert(math.abs(h - (-6.471)) < 5e-4, "heave -6.471 mm under brake 5: " .. h)
 check("heave_ax", "left", 3, function(c) return c:accel(3).heave_mm end)
 check("wheel_load_ax_RL", "left", 3, function(c) return c:accel(3).wheel_loads.RL end)
 assert(v:sens("wheel_load_ax_FL", { top = 1 }).unit == "N/mm", "the unit of a wheel load's derivative")
