@@ -197,12 +197,12 @@ int main(void)
 	TEST("what cannot depend on what") {
 		struct study_coord fN7 = coord(KS_FL, KS_FR, susp_point_index(v.corner[KS_FL].kind, "N7"), 2);
 		struct study_coord flN7 = coord(KS_FL, -1, fN7.pt, 2);
-		CHECK(!sgrad_depends(&v, qty_find("rc_height_rear"), &fN7, 1));
-		CHECK(!sgrad_depends(&v, qty_find("bump_steer_RL"), &fN7, 1));
-		CHECK(!sgrad_depends(&v, qty_find("bump_steer_FR"), &flN7, 1));
-		CHECK(sgrad_depends(&v, qty_find("rc_height_front"), &flN7, 1));
-		CHECK(sgrad_depends(&v, qty_find("bump_steer_FL"), &fN7, 1));
-		CHECK(sgrad_depends(&v, qty_find("roll"), &fN7, 1));
+		CHECK(!sgrad_depends(qty_find("rc_height_rear"), &fN7, 1));
+		CHECK(!sgrad_depends(qty_find("bump_steer_RL"), &fN7, 1));
+		CHECK(!sgrad_depends(qty_find("bump_steer_FR"), &flN7, 1));
+		CHECK(sgrad_depends(qty_find("rc_height_front"), &flN7, 1));
+		CHECK(sgrad_depends(qty_find("bump_steer_FL"), &fN7, 1));
+		CHECK(sgrad_depends(qty_find("roll"), &fN7, 1));
 		/* and the differences agree: rc_height_rear does not move with N7 */
 		CHECK(fd(&v, &fN7, 1, qty_find("rc_height_rear")) == 0);
 	}

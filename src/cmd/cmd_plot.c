@@ -587,28 +587,6 @@ static enum ks_status chart_forces(struct session *s, const struct cmd_args *a, 
 
 /* ---- geometry ------------------------------------------------------------- */
 
-/* a row of the geometry: a point, or one end of a segment (the segment
- * numbers its polyline: the row count when it began, so each is new) */
-static void geo_row(struct rec *rows, const char *element, int corner, const char *point, int seg, const vec3 p)
-{
-	struct rec *r = rec_obj(rows, NULL);
-	rec_str(r, "element", element);
-	rec_str(r, "corner", corner >= 0 ? ks_corner_names[corner] : "");
-	rec_str(r, "point", point ? point : "");
-	rec_int(r, "segment", seg);
-	chart_num(r, "x_mm", p[0], "mm", "x");
-	chart_num(r, "y_mm", p[1], "mm", "y");
-	chart_num(r, "z_mm", p[2], "mm", "z");
-}
-
-static void geo_segment(struct rec *rows, const char *element, int corner, const char *pa, const vec3 a,
-		const char *pb, const vec3 b)
-{
-	int seg = rows->n;
-	geo_row(rows, element, corner, pa, seg, a);
-	geo_row(rows, element, corner, pb, seg, b);
-}
-
 /* the part of a line through p along unit d that lies at lo <= x <= hi, or
  * half a length each side of the foot nearest near */
 static void line_part(const vec3 p, const vec3 d, const vec3 near, double lo, double hi, double half,
@@ -673,30 +651,6 @@ static void geo_arms(struct rec *rows, const struct corner *c, int corner)
 		if (ch->kind == CHAIN_REVOLUTE || ch->kind == CHAIN_SPHERICAL)
 			geo_segment(rows, "arms", corner, L->pt[ch->a], c->pt[ch->a], w, W);
 	}
-}
-
-/* the part of the line through p along d inside the box lo..hi: 1 and its
- * ends, or 0 when it misses the box */
-static int clip_line(const vec3 p, const vec3 d, const double lo[3], const double hi[3], vec3 a, vec3 b)
-{
-	double t0 = -INFINITY, t1 = INFINITY;
-	for (int j = 0; j < 3; j++) {
-		if (fabs(d[j]) < 1e-12) {
-			if (p[j] < lo[j] || p[j] > hi[j])
-				return 0;
-			continue;
-		}
-		double ta = (lo[j] - p[j]) / d[j], tb = (hi[j] - p[j]) / d[j];
-		t0 = fmax(t0, fmin(ta, tb));
-		t1 = fmin(t1, fmax(ta, tb));
-	}
-	if (!(t0 < t1))
-		return 0;
-	for (int j = 0; j < 3; j++) {
-		a[j] = p[j] + t0 * d[j];
-		b[j] = p[j] + t1 * d[j];
-	}
-	return 1;
 }
 
 /* the body as a wire box about its hardpoints (both sides) */
@@ -829,7 +783,7 @@ static enum ks_status chart_geometry(struct session *s, const struct cmd_args *a
 			vec3 foot;
 			const double *P = c->pt[SUSP_CONTACT];
 			double dist = scr_line_nearest(pt, dir, P, foot);
-			int drawn = clip_line(pt, dir, car_lo, car_hi, a, b);
+			int drawn = geo_clip_line(pt, dir, car_lo, car_hi, a, b);
 			{ /* the axis itself in the record, wherever it runs */
 				struct rec *ax = rec_obj(axes, ks_corner_names[cs[i]]);
 				rec_label(rec_vec(ax, "direction", dir, 3, NULL), "direction");

@@ -385,7 +385,7 @@ static int travel_curve(const struct vehicle *v, int q, struct tcurve *c)
 	struct ks_err e;
 	c->q = q;
 	c->n = 0;
-	if (!synth_along(v, q, SYNTH_TRAVEL))
+	if (!synth_along(q, SYNTH_TRAVEL))
 		return 0;
 	for (int k = 0; k < CURVE_N; k++)
 		at[k] = CURVE_FROM + k * CURVE_STEP;
@@ -461,7 +461,7 @@ static struct rec *build_record(const struct session *s, const struct parsed *P,
 		const struct synth_curve *c = &R->target[i];
 		struct rec *o = rec_obj(rows, NULL);
 		char tt[64];
-		int curve = c->nsteps > 1 || (p->over != SYNTH_DESIGN && synth_along(v, t->q, p->over));
+		int curve = c->nsteps > 1 || (p->over != SYNTH_DESIGN && synth_along(t->q, p->over));
 		target_text(t, tt, sizeof tt);
 		rec_str(o, "quantity", qty_table[t->q].name);
 		rec_num(o, "target", t->value, unit_of(t->q));
@@ -639,7 +639,7 @@ enum ks_status cmd_opt_synth(struct session *s, const struct cmd_args *a, struct
 		{
 			int any = 0;
 			for (int i = 0; i < P->p.ntarget; i++)
-				any |= synth_along(P->p.v, P->p.target[i].q, P->p.over);
+				any |= synth_along(P->p.target[i].q, P->p.over);
 			if (!any) {
 				ks_fail(err, KS_EINPUT, "%s: over=%s: no target changes along it (%s does not)", label(a),
 					over_name(P->p.over), qty_table[P->p.target[0].q].name);

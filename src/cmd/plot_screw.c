@@ -9,8 +9,9 @@
  * point P and the shortest way from P to the axis.  Every wrench is
  * reciprocal to S_H (s_k . S_H = 0): a line that meets the axis or is
  * parallel to it, when the pitch is zero.  The rows are 3-D chart rows
- * (plot.h): element, corner, point (a label), segment, wrench (1 .. 5, 0
- * for the rest) and x_mm, y_mm, z_mm, all to scale. */
+ * (plot.h): element (s1 .. s5 for the wrenches), corner, point (a label),
+ * segment and x_mm, y_mm, z_mm, all to scale.  The rows' writers and the
+ * line clipping serve plot geometry too (plot_screw.h). */
 #include "plot_screw.h"
 #include "chart_record.h"
 
@@ -25,27 +26,24 @@ static const char *const wrench_style[SUSP_NWRENCH] = {
 };
 static const char *const wrench_element[SUSP_NWRENCH] = { "s1", "s2", "s3", "s4", "s5" };
 
-static void row(struct rec *rows, const char *element, int corner, const char *point, int seg, int wrench,
-		const double *p)
+void geo_row(struct rec *rows, const char *element, int corner, const char *point, int seg, const vec3 p)
 {
 	struct rec *r = rec_obj(rows, NULL);
 	rec_str(r, "element", element);
-	rec_str(r, "corner", ks_corner_names[corner]);
+	rec_str(r, "corner", corner >= 0 ? ks_corner_names[corner] : "");
 	rec_str(r, "point", point ? point : "");
 	rec_int(r, "segment", seg);
-	rec_int(r, "wrench", wrench);
 	chart_num(r, "x_mm", p[0], "mm", "x");
 	chart_num(r, "y_mm", p[1], "mm", "y");
 	chart_num(r, "z_mm", p[2], "mm", "z");
 }
 
-/* the segment a .. b of element, labelled la at a and lb at b */
-static void segment(struct rec *rows, const char *element, int corner, int wrench, const char *la, const double *a,
-		const char *lb, const double *b)
+void geo_segment(struct rec *rows, const char *element, int corner, const char *pa, const vec3 a, const char *pb,
+		const vec3 b)
 {
 	int seg = rows->n;
-	row(rows, element, corner, la, seg, wrench, a);
-	row(rows, element, corner, lb, seg, wrench, b);
+	geo_row(rows, element, corner, pa, seg, a);
+	geo_row(rows, element, corner, pb, seg, b);
 }
 
 /* p + t d */
@@ -78,9 +76,7 @@ static void box(const struct corner *cn, const struct susp_layout *L, double spa
 		}
 }
 
-/* the part of the line through p along unit d inside the box lo..hi: 1
- * and its ends, or 0 when it misses the box */
-static int clip(const vec3 p, const vec3 d, const double lo[3], const double hi[3], vec3 a, vec3 b)
+int geo_clip_line(const vec3 p, const vec3 d, const double lo[3], const double hi[3], vec3 a, vec3 b)
 {
 	double t0 = -INFINITY, t1 = INFINITY;
 	for (int j = 0; j < 3; j++) {
@@ -171,12 +167,12 @@ enum ks_status chart_screw(struct session *s, const struct cmd_args *a, struct r
 		} else {
 			continue; /* a pure couple (a revolute's): no line to draw */
 		}
-		segment(rows, wrench_element[w], c, w + 1, "", e0, wrench_element[w], e1);
+		geo_segment(rows, wrench_element[w], c, "", e0, wrench_element[w], e1);
 	}
 	for (int j = 0; j < L->npts; j++)
 		if (joint[j])
-			row(rows, "joints", c, L->pt[j], rows->n, 0, cn->pt[j]);
-	row(rows, "P", c, "P", rows->n, 0, P);
+			geo_row(rows, "joints", c, L->pt[j], rows->n, cn->pt[j]);
+	geo_row(rows, "P", c, "P", rows->n, P);
 
 	if (kind == 0) {
 		char hl[64];
@@ -184,22 +180,22 @@ enum ks_status chart_screw(struct session *s, const struct cmd_args *a, struct r
 		int drawn;
 		dist = scr_line_nearest(pt, dir, P, foot);
 		box(cn, L, span, lo, hi);
-		drawn = clip(pt, dir, lo, hi, e0, e1);
+		drawn = geo_clip_line(pt, dir, lo, hi, e0, e1);
 		snprintf(hl, sizeof hl, "S_H h = %.2f mm/rad", pitch);
 		if (drawn) { /* through the corner: its part there, and the way from P to it */
-			segment(rows, "S_H", c, 0, "", e0, hl, e1);
+			geo_segment(rows, "S_H", c, "", e0, hl, e1);
 			snprintf(hl, sizeof hl, "%.0f mm", dist);
-			segment(rows, "P to S_H", c, 0, "", P, hl, foot);
+			geo_segment(rows, "P to S_H", c, "", P, hl, foot);
 		} else { /* far away: an arrow from P towards it, and its direction at the arrow's tip */
 			vec3 tip;
 			char far[64];
 			for (int j = 0; j < 3; j++)
 				tip[j] = P[j] + (foot[j] - P[j]) * 0.5 * span / dist;
 			snprintf(far, sizeof far, "S_H %.0f mm away", dist);
-			segment(rows, "towards S_H", c, 0, "", P, far, tip);
+			geo_segment(rows, "towards S_H", c, "", P, far, tip);
 			along(tip, dir, -0.3 * span, e0);
 			along(tip, dir, 0.3 * span, e1);
-			segment(rows, "S_H direction", c, 0, hl, e0, "", e1);
+			geo_segment(rows, "S_H direction", c, hl, e0, "", e1);
 		}
 		rec_label(rec_num(r, "pitch", pitch, "mm/rad"), "pitch of S_H");
 		rec_label(rec_vec(r, "direction", dir, 3, NULL), "S_H direction");
@@ -208,7 +204,7 @@ enum ks_status chart_screw(struct session *s, const struct cmd_args *a, struct r
 		rec_label(rec_bool(r, "axis_drawn", drawn), "S_H drawn (else an arrow towards it)");
 	} else if (kind == 1) { /* a translation: its direction from P */
 		along(P, dir, 0.5 * span, e1);
-		segment(rows, "S_H translation", c, 0, "", P, "S_H (translation)", e1);
+		geo_segment(rows, "S_H translation", c, "", P, "S_H (translation)", e1);
 		rec_label(rec_str(r, "note", "S_H is a pure translation (infinite pitch): its direction is drawn from P"),
 			"note");
 	} else {

@@ -46,10 +46,9 @@ static int qty_axle(const struct qty_def *q)
 	return axle_q ? q->corner : ks_axle_of(q->corner);
 }
 
-int synth_along(const struct vehicle *v, int qi, enum synth_over over)
+int synth_along(int qi, enum synth_over over)
 {
 	const struct qty_def *q = &qty_table[qi];
-	(void)v;
 	switch (over) {
 	case SYNTH_TRAVEL:
 	case SYNTH_STEER:
@@ -335,7 +334,7 @@ static void gradients(struct solver *S)
 			for (int i = 0; i < S->ncoord; i++)
 				if (S->var_of[i] == j)
 					c[m++] = S->coord[i];
-			need[j] |= sgrad_depends(p->v, S->slot[s].q, c, m);
+			need[j] |= sgrad_depends(S->slot[s].q, c, m);
 		}
 	}
 	S->nfd = 0;
@@ -557,14 +556,14 @@ enum ks_status synth_solve(const struct synth_problem *p, const struct opt_monit
 		struct slot *sl = &S->slot[s];
 		sl->t = s < p->ntarget ? &p->target[s] : &p->keep[s - p->ntarget];
 		sl->q = sl->t->q;
-		sl->along = p->over != SYNTH_DESIGN && synth_along(p->v, sl->q, p->over);
+		sl->along = p->over != SYNTH_DESIGN && synth_along(sl->q, p->over);
 		sl->n = sl->along ? p->nsteps : 1;
 		sl->scale = synth_unit_scale(qty_table[sl->q].unit);
 		S->off[s] = S->nvals;
 		S->nvals += sl->n;
 		sl->independent = 1;
 		for (int j = 0; j < nv; j++)
-			sl->independent &= !sgrad_depends(p->v, sl->q, p->var[j].c, p->var[j].nc);
+			sl->independent &= !sgrad_depends(sl->q, p->var[j].c, p->var[j].nc);
 		if (sl->along && p->over != SYNTH_AY)
 			S->axles[qty_axle(&qty_table[sl->q])] = 1;
 	}

@@ -125,7 +125,7 @@ double synth_unit_scale(const char *unit);
  * geometry, K and ratio, roll centre, anti-features of the moved axle; ay:
  * the AY quantities); 0 for one that it does not move (it is then taken at
  * the design position). */
-int synth_along(const struct vehicle *v, int q, enum synth_over over);
+int synth_along(int q, enum synth_over over);
 /* A travel or steer row's value of quantity q (synth_along), its axle's
  * left corner c[0] and right c[1], in the unit of the quantity; NAN for
  * one it does not hold (anti NULL: no anti-features). */

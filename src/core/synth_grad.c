@@ -417,10 +417,9 @@ static int qty_corners(int qi, int out[2])
 	}
 }
 
-int sgrad_depends(const struct vehicle *v, int q, const struct study_coord *coord, int n)
+int sgrad_depends(int q, const struct study_coord *coord, int n)
 {
 	int cs[2], nc = qty_corners(q, cs);
-	(void)v;
 	if (!nc)
 		return 1;
 	for (int i = 0; i < n; i++)

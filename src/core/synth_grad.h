@@ -50,7 +50,7 @@
  * (0: it cannot, whatever they are: a corner's wheel geometry, K or ratio
  * moved only by other corners' points, an axle's roll centre by the other
  * axle's); 1 when it may (every quantity of the whole vehicle). */
-int sgrad_depends(const struct vehicle *v, int q, const struct study_coord *coord, int n);
+int sgrad_depends(int q, const struct study_coord *coord, int n);
 
 /* The derivatives of the quantities idx[0..n) of v at the design position
  * (in their units per mm) by the nvar variables of the coordinates coord
